@@ -1,0 +1,29 @@
+cmake_minimum_required(VERSION 3.18)
+project(isoz VERSION 0.1.0 LANGUAGES CXX)
+
+# Guarded so that -DCMAKE_CXX_STANDARD=... on the command line still wins.
+if(NOT DEFINED CMAKE_CXX_STANDARD)
+  set(CMAKE_CXX_STANDARD 17)
+endif()
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(ISOZ_BUILD_TESTS "Build the Catch2 test suite" ON)
+option(ISOZ_BUILD_BENCHMARKS "Build the benchmark programs" ON)
+
+list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
+include(IsozDependencies)
+
+add_subdirectory(src)
+add_subdirectory(apps)
+if(ISOZ_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(ISOZ_BUILD_BENCHMARKS)
+  add_subdirectory(benchmarks)
+endif()

@@ -1,0 +1,72 @@
+// isoz public API: the octree codec (standard C++ only).
+//
+//   std::vector<uint8_t> bytes = isoz::encodeStream(octree, header);
+//   isoz::Decoded d = isoz::decodeStream(bytes.data(), bytes.size());
+//   assert(d.octree == octree);
+//
+// The input side that turns OpenVDB grids into a SignOctree is in input.h.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <limits>
+#include <vector>
+
+#include "isoz/core/format/stream_format.h"
+#include "isoz/core/octree/sign_octree.h"
+
+namespace isoz {
+
+// Sizes of the parts of a stream, in bytes unless said otherwise.
+struct LevelStats {
+  std::size_t leafBytes = 0;   // leaf bits of this level's cells
+  std::size_t signBytes = 0;   // signs of the next level's points
+  std::size_t chunkBytes = 0;  // the whole chunk, with its framing
+  std::uint64_t leafBits = 0;  // number of leaf symbols coded
+  std::uint64_t signBits = 0;  // number of sign symbols coded
+};
+
+struct StreamStats {
+  std::size_t headerBytes = 0;
+  std::size_t totalBytes = 0;
+  std::vector<LevelStats> levels;  // one per octree level chunk (0 .. L-1)
+
+  std::size_t leafBytes() const;
+  std::size_t signBytes() const;
+  std::uint64_t leafBits() const;
+  std::uint64_t signBits() const;
+};
+
+struct EncodeOptions {
+  ContextScheme scheme = ContextScheme::Isoz;
+};
+
+// Encodes a complete octree. `header` supplies the metadata (transform, iso,
+// inside convention, grid name, source); domain, root signs, scheme and chunk
+// count are filled in here. Throws std::invalid_argument for an incomplete octree.
+std::vector<std::uint8_t> encodeStream(const SignOctree& octree, StreamHeader header,
+                                       const EncodeOptions& options = {}, StreamStats* stats = nullptr);
+
+struct DecodeOptions {
+  // Decode a prefix: a stream cut anywhere after its header is not an error;
+  // decoding stops at the last reliably decoded bit.
+  bool allowPrefix = false;
+  // Use only the first maxBytes bytes of the buffer (implies allowPrefix).
+  std::size_t maxBytes = std::numeric_limits<std::size_t>::max();
+  // Guard against hostile streams that describe absurdly many cells.
+  std::size_t maxCells = std::size_t(1) << 28;
+};
+
+struct Decoded {
+  StreamHeader header;
+  SignOctree octree;
+  StreamStats stats;
+  bool complete = false;  // every chunk decoded
+  int levelsComplete = 0; // octree level chunks fully decoded
+};
+
+// Throws FormatError on a corrupted stream, and on a truncated one unless
+// allowPrefix (or maxBytes) says a prefix is expected.
+Decoded decodeStream(const std::uint8_t* data, std::size_t size, const DecodeOptions& options = {});
+
+}  // namespace isoz

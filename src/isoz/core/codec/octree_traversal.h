@@ -1,0 +1,182 @@
+// The octree traversal, written once for both directions.
+//
+// OctreeTraversal<RangeEncoder> and OctreeTraversal<RangeDecoder> run the same
+// code: every bit goes through coder.code(model, truth), where the encoder
+// evaluates `truth` (a lambda reading the complete octree) and the decoder
+// ignores it and returns the decoded bit. Both build the same reconstruction
+// `out`, so the encoder can check, cheaply, that what it sent decodes to
+// exactly the input octree.
+//
+// Per level l < L, two passes (each its own range-coded stream):
+//   leaf pass: for each level-l cell in breadth-first order whose corners
+//              agree, one leaf bit (context: previous leaf bit ...);
+//   sign pass: for each refined level-l cell, for each child in order, for
+//              each corner of the child in order, the sign of every point not
+//              yet known (context: the child's other corners and the parent's
+//              corners), then the 8 children are appended to level l+1.
+// A point is known when it is a corner of the cell, was sent earlier in this
+// level by a neighbour, or (scheme Isoz) lies in a leaf cell, whose points all
+// share the leaf's sign.
+#pragma once
+
+#include <array>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "isoz/core/codec/octree_contexts.h"
+#include "isoz/core/entropy/bit_model.h"
+#include "isoz/core/octree/sign_octree.h"
+
+namespace isoz {
+
+struct OctreeModels {
+  explicit OctreeModels(ContextScheme s) : sign(signContextCount(s)), leaf(leafContextCount(s)) {}
+  std::vector<BitModel> sign;
+  std::vector<BitModel> leaf;
+};
+
+template <class Coder>
+class OctreeTraversal {
+ public:
+  // `truth`: the complete octree when encoding, nullptr when decoding.
+  OctreeTraversal(SignOctree& out, const SignOctree* truth, ContextScheme scheme, OctreeModels& models)
+      : out_(out), truth_(truth), scheme_(scheme), models_(models) {}
+
+  // Both return false when a decoder ran out of reliable bits in a truncated
+  // stream; cells not decided are left Pending.
+  bool leafPass(int l, Coder& coder) {
+    OctreeLevel& level = out_.level(l);
+    int previous = 0;
+    for (std::size_t i = 0; i < level.size(); ++i) {
+      OctreeCell& cell = level[i];
+      if (!cell.homogeneous()) {
+        cell.state = CellState::Refined;
+        continue;
+      }
+      BitModel& model = models_.leaf[leafContext(scheme_, previous, cell.corners, l, out_.depth())];
+      const int bit = coder.code(model, [&] { return truth_->level(l)[i].state == CellState::Leaf; });
+      if (coder.unreliable()) {
+        for (std::size_t j = i; j < level.size(); ++j) level[j].state = CellState::Pending;
+        return false;
+      }
+      cell.state = bit ? CellState::Leaf : CellState::Refined;
+      previous = bit;
+    }
+    return true;
+  }
+
+  bool signPass(int l, Coder& coder) {
+    OctreeLevel& level = out_.level(l);
+    OctreeLevel& next = out_.level(l + 1);
+    const bool childrenAreLeaves = (l + 1 == out_.depth());
+    sent_.clear();
+    sent_.reserve(level.size() * 8);
+    for (std::size_t i = 0; i < level.size(); ++i) {
+      OctreeCell& cell = level[i];
+      if (cell.state != CellState::Refined) continue;
+      const std::size_t base = next.size();
+      const OctreeCell* truthChildren = nullptr;
+      if (truth_) truthChildren = &truth_->level(l + 1)[base];
+
+      ChildGrid g;
+      const std::uint32_t x = keyX(cell.key) * 2, y = keyY(cell.key) * 2, z = keyZ(cell.key) * 2;
+      for (int c = 0; c < 8; ++c) {
+        const int gi = ChildGrid::index(cornerDx(c) * 2, cornerDy(c) * 2, cornerDz(c) * 2);
+        g.sign[gi] = (cell.corners >> c) & 1;
+        g.known[gi] = 1;
+      }
+      for (int gi = 0; gi < 27; ++gi) {
+        if (g.known[gi]) continue;
+        const int a = gi % 3, b = (gi / 3) % 3, c = gi / 9;
+        if (a == 1 && b == 1 && c == 1) continue;  // the centre is never shared
+        const Key p = packKey(x + a, y + b, z + c);
+        if (const std::uint8_t* s = sent_.find(p)) {
+          g.sign[gi] = *s;
+          g.known[gi] = 1;
+        } else if (scheme_ == ContextScheme::Isoz) {
+          const int s2 = signFromNeighbourLeaf(l, cell.key, a, b, c);
+          if (s2 >= 0) {
+            g.sign[gi] = std::uint8_t(s2);
+            g.known[gi] = 1;
+          }
+        }
+      }
+
+      int newPoints[27];
+      int newCount = 0;
+      for (int ch = 0; ch < 8; ++ch) {
+        for (int k = 0; k < 8; ++k) {
+          const int gi = ChildGrid::of(ch, k);
+          if (g.known[gi]) continue;
+          BitModel& model = models_.sign[signContext(scheme_, g, ch, k, cell.corners)];
+          const int bit = coder.code(model, [&] { return (truthChildren[ch].corners >> k) & 1; });
+          g.sign[gi] = std::uint8_t(bit);
+          g.known[gi] = 1;
+          newPoints[newCount++] = gi;
+        }
+      }
+      if (coder.unreliable()) {
+        // This cell's children are not all trustworthy: it and every later
+        // refined cell stay undecided.
+        for (std::size_t j = i; j < level.size(); ++j)
+          if (level[j].state == CellState::Refined) level[j].state = CellState::Pending;
+        return false;
+      }
+      for (int n = 0; n < newCount; ++n) {
+        const int gi = newPoints[n];
+        const int a = gi % 3, b = (gi / 3) % 3, c = gi / 9;
+        if (a == 1 && b == 1 && c == 1) continue;
+        sent_.insert(packKey(x + a, y + b, z + c), g.sign[gi]);
+      }
+      for (int ch = 0; ch < 8; ++ch) {
+        OctreeCell child;
+        child.key = childKey(cell.key, ch);
+        for (int k = 0; k < 8; ++k) child.corners |= std::uint8_t(g.sign[ChildGrid::of(ch, k)] << k);
+        child.state = childrenAreLeaves ? CellState::Leaf : CellState::Pending;
+        if (truthChildren && (truthChildren[ch].key != child.key || truthChildren[ch].corners != child.corners))
+          throw std::logic_error("octree traversal diverged from the input octree at level " + std::to_string(l + 1) + " cell " + std::to_string(base + ch) + " corners " + std::to_string(child.corners) + " vs " + std::to_string(truthChildren[ch].corners));
+        next.add(child);
+      }
+    }
+    return true;
+  }
+
+ private:
+  // Sign implied by a leaf cell that shares point (a, b, c) of cell `key`'s
+  // child grid, or -1. Candidates are the level-l cells around the point; a
+  // missing one is covered by its deepest existing ancestor, which then must
+  // be a leaf.
+  int signFromNeighbourLeaf(int l, Key key, int a, int b, int c) const {
+    const std::int64_t limit = std::int64_t(1) << l;
+    const int off[3] = {a, b, c};
+    const std::int64_t base[3] = {keyX(key), keyY(key), keyZ(key)};
+    std::int64_t lo[3], hi[3];
+    for (int d = 0; d < 3; ++d) {
+      lo[d] = off[d] == 0 ? base[d] - 1 : base[d];
+      hi[d] = off[d] == 2 ? base[d] + 1 : base[d];
+    }
+    for (std::int64_t cz = lo[2]; cz <= hi[2]; ++cz)
+      for (std::int64_t cy = lo[1]; cy <= hi[1]; ++cy)
+        for (std::int64_t cx = lo[0]; cx <= hi[0]; ++cx) {
+          if (cx == base[0] && cy == base[1] && cz == base[2]) continue;
+          if (cx < 0 || cy < 0 || cz < 0 || cx >= limit || cy >= limit || cz >= limit) continue;
+          Key k = packKey(std::uint32_t(cx), std::uint32_t(cy), std::uint32_t(cz));
+          for (int m = l; m >= 0; --m, k = parentKey(k)) {
+            const OctreeCell* cell = out_.find(m, k);
+            if (!cell) continue;
+            if (cell->state == CellState::Leaf) return cell->corners & 1;
+            break;
+          }
+        }
+    return -1;
+  }
+
+  SignOctree& out_;
+  const SignOctree* truth_;
+  ContextScheme scheme_;
+  OctreeModels& models_;
+  FlatMap<std::uint8_t> sent_;  // points of level l+1 sent in this pass
+};
+
+}  // namespace isoz

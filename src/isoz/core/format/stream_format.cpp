@@ -1,0 +1,181 @@
+#include "isoz/core/format/stream_format.h"
+
+#include <algorithm>
+#include <cstring>
+
+#include "isoz/core/format/crc32.h"
+
+namespace isoz {
+namespace {
+
+constexpr std::uint8_t kMagic[4] = {'I', 'S', 'O', 'Z'};
+
+enum TransformKind : std::uint8_t { kIdentity = 0, kScaleTranslate = 1, kAffine = 2 };
+
+std::vector<std::uint8_t> headerPayload(const StreamHeader& h) {
+  ByteWriter w;
+  w.u8(std::uint8_t(h.domain.levels));
+  for (int a = 0; a < 3; ++a) w.svarint(h.domain.origin[a]);
+  w.u8(std::uint8_t(h.scheme));
+  w.u8(std::uint8_t(h.inside));
+  w.f64(h.iso);
+  w.u8(h.rootCorners);
+  const auto& A = h.transform.affine;
+  if (h.transform.isIdentity()) {
+    w.u8(kIdentity);
+  } else if (h.transform.isScaleTranslate()) {
+    w.u8(kScaleTranslate);
+    for (int i : {0, 5, 10, 3, 7, 11}) w.f64(A[i]);
+  } else {
+    w.u8(kAffine);
+    for (double v : A) w.f64(v);
+  }
+  w.string(h.gridName);
+  w.u8(std::uint8_t(h.source));
+  w.varint(h.chunkCount);
+  return std::move(w.bytes());
+}
+
+StreamHeader readHeaderPayload(ByteReader& r, std::uint8_t major, std::uint8_t minor) {
+  StreamHeader h;
+  h.versionMajor = major;
+  h.versionMinor = minor;
+  h.domain.levels = r.u8();
+  if (h.domain.levels < 1 || h.domain.levels > kMaxLevels)
+    throw FormatError("header: octree depth " + std::to_string(h.domain.levels) + " is out of range 1.." +
+                      std::to_string(kMaxLevels));
+  for (int a = 0; a < 3; ++a) h.domain.origin[a] = std::int32_t(r.svarint());
+  std::uint8_t scheme = r.u8();
+  if (scheme > std::uint8_t(ContextScheme::Isoz)) throw FormatError("header: unknown context scheme " + std::to_string(scheme));
+  h.scheme = ContextScheme(scheme);
+  std::uint8_t inside = r.u8();
+  if (inside > 1) throw FormatError("header: unknown inside convention " + std::to_string(inside));
+  h.inside = Inside(inside);
+  h.iso = r.f64();
+  h.rootCorners = r.u8();
+  auto& A = h.transform.affine;
+  switch (r.u8()) {
+    case kIdentity: break;
+    case kScaleTranslate:
+      for (int i : {0, 5, 10, 3, 7, 11}) A[i] = r.f64();
+      break;
+    case kAffine:
+      for (double& v : A) v = r.f64();
+      break;
+    default: throw FormatError("header: unknown transform kind");
+  }
+  h.gridName = r.string();
+  h.source = SourceKind(r.u8());
+  h.chunkCount = std::uint32_t(r.varint());
+  return h;
+}
+
+}  // namespace
+
+bool StreamHeader::operator==(const StreamHeader& o) const {
+  return versionMajor == o.versionMajor && versionMinor == o.versionMinor && domain == o.domain &&
+         scheme == o.scheme && inside == o.inside && iso == o.iso && rootCorners == o.rootCorners &&
+         transform == o.transform && gridName == o.gridName && source == o.source && chunkCount == o.chunkCount;
+}
+
+const char* chunkTypeName(ChunkType type) {
+  switch (type) {
+    case ChunkType::OctreeLevel: return "octree level";
+  }
+  return "unknown";
+}
+
+std::vector<std::uint8_t> writeStream(StreamHeader header, const std::vector<Chunk>& chunks) {
+  header.versionMajor = kFormatMajor;
+  header.versionMinor = kFormatMinor;
+  header.chunkCount = std::uint32_t(chunks.size());
+  ByteWriter w;
+  for (std::uint8_t m : kMagic) w.u8(m);
+  w.u8(header.versionMajor);
+  w.u8(header.versionMinor);
+  std::vector<std::uint8_t> payload = headerPayload(header);
+  w.varint(payload.size());
+  // The header CRC covers magic, version and length too.
+  const std::uint32_t headerCrc = crc32(payload.data(), payload.size(), crc32(w.bytes().data(), w.bytes().size()));
+  w.bytes(payload);
+  w.u32(headerCrc);
+  for (const Chunk& c : chunks) {
+    // The CRC covers the chunk's type and length too, so no flipped byte goes unnoticed.
+    ByteWriter framing;
+    framing.u8(std::uint8_t(c.type));
+    framing.varint(c.payload.size());
+    const std::uint32_t crc = crc32(c.payload.data(), c.payload.size(), crc32(framing.bytes().data(), framing.bytes().size()));
+    w.bytes(framing.bytes());
+    w.u32(crc);
+    w.bytes(c.payload);
+  }
+  return std::move(w.bytes());
+}
+
+ParsedStream parseStream(const std::uint8_t* data, std::size_t size, bool allowPrefix) {
+  ParsedStream out;
+  ByteReader r(data, size, "isoz header");
+  if (size < 4 || std::memcmp(data, kMagic, 4) != 0) throw FormatError("not an isoz stream (bad magic bytes)");
+  r.skip(4);
+  std::uint8_t major = r.u8(), minor = r.u8();
+  if (major != kFormatMajor)
+    throw FormatError("unsupported isoz format version " + std::to_string(major) + "." + std::to_string(minor) +
+                      " (this decoder reads " + std::to_string(kFormatMajor) + ".x)");
+  std::uint64_t headerLen = r.varint();
+  if (headerLen > r.remaining()) throw FormatError("isoz header: truncated (header needs " + std::to_string(headerLen) + " bytes)");
+  const std::size_t prefixBytes = r.offset();
+  const std::uint8_t* payload = r.cursor();
+  r.skip(std::size_t(headerLen));
+  std::uint32_t stored = r.u32();
+  if (crc32(payload, std::size_t(headerLen), crc32(data, prefixBytes)) != stored) throw FormatError("isoz header: CRC mismatch (corrupted header)");
+  ByteReader hr(payload, std::size_t(headerLen), "isoz header");
+  // Newer minor versions may append fields: they are ignored here.
+  out.header = readHeaderPayload(hr, major, minor);
+  out.headerBytes = r.offset();
+
+  for (std::uint32_t i = 0; i < out.header.chunkCount; ++i) {
+    const std::string what = "chunk " + std::to_string(i + 1) + " of " + std::to_string(out.header.chunkCount);
+    ChunkView view;
+    view.headerOffset = r.offset();
+    if (r.remaining() == 0) {
+      if (allowPrefix) { out.truncated = true; return out; }
+      throw FormatError("stream cut short: " + what + " is missing (file ends at byte " + std::to_string(size) + ")");
+    }
+    std::size_t rest = r.remaining();
+    // A chunk header cut short counts as a missing chunk in prefix mode.
+    std::uint8_t type;
+    std::uint64_t length;
+    std::uint32_t crc;
+    try {
+      type = r.u8();
+      length = r.varint();
+      crc = r.u32();
+    } catch (const FormatError&) {
+      if (allowPrefix) { out.truncated = true; return out; }
+      throw FormatError("stream cut short in the header of " + what + " (" + std::to_string(rest) + " bytes left)");
+    }
+    view.type = ChunkType(type);
+    view.offset = r.offset();
+    view.length = std::size_t(length);
+    view.available = std::min<std::size_t>(view.length, r.remaining());
+    if (!view.complete()) {
+      if (!allowPrefix)
+        throw FormatError("stream cut short: " + what + " (" + chunkTypeName(view.type) + ") needs " +
+                          std::to_string(view.length) + " bytes, " + std::to_string(view.available) + " present");
+      out.truncated = true;
+      out.chunks.push_back(view);
+      return out;
+    }
+    const std::size_t framingBytes = view.offset - 4 - view.headerOffset;
+    if (crc32(data + view.offset, view.length, crc32(data + view.headerOffset, framingBytes)) != crc)
+      throw FormatError("corrupted stream: CRC mismatch in " + what + " (" + chunkTypeName(view.type) + ", bytes " +
+                        std::to_string(view.headerOffset) + ".." + std::to_string(view.offset + view.length) + ")");
+    r.skip(view.length);
+    out.chunks.push_back(view);
+  }
+  if (r.remaining() != 0 && !allowPrefix)
+    throw FormatError("corrupted stream: " + std::to_string(r.remaining()) + " unexpected bytes after the last chunk");
+  return out;
+}
+
+}  // namespace isoz

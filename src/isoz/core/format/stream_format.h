@@ -1,0 +1,99 @@
+// The isoz container: a versioned header followed by length-prefixed,
+// CRC-protected chunks. docs/FORMAT.md describes it byte by byte.
+#pragma once
+
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "isoz/core/format/byte_io.h"
+#include "isoz/core/octree/sign_octree.h"
+
+namespace isoz {
+
+constexpr std::uint8_t kFormatMajor = 1;
+constexpr std::uint8_t kFormatMinor = 0;
+
+// Which side of the iso value is inside: Below means value <= iso is inside
+// (level sets, negative inside); Above means value >= iso (dense CT material).
+enum class Inside : std::uint8_t { Below = 0, Above = 1 };
+
+// Context modelling of the octree bits. Paper is exactly Lee et al. 2003
+// (15-bit sign context, previous-leaf-bit leaf context, every unsent sign
+// transmitted); Isoz adds knowledge of which neighbours are known and infers
+// signs that a leaf already implies. Both are decoded by every decoder.
+enum class ContextScheme : std::uint8_t { Paper = 0, Isoz = 1 };
+
+enum class SourceKind : std::uint8_t { Unknown = 0, LevelSet = 1, FogVolume = 2, RawVolume = 3, Mesh = 4 };
+
+// Index space to world space: world = A * (i, j, k, 1), A row-major 3x4.
+struct GridTransform {
+  std::array<double, 12> affine{1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0};
+
+  bool isIdentity() const { return affine == GridTransform().affine; }
+  bool isScaleTranslate() const {
+    return affine[1] == 0 && affine[2] == 0 && affine[4] == 0 && affine[6] == 0 && affine[8] == 0 && affine[9] == 0;
+  }
+  std::array<double, 3> apply(double i, double j, double k) const {
+    const auto& a = affine;
+    return {a[0] * i + a[1] * j + a[2] * k + a[3], a[4] * i + a[5] * j + a[6] * k + a[7],
+            a[8] * i + a[9] * j + a[10] * k + a[11]};
+  }
+  bool operator==(const GridTransform& o) const { return affine == o.affine; }
+};
+
+struct StreamHeader {
+  std::uint8_t versionMajor = kFormatMajor;
+  std::uint8_t versionMinor = kFormatMinor;
+  Domain domain;
+  ContextScheme scheme = ContextScheme::Isoz;
+  Inside inside = Inside::Below;
+  double iso = 0.0;
+  std::uint8_t rootCorners = 0;
+  GridTransform transform;
+  std::string gridName;
+  SourceKind source = SourceKind::Unknown;
+  std::uint32_t chunkCount = 0;
+
+  bool operator==(const StreamHeader& o) const;
+};
+
+enum class ChunkType : std::uint8_t {
+  OctreeLevel = 'O',  // leaf bits of one level, then the signs of the next level's points
+};
+
+struct Chunk {
+  ChunkType type = ChunkType::OctreeLevel;
+  std::vector<std::uint8_t> payload;
+};
+
+// Where a chunk sits in a parsed buffer.
+struct ChunkView {
+  ChunkType type = ChunkType::OctreeLevel;
+  std::size_t headerOffset = 0;  // first byte of the chunk (its type byte)
+  std::size_t offset = 0;        // first payload byte
+  std::size_t length = 0;        // payload length as written
+  std::size_t available = 0;     // payload bytes present in the buffer (< length if cut)
+  bool complete() const { return available == length; }
+};
+
+struct ParsedStream {
+  StreamHeader header;
+  std::size_t headerBytes = 0;
+  std::vector<ChunkView> chunks;  // in file order; the last may be incomplete in prefix mode
+  bool truncated = false;         // fewer bytes than the header promises
+};
+
+std::vector<std::uint8_t> writeStream(StreamHeader header, const std::vector<Chunk>& chunks);
+
+// Strict: throws FormatError for anything but a whole, intact stream.
+// Prefix (allowPrefix = true): a stream cut anywhere after the header parses;
+// chunks whose bytes are all present are CRC-checked, the first incomplete one
+// is returned with available < length, and nothing after it.
+ParsedStream parseStream(const std::uint8_t* data, std::size_t size, bool allowPrefix = false);
+
+const char* chunkTypeName(ChunkType type);
+
+}  // namespace isoz

@@ -1,0 +1,48 @@
+#include "isoz/core/octree/sign_octree.h"
+
+namespace isoz {
+
+int SignOctree::pointSign(std::uint32_t x, std::uint32_t y, std::uint32_t z) const {
+  const int L = depth();
+  // From the finest level up, the first existing cell that contains the point
+  // (rounding down, clamped at the far faces) tells its sign: as a corner, or
+  // as a leaf whose points all share one sign.
+  for (int l = L; l >= 0; --l) {
+    const int shift = L - l;
+    const std::uint32_t last = (std::uint32_t(1) << l) - 1;
+    std::uint32_t cx = std::min(x >> shift, last), cy = std::min(y >> shift, last), cz = std::min(z >> shift, last);
+    const OctreeCell* cell = find(l, packKey(cx, cy, cz));
+    if (!cell) continue;
+    const std::uint32_t rx = x - (cx << shift), ry = y - (cy << shift), rz = z - (cz << shift);
+    const std::uint32_t size = std::uint32_t(1) << shift;
+    if ((rx == 0 || rx == size) && (ry == 0 || ry == size) && (rz == 0 || rz == size)) {
+      int c = (rx ? 1 : 0) | (ry ? 2 : 0) | (rz ? 4 : 0);
+      return (cell->corners >> c) & 1;
+    }
+    if (cell->state == CellState::Leaf) return cell->corners & 1;
+    return -1;
+  }
+  return -1;
+}
+
+std::size_t SignOctree::surfaceCellCount() const {
+  if (levels_.empty()) return 0;
+  std::size_t n = 0;
+  for (const OctreeCell& c : levels_.back().cells()) n += c.homogeneous() ? 0 : 1;
+  return n;
+}
+
+std::size_t SignOctree::cellCount() const {
+  std::size_t n = 0;
+  for (const OctreeLevel& l : levels_) n += l.size();
+  return n;
+}
+
+bool SignOctree::complete() const {
+  for (const OctreeLevel& l : levels_)
+    for (const OctreeCell& c : l.cells())
+      if (c.state == CellState::Pending) return false;
+  return !levels_.empty();
+}
+
+}  // namespace isoz

@@ -1,0 +1,1 @@
+# Sources of src/isoz/openmesh (target isoz).

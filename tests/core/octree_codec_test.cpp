@@ -1,0 +1,115 @@
+#include <catch2/catch.hpp>
+
+#include "isoz/codec.h"
+#include "support/shapes.h"
+
+using namespace isoz;
+using namespace isoz::test;
+
+namespace {
+
+struct Case {
+  const char* name;
+  int levels;
+  InsideFn inside;
+};
+
+std::vector<Case> cases() {
+  return {
+      {"sphere", 6, sphere(31.3, 32.1, 30.7, 20.2)},
+      {"torus", 6, torus(32, 32, 32, 18, 6.5)},
+      {"nested shells", 6, nestedShells(32.2, 6, 14, 24)},
+      {"gyroid", 6, gyroid(32, 29, 16)},
+      {"box touching the domain boundary", 5, box(0, 0, 0, 20, 32, 9)},
+      {"single voxel", 4, box(5, 9, 3, 5, 9, 3)},
+      {"random signs", 4, randomSigns(11, 0.5, 16)},
+  };
+}
+
+}  // namespace
+
+TEST_CASE("every stream decodes to exactly the encoder's octree and signs", "[codec]") {
+  for (const Case& c : cases()) {
+    const SignOctree octree = implicitOctree(c.levels, c.inside);
+    REQUIRE(octree.complete());
+    REQUIRE(octree.surfaceCellCount() > 0);
+    for (ContextScheme scheme : {ContextScheme::Paper, ContextScheme::Isoz}) {
+      CAPTURE(c.name, int(scheme));
+      StreamHeader meta;
+      meta.iso = 0.25;
+      meta.gridName = c.name;
+      EncodeOptions opt;
+      opt.scheme = scheme;
+      StreamStats st;
+      std::vector<std::uint8_t> bytes = encodeStream(octree, meta, opt, &st);
+      CHECK(st.totalBytes == bytes.size());
+      Decoded d = decodeStream(bytes.data(), bytes.size());
+      CHECK(d.complete);
+      CHECK(d.header.gridName == c.name);
+      CHECK(d.header.iso == 0.25);
+      REQUIRE(d.octree == octree);
+      CHECK(d.stats.leafBytes() == st.leafBytes());
+      CHECK(d.stats.signBytes() == st.signBytes());
+      // The sign of every grid point agrees with the shape.
+      ImplicitSignSource src(c.levels, c.inside);
+      const int n = 1 << c.levels;
+      for (int z = 0; z <= n; ++z)
+        for (int y = 0; y <= n; ++y)
+          for (int x = 0; x <= n; ++x)
+            if (d.octree.pointSign(x, y, z) != int(src.sign(x, y, z))) {
+              FAIL("sign differs at " << x << "," << y << "," << z);
+            }
+    }
+  }
+}
+
+TEST_CASE("the isoz contexts spend fewer bytes than the paper's on smooth shapes", "[codec]") {
+  const SignOctree octree = implicitOctree(7, sphere(64.3, 63.1, 62.7, 45.2));
+  StreamStats paper, ours;
+  encodeStream(octree, {}, {ContextScheme::Paper}, &paper);
+  encodeStream(octree, {}, {ContextScheme::Isoz}, &ours);
+  CHECK(ours.signBytes() + ours.leafBytes() < paper.signBytes() + paper.leafBytes());
+}
+
+TEST_CASE("a cut or corrupted stream is reported, never crashes", "[codec]") {
+  const SignOctree octree = implicitOctree(5, torus(16, 16, 16, 9, 4));
+  const std::vector<std::uint8_t> bytes = encodeStream(octree, {});
+  for (std::size_t cut = 0; cut < bytes.size(); ++cut) {
+    CAPTURE(cut);
+    CHECK_THROWS_AS(decodeStream(bytes.data(), cut), FormatError);
+  }
+  for (std::size_t i = 0; i < bytes.size(); ++i) {
+    std::vector<std::uint8_t> bad = bytes;
+    bad[i] ^= 0x10;
+    CAPTURE(i);
+    CHECK_THROWS_AS(decodeStream(bad.data(), bad.size()), FormatError);
+  }
+}
+
+TEST_CASE("a prefix decodes to an octree that agrees with the full one", "[codec]") {
+  const SignOctree octree = implicitOctree(6, gyroid(32, 28, 14));
+  const std::vector<std::uint8_t> bytes = encodeStream(octree, {});
+  const int n = 64;
+  for (std::size_t cut : {std::size_t(40), bytes.size() / 5, bytes.size() / 2, bytes.size() - 3, bytes.size()}) {
+    CAPTURE(cut);
+    DecodeOptions opt;
+    opt.maxBytes = cut;
+    Decoded d = decodeStream(bytes.data(), bytes.size(), opt);
+    CHECK(d.complete == (cut == bytes.size()));
+    // Every cell it has is a cell of the full octree, with the same corners.
+    for (int l = 0; l <= octree.depth(); ++l)
+      for (const OctreeCell& c : d.octree.level(l).cells()) {
+        const OctreeCell* full = octree.find(l, c.key);
+        REQUIRE(full);
+        REQUIRE(full->corners == c.corners);
+        if (c.state != CellState::Pending) REQUIRE(full->state == c.state);
+      }
+    // Every sign it claims to know is right.
+    for (int z = 0; z <= n; z += 3)
+      for (int y = 0; y <= n; ++y)
+        for (int x = 0; x <= n; ++x) {
+          int s = d.octree.pointSign(x, y, z);
+          if (s >= 0) REQUIRE(s == octree.pointSign(x, y, z));
+        }
+  }
+}

@@ -1,0 +1,5 @@
+target_sources(isoz_core_tests PRIVATE
+  ${CMAKE_CURRENT_LIST_DIR}/range_coder_test.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/stream_format_test.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/octree_codec_test.cpp
+)
