@@ -18,6 +18,7 @@ option(ISOZ_BUILD_BENCHMARKS "Build the benchmark programs" ON)
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(IsozDependencies)
 
+set(ISOZ_WARNINGS -Wall -Wextra)
 add_subdirectory(src)
 add_subdirectory(apps)
 if(ISOZ_BUILD_TESTS)

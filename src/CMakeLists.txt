@@ -1,16 +1,23 @@
-# isoz_core: format, entropy coding, sign octree, codec traversal and Dual Contouring.
-# Standard C++ only (no OpenVDB, no OpenMesh) so the decoder can ship alone.
-add_library(isoz_core STATIC)
-target_include_directories(isoz_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_compile_options(isoz_core PRIVATE -Wall -Wextra)
-add_subdirectory(isoz/core)
+# The libraries, from the portable core outwards (docs/ARCHITECTURE.md):
+#
+#   isoz_core      format, entropy coding, sign octree, codec traversal     std C++ only
+#   isoz_dc        Dual Contouring of any (partial) octree into arrays      std C++ only
+#   isoz_input     OpenVDB inputs and the TBB-parallel octree builder       OpenVDB, TBB
+#   isoz_openmesh  half-edge meshes: topology checks, mesh file I/O         OpenMesh
+#   isoz_metrics   Metro-style surface distance                             CGAL
+#   isoz           everything above (what the command line links)
+#
+# The first two are what a stand-alone decoder (or a WebAssembly build) needs.
 
-# isoz: the encoder side (OpenVDB inputs, TBB-parallel octree building), OpenMesh
-# topology and export, and metrics. Everything the command line needs.
-add_library(isoz STATIC)
-target_include_directories(isoz PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(isoz PUBLIC isoz_core OpenVDB::openvdb TBB::tbb OpenMeshCore OpenMeshTools ZLIB::ZLIB)
-target_compile_options(isoz PRIVATE -Wall -Wextra)
-add_subdirectory(isoz/input)
-add_subdirectory(isoz/openmesh)
-add_subdirectory(isoz/metrics)
+
+# Each module folder defines its own library target in its CMakeLists.txt.
+foreach(module core core/mesh input openmesh metrics)
+  add_subdirectory(isoz/${module})
+endforeach()
+
+add_library(isoz INTERFACE)
+foreach(lib isoz_core isoz_dc isoz_input isoz_openmesh isoz_metrics)
+  if(TARGET ${lib})
+    target_link_libraries(isoz INTERFACE ${lib})
+  endif()
+endforeach()

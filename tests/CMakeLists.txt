@@ -1,25 +1,18 @@
 include(Catch)
 
-# One test program per layer, so the decoder core's tests build without OpenVDB.
-add_executable(isoz_core_tests)
-target_link_libraries(isoz_core_tests PRIVATE isoz_core Catch2::Catch2WithMain)
-target_include_directories(isoz_core_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-include(core/sources.cmake)
-catch_discover_tests(isoz_core_tests)
+# One test program per library, so a module's tests build and run without the
+# others (and the decoder core's without OpenVDB). Each folder's tests.cmake
+# calls isoz_add_tests(NAME LIBRARY sources...).
+set(ISOZ_SHARED_DATA "${CMAKE_SOURCE_DIR}/../shared/data" CACHE PATH "The shared data set (never copied into the repository)")
 
-# Sources of the full-library tests; each tests/<module>/sources.cmake appends to it.
-set(ISOZ_TEST_SOURCES "")
-include(input/sources.cmake OPTIONAL)
-include(mesh/sources.cmake OPTIONAL)
-include(metrics/sources.cmake OPTIONAL)
-include(cli/sources.cmake OPTIONAL)
-if(NOT ISOZ_TEST_SOURCES)
-  return()
-endif()
-add_executable(isoz_tests ${ISOZ_TEST_SOURCES})
-target_link_libraries(isoz_tests PRIVATE isoz Catch2::Catch2WithMain)
-target_include_directories(isoz_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-# Tests may read the shared data set (never copied into the repository).
-target_compile_definitions(isoz_tests PRIVATE ISOZ_SHARED_DATA="${CMAKE_SOURCE_DIR}/../shared/data")
-target_compile_definitions(isoz_core_tests PRIVATE ISOZ_SHARED_DATA="${CMAKE_SOURCE_DIR}/../shared/data")
-catch_discover_tests(isoz_tests)
+function(isoz_add_tests name library)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE ${library} Catch2::Catch2WithMain)
+  target_include_directories(${name} PRIVATE ${CMAKE_SOURCE_DIR}/tests)
+  target_compile_definitions(${name} PRIVATE ISOZ_SHARED_DATA="${ISOZ_SHARED_DATA}")
+  catch_discover_tests(${name} TEST_PREFIX "${name}: ")
+endfunction()
+
+foreach(module core dc input openmesh metrics cli)
+  include(${module}/tests.cmake OPTIONAL)
+endforeach()

@@ -1,1 +1,3 @@
-target_sources(isoz_cli PRIVATE ${CMAKE_CURRENT_LIST_DIR}/main.cpp)
+target_sources(isoz_cli PRIVATE
+  ${CMAKE_CURRENT_LIST_DIR}/main.cpp
+)

@@ -1,4 +1,4 @@
-target_sources(isoz_core PRIVATE
+add_library(isoz_core STATIC
   entropy/range_coder.cpp
   format/crc32.cpp
   format/stream_format.cpp
@@ -6,4 +6,6 @@ target_sources(isoz_core PRIVATE
   octree/octree_build.cpp
   codec/codec.cpp
 )
-include(mesh/sources.cmake OPTIONAL)
+# Public headers are included as "isoz/...", from src/.
+target_include_directories(isoz_core PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_compile_options(isoz_core PRIVATE ${ISOZ_WARNINGS})

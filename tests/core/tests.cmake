@@ -1,4 +1,4 @@
-target_sources(isoz_core_tests PRIVATE
+isoz_add_tests(isoz_core_tests isoz_core
   ${CMAKE_CURRENT_LIST_DIR}/range_coder_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/stream_format_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/octree_codec_test.cpp

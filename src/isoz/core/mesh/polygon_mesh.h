@@ -1,0 +1,56 @@
+// A polygon mesh as plain arrays: what the decoder produces, standard C++ only.
+//
+// Faces are polygons (Dual Contouring makes quads, and a few pentagons or
+// hexagons where a face vertex splits a doubled edge); faceStart has one entry
+// per face plus one, so face f is faceVertices[faceStart[f] .. faceStart[f+1]).
+// Faces are oriented counter-clockwise seen from outside (outward normals).
+#pragma once
+
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <initializer_list>
+#include <vector>
+
+namespace isoz {
+
+struct GridTransform;
+struct StreamHeader;
+
+using Vec3 = std::array<double, 3>;
+
+struct PolygonMesh {
+  std::vector<Vec3> positions;
+  std::vector<std::uint32_t> faceStart{0};
+  std::vector<std::uint32_t> faceVertices;
+
+  std::size_t vertexCount() const { return positions.size(); }
+  std::size_t faceCount() const { return faceStart.size() - 1; }
+  std::size_t faceSize(std::size_t f) const { return faceStart[f + 1] - faceStart[f]; }
+  const std::uint32_t* face(std::size_t f) const { return faceVertices.data() + faceStart[f]; }
+
+  std::uint32_t addVertex(const Vec3& p) {
+    positions.push_back(p);
+    return std::uint32_t(positions.size() - 1);
+  }
+  void addFace(const std::uint32_t* v, std::size_t n) {
+    faceVertices.insert(faceVertices.end(), v, v + n);
+    faceStart.push_back(std::uint32_t(faceVertices.size()));
+  }
+  void addFace(std::initializer_list<std::uint32_t> v) { addFace(v.begin(), v.size()); }
+  void clear() {
+    positions.clear();
+    faceStart.assign(1, 0);
+    faceVertices.clear();
+  }
+};
+
+// Splits every polygon into triangles: quads along their shorter diagonal,
+// larger polygons as a fan from the vertex that keeps the shortest diagonals.
+PolygonMesh triangulated(const PolygonMesh& mesh);
+
+// Maps octree lattice coordinates to world space: index = domain origin +
+// lattice, world = header transform applied to index.
+void latticeToWorld(PolygonMesh& mesh, const StreamHeader& header);
+
+}  // namespace isoz

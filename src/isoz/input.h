@@ -1,0 +1,74 @@
+// isoz public API: inputs and the encoder side (OpenVDB, TBB).
+//
+//   isoz::InputGrid in = isoz::loadInput("bunny.vdb", {});
+//   isoz::BuiltOctree built = isoz::buildOctree(in);
+//   std::vector<uint8_t> bytes = isoz::encodeStream(built.octree, built.header);
+//
+// Every input becomes an OpenVDB FloatGrid plus an iso value and an inside
+// convention; the sign of a grid point is value <= iso (Inside::Below) or
+// value >= iso (Inside::Above). Outside the grid everything is outside.
+#pragma once
+
+#include <array>
+#include <optional>
+#include <stdexcept>
+#include <string>
+
+#include <openvdb/openvdb.h>
+
+#include "isoz/codec.h"
+
+namespace isoz {
+
+// Bad input: unreadable file, unknown format, wrong size, no surface, ...
+// The message is one line that says what is wrong and how to fix it.
+class InputError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+enum class InputKind { Auto, Vdb, Raw, Mesh };
+enum class SampleType { U8, I16, U16, F32 };
+
+struct InputOptions {
+  InputKind kind = InputKind::Auto;        // Auto: from the file name
+  std::string gridName;                    // .vdb: grid to use (default: the first float grid)
+  std::optional<double> iso;               // default 0 for .vdb and meshes; required for raw volumes
+  std::optional<Inside> inside;            // default Below for .vdb and meshes, Above for raw volumes
+  std::optional<std::array<int, 3>> dims;  // raw: NX,NY,NZ (default: parsed from the file name)
+  std::optional<SampleType> type;          // raw: sample type (default: parsed from the file name)
+  int resolution = 256;                    // meshes: voxels along the longest bounding-box side
+};
+
+struct InputGrid {
+  openvdb::FloatGrid::Ptr grid;
+  double iso = 0;
+  Inside inside = Inside::Below;
+  SourceKind source = SourceKind::Unknown;
+  std::string name;         // grid name (the .vdb grid's, else the file's stem)
+  std::string description;  // one line for people, e.g. "raw volume 256x256x256 u8, iso 60 (inside above)"
+};
+
+// Throws InputError.
+InputGrid loadInput(const std::string& path, const InputOptions& options = {});
+
+struct BuildStats {
+  double seconds = 0;            // wall time of buildOctree
+  std::size_t surfaceCells = 0;  // unit cells whose corners disagree
+  std::array<int, 3> insideMin{0, 0, 0}, insideMax{0, 0, 0};  // index bbox of the inside points
+};
+
+struct BuiltOctree {
+  SignOctree octree;
+  StreamHeader header;  // metadata for encodeStream: transform, iso, inside, grid name, source
+  BuildStats stats;
+};
+
+// The complete sign octree of the grid's isosurface. The domain is the
+// smallest cube of 2^L + 1 points that holds every inside point with a margin
+// of one outside point, so the surface is closed. Throws InputError when no
+// point is inside, when the background itself is inside (the inside would be
+// unbounded), or when the transform is not affine.
+BuiltOctree buildOctree(const InputGrid& input);
+
+}  // namespace isoz
