@@ -1,4 +1,5 @@
 add_executable(isoz_cli)
 set_target_properties(isoz_cli PROPERTIES OUTPUT_NAME isoz)
-target_link_libraries(isoz_cli PRIVATE isoz CLI11::CLI11)
+target_link_libraries(isoz_cli PRIVATE isoz CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_compile_options(isoz_cli PRIVATE ${ISOZ_WARNINGS})
 include(sources.cmake)

@@ -1,3 +1,6 @@
 target_sources(isoz_cli PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/main.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/cmd_encode.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/cmd_info.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/stream_report.cpp
 )

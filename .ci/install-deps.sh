@@ -1,0 +1,24 @@
+#!/usr/bin/env bash
+# Installs everything isoz needs to build, test and benchmark, from Debian packages.
+# Run as root (or through sudo) on Debian 12 (bookworm).
+set -euo pipefail
+export DEBIAN_FRONTEND=noninteractive
+SUDO=""
+if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
+
+packages=(
+  # build
+  cmake ninja-build clang g++ pkg-config
+  # libraries (libopenvdb-dev needs Boost iostreams but does not depend on it)
+  libopenvdb-dev libboost-iostreams-dev libtbb-dev libopenmesh-dev zlib1g-dev
+  libcli11-dev nlohmann-json3-dev libcgal-dev libgmp-dev libmpfr-dev
+  # tests
+  catch2
+)
+if [ "${ISOZ_WITH_PEERS:-0}" = "1" ]; then
+  # peers compared in benchmarks/
+  packages+=(draco libopenvdb-tools libnanovdb-tools zfp hyperfine)
+fi
+
+$SUDO apt-get update -qq
+$SUDO apt-get install -y -qq --no-install-recommends "${packages[@]}"

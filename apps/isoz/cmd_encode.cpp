@@ -1,0 +1,146 @@
+// isoz encode: input grid -> sign octree -> .isoz stream.
+#include <fstream>
+#include <memory>
+#include <sstream>
+#include <iostream>
+
+#include "command.h"
+#include "format_util.h"
+#include "isoz/input.h"
+#include "process_stats.h"
+#include "stream_report.h"
+
+namespace isoz::cli {
+namespace {
+
+struct EncodeArgs {
+  std::string input, output, grid, inside, dims, type, contexts = "isoz";
+  double iso = 0;
+  bool isoGiven = false;
+  int resolution = 256;
+  bool json = false, quiet = false;
+};
+
+std::array<int, 3> parseDims(const std::string& text) {
+  std::array<int, 3> d{};
+  char c1 = 0, c2 = 0;
+  std::istringstream in(text);
+  if (!(in >> d[0] >> c1 >> d[1] >> c2 >> d[2]) || c1 != ',' || c2 != ',' || d[0] < 1 || d[1] < 1 || d[2] < 1 ||
+      in.peek() != EOF)
+    throw UsageError("--dims takes three positive integers NX,NY,NZ (got '" + text + "')");
+  return d;
+}
+
+SampleType parseType(const std::string& t) {
+  if (t == "u8") return SampleType::U8;
+  if (t == "i16") return SampleType::I16;
+  if (t == "u16") return SampleType::U16;
+  if (t == "f32") return SampleType::F32;
+  throw UsageError("--type must be u8, i16, u16 or f32 (got '" + t + "')");
+}
+
+std::string defaultOutput(const std::string& input) {
+  std::string name = input.substr(input.find_last_of('/') + 1);
+  for (const char* ext : {".gz", ".raw", ".vdb", ".ply", ".obj", ".off", ".stl"}) {
+    const std::string e = ext;
+    if (name.size() > e.size() && name.compare(name.size() - e.size(), e.size(), e) == 0)
+      name.resize(name.size() - e.size());
+  }
+  return name + ".isoz";
+}
+
+int runEncode(const EncodeArgs& a) {
+  InputOptions opt;
+  opt.gridName = a.grid;
+  if (a.isoGiven) opt.iso = a.iso;
+  if (!a.inside.empty()) opt.inside = a.inside == "below" ? Inside::Below : Inside::Above;
+  if (!a.dims.empty()) opt.dims = parseDims(a.dims);
+  if (!a.type.empty()) opt.type = parseType(a.type);
+  opt.resolution = a.resolution;
+  EncodeOptions enc;
+  enc.scheme = a.contexts == "paper" ? ContextScheme::Paper : ContextScheme::Isoz;
+  const std::string output = a.output.empty() ? defaultOutput(a.input) : a.output;
+  auto progress = [&](const std::string& what) {
+    if (!a.quiet && !a.json) std::cerr << "isoz: " << what << "\n";
+  };
+
+  Stopwatch total;
+  Stopwatch t;
+  progress("loading " + a.input);
+  InputGrid in = loadInput(a.input, opt);
+  const double loadSeconds = t.seconds();
+  t.restart();
+  progress("building the sign octree");
+  BuiltOctree built = buildOctree(in);
+  const double buildSeconds = t.seconds();
+  t.restart();
+  progress("encoding");
+  StreamStats stats;
+  std::vector<std::uint8_t> bytes = encodeStream(built.octree, built.header, enc, &stats);
+  const double encodeSeconds = t.seconds();
+  {
+    std::ofstream f(output, std::ios::binary);
+    f.write(reinterpret_cast<const char*>(bytes.data()), std::streamsize(bytes.size()));
+    if (!f) throw UsageError("cannot write " + output);
+  }
+
+  StreamSummary s;
+  s.header = built.header;
+  s.header.domain = built.octree.domain();
+  s.header.scheme = enc.scheme;
+  s.stats = stats;
+  s.vertices = built.octree.surfaceCellCount();
+  const Domain& d = built.octree.domain();
+  if (a.json) {
+    nlohmann::json j = toJson(s);
+    j["output"] = output;
+    j["seconds"] = {{"load", loadSeconds}, {"build", buildSeconds}, {"encode", encodeSeconds}, {"total", total.seconds()}};
+    j["peak_memory_bytes"] = peakMemoryBytes();
+    std::cout << j.dump(2) << "\n";
+    return 0;
+  }
+  std::cout << "input           " << a.input << "\n"
+            << "                " << in.description << "\n"
+            << "domain          " << d.pointsPerAxis() << "^3 points (" << d.levels << " levels), origin ("
+            << d.origin[0] << ", " << d.origin[1] << ", " << d.origin[2] << ")\n"
+            << "contexts        " << schemeName(enc.scheme) << "\n";
+  printRateTable(std::cout, s);
+  std::cout << "output          " << output << " (" << bytesText(bytes.size()) << ")\n"
+            << "time            load " << secondsText(loadSeconds) << ", octree " << secondsText(buildSeconds)
+            << ", encode " << secondsText(encodeSeconds) << "\n"
+            << "peak memory     " << fixed(peakMemoryBytes() / 1048576.0, 1) << " MiB\n";
+  return 0;
+}
+
+}  // namespace
+
+void addEncodeCommand(CommandRegistry& registry) {
+  auto a = std::make_shared<EncodeArgs>();
+  CLI::App* c = registry.add("encode",
+                             "Compress an isosurface: a .vdb grid, a raw volume (.raw/.raw.gz) or a mesh "
+                             "(.ply/.obj/.off[.gz], scan-converted).",
+                             [a] { return runEncode(*a); });
+  c->add_option("input", a->input, "Input file: .vdb, .raw[.gz], .ply/.obj/.off/.stl[.gz]")->required();
+  c->add_option("-o,--output", a->output, "Output .isoz file (default: input name with .isoz, here)");
+  c->add_option("--grid", a->grid, ".vdb: name of the float grid to use (default: the first float grid)");
+  c->add_option_function<double>("--iso", [a](double v) { a->iso = v, a->isoGiven = true; },
+                                 "Iso value (default 0 for .vdb and meshes; required for raw volumes)");
+  c->add_option("--inside", a->inside,
+                "Which side is inside: 'below' (value <= iso; level sets) or 'above' (value >= iso; CT "
+                "material). Default: below for .vdb/meshes, above for raw volumes")
+      ->check(CLI::IsMember({"below", "above"}));
+  c->add_option("--dims", a->dims, "Raw volumes: NX,NY,NZ (default: from a name like engine_256x256x128_uint8.raw.gz)");
+  c->add_option("--type", a->type, "Raw volumes: sample type u8|i16|u16|f32, little endian (default: from the name)");
+  c->add_option("--resolution", a->resolution, "Meshes: voxels along the longest bounding-box side")
+      ->capture_default_str()
+      ->check(CLI::Range(8, 1 << 20));
+  c->add_option("--contexts", a->contexts,
+                "Octree context models: 'isoz' (default; knows which neighbours are known, infers signs from "
+                "leaves) or 'paper' (exactly Lee et al. 2003)")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"isoz", "paper"}));
+  c->add_flag("--json", a->json, "Print the summary as one JSON object");
+  c->add_flag("-q,--quiet", a->quiet, "No progress lines on stderr");
+}
+
+}  // namespace isoz::cli

@@ -1,0 +1,91 @@
+#include "stream_report.h"
+
+#include <iomanip>
+
+#include "format_util.h"
+
+namespace isoz::cli {
+
+const char* insideName(Inside inside) { return inside == Inside::Below ? "below" : "above"; }
+const char* schemeName(ContextScheme scheme) { return scheme == ContextScheme::Paper ? "paper" : "isoz"; }
+const char* sourceName(SourceKind source) {
+  switch (source) {
+    case SourceKind::LevelSet: return "level set";
+    case SourceKind::FogVolume: return "fog volume";
+    case SourceKind::RawVolume: return "raw volume";
+    case SourceKind::Mesh: return "scan-converted mesh";
+    case SourceKind::Unknown: break;
+  }
+  return "unknown";
+}
+
+StreamSummary summarize(const Decoded& decoded) {
+  StreamSummary s;
+  s.header = decoded.header;
+  s.stats = decoded.stats;
+  // Until the mesh layer counts sheets, every surface cell is one vertex.
+  s.vertices = decoded.octree.surfaceCellCount();
+  return s;
+}
+
+namespace {
+
+double bitsPerVertex(std::uint64_t bytes, std::uint64_t vertices) {
+  return vertices ? 8.0 * double(bytes) / double(vertices) : 0.0;
+}
+
+}  // namespace
+
+void printRateTable(std::ostream& out, const StreamSummary& s) {
+  const StreamStats& st = s.stats;
+  const std::uint64_t v = s.vertices;
+  const std::uint64_t sign = st.signBytes(), leaf = st.leafBytes();
+  const std::uint64_t framing = st.totalBytes - st.headerBytes - sign - leaf;
+  auto row = [&](const std::string& name, std::uint64_t bytes, bool rate) {
+    out << "  " << std::left << std::setw(14) << name << std::right << std::setw(12) << withCommas(bytes) << " B";
+    if (rate) out << std::setw(10) << fixed(bitsPerVertex(bytes, v), 3) << " b/v";
+    out << "\n";
+  };
+  out << "vertices        " << withCommas(v) << "\n";
+  row("sign", sign, true);
+  row("leaf", leaf, true);
+  row("connectivity", sign + leaf, true);
+  row("header", st.headerBytes, false);
+  row("chunk framing", framing, false);
+  row("total", st.totalBytes, true);
+}
+
+nlohmann::json toJson(const StreamSummary& s) {
+  const StreamStats& st = s.stats;
+  const StreamHeader& h = s.header;
+  const std::uint64_t v = s.vertices;
+  nlohmann::json levels = nlohmann::json::array();
+  for (std::size_t l = 0; l < st.levels.size(); ++l)
+    levels.push_back({{"level", l},
+                      {"bytes_leaf", st.levels[l].leafBytes},
+                      {"bytes_sign", st.levels[l].signBytes},
+                      {"bytes_chunk", st.levels[l].chunkBytes}});
+  return {
+      {"format_version", std::to_string(h.versionMajor) + "." + std::to_string(h.versionMinor)},
+      {"grid", h.gridName},
+      {"source", sourceName(h.source)},
+      {"iso", h.iso},
+      {"inside", insideName(h.inside)},
+      {"contexts", schemeName(h.scheme)},
+      {"levels", h.domain.levels},
+      {"domain", {{"origin", h.domain.origin}, {"points_per_axis", h.domain.pointsPerAxis()}}},
+      {"vertices", v},
+      {"bytes_total", st.totalBytes},
+      {"bytes_header", st.headerBytes},
+      {"bytes_sign", st.signBytes()},
+      {"bytes_leaf", st.leafBytes()},
+      {"bits_per_vertex",
+       {{"connectivity", bitsPerVertex(st.signBytes() + st.leafBytes(), v)},
+        {"sign", bitsPerVertex(st.signBytes(), v)},
+        {"leaf", bitsPerVertex(st.leafBytes(), v)},
+        {"total", bitsPerVertex(st.totalBytes, v)}}},
+      {"per_level", levels},
+  };
+}
+
+}  // namespace isoz::cli
