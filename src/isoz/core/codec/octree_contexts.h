@@ -23,7 +23,7 @@ struct ChildGrid {
 inline std::size_t signContextCount(ContextScheme s) {
   return s == ContextScheme::Paper ? (std::size_t(1) << 15) : std::size_t(2187) * 256;
 }
-inline std::size_t leafContextCount(ContextScheme s) { return s == ContextScheme::Paper ? 2 : 16; }
+inline std::size_t leafContextCount(ContextScheme s) { return s == ContextScheme::Paper ? 2 : 32; }
 
 // Context of the sign of corner k of child ch, given what is known so far.
 inline std::size_t signContext(ContextScheme s, const ChildGrid& g, int ch, int k, std::uint8_t parentCorners) {
@@ -50,10 +50,12 @@ inline std::size_t signContext(ContextScheme s, const ChildGrid& g, int ch, int 
 }
 
 // Context of a leaf bit. `previous`: the previous leaf bit of this pass.
-inline std::size_t leafContext(ContextScheme s, int previous, std::uint8_t corners, int level, int depth) {
+inline std::size_t leafContext(ContextScheme s, int previous, std::uint8_t corners, int level, int depth,
+                               bool parentHomogeneous) {
   if (s == ContextScheme::Paper) return std::size_t(previous);
   const int fromBottom = depth - 1 - level;
-  return std::size_t(previous) | (std::size_t(corners & 1) << 1) | (std::size_t(fromBottom < 3 ? fromBottom : 3) << 2);
+  return std::size_t(previous) | (std::size_t(corners & 1) << 1) | (std::size_t(fromBottom < 3 ? fromBottom : 3) << 2) |
+         (std::size_t(parentHomogeneous) << 4);
 }
 
 }  // namespace isoz

@@ -54,7 +54,11 @@ class OctreeTraversal {
         cell.state = CellState::Refined;
         continue;
       }
-      BitModel& model = models_.leaf[leafContext(scheme_, previous, cell.corners, l, out_.depth())];
+      // A homogeneous cell of a homogeneous parent holds surface only when a
+      // small component hides inside: that is rarer, so it is a context bit.
+      const OctreeCell* parent = l > 0 ? out_.find(l - 1, parentKey(cell.key)) : nullptr;
+      const bool parentHomogeneous = parent && parent->homogeneous();
+      BitModel& model = models_.leaf[leafContext(scheme_, previous, cell.corners, l, out_.depth(), parentHomogeneous)];
       const int bit = coder.code(model, [&] { return truth_->level(l)[i].state == CellState::Leaf; });
       if (coder.unreliable()) {
         for (std::size_t j = i; j < level.size(); ++j) level[j].state = CellState::Pending;
@@ -70,8 +74,11 @@ class OctreeTraversal {
     OctreeLevel& level = out_.level(l);
     OctreeLevel& next = out_.level(l + 1);
     const bool childrenAreLeaves = (l + 1 == out_.depth());
+    std::size_t refined = 0;
+    for (std::size_t i = 0; i < level.size(); ++i) refined += level[i].state == CellState::Refined;
+    next.reserve(next.size() + refined * 8);
     sent_.clear();
-    sent_.reserve(level.size() * 8);
+    sent_.reserve(refined * 12);
     for (std::size_t i = 0; i < level.size(); ++i) {
       OctreeCell& cell = level[i];
       if (cell.state != CellState::Refined) continue;
