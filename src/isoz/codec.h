@@ -12,8 +12,10 @@
 #include <limits>
 #include <vector>
 
+#include "isoz/core/codec/geometry_traversal.h"
 #include "isoz/core/format/stream_format.h"
 #include "isoz/core/octree/sign_octree.h"
+#include "isoz/core/util/vec3.h"
 
 namespace isoz {
 
@@ -30,6 +32,11 @@ struct StreamStats {
   std::size_t headerBytes = 0;
   std::size_t totalBytes = 0;
   std::vector<LevelStats> levels;  // one per octree level chunk (0 .. L-1)
+  std::size_t geometryNormalBytes = 0;   // normal-pass stream (with its 26-byte parameters)
+  std::size_t geometryTangentBytes = 0;  // tangent-pass stream
+  std::size_t geometryChunkBytes = 0;    // both geometry chunks with their framing
+
+  std::size_t geometryBytes() const { return geometryNormalBytes + geometryTangentBytes; }
 
   std::size_t leafBytes() const;
   std::size_t signBytes() const;
@@ -39,13 +46,21 @@ struct StreamStats {
 
 struct EncodeOptions {
   ContextScheme scheme = ContextScheme::Isoz;
+  int binsTangent = 8;   // quantisation bins of the two tangent residuals (2..255)
+  int binsNormal = 16;   // ... and of the normal residual (2..255)
 };
 
 // Encodes a complete octree. `header` supplies the metadata (transform, iso,
 // inside convention, grid name, source); domain, root signs, scheme and chunk
-// count are filled in here. Throws std::invalid_argument for an incomplete octree.
+// count are filled in here. `vertexPositions`, when given, are the positions
+// (lattice coordinates) of surfaceVertices(octree), in that order: they are
+// coded as geometry residuals. `decodedPositions`, when given, receives what a
+// decoder will reconstruct from them (the quantised positions).
+// Throws std::invalid_argument for an incomplete octree or a wrong vertex count.
 std::vector<std::uint8_t> encodeStream(const SignOctree& octree, StreamHeader header,
-                                       const EncodeOptions& options = {}, StreamStats* stats = nullptr);
+                                       const EncodeOptions& options = {}, StreamStats* stats = nullptr,
+                                       const std::vector<Vec3>* vertexPositions = nullptr,
+                                       std::vector<Vec3>* decodedPositions = nullptr);
 
 struct DecodeOptions {
   // Decode a prefix: a stream cut anywhere after its header is not an error;
@@ -61,8 +76,13 @@ struct Decoded {
   StreamHeader header;
   SignOctree octree;
   StreamStats stats;
-  bool complete = false;  // every chunk decoded
-  int levelsComplete = 0; // octree level chunks fully decoded
+  bool complete = false;   // every chunk decoded
+  int levelsComplete = 0;  // octree level chunks fully decoded
+  bool hasGeometry = false;               // the stream carries geometry chunks
+  std::vector<SurfaceVertex> vertices;    // surface vertices (empty unless the octree is complete)
+  std::vector<Vec3> vertexPositions;      // their positions, lattice coordinates
+  std::size_t normalsDecoded = 0;         // vertices whose normal residual arrived
+  std::size_t tangentsDecoded = 0;        // ... and whose tangent residuals arrived
 };
 
 // Throws FormatError on a corrupted stream, and on a truncated one unless

@@ -5,6 +5,8 @@ add_library(isoz_core STATIC
   octree/sign_octree.cpp
   octree/octree_build.cpp
   codec/codec.cpp
+  codec/local_frame.cpp
+  codec/surface_vertices.cpp
 )
 # Public headers are included as "isoz/...", from src/.
 target_include_directories(isoz_core PUBLIC ${PROJECT_SOURCE_DIR}/src)

@@ -81,6 +81,8 @@ bool StreamHeader::operator==(const StreamHeader& o) const {
 const char* chunkTypeName(ChunkType type) {
   switch (type) {
     case ChunkType::OctreeLevel: return "octree level";
+    case ChunkType::GeometryNormal: return "geometry normals";
+    case ChunkType::GeometryTangent: return "geometry tangents";
   }
   return "unknown";
 }

@@ -61,7 +61,9 @@ struct StreamHeader {
 };
 
 enum class ChunkType : std::uint8_t {
-  OctreeLevel = 'O',  // leaf bits of one level, then the signs of the next level's points
+  OctreeLevel = 'O',      // leaf bits of one level, then the signs of the next level's points
+  GeometryNormal = 'N',   // geometry parameters, then the normal residual bins
+  GeometryTangent = 'T',  // the tangent residual bins
 };
 
 struct Chunk {

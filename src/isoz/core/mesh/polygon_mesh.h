@@ -12,12 +12,12 @@
 #include <initializer_list>
 #include <vector>
 
+#include "isoz/core/util/vec3.h"
+
 namespace isoz {
 
 struct GridTransform;
 struct StreamHeader;
-
-using Vec3 = std::array<double, 3>;
 
 struct PolygonMesh {
   std::vector<Vec3> positions;

@@ -1,0 +1,19 @@
+// The surface vertices of an octree's finest level, in geometry coding order.
+#pragma once
+
+#include <vector>
+
+#include "isoz/core/codec/geometry_traversal.h"
+#include "isoz/core/octree/sign_octree.h"
+
+namespace isoz {
+
+// One vertex per sheet of each unit cell whose corners disagree, in the order
+// of the finest level's cells, then by sheet (cell_sheets.h).
+std::vector<SurfaceVertex> surfaceVertices(const SignOctree& octree);
+
+// First vertex of each unit cell in that order (cell position in the finest
+// level -> index into surfaceVertices), for cells that have vertices.
+FlatMap<std::uint32_t> firstVertexOfCell(const SignOctree& octree, const std::vector<SurfaceVertex>& vertices);
+
+}  // namespace isoz

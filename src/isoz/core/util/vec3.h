@@ -1,0 +1,10 @@
+// The point type of the decoder's plain arrays.
+#pragma once
+
+#include <array>
+
+namespace isoz {
+
+using Vec3 = std::array<double, 3>;
+
+}  // namespace isoz

@@ -1,0 +1,153 @@
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <random>
+
+#include "isoz/codec.h"
+#include "isoz/core/codec/local_frame.h"
+#include "isoz/core/codec/surface_vertices.h"
+#include "isoz/core/mesh/cell_sheets.h"
+#include "support/shapes.h"
+
+using namespace isoz;
+using namespace isoz::test;
+
+namespace {
+
+// A position for each surface vertex: its predicted point moved by a random
+// offset that stays inside the cell.
+std::vector<Vec3> jitteredPositions(const SignOctree& octree, const std::vector<SurfaceVertex>& vertices, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(-0.3, 0.3);
+  std::vector<Vec3> out;
+  for (const SurfaceVertex& v : vertices) {
+    const Key k = octree.level(octree.depth())[v.cell].key;
+    const LocalFrame f = computeSheetFrame(v.corners, v.edges);
+    Vec3 p = f.origin;
+    for (double& c : p) c = std::min(1.0, std::max(0.0, c + u(rng)));
+    out.push_back({keyX(k) + p[0], keyY(k) + p[1], keyZ(k) + p[2]});
+  }
+  return out;
+}
+
+double maxDistance(const std::vector<Vec3>& a, const std::vector<Vec3>& b) {
+  double m = 0;
+  for (std::size_t i = 0; i < a.size(); ++i)
+    m = std::max(m, std::sqrt((a[i][0] - b[i][0]) * (a[i][0] - b[i][0]) + (a[i][1] - b[i][1]) * (a[i][1] - b[i][1]) +
+                              (a[i][2] - b[i][2]) * (a[i][2] - b[i][2])));
+  return m;
+}
+
+}  // namespace
+
+TEST_CASE("local frames are orthonormal, with the normal pointing outward", "[geometry]") {
+  for (int corners = 1; corners < 255; ++corners) {
+    const std::uint16_t edges = changingEdges(std::uint8_t(corners));
+    const LocalFrame f = computeSheetFrame(std::uint8_t(corners), edges);
+    for (int a = 0; a < 3; ++a)
+      for (int b = 0; b < 3; ++b) {
+        double d = f.axis[a][0] * f.axis[b][0] + f.axis[a][1] * f.axis[b][1] + f.axis[a][2] * f.axis[b][2];
+        REQUIRE(d == Approx(a == b ? 1.0 : 0.0).margin(1e-12));
+      }
+    // Right-handed: x cross y = z.
+    const auto& x = f.axis[0];
+    const auto& y = f.axis[1];
+    REQUIRE(x[1] * y[2] - x[2] * y[1] == Approx(f.axis[2][0]).margin(1e-12));
+    // Round trip cell <-> local.
+    const Vec3 p{0.2, 0.7, 0.4};
+    const Vec3 q = f.toCell(f.toLocal(p));
+    for (int a = 0; a < 3; ++a) REQUIRE(q[a] == Approx(p[a]).margin(1e-12));
+  }
+  // One inside corner at the origin: the normal points away from it.
+  const LocalFrame f = computeSheetFrame(0x01, changingEdges(0x01));
+  CHECK(f.axis[2][0] > 0.5);
+  CHECK(f.axis[2][1] > 0.5);
+  CHECK(f.axis[2][2] > 0.5);
+}
+
+TEST_CASE("geometry round-trips: the decoder reconstructs the encoder's quantised positions", "[geometry]") {
+  const std::vector<std::pair<int, InsideFn>> shapes = {
+      {5, sphere(20.3, 21.1, 19.7, 12.2)}, {5, gyroid(16, 14, 9)}, {4, randomSigns(5, 0.5, 16)}};
+  for (const auto& [levels, shape] : shapes) {
+    const SignOctree octree = implicitOctree(levels, shape);
+    const std::vector<SurfaceVertex> vertices = surfaceVertices(octree);
+    const std::vector<Vec3> actual = jitteredPositions(octree, vertices, 9);
+    for (ContextScheme scheme : {ContextScheme::Paper, ContextScheme::Isoz}) {
+      EncodeOptions opt;
+      opt.scheme = scheme;
+      opt.binsTangent = 8;
+      opt.binsNormal = 16;
+      StreamStats st;
+      std::vector<Vec3> quantised;
+      const std::vector<std::uint8_t> bytes = encodeStream(octree, {}, opt, &st, &actual, &quantised);
+      CHECK(st.geometryBytes() > 0);
+      const Decoded d = decodeStream(bytes.data(), bytes.size());
+      REQUIRE(d.hasGeometry);
+      REQUIRE(d.octree == octree);
+      REQUIRE(d.vertexPositions.size() == actual.size());
+      CHECK(d.normalsDecoded == actual.size());
+      CHECK(d.tangentsDecoded == actual.size());
+      CHECK(d.vertexPositions == quantised);  // bit-exact
+      // Quantisation error is at most half a bin on each frame axis; ranges
+      // here are below 1.3 cells (offsets of 0.3 per axis around the prediction).
+      const double bound = 0.5 * std::sqrt(2 * (1.3 / 8) * (1.3 / 8) + (1.3 / 16) * (1.3 / 16));
+      CHECK(maxDistance(d.vertexPositions, actual) <= bound);
+    }
+  }
+}
+
+TEST_CASE("more bins give smaller geometry errors and more bytes", "[geometry]") {
+  const SignOctree octree = implicitOctree(5, torus(16, 16, 16, 9, 4.5));
+  const std::vector<SurfaceVertex> vertices = surfaceVertices(octree);
+  const std::vector<Vec3> actual = jitteredPositions(octree, vertices, 4);
+  double previousError = 1e9;
+  std::size_t previousBytes = 0;
+  for (int bins : {4, 8, 16, 32}) {
+    EncodeOptions opt;
+    opt.binsTangent = bins;
+    opt.binsNormal = bins;
+    StreamStats st;
+    std::vector<Vec3> quantised;
+    encodeStream(octree, {}, opt, &st, &actual, &quantised);
+    const double err = maxDistance(quantised, actual);
+    CAPTURE(bins, err, st.geometryBytes());
+    CHECK(err < previousError);
+    CHECK(st.geometryBytes() > previousBytes);
+    previousError = err;
+    previousBytes = st.geometryBytes();
+  }
+}
+
+TEST_CASE("a prefix that ends inside the geometry uses the residuals received so far", "[geometry]") {
+  const SignOctree octree = implicitOctree(5, sphere(16.2, 15.7, 16.4, 11));
+  const std::vector<SurfaceVertex> vertices = surfaceVertices(octree);
+  const std::vector<Vec3> actual = jitteredPositions(octree, vertices, 2);
+  std::vector<Vec3> quantised;
+  const std::vector<std::uint8_t> bytes = encodeStream(octree, {}, {}, nullptr, &actual, &quantised);
+  const Decoded full = decodeStream(bytes.data(), bytes.size());
+  // Find where the geometry starts: the size of an octree-only stream is a lower bound.
+  const std::size_t octreeOnly = encodeStream(octree, {}).size();
+  std::size_t previousNormals = 0, previousTangents = 0;
+  const std::size_t step = std::max<std::size_t>(1, (bytes.size() - octreeOnly) / 25);
+  for (std::size_t cut = octreeOnly;; cut = std::min(bytes.size(), cut + step)) {
+    DecodeOptions opt;
+    opt.maxBytes = cut;
+    const Decoded d = decodeStream(bytes.data(), bytes.size(), opt);
+    REQUIRE(d.octree == octree);
+    REQUIRE(d.vertexPositions.size() == vertices.size());
+    CHECK(d.normalsDecoded >= previousNormals);
+    CHECK(d.tangentsDecoded >= previousTangents);
+    previousNormals = d.normalsDecoded;
+    previousTangents = d.tangentsDecoded;
+    // Every vertex whose residuals all arrived is exactly where the full decode puts it.
+    for (std::size_t i = 0; i < d.tangentsDecoded; ++i) REQUIRE(d.vertexPositions[i] == full.vertexPositions[i]);
+    if (cut == bytes.size()) break;
+  }
+  CHECK(previousTangents == vertices.size());
+}
+
+TEST_CASE("geometry chunks with a wrong vertex count are refused", "[geometry]") {
+  const SignOctree octree = implicitOctree(4, sphere(8, 8, 8, 5));
+  std::vector<Vec3> tooFew(3);
+  CHECK_THROWS_AS(encodeStream(octree, {}, {}, nullptr, &tooFew), std::invalid_argument);
+}
