@@ -1,2 +1,11 @@
 # isoz_openmesh: OpenMesh half-edge meshes for topology checks and mesh file I/O.
-# (Defines target isoz_openmesh, linking isoz_dc, OpenMeshCore, OpenMeshTools, ZLIB::ZLIB.)
+#   topology.cpp  computeTopology / signedVolume (from the raw face list)   isoz/topology.h
+#   mesh_io.cpp   readMesh / writeMesh through OpenMesh's readers, writers   isoz/mesh_io.h
+#   convert.cpp   PolygonMesh <-> OpenMesh::PolyMesh_ArrayKernelT<>         isoz/openmesh/convert.h
+add_library(isoz_openmesh STATIC
+  topology.cpp
+  mesh_io.cpp
+  convert.cpp
+)
+target_link_libraries(isoz_openmesh PUBLIC isoz_dc OpenMeshCore OpenMeshTools ZLIB::ZLIB)
+target_compile_options(isoz_openmesh PRIVATE ${ISOZ_WARNINGS})
