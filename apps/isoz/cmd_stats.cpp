@@ -113,7 +113,7 @@ int runStats(const StatsOptions& o) {
   row("faces", std::to_string(t.faces) + " (" + std::to_string(t.triangles) + " triangles, " + std::to_string(t.quads) +
                    " quads, " + std::to_string(otherFaces) + " other)");
   if (t.degenerateFaces) row("degenerate faces", std::to_string(t.degenerateFaces));
-  if (info.skippedFaces) row("skipped faces", std::to_string(info.skippedFaces) + " (fewer than 3 vertices, not read)");
+  if (info.skippedFaces) row("skipped faces", std::to_string(info.skippedFaces) + " (in the file, not read: fewer than 3 distinct vertices)");
   row("components", std::to_string(t.components));
   row("euler characteristic", std::to_string(t.eulerCharacteristic));
   row("genus", t.genus ? std::to_string(*t.genus) : "- (not a closed orientable 2-manifold)");
