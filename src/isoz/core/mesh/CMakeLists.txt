@@ -1,6 +1,7 @@
 # isoz_dc: Dual Contouring of a (partial) sign octree into plain arrays. Standard C++ only.
 add_library(isoz_dc STATIC
   polygon_mesh.cpp
+  sign_topology.cpp
 )
 target_link_libraries(isoz_dc PUBLIC isoz_core)
 target_compile_options(isoz_dc PRIVATE ${ISOZ_WARNINGS})
