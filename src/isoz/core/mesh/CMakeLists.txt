@@ -1,6 +1,7 @@
 # isoz_dc: Dual Contouring of a (partial) sign octree into plain arrays. Standard C++ only.
 add_library(isoz_dc STATIC
   polygon_mesh.cpp
+  dual_contour.cpp
   sign_topology.cpp
 )
 target_link_libraries(isoz_dc PUBLIC isoz_core)

@@ -8,6 +8,7 @@
 // mesh a closed 2-manifold (see cell_sheets.h for the topology convention).
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <vector>
 
@@ -22,6 +23,10 @@ struct VertexOrigin {
   Key cell = 0;               // level-local cell key
   std::uint8_t sheet = 0;     // sheet index within a unit cell (0 for coarser cells)
   bool faceVertex = false;    // a vertex added on a cell face to split a doubled edge
+  // A face vertex lies on the face shared by two cells whose vertices would
+  // otherwise be joined by a dual edge of four (or more) polygons, one per
+  // crossing of the surface through that face; its level / cell / sheet are
+  // those of the smaller of the two cells' vertices (the lower one if equal).
 };
 
 struct DualContourMesh {
@@ -31,6 +36,28 @@ struct DualContourMesh {
 
 // Vertices sit at the barycenter of the midpoints of the sign-changing edges
 // they serve (the codec's prediction; geometry decoding moves them later).
+//
+// Vertex order (what a geometry coder can rely on): first the sheets of the
+// unit cells, in the breadth-first order of level L and by sheet index; then
+// the vertices of coarser leaves (partial octrees only), by level and
+// breadth-first order; then the face vertices. Each polygon is oriented
+// counter-clockwise seen from outside (inside = sign 1). The mesh is closed
+// when every point on the domain boundary is outside (as the input side
+// guarantees); sign changes on the domain boundary itself get no polygon.
 DualContourMesh dualContour(const SignOctree& octree);
+
+struct DualContourOptions {
+  // Mesh complete octrees (L <= 11) with the slab sweep; false forces the
+  // general path, which gives the same vertices and the same polygons.
+  bool completeFastPath = true;
+};
+
+struct DualContourStats {
+  bool fastPath = false;        // the complete-octree sweep was used
+  std::size_t faceVertices = 0; // doubled dual edges split (one vertex per crossing)
+};
+
+DualContourMesh dualContour(const SignOctree& octree, const DualContourOptions& options,
+                            DualContourStats* stats = nullptr);
 
 }  // namespace isoz

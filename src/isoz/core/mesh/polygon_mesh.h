@@ -1,7 +1,9 @@
 // A polygon mesh as plain arrays: what the decoder produces, standard C++ only.
 //
 // Faces are polygons (Dual Contouring makes quads, and a few pentagons or
-// hexagons where a face vertex splits a doubled edge); faceStart has one entry
+// hexagons where a face vertex splits a doubled edge; in partly decoded
+// octrees also triangles, where one coarser leaf fills two of the four cells
+// around an edge); faceStart has one entry
 // per face plus one, so face f is faceVertices[faceStart[f] .. faceStart[f+1]).
 // Faces are oriented counter-clockwise seen from outside (outward normals).
 #pragma once

@@ -1,0 +1,552 @@
+// Dual Contouring of a sign octree, as plain arrays.
+//
+// Instead of the cellProc / faceProc / edgeProc recursion of Ju et al. the
+// minimal edges are enumerated directly, which gives the same polygons:
+//
+//   * a cell "acts as a leaf" when its children are not in the octree (leaf,
+//     Pending, or Refined with children not decoded yet); children always
+//     come in full sets of eight;
+//   * an edge of a leaf at level l is minimal iff every level-l cell around
+//     it that exists is a leaf (a refined neighbour would split it); it is
+//     emitted once, by the first existing level-l cell around it in a fixed
+//     order, and its signs are that leaf's corners;
+//   * the four slots around a minimal edge hold, each, the level-l cell there
+//     or the deepest existing ancestor (a coarser leaf); one polygon joins
+//     their vertices (a triangle when a coarser leaf fills two slots).
+//
+// Vertices: each sheet of a unit cell (cell_sheets.h), each coarser leaf that
+// serves a sign-changing minimal edge. A dual edge between two vertices is
+// used by as many polygons as there are sign changes along the boundary of
+// the two cells' shared face (for unit sheets: those on the sheets). When
+// that is more than two, the crossings are told apart (each encloses a run
+// of inside points along the face boundary, the face rule of cell_sheets.h)
+// and each gets a face vertex that the crossing's two polygons pass through.
+//
+// A complete octree of moderate depth is meshed by a faster sweep over z
+// slabs of unit cells; it produces the same vertices in the same order and
+// the same polygons (possibly in another order).
+#include "isoz/core/mesh/dual_contour.h"
+
+#include <algorithm>
+#include <utility>
+
+#include "isoz/core/mesh/cell_sheets.h"
+
+namespace isoz {
+namespace {
+
+// The minimal edge a polygon was made for.
+struct EdgeRecord {
+  Key start = 0;                // lattice point with the lower coordinate
+  std::uint8_t axis = 0;
+  std::uint8_t shift = 0;       // length 2^shift
+  std::uint8_t startInside = 0;
+};
+
+// Polygons as they are produced, before face vertices.
+struct Builder {
+  std::vector<std::uint32_t> faceStart{0};
+  std::vector<std::uint32_t> faceVertices;
+  // Edge records of the polygons that may need a face vertex (with two
+  // consecutive candidate vertices), by increasing polygon index.
+  std::vector<std::pair<std::uint32_t, EdgeRecord>> edges;
+  std::vector<Vec3> sum;                // per vertex: sum of served midpoints
+  std::vector<std::uint32_t> served;    // per vertex: number of served edges
+  const std::vector<std::uint8_t>* candidate = nullptr;  // unit vertices; later ids (coarse) are candidates
+
+  bool isCandidate(std::uint32_t v) const { return v >= candidate->size() || (*candidate)[v]; }
+
+  void addPolygon(const std::uint32_t* v, int n, const EdgeRecord& rec) {
+    // Midpoint of the edge, added once to each distinct vertex.
+    double m[3] = {double(keyX(rec.start)), double(keyY(rec.start)), double(keyZ(rec.start))};
+    m[rec.axis] += 0.5 * double(std::uint32_t(1) << rec.shift);
+    std::uint32_t out[4];
+    int k = 0;
+    for (int i = 0; i < n; ++i) {
+      const std::uint32_t x = v[i];
+      if (k > 0 && out[k - 1] == x) continue;
+      out[k++] = x;
+    }
+    if (k > 1 && out[k - 1] == out[0]) --k;
+    bool mayDouble = false;
+    for (int i = 0; i < k; ++i) {
+      Vec3& s = sum[out[i]];
+      s[0] += m[0], s[1] += m[1], s[2] += m[2];
+      ++served[out[i]];
+      mayDouble = mayDouble || (isCandidate(out[i]) && isCandidate(out[(i + 1) % k]));
+    }
+    if (mayDouble) edges.push_back({std::uint32_t(faceStart.size() - 1), rec});
+    faceVertices.insert(faceVertices.end(), out, out + k);
+    faceStart.push_back(std::uint32_t(faceVertices.size()));
+  }
+};
+
+// Counter-clockwise order of the four cells around an edge along +axis, as
+// offsets (j1, j2) along the two other axes in increasing order: CCW in the
+// right-handed plane (b, c) = (axis+1, axis+2), where for axis y b = z, c = x.
+constexpr int kSlotJ[3][4][2] = {
+    {{0, 0}, {1, 0}, {1, 1}, {0, 1}},  // x: (b, c) = (y, z)
+    {{0, 0}, {0, 1}, {1, 1}, {1, 0}},  // y: (b, c) = (z, x), (j1, j2) = (jx, jz)
+    {{0, 0}, {1, 0}, {1, 1}, {0, 1}},  // z: (b, c) = (x, y)
+};
+
+struct LevelInfo {
+  std::vector<std::uint8_t> leaf;       // acts as a leaf
+  std::vector<std::int32_t> vertex;     // coarse levels: vertex id or -1
+};
+
+std::uint8_t sheetOf(std::uint8_t corners, int edge) { return std::uint8_t(cellSheets(corners).edgeSheet[edge]); }
+
+// ---------------------------------------------------------------------------
+// General path: any octree.
+
+class GeneralMesher {
+ public:
+  GeneralMesher(const SignOctree& octree, Builder& b, std::vector<VertexOrigin>& origins)
+      : t_(octree), b_(b), origins_(origins), L_(octree.depth()), info_(std::size_t(L_) + 1) {}
+
+  void run(const std::vector<std::uint32_t>& unitBase, std::uint32_t unitVertices) {
+    unitBase_ = &unitBase;
+    for (int l = 0; l <= L_; ++l) {
+      const OctreeLevel& lev = t_.level(l);
+      LevelInfo& li = info_[l];
+      li.leaf.assign(lev.size(), 1);
+      if (l < L_) {
+        li.vertex.assign(lev.size(), -1);
+        const OctreeLevel& next = t_.level(l + 1);
+        if (next.size())
+          for (std::size_t i = 0; i < lev.size(); ++i) li.leaf[i] = next.find(childKey(lev[i].key, 0)) < 0;
+      }
+    }
+    nextVertex_ = unitVertices;
+    for (int l = 0; l <= L_; ++l) {
+      const OctreeLevel& lev = t_.level(l);
+      for (std::size_t i = 0; i < lev.size(); ++i) {
+        if (!info_[l].leaf[i] || lev[i].homogeneous()) continue;
+        const std::uint16_t mask = changingEdges(lev[i].corners);
+        if (!mask) continue;
+        for (int e = 0; e < kCellEdgeCount; ++e)
+          if ((mask >> e) & 1) edge(l, i, e);
+      }
+    }
+  }
+
+  // Coarse vertices were numbered by first use; renumber them by (level, cell).
+  void renumber(std::uint32_t unitVertices) {
+    std::vector<std::uint32_t> remap(nextVertex_ - unitVertices);
+    std::uint32_t id = unitVertices;
+    std::vector<VertexOrigin> coarse(remap.size());
+    for (int l = 0; l < L_; ++l) {
+      const OctreeLevel& lev = t_.level(l);
+      for (std::size_t i = 0; i < lev.size(); ++i) {
+        const std::int32_t v = info_[l].vertex[i];
+        if (v < 0) continue;
+        remap[std::uint32_t(v) - unitVertices] = id;
+        coarse[id - unitVertices] = VertexOrigin{l, lev[i].key, 0, false};
+        ++id;
+      }
+    }
+    auto map = [&](std::uint32_t v) { return v < unitVertices ? v : remap[v - unitVertices]; };
+    for (std::uint32_t& v : b_.faceVertices) v = map(v);
+    std::vector<Vec3> sum(b_.sum.size());
+    std::vector<std::uint32_t> served(b_.served.size());
+    for (std::uint32_t v = 0; v < b_.sum.size(); ++v) sum[map(v)] = b_.sum[v], served[map(v)] = b_.served[v];
+    b_.sum.swap(sum);
+    b_.served.swap(served);
+    origins_.insert(origins_.end(), coarse.begin(), coarse.end());
+  }
+
+ private:
+  std::uint32_t coarseVertex(int l, std::size_t i) {
+    std::int32_t& v = info_[l].vertex[i];
+    if (v < 0) {
+      v = std::int32_t(nextVertex_++);
+      b_.sum.push_back({0, 0, 0});
+      b_.served.push_back(0);
+    }
+    return std::uint32_t(v);
+  }
+
+  void edge(int l, std::size_t i, int e) {
+    const OctreeCell& cell = t_.level(l)[i];
+    const int a = edgeAxis(e), a1 = otherAxis1(a), a2 = otherAxis2(a);
+    const int o1 = e & 1, o2 = (e >> 1) & 1;
+    const std::int64_t limit = std::int64_t(1) << l;
+    const std::int64_t c[3] = {keyX(cell.key), keyY(cell.key), keyZ(cell.key)};
+    // Per slot: the leaf's level and index, and the edge's local index in it.
+    int level[4];
+    std::size_t index[4];
+    int local[4];
+    int self = -1;
+    for (int s = 0; s < 4; ++s)
+      if (kSlotJ[a][s][0] == 1 - o1 && kSlotJ[a][s][1] == 1 - o2) self = s;
+    // Earlier slots must not hold a level-l cell (else that cell emits the
+    // edge, or the edge is not minimal), later ones must hold leaves if any.
+    for (int s = 0; s < 4; ++s) {
+      const int j1 = kSlotJ[a][s][0], j2 = kSlotJ[a][s][1];
+      local[s] = cellEdge(a, 1 - j1, 1 - j2);
+      if (s == self) {
+        level[s] = l, index[s] = i;
+        continue;
+      }
+      std::int64_t p[3] = {c[0], c[1], c[2]};
+      p[a1] += o1 - 1 + j1;
+      p[a2] += o2 - 1 + j2;
+      if (p[a1] < 0 || p[a2] < 0 || p[a1] >= limit || p[a2] >= limit) return;  // on the domain boundary
+      Key k = packKey(std::uint32_t(p[0]), std::uint32_t(p[1]), std::uint32_t(p[2]));
+      const std::int64_t idx = t_.level(l).find(k);
+      if (idx >= 0) {
+        if (s < self || !info_[l].leaf[std::size_t(idx)]) return;
+        level[s] = l, index[s] = std::size_t(idx);
+        continue;
+      }
+      // Covered by a coarser leaf: the deepest existing ancestor.
+      int m = l - 1;
+      std::int64_t found = -1;
+      for (; m >= 0; --m) {
+        k = parentKey(k);
+        found = t_.level(m).find(k);
+        if (found >= 0) break;
+      }
+      if (found < 0) return;  // not in the octree at all (malformed)
+      level[s] = m, index[s] = std::size_t(found);
+    }
+    std::uint32_t v[4];
+    for (int s = 0; s < 4; ++s)
+      v[s] = level[s] == L_ ? (*unitBase_)[index[s]] + sheetOf(t_.level(L_)[index[s]].corners, local[s])
+                            : coarseVertex(level[s], index[s]);
+    const int shift = L_ - l;
+    const int c0 = edgeCorner0(e);
+    const std::uint32_t sx = std::uint32_t(c[0] + (c0 & 1)) << shift;
+    const std::uint32_t sy = std::uint32_t(c[1] + ((c0 >> 1) & 1)) << shift;
+    const std::uint32_t sz = std::uint32_t(c[2] + ((c0 >> 2) & 1)) << shift;
+    EdgeRecord rec{packKey(sx, sy, sz), std::uint8_t(a), std::uint8_t(shift), std::uint8_t((cell.corners >> c0) & 1)};
+    if (!rec.startInside) std::swap(v[1], v[3]);
+    b_.addPolygon(v, 4, rec);
+  }
+
+  const SignOctree& t_;
+  Builder& b_;
+  std::vector<VertexOrigin>& origins_;
+  int L_;
+  std::vector<LevelInfo> info_;
+  const std::vector<std::uint32_t>* unitBase_ = nullptr;
+  std::uint32_t nextVertex_ = 0;
+};
+
+// ---------------------------------------------------------------------------
+// Fast path: a complete octree (every sign-changing minimal edge is a unit
+// edge between four surface cells). Sweeps z slabs of unit cells; each edge
+// through corner 0 of a cell is emitted by that cell, its other three cells
+// lie at -x/-y/-z, all in this slab or the previous one.
+
+constexpr int kMaxFastLevels = 11;  // slabs of 2^11 x 2^11 cells, 16 MB each
+
+bool fastPathApplies(const SignOctree& t) {
+  const int L = t.depth();
+  if (L < 1 || L > kMaxFastLevels) return false;
+  // Complete: every refined cell has its children, every coarser leaf is
+  // homogeneous, and nothing is pending.
+  for (int l = 0; l < L; ++l) {
+    std::size_t refined = 0;
+    for (const OctreeCell& c : t.level(l).cells()) {
+      if (c.state == CellState::Pending) return false;
+      if (c.state == CellState::Refined) ++refined;
+      else if (!c.homogeneous()) return false;
+    }
+    if (refined * 8 != t.level(l + 1).size()) return false;
+  }
+  for (const OctreeCell& c : t.level(L).cells())
+    if (c.state == CellState::Pending) return false;
+  return true;
+}
+
+// Returns false (and leaves `b` to be discarded) if the octree turns out not
+// to be what fastPathApplies promised.
+bool fastMesh(const SignOctree& t, const std::vector<std::uint32_t>& unitBase, Builder& b) {
+  const int L = t.depth();
+  const std::uint32_t n = std::uint32_t(1) << L;
+  const OctreeLevel& lev = t.level(L);
+  // Surface cells bucketed by z (counting sort, BFS order within a slab).
+  std::vector<std::uint32_t> zStart(n + 1, 0);
+  std::size_t surface = 0;
+  for (const OctreeCell& c : lev.cells())
+    if (!c.homogeneous()) ++zStart[keyZ(c.key) + 1], ++surface;
+  for (std::uint32_t z = 0; z < n; ++z) zStart[z + 1] += zStart[z];
+  std::vector<std::uint32_t> order(surface);
+  {
+    std::vector<std::uint32_t> fill(zStart.begin(), zStart.end() - 1);
+    for (std::uint32_t i = 0; i < lev.size(); ++i)
+      if (!lev[i].homogeneous()) order[fill[keyZ(lev[i].key)]++] = i;
+  }
+  // slab[z & 1][y * n + x] = cell index + 1 (0: not a surface cell).
+  std::vector<std::uint32_t> slabs[2] = {std::vector<std::uint32_t>(std::size_t(n) * n, 0),
+                                         std::vector<std::uint32_t>(std::size_t(n) * n, 0)};
+  b.faceVertices.reserve(surface * 4);
+  b.faceStart.reserve(surface + 1);
+  for (std::uint32_t z = 0; z < n; ++z) {
+    std::vector<std::uint32_t>& cur = slabs[z & 1];
+    std::vector<std::uint32_t>& prev = slabs[(z + 1) & 1];
+    // Clear the slab two back (it is `cur` now).
+    if (z >= 2)
+      for (std::uint32_t k = zStart[z - 2]; k < zStart[z - 1]; ++k) {
+        const Key key = lev[order[k]].key;
+        cur[std::size_t(keyY(key)) * n + keyX(key)] = 0;
+      }
+    for (std::uint32_t k = zStart[z]; k < zStart[z + 1]; ++k) {
+      const Key key = lev[order[k]].key;
+      cur[std::size_t(keyY(key)) * n + keyX(key)] = order[k] + 1;
+    }
+    for (std::uint32_t k = zStart[z]; k < zStart[z + 1]; ++k) {
+      const std::uint32_t i = order[k];
+      const OctreeCell& cell = lev[i];
+      const std::uint8_t m = cell.corners;
+      const std::uint32_t x = keyX(cell.key), y = keyY(cell.key);
+      const int s0 = m & 1;
+      for (int a = 0; a < 3; ++a) {
+        if (((m >> (1 << a)) & 1) == s0) continue;
+        // Slot (j1, j2) of the edge is the cell at offset (j1 - 1, j2 - 1)
+        // along the other axes (a1, a2); this cell is slot (1, 1), local edge
+        // cellEdge(a, 1 - j1, 1 - j2).
+        const int a1 = otherAxis1(a), a2 = otherAxis2(a);
+        std::uint32_t v[4];
+        for (int s = 0; s < 4; ++s) {
+          const int j1 = kSlotJ[a][s][0], j2 = kSlotJ[a][s][1];
+          std::int64_t p[3] = {x, y, z};
+          p[a1] += j1 - 1;
+          p[a2] += j2 - 1;
+          if (p[0] < 0 || p[1] < 0 || p[2] < 0) return false;
+          const std::uint32_t idx1 =
+              (p[2] == z ? cur : prev)[std::size_t(p[1]) * n + std::size_t(p[0])];
+          if (!idx1) return false;
+          const std::uint32_t j = idx1 - 1;
+          v[s] = unitBase[j] + sheetOf(lev[j].corners, cellEdge(a, 1 - j1, 1 - j2));
+        }
+        EdgeRecord rec{packKey(x, y, z), std::uint8_t(a), 0, std::uint8_t(s0)};
+        if (!s0) std::swap(v[1], v[3]);
+        b.addPolygon(v, 4, rec);
+      }
+    }
+  }
+  return true;
+}
+
+// ---------------------------------------------------------------------------
+// Doubled edges: face vertices.
+
+struct Box {
+  std::int64_t lo[3], hi[3];
+};
+
+Box cellBox(const VertexOrigin& o, int L) {
+  const int shift = L - o.level;
+  const std::int64_t c[3] = {keyX(o.cell), keyY(o.cell), keyZ(o.cell)};
+  Box b;
+  for (int d = 0; d < 3; ++d) b.lo[d] = c[d] << shift, b.hi[d] = (c[d] + 1) << shift;
+  return b;
+}
+
+struct Insertion {
+  std::uint32_t polygon, u, v, f;
+  bool operator<(const Insertion& o) const { return polygon < o.polygon; }
+};
+
+// Splits every dual edge used by more than two polygons. Only edges between
+// two candidates can be: coarse vertices, and unit sheets that cross some
+// face twice. Returns the number of face vertices added.
+std::size_t splitDoubledEdges(int L, Builder& b, const std::vector<std::uint8_t>& candidate,
+                              std::vector<VertexOrigin>& origins, std::vector<Vec3>& positions) {
+  const std::size_t nf = b.faceStart.size() - 1;
+  std::vector<std::pair<std::uint64_t, std::uint32_t>> uses;
+  for (std::size_t p = 0; p < nf; ++p) {
+    const std::uint32_t s = b.faceStart[p], e = b.faceStart[p + 1];
+    for (std::uint32_t k = s; k < e; ++k) {
+      const std::uint32_t u = b.faceVertices[k], w = b.faceVertices[k + 1 < e ? k + 1 : s];
+      if (!candidate[u] || !candidate[w]) continue;
+      uses.push_back({(std::uint64_t(std::min(u, w)) << 32) | std::max(u, w), std::uint32_t(p)});
+    }
+  }
+  if (uses.empty()) return 0;
+  std::sort(uses.begin(), uses.end());
+
+  std::vector<Insertion> insertions;
+  std::size_t added = 0;
+  struct Item {
+    std::int64_t t;
+    bool entering;
+    std::uint32_t polygon;
+    double mid[3];
+    bool operator<(const Item& o) const { return t < o.t; }
+  };
+  std::vector<Item> items;
+  for (std::size_t g0 = 0, g1; g0 < uses.size(); g0 = g1) {
+    for (g1 = g0 + 1; g1 < uses.size() && uses[g1].first == uses[g0].first; ++g1) {
+    }
+    if (g1 - g0 <= 2) continue;
+    const std::uint32_t u = std::uint32_t(uses[g0].first >> 32), w = std::uint32_t(uses[g0].first);
+    const Box A = cellBox(origins[u], L), B = cellBox(origins[w], L);
+    std::int64_t lo[3], hi[3];
+    int n = -1, flat = 0;
+    for (int d = 0; d < 3; ++d) {
+      lo[d] = std::max(A.lo[d], B.lo[d]), hi[d] = std::min(A.hi[d], B.hi[d]);
+      if (lo[d] == hi[d]) n = d, ++flat;
+    }
+    if (flat != 1) continue;  // cannot happen for two cells around one edge
+    const int ab = otherAxis1(n), ac = otherAxis2(n);
+    // Perimeter coordinate of R's boundary, counter-clockwise in (ab, ac),
+    // in doubled units so that edge midpoints are integers.
+    const std::int64_t b0 = 2 * lo[ab], b1 = 2 * hi[ab], c0 = 2 * lo[ac], c1 = 2 * hi[ac];
+    const std::int64_t W = b1 - b0, H = c1 - c0;
+    items.clear();
+    bool ok = true;
+    for (std::size_t k = g0; k < g1 && ok; ++k) {
+      const auto rit = std::lower_bound(b.edges.begin(), b.edges.end(), uses[k].second,
+                                        [](const std::pair<std::uint32_t, EdgeRecord>& x, std::uint32_t p) { return x.first < p; });
+      if (rit == b.edges.end() || rit->first != uses[k].second) {
+        ok = false;
+        break;
+      }
+      const EdgeRecord& r = rit->second;
+      std::int64_t m[3] = {2 * std::int64_t(keyX(r.start)), 2 * std::int64_t(keyY(r.start)),
+                           2 * std::int64_t(keyZ(r.start))};
+      m[r.axis] += std::int64_t(1) << r.shift;
+      Item it;
+      it.polygon = uses[k].second;
+      for (int d = 0; d < 3; ++d) it.mid[d] = 0.5 * double(m[d]);
+      bool forward;  // the walk runs along +axis
+      if (r.axis == ab && m[ac] == c0) it.t = m[ab] - b0, forward = true;
+      else if (r.axis == ac && m[ab] == b1) it.t = W + (m[ac] - c0), forward = true;
+      else if (r.axis == ab && m[ac] == c1) it.t = W + H + (b1 - m[ab]), forward = false;
+      else if (r.axis == ac && m[ab] == b0) it.t = 2 * W + H + (c1 - m[ac]), forward = false;
+      else ok = false, forward = true;
+      const bool firstInside = forward ? r.startInside : !r.startInside;
+      it.entering = !firstInside;
+      items.push_back(it);
+    }
+    if (!ok) continue;
+    std::sort(items.begin(), items.end());
+    // Sign changes alternate along the boundary; each crossing joins an
+    // entering change to the next leaving one (it encloses an inside run).
+    const std::size_t cnt = items.size();
+    std::size_t i0 = 0;
+    while (i0 < cnt && !items[i0].entering) ++i0;
+    if (i0 == cnt || cnt % 2) continue;
+    for (std::size_t k = 0; k < cnt; ++k) ok = ok && items[(i0 + k) % cnt].entering == (k % 2 == 0);
+    if (!ok) continue;
+    // The face vertex belongs to the smaller cell (the lower one if equal).
+    const bool uOwns = origins[u].level > origins[w].level ||
+                       (origins[u].level == origins[w].level && A.lo[n] < B.lo[n]);
+    VertexOrigin fo = origins[uOwns ? u : w];
+    fo.faceVertex = true;
+    for (std::size_t k = 0; k < cnt; k += 2) {
+      const Item& p = items[(i0 + k) % cnt];
+      const Item& q = items[(i0 + k + 1) % cnt];
+      const std::uint32_t f = std::uint32_t(origins.size());
+      origins.push_back(fo);
+      positions.push_back({0.5 * (p.mid[0] + q.mid[0]), 0.5 * (p.mid[1] + q.mid[1]), 0.5 * (p.mid[2] + q.mid[2])});
+      insertions.push_back({p.polygon, u, w, f});
+      insertions.push_back({q.polygon, u, w, f});
+      ++added;
+    }
+  }
+  if (insertions.empty()) return 0;
+
+  std::stable_sort(insertions.begin(), insertions.end());
+  std::vector<std::uint32_t> start;
+  std::vector<std::uint32_t> verts;
+  start.reserve(b.faceStart.size());
+  verts.reserve(b.faceVertices.size() + insertions.size());
+  start.push_back(0);
+  std::size_t ins = 0;
+  std::vector<std::uint32_t> poly;
+  for (std::size_t p = 0; p < nf; ++p) {
+    const std::uint32_t s = b.faceStart[p], e = b.faceStart[p + 1];
+    if (ins == insertions.size() || insertions[ins].polygon != p) {
+      verts.insert(verts.end(), b.faceVertices.begin() + s, b.faceVertices.begin() + e);
+    } else {
+      poly.assign(b.faceVertices.begin() + s, b.faceVertices.begin() + e);
+      for (; ins < insertions.size() && insertions[ins].polygon == p; ++ins) {
+        const Insertion& x = insertions[ins];
+        for (std::size_t k = 0; k < poly.size(); ++k) {
+          const std::uint32_t a = poly[k], c = poly[(k + 1) % poly.size()];
+          if ((a == x.u && c == x.v) || (a == x.v && c == x.u)) {
+            poly.insert(poly.begin() + std::ptrdiff_t(k + 1), x.f);
+            break;
+          }
+        }
+      }
+      verts.insert(verts.end(), poly.begin(), poly.end());
+    }
+    start.push_back(std::uint32_t(verts.size()));
+  }
+  b.faceStart.swap(start);
+  b.faceVertices.swap(verts);
+  return added;
+}
+
+}  // namespace
+
+DualContourMesh dualContour(const SignOctree& octree) { return dualContour(octree, DualContourOptions()); }
+
+DualContourMesh dualContour(const SignOctree& octree, const DualContourOptions& options, DualContourStats* stats) {
+  DualContourMesh out;
+  if (stats) *stats = DualContourStats();
+  if (octree.depth() < 1 || octree.level(0).size() == 0) return out;
+  const int L = octree.depth();
+  const OctreeLevel& unit = octree.level(L);
+
+  // Unit sheets first, in breadth-first order of their cells.
+  std::vector<std::uint32_t> unitBase(unit.size());
+  std::uint32_t unitVertices = 0;
+  for (std::size_t i = 0; i < unit.size(); ++i) {
+    unitBase[i] = unitVertices;
+    unitVertices += cellSheets(unit[i].corners).count;
+  }
+  std::vector<VertexOrigin> origins;
+  origins.reserve(unitVertices);
+  std::vector<std::uint8_t> candidate;
+  candidate.reserve(unitVertices);
+  for (std::size_t i = 0; i < unit.size(); ++i) {
+    const CellSheets& cs = cellSheets(unit[i].corners);
+    for (int s = 0; s < cs.count; ++s) {
+      origins.push_back(VertexOrigin{L, unit[i].key, std::uint8_t(s), false});
+      candidate.push_back(cs.doubleCrossFaces[s] != 0);
+    }
+  }
+
+  Builder b;
+  b.candidate = &candidate;
+  bool done = false;
+  if (options.completeFastPath && fastPathApplies(octree)) {
+    b.sum.assign(unitVertices, {0, 0, 0});
+    b.served.assign(unitVertices, 0);
+    done = fastMesh(octree, unitBase, b);
+    if (stats) stats->fastPath = done;
+  }
+  if (!done) {
+    b.faceStart.assign(1, 0);
+    b.faceVertices.clear();
+    b.edges.clear();
+    b.sum.assign(unitVertices, {0, 0, 0});
+    b.served.assign(unitVertices, 0);
+    GeneralMesher g(octree, b, origins);
+    g.run(unitBase, unitVertices);
+    g.renumber(unitVertices);
+  }
+  candidate.resize(origins.size(), 1);  // coarse vertices
+
+  PolygonMesh& mesh = out.mesh;
+  for (std::size_t v = 0; v < origins.size(); ++v) {
+    const double w = b.served[v] ? 1.0 / b.served[v] : 0.0;
+    for (double& x : b.sum[v]) x *= w;
+  }
+  mesh.positions = std::move(b.sum);
+  const std::size_t faceVertices = splitDoubledEdges(L, b, candidate, origins, mesh.positions);
+  if (stats) stats->faceVertices = faceVertices;
+  mesh.faceStart = std::move(b.faceStart);
+  mesh.faceVertices = std::move(b.faceVertices);
+  out.origins = std::move(origins);
+  return out;
+}
+
+}  // namespace isoz
