@@ -38,6 +38,7 @@ struct InputOptions {
   std::optional<std::array<int, 3>> dims;  // raw: NX,NY,NZ (default: parsed from the file name)
   std::optional<SampleType> type;          // raw: sample type (default: parsed from the file name)
   int resolution = 256;                    // meshes: voxels along the longest bounding-box side
+  std::optional<std::array<double, 3>> spacing;  // raw: voxel size per axis (default 1,1,1: index = voxel)
 };
 
 struct InputGrid {

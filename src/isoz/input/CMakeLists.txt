@@ -1,6 +1,15 @@
 # isoz_input: OpenVDB inputs (.vdb, raw volumes, meshes) and the TBB-parallel octree builder.
 add_library(isoz_input STATIC
   dependency_versions.cpp
+  load_input.cpp
+  vdb_input.cpp
+  raw_volume.cpp
+  mesh_input.cpp
+  mesh_level_set.cpp
+  grid_transform.cpp
+  inside_mask.cpp
+  surface_cells.cpp
+  octree_builder.cpp
 )
-target_link_libraries(isoz_input PUBLIC isoz_core OpenVDB::openvdb TBB::tbb OpenMeshCore ZLIB::ZLIB)
+target_link_libraries(isoz_input PUBLIC isoz_core isoz_dc OpenVDB::openvdb TBB::tbb OpenMeshCore ZLIB::ZLIB)
 target_compile_options(isoz_input PRIVATE ${ISOZ_WARNINGS})

@@ -1,0 +1,369 @@
+#include "isoz/input/raw_volume.h"
+
+#include <zlib.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cerrno>
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <limits>
+#include <memory>
+#include <sstream>
+#include <vector>
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
+#include "isoz/input/inside_mask.h"
+#include "isoz/input/path_util.h"
+
+namespace isoz::input {
+namespace {
+
+using openvdb::Coord;
+using FloatLeaf = openvdb::FloatTree::LeafNodeType;
+
+std::vector<std::string> nameTokens(const std::string& path) {
+  std::vector<std::string> tokens;
+  std::string cur;
+  for (char ch : std::filesystem::path(path).filename().string()) {
+    if (ch == '_' || ch == '-' || ch == '.') {
+      if (!cur.empty()) tokens.push_back(cur);
+      cur.clear();
+    } else {
+      cur += char(std::tolower(static_cast<unsigned char>(ch)));
+    }
+  }
+  if (!cur.empty()) tokens.push_back(cur);
+  return tokens;
+}
+
+// The value of every point outside the volume: strictly on the outside side
+// of iso, the type's extreme where that is outside (0 for u8 at iso 60).
+float outsideValue(SampleType type, double iso, const InsideTest& inside) {
+  double v;
+  const bool above = inside.above();
+  switch (type) {
+    case SampleType::U8: v = above ? 0.0 : 255.0; break;
+    case SampleType::U16: v = above ? 0.0 : 65535.0; break;
+    case SampleType::I16: v = above ? -32768.0 : 32767.0; break;
+    default: v = above ? iso - std::max(1.0, std::fabs(iso)) : iso + std::max(1.0, std::fabs(iso)); break;
+  }
+  if (above) v = std::min(v, std::floor(iso) - 1);
+  else v = std::max(v, std::ceil(iso) + 1);
+  float f = float(v);
+  while (inside(f)) f = std::nextafter(f, above ? -std::numeric_limits<float>::infinity() : std::numeric_limits<float>::infinity());
+  return f;
+}
+
+class GzReader {
+ public:
+  explicit GzReader(const std::string& path) : path_(path) {
+    file_ = gzopen(path.c_str(), "rb");
+    if (!file_) throw InputError("cannot open " + path + ": " + std::strerror(errno ? errno : ENOENT));
+    gzbuffer(file_, 1 << 18);
+  }
+  ~GzReader() {
+    if (file_) gzclose(file_);
+  }
+  GzReader(const GzReader&) = delete;
+  GzReader& operator=(const GzReader&) = delete;
+
+  // Reads up to n bytes; returns how many (short only at the end of the data).
+  std::size_t read(std::uint8_t* out, std::size_t n) {
+    std::size_t got = 0;
+    while (got < n) {
+      const unsigned chunk = unsigned(std::min<std::size_t>(n - got, 1u << 30));
+      const int r = gzread(file_, out + got, chunk);
+      if (r < 0) fail();
+      if (r == 0) break;
+      got += std::size_t(r);
+    }
+    if (got < n) {
+      int err = Z_OK;
+      gzerror(file_, &err);
+      if (err != Z_OK && err != Z_STREAM_END) fail();
+    }
+    total_ += got;
+    return got;
+  }
+  // Bytes that follow what has been read so far.
+  std::uint64_t countRest() {
+    std::vector<std::uint8_t> buf(1 << 16);
+    std::uint64_t before = total_;
+    while (read(buf.data(), buf.size()) == buf.size()) {
+    }
+    return total_ - before;
+  }
+  std::uint64_t total() const { return total_; }
+  // True for a file that is not gzip-compressed (zlib then reads it as is).
+  bool direct() { return gzdirect(file_) == 1; }
+
+ private:
+  [[noreturn]] void fail() {
+    int err = 0;
+    const char* msg = gzerror(file_, &err);
+    throw InputError("cannot read " + path_ + ": " + (err == Z_ERRNO ? std::strerror(errno) : msg));
+  }
+  std::string path_;
+  gzFile file_ = nullptr;
+  std::uint64_t total_ = 0;
+};
+
+// Samples are kept exactly within kMargin voxels of any unit cell with mixed
+// corner signs: the crossings on its edges (margin 1) and central-difference
+// gradients there (margin 2) then see the file's values. Farther away only
+// the sign matters, so blocks become inside tiles or outside background.
+constexpr int kMargin = 2;
+constexpr int kWindow = 8 + 2 * kMargin;  // z-slices around one slab of leaves
+constexpr int kSide = 8 + 2 * kMargin;    // points per axis of a block's neighbourhood
+
+// z-slices z0 - kMargin .. z0 + 8 + kMargin - 1 around the slab z0 .. z0 + 7.
+struct Window {
+  int nx, ny, nz;
+  std::size_t slice;
+  std::vector<float> values;   // [p][y][x]
+  std::vector<std::uint8_t> sign;  // 1 = inside; 0 outside or outside the volume
+  int z0 = 0;
+
+  bool valid(int p) const { return z0 - kMargin + p >= 0 && z0 - kMargin + p < nz; }
+  const float* valuesAt(int p) const { return values.data() + std::size_t(p) * slice; }
+  const std::uint8_t* signAt(int p) const { return sign.data() + std::size_t(p) * slice; }
+};
+
+}  // namespace
+
+int bytesPerSample(SampleType type) {
+  switch (type) {
+    case SampleType::U8: return 1;
+    case SampleType::I16:
+    case SampleType::U16: return 2;
+    case SampleType::F32: return 4;
+  }
+  return 1;
+}
+
+const char* sampleTypeName(SampleType type) {
+  switch (type) {
+    case SampleType::U8: return "u8";
+    case SampleType::I16: return "i16";
+    case SampleType::U16: return "u16";
+    case SampleType::F32: return "f32";
+  }
+  return "?";
+}
+
+std::optional<SampleType> parseSampleType(const std::string& token) {
+  std::string t;
+  for (char ch : token) t += char(std::tolower(static_cast<unsigned char>(ch)));
+  if (t == "u8" || t == "uint8") return SampleType::U8;
+  if (t == "i16" || t == "int16" || t == "int16le") return SampleType::I16;
+  if (t == "u16" || t == "uint16" || t == "uint16le") return SampleType::U16;
+  if (t == "f32" || t == "float32" || t == "float32le") return SampleType::F32;
+  return std::nullopt;
+}
+
+std::optional<std::array<int, 3>> parseRawDims(const std::string& path) {
+  std::optional<std::array<int, 3>> found;
+  for (const std::string& t : nameTokens(path)) {
+    std::array<long long, 3> d{};
+    int n = 0;
+    std::size_t i = 0;
+    bool ok = true;
+    while (ok && n < 3) {
+      std::size_t j = i;
+      while (j < t.size() && std::isdigit(static_cast<unsigned char>(t[j]))) ++j;
+      if (j == i || j - i > 9) ok = false;
+      else d[n++] = std::stoll(t.substr(i, j - i));
+      if (!ok) break;
+      if (n < 3) {
+        if (j >= t.size() || t[j] != 'x') ok = false;
+        i = j + 1;
+      } else if (j != t.size()) {
+        ok = false;
+      }
+    }
+    if (ok && n == 3 && d[0] > 0 && d[1] > 0 && d[2] > 0) found = std::array<int, 3>{int(d[0]), int(d[1]), int(d[2])};
+  }
+  return found;
+}
+
+std::optional<SampleType> parseRawType(const std::string& path) {
+  std::optional<SampleType> found;
+  for (const std::string& t : nameTokens(path))
+    if (auto s = parseSampleType(t)) found = s;
+  return found;
+}
+
+void decodeSamples(const std::uint8_t* b, std::size_t count, SampleType type, float* out) {
+  switch (type) {
+    case SampleType::U8:
+      for (std::size_t i = 0; i < count; ++i) out[i] = float(b[i]);
+      break;
+    case SampleType::I16:
+      for (std::size_t i = 0; i < count; ++i) out[i] = float(std::int16_t(std::uint16_t(b[2 * i] | (b[2 * i + 1] << 8))));
+      break;
+    case SampleType::U16:
+      for (std::size_t i = 0; i < count; ++i) out[i] = float(std::uint16_t(b[2 * i] | (b[2 * i + 1] << 8)));
+      break;
+    case SampleType::F32:
+      for (std::size_t i = 0; i < count; ++i) {
+        const std::uint32_t u = std::uint32_t(b[4 * i]) | (std::uint32_t(b[4 * i + 1]) << 8) |
+                                (std::uint32_t(b[4 * i + 2]) << 16) | (std::uint32_t(b[4 * i + 3]) << 24);
+        std::memcpy(out + i, &u, 4);
+      }
+      break;
+  }
+}
+
+InputGrid loadRawVolume(const std::string& path, const InputOptions& options) {
+  const std::string file = std::filesystem::path(path).filename().string();
+  const auto dims = options.dims ? options.dims : parseRawDims(path);
+  if (!dims)
+    throw InputError("cannot tell the size of the raw volume " + file +
+                     ": give --dims NX,NY,NZ or name the file like name_256x256x128_uint8.raw.gz");
+  const auto type = options.type ? options.type : parseRawType(path);
+  if (!type)
+    throw InputError("cannot tell the sample type of the raw volume " + file +
+                     ": give --type u8|i16|u16|f32 or name the file like name_256x256x128_uint8.raw.gz");
+  if (!options.iso) throw InputError("raw volumes need --iso (the iso value of the surface, e.g. --iso 60 for 8-bit CT)");
+  const double iso = *options.iso;
+  if (!std::isfinite(iso)) throw InputError("the iso value must be a finite number");
+  const int nx = (*dims)[0], ny = (*dims)[1], nz = (*dims)[2];
+  for (int d : *dims)
+    if (d < 1 || d > (1 << kMaxLevels))
+      throw InputError("raw volume dimensions must be between 1 and " + std::to_string(1 << kMaxLevels) + ", not " +
+                       std::to_string(d));
+  const Inside insideSide = options.inside.value_or(Inside::Above);
+  const InsideTest inside(iso, insideSide);
+  const int bps = bytesPerSample(*type);
+  const std::uint64_t expected = std::uint64_t(nx) * std::uint64_t(ny) * std::uint64_t(nz) * std::uint64_t(bps);
+  auto sizeError = [&](std::uint64_t actual) {
+    std::ostringstream s;
+    s << file << " holds " << actual << " bytes of samples, but " << nx << "x" << ny << "x" << nz << " "
+      << sampleTypeName(*type) << " needs " << expected << " (NX*NY*NZ*" << bps << "); check --dims and --type";
+    return InputError(s.str());
+  };
+
+  openvdb::initialize();
+  const float background = outsideValue(*type, iso, inside);
+  auto grid = openvdb::FloatGrid::create(background);
+  openvdb::FloatTree& tree = grid->tree();
+  if (options.spacing) {
+    for (double s : *options.spacing)
+      if (!(s > 0) || !std::isfinite(s)) throw InputError("the voxel spacing must be positive");
+    openvdb::math::Mat4d m = openvdb::math::Mat4d::identity();
+    m.setToScale(openvdb::Vec3d((*options.spacing)[0], (*options.spacing)[1], (*options.spacing)[2]));
+    grid->setTransform(openvdb::math::Transform::createLinearTransform(m));
+  }
+
+  GzReader reader(path);
+  if (reader.direct()) {
+    // An uncompressed file tells its size up front: fail before reading anything.
+    std::error_code ec;
+    const std::uint64_t size = std::filesystem::file_size(path, ec);
+    if (!ec && size != expected) throw sizeError(size);
+  }
+  Window w{nx, ny, nz, std::size_t(nx) * std::size_t(ny), {}, {}, 0};
+  w.values.assign(kWindow * w.slice, background);
+  w.sign.assign(kWindow * w.slice, 0);
+  std::vector<std::uint8_t> raw(w.slice * std::size_t(bps));
+  bool anyInside = false;
+  float lo = std::numeric_limits<float>::infinity(), hi = -lo;  // finite sample range, for messages
+  float insideExtreme = inside.bound();  // the most inside sample seen: the value of inside tiles
+
+  auto readSlice = [&](int z, int p) {
+    float* v = w.values.data() + std::size_t(p) * w.slice;
+    std::uint8_t* s = w.sign.data() + std::size_t(p) * w.slice;
+    if (z >= nz) {
+      std::fill(s, s + w.slice, 0);
+      return;
+    }
+    const std::size_t got = reader.read(raw.data(), raw.size());
+    if (got != raw.size()) throw sizeError(reader.total());
+    decodeSamples(raw.data(), w.slice, *type, v);
+    for (std::size_t i = 0; i < w.slice; ++i) {
+      const bool in = inside(v[i]);
+      s[i] = in;
+      if (std::isfinite(v[i])) lo = std::min(lo, v[i]), hi = std::max(hi, v[i]);
+      if (in) insideExtreme = inside.above() ? std::max(insideExtreme, v[i]) : std::min(insideExtreme, v[i]);
+    }
+    anyInside |= std::find(s, s + w.slice, 1) != s + w.slice;
+  };
+
+  const int nbx = (nx + 7) / 8, nby = (ny + 7) / 8;
+  std::vector<std::unique_ptr<FloatLeaf>> leaves(std::size_t(nbx) * nby);
+  std::vector<std::uint8_t> insideBlock(leaves.size());
+  std::vector<Coord> insideTiles;
+
+  for (int p = kMargin; p < kWindow; ++p) readSlice(p - kMargin, p);  // slots below kMargin: z < 0, outside
+  for (w.z0 = 0; w.z0 < nz; w.z0 += 8) {
+    if (w.z0 > 0) {
+      // The last 2 * kMargin slices of the previous window are the first of this one.
+      std::copy(w.values.begin() + 8 * w.slice, w.values.end(), w.values.begin());
+      std::copy(w.sign.begin() + 8 * w.slice, w.sign.end(), w.sign.begin());
+      for (int p = 2 * kMargin; p < kWindow; ++p) readSlice(w.z0 - kMargin + p, p);
+    }
+    tbb::parallel_for(tbb::blocked_range<int>(0, nby), [&](const tbb::blocked_range<int>& r) {
+      for (int by = r.begin(); by != r.end(); ++by)
+        for (int bx = 0; bx < nbx; ++bx) {
+          // Signs of the block and its kMargin neighbourhood (outside the volume is outside).
+          const int x0 = std::max(0, bx * 8 - kMargin), x1 = std::min(nx, bx * 8 + 8 + kMargin);
+          const int y0 = std::max(0, by * 8 - kMargin), y1 = std::min(ny, by * 8 + 8 + kMargin);
+          int count = 0;
+          for (int p = 0; p < kWindow; ++p) {
+            if (!w.valid(p)) continue;
+            const std::uint8_t* s = w.signAt(p);
+            for (int y = y0; y < y1; ++y)
+              for (int x = x0; x < x1; ++x) count += s[std::size_t(y) * nx + x];
+          }
+          const std::size_t b = std::size_t(by) * nbx + bx;
+          constexpr int all = kSide * kSide * kSide;  // reached only when every point is in the volume
+          insideBlock[b] = count == all;
+          if (count == 0 || count == all) continue;  // all outside: background; all inside: a tile
+          auto leaf = std::make_unique<FloatLeaf>(Coord(bx * 8, by * 8, w.z0), background, false);
+          for (int z = 0; z < 8 && w.z0 + z < nz; ++z) {
+            const float* v = w.valuesAt(z + kMargin);
+            for (int y = by * 8; y < std::min(ny, by * 8 + 8); ++y)
+              for (int x = bx * 8; x < std::min(nx, bx * 8 + 8); ++x)
+                leaf->setValueOn(FloatLeaf::coordToOffset(Coord(x, y, w.z0 + z)), v[std::size_t(y) * nx + x]);
+          }
+          leaves[b] = std::move(leaf);
+        }
+    });
+    for (std::size_t b = 0; b < leaves.size(); ++b) {
+      if (leaves[b]) tree.addLeaf(leaves[b].release());
+      if (insideBlock[b]) insideTiles.push_back(Coord(int(b % nbx) * 8, int(b / nbx) * 8, w.z0));
+    }
+  }
+  if (reader.total() != expected) throw sizeError(reader.total());
+  if (const std::uint64_t extra = reader.countRest()) throw sizeError(expected + extra);
+  if (!anyInside) {
+    // Said here: the sparse grid keeps no samples away from the surface, so it cannot tell the range later.
+    std::ostringstream m;
+    m << "no sample of " << file << " is inside at iso " << iso << " (inside "
+      << (insideSide == Inside::Above ? "above" : "below") << ")";
+    if (lo <= hi) m << "; the samples span [" << lo << ", " << hi << "]";
+    throw InputError(m.str());
+  }
+
+  for (const Coord& c : insideTiles) tree.addTile(1, c, insideExtreme, true);
+  tree.prune();  // lossless: merges equal tiles and constant leaves
+
+  InputGrid in;
+  in.grid = grid;
+  in.iso = iso;
+  in.inside = insideSide;
+  in.source = SourceKind::RawVolume;
+  in.name = fileStem(path);
+  grid->setName(in.name);
+  std::ostringstream s;
+  s << "raw volume " << nx << "x" << ny << "x" << nz << " " << sampleTypeName(*type) << ", iso " << iso << " (inside "
+    << (insideSide == Inside::Above ? "above" : "below") << ")";
+  in.description = s.str();
+  return in;
+}
+
+}  // namespace isoz::input
