@@ -1,0 +1,158 @@
+#include "isoz/input/mesh_input.h"
+
+#include <zlib.h>
+
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <sstream>
+
+#include <unistd.h>
+
+#include <OpenMesh/Core/IO/MeshIO.hh>
+#include <OpenMesh/Core/Mesh/TriMesh_ArrayKernelT.hh>
+
+#include "isoz/input/path_util.h"
+
+namespace isoz::input {
+namespace {
+
+using TriMesh = OpenMesh::TriMesh_ArrayKernelT<>;
+
+// OpenMesh's own importer, counting the faces it refuses or has to separate.
+class CountingImporter : public OpenMesh::IO::ImporterT<TriMesh> {
+ public:
+  explicit CountingImporter(TriMesh& mesh) : ImporterT<TriMesh>(mesh), mesh_(mesh) {}
+  using ImporterT<TriMesh>::add_face;
+  OpenMesh::FaceHandle add_face(const VHandles& indices) override {
+    ++faces;
+    const std::size_t before = mesh_.n_vertices();
+    OpenMesh::FaceHandle fh = ImporterT<TriMesh>::add_face(indices);
+    if (!fh.is_valid()) ++rejected;
+    else if (mesh_.n_vertices() != before) ++separated;
+    return fh;
+  }
+  std::size_t faces = 0, rejected = 0, separated = 0;
+
+ private:
+  TriMesh& mesh_;
+};
+
+// A temporary file that is removed when this goes out of scope.
+class TempFile {
+ public:
+  explicit TempFile(const std::string& suffix) {
+    std::string pattern = (std::filesystem::temp_directory_path() / "isoz-mesh-XXXXXX").string() + suffix;
+    int fd = mkstemps(pattern.data(), int(suffix.size()));
+    if (fd < 0) throw InputError(std::string("cannot create a temporary file: ") + std::strerror(errno));
+    ::close(fd);
+    path_ = pattern;
+  }
+  ~TempFile() {
+    std::error_code ec;
+    std::filesystem::remove(path_, ec);
+  }
+  TempFile(const TempFile&) = delete;
+  TempFile& operator=(const TempFile&) = delete;
+  const std::string& path() const { return path_; }
+
+ private:
+  std::string path_;
+};
+
+void inflate(const std::string& from, const std::string& to) {
+  gzFile in = gzopen(from.c_str(), "rb");
+  if (!in) throw InputError("cannot open " + from + ": " + std::strerror(errno ? errno : ENOENT));
+  std::FILE* out = std::fopen(to.c_str(), "wb");
+  if (!out) {
+    gzclose(in);
+    throw InputError("cannot write the temporary file " + to + ": " + std::strerror(errno));
+  }
+  std::vector<char> buf(1 << 18);
+  int n;
+  bool ok = true;
+  while ((n = gzread(in, buf.data(), unsigned(buf.size()))) > 0) ok &= std::fwrite(buf.data(), 1, std::size_t(n), out) == std::size_t(n);
+  int err = Z_OK;
+  const char* msg = gzerror(in, &err);
+  const std::string zmsg = msg ? msg : "";
+  gzclose(in);
+  ok &= std::fclose(out) == 0;
+  if (n < 0 || (err != Z_OK && err != Z_STREAM_END)) throw InputError("cannot decompress " + from + ": " + zmsg);
+  if (!ok) throw InputError("cannot write the temporary file " + to);
+}
+
+TriangleSoup readWithOpenMesh(const std::string& path, const std::string& shownName) {
+  TriMesh mesh;
+  CountingImporter importer(mesh);
+  OpenMesh::IO::Options opt;
+  // OpenMesh reports every refused face on its error stream; count them instead.
+  const bool wasEnabled = ::omerr().is_enabled();
+  ::omerr().disable();
+  bool ok = false;
+  try {
+    ok = OpenMesh::IO::IOManager().read(path, importer, opt);
+  } catch (...) {
+    if (wasEnabled) ::omerr().enable();
+    throw;
+  }
+  if (wasEnabled) ::omerr().enable();
+  if (!ok) throw InputError("cannot read the mesh " + shownName + " (OpenMesh could not parse it)");
+
+  TriangleSoup soup;
+  soup.fileFaces = importer.faces;
+  soup.rejectedFaces = importer.rejected;
+  soup.separatedFaces = importer.separated;
+  soup.points.reserve(mesh.n_vertices());
+  for (auto v : mesh.vertices()) {
+    const auto& p = mesh.point(v);
+    soup.points.emplace_back(p[0], p[1], p[2]);
+  }
+  soup.triangles.reserve(mesh.n_faces());
+  for (auto f : mesh.faces()) {
+    openvdb::Vec3I t;
+    int i = 0;
+    for (auto v : mesh.fv_range(f))
+      if (i < 3) t[i++] = openvdb::Index32(v.idx());
+    if (i == 3) soup.triangles.push_back(t);
+  }
+  return soup;
+}
+
+}  // namespace
+
+TriangleSoup readMeshFile(const std::string& path) {
+  const std::string name = std::filesystem::path(path).filename().string();
+  if (!hasGzSuffix(path)) return readWithOpenMesh(path, name);
+  TempFile tmp(innerExtension(path));
+  inflate(path, tmp.path());
+  return readWithOpenMesh(tmp.path(), name);
+}
+
+InputGrid loadMesh(const std::string& path, const InputOptions& options) {
+  if (options.resolution < 4 || options.resolution > (1 << kMaxLevels))
+    throw InputError("the mesh resolution must be between 4 and " + std::to_string(1 << kMaxLevels) + ", not " +
+                     std::to_string(options.resolution));
+  const TriangleSoup soup = readMeshFile(path);
+  const std::string name = std::filesystem::path(path).filename().string();
+  if (soup.triangles.empty()) throw InputError("the mesh " + name + " has no usable faces");
+
+  InputGrid in;
+  in.grid = soupToLevelSet(soup, options.resolution);
+  in.iso = options.iso.value_or(0.0);
+  in.inside = options.inside.value_or(Inside::Below);
+  in.source = SourceKind::Mesh;
+  in.name = fileStem(path);
+  in.grid->setName(in.name);
+  std::ostringstream s;
+  s << "mesh " << name << ", " << soup.points.size() << " vertices, " << soup.triangles.size()
+    << " triangles, scan-converted at resolution " << options.resolution << " (voxel size " << in.grid->voxelSize()[0]
+    << ")";
+  if (soup.rejectedFaces) s << ", " << soup.rejectedFaces << " faces rejected by OpenMesh";
+  if (soup.separatedFaces) s << ", " << soup.separatedFaces << " non-manifold faces kept apart";
+  s << ", iso " << in.iso << " (inside " << (in.inside == Inside::Above ? "above" : "below") << ")";
+  in.description = s.str();
+  return in;
+}
+
+}  // namespace isoz::input

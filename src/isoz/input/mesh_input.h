@@ -1,0 +1,33 @@
+// Triangle meshes (.ply, .obj, .off, and .gz of those) scan-converted to a level set.
+#pragma once
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include <openvdb/openvdb.h>
+
+#include "isoz/input.h"
+
+namespace isoz::input {
+
+struct TriangleSoup {
+  std::vector<openvdb::Vec3s> points;
+  std::vector<openvdb::Vec3I> triangles;
+  std::size_t fileFaces = 0;       // faces the file lists
+  std::size_t rejectedFaces = 0;   // faces OpenMesh refused (invalid or repeated vertex indices): lost
+  std::size_t separatedFaces = 0;  // non-manifold faces OpenMesh kept on duplicated vertices: still scan-converted
+};
+
+// Reads with OpenMesh into a TriMesh (polygons are fan-triangulated); a .gz
+// file is first inflated to a temporary file with the inner extension.
+TriangleSoup readMeshFile(const std::string& path);
+
+// Level set (half width 3 voxels) whose voxel size makes the longest side of
+// the bounding box of the used vertices span resolution - 2 voxels, so at
+// resolution 2^L the inside fits 2^L + 1 points with an outside margin.
+openvdb::FloatGrid::Ptr soupToLevelSet(const TriangleSoup& soup, int resolution);
+
+InputGrid loadMesh(const std::string& path, const InputOptions& options);
+
+}  // namespace isoz::input
