@@ -1,0 +1,164 @@
+// Every kind of bad input is one InputError with a message that says what is wrong.
+#include <catch2/catch.hpp>
+
+#include "input_test_support.h"
+
+using namespace isoz;
+using namespace isoz::test;
+using Catch::Contains;
+using openvdb::Coord;
+
+namespace {
+
+InputOptions withIso(double iso) {
+  InputOptions o;
+  o.iso = iso;
+  return o;
+}
+
+openvdb::FloatGrid::Ptr smallLevelSet(const std::string& name) {
+  auto g = openvdb::FloatGrid::create(3.0f);
+  g->setName(name);
+  g->setGridClass(openvdb::GRID_LEVEL_SET);
+  g->tree().setValueOn(Coord(1, 2, 3), -1.0f);
+  return g;
+}
+
+}  // namespace
+
+TEST_CASE("file-level errors", "[input][errors]") {
+  ScratchDir dir;
+  CHECK_THROWS_AS(loadInput(dir.file("model.stl")), InputError);
+  CHECK_THROWS_WITH(loadInput(dir.file("model.stl")), Contains("unknown input format") && Contains(".vdb"));
+  CHECK_THROWS_WITH(loadInput(dir.file("missing.vdb")), Contains("no such file"));
+  CHECK_THROWS_WITH(loadInput(dir.file("missing_8x8x8_u8.raw.gz"), withIso(1)), Contains("no such file"));
+  CHECK_THROWS_WITH(loadInput(dir.file("missing.ply")), Contains("no such file"));
+  std::filesystem::create_directories(dir.file("folder.vdb"));
+  CHECK_THROWS_WITH(loadInput(dir.file("folder.vdb")), Contains("directory"));
+
+  writeText(dir.file("packed.vdb.gz"), "x");
+  CHECK_THROWS_WITH(loadInput(dir.file("packed.vdb.gz")), Contains("gunzip"));
+  writeText(dir.file("garbage.vdb"), "this is not a vdb file at all");
+  CHECK_THROWS_WITH(loadInput(dir.file("garbage.vdb")), Contains("cannot read the VDB file"));
+  writeText(dir.file("garbage.ply"), "ply\nformat nonsense\n");
+  CHECK_THROWS_AS(loadInput(dir.file("garbage.ply")), InputError);
+  writeText(dir.file("garbage.off.gz"), "not gzip, not off");
+  CHECK_THROWS_AS(loadInput(dir.file("garbage.off.gz")), InputError);
+  // A gzip stream cut in the middle.
+  std::vector<std::uint8_t> bytes(4096);
+  for (std::size_t i = 0; i < bytes.size(); ++i) bytes[i] = std::uint8_t(i * 7919 >> 3);
+  writeGz(dir.file("full_16x16x16_u8.raw.gz"), bytes);
+  std::ifstream in(dir.file("full_16x16x16_u8.raw.gz"), std::ios::binary);
+  std::vector<std::uint8_t> gz((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  gz.resize(gz.size() / 2);
+  writeBytes(dir.file("cut_16x16x16_u8.raw.gz"), gz);
+  CHECK_THROWS_AS(loadInput(dir.file("cut_16x16x16_u8.raw.gz"), withIso(100)), InputError);
+}
+
+TEST_CASE("raw volume errors", "[input][errors][raw]") {
+  ScratchDir dir;
+  writeBytes(dir.file("v_4x4x4_u8.raw"), std::vector<std::uint8_t>(64, 9));
+  CHECK_THROWS_WITH(loadInput(dir.file("v_4x4x4_u8.raw")), Contains("raw volumes need --iso"));
+  writeBytes(dir.file("nodims_u8.raw"), std::vector<std::uint8_t>(64, 9));
+  CHECK_THROWS_WITH(loadInput(dir.file("nodims_u8.raw"), withIso(1)), Contains("--dims"));
+  writeBytes(dir.file("notype_4x4x4.raw"), std::vector<std::uint8_t>(64, 9));
+  CHECK_THROWS_WITH(loadInput(dir.file("notype_4x4x4.raw"), withIso(1)), Contains("--type"));
+  CHECK_THROWS_WITH(loadInput(dir.file("v_4x4x4_u8.raw"), withIso(std::nan(""))), Contains("finite"));
+  InputOptions spacing = withIso(1);
+  spacing.spacing = std::array<double, 3>{1, 0, 1};
+  CHECK_THROWS_WITH(loadInput(dir.file("v_4x4x4_u8.raw"), spacing), Contains("spacing"));
+  // No sample reaches the iso value.
+  CHECK_THROWS_WITH(loadInput(dir.file("v_4x4x4_u8.raw"), withIso(10)),
+                    Contains("no sample") && Contains("inside at iso 10") && Contains("[9, 9]"));
+}
+
+TEST_CASE("VDB grid choice errors", "[input][errors][vdb]") {
+  ScratchDir dir;
+  openvdb::initialize();
+  auto vec = openvdb::Vec3SGrid::create();
+  vec->setName("velocity");
+  vec->tree().setValueOn(Coord(0), openvdb::Vec3s(1, 0, 0));
+  auto ints = openvdb::Int32Grid::create();
+  ints->setName("labels");
+  ints->tree().setValueOn(Coord(0), 4);
+  writeVdb(dir.file("nofloat.vdb"), {vec, ints});
+  CHECK_THROWS_WITH(loadInput(dir.file("nofloat.vdb")), Contains("no float grid") && Contains("velocity") && Contains("labels"));
+
+  writeVdb(dir.file("mixed.vdb"), {vec, smallLevelSet("surface"), smallLevelSet("other")});
+  InputOptions opt;
+  opt.gridName = "velocity";
+  CHECK_THROWS_WITH(loadInput(dir.file("mixed.vdb"), opt), Contains("not float") && Contains("'other', 'surface'"));
+  opt.gridName = "nope";
+  CHECK_THROWS_WITH(loadInput(dir.file("mixed.vdb"), opt), Contains("no grid named 'nope'") && Contains("'other', 'surface'"));
+  opt.gridName = "other";
+  CHECK(loadInput(dir.file("mixed.vdb"), opt).name == "other");
+  opt.gridName = "surface";
+  CHECK(loadInput(dir.file("mixed.vdb"), opt).name == "surface");
+  // By default the first float grid as OpenVDB (and vdb_print) lists them: by name.
+  CHECK(loadInput(dir.file("mixed.vdb")).name == "other");
+
+  auto empty = openvdb::FloatGrid::create(1.0f);
+  empty->setName("nothing");
+  writeVdb(dir.file("empty.vdb"), {empty});
+  CHECK_THROWS_WITH(loadInput(dir.file("empty.vdb")), Contains("'nothing'") && Contains("empty"));
+  writeVdb(dir.file("nogrids.vdb"), {});
+  CHECK_THROWS_WITH(loadInput(dir.file("nogrids.vdb")), Contains("no grids"));
+}
+
+TEST_CASE("grids whose inside is empty, unbounded, or not affinely placed", "[input][errors]") {
+  InputGrid in;
+  in.grid = smallLevelSet("ls");
+  in.name = "ls";
+  CHECK_NOTHROW(buildOctree(in));
+
+  in.iso = -2;  // below every value
+  CHECK_THROWS_WITH(buildOctree(in), Contains("no point of grid 'ls' is inside at iso -2"));
+  in.iso = 0;
+  in.inside = Inside::Above;  // the background 3 is above 0: inside everywhere
+  CHECK_THROWS_WITH(buildOctree(in), Contains("background") && Contains("unbounded") && Contains("--inside below"));
+  in.inside = Inside::Below;
+  in.iso = std::numeric_limits<double>::infinity();
+  CHECK_THROWS_WITH(buildOctree(in), Contains("finite"));
+  in.iso = 0;
+
+  // A frustum transform is not affine.
+  openvdb::BBoxd box(openvdb::Vec3d(0), openvdb::Vec3d(10));
+  in.grid->setTransform(openvdb::math::Transform::createFrustumTransform(box, 0.5, 2.0, 1.0));
+  CHECK_THROWS_WITH(buildOctree(in), Contains("not affine"));
+
+  InputGrid none;
+  CHECK_THROWS_AS(buildOctree(none), InputError);
+
+  // A fog volume with the default convention (inside below 0): its zero background is inside.
+  ScratchDir dir;
+  auto fog = openvdb::FloatGrid::create(0.0f);
+  fog->setName("density");
+  fog->setGridClass(openvdb::GRID_FOG_VOLUME);
+  fog->tree().setValueOn(Coord(4, 4, 4), 1.0f);
+  writeVdb(dir.file("fog.vdb"), {fog});
+  const InputGrid f = loadInput(dir.file("fog.vdb"));
+  CHECK(f.source == SourceKind::FogVolume);
+  CHECK_THROWS_WITH(buildOctree(f), Contains("unbounded") && Contains("--inside above"));
+  InputOptions above;
+  above.inside = Inside::Above;
+  above.iso = 0.5;
+  const BuiltOctree b = buildOctree(loadInput(dir.file("fog.vdb"), above));
+  CHECK(b.stats.surfaceCells == 8);
+  CHECK(b.header.source == SourceKind::FogVolume);
+}
+
+TEST_CASE("mesh errors", "[input][errors][mesh]") {
+  ScratchDir dir;
+  writeText(dir.file("nofaces.off"), "OFF\n3 0 0\n0 0 0\n1 0 0\n0 1 0\n");
+  CHECK_THROWS_WITH(loadInput(dir.file("nofaces.off")), Contains("no usable faces"));
+  writeText(dir.file("flat.off"), "OFF\n3 1 0\n0 0 0\n0 0 0\n0 0 0\n3 0 1 2\n");
+  CHECK_THROWS_WITH(loadInput(dir.file("flat.off")), Contains("degenerate"));
+  writeText(dir.file("tet.off"), "OFF\n4 4 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n");
+  InputOptions opt;
+  opt.resolution = 2;
+  CHECK_THROWS_WITH(loadInput(dir.file("tet.off"), opt), Contains("resolution"));
+  InputOptions raw;
+  raw.kind = InputKind::Mesh;
+  writeText(dir.file("tet.txt"), "OFF\n");
+  CHECK_THROWS_WITH(loadInput(dir.file("tet.txt"), raw), Contains(".ply, .obj or .off"));
+}

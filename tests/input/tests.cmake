@@ -1,0 +1,7 @@
+isoz_add_tests(isoz_input_tests isoz_input
+  ${CMAKE_CURRENT_LIST_DIR}/synthetic_grid_test.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/raw_volume_test.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/bad_input_test.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/mesh_test.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/shipped_data_test.cpp
+)
