@@ -11,7 +11,7 @@ packages=(
   cmake ninja-build clang g++ pkg-config
   # libraries (libopenvdb-dev needs Boost iostreams but does not depend on it)
   libopenvdb-dev libboost-iostreams-dev libtbb-dev libopenmesh-dev zlib1g-dev
-  libcli11-dev nlohmann-json3-dev libcgal-dev libgmp-dev libmpfr-dev
+  libcli11-dev nlohmann-json3-dev libembree-dev
   # tests
   catch2
 )

@@ -1,1 +1,8 @@
-# Benchmarks (see benchmarks/README.md).
+# Benchmark programs (run through the scripts in this folder; see README.md there).
+add_executable(isoz_bench_codec codec_bench.cpp)
+target_link_libraries(isoz_bench_codec PRIVATE isoz CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_compile_options(isoz_bench_codec PRIVATE ${ISOZ_WARNINGS})
+
+add_executable(isoz_bench_meshing meshing_bench.cpp)
+target_link_libraries(isoz_bench_meshing PRIVATE isoz CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_compile_options(isoz_bench_meshing PRIVATE ${ISOZ_WARNINGS})

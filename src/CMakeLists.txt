@@ -4,7 +4,7 @@
 #   isoz_dc        Dual Contouring of any (partial) octree into arrays      std C++ only
 #   isoz_input     OpenVDB inputs and the TBB-parallel octree builder       OpenVDB, TBB
 #   isoz_openmesh  half-edge meshes: topology checks, mesh file I/O         OpenMesh
-#   isoz_metrics   Metro-style surface distance                             CGAL
+#   isoz_metrics   Metro-style surface distance                             Embree, TBB
 #   isoz           everything above (what the command line links)
 #
 # The first two are what a stand-alone decoder (or a WebAssembly build) needs.

@@ -6,7 +6,10 @@
 
 #include "command.h"
 #include "format_util.h"
+#include "isoz/core/codec/surface_vertices.h"
+#include "isoz/core/mesh/dual_contour.h"
 #include "isoz/input.h"
+#include "isoz/input/vertex_placement.h"
 #include "process_stats.h"
 #include "stream_report.h"
 
@@ -14,7 +17,9 @@ namespace isoz::cli {
 namespace {
 
 struct EncodeArgs {
-  std::string input, output, grid, inside, dims, type, contexts = "isoz";
+  std::string input, output, grid, inside, dims, type, contexts = "isoz", placement;
+  int binsTangent = 8, binsNormal = 16;
+  bool noGeometry = false;
   double iso = 0;
   bool isoGiven = false;
   int resolution = 256;
@@ -59,6 +64,8 @@ int runEncode(const EncodeArgs& a) {
   opt.resolution = a.resolution;
   EncodeOptions enc;
   enc.scheme = a.contexts == "paper" ? ContextScheme::Paper : ContextScheme::Isoz;
+  enc.binsTangent = a.binsTangent;
+  enc.binsNormal = a.binsNormal;
   const std::string output = a.output.empty() ? defaultOutput(a.input) : a.output;
   auto progress = [&](const std::string& what) {
     if (!a.quiet && !a.json) std::cerr << "isoz: " << what << "\n";
@@ -74,10 +81,23 @@ int runEncode(const EncodeArgs& a) {
   BuiltOctree built = buildOctree(in);
   const double buildSeconds = t.seconds();
   t.restart();
+  const Placement placement = a.placement.empty() ? defaultPlacement(in) : parsePlacement(a.placement);
+  std::vector<Vec3> positions;
+  if (!a.noGeometry) {
+    progress(std::string("placing vertices (") + placementName(placement) + ")");
+    positions = placeVertices(in, built.octree, surfaceVertices(built.octree), placement);
+  }
+  const double placeSeconds = t.seconds();
+  t.restart();
   progress("encoding");
   StreamStats stats;
-  std::vector<std::uint8_t> bytes = encodeStream(built.octree, built.header, enc, &stats);
+  std::vector<std::uint8_t> bytes =
+      encodeStream(built.octree, built.header, enc, &stats, a.noGeometry ? nullptr : &positions);
   const double encodeSeconds = t.seconds();
+  t.restart();
+  // The final mesh's vertex count is the rate's denominator.
+  const std::size_t meshVertices = dualContour(built.octree).mesh.vertexCount();
+  const double meshSeconds = t.seconds();
   {
     std::ofstream f(output, std::ios::binary);
     f.write(reinterpret_cast<const char*>(bytes.data()), std::streamsize(bytes.size()));
@@ -89,12 +109,15 @@ int runEncode(const EncodeArgs& a) {
   s.header.domain = built.octree.domain();
   s.header.scheme = enc.scheme;
   s.stats = stats;
-  s.vertices = built.octree.surfaceCellCount();
+  s.vertices = meshVertices;
   const Domain& d = built.octree.domain();
   if (a.json) {
     nlohmann::json j = toJson(s);
     j["output"] = output;
-    j["seconds"] = {{"load", loadSeconds}, {"build", buildSeconds}, {"encode", encodeSeconds}, {"total", total.seconds()}};
+    j["seconds"] = {{"load", loadSeconds},     {"build", buildSeconds}, {"place", placeSeconds},
+                    {"encode", encodeSeconds}, {"mesh", meshSeconds},   {"total", total.seconds()}};
+    j["placement"] = a.noGeometry ? "none" : placementName(placement);
+    j["surface_cells"] = built.octree.surfaceCellCount();
     j["peak_memory_bytes"] = peakMemoryBytes();
     std::cout << j.dump(2) << "\n";
     return 0;
@@ -103,11 +126,17 @@ int runEncode(const EncodeArgs& a) {
             << "                " << in.description << "\n"
             << "domain          " << d.pointsPerAxis() << "^3 points (" << d.levels << " levels), origin ("
             << d.origin[0] << ", " << d.origin[1] << ", " << d.origin[2] << ")\n"
-            << "contexts        " << schemeName(enc.scheme) << "\n";
+            << "contexts        " << schemeName(enc.scheme) << "\n"
+            << "geometry        "
+            << (a.noGeometry ? std::string("none (--no-geometry)")
+                             : std::string(placementName(placement)) + " placement, " + std::to_string(enc.binsTangent) +
+                                   " tangent / " + std::to_string(enc.binsNormal) + " normal bins")
+            << "\n";
   printRateTable(std::cout, s);
   std::cout << "output          " << output << " (" << bytesText(bytes.size()) << ")\n"
             << "time            load " << secondsText(loadSeconds) << ", octree " << secondsText(buildSeconds)
-            << ", encode " << secondsText(encodeSeconds) << "\n"
+            << ", vertices " << secondsText(placeSeconds) << ", encode " << secondsText(encodeSeconds)
+            << " (meshing to count V: " << secondsText(meshSeconds) << ")\n"
             << "peak memory     " << fixed(peakMemoryBytes() / 1048576.0, 1) << " MiB\n";
   return 0;
 }
@@ -139,6 +168,18 @@ void addEncodeCommand(CommandRegistry& registry) {
                 "leaves) or 'paper' (exactly Lee et al. 2003)")
       ->capture_default_str()
       ->check(CLI::IsMember({"isoz", "paper"}));
+  c->add_option("--placement", a->placement,
+                "Vertex placement: 'qef' (Dual Contouring's quadric, keeps sharp features; default for level "
+                "sets and meshes) or 'barycenter' (mean of the edge crossings; default for scalar volumes)")
+      ->check(CLI::IsMember({"qef", "barycenter"}));
+  c->add_option("--bins-tangent", a->binsTangent, "Quantisation bins of the two tangent residuals")
+      ->capture_default_str()
+      ->check(CLI::Range(2, 255));
+  c->add_option("--bins-normal", a->binsNormal, "Quantisation bins of the normal residual")
+      ->capture_default_str()
+      ->check(CLI::Range(2, 255));
+  c->add_flag("--no-geometry", a->noGeometry,
+              "Send the octree only: vertices decode at their predicted positions (connectivity rate only)");
   c->add_flag("--json", a->json, "Print the summary as one JSON object");
   c->add_flag("-q,--quiet", a->quiet, "No progress lines on stderr");
 }

@@ -6,6 +6,7 @@
 
 #include "command.h"
 #include "format_util.h"
+#include "isoz/decoder.h"
 #include "stream_report.h"
 #include "stream_file.h"
 
@@ -19,8 +20,12 @@ struct InfoArgs {
 
 int runInfo(const InfoArgs& a) {
   const std::vector<std::uint8_t> bytes = readStreamFile(a.file);
-  const Decoded d = decodeStream(bytes.data(), bytes.size());
-  const StreamSummary s = summarize(d);
+  const DecodedSurface surface = decodeSurface(bytes.data(), bytes.size());
+  const Decoded& d = surface.decoded;
+  StreamSummary s;
+  s.header = d.header;
+  s.stats = d.stats;
+  s.vertices = surface.mesh.vertexCount();
   if (a.json) {
     std::cout << toJson(s).dump(2) << "\n";
     return 0;
@@ -50,8 +55,8 @@ void addInfoCommand(CommandRegistry& registry) {
                              [a] { return runInfo(*a); });
   c->add_option("file", a->file, "An .isoz file")->required();
   c->add_flag("--json", a->json,
-              "One JSON object: vertices, levels, bytes_total/sign/leaf/header, bits_per_vertex {connectivity, sign, "
-              "leaf, total}, per_level");
+              "One JSON object: vertices (of the final mesh), levels, bytes_total/sign/leaf/geometry/header, "
+              "bits_per_vertex {connectivity, sign, leaf, geometry, total}, per_level");
 }
 
 }  // namespace isoz::cli

@@ -22,6 +22,9 @@ int main(int argc, char** argv) {
   isoz::cli::CommandRegistry registry(app);
   isoz::cli::addEncodeCommand(registry);
   isoz::cli::addInfoCommand(registry);
+  isoz::cli::addDecodeCommand(registry);
+  isoz::cli::addStatsCommand(registry);
+  isoz::cli::addDistanceCommand(registry);
 
   try {
     app.parse(argc, argv);

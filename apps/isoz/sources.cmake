@@ -2,5 +2,8 @@ target_sources(isoz_cli PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/main.cpp
   ${CMAKE_CURRENT_LIST_DIR}/cmd_encode.cpp
   ${CMAKE_CURRENT_LIST_DIR}/cmd_info.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/cmd_decode.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/cmd_stats.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/cmd_distance.cpp
   ${CMAKE_CURRENT_LIST_DIR}/stream_report.cpp
 )

@@ -19,15 +19,6 @@ const char* sourceName(SourceKind source) {
   return "unknown";
 }
 
-StreamSummary summarize(const Decoded& decoded) {
-  StreamSummary s;
-  s.header = decoded.header;
-  s.stats = decoded.stats;
-  // Until the mesh layer counts sheets, every surface cell is one vertex.
-  s.vertices = decoded.octree.surfaceCellCount();
-  return s;
-}
-
 namespace {
 
 double bitsPerVertex(std::uint64_t bytes, std::uint64_t vertices) {
@@ -40,7 +31,8 @@ void printRateTable(std::ostream& out, const StreamSummary& s) {
   const StreamStats& st = s.stats;
   const std::uint64_t v = s.vertices;
   const std::uint64_t sign = st.signBytes(), leaf = st.leafBytes();
-  const std::uint64_t framing = st.totalBytes - st.headerBytes - sign - leaf;
+  const std::uint64_t normal = st.geometryNormalBytes, tangent = st.geometryTangentBytes;
+  const std::uint64_t framing = st.totalBytes - st.headerBytes - sign - leaf - normal - tangent;
   auto row = [&](const std::string& name, std::uint64_t bytes, bool rate) {
     out << "  " << std::left << std::setw(14) << name << std::right << std::setw(12) << withCommas(bytes) << " B";
     if (rate) out << std::setw(10) << fixed(bitsPerVertex(bytes, v), 3) << " b/v";
@@ -50,6 +42,11 @@ void printRateTable(std::ostream& out, const StreamSummary& s) {
   row("sign", sign, true);
   row("leaf", leaf, true);
   row("connectivity", sign + leaf, true);
+  if (normal + tangent > 0) {
+    row("geo normal", normal, true);
+    row("geo tangent", tangent, true);
+    row("geometry", normal + tangent, true);
+  }
   row("header", st.headerBytes, false);
   row("chunk framing", framing, false);
   row("total", st.totalBytes, true);
@@ -79,10 +76,14 @@ nlohmann::json toJson(const StreamSummary& s) {
       {"bytes_header", st.headerBytes},
       {"bytes_sign", st.signBytes()},
       {"bytes_leaf", st.leafBytes()},
+      {"bytes_geometry", st.geometryBytes()},
+      {"bytes_geometry_normal", st.geometryNormalBytes},
+      {"bytes_geometry_tangent", st.geometryTangentBytes},
       {"bits_per_vertex",
        {{"connectivity", bitsPerVertex(st.signBytes() + st.leafBytes(), v)},
         {"sign", bitsPerVertex(st.signBytes(), v)},
         {"leaf", bitsPerVertex(st.leafBytes(), v)},
+        {"geometry", bitsPerVertex(st.geometryBytes(), v)},
         {"total", bitsPerVertex(st.totalBytes, v)}}},
       {"per_level", levels},
   };

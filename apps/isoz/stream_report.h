@@ -17,7 +17,6 @@ struct StreamSummary {
   std::uint64_t vertices = 0;  // vertices of the final mesh
 };
 
-StreamSummary summarize(const Decoded& decoded);
 
 // The rate table: bytes and bits per vertex of each part of the stream.
 void printRateTable(std::ostream& out, const StreamSummary& s);

@@ -1,0 +1,110 @@
+// isoz decode: .isoz stream (or a prefix of it) -> mesh file or level set.
+#include <iostream>
+#include <memory>
+
+#include "command.h"
+#include "format_util.h"
+#include "isoz/decoder.h"
+#include "isoz/input/level_set_output.h"
+#include "isoz/mesh_io.h"
+#include "isoz/openmesh/convert.h"
+#include "isoz/topology.h"
+#include "process_stats.h"
+#include "stream_file.h"
+
+namespace isoz::cli {
+namespace {
+
+struct DecodeArgs {
+  std::string file, output;
+  bool ascii = false, triangulate = false, quiet = false;
+  long long bytes = -1;
+  double fraction = -1;
+  int level = -1;
+};
+
+bool endsWith(const std::string& s, const std::string& e) {
+  return s.size() >= e.size() && s.compare(s.size() - e.size(), e.size(), e) == 0;
+}
+
+// Bytes of the prefix that ends with octree level `level` (0 = the root's chunk).
+std::size_t bytesThroughLevel(const std::vector<std::uint8_t>& bytes, int level) {
+  const ParsedStream p = parseStream(bytes.data(), bytes.size(), true);
+  if (level < 0 || level >= int(p.chunks.size()) || level >= p.header.domain.levels)
+    throw UsageError("--level must be in 0.." + std::to_string(p.header.domain.levels - 1) +
+                     " (the octree level chunks of this stream)");
+  const ChunkView& c = p.chunks[std::size_t(level)];
+  return c.offset + c.length;
+}
+
+int runDecode(const DecodeArgs& a) {
+  const std::vector<std::uint8_t> bytes = readStreamFile(a.file);
+  const int prefixOptions = (a.bytes >= 0) + (a.fraction >= 0) + (a.level >= 0);
+  if (prefixOptions > 1) throw UsageError("give at most one of --bytes, --fraction and --level");
+  DecodeOptions opt;
+  if (a.bytes >= 0) opt.maxBytes = std::size_t(a.bytes);
+  if (a.fraction >= 0) opt.maxBytes = std::size_t(a.fraction * double(bytes.size()));
+  if (a.level >= 0) opt.maxBytes = bytesThroughLevel(bytes, a.level);
+  opt.allowPrefix = prefixOptions > 0;
+  const std::size_t used = std::min(opt.maxBytes, bytes.size());
+
+  Stopwatch t;
+  DecodedSurface s = decodeSurface(bytes.data(), bytes.size(), opt);
+  const double decodeSeconds = t.seconds();
+  // The decoder's promise, checked on every decode: OpenMesh must accept every face.
+  const OpenMeshConversion om = toOpenMesh(s.mesh);
+  if (om.rejectedFaces > 0)
+    throw std::runtime_error("OpenMesh rejected " + std::to_string(om.rejectedFaces) + " of " +
+                             std::to_string(s.mesh.faceCount()) + " faces (a decoder bug: please report it)");
+  const MeshTopology topo = computeTopology(s.mesh);
+  t.restart();
+  if (endsWith(a.output, ".vdb")) {
+    writeLevelSetVdb(s.mesh, s.decoded.header, a.output);
+  } else {
+    WriteOptions w;
+    w.ascii = a.ascii;
+    w.triangulate = a.triangulate;
+    writeMesh(s.mesh, a.output, w);
+  }
+  const double writeSeconds = t.seconds();
+  if (a.quiet) return 0;
+  const Decoded& d = s.decoded;
+  std::cout << "decoded         " << withCommas(used) << " of " << withCommas(bytes.size()) << " bytes ("
+            << fixed(100.0 * double(used) / double(bytes.size()), 1) << "%), octree levels " << d.levelsComplete << "/"
+            << d.header.domain.levels;
+  if (d.hasGeometry)
+    std::cout << ", geometry " << withCommas(d.tangentsDecoded) << "/" << withCommas(d.vertices.size())
+              << " vertices (normals " << withCommas(d.normalsDecoded) << ")";
+  std::cout << "\n"
+            << "mesh            " << withCommas(topo.vertices) << " vertices, " << withCommas(topo.faces) << " faces, "
+            << topo.components << " components";
+  if (topo.genus) std::cout << ", genus " << *topo.genus;
+  std::cout << "\n"
+            << "                " << (topo.watertight ? "watertight" : "NOT watertight") << ", "
+            << (topo.manifold ? "manifold" : "non-manifold") << ", " << s.meshing.faceVertices
+            << " doubled edges split\n"
+            << "output          " << a.output << "\n"
+            << "time            decode + mesh " << secondsText(decodeSeconds) << ", write " << secondsText(writeSeconds)
+            << "\n";
+  return 0;
+}
+
+}  // namespace
+
+void addDecodeCommand(CommandRegistry& registry) {
+  auto a = std::make_shared<DecodeArgs>();
+  CLI::App* c = registry.add("decode",
+                             "Decode an .isoz file (or a prefix of it) to a mesh (.ply .obj .off, optionally .gz) or "
+                             "to an OpenVDB level set (.vdb) in the input's own transform.",
+                             [a] { return runDecode(*a); });
+  c->add_option("file", a->file, "An .isoz file")->required();
+  c->add_option("-o,--output", a->output, "Output: .ply (binary unless --ascii), .obj, .off, or .vdb")->required();
+  c->add_flag("--ascii", a->ascii, "Write PLY as ascii text");
+  c->add_flag("--triangulate", a->triangulate, "Split quads into triangles along their shorter diagonal");
+  c->add_option("--bytes", a->bytes, "Decode only the first K bytes, as a receiver would")->check(CLI::NonNegativeNumber);
+  c->add_option("--fraction", a->fraction, "Decode only this fraction (0..1) of the file")->check(CLI::Range(0.0, 1.0));
+  c->add_option("--level", a->level, "Decode the octree up to and including level chunk L (0-based), no geometry");
+  c->add_flag("-q,--quiet", a->quiet, "Print nothing");
+}
+
+}  // namespace isoz::cli

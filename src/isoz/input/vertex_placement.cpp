@@ -1,0 +1,127 @@
+#include "isoz/input/vertex_placement.h"
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
+#include <cmath>
+
+#include "isoz/core/mesh/cell_sheets.h"
+
+namespace isoz {
+namespace {
+
+using Accessor = openvdb::FloatGrid::ConstAccessor;
+
+// Central-difference gradient of the samples at an index point.
+Vec3 gradientAt(const Accessor& acc, const openvdb::Coord& p) {
+  using openvdb::Coord;
+  return {0.5 * (acc.getValue(p + Coord(1, 0, 0)) - acc.getValue(p - Coord(1, 0, 0))),
+          0.5 * (acc.getValue(p + Coord(0, 1, 0)) - acc.getValue(p - Coord(0, 1, 0))),
+          0.5 * (acc.getValue(p + Coord(0, 0, 1)) - acc.getValue(p - Coord(0, 0, 1)))};
+}
+
+// Solves the symmetric 3x3 system m x = b (Cramer's rule; m is positive definite here).
+Vec3 solve3(const double m[3][3], const Vec3& b) {
+  const double det = m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1]) -
+                     m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0]) +
+                     m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0]);
+  Vec3 x{};
+  for (int c = 0; c < 3; ++c) {
+    double t[3][3];
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) t[i][j] = j == c ? b[i] : m[i][j];
+    x[c] = (t[0][0] * (t[1][1] * t[2][2] - t[1][2] * t[2][1]) - t[0][1] * (t[1][0] * t[2][2] - t[1][2] * t[2][0]) +
+            t[0][2] * (t[1][0] * t[2][1] - t[1][1] * t[2][0])) /
+           det;
+  }
+  return x;
+}
+
+// Weight of the pull toward the mass point, relative to one tangent plane:
+// small enough to keep corners, large enough to fix flat and degenerate cases.
+constexpr double kMassPointWeight = 0.05;
+
+// Crossings stay this far (in cells) from the ends of their edge.
+constexpr double kMinCrossing = 1e-3;
+
+}  // namespace
+
+Placement defaultPlacement(const InputGrid& input) {
+  return input.source == SourceKind::LevelSet || input.source == SourceKind::Mesh ? Placement::Qef
+                                                                                  : Placement::Barycenter;
+}
+
+Placement parsePlacement(const std::string& name) {
+  if (name == "barycenter") return Placement::Barycenter;
+  if (name == "qef") return Placement::Qef;
+  throw InputError("unknown vertex placement '" + name + "' (use barycenter or qef)");
+}
+
+const char* placementName(Placement placement) { return placement == Placement::Qef ? "qef" : "barycenter"; }
+
+std::vector<Vec3> placeVertices(const InputGrid& input, const SignOctree& octree,
+                                const std::vector<SurfaceVertex>& vertices, Placement placement) {
+  std::vector<Vec3> out(vertices.size());
+  const OctreeLevel& finest = octree.level(octree.depth());
+  const auto& origin = octree.domain().origin;
+  const double iso = input.iso;
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, vertices.size(), 1024), [&](const tbb::blocked_range<std::size_t>& r) {
+    Accessor acc = input.grid->getConstAccessor();
+    for (std::size_t i = r.begin(); i != r.end(); ++i) {
+      const SurfaceVertex& v = vertices[i];
+      const Key key = finest[v.cell].key;
+      const openvdb::Coord base(origin[0] + int(keyX(key)), origin[1] + int(keyY(key)), origin[2] + int(keyZ(key)));
+      float value[8];
+      for (int c = 0; c < 8; ++c) value[c] = acc.getValue(base + openvdb::Coord(c & 1, (c >> 1) & 1, (c >> 2) & 1));
+      Vec3 points[kCellEdgeCount], normals[kCellEdgeCount];
+      int n = 0;
+      Vec3 mass{0, 0, 0};
+      for (int e = 0; e < kCellEdgeCount; ++e) {
+        if (!((v.edges >> e) & 1)) continue;
+        const int c0 = edgeCorner0(e), c1 = edgeCorner1(e);
+        const double d = double(value[c1]) - double(value[c0]);
+        double t = d != 0 ? (iso - double(value[c0])) / d : 0.5;
+        // A sample exactly at the iso value would put every vertex around it on
+        // that grid point, collapsing faces to zero area: keep crossings inside their edge.
+        t = t < kMinCrossing ? kMinCrossing : (t > 1 - kMinCrossing ? 1 - kMinCrossing : t);
+        Vec3 p{double(c0 & 1), double((c0 >> 1) & 1), double((c0 >> 2) & 1)};
+        p[edgeAxis(e)] = t;
+        points[n] = p;
+        for (int a = 0; a < 3; ++a) mass[a] += p[a];
+        if (placement == Placement::Qef) {
+          const openvdb::Coord p0 = base + openvdb::Coord(c0 & 1, (c0 >> 1) & 1, (c0 >> 2) & 1);
+          const openvdb::Coord p1 = base + openvdb::Coord(c1 & 1, (c1 >> 1) & 1, (c1 >> 2) & 1);
+          const Vec3 g0 = gradientAt(acc, p0), g1 = gradientAt(acc, p1);
+          Vec3 g{};
+          for (int a = 0; a < 3; ++a) g[a] = (1 - t) * g0[a] + t * g1[a];
+          const double len = std::sqrt(g[0] * g[0] + g[1] * g[1] + g[2] * g[2]);
+          normals[n] = len > 0 ? Vec3{g[0] / len, g[1] / len, g[2] / len} : Vec3{0, 0, 0};
+        }
+        ++n;
+      }
+      for (double& m : mass) m /= n;
+      Vec3 p = mass;
+      if (placement == Placement::Qef) {
+        // Minimise sum (n_i . (x - p_i))^2 + w n |x - mass|^2, solved around the mass point.
+        double m[3][3] = {};
+        Vec3 b{0, 0, 0};
+        for (int k = 0; k < n; ++k) {
+          const Vec3& nk = normals[k];
+          const double dist = nk[0] * (points[k][0] - mass[0]) + nk[1] * (points[k][1] - mass[1]) +
+                              nk[2] * (points[k][2] - mass[2]);
+          for (int a = 0; a < 3; ++a) {
+            for (int c = 0; c < 3; ++c) m[a][c] += nk[a] * nk[c];
+            b[a] += nk[a] * dist;
+          }
+        }
+        for (int a = 0; a < 3; ++a) m[a][a] += kMassPointWeight * n;
+        const Vec3 dx = solve3(m, b);
+        for (int a = 0; a < 3; ++a) p[a] = std::min(1.0, std::max(0.0, mass[a] + dx[a]));
+      }
+      out[i] = {double(keyX(key)) + p[0], double(keyY(key)) + p[1], double(keyZ(key)) + p[2]};
+    }
+  });
+  return out;
+}
+
+}  // namespace isoz

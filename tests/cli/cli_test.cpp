@@ -1,0 +1,135 @@
+// The isoz command line as a user meets it: real files, real exit codes.
+#include <catch2/catch.hpp>
+
+#include <array>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <string>
+#include <sys/wait.h>
+
+#include <nlohmann/json.hpp>
+
+namespace {
+
+struct Run {
+  int status = -1;
+  std::string out;  // stdout and stderr together
+};
+
+Run run(const std::string& args) {
+  const std::string cmd = std::string(ISOZ_BINARY) + " " + args + " 2>&1";
+  Run r;
+  FILE* p = popen(cmd.c_str(), "r");
+  REQUIRE(p);
+  std::array<char, 4096> buf;
+  std::size_t n;
+  while ((n = std::fread(buf.data(), 1, buf.size(), p)) > 0) r.out.append(buf.data(), n);
+  const int st = pclose(p);
+  r.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+  return r;
+}
+
+std::string data(const std::string& rel) { return std::string(ISOZ_SHARED_DATA) + "/" + rel; }
+
+std::string tmp(const std::string& name) {
+  const char* dir = std::getenv("TMPDIR");
+  return std::string(dir ? dir : "/tmp") + "/isoz_cli_test_" + name;
+}
+
+// Exactly one line, starting "isoz: error:".
+void requireOneErrorLine(const Run& r) {
+  CAPTURE(r.out);
+  REQUIRE(r.status != 0);
+  REQUIRE(r.out.rfind("isoz: error: ", 0) == 0);
+  REQUIRE(r.out.find('\n') == r.out.size() - 1);
+}
+
+}  // namespace
+
+TEST_CASE("encode, info and decode a shipped volume from the command line", "[cli]") {
+  const std::string file = tmp("head.isoz"), mesh = tmp("head.ply");
+  Run enc = run("encode " + data("volumes/head_mr_vtk_48x62x42_uint8.raw.gz") + " --iso 60 -q -o " + file);
+  CAPTURE(enc.out);
+  REQUIRE(enc.status == 0);
+  CHECK(enc.out.find("b/v") != std::string::npos);
+
+  Run info = run("info --json " + file);
+  REQUIRE(info.status == 0);
+  const nlohmann::json j = nlohmann::json::parse(info.out);
+  CHECK(j["vertices"].get<long>() > 1000);
+  CHECK(j["levels"].get<int>() == 6);  // 48x62x42 inside fits 2^6 + 1 points
+  CHECK(j["bytes_total"].get<long>() ==
+        long(std::ifstream(file, std::ios::binary | std::ios::ate).tellg()));
+  CHECK(j["bytes_sign"].get<long>() + j["bytes_leaf"].get<long>() + j["bytes_geometry"].get<long>() +
+            j["bytes_header"].get<long>() <
+        j["bytes_total"].get<long>());
+  const double v = j["vertices"].get<double>();
+  CHECK(j["bits_per_vertex"]["total"].get<double>() == Approx(8.0 * j["bytes_total"].get<double>() / v));
+  CHECK(j["bits_per_vertex"]["connectivity"].get<double>() ==
+        Approx(8.0 * (j["bytes_sign"].get<double>() + j["bytes_leaf"].get<double>()) / v));
+
+  Run dec = run("decode " + file + " -o " + mesh);
+  CAPTURE(dec.out);
+  REQUIRE(dec.status == 0);
+  CHECK(dec.out.find(" watertight, manifold") != std::string::npos);
+  Run stats = run("stats --json " + mesh);
+  REQUIRE(stats.status == 0);
+  const nlohmann::json s = nlohmann::json::parse(stats.out);
+  CHECK(s["watertight"].get<bool>());
+  CHECK(s["vertices"].get<long>() == j["vertices"].get<long>());
+  std::remove(file.c_str());
+  std::remove(mesh.c_str());
+}
+
+TEST_CASE("every prefix option decodes to a watertight mesh", "[cli]") {
+  const std::string file = tmp("eight.isoz"), mesh = tmp("eight_prefix.off");
+  REQUIRE(run("encode " + data("vdb/eight_ls_128.vdb") + " -q -o " + file).status == 0);
+  for (const std::string opt : {"--bytes 300", "--fraction 0.5", "--level 3", "--fraction 1"}) {
+    Run dec = run("decode " + file + " " + opt + " -o " + mesh);
+    CAPTURE(opt, dec.out);
+    REQUIRE(dec.status == 0);
+    CHECK(dec.out.find(" watertight") != std::string::npos);
+  }
+  std::remove(file.c_str());
+  std::remove(mesh.c_str());
+}
+
+TEST_CASE("bad input gives one clear error line and a non-zero exit", "[cli]") {
+  const std::string cut = tmp("cut.isoz"), flipped = tmp("flipped.isoz"), good = tmp("good.isoz");
+  REQUIRE(run("encode " + data("meshes/sphere_162v.off") + " --resolution 32 -q -o " + good).status == 0);
+  std::ifstream in(good, std::ios::binary);
+  std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::ofstream(cut, std::ios::binary) << bytes.substr(0, bytes.size() / 2);
+  bytes[bytes.size() / 2] ^= 0x20;
+  std::ofstream(flipped, std::ios::binary) << bytes;
+
+  requireOneErrorLine(run("info " + cut));
+  CHECK(run("info " + cut).out.find("cut short") != std::string::npos);
+  requireOneErrorLine(run("info " + flipped));
+  CHECK(run("info " + flipped).out.find("CRC") != std::string::npos);
+  requireOneErrorLine(run("info /nonexistent/file.isoz"));
+  requireOneErrorLine(run("encode /nonexistent/volume.raw --iso 3 -o " + tmp("x.isoz")));
+  requireOneErrorLine(run("encode " + data("volumes/head_mr_vtk_48x62x42_uint8.raw.gz") + " -o " + tmp("x.isoz")));
+  requireOneErrorLine(run("encode " + data("volumes/head_mr_vtk_48x62x42_uint8.raw.gz") + " --iso 1000 -o " +
+                          tmp("x.isoz")));  // no surface at this iso
+  requireOneErrorLine(run("encode " + data("MANIFEST.md") + " -o " + tmp("x.isoz")));
+  requireOneErrorLine(run("decode " + good + " --bytes 10 --level 2 -o " + tmp("x.ply")));
+  std::remove(cut.c_str());
+  std::remove(flipped.c_str());
+  std::remove(good.c_str());
+}
+
+TEST_CASE("help teaches: every command documents its options", "[cli]") {
+  Run help = run("--help");
+  CHECK(help.status == 0);
+  for (const char* cmd : {"encode", "info", "decode", "stats", "distance"}) {
+    CHECK(help.out.find(cmd) != std::string::npos);
+    Run sub = run(std::string(cmd) + " --help");
+    CAPTURE(cmd, sub.out);
+    CHECK(sub.status == 0);
+    CHECK(sub.out.find("Options") != std::string::npos);
+  }
+  CHECK(run("encode --help").out.find("--iso") != std::string::npos);
+  CHECK(run("--version").out.find("OpenVDB") != std::string::npos);
+}
