@@ -82,7 +82,9 @@ int runDecode(const DecodeArgs& a) {
   std::cout << "\n"
             << "                " << (topo.watertight ? "watertight" : "NOT watertight") << ", "
             << (topo.manifold ? "manifold" : "non-manifold") << ", " << s.meshing.faceVertices
-            << " doubled edges split\n"
+            << " doubled edges split";
+  if (s.splitVertices) std::cout << ", " << s.splitVertices << " vertices shared by several sheets split";
+  std::cout << "\n"
             << "output          " << a.output << "\n"
             << "time            decode + mesh " << secondsText(decodeSeconds) << ", write " << secondsText(writeSeconds)
             << "\n";

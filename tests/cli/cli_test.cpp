@@ -109,11 +109,11 @@ TEST_CASE("bad input gives one clear error line and a non-zero exit", "[cli]") {
   requireOneErrorLine(run("info " + flipped));
   CHECK(run("info " + flipped).out.find("CRC") != std::string::npos);
   requireOneErrorLine(run("info /nonexistent/file.isoz"));
-  requireOneErrorLine(run("encode /nonexistent/volume.raw --iso 3 -o " + tmp("x.isoz")));
-  requireOneErrorLine(run("encode " + data("volumes/head_mr_vtk_48x62x42_uint8.raw.gz") + " -o " + tmp("x.isoz")));
-  requireOneErrorLine(run("encode " + data("volumes/head_mr_vtk_48x62x42_uint8.raw.gz") + " --iso 1000 -o " +
+  requireOneErrorLine(run("encode -q /nonexistent/volume.raw --iso 3 -o " + tmp("x.isoz")));
+  requireOneErrorLine(run("encode -q " + data("volumes/head_mr_vtk_48x62x42_uint8.raw.gz") + " -o " + tmp("x.isoz")));
+  requireOneErrorLine(run("encode -q " + data("volumes/head_mr_vtk_48x62x42_uint8.raw.gz") + " --iso 1000 -o " +
                           tmp("x.isoz")));  // no surface at this iso
-  requireOneErrorLine(run("encode " + data("MANIFEST.md") + " -o " + tmp("x.isoz")));
+  requireOneErrorLine(run("encode -q " + data("MANIFEST.md") + " -o " + tmp("x.isoz")));
   requireOneErrorLine(run("decode " + good + " --bytes 10 --level 2 -o " + tmp("x.ply")));
   std::remove(cut.c_str());
   std::remove(flipped.c_str());

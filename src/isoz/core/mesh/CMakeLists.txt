@@ -4,6 +4,7 @@ add_library(isoz_dc STATIC
   polygon_mesh.cpp
   dual_contour.cpp
   sign_topology.cpp
+  vertex_split.cpp
 )
 target_link_libraries(isoz_dc PUBLIC isoz_core)
 target_compile_options(isoz_dc PRIVATE ${ISOZ_WARNINGS})

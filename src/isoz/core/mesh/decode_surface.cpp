@@ -1,5 +1,6 @@
 #include <stdexcept>
 
+#include "isoz/core/mesh/vertex_split.h"
 #include "isoz/decoder.h"
 
 namespace isoz {
@@ -21,6 +22,8 @@ DecodedSurface decodeSurface(const std::uint8_t* data, std::size_t size, const D
   s.lattice = dualContour(s.decoded.octree, DualContourOptions{}, &s.meshing);
   if (s.decoded.hasGeometry) applyVertexPositions(s.lattice, s.decoded.vertexPositions);
   s.mesh = s.lattice.mesh;
+  // A complete octree meshes to a manifold already; only prefixes need this.
+  if (!s.decoded.octree.complete()) s.splitVertices = splitNonManifoldVertices(s.mesh);
   latticeToWorld(s.mesh, s.decoded.header);
   return s;
 }
