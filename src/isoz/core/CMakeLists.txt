@@ -10,4 +10,5 @@ add_library(isoz_core STATIC
 )
 # Public headers are included as "isoz/...", from src/.
 target_include_directories(isoz_core PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_compile_options(isoz_core PRIVATE ${ISOZ_WARNINGS})
+# Encoder and decoder must round alike (geometry contexts use doubles): no FMA contraction.
+target_compile_options(isoz_core PRIVATE ${ISOZ_WARNINGS} -ffp-contract=off)

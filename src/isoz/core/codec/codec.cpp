@@ -69,6 +69,12 @@ struct GeometryParams {
     const double width = double(hi[axis]) - double(lo[axis]);
     return double(lo[axis]) + (q + 0.5) * width / bins(axis);
   }
+  NormalNeighbourhood neighbourhood(const SignOctree& octree, const std::vector<SurfaceVertex>& vertices,
+                                    const std::vector<Vec3>& normals) const {
+    return NormalNeighbourhood(
+        octree, vertices, normals, [this](int q) { return dequantize(2, q); },
+        [this](double r) { return quantize(2, r); }, binsNormal);
+  }
   void write(ByteWriter& w) const {
     w.u8(std::uint8_t(binsTangent));
     w.u8(std::uint8_t(binsNormal));
@@ -100,6 +106,12 @@ Vec3 placeVertex(const SignOctree& octree, const SurfaceVertex& v, const LocalFr
   const Vec3 o = cellOrigin(octree, v.cell);
   const Vec3 p = frame.toCell(residual);
   return {o[0] + p[0], o[1] + p[1], o[2] + p[2]};
+}
+
+std::vector<Vec3> frameNormals(const std::vector<SurfaceVertex>& vertices, SheetFrameCache& frames) {
+  std::vector<Vec3> normals(vertices.size());
+  for (std::size_t i = 0; i < vertices.size(); ++i) normals[i] = frames.get(vertices[i].corners, vertices[i].edges).axis[2];
+  return normals;
 }
 
 float floatBelow(double v) {
@@ -144,8 +156,10 @@ void encodeGeometry(const SignOctree& octree, const EncodeOptions& options, cons
   }
   GeometryModels models(options.scheme, params.binsTangent, params.binsNormal);
   GeometryTraversal<RangeEncoder> traversal(options.scheme, params.binsTangent, params.binsNormal, models);
+  const std::vector<Vec3> normals = frameNormals(vertices, frames);
+  const NormalNeighbourhood neighbourhood = params.neighbourhood(octree, vertices, normals);
   RangeEncoder normalCoder, tangentCoder;
-  traversal.normalPass(normalCoder, vertices, q[2]);
+  traversal.normalPass(normalCoder, vertices, q[2], &neighbourhood);
   traversal.tangentPass(tangentCoder, vertices, q[0], q[1]);
   ByteWriter n;
   params.write(n);
@@ -236,8 +250,10 @@ void decodeGeometry(const std::uint8_t* data, const ParsedStream& parsed, Decode
       out.stats.geometryChunkBytes += view.offset - view.headerOffset + view.length;
       GeometryModels models(out.header.scheme, params.binsTangent, params.binsNormal);
       GeometryTraversal<RangeDecoder> traversal(out.header.scheme, params.binsTangent, params.binsNormal, models);
+      const std::vector<Vec3> normals = frameNormals(out.vertices, frames);
+      const NormalNeighbourhood neighbourhood = params.neighbourhood(octree, out.vertices, normals);
       RangeDecoder coder(r.cursor(), r.remaining(), !view.complete());
-      out.normalsDecoded = traversal.normalPass(coder, out.vertices, q[2]);
+      out.normalsDecoded = traversal.normalPass(coder, out.vertices, q[2], &neighbourhood);
       if (out.normalsDecoded == n && view.complete() && ci + 1 < parsed.chunks.size() &&
           parsed.chunks[ci + 1].type == ChunkType::GeometryTangent) {
         const ChunkView& tv = parsed.chunks[ci + 1];

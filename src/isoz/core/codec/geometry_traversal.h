@@ -10,15 +10,24 @@
 //
 // A bin index is sent as its binary digits, most significant first, each bit
 // with its own adaptive model per node of the binary tree and per context.
+//
+// Contexts. Paper: the cell's 8 signs. Isoz: for the normal, the cell's 8
+// signs and what the already coded face neighbours (-x, -y, -z cells, when
+// they come earlier) say: their decoded normal displacement projected on this
+// vertex's normal, averaged and quantised like a normal residual (one more
+// state for "no such neighbour"); surfaces are smooth, so neighbours move
+// alike. For the tangents: the cell's signs and the vertex's sheet.
 #pragma once
 
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 #include "isoz/core/entropy/bit_model.h"
 #include "isoz/core/format/stream_format.h"
+#include "isoz/core/octree/sign_octree.h"
 
 namespace isoz {
 
@@ -38,21 +47,77 @@ inline int binBits(int bins) {
   return b;
 }
 
-inline std::size_t geometryContext(ContextScheme s, const SurfaceVertex& v) {
-  // The paper: the cell's 8 signs. isoz: also which sheet of the cell.
+inline std::size_t tangentContext(ContextScheme s, const SurfaceVertex& v) {
   return s == ContextScheme::Paper ? v.corners : std::size_t(v.corners) * kMaxSheetsPerCell + v.sheet;
 }
-inline std::size_t geometryContextCount(ContextScheme s) { return s == ContextScheme::Paper ? 256 : 256 * kMaxSheetsPerCell; }
+inline std::size_t tangentContextCount(ContextScheme s) { return s == ContextScheme::Paper ? 256 : 256 * kMaxSheetsPerCell; }
+inline std::size_t normalContextCount(ContextScheme s, int binsNormal) {
+  return s == ContextScheme::Paper ? 256 : 256 * std::size_t(binsNormal + 1);
+}
 
 struct GeometryModels {
   GeometryModels(ContextScheme s, int binsTangent, int binsNormal)
       : tangentNodes(1 << binBits(binsTangent)),
         normalNodes(1 << binBits(binsNormal)),
-        x(geometryContextCount(s) * tangentNodes),
-        y(geometryContextCount(s) * tangentNodes),
-        z(geometryContextCount(s) * normalNodes) {}
+        x(tangentContextCount(s) * tangentNodes),
+        y(tangentContextCount(s) * tangentNodes),
+        z(normalContextCount(s, binsNormal) * normalNodes) {}
   std::size_t tangentNodes, normalNodes;
   std::vector<BitModel> x, y, z;
+};
+
+// What the earlier face neighbours of each vertex say about its normal
+// residual (see the header comment). Built identically by encoder and decoder.
+class NormalNeighbourhood {
+ public:
+  // normals[i]: vertex i's frame normal; dequantize(q): a normal bin's value;
+  // bin(r): the bin of a normal value.
+  template <class Dequantize, class Bin>
+  NormalNeighbourhood(const SignOctree& octree, const std::vector<SurfaceVertex>& vertices,
+                      const std::vector<std::array<double, 3>>& normals, Dequantize dequantize, Bin bin, int bins)
+      : normals_(normals), neighbours_(vertices.size() * 3, kNone) {
+    const OctreeLevel& finest = octree.level(octree.depth());
+    FlatMap<std::uint32_t> firstOfCell;
+    firstOfCell.reserve(vertices.size());
+    for (std::size_t i = 0; i < vertices.size(); ++i) firstOfCell.insert(finest[vertices[i].cell].key, std::uint32_t(i));
+    for (std::size_t i = 0; i < vertices.size(); ++i) {
+      const Key k = finest[vertices[i].cell].key;
+      const std::uint32_t c[3] = {keyX(k), keyY(k), keyZ(k)};
+      for (int a = 0; a < 3; ++a) {
+        if (c[a] == 0) continue;
+        std::uint32_t n[3] = {c[0], c[1], c[2]};
+        --n[a];
+        const std::uint32_t* j = firstOfCell.find(packKey(n[0], n[1], n[2]));
+        if (j && *j < i) neighbours_[i * 3 + std::size_t(a)] = *j;
+      }
+    }
+    value_.resize(std::size_t(bins));
+    for (int q = 0; q < bins; ++q) value_[std::size_t(q)] = dequantize(q);
+    bin_ = [bin](double r) { return bin(r); };
+  }
+
+  // 0 when no earlier face neighbour exists, else 1 + the bin of the mean
+  // projected displacement. z: the normal bins coded so far.
+  std::size_t state(std::size_t i, const std::vector<std::uint8_t>& z) const {
+    double sum = 0;
+    int count = 0;
+    for (int a = 0; a < 3; ++a) {
+      const std::uint32_t j = neighbours_[i * 3 + std::size_t(a)];
+      if (j == kNone) continue;
+      const auto& ni = normals_[i];
+      const auto& nj = normals_[j];
+      sum += value_[z[j]] * (ni[0] * nj[0] + ni[1] * nj[1] + ni[2] * nj[2]);
+      ++count;
+    }
+    return count == 0 ? 0 : 1 + std::size_t(bin_(sum / count));
+  }
+
+ private:
+  static constexpr std::uint32_t kNone = ~std::uint32_t(0);
+  const std::vector<std::array<double, 3>>& normals_;
+  std::vector<std::uint32_t> neighbours_;  // 3 per vertex: the -x, -y, -z cell's first vertex
+  std::vector<double> value_;
+  std::function<int(double)> bin_;
 };
 
 template <class Coder>
@@ -63,9 +128,13 @@ class GeometryTraversal {
 
   // Codes bins[axis][i] for every vertex (the encoder reads them, the decoder
   // writes them). Returns how many vertices were coded reliably.
-  std::size_t normalPass(Coder& coder, const std::vector<SurfaceVertex>& vertices, std::vector<std::uint8_t>& z) {
+  // `neighbourhood` is used by the Isoz scheme only.
+  std::size_t normalPass(Coder& coder, const std::vector<SurfaceVertex>& vertices, std::vector<std::uint8_t>& z,
+                         const NormalNeighbourhood* neighbourhood) {
     for (std::size_t i = 0; i < vertices.size(); ++i) {
-      const std::size_t ctx = geometryContext(scheme_, vertices[i]);
+      const std::size_t ctx = scheme_ == ContextScheme::Paper
+                                  ? vertices[i].corners
+                                  : std::size_t(vertices[i].corners) * std::size_t(binsN_ + 1) + neighbourhood->state(i, z);
       const int q = codeBin(coder, models_.z.data() + ctx * models_.normalNodes, binBits(binsN_), binsN_, z[i]);
       if (coder.unreliable()) return i;
       z[i] = std::uint8_t(q);
@@ -77,7 +146,7 @@ class GeometryTraversal {
                           std::vector<std::uint8_t>& y) {
     const int bits = binBits(binsT_);
     for (std::size_t i = 0; i < vertices.size(); ++i) {
-      const std::size_t ctx = geometryContext(scheme_, vertices[i]);
+      const std::size_t ctx = tangentContext(scheme_, vertices[i]);
       const int qx = codeBin(coder, models_.x.data() + ctx * models_.tangentNodes, bits, binsT_, x[i]);
       const int qy = codeBin(coder, models_.y.data() + ctx * models_.tangentNodes, bits, binsT_, y[i]);
       if (coder.unreliable()) return i;
