@@ -11,12 +11,12 @@
 
 
 # Each module folder defines its own library target in its CMakeLists.txt.
-foreach(module core core/mesh input openmesh metrics)
+foreach(module core core/mesh input openmesh metrics progressive render)
   add_subdirectory(isoz/${module})
 endforeach()
 
 add_library(isoz INTERFACE)
-foreach(lib isoz_core isoz_dc isoz_input isoz_openmesh isoz_metrics)
+foreach(lib isoz_core isoz_dc isoz_input isoz_openmesh isoz_metrics isoz_progressive isoz_render)
   if(TARGET ${lib})
     target_link_libraries(isoz INTERFACE ${lib})
   endif()

@@ -47,5 +47,7 @@ void addInfoCommand(CommandRegistry& registry);
 void addDecodeCommand(CommandRegistry& registry);
 void addStatsCommand(CommandRegistry& registry);
 void addDistanceCommand(CommandRegistry& registry);
+void addRdCommand(CommandRegistry& registry);
+void addRenderCommand(CommandRegistry& registry);
 
 }  // namespace isoz::cli

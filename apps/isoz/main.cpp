@@ -25,6 +25,8 @@ int main(int argc, char** argv) {
   isoz::cli::addDecodeCommand(registry);
   isoz::cli::addStatsCommand(registry);
   isoz::cli::addDistanceCommand(registry);
+  isoz::cli::addRdCommand(registry);
+  isoz::cli::addRenderCommand(registry);
 
   try {
     app.parse(argc, argv);

@@ -5,5 +5,7 @@ target_sources(isoz_cli PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/cmd_decode.cpp
   ${CMAKE_CURRENT_LIST_DIR}/cmd_stats.cpp
   ${CMAKE_CURRENT_LIST_DIR}/cmd_distance.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/cmd_rd.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/cmd_render.cpp
   ${CMAKE_CURRENT_LIST_DIR}/stream_report.cpp
 )

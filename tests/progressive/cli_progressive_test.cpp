@@ -1,0 +1,130 @@
+// isoz rd and isoz render as a user meets them: the real binary, real files.
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <array>
+#include <catch2/catch.hpp>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <iterator>
+#include <sstream>
+#include <string>
+
+#include "isoz/render/render.h"
+
+namespace {
+
+struct Run {
+  int status = -1;
+  std::string out;  // stdout and stderr together
+};
+
+Run run(const std::string& args) {
+  const std::string cmd = std::string(ISOZ_BINARY) + " " + args + " 2>&1";
+  Run r;
+  FILE* p = popen(cmd.c_str(), "r");
+  REQUIRE(p);
+  std::array<char, 4096> buf;
+  std::size_t n;
+  while ((n = std::fread(buf.data(), 1, buf.size(), p)) > 0) r.out.append(buf.data(), n);
+  const int st = pclose(p);
+  r.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+  return r;
+}
+
+std::string data(const std::string& rel) { return std::string(ISOZ_SHARED_DATA) + "/" + rel; }
+
+std::string tmp(const std::string& name) {
+  const char* dir = std::getenv("TMPDIR");
+  return std::string(dir ? dir : "/tmp") + "/isoz_progressive_test_" + std::to_string(::getpid()) + "_" + name;
+}
+
+std::string slurp(const std::string& path) {
+  std::ifstream f(path, std::ios::binary);
+  return std::string((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+}
+
+std::vector<std::string> split(const std::string& s, char sep) {
+  std::vector<std::string> out;
+  std::stringstream ss(s);
+  std::string item;
+  while (std::getline(ss, item, sep)) out.push_back(item);
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("isoz rd writes the r/d CSV and SVG of a stream", "[cli][rd]") {
+  const std::string file = tmp("head.isoz"), csv = tmp("rd.csv"), svg = tmp("rd.svg"), mesh = tmp("head.ply");
+  Run enc = run("encode " + data("volumes/head_mr_vtk_48x62x42_uint8.raw.gz") + " --iso 60 -q -o " + file);
+  CAPTURE(enc.out);
+  REQUIRE(enc.status == 0);
+
+  // Against the full decode: the curve ends at zero distortion.
+  Run rd = run("rd " + file + " --csv " + csv + " --plot " + svg + " --samples 3000 --points 4");
+  CAPTURE(rd.out);
+  REQUIRE(rd.status == 0);
+  CHECK(rd.out.find("L5 end") != std::string::npos);
+  std::istringstream in(slurp(csv));
+  std::string line;
+  std::getline(in, line);
+  CHECK(line.rfind("bytes,fraction,levels_complete,vertices_with_geometry,rms_e4,max_e4,vertices,faces", 0) == 0);
+  std::vector<std::vector<std::string>> rows;
+  while (std::getline(in, line)) rows.push_back(split(line, ','));
+  REQUIRE(rows.size() > 20);
+  const auto& last = rows.back();
+  CHECK(std::stod(last[1]) == 1.0);
+  CHECK(std::stod(last[4]) < 1e-6);  // rms_e4
+  CHECK(std::stod(rows.front()[4]) > std::stod(last[4]));
+  for (std::size_t i = 1; i < rows.size(); ++i) CHECK(std::stoul(rows[i][0]) > std::stoul(rows[i - 1][0]));
+  const std::string plot = slurp(svg);
+  CHECK(plot.find("</svg>") != std::string::npos);
+  CHECK(plot.find("bytes received (log scale)") != std::string::npos);
+
+  // Against a reference mesh file.
+  REQUIRE(run("decode " + file + " -o " + mesh + " -q").status == 0);
+  Run rd2 = run("rd " + file + " --reference " + mesh + " --csv " + csv + " --samples 2000 --points 1 -q");
+  CAPTURE(rd2.out);
+  CHECK(rd2.status == 0);
+  CHECK(rd2.out.empty());
+
+  // Usage errors say what to do.
+  Run none = run("rd " + file);
+  CHECK(none.status != 0);
+  CHECK(none.out.find("--csv") != std::string::npos);
+  Run help = run("rd --help");
+  CHECK(help.out.find("1e-4") != std::string::npos);
+  CHECK(help.out.find("Example") != std::string::npos);
+  for (const std::string& f : {file, csv, svg, mesh}) std::remove(f.c_str());
+}
+
+TEST_CASE("isoz render draws the stages side by side in a PNG", "[cli][render]") {
+  const std::string file = tmp("head2.isoz"), png = tmp("stages.png");
+  REQUIRE(run("encode " + data("volumes/head_mr_vtk_48x62x42_uint8.raw.gz") + " --iso 60 -q -o " + file).status == 0);
+  Run r = run("render " + file + " --bytes 400,L4,50%,end -o " + png +
+              " --size 120x100 --view 45,30 --up z --samples 2000");
+  CAPTURE(r.out);
+  REQUIRE(r.status == 0);
+  CHECK(r.out.find("RMS 0.00") != std::string::npos);  // the last stage is the full decode
+  const std::string bytes = slurp(png);
+  const isoz::render::Image img =
+      isoz::render::decodePng(reinterpret_cast<const std::uint8_t*>(bytes.data()), bytes.size());
+  CHECK(img.width == 10 + 4 * (120 + 10));
+  CHECK(img.height == 52 + 100 + 58 + 10);
+  // Every panel has some surface in it (not only background).
+  for (int p = 0; p < 4; ++p) {
+    std::size_t ink = 0;
+    for (int y = 52; y < 152; ++y)
+      for (int x = 10 + p * 130; x < 10 + p * 130 + 120; ++x) ink += img.at(x, y) != isoz::render::Rgb{255, 255, 255};
+    CHECK(ink > 100);
+  }
+  Run bad = run("render " + file + " --bytes L99 -o " + png);
+  CHECK(bad.status != 0);
+  CHECK(bad.out.find("L0..L") != std::string::npos);
+  Run badSize = run("render " + file + " -o " + png + " --size 12");
+  CHECK(badSize.status != 0);
+  CHECK(badSize.out.find("WIDTHxHEIGHT") != std::string::npos);
+  std::remove(file.c_str());
+  std::remove(png.c_str());
+}
