@@ -48,6 +48,10 @@ struct EncodeOptions {
   ContextScheme scheme = ContextScheme::Isoz;
   int binsTangent = 8;   // quantisation bins of the two tangent residuals (2..255)
   int binsNormal = 16;   // ... and of the normal residual (2..255)
+  // Rebuild the octree as the decoder will while encoding, and compare it with
+  // the input (throws std::logic_error on a mismatch). Costs about a third of
+  // the encoding time; the tests check the same by decoding.
+  bool verify = false;
 };
 
 // Encodes a complete octree. `header` supplies the metadata (transform, iso,

@@ -43,6 +43,11 @@ TEST_CASE("every stream decodes to exactly the encoder's octree and signs", "[co
       StreamStats st;
       std::vector<std::uint8_t> bytes = encodeStream(octree, meta, opt, &st);
       CHECK(st.totalBytes == bytes.size());
+      // Encoding with the decoder's reconstruction alongside (and its check)
+      // writes the very same bytes.
+      EncodeOptions verified = opt;
+      verified.verify = true;
+      REQUIRE(encodeStream(octree, meta, verified) == bytes);
       Decoded d = decodeStream(bytes.data(), bytes.size());
       CHECK(d.complete);
       CHECK(d.header.gridName == c.name);

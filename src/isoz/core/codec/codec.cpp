@@ -194,7 +194,9 @@ std::vector<std::uint8_t> encodeStream(const SignOctree& octree, StreamHeader he
   SignOctree mirror(octree.domain());
   mirror.level(0).add(OctreeCell{octree.level(0)[0].key, header.rootCorners, CellState::Pending});
   OctreeModels models(options.scheme);
-  OctreeTraversal<RangeEncoder> traversal(mirror, &octree, options.scheme, models);
+  OctreeTraversal<RangeEncoder> traversal = options.verify
+                                                ? OctreeTraversal<RangeEncoder>(mirror, &octree, options.scheme, models)
+                                                : OctreeTraversal<RangeEncoder>(octree, options.scheme, models);
 
   std::vector<Chunk> chunks;
   StreamStats st;
@@ -213,7 +215,7 @@ std::vector<std::uint8_t> encodeStream(const SignOctree& octree, StreamHeader he
     st.levels.push_back(ls);
     chunks.push_back(std::move(chunk));
   }
-  if (mirror != octree) throw std::logic_error("encoder mirror differs from the input octree");
+  if (options.verify && mirror != octree) throw std::logic_error("encoder mirror differs from the input octree");
   if (vertexPositions) encodeGeometry(octree, options, *vertexPositions, chunks, st, decodedPositions);
 
   std::vector<std::uint8_t> bytes = writeStream(header, chunks);

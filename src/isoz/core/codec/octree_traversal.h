@@ -41,48 +41,54 @@ class OctreeTraversal {
  public:
   // `truth`: the complete octree when encoding, nullptr when decoding.
   OctreeTraversal(SignOctree& out, const SignOctree* truth, ContextScheme scheme, OctreeModels& models)
-      : out_(out), truth_(truth), scheme_(scheme), models_(models) {}
+      : out_(&out), view_(out), truth_(truth), scheme_(scheme), models_(models) {}
+  // Encoding without a reconstruction: the traversal walks the input octree
+  // itself, which holds at every step exactly what a reconstruction would
+  // (levels up to l are final when level l is coded). Faster, unchecked.
+  OctreeTraversal(const SignOctree& truth, ContextScheme scheme, OctreeModels& models)
+      : out_(nullptr), view_(truth), truth_(&truth), scheme_(scheme), models_(models) {}
 
   // Both return false when a decoder ran out of reliable bits in a truncated
   // stream; cells not decided are left Pending.
   bool leafPass(int l, Coder& coder) {
-    OctreeLevel& level = out_.level(l);
+    const OctreeLevel& level = view_.level(l);
     int previous = 0;
     for (std::size_t i = 0; i < level.size(); ++i) {
-      OctreeCell& cell = level[i];
+      const OctreeCell& cell = level[i];
       if (!cell.homogeneous()) {
-        cell.state = CellState::Refined;
+        setState(l, i, CellState::Refined);
         continue;
       }
       // A homogeneous cell of a homogeneous parent holds surface only when a
       // small component hides inside: that is rarer, so it is a context bit.
-      const OctreeCell* parent = l > 0 ? out_.find(l - 1, parentKey(cell.key)) : nullptr;
+      const OctreeCell* parent = l > 0 ? view_.find(l - 1, parentKey(cell.key)) : nullptr;
       const bool parentHomogeneous = parent && parent->homogeneous();
-      BitModel& model = models_.leaf[leafContext(scheme_, previous, cell.corners, l, out_.depth(), parentHomogeneous)];
+      BitModel& model = models_.leaf[leafContext(scheme_, previous, cell.corners, l, view_.depth(), parentHomogeneous)];
       const int bit = coder.code(model, [&] { return truth_->level(l)[i].state == CellState::Leaf; });
       if (coder.unreliable()) {
-        for (std::size_t j = i; j < level.size(); ++j) level[j].state = CellState::Pending;
+        for (std::size_t j = i; j < level.size(); ++j) setState(l, j, CellState::Pending);
         return false;
       }
-      cell.state = bit ? CellState::Leaf : CellState::Refined;
+      setState(l, i, bit ? CellState::Leaf : CellState::Refined);
       previous = bit;
     }
     return true;
   }
 
   bool signPass(int l, Coder& coder) {
-    OctreeLevel& level = out_.level(l);
-    OctreeLevel& next = out_.level(l + 1);
-    const bool childrenAreLeaves = (l + 1 == out_.depth());
+    const OctreeLevel& level = view_.level(l);
+    const bool childrenAreLeaves = (l + 1 == view_.depth());
     std::size_t refined = 0;
     for (std::size_t i = 0; i < level.size(); ++i) refined += level[i].state == CellState::Refined;
-    next.reserve(next.size() + refined * 8);
+    if (out_) out_->level(l + 1).reserve(out_->level(l + 1).size() + refined * 8);
     sent_.clear();
     sent_.reserve(refined * 12);
+    std::size_t childCursor = 0;  // children of this level coded so far
     for (std::size_t i = 0; i < level.size(); ++i) {
-      OctreeCell& cell = level[i];
+      const OctreeCell& cell = level[i];
       if (cell.state != CellState::Refined) continue;
-      const std::size_t base = next.size();
+      const std::size_t base = childCursor;
+      childCursor += 8;
       const OctreeCell* truthChildren = nullptr;
       if (truth_) truthChildren = &truth_->level(l + 1)[base];
 
@@ -127,7 +133,7 @@ class OctreeTraversal {
         // This cell's children are not all trustworthy: it and every later
         // refined cell stay undecided.
         for (std::size_t j = i; j < level.size(); ++j)
-          if (level[j].state == CellState::Refined) level[j].state = CellState::Pending;
+          if (level[j].state == CellState::Refined) setState(l, j, CellState::Pending);
         return false;
       }
       for (int n = 0; n < newCount; ++n) {
@@ -136,6 +142,7 @@ class OctreeTraversal {
         if (a == 1 && b == 1 && c == 1) continue;
         sent_.insert(packKey(x + a, y + b, z + c), g.sign[gi]);
       }
+      if (!out_) continue;
       for (int ch = 0; ch < 8; ++ch) {
         OctreeCell child;
         child.key = childKey(cell.key, ch);
@@ -143,7 +150,7 @@ class OctreeTraversal {
         child.state = childrenAreLeaves ? CellState::Leaf : CellState::Pending;
         if (truthChildren && (truthChildren[ch].key != child.key || truthChildren[ch].corners != child.corners))
           throw std::logic_error("octree traversal diverged from the input octree at level " + std::to_string(l + 1) + " cell " + std::to_string(base + ch) + " corners " + std::to_string(child.corners) + " vs " + std::to_string(truthChildren[ch].corners));
-        next.add(child);
+        out_->level(l + 1).add(child);
       }
     }
     return true;
@@ -170,7 +177,7 @@ class OctreeTraversal {
           if (cx < 0 || cy < 0 || cz < 0 || cx >= limit || cy >= limit || cz >= limit) continue;
           Key k = packKey(std::uint32_t(cx), std::uint32_t(cy), std::uint32_t(cz));
           for (int m = l; m >= 0; --m, k = parentKey(k)) {
-            const OctreeCell* cell = out_.find(m, k);
+            const OctreeCell* cell = view_.find(m, k);
             if (!cell) continue;
             if (cell->state == CellState::Leaf) return cell->corners & 1;
             break;
@@ -179,7 +186,12 @@ class OctreeTraversal {
     return -1;
   }
 
-  SignOctree& out_;
+  void setState(int l, std::size_t i, CellState state) {
+    if (out_) out_->level(l)[i].state = state;
+  }
+
+  SignOctree* out_;          // the reconstruction (null: encoding straight from the input)
+  const SignOctree& view_;   // what the traversal walks: *out_, or the input octree
   const SignOctree* truth_;
   ContextScheme scheme_;
   OctreeModels& models_;
