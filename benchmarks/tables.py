@@ -41,7 +41,7 @@ def connectivity(models_path, out_dir):
         sec = ours["seconds"]
         rows.append((m["name"], m["options"], f"{ours['vertices']:,}", f"{m['paper_v']:,}",
                      f"{ours['bytes_sign']:,}", f"{ours['bytes_leaf']:,}", f"{con:.3f}", f"{pcon:.3f}",
-                     f"{m['paper_con']:.2f}", f"{(sec['build'] + sec['encode']) * 1e3:.0f}",
+                     f"{m['paper_con']:.2f}", f"{(sec['build'] + sec['place'] + sec['encode']) * 1e3:.0f}",
                      f"{ours['peak_memory_bytes'] / 2**20:.0f}"))
     if rows:
         avg = lambda xs: sum(xs) / len(xs)
@@ -49,8 +49,10 @@ def connectivity(models_path, out_dir):
                      f"{avg(paper_rates):.2f}", "", ""))
     print_table(head, rows)
     print("\ncon b/v = (sign + leaf bytes) x 8 / V with the default 'isoz' contexts; paper-ctx = the same "
-          "stream coded with --contexts paper; paper b/v = Lee et al. 2003, Table 2. V = inhomogeneous unit "
-          "cells. Times exclude loading; peak memory is the whole encode process.")
+          "stream coded with --contexts paper; paper b/v = Lee et al. 2003, Table 2. V = vertices of the "
+          "final mesh (one per surface sheet of each inhomogeneous unit cell, plus the few face vertices that "
+          "split doubled edges). Times: octree build + vertex placement + coding (loading excluded); peak memory "
+          "is the whole encode process.")
 
 
 def codec(models_path, out_dir):
