@@ -3,11 +3,17 @@
 // The stream is fed to a StreamDecoder in growing prefixes (every chunk end
 // plus a dozen points inside every chunk); each prefix's surface is measured
 // against a reference mesh with the Metro distance.
+#include <algorithm>
 #include <cmath>
+#include <condition_variable>
+#include <deque>
+#include <exception>
 #include <fstream>
 #include <iomanip>
 #include <iostream>
 #include <memory>
+#include <mutex>
+#include <thread>
 
 #include "command.h"
 #include "format_util.h"
@@ -24,9 +30,10 @@ namespace {
 
 struct RdArgs {
   std::string file, reference, csv, plot, title;
-  std::size_t samples = 20000;
+  std::size_t samples = 30000;
   int points = 12;
-  bool vertexSamples = false;
+  int jobs = std::max(1, std::min(4, int(std::thread::hardware_concurrency())));
+  bool noVertexSamples = false;
   bool quiet = false;
 };
 
@@ -39,6 +46,7 @@ std::string stem(const std::string& path) {
 int runRd(const RdArgs& a) {
   if (a.csv.empty() && a.plot.empty()) throw UsageError("give --csv FILE, --plot FILE.svg or both");
   if (a.points < 0 || a.points > 1000) throw UsageError("--points must be in 0..1000");
+  if (a.jobs < 1 || a.jobs > 64) throw UsageError("--jobs must be in 1..64");
   Stopwatch total;
   const std::vector<std::uint8_t> bytes = readStreamFile(a.file);
   const ParsedStream parsed = parseStream(bytes.data(), bytes.size());  // strict: a whole, intact stream
@@ -59,52 +67,125 @@ int runRd(const RdArgs& a) {
 
   DistanceOptions dopt;
   dopt.samples = a.samples;
-  dopt.vertexSamples = a.vertexSamples;
+  dopt.vertexSamples = !a.noVertexSamples;
   dopt.dropDegenerateFaces = true;  // coarse prefixes may have zero-area polygons
 
   const std::vector<RdCut> cuts = planRdCuts(bytes.data(), bytes.size(), a.points);
-  StreamDecoder decoder;
-  std::vector<RdPoint> points;
-  std::size_t fed = 0, empty = 0;
-  double metroSeconds = 0;
   if (!a.quiet)
     std::cout << "prefixes        " << cuts.size() << " (every chunk end and " << a.points
               << " inside each chunk), distance to " << referenceName << ", " << withCommas(a.samples)
-              << " samples per direction\n"
-              << "     bytes      %  levels  geometry       rms e-4   Hausdorff e-4    faces\n";
-  for (const RdCut& cut : cuts) {
-    decoder.append(bytes.data() + fed, cut.bytes - fed);
-    fed = cut.bytes;
-    const DecodedSurface& s = decoder.current();
-    if (s.mesh.faceCount() == 0) {
-      ++empty;
-      continue;
+              << " samples per direction, " << a.jobs << (a.jobs == 1 ? " job" : " jobs") << "\n";
+
+  // The prefixes decode in order on this thread (the stream decoder reuses
+  // what it can); their Metro distances run on `jobs` worker threads. Most of
+  // a distance's cost is fixed (spatial indexes of both meshes), so several
+  // at once use the cores better than one at a time. At most 2 x jobs meshes
+  // wait in the queue.
+  struct Job {
+    std::size_t index;
+    PolygonMesh mesh;
+  };
+  struct Result {
+    bool measured = false;
+    DistanceReport report;
+  };
+  std::vector<RdPoint> points(cuts.size());
+  std::vector<Result> results(cuts.size());
+  std::deque<Job> queue;
+  std::mutex mutex;
+  std::condition_variable changed;
+  bool finished = false;
+  std::exception_ptr failure;
+  auto worker = [&] {
+    for (;;) {
+      Job job;
+      {
+        std::unique_lock<std::mutex> lock(mutex);
+        changed.wait(lock, [&] { return !queue.empty() || finished; });
+        if (queue.empty()) return;
+        job = std::move(queue.front());
+        queue.pop_front();
+        changed.notify_all();
+      }
+      Result r;
+      try {
+        r.report = surfaceDistance(job.mesh, reference, dopt);
+        r.measured = true;
+      } catch (const std::invalid_argument&) {
+        // a prefix whose polygons have no area at all: not measured
+      } catch (...) {
+        std::lock_guard<std::mutex> lock(mutex);
+        if (!failure) failure = std::current_exception();
+      }
+      std::lock_guard<std::mutex> lock(mutex);
+      results[job.index] = std::move(r);
     }
-    DistanceReport r;
-    try {
-      r = surfaceDistance(s.mesh, reference, dopt);
-    } catch (const std::invalid_argument&) {
-      ++empty;  // a prefix whose polygons have no area at all
-      continue;
+  };
+  std::vector<std::thread> workers;
+  for (int i = 0; i < a.jobs; ++i) workers.emplace_back(worker);
+
+  StreamDecoder decoder;
+  std::size_t fed = 0;
+  try {
+    for (std::size_t i = 0; i < cuts.size(); ++i) {
+      const RdCut& cut = cuts[i];
+      decoder.append(bytes.data() + fed, cut.bytes - fed);
+      fed = cut.bytes;
+      const DecodedSurface& s = decoder.current();
+      RdPoint& p = points[i];
+      p.bytes = cut.bytes;
+      p.fraction = double(cut.bytes) / double(bytes.size());
+      p.levelsComplete = s.decoded.levelsComplete;
+      p.verticesWithGeometry = s.decoded.normalsDecoded;
+      p.tangentsDecoded = s.decoded.tangentsDecoded;
+      p.vertices = s.mesh.vertexCount();
+      p.faces = s.mesh.faceCount();
+      p.phase = cut.phase;
+      p.level = cut.level;
+      p.chunkEnd = cut.chunkEnd;
+      if (s.mesh.faceCount() == 0) continue;
+      std::unique_lock<std::mutex> lock(mutex);
+      changed.wait(lock, [&] { return queue.size() < 2 * std::size_t(a.jobs) || failure; });
+      if (failure) break;
+      queue.push_back(Job{i, s.mesh});
+      changed.notify_all();
     }
-    metroSeconds += r.seconds;
-    RdPoint p;
-    p.bytes = cut.bytes;
-    p.fraction = double(cut.bytes) / double(bytes.size());
-    p.levelsComplete = s.decoded.levelsComplete;
-    p.verticesWithGeometry = s.decoded.normalsDecoded;
-    p.tangentsDecoded = s.decoded.tangentsDecoded;
-    p.rms_e4 = r.symmetric.rms_e4;
-    p.max_e4 = r.symmetric.max_e4;
-    p.vertices = s.mesh.vertexCount();
-    p.faces = s.mesh.faceCount();
-    p.phase = cut.phase;
-    p.level = cut.level;
-    p.chunkEnd = cut.chunkEnd;
-    points.push_back(p);
-    if (!a.quiet && cut.chunkEnd) {
-      std::string where = cut.phase == RdPhase::Octree ? "L" + std::to_string(cut.level) + " end"
-                                                       : std::string(rdPhaseName(cut.phase)) + " end";
+  } catch (...) {
+    std::lock_guard<std::mutex> lock(mutex);
+    if (!failure) failure = std::current_exception();
+  }
+  {
+    std::lock_guard<std::mutex> lock(mutex);
+    finished = true;
+    if (failure) queue.clear();
+  }
+  changed.notify_all();
+  for (std::thread& t : workers) t.join();
+  if (failure) std::rethrow_exception(failure);
+
+  // Keep the measured points, in byte order.
+  std::size_t empty = 0;
+  double metroSeconds = 0;
+  {
+    std::vector<RdPoint> kept;
+    for (std::size_t i = 0; i < cuts.size(); ++i) {
+      if (!results[i].measured) {
+        ++empty;
+        continue;
+      }
+      points[i].rms_e4 = results[i].report.symmetric.rms_e4;
+      points[i].max_e4 = results[i].report.symmetric.max_e4;
+      metroSeconds += results[i].report.seconds;
+      kept.push_back(points[i]);
+    }
+    points.swap(kept);
+  }
+  if (!a.quiet) {
+    std::cout << "     bytes      %  levels  geometry       rms e-4   Hausdorff e-4    faces\n";
+    for (const RdPoint& p : points) {
+      if (!p.chunkEnd) continue;
+      const std::string where = p.phase == RdPhase::Octree ? "L" + std::to_string(p.level) + " end"
+                                                           : std::string(rdPhaseName(p.phase)) + " end";
       std::cout << std::setw(10) << withCommas(p.bytes) << std::setw(7) << fixed(100 * p.fraction, 1) << std::setw(8)
                 << p.levelsComplete << std::setw(10) << withCommas(p.tangentsDecoded) << std::setw(14)
                 << fixed(p.rms_e4, 3) << std::setw(16) << fixed(p.max_e4, 2) << std::setw(9) << withCommas(p.faces)
@@ -121,7 +202,8 @@ int runRd(const RdArgs& a) {
     RdPlotInfo info;
     info.model = a.title.empty() ? (parsed.header.gridName.empty() ? stem(a.file) : parsed.header.gridName) : a.title;
     info.note = "symmetric Metro distance to " + referenceName + ", " + withCommas(a.samples) +
-                " samples per direction; " + std::to_string(points.size()) + " prefixes";
+                " samples per direction" + (a.noVertexSamples ? "" : " + every vertex") + "; " +
+                std::to_string(points.size()) + " prefixes";
     info.totalBytes = bytes.size();
     info.octreeBytes = octreeBytes;
     info.levels = L;
@@ -135,9 +217,9 @@ int runRd(const RdArgs& a) {
     std::cout << "\n";
     if (!a.csv.empty()) std::cout << "csv             " << a.csv << "\n";
     if (!a.plot.empty()) std::cout << "plot            " << a.plot << "\n";
-    std::cout << "time            " << secondsText(total.seconds()) << " (Metro " << secondsText(metroSeconds) << ", "
-              << decoder.decodes() << " decodes, " << decoder.meshings() << " meshings, " << decoder.repositionings()
-              << " geometry-only updates)\n";
+    std::cout << "time            " << secondsText(total.seconds()) << " (Metro " << secondsText(metroSeconds)
+              << " summed over the jobs, " << decoder.decodes() << " decodes, " << decoder.meshings() << " meshings, "
+              << decoder.repositionings() << " geometry-only updates)\n";
   }
   return 0;
 }
@@ -167,13 +249,17 @@ void addRdCommand(CommandRegistry& registry) {
   c->add_option("--csv", a->csv, "Write the measured points to this CSV file");
   c->add_option("--plot", a->plot, "Write the plot to this SVG file");
   c->add_option("--samples", a->samples,
-                "Metro samples per direction and prefix (more: smoother curve, slower; about 1 s per 100k on a "
-                "257^3 model). Default 20000")
+                "Metro samples per direction and prefix, on edges and faces (more: a smoother RMS curve; the cost "
+                "of a prefix is mostly fixed, building both meshes' spatial indexes). Default 30000, plus every "
+                "vertex (see --no-vertex-samples)")
       ->check(CLI::Range(std::size_t(100), std::size_t(100000000)));
   c->add_option("--points", a->points, "Prefixes measured inside each chunk, besides its end. Default 12");
-  c->add_flag("--vertex-samples", a->vertexSamples,
-              "Also sample every mesh vertex (Metro's default: catches a few more Hausdorff extremes, costs one "
-              "query per vertex and prefix)");
+  c->add_option("-j,--jobs", a->jobs,
+                "Distances measured at once, each on its own thread (memory: a few copies of the mesh). Default: "
+                "the number of cores, at most 4");
+  c->add_flag("--no-vertex-samples", a->noVertexSamples,
+              "Do not sample every mesh vertex (Metro does by default: the Hausdorff distance is often at a vertex, "
+              "e.g. a spike of the original mesh). Faster on big meshes; RMS is unchanged in expectation");
   c->add_option("--title", a->title, "Model name in the plot's title (default: the grid name or the file name)");
   c->add_flag("-q,--quiet", a->quiet, "Print nothing");
 }

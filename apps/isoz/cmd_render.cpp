@@ -23,7 +23,7 @@ struct RenderArgs {
   std::string file, output, reference, title, bytes = "L3,L5,L6,L7,100%";
   std::string size = "360x360", view = "30,20", up = "y";
   int columns = 0;
-  std::size_t samples = 50000;
+  std::size_t samples = 30000;
   bool quiet = false;
 };
 
@@ -135,10 +135,17 @@ int runRender(const RenderArgs& a) {
   const std::string title =
       a.title.empty() ? (parsed.header.gridName.empty() ? stem(a.file) : parsed.header.gridName) : a.title;
   render::drawText(sheet, pad, 10, title, ink, 2);
-  render::drawText(sheet, pad, 34,
-                   "progressive decoding of " + withCommas(bytes.size()) + " bytes; distortion: RMS distance to the " +
-                       referenceName + " in 1e-4 of its bbox diagonal",
-                   grey, 1);
+  // The longest subtitle that fits.
+  for (const std::string& sub :
+       {"progressive decoding of " + withCommas(bytes.size()) + " bytes; distortion: RMS distance to the " +
+            referenceName + " in 1e-4 of its bbox diagonal",
+        withCommas(bytes.size()) + " bytes; RMS distance to the " + referenceName + ", 1e-4 of bbox diagonal",
+        withCommas(bytes.size()) + " bytes; RMS vs " + referenceName}) {
+    if (render::textWidth(sub, 1) <= sheet.width - 2 * pad || sub.find(" vs ") != std::string::npos) {
+      render::drawText(sheet, pad, 34, sub, grey, 1);
+      break;
+    }
+  }
   double renderSeconds = 0, metroSeconds = 0;
   for (int i = 0; i < n; ++i) {
     const std::size_t k = prefixes[std::size_t(i)];
@@ -167,12 +174,13 @@ int runRender(const RenderArgs& a) {
     std::string line3 = "octree " + std::to_string(s.decoded.levelsComplete) + "/" +
                         std::to_string(s.decoded.header.domain.levels) + " levels";
     if (s.decoded.hasGeometry && s.decoded.levelsComplete == s.decoded.header.domain.levels &&
-        !s.decoded.vertices.empty())
-      line3 +=
-          ", geometry " +
-          fixed(50.0 * double(s.decoded.normalsDecoded + s.decoded.tangentsDecoded) / double(s.decoded.vertices.size()),
-                0) +
-          "%";
+        !s.decoded.vertices.empty()) {
+      const double nv = double(s.decoded.vertices.size());
+      line3 = "octree " + std::to_string(s.decoded.levelsComplete) + "/" +
+              std::to_string(s.decoded.header.domain.levels) + ", normals " +
+              fixed(100.0 * double(s.decoded.normalsDecoded) / nv, 0) + "%, tangents " +
+              fixed(100.0 * double(s.decoded.tangentsDecoded) / nv, 0) + "%";
+    }
     render::drawText(sheet, x, y + H + 6, line1, ink, 2);
     render::drawText(sheet, x, y + H + 28, line2, ink, 2);
     render::drawText(sheet, x, y + H + 48, line3, grey, 1);
@@ -215,7 +223,8 @@ void addRenderCommand(CommandRegistry& registry) {
   c->add_option("--columns", a->columns, "Pictures per row (default: all in one row)");
   c->add_option("-r,--reference", a->reference,
                 "Reference mesh for the distortion (default: the stream's full decode)");
-  c->add_option("--samples", a->samples, "Metro samples per direction for each label. Default 50000")
+  c->add_option("--samples", a->samples,
+                "Metro samples per direction for each label (plus every vertex). Default 30000")
       ->check(CLI::Range(std::size_t(100), std::size_t(100000000)));
   c->add_option("--title", a->title, "Title above the pictures (default: the grid name or the file name)");
   c->add_flag("-q,--quiet", a->quiet, "Print nothing");
