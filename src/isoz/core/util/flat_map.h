@@ -25,61 +25,63 @@ class FlatMap {
   void reserve(std::size_t n) {
     std::size_t cap = 16;
     while (cap * 7 < n * 10) cap <<= 1;
-    if (cap > keys_.size()) rehash(cap);
+    if (cap > slots_.size()) rehash(cap);
   }
   void clear() {
-    keys_.assign(16, kEmpty);
-    values_.assign(16, Value());
+    slots_.assign(16, Slot{kEmpty, Value()});
     size_ = 0;
   }
 
   // Inserts (key, value) if key is absent. Returns a pointer to the stored
   // value and whether it was inserted.
   std::pair<Value*, bool> insert(Key key, const Value& value) {
-    if ((size_ + 1) * 10 > keys_.size() * 7) rehash(keys_.size() * 2);
-    std::size_t i = slot(key);
-    if (keys_[i] == key) return {&values_[i], false};
-    keys_[i] = key;
-    values_[i] = value;
+    if ((size_ + 1) * 10 > slots_.size() * 7) rehash(slots_.size() * 2);
+    Slot& s = slots_[slot(key)];
+    if (s.key == key) return {&s.value, false};
+    s.key = key;
+    s.value = value;
     ++size_;
-    return {&values_[i], true};
+    return {&s.value, true};
   }
 
   const Value* find(Key key) const {
-    std::size_t i = slot(key);
-    return keys_[i] == key ? &values_[i] : nullptr;
+    const Slot& s = slots_[slot(key)];
+    return s.key == key ? &s.value : nullptr;
   }
   Value* find(Key key) {
-    std::size_t i = slot(key);
-    return keys_[i] == key ? &values_[i] : nullptr;
+    Slot& s = slots_[slot(key)];
+    return s.key == key ? &s.value : nullptr;
   }
   bool contains(Key key) const { return find(key) != nullptr; }
 
   template <class F>
   void forEach(F&& f) const {
-    for (std::size_t i = 0; i < keys_.size(); ++i)
-      if (keys_[i] != kEmpty) f(keys_[i], values_[i]);
+    for (const Slot& s : slots_)
+      if (s.key != kEmpty) f(s.key, s.value);
   }
 
  private:
+  // Key and value side by side: one cache line per probe.
+  struct Slot {
+    Key key;
+    Value value;
+  };
+
   std::size_t slot(Key key) const {
-    std::size_t mask = keys_.size() - 1;
+    const std::size_t mask = slots_.size() - 1;
     std::size_t i = std::size_t(hashKey(key)) & mask;
-    while (keys_[i] != kEmpty && keys_[i] != key) i = (i + 1) & mask;
+    while (slots_[i].key != kEmpty && slots_[i].key != key) i = (i + 1) & mask;
     return i;
   }
   void rehash(std::size_t capacity) {
-    std::vector<Key> oldKeys(capacity, kEmpty);
-    std::vector<Value> oldValues(capacity);
-    oldKeys.swap(keys_);
-    oldValues.swap(values_);
+    std::vector<Slot> old(capacity, Slot{kEmpty, Value()});
+    old.swap(slots_);
     size_ = 0;
-    for (std::size_t i = 0; i < oldKeys.size(); ++i)
-      if (oldKeys[i] != kEmpty) insert(oldKeys[i], oldValues[i]);
+    for (const Slot& s : old)
+      if (s.key != kEmpty) insert(s.key, s.value);
   }
 
-  std::vector<Key> keys_;
-  std::vector<Value> values_;
+  std::vector<Slot> slots_;
   std::size_t size_ = 0;
 };
 
