@@ -52,7 +52,7 @@ for m in "${models[@]}"; do
   [ -f "$data/$file" ] || { echo "$name: $data/$file is missing, skipped" >&2; continue; }
   start=$(date +%s)
   # shellcheck disable=SC2086
-  "$isoz" encode "$data/$file" $opts -q -o "$out/$name.isoz"
+  "$isoz" encode "$data/$file" $opts -q -o "$out/$name.isoz" > /dev/null
   if [ "$ref" = mesh ]; then
     reference="$data/$file"
   else

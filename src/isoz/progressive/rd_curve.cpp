@@ -314,10 +314,22 @@ std::string rdSvg(const std::vector<RdPoint>& points, const RdPlotInfo& info) {
     g.s << "</svg>\n";
     return g.s.str();
   }
-  // Log byte axis from the decade below the first point to the decade above the last.
+  // Log byte axis from the 1-2-5 step below the first point to the one above the last.
   const double bmin = double(points.front().bytes), bmax = double(std::max(info.totalBytes, points.back().bytes));
-  double xa = std::pow(10.0, std::floor(std::log10(std::max(1.0, bmin)))),
-         xb = std::pow(10.0, std::ceil(std::log10(bmax)));
+  auto step125 = [](double v, bool up) {
+    const double d = std::pow(10.0, std::floor(std::log10(v)));
+    const double m[4] = {1, 2, 5, 10};
+    if (up) {
+      for (double f : m)
+        if (f * d >= v * (1 - 1e-12)) return f * d;
+      return 10 * d;
+    }
+    for (int i = 3; i >= 0; --i)
+      if (m[i] * d <= v * (1 + 1e-12)) return m[i] * d;
+    return d;
+  };
+  const double xa = step125(std::max(1.0, bmin), false);
+  double xb = step125(bmax, true);
   if (xb <= xa) xb = xa * 10;
   const bool fewDecades = std::log10(xb / xa) <= 3.01;
 
