@@ -207,8 +207,8 @@ void addRenderCommand(CommandRegistry& registry) {
       "--reference, in 1e-4 of the reference's bounding-box diagonal) and how much of the octree and geometry "
       "arrived: the paper's Figure 1. Every picture uses the same orthographic camera, fitted to the full "
       "surface.\n"
-      "Example:\n"
-      "  isoz render horse.isoz --bytes 1000,L5,L6,L7,50%,end -o stages.png --view 30,20 --up y",
+      "Example (the horse's up axis is z; meshes differ, try --up x|y|z):\n"
+      "  isoz render horse.isoz --bytes L4,L5,L6,L7,60%,end -o stages.png --up z --view -60,15 --size 300x300",
       [a] { return runRender(*a); });
   c->add_option("file", a->file, "An .isoz file")->required();
   c->add_option("-o,--output", a->output, "Output PNG file")->required();
