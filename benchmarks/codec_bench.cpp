@@ -24,7 +24,7 @@ int main(int argc, char** argv) {
   bench::InputArgs in;
   in.add(app);
   std::string contexts = "isoz", placement;
-  int binsTangent = 8, binsNormal = 16;
+  int binsTangent = EncodeOptions().binsTangent, binsNormal = EncodeOptions().binsNormal;
   bool distortion = true;
   app.add_option("--contexts", contexts)->check(CLI::IsMember({"isoz", "paper"}));
   app.add_option("--placement", placement)->check(CLI::IsMember({"qef", "barycenter"}));

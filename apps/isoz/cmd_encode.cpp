@@ -18,7 +18,7 @@ namespace {
 
 struct EncodeArgs {
   std::string input, output, grid, inside, dims, type, contexts = "isoz", placement;
-  int binsTangent = 8, binsNormal = 16;
+  int binsTangent = EncodeOptions().binsTangent, binsNormal = EncodeOptions().binsNormal;
   bool noGeometry = false;
   double iso = 0;
   bool isoGiven = false;

@@ -46,8 +46,12 @@ struct StreamStats {
 
 struct EncodeOptions {
   ContextScheme scheme = ContextScheme::Isoz;
-  int binsTangent = 8;   // quantisation bins of the two tangent residuals (2..255)
-  int binsNormal = 16;   // ... and of the normal residual (2..255)
+  // Quantisation bins of the two tangent residuals and of the normal one
+  // (2..255 each). Tangent errors slide along the surface and cost little
+  // distortion, normal ones do not: 6 / 20 gives lower distortion than the
+  // paper's 8 / 16 at about the same rate (benchmarks/README.md, bins sweep).
+  int binsTangent = 6;
+  int binsNormal = 20;
   // Rebuild the octree as the decoder will while encoding, and compare it with
   // the input (throws std::logic_error on a mismatch). Costs about a third of
   // the encoding time; the tests check the same by decoding.

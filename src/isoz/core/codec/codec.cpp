@@ -54,7 +54,7 @@ std::size_t chunkSize(const Chunk& c) { return 1 + varintSize(c.payload.size()) 
 
 // Bin counts and the global range of each frame axis, as the normal chunk starts.
 struct GeometryParams {
-  int binsTangent = 8, binsNormal = 16;
+  int binsTangent = 6, binsNormal = 20;
   std::array<float, 3> lo{}, hi{};
   static constexpr std::size_t kBytes = 2 + 6 * 4;
 
