@@ -82,7 +82,7 @@ class OctreeTraversal {
     for (std::size_t i = 0; i < level.size(); ++i) refined += level[i].state == CellState::Refined;
     if (out_) out_->level(l + 1).reserve(out_->level(l + 1).size() + refined * 8);
     sent_.clear();
-    sent_.reserve(refined * 12);
+    sent_.reserve(refined * 3);  // grows if needed; most points are sent by one cell only
     std::size_t childCursor = 0;  // children of this level coded so far
     for (std::size_t i = 0; i < level.size(); ++i) {
       const OctreeCell& cell = level[i];
