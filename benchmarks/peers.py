@@ -11,6 +11,7 @@ import argparse
 import csv
 import json
 import os
+import re
 import shutil
 import subprocess
 import sys
@@ -45,6 +46,11 @@ class Runner:
         self.helper = os.path.join(args.build, "benchmarks", "isoz_bench_vdb_mesh")
         self.samples = args.samples
         self.work = work
+        # The defaults of this build, for the isoz row's note (CLI11 help: "--bins-tangent INT:... =8").
+        _, help_text = self.run([self.isoz, "encode", "--help"])
+        bins = [re.search(rf"--bins-{k}\b[^\n]*=(\d+)", help_text) for k in ("tangent", "normal")]
+        self.default_bins = ("default bins " + " / ".join(f"{m.group(1)} {k}" for m, k in zip(bins, ("tangent", "normal")))
+                             if all(bins) else "default bins")
 
     def run(self, cmd, want_json=False):
         """Runs cmd; returns (wall seconds, parsed JSON of stdout or stdout)."""
@@ -106,7 +112,8 @@ def bench_model(r, name, src, opts, data_dir):
         if V is None:
             V, diag, isoz_err = e["vertices"], d[2], d
             isoz_mesh = m
-        add(label, size(f), d, s["build"] + s["place"] + s["encode"], dec, mesh_v=e["vertices"])
+        note = f"{e['placement']} placement, {e['contexts']} contexts" + ("" if extra else f", {r.default_bins}")
+        add(label, size(f), d, s["build"] + s["place"] + s["encode"], dec, note, e["vertices"])
 
     # Draco on the decoded (triangulated) isoz mesh.
     for qp in (11, 14):
@@ -227,7 +234,8 @@ Legend
             on the triangulated isoz mesh. .vdb: writing / reading the grid (in-process). NanoVDB:
             nanovdb_convert .vdb -> .nvdb / .nvdb -> .vdb. ZFP: zfp CLI compress / decompress of the
             float32 array. Grid rows exclude volumeToMesh (its time is in each model's header).
-  isoz bins 6/12   --bins-tangent 6 --bins-normal 12
+  isoz      'isoz encode' with no options (this build's defaults, named in the note under the table);
+            'bins 6/12': --bins-tangent 6 --bins-normal 12
   Draco     draco_encoder -qp 11|14 (default -cl 7) of isoz's decoded mesh: isoz's error plus Draco's
   OpenVDB   the input grid saved with OpenVDB's default compression; 'half' saves floats as half;
             'full volume' (raw only) stores every sample of the file instead of the sparse grid isoz loads

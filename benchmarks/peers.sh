@@ -5,7 +5,7 @@
 # NanoVDB Fp4/Fp8/FpN and ZFP, against one reference surface per model
 # (the original mesh for mesh inputs, OpenVDB's volumeToMesh of the grid
 # otherwise). Prints one table per model and a legend; writes
-# benchmarks/out/peers.csv and peers.txt. About 10 minutes on 2 cores.
+# benchmarks/out/peers.csv and peers.txt. 5 to 11 minutes on 2 cores.
 #
 #   benchmarks/peers.sh [BUILD_DIR] [DATA_DIR] [-- peers.py options]
 #
