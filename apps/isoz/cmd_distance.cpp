@@ -15,7 +15,7 @@ namespace {
 
 struct DistanceArgs {
   std::string a, b;
-  bool json = false;
+  bool json = false, dropDegenerate = false;
   std::size_t samples = 0;
 };
 
@@ -28,6 +28,7 @@ int runDistance(const DistanceArgs& args) {
   const PolygonMesh a = readMesh(args.a), b = readMesh(args.b);
   DistanceOptions opt;
   opt.samples = args.samples;
+  opt.dropDegenerateFaces = args.dropDegenerate;
   const DistanceReport r = surfaceDistance(a, b, opt);
   if (args.json) {
     std::cout << nlohmann::json{{"a", args.a},
@@ -79,6 +80,8 @@ void addDistanceCommand(CommandRegistry& registry) {
   c->add_option("a", a->a, "Mesh A (.ply .obj .off .stl, optionally .gz)")->required();
   c->add_option("b", a->b, "Reference mesh B")->required();
   c->add_option("--samples", a->samples, "Samples per direction (default 10 x the larger triangle count)");
+  c->add_flag("--drop-degenerate", a->dropDegenerate,
+              "Skip faces of zero area (they add no surface) instead of refusing the mesh");
   c->add_flag("--json", a->json, "One JSON object");
 }
 

@@ -117,6 +117,7 @@ int runEncode(const EncodeArgs& a) {
     j["seconds"] = {{"load", loadSeconds},     {"build", buildSeconds}, {"place", placeSeconds},
                     {"encode", encodeSeconds}, {"mesh", meshSeconds},   {"total", total.seconds()}};
     j["placement"] = a.noGeometry ? "none" : placementName(placement);
+    j["bins"] = {{"tangent", enc.binsTangent}, {"normal", enc.binsNormal}};
     j["surface_cells"] = built.octree.surfaceCellCount();
     j["peak_memory_bytes"] = peakMemoryBytes();
     std::cout << j.dump(2) << "\n";

@@ -81,3 +81,26 @@ TEST_CASE("every prefix mesh becomes a watertight manifold after splitting", "[d
   CHECK(meshes > 50);
   CHECK(splits > 0);  // the prefixes did have vertices shared by several sheets
 }
+
+TEST_CASE("triangulation never doubles an edge that two quads share as a diagonal", "[dc][triangulate]") {
+  // Two quads a b c d and a e c f share the opposite corners a and c, and the
+  // diagonal a-c is the shorter one of both: splitting both along it would
+  // give an edge with four triangles.
+  PolygonMesh m;
+  const std::uint32_t a = m.addVertex({0, 0, 0}), b = m.addVertex({1, -1, 0}), c = m.addVertex({0.2, 0, 0}),
+                      d = m.addVertex({1, 1, 0}), e = m.addVertex({-1, 0, 1}), f = m.addVertex({-1, 0, -1});
+  m.addFace({a, b, c, d});
+  m.addFace({a, e, c, f});
+  const MeshTopology t = analyze(triangulated(m));
+  CHECK(t.faces == 4);
+  CHECK(t.overusedEdges == 0);
+}
+
+TEST_CASE("triangulated final meshes stay closed oriented manifolds", "[dc][triangulate]") {
+  for (const DcCase& c : shapeCases()) {
+    const DualContourMesh dc = dualContour(implicitOctree(c.levels, c.inside));
+    const MeshTopology t = analyze(triangulated(dc.mesh));
+    CAPTURE(c.name, t.summary());
+    CHECK(t.closedOrientedManifold());
+  }
+}

@@ -1,5 +1,7 @@
 #include "isoz/core/mesh/polygon_mesh.h"
 
+#include <unordered_set>
+
 #include "isoz/core/format/stream_format.h"
 
 namespace isoz {
@@ -13,6 +15,18 @@ double distance2(const Vec3& a, const Vec3& b) {
 }  // namespace
 
 PolygonMesh triangulated(const PolygonMesh& mesh) {
+  // A diagonal must not coincide with an edge the mesh already has (or a
+  // diagonal already chosen): two polygons that share two opposite vertices
+  // would otherwise get an edge with four triangles.
+  std::unordered_set<std::uint64_t> edges;
+  auto edgeKey = [](std::uint32_t a, std::uint32_t b) {
+    return a < b ? (std::uint64_t(a) << 32) | b : (std::uint64_t(b) << 32) | a;
+  };
+  for (std::size_t f = 0; f < mesh.faceCount(); ++f) {
+    const std::uint32_t* v = mesh.face(f);
+    const std::size_t n = mesh.faceSize(f);
+    for (std::size_t k = 0; k < n; ++k) edges.insert(edgeKey(v[k], v[(k + 1) % n]));
+  }
   PolygonMesh out;
   out.positions = mesh.positions;
   out.faceVertices.reserve(mesh.faceVertices.size() * 3 / 2);
@@ -20,15 +34,22 @@ PolygonMesh triangulated(const PolygonMesh& mesh) {
     const std::uint32_t* v = mesh.face(f);
     const std::size_t n = mesh.faceSize(f);
     if (n < 3) continue;
-    // Fan from the vertex whose diagonals are shortest in total; for a quad
-    // that is the shorter diagonal.
+    // Fan from the vertex whose diagonals are shortest in total (for a quad:
+    // the shorter diagonal), among the fans whose diagonals are all new.
     std::size_t best = 0;
     double bestLen = -1;
+    bool bestFree = false;
     for (std::size_t s = 0; s < n && n > 3; ++s) {
       double len = 0;
-      for (std::size_t k = 2; k + 1 < n; ++k) len += distance2(mesh.positions[v[s]], mesh.positions[v[(s + k) % n]]);
-      if (bestLen < 0 || len < bestLen) bestLen = len, best = s;
+      bool free = true;
+      for (std::size_t k = 2; k + 1 < n; ++k) {
+        len += distance2(mesh.positions[v[s]], mesh.positions[v[(s + k) % n]]);
+        free = free && !edges.count(edgeKey(v[s], v[(s + k) % n]));
+      }
+      if (bestLen < 0 || (free && !bestFree) || (free == bestFree && len < bestLen))
+        bestLen = len, best = s, bestFree = free;
     }
+    for (std::size_t k = 2; k + 1 < n; ++k) edges.insert(edgeKey(v[best], v[(best + k) % n]));
     for (std::size_t k = 1; k + 1 < n; ++k)
       out.addFace({v[best], v[(best + k) % n], v[(best + k + 1) % n]});
   }

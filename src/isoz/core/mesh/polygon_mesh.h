@@ -48,7 +48,9 @@ struct PolygonMesh {
 };
 
 // Splits every polygon into triangles: quads along their shorter diagonal,
-// larger polygons as a fan from the vertex that keeps the shortest diagonals.
+// larger polygons as a fan from the vertex that keeps the shortest diagonals;
+// a diagonal that is already an edge of the mesh is avoided where the polygon
+// allows, so a manifold mesh stays manifold.
 PolygonMesh triangulated(const PolygonMesh& mesh);
 
 // Maps octree lattice coordinates to world space: index = domain origin +
