@@ -3,11 +3,10 @@
 
 #include <CLI/CLI.hpp>
 
-#include <chrono>
-#include <fstream>
 #include <string>
 
 #include "isoz/input.h"
+#include "process_stats.h"
 
 namespace isoz::bench {
 
@@ -33,28 +32,8 @@ struct InputArgs {
   }
 };
 
-class Stopwatch {
- public:
-  double seconds() const { return std::chrono::duration<double>(Clock::now() - start_).count(); }
-  void restart() { start_ = Clock::now(); }
-
- private:
-  using Clock = std::chrono::steady_clock;
-  Clock::time_point start_ = Clock::now();
-};
-
-inline std::uint64_t peakMemoryBytes() {
-  std::ifstream status("/proc/self/status");
-  std::string key;
-  while (status >> key) {
-    if (key == "VmHWM:") {
-      std::uint64_t kb = 0;
-      status >> kb;
-      return kb * 1024;
-    }
-    std::getline(status, key);
-  }
-  return 0;
-}
+// The CLI's own timer and memory reading, so the two report alike.
+using cli::Stopwatch;
+using cli::peakMemoryBytes;
 
 }  // namespace isoz::bench

@@ -13,25 +13,12 @@
 
 #include "isoz/render/render.h"
 
+#include "support/run_cli.h"
+
 namespace {
 
-struct Run {
-  int status = -1;
-  std::string out;  // stdout and stderr together
-};
-
-Run run(const std::string& args) {
-  const std::string cmd = std::string(ISOZ_BINARY) + " " + args + " 2>&1";
-  Run r;
-  FILE* p = popen(cmd.c_str(), "r");
-  REQUIRE(p);
-  std::array<char, 4096> buf;
-  std::size_t n;
-  while ((n = std::fread(buf.data(), 1, buf.size(), p)) > 0) r.out.append(buf.data(), n);
-  const int st = pclose(p);
-  r.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-  return r;
-}
+using isoz::test::Run;
+Run run(const std::string& args) { return isoz::test::runIsoz(args); }
 
 std::string data(const std::string& rel) { return std::string(ISOZ_SHARED_DATA) + "/" + rel; }
 

@@ -1,0 +1,31 @@
+// Test support: run the isoz binary (ISOZ_BINARY) as a user would.
+#pragma once
+
+#include <sys/wait.h>
+
+#include <array>
+#include <catch2/catch.hpp>
+#include <cstdio>
+#include <string>
+
+namespace isoz::test {
+
+struct Run {
+  int status = -1;
+  std::string out;  // stdout and stderr together
+};
+
+inline Run runIsoz(const std::string& args) {
+  const std::string cmd = std::string(ISOZ_BINARY) + " " + args + " 2>&1";
+  Run r;
+  FILE* p = popen(cmd.c_str(), "r");
+  REQUIRE(p);
+  std::array<char, 4096> buf;
+  std::size_t n;
+  while ((n = std::fread(buf.data(), 1, buf.size(), p)) > 0) r.out.append(buf.data(), n);
+  const int st = pclose(p);
+  r.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+  return r;
+}
+
+}  // namespace isoz::test
