@@ -240,3 +240,53 @@ TEST_CASE("prefixes of meshes/eight.off at 96", "[prefix][shipped]") {
 TEST_CASE("prefixes of meshes/triceratops.off at 96", "[prefix][shipped]") {
   checkShipped("meshes/triceratops.off", resolution(96), "meshes/triceratops.off");
 }
+
+// The rest of the shipped data: every mesh at a small resolution, every
+// volume at an iso value its source suggests (or one inside its material).
+TEST_CASE("prefixes of the other shipped meshes at 48", "[prefix][shipped]") {
+  for (const char* m : {"meshes/armadillo_26k.off.gz", "meshes/bun_zipper.ply.gz", "meshes/bunny_watertight_30k.obj.gz",
+                        "meshes/dragon_10k.obj", "meshes/dragon_vrip.ply.gz", "meshes/fandisk.off",
+                        "meshes/feline_5k.obj", "meshes/happy_buddha_10k.obj", "meshes/horse.ply.gz"}) {
+    CAPTURE(m);
+    checkShipped(m, resolution(48));
+  }
+}
+
+TEST_CASE("prefixes of the small shipped volumes", "[prefix][shipped]") {
+  const std::pair<const char*, double> volumes[] = {
+      {"volumes/headsq_quarter_64x64x93_int16le.raw.gz", 500},  // VTK's skin iso value
+      {"volumes/skull_cgal_64x64x64_float32le.raw.gz", 2.9},    // CGAL's example iso value
+      {"volumes/hydrogen_orbital_64x64x64_float32le.raw.gz", 0.1},
+      {"volumes/iron_protein_68x68x68_uint8.raw.gz", 60},
+      {"volumes/neghip_66x66x66_uint8.raw.gz", 60},
+      {"volumes/mri_avg152t1_91x109x91_uint8.raw.gz", 80},
+      {"volumes/mri_t1_head_itk_128x128x62_int16le.raw.gz", 100},
+  };
+  for (const auto& [file, value] : volumes) {
+    CAPTURE(file, value);
+    checkShipped(file, iso(value));
+  }
+}
+
+// One test case each, so that ctest runs them side by side.
+TEST_CASE("prefixes of volumes/bonsai at iso 60", "[prefix][shipped][large]") {
+  checkShipped("volumes/bonsai_256x256x256_uint8.raw.gz", iso(60));
+}
+TEST_CASE("prefixes of volumes/engine at iso 50", "[prefix][shipped][large]") {
+  checkShipped("volumes/engine_256x256x128_uint8.raw.gz", iso(50));
+}
+TEST_CASE("prefixes of volumes/stent at iso 1200", "[prefix][shipped][large]") {
+  checkShipped("volumes/stent_128x128x256_int16le.raw.gz", iso(1200));
+}
+TEST_CASE("prefixes of volumes/lidc2_chest_ct at iso 80", "[prefix][shipped][large]") {
+  checkShipped("volumes/lidc2_chest_ct_256x256x133_uint8.raw.gz", iso(80));
+}
+TEST_CASE("prefixes of volumes/embryo at iso 60", "[prefix][shipped][large]") {
+  checkShipped("volumes/embryo_256x256x256_uint8.raw.gz", iso(60));
+}
+TEST_CASE("prefixes of volumes/frog_tissue_labels at label 1 and above", "[prefix][shipped][large]") {
+  checkShipped("volumes/frog_tissue_labels_500x470x136_uint8.raw.gz", iso(1));
+}
+TEST_CASE("prefixes of volumes/liver_labels at the liver's label 127", "[prefix][shipped][large]") {
+  checkShipped("volumes/liver_labels_cgal_438x353x165_uint8.raw.gz", iso(127));
+}
