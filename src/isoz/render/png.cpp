@@ -37,30 +37,25 @@ int paeth(int a, int b, int c) {
   return pb <= pc ? b : c;
 }
 
+// The PNG predictor of filter type t from the left, up and upper-left bytes.
+int predictor(int t, int a, int b, int c) {
+  switch (t) {
+    case 0: return 0;
+    case 1: return a;
+    case 2: return b;
+    case 3: return (a + b) / 2;
+    case 4: return paeth(a, b, c);
+    default: throw std::runtime_error("PNG: unknown scanline filter " + std::to_string(t));
+  }
+}
+
 // Filter type t of one row: out[i] = row[i] - predictor(left, up, upper-left).
 void filterRow(int t, const std::uint8_t* row, const std::uint8_t* prev, std::size_t n, int bpp, std::uint8_t* out) {
   for (std::size_t i = 0; i < n; ++i) {
     const int a = i >= std::size_t(bpp) ? row[i - std::size_t(bpp)] : 0;
     const int b = prev ? prev[i] : 0;
     const int c = prev && i >= std::size_t(bpp) ? prev[i - std::size_t(bpp)] : 0;
-    int p = 0;
-    switch (t) {
-      case 1:
-        p = a;
-        break;
-      case 2:
-        p = b;
-        break;
-      case 3:
-        p = (a + b) / 2;
-        break;
-      case 4:
-        p = paeth(a, b, c);
-        break;
-      default:
-        p = 0;
-    }
-    out[i] = std::uint8_t(row[i] - p);
+    out[i] = std::uint8_t(row[i] - predictor(t, a, b, c));
   }
 }
 
@@ -69,27 +64,7 @@ void unfilterRow(int t, std::uint8_t* row, const std::uint8_t* prev, std::size_t
     const int a = i >= std::size_t(bpp) ? row[i - std::size_t(bpp)] : 0;
     const int b = prev ? prev[i] : 0;
     const int c = prev && i >= std::size_t(bpp) ? prev[i - std::size_t(bpp)] : 0;
-    int p = 0;
-    switch (t) {
-      case 0:
-        p = 0;
-        break;
-      case 1:
-        p = a;
-        break;
-      case 2:
-        p = b;
-        break;
-      case 3:
-        p = (a + b) / 2;
-        break;
-      case 4:
-        p = paeth(a, b, c);
-        break;
-      default:
-        throw std::runtime_error("PNG: unknown scanline filter " + std::to_string(t));
-    }
-    row[i] = std::uint8_t(row[i] + p);
+    row[i] = std::uint8_t(row[i] + predictor(t, a, b, c));
   }
 }
 
