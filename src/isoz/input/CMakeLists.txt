@@ -12,5 +12,5 @@ add_library(isoz_input STATIC
   octree_builder.cpp
   vertex_placement.cpp
 )
-target_link_libraries(isoz_input PUBLIC isoz_core isoz_dc OpenVDB::openvdb TBB::tbb OpenMeshCore ZLIB::ZLIB)
+target_link_libraries(isoz_input PUBLIC isoz_core isoz_dc isoz_openmesh OpenVDB::openvdb TBB::tbb OpenMeshCore ZLIB::ZLIB)
 target_compile_options(isoz_input PRIVATE ${ISOZ_WARNINGS})

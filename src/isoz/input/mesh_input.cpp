@@ -1,19 +1,15 @@
 #include "isoz/input/mesh_input.h"
 
-#include <zlib.h>
-
-#include <cerrno>
-#include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <sstream>
-
-#include <unistd.h>
 
 #include <OpenMesh/Core/IO/MeshIO.hh>
 #include <OpenMesh/Core/Mesh/TriMesh_ArrayKernelT.hh>
 
 #include "isoz/input/path_util.h"
+#include "isoz/mesh_io.h"
+#include "isoz/openmesh/gzip_file.h"
 
 namespace isoz::input {
 namespace {
@@ -38,49 +34,6 @@ class CountingImporter : public OpenMesh::IO::ImporterT<TriMesh> {
  private:
   TriMesh& mesh_;
 };
-
-// A temporary file that is removed when this goes out of scope.
-class TempFile {
- public:
-  explicit TempFile(const std::string& suffix) {
-    std::string pattern = (std::filesystem::temp_directory_path() / "isoz-mesh-XXXXXX").string() + suffix;
-    int fd = mkstemps(pattern.data(), int(suffix.size()));
-    if (fd < 0) throw InputError(std::string("cannot create a temporary file: ") + std::strerror(errno));
-    ::close(fd);
-    path_ = pattern;
-  }
-  ~TempFile() {
-    std::error_code ec;
-    std::filesystem::remove(path_, ec);
-  }
-  TempFile(const TempFile&) = delete;
-  TempFile& operator=(const TempFile&) = delete;
-  const std::string& path() const { return path_; }
-
- private:
-  std::string path_;
-};
-
-void inflate(const std::string& from, const std::string& to) {
-  gzFile in = gzopen(from.c_str(), "rb");
-  if (!in) throw InputError("cannot open " + from + ": " + std::strerror(errno ? errno : ENOENT));
-  std::FILE* out = std::fopen(to.c_str(), "wb");
-  if (!out) {
-    gzclose(in);
-    throw InputError("cannot write the temporary file " + to + ": " + std::strerror(errno));
-  }
-  std::vector<char> buf(1 << 18);
-  int n;
-  bool ok = true;
-  while ((n = gzread(in, buf.data(), unsigned(buf.size()))) > 0) ok &= std::fwrite(buf.data(), 1, std::size_t(n), out) == std::size_t(n);
-  int err = Z_OK;
-  const char* msg = gzerror(in, &err);
-  const std::string zmsg = msg ? msg : "";
-  gzclose(in);
-  ok &= std::fclose(out) == 0;
-  if (n < 0 || (err != Z_OK && err != Z_STREAM_END)) throw InputError("cannot decompress " + from + ": " + zmsg);
-  if (!ok) throw InputError("cannot write the temporary file " + to);
-}
 
 TriangleSoup readWithOpenMesh(const std::string& path, const std::string& shownName) {
   TriMesh mesh;
@@ -124,9 +77,13 @@ TriangleSoup readWithOpenMesh(const std::string& path, const std::string& shownN
 TriangleSoup readMeshFile(const std::string& path) {
   const std::string name = std::filesystem::path(path).filename().string();
   if (!hasGzSuffix(path)) return readWithOpenMesh(path, name);
-  TempFile tmp(innerExtension(path));
-  inflate(path, tmp.path());
-  return readWithOpenMesh(tmp.path(), name);
+  try {
+    TempFile tmp(innerExtension(path));
+    gunzipTo(path, tmp.path());
+    return readWithOpenMesh(tmp.path(), name);
+  } catch (const MeshIOError& e) {
+    throw InputError(e.what());  // the input side reports InputError only
+  }
 }
 
 InputGrid loadMesh(const std::string& path, const InputOptions& options) {

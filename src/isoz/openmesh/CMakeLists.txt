@@ -6,6 +6,7 @@ add_library(isoz_openmesh STATIC
   topology.cpp
   mesh_io.cpp
   convert.cpp
+  gzip_file.cpp
 )
 target_link_libraries(isoz_openmesh PUBLIC isoz_dc OpenMeshCore OpenMeshTools ZLIB::ZLIB)
 target_compile_options(isoz_openmesh PRIVATE ${ISOZ_WARNINGS})

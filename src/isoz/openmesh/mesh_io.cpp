@@ -1,6 +1,7 @@
 // Mesh file I/O through OpenMesh's reader and writer modules, with importer
 // and exporter classes that talk to a PolygonMesh directly (see mesh_io.h).
 #include "isoz/mesh_io.h"
+#include "isoz/openmesh/gzip_file.h"
 
 #include <algorithm>
 #include <cctype>
@@ -75,55 +76,6 @@ MeshFileName parseFileName(const std::string& path) {
 
 // ---------------------------------------------------------------- temporary files and gzip
 
-// A unique file in the temporary directory with the given extension, deleted
-// when this goes out of scope.
-class TempFile {
- public:
-  explicit TempFile(const std::string& extension) {
-    std::string pattern = (std::filesystem::temp_directory_path() / "isoz-mesh-XXXXXX").string() + extension;
-    std::vector<char> buf(pattern.begin(), pattern.end());
-    buf.push_back('\0');
-    const int fd = ::mkstemps(buf.data(), int(extension.size()));
-    if (fd < 0) throw MeshIOError("cannot create a temporary file " + pattern + ": " + std::strerror(errno));
-    ::close(fd);
-    path_ = buf.data();
-  }
-  ~TempFile() {
-    std::error_code ec;
-    std::filesystem::remove(path_, ec);
-  }
-  TempFile(const TempFile&) = delete;
-  TempFile& operator=(const TempFile&) = delete;
-  const std::string& path() const { return path_; }
-
- private:
-  std::string path_;
-};
-
-void gunzipTo(const std::string& from, const std::string& to) {
-  gzFile in = gzopen(from.c_str(), "rb");
-  if (!in) throw MeshIOError(from + ": cannot open: " + std::strerror(errno));
-  std::unique_ptr<gzFile_s, int (*)(gzFile)> guard(in, gzclose);
-  std::ofstream out(to, std::ios::binary | std::ios::trunc);
-  if (!out) throw MeshIOError("cannot write the temporary file " + to);
-  std::vector<char> buf(1 << 16);
-  for (;;) {
-    const int n = gzread(in, buf.data(), unsigned(buf.size()));
-    if (n < 0) {
-      int code = 0;
-      const char* msg = gzerror(in, &code);
-      throw MeshIOError(from + ": corrupted gzip data (" + (msg ? msg : "zlib error") + ")");
-    }
-    if (n == 0) break;
-    out.write(buf.data(), n);
-  }
-  // gzread reports a truncated stream only through gzerror once it returns 0.
-  int code = 0;
-  const char* msg = gzerror(in, &code);
-  if (code != Z_OK) throw MeshIOError(from + ": corrupted gzip data (" + (msg ? msg : "zlib error") + ")");
-  out.close();
-  if (!out) throw MeshIOError("cannot write the temporary file " + to);
-}
 
 void gzipTo(const std::string& from, const std::string& to) {
   std::ifstream in(from, std::ios::binary);
