@@ -1,6 +1,8 @@
 // isoz decode: .isoz stream (or a prefix of it) -> mesh file or level set.
 #include <iostream>
 #include <memory>
+#include <optional>
+#include <sstream>
 
 #include "command.h"
 #include "format_util.h"
@@ -17,8 +19,10 @@ namespace {
 
 struct DecodeArgs {
   std::string file, output;
-  bool ascii = false, triangulate = false, quiet = false;
+  bool ascii = false, triangulate = false, quiet = false, check = false;
   long long bytes = -1;
+  int threads = 0;
+  std::string bbox;
   double fraction = -1;
   int level = -1;
 };
@@ -37,6 +41,24 @@ std::size_t bytesThroughLevel(const std::vector<std::uint8_t>& bytes, int level)
   return c.offset + c.length;
 }
 
+// "x0,y0,z0,x1,y1,z1" in index space (voxels of the input grid).
+DecodeOptions::Box parseBox(const std::string& text) {
+  DecodeOptions::Box box;
+  std::array<double, 6> v{};
+  std::istringstream in(text);
+  char comma = 0;
+  for (int i = 0; i < 6; ++i) {
+    if (!(in >> v[std::size_t(i)]) || (i < 5 && (!(in >> comma) || comma != ',')))
+      throw UsageError("--bbox takes six numbers x0,y0,z0,x1,y1,z1 (index space), got '" + text + "'");
+  }
+  if (in.peek() != EOF) throw UsageError("--bbox takes six numbers x0,y0,z0,x1,y1,z1 (index space), got '" + text + "'");
+  for (int a = 0; a < 3; ++a) {
+    box.lo[std::size_t(a)] = std::min(v[std::size_t(a)], v[std::size_t(a + 3)]);
+    box.hi[std::size_t(a)] = std::max(v[std::size_t(a)], v[std::size_t(a + 3)]);
+  }
+  return box;
+}
+
 int runDecode(const DecodeArgs& a) {
   const std::vector<std::uint8_t> bytes = readStreamFile(a.file);
   const int prefixOptions = (a.bytes >= 0) + (a.fraction >= 0) + (a.level >= 0);
@@ -46,17 +68,26 @@ int runDecode(const DecodeArgs& a) {
   if (a.fraction >= 0) opt.maxBytes = std::size_t(a.fraction * double(bytes.size()));
   if (a.level >= 0) opt.maxBytes = bytesThroughLevel(bytes, a.level);
   opt.allowPrefix = prefixOptions > 0;
+  opt.threads = a.threads;
+  if (!a.bbox.empty()) opt.region = parseBox(a.bbox);
   const std::size_t used = std::min(opt.maxBytes, bytes.size());
 
   Stopwatch t;
   DecodedSurface s = decodeSurface(bytes.data(), bytes.size(), opt);
   const double decodeSeconds = t.seconds();
-  // The decoder's promise, checked on every decode: OpenMesh must accept every face.
-  const OpenMeshConversion om = toOpenMesh(s.mesh);
-  if (om.rejectedFaces > 0)
-    throw std::runtime_error("OpenMesh rejected " + std::to_string(om.rejectedFaces) + " of " +
-                             std::to_string(s.mesh.faceCount()) + " faces (a decoder bug: please report it)");
-  const MeshTopology topo = computeTopology(s.mesh);
+  // The decoder's promise, checked with --check: OpenMesh accepts every
+  // face, and the topology is what the signs say.
+  std::optional<MeshTopology> topo;
+  double checkSeconds = 0;
+  if (a.check) {
+    t.restart();
+    const OpenMeshConversion om = toOpenMesh(s.mesh);
+    if (om.rejectedFaces > 0)
+      throw std::runtime_error("OpenMesh rejected " + std::to_string(om.rejectedFaces) + " of " +
+                               std::to_string(s.mesh.faceCount()) + " faces (a decoder bug: please report it)");
+    topo = computeTopology(s.mesh);
+    checkSeconds = t.seconds();
+  }
   t.restart();
   if (endsWith(a.output, ".vdb")) {
     writeLevelSetVdb(s.mesh, s.decoded.header, a.output);
@@ -75,19 +106,24 @@ int runDecode(const DecodeArgs& a) {
   if (d.hasGeometry)
     std::cout << ", geometry " << withCommas(d.tangentsDecoded) << "/" << withCommas(d.vertices.size())
               << " vertices (normals " << withCommas(d.normalsDecoded) << ")";
+  if (opt.region) std::cout << ", bricks " << withCommas(d.bricksDecoded) << "/" << withCommas(d.stats.bricks) << " (--bbox)";
   std::cout << "\n"
-            << "mesh            " << withCommas(topo.vertices) << " vertices, " << withCommas(topo.faces) << " faces, "
-            << topo.components << " components";
-  if (topo.genus) std::cout << ", genus " << *topo.genus;
-  std::cout << "\n"
-            << "                " << (topo.watertight ? "watertight" : "NOT watertight") << ", "
-            << (topo.manifold ? "manifold" : "non-manifold") << ", " << s.meshing.faceVertices
-            << " doubled edges split";
-  if (s.splitVertices) std::cout << ", " << s.splitVertices << " vertices shared by several sheets split";
+            << "mesh            " << withCommas(s.mesh.vertexCount()) << " vertices, " << withCommas(s.mesh.faceCount())
+            << " faces";
+  if (topo) {
+    std::cout << ", " << topo->components << " components";
+    if (topo->genus) std::cout << ", genus " << *topo->genus;
+    std::cout << "\n"
+              << "check           " << (topo->watertight ? "watertight" : "NOT watertight") << ", "
+              << (topo->manifold ? "manifold" : "non-manifold") << ", " << s.meshing.faceVertices
+              << " doubled edges split";
+    if (s.splitVertices) std::cout << ", " << s.splitVertices << " vertices shared by several sheets split";
+  }
   std::cout << "\n"
             << "output          " << a.output << "\n"
-            << "time            decode + mesh " << secondsText(decodeSeconds) << ", write " << secondsText(writeSeconds)
-            << "\n";
+            << "time            decode + mesh " << secondsText(decodeSeconds) << ", write " << secondsText(writeSeconds);
+  if (topo) std::cout << ", check " << secondsText(checkSeconds);
+  std::cout << "\n";
   return 0;
 }
 
@@ -106,6 +142,12 @@ void addDecodeCommand(CommandRegistry& registry) {
   c->add_option("--bytes", a->bytes, "Decode only the first K bytes, as a receiver would")->check(CLI::NonNegativeNumber);
   c->add_option("--fraction", a->fraction, "Decode only this fraction (0..1) of the file")->check(CLI::Range(0.0, 1.0));
   c->add_option("--level", a->level, "Decode the octree up to and including level chunk L (0-based), no geometry");
+  c->add_option("--bbox", a->bbox,
+                "Region of interest x0,y0,z0,x1,y1,z1 in index space (voxels of the input grid): decode only the "
+                "bricks that meet it, the rest stays coarse (still watertight)");
+  c->add_option("--threads", a->threads, "Threads decoding bricks (0: all cores)")->check(CLI::NonNegativeNumber);
+  c->add_flag("--check", a->check,
+              "Verify the mesh: OpenMesh accepts every face; print components, genus, watertight and manifold");
   c->add_flag("-q,--quiet", a->quiet, "Print nothing");
 }
 

@@ -20,6 +20,7 @@ struct EncodeArgs {
   std::string input, output, grid, inside, dims, type, contexts = "isoz", placement;
   int binsTangent = EncodeOptions().binsTangent, binsNormal = EncodeOptions().binsNormal;
   bool noGeometry = false;
+  int brickLevel = -1, threads = 0;
   double iso = 0;
   bool isoGiven = false;
   int resolution = 256;
@@ -66,6 +67,8 @@ int runEncode(const EncodeArgs& a) {
   enc.scheme = a.contexts == "paper" ? ContextScheme::Paper : ContextScheme::Isoz;
   enc.binsTangent = a.binsTangent;
   enc.binsNormal = a.binsNormal;
+  enc.brickLevel = a.brickLevel;
+  enc.threads = a.threads;
   const std::string output = a.output.empty() ? defaultOutput(a.input) : a.output;
   auto progress = [&](const std::string& what) {
     if (!a.quiet && !a.json) std::cerr << "isoz: " << what << "\n";
@@ -181,6 +184,13 @@ void addEncodeCommand(CommandRegistry& registry) {
       ->check(CLI::Range(2, 255));
   c->add_flag("--no-geometry", a->noGeometry,
               "Send the octree only: vertices decode at their predicted positions (connectivity rate only)");
+  c->add_option("--brick-level", a->brickLevel,
+                "Octree level B below which bricks (independent subtrees) are coded apart, for parallel and "
+                "region-of-interest decoding; -1 picks it from the surface (about 131k surface cells a brick), 0 is "
+                "one brick")
+      ->check(CLI::Range(-1, 19));
+  c->add_option("--threads", a->threads, "Threads coding bricks (0: all cores); the bytes do not depend on it")
+      ->check(CLI::NonNegativeNumber);
   c->add_flag("--json", a->json, "Print the summary as one JSON object");
   c->add_flag("-q,--quiet", a->quiet, "No progress lines on stderr");
 }

@@ -39,6 +39,7 @@ void printRateTable(std::ostream& out, const StreamSummary& s) {
     out << "\n";
   };
   out << "vertices        " << withCommas(v) << "\n";
+  out << "bricks          " << withCommas(st.bricks) << " (below level " << st.brickLevel << ")\n";
   row("sign", sign, true);
   row("leaf", leaf, true);
   row("connectivity", sign + leaf, true);
@@ -70,6 +71,8 @@ nlohmann::json toJson(const StreamSummary& s) {
       {"inside", insideName(h.inside)},
       {"contexts", schemeName(h.scheme)},
       {"levels", h.domain.levels},
+      {"brick_level", st.brickLevel},
+      {"bricks", st.bricks},
       {"domain", {{"origin", h.domain.origin}, {"points_per_axis", h.domain.pointsPerAxis()}}},
       {"vertices", v},
       {"bytes_total", st.totalBytes},

@@ -9,7 +9,9 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <array>
 #include <limits>
+#include <optional>
 #include <vector>
 
 #include "isoz/core/codec/geometry_traversal.h"
@@ -29,9 +31,11 @@ struct LevelStats {
 };
 
 struct StreamStats {
+  int brickLevel = 0;          // B: levels >= B are coded per brick
+  std::size_t bricks = 0;      // refined level-B cells (independent substreams per level)
   std::size_t headerBytes = 0;
   std::size_t totalBytes = 0;
-  std::vector<LevelStats> levels;  // one per octree level chunk (0 .. L-1)
+  std::vector<LevelStats> levels;  // one per octree level chunk (0 .. L-1), summed over bricks
   std::size_t geometryNormalBytes = 0;   // normal-pass stream (with its 26-byte parameters)
   std::size_t geometryTangentBytes = 0;  // tangent-pass stream
   std::size_t geometryChunkBytes = 0;    // both geometry chunks with their framing
@@ -56,6 +60,14 @@ struct EncodeOptions {
   // the input (throws std::logic_error on a mismatch). Costs about a third of
   // the encoding time; the tests check the same by decoding.
   bool verify = false;
+  // Brick level B (format 2): -1 chooses it from the surface, the finest
+  // level whose refined cells hold >= brickSurfaceCells unit surface cells
+  // each on average (so a 257^3 scan is one brick and a 2048^3 level set
+  // dozens); 0 is one brick. Bricks are coded and decoded independently.
+  int brickLevel = -1;
+  std::size_t brickSurfaceCells = std::size_t(1) << 17;
+  // Threads coding bricks (0: all cores). The bytes do not depend on it.
+  int threads = 0;
 };
 
 // Encodes a complete octree. `header` supplies the metadata (transform, iso,
@@ -78,6 +90,15 @@ struct DecodeOptions {
   std::size_t maxBytes = std::numeric_limits<std::size_t>::max();
   // Guard against hostile streams that describe absurdly many cells.
   std::size_t maxCells = std::size_t(1) << 28;
+  // Threads decoding bricks (0: all cores). The result does not depend on it.
+  int threads = 0;
+  // Region of interest, in the grid's index space (inclusive box): only the
+  // bricks that meet it are decoded; the rest stay coarse (their brick-level
+  // cell), so the surface is still watertight. Not set: every brick.
+  struct Box {
+    std::array<double, 3> lo{}, hi{};
+  };
+  std::optional<Box> region;
 };
 
 struct Decoded {
@@ -85,9 +106,10 @@ struct Decoded {
   SignOctree octree;
   StreamStats stats;
   bool complete = false;   // every chunk decoded
-  int levelsComplete = 0;  // octree level chunks fully decoded
+  int levelsComplete = 0;  // octree level chunks fully decoded (in every brick decoded)
+  std::size_t bricksDecoded = 0;          // bricks decoded (all unless DecodeOptions::region)
   bool hasGeometry = false;               // the stream carries geometry chunks
-  std::vector<SurfaceVertex> vertices;    // surface vertices (empty unless the octree is complete)
+  std::vector<SurfaceVertex> vertices;    // surface vertices of the finest level (once geometry chunks are reached)
   std::vector<Vec3> vertexPositions;      // their positions, lattice coordinates
   std::size_t normalsDecoded = 0;         // vertices whose normal residual arrived
   std::size_t tangentsDecoded = 0;        // ... and whose tangent residuals arrived

@@ -56,10 +56,10 @@ TEST_CASE("encode, info and decode a shipped volume from the command line", "[cl
   CHECK(j["bits_per_vertex"]["connectivity"].get<double>() ==
         Approx(8.0 * (j["bytes_sign"].get<double>() + j["bytes_leaf"].get<double>()) / v));
 
-  Run dec = run("decode " + file + " -o " + mesh);
+  Run dec = run("decode " + file + " --check -o " + mesh);
   CAPTURE(dec.out);
   REQUIRE(dec.status == 0);
-  CHECK(dec.out.find(" watertight, manifold") != std::string::npos);
+  CHECK(dec.out.find("\ncheck           watertight, manifold") != std::string::npos);
   Run stats = run("stats --json " + mesh);
   REQUIRE(stats.status == 0);
   const nlohmann::json s = nlohmann::json::parse(stats.out);
@@ -73,10 +73,10 @@ TEST_CASE("every prefix option decodes to a watertight mesh", "[cli]") {
   const std::string file = tmp("eight.isoz"), mesh = tmp("eight_prefix.off");
   REQUIRE(run("encode " + data("vdb/eight_ls_128.vdb") + " -q -o " + file).status == 0);
   for (const std::string opt : {"--bytes 300", "--fraction 0.5", "--level 3", "--fraction 1"}) {
-    Run dec = run("decode " + file + " " + opt + " -o " + mesh);
+    Run dec = run("decode " + file + " " + opt + " --check -o " + mesh);
     CAPTURE(opt, dec.out);
     REQUIRE(dec.status == 0);
-    CHECK(dec.out.find(" watertight") != std::string::npos);
+    CHECK(dec.out.find("\ncheck           watertight, manifold") != std::string::npos);
   }
   std::remove(file.c_str());
   std::remove(mesh.c_str());

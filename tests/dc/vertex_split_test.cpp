@@ -62,7 +62,9 @@ TEST_CASE("every prefix mesh becomes a watertight manifold after splitting", "[d
   for (const DcCase& c : shapeCases()) {
     const SignOctree octree = implicitOctree(c.levels, c.inside);
     const std::vector<std::uint8_t> bytes = encodeStream(octree, {});
-    for (std::size_t cut = 30; cut < bytes.size(); cut += std::max<std::size_t>(1, bytes.size() / 20)) {
+    // Every cut after the header (a cut inside it is an error, not a prefix).
+    const std::size_t header = parseStream(bytes.data(), bytes.size()).headerBytes;
+    for (std::size_t cut = header; cut < bytes.size(); cut += std::max<std::size_t>(1, bytes.size() / 20)) {
       DecodeOptions opt;
       opt.maxBytes = cut;
       DualContourMesh dc = dualContour(decodeStream(bytes.data(), bytes.size(), opt).octree);

@@ -2,12 +2,20 @@ add_library(isoz_core STATIC
   entropy/range_coder.cpp
   format/crc32.cpp
   format/stream_format.cpp
+  format/substreams.cpp
   octree/sign_octree.cpp
   octree/octree_build.cpp
+  octree/bricks.cpp
   codec/codec.cpp
+  codec/encode_stream.cpp
+  codec/decode_stream.cpp
+  codec/geometry_coding.cpp
   codec/local_frame.cpp
   codec/surface_vertices.cpp
+  util/parallel_for.cpp
 )
+find_package(Threads REQUIRED)
+target_link_libraries(isoz_core PUBLIC Threads::Threads)
 # Public headers are included as "isoz/...", from src/.
 target_include_directories(isoz_core PUBLIC ${PROJECT_SOURCE_DIR}/src)
 # Encoder and decoder must round alike (geometry contexts use doubles): no FMA contraction.

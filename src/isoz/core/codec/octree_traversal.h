@@ -17,6 +17,13 @@
 // A point is known when it is a corner of the cell, was sent earlier in this
 // level by a neighbour, or (scheme Isoz) lies in a leaf cell, whose points all
 // share the leaf's sign.
+//
+// Bricks (format 2): a traversal can walk one brick, the subtree of a refined
+// cell at the brick level B, in the brick's own coordinates (local level 0 is
+// the brick cell). It then sees only its own cells and the levels <= B of the
+// whole octree (`top`), which every brick's decoder has: a point on the
+// brick's boundary is known from a leaf of the top, never from another brick,
+// so bricks decode independently of each other.
 #pragma once
 
 #include <array>
@@ -47,6 +54,15 @@ class OctreeTraversal {
   // (levels up to l are final when level l is coded). Faster, unchecked.
   OctreeTraversal(const SignOctree& truth, ContextScheme scheme, OctreeModels& models)
       : out_(nullptr), view_(truth), truth_(&truth), scheme_(scheme), models_(models) {}
+
+  // Walk one brick: `top` holds levels 0..brickLevel of the whole octree,
+  // `brickKey` is the brick's cell at brickLevel. The octree this traversal
+  // walks has the brick's local coordinates.
+  void setBrick(const SignOctree* top, int brickLevel, Key brickKey) {
+    top_ = top;
+    brickLevel_ = brickLevel;
+    brickKey_ = brickKey;
+  }
 
   // Both return false when a decoder ran out of reliable bits in a truncated
   // stream; cells not decided are left Pending.
@@ -174,7 +190,12 @@ class OctreeTraversal {
       for (std::int64_t cy = lo[1]; cy <= hi[1]; ++cy)
         for (std::int64_t cx = lo[0]; cx <= hi[0]; ++cx) {
           if (cx == base[0] && cy == base[1] && cz == base[2]) continue;
-          if (cx < 0 || cy < 0 || cz < 0 || cx >= limit || cy >= limit || cz >= limit) continue;
+          if (cx < 0 || cy < 0 || cz < 0 || cx >= limit || cy >= limit || cz >= limit) {
+            if (!top_) continue;  // outside the domain
+            const int s = signFromTopLeaf(l, cx, cy, cz);
+            if (s >= 0) return s;
+            continue;
+          }
           Key k = packKey(std::uint32_t(cx), std::uint32_t(cy), std::uint32_t(cz));
           for (int m = l; m >= 0; --m, k = parentKey(k)) {
             const OctreeCell* cell = view_.find(m, k);
@@ -183,6 +204,25 @@ class OctreeTraversal {
             break;
           }
         }
+    return -1;
+  }
+
+  // A brick's neighbour cell (cx, cy, cz) at local level l, outside the brick:
+  // the sign of the top leaf that covers it, or -1 (outside the domain, or in
+  // another brick, whose cells this brick must not depend on).
+  int signFromTopLeaf(int l, std::int64_t cx, std::int64_t cy, std::int64_t cz) const {
+    const std::int64_t g[3] = {(std::int64_t(keyX(brickKey_)) << l) + cx, (std::int64_t(keyY(brickKey_)) << l) + cy,
+                               (std::int64_t(keyZ(brickKey_)) << l) + cz};
+    const std::int64_t limit = std::int64_t(1) << (brickLevel_ + l);
+    for (std::int64_t v : g)
+      if (v < 0 || v >= limit) return -1;
+    Key k = packKey(std::uint32_t(g[0] >> l), std::uint32_t(g[1] >> l), std::uint32_t(g[2] >> l));
+    for (int m = brickLevel_; m >= 0; --m, k = parentKey(k)) {
+      const OctreeCell* cell = top_->find(m, k);
+      if (!cell) continue;
+      if (cell->state == CellState::Leaf) return cell->corners & 1;
+      return -1;
+    }
     return -1;
   }
 
@@ -196,6 +236,9 @@ class OctreeTraversal {
   ContextScheme scheme_;
   OctreeModels& models_;
   FlatMap<std::uint8_t> sent_;  // points of level l+1 sent in this pass
+  const SignOctree* top_ = nullptr;  // brick mode: levels 0..brickLevel_ of the whole octree
+  int brickLevel_ = 0;
+  Key brickKey_ = 0;
 };
 
 }  // namespace isoz

@@ -15,6 +15,7 @@ enum TransformKind : std::uint8_t { kIdentity = 0, kScaleTranslate = 1, kAffine 
 std::vector<std::uint8_t> headerPayload(const StreamHeader& h) {
   ByteWriter w;
   w.u8(std::uint8_t(h.domain.levels));
+  w.u8(h.brickLevel);
   for (int a = 0; a < 3; ++a) w.svarint(h.domain.origin[a]);
   w.u8(std::uint8_t(h.scheme));
   w.u8(std::uint8_t(h.inside));
@@ -44,6 +45,10 @@ StreamHeader readHeaderPayload(ByteReader& r, std::uint8_t major, std::uint8_t m
   if (h.domain.levels < 1 || h.domain.levels > kMaxLevels)
     throw FormatError("header: octree depth " + std::to_string(h.domain.levels) + " is out of range 1.." +
                       std::to_string(kMaxLevels));
+  h.brickLevel = r.u8();
+  if (h.brickLevel >= h.domain.levels)
+    throw FormatError("header: brick level " + std::to_string(h.brickLevel) + " is not below the octree depth " +
+                      std::to_string(h.domain.levels));
   for (int a = 0; a < 3; ++a) h.domain.origin[a] = std::int32_t(r.svarint());
   std::uint8_t scheme = r.u8();
   if (scheme > std::uint8_t(ContextScheme::Isoz)) throw FormatError("header: unknown context scheme " + std::to_string(scheme));
@@ -75,12 +80,14 @@ StreamHeader readHeaderPayload(ByteReader& r, std::uint8_t major, std::uint8_t m
 bool StreamHeader::operator==(const StreamHeader& o) const {
   return versionMajor == o.versionMajor && versionMinor == o.versionMinor && domain == o.domain &&
          scheme == o.scheme && inside == o.inside && iso == o.iso && rootCorners == o.rootCorners &&
+         brickLevel == o.brickLevel &&
          transform == o.transform && gridName == o.gridName && source == o.source && chunkCount == o.chunkCount;
 }
 
 const char* chunkTypeName(ChunkType type) {
   switch (type) {
     case ChunkType::OctreeLevel: return "octree level";
+    case ChunkType::BrickLevel: return "brick level";
     case ChunkType::GeometryNormal: return "geometry normals";
     case ChunkType::GeometryTangent: return "geometry tangents";
   }
@@ -120,6 +127,9 @@ ParsedStream parseStream(const std::uint8_t* data, std::size_t size, bool allowP
   if (size < 4 || std::memcmp(data, kMagic, 4) != 0) throw FormatError("not an isoz stream (bad magic bytes)");
   r.skip(4);
   std::uint8_t major = r.u8(), minor = r.u8();
+  if (major == 1)
+    throw FormatError("isoz format 1." + std::to_string(minor) +
+                      " stream: this decoder reads format 2 only (bricks); encode the source again with this version");
   if (major != kFormatMajor)
     throw FormatError("unsupported isoz format version " + std::to_string(major) + "." + std::to_string(minor) +
                       " (this decoder reads " + std::to_string(kFormatMajor) + ".x)");

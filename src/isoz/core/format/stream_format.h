@@ -13,7 +13,7 @@
 
 namespace isoz {
 
-constexpr std::uint8_t kFormatMajor = 1;
+constexpr std::uint8_t kFormatMajor = 2;
 constexpr std::uint8_t kFormatMinor = 0;
 
 // Which side of the iso value is inside: Below means value <= iso is inside
@@ -52,6 +52,9 @@ struct StreamHeader {
   Inside inside = Inside::Below;
   double iso = 0.0;
   std::uint8_t rootCorners = 0;
+  // B: below this level the octree is split into independent bricks, one per
+  // refined level-B cell (0 <= B < L; 0 = one brick, the whole octree).
+  std::uint8_t brickLevel = 0;
   GridTransform transform;
   std::string gridName;
   SourceKind source = SourceKind::Unknown;
@@ -61,9 +64,10 @@ struct StreamHeader {
 };
 
 enum class ChunkType : std::uint8_t {
-  OctreeLevel = 'O',      // leaf bits of one level, then the signs of the next level's points
-  GeometryNormal = 'N',   // geometry parameters, then the normal residual bins
-  GeometryTangent = 'T',  // the tangent residual bins
+  OctreeLevel = 'O',      // a level above the bricks: its leaf bits, then the signs of the next level's points
+  BrickLevel = 'B',       // a level at or below the brick level: one substream per brick
+  GeometryNormal = 'N',   // per brick: geometry parameters, then the normal residual bins
+  GeometryTangent = 'T',  // per brick: the tangent residual bins
 };
 
 struct Chunk {

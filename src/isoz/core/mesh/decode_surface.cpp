@@ -22,8 +22,9 @@ DecodedSurface decodeSurface(const std::uint8_t* data, std::size_t size, const D
   s.lattice = dualContour(s.decoded.octree, DualContourOptions{}, &s.meshing);
   if (s.decoded.hasGeometry) applyVertexPositions(s.lattice, s.decoded.vertexPositions);
   s.mesh = s.lattice.mesh;
-  // A complete octree meshes to a manifold already; only prefixes need this.
-  if (!s.decoded.octree.complete()) s.splitVertices = splitNonManifoldVertices(s.mesh);
+  // A complete octree meshes to a manifold already; only prefixes and region
+  // decodes (whose coarse bricks are refined cells without children) need this.
+  if (!s.decoded.complete) s.splitVertices = splitNonManifoldVertices(s.mesh);
   latticeToWorld(s.mesh, s.decoded.header);
   return s;
 }

@@ -1,0 +1,108 @@
+#!/usr/bin/env bash
+# Production scale: isoz beside OpenVDB (read + volumeToMesh + PLY) and Draco
+# on large surfaces, 1 and 2 threads, whole processes. Prints wall time, CPU
+# time (user + sys) and peak memory (max RSS) per step, and writes
+# benchmarks/out/scale.csv.
+#
+#   benchmarks/scale.sh [BUILD_DIR] [DATA_DIR] [--quick] [--no-draco]
+#
+# Inputs, made here and never committed (benchmarks/out/scale/):
+#   sphere2048  pyopenvdb.createLevelSetSphere(radius=1000, voxelSize=1,
+#               halfWidth=3): a 2048^3 level set, ~18.8 M isoz vertices
+#   dragon1024  meshes/dragon_vrip.ply.gz scan-converted at 1024 voxels
+#               (isoz_bench_vdb_mesh save-vdb, the grid isoz encodes)
+# --quick: sphere of radius 250 (512^3) and the dragon at 512, for a try-out.
+# One thread = the process pinned to one core (taskset -c 0), so OpenVDB's
+# and isoz's TBB pools and isoz's brick threads all see one core.
+# Needs: the build's isoz_cli and isoz_bench_vdb_mesh targets, /usr/bin/python3
+# with python3-openvdb, /usr/bin/time; draco (optional) for the Draco rows.
+# About 15 minutes on 2 cores (2 minutes with --quick).
+set -euo pipefail
+here="$(cd "$(dirname "$0")" && pwd)"
+repo="$(dirname "$here")"
+build="$repo/build"
+data="$repo/../shared/data"
+quick=0
+draco=1
+pos=()
+for a in "$@"; do
+  case "$a" in
+    --quick) quick=1 ;;
+    --no-draco) draco=0 ;;
+    *) pos+=("$a") ;;
+  esac
+done
+[ ${#pos[@]} -gt 0 ] && build="${pos[0]}"
+[ ${#pos[@]} -gt 1 ] && data="${pos[1]}"
+isoz="$build/apps/isoz/isoz"
+vdbtool="$build/benchmarks/isoz_bench_vdb_mesh"
+for t in "$isoz" "$vdbtool"; do
+  [ -x "$t" ] || { echo "scale.sh: $t not built (ninja -C $build isoz_cli isoz_bench_vdb_mesh)" >&2; exit 2; }
+done
+command -v draco_encoder > /dev/null || draco=0
+out="$here/out/scale"
+mkdir -p "$out"
+csv="$here/out/scale.csv"
+echo "input,tool,step,threads,wall_s,cpu_s,peak_mib,bytes" > "$csv"
+
+if [ $quick = 1 ]; then radius=250; res=512; else radius=1000; res=1024; fi
+sphere="$out/sphere_r${radius}.vdb"
+dragon="$out/dragon${res}.vdb"
+if [ ! -s "$sphere" ]; then
+  echo "making $sphere" >&2
+  /usr/bin/python3 -c "
+import pyopenvdb as vdb
+g = vdb.createLevelSetSphere(radius=$radius, voxelSize=1.0, halfWidth=3.0)
+g.name = 'sphere'
+vdb.write('$sphere', grids=[g])"
+fi
+if [ ! -s "$dragon" ]; then
+  echo "making $dragon" >&2
+  "$vdbtool" save-vdb "$data/meshes/dragon_vrip.ply.gz" --resolution "$res" -o "$dragon" > /dev/null
+fi
+
+# run NAME TOOL STEP THREADS OUTPUT_FILE -- COMMAND...: one timed process.
+run() {
+  local name="$1" tool="$2" step="$3" threads="$4" product="$5"
+  shift 6
+  local pin=()
+  [ "$threads" = 1 ] && pin=(taskset -c 0)
+  local log="$out/time.$$.txt"
+  /usr/bin/time -f "%e %U %S %M" -o "$log" "${pin[@]}" "$@" > "$out/last.log" 2>&1 || {
+    echo "scale.sh: failed: $*" >&2; cat "$out/last.log" >&2; exit 1; }
+  read -r wall user sys rss < "$log"
+  local cpu mib bytes=""
+  cpu=$(awk -v u="$user" -v s="$sys" 'BEGIN { printf "%.2f", u + s }')
+  mib=$(awk -v k="$rss" 'BEGIN { printf "%.0f", k / 1024 }')
+  [ -n "$product" ] && [ -f "$product" ] && bytes=$(stat -c %s "$product")
+  echo "$name,$tool,$step,$threads,$wall,$cpu,$mib,$bytes" >> "$csv"
+  printf "  %-9s %-26s %2s thread(s)  wall %7.2f s  cpu %7.2f s  peak %6s MiB  %s\n" \
+    "$tool" "$step" "$threads" "$wall" "$cpu" "$mib" "${bytes:+$bytes B}"
+}
+
+for input in "$sphere" "$dragon"; do
+  name="$(basename "$input" .vdb)"
+  echo "== $name ($(stat -c %s "$input") B .vdb)"
+  for threads in 1 2; do
+    run "$name" openvdb "read+volumeToMesh+ply" "$threads" "$out/$name.vdb.ply" -- \
+      "$vdbtool" mesh "$input" --iso 0 --inside below -o "$out/$name.vdb.ply"
+    run "$name" isoz "encode" "$threads" "$out/$name.isoz" -- \
+      "$isoz" encode "$input" -o "$out/$name.isoz" --threads "$threads" -q
+    run "$name" isoz "decode -> ply" "$threads" "$out/$name.ply" -- \
+      "$isoz" decode "$out/$name.isoz" -o "$out/$name.ply" --threads "$threads" -q
+    run "$name" isoz "decode -> vdb" "$threads" "$out/$name.dec.vdb" -- \
+      "$isoz" decode "$out/$name.isoz" -o "$out/$name.dec.vdb" --threads "$threads" -q
+  done
+  if [ $draco = 1 ]; then
+    # Draco decoding the same (triangulated) surface, at -qp 12.
+    "$isoz" decode "$out/$name.isoz" -o "$out/$name.tri.ply" --triangulate -q
+    draco_encoder -i "$out/$name.tri.ply" -o "$out/$name.drc" -qp 12 -cl 10 > /dev/null
+    rm -f "$out/$name.tri.ply"
+    for threads in 1 2; do
+      run "$name" draco "decode -> ply (-qp 12)" "$threads" "$out/$name.drc" -- \
+        draco_decoder -i "$out/$name.drc" -o "$out/$name.drc.ply"
+    done
+  fi
+  "$isoz" info "$out/$name.isoz" | sed -n '/^vertices/,/^bricks/p' | sed 's/^/  /'
+done
+echo "wrote $csv"

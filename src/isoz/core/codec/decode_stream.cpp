@@ -1,0 +1,236 @@
+// decodeStream: a format-2 stream (or a prefix of it) back to the octree and
+// the vertex positions.
+//
+// The top (levels 0..B-1 and level B's leaf bits) decodes first and says
+// which level-B cells are bricks. Each brick then decodes on its own, in
+// parallel, from its substreams in the 'B' chunks (and 'N' / 'T' for its
+// geometry), as far as the bytes go; the bricks are joined into the whole
+// octree in breadth-first order (octree/bricks.h), so the result is the same
+// for every thread count and equals the encoder's input.
+#include <algorithm>
+#include <atomic>
+#include <string>
+
+#include "isoz/codec.h"
+#include "isoz/core/codec/geometry_coding.h"
+#include "isoz/core/codec/level_coding.h"
+#include "isoz/core/codec/surface_vertices.h"
+#include "isoz/core/octree/bricks.h"
+#include "isoz/core/util/parallel_for.h"
+
+namespace isoz {
+namespace {
+
+ByteSpan spanOf(const std::uint8_t* data, const ChunkView& v) { return ByteSpan{data + v.offset, v.length, v.available}; }
+
+std::string levelName(int l) { return "octree level " + std::to_string(l); }
+
+// Does the brick with this domain meet the region (index space, inclusive)?
+bool meets(const Domain& brick, const DecodeOptions::Box& box) {
+  const double size = double(std::uint64_t(1) << brick.levels);
+  for (int a = 0; a < 3; ++a)
+    if (double(brick.origin[a]) + size < box.lo[a] || double(brick.origin[a]) > box.hi[a]) return false;
+  return true;
+}
+
+// One brick's decode.
+struct BrickResult {
+  SignOctree octree;
+  int levelsComplete = 0;  // local levels fully decoded
+  std::vector<LevelStats> stats;
+  DecodedGeometry geometry;
+  bool geometryDecoded = false;  // complete octree: its residuals were read
+};
+
+}  // namespace
+
+Decoded decodeStream(const std::uint8_t* data, std::size_t size, const DecodeOptions& options) {
+  const bool prefix = options.allowPrefix || options.maxBytes < size;
+  if (options.maxBytes < size) size = options.maxBytes;
+  ParsedStream parsed = parseStream(data, size, prefix);
+  Decoded out;
+  out.header = parsed.header;
+  const StreamHeader& h = out.header;
+  const int L = h.domain.levels;
+  const int B = h.brickLevel;
+  if (h.chunkCount != std::uint32_t(L) && h.chunkCount != std::uint32_t(L) + 2)
+    throw FormatError("corrupted stream: header lists " + std::to_string(h.chunkCount) + " chunks; a depth-" +
+                      std::to_string(L) + " stream has " + std::to_string(L) + " (octree only) or " +
+                      std::to_string(L + 2) + " (with geometry)");
+  for (std::size_t ci = 0; ci < parsed.chunks.size(); ++ci) {
+    const ChunkType want = ci < std::size_t(B)   ? ChunkType::OctreeLevel
+                           : ci < std::size_t(L) ? ChunkType::BrickLevel
+                           : ci == std::size_t(L) ? ChunkType::GeometryNormal
+                                                  : ChunkType::GeometryTangent;
+    if (parsed.chunks[ci].type != want)
+      throw FormatError("corrupted stream: chunk " + std::to_string(ci + 1) + " should be " + chunkTypeName(want) +
+                        " but has type " + std::to_string(int(parsed.chunks[ci].type)));
+  }
+  out.stats.headerBytes = parsed.headerBytes;
+  out.stats.totalBytes = size;
+  out.stats.brickLevel = B;
+  out.stats.levels.resize(std::size_t(L));
+  for (std::size_t ci = 0; ci < parsed.chunks.size() && ci < std::size_t(L); ++ci) {
+    const ChunkView& v = parsed.chunks[ci];
+    out.stats.levels[ci].chunkBytes = v.offset - v.headerOffset + v.length;
+  }
+  const auto present = [&](int ci) { return std::size_t(ci) < parsed.chunks.size(); };
+
+  // The top.
+  SignOctree top(h.domain);
+  top.level(0).add(OctreeCell{packKey(0, 0, 0), h.rootCorners, CellState::Pending});
+  OctreeModels models(h.scheme);
+  bool topComplete = false;
+  {
+    OctreeTraversal<RangeDecoder> t(top, nullptr, h.scheme, models);
+    std::size_t cells = 1;
+    int l = 0;
+    for (; l < B && present(l); ++l) {
+      const ChunkView& v = parsed.chunks[std::size_t(l)];
+      const bool done = decodeLevel(t, l, true, spanOf(data, v), levelName(l), out.stats.levels[std::size_t(l)]);
+      cells += top.level(l + 1).size();
+      if (cells > options.maxCells)
+        throw FormatError("corrupted stream: more than " + std::to_string(options.maxCells) + " octree cells");
+      if (!done) break;
+      out.levelsComplete = l + 1;
+    }
+    if (out.levelsComplete == B && present(B)) {
+      const ChunkView& v = parsed.chunks[std::size_t(B)];
+      ByteSpan shared;
+      if (readSharedPart(data + v.offset, v.available, v.length, levelName(B), shared)) {
+        RangeDecoder coder(shared.data, shared.available, false);
+        topComplete = t.leafPass(B, coder);
+        out.stats.levels[std::size_t(B)].leafBytes += shared.length;
+      }
+    }
+  }
+
+  // The bricks.
+  const std::vector<Key> keys = topComplete ? brickKeys(top, B) : std::vector<Key>{};
+  const std::size_t nb = keys.size();
+  out.stats.bricks = nb;
+  std::vector<SubstreamTable> tables;  // per present 'B' chunk with a whole table
+  if (topComplete)
+    for (int l = B; l < L && present(l); ++l) {
+      const ChunkView& v = parsed.chunks[std::size_t(l)];
+      tables.push_back(readSubstreams(data + v.offset, v.available, v.length, nb, levelName(l)));
+      if (!tables.back().tableComplete) break;
+    }
+  SubstreamTable normalTable, tangentTable;
+  const bool geometryReached = present(L);
+  out.hasGeometry = geometryReached;
+  if (geometryReached) {
+    const ChunkView& v = parsed.chunks[std::size_t(L)];
+    normalTable = readSubstreams(data + v.offset, v.available, v.length, nb, "geometry normals");
+    if (present(L + 1)) {
+      const ChunkView& tv = parsed.chunks[std::size_t(L + 1)];
+      tangentTable = readSubstreams(data + tv.offset, tv.available, tv.length, nb, "geometry tangents");
+    }
+  }
+
+  std::vector<BrickResult> bricks(nb);
+  std::vector<std::uint8_t> selected(nb, 1);
+  if (options.region)
+    for (std::size_t b = 0; b < nb; ++b) selected[b] = meets(brickDomain(h.domain, B, keys[b]), *options.region);
+  std::atomic<std::size_t> cells{top.cellCount()};
+  parallelFor(nb, options.threads, [&](std::size_t b) {
+    BrickResult& r = bricks[b];
+    const Domain domain = brickDomain(h.domain, B, keys[b]);
+    r.octree = SignOctree(domain);
+    r.octree.level(0).add(OctreeCell{packKey(0, 0, 0), top.find(B, keys[b])->corners, CellState::Refined});
+    r.stats.resize(std::size_t(domain.levels));
+    if (!selected[b]) return;
+    OctreeModels m = models;
+    OctreeTraversal<RangeDecoder> t(r.octree, nullptr, h.scheme, m);
+    t.setBrick(&top, B, keys[b]);
+    for (int j = 0; j < domain.levels && std::size_t(j) < tables.size(); ++j) {
+      const SubstreamTable& table = tables[std::size_t(j)];
+      if (!table.tableComplete || !table.streams[b].present()) break;
+      const bool done = decodeLevel(t, j, j > 0, table.streams[b], levelName(B + j) + " brick " + std::to_string(b),
+                                    r.stats[std::size_t(j)]);
+      if ((cells += r.octree.level(j + 1).size()) > options.maxCells)
+        throw FormatError("corrupted stream: more than " + std::to_string(options.maxCells) + " octree cells");
+      if (!done) break;
+      r.levelsComplete = j + 1;
+    }
+    const bool whole = r.levelsComplete == domain.levels;
+    if (geometryReached || whole) {
+      // Vertices whose residuals did not arrive sit at their predictions
+      // (where Dual Contouring would put them too).
+      const ByteSpan normal = whole && normalTable.tableComplete ? normalTable.streams[b] : ByteSpan{};
+      const ByteSpan tangent = whole && tangentTable.tableComplete ? tangentTable.streams[b] : ByteSpan{};
+      r.geometry = decodeGeometry(r.octree, h.scheme, normal, tangent);
+      r.geometryDecoded = whole;
+    }
+  });
+
+  // Statistics, completeness.
+  int brickLevelsComplete = nb == 0 ? 0 : L - B;
+  for (std::size_t b = 0; b < nb; ++b) {
+    if (!selected[b]) continue;  // no cell of it beyond the brick cell
+    ++out.bricksDecoded;
+    brickLevelsComplete = std::min(brickLevelsComplete, bricks[b].levelsComplete);
+    for (std::size_t j = 0; j < bricks[b].stats.size(); ++j) {
+      LevelStats& ls = out.stats.levels[std::size_t(B) + j];
+      const LevelStats& bs = bricks[b].stats[j];
+      ls.leafBytes += bs.leafBytes, ls.signBytes += bs.signBytes;
+    }
+  }
+  if (nb > 0 && out.bricksDecoded == 0) brickLevelsComplete = 0;
+  if (topComplete) {
+    // With no brick at all, a level is complete when its chunk is.
+    if (nb == 0)
+      for (brickLevelsComplete = 0; B + brickLevelsComplete < L && present(B + brickLevelsComplete) &&
+                                    parsed.chunks[std::size_t(B + brickLevelsComplete)].complete();)
+        ++brickLevelsComplete;
+    out.levelsComplete = B + brickLevelsComplete;
+  }
+  if (geometryReached) {
+    out.stats.geometryNormalBytes = parsed.chunks[std::size_t(L)].length;
+    out.stats.geometryChunkBytes += parsed.chunks[std::size_t(L)].offset - parsed.chunks[std::size_t(L)].headerOffset +
+                                    parsed.chunks[std::size_t(L)].length;
+    if (present(L + 1)) {
+      const ChunkView& tv = parsed.chunks[std::size_t(L + 1)];
+      out.stats.geometryTangentBytes = tv.length;
+      out.stats.geometryChunkBytes += tv.offset - tv.headerOffset + tv.length;
+    }
+  }
+
+  // The whole octree, and the vertices in its order.
+  std::vector<SignOctree> brickTrees(nb);
+  for (std::size_t b = 0; b < nb; ++b) brickTrees[b] = std::move(bricks[b].octree);
+  std::vector<std::uint32_t> unitBrick, unitLocal;
+  out.octree = joinBricks(top, B, brickTrees, &unitBrick, &unitLocal);
+  if (geometryReached || out.levelsComplete == L) {
+    out.vertices = surfaceVertices(out.octree);
+    out.vertexPositions.resize(out.vertices.size());
+    // First vertex of each brick cell at the finest level, per brick.
+    std::vector<std::vector<std::uint32_t>> firstVertex(nb);
+    for (std::size_t b = 0; b < nb; ++b) {
+      if (!selected[b]) continue;
+      const DecodedGeometry& g = bricks[b].geometry;
+      firstVertex[b].assign(brickTrees[b].level(brickTrees[b].depth()).size(), 0);
+      for (std::size_t i = g.vertices.size(); i-- > 0;) firstVertex[b][g.vertices[i].cell] = std::uint32_t(i);
+      out.normalsDecoded += g.normals;
+      out.tangentsDecoded += g.tangents;
+      if (bricks[b].geometryDecoded && parsed.chunks.size() == std::size_t(L) + 2 && !parsed.truncated &&
+          (g.normals != g.vertices.size() || g.tangents != g.vertices.size()))
+        throw FormatError("corrupted stream: geometry of brick " + std::to_string(b) +
+                          " ends before every vertex is decoded");
+    }
+    for (std::size_t i = 0; i < out.vertices.size(); ++i) {
+      const SurfaceVertex& v = out.vertices[i];
+      const std::uint32_t b = unitBrick[v.cell];
+      const Vec3 o{double(brickTrees[b].domain().origin[0] - h.domain.origin[0]),
+                   double(brickTrees[b].domain().origin[1] - h.domain.origin[1]),
+                   double(brickTrees[b].domain().origin[2] - h.domain.origin[2])};
+      const Vec3& p = bricks[b].geometry.positions[firstVertex[b][unitLocal[v.cell]] + v.sheet];
+      out.vertexPositions[i] = {p[0] + o[0], p[1] + o[1], p[2] + o[2]};
+    }
+  }
+  out.complete = out.levelsComplete == L && !parsed.truncated && out.bricksDecoded == nb;
+  if (!prefix && !options.region && !out.complete) throw FormatError("stream cut short: the octree is incomplete");
+  return out;
+}
+
+}  // namespace isoz

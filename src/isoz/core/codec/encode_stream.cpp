@@ -1,0 +1,176 @@
+// encodeStream: the whole octree and its geometry as a format-2 stream.
+//
+// The octree is split at the brick level B (octree/bricks.h). The top (levels
+// 0..B-1, and the leaf bits of level B that say which level-B cells are
+// bricks) is coded as in the paper, one chunk per level. Every brick is then
+// coded on its own, in parallel: its levels from a copy of the context models
+// as the top left them, its geometry from fresh models. The file interleaves
+// the bricks level by level ('B' chunks: one substream per brick), so a
+// prefix still refines the whole surface coarse to fine.
+#include <stdexcept>
+#include <string>
+
+#include "isoz/codec.h"
+#include "isoz/core/codec/geometry_coding.h"
+#include "isoz/core/codec/level_coding.h"
+#include "isoz/core/codec/surface_vertices.h"
+#include "isoz/core/octree/bricks.h"
+#include "isoz/core/util/parallel_for.h"
+
+namespace isoz {
+namespace {
+
+std::size_t varintSize(std::uint64_t v) {
+  std::size_t n = 1;
+  while (v >= 0x80) v >>= 7, ++n;
+  return n;
+}
+
+std::size_t chunkSize(const Chunk& c) { return 1 + varintSize(c.payload.size()) + 4 + c.payload.size(); }
+
+// Lattice offset of a brick's local coordinates.
+Vec3 brickOffset(const Domain& whole, const Domain& brick) {
+  return {double(brick.origin[0] - whole.origin[0]), double(brick.origin[1] - whole.origin[1]),
+          double(brick.origin[2] - whole.origin[2])};
+}
+
+// What one brick's coding produced.
+struct BrickOutput {
+  std::vector<std::vector<std::uint8_t>> levels;  // local level j: the substream of level B + j
+  std::vector<LevelStats> stats;
+  GeometryStreams geometry;
+  std::vector<Vec3> decoded;  // quantised positions, brick-local lattice coordinates
+};
+
+// Codes one brick: its levels and (when positions are given) its geometry.
+BrickOutput encodeBrick(const BrickSplit& split, std::size_t b, const OctreeModels& topModels, const EncodeOptions& options,
+                        const std::vector<Vec3>* positions, bool wantDecoded) {
+  const SignOctree& brick = split.bricks[b];
+  const int depth = brick.depth();
+  BrickOutput out;
+  out.stats.resize(std::size_t(depth));
+  OctreeModels models = topModels;
+  SignOctree mirror(brick.domain());
+  mirror.level(0).add(brick.level(0)[0]);  // the brick cell: refined, corners from the top
+  OctreeTraversal<RangeEncoder> t = options.verify ? OctreeTraversal<RangeEncoder>(mirror, &brick, options.scheme, models)
+                                                   : OctreeTraversal<RangeEncoder>(brick, options.scheme, models);
+  t.setBrick(&split.top, split.top.depth() - depth, split.keys[b]);
+  for (int j = 0; j < depth; ++j) out.levels.push_back(encodeLevel(t, j, j > 0, out.stats[std::size_t(j)]));
+  if (options.verify && mirror != brick) throw std::logic_error("encoder mirror differs from brick " + std::to_string(b));
+  if (positions) out.geometry = encodeGeometry(brick, options, *positions, wantDecoded ? &out.decoded : nullptr);
+  return out;
+}
+
+}  // namespace
+
+std::vector<std::uint8_t> encodeStream(const SignOctree& octree, StreamHeader header, const EncodeOptions& options,
+                                       StreamStats* stats, const std::vector<Vec3>* vertexPositions,
+                                       std::vector<Vec3>* decodedPositions) {
+  if (!octree.complete()) throw std::invalid_argument("encodeStream needs a complete octree");
+  if (options.binsTangent < 2 || options.binsTangent > 255 || options.binsNormal < 2 || options.binsNormal > 255)
+    throw std::invalid_argument("geometry bins must be in 2..255");
+  const int L = octree.depth();
+  const int B = options.brickLevel >= 0 ? std::min(options.brickLevel, L - 1)
+                                        : chooseBrickLevel(octree, options.brickSurfaceCells);
+  header.domain = octree.domain();
+  header.scheme = options.scheme;
+  header.rootCorners = octree.level(0)[0].corners;
+  header.brickLevel = std::uint8_t(B);
+
+  const BrickSplit split = splitIntoBricks(octree, B);
+  const std::size_t nb = split.bricks.size();
+
+  // Vertex positions per brick, in brick coordinates (each brick's vertices
+  // keep their relative order: splitting is a stable filter).
+  const std::vector<SurfaceVertex> vertices = vertexPositions ? surfaceVertices(octree) : std::vector<SurfaceVertex>{};
+  std::vector<std::vector<Vec3>> brickPositions(nb);
+  if (vertexPositions) {
+    if (vertices.size() != vertexPositions->size())
+      throw std::invalid_argument("encodeStream: " + std::to_string(vertexPositions->size()) + " vertex positions for " +
+                                  std::to_string(vertices.size()) + " surface vertices");
+    std::vector<Vec3> offset(nb);
+    for (std::size_t b = 0; b < nb; ++b) offset[b] = brickOffset(octree.domain(), split.bricks[b].domain());
+    for (std::size_t i = 0; i < vertices.size(); ++i) {
+      const std::uint32_t b = split.unitCellBrick[vertices[i].cell];
+      const Vec3& p = (*vertexPositions)[i];
+      brickPositions[b].push_back({p[0] - offset[b][0], p[1] - offset[b][1], p[2] - offset[b][2]});
+    }
+  }
+
+  // The top: levels 0..B-1, then the leaf bits of level B.
+  std::vector<Chunk> chunks;
+  StreamStats st;
+  st.brickLevel = B;
+  st.bricks = nb;
+  st.levels.resize(std::size_t(L));
+  OctreeModels models(options.scheme);
+  SignOctree mirror(octree.domain());
+  mirror.level(0).add(OctreeCell{split.top.level(0)[0].key, header.rootCorners, CellState::Pending});
+  std::vector<std::uint8_t> sharedLeaf;
+  {
+    OctreeTraversal<RangeEncoder> top = options.verify
+                                            ? OctreeTraversal<RangeEncoder>(mirror, &split.top, options.scheme, models)
+                                            : OctreeTraversal<RangeEncoder>(split.top, options.scheme, models);
+    for (int l = 0; l < B; ++l)
+      chunks.push_back(Chunk{ChunkType::OctreeLevel, encodeLevel(top, l, true, st.levels[std::size_t(l)])});
+    RangeEncoder leafCoder;
+    top.leafPass(B, leafCoder);
+    st.levels[std::size_t(B)].leafBits += leafCoder.symbols();
+    sharedLeaf = leafCoder.finish();
+    st.levels[std::size_t(B)].leafBytes += sharedLeaf.size();
+  }
+  if (options.verify && mirror != split.top) throw std::logic_error("encoder mirror differs from the input octree's top");
+
+  // The bricks, each on its own.
+  std::vector<BrickOutput> bricks(nb);
+  parallelFor(nb, options.threads, [&](std::size_t b) {
+    bricks[b] = encodeBrick(split, b, models, options, vertexPositions ? &brickPositions[b] : nullptr,
+                            decodedPositions != nullptr);
+  });
+
+  for (int l = B; l < L; ++l) {
+    const std::size_t j = std::size_t(l - B);
+    std::vector<std::vector<std::uint8_t>> subs(nb);
+    for (std::size_t b = 0; b < nb; ++b) {
+      subs[b] = std::move(bricks[b].levels[j]);
+      LevelStats& ls = st.levels[std::size_t(l)];
+      const LevelStats& bs = bricks[b].stats[j];
+      ls.leafBytes += bs.leafBytes, ls.signBytes += bs.signBytes, ls.leafBits += bs.leafBits, ls.signBits += bs.signBits;
+    }
+    chunks.push_back(Chunk{ChunkType::BrickLevel, writeSubstreams(l == B ? sharedLeaf : std::vector<std::uint8_t>{}, subs)});
+  }
+  for (std::size_t l = 0; l < std::size_t(L); ++l) st.levels[l].chunkBytes = chunkSize(chunks[l]);
+
+  if (vertexPositions) {
+    std::vector<std::vector<std::uint8_t>> normal(nb), tangent(nb);
+    for (std::size_t b = 0; b < nb; ++b) {
+      normal[b] = std::move(bricks[b].geometry.normal);
+      tangent[b] = std::move(bricks[b].geometry.tangent);
+      st.geometryNormalBytes += normal[b].size();
+      st.geometryTangentBytes += tangent[b].size();
+    }
+    chunks.push_back(Chunk{ChunkType::GeometryNormal, writeSubstreams({}, normal)});
+    chunks.push_back(Chunk{ChunkType::GeometryTangent, writeSubstreams({}, tangent)});
+    st.geometryChunkBytes = chunkSize(chunks[chunks.size() - 2]) + chunkSize(chunks.back());
+    if (decodedPositions) {
+      // Back to the whole octree's vertex order.
+      decodedPositions->resize(vertices.size());
+      std::vector<std::size_t> cursor(nb, 0);
+      for (std::size_t i = 0; i < vertices.size(); ++i) {
+        const std::uint32_t b = split.unitCellBrick[vertices[i].cell];
+        const Vec3 o = brickOffset(octree.domain(), split.bricks[b].domain());
+        const Vec3& p = bricks[b].decoded[cursor[b]++];
+        (*decodedPositions)[i] = {p[0] + o[0], p[1] + o[1], p[2] + o[2]};
+      }
+    }
+  }
+
+  std::vector<std::uint8_t> bytes = writeStream(header, chunks);
+  st.totalBytes = bytes.size();
+  st.headerBytes = bytes.size() - st.geometryChunkBytes;
+  for (const auto& ls : st.levels) st.headerBytes -= ls.chunkBytes;
+  if (stats) *stats = st;
+  return bytes;
+}
+
+}  // namespace isoz

@@ -1,0 +1,135 @@
+#include "isoz/core/codec/geometry_coding.h"
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include "isoz/core/codec/geometry_params.h"
+#include "isoz/core/codec/local_frame.h"
+#include "isoz/core/codec/surface_vertices.h"
+#include "isoz/core/entropy/range_coder.h"
+
+namespace isoz {
+namespace {
+
+// Lattice coordinates of the minimum corner of a finest-level cell.
+Vec3 cellOrigin(const SignOctree& octree, std::uint32_t cell) {
+  const Key k = octree.level(octree.depth())[cell].key;
+  return {double(keyX(k)), double(keyY(k)), double(keyZ(k))};
+}
+
+// Position of a vertex from its (dequantised) residual in its local frame.
+Vec3 placeVertex(const SignOctree& octree, const SurfaceVertex& v, const LocalFrame& frame, const Vec3& residual) {
+  const Vec3 o = cellOrigin(octree, v.cell);
+  const Vec3 p = frame.toCell(residual);
+  return {o[0] + p[0], o[1] + p[1], o[2] + p[2]};
+}
+
+std::vector<Vec3> frameNormals(const std::vector<SurfaceVertex>& vertices, SheetFrameCache& frames) {
+  std::vector<Vec3> normals(vertices.size());
+  for (std::size_t i = 0; i < vertices.size(); ++i) normals[i] = frames.get(vertices[i].corners, vertices[i].edges).axis[2];
+  return normals;
+}
+
+float floatBelow(double v) {
+  float f = float(v);
+  return double(f) > v ? std::nextafter(f, -INFINITY) : f;
+}
+float floatAbove(double v) {
+  float f = float(v);
+  return double(f) < v ? std::nextafter(f, INFINITY) : f;
+}
+
+}  // namespace
+
+GeometryStreams encodeGeometry(const SignOctree& octree, const EncodeOptions& options, const std::vector<Vec3>& positions,
+                               std::vector<Vec3>* decoded) {
+  if (options.binsTangent < 2 || options.binsTangent > 255 || options.binsNormal < 2 || options.binsNormal > 255)
+    throw std::invalid_argument("geometry bins must be in 2..255");
+  const std::vector<SurfaceVertex> vertices = surfaceVertices(octree);
+  if (vertices.size() != positions.size())
+    throw std::invalid_argument("encodeStream: " + std::to_string(positions.size()) + " vertex positions for " +
+                                std::to_string(vertices.size()) + " surface vertices");
+  SheetFrameCache frames;
+  std::vector<Vec3> residual(vertices.size());
+  GeometryParams params;
+  params.binsTangent = options.binsTangent;
+  params.binsNormal = options.binsNormal;
+  Vec3 lo{0, 0, 0}, hi{0, 0, 0};
+  for (std::size_t i = 0; i < vertices.size(); ++i) {
+    const SurfaceVertex& v = vertices[i];
+    const Vec3 o = cellOrigin(octree, v.cell);
+    residual[i] = frames.get(v.corners, v.edges)
+                      .toLocal({positions[i][0] - o[0], positions[i][1] - o[1], positions[i][2] - o[2]});
+    for (int a = 0; a < 3; ++a) {
+      lo[a] = i == 0 ? residual[i][a] : std::min(lo[a], residual[i][a]);
+      hi[a] = i == 0 ? residual[i][a] : std::max(hi[a], residual[i][a]);
+    }
+  }
+  for (int a = 0; a < 3; ++a) params.lo[a] = floatBelow(lo[a]), params.hi[a] = floatAbove(hi[a]);
+  std::vector<std::uint8_t> q[3];
+  for (int a = 0; a < 3; ++a) {
+    q[a].resize(vertices.size());
+    for (std::size_t i = 0; i < vertices.size(); ++i) q[a][i] = std::uint8_t(params.quantize(a, residual[i][a]));
+  }
+  GeometryModels models(options.scheme, params.binsTangent, params.binsNormal);
+  GeometryTraversal<RangeEncoder> traversal(options.scheme, params.binsTangent, params.binsNormal, models);
+  const std::vector<Vec3> normals = frameNormals(vertices, frames);
+  const NormalNeighbourhood neighbourhood = params.neighbourhood(octree, vertices, normals);
+  RangeEncoder normalCoder, tangentCoder;
+  traversal.normalPass(normalCoder, vertices, q[2], &neighbourhood);
+  traversal.tangentPass(tangentCoder, vertices, q[0], q[1]);
+  GeometryStreams out;
+  ByteWriter n;
+  params.write(n);
+  n.bytes(normalCoder.finish());
+  out.normal = std::move(n.bytes());
+  out.tangent = tangentCoder.finish();
+  if (decoded) {
+    decoded->resize(vertices.size());
+    for (std::size_t i = 0; i < vertices.size(); ++i)
+      (*decoded)[i] = placeVertex(octree, vertices[i], frames.get(vertices[i].corners, vertices[i].edges),
+                                  {params.dequantize(0, q[0][i]), params.dequantize(1, q[1][i]),
+                                   params.dequantize(2, q[2][i])});
+  }
+  return out;
+}
+
+DecodedGeometry decodeGeometry(const SignOctree& octree, ContextScheme scheme, const ByteSpan& normal,
+                               const ByteSpan& tangent) {
+  DecodedGeometry out;
+  out.vertices = surfaceVertices(octree);
+  const std::size_t n = out.vertices.size();
+  SheetFrameCache frames;
+  std::vector<std::uint8_t> q[3];
+  for (auto& a : q) a.assign(n, 0);
+  GeometryParams params;
+  const bool haveParams = normal.available >= GeometryParams::kBytes;
+  if (haveParams) {
+    ByteReader r(normal.data, normal.available, "geometry normals");
+    params = GeometryParams::read(r);
+    GeometryModels models(scheme, params.binsTangent, params.binsNormal);
+    GeometryTraversal<RangeDecoder> traversal(scheme, params.binsTangent, params.binsNormal, models);
+    const std::vector<Vec3> normals = frameNormals(out.vertices, frames);
+    const NormalNeighbourhood neighbourhood = params.neighbourhood(octree, out.vertices, normals);
+    RangeDecoder coder(r.cursor(), r.remaining(), !normal.complete());
+    out.normals = traversal.normalPass(coder, out.vertices, q[2], &neighbourhood);
+    if (out.normals == n && normal.complete() && tangent.present()) {
+      RangeDecoder tcoder(tangent.data, tangent.available, !tangent.complete());
+      out.tangents = traversal.tangentPass(tcoder, out.vertices, q[0], q[1]);
+    }
+  } else if (normal.complete() && normal.length > 0) {
+    throw FormatError("corrupted stream: geometry parameters cut short");
+  }
+  out.positions.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    Vec3 r{0, 0, 0};
+    if (haveParams && i < out.normals) r[2] = params.dequantize(2, q[2][i]);
+    if (haveParams && i < out.tangents) r[0] = params.dequantize(0, q[0][i]), r[1] = params.dequantize(1, q[1][i]);
+    const SurfaceVertex& v = out.vertices[i];
+    out.positions[i] = placeVertex(octree, v, frames.get(v.corners, v.edges), r);
+  }
+  return out;
+}
+
+}  // namespace isoz

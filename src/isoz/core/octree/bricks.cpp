@@ -1,0 +1,156 @@
+#include "isoz/core/octree/bricks.h"
+
+#include <stdexcept>
+#include <string>
+
+namespace isoz {
+namespace {
+
+// Key of a cell of level l (>= B) relative to its brick's corner, and back.
+Key toLocal(Key k, Key brick, int shift) {
+  return packKey(keyX(k) - (keyX(brick) << shift), keyY(k) - (keyY(brick) << shift), keyZ(k) - (keyZ(brick) << shift));
+}
+Key toGlobal(Key k, Key brick, int shift) {
+  return packKey(keyX(k) + (keyX(brick) << shift), keyY(k) + (keyY(brick) << shift), keyZ(k) + (keyZ(brick) << shift));
+}
+
+}  // namespace
+
+std::vector<Key> brickKeys(const SignOctree& top, int brickLevel) {
+  std::vector<Key> keys;
+  for (const OctreeCell& c : top.level(brickLevel).cells())
+    if (c.state == CellState::Refined) keys.push_back(c.key);
+  return keys;
+}
+
+Domain brickDomain(const Domain& whole, int brickLevel, Key key) {
+  Domain d;
+  d.levels = whole.levels - brickLevel;
+  const std::int64_t size = std::int64_t(1) << d.levels;
+  const std::uint32_t c[3] = {keyX(key), keyY(key), keyZ(key)};
+  for (int a = 0; a < 3; ++a) d.origin[a] = std::int32_t(whole.origin[a] + std::int64_t(c[a]) * size);
+  return d;
+}
+
+int chooseBrickLevel(const SignOctree& octree, std::size_t targetSurfaceCells) {
+  const int L = octree.depth();
+  const std::size_t surface = octree.surfaceCellCount();
+  int best = 0;
+  for (int l = 1; l < L; ++l) {
+    std::size_t refined = 0;
+    for (const OctreeCell& c : octree.level(l).cells()) refined += c.state == CellState::Refined;
+    if (refined < 2 || surface / refined < targetSurfaceCells) break;
+    best = l;
+  }
+  return best;
+}
+
+BrickSplit splitIntoBricks(const SignOctree& octree, int B) {
+  const int L = octree.depth();
+  if (B < 0 || B >= L) throw std::invalid_argument("brick level " + std::to_string(B) + " outside 0.." + std::to_string(L - 1));
+  BrickSplit s;
+  s.top = SignOctree(octree.domain());
+  for (int l = 0; l <= B; ++l) {
+    s.top.level(l).reserve(octree.level(l).size());
+    for (const OctreeCell& c : octree.level(l).cells()) s.top.level(l).add(c);
+  }
+  s.keys = brickKeys(s.top, B);
+  s.bricks.reserve(s.keys.size());
+  // brickOf[i]: the brick of cell i of the current level (levels >= B).
+  std::vector<std::uint32_t> brickOf;
+  {
+    std::uint32_t b = 0;
+    for (const OctreeCell& c : octree.level(B).cells()) {
+      if (c.state != CellState::Refined) {
+        brickOf.push_back(~std::uint32_t(0));
+        continue;
+      }
+      s.bricks.emplace_back(brickDomain(octree.domain(), B, c.key));
+      OctreeCell root = c;
+      root.key = packKey(0, 0, 0);
+      s.bricks.back().level(0).add(root);
+      brickOf.push_back(b++);
+    }
+  }
+  for (int l = B; l < L; ++l) {
+    // Children come in the order of their refined parents, 8 each.
+    const OctreeLevel& lev = octree.level(l);
+    const OctreeLevel& next = octree.level(l + 1);
+    std::vector<std::uint32_t> nextBrick;
+    nextBrick.reserve(next.size());
+    std::size_t child = 0;
+    for (std::size_t i = 0; i < lev.size(); ++i) {
+      if (lev[i].state != CellState::Refined) continue;
+      const std::uint32_t b = brickOf[i];
+      SignOctree& brick = s.bricks[b];
+      for (int c = 0; c < 8; ++c, ++child) {
+        OctreeCell cell = next[child];
+        cell.key = toLocal(cell.key, s.keys[b], l + 1 - B);
+        brick.level(l + 1 - B).add(cell);
+        nextBrick.push_back(b);
+      }
+    }
+    brickOf = std::move(nextBrick);
+  }
+  s.unitCellBrick = std::move(brickOf);
+  return s;
+}
+
+SignOctree joinBricks(const SignOctree& top, int B, const std::vector<SignOctree>& bricks,
+                      std::vector<std::uint32_t>* unitCellBrick, std::vector<std::uint32_t>* unitCellLocal) {
+  const int L = top.depth();
+  SignOctree out(top.domain());
+  for (int l = 0; l <= B; ++l) {
+    out.level(l).reserve(top.level(l).size());
+    for (const OctreeCell& c : top.level(l).cells()) out.level(l).add(c);
+  }
+  const std::vector<Key> keys = brickKeys(top, B);
+  if (keys.size() != bricks.size())
+    throw std::invalid_argument("joinBricks: " + std::to_string(bricks.size()) + " bricks for " +
+                                std::to_string(keys.size()) + " refined brick-level cells");
+  // Per cell of the current level: its brick and its position in that brick's level.
+  std::vector<std::uint32_t> brickOf, localOf;
+  {
+    std::uint32_t b = 0;
+    for (const OctreeCell& c : top.level(B).cells()) {
+      brickOf.push_back(c.state == CellState::Refined ? b++ : ~std::uint32_t(0));
+      localOf.push_back(0);
+    }
+  }
+  std::vector<std::size_t> cursor(bricks.size());
+  for (int l = B; l < L; ++l) {
+    const int local = l - B;
+    const OctreeLevel& lev = out.level(l);
+    OctreeLevel& next = out.level(l + 1);
+    std::size_t total = 0;
+    for (const SignOctree& b : bricks) total += b.level(local + 1).size();
+    next.reserve(total);
+    std::fill(cursor.begin(), cursor.end(), 0);
+    std::vector<std::uint32_t> nextBrick, nextLocal;
+    nextBrick.reserve(total);
+    nextLocal.reserve(total);
+    for (std::size_t i = 0; i < lev.size(); ++i) {
+      if (lev[i].state != CellState::Refined || brickOf[i] == ~std::uint32_t(0)) continue;
+      const std::uint32_t b = brickOf[i];
+      const OctreeLevel& children = bricks[b].level(local + 1);
+      const Key parent = bricks[b].level(local)[localOf[i]].key;
+      // A refined cell whose children were not decoded (the stream ended) has none.
+      if (cursor[b] + 8 > children.size() || children[cursor[b]].key != childKey(parent, 0)) continue;
+      for (int c = 0; c < 8; ++c) {
+        OctreeCell cell = children[cursor[b]];
+        cell.key = toGlobal(cell.key, keys[b], local + 1);
+        next.add(cell);
+        nextBrick.push_back(b);
+        nextLocal.push_back(std::uint32_t(cursor[b]));
+        ++cursor[b];
+      }
+    }
+    brickOf = std::move(nextBrick);
+    localOf = std::move(nextLocal);
+  }
+  if (unitCellBrick) *unitCellBrick = std::move(brickOf);
+  if (unitCellLocal) *unitCellLocal = std::move(localOf);
+  return out;
+}
+
+}  // namespace isoz

@@ -1,0 +1,179 @@
+// Format 2: bricks. Splitting and joining, and streams whose octree is cut
+// into bricks at every level a small shape allows: they must decode to the
+// encoder's octree and positions exactly, whatever the thread count.
+#include <catch2/catch.hpp>
+
+#include <random>
+
+#include "isoz/codec.h"
+#include "isoz/core/codec/surface_vertices.h"
+#include "isoz/core/octree/bricks.h"
+#include "support/shapes.h"
+
+using namespace isoz;
+using namespace isoz::test;
+
+namespace {
+
+// Positions off their predictions by up to 0.3 cells, so the geometry is not trivial.
+std::vector<Vec3> jitteredPositions(const SignOctree& octree) {
+  const std::vector<std::uint8_t> plain = encodeStream(octree, {});
+  std::vector<Vec3> p = decodeStream(plain.data(), plain.size()).vertexPositions;
+  if (p.empty()) {
+    // No geometry in that stream: start from the unit cells' centres.
+    for (const SurfaceVertex& v : surfaceVertices(octree)) {
+      const Key k = octree.level(octree.depth())[v.cell].key;
+      p.push_back({keyX(k) + 0.5, keyY(k) + 0.5, keyZ(k) + 0.5});
+    }
+  }
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> off(-0.3, 0.3);
+  for (Vec3& q : p)
+    for (double& c : q) c += off(rng);
+  return p;
+}
+
+}  // namespace
+
+TEST_CASE("splitting an octree into bricks and joining them gives it back", "[bricks]") {
+  const SignOctree octree = implicitOctree(6, gyroid(32, 28, 14));
+  for (int B = 0; B < octree.depth(); ++B) {
+    CAPTURE(B);
+    const BrickSplit s = splitIntoBricks(octree, B);
+    REQUIRE(s.bricks.size() == s.keys.size());
+    std::size_t cells = s.top.cellCount();
+    for (const SignOctree& b : s.bricks) {
+      REQUIRE(b.depth() == octree.depth() - B);
+      REQUIRE(b.complete());
+      cells += b.cellCount() - 1;  // a brick's own cell is a top cell too
+    }
+    CHECK(cells == octree.cellCount());
+    CHECK(s.unitCellBrick.size() == octree.level(octree.depth()).size());
+    CHECK(joinBricks(s.top, B, s.bricks) == octree);
+  }
+  CHECK_THROWS_AS(splitIntoBricks(octree, octree.depth()), std::invalid_argument);
+}
+
+TEST_CASE("the brick level follows the surface", "[bricks]") {
+  const SignOctree octree = implicitOctree(7, sphere(64.3, 63.1, 62.7, 50.2));
+  const std::size_t surface = octree.surfaceCellCount();
+  // Bricks of at least the whole surface: one brick.
+  CHECK(chooseBrickLevel(octree, surface) == 0);
+  // Smaller targets: finer bricks, each holding at least the target on average.
+  int previous = 0;
+  for (std::size_t target : {surface / 4, surface / 32, surface / 256}) {
+    const int B = chooseBrickLevel(octree, target);
+    CAPTURE(target, B);
+    CHECK(B >= previous);
+    if (B > 0) {
+      std::size_t refined = 0;
+      for (const OctreeCell& c : octree.level(B).cells()) refined += c.state == CellState::Refined;
+      CHECK(surface / refined >= target);
+    }
+    previous = B;
+  }
+  CHECK(previous >= 2);
+}
+
+TEST_CASE("bricked streams decode to the encoder's octree and positions at every brick level", "[bricks]") {
+  struct Case {
+    const char* name;
+    int levels;
+    InsideFn inside;
+  };
+  const std::vector<Case> cases = {
+      {"sphere", 6, sphere(31.3, 32.1, 30.7, 20.2)},
+      {"torus across the brick faces", 6, torus(32, 32, 32, 18, 6.5)},
+      {"gyroid", 6, gyroid(32, 29, 16)},
+      {"box touching the domain boundary", 5, box(0, 0, 0, 20, 32, 9)},
+      {"random signs", 4, randomSigns(11, 0.5, 16)},
+  };
+  for (const Case& c : cases) {
+    const SignOctree octree = implicitOctree(c.levels, c.inside);
+    const std::vector<Vec3> positions = jitteredPositions(octree);
+    for (ContextScheme scheme : {ContextScheme::Paper, ContextScheme::Isoz})
+      for (int B = 0; B < std::min(octree.depth(), 4); ++B) {
+        CAPTURE(c.name, int(scheme), B);
+        EncodeOptions opt;
+        opt.scheme = scheme;
+        opt.brickLevel = B;
+        opt.threads = 1;
+        StreamStats st;
+        std::vector<Vec3> quantised;
+        const std::vector<std::uint8_t> bytes = encodeStream(octree, {}, opt, &st, &positions, &quantised);
+        CHECK(st.brickLevel == B);
+        CHECK(st.totalBytes == bytes.size());
+        // Threads and the decoder's mirror change nothing.
+        EncodeOptions other = opt;
+        other.threads = 3;
+        other.verify = true;
+        REQUIRE(encodeStream(octree, {}, other, nullptr, &positions) == bytes);
+        for (int threads : {1, 3}) {
+          DecodeOptions dopt;
+          dopt.threads = threads;
+          const Decoded d = decodeStream(bytes.data(), bytes.size(), dopt);
+          REQUIRE(d.complete);
+          CHECK(d.header.brickLevel == B);
+          CHECK(d.stats.bricks == st.bricks);
+          REQUIRE(d.octree == octree);
+          REQUIRE(d.vertexPositions == quantised);
+          CHECK(d.stats.leafBytes() == st.leafBytes());
+          CHECK(d.stats.signBytes() == st.signBytes());
+        }
+      }
+  }
+}
+
+TEST_CASE("finer bricks cost bytes only at their seams", "[bricks]") {
+  // One brick is the paper's single traversal; more bricks resend the points
+  // on shared faces and relearn contexts, which must stay a small overhead.
+  const SignOctree octree = implicitOctree(7, sphere(64.3, 63.1, 62.7, 50.2));
+  const std::vector<Vec3> positions = jitteredPositions(octree);
+  EncodeOptions one;
+  one.brickLevel = 0;
+  StreamStats s0, s1;
+  encodeStream(octree, {}, one, &s0, &positions);
+  EncodeOptions eight = one;
+  eight.brickLevel = 1;
+  encodeStream(octree, {}, eight, &s1, &positions);
+  CHECK(s1.bricks == 8);
+  CHECK(s1.totalBytes > s0.totalBytes);
+  CHECK(double(s1.signBytes() + s1.leafBytes()) < 1.15 * double(s0.signBytes() + s0.leafBytes()));
+}
+
+TEST_CASE("bricked streams: every cut decodes to cells of the full octree, and damage is reported", "[bricks]") {
+  const SignOctree octree = implicitOctree(5, torus(16, 16, 16, 9, 4));
+  const std::vector<Vec3> positions = jitteredPositions(octree);
+  EncodeOptions opt;
+  opt.brickLevel = 1;
+  const std::vector<std::uint8_t> bytes = encodeStream(octree, {}, opt, nullptr, &positions);
+  const std::size_t headerBytes = parseStream(bytes.data(), bytes.size()).headerBytes;
+  // Every cut through the header and the first levels, then every 7th byte.
+  for (std::size_t cut = 0; cut < bytes.size(); cut += cut < 400 ? 1 : 7) {
+    CAPTURE(cut);
+    CHECK_THROWS_AS(decodeStream(bytes.data(), cut), FormatError);
+    DecodeOptions prefix;
+    prefix.maxBytes = cut;
+    Decoded d;
+    try {
+      d = decodeStream(bytes.data(), bytes.size(), prefix);
+    } catch (const FormatError&) {
+      REQUIRE(cut < headerBytes);  // only a cut inside the header is an error
+      continue;
+    }
+    CHECK_FALSE(d.complete);
+    for (int l = 0; l <= octree.depth(); ++l)
+      for (const OctreeCell& c : d.octree.level(l).cells()) {
+        const OctreeCell* full = octree.find(l, c.key);
+        REQUIRE(full);
+        REQUIRE(full->corners == c.corners);
+        if (c.state != CellState::Pending) REQUIRE(full->state == c.state);
+      }
+  }
+  for (std::size_t i = 0; i < bytes.size(); ++i) {
+    std::vector<std::uint8_t> bad = bytes;
+    bad[i] ^= 0x10;
+    CAPTURE(i);
+    CHECK_THROWS_AS(decodeStream(bad.data(), bad.size()), FormatError);
+  }
+}

@@ -1,0 +1,140 @@
+// Format 2 seen as surfaces: shapes that cross brick boundaries, prefixes cut
+// inside a brick's substream, and region-of-interest decodes. Each mesh must
+// be watertight and manifold; the complete one must have the topology the
+// signs say; a region decode must equal the full decode inside its bricks.
+#include <catch2/catch.hpp>
+
+#include <map>
+#include <tuple>
+
+#include "isoz/core/mesh/sign_topology.h"
+#include "isoz/core/octree/bricks.h"
+#include "isoz/topology.h"
+#include "progressive_support.h"
+#include "support/shapes.h"
+
+using namespace isoz;
+using namespace isoz::test;
+
+namespace {
+
+// A synthetic stream with geometry and bricks at level B.
+std::vector<std::uint8_t> brickedStream(const SignOctree& octree, int B, std::vector<Vec3>* quantised = nullptr) {
+  EncodeOptions opt;
+  opt.brickLevel = B;
+  const std::vector<std::uint8_t> plain = encodeStream(octree, {}, opt);
+  std::vector<Vec3> positions = decodeStream(plain.data(), plain.size()).vertexPositions;
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> off(-0.3, 0.3);
+  for (Vec3& p : positions)
+    for (double& c : p) c += off(rng);
+  return encodeStream(octree, {}, opt, nullptr, &positions, quantised);
+}
+
+// Empty (an early prefix: everything still outside) or closed and manifold.
+void requireClosedManifold(const DecodedSurface& s) {
+  const MeshTopology t = computeTopology(s.mesh);
+  if (s.mesh.faceCount() == 0 && !s.decoded.complete) return;
+  INFO("faces " << t.faces << " boundary " << t.boundaryEdges << " non-manifold edges " << t.nonmanifoldEdges
+                << " vertices " << t.nonmanifoldVertices);
+  REQUIRE(t.faces > 0);
+  REQUIRE(t.watertight);
+  REQUIRE(t.manifold);
+  REQUIRE(t.oriented);
+}
+
+}  // namespace
+
+TEST_CASE("surfaces crossing brick boundaries: complete decodes have the signs' topology", "[bricks]") {
+  // Centred shapes cross the level-1 and level-2 brick faces (x, y, z = 32, 16, 48).
+  const std::vector<std::pair<const char*, InsideFn>> shapes = {
+      {"sphere through the centre", sphere(32.0, 32.0, 32.0, 20.5)},
+      {"torus", torus(32, 32, 32, 18, 6.5)},
+      {"gyroid (many handles)", gyroid(32, 29, 16)},
+  };
+  for (const auto& [name, inside] : shapes) {
+    const SignOctree octree = implicitOctree(6, inside);
+    const std::int64_t chi = surfaceEulerCharacteristic(octree);
+    for (int B : {0, 1, 2, 3}) {
+      CAPTURE(name, B);
+      const std::vector<std::uint8_t> bytes = brickedStream(octree, B);
+      const DecodedSurface s = decodeSurface(bytes.data(), bytes.size());
+      REQUIRE(s.decoded.complete);
+      requireClosedManifold(s);
+      CHECK(computeTopology(s.mesh).eulerCharacteristic == chi);
+      // The same mesh as one brick: bricks change the bytes, not the surface's connectivity.
+      const std::vector<std::uint8_t> one = brickedStream(octree, 0);
+      const DecodedSurface s0 = decodeSurface(one.data(), one.size());
+      CHECK(s.mesh.faceVertices == s0.mesh.faceVertices);
+      CHECK(s.mesh.faceStart == s0.mesh.faceStart);
+    }
+  }
+}
+
+TEST_CASE("prefixes cut inside brick substreams are watertight", "[bricks]") {
+  const SignOctree octree = implicitOctree(6, torus(32, 32, 32, 18, 6.5));
+  const std::vector<std::uint8_t> bytes = brickedStream(octree, 2);
+  const ParsedStream parsed = parseStream(bytes.data(), bytes.size());
+  REQUIRE(parsed.header.brickLevel == 2);
+  // Cuts in the middle of each brick-level chunk (inside some brick's
+  // substream) and at quarter points, plus every chunk end.
+  std::vector<std::size_t> cuts;
+  for (const ChunkView& c : parsed.chunks) {
+    cuts.push_back(c.offset + c.length);
+    for (int q = 1; q < 4; ++q) cuts.push_back(c.offset + c.length * std::size_t(q) / 4);
+  }
+  for (std::size_t cut : cuts) {
+    CAPTURE(cut);
+    DecodeOptions opt;
+    opt.maxBytes = cut;
+    const DecodedSurface s = decodeSurface(bytes.data(), bytes.size(), opt);
+    requireClosedManifold(s);
+    // Every sign the prefix claims agrees with the source octree.
+    for (const auto& p : signSamplePoints(octree, 300, std::uint32_t(cut))) {
+      const int sign = s.decoded.octree.pointSign(p[0], p[1], p[2]);
+      if (sign >= 0) REQUIRE(sign == octree.pointSign(p[0], p[1], p[2]));
+    }
+  }
+}
+
+TEST_CASE("a region decode equals the full decode inside the bricks it meets", "[bricks]") {
+  const SignOctree octree = implicitOctree(6, gyroid(32, 29, 16));
+  std::vector<Vec3> quantised;
+  const std::vector<std::uint8_t> bytes = brickedStream(octree, 2, &quantised);
+  const DecodedSurface full = decodeSurface(bytes.data(), bytes.size());
+  // Index space is lattice space here (origin 0): bricks are 16 cells wide.
+  DecodeOptions opt;
+  opt.region = DecodeOptions::Box{{20, 3, 40}, {30, 12, 60}};
+  const DecodedSurface part = decodeSurface(bytes.data(), bytes.size(), opt);
+  requireClosedManifold(part);
+  const BrickSplit split = splitIntoBricks(octree, 2);
+  std::size_t expected = 0;
+  for (const SignOctree& b : split.bricks) {
+    const auto& o = b.domain().origin;
+    expected += o[0] <= 30 && o[0] + 16 >= 20 && o[1] <= 12 && o[1] + 16 >= 3 && o[2] <= 60 && o[2] + 16 >= 40;
+  }
+  CHECK(part.decoded.bricksDecoded == expected);
+  CHECK(part.decoded.bricksDecoded < part.decoded.stats.bricks);
+  CHECK_FALSE(part.decoded.complete);
+  // Unit-cell vertices (one per sheet) of the decoded bricks sit exactly where
+  // the full decode puts them.
+  std::map<std::tuple<Key, int>, Vec3> fullVertex;
+  for (std::size_t v = 0; v < full.lattice.origins.size(); ++v) {
+    const VertexOrigin& o = full.lattice.origins[v];
+    if (o.level == octree.depth() && !o.faceVertex) fullVertex[{o.cell, o.sheet}] = full.lattice.mesh.positions[v];
+  }
+  std::size_t unitVertices = 0;
+  for (std::size_t v = 0; v < part.lattice.origins.size(); ++v) {
+    const VertexOrigin& o = part.lattice.origins[v];
+    if (o.level != octree.depth() || o.faceVertex) continue;
+    ++unitVertices;
+    const auto it = fullVertex.find({o.cell, o.sheet});
+    REQUIRE(it != fullVertex.end());
+    REQUIRE(part.lattice.mesh.positions[v] == it->second);
+    // ... and inside a brick that meets the box.
+    const double x = keyX(o.cell), y = keyY(o.cell), z = keyZ(o.cell);
+    CHECK((x >= 16 && x < 32 && y >= 0 && y < 16 && z >= 32 && z < 64));
+  }
+  CHECK(unitVertices > 100);
+  CHECK(unitVertices < fullVertex.size());
+}
