@@ -10,6 +10,7 @@
 #pragma once
 
 #include <array>
+#include <cstddef>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -52,6 +53,27 @@ struct InputGrid {
 
 // Throws InputError.
 InputGrid loadInput(const std::string& path, const InputOptions& options = {});
+
+// A dense volume in memory: sample (x, y, z) is the `type` value (native byte
+// order) at data + x * strides[0] + y * strides[1] + z * strides[2] bytes.
+// strides {0, 0, 0} means packed, x fastest (the raw file layout).
+struct VolumeView {
+  const void* data = nullptr;
+  std::array<int, 3> dims{0, 0, 0};  // NX, NY, NZ
+  SampleType type = SampleType::F32;
+  std::array<std::ptrdiff_t, 3> strides{0, 0, 0};
+};
+
+// The grid loadInput makes of a raw file holding the same samples (options as
+// for raw volumes: iso required, inside default above, spacing), named
+// `name`. The samples are read once, slice by slice; no copy is kept.
+// Throws InputError.
+InputGrid loadVolume(const VolumeView& volume, const InputOptions& options, const std::string& name = "volume");
+
+// A FloatGrid already in memory (shared, not copied): what loadInput makes of
+// a .vdb file holding it (iso 0 and inside below unless the options say
+// otherwise; name from the grid). Throws InputError for a null or empty grid.
+InputGrid inputFromGrid(openvdb::FloatGrid::Ptr grid, const InputOptions& options = {});
 
 struct BuildStats {
   double seconds = 0;            // wall time of buildOctree

@@ -3,6 +3,8 @@
 
 #include <string>
 
+#include <openvdb/openvdb.h>
+
 #include "isoz/core/format/stream_format.h"
 #include "isoz/core/mesh/polygon_mesh.h"
 
@@ -15,5 +17,9 @@ namespace isoz {
 // set. Throws std::runtime_error when the file cannot be written and
 // std::invalid_argument for a singular transform or an empty mesh.
 void writeLevelSetVdb(const PolygonMesh& worldMesh, const StreamHeader& header, const std::string& path);
+
+// The same level set, in memory (what writeLevelSetVdb writes). Throws
+// std::invalid_argument like it.
+openvdb::FloatGrid::Ptr levelSetGrid(const PolygonMesh& worldMesh, const StreamHeader& header);
 
 }  // namespace isoz

@@ -40,7 +40,7 @@ openvdb::FloatGrid::Ptr soupToLevelSet(const TriangleSoup& soup, int resolution)
 
 }  // namespace input
 
-void writeLevelSetVdb(const PolygonMesh& worldMesh, const StreamHeader& header, const std::string& path) {
+openvdb::FloatGrid::Ptr levelSetGrid(const PolygonMesh& worldMesh, const StreamHeader& header) {
   openvdb::initialize();
   openvdb::math::Transform::Ptr xform = input::vdbTransform(header.transform);
   // Scan-converting under the stream's own index-to-world map puts the output
@@ -59,6 +59,11 @@ void writeLevelSetVdb(const PolygonMesh& worldMesh, const StreamHeader& header, 
   auto grid = openvdb::tools::meshToLevelSet<openvdb::FloatGrid>(*xform, points, triangles, 3.0f);
   grid->setGridClass(openvdb::GRID_LEVEL_SET);
   grid->setName(header.gridName.empty() ? std::string("surface") : header.gridName);
+  return grid;
+}
+
+void writeLevelSetVdb(const PolygonMesh& worldMesh, const StreamHeader& header, const std::string& path) {
+  const openvdb::FloatGrid::Ptr grid = levelSetGrid(worldMesh, header);
   try {
     openvdb::io::File file(path);
     file.write(openvdb::GridCPtrVec{grid});

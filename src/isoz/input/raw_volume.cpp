@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstring>
 #include <filesystem>
+#include <functional>
 #include <limits>
 #include <memory>
 #include <sstream>
@@ -218,60 +219,26 @@ void decodeSamples(const std::uint8_t* b, std::size_t count, SampleType type, fl
   }
 }
 
-InputGrid loadRawVolume(const std::string& path, const InputOptions& options) {
-  const std::string file = std::filesystem::path(path).filename().string();
-  const auto dims = options.dims ? options.dims : parseRawDims(path);
-  if (!dims)
-    throw InputError("cannot tell the size of the raw volume " + file +
-                     ": give --dims NX,NY,NZ or name the file like name_256x256x128_uint8.raw.gz");
-  const auto type = options.type ? options.type : parseRawType(path);
-  if (!type)
-    throw InputError("cannot tell the sample type of the raw volume " + file +
-                     ": give --type u8|i16|u16|f32 or name the file like name_256x256x128_uint8.raw.gz");
-  if (!options.iso) throw InputError("raw volumes need --iso (the iso value of the surface, e.g. --iso 60 for 8-bit CT)");
-  const double iso = *options.iso;
-  if (!std::isfinite(iso)) throw InputError("the iso value must be a finite number");
-  const int nx = (*dims)[0], ny = (*dims)[1], nz = (*dims)[2];
-  for (int d : *dims)
-    if (d < 1 || d > (1 << kMaxLevels))
-      throw InputError("raw volume dimensions must be between 1 and " + std::to_string(1 << kMaxLevels) + ", not " +
-                       std::to_string(d));
-  const Inside insideSide = options.inside.value_or(Inside::Above);
-  const InsideTest inside(iso, insideSide);
-  const int bps = bytesPerSample(*type);
-  const std::uint64_t expected = std::uint64_t(nx) * std::uint64_t(ny) * std::uint64_t(nz) * std::uint64_t(bps);
-  auto sizeError = [&](std::uint64_t actual) {
-    std::ostringstream s;
-    s << file << " holds " << actual << " bytes of samples, but " << nx << "x" << ny << "x" << nz << " "
-      << sampleTypeName(*type) << " needs " << expected << " (NX*NY*NZ*" << bps << "); check --dims and --type";
-    return InputError(s.str());
-  };
+namespace {
 
+struct SparseVolume {
+  openvdb::FloatGrid::Ptr grid;
+  bool anyInside = false;
+  float lo = 0, hi = 0;  // finite sample range, for messages (lo > hi: none)
+};
+
+// The sparse grid of a volume whose z-slices nextSlice(values) delivers in
+// order (nx * ny floats each, x fastest).
+SparseVolume buildSparseVolume(int nx, int ny, int nz, float background, const InsideTest& inside,
+                               const std::function<void(float*)>& nextSlice) {
   openvdb::initialize();
-  const float background = outsideValue(*type, iso, inside);
   auto grid = openvdb::FloatGrid::create(background);
   openvdb::FloatTree& tree = grid->tree();
-  if (options.spacing) {
-    for (double s : *options.spacing)
-      if (!(s > 0) || !std::isfinite(s)) throw InputError("the voxel spacing must be positive");
-    openvdb::math::Mat4d m = openvdb::math::Mat4d::identity();
-    m.setToScale(openvdb::Vec3d((*options.spacing)[0], (*options.spacing)[1], (*options.spacing)[2]));
-    grid->setTransform(openvdb::math::Transform::createLinearTransform(m));
-  }
-
-  GzReader reader(path);
-  if (reader.direct()) {
-    // An uncompressed file tells its size up front: fail before reading anything.
-    std::error_code ec;
-    const std::uint64_t size = std::filesystem::file_size(path, ec);
-    if (!ec && size != expected) throw sizeError(size);
-  }
   Window w{nx, ny, nz, std::size_t(nx) * std::size_t(ny), {}, {}, 0};
   w.values.assign(kWindow * w.slice, background);
   w.sign.assign(kWindow * w.slice, 0);
-  std::vector<std::uint8_t> raw(w.slice * std::size_t(bps));
   bool anyInside = false;
-  float lo = std::numeric_limits<float>::infinity(), hi = -lo;  // finite sample range, for messages
+  float lo = std::numeric_limits<float>::infinity(), hi = -lo;
   float insideExtreme = inside.bound();  // the most inside sample seen: the value of inside tiles
 
   auto readSlice = [&](int z, int p) {
@@ -281,9 +248,7 @@ InputGrid loadRawVolume(const std::string& path, const InputOptions& options) {
       std::fill(s, s + w.slice, 0);
       return;
     }
-    const std::size_t got = reader.read(raw.data(), raw.size());
-    if (got != raw.size()) throw sizeError(reader.total());
-    decodeSamples(raw.data(), w.slice, *type, v);
+    nextSlice(v);
     for (std::size_t i = 0; i < w.slice; ++i) {
       const bool in = inside(v[i]);
       s[i] = in;
@@ -338,32 +303,145 @@ InputGrid loadRawVolume(const std::string& path, const InputOptions& options) {
       if (insideBlock[b]) insideTiles.push_back(Coord(int(b % nbx) * 8, int(b / nbx) * 8, w.z0));
     }
   }
-  if (reader.total() != expected) throw sizeError(reader.total());
-  if (const std::uint64_t extra = reader.countRest()) throw sizeError(expected + extra);
-  if (!anyInside) {
-    // Said here: the sparse grid keeps no samples away from the surface, so it cannot tell the range later.
-    std::ostringstream m;
-    m << "no sample of " << file << " is inside at iso " << iso << " (inside "
-      << (insideSide == Inside::Above ? "above" : "below") << ")";
-    if (lo <= hi) m << "; the samples span [" << lo << ", " << hi << "]";
-    throw InputError(m.str());
-  }
-
   for (const Coord& c : insideTiles) tree.addTile(1, c, insideExtreme, true);
   tree.prune();  // lossless: merges equal tiles and constant leaves
+  return SparseVolume{grid, anyInside, lo, hi};
+}
 
+void checkVolumeOptions(const std::array<int, 3>& dims, const InputOptions& options) {
+  if (!options.iso) throw InputError("raw volumes need --iso (the iso value of the surface, e.g. --iso 60 for 8-bit CT)");
+  if (!std::isfinite(*options.iso)) throw InputError("the iso value must be a finite number");
+  for (int d : dims)
+    if (d < 1 || d > (1 << kMaxLevels))
+      throw InputError("raw volume dimensions must be between 1 and " + std::to_string(1 << kMaxLevels) + ", not " +
+                       std::to_string(d));
+  if (options.spacing)
+    for (double s : *options.spacing)
+      if (!(s > 0) || !std::isfinite(s)) throw InputError("the voxel spacing must be positive");
+}
+
+// The InputGrid of a built volume (the checks and metadata both readers share).
+InputGrid volumeInput(SparseVolume v, const std::array<int, 3>& dims, SampleType type, const InputOptions& options,
+                      const std::string& label, const std::string& name) {
+  const double iso = *options.iso;
+  const Inside insideSide = options.inside.value_or(Inside::Above);
+  if (!v.anyInside) {
+    // Said here: the sparse grid keeps no samples away from the surface, so it cannot tell the range later.
+    std::ostringstream m;
+    m << "no sample of " << label << " is inside at iso " << iso << " (inside "
+      << (insideSide == Inside::Above ? "above" : "below") << ")";
+    if (v.lo <= v.hi) m << "; the samples span [" << v.lo << ", " << v.hi << "]";
+    throw InputError(m.str());
+  }
+  if (options.spacing) {
+    openvdb::math::Mat4d m = openvdb::math::Mat4d::identity();
+    m.setToScale(openvdb::Vec3d((*options.spacing)[0], (*options.spacing)[1], (*options.spacing)[2]));
+    v.grid->setTransform(openvdb::math::Transform::createLinearTransform(m));
+  }
   InputGrid in;
-  in.grid = grid;
+  in.grid = v.grid;
   in.iso = iso;
   in.inside = insideSide;
   in.source = SourceKind::RawVolume;
-  in.name = fileStem(path);
-  grid->setName(in.name);
+  in.name = name;
+  in.grid->setName(in.name);
   std::ostringstream s;
-  s << "raw volume " << nx << "x" << ny << "x" << nz << " " << sampleTypeName(*type) << ", iso " << iso << " (inside "
-    << (insideSide == Inside::Above ? "above" : "below") << ")";
+  s << "raw volume " << dims[0] << "x" << dims[1] << "x" << dims[2] << " " << sampleTypeName(type) << ", iso " << iso
+    << " (inside " << (insideSide == Inside::Above ? "above" : "below") << ")";
   in.description = s.str();
   return in;
 }
 
+template <typename T>
+void gatherSlice(const VolumeView& v, int z, float* out) {
+  const auto* base = static_cast<const unsigned char*>(v.data) + std::ptrdiff_t(z) * v.strides[2];
+  tbb::parallel_for(tbb::blocked_range<int>(0, v.dims[1]), [&](const tbb::blocked_range<int>& r) {
+    for (int y = r.begin(); y != r.end(); ++y) {
+      const unsigned char* row = base + std::ptrdiff_t(y) * v.strides[1];
+      float* o = out + std::size_t(y) * std::size_t(v.dims[0]);
+      for (int x = 0; x < v.dims[0]; ++x) {
+        T t;
+        std::memcpy(&t, row + std::ptrdiff_t(x) * v.strides[0], sizeof(T));
+        o[x] = float(t);
+      }
+    }
+  });
+}
+
+}  // namespace
+
+InputGrid loadRawVolume(const std::string& path, const InputOptions& options) {
+  const std::string file = std::filesystem::path(path).filename().string();
+  const auto dims = options.dims ? options.dims : parseRawDims(path);
+  if (!dims)
+    throw InputError("cannot tell the size of the raw volume " + file +
+                     ": give --dims NX,NY,NZ or name the file like name_256x256x128_uint8.raw.gz");
+  const auto type = options.type ? options.type : parseRawType(path);
+  if (!type)
+    throw InputError("cannot tell the sample type of the raw volume " + file +
+                     ": give --type u8|i16|u16|f32 or name the file like name_256x256x128_uint8.raw.gz");
+  checkVolumeOptions(*dims, options);
+  const double iso = *options.iso;
+  const int nx = (*dims)[0], ny = (*dims)[1], nz = (*dims)[2];
+  const InsideTest inside(iso, options.inside.value_or(Inside::Above));
+  const int bps = bytesPerSample(*type);
+  const std::uint64_t expected = std::uint64_t(nx) * std::uint64_t(ny) * std::uint64_t(nz) * std::uint64_t(bps);
+  auto sizeError = [&](std::uint64_t actual) {
+    std::ostringstream s;
+    s << file << " holds " << actual << " bytes of samples, but " << nx << "x" << ny << "x" << nz << " "
+      << sampleTypeName(*type) << " needs " << expected << " (NX*NY*NZ*" << bps << "); check --dims and --type";
+    return InputError(s.str());
+  };
+
+  GzReader reader(path);
+  if (reader.direct()) {
+    // An uncompressed file tells its size up front: fail before reading anything.
+    std::error_code ec;
+    const std::uint64_t size = std::filesystem::file_size(path, ec);
+    if (!ec && size != expected) throw sizeError(size);
+  }
+  const std::size_t slice = std::size_t(nx) * std::size_t(ny);
+  std::vector<std::uint8_t> raw(slice * std::size_t(bps));
+  SparseVolume v = buildSparseVolume(nx, ny, nz, outsideValue(*type, iso, inside), inside, [&](float* out) {
+    const std::size_t got = reader.read(raw.data(), raw.size());
+    if (got != raw.size()) throw sizeError(reader.total());
+    decodeSamples(raw.data(), slice, *type, out);
+  });
+  if (reader.total() != expected) throw sizeError(reader.total());
+  if (const std::uint64_t extra = reader.countRest()) throw sizeError(expected + extra);
+  return volumeInput(std::move(v), *dims, *type, options, file, fileStem(path));
+}
+
 }  // namespace isoz::input
+
+namespace isoz {
+
+InputGrid loadVolume(const VolumeView& volume, const InputOptions& options, const std::string& name) {
+  using namespace input;
+  if (!volume.data) throw InputError("the volume has no samples");
+  checkVolumeOptions(volume.dims, options);
+  VolumeView v = volume;
+  const std::ptrdiff_t bps = bytesPerSample(v.type);
+  if (v.strides == std::array<std::ptrdiff_t, 3>{0, 0, 0})
+    v.strides = {bps, bps * v.dims[0], bps * v.dims[0] * v.dims[1]};
+  const InsideTest inside(*options.iso, options.inside.value_or(Inside::Above));
+  int z = 0;
+  SparseVolume built;
+  try {
+    built = buildSparseVolume(v.dims[0], v.dims[1], v.dims[2], outsideValue(v.type, *options.iso, inside), inside,
+                              [&](float* out) {
+                                switch (v.type) {
+                                  case SampleType::U8: gatherSlice<std::uint8_t>(v, z, out); break;
+                                  case SampleType::I16: gatherSlice<std::int16_t>(v, z, out); break;
+                                  case SampleType::U16: gatherSlice<std::uint16_t>(v, z, out); break;
+                                  case SampleType::F32: gatherSlice<float>(v, z, out); break;
+                                }
+                                ++z;
+                              });
+  } catch (const std::bad_alloc&) {
+    throw InputError("out of memory while building the grid of " + name);
+  }
+  return volumeInput(std::move(built), v.dims, v.type, options, name, name);
+}
+
+}  // namespace isoz

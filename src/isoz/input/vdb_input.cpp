@@ -61,18 +61,24 @@ InputGrid loadVdb(const std::string& path, const InputOptions& options) {
   }
   file.close();
 
+  openvdb::FloatGrid::Ptr grid = openvdb::gridPtrCast<openvdb::FloatGrid>(base);
+  if (!grid) throw InputError("grid '" + chosen->getName() + "' in " + path + " is not a float grid");
+  if (grid->tree().empty()) throw InputError("grid '" + chosen->getName() + "' in " + path + " is empty");
+  grid->setName(chosen->getName());
+  return floatGridInput(grid, options, " from " + path);
+}
+
+InputGrid floatGridInput(openvdb::FloatGrid::Ptr grid, const InputOptions& options, const std::string& from) {
   InputGrid in;
-  in.grid = openvdb::gridPtrCast<openvdb::FloatGrid>(base);
-  if (!in.grid) throw InputError("grid '" + chosen->getName() + "' in " + path + " is not a float grid");
-  if (in.grid->tree().empty()) throw InputError("grid '" + chosen->getName() + "' in " + path + " is empty");
+  in.grid = std::move(grid);
   const bool levelSet = in.grid->getGridClass() == openvdb::GRID_LEVEL_SET;
   in.source = levelSet ? SourceKind::LevelSet : SourceKind::FogVolume;
   in.iso = options.iso.value_or(0.0);
   in.inside = options.inside.value_or(Inside::Below);
-  in.name = chosen->getName();
+  in.name = in.grid->getName();
 
   std::ostringstream s;
-  s << (levelSet ? "level set" : "float grid") << " '" << in.name << "' from " << path << ", voxel size "
+  s << (levelSet ? "level set" : "float grid") << " '" << in.name << "'" << from << ", voxel size "
     << in.grid->voxelSize()[0] << ", " << in.grid->activeVoxelCount() << " active voxels, iso " << in.iso
     << " (inside " << (in.inside == Inside::Above ? "above" : "below") << ")";
   in.description = s.str();
