@@ -1,0 +1,171 @@
+"""isoz: progressive compression of isosurfaces and OpenVDB level sets.
+
+    import isoz, numpy as np
+    data = isoz.encode("bunny.vdb")                        # bytes: an .isoz stream
+    vol = np.fromfile("engine_256x256x128_uint8.raw", np.uint8).reshape(128, 256, 256)
+    data = isoz.encode(vol, iso=50)                        # a[z, y, x], x fastest as in raw files
+    mesh = isoz.decode(data)                               # mesh.vertices (N, 3), mesh.faces (F, 4)
+    early = isoz.decode(data, max_bytes=2000)              # what a receiver has after 2,000 bytes
+    isoz.info(data)["bits_per_vertex"]["total"]            # the fields of `isoz info --json`
+
+Bad input raises ValueError with the message `isoz` prints after "isoz: error: ".
+"""
+
+import json as _json
+import os as _os
+import tempfile as _tempfile
+
+from . import _isoz
+
+__version__ = _isoz.version
+format_version = _isoz.format_version
+
+__all__ = ["encode", "decode", "decode_to_grid", "info", "StreamDecoder", "Mesh", "__version__"]
+
+Mesh = _isoz.Mesh
+
+
+def _mesh_info(self):
+    """The stream info of a decoded mesh (dict): the fields of `isoz info --json`
+    for the bytes decoded, plus bytes_used, complete, levels_complete, has_geometry,
+    geometry_vertices, normals_decoded, tangents_decoded, faces."""
+    return _json.loads(self.info_json)
+
+
+Mesh.info = property(_mesh_info)
+Mesh.__repr__ = lambda self: "<isoz.Mesh: %d vertices, %d faces%s>" % (
+    self.vertex_count, self.face_count, "" if self.complete else ", a prefix")
+
+
+def _settings(iso, inside, bins_tangent, bins_normal, placement, contexts, geometry):
+    s = _isoz.EncodeSettings()
+    s.iso = None if iso is None else float(iso)
+    s.inside = inside
+    s.bins_tangent = bins_tangent
+    s.bins_normal = bins_normal
+    s.placement = placement
+    s.contexts = contexts
+    s.geometry = bool(geometry)
+    return s
+
+
+def _is_pyopenvdb_grid(source):
+    t = type(source)
+    return t.__module__ == "pyopenvdb" and t.__name__.endswith("Grid")
+
+
+def encode(source, iso=None, inside=None, bins_tangent=None, bins_normal=None, placement=None,
+           contexts="isoz", *, order="zyx", name="volume", spacing=None, grid="", dims=None,
+           type=None, resolution=None, geometry=True):
+    """Compresses an isosurface to .isoz bytes, as `isoz encode` does.
+
+    source:  a path (.vdb, .raw[.gz], .ply/.obj/.off[.gz]); a 3-D numpy array of
+             uint8, int16, uint16 or float32 samples; or a pyopenvdb.FloatGrid.
+    iso, inside ('below' | 'above'), bins_tangent, bins_normal, placement
+             ('qef' | 'barycenter'), contexts ('isoz' | 'paper'): the options of
+             `isoz encode` (None: its defaults for the input).
+    Arrays:  order 'zyx' (default) is a[z, y, x], x fastest, the raw file layout
+             (np.fromfile(f, dtype).reshape(NZ, NY, NX)); 'xyz' is a[x, y, z].
+             Any strides are read in place. `name` names the grid in the stream
+             (the CLI uses the file stem), `spacing` is the voxel size (sx, sy, sz).
+    Paths:   grid (.vdb grid name), dims (NX, NY, NZ) and type ('u8' ...) for raw
+             files, resolution for meshes.
+    geometry=False is `--no-geometry`.
+    """
+    settings = _settings(iso, inside, bins_tangent, bins_normal, placement, contexts, geometry)
+    if isinstance(source, (str, bytes, _os.PathLike)):
+        path = _os.fsdecode(source)
+        return _isoz.encode_path(path, settings, grid=grid, dims=None if dims is None else tuple(dims),
+                                 type=type, resolution=resolution)
+    if _is_pyopenvdb_grid(source):
+        return _encode_pyopenvdb(source, settings)
+    import numpy as np
+    array = np.asarray(source)
+    return _isoz.encode_array(array, order, settings, name,
+                              spacing=None if spacing is None else tuple(float(s) for s in spacing))
+
+
+def _encode_pyopenvdb(source, settings):
+    if type(source).__name__ != "FloatGrid":
+        raise ValueError("isoz encodes float grids; this is a pyopenvdb.%s" % type(source).__name__)
+    if _isoz.pyopenvdb_bridge:
+        out = _isoz.encode_vdb_object(source, settings)
+        if out is None:
+            raise ValueError("not a pyopenvdb.FloatGrid of this OpenVDB build")
+        return out
+    # Without the in-memory bridge: through a temporary .vdb file.
+    import pyopenvdb
+    with _tempfile.TemporaryDirectory() as d:
+        path = _os.path.join(d, "grid.vdb")
+        pyopenvdb.write(path, grids=[source])
+        return _isoz.encode_path(path, settings, grid=source.name)
+
+
+def decode(data, max_bytes=None, level=None):
+    """Decodes .isoz bytes (or a prefix) to an isoz.Mesh, as `isoz decode` does.
+
+    data: bytes (or any contiguous byte buffer), or a path to an .isoz file.
+    max_bytes: use only the first max_bytes bytes (`--bytes`); level: the octree
+    up to level chunk `level`, no geometry (`--level`). At most one of them.
+
+    Mesh: vertices (N, 3) float64 world space; faces (F, K) int32, one polygon
+    per row (quads; -1 pads triangles of prefixes and K > 4 only where a doubled
+    edge was split); face_offsets / face_vertices, the same faces without
+    padding; triangles() (T, 3); complete; info (dict); write(path).
+    """
+    return _isoz.decode(_bytes_of(data), max_bytes=max_bytes, level=level)
+
+
+def decode_to_grid(data, max_bytes=None):
+    """Decodes .isoz bytes to a pyopenvdb.FloatGrid: a narrow-band level set
+    (half width 3 voxels) on the stream's own transform, as `isoz decode -o x.vdb`."""
+    import pyopenvdb  # registers the grid types the bridge hands over
+    data = _bytes_of(data)
+    if _isoz.pyopenvdb_bridge:
+        return _isoz.decode_to_grid(data, max_bytes=max_bytes)
+    with _tempfile.TemporaryDirectory() as d:
+        path = _os.path.join(d, "grid.vdb")
+        _isoz.decode_to_vdb_file(data, path, max_bytes=max_bytes)
+        return pyopenvdb.readAll(path)[0][0]
+
+
+def info(data):
+    """The dict `isoz info --json` prints for these bytes (or an .isoz path)."""
+    return _json.loads(_isoz.info_json(_bytes_of(data)))
+
+
+class StreamDecoder:
+    """Decodes a stream while it arrives: append(chunk) any number of bytes,
+    current() -> isoz.Mesh of what they determine (watertight at every prefix;
+    empty before the header has arrived)."""
+
+    def __init__(self):
+        self._d = _isoz.StreamDecoder()
+
+    def append(self, chunk):
+        self._d.append(chunk)
+
+    def current(self):
+        return self._d.current()
+
+    @property
+    def bytes_received(self):
+        return self._d.bytes_received
+
+    @property
+    def header_received(self):
+        return self._d.header_received
+
+    @property
+    def complete(self):
+        return self._d.complete
+
+
+def _bytes_of(data):
+    if isinstance(data, (str, _os.PathLike)):
+        try:
+            with open(data, "rb") as f:
+                return f.read()
+        except OSError:
+            raise ValueError("cannot open " + _os.fsdecode(data)) from None
+    return data

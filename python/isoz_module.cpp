@@ -1,0 +1,396 @@
+// isoz._isoz: the C++ half of the Python module (python/isoz/__init__.py is
+// the documented front). Everything per element happens here; arrays are
+// handed to numpy without copies where the data already has numpy's layout.
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <cstdint>
+#include <cstdio>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "isoz/core/codec/surface_vertices.h"
+#include "isoz/core/format/byte_io.h"
+#include "isoz/decoder.h"
+#include "isoz/input.h"
+#include "isoz/input/level_set_output.h"
+#include "isoz/input/vertex_placement.h"
+#include "isoz/mesh_io.h"
+#include "isoz/stream_decoder.h"
+#include "isoz/version.h"
+#include "stream_report.h"  // apps/isoz: the fields of `isoz info --json`
+#ifdef ISOZ_PYOPENVDB_BRIDGE
+#include "pyopenvdb_bridge.h"
+#endif
+
+namespace py = pybind11;
+
+namespace isoz::python {
+namespace {
+
+// ---------------------------------------------------------------- encoding
+
+struct EncodeSettings {
+  std::optional<double> iso;
+  std::optional<std::string> inside;
+  std::optional<int> binsTangent, binsNormal;
+  std::optional<std::string> placement;
+  std::string contexts = "isoz";
+  bool geometry = true;
+};
+
+InputOptions inputOptions(const EncodeSettings& s) {
+  InputOptions o;
+  o.iso = s.iso;
+  if (s.inside) {
+    if (*s.inside != "below" && *s.inside != "above")
+      throw InputError("inside must be 'below' (value <= iso) or 'above' (value >= iso), not '" + *s.inside + "'");
+    o.inside = *s.inside == "below" ? Inside::Below : Inside::Above;
+  }
+  return o;
+}
+
+EncodeOptions encodeOptions(const EncodeSettings& s) {
+  if (s.contexts != "isoz" && s.contexts != "paper")
+    throw InputError("contexts must be 'isoz' or 'paper', not '" + s.contexts + "'");
+  EncodeOptions e;
+  e.scheme = s.contexts == "paper" ? ContextScheme::Paper : ContextScheme::Isoz;
+  auto bins = [](const std::optional<int>& v, int fallback, const char* name) {
+    if (!v) return fallback;
+    if (*v < 2 || *v > 255)
+      throw InputError(std::string(name) + " must be in 2..255, not " + std::to_string(*v));
+    return *v;
+  };
+  e.binsTangent = bins(s.binsTangent, e.binsTangent, "bins_tangent");
+  e.binsNormal = bins(s.binsNormal, e.binsNormal, "bins_normal");
+  return e;
+}
+
+// What `isoz encode` does after loading: octree, vertices, stream. Runs
+// without the GIL; `in` is released by the caller (with the GIL: a pyopenvdb
+// grid holds a Python reference).
+py::bytes encodeInput(const InputGrid& in, const EncodeSettings& s) {
+  const EncodeOptions enc = encodeOptions(s);
+  std::vector<std::uint8_t> bytes;
+  {
+    py::gil_scoped_release nogil;
+    const BuiltOctree built = buildOctree(in);
+    const Placement placement = s.placement ? parsePlacement(*s.placement) : defaultPlacement(in);
+    std::vector<Vec3> positions;
+    if (s.geometry) positions = placeVertices(in, built.octree, surfaceVertices(built.octree), placement);
+    bytes = encodeStream(built.octree, built.header, enc, nullptr, s.geometry ? &positions : nullptr);
+  }
+  return py::bytes(reinterpret_cast<const char*>(bytes.data()), bytes.size());
+}
+
+py::bytes encodePath(const std::string& path, const EncodeSettings& s, const std::string& grid,
+                     const std::optional<std::array<int, 3>>& dims, const std::optional<std::string>& type,
+                     const std::optional<int>& resolution) {
+  InputOptions o = inputOptions(s);
+  o.gridName = grid;
+  o.dims = dims;
+  if (type) {
+    if (*type == "u8") o.type = SampleType::U8;
+    else if (*type == "i16") o.type = SampleType::I16;
+    else if (*type == "u16") o.type = SampleType::U16;
+    else if (*type == "f32") o.type = SampleType::F32;
+    else throw InputError("type must be u8, i16, u16 or f32 (got '" + *type + "')");
+  }
+  if (resolution) o.resolution = *resolution;
+  InputGrid in;
+  {
+    py::gil_scoped_release nogil;
+    in = loadInput(path, o);
+  }
+  return encodeInput(in, s);
+}
+
+// A 3-D numpy array of u8, i16, u16 or f32 samples, read in place (any strides).
+// order "zyx": a[z, y, x], x fastest as in raw files (np.fromfile(...).reshape(NZ, NY, NX));
+// order "xyz": a[x, y, z].
+py::bytes encodeArray(const py::array& a, const std::string& order, const EncodeSettings& s, const std::string& name,
+                      const std::optional<std::array<double, 3>>& spacing) {
+  if (a.ndim() != 3) throw InputError("a volume must be a 3-D array, not " + std::to_string(a.ndim()) + "-D");
+  if (order != "zyx" && order != "xyz") throw InputError("order must be 'zyx' (a[z, y, x]) or 'xyz', not '" + order + "'");
+  const py::dtype dt = a.dtype();
+  const char kind = dt.kind();
+  const char byteorder = dt.attr("byteorder").cast<std::string>()[0];
+  if (byteorder == '>') throw InputError("big-endian samples: convert them first, e.g. a.astype(a.dtype.newbyteorder('='))");
+  VolumeView v;
+  if (kind == 'u' && dt.itemsize() == 1) v.type = SampleType::U8;
+  else if (kind == 'i' && dt.itemsize() == 2) v.type = SampleType::I16;
+  else if (kind == 'u' && dt.itemsize() == 2) v.type = SampleType::U16;
+  else if (kind == 'f' && dt.itemsize() == 4) v.type = SampleType::F32;
+  else
+    throw InputError("volume samples must be uint8, int16, uint16 or float32 (the raw types), not " +
+                     py::str(dt).cast<std::string>() + "; convert with a.astype(numpy.float32)");
+  const int x = order == "zyx" ? 2 : 0, z = 2 - x;
+  v.data = a.data();
+  v.dims = {int(a.shape(x)), int(a.shape(1)), int(a.shape(z))};
+  v.strides = {a.strides(x), a.strides(1), a.strides(z)};
+  InputOptions o = inputOptions(s);
+  o.spacing = spacing;
+  InputGrid in;
+  {
+    py::gil_scoped_release nogil;  // `a` stays referenced by the caller
+    in = loadVolume(v, o, name);
+  }
+  return encodeInput(in, s);
+}
+
+// -------------------------------------------------------------- decoding
+
+std::vector<std::uint8_t> bytesOf(const py::buffer& data) {
+  const py::buffer_info b = data.request();
+  if (b.ndim > 1 || (b.ndim == 1 && b.strides[0] != b.itemsize))
+    throw InputError("stream data must be bytes (or a contiguous 1-D buffer)");
+  const auto* p = static_cast<const std::uint8_t*>(b.ptr);
+  return std::vector<std::uint8_t>(p, p + std::size_t(b.size * b.itemsize));
+}
+
+// Prefix options of `isoz decode --bytes / --level`.
+DecodeOptions decodeOptions(const std::vector<std::uint8_t>& bytes, const std::optional<long long>& maxBytes,
+                            const std::optional<int>& level) {
+  if (maxBytes && level) throw InputError("give at most one of max_bytes and level");
+  DecodeOptions opt;
+  if (maxBytes) {
+    if (*maxBytes < 0) throw InputError("max_bytes must not be negative");
+    opt.maxBytes = std::size_t(*maxBytes);
+    opt.allowPrefix = true;
+  }
+  if (level) {
+    const ParsedStream p = parseStream(bytes.data(), bytes.size(), true);
+    if (*level < 0 || *level >= int(p.chunks.size()) || *level >= p.header.domain.levels)
+      throw InputError("level must be in 0.." + std::to_string(p.header.domain.levels - 1) +
+                       " (the octree level chunks of this stream)");
+    const ChunkView& c = p.chunks[std::size_t(*level)];
+    opt.maxBytes = c.offset + c.length;
+    opt.allowPrefix = true;
+  }
+  return opt;
+}
+
+// A decoded surface as Python sees it: world-space polygons plus the stream info.
+struct Mesh {
+  PolygonMesh mesh;
+  bool complete = false;
+  std::string infoJson;
+};
+
+std::string infoJson(const DecodedSurface& s, std::size_t bytesUsed) {
+  const Decoded& d = s.decoded;
+  cli::StreamSummary summary;
+  summary.header = d.header;
+  summary.stats = d.stats;
+  summary.vertices = s.mesh.vertexCount();
+  nlohmann::json j = cli::toJson(summary);
+  j["bytes_used"] = bytesUsed;
+  j["complete"] = d.complete;
+  j["levels_complete"] = d.levelsComplete;
+  j["has_geometry"] = d.hasGeometry;
+  j["geometry_vertices"] = d.vertices.size();
+  j["normals_decoded"] = d.normalsDecoded;
+  j["tangents_decoded"] = d.tangentsDecoded;
+  j["faces"] = s.mesh.faceCount();
+  return j.dump();
+}
+
+Mesh meshOf(DecodedSurface&& s, std::size_t bytesUsed) {
+  Mesh m;
+  m.complete = s.decoded.complete;
+  m.infoJson = infoJson(s, bytesUsed);
+  m.mesh = std::move(s.mesh);
+  return m;
+}
+
+Mesh decode(const py::buffer& data, const std::optional<long long>& maxBytes, const std::optional<int>& level) {
+  const std::vector<std::uint8_t> bytes = bytesOf(data);
+  py::gil_scoped_release nogil;
+  const DecodeOptions opt = decodeOptions(bytes, maxBytes, level);
+  const std::size_t used = std::min(opt.maxBytes, bytes.size());
+  return meshOf(decodeSurface(bytes.data(), bytes.size(), opt), used);
+}
+
+openvdb::FloatGrid::Ptr decodeGrid(const py::buffer& data, const std::optional<long long>& maxBytes) {
+  const std::vector<std::uint8_t> bytes = bytesOf(data);
+  py::gil_scoped_release nogil;
+  const DecodeOptions opt = decodeOptions(bytes, maxBytes, std::nullopt);
+  const DecodedSurface s = decodeSurface(bytes.data(), bytes.size(), opt);
+  return levelSetGrid(s.mesh, s.decoded.header);
+}
+
+template <typename T>
+py::array view(const py::object& owner, const std::vector<T>& v) {
+  return py::array_t<T>({py::ssize_t(v.size())}, {py::ssize_t(sizeof(T))}, v.data(), owner);
+}
+
+// faces as one (F, K) int32 array, K the largest face size, short faces padded with -1.
+py::array paddedFaces(const PolygonMesh& m) {
+  std::size_t k = 3;
+  for (std::size_t f = 0; f < m.faceCount(); ++f) k = std::max(k, m.faceSize(f));
+  py::array_t<std::int32_t> out({py::ssize_t(m.faceCount()), py::ssize_t(k)});
+  std::int32_t* o = out.mutable_data();
+  for (std::size_t f = 0; f < m.faceCount(); ++f) {
+    const std::uint32_t* v = m.face(f);
+    for (std::size_t i = 0; i < k; ++i) o[f * k + i] = i < m.faceSize(f) ? std::int32_t(v[i]) : -1;
+  }
+  return out;
+}
+
+py::array triangles(const PolygonMesh& m) {
+  const PolygonMesh t = triangulated(m);
+  py::array_t<std::uint32_t> out({py::ssize_t(t.faceCount()), py::ssize_t(3)});
+  std::copy(t.faceVertices.begin(), t.faceVertices.end(), out.mutable_data());
+  return out;
+}
+
+void translateErrors(std::exception_ptr p) {
+  try {
+    if (p) std::rethrow_exception(p);
+  } catch (const InputError& e) {
+    PyErr_SetString(PyExc_ValueError, e.what());
+  } catch (const FormatError& e) {
+    PyErr_SetString(PyExc_ValueError, e.what());
+  } catch (const MeshIOError& e) {
+    PyErr_SetString(PyExc_ValueError, e.what());
+  } catch (const std::invalid_argument& e) {
+    PyErr_SetString(PyExc_ValueError, e.what());
+  }
+}
+
+}  // namespace
+}  // namespace isoz::python
+
+PYBIND11_MODULE(_isoz, m) {
+  using namespace isoz;
+  using namespace isoz::python;
+  m.doc() = "isoz: progressive compression of isosurfaces (the C++ half; see help(isoz))";
+  m.attr("version") = versionString();
+  m.attr("format_version") = formatVersionString();
+  m.attr("dependency_versions") = dependencyVersions();
+#ifdef ISOZ_PYOPENVDB_BRIDGE
+  m.attr("pyopenvdb_bridge") = true;
+#else
+  m.attr("pyopenvdb_bridge") = false;
+#endif
+  py::register_exception_translator(&translateErrors);
+
+  py::class_<EncodeSettings>(m, "EncodeSettings")
+      .def(py::init<>())
+      .def_readwrite("iso", &EncodeSettings::iso)
+      .def_readwrite("inside", &EncodeSettings::inside)
+      .def_readwrite("bins_tangent", &EncodeSettings::binsTangent)
+      .def_readwrite("bins_normal", &EncodeSettings::binsNormal)
+      .def_readwrite("placement", &EncodeSettings::placement)
+      .def_readwrite("contexts", &EncodeSettings::contexts)
+      .def_readwrite("geometry", &EncodeSettings::geometry);
+
+  m.def("encode_path", &encodePath, py::arg("path"), py::arg("settings"), py::arg("grid") = "",
+        py::arg("dims") = std::nullopt, py::arg("type") = std::nullopt, py::arg("resolution") = std::nullopt);
+  m.def("encode_array", &encodeArray, py::arg("array"), py::arg("order"), py::arg("settings"), py::arg("name"),
+        py::arg("spacing") = std::nullopt);
+  m.def("encode_vdb_object", [](py::object grid, const EncodeSettings& s) -> py::object {
+#ifdef ISOZ_PYOPENVDB_BRIDGE
+    openvdb::FloatGrid::Ptr g = floatGridFromPyopenvdb(grid.ptr());
+    if (!g) return py::none();  // not a FloatGrid: the caller says so
+    InputGrid in = inputFromGrid(g, inputOptions(s));
+    g.reset();
+    py::bytes out = encodeInput(in, s);
+    return std::move(out);  // `in` (and its Python reference) is released here, with the GIL
+#else
+    (void)grid, (void)s;
+    throw std::logic_error("built without the pyopenvdb bridge");
+#endif
+  });
+
+  py::class_<Mesh>(m, "Mesh", "A decoded surface; see isoz.decode")
+      .def_property_readonly(
+          "vertices",
+          [](py::object self) {
+            const PolygonMesh& pm = self.cast<const Mesh&>().mesh;
+            return py::array_t<double>({py::ssize_t(pm.positions.size()), py::ssize_t(3)},
+                                       {py::ssize_t(sizeof(Vec3)), py::ssize_t(sizeof(double))},
+                                       pm.positions.empty() ? nullptr : pm.positions.data()->data(), self);
+          },
+          "(N, 3) float64, world space (a view: no copy)")
+      .def_property_readonly(
+          "face_offsets", [](py::object self) { return view(self, self.cast<const Mesh&>().mesh.faceStart); },
+          "(F + 1,) uint32: face f is face_vertices[face_offsets[f]:face_offsets[f + 1]] (a view)")
+      .def_property_readonly(
+          "face_vertices", [](py::object self) { return view(self, self.cast<const Mesh&>().mesh.faceVertices); },
+          "uint32 vertex indices of all faces, face after face (a view)")
+      .def_property_readonly(
+          "faces", [](const Mesh& self) { return paddedFaces(self.mesh); },
+          "(F, K) int32, one polygon per row, counter-clockwise seen from outside; K is the largest face size "
+          "(4: quads, unless a doubled edge was split), shorter faces padded with -1 (a triangle: [a, b, c, -1])")
+      .def("triangles", [](const Mesh& self) { return triangles(self.mesh); },
+           "(T, 3) uint32: the faces split into triangles (quads along the shorter diagonal)")
+      .def_property_readonly("vertex_count", [](const Mesh& self) { return self.mesh.vertexCount(); })
+      .def_property_readonly("face_count", [](const Mesh& self) { return self.mesh.faceCount(); })
+      .def_readonly("complete", &Mesh::complete, "True when the whole stream was decoded")
+      .def_readonly("info_json", &Mesh::infoJson)
+      .def("write", [](const Mesh& self, const std::string& path, bool ascii, bool triangulate) {
+            WriteOptions w;
+            w.ascii = ascii;
+            w.triangulate = triangulate;
+            writeMesh(self.mesh, path, w);
+          }, py::arg("path"), py::arg("ascii") = false, py::arg("triangulate") = false,
+          "Writes .ply/.obj/.off[.gz] as `isoz decode -o` does");
+
+  m.def("decode", &decode, py::arg("data"), py::arg("max_bytes") = std::nullopt, py::arg("level") = std::nullopt);
+  m.def("decode_to_vdb_file",
+        [](const py::buffer& data, const std::string& path, std::optional<long long> maxBytes) {
+          const std::vector<std::uint8_t> bytes = bytesOf(data);
+          py::gil_scoped_release nogil;
+          const DecodeOptions opt = decodeOptions(bytes, maxBytes, std::nullopt);
+          const DecodedSurface s = decodeSurface(bytes.data(), bytes.size(), opt);
+          writeLevelSetVdb(s.mesh, s.decoded.header, path);
+        },
+        py::arg("data"), py::arg("path"), py::arg("max_bytes") = std::nullopt);
+  m.def("decode_to_grid", [](const py::buffer& data, std::optional<long long> maxBytes) -> py::object {
+#ifdef ISOZ_PYOPENVDB_BRIDGE
+    const openvdb::FloatGrid::Ptr grid = decodeGrid(data, maxBytes);
+    PyObject* o = floatGridToPyopenvdb(grid);
+    if (!o) throw py::error_already_set();
+    return py::reinterpret_steal<py::object>(o);
+#else
+    (void)data, (void)maxBytes;
+    throw std::logic_error("built without the pyopenvdb bridge");
+#endif
+  }, py::arg("data"), py::arg("max_bytes") = std::nullopt);
+
+  m.def("info_json", [](const py::buffer& data) {
+    const std::vector<std::uint8_t> bytes = bytesOf(data);
+    py::gil_scoped_release nogil;
+    const DecodedSurface surface = decodeSurface(bytes.data(), bytes.size());
+    cli::StreamSummary s;
+    s.header = surface.decoded.header;
+    s.stats = surface.decoded.stats;
+    s.vertices = surface.mesh.vertexCount();
+    return cli::toJson(s).dump();
+  });
+
+  py::class_<StreamDecoder>(m, "StreamDecoder")
+      .def(py::init<>())
+      .def("append", [](StreamDecoder& d, const py::buffer& chunk) {
+        const std::vector<std::uint8_t> bytes = bytesOf(chunk);
+        d.append(bytes);
+      })
+      .def("current", [](StreamDecoder& d) {
+        Mesh m;
+        {
+          py::gil_scoped_release nogil;
+          const DecodedSurface& s = d.current();
+          m.complete = s.decoded.complete;
+          m.infoJson = d.headerReceived() ? infoJson(s, d.bytesReceived()) : std::string("{}");
+          m.mesh = s.mesh;  // the decoder keeps its own for the next rebuild
+        }
+        return m;
+      })
+      .def_property_readonly("bytes_received", &StreamDecoder::bytesReceived)
+      .def_property_readonly("header_received", &StreamDecoder::headerReceived)
+      .def_property_readonly("complete", &StreamDecoder::complete)
+      .def_property_readonly("stale", &StreamDecoder::stale);
+}

@@ -1,0 +1,280 @@
+"""The Python module against the command line: same bytes, same meshes, same errors."""
+
+import gzip
+import json
+import os
+
+import numpy as np
+import pytest
+
+import isoz
+from conftest import cli_encode, cli_error, data, read_obj, run_isoz
+
+
+def raw_volume(path, dtype):
+    """A raw file as numpy, the documented way: a[z, y, x]."""
+    name = os.path.basename(path)
+    dims = [int(d) for d in next(t for t in name.split("_") if t.count("x") == 2).split("x")]
+    with gzip.open(path, "rb") as f:
+        return np.frombuffer(f.read(), dtype=np.dtype(dtype).newbyteorder("<")).reshape(dims[::-1])
+
+
+def stem(path):
+    return os.path.basename(path).split(".")[0]
+
+
+def sphere_volume(n=40, dtype=np.uint16):
+    z, y, x = np.mgrid[0:n, 0:n, 0:n].astype(np.float64)
+    r = np.sqrt((x - n / 2 + 0.3) ** 2 + (y - n / 2) ** 2 + (z - n / 2 - 0.2) ** 2)
+    return (1000 * np.clip(1 - r / n, 0, 1) + 0.5 * x).astype(dtype)
+
+
+def test_version():
+    assert isoz.__version__ in run_isoz("--version").stdout
+    assert isoz.__version__.count(".") == 2
+
+
+# ---------------------------------------------------------------- encoding
+
+@pytest.mark.parametrize("name,dtype,iso", [
+    ("head_mr_vtk_48x62x42_uint8.raw.gz", np.uint8, 70),
+    ("headsq_quarter_64x64x93_int16le.raw.gz", np.int16, 1150),
+    ("hydrogen_orbital_64x64x64_float32le.raw.gz", np.float32, 0.05),
+])
+def test_numpy_volume_gives_the_cli_bytes(tmp_path, name, dtype, iso):
+    path = data("volumes", name)
+    expected = cli_encode(tmp_path, path, "--iso", iso)
+    vol = raw_volume(path, dtype)
+    assert vol.dtype.byteorder in "<=|"
+    got = isoz.encode(vol, iso=iso, name=stem(path))
+    assert got == expected
+    # The same samples in the other axis order, and as strided views: read in place, same bytes.
+    assert isoz.encode(vol.transpose(2, 1, 0), iso=iso, name=stem(path), order="xyz") == expected
+    assert isoz.encode(np.asfortranarray(vol), iso=iso, name=stem(path)) == expected
+    # The path gives the CLI's bytes too.
+    assert isoz.encode(path, iso=iso) == expected
+
+
+def test_uint16_volume_and_options_match_the_cli(tmp_path):
+    vol = sphere_volume(dtype=np.uint16)
+    path = tmp_path / "ball_40x40x40_uint16.raw"
+    vol.tofile(path)
+    options = ["--iso", "500", "--inside", "above", "--bins-tangent", "8", "--bins-normal", "16",
+               "--placement", "qef", "--contexts", "paper"]
+    expected = cli_encode(tmp_path, path, *options)
+    got = isoz.encode(vol, iso=500, inside="above", bins_tangent=8, bins_normal=16, placement="qef",
+                      contexts="paper", name="ball_40x40x40_uint16")
+    assert got == expected
+    assert isoz.encode(vol, iso=500, name="ball_40x40x40_uint16") == cli_encode(tmp_path, path, "--iso", "500")
+    # A strided sub-volume reads in place like the packed copy of it.
+    sub = vol[::2, 1:, ::-1]
+    assert isoz.encode(sub, iso=500) == isoz.encode(np.ascontiguousarray(sub), iso=500)
+
+
+def test_mesh_path_gives_the_cli_bytes(tmp_path):
+    path = data("meshes", "sphere_162v.off")
+    assert isoz.encode(path, resolution=48) == cli_encode(tmp_path, path, "--resolution", "48")
+
+
+# ---------------------------------------------------------------- decoding
+
+@pytest.fixture(scope="module")
+def stream(tmp_path_factory):
+    tmp = tmp_path_factory.mktemp("stream")
+    path = tmp / "head.isoz"
+    run_isoz("encode", data("volumes", "head_mr_vtk_48x62x42_uint8.raw.gz"), "--iso", "70", "-o", path, "-q")
+    return path.read_bytes()
+
+
+def cli_mesh(tmp_path, stream_bytes, *options):
+    src, out = tmp_path / "s.isoz", tmp_path / "m.obj"
+    src.write_bytes(stream_bytes)
+    run_isoz("decode", src, "-o", out, "-q", *options)
+    return read_obj(out)
+
+
+def check_same_mesh(mesh, expected):
+    vertices, faces = expected
+    assert mesh.vertices.dtype == np.float64 and mesh.vertices.shape == (len(vertices), 3)
+    assert np.array_equal(mesh.vertices.astype(np.float32), vertices)
+    offsets, flat = mesh.face_offsets, mesh.face_vertices
+    assert len(offsets) == len(faces) + 1
+    assert [list(flat[offsets[f]:offsets[f + 1]]) for f in range(len(faces))] == faces
+    padded = mesh.faces
+    assert padded.dtype == np.int32 and padded.shape[0] == len(faces)
+    assert [[int(v) for v in row if v >= 0] for row in padded] == faces
+    assert mesh.triangles().shape[1] == 3
+
+
+def test_decode_gives_the_cli_mesh(tmp_path, stream):
+    mesh = isoz.decode(stream)
+    assert mesh.complete
+    check_same_mesh(mesh, cli_mesh(tmp_path, stream))
+    assert mesh.faces.shape[1] == 4 or mesh.faces.shape[1] > 4  # quads (wider only for split edges)
+    assert mesh.info["vertices"] == mesh.vertex_count and mesh.info["complete"]
+    # Views, not copies: the array's memory belongs to the mesh.
+    assert not mesh.vertices.flags.owndata and mesh.vertices.base is not None
+
+
+@pytest.mark.parametrize("cut", [60, 300, 0.5, 0.9])
+def test_prefixes_give_the_cli_mesh(tmp_path, stream, cut):
+    n = cut if isinstance(cut, int) else int(cut * len(stream))
+    mesh = isoz.decode(stream, max_bytes=n)
+    assert not mesh.complete and mesh.info["bytes_used"] == n
+    check_same_mesh(mesh, cli_mesh(tmp_path, stream, "--bytes", n))
+
+
+def test_level_gives_the_cli_mesh(tmp_path, stream):
+    levels = isoz.info(stream)["levels"]
+    for level in (2, levels - 1):
+        check_same_mesh(isoz.decode(stream, level=level), cli_mesh(tmp_path, stream, "--level", level))
+
+
+def test_stream_decoder_follows_the_prefixes(stream):
+    d = isoz.StreamDecoder()
+    assert d.current().vertex_count == 0 and not d.header_received
+    step = len(stream) // 5 + 1
+    for start in range(0, len(stream), step):
+        d.append(stream[start:start + step])
+        n = min(start + step, len(stream))
+        got = d.current()
+        want = isoz.decode(stream, max_bytes=n)
+        assert np.array_equal(got.vertices, want.vertices)
+        assert np.array_equal(got.face_vertices, want.face_vertices)
+        assert np.array_equal(got.face_offsets, want.face_offsets)
+    assert d.complete and d.current().complete
+    assert np.array_equal(d.current().vertices, isoz.decode(stream).vertices)
+
+
+def test_info_is_the_cli_json(tmp_path, stream):
+    path = tmp_path / "s.isoz"
+    path.write_bytes(stream)
+    assert isoz.info(stream) == json.loads(run_isoz("info", path, "--json").stdout)
+    assert isoz.info(path) == isoz.info(stream)
+
+
+def test_mesh_write(tmp_path, stream):
+    mesh = isoz.decode(stream)
+    mesh.write(str(tmp_path / "py.obj"))
+    src = tmp_path / "s.isoz"
+    src.write_bytes(stream)
+    run_isoz("decode", src, "-o", tmp_path / "cli.obj", "-q")
+    assert (tmp_path / "py.obj").read_bytes() == (tmp_path / "cli.obj").read_bytes()
+
+
+# ---------------------------------------------------------------- pyopenvdb
+
+pyopenvdb = pytest.importorskip("pyopenvdb")
+
+
+def test_the_bridge_is_built():
+    # Debian has Boost.Python: grids cross in memory, no temporary file.
+    assert isoz._isoz.pyopenvdb_bridge
+
+
+def test_float_grid_gives_the_cli_bytes_of_its_file(tmp_path):
+    path = data("vdb", "sphere.vdb")
+    grid = pyopenvdb.read(path, pyopenvdb.readAllGridMetadata(path)[0].name)
+    assert isinstance(grid, pyopenvdb.FloatGrid)
+    assert isoz.encode(grid) == cli_encode(tmp_path, path)
+    assert isoz.encode(grid, iso=0.05, bins_normal=30) == cli_encode(tmp_path, path, "--iso", "0.05", "--bins-normal", "30")
+
+
+def test_grid_made_in_python_round_trips(tmp_path):
+    grid = pyopenvdb.createLevelSetSphere(radius=10.0, center=(1, 2, 3), voxelSize=0.5)
+    grid.name = "ball"
+    bytes_in_memory = isoz.encode(grid)
+    file = tmp_path / "ball.vdb"
+    pyopenvdb.write(str(file), grids=[grid])
+    assert bytes_in_memory == cli_encode(tmp_path, file)
+    mesh = isoz.decode(bytes_in_memory)
+    r = np.linalg.norm(mesh.vertices - [1, 2, 3], axis=1)
+    assert abs(r.mean() - 10) < 0.1 and r.max() < 10.5
+
+
+def test_decode_to_grid_is_the_cli_level_set(tmp_path):
+    path = data("vdb", "sphere.vdb")
+    stream = cli_encode(tmp_path, path)
+    grid = isoz.decode_to_grid(stream)
+    assert isinstance(grid, pyopenvdb.FloatGrid)
+    assert grid.gridClass == pyopenvdb.GridClass.LEVEL_SET
+    src, out = tmp_path / "s.isoz", tmp_path / "cli.vdb"
+    src.write_bytes(stream)
+    run_isoz("decode", src, "-o", out, "-q")
+    cli = pyopenvdb.read(str(out), pyopenvdb.readAllGridMetadata(str(out))[0].name)
+    assert grid.name == cli.name
+    assert grid.transform.voxelSize() == cli.transform.voxelSize()
+    assert grid.activeVoxelCount() == cli.activeVoxelCount()
+    lo, hi = cli.evalActiveVoxelBoundingBox()
+    assert grid.evalActiveVoxelBoundingBox() == (lo, hi)
+    shape = tuple(h - l + 1 for l, h in zip(lo, hi))
+    a, b = np.zeros(shape, np.float32), np.zeros(shape, np.float32)
+    grid.copyToArray(a, ijk=lo)
+    cli.copyToArray(b, ijk=lo)
+    assert np.array_equal(a, b)
+    # And it encodes again, from memory.
+    assert len(isoz.decode(isoz.encode(grid)).vertices) > 0
+
+
+# ---------------------------------------------------------------- errors
+
+def test_errors_are_value_errors_with_the_cli_message(tmp_path):
+    missing = str(tmp_path / "nothing.vdb")
+    with pytest.raises(ValueError) as e:
+        isoz.encode(missing)
+    assert str(e.value) == cli_error("encode", missing, "-o", tmp_path / "x.isoz")
+
+    raw = data("volumes", "head_mr_vtk_48x62x42_uint8.raw.gz")
+    with pytest.raises(ValueError) as e:
+        isoz.encode(raw)
+    assert str(e.value) == cli_error("encode", raw, "-o", tmp_path / "x.isoz")
+    message = cli_error("encode", raw, "--iso", "1000", "-o", tmp_path / "x.isoz")
+    with pytest.raises(ValueError) as e:
+        isoz.encode(raw, iso=1000)
+    assert str(e.value) == message
+    # An array has no file name: its message names the grid.
+    with pytest.raises(ValueError) as e:
+        isoz.encode(raw_volume(raw, np.uint8), iso=1000, name=stem(raw))
+    assert str(e.value) == message.replace(stem(raw) + ".raw.gz", stem(raw))
+
+    stream = cli_encode(tmp_path, raw, "--iso", "70")
+    bad = bytearray(stream)
+    bad[len(bad) // 2] ^= 0x40
+    (tmp_path / "bad.isoz").write_bytes(bytes(bad))
+    with pytest.raises(ValueError) as e:
+        isoz.decode(bytes(bad))
+    assert str(e.value) == cli_error("decode", tmp_path / "bad.isoz", "-o", tmp_path / "x.ply")
+    with pytest.raises(ValueError) as e:
+        isoz.info(bytes(bad))
+    assert str(e.value) == cli_error("info", tmp_path / "bad.isoz")
+
+    (tmp_path / "cut.isoz").write_bytes(stream[:len(stream) // 2])
+    with pytest.raises(ValueError) as e:
+        isoz.decode(stream[:len(stream) // 2])
+    assert str(e.value) == cli_error("decode", tmp_path / "cut.isoz", "-o", tmp_path / "x.ply")
+    with pytest.raises(ValueError) as e:
+        isoz.decode(b"not an isoz stream")
+    (tmp_path / "junk.isoz").write_bytes(b"not an isoz stream")
+    assert str(e.value) == cli_error("info", tmp_path / "junk.isoz")
+
+
+def test_bad_arguments_raise_value_errors():
+    vol = sphere_volume(16, np.uint8)
+    for kwargs, words in [
+        ({"iso": 100, "inside": "left"}, "inside must be"),
+        ({"iso": 100, "contexts": "mine"}, "contexts must be"),
+        ({"iso": 100, "bins_normal": 300}, "bins_normal must be in 2..255"),
+        ({"iso": 100, "placement": "middle"}, "placement"),
+        ({"iso": 100, "order": "yxz"}, "order must be"),
+        ({}, "need --iso"),
+    ]:
+        with pytest.raises(ValueError, match=words):
+            isoz.encode(vol, **kwargs)
+    with pytest.raises(ValueError, match="3-D"):
+        isoz.encode(np.zeros((4, 4), np.uint8), iso=1)
+    with pytest.raises(ValueError, match="uint8, int16, uint16 or float32"):
+        isoz.encode(np.zeros((4, 4, 4), np.float64), iso=1)
+    with pytest.raises(ValueError, match="at most one of max_bytes and level"):
+        isoz.decode(b"", max_bytes=10, level=1)
+    with pytest.raises(ValueError, match="cannot open"):
+        isoz.decode("/nonexistent/x.isoz")
