@@ -2,6 +2,7 @@
 #include <iostream>
 #include <memory>
 
+#include "batch.h"
 #include "command.h"
 #include "format_util.h"
 #include "isoz/decoder.h"
@@ -21,6 +22,8 @@ struct DecodeArgs {
   long long bytes = -1;
   double fraction = -1;
   int level = -1;
+  std::vector<std::string> files;  // as given (a batch when several: batch.h)
+  std::string format = "ply";      // a batch's output format
 };
 
 bool endsWith(const std::string& s, const std::string& e) {
@@ -91,6 +94,23 @@ int runDecode(const DecodeArgs& a) {
   return 0;
 }
 
+BatchCommand decodeBatch(const std::shared_ptr<DecodeArgs>& a) {
+  const std::string ext = "." + a->format;
+  if (!isMeshFileName("x" + ext) && ext != ".vdb")
+    throw UsageError("--format must be ply, obj, off or vdb, optionally with .gz (got '" + a->format + "')");
+  auto name = [ext](const std::string& in) {
+    std::string stem = in.substr(in.find_last_of('/') + 1);
+    if (endsWith(stem, ".isoz")) stem.resize(stem.size() - 5);
+    return stem + ext;
+  };
+  auto run = [a](const std::string& in, const std::string& out) {
+    DecodeArgs one = *a;
+    one.file = in, one.output = out, one.quiet = true;
+    runDecode(one);
+  };
+  return BatchCommand{"decoded", a->output, name, run, a->quiet, false};
+}
+
 }  // namespace
 
 void addDecodeCommand(CommandRegistry& registry) {
@@ -98,9 +118,16 @@ void addDecodeCommand(CommandRegistry& registry) {
   CLI::App* c = registry.add("decode",
                              "Decode an .isoz file (or a prefix of it) to a mesh (.ply .obj .off, optionally .gz) or "
                              "to an OpenVDB level set (.vdb) in the input's own transform.",
-                             [a] { return runDecode(*a); });
-  c->add_option("file", a->file, "An .isoz file")->required();
-  c->add_option("-o,--output", a->output, "Output: .ply (binary unless --ascii), .obj, .off, or .vdb")->required();
+                             [a] {
+                               if (!isBatch(a->files, a->output)) return a->file = a->files[0], runDecode(*a);
+                               return runBatch(expandInputs(a->files), decodeBatch(a));
+                             });
+  c->add_option("file", a->files, "An .isoz file; several files or a quoted pattern ('out/*.isoz') decode a batch "
+                                  "into the folder -o DIR/")->required();
+  c->add_option("-o,--output", a->output,
+                "Output: .ply (binary unless --ascii), .obj, .off, or .vdb; for a batch, a folder (DIR/)")->required();
+  c->add_option("--format", a->format, "A batch's output format: ply, obj, off or vdb (optionally .gz: ply.gz)")
+      ->capture_default_str();
   c->add_flag("--ascii", a->ascii, "Write PLY as ascii text");
   c->add_flag("--triangulate", a->triangulate, "Split quads into triangles along their shorter diagonal");
   c->add_option("--bytes", a->bytes, "Decode only the first K bytes, as a receiver would")->check(CLI::NonNegativeNumber);

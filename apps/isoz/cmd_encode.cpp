@@ -4,6 +4,7 @@
 #include <sstream>
 #include <iostream>
 
+#include "batch.h"
 #include "command.h"
 #include "format_util.h"
 #include "isoz/core/codec/surface_vertices.h"
@@ -24,6 +25,8 @@ struct EncodeArgs {
   bool isoGiven = false;
   int resolution = 256;
   bool json = false, quiet = false;
+  std::vector<std::string> inputs;  // as given (a batch when several: batch.h)
+  bool batch = false;               // one file of a batch: write it, print nothing
 };
 
 std::array<int, 3> parseDims(const std::string& text) {
@@ -103,6 +106,7 @@ int runEncode(const EncodeArgs& a) {
     f.write(reinterpret_cast<const char*>(bytes.data()), std::streamsize(bytes.size()));
     if (!f) throw UsageError("cannot write " + output);
   }
+  if (a.batch) return 0;
 
   StreamSummary s;
   s.header = built.header;
@@ -149,9 +153,23 @@ void addEncodeCommand(CommandRegistry& registry) {
   CLI::App* c = registry.add("encode",
                              "Compress an isosurface: a .vdb grid, a raw volume (.raw/.raw.gz) or a mesh "
                              "(.ply/.obj/.off[.gz], scan-converted).",
-                             [a] { return runEncode(*a); });
-  c->add_option("input", a->input, "Input file: .vdb, .raw[.gz], .ply/.obj/.off/.stl[.gz]")->required();
-  c->add_option("-o,--output", a->output, "Output .isoz file (default: input name with .isoz, here)");
+                             [a] {
+                               if (!isBatch(a->inputs, a->output)) return a->input = a->inputs[0], runEncode(*a);
+                               BatchCommand b{"encoded", a->output, [](const std::string& in) { return defaultOutput(in); },
+                                              [a](const std::string& in, const std::string& out) {
+                                                EncodeArgs one = *a;
+                                                one.input = in, one.output = out, one.batch = true, one.quiet = true;
+                                                runEncode(one);
+                                              },
+                                              a->quiet, a->json};
+                               return runBatch(expandInputs(a->inputs), b);
+                             });
+  c->add_option("input", a->inputs,
+                "Input file(s): .vdb, .raw[.gz], .ply/.obj/.off/.stl[.gz]; several files or a quoted pattern "
+                "('frames/*.vdb') encode a batch into the folder -o DIR/")
+      ->required();
+  c->add_option("-o,--output", a->output,
+                "Output .isoz file (default: input name with .isoz, here); for a batch, a folder (DIR/)");
   c->add_option("--grid", a->grid, ".vdb: name of the float grid to use (default: the first float grid)");
   c->add_option_function<double>("--iso", [a](double v) { a->iso = v, a->isoGiven = true; },
                                  "Iso value (default 0 for .vdb and meshes; required for raw volumes)");

@@ -8,4 +8,5 @@ target_sources(isoz_cli PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/cmd_rd.cpp
   ${CMAKE_CURRENT_LIST_DIR}/cmd_render.cpp
   ${CMAKE_CURRENT_LIST_DIR}/stream_report.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/batch.cpp
 )
