@@ -14,6 +14,10 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(ISOZ_BUILD_TESTS "Build the Catch2 test suite" ON)
 option(ISOZ_BUILD_BENCHMARKS "Build the benchmark programs" ON)
+option(ISOZ_BUILD_PYTHON "Build the Python module isoz (when pybind11 and Python 3 are found)" ON)
+# The static libraries also go into shared objects: the Python module, and
+# consumers' shared libraries through the installed package.
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(IsozDependencies)
@@ -21,6 +25,10 @@ include(IsozDependencies)
 set(ISOZ_WARNINGS -Wall -Wextra)
 add_subdirectory(src)
 add_subdirectory(apps)
+if(ISOZ_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()
+include(IsozInstall)
 if(ISOZ_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

@@ -13,6 +13,6 @@ function(isoz_add_tests name library)
   catch_discover_tests(${name} TEST_PREFIX "${name}: ")
 endfunction()
 
-foreach(module core dc input openmesh metrics cli progressive)
+foreach(module core dc input openmesh metrics cli progressive python package)
   include(${module}/tests.cmake OPTIONAL)
 endforeach()

@@ -6,8 +6,8 @@ if(TARGET isoz_python)
       ISOZ_SHARED_DATA=${ISOZ_SHARED_DATA} ISOZ_SOURCE_DIR=${PROJECT_SOURCE_DIR}
       ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider -W ignore::DeprecationWarning)
   foreach(t module dask readme)
-    add_test(NAME "isoz_python: ${t}" COMMAND ${_isoz_pytest} ${CMAKE_CURRENT_LIST_DIR}/test_${t}.py
+    add_test(NAME isoz_python_${t} COMMAND ${_isoz_pytest} ${CMAKE_CURRENT_LIST_DIR}/test_${t}.py
              WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
   endforeach()
-  set_tests_properties("isoz_python: dask" PROPERTIES TIMEOUT 120)
+  set_tests_properties(isoz_python_dask PROPERTIES TIMEOUT 120)
 endif()

@@ -1,0 +1,46 @@
+# Install rules and the CMake package (cmake --install build --prefix P):
+#
+#   P/bin/isoz                          the command line
+#   P/lib/libisoz_*.a                   the libraries (position independent)
+#   P/include/isoz/...                  the public headers (and the internal ones they include)
+#   P/lib/cmake/isoz/isozConfig.cmake   find_package(isoz):
+#       isoz::decoder  isoz_core + isoz_dc + isoz_progressive: standard C++ only,
+#                      decodeSurface (decoder.h) and StreamDecoder (stream_decoder.h)
+#       isoz::isoz     everything (input.h, mesh_io.h, distance.h ...); the config
+#                      finds OpenVDB, TBB, OpenMesh, zlib and Embree for the consumer
+#   `find_package(isoz COMPONENTS decoder)` looks for none of those.
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+
+set(ISOZ_INSTALL_CMAKEDIR "${CMAKE_INSTALL_LIBDIR}/cmake/isoz" CACHE STRING "Where isozConfig.cmake is installed")
+
+# isoz_core names its include folder by absolute path (src/isoz/core/CMakeLists.txt);
+# an installed target must name the installed one instead.
+set_property(TARGET isoz_core PROPERTY INTERFACE_INCLUDE_DIRECTORIES
+             "$<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src>" "$<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>")
+
+add_library(isoz_decoder INTERFACE)
+target_link_libraries(isoz_decoder INTERFACE isoz_core isoz_dc isoz_progressive)
+set_target_properties(isoz_decoder PROPERTIES EXPORT_NAME decoder)
+add_library(isoz::decoder ALIAS isoz_decoder)
+add_library(isoz::isoz ALIAS isoz)
+
+set(ISOZ_DECODER_LIBRARIES isoz_core isoz_dc isoz_progressive isoz_decoder)
+set(ISOZ_FULL_LIBRARIES isoz_input isoz_openmesh isoz_metrics isoz_render isoz)
+install(TARGETS ${ISOZ_DECODER_LIBRARIES} EXPORT isozDecoderTargets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(TARGETS ${ISOZ_FULL_LIBRARIES} EXPORT isozTargets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(TARGETS isoz_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/src/isoz DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
+        FILES_MATCHING PATTERN "*.h")
+
+install(EXPORT isozDecoderTargets NAMESPACE isoz:: DESTINATION ${ISOZ_INSTALL_CMAKEDIR})
+install(EXPORT isozTargets NAMESPACE isoz:: DESTINATION ${ISOZ_INSTALL_CMAKEDIR})
+configure_package_config_file(${CMAKE_CURRENT_LIST_DIR}/isozConfig.cmake.in
+                              ${CMAKE_CURRENT_BINARY_DIR}/isozConfig.cmake INSTALL_DESTINATION ${ISOZ_INSTALL_CMAKEDIR})
+# 0.x: a minor version may break the API.
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/isozConfigVersion.cmake
+                                  COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/isozConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/isozConfigVersion.cmake
+        DESTINATION ${ISOZ_INSTALL_CMAKEDIR})
