@@ -32,6 +32,9 @@ namespace {
 
 // ---------------------------------------------------------------- encoding
 
+// The options of `isoz encode`. (Issue 11's quality knob, `--error E`, is not
+// in this tree's EncodeOptions yet: `error=` joins here and in encode() once
+// it is.)
 struct EncodeSettings {
   std::optional<double> iso;
   std::optional<std::string> inside;
@@ -379,14 +382,12 @@ PYBIND11_MODULE(_isoz, m) {
         d.append(bytes);
       })
       .def("current", [](StreamDecoder& d) {
+        // With the GIL held: two Python threads must not rebuild one decoder at once.
         Mesh m;
-        {
-          py::gil_scoped_release nogil;
-          const DecodedSurface& s = d.current();
-          m.complete = s.decoded.complete;
-          m.infoJson = d.headerReceived() ? infoJson(s, d.bytesReceived()) : std::string("{}");
-          m.mesh = s.mesh;  // the decoder keeps its own for the next rebuild
-        }
+        const DecodedSurface& s = d.current();
+        m.complete = s.decoded.complete;
+        m.infoJson = d.headerReceived() ? infoJson(s, d.bytesReceived()) : std::string("{}");
+        m.mesh = s.mesh;  // a copy: the decoder keeps its own for the next rebuild
         return m;
       })
       .def_property_readonly("bytes_received", &StreamDecoder::bytesReceived)

@@ -278,3 +278,17 @@ def test_bad_arguments_raise_value_errors():
         isoz.decode(b"", max_bytes=10, level=1)
     with pytest.raises(ValueError, match="cannot open"):
         isoz.decode("/nonexistent/x.isoz")
+
+
+def test_without_the_bridge_grids_go_through_files(tmp_path, monkeypatch):
+    grid = pyopenvdb.createLevelSetSphere(radius=8.0, voxelSize=0.5)
+    grid.name = "ball"
+    in_memory = isoz.encode(grid)
+    level_set = isoz.decode_to_grid(in_memory)
+    monkeypatch.setattr(isoz._isoz, "pyopenvdb_bridge", False)
+    assert isoz.encode(grid) == in_memory
+    from_file = isoz.decode_to_grid(in_memory)
+    assert from_file.name == level_set.name and from_file.activeVoxelCount() == level_set.activeVoxelCount()
+    assert from_file.evalActiveVoxelBoundingBox() == level_set.evalActiveVoxelBoundingBox()
+    with pytest.raises(ValueError, match="float grids"):
+        isoz.encode(pyopenvdb.BoolGrid())
