@@ -12,8 +12,11 @@ packages=(
   # libraries (libopenvdb-dev needs Boost iostreams but does not depend on it)
   libopenvdb-dev libboost-iostreams-dev libtbb-dev libopenmesh-dev zlib1g-dev
   libcli11-dev nlohmann-json3-dev libembree-dev
+  # the Python module (python/): pybind11, Debian's Python 3 and numpy; OpenVDB's
+  # Python binding and Boost.Python (pyopenvdb grids cross in memory)
+  pybind11-dev python3-dev python3-numpy python3-openvdb libboost-python-dev
   # tests
-  catch2
+  catch2 python3-pytest python3-distributed python3-dask
 )
 if [ "${ISOZ_WITH_PEERS:-0}" = "1" ]; then
   # peers compared in benchmarks/
