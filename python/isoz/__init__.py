@@ -54,8 +54,8 @@ def _is_pyopenvdb_grid(source):
     return t.__module__ == "pyopenvdb" and t.__name__.endswith("Grid")
 
 
-def encode(source, iso=None, inside=None, bins_tangent=None, bins_normal=None, placement=None,
-           contexts="isoz", *, order="zyx", name="volume", spacing=None, grid="", dims=None,
+def encode(source, iso=None, inside=None, *, bins_tangent=None, bins_normal=None, placement=None,
+           contexts="isoz", order="zyx", name="volume", spacing=None, grid="", dims=None,
            type=None, resolution=None, geometry=True):
     """Compresses an isosurface to .isoz bytes, as `isoz encode` does.
 
@@ -71,6 +71,8 @@ def encode(source, iso=None, inside=None, bins_tangent=None, bins_normal=None, p
     Paths:   grid (.vdb grid name), dims (NX, NY, NZ) and type ('u8' ...) for raw
              files, resolution for meshes.
     geometry=False is `--no-geometry`.
+    Options after `inside` are keyword-only. (`error=`, the quality knob
+    `isoz encode --error` of issue 11, is not in this build yet.)
     """
     settings = _settings(iso, inside, bins_tangent, bins_normal, placement, contexts, geometry)
     if isinstance(source, (str, bytes, _os.PathLike)):
