@@ -110,7 +110,8 @@ def test_decode_gives_the_cli_mesh(tmp_path, stream):
     mesh = isoz.decode(stream)
     assert mesh.complete
     check_same_mesh(mesh, cli_mesh(tmp_path, stream))
-    assert mesh.faces.shape[1] == 4 or mesh.faces.shape[1] > 4  # quads (wider only for split edges)
+    assert mesh.faces.shape[1] >= 4  # quads (wider only where a doubled edge was split)
+    assert (mesh.faces[:, :4] >= 0).all()  # a complete mesh has no triangle
     assert mesh.info["vertices"] == mesh.vertex_count and mesh.info["complete"]
     # Views, not copies: the array's memory belongs to the mesh.
     assert not mesh.vertices.flags.owndata and mesh.vertices.base is not None
