@@ -21,7 +21,11 @@ tmp="$(mktemp -d)"
 trap 'rm -rf "$tmp"' EXIT
 rows=()
 while IFS=$'\t' read -r name file opts rest; do rows+=("$name|$data/$file|$opts"); done < <(grep -v '^#' "$here/models.tsv")
-for extra in "$@"; do rows+=("$(basename "${extra%%:*}")|${extra%%:*}|$( [[ "$extra" == *:* ]] && echo "${extra#*:}")"); done
+for extra in "$@"; do
+  opts=""
+  [[ "$extra" == *:* ]] && opts="${extra#*:}"
+  rows+=("$(basename "${extra%%:*}")|${extra%%:*}|$opts")
+done
 printf "%-14s %12s %12s %8s %7s\n" model "old B" "new B" "diff" bricks
 sum=0
 n=0

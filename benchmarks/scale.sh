@@ -12,6 +12,8 @@
 #   dragon1024  meshes/dragon_vrip.ply.gz scan-converted at 1024 voxels
 #               (isoz_bench_vdb_mesh save-vdb, the grid isoz encodes)
 # --quick: sphere of radius 250 (512^3) and the dragon at 512, for a try-out.
+# Draco (decoding the triangulated surface at -qp 12) and the .vdb output run
+# on the dragon only.
 # One thread = the process pinned to one core (taskset -c 0), so OpenVDB's
 # and isoz's TBB pools and isoz's brick threads all see one core.
 # Needs: the build's isoz_cli and isoz_bench_vdb_mesh targets, /usr/bin/python3
@@ -90,10 +92,13 @@ for input in "$sphere" "$dragon"; do
       "$isoz" encode "$input" -o "$out/$name.isoz" --threads "$threads" -q
     run "$name" isoz "decode -> ply" "$threads" "$out/$name.ply" -- \
       "$isoz" decode "$out/$name.isoz" -o "$out/$name.ply" --threads "$threads" -q
-    run "$name" isoz "decode -> vdb" "$threads" "$out/$name.dec.vdb" -- \
-      "$isoz" decode "$out/$name.isoz" -o "$out/$name.dec.vdb" --threads "$threads" -q
+    # The level-set output (meshToLevelSet of the decoded mesh) is timed on the dragon.
+    if [ "$input" = "$dragon" ]; then
+      run "$name" isoz "decode -> vdb" "$threads" "$out/$name.dec.vdb" -- \
+        "$isoz" decode "$out/$name.isoz" -o "$out/$name.dec.vdb" --threads "$threads" -q
+    fi
   done
-  if [ $draco = 1 ]; then
+  if [ $draco = 1 ] && [ "$input" = "$dragon" ]; then
     # Draco decoding the same (triangulated) surface, at -qp 12.
     "$isoz" decode "$out/$name.isoz" -o "$out/$name.tri.ply" --triangulate -q
     draco_encoder -i "$out/$name.tri.ply" -o "$out/$name.drc" -qp 12 -cl 10 > /dev/null

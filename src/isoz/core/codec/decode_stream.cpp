@@ -9,6 +9,7 @@
 // for every thread count and equals the encoder's input.
 #include <algorithm>
 #include <atomic>
+#include <optional>
 #include <string>
 
 #include "isoz/codec.h"
@@ -119,9 +120,17 @@ Decoded decodeStream(const std::uint8_t* data, std::size_t size, const DecodeOpt
   SubstreamTable normalTable, tangentTable;
   const bool geometryReached = present(L);
   out.hasGeometry = geometryReached;
+  std::optional<GeometryParams> params;  // the 'N' chunk's shared part
   if (geometryReached) {
     const ChunkView& v = parsed.chunks[std::size_t(L)];
     normalTable = readSubstreams(data + v.offset, v.available, v.length, nb, "geometry normals");
+    if (normalTable.shared.complete() && normalTable.shared.data) {
+      if (normalTable.shared.length != GeometryParams::kBytes)
+        throw FormatError("corrupted stream: geometry parameters of " + std::to_string(normalTable.shared.length) +
+                          " bytes, not " + std::to_string(GeometryParams::kBytes));
+      ByteReader r(normalTable.shared.data, normalTable.shared.length, "geometry parameters");
+      params = GeometryParams::read(r);
+    }
     if (present(L + 1)) {
       const ChunkView& tv = parsed.chunks[std::size_t(L + 1)];
       tangentTable = readSubstreams(data + tv.offset, tv.available, tv.length, nb, "geometry tangents");
@@ -159,7 +168,7 @@ Decoded decodeStream(const std::uint8_t* data, std::size_t size, const DecodeOpt
       // (where Dual Contouring would put them too).
       const ByteSpan normal = whole && normalTable.tableComplete ? normalTable.streams[b] : ByteSpan{};
       const ByteSpan tangent = whole && tangentTable.tableComplete ? tangentTable.streams[b] : ByteSpan{};
-      r.geometry = decodeGeometry(r.octree, h.scheme, normal, tangent);
+      r.geometry = decodeGeometry(r.octree, h.scheme, params ? &*params : nullptr, normal, tangent);
       r.geometryDecoded = whole;
     }
   });
@@ -196,34 +205,37 @@ Decoded decodeStream(const std::uint8_t* data, std::size_t size, const DecodeOpt
     }
   }
 
+  // First vertex of each brick cell at the finest level, per brick (before
+  // the join consumes the bricks).
+  std::vector<std::vector<std::uint32_t>> firstVertex(nb);
+  std::vector<Vec3> brickOffset(nb);
+  for (std::size_t b = 0; b < nb; ++b) {
+    const SignOctree& t = bricks[b].octree;
+    for (int a = 0; a < 3; ++a) brickOffset[b][a] = double(t.domain().origin[a] - h.domain.origin[a]);
+    if (!selected[b]) continue;
+    const DecodedGeometry& g = bricks[b].geometry;
+    firstVertex[b].assign(t.level(t.depth()).size(), 0);
+    for (std::size_t i = g.vertices.size(); i-- > 0;) firstVertex[b][g.vertices[i].cell] = std::uint32_t(i);
+    out.normalsDecoded += g.normals;
+    out.tangentsDecoded += g.tangents;
+    if (bricks[b].geometryDecoded && parsed.chunks.size() == std::size_t(L) + 2 && !parsed.truncated &&
+        (g.normals != g.vertices.size() || g.tangents != g.vertices.size()))
+      throw FormatError("corrupted stream: geometry of brick " + std::to_string(b) +
+                        " ends before every vertex is decoded");
+  }
+
   // The whole octree, and the vertices in its order.
   std::vector<SignOctree> brickTrees(nb);
   for (std::size_t b = 0; b < nb; ++b) brickTrees[b] = std::move(bricks[b].octree);
   std::vector<std::uint32_t> unitBrick, unitLocal;
-  out.octree = joinBricks(top, B, brickTrees, &unitBrick, &unitLocal);
+  out.octree = joinBricks(top, B, std::move(brickTrees), &unitBrick, &unitLocal);
   if (geometryReached || out.levelsComplete == L) {
     out.vertices = surfaceVertices(out.octree);
     out.vertexPositions.resize(out.vertices.size());
-    // First vertex of each brick cell at the finest level, per brick.
-    std::vector<std::vector<std::uint32_t>> firstVertex(nb);
-    for (std::size_t b = 0; b < nb; ++b) {
-      if (!selected[b]) continue;
-      const DecodedGeometry& g = bricks[b].geometry;
-      firstVertex[b].assign(brickTrees[b].level(brickTrees[b].depth()).size(), 0);
-      for (std::size_t i = g.vertices.size(); i-- > 0;) firstVertex[b][g.vertices[i].cell] = std::uint32_t(i);
-      out.normalsDecoded += g.normals;
-      out.tangentsDecoded += g.tangents;
-      if (bricks[b].geometryDecoded && parsed.chunks.size() == std::size_t(L) + 2 && !parsed.truncated &&
-          (g.normals != g.vertices.size() || g.tangents != g.vertices.size()))
-        throw FormatError("corrupted stream: geometry of brick " + std::to_string(b) +
-                          " ends before every vertex is decoded");
-    }
     for (std::size_t i = 0; i < out.vertices.size(); ++i) {
       const SurfaceVertex& v = out.vertices[i];
       const std::uint32_t b = unitBrick[v.cell];
-      const Vec3 o{double(brickTrees[b].domain().origin[0] - h.domain.origin[0]),
-                   double(brickTrees[b].domain().origin[1] - h.domain.origin[1]),
-                   double(brickTrees[b].domain().origin[2] - h.domain.origin[2])};
+      const Vec3& o = brickOffset[b];
       const Vec3& p = bricks[b].geometry.positions[firstVertex[b][unitLocal[v.cell]] + v.sheet];
       out.vertexPositions[i] = {p[0] + o[0], p[1] + o[1], p[2] + o[2]};
     }

@@ -38,13 +38,16 @@ Vec3 brickOffset(const Domain& whole, const Domain& brick) {
 struct BrickOutput {
   std::vector<std::vector<std::uint8_t>> levels;  // local level j: the substream of level B + j
   std::vector<LevelStats> stats;
+  GeometryResiduals residuals;
   GeometryStreams geometry;
   std::vector<Vec3> decoded;  // quantised positions, brick-local lattice coordinates
 };
 
-// Codes one brick: its levels and (when positions are given) its geometry.
+// Codes one brick's levels and (when positions are given) computes its
+// vertices' residuals: the geometry is coded once the whole stream's
+// parameters are known.
 BrickOutput encodeBrick(const BrickSplit& split, std::size_t b, const OctreeModels& topModels, const EncodeOptions& options,
-                        const std::vector<Vec3>* positions, bool wantDecoded) {
+                        const std::vector<Vec3>* positions) {
   const SignOctree& brick = split.bricks[b];
   const int depth = brick.depth();
   BrickOutput out;
@@ -57,7 +60,7 @@ BrickOutput encodeBrick(const BrickSplit& split, std::size_t b, const OctreeMode
   t.setBrick(&split.top, split.top.depth() - depth, split.keys[b]);
   for (int j = 0; j < depth; ++j) out.levels.push_back(encodeLevel(t, j, j > 0, out.stats[std::size_t(j)]));
   if (options.verify && mirror != brick) throw std::logic_error("encoder mirror differs from brick " + std::to_string(b));
-  if (positions) out.geometry = encodeGeometry(brick, options, *positions, wantDecoded ? &out.decoded : nullptr);
+  if (positions) out.residuals = geometryResiduals(brick, *positions);
   return out;
 }
 
@@ -67,8 +70,7 @@ std::vector<std::uint8_t> encodeStream(const SignOctree& octree, StreamHeader he
                                        StreamStats* stats, const std::vector<Vec3>* vertexPositions,
                                        std::vector<Vec3>* decodedPositions) {
   if (!octree.complete()) throw std::invalid_argument("encodeStream needs a complete octree");
-  if (options.binsTangent < 2 || options.binsTangent > 255 || options.binsNormal < 2 || options.binsNormal > 255)
-    throw std::invalid_argument("geometry bins must be in 2..255");
+  if (vertexPositions) chooseGeometryParams(options, {});  // bad options fail before any work
   const int L = octree.depth();
   const int B = options.brickLevel >= 0 ? std::min(options.brickLevel, L - 1)
                                         : chooseBrickLevel(octree, options.brickSurfaceCells);
@@ -124,8 +126,7 @@ std::vector<std::uint8_t> encodeStream(const SignOctree& octree, StreamHeader he
   // The bricks, each on its own.
   std::vector<BrickOutput> bricks(nb);
   parallelFor(nb, options.threads, [&](std::size_t b) {
-    bricks[b] = encodeBrick(split, b, models, options, vertexPositions ? &brickPositions[b] : nullptr,
-                            decodedPositions != nullptr);
+    bricks[b] = encodeBrick(split, b, models, options, vertexPositions ? &brickPositions[b] : nullptr);
   });
 
   for (int l = B; l < L; ++l) {
@@ -142,6 +143,18 @@ std::vector<std::uint8_t> encodeStream(const SignOctree& octree, StreamHeader he
   for (std::size_t l = 0; l < std::size_t(L); ++l) st.levels[l].chunkBytes = chunkSize(chunks[l]);
 
   if (vertexPositions) {
+    // One set of parameters for every brick (equal quantisation, whatever the bricks).
+    std::vector<GeometryResiduals> residuals(nb);
+    for (std::size_t b = 0; b < nb; ++b) residuals[b] = std::move(bricks[b].residuals);
+    const GeometryParams params = chooseGeometryParams(options, residuals);
+    parallelFor(nb, options.threads, [&](std::size_t b) {
+      bricks[b].geometry = encodeGeometry(split.bricks[b], options.scheme, params, residuals[b],
+                                          decodedPositions ? &bricks[b].decoded : nullptr);
+      residuals[b] = GeometryResiduals{};
+    });
+    ByteWriter shared;
+    params.write(shared);
+    st.geometryNormalBytes += shared.bytes().size();
     std::vector<std::vector<std::uint8_t>> normal(nb), tangent(nb);
     for (std::size_t b = 0; b < nb; ++b) {
       normal[b] = std::move(bricks[b].geometry.normal);
@@ -149,7 +162,7 @@ std::vector<std::uint8_t> encodeStream(const SignOctree& octree, StreamHeader he
       st.geometryNormalBytes += normal[b].size();
       st.geometryTangentBytes += tangent[b].size();
     }
-    chunks.push_back(Chunk{ChunkType::GeometryNormal, writeSubstreams({}, normal)});
+    chunks.push_back(Chunk{ChunkType::GeometryNormal, writeSubstreams(shared.bytes(), normal)});
     chunks.push_back(Chunk{ChunkType::GeometryTangent, writeSubstreams({}, tangent)});
     st.geometryChunkBytes = chunkSize(chunks[chunks.size() - 2]) + chunkSize(chunks.back());
     if (decodedPositions) {

@@ -42,48 +42,66 @@ float floatAbove(double v) {
 
 }  // namespace
 
-GeometryStreams encodeGeometry(const SignOctree& octree, const EncodeOptions& options, const std::vector<Vec3>& positions,
-                               std::vector<Vec3>* decoded) {
+GeometryResiduals geometryResiduals(const SignOctree& octree, const std::vector<Vec3>& positions) {
+  GeometryResiduals out;
+  out.vertices = surfaceVertices(octree);
+  if (out.vertices.size() != positions.size())
+    throw std::invalid_argument("encodeStream: " + std::to_string(positions.size()) + " vertex positions for " +
+                                std::to_string(out.vertices.size()) + " surface vertices");
+  SheetFrameCache frames;
+  out.residual.resize(out.vertices.size());
+  for (std::size_t i = 0; i < out.vertices.size(); ++i) {
+    const SurfaceVertex& v = out.vertices[i];
+    const Vec3 o = cellOrigin(octree, v.cell);
+    const Vec3 r = frames.get(v.corners, v.edges)
+                       .toLocal({positions[i][0] - o[0], positions[i][1] - o[1], positions[i][2] - o[2]});
+    out.residual[i] = r;
+    for (int a = 0; a < 3; ++a) {
+      out.lo[a] = i == 0 ? r[a] : std::min(out.lo[a], r[a]);
+      out.hi[a] = i == 0 ? r[a] : std::max(out.hi[a], r[a]);
+    }
+  }
+  return out;
+}
+
+GeometryParams chooseGeometryParams(const EncodeOptions& options, const std::vector<GeometryResiduals>& bricks) {
   if (options.binsTangent < 2 || options.binsTangent > 255 || options.binsNormal < 2 || options.binsNormal > 255)
     throw std::invalid_argument("geometry bins must be in 2..255");
-  const std::vector<SurfaceVertex> vertices = surfaceVertices(octree);
-  if (vertices.size() != positions.size())
-    throw std::invalid_argument("encodeStream: " + std::to_string(positions.size()) + " vertex positions for " +
-                                std::to_string(vertices.size()) + " surface vertices");
-  SheetFrameCache frames;
-  std::vector<Vec3> residual(vertices.size());
+  Vec3 lo{0, 0, 0}, hi{0, 0, 0};
+  bool any = false;
+  for (const GeometryResiduals& b : bricks) {
+    if (b.vertices.empty()) continue;
+    for (int a = 0; a < 3; ++a) {
+      lo[a] = any ? std::min(lo[a], b.lo[a]) : b.lo[a];
+      hi[a] = any ? std::max(hi[a], b.hi[a]) : b.hi[a];
+    }
+    any = true;
+  }
   GeometryParams params;
   params.binsTangent = options.binsTangent;
   params.binsNormal = options.binsNormal;
-  Vec3 lo{0, 0, 0}, hi{0, 0, 0};
-  for (std::size_t i = 0; i < vertices.size(); ++i) {
-    const SurfaceVertex& v = vertices[i];
-    const Vec3 o = cellOrigin(octree, v.cell);
-    residual[i] = frames.get(v.corners, v.edges)
-                      .toLocal({positions[i][0] - o[0], positions[i][1] - o[1], positions[i][2] - o[2]});
-    for (int a = 0; a < 3; ++a) {
-      lo[a] = i == 0 ? residual[i][a] : std::min(lo[a], residual[i][a]);
-      hi[a] = i == 0 ? residual[i][a] : std::max(hi[a], residual[i][a]);
-    }
-  }
   for (int a = 0; a < 3; ++a) params.lo[a] = floatBelow(lo[a]), params.hi[a] = floatAbove(hi[a]);
+  return params;
+}
+
+GeometryStreams encodeGeometry(const SignOctree& octree, ContextScheme scheme, const GeometryParams& params,
+                               const GeometryResiduals& residuals, std::vector<Vec3>* decoded) {
+  const std::vector<SurfaceVertex>& vertices = residuals.vertices;
+  SheetFrameCache frames;
   std::vector<std::uint8_t> q[3];
   for (int a = 0; a < 3; ++a) {
     q[a].resize(vertices.size());
-    for (std::size_t i = 0; i < vertices.size(); ++i) q[a][i] = std::uint8_t(params.quantize(a, residual[i][a]));
+    for (std::size_t i = 0; i < vertices.size(); ++i) q[a][i] = std::uint8_t(params.quantize(a, residuals.residual[i][a]));
   }
-  GeometryModels models(options.scheme, params.binsTangent, params.binsNormal);
-  GeometryTraversal<RangeEncoder> traversal(options.scheme, params.binsTangent, params.binsNormal, models);
+  GeometryModels models(scheme, params.binsTangent, params.binsNormal);
+  GeometryTraversal<RangeEncoder> traversal(scheme, params.binsTangent, params.binsNormal, models);
   const std::vector<Vec3> normals = frameNormals(vertices, frames);
   const NormalNeighbourhood neighbourhood = params.neighbourhood(octree, vertices, normals);
   RangeEncoder normalCoder, tangentCoder;
   traversal.normalPass(normalCoder, vertices, q[2], &neighbourhood);
   traversal.tangentPass(tangentCoder, vertices, q[0], q[1]);
   GeometryStreams out;
-  ByteWriter n;
-  params.write(n);
-  n.bytes(normalCoder.finish());
-  out.normal = std::move(n.bytes());
+  out.normal = normalCoder.finish();
   out.tangent = tangentCoder.finish();
   if (decoded) {
     decoded->resize(vertices.size());
@@ -95,37 +113,31 @@ GeometryStreams encodeGeometry(const SignOctree& octree, const EncodeOptions& op
   return out;
 }
 
-DecodedGeometry decodeGeometry(const SignOctree& octree, ContextScheme scheme, const ByteSpan& normal,
-                               const ByteSpan& tangent) {
+DecodedGeometry decodeGeometry(const SignOctree& octree, ContextScheme scheme, const GeometryParams* params,
+                               const ByteSpan& normal, const ByteSpan& tangent) {
   DecodedGeometry out;
   out.vertices = surfaceVertices(octree);
   const std::size_t n = out.vertices.size();
   SheetFrameCache frames;
   std::vector<std::uint8_t> q[3];
   for (auto& a : q) a.assign(n, 0);
-  GeometryParams params;
-  const bool haveParams = normal.available >= GeometryParams::kBytes;
-  if (haveParams) {
-    ByteReader r(normal.data, normal.available, "geometry normals");
-    params = GeometryParams::read(r);
-    GeometryModels models(scheme, params.binsTangent, params.binsNormal);
-    GeometryTraversal<RangeDecoder> traversal(scheme, params.binsTangent, params.binsNormal, models);
+  if (params && normal.present()) {
+    GeometryModels models(scheme, params->binsTangent, params->binsNormal);
+    GeometryTraversal<RangeDecoder> traversal(scheme, params->binsTangent, params->binsNormal, models);
     const std::vector<Vec3> normals = frameNormals(out.vertices, frames);
-    const NormalNeighbourhood neighbourhood = params.neighbourhood(octree, out.vertices, normals);
-    RangeDecoder coder(r.cursor(), r.remaining(), !normal.complete());
+    const NormalNeighbourhood neighbourhood = params->neighbourhood(octree, out.vertices, normals);
+    RangeDecoder coder(normal.data, normal.available, !normal.complete());
     out.normals = traversal.normalPass(coder, out.vertices, q[2], &neighbourhood);
     if (out.normals == n && normal.complete() && tangent.present()) {
       RangeDecoder tcoder(tangent.data, tangent.available, !tangent.complete());
       out.tangents = traversal.tangentPass(tcoder, out.vertices, q[0], q[1]);
     }
-  } else if (normal.complete() && normal.length > 0) {
-    throw FormatError("corrupted stream: geometry parameters cut short");
   }
   out.positions.resize(n);
   for (std::size_t i = 0; i < n; ++i) {
     Vec3 r{0, 0, 0};
-    if (haveParams && i < out.normals) r[2] = params.dequantize(2, q[2][i]);
-    if (haveParams && i < out.tangents) r[0] = params.dequantize(0, q[0][i]), r[1] = params.dequantize(1, q[1][i]);
+    if (i < out.normals) r[2] = params->dequantize(2, q[2][i]);
+    if (i < out.tangents) r[0] = params->dequantize(0, q[0][i]), r[1] = params->dequantize(1, q[1][i]);
     const SurfaceVertex& v = out.vertices[i];
     out.positions[i] = placeVertex(octree, v, frames.get(v.corners, v.edges), r);
   }

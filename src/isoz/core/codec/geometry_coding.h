@@ -1,6 +1,7 @@
 // The geometry of one octree (a brick, in format 2) as two byte strings: the
-// normal substream (geometry parameters, then the normal bins) and the
-// tangent substream. docs/FORMAT.md, "The geometry streams".
+// normal substream and the tangent substream, coded with parameters (bins and
+// residual ranges) shared by every brick of the stream, which the 'N' chunk
+// carries once. docs/FORMAT.md, "The geometry streams".
 #pragma once
 
 #include <cstddef>
@@ -8,19 +9,33 @@
 #include <vector>
 
 #include "isoz/codec.h"
+#include "isoz/core/codec/geometry_params.h"
 #include "isoz/core/format/substreams.h"
 
 namespace isoz {
 
-struct GeometryStreams {
-  std::vector<std::uint8_t> normal;   // parameters + normal bins
-  std::vector<std::uint8_t> tangent;  // tangent bins
+// Step 1 of encoding: each vertex's residual in its local frame, and their range.
+struct GeometryResiduals {
+  std::vector<SurfaceVertex> vertices;  // surfaceVertices(octree)
+  std::vector<Vec3> residual;
+  Vec3 lo{0, 0, 0}, hi{0, 0, 0};        // per axis, over the vertices (zeros when there are none)
 };
 
 // `positions`: lattice coordinates of surfaceVertices(octree), in that order.
-// `decoded`, when given, receives what a decoder reconstructs.
-GeometryStreams encodeGeometry(const SignOctree& octree, const EncodeOptions& options, const std::vector<Vec3>& positions,
-                               std::vector<Vec3>* decoded);
+GeometryResiduals geometryResiduals(const SignOctree& octree, const std::vector<Vec3>& positions);
+
+// Step 2: the parameters of the whole stream, from every brick's residuals.
+GeometryParams chooseGeometryParams(const EncodeOptions& options, const std::vector<GeometryResiduals>& bricks);
+
+struct GeometryStreams {
+  std::vector<std::uint8_t> normal;   // normal bins
+  std::vector<std::uint8_t> tangent;  // tangent bins
+};
+
+// Step 3: one octree's bins. `decoded`, when given, receives what a decoder
+// reconstructs (lattice coordinates).
+GeometryStreams encodeGeometry(const SignOctree& octree, ContextScheme scheme, const GeometryParams& params,
+                               const GeometryResiduals& residuals, std::vector<Vec3>* decoded);
 
 struct DecodedGeometry {
   std::vector<SurfaceVertex> vertices;  // surfaceVertices(octree)
@@ -29,9 +44,10 @@ struct DecodedGeometry {
   std::size_t tangents = 0;             // ... and whose tangent residuals arrived
 };
 
-// Decodes as much as the spans hold (empty spans: every vertex at its
-// predicted position). Tangents are read only after every normal arrived.
-DecodedGeometry decodeGeometry(const SignOctree& octree, ContextScheme scheme, const ByteSpan& normal,
-                               const ByteSpan& tangent);
+// Decodes as much as the spans hold (no parameters, or empty spans: every
+// vertex at its predicted position). Tangents are read only after every
+// normal arrived.
+DecodedGeometry decodeGeometry(const SignOctree& octree, ContextScheme scheme, const GeometryParams* params,
+                               const ByteSpan& normal, const ByteSpan& tangent);
 
 }  // namespace isoz

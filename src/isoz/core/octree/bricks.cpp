@@ -96,18 +96,28 @@ BrickSplit splitIntoBricks(const SignOctree& octree, int B) {
   return s;
 }
 
-SignOctree joinBricks(const SignOctree& top, int B, const std::vector<SignOctree>& bricks,
+SignOctree joinBricks(const SignOctree& top, int B, std::vector<SignOctree> bricks,
                       std::vector<std::uint32_t>* unitCellBrick, std::vector<std::uint32_t>* unitCellLocal) {
   const int L = top.depth();
+  const std::vector<Key> keys = brickKeys(top, B);
+  if (keys.size() != bricks.size())
+    throw std::invalid_argument("joinBricks: " + std::to_string(bricks.size()) + " bricks for " +
+                                std::to_string(keys.size()) + " refined brick-level cells");
+  if (B == 0 && bricks.size() == 1) {
+    // One brick, the root: its coordinates are the whole octree's.
+    const std::size_t n = bricks[0].level(L).size();
+    if (unitCellBrick) unitCellBrick->assign(n, 0);
+    if (unitCellLocal) {
+      unitCellLocal->resize(n);
+      for (std::size_t i = 0; i < n; ++i) (*unitCellLocal)[i] = std::uint32_t(i);
+    }
+    return std::move(bricks[0]);
+  }
   SignOctree out(top.domain());
   for (int l = 0; l <= B; ++l) {
     out.level(l).reserve(top.level(l).size());
     for (const OctreeCell& c : top.level(l).cells()) out.level(l).add(c);
   }
-  const std::vector<Key> keys = brickKeys(top, B);
-  if (keys.size() != bricks.size())
-    throw std::invalid_argument("joinBricks: " + std::to_string(bricks.size()) + " bricks for " +
-                                std::to_string(keys.size()) + " refined brick-level cells");
   // Per cell of the current level: its brick and its position in that brick's level.
   std::vector<std::uint32_t> brickOf, localOf;
   {
@@ -147,6 +157,7 @@ SignOctree joinBricks(const SignOctree& top, int B, const std::vector<SignOctree
     }
     brickOf = std::move(nextBrick);
     localOf = std::move(nextLocal);
+    for (SignOctree& b : bricks) b.level(local).release();
   }
   if (unitCellBrick) *unitCellBrick = std::move(brickOf);
   if (unitCellLocal) *unitCellLocal = std::move(localOf);

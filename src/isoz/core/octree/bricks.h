@@ -45,7 +45,9 @@ BrickSplit splitIntoBricks(const SignOctree& octree, int brickLevel);
 // refined without children, which Dual Contouring meshes as a leaf. When
 // `unitCellBrick` / `unitCellLocal` are given they receive, per finest-level
 // cell of the result, its brick and its position in that brick's finest level.
-SignOctree joinBricks(const SignOctree& top, int brickLevel, const std::vector<SignOctree>& bricks,
+// The bricks are consumed level by level as they are merged, so the join
+// holds little more than the result.
+SignOctree joinBricks(const SignOctree& top, int brickLevel, std::vector<SignOctree> bricks,
                       std::vector<std::uint32_t>* unitCellBrick = nullptr,
                       std::vector<std::uint32_t>* unitCellLocal = nullptr);
 

@@ -67,6 +67,8 @@ class OctreeLevel {
     cells_.reserve(n);
     index_.reserve(n);
   }
+  // Drops every cell and gives the memory back.
+  void release() { *this = OctreeLevel(); }
   // Position of the cell with this key, or -1.
   std::int64_t find(Key key) const {
     const std::uint32_t* i = index_.find(key);
