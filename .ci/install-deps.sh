@@ -17,7 +17,7 @@ packages=(
 )
 if [ "${ISOZ_WITH_PEERS:-0}" = "1" ]; then
   # peers compared in benchmarks/
-  packages+=(draco libopenvdb-tools libnanovdb-tools zfp hyperfine python3)
+  packages+=(draco libopenvdb-tools libnanovdb-tools zfp hyperfine python3 python3-numpy)
 fi
 
 $SUDO apt-get update -qq

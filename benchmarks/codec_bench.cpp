@@ -5,7 +5,8 @@
 // the decoded mesh against the unquantised Dual Contouring mesh (the encoder's
 // exact vertex positions) and, for mesh inputs, against the original mesh
 // (Metro: RMS and Hausdorff in 1e-4 of the reference's bounding-box diagonal),
-// and encode / decode times.
+// and encode / decode times. --write-exact writes the unquantised mesh (the
+// reference of benchmarks/rd.sh).
 #include <iostream>
 
 #include <nlohmann/json.hpp>
@@ -26,11 +27,17 @@ int main(int argc, char** argv) {
   std::string contexts = "isoz", placement;
   int binsTangent = EncodeOptions().binsTangent, binsNormal = EncodeOptions().binsNormal;
   bool distortion = true;
+  std::string writeExact;
   app.add_option("--contexts", contexts)->check(CLI::IsMember({"isoz", "paper"}));
   app.add_option("--placement", placement)->check(CLI::IsMember({"qef", "barycenter"}));
   app.add_option("--bins-tangent", binsTangent);
   app.add_option("--bins-normal", binsNormal);
+  double normalError = 0, tangentError = 0;
+  app.add_option("--error", normalError, "Largest normal quantisation error, voxels (isoz encode --error)");
+  app.add_option("--tangent-error", tangentError, "With --error: the tangent one (default: the rule)");
   app.add_flag("!--no-distortion", distortion, "Skip the distance measurements");
+  app.add_option("--write-exact", writeExact,
+                 "Write the unquantised Dual Contouring mesh (world space, triangulated) to this file");
   CLI11_PARSE(app, argc, argv);
 
   try {
@@ -49,6 +56,8 @@ int main(int argc, char** argv) {
     opt.scheme = contexts == "paper" ? ContextScheme::Paper : ContextScheme::Isoz;
     opt.binsTangent = binsTangent;
     opt.binsNormal = binsNormal;
+    opt.normalError = normalError;
+    opt.tangentError = tangentError;
     StreamStats st;
     const std::vector<std::uint8_t> bytes = encodeStream(built.octree, built.header, opt, &st, &exact);
     const double encodeSeconds = t.seconds();
@@ -63,7 +72,7 @@ int main(int argc, char** argv) {
         {"iso", grid.iso},
         {"placement", placementName(place)},
         {"contexts", contexts},
-        {"bins", {binsTangent, binsNormal}},
+        {"bins", {st.binsTangent, st.binsNormal}},
         {"levels", built.octree.depth()},
         {"surface_cells", built.octree.surfaceCellCount()},
         {"vertices", decoded.mesh.vertexCount()},
@@ -78,6 +87,14 @@ int main(int argc, char** argv) {
         {"seconds", {{"load", loadSeconds}, {"build", buildSeconds}, {"place", placeSeconds},
                      {"encode", encodeSeconds}, {"decode_and_mesh", decodeSeconds}}},
     };
+    if (!writeExact.empty()) {
+      DualContourMesh exactMesh = decoded.lattice;
+      applyVertexPositions(exactMesh, exact);
+      latticeToWorld(exactMesh.mesh, decoded.decoded.header);
+      WriteOptions w;
+      w.triangulate = true;
+      writeMesh(exactMesh.mesh, writeExact, w);
+    }
     if (distortion) {
       // The unquantised mesh: the same Dual Contouring mesh with the exact positions.
       DualContourMesh exactMesh = decoded.lattice;
