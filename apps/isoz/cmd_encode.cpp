@@ -6,6 +6,7 @@
 
 #include "command.h"
 #include "format_util.h"
+#include "isoz/core/codec/geometry_params.h"
 #include "isoz/core/codec/surface_vertices.h"
 #include "isoz/core/mesh/dual_contour.h"
 #include "isoz/input.h"
@@ -16,9 +17,19 @@
 namespace isoz::cli {
 namespace {
 
+constexpr double kMinError = 0.002, kMaxError = 1.0;  // voxels
+
+std::string errorText(double e) {
+  std::ostringstream o;
+  o << e;
+  return o.str();
+}
+
 struct EncodeArgs {
   std::string input, output, grid, inside, dims, type, contexts = "isoz", placement;
   int binsTangent = EncodeOptions().binsTangent, binsNormal = EncodeOptions().binsNormal;
+  double error = 0;
+  bool errorGiven = false, binsGiven = false;
   bool noGeometry = false;
   double iso = 0;
   bool isoGiven = false;
@@ -66,6 +77,14 @@ int runEncode(const EncodeArgs& a) {
   enc.scheme = a.contexts == "paper" ? ContextScheme::Paper : ContextScheme::Isoz;
   enc.binsTangent = a.binsTangent;
   enc.binsNormal = a.binsNormal;
+  if (a.errorGiven) {
+    if (!(a.error >= kMinError && a.error <= kMaxError))
+      throw UsageError("--error must be between " + fixed(kMinError, 3) + " and " + fixed(kMaxError, 1) +
+                       " voxels (got " + errorText(a.error) + ")");
+    if (a.binsGiven) throw UsageError("--error chooses the bins: give either --error or --bins-tangent/--bins-normal");
+    if (a.noGeometry) throw UsageError("--error needs geometry: it cannot go with --no-geometry");
+    enc.normalError = a.error;
+  }
   const std::string output = a.output.empty() ? defaultOutput(a.input) : a.output;
   auto progress = [&](const std::string& what) {
     if (!a.quiet && !a.json) std::cerr << "isoz: " << what << "\n";
@@ -117,7 +136,8 @@ int runEncode(const EncodeArgs& a) {
     j["seconds"] = {{"load", loadSeconds},     {"build", buildSeconds}, {"place", placeSeconds},
                     {"encode", encodeSeconds}, {"mesh", meshSeconds},   {"total", total.seconds()}};
     j["placement"] = a.noGeometry ? "none" : placementName(placement);
-    j["bins"] = {{"tangent", enc.binsTangent}, {"normal", enc.binsNormal}};
+    j["bins"] = {{"tangent", stats.binsTangent}, {"normal", stats.binsNormal}};
+    if (enc.normalError > 0) j["error"] = {{"normal", enc.normalError}, {"tangent", tangentErrorFor(enc.normalError)}};
     j["surface_cells"] = built.octree.surfaceCellCount();
     j["peak_memory_bytes"] = peakMemoryBytes();
     std::cout << j.dump(2) << "\n";
@@ -130,8 +150,9 @@ int runEncode(const EncodeArgs& a) {
             << "contexts        " << schemeName(enc.scheme) << "\n"
             << "geometry        "
             << (a.noGeometry ? std::string("none (--no-geometry)")
-                             : std::string(placementName(placement)) + " placement, " + std::to_string(enc.binsTangent) +
-                                   " tangent / " + std::to_string(enc.binsNormal) + " normal bins")
+                             : std::string(placementName(placement)) + " placement, " + std::to_string(stats.binsTangent) +
+                                   " tangent / " + std::to_string(stats.binsNormal) + " normal bins" +
+                                   (enc.normalError > 0 ? " (--error " + errorText(enc.normalError) + " voxel)" : ""))
             << "\n";
   printRateTable(std::cout, s);
   std::cout << "output          " << output << " (" << bytesText(bytes.size()) << ")\n"
@@ -173,12 +194,18 @@ void addEncodeCommand(CommandRegistry& registry) {
                 "Vertex placement: 'qef' (Dual Contouring's quadric, keeps sharp features; default for level "
                 "sets and meshes) or 'barycenter' (mean of the edge crossings; default for scalar volumes)")
       ->check(CLI::IsMember({"qef", "barycenter"}));
-  c->add_option("--bins-tangent", a->binsTangent, "Quantisation bins of the two tangent residuals")
+  c->add_option_function<double>("--error", [a](double v) { a->error = v, a->errorGiven = true; },
+                "Quality knob: the largest quantisation error along the surface normal, in voxels (0.002..1; the default bins are about 0.025; "
+                "smaller is finer and larger). Tangent errors are 3x it; the bins follow (odd counts, "
+                "centred on the prediction). Replaces --bins-*. Levels and what they give: benchmarks/README.md");
+  c->add_option("--bins-tangent", a->binsTangent, "Expert: quantisation bins of the two tangent residuals")
       ->capture_default_str()
-      ->check(CLI::Range(2, 255));
-  c->add_option("--bins-normal", a->binsNormal, "Quantisation bins of the normal residual")
+      ->check(CLI::Range(2, 255))
+      ->each([a](const std::string&) { a->binsGiven = true; });
+  c->add_option("--bins-normal", a->binsNormal, "Expert: quantisation bins of the normal residual")
       ->capture_default_str()
-      ->check(CLI::Range(2, 255));
+      ->check(CLI::Range(2, 255))
+      ->each([a](const std::string&) { a->binsGiven = true; });
   c->add_flag("--no-geometry", a->noGeometry,
               "Send the octree only: vertices decode at their predicted positions (connectivity rate only)");
   c->add_flag("--json", a->json, "Print the summary as one JSON object");

@@ -35,6 +35,7 @@ struct StreamStats {
   std::size_t geometryNormalBytes = 0;   // normal-pass stream (with its 26-byte parameters)
   std::size_t geometryTangentBytes = 0;  // tangent-pass stream
   std::size_t geometryChunkBytes = 0;    // both geometry chunks with their framing
+  int binsTangent = 0, binsNormal = 0;   // the geometry bins used (encoder side; 0 without geometry)
 
   std::size_t geometryBytes() const { return geometryNormalBytes + geometryTangentBytes; }
 
@@ -52,6 +53,13 @@ struct EncodeOptions {
   // paper's 8 / 16 at about the same rate (benchmarks/README.md, bins sweep).
   int binsTangent = 6;
   int binsNormal = 20;
+  // The quality knob (isoz encode --error): when > 0, the largest quantisation
+  // error along the normal, in voxels. The bins then follow from it and from
+  // the residuals' range (GeometryParams::chooseForError: odd counts, bins
+  // centred on the prediction), overriding binsTangent / binsNormal. The
+  // tangent error is tangentError when > 0, else tangentErrorFor(normalError).
+  double normalError = 0;
+  double tangentError = 0;
   // Rebuild the octree as the decoder will while encoding, and compare it with
   // the input (throws std::logic_error on a mismatch). Costs about a third of
   // the encoding time; the tests check the same by decoding.

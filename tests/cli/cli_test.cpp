@@ -107,6 +107,44 @@ TEST_CASE("bad input gives one clear error line and a non-zero exit", "[cli]") {
   std::remove(good.c_str());
 }
 
+TEST_CASE("encode --error: a finer error gives more bytes and less distortion; bad values are refused", "[cli]") {
+  const std::string in = data("volumes/head_mr_vtk_48x62x42_uint8.raw.gz") + " --iso 60 -q";
+  const std::string ref = tmp("err_ref.ply"), file = tmp("err.isoz"), mesh = tmp("err.ply");
+  REQUIRE(run("encode " + in + " --error 0.002 -o " + file).status == 0);
+  REQUIRE(run("decode " + file + " --triangulate -q -o " + ref).status == 0);
+  long previousBytes = 0;
+  double previousRms = 1e9;
+  for (const char* e : {"0.1", "0.05", "0.025", "0.0125"}) {
+    Run enc = run("encode " + in + " --error " + e + " --json -o " + file);
+    CAPTURE(e, enc.out);
+    REQUIRE(enc.status == 0);
+    const nlohmann::json j = nlohmann::json::parse(enc.out);
+    CHECK(j["bins"]["tangent"].get<int>() % 2 == 1);
+    CHECK(j["error"]["normal"].get<double>() == Approx(std::atof(e)));
+    REQUIRE(run("decode " + file + " --triangulate -q -o " + mesh).status == 0);
+    Run dist = run("distance " + mesh + " " + ref + " --json --drop-degenerate");
+    REQUIRE(dist.status == 0);
+    const double rms = nlohmann::json::parse(dist.out)["rms_e4"].get<double>();
+    const long bytes = j["bytes_total"].get<long>();
+    CAPTURE(bytes, rms);
+    CHECK(bytes > previousBytes);
+    CHECK(rms < previousRms);
+    previousBytes = bytes;
+    previousRms = rms;
+  }
+  for (const char* bad : {"--error 0", "--error -0.1", "--error 5", "--error abc", "--error 0.05 --bins-normal 12",
+                          "--error 0.05 --no-geometry"}) {
+    Run r = run("encode " + in + " " + bad + " -o " + file);
+    CAPTURE(bad, r.out);
+    CHECK(r.status != 0);
+    if (std::string(bad) != "--error abc") CHECK(r.out.rfind("isoz: error: ", 0) == 0);  // else CLI11's message
+    CHECK(r.out.find("--error") != std::string::npos);
+  }
+  std::remove(ref.c_str());
+  std::remove(file.c_str());
+  std::remove(mesh.c_str());
+}
+
 TEST_CASE("help teaches: every command documents its options", "[cli]") {
   Run help = run("--help");
   CHECK(help.status == 0);

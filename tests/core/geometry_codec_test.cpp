@@ -118,6 +118,45 @@ TEST_CASE("more bins give smaller geometry errors and more bytes", "[geometry]")
   }
 }
 
+TEST_CASE("--error: every normal residual within E, tangents within the rule's error, and it round-trips",
+          "[geometry]") {
+  const SignOctree octree = implicitOctree(5, gyroid(16, 14, 9));
+  const std::vector<SurfaceVertex> vertices = surfaceVertices(octree);
+  const std::vector<Vec3> actual = jitteredPositions(octree, vertices, 7);
+  std::size_t previousBytes = ~std::size_t(0);
+  for (double e : {0.005, 0.01, 0.03, 0.1, 0.4}) {
+    for (ContextScheme scheme : {ContextScheme::Paper, ContextScheme::Isoz}) {
+      EncodeOptions opt;
+      opt.scheme = scheme;
+      opt.normalError = e;
+      StreamStats st;
+      std::vector<Vec3> quantised;
+      const std::vector<std::uint8_t> bytes = encodeStream(octree, {}, opt, &st, &actual, &quantised);
+      CAPTURE(e, st.binsTangent, st.binsNormal, st.geometryBytes());
+      CHECK(st.binsTangent % 2 == 1);  // mid-tread: a bin centred on the prediction
+      CHECK(st.binsNormal % 2 == 1);
+      const Decoded d = decodeStream(bytes.data(), bytes.size());
+      REQUIRE(d.vertexPositions == quantised);  // bit-exact
+      const double et = e * 2.5;  // tangentErrorFor
+      for (std::size_t i = 0; i < vertices.size(); ++i) {
+        const LocalFrame f = computeSheetFrame(vertices[i].corners, vertices[i].edges);
+        Vec3 delta;
+        for (int a = 0; a < 3; ++a) delta[a] = quantised[i][a] - actual[i][a];
+        const Vec3 local = f.toLocal({f.origin[0] + delta[0], f.origin[1] + delta[1], f.origin[2] + delta[2]});
+        REQUIRE(std::fabs(local[2]) <= e * (1 + 1e-6));
+        if (st.binsTangent < 255) REQUIRE(std::max(std::fabs(local[0]), std::fabs(local[1])) <= et * (1 + 1e-6));
+      }
+      if (scheme == ContextScheme::Isoz) {
+        CHECK(st.geometryBytes() < previousBytes);
+        previousBytes = st.geometryBytes();
+      }
+    }
+  }
+  EncodeOptions bad;
+  bad.normalError = -1;
+  CHECK_THROWS_AS(encodeStream(octree, {}, bad, nullptr, &actual), std::invalid_argument);
+}
+
 TEST_CASE("a prefix that ends inside the geometry uses the residuals received so far", "[geometry]") {
   const SignOctree octree = implicitOctree(5, sphere(16.2, 15.7, 16.4, 11));
   const std::vector<SurfaceVertex> vertices = surfaceVertices(octree);

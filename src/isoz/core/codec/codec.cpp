@@ -86,6 +86,9 @@ void encodeGeometry(const SignOctree& octree, const EncodeOptions& options, cons
                     std::vector<Chunk>& chunks, StreamStats& st, std::vector<Vec3>* decoded) {
   if (options.binsTangent < 2 || options.binsTangent > 255 || options.binsNormal < 2 || options.binsNormal > 255)
     throw std::invalid_argument("geometry bins must be in 2..255");
+  if (!(options.normalError >= 0) || !(options.tangentError >= 0) || !std::isfinite(options.normalError) ||
+      !std::isfinite(options.tangentError))
+    throw std::invalid_argument("geometry errors must be finite and positive (0: use the bins)");
   const std::vector<SurfaceVertex> vertices = surfaceVertices(octree);
   if (vertices.size() != positions.size())
     throw std::invalid_argument("encodeStream: " + std::to_string(positions.size()) + " vertex positions for " +
@@ -106,7 +109,12 @@ void encodeGeometry(const SignOctree& octree, const EncodeOptions& options, cons
       hi[a] = i == 0 ? residual[i][a] : std::max(hi[a], residual[i][a]);
     }
   }
-  for (int a = 0; a < 3; ++a) params.lo[a] = floatBelow(lo[a]), params.hi[a] = floatAbove(hi[a]);
+  if (options.normalError > 0)
+    params.chooseForError(options.normalError,
+                          options.tangentError > 0 ? options.tangentError : tangentErrorFor(options.normalError),
+                          {std::max(-lo[0], hi[0]), std::max(-lo[1], hi[1]), std::max(-lo[2], hi[2])});
+  else
+    for (int a = 0; a < 3; ++a) params.lo[a] = floatBelow(lo[a]), params.hi[a] = floatAbove(hi[a]);
   std::vector<std::uint8_t> q[3];
   for (int a = 0; a < 3; ++a) {
     q[a].resize(vertices.size());
@@ -127,6 +135,8 @@ void encodeGeometry(const SignOctree& octree, const EncodeOptions& options, cons
   st.geometryNormalBytes = normal.payload.size();
   st.geometryTangentBytes = tangent.payload.size();
   st.geometryChunkBytes = chunkSize(normal) + chunkSize(tangent);
+  st.binsTangent = params.binsTangent;
+  st.binsNormal = params.binsNormal;
   chunks.push_back(std::move(normal));
   chunks.push_back(std::move(tangent));
   if (decoded) {

@@ -3,6 +3,7 @@
 // streams"). Shared by the encoder and the decoder.
 #pragma once
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstddef>
@@ -14,6 +15,10 @@
 #include "isoz/core/util/vec3.h"
 
 namespace isoz {
+
+// The tangent error that goes with a normal error (both in voxels) when only
+// the normal one is asked for: the rule from the sweep in benchmarks/README.md.
+inline double tangentErrorFor(double normalError) { return 2.5 * normalError; }
 
 // Bin counts and the global range of each frame axis, as the normal chunk starts.
 struct GeometryParams {
@@ -37,6 +42,32 @@ struct GeometryParams {
     return NormalNeighbourhood(
         octree, vertices, normals, [this](int q) { return dequantize(2, q); },
         [this](double r) { return quantize(2, r); }, binsNormal);
+  }
+  // Bins and ranges for a largest quantisation error: `normalError` along the
+  // normal, `tangentError` along each tangent, in voxels (lattice units), given
+  // the largest |residual| of each axis. Every axis gets an odd number of bins
+  // of width 2 x its error, centred on the prediction (a mid-tread quantiser:
+  // the middle bin decodes to the predicted position exactly), at least 3 and
+  // at most 255 (wider bins then, covering the residuals). The two tangent axes
+  // share one bin count and width. The decoder needs nothing new: the bins and
+  // ranges are sent as always.
+  void chooseForError(double normalError, double tangentError, const std::array<double, 3>& maxAbs) {
+    auto bins = [](double m, double width) {
+      const double k = std::ceil(std::max(0.0, m / width - 0.5));
+      return k >= 127 ? 255 : std::max(3, 2 * int(k) + 1);
+    };
+    auto set = [this](int a, int b, double width) {
+      lo[std::size_t(a)] = float(-0.5 * b * width);
+      hi[std::size_t(a)] = float(0.5 * b * width);
+    };
+    binsNormal = bins(maxAbs[2], 2 * normalError);
+    set(2, binsNormal, binsNormal == 255 ? std::max(2 * normalError, 2 * maxAbs[2] / 254.0) : 2 * normalError);
+    binsTangent = std::max(bins(maxAbs[0], 2 * tangentError), bins(maxAbs[1], 2 * tangentError));
+    const double wt = binsTangent == 255
+                          ? std::max(2 * tangentError, 2 * std::max(maxAbs[0], maxAbs[1]) / 254.0)
+                          : 2 * tangentError;
+    set(0, binsTangent, wt);
+    set(1, binsTangent, wt);
   }
   void write(ByteWriter& w) const {
     w.u8(std::uint8_t(binsTangent));
