@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Rate-distortion of isoz against Draco on the same reference surface, and the
 # Bjontegaard delta rate (BD-rate) per model. Prints one table per model and a
-# BD-rate summary; writes benchmarks/out/rd.csv, rd.txt, rd_bonsai.svg,
+# BD-rate summary; writes benchmarks/out/rd.csv, rd.txt, rd_engine.svg,
 # rd_horse.svg. See benchmarks/README.md ("rd.sh").
 #
 #   benchmarks/rd.sh [BUILD_DIR] [DATA_DIR] [-- rd.py options]
