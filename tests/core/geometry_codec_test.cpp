@@ -118,7 +118,7 @@ TEST_CASE("more bins give smaller geometry errors and more bytes", "[geometry]")
   }
 }
 
-TEST_CASE("--error: every normal residual within E, tangents within the rule's error, and it round-trips",
+TEST_CASE("error knob (--error): every normal residual within E, tangents within the rule's error, and it round-trips",
           "[geometry]") {
   const SignOctree octree = implicitOctree(5, gyroid(16, 14, 9));
   const std::vector<SurfaceVertex> vertices = surfaceVertices(octree);
