@@ -147,6 +147,8 @@ std::vector<std::uint8_t> encodeStream(const SignOctree& octree, StreamHeader he
     std::vector<GeometryResiduals> residuals(nb);
     for (std::size_t b = 0; b < nb; ++b) residuals[b] = std::move(bricks[b].residuals);
     const GeometryParams params = chooseGeometryParams(options, residuals);
+    st.binsTangent = params.binsTangent;
+    st.binsNormal = params.binsNormal;
     parallelFor(nb, options.threads, [&](std::size_t b) {
       bricks[b].geometry = encodeGeometry(split.bricks[b], options.scheme, params, residuals[b],
                                           decodedPositions ? &bricks[b].decoded : nullptr);

@@ -67,6 +67,9 @@ GeometryResiduals geometryResiduals(const SignOctree& octree, const std::vector<
 GeometryParams chooseGeometryParams(const EncodeOptions& options, const std::vector<GeometryResiduals>& bricks) {
   if (options.binsTangent < 2 || options.binsTangent > 255 || options.binsNormal < 2 || options.binsNormal > 255)
     throw std::invalid_argument("geometry bins must be in 2..255");
+  if (!(options.normalError >= 0) || !(options.tangentError >= 0) || !std::isfinite(options.normalError) ||
+      !std::isfinite(options.tangentError))
+    throw std::invalid_argument("geometry errors must be finite and positive (0: use the bins)");
   Vec3 lo{0, 0, 0}, hi{0, 0, 0};
   bool any = false;
   for (const GeometryResiduals& b : bricks) {
@@ -80,7 +83,12 @@ GeometryParams chooseGeometryParams(const EncodeOptions& options, const std::vec
   GeometryParams params;
   params.binsTangent = options.binsTangent;
   params.binsNormal = options.binsNormal;
-  for (int a = 0; a < 3; ++a) params.lo[a] = floatBelow(lo[a]), params.hi[a] = floatAbove(hi[a]);
+  if (options.normalError > 0)
+    params.chooseForError(options.normalError,
+                          options.tangentError > 0 ? options.tangentError : tangentErrorFor(options.normalError),
+                          {std::max(-lo[0], hi[0]), std::max(-lo[1], hi[1]), std::max(-lo[2], hi[2])});
+  else
+    for (int a = 0; a < 3; ++a) params.lo[a] = floatBelow(lo[a]), params.hi[a] = floatAbove(hi[a]);
   return params;
 }
 
