@@ -4,6 +4,19 @@ include(Catch)
 # others (and the decoder core's without OpenVDB). Each folder's tests.cmake
 # calls isoz_add_tests(NAME LIBRARY sources...).
 set(ISOZ_SHARED_DATA "${CMAKE_SOURCE_DIR}/../shared/data" CACHE PATH "The shared data set (never copied into the repository)")
+# Many tests read the shared data set, and a data test fails when its file is
+# missing. Fail here already, with the reason, unless the user opts out.
+option(ISOZ_REQUIRE_SHARED_DATA "Fail the configure step when ISOZ_SHARED_DATA does not hold the shared data set" ON)
+if(NOT EXISTS "${ISOZ_SHARED_DATA}/MANIFEST.md")
+  if(ISOZ_REQUIRE_SHARED_DATA)
+    message(FATAL_ERROR "ISOZ_SHARED_DATA=${ISOZ_SHARED_DATA} does not hold the shared data set (no MANIFEST.md "
+                        "there). Pass -DISOZ_SHARED_DATA=/path/to/shared/data, or -DISOZ_REQUIRE_SHARED_DATA=OFF to "
+                        "configure without it (the tests that read it will then fail).")
+  else()
+    message(WARNING "ISOZ_SHARED_DATA=${ISOZ_SHARED_DATA} holds no MANIFEST.md: the tests that read the shared data "
+                    "set will fail.")
+  endif()
+endif()
 
 function(isoz_add_tests name library)
   add_executable(${name} ${ARGN})
@@ -13,6 +26,6 @@ function(isoz_add_tests name library)
   catch_discover_tests(${name} TEST_PREFIX "${name}: ")
 endfunction()
 
-foreach(module core dc input openmesh metrics cli progressive)
+foreach(module core dc input openmesh metrics cli progressive accuracy)
   include(${module}/tests.cmake OPTIONAL)
 endforeach()

@@ -14,6 +14,7 @@
 #include "isoz/codec.h"
 #include "isoz/core/mesh/dual_contour.h"
 #include "isoz/core/mesh/sign_topology.h"
+#include "support/shared_data.h"
 
 using namespace isoz;
 using namespace isoz::test;
@@ -26,15 +27,16 @@ struct Volume {
   float at(int x, int y, int z) const { return v[(std::size_t(z) * ny + y) * nx + x]; }
 };
 
-// Reads NAME_XxYxZ_TYPE.raw.gz from the shared data folder; empty if absent.
+// Reads NAME_XxYxZ_TYPE.raw.gz from the shared data folder; fails the test
+// case when the file is missing, unreadable or short.
 Volume loadVolume(const std::string& name) {
   Volume vol;
-  const std::string path = std::string(ISOZ_SHARED_DATA) + "/volumes/" + name;
+  const std::string path = sharedData("volumes/" + name);
   std::smatch m;
   static const std::regex re(R"(_(\d+)x(\d+)x(\d+)_(uint8|int16le|float32le)\.raw\.gz$)");
-  if (!std::regex_search(name, m, re)) return vol;
+  if (!std::regex_search(name, m, re)) FAIL("no size and type in the volume name " << name);
   gzFile f = gzopen(path.c_str(), "rb");
-  if (!f) return vol;
+  if (!f) FAIL("cannot open " << path);
   const int nx = std::stoi(m[1]), ny = std::stoi(m[2]), nz = std::stoi(m[3]);
   const std::string type = m[4];
   const std::size_t count = std::size_t(nx) * ny * nz;
@@ -47,7 +49,7 @@ Volume loadVolume(const std::string& name) {
     got += std::size_t(r);
   }
   gzclose(f);
-  if (got != raw.size()) return vol;
+  if (got != raw.size()) FAIL(path << " holds " << got << " bytes, not " << raw.size());
   vol.nx = nx, vol.ny = ny, vol.nz = nz;
   vol.v.resize(count);
   for (std::size_t i = 0; i < count; ++i) {
@@ -96,10 +98,6 @@ Report meshAndCheck(const SignOctree& t, bool components) {
 TEST_CASE("bonsai and head sub-blocks: manifold final mesh, watertight prefixes", "[dc][volume]") {
   const auto bonsai = std::make_shared<const Volume>(loadVolume("bonsai_256x256x256_uint8.raw.gz"));
   const auto head = std::make_shared<const Volume>(loadVolume("head_mr_vtk_48x62x42_uint8.raw.gz"));
-  if (bonsai->v.empty() || head->v.empty()) {
-    WARN("shared volumes not found under " ISOZ_SHARED_DATA);
-    return;
-  }
   struct Block {
     const char* name;
     InsideFn inside;
@@ -136,10 +134,6 @@ TEST_CASE("bonsai and head sub-blocks: manifold final mesh, watertight prefixes"
 
 TEST_CASE("the whole bonsai at iso 60: a closed manifold with the signs' Euler characteristic", "[dc][volume]") {
   const auto bonsai = std::make_shared<const Volume>(loadVolume("bonsai_256x256x256_uint8.raw.gz"));
-  if (bonsai->v.empty()) {
-    WARN("bonsai not found under " ISOZ_SHARED_DATA);
-    return;
-  }
   const SignOctree t = implicitOctree(8, above(bonsai, 60, 0, 0, 0));
   const Report r = meshAndCheck(t, true);
   WARN("bonsai 257^3 iso 60: surface cells " << t.surfaceCellCount() << ", V " << r.topo.vertices << ", F "
@@ -161,7 +155,6 @@ TEST_CASE("doubled-edge splits in the shipped CT / MR volumes", "[.bench][volume
   };
   for (const Scan& s : scans) {
     const auto vol = std::make_shared<const Volume>(loadVolume(s.file));
-    if (vol->v.empty()) continue;
     int levels = 1;
     while ((1 << levels) < std::max({vol->nx, vol->ny, vol->nz}) + 2) ++levels;
     const SignOctree t = implicitOctree(levels, above(vol, s.iso, 1, 1, 1));
