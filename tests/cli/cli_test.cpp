@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <regex>
 #include <string>
 #include <sys/wait.h>
 
@@ -22,6 +23,28 @@ std::string data(const std::string& rel) { return std::string(ISOZ_SHARED_DATA) 
 std::string tmp(const std::string& name) {
   const char* dir = std::getenv("TMPDIR");
   return std::string(dir ? dir : "/tmp") + "/isoz_cli_test_" + name;
+}
+
+// What `isoz decode` says of its mesh: the whole status line, as it prints it
+// ("watertight, manifold, ..." or "NOT watertight, non-manifold, ..."), so
+// that "NOT watertight" never passes for "watertight".
+bool decodeSaysWatertightManifold(const std::string& out) {
+  static const std::regex line(R"((^|\n) +watertight, manifold, )");
+  return std::regex_search(out, line) && out.find("NOT watertight") == std::string::npos &&
+         out.find("non-manifold") == std::string::npos;
+}
+
+// The mesh file itself, read back by `isoz stats --json`: watertight and manifold.
+void requireWatertightManifoldFile(const std::string& mesh) {
+  Run stats = run("stats --json " + mesh);
+  CAPTURE(stats.out);
+  REQUIRE(stats.status == 0);
+  const nlohmann::json s = nlohmann::json::parse(stats.out);
+  CHECK(s["faces"].get<long>() > 0);
+  CHECK(s["watertight"].get<bool>());
+  CHECK(s["manifold"].get<bool>());
+  CHECK(s["boundary_edges"].get<long>() == 0);
+  CHECK(s["nonmanifold_edges"].get<long>() == 0);
 }
 
 // Exactly one line, starting "isoz: error:".
@@ -59,11 +82,11 @@ TEST_CASE("encode, info and decode a shipped volume from the command line", "[cl
   Run dec = run("decode " + file + " -o " + mesh);
   CAPTURE(dec.out);
   REQUIRE(dec.status == 0);
-  CHECK(dec.out.find(" watertight, manifold") != std::string::npos);
+  CHECK(decodeSaysWatertightManifold(dec.out));
+  requireWatertightManifoldFile(mesh);
   Run stats = run("stats --json " + mesh);
   REQUIRE(stats.status == 0);
   const nlohmann::json s = nlohmann::json::parse(stats.out);
-  CHECK(s["watertight"].get<bool>());
   CHECK(s["vertices"].get<long>() == j["vertices"].get<long>());
   std::remove(file.c_str());
   std::remove(mesh.c_str());
@@ -76,7 +99,8 @@ TEST_CASE("every prefix option decodes to a watertight mesh", "[cli]") {
     Run dec = run("decode " + file + " " + opt + " -o " + mesh);
     CAPTURE(opt, dec.out);
     REQUIRE(dec.status == 0);
-    CHECK(dec.out.find(" watertight") != std::string::npos);
+    CHECK(decodeSaysWatertightManifold(dec.out));
+    requireWatertightManifoldFile(mesh);
   }
   std::remove(file.c_str());
   std::remove(mesh.c_str());
