@@ -21,13 +21,13 @@
 //    points lie in a cell of side h, so sum w_i |c_i - m|^2 (their variance)
 //    <= 3 (h/2)^2. Hence |f(m)| <= kappa h^2 / 8 + 3 kappa h^2 / 8 + clamp + eta
 //    = kappa h^2 / 2 + 1e-3 h + eta.
-//  * Quantisation: the encoder's vertex and the decoder's predicted point both
-//    lie in the vertex's unit cell (placements are clamped to it; the frame
-//    origin is the mean of edge midpoints), so each residual coordinate in the
-//    orthonormal frame is at most sqrt(3) h in magnitude, the global range of
-//    an axis is at most 2 sqrt(3) h wide, its step (hi - lo) / bins at most
-//    2 sqrt(3) h / bins, and the error (to the bin centre) at most half that:
-//    |decoded - placed| <= sqrt(3) h sqrt(2 / bt^2 + 1 / bn^2) = dq.
+//  * Quantisation: each residual (placed vertex minus the decoder's predicted
+//    point, in the orthonormal local frame) has coordinates of magnitude at
+//    most rmax = max |placed - predicted| (measured; at most sqrt(3) h, as
+//    both points lie in the vertex's unit cell), so the global range of an
+//    axis is at most 2 rmax wide, its step (hi - lo) / bins at most
+//    2 rmax / bins, and the error (to the bin centre) at most half that:
+//    |decoded - placed| <= rmax sqrt(2 / bt^2 + 1 / bn^2) = dq.
 //  * A point x of a decoded triangle with vertices v_i (longest edge l): as
 //    for the barycenter, |f(x)| <= max |f(v_i)| + kappa/2 sum w_i |v_i - x|^2,
 //    and sum w_i |v_i - x|^2 = 1/2 sum_ij w_i w_j |v_i - v_j|^2 <= l^2 / 3.
@@ -40,7 +40,7 @@
 //    at most dq more. Bound: sqrt(3) h + dq.
 //  * RMS: at most the mean of each side's bound terms with the quantisation
 //    term replaced by its RMS: uniform error in a bin of step s has RMS s/sqrt(12),
-//    so dq_rms = h sqrt(2 / bt^2 + 1 / bn^2) (with s at its bound 2 sqrt(3) h / bins).
+//    so dq_rms = rmax / sqrt(3) sqrt(2 / bt^2 + 1 / bn^2) (s at its bound 2 rmax / bins).
 #include <catch2/catch.hpp>
 
 #include <openvdb/openvdb.h>
@@ -175,6 +175,7 @@ InputGrid exactGrid(const Shape& s) {
 
 struct Run {
   std::vector<Vec3> placed, decoded;  // world coordinates of the surface vertices
+  double rmax = 0;                    // max |placed - predicted| (world)
   PolygonMesh mesh;                   // decoded, world coordinates
 };
 
@@ -188,6 +189,9 @@ Run encodeDecode(const Shape& s, Placement placement, int binsTangent, int binsN
   opt.binsNormal = binsNormal;
   std::vector<Vec3> quantised;
   const std::vector<std::uint8_t> bytes = encodeStream(built.octree, built.header, opt, nullptr, &placed, &quantised);
+  const std::vector<std::uint8_t> plain = encodeStream(built.octree, built.header, opt);
+  const std::vector<Vec3> predicted = decodeStream(plain.data(), plain.size()).vertexPositions;
+  REQUIRE(predicted.size() == placed.size());
   const DecodedSurface d = decodeSurface(bytes.data(), bytes.size());
   REQUIRE(d.decoded.complete);
   // Round trip: the decoder rebuilds the source octree and the encoder's quantised positions.
@@ -200,6 +204,8 @@ Run encodeDecode(const Shape& s, Placement placement, int binsTangent, int binsN
   };
   Run r;
   for (const Vec3& p : placed) r.placed.push_back(world(p));
+  for (std::size_t i = 0; i < placed.size(); ++i) r.rmax = std::max(r.rmax, kH * len(sub(placed[i], predicted[i])));
+  REQUIRE(r.rmax <= std::sqrt(3.0) * kH);
   for (const Vec3& p : quantised) r.decoded.push_back(world(p));
   r.mesh = d.mesh;
   // The surface vertices come first in the decoded mesh, at the decoded positions.
@@ -281,9 +287,12 @@ Stats surfaceToMesh(const Shape& s, const PolygonMesh& mesh) {
   return st;
 }
 
-// Quantisation bounds (see the top): worst case and RMS, world units.
-double quantMax(int bt, int bn) { return std::sqrt(3.0) * kH * std::sqrt(2.0 / (bt * bt) + 1.0 / (bn * bn)); }
-double quantRms(int bt, int bn) { return kH * std::sqrt(2.0 / (bt * bt) + 1.0 / (bn * bn)); }
+// Quantisation bounds (see the top): worst case and RMS, world units. The
+// factor 1 + 1e-6 covers the float storage of the range (rounded outward).
+double quantMax(double rmax, int bt, int bn) {
+  return rmax * std::sqrt(2.0 / (bt * bt) + 1.0 / (bn * bn)) * (1 + 1e-6);
+}
+double quantRms(double rmax, int bt, int bn) { return quantMax(rmax, bt, bn) / std::sqrt(3.0); }
 
 }  // namespace
 
@@ -299,7 +308,7 @@ TEST_CASE("decoded sphere and torus stay within the derived distance of the exac
       // Each decoded vertex is within dq of its placed one...
       double moved = 0;
       for (std::size_t i = 0; i < r.placed.size(); ++i) moved = std::max(moved, len(sub(r.decoded[i], r.placed[i])));
-      const double dq = quantMax(bt, bn);
+      const double dq = quantMax(r.rmax, bt, bn);
       CHECK(moved <= dq);
       const Stats vert = vertexDistance(s, r.decoded);
       CHECK(vert.max <= placeBound + dq);
@@ -309,16 +318,19 @@ TEST_CASE("decoded sphere and torus stay within the derived distance of the exac
       const Stats s2m = surfaceToMesh(s, r.mesh);
       CHECK(m2s.max <= placeBound + dq + s.kappa * l * l / 6);
       CHECK(s2m.max <= std::sqrt(3.0) * kH + dq);
-      CHECK(m2s.rms <= placeBound + quantRms(bt, bn) + s.kappa * l * l / 6);
+      CHECK(m2s.rms <= placeBound + quantRms(r.rmax, bt, bn) + s.kappa * l * l / 6);
       const MeshTopology t = computeTopology(r.mesh);
       CHECK(t.watertight);
       CHECK(t.components == 1);
       REQUIRE(t.genus);
       CHECK(*t.genus == s.genus);
-      std::printf("%-14s bins %2d/%2d: placed max %.4f h (bound %.4f h), decoded vertices max %.4f h (bound %.4f h), "
-                  "mesh->surface max %.4f h rms %.4f h, surface->mesh max %.4f h rms %.4f h, longest edge %.3f h\n",
-                  s.name, bt, bn, placed.max / kH, placeBound / kH, vert.max / kH, (placeBound + dq) / kH,
-                  m2s.max / kH, m2s.rms / kH, s2m.max / kH, s2m.rms / kH, l / kH);
+      std::printf("%-14s bins %2d/%2d: placed max %.4f h (bound %.4f h); moved by quantisation max %.4f h (bound %.4f h); "
+                  "decoded vertices max %.4f h (bound %.4f h); mesh->surface max %.4f h (bound %.4f h), rms %.4f h "
+                  "(bound %.4f h); surface->mesh max %.4f h (bound %.4f h); longest edge %.3f h\n",
+                  s.name, bt, bn, placed.max / kH, placeBound / kH, moved / kH, dq / kH, vert.max / kH,
+                  (placeBound + dq) / kH, m2s.max / kH, (placeBound + dq + s.kappa * l * l / 6) / kH, m2s.rms / kH,
+                  (placeBound + quantRms(r.rmax, bt, bn) + s.kappa * l * l / 6) / kH, s2m.max / kH,
+                  (std::sqrt(3.0) * kH + dq) / kH, l / kH);
     }
   }
 }
