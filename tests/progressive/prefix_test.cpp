@@ -1,6 +1,7 @@
 // Every prefix of a stream: the surface is watertight, its signs agree with
-// the full decode wherever they are known, geometry only improves, and the
-// whole stream decodes to the full surface. For synthetic shapes and for the
+// the encoded (source) octree wherever they are known, geometry only improves,
+// and the whole stream decodes to the source octree and to the encoder's
+// positions within the quantisation bound. For synthetic shapes and for the
 // shipped data set (volumes, level sets, scan-converted meshes).
 #include <algorithm>
 #include <catch2/catch.hpp>
@@ -16,6 +17,7 @@
 #include "isoz/topology.h"
 #include "progressive/progressive_support.h"
 #include "support/shapes.h"
+#include "support/shared_data.h"
 
 using namespace isoz;
 using namespace isoz::test;
@@ -32,11 +34,27 @@ struct PrefixReport {
 // The checks, at every chunk end and at `randomCuts` random byte counts
 // (fixed seed): half over the whole stream, half over the octree part (where
 // the topology is still changing).
-PrefixReport checkAllPrefixes(const std::vector<std::uint8_t>& bytes, int randomCuts, bool measureLevels) {
+PrefixReport checkAllPrefixes(const isoz::test::TestStream& t, int randomCuts, bool measureLevels) {
   PrefixReport rep;
+  const std::vector<std::uint8_t>& bytes = t.bytes;
   const DecodedSurface full = decodeSurface(bytes.data(), bytes.size());
   REQUIRE(full.decoded.complete);
-  const SignOctree& fullTree = full.decoded.octree;
+  // Round trip: the whole stream is the octree that was encoded, and the
+  // encoder's positions within the quantisation bound.
+  REQUIRE(full.decoded.octree == t.octree);
+  if (!t.positions.empty()) {
+    REQUIRE(full.decoded.vertexPositions.size() == t.positions.size());
+    const double bound = quantisationBound(t);
+    double worst = 0;
+    for (std::size_t i = 0; i < t.positions.size(); ++i) {
+      double d2 = 0;
+      for (int k = 0; k < 3; ++k)
+        d2 += (full.decoded.vertexPositions[i][k] - t.positions[i][k]) * (full.decoded.vertexPositions[i][k] - t.positions[i][k]);
+      worst = std::max(worst, std::sqrt(d2));
+    }
+    CHECK(worst <= bound);
+  }
+  const SignOctree& fullTree = t.octree;  // the source, not the decoder's own decode
   const int L = fullTree.depth();
   const std::vector<std::size_t> ends = chunkEnds(bytes);
   const ParsedStream parsed = parseStream(bytes.data(), bytes.size());
@@ -61,7 +79,9 @@ PrefixReport checkAllPrefixes(const std::vector<std::uint8_t>& bytes, int random
   dopt.dropDegenerateFaces = true;
 
   StreamDecoder decoder;
-  std::size_t fed = 0, meshingsChecked = 0;
+  std::size_t fed = 0;
+  PolygonMesh lastChecked;
+  bool haveChecked = false;
   double previousError = -1;
   for (std::size_t ci = 0; ci < cuts.size(); ++ci) {
     const std::size_t k = cuts[ci];
@@ -72,20 +92,30 @@ PrefixReport checkAllPrefixes(const std::vector<std::uint8_t>& bytes, int random
     ++rep.cuts;
     // Watertight: no boundary edge, no edge with more than two faces (the
     // requirement; decodeSurface also splits the vertices where coarse cells
-    // join several sheets, which makes every prefix manifold too). Only
-    // positions change while the decoder keeps its connectivity, so the
-    // topology is counted again only when it remeshed.
-    if (decoder.meshings() != meshingsChecked) {
-      meshingsChecked = decoder.meshings();
-      const MeshTopology t = computeTopology(s.mesh);
-      CHECK(t.boundaryEdges == 0);
-      CHECK(t.nonmanifoldEdges == 0);
-      CHECK(t.degenerateFaces == 0);
-      CHECK(t.manifold);
-      ++rep.topologyChecks;
+    // join several sheets, which makes every prefix manifold too). The edges
+    // are counted at every prefix tested (countEdges: closed, oriented); the
+    // full topology (OpenMesh: manifold vertices, degenerate faces) whenever
+    // the connectivity differs from the last one so checked, compared here
+    // whole rather than trusting the decoder's remeshing counter.
+    {
+      const EdgeCount edges = countEdges(s.mesh);
+      CHECK(edges.boundary == 0);
+      CHECK(edges.repeated == 0);
+      CHECK(edges.faceRepeats == 0);
+      if (!haveChecked || !sameConnectivity(s.mesh, lastChecked)) {
+        const MeshTopology topo = computeTopology(s.mesh);
+        CHECK(topo.boundaryEdges == 0);
+        CHECK(topo.nonmanifoldEdges == 0);
+        CHECK(topo.degenerateFaces == 0);
+        CHECK(topo.manifold);
+        CHECK((s.mesh.faceCount() == 0 || topo.watertight));
+        lastChecked = s.mesh;
+        haveChecked = true;
+        ++rep.topologyChecks;
+      }
     }
     rep.withSurface += s.mesh.faceCount() > 0;
-    // Signs: wherever the prefix knows one, it is the full decode's.
+    // Signs: wherever the prefix knows one, it is the source octree's.
     std::size_t wrong = 0;
     for (std::size_t i = 0; i < points.size(); ++i) {
       const int sign = s.decoded.octree.pointSign(points[i][0], points[i][1], points[i][2]);
@@ -139,50 +169,67 @@ void checkLevelTrend(const PrefixReport& rep) {
   CHECK(double(better) >= 0.8 * double(pairs));
 }
 
-struct Encoded {
-  std::vector<std::uint8_t> bytes;
+struct Encoded : isoz::test::TestStream {
   int levels = 0;
   std::size_t faces = 0;
 };
 
 Encoded encodeFile(const std::string& path, const InputOptions& opt) {
   const InputGrid in = loadInput(path, opt);
-  const BuiltOctree built = buildOctree(in);
-  const std::vector<Vec3> positions =
-      placeVertices(in, built.octree, surfaceVertices(built.octree), defaultPlacement(in));
+  BuiltOctree built = buildOctree(in);
   Encoded e;
-  e.bytes = encodeStream(built.octree, built.header, {}, nullptr, &positions);
+  e.positions = placeVertices(in, built.octree, surfaceVertices(built.octree), defaultPlacement(in));
+  e.bytes = encodeStream(built.octree, built.header, {}, nullptr, &e.positions);
+  const std::vector<std::uint8_t> plain = encodeStream(built.octree, built.header);
+  e.predicted = decodeStream(plain.data(), plain.size()).vertexPositions;
   e.levels = built.octree.depth();
-  e.faces = positions.size();  // about one face per vertex on a closed DC mesh
+  e.faces = e.positions.size();  // about one face per vertex on a closed DC mesh
+  e.octree = std::move(built.octree);
   return e;
 }
 
 void checkShipped(const std::string& relative, const InputOptions& opt, const std::string& referenceMesh = "") {
   // (The level trend costs a Metro distance per level: measured on the models
   // below 100k faces, which are most of them.)
-  const std::string path = kData + "/" + relative;
-  if (!std::filesystem::exists(path)) {
-    WARN("skipped: " << path << " is not there");
-    return;
-  }
+  const std::string path = sharedData(relative);  // fails the test case when the file is missing
   const auto t0 = std::chrono::steady_clock::now();
   const Encoded e = encodeFile(path, opt);
-  const PrefixReport rep = checkAllPrefixes(e.bytes, 50, e.faces < 100000);
+  const PrefixReport rep = checkAllPrefixes(e, 50, e.faces < 100000);
   CHECK(rep.withSurface > 0);
   CHECK(rep.signsCompared > 0);
   checkLevelTrend(rep);
-  // The distortion of the last prefix is the full decode's.
+  // The decoded mesh against the original mesh it was scan-converted from.
+  // meshToLevelSet samples the exact distance to the original (with its
+  // inside/outside sign), so every cell with a sign change contains a point of
+  // the original surface, and the placed vertex (kept in its cell) is within
+  // sqrt(3) h of it; the decoded vertex is within dq more (quantisation bound,
+  // progressive_support.h); a point of a decoded triangle is within l / sqrt(3)
+  // of one of its vertices (l: longest edge; the distance is 1-Lipschitz).
+  // Hence decoded -> original <= sqrt(3) h + dq + l / sqrt(3). (The other
+  // direction has no such bound: features thinner than a voxel vanish.)
   if (!referenceMesh.empty()) {
-    const PolygonMesh ref = readMesh(kData + "/" + referenceMesh);
+    const PolygonMesh ref = readMesh(sharedData(referenceMesh));
     const DecodedSurface full = decodeSurface(e.bytes.data(), e.bytes.size());
-    DecodeOptions opt2;
-    opt2.maxBytes = e.bytes.size();
-    const DecodedSurface last = decodeSurface(e.bytes.data(), e.bytes.size(), opt2);
+    const GridTransform& tr = full.decoded.header.transform;
+    REQUIRE(tr.isScaleTranslate());
+    const double h = std::max({std::fabs(tr.affine[0]), std::fabs(tr.affine[5]), std::fabs(tr.affine[10])});  // voxel
+    const PolygonMesh tri = triangulated(full.mesh);
+    double l = 0;
+    for (std::size_t f = 0; f < tri.faceCount(); ++f)
+      for (int k = 0; k < 3; ++k) {
+        const Vec3 &a = tri.positions[tri.face(f)[k]], &b = tri.positions[tri.face(f)[(k + 1) % 3]];
+        l = std::max(l, std::hypot(a[0] - b[0], a[1] - b[1], a[2] - b[2]));
+      }
+    const double bound = std::sqrt(3.0) * h + quantisationBound(e) * h + l / std::sqrt(3.0);
     DistanceOptions d;
-    d.samples = 5000;
-    const DistanceReport a = surfaceDistance(last.mesh, ref, d), b = surfaceDistance(full.mesh, ref, d);
-    CHECK(a.symmetric.rms_e4 == b.symmetric.rms_e4);
-    CHECK(a.symmetric.max_e4 == b.symmetric.max_e4);
+    d.samples = 20000;
+    d.dropDegenerateFaces = true;
+    const DistanceReport r = surfaceDistance(full.mesh, ref, d);
+    CHECK(r.aToB.max <= bound);
+    CHECK(r.aToB.rms <= bound);
+    CHECK(r.aToB.max > 0);  // a lossy pipeline, measured
+    std::printf("%-42s decoded -> original max %.3f h, rms %.3f h (bound %.3f h)\n", relative.c_str(), r.aToB.max / h,
+                r.aToB.rms / h, bound / h);
   }
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   std::printf("%-42s %2d levels %7zu bytes %7zu faces %3zu prefixes (%zu meshes) %6.2f s\n", relative.c_str(), e.levels,
@@ -205,19 +252,19 @@ InputOptions iso(double v) {
 
 TEST_CASE("every prefix of synthetic shapes is watertight and agrees with the full decode", "[prefix]") {
   SECTION("sphere") {
-    checkLevelTrend(checkAllPrefixes(syntheticStream(6, sphere(31.3, 32.6, 30.2, 20.5)).bytes, 50, true));
+    checkLevelTrend(checkAllPrefixes(syntheticStream(6, sphere(31.3, 32.6, 30.2, 20.5)), 50, true));
   }
   SECTION("torus") {
-    checkLevelTrend(checkAllPrefixes(syntheticStream(6, torus(32, 32, 32, 17, 6.5)).bytes, 50, true));
+    checkLevelTrend(checkAllPrefixes(syntheticStream(6, torus(32, 32, 32, 17, 6.5)), 50, true));
   }
-  SECTION("nested shells") { checkAllPrefixes(syntheticStream(6, nestedShells(32, 6, 13, 22)).bytes, 50, false); }
+  SECTION("nested shells") { checkAllPrefixes(syntheticStream(6, nestedShells(32, 6, 13, 22)), 50, false); }
   SECTION("gyroid, paper contexts") {
-    checkAllPrefixes(syntheticStream(6, gyroid(32, 27, 14), ContextScheme::Paper).bytes, 50, false);
+    checkAllPrefixes(syntheticStream(6, gyroid(32, 27, 14), ContextScheme::Paper), 50, false);
   }
   SECTION("boxes without geometry") {
-    checkAllPrefixes(syntheticStream(5, box(3, 5, 4, 20, 11, 27), ContextScheme::Isoz, false).bytes, 50, false);
+    checkAllPrefixes(syntheticStream(5, box(3, 5, 4, 20, 11, 27), ContextScheme::Isoz, false), 50, false);
   }
-  SECTION("random signs") { checkAllPrefixes(syntheticStream(4, randomSigns(3, 0.5, 16)).bytes, 50, false); }
+  SECTION("random signs") { checkAllPrefixes(syntheticStream(4, randomSigns(3, 0.5, 16)), 50, false); }
 }
 
 // One test case per model, so that ctest runs them in parallel.
@@ -289,4 +336,54 @@ TEST_CASE("prefixes of volumes/frog_tissue_labels at label 1 and above", "[prefi
 }
 TEST_CASE("prefixes of volumes/liver_labels at the liver's label 127", "[prefix][shipped][large]") {
   checkShipped("volumes/liver_labels_cgal_438x353x165_uint8.raw.gz", iso(127));
+}
+
+// The random cuts above sample the prefixes; here every single byte of one
+// small real stream (a few KB, so it stays within seconds): each prefix is a
+// watertight 2-manifold whose known signs are the source octree's.
+TEST_CASE("every byte of a small real stream decodes to a watertight surface", "[prefix][shipped][bytes]") {
+  const Encoded e = encodeFile(sharedData("meshes/eight.off"), resolution(32));
+  const std::vector<std::uint8_t>& bytes = e.bytes;
+  CAPTURE(bytes.size());
+  REQUIRE(bytes.size() < 8000);
+  const std::size_t headerBytes = parseStream(bytes.data(), bytes.size()).headerBytes;
+  const auto points = signSamplePoints(e.octree, 300, 3);
+  StreamDecoder decoder;
+  std::vector<std::size_t> notWatertight, wrongSigns;
+  std::size_t surfaces = 0, meshes = 0;
+  PolygonMesh lastChecked;
+  bool haveChecked = false;
+  for (std::size_t k = 1; k <= bytes.size(); ++k) {
+    decoder.append(&bytes[k - 1], 1);
+    const DecodedSurface& s = decoder.current();
+    if (k < headerBytes) continue;
+    // Edges counted at every byte; OpenMesh's full check whenever the connectivity changed.
+    bool ok = countEdges(s.mesh).closed();
+    if (!haveChecked || !sameConnectivity(s.mesh, lastChecked)) {
+      const MeshTopology t = computeTopology(s.mesh);
+      ok = ok && (s.mesh.faceCount() == 0 || t.watertight) && t.manifold && t.boundaryEdges == 0 &&
+           t.nonmanifoldEdges == 0 && t.degenerateFaces == 0;
+      lastChecked = s.mesh;
+      haveChecked = true;
+      ++meshes;
+    }
+    if (!ok) notWatertight.push_back(k);
+    surfaces += s.mesh.faceCount() > 0;
+    for (const auto& p : points) {
+      const int sign = s.decoded.octree.pointSign(p[0], p[1], p[2]);
+      if (sign >= 0 && sign != e.octree.pointSign(p[0], p[1], p[2])) {
+        wrongSigns.push_back(k);
+        break;
+      }
+    }
+  }
+  const std::size_t firstNotWatertight = notWatertight.empty() ? 0 : notWatertight.front();
+  const std::size_t firstWrongSigns = wrongSigns.empty() ? 0 : wrongSigns.front();
+  CAPTURE(notWatertight.size(), wrongSigns.size(), firstNotWatertight, firstWrongSigns);
+  CHECK(notWatertight.empty());
+  CHECK(wrongSigns.empty());
+  CHECK(surfaces > bytes.size() / 2);
+  CHECK(decoder.complete());
+  CHECK(decoder.current().decoded.octree == e.octree);
+  std::printf("byte sweep: %zu bytes, %zu prefixes with a surface, %zu connectivities\n", bytes.size(), surfaces, meshes);
 }
