@@ -24,7 +24,8 @@ TEST_CASE("header and chunks round-trip", "[format]") {
     if (kind == 2) h.transform.affine[1] = 0.125;
     std::vector<Chunk> chunks(3);
     chunks[1].payload = {1, 2, 3};
-    chunks[2].payload.assign(300, 7);
+    for (int i = 0; i < 300; ++i) chunks[2].payload.push_back(std::uint8_t(i * 7 + 3));  // no two neighbours alike
+    chunks[2].type = ChunkType::GeometryNormal;
     std::vector<std::uint8_t> bytes = writeStream(h, chunks);
     ParsedStream p = parseStream(bytes.data(), bytes.size());
     StreamHeader expected = h;
@@ -33,6 +34,17 @@ TEST_CASE("header and chunks round-trip", "[format]") {
     REQUIRE(p.chunks.size() == 3);
     CHECK(p.chunks[2].length == 300);
     CHECK(!p.truncated);
+    // Every chunk reads back as written: type, length and payload bytes.
+    for (std::size_t c = 0; c < chunks.size(); ++c) {
+      CAPTURE(kind, c);
+      const ChunkView& v = p.chunks[c];
+      CHECK(v.type == chunks[c].type);
+      CHECK(v.complete());
+      REQUIRE(v.length == chunks[c].payload.size());
+      REQUIRE(v.offset + v.length <= bytes.size());
+      CHECK(std::vector<std::uint8_t>(bytes.begin() + std::ptrdiff_t(v.offset),
+                                      bytes.begin() + std::ptrdiff_t(v.offset + v.length)) == chunks[c].payload);
+    }
   }
 }
 

@@ -4,12 +4,16 @@
 
 #include <array>
 #include <catch2/catch.hpp>
+
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <iterator>
 #include <sstream>
 #include <string>
+
+#include <nlohmann/json.hpp>
 
 #include "isoz/render/render.h"
 
@@ -70,11 +74,46 @@ TEST_CASE("isoz rd writes the r/d CSV and SVG of a stream", "[cli][rd]") {
   CHECK(plot.find("bytes received (log scale)") != std::string::npos);
 
   // Against a reference mesh file.
-  REQUIRE(run("decode " + file + " -o " + mesh + " -q").status == 0);
+  // Triangulated when written, along the same shorter diagonals that the
+  // distance takes (in double precision, before the float rounding), so the
+  // two surfaces differ by the rounding only.
+  REQUIRE(run("decode " + file + " -o " + mesh + " --triangulate -q").status == 0);
+  std::remove(csv.c_str());
   Run rd2 = run("rd " + file + " --reference " + mesh + " --csv " + csv + " --samples 2000 --points 1 -q");
   CAPTURE(rd2.out);
   CHECK(rd2.status == 0);
   CHECK(rd2.out.empty());
+  {
+    // The reference is the full decode itself, written as float32 PLY: every
+    // vertex is at most the float rounding away from it, |x| 2^-24 per
+    // coordinate, sqrt(3) max|x| 2^-24 in all, and so is every point of a
+    // triangle (a convex combination): the whole stream's rms and max are
+    // within that, relative to the diagonal.
+    std::istringstream in2(slurp(csv));
+    std::getline(in2, line);
+    CHECK(line.rfind("bytes,fraction,levels_complete,vertices_with_geometry,rms_e4,max_e4,vertices,faces", 0) == 0);
+    std::vector<std::vector<std::string>> rows2;
+    while (std::getline(in2, line)) rows2.push_back(split(line, ','));
+    REQUIRE(rows2.size() > 5);
+    Run st = run("stats --json " + mesh);
+    REQUIRE(st.status == 0);
+    const nlohmann::json js = nlohmann::json::parse(st.out);
+    double maxAbs = 0;
+    for (const char* key : {"min", "max"})
+      for (const auto& v : js["bbox"][key]) maxAbs = std::max(maxAbs, std::fabs(v.get<double>()));
+    const double diagonal = js["bbox"]["diagonal"].get<double>();
+    const double roundingE4 = 1e4 * std::sqrt(3.0) * maxAbs * std::ldexp(1.0, -24) / diagonal;
+    const auto& end = rows2.back();
+    CHECK(std::stod(end[1]) == 1.0);
+    CHECK(std::stod(end[4]) <= roundingE4);  // rms_e4
+    CHECK(std::stod(end[5]) <= roundingE4);  // max_e4
+    CHECK(std::stod(rows2.front()[4]) > 100 * roundingE4);  // the first prefix is far from it
+    for (std::size_t i = 0; i < rows2.size(); ++i) {
+      CAPTURE(i);
+      CHECK(std::stod(rows2[i][4]) <= std::stod(rows2[i][5]));  // rms <= max
+      if (i) CHECK(std::stoul(rows2[i][0]) > std::stoul(rows2[i - 1][0]));
+    }
+  }
 
   // Usage errors say what to do.
   Run none = run("rd " + file);

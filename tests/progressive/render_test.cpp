@@ -78,6 +78,59 @@ TEST_CASE("an oblique cube shows three faces in three shades and fills its fitte
     }
   // Background, three faces, and blended edge pixels.
   CHECK(colours.size() >= 4);
+  // Three shades: each face the camera sees (n . toEye > 0) is flat-shaded in
+  // surface * min(1, ambient + (1 - ambient) max(0, n . light)), to +-1 for
+  // rounding. An orthographic view gives a face a share |n . toEye| / sum of
+  // the projected area; only pixels within a pixel of its outline (at most
+  // 2 x its projected perimeter in pixels, one band inside and one outside)
+  // may blend with a neighbour, so at least share * covered - 2 * perimeter
+  // pixels have exactly its shade.
+  {
+    const Shading sh;
+    const double ln = std::sqrt(sh.light[0] * sh.light[0] + sh.light[1] * sh.light[1] + sh.light[2] * sh.light[2]);
+    Vec3 lightWorld{0, 0, 0};
+    for (int k = 0; k < 3; ++k)
+      lightWorld[k] = (sh.light[0] * cam.right[k] + sh.light[1] * cam.up[k] + sh.light[2] * cam.toEye[k]) / ln;
+    const int faceAxis[6] = {2, 2, 1, 1, 0, 0}, faceSign[6] = {-1, 1, -1, 1, -1, 1};  // boxMesh's face order
+    struct Seen {
+      Rgb colour;
+      double share, perimeter;
+    };
+    std::vector<Seen> seen;
+    double sum = 0;
+    for (int f = 0; f < 6; ++f) {
+      const double facing = faceSign[f] * cam.toEye[faceAxis[f]];
+      if (facing <= 0) continue;
+      const double i = std::min(1.0, sh.ambient + (1 - sh.ambient) * std::max(0.0, faceSign[f] * lightWorld[faceAxis[f]]));
+      const Rgb c{std::uint8_t(std::lround(sh.surface.r * i)), std::uint8_t(std::lround(sh.surface.g * i)),
+                  std::uint8_t(std::lround(sh.surface.b * i))};
+      double perimeter = 0;
+      const std::uint32_t* fv = cube.face(std::size_t(f));
+      for (int k = 0; k < 4; ++k) {
+        const Vec3 a = cam.project(cube.positions[fv[k]]), b = cam.project(cube.positions[fv[(k + 1) % 4]]);
+        perimeter += std::hypot(a[0] - b[0], a[1] - b[1]);
+      }
+      seen.push_back({c, facing, perimeter});
+      sum += facing;
+    }
+    REQUIRE(seen.size() == 3);
+    for (std::size_t a = 0; a < 3; ++a)
+      for (std::size_t b = a + 1; b < 3; ++b) {
+        const Rgb &x = seen[a].colour, &y = seen[b].colour;
+        REQUIRE(std::max({std::abs(x.r - y.r), std::abs(x.g - y.g), std::abs(x.b - y.b)}) > 2);  // distinguishable
+      }
+    for (const Seen& f : seen) {
+      std::size_t count = 0;
+      for (int y = 0; y < img.height; ++y)
+        for (int x = 0; x < img.width; ++x) {
+          const Rgb c = img.at(x, y);
+          count += std::abs(c.r - f.colour.r) <= 1 && std::abs(c.g - f.colour.g) <= 1 && std::abs(c.b - f.colour.b) <= 1;
+        }
+      CAPTURE(f.share / sum, f.perimeter, count, st.pixelsCovered);
+      CHECK(double(count) >= f.share / sum * double(st.pixelsCovered) - 2 * f.perimeter);
+      CHECK(double(count) <= f.share / sum * double(st.pixelsCovered) + 2 * f.perimeter);
+    }
+  }
   // The silhouette touches the margin on the wider axis: some pixel in the
   // first covered column is 4% of 240 ~ 10 pixels from the edge.
   int firstX = img.width;

@@ -32,15 +32,6 @@ TEST_CASE("a byte at a time, the stream decoder matches decodeSurface at every p
     DecodeOptions opt;
     opt.maxBytes = k;
     const DecodedSurface once = decodeSurface(bytes.data(), bytes.size(), opt);
-    if (!sameMesh(s.mesh, once.mesh)) {
-      double md = 0;
-      for (std::size_t i = 0; i < std::min(s.mesh.positions.size(), once.mesh.positions.size()); ++i)
-        for (int c = 0; c < 3; ++c) md = std::max(md, std::fabs(s.mesh.positions[i][c] - once.mesh.positions[i][c]));
-      WARN("k " << k << " lc " << once.decoded.levelsComplete << " hg " << once.decoded.hasGeometry << " n "
-                << once.decoded.normalsDecoded << " t " << once.decoded.tangentsDecoded << " nv "
-                << s.mesh.positions.size() << "/" << once.mesh.positions.size() << " faces " << s.mesh.faceCount()
-                << "/" << once.mesh.faceCount() << " maxdiff " << md);
-    }
     CHECK(sameMesh(s.mesh, once.mesh));
     CHECK(sameMesh(s.lattice.mesh, once.lattice.mesh));
     CHECK(s.decoded.octree == once.decoded.octree);

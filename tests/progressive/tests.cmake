@@ -14,4 +14,5 @@ target_link_libraries(isoz_progressive_tests PRIVATE isoz_input isoz_openmesh is
 # isoz rd / isoz render end to end: they run the real binary.
 isoz_add_tests(isoz_progressive_cli_tests isoz_render ${CMAKE_CURRENT_LIST_DIR}/cli_progressive_test.cpp)
 target_compile_definitions(isoz_progressive_cli_tests PRIVATE ISOZ_BINARY="$<TARGET_FILE:isoz_cli>")
+target_link_libraries(isoz_progressive_cli_tests PRIVATE nlohmann_json::nlohmann_json)
 add_dependencies(isoz_progressive_cli_tests isoz_cli)
