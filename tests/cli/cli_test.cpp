@@ -4,7 +4,9 @@
 #include <array>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <fstream>
+#include <limits>
 #include <regex>
 #include <string>
 #include <sys/wait.h>
@@ -126,6 +128,21 @@ TEST_CASE("bad input gives one clear error line and a non-zero exit", "[cli]") {
                           tmp("x.isoz")));  // no surface at this iso
   requireOneErrorLine(run("encode -q " + data("MANIFEST.md") + " -o " + tmp("x.isoz")));
   requireOneErrorLine(run("decode " + good + " --bytes 10 --level 2 -o " + tmp("x.ply")));
+  // Hostile inputs: a NaN sample, a face index past the vertices.
+  const std::string nanRaw = tmp("nan_4x4x4_f32.raw"), badOff = tmp("bad_index.off");
+  {
+    std::string f32(4 * 64, '\0');
+    const float one = 1.0f, nan = std::numeric_limits<float>::quiet_NaN();
+    std::memcpy(&f32[4 * 21], &one, 4);
+    std::memcpy(&f32[4 * 42], &nan, 4);
+    std::ofstream(nanRaw, std::ios::binary) << f32;
+    std::ofstream(badOff) << "OFF\n4 4 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 0 3 9\n3 1 2 3\n";
+  }
+  requireOneErrorLine(run("encode -q " + nanRaw + " --iso 0.5 -o " + tmp("x.isoz")));
+  CHECK(run("encode -q " + nanRaw + " --iso 0.5 -o " + tmp("x.isoz")).out.find("finite") != std::string::npos);
+  requireOneErrorLine(run("encode -q " + badOff + " -o " + tmp("x.isoz")));
+  std::remove(nanRaw.c_str());
+  std::remove(badOff.c_str());
   std::remove(cut.c_str());
   std::remove(flipped.c_str());
   std::remove(good.c_str());

@@ -1,6 +1,10 @@
 // Every kind of bad input is one InputError with a message that says what is wrong.
 #include <catch2/catch.hpp>
 
+#include <climits>
+#include <cstring>
+#include <limits>
+
 #include "input_test_support.h"
 
 using namespace isoz;
@@ -161,4 +165,113 @@ TEST_CASE("mesh errors", "[input][errors][mesh]") {
   raw.kind = InputKind::Mesh;
   writeText(dir.file("tet.txt"), "OFF\n");
   CHECK_THROWS_WITH(loadInput(dir.file("tet.txt"), raw), Contains(".ply, .obj or .off"));
+}
+
+// Hostile samples and files (issue 9): every one is one InputError, no crash.
+TEST_CASE("NaN and infinite samples are refused with their place", "[input][errors][finite]") {
+  const float nan = std::numeric_limits<float>::quiet_NaN(), inf = std::numeric_limits<float>::infinity();
+  for (float bad : {nan, inf, -inf}) {
+    CAPTURE(bad);
+    InputGrid in;
+    in.grid = smallLevelSet("ls");
+    in.name = "ls";
+    in.grid->tree().setValueOn(Coord(5, -6, 7), bad);  // a voxel
+    CHECK_THROWS_WITH(buildOctree(in), Contains("grid 'ls'") && Contains("(5, -6, 7)") && Contains("finite"));
+    InputGrid tile;
+    tile.grid = smallLevelSet("tiles");
+    tile.name = "tiles";
+    tile.grid->tree().addTile(1, Coord(64, 0, 0), bad, false);  // an inactive tile counts too
+    CHECK_THROWS_WITH(buildOctree(tile), Contains("grid 'tiles'") && Contains("(64, 0, 0)") && Contains("finite"));
+    InputGrid background;
+    background.grid = openvdb::FloatGrid::create(bad);
+    background.grid->tree().setValueOn(Coord(1, 2, 3), -1.0f);
+    CHECK_THROWS_WITH(buildOctree(background), Contains("background") && Contains("finite"));
+  }
+  // The same through the files, as the command line meets them.
+  ScratchDir dir;
+  auto g = smallLevelSet("ls");
+  g->tree().setValueOn(Coord(2, 2, 3), nan);
+  writeVdb(dir.file("nan.vdb"), {g});
+  CHECK_THROWS_AS(buildOctree(loadInput(dir.file("nan.vdb"))), InputError);
+  std::vector<std::uint8_t> f32(4 * 4 * 4 * 4, 0);
+  const float one = 1.0f;
+  std::memcpy(&f32[4 * 21], &one, 4);  // (1, 1, 1) inside
+  std::memcpy(&f32[4 * 42], &nan, 4);  // (2, 2, 2)
+  writeBytes(dir.file("v_4x4x4_f32.raw"), f32);
+  CHECK_THROWS_WITH(buildOctree(loadInput(dir.file("v_4x4x4_f32.raw"), withIso(0.5))),
+                    Contains("(2, 2, 2)") && Contains("finite"));
+  std::memcpy(&f32[4 * 42], &inf, 4);
+  writeGz(dir.file("w_4x4x4_f32.raw.gz"), f32);
+  CHECK_THROWS_WITH(buildOctree(loadInput(dir.file("w_4x4x4_f32.raw.gz"), withIso(0.5))), Contains("finite"));
+}
+
+TEST_CASE("a grid of tiles only encodes its tiles' surface", "[input][errors][tiles]") {
+  // One inside tile of 8^3 voxels in an outside background: a cube of 8^3
+  // inside points, whose surface cells are the 9^3 cells touching it minus
+  // the 7^3 wholly inside.
+  InputGrid in;
+  in.grid = openvdb::FloatGrid::create(1.0f);
+  in.grid->tree().addTile(1, Coord(16, 8, -8), -1.0f, true);
+  in.name = "tiles";
+  REQUIRE(in.grid->tree().leafCount() == 0);
+  const BuiltOctree b = buildOctree(in);
+  CHECK(b.stats.surfaceCells == 9 * 9 * 9 - 7 * 7 * 7);
+  CHECK(b.stats.insideMin == std::array<int, 3>{16, 8, -8});
+  CHECK(b.stats.insideMax == std::array<int, 3>{23, 15, -1});
+  const std::vector<std::uint8_t> bytes = encodeStream(b.octree, b.header);
+  CHECK(decodeStream(bytes.data(), bytes.size()).octree == b.octree);
+  // Only outside tiles: nothing inside.
+  InputGrid out;
+  out.grid = openvdb::FloatGrid::create(1.0f);
+  out.grid->tree().addTile(1, Coord(0), 2.0f, true);
+  out.name = "outside";
+  CHECK_THROWS_WITH(buildOctree(out), Contains("no point of grid 'outside' is inside"));
+}
+
+TEST_CASE("raw sizes that do not fit, or whose product overflows", "[input][errors][raw]") {
+  ScratchDir dir;
+  writeBytes(dir.file("empty.raw"), {});
+  InputOptions o = withIso(1);
+  o.type = SampleType::F32;
+  // 2^30 x 2^30 x 16 u8 is 2^64 bytes: 0 if the product wrapped around.
+  o.dims = std::array<int, 3>{1 << 30, 1 << 30, 16};
+  CHECK_THROWS_AS(loadInput(dir.file("empty.raw"), o), InputError);
+  o.dims = std::array<int, 3>{INT_MAX, INT_MAX, INT_MAX};
+  CHECK_THROWS_AS(loadInput(dir.file("empty.raw"), o), InputError);
+  o.dims = std::array<int, 3>{4, -4, 4};
+  CHECK_THROWS_AS(loadInput(dir.file("empty.raw"), o), InputError);
+  o.dims = std::array<int, 3>{4, 0, 4};
+  CHECK_THROWS_AS(loadInput(dir.file("empty.raw"), o), InputError);
+  // Named so: the name's numbers overflow an int.
+  writeBytes(dir.file("big_99999999999x2x2_uint8.raw"), std::vector<std::uint8_t>(16, 0));
+  CHECK_THROWS_AS(loadInput(dir.file("big_99999999999x2x2_uint8.raw"), withIso(1)), InputError);
+}
+
+TEST_CASE("meshes with NaN coordinates or vertex indices out of range", "[input][errors][mesh]") {
+  ScratchDir dir;
+  writeText(dir.file("nan.off"), "OFF\n4 4 0\nnan 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n");
+  // (OpenMesh's text readers do not parse "nan" or "inf": the file is refused as unreadable.)
+  CHECK_THROWS_WITH(loadInput(dir.file("nan.off")), Contains("nan.off"));
+  writeText(dir.file("inf.obj"), "v 0 0 0\nv inf 0 0\nv 0 1 0\nv 0 0 1\nf 1 3 2\nf 1 2 4\nf 1 4 3\nf 2 3 4\n");
+  CHECK_THROWS_WITH(loadInput(dir.file("inf.obj")), Contains("inf.obj"));
+  // A binary PLY carries the NaN itself.
+  {
+    std::string ply =
+        "ply\nformat binary_little_endian 1.0\nelement vertex 4\nproperty float x\nproperty float y\n"
+        "property float z\nelement face 4\nproperty list uchar int vertex_indices\nend_header\n";
+    const float nan = std::numeric_limits<float>::quiet_NaN();
+    const float xyz[12] = {0, 0, 0, 1, 0, 0, 0, nan, 0, 0, 0, 1};
+    ply.append(reinterpret_cast<const char*>(xyz), sizeof xyz);
+    const std::int32_t faces[4][3] = {{0, 2, 1}, {0, 1, 3}, {0, 3, 2}, {1, 2, 3}};
+    for (const auto& f : faces) {
+      ply.push_back(char(3));
+      ply.append(reinterpret_cast<const char*>(f), sizeof f);
+    }
+    writeText(dir.file("nan.ply"), ply);
+    CHECK_THROWS_WITH(loadInput(dir.file("nan.ply")), Contains("nan.ply") && Contains("vertex 2") && Contains("finite"));
+  }
+  writeText(dir.file("index.off"), "OFF\n4 4 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 0 3 9\n3 1 2 3\n");
+  CHECK_THROWS_WITH(loadInput(dir.file("index.off")), Contains("index.off") && Contains("refers to vertex 9"));
+  writeText(dir.file("negative.obj"), "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 3 2\nf 1 2 4\nf 1 4 -9\nf 2 3 4\n");
+  CHECK_THROWS_WITH(loadInput(dir.file("negative.obj")), Contains("negative.obj") && Contains("refers to vertex"));
 }

@@ -1,5 +1,6 @@
 #include "isoz/input/mesh_input.h"
 
+#include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <sstream>
@@ -23,6 +24,15 @@ class CountingImporter : public OpenMesh::IO::ImporterT<TriMesh> {
   using ImporterT<TriMesh>::add_face;
   OpenMesh::FaceHandle add_face(const VHandles& indices) override {
     ++faces;
+    // Some readers pass an index from the file unchecked: refuse it here,
+    // before OpenMesh uses it.
+    for (const OpenMesh::VertexHandle& h : indices)
+      if (!h.is_valid() || std::size_t(h.idx()) >= mesh_.n_vertices()) {
+        std::ostringstream s;
+        s << "face " << faces << " refers to vertex " << h.idx() << " (counting from 0), but there are only "
+          << mesh_.n_vertices() << " vertices";
+        throw InputError(s.str());
+      }
     const std::size_t before = mesh_.n_vertices();
     OpenMesh::FaceHandle fh = ImporterT<TriMesh>::add_face(indices);
     if (!fh.is_valid()) ++rejected;
@@ -45,12 +55,24 @@ TriangleSoup readWithOpenMesh(const std::string& path, const std::string& shownN
   bool ok = false;
   try {
     ok = OpenMesh::IO::IOManager().read(path, importer, opt);
+  } catch (const InputError& e) {
+    if (wasEnabled) ::omerr().enable();
+    throw InputError("the mesh " + shownName + ": " + e.what());
   } catch (...) {
     if (wasEnabled) ::omerr().enable();
     throw;
   }
   if (wasEnabled) ::omerr().enable();
   if (!ok) throw InputError("cannot read the mesh " + shownName + " (OpenMesh could not parse it)");
+  for (auto v : mesh.vertices()) {
+    const auto& p = mesh.point(v);
+    if (!std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2])) {
+      std::ostringstream s;
+      s << "vertex " << v.idx() << " of the mesh " << shownName << " has the coordinates (" << p[0] << ", " << p[1]
+        << ", " << p[2] << "); isoz needs finite coordinates";
+      throw InputError(s.str());
+    }
+  }
 
   TriangleSoup soup;
   soup.fileFaces = importer.faces;

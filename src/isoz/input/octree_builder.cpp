@@ -60,12 +60,58 @@ std::string isoText(const InputGrid& in) {
 
 std::string gridLabel(const InputGrid& in) { return in.name.empty() ? std::string("the grid") : "grid '" + in.name + "'"; }
 
+// Refuses a tree that stores a NaN or an infinite value anywhere: background,
+// tiles (active or not) and leaf voxels (active or not) all decide signs, and
+// a comparison with NaN would silently make a point outside.
+void requireFiniteValues(const InputGrid& in) {
+  const openvdb::FloatTree& tree = in.grid->tree();
+  auto fail = [&](float v, const Coord* at) {
+    std::ostringstream s;
+    s << gridLabel(in) << " holds the value " << v;
+    if (at) s << " at voxel (" << at->x() << ", " << at->y() << ", " << at->z() << ")";
+    else s << " as its background";
+    s << "; isoz needs finite samples (replace NaN and infinite values, e.g. by the background)";
+    throw InputError(s.str());
+  };
+  if (!std::isfinite(tree.background())) fail(tree.background(), nullptr);
+  // Tiles: every value above the leaf level.
+  for (openvdb::FloatTree::ValueAllCIter it = tree.cbeginValueAll(); it; ++it) {
+    if (it.getDepth() == openvdb::FloatTree::ValueAllCIter::LEAF_DEPTH) continue;
+    if (!std::isfinite(*it)) {
+      const Coord c = it.getCoord();
+      fail(*it, &c);
+    }
+  }
+  // Leaf voxels, in parallel; the first bad leaf in tree order is reported.
+  std::vector<const openvdb::FloatTree::LeafNodeType*> leaves;
+  tree.getNodes(leaves);
+  std::vector<std::uint8_t> bad(leaves.size(), 0);
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, leaves.size(), 64), [&](const tbb::blocked_range<std::size_t>& r) {
+    for (std::size_t i = r.begin(); i != r.end(); ++i) {
+      const auto& buffer = leaves[i]->buffer();
+      for (openvdb::Index j = 0; j < openvdb::FloatTree::LeafNodeType::SIZE; ++j)
+        if (!std::isfinite(buffer[j])) {
+          bad[i] = 1;
+          break;
+        }
+    }
+  });
+  for (std::size_t i = 0; i < leaves.size(); ++i)
+    if (bad[i])
+      for (openvdb::Index j = 0; j < openvdb::FloatTree::LeafNodeType::SIZE; ++j)
+        if (!std::isfinite(leaves[i]->buffer()[j])) {
+          const Coord c = leaves[i]->offsetToGlobalCoord(j);
+          fail(leaves[i]->buffer()[j], &c);
+        }
+}
+
 }  // namespace
 
 BuiltOctree buildOctree(const InputGrid& input) {
   const auto start = std::chrono::steady_clock::now();
   if (!input.grid) throw InputError("no grid to encode");
   if (!std::isfinite(input.iso)) throw InputError("the iso value must be a finite number");
+  requireFiniteValues(input);
   const openvdb::FloatTree& tree = input.grid->tree();
   const input::InsideTest inside(input.iso, input.inside);
 

@@ -285,6 +285,12 @@ InputGrid loadRawVolume(const std::string& path, const InputOptions& options) {
     if (got != raw.size()) throw sizeError(reader.total());
     decodeSamples(raw.data(), w.slice, *type, v);
     for (std::size_t i = 0; i < w.slice; ++i) {
+      if (!std::isfinite(v[i])) {
+        std::ostringstream m;
+        m << file << " holds the sample " << v[i] << " at (" << i % std::size_t(nx) << ", " << i / std::size_t(nx)
+          << ", " << z << "); isoz needs finite samples";
+        throw InputError(m.str());
+      }
       const bool in = inside(v[i]);
       s[i] = in;
       if (std::isfinite(v[i])) lo = std::min(lo, v[i]), hi = std::max(hi, v[i]);
