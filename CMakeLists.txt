@@ -14,6 +14,14 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(ISOZ_BUILD_TESTS "Build the Catch2 test suite" ON)
 option(ISOZ_BUILD_BENCHMARKS "Build the benchmark programs" ON)
+# AddressSanitizer + UndefinedBehaviorSanitizer for everything built here
+# (tests/sanitize.sh builds and runs the tests so in a separate folder).
+# Undefined behaviour aborts, so a test that hits it fails.
+option(ISOZ_SANITIZE "Build with -fsanitize=address,undefined" OFF)
+if(ISOZ_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(IsozDependencies)
