@@ -18,6 +18,14 @@ option(ISOZ_BUILD_PYTHON "Build the Python module isoz (when pybind11 and Python
 # The static libraries also go into shared objects: the Python module, and
 # consumers' shared libraries through the installed package.
 set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+# AddressSanitizer + UndefinedBehaviorSanitizer for everything built here
+# (tests/sanitize.sh builds and runs the tests so in a separate folder).
+# Undefined behaviour aborts, so a test that hits it fails.
+option(ISOZ_SANITIZE "Build with -fsanitize=address,undefined" OFF)
+if(ISOZ_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(IsozDependencies)

@@ -4,7 +4,10 @@
 #include <array>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <fstream>
+#include <limits>
+#include <regex>
 #include <string>
 #include <sys/wait.h>
 
@@ -22,6 +25,28 @@ std::string data(const std::string& rel) { return std::string(ISOZ_SHARED_DATA) 
 std::string tmp(const std::string& name) {
   const char* dir = std::getenv("TMPDIR");
   return std::string(dir ? dir : "/tmp") + "/isoz_cli_test_" + name;
+}
+
+// What `isoz decode` says of its mesh: the whole status line, as it prints it
+// ("watertight, manifold, ..." or "NOT watertight, non-manifold, ..."), so
+// that "NOT watertight" never passes for "watertight".
+bool decodeSaysWatertightManifold(const std::string& out) {
+  static const std::regex line(R"((^|\n)check +watertight, manifold, )");
+  return std::regex_search(out, line) && out.find("NOT watertight") == std::string::npos &&
+         out.find("non-manifold") == std::string::npos;
+}
+
+// The mesh file itself, read back by `isoz stats --json`: watertight and manifold.
+void requireWatertightManifoldFile(const std::string& mesh) {
+  Run stats = run("stats --json " + mesh);
+  CAPTURE(stats.out);
+  REQUIRE(stats.status == 0);
+  const nlohmann::json s = nlohmann::json::parse(stats.out);
+  CHECK(s["faces"].get<long>() > 0);
+  CHECK(s["watertight"].get<bool>());
+  CHECK(s["manifold"].get<bool>());
+  CHECK(s["boundary_edges"].get<long>() == 0);
+  CHECK(s["nonmanifold_edges"].get<long>() == 0);
 }
 
 // Exactly one line, starting "isoz: error:".
@@ -59,11 +84,11 @@ TEST_CASE("encode, info and decode a shipped volume from the command line", "[cl
   Run dec = run("decode " + file + " --check -o " + mesh);
   CAPTURE(dec.out);
   REQUIRE(dec.status == 0);
-  CHECK(dec.out.find("\ncheck           watertight, manifold") != std::string::npos);
+  CHECK(decodeSaysWatertightManifold(dec.out));
+  requireWatertightManifoldFile(mesh);
   Run stats = run("stats --json " + mesh);
   REQUIRE(stats.status == 0);
   const nlohmann::json s = nlohmann::json::parse(stats.out);
-  CHECK(s["watertight"].get<bool>());
   CHECK(s["vertices"].get<long>() == j["vertices"].get<long>());
   std::remove(file.c_str());
   std::remove(mesh.c_str());
@@ -76,7 +101,8 @@ TEST_CASE("every prefix option decodes to a watertight mesh", "[cli]") {
     Run dec = run("decode " + file + " " + opt + " --check -o " + mesh);
     CAPTURE(opt, dec.out);
     REQUIRE(dec.status == 0);
-    CHECK(dec.out.find("\ncheck           watertight, manifold") != std::string::npos);
+    CHECK(decodeSaysWatertightManifold(dec.out));
+    requireWatertightManifoldFile(mesh);
   }
   std::remove(file.c_str());
   std::remove(mesh.c_str());
@@ -102,6 +128,21 @@ TEST_CASE("bad input gives one clear error line and a non-zero exit", "[cli]") {
                           tmp("x.isoz")));  // no surface at this iso
   requireOneErrorLine(run("encode -q " + data("MANIFEST.md") + " -o " + tmp("x.isoz")));
   requireOneErrorLine(run("decode " + good + " --bytes 10 --level 2 -o " + tmp("x.ply")));
+  // Hostile inputs: a NaN sample, a face index past the vertices.
+  const std::string nanRaw = tmp("nan_4x4x4_f32.raw"), badOff = tmp("bad_index.off");
+  {
+    std::string f32(4 * 64, '\0');
+    const float one = 1.0f, nan = std::numeric_limits<float>::quiet_NaN();
+    std::memcpy(&f32[4 * 21], &one, 4);
+    std::memcpy(&f32[4 * 42], &nan, 4);
+    std::ofstream(nanRaw, std::ios::binary) << f32;
+    std::ofstream(badOff) << "OFF\n4 4 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 0 3 9\n3 1 2 3\n";
+  }
+  requireOneErrorLine(run("encode -q " + nanRaw + " --iso 0.5 -o " + tmp("x.isoz")));
+  CHECK(run("encode -q " + nanRaw + " --iso 0.5 -o " + tmp("x.isoz")).out.find("finite") != std::string::npos);
+  requireOneErrorLine(run("encode -q " + badOff + " -o " + tmp("x.isoz")));
+  std::remove(nanRaw.c_str());
+  std::remove(badOff.c_str());
   std::remove(cut.c_str());
   std::remove(flipped.c_str());
   std::remove(good.c_str());
