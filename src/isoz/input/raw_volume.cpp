@@ -228,9 +228,9 @@ struct SparseVolume {
 };
 
 // The sparse grid of a volume whose z-slices nextSlice(values) delivers in
-// order (nx * ny floats each, x fastest).
-SparseVolume buildSparseVolume(int nx, int ny, int nz, float background, const InsideTest& inside,
-                               const std::function<void(float*)>& nextSlice) {
+// order (nx * ny floats each, x fastest). `source` names the volume in messages.
+SparseVolume buildSparseVolume(const std::string& source, int nx, int ny, int nz, float background,
+                               const InsideTest& inside, const std::function<void(float*)>& nextSlice) {
   openvdb::initialize();
   auto grid = openvdb::FloatGrid::create(background);
   openvdb::FloatTree& tree = grid->tree();
@@ -252,7 +252,7 @@ SparseVolume buildSparseVolume(int nx, int ny, int nz, float background, const I
     for (std::size_t i = 0; i < w.slice; ++i) {
       if (!std::isfinite(v[i])) {
         std::ostringstream m;
-        m << file << " holds the sample " << v[i] << " at (" << i % std::size_t(nx) << ", " << i / std::size_t(nx)
+        m << source << " holds the sample " << v[i] << " at (" << i % std::size_t(nx) << ", " << i / std::size_t(nx)
           << ", " << z << "); isoz needs finite samples";
         throw InputError(m.str());
       }
@@ -408,7 +408,7 @@ InputGrid loadRawVolume(const std::string& path, const InputOptions& options) {
   }
   const std::size_t slice = std::size_t(nx) * std::size_t(ny);
   std::vector<std::uint8_t> raw(slice * std::size_t(bps));
-  SparseVolume v = buildSparseVolume(nx, ny, nz, outsideValue(*type, iso, inside), inside, [&](float* out) {
+  SparseVolume v = buildSparseVolume(path, nx, ny, nz, outsideValue(*type, iso, inside), inside, [&](float* out) {
     const std::size_t got = reader.read(raw.data(), raw.size());
     if (got != raw.size()) throw sizeError(reader.total());
     decodeSamples(raw.data(), slice, *type, out);
@@ -434,7 +434,7 @@ InputGrid loadVolume(const VolumeView& volume, const InputOptions& options, cons
   int z = 0;
   SparseVolume built;
   try {
-    built = buildSparseVolume(v.dims[0], v.dims[1], v.dims[2], outsideValue(v.type, *options.iso, inside), inside,
+    built = buildSparseVolume("the volume", v.dims[0], v.dims[1], v.dims[2], outsideValue(v.type, *options.iso, inside), inside,
                               [&](float* out) {
                                 switch (v.type) {
                                   case SampleType::U8: gatherSlice<std::uint8_t>(v, z, out); break;
