@@ -32,11 +32,10 @@ namespace {
 
 // ---------------------------------------------------------------- encoding
 
-// The options of `isoz encode`. (Issue 11's quality knob, `--error E`, is not
-// in this tree's EncodeOptions yet: `error=` joins here and in encode() once
-// it is.)
+// The options of `isoz encode`.
 struct EncodeSettings {
   std::optional<double> iso;
+  std::optional<double> error;  // --error E: largest normal quantisation error, voxels
   std::optional<std::string> inside;
   std::optional<int> binsTangent, binsNormal;
   std::optional<std::string> placement;
@@ -68,6 +67,15 @@ EncodeOptions encodeOptions(const EncodeSettings& s) {
   };
   e.binsTangent = bins(s.binsTangent, e.binsTangent, "bins_tangent");
   e.binsNormal = bins(s.binsNormal, e.binsNormal, "bins_normal");
+  if (s.error) {
+    // The CLI's range and rules (apps/isoz/cmd_encode.cpp).
+    if (!(*s.error >= 0.002 && *s.error <= 1.0))
+      throw InputError("error must be between 0.002 and 1.0 voxels, not " + std::to_string(*s.error));
+    if (s.binsTangent || s.binsNormal)
+      throw InputError("error chooses the bins: give either error or bins_tangent/bins_normal");
+    if (!s.geometry) throw InputError("error needs geometry: it cannot go with geometry=False");
+    e.normalError = *s.error;
+  }
   return e;
 }
 
@@ -283,6 +291,7 @@ PYBIND11_MODULE(_isoz, m) {
   py::class_<EncodeSettings>(m, "EncodeSettings")
       .def(py::init<>())
       .def_readwrite("iso", &EncodeSettings::iso)
+      .def_readwrite("error", &EncodeSettings::error)
       .def_readwrite("inside", &EncodeSettings::inside)
       .def_readwrite("bins_tangent", &EncodeSettings::binsTangent)
       .def_readwrite("bins_normal", &EncodeSettings::binsNormal)

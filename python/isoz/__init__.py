@@ -54,16 +54,18 @@ def _is_pyopenvdb_grid(source):
     return t.__module__ == "pyopenvdb" and t.__name__.endswith("Grid")
 
 
-def encode(source, iso=None, inside=None, *, bins_tangent=None, bins_normal=None, placement=None,
+def encode(source, iso=None, inside=None, *, error=None, bins_tangent=None, bins_normal=None, placement=None,
            contexts="isoz", order="zyx", name="volume", spacing=None, grid="", dims=None,
            type=None, resolution=None, geometry=True):
     """Compresses an isosurface to .isoz bytes, as `isoz encode` does.
 
     source:  a path (.vdb, .raw[.gz], .ply/.obj/.off[.gz]); a 3-D numpy array of
              uint8, int16, uint16 or float32 samples; or a pyopenvdb.FloatGrid.
-    iso, inside ('below' | 'above'), bins_tangent, bins_normal, placement
-             ('qef' | 'barycenter'), contexts ('isoz' | 'paper'): the options of
-             `isoz encode` (None: its defaults for the input).
+    iso, inside ('below' | 'above'), error (voxels: `--error`, the largest
+             quantisation error along the normal; it chooses the bins),
+             bins_tangent, bins_normal, placement ('qef' | 'barycenter'),
+             contexts ('isoz' | 'paper'): the options of `isoz encode` (None:
+             its defaults for the input).
     Arrays:  order 'zyx' (default) is a[z, y, x], x fastest, the raw file layout
              (np.fromfile(f, dtype).reshape(NZ, NY, NX)); 'xyz' is a[x, y, z].
              Any strides are read in place. `name` names the grid in the stream
@@ -71,10 +73,10 @@ def encode(source, iso=None, inside=None, *, bins_tangent=None, bins_normal=None
     Paths:   grid (.vdb grid name), dims (NX, NY, NZ) and type ('u8' ...) for raw
              files, resolution for meshes.
     geometry=False is `--no-geometry`.
-    Options after `inside` are keyword-only. (`error=`, the quality knob
-    `isoz encode --error` of issue 11, is not in this build yet.)
+    Options after `inside` are keyword-only.
     """
     settings = _settings(iso, inside, bins_tangent, bins_normal, placement, contexts, geometry)
+    settings.error = None if error is None else float(error)
     if isinstance(source, (str, bytes, _os.PathLike)):
         path = _os.fsdecode(source)
         return _isoz.encode_path(path, settings, grid=grid, dims=None if dims is None else tuple(dims),

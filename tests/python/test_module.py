@@ -71,6 +71,22 @@ def test_uint16_volume_and_options_match_the_cli(tmp_path):
     assert isoz.encode(sub, iso=500) == isoz.encode(np.ascontiguousarray(sub), iso=500)
 
 
+def test_error_knob_matches_the_cli_and_is_checked(tmp_path):
+    vol = sphere_volume(dtype=np.uint16)
+    path = tmp_path / "ball_40x40x40_uint16.raw"
+    vol.tofile(path)
+    for e in (0.05, 0.01):
+        assert isoz.encode(vol, iso=500, error=e, name="ball_40x40x40_uint16") == \
+            cli_encode(tmp_path, path, "--iso", "500", "--error", str(e))
+    # A smaller error costs more bytes.
+    assert len(isoz.encode(vol, iso=500, error=0.01)) > len(isoz.encode(vol, iso=500, error=0.05))
+    for bad in (0, 5):
+        with pytest.raises(ValueError, match="between 0.002 and 1.0 voxels"):
+            isoz.encode(vol, iso=500, error=bad)
+    with pytest.raises(ValueError, match="either error or bins"):
+        isoz.encode(vol, iso=500, error=0.05, bins_normal=16)
+
+
 def test_mesh_path_gives_the_cli_bytes(tmp_path):
     path = data("meshes", "sphere_162v.off")
     assert isoz.encode(path, resolution=48) == cli_encode(tmp_path, path, "--resolution", "48")
