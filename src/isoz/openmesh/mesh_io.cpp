@@ -8,6 +8,7 @@
 #include <cerrno>
 #include <cstdlib>
 #include <cstdio>
+#include <array>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -403,6 +404,52 @@ void writeObj(const PolygonMesh& mesh, const std::string& file, const std::strin
   if (std::fclose(guard.release()) != 0 || failed) throw MeshIOError(shownPath + ": write failed");
 }
 
+// ---------------------------------------------------------------- binary PLY, written here
+
+// Binary little-endian PLY straight from the arrays, the header OpenMesh
+// writes (float x y z, uchar-int face lists): going through OpenMesh's
+// exporter costs a virtual call per vertex, face and index, which was most of
+// a large decode's writing time.
+void writeBinaryPly(const PolygonMesh& mesh, const std::string& file, const std::string& shownPath) {
+  std::FILE* out = std::fopen(file.c_str(), "wb");
+  if (!out) throw MeshIOError(shownPath + ": cannot create: " + std::strerror(errno));
+  std::unique_ptr<std::FILE, int (*)(std::FILE*)> guard(out, std::fclose);
+  std::fprintf(out,
+               "ply\nformat binary_little_endian 1.0\nelement vertex %zu\nproperty float x\nproperty float y\n"
+               "property float z\nelement face %zu\nproperty list uchar int vertex_indices\nend_header\n",
+               mesh.vertexCount(), mesh.faceCount());
+  static_assert(sizeof(float) == 4 && sizeof(std::int32_t) == 4, "PLY float and int are 4 bytes");
+  std::vector<std::uint8_t> buffer;
+  buffer.reserve(std::size_t(1) << 20);
+  auto put = [&](const void* p, std::size_t n) {
+    const auto* b = static_cast<const std::uint8_t*>(p);
+    buffer.insert(buffer.end(), b, b + n);
+    if (buffer.size() >= (std::size_t(1) << 20)) {
+      std::fwrite(buffer.data(), 1, buffer.size(), out);
+      buffer.clear();
+    }
+  };
+  auto le32 = [](std::uint32_t v) {  // little endian whatever the host
+    std::array<std::uint8_t, 4> b{std::uint8_t(v), std::uint8_t(v >> 8), std::uint8_t(v >> 16), std::uint8_t(v >> 24)};
+    return b;
+  };
+  for (const Vec3& p : mesh.positions)
+    for (int a = 0; a < 3; ++a) {
+      const float f = float(p[std::size_t(a)]);
+      std::uint32_t bits;
+      std::memcpy(&bits, &f, 4);
+      put(le32(bits).data(), 4);
+    }
+  for (std::size_t f = 0; f < mesh.faceCount(); ++f) {
+    const std::uint8_t n = std::uint8_t(mesh.faceSize(f));
+    put(&n, 1);
+    for (std::size_t k = 0; k < n; ++k) put(le32(mesh.face(f)[k]).data(), 4);
+  }
+  std::fwrite(buffer.data(), 1, buffer.size(), out);
+  const bool failed = std::ferror(out) != 0;
+  if (std::fclose(guard.release()) != 0 || failed) throw MeshIOError(shownPath + ": write failed");
+}
+
 // What the file itself says it holds, to check what OpenMesh's reader
 // delivered: OpenMesh 9 accepts an ascii PLY cut short (it stops at the end of
 // the file and reports success), and its OBJ and STL readers drop some faces
@@ -529,6 +576,7 @@ void writeMesh(const PolygonMesh& input, const std::string& path, const WriteOpt
   constexpr std::streamsize kPrecision = 9;  // round-trips a float
   auto write = [&](const std::string& file) {
     if (name.format == "obj") return writeObj(mesh, file, path);
+    if (name.format == "ply" && !options.ascii) return writeBinaryPly(mesh, file, path);
     if (!OMIO::IOManager().write(file, exporter, om, kPrecision))
       throw MeshIOError(path + ": OpenMesh could not write the " + upper(name.format) + " file (is the folder writable?)");
   };
