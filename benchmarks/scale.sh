@@ -4,7 +4,7 @@
 # time (user + sys) and peak memory (max RSS) per step, and writes
 # benchmarks/out/scale.csv.
 #
-#   benchmarks/scale.sh [BUILD_DIR] [DATA_DIR] [--quick] [--no-draco]
+#   benchmarks/scale.sh [BUILD_DIR] [DATA_DIR] [--quick] [--no-draco] [--only=sphere|dragon]
 #
 # Inputs, made here and never committed (benchmarks/out/scale/):
 #   sphere2048  pyopenvdb.createLevelSetSphere(radius=1000, voxelSize=1,
@@ -26,11 +26,13 @@ build="$repo/build"
 data="$repo/../shared/data"
 quick=0
 draco=1
+only=""
 pos=()
 for a in "$@"; do
   case "$a" in
     --quick) quick=1 ;;
     --no-draco) draco=0 ;;
+    --only=*) only="${a#--only=}" ;;
     *) pos+=("$a") ;;
   esac
 done
@@ -45,7 +47,7 @@ command -v draco_encoder > /dev/null || draco=0
 out="$here/out/scale"
 mkdir -p "$out"
 csv="$here/out/scale.csv"
-echo "input,tool,step,threads,wall_s,cpu_s,peak_mib,bytes" > "$csv"
+[ -s "$csv" ] && [ -n "$only" ] || echo "input,tool,step,threads,wall_s,cpu_s,peak_mib,bytes" > "$csv"
 
 if [ $quick = 1 ]; then radius=250; res=512; else radius=1000; res=1024; fi
 sphere="$out/sphere_r${radius}.vdb"
@@ -82,7 +84,10 @@ run() {
     "$tool" "$step" "$threads" "$wall" "$cpu" "$mib" "${bytes:+$bytes B}"
 }
 
-for input in "$sphere" "$dragon"; do
+inputs=("$sphere" "$dragon")
+[ "$only" = sphere ] && inputs=("$sphere")
+[ "$only" = dragon ] && inputs=("$dragon")
+for input in "${inputs[@]}"; do
   name="$(basename "$input" .vdb)"
   echo "== $name ($(stat -c %s "$input") B .vdb)"
   for threads in 1 2; do
