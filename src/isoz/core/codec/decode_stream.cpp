@@ -211,7 +211,7 @@ Decoded decodeStream(const std::uint8_t* data, std::size_t size, const DecodeOpt
   std::vector<Vec3> brickOffset(nb);
   for (std::size_t b = 0; b < nb; ++b) {
     const SignOctree& t = bricks[b].octree;
-    for (int a = 0; a < 3; ++a) brickOffset[b][a] = double(t.domain().origin[a] - h.domain.origin[a]);
+    brickOffset[b] = isoz::brickOffset(h.domain, t.domain());
     if (!selected[b]) continue;
     const DecodedGeometry& g = bricks[b].geometry;
     firstVertex[b].assign(t.level(t.depth()).size(), 0);

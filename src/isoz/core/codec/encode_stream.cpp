@@ -28,12 +28,6 @@ std::size_t varintSize(std::uint64_t v) {
 
 std::size_t chunkSize(const Chunk& c) { return 1 + varintSize(c.payload.size()) + 4 + c.payload.size(); }
 
-// Lattice offset of a brick's local coordinates.
-Vec3 brickOffset(const Domain& whole, const Domain& brick) {
-  return {double(brick.origin[0] - whole.origin[0]), double(brick.origin[1] - whole.origin[1]),
-          double(brick.origin[2] - whole.origin[2])};
-}
-
 // What one brick's coding produced.
 struct BrickOutput {
   std::vector<std::vector<std::uint8_t>> levels;  // local level j: the substream of level B + j

@@ -32,6 +32,11 @@ Domain brickDomain(const Domain& whole, int brickLevel, Key key) {
   return d;
 }
 
+std::array<double, 3> brickOffset(const Domain& whole, const Domain& brick) {
+  return {double(brick.origin[0] - whole.origin[0]), double(brick.origin[1] - whole.origin[1]),
+          double(brick.origin[2] - whole.origin[2])};
+}
+
 int chooseBrickLevel(const SignOctree& octree, std::size_t targetSurfaceCells) {
   const int L = octree.depth();
   const std::size_t surface = octree.surfaceCellCount();

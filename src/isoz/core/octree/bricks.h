@@ -11,6 +11,7 @@
 // a split gives the original octree back, cell for cell.
 #pragma once
 
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -24,6 +25,10 @@ std::vector<Key> brickKeys(const SignOctree& top, int brickLevel);
 
 // The domain of the brick whose level-B cell is `key`.
 Domain brickDomain(const Domain& whole, int brickLevel, Key key);
+
+// Lattice offset of a brick's local coordinates in the whole octree's
+// (brick origin minus the whole domain's origin).
+std::array<double, 3> brickOffset(const Domain& whole, const Domain& brick);
 
 // Brick level for a complete octree: the finest level whose refined cells
 // hold at least `targetSurfaceCells` surface (unit) cells each on average, or
