@@ -20,9 +20,10 @@ namespace {
 
 struct DecodeArgs {
   std::string file, output;
-  bool ascii = false, triangulate = false, quiet = false, check = false;
+  bool ascii = false, triangulate = false, quiet = false, check = false, salvage = false;
   long long bytes = -1;
   int threads = 0;
+  std::size_t maxVertices = DecodeOptions().maxVertices, maxCells = 0;
   std::string bbox;
   double fraction = -1;
   int level = -1;
@@ -72,11 +73,25 @@ int runDecode(const DecodeArgs& a) {
   if (a.level >= 0) opt.maxBytes = bytesThroughLevel(bytes, a.level);
   opt.allowPrefix = prefixOptions > 0;
   opt.threads = a.threads;
+  opt.maxVertices = a.maxVertices;
+  opt.maxCells = a.maxCells;
   if (!a.bbox.empty()) opt.region = parseBox(a.bbox);
-  const std::size_t used = std::min(opt.maxBytes, bytes.size());
+  std::size_t used = std::min(opt.maxBytes, bytes.size());
 
   Stopwatch t;
-  DecodedSurface s = decodeSurface(bytes.data(), bytes.size(), opt);
+  DecodedSurface s;
+  if (a.salvage) {
+    SalvagedSurface r = salvageSurface(bytes.data(), bytes.size(), opt);
+    if (r.salvaged)
+      std::cerr << "isoz: warning: " << r.error << "\n"
+                << "isoz: warning: salvaged the first " << withCommas(r.bytesKept) << " of " << withCommas(used)
+                << " bytes (" << r.chunksKept << " of " << r.chunksTotal << " chunks whole); dropped "
+                << withCommas(used - r.bytesKept) << " bytes\n";
+    used = r.bytesKept;
+    s = std::move(r.surface);
+  } else {
+    s = decodeSurface(bytes.data(), bytes.size(), opt);
+  }
   const double decodeSeconds = t.seconds();
   // The decoder's promise, checked with --check: OpenMesh accepts every
   // face, and the topology is what the signs say.
@@ -173,6 +188,16 @@ void addDecodeCommand(CommandRegistry& registry) {
                 "Region of interest x0,y0,z0,x1,y1,z1 in index space (voxels of the input grid): decode only the "
                 "bricks that meet it, the rest stays coarse (still watertight)");
   c->add_option("--threads", a->threads, "Threads decoding bricks (0: all cores)")->check(CLI::NonNegativeNumber);
+  c->add_option("--max-vertices", a->maxVertices,
+                 "Refuse streams that decode to more vertices than this, before allocating them (a guard "
+                 "against hostile files: a few kB can describe billions of cells; a decode needs about 330 B "
+                 "a vertex)")
+      ->capture_default_str();
+  c->add_option("--max-cells", a->maxCells, "Refuse streams with more octree cells than this (0: 8 x --max-vertices)")
+      ->capture_default_str();
+  c->add_flag("--salvage", a->salvage,
+              "If the file is corrupt or cut short, decode its longest intact prefix (watertight, like any "
+              "prefix) and say on stderr what was dropped, instead of failing");
   c->add_flag("--check", a->check,
               "Verify the mesh: OpenMesh accepts every face; print components, genus, watertight and manifold");
   c->add_flag("-q,--quiet", a->quiet, "Print nothing");

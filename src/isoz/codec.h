@@ -96,8 +96,14 @@ struct DecodeOptions {
   bool allowPrefix = false;
   // Use only the first maxBytes bytes of the buffer (implies allowPrefix).
   std::size_t maxBytes = std::numeric_limits<std::size_t>::max();
-  // Guard against hostile streams that describe absurdly many cells.
-  std::size_t maxCells = std::size_t(1) << 28;
+  // Bounds against hostile streams (decode_budget.h): past one, decoding
+  // stops with a LimitError before it allocates, whatever the stream claims.
+  // maxVertices: mesh vertices of the finest level (the default, 2^26 = 67 M,
+  // is 3.5x the 2048^3 sphere level set; a decode needs about 330 bytes a
+  // vertex). maxCells: octree cells over all levels; 0 is 8 x maxVertices
+  // (real surfaces have 2.1 to 2.7 cells a vertex).
+  std::size_t maxVertices = std::size_t(1) << 26;
+  std::size_t maxCells = 0;
   // Threads decoding bricks (0: all cores). The result does not depend on it.
   int threads = 0;
   // Region of interest, in the grid's index space (inclusive box): only the
@@ -123,8 +129,21 @@ struct Decoded {
   std::size_t tangentsDecoded = 0;        // ... and whose tangent residuals arrived
 };
 
+// A stream that needs more than DecodeOptions' limits allow. It may be valid
+// (the message says which limit to raise); it is a FormatError so that every
+// caller that handles bad streams handles it too.
+class LimitError : public FormatError {
+ public:
+  using FormatError::FormatError;
+};
+
 // Throws FormatError on a corrupted stream, and on a truncated one unless
-// allowPrefix (or maxBytes) says a prefix is expected.
+// allowPrefix (or maxBytes) says a prefix is expected; LimitError past a limit.
+// A stream is corrupt, besides bad framing and CRCs, when it describes what no
+// encoder writes (docs/FORMAT.md, "Validity"): an inside sign on the domain
+// boundary, a sign that contradicts a leaf or a neighbouring brick, a refined
+// cell with no surface below it. So every octree it accepts meshes into a
+// closed manifold.
 Decoded decodeStream(const std::uint8_t* data, std::size_t size, const DecodeOptions& options = {});
 
 }  // namespace isoz

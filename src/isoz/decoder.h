@@ -7,6 +7,8 @@
 // links isoz_core and isoz_dc only.
 #pragma once
 
+#include <string>
+
 #include "isoz/codec.h"
 #include "isoz/core/mesh/dual_contour.h"
 
@@ -26,6 +28,24 @@ struct DecodedSurface {
 // where several sheets meet in one coarse cell are split (vertex_split.h), so
 // every decode is a 2-manifold. Throws FormatError like decodeStream.
 DecodedSurface decodeSurface(const std::uint8_t* data, std::size_t size, const DecodeOptions& options = {});
+
+// What salvageSurface kept of a damaged stream.
+struct SalvagedSurface {
+  DecodedSurface surface;
+  bool salvaged = false;       // the stream did not decode whole; `surface` is a prefix's
+  std::size_t bytesKept = 0;   // the prefix decoded
+  std::size_t chunksKept = 0;  // whole chunks in it, of chunksTotal
+  std::size_t chunksTotal = 0;
+  std::string error;           // why the whole stream did not decode
+};
+
+// decodeSurface, and when the stream is corrupt or cut short, the surface of
+// its longest intact prefix instead: all of it as a prefix if that decodes
+// (a cut file), else the prefix that ends after the last chunk that decodes
+// (a chunk with a bad CRC or contents is dropped, with everything after it).
+// Like any prefix, the surface is watertight. A corrupt header, and a
+// LimitError, still throw: there is nothing to salvage.
+SalvagedSurface salvageSurface(const std::uint8_t* data, std::size_t size, const DecodeOptions& options = {});
 
 // Puts the surface vertices of a complete octree at `positions` (lattice
 // coordinates, in surfaceVertices order: the first vertices of a DC mesh).

@@ -32,7 +32,8 @@ namespace isoz {
 class StreamDecoder {
  public:
   // options.maxBytes is ignored (every received byte is used) and a prefix is
-  // always allowed; maxCells still guards against hostile streams.
+  // always allowed; its limits (maxVertices, maxCells) still guard against
+  // hostile streams.
   explicit StreamDecoder(const DecodeOptions& options = {});
 
   // Appends the next bytes of the stream. Bytes past the stream's end are

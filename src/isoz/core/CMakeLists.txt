@@ -8,6 +8,7 @@ add_library(isoz_core STATIC
   octree/bricks.cpp
   codec/codec.cpp
   codec/encode_stream.cpp
+  codec/decode_checks.cpp
   codec/decode_stream.cpp
   codec/geometry_coding.cpp
   codec/local_frame.cpp

@@ -13,6 +13,8 @@
 #include <string>
 
 #include "isoz/codec.h"
+#include "isoz/core/codec/decode_budget.h"
+#include "isoz/core/codec/decode_checks.h"
 #include "isoz/core/codec/geometry_coding.h"
 #include "isoz/core/codec/level_coding.h"
 #include "isoz/core/codec/surface_vertices.h"
@@ -58,6 +60,9 @@ Decoded decodeStream(const std::uint8_t* data, std::size_t size, const DecodeOpt
     throw FormatError("corrupted stream: header lists " + std::to_string(h.chunkCount) + " chunks; a depth-" +
                       std::to_string(L) + " stream has " + std::to_string(L) + " (octree only) or " +
                       std::to_string(L + 2) + " (with geometry)");
+  if (h.rootCorners != 0)
+    throw FormatError("corrupted stream: header: the root cell has inside corners (every point on the domain "
+                      "boundary is outside)");
   for (std::size_t ci = 0; ci < parsed.chunks.size(); ++ci) {
     const ChunkType want = ci < std::size_t(B)   ? ChunkType::OctreeLevel
                            : ci < std::size_t(L) ? ChunkType::BrickLevel
@@ -78,20 +83,18 @@ Decoded decodeStream(const std::uint8_t* data, std::size_t size, const DecodeOpt
   const auto present = [&](int ci) { return std::size_t(ci) < parsed.chunks.size(); };
 
   // The top.
+  DecodeBudget budget(options, L);
   SignOctree top(h.domain);
   top.level(0).add(OctreeCell{packKey(0, 0, 0), h.rootCorners, CellState::Pending});
   OctreeModels models(h.scheme);
   bool topComplete = false;
   {
     OctreeTraversal<RangeDecoder> t(top, nullptr, h.scheme, models);
-    std::size_t cells = 1;
     int l = 0;
     for (; l < B && present(l); ++l) {
       const ChunkView& v = parsed.chunks[std::size_t(l)];
-      const bool done = decodeLevel(t, l, true, spanOf(data, v), levelName(l), out.stats.levels[std::size_t(l)]);
-      cells += top.level(l + 1).size();
-      if (cells > options.maxCells)
-        throw FormatError("corrupted stream: more than " + std::to_string(options.maxCells) + " octree cells");
+      const bool done =
+          decodeLevel(t, l, true, spanOf(data, v), levelName(l), out.stats.levels[std::size_t(l)], budget, l);
       if (!done) break;
       out.levelsComplete = l + 1;
     }
@@ -102,6 +105,10 @@ Decoded decodeStream(const std::uint8_t* data, std::size_t size, const DecodeOpt
         RangeDecoder coder(shared.data, shared.available, false);
         topComplete = t.leafPass(B, coder);
         out.stats.levels[std::size_t(B)].leafBytes += shared.length;
+        if (topComplete) {
+          budget.refine(B, t.refinedCells(B));  // the bricks
+          checkRefinedCellsHoldSurface(top, B, 0, "the top");
+        }
       }
     }
   }
@@ -137,11 +144,11 @@ Decoded decodeStream(const std::uint8_t* data, std::size_t size, const DecodeOpt
     }
   }
 
+  models.freeze();  // each brick forks them (copy-on-write)
   std::vector<BrickResult> bricks(nb);
   std::vector<std::uint8_t> selected(nb, 1);
   if (options.region)
     for (std::size_t b = 0; b < nb; ++b) selected[b] = meets(brickDomain(h.domain, B, keys[b]), *options.region);
-  std::atomic<std::size_t> cells{top.cellCount()};
   parallelFor(nb, options.threads, [&](std::size_t b) {
     BrickResult& r = bricks[b];
     const Domain domain = brickDomain(h.domain, B, keys[b]);
@@ -149,20 +156,19 @@ Decoded decodeStream(const std::uint8_t* data, std::size_t size, const DecodeOpt
     r.octree.level(0).add(OctreeCell{packKey(0, 0, 0), top.find(B, keys[b])->corners, CellState::Refined});
     r.stats.resize(std::size_t(domain.levels));
     if (!selected[b]) return;
-    OctreeModels m = models;
+    OctreeModels m = models.fork();
     OctreeTraversal<RangeDecoder> t(r.octree, nullptr, h.scheme, m);
     t.setBrick(&top, B, keys[b]);
     for (int j = 0; j < domain.levels && std::size_t(j) < tables.size(); ++j) {
       const SubstreamTable& table = tables[std::size_t(j)];
       if (!table.tableComplete || !table.streams[b].present()) break;
       const bool done = decodeLevel(t, j, j > 0, table.streams[b], levelName(B + j) + " brick " + std::to_string(b),
-                                    r.stats[std::size_t(j)]);
-      if ((cells += r.octree.level(j + 1).size()) > options.maxCells)
-        throw FormatError("corrupted stream: more than " + std::to_string(options.maxCells) + " octree cells");
+                                    r.stats[std::size_t(j)], budget, B + j);
       if (!done) break;
       r.levelsComplete = j + 1;
     }
     const bool whole = r.levelsComplete == domain.levels;
+    if (whole) checkRefinedCellsHoldSurface(r.octree, domain.levels, B, "brick " + std::to_string(b));
     if (geometryReached || whole) {
       // Vertices whose residuals did not arrive sit at their predictions
       // (where Dual Contouring would put them too).
@@ -172,6 +178,13 @@ Decoded decodeStream(const std::uint8_t* data, std::size_t size, const DecodeOpt
       r.geometryDecoded = whole;
     }
   });
+
+  {
+    std::vector<const SignOctree*> decoded(nb, nullptr);
+    for (std::size_t b = 0; b < nb; ++b)
+      if (selected[b]) decoded[b] = &bricks[b].octree;
+    checkBrickSeams(B, keys, decoded);
+  }
 
   // Statistics, completeness.
   int brickLevelsComplete = nb == 0 ? 0 : L - B;
@@ -231,6 +244,7 @@ Decoded decodeStream(const std::uint8_t* data, std::size_t size, const DecodeOpt
   out.octree = joinBricks(top, B, std::move(brickTrees), &unitBrick, &unitLocal);
   if (geometryReached || out.levelsComplete == L) {
     out.vertices = surfaceVertices(out.octree);
+    budget.vertices(out.vertices.size());
     out.vertexPositions.resize(out.vertices.size());
     for (std::size_t i = 0; i < out.vertices.size(); ++i) {
       const SurfaceVertex& v = out.vertices[i];

@@ -46,7 +46,7 @@ BrickOutput encodeBrick(const BrickSplit& split, std::size_t b, const OctreeMode
   const int depth = brick.depth();
   BrickOutput out;
   out.stats.resize(std::size_t(depth));
-  OctreeModels models = topModels;
+  OctreeModels models = topModels.fork();
   SignOctree mirror(brick.domain());
   mirror.level(0).add(brick.level(0)[0]);  // the brick cell: refined, corners from the top
   OctreeTraversal<RangeEncoder> t = options.verify ? OctreeTraversal<RangeEncoder>(mirror, &brick, options.scheme, models)
@@ -71,6 +71,10 @@ std::vector<std::uint8_t> encodeStream(const SignOctree& octree, StreamHeader he
   header.domain = octree.domain();
   header.scheme = options.scheme;
   header.rootCorners = octree.level(0)[0].corners;
+  // The surface is closed because the domain boundary is outside (a decoder
+  // refuses inside signs there as corrupt); the traversal checks the rest.
+  if (header.rootCorners != 0)
+    throw std::invalid_argument("encodeStream: the octree has inside points on the domain boundary (root corners)");
   header.brickLevel = std::uint8_t(B);
 
   const BrickSplit split = splitIntoBricks(octree, B);
@@ -117,7 +121,8 @@ std::vector<std::uint8_t> encodeStream(const SignOctree& octree, StreamHeader he
   }
   if (options.verify && mirror != split.top) throw std::logic_error("encoder mirror differs from the input octree's top");
 
-  // The bricks, each on its own.
+  // The bricks, each on its own, from the top's models (shared until written).
+  models.freeze();
   std::vector<BrickOutput> bricks(nb);
   parallelFor(nb, options.threads, [&](std::size_t b) {
     bricks[b] = encodeBrick(split, b, models, options, vertexPositions ? &brickPositions[b] : nullptr);

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "isoz/codec.h"
+#include "isoz/core/codec/decode_budget.h"
 #include "isoz/core/codec/octree_traversal.h"
 #include "isoz/core/entropy/range_coder.h"
 #include "isoz/core/format/byte_io.h"
@@ -36,8 +37,10 @@ inline std::vector<std::uint8_t> encodeLevel(OctreeTraversal<RangeEncoder>& t, i
 // Decodes level l from `payload` (possibly cut). Returns true when the level
 // decoded completely; false when the bytes ran out (cells not decided stay
 // Pending). Throws FormatError for a payload that contradicts itself.
+// `budget` is told the level's refined cells (as level `globalLevel` of the
+// whole octree) before their children are made.
 inline bool decodeLevel(OctreeTraversal<RangeDecoder>& t, int l, bool leafPass, const ByteSpan& payload,
-                        const std::string& what, LevelStats& ls) {
+                        const std::string& what, LevelStats& ls, DecodeBudget& budget, int globalLevel) {
   ByteReader r(payload.data, payload.available, what);
   std::uint64_t leafLen;
   try {
@@ -55,6 +58,7 @@ inline bool decodeLevel(OctreeTraversal<RangeDecoder>& t, int l, bool leafPass, 
   if (leafPass) {
     RangeDecoder leafCoder(r.cursor(), leafAvail, leafAvail < leafLen);
     if (!t.leafPass(l, leafCoder)) return false;
+    budget.refine(globalLevel, t.refinedCells(l));  // a brick's own cell was counted with the bricks
   }
   RangeDecoder signCoder(r.cursor() + leafAvail, r.remaining() - leafAvail, !payload.complete());
   return t.signPass(l, signCoder) && payload.complete();

@@ -33,14 +33,23 @@
 
 #include "isoz/core/codec/octree_contexts.h"
 #include "isoz/core/entropy/bit_model.h"
+#include "isoz/core/format/byte_io.h"
 #include "isoz/core/octree/sign_octree.h"
 
 namespace isoz {
 
 struct OctreeModels {
   explicit OctreeModels(ContextScheme s) : sign(signContextCount(s)), leaf(leafContextCount(s)) {}
-  std::vector<BitModel> sign;
-  std::vector<BitModel> leaf;
+  // What each brick starts from: the top's models, shared until written
+  // (bit_model.h). freeze() once the top is coded, then fork() per brick.
+  void freeze() { sign.freeze(), leaf.freeze(); }
+  OctreeModels fork() const { return OctreeModels(sign.fork(), leaf.fork()); }
+
+  BitModelTable sign;
+  BitModelTable leaf;
+
+ private:
+  OctreeModels(BitModelTable s, BitModelTable l) : sign(std::move(s)), leaf(std::move(l)) {}
 };
 
 template <class Coder>
@@ -62,6 +71,14 @@ class OctreeTraversal {
     top_ = top;
     brickLevel_ = brickLevel;
     brickKey_ = brickKey;
+  }
+
+  // Refined cells of level l (after its leaf pass): what its sign pass will
+  // make children for.
+  std::size_t refinedCells(int l) const {
+    std::size_t n = 0;
+    for (const OctreeCell& c : view_.level(l).cells()) n += c.state == CellState::Refined;
+    return n;
   }
 
   // Both return false when a decoder ran out of reliable bits in a truncated
@@ -140,6 +157,17 @@ class OctreeTraversal {
           if (g.known[gi]) continue;
           BitModel& model = models_.sign[signContext(scheme_, g, ch, k, cell.corners)];
           const int bit = coder.code(model, [&] { return (truthChildren[ch].corners >> k) & 1; });
+          // (Past the end of a cut stream bits are noise: the cell is dropped below.)
+          if (bit && onDomainBoundary(l, x, y, z, gi) && !coder.unreliable()) insideOnBoundary(l, i);
+          // The paper's contexts send signs a neighbouring leaf already
+          // implies; an encoder's always agree with the leaf (the surface
+          // would have a hole there otherwise).
+          if (!truth_ && scheme_ == ContextScheme::Paper && gi != 13 && !coder.unreliable()) {
+            const int implied = signFromNeighbourLeaf(l, cell.key, gi % 3, (gi / 3) % 3, gi / 9);
+            if (implied >= 0 && implied != bit)
+              throw FormatError("corrupted stream: octree level " + std::to_string(brickLevel_ + l) + " cell " +
+                                std::to_string(i) + ": a sign contradicts the leaf next to it");
+          }
           g.sign[gi] = std::uint8_t(bit);
           g.known[gi] = 1;
           newPoints[newCount++] = gi;
@@ -173,6 +201,32 @@ class OctreeTraversal {
   }
 
  private:
+  // Is point gi of the child grid of the level-l cell at (x, y, z) / 2 on the
+  // boundary of the whole domain (brick coordinates included)?
+  bool onDomainBoundary(int l, std::uint32_t x, std::uint32_t y, std::uint32_t z, int gi) const {
+    const std::uint64_t p[3] = {x + std::uint32_t(gi % 3), y + std::uint32_t((gi / 3) % 3), z + std::uint32_t(gi / 9)};
+    const std::uint64_t b[3] = {keyX(brickKey_), keyY(brickKey_), keyZ(brickKey_)};
+    const std::uint64_t limit = std::uint64_t(1) << (brickLevel_ + l + 1);
+    for (int a = 0; a < 3; ++a) {
+      const std::uint64_t g = (b[a] << (l + 1)) + p[a];
+      if (g == 0 || g == limit) return true;
+    }
+    return false;
+  }
+
+  // Every point on the domain boundary is outside: that is what closes the
+  // surface (Dual Contouring gives sign changes on the boundary no polygon),
+  // so no encoder sends an inside sign there, and a decoder that meets one
+  // has a corrupt stream (meshing it would give an open, non-manifold surface).
+  [[noreturn]] void insideOnBoundary(int l, std::size_t cell) const {
+    const std::string where = "octree level " + std::to_string(brickLevel_ + l) + " cell " + std::to_string(cell) +
+                              (top_ ? " of brick (" + std::to_string(keyX(brickKey_)) + ", " +
+                                          std::to_string(keyY(brickKey_)) + ", " + std::to_string(keyZ(brickKey_)) + ")"
+                                    : std::string());
+    if (truth_) throw std::invalid_argument("the octree has an inside point on the domain boundary (" + where + ")");
+    throw FormatError("corrupted stream: an inside sign on the domain boundary (" + where + ")");
+  }
+
   // Sign implied by a leaf cell that shares point (a, b, c) of cell `key`'s
   // child grid, or -1. Candidates are the level-l cells around the point; a
   // missing one is covered by its deepest existing ancestor, which then must

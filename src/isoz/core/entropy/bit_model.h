@@ -6,8 +6,14 @@
 // sparse contexts learn fast and busy ones track slow drift.
 #pragma once
 
+#include <algorithm>
 #include <array>
 #include <cstdint>
+#include <cstring>
+#include <memory>
+#include <stdexcept>
+#include <type_traits>
+#include <vector>
 
 namespace isoz {
 
@@ -46,6 +52,76 @@ class BitModel {
 
   std::uint16_t p1_ = kOne / 2;
   std::uint16_t count_ = 0;
+};
+
+// A fixed-size table of models whose copies share memory until written. The
+// octree's sign models are 560 k contexts (2.2 MB), and every brick starts
+// from the top's: copying them whole made a brick cost milliseconds even when
+// it touches a few hundred contexts, and let a stream of many tiny bricks
+// cost time out of proportion to its size. Here the table is blocks of 1024
+// models; fork() shares the blocks (copy-on-write), and a block is copied on
+// the first write to it.
+//
+//   models.freeze();                            // once, after the last write to `models`
+//   parallel: BitModelTable mine = models.fork();   // any thread; O(blocks)
+class BitModelTable {
+ public:
+  static constexpr int kBlockBits = 10;
+  static constexpr std::size_t kBlock = std::size_t(1) << kBlockBits;
+
+  explicit BitModelTable(std::size_t n) : n_(n), blocks_((n + kBlock - 1) / kBlock), writable_(blocks_.size()) {
+    for (std::size_t k = 0; k < blocks_.size(); ++k) {
+      blocks_[k] = std::shared_ptr<BitModel[]>(new BitModel[blockSize(k)]);
+      writable_[k] = blocks_[k].get();
+    }
+  }
+  BitModelTable(BitModelTable&&) noexcept = default;
+  BitModelTable& operator=(BitModelTable&&) noexcept = default;
+  BitModelTable(const BitModelTable&) = delete;  // fork() says what it costs
+  BitModelTable& operator=(const BitModelTable&) = delete;
+
+  // Makes every block shared, so that fork() may be called from any thread;
+  // a later write to this table copies the block it writes to, as for a fork.
+  void freeze() { std::fill(writable_.begin(), writable_.end(), nullptr); }
+
+  // A table holding the same models (freeze() first).
+  BitModelTable fork() const {
+    for (BitModel* w : writable_)
+      if (w) throw std::logic_error("BitModelTable::fork() needs freeze() after the last write");
+    BitModelTable t;
+    t.n_ = n_;
+    t.blocks_ = blocks_;
+    t.writable_.assign(blocks_.size(), nullptr);
+    return t;
+  }
+
+  std::size_t size() const { return n_; }
+  BitModel& operator[](std::size_t i) {
+    BitModel* b = writable_[i >> kBlockBits];
+    if (!b) b = own(i >> kBlockBits);
+    return b[i & (kBlock - 1)];
+  }
+  const BitModel& operator[](std::size_t i) const { return blocks_[i >> kBlockBits][i & (kBlock - 1)]; }
+
+ private:
+  BitModelTable() = default;
+  std::size_t blockSize(std::size_t k) const { return std::min(kBlock, n_ - k * kBlock); }
+  // Block k for writing: copied first unless this table is its only holder
+  // (use_count is exact here: every other holder keeps its reference while
+  // this table lives, so a count of 1 cannot hide another holder).
+  BitModel* own(std::size_t k) {
+    if (blocks_[k].use_count() != 1) {
+      std::shared_ptr<BitModel[]> copy(new BitModel[blockSize(k)]);
+      std::memcpy(static_cast<void*>(copy.get()), blocks_[k].get(), blockSize(k) * sizeof(BitModel));
+      blocks_[k] = std::move(copy);
+    }
+    return writable_[k] = blocks_[k].get();
+  }
+
+  static_assert(std::is_trivially_copyable_v<BitModel>, "blocks are copied with memcpy");
+  std::size_t n_ = 0;
+  std::vector<std::shared_ptr<BitModel[]>> blocks_;
+  std::vector<BitModel*> writable_;  // null: not (yet) written through this table
 };
 
 }  // namespace isoz

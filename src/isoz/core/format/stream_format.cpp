@@ -10,6 +10,14 @@ namespace {
 
 constexpr std::uint8_t kMagic[4] = {'I', 'S', 'O', 'Z'};
 
+// A fuzzing build (cmake -DISOZ_FUZZ=ON) ignores CRC mismatches, so that
+// mutated streams reach the decoder behind the CRCs.
+#ifdef ISOZ_FUZZING_SKIP_CRC
+constexpr bool kCheckCrc = false;
+#else
+constexpr bool kCheckCrc = true;
+#endif
+
 enum TransformKind : std::uint8_t { kIdentity = 0, kScaleTranslate = 1, kAffine = 2 };
 
 std::vector<std::uint8_t> headerPayload(const StreamHeader& h) {
@@ -139,7 +147,7 @@ ParsedStream parseStream(const std::uint8_t* data, std::size_t size, bool allowP
   const std::uint8_t* payload = r.cursor();
   r.skip(std::size_t(headerLen));
   std::uint32_t stored = r.u32();
-  if (crc32(payload, std::size_t(headerLen), crc32(data, prefixBytes)) != stored) throw FormatError("isoz header: CRC mismatch (corrupted header)");
+  if (kCheckCrc && crc32(payload, std::size_t(headerLen), crc32(data, prefixBytes)) != stored) throw FormatError("isoz header: CRC mismatch (corrupted header)");
   ByteReader hr(payload, std::size_t(headerLen), "isoz header");
   // Newer minor versions may append fields: they are ignored here.
   out.header = readHeaderPayload(hr, major, minor);
@@ -179,7 +187,7 @@ ParsedStream parseStream(const std::uint8_t* data, std::size_t size, bool allowP
       return out;
     }
     const std::size_t framingBytes = view.offset - 4 - view.headerOffset;
-    if (crc32(data + view.offset, view.length, crc32(data + view.headerOffset, framingBytes)) != crc)
+    if (kCheckCrc && crc32(data + view.offset, view.length, crc32(data + view.headerOffset, framingBytes)) != crc)
       throw FormatError("corrupted stream: CRC mismatch in " + what + " (" + chunkTypeName(view.type) + ", bytes " +
                         std::to_string(view.headerOffset) + ".." + std::to_string(view.offset + view.length) + ")");
     r.skip(view.length);
@@ -187,6 +195,33 @@ ParsedStream parseStream(const std::uint8_t* data, std::size_t size, bool allowP
   }
   if (r.remaining() != 0 && !allowPrefix)
     throw FormatError("corrupted stream: " + std::to_string(r.remaining()) + " unexpected bytes after the last chunk");
+  return out;
+}
+
+ChunkLayout chunkLayout(const std::uint8_t* data, std::size_t size) {
+  // A prefix as long as the header parses the header strictly.
+  ByteReader probe(data, size, "isoz header");
+  probe.skip(std::min<std::size_t>(size, 6));
+  const std::uint64_t headerLen = probe.varint();
+  const std::size_t headerEnd = probe.offset() + std::size_t(std::min<std::uint64_t>(headerLen, size)) + 4;
+  const ParsedStream header = parseStream(data, std::min(size, headerEnd), true);
+  ChunkLayout out;
+  out.headerBytes = header.headerBytes;
+  out.chunkCount = header.header.chunkCount;
+  ByteReader r(data, size, "isoz chunks");
+  r.skip(header.headerBytes);
+  for (std::uint32_t i = 0; i < out.chunkCount && r.remaining() > 0; ++i) {
+    try {
+      r.u8();
+      const std::uint64_t length = r.varint();
+      r.u32();
+      if (length > r.remaining()) break;
+      r.skip(std::size_t(length));
+    } catch (const FormatError&) {
+      break;
+    }
+    out.chunkEnds.push_back(r.offset());
+  }
   return out;
 }
 

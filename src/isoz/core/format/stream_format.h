@@ -100,6 +100,17 @@ std::vector<std::uint8_t> writeStream(StreamHeader header, const std::vector<Chu
 // is returned with available < length, and nothing after it.
 ParsedStream parseStream(const std::uint8_t* data, std::size_t size, bool allowPrefix = false);
 
+// Where the chunks of a possibly corrupt stream end: the header is parsed
+// and checked as by parseStream (which throws for a bad one), the chunks'
+// framing is followed without checking their CRCs, up to the first chunk
+// that is not all there. For salvaging the intact prefix of a damaged file.
+struct ChunkLayout {
+  std::size_t headerBytes = 0;
+  std::uint32_t chunkCount = 0;       // as the header says
+  std::vector<std::size_t> chunkEnds; // one past each whole chunk's last byte
+};
+ChunkLayout chunkLayout(const std::uint8_t* data, std::size_t size);
+
 const char* chunkTypeName(ChunkType type);
 
 }  // namespace isoz

@@ -1,6 +1,7 @@
 # isoz_dc: Dual Contouring of a (partial) sign octree into plain arrays. Standard C++ only.
 add_library(isoz_dc STATIC
   decode_surface.cpp
+  salvage_surface.cpp
   polygon_mesh.cpp
   dual_contour.cpp
   sign_topology.cpp

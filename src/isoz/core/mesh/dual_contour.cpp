@@ -245,6 +245,13 @@ constexpr int kMaxFastLevels = 11;  // slabs of 2^11 x 2^11 cells, 16 MB each
 bool fastPathApplies(const SignOctree& t) {
   const int L = t.depth();
   if (L < 1 || L > kMaxFastLevels) return false;
+  // The slabs cost 8 n^2 bytes whatever the surface. Beyond 2 MB (L > 9)
+  // they are worth it only for a surface that fills its domain somewhat (a
+  // 2048^3 sphere has 14 unit cells a slab cell), so that memory follows the
+  // surface, not the domain: a tiny octree in a stream that claims 11 levels
+  // must not cost 32 MB.
+  const std::size_t n = std::size_t(1) << L;
+  if (n * n > (std::size_t(1) << 18) && n * n > 16 * t.level(L).size()) return false;
   // Complete: every refined cell has its children, every coarser leaf is
   // homogeneous, and nothing is pending.
   for (int l = 0; l < L; ++l) {

@@ -1,0 +1,87 @@
+#include "isoz/core/codec/decode_checks.h"
+
+#include <cstdint>
+
+#include "isoz/core/format/byte_io.h"
+#include "isoz/core/util/flat_map.h"
+
+namespace isoz {
+
+void checkRefinedCellsHoldSurface(const SignOctree& octree, int deepest, int firstLevel, const std::string& what) {
+  // Bottom-up: a cell holds surface when its corners disagree, or (refined)
+  // when one of its children does. Children of a level's refined cells are
+  // the next level's cells, eight each, in the order of their parents.
+  std::vector<std::uint8_t> below, above;
+  for (int l = deepest; l >= 0; --l) {
+    const OctreeLevel& level = octree.level(l);
+    above.assign(level.size(), 0);
+    std::size_t child = 0;
+    for (std::size_t i = 0; i < level.size(); ++i) {
+      const OctreeCell& c = level[i];
+      bool surface = !c.homogeneous();
+      if (c.state == CellState::Refined) {
+        if (l == deepest) {
+          surface = true;
+        } else {
+          if (child + 8 > below.size()) return;  // children not all there (cannot happen for a complete octree)
+          for (int k = 0; k < 8; ++k) surface = surface || below[child + std::size_t(k)];
+          child += 8;
+          if (!surface)
+            throw FormatError("corrupted stream: " + what + ": octree level " + std::to_string(firstLevel + l) +
+                              " cell " + std::to_string(i) + " is refined but holds no surface");
+        }
+      }
+      above[i] = surface;
+    }
+    below.swap(above);
+  }
+}
+
+void checkBrickSeams(int brickLevel, const std::vector<Key>& keys, const std::vector<const SignOctree*>& bricks) {
+  FlatMap<std::uint32_t> index;
+  index.reserve(keys.size());
+  for (std::size_t b = 0; b < keys.size(); ++b) index.insert(keys[b], std::uint32_t(b));
+  const std::uint32_t last = (std::uint32_t(1) << brickLevel) - 1;
+  for (std::size_t b = 0; b < keys.size(); ++b) {
+    if (!bricks[b]) continue;
+    for (int axis = 0; axis < 3; ++axis) {
+      std::uint32_t k[3] = {keyX(keys[b]), keyY(keys[b]), keyZ(keys[b])};
+      if (k[axis] == last) continue;
+      ++k[axis];
+      const std::uint32_t* n = index.find(packKey(k[0], k[1], k[2]));
+      if (!n || !bricks[*n]) continue;
+      // Both ways: a point may be a cell corner on one side and lie inside a
+      // leaf's face on the other.
+      for (int side = 0; side < 2; ++side) {
+        const SignOctree& from = side == 0 ? *bricks[b] : *bricks[*n];
+        const SignOctree& to = side == 0 ? *bricks[*n] : *bricks[b];
+        const int L = from.depth();
+        const std::uint32_t size = std::uint32_t(1) << L;
+        for (int l = 0; l <= L; ++l) {
+          const std::uint32_t face = side == 0 ? (std::uint32_t(1) << l) - 1 : 0;
+          const int shift = L - l;
+          for (const OctreeCell& c : from.level(l).cells()) {
+            const std::uint32_t ck[3] = {keyX(c.key), keyY(c.key), keyZ(c.key)};
+            if (ck[axis] != face) continue;
+            for (int corner = 0; corner < 8; ++corner) {
+              const std::uint32_t d[3] = {std::uint32_t(cornerDx(corner)), std::uint32_t(cornerDy(corner)),
+                                          std::uint32_t(cornerDz(corner))};
+              if (d[axis] != (side == 0 ? 1u : 0u)) continue;  // the corners on the shared face
+              std::uint32_t p[3];
+              for (int a = 0; a < 3; ++a) p[a] = (ck[a] + d[a]) << shift;
+              p[axis] = side == 0 ? 0 : size;  // the same point in the other brick
+              // -1: the other brick does not tell yet (a prefix).
+              const int s = to.pointSign(p[0], p[1], p[2]);
+              if (s >= 0 && s != ((c.corners >> corner) & 1))
+                throw FormatError("corrupted stream: bricks " + std::to_string(b) + " and " + std::to_string(*n) +
+                                  " disagree on the sign of a point on their shared face (octree level " +
+                                  std::to_string(brickLevel + l) + ")");
+            }
+          }
+        }
+      }
+    }
+  }
+}
+
+}  // namespace isoz
