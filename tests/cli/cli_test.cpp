@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
+#include <iterator>
 #include <limits>
 #include <regex>
 #include <string>
@@ -198,4 +199,32 @@ TEST_CASE("help teaches: every command documents its options", "[cli]") {
   }
   CHECK(run("encode --help").out.find("--iso") != std::string::npos);
   CHECK(run("--version").out.find("OpenVDB") != std::string::npos);
+}
+
+TEST_CASE("decode of an untrusted file: --max-vertices and --salvage", "[cli][hostile]") {
+  const std::string stream = tmp("hostile.isoz"), bad = tmp("hostile_bad.isoz"), mesh = tmp("hostile.ply");
+  REQUIRE(run("encode " + data("meshes/sphere_162v.off") + " --resolution 32 -q -o " + stream).status == 0);
+
+  // Past the limit: one error line that names the option to raise.
+  Run over = run("decode " + stream + " -o " + mesh + " --max-vertices 100");
+  requireOneErrorLine(over);
+  CHECK(over.out.find("--max-vertices") != std::string::npos);
+
+  // A flipped byte in the last chunk (the tangent residuals): the CRC finds it.
+  std::ifstream in(stream, std::ios::binary);
+  std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  bytes[bytes.size() - 3] = char(bytes[bytes.size() - 3] ^ 0x40);
+  std::ofstream(bad, std::ios::binary) << bytes;
+  Run strict = run("decode " + bad + " -o " + mesh);
+  requireOneErrorLine(strict);
+  CHECK(strict.out.find("CRC mismatch") != std::string::npos);
+
+  // --salvage: the octree and the normals survive; stderr says what was dropped.
+  Run salvaged = run("decode " + bad + " -o " + mesh + " --salvage --check");
+  CAPTURE(salvaged.out);
+  REQUIRE(salvaged.status == 0);
+  CHECK(salvaged.out.find("isoz: warning: salvaged the first") != std::string::npos);
+  CHECK(salvaged.out.find("dropped") != std::string::npos);
+  CHECK(decodeSaysWatertightManifold(salvaged.out));
+  requireWatertightManifoldFile(mesh);
 }

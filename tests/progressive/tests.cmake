@@ -9,6 +9,7 @@ isoz_add_tests(isoz_progressive_tests isoz_progressive
   ${CMAKE_CURRENT_LIST_DIR}/rd_curve_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/prefix_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/brick_seam_test.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/hostile_stream_test.cpp
 )
 target_link_libraries(isoz_progressive_tests PRIVATE isoz_input isoz_openmesh isoz_metrics)
 
