@@ -27,6 +27,26 @@ if(ISOZ_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+# libFuzzer targets (tests/fuzz; tests/fuzz/run.sh builds and runs one). The
+# whole build gets the sanitizers too, and stream CRCs go unchecked
+# (ISOZ_FUZZING_SKIP_CRC) so that mutated bytes reach the decoder instead of
+# stopping at the CRC. Never ship such a build.
+# ISOZ_FUZZ_ASAN=OFF leaves AddressSanitizer out (UBSan only): several times
+# the executions a second, for long runs; the ASan runs find memory errors.
+option(ISOZ_FUZZ "Build the libFuzzer targets (clang); a fuzzing build does not check CRCs" OFF)
+option(ISOZ_FUZZ_ASAN "Fuzzing build with AddressSanitizer (with UBSan either way)" ON)
+if(ISOZ_FUZZ)
+  if(ISOZ_FUZZ_ASAN AND NOT ISOZ_SANITIZE)
+    add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+    add_link_options(-fsanitize=address,undefined)
+  elseif(NOT ISOZ_SANITIZE)
+    add_compile_options(-fsanitize=undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+    add_link_options(-fsanitize=undefined)
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link)
+  add_compile_definitions(ISOZ_FUZZING_SKIP_CRC=1)
+endif()
+
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(IsozDependencies)
 
@@ -40,6 +60,9 @@ include(IsozInstall)
 if(ISOZ_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(ISOZ_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()
 if(ISOZ_BUILD_BENCHMARKS)
   add_subdirectory(benchmarks)

@@ -1,0 +1,17 @@
+# libFuzzer targets (cmake -DISOZ_FUZZ=ON, clang). tests/fuzz/run.sh TARGET
+# SECONDS builds and runs one on its seed corpus (tests/fuzz/corpus/TARGET).
+function(isoz_add_fuzzer name library)
+  add_executable(${name} ${name}.cpp)
+  target_link_libraries(${name} PRIVATE ${library})
+  target_include_directories(${name} PRIVATE ${CMAKE_SOURCE_DIR}/tests)
+  target_link_options(${name} PRIVATE -fsanitize=fuzzer)
+endfunction()
+
+# The stream decoders: the decoding core only (no OpenVDB, no OpenMesh).
+isoz_add_fuzzer(fuzz_decode isoz_dc)
+isoz_add_fuzzer(fuzz_decode_prefix isoz_dc)
+isoz_add_fuzzer(fuzz_stream_decoder isoz_progressive)
+# The encoder's input parsers.
+isoz_add_fuzzer(fuzz_raw_volume isoz_input)
+isoz_add_fuzzer(fuzz_mesh isoz_input)
+isoz_add_fuzzer(fuzz_vdb isoz_input)

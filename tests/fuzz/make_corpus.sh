@@ -1,0 +1,130 @@
+#!/usr/bin/env bash
+# Makes the fuzzers' seed corpora (tests/fuzz/corpus/TARGET) from small real
+# inputs of the shared data set, with the isoz command line. The seeds are
+# kept in the repository (a few kB each); rerun this after a format change.
+#
+#   tests/fuzz/make_corpus.sh [ISOZ] [DATA]   (defaults: build/apps/isoz/isoz, ../shared/data)
+set -euo pipefail
+cd "$(dirname "$0")/../.."
+isoz=${1:-build/apps/isoz/isoz}
+data=${2:-../shared/data}
+out=tests/fuzz/corpus
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+rm -rf "$out"
+mkdir -p "$out"/{fuzz_decode,fuzz_decode_prefix,fuzz_stream_decoder,fuzz_raw_volume,fuzz_mesh,fuzz_vdb}
+
+enc() {  # name input options...
+  local name=$1 input=$2
+  shift 2
+  "$isoz" encode "$input" -o "$tmp/$name.isoz" -q "$@" >/dev/null
+}
+sphere=$data/meshes/sphere_162v.off
+enc sphere16 "$sphere" --resolution 16
+enc sphere16_paper "$sphere" --resolution 16 --contexts paper
+enc sphere24_bricks "$sphere" --resolution 24 --brick-level 1
+enc sphere16_octree "$sphere" --resolution 16 --no-geometry
+enc eight20_bricks "$data/meshes/eight.off" --resolution 20 --brick-level 2
+enc head_mr "$data/volumes/head_mr_vtk_48x62x42_uint8.raw.gz" --iso 90 --error 0.2
+for f in "$tmp"/*.isoz; do
+  n=$(basename "$f" .isoz)
+  cp "$f" "$out/fuzz_decode/$n"
+  # The prefix target reads a 4-byte cut first; the stream decoder one seed byte.
+  { printf '\x00\x00\x00\x80'; cat "$f"; } >"$out/fuzz_decode_prefix/$n"
+  { printf '\x07'; cat "$f"; } >"$out/fuzz_stream_decoder/$n"
+done
+
+# Raw volumes: type byte, three size bytes (1 + b % 32), float iso, samples.
+python3 - "$out/fuzz_raw_volume" <<'PY'
+import math, struct, sys
+out = sys.argv[1]
+def ball(n, r):
+    c = (n - 1) / 2
+    return bytes(200 if math.dist((x, y, z), (c, c, c)) < r else 10
+                 for z in range(n) for y in range(n) for x in range(n))
+n = 12
+open(out + "/ball_u8", "wb").write(bytes([0, n - 1, n - 1, n - 1]) + struct.pack("<f", 100.0) + ball(n, 4))
+f32 = b"".join(struct.pack("<f", math.dist((x, y, z), (5, 5, 5)) - 3.0)
+               for z in range(11) for y in range(11) for x in range(11))
+open(out + "/ball_f32", "wb").write(bytes([3, 10, 10, 10]) + struct.pack("<f", 0.0) + f32)
+PY
+
+# Meshes: format byte (0 PLY, 1 OBJ, 2 OFF, 3 STL), then the file.
+{ printf '\x02'; cat "$sphere"; } >"$out/fuzz_mesh/sphere_off"
+cat >"$tmp/tet.obj" <<'OBJ'
+v 0 0 0
+v 1 0 0
+v 0 1 0
+v 0 0 1
+f 1 3 2
+f 1 2 4
+f 1 4 3
+f 2 3 4
+OBJ
+{ printf '\x01'; cat "$tmp/tet.obj"; } >"$out/fuzz_mesh/tet_obj"
+cat >"$tmp/tet.ply" <<'PLY'
+ply
+format ascii 1.0
+element vertex 4
+property float x
+property float y
+property float z
+element face 4
+property list uchar int vertex_indices
+end_header
+0 0 0
+1 0 0
+0 1 0
+0 0 1
+3 0 2 1
+3 0 1 3
+3 0 3 2
+3 1 2 3
+PLY
+{ printf '\x00'; cat "$tmp/tet.ply"; } >"$out/fuzz_mesh/tet_ply"
+cat >"$tmp/tet.stl" <<'STL'
+solid tet
+facet normal 0 0 -1
+outer loop
+vertex 0 0 0
+vertex 0 1 0
+vertex 1 0 0
+endloop
+endfacet
+facet normal 0 -1 0
+outer loop
+vertex 0 0 0
+vertex 1 0 0
+vertex 0 0 1
+endloop
+endfacet
+facet normal -1 0 0
+outer loop
+vertex 0 0 0
+vertex 0 0 1
+vertex 0 1 0
+endloop
+endfacet
+facet normal 1 1 1
+outer loop
+vertex 1 0 0
+vertex 0 1 0
+vertex 0 0 1
+endloop
+endfacet
+endsolid tet
+STL
+{ printf '\x03'; cat "$tmp/tet.stl"; } >"$out/fuzz_mesh/tet_stl"
+
+# .vdb: a small level-set sphere written by OpenVDB (byte 0 odd: select the
+# grid 'ls_sphere' by name).
+/usr/bin/python3 - "$tmp/sphere.vdb" <<'PY'
+import sys
+import pyopenvdb as vdb
+g = vdb.createLevelSetSphere(radius=3.0, center=(4, 4, 4), voxelSize=1.0, halfWidth=1.5)
+g.name = "ls_sphere"
+vdb.write(sys.argv[1], grids=[g])
+PY
+{ printf '\x01'; cat "$tmp/sphere.vdb"; } >"$out/fuzz_vdb/sphere_named"
+{ printf '\x00'; cat "$tmp/sphere.vdb"; } >"$out/fuzz_vdb/sphere_first"
+du -sh "$out"/*
