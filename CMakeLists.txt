@@ -25,6 +25,14 @@ option(ISOZ_SANITIZE "Build with -fsanitize=address,undefined" OFF)
 if(ISOZ_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
+  # False positives in third-party headers (see the file), for clang; other
+  # compilers have no ignorelist and may report them.
+  if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    add_compile_options(-fsanitize-ignorelist=${CMAKE_CURRENT_SOURCE_DIR}/cmake/sanitize-ignorelist.txt)
+  else()
+    message(WARNING "ISOZ_SANITIZE without clang: no sanitizer ignorelist, so UBSan may report TBB's known false "
+                    "positive (cmake/sanitize-ignorelist.txt)")
+  endif()
 endif()
 
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
