@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "input_test_support.h"
+#include "isoz/mesh_io.h"
 
 using namespace isoz;
 using namespace isoz::test;
@@ -274,4 +275,35 @@ TEST_CASE("meshes with NaN coordinates or vertex indices out of range", "[input]
   CHECK_THROWS_WITH(loadInput(dir.file("index.off")), Contains("index.off") && Contains("refers to vertex 9"));
   writeText(dir.file("negative.obj"), "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 3 2\nf 1 2 4\nf 1 4 -9\nf 2 3 4\n");
   CHECK_THROWS_WITH(loadInput(dir.file("negative.obj")), Contains("negative.obj") && Contains("refers to vertex"));
+}
+
+// Found by fuzz_mesh: OpenMesh's PLY reader never returns on a malformed
+// element line, so isoz checks the header grammar first (openmesh/ply_header.h).
+TEST_CASE("malformed PLY headers are refused before OpenMesh reads them", "[input][errors][mesh][fuzz]") {
+  ScratchDir dir;
+  const std::string body = "property float x\nproperty float y\nproperty float z\nelement face 4\n"
+                           "property list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n"
+                           "3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n";
+  const std::string good = "ply\nformat ascii 1.0\nelement vertex 4\n" + body;
+  writeText(dir.file("good.ply"), good);
+  InputOptions opt;
+  opt.resolution = 16;
+  CHECK_NOTHROW(loadInput(dir.file("good.ply"), opt));
+  const std::pair<std::string, std::string> bad[] = {
+      // the fuzzer's input (the hang)
+      {std::string("ply\nformat ascii 1.0\nelement ver\xff\xff\xff\xff\xff\xff\xff\xefoperty float x\n") +
+           body.substr(body.find('\n') + 1),
+       "expected 'element NAME COUNT'"},
+      {"ply\nformat ascii 1.0\nproperty float x\nelement vertex 4\n" + body, "a property before any element"},
+      {"ply\nformat ascii 1.0\nelement vertex 99999999999\n" + body, "more than the file's"},
+      {"ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\n", "no end_header"},
+      {"ply\nformat ascii 1.0\nelement vertex 4\nproperty half x\n" + body, "expected 'property TYPE NAME'"},
+      {"ply\nformat text 1.0\nelement vertex 4\n" + body, "expected 'format"},
+  };
+  for (const auto& [text, why] : bad) {
+    CAPTURE(why);
+    writeText(dir.file("bad.ply"), text);
+    CHECK_THROWS_WITH(loadInput(dir.file("bad.ply"), opt), Contains("malformed PLY header") && Contains(why));
+    CHECK_THROWS_WITH(readMesh(dir.file("bad.ply")), Contains("malformed PLY header") && Contains(why));
+  }
 }

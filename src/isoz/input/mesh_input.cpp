@@ -11,6 +11,7 @@
 #include "isoz/input/path_util.h"
 #include "isoz/mesh_io.h"
 #include "isoz/openmesh/gzip_file.h"
+#include "isoz/openmesh/ply_header.h"
 
 namespace isoz::input {
 namespace {
@@ -46,6 +47,13 @@ class CountingImporter : public OpenMesh::IO::ImporterT<TriMesh> {
 };
 
 TriangleSoup readWithOpenMesh(const std::string& path, const std::string& shownName) {
+  if (path.size() >= 4 && path.compare(path.size() - 4, 4, ".ply") == 0) {
+    try {
+      checkPlyHeader(path, "the mesh " + shownName);  // OpenMesh's reader trusts the header
+    } catch (const MeshIOError& e) {
+      throw InputError(e.what());
+    }
+  }
   TriMesh mesh;
   CountingImporter importer(mesh);
   OpenMesh::IO::Options opt;

@@ -2,10 +2,12 @@
 #   topology.cpp  computeTopology / signedVolume (from the raw face list)   isoz/topology.h
 #   mesh_io.cpp   readMesh / writeMesh through OpenMesh's readers, writers   isoz/mesh_io.h
 #   convert.cpp   PolygonMesh <-> OpenMesh::PolyMesh_ArrayKernelT<>         isoz/openmesh/convert.h
+#   ply_header.cpp  the PLY header grammar, checked before OpenMesh reads one  isoz/openmesh/ply_header.h
 add_library(isoz_openmesh STATIC
   topology.cpp
   mesh_io.cpp
   convert.cpp
+  ply_header.cpp
   gzip_file.cpp
 )
 target_link_libraries(isoz_openmesh PUBLIC isoz_dc OpenMeshCore OpenMeshTools ZLIB::ZLIB)

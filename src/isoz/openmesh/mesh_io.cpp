@@ -1,6 +1,7 @@
 // Mesh file I/O through OpenMesh's reader and writer modules, with importer
 // and exporter classes that talk to a PolygonMesh directly (see mesh_io.h).
 #include "isoz/mesh_io.h"
+#include "isoz/openmesh/ply_header.h"
 #include "isoz/openmesh/gzip_file.h"
 
 #include <algorithm>
@@ -505,6 +506,7 @@ DeclaredCounts declaredCounts(const std::string& file, const std::string& format
 
 void readWithOpenMesh(const std::string& file, const std::string& shownPath, const std::string& format,
                       PolygonMesh& mesh, MeshReadInfo& info) {
+  if (format == "ply") checkPlyHeader(file, shownPath);  // OpenMesh's reader trusts the header
   RawImporter importer(mesh);
   OMIO::Options options;  // positions and faces only
   if (!OMIO::IOManager().read(file, importer, options))
