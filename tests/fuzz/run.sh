@@ -36,7 +36,12 @@ corpus="$dir/corpus/$target"
 findings="$dir/findings/$target"
 mkdir -p "$corpus" "$findings"
 cp -n "tests/fuzz/corpus/$target"/* "$corpus"/ 2>/dev/null || true
-export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1}
+# allocator_may_return_null: an absurd allocation throws std::bad_alloc, as
+# in a normal build, instead of aborting. OpenVDB's reader allocates the
+# sizes a .vdb file states (fuzz_vdb found one of 140 TB), and isoz turns the
+# exception into one error line; a size that fits still counts against
+# -rss_limit_mb.
+export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1:allocator_may_return_null=1}
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
 # -timeout: an input decoding for over 10 s is a finding (the decoder's time
 # is bounded by its limits); -rss_limit_mb likewise for memory.
