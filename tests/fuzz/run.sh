@@ -47,6 +47,10 @@ export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
 # is bounded by its limits); -rss_limit_mb likewise for memory.
 args=(-max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -max_len="$max_len" -print_final_stats=1
       -artifact_prefix="$findings/")
+# ISOZ_FUZZ_ARGS: more libFuzzer flags, e.g. "-fork=1 -ignore_ooms=1" to go
+# on past findings in a third-party parser (fuzz_vdb: OpenVDB's reader).
+read -r -a extra <<<"${ISOZ_FUZZ_ARGS:-}"
+args+=("${extra[@]}")
 if [ "$jobs" -gt 1 ]; then
   args+=(-jobs="$jobs" -workers="$jobs")
 fi

@@ -307,3 +307,11 @@ TEST_CASE("malformed PLY headers are refused before OpenMesh reads them", "[inpu
     CHECK_THROWS_WITH(readMesh(dir.file("bad.ply")), Contains("malformed PLY header") && Contains(why));
   }
 }
+
+// Found by fuzz_vdb (tests/fuzz/regressions): a .vdb whose Blosc chunk states
+// a 140 TB size. OpenVDB allocates what the file says; a normal build gets
+// std::bad_alloc or OpenVDB's own error, and isoz one InputError.
+TEST_CASE("a .vdb with an absurd chunk size is one input error", "[input][errors][vdb][fuzz]") {
+  const std::string path = std::string(ISOZ_SOURCE_DIR) + "/tests/fuzz/regressions/vdb_blosc_chunk_size.vdb";
+  CHECK_THROWS_AS(loadInput(path), InputError);
+}
