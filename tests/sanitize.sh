@@ -22,6 +22,10 @@
 #   (9 meshes, ~2.5 min), and the whole-bonsai Dual Contouring test. Kept: the
 #   prefix tests of vdb/sphere, eight, the head MR volume and three meshes, and
 #   every byte of a small real stream.
+# - "a .vdb with an absurd chunk size": OpenVDB's reader asks operator new[]
+#   for the 140 TB the file states; a normal build throws std::bad_alloc (the
+#   test checks the one error that follows), but ASan's operator new reports
+#   it and aborts whatever allocator_may_return_null says.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 dir=${1:-build-sanitize}
@@ -35,5 +39,5 @@ export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1:strict_strin
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
 slow='prefixes of volumes/(bonsai|engine|stent|lidc2|embryo|frog|liver)|prefixes of vdb/(cube|armadillo|bunny)'
 slow+='|prefixes of the small shipped volumes|prefixes of the other shipped meshes|the whole bonsai'
-ctest --test-dir "$dir" -j2 --output-on-failure -E "$slow|isoz_package_consumers"
+ctest --test-dir "$dir" -j2 --output-on-failure -E "$slow|isoz_package_consumers|a .vdb with an absurd chunk size"
 echo "sanitize.sh: build $((built - start)) s, tests $((SECONDS - built)) s"
