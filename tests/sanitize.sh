@@ -22,10 +22,10 @@
 #   (9 meshes, ~2.5 min), and the whole-bonsai Dual Contouring test. Kept: the
 #   prefix tests of vdb/sphere, eight, the head MR volume and three meshes, and
 #   every byte of a small real stream.
-# - "a .vdb with an absurd chunk size": OpenVDB's reader asks operator new[]
-#   for the 140 TB the file states; a normal build throws std::bad_alloc (the
-#   test checks the one error that follows), but ASan's operator new reports
-#   it and aborts whatever allocator_may_return_null says.
+# - "a .vdb with an absurd chunk size" (a fuzz finding): isoz gives the one
+#   InputError the test checks, under ASan too, but LeakSanitizer then reports
+#   the 270 kB internal node that OpenVDB's RootNode::readTopology leaks on
+#   that error path (OpenVDB 10.0), which fails the test program.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 dir=${1:-build-sanitize}
