@@ -111,8 +111,7 @@ class OctreeTraversal {
   bool signPass(int l, Coder& coder) {
     const OctreeLevel& level = view_.level(l);
     const bool childrenAreLeaves = (l + 1 == view_.depth());
-    std::size_t refined = 0;
-    for (std::size_t i = 0; i < level.size(); ++i) refined += level[i].state == CellState::Refined;
+    const std::size_t refined = refinedCells(l);
     if (out_) out_->level(l + 1).reserve(out_->level(l + 1).size() + refined * 8);
     sent_.clear();
     sent_.reserve(refined * 3);  // grows if needed; most points are sent by one cell only
