@@ -1,7 +1,9 @@
 #include <catch2/catch.hpp>
 
 #include <random>
+#include <stdexcept>
 
+#include "isoz/core/entropy/bit_model.h"
 #include "isoz/core/entropy/range_coder.h"
 
 using namespace isoz;
@@ -84,4 +86,35 @@ TEST_CASE("a decoder of a truncated stream flags the first unreliable bit", "[en
     // Random bits cost one bit each: nearly all bits of the prefix are usable.
     CHECK(good + 40 >= cut * 8);
   }
+}
+
+TEST_CASE("a model table reads fresh models until written, and forks do not see each other's writes", "[entropy]") {
+  const BitModel fresh;
+  BitModelTable t(5000);  // 5 blocks, the last one short
+  const BitModelTable& ct = t;
+  for (std::size_t i : {std::size_t(0), std::size_t(1023), std::size_t(1024), std::size_t(4999)})
+    CHECK(ct[i].p1() == fresh.p1());
+  for (int k = 0; k < 20; ++k) t[1500].update(1);
+  const std::uint32_t learnt = ct[1500].p1();
+  CHECK(learnt > fresh.p1());
+  CHECK(ct[1501].p1() == fresh.p1());  // same block, not written
+
+  t.freeze();
+  BitModelTable a = t.fork(), b = t.fork();
+  for (int k = 0; k < 20; ++k) a[1500].update(0), b[4999].update(1);
+  const BitModelTable &ca = a, &cb = b;
+  CHECK(ca[1500].p1() < learnt);      // a's own copy of the block
+  CHECK(cb[1500].p1() == learnt);     // b still shares the frozen block
+  CHECK(ct[1500].p1() == learnt);     // and so does the original
+  CHECK(cb[4999].p1() > fresh.p1());  // a block first written in a fork
+  CHECK(ca[4999].p1() == fresh.p1());
+  CHECK(ct[4999].p1() == fresh.p1());
+
+  // Contiguous groups of a context's models, for the geometry's bin trees.
+  BitModel* g = t.group(2048, 256);
+  CHECK(g == &t[2048]);
+  CHECK(g + 255 == &t[2048 + 255]);
+  CHECK_THROWS_AS(t.group(2048 + 128, 256), std::logic_error);  // not aligned: could straddle two blocks
+  CHECK_THROWS_AS(t.group(4992, 16), std::logic_error);         // past the end
+  CHECK_THROWS_AS(t.group(0, 2048), std::logic_error);          // larger than a block
 }

@@ -63,7 +63,9 @@ struct GeometryModels {
         y(tangentContextCount(s) * tangentNodes),
         z(normalContextCount(s, binsNormal) * normalNodes) {}
   std::size_t tangentNodes, normalNodes;
-  std::vector<BitModel> x, y, z;
+  // Tables allocated as they are written: garbage may claim 255 normal bins
+  // (16.8 M models), and a small stream touches few of them.
+  BitModelTable x, y, z;
 };
 
 // What the earlier face neighbours of each vertex say about its normal
@@ -135,7 +137,7 @@ class GeometryTraversal {
       const std::size_t ctx = scheme_ == ContextScheme::Paper
                                   ? vertices[i].corners
                                   : std::size_t(vertices[i].corners) * std::size_t(binsN_ + 1) + neighbourhood->state(i, z);
-      const int q = codeBin(coder, models_.z.data() + ctx * models_.normalNodes, binBits(binsN_), binsN_, z[i]);
+      const int q = codeBin(coder, models_.z.group(ctx * models_.normalNodes, models_.normalNodes), binBits(binsN_), binsN_, z[i]);
       if (coder.unreliable()) return i;
       z[i] = std::uint8_t(q);
     }
@@ -147,8 +149,8 @@ class GeometryTraversal {
     const int bits = binBits(binsT_);
     for (std::size_t i = 0; i < vertices.size(); ++i) {
       const std::size_t ctx = tangentContext(scheme_, vertices[i]);
-      const int qx = codeBin(coder, models_.x.data() + ctx * models_.tangentNodes, bits, binsT_, x[i]);
-      const int qy = codeBin(coder, models_.y.data() + ctx * models_.tangentNodes, bits, binsT_, y[i]);
+      const int qx = codeBin(coder, models_.x.group(ctx * models_.tangentNodes, models_.tangentNodes), bits, binsT_, x[i]);
+      const int qy = codeBin(coder, models_.y.group(ctx * models_.tangentNodes, models_.tangentNodes), bits, binsT_, y[i]);
       if (coder.unreliable()) return i;
       x[i] = std::uint8_t(qx);
       y[i] = std::uint8_t(qy);

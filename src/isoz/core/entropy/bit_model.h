@@ -59,8 +59,8 @@ class BitModel {
 // from the top's: copying them whole made a brick cost milliseconds even when
 // it touches a few hundred contexts, and let a stream of many tiny bricks
 // cost time out of proportion to its size. Here the table is blocks of 1024
-// models; fork() shares the blocks (copy-on-write), and a block is copied on
-// the first write to it.
+// models, allocated on their first write; fork() shares the blocks
+// (copy-on-write), and a shared block is copied on the first write to it.
 //
 //   models.freeze();                            // once, after the last write to `models`
 //   parallel: BitModelTable mine = models.fork();   // any thread; O(blocks)
@@ -69,12 +69,9 @@ class BitModelTable {
   static constexpr int kBlockBits = 10;
   static constexpr std::size_t kBlock = std::size_t(1) << kBlockBits;
 
-  explicit BitModelTable(std::size_t n) : n_(n), blocks_((n + kBlock - 1) / kBlock), writable_(blocks_.size()) {
-    for (std::size_t k = 0; k < blocks_.size(); ++k) {
-      blocks_[k] = std::shared_ptr<BitModel[]>(new BitModel[blockSize(k)]);
-      writable_[k] = blocks_[k].get();
-    }
-  }
+  // No memory is taken until a block is first written: a decode touching a
+  // few hundred contexts (a small or garbage stream) costs what it touches.
+  explicit BitModelTable(std::size_t n) : n_(n), blocks_((n + kBlock - 1) / kBlock), writable_(blocks_.size()) {}
   BitModelTable(BitModelTable&&) noexcept = default;
   BitModelTable& operator=(BitModelTable&&) noexcept = default;
   BitModelTable(const BitModelTable&) = delete;  // fork() says what it costs
@@ -101,7 +98,19 @@ class BitModelTable {
     if (!b) b = own(i >> kBlockBits);
     return b[i & (kBlock - 1)];
   }
-  const BitModel& operator[](std::size_t i) const { return blocks_[i >> kBlockBits][i & (kBlock - 1)]; }
+  const BitModel& operator[](std::size_t i) const {
+    static const BitModel fresh{};
+    const auto& b = blocks_[i >> kBlockBits];
+    return b ? b[i & (kBlock - 1)] : fresh;
+  }
+
+  // The n models i, i+1, ..., i+n-1 for writing, contiguous: n must be a
+  // power of two <= kBlock and i a multiple of n, so they share one block.
+  BitModel* group(std::size_t i, std::size_t n) {
+    if (n == 0 || n > kBlock || (n & (n - 1)) != 0 || i % n != 0 || i + n > n_)
+      throw std::logic_error("BitModelTable::group: not an aligned power-of-two group");
+    return &(*this)[i];
+  }
 
  private:
   BitModelTable() = default;
@@ -110,7 +119,9 @@ class BitModelTable {
   // (use_count is exact here: every other holder keeps its reference while
   // this table lives, so a count of 1 cannot hide another holder).
   BitModel* own(std::size_t k) {
-    if (blocks_[k].use_count() != 1) {
+    if (!blocks_[k]) {
+      blocks_[k] = std::shared_ptr<BitModel[]>(new BitModel[blockSize(k)]);
+    } else if (blocks_[k].use_count() != 1) {
       std::shared_ptr<BitModel[]> copy(new BitModel[blockSize(k)]);
       std::memcpy(static_cast<void*>(copy.get()), blocks_[k].get(), blockSize(k) * sizeof(BitModel));
       blocks_[k] = std::move(copy);
@@ -120,7 +131,7 @@ class BitModelTable {
 
   static_assert(std::is_trivially_copyable_v<BitModel>, "blocks are copied with memcpy");
   std::size_t n_ = 0;
-  std::vector<std::shared_ptr<BitModel[]>> blocks_;
+  std::vector<std::shared_ptr<BitModel[]>> blocks_;  // null: never written, all fresh models
   std::vector<BitModel*> writable_;  // null: not (yet) written through this table
 };
 
