@@ -36,6 +36,8 @@ struct EncodeArgs {
   double iso = 0;
   bool isoGiven = false;
   int resolution = 256;
+  double vdbMemoryMiB = 0, vdbSeconds = 0;  // 0: the defaults of VdbReadLimits
+  bool vdbInProcess = false;
   bool json = false, quiet = false;
   std::vector<std::string> inputs;  // as given (a batch when several: batch.h)
   bool batch = false;               // one file of a batch: write it, print nothing
@@ -77,6 +79,12 @@ int runEncode(const EncodeArgs& a) {
   if (!a.dims.empty()) opt.dims = parseDims(a.dims);
   if (!a.type.empty()) opt.type = parseType(a.type);
   opt.resolution = a.resolution;
+  if (a.vdbInProcess) {
+    opt.vdbLimits.reset();
+  } else {
+    opt.vdbLimits->memoryBytes = std::uint64_t(a.vdbMemoryMiB * double(1 << 20));
+    opt.vdbLimits->cpuSeconds = a.vdbSeconds;
+  }
   EncodeOptions enc;
   enc.scheme = a.contexts == "paper" ? ContextScheme::Paper : ContextScheme::Isoz;
   enc.binsTangent = a.binsTangent;
@@ -206,6 +214,16 @@ void addEncodeCommand(CommandRegistry& registry) {
   c->add_option("--resolution", a->resolution, "Meshes: voxels along the longest bounding-box side")
       ->capture_default_str()
       ->check(CLI::Range(8, 1 << 20));
+  c->add_option("--vdb-memory", a->vdbMemoryMiB,
+                ".vdb: memory OpenVDB may use to read the file, in MiB (default 0: 1024 + 32 x the file size). "
+                "isoz reads a .vdb first in a child process held to this and --vdb-seconds, because OpenVDB "
+                "trusts the sizes a corrupt file states")
+      ->check(CLI::NonNegativeNumber);
+  c->add_option("--vdb-seconds", a->vdbSeconds,
+                ".vdb: CPU seconds OpenVDB may take to read the file (default 0: 2 + 1 per 10 MB of file)")
+      ->check(CLI::NonNegativeNumber);
+  c->add_flag("--vdb-trusted", a->vdbInProcess,
+              ".vdb: the file is trusted: read it once, in this process, with no limits (saves the second read)");
   c->add_option("--contexts", a->contexts,
                 "Octree context models: 'isoz' (default; knows which neighbours are known, infers signs from "
                 "leaves) or 'paper' (exactly Lee et al. 2003)")

@@ -11,6 +11,7 @@
 
 #include <array>
 #include <cstddef>
+#include <cstdint>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -29,6 +30,18 @@ class InputError : public std::runtime_error {
 };
 
 enum class InputKind { Auto, Vdb, Raw, Mesh };
+
+// OpenVDB's reader trusts the sizes a .vdb file states: a corrupt file of a
+// few hundred bytes can make it allocate gigabytes or loop for minutes before
+// it reports an error (tests/fuzz/regressions/openvdb). With limits, loadInput
+// first reads the grid in a child process (POSIX fork) held to them, and reads
+// it itself only after the child succeeded; a file that breaks a limit, or
+// crashes OpenVDB, is one InputError. The cost is a second read of the file
+// (OpenVDB reads ~200 MB/s). Not on platforms without fork.
+struct VdbReadLimits {
+  std::uint64_t memoryBytes = 0;  // address space the read may add; 0: 1 GiB + 32 x the file size
+  double cpuSeconds = 0;          // CPU time of the read; 0: 2 s + 1 s per 10 MB of file
+};
 enum class SampleType { U8, I16, U16, F32 };
 
 struct InputOptions {
@@ -40,6 +53,7 @@ struct InputOptions {
   std::optional<SampleType> type;          // raw: sample type (default: parsed from the file name)
   int resolution = 256;                    // meshes: voxels along the longest bounding-box side
   std::optional<std::array<double, 3>> spacing;  // raw: voxel size per axis (default 1,1,1: index = voxel)
+  std::optional<VdbReadLimits> vdbLimits = VdbReadLimits{};  // .vdb: unset reads in this process, unbounded
 };
 
 struct InputGrid {

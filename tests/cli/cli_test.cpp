@@ -228,3 +228,18 @@ TEST_CASE("decode of an untrusted file: --max-vertices and --salvage", "[cli][ho
   CHECK(decodeSaysWatertightManifold(salvaged.out));
   requireWatertightManifoldFile(mesh);
 }
+
+TEST_CASE("encode of a hostile .vdb: one error line within the read limits", "[cli][hostile]") {
+  // A fuzz finding on which OpenVDB's reader loops for 25+ s at EOF
+  // (RootNode::readTopology reading a tile count from the file).
+  const std::string vdb = std::string(ISOZ_SOURCE_DIR) +
+                          "/tests/fuzz/regressions/openvdb/crash-8110da3a67b99adfec01f8ed0506c99d01ee72b5.vdb";
+  Run r = run("encode " + vdb + " -q -o " + tmp("hostile_vdb.isoz"));
+  requireOneErrorLine(r);
+  CHECK(r.out.find("s of CPU time") != std::string::npos);
+  CHECK(r.out.find("--vdb-seconds") != std::string::npos);
+  // A tighter limit is honoured (and said).
+  Run tight = run("encode " + vdb + " -q --vdb-seconds 1 -o " + tmp("hostile_vdb.isoz"));
+  requireOneErrorLine(tight);
+  CHECK(tight.out.find("more than 1 s of CPU time") != std::string::npos);
+}

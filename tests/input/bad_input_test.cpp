@@ -1,8 +1,10 @@
 // Every kind of bad input is one InputError with a message that says what is wrong.
 #include <catch2/catch.hpp>
 
+#include <chrono>
 #include <climits>
 #include <cstring>
+#include <filesystem>
 #include <limits>
 
 #include "input_test_support.h"
@@ -314,4 +316,61 @@ TEST_CASE("malformed PLY headers are refused before OpenMesh reads them", "[inpu
 TEST_CASE("a .vdb with an absurd chunk size is one input error", "[input][errors][vdb][fuzz]") {
   const std::string path = std::string(ISOZ_SOURCE_DIR) + "/tests/fuzz/regressions/vdb_blosc_chunk_size.vdb";
   CHECK_THROWS_AS(loadInput(path), InputError);
+}
+
+// Corrupt .vdb files on which OpenVDB's own reader allocated 2.6-8.8 GB or
+// looped for 13-147 s before its error (fuzz_vdb findings, kept in
+// tests/fuzz/regressions/openvdb). isoz reads a .vdb first in a child process
+// held to VdbReadLimits: each is now one InputError within the CPU limit.
+TEST_CASE("OpenVDB's reader is held to limits on hostile .vdb files", "[input][errors][vdb][fuzz]") {
+  const std::filesystem::path dir = std::filesystem::path(ISOZ_SOURCE_DIR) / "tests/fuzz/regressions/openvdb";
+  int files = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(dir)) {
+    if (entry.path().extension() != ".vdb") continue;
+    ++files;
+    CAPTURE(entry.path().filename().string());
+    const auto start = std::chrono::steady_clock::now();
+    CHECK_THROWS_AS(loadInput(entry.path().string()), InputError);
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    // The default limit is 2 s of CPU time for files this small; wall time on
+    // a loaded 2-core machine may be a few times more.
+    CHECK(seconds < 20);
+  }
+  CHECK(files >= 9);
+}
+
+TEST_CASE("a .vdb read in a child process gives the same grid, or the same error, as one in this process",
+          "[input][errors][vdb]") {
+  ScratchDir dir;
+  openvdb::initialize();
+  const std::string path = dir.file("surface.vdb");
+  writeVdb(path, {smallLevelSet("surface")});
+  InputOptions inProcess;
+  inProcess.vdbLimits.reset();
+  const InputGrid limited = loadInput(path), trusted = loadInput(path, inProcess);
+  CHECK(limited.grid->activeVoxelCount() == trusted.grid->activeVoxelCount());
+  CHECK(limited.description == trusted.description);
+
+  InputOptions named, namedInProcess;
+  named.gridName = namedInProcess.gridName = "no such grid";
+  namedInProcess.vdbLimits.reset();
+  std::string childMessage, ownMessage;
+  try {
+    loadInput(path, named);
+  } catch (const InputError& e) {
+    childMessage = e.what();
+  }
+  try {
+    loadInput(path, namedInProcess);
+  } catch (const InputError& e) {
+    ownMessage = e.what();
+  }
+  CHECK_THAT(childMessage, Contains("no grid named 'no such grid'"));
+  CHECK(childMessage == ownMessage);
+
+  // A limit a real file breaks names itself and how to raise it.
+  InputOptions tight;
+  tight.vdbLimits = VdbReadLimits{};
+  tight.vdbLimits->memoryBytes = 1;  // one byte more than the process has
+  CHECK_THROWS_WITH(loadInput(path, tight), Contains("OpenVDB needs more than 1 MiB to read") && Contains("--vdb-memory"));
 }

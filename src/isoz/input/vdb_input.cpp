@@ -1,6 +1,9 @@
 #include "isoz/input/vdb_input.h"
 
+#include <filesystem>
 #include <sstream>
+
+#include "isoz/input/vdb_sandbox.h"
 
 namespace isoz::input {
 namespace {
@@ -20,7 +23,11 @@ std::string allGridList(const openvdb::GridPtrVec& grids) {
 
 }  // namespace
 
-InputGrid loadVdb(const std::string& path, const InputOptions& options) {
+namespace {
+
+// Opens `path` and reads the chosen grid. Throws InputError, or std::bad_alloc
+// as it is (the limited read tells running out of memory from other errors).
+openvdb::FloatGrid::Ptr readFloatGrid(const std::string& path, const InputOptions& options) {
   openvdb::initialize();
   openvdb::io::File file(path);
   openvdb::GridBase::Ptr base;
@@ -28,6 +35,8 @@ InputGrid loadVdb(const std::string& path, const InputOptions& options) {
   try {
     file.open(/*delayLoad=*/false);  // read everything now: timing is honest and later access thread-safe
     metas = file.readAllGridMetadata();
+  } catch (const std::bad_alloc&) {
+    throw;
   } catch (const std::exception& e) {
     throw InputError("cannot read the VDB file " + path + ": " + e.what());
   }
@@ -56,6 +65,8 @@ InputGrid loadVdb(const std::string& path, const InputOptions& options) {
 
   try {
     base = file.readGrid(chosen->getName());
+  } catch (const std::bad_alloc&) {
+    throw;
   } catch (const std::exception& e) {
     throw InputError("cannot read grid '" + chosen->getName() + "' from " + path + ": " + e.what());
   }
@@ -63,8 +74,25 @@ InputGrid loadVdb(const std::string& path, const InputOptions& options) {
 
   openvdb::FloatGrid::Ptr grid = openvdb::gridPtrCast<openvdb::FloatGrid>(base);
   if (!grid) throw InputError("grid '" + chosen->getName() + "' in " + path + " is not a float grid");
-  if (grid->tree().empty()) throw InputError("grid '" + chosen->getName() + "' in " + path + " is empty");
   grid->setName(chosen->getName());
+  return grid;
+}
+
+}  // namespace
+
+InputGrid loadVdb(const std::string& path, const InputOptions& options) {
+  if (options.vdbLimits) {
+    std::error_code ec;
+    const std::uintmax_t bytes = std::filesystem::file_size(path, ec);
+    if (!ec) runLimited(path, resolvedLimits(*options.vdbLimits, bytes), [&] { readFloatGrid(path, options); });
+  }
+  openvdb::FloatGrid::Ptr grid;
+  try {
+    grid = readFloatGrid(path, options);
+  } catch (const std::bad_alloc&) {
+    throw InputError("not enough memory to read " + path);
+  }
+  if (grid->tree().empty()) throw InputError("grid '" + grid->getName() + "' in " + path + " is empty");
   return floatGridInput(grid, options, " from " + path);
 }
 

@@ -1,0 +1,156 @@
+#include "isoz/input/vdb_sandbox.h"
+
+#include <algorithm>
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <new>
+#include <sstream>
+
+#if defined(__unix__) || defined(__APPLE__)
+#define ISOZ_HAVE_FORK 1
+#include <fcntl.h>
+#include <signal.h>
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+#endif
+
+#if defined(__SANITIZE_ADDRESS__)
+#define ISOZ_ASAN 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define ISOZ_ASAN 1
+#endif
+#endif
+
+namespace isoz::input {
+
+VdbReadLimits resolvedLimits(const VdbReadLimits& limits, std::uintmax_t fileBytes) {
+  VdbReadLimits r = limits;
+  // Defaults far above what real files need: OpenVDB holds a level set in
+  // about the size of its file (272 MB file: 0.28 GB) and reads ~200 MB/s.
+  if (r.memoryBytes == 0) r.memoryBytes = (std::uint64_t(1) << 30) + 32 * std::uint64_t(fileBytes);
+  if (!(r.cpuSeconds > 0)) r.cpuSeconds = 2.0 + double(fileBytes) / 10e6;
+  return r;
+}
+
+#ifdef ISOZ_HAVE_FORK
+namespace {
+
+// Exit codes of the child.
+constexpr int kReadOk = 0, kReadThrew = 3, kReadOutOfMemory = 4;
+
+std::uint64_t addressSpaceBytes() {
+  std::FILE* f = std::fopen("/proc/self/statm", "r");
+  unsigned long long pages = 0;
+  if (f) {
+    if (std::fscanf(f, "%llu", &pages) != 1) pages = 0;
+    std::fclose(f);
+  }
+  return std::uint64_t(pages) * std::uint64_t(sysconf(_SC_PAGESIZE));
+}
+
+std::string mib(std::uint64_t bytes) {
+  std::ostringstream s;
+  s << (bytes + (1u << 20) - 1) / (1u << 20) << " MiB";
+  return s.str();
+}
+
+[[noreturn]] void child(int out, const VdbReadLimits& limits, const std::function<void()>& read) {
+  // OpenVDB's warnings come again from the parent's own read.
+  const int devnull = open("/dev/null", O_WRONLY);
+  if (devnull >= 0) dup2(devnull, 2);
+  rlimit cpu{};
+  cpu.rlim_cur = cpu.rlim_max = rlim_t(std::ceil(limits.cpuSeconds));
+  setrlimit(RLIMIT_CPU, &cpu);
+#ifndef ISOZ_ASAN  // AddressSanitizer reserves terabytes of address space up front
+  const std::uint64_t used = addressSpaceBytes();
+  if (used > 0) {
+    rlimit as{};
+    as.rlim_cur = as.rlim_max = rlim_t(used + limits.memoryBytes);
+    setrlimit(RLIMIT_AS, &as);
+  }
+#endif
+  int code = kReadOk;
+  std::string message;
+  try {
+    read();
+  } catch (const std::bad_alloc&) {
+    code = kReadOutOfMemory;
+  } catch (const std::exception& e) {
+    code = kReadThrew;
+    message = e.what();
+  } catch (...) {
+    code = kReadThrew;
+    message = "unknown error";
+  }
+  for (std::size_t done = 0; done < message.size();) {
+    const ssize_t n = write(out, message.data() + done, message.size() - done);
+    if (n <= 0) break;
+    done += std::size_t(n);
+  }
+  _exit(code);  // no destructors, no atexit: the parent owns all of that
+}
+
+}  // namespace
+
+void runLimited(const std::string& path, const VdbReadLimits& limits, const std::function<void()>& read) {
+  int fds[2];
+  if (pipe(fds) != 0) throw InputError("cannot read " + path + ": pipe failed (" + std::to_string(errno) + ")");
+  std::fflush(nullptr);  // the child must not write the parent's buffered output again
+  const pid_t pid = fork();
+  if (pid < 0) {
+    close(fds[0]), close(fds[1]);
+    throw InputError("cannot read " + path + ": fork failed (" + std::to_string(errno) + ")");
+  }
+  if (pid == 0) {
+    close(fds[0]);
+    child(fds[1], limits, read);
+  }
+  close(fds[1]);
+  std::string message;
+  char buffer[4096];
+  for (;;) {
+    const ssize_t n = ::read(fds[0], buffer, sizeof buffer);
+    if (n > 0) {
+      if (message.size() < 65536) message.append(buffer, std::size_t(n));
+    } else if (n < 0 && errno == EINTR) {
+      continue;
+    } else {
+      break;
+    }
+  }
+  close(fds[0]);
+  int status = 0;
+  while (waitpid(pid, &status, 0) < 0)
+    if (errno != EINTR) throw InputError("cannot read " + path + ": waitpid failed (" + std::to_string(errno) + ")");
+
+  const std::string raise = " (the file is corrupt, or raise the limit: isoz encode --vdb-memory / --vdb-seconds)";
+  if (WIFEXITED(status)) {
+    const int code = WEXITSTATUS(status);
+    if (code == kReadOk) return;
+    if (code == kReadThrew) throw InputError(message);
+    if (code == kReadOutOfMemory)
+      throw InputError("OpenVDB needs more than " + mib(limits.memoryBytes) + " to read " + path + raise);
+    throw InputError("OpenVDB's read of " + path + " ended with status " + std::to_string(code));
+  }
+  if (WIFSIGNALED(status)) {
+    const int sig = WTERMSIG(status);
+    if (sig == SIGXCPU || sig == SIGKILL) {
+      std::ostringstream s;
+      s << "OpenVDB read " << path << " for more than " << std::ceil(limits.cpuSeconds) << " s of CPU time" << raise;
+      throw InputError(s.str());
+    }
+    throw InputError("OpenVDB crashed reading " + path + " (signal " + std::to_string(sig) + "): the file is corrupt");
+  }
+  throw InputError("OpenVDB's read of " + path + " ended abnormally");
+}
+
+#else
+
+void runLimited(const std::string&, const VdbReadLimits&, const std::function<void()>&) {}
+
+#endif
+
+}  // namespace isoz::input

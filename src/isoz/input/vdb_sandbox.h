@@ -1,0 +1,23 @@
+// Reading an untrusted .vdb file in a child process held to limits (see
+// VdbReadLimits in isoz/input.h for why).
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <string>
+
+#include "isoz/input.h"
+
+namespace isoz::input {
+
+// The limits with their defaults filled in for a file of `fileBytes`.
+VdbReadLimits resolvedLimits(const VdbReadLimits& limits, std::uintmax_t fileBytes);
+
+// Runs read() in a child process under `limits` (already resolved) and
+// returns if it returned. Throws InputError naming `path` if it threw (its
+// message), ran out of memory or CPU time, or died of a signal. read() runs
+// in a forked copy of this process: it must not need other threads (OpenVDB's
+// file reading does not). Without fork (not POSIX), calls nothing.
+void runLimited(const std::string& path, const VdbReadLimits& limits, const std::function<void()>& read);
+
+}  // namespace isoz::input
