@@ -40,7 +40,7 @@ enum class InputKind { Auto, Vdb, Raw, Mesh };
 // (OpenVDB reads ~200 MB/s). Not on platforms without fork.
 struct VdbReadLimits {
   std::uint64_t memoryBytes = 0;  // address space the read may add; 0: 1 GiB + 32 x the file size
-  double cpuSeconds = 0;          // CPU time of the read; 0: 2 s + 1 s per 10 MB of file
+  double cpuSeconds = 0;          // CPU time of the read; 0: 2 s + 1 s per whole 10 MB of file
 };
 enum class SampleType { U8, I16, U16, F32 };
 

@@ -236,7 +236,7 @@ TEST_CASE("encode of a hostile .vdb: one error line within the read limits", "[c
                           "/tests/fuzz/regressions/openvdb/crash-8110da3a67b99adfec01f8ed0506c99d01ee72b5.vdb";
   Run r = run("encode " + vdb + " -q -o " + tmp("hostile_vdb.isoz"));
   requireOneErrorLine(r);
-  CHECK(r.out.find("s of CPU time") != std::string::npos);
+  CHECK(r.out.find("more than 2 s of CPU time") != std::string::npos);  // the default for a small file
   CHECK(r.out.find("--vdb-seconds") != std::string::npos);
   // A tighter limit is honoured (and said).
   Run tight = run("encode " + vdb + " -q --vdb-seconds 1 -o " + tmp("hostile_vdb.isoz"));

@@ -31,7 +31,7 @@ VdbReadLimits resolvedLimits(const VdbReadLimits& limits, std::uintmax_t fileByt
   // Defaults far above what real files need: OpenVDB holds a level set in
   // about the size of its file (272 MB file: 0.28 GB) and reads ~200 MB/s.
   if (r.memoryBytes == 0) r.memoryBytes = (std::uint64_t(1) << 30) + 32 * std::uint64_t(fileBytes);
-  if (!(r.cpuSeconds > 0)) r.cpuSeconds = 2.0 + double(fileBytes) / 10e6;
+  if (!(r.cpuSeconds > 0)) r.cpuSeconds = 2.0 + std::floor(double(fileBytes) / 10e6);  // whole seconds, as RLIMIT_CPU
   return r;
 }
 
