@@ -22,10 +22,11 @@
 #   (9 meshes, ~2.5 min), and the whole-bonsai Dual Contouring test. Kept: the
 #   prefix tests of vdb/sphere, eight, the head MR volume and three meshes, and
 #   every byte of a small real stream.
-# - "OpenVDB's reader is held to limits on hostile .vdb files": the limited
-#   read cannot bound memory under AddressSanitizer (which reserves terabytes
-#   of address space, so RLIMIT_AS is not set there), and these files make
-#   OpenVDB allocate gigabytes.
+# - the two tests of hostile .vdb files ("hostile .vdb"): the limited read
+#   cannot bound memory under AddressSanitizer (which reserves terabytes of
+#   address space, so RLIMIT_AS is not set there) and these files make
+#   OpenVDB allocate gigabytes; and UBSan stops the child at the invalid bool
+#   one of them loads, which the CLI test expects to hit the CPU limit.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 dir=${1:-build-sanitize}
@@ -39,5 +40,5 @@ export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1:strict_strin
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
 slow='prefixes of volumes/(bonsai|engine|stent|lidc2|embryo|frog|liver)|prefixes of vdb/(cube|armadillo|bunny)'
 slow+='|prefixes of the small shipped volumes|prefixes of the other shipped meshes|the whole bonsai'
-ctest --test-dir "$dir" -j2 --output-on-failure -E "$slow|isoz_package_consumers|held to limits on hostile"
+ctest --test-dir "$dir" -j2 --output-on-failure -E "$slow|isoz_package_consumers|hostile .vdb"
 echo "sanitize.sh: build $((built - start)) s, tests $((SECONDS - built)) s"

@@ -17,6 +17,18 @@ using openvdb::Coord;
 
 namespace {
 
+#if defined(__SANITIZE_ADDRESS__)
+constexpr bool kAddressSanitizer = true;
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+constexpr bool kAddressSanitizer = true;
+#else
+constexpr bool kAddressSanitizer = false;
+#endif
+#else
+constexpr bool kAddressSanitizer = false;
+#endif
+
 InputOptions withIso(double iso) {
   InputOptions o;
   o.iso = iso;
@@ -368,7 +380,9 @@ TEST_CASE("a .vdb read in a child process gives the same grid, or the same error
   CHECK_THAT(childMessage, Contains("no grid named 'no such grid'"));
   CHECK(childMessage == ownMessage);
 
-  // A limit a real file breaks names itself and how to raise it.
+  // A limit a real file breaks names itself and how to raise it (not under
+  // AddressSanitizer, where the memory limit is not set: vdb_sandbox.cpp).
+  if (kAddressSanitizer) return;
   InputOptions tight;
   tight.vdbLimits = VdbReadLimits{};
   tight.vdbLimits->memoryBytes = 1;  // one byte more than the process has

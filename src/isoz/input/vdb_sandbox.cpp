@@ -60,7 +60,11 @@ std::string mib(std::uint64_t bytes) {
 [[noreturn]] void child(int out, const VdbReadLimits& limits, const std::function<void()>& read) {
   // OpenVDB's warnings come again from the parent's own read.
   const int devnull = open("/dev/null", O_WRONLY);
-  if (devnull >= 0) dup2(devnull, 2);
+  if (devnull >= 0) dup2(devnull, 1), dup2(devnull, 2);
+  // A crash must end the child, not run the parent's crash handlers (a test
+  // framework's would report a failure from the child; an application's
+  // might write a crash report): the parent reports the signal.
+  for (int sig : {SIGABRT, SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGXCPU, SIGTRAP}) signal(sig, SIG_DFL);
   rlimit cpu{};
   cpu.rlim_cur = cpu.rlim_max = rlim_t(std::ceil(limits.cpuSeconds));
   setrlimit(RLIMIT_CPU, &cpu);
