@@ -216,12 +216,33 @@ Mesh meshOf(DecodedSurface&& s, std::size_t bytesUsed) {
   return m;
 }
 
-Mesh decode(const py::buffer& data, const std::optional<long long>& maxBytes, const std::optional<int>& level) {
+// `isoz decode --max-vertices / --salvage`: the limits and salvage of an
+// untrusted stream. A salvaged mesh's info says what was kept.
+Mesh decode(const py::buffer& data, const std::optional<long long>& maxBytes, const std::optional<int>& level,
+            const std::optional<long long>& maxVertices, bool salvage) {
   const std::vector<std::uint8_t> bytes = bytesOf(data);
   py::gil_scoped_release nogil;
-  const DecodeOptions opt = decodeOptions(bytes, maxBytes, level);
-  const std::size_t used = std::min(opt.maxBytes, bytes.size());
-  return meshOf(decodeSurface(bytes.data(), bytes.size(), opt), used);
+  if (salvage && (maxBytes || level))
+    throw InputError("salvage decodes the whole stream or its longest intact prefix: give it without max_bytes and level");
+  DecodeOptions opt = decodeOptions(bytes, maxBytes, level);
+  if (maxVertices) {
+    if (*maxVertices < 1) throw InputError("max_vertices must be positive");
+    opt.maxVertices = std::size_t(*maxVertices);
+  }
+  if (!salvage) {
+    const std::size_t used = std::min(opt.maxBytes, bytes.size());
+    return meshOf(decodeSurface(bytes.data(), bytes.size(), opt), used);
+  }
+  SalvagedSurface s = salvageSurface(bytes.data(), bytes.size(), opt);
+  Mesh m = meshOf(std::move(s.surface), s.bytesKept);
+  nlohmann::json j = nlohmann::json::parse(m.infoJson);
+  j["salvaged"] = s.salvaged;
+  j["bytes_kept"] = s.bytesKept;
+  j["chunks_kept"] = s.chunksKept;
+  j["chunks_total"] = s.chunksTotal;
+  j["salvage_error"] = s.error;
+  m.infoJson = j.dump();
+  return m;
 }
 
 openvdb::FloatGrid::Ptr decodeGrid(const py::buffer& data, const std::optional<long long>& maxBytes) {
@@ -351,7 +372,8 @@ PYBIND11_MODULE(_isoz, m) {
           }, py::arg("path"), py::arg("ascii") = false, py::arg("triangulate") = false,
           "Writes .ply/.obj/.off[.gz] as `isoz decode -o` does");
 
-  m.def("decode", &decode, py::arg("data"), py::arg("max_bytes") = std::nullopt, py::arg("level") = std::nullopt);
+  m.def("decode", &decode, py::arg("data"), py::arg("max_bytes") = std::nullopt, py::arg("level") = std::nullopt,
+        py::arg("max_vertices") = std::nullopt, py::arg("salvage") = false);
   m.def("decode_to_vdb_file",
         [](const py::buffer& data, const std::string& path, std::optional<long long> maxBytes) {
           const std::vector<std::uint8_t> bytes = bytesOf(data);

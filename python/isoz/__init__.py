@@ -105,19 +105,25 @@ def _encode_pyopenvdb(source, settings):
         return _isoz.encode_path(path, settings, grid=source.name)
 
 
-def decode(data, max_bytes=None, level=None):
+def decode(data, max_bytes=None, level=None, max_vertices=None, salvage=False):
     """Decodes .isoz bytes (or a prefix) to an isoz.Mesh, as `isoz decode` does.
 
     data: bytes (or any contiguous byte buffer), or a path to an .isoz file.
     max_bytes: use only the first max_bytes bytes (`--bytes`); level: the octree
     up to level chunk `level`, no geometry (`--level`). At most one of them.
+    max_vertices: refuse streams of more surface vertices (`--max-vertices`;
+    default 2**26; info["geometry_vertices"] counts them).
+    salvage: a damaged stream gives the mesh of its longest intact prefix
+    (`--salvage`); info then has salvaged, bytes_kept, chunks_kept,
+    chunks_total and salvage_error (why the whole stream did not decode).
 
     Mesh: vertices (N, 3) float64 world space; faces (F, K) int32, one polygon
     per row (quads; -1 pads triangles of prefixes and K > 4 only where a doubled
     edge was split); face_offsets / face_vertices, the same faces without
     padding; triangles() (T, 3); complete; info (dict); write(path).
     """
-    return _isoz.decode(_bytes_of(data), max_bytes=max_bytes, level=level)
+    return _isoz.decode(_bytes_of(data), max_bytes=max_bytes, level=level, max_vertices=max_vertices,
+                        salvage=salvage)
 
 
 def decode_to_grid(data, max_bytes=None):

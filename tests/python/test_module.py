@@ -147,6 +147,40 @@ def test_level_gives_the_cli_mesh(tmp_path, stream):
         check_same_mesh(isoz.decode(stream, level=level), cli_mesh(tmp_path, stream, "--level", level))
 
 
+def test_untrusted_streams_max_vertices_and_salvage(tmp_path, stream):
+    whole = isoz.decode(stream)
+    # The limit counts the stream's surface vertices (info's geometry_vertices,
+    # before Dual Contouring splits any) and is exact: that many pass, one
+    # less fails.
+    v = whole.info["geometry_vertices"]
+    assert isoz.decode(stream, max_vertices=v).vertex_count == whole.vertex_count
+    with pytest.raises(ValueError, match="max-vertices"):
+        isoz.decode(stream, max_vertices=v - 1)
+    with pytest.raises(ValueError, match="max_vertices must be positive"):
+        isoz.decode(stream, max_vertices=0)
+
+    # An intact stream salvages to itself.
+    same = isoz.decode(stream, salvage=True)
+    assert not same.info["salvaged"] and same.info["bytes_kept"] == len(stream)
+    assert np.array_equal(same.vertices, whole.vertices)
+
+    # A flipped byte in the last chunk: the CLI's --salvage mesh, and the
+    # prefix the info names.
+    bad = bytearray(stream)
+    bad[-3] ^= 0x40
+    with pytest.raises(ValueError, match="CRC mismatch"):
+        isoz.decode(bytes(bad))
+    salvaged = isoz.decode(bytes(bad), salvage=True)
+    info = salvaged.info
+    assert info["salvaged"] and "CRC mismatch" in info["salvage_error"]
+    assert 0 < info["bytes_kept"] < len(stream) and info["chunks_kept"] < info["chunks_total"]
+    check_same_mesh(salvaged, cli_mesh(tmp_path, bytes(bad), "--salvage"))
+    prefix = isoz.decode(stream, max_bytes=info["bytes_kept"])
+    assert np.array_equal(salvaged.vertices, prefix.vertices)
+    with pytest.raises(ValueError, match="without max_bytes and level"):
+        isoz.decode(stream, max_bytes=100, salvage=True)
+
+
 def test_stream_decoder_follows_the_prefixes(stream):
     d = isoz.StreamDecoder()
     assert d.current().vertex_count == 0 and not d.header_received
