@@ -56,6 +56,7 @@ if(ISOZ_FUZZ)
   endif()
   add_compile_options(-fsanitize=fuzzer-no-link)
   add_compile_definitions(ISOZ_FUZZING_SKIP_CRC=1)
+  add_compile_definitions(ISOZ_FUZZING_BUILD=1)  # src/isoz/input/vdb_sandbox.cpp: the child leaves libFuzzer out
 endif()
 
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")

@@ -16,6 +16,10 @@
 #include <unistd.h>
 #endif
 
+#ifdef ISOZ_FUZZING_BUILD
+#include <sanitizer/common_interface_defs.h>
+#endif
+
 #if defined(__SANITIZE_ADDRESS__)
 #define ISOZ_ASAN 1
 #elif defined(__has_feature)
@@ -65,6 +69,11 @@ std::string mib(std::uint64_t bytes) {
   // framework's would report a failure from the child; an application's
   // might write a crash report): the parent reports the signal.
   for (int sig : {SIGABRT, SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGXCPU, SIGTRAP}) signal(sig, SIG_DFL);
+#ifdef ISOZ_FUZZING_BUILD
+  // Likewise libFuzzer's death callback, which a sanitizer's report in the
+  // child would run: it would save the input as a crash the parent survives.
+  __sanitizer_set_death_callback(nullptr);
+#endif
   rlimit cpu{};
   cpu.rlim_cur = cpu.rlim_max = rlim_t(std::ceil(limits.cpuSeconds));
   setrlimit(RLIMIT_CPU, &cpu);
