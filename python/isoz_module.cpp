@@ -190,7 +190,9 @@ struct Mesh {
   std::string infoJson;
 };
 
-std::string infoJson(const DecodedSurface& s, std::size_t bytesUsed) {
+// `extra`: fields added to the stream info (a salvaged decode's).
+std::string infoJson(const DecodedSurface& s, std::size_t bytesUsed,
+                     const nlohmann::json& extra = nlohmann::json::object()) {
   const Decoded& d = s.decoded;
   cli::StreamSummary summary;
   summary.header = d.header;
@@ -205,13 +207,14 @@ std::string infoJson(const DecodedSurface& s, std::size_t bytesUsed) {
   j["normals_decoded"] = d.normalsDecoded;
   j["tangents_decoded"] = d.tangentsDecoded;
   j["faces"] = s.mesh.faceCount();
+  j.update(extra);
   return j.dump();
 }
 
-Mesh meshOf(DecodedSurface&& s, std::size_t bytesUsed) {
+Mesh meshOf(DecodedSurface&& s, std::size_t bytesUsed, const nlohmann::json& extra = nlohmann::json::object()) {
   Mesh m;
   m.complete = s.decoded.complete;
-  m.infoJson = infoJson(s, bytesUsed);
+  m.infoJson = infoJson(s, bytesUsed, extra);
   m.mesh = std::move(s.mesh);
   return m;
 }
@@ -234,15 +237,12 @@ Mesh decode(const py::buffer& data, const std::optional<long long>& maxBytes, co
     return meshOf(decodeSurface(bytes.data(), bytes.size(), opt), used);
   }
   SalvagedSurface s = salvageSurface(bytes.data(), bytes.size(), opt);
-  Mesh m = meshOf(std::move(s.surface), s.bytesKept);
-  nlohmann::json j = nlohmann::json::parse(m.infoJson);
-  j["salvaged"] = s.salvaged;
-  j["bytes_kept"] = s.bytesKept;
-  j["chunks_kept"] = s.chunksKept;
-  j["chunks_total"] = s.chunksTotal;
-  j["salvage_error"] = s.error;
-  m.infoJson = j.dump();
-  return m;
+  const nlohmann::json salvaged = {{"salvaged", s.salvaged},
+                                    {"bytes_kept", s.bytesKept},
+                                    {"chunks_kept", s.chunksKept},
+                                    {"chunks_total", s.chunksTotal},
+                                    {"salvage_error", s.error}};
+  return meshOf(std::move(s.surface), s.bytesKept, salvaged);
 }
 
 openvdb::FloatGrid::Ptr decodeGrid(const py::buffer& data, const std::optional<long long>& maxBytes) {

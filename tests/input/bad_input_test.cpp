@@ -8,6 +8,7 @@
 #include <limits>
 
 #include "input_test_support.h"
+#include "isoz/input/vdb_sandbox.h"
 #include "isoz/mesh_io.h"
 
 using namespace isoz;
@@ -16,18 +17,6 @@ using Catch::Contains;
 using openvdb::Coord;
 
 namespace {
-
-#if defined(__SANITIZE_ADDRESS__)
-constexpr bool kAddressSanitizer = true;
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer)
-constexpr bool kAddressSanitizer = true;
-#else
-constexpr bool kAddressSanitizer = false;
-#endif
-#else
-constexpr bool kAddressSanitizer = false;
-#endif
 
 InputOptions withIso(double iso) {
   InputOptions o;
@@ -380,9 +369,9 @@ TEST_CASE("a .vdb read in a child process gives the same grid, or the same error
   CHECK_THAT(childMessage, Contains("no grid named 'no such grid'"));
   CHECK(childMessage == ownMessage);
 
-  // A limit a real file breaks names itself and how to raise it (not under
-  // AddressSanitizer, where the memory limit is not set: vdb_sandbox.cpp).
-  if (kAddressSanitizer) return;
+  // A limit a real file breaks names itself and how to raise it (where the
+  // memory limit is set: not under AddressSanitizer).
+  if (!input::limitsMemory()) return;
   InputOptions tight;
   tight.vdbLimits = VdbReadLimits{};
   tight.vdbLimits->memoryBytes = 1;  // one byte more than the process has

@@ -21,10 +21,6 @@ std::string allGridList(const openvdb::GridPtrVec& grids) {
   return list;
 }
 
-}  // namespace
-
-namespace {
-
 // Opens `path` and reads the chosen grid. Throws InputError, or std::bad_alloc
 // as it is (the limited read tells running out of memory from other errors).
 openvdb::FloatGrid::Ptr readFloatGrid(const std::string& path, const InputOptions& options) {

@@ -39,6 +39,14 @@ VdbReadLimits resolvedLimits(const VdbReadLimits& limits, std::uintmax_t fileByt
   return r;
 }
 
+bool limitsMemory() {
+#if defined(ISOZ_HAVE_FORK) && !defined(ISOZ_ASAN)
+  return true;
+#else
+  return false;
+#endif
+}
+
 #ifdef ISOZ_HAVE_FORK
 namespace {
 
@@ -77,14 +85,12 @@ std::string mib(std::uint64_t bytes) {
   rlimit cpu{};
   cpu.rlim_cur = cpu.rlim_max = rlim_t(std::ceil(limits.cpuSeconds));
   setrlimit(RLIMIT_CPU, &cpu);
-#ifndef ISOZ_ASAN  // AddressSanitizer reserves terabytes of address space up front
-  const std::uint64_t used = addressSpaceBytes();
+  const std::uint64_t used = limitsMemory() ? addressSpaceBytes() : 0;
   if (used > 0) {
     rlimit as{};
     as.rlim_cur = as.rlim_max = rlim_t(used + limits.memoryBytes);
     setrlimit(RLIMIT_AS, &as);
   }
-#endif
   int code = kReadOk;
   std::string message;
   try {

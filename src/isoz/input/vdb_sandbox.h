@@ -13,6 +13,10 @@ namespace isoz::input {
 // The limits with their defaults filled in for a file of `fileBytes`.
 VdbReadLimits resolvedLimits(const VdbReadLimits& limits, std::uintmax_t fileBytes);
 
+// Whether runLimited sets the memory limit here: not without fork, nor under
+// AddressSanitizer (which reserves terabytes of address space up front).
+bool limitsMemory();
+
 // Runs read() in a child process under `limits` (already resolved) and
 // returns if it returned. Throws InputError naming `path` if it threw (its
 // message), ran out of memory or CPU time, or died of a signal. read() runs
