@@ -203,7 +203,7 @@ std::string infoJson(const DecodedSurface& s, std::size_t bytesUsed,
   j["complete"] = d.complete;
   j["levels_complete"] = d.levelsComplete;
   j["has_geometry"] = d.hasGeometry;
-  j["geometry_vertices"] = d.vertices.size();
+  j["geometry_vertices"] = d.surfaceVertices;
   j["normals_decoded"] = d.normalsDecoded;
   j["tangents_decoded"] = d.tangentsDecoded;
   j["faces"] = s.mesh.faceCount();
@@ -234,6 +234,8 @@ Mesh decode(const py::buffer& data, const std::optional<long long>& maxBytes, co
   }
   if (!salvage) {
     const std::size_t used = std::min(opt.maxBytes, bytes.size());
+    // A whole stream as `isoz decode` does it: brick by brick, never the whole octree.
+    if (!opt.allowPrefix && used == bytes.size()) return meshOf(decodeSurfaceByBricks(bytes.data(), bytes.size(), opt), used);
     return meshOf(decodeSurface(bytes.data(), bytes.size(), opt), used);
   }
   SalvagedSurface s = salvageSurface(bytes.data(), bytes.size(), opt);

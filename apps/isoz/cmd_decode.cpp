@@ -89,6 +89,8 @@ int runDecode(const DecodeArgs& a) {
                 << withCommas(used - r.bytesKept) << " bytes\n";
     used = r.bytesKept;
     s = std::move(r.surface);
+  } else if (!opt.allowPrefix && !opt.region) {
+    s = decodeSurfaceByBricks(bytes.data(), bytes.size(), opt);  // the whole stream: never the whole octree
   } else {
     s = decodeSurface(bytes.data(), bytes.size(), opt);
   }
@@ -122,7 +124,7 @@ int runDecode(const DecodeArgs& a) {
             << fixed(100.0 * double(used) / double(bytes.size()), 1) << "%), octree levels " << d.levelsComplete << "/"
             << d.header.domain.levels;
   if (d.hasGeometry)
-    std::cout << ", geometry " << withCommas(d.tangentsDecoded) << "/" << withCommas(d.vertices.size())
+    std::cout << ", geometry " << withCommas(d.tangentsDecoded) << "/" << withCommas(d.surfaceVertices)
               << " vertices (normals " << withCommas(d.normalsDecoded) << ")";
   if (opt.region) std::cout << ", bricks " << withCommas(d.bricksDecoded) << "/" << withCommas(d.stats.bricks) << " (--bbox)";
   std::cout << "\n"

@@ -124,6 +124,7 @@ struct Decoded {
   std::size_t bricksDecoded = 0;          // bricks decoded (all unless DecodeOptions::region)
   bool hasGeometry = false;               // the stream carries geometry chunks
   std::vector<SurfaceVertex> vertices;    // surface vertices of the finest level (once geometry chunks are reached)
+  std::size_t surfaceVertices = 0;        // their number (also when decodeStreamBricks keeps none)
   std::vector<Vec3> vertexPositions;      // their positions, lattice coordinates
   std::size_t normalsDecoded = 0;         // vertices whose normal residual arrived
   std::size_t tangentsDecoded = 0;        // ... and whose tangent residuals arrived

@@ -29,6 +29,16 @@ struct DecodedSurface {
 // every decode is a 2-manifold. Throws FormatError like decodeStream.
 DecodedSurface decodeSurface(const std::uint8_t* data, std::size_t size, const DecodeOptions& options = {});
 
+// decodeSurface for a whole stream (std::invalid_argument for a prefix or a
+// region), meshed brick by brick: every brick is decoded, meshed and dropped
+// in parallel, and only the seams between bricks are meshed at the end, so
+// memory holds the mesh and the bricks in flight, never the whole octree
+// (brick_surface.cpp). The mesh is decodeSurface's: the same vertices in the
+// same order, the same polygons in another order (each brick's, then the
+// seams'). `decoded` has the top of the octree only (levels 0..B) and no
+// vertex list (decoded.surfaceVertices counts them); `lattice` is empty.
+DecodedSurface decodeSurfaceByBricks(const std::uint8_t* data, std::size_t size, const DecodeOptions& options = {});
+
 // What salvageSurface kept of a damaged stream.
 struct SalvagedSurface {
   DecodedSurface surface;

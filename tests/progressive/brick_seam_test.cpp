@@ -4,9 +4,11 @@
 // signs say; a region decode must equal the full decode inside its bricks.
 #include <catch2/catch.hpp>
 
+#include <cmath>
 #include <map>
 #include <tuple>
 
+#include "dc/mesh_checks.h"
 #include "isoz/core/mesh/sign_topology.h"
 #include "isoz/core/octree/bricks.h"
 #include "isoz/topology.h"
@@ -33,7 +35,7 @@ std::vector<std::uint8_t> brickedStream(const SignOctree& octree, int B, std::ve
 
 // Empty (an early prefix: everything still outside) or closed and manifold.
 void requireClosedManifold(const DecodedSurface& s) {
-  const MeshTopology t = computeTopology(s.mesh);
+  const isoz::MeshTopology t = computeTopology(s.mesh);
   if (s.mesh.faceCount() == 0 && !s.decoded.complete) return;
   INFO("faces " << t.faces << " boundary " << t.boundaryEdges << " non-manifold edges " << t.nonmanifoldEdges
                 << " vertices " << t.nonmanifoldVertices);
@@ -137,4 +139,64 @@ TEST_CASE("a region decode equals the full decode inside the bricks it meets", "
   }
   CHECK(unitVertices > 100);
   CHECK(unitVertices < fullVertex.size());
+}
+
+TEST_CASE("a decode brick by brick gives decodeSurface's mesh: same vertices in order, same polygons", "[bricks]") {
+  const std::vector<std::pair<const char*, InsideFn>> shapes = {
+      {"sphere through the centre", sphere(32.0, 32.0, 32.0, 20.5)},
+      {"gyroid (many handles, doubled edges on brick faces)", gyroid(32, 29, 16)},
+      {"thin slabs crossing every brick face", [](double x, double y, double z) {
+         return std::fabs(std::fmod(x + 0.5 * y + 0.25 * z, 7.0) - 3.5) < 0.6 && x > 2 && y > 2 && z > 2 &&
+                x < 62 && y < 62 && z < 62;
+       }},
+  };
+  std::size_t faceVertices = 0;
+  for (const auto& [name, inside] : shapes) {
+    const SignOctree octree = implicitOctree(6, inside);
+    for (int B : {0, 1, 2, 3})
+      for (ContextScheme scheme : {ContextScheme::Isoz, ContextScheme::Paper})
+        for (bool geometry : {true, false}) {
+          CAPTURE(name, B, int(scheme), geometry);
+          EncodeOptions opt;
+          opt.brickLevel = B;
+          opt.scheme = scheme;
+          std::vector<std::uint8_t> bytes = encodeStream(octree, {}, opt);
+          if (geometry) {
+            std::vector<Vec3> positions = decodeStream(bytes.data(), bytes.size()).vertexPositions;
+            for (std::size_t i = 0; i < positions.size(); ++i) positions[i][i % 3] += 0.25 * double(i % 5) - 0.5;
+            bytes = encodeStream(octree, {}, opt, nullptr, &positions);
+          }
+          const DecodedSurface whole = decodeSurface(bytes.data(), bytes.size());
+          for (int threads : {1, 3}) {
+            DecodeOptions d;
+            d.threads = threads;
+            const DecodedSurface s = decodeSurfaceByBricks(bytes.data(), bytes.size(), d);
+            REQUIRE(s.mesh.positions == whole.mesh.positions);
+            REQUIRE(canonicalFaces(s.mesh) == canonicalFaces(whole.mesh));
+            CHECK(s.meshing.faceVertices == whole.meshing.faceVertices);
+            CHECK(s.decoded.complete);
+            CHECK(s.decoded.levelsComplete == whole.decoded.levelsComplete);
+            CHECK(s.decoded.surfaceVertices == whole.decoded.vertices.size());
+            CHECK(s.decoded.normalsDecoded == whole.decoded.normalsDecoded);
+            CHECK(s.decoded.tangentsDecoded == whole.decoded.tangentsDecoded);
+            CHECK(s.decoded.stats.totalBytes == whole.decoded.stats.totalBytes);
+            CHECK(s.decoded.stats.bricks == whole.decoded.stats.bricks);
+          }
+          faceVertices += whole.meshing.faceVertices;
+        }
+  }
+  // The shapes do make doubled dual edges, the case that needs all polygons at once.
+  CHECK(faceVertices > 0);
+}
+
+TEST_CASE("a decode brick by brick takes whole streams only", "[bricks]") {
+  const SignOctree octree = implicitOctree(5, torus(16, 16, 16, 8, 3.5));
+  const std::vector<std::uint8_t> bytes = brickedStream(octree, 1);
+  DecodeOptions prefix;
+  prefix.allowPrefix = true;
+  CHECK_THROWS_AS(decodeSurfaceByBricks(bytes.data(), bytes.size(), prefix), std::invalid_argument);
+  DecodeOptions region;
+  region.region = DecodeOptions::Box{{0, 0, 0}, {8, 8, 8}};
+  CHECK_THROWS_AS(decodeSurfaceByBricks(bytes.data(), bytes.size(), region), std::invalid_argument);
+  CHECK_THROWS_AS(decodeSurfaceByBricks(bytes.data(), bytes.size() - 1), FormatError);
 }

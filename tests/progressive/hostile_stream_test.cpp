@@ -9,6 +9,7 @@
 #include <catch2/catch.hpp>
 
 #include <map>
+#include <optional>
 #include <random>
 #include <string>
 
@@ -110,15 +111,28 @@ TEST_CASE("mutated streams with recomputed CRCs: one clear error, or a closed ma
       }
       recomputeCrc(s, g);
       CAPTURE(c.name, n);
+      std::optional<PolygonMesh> whole;
       try {
         const DecodedSurface d = decodeSurface(s.data(), s.size(), limits);
         const MeshTopology t = analyze(d.mesh);
         CAPTURE(t.summary());
         REQUIRE(d.decoded.complete);
         REQUIRE(t.closedOrientedManifold());
+        whole = d.mesh;
         ++accepted;
       } catch (const FormatError& e) {
         ++refusedBy[checkOf(e.what())];
+      }
+      // Brick by brick (its seam check sees the bricks' faces only): the same
+      // stream is accepted, with the same mesh, or refused.
+      try {
+        const DecodedSurface d = decodeSurfaceByBricks(s.data(), s.size(), limits);
+        REQUIRE(whole);
+        REQUIRE(d.mesh.positions == whole->positions);
+        REQUIRE(canonicalFaces(d.mesh) == canonicalFaces(*whole));
+      } catch (const FormatError& e) {
+        CAPTURE(e.what());
+        REQUIRE_FALSE(whole);
       }
       // A prefix of the same garbage: watertight, or refused.
       DecodeOptions prefix = limits;

@@ -38,23 +38,39 @@ void checkRefinedCellsHoldSurface(const SignOctree& octree, int deepest, int fir
 }
 
 void checkBrickSeams(int brickLevel, const std::vector<Key>& keys, const std::vector<const SignOctree*>& bricks) {
+  checkBrickSeams(brickLevel, keys, [&](std::size_t b, int, bool) { return bricks[b]; });
+}
+
+SignOctree brickFace(const SignOctree& brick, int axis, bool high) {
+  SignOctree face(brick.domain());
+  for (int l = 0; l <= brick.depth(); ++l) {
+    const std::uint32_t want = high ? (std::uint32_t(1) << l) - 1 : 0;
+    for (const OctreeCell& c : brick.level(l).cells())
+      if (unpackKey(c.key)[std::size_t(axis)] == want) face.level(l).add(c);
+  }
+  return face;
+}
+
+void checkBrickSeams(int brickLevel, const std::vector<Key>& keys, const BrickFaceOf& faceOf) {
   FlatMap<std::uint32_t> index;
   index.reserve(keys.size());
   for (std::size_t b = 0; b < keys.size(); ++b) index.insert(keys[b], std::uint32_t(b));
   const std::uint32_t last = (std::uint32_t(1) << brickLevel) - 1;
   for (std::size_t b = 0; b < keys.size(); ++b) {
-    if (!bricks[b]) continue;
     for (int axis = 0; axis < 3; ++axis) {
       std::uint32_t k[3] = {keyX(keys[b]), keyY(keys[b]), keyZ(keys[b])};
       if (k[axis] == last) continue;
       ++k[axis];
       const std::uint32_t* n = index.find(packKey(k[0], k[1], k[2]));
-      if (!n || !bricks[*n]) continue;
+      if (!n) continue;
+      const SignOctree* high = faceOf(b, axis, true);  // b's face towards n
+      const SignOctree* low = faceOf(*n, axis, false);  // n's face towards b
+      if (!high || !low) continue;
       // Both ways: a point may be a cell corner on one side and lie inside a
       // leaf's face on the other.
       for (int side = 0; side < 2; ++side) {
-        const SignOctree& from = side == 0 ? *bricks[b] : *bricks[*n];
-        const SignOctree& to = side == 0 ? *bricks[*n] : *bricks[b];
+        const SignOctree& from = side == 0 ? *high : *low;
+        const SignOctree& to = side == 0 ? *low : *high;
         const int L = from.depth();
         const std::uint32_t size = std::uint32_t(1) << L;
         for (int l = 0; l <= L; ++l) {

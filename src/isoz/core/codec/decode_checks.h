@@ -7,6 +7,7 @@
 // 2-manifold. Each throws FormatError naming the level, cell and brick.
 #pragma once
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -27,5 +28,16 @@ void checkRefinedCellsHoldSurface(const SignOctree& octree, int deepest, int fir
 // there. `keys` are the bricks' cells at level `brickLevel`; `bricks[b]` is
 // brick b's octree in its own coordinates, or null when it was not decoded.
 void checkBrickSeams(int brickLevel, const std::vector<Key>& keys, const std::vector<const SignOctree*>& bricks);
+
+// The same check from the bricks' faces alone, for a decoder that drops each
+// brick once it is meshed: face(b, axis, high) is brickFace(brick b, axis,
+// high), or null when brick b was not decoded.
+using BrickFaceOf = std::function<const SignOctree*(std::size_t brick, int axis, bool high)>;
+void checkBrickSeams(int brickLevel, const std::vector<Key>& keys, const BrickFaceOf& face);
+
+// The cells of `brick` that touch one of its faces (high: the one at the far
+// end of `axis`), at every level: all that pointSign needs for a point on
+// that face, so it answers there exactly as the whole brick does.
+SignOctree brickFace(const SignOctree& brick, int axis, bool high);
 
 }  // namespace isoz

@@ -10,9 +10,11 @@
 #include <algorithm>
 #include <atomic>
 #include <optional>
+#include <stdexcept>
 #include <string>
 
 #include "isoz/codec.h"
+#include "isoz/core/codec/decode_bricks.h"
 #include "isoz/core/codec/decode_budget.h"
 #include "isoz/core/codec/decode_checks.h"
 #include "isoz/core/codec/geometry_coding.h"
@@ -43,12 +45,14 @@ struct BrickResult {
   std::vector<LevelStats> stats;
   DecodedGeometry geometry;
   bool geometryDecoded = false;  // complete octree: its residuals were read
+  std::size_t normals = 0, tangents = 0;  // geometry.normals / tangents (kept when a consumer took the brick)
 };
 
-}  // namespace
-
-Decoded decodeStream(const std::uint8_t* data, std::size_t size, const DecodeOptions& options) {
+// decodeStream, and decodeStreamBricks when `consume` is given.
+Decoded decode(const std::uint8_t* data, std::size_t size, const DecodeOptions& options, const BrickConsumer* consume) {
   const bool prefix = options.allowPrefix || options.maxBytes < size;
+  if (consume && (prefix || options.region))
+    throw std::invalid_argument("decodeStreamBricks decodes whole streams only (no prefix, no region)");
   if (options.maxBytes < size) size = options.maxBytes;
   ParsedStream parsed = parseStream(data, size, prefix);
   Decoded out;
@@ -149,6 +153,7 @@ Decoded decodeStream(const std::uint8_t* data, std::size_t size, const DecodeOpt
   std::vector<std::uint8_t> selected(nb, 1);
   if (options.region)
     for (std::size_t b = 0; b < nb; ++b) selected[b] = meets(brickDomain(h.domain, B, keys[b]), *options.region);
+  std::atomic<std::size_t> consumedVertices{0};
   parallelFor(nb, options.threads, [&](std::size_t b) {
     BrickResult& r = bricks[b];
     const Domain domain = brickDomain(h.domain, B, keys[b]);
@@ -176,10 +181,22 @@ Decoded decodeStream(const std::uint8_t* data, std::size_t size, const DecodeOpt
       const ByteSpan tangent = whole && tangentTable.tableComplete ? tangentTable.streams[b] : ByteSpan{};
       r.geometry = decodeGeometry(r.octree, h.scheme, params ? &*params : nullptr, normal, tangent);
       r.geometryDecoded = whole;
+      r.normals = r.geometry.normals, r.tangents = r.geometry.tangents;
     }
+    if (!consume) return;
+    // A consumer takes each brick as soon as it is decoded; then it is dropped.
+    if (!whole) throw FormatError("stream cut short: the octree of brick " + std::to_string(b) + " is incomplete");
+    if (parsed.chunks.size() == std::size_t(L) + 2 && !parsed.truncated &&
+        (r.geometry.normals != r.geometry.vertices.size() || r.geometry.tangents != r.geometry.vertices.size()))
+      throw FormatError("corrupted stream: geometry of brick " + std::to_string(b) +
+                        " ends before every vertex is decoded");
+    budget.vertices(consumedVertices += r.geometry.vertices.size());
+    (*consume)(DecodedBrick{b, keys[b], &r.octree, &r.geometry, brickOffset(h.domain, domain)});
+    r.octree = SignOctree(domain);
+    r.geometry = DecodedGeometry();
   });
 
-  {
+  if (!consume) {
     std::vector<const SignOctree*> decoded(nb, nullptr);
     for (std::size_t b = 0; b < nb; ++b)
       if (selected[b]) decoded[b] = &bricks[b].octree;
@@ -218,6 +235,15 @@ Decoded decodeStream(const std::uint8_t* data, std::size_t size, const DecodeOpt
     }
   }
 
+  out.surfaceVertices = consumedVertices;
+  if (consume) {
+    for (std::size_t b = 0; b < nb; ++b) out.normalsDecoded += bricks[b].normals, out.tangentsDecoded += bricks[b].tangents;
+    out.complete = out.levelsComplete == L && !parsed.truncated && out.bricksDecoded == nb;
+    if (!out.complete) throw FormatError("stream cut short: the octree is incomplete");
+    out.octree = std::move(top);
+    return out;
+  }
+
   // First vertex of each brick cell at the finest level, per brick (before
   // the join consumes the bricks).
   std::vector<std::vector<std::uint32_t>> firstVertex(nb);
@@ -244,6 +270,7 @@ Decoded decodeStream(const std::uint8_t* data, std::size_t size, const DecodeOpt
   out.octree = joinBricks(top, B, std::move(brickTrees), &unitBrick, &unitLocal);
   if (geometryReached || out.levelsComplete == L) {
     out.vertices = surfaceVertices(out.octree);
+    out.surfaceVertices = out.vertices.size();
     budget.vertices(out.vertices.size());
     out.vertexPositions.resize(out.vertices.size());
     for (std::size_t i = 0; i < out.vertices.size(); ++i) {
@@ -257,6 +284,17 @@ Decoded decodeStream(const std::uint8_t* data, std::size_t size, const DecodeOpt
   out.complete = out.levelsComplete == L && !parsed.truncated && out.bricksDecoded == nb;
   if (!prefix && !options.region && !out.complete) throw FormatError("stream cut short: the octree is incomplete");
   return out;
+}
+
+}  // namespace
+
+Decoded decodeStream(const std::uint8_t* data, std::size_t size, const DecodeOptions& options) {
+  return decode(data, size, options, nullptr);
+}
+
+Decoded decodeStreamBricks(const std::uint8_t* data, std::size_t size, const DecodeOptions& options,
+                           const BrickConsumer& consume) {
+  return decode(data, size, options, &consume);
 }
 
 }  // namespace isoz

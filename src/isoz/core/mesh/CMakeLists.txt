@@ -1,5 +1,6 @@
 # isoz_dc: Dual Contouring of a (partial) sign octree into plain arrays. Standard C++ only.
 add_library(isoz_dc STATIC
+  brick_surface.cpp
   decode_surface.cpp
   salvage_surface.cpp
   polygon_mesh.cpp

@@ -30,18 +30,11 @@
 #include <algorithm>
 #include <utility>
 
+#include "isoz/core/format/byte_io.h"
 #include "isoz/core/mesh/cell_sheets.h"
 
 namespace isoz {
 namespace {
-
-// The minimal edge a polygon was made for.
-struct EdgeRecord {
-  Key start = 0;                // lattice point with the lower coordinate
-  std::uint8_t axis = 0;
-  std::uint8_t shift = 0;       // length 2^shift
-  std::uint8_t startInside = 0;
-};
 
 // Polygons as they are produced, before face vertices.
 struct Builder {
@@ -53,6 +46,10 @@ struct Builder {
   std::vector<Vec3> sum;                // per vertex: sum of served midpoints
   std::vector<std::uint32_t> served;    // per vertex: number of served edges
   const std::vector<std::uint8_t>* candidate = nullptr;  // unit vertices; later ids (coarse) are candidates
+  // Meshing a brick (contourBrick): no barycenters, and the polygons that may
+  // use a doubled dual edge go to `deferred` instead, for the seam stage.
+  bool brick = false;
+  ContourPolygons* deferred = nullptr;
 
   bool isCandidate(std::uint32_t v) const { return v >= candidate->size() || (*candidate)[v]; }
 
@@ -70,10 +67,16 @@ struct Builder {
     if (k > 1 && out[k - 1] == out[0]) --k;
     bool mayDouble = false;
     for (int i = 0; i < k; ++i) {
-      Vec3& s = sum[out[i]];
-      s[0] += m[0], s[1] += m[1], s[2] += m[2];
-      ++served[out[i]];
+      if (!brick) {
+        Vec3& s = sum[out[i]];
+        s[0] += m[0], s[1] += m[1], s[2] += m[2];
+        ++served[out[i]];
+      }
       mayDouble = mayDouble || (isCandidate(out[i]) && isCandidate(out[(i + 1) % k]));
+    }
+    if (mayDouble && brick) {
+      deferred->add(out, std::size_t(k), rec);
+      return;
     }
     if (mayDouble) edges.push_back({std::uint32_t(faceStart.size() - 1), rec});
     faceVertices.insert(faceVertices.end(), out, out + k);
@@ -232,6 +235,9 @@ class GeneralMesher {
   std::vector<LevelInfo> info_;
   const std::vector<std::uint32_t>* unitBase_ = nullptr;
   std::uint32_t nextVertex_ = 0;
+
+ public:
+  std::uint32_t vertexCount() const { return nextVertex_; }
 };
 
 // ---------------------------------------------------------------------------
@@ -316,6 +322,12 @@ bool fastMesh(const SignOctree& t, const std::vector<std::uint32_t>& unitBase, B
         // along the other axes (a1, a2); this cell is slot (1, 1), local edge
         // cellEdge(a, 1 - j1, 1 - j2).
         const int a1 = otherAxis1(a), a2 = otherAxis2(a);
+        // In a brick, an edge on its low faces has cells in the next brick:
+        // it is a seam edge (brick_surface.cpp meshes those).
+        if (b.brick) {
+          const std::uint32_t c[3] = {x, y, z};
+          if (c[a1] == 0 || c[a2] == 0) continue;
+        }
         std::uint32_t v[4];
         for (int s = 0; s < 4; ++s) {
           const int j1 = kSlotJ[a][s][0], j2 = kSlotJ[a][s][1];
@@ -361,14 +373,18 @@ struct Insertion {
 // Splits every dual edge used by more than two polygons. Only edges between
 // two candidates can be: coarse vertices, and unit sheets that cross some
 // face twice. Returns the number of face vertices added.
-std::size_t splitDoubledEdges(int L, Builder& b, const std::vector<std::uint8_t>& candidate,
-                              std::vector<VertexOrigin>& origins, std::vector<Vec3>& positions) {
-  const std::size_t nf = b.faceStart.size() - 1;
+// `recordOf(p)`: the edge record of polygon p, or null. Face vertex positions
+// are appended to `positions`.
+template <class RecordOf>
+std::size_t splitDoubled(int L, std::vector<std::uint32_t>& faceStart, std::vector<std::uint32_t>& faceVertices,
+                         const RecordOf& recordOf, const std::vector<std::uint8_t>& candidate,
+                         std::vector<VertexOrigin>& origins, std::vector<Vec3>& positions) {
+  const std::size_t nf = faceStart.size() - 1;
   std::vector<std::pair<std::uint64_t, std::uint32_t>> uses;
   for (std::size_t p = 0; p < nf; ++p) {
-    const std::uint32_t s = b.faceStart[p], e = b.faceStart[p + 1];
+    const std::uint32_t s = faceStart[p], e = faceStart[p + 1];
     for (std::uint32_t k = s; k < e; ++k) {
-      const std::uint32_t u = b.faceVertices[k], w = b.faceVertices[k + 1 < e ? k + 1 : s];
+      const std::uint32_t u = faceVertices[k], w = faceVertices[k + 1 < e ? k + 1 : s];
       if (!candidate[u] || !candidate[w]) continue;
       uses.push_back({(std::uint64_t(std::min(u, w)) << 32) | std::max(u, w), std::uint32_t(p)});
     }
@@ -407,13 +423,12 @@ std::size_t splitDoubledEdges(int L, Builder& b, const std::vector<std::uint8_t>
     items.clear();
     bool ok = true;
     for (std::size_t k = g0; k < g1 && ok; ++k) {
-      const auto rit = std::lower_bound(b.edges.begin(), b.edges.end(), uses[k].second,
-                                        [](const std::pair<std::uint32_t, EdgeRecord>& x, std::uint32_t p) { return x.first < p; });
-      if (rit == b.edges.end() || rit->first != uses[k].second) {
+      const EdgeRecord* rp = recordOf(uses[k].second);
+      if (!rp) {
         ok = false;
         break;
       }
-      const EdgeRecord& r = rit->second;
+      const EdgeRecord& r = *rp;
       std::int64_t m[3] = {2 * std::int64_t(keyX(r.start)), 2 * std::int64_t(keyY(r.start)),
                            2 * std::int64_t(keyZ(r.start))};
       m[r.axis] += std::int64_t(1) << r.shift;
@@ -461,17 +476,17 @@ std::size_t splitDoubledEdges(int L, Builder& b, const std::vector<std::uint8_t>
   std::stable_sort(insertions.begin(), insertions.end());
   std::vector<std::uint32_t> start;
   std::vector<std::uint32_t> verts;
-  start.reserve(b.faceStart.size());
-  verts.reserve(b.faceVertices.size() + insertions.size());
+  start.reserve(faceStart.size());
+  verts.reserve(faceVertices.size() + insertions.size());
   start.push_back(0);
   std::size_t ins = 0;
   std::vector<std::uint32_t> poly;
   for (std::size_t p = 0; p < nf; ++p) {
-    const std::uint32_t s = b.faceStart[p], e = b.faceStart[p + 1];
+    const std::uint32_t s = faceStart[p], e = faceStart[p + 1];
     if (ins == insertions.size() || insertions[ins].polygon != p) {
-      verts.insert(verts.end(), b.faceVertices.begin() + s, b.faceVertices.begin() + e);
+      verts.insert(verts.end(), faceVertices.begin() + s, faceVertices.begin() + e);
     } else {
-      poly.assign(b.faceVertices.begin() + s, b.faceVertices.begin() + e);
+      poly.assign(faceVertices.begin() + s, faceVertices.begin() + e);
       for (; ins < insertions.size() && insertions[ins].polygon == p; ++ins) {
         const Insertion& x = insertions[ins];
         for (std::size_t k = 0; k < poly.size(); ++k) {
@@ -486,12 +501,76 @@ std::size_t splitDoubledEdges(int L, Builder& b, const std::vector<std::uint8_t>
     }
     start.push_back(std::uint32_t(verts.size()));
   }
-  b.faceStart.swap(start);
-  b.faceVertices.swap(verts);
+  faceStart.swap(start);
+  faceVertices.swap(verts);
   return added;
 }
 
+std::size_t splitDoubledEdges(int L, Builder& b, const std::vector<std::uint8_t>& candidate,
+                              std::vector<VertexOrigin>& origins, std::vector<Vec3>& positions) {
+  const auto recordOf = [&](std::uint32_t p) -> const EdgeRecord* {
+    const auto it = std::lower_bound(b.edges.begin(), b.edges.end(), p,
+                                     [](const std::pair<std::uint32_t, EdgeRecord>& x, std::uint32_t q) { return x.first < q; });
+    return it == b.edges.end() || it->first != p ? nullptr : &it->second;
+  };
+  return splitDoubled(L, b.faceStart, b.faceVertices, recordOf, candidate, origins, positions);
+}
+
+// Unit sheets first, in breadth-first order of their cells: per finest-level
+// cell its first vertex, and the number of vertices.
+std::uint32_t numberUnitSheets(const OctreeLevel& unit, std::vector<std::uint32_t>& unitBase) {
+  unitBase.resize(unit.size());
+  std::uint32_t n = 0;
+  for (std::size_t i = 0; i < unit.size(); ++i) {
+    unitBase[i] = n;
+    n += cellSheets(unit[i].corners).count;
+  }
+  return n;
+}
+
 }  // namespace
+
+std::size_t splitDoubledEdges(int L, ContourPolygons& polygons, const std::vector<std::uint8_t>& candidate,
+                              std::vector<VertexOrigin>& origins, std::vector<Vec3>& facePositions) {
+  const auto recordOf = [&](std::uint32_t p) -> const EdgeRecord* {
+    return p < polygons.edges.size() ? &polygons.edges[p] : nullptr;
+  };
+  const std::size_t added =
+      splitDoubled(L, polygons.faceStart, polygons.faceVertices, recordOf, candidate, origins, facePositions);
+  return added;
+}
+
+BrickContour contourBrick(const SignOctree& brick) {
+  BrickContour out;
+  if (brick.depth() < 1 || brick.level(0).size() == 0) return out;
+  const int L = brick.depth();
+  const OctreeLevel& unit = brick.level(L);
+  out.vertexCount = numberUnitSheets(unit, out.unitBase);
+  std::vector<std::uint8_t> candidate;
+  candidate.reserve(out.vertexCount);
+  for (std::size_t i = 0; i < unit.size(); ++i) {
+    const CellSheets& cs = cellSheets(unit[i].corners);
+    for (int s = 0; s < cs.count; ++s) candidate.push_back(cs.doubleCrossFaces[s] != 0);
+  }
+  Builder b;
+  b.candidate = &candidate;
+  b.brick = true;
+  b.deferred = &out.deferred;
+  bool done = fastPathApplies(brick) && fastMesh(brick, out.unitBase, b);
+  if (!done) {
+    b.faceStart.assign(1, 0);
+    b.faceVertices.clear();
+    out.deferred = ContourPolygons();
+    std::vector<VertexOrigin> unused;
+    GeneralMesher g(brick, b, unused);
+    g.run(out.unitBase, out.vertexCount);
+    if (g.vertexCount() != out.vertexCount)
+      throw FormatError("corrupted stream: a whole brick has a coarse cell with surface");
+  }
+  out.faces.faceStart = std::move(b.faceStart);
+  out.faces.faceVertices = std::move(b.faceVertices);
+  return out;
+}
 
 DualContourMesh dualContour(const SignOctree& octree) { return dualContour(octree, DualContourOptions()); }
 
@@ -502,13 +581,8 @@ DualContourMesh dualContour(const SignOctree& octree, const DualContourOptions& 
   const int L = octree.depth();
   const OctreeLevel& unit = octree.level(L);
 
-  // Unit sheets first, in breadth-first order of their cells.
-  std::vector<std::uint32_t> unitBase(unit.size());
-  std::uint32_t unitVertices = 0;
-  for (std::size_t i = 0; i < unit.size(); ++i) {
-    unitBase[i] = unitVertices;
-    unitVertices += cellSheets(unit[i].corners).count;
-  }
+  std::vector<std::uint32_t> unitBase;
+  const std::uint32_t unitVertices = numberUnitSheets(unit, unitBase);
   std::vector<VertexOrigin> origins;
   origins.reserve(unitVertices);
   std::vector<std::uint8_t> candidate;

@@ -60,4 +60,56 @@ struct DualContourStats {
 DualContourMesh dualContour(const SignOctree& octree, const DualContourOptions& options,
                             DualContourStats* stats = nullptr);
 
+// ---------------------------------------------------------------------------
+// Meshing a complete octree brick by brick (brick_surface.h), so that no
+// whole-domain octree is ever held. The pieces below give, put together, the
+// mesh dualContour gives for the joined octree.
+
+// The minimal edge a polygon was made for.
+struct EdgeRecord {
+  Key start = 0;                // lattice point with the lower coordinate
+  std::uint8_t axis = 0;
+  std::uint8_t shift = 0;       // length 2^shift
+  std::uint8_t startInside = 0;
+};
+
+// Polygons with the edge each was made for.
+struct ContourPolygons {
+  std::vector<std::uint32_t> faceStart{0};
+  std::vector<std::uint32_t> faceVertices;
+  std::vector<EdgeRecord> edges;  // one per polygon
+
+  std::size_t size() const { return faceStart.size() - 1; }
+  void add(const std::uint32_t* v, std::size_t n, const EdgeRecord& rec) {
+    faceVertices.insert(faceVertices.end(), v, v + n);
+    faceStart.push_back(std::uint32_t(faceVertices.size()));
+    edges.push_back(rec);
+  }
+};
+
+// One complete brick (an octree in its own coordinates) meshed on its own:
+// the polygons of the minimal edges whose four cells lie in the brick. The
+// edges on the brick's faces are left to the seams. Polygons that may use a
+// doubled dual edge (two consecutive vertices that are candidates: sheets
+// crossing some face twice) are set apart in `deferred`, because a doubled
+// edge can have polygons on both sides of a seam and splitDoubledEdges needs
+// them all. Vertices are the unit sheets in surfaceVertices order, without
+// positions (the decoder has them).
+struct BrickContour {
+  std::vector<std::uint32_t> unitBase;  // per finest-level cell: its first vertex
+  std::uint32_t vertexCount = 0;
+  PolygonMesh faces;                    // positions empty
+  ContourPolygons deferred;
+};
+BrickContour contourBrick(const SignOctree& brick);
+
+// Splits the doubled dual edges among `polygons`, which must hold every
+// polygon that uses any dual edge between two candidates. Vertex v is the
+// unit sheet `origins[v]` (level L of a depth-L octree), a candidate when
+// `candidate[v]`; face vertices are appended to origins (and their
+// positions, lattice coordinates, to `facePositions`) and inserted into the
+// polygons, in dualContour's order. Returns the number added.
+std::size_t splitDoubledEdges(int L, ContourPolygons& polygons, const std::vector<std::uint8_t>& candidate,
+                              std::vector<VertexOrigin>& origins, std::vector<Vec3>& facePositions);
+
 }  // namespace isoz

@@ -1,0 +1,322 @@
+// decodeSurfaceByBricks: the mesh of a whole stream without the whole octree.
+//
+// Each brick, as soon as decodeStreamBricks has decoded it (in parallel),
+// is meshed on its own (contourBrick: the minimal edges whose four cells it
+// holds) and reduced to what the rest of the mesh needs from it:
+//   * its vertex positions and polygons (brick-local vertex ids);
+//   * its polygons that may use a doubled dual edge, set apart;
+//   * its surface unit cells on the brick faces ("seam cells");
+//   * its six faces as small octrees (brickFace), for the seam sign check;
+// then the brick's octree is dropped. Once every brick is done, vertex ids
+// become global (brick b's first vertex is the number of vertices of the
+// bricks before it: the whole octree's finest level is the concatenation of
+// the bricks' finest levels, so this is decodeSurface's vertex order), the
+// signs on shared faces are compared, the seam edges (minimal edges on brick
+// faces, whose cells lie in two or four bricks) get their polygons from the
+// seam cells, and the doubled dual edges are split among all set-apart
+// polygons at once, as dualContour does (same face vertices, same order).
+#include <algorithm>
+#include <memory>
+#include <mutex>
+#include <stdexcept>
+
+#include "isoz/core/codec/decode_bricks.h"
+#include "isoz/core/codec/decode_checks.h"
+#include "isoz/core/mesh/cell_sheets.h"
+#include "isoz/core/octree/bricks.h"
+#include "isoz/core/util/flat_map.h"
+#include "isoz/decoder.h"
+
+namespace isoz {
+namespace {
+
+// A surface unit cell on a brick face.
+struct SeamCell {
+  Key key = 0;                 // whole-octree finest-level coordinates
+  std::uint32_t firstVertex = 0;  // brick-local, then global
+  std::uint8_t corners = 0;
+  std::uint8_t lowFaces = 0;   // bit a: on the brick's low face of axis a (local coordinate 0)
+};
+
+// A vertex of a set-apart polygon: which unit sheet it is.
+struct SheetOrigin {
+  std::uint32_t vertex = 0;  // brick-local, then global
+  Key cell = 0;              // whole-octree coordinates
+  std::uint8_t sheet = 0;
+  std::uint8_t candidate = 0;
+};
+
+struct BrickPart {
+  std::vector<Vec3> positions;  // whole-octree lattice coordinates
+  PolygonMesh faces;            // brick-local vertex ids, no positions
+  ContourPolygons deferred;     // brick-local vertex ids, whole-octree edge records
+  std::vector<SheetOrigin> deferredSheets;
+  std::vector<SeamCell> seam;
+  SignOctree face[3][2];
+  std::uint32_t vertexCount = 0;
+};
+
+Key shiftKey(Key k, const std::array<std::uint32_t, 3>& by) {
+  return packKey(keyX(k) + by[0], keyY(k) + by[1], keyZ(k) + by[2]);
+}
+
+// Dual Contouring's position of a unit sheet without geometry: the mean of
+// the midpoints of the sign-changing edges it serves, summed (exactly: half
+// integers) and scaled as dualContour does, so the result is bit-identical.
+void barycenters(std::uint8_t corners, const std::array<std::uint32_t, 3>& cell, Vec3* out) {
+  const CellSheets& cs = cellSheets(corners);
+  double sum[kMaxCellSheets][3] = {};
+  int served[kMaxCellSheets] = {};
+  const std::uint16_t mask = changingEdges(corners);
+  for (int e = 0; e < kCellEdgeCount; ++e) {
+    if (!((mask >> e) & 1)) continue;
+    const int c0 = edgeCorner0(e), s = cs.edgeSheet[e];
+    double m[3] = {double(cell[0] + std::uint32_t(cornerDx(c0))), double(cell[1] + std::uint32_t(cornerDy(c0))),
+                   double(cell[2] + std::uint32_t(cornerDz(c0)))};
+    m[edgeAxis(e)] += 0.5;
+    for (int a = 0; a < 3; ++a) sum[s][a] += m[a];
+    ++served[s];
+  }
+  for (int s = 0; s < cs.count; ++s) {
+    const double w = served[s] ? 1.0 / served[s] : 0.0;
+    out[s] = {sum[s][0] * w, sum[s][1] * w, sum[s][2] * w};
+  }
+}
+
+BrickPart reduceBrick(const DecodedBrick& d, bool hasGeometry) {
+  const SignOctree& t = *d.octree;
+  const int n = t.depth();
+  const std::uint32_t last = (std::uint32_t(1) << n) - 1;
+  const std::array<std::uint32_t, 3> offset = {std::uint32_t(d.offset[0]), std::uint32_t(d.offset[1]),
+                                               std::uint32_t(d.offset[2])};
+  BrickPart p;
+  BrickContour c = contourBrick(t);
+  p.vertexCount = c.vertexCount;
+  p.faces = std::move(c.faces);
+  const OctreeLevel& unit = t.level(n);
+
+  // Positions: decoded, or Dual Contouring's.
+  if (hasGeometry) {
+    if (d.geometry->positions.size() != c.vertexCount)
+      throw FormatError("corrupted stream: brick " + std::to_string(d.index) + " has " +
+                        std::to_string(d.geometry->positions.size()) + " vertex positions for " +
+                        std::to_string(c.vertexCount) + " vertices");
+    p.positions.resize(c.vertexCount);
+    for (std::size_t i = 0; i < c.vertexCount; ++i) {
+      const Vec3& q = d.geometry->positions[i];
+      p.positions[i] = {q[0] + d.offset[0], q[1] + d.offset[1], q[2] + d.offset[2]};
+    }
+  } else {
+    p.positions.resize(c.vertexCount);
+    for (std::size_t i = 0; i < unit.size(); ++i)
+      if (!unit[i].homogeneous())
+        barycenters(unit[i].corners, unpackKey(shiftKey(unit[i].key, offset)), &p.positions[c.unitBase[i]]);
+  }
+
+  // Seam cells.
+  for (std::size_t i = 0; i < unit.size(); ++i) {
+    const OctreeCell& cell = unit[i];
+    if (cell.homogeneous()) continue;
+    const std::array<std::uint32_t, 3> k = unpackKey(cell.key);
+    std::uint8_t low = 0;
+    bool onFace = false;
+    for (int a = 0; a < 3; ++a) {
+      if (k[std::size_t(a)] == 0) low |= std::uint8_t(1 << a), onFace = true;
+      if (k[std::size_t(a)] == last) onFace = true;
+    }
+    if (onFace) p.seam.push_back(SeamCell{shiftKey(cell.key, offset), c.unitBase[i], cell.corners, low});
+  }
+
+  // Set-apart polygons: edge records in whole-octree coordinates, and the
+  // sheets they use.
+  p.deferred = std::move(c.deferred);
+  for (EdgeRecord& r : p.deferred.edges) r.start = shiftKey(r.start, offset);
+  std::vector<std::uint32_t> used(p.deferred.faceVertices);
+  std::sort(used.begin(), used.end());
+  used.erase(std::unique(used.begin(), used.end()), used.end());
+  for (std::uint32_t v : used) {
+    const std::size_t i = std::size_t(std::upper_bound(c.unitBase.begin(), c.unitBase.end(), v) - c.unitBase.begin()) - 1;
+    const std::uint8_t sheet = std::uint8_t(v - c.unitBase[i]);
+    p.deferredSheets.push_back(SheetOrigin{v, shiftKey(unit[i].key, offset), sheet,
+                                           std::uint8_t(cellSheets(unit[i].corners).doubleCrossFaces[sheet] != 0)});
+  }
+
+  for (int a = 0; a < 3; ++a)
+    for (int h = 0; h < 2; ++h) p.face[a][h] = brickFace(t, a, h == 1);
+  return p;
+}
+
+// Counter-clockwise slots around an edge (dual_contour.cpp's kSlotJ).
+constexpr int kSlotJ[3][4][2] = {
+    {{0, 0}, {1, 0}, {1, 1}, {0, 1}},
+    {{0, 0}, {0, 1}, {1, 1}, {1, 0}},
+    {{0, 0}, {1, 0}, {1, 1}, {0, 1}},
+};
+
+}  // namespace
+
+DecodedSurface decodeSurfaceByBricks(const std::uint8_t* data, std::size_t size, const DecodeOptions& options) {
+  DecodedSurface s;
+  // The header says whether geometry chunks follow the octree.
+  const StreamHeader head = parseStream(data, std::min(size, options.maxBytes), true).header;
+  const bool hasGeometry = head.chunkCount == std::uint32_t(head.domain.levels) + 2;
+  std::vector<std::unique_ptr<BrickPart>> parts;
+  std::mutex partsLock;
+  s.decoded = decodeStreamBricks(data, size, options, [&](const DecodedBrick& d) {
+    auto p = std::make_unique<BrickPart>(reduceBrick(d, hasGeometry));
+    std::lock_guard<std::mutex> lock(partsLock);
+    if (parts.size() <= d.index) parts.resize(d.index + 1);
+    parts[d.index] = std::move(p);
+  });
+  const Decoded& dec = s.decoded;
+  const int L = dec.header.domain.levels, B = dec.header.brickLevel;
+  const std::vector<Key> keys = brickKeys(dec.octree, B);
+  if (parts.size() != keys.size()) throw std::logic_error("decodeSurfaceByBricks: a brick was not handed over");
+
+  // The signs on every shared face agree (decodeStream's check, on faces).
+  checkBrickSeams(B, keys, [&](std::size_t b, int axis, bool high) { return &parts[b]->face[axis][high ? 1 : 0]; });
+  for (auto& p : parts)
+    for (auto& f : p->face) f[0] = SignOctree(), f[1] = SignOctree();
+
+  // Global vertex ids.
+  std::vector<std::uint32_t> base(parts.size() + 1, 0);
+  for (std::size_t b = 0; b < parts.size(); ++b) {
+    if (std::uint64_t(base[b]) + parts[b]->vertexCount > 0xFFFFFFFFu)
+      throw LimitError("the stream decodes to more than 2^32 - 1 vertices");
+    base[b + 1] = base[b] + parts[b]->vertexCount;
+  }
+  const std::uint32_t total = base.back();
+
+  // Seam cells, by key.
+  std::vector<SeamCell> seam;
+  {
+    std::size_t n = 0;
+    for (const auto& p : parts) n += p->seam.size();
+    seam.reserve(n);
+  }
+  for (std::size_t b = 0; b < parts.size(); ++b) {
+    for (SeamCell c : parts[b]->seam) {
+      c.firstVertex += base[b];
+      seam.push_back(c);
+    }
+    parts[b]->seam = std::vector<SeamCell>();
+  }
+  FlatMap<std::uint32_t> seamIndex;
+  seamIndex.reserve(seam.size());
+  for (std::size_t i = 0; i < seam.size(); ++i) seamIndex.insert(seam[i].key, std::uint32_t(i));
+
+  // The set-apart polygons of every brick, with global ids, and the sheets they use.
+  ContourPolygons deferred;
+  std::vector<SheetOrigin> sheets;
+  for (std::size_t b = 0; b < parts.size(); ++b) {
+    const ContourPolygons& d = parts[b]->deferred;
+    for (std::size_t f = 0; f < d.size(); ++f) {
+      std::uint32_t v[8];
+      const std::uint32_t n = d.faceStart[f + 1] - d.faceStart[f];
+      for (std::uint32_t k = 0; k < n; ++k) v[k] = d.faceVertices[d.faceStart[f] + k] + base[b];
+      deferred.add(v, n, d.edges[f]);
+    }
+    for (SheetOrigin o : parts[b]->deferredSheets) {
+      o.vertex += base[b];
+      sheets.push_back(o);
+    }
+    parts[b]->deferred = ContourPolygons();
+    parts[b]->deferredSheets = std::vector<SheetOrigin>();
+  }
+
+  // Seam polygons: each minimal edge on a brick face is emitted by the cell
+  // whose corner 0 starts it, as dualContour's sweep does; that cell is on a
+  // low face of its brick across the edge's other axes.
+  PolygonMesh seamFaces;
+  for (const SeamCell& c : seam) {
+    if (!c.lowFaces) continue;
+    const std::uint8_t m = c.corners;
+    const int s0 = m & 1;
+    const std::uint32_t at[3] = {keyX(c.key), keyY(c.key), keyZ(c.key)};
+    for (int a = 0; a < 3; ++a) {
+      if (((m >> (1 << a)) & 1) == s0) continue;
+      const int a1 = otherAxis1(a), a2 = otherAxis2(a);
+      if (!((c.lowFaces >> a1) & 1) && !((c.lowFaces >> a2) & 1)) continue;  // inside the brick
+      if (at[a1] == 0 || at[a2] == 0) continue;                              // on the domain boundary
+      std::uint32_t v[4];
+      const SeamCell* cells[4];
+      for (int k = 0; k < 4; ++k) {
+        const int j1 = kSlotJ[a][k][0], j2 = kSlotJ[a][k][1];
+        std::uint32_t q[3] = {at[0], at[1], at[2]};
+        q[a1] += std::uint32_t(j1) - 1;
+        q[a2] += std::uint32_t(j2) - 1;
+        const std::uint32_t* i = seamIndex.find(packKey(q[0], q[1], q[2]));
+        if (!i) throw FormatError("corrupted stream: a surface edge on a brick face has no cell beyond it");
+        cells[k] = &seam[*i];
+        v[k] = cells[k]->firstVertex + std::uint32_t(cellSheets(cells[k]->corners).edgeSheet[cellEdge(a, 1 - j1, 1 - j2)]);
+      }
+      if (!s0) std::swap(v[1], v[3]), std::swap(cells[1], cells[3]);
+      bool mayDouble = false;
+      std::uint8_t cand[4];
+      for (int k = 0; k < 4; ++k)
+        cand[k] = cellSheets(cells[k]->corners).doubleCrossFaces[v[k] - cells[k]->firstVertex] != 0;
+      for (int k = 0; k < 4; ++k) mayDouble = mayDouble || (cand[k] && cand[(k + 1) % 4]);
+      if (!mayDouble) {
+        seamFaces.addFace(v, 4);
+        continue;
+      }
+      deferred.add(v, 4, EdgeRecord{c.key, std::uint8_t(a), 0, std::uint8_t(s0)});
+      for (int k = 0; k < 4; ++k)
+        sheets.push_back(SheetOrigin{v[k], cells[k]->key, std::uint8_t(v[k] - cells[k]->firstVertex), cand[k]});
+    }
+  }
+  seam = std::vector<SeamCell>();
+  seamIndex = FlatMap<std::uint32_t>();
+
+  // Doubled dual edges, among all set-apart polygons, in compact ids that
+  // keep the global order (so face vertices come out in dualContour's order).
+  std::sort(sheets.begin(), sheets.end(), [](const SheetOrigin& x, const SheetOrigin& y) { return x.vertex < y.vertex; });
+  sheets.erase(std::unique(sheets.begin(), sheets.end(),
+                           [](const SheetOrigin& x, const SheetOrigin& y) { return x.vertex == y.vertex; }),
+               sheets.end());
+  std::vector<std::uint8_t> candidate(sheets.size());
+  std::vector<VertexOrigin> origins(sheets.size());
+  for (std::size_t i = 0; i < sheets.size(); ++i) {
+    candidate[i] = sheets[i].candidate;
+    origins[i] = VertexOrigin{L, sheets[i].cell, sheets[i].sheet, false};
+  }
+  const auto compact = [&](std::uint32_t v) {
+    const auto it = std::lower_bound(sheets.begin(), sheets.end(), v,
+                                     [](const SheetOrigin& x, std::uint32_t w) { return x.vertex < w; });
+    if (it == sheets.end() || it->vertex != v) throw std::logic_error("decodeSurfaceByBricks: unknown sheet");
+    return std::uint32_t(it - sheets.begin());
+  };
+  for (std::uint32_t& v : deferred.faceVertices) v = compact(v);
+  std::vector<Vec3> facePositions;
+  s.meshing.faceVertices = splitDoubledEdges(L, deferred, candidate, origins, facePositions);
+  const std::uint32_t nc = std::uint32_t(sheets.size());
+  for (std::uint32_t& v : deferred.faceVertices) v = v < nc ? sheets[v].vertex : total + (v - nc);
+
+  // The mesh: the bricks' vertices in order, then the face vertices; the
+  // bricks' polygons, the seams', the set-apart ones.
+  PolygonMesh& mesh = s.mesh;
+  std::size_t faces = seamFaces.faceCount() + deferred.size(), corners = seamFaces.faceVertices.size() + deferred.faceVertices.size();
+  for (const auto& p : parts) faces += p->faces.faceCount(), corners += p->faces.faceVertices.size();
+  mesh.positions.reserve(std::size_t(total) + facePositions.size());
+  mesh.faceStart.reserve(faces + 1);
+  mesh.faceVertices.reserve(corners);
+  for (std::size_t b = 0; b < parts.size(); ++b) {
+    BrickPart& p = *parts[b];
+    mesh.positions.insert(mesh.positions.end(), p.positions.begin(), p.positions.end());
+    const std::uint32_t offset = std::uint32_t(mesh.faceVertices.size());
+    for (std::size_t f = 1; f < p.faces.faceStart.size(); ++f) mesh.faceStart.push_back(p.faces.faceStart[f] + offset);
+    for (std::uint32_t v : p.faces.faceVertices) mesh.faceVertices.push_back(v + base[b]);
+    parts[b].reset();
+  }
+  mesh.positions.insert(mesh.positions.end(), facePositions.begin(), facePositions.end());
+  for (const auto* extra : {&seamFaces.faceStart, &deferred.faceStart}) {
+    const std::vector<std::uint32_t>& fv = extra == &seamFaces.faceStart ? seamFaces.faceVertices : deferred.faceVertices;
+    const std::uint32_t offset = std::uint32_t(mesh.faceVertices.size());
+    for (std::size_t f = 1; f < extra->size(); ++f) mesh.faceStart.push_back((*extra)[f] + offset);
+    mesh.faceVertices.insert(mesh.faceVertices.end(), fv.begin(), fv.end());
+  }
+  latticeToWorld(mesh, dec.header);
+  return s;
+}
+
+}  // namespace isoz
