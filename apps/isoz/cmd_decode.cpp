@@ -80,6 +80,7 @@ int runDecode(const DecodeArgs& a) {
 
   Stopwatch t;
   DecodedSurface s;
+  std::vector<PolygonMesh> pieces;  // the mesh when non-empty (decodeSurfaceByBricks)
   if (a.salvage) {
     SalvagedSurface r = salvageSurface(bytes.data(), bytes.size(), opt);
     if (r.salvaged)
@@ -90,7 +91,11 @@ int runDecode(const DecodeArgs& a) {
     used = r.bytesKept;
     s = std::move(r.surface);
   } else if (!opt.allowPrefix && !opt.region) {
-    s = decodeSurfaceByBricks(bytes.data(), bytes.size(), opt);  // the whole stream: never the whole octree
+    // The whole stream: never the whole octree, and for a binary PLY the
+    // bricks' arrays are written as they are, never joined.
+    const bool asPieces = (endsWith(a.output, ".ply") || endsWith(a.output, ".ply.gz")) && !a.ascii &&
+                          !a.triangulate && !a.check;
+    s = decodeSurfaceByBricks(bytes.data(), bytes.size(), opt, asPieces ? &pieces : nullptr);
   } else {
     s = decodeSurface(bytes.data(), bytes.size(), opt);
   }
@@ -115,8 +120,11 @@ int runDecode(const DecodeArgs& a) {
     WriteOptions w;
     w.ascii = a.ascii;
     w.triangulate = a.triangulate;
-    writeMesh(s.mesh, a.output, w);
+    if (pieces.empty()) writeMesh(s.mesh, a.output, w);
+    else writeMesh(pieces, a.output, w);
   }
+  std::size_t vertices = s.mesh.vertexCount(), faces = s.mesh.faceCount();
+  for (const PolygonMesh& p : pieces) vertices += p.vertexCount(), faces += p.faceCount();
   const double writeSeconds = t.seconds();
   if (a.quiet) return 0;
   const Decoded& d = s.decoded;
@@ -128,8 +136,7 @@ int runDecode(const DecodeArgs& a) {
               << " vertices (normals " << withCommas(d.normalsDecoded) << ")";
   if (opt.region) std::cout << ", bricks " << withCommas(d.bricksDecoded) << "/" << withCommas(d.stats.bricks) << " (--bbox)";
   std::cout << "\n"
-            << "mesh            " << withCommas(s.mesh.vertexCount()) << " vertices, " << withCommas(s.mesh.faceCount())
-            << " faces";
+            << "mesh            " << withCommas(vertices) << " vertices, " << withCommas(faces) << " faces";
   if (topo) {
     std::cout << ", " << topo->components << " components";
     if (topo->genus) std::cout << ", genus " << *topo->genus;

@@ -37,7 +37,12 @@ DecodedSurface decodeSurface(const std::uint8_t* data, std::size_t size, const D
 // same order, the same polygons in another order (each brick's, then the
 // seams'). `decoded` has the top of the octree only (levels 0..B) and no
 // vertex list (decoded.surfaceVertices counts them); `lattice` is empty.
-DecodedSurface decodeSurfaceByBricks(const std::uint8_t* data, std::size_t size, const DecodeOptions& options = {});
+// With `pieces`, the mesh is left there instead of in the result's `mesh`:
+// one piece per brick and one for the seams, whose vertex ids count across
+// the pieces (joinPieces gives the mesh; writeMesh writes them as they are),
+// which saves holding the mesh twice while it is joined.
+DecodedSurface decodeSurfaceByBricks(const std::uint8_t* data, std::size_t size, const DecodeOptions& options = {},
+                                     std::vector<PolygonMesh>* pieces = nullptr);
 
 // What salvageSurface kept of a damaged stream.
 struct SalvagedSurface {

@@ -41,6 +41,7 @@
 #include <cstddef>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "isoz/core/mesh/polygon_mesh.h"
 
@@ -69,6 +70,11 @@ struct WriteOptions {
 
 // Throws MeshIOError.
 void writeMesh(const PolygonMesh& mesh, const std::string& path, const WriteOptions& options = {});
+
+// A mesh in pieces back to back, as decodeSurfaceByBricks leaves it (vertex
+// ids count across the pieces): binary PLY (also .ply.gz) is written piece by
+// piece, so the mesh is never joined; other formats and options join a copy.
+void writeMesh(const std::vector<PolygonMesh>& pieces, const std::string& path, const WriteOptions& options = {});
 
 // True if readMesh understands the file name's extension (".ply", ".off.gz", ...).
 bool isMeshFileName(const std::string& path);

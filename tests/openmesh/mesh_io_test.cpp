@@ -146,6 +146,39 @@ TEST_CASE("binary PLY is smaller than ascii PLY and both read the same", "[mesh_
   CHECK(a.positions == b.positions);
 }
 
+TEST_CASE("a mesh in pieces writes the file of the joined mesh", "[mesh_io]") {
+  const PolygonMesh mesh = mixedMesh();
+  // Cut it into three pieces: vertices in three runs, faces in three runs,
+  // vertex ids left global (a face may use another piece's vertices).
+  std::vector<PolygonMesh> pieces(3);
+  const std::size_t nv = mesh.vertexCount(), nf = mesh.faceCount();
+  for (std::size_t v = 0; v < nv; ++v) pieces[v * 3 / nv].positions.push_back(mesh.positions[v]);
+  for (std::size_t f = 0; f < nf; ++f) pieces[f * 3 / nf].addFace(mesh.face(f), mesh.faceSize(f));
+  REQUIRE(pieces[1].faceCount() > 0);
+  TempDir dir;
+  for (const char* name : {"m.ply", "m.ply.gz", "m.obj", "m.off"})
+    for (bool ascii : {false, true}) {
+      CAPTURE(name, ascii);
+      WriteOptions w;
+      w.ascii = ascii;
+      writeMesh(mesh, dir.file(std::string("joined_") + name), w);
+      writeMesh(pieces, dir.file(std::string("pieces_") + name), w);
+      const PolygonMesh a = readMesh(dir.file(std::string("joined_") + name));
+      const PolygonMesh b = readMesh(dir.file(std::string("pieces_") + name));
+      CHECK(a.positions == b.positions);
+      CHECK(a.faceVertices == b.faceVertices);
+      CHECK(a.faceStart == b.faceStart);
+    }
+  std::vector<PolygonMesh> copy = pieces;
+  const PolygonMesh joined = joinPieces(std::move(copy));
+  CHECK(joined.positions == mesh.positions);
+  CHECK(joined.faceVertices == mesh.faceVertices);
+  CHECK(joined.faceStart == mesh.faceStart);
+  // A face that refers past the last piece's vertices is refused, as for one mesh.
+  pieces[2].addFace({0, 1, std::uint32_t(nv)});
+  CHECK_THROWS_AS(writeMesh(pieces, dir.file("bad.ply")), MeshIOError);
+}
+
 TEST_CASE("writeMesh triangulate option", "[mesh_io]") {
   const PolygonMesh mesh = cube(2);
   TempDir dir;

@@ -181,6 +181,15 @@ TEST_CASE("a decode brick by brick gives decodeSurface's mesh: same vertices in 
             CHECK(s.decoded.tangentsDecoded == whole.decoded.tangentsDecoded);
             CHECK(s.decoded.stats.totalBytes == whole.decoded.stats.totalBytes);
             CHECK(s.decoded.stats.bricks == whole.decoded.stats.bricks);
+            // Left in pieces: the same mesh once joined.
+            std::vector<PolygonMesh> pieces;
+            const DecodedSurface p = decodeSurfaceByBricks(bytes.data(), bytes.size(), d, &pieces);
+            CHECK(p.mesh.vertexCount() == 0);
+            CHECK(pieces.size() == whole.decoded.stats.bricks + 1);
+            const PolygonMesh joined = joinPieces(std::move(pieces));
+            CHECK(joined.positions == s.mesh.positions);
+            CHECK(joined.faceVertices == s.mesh.faceVertices);
+            CHECK(joined.faceStart == s.mesh.faceStart);
           }
           faceVertices += whole.meshing.faceVertices;
         }

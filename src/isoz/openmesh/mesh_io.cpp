@@ -411,14 +411,17 @@ void writeObj(const PolygonMesh& mesh, const std::string& file, const std::strin
 // writes (float x y z, uchar-int face lists): going through OpenMesh's
 // exporter costs a virtual call per vertex, face and index, which was most of
 // a large decode's writing time.
-void writeBinaryPly(const PolygonMesh& mesh, const std::string& file, const std::string& shownPath) {
+// The mesh may come in pieces back to back (vertex ids counting across them).
+void writeBinaryPly(const PolygonMesh* pieces, std::size_t count, const std::string& file, const std::string& shownPath) {
   std::FILE* out = std::fopen(file.c_str(), "wb");
   if (!out) throw MeshIOError(shownPath + ": cannot create: " + std::strerror(errno));
   std::unique_ptr<std::FILE, int (*)(std::FILE*)> guard(out, std::fclose);
+  std::size_t vertices = 0, faces = 0;
+  for (std::size_t i = 0; i < count; ++i) vertices += pieces[i].vertexCount(), faces += pieces[i].faceCount();
   std::fprintf(out,
                "ply\nformat binary_little_endian 1.0\nelement vertex %zu\nproperty float x\nproperty float y\n"
                "property float z\nelement face %zu\nproperty list uchar int vertex_indices\nend_header\n",
-               mesh.vertexCount(), mesh.faceCount());
+               vertices, faces);
   static_assert(sizeof(float) == 4 && sizeof(std::int32_t) == 4, "PLY float and int are 4 bytes");
   std::vector<std::uint8_t> buffer;
   buffer.reserve(std::size_t(1) << 20);
@@ -434,17 +437,21 @@ void writeBinaryPly(const PolygonMesh& mesh, const std::string& file, const std:
     std::array<std::uint8_t, 4> b{std::uint8_t(v), std::uint8_t(v >> 8), std::uint8_t(v >> 16), std::uint8_t(v >> 24)};
     return b;
   };
-  for (const Vec3& p : mesh.positions)
-    for (int a = 0; a < 3; ++a) {
-      const float f = float(p[std::size_t(a)]);
-      std::uint32_t bits;
-      std::memcpy(&bits, &f, 4);
-      put(le32(bits).data(), 4);
+  for (std::size_t i = 0; i < count; ++i)
+    for (const Vec3& p : pieces[i].positions)
+      for (int a = 0; a < 3; ++a) {
+        const float f = float(p[std::size_t(a)]);
+        std::uint32_t bits;
+        std::memcpy(&bits, &f, 4);
+        put(le32(bits).data(), 4);
+      }
+  for (std::size_t i = 0; i < count; ++i) {
+    const PolygonMesh& mesh = pieces[i];
+    for (std::size_t f = 0; f < mesh.faceCount(); ++f) {
+      const std::uint8_t n = std::uint8_t(mesh.faceSize(f));
+      put(&n, 1);
+      for (std::size_t k = 0; k < n; ++k) put(le32(mesh.face(f)[k]).data(), 4);
     }
-  for (std::size_t f = 0; f < mesh.faceCount(); ++f) {
-    const std::uint8_t n = std::uint8_t(mesh.faceSize(f));
-    put(&n, 1);
-    for (std::size_t k = 0; k < n; ++k) put(le32(mesh.face(f)[k]).data(), 4);
   }
   std::fwrite(buffer.data(), 1, buffer.size(), out);
   const bool failed = std::ferror(out) != 0;
@@ -578,7 +585,7 @@ void writeMesh(const PolygonMesh& input, const std::string& path, const WriteOpt
   constexpr std::streamsize kPrecision = 9;  // round-trips a float
   auto write = [&](const std::string& file) {
     if (name.format == "obj") return writeObj(mesh, file, path);
-    if (name.format == "ply" && !options.ascii) return writeBinaryPly(mesh, file, path);
+    if (name.format == "ply" && !options.ascii) return writeBinaryPly(&mesh, 1, file, path);
     if (!OMIO::IOManager().write(file, exporter, om, kPrecision))
       throw MeshIOError(path + ": OpenMesh could not write the " + upper(name.format) + " file (is the folder writable?)");
   };
@@ -588,6 +595,33 @@ void writeMesh(const PolygonMesh& input, const std::string& path, const WriteOpt
     gzipTo(temp.path(), path);
   } else {
     write(path);
+  }
+}
+
+void writeMesh(const std::vector<PolygonMesh>& pieces, const std::string& path, const WriteOptions& options) {
+  const MeshFileName name = parseFileName(path);
+  if (name.format != "ply" || options.ascii || options.triangulate) {
+    std::vector<PolygonMesh> copy(pieces);
+    return writeMesh(joinPieces(std::move(copy)), path, options);
+  }
+  std::size_t vertices = 0;
+  for (const PolygonMesh& p : pieces) vertices += p.vertexCount();
+  for (std::size_t i = 0; i < pieces.size(); ++i)
+    for (std::size_t f = 0; f < pieces[i].faceCount(); ++f) {
+      if (pieces[i].faceSize(f) > 255)
+        throw MeshIOError(path + ": not written: a face has " + std::to_string(pieces[i].faceSize(f)) +
+                          " vertices, PLY (as OpenMesh writes it) allows 255");
+      for (std::size_t k = 0; k < pieces[i].faceSize(f); ++k)
+        if (pieces[i].face(f)[k] >= vertices)
+          throw MeshIOError(path + ": not written: a face refers to vertex " + std::to_string(pieces[i].face(f)[k]) +
+                            " of a mesh with " + std::to_string(vertices) + " vertices");
+    }
+  if (name.gzip) {
+    TempFile temp(".ply");
+    writeBinaryPly(pieces.data(), pieces.size(), temp.path(), path);
+    gzipTo(temp.path(), path);
+  } else {
+    writeBinaryPly(pieces.data(), pieces.size(), path, path);
   }
 }
 

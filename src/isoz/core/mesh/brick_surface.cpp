@@ -155,7 +155,8 @@ constexpr int kSlotJ[3][4][2] = {
 
 }  // namespace
 
-DecodedSurface decodeSurfaceByBricks(const std::uint8_t* data, std::size_t size, const DecodeOptions& options) {
+DecodedSurface decodeSurfaceByBricks(const std::uint8_t* data, std::size_t size, const DecodeOptions& options,
+                                     std::vector<PolygonMesh>* pieces) {
   DecodedSurface s;
   // The header says whether geometry chunks follow the octree.
   const StreamHeader head = parseStream(data, std::min(size, options.maxBytes), true).header;
@@ -293,29 +294,31 @@ DecodedSurface decodeSurfaceByBricks(const std::uint8_t* data, std::size_t size,
   for (std::uint32_t& v : deferred.faceVertices) v = v < nc ? sheets[v].vertex : total + (v - nc);
 
   // The mesh: the bricks' vertices in order, then the face vertices; the
-  // bricks' polygons, the seams', the set-apart ones.
-  PolygonMesh& mesh = s.mesh;
-  std::size_t faces = seamFaces.faceCount() + deferred.size(), corners = seamFaces.faceVertices.size() + deferred.faceVertices.size();
-  for (const auto& p : parts) faces += p->faces.faceCount(), corners += p->faces.faceVertices.size();
-  mesh.positions.reserve(std::size_t(total) + facePositions.size());
-  mesh.faceStart.reserve(faces + 1);
-  mesh.faceVertices.reserve(corners);
+  // bricks' polygons, the seams', the set-apart ones. As pieces (each
+  // brick's arrays, ids made global in place, then one piece for the rest)
+  // or joined.
+  std::vector<PolygonMesh> own;
+  std::vector<PolygonMesh>& out = pieces ? *pieces : own;
+  out.clear();
+  out.reserve(parts.size() + 1);
   for (std::size_t b = 0; b < parts.size(); ++b) {
     BrickPart& p = *parts[b];
-    mesh.positions.insert(mesh.positions.end(), p.positions.begin(), p.positions.end());
-    const std::uint32_t offset = std::uint32_t(mesh.faceVertices.size());
-    for (std::size_t f = 1; f < p.faces.faceStart.size(); ++f) mesh.faceStart.push_back(p.faces.faceStart[f] + offset);
-    for (std::uint32_t v : p.faces.faceVertices) mesh.faceVertices.push_back(v + base[b]);
+    PolygonMesh m = std::move(p.faces);
+    m.positions = std::move(p.positions);
+    for (std::uint32_t& v : m.faceVertices) v += base[b];
     parts[b].reset();
+    latticeToWorld(m, dec.header);
+    out.push_back(std::move(m));
   }
-  mesh.positions.insert(mesh.positions.end(), facePositions.begin(), facePositions.end());
-  for (const auto* extra : {&seamFaces.faceStart, &deferred.faceStart}) {
-    const std::vector<std::uint32_t>& fv = extra == &seamFaces.faceStart ? seamFaces.faceVertices : deferred.faceVertices;
-    const std::uint32_t offset = std::uint32_t(mesh.faceVertices.size());
-    for (std::size_t f = 1; f < extra->size(); ++f) mesh.faceStart.push_back((*extra)[f] + offset);
-    mesh.faceVertices.insert(mesh.faceVertices.end(), fv.begin(), fv.end());
-  }
-  latticeToWorld(mesh, dec.header);
+  PolygonMesh rest;
+  rest.positions = std::move(facePositions);
+  rest.faceStart = std::move(seamFaces.faceStart);
+  rest.faceVertices = std::move(seamFaces.faceVertices);
+  for (std::size_t f = 0; f < deferred.size(); ++f)
+    rest.addFace(deferred.faceVertices.data() + deferred.faceStart[f], deferred.faceStart[f + 1] - deferred.faceStart[f]);
+  latticeToWorld(rest, dec.header);
+  out.push_back(std::move(rest));
+  if (!pieces) s.mesh = joinPieces(std::move(own));
   return s;
 }
 

@@ -56,6 +56,24 @@ PolygonMesh triangulated(const PolygonMesh& mesh) {
   return out;
 }
 
+PolygonMesh joinPieces(std::vector<PolygonMesh>&& pieces) {
+  PolygonMesh m;
+  std::size_t vertices = 0, faces = 0, corners = 0;
+  for (const PolygonMesh& p : pieces) vertices += p.vertexCount(), faces += p.faceCount(), corners += p.faceVertices.size();
+  m.positions.reserve(vertices);
+  m.faceStart.reserve(faces + 1);
+  m.faceVertices.reserve(corners);
+  for (PolygonMesh& p : pieces) {
+    m.positions.insert(m.positions.end(), p.positions.begin(), p.positions.end());
+    const std::uint32_t offset = std::uint32_t(m.faceVertices.size());
+    for (std::size_t f = 1; f < p.faceStart.size(); ++f) m.faceStart.push_back(p.faceStart[f] + offset);
+    m.faceVertices.insert(m.faceVertices.end(), p.faceVertices.begin(), p.faceVertices.end());
+    p = PolygonMesh();
+  }
+  pieces.clear();
+  return m;
+}
+
 void latticeToWorld(PolygonMesh& mesh, const StreamHeader& header) {
   const auto& o = header.domain.origin;
   for (Vec3& p : mesh.positions) p = header.transform.apply(p[0] + o[0], p[1] + o[1], p[2] + o[2]);

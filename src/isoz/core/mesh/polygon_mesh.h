@@ -47,6 +47,11 @@ struct PolygonMesh {
   }
 };
 
+// Meshes back to back: the vertices of each piece in order, and the faces,
+// whose vertex ids already count across the pieces. Each piece is released
+// as soon as it is copied.
+PolygonMesh joinPieces(std::vector<PolygonMesh>&& pieces);
+
 // Splits every polygon into triangles: quads along their shorter diagonal,
 // larger polygons as a fan from the vertex that keeps the shortest diagonals;
 // a diagonal that is already an edge of the mesh is avoided where the polygon
