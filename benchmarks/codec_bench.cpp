@@ -45,7 +45,7 @@ int main(int argc, char** argv) {
     const InputGrid grid = loadInput(in.path, in.options());
     const double loadSeconds = t.seconds();
     t.restart();
-    const BuiltOctree built = buildOctree(grid);
+    BuiltOctree built = buildOctree(grid);
     const double buildSeconds = t.seconds();
     t.restart();
     const Placement place = placement.empty() ? defaultPlacement(grid) : parsePlacement(placement);
@@ -59,11 +59,21 @@ int main(int argc, char** argv) {
     opt.normalError = normalError;
     opt.tangentError = tangentError;
     StreamStats st;
-    const std::vector<std::uint8_t> bytes = encodeStream(built.octree, built.header, opt, &st, &exact);
+    const int levels = built.octree.depth();
+    const std::size_t surfaceCells = built.octree.surfaceCellCount();
+    // As isoz encode does: the octree is consumed (cut into bricks, not copied).
+    const std::vector<std::uint8_t> bytes = encodeStream(std::move(built.octree), built.header, opt, &st, &exact);
     const double encodeSeconds = t.seconds();
     t.restart();
     const DecodedSurface decoded = decodeSurface(bytes.data(), bytes.size());
     const double decodeSeconds = t.seconds();
+    // What isoz decode does with a whole stream (the mesh left in pieces).
+    t.restart();
+    {
+      std::vector<PolygonMesh> pieces;
+      decodeSurfaceByBricks(bytes.data(), bytes.size(), {}, &pieces);
+    }
+    const double byBricksSeconds = t.seconds();
 
     const double V = double(decoded.mesh.vertexCount());
     auto bpv = [&](double b) { return 8.0 * b / V; };
@@ -73,8 +83,8 @@ int main(int argc, char** argv) {
         {"placement", placementName(place)},
         {"contexts", contexts},
         {"bins", {st.binsTangent, st.binsNormal}},
-        {"levels", built.octree.depth()},
-        {"surface_cells", built.octree.surfaceCellCount()},
+        {"levels", levels},
+        {"surface_cells", surfaceCells},
         {"vertices", decoded.mesh.vertexCount()},
         {"faces", decoded.mesh.faceCount()},
         {"bytes_sign", st.signBytes()},
@@ -85,7 +95,8 @@ int main(int argc, char** argv) {
         {"bpv_geometry", bpv(double(st.geometryBytes()))},
         {"bpv_total", bpv(double(bytes.size()))},
         {"seconds", {{"load", loadSeconds}, {"build", buildSeconds}, {"place", placeSeconds},
-                     {"encode", encodeSeconds}, {"decode_and_mesh", decodeSeconds}}},
+                     {"encode", encodeSeconds}, {"decode_and_mesh", decodeSeconds},
+                     {"decode_by_bricks", byBricksSeconds}}},
     };
     if (!writeExact.empty()) {
       DualContourMesh exactMesh = decoded.lattice;

@@ -2,7 +2,8 @@
 # Production scale: isoz beside OpenVDB (read + volumeToMesh + PLY) and Draco
 # on large surfaces, 1 and 2 threads, whole processes. Prints wall time, CPU
 # time (user + sys) and peak memory (max RSS) per step, and writes
-# benchmarks/out/scale.csv.
+# benchmarks/out/scale.csv. OpenVDB's read + volumeToMesh is also given by
+# its own clock, without the PLY writing its process does after it.
 #
 #   benchmarks/scale.sh [BUILD_DIR] [DATA_DIR] [--quick] [--no-draco] [--only=sphere|dragon]
 #
@@ -93,6 +94,14 @@ for input in "${inputs[@]}"; do
   for threads in 1 2; do
     run "$name" openvdb "read+volumeToMesh+ply" "$threads" "$out/$name.vdb.ply" -- \
       "$vdbtool" mesh "$input" --iso 0 --inside below -o "$out/$name.vdb.ply"
+    # What OpenVDB itself takes, from the tool's own clocks (the process above
+    # also triangulates the quads and writes the PLY through isoz's writer):
+    # the .vdb read plus volumeToMesh, the yardstick for isoz's decode.
+    inproc=$(/usr/bin/python3 -c 'import json,sys
+j = json.loads([l for l in open(sys.argv[1]) if l.startswith("{")][-1])
+print("%.2f" % (j["read_seconds"] + j["mesh_seconds"]))' "$out/last.log")
+    echo "$name,openvdb,read+volumeToMesh (own clock),$threads,$inproc,,," >> "$csv"
+    printf "  %-9s %-26s %2s thread(s)  wall %7.2f s  (in process)\n" openvdb "read+volumeToMesh" "$threads" "$inproc"
     run "$name" isoz "encode" "$threads" "$out/$name.isoz" -- \
       "$isoz" encode "$input" -o "$out/$name.isoz" --threads "$threads" -q
     run "$name" isoz "decode -> ply" "$threads" "$out/$name.ply" -- \

@@ -87,11 +87,11 @@ py::bytes encodeInput(const InputGrid& in, const EncodeSettings& s) {
   std::vector<std::uint8_t> bytes;
   {
     py::gil_scoped_release nogil;
-    const BuiltOctree built = buildOctree(in);
+    BuiltOctree built = buildOctree(in);
     const Placement placement = s.placement ? parsePlacement(*s.placement) : defaultPlacement(in);
     std::vector<Vec3> positions;
     if (s.geometry) positions = placeVertices(in, built.octree, surfaceVertices(built.octree), placement);
-    bytes = encodeStream(built.octree, built.header, enc, nullptr, s.geometry ? &positions : nullptr);
+    bytes = encodeStream(std::move(built.octree), built.header, enc, nullptr, s.geometry ? &positions : nullptr);
   }
   return py::bytes(reinterpret_cast<const char*>(bytes.data()), bytes.size());
 }

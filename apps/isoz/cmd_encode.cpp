@@ -121,16 +121,20 @@ int runEncode(const EncodeArgs& a) {
     positions = placeVertices(in, built.octree, surfaceVertices(built.octree), placement);
   }
   const double placeSeconds = t.seconds();
+  in.grid.reset();  // the samples are not needed any more: give their memory back before coding
+  t.restart();
+  // The final mesh's vertex count is the rate's denominator.
+  const std::size_t meshVertices = meshVertexCount(built.octree);
+  const double meshSeconds = t.seconds();
+  const Domain d = built.octree.domain();
+  const std::size_t surfaceCells = built.octree.surfaceCellCount();
   t.restart();
   progress("encoding");
   StreamStats stats;
+  // The octree is consumed: cut into bricks rather than copied.
   std::vector<std::uint8_t> bytes =
-      encodeStream(built.octree, built.header, enc, &stats, a.noGeometry ? nullptr : &positions);
+      encodeStream(std::move(built.octree), built.header, enc, &stats, a.noGeometry ? nullptr : &positions);
   const double encodeSeconds = t.seconds();
-  t.restart();
-  // The final mesh's vertex count is the rate's denominator.
-  const std::size_t meshVertices = dualContour(built.octree).mesh.vertexCount();
-  const double meshSeconds = t.seconds();
   {
     std::ofstream f(output, std::ios::binary);
     f.write(reinterpret_cast<const char*>(bytes.data()), std::streamsize(bytes.size()));
@@ -140,11 +144,10 @@ int runEncode(const EncodeArgs& a) {
 
   StreamSummary s;
   s.header = built.header;
-  s.header.domain = built.octree.domain();
+  s.header.domain = d;
   s.header.scheme = enc.scheme;
   s.stats = stats;
   s.vertices = meshVertices;
-  const Domain& d = built.octree.domain();
   if (a.json) {
     nlohmann::json j = toJson(s);
     j["output"] = output;
@@ -153,7 +156,7 @@ int runEncode(const EncodeArgs& a) {
     j["placement"] = a.noGeometry ? "none" : placementName(placement);
     j["bins"] = {{"tangent", stats.binsTangent}, {"normal", stats.binsNormal}};
     if (enc.normalError > 0) j["error"] = {{"normal", enc.normalError}, {"tangent", tangentErrorFor(enc.normalError)}};
-    j["surface_cells"] = built.octree.surfaceCellCount();
+    j["surface_cells"] = surfaceCells;
     j["peak_memory_bytes"] = peakMemoryBytes();
     std::cout << j.dump(2) << "\n";
     return 0;

@@ -89,6 +89,11 @@ std::vector<std::uint8_t> encodeStream(const SignOctree& octree, StreamHeader he
                                        const EncodeOptions& options = {}, StreamStats* stats = nullptr,
                                        const std::vector<Vec3>* vertexPositions = nullptr,
                                        std::vector<Vec3>* decodedPositions = nullptr);
+// The same bytes, consuming the octree (left empty): it is cut into the
+// bricks as they are made instead of copied, which halves the encoder's peak.
+std::vector<std::uint8_t> encodeStream(SignOctree&& octree, StreamHeader header, const EncodeOptions& options = {},
+                                       StreamStats* stats = nullptr, const std::vector<Vec3>* vertexPositions = nullptr,
+                                       std::vector<Vec3>* decodedPositions = nullptr);
 
 struct DecodeOptions {
   // Decode a prefix: a stream cut anywhere after its header is not an error;

@@ -54,6 +54,35 @@ TEST_CASE("splitting an octree into bricks and joining them gives it back", "[br
   CHECK_THROWS_AS(splitIntoBricks(octree, octree.depth()), std::invalid_argument);
 }
 
+TEST_CASE("a split that consumes the octree gives the copying split, and the encoder the same bytes", "[bricks]") {
+  const SignOctree octree = implicitOctree(6, gyroid(32, 28, 14));
+  const std::vector<Vec3> positions = jitteredPositions(octree);
+  for (int B = 0; B < octree.depth(); ++B) {
+    CAPTURE(B);
+    const BrickSplit copied = splitIntoBricks(octree, B);
+    SignOctree source = octree;
+    const BrickSplit consumed = splitIntoBricks(std::move(source), B);
+    CHECK(consumed.top == copied.top);
+    CHECK(consumed.keys == copied.keys);
+    CHECK(consumed.bricks == copied.bricks);
+    CHECK(consumed.unitCellBrick == copied.unitCellBrick);
+    // The bricks can be looked into (the traversal finds neighbours in them).
+    for (const SignOctree& b : consumed.bricks)
+      for (const OctreeCell& c : b.level(b.depth()).cells()) REQUIRE(b.find(b.depth(), c.key) != nullptr);
+
+    EncodeOptions opt;
+    opt.brickLevel = B;
+    std::vector<Vec3> quantisedA, quantisedB;
+    StreamStats a, b;
+    const std::vector<std::uint8_t> bytes = encodeStream(octree, {}, opt, &a, &positions, &quantisedA);
+    SignOctree moved = octree;
+    CHECK(encodeStream(std::move(moved), {}, opt, &b, &positions, &quantisedB) == bytes);
+    CHECK(moved.cellCount() == 0);
+    CHECK(quantisedA == quantisedB);
+    CHECK(a.totalBytes == b.totalBytes);
+  }
+}
+
 TEST_CASE("the brick level follows the surface", "[bricks]") {
   const SignOctree octree = implicitOctree(7, sphere(64.3, 63.1, 62.7, 50.2));
   const std::size_t surface = octree.surfaceCellCount();

@@ -29,6 +29,8 @@ void checkFinalMesh(const SignOctree& t, const DcCase& c, std::size_t* faceVerti
   for (const VertexOrigin& o : dc.origins) faceVerts += o.faceVertex;
   CHECK(dc.mesh.vertexCount() == sheets + faceVerts);
   CHECK(faceVerts == stats.faceVertices);
+  // The count without meshing (the encoder's rate denominator) agrees.
+  CHECK(meshVertexCount(t) == dc.mesh.vertexCount());
   if (faceVertices) *faceVertices += faceVerts;
   // Topology from the signs alone.
   const std::int64_t chi = surfaceEulerCharacteristic(t);

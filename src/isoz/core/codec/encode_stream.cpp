@@ -58,13 +58,11 @@ BrickOutput encodeBrick(const BrickSplit& split, std::size_t b, const OctreeMode
   return out;
 }
 
-}  // namespace
 
-std::vector<std::uint8_t> encodeStream(const SignOctree& octree, StreamHeader header, const EncodeOptions& options,
-                                       StreamStats* stats, const std::vector<Vec3>* vertexPositions,
-                                       std::vector<Vec3>* decodedPositions) {
+// Checks the octree and fills in the header; returns the brick level.
+int prepare(const SignOctree& octree, StreamHeader& header, const EncodeOptions& options, bool geometry) {
   if (!octree.complete()) throw std::invalid_argument("encodeStream needs a complete octree");
-  if (vertexPositions) chooseGeometryParams(options, {});  // bad options fail before any work
+  if (geometry) chooseGeometryParams(options, {});  // bad options fail before any work
   const int L = octree.depth();
   const int B = options.brickLevel >= 0 ? std::min(options.brickLevel, L - 1)
                                         : chooseBrickLevel(octree, options.brickSurfaceCells);
@@ -76,20 +74,28 @@ std::vector<std::uint8_t> encodeStream(const SignOctree& octree, StreamHeader he
   if (header.rootCorners != 0)
     throw std::invalid_argument("encodeStream: the octree has inside points on the domain boundary (root corners)");
   header.brickLevel = std::uint8_t(B);
+  return B;
+}
 
-  const BrickSplit split = splitIntoBricks(octree, B);
+// The stream of an octree already split into bricks; `vertices` are the
+// whole octree's surfaceVertices when positions are given.
+std::vector<std::uint8_t> encodeSplit(const BrickSplit& split, const std::vector<SurfaceVertex>& vertices,
+                                      const StreamHeader& header, const EncodeOptions& options, StreamStats* stats,
+                                      const std::vector<Vec3>* vertexPositions, std::vector<Vec3>* decodedPositions) {
+  const Domain domain = header.domain;
+  const int L = domain.levels;
+  const int B = header.brickLevel;
   const std::size_t nb = split.bricks.size();
 
   // Vertex positions per brick, in brick coordinates (each brick's vertices
   // keep their relative order: splitting is a stable filter).
-  const std::vector<SurfaceVertex> vertices = vertexPositions ? surfaceVertices(octree) : std::vector<SurfaceVertex>{};
   std::vector<std::vector<Vec3>> brickPositions(nb);
   if (vertexPositions) {
     if (vertices.size() != vertexPositions->size())
       throw std::invalid_argument("encodeStream: " + std::to_string(vertexPositions->size()) + " vertex positions for " +
                                   std::to_string(vertices.size()) + " surface vertices");
     std::vector<Vec3> offset(nb);
-    for (std::size_t b = 0; b < nb; ++b) offset[b] = brickOffset(octree.domain(), split.bricks[b].domain());
+    for (std::size_t b = 0; b < nb; ++b) offset[b] = brickOffset(domain, split.bricks[b].domain());
     for (std::size_t i = 0; i < vertices.size(); ++i) {
       const std::uint32_t b = split.unitCellBrick[vertices[i].cell];
       const Vec3& p = (*vertexPositions)[i];
@@ -104,7 +110,7 @@ std::vector<std::uint8_t> encodeStream(const SignOctree& octree, StreamHeader he
   st.bricks = nb;
   st.levels.resize(std::size_t(L));
   OctreeModels models(options.scheme);
-  SignOctree mirror(octree.domain());
+  SignOctree mirror(domain);
   mirror.level(0).add(OctreeCell{split.top.level(0)[0].key, header.rootCorners, CellState::Pending});
   std::vector<std::uint8_t> sharedLeaf;
   {
@@ -172,7 +178,7 @@ std::vector<std::uint8_t> encodeStream(const SignOctree& octree, StreamHeader he
       std::vector<std::size_t> cursor(nb, 0);
       for (std::size_t i = 0; i < vertices.size(); ++i) {
         const std::uint32_t b = split.unitCellBrick[vertices[i].cell];
-        const Vec3 o = brickOffset(octree.domain(), split.bricks[b].domain());
+        const Vec3 o = brickOffset(domain, split.bricks[b].domain());
         const Vec3& p = bricks[b].decoded[cursor[b]++];
         (*decodedPositions)[i] = {p[0] + o[0], p[1] + o[1], p[2] + o[2]};
       }
@@ -185,6 +191,26 @@ std::vector<std::uint8_t> encodeStream(const SignOctree& octree, StreamHeader he
   for (const auto& ls : st.levels) st.headerBytes -= ls.chunkBytes;
   if (stats) *stats = st;
   return bytes;
+}
+
+}  // namespace
+
+std::vector<std::uint8_t> encodeStream(const SignOctree& octree, StreamHeader header, const EncodeOptions& options,
+                                       StreamStats* stats, const std::vector<Vec3>* vertexPositions,
+                                       std::vector<Vec3>* decodedPositions) {
+  const int B = prepare(octree, header, options, vertexPositions != nullptr);
+  const std::vector<SurfaceVertex> vertices = vertexPositions ? surfaceVertices(octree) : std::vector<SurfaceVertex>{};
+  return encodeSplit(splitIntoBricks(octree, B), vertices, header, options, stats, vertexPositions, decodedPositions);
+}
+
+std::vector<std::uint8_t> encodeStream(SignOctree&& octree, StreamHeader header, const EncodeOptions& options,
+                                       StreamStats* stats, const std::vector<Vec3>* vertexPositions,
+                                       std::vector<Vec3>* decodedPositions) {
+  const int B = prepare(octree, header, options, vertexPositions != nullptr);
+  const std::vector<SurfaceVertex> vertices = vertexPositions ? surfaceVertices(octree) : std::vector<SurfaceVertex>{};
+  BrickSplit split = splitIntoBricks(std::move(octree), B);
+  octree = SignOctree();
+  return encodeSplit(split, vertices, header, options, stats, vertexPositions, decodedPositions);
 }
 
 }  // namespace isoz

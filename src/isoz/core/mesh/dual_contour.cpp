@@ -248,18 +248,12 @@ class GeneralMesher {
 
 constexpr int kMaxFastLevels = 11;  // slabs of 2^11 x 2^11 cells, 16 MB each
 
-bool fastPathApplies(const SignOctree& t) {
+// Complete: every refined cell has its children, every coarser leaf is
+// homogeneous, and nothing is pending (so every sign-changing minimal edge
+// is a unit edge between four surface cells).
+bool isComplete(const SignOctree& t) {
   const int L = t.depth();
-  if (L < 1 || L > kMaxFastLevels) return false;
-  // The slabs cost 8 n^2 bytes whatever the surface. Beyond 2 MB (L > 9)
-  // they are worth it only for a surface that fills its domain somewhat (a
-  // 2048^3 sphere has 14 unit cells a slab cell), so that memory follows the
-  // surface, not the domain: a tiny octree in a stream that claims 11 levels
-  // must not cost 32 MB.
-  const std::size_t n = std::size_t(1) << L;
-  if (n * n > (std::size_t(1) << 18) && n * n > 16 * t.level(L).size()) return false;
-  // Complete: every refined cell has its children, every coarser leaf is
-  // homogeneous, and nothing is pending.
+  if (L < 1) return false;
   for (int l = 0; l < L; ++l) {
     std::size_t refined = 0;
     for (const OctreeCell& c : t.level(l).cells()) {
@@ -272,6 +266,19 @@ bool fastPathApplies(const SignOctree& t) {
   for (const OctreeCell& c : t.level(L).cells())
     if (c.state == CellState::Pending) return false;
   return true;
+}
+
+bool fastPathApplies(const SignOctree& t) {
+  const int L = t.depth();
+  if (L < 1 || L > kMaxFastLevels) return false;
+  // The slabs cost 8 n^2 bytes whatever the surface. Beyond 2 MB (L > 9)
+  // they are worth it only for a surface that fills its domain somewhat (a
+  // 2048^3 sphere has 14 unit cells a slab cell), so that memory follows the
+  // surface, not the domain: a tiny octree in a stream that claims 11 levels
+  // must not cost 32 MB.
+  const std::size_t n = std::size_t(1) << L;
+  if (n * n > (std::size_t(1) << 18) && n * n > 16 * t.level(L).size()) return false;
+  return isComplete(t);
 }
 
 // Returns false (and leaves `b` to be discarded) if the octree turns out not
@@ -538,6 +545,91 @@ std::size_t splitDoubledEdges(int L, ContourPolygons& polygons, const std::vecto
   const std::size_t added =
       splitDoubled(L, polygons.faceStart, polygons.faceVertices, recordOf, candidate, origins, facePositions);
   return added;
+}
+
+std::size_t meshVertexCount(const SignOctree& octree) {
+  if (octree.depth() < 1 || octree.level(0).size() == 0) return 0;
+  if (!isComplete(octree)) return dualContour(octree).mesh.vertexCount();
+  const int L = octree.depth();
+  const OctreeLevel& unit = octree.level(L);
+  const std::int64_t n = std::int64_t(1) << L;
+  std::size_t sheets = 0;
+  // Minimal edges that may have a doubled dual edge: sign-changing unit
+  // edges served by a candidate sheet (a polygon with two consecutive
+  // candidates has a candidate at each end). Keyed by (start, axis).
+  std::vector<std::pair<Key, std::uint8_t>> edges;
+  for (const OctreeCell& c : unit.cells()) {
+    const CellSheets& cs = cellSheets(c.corners);
+    sheets += std::size_t(cs.count);
+    bool any = false;
+    for (int k = 0; k < cs.count; ++k) any = any || cs.doubleCrossFaces[k];
+    if (!any) continue;
+    const std::uint16_t mask = changingEdges(c.corners);
+    for (int e = 0; e < kCellEdgeCount; ++e) {
+      if (!((mask >> e) & 1) || !cs.doubleCrossFaces[cs.edgeSheet[e]]) continue;
+      const int c0 = edgeCorner0(e);
+      edges.push_back({packKey(keyX(c.key) + std::uint32_t(cornerDx(c0)), keyY(c.key) + std::uint32_t(cornerDy(c0)),
+                               keyZ(c.key) + std::uint32_t(cornerDz(c0))),
+                       std::uint8_t(edgeAxis(e))});
+    }
+  }
+  std::sort(edges.begin(), edges.end());
+  edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
+  // Their polygons, as dualContour makes them, in (cell, sheet) ids.
+  ContourPolygons polygons;
+  std::vector<std::uint64_t> ids;  // cell index << 2 | sheet, per polygon corner
+  std::vector<std::uint8_t> cornerIsCandidate;
+  for (const auto& [start, a] : edges) {
+    const int a1 = otherAxis1(a), a2 = otherAxis2(a);
+    const std::int64_t p0[3] = {keyX(start), keyY(start), keyZ(start)};
+    std::uint64_t v[4];
+    std::uint8_t cand[4];
+    bool inside = true;
+    for (int s = 0; s < 4 && inside; ++s) {
+      const int j1 = kSlotJ[a][s][0], j2 = kSlotJ[a][s][1];
+      std::int64_t q[3] = {p0[0], p0[1], p0[2]};
+      q[a1] += j1 - 1;
+      q[a2] += j2 - 1;
+      if (q[a1] < 0 || q[a2] < 0 || q[a1] >= n || q[a2] >= n) {
+        inside = false;
+        break;
+      }
+      const std::int64_t i = unit.find(packKey(std::uint32_t(q[0]), std::uint32_t(q[1]), std::uint32_t(q[2])));
+      if (i < 0) return dualContour(octree).mesh.vertexCount();  // not what a complete octree has
+      const std::uint8_t corners = unit[std::size_t(i)].corners;
+      const int sheet = cellSheets(corners).edgeSheet[cellEdge(a, 1 - j1, 1 - j2)];
+      v[s] = (std::uint64_t(i) << 2) | std::uint64_t(sheet);
+      cand[s] = cellSheets(corners).doubleCrossFaces[sheet] != 0;
+    }
+    if (!inside) continue;
+    // Slot 2, (1, 1), is the cell whose corner 0 starts the edge.
+    const std::uint8_t startInside = unit[std::size_t(v[2] >> 2)].corners & 1;
+    if (!startInside) std::swap(v[1], v[3]), std::swap(cand[1], cand[3]);
+    bool mayDouble = false;
+    for (int s = 0; s < 4; ++s) mayDouble = mayDouble || (cand[s] && cand[(s + 1) % 4]);
+    if (!mayDouble) continue;
+    std::uint32_t local[4];
+    for (int s = 0; s < 4; ++s) {
+      local[s] = std::uint32_t(ids.size());
+      ids.push_back(v[s]);
+      cornerIsCandidate.push_back(cand[s]);
+    }
+    polygons.add(local, 4, EdgeRecord{start, a, 0, startInside});
+  }
+  // Number the distinct sheets, then split as dualContour does.
+  std::vector<std::uint64_t> distinct(ids);
+  std::sort(distinct.begin(), distinct.end());
+  distinct.erase(std::unique(distinct.begin(), distinct.end()), distinct.end());
+  std::vector<std::uint8_t> candidate(distinct.size());
+  std::vector<VertexOrigin> origins(distinct.size());
+  for (std::size_t k = 0; k < ids.size(); ++k) {
+    const std::uint32_t d = std::uint32_t(std::lower_bound(distinct.begin(), distinct.end(), ids[k]) - distinct.begin());
+    candidate[d] = cornerIsCandidate[k];
+    origins[d] = VertexOrigin{L, unit[std::size_t(ids[k] >> 2)].key, std::uint8_t(ids[k] & 3), false};
+    polygons.faceVertices[k] = d;
+  }
+  std::vector<Vec3> facePositions;
+  return sheets + splitDoubledEdges(L, polygons, candidate, origins, facePositions);
 }
 
 BrickContour contourBrick(const SignOctree& brick) {

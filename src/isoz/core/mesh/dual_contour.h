@@ -60,6 +60,12 @@ struct DualContourStats {
 DualContourMesh dualContour(const SignOctree& octree, const DualContourOptions& options,
                             DualContourStats* stats = nullptr);
 
+// The number of vertices dualContour(octree) has, without meshing it: for a
+// complete octree the unit sheets plus the face vertices of its doubled dual
+// edges, found from the few cells whose sheets cross a face twice (a small
+// part of dualContour's time and memory); otherwise dualContour's own count.
+std::size_t meshVertexCount(const SignOctree& octree);
+
 // ---------------------------------------------------------------------------
 // Meshing a complete octree brick by brick (brick_surface.h), so that no
 // whole-domain octree is ever held. The pieces below give, put together, the

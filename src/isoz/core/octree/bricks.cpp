@@ -50,7 +50,11 @@ int chooseBrickLevel(const SignOctree& octree, std::size_t targetSurfaceCells) {
   return best;
 }
 
-BrickSplit splitIntoBricks(const SignOctree& octree, int B) {
+namespace {
+
+// `consumed`, when given, is `octree` itself: each level is released once it
+// is split.
+BrickSplit split(const SignOctree& octree, int B, SignOctree* consumed) {
   const int L = octree.depth();
   if (B < 0 || B >= L) throw std::invalid_argument("brick level " + std::to_string(B) + " outside 0.." + std::to_string(L - 1));
   BrickSplit s;
@@ -96,9 +100,30 @@ BrickSplit splitIntoBricks(const SignOctree& octree, int B) {
       }
     }
     brickOf = std::move(nextBrick);
+    if (consumed) consumed->level(l).release();
   }
   s.unitCellBrick = std::move(brickOf);
   return s;
+}
+
+}  // namespace
+
+BrickSplit splitIntoBricks(const SignOctree& octree, int B) { return split(octree, B, nullptr); }
+
+BrickSplit splitIntoBricks(SignOctree&& octree, int B) {
+  const int L = octree.depth();
+  if (B == 0 && L > 0 && octree.level(0).size() == 1 && octree.level(0)[0].state == CellState::Refined) {
+    // One brick, the root: the octree itself, in its own coordinates already.
+    BrickSplit s;
+    s.top = SignOctree(octree.domain());
+    s.top.level(0).add(octree.level(0)[0]);
+    s.keys = {packKey(0, 0, 0)};
+    s.unitCellBrick.assign(octree.level(L).size(), 0);
+    s.bricks.push_back(std::move(octree));
+    return s;
+  }
+  for (int l = 0; l <= L; ++l) octree.level(l).dropIndex();  // the split reads the levels in order only
+  return split(octree, B, &octree);
 }
 
 SignOctree joinBricks(const SignOctree& top, int B, std::vector<SignOctree> bricks,

@@ -44,6 +44,9 @@ struct BrickSplit {
 
 // Splits a complete octree (throws std::invalid_argument for B outside 0..L-1).
 BrickSplit splitIntoBricks(const SignOctree& octree, int brickLevel);
+// The same, consuming the octree: its levels are released as they are split
+// (and one brick is the octree itself), so the split never holds two copies.
+BrickSplit splitIntoBricks(SignOctree&& octree, int brickLevel);
 
 // Joins the top and the bricks (complete or partly decoded) into the whole
 // octree. A refined cell whose children a brick does not hold (yet) stays

@@ -69,6 +69,9 @@ class OctreeLevel {
   }
   // Drops every cell and gives the memory back.
   void release() { *this = OctreeLevel(); }
+  // Gives the key index's memory back: find() then finds nothing (for a
+  // level that is only read in order from now on, as a split's source).
+  void dropIndex() { index_ = FlatMap<std::uint32_t>(); }
   // Position of the cell with this key, or -1.
   std::int64_t find(Key key) const {
     const std::uint32_t* i = index_.find(key);
