@@ -199,7 +199,7 @@ void addDecodeCommand(CommandRegistry& registry) {
   c->add_option("--threads", a->threads, "Threads decoding bricks (0: all cores)")->check(CLI::NonNegativeNumber);
   c->add_option("--max-vertices", a->maxVertices,
                  "Refuse streams that decode to more vertices than this, before allocating them (a guard "
-                 "against hostile files: a few kB can describe billions of cells; a decode needs about 330 B "
+                 "against hostile files: a few kB can describe billions of cells; a decode needs up to about 330 B "
                  "a vertex)")
       ->capture_default_str();
   c->add_option("--max-cells", a->maxCells, "Refuse streams with more octree cells than this (0: 8 x --max-vertices)")

@@ -104,7 +104,7 @@ struct DecodeOptions {
   // Bounds against hostile streams (decode_budget.h): past one, decoding
   // stops with a LimitError before it allocates, whatever the stream claims.
   // maxVertices: mesh vertices of the finest level (the default, 2^26 = 67 M,
-  // is 3.5x the 2048^3 sphere level set; a decode needs about 330 bytes a
+  // is 3.5x the 2048^3 sphere level set; a decode needs up to about 330 bytes a
   // vertex). maxCells: octree cells over all levels; 0 is 8 x maxVertices
   // (real surfaces have 2.1 to 2.7 cells a vertex).
   std::size_t maxVertices = std::size_t(1) << 26;
