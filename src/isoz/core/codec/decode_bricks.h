@@ -20,6 +20,7 @@ struct DecodedBrick {
   const SignOctree* octree = nullptr;    // complete, in the brick's own coordinates
   const DecodedGeometry* geometry = nullptr;  // its vertices, positions in the brick's lattice coordinates
   std::array<double, 3> offset{};        // brick lattice -> whole lattice (bricks.h, brickOffset)
+  bool streamHasGeometry = false;        // the positions are decoded ones (else predictions)
 };
 
 // Called from the decoding threads, for several bricks at once.

@@ -83,7 +83,8 @@ void barycenters(std::uint8_t corners, const std::array<std::uint32_t, 3>& cell,
   }
 }
 
-BrickPart reduceBrick(const DecodedBrick& d, bool hasGeometry) {
+BrickPart reduceBrick(const DecodedBrick& d) {
+  const bool hasGeometry = d.streamHasGeometry;
   const SignOctree& t = *d.octree;
   const int n = t.depth();
   const std::uint32_t last = (std::uint32_t(1) << n) - 1;
@@ -158,13 +159,10 @@ constexpr int kSlotJ[3][4][2] = {
 DecodedSurface decodeSurfaceByBricks(const std::uint8_t* data, std::size_t size, const DecodeOptions& options,
                                      std::vector<PolygonMesh>* pieces) {
   DecodedSurface s;
-  // The header says whether geometry chunks follow the octree.
-  const StreamHeader head = parseStream(data, std::min(size, options.maxBytes), true).header;
-  const bool hasGeometry = head.chunkCount == std::uint32_t(head.domain.levels) + 2;
   std::vector<std::unique_ptr<BrickPart>> parts;
   std::mutex partsLock;
   s.decoded = decodeStreamBricks(data, size, options, [&](const DecodedBrick& d) {
-    auto p = std::make_unique<BrickPart>(reduceBrick(d, hasGeometry));
+    auto p = std::make_unique<BrickPart>(reduceBrick(d));
     std::lock_guard<std::mutex> lock(partsLock);
     if (parts.size() <= d.index) parts.resize(d.index + 1);
     parts[d.index] = std::move(p);
@@ -173,6 +171,8 @@ DecodedSurface decodeSurfaceByBricks(const std::uint8_t* data, std::size_t size,
   const int L = dec.header.domain.levels, B = dec.header.brickLevel;
   const std::vector<Key> keys = brickKeys(dec.octree, B);
   if (parts.size() != keys.size()) throw std::logic_error("decodeSurfaceByBricks: a brick was not handed over");
+  for (const auto& p : parts)
+    if (!p) throw std::logic_error("decodeSurfaceByBricks: a brick was not handed over");
 
   // The signs on every shared face agree (decodeStream's check, on faces).
   checkBrickSeams(B, keys, [&](std::size_t b, int axis, bool high) { return &parts[b]->face[axis][high ? 1 : 0]; });
@@ -212,8 +212,9 @@ DecodedSurface decodeSurfaceByBricks(const std::uint8_t* data, std::size_t size,
   for (std::size_t b = 0; b < parts.size(); ++b) {
     const ContourPolygons& d = parts[b]->deferred;
     for (std::size_t f = 0; f < d.size(); ++f) {
-      std::uint32_t v[8];
+      std::uint32_t v[4];  // a complete brick's polygons are quads
       const std::uint32_t n = d.faceStart[f + 1] - d.faceStart[f];
+      if (n > 4) throw std::logic_error("decodeSurfaceByBricks: a brick polygon with more than 4 vertices");
       for (std::uint32_t k = 0; k < n; ++k) v[k] = d.faceVertices[d.faceStart[f] + k] + base[b];
       deferred.add(v, n, d.edges[f]);
     }
