@@ -2,6 +2,7 @@
 // without OpenMesh (tests/dc/mesh_checks.h counts the mesh's topology).
 #pragma once
 
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <string>
@@ -15,6 +16,11 @@ namespace isoz::fuzz {
 // closed oriented 2-manifold when the whole stream decoded. A broken promise
 // aborts, so libFuzzer records the input as a crash.
 inline void checkSurface(const DecodedSurface& s, const char* what) {
+  for (const Vec3& p : s.mesh.positions)
+    if (!std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2])) {
+      std::fprintf(stderr, "%s: decoded mesh has a vertex that is not a finite point\n", what);
+      std::abort();
+    }
   const test::MeshTopology t = test::analyze(s.mesh);
   const bool ok = s.decoded.complete ? t.closedOrientedManifold() : t.watertight();
   if (!ok) {
@@ -23,6 +29,12 @@ inline void checkSurface(const DecodedSurface& s, const char* what) {
                  t.summary().c_str());
     std::abort();
   }
+}
+
+// A broken promise of another kind: said, then recorded as a crash.
+[[noreturn]] inline void fail(const char* what) {
+  std::fprintf(stderr, "%s\n", what);
+  std::abort();
 }
 
 // Bounds for fuzzing: small enough that an execution stays fast (the cost

@@ -8,6 +8,9 @@
 // of them can go missing unnoticed.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
+#include <cstring>
+#include <limits>
 #include <map>
 #include <optional>
 #include <random>
@@ -236,4 +239,44 @@ TEST_CASE("an encoder refuses an octree with inside points on the domain boundar
   REQUIRE(octree.level(1)[0].key == packKey(0, 0, 0));
   octree.level(1)[0].corners |= 2;
   CHECK_THROWS_WITH(encodeStream(octree, {}), Catch::Contains("domain boundary"));
+}
+
+TEST_CASE("a header whose transform is not a number, or too large, is corrupt, and no encoder writes one", "[hostile]") {
+  const SignOctree octree = implicitOctree(4, torus(8, 8, 8, 4, 1.5));
+  StreamHeader header;
+  header.transform.affine[0] = 0.75;  // a scale: its f64 sits in the header payload
+  std::vector<std::uint8_t> s = encodeStream(octree, header);
+  REQUIRE(decodeSurface(s.data(), s.size()).mesh.vertexCount() > 0);
+  // Put a NaN where the scale is, and recompute the header's CRC.
+  std::uint8_t scale[8];
+  const double v = 0.75;
+  std::memcpy(scale, &v, 8);
+  const Region h = regionsOf(s).front();
+  const auto at = std::search(s.begin() + std::ptrdiff_t(h.payloadFrom), s.begin() + std::ptrdiff_t(h.payloadTo),
+                              scale, scale + 8);
+  REQUIRE(at != s.begin() + std::ptrdiff_t(h.payloadTo));
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  // A NaN, and a finite scale whose world coordinates overflow (fuzz_decode found it).
+  for (double bad : {nan, 1.28e307}) {
+    std::vector<std::uint8_t> t = s;
+    std::memcpy(&t[std::size_t(at - s.begin())], &bad, 8);
+    recomputeCrc(t, h);
+    for (bool bricks : {false, true}) {
+      CAPTURE(bad, bricks);
+      try {
+        if (bricks) decodeSurfaceByBricks(t.data(), t.size());
+        else decodeSurface(t.data(), t.size());
+        FAIL("the transform was accepted");
+      } catch (const FormatError& e) {
+        CHECK(std::string(e.what()).find("grid transform maps the domain beyond") != std::string::npos);
+      }
+    }
+  }
+  header.transform.affine[0] = 1e40;
+  CHECK_THROWS_AS(encodeStream(octree, header), std::invalid_argument);
+  header.transform.affine[0] = nan;
+  CHECK_THROWS_AS(encodeStream(octree, header), std::invalid_argument);
+  header.transform.affine[0] = 1;
+  header.iso = std::numeric_limits<double>::infinity();
+  CHECK_THROWS_AS(encodeStream(octree, header), std::invalid_argument);
 }

@@ -1,5 +1,8 @@
 #include "isoz/core/format/stream_format.h"
 
+#include <cmath>
+#include <stdexcept>
+
 #include <algorithm>
 #include <cstring>
 
@@ -20,7 +23,30 @@ constexpr bool kCheckCrc = true;
 
 enum TransformKind : std::uint8_t { kIdentity = 0, kScaleTranslate = 1, kAffine = 2 };
 
+// The iso value is a finite number, and the transform maps the domain (one
+// voxel beyond it on every side, where decoded vertices can lie) into
+// |world| <= 1e30: a NaN or a huge transform would put vertices at NaN or
+// infinity. Writers refuse other headers, readers call them corrupt. The
+// corners of the box are enough: each world coordinate is an affine function
+// of the index, largest in magnitude at a corner.
+bool finiteNumbers(const StreamHeader& h) {
+  if (!std::isfinite(h.iso)) return false;
+  for (double v : h.transform.affine)
+    if (!std::isfinite(v)) return false;
+  const double n = std::ldexp(1.0, h.domain.levels);
+  for (int c = 0; c < 8; ++c) {
+    double p[3];
+    for (int a = 0; a < 3; ++a) p[a] = double(h.domain.origin[a]) + (((c >> a) & 1) ? n + 1 : -1.0);
+    for (double w : h.transform.apply(p[0], p[1], p[2]))
+      if (!(std::fabs(w) <= 1e30)) return false;
+  }
+  return true;
+}
+
 std::vector<std::uint8_t> headerPayload(const StreamHeader& h) {
+  if (!finiteNumbers(h))
+    throw std::invalid_argument("isoz stream: the iso value must be a finite number and the grid transform must map "
+                                "the domain into |world| <= 1e30");
   ByteWriter w;
   w.u8(std::uint8_t(h.domain.levels));
   w.u8(h.brickLevel);
@@ -77,6 +103,9 @@ StreamHeader readHeaderPayload(ByteReader& r, std::uint8_t major, std::uint8_t m
       break;
     default: throw FormatError("header: unknown transform kind");
   }
+  if (!finiteNumbers(h))
+    throw FormatError("corrupted stream: header: the iso value is not a finite number, or the grid transform maps "
+                      "the domain beyond |world| <= 1e30");
   h.gridName = r.string();
   h.source = SourceKind(r.u8());
   h.chunkCount = std::uint32_t(r.varint());
