@@ -147,13 +147,6 @@ BrickPart reduceBrick(const DecodedBrick& d) {
   return p;
 }
 
-// Counter-clockwise slots around an edge (dual_contour.cpp's kSlotJ).
-constexpr int kSlotJ[3][4][2] = {
-    {{0, 0}, {1, 0}, {1, 1}, {0, 1}},
-    {{0, 0}, {0, 1}, {1, 1}, {1, 0}},
-    {{0, 0}, {1, 0}, {1, 1}, {0, 1}},
-};
-
 }  // namespace
 
 DecodedSurface decodeSurfaceByBricks(const std::uint8_t* data, std::size_t size, const DecodeOptions& options,

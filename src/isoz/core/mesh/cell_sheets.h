@@ -51,6 +51,16 @@ constexpr int edgeCorner0(int e) {
   return (((e & 1)) << otherAxis1(edgeAxis(e))) | (((e >> 1) & 1) << otherAxis2(edgeAxis(e)));
 }
 constexpr int edgeCorner1(int e) { return edgeCorner0(e) | (1 << edgeAxis(e)); }
+// Counter-clockwise order of the four cells around an edge along +axis, as
+// offsets (j1, j2) along the two other axes in increasing order: CCW in the
+// right-handed plane (b, c) = (axis+1, axis+2), where for axis y b = z, c = x.
+// (Dual Contouring's polygon order; slot 2, (1, 1), is the cell whose corner 0
+// starts the edge.)
+inline constexpr int kSlotJ[3][4][2] = {
+    {{0, 0}, {1, 0}, {1, 1}, {0, 1}},  // x: (b, c) = (y, z)
+    {{0, 0}, {0, 1}, {1, 1}, {1, 0}},  // y: (b, c) = (z, x), (j1, j2) = (jx, jz)
+    {{0, 0}, {1, 0}, {1, 1}, {0, 1}},  // z: (b, c) = (x, y)
+};
 // The edge joining two corners that differ in one coordinate.
 constexpr int edgeBetween(int c0, int c1) {
   const int d = c0 ^ c1;

@@ -84,15 +84,6 @@ struct Builder {
   }
 };
 
-// Counter-clockwise order of the four cells around an edge along +axis, as
-// offsets (j1, j2) along the two other axes in increasing order: CCW in the
-// right-handed plane (b, c) = (axis+1, axis+2), where for axis y b = z, c = x.
-constexpr int kSlotJ[3][4][2] = {
-    {{0, 0}, {1, 0}, {1, 1}, {0, 1}},  // x: (b, c) = (y, z)
-    {{0, 0}, {0, 1}, {1, 1}, {1, 0}},  // y: (b, c) = (z, x), (j1, j2) = (jx, jz)
-    {{0, 0}, {1, 0}, {1, 1}, {0, 1}},  // z: (b, c) = (x, y)
-};
-
 struct LevelInfo {
   std::vector<std::uint8_t> leaf;       // acts as a leaf
   std::vector<std::int32_t> vertex;     // coarse levels: vertex id or -1
@@ -542,9 +533,7 @@ std::size_t splitDoubledEdges(int L, ContourPolygons& polygons, const std::vecto
   const auto recordOf = [&](std::uint32_t p) -> const EdgeRecord* {
     return p < polygons.edges.size() ? &polygons.edges[p] : nullptr;
   };
-  const std::size_t added =
-      splitDoubled(L, polygons.faceStart, polygons.faceVertices, recordOf, candidate, origins, facePositions);
-  return added;
+  return splitDoubled(L, polygons.faceStart, polygons.faceVertices, recordOf, candidate, origins, facePositions);
 }
 
 std::size_t meshVertexCount(const SignOctree& octree) {
