@@ -4,8 +4,8 @@
 #   P/lib/libisoz_*.a                   the libraries (position independent)
 #   P/include/isoz/...                  the public headers (and the internal ones they include)
 #   P/lib/cmake/isoz/isozConfig.cmake   find_package(isoz):
-#       isoz::decoder  isoz_core + isoz_dc + isoz_progressive: standard C++ only,
-#                      decodeSurface (decoder.h) and StreamDecoder (stream_decoder.h)
+#       isoz::decoder  isoz_core + isoz_dc + isoz_sequence + isoz_progressive: standard C++ only,
+#                      decodeSurface (decoder.h), StreamDecoder (stream_decoder.h), SequenceDecoder (sequence.h)
 #       isoz::isoz     everything (input.h, mesh_io.h, distance.h ...); the config
 #                      finds OpenVDB, TBB, OpenMesh, zlib and Embree for the consumer
 #   `find_package(isoz COMPONENTS decoder)` looks for none of those.
@@ -20,12 +20,12 @@ set_property(TARGET isoz_core PROPERTY INTERFACE_INCLUDE_DIRECTORIES
              "$<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src>" "$<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>")
 
 add_library(isoz_decoder INTERFACE)
-target_link_libraries(isoz_decoder INTERFACE isoz_core isoz_dc isoz_progressive)
+target_link_libraries(isoz_decoder INTERFACE isoz_core isoz_dc isoz_sequence isoz_progressive)
 set_target_properties(isoz_decoder PROPERTIES EXPORT_NAME decoder)
 add_library(isoz::decoder ALIAS isoz_decoder)
 add_library(isoz::isoz ALIAS isoz)
 
-set(ISOZ_DECODER_LIBRARIES isoz_core isoz_dc isoz_progressive isoz_decoder)
+set(ISOZ_DECODER_LIBRARIES isoz_core isoz_dc isoz_sequence isoz_progressive isoz_decoder)
 set(ISOZ_FULL_LIBRARIES isoz_input isoz_openmesh isoz_metrics isoz_render isoz)
 install(TARGETS ${ISOZ_DECODER_LIBRARIES} EXPORT isozDecoderTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})

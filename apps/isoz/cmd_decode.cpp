@@ -7,6 +7,8 @@
 #include "batch.h"
 #include "command.h"
 #include "format_util.h"
+#include "isoz/sequence.h"
+#include "sequence_commands.h"
 #include "isoz/decoder.h"
 #include "isoz/input/level_set_output.h"
 #include "isoz/mesh_io.h"
@@ -28,7 +30,9 @@ struct DecodeArgs {
   double fraction = -1;
   int level = -1;
   std::vector<std::string> files;  // as given (a batch when several: batch.h)
-  std::string format = "ply";      // a batch's output format
+  std::string format = "ply";      // a batch's (or a sequence's --all) output format
+  long long frame = -1;            // a sequence: --frame K
+  bool all = false;                // a sequence: --all
 };
 
 bool endsWith(const std::string& s, const std::string& e) {
@@ -76,6 +80,16 @@ int runDecode(const DecodeArgs& a) {
   opt.maxVertices = a.maxVertices;
   opt.maxCells = a.maxCells;
   if (!a.bbox.empty()) opt.region = parseBox(a.bbox);
+  if (isSequence(bytes.data(), bytes.size())) {
+    if (prefixOptions || opt.region || a.salvage)
+      throw UsageError("a sequence decodes whole frames: --bytes, --fraction, --level, --bbox and --salvage do not apply");
+    SequenceDecodeArgs s;
+    s.file = a.file, s.output = a.output, s.frame = a.frame, s.all = a.all, s.format = a.format;
+    s.ascii = a.ascii, s.triangulate = a.triangulate, s.check = a.check, s.quiet = a.quiet;
+    s.options = opt;
+    return decodeSequenceFile(s, bytes);
+  }
+  if (a.frame >= 0 || a.all) throw UsageError("--frame and --all are for .isozs sequences; " + a.file + " is one stream");
   std::size_t used = std::min(opt.maxBytes, bytes.size());
 
   Stopwatch t;
@@ -179,7 +193,7 @@ void addDecodeCommand(CommandRegistry& registry) {
                              "Decode an .isoz file (or a prefix of it) to a mesh (.ply .obj .off, optionally .gz) or "
                              "to an OpenVDB level set (.vdb) in the input's own transform.",
                              [a] {
-                               if (!isBatch(a->files, a->output)) return a->file = a->files[0], runDecode(*a);
+                               if (!isBatch(a->files, a->output) || a->all) return a->file = a->files[0], runDecode(*a);
                                return runBatch(expandInputs(a->files), decodeBatch(a));
                              });
   c->add_option("file", a->files, "An .isoz file; several files or a quoted pattern ('out/*.isoz') decode a batch "
@@ -188,6 +202,10 @@ void addDecodeCommand(CommandRegistry& registry) {
                 "Output: .ply (binary unless --ascii), .obj, .off, or .vdb; for a batch, a folder (DIR/)")->required();
   c->add_option("--format", a->format, "A batch's output format: ply, obj, off or vdb (optionally .gz: ply.gz)")
       ->capture_default_str();
+  c->add_option("--frame", a->frame, "An .isozs sequence: decode frame K (0-based) to -o FILE")
+      ->check(CLI::NonNegativeNumber);
+  c->add_flag("--all", a->all,
+              "An .isozs sequence: decode every frame into the folder -o DIR/ (frame_0000.ply ..., --format)");
   c->add_flag("--ascii", a->ascii, "Write PLY as ascii text");
   c->add_flag("--triangulate", a->triangulate, "Split quads into triangles along their shorter diagonal");
   c->add_option("--bytes", a->bytes, "Decode only the first K bytes, as a receiver would")->check(CLI::NonNegativeNumber);

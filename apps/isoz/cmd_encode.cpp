@@ -6,6 +6,7 @@
 
 #include "batch.h"
 #include "command.h"
+#include "encode_args.h"
 #include "format_util.h"
 #include "isoz/core/codec/geometry_params.h"
 #include "isoz/core/codec/surface_vertices.h"
@@ -25,23 +26,6 @@ std::string errorText(double e) {
   o << e;
   return o.str();
 }
-
-struct EncodeArgs {
-  std::string input, output, grid, inside, dims, type, contexts = "isoz", placement;
-  int binsTangent = EncodeOptions().binsTangent, binsNormal = EncodeOptions().binsNormal;
-  double error = 0;
-  bool errorGiven = false, binsGiven = false;
-  bool noGeometry = false;
-  int brickLevel = -1, threads = 0;
-  double iso = 0;
-  bool isoGiven = false;
-  int resolution = 256;
-  double vdbMemoryMiB = 0, vdbSeconds = 0;  // 0: the defaults of VdbReadLimits
-  bool vdbInProcess = false;
-  bool json = false, quiet = false;
-  std::vector<std::string> inputs;  // as given (a batch when several: batch.h)
-  bool batch = false;               // one file of a batch: write it, print nothing
-};
 
 std::array<int, 3> parseDims(const std::string& text) {
   std::array<int, 3> d{};
@@ -71,7 +55,9 @@ std::string defaultOutput(const std::string& input) {
   return name + ".isoz";
 }
 
-int runEncode(const EncodeArgs& a) {
+}  // namespace
+
+InputOptions inputOptions(const EncodeArgs& a) {
   InputOptions opt;
   opt.gridName = a.grid;
   if (a.isoGiven) opt.iso = a.iso;
@@ -85,6 +71,10 @@ int runEncode(const EncodeArgs& a) {
     opt.vdbLimits->memoryBytes = std::uint64_t(a.vdbMemoryMiB * double(1 << 20));
     opt.vdbLimits->cpuSeconds = a.vdbSeconds;
   }
+  return opt;
+}
+
+EncodeOptions encodeOptions(const EncodeArgs& a) {
   EncodeOptions enc;
   enc.scheme = a.contexts == "paper" ? ContextScheme::Paper : ContextScheme::Isoz;
   enc.binsTangent = a.binsTangent;
@@ -99,6 +89,14 @@ int runEncode(const EncodeArgs& a) {
     if (a.noGeometry) throw UsageError("--error needs geometry: it cannot go with --no-geometry");
     enc.normalError = a.error;
   }
+  return enc;
+}
+
+namespace {
+
+int runEncode(const EncodeArgs& a) {
+  const InputOptions opt = inputOptions(a);
+  const EncodeOptions enc = encodeOptions(a);
   const std::string output = a.output.empty() ? defaultOutput(a.input) : a.output;
   auto progress = [&](const std::string& what) {
     if (!a.quiet && !a.json) std::cerr << "isoz: " << what << "\n";
@@ -189,6 +187,7 @@ void addEncodeCommand(CommandRegistry& registry) {
                              "Compress an isosurface: a .vdb grid, a raw volume (.raw/.raw.gz) or a mesh "
                              "(.ply/.obj/.off[.gz], scan-converted).",
                              [a] {
+                               if (a->sequence) return encodeSequence(*a);
                                if (!isBatch(a->inputs, a->output)) return a->input = a->inputs[0], runEncode(*a);
                                BatchCommand b{"encoded", a->output, [](const std::string& in) { return defaultOutput(in); },
                                               [a](const std::string& in, const std::string& out) {
@@ -257,6 +256,23 @@ void addEncodeCommand(CommandRegistry& registry) {
       ->check(CLI::Range(-1, 19));
   c->add_option("--threads", a->threads, "Threads coding bricks (0: all cores); the bytes do not depend on it")
       ->check(CLI::NonNegativeNumber);
+  c->add_flag("--sequence", a->sequence,
+              "The inputs are the frames of an animation, in order (e.g. 'frames/*.vdb', sorted by name): write one "
+              ".isozs sequence (-o anim.isozs) whose frames are coded against the frame before them");
+  c->add_option("--key-interval", a->keyInterval,
+                "--sequence: a key frame (coded alone, where decoding can start) every this many frames; 1 codes "
+                "every frame alone")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 1 << 20));
+  c->add_flag("--motion", a->motion,
+              "--sequence, experimental: send block motion (the displacement that aligns the previous frame with "
+              "this one, per block of about 16 voxels); so far it costs more than it saves (benchmarks/README.md)");
+  c->add_flag("--always-inter", a->alwaysInter,
+              "--sequence: code every frame between key frames against the one before it, even where it is smaller "
+              "coded alone (by default isoz codes it both ways and keeps the smaller, at twice the time)");
+  c->add_option("--motion-block", a->motionBlockLog2,
+                "--sequence, expert: motion blocks of 2^N voxels a side (-1: about 16, at most 33 blocks a side)")
+      ->check(CLI::Range(-1, 20));
   c->add_flag("--json", a->json, "Print the summary as one JSON object");
   c->add_flag("-q,--quiet", a->quiet, "No progress lines on stderr");
 }

@@ -6,6 +6,8 @@
 
 #include "command.h"
 #include "format_util.h"
+#include "isoz/sequence.h"
+#include "sequence_commands.h"
 #include "isoz/decoder.h"
 #include "stream_report.h"
 #include "stream_file.h"
@@ -20,6 +22,7 @@ struct InfoArgs {
 
 int runInfo(const InfoArgs& a) {
   const std::vector<std::uint8_t> bytes = readStreamFile(a.file);
+  if (isSequence(bytes.data(), bytes.size())) return sequenceInfo(a.file, bytes, a.json);
   const DecodedSurface surface = decodeSurface(bytes.data(), bytes.size());
   const Decoded& d = surface.decoded;
   StreamSummary s;
@@ -51,12 +54,14 @@ int runInfo(const InfoArgs& a) {
 
 void addInfoCommand(CommandRegistry& registry) {
   auto a = std::make_shared<InfoArgs>();
-  CLI::App* c = registry.add("info", "Decode an .isoz file and report its contents, sizes and rates.",
+  CLI::App* c = registry.add("info", "Decode an .isoz file (or an .isozs sequence) and report its contents, sizes and rates.",
                              [a] { return runInfo(*a); });
-  c->add_option("file", a->file, "An .isoz file")->required();
+  c->add_option("file", a->file, "An .isoz file, or an .isozs sequence (every frame is decoded)")->required();
   c->add_flag("--json", a->json,
               "One JSON object: vertices (of the final mesh), levels, bytes_total/sign/leaf/geometry/header, "
-              "bits_per_vertex {connectivity, sign, leaf, geometry, total}, per_level");
+              "bits_per_vertex {connectivity, sign, leaf, geometry, total}, per_level. A sequence: bytes, "
+              "key_frames, vertices, bits_per_vertex, and frames [{frame, key, bytes, motion_bytes, stream_bytes, "
+              "vertices, bits_per_vertex}]");
 }
 
 }  // namespace isoz::cli

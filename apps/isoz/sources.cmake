@@ -1,6 +1,8 @@
 target_sources(isoz_cli PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/main.cpp
   ${CMAKE_CURRENT_LIST_DIR}/cmd_encode.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/encode_sequence.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/sequence_commands.cpp
   ${CMAKE_CURRENT_LIST_DIR}/cmd_info.cpp
   ${CMAKE_CURRENT_LIST_DIR}/cmd_decode.cpp
   ${CMAKE_CURRENT_LIST_DIR}/cmd_stats.cpp

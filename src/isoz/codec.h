@@ -17,6 +17,7 @@
 #include "isoz/core/codec/geometry_traversal.h"
 #include "isoz/core/format/stream_format.h"
 #include "isoz/core/octree/sign_octree.h"
+#include "isoz/core/sequence/sign_reference.h"
 #include "isoz/core/util/vec3.h"
 
 namespace isoz {
@@ -76,6 +77,10 @@ struct EncodeOptions {
   std::size_t brickSurfaceCells = std::size_t(1) << 17;
   // Threads coding bricks (0: all cores). The bytes do not depend on it.
   int threads = 0;
+  // An inter frame of a sequence (sequence/sequence_codec.h): the octree
+  // contexts also see this previous frame, and the stream is marked so
+  // (StreamHeader::interFrame). Not owned; null for a stand-alone stream.
+  const SignReference* reference = nullptr;
 };
 
 // Encodes a complete octree. `header` supplies the metadata (transform, iso,
@@ -118,6 +123,9 @@ struct DecodeOptions {
     std::array<double, 3> lo{}, hi{};
   };
   std::optional<Box> region;
+  // The previous frame, for an inter frame of a sequence (which does not
+  // decode without it). Ignored for other streams. Not owned.
+  const SignReference* reference = nullptr;
 };
 
 struct Decoded {

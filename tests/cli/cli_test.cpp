@@ -243,3 +243,38 @@ TEST_CASE("encode of a hostile .vdb: one error line within the read limits", "[c
   requireOneErrorLine(tight);
   CHECK(tight.out.find("more than 1 s of CPU time") != std::string::npos);
 }
+
+TEST_CASE("a sequence: encode --sequence, info --json frames, decode --frame and --all", "[cli][sequence]") {
+  // The same shape three times: the inter frames' octrees cost almost nothing.
+  const std::string in = data("meshes/sphere_162v.off");
+  const std::string seq = tmp("anim.isozs");
+  const Run enc = run("encode --sequence " + in + " " + in + " " + in + " --resolution 32 --key-interval 10 -q -o " + seq);
+  REQUIRE(enc.status == 0);
+  const Run info = run("info " + seq + " --json");
+  REQUIRE(info.status == 0);
+  const nlohmann::json j = nlohmann::json::parse(info.out);
+  REQUIRE(j["frames"].size() == 3);
+  CHECK(j["frames"][0]["key"] == true);
+  CHECK(j["frames"][1]["key"] == false);
+  CHECK(j["frames"][2]["key"] == false);
+  for (const auto& f : j["frames"]) CHECK(f["vertices"] == j["frames"][0]["vertices"]);
+  CHECK(j["frames"][1]["bytes"].get<double>() < j["frames"][0]["bytes"].get<double>());
+
+  const Run one = run("decode " + seq + " --frame 2 --check -o " + tmp("anim_f2.ply"));
+  CHECK(one.status == 0);
+  CHECK(one.out.find("watertight, manifold") != std::string::npos);
+  const Run all = run("decode " + seq + " --all -o " + tmp("anim_frames/"));
+  CHECK(all.status == 0);
+  CHECK(std::ifstream(tmp("anim_frames/frame_0002.ply")).good());
+
+  // What a user gets wrong, said in one line.
+  const Run noFrame = run("decode " + seq + " -o " + tmp("anim_x.ply"));
+  CHECK(noFrame.status == 1);
+  CHECK(noFrame.out.find("give --frame K") != std::string::npos);
+  const Run past = run("decode " + seq + " --frame 3 -o " + tmp("anim_x.ply"));
+  CHECK(past.status == 1);
+  CHECK(past.out.find("has frames 0..2") != std::string::npos);
+  const Run noOutput = run("encode --sequence " + in + " " + in + " -q");
+  CHECK(noOutput.status == 1);
+  CHECK(noOutput.out.find("-o anim.isozs") != std::string::npos);
+}

@@ -11,6 +11,7 @@ endfunction()
 isoz_add_fuzzer(fuzz_decode isoz_dc)
 isoz_add_fuzzer(fuzz_decode_prefix isoz_dc)
 isoz_add_fuzzer(fuzz_stream_decoder isoz_progressive)
+isoz_add_fuzzer(fuzz_sequence isoz_sequence)
 # The encoder's input parsers.
 isoz_add_fuzzer(fuzz_raw_volume isoz_input)
 isoz_add_fuzzer(fuzz_mesh isoz_input)

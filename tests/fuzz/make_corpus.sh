@@ -12,7 +12,7 @@ out=tests/fuzz/corpus
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 rm -rf "$out"
-mkdir -p "$out"/{fuzz_decode,fuzz_decode_prefix,fuzz_stream_decoder,fuzz_raw_volume,fuzz_mesh,fuzz_vdb}
+mkdir -p "$out"/{fuzz_decode,fuzz_decode_prefix,fuzz_stream_decoder,fuzz_sequence,fuzz_raw_volume,fuzz_mesh,fuzz_vdb}
 
 enc() {  # name input options...
   local name=$1 input=$2
@@ -32,6 +32,23 @@ for f in "$tmp"/*.isoz; do
   # The prefix target reads a 4-byte cut first; the stream decoder one seed byte.
   { printf '\x00\x00\x00\x80'; cat "$f"; } >"$out/fuzz_decode_prefix/$n"
   { printf '\x07'; cat "$f"; } >"$out/fuzz_stream_decoder/$n"
+done
+
+# Sequences: a small sphere moving half a voxel a frame (pyopenvdb), with and
+# without block motion; the target reads a mode byte first (odd: prefix).
+/usr/bin/python3 - "$tmp" <<'PY'
+import sys, pyopenvdb as vdb
+for k in range(4):
+    g = vdb.createLevelSetSphere(radius=6, center=(0.5 * k, 0.3 * k, 0), voxelSize=1.0, halfWidth=3)
+    g.name = "surface"
+    vdb.write(f"{sys.argv[1]}/seq_{k}.vdb", grids=[g])
+PY
+"$isoz" encode --sequence "$tmp"/seq_?.vdb -o "$tmp/moving.isozs" -q --key-interval 3 --always-inter >/dev/null
+"$isoz" encode --sequence "$tmp"/seq_?.vdb -o "$tmp/moving_motion.isozs" -q --motion --always-inter --error 0.2 >/dev/null
+for f in "$tmp"/*.isozs; do
+  n=$(basename "$f" .isozs)
+  { printf '\x00'; cat "$f"; } >"$out/fuzz_sequence/$n"
+  { printf '\x01'; cat "$f"; } >"$out/fuzz_sequence/${n}_prefix"
 done
 
 # Raw volumes: type byte, three size bytes (1 + b % 32), float iso, samples.

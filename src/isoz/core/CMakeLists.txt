@@ -6,6 +6,8 @@ add_library(isoz_core STATIC
   octree/sign_octree.cpp
   octree/octree_build.cpp
   octree/bricks.cpp
+  sequence/sequence_format.cpp
+  sequence/motion_field.cpp
   codec/codec.cpp
   codec/encode_stream.cpp
   codec/decode_checks.cpp

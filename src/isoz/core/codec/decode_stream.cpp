@@ -76,6 +76,10 @@ Decoded decode(const std::uint8_t* data, std::size_t size, const DecodeOptions& 
       throw FormatError("corrupted stream: chunk " + std::to_string(ci + 1) + " should be " + chunkTypeName(want) +
                         " but has type " + std::to_string(int(parsed.chunks[ci].type)));
   }
+  if (h.interFrame && !options.reference)
+    throw FormatError("this stream is an inter frame of a sequence: it decodes only from its .isozs file, after the "
+                      "frames before it");
+  const SignReference* reference = h.interFrame ? options.reference : nullptr;
   out.stats.headerBytes = parsed.headerBytes;
   out.stats.totalBytes = size;
   out.stats.brickLevel = B;
@@ -90,10 +94,11 @@ Decoded decode(const std::uint8_t* data, std::size_t size, const DecodeOptions& 
   DecodeBudget budget(options, L);
   SignOctree top(h.domain);
   top.level(0).add(OctreeCell{packKey(0, 0, 0), h.rootCorners, CellState::Pending});
-  OctreeModels models(h.scheme);
+  OctreeModels models(h.scheme, reference != nullptr);
   bool topComplete = false;
   {
     OctreeTraversal<RangeDecoder> t(top, nullptr, h.scheme, models);
+    t.setReference(reference, h.domain);
     int l = 0;
     for (; l < B && present(l); ++l) {
       const ChunkView& v = parsed.chunks[std::size_t(l)];
@@ -164,6 +169,7 @@ Decoded decode(const std::uint8_t* data, std::size_t size, const DecodeOptions& 
     OctreeModels m = models.fork();
     OctreeTraversal<RangeDecoder> t(r.octree, nullptr, h.scheme, m);
     t.setBrick(&top, B, keys[b]);
+    t.setReference(reference, h.domain);
     for (int j = 0; j < domain.levels && std::size_t(j) < tables.size(); ++j) {
       const SubstreamTable& table = tables[std::size_t(j)];
       if (!table.tableComplete || !table.streams[b].present()) break;

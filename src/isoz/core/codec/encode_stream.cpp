@@ -52,6 +52,7 @@ BrickOutput encodeBrick(const BrickSplit& split, std::size_t b, const OctreeMode
   OctreeTraversal<RangeEncoder> t = options.verify ? OctreeTraversal<RangeEncoder>(mirror, &brick, options.scheme, models)
                                                    : OctreeTraversal<RangeEncoder>(brick, options.scheme, models);
   t.setBrick(&split.top, split.top.depth() - depth, split.keys[b]);
+  t.setReference(options.reference, split.top.domain());
   for (int j = 0; j < depth; ++j) out.levels.push_back(encodeLevel(t, j, j > 0, out.stats[std::size_t(j)]));
   if (options.verify && mirror != brick) throw std::logic_error("encoder mirror differs from brick " + std::to_string(b));
   if (positions) out.residuals = geometryResiduals(brick, *positions);
@@ -68,6 +69,7 @@ int prepare(const SignOctree& octree, StreamHeader& header, const EncodeOptions&
                                         : chooseBrickLevel(octree, options.brickSurfaceCells);
   header.domain = octree.domain();
   header.scheme = options.scheme;
+  header.interFrame = options.reference != nullptr;
   header.rootCorners = octree.level(0)[0].corners;
   // The surface is closed because the domain boundary is outside (a decoder
   // refuses inside signs there as corrupt); the traversal checks the rest.
@@ -109,7 +111,7 @@ std::vector<std::uint8_t> encodeSplit(const BrickSplit& split, const std::vector
   st.brickLevel = B;
   st.bricks = nb;
   st.levels.resize(std::size_t(L));
-  OctreeModels models(options.scheme);
+  OctreeModels models(options.scheme, options.reference != nullptr);
   SignOctree mirror(domain);
   mirror.level(0).add(OctreeCell{split.top.level(0)[0].key, header.rootCorners, CellState::Pending});
   std::vector<std::uint8_t> sharedLeaf;
@@ -117,6 +119,7 @@ std::vector<std::uint8_t> encodeSplit(const BrickSplit& split, const std::vector
     OctreeTraversal<RangeEncoder> top = options.verify
                                             ? OctreeTraversal<RangeEncoder>(mirror, &split.top, options.scheme, models)
                                             : OctreeTraversal<RangeEncoder>(split.top, options.scheme, models);
+    top.setReference(options.reference, domain);
     for (int l = 0; l < B; ++l)
       chunks.push_back(Chunk{ChunkType::OctreeLevel, encodeLevel(top, l, true, st.levels[std::size_t(l)])});
     RangeEncoder leafCoder;

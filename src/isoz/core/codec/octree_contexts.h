@@ -49,6 +49,29 @@ inline std::size_t signContext(ContextScheme s, const ChildGrid& g, int ch, int 
   return t * 256 + parentCorners;
 }
 
+// Inter frames: the intra context, split by the reference frame's sign at
+// the point (`ref`: its signs at the 27 points of the cell's child grid) and
+// by whether the reference is locally right: every known corner of the child
+// agrees with it (and one at least is known). Measured against the other two
+// designs tried (benchmarks/README.md, "Sequences"): a small context of the
+// reference alone (its sign, how many known corners agree and disagree) wins
+// where the reference is exactly right (a translated shape with its motion
+// sent) and loses badly elsewhere (+40% on a sphere moving half a voxel a
+// frame); the intra context split by the reference's sign and whether its
+// surface is next to the point is 2-4% behind this one.
+constexpr std::size_t kInterSignStates = 4;
+inline std::size_t interSignContext(std::size_t intraContext, const ChildGrid& g, int ch, int k,
+                                    const std::uint8_t ref[27]) {
+  int agree = 0, disagree = 0;
+  for (int j = 0; j < 8; ++j) {
+    if (j == k) continue;
+    const int i = ChildGrid::of(ch, j);
+    if (g.known[i]) (g.sign[i] == ref[i] ? agree : disagree)++;
+  }
+  const bool locallyRight = disagree == 0 && agree > 0;
+  return intraContext * kInterSignStates + std::size_t(ref[ChildGrid::of(ch, k)]) + 2 * std::size_t(locallyRight);
+}
+
 // Context of a leaf bit. `previous`: the previous leaf bit of this pass.
 inline std::size_t leafContext(ContextScheme s, int previous, std::uint8_t corners, int level, int depth,
                                bool parentHomogeneous) {

@@ -24,6 +24,13 @@
 // whole octree (`top`), which every brick's decoder has: a point on the
 // brick's boundary is known from a leaf of the top, never from another brick,
 // so bricks decode independently of each other.
+//
+// Inter frames (sequences): with a reference (the previous frame,
+// sequence/sign_reference.h), every context also holds what the reference
+// says: its sign at the point coded and whether it agrees with the corners
+// known around it (signs), or whether it differs from the cell's sign inside
+// the cell (leaf bits). The reference is in index space, so a
+// brick asks it for its own points without seeing any other brick.
 #pragma once
 
 #include <array>
@@ -35,11 +42,15 @@
 #include "isoz/core/entropy/bit_model.h"
 #include "isoz/core/format/byte_io.h"
 #include "isoz/core/octree/sign_octree.h"
+#include "isoz/core/sequence/sign_reference.h"
 
 namespace isoz {
 
 struct OctreeModels {
-  explicit OctreeModels(ContextScheme s) : sign(signContextCount(s)), leaf(leafContextCount(s)) {}
+  // `inter`: the contexts also see a reference frame (twice the models).
+  explicit OctreeModels(ContextScheme s, bool inter = false)
+      : sign(inter ? signContextCount(s) * kInterSignStates : signContextCount(s)),
+        leaf(inter ? leafContextCount(s) * 2 : leafContextCount(s)) {}
   // What each brick starts from: the top's models, shared until written
   // (bit_model.h). freeze() once the top is coded, then fork() per brick.
   void freeze() { sign.freeze(), leaf.freeze(); }
@@ -73,6 +84,13 @@ class OctreeTraversal {
     brickKey_ = brickKey;
   }
 
+  // Inter frame: contexts also see `reference`; `whole` is the domain of the
+  // whole octree being coded (a brick's traversal maps its points through it).
+  void setReference(const SignReference* reference, const Domain& whole) {
+    ref_ = reference;
+    whole_ = whole;
+  }
+
   // Refined cells of level l (after its leaf pass): what its sign pass will
   // make children for.
   std::size_t refinedCells(int l) const {
@@ -96,7 +114,9 @@ class OctreeTraversal {
       // small component hides inside: that is rarer, so it is a context bit.
       const OctreeCell* parent = l > 0 ? view_.find(l - 1, parentKey(cell.key)) : nullptr;
       const bool parentHomogeneous = parent && parent->homogeneous();
-      BitModel& model = models_.leaf[leafContext(scheme_, previous, cell.corners, l, view_.depth(), parentHomogeneous)];
+      std::size_t ctx = leafContext(scheme_, previous, cell.corners, l, view_.depth(), parentHomogeneous);
+      if (ref_) ctx = ctx * 2 + referenceDiffersInside(l, cell);
+      BitModel& model = models_.leaf[ctx];
       const int bit = coder.code(model, [&] { return truth_->level(l)[i].state == CellState::Leaf; });
       if (coder.unreliable()) {
         for (std::size_t j = i; j < level.size(); ++j) setState(l, j, CellState::Pending);
@@ -148,13 +168,21 @@ class OctreeTraversal {
         }
       }
 
+      // Inter frame: the reference's signs at the 27 points, asked once.
+      std::uint8_t refGrid[27];
+      if (ref_)
+        for (int p = 0; p < 27; ++p)
+          refGrid[p] = std::uint8_t(referenceSign(l + 1, x + std::uint32_t(p % 3), y + std::uint32_t((p / 3) % 3), z + std::uint32_t(p / 9)));
+
       int newPoints[27];
       int newCount = 0;
       for (int ch = 0; ch < 8; ++ch) {
         for (int k = 0; k < 8; ++k) {
           const int gi = ChildGrid::of(ch, k);
           if (g.known[gi]) continue;
-          BitModel& model = models_.sign[signContext(scheme_, g, ch, k, cell.corners)];
+          const std::size_t intraCtx = signContext(scheme_, g, ch, k, cell.corners);
+          const std::size_t ctx = ref_ ? interSignContext(intraCtx, g, ch, k, refGrid) : intraCtx;
+          BitModel& model = models_.sign[ctx];
           const int bit = coder.code(model, [&] { return (truthChildren[ch].corners >> k) & 1; });
           // (Past the end of a cut stream bits are noise: the cell is dropped below.)
           if (bit && onDomainBoundary(l, x, y, z, gi) && !coder.unreliable()) insideOnBoundary(l, i);
@@ -200,6 +228,27 @@ class OctreeTraversal {
   }
 
  private:
+  // The reference's sign at lattice point (px, py, pz) of local level m.
+  int referenceSign(int m, std::uint32_t px, std::uint32_t py, std::uint32_t pz) const {
+    const int shift = whole_.levels - (brickLevel_ + m);
+    const std::int64_t p[3] = {(std::int64_t(keyX(brickKey_)) << m) + px, (std::int64_t(keyY(brickKey_)) << m) + py,
+                               (std::int64_t(keyZ(brickKey_)) << m) + pz};
+    return ref_->sign(whole_.origin[0] + (p[0] << shift), whole_.origin[1] + (p[1] << shift),
+                      whole_.origin[2] + (p[2] << shift));
+  }
+
+  // Does the reference have, at the centre of the homogeneous level-l cell or
+  // at the centres of its faces, a sign other than the cell's? Then its
+  // surface passes through the cell, and the cell is more likely refined.
+  int referenceDiffersInside(int l, const OctreeCell& cell) const {
+    const std::uint32_t x = keyX(cell.key) * 2 + 1, y = keyY(cell.key) * 2 + 1, z = keyZ(cell.key) * 2 + 1;
+    static constexpr int kOffsets[7][3] = {{0, 0, 0}, {-1, 0, 0}, {1, 0, 0}, {0, -1, 0}, {0, 1, 0}, {0, 0, -1}, {0, 0, 1}};
+    const int s = cell.corners & 1;
+    for (const auto& o : kOffsets)
+      if (referenceSign(l + 1, x + std::uint32_t(o[0]), y + std::uint32_t(o[1]), z + std::uint32_t(o[2])) != s) return 1;
+    return 0;
+  }
+
   // Is point gi of the child grid of the level-l cell at (x, y, z) / 2 on the
   // boundary of the whole domain (brick coordinates included)?
   bool onDomainBoundary(int l, std::uint32_t x, std::uint32_t y, std::uint32_t z, int gi) const {
@@ -292,6 +341,8 @@ class OctreeTraversal {
   const SignOctree* top_ = nullptr;  // brick mode: levels 0..brickLevel_ of the whole octree
   int brickLevel_ = 0;
   Key brickKey_ = 0;
+  const SignReference* ref_ = nullptr;  // inter frame: the previous frame
+  Domain whole_;                        // ... and the whole octree's domain
 };
 
 }  // namespace isoz

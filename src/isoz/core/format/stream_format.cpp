@@ -13,13 +13,8 @@ namespace {
 
 constexpr std::uint8_t kMagic[4] = {'I', 'S', 'O', 'Z'};
 
-// A fuzzing build (cmake -DISOZ_FUZZ=ON) ignores CRC mismatches, so that
-// mutated streams reach the decoder behind the CRCs.
-#ifdef ISOZ_FUZZING_SKIP_CRC
-constexpr bool kCheckCrc = false;
-#else
-constexpr bool kCheckCrc = true;
-#endif
+// Bit 7 of the contexts byte: an inter frame (format 2.1).
+constexpr std::uint8_t kInterBit = 0x80;
 
 enum TransformKind : std::uint8_t { kIdentity = 0, kScaleTranslate = 1, kAffine = 2 };
 
@@ -51,7 +46,7 @@ std::vector<std::uint8_t> headerPayload(const StreamHeader& h) {
   w.u8(std::uint8_t(h.domain.levels));
   w.u8(h.brickLevel);
   for (int a = 0; a < 3; ++a) w.svarint(h.domain.origin[a]);
-  w.u8(std::uint8_t(h.scheme));
+  w.u8(std::uint8_t(std::uint8_t(h.scheme) | (h.interFrame ? kInterBit : 0)));
   w.u8(std::uint8_t(h.inside));
   w.f64(h.iso);
   w.u8(h.rootCorners);
@@ -85,6 +80,10 @@ StreamHeader readHeaderPayload(ByteReader& r, std::uint8_t major, std::uint8_t m
                       std::to_string(h.domain.levels));
   for (int a = 0; a < 3; ++a) h.domain.origin[a] = std::int32_t(r.svarint());
   std::uint8_t scheme = r.u8();
+  if ((scheme & kInterBit) && minor >= kFormatMinorInter) {
+    h.interFrame = true;
+    scheme = std::uint8_t(scheme & ~kInterBit);
+  }
   if (scheme > std::uint8_t(ContextScheme::Isoz)) throw FormatError("header: unknown context scheme " + std::to_string(scheme));
   h.scheme = ContextScheme(scheme);
   std::uint8_t inside = r.u8();
@@ -116,7 +115,7 @@ StreamHeader readHeaderPayload(ByteReader& r, std::uint8_t major, std::uint8_t m
 
 bool StreamHeader::operator==(const StreamHeader& o) const {
   return versionMajor == o.versionMajor && versionMinor == o.versionMinor && domain == o.domain &&
-         scheme == o.scheme && inside == o.inside && iso == o.iso && rootCorners == o.rootCorners &&
+         scheme == o.scheme && interFrame == o.interFrame && inside == o.inside && iso == o.iso && rootCorners == o.rootCorners &&
          brickLevel == o.brickLevel &&
          transform == o.transform && gridName == o.gridName && source == o.source && chunkCount == o.chunkCount;
 }
@@ -133,7 +132,7 @@ const char* chunkTypeName(ChunkType type) {
 
 std::vector<std::uint8_t> writeStream(StreamHeader header, const std::vector<Chunk>& chunks) {
   header.versionMajor = kFormatMajor;
-  header.versionMinor = kFormatMinor;
+  header.versionMinor = header.interFrame ? kFormatMinorInter : kFormatMinor;
   header.chunkCount = std::uint32_t(chunks.size());
   ByteWriter w;
   for (std::uint8_t m : kMagic) w.u8(m);

@@ -15,6 +15,10 @@ namespace isoz {
 
 constexpr std::uint8_t kFormatMajor = 2;
 constexpr std::uint8_t kFormatMinor = 0;
+// Inter frames of a sequence (docs/FORMAT.md, "Sequences") are written as 2.1:
+// a 2.0 reader refuses them (their contexts byte is unknown to it) instead of
+// decoding them without the frame they refer to.
+constexpr std::uint8_t kFormatMinorInter = 1;
 
 // Which side of the iso value is inside: Below means value <= iso is inside
 // (level sets, negative inside); Above means value >= iso (dense CT material).
@@ -49,6 +53,9 @@ struct StreamHeader {
   std::uint8_t versionMinor = kFormatMinor;
   Domain domain;
   ContextScheme scheme = ContextScheme::Isoz;
+  // An inter frame of a sequence: its octree contexts also see the previous
+  // frame (sequence/sign_reference.h), without which it does not decode.
+  bool interFrame = false;
   Inside inside = Inside::Below;
   double iso = 0.0;
   std::uint8_t rootCorners = 0;

@@ -1,0 +1,44 @@
+// The options of `isoz encode`, shared by its single-file, batch and
+// sequence forms.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "isoz/codec.h"
+#include "isoz/input.h"
+
+namespace isoz::cli {
+
+struct EncodeArgs {
+  std::string input, output, grid, inside, dims, type, contexts = "isoz", placement;
+  int binsTangent = EncodeOptions().binsTangent, binsNormal = EncodeOptions().binsNormal;
+  double error = 0;
+  bool errorGiven = false, binsGiven = false;
+  bool noGeometry = false;
+  int brickLevel = -1, threads = 0;
+  double iso = 0;
+  bool isoGiven = false;
+  int resolution = 256;
+  double vdbMemoryMiB = 0, vdbSeconds = 0;  // 0: the defaults of VdbReadLimits
+  bool vdbInProcess = false;
+  bool json = false, quiet = false;
+  std::vector<std::string> inputs;  // as given (a batch when several: batch.h)
+  bool batch = false;               // one file of a batch: write it, print nothing
+  bool sequence = false;            // the inputs are frames: one .isozs
+  int keyInterval = 30;
+  bool motion = false;
+  bool alwaysInter = false;
+  int motionBlockLog2 = -1;
+};
+
+
+// The input and codec options the arguments describe (UsageError for a bad
+// combination).
+InputOptions inputOptions(const EncodeArgs& a);
+EncodeOptions encodeOptions(const EncodeArgs& a);
+
+// isoz encode --sequence (encode_sequence.cpp).
+int encodeSequence(const EncodeArgs& a);
+
+}  // namespace isoz::cli

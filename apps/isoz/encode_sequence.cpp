@@ -1,0 +1,122 @@
+// isoz encode --sequence: frames (one input file each) -> one .isozs file.
+//
+// Frames are read, built and coded one at a time: memory holds the frame
+// being coded and the previous frame's octree (the reference), whatever the
+// number of frames.
+#include <fstream>
+#include <iostream>
+
+#include <nlohmann/json.hpp>
+
+#include "batch.h"
+#include "command.h"
+#include "encode_args.h"
+#include "format_util.h"
+#include "isoz/core/codec/surface_vertices.h"
+#include "isoz/core/mesh/dual_contour.h"
+#include "isoz/input/vertex_placement.h"
+#include "isoz/sequence.h"
+#include "process_stats.h"
+
+namespace isoz::cli {
+
+int encodeSequence(const EncodeArgs& a) {
+  const std::vector<std::string> inputs = expandInputs(a.inputs);
+  if (a.output.empty()) throw UsageError("--sequence writes one file: give it with -o anim.isozs");
+  if (a.output.back() == '/') throw UsageError("--sequence writes one file, not a folder: -o anim.isozs");
+  const InputOptions opt = inputOptions(a);
+  const EncodeOptions enc = encodeOptions(a);
+  auto progress = [&](const std::string& what) {
+    if (!a.quiet && !a.json) std::cerr << "isoz: " << what << "\n";
+  };
+
+  struct FrameRow {
+    std::string input;
+    bool key = true;
+    std::size_t bytes = 0, octreeBytes = 0, geometryBytes = 0, motionBytes = 0, vertices = 0;
+    double seconds = 0;
+  };
+  std::vector<FrameRow> rows;
+  Stopwatch total;
+  SequenceOptions so;
+  so.keyInterval = a.keyInterval;
+  so.motion = a.motion;
+  so.keepCheaper = !a.alwaysInter;
+  so.motionBlockLog2 = a.motionBlockLog2;
+  SequenceEncoder sequence(std::uint32_t(inputs.size()), enc, so);
+  for (std::size_t f = 0; f < inputs.size(); ++f) {
+    Stopwatch t;
+    FrameRow row;
+    row.input = inputs[f];
+    InputGrid in;
+    try {
+      in = loadInput(inputs[f], opt);
+    } catch (const InputError& e) {
+      throw InputError("frame " + std::to_string(f) + " (" + inputs[f] + "): " + e.what());
+    }
+    BuiltOctree built = buildOctree(in);
+    std::vector<Vec3> positions;
+    if (!a.noGeometry) {
+      const Placement placement = a.placement.empty() ? defaultPlacement(in) : parsePlacement(a.placement);
+      positions = placeVertices(in, built.octree, surfaceVertices(built.octree), placement);
+    }
+    in.grid.reset();
+    row.vertices = meshVertexCount(built.octree);
+    const SequenceFrameStats s =
+        sequence.add(std::move(built.octree), built.header, a.noGeometry ? nullptr : &positions);
+    row.key = s.key;
+    row.bytes = s.stream.totalBytes;
+    row.geometryBytes = s.stream.geometryChunkBytes;
+    row.motionBytes = s.motionBytes;
+    row.bytes += s.motionBytes;
+    row.octreeBytes = row.bytes - row.geometryBytes - row.motionBytes;
+    row.seconds = t.seconds();
+    progress("frame " + std::to_string(f + 1) + "/" + std::to_string(inputs.size()) + " " + (s.key ? "key  " : "inter") +
+             " " + bytesText(row.bytes) + ", " + withCommas(row.vertices) + " vertices, " +
+             fixed(8.0 * double(row.bytes) / double(std::max<std::size_t>(row.vertices, 1)), 2) + " b/v, " +
+             secondsText(row.seconds));
+    rows.push_back(row);
+  }
+  const std::vector<std::uint8_t>& bytes = sequence.bytes();
+  {
+    std::ofstream out(a.output, std::ios::binary);
+    out.write(reinterpret_cast<const char*>(bytes.data()), std::streamsize(bytes.size()));
+    if (!out) throw UsageError("cannot write " + a.output);
+  }
+
+  std::size_t keys = 0, vertices = 0;
+  for (const FrameRow& r : rows) keys += r.key, vertices += r.vertices;
+  if (a.json) {
+    nlohmann::json frames = nlohmann::json::array();
+    for (const FrameRow& r : rows)
+      frames.push_back({{"input", r.input},
+                        {"key", r.key},
+                        {"bytes", r.bytes},
+                        {"octree_bytes", r.octreeBytes},
+                        {"geometry_bytes", r.geometryBytes},
+                        {"motion_bytes", r.motionBytes},
+                        {"vertices", r.vertices},
+                        {"bits_per_vertex", 8.0 * double(r.bytes) / double(std::max<std::size_t>(r.vertices, 1))},
+                        {"seconds", r.seconds}});
+    std::cout << nlohmann::json{{"output", a.output},
+                                {"bytes", bytes.size()},
+                                {"frames", frames},
+                                {"key_interval", a.keyInterval},
+                                {"seconds", total.seconds()},
+                                {"peak_memory_bytes", peakMemoryBytes()}}
+                     .dump(2)
+              << "\n";
+    return 0;
+  }
+  std::cout << "frames          " << rows.size() << " (" << keys << " key, " << rows.size() - keys
+            << " inter; a key frame every " << a.keyInterval << ")\n"
+            << "vertices        " << withCommas(vertices) << " over all frames\n"
+            << "rate            " << fixed(8.0 * double(bytes.size()) / double(std::max<std::size_t>(vertices, 1)), 2)
+            << " bits/vertex\n"
+            << "output          " << a.output << " (" << bytesText(bytes.size()) << ")\n"
+            << "time            " << secondsText(total.seconds()) << "\n"
+            << "peak memory     " << fixed(peakMemoryBytes() / 1048576.0, 1) << " MiB\n";
+  return 0;
+}
+
+}  // namespace isoz::cli

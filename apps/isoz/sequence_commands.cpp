@@ -1,0 +1,151 @@
+// isoz decode and isoz info of .isozs sequences: a frame, every frame, or
+// what each frame holds.
+#include "sequence_commands.h"
+
+#include <filesystem>
+#include <iostream>
+
+#include <nlohmann/json.hpp>
+
+#include "command.h"
+#include "format_util.h"
+#include "isoz/input/level_set_output.h"
+#include "isoz/mesh_io.h"
+#include "isoz/openmesh/convert.h"
+#include "isoz/sequence.h"
+#include "isoz/topology.h"
+#include "process_stats.h"
+
+namespace isoz::cli {
+namespace {
+
+bool endsWith(const std::string& s, const std::string& e) {
+  return s.size() >= e.size() && s.compare(s.size() - e.size(), e.size(), e) == 0;
+}
+
+std::string frameName(std::size_t k, const std::string& ext) {
+  std::string n = std::to_string(k);
+  while (n.size() < 4) n = "0" + n;
+  return "frame_" + n + "." + ext;
+}
+
+// Writes one decoded frame; returns its line for people.
+std::string writeFrame(const SequenceDecodeArgs& a, const DecodedSurface& s, const std::string& path) {
+  std::string line = withCommas(s.mesh.vertexCount()) + " vertices, " + withCommas(s.mesh.faceCount()) + " faces";
+  if (a.check) {
+    const OpenMeshConversion om = toOpenMesh(s.mesh);
+    if (om.rejectedFaces > 0)
+      throw std::runtime_error("OpenMesh rejected " + std::to_string(om.rejectedFaces) + " faces (a decoder bug: please report it)");
+    const MeshTopology t = computeTopology(s.mesh);
+    line += ", " + std::to_string(t.components) + " components";
+    if (t.genus) line += ", genus " + std::to_string(*t.genus);
+    line += std::string(", ") + (t.watertight ? "watertight" : "NOT watertight") + ", " +
+            (t.manifold ? "manifold" : "non-manifold");
+  }
+  if (endsWith(path, ".vdb")) {
+    writeLevelSetVdb(s.mesh, s.decoded.header, path);
+  } else {
+    WriteOptions w;
+    w.ascii = a.ascii;
+    w.triangulate = a.triangulate;
+    writeMesh(s.mesh, path, w);
+  }
+  return line;
+}
+
+}  // namespace
+
+int decodeSequenceFile(const SequenceDecodeArgs& a, const std::vector<std::uint8_t>& bytes) {
+  if ((a.frame >= 0) == a.all)
+    throw UsageError(a.file + " is a sequence: give --frame K (one frame to a file) or --all (every frame, -o DIR/)");
+  DecodeOptions o = a.options;
+  SequenceDecoder dec(bytes.data(), bytes.size(), o);
+  const std::size_t n = dec.frameCount();
+  Stopwatch total;
+  if (a.frame >= 0) {
+    if (std::size_t(a.frame) >= n)
+      throw UsageError("--frame " + std::to_string(a.frame) + ": " + a.file + " has frames 0.." + std::to_string(n - 1));
+    Stopwatch t;
+    const DecodedSurface& s = dec.frame(std::size_t(a.frame));
+    const double seconds = t.seconds();
+    const std::string line = writeFrame(a, s, a.output);
+    if (!a.quiet)
+      std::cout << "decoded         frame " << a.frame << " of " << n << " (from key frame " << dec.keyFrameOf(std::size_t(a.frame))
+                << ")\n"
+                << "mesh            " << line << "\n"
+                << "output          " << a.output << "\n"
+                << "time            " << secondsText(seconds) << " decode + mesh, " << secondsText(total.seconds())
+                << " in all\n";
+    return 0;
+  }
+  const std::string ext = a.format;
+  if (!isMeshFileName("x." + ext) && ext != "vdb")
+    throw UsageError("--format must be ply, obj, off or vdb, optionally with .gz (got '" + a.format + "')");
+  std::string dir = a.output;
+  if (!dir.empty() && dir.back() != '/') dir += '/';
+  std::filesystem::create_directories(dir);
+  for (std::size_t k = 0; k < n; ++k) {
+    Stopwatch t;
+    const DecodedSurface& s = dec.frame(k);
+    const std::string path = dir + frameName(k, ext);
+    const std::string line = writeFrame(a, s, path);
+    if (!a.quiet)
+      std::cout << path << "  " << (dec.kind(k) == FrameKind::Key ? "key  " : "inter") << "  " << line << ", "
+                << secondsText(t.seconds()) << "\n";
+  }
+  if (!a.quiet)
+    std::cout << "decoded " << n << " frames into " << dir << " in " << secondsText(total.seconds()) << "\n";
+  return 0;
+}
+
+int sequenceInfo(const std::string& file, const std::vector<std::uint8_t>& bytes, bool json) {
+  SequenceDecoder dec(bytes.data(), bytes.size());
+  const ParsedSequence& p = dec.container();
+  nlohmann::json frames = nlohmann::json::array();
+  std::size_t keys = 0, vertices = 0;
+  if (!json)
+    std::cout << "file            " << file << " (isoz sequence " << int(p.versionMajor) << "." << int(p.versionMinor)
+              << "), " << dec.frameCount() << " frames, key interval " << p.keyInterval << "\n"
+              << "frame  kind      bytes   motion   vertices      b/v\n";
+  for (std::size_t k = 0; k < dec.frameCount(); ++k) {
+    const SequenceFrameView& v = p.frames[k];
+    const DecodedSurface& s = dec.frame(k);
+    const std::size_t record = (k + 1 < p.frames.size() ? p.frames[k + 1].recordOffset : bytes.size()) - v.recordOffset;
+    const std::size_t nv = s.mesh.vertexCount();
+    const double bpv = 8.0 * double(record) / double(std::max<std::size_t>(nv, 1));
+    keys += v.kind == FrameKind::Key;
+    vertices += nv;
+    frames.push_back({{"frame", k},
+                      {"key", v.kind == FrameKind::Key},
+                      {"bytes", record},
+                      {"motion_bytes", v.motionLength},
+                      {"stream_bytes", v.length},
+                      {"vertices", nv},
+                      {"bits_per_vertex", bpv}});
+    if (!json) {
+      char row[128];
+      std::snprintf(row, sizeof row, "%5zu  %-5s %10zu %8zu %10zu %8.2f\n", k, v.kind == FrameKind::Key ? "key" : "inter",
+                    record, v.motionLength, nv, bpv);
+      std::cout << row;
+    }
+  }
+  if (json) {
+    std::cout << nlohmann::json{{"file", file},
+                                {"version", std::to_string(p.versionMajor) + "." + std::to_string(p.versionMinor)},
+                                {"bytes", bytes.size()},
+                                {"key_interval", p.keyInterval},
+                                {"key_frames", keys},
+                                {"vertices", vertices},
+                                {"bits_per_vertex", 8.0 * double(bytes.size()) / double(std::max<std::size_t>(vertices, 1))},
+                                {"frames", frames}}
+                     .dump(2)
+              << "\n";
+    return 0;
+  }
+  std::cout << "total           " << bytesText(bytes.size()) << ", " << keys << " key frames, "
+            << fixed(8.0 * double(bytes.size()) / double(std::max<std::size_t>(vertices, 1)), 2)
+            << " bits/vertex over all frames\n";
+  return 0;
+}
+
+}  // namespace isoz::cli

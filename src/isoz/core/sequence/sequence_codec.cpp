@@ -1,0 +1,120 @@
+// SequenceEncoder and SequenceDecoder: the frames' streams, each coded with
+// the previous frame as its reference (inter) or alone (key).
+#include <algorithm>
+#include <stdexcept>
+#include <string>
+
+#include "isoz/sequence.h"
+
+namespace isoz {
+
+SequenceEncoder::SequenceEncoder(std::uint32_t frameCount, const EncodeOptions& options, const SequenceOptions& sequence)
+    : writer_(frameCount, std::uint32_t(sequence.keyInterval < 1 ? 1 : sequence.keyInterval)),
+      options_(options),
+      sequence_(sequence) {
+  if (frameCount == 0) throw std::invalid_argument("a sequence needs at least one frame");
+  if (sequence.keyInterval < 1) throw std::invalid_argument("the key frame interval must be at least 1");
+  options_.reference = nullptr;
+}
+
+SequenceFrameStats SequenceEncoder::add(SignOctree octree, const StreamHeader& header,
+                                        const std::vector<Vec3>* vertexPositions, std::vector<Vec3>* decodedPositions) {
+  const std::uint32_t k = writer_.framesWritten();
+  SequenceFrameStats out;
+  out.key = k % std::uint32_t(sequence_.keyInterval) == 0 || !(header.transform == previousTransform_);
+  MotionField motion;
+  std::vector<std::uint8_t> motionBytes;
+  if (!out.key && sequence_.motion) {
+    const int blockLog2 = sequence_.motionBlockLog2 >= 0 ? std::min(sequence_.motionBlockLog2, octree.depth())
+                                                         : motionBlockLog2(octree.depth());
+    motion = estimateMotion(octree, SignReference(previous_), blockLog2, options_.threads);
+    motionBytes = encodeMotion(motion);
+  }
+  const SignReference reference(previous_, &motion);
+  EncodeOptions o = options_;
+  o.reference = out.key ? nullptr : &reference;
+  std::vector<Vec3> decoded;
+  std::vector<std::uint8_t> stream =
+      encodeStream(octree, header, o, &out.stream, vertexPositions, decodedPositions ? &decoded : nullptr);
+  if (!out.key && sequence_.keepCheaper) {
+    StreamStats alone;
+    std::vector<Vec3> aloneDecoded;
+    o.reference = nullptr;
+    std::vector<std::uint8_t> key =
+        encodeStream(octree, header, o, &alone, vertexPositions, decodedPositions ? &aloneDecoded : nullptr);
+    if (key.size() <= stream.size() + motionBytes.size()) {
+      out.key = true;
+      stream = std::move(key);
+      out.stream = alone;
+      decoded = std::move(aloneDecoded);
+      motionBytes.clear();
+    }
+  }
+  out.motionBytes = motionBytes.size();
+  if (decodedPositions) *decodedPositions = std::move(decoded);
+  writer_.add(out.key ? FrameKind::Key : FrameKind::Inter, motionBytes, stream);
+  previous_ = std::move(octree);
+  previousTransform_ = header.transform;
+  return out;
+}
+
+SequenceDecoder::SequenceDecoder(const std::uint8_t* data, std::size_t size, const DecodeOptions& options)
+    : data_(data), options_(options), parsed_(parseSequence(data, size, options.allowPrefix)) {
+  if (options.region) throw std::invalid_argument("a sequence decodes whole frames (no region)");
+  if (options.maxBytes < size) throw std::invalid_argument("a sequence decodes whole frames (no byte budget)");
+  options_.reference = nullptr;
+}
+
+std::size_t SequenceDecoder::keyFrameOf(std::size_t k) const {
+  if (k >= parsed_.frames.size()) throw std::out_of_range("frame " + std::to_string(k) + " is not in the sequence");
+  while (parsed_.frames[k].kind != FrameKind::Key) --k;  // frame 0 is a key frame (parseSequence)
+  return k;
+}
+
+const DecodedSurface& SequenceDecoder::frame(std::size_t k) {
+  const std::size_t key = keyFrameOf(k);
+  if (current_ && *current_ == k) return surface_;
+  std::size_t first = key;
+  if (current_ && *current_ >= key && *current_ < k) first = *current_ + 1;  // on from the last decoded frame
+  for (std::size_t f = first; f <= k; ++f) {
+    const SequenceFrameView& v = parsed_.frames[f];
+    const std::string what = "frame " + std::to_string(f);
+    DecodeOptions o = options_;
+    o.allowPrefix = options_.allowPrefix && !v.complete();
+    if (!v.complete() && !o.allowPrefix) throw FormatError("sequence cut short: " + what + " is incomplete");
+    const bool inter = v.kind == FrameKind::Inter;
+    MotionField motion;
+    const SignReference reference(surface_.decoded.octree, &motion);
+    DecodedSurface next;
+    try {
+      if (inter) {
+        // The motion's blocks cover this frame's domain, which its header gives.
+        const Domain domain = parseStream(data_ + v.offset, v.available, true).header.domain;
+        if (v.motionLength > 0) motion = decodeMotion(data_ + v.motionOffset, v.motionLength, domain);
+        o.reference = &reference;
+      }
+      next = decodeSurface(data_ + v.offset, v.available, o);
+    } catch (const FormatError& e) {
+      current_.reset();
+      surface_ = DecodedSurface();
+      throw FormatError(what + ": " + e.what());
+    }
+    // The container and the stream must agree on what the frame is, and an
+    // inter frame shares its reference's index space.
+    const char* problem = nullptr;
+    if (next.decoded.header.interFrame != inter) problem = inter ? "an inter frame holds a key frame's stream"
+                                                                 : "a key frame holds an inter frame's stream";
+    else if (inter && !(next.decoded.header.transform == surface_.decoded.header.transform))
+      problem = "an inter frame's transform differs from the frame before it";
+    if (problem) {
+      current_.reset();
+      surface_ = DecodedSurface();
+      throw FormatError("corrupted sequence: " + what + ": " + problem);
+    }
+    surface_ = std::move(next);
+    current_ = f;
+  }
+  return surface_;
+}
+
+}  // namespace isoz

@@ -1,0 +1,103 @@
+// isoz public API: time sequences (.isozs), standard C++ only.
+//
+//   isoz::SequenceEncoder enc(frames.size(), options, {/*keyInterval=*/30});
+//   for (auto& f : frames) enc.add(std::move(f.octree), f.header, &f.positions);
+//   write(enc.bytes());
+//
+//   isoz::SequenceDecoder dec(bytes.data(), bytes.size());
+//   const isoz::DecodedSurface& s = dec.frame(12);  // decodes frames 0 (key) .. 12
+//
+// Consecutive frames of a simulation differ little. An inter frame codes its
+// octree bits in contexts that also see the previous frame's sign at the same
+// index-space point moved by its block's displacement (sign_reference.h,
+// motion_field.h), which is what the previous frame already told the decoder.
+// Key frames are ordinary streams.
+// Every frame keeps a stream's guarantees: a whole frame decodes to exactly
+// its input octree (closed, manifold, the input's topology), a cut one (the
+// last frame of a cut file) to a watertight surface.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+#include "isoz/codec.h"
+#include "isoz/core/sequence/sequence_format.h"
+#include "isoz/decoder.h"
+
+namespace isoz {
+
+struct SequenceFrameStats {
+  bool key = true;
+  std::size_t motionBytes = 0;  // the block motion of an inter frame
+  StreamStats stream;  // the frame's stream: totalBytes, sign / leaf / geometry parts
+};
+
+struct SequenceOptions {
+  // A key frame every this many frames (1: every frame intra). A frame whose
+  // transform differs from the previous frame's is a key frame too (the
+  // frames' index spaces must agree for one to predict the other).
+  int keyInterval = 30;
+  // Block motion (motion_field.h): send per block the displacement that
+  // aligns the previous frame with this one. Off (the default, which
+  // measured better so far: benchmarks/README.md, "Sequences"): the contexts
+  // look at the same point of the previous frame, and no motion is sent.
+  bool motion = false;
+  int motionBlockLog2 = -1;  // -1: motionBlockLog2(L)
+  // Code each inter frame also alone, and keep the smaller (then it is a key
+  // frame): a sequence is never larger than its frames coded alone (but for
+  // the container's few bytes a frame), at twice the coding time.
+  bool keepCheaper = true;
+};
+
+class SequenceEncoder {
+ public:
+  SequenceEncoder(std::uint32_t frameCount, const EncodeOptions& options, const SequenceOptions& sequence = {});
+
+  // Codes the next frame (a complete octree; positions as for encodeStream)
+  // and keeps its octree as the next frame's reference.
+  SequenceFrameStats add(SignOctree octree, const StreamHeader& header, const std::vector<Vec3>* vertexPositions = nullptr,
+                         std::vector<Vec3>* decodedPositions = nullptr);
+  std::uint32_t framesAdded() const { return writer_.framesWritten(); }
+  // The file; std::logic_error before every announced frame was added.
+  const std::vector<std::uint8_t>& bytes() const { return writer_.bytes(); }
+
+ private:
+  SequenceWriter writer_;
+  EncodeOptions options_;
+  SequenceOptions sequence_;
+  SignOctree previous_;
+  GridTransform previousTransform_;
+};
+
+class SequenceDecoder {
+ public:
+  // Parses the container (FormatError when it is corrupt; a cut file is an
+  // error unless options.allowPrefix). `data` must outlive the decoder.
+  // options apply to every frame (limits, threads; allowPrefix to the cut
+  // last frame only; a region is not supported).
+  SequenceDecoder(const std::uint8_t* data, std::size_t size, const DecodeOptions& options = {});
+
+  const ParsedSequence& container() const { return parsed_; }
+  // Frames present in the buffer (all of them unless the file was cut).
+  std::size_t frameCount() const { return parsed_.frames.size(); }
+  FrameKind kind(std::size_t k) const { return parsed_.frames.at(k).kind; }
+  // The key frame that frame k decodes from.
+  std::size_t keyFrameOf(std::size_t k) const;
+
+  // Decodes frame k: from its key frame on, or on from the frame decoded last
+  // when that is on the way. FormatError for a corrupt frame (or one whose
+  // stream disagrees with the container), std::out_of_range for k past the
+  // frames present. The result lives until the next call.
+  const DecodedSurface& frame(std::size_t k);
+
+ private:
+  const std::uint8_t* data_;
+  DecodeOptions options_;
+  ParsedSequence parsed_;
+  std::optional<std::size_t> current_;
+  DecodedSurface surface_;
+};
+
+}  // namespace isoz

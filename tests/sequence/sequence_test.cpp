@@ -1,0 +1,270 @@
+// Time sequences: every frame decodes to exactly its input, in any order,
+// inter frames are smaller than the same frames coded alone, and a damaged
+// sequence is refused (or, cut, decodes up to the cut) without a crash.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <map>
+#include <random>
+
+#include "isoz/core/codec/surface_vertices.h"
+#include "isoz/sequence.h"
+#include "support/implicit_octree.h"
+#include "support/shapes.h"
+
+namespace isoz::test {
+namespace {
+
+// Frame f of a shape moving slowly: a torus sliding along x and growing,
+// with a sphere that drifts towards it (so a component meets another).
+InsideFn movingShape(int f) {
+  const InsideFn t = torus(26 + 0.3 * f, 32, 30, 14 + 0.1 * f, 5);
+  const InsideFn s = sphere(40, 40 - 0.4 * f, 36, 7);
+  return [=](int x, int y, int z) { return t(x, y, z) || s(x, y, z); };
+}
+
+// An octree whose domain starts at `origin` in index space: `inside` is in
+// index coordinates, so frames with different domains show the same shape.
+SignOctree octreeAt(int levels, std::array<std::int32_t, 3> origin, InsideFn inside) {
+  Domain d;
+  d.levels = levels;
+  d.origin = origin;
+  ImplicitSignSource src(levels, [=](int x, int y, int z) { return inside(x + origin[0], y + origin[1], z + origin[2]); });
+  return buildSignOctree(d, src.surfaceCells(), src);
+}
+
+struct Frames {
+  std::vector<SignOctree> octrees;
+  std::vector<std::vector<Vec3>> positions;  // the encoder's vertex positions
+};
+
+Frames makeFrames(int count, bool moveDomain) {
+  Frames out;
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> off(-0.3, 0.3);
+  for (int f = 0; f < count; ++f) {
+    const std::array<std::int32_t, 3> origin = moveDomain ? std::array<std::int32_t, 3>{f - 3, -2 * f, 1} : std::array<std::int32_t, 3>{0, 0, 0};
+    out.octrees.push_back(octreeAt(6, origin, movingShape(f)));
+    std::vector<Vec3> p;
+    for (const SurfaceVertex& v : surfaceVertices(out.octrees.back())) {
+      (void)v;
+      p.push_back({0, 0, 0});
+    }
+    out.positions.push_back(std::move(p));
+  }
+  return out;
+}
+
+// Vertex positions near the predicted ones (what decodeStream gives without
+// residuals), moved by up to 0.3 cells.
+std::vector<Vec3> jittered(const SignOctree& octree, std::uint32_t seed) {
+  StreamHeader h;
+  const std::vector<std::uint8_t> plain = encodeStream(octree, h);
+  std::vector<Vec3> p = decodeStream(plain.data(), plain.size()).vertexPositions;
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> off(-0.3, 0.3);
+  for (Vec3& v : p)
+    for (double& c : v) c += off(rng);
+  return p;
+}
+
+std::vector<std::uint8_t> encodeFrames(const Frames& frames, int keyInterval, bool geometry,
+                                       std::vector<SequenceFrameStats>* stats = nullptr,
+                                       std::vector<std::vector<Vec3>>* decoded = nullptr, bool motion = false,
+                                       bool keepCheaper = true) {
+  SequenceOptions so;
+  so.keyInterval = keyInterval;
+  so.motion = motion;
+  so.keepCheaper = keepCheaper;
+  SequenceEncoder enc(std::uint32_t(frames.octrees.size()), EncodeOptions{}, so);
+  for (std::size_t f = 0; f < frames.octrees.size(); ++f) {
+    StreamHeader h;
+    h.gridName = "frame";
+    std::vector<Vec3> d;
+    const SequenceFrameStats s = enc.add(frames.octrees[f], h, geometry ? &frames.positions[f] : nullptr, &d);
+    if (stats) stats->push_back(s);
+    if (decoded) decoded->push_back(d);
+  }
+  return enc.bytes();
+}
+
+Frames framesWithGeometry(int count, bool moveDomain) {
+  Frames fr = makeFrames(count, moveDomain);
+  for (std::size_t f = 0; f < fr.octrees.size(); ++f) fr.positions[f] = jittered(fr.octrees[f], std::uint32_t(f));
+  return fr;
+}
+
+}  // namespace
+
+TEST_CASE("every frame of a sequence decodes to its input, in any order", "[sequence]") {
+  for (bool moveDomain : {false, true})
+    for (int keyInterval : {1, 3, 100})
+      for (bool motion : {false, true})
+        for (bool keepCheaper : {false, true}) {
+          if ((motion || !keepCheaper) && keyInterval != 3) continue;
+          INFO("domain moves: " << moveDomain << ", key interval " << keyInterval << ", motion " << motion
+                                << ", keep the cheaper " << keepCheaper);
+          const Frames fr = framesWithGeometry(5, moveDomain);
+          std::vector<SequenceFrameStats> stats;
+          std::vector<std::vector<Vec3>> decodedPositions;
+          const std::vector<std::uint8_t> bytes =
+              encodeFrames(fr, keyInterval, true, &stats, &decodedPositions, motion, keepCheaper);
+          std::vector<std::size_t> keyOf(stats.size());
+          for (std::size_t f = 0; f < stats.size(); ++f) {
+            if (f % std::size_t(keyInterval) == 0 || !keepCheaper) CHECK(stats[f].key == (f % std::size_t(keyInterval) == 0));
+            keyOf[f] = stats[f].key ? f : keyOf[f - 1];
+          }
+
+          SequenceDecoder dec(bytes.data(), bytes.size());
+          REQUIRE(dec.frameCount() == 5);
+          // In order, then backwards, then skipping: the same frames.
+          for (std::size_t k : {0, 1, 2, 3, 4, 4, 3, 1, 4, 0, 2}) {
+            INFO("frame " << k);
+            const DecodedSurface& s = dec.frame(k);
+            CHECK(s.decoded.complete);
+            CHECK(s.decoded.octree == fr.octrees[k]);
+            CHECK(s.decoded.header.interFrame == !stats[k].key);
+            CHECK(s.decoded.vertexPositions == decodedPositions[k]);
+            CHECK(dec.keyFrameOf(k) == keyOf[k]);
+            CHECK((dec.container().frames[k].motionLength > 0) == (motion && !stats[k].key));
+          }
+        }
+}
+
+TEST_CASE("block motion: found for a translated shape, and coded losslessly", "[sequence]") {
+  const InsideFn shape = movingShape(0);
+  const std::array<int, 3> shift = {5, -3, 2};
+  const SignOctree before = octreeAt(6, {0, 0, 0}, shape);
+  const SignOctree after = octreeAt(6, {0, 0, 0}, [&](int x, int y, int z) { return shape(x - shift[0], y - shift[1], z - shift[2]); });
+  const MotionField m = estimateMotion(after, SignReference(before), 3);
+  // The reference's point p - shift is the current frame's p.
+  std::size_t blocks = 0, right = 0;
+  const std::array<int, 3> want = {-shift[0], -shift[1], -shift[2]};
+  for (const OctreeCell& c : after.level(6).cells()) {
+    if (c.homogeneous()) continue;
+    ++blocks;
+    right += m.at(keyX(c.key), keyY(c.key), keyZ(c.key)) == want;
+  }
+  INFO(right << " of " << blocks << " surface cells see the shift");
+  CHECK(right * 4 >= blocks * 3);
+  const std::vector<std::uint8_t> bytes = encodeMotion(m);
+  CHECK(decodeMotion(bytes.data(), bytes.size(), after.domain()) == m);
+  // With it, the shifted frame costs less than coded alone.
+  StreamHeader h;
+  StreamStats alone, inter;
+  encodeStream(after, h, {}, &alone);
+  const SignReference ref(before, &m);
+  EncodeOptions o;
+  o.reference = &ref;
+  const std::vector<std::uint8_t> stream = encodeStream(after, h, o, &inter);
+  INFO("alone " << alone.totalBytes << " B, inter " << inter.totalBytes << " + " << bytes.size() << " B of motion");
+  CHECK(inter.totalBytes + bytes.size() < alone.totalBytes);
+  DecodeOptions d;
+  d.reference = &ref;
+  CHECK(decodeStream(stream.data(), stream.size(), d).octree == after);
+  // Garbage motion is refused, never a crash.
+  for (std::size_t n = 0; n < 64; ++n) {
+    std::vector<std::uint8_t> junk(n, std::uint8_t(0xA7 + n));
+    if (!junk.empty()) junk[0] = std::uint8_t(n % 8);
+    try {
+      decodeMotion(junk.data(), junk.size(), after.domain());
+    } catch (const FormatError&) {
+    }
+  }
+}
+
+TEST_CASE("inter frames of a slow motion cost less than the same frames coded alone", "[sequence]") {
+  const Frames fr = makeFrames(8, false);
+  std::vector<SequenceFrameStats> intra, inter;
+  encodeFrames(fr, 1, false, &intra);
+  encodeFrames(fr, 100, false, &inter, nullptr, false, /*keepCheaper=*/false);
+  std::size_t intraBytes = 0, interBytes = 0;
+  for (std::size_t f = 1; f < fr.octrees.size(); ++f) {
+    intraBytes += intra[f].stream.signBytes() + intra[f].stream.leafBytes();
+    interBytes += inter[f].stream.signBytes() + inter[f].stream.leafBytes();
+  }
+  INFO("octree bytes of frames 1..7: intra " << intraBytes << ", inter " << interBytes);
+  CHECK(interBytes < intraBytes * 92 / 100);
+  // Frame 0 is a key frame either way: the same bytes.
+  CHECK(inter[0].stream.totalBytes == intra[0].stream.totalBytes);
+}
+
+TEST_CASE("an inter frame does not decode without its sequence", "[sequence]") {
+  const Frames fr = makeFrames(2, false);
+  const std::vector<std::uint8_t> bytes = encodeFrames(fr, 100, false, nullptr, nullptr, false, false);
+  const ParsedSequence p = parseSequence(bytes.data(), bytes.size());
+  REQUIRE(p.frames.size() == 2);
+  REQUIRE(p.frames[1].kind == FrameKind::Inter);
+  const std::uint8_t* inter = bytes.data() + p.frames[1].offset;
+  CHECK(inter[5] == kFormatMinorInter);  // written as 2.1
+  try {
+    decodeStream(inter, p.frames[1].length);
+    FAIL("an inter frame decoded alone");
+  } catch (const FormatError& e) {
+    CHECK(std::string(e.what()).find("inter frame of a sequence") != std::string::npos);
+  }
+  // A key frame is an ordinary stream.
+  CHECK(decodeStream(bytes.data() + p.frames[0].offset, p.frames[0].length).octree == fr.octrees[0]);
+}
+
+TEST_CASE("a cut sequence decodes up to the cut, and a damaged one is refused", "[sequence]") {
+  const Frames fr = framesWithGeometry(4, false);
+  const std::vector<std::uint8_t> bytes = encodeFrames(fr, 100, true, nullptr, nullptr, false, false);
+  const ParsedSequence whole = parseSequence(bytes.data(), bytes.size());
+  REQUIRE(whole.frames.size() == 4);
+
+  SECTION("cut") {
+    const std::size_t cuts[] = {whole.frames[2].offset + whole.frames[2].length / 2, whole.frames[3].offset - 2,
+                                bytes.size() - 1};
+    for (std::size_t cut : cuts) {
+      INFO("cut at byte " << cut << " of " << bytes.size());
+      CHECK_THROWS_AS(SequenceDecoder(bytes.data(), cut), FormatError);
+      DecodeOptions o;
+      o.allowPrefix = true;
+      SequenceDecoder dec(bytes.data(), cut, o);
+      CHECK(dec.container().truncated);
+      for (std::size_t k = 0; k + 1 < dec.frameCount(); ++k) CHECK(dec.frame(k).decoded.octree == fr.octrees[k]);
+      const DecodedSurface& last = dec.frame(dec.frameCount() - 1);
+      if (dec.container().frames.back().complete()) CHECK(last.decoded.complete);
+      // Watertight: every edge of the mesh has exactly two polygons.
+      std::map<std::pair<std::uint32_t, std::uint32_t>, int> edges;
+      for (std::size_t p = 0; p < last.mesh.faceCount(); ++p) {
+        const std::uint32_t* poly = last.mesh.face(p);
+        const std::size_t n = last.mesh.faceSize(p);
+        for (std::size_t i = 0; i < n; ++i) {
+          std::uint32_t a = poly[i], b = poly[(i + 1) % n];
+          if (a > b) std::swap(a, b);
+          ++edges[{a, b}];
+        }
+      }
+      for (const auto& e : edges) REQUIRE(e.second == 2);
+    }
+  }
+
+  SECTION("bytes flipped all over the file: refused, never a crash") {
+    constexpr std::size_t kStride = 53;  // a spread of the file's bytes (each flip decodes up to 4 frames)
+    std::size_t refused = 0;
+    for (std::size_t i = 0; i < bytes.size(); i += kStride) {
+      std::vector<std::uint8_t> bad = bytes;
+      bad[i] ^= 0x5A;
+      try {
+        SequenceDecoder dec(bad.data(), bad.size());
+        for (std::size_t k = 0; k < dec.frameCount(); ++k) dec.frame(k);
+      } catch (const FormatError&) {
+        ++refused;
+      }
+    }
+    // Every byte is covered by a CRC (framing, or the frame's own stream).
+    CHECK(refused == (bytes.size() + kStride - 1) / kStride);
+  }
+
+  SECTION("a key frame marked inter, and an inter frame marked key") {
+    for (std::size_t f : {std::size_t(1), std::size_t(0)}) {
+      std::vector<std::uint8_t> bad = bytes;
+      bad[whole.frames[f].recordOffset] ^= 1;
+      CHECK_THROWS_AS(SequenceDecoder(bad.data(), bad.size()).frame(3), FormatError);
+    }
+  }
+}
+
+}  // namespace isoz::test
