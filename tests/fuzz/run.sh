@@ -4,7 +4,7 @@
 #
 #   tests/fuzz/run.sh TARGET SECONDS [JOBS]    (JOBS parallel fuzzing processes, default 1)
 #
-# TARGET: fuzz_decode, fuzz_decode_prefix, fuzz_stream_decoder, fuzz_raw_volume,
+# TARGET: fuzz_decode, fuzz_decode_prefix, fuzz_stream_decoder, fuzz_sequence, fuzz_raw_volume,
 # fuzz_mesh, fuzz_vdb. The build is in build-fuzz/ (ISOZ_FUZZ_BUILD to move
 # it). ISOZ_FUZZ_ASAN=OFF builds without AddressSanitizer (UBSan only, in
 # build-fuzz-ub/): several times the executions a second, for long runs.

@@ -47,7 +47,7 @@
 namespace isoz {
 
 struct OctreeModels {
-  // `inter`: the contexts also see a reference frame (twice the models).
+  // `inter`: the contexts also see a reference frame (4 x the sign models, 2 x the leaf models).
   explicit OctreeModels(ContextScheme s, bool inter = false)
       : sign(inter ? signContextCount(s) * kInterSignStates : signContextCount(s)),
         leaf(inter ? leafContextCount(s) * 2 : leafContextCount(s)) {}
