@@ -157,8 +157,7 @@ std::vector<std::uint8_t> writeStream(StreamHeader header, const std::vector<Chu
   return std::move(w.bytes());
 }
 
-ParsedStream parseStream(const std::uint8_t* data, std::size_t size, bool allowPrefix) {
-  ParsedStream out;
+StreamHeader parseStreamHeader(const std::uint8_t* data, std::size_t size, std::size_t* headerBytes) {
   ByteReader r(data, size, "isoz header");
   if (size < 4 || std::memcmp(data, kMagic, 4) != 0) throw FormatError("not an isoz stream (bad magic bytes)");
   r.skip(4);
@@ -178,8 +177,16 @@ ParsedStream parseStream(const std::uint8_t* data, std::size_t size, bool allowP
   if (kCheckCrc && crc32(payload, std::size_t(headerLen), crc32(data, prefixBytes)) != stored) throw FormatError("isoz header: CRC mismatch (corrupted header)");
   ByteReader hr(payload, std::size_t(headerLen), "isoz header");
   // Newer minor versions may append fields: they are ignored here.
-  out.header = readHeaderPayload(hr, major, minor);
-  out.headerBytes = r.offset();
+  const StreamHeader h = readHeaderPayload(hr, major, minor);
+  if (headerBytes) *headerBytes = r.offset();
+  return h;
+}
+
+ParsedStream parseStream(const std::uint8_t* data, std::size_t size, bool allowPrefix) {
+  ParsedStream out;
+  out.header = parseStreamHeader(data, size, &out.headerBytes);
+  ByteReader r(data, size, "isoz header");
+  r.skip(out.headerBytes);
 
   for (std::uint32_t i = 0; i < out.header.chunkCount; ++i) {
     const std::string what = "chunk " + std::to_string(i + 1) + " of " + std::to_string(out.header.chunkCount);
@@ -227,17 +234,10 @@ ParsedStream parseStream(const std::uint8_t* data, std::size_t size, bool allowP
 }
 
 ChunkLayout chunkLayout(const std::uint8_t* data, std::size_t size) {
-  // A prefix as long as the header parses the header strictly.
-  ByteReader probe(data, size, "isoz header");
-  probe.skip(std::min<std::size_t>(size, 6));
-  const std::uint64_t headerLen = probe.varint();
-  const std::size_t headerEnd = probe.offset() + std::size_t(std::min<std::uint64_t>(headerLen, size)) + 4;
-  const ParsedStream header = parseStream(data, std::min(size, headerEnd), true);
   ChunkLayout out;
-  out.headerBytes = header.headerBytes;
-  out.chunkCount = header.header.chunkCount;
+  out.chunkCount = parseStreamHeader(data, size, &out.headerBytes).chunkCount;
   ByteReader r(data, size, "isoz chunks");
-  r.skip(header.headerBytes);
+  r.skip(out.headerBytes);
   for (std::uint32_t i = 0; i < out.chunkCount && r.remaining() > 0; ++i) {
     try {
       r.u8();

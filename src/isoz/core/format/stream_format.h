@@ -101,6 +101,10 @@ struct ParsedStream {
 
 std::vector<std::uint8_t> writeStream(StreamHeader header, const std::vector<Chunk>& chunks);
 
+// The header alone (magic, versions, payload, CRC; FormatError as parseStream
+// gives), and in `headerBytes` where the chunks start. Reads no chunk.
+StreamHeader parseStreamHeader(const std::uint8_t* data, std::size_t size, std::size_t* headerBytes = nullptr);
+
 // Strict: throws FormatError for anything but a whole, intact stream.
 // Prefix (allowPrefix = true): a stream cut anywhere after the header parses;
 // chunks whose bytes are all present are CRC-checked, the first incomplete one

@@ -37,16 +37,15 @@ SequenceFrameStats SequenceEncoder::add(SignOctree octree, const StreamHeader& h
   std::vector<std::uint8_t> stream =
       encodeStream(octree, header, o, &out.stream, vertexPositions, decodedPositions ? &decoded : nullptr);
   if (!out.key && sequence_.keepCheaper) {
+    // Geometry is coded alike both ways (the reference only changes octree
+    // contexts), so the decoded positions are the same too.
     StreamStats alone;
-    std::vector<Vec3> aloneDecoded;
     o.reference = nullptr;
-    std::vector<std::uint8_t> key =
-        encodeStream(octree, header, o, &alone, vertexPositions, decodedPositions ? &aloneDecoded : nullptr);
+    std::vector<std::uint8_t> key = encodeStream(octree, header, o, &alone, vertexPositions);
     if (key.size() <= stream.size() + motionBytes.size()) {
       out.key = true;
       stream = std::move(key);
       out.stream = alone;
-      decoded = std::move(aloneDecoded);
       motionBytes.clear();
     }
   }
@@ -89,7 +88,7 @@ const DecodedSurface& SequenceDecoder::frame(std::size_t k) {
     try {
       if (inter) {
         // The motion's blocks cover this frame's domain, which its header gives.
-        const Domain domain = parseStream(data_ + v.offset, v.available, true).header.domain;
+        const Domain domain = parseStreamHeader(data_ + v.offset, v.available).domain;
         if (v.motionLength > 0) motion = decodeMotion(data_ + v.motionOffset, v.motionLength, domain);
         o.reference = &reference;
       }

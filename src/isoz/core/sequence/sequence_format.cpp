@@ -86,15 +86,24 @@ ParsedSequence parseSequence(const std::uint8_t* data, std::size_t size, bool al
       length = r.varint();
       framingEnd = r.offset();
       crc = r.u32();
-      if (motionLength > r.remaining()) r.skip(std::size_t(motionLength));  // throws: cut inside the motion
-    } catch (const FormatError&) {
-      // Only running out of bytes gets here (or a varint of > 10 bytes,
-      // which a cut file can also end in).
+    } catch (const FormatError& e) {
+      // The framing takes at most 25 bytes (kind, two 10-byte varints, CRC):
+      // with fewer left the file was cut, with more a varint is corrupt.
+      const bool cut = size - start < 25;
+      if (cut && allowPrefix) {
+        out.truncated = true;
+        return out;
+      }
+      if (cut) throw FormatError("sequence cut short: " + what + " is missing (file ends at byte " + std::to_string(size) + ")");
+      throw FormatError("corrupted sequence: " + what + ": " + e.what());
+    }
+    if (motionLength > r.remaining()) {  // cut inside the motion (its CRC cannot be checked)
       if (allowPrefix) {
         out.truncated = true;
         return out;
       }
-      throw FormatError("sequence cut short: " + what + " is missing (file ends at byte " + std::to_string(size) + ")");
+      throw FormatError("sequence cut short: " + what + "'s motion needs " + std::to_string(motionLength) + " bytes, " +
+                        std::to_string(r.remaining()) + " left");
     }
     if (kCheckCrc && crc32(r.cursor(), std::size_t(motionLength), crc32(data + start, framingEnd - start)) != crc)
       throw FormatError("corrupted sequence: " + what + ": CRC mismatch in its framing or motion");
