@@ -38,11 +38,13 @@ SequenceFrameStats SequenceEncoder::add(SignOctree octree, const StreamHeader& h
       encodeStream(octree, header, o, &out.stream, vertexPositions, decodedPositions ? &decoded : nullptr);
   if (!out.key && sequence_.keepCheaper) {
     // Geometry is coded alike both ways (the reference only changes octree
-    // contexts), so the decoded positions are the same too.
+    // contexts): compare the octrees, and code the geometry again (the same
+    // bytes, the same decoded positions) only for a frame that goes alone.
     StreamStats alone;
     o.reference = nullptr;
-    std::vector<std::uint8_t> key = encodeStream(octree, header, o, &alone, vertexPositions);
-    if (key.size() <= stream.size() + motionBytes.size()) {
+    std::vector<std::uint8_t> key = encodeStream(octree, header, o, &alone);
+    if (key.size() <= stream.size() - out.stream.geometryChunkBytes + motionBytes.size()) {
+      if (vertexPositions) key = encodeStream(octree, header, o, &alone, vertexPositions);
       out.key = true;
       stream = std::move(key);
       out.stream = alone;
