@@ -7,6 +7,7 @@
 
 #include <cstdint>
 #include <cstdio>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -14,6 +15,7 @@
 #include "isoz/core/codec/surface_vertices.h"
 #include "isoz/core/format/byte_io.h"
 #include "isoz/decoder.h"
+#include "isoz/sequence.h"
 #include "isoz/input.h"
 #include "isoz/input/level_set_output.h"
 #include "isoz/input/vertex_placement.h"
@@ -96,9 +98,9 @@ py::bytes encodeInput(const InputGrid& in, const EncodeSettings& s) {
   return py::bytes(reinterpret_cast<const char*>(bytes.data()), bytes.size());
 }
 
-py::bytes encodePath(const std::string& path, const EncodeSettings& s, const std::string& grid,
-                     const std::optional<std::array<int, 3>>& dims, const std::optional<std::string>& type,
-                     const std::optional<int>& resolution) {
+InputGrid loadPath(const std::string& path, const EncodeSettings& s, const std::string& grid,
+                   const std::optional<std::array<int, 3>>& dims, const std::optional<std::string>& type,
+                   const std::optional<int>& resolution) {
   InputOptions o = inputOptions(s);
   o.gridName = grid;
   o.dims = dims;
@@ -115,14 +117,20 @@ py::bytes encodePath(const std::string& path, const EncodeSettings& s, const std
     py::gil_scoped_release nogil;
     in = loadInput(path, o);
   }
-  return encodeInput(in, s);
+  return in;
+}
+
+py::bytes encodePath(const std::string& path, const EncodeSettings& s, const std::string& grid,
+                     const std::optional<std::array<int, 3>>& dims, const std::optional<std::string>& type,
+                     const std::optional<int>& resolution) {
+  return encodeInput(loadPath(path, s, grid, dims, type, resolution), s);
 }
 
 // A 3-D numpy array of u8, i16, u16 or f32 samples, read in place (any strides).
 // order "zyx": a[z, y, x], x fastest as in raw files (np.fromfile(...).reshape(NZ, NY, NX));
 // order "xyz": a[x, y, z].
-py::bytes encodeArray(const py::array& a, const std::string& order, const EncodeSettings& s, const std::string& name,
-                      const std::optional<std::array<double, 3>>& spacing) {
+InputGrid loadArray(const py::array& a, const std::string& order, const EncodeSettings& s, const std::string& name,
+                    const std::optional<std::array<double, 3>>& spacing) {
   if (a.ndim() != 3) throw InputError("a volume must be a 3-D array, not " + std::to_string(a.ndim()) + "-D");
   if (order != "zyx" && order != "xyz") throw InputError("order must be 'zyx' (a[z, y, x]) or 'xyz', not '" + order + "'");
   const py::dtype dt = a.dtype();
@@ -148,8 +156,50 @@ py::bytes encodeArray(const py::array& a, const std::string& order, const Encode
     py::gil_scoped_release nogil;  // `a` stays referenced by the caller
     in = loadVolume(v, o, name);
   }
-  return encodeInput(in, s);
+  return in;
 }
+
+py::bytes encodeArray(const py::array& a, const std::string& order, const EncodeSettings& s, const std::string& name,
+                      const std::optional<std::array<double, 3>>& spacing) {
+  return encodeInput(loadArray(a, order, s, name, spacing), s);
+}
+
+// `isoz encode --sequence`, one frame at a time: each frame is built, coded
+// against the one before it and dropped (the encoder keeps its octree).
+class SequenceEncoderPy {
+ public:
+  SequenceEncoderPy(std::uint32_t frames, const EncodeSettings& s, int keyInterval, bool alwaysInter) : settings_(s) {
+    if (frames == 0) throw InputError("a sequence needs at least one frame");
+    if (keyInterval < 1) throw InputError("key_interval must be at least 1, not " + std::to_string(keyInterval));
+    SequenceOptions so;
+    so.keyInterval = keyInterval;
+    so.keepCheaper = !alwaysInter;
+    encoder_ = std::make_unique<SequenceEncoder>(frames, encodeOptions(s), so);
+    frames_ = frames;
+  }
+  // Returns whether the frame became a key frame.
+  bool add(const InputGrid& in) {
+    if (encoder_->framesAdded() == frames_)
+      throw InputError("this sequence was announced with " + std::to_string(frames_) + " frames");
+    py::gil_scoped_release nogil;
+    BuiltOctree built = buildOctree(in);
+    const Placement placement = settings_.placement ? parsePlacement(*settings_.placement) : defaultPlacement(in);
+    std::vector<Vec3> positions;
+    if (settings_.geometry) positions = placeVertices(in, built.octree, surfaceVertices(built.octree), placement);
+    return encoder_->add(std::move(built.octree), built.header, settings_.geometry ? &positions : nullptr).key;
+  }
+  py::bytes bytes() const {
+    if (encoder_->framesAdded() != frames_)
+      throw InputError(std::to_string(encoder_->framesAdded()) + " of " + std::to_string(frames_) + " frames added");
+    const std::vector<std::uint8_t>& b = encoder_->bytes();
+    return py::bytes(reinterpret_cast<const char*>(b.data()), b.size());
+  }
+
+ private:
+  EncodeSettings settings_;
+  std::unique_ptr<SequenceEncoder> encoder_;
+  std::uint32_t frames_ = 0;
+};
 
 // -------------------------------------------------------------- decoding
 
@@ -218,6 +268,45 @@ Mesh meshOf(DecodedSurface&& s, std::size_t bytesUsed, const nlohmann::json& ext
   m.mesh = std::move(s.mesh);
   return m;
 }
+
+// A sequence's frames (isoz decode --frame): the decoder keeps the bytes and
+// the frame it decoded last, so frames in order decode one step each.
+class SequenceDecoderPy {
+ public:
+  SequenceDecoderPy(const py::buffer& data, const std::optional<long long>& maxVertices) : bytes_(bytesOf(data)) {
+    DecodeOptions o;
+    if (maxVertices) {
+      if (*maxVertices < 1) throw InputError("max_vertices must be positive");
+      o.maxVertices = std::size_t(*maxVertices);
+    }
+    decoder_ = std::make_unique<SequenceDecoder>(bytes_.data(), bytes_.size(), o);
+  }
+  std::size_t frameCount() const { return decoder_->frameCount(); }
+  bool isKey(std::size_t k) const {
+    checkFrame(k);
+    return decoder_->kind(k) == FrameKind::Key;
+  }
+  Mesh frame(std::size_t k) {
+    checkFrame(k);
+    py::gil_scoped_release nogil;
+    const DecodedSurface& s = decoder_->frame(k);
+    const SequenceFrameView& v = decoder_->container().frames[k];
+    Mesh m;
+    m.complete = s.decoded.complete;
+    m.infoJson = infoJson(s, v.length, {{"frame", k}, {"key", v.kind == FrameKind::Key}});
+    m.mesh = s.mesh;  // the decoder keeps its copy: the next frame refers to it
+    return m;
+  }
+
+ private:
+  void checkFrame(std::size_t k) const {
+    if (k >= decoder_->frameCount())
+      throw InputError("frame " + std::to_string(k) + ": the sequence has frames 0.." +
+                       std::to_string(decoder_->frameCount() - 1));
+  }
+  std::vector<std::uint8_t> bytes_;
+  std::unique_ptr<SequenceDecoder> decoder_;
+};
 
 // `isoz decode --max-vertices / --salvage`: the limits and salvage of an
 // untrusted stream. A salvaged mesh's info says what was kept.
@@ -339,6 +428,43 @@ PYBIND11_MODULE(_isoz, m) {
     throw std::logic_error("built without the pyopenvdb bridge");
 #endif
   });
+
+  py::class_<SequenceEncoderPy>(m, "SequenceEncoder")
+      .def(py::init<std::uint32_t, const EncodeSettings&, int, bool>(), py::arg("frames"), py::arg("settings"),
+           py::arg("key_interval"), py::arg("always_inter"))
+      .def("add_path",
+           [](SequenceEncoderPy& e, const std::string& path, const EncodeSettings& s, const std::string& grid,
+              const std::optional<std::array<int, 3>>& dims, const std::optional<std::string>& type,
+              const std::optional<int>& resolution) { return e.add(loadPath(path, s, grid, dims, type, resolution)); },
+           py::arg("path"), py::arg("settings"), py::arg("grid") = "", py::arg("dims") = std::nullopt,
+           py::arg("type") = std::nullopt, py::arg("resolution") = std::nullopt)
+      .def("add_array",
+           [](SequenceEncoderPy& e, const py::array& a, const std::string& order, const EncodeSettings& s,
+              const std::string& name, const std::optional<std::array<double, 3>>& spacing) {
+             return e.add(loadArray(a, order, s, name, spacing));
+           },
+           py::arg("array"), py::arg("order"), py::arg("settings"), py::arg("name"), py::arg("spacing") = std::nullopt)
+      .def("add_vdb_object",
+           [](SequenceEncoderPy& e, py::object grid, const EncodeSettings& s) -> py::object {
+#ifdef ISOZ_PYOPENVDB_BRIDGE
+             openvdb::FloatGrid::Ptr g = floatGridFromPyopenvdb(grid.ptr());
+             if (!g) return py::none();
+             InputGrid in = inputFromGrid(g, inputOptions(s));
+             g.reset();
+             return py::bool_(e.add(in));
+#else
+             (void)e, (void)grid, (void)s;
+             throw std::logic_error("built without the pyopenvdb bridge");
+#endif
+           })
+      .def("bytes", &SequenceEncoderPy::bytes);
+
+  py::class_<SequenceDecoderPy>(m, "SequenceDecoder")
+      .def(py::init<const py::buffer&, const std::optional<long long>&>(), py::arg("data"),
+           py::arg("max_vertices") = std::nullopt)
+      .def_property_readonly("frame_count", &SequenceDecoderPy::frameCount)
+      .def("is_key", &SequenceDecoderPy::isKey)
+      .def("frame", &SequenceDecoderPy::frame);
 
   py::class_<Mesh>(m, "Mesh", "A decoded surface; see isoz.decode")
       .def_property_readonly(

@@ -7,10 +7,13 @@
     mesh = isoz.decode(data)                               # mesh.vertices (N, 3), mesh.faces (F, 4)
     early = isoz.decode(data, max_bytes=2000)              # what a receiver has after 2,000 bytes
     isoz.info(data)["bits_per_vertex"]["total"]            # the fields of `isoz info --json`
+    anim = isoz.encode_sequence(["f0.vdb", "f1.vdb", "f2.vdb"])  # .isozs bytes: frames against the frame before
+    mesh = isoz.decode_frame(anim, 2)                      # or isoz.SequenceDecoder(anim).frame(k)
 
 Bad input raises ValueError with the message `isoz` prints after "isoz: error: ".
 """
 
+import builtins as _builtins
 import json as _json
 import os as _os
 import tempfile as _tempfile
@@ -20,7 +23,8 @@ from . import _isoz
 __version__ = _isoz.version
 format_version = _isoz.format_version
 
-__all__ = ["encode", "decode", "decode_to_grid", "info", "StreamDecoder", "Mesh", "__version__"]
+__all__ = ["encode", "encode_sequence", "decode", "decode_frame", "decode_to_grid", "info", "StreamDecoder",
+           "SequenceDecoder", "Mesh", "__version__"]
 
 Mesh = _isoz.Mesh
 
@@ -103,6 +107,70 @@ def _encode_pyopenvdb(source, settings):
         path = _os.path.join(d, "grid.vdb")
         pyopenvdb.write(path, grids=[source])
         return _isoz.encode_path(path, settings, grid=source.name)
+
+
+def encode_sequence(frames, iso=None, inside=None, *, key_interval=30, always_inter=False, error=None,
+                    bins_tangent=None, bins_normal=None, placement=None, contexts="isoz", order="zyx", name="volume",
+                    spacing=None, grid="", dims=None, type=None, resolution=None, geometry=True):
+    """Compresses the frames of an animation to .isozs bytes, as
+    `isoz encode --sequence` does: each frame is coded against the one before
+    it (a key frame every key_interval frames, and wherever a frame is smaller
+    coded alone, unless always_inter).
+
+    frames: a sequence of what `encode` takes (paths, 3-D numpy arrays or
+    pyopenvdb.FloatGrids; they may be mixed), in order. Frames are built and
+    coded one at a time, so a generator keeps only one frame in memory. The
+    other options are `encode`'s, for every frame.
+    """
+    frames = list(frames)
+    settings = _settings(iso, inside, bins_tangent, bins_normal, placement, contexts, geometry)
+    settings.error = None if error is None else float(error)
+    enc = _isoz.SequenceEncoder(len(frames), settings, int(key_interval), bool(always_inter))
+    for source in frames:
+        if isinstance(source, (str, bytes, _os.PathLike)):
+            enc.add_path(_os.fsdecode(source), settings, grid=grid, dims=None if dims is None else tuple(dims),
+                         type=type, resolution=resolution)
+        elif _is_pyopenvdb_grid(source):
+            if _isoz.pyopenvdb_bridge and enc.add_vdb_object(source, settings) is not None:
+                continue
+            if _builtins.type(source).__name__ != "FloatGrid":
+                raise ValueError("isoz encodes float grids; this is a pyopenvdb.%s" % _builtins.type(source).__name__)
+            import pyopenvdb
+            with _tempfile.TemporaryDirectory() as d:
+                path = _os.path.join(d, "grid.vdb")
+                pyopenvdb.write(path, grids=[source])
+                enc.add_path(path, settings, grid=source.name)
+        else:
+            import numpy as np
+            enc.add_array(np.asarray(source), order, settings, name,
+                          spacing=None if spacing is None else tuple(float(s) for s in spacing))
+    return enc.bytes()
+
+
+class SequenceDecoder:
+    """The frames of .isozs bytes (or a path), as `isoz decode --frame K` gives
+    them. frame(k) returns an isoz.Mesh (its info has "frame" and "key"); frames
+    asked in order decode one step each, any other order from the frame's key
+    frame. frame_count; is_key(k).
+    """
+
+    def __init__(self, data, max_vertices=None):
+        self._d = _isoz.SequenceDecoder(_bytes_of(data), max_vertices=max_vertices)
+
+    @property
+    def frame_count(self):
+        return self._d.frame_count
+
+    def is_key(self, k):
+        return self._d.is_key(k)
+
+    def frame(self, k):
+        return self._d.frame(k)
+
+
+def decode_frame(data, frame, max_vertices=None):
+    """Frame `frame` of .isozs bytes (or a path) as an isoz.Mesh (decodes from its key frame)."""
+    return SequenceDecoder(data, max_vertices=max_vertices).frame(frame)
 
 
 def decode(data, max_bytes=None, level=None, max_vertices=None, salvage=False):

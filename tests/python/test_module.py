@@ -343,3 +343,52 @@ def test_without_the_bridge_grids_go_through_files(tmp_path, monkeypatch):
     assert from_file.evalActiveVoxelBoundingBox() == level_set.evalActiveVoxelBoundingBox()
     with pytest.raises(ValueError, match="float grids"):
         isoz.encode(pyopenvdb.BoolGrid())
+
+
+# ---------------------------------------------------------------- sequences
+
+def moving_volumes(count=4, n=40):
+    """A ball drifting half a voxel a frame, as uint16 arrays a[z, y, x]."""
+    z, y, x = np.mgrid[0:n, 0:n, 0:n].astype(np.float64)
+    frames = []
+    for k in range(count):
+        r = np.sqrt((x - n / 2 - 0.5 * k) ** 2 + (y - n / 2) ** 2 + (z - n / 2) ** 2)
+        frames.append((1000 * np.clip(1 - r / (n / 2.5), 0, 1)).astype(np.uint16))
+    return frames
+
+
+def test_sequence_of_arrays_gives_the_cli_sequence_of_files(tmp_path):
+    frames = moving_volumes()
+    paths = []
+    for k, a in enumerate(frames):
+        p = tmp_path / ("frame_%d_40x40x40_uint16.raw" % k)
+        a.tofile(p)
+        paths.append(p)
+    data = isoz.encode_sequence(frames, iso=300, key_interval=3, always_inter=True, name="frame")
+    out = tmp_path / "cli.isozs"
+    run_isoz("encode", "--sequence", *paths, "--iso", 300, "--key-interval", 3, "--always-inter", "-o", out, "-q")
+    # The CLI names each grid after its file; the arrays are all "frame": compare the meshes.
+    cli = out.read_bytes()
+    dec, cli_dec = isoz.SequenceDecoder(data), isoz.SequenceDecoder(cli)
+    assert dec.frame_count == cli_dec.frame_count == 4
+    assert [dec.is_key(k) for k in range(4)] == [True, False, False, True]
+    for k in [0, 1, 2, 3, 1]:
+        mesh = dec.frame(k)
+        assert mesh.complete and mesh.info["frame"] == k and mesh.info["key"] == dec.is_key(k)
+        assert np.array_equal(mesh.vertices, cli_dec.frame(k).vertices)
+        # The command line's --frame decode is the same mesh.
+        run_isoz("decode", out, "--frame", k, "-o", tmp_path / "f.obj", "-q")
+        check_same_mesh(mesh, read_obj(tmp_path / "f.obj"))
+    assert np.array_equal(isoz.decode_frame(data, 2).faces, dec.frame(2).faces)
+
+
+def test_sequence_errors_are_value_errors():
+    with pytest.raises(ValueError, match="at least 1"):
+        isoz.encode_sequence(moving_volumes(2), iso=300, key_interval=0)
+    with pytest.raises(ValueError, match="not an isoz sequence"):
+        isoz.SequenceDecoder(b"ISOZ" + bytes(40))
+    data = isoz.encode_sequence(moving_volumes(2), iso=300)
+    with pytest.raises(ValueError, match="has frames 0..1"):
+        isoz.decode_frame(data, 2)
+    with pytest.raises(ValueError, match="cut short"):
+        isoz.SequenceDecoder(data[:len(data) - 10])
