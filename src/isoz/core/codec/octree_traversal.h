@@ -170,9 +170,7 @@ class OctreeTraversal {
 
       // Inter frame: the reference's signs at the 27 points, asked once.
       std::uint8_t refGrid[27];
-      if (ref_)
-        for (int p = 0; p < 27; ++p)
-          refGrid[p] = std::uint8_t(referenceSign(l + 1, x + std::uint32_t(p % 3), y + std::uint32_t((p / 3) % 3), z + std::uint32_t(p / 9)));
+      if (ref_) referenceGrid(l + 1, x, y, z, refGrid);
 
       int newPoints[27];
       int newCount = 0;
@@ -228,24 +226,29 @@ class OctreeTraversal {
   }
 
  private:
-  // The reference's sign at lattice point (px, py, pz) of local level m.
-  int referenceSign(int m, std::uint32_t px, std::uint32_t py, std::uint32_t pz) const {
+  // The reference's signs at the 3 x 3 x 3 lattice points from (px, py, pz)
+  // of local level m.
+  void referenceGrid(int m, std::uint32_t px, std::uint32_t py, std::uint32_t pz, std::uint8_t out[27],
+                     std::uint32_t points = (1u << 27) - 1) const {
     const int shift = whole_.levels - (brickLevel_ + m);
     const std::int64_t p[3] = {(std::int64_t(keyX(brickKey_)) << m) + px, (std::int64_t(keyY(brickKey_)) << m) + py,
                                (std::int64_t(keyZ(brickKey_)) << m) + pz};
-    return ref_->sign(whole_.origin[0] + (p[0] << shift), whole_.origin[1] + (p[1] << shift),
-                      whole_.origin[2] + (p[2] << shift));
+    ref_->grid27(whole_.origin[0] + (p[0] << shift), whole_.origin[1] + (p[1] << shift),
+                 whole_.origin[2] + (p[2] << shift), std::int64_t(1) << shift, out, points);
   }
 
   // Does the reference have, at the centre of the homogeneous level-l cell or
   // at the centres of its faces, a sign other than the cell's? Then its
   // surface passes through the cell, and the cell is more likely refined.
   int referenceDiffersInside(int l, const OctreeCell& cell) const {
-    const std::uint32_t x = keyX(cell.key) * 2 + 1, y = keyY(cell.key) * 2 + 1, z = keyZ(cell.key) * 2 + 1;
-    static constexpr int kOffsets[7][3] = {{0, 0, 0}, {-1, 0, 0}, {1, 0, 0}, {0, -1, 0}, {0, 1, 0}, {0, 0, -1}, {0, 0, 1}};
+    static constexpr int kPoints[7] = {13, 12, 14, 10, 16, 4, 22};  // the centre, then the face centres
+    std::uint32_t mask = 0;
+    for (int i : kPoints) mask |= 1u << i;
+    std::uint8_t g[27];
+    referenceGrid(l + 1, keyX(cell.key) * 2, keyY(cell.key) * 2, keyZ(cell.key) * 2, g, mask);
     const int s = cell.corners & 1;
-    for (const auto& o : kOffsets)
-      if (referenceSign(l + 1, x + std::uint32_t(o[0]), y + std::uint32_t(o[1]), z + std::uint32_t(o[2])) != s) return 1;
+    for (int i : kPoints)
+      if (g[i] != s) return 1;
     return 0;
   }
 

@@ -30,8 +30,9 @@ struct MotionField {
   // The blocks that cover a frame's domain (every displacement zero).
   static MotionField forDomain(const Domain& domain, int blockLog2);
 
-  std::array<int, 3> at(std::int64_t x, std::int64_t y, std::int64_t z) const {
-    if (blocksPerAxis == 0) return {0, 0, 0};
+  // The block of index point (x, y, z) (points beyond the blocks use the
+  // nearest one); only when blocksPerAxis > 0.
+  std::size_t block(std::int64_t x, std::int64_t y, std::int64_t z) const {
     const std::int64_t p[3] = {x - origin[0], y - origin[1], z - origin[2]};
     std::size_t i = 0;
     for (int a = 2; a >= 0; --a) {
@@ -39,7 +40,11 @@ struct MotionField {
       b = b < 0 ? 0 : (b >= blocksPerAxis ? blocksPerAxis - 1 : b);
       i = i * std::size_t(blocksPerAxis) + std::size_t(b);
     }
-    const auto& v = vectors[i];
+    return i;
+  }
+  std::array<int, 3> at(std::int64_t x, std::int64_t y, std::int64_t z) const {
+    if (blocksPerAxis == 0) return {0, 0, 0};
+    const auto& v = vectors[block(x, y, z)];
     return {v[0], v[1], v[2]};
   }
   bool operator==(const MotionField& o) const {
