@@ -47,7 +47,8 @@ struct SequenceOptions {
   int motionBlockLog2 = -1;  // -1: motionBlockLog2(L)
   // Code each inter frame also alone, and keep the smaller (then it is a key
   // frame): a sequence is never larger than its frames coded alone (but for
-  // the container's few bytes a frame), at twice the coding time.
+  // the container's few bytes a frame); the octree is coded twice, the
+  // geometry (alike both ways) once more only for a frame that goes alone.
   bool keepCheaper = true;
 };
 
