@@ -269,7 +269,10 @@ void addEncodeCommand(CommandRegistry& registry) {
               "this one, per block of about 16 voxels); so far it costs more than it saves (benchmarks/README.md)");
   c->add_flag("--always-inter", a->alwaysInter,
               "--sequence: code every frame between key frames against the one before it, even where it is smaller "
-              "coded alone (by default isoz codes its octree both ways and keeps the smaller)");
+              "coded alone (by default isoz codes each inter frame both ways and keeps the smaller)");
+  c->add_flag("--no-geometry-reference", a->noGeometryReference,
+              "--sequence: code an inter frame's vertex positions as a key frame's are, instead of in contexts that "
+              "also see the previous frame's vertex in the same voxel (format 2.1 inter frames instead of 2.2)");
   c->add_option("--motion-block", a->motionBlockLog2,
                 "--sequence, expert: motion blocks of 2^N voxels a side (-1: about 16, at most 33 blocks a side)")
       ->check(CLI::Range(-1, 20));

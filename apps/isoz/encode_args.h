@@ -29,6 +29,7 @@ struct EncodeArgs {
   int keyInterval = 30;
   bool motion = false;
   bool alwaysInter = false;
+  bool noGeometryReference = false;
   int motionBlockLog2 = -1;
 };
 

@@ -42,6 +42,7 @@ int encodeSequence(const EncodeArgs& a) {
   so.keyInterval = a.keyInterval;
   so.motion = a.motion;
   so.keepCheaper = !a.alwaysInter;
+  so.geometryReference = !a.noGeometryReference;
   so.motionBlockLog2 = a.motionBlockLog2;
   SequenceEncoder sequence(std::uint32_t(inputs.size()), enc, so);
   for (std::size_t f = 0; f < inputs.size(); ++f) {

@@ -18,6 +18,7 @@
 #include "isoz/core/format/stream_format.h"
 #include "isoz/core/octree/sign_octree.h"
 #include "isoz/core/sequence/sign_reference.h"
+#include "isoz/core/sequence/vertex_reference.h"
 #include "isoz/core/util/vec3.h"
 
 namespace isoz {
@@ -81,6 +82,10 @@ struct EncodeOptions {
   // contexts also see this previous frame, and the stream is marked so
   // (StreamHeader::interFrame). Not owned; null for a stand-alone stream.
   const SignReference* reference = nullptr;
+  // With `reference`: the previous frame's decoded vertices, which the
+  // geometry contexts then see too (StreamHeader::geometryReference, format
+  // 2.2). Not owned; ignored without `reference` or without positions.
+  const VertexReference* vertexReference = nullptr;
 };
 
 // Encodes a complete octree. `header` supplies the metadata (transform, iso,
@@ -126,6 +131,8 @@ struct DecodeOptions {
   // The previous frame, for an inter frame of a sequence (which does not
   // decode without it). Ignored for other streams. Not owned.
   const SignReference* reference = nullptr;
+  // Its decoded vertices, for an inter frame whose geometry refers to them.
+  const VertexReference* vertexReference = nullptr;
 };
 
 struct Decoded {

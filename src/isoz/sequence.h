@@ -10,7 +10,9 @@
 // Consecutive frames of a simulation differ little. An inter frame codes its
 // octree bits in contexts that also see the previous frame's sign at the same
 // index-space point moved by its block's displacement (sign_reference.h,
-// motion_field.h), which is what the previous frame already told the decoder.
+// motion_field.h), and its vertices' residual bins mixing its own models
+// with models of the previous frame's vertex in the same cell
+// (vertex_reference.h): what the previous frame already told the decoder.
 // Key frames are ordinary streams.
 // Every frame keeps a stream's guarantees: a whole frame decodes to exactly
 // its input octree (closed, manifold, the input's topology), a cut one (the
@@ -47,9 +49,13 @@ struct SequenceOptions {
   int motionBlockLog2 = -1;  // -1: motionBlockLog2(L)
   // Code each inter frame also alone, and keep the smaller (then it is a key
   // frame): a sequence is never larger than its frames coded alone (but for
-  // the container's few bytes a frame); the octree is coded twice, the
-  // geometry (alike both ways) once more only for a frame that goes alone.
+  // the container's few bytes a frame). Costs a second encode of each inter
+  // frame (of its octree only when the geometry is coded alike both ways).
   bool keepCheaper = true;
+  // Code an inter frame's geometry in contexts that also see the previous
+  // frame's decoded vertex in the same unit cell (vertex_reference.h;
+  // format 2.2). Off: the geometry is coded as in a key frame (2.1).
+  bool geometryReference = true;
 };
 
 class SequenceEncoder {
@@ -70,6 +76,8 @@ class SequenceEncoder {
   SequenceOptions sequence_;
   SignOctree previous_;
   GridTransform previousTransform_;
+  std::vector<Vec3> previousPositions_;  // its decoded vertices
+  bool previousHasGeometry_ = false;     // ... when it had geometry
 };
 
 class SequenceDecoder {

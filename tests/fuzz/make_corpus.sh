@@ -35,7 +35,8 @@ for f in "$tmp"/*.isoz; do
 done
 
 # Sequences: a small sphere moving half a voxel a frame (pyopenvdb), with and
-# without block motion; the target reads a mode byte first (odd: prefix).
+# without block motion, and with inter frames' geometry coded as a key
+# frame's (2.1); the target reads a mode byte first (odd: prefix).
 /usr/bin/python3 - "$tmp" <<'PY'
 import sys, pyopenvdb as vdb
 for k in range(4):
@@ -45,6 +46,7 @@ for k in range(4):
 PY
 "$isoz" encode --sequence "$tmp"/seq_?.vdb -o "$tmp/moving.isozs" -q --key-interval 3 --always-inter >/dev/null
 "$isoz" encode --sequence "$tmp"/seq_?.vdb -o "$tmp/moving_motion.isozs" -q --motion --always-inter --error 0.2 >/dev/null
+"$isoz" encode --sequence "$tmp"/seq_?.vdb -o "$tmp/moving_plain.isozs" -q --always-inter --no-geometry-reference >/dev/null
 for f in "$tmp"/*.isozs; do
   n=$(basename "$f" .isozs)
   { printf '\x00'; cat "$f"; } >"$out/fuzz_sequence/$n"

@@ -71,11 +71,12 @@ std::vector<Vec3> jittered(const SignOctree& octree, std::uint32_t seed) {
 std::vector<std::uint8_t> encodeFrames(const Frames& frames, int keyInterval, bool geometry,
                                        std::vector<SequenceFrameStats>* stats = nullptr,
                                        std::vector<std::vector<Vec3>>* decoded = nullptr, bool motion = false,
-                                       bool keepCheaper = true) {
+                                       bool keepCheaper = true, bool geometryReference = true) {
   SequenceOptions so;
   so.keyInterval = keyInterval;
   so.motion = motion;
   so.keepCheaper = keepCheaper;
+  so.geometryReference = geometryReference;
   SequenceEncoder enc(std::uint32_t(frames.octrees.size()), EncodeOptions{}, so);
   for (std::size_t f = 0; f < frames.octrees.size(); ++f) {
     StreamHeader h;
@@ -94,21 +95,41 @@ Frames framesWithGeometry(int count, bool moveDomain) {
   return fr;
 }
 
+// Vertex positions that follow a smooth field fixed in index space (the
+// predicted positions moved by it): where the surface stays, its vertices
+// stay, as a simulation's do.
+Frames framesWithSmoothGeometry(int count) {
+  Frames fr = makeFrames(count, false);
+  for (std::size_t f = 0; f < fr.octrees.size(); ++f) {
+    StreamHeader h;
+    const std::vector<std::uint8_t> plain = encodeStream(fr.octrees[f], h);
+    fr.positions[f] = decodeStream(plain.data(), plain.size()).vertexPositions;
+    for (Vec3& v : fr.positions[f]) {
+      const Vec3 p = v;
+      v[0] += 0.3 * std::sin(0.35 * p[1] + 0.2 * p[2]);
+      v[1] += 0.3 * std::sin(0.3 * p[2] + 0.25 * p[0]);
+      v[2] += 0.3 * std::sin(0.4 * p[0] + 0.15 * p[1]);
+    }
+  }
+  return fr;
+}
+
 }  // namespace
 
 TEST_CASE("every frame of a sequence decodes to its input, in any order", "[sequence]") {
   for (bool moveDomain : {false, true})
     for (int keyInterval : {1, 3, 100})
       for (bool motion : {false, true})
-        for (bool keepCheaper : {false, true}) {
-          if ((motion || !keepCheaper) && keyInterval != 3) continue;
+        for (bool keepCheaper : {false, true})
+          for (bool geometryReference : {true, false}) {
+          if ((motion || !keepCheaper || !geometryReference) && keyInterval != 3) continue;
           INFO("domain moves: " << moveDomain << ", key interval " << keyInterval << ", motion " << motion
-                                << ", keep the cheaper " << keepCheaper);
+                                << ", keep the cheaper " << keepCheaper << ", geometry reference " << geometryReference);
           const Frames fr = framesWithGeometry(5, moveDomain);
           std::vector<SequenceFrameStats> stats;
           std::vector<std::vector<Vec3>> decodedPositions;
           const std::vector<std::uint8_t> bytes =
-              encodeFrames(fr, keyInterval, true, &stats, &decodedPositions, motion, keepCheaper);
+              encodeFrames(fr, keyInterval, true, &stats, &decodedPositions, motion, keepCheaper, geometryReference);
           std::vector<std::size_t> keyOf(stats.size());
           for (std::size_t f = 0; f < stats.size(); ++f) {
             if (f % std::size_t(keyInterval) == 0 || !keepCheaper) CHECK(stats[f].key == (f % std::size_t(keyInterval) == 0));
@@ -127,6 +148,7 @@ TEST_CASE("every frame of a sequence decodes to its input, in any order", "[sequ
             CHECK(s.decoded.vertexPositions == decodedPositions[k]);
             CHECK(dec.keyFrameOf(k) == keyOf[k]);
             CHECK((dec.container().frames[k].motionLength > 0) == (motion && !stats[k].key));
+            CHECK(s.decoded.header.geometryReference == (geometryReference && !stats[k].key));
           }
         }
 }
@@ -189,6 +211,26 @@ TEST_CASE("inter frames of a slow motion cost less than the same frames coded al
   CHECK(inter[0].stream.totalBytes == intra[0].stream.totalBytes);
 }
 
+TEST_CASE("inter frames' geometry costs less against the previous frame's vertices", "[sequence]") {
+  const Frames fr = framesWithSmoothGeometry(8);
+  std::vector<SequenceFrameStats> plain, predicted;
+  std::vector<std::vector<Vec3>> plainPositions, predictedPositions;
+  encodeFrames(fr, 100, true, &plain, &plainPositions, false, false, /*geometryReference=*/false);
+  const std::vector<std::uint8_t> bytes =
+      encodeFrames(fr, 100, true, &predicted, &predictedPositions, false, false, /*geometryReference=*/true);
+  std::size_t plainBytes = 0, predictedBytes = 0;
+  for (std::size_t f = 1; f < fr.octrees.size(); ++f) {
+    plainBytes += plain[f].stream.geometryChunkBytes;
+    predictedBytes += predicted[f].stream.geometryChunkBytes;
+    // Only the contexts differ: the same quantised positions.
+    CHECK(plainPositions[f] == predictedPositions[f]);
+  }
+  INFO("geometry bytes of frames 1..7: coded as in a key frame " << plainBytes << ", predicted " << predictedBytes);
+  CHECK(predictedBytes < plainBytes * 90 / 100);
+  SequenceDecoder dec(bytes.data(), bytes.size());
+  for (std::size_t k = 0; k < fr.octrees.size(); ++k) CHECK(dec.frame(k).decoded.vertexPositions == predictedPositions[k]);
+}
+
 TEST_CASE("an inter frame does not decode without its sequence", "[sequence]") {
   const Frames fr = makeFrames(2, false);
   const std::vector<std::uint8_t> bytes = encodeFrames(fr, 100, false, nullptr, nullptr, false, false);
@@ -205,6 +247,28 @@ TEST_CASE("an inter frame does not decode without its sequence", "[sequence]") {
   }
   // A key frame is an ordinary stream.
   CHECK(decodeStream(bytes.data() + p.frames[0].offset, p.frames[0].length).octree == fr.octrees[0]);
+
+  // With geometry coded against the previous frame's vertices: 2.2, and the
+  // octree reference alone is not enough.
+  const Frames g = framesWithGeometry(2, false);
+  const std::vector<std::uint8_t> withGeometry = encodeFrames(g, 100, true, nullptr, nullptr, false, false);
+  const ParsedSequence q = parseSequence(withGeometry.data(), withGeometry.size());
+  REQUIRE(q.frames.size() == 2);
+  const std::uint8_t* second = withGeometry.data() + q.frames[1].offset;
+  CHECK(second[5] == kFormatMinorInterGeometry);
+  const Decoded first = decodeStream(withGeometry.data() + q.frames[0].offset, q.frames[0].length);
+  const SignReference ref(first.octree);
+  DecodeOptions o;
+  o.reference = &ref;
+  try {
+    decodeStream(second, q.frames[1].length, o);
+    FAIL("an inter frame decoded without the previous frame's vertices");
+  } catch (const FormatError& e) {
+    CHECK(std::string(e.what()).find("previous frame's vertices") != std::string::npos);
+  }
+  const VertexReference vertices(first.octree, first.vertices, first.vertexPositions);
+  o.vertexReference = &vertices;
+  CHECK(decodeStream(second, q.frames[1].length, o).octree == g.octrees[1]);
 }
 
 TEST_CASE("a cut sequence decodes up to the cut, and a damaged one is refused", "[sequence]") {

@@ -8,6 +8,7 @@ add_library(isoz_core STATIC
   octree/bricks.cpp
   sequence/sequence_format.cpp
   sequence/motion_field.cpp
+  sequence/vertex_reference.cpp
   codec/codec.cpp
   codec/encode_stream.cpp
   codec/decode_checks.cpp

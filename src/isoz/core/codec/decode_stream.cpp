@@ -79,6 +79,10 @@ Decoded decode(const std::uint8_t* data, std::size_t size, const DecodeOptions& 
   if (h.interFrame && !options.reference)
     throw FormatError("this stream is an inter frame of a sequence: it decodes only from its .isozs file, after the "
                       "frames before it");
+  if (h.geometryReference && h.chunkCount != std::uint32_t(L) + 2)
+    throw FormatError("corrupted stream: header: geometry coded against the previous frame, but no geometry chunks");
+  if (h.geometryReference && !options.vertexReference)
+    throw FormatError("this inter frame's geometry refers to the previous frame's vertices, which were not given");
   const SignReference* reference = h.interFrame ? options.reference : nullptr;
   out.stats.headerBytes = parsed.headerBytes;
   out.stats.totalBytes = size;
@@ -185,7 +189,13 @@ Decoded decode(const std::uint8_t* data, std::size_t size, const DecodeOptions& 
       // (where Dual Contouring would put them too).
       const ByteSpan normal = whole && normalTable.tableComplete ? normalTable.streams[b] : ByteSpan{};
       const ByteSpan tangent = whole && tangentTable.tableComplete ? tangentTable.streams[b] : ByteSpan{};
-      r.geometry = decodeGeometry(r.octree, h.scheme, params ? &*params : nullptr, normal, tangent);
+      GeometryReference gref;
+      if (h.geometryReference) {
+        const Vec3 o = brickOffset(h.domain, domain);
+        gref.frame = options.vertexReference;
+        for (int a = 0; a < 3; ++a) gref.offset[a] = o[a] + double(h.domain.origin[a]);
+      }
+      r.geometry = decodeGeometry(r.octree, h.scheme, params ? &*params : nullptr, normal, tangent, gref);
       r.geometryDecoded = whole;
       r.normals = r.geometry.normals, r.tangents = r.geometry.tangents;
     }

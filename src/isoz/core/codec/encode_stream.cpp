@@ -70,6 +70,7 @@ int prepare(const SignOctree& octree, StreamHeader& header, const EncodeOptions&
   header.domain = octree.domain();
   header.scheme = options.scheme;
   header.interFrame = options.reference != nullptr;
+  header.geometryReference = header.interFrame && geometry && options.vertexReference != nullptr;
   header.rootCorners = octree.level(0)[0].corners;
   // The surface is closed because the domain boundary is outside (a decoder
   // refuses inside signs there as corrupt); the traversal checks the rest.
@@ -158,8 +159,14 @@ std::vector<std::uint8_t> encodeSplit(const BrickSplit& split, const std::vector
     st.binsTangent = params.binsTangent;
     st.binsNormal = params.binsNormal;
     parallelFor(nb, options.threads, [&](std::size_t b) {
+      GeometryReference reference;
+      if (header.geometryReference) {
+        const Vec3 o = brickOffset(domain, split.bricks[b].domain());
+        reference.frame = options.vertexReference;
+        for (int a = 0; a < 3; ++a) reference.offset[a] = o[a] + double(domain.origin[a]);
+      }
       bricks[b].geometry = encodeGeometry(split.bricks[b], options.scheme, params, residuals[b],
-                                          decodedPositions ? &bricks[b].decoded : nullptr);
+                                          decodedPositions ? &bricks[b].decoded : nullptr, reference);
       residuals[b] = GeometryResiduals{};
     });
     ByteWriter shared;

@@ -1,6 +1,7 @@
 #include "isoz/core/codec/geometry_coding.h"
 
 #include <cmath>
+#include <cstdlib>
 #include <stdexcept>
 #include <string>
 
@@ -29,6 +30,47 @@ std::vector<Vec3> frameNormals(const std::vector<SurfaceVertex>& vertices, Sheet
   std::vector<Vec3> normals(vertices.size());
   for (std::size_t i = 0; i < vertices.size(); ++i) normals[i] = frames.get(vertices[i].corners, vertices[i].edges).axis[2];
   return normals;
+}
+
+// Each vertex's ReferenceBins: of the previous frame's vertices in its unit
+// cell, the one nearest its predicted position, in its frame, quantised.
+std::vector<ReferenceBins> referenceBins(const SignOctree& octree, const std::vector<SurfaceVertex>& vertices,
+                                         SheetFrameCache& frames, const GeometryParams& params,
+                                         const GeometryReference& reference) {
+  std::vector<ReferenceBins> out(vertices.size(), ReferenceBins{0, 0, 0, 0});
+  for (std::size_t i = 0; i < vertices.size(); ++i) {
+    const SurfaceVertex& v = vertices[i];
+    const Vec3 o = cellOrigin(octree, v.cell);
+    const Vec3 g{o[0] + reference.offset[0], o[1] + reference.offset[1], o[2] + reference.offset[2]};
+    // Lattice points: whole numbers, exactly.
+    const std::int64_t gx = std::int64_t(g[0]), gy = std::int64_t(g[1]), gz = std::int64_t(g[2]);
+    const std::uint32_t around = reference.frame->neighbourhood(gx, gy, gz);
+    if (around == 0) continue;
+    const LocalFrame& frame = frames.get(v.corners, v.edges);
+    Vec3 best{0, 0, 0};
+    double bestDistance = INFINITY;
+    auto nearest = [&](int cell) {
+      std::size_t first = 0;
+      const int count = reference.frame->cellVertices(gx + cell % 3 - 1, gy + cell / 3 % 3 - 1, gz + cell / 9 - 1, &first);
+      for (int k = 0; k < count; ++k) {
+        const Vec3& p = reference.frame->position(first + std::size_t(k));
+        const Vec3 r = frame.toLocal({p[0] - g[0], p[1] - g[1], p[2] - g[2]});
+        const double d = r[0] * r[0] + r[1] * r[1] + r[2] * r[2];
+        if (d < bestDistance) bestDistance = d, best = r;
+      }
+    };
+    constexpr int kSame = 13;  // (0, 0, 0)
+    if (!(around >> kSame & 1)) {
+      // Neighbouring cells, in z, y, x order from -1 to +1.
+      for (std::uint32_t m = around; m; m &= m - 1) nearest(__builtin_ctz(m));
+      out[i][2] = std::uint8_t(1 + params.quantize(2, best[2]));
+      out[i][3] = 1;
+      continue;
+    }
+    nearest(kSame);
+    for (int a = 0; a < 3; ++a) out[i][std::size_t(a)] = std::uint8_t(1 + params.quantize(a, best[a]));
+  }
+  return out;
 }
 
 float floatBelow(double v) {
@@ -93,7 +135,8 @@ GeometryParams chooseGeometryParams(const EncodeOptions& options, const std::vec
 }
 
 GeometryStreams encodeGeometry(const SignOctree& octree, ContextScheme scheme, const GeometryParams& params,
-                               const GeometryResiduals& residuals, std::vector<Vec3>* decoded) {
+                               const GeometryResiduals& residuals, std::vector<Vec3>* decoded,
+                               const GeometryReference& reference) {
   const std::vector<SurfaceVertex>& vertices = residuals.vertices;
   SheetFrameCache frames;
   std::vector<std::uint8_t> q[3];
@@ -101,13 +144,16 @@ GeometryStreams encodeGeometry(const SignOctree& octree, ContextScheme scheme, c
     q[a].resize(vertices.size());
     for (std::size_t i = 0; i < vertices.size(); ++i) q[a][i] = std::uint8_t(params.quantize(a, residuals.residual[i][a]));
   }
-  GeometryModels models(scheme, params.binsTangent, params.binsNormal);
+  GeometryModels models(scheme, params.binsTangent, params.binsNormal, reference.frame != nullptr);
   GeometryTraversal<RangeEncoder> traversal(scheme, params.binsTangent, params.binsNormal, models);
   const std::vector<Vec3> normals = frameNormals(vertices, frames);
   const NormalNeighbourhood neighbourhood = params.neighbourhood(octree, vertices, normals);
+  std::vector<ReferenceBins> bins;
+  if (reference.frame) bins = referenceBins(octree, vertices, frames, params, reference);
+  const std::vector<ReferenceBins>* ref = reference.frame ? &bins : nullptr;
   RangeEncoder normalCoder, tangentCoder;
-  traversal.normalPass(normalCoder, vertices, q[2], &neighbourhood);
-  traversal.tangentPass(tangentCoder, vertices, q[0], q[1]);
+  traversal.normalPass(normalCoder, vertices, q[2], &neighbourhood, ref);
+  traversal.tangentPass(tangentCoder, vertices, q[0], q[1], &q[2], ref);
   GeometryStreams out;
   out.normal = normalCoder.finish();
   out.tangent = tangentCoder.finish();
@@ -122,7 +168,7 @@ GeometryStreams encodeGeometry(const SignOctree& octree, ContextScheme scheme, c
 }
 
 DecodedGeometry decodeGeometry(const SignOctree& octree, ContextScheme scheme, const GeometryParams* params,
-                               const ByteSpan& normal, const ByteSpan& tangent) {
+                               const ByteSpan& normal, const ByteSpan& tangent, const GeometryReference& reference) {
   DecodedGeometry out;
   out.vertices = surfaceVertices(octree);
   const std::size_t n = out.vertices.size();
@@ -130,15 +176,18 @@ DecodedGeometry decodeGeometry(const SignOctree& octree, ContextScheme scheme, c
   std::vector<std::uint8_t> q[3];
   for (auto& a : q) a.assign(n, 0);
   if (params && normal.present()) {
-    GeometryModels models(scheme, params->binsTangent, params->binsNormal);
+    GeometryModels models(scheme, params->binsTangent, params->binsNormal, reference.frame != nullptr);
     GeometryTraversal<RangeDecoder> traversal(scheme, params->binsTangent, params->binsNormal, models);
     const std::vector<Vec3> normals = frameNormals(out.vertices, frames);
     const NormalNeighbourhood neighbourhood = params->neighbourhood(octree, out.vertices, normals);
+    std::vector<ReferenceBins> bins;
+    if (reference.frame) bins = referenceBins(octree, out.vertices, frames, *params, reference);
+    const std::vector<ReferenceBins>* ref = reference.frame ? &bins : nullptr;
     RangeDecoder coder(normal.data, normal.available, !normal.complete());
-    out.normals = traversal.normalPass(coder, out.vertices, q[2], &neighbourhood);
+    out.normals = traversal.normalPass(coder, out.vertices, q[2], &neighbourhood, ref);
     if (out.normals == n && normal.complete() && tangent.present()) {
       RangeDecoder tcoder(tangent.data, tangent.available, !tangent.complete());
-      out.tangents = traversal.tangentPass(tcoder, out.vertices, q[0], q[1]);
+      out.tangents = traversal.tangentPass(tcoder, out.vertices, q[0], q[1], &q[2], ref);
     }
   }
   out.positions.resize(n);

@@ -11,6 +11,7 @@
 #include "isoz/codec.h"
 #include "isoz/core/codec/geometry_params.h"
 #include "isoz/core/format/substreams.h"
+#include "isoz/core/sequence/vertex_reference.h"
 
 namespace isoz {
 
@@ -27,6 +28,14 @@ GeometryResiduals geometryResiduals(const SignOctree& octree, const std::vector<
 // Step 2: the parameters of the whole stream, from every brick's residuals.
 GeometryParams chooseGeometryParams(const EncodeOptions& options, const std::vector<GeometryResiduals>& bricks);
 
+// The previous frame's vertices for an inter frame's geometry
+// (geometry_traversal.h); `offset`: the index-space point of the coded
+// octree's lattice origin (its domain origin, plus the brick's offset).
+struct GeometryReference {
+  const VertexReference* frame = nullptr;
+  Vec3 offset{0, 0, 0};
+};
+
 struct GeometryStreams {
   std::vector<std::uint8_t> normal;   // normal bins
   std::vector<std::uint8_t> tangent;  // tangent bins
@@ -35,7 +44,8 @@ struct GeometryStreams {
 // Step 3: one octree's bins. `decoded`, when given, receives what a decoder
 // reconstructs (lattice coordinates).
 GeometryStreams encodeGeometry(const SignOctree& octree, ContextScheme scheme, const GeometryParams& params,
-                               const GeometryResiduals& residuals, std::vector<Vec3>* decoded);
+                               const GeometryResiduals& residuals, std::vector<Vec3>* decoded,
+                               const GeometryReference& reference = {});
 
 struct DecodedGeometry {
   std::vector<SurfaceVertex> vertices;  // surfaceVertices(octree)
@@ -48,6 +58,6 @@ struct DecodedGeometry {
 // vertex at its predicted position). Tangents are read only after every
 // normal arrived.
 DecodedGeometry decodeGeometry(const SignOctree& octree, ContextScheme scheme, const GeometryParams* params,
-                               const ByteSpan& normal, const ByteSpan& tangent);
+                               const ByteSpan& normal, const ByteSpan& tangent, const GeometryReference& reference = {});
 
 }  // namespace isoz

@@ -33,14 +33,25 @@ class RangeEncoder {
     return bit;
   }
   void encode(BitModel& model, int bit) {
-    const std::uint32_t bound = (range_ >> BitModel::kProbBits) * model.p1();
+    encodeWith(model.p1(), bit);
+    model.update(bit);
+  }
+  // A bit with a given probability of a 1 (BitModel units, in [31, 2^16 - 31]),
+  // e.g. a mixed one (logistic_mixer.h); the caller updates its models.
+  template <class BitSource>
+  int codeWith(std::uint32_t p1, BitSource&& bitSource) {
+    const int bit = bitSource() ? 1 : 0;
+    encodeWith(p1, bit);
+    return bit;
+  }
+  void encodeWith(std::uint32_t p1, int bit) {
+    const std::uint32_t bound = (range_ >> BitModel::kProbBits) * p1;
     if (bit) {
       range_ = bound;
     } else {
       low_ += bound;
       range_ -= bound;
     }
-    model.update(bit);
     while (range_ < kTop) {
       range_ <<= 8;
       shiftLow();
@@ -87,8 +98,17 @@ class RangeDecoder {
     return decode(model);
   }
   int decode(BitModel& model) {
+    const int bit = decodeWith(model.p1());
+    model.update(bit);
+    return bit;
+  }
+  template <class BitSource>
+  int codeWith(std::uint32_t p1, BitSource&&) {
+    return decodeWith(p1);
+  }
+  int decodeWith(std::uint32_t p1) {
     if (overrun_ > 0 && truncated_) unreliable_ = true;
-    const std::uint32_t bound = (range_ >> BitModel::kProbBits) * model.p1();
+    const std::uint32_t bound = (range_ >> BitModel::kProbBits) * p1;
     int bit;
     if (code_ < bound) {
       range_ = bound;
@@ -98,7 +118,6 @@ class RangeDecoder {
       range_ -= bound;
       bit = 0;
     }
-    model.update(bit);
     while (range_ < kTop) {
       range_ <<= 8;
       code_ = (code_ << 8) | next();

@@ -15,6 +15,8 @@ constexpr std::uint8_t kMagic[4] = {'I', 'S', 'O', 'Z'};
 
 // Bit 7 of the contexts byte: an inter frame (format 2.1).
 constexpr std::uint8_t kInterBit = 0x80;
+// Bit 6, with bit 7: the geometry is coded against the previous frame's vertices (2.2).
+constexpr std::uint8_t kGeometryReferenceBit = 0x40;
 
 enum TransformKind : std::uint8_t { kIdentity = 0, kScaleTranslate = 1, kAffine = 2 };
 
@@ -46,7 +48,8 @@ std::vector<std::uint8_t> headerPayload(const StreamHeader& h) {
   w.u8(std::uint8_t(h.domain.levels));
   w.u8(h.brickLevel);
   for (int a = 0; a < 3; ++a) w.svarint(h.domain.origin[a]);
-  w.u8(std::uint8_t(std::uint8_t(h.scheme) | (h.interFrame ? kInterBit : 0)));
+  w.u8(std::uint8_t(std::uint8_t(h.scheme) | (h.interFrame ? kInterBit : 0) |
+                    (h.interFrame && h.geometryReference ? kGeometryReferenceBit : 0)));
   w.u8(std::uint8_t(h.inside));
   w.f64(h.iso);
   w.u8(h.rootCorners);
@@ -83,6 +86,10 @@ StreamHeader readHeaderPayload(ByteReader& r, std::uint8_t major, std::uint8_t m
   if ((scheme & kInterBit) && minor >= kFormatMinorInter) {
     h.interFrame = true;
     scheme = std::uint8_t(scheme & ~kInterBit);
+    if ((scheme & kGeometryReferenceBit) && minor >= kFormatMinorInterGeometry) {
+      h.geometryReference = true;
+      scheme = std::uint8_t(scheme & ~kGeometryReferenceBit);
+    }
   }
   if (scheme > std::uint8_t(ContextScheme::Isoz)) throw FormatError("header: unknown context scheme " + std::to_string(scheme));
   h.scheme = ContextScheme(scheme);
@@ -115,7 +122,7 @@ StreamHeader readHeaderPayload(ByteReader& r, std::uint8_t major, std::uint8_t m
 
 bool StreamHeader::operator==(const StreamHeader& o) const {
   return versionMajor == o.versionMajor && versionMinor == o.versionMinor && domain == o.domain &&
-         scheme == o.scheme && interFrame == o.interFrame && inside == o.inside && iso == o.iso && rootCorners == o.rootCorners &&
+         scheme == o.scheme && interFrame == o.interFrame && geometryReference == o.geometryReference && inside == o.inside && iso == o.iso && rootCorners == o.rootCorners &&
          brickLevel == o.brickLevel &&
          transform == o.transform && gridName == o.gridName && source == o.source && chunkCount == o.chunkCount;
 }
@@ -132,7 +139,10 @@ const char* chunkTypeName(ChunkType type) {
 
 std::vector<std::uint8_t> writeStream(StreamHeader header, const std::vector<Chunk>& chunks) {
   header.versionMajor = kFormatMajor;
-  header.versionMinor = header.interFrame ? kFormatMinorInter : kFormatMinor;
+  if (!header.interFrame) header.geometryReference = false;
+  header.versionMinor = header.geometryReference ? kFormatMinorInterGeometry
+                        : header.interFrame      ? kFormatMinorInter
+                                                 : kFormatMinor;
   header.chunkCount = std::uint32_t(chunks.size());
   ByteWriter w;
   for (std::uint8_t m : kMagic) w.u8(m);

@@ -19,6 +19,9 @@ constexpr std::uint8_t kFormatMinor = 0;
 // a 2.0 reader refuses them (their contexts byte is unknown to it) instead of
 // decoding them without the frame they refer to.
 constexpr std::uint8_t kFormatMinorInter = 1;
+// Inter frames whose geometry also sees the previous frame's vertices
+// (StreamHeader::geometryReference) are 2.2, so a 2.1 reader refuses them.
+constexpr std::uint8_t kFormatMinorInterGeometry = 2;
 
 // Which side of the iso value is inside: Below means value <= iso is inside
 // (level sets, negative inside); Above means value >= iso (dense CT material).
@@ -56,6 +59,9 @@ struct StreamHeader {
   // An inter frame of a sequence: its octree contexts also see the previous
   // frame (sequence/sign_reference.h), without which it does not decode.
   bool interFrame = false;
+  // ... and its geometry contexts see the previous frame's decoded vertices
+  // (sequence/vertex_reference.h). Only with interFrame.
+  bool geometryReference = false;
   Inside inside = Inside::Below;
   double iso = 0.0;
   std::uint8_t rootCorners = 0;

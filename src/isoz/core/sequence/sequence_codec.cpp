@@ -6,6 +6,8 @@
 
 #include "isoz/sequence.h"
 
+#include "isoz/core/codec/surface_vertices.h"
+
 namespace isoz {
 
 SequenceEncoder::SequenceEncoder(std::uint32_t frameCount, const EncodeOptions& options, const SequenceOptions& sequence)
@@ -31,20 +33,31 @@ SequenceFrameStats SequenceEncoder::add(SignOctree octree, const StreamHeader& h
     motionBytes = encodeMotion(motion);
   }
   const SignReference reference(previous_, &motion);
+  const bool geometry = vertexPositions != nullptr;
+  const bool referToVertices =
+      !out.key && geometry && sequence_.geometryReference && previousHasGeometry_;
+  VertexReference vertices;
+  if (referToVertices) vertices = VertexReference(previous_, surfaceVertices(previous_), previousPositions_);
   EncodeOptions o = options_;
   o.reference = out.key ? nullptr : &reference;
+  o.vertexReference = referToVertices ? &vertices : nullptr;
   std::vector<Vec3> decoded;
+  const bool wantDecoded = decodedPositions || (geometry && sequence_.geometryReference);
   std::vector<std::uint8_t> stream =
-      encodeStream(octree, header, o, &out.stream, vertexPositions, decodedPositions ? &decoded : nullptr);
+      encodeStream(octree, header, o, &out.stream, vertexPositions, wantDecoded ? &decoded : nullptr);
   if (!out.key && sequence_.keepCheaper) {
-    // Geometry is coded alike both ways (the reference only changes octree
-    // contexts): compare the octrees, and code the geometry again (the same
-    // bytes, the same decoded positions) only for a frame that goes alone.
+    // The decoded positions are the same both ways (the contexts differ, not
+    // the quantisation). With the geometry coded alike both ways (no vertex
+    // reference), compare the octrees, and code the geometry again only for a
+    // frame that goes alone; else compare the whole streams.
     StreamStats alone;
     o.reference = nullptr;
-    std::vector<std::uint8_t> key = encodeStream(octree, header, o, &alone);
-    if (key.size() <= stream.size() - out.stream.geometryChunkBytes + motionBytes.size()) {
-      if (vertexPositions) key = encodeStream(octree, header, o, &alone, vertexPositions);
+    o.vertexReference = nullptr;
+    const bool whole = referToVertices;
+    std::vector<std::uint8_t> key = encodeStream(octree, header, o, &alone, whole ? vertexPositions : nullptr);
+    const std::size_t inter = stream.size() - (whole ? 0 : out.stream.geometryChunkBytes) + motionBytes.size();
+    if (key.size() <= inter) {
+      if (vertexPositions && !whole) key = encodeStream(octree, header, o, &alone, vertexPositions);
       out.key = true;
       stream = std::move(key);
       out.stream = alone;
@@ -52,8 +65,10 @@ SequenceFrameStats SequenceEncoder::add(SignOctree octree, const StreamHeader& h
     }
   }
   out.motionBytes = motionBytes.size();
-  if (decodedPositions) *decodedPositions = std::move(decoded);
   writer_.add(out.key ? FrameKind::Key : FrameKind::Inter, motionBytes, stream);
+  if (decodedPositions) *decodedPositions = decoded;
+  previousPositions_ = std::move(decoded);
+  previousHasGeometry_ = geometry && sequence_.geometryReference;
   previous_ = std::move(octree);
   previousTransform_ = header.transform;
   return out;
@@ -86,13 +101,21 @@ const DecodedSurface& SequenceDecoder::frame(std::size_t k) {
     const bool inter = v.kind == FrameKind::Inter;
     MotionField motion;
     const SignReference reference(surface_.decoded.octree, &motion);
+    VertexReference vertices;
     DecodedSurface next;
     try {
       if (inter) {
         // The motion's blocks cover this frame's domain, which its header gives.
-        const Domain domain = parseStreamHeader(data_ + v.offset, v.available).domain;
-        if (v.motionLength > 0) motion = decodeMotion(data_ + v.motionOffset, v.motionLength, domain);
+        const StreamHeader header = parseStreamHeader(data_ + v.offset, v.available);
+        if (v.motionLength > 0) motion = decodeMotion(data_ + v.motionOffset, v.motionLength, header.domain);
         o.reference = &reference;
+        if (header.geometryReference) {
+          const Decoded& p = surface_.decoded;
+          if (p.vertexPositions.size() != p.vertices.size() || !p.complete)
+            throw FormatError("an inter frame's geometry refers to vertices the frame before it lacks");
+          vertices = VertexReference(p.octree, p.vertices, p.vertexPositions);
+          o.vertexReference = &vertices;
+        }
       }
       next = decodeSurface(data_ + v.offset, v.available, o);
     } catch (const FormatError& e) {

@@ -1,0 +1,94 @@
+// Logistic mixing of two adaptive bit models (as in the PAQ family of coders).
+//
+// An inter frame of a sequence knows two things about each bit: what the
+// frame's own contexts say (the intra model) and what the previous frame says
+// (the reference model). A product context of the two dilutes the intra
+// statistics wherever the reference is poor; mixing keeps both models whole
+// and learns, per weight set, how much to trust each:
+//   p = squash(w0 stretch(p0) + w1 stretch(p1) + w2),
+// with the weights moved along the coding-cost gradient after every bit.
+// Integer arithmetic only, so the encoder and the decoder mix alike on every
+// machine.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "isoz/core/entropy/bit_model.h"
+
+namespace isoz {
+
+namespace detail {
+// squash(d) = 4096 / (1 + e^(-d / 256)), d in -2047..2047: interpolated from 33 points.
+inline int squash(int d) {
+  static constexpr int t[33] = {1,    2,    3,    6,    10,   16,   27,   45,   73,   120,  194,
+                                310,  488,  747,  1101, 1546, 2047, 2549, 2994, 3348, 3607, 3785,
+                                3901, 3975, 4022, 4050, 4068, 4079, 4085, 4089, 4092, 4093, 4094};
+  if (d > 2047) return 4095;
+  if (d < -2047) return 1;
+  const int w = d & 127;
+  const int i = (d >> 7) + 16;
+  return (t[i] * (128 - w) + t[i + 1] * w + 64) >> 7;
+}
+// stretch(p) = ln(p / (1 - p)) x 256, p in 12 bits: the inverse of squash.
+struct StretchTable {
+  std::array<std::int16_t, 4096> s{};
+  StretchTable() {
+    int pi = 0;
+    for (int x = -2047; x <= 2047; ++x) {
+      const int v = squash(x);
+      for (int j = pi; j <= v; ++j) s[std::size_t(j)] = std::int16_t(x);
+      pi = v + 1;
+    }
+    for (int j = pi; j < 4096; ++j) s[std::size_t(j)] = 2047;
+  }
+};
+inline int stretch(std::uint32_t p16) {
+  static const StretchTable table;
+  return table.s[p16 >> 4];
+}
+}  // namespace detail
+
+// N models and a bias.
+template <int N>
+class LogisticMixer {
+ public:
+  // `sets`: how many weight sets (the caller picks one per bit).
+  explicit LogisticMixer(std::size_t sets = 0) : w_(sets, initial()) {}
+
+  // The mixed probability of a 1 (BitModel units), for weight set `set`.
+  std::uint32_t mix(std::size_t set, const std::array<const BitModel*, N>& models) {
+    set_ = set;
+    for (int i = 0; i < N; ++i) x_[std::size_t(i)] = detail::stretch(models[std::size_t(i)]->p1());
+    x_[N] = 256;
+    const Weights& w = w_[set];
+    std::int64_t dot = 0;
+    for (int i = 0; i <= N; ++i) dot += std::int64_t(w[std::size_t(i)]) * x_[std::size_t(i)];
+    p12_ = detail::squash(int(dot >> 16));
+    const std::uint32_t p = std::uint32_t(p12_) << 4;
+    return p < kMinP ? kMinP : (p > BitModel::kOne - kMinP ? BitModel::kOne - kMinP : p);
+  }
+  // After the bit mix() was asked for was coded.
+  void update(int bit) {
+    const int err = ((bit ? 4096 : 0) - p12_) * kRate;
+    Weights& w = w_[set_];
+    for (int i = 0; i <= N; ++i) w[std::size_t(i)] += (x_[std::size_t(i)] * err) >> 10;
+  }
+
+ private:
+  using Weights = std::array<std::int32_t, N + 1>;
+  static Weights initial() {
+    Weights w{};
+    for (int i = 0; i < N; ++i) w[std::size_t(i)] = (1 << 16) / N;  // the mean of the stretched inputs
+    return w;
+  }
+  static constexpr int kRate = 3;  // of 1, 2, 3, 4, 8: 3 codes the shared sequences smallest
+  static constexpr std::uint32_t kMinP = 31;
+  std::vector<Weights> w_;
+  std::size_t set_ = 0;
+  std::array<int, N + 1> x_{};
+  int p12_ = 2048;
+};
+
+}  // namespace isoz

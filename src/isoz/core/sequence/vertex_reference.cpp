@@ -1,0 +1,33 @@
+#include "isoz/core/sequence/vertex_reference.h"
+
+#include <stdexcept>
+
+
+namespace isoz {
+
+VertexReference::VertexReference(const SignOctree& frame, const std::vector<SurfaceVertex>& vertices,
+                                 const std::vector<Vec3>& positions) {
+  if (vertices.size() != positions.size())
+    throw std::invalid_argument("VertexReference: as many positions as vertices are needed");
+  if (vertices.size() > kIndexMask) throw std::invalid_argument("VertexReference: too many vertices");
+  const Domain d = frame.domain();
+  for (int a = 0; a < 3; ++a) origin_[std::size_t(a)] = d.origin[a];
+  size_ = std::int64_t(1) << d.levels;
+  positions_.resize(positions.size());
+  for (std::size_t i = 0; i < positions.size(); ++i)
+    for (int a = 0; a < 3; ++a) positions_[i][a] = positions[i][a] + double(origin_[std::size_t(a)]);
+  const OctreeLevel& finest = frame.level(frame.depth());
+  firstOfCell_.reserve(vertices.size());
+  for (std::size_t i = 0; i < vertices.size();) {
+    std::size_t j = i + 1;
+    while (j < vertices.size() && vertices[j].cell == vertices[i].cell) ++j;
+    const Key k = finest[vertices[i].cell].key;
+    firstOfCell_.insert(k, std::uint32_t(i) | (std::uint32_t(j - i) << kCountShift));
+    const std::uint32_t x = keyX(k), y = keyY(k), z = keyZ(k);
+    std::uint64_t& m = *occupied_.insert(packKey(x >> 2, y >> 2, z >> 2), 0).first;
+    m |= std::uint64_t(1) << ((x & 3) | ((y & 3) << 2) | ((z & 3) << 4));
+    i = j;
+  }
+}
+
+}  // namespace isoz

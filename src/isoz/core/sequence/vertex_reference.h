@@ -1,0 +1,78 @@
+// The previous frame's decoded vertices, as an inter frame's geometry sees them.
+//
+// An inter frame whose stream says so (docs/FORMAT.md, "Sequences") codes
+// each vertex's residual bins in contexts that also hold the bins the
+// previous frame's vertex in the same index-space unit cell would have in
+// this vertex's local frame: where the surface moved little, they are the
+// same bins. Geometry is lossy, so the reference is what the decoder has:
+// the previous frame's *decoded* positions (the encoder takes them from
+// encodeStream's decodedPositions).
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "isoz/core/codec/geometry_traversal.h"
+#include "isoz/core/octree/sign_octree.h"
+#include "isoz/core/util/flat_map.h"
+#include "isoz/core/util/vec3.h"
+
+namespace isoz {
+
+class VertexReference {
+ public:
+  VertexReference() = default;
+  // `vertices`: surfaceVertices(frame); `positions`: their decoded positions
+  // (lattice coordinates of the frame's domain), as many.
+  VertexReference(const SignOctree& frame, const std::vector<SurfaceVertex>& vertices, const std::vector<Vec3>& positions);
+
+  // The frame's vertices in the unit cell whose minimum corner is index-space
+  // point (x, y, z): how many (0 when none), and the first one's position in
+  // index space (the others follow it).
+  // Their index in the frame's vertex order is *first - position(0).
+  int cellVertices(std::int64_t x, std::int64_t y, std::int64_t z, std::size_t* first) const {
+    x -= origin_[0], y -= origin_[1], z -= origin_[2];
+    if (x < 0 || y < 0 || z < 0 || x >= size_ || y >= size_ || z >= size_) return 0;
+    const std::uint32_t* i = firstOfCell_.find(packKey(std::uint32_t(x), std::uint32_t(y), std::uint32_t(z)));
+    if (!i) return 0;
+    *first = *i & kIndexMask;
+    return int(*i >> kCountShift);
+  }
+  const Vec3& position(std::size_t i) const { return positions_[i]; }
+
+  // Which of the 27 unit cells (x + dx, y + dy, z + dz), d in -1..1, hold
+  // vertices: bit (dx + 1) + 3 (dy + 1) + 9 (dz + 1). From the 4^3-cell
+  // occupancy masks (a few look-ups, not 27).
+  std::uint32_t neighbourhood(std::int64_t x, std::int64_t y, std::int64_t z) const {
+    x -= origin_[0], y -= origin_[1], z -= origin_[2];
+    std::uint32_t out = 0;
+    // The window meets at most 2 blocks a side; consecutive cells mostly share one.
+    Key cached = FlatMap<std::uint64_t>::kEmpty;
+    std::uint64_t mask = 0;
+    for (int i = 0; i < 27; ++i) {
+      const std::int64_t cx = x + i % 3 - 1, cy = y + i / 3 % 3 - 1, cz = z + i / 9 - 1;
+      if (cx < 0 || cy < 0 || cz < 0 || cx >= size_ || cy >= size_ || cz >= size_) continue;
+      const Key block = packKey(std::uint32_t(cx >> 2), std::uint32_t(cy >> 2), std::uint32_t(cz >> 2));
+      if (block != cached) {
+        const std::uint64_t* m = occupied_.find(block);
+        mask = m ? *m : 0;
+        cached = block;
+      }
+      if ((mask >> ((cx & 3) | ((cy & 3) << 2) | ((cz & 3) << 4))) & 1) out |= 1u << i;
+    }
+    return out;
+  }
+  std::size_t size() const { return positions_.size(); }
+
+ private:
+  static constexpr int kCountShift = 29;  // a cell holds at most kMaxSheetsPerCell (4) vertices
+  static constexpr std::uint32_t kIndexMask = (1u << kCountShift) - 1;
+  std::array<std::int64_t, 3> origin_{};
+  std::int64_t size_ = 0;
+  FlatMap<std::uint64_t> occupied_;          // block key -> bit per cell holding vertices
+  FlatMap<std::uint32_t> firstOfCell_;  // cell key -> count << 29 | first vertex
+  std::vector<Vec3> positions_;         // index space
+};
+
+}  // namespace isoz
