@@ -8,6 +8,7 @@
 #include <random>
 
 #include "isoz/core/codec/surface_vertices.h"
+#include "isoz/core/format/crc32.h"
 #include "isoz/sequence.h"
 #include "support/implicit_octree.h"
 #include "support/shapes.h"
@@ -238,7 +239,7 @@ TEST_CASE("an inter frame does not decode without its sequence", "[sequence]") {
   REQUIRE(p.frames.size() == 2);
   REQUIRE(p.frames[1].kind == FrameKind::Inter);
   const std::uint8_t* inter = bytes.data() + p.frames[1].offset;
-  CHECK(inter[5] == kFormatMinorInter);  // written as 2.1
+  CHECK(inter[5] == kFormatMinorInter);  // written as 2.2
   try {
     decodeStream(inter, p.frames[1].length);
     FAIL("an inter frame decoded alone");
@@ -248,14 +249,14 @@ TEST_CASE("an inter frame does not decode without its sequence", "[sequence]") {
   // A key frame is an ordinary stream.
   CHECK(decodeStream(bytes.data() + p.frames[0].offset, p.frames[0].length).octree == fr.octrees[0]);
 
-  // With geometry coded against the previous frame's vertices: 2.2, and the
-  // octree reference alone is not enough.
+  // With geometry coded against the previous frame's vertices (bit 6 of the
+  // contexts byte), the octree reference alone is not enough.
   const Frames g = framesWithGeometry(2, false);
   const std::vector<std::uint8_t> withGeometry = encodeFrames(g, 100, true, nullptr, nullptr, false, false);
   const ParsedSequence q = parseSequence(withGeometry.data(), withGeometry.size());
   REQUIRE(q.frames.size() == 2);
   const std::uint8_t* second = withGeometry.data() + q.frames[1].offset;
-  CHECK(second[5] == kFormatMinorInterGeometry);
+  CHECK(second[5] == kFormatMinorInter);
   const Decoded first = decodeStream(withGeometry.data() + q.frames[0].offset, q.frames[0].length);
   const SignReference ref(first.octree);
   DecodeOptions o;
@@ -269,6 +270,25 @@ TEST_CASE("an inter frame does not decode without its sequence", "[sequence]") {
   const VertexReference vertices(first.octree, first.vertices, first.vertexPositions);
   o.vertexReference = &vertices;
   CHECK(decodeStream(second, q.frames[1].length, o).octree == g.octrees[1]);
+
+  // The retired 2.1 inter frames (product contexts) are refused by name: the
+  // same frame marked 2.1, its header CRC made right.
+  std::vector<std::uint8_t> retired(second, second + q.frames[1].length);
+  retired[5] = kFormatMinorInterRetired;
+  std::size_t pos = 6, headerLength = 0;
+  for (int shift = 0;; shift += 7) {
+    const std::uint8_t b = retired[pos++];
+    headerLength |= std::size_t(b & 0x7F) << shift;
+    if (!(b & 0x80)) break;
+  }
+  const std::uint32_t crc = crc32(retired.data() + pos, headerLength, crc32(retired.data(), pos));
+  for (int i = 0; i < 4; ++i) retired[pos + headerLength + std::size_t(i)] = std::uint8_t(crc >> (8 * i));
+  try {
+    decodeStream(retired.data(), retired.size(), o);
+    FAIL("a 2.1 inter frame decoded");
+  } catch (const FormatError& e) {
+    CHECK(std::string(e.what()).find("format 2.1") != std::string::npos);
+  }
 }
 
 TEST_CASE("a cut sequence decodes up to the cut, and a damaged one is refused", "[sequence]") {

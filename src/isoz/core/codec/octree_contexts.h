@@ -49,27 +49,34 @@ inline std::size_t signContext(ContextScheme s, const ChildGrid& g, int ch, int 
   return t * 256 + parentCorners;
 }
 
-// Inter frames: the intra context, split by the reference frame's sign at
-// the point (`ref`: its signs at the 27 points of the cell's child grid) and
-// by whether the reference is locally right: every known corner of the child
-// agrees with it (and one at least is known). Measured against the other two
-// designs tried (benchmarks/README.md, "Sequences"): a small context of the
-// reference alone (its sign, how many known corners agree and disagree) wins
-// where the reference is exactly right (a translated shape with its motion
-// sent) and loses badly elsewhere (+40% on a sphere moving half a voxel a
-// frame); the intra context split by the reference's sign and whether its
-// surface is next to the point is 2-4% behind this one.
-constexpr std::size_t kInterSignStates = 4;
-inline std::size_t interSignContext(std::size_t intraContext, const ChildGrid& g, int ch, int k,
-                                    const std::uint8_t ref[27]) {
+// Inter frames: each sign is coded with a mix (entropy/logistic_mixer.h) of
+// the intra model (the context above) and a reference model whose context is
+// the reference frame's sign at the point (`ref`: its signs at the 27 points
+// of the cell's child grid), how many known corners of the child agree and
+// disagree with the reference there, and the level (0..3 from the bottom);
+// the mixer's weight set is that level, the reference's sign and whether it
+// is locally right (every known corner agrees, one at least is known).
+// Measured (benchmarks/README.md, "Sequences"): the intra context split 4
+// ways by the reference (format 2.1) kept the intra statistics diluted and
+// gave 0.96-0.97 of intra on Enright and the rigid motion; mixing gives
+// 0.82-0.83, and 0.49 on the morph.
+constexpr std::size_t kReferenceSignContexts = 2 * 8 * 8 * 4;
+constexpr std::size_t kReferenceSignMixerSets = 4 * 4;
+struct ReferenceSignContext {
+  std::size_t context, mixerSet;
+};
+inline ReferenceSignContext referenceSignContext(const ChildGrid& g, int ch, int k, const std::uint8_t ref[27],
+                                                 int fromBottom) {
   int agree = 0, disagree = 0;
   for (int j = 0; j < 8; ++j) {
     if (j == k) continue;
     const int i = ChildGrid::of(ch, j);
     if (g.known[i]) (g.sign[i] == ref[i] ? agree : disagree)++;
   }
+  const int r = ref[ChildGrid::of(ch, k)];
+  const int level = fromBottom < 3 ? fromBottom : 3;
   const bool locallyRight = disagree == 0 && agree > 0;
-  return intraContext * kInterSignStates + std::size_t(ref[ChildGrid::of(ch, k)]) + 2 * std::size_t(locallyRight);
+  return {std::size_t(r + 2 * agree + 16 * disagree + 128 * level), std::size_t(level * 4 + r + 2 * int(locallyRight))};
 }
 
 // Context of a leaf bit. `previous`: the previous leaf bit of this pass.

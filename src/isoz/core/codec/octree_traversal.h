@@ -40,6 +40,7 @@
 
 #include "isoz/core/codec/octree_contexts.h"
 #include "isoz/core/entropy/bit_model.h"
+#include "isoz/core/entropy/logistic_mixer.h"
 #include "isoz/core/format/byte_io.h"
 #include "isoz/core/octree/sign_octree.h"
 #include "isoz/core/sequence/sign_reference.h"
@@ -47,20 +48,26 @@
 namespace isoz {
 
 struct OctreeModels {
-  // `inter`: the contexts also see a reference frame (4 x the sign models, 2 x the leaf models).
+  // `inter`: the contexts also see a reference frame (reference sign models
+  // and their mixer, 2 x the leaf models).
   explicit OctreeModels(ContextScheme s, bool inter = false)
-      : sign(inter ? signContextCount(s) * kInterSignStates : signContextCount(s)),
-        leaf(inter ? leafContextCount(s) * 2 : leafContextCount(s)) {}
+      : sign(signContextCount(s)),
+        leaf(inter ? leafContextCount(s) * 2 : leafContextCount(s)),
+        referenceSign(inter ? kReferenceSignContexts : 0),
+        mixer(inter ? kReferenceSignMixerSets : 0) {}
   // What each brick starts from: the top's models, shared until written
   // (bit_model.h). freeze() once the top is coded, then fork() per brick.
-  void freeze() { sign.freeze(), leaf.freeze(); }
-  OctreeModels fork() const { return OctreeModels(sign.fork(), leaf.fork()); }
+  void freeze() { sign.freeze(), leaf.freeze(), referenceSign.freeze(); }
+  OctreeModels fork() const { return OctreeModels(sign.fork(), leaf.fork(), referenceSign.fork(), mixer); }
 
   BitModelTable sign;
   BitModelTable leaf;
+  BitModelTable referenceSign;
+  LogisticMixer<2> mixer;  // of sign and referenceSign (inter frames)
 
  private:
-  OctreeModels(BitModelTable s, BitModelTable l) : sign(std::move(s)), leaf(std::move(l)) {}
+  OctreeModels(BitModelTable s, BitModelTable l, BitModelTable r, const LogisticMixer<2>& m)
+      : sign(std::move(s)), leaf(std::move(l)), referenceSign(std::move(r)), mixer(m) {}
 };
 
 template <class Coder>
@@ -179,9 +186,19 @@ class OctreeTraversal {
           const int gi = ChildGrid::of(ch, k);
           if (g.known[gi]) continue;
           const std::size_t intraCtx = signContext(scheme_, g, ch, k, cell.corners);
-          const std::size_t ctx = ref_ ? interSignContext(intraCtx, g, ch, k, refGrid) : intraCtx;
-          BitModel& model = models_.sign[ctx];
-          const int bit = coder.code(model, [&] { return (truthChildren[ch].corners >> k) & 1; });
+          BitModel& model = models_.sign[intraCtx];
+          int bit;
+          if (ref_) {
+            const ReferenceSignContext rc = referenceSignContext(g, ch, k, refGrid, view_.depth() - 1 - l);
+            BitModel& reference = models_.referenceSign[rc.context];
+            bit = coder.codeWith(models_.mixer.mix(rc.mixerSet, {&model, &reference}),
+                                 [&] { return (truthChildren[ch].corners >> k) & 1; });
+            models_.mixer.update(bit);
+            model.update(bit);
+            reference.update(bit);
+          } else {
+            bit = coder.code(model, [&] { return (truthChildren[ch].corners >> k) & 1; });
+          }
           // (Past the end of a cut stream bits are noise: the cell is dropped below.)
           if (bit && onDomainBoundary(l, x, y, z, gi) && !coder.unreliable()) insideOnBoundary(l, i);
           // The paper's contexts send signs a neighbouring leaf already

@@ -13,9 +13,9 @@ namespace {
 
 constexpr std::uint8_t kMagic[4] = {'I', 'S', 'O', 'Z'};
 
-// Bit 7 of the contexts byte: an inter frame (format 2.1).
+// Bit 7 of the contexts byte: an inter frame (format 2.2).
 constexpr std::uint8_t kInterBit = 0x80;
-// Bit 6, with bit 7: the geometry is coded against the previous frame's vertices (2.2).
+// Bit 6, with bit 7: the geometry is coded against the previous frame's vertices.
 constexpr std::uint8_t kGeometryReferenceBit = 0x40;
 
 enum TransformKind : std::uint8_t { kIdentity = 0, kScaleTranslate = 1, kAffine = 2 };
@@ -83,10 +83,13 @@ StreamHeader readHeaderPayload(ByteReader& r, std::uint8_t major, std::uint8_t m
                       std::to_string(h.domain.levels));
   for (int a = 0; a < 3; ++a) h.domain.origin[a] = std::int32_t(r.svarint());
   std::uint8_t scheme = r.u8();
+  if ((scheme & kInterBit) && minor == kFormatMinorInterRetired)
+    throw FormatError("header: an inter frame of format 2.1, whose octree contexts this version no longer reads "
+                      "(2.1 was written by isoz for a day in December 2026); encode the sequence again");
   if ((scheme & kInterBit) && minor >= kFormatMinorInter) {
     h.interFrame = true;
     scheme = std::uint8_t(scheme & ~kInterBit);
-    if ((scheme & kGeometryReferenceBit) && minor >= kFormatMinorInterGeometry) {
+    if (scheme & kGeometryReferenceBit) {
       h.geometryReference = true;
       scheme = std::uint8_t(scheme & ~kGeometryReferenceBit);
     }
@@ -140,9 +143,7 @@ const char* chunkTypeName(ChunkType type) {
 std::vector<std::uint8_t> writeStream(StreamHeader header, const std::vector<Chunk>& chunks) {
   header.versionMajor = kFormatMajor;
   if (!header.interFrame) header.geometryReference = false;
-  header.versionMinor = header.geometryReference ? kFormatMinorInterGeometry
-                        : header.interFrame      ? kFormatMinorInter
-                                                 : kFormatMinor;
+  header.versionMinor = header.interFrame ? kFormatMinorInter : kFormatMinor;
   header.chunkCount = std::uint32_t(chunks.size());
   ByteWriter w;
   for (std::uint8_t m : kMagic) w.u8(m);

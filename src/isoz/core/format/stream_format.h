@@ -15,13 +15,12 @@ namespace isoz {
 
 constexpr std::uint8_t kFormatMajor = 2;
 constexpr std::uint8_t kFormatMinor = 0;
-// Inter frames of a sequence (docs/FORMAT.md, "Sequences") are written as 2.1:
+// Inter frames of a sequence (docs/FORMAT.md, "Sequences") are written as 2.2:
 // a 2.0 reader refuses them (their contexts byte is unknown to it) instead of
-// decoding them without the frame they refer to.
-constexpr std::uint8_t kFormatMinorInter = 1;
-// Inter frames whose geometry also sees the previous frame's vertices
-// (StreamHeader::geometryReference) are 2.2, so a 2.1 reader refuses them.
-constexpr std::uint8_t kFormatMinorInterGeometry = 2;
+// decoding them without the frame they refer to. 2.1 inter frames (product
+// contexts, written by isoz for a day) are refused with a message saying so.
+constexpr std::uint8_t kFormatMinorInter = 2;
+constexpr std::uint8_t kFormatMinorInterRetired = 1;
 
 // Which side of the iso value is inside: Below means value <= iso is inside
 // (level sets, negative inside); Above means value >= iso (dense CT material).
