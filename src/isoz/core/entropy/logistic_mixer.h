@@ -8,7 +8,8 @@
 //   p = squash(w0 stretch(p0) + w1 stretch(p1) + w2),
 // with the weights moved along the coding-cost gradient after every bit.
 // Integer arithmetic only, so the encoder and the decoder mix alike on every
-// machine.
+// machine (right shifts of negative numbers are arithmetic, as C++20 says and
+// every compiler isoz builds with does).
 #pragma once
 
 #include <array>
@@ -73,7 +74,12 @@ class LogisticMixer {
   void update(int bit) {
     const int err = ((bit ? 4096 : 0) - p12_) * kRate;
     Weights& w = w_[set_];
-    for (int i = 0; i <= N; ++i) w[std::size_t(i)] += (x_[std::size_t(i)] * err) >> 10;
+    // Bounded, so that no stream (a hostile one included) overflows them;
+    // real streams stay far below (|w| of a few units).
+    for (int i = 0; i <= N; ++i) {
+      const std::int32_t next = w[std::size_t(i)] + ((x_[std::size_t(i)] * err) >> 10);
+      w[std::size_t(i)] = next > kMaxWeight ? kMaxWeight : (next < -kMaxWeight ? -kMaxWeight : next);
+    }
   }
 
  private:
@@ -85,6 +91,7 @@ class LogisticMixer {
   }
   static constexpr int kRate = 3;  // of 1, 2, 3, 4, 8: 3 codes the shared sequences smallest
   static constexpr std::uint32_t kMinP = 31;
+  static constexpr std::int32_t kMaxWeight = std::int32_t(1) << 22;  // 64.0
   std::vector<Weights> w_;
   std::size_t set_ = 0;
   std::array<int, N + 1> x_{};
