@@ -272,7 +272,7 @@ void addEncodeCommand(CommandRegistry& registry) {
               "coded alone (by default isoz codes each inter frame both ways and keeps the smaller)");
   c->add_flag("--no-geometry-reference", a->noGeometryReference,
               "--sequence: code an inter frame's vertex positions as a key frame's are, instead of in contexts that "
-              "also see the previous frame's vertex in the same voxel (format 2.1 inter frames instead of 2.2)");
+              "also see the previous frame's vertex in the same voxel");
   c->add_option("--motion-block", a->motionBlockLog2,
                 "--sequence, expert: motion blocks of 2^N voxels a side (-1: about 16, at most 33 blocks a side)")
       ->check(CLI::Range(-1, 20));

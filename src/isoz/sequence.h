@@ -53,8 +53,8 @@ struct SequenceOptions {
   // frame (of its octree only when the geometry is coded alike both ways).
   bool keepCheaper = true;
   // Code an inter frame's geometry in contexts that also see the previous
-  // frame's decoded vertex in the same unit cell (vertex_reference.h;
-  // format 2.2). Off: the geometry is coded as in a key frame (2.1).
+  // frame's decoded vertex in the same unit cell (vertex_reference.h; bit 6
+  // of the contexts byte). Off: the geometry is coded as in a key frame.
   bool geometryReference = true;
 };
 
