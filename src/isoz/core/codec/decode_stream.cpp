@@ -189,12 +189,8 @@ Decoded decode(const std::uint8_t* data, std::size_t size, const DecodeOptions& 
       // (where Dual Contouring would put them too).
       const ByteSpan normal = whole && normalTable.tableComplete ? normalTable.streams[b] : ByteSpan{};
       const ByteSpan tangent = whole && tangentTable.tableComplete ? tangentTable.streams[b] : ByteSpan{};
-      GeometryReference gref;
-      if (h.geometryReference) {
-        const Vec3 o = brickOffset(h.domain, domain);
-        gref.frame = options.vertexReference;
-        for (int a = 0; a < 3; ++a) gref.offset[a] = o[a] + double(h.domain.origin[a]);
-      }
+      const GeometryReference gref =
+          brickGeometryReference(h.geometryReference ? options.vertexReference : nullptr, h.domain, domain);
       r.geometry = decodeGeometry(r.octree, h.scheme, params ? &*params : nullptr, normal, tangent, gref);
       r.geometryDecoded = whole;
       r.normals = r.geometry.normals, r.tangents = r.geometry.tangents;

@@ -159,12 +159,8 @@ std::vector<std::uint8_t> encodeSplit(const BrickSplit& split, const std::vector
     st.binsTangent = params.binsTangent;
     st.binsNormal = params.binsNormal;
     parallelFor(nb, options.threads, [&](std::size_t b) {
-      GeometryReference reference;
-      if (header.geometryReference) {
-        const Vec3 o = brickOffset(domain, split.bricks[b].domain());
-        reference.frame = options.vertexReference;
-        for (int a = 0; a < 3; ++a) reference.offset[a] = o[a] + double(domain.origin[a]);
-      }
+      const GeometryReference reference = brickGeometryReference(
+          header.geometryReference ? options.vertexReference : nullptr, domain, split.bricks[b].domain());
       bricks[b].geometry = encodeGeometry(split.bricks[b], options.scheme, params, residuals[b],
                                           decodedPositions ? &bricks[b].decoded : nullptr, reference);
       residuals[b] = GeometryResiduals{};

@@ -1,7 +1,6 @@
 #include "isoz/core/codec/geometry_coding.h"
 
 #include <cmath>
-#include <cstdlib>
 #include <stdexcept>
 #include <string>
 
@@ -9,6 +8,7 @@
 #include "isoz/core/codec/local_frame.h"
 #include "isoz/core/codec/surface_vertices.h"
 #include "isoz/core/entropy/range_coder.h"
+#include "isoz/core/octree/bricks.h"
 
 namespace isoz {
 namespace {
@@ -83,6 +83,15 @@ float floatAbove(double v) {
 }
 
 }  // namespace
+
+GeometryReference brickGeometryReference(const VertexReference* frame, const Domain& whole, const Domain& brick) {
+  GeometryReference r;
+  if (!frame) return r;
+  const Vec3 o = brickOffset(whole, brick);
+  r.frame = frame;
+  for (int a = 0; a < 3; ++a) r.offset[a] = o[a] + double(whole.origin[a]);
+  return r;
+}
 
 GeometryResiduals geometryResiduals(const SignOctree& octree, const std::vector<Vec3>& positions) {
   GeometryResiduals out;

@@ -35,6 +35,8 @@ struct GeometryReference {
   const VertexReference* frame = nullptr;
   Vec3 offset{0, 0, 0};
 };
+// The reference of the brick `brick` of a stream over `whole` (none without `frame`).
+GeometryReference brickGeometryReference(const VertexReference* frame, const Domain& whole, const Domain& brick);
 
 struct GeometryStreams {
   std::vector<std::uint8_t> normal;   // normal bins

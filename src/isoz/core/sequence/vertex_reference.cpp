@@ -2,7 +2,6 @@
 
 #include <stdexcept>
 
-
 namespace isoz {
 
 VertexReference::VertexReference(const SignOctree& frame, const std::vector<SurfaceVertex>& vertices,

@@ -28,9 +28,8 @@ class VertexReference {
   VertexReference(const SignOctree& frame, const std::vector<SurfaceVertex>& vertices, const std::vector<Vec3>& positions);
 
   // The frame's vertices in the unit cell whose minimum corner is index-space
-  // point (x, y, z): how many (0 when none), and the first one's position in
-  // index space (the others follow it).
-  // Their index in the frame's vertex order is *first - position(0).
+  // point (x, y, z): how many (0 when none), and in *first the index of the
+  // first of them (the others follow it) for position().
   int cellVertices(std::int64_t x, std::int64_t y, std::int64_t z, std::size_t* first) const {
     x -= origin_[0], y -= origin_[1], z -= origin_[2];
     if (x < 0 || y < 0 || z < 0 || x >= size_ || y >= size_ || z >= size_) return 0;
@@ -39,6 +38,7 @@ class VertexReference {
     *first = *i & kIndexMask;
     return int(*i >> kCountShift);
   }
+  // Vertex i's decoded position, in index space.
   const Vec3& position(std::size_t i) const { return positions_[i]; }
 
   // Which of the 27 unit cells (x + dx, y + dy, z + dz), d in -1..1, hold
