@@ -6,6 +6,7 @@ add_library(isoz_core STATIC
   octree/sign_octree.cpp
   octree/octree_build.cpp
   octree/bricks.cpp
+  octree/point_signs.cpp
   sequence/sequence_format.cpp
   sequence/motion_field.cpp
   sequence/vertex_reference.cpp
@@ -17,6 +18,7 @@ add_library(isoz_core STATIC
   codec/local_frame.cpp
   codec/surface_vertices.cpp
   util/parallel_for.cpp
+  util/sparse_bit_grid.cpp
 )
 find_package(Threads REQUIRED)
 target_link_libraries(isoz_core PUBLIC Threads::Threads)

@@ -1,6 +1,7 @@
 // SequenceEncoder and SequenceDecoder: the frames' streams, each coded with
 // the previous frame as its reference (inter) or alone (key).
 #include <algorithm>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
@@ -26,20 +27,22 @@ SequenceFrameStats SequenceEncoder::add(SignOctree octree, const StreamHeader& h
   out.key = k % std::uint32_t(sequence_.keyInterval) == 0 || !(header.transform == previousTransform_);
   MotionField motion;
   std::vector<std::uint8_t> motionBytes;
+  std::optional<SignReference> reference;
+  if (!out.key) reference.emplace(previous_);
   if (!out.key && sequence_.motion) {
     const int blockLog2 = sequence_.motionBlockLog2 >= 0 ? std::min(sequence_.motionBlockLog2, octree.depth())
                                                          : motionBlockLog2(octree.depth());
-    motion = estimateMotion(octree, SignReference(previous_), blockLog2, options_.threads);
+    motion = estimateMotion(octree, *reference, blockLog2, options_.threads);
     motionBytes = encodeMotion(motion);
+    reference->setMotion(&motion);
   }
-  const SignReference reference(previous_, &motion);
   const bool geometry = vertexPositions != nullptr;
   const bool referToVertices =
       !out.key && geometry && sequence_.geometryReference && previousHasGeometry_;
   VertexReference vertices;
   if (referToVertices) vertices = VertexReference(previous_, surfaceVertices(previous_), previousPositions_);
   EncodeOptions o = options_;
-  o.reference = out.key ? nullptr : &reference;
+  o.reference = out.key ? nullptr : &*reference;
   o.vertexReference = referToVertices ? &vertices : nullptr;
   std::vector<Vec3> decoded;
   const bool wantDecoded = decodedPositions || (geometry && sequence_.geometryReference);
@@ -100,7 +103,7 @@ const DecodedSurface& SequenceDecoder::frame(std::size_t k) {
     if (!v.complete() && !o.allowPrefix) throw FormatError("sequence cut short: " + what + " is incomplete");
     const bool inter = v.kind == FrameKind::Inter;
     MotionField motion;
-    const SignReference reference(surface_.decoded.octree, &motion);
+    std::optional<SignReference> reference;
     VertexReference vertices;
     DecodedSurface next;
     try {
@@ -108,7 +111,8 @@ const DecodedSurface& SequenceDecoder::frame(std::size_t k) {
         // The motion's blocks cover this frame's domain, which its header gives.
         const StreamHeader header = parseStreamHeader(data_ + v.offset, v.available);
         if (v.motionLength > 0) motion = decodeMotion(data_ + v.motionOffset, v.motionLength, header.domain);
-        o.reference = &reference;
+        reference.emplace(surface_.decoded.octree, &motion);
+        o.reference = &*reference;
         if (header.geometryReference) {
           const Decoded& p = surface_.decoded;
           if (p.vertexPositions.size() != p.vertices.size() || !p.complete)

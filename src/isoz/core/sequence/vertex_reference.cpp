@@ -16,15 +16,18 @@ VertexReference::VertexReference(const SignOctree& frame, const std::vector<Surf
   for (std::size_t i = 0; i < positions.size(); ++i)
     for (int a = 0; a < 3; ++a) positions_[i][a] = positions[i][a] + double(origin_[std::size_t(a)]);
   const OctreeLevel& finest = frame.level(frame.depth());
-  firstOfCell_.reserve(vertices.size());
+  occupied_ = SparseBitGrid(d.levels);
+  for (const SurfaceVertex& v : vertices) {
+    const Key k = finest[v.cell].key;
+    occupied_.set(keyX(k), keyY(k), keyZ(k));
+  }
+  occupied_.finishRanks();
+  cells_.assign(vertices.size(), 0);  // at least as many as cells
   for (std::size_t i = 0; i < vertices.size();) {
     std::size_t j = i + 1;
     while (j < vertices.size() && vertices[j].cell == vertices[i].cell) ++j;
     const Key k = finest[vertices[i].cell].key;
-    firstOfCell_.insert(k, std::uint32_t(i) | (std::uint32_t(j - i) << kCountShift));
-    const std::uint32_t x = keyX(k), y = keyY(k), z = keyZ(k);
-    std::uint64_t& m = *occupied_.insert(packKey(x >> 2, y >> 2, z >> 2), 0).first;
-    m |= std::uint64_t(1) << ((x & 3) | ((y & 3) << 2) | ((z & 3) << 4));
+    cells_[std::size_t(occupied_.rank(keyX(k), keyY(k), keyZ(k)))] = std::uint32_t(i) | (std::uint32_t(j - i) << kCountShift);
     i = j;
   }
 }

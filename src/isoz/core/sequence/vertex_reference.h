@@ -15,7 +15,7 @@
 
 #include "isoz/core/codec/geometry_traversal.h"
 #include "isoz/core/octree/sign_octree.h"
-#include "isoz/core/util/flat_map.h"
+#include "isoz/core/util/sparse_bit_grid.h"
 #include "isoz/core/util/vec3.h"
 
 namespace isoz {
@@ -33,33 +33,28 @@ class VertexReference {
   int cellVertices(std::int64_t x, std::int64_t y, std::int64_t z, std::size_t* first) const {
     x -= origin_[0], y -= origin_[1], z -= origin_[2];
     if (x < 0 || y < 0 || z < 0 || x >= size_ || y >= size_ || z >= size_) return 0;
-    const std::uint32_t* i = firstOfCell_.find(packKey(std::uint32_t(x), std::uint32_t(y), std::uint32_t(z)));
-    if (!i) return 0;
-    *first = *i & kIndexMask;
-    return int(*i >> kCountShift);
+    const std::int64_t r = occupied_.rank(std::uint32_t(x), std::uint32_t(y), std::uint32_t(z));
+    if (r < 0) return 0;
+    const std::uint32_t c = cells_[std::size_t(r)];
+    *first = c & kIndexMask;
+    return int(c >> kCountShift);
   }
   // Vertex i's decoded position, in index space.
   const Vec3& position(std::size_t i) const { return positions_[i]; }
 
   // Which of the 27 unit cells (x + dx, y + dy, z + dz), d in -1..1, hold
-  // vertices: bit (dx + 1) + 3 (dy + 1) + 9 (dz + 1). From the 4^3-cell
-  // occupancy masks (a few look-ups, not 27).
+  // vertices: bit (dx + 1) + 3 (dy + 1) + 9 (dz + 1).
   std::uint32_t neighbourhood(std::int64_t x, std::int64_t y, std::int64_t z) const {
     x -= origin_[0], y -= origin_[1], z -= origin_[2];
-    std::uint32_t out = 0;
-    // The window meets at most 2 blocks a side; consecutive cells mostly share one.
-    Key cached = FlatMap<std::uint64_t>::kEmpty;
-    std::uint64_t mask = 0;
+    if (x >= 1 && y >= 1 && z >= 1 && x + 1 < size_ && y + 1 < size_ && z + 1 < size_) {
+      const std::uint32_t p[3] = {std::uint32_t(x - 1), std::uint32_t(y - 1), std::uint32_t(z - 1)};
+      return occupied_.grid27(p, 1);
+    }
+    std::uint32_t out = 0;  // at the domain's edge: cells outside it hold nothing
     for (int i = 0; i < 27; ++i) {
       const std::int64_t cx = x + i % 3 - 1, cy = y + i / 3 % 3 - 1, cz = z + i / 9 - 1;
       if (cx < 0 || cy < 0 || cz < 0 || cx >= size_ || cy >= size_ || cz >= size_) continue;
-      const Key block = packKey(std::uint32_t(cx >> 2), std::uint32_t(cy >> 2), std::uint32_t(cz >> 2));
-      if (block != cached) {
-        const std::uint64_t* m = occupied_.find(block);
-        mask = m ? *m : 0;
-        cached = block;
-      }
-      if ((mask >> ((cx & 3) | ((cy & 3) << 2) | ((cz & 3) << 4))) & 1) out |= 1u << i;
+      if (occupied_.test(std::uint32_t(cx), std::uint32_t(cy), std::uint32_t(cz))) out |= 1u << i;
     }
     return out;
   }
@@ -70,8 +65,8 @@ class VertexReference {
   static constexpr std::uint32_t kIndexMask = (1u << kCountShift) - 1;
   std::array<std::int64_t, 3> origin_{};
   std::int64_t size_ = 0;
-  FlatMap<std::uint64_t> occupied_;          // block key -> bit per cell holding vertices
-  FlatMap<std::uint32_t> firstOfCell_;  // cell key -> count << 29 | first vertex
+  SparseBitGrid occupied_;            // cells holding vertices
+  std::vector<std::uint32_t> cells_;  // by occupied_.rank: count << 29 | first vertex
   std::vector<Vec3> positions_;         // index space
 };
 

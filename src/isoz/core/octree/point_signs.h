@@ -1,0 +1,21 @@
+// The inside lattice points of an octree, as a SparseBitGrid.
+//
+// SignOctree::pointSign descends the octree with a hash look-up per level;
+// an inter frame asks the previous frame's sign at up to 27 points for every
+// cell it codes, and that descent was a quarter of a sequence's decode time.
+//
+// Each point's sign is that of the deepest non-refined cell holding it in its
+// half-open extent [origin, origin + size)^3: a leaf's corners all agree
+// except at the unit level, whose cells hold exactly their corner 0. Points
+// that a refined cell's missing children would hold (an incomplete octree)
+// are outside.
+#pragma once
+
+#include "isoz/core/octree/sign_octree.h"
+#include "isoz/core/util/sparse_bit_grid.h"
+
+namespace isoz {
+
+SparseBitGrid insidePoints(const SignOctree& octree);
+
+}  // namespace isoz

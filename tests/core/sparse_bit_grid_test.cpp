@@ -1,0 +1,138 @@
+// SparseBitGrid against a plain array of bits, and insidePoints against the
+// octree's own point signs.
+#include <catch2/catch.hpp>
+
+#include <random>
+#include <vector>
+
+#include "isoz/core/octree/point_signs.h"
+#include "isoz/core/util/sparse_bit_grid.h"
+#include "support/shapes.h"
+
+using namespace isoz;
+using namespace isoz::test;
+
+namespace {
+
+// A dense set of the points of a 2^levels cube, the plainest possible.
+struct DenseBits {
+  explicit DenseBits(int levels) : n(std::uint32_t(1) << levels), bits(std::size_t(n) * n * n, 0) {}
+  std::uint8_t& at(std::uint32_t x, std::uint32_t y, std::uint32_t z) { return bits[(std::size_t(z) * n + y) * n + x]; }
+  std::uint32_t n;
+  std::vector<std::uint8_t> bits;
+};
+
+// Every look-up of `grid` agrees with `dense`: test() everywhere, grid27 at
+// random boxes of every step, with random point masks.
+void requireSame(const SparseBitGrid& grid, DenseBits& dense, std::mt19937& rng) {
+  const std::uint32_t n = dense.n;
+  for (std::uint32_t z = 0; z < n; ++z)
+    for (std::uint32_t y = 0; y < n; ++y)
+      for (std::uint32_t x = 0; x < n; ++x) REQUIRE(grid.test(x, y, z) == (dense.at(x, y, z) != 0));
+  for (int trial = 0; trial < 4000; ++trial) {
+    std::uint32_t h = std::uint32_t(1) << (rng() % 4);
+    while (2 * h >= n) h /= 2;
+    std::uint32_t p[3];
+    for (std::uint32_t& c : p) c = std::uint32_t(rng() % (n - 2 * h));
+    const std::uint32_t points = trial % 2 ? (1u << 27) - 1 : std::uint32_t(rng()) & ((1u << 27) - 1);
+    const std::uint32_t got = grid.grid27(p, h, points);
+    for (int i = 0; i < 27; ++i) {
+      const bool want = (points >> i & 1) && dense.at(p[0] + std::uint32_t(i % 3) * h, p[1] + std::uint32_t(i / 3 % 3) * h,
+                                                      p[2] + std::uint32_t(i / 9) * h);
+      CAPTURE(trial, p[0], p[1], p[2], h, i);
+      REQUIRE(bool(got >> i & 1) == want);
+    }
+  }
+}
+
+}  // namespace
+
+TEST_CASE("SparseBitGrid holds exactly the points set, at every depth", "[core][sparse]") {
+  std::mt19937 rng(7);
+  for (int levels : {1, 3, 4, 6, 7}) {
+    CAPTURE(levels);
+    const std::uint32_t n = std::uint32_t(1) << levels;
+    SparseBitGrid grid(levels);
+    DenseBits dense(levels);
+    // Clusters, as a surface's cells are, and a few lone points.
+    for (int k = 0; k < 60; ++k) {
+      const std::uint32_t c[3] = {std::uint32_t(rng() % n), std::uint32_t(rng() % n), std::uint32_t(rng() % n)};
+      for (int j = 0; j < 20; ++j) {
+        std::uint32_t q[3];
+        for (int a = 0; a < 3; ++a) q[a] = std::min(n - 1, c[a] + std::uint32_t(rng() % 4));
+        grid.set(q[0], q[1], q[2]);
+        dense.at(q[0], q[1], q[2]) = 1;
+      }
+    }
+    requireSame(grid, dense, rng);
+
+    // rank() numbers exactly the points in the set, each once.
+    grid.finishRanks();
+    std::size_t count = 0;
+    for (std::uint8_t b : dense.bits) count += b;
+    std::vector<int> seen(count, 0);
+    for (std::uint32_t z = 0; z < n; ++z)
+      for (std::uint32_t y = 0; y < n; ++y)
+        for (std::uint32_t x = 0; x < n; ++x) {
+          const std::int64_t r = grid.rank(x, y, z);
+          if (!dense.at(x, y, z)) {
+            REQUIRE(r == -1);
+            continue;
+          }
+          REQUIRE(r >= 0);
+          REQUIRE(std::size_t(r) < count);
+          seen[std::size_t(r)]++;
+        }
+    for (int s : seen) REQUIRE(s == 1);
+  }
+}
+
+TEST_CASE("SparseBitGrid::fill sets aligned cubes of every size, small and whole-node", "[core][sparse]") {
+  std::mt19937 rng(11);
+  for (int levels : {4, 7}) {
+    CAPTURE(levels);
+    const std::uint32_t n = std::uint32_t(1) << levels;
+    SparseBitGrid grid(levels);
+    DenseBits dense(levels);
+    for (int k = 0; k < 40; ++k) {
+      const std::uint32_t size = std::uint32_t(1) << (rng() % std::uint32_t(levels - 1));
+      std::uint32_t o[3];
+      for (std::uint32_t& c : o) c = std::uint32_t(rng() % (n / size)) * size;
+      grid.fill(o, size);
+      for (std::uint32_t z = o[2]; z < o[2] + size; ++z)
+        for (std::uint32_t y = o[1]; y < o[1] + size; ++y)
+          for (std::uint32_t x = o[0]; x < o[0] + size; ++x) dense.at(x, y, z) = 1;
+    }
+    requireSame(grid, dense, rng);
+  }
+}
+
+TEST_CASE("insidePoints gives every lattice point the octree's own sign", "[core][sparse]") {
+  struct Shape {
+    const char* name;
+    int levels;
+    InsideFn inside;
+  };
+  const Shape shapes[] = {
+      {"sphere", 6, sphere(31.3, 32.1, 30.7, 20.2)},
+      {"gyroid", 6, gyroid(32, 29, 16)},
+      {"nested shells", 7, nestedShells(64.2, 12, 28, 48)},
+      {"random signs", 4, randomSigns(11, 0.5, 16)},
+  };
+  for (const Shape& s : shapes) {
+    CAPTURE(s.name);
+    const SignOctree octree = implicitOctree(s.levels, s.inside);
+    const SparseBitGrid inside = insidePoints(octree);
+    const std::uint32_t n = std::uint32_t(1) << s.levels;
+    std::size_t insideCount = 0;
+    for (std::uint32_t z = 0; z < n; ++z)
+      for (std::uint32_t y = 0; y < n; ++y)
+        for (std::uint32_t x = 0; x < n; ++x) {
+          const int want = octree.pointSign(x, y, z);
+          REQUIRE(want >= 0);
+          REQUIRE(inside.test(x, y, z) == (want == 1));
+          insideCount += want == 1;
+        }
+    REQUIRE(insideCount > 0);  // the shapes are not empty
+  }
+}
