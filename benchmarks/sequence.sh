@@ -5,7 +5,8 @@
 # ratio, and the decode time of each frame after the one before it against an
 # intra decode of the same frame. Inter frames' geometry is coded in contexts
 # that also see the previous frame's vertices, and also, for
-# comparison, as a key frame's (--no-geometry-reference). The contexts
+# comparison, as a key frame's (--no-geometry-reference); and the whole
+# frames once more without block motion (--no-motion). The contexts
 # differ, not the quantisation, so every variant decodes to the same
 # vertices: equal RMS by construction (tests/sequence checks the positions).
 #
@@ -37,11 +38,12 @@ out="$repo/benchmarks/out/seq"
 mkdir -p "$out"
 csv="$repo/benchmarks/out/sequence.csv"
 frames_csv="$repo/benchmarks/out/sequence_frames.csv"
-echo "sequence,frames,vertices_per_frame,octree_intra_B,octree_inter_B,octree_ratio,total_intra_B,total_inter_B,total_ratio,total_inter_plain_geometry_B,plain_geometry_ratio,inter_frames_kept,decode_intra_ms,decode_inter_ms" > "$csv"
+echo "sequence,frames,vertices_per_frame,octree_intra_B,octree_inter_B,octree_ratio,total_intra_B,total_inter_B,total_ratio,total_inter_plain_geometry_B,plain_geometry_ratio,total_inter_no_motion_B,no_motion_ratio,inter_frames_kept,decode_intra_ms,decode_inter_ms" > "$csv"
 echo "sequence,frame,intra_B,inter_B,inter_plain_geometry_B,inter_key" > "$frames_csv"
 
-printf "%-12s %6s %9s | %12s %12s %6s | %12s %12s %6s | %12s %6s | %5s | %9s %9s\n" sequence frames "v/frame" \
-  "octree intra" "octree inter" ratio "total intra" "total inter" ratio "geo as key" ratio kept "dec intra" "dec inter"
+printf "%-12s %6s %9s | %12s %12s %6s | %12s %12s %6s | %12s %6s | %12s %6s | %5s | %9s %9s\n" sequence frames "v/frame" \
+  "octree intra" "octree inter" ratio "total intra" "total inter" ratio "geo as key" ratio "no motion" ratio kept \
+  "dec intra" "dec inter"
 for kind in enright rigid morph; do
   [ -n "$only" ] && [ "$only" != "$kind" ] && continue
   dir="$out/$kind$res"
@@ -59,6 +61,8 @@ for kind in enright rigid morph; do
   done
   "$isoz" encode --sequence $files --no-geometry-reference --key-interval 100000 -o "$tmp/inter_plain.isozs" --json -q \
     > "$tmp/inter_plain.json"
+  "$isoz" encode --sequence $files --no-motion --key-interval 100000 -o "$tmp/inter_still.isozs" --json -q \
+    > "$tmp/inter_still.json"
   # Decode every frame after the one before it (inter) or alone (intra);
   # the per-frame times are read from isoz decode --all.
   for m in intra inter; do
@@ -75,7 +79,7 @@ def times(m):
         if x: t.append(float(x.group(1)) * (1 if x.group(2) == "ms" else 1000))
     return t
 io, eo, it, et = load("intra_octree"), load("inter_octree"), load("intra_total"), load("inter_total")
-ep = load("inter_plain")
+ep, es = load("inter_plain"), load("inter_still")
 n = len(io["frames"])
 v = sum(f["vertices"] for f in it["frames"]) / n
 # Frames 1.. (frame 0 is a key frame in both).
@@ -83,8 +87,8 @@ s = lambda j: sum(f["bytes"] for f in j["frames"][1:])
 kept = sum(1 for f in et["frames"][1:] if not f["key"])
 ti, te = times("intra"), times("inter")
 di, de = sum(ti[1:]) / max(len(ti) - 1, 1), sum(te[1:]) / max(len(te) - 1, 1)
-row = [name, n, round(v), s(io), s(eo), s(eo) / s(io), s(it), s(et), s(et) / s(it), s(ep), s(ep) / s(it), kept, di, de]
-print("%-12s %6d %9d | %12d %12d %6.3f | %12d %12d %6.3f | %12d %6.3f | %5d | %7.0f ms %7.0f ms" % tuple(row))
+row = [name, n, round(v), s(io), s(eo), s(eo) / s(io), s(it), s(et), s(et) / s(it), s(ep), s(ep) / s(it), s(es), s(es) / s(it), kept, di, de]
+print("%-12s %6d %9d | %12d %12d %6.3f | %12d %12d %6.3f | %12d %6.3f | %12d %6.3f | %5d | %7.0f ms %7.0f ms" % tuple(row))
 open(csv, "a").write(",".join(str(x) for x in row) + "\n")
 with open(frames_csv, "a") as f:
     for k in range(n):
@@ -92,7 +96,8 @@ with open(frames_csv, "a") as f:
                                          1 if et["frames"][k]["key"] else 0))
 PY
 done
-echo "(bytes of frames 1..N-1; 'geo as key': inter frames with geometry coded as a key frame's; 'kept': inter"
+echo "(bytes of frames 1..N-1; 'geo as key': inter frames with geometry coded as a key frame's; 'no motion':"
+echo " inter frames against the same point of the previous frame, no block motion; 'kept': inter"
 echo " frames kept, the rest were cheaper alone; decode: mean per frame)"
 svg="$repo/benchmarks/out/sequence_bytes.svg"
 /usr/bin/python3 "$here/plot_sequence.py" "$frames_csv" "$svg"

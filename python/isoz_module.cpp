@@ -168,12 +168,16 @@ py::bytes encodeArray(const py::array& a, const std::string& order, const Encode
 // against the one before it and dropped (the encoder keeps its octree).
 class SequenceEncoderPy {
  public:
-  SequenceEncoderPy(std::uint32_t frames, const EncodeSettings& s, int keyInterval, bool alwaysInter) : settings_(s) {
+  SequenceEncoderPy(std::uint32_t frames, const EncodeSettings& s, int keyInterval, bool alwaysInter, bool motion,
+                    bool geometryReference)
+      : settings_(s) {
     if (frames == 0) throw InputError("a sequence needs at least one frame");
     if (keyInterval < 1) throw InputError("key_interval must be at least 1, not " + std::to_string(keyInterval));
     SequenceOptions so;
     so.keyInterval = keyInterval;
     so.keepCheaper = !alwaysInter;
+    so.motion = motion;
+    so.geometryReference = geometryReference;
     encoder_ = std::make_unique<SequenceEncoder>(frames, encodeOptions(s), so);
     frames_ = frames;
   }
@@ -430,8 +434,9 @@ PYBIND11_MODULE(_isoz, m) {
   });
 
   py::class_<SequenceEncoderPy>(m, "SequenceEncoder")
-      .def(py::init<std::uint32_t, const EncodeSettings&, int, bool>(), py::arg("frames"), py::arg("settings"),
-           py::arg("key_interval"), py::arg("always_inter"))
+      .def(py::init<std::uint32_t, const EncodeSettings&, int, bool, bool, bool>(), py::arg("frames"),
+           py::arg("settings"), py::arg("key_interval"), py::arg("always_inter"), py::arg("motion") = true,
+           py::arg("geometry_reference") = true)
       .def("add_path",
            [](SequenceEncoderPy& e, const std::string& path, const EncodeSettings& s, const std::string& grid,
               const std::optional<std::array<int, 3>>& dims, const std::optional<std::string>& type,

@@ -264,9 +264,10 @@ void addEncodeCommand(CommandRegistry& registry) {
                 "every frame alone")
       ->capture_default_str()
       ->check(CLI::Range(1, 1 << 20));
-  c->add_flag("--motion", a->motion,
-              "--sequence, experimental: send block motion (the displacement that aligns the previous frame with "
-              "this one, per block of about 16 voxels); so far it costs more than it saves (benchmarks/README.md)");
+  c->add_flag("--no-motion", a->noMotion,
+              "--sequence: send no block motion (by default each inter frame sends, per block of about 16 voxels, "
+              "the displacement that aligns the previous frame with it, and its signs and vertices are coded "
+              "against the previous frame moved by it)");
   c->add_flag("--always-inter", a->alwaysInter,
               "--sequence: code every frame between key frames against the one before it, even where it is smaller "
               "coded alone (by default isoz codes each inter frame both ways and keeps the smaller)");

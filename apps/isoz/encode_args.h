@@ -27,7 +27,7 @@ struct EncodeArgs {
   bool batch = false;               // one file of a batch: write it, print nothing
   bool sequence = false;            // the inputs are frames: one .isozs
   int keyInterval = 30;
-  bool motion = false;
+  bool noMotion = false;
   bool alwaysInter = false;
   bool noGeometryReference = false;
   int motionBlockLog2 = -1;

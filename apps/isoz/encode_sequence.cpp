@@ -40,7 +40,7 @@ int encodeSequence(const EncodeArgs& a) {
   Stopwatch total;
   SequenceOptions so;
   so.keyInterval = a.keyInterval;
-  so.motion = a.motion;
+  so.motion = !a.noMotion;
   so.keepCheaper = !a.alwaysInter;
   so.geometryReference = !a.noGeometryReference;
   so.motionBlockLog2 = a.motionBlockLog2;

@@ -111,11 +111,15 @@ def _encode_pyopenvdb(source, settings):
 
 def encode_sequence(frames, iso=None, inside=None, *, key_interval=30, always_inter=False, error=None,
                     bins_tangent=None, bins_normal=None, placement=None, contexts="isoz", order="zyx", name="volume",
-                    spacing=None, grid="", dims=None, type=None, resolution=None, geometry=True):
+                    spacing=None, grid="", dims=None, type=None, resolution=None, geometry=True, motion=True,
+                    geometry_reference=True):
     """Compresses the frames of an animation to .isozs bytes, as
     `isoz encode --sequence` does: each frame is coded against the one before
     it (a key frame every key_interval frames, and wherever a frame is smaller
     coded alone, unless always_inter).
+
+    motion=False sends no block motion (`--no-motion`); geometry_reference=False
+    codes inter frames' vertices as a key frame's (`--no-geometry-reference`).
 
     frames: a sequence of what `encode` takes (paths, 3-D numpy arrays or
     pyopenvdb.FloatGrids; they may be mixed), in order. Frames are built and
@@ -125,7 +129,8 @@ def encode_sequence(frames, iso=None, inside=None, *, key_interval=30, always_in
     frames = list(frames)
     settings = _settings(iso, inside, bins_tangent, bins_normal, placement, contexts, geometry)
     settings.error = None if error is None else float(error)
-    enc = _isoz.SequenceEncoder(len(frames), settings, int(key_interval), bool(always_inter))
+    enc = _isoz.SequenceEncoder(len(frames), settings, int(key_interval), bool(always_inter), bool(motion),
+                                bool(geometry_reference))
     for source in frames:
         if isinstance(source, (str, bytes, _os.PathLike)):
             enc.add_path(_os.fsdecode(source), settings, grid=grid, dims=None if dims is None else tuple(dims),

@@ -84,7 +84,8 @@ struct EncodeOptions {
   const SignReference* reference = nullptr;
   // With `reference`: the previous frame's decoded vertices, which the
   // geometry contexts then see too (StreamHeader::geometryReference, format
-  // 2.2). Not owned; ignored without `reference` or without positions.
+  // 2.2 and 2.3), moved by the reference's motion. Not owned; ignored without
+  // `reference` or without positions.
   const VertexReference* vertexReference = nullptr;
 };
 

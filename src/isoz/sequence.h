@@ -42,10 +42,11 @@ struct SequenceOptions {
   // frames' index spaces must agree for one to predict the other).
   int keyInterval = 30;
   // Block motion (motion_field.h): send per block the displacement that
-  // aligns the previous frame with this one. Off (the default, which
-  // measured better so far: benchmarks/README.md, "Sequences"): the contexts
-  // look at the same point of the previous frame, and no motion is sent.
-  bool motion = false;
+  // aligns the previous frame with this one; the signs' and the vertices'
+  // references both move by it. Off: they look at the same point of the
+  // previous frame, and no motion is sent (benchmarks/README.md, "Sequences":
+  // motion saves 3-8% on the shared sequences).
+  bool motion = true;
   int motionBlockLog2 = -1;  // -1: motionBlockLog2(L)
   // Code each inter frame also alone, and keep the smaller (then it is a key
   // frame): a sequence is never larger than its frames coded alone (but for

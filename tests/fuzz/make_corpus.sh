@@ -45,7 +45,7 @@ for k in range(4):
     vdb.write(f"{sys.argv[1]}/seq_{k}.vdb", grids=[g])
 PY
 "$isoz" encode --sequence "$tmp"/seq_?.vdb -o "$tmp/moving.isozs" -q --key-interval 3 --always-inter >/dev/null
-"$isoz" encode --sequence "$tmp"/seq_?.vdb -o "$tmp/moving_motion.isozs" -q --motion --always-inter --error 0.2 >/dev/null
+"$isoz" encode --sequence "$tmp"/seq_?.vdb -o "$tmp/moving_motion.isozs" -q --always-inter --error 0.2 >/dev/null
 "$isoz" encode --sequence "$tmp"/seq_?.vdb -o "$tmp/moving_plain.isozs" -q --always-inter --no-geometry-reference >/dev/null
 for f in "$tmp"/*.isozs; do
   n=$(basename "$f" .isozs)

@@ -382,6 +382,24 @@ def test_sequence_of_arrays_gives_the_cli_sequence_of_files(tmp_path):
     assert np.array_equal(isoz.decode_frame(data, 2).faces, dec.frame(2).faces)
 
 
+def test_sequence_motion_and_geometry_reference_switch_contexts_not_vertices():
+    frames = moving_volumes()
+    streams = {}
+    for motion in (True, False):
+        for geometry_reference in (True, False):
+            streams[motion, geometry_reference] = isoz.encode_sequence(
+                frames, iso=300, always_inter=True, motion=motion, geometry_reference=geometry_reference)
+    # Each switch changes what the inter frames are coded against...
+    assert len(set(streams.values())) == 4
+    # ... and none changes a vertex.
+    default = isoz.SequenceDecoder(streams[True, True])
+    for data in streams.values():
+        dec = isoz.SequenceDecoder(data)
+        for k in range(dec.frame_count):
+            assert not dec.is_key(k) or k == 0
+            assert np.array_equal(dec.frame(k).vertices, default.frame(k).vertices)
+
+
 def test_sequence_errors_are_value_errors():
     with pytest.raises(ValueError, match="at least 1"):
         isoz.encode_sequence(moving_volumes(2), iso=300, key_interval=0)

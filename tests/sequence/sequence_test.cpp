@@ -115,6 +115,43 @@ Frames framesWithSmoothGeometry(int count) {
   return fr;
 }
 
+// A stream marked as format 2.`minor`, its header CRC made right.
+std::vector<std::uint8_t> withMinor(const std::uint8_t* stream, std::size_t size, std::uint8_t minor) {
+  std::vector<std::uint8_t> out(stream, stream + size);
+  out[5] = minor;
+  std::size_t pos = 6, headerLength = 0;
+  for (int shift = 0;; shift += 7) {
+    const std::uint8_t b = out[pos++];
+    headerLength |= std::size_t(b & 0x7F) << shift;
+    if (!(b & 0x80)) break;
+  }
+  const std::uint32_t crc = crc32(out.data() + pos, headerLength, crc32(out.data(), pos));
+  for (int i = 0; i < 4; ++i) out[pos + headerLength + std::size_t(i)] = std::uint8_t(crc >> (8 * i));
+  return out;
+}
+
+// Two frames of one shape, the second translated by `shift`, with vertices
+// off their predictions by a smooth field that moves with the shape.
+Frames translatedWithGeometry(const std::array<int, 3>& shift) {
+  const InsideFn shape = movingShape(0);
+  Frames fr;
+  for (int f = 0; f < 2; ++f) {
+    const std::array<int, 3> s = {f * shift[0], f * shift[1], f * shift[2]};
+    fr.octrees.push_back(octreeAt(6, {0, 0, 0}, [=](int x, int y, int z) { return shape(x - s[0], y - s[1], z - s[2]); }));
+    StreamHeader h;
+    const std::vector<std::uint8_t> plain = encodeStream(fr.octrees.back(), h);
+    std::vector<Vec3> p = decodeStream(plain.data(), plain.size()).vertexPositions;
+    for (Vec3& v : p) {
+      const Vec3 q{v[0] - s[0], v[1] - s[1], v[2] - s[2]};  // where this point of the shape was in frame 0
+      v[0] += 0.3 * std::sin(0.35 * q[1] + 0.2 * q[2]);
+      v[1] += 0.3 * std::sin(0.3 * q[2] + 0.25 * q[0]);
+      v[2] += 0.3 * std::sin(0.4 * q[0] + 0.15 * q[1]);
+    }
+    fr.positions.push_back(std::move(p));
+  }
+  return fr;
+}
+
 }  // namespace
 
 TEST_CASE("every frame of a sequence decodes to its input, in any order", "[sequence]") {
@@ -232,6 +269,20 @@ TEST_CASE("inter frames' geometry costs less against the previous frame's vertic
   for (std::size_t k = 0; k < fr.octrees.size(); ++k) CHECK(dec.frame(k).decoded.vertexPositions == predictedPositions[k]);
 }
 
+TEST_CASE("the vertex reference moves with the block motion", "[sequence]") {
+  const Frames fr = translatedWithGeometry({5, -3, 2});
+  std::vector<SequenceFrameStats> still, moved;
+  std::vector<std::vector<Vec3>> stillPositions, movedPositions;
+  encodeFrames(fr, 100, true, &still, &stillPositions, /*motion=*/false, false);
+  const std::vector<std::uint8_t> bytes = encodeFrames(fr, 100, true, &moved, &movedPositions, /*motion=*/true, false);
+  INFO("frame 1 geometry: reference at the same point " << still[1].stream.geometryChunkBytes
+                                                          << " B, moved by the motion " << moved[1].stream.geometryChunkBytes << " B");
+  CHECK(moved[1].stream.geometryChunkBytes * 100 < still[1].stream.geometryChunkBytes * 25);
+  CHECK(stillPositions[1] == movedPositions[1]);
+  SequenceDecoder dec(bytes.data(), bytes.size());
+  CHECK(dec.frame(1).decoded.vertexPositions == movedPositions[1]);
+}
+
 TEST_CASE("an inter frame does not decode without its sequence", "[sequence]") {
   const Frames fr = makeFrames(2, false);
   const std::vector<std::uint8_t> bytes = encodeFrames(fr, 100, false, nullptr, nullptr, false, false);
@@ -239,7 +290,7 @@ TEST_CASE("an inter frame does not decode without its sequence", "[sequence]") {
   REQUIRE(p.frames.size() == 2);
   REQUIRE(p.frames[1].kind == FrameKind::Inter);
   const std::uint8_t* inter = bytes.data() + p.frames[1].offset;
-  CHECK(inter[5] == kFormatMinorInter);  // written as 2.2
+  CHECK(inter[5] == kFormatMinorInter);  // written as 2.3
   try {
     decodeStream(inter, p.frames[1].length);
     FAIL("an inter frame decoded alone");
@@ -271,23 +322,26 @@ TEST_CASE("an inter frame does not decode without its sequence", "[sequence]") {
   o.vertexReference = &vertices;
   CHECK(decodeStream(second, q.frames[1].length, o).octree == g.octrees[1]);
 
-  // The retired 2.1 inter frames (product contexts) are refused by name: the
-  // same frame marked 2.1, its header CRC made right.
-  std::vector<std::uint8_t> retired(second, second + q.frames[1].length);
-  retired[5] = kFormatMinorInterRetired;
-  std::size_t pos = 6, headerLength = 0;
-  for (int shift = 0;; shift += 7) {
-    const std::uint8_t b = retired[pos++];
-    headerLength |= std::size_t(b & 0x7F) << shift;
-    if (!(b & 0x80)) break;
-  }
-  const std::uint32_t crc = crc32(retired.data() + pos, headerLength, crc32(retired.data(), pos));
-  for (int i = 0; i < 4; ++i) retired[pos + headerLength + std::size_t(i)] = std::uint8_t(crc >> (8 * i));
+  // 2.2 frames, whose vertex reference did not move with the motion, are
+  // still read: without motion they are 2.3's bytes.
+  const std::vector<std::uint8_t> older = withMinor(second, q.frames[1].length, kFormatMinorInterUnmoved);
+  CHECK(decodeStream(older.data(), older.size(), o).vertexPositions ==
+        decodeStream(second, q.frames[1].length, o).vertexPositions);
+  // The retired 2.1 inter frames (product contexts) are refused by name, and
+  // so are inter frames newer than this decoder.
+  const std::vector<std::uint8_t> retired = withMinor(second, q.frames[1].length, kFormatMinorInterRetired);
   try {
     decodeStream(retired.data(), retired.size(), o);
     FAIL("a 2.1 inter frame decoded");
   } catch (const FormatError& e) {
     CHECK(std::string(e.what()).find("format 2.1") != std::string::npos);
+  }
+  const std::vector<std::uint8_t> newer = withMinor(second, q.frames[1].length, kFormatMinorInter + 1);
+  try {
+    decodeStream(newer.data(), newer.size(), o);
+    FAIL("an inter frame newer than the decoder decoded");
+  } catch (const FormatError& e) {
+    CHECK(std::string(e.what()).find("newer than this decoder") != std::string::npos);
   }
 }
 

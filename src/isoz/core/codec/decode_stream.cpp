@@ -190,7 +190,8 @@ Decoded decode(const std::uint8_t* data, std::size_t size, const DecodeOptions& 
       const ByteSpan normal = whole && normalTable.tableComplete ? normalTable.streams[b] : ByteSpan{};
       const ByteSpan tangent = whole && tangentTable.tableComplete ? tangentTable.streams[b] : ByteSpan{};
       const GeometryReference gref =
-          brickGeometryReference(h.geometryReference ? options.vertexReference : nullptr, h.domain, domain);
+          brickGeometryReference(h.geometryReference ? options.vertexReference : nullptr, h.domain, domain,
+                                 reference && h.versionMinor != kFormatMinorInterUnmoved ? reference->motion() : nullptr);
       r.geometry = decodeGeometry(r.octree, h.scheme, params ? &*params : nullptr, normal, tangent, gref);
       r.geometryDecoded = whole;
       r.normals = r.geometry.normals, r.tangents = r.geometry.tangents;

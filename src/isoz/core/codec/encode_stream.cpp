@@ -160,7 +160,8 @@ std::vector<std::uint8_t> encodeSplit(const BrickSplit& split, const std::vector
     st.binsNormal = params.binsNormal;
     parallelFor(nb, options.threads, [&](std::size_t b) {
       const GeometryReference reference = brickGeometryReference(
-          header.geometryReference ? options.vertexReference : nullptr, domain, split.bricks[b].domain());
+          header.geometryReference ? options.vertexReference : nullptr, domain, split.bricks[b].domain(),
+          options.reference ? options.reference->motion() : nullptr);
       bricks[b].geometry = encodeGeometry(split.bricks[b], options.scheme, params, residuals[b],
                                           decodedPositions ? &bricks[b].decoded : nullptr, reference);
       residuals[b] = GeometryResiduals{};

@@ -41,7 +41,11 @@ std::vector<ReferenceBins> referenceBins(const SignOctree& octree, const std::ve
   for (std::size_t i = 0; i < vertices.size(); ++i) {
     const SurfaceVertex& v = vertices[i];
     const Vec3 o = cellOrigin(octree, v.cell);
-    const Vec3 g{o[0] + reference.offset[0], o[1] + reference.offset[1], o[2] + reference.offset[2]};
+    Vec3 g{o[0] + reference.offset[0], o[1] + reference.offset[1], o[2] + reference.offset[2]};
+    if (reference.motion) {
+      const std::array<int, 3> mv = reference.motion->at(std::int64_t(g[0]), std::int64_t(g[1]), std::int64_t(g[2]));
+      for (int a = 0; a < 3; ++a) g[a] += mv[a];
+    }
     // Lattice points: whole numbers, exactly.
     const std::int64_t gx = std::int64_t(g[0]), gy = std::int64_t(g[1]), gz = std::int64_t(g[2]);
     const std::uint32_t around = reference.frame->neighbourhood(gx, gy, gz);
@@ -84,8 +88,10 @@ float floatAbove(double v) {
 
 }  // namespace
 
-GeometryReference brickGeometryReference(const VertexReference* frame, const Domain& whole, const Domain& brick) {
+GeometryReference brickGeometryReference(const VertexReference* frame, const Domain& whole, const Domain& brick,
+                                         const MotionField* motion) {
   GeometryReference r;
+  r.motion = motion;
   if (!frame) return r;
   const Vec3 o = brickOffset(whole, brick);
   r.frame = frame;

@@ -11,6 +11,7 @@
 #include "isoz/codec.h"
 #include "isoz/core/codec/geometry_params.h"
 #include "isoz/core/format/substreams.h"
+#include "isoz/core/sequence/motion_field.h"
 #include "isoz/core/sequence/vertex_reference.h"
 
 namespace isoz {
@@ -30,13 +31,17 @@ GeometryParams chooseGeometryParams(const EncodeOptions& options, const std::vec
 
 // The previous frame's vertices for an inter frame's geometry
 // (geometry_traversal.h); `offset`: the index-space point of the coded
-// octree's lattice origin (its domain origin, plus the brick's offset).
+// octree's lattice origin (its domain origin, plus the brick's offset);
+// `motion`, when given, moves each vertex's look-up by its block's
+// displacement, as it moves the sign reference (format 2.3).
 struct GeometryReference {
   const VertexReference* frame = nullptr;
   Vec3 offset{0, 0, 0};
+  const MotionField* motion = nullptr;
 };
 // The reference of the brick `brick` of a stream over `whole` (none without `frame`).
-GeometryReference brickGeometryReference(const VertexReference* frame, const Domain& whole, const Domain& brick);
+GeometryReference brickGeometryReference(const VertexReference* frame, const Domain& whole, const Domain& brick,
+                                         const MotionField* motion = nullptr);
 
 struct GeometryStreams {
   std::vector<std::uint8_t> normal;   // normal bins

@@ -13,7 +13,7 @@ namespace {
 
 constexpr std::uint8_t kMagic[4] = {'I', 'S', 'O', 'Z'};
 
-// Bit 7 of the contexts byte: an inter frame (format 2.2).
+// Bit 7 of the contexts byte: an inter frame (format 2.2 and 2.3).
 constexpr std::uint8_t kInterBit = 0x80;
 // Bit 6, with bit 7: the geometry is coded against the previous frame's vertices.
 constexpr std::uint8_t kGeometryReferenceBit = 0x40;
@@ -86,7 +86,10 @@ StreamHeader readHeaderPayload(ByteReader& r, std::uint8_t major, std::uint8_t m
   if ((scheme & kInterBit) && minor == kFormatMinorInterRetired)
     throw FormatError("header: an inter frame of format 2.1, whose octree contexts this version no longer reads "
                       "(2.1 was written by isoz for a day in December 2026); encode the sequence again");
-  if ((scheme & kInterBit) && minor >= kFormatMinorInter) {
+  if ((scheme & kInterBit) && minor > kFormatMinorInter)
+    throw FormatError("header: an inter frame of format 2." + std::to_string(minor) +
+                      ", newer than this decoder reads (2." + std::to_string(kFormatMinorInter) + ")");
+  if ((scheme & kInterBit) && minor >= kFormatMinorInterUnmoved) {
     h.interFrame = true;
     scheme = std::uint8_t(scheme & ~kInterBit);
     if (scheme & kGeometryReferenceBit) {

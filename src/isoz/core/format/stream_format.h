@@ -15,11 +15,14 @@ namespace isoz {
 
 constexpr std::uint8_t kFormatMajor = 2;
 constexpr std::uint8_t kFormatMinor = 0;
-// Inter frames of a sequence (docs/FORMAT.md, "Sequences") are written as 2.2:
+// Inter frames of a sequence (docs/FORMAT.md, "Sequences") are written as 2.3:
 // a 2.0 reader refuses them (their contexts byte is unknown to it) instead of
-// decoding them without the frame they refer to. 2.1 inter frames (product
-// contexts, written by isoz for a day) are refused with a message saying so.
-constexpr std::uint8_t kFormatMinorInter = 2;
+// decoding them without the frame they refer to. 2.3 moves the vertex
+// reference by the block motion; 2.2 frames (which did not) are still read.
+// 2.1 inter frames (product contexts, written by isoz for a day) are refused
+// with a message saying so, and so are inter frames newer than 2.3.
+constexpr std::uint8_t kFormatMinorInter = 3;
+constexpr std::uint8_t kFormatMinorInterUnmoved = 2;  // vertex reference not moved by the motion
 constexpr std::uint8_t kFormatMinorInterRetired = 1;
 
 // Which side of the iso value is inside: Below means value <= iso is inside

@@ -28,6 +28,7 @@ class SignReference {
   // The motion to apply from now on (null: none); the encoder estimates it
   // against this same reference first.
   void setMotion(const MotionField* motion) { motion_ = motion; }
+  const MotionField* motion() const { return motion_; }
 
   // 1 inside, 0 outside: the frame's sign at index-space point (x, y, z)
   // moved by the point's block displacement.
