@@ -36,7 +36,7 @@ done
 
 # Sequences: a small sphere moving half a voxel a frame (pyopenvdb), with and
 # without block motion, and with inter frames' geometry coded as a key
-# frame's (2.1); the target reads a mode byte first (odd: prefix).
+# frame's; the target reads a mode byte first (odd: prefix).
 /usr/bin/python3 - "$tmp" <<'PY'
 import sys, pyopenvdb as vdb
 for k in range(4):
@@ -44,7 +44,7 @@ for k in range(4):
     g.name = "surface"
     vdb.write(f"{sys.argv[1]}/seq_{k}.vdb", grids=[g])
 PY
-"$isoz" encode --sequence "$tmp"/seq_?.vdb -o "$tmp/moving.isozs" -q --key-interval 3 --always-inter >/dev/null
+"$isoz" encode --sequence "$tmp"/seq_?.vdb -o "$tmp/moving.isozs" -q --key-interval 3 --always-inter --no-motion >/dev/null
 "$isoz" encode --sequence "$tmp"/seq_?.vdb -o "$tmp/moving_motion.isozs" -q --always-inter --error 0.2 >/dev/null
 "$isoz" encode --sequence "$tmp"/seq_?.vdb -o "$tmp/moving_plain.isozs" -q --always-inter --no-geometry-reference >/dev/null
 for f in "$tmp"/*.isozs; do
