@@ -10,6 +10,9 @@
 //       about a fixed axis and sliding along x, rebuilt each frame.
 //   isoz_make_sequence morph [--target PATH.vdb] [--morph-time T] ... -o DIR
 //       LevelSetMorphing from a sphere into a shipped level set (armadillo).
+//   isoz_make_sequence sphere [--radius R] [--step S] ... -o DIR
+//       A sphere translating along x by a fraction of a voxel a frame: the
+//       simplest motion, where every frame's surface is exact.
 //
 // Every frame uses the same transform (voxel size 1/N, index origin at world
 // 0), so a codec can compare frames voxel by voxel in index space.
@@ -314,6 +317,33 @@ void runRigid(const Common& c, double degreesPerFrame, double stepVoxels) {
 }
 
 // ---------------------------------------------------------------------------
+// sphere
+
+// An exact sphere level set per frame (createLevelSetSphere), its centre on a
+// path along x centred in the cube: a motion with no deformation and no
+// resampling error, the easiest case for inter-frame prediction.
+void runSphere(const Common& c, double radiusVoxels, double stepVoxels) {
+  SequenceWriter out(c, "sphere");
+  Stopwatch total;
+  const double dx = 1.0 / c.resolution;
+  const double x0 = 0.5 - 0.5 * (c.frames - 1) * stepVoxels * dx;
+  const double reach = 0.5 * std::abs((c.frames - 1) * stepVoxels) + radiusVoxels + kHalfWidth;
+  if (reach >= 0.5 * c.resolution)
+    throw UsageError("the sphere leaves the cube: radius " + fixed(radiusVoxels, 1) + " + path " +
+                     fixed(std::abs((c.frames - 1) * stepVoxels), 1) + " voxels for --resolution " +
+                     std::to_string(c.resolution) + " (keep radius + path / 2 + 3 below N / 2)");
+  for (int k = 0; k < c.frames; ++k) {
+    Stopwatch w;
+    const double x = x0 + k * stepVoxels * dx;
+    FloatGrid::Ptr frame = openvdb::tools::createLevelSetSphere<FloatGrid>(
+        float(radiusVoxels * dx), openvdb::Vec3f(float(x), 0.5f, 0.5f), float(dx), kHalfWidth);
+    frame->setTransform(frameTransform(c.resolution));
+    out.write(k, *frame, double(k), "shift=" + fixed(k * stepVoxels + 0.0, 2) + " voxels", w.seconds());
+  }
+  out.summary(total.seconds());
+}
+
+// ---------------------------------------------------------------------------
 // morph
 
 FloatGrid::Ptr readLevelSet(const std::string& path) {
@@ -486,6 +516,7 @@ int main(int argc, char** argv) {
 
   Common c;
   double degreesPerFrame = 1.5, stepVoxels = 0.5;
+  double sphereRadius = 70, sphereStep = 0.5;
   std::string target = kDefaultTarget;
   std::optional<double> morphTime;
 
@@ -508,7 +539,12 @@ int main(int argc, char** argv) {
           "repository root), scaled so its longest side is 0.7 and centred; equal morph-time steps,\n"
           "frame 0 the sphere, the last frame the converged target.");
 
-  for (auto* s : {enright, rigid, morph}) {
+  auto* sphere = app.add_subcommand(
+      "sphere",
+      "A sphere (radius --radius voxels) translating along x by --step voxels a frame, its path centred in\n"
+      "the cube; every frame an exact level set (createLevelSetSphere).");
+
+  for (auto* s : {enright, rigid, morph, sphere}) {
     s->add_option("-o,--output", c.outDir, "Output directory (created if missing)")->required();
     s->add_option("--resolution", c.resolution, "Voxels across the unit cube, N (voxel size 1/N)")
         ->check(CLI::Range(16, 4096))
@@ -521,6 +557,10 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(-360.0, 360.0))
       ->capture_default_str();
   rigid->add_option("--step", stepVoxels, "Translation per frame along x, in voxels")
+      ->check(CLI::Range(-64.0, 64.0))
+      ->capture_default_str();
+  sphere->add_option("--radius", sphereRadius, "Radius, in voxels")->check(CLI::Range(2.0, 1e6))->capture_default_str();
+  sphere->add_option("--step", sphereStep, "Translation per frame along x, in voxels")
       ->check(CLI::Range(-64.0, 64.0))
       ->capture_default_str();
   morph->add_option("--target", target, "Target level set (.vdb; the first float level-set grid in it)")
@@ -546,6 +586,7 @@ int main(int argc, char** argv) {
     openvdb::initialize();
     if (enright->parsed()) runEnright(c);
     else if (rigid->parsed()) runRigid(c, degreesPerFrame, stepVoxels);
+    else if (sphere->parsed()) runSphere(c, sphereRadius, sphereStep);
     else runMorph(c, target, morphTime);
   } catch (const UsageError& e) {
     std::cerr << "isoz_make_sequence: error: " << e.what() << "\n";

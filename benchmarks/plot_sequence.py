@@ -4,8 +4,9 @@
     plot_sequence.py sequence_frames.csv out.svg
 
 One panel per sequence (benchmarks/sequence.sh writes the CSV): kB per frame
-coded alone (intra), inter with geometry coded as a key frame's (2.1), and
-inter with geometry against the previous frame's vertices (2.2, the default).
+coded alone (intra), inter with geometry coded as a key frame's
+(--no-geometry-reference), and inter with geometry against the previous
+frame's vertices (the default).
 Standard library only.
 """
 import csv
@@ -17,8 +18,8 @@ for r in csv.DictReader(open(sys.argv[1])):
     rows.setdefault(r["sequence"], []).append(r)
 
 W, H, PAD_L, PAD_B, PAD_T = 340, 240, 52, 36, 28
-series = [("intra_B", "#888888", "intra"), ("inter_plain_geometry_B", "#e08a2c", "inter, geometry as key (2.1)"),
-          ("inter_B", "#1f5fbf", "inter (2.2)")]
+series = [("intra_B", "#888888", "intra"), ("inter_plain_geometry_B", "#e08a2c", "inter, geometry as key"),
+          ("inter_B", "#1f5fbf", "inter (default)")]
 out = ['<svg xmlns="http://www.w3.org/2000/svg" width="%d" height="%d" font-family="sans-serif" font-size="11">'
        % (W * len(rows), H + 24), '<rect width="100%" height="100%" fill="white"/>']
 for p, (name, frames) in enumerate(rows.items()):

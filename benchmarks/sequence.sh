@@ -10,13 +10,14 @@
 # differ, not the quantisation, so every variant decodes to the same
 # vertices: equal RMS by construction (tests/sequence checks the positions).
 #
-#   benchmarks/sequence.sh [BUILD_DIR] [--frames=N] [--resolution=N] [--only=enright|rigid|morph]
+#   benchmarks/sequence.sh [BUILD_DIR] [--frames=N] [--resolution=N] [--only=enright|rigid|morph|sphere]
 #
 # Frames are made by isoz_make_sequence into benchmarks/out/seq/<name><res>/
 # (never committed) unless they are there already. Writes
 # benchmarks/out/sequence.csv, the bytes of every frame in
 # benchmarks/out/sequence_frames.csv and their plot in
-# benchmarks/out/sequence_bytes.svg. About 15 minutes on 2 cores at 256^3.
+# benchmarks/out/sequence_bytes.svg (--only replaces that sequence's rows and
+# keeps the others'). About 15 minutes on 2 cores at 256^3.
 set -euo pipefail
 here="$(cd "$(dirname "$0")" && pwd)"
 repo="$(dirname "$here")"
@@ -38,13 +39,23 @@ out="$repo/benchmarks/out/seq"
 mkdir -p "$out"
 csv="$repo/benchmarks/out/sequence.csv"
 frames_csv="$repo/benchmarks/out/sequence_frames.csv"
-echo "sequence,frames,vertices_per_frame,octree_intra_B,octree_inter_B,octree_ratio,total_intra_B,total_inter_B,total_ratio,total_inter_plain_geometry_B,plain_geometry_ratio,total_inter_no_motion_B,no_motion_ratio,inter_frames_kept,decode_intra_ms,decode_inter_ms" > "$csv"
-echo "sequence,frame,intra_B,inter_B,inter_plain_geometry_B,inter_key" > "$frames_csv"
+header="sequence,frames,vertices_per_frame,octree_intra_B,octree_inter_B,octree_ratio,total_intra_B,total_inter_B,total_ratio,total_inter_plain_geometry_B,plain_geometry_ratio,total_inter_no_motion_B,no_motion_ratio,inter_frames_kept,decode_intra_ms,decode_inter_ms"
+frames_header="sequence,frame,intra_B,inter_B,inter_plain_geometry_B,inter_key"
+if [ -n "$only" ] && [ -f "$csv" ] && [ "$(head -n 1 "$csv")" = "$header" ] && [ -f "$frames_csv" ]; then
+  # Keep the other sequences' rows.
+  grep -v "^$only$res," "$csv" > "$csv.tmp" || true
+  mv "$csv.tmp" "$csv"
+  grep -v "^$only$res," "$frames_csv" > "$frames_csv.tmp" || true
+  mv "$frames_csv.tmp" "$frames_csv"
+else
+  echo "$header" > "$csv"
+  echo "$frames_header" > "$frames_csv"
+fi
 
 printf "%-12s %6s %9s | %12s %12s %6s | %12s %12s %6s | %12s %6s | %12s %6s | %5s | %9s %9s\n" sequence frames "v/frame" \
   "octree intra" "octree inter" ratio "total intra" "total inter" ratio "geo as key" ratio "no motion" ratio kept \
   "dec intra" "dec inter"
-for kind in enright rigid morph; do
+for kind in enright rigid morph sphere; do
   [ -n "$only" ] && [ "$only" != "$kind" ] && continue
   dir="$out/$kind$res"
   if [ "$(ls "$dir"/frame_*.vdb 2>/dev/null | wc -l)" -lt "$frames" ]; then
