@@ -44,6 +44,7 @@
 #include "isoz/core/format/byte_io.h"
 #include "isoz/core/octree/sign_octree.h"
 #include "isoz/core/sequence/sign_reference.h"
+#include "isoz/core/util/sparse_bit_grid.h"
 
 namespace isoz {
 
@@ -75,12 +76,14 @@ class OctreeTraversal {
  public:
   // `truth`: the complete octree when encoding, nullptr when decoding.
   OctreeTraversal(SignOctree& out, const SignOctree* truth, ContextScheme scheme, OctreeModels& models)
-      : out_(&out), view_(out), truth_(truth), scheme_(scheme), models_(models) {}
+      : out_(&out), view_(out), truth_(truth), scheme_(scheme), models_(models), leafCover_(gridLevels()),
+        leafInside_(gridLevels()) {}
   // Encoding without a reconstruction: the traversal walks the input octree
   // itself, which holds at every step exactly what a reconstruction would
   // (levels up to l are final when level l is coded). Faster, unchecked.
   OctreeTraversal(const SignOctree& truth, ContextScheme scheme, OctreeModels& models)
-      : out_(nullptr), view_(truth), truth_(&truth), scheme_(scheme), models_(models) {}
+      : out_(nullptr), view_(truth), truth_(&truth), scheme_(scheme), models_(models), leafCover_(gridLevels()),
+        leafInside_(gridLevels()) {}
 
   // Walk one brick: `top` holds levels 0..brickLevel of the whole octree,
   // `brickKey` is the brick's cell at brickLevel. The octree this traversal
@@ -130,6 +133,7 @@ class OctreeTraversal {
         return false;
       }
       setState(l, i, bit ? CellState::Leaf : CellState::Refined);
+      if (bit) markLeaf(l, cell);
       previous = bit;
     }
     return true;
@@ -308,6 +312,7 @@ class OctreeTraversal {
       lo[d] = off[d] == 0 ? base[d] - 1 : base[d];
       hi[d] = off[d] == 2 ? base[d] + 1 : base[d];
     }
+    const int shift = view_.depth() - l;
     for (std::int64_t cz = lo[2]; cz <= hi[2]; ++cz)
       for (std::int64_t cy = lo[1]; cy <= hi[1]; ++cy)
         for (std::int64_t cx = lo[0]; cx <= hi[0]; ++cx) {
@@ -318,13 +323,10 @@ class OctreeTraversal {
             if (s >= 0) return s;
             continue;
           }
-          Key k = packKey(std::uint32_t(cx), std::uint32_t(cy), std::uint32_t(cz));
-          for (int m = l; m >= 0; --m, k = parentKey(k)) {
-            const OctreeCell* cell = view_.find(m, k);
-            if (!cell) continue;
-            if (cell->state == CellState::Leaf) return cell->corners & 1;
-            break;
-          }
+          // A leaf at level l or above holds the cell iff its region holds
+          // the cell's first point (a leaf has no cells below it).
+          const std::uint32_t o[3] = {std::uint32_t(cx) << shift, std::uint32_t(cy) << shift, std::uint32_t(cz) << shift};
+          if (leafCover_.test(o[0], o[1], o[2])) return leafInside_.test(o[0], o[1], o[2]) ? 1 : 0;
         }
     return -1;
   }
@@ -352,12 +354,25 @@ class OctreeTraversal {
     if (out_) out_->level(l)[i].state = state;
   }
 
+  // The finest-lattice regions of the leaves decided so far, and which are
+  // inside: signFromNeighbourLeaf's look-ups, without a hash look-up per
+  // level of each neighbour's ancestors.
+  int gridLevels() const { return view_.depth() < 1 ? 1 : view_.depth(); }
+  void markLeaf(int l, const OctreeCell& cell) {
+    const int shift = view_.depth() - l;
+    const std::uint32_t o[3] = {keyX(cell.key) << shift, keyY(cell.key) << shift, keyZ(cell.key) << shift};
+    leafCover_.fill(o, std::uint32_t(1) << shift);
+    if (cell.corners & 1) leafInside_.fill(o, std::uint32_t(1) << shift);
+  }
+
   SignOctree* out_;          // the reconstruction (null: encoding straight from the input)
   const SignOctree& view_;   // what the traversal walks: *out_, or the input octree
   const SignOctree* truth_;
   ContextScheme scheme_;
   OctreeModels& models_;
   FlatMap<std::uint8_t> sent_;  // points of level l+1 sent in this pass
+  SparseBitGrid leafCover_;     // finest-lattice points under a leaf (markLeaf)
+  SparseBitGrid leafInside_;    // ... under an inside one
   const SignOctree* top_ = nullptr;  // brick mode: levels 0..brickLevel_ of the whole octree
   int brickLevel_ = 0;
   Key brickKey_ = 0;
