@@ -4,6 +4,16 @@
 #include <stdexcept>
 
 namespace isoz {
+namespace {
+
+// Point i of grid27's 27: p + (i % 3, i / 3 % 3, i / 9) h.
+struct GridPoint {
+  std::uint32_t x, y, z;
+  GridPoint(const std::uint32_t p[3], std::uint32_t h, int i)
+      : x(p[0] + std::uint32_t(i % 3) * h), y(p[1] + std::uint32_t(i / 3 % 3) * h), z(p[2] + std::uint32_t(i / 9) * h) {}
+};
+
+}  // namespace
 
 SparseBitGrid::SparseBitGrid(int levels) {
   if (levels < 1 || levels > 21) throw std::invalid_argument("SparseBitGrid: levels out of range");
@@ -63,11 +73,10 @@ std::uint32_t SparseBitGrid::grid27(const std::uint32_t p[3], std::uint32_t h, s
       std::uint32_t leaf = 0;
       for (std::uint32_t m = points; m; m &= m - 1) {
         const int i = __builtin_ctz(m);
-        const std::uint32_t x = p[0] + std::uint32_t(i % 3) * h, y = p[1] + std::uint32_t(i / 3 % 3) * h,
-                            z = p[2] + std::uint32_t(i / 9) * h;
-        const std::uint64_t key = std::uint64_t(x >> 3) | (std::uint64_t(y >> 3) << 21) | (std::uint64_t(z >> 3) << 42);
-        if (key != leafKey) leafKey = key, leaf = leafFrom(code, d, x, y, z);
-        if (leaf < kFirstChild ? leaf != 0 : leafBit(leaf, x, y, z)) out |= 1u << i;
+        const GridPoint q(p, h, i);
+        const std::uint64_t key = std::uint64_t(q.x >> 3) | (std::uint64_t(q.y >> 3) << 21) | (std::uint64_t(q.z >> 3) << 42);
+        if (key != leafKey) leafKey = key, leaf = leafFrom(code, d, q.x, q.y, q.z);
+        if (leaf < kFirstChild ? leaf != 0 : leafBit(leaf, q.x, q.y, q.z)) out |= 1u << i;
       }
       return out;
     }
@@ -86,9 +95,8 @@ std::uint32_t SparseBitGrid::grid27(const std::uint32_t p[3], std::uint32_t h, s
   }
   for (std::uint32_t m = points; m; m &= m - 1) {
     const int i = __builtin_ctz(m);
-    if (leafBit(code, p[0] + std::uint32_t(i % 3) * h, p[1] + std::uint32_t(i / 3 % 3) * h,
-                p[2] + std::uint32_t(i / 9) * h))
-      out |= 1u << i;
+    const GridPoint q(p, h, i);
+    if (leafBit(code, q.x, q.y, q.z)) out |= 1u << i;
   }
   return out;
 }

@@ -47,12 +47,6 @@ class SparseBitGrid {
   // The number of (x, y, z), or -1 when it is not in the set.
   std::int64_t rank(std::uint32_t x, std::uint32_t y, std::uint32_t z) const;
 
-  // Memory held, in bytes.
-  std::size_t bytes() const {
-    return nodes_.capacity() * sizeof(std::uint32_t) + leaves_.capacity() * sizeof(std::uint64_t) +
-           leafRank_.capacity() * sizeof(std::uint32_t);
-  }
-
  private:
   // Codes: 0 none of the child, 1 all of it, kFirstChild + i the i-th node
   // (or leaf, below the last node level).
