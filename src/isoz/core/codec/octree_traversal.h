@@ -114,16 +114,26 @@ class OctreeTraversal {
   bool leafPass(int l, Coder& coder) {
     const OctreeLevel& level = view_.level(l);
     int previous = 0;
+    // Level l holds the 8 children of each refined level-(l-1) cell in turn:
+    // cell i's parent is the (i / 8)-th refined cell above.
+    const OctreeLevel* above = l > 0 ? &view_.level(l - 1) : nullptr;
+    std::size_t parentAt = 0;
+    bool parentHomogeneous = false;
     for (std::size_t i = 0; i < level.size(); ++i) {
       const OctreeCell& cell = level[i];
+      if (above && i % 8 == 0) {
+        while (parentAt < above->size() && (*above)[parentAt].state != CellState::Refined) ++parentAt;
+        if (parentAt == above->size() || (*above)[parentAt].key != parentKey(cell.key))
+          throw std::logic_error("octree level " + std::to_string(l) + " is not the children of level " +
+                                 std::to_string(l - 1) + " in order");
+        parentHomogeneous = (*above)[parentAt++].homogeneous();
+      }
       if (!cell.homogeneous()) {
         setState(l, i, CellState::Refined);
         continue;
       }
       // A homogeneous cell of a homogeneous parent holds surface only when a
       // small component hides inside: that is rarer, so it is a context bit.
-      const OctreeCell* parent = l > 0 ? view_.find(l - 1, parentKey(cell.key)) : nullptr;
-      const bool parentHomogeneous = parent && parent->homogeneous();
       std::size_t ctx = leafContext(scheme_, previous, cell.corners, l, view_.depth(), parentHomogeneous);
       if (ref_) ctx = ctx * 2 + referenceDiffersInside(l, cell);
       BitModel& model = models_.leaf[ctx];
@@ -144,8 +154,8 @@ class OctreeTraversal {
     const bool childrenAreLeaves = (l + 1 == view_.depth());
     const std::size_t refined = refinedCells(l);
     if (out_) out_->level(l + 1).reserve(out_->level(l + 1).size() + refined * 8);
-    sent_.clear();
-    sent_.reserve(refined * 3);  // grows if needed; most points are sent by one cell only
+    sentInside_ = SparseBitGrid(l + 2);  // level-(l+1) points run to 2^(l+1)
+    sentOutside_ = SparseBitGrid(l + 2);
     std::size_t childCursor = 0;  // children of this level coded so far
     for (std::size_t i = 0; i < level.size(); ++i) {
       const OctreeCell& cell = level[i];
@@ -162,21 +172,22 @@ class OctreeTraversal {
         g.sign[gi] = (cell.corners >> c) & 1;
         g.known[gi] = 1;
       }
-      for (int gi = 0; gi < 27; ++gi) {
-        if (g.known[gi]) continue;
-        const int a = gi % 3, b = (gi / 3) % 3, c = gi / 9;
-        if (a == 1 && b == 1 && c == 1) continue;  // the centre is never shared
-        const Key p = packKey(x + a, y + b, z + c);
-        if (const std::uint8_t* s = sent_.find(p)) {
-          g.sign[gi] = *s;
+      const std::uint32_t at[3] = {x, y, z};
+      const std::uint32_t sentInside = sentInside_.grid27(at, 1, kSharedPoints);
+      const std::uint32_t sentOutside = sentOutside_.grid27(at, 1, kSharedPoints);
+      for (std::uint32_t m = kSharedPoints & ~(sentInside | sentOutside); m; m &= m - 1) {
+        if (scheme_ != ContextScheme::Isoz) break;
+        const int gi = __builtin_ctz(m);
+        const int s2 = signFromNeighbourLeaf(l, cell.key, gi % 3, (gi / 3) % 3, gi / 9);
+        if (s2 >= 0) {
+          g.sign[gi] = std::uint8_t(s2);
           g.known[gi] = 1;
-        } else if (scheme_ == ContextScheme::Isoz) {
-          const int s2 = signFromNeighbourLeaf(l, cell.key, a, b, c);
-          if (s2 >= 0) {
-            g.sign[gi] = std::uint8_t(s2);
-            g.known[gi] = 1;
-          }
         }
+      }
+      for (std::uint32_t m = sentInside | sentOutside; m; m &= m - 1) {
+        const int gi = __builtin_ctz(m);
+        g.sign[gi] = std::uint8_t((sentInside >> gi) & 1);
+        g.known[gi] = 1;
       }
 
       // Inter frame: the reference's signs at the 27 points, asked once.
@@ -226,12 +237,13 @@ class OctreeTraversal {
           if (level[j].state == CellState::Refined) setState(l, j, CellState::Pending);
         return false;
       }
+      std::uint32_t newInside = 0, newOutside = 0;
       for (int n = 0; n < newCount; ++n) {
         const int gi = newPoints[n];
-        const int a = gi % 3, b = (gi / 3) % 3, c = gi / 9;
-        if (a == 1 && b == 1 && c == 1) continue;
-        sent_.insert(packKey(x + a, y + b, z + c), g.sign[gi]);
+        (g.sign[gi] ? newInside : newOutside) |= 1u << gi;
       }
+      sentInside_.set27(at, 1, newInside & kSharedPoints);
+      sentOutside_.set27(at, 1, newOutside & kSharedPoints);
       if (!out_) continue;
       for (int ch = 0; ch < 8; ++ch) {
         OctreeCell child;
@@ -370,7 +382,13 @@ class OctreeTraversal {
   const SignOctree* truth_;
   ContextScheme scheme_;
   OctreeModels& models_;
-  FlatMap<std::uint8_t> sent_;  // points of level l+1 sent in this pass
+  // The points of a child grid that other cells' child grids share: all but
+  // the 8 corners of the cell (known already) and the centre.
+  static constexpr std::uint32_t kSharedPoints =
+      ((1u << 27) - 1) & ~((1u << 0) | (1u << 2) | (1u << 6) | (1u << 8) | (1u << 13) | (1u << 18) | (1u << 20) |
+                           (1u << 24) | (1u << 26));
+  SparseBitGrid sentInside_;    // points of level l+1 sent in this pass, inside
+  SparseBitGrid sentOutside_;   // ... and outside
   SparseBitGrid leafCover_;     // finest-lattice points under a leaf (markLeaf)
   SparseBitGrid leafInside_;    // ... under an inside one
   const SignOctree* top_ = nullptr;  // brick mode: levels 0..brickLevel_ of the whole octree

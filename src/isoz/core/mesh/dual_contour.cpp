@@ -564,6 +564,21 @@ std::size_t meshVertexCount(const SignOctree& octree) {
   }
   std::sort(edges.begin(), edges.end());
   edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
+  // The unit cells around those edges, found in one pass over the level: a
+  // key index of the whole level would cost more than the few look-ups.
+  FlatMap<std::uint32_t> around;
+  for (const auto& [start, a] : edges)
+    for (int s = 0; s < 4; ++s) {
+      const int a1 = otherAxis1(a), a2 = otherAxis2(a);
+      std::int64_t q[3] = {keyX(start), keyY(start), keyZ(start)};
+      q[a1] += kSlotJ[a][s][0] - 1;
+      q[a2] += kSlotJ[a][s][1] - 1;
+      if (q[a1] >= 0 && q[a2] >= 0 && q[a1] < n && q[a2] < n)
+        around.insert(packKey(std::uint32_t(q[0]), std::uint32_t(q[1]), std::uint32_t(q[2])), ~std::uint32_t(0));
+    }
+  if (!around.empty())
+    for (std::size_t i = 0; i < unit.size(); ++i)
+      if (std::uint32_t* at = around.find(unit[i].key)) *at = std::uint32_t(i);
   // Their polygons, as dualContour makes them, in (cell, sheet) ids.
   ContourPolygons polygons;
   std::vector<std::uint64_t> ids;  // cell index << 2 | sheet, per polygon corner
@@ -583,8 +598,9 @@ std::size_t meshVertexCount(const SignOctree& octree) {
         inside = false;
         break;
       }
-      const std::int64_t i = unit.find(packKey(std::uint32_t(q[0]), std::uint32_t(q[1]), std::uint32_t(q[2])));
-      if (i < 0) return dualContour(octree).mesh.vertexCount();  // not what a complete octree has
+      const std::uint32_t* at = around.find(packKey(std::uint32_t(q[0]), std::uint32_t(q[1]), std::uint32_t(q[2])));
+      if (!at || *at == ~std::uint32_t(0)) return dualContour(octree).mesh.vertexCount();  // not what a complete octree has
+      const std::size_t i = *at;
       const std::uint8_t corners = unit[std::size_t(i)].corners;
       const int sheet = cellSheets(corners).edgeSheet[cellEdge(a, 1 - j1, 1 - j2)];
       v[s] = (std::uint64_t(i) << 2) | std::uint64_t(sheet);

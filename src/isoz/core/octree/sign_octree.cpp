@@ -1,6 +1,20 @@
 #include "isoz/core/octree/sign_octree.h"
 
+#include <mutex>
+
 namespace isoz {
+
+const FlatMap<std::uint32_t>& OctreeLevel::buildIndex() const {
+  // One lock for all levels: an index is built once per level at most.
+  static std::mutex mutex;
+  const std::lock_guard<std::mutex> lock(mutex);
+  if (const FlatMap<std::uint32_t>* index = index_.load(std::memory_order_acquire)) return *index;
+  auto* index = new FlatMap<std::uint32_t>();
+  index->reserve(cells_.size());
+  for (std::size_t i = 0; i < cells_.size(); ++i) index->insert(cells_[i].key, std::uint32_t(i));
+  index_.store(index, std::memory_order_release);
+  return *index;
+}
 
 int SignOctree::pointSign(std::uint32_t x, std::uint32_t y, std::uint32_t z) const {
   const int L = depth();

@@ -15,6 +15,7 @@
 #pragma once
 
 #include <array>
+#include <atomic>
 #include <cstdint>
 #include <vector>
 
@@ -53,6 +54,22 @@ struct OctreeCell {
 
 class OctreeLevel {
  public:
+  OctreeLevel() = default;
+  OctreeLevel(const OctreeLevel& o) : cells_(o.cells_) {}
+  OctreeLevel(OctreeLevel&& o) noexcept : cells_(std::move(o.cells_)), index_(o.index_.exchange(nullptr)) {}
+  OctreeLevel& operator=(const OctreeLevel& o) {
+    if (this != &o) cells_ = o.cells_, dropIndex();
+    return *this;
+  }
+  OctreeLevel& operator=(OctreeLevel&& o) noexcept {
+    if (this != &o) {
+      cells_ = std::move(o.cells_);
+      delete index_.exchange(o.index_.exchange(nullptr));
+    }
+    return *this;
+  }
+  ~OctreeLevel() { delete index_.load(); }
+
   const std::vector<OctreeCell>& cells() const { return cells_; }
   std::size_t size() const { return cells_.size(); }
   const OctreeCell& operator[](std::size_t i) const { return cells_[i]; }
@@ -60,28 +77,35 @@ class OctreeLevel {
 
   // Appends a cell; keys must be unique within a level.
   void add(const OctreeCell& cell) {
-    index_.insert(cell.key, std::uint32_t(cells_.size()));
+    if (FlatMap<std::uint32_t>* index = index_.load(std::memory_order_relaxed))
+      index->insert(cell.key, std::uint32_t(cells_.size()));
     cells_.push_back(cell);
   }
-  void reserve(std::size_t n) {
-    cells_.reserve(n);
-    index_.reserve(n);
-  }
+  void reserve(std::size_t n) { cells_.reserve(n); }
   // Drops every cell and gives the memory back.
   void release() { *this = OctreeLevel(); }
-  // Gives the key index's memory back: find() then finds nothing (for a
-  // level that is only read in order from now on, as a split's source).
-  void dropIndex() { index_ = FlatMap<std::uint32_t>(); }
+  // Gives the key index's memory back (find() builds it again if asked).
+  void dropIndex() { delete index_.exchange(nullptr); }
   // Position of the cell with this key, or -1.
   std::int64_t find(Key key) const {
-    const std::uint32_t* i = index_.find(key);
+    const std::uint32_t* i = index().find(key);
     return i ? std::int64_t(*i) : -1;
   }
   bool operator==(const OctreeLevel& o) const { return cells_ == o.cells_; }
 
  private:
+  // The key index, built by the first find(): the codecs walk levels in
+  // order and never look a cell up by key, so a decode does not pay for an
+  // index (it was 13% of a bonsai decode: the table and its page faults).
+  // Safe to call from several threads at once (bricks share the top levels).
+  const FlatMap<std::uint32_t>& index() const {
+    if (const FlatMap<std::uint32_t>* index = index_.load(std::memory_order_acquire)) return *index;
+    return buildIndex();
+  }
+  const FlatMap<std::uint32_t>& buildIndex() const;
+
   std::vector<OctreeCell> cells_;
-  FlatMap<std::uint32_t> index_;
+  mutable std::atomic<FlatMap<std::uint32_t>*> index_{nullptr};
 };
 
 class SignOctree {

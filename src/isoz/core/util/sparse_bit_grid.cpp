@@ -60,6 +60,39 @@ void SparseBitGrid::fill(const std::uint32_t o[3], std::uint32_t size) {
       }
 }
 
+std::uint64_t* SparseBitGrid::leafToSet(std::uint32_t x, std::uint32_t y, std::uint32_t z) {
+  std::uint32_t code = kFirstChild;
+  for (int d = 0; d < nodeLevels_; ++d) {
+    const std::size_t slot = std::size_t(code - kFirstChild) * 512 + childIndex(x, y, z, shift(d));
+    if (nodes_[slot] == 1) return nullptr;
+    if (nodes_[slot] == 0) {
+      if (d + 1 < nodeLevels_) {
+        nodes_[slot] = kFirstChild + std::uint32_t(nodes_.size() / 512);
+        nodes_.resize(nodes_.size() + 512, 0);
+      } else {
+        nodes_[slot] = kFirstChild + std::uint32_t(leaves_.size() / 8);
+        leaves_.resize(leaves_.size() + 8, 0);
+      }
+    }
+    code = nodes_[slot];
+  }
+  return &leaves_[std::size_t(code - kFirstChild) * 8];
+}
+
+void SparseBitGrid::set27(const std::uint32_t p[3], std::uint32_t h, std::uint32_t points) {
+  std::uint64_t leafKey = ~std::uint64_t(0);
+  std::uint64_t* leaf = nullptr;
+  for (std::uint32_t m = points; m; m &= m - 1) {
+    const GridPoint q(p, h, __builtin_ctz(m));
+    const std::uint64_t key = std::uint64_t(q.x >> 3) | (std::uint64_t(q.y >> 3) << 21) | (std::uint64_t(q.z >> 3) << 42);
+    // (A pointer into leaves_ stays valid until the next leaf is made.)
+    if (key != leafKey) leafKey = key, leaf = leafToSet(q.x, q.y, q.z);
+    if (!leaf) continue;
+    const std::uint32_t b = childIndex(q.x, q.y, q.z, 0);
+    leaf[b >> 6] |= std::uint64_t(1) << (b & 63);
+  }
+}
+
 std::uint32_t SparseBitGrid::grid27(const std::uint32_t p[3], std::uint32_t h, std::uint32_t points) const {
   const std::uint32_t q[3] = {p[0] + 2 * h, p[1] + 2 * h, p[2] + 2 * h};
   std::uint32_t code = kFirstChild;

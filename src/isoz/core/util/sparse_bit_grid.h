@@ -31,6 +31,9 @@ class SparseBitGrid {
     fill(o, 1);
   }
   void fill(const std::uint32_t o[3], std::uint32_t size);
+  // set() at the points of grid27's 27 (same numbering) whose bit is set in
+  // `points`, with one descent per leaf they meet.
+  void set27(const std::uint32_t p[3], std::uint32_t h, std::uint32_t points);
 
   // Is (x, y, z) in the set? Coordinates in [0, 2^levels).
   bool test(std::uint32_t x, std::uint32_t y, std::uint32_t z) const { return testFrom(kFirstChild, 0, x, y, z); }
@@ -69,6 +72,9 @@ class SparseBitGrid {
     }
     return leafBit(code, x, y, z);
   }
+  // The leaf of (x, y, z), made if missing, or null when its region is all
+  // in the set already.
+  std::uint64_t* leafToSet(std::uint32_t x, std::uint32_t y, std::uint32_t z);
   // The leaf code holding (x, y, z), or 0/1 for a uniform child, from the
   // node with this code at node level d on.
   std::uint32_t leafFrom(std::uint32_t code, int d, std::uint32_t x, std::uint32_t y, std::uint32_t z) const;
