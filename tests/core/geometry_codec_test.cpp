@@ -1,9 +1,11 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <map>
 #include <random>
 
 #include "isoz/codec.h"
+#include "isoz/core/codec/geometry_traversal.h"
 #include "isoz/core/codec/local_frame.h"
 #include "isoz/core/codec/surface_vertices.h"
 #include "isoz/core/mesh/cell_sheets.h"
@@ -189,4 +191,59 @@ TEST_CASE("geometry chunks with a wrong vertex count are refused", "[geometry]")
   const SignOctree octree = implicitOctree(4, sphere(8, 8, 8, 5));
   std::vector<Vec3> tooFew(3);
   CHECK_THROWS_AS(encodeStream(octree, {}, {}, nullptr, &tooFew), std::invalid_argument);
+}
+
+TEST_CASE("a vertex's earlier face neighbours: the Morton search finds what a table of all cells does", "[geometry]") {
+  // Octree levels are in Morton order: a child's code extends its parent's by
+  // the child index (the search relies on it, the table does not).
+  std::mt19937 rng(3);
+  for (int t = 0; t < 1000; ++t) {
+    const Key k = packKey(rng() % (1u << 20), rng() % (1u << 20), rng() % (1u << 20));
+    for (int c = 0; c < 8; ++c) REQUIRE(mortonCode(childKey(k, c)) == mortonCode(k) * 8 + std::uint64_t(c));
+  }
+  for (const auto& [levels, shape] : std::vector<std::pair<int, InsideFn>>{
+           {5, gyroid(16, 14, 9)}, {6, sphere(31.2, 30.1, 33.4, 21.7)}, {4, randomSigns(7, 0.5, 16)}}) {
+    const SignOctree octree = implicitOctree(levels, shape);
+    for (int l = 0; l <= octree.depth(); ++l)
+      for (std::size_t i = 1; i < octree.level(l).size(); ++i)
+        REQUIRE(mortonCode(octree.level(l)[i - 1].key) < mortonCode(octree.level(l)[i].key));
+    const std::vector<SurfaceVertex> vertices = surfaceVertices(octree);
+    const OctreeLevel& finest = octree.level(octree.depth());
+    // Independently: each unit cell's first vertex, by a std::map.
+    std::map<Key, std::uint32_t> first;
+    for (std::size_t i = 0; i < vertices.size(); ++i) first.emplace(finest[vertices[i].cell].key, std::uint32_t(i));
+    std::vector<std::uint32_t> expected(vertices.size() * 3, kNoNeighbour);
+    std::size_t found = 0;
+    for (std::size_t i = 0; i < vertices.size(); ++i) {
+      const Key k = finest[vertices[i].cell].key;
+      for (int a = 0; a < 3; ++a) {
+        std::uint32_t c[3] = {keyX(k), keyY(k), keyZ(k)};
+        if (c[a] == 0) continue;
+        --c[a];
+        const auto it = first.find(packKey(c[0], c[1], c[2]));
+        if (it != first.end() && it->second < i) expected[i * 3 + std::size_t(a)] = it->second, ++found;
+      }
+    }
+    CHECK(found > vertices.size());  // most vertices have earlier neighbours
+    CHECK(earlierFaceNeighbours(octree, vertices) == expected);
+    // The same vertices in another order take the table's way; it agrees.
+    std::vector<SurfaceVertex> reversed(vertices.rbegin(), vertices.rend());
+    std::map<Key, std::uint32_t> firstReversed;
+    for (std::size_t i = 0; i < reversed.size(); ++i)
+      firstReversed.emplace(finest[reversed[i].cell].key, std::uint32_t(i));
+    const std::vector<std::uint32_t> got = earlierFaceNeighbours(octree, reversed);
+    for (std::size_t i = 0; i < reversed.size(); ++i) {
+      const Key k = finest[reversed[i].cell].key;
+      for (int a = 0; a < 3; ++a) {
+        std::uint32_t c[3] = {keyX(k), keyY(k), keyZ(k)};
+        std::uint32_t want = kNoNeighbour;
+        if (c[a] > 0) {
+          --c[a];
+          const auto it = firstReversed.find(packKey(c[0], c[1], c[2]));
+          if (it != firstReversed.end() && it->second < i) want = it->second;
+        }
+        REQUIRE(got[i * 3 + std::size_t(a)] == want);
+      }
+    }
+  }
 }

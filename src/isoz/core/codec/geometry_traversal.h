@@ -97,6 +97,13 @@ struct GeometryModels {
   LogisticMixer<3> normalMixer;
 };
 
+constexpr std::uint32_t kNoNeighbour = ~std::uint32_t(0);
+
+// For each vertex i and axis a, entry 3 i + a: the first vertex of the unit
+// cell one step down axis a from vertex i's cell, if that vertex comes before
+// i, else kNoNeighbour.
+std::vector<std::uint32_t> earlierFaceNeighbours(const SignOctree& octree, const std::vector<SurfaceVertex>& vertices);
+
 // What the earlier face neighbours of each vertex say about its normal
 // residual (see the header comment). Built identically by encoder and decoder.
 class NormalNeighbourhood {
@@ -106,22 +113,7 @@ class NormalNeighbourhood {
   template <class Dequantize, class Bin>
   NormalNeighbourhood(const SignOctree& octree, const std::vector<SurfaceVertex>& vertices,
                       const std::vector<std::array<double, 3>>& normals, Dequantize dequantize, Bin bin, int bins)
-      : normals_(normals), neighbours_(vertices.size() * 3, kNone) {
-    const OctreeLevel& finest = octree.level(octree.depth());
-    FlatMap<std::uint32_t> firstOfCell;
-    firstOfCell.reserve(vertices.size());
-    for (std::size_t i = 0; i < vertices.size(); ++i) firstOfCell.insert(finest[vertices[i].cell].key, std::uint32_t(i));
-    for (std::size_t i = 0; i < vertices.size(); ++i) {
-      const Key k = finest[vertices[i].cell].key;
-      const std::uint32_t c[3] = {keyX(k), keyY(k), keyZ(k)};
-      for (int a = 0; a < 3; ++a) {
-        if (c[a] == 0) continue;
-        std::uint32_t n[3] = {c[0], c[1], c[2]};
-        --n[a];
-        const std::uint32_t* j = firstOfCell.find(packKey(n[0], n[1], n[2]));
-        if (j && *j < i) neighbours_[i * 3 + std::size_t(a)] = *j;
-      }
-    }
+      : normals_(normals), neighbours_(earlierFaceNeighbours(octree, vertices)) {
     value_.resize(std::size_t(bins));
     for (int q = 0; q < bins; ++q) value_[std::size_t(q)] = dequantize(q);
     bin_ = [bin](double r) { return bin(r); };
@@ -163,7 +155,7 @@ class NormalNeighbourhood {
   }
 
  private:
-  static constexpr std::uint32_t kNone = ~std::uint32_t(0);
+  static constexpr std::uint32_t kNone = kNoNeighbour;
   const std::vector<std::array<double, 3>>& normals_;
   std::vector<std::uint32_t> neighbours_;  // 3 per vertex: the -x, -y, -z cell's first vertex
   std::vector<double> value_;

@@ -37,6 +37,22 @@ constexpr int cornerDx(int c) { return c & 1; }
 constexpr int cornerDy(int c) { return (c >> 1) & 1; }
 constexpr int cornerDz(int c) { return (c >> 2) & 1; }
 
+// The Morton code of a key: its bits interleaved, x lowest. A level's cells
+// are in breadth-first order with children in childKey order, so they are
+// sorted by it.
+constexpr std::uint64_t spreadBits3(std::uint64_t v) {
+  v &= kKeyMask;
+  v = (v | (v << 32)) & 0x1f00000000ffffull;
+  v = (v | (v << 16)) & 0x1f0000ff0000ffull;
+  v = (v | (v << 8)) & 0x100f00f00f00f00full;
+  v = (v | (v << 4)) & 0x10c30c30c30c30c3ull;
+  v = (v | (v << 2)) & 0x1249249249249249ull;
+  return v;
+}
+constexpr std::uint64_t mortonCode(Key k) {
+  return spreadBits3(keyX(k)) | (spreadBits3(keyY(k)) << 1) | (spreadBits3(keyZ(k)) << 2);
+}
+
 // Mixes a key into a well-spread 64-bit hash (splitmix64 finaliser).
 constexpr std::uint64_t hashKey(Key k) {
   k += 0x9e3779b97f4a7c15ull;
