@@ -1,6 +1,7 @@
 # Install rules and the CMake package (cmake --install build --prefix P):
 #
-#   P/bin/isoz                          the command line
+#   P/bin/isoz                          the command line (decode, info, stats)
+#   P/lib/isoz/libisoz_tools.so         ... and the module it loads for the other commands
 #   P/lib/libisoz_*.a                   the libraries (position independent)
 #   P/include/isoz/...                  the public headers (and the internal ones they include)
 #   P/lib/cmake/isoz/isozConfig.cmake   find_package(isoz):
@@ -32,6 +33,7 @@ install(TARGETS ${ISOZ_DECODER_LIBRARIES} EXPORT isozDecoderTargets
 install(TARGETS ${ISOZ_FULL_LIBRARIES} EXPORT isozTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(TARGETS isoz_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(TARGETS isoz_tools LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/isoz)
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/src/isoz DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
         FILES_MATCHING PATTERN "*.h")
 

@@ -10,11 +10,11 @@
 #include "isoz/sequence.h"
 #include "sequence_commands.h"
 #include "isoz/decoder.h"
-#include "isoz/input/level_set_output.h"
 #include "isoz/mesh_io.h"
 #include "isoz/openmesh/convert.h"
 #include "isoz/topology.h"
 #include "process_stats.h"
+#include "tools_module.h"
 #include "stream_file.h"
 
 namespace isoz::cli {
@@ -129,7 +129,7 @@ int runDecode(const DecodeArgs& a) {
   }
   t.restart();
   if (endsWith(a.output, ".vdb")) {
-    writeLevelSetVdb(s.mesh, s.decoded.header, a.output);
+    toolsModule("writing a .vdb level set").writeLevelSetVdb(s.mesh, s.decoded.header, a.output);
   } else {
     WriteOptions w;
     w.ascii = a.ascii;

@@ -1,9 +1,12 @@
 // isoz: progressive compression of isosurfaces and OpenVDB level sets.
 #include <iostream>
 
+#include <cstring>
+
 #include "command.h"
 #include "isoz/core/format/byte_io.h"
 #include "isoz/version.h"
+#include "tools_module.h"
 
 int main(int argc, char** argv) {
   CLI::App app{
@@ -17,16 +20,31 @@ int main(int argc, char** argv) {
       "  isoz encode horse.ply.gz -o horse.isoz       (mesh, scan-converted at 256)\n"
       "  isoz info bonsai.isoz --json\n"};
   app.require_subcommand(1);
-  app.set_version_flag("--version", "isoz " + isoz::versionString() + " (bitstream " + isoz::formatVersionString() +
-                                        "; " + isoz::dependencyVersions() + ")");
+  // decode, info and stats run without the tools module (tools_module.h);
+  // anything else (other commands, --help, --version) loads it first.
+  const bool light = argc > 1 && (std::strcmp(argv[1], "decode") == 0 || std::strcmp(argv[1], "info") == 0 ||
+                                  std::strcmp(argv[1], "stats") == 0);
+  const isoz::cli::ToolsModule* tools = nullptr;
+  if (!light) {
+    std::string why;
+    tools = isoz::cli::findToolsModule(&why);
+    if (!tools) {
+      std::cerr << "isoz: error: " << why << "\n";
+      return 1;
+    }
+    app.set_version_flag("--version", "isoz " + isoz::versionString() + " (bitstream " +
+                                          isoz::formatVersionString() + "; " + tools->dependencyVersions() + ")");
+  }
   isoz::cli::CommandRegistry registry(app);
-  isoz::cli::addEncodeCommand(registry);
+  if (tools) tools->addEncodeCommand(registry);
   isoz::cli::addInfoCommand(registry);
   isoz::cli::addDecodeCommand(registry);
   isoz::cli::addStatsCommand(registry);
-  isoz::cli::addDistanceCommand(registry);
-  isoz::cli::addRdCommand(registry);
-  isoz::cli::addRenderCommand(registry);
+  if (tools) {
+    tools->addDistanceCommand(registry);
+    tools->addRdCommand(registry);
+    tools->addRenderCommand(registry);
+  }
 
   try {
     app.parse(argc, argv);

@@ -9,12 +9,12 @@
 
 #include "command.h"
 #include "format_util.h"
-#include "isoz/input/level_set_output.h"
 #include "isoz/mesh_io.h"
 #include "isoz/openmesh/convert.h"
 #include "isoz/sequence.h"
 #include "isoz/topology.h"
 #include "process_stats.h"
+#include "tools_module.h"
 
 namespace isoz::cli {
 namespace {
@@ -43,7 +43,7 @@ std::string writeFrame(const SequenceDecodeArgs& a, const DecodedSurface& s, con
             (t.manifold ? "manifold" : "non-manifold");
   }
   if (endsWith(path, ".vdb")) {
-    writeLevelSetVdb(s.mesh, s.decoded.header, path);
+    toolsModule("writing a .vdb level set").writeLevelSetVdb(s.mesh, s.decoded.header, path);
   } else {
     WriteOptions w;
     w.ascii = a.ascii;

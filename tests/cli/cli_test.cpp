@@ -278,3 +278,56 @@ TEST_CASE("a sequence: encode --sequence, info --json frames, decode --frame and
   CHECK(noOutput.status == 1);
   CHECK(noOutput.out.find("-o anim.isozs") != std::string::npos);
 }
+
+namespace {
+
+// Runs a shell command, stdout and stderr together.
+isoz::test::Run runShell(const std::string& command) {
+  const std::string cmd = command + " 2>&1";
+  isoz::test::Run r;
+  FILE* p = popen(cmd.c_str(), "r");
+  REQUIRE(p);
+  std::array<char, 4096> buf;
+  std::size_t n;
+  while ((n = std::fread(buf.data(), 1, buf.size(), p)) > 0) r.out.append(buf.data(), n);
+  const int st = pclose(p);
+  r.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+  return r;
+}
+
+// The isoz binary at `binary`, with the loader's library trace on.
+isoz::test::Run runTraced(const std::string& binary, const std::string& args) {
+  return runShell("LD_DEBUG=libs " + binary + " " + args);
+}
+
+}  // namespace
+
+TEST_CASE("decode runs without OpenVDB, and the commands that need it load the tools module", "[cli]") {
+  const std::string file = tmp("module.isoz"), mesh = tmp("module.ply");
+  const Run enc = runTraced(ISOZ_BINARY, "encode " + data("volumes/head_mr_vtk_48x62x42_uint8.raw.gz") +
+                                             " --iso 60 -q -o " + file);
+  REQUIRE(enc.status == 0);
+  CHECK(enc.out.find("libisoz_tools.so") != std::string::npos);
+  CHECK(enc.out.find("libopenvdb") != std::string::npos);
+  const Run dec = runTraced(ISOZ_BINARY, "decode " + file + " -q -o " + mesh);
+  CAPTURE(dec.out.substr(0, 2000));
+  REQUIRE(dec.status == 0);
+  CHECK(dec.out.find("libopenvdb") == std::string::npos);
+  CHECK(dec.out.find("libisoz_tools.so") == std::string::npos);
+  requireWatertightManifoldFile(mesh);
+
+  // The executable alone, without its module: decode still works, encode
+  // and a .vdb output say what is missing, in one line.
+  const std::string alone = tmp("alone_isoz");
+  REQUIRE(std::system(("cp " + std::string(ISOZ_BINARY) + " " + alone).c_str()) == 0);
+  const Run aloneDecode = runTraced(alone, "decode " + file + " -q -o " + tmp("alone.ply"));
+  REQUIRE(aloneDecode.status == 0);
+  for (const std::string args : {"encode " + data("volumes/head_mr_vtk_48x62x42_uint8.raw.gz") + " --iso 60 -o " +
+                                     tmp("alone.isoz"),
+                                 "decode " + file + " -o " + tmp("alone.vdb")}) {
+    const Run r = runShell(alone + " " + args);
+    requireOneErrorLine(r);
+    CHECK(r.out.find("tools module") != std::string::npos);
+  }
+  std::remove(alone.c_str());
+}
