@@ -1,5 +1,9 @@
 #include <catch2/catch.hpp>
 
+#include <algorithm>
+#include <random>
+#include <stdexcept>
+
 #include "isoz/codec.h"
 #include "support/shapes.h"
 
@@ -117,4 +121,37 @@ TEST_CASE("a prefix decodes to an octree that agrees with the full one", "[codec
           if (s >= 0) REQUIRE(s == octree.pointSign(x, y, z));
         }
   }
+}
+
+TEST_CASE("the octree builder: any order of surface cells gives one octree, and bad cell lists are refused", "[codec]") {
+  const int levels = 5;
+  const ImplicitSignSource src(levels, gyroid(16, 13, 8));
+  Domain d;
+  d.levels = levels;
+  const std::vector<Key> cells = src.surfaceCells();
+  const SignOctree octree = buildSignOctree(d, cells, src);
+  REQUIRE(octree.surfaceCellCount() == cells.size());
+  // Shuffled, with duplicates: the same octree.
+  std::vector<Key> shuffled = cells;
+  shuffled.insert(shuffled.end(), cells.begin(), cells.begin() + std::ptrdiff_t(cells.size() / 3));
+  std::shuffle(shuffled.begin(), shuffled.end(), std::mt19937(5));
+  CHECK(buildSignOctree(d, shuffled, src) == octree);
+  // Every level in Morton order, every refined cell followed by its 8 children.
+  for (int l = 0; l < levels; ++l) {
+    std::size_t child = 0;
+    for (const OctreeCell& c : octree.level(l).cells()) {
+      if (c.state != CellState::Refined) continue;
+      for (int k = 0; k < 8; ++k) REQUIRE(octree.level(l + 1)[child++].key == childKey(c.key, k));
+    }
+    CHECK(child == octree.level(l + 1).size());
+  }
+  // A surface cell missing, one outside the domain, one that is not a surface cell.
+  std::vector<Key> missing(cells.begin() + 1, cells.end());
+  CHECK_THROWS_AS(buildSignOctree(d, missing, src), std::invalid_argument);
+  std::vector<Key> outside = cells;
+  outside.push_back(packKey(1u << levels, 3, 3));
+  CHECK_THROWS_WITH(buildSignOctree(d, outside, src), Catch::Contains("outside the octree domain"));
+  std::vector<Key> extra = cells;
+  extra.push_back(packKey(1, 1, 1));  // next to the boundary: all its corners outside
+  CHECK_THROWS_WITH(buildSignOctree(d, extra, src), Catch::Contains("disagree"));
 }

@@ -10,17 +10,24 @@ SignOctree buildSignOctree(const Domain& domain, std::vector<Key> surfaceCells, 
   const int L = domain.levels;
   if (L < 1 || L > kMaxLevels) throw std::invalid_argument("octree depth out of range: " + std::to_string(L));
 
-  // refined[l]: sorted keys of the level-l cells that contain a surface cell.
-  std::vector<std::vector<Key>> refined(L + 1);
-  std::sort(surfaceCells.begin(), surfaceCells.end());
-  surfaceCells.erase(std::unique(surfaceCells.begin(), surfaceCells.end()), surfaceCells.end());
-  refined[L] = std::move(surfaceCells);
+  // refined[l]: the Morton codes of the level-l cells that contain a
+  // surface cell, sorted. A parent's code is its child's shifted right by 3,
+  // so each level up is one pass that keeps the order; and the cells of a
+  // level are made in Morton order too (breadth first, children in order),
+  // so the two are walked side by side, not searched.
+  std::vector<std::vector<std::uint64_t>> refined(L + 1);
+  {
+    std::vector<std::uint64_t>& unit = refined[L];
+    unit.resize(surfaceCells.size());
+    for (std::size_t i = 0; i < surfaceCells.size(); ++i) unit[i] = mortonCode(surfaceCells[i]);
+    std::vector<Key>().swap(surfaceCells);
+    std::sort(unit.begin(), unit.end());
+    unit.erase(std::unique(unit.begin(), unit.end()), unit.end());
+  }
   for (int l = L - 1; l >= 0; --l) {
-    std::vector<Key>& up = refined[l];
-    up.reserve(refined[l + 1].size() / 2 + 1);
-    for (Key k : refined[l + 1]) up.push_back(parentKey(k));
-    std::sort(up.begin(), up.end());
-    up.erase(std::unique(up.begin(), up.end()), up.end());
+    std::vector<std::uint64_t>& up = refined[l];
+    for (std::uint64_t m : refined[l + 1])
+      if (up.empty() || up.back() != (m >> 3)) up.push_back(m >> 3);
   }
 
   SignOctree tree(domain);
@@ -32,10 +39,10 @@ SignOctree buildSignOctree(const Domain& domain, std::vector<Key> surfaceCells, 
     level.reserve(keys.size());
     std::vector<Key> next;
     if (l < L) next.reserve(refined[l].size() * 8);
-    std::size_t surfaceSeen = 0;
+    std::size_t surfaceSeen = 0;  // also the cursor in refined[l]
     for (std::size_t i = 0; i < keys.size(); ++i) {
       OctreeCell cell{keys[i], corners[i], CellState::Leaf};
-      bool containsSurface = std::binary_search(refined[l].begin(), refined[l].end(), keys[i]);
+      const bool containsSurface = surfaceSeen < refined[l].size() && refined[l][surfaceSeen] == mortonCode(keys[i]);
       if (l == L) {
         if (containsSurface != !cell.homogeneous())
           throw std::invalid_argument("corner signs disagree with the surface cells at unit cell " + std::to_string(i));
