@@ -93,7 +93,8 @@ py::bytes encodeInput(const InputGrid& in, const EncodeSettings& s) {
     const Placement placement = s.placement ? parsePlacement(*s.placement) : defaultPlacement(in);
     std::vector<Vec3> positions;
     if (s.geometry) positions = placeVertices(in, built.octree, surfaceVertices(built.octree), placement);
-    bytes = encodeStream(std::move(built.octree), built.header, enc, nullptr, s.geometry ? &positions : nullptr);
+    bytes = s.geometry ? encodeStream(std::move(built.octree), built.header, enc, nullptr, std::move(positions))
+                       : encodeStream(std::move(built.octree), built.header, enc);
   }
   return py::bytes(reinterpret_cast<const char*>(bytes.data()), bytes.size());
 }

@@ -131,7 +131,8 @@ int runEncode(const EncodeArgs& a) {
   StreamStats stats;
   // The octree is consumed: cut into bricks rather than copied.
   std::vector<std::uint8_t> bytes =
-      encodeStream(std::move(built.octree), built.header, enc, &stats, a.noGeometry ? nullptr : &positions);
+      a.noGeometry ? encodeStream(std::move(built.octree), built.header, enc, &stats)
+                   : encodeStream(std::move(built.octree), built.header, enc, &stats, std::move(positions));
   const double encodeSeconds = t.seconds();
   {
     std::ofstream f(output, std::ios::binary);

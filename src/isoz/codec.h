@@ -105,6 +105,11 @@ std::vector<std::uint8_t> encodeStream(const SignOctree& octree, StreamHeader he
 std::vector<std::uint8_t> encodeStream(SignOctree&& octree, StreamHeader header, const EncodeOptions& options = {},
                                        StreamStats* stats = nullptr, const std::vector<Vec3>* vertexPositions = nullptr,
                                        std::vector<Vec3>* decodedPositions = nullptr);
+// The same bytes, consuming the octree and the vertex positions (both left
+// empty): the positions are given back as soon as they are split into the
+// bricks, about a sixth of the peak at 2048^3.
+std::vector<std::uint8_t> encodeStream(SignOctree&& octree, StreamHeader header, const EncodeOptions& options,
+                                       StreamStats* stats, std::vector<Vec3>&& vertexPositions);
 
 struct DecodeOptions {
   // Decode a prefix: a stream cut anywhere after its header is not an error;

@@ -84,7 +84,8 @@ int prepare(const SignOctree& octree, StreamHeader& header, const EncodeOptions&
 // whole octree's surfaceVertices when positions are given.
 std::vector<std::uint8_t> encodeSplit(const BrickSplit& split, const std::vector<SurfaceVertex>& vertices,
                                       const StreamHeader& header, const EncodeOptions& options, StreamStats* stats,
-                                      const std::vector<Vec3>* vertexPositions, std::vector<Vec3>* decodedPositions) {
+                                      const std::vector<Vec3>* vertexPositions, std::vector<Vec3>* decodedPositions,
+                                      std::vector<Vec3>* consumedPositions = nullptr) {
   const Domain domain = header.domain;
   const int L = domain.levels;
   const int B = header.brickLevel;
@@ -92,11 +93,19 @@ std::vector<std::uint8_t> encodeSplit(const BrickSplit& split, const std::vector
 
   // Vertex positions per brick, in brick coordinates (each brick's vertices
   // keep their relative order: splitting is a stable filter).
+  // Sized exactly (growing by doubling would hold up to twice the positions),
+  // each freed once its brick has made its residuals, and the caller's given
+  // back here when it hands them over: the positions are the encoder's
+  // largest arrays after the octree.
+  const bool geometry = vertexPositions != nullptr;
   std::vector<std::vector<Vec3>> brickPositions(nb);
-  if (vertexPositions) {
+  if (geometry) {
     if (vertices.size() != vertexPositions->size())
       throw std::invalid_argument("encodeStream: " + std::to_string(vertexPositions->size()) + " vertex positions for " +
                                   std::to_string(vertices.size()) + " surface vertices");
+    std::vector<std::size_t> count(nb, 0);
+    for (const SurfaceVertex& v : vertices) ++count[split.unitCellBrick[v.cell]];
+    for (std::size_t b = 0; b < nb; ++b) brickPositions[b].reserve(count[b]);
     std::vector<Vec3> offset(nb);
     for (std::size_t b = 0; b < nb; ++b) offset[b] = brickOffset(domain, split.bricks[b].domain());
     for (std::size_t i = 0; i < vertices.size(); ++i) {
@@ -104,6 +113,8 @@ std::vector<std::uint8_t> encodeSplit(const BrickSplit& split, const std::vector
       const Vec3& p = (*vertexPositions)[i];
       brickPositions[b].push_back({p[0] - offset[b][0], p[1] - offset[b][1], p[2] - offset[b][2]});
     }
+    if (consumedPositions) std::vector<Vec3>().swap(*consumedPositions);
+    vertexPositions = nullptr;
   }
 
   // The top: levels 0..B-1, then the leaf bits of level B.
@@ -135,7 +146,8 @@ std::vector<std::uint8_t> encodeSplit(const BrickSplit& split, const std::vector
   models.freeze();
   std::vector<BrickOutput> bricks(nb);
   parallelFor(nb, options.threads, [&](std::size_t b) {
-    bricks[b] = encodeBrick(split, b, models, options, vertexPositions ? &brickPositions[b] : nullptr);
+    bricks[b] = encodeBrick(split, b, models, options, geometry ? &brickPositions[b] : nullptr);
+    std::vector<Vec3>().swap(brickPositions[b]);
   });
 
   for (int l = B; l < L; ++l) {
@@ -151,7 +163,7 @@ std::vector<std::uint8_t> encodeSplit(const BrickSplit& split, const std::vector
   }
   for (std::size_t l = 0; l < std::size_t(L); ++l) st.levels[l].chunkBytes = chunkSize(chunks[l]);
 
-  if (vertexPositions) {
+  if (geometry) {
     // One set of parameters for every brick (equal quantisation, whatever the bricks).
     std::vector<GeometryResiduals> residuals(nb);
     for (std::size_t b = 0; b < nb; ++b) residuals[b] = std::move(bricks[b].residuals);
@@ -218,6 +230,18 @@ std::vector<std::uint8_t> encodeStream(SignOctree&& octree, StreamHeader header,
   BrickSplit split = splitIntoBricks(std::move(octree), B);
   octree = SignOctree();
   return encodeSplit(split, vertices, header, options, stats, vertexPositions, decodedPositions);
+}
+
+std::vector<std::uint8_t> encodeStream(SignOctree&& octree, StreamHeader header, const EncodeOptions& options,
+                                       StreamStats* stats, std::vector<Vec3>&& vertexPositions) {
+  const int B = prepare(octree, header, options, true);
+  const std::vector<SurfaceVertex> vertices = surfaceVertices(octree);
+  BrickSplit split = splitIntoBricks(std::move(octree), B);
+  octree = SignOctree();
+  std::vector<std::uint8_t> bytes =
+      encodeSplit(split, vertices, header, options, stats, &vertexPositions, nullptr, &vertexPositions);
+  std::vector<Vec3>().swap(vertexPositions);  // left empty, whatever happened above
+  return bytes;
 }
 
 }  // namespace isoz
