@@ -5,4 +5,5 @@ isoz_add_tests(isoz_core_tests isoz_core
   ${CMAKE_CURRENT_LIST_DIR}/geometry_codec_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/brick_codec_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/sparse_bit_grid_test.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/radix_sort_test.cpp
 )

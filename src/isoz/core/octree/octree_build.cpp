@@ -1,5 +1,7 @@
 #include "isoz/core/octree/octree_build.h"
 
+#include "isoz/core/util/radix_sort.h"
+
 #include <algorithm>
 #include <stdexcept>
 #include <string>
@@ -19,9 +21,15 @@ SignOctree buildSignOctree(const Domain& domain, std::vector<Key> surfaceCells, 
   {
     std::vector<std::uint64_t>& unit = refined[L];
     unit.resize(surfaceCells.size());
-    for (std::size_t i = 0; i < surfaceCells.size(); ++i) unit[i] = mortonCode(surfaceCells[i]);
+    const std::uint32_t n = std::uint32_t(1) << L;
+    for (std::size_t i = 0; i < surfaceCells.size(); ++i) {
+      const Key k = surfaceCells[i];
+      if (keyX(k) >= n || keyY(k) >= n || keyZ(k) >= n)
+        throw std::invalid_argument("surface cells lie outside the octree domain");
+      unit[i] = mortonCode(k);
+    }
     std::vector<Key>().swap(surfaceCells);
-    std::sort(unit.begin(), unit.end());
+    radixSort(unit, 3 * L);
     unit.erase(std::unique(unit.begin(), unit.end()), unit.end());
   }
   for (int l = L - 1; l >= 0; --l) {
