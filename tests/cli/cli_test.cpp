@@ -318,8 +318,8 @@ TEST_CASE("decode runs without OpenVDB, and the commands that need it load the t
 
   // The executable alone, without its module: decode still works, encode
   // and a .vdb output say what is missing, in one line.
-  const std::string alone = tmp("alone_isoz");
-  REQUIRE(std::system(("cp " + std::string(ISOZ_BINARY) + " " + alone).c_str()) == 0);
+  const std::string folder = tmp("alone"), alone = folder + "/isoz";  // a folder of its own: no module beside it
+  REQUIRE(std::system(("rm -rf " + folder + " && mkdir " + folder + " && cp " + std::string(ISOZ_BINARY) + " " + alone).c_str()) == 0);
   const Run aloneDecode = runTraced(alone, "decode " + file + " -q -o " + tmp("alone.ply"));
   REQUIRE(aloneDecode.status == 0);
   for (const std::string args : {"encode " + data("volumes/head_mr_vtk_48x62x42_uint8.raw.gz") + " --iso 60 -o " +
@@ -329,5 +329,5 @@ TEST_CASE("decode runs without OpenVDB, and the commands that need it load the t
     requireOneErrorLine(r);
     CHECK(r.out.find("tools module") != std::string::npos);
   }
-  std::remove(alone.c_str());
+  REQUIRE(std::system(("rm -rf " + folder).c_str()) == 0);
 }

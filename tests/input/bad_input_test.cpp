@@ -377,3 +377,36 @@ TEST_CASE("a .vdb read in a child process gives the same grid, or the same error
   tight.vdbLimits->memoryBytes = 1;  // one byte more than the process has
   CHECK_THROWS_WITH(loadInput(path, tight), Contains("OpenVDB needs more than 1 MiB to read") && Contains("--vdb-memory"));
 }
+
+TEST_CASE("the grid a limited read hands back through its pipe is the file's grid, value for value", "[input][vdb]") {
+  ScratchDir dir;
+  openvdb::initialize();
+  const std::string path = dir.file("surface.vdb");
+  writeVdb(path, {smallLevelSet("surface")});
+  InputOptions inProcess;
+  inProcess.vdbLimits.reset();
+  // The child hands its grid back through a pipe: it must be the file's grid,
+  // value for value, active or not, with its transform, class and name.
+  auto requireSameGrid = [](const InputGrid& a, const InputGrid& b) {
+    REQUIRE(a.grid->tree().hasSameTopology(b.grid->tree()));
+    CHECK(a.grid->tree().background() == b.grid->tree().background());
+    CHECK(a.grid->transform() == b.grid->transform());
+    CHECK(a.grid->getGridClass() == b.grid->getGridClass());
+    CHECK(a.grid->getName() == b.grid->getName());
+    CHECK(a.description == b.description);
+    std::size_t leaves = 0;
+    for (auto leaf = a.grid->tree().cbeginLeaf(); leaf; ++leaf, ++leaves) {
+      const auto* other = b.grid->tree().probeConstLeaf(leaf->origin());
+      REQUIRE(other);
+      REQUIRE(other->getValueMask() == leaf->getValueMask());
+      for (openvdb::Index i = 0; i < openvdb::FloatTree::LeafNodeType::SIZE; ++i)
+        REQUIRE(other->getValue(i) == leaf->getValue(i));
+    }
+    for (auto it = a.grid->tree().cbeginValueAll(); it; ++it)
+      if (it.isTileValue()) REQUIRE(b.grid->tree().getValue(it.getCoord()) == *it);
+    CHECK(leaves > 0);
+  };
+  requireSameGrid(loadInput(path), loadInput(path, inProcess));
+  const std::string bunny = std::string(ISOZ_SHARED_DATA) + "/vdb/bunny_watertight_ls_256.vdb";
+  requireSameGrid(loadInput(bunny), loadInput(bunny, inProcess));
+}

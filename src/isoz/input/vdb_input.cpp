@@ -1,7 +1,16 @@
 #include "isoz/input/vdb_input.h"
 
+#include <unistd.h>
+
+#include <cerrno>
 #include <filesystem>
+#include <istream>
+#include <ostream>
 #include <sstream>
+#include <streambuf>
+#include <vector>
+
+#include <openvdb/io/Stream.h>
 
 #include "isoz/input/vdb_sandbox.h"
 
@@ -74,20 +83,96 @@ openvdb::FloatGrid::Ptr readFloatGrid(const std::string& path, const InputOption
   return grid;
 }
 
+// std::streambuf over a file descriptor (a pipe end), buffered. The buffers
+// are on the heap: under the child's address-space limit a large frame
+// would fault on stack growth (a crash) where an allocation throws.
+class FdBuf : public std::streambuf {
+ public:
+  explicit FdBuf(int fd) : fd_(fd), in_(kSize), out_(kSize) {
+    setg(in_.data(), in_.data(), in_.data());
+    setp(out_.data(), out_.data() + kSize);
+  }
+  ~FdBuf() override { sync(); }
+
+ protected:
+  int_type underflow() override {
+    ssize_t n;
+    do n = ::read(fd_, in_.data(), kSize);
+    while (n < 0 && errno == EINTR);
+    if (n <= 0) return traits_type::eof();
+    setg(in_.data(), in_.data(), in_.data() + n);
+    return traits_type::to_int_type(in_[0]);
+  }
+  int_type overflow(int_type c) override {
+    if (sync() != 0) return traits_type::eof();
+    if (!traits_type::eq_int_type(c, traits_type::eof())) *pptr() = traits_type::to_char_type(c), pbump(1);
+    return traits_type::not_eof(c);
+  }
+  int sync() override {
+    for (char* p = pbase(); p < pptr();) {
+      const ssize_t n = ::write(fd_, p, std::size_t(pptr() - p));
+      if (n < 0 && errno == EINTR) continue;
+      if (n <= 0) return -1;
+      p += n;
+    }
+    setp(out_.data(), out_.data() + kSize);
+    return 0;
+  }
+
+ private:
+  static constexpr std::size_t kSize = std::size_t(1) << 16;
+  int fd_;
+  std::vector<char> in_, out_;
+};
+
+// Reads the grid in a child process held to the limits, which hands it back
+// through a pipe uncompressed: the parent does not read (and decompress) the
+// file a second time, which took as long as the child's read (7 s of a 2048^3
+// level set's 35 s encode). What the parent parses is OpenVDB's own writing
+// of a grid that the limited read accepted.
+openvdb::FloatGrid::Ptr readFloatGridLimited(const std::string& path, const InputOptions& options,
+                                             const VdbReadLimits& limits, bool& done) {
+  openvdb::initialize();  // the parent parses grids too
+  openvdb::FloatGrid::Ptr grid;
+  done = runLimited(
+      path, limits,
+      [&](int fd) {
+        openvdb::FloatGrid::Ptr g = readFloatGrid(path, options);
+        FdBuf buf(fd);
+        std::ostream out(&buf);
+        openvdb::io::Stream stream(out);
+        stream.setCompression(openvdb::io::COMPRESS_NONE);
+        stream.write(openvdb::GridCPtrVec{g});
+        out.flush();
+        if (!out) throw InputError("cannot hand the grid of " + path + " back from the reading process");
+      },
+      [&](int fd) {
+        FdBuf buf(fd);
+        std::istream in(&buf);
+        openvdb::io::Stream stream(in, /*delayLoad=*/false);
+        openvdb::GridPtrVecPtr grids = stream.getGrids();
+        if (!grids || grids->size() != 1) throw InputError("the reading process of " + path + " handed back no grid");
+        grid = openvdb::gridPtrCast<openvdb::FloatGrid>(grids->front());
+      });
+  return grid;
+}
+
 }  // namespace
 
 InputGrid loadVdb(const std::string& path, const InputOptions& options) {
-  if (options.vdbLimits) {
-    std::error_code ec;
-    const std::uintmax_t bytes = std::filesystem::file_size(path, ec);
-    if (!ec) runLimited(path, resolvedLimits(*options.vdbLimits, bytes), [&] { readFloatGrid(path, options); });
-  }
   openvdb::FloatGrid::Ptr grid;
   try {
-    grid = readFloatGrid(path, options);
+    bool limited = false;
+    if (options.vdbLimits) {
+      std::error_code ec;
+      const std::uintmax_t bytes = std::filesystem::file_size(path, ec);
+      if (!ec) grid = readFloatGridLimited(path, options, resolvedLimits(*options.vdbLimits, bytes), limited);
+    }
+    if (!limited) grid = readFloatGrid(path, options);
   } catch (const std::bad_alloc&) {
     throw InputError("not enough memory to read " + path);
   }
+  if (!grid) throw InputError("cannot read " + path);
   if (grid->tree().empty()) throw InputError("grid '" + grid->getName() + "' in " + path + " is empty");
   return floatGridInput(grid, options, " from " + path);
 }

@@ -4,6 +4,7 @@
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
+#include <exception>
 #include <new>
 #include <sstream>
 
@@ -70,6 +71,7 @@ std::string mib(std::uint64_t bytes) {
 }
 
 [[noreturn]] void child(int out, const VdbReadLimits& limits, const std::function<void()>& read) {
+  // (read() may write its result to a pipe of its own: runLimited's second form.)
   // OpenVDB's warnings come again from the parent's own read.
   const int devnull = open("/dev/null", O_WRONLY);
   if (devnull >= 0) dup2(devnull, 1), dup2(devnull, 2);
@@ -114,20 +116,43 @@ std::string mib(std::uint64_t bytes) {
 
 }  // namespace
 
-void runLimited(const std::string& path, const VdbReadLimits& limits, const std::function<void()>& read) {
-  int fds[2];
+namespace {
+
+// Runs work(fd) in the child (fd: the result pipe's writing end, -1 without
+// `receive`) and receive(fd) in the parent on its reading end.
+void runChild(const std::string& path, const VdbReadLimits& limits, const std::function<void(int)>& work,
+              const std::function<void(int)>* receive) {
+  int fds[2], result[2] = {-1, -1};
   if (pipe(fds) != 0) throw InputError("cannot read " + path + ": pipe failed (" + std::to_string(errno) + ")");
+  if (receive && pipe(result) != 0) {
+    close(fds[0]), close(fds[1]);
+    throw InputError("cannot read " + path + ": pipe failed (" + std::to_string(errno) + ")");
+  }
   std::fflush(nullptr);  // the child must not write the parent's buffered output again
   const pid_t pid = fork();
   if (pid < 0) {
     close(fds[0]), close(fds[1]);
+    if (receive) close(result[0]), close(result[1]);
     throw InputError("cannot read " + path + ": fork failed (" + std::to_string(errno) + ")");
   }
   if (pid == 0) {
     close(fds[0]);
-    child(fds[1], limits, read);
+    if (receive) close(result[0]);
+    const int to = result[1];
+    child(fds[1], limits, [&] { work(to); });
   }
   close(fds[1]);
+  // The result first: the child blocks on a full pipe until it is read.
+  std::exception_ptr received;
+  if (receive) {
+    close(result[1]);
+    try {
+      (*receive)(result[0]);
+    } catch (...) {
+      received = std::current_exception();
+    }
+    close(result[0]);
+  }
   std::string message;
   char buffer[4096];
   for (;;) {
@@ -148,7 +173,10 @@ void runLimited(const std::string& path, const VdbReadLimits& limits, const std:
   const std::string raise = " (the file is corrupt, or raise the limit: isoz encode --vdb-memory / --vdb-seconds)";
   if (WIFEXITED(status)) {
     const int code = WEXITSTATUS(status);
-    if (code == kReadOk) return;
+    if (code == kReadOk) {
+      if (received) std::rethrow_exception(received);
+      return;
+    }
     if (code == kReadThrew) throw InputError(message);
     if (code == kReadOutOfMemory)
       throw InputError("OpenVDB needs more than " + mib(limits.memoryBytes) + " to read " + path + raise);
@@ -156,6 +184,7 @@ void runLimited(const std::string& path, const VdbReadLimits& limits, const std:
   }
   if (WIFSIGNALED(status)) {
     const int sig = WTERMSIG(status);
+    if (sig == SIGPIPE && received) std::rethrow_exception(received);  // the parent stopped reading
     if (sig == SIGXCPU || sig == SIGKILL) {
       std::ostringstream s;
       s << "OpenVDB read " << path << " for more than " << std::ceil(limits.cpuSeconds) << " s of CPU time" << raise;
@@ -166,9 +195,25 @@ void runLimited(const std::string& path, const VdbReadLimits& limits, const std:
   throw InputError("OpenVDB's read of " + path + " ended abnormally");
 }
 
+}  // namespace
+
+void runLimited(const std::string& path, const VdbReadLimits& limits, const std::function<void()>& read) {
+  runChild(path, limits, [&](int) { read(); }, nullptr);
+}
+
+bool runLimited(const std::string& path, const VdbReadLimits& limits, const std::function<void(int)>& work,
+                const std::function<void(int)>& receive) {
+  runChild(path, limits, work, &receive);
+  return true;
+}
+
 #else
 
 void runLimited(const std::string&, const VdbReadLimits&, const std::function<void()>&) {}
+bool runLimited(const std::string&, const VdbReadLimits&, const std::function<void(int)>&,
+                const std::function<void(int)>&) {
+  return false;
+}
 
 #endif
 

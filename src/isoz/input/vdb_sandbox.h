@@ -24,4 +24,12 @@ bool limitsMemory();
 // file reading does not). Without fork (not POSIX), calls nothing.
 void runLimited(const std::string& path, const VdbReadLimits& limits, const std::function<void()>& read);
 
+// The same, with a second pipe for the result: the child runs work(fd) and
+// writes what it made to fd; the parent runs receive(fd) on the other end
+// meanwhile (until end of file). An exception from receive() is kept and
+// thrown after the child's own failure, if any, has been reported. Returns
+// false without fork, having called nothing.
+bool runLimited(const std::string& path, const VdbReadLimits& limits, const std::function<void(int)>& work,
+                const std::function<void(int)>& receive);
+
 }  // namespace isoz::input
