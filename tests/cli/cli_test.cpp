@@ -281,23 +281,9 @@ TEST_CASE("a sequence: encode --sequence, info --json frames, decode --frame and
 
 namespace {
 
-// Runs a shell command, stdout and stderr together.
-isoz::test::Run runShell(const std::string& command) {
-  const std::string cmd = command + " 2>&1";
-  isoz::test::Run r;
-  FILE* p = popen(cmd.c_str(), "r");
-  REQUIRE(p);
-  std::array<char, 4096> buf;
-  std::size_t n;
-  while ((n = std::fread(buf.data(), 1, buf.size(), p)) > 0) r.out.append(buf.data(), n);
-  const int st = pclose(p);
-  r.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-  return r;
-}
-
 // The isoz binary at `binary`, with the loader's library trace on.
 isoz::test::Run runTraced(const std::string& binary, const std::string& args) {
-  return runShell("LD_DEBUG=libs " + binary + " " + args);
+  return isoz::test::runShell("LD_DEBUG=libs " + binary + " " + args);
 }
 
 }  // namespace
@@ -325,7 +311,7 @@ TEST_CASE("decode runs without OpenVDB, and the commands that need it load the t
   for (const std::string args : {"encode " + data("volumes/head_mr_vtk_48x62x42_uint8.raw.gz") + " --iso 60 -o " +
                                      tmp("alone.isoz"),
                                  "decode " + file + " -o " + tmp("alone.vdb")}) {
-    const Run r = runShell(alone + " " + args);
+    const Run r = isoz::test::runShell(alone + " " + args);
     requireOneErrorLine(r);
     CHECK(r.out.find("tools module") != std::string::npos);
   }

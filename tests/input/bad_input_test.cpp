@@ -340,14 +340,30 @@ TEST_CASE("OpenVDB's reader is held to limits on hostile .vdb files", "[input][e
   CHECK(files >= 9);
 }
 
-TEST_CASE("a .vdb read in a child process gives the same grid, or the same error, as one in this process",
-          "[input][errors][vdb]") {
-  ScratchDir dir;
+namespace {
+
+// A small level set in a .vdb file of `dir`.
+std::string smallLevelSetFile(ScratchDir& dir) {
   openvdb::initialize();
   const std::string path = dir.file("surface.vdb");
   writeVdb(path, {smallLevelSet("surface")});
-  InputOptions inProcess;
-  inProcess.vdbLimits.reset();
+  return path;
+}
+
+// Options that read a .vdb in this process, without the limited child.
+InputOptions inProcessRead() {
+  InputOptions o;
+  o.vdbLimits.reset();
+  return o;
+}
+
+}  // namespace
+
+TEST_CASE("a .vdb read in a child process gives the same grid, or the same error, as one in this process",
+          "[input][errors][vdb]") {
+  ScratchDir dir;
+  const std::string path = smallLevelSetFile(dir);
+  const InputOptions inProcess = inProcessRead();
   const InputGrid limited = loadInput(path), trusted = loadInput(path, inProcess);
   CHECK(limited.grid->activeVoxelCount() == trusted.grid->activeVoxelCount());
   CHECK(limited.description == trusted.description);
@@ -380,11 +396,8 @@ TEST_CASE("a .vdb read in a child process gives the same grid, or the same error
 
 TEST_CASE("the grid a limited read hands back through its pipe is the file's grid, value for value", "[input][vdb]") {
   ScratchDir dir;
-  openvdb::initialize();
-  const std::string path = dir.file("surface.vdb");
-  writeVdb(path, {smallLevelSet("surface")});
-  InputOptions inProcess;
-  inProcess.vdbLimits.reset();
+  const std::string path = smallLevelSetFile(dir);
+  const InputOptions inProcess = inProcessRead();
   // The child hands its grid back through a pipe: it must be the file's grid,
   // value for value, active or not, with its transform, class and name.
   auto requireSameGrid = [](const InputGrid& a, const InputGrid& b) {

@@ -15,8 +15,9 @@ struct Run {
   std::string out;  // stdout and stderr together
 };
 
-inline Run runIsoz(const std::string& args) {
-  const std::string cmd = std::string(ISOZ_BINARY) + " " + args + " 2>&1";
+// A shell command, stdout and stderr together.
+inline Run runShell(const std::string& command) {
+  const std::string cmd = command + " 2>&1";
   Run r;
   FILE* p = popen(cmd.c_str(), "r");
   REQUIRE(p);
@@ -27,5 +28,7 @@ inline Run runIsoz(const std::string& args) {
   r.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
   return r;
 }
+
+inline Run runIsoz(const std::string& args) { return runShell(std::string(ISOZ_BINARY) + " " + args); }
 
 }  // namespace isoz::test

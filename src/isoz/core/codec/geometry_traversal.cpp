@@ -3,6 +3,18 @@
 #include <algorithm>
 
 namespace isoz {
+namespace {
+
+// The key one step down axis a from k, if there is one.
+bool stepDown(Key k, int a, Key& out) {
+  std::uint32_t c[3] = {keyX(k), keyY(k), keyZ(k)};
+  if (c[a] == 0) return false;
+  --c[a];
+  out = packKey(c[0], c[1], c[2]);
+  return true;
+}
+
+}  // namespace
 
 std::vector<std::uint32_t> earlierFaceNeighbours(const SignOctree& octree, const std::vector<SurfaceVertex>& vertices) {
   const OctreeLevel& finest = octree.level(octree.depth());
@@ -23,27 +35,20 @@ std::vector<std::uint32_t> earlierFaceNeighbours(const SignOctree& octree, const
     FlatMap<std::uint32_t> firstOfCell;
     firstOfCell.reserve(n);
     for (std::size_t i = 0; i < n; ++i) firstOfCell.insert(finest[vertices[i].cell].key, std::uint32_t(i));
-    for (std::size_t i = 0; i < n; ++i) {
-      const Key k = finest[vertices[i].cell].key;
-      const std::uint32_t c[3] = {keyX(k), keyY(k), keyZ(k)};
+    for (std::size_t i = 0; i < n; ++i)
       for (int a = 0; a < 3; ++a) {
-        if (c[a] == 0) continue;
-        std::uint32_t m[3] = {c[0], c[1], c[2]};
-        --m[a];
-        const std::uint32_t* j = firstOfCell.find(packKey(m[0], m[1], m[2]));
+        Key m;
+        if (!stepDown(finest[vertices[i].cell].key, a, m)) continue;
+        const std::uint32_t* j = firstOfCell.find(m);
         if (j && *j < i) out[i * 3 + std::size_t(a)] = *j;
       }
-    }
     return out;
   }
   for (std::size_t i = 0; i < n; ++i) {
-    const Key k = finest[vertices[i].cell].key;
-    const std::uint32_t c[3] = {keyX(k), keyY(k), keyZ(k)};
     for (int a = 0; a < 3; ++a) {
-      if (c[a] == 0) continue;
-      std::uint32_t m[3] = {c[0], c[1], c[2]};
-      --m[a];
-      const std::uint64_t target = mortonCode(packKey(m[0], m[1], m[2]));
+      Key m;
+      if (!stepDown(finest[vertices[i].cell].key, a, m)) continue;
+      const std::uint64_t target = mortonCode(m);
       // Gallop down from i (morton[hi] >= target throughout), then bisect.
       std::size_t hi = i, lo = 0;
       for (std::size_t step = 1;; step *= 2) {

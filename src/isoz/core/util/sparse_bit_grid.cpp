@@ -23,6 +23,19 @@ SparseBitGrid::SparseBitGrid(int levels) {
   nodes_.assign(512, 0);
 }
 
+std::uint32_t SparseBitGrid::childOf(std::size_t slot, int d) {
+  if (nodes_[slot] == 0) {
+    if (d + 1 < nodeLevels_) {
+      nodes_[slot] = kFirstChild + std::uint32_t(nodes_.size() / 512);
+      nodes_.resize(nodes_.size() + 512, 0);
+    } else {
+      nodes_[slot] = kFirstChild + std::uint32_t(leaves_.size() / 8);
+      leaves_.resize(leaves_.size() + 8, 0);
+    }
+  }
+  return nodes_[slot];
+}
+
 void SparseBitGrid::fill(const std::uint32_t o[3], std::uint32_t size) {
   std::uint32_t code = kFirstChild;
   for (int d = 0; d < nodeLevels_; ++d) {
@@ -40,16 +53,7 @@ void SparseBitGrid::fill(const std::uint32_t o[3], std::uint32_t size) {
     }
     const std::size_t slot = base + childIndex(o[0], o[1], o[2], s);
     if (nodes_[slot] == 1) return;  // already all in
-    if (nodes_[slot] == 0) {
-      if (d + 1 < nodeLevels_) {
-        nodes_[slot] = kFirstChild + std::uint32_t(nodes_.size() / 512);
-        nodes_.resize(nodes_.size() + 512, 0);
-      } else {
-        nodes_[slot] = kFirstChild + std::uint32_t(leaves_.size() / 8);
-        leaves_.resize(leaves_.size() + 8, 0);
-      }
-    }
-    code = nodes_[slot];
+    code = childOf(slot, d);
   }
   std::uint64_t* leaf = &leaves_[std::size_t(code - kFirstChild) * 8];
   for (std::uint32_t z = o[2]; z < o[2] + size; ++z)
@@ -65,16 +69,7 @@ std::uint64_t* SparseBitGrid::leafToSet(std::uint32_t x, std::uint32_t y, std::u
   for (int d = 0; d < nodeLevels_; ++d) {
     const std::size_t slot = std::size_t(code - kFirstChild) * 512 + childIndex(x, y, z, shift(d));
     if (nodes_[slot] == 1) return nullptr;
-    if (nodes_[slot] == 0) {
-      if (d + 1 < nodeLevels_) {
-        nodes_[slot] = kFirstChild + std::uint32_t(nodes_.size() / 512);
-        nodes_.resize(nodes_.size() + 512, 0);
-      } else {
-        nodes_[slot] = kFirstChild + std::uint32_t(leaves_.size() / 8);
-        leaves_.resize(leaves_.size() + 8, 0);
-      }
-    }
-    code = nodes_[slot];
+    code = childOf(slot, d);
   }
   return &leaves_[std::size_t(code - kFirstChild) * 8];
 }

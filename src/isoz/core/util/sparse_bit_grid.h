@@ -72,6 +72,9 @@ class SparseBitGrid {
     }
     return leafBit(code, x, y, z);
   }
+  // The code in `slot` of a node at node level d: the child node or leaf,
+  // made (empty) if the slot held 0. Not for a slot that holds 1.
+  std::uint32_t childOf(std::size_t slot, int d);
   // The leaf of (x, y, z), made if missing, or null when its region is all
   // in the set already.
   std::uint64_t* leafToSet(std::uint32_t x, std::uint32_t y, std::uint32_t z);
