@@ -193,7 +193,11 @@ void addDecodeCommand(CommandRegistry& registry) {
                              "Decode an .isoz file (or a prefix of it) to a mesh (.ply .obj .off, optionally .gz) or "
                              "to an OpenVDB level set (.vdb) in the input's own transform.",
                              [a] {
-                               if (!isBatch(a->files, a->output) || a->all) return a->file = a->files[0], runDecode(*a);
+                               // A .vdb output needs the tools module: say so before any decoding.
+                               const bool batch = isBatch(a->files, a->output);
+                               if ((batch || a->all) ? a->format == "vdb" : endsWith(a->output, ".vdb"))
+                                 toolsModule("writing a .vdb level set");
+                               if (!batch || a->all) return a->file = a->files[0], runDecode(*a);
                                return runBatch(expandInputs(a->files), decodeBatch(a));
                              });
   c->add_option("file", a->files, "An .isoz file; several files or a quoted pattern ('out/*.isoz') decode a batch "
