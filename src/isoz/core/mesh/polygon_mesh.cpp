@@ -1,8 +1,7 @@
 #include "isoz/core/mesh/polygon_mesh.h"
 
-#include <unordered_set>
-
 #include "isoz/core/format/stream_format.h"
+#include "isoz/core/util/flat_map.h"
 
 namespace isoz {
 namespace {
@@ -18,14 +17,17 @@ PolygonMesh triangulated(const PolygonMesh& mesh) {
   // A diagonal must not coincide with an edge the mesh already has (or a
   // diagonal already chosen): two polygons that share two opposite vertices
   // would otherwise get an edge with four triangles.
-  std::unordered_set<std::uint64_t> edges;
+  // (An open-addressing table: std::unordered_set's node per edge made this
+  // function a third of a 2.7 M-vertex decode to .vdb.)
+  FlatMap<std::uint8_t> edges;
+  edges.reserve(mesh.faceVertices.size() / 2 + mesh.faceCount());  // each edge twice in faces, then a diagonal a quad
   auto edgeKey = [](std::uint32_t a, std::uint32_t b) {
     return a < b ? (std::uint64_t(a) << 32) | b : (std::uint64_t(b) << 32) | a;
   };
   for (std::size_t f = 0; f < mesh.faceCount(); ++f) {
     const std::uint32_t* v = mesh.face(f);
     const std::size_t n = mesh.faceSize(f);
-    for (std::size_t k = 0; k < n; ++k) edges.insert(edgeKey(v[k], v[(k + 1) % n]));
+    for (std::size_t k = 0; k < n; ++k) edges.insert(edgeKey(v[k], v[(k + 1) % n]), 1);
   }
   PolygonMesh out;
   out.positions = mesh.positions;
@@ -44,12 +46,12 @@ PolygonMesh triangulated(const PolygonMesh& mesh) {
       bool free = true;
       for (std::size_t k = 2; k + 1 < n; ++k) {
         len += distance2(mesh.positions[v[s]], mesh.positions[v[(s + k) % n]]);
-        free = free && !edges.count(edgeKey(v[s], v[(s + k) % n]));
+        free = free && !edges.contains(edgeKey(v[s], v[(s + k) % n]));
       }
       if (bestLen < 0 || (free && !bestFree) || (free == bestFree && len < bestLen))
         bestLen = len, best = s, bestFree = free;
     }
-    for (std::size_t k = 2; k + 1 < n; ++k) edges.insert(edgeKey(v[best], v[(best + k) % n]));
+    for (std::size_t k = 2; k + 1 < n; ++k) edges.insert(edgeKey(v[best], v[(best + k) % n]), 1);
     for (std::size_t k = 1; k + 1 < n; ++k)
       out.addFace({v[best], v[(best + k) % n], v[(best + k + 1) % n]});
   }
