@@ -26,4 +26,13 @@ include(sources.cmake)
 # whose own operator new checks every delete.
 if(NOT ISOZ_SANITIZE)
   target_sources(isoz_cli PRIVATE huge_pages.cpp)
+else()
+  # Under the sanitizers the module's code is linked in, not loaded:
+  # LeakSanitizer's exit check crashes now and then on the dynamic TLS of
+  # libraries a process dlopens (TBB's, OpenVDB's), a sanitizer limitation.
+  get_target_property(_isoz_tools_sources isoz_tools SOURCES)
+  list(REMOVE_ITEM _isoz_tools_sources ${CMAKE_CURRENT_LIST_DIR}/stream_report.cpp ${CMAKE_CURRENT_LIST_DIR}/batch.cpp)
+  target_sources(isoz_cli PRIVATE ${_isoz_tools_sources})
+  target_link_libraries(isoz_cli PRIVATE isoz)
+  target_compile_definitions(isoz_cli PRIVATE ISOZ_TOOLS_BUILTIN)
 endif()

@@ -51,6 +51,10 @@ Loaded load() {
 }  // namespace
 
 const ToolsModule* findToolsModule(std::string* why) {
+#ifdef ISOZ_TOOLS_BUILTIN
+  if (why) why->clear();
+  return isoz_tools_module();  // linked in (sanitizer builds: apps/isoz/CMakeLists.txt)
+#endif
   static const Loaded loaded = load();
   if (why) *why = loaded.why;
   return loaded.module;

@@ -289,6 +289,11 @@ isoz::test::Run runTraced(const std::string& binary, const std::string& args) {
 }  // namespace
 
 TEST_CASE("decode runs without OpenVDB, and the commands that need it load the tools module", "[cli]") {
+#ifdef ISOZ_SANITIZE_BUILD
+  // Sanitizer builds link the module's code in (apps/isoz/CMakeLists.txt).
+  WARN("sanitizer build: the executable has the tools module linked in; nothing to check");
+  return;
+#endif
   const std::string file = tmp("module.isoz"), mesh = tmp("module.ply");
   const Run enc = runTraced(ISOZ_BINARY, "encode " + data("volumes/head_mr_vtk_48x62x42_uint8.raw.gz") +
                                              " --iso 60 -q -o " + file);

@@ -4,3 +4,6 @@ target_link_libraries(isoz_cli_tests PRIVATE nlohmann_json::nlohmann_json)
 target_compile_definitions(isoz_cli_tests PRIVATE ISOZ_BINARY="$<TARGET_FILE:isoz_cli>"
                                           ISOZ_SOURCE_DIR="${PROJECT_SOURCE_DIR}")  # tests/fuzz/regressions
 add_dependencies(isoz_cli_tests isoz_cli)
+if(ISOZ_SANITIZE)
+  target_compile_definitions(isoz_cli_tests PRIVATE ISOZ_SANITIZE_BUILD)  # the tools module is linked in there
+endif()
