@@ -175,8 +175,9 @@ class OctreeTraversal {
       const std::uint32_t at[3] = {x, y, z};
       const std::uint32_t sentInside = sentInside_.grid27(at, 1, kSharedPoints);
       const std::uint32_t sentOutside = sentOutside_.grid27(at, 1, kSharedPoints);
-      for (std::uint32_t m = kSharedPoints & ~(sentInside | sentOutside); m; m &= m - 1) {
-        if (scheme_ != ContextScheme::Isoz) break;
+      // Isoz's contexts also know the points a neighbouring leaf implies.
+      const std::uint32_t unsent = scheme_ == ContextScheme::Isoz ? kSharedPoints & ~(sentInside | sentOutside) : 0;
+      for (std::uint32_t m = unsent; m; m &= m - 1) {
         const int gi = __builtin_ctz(m);
         const int s2 = signFromNeighbourLeaf(l, cell.key, gi % 3, (gi / 3) % 3, gi / 9);
         if (s2 >= 0) {
