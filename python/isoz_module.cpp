@@ -14,6 +14,7 @@
 
 #include "isoz/core/codec/surface_vertices.h"
 #include "isoz/core/format/byte_io.h"
+#include "isoz/core/octree/point_signs.h"
 #include "isoz/decoder.h"
 #include "isoz/sequence.h"
 #include "isoz/input.h"
@@ -341,12 +342,19 @@ Mesh decode(const py::buffer& data, const std::optional<long long>& maxBytes, co
   return meshOf(std::move(s.surface), s.bytesKept, salvaged);
 }
 
+// A whole decode's level set takes its voxels' signs from the octree (level_set_output.h).
+std::optional<SparseBitGrid> insideOf(const DecodedSurface& s) {
+  if (!s.decoded.complete) return std::nullopt;
+  return insidePoints(s.decoded.octree);
+}
+
 openvdb::FloatGrid::Ptr decodeGrid(const py::buffer& data, const std::optional<long long>& maxBytes) {
   const std::vector<std::uint8_t> bytes = bytesOf(data);
   py::gil_scoped_release nogil;
   const DecodeOptions opt = decodeOptions(bytes, maxBytes, std::nullopt);
   const DecodedSurface s = decodeSurface(bytes.data(), bytes.size(), opt);
-  return levelSetGrid(s.mesh, s.decoded.header);
+  const std::optional<SparseBitGrid> inside = insideOf(s);
+  return levelSetGrid(s.mesh, s.decoded.header, inside ? &*inside : nullptr);
 }
 
 template <typename T>
@@ -514,7 +522,8 @@ PYBIND11_MODULE(_isoz, m) {
           py::gil_scoped_release nogil;
           const DecodeOptions opt = decodeOptions(bytes, maxBytes, std::nullopt);
           const DecodedSurface s = decodeSurface(bytes.data(), bytes.size(), opt);
-          writeLevelSetVdb(s.mesh, s.decoded.header, path);
+          const std::optional<SparseBitGrid> inside = insideOf(s);
+          writeLevelSetVdb(s.mesh, s.decoded.header, path, inside ? &*inside : nullptr);
         },
         py::arg("data"), py::arg("path"), py::arg("max_bytes") = std::nullopt);
   m.def("decode_to_grid", [](const py::buffer& data, std::optional<long long> maxBytes) -> py::object {

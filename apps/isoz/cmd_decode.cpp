@@ -95,6 +95,7 @@ int runDecode(const DecodeArgs& a) {
   Stopwatch t;
   DecodedSurface s;
   std::vector<PolygonMesh> pieces;  // the mesh when non-empty (decodeSurfaceByBricks)
+  std::optional<SparseBitGrid> inside;  // the octree's inside points, for a whole stream's .vdb output
   if (a.salvage) {
     SalvagedSurface r = salvageSurface(bytes.data(), bytes.size(), opt);
     if (r.salvaged)
@@ -109,7 +110,9 @@ int runDecode(const DecodeArgs& a) {
     // bricks' arrays are written as they are, never joined.
     const bool asPieces = (endsWith(a.output, ".ply") || endsWith(a.output, ".ply.gz")) && !a.ascii &&
                           !a.triangulate && !a.check;
-    s = decodeSurfaceByBricks(bytes.data(), bytes.size(), opt, asPieces ? &pieces : nullptr);
+    // A .vdb level set takes its voxels' signs from the octree (level_set_output.h).
+    s = decodeSurfaceByBricks(bytes.data(), bytes.size(), opt, asPieces ? &pieces : nullptr,
+                              endsWith(a.output, ".vdb") ? &inside.emplace() : nullptr);
   } else {
     s = decodeSurface(bytes.data(), bytes.size(), opt);
   }
@@ -129,7 +132,7 @@ int runDecode(const DecodeArgs& a) {
   }
   t.restart();
   if (endsWith(a.output, ".vdb")) {
-    toolsModule("writing a .vdb level set").writeLevelSetVdb(s.mesh, s.decoded.header, a.output);
+    toolsModule("writing a .vdb level set").writeLevelSetVdb(s.mesh, s.decoded.header, a.output, inside ? &*inside : nullptr);
   } else {
     WriteOptions w;
     w.ascii = a.ascii;

@@ -4,11 +4,13 @@
 
 #include <filesystem>
 #include <iostream>
+#include <optional>
 
 #include <nlohmann/json.hpp>
 
 #include "command.h"
 #include "format_util.h"
+#include "isoz/core/octree/point_signs.h"
 #include "isoz/mesh_io.h"
 #include "isoz/openmesh/convert.h"
 #include "isoz/sequence.h"
@@ -43,7 +45,10 @@ std::string writeFrame(const SequenceDecodeArgs& a, const DecodedSurface& s, con
             (t.manifold ? "manifold" : "non-manifold");
   }
   if (endsWith(path, ".vdb")) {
-    toolsModule("writing a .vdb level set").writeLevelSetVdb(s.mesh, s.decoded.header, path);
+    // A whole frame's own signs (level_set_output.h).
+    const std::optional<SparseBitGrid> inside =
+        s.decoded.complete ? std::optional<SparseBitGrid>(insidePoints(s.decoded.octree)) : std::nullopt;
+    toolsModule("writing a .vdb level set").writeLevelSetVdb(s.mesh, s.decoded.header, path, inside ? &*inside : nullptr);
   } else {
     WriteOptions w;
     w.ascii = a.ascii;

@@ -18,10 +18,11 @@
 #include "command.h"
 #include "isoz/core/format/stream_format.h"
 #include "isoz/core/mesh/polygon_mesh.h"
+#include "isoz/core/util/sparse_bit_grid.h"
 
 namespace isoz::cli {
 
-constexpr int kToolsModuleInterface = 1;
+constexpr int kToolsModuleInterface = 2;
 
 struct ToolsModule {
   int interfaceVersion;
@@ -32,7 +33,8 @@ struct ToolsModule {
   void (*addRdCommand)(CommandRegistry&);
   void (*addRenderCommand)(CommandRegistry&);
   // isoz/input/level_set_output.h
-  void (*writeLevelSetVdb)(const PolygonMesh& worldMesh, const StreamHeader& header, const std::string& path);
+  void (*writeLevelSetVdb)(const PolygonMesh& worldMesh, const StreamHeader& header, const std::string& path,
+                           const SparseBitGrid* insidePoints);
   // isoz/version.h: OpenVDB, TBB and OpenMesh versions, for --version.
   std::string (*dependencyVersions)();
 };

@@ -11,6 +11,7 @@
 
 #include "isoz/codec.h"
 #include "isoz/core/mesh/dual_contour.h"
+#include "isoz/core/util/sparse_bit_grid.h"
 
 namespace isoz {
 
@@ -41,8 +42,12 @@ DecodedSurface decodeSurface(const std::uint8_t* data, std::size_t size, const D
 // one piece per brick and one for the seams, whose vertex ids count across
 // the pieces (joinPieces gives the mesh; writeMesh writes them as they are),
 // which saves holding the mesh twice while it is joined.
+// With `insidePoints`, it is also set to the whole octree's inside lattice
+// points (point_signs.h), gathered from each brick before it is dropped:
+// what the .vdb output signs its voxels by.
 DecodedSurface decodeSurfaceByBricks(const std::uint8_t* data, std::size_t size, const DecodeOptions& options = {},
-                                     std::vector<PolygonMesh>* pieces = nullptr);
+                                     std::vector<PolygonMesh>* pieces = nullptr,
+                                     SparseBitGrid* insidePoints = nullptr);
 
 // What salvageSurface kept of a damaged stream.
 struct SalvagedSurface {

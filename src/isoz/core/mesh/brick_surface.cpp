@@ -24,6 +24,7 @@
 #include "isoz/core/codec/decode_checks.h"
 #include "isoz/core/mesh/cell_sheets.h"
 #include "isoz/core/octree/bricks.h"
+#include "isoz/core/octree/point_signs.h"
 #include "isoz/core/util/flat_map.h"
 #include "isoz/decoder.h"
 
@@ -150,13 +151,18 @@ BrickPart reduceBrick(const DecodedBrick& d) {
 }  // namespace
 
 DecodedSurface decodeSurfaceByBricks(const std::uint8_t* data, std::size_t size, const DecodeOptions& options,
-                                     std::vector<PolygonMesh>* pieces) {
+                                     std::vector<PolygonMesh>* pieces, SparseBitGrid* insidePoints) {
   DecodedSurface s;
   std::vector<std::unique_ptr<BrickPart>> parts;
   std::mutex partsLock;
+  // The whole lattice's inside points; the header gives its depth (and is checked again by the decode).
+  if (insidePoints) *insidePoints = SparseBitGrid(std::max(1, parseStreamHeader(data, size).domain.levels));
   s.decoded = decodeStreamBricks(data, size, options, [&](const DecodedBrick& d) {
     auto p = std::make_unique<BrickPart>(reduceBrick(d));
     std::lock_guard<std::mutex> lock(partsLock);
+    if (insidePoints)
+      addInsidePoints(*d.octree, {std::uint32_t(d.offset[0]), std::uint32_t(d.offset[1]), std::uint32_t(d.offset[2])},
+                      *insidePoints);
     if (parts.size() <= d.index) parts.resize(d.index + 1);
     parts[d.index] = std::move(p);
   });
@@ -166,6 +172,7 @@ DecodedSurface decodeSurfaceByBricks(const std::uint8_t* data, std::size_t size,
   if (parts.size() != keys.size()) throw std::logic_error("decodeSurfaceByBricks: a brick was not handed over");
   for (const auto& p : parts)
     if (!p) throw std::logic_error("decodeSurfaceByBricks: a brick was not handed over");
+  if (insidePoints) addInsidePoints(dec.octree, {0, 0, 0}, *insidePoints);  // the top's cells above the bricks
 
   // The signs on every shared face agree (decodeStream's check, on faces).
   checkBrickSeams(B, keys, [&](std::size_t b, int axis, bool high) { return &parts[b]->face[axis][high ? 1 : 0]; });

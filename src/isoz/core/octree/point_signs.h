@@ -11,11 +11,20 @@
 // are outside.
 #pragma once
 
+#include <array>
+#include <cstdint>
+
 #include "isoz/core/octree/sign_octree.h"
 #include "isoz/core/util/sparse_bit_grid.h"
 
 namespace isoz {
 
 SparseBitGrid insidePoints(const SignOctree& octree);
+
+// Adds the inside points of `octree` (a brick, say), moved by `offset`
+// lattice points, to `out`, which must hold them (coordinates below 2^levels).
+// Bricks' half-open extents do not overlap, so the top of an octree and
+// its bricks together give insidePoints of the whole.
+void addInsidePoints(const SignOctree& octree, const std::array<std::uint32_t, 3>& offset, SparseBitGrid& out);
 
 }  // namespace isoz

@@ -1,0 +1,250 @@
+// The .vdb output's own narrow band (narrow_band.h) against brute force, and
+// the level set it gives against the stream's signs and OpenVDB's
+// meshToLevelSet.
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <limits>
+
+#include <openvdb/tools/LevelSetSphere.h>
+#include <openvdb/tools/MeshToVolume.h>
+#include <tbb/task_arena.h>
+
+#include "isoz/codec.h"
+#include "isoz/core/octree/point_signs.h"
+#include "isoz/decoder.h"
+#include "isoz/input.h"
+#include "isoz/input/level_set_output.h"
+#include "isoz/input/narrow_band.h"
+
+using namespace isoz;
+using namespace isoz::input;
+
+namespace {
+
+struct Soup {
+  std::vector<std::array<float, 3>> points;
+  std::vector<std::array<std::uint32_t, 3>> triangles;
+};
+
+// A UV sphere with triangles about one voxel wide, off the lattice.
+Soup uvSphere(double cx, double cy, double cz, double r, int slices, int stacks) {
+  Soup s;
+  const double pi = std::acos(-1.0);
+  s.points.push_back({float(cx), float(cy), float(cz + r)});
+  for (int i = 1; i < stacks; ++i)
+    for (int j = 0; j < slices; ++j) {
+      const double th = pi * i / stacks, ph = 2 * pi * j / slices;
+      s.points.push_back({float(cx + r * std::sin(th) * std::cos(ph)), float(cy + r * std::sin(th) * std::sin(ph)),
+                          float(cz + r * std::cos(th))});
+    }
+  s.points.push_back({float(cx), float(cy), float(cz - r)});
+  const std::uint32_t south = std::uint32_t(s.points.size() - 1);
+  auto ring = [&](int i, int j) { return std::uint32_t(1 + (i - 1) * slices + (j % slices)); };
+  for (int j = 0; j < slices; ++j) {
+    s.triangles.push_back({0, ring(1, j), ring(1, j + 1)});
+    s.triangles.push_back({south, ring(stacks - 1, j + 1), ring(stacks - 1, j)});
+    for (int i = 1; i + 1 < stacks; ++i) {
+      s.triangles.push_back({ring(i, j), ring(i + 1, j), ring(i + 1, j + 1)});
+      s.triangles.push_back({ring(i, j), ring(i + 1, j + 1), ring(i, j + 1)});
+    }
+  }
+  return s;
+}
+
+double pointTriangleDistance(const std::array<double, 3>& p, const std::array<float, 3>& a,
+                             const std::array<float, 3>& b, const std::array<float, 3>& c) {
+  // Brute force: the plane's foot if it falls inside, else the nearest of
+  // the three edges (independent of narrow_band.cpp's Voronoi regions).
+  auto sub = [](auto u, auto v) { return std::array<double, 3>{u[0] - v[0], u[1] - v[1], u[2] - v[2]}; };
+  auto dot = [](auto u, auto v) { return u[0] * v[0] + u[1] * v[1] + u[2] * v[2]; };
+  auto toD = [](const std::array<float, 3>& f) { return std::array<double, 3>{f[0], f[1], f[2]}; };
+  const std::array<double, 3> A = toD(a), B = toD(b), C = toD(c);
+  auto segment = [&](const std::array<double, 3>& u, const std::array<double, 3>& v) {
+    const auto d = sub(v, u);
+    const double len2 = dot(d, d);
+    const double t = len2 > 0 ? std::clamp(dot(sub(p, u), d) / len2, 0.0, 1.0) : 0.0;
+    const std::array<double, 3> q{u[0] + t * d[0], u[1] + t * d[1], u[2] + t * d[2]};
+    return std::sqrt(dot(sub(p, q), sub(p, q)));
+  };
+  double best = std::min({segment(A, B), segment(B, C), segment(C, A)});
+  const auto e1 = sub(B, A), e2 = sub(C, A);
+  const std::array<double, 3> n{e1[1] * e2[2] - e1[2] * e2[1], e1[2] * e2[0] - e1[0] * e2[2],
+                                e1[0] * e2[1] - e1[1] * e2[0]};
+  const double n2 = dot(n, n);
+  if (n2 > 0) {
+    const double h = dot(sub(p, A), n) / n2;
+    const std::array<double, 3> f{p[0] - h * n[0], p[1] - h * n[1], p[2] - h * n[2]};
+    // Inside when the three sub-triangles agree in orientation with n.
+    auto side = [&](const std::array<double, 3>& u, const std::array<double, 3>& v) {
+      const auto x = sub(v, u), y = sub(f, u);
+      const std::array<double, 3> c2{x[1] * y[2] - x[2] * y[1], x[2] * y[0] - x[0] * y[2], x[0] * y[1] - x[1] * y[0]};
+      return dot(c2, n) >= 0;
+    };
+    if (side(A, B) && side(B, C) && side(C, A)) best = std::min(best, std::fabs(h) * std::sqrt(n2));
+  }
+  return best;
+}
+
+// The band's distance at an index point, +inf where it has none.
+float bandAt(const NarrowBand& band, int x, int y, int z) {
+  for (std::size_t b = 0; b < band.blockOrigins.size(); ++b) {
+    const auto& o = band.blockOrigins[b];
+    if (x >= o[0] && x < o[0] + 8 && y >= o[1] && y < o[1] + 8 && z >= o[2] && z < o[2] + 8)
+      return band.distance[b * NarrowBand::kBlockPoints + std::size_t((x - o[0]) + 8 * (y - o[1]) + 64 * (z - o[2]))];
+  }
+  return std::numeric_limits<float>::infinity();
+}
+
+}  // namespace
+
+TEST_CASE("the narrow band holds every point closer than the half width, at its distance", "[input][output]") {
+  // Centred off the lattice and across negative coordinates and block edges.
+  const Soup s = uvSphere(-3.3, 4.2, 9.6, 6.1, 40, 20);
+  const float w = 3.0f;
+  const std::optional<NarrowBand> band = narrowBandDistances(s.points, s.triangles, w);
+  REQUIRE(band);
+  // OpenVDB's meshToLevelSet on the same triangles (voxel 1: index = world), for scale.
+  std::vector<openvdb::Vec3s> vp;
+  for (const auto& p : s.points) vp.emplace_back(p[0], p[1], p[2]);
+  std::vector<openvdb::Vec3I> vt;
+  for (const auto& t : s.triangles) vt.emplace_back(t[0], t[1], t[2]);
+  openvdb::initialize();
+  const auto vdb = openvdb::tools::meshToLevelSet<openvdb::FloatGrid>(*openvdb::math::Transform::createLinearTransform(1.0),
+                                                                       vp, vt, w);
+  auto acc = vdb->getConstAccessor();
+  std::size_t inBand = 0, inexact = 0, missing = 0, extra = 0, vdbInexact = 0;
+  double worst = 0, sum = 0, vdbWorst = 0, vdbSum = 0;
+  for (int z = -2; z <= 21; ++z)
+    for (int y = -7; y <= 15; ++y)
+      for (int x = -14; x <= 8; ++x) {
+        double d = std::numeric_limits<double>::infinity();
+        for (const auto& t : s.triangles)
+          d = std::min(d, pointTriangleDistance({double(x), double(y), double(z)}, s.points[t[0]], s.points[t[1]],
+                                                s.points[t[2]]));
+        const float got = bandAt(*band, x, y, z);
+        if (d < w - 1e-4) {
+          ++inBand;
+          const double vdbErr = std::fabs(std::fabs(double(acc.getValue(openvdb::Coord(x, y, z)))) - d);
+          vdbWorst = std::max(vdbWorst, vdbErr);
+          vdbSum += vdbErr;
+          vdbInexact += vdbErr > 1e-4;
+          if (!std::isfinite(got)) {
+            missing += d < w - 0.2;  // at the band's edge, a point whose nearest triangle went unseen may fall out
+            continue;
+          }
+          const double err = double(got) - d;
+          CHECK(err > -1e-4);  // never nearer than the surface: every value is some triangle's distance
+          worst = std::max(worst, err);
+          sum += err;
+          inexact += err > 1e-4;
+        } else if (d > w + 1e-4) {
+          extra += std::isfinite(got);
+        }
+      }
+  INFO(inBand << " points in the band; isoz: " << inexact << " inexact, mean error " << sum / inBand << ", worst "
+              << worst << "; OpenVDB: " << vdbInexact << " inexact, mean " << vdbSum / inBand << ", worst " << vdbWorst);
+  CHECK(inBand > 2500);
+  CHECK(missing == 0);
+  CHECK(extra == 0);
+  // The expansion misses a point's nearest triangle when it is no
+  // neighbour's nearest (a quarter of the points here, on a sphere of radius
+  // 6), and then is off by little: no worse than OpenVDB's band at its worst.
+  CHECK(sum / double(inBand) < 0.005);
+  CHECK(worst <= vdbWorst);
+}
+
+TEST_CASE("the narrow band does not depend on the thread count", "[input][output]") {
+  const Soup s = uvSphere(20.5, 18.25, 21.75, 12.3, 80, 40);
+  const std::optional<NarrowBand> two = narrowBandDistances(s.points, s.triangles, 3.0f);
+  std::optional<NarrowBand> one;
+  tbb::task_arena(1).execute([&] { one = narrowBandDistances(s.points, s.triangles, 3.0f); });
+  REQUIRE(one);
+  REQUIRE(two);
+  CHECK(one->blockOrigins == two->blockOrigins);
+  CHECK(std::memcmp(one->distance.data(), two->distance.data(), one->distance.size() * sizeof(float)) == 0);
+}
+
+TEST_CASE("the narrow band declines coarse triangles and refuses bad ones", "[input][output]") {
+  Soup s;
+  s.points = {{0, 0, 0}, {10, 0, 0}, {0, 1, 0}};
+  s.triangles = {{0, 1, 2}};
+  CHECK_FALSE(narrowBandDistances(s.points, s.triangles, 3.0f));  // 10 voxels wide: OpenVDB's method takes it
+  s.points[1] = {1, 0, 0};
+  CHECK(narrowBandDistances(s.points, s.triangles, 3.0f));
+  s.triangles = {{0, 1, 3}};
+  CHECK_THROWS_AS(narrowBandDistances(s.points, s.triangles, 3.0f), std::invalid_argument);
+  s.triangles = {{0, 1, 2}};
+  s.points[2] = {0, std::numeric_limits<float>::quiet_NaN(), 0};
+  CHECK_THROWS_AS(narrowBandDistances(s.points, s.triangles, 3.0f), std::invalid_argument);
+  s.points[2] = {0, 1, 0};
+  CHECK_THROWS_AS(narrowBandDistances(s.points, s.triangles, 6.0f), std::invalid_argument);  // reach past one block
+}
+
+TEST_CASE("a decoded stream's level set has the stream's signs and OpenVDB's distances", "[input][output]") {
+  openvdb::initialize();
+  // A sphere level set, coded in bricks, so the inside points are gathered brick by brick.
+  InputGrid in;
+  in.grid = openvdb::tools::createLevelSetSphere<openvdb::FloatGrid>(23.3f, openvdb::Vec3f(1.7f, -4.2f, 30.1f), 1.0f);
+  in.iso = 0;
+  in.inside = Inside::Below;
+  in.name = "ball";
+  BuiltOctree built = buildOctree(in);
+  EncodeOptions opt;
+  opt.brickLevel = 2;
+  const std::vector<std::uint8_t> bytes = encodeStream(built.octree, built.header, opt);
+  SparseBitGrid inside;
+  const DecodedSurface s = decodeSurfaceByBricks(bytes.data(), bytes.size(), {}, nullptr, &inside);
+  REQUIRE(s.decoded.bricksDecoded > 1);
+
+  // The gathered points are the whole octree's.
+  const Domain& d = built.header.domain;
+  const SparseBitGrid whole = insidePoints(built.octree);
+  const std::uint32_t n = std::uint32_t(1) << d.levels;
+  std::size_t differ = 0, insideCount = 0;
+  for (std::uint32_t z = 0; z < n; ++z)
+    for (std::uint32_t y = 0; y < n; ++y)
+      for (std::uint32_t x = 0; x < n; ++x) {
+        differ += inside.test(x, y, z) != whole.test(x, y, z);
+        insideCount += whole.test(x, y, z);
+      }
+  CHECK(insideCount > 40000);
+  CHECK(differ == 0);
+
+  const openvdb::FloatGrid::Ptr ours = levelSetGrid(s.mesh, s.decoded.header, &inside);
+  const openvdb::FloatGrid::Ptr theirs = levelSetGrid(s.mesh, s.decoded.header);
+  CHECK(ours->getName() == "ball");
+  CHECK(ours->getGridClass() == openvdb::GRID_LEVEL_SET);
+  CHECK(ours->background() == Approx(theirs->background()));
+  const double voxel = ours->voxelSize()[0];
+  // Every active voxel's sign is the stream's; its distance is OpenVDB's
+  // (which renormalises its band, so not to the last bit).
+  auto acc = theirs->getConstAccessor();
+  std::size_t active = 0, compared = 0, signWrong = 0;
+  double sumDiff = 0;
+  for (auto it = ours->cbeginValueOn(); it; ++it) {
+    const openvdb::Coord c = it.getCoord();
+    ++active;
+    const std::int64_t x = c.x() - d.origin[0], y = c.y() - d.origin[1], z = c.z() - d.origin[2];
+    const bool in = x >= 0 && y >= 0 && z >= 0 && x < n && y < n && z < n &&
+                    inside.test(std::uint32_t(x), std::uint32_t(y), std::uint32_t(z));
+    signWrong += (*it < 0) != in;
+    float v;
+    if (acc.probeValue(c, v) && (v < 0) == (*it < 0)) {
+      ++compared;
+      sumDiff += std::fabs(double(v) - double(*it)) / voxel;
+    }
+  }
+  CHECK(signWrong == 0);
+  const double ratio = double(active) / double(theirs->activeVoxelCount());
+  CHECK(ratio > 0.98);
+  CHECK(ratio < 1.02);
+  REQUIRE(compared > active * 9 / 10);
+  CHECK(sumDiff / double(compared) < 0.03);
+  // Inactive values and tiles are signed too: deep inside and far outside.
+  const openvdb::Coord centre = ours->transform().worldToIndexCellCentered(openvdb::Vec3d(1.7, -4.2, 30.1));
+  CHECK(ours->tree().getValue(centre) < 0);
+  CHECK(ours->tree().getValue(centre.offsetBy(200, 0, 0)) > 0);
+}
