@@ -4,6 +4,7 @@
 #include <climits>
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <stdexcept>
 
 #include <tbb/blocked_range.h>
@@ -97,35 +98,39 @@ class BandBuilder {
               float halfWidth)
       : points_(points), tris_(tris), halfWidth_(halfWidth) {}
 
-  // False when a triangle is too large or too far out for this method.
+  // Checks the triangles and finds each one's centre block. False when a
+  // triangle is too large or too far out for this method.
   bool prepare(float maxExtent) {
-    tri_.resize(tris_.size());
-    bool ok = true;
-    for (std::size_t t = 0; t < tris_.size() && ok; ++t) {
-      V3 v[3];
+    centre_.resize(tris_.size());
+    for (std::size_t t = 0; t < tris_.size(); ++t) {
       for (int k = 0; k < 3; ++k) {
         const std::uint32_t i = tris_[t][std::size_t(k)];
         if (i >= points_.size()) throw std::invalid_argument("a triangle refers to a vertex that does not exist");
         const std::array<float, 3>& p = points_[i];
         if (!std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2]))
           throw std::invalid_argument("a vertex has a non-finite coordinate");
-        v[k] = {p[0], p[1], p[2]};
       }
-      Triangle& T = tri_[t];
-      T.a = points_[tris_[t][0]], T.b = points_[tris_[t][1]], T.c = points_[tris_[t][2]];
-      const V3 u = v[1] - v[0], v2 = v[2] - v[0];
-      const V3 cr{u.y * v2.z - u.z * v2.y, u.z * v2.x - u.x * v2.z, u.x * v2.y - u.y * v2.x};
-      const double len = std::sqrt(dot(cr, cr));
-      const V3 nn = len > 1e-12 ? cr * (1.0 / len) : V3{0, 0, 0};
-      T.n = {float(nn.x), float(nn.y), float(nn.z)};
+      const Triangle T = triangleOf(t);
       const V3 lo = T.lo(), hi = T.hi();
       const V3 e = hi - lo;
-      if (std::max({e.x, e.y, e.z}) > maxExtent) ok = false;
+      if (std::max({e.x, e.y, e.z}) > maxExtent) return false;
       if (std::max({std::fabs(lo.x), std::fabs(lo.y), std::fabs(lo.z), std::fabs(hi.x), std::fabs(hi.y),
                     std::fabs(hi.z)}) > kMaxCoordinate)
-        ok = false;
+        return false;
+      centre_[t] = centreKey(T);
     }
-    return ok;
+    return true;
+  }
+
+  Triangle triangleOf(std::size_t t) const {
+    Triangle T;
+    T.a = points_[tris_[t][0]], T.b = points_[tris_[t][1]], T.c = points_[tris_[t][2]];
+    const V3 u = T.B() - T.A(), v = T.C() - T.A();
+    const V3 cr{u.y * v.z - u.z * v.y, u.z * v.x - u.x * v.z, u.x * v.y - u.y * v.x};
+    const double len = std::sqrt(dot(cr, cr));
+    const V3 n = len > 1e-12 ? cr * (1.0 / len) : V3{0, 0, 0};
+    T.n = {float(n.x), float(n.y), float(n.z)};
+    return T;
   }
 
   NarrowBand build() {
@@ -134,18 +139,24 @@ class BandBuilder {
     dist_.assign(n * NarrowBand::kBlockPoints, kInf);
     nearest_.assign(n * NarrowBand::kBlockPoints, kNone);
     exactPasses();
-    std::vector<std::uint32_t> next;
     changed_.resize(nearest_.size());
     for (std::size_t i = 0; i < nearest_.size(); ++i) changed_[i] = nearest_[i] != kNone;
     std::vector<std::uint8_t> changedNext(nearest_.size());
+    // A round's new nearest triangles, valid where changedNext is set (not
+    // initialised: only those entries are written and read).
+    std::unique_ptr<std::uint32_t[]> next(new std::uint32_t[nearest_.size()]);
+    std::unique_ptr<float[]> distNext(new float[nearest_.size()]);
     const int rounds = int(std::ceil(halfWidth_));
     for (int round = 0; round < rounds; ++round) {
-      next = nearest_;
       tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 16), [&](const tbb::blocked_range<std::size_t>& r) {
         Padded padded;
-        for (std::size_t b = r.begin(); b != r.end(); ++b) expandPass(b, padded, next, changedNext);
+        for (std::size_t b = r.begin(); b != r.end(); ++b) expandPass(b, padded, next.get(), distNext.get(), changedNext);
       });
-      nearest_.swap(next);
+      tbb::parallel_for(tbb::blocked_range<std::size_t>(0, nearest_.size(), 1 << 16),
+                        [&](const tbb::blocked_range<std::size_t>& r) {
+                          for (std::size_t i = r.begin(); i != r.end(); ++i)
+                            if (changedNext[i]) nearest_[i] = next[i], dist_[i] = distNext[i];
+                        });
       changed_.swap(changedNext);
     }
     NarrowBand out;
@@ -184,11 +195,8 @@ class BandBuilder {
   // bucketStart_: the triangles centred in each; neighbours_: each
   // block's 27 neighbours' indices (-1: none).
   void bucket() {
-    const std::size_t nt = tri_.size();
-    std::vector<std::uint64_t> centre(nt);
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, nt, 65536), [&](const tbb::blocked_range<std::size_t>& r) {
-      for (std::size_t t = r.begin(); t != r.end(); ++t) centre[t] = centreKey(tri_[t]);
-    });
+    const std::size_t nt = tris_.size();
+    const std::vector<std::uint64_t>& centre = centre_;
     keys_ = centre;
     radixSort(keys_, 63);
     keys_.erase(std::unique(keys_.begin(), keys_.end()), keys_.end());
@@ -214,7 +222,7 @@ class BandBuilder {
       std::int64_t lo[3] = {INT64_MAX, INT64_MAX, INT64_MAX}, hi[3] = {INT64_MIN, INT64_MIN, INT64_MIN};
       for (std::size_t i = start[c]; i < start[c + 1]; ++i) {
         std::int64_t l[3], h[3];
-        blockRange(tri_[sorted[i]], l, h);
+        blockRange(triangleOf(sorted[i]), l, h);
         for (int a = 0; a < 3; ++a) lo[a] = std::min(lo[a], l[a]), hi[a] = std::max(hi[a], h[a]);
       }
       for (std::int64_t z = lo[2]; z <= hi[2]; ++z)
@@ -231,13 +239,11 @@ class BandBuilder {
     for (std::size_t b = 0; b < keys_.size(); ++b) bucketStart_[b + 1] += bucketStart_[b];
     // The triangles in bucket order (centres and keys_ are both sorted, so
     // the buckets follow each other); from here on a triangle's id is its place.
-    {
-      std::vector<Triangle> ordered(nt);
-      tbb::parallel_for(tbb::blocked_range<std::size_t>(0, nt, 65536), [&](const tbb::blocked_range<std::size_t>& r) {
-        for (std::size_t i = r.begin(); i != r.end(); ++i) ordered[i] = tri_[sorted[i]];
-      });
-      tri_.swap(ordered);
-    }
+    tri_.resize(nt);
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, nt, 65536), [&](const tbb::blocked_range<std::size_t>& r) {
+      for (std::size_t i = r.begin(); i != r.end(); ++i) tri_[i] = triangleOf(sorted[i]);
+    });
+    centre_ = std::vector<std::uint64_t>();
     const std::size_t n = keys_.size();
     neighbours_.resize(n * 27);
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 1024), [&](const tbb::blocked_range<std::size_t>& r) {
@@ -329,10 +335,12 @@ class BandBuilder {
 
   // Step 2 in block b, one round: each point farther than one voxel tries
   // its 26 neighbours' nearest triangles (as they were after the previous
-  // round: read from nearest_, written to `next`). A neighbour n's triangle
+  // round: read from nearest_ and dist_, written to `next` and `distNext`
+  // where they change, which changedNext marks). A neighbour n's triangle
   // is no nearer to the point p than d(n) - |p - n|, so it is skipped when
   // that cannot beat what p has (or halfWidth).
-  void expandPass(std::size_t b, Padded& pad, std::vector<std::uint32_t>& next, std::vector<std::uint8_t>& changedNext) {
+  void expandPass(std::size_t b, Padded& pad, std::uint32_t* next, float* distNext,
+                  std::vector<std::uint8_t>& changedNext) {
     std::uint8_t* changedOut = &changedNext[b * NarrowBand::kBlockPoints];
     std::fill(changedOut, changedOut + NarrowBand::kBlockPoints, std::uint8_t(0));
     std::int64_t o[3];
@@ -384,8 +392,11 @@ class BandBuilder {
         m[i] = std::min({t2[i], z > 0 ? t2[i - 100] : kInf, z < 9 ? t2[i + 100] : kInf});
       }
     }
-    float* dist = &dist_[b * NarrowBand::kBlockPoints];
-    std::uint32_t* out = &next[b * NarrowBand::kBlockPoints];
+    float dist[NarrowBand::kBlockPoints];
+    std::copy_n(&dist_[b * NarrowBand::kBlockPoints], NarrowBand::kBlockPoints, dist);
+    std::uint32_t out[NarrowBand::kBlockPoints];
+    std::copy_n(&nearest_[b * NarrowBand::kBlockPoints], NarrowBand::kBlockPoints, out);
+    std::uint32_t* outNext = next + b * NarrowBand::kBlockPoints;
     static const float kStep[4] = {0.0f, 1.0f, 1.41421356f, 1.73205081f};
     const float w = halfWidth_;
     std::uint32_t cand[27];
@@ -419,14 +430,16 @@ class BandBuilder {
             const float d = float(std::sqrt(d2));
             if (d < w) improve(dist[k], out[k], d, cand[i]);
           }
-          changedOut[k] = out[k] != nearest_[b * NarrowBand::kBlockPoints + k];
+          if (out[k] != nearest_[b * NarrowBand::kBlockPoints + k])
+            changedOut[k] = 1, outNext[k] = out[k], distNext[b * NarrowBand::kBlockPoints + k] = dist[k];
         }
   }
 
   const std::vector<std::array<float, 3>>& points_;
   const std::vector<std::array<std::uint32_t, 3>>& tris_;
   const float halfWidth_;
-  std::vector<Triangle> tri_;
+  std::vector<std::uint64_t> centre_;  // per input triangle: its centre block's key (until bucketed)
+  std::vector<Triangle> tri_;          // in bucket order
   std::vector<std::uint64_t> keys_;
   std::vector<std::int32_t> neighbours_;
   std::vector<std::size_t> bucketStart_;  // per block: its triangles are tri_[bucketStart_[b], bucketStart_[b + 1])
