@@ -52,21 +52,37 @@ constexpr float kHalfWidth = 3.0f;
 
 // The level set from narrow_band.h's distances, signed by the stream's own
 // lattice signs; null when the triangles are too coarse for it.
-openvdb::FloatGrid::Ptr bandLevelSet(const PolygonMesh& tri, const StreamHeader& header,
+openvdb::FloatGrid::Ptr bandLevelSet(const PolygonMesh& mesh, const StreamHeader& header,
                                      const openvdb::math::Transform& xform, const SparseBitGrid& inside) {
   if (!xform.hasUniformScale()) return nullptr;
-  std::vector<std::array<float, 3>> points(tri.positions.size());
+  std::vector<std::array<float, 3>> points(mesh.positions.size());
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, points.size(), 65536), [&](const tbb::blocked_range<std::size_t>& r) {
     for (std::size_t i = r.begin(); i != r.end(); ++i) {
-      const Vec3& p = tri.positions[i];
+      const Vec3& p = mesh.positions[i];
       const openvdb::Vec3d q = xform.worldToIndex(openvdb::Vec3d(p[0], p[1], p[2]));
       points[i] = {float(q[0]), float(q[1]), float(q[2])};
     }
   });
-  std::vector<std::array<std::uint32_t, 3>> triangles(tri.faceCount());
-  for (std::size_t f = 0; f < tri.faceCount(); ++f) {
-    const std::uint32_t* v = tri.face(f);
-    triangles[f] = {v[0], v[1], v[2]};
+  // Each polygon fanned from the vertex whose diagonals are shortest (a
+  // quad: along its shorter diagonal), as triangulated() does; distances
+  // need no check that a diagonal is not already an edge.
+  std::vector<std::array<std::uint32_t, 3>> triangles;
+  triangles.reserve(mesh.faceVertices.size() / 2);
+  for (std::size_t f = 0; f < mesh.faceCount(); ++f) {
+    const std::uint32_t* v = mesh.face(f);
+    const std::size_t n = mesh.faceSize(f);
+    if (n < 3) continue;
+    std::size_t best = 0;
+    double bestLen = -1;
+    for (std::size_t s = 0; s < n && n > 3; ++s) {
+      double len = 0;
+      for (std::size_t k = 2; k + 1 < n; ++k) {
+        const Vec3 &a = mesh.positions[v[s]], &b = mesh.positions[v[(s + k) % n]];
+        len += (a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) + (a[2] - b[2]) * (a[2] - b[2]);
+      }
+      if (bestLen < 0 || len < bestLen) bestLen = len, best = s;
+    }
+    for (std::size_t k = 1; k + 1 < n; ++k) triangles.push_back({v[best], v[(best + k) % n], v[(best + k + 1) % n]});
   }
   std::optional<input::NarrowBand> band = input::narrowBandDistances(points, triangles, kHalfWidth);
   if (!band) return nullptr;
@@ -119,10 +135,11 @@ openvdb::FloatGrid::Ptr levelSetGrid(const PolygonMesh& worldMesh, const StreamH
   openvdb::math::Transform::Ptr xform = input::vdbTransform(header.transform);
   // Scan-converting under the stream's own index-to-world map puts the output
   // on the input's voxels: same voxel size, origin and orientation.
-  const PolygonMesh tri = triangulated(worldMesh);
-  if (tri.faceCount() == 0) throw std::invalid_argument("cannot write a level set of a mesh without faces");
-  openvdb::FloatGrid::Ptr grid = insidePoints ? bandLevelSet(tri, header, *xform, *insidePoints) : nullptr;
+  if (worldMesh.faceCount() == 0) throw std::invalid_argument("cannot write a level set of a mesh without faces");
+  openvdb::FloatGrid::Ptr grid = insidePoints ? bandLevelSet(worldMesh, header, *xform, *insidePoints) : nullptr;
   if (!grid) {
+    const PolygonMesh tri = triangulated(worldMesh);
+    if (tri.faceCount() == 0) throw std::invalid_argument("cannot write a level set of a mesh without faces");
     std::vector<openvdb::Vec3s> points;
     points.reserve(tri.positions.size());
     for (const Vec3& p : tri.positions) points.emplace_back(float(p[0]), float(p[1]), float(p[2]));

@@ -10,6 +10,7 @@
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
+#include "isoz/core/octree/cell_key.h"
 #include "isoz/core/util/radix_sort.h"
 
 namespace isoz::input {
@@ -32,7 +33,7 @@ double dot(const V3& a, const V3& b) { return a.x * b.x + a.y * b.y + a.z * b.z;
 // Squared distance from p to the triangle abc (Ericson, Real-Time Collision
 // Detection 5.1.5: the Voronoi region of p's closest feature), with the
 // divisions guarded for degenerate triangles.
-double distanceSquared(const V3& p, const V3& a, const V3& b, const V3& c) {
+inline __attribute__((always_inline)) double distanceSquared(const V3& p, const V3& a, const V3& b, const V3& c) {
   const V3 ab = b - a, ac = c - a, ap = p - a;
   const double d1 = dot(ab, ap), d2 = dot(ac, ap);
   if (d1 <= 0 && d2 <= 0) return dot(ap, ap);
@@ -68,15 +69,28 @@ double distanceSquared(const V3& p, const V3& a, const V3& b, const V3& c) {
   return dot(q, q);
 }
 
+// Block keys are Morton codes of the biased block coordinates: sorted, the
+// blocks follow the surface as the decoded mesh does (its vertices are in
+// Morton order), so filling them reads the mesh nearly in order.
 std::uint64_t blockKey(std::int64_t bx, std::int64_t by, std::int64_t bz) {
-  return (std::uint64_t(bz + kBias) << 42) | (std::uint64_t(by + kBias) << 21) | std::uint64_t(bx + kBias);
+  return spreadBits3(std::uint64_t(bx + kBias)) | (spreadBits3(std::uint64_t(by + kBias)) << 1) |
+         (spreadBits3(std::uint64_t(bz + kBias)) << 2);
 }
 
-// What adding (dx, dy, dz) to a block's coordinates adds to its key
-// (modulo 2^64; the bias keeps every field from wrapping).
-std::uint64_t keyStep(int dx, int dy, int dz) {
-  return std::uint64_t(std::int64_t(dz) * (std::int64_t(1) << 42) + std::int64_t(dy) * (std::int64_t(1) << 21) +
-                       std::int64_t(dx));
+std::uint64_t compactBits3(std::uint64_t v) {
+  v &= 0x1249249249249249ull;
+  v = (v | (v >> 2)) & 0x10c30c30c30c30c3ull;
+  v = (v | (v >> 4)) & 0x100f00f00f00f00full;
+  v = (v | (v >> 8)) & 0x1f0000ff0000ffull;
+  v = (v | (v >> 16)) & 0x1f00000000ffffull;
+  v = (v | (v >> 32)) & 0x1fffffull;
+  return v;
+}
+
+// The block coordinates of a key.
+std::array<std::int64_t, 3> blockCoords(std::uint64_t key) {
+  return {std::int64_t(compactBits3(key)) - kBias, std::int64_t(compactBits3(key >> 1)) - kBias,
+          std::int64_t(compactBits3(key >> 2)) - kBias};
 }
 
 // 48 bytes, kept in bucket order: step 2 reads the triangles of a block's
@@ -136,29 +150,36 @@ class BandBuilder {
   NarrowBand build() {
     bucket();
     const std::size_t n = keys_.size();
-    dist_.assign(n * NarrowBand::kBlockPoints, kInf);
-    nearest_.assign(n * NarrowBand::kBlockPoints, kNone);
+    dist_.resize(n * NarrowBand::kBlockPoints);
+    nearest_.resize(n * NarrowBand::kBlockPoints);
+    stamp_.resize(n * NarrowBand::kBlockPoints);
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, dist_.size(), 1 << 16), [&](const tbb::blocked_range<std::size_t>& r) {
+      std::fill(dist_.begin() + std::ptrdiff_t(r.begin()), dist_.begin() + std::ptrdiff_t(r.end()), kInf);
+      std::fill(nearest_.begin() + std::ptrdiff_t(r.begin()), nearest_.begin() + std::ptrdiff_t(r.end()), kNone);
+    });
     exactPasses();
-    changed_.resize(nearest_.size());
-    for (std::size_t i = 0; i < nearest_.size(); ++i) changed_[i] = nearest_[i] != kNone;
-    std::vector<std::uint8_t> changedNext(nearest_.size());
-    // A round's new nearest triangles, valid where changedNext is set (not
-    // initialised: only those entries are written and read).
-    std::unique_ptr<std::uint32_t[]> next(new std::uint32_t[nearest_.size()]);
-    std::unique_ptr<float[]> distNext(new float[nearest_.size()]);
+    // Step 2 in place, in the 27 phases of step 1: a block's neighbours are
+    // never in its phase, so no two blocks at work read what the other
+    // writes, and the order (hence the result) is fixed. Each point's
+    // stamp says at which step its nearest triangle last changed.
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, stamp_.size(), 1 << 16), [&](const tbb::blocked_range<std::size_t>& r) {
+      for (std::size_t i = r.begin(); i != r.end(); ++i) stamp_[i] = nearest_[i] != kNone ? 1 : 0;
+    });
+    const std::vector<std::vector<std::uint32_t>> phases = blockPhases(false);
     const int rounds = int(std::ceil(halfWidth_));
-    for (int round = 0; round < rounds; ++round) {
-      tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 16), [&](const tbb::blocked_range<std::size_t>& r) {
-        Padded padded;
-        for (std::size_t b = r.begin(); b != r.end(); ++b) expandPass(b, padded, next.get(), distNext.get(), changedNext);
-      });
-      tbb::parallel_for(tbb::blocked_range<std::size_t>(0, nearest_.size(), 1 << 16),
-                        [&](const tbb::blocked_range<std::size_t>& r) {
-                          for (std::size_t i = r.begin(); i != r.end(); ++i)
-                            if (changedNext[i]) nearest_[i] = next[i], dist_[i] = distNext[i];
-                        });
-      changed_.swap(changedNext);
-    }
+    for (int round = 0; round < rounds; ++round)
+      for (int phase = 0; phase < 27; ++phase) {
+        const int step = 2 + 27 * round + phase;
+        // What the block saw at its last visit: the exact step, or this phase a round ago.
+        const int seen = round == 0 ? 1 : step - 27;
+        const std::vector<std::uint32_t>& blocks = phases[std::size_t(phase)];
+        tbb::parallel_for(tbb::blocked_range<std::size_t>(0, blocks.size(), 8),
+                          [&](const tbb::blocked_range<std::size_t>& r) {
+                            Padded padded;
+                            for (std::size_t i = r.begin(); i != r.end(); ++i)
+                              expandPass(blocks[i], padded, std::uint8_t(step), std::uint8_t(seen));
+                          });
+      }
     NarrowBand out;
     out.blockOrigins.resize(n);
     for (std::size_t b = 0; b < n; ++b) {
@@ -248,11 +269,13 @@ class BandBuilder {
     neighbours_.resize(n * 27);
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 1024), [&](const tbb::blocked_range<std::size_t>& r) {
       for (std::size_t b = r.begin(); b != r.end(); ++b) {
+        const std::array<std::int64_t, 3> c = blockCoords(keys_[b]);
         int i = 0;
         for (int dz = -1; dz <= 1; ++dz)
           for (int dy = -1; dy <= 1; ++dy)
             for (int dx = -1; dx <= 1; ++dx)
-              neighbours_[b * 27 + std::size_t(i++)] = std::int32_t(blockIndex(keys_[b] + keyStep(dx, dy, dz)));
+              neighbours_[b * 27 + std::size_t(i++)] =
+                  std::int32_t(blockIndex(blockKey(c[0] + dx, c[1] + dy, c[2] + dz)));
       }
     });
   }
@@ -266,9 +289,8 @@ class BandBuilder {
 
   void blockOrigin(std::size_t b, std::int64_t o[3]) const {
     const std::uint64_t k = keys_[b];
-    o[0] = (std::int64_t(k & 0x1fffff) - kBias) * 8;
-    o[1] = (std::int64_t((k >> 21) & 0x1fffff) - kBias) * 8;
-    o[2] = (std::int64_t(k >> 42) - kBias) * 8;
+    const std::array<std::int64_t, 3> c = blockCoords(k);
+    o[0] = c[0] * 8, o[1] = c[1] * 8, o[2] = c[2] * 8;
   }
 
   // Step 1: every triangle at the points of its box grown by one voxel
@@ -276,18 +298,24 @@ class BandBuilder {
   // writes only b and its neighbours, so the blocks are taken in 27 phases
   // by (x, y, z) mod 3 and blocks of one phase are filled in parallel.
   void exactPasses() {
-    const std::size_t n = keys_.size();
-    std::vector<std::vector<std::uint32_t>> phase(27);
-    for (std::size_t b = 0; b < n; ++b) {
-      if (bucketStart_[b] == bucketStart_[b + 1]) continue;
-      const std::uint64_t k = keys_[b];
-      const std::uint64_t x = k & 0x1fffff, y = (k >> 21) & 0x1fffff, z = k >> 42;
-      phase[std::size_t(x % 3 + 3 * (y % 3) + 9 * (z % 3))].push_back(std::uint32_t(b));
-    }
-    for (const std::vector<std::uint32_t>& blocks : phase)
+    for (const std::vector<std::uint32_t>& blocks : blockPhases(true))
       tbb::parallel_for(tbb::blocked_range<std::size_t>(0, blocks.size(), 8), [&](const tbb::blocked_range<std::size_t>& r) {
         for (std::size_t i = r.begin(); i != r.end(); ++i) exactFrom(blocks[i]);
       });
+  }
+
+  // The blocks by (x, y, z) mod 3 of their block coordinates (only those
+  // with triangles, for step 1).
+  std::vector<std::vector<std::uint32_t>> blockPhases(bool withTriangles) const {
+    std::vector<std::vector<std::uint32_t>> phase(27);
+    for (std::size_t b = 0; b < keys_.size(); ++b) {
+      if (withTriangles && bucketStart_[b] == bucketStart_[b + 1]) continue;
+      const std::uint64_t k = keys_[b];
+      const std::array<std::int64_t, 3> c = blockCoords(k);
+      const std::uint64_t x = std::uint64_t(c[0] + kBias), y = std::uint64_t(c[1] + kBias), z = std::uint64_t(c[2] + kBias);
+      phase[std::size_t(x % 3 + 3 * (y % 3) + 9 * (z % 3))].push_back(std::uint32_t(b));
+    }
+    return phase;
   }
 
   void exactFrom(std::size_t b) {
@@ -307,13 +335,17 @@ class BandBuilder {
         for (std::int64_t y = lo[1]; y <= hi[1]; ++y)
           for (std::int64_t x = lo[0]; x <= hi[0]; ++x) {
             const V3 p{double(x), double(y), double(z)};
-            if (std::fabs(dot(N, p - A)) >= 1.0) continue;  // no nearer than one voxel: left to step 2
+            const double h = dot(N, p - A);
+            if (std::fabs(h) >= 1.0) continue;  // no nearer than one voxel: left to step 2
             // The block of (x, y, z) among b's neighbours (-1, 0 or +1 on each axis).
             const int jx = int((x >> 3) - (o[0] >> 3)) + 1, jy = int((y >> 3) - (o[1] >> 3)) + 1,
                       jz = int((z >> 3) - (o[2] >> 3)) + 1;
             const std::int32_t nb = nbs[jx + 3 * jy + 9 * jz];
             const std::size_t k = std::size_t(nb) * NarrowBand::kBlockPoints +
                                   std::size_t((x & 7) + 8 * (y & 7) + 64 * (z & 7));
+            // The plane's distance bounds the triangle's from below: no better than what the point has.
+            const double have = dist_[k];
+            if (h * h > have * have) continue;
             const double d = std::sqrt(distanceSquared(p, A, Bv, Cv));
             if (d < w) improve(dist_[k], nearest_[k], float(d), t);
           }
@@ -333,16 +365,12 @@ class BandBuilder {
     float dist[1000];
   };
 
-  // Step 2 in block b, one round: each point farther than one voxel tries
-  // its 26 neighbours' nearest triangles (as they were after the previous
-  // round: read from nearest_ and dist_, written to `next` and `distNext`
-  // where they change, which changedNext marks). A neighbour n's triangle
-  // is no nearer to the point p than d(n) - |p - n|, so it is skipped when
-  // that cannot beat what p has (or halfWidth).
-  void expandPass(std::size_t b, Padded& pad, std::uint32_t* next, float* distNext,
-                  std::vector<std::uint8_t>& changedNext) {
-    std::uint8_t* changedOut = &changedNext[b * NarrowBand::kBlockPoints];
-    std::fill(changedOut, changedOut + NarrowBand::kBlockPoints, std::uint8_t(0));
+  // Step 2 in block b at `step`: each point farther than one voxel tries
+  // the nearest triangles of its 26 neighbours that changed since the
+  // block's last visit (stamp >= seen). A neighbour n's triangle is no
+  // nearer to the point p than d(n) - |p - n|, so it is skipped when that
+  // cannot beat what p has (or halfWidth).
+  void expandPass(std::size_t b, Padded& pad, std::uint8_t step, std::uint8_t seen) {
     std::int64_t o[3];
     blockOrigin(b, o);
     std::fill(std::begin(pad.nearest), std::end(pad.nearest), kNone);
@@ -356,7 +384,7 @@ class BandBuilder {
           if (nb < 0) continue;
           const std::uint32_t* srcNear = &nearest_[std::size_t(nb) * NarrowBand::kBlockPoints];
           const float* srcDist = &dist_[std::size_t(nb) * NarrowBand::kBlockPoints];
-          const std::uint8_t* srcChanged = &changed_[std::size_t(nb) * NarrowBand::kBlockPoints];
+          const std::uint8_t* srcStamp = &stamp_[std::size_t(nb) * NarrowBand::kBlockPoints];
           // The neighbour's points inside the padded box (padded = local + 1 + 8 d).
           const int x0 = dx < 0 ? 7 : 0, x1 = dx > 0 ? 0 : 7;
           const int y0 = dy < 0 ? 7 : 0, y1 = dy > 0 ? 0 : 7;
@@ -366,8 +394,8 @@ class BandBuilder {
               for (int x = x0; x <= x1; ++x) {
                 const int src = x + 8 * y + 64 * z;
                 const std::size_t dst = std::size_t((x + 1 + 8 * dx) + 10 * (y + 1 + 8 * dy) + 100 * (z + 1 + 8 * dz));
-                // Only triangles that arrived last round are new to the point.
-                if (!srcChanged[src]) continue;
+                // Only triangles that arrived since the block's last visit are new to the point.
+                if (srcStamp[src] < seen) continue;
                 pad.nearest[dst] = srcNear[src];
                 pad.dist[dst] = srcDist[src];
                 any = true;
@@ -392,11 +420,9 @@ class BandBuilder {
         m[i] = std::min({t2[i], z > 0 ? t2[i - 100] : kInf, z < 9 ? t2[i + 100] : kInf});
       }
     }
-    float dist[NarrowBand::kBlockPoints];
-    std::copy_n(&dist_[b * NarrowBand::kBlockPoints], NarrowBand::kBlockPoints, dist);
-    std::uint32_t out[NarrowBand::kBlockPoints];
-    std::copy_n(&nearest_[b * NarrowBand::kBlockPoints], NarrowBand::kBlockPoints, out);
-    std::uint32_t* outNext = next + b * NarrowBand::kBlockPoints;
+    float* dist = &dist_[b * NarrowBand::kBlockPoints];
+    std::uint32_t* out = &nearest_[b * NarrowBand::kBlockPoints];
+    std::uint8_t* stamp = &stamp_[b * NarrowBand::kBlockPoints];
     static const float kStep[4] = {0.0f, 1.0f, 1.41421356f, 1.73205081f};
     const float w = halfWidth_;
     std::uint32_t cand[27];
@@ -404,6 +430,7 @@ class BandBuilder {
       for (int y = 0; y < 8; ++y)
         for (int x = 0; x < 8; ++x) {
           const std::size_t k = std::size_t(x + 8 * y + 64 * z);
+          const std::uint32_t before = out[k];
           if (dist[k] <= 1.0f) continue;  // exact since step 1
           const float bound = std::min(dist[k], w);
           if (m[(x + 1) + 10 * (y + 1) + 100 * (z + 1)] - kStep[3] >= bound) continue;
@@ -417,21 +444,31 @@ class BandBuilder {
                 if (pad.dist[q] - kStep[(a != 1) + (bb != 1) + (c != 1)] >= bound) continue;
                 bool seen = false;
                 for (int i = 0; i < nc && !seen; ++i) seen = cand[i] == t;
-                if (!seen) cand[nc++] = t;
+                if (!seen) {
+                  __builtin_prefetch(&tri_[t]);  // the triangles of a block's neighbourhood are rarely in cache
+                  cand[nc++] = t;
+                }
               }
           if (nc == 0) continue;
           const V3 p{double(o[0] + x), double(o[1] + y), double(o[2] + z)};
           double best = double(bound) * double(bound);  // squared: the root only for a better one
           for (int i = 0; i < nc; ++i) {
             const Triangle& T = tri_[cand[i]];
-            const double d2 = distanceSquared(p, T.A(), T.B(), T.C());
+            // Cheap lower bounds first: the distance to the triangle's plane and to its box.
+            const V3 A = T.A();
+            const double h = T.n[0] * (p.x - A.x) + T.n[1] * (p.y - A.y) + T.n[2] * (p.z - A.z);
+            if (h * h > best) continue;
+            const V3 L = T.lo(), H = T.hi();
+            const double bx = std::max({L.x - p.x, 0.0, p.x - H.x}), by = std::max({L.y - p.y, 0.0, p.y - H.y}),
+                         bz = std::max({L.z - p.z, 0.0, p.z - H.z});
+            if (bx * bx + by * by + bz * bz > best) continue;
+            const double d2 = distanceSquared(p, A, T.B(), T.C());
             if (d2 > best) continue;
             best = d2;
             const float d = float(std::sqrt(d2));
             if (d < w) improve(dist[k], out[k], d, cand[i]);
           }
-          if (out[k] != nearest_[b * NarrowBand::kBlockPoints + k])
-            changedOut[k] = 1, outNext[k] = out[k], distNext[b * NarrowBand::kBlockPoints + k] = dist[k];
+          if (out[k] != before) stamp[k] = step;
         }
   }
 
@@ -439,13 +476,13 @@ class BandBuilder {
   const std::vector<std::array<std::uint32_t, 3>>& tris_;
   const float halfWidth_;
   std::vector<std::uint64_t> centre_;  // per input triangle: its centre block's key (until bucketed)
-  std::vector<Triangle> tri_;          // in bucket order
+  NoInitVector<Triangle> tri_;          // in bucket order
   std::vector<std::uint64_t> keys_;
   std::vector<std::int32_t> neighbours_;
   std::vector<std::size_t> bucketStart_;  // per block: its triangles are tri_[bucketStart_[b], bucketStart_[b + 1])
-  std::vector<float> dist_;
-  std::vector<std::uint32_t> nearest_;
-  std::vector<std::uint8_t> changed_;  // per point: its nearest triangle changed in the last step
+  NoInitVector<float> dist_;
+  NoInitVector<std::uint32_t> nearest_;
+  NoInitVector<std::uint8_t> stamp_;  // per point: the step its nearest triangle last changed at (1: step 1, 0: none)
 };
 
 }  // namespace

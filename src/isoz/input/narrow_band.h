@@ -15,25 +15,56 @@
 //     neighbours. Every point closer than halfWidth is reached (the lattice
 //     point nearest its closest surface point is in step 1, at most
 //     halfWidth Chebyshev steps away); its distance is exact unless its
-//     nearest triangle is no neighbour's nearest, which is rare and then
-//     off by little.
-// Triangles are bucketed by the block of their box centre, each block is
-// filled by one thread from its own and its neighbours' buckets, and ties go
-// to the lower triangle index, so the result does not depend on the thread
-// count.
+//     nearest triangle is no neighbour's nearest, and then off by little
+//     (a quarter of the points on a sphere of radius 6 voxels, by 0.0025
+//     voxels on average: tests/input/level_set_band_test.cpp).
+// Triangles are bucketed by the block of their box centre. Both steps take
+// the blocks in 27 phases by block coordinates mod 3, the blocks of a phase
+// in parallel: a block writes only itself (step 2) or its neighbours (step
+// 1), which no other block of its phase touches, so the arrays are updated
+// in place and, with ties going to the lower triangle, the result does not
+// depend on the thread count.
 #pragma once
 
 #include <array>
 #include <cstdint>
+#include <memory>
 #include <optional>
+#include <type_traits>
+#include <utility>
 #include <vector>
 
 namespace isoz::input {
 
+// std::allocator, except that resize() leaves trivial values uninitialised:
+// the band's arrays (hundreds of MB at 1024^3) are then first touched by
+// the threads that fill them, not zeroed on one thread first.
+template <typename T>
+struct NoInitAllocator : std::allocator<T> {
+  template <typename U>
+  struct rebind {
+    using other = NoInitAllocator<U>;
+  };
+  NoInitAllocator() = default;
+  template <typename U>
+  NoInitAllocator(const NoInitAllocator<U>&) noexcept {}
+  template <typename U>
+  void construct(U* p) noexcept(std::is_nothrow_default_constructible_v<U>) {
+    ::new (static_cast<void*>(p)) U;
+  }
+  template <typename U, typename... Args>
+  void construct(U* p, Args&&... args) {
+    ::new (static_cast<void*>(p)) U(std::forward<Args>(args)...);
+  }
+};
+
+template <typename T>
+using NoInitVector = std::vector<T, NoInitAllocator<T>>;
+
 struct NarrowBand {
   static constexpr int kBlockPoints = 512;                // 8^3, x fastest, then y, then z
   std::vector<std::array<std::int32_t, 3>> blockOrigins;  // index coordinates of each block's first point, multiples of 8
-  std::vector<float> distance;  // kBlockPoints per block, in voxels; +inf at points no closer than halfWidth
+  NoInitVector<float> distance;  // kBlockPoints per block, in voxels; +inf at points no closer than halfWidth
 };
 
 // Points and triangles in index space (voxel units). Returns nothing when a
