@@ -75,11 +75,7 @@ openvdb::FloatGrid::Ptr bandLevelSet(const PolygonMesh& mesh, const StreamHeader
     std::size_t best = 0;
     double bestLen = -1;
     for (std::size_t s = 0; s < n && n > 3; ++s) {
-      double len = 0;
-      for (std::size_t k = 2; k + 1 < n; ++k) {
-        const Vec3 &a = mesh.positions[v[s]], &b = mesh.positions[v[(s + k) % n]];
-        len += (a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) + (a[2] - b[2]) * (a[2] - b[2]);
-      }
+      const double len = fanDiagonalLength(mesh, f, s);
       if (bestLen < 0 || len < bestLen) bestLen = len, best = s;
     }
     for (std::size_t k = 1; k + 1 < n; ++k) triangles.push_back({v[best], v[(best + k) % n], v[(best + k + 1) % n]});

@@ -163,6 +163,9 @@ Decoded decode(const std::uint8_t* data, std::size_t size, const DecodeOptions& 
   if (options.region)
     for (std::size_t b = 0; b < nb; ++b) selected[b] = meets(brickDomain(h.domain, B, keys[b]), *options.region);
   std::atomic<std::size_t> consumedVertices{0};
+  // Threads to spare beyond one a brick (a one-brick stream on two cores)
+  // decode a brick's normal and tangent substreams at once.
+  const int geometryThreads = effectiveThreads(options.threads, 2 * nb) >= int(2 * nb) ? 2 : 1;
   parallelFor(nb, options.threads, [&](std::size_t b) {
     BrickResult& r = bricks[b];
     const Domain domain = brickDomain(h.domain, B, keys[b]);
@@ -192,7 +195,7 @@ Decoded decode(const std::uint8_t* data, std::size_t size, const DecodeOptions& 
       const GeometryReference gref =
           brickGeometryReference(h.geometryReference ? options.vertexReference : nullptr, h.domain, domain,
                                  reference && h.versionMinor != kFormatMinorInterUnmoved ? reference->motion() : nullptr);
-      r.geometry = decodeGeometry(r.octree, h.scheme, params ? &*params : nullptr, normal, tangent, gref);
+      r.geometry = decodeGeometry(r.octree, h.scheme, params ? &*params : nullptr, normal, tangent, gref, geometryThreads);
       r.geometryDecoded = whole;
       r.normals = r.geometry.normals, r.tangents = r.geometry.tangents;
     }

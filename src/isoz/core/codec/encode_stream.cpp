@@ -41,7 +41,7 @@ struct BrickOutput {
 // vertices' residuals: the geometry is coded once the whole stream's
 // parameters are known.
 BrickOutput encodeBrick(const BrickSplit& split, std::size_t b, const OctreeModels& topModels, const EncodeOptions& options,
-                        const std::vector<Vec3>* positions) {
+                        const std::vector<Vec3>* positions, int threads) {
   const SignOctree& brick = split.bricks[b];
   const int depth = brick.depth();
   BrickOutput out;
@@ -53,9 +53,15 @@ BrickOutput encodeBrick(const BrickSplit& split, std::size_t b, const OctreeMode
                                                    : OctreeTraversal<RangeEncoder>(brick, options.scheme, models);
   t.setBrick(&split.top, split.top.depth() - depth, split.keys[b]);
   t.setReference(options.reference, split.top.domain());
-  for (int j = 0; j < depth; ++j) out.levels.push_back(encodeLevel(t, j, j > 0, out.stats[std::size_t(j)]));
+  // The residuals need only the octree and the positions: with a thread to
+  // spare they are made while the octree is coded.
+  parallelFor(positions ? 2 : 1, threads, [&](std::size_t task) {
+    if (task == 0)
+      for (int j = 0; j < depth; ++j) out.levels.push_back(encodeLevel(t, j, j > 0, out.stats[std::size_t(j)]));
+    else
+      out.residuals = geometryResiduals(brick, *positions);
+  });
   if (options.verify && mirror != brick) throw std::logic_error("encoder mirror differs from brick " + std::to_string(b));
-  if (positions) out.residuals = geometryResiduals(brick, *positions);
   return out;
 }
 
@@ -145,8 +151,12 @@ std::vector<std::uint8_t> encodeSplit(const BrickSplit& split, const std::vector
   // The bricks, each on its own, from the top's models (shared until written).
   models.freeze();
   std::vector<BrickOutput> bricks(nb);
+  // Threads to spare beyond one a brick (a one-brick stream on two cores)
+  // work inside a brick: its residuals beside its octree, its two geometry
+  // substreams at once.
+  const int geometryThreads = effectiveThreads(options.threads, 2 * nb) >= int(2 * nb) ? 2 : 1;
   parallelFor(nb, options.threads, [&](std::size_t b) {
-    bricks[b] = encodeBrick(split, b, models, options, geometry ? &brickPositions[b] : nullptr);
+    bricks[b] = encodeBrick(split, b, models, options, geometry ? &brickPositions[b] : nullptr, geometryThreads);
     std::vector<Vec3>().swap(brickPositions[b]);
   });
 
@@ -175,7 +185,7 @@ std::vector<std::uint8_t> encodeSplit(const BrickSplit& split, const std::vector
           header.geometryReference ? options.vertexReference : nullptr, domain, split.bricks[b].domain(),
           options.reference ? options.reference->motion() : nullptr);
       bricks[b].geometry = encodeGeometry(split.bricks[b], options.scheme, params, residuals[b],
-                                          decodedPositions ? &bricks[b].decoded : nullptr, reference);
+                                          decodedPositions ? &bricks[b].decoded : nullptr, reference, geometryThreads);
       residuals[b] = GeometryResiduals{};
     });
     ByteWriter shared;

@@ -9,6 +9,7 @@
 #include "isoz/core/codec/surface_vertices.h"
 #include "isoz/core/entropy/range_coder.h"
 #include "isoz/core/octree/bricks.h"
+#include "isoz/core/util/parallel_for.h"
 
 namespace isoz {
 namespace {
@@ -151,7 +152,7 @@ GeometryParams chooseGeometryParams(const EncodeOptions& options, const std::vec
 
 GeometryStreams encodeGeometry(const SignOctree& octree, ContextScheme scheme, const GeometryParams& params,
                                const GeometryResiduals& residuals, std::vector<Vec3>* decoded,
-                               const GeometryReference& reference) {
+                               const GeometryReference& reference, int threads) {
   const std::vector<SurfaceVertex>& vertices = residuals.vertices;
   SheetFrameCache frames;
   std::vector<std::uint8_t> q[3];
@@ -161,14 +162,22 @@ GeometryStreams encodeGeometry(const SignOctree& octree, ContextScheme scheme, c
   }
   GeometryModels models(scheme, params.binsTangent, params.binsNormal, reference.frame != nullptr);
   GeometryTraversal<RangeEncoder> traversal(scheme, params.binsTangent, params.binsNormal, models);
-  const std::vector<Vec3> normals = frameNormals(vertices, frames);
-  const NormalNeighbourhood neighbourhood = params.neighbourhood(octree, vertices, normals);
   std::vector<ReferenceBins> bins;
   if (reference.frame) bins = referenceBins(octree, vertices, frames, params, reference);
   const std::vector<ReferenceBins>* ref = reference.frame ? &bins : nullptr;
   RangeEncoder normalCoder, tangentCoder;
-  traversal.normalPass(normalCoder, vertices, q[2], &neighbourhood, ref);
-  traversal.tangentPass(tangentCoder, vertices, q[0], q[1], &q[2], ref);
+  // The encoder has every bin, so the two passes never wait on each other.
+  // The tangent pass needs neither the frame normals nor the neighbourhood.
+  SheetFrameCache normalFrames;  // the cache is not shared between threads
+  parallelFor(2, threads, [&](std::size_t pass) {
+    if (pass == 0) {
+      const std::vector<Vec3> normals = frameNormals(vertices, normalFrames);
+      const NormalNeighbourhood neighbourhood = params.neighbourhood(octree, vertices, normals);
+      traversal.normalPass(normalCoder, vertices, q[2], &neighbourhood, ref);
+    } else {
+      traversal.tangentPass(tangentCoder, vertices, q[0], q[1], &q[2], ref);
+    }
+  });
   GeometryStreams out;
   out.normal = normalCoder.finish();
   out.tangent = tangentCoder.finish();
@@ -183,7 +192,8 @@ GeometryStreams encodeGeometry(const SignOctree& octree, ContextScheme scheme, c
 }
 
 DecodedGeometry decodeGeometry(const SignOctree& octree, ContextScheme scheme, const GeometryParams* params,
-                               const ByteSpan& normal, const ByteSpan& tangent, const GeometryReference& reference) {
+                               const ByteSpan& normal, const ByteSpan& tangent, const GeometryReference& reference,
+                               int threads) {
   DecodedGeometry out;
   out.vertices = surfaceVertices(octree);
   const std::size_t n = out.vertices.size();
@@ -193,16 +203,29 @@ DecodedGeometry decodeGeometry(const SignOctree& octree, ContextScheme scheme, c
   if (params && normal.present()) {
     GeometryModels models(scheme, params->binsTangent, params->binsNormal, reference.frame != nullptr);
     GeometryTraversal<RangeDecoder> traversal(scheme, params->binsTangent, params->binsNormal, models);
-    const std::vector<Vec3> normals = frameNormals(out.vertices, frames);
-    const NormalNeighbourhood neighbourhood = params->neighbourhood(octree, out.vertices, normals);
     std::vector<ReferenceBins> bins;
     if (reference.frame) bins = referenceBins(octree, out.vertices, frames, *params, reference);
     const std::vector<ReferenceBins>* ref = reference.frame ? &bins : nullptr;
-    RangeDecoder coder(normal.data, normal.available, !normal.complete());
-    out.normals = traversal.normalPass(coder, out.vertices, q[2], &neighbourhood, ref);
-    if (out.normals == n && normal.complete() && tangent.present()) {
+    auto normalPass = [&] {
+      const std::vector<Vec3> normals = frameNormals(out.vertices, frames);
+      const NormalNeighbourhood neighbourhood = params->neighbourhood(octree, out.vertices, normals);
+      RangeDecoder coder(normal.data, normal.available, !normal.complete());
+      out.normals = traversal.normalPass(coder, out.vertices, q[2], &neighbourhood, ref);
+    };
+    auto tangentPass = [&] {
       RangeDecoder tcoder(tangent.data, tangent.available, !tangent.complete());
       out.tangents = traversal.tangentPass(tcoder, out.vertices, q[0], q[1], &q[2], ref);
+    };
+    if (threads > 1 && !ref && normal.complete() && tangent.present()) {
+      // frames is used by the normal pass only, until both are done.
+      parallelFor(2, threads, [&](std::size_t pass) { pass == 0 ? normalPass() : tangentPass(); });
+      if (out.normals != n) {  // as if never read: tangents follow whole normals
+        out.tangents = 0;
+        for (std::size_t i = 0; i < n; ++i) q[0][i] = q[1][i] = 0;
+      }
+    } else {
+      normalPass();
+      if (out.normals == n && normal.complete() && tangent.present()) tangentPass();
     }
   }
   out.positions.resize(n);

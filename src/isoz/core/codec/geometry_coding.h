@@ -49,10 +49,12 @@ struct GeometryStreams {
 };
 
 // Step 3: one octree's bins. `decoded`, when given, receives what a decoder
-// reconstructs (lattice coordinates).
+// reconstructs (lattice coordinates). With threads > 1 the normal and the
+// tangent substreams are coded at once (their models are disjoint); the
+// bytes are the same.
 GeometryStreams encodeGeometry(const SignOctree& octree, ContextScheme scheme, const GeometryParams& params,
                                const GeometryResiduals& residuals, std::vector<Vec3>* decoded,
-                               const GeometryReference& reference = {});
+                               const GeometryReference& reference = {}, int threads = 1);
 
 struct DecodedGeometry {
   std::vector<SurfaceVertex> vertices;  // surfaceVertices(octree)
@@ -62,9 +64,12 @@ struct DecodedGeometry {
 };
 
 // Decodes as much as the spans hold (no parameters, or empty spans: every
-// vertex at its predicted position). Tangents are read only after every
-// normal arrived.
+// vertex at its predicted position). Tangents count only when every normal
+// arrived. With threads > 1, an intra frame's tangents (whose contexts do
+// not involve the normals) are decoded while the normals are; an inter
+// frame's tangent contexts read the decoded normals, so they wait.
 DecodedGeometry decodeGeometry(const SignOctree& octree, ContextScheme scheme, const GeometryParams* params,
-                               const ByteSpan& normal, const ByteSpan& tangent, const GeometryReference& reference = {});
+                               const ByteSpan& normal, const ByteSpan& tangent, const GeometryReference& reference = {},
+                               int threads = 1);
 
 }  // namespace isoz

@@ -13,6 +13,14 @@ double distance2(const Vec3& a, const Vec3& b) {
 
 }  // namespace
 
+double fanDiagonalLength(const PolygonMesh& mesh, std::size_t f, std::size_t s) {
+  const std::uint32_t* v = mesh.face(f);
+  const std::size_t n = mesh.faceSize(f);
+  double len = 0;
+  for (std::size_t k = 2; k + 1 < n; ++k) len += distance2(mesh.positions[v[s]], mesh.positions[v[(s + k) % n]]);
+  return len;
+}
+
 PolygonMesh triangulated(const PolygonMesh& mesh) {
   // A diagonal must not coincide with an edge the mesh already has (or a
   // diagonal already chosen): two polygons that share two opposite vertices
@@ -42,12 +50,9 @@ PolygonMesh triangulated(const PolygonMesh& mesh) {
     double bestLen = -1;
     bool bestFree = false;
     for (std::size_t s = 0; s < n && n > 3; ++s) {
-      double len = 0;
+      const double len = fanDiagonalLength(mesh, f, s);
       bool free = true;
-      for (std::size_t k = 2; k + 1 < n; ++k) {
-        len += distance2(mesh.positions[v[s]], mesh.positions[v[(s + k) % n]]);
-        free = free && !edges.contains(edgeKey(v[s], v[(s + k) % n]));
-      }
+      for (std::size_t k = 2; k + 1 < n; ++k) free = free && !edges.contains(edgeKey(v[s], v[(s + k) % n]));
       if (bestLen < 0 || (free && !bestFree) || (free == bestFree && len < bestLen))
         bestLen = len, best = s, bestFree = free;
     }

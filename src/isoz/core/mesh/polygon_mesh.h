@@ -58,6 +58,10 @@ PolygonMesh joinPieces(std::vector<PolygonMesh>&& pieces);
 // allows, so a manifold mesh stays manifold.
 PolygonMesh triangulated(const PolygonMesh& mesh);
 
+// The summed squared length of the diagonals of the fan of face f from its
+// s-th vertex (what triangulated() minimises; 0 for a triangle).
+double fanDiagonalLength(const PolygonMesh& mesh, std::size_t f, std::size_t s);
+
 // Maps octree lattice coordinates to world space: index = domain origin +
 // lattice, world = header transform applied to index.
 void latticeToWorld(PolygonMesh& mesh, const StreamHeader& header);
