@@ -23,9 +23,10 @@ namespace isoz {
 // lattice = index - header.domain.origin). For a full decode (triangles no
 // wider than a few voxels) the band is then computed by narrow_band.h and
 // each voxel takes the stream's own sign: exact, so the level set's inside
-// voxels are the input's, and 5-6x faster than OpenVDB's meshToLevelSet,
-// which signs by flood fill and is used otherwise (no points, a prefix's
-// coarse triangles, a non-uniform voxel).
+// voxels are the input's; about 3x faster than OpenVDB's meshToLevelSet
+// (the dragon at 1024: 8 s against 26 s on two threads), which signs by
+// flood fill and is used otherwise (no points, a prefix's coarse
+// triangles, a non-uniform voxel).
 void writeLevelSetVdb(const PolygonMesh& worldMesh, const StreamHeader& header, const std::string& path,
                       const SparseBitGrid* insidePoints = nullptr);
 
