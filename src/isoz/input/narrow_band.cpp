@@ -30,6 +30,13 @@ V3 operator-(const V3& a, const V3& b) { return {a.x - b.x, a.y - b.y, a.z - b.z
 V3 operator*(const V3& a, double s) { return {a.x * s, a.y * s, a.z * s}; }
 double dot(const V3& a, const V3& b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
 
+// Squared distance from p to the point `from` - t `along` of an edge, with
+// t = num / den (0 when the edge is degenerate).
+inline double edgeDistanceSquared(const V3& from, const V3& along, double num, double den) {
+  const V3 q = from - along * (den > 0 ? num / den : 0);
+  return dot(q, q);
+}
+
 // Squared distance from p to the triangle abc (Ericson, Real-Time Collision
 // Detection 5.1.5: the Voronoi region of p's closest feature), with the
 // divisions guarded for degenerate triangles.
@@ -41,27 +48,14 @@ inline __attribute__((always_inline)) double distanceSquared(const V3& p, const 
   const double d3 = dot(ab, bp), d4 = dot(ac, bp);
   if (d3 >= 0 && d4 <= d3) return dot(bp, bp);
   const double vc = d1 * d4 - d3 * d2;
-  if (vc <= 0 && d1 >= 0 && d3 <= 0) {
-    const double v = d1 - d3 > 0 ? d1 / (d1 - d3) : 0;
-    const V3 q = ap - ab * v;
-    return dot(q, q);
-  }
+  if (vc <= 0 && d1 >= 0 && d3 <= 0) return edgeDistanceSquared(ap, ab, d1, d1 - d3);
   const V3 cp = p - c;
   const double d5 = dot(ab, cp), d6 = dot(ac, cp);
   if (d6 >= 0 && d5 <= d6) return dot(cp, cp);
   const double vb = d5 * d2 - d1 * d6;
-  if (vb <= 0 && d2 >= 0 && d6 <= 0) {
-    const double w = d2 - d6 > 0 ? d2 / (d2 - d6) : 0;
-    const V3 q = ap - ac * w;
-    return dot(q, q);
-  }
+  if (vb <= 0 && d2 >= 0 && d6 <= 0) return edgeDistanceSquared(ap, ac, d2, d2 - d6);
   const double va = d3 * d6 - d5 * d4;
-  if (va <= 0 && d4 - d3 >= 0 && d5 - d6 >= 0) {
-    const double den = (d4 - d3) + (d5 - d6);
-    const double w = den > 0 ? (d4 - d3) / den : 0;
-    const V3 q = bp - (c - b) * w;
-    return dot(q, q);
-  }
+  if (va <= 0 && d4 - d3 >= 0 && d5 - d6 >= 0) return edgeDistanceSquared(bp, c - b, d4 - d3, (d4 - d3) + (d5 - d6));
   const double sum = va + vb + vc;
   if (!(sum > 0)) return std::min({dot(ap, ap), dot(bp, bp), dot(cp, cp)});
   const double v = vb / sum, w = vc / sum;
@@ -192,15 +186,20 @@ class BandBuilder {
   }
 
  private:
-  // The blocks a triangle's box grown by halfWidth meets.
-  void blockRange(const Triangle& T, std::int64_t lo[3], std::int64_t hi[3]) const {
-    const double w = halfWidth_;
+  // The lattice points of a triangle's box grown by `grow` voxels.
+  static void pointRange(const Triangle& T, double grow, std::int64_t lo[3], std::int64_t hi[3]) {
     const V3 L = T.lo(), H = T.hi();
     const double l[3] = {L.x, L.y, L.z}, h[3] = {H.x, H.y, H.z};
     for (int a = 0; a < 3; ++a) {
-      lo[a] = std::int64_t(std::ceil(l[a] - w)) >> 3;
-      hi[a] = std::int64_t(std::floor(h[a] + w)) >> 3;
+      lo[a] = std::int64_t(std::ceil(l[a] - grow));
+      hi[a] = std::int64_t(std::floor(h[a] + grow));
     }
+  }
+
+  // The blocks a triangle's box grown by halfWidth meets.
+  void blockRange(const Triangle& T, std::int64_t lo[3], std::int64_t hi[3]) const {
+    pointRange(T, halfWidth_, lo, hi);
+    for (int a = 0; a < 3; ++a) lo[a] >>= 3, hi[a] >>= 3;
   }
 
   // The block of each triangle's box centre (a triangle at most maxExtent
@@ -321,16 +320,14 @@ class BandBuilder {
   void exactFrom(std::size_t b) {
     const double w = halfWidth_;
     const std::int32_t* nbs = &neighbours_[b * 27];
+    std::int64_t o[3];
+    blockOrigin(b, o);
     for (std::size_t i = bucketStart_[b]; i < bucketStart_[b + 1]; ++i) {
       const std::uint32_t t = std::uint32_t(i);
       const Triangle& T = tri_[t];
-      const V3 L = T.lo(), H = T.hi(), A = T.A(), Bv = T.B(), Cv = T.C(), N{T.n[0], T.n[1], T.n[2]};
-      const std::int64_t lo[3] = {std::int64_t(std::ceil(L.x - 1.0)), std::int64_t(std::ceil(L.y - 1.0)),
-                                  std::int64_t(std::ceil(L.z - 1.0))};
-      const std::int64_t hi[3] = {std::int64_t(std::floor(H.x + 1.0)), std::int64_t(std::floor(H.y + 1.0)),
-                                  std::int64_t(std::floor(H.z + 1.0))};
-      std::int64_t o[3];
-      blockOrigin(b, o);
+      const V3 A = T.A(), Bv = T.B(), Cv = T.C(), N{T.n[0], T.n[1], T.n[2]};
+      std::int64_t lo[3], hi[3];
+      pointRange(T, 1.0, lo, hi);
       for (std::int64_t z = lo[2]; z <= hi[2]; ++z)
         for (std::int64_t y = lo[1]; y <= hi[1]; ++y)
           for (std::int64_t x = lo[0]; x <= hi[0]; ++x) {
@@ -442,9 +439,9 @@ class BandBuilder {
                 const std::uint32_t t = pad.nearest[q];
                 if (t == kNone || t == out[k]) continue;
                 if (pad.dist[q] - kStep[(a != 1) + (bb != 1) + (c != 1)] >= bound) continue;
-                bool seen = false;
-                for (int i = 0; i < nc && !seen; ++i) seen = cand[i] == t;
-                if (!seen) {
+                bool listed = false;
+                for (int i = 0; i < nc && !listed; ++i) listed = cand[i] == t;
+                if (!listed) {
                   __builtin_prefetch(&tri_[t]);  // the triangles of a block's neighbourhood are rarely in cache
                   cand[nc++] = t;
                 }

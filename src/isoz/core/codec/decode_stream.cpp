@@ -165,7 +165,7 @@ Decoded decode(const std::uint8_t* data, std::size_t size, const DecodeOptions& 
   std::atomic<std::size_t> consumedVertices{0};
   // Threads to spare beyond one a brick (a one-brick stream on two cores)
   // decode a brick's normal and tangent substreams at once.
-  const int geometryThreads = effectiveThreads(options.threads, 2 * nb) >= int(2 * nb) ? 2 : 1;
+  const int geometryThreads = threadsPerItem(options.threads, nb);
   parallelFor(nb, options.threads, [&](std::size_t b) {
     BrickResult& r = bricks[b];
     const Domain domain = brickDomain(h.domain, B, keys[b]);

@@ -154,7 +154,7 @@ std::vector<std::uint8_t> encodeSplit(const BrickSplit& split, const std::vector
   // Threads to spare beyond one a brick (a one-brick stream on two cores)
   // work inside a brick: its residuals beside its octree, its two geometry
   // substreams at once.
-  const int geometryThreads = effectiveThreads(options.threads, 2 * nb) >= int(2 * nb) ? 2 : 1;
+  const int geometryThreads = threadsPerItem(options.threads, nb);
   parallelFor(nb, options.threads, [&](std::size_t b) {
     bricks[b] = encodeBrick(split, b, models, options, geometry ? &brickPositions[b] : nullptr, geometryThreads);
     std::vector<Vec3>().swap(brickPositions[b]);

@@ -219,10 +219,7 @@ DecodedGeometry decodeGeometry(const SignOctree& octree, ContextScheme scheme, c
     if (threads > 1 && !ref && normal.complete() && tangent.present()) {
       // frames is used by the normal pass only, until both are done.
       parallelFor(2, threads, [&](std::size_t pass) { pass == 0 ? normalPass() : tangentPass(); });
-      if (out.normals != n) {  // as if never read: tangents follow whole normals
-        out.tangents = 0;
-        for (std::size_t i = 0; i < n; ++i) q[0][i] = q[1][i] = 0;
-      }
+      if (out.normals != n) out.tangents = 0;  // as if never read: tangents follow whole normals
     } else {
       normalPass();
       if (out.normals == n && normal.complete() && tangent.present()) tangentPass();

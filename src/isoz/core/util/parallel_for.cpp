@@ -15,6 +15,10 @@ int effectiveThreads(int threads, std::size_t items) {
   return int(t == 0 ? 1 : t);
 }
 
+int threadsPerItem(int threads, std::size_t items) {
+  return effectiveThreads(threads, 2 * items) >= int(2 * items) ? 2 : 1;
+}
+
 void parallelFor(std::size_t n, int threads, const std::function<void(std::size_t)>& body) {
   const int t = effectiveThreads(threads, n);
   if (t <= 1) {

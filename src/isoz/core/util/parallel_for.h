@@ -12,6 +12,11 @@ namespace isoz {
 // Threads to use for `threads` (0: the hardware's concurrency), never more than `items`.
 int effectiveThreads(int threads, std::size_t items);
 
+// Threads each of `items` items may use inside itself while all run at
+// once: 2 when `threads` leaves two an item (a one-brick stream on two
+// cores), else 1.
+int threadsPerItem(int threads, std::size_t items);
+
 // Runs body(i) for every i in [0, n). With one thread (or one item) it runs
 // inline. The first exception a body throws is rethrown after all threads
 // stop; items not yet started are then skipped.
