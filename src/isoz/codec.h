@@ -53,6 +53,10 @@ struct StreamStats {
 
 struct EncodeOptions {
   ContextScheme scheme = ContextScheme::Isoz;
+  // Isoz scheme: code the geometry with mixed contexts (format 2.4, about
+  // 10% smaller on CT scans); false writes the single contexts of format 2.0
+  // (inter frames 2.3), which older decoders read. The paper scheme ignores it.
+  bool mixedGeometry = true;
   // Quantisation bins of the two tangent residuals and of the normal one
   // (2..255 each). Tangent errors slide along the surface and cost little
   // distortion, normal ones do not: 6 / 20 gives lower distortion than the

@@ -74,16 +74,25 @@ TEST_CASE("geometry round-trips: the decoder reconstructs the encoder's quantise
     const SignOctree octree = implicitOctree(levels, shape);
     const std::vector<SurfaceVertex> vertices = surfaceVertices(octree);
     const std::vector<Vec3> actual = jitteredPositions(octree, vertices, 9);
-    for (ContextScheme scheme : {ContextScheme::Paper, ContextScheme::Isoz}) {
+    // The paper's contexts, the isoz scheme's single (2.0) and mixed (2.4)
+    // ones; decoded on one thread and on two (mixed: the tangent pass follows
+    // the normal pass in the other thread).
+    for (int contexts = 0; contexts < 3; ++contexts)
+    for (int threads : {1, 2}) {
       EncodeOptions opt;
-      opt.scheme = scheme;
+      opt.scheme = contexts == 0 ? ContextScheme::Paper : ContextScheme::Isoz;
+      opt.mixedGeometry = contexts == 2;
       opt.binsTangent = 8;
       opt.binsNormal = 16;
+      opt.threads = threads;
       StreamStats st;
       std::vector<Vec3> quantised;
       const std::vector<std::uint8_t> bytes = encodeStream(octree, {}, opt, &st, &actual, &quantised);
       CHECK(st.geometryBytes() > 0);
-      const Decoded d = decodeStream(bytes.data(), bytes.size());
+      DecodeOptions dopt;
+      dopt.threads = threads;
+      const Decoded d = decodeStream(bytes.data(), bytes.size(), dopt);
+      CHECK(d.header.mixedGeometry == (contexts == 2));
       REQUIRE(d.hasGeometry);
       REQUIRE(d.octree == octree);
       REQUIRE(d.vertexPositions.size() == actual.size());
@@ -173,6 +182,7 @@ TEST_CASE("a prefix that ends inside the geometry uses the residuals received so
   for (std::size_t cut = octreeOnly;; cut = std::min(bytes.size(), cut + step)) {
     DecodeOptions opt;
     opt.maxBytes = cut;
+    opt.threads = 1 + int(cut % 2);  // two: the tangent pass follows the normal pass in another thread
     const Decoded d = decodeStream(bytes.data(), bytes.size(), opt);
     REQUIRE(d.octree == octree);
     REQUIRE(d.vertexPositions.size() == vertices.size());

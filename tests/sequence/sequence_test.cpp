@@ -72,13 +72,14 @@ std::vector<Vec3> jittered(const SignOctree& octree, std::uint32_t seed) {
 std::vector<std::uint8_t> encodeFrames(const Frames& frames, int keyInterval, bool geometry,
                                        std::vector<SequenceFrameStats>* stats = nullptr,
                                        std::vector<std::vector<Vec3>>* decoded = nullptr, bool motion = false,
-                                       bool keepCheaper = true, bool geometryReference = true) {
+                                       bool keepCheaper = true, bool geometryReference = true,
+                                       const EncodeOptions& options = {}) {
   SequenceOptions so;
   so.keyInterval = keyInterval;
   so.motion = motion;
   so.keepCheaper = keepCheaper;
   so.geometryReference = geometryReference;
-  SequenceEncoder enc(std::uint32_t(frames.octrees.size()), EncodeOptions{}, so);
+  SequenceEncoder enc(std::uint32_t(frames.octrees.size()), options, so);
   for (std::size_t f = 0; f < frames.octrees.size(); ++f) {
     StreamHeader h;
     h.gridName = "frame";
@@ -290,7 +291,7 @@ TEST_CASE("an inter frame does not decode without its sequence", "[sequence]") {
   REQUIRE(p.frames.size() == 2);
   REQUIRE(p.frames[1].kind == FrameKind::Inter);
   const std::uint8_t* inter = bytes.data() + p.frames[1].offset;
-  CHECK(inter[5] == kFormatMinorInter);  // written as 2.3
+  CHECK(inter[5] == kFormatMinorInter);  // written as 2.4
   try {
     decodeStream(inter, p.frames[1].length);
     FAIL("an inter frame decoded alone");
@@ -322,11 +323,24 @@ TEST_CASE("an inter frame does not decode without its sequence", "[sequence]") {
   o.vertexReference = &vertices;
   CHECK(decodeStream(second, q.frames[1].length, o).octree == g.octrees[1]);
 
-  // 2.2 frames, whose vertex reference did not move with the motion, are
-  // still read: without motion they are 2.3's bytes.
-  const std::vector<std::uint8_t> older = withMinor(second, q.frames[1].length, kFormatMinorInterUnmoved);
+  // Frames without mixed geometry are written as 2.3, and decode to the same
+  // vertices. 2.2 frames, whose vertex reference did not move with the
+  // motion, are still read: without motion they are 2.3's bytes. Mixed
+  // geometry (contexts byte 2) marked as an earlier version is corrupt.
+  EncodeOptions unmixed;
+  unmixed.mixedGeometry = false;
+  const std::vector<std::uint8_t> plain = encodeFrames(g, 100, true, nullptr, nullptr, false, false, true, unmixed);
+  const ParsedSequence pq = parseSequence(plain.data(), plain.size());
+  const std::uint8_t* second23 = plain.data() + pq.frames[1].offset;
+  CHECK(second23[5] == kFormatMinorInterUnmixed);
+  CHECK(plain.data()[pq.frames[0].offset + 5] == kFormatMinorUnmixed);
+  CHECK(decodeStream(second23, pq.frames[1].length, o).vertexPositions ==
+        decodeStream(second, q.frames[1].length, o).vertexPositions);
+  const std::vector<std::uint8_t> older = withMinor(second23, pq.frames[1].length, kFormatMinorInterUnmoved);
   CHECK(decodeStream(older.data(), older.size(), o).vertexPositions ==
         decodeStream(second, q.frames[1].length, o).vertexPositions);
+  const std::vector<std::uint8_t> mislabelled = withMinor(second, q.frames[1].length, kFormatMinorInterUnmixed);
+  CHECK_THROWS_AS(decodeStream(mislabelled.data(), mislabelled.size(), o), FormatError);
   // The retired 2.1 inter frames (product contexts) are refused by name, and
   // so are inter frames newer than this decoder.
   const std::vector<std::uint8_t> retired = withMinor(second, q.frames[1].length, kFormatMinorInterRetired);

@@ -75,6 +75,7 @@ int prepare(const SignOctree& octree, StreamHeader& header, const EncodeOptions&
                                         : chooseBrickLevel(octree, options.brickSurfaceCells);
   header.domain = octree.domain();
   header.scheme = options.scheme;
+  header.mixedGeometry = options.mixedGeometry;
   header.interFrame = options.reference != nullptr;
   header.geometryReference = header.interFrame && geometry && options.vertexReference != nullptr;
   header.rootCorners = octree.level(0)[0].corners;
@@ -184,7 +185,7 @@ std::vector<std::uint8_t> encodeSplit(const BrickSplit& split, const std::vector
       const GeometryReference reference = brickGeometryReference(
           header.geometryReference ? options.vertexReference : nullptr, domain, split.bricks[b].domain(),
           options.reference ? options.reference->motion() : nullptr);
-      bricks[b].geometry = encodeGeometry(split.bricks[b], options.scheme, params, residuals[b],
+      bricks[b].geometry = encodeGeometry(split.bricks[b], geometryContexts(options.scheme, options.mixedGeometry), params, residuals[b],
                                           decodedPositions ? &bricks[b].decoded : nullptr, reference, geometryThreads);
       residuals[b] = GeometryResiduals{};
     });

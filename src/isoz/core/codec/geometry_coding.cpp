@@ -33,6 +33,16 @@ std::vector<Vec3> frameNormals(const std::vector<SurfaceVertex>& vertices, Sheet
   return normals;
 }
 
+// Each vertex's frame x axis, then y axis.
+std::vector<std::array<double, 6>> frameTangents(const std::vector<SurfaceVertex>& vertices, SheetFrameCache& frames) {
+  std::vector<std::array<double, 6>> axes(vertices.size());
+  for (std::size_t i = 0; i < vertices.size(); ++i) {
+    const LocalFrame& f = frames.get(vertices[i].corners, vertices[i].edges);
+    axes[i] = {f.axis[0][0], f.axis[0][1], f.axis[0][2], f.axis[1][0], f.axis[1][1], f.axis[1][2]};
+  }
+  return axes;
+}
+
 // Each vertex's ReferenceBins: of the previous frame's vertices in its unit
 // cell, the one nearest its predicted position, in its frame, quantised.
 std::vector<ReferenceBins> referenceBins(const SignOctree& octree, const std::vector<SurfaceVertex>& vertices,
@@ -150,7 +160,7 @@ GeometryParams chooseGeometryParams(const EncodeOptions& options, const std::vec
   return params;
 }
 
-GeometryStreams encodeGeometry(const SignOctree& octree, ContextScheme scheme, const GeometryParams& params,
+GeometryStreams encodeGeometry(const SignOctree& octree, GeometryContexts scheme, const GeometryParams& params,
                                const GeometryResiduals& residuals, std::vector<Vec3>* decoded,
                                const GeometryReference& reference, int threads) {
   const std::vector<SurfaceVertex>& vertices = residuals.vertices;
@@ -166,14 +176,18 @@ GeometryStreams encodeGeometry(const SignOctree& octree, ContextScheme scheme, c
   if (reference.frame) bins = referenceBins(octree, vertices, frames, params, reference);
   const std::vector<ReferenceBins>* ref = reference.frame ? &bins : nullptr;
   RangeEncoder normalCoder, tangentCoder;
+  const std::vector<std::uint32_t> neighbours =
+      scheme == GeometryContexts::Paper ? std::vector<std::uint32_t>() : earlierFaceNeighbours(octree, vertices);
   // The encoder has every bin, so the two passes never wait on each other.
-  // The tangent pass needs neither the frame normals nor the neighbourhood.
   SheetFrameCache normalFrames;  // the cache is not shared between threads
   parallelFor(2, threads, [&](std::size_t pass) {
     if (pass == 0) {
       const std::vector<Vec3> normals = frameNormals(vertices, normalFrames);
-      const NormalNeighbourhood neighbourhood = params.neighbourhood(octree, vertices, normals);
+      const NormalNeighbourhood neighbourhood = params.neighbourhood(neighbours, normals);
       traversal.normalPass(normalCoder, vertices, q[2], &neighbourhood, ref);
+    } else if (scheme == GeometryContexts::Mixed) {
+      const TangentNeighbourhood neighbourhood = params.tangentNeighbourhood(neighbours, frameTangents(vertices, frames));
+      traversal.tangentPass(tangentCoder, vertices, q[0], q[1], &q[2], ref, &neighbourhood);
     } else {
       traversal.tangentPass(tangentCoder, vertices, q[0], q[1], &q[2], ref);
     }
@@ -191,7 +205,7 @@ GeometryStreams encodeGeometry(const SignOctree& octree, ContextScheme scheme, c
   return out;
 }
 
-DecodedGeometry decodeGeometry(const SignOctree& octree, ContextScheme scheme, const GeometryParams* params,
+DecodedGeometry decodeGeometry(const SignOctree& octree, GeometryContexts scheme, const GeometryParams* params,
                                const ByteSpan& normal, const ByteSpan& tangent, const GeometryReference& reference,
                                int threads) {
   DecodedGeometry out;
@@ -206,23 +220,41 @@ DecodedGeometry decodeGeometry(const SignOctree& octree, ContextScheme scheme, c
     std::vector<ReferenceBins> bins;
     if (reference.frame) bins = referenceBins(octree, out.vertices, frames, *params, reference);
     const std::vector<ReferenceBins>* ref = reference.frame ? &bins : nullptr;
-    auto normalPass = [&] {
-      const std::vector<Vec3> normals = frameNormals(out.vertices, frames);
-      const NormalNeighbourhood neighbourhood = params->neighbourhood(octree, out.vertices, normals);
-      RangeDecoder coder(normal.data, normal.available, !normal.complete());
-      out.normals = traversal.normalPass(coder, out.vertices, q[2], &neighbourhood, ref);
+    const bool mixed = scheme == GeometryContexts::Mixed;
+    const std::vector<std::uint32_t> neighbours =
+        scheme == GeometryContexts::Paper ? std::vector<std::uint32_t>() : earlierFaceNeighbours(octree, out.vertices);
+    // Mixed geometry: the tangent contexts read the normal bins, so a tangent
+    // pass in the other thread follows the normal pass through `progress`.
+    NormalProgress progress;
+    std::vector<std::array<double, 6>> axes;
+    if (mixed) axes = frameTangents(out.vertices, frames);
+    auto normalPass = [&](NormalProgress* report) {
+      try {
+        const std::vector<Vec3> normals = frameNormals(out.vertices, frames);
+        const NormalNeighbourhood neighbourhood = params->neighbourhood(neighbours, normals);
+        RangeDecoder coder(normal.data, normal.available, !normal.complete());
+        out.normals = traversal.normalPass(coder, out.vertices, q[2], &neighbourhood, ref, report);
+      } catch (...) {
+        if (report) report->publish(0, true);  // release a waiting tangent pass
+        throw;
+      }
     };
-    auto tangentPass = [&] {
+    auto tangentPass = [&](const NormalProgress* follow) {
       RangeDecoder tcoder(tangent.data, tangent.available, !tangent.complete());
-      out.tangents = traversal.tangentPass(tcoder, out.vertices, q[0], q[1], &q[2], ref);
+      if (mixed) {
+        const TangentNeighbourhood neighbourhood = params->tangentNeighbourhood(neighbours, std::move(axes));
+        out.tangents = traversal.tangentPass(tcoder, out.vertices, q[0], q[1], &q[2], ref, &neighbourhood, follow);
+      } else {
+        out.tangents = traversal.tangentPass(tcoder, out.vertices, q[0], q[1], &q[2], ref);
+      }
     };
     if (threads > 1 && !ref && normal.complete() && tangent.present()) {
       // frames is used by the normal pass only, until both are done.
-      parallelFor(2, threads, [&](std::size_t pass) { pass == 0 ? normalPass() : tangentPass(); });
+      parallelFor(2, threads, [&](std::size_t pass) { pass == 0 ? normalPass(&progress) : tangentPass(&progress); });
       if (out.normals != n) out.tangents = 0;  // as if never read: tangents follow whole normals
     } else {
-      normalPass();
-      if (out.normals == n && normal.complete() && tangent.present()) tangentPass();
+      normalPass(nullptr);
+      if (out.normals == n && normal.complete() && tangent.present()) tangentPass(nullptr);
     }
   }
   out.positions.resize(n);

@@ -52,7 +52,7 @@ struct GeometryStreams {
 // reconstructs (lattice coordinates). With threads > 1 the normal and the
 // tangent substreams are coded at once (their models are disjoint); the
 // bytes are the same.
-GeometryStreams encodeGeometry(const SignOctree& octree, ContextScheme scheme, const GeometryParams& params,
+GeometryStreams encodeGeometry(const SignOctree& octree, GeometryContexts scheme, const GeometryParams& params,
                                const GeometryResiduals& residuals, std::vector<Vec3>* decoded,
                                const GeometryReference& reference = {}, int threads = 1);
 
@@ -68,7 +68,7 @@ struct DecodedGeometry {
 // arrived. With threads > 1, an intra frame's tangents (whose contexts do
 // not involve the normals) are decoded while the normals are; an inter
 // frame's tangent contexts read the decoded normals, so they wait.
-DecodedGeometry decodeGeometry(const SignOctree& octree, ContextScheme scheme, const GeometryParams* params,
+DecodedGeometry decodeGeometry(const SignOctree& octree, GeometryContexts scheme, const GeometryParams* params,
                                const ByteSpan& normal, const ByteSpan& tangent, const GeometryReference& reference = {},
                                int threads = 1);
 

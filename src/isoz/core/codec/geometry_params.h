@@ -37,11 +37,18 @@ struct GeometryParams {
     const double width = double(hi[axis]) - double(lo[axis]);
     return double(lo[axis]) + (q + 0.5) * width / bins(axis);
   }
-  NormalNeighbourhood neighbourhood(const SignOctree& octree, const std::vector<SurfaceVertex>& vertices,
-                                    const std::vector<Vec3>& normals) const {
+  // neighbours: earlierFaceNeighbours of the vertices (kept by reference).
+  NormalNeighbourhood neighbourhood(const std::vector<std::uint32_t>& neighbours, const std::vector<Vec3>& normals) const {
     return NormalNeighbourhood(
-        octree, vertices, normals, [this](int q) { return dequantize(2, q); },
-        [this](double r) { return quantize(2, r); }, binsNormal);
+        neighbours, normals, [this](int q) { return dequantize(2, q); }, [this](double r) { return quantize(2, r); },
+        binsNormal);
+  }
+  // axes[i]: vertex i's frame x axis, then y axis.
+  TangentNeighbourhood tangentNeighbourhood(const std::vector<std::uint32_t>& neighbours,
+                                            std::vector<std::array<double, 6>> axes) const {
+    return TangentNeighbourhood(
+        neighbours, std::move(axes), [this](int a, int q) { return dequantize(a, q); },
+        [this](int a, double r) { return quantize(a, r); }, binsTangent);
   }
   // Bins and ranges for a largest quantisation error: `normalError` along the
   // normal, `tangentError` along each tangent, in voxels (lattice units), given

@@ -18,6 +18,17 @@
 // state for "no such neighbour"); surfaces are smooth, so neighbours move
 // alike. For the tangents: the cell's signs and the vertex's sheet.
 //
+// Mixed geometry (the isoz scheme from format 2.4): one context is too few
+// for a small model and too coarse for a large one, so each bit mixes
+// several adaptive models (logistic mixing, logistic_mixer.h) with weights
+// learnt per node of the bin tree. The normal: the isoz context above, the
+// neighbour state alone and the signs alone. Each tangent: the isoz context,
+// the normal bin with the number of sign-changing edges, the normal bin with
+// what the earlier face neighbours' decoded tangent displacements say
+// (TangentNeighbourhood), and for y the x bin (for x, one model of all
+// vertices). The tangents so depend on the normals: the decoder's tangent
+// pass follows the normal pass (NormalProgress) instead of running beside it.
+//
 // Inter frames of a sequence whose stream says so: a vertex whose index-space
 // unit cell held a vertex in the previous decoded frame (vertex_reference.h)
 // codes its bins in contexts of the bins that vertex has in this vertex's
@@ -27,10 +38,12 @@
 #pragma once
 
 #include <array>
+#include <atomic>
 #include <cstddef>
 #include <cstdint>
 #include <cstdlib>
 #include <functional>
+#include <thread>
 #include <vector>
 
 #include "isoz/core/entropy/bit_model.h"
@@ -56,13 +69,23 @@ inline int binBits(int bins) {
   return b;
 }
 
-inline std::size_t tangentContext(ContextScheme s, const SurfaceVertex& v) {
-  return s == ContextScheme::Paper ? v.corners : std::size_t(v.corners) * kMaxSheetsPerCell + v.sheet;
+// The geometry contexts of a stream: the paper's, the isoz scheme's single
+// contexts (format 2.0-2.3), or the isoz scheme's mixed ones (2.4).
+enum class GeometryContexts : std::uint8_t { Paper, Isoz, Mixed };
+inline GeometryContexts geometryContexts(ContextScheme s, bool mixed) {
+  return s == ContextScheme::Paper ? GeometryContexts::Paper : (mixed ? GeometryContexts::Mixed : GeometryContexts::Isoz);
 }
-inline std::size_t tangentContextCount(ContextScheme s) { return s == ContextScheme::Paper ? 256 : 256 * kMaxSheetsPerCell; }
-inline std::size_t normalContextCount(ContextScheme s, int binsNormal) {
-  return s == ContextScheme::Paper ? 256 : 256 * std::size_t(binsNormal + 1);
+
+inline std::size_t tangentContext(GeometryContexts s, const SurfaceVertex& v) {
+  return s == GeometryContexts::Paper ? v.corners : std::size_t(v.corners) * kMaxSheetsPerCell + v.sheet;
 }
+inline std::size_t tangentContextCount(GeometryContexts s) {
+  return s == GeometryContexts::Paper ? 256 : 256 * kMaxSheetsPerCell;
+}
+inline std::size_t normalContextCount(GeometryContexts s, int binsNormal) {
+  return s == GeometryContexts::Paper ? 256 : 256 * std::size_t(binsNormal + 1);
+}
+constexpr std::size_t kEdgeCounts = 13;  // sign-changing edges of a sheet: 0..12
 
 // Per vertex and axis (x, y, z): 0 when the previous frame had no vertex in
 // its cell, else 1 + the bin of that vertex's residual in this vertex's frame.
@@ -77,7 +100,7 @@ inline std::size_t tangentReferenceContextCount(int binsTangent) { return 3 * st
 struct GeometryModels {
   // `reference`: with the models and mixers of an inter frame's vertices
   // that have a reference (see the header comment).
-  GeometryModels(ContextScheme s, int binsTangent, int binsNormal, bool reference = false)
+  GeometryModels(GeometryContexts s, int binsTangent, int binsNormal, bool reference = false)
       : tangentNodes(1 << binBits(binsTangent)),
         normalNodes(1 << binBits(binsNormal)),
         x(tangentContextCount(s) * tangentNodes),
@@ -87,7 +110,18 @@ struct GeometryModels {
         yr(reference ? tangentReferenceContextCount(binsTangent) * tangentNodes : 0),
         zr(reference ? normalReferenceContextCount(binsNormal) * normalNodes : 0),
         tangentMixer(reference ? 6 * tangentNodes : 0),
-        normalMixer(reference ? 2 * normalNodes : 0) {}
+        normalMixer(reference ? 2 * normalNodes : 0),
+        zNear(mixed(s) ? std::size_t(binsNormal + 1) * normalNodes : 0),
+        zSigns(mixed(s) ? 256 * normalNodes : 0),
+        xEdges(mixed(s) ? kEdgeCounts * std::size_t(binsNormal) * tangentNodes : 0),
+        yEdges(mixed(s) ? kEdgeCounts * std::size_t(binsNormal) * tangentNodes : 0),
+        xNear(mixed(s) ? std::size_t(binsTangent + 1) * std::size_t(binsNormal) * tangentNodes : 0),
+        yNear(mixed(s) ? std::size_t(binsTangent + 1) * std::size_t(binsNormal) * tangentNodes : 0),
+        xAll(mixed(s) ? tangentNodes : 0),
+        yOfX(mixed(s) ? std::size_t(binsTangent) * tangentNodes : 0),
+        normalIntraMixer(mixed(s) ? normalNodes : 0),
+        tangentIntraMixer(mixed(s) ? 2 * tangentNodes : 0) {}
+  static bool mixed(GeometryContexts s) { return s == GeometryContexts::Mixed; }
   std::size_t tangentNodes, normalNodes;
   // Tables allocated as they are written: garbage may claim 255 normal bins
   // (16.8 M models), and a small stream touches few of them.
@@ -95,6 +129,13 @@ struct GeometryModels {
   BitModelTable xr, yr, zr;  // the reference models
   LogisticMixer<2> tangentMixer;
   LogisticMixer<3> normalMixer;
+  // Mixed geometry (see the header comment): the normal's neighbour state
+  // alone and signs alone; each tangent's edge count x normal bin and
+  // neighbour state x normal bin; x over all vertices, y given the x bin.
+  BitModelTable zNear, zSigns;
+  BitModelTable xEdges, yEdges, xNear, yNear, xAll, yOfX;
+  LogisticMixer<3> normalIntraMixer;
+  LogisticMixer<4> tangentIntraMixer;  // x's weight sets, then y's
 };
 
 constexpr std::uint32_t kNoNeighbour = ~std::uint32_t(0);
@@ -110,10 +151,11 @@ class NormalNeighbourhood {
  public:
   // normals[i]: vertex i's frame normal; dequantize(q): a normal bin's value;
   // bin(r): the bin of a normal value.
+  // neighbours: earlierFaceNeighbours of the vertices; kept by reference.
   template <class Dequantize, class Bin>
-  NormalNeighbourhood(const SignOctree& octree, const std::vector<SurfaceVertex>& vertices,
-                      const std::vector<std::array<double, 3>>& normals, Dequantize dequantize, Bin bin, int bins)
-      : normals_(normals), neighbours_(earlierFaceNeighbours(octree, vertices)) {
+  NormalNeighbourhood(const std::vector<std::uint32_t>& neighbours, const std::vector<std::array<double, 3>>& normals,
+                      Dequantize dequantize, Bin bin, int bins)
+      : normals_(normals), neighbours_(neighbours) {
     value_.resize(std::size_t(bins));
     for (int q = 0; q < bins; ++q) value_[std::size_t(q)] = dequantize(q);
     bin_ = [bin](double r) { return bin(r); };
@@ -157,61 +199,142 @@ class NormalNeighbourhood {
  private:
   static constexpr std::uint32_t kNone = kNoNeighbour;
   const std::vector<std::array<double, 3>>& normals_;
-  std::vector<std::uint32_t> neighbours_;  // 3 per vertex: the -x, -y, -z cell's first vertex
+  const std::vector<std::uint32_t>& neighbours_;  // 3 per vertex: the -x, -y, -z cell's first vertex
   std::vector<double> value_;
   std::function<int(double)> bin_;
+};
+
+// What the earlier face neighbours of each vertex say about its tangent
+// residuals (mixed geometry): their decoded tangent displacements (x bin
+// along their x axis plus y bin along their y axis), projected on this
+// vertex's x and y axes, averaged and quantised like a tangent residual of
+// that axis; 0 when no earlier face neighbour exists. Built identically by
+// encoder and decoder, in IEEE double.
+class TangentNeighbourhood {
+ public:
+  // axes[i]: vertex i's frame x axis, then y axis; dequantize(a, q), bin(a, r)
+  // for the tangent axes a = 0, 1.
+  template <class Dequantize, class Bin>
+  TangentNeighbourhood(const std::vector<std::uint32_t>& neighbours, std::vector<std::array<double, 6>> axes,
+                       Dequantize dequantize, Bin bin, int bins)
+      : neighbours_(neighbours), axes_(std::move(axes)) {
+    for (int a = 0; a < 2; ++a) {
+      value_[a].resize(std::size_t(bins));
+      for (int q = 0; q < bins; ++q) value_[a][std::size_t(q)] = dequantize(a, q);
+    }
+    bin_ = [bin](int a, double r) { return bin(a, r); };
+  }
+
+  // {x state, y state} of vertex i; x, y: the tangent bins coded so far.
+  std::array<std::size_t, 2> state(std::size_t i, const std::vector<std::uint8_t>& x,
+                                   const std::vector<std::uint8_t>& y) const {
+    double sx = 0, sy = 0;
+    int count = 0;
+    const auto& ai = axes_[i];
+    for (int a = 0; a < 3; ++a) {
+      const std::uint32_t j = neighbours_[i * 3 + std::size_t(a)];
+      if (j == kNoNeighbour) continue;
+      const auto& aj = axes_[j];
+      const double dx = value_[0][x[j]], dy = value_[1][y[j]];
+      double t[3];
+      for (int k = 0; k < 3; ++k) t[k] = dx * aj[std::size_t(k)] + dy * aj[std::size_t(3 + k)];
+      sx += t[0] * ai[0] + t[1] * ai[1] + t[2] * ai[2];
+      sy += t[0] * ai[3] + t[1] * ai[4] + t[2] * ai[5];
+      ++count;
+    }
+    if (count == 0) return {0, 0};
+    return {1 + std::size_t(bin_(0, sx / count)), 1 + std::size_t(bin_(1, sy / count))};
+  }
+
+ private:
+  const std::vector<std::uint32_t>& neighbours_;
+  std::vector<std::array<double, 6>> axes_;
+  std::array<std::vector<double>, 2> value_;
+  std::function<int(int, double)> bin_;
+};
+
+// How far a normal pass running in another thread has come, for a tangent
+// pass of mixed geometry that follows it (its contexts read the normal bins).
+class NormalProgress {
+ public:
+  // The normal pass: bins of vertices < count are final; `last` when it stops.
+  void publish(std::size_t count, bool last = false) {
+    count_.store(count, std::memory_order_release);
+    if (last) done_.store(true, std::memory_order_release);
+  }
+  // The tangent pass: waits until vertex i's normal bin is final, or the
+  // normal pass has stopped before it. Returns how many are final.
+  std::size_t waitBeyond(std::size_t i) const {
+    for (;;) {
+      const bool done = done_.load(std::memory_order_acquire);
+      const std::size_t c = count_.load(std::memory_order_acquire);
+      if (c > i || done) return c;
+      std::this_thread::yield();
+    }
+  }
+
+ private:
+  std::atomic<std::size_t> count_{0};
+  std::atomic<bool> done_{false};
 };
 
 template <class Coder>
 class GeometryTraversal {
  public:
-  GeometryTraversal(ContextScheme scheme, int binsTangent, int binsNormal, GeometryModels& models)
+  GeometryTraversal(GeometryContexts scheme, int binsTangent, int binsNormal, GeometryModels& models)
       : scheme_(scheme), binsT_(binsTangent), binsN_(binsNormal), models_(models) {}
 
   // Codes bins[axis][i] for every vertex (the encoder reads them, the decoder
   // writes them). Returns how many vertices were coded reliably.
-  // `neighbourhood` is used by the Isoz scheme only; `reference` (one entry
-  // per vertex) by inter frames only, with models made for it.
+  // `neighbourhood` is used by the isoz schemes only; `reference` (one entry
+  // per vertex) by inter frames only, with models made for it. `progress`,
+  // when given, hears how many vertices are done (for a tangent pass that
+  // follows in another thread).
   std::size_t normalPass(Coder& coder, const std::vector<SurfaceVertex>& vertices, std::vector<std::uint8_t>& z,
-                         const NormalNeighbourhood* neighbourhood, const std::vector<ReferenceBins>* reference = nullptr) {
-    const int bits = binBits(binsN_);
-    const std::size_t nodes = models_.normalNodes, b1 = std::size_t(binsN_ + 1);
-    for (std::size_t i = 0; i < vertices.size(); ++i) {
-      const std::size_t near = scheme_ == ContextScheme::Paper ? 0 : neighbourhood->state(i, z);
-      const std::size_t ctx = scheme_ == ContextScheme::Paper ? vertices[i].corners
-                                                              : std::size_t(vertices[i].corners) * b1 + near;
-      const std::size_t r = reference ? (*reference)[i][2] : 0;
-      int q;
-      if (r == 0) {
-        q = codeBin(coder, models_.z.group(ctx * nodes, nodes), bits, binsN_, z[i]);
-      } else {
-        const std::size_t moved = scheme_ == ContextScheme::Paper ? 0 : neighbourhood->motionState(i, z, *reference);
-        const std::array<std::size_t, 2> rc = normalReferenceContexts(r, (*reference)[i][3] != 0, moved, near);
-        const std::size_t second = rc[0], third = rc[1];
-        q = codeMixedBin<3>(coder, {models_.z.group(ctx * nodes, nodes), models_.zr.group(second * nodes, nodes),
-                                    models_.zr.group(third * nodes, nodes)},
-                         models_.normalMixer, (moved > 0 ? nodes : 0), bits, binsN_, z[i]);
-      }
-      if (coder.unreliable()) return i;
-      z[i] = std::uint8_t(q);
-    }
-    return vertices.size();
+                         const NormalNeighbourhood* neighbourhood, const std::vector<ReferenceBins>* reference = nullptr,
+                         NormalProgress* progress = nullptr) {
+    const std::size_t n = normalBins(coder, vertices, z, neighbourhood, reference, progress);
+    if (progress) progress->publish(n, true);
+    return n;
   }
 
-  // `z`: every vertex's normal bin (the normal pass came first); used with `reference` only.
+  // `z`: every vertex's normal bin (the normal pass came first, or runs in
+  // another thread and reports to `progress`); read by inter frames and by
+  // mixed geometry. `neighbourhood`: mixed geometry only.
   std::size_t tangentPass(Coder& coder, const std::vector<SurfaceVertex>& vertices, std::vector<std::uint8_t>& x,
                           std::vector<std::uint8_t>& y, const std::vector<std::uint8_t>* z = nullptr,
-                          const std::vector<ReferenceBins>* reference = nullptr) {
+                          const std::vector<ReferenceBins>* reference = nullptr,
+                          const TangentNeighbourhood* neighbourhood = nullptr, const NormalProgress* progress = nullptr) {
     const int bits = binBits(binsT_);
-    const std::size_t nodes = models_.tangentNodes;
+    const std::size_t nodes = models_.tangentNodes, bn = std::size_t(binsN_);
+    const bool mixed = scheme_ == GeometryContexts::Mixed;
+    std::size_t ready = progress ? 0 : vertices.size();
     for (std::size_t i = 0; i < vertices.size(); ++i) {
+      if (i >= ready) {
+        ready = progress->waitBeyond(i);
+        if (i >= ready) return i;  // the normals stopped here: so do the tangents
+      }
       const std::size_t ctx = tangentContext(scheme_, vertices[i]);
       BitModel* ix = models_.x.group(ctx * nodes, nodes);
       BitModel* iy = models_.y.group(ctx * nodes, nodes);
       int qx, qy;
       if (!reference || (*reference)[i][0] == 0) {
-        qx = codeBin(coder, ix, bits, binsT_, x[i]);
-        qy = codeBin(coder, iy, bits, binsT_, y[i]);
+        if (mixed) {
+          const std::size_t qz = (*z)[i], edges = std::size_t(__builtin_popcount(vertices[i].edges));
+          const std::array<std::size_t, 2> near = neighbourhood->state(i, x, y);
+          qx = codeMixedBin<4>(coder,
+                               {ix, models_.xEdges.group((edges * bn + qz) * nodes, nodes),
+                                models_.xAll.group(0, nodes), models_.xNear.group((near[0] * bn + qz) * nodes, nodes)},
+                               models_.tangentIntraMixer, 0, bits, binsT_, x[i]);
+          qy = codeMixedBin<4>(coder,
+                               {iy, models_.yEdges.group((edges * bn + qz) * nodes, nodes),
+                                models_.yOfX.group(std::size_t(qx) * nodes, nodes),
+                                models_.yNear.group((near[1] * bn + qz) * nodes, nodes)},
+                               models_.tangentIntraMixer, nodes, bits, binsT_, y[i]);
+        } else {
+          qx = codeBin(coder, ix, bits, binsT_, x[i]);
+          qy = codeBin(coder, iy, bits, binsT_, y[i]);
+        }
       } else {
         const ReferenceBins& r = (*reference)[i];
         const int dzr = std::abs(int((*z)[i]) + 1 - int(r[2]));
@@ -229,6 +352,41 @@ class GeometryTraversal {
   }
 
  private:
+  static constexpr std::size_t kProgressStep = 4096;  // vertices between reports to a waiting tangent pass
+
+  std::size_t normalBins(Coder& coder, const std::vector<SurfaceVertex>& vertices, std::vector<std::uint8_t>& z,
+                         const NormalNeighbourhood* neighbourhood, const std::vector<ReferenceBins>* reference,
+                         NormalProgress* progress) {
+    const int bits = binBits(binsN_);
+    const std::size_t nodes = models_.normalNodes, b1 = std::size_t(binsN_ + 1);
+    const bool paper = scheme_ == GeometryContexts::Paper, mixed = scheme_ == GeometryContexts::Mixed;
+    for (std::size_t i = 0; i < vertices.size(); ++i) {
+      if (progress && i % kProgressStep == 0) progress->publish(i);
+      const std::size_t near = paper ? 0 : neighbourhood->state(i, z);
+      const std::size_t ctx = paper ? vertices[i].corners : std::size_t(vertices[i].corners) * b1 + near;
+      const std::size_t r = reference ? (*reference)[i][2] : 0;
+      int q;
+      if (r == 0 && mixed) {
+        q = codeMixedBin<3>(coder,
+                            {models_.z.group(ctx * nodes, nodes), models_.zNear.group(near * nodes, nodes),
+                             models_.zSigns.group(std::size_t(vertices[i].corners) * nodes, nodes)},
+                            models_.normalIntraMixer, 0, bits, binsN_, z[i]);
+      } else if (r == 0) {
+        q = codeBin(coder, models_.z.group(ctx * nodes, nodes), bits, binsN_, z[i]);
+      } else {
+        const std::size_t moved = paper ? 0 : neighbourhood->motionState(i, z, *reference);
+        const std::array<std::size_t, 2> rc = normalReferenceContexts(r, (*reference)[i][3] != 0, moved, near);
+        const std::size_t second = rc[0], third = rc[1];
+        q = codeMixedBin<3>(coder, {models_.z.group(ctx * nodes, nodes), models_.zr.group(second * nodes, nodes),
+                                    models_.zr.group(third * nodes, nodes)},
+                         models_.normalMixer, (moved > 0 ? nodes : 0), bits, binsN_, z[i]);
+      }
+      if (coder.unreliable()) return i;
+      z[i] = std::uint8_t(q);
+    }
+    return vertices.size();
+  }
+
   // The two reference models' contexts of a vertex with a reference (see
   // the header comment): the moved and the plain value, or without a moved
   // one the plain value alone and with `near`. The zr table holds binsN moved
@@ -270,7 +428,7 @@ class GeometryTraversal {
     return q < bins ? q : bins - 1;
   }
 
-  ContextScheme scheme_;
+  GeometryContexts scheme_;
   int binsT_, binsN_;
   GeometryModels& models_;
 };

@@ -14,14 +14,23 @@
 namespace isoz {
 
 constexpr std::uint8_t kFormatMajor = 2;
-constexpr std::uint8_t kFormatMinor = 0;
+// 2.4: the isoz scheme's intra geometry contexts mix several models (contexts
+// byte 2, "Mixed geometry" in docs/FORMAT.md). A 2.0-2.3 reader refuses such a
+// stream by its unknown contexts byte. Streams with the earlier geometry
+// contexts (contexts byte 1) are written as before (2.0, inter frames 2.3)
+// when asked for (EncodeOptions::mixedGeometry = false) and are still read.
+constexpr std::uint8_t kFormatMinor = 4;
+constexpr std::uint8_t kFormatMinorUnmixed = 0;     // plain streams without mixed geometry
+constexpr std::uint8_t kFormatMinorMixed = 4;       // the first with contexts byte 2
 // Inter frames of a sequence (docs/FORMAT.md, "Sequences") are written as 2.3:
 // a 2.0 reader refuses them (their contexts byte is unknown to it) instead of
 // decoding them without the frame they refer to. 2.3 moves the vertex
 // reference by the block motion; 2.2 frames (which did not) are still read.
 // 2.1 inter frames (product contexts, written by isoz for a day) are refused
-// with a message saying so, and so are inter frames newer than 2.3.
-constexpr std::uint8_t kFormatMinorInter = 3;
+// with a message saying so, and so are inter frames newer than 2.4. 2.4
+// frames differ from 2.3 only where their stream has mixed geometry.
+constexpr std::uint8_t kFormatMinorInter = 4;
+constexpr std::uint8_t kFormatMinorInterUnmixed = 3;  // inter frames without mixed geometry
 constexpr std::uint8_t kFormatMinorInterUnmoved = 2;  // vertex reference not moved by the motion
 constexpr std::uint8_t kFormatMinorInterRetired = 1;
 
@@ -58,6 +67,9 @@ struct StreamHeader {
   std::uint8_t versionMinor = kFormatMinor;
   Domain domain;
   ContextScheme scheme = ContextScheme::Isoz;
+  // Isoz scheme only: the intra geometry contexts mix several models (2.4,
+  // contexts byte 2); false: the single contexts of 2.0-2.3 (contexts byte 1).
+  bool mixedGeometry = true;
   // An inter frame of a sequence: its octree contexts also see the previous
   // frame (sequence/sign_reference.h), without which it does not decode.
   bool interFrame = false;

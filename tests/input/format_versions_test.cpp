@@ -1,0 +1,61 @@
+// Streams of earlier format versions: a 2.0 stream written by the encoder of
+// that version (tests/data/head_mr_format_2_0.isoz, `isoz encode
+// head_mr_vtk_48x62x42_uint8.raw.gz --iso 60` at commit 446cac3) still
+// decodes, the single geometry contexts still write it byte for byte, and the
+// mixed geometry of 2.4 codes the same vertices in fewer bytes.
+#include <catch2/catch.hpp>
+
+#include <fstream>
+#include <iterator>
+
+#include "isoz/codec.h"
+#include "isoz/core/codec/surface_vertices.h"
+#include "isoz/input.h"
+#include "isoz/input/vertex_placement.h"
+#include "support/shared_data.h"
+
+using namespace isoz;
+
+namespace {
+
+std::vector<std::uint8_t> readFile(const std::string& path) {
+  std::ifstream f(path, std::ios::binary);
+  REQUIRE(f.good());
+  return {std::istreambuf_iterator<char>(f), std::istreambuf_iterator<char>()};
+}
+
+// The stream `isoz encode` makes of the source, with the geometry contexts asked for.
+std::vector<std::uint8_t> encodeHeadMr(bool mixed) {
+  InputOptions in;
+  in.iso = 60;
+  const InputGrid grid = loadInput(test::sharedData("volumes/head_mr_vtk_48x62x42_uint8.raw.gz"), in);
+  BuiltOctree built = buildOctree(grid);
+  const std::vector<Vec3> positions =
+      placeVertices(grid, built.octree, surfaceVertices(built.octree), defaultPlacement(grid));
+  EncodeOptions options;
+  options.mixedGeometry = mixed;
+  return encodeStream(std::move(built.octree), built.header, options, nullptr, &positions);
+}
+
+}  // namespace
+
+TEST_CASE("a format 2.0 stream still decodes, and mixed geometry codes its vertices in fewer bytes", "[format]") {
+  const std::vector<std::uint8_t> old = readFile(std::string(ISOZ_SOURCE_DIR) + "/tests/data/head_mr_format_2_0.isoz");
+  REQUIRE(old.size() > 6);
+  CHECK(old[4] == 2);
+  CHECK(old[5] == kFormatMinorUnmixed);
+
+  const std::vector<std::uint8_t> single = encodeHeadMr(false);
+  CHECK(single == old);  // the 2.0 writer is unchanged, byte for byte
+
+  const std::vector<std::uint8_t> mixed = encodeHeadMr(true);
+  CHECK(mixed[5] == kFormatMinorMixed);
+  const Decoded a = decodeStream(old.data(), old.size());
+  const Decoded b = decodeStream(mixed.data(), mixed.size());
+  CHECK(a.octree == b.octree);
+  CHECK(a.vertexPositions == b.vertexPositions);  // same quantisation, other contexts
+  CHECK_FALSE(a.header.mixedGeometry);
+  CHECK(b.header.mixedGeometry);
+  // Measured: 24,783 B against 22,403 B (-9.6%); the bound leaves room for model tuning.
+  CHECK(mixed.size() * 100 < old.size() * 95);
+}
