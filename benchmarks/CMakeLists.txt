@@ -12,13 +12,17 @@ add_executable(isoz_bench_vdb_mesh vdb_mesh_bench.cpp)
 target_link_libraries(isoz_bench_vdb_mesh PRIVATE isoz CLI11::CLI11 nlohmann_json::nlohmann_json ZLIB::ZLIB)
 target_compile_options(isoz_bench_vdb_mesh PRIVATE ${ISOZ_WARNINGS})
 
+# Candidate geometry contexts: ideal code lengths (README.md, "Mixed geometry").
+add_executable(isoz_bench_geometry_contexts geometry_contexts_lab.cpp)
+target_link_libraries(isoz_bench_geometry_contexts PRIVATE isoz CLI11::CLI11)
+
 # Animated level sets (one .vdb per frame): Enright test, rigid motion, morph.
 add_executable(isoz_make_sequence make_sequence.cpp)
 target_link_libraries(isoz_make_sequence PRIVATE isoz CLI11::CLI11)
 target_compile_options(isoz_make_sequence PRIVATE ${ISOZ_WARNINGS})
 
 # The benchmarks share the command line's timer and memory reading.
-foreach(bench isoz_bench_codec isoz_bench_meshing isoz_bench_vdb_mesh isoz_make_sequence)
+foreach(bench isoz_bench_codec isoz_bench_meshing isoz_bench_vdb_mesh isoz_make_sequence isoz_bench_geometry_contexts)
   if(TARGET ${bench})
     target_include_directories(${bench} PRIVATE ${PROJECT_SOURCE_DIR}/apps/isoz)
   endif()

@@ -35,6 +35,11 @@ int main(int argc, char** argv) {
   double normalError = 0, tangentError = 0;
   app.add_option("--error", normalError, "Largest normal quantisation error, voxels (isoz encode --error)");
   app.add_option("--tangent-error", tangentError, "With --error: the tangent one (default: the rule)");
+  double rdoNormal = EncodeOptions().rdoNormal, rdoTangent = EncodeOptions().rdoTangent;
+  app.add_option("--rdo-normal", rdoNormal, "RDO lambda of the normal bins (bits per squared bin width)");
+  app.add_option("--rdo-tangent", rdoTangent, "RDO lambda of the tangent bins");
+  bool singleGeometry = false;
+  app.add_flag("--single-geometry", singleGeometry, "The single geometry contexts of format 2.0 (no mixing, no RDO)");
   app.add_flag("!--no-distortion", distortion, "Skip the distance measurements");
   app.add_option("--write-exact", writeExact,
                  "Write the unquantised Dual Contouring mesh (world space, triangulated) to this file");
@@ -58,6 +63,9 @@ int main(int argc, char** argv) {
     opt.binsNormal = binsNormal;
     opt.normalError = normalError;
     opt.tangentError = tangentError;
+    opt.rdoNormal = rdoNormal;
+    opt.rdoTangent = rdoTangent;
+    opt.mixedGeometry = !singleGeometry;
     StreamStats st;
     const int levels = built.octree.depth();
     const std::size_t surfaceCells = built.octree.surfaceCellCount();

@@ -44,6 +44,7 @@ struct EncodeSettings {
   std::optional<std::string> placement;
   std::string contexts = "isoz";
   bool geometry = true;
+  bool nearestBins = false;  // --nearest-bins
 };
 
 InputOptions inputOptions(const EncodeSettings& s) {
@@ -79,6 +80,7 @@ EncodeOptions encodeOptions(const EncodeSettings& s) {
     if (!s.geometry) throw InputError("error needs geometry: it cannot go with geometry=False");
     e.normalError = *s.error;
   }
+  if (s.nearestBins) e.rdoTangent = 0;
   return e;
 }
 
@@ -422,7 +424,8 @@ PYBIND11_MODULE(_isoz, m) {
       .def_readwrite("bins_normal", &EncodeSettings::binsNormal)
       .def_readwrite("placement", &EncodeSettings::placement)
       .def_readwrite("contexts", &EncodeSettings::contexts)
-      .def_readwrite("geometry", &EncodeSettings::geometry);
+      .def_readwrite("geometry", &EncodeSettings::geometry)
+      .def_readwrite("nearest_bins", &EncodeSettings::nearestBins);
 
   m.def("encode_path", &encodePath, py::arg("path"), py::arg("settings"), py::arg("grid") = "",
         py::arg("dims") = std::nullopt, py::arg("type") = std::nullopt, py::arg("resolution") = std::nullopt);

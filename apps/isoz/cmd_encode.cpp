@@ -79,6 +79,7 @@ EncodeOptions encodeOptions(const EncodeArgs& a) {
   enc.scheme = a.contexts == "paper" ? ContextScheme::Paper : ContextScheme::Isoz;
   enc.binsTangent = a.binsTangent;
   enc.binsNormal = a.binsNormal;
+  if (a.nearestBins) enc.rdoTangent = 0;
   enc.brickLevel = a.brickLevel;
   enc.threads = a.threads;
   if (a.errorGiven) {
@@ -238,8 +239,12 @@ void addEncodeCommand(CommandRegistry& registry) {
       ->check(CLI::IsMember({"qef", "barycenter"}));
   c->add_option_function<double>("--error", [a](double v) { a->error = v, a->errorGiven = true; },
                 "Quality knob: the largest quantisation error along the surface normal, in voxels (0.002..1; the default bins are about 0.025; "
-                "smaller is finer and larger). Tangent errors are 3x it; the bins follow (odd counts, "
+                "smaller is finer and larger). Tangent errors are 2.5x it; the bins follow (odd counts, "
                 "centred on the prediction). Replaces --bins-*. Levels and what they give: benchmarks/README.md");
+  c->add_flag("--nearest-bins", a->nearestBins,
+              "Code every residual in its nearest bin. By default a tangent residual may take the bin next to it "
+              "when that saves more bits than it adds error (about 2% smaller at equal distortion; tangent errors "
+              "then stay within 3x their bound, normal errors within --error)");
   c->add_option("--bins-tangent", a->binsTangent, "Expert: quantisation bins of the two tangent residuals")
       ->capture_default_str()
       ->check(CLI::Range(2, 255))

@@ -16,6 +16,7 @@ struct EncodeArgs {
   double error = 0;
   bool errorGiven = false, binsGiven = false;
   bool noGeometry = false;
+  bool nearestBins = false;  // no rate-distortion optimised tangent bins
   int brickLevel = -1, threads = 0;
   double iso = 0;
   bool isoGiven = false;

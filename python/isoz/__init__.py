@@ -41,8 +41,9 @@ Mesh.__repr__ = lambda self: "<isoz.Mesh: %d vertices, %d faces%s>" % (
     self.vertex_count, self.face_count, "" if self.complete else ", a prefix")
 
 
-def _settings(iso, inside, bins_tangent, bins_normal, placement, contexts, geometry):
+def _settings(iso, inside, bins_tangent, bins_normal, placement, contexts, geometry, nearest_bins=False):
     s = _isoz.EncodeSettings()
+    s.nearest_bins = bool(nearest_bins)
     s.iso = None if iso is None else float(iso)
     s.inside = inside
     s.bins_tangent = bins_tangent
@@ -60,7 +61,7 @@ def _is_pyopenvdb_grid(source):
 
 def encode(source, iso=None, inside=None, *, error=None, bins_tangent=None, bins_normal=None, placement=None,
            contexts="isoz", order="zyx", name="volume", spacing=None, grid="", dims=None,
-           type=None, resolution=None, geometry=True):
+           type=None, resolution=None, geometry=True, nearest_bins=False):
     """Compresses an isosurface to .isoz bytes, as `isoz encode` does.
 
     source:  a path (.vdb, .raw[.gz], .ply/.obj/.off[.gz]); a 3-D numpy array of
@@ -76,10 +77,11 @@ def encode(source, iso=None, inside=None, *, error=None, bins_tangent=None, bins
              (the CLI uses the file stem), `spacing` is the voxel size (sx, sy, sz).
     Paths:   grid (.vdb grid name), dims (NX, NY, NZ) and type ('u8' ...) for raw
              files, resolution for meshes.
-    geometry=False is `--no-geometry`.
+    geometry=False is `--no-geometry`; nearest_bins=True is `--nearest-bins`
+    (every residual in its nearest bin, no rate-distortion optimised tangents).
     Options after `inside` are keyword-only.
     """
-    settings = _settings(iso, inside, bins_tangent, bins_normal, placement, contexts, geometry)
+    settings = _settings(iso, inside, bins_tangent, bins_normal, placement, contexts, geometry, nearest_bins)
     settings.error = None if error is None else float(error)
     if isinstance(source, (str, bytes, _os.PathLike)):
         path = _os.fsdecode(source)
@@ -112,7 +114,7 @@ def _encode_pyopenvdb(source, settings):
 def encode_sequence(frames, iso=None, inside=None, *, key_interval=30, always_inter=False, error=None,
                     bins_tangent=None, bins_normal=None, placement=None, contexts="isoz", order="zyx", name="volume",
                     spacing=None, grid="", dims=None, type=None, resolution=None, geometry=True, motion=True,
-                    geometry_reference=True):
+                    geometry_reference=True, nearest_bins=False):
     """Compresses the frames of an animation to .isozs bytes, as
     `isoz encode --sequence` does: each frame is coded against the one before
     it (a key frame every key_interval frames, and wherever a frame is smaller
@@ -127,7 +129,7 @@ def encode_sequence(frames, iso=None, inside=None, *, key_interval=30, always_in
     other options are `encode`'s, for every frame.
     """
     frames = list(frames)
-    settings = _settings(iso, inside, bins_tangent, bins_normal, placement, contexts, geometry)
+    settings = _settings(iso, inside, bins_tangent, bins_normal, placement, contexts, geometry, nearest_bins)
     settings.error = None if error is None else float(error)
     enc = _isoz.SequenceEncoder(len(frames), settings, int(key_interval), bool(always_inter), bool(motion),
                                 bool(geometry_reference))

@@ -70,6 +70,15 @@ struct EncodeOptions {
   // tangent error is tangentError when > 0, else tangentErrorFor(normalError).
   double normalError = 0;
   double tangentError = 0;
+  // Rate-distortion optimised bins (mixed geometry only): a residual takes a
+  // bin next to its nearest when that saves more bits than lambda x the added
+  // squared error in bin widths; 0 keeps the nearest bin. A tangent error
+  // slides along the surface, so the tangents gain (lambda 16: 2.4% less rate
+  // at equal RMS on CT scans; 4 and 32 gain less) and the normals do not
+  // (benchmarks/README.md, "Mixed geometry"). With it, a tangent residual is
+  // within 3 x the tangent error (the nearest bin's neighbour at most).
+  double rdoNormal = 0;
+  double rdoTangent = 16;
   // Rebuild the octree as the decoder will while encoding, and compare it with
   // the input (throws std::logic_error on a mismatch). Costs about a third of
   // the encoding time; the tests check the same by decoding.

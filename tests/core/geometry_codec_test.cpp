@@ -135,11 +135,18 @@ TEST_CASE("error knob (--error): every normal residual within E, tangents within
   const std::vector<SurfaceVertex> vertices = surfaceVertices(octree);
   const std::vector<Vec3> actual = jitteredPositions(octree, vertices, 7);
   std::size_t previousBytes = ~std::size_t(0);
+  bool savedSomewhere = false;
   for (double e : {0.005, 0.01, 0.03, 0.1, 0.4}) {
-    for (ContextScheme scheme : {ContextScheme::Paper, ContextScheme::Isoz}) {
+    std::size_t nearestBytes = 0;
+    // The paper's contexts; the isoz scheme with nearest bins; with the
+    // default rate-distortion optimised tangent bins (a neighbouring bin
+    // at most: within 3 x the tangent error; the normal bins stay nearest).
+    for (int variant = 0; variant < 3; ++variant) {
+      const ContextScheme scheme = variant == 0 ? ContextScheme::Paper : ContextScheme::Isoz;
       EncodeOptions opt;
       opt.scheme = scheme;
       opt.normalError = e;
+      if (variant == 1) opt.rdoTangent = 0;
       StreamStats st;
       std::vector<Vec3> quantised;
       const std::vector<std::uint8_t> bytes = encodeStream(octree, {}, opt, &st, &actual, &quantised);
@@ -155,14 +162,19 @@ TEST_CASE("error knob (--error): every normal residual within E, tangents within
         for (int a = 0; a < 3; ++a) delta[a] = quantised[i][a] - actual[i][a];
         const Vec3 local = f.toLocal({f.origin[0] + delta[0], f.origin[1] + delta[1], f.origin[2] + delta[2]});
         REQUIRE(std::fabs(local[2]) <= e * (1 + 1e-6));
-        if (st.binsTangent < 255) REQUIRE(std::max(std::fabs(local[0]), std::fabs(local[1])) <= et * (1 + 1e-6));
+        const double bound = variant == 2 ? 3 * et : et;
+        if (st.binsTangent < 255) REQUIRE(std::max(std::fabs(local[0]), std::fabs(local[1])) <= bound * (1 + 1e-6));
       }
-      if (scheme == ContextScheme::Isoz) {
+      if (variant == 1) nearestBytes = st.geometryBytes();
+      if (variant == 2) {
+        CHECK(st.geometryBytes() <= nearestBytes);  // what the optimisation is for
+        savedSomewhere = savedSomewhere || st.geometryBytes() < nearestBytes;
         CHECK(st.geometryBytes() < previousBytes);
         previousBytes = st.geometryBytes();
       }
     }
   }
+  CHECK(savedSomewhere);
   EncodeOptions bad;
   bad.normalError = -1;
   CHECK_THROWS_AS(encodeStream(octree, {}, bad, nullptr, &actual), std::invalid_argument);

@@ -2,7 +2,8 @@
 // that version (tests/data/head_mr_format_2_0.isoz, `isoz encode
 // head_mr_vtk_48x62x42_uint8.raw.gz --iso 60` at commit 446cac3) still
 // decodes, the single geometry contexts still write it byte for byte, and the
-// mixed geometry of 2.4 codes the same vertices in fewer bytes.
+// mixed geometry of 2.4 codes the same vertices in fewer bytes (with nearest
+// bins; the default optimised tangent bins move some).
 #include <catch2/catch.hpp>
 
 #include <fstream>
@@ -25,7 +26,7 @@ std::vector<std::uint8_t> readFile(const std::string& path) {
 }
 
 // The stream `isoz encode` makes of the source, with the geometry contexts asked for.
-std::vector<std::uint8_t> encodeHeadMr(bool mixed) {
+std::vector<std::uint8_t> encodeHeadMr(bool mixed, double rdoTangent = 0) {
   InputOptions in;
   in.iso = 60;
   const InputGrid grid = loadInput(test::sharedData("volumes/head_mr_vtk_48x62x42_uint8.raw.gz"), in);
@@ -34,6 +35,7 @@ std::vector<std::uint8_t> encodeHeadMr(bool mixed) {
       placeVertices(grid, built.octree, surfaceVertices(built.octree), defaultPlacement(grid));
   EncodeOptions options;
   options.mixedGeometry = mixed;
+  options.rdoTangent = rdoTangent;
   return encodeStream(std::move(built.octree), built.header, options, nullptr, &positions);
 }
 
@@ -48,7 +50,7 @@ TEST_CASE("a format 2.0 stream still decodes, and mixed geometry codes its verti
   const std::vector<std::uint8_t> single = encodeHeadMr(false);
   CHECK(single == old);  // the 2.0 writer is unchanged, byte for byte
 
-  const std::vector<std::uint8_t> mixed = encodeHeadMr(true);
+  const std::vector<std::uint8_t> mixed = encodeHeadMr(true);  // nearest bins, as 2.0 had
   CHECK(mixed[5] == kFormatMinorMixed);
   const Decoded a = decodeStream(old.data(), old.size());
   const Decoded b = decodeStream(mixed.data(), mixed.size());
@@ -58,4 +60,11 @@ TEST_CASE("a format 2.0 stream still decodes, and mixed geometry codes its verti
   CHECK(b.header.mixedGeometry);
   // Measured: 24,783 B against 22,403 B (-9.6%); the bound leaves room for model tuning.
   CHECK(mixed.size() * 100 < old.size() * 95);
+  // The default rate-distortion optimised tangent bins: fewer bytes still,
+  // the same octree, normals as before.
+  const std::vector<std::uint8_t> optimised = encodeHeadMr(true, EncodeOptions().rdoTangent);
+  CHECK(optimised.size() < mixed.size());
+  const Decoded c = decodeStream(optimised.data(), optimised.size());
+  CHECK(c.octree == a.octree);
+  CHECK(c.vertexPositions != a.vertexPositions);
 }

@@ -36,7 +36,10 @@ inline double quantisationBound(const TestStream& t) {
     for (int k = 0; k < 3; ++k) r2 += (t.positions[i][k] - t.predicted[i][k]) * (t.positions[i][k] - t.predicted[i][k]);
     maxR = std::max(maxR, std::sqrt(r2));
   }
-  const double bt = t.binsTangent, bn = t.binsNormal;
+  // Half a bin on the normal axis; on each tangent axis a bin and a half, since
+  // the encoder's default rate-distortion optimised tangent bins may take the
+  // nearest bin's neighbour (EncodeOptions::rdoTangent).
+  const double bt = t.binsTangent / 3.0, bn = t.binsNormal;
   return maxR * std::sqrt(2 / (bt * bt) + 1 / (bn * bn)) * (1 + 1e-6) + 1e-9;  // float storage of lo, hi
 }
 

@@ -382,16 +382,28 @@ def test_sequence_of_arrays_gives_the_cli_sequence_of_files(tmp_path):
     assert np.array_equal(isoz.decode_frame(data, 2).faces, dec.frame(2).faces)
 
 
+def test_nearest_bins_costs_bytes_and_keeps_every_residual_nearest():
+    volume = moving_volumes()[0]
+    default = isoz.encode(volume, iso=300, error=0.02)
+    nearest = isoz.encode(volume, iso=300, error=0.02, nearest_bins=True)
+    assert len(nearest) > len(default)
+    a, b = isoz.decode(default), isoz.decode(nearest)
+    assert np.array_equal(a.faces, b.faces)
+    assert not np.array_equal(a.vertices, b.vertices)
+
+
 def test_sequence_motion_and_geometry_reference_switch_contexts_not_vertices():
     frames = moving_volumes()
     streams = {}
     for motion in (True, False):
         for geometry_reference in (True, False):
             streams[motion, geometry_reference] = isoz.encode_sequence(
-                frames, iso=300, always_inter=True, motion=motion, geometry_reference=geometry_reference)
+                frames, iso=300, always_inter=True, motion=motion, geometry_reference=geometry_reference,
+                nearest_bins=True)
     # Each switch changes what the inter frames are coded against...
     assert len(set(streams.values())) == 4
-    # ... and none changes a vertex.
+    # ... and none changes a vertex (with nearest bins: the default
+    # rate-distortion optimised tangent bins follow the models, which differ).
     default = isoz.SequenceDecoder(streams[True, True])
     for data in streams.values():
         dec = isoz.SequenceDecoder(data)

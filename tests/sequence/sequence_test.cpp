@@ -91,6 +91,15 @@ std::vector<std::uint8_t> encodeFrames(const Frames& frames, int keyInterval, bo
   return enc.bytes();
 }
 
+// Every residual in its nearest bin: then switches that change only the
+// contexts keep every vertex (the default rate-distortion optimised tangent
+// bins follow the models, which they change).
+EncodeOptions nearestBins() {
+  EncodeOptions o;
+  o.rdoTangent = 0;
+  return o;
+}
+
 Frames framesWithGeometry(int count, bool moveDomain) {
   Frames fr = makeFrames(count, moveDomain);
   for (std::size_t f = 0; f < fr.octrees.size(); ++f) fr.positions[f] = jittered(fr.octrees[f], std::uint32_t(f));
@@ -192,6 +201,33 @@ TEST_CASE("every frame of a sequence decodes to its input, in any order", "[sequ
         }
 }
 
+TEST_CASE("a frame kept alone is referred to with its own decoded vertices", "[sequence]") {
+  // Frame 1 (random signs) is unlike frame 0, so coding it alone is cheaper; its rate-
+  // distortion optimised tangent bins then differ from those of its inter
+  // coding (the models differ), and frame 2 must refer to the vertices of the
+  // frame that was kept.
+  Frames fr;
+  const std::vector<InsideFn> shapes = {randomSigns(1, 0.5, 32), randomSigns(2, 0.5, 32), randomSigns(2, 0.5, 32)};
+  for (std::size_t f = 0; f < shapes.size(); ++f) {
+    fr.octrees.push_back(octreeAt(5, {0, 0, 0}, shapes[f]));
+    fr.positions.push_back(jittered(fr.octrees.back(), std::uint32_t(10 + f)));
+  }
+  std::vector<SequenceFrameStats> stats;
+  std::vector<std::vector<Vec3>> decodedPositions;
+  const std::vector<std::uint8_t> bytes = encodeFrames(fr, 100, true, &stats, &decodedPositions, false, true, true);
+  REQUIRE(stats[1].key);   // kept alone, though not on the key interval
+  REQUIRE_FALSE(stats[2].key);
+  SequenceDecoder dec(bytes.data(), bytes.size());
+  for (std::size_t k = 0; k < 3; ++k) {
+    INFO("frame " << k);
+    CHECK(dec.frame(k).decoded.vertexPositions == decodedPositions[k]);
+  }
+  // The inter coding of frame 1 would have decoded elsewhere: what the check above is about.
+  std::vector<std::vector<Vec3>> interPositions;
+  encodeFrames(fr, 100, true, nullptr, &interPositions, false, false, true);
+  CHECK(interPositions[1] != decodedPositions[1]);
+}
+
 TEST_CASE("block motion: found for a translated shape, and coded losslessly", "[sequence]") {
   const InsideFn shape = movingShape(0);
   const std::array<int, 3> shift = {5, -3, 2};
@@ -254,9 +290,9 @@ TEST_CASE("inter frames' geometry costs less against the previous frame's vertic
   const Frames fr = framesWithSmoothGeometry(8);
   std::vector<SequenceFrameStats> plain, predicted;
   std::vector<std::vector<Vec3>> plainPositions, predictedPositions;
-  encodeFrames(fr, 100, true, &plain, &plainPositions, false, false, /*geometryReference=*/false);
-  const std::vector<std::uint8_t> bytes =
-      encodeFrames(fr, 100, true, &predicted, &predictedPositions, false, false, /*geometryReference=*/true);
+  encodeFrames(fr, 100, true, &plain, &plainPositions, false, false, /*geometryReference=*/false, nearestBins());
+  const std::vector<std::uint8_t> bytes = encodeFrames(fr, 100, true, &predicted, &predictedPositions, false, false,
+                                                       /*geometryReference=*/true, nearestBins());
   std::size_t plainBytes = 0, predictedBytes = 0;
   for (std::size_t f = 1; f < fr.octrees.size(); ++f) {
     plainBytes += plain[f].stream.geometryChunkBytes;
@@ -274,8 +310,9 @@ TEST_CASE("the vertex reference moves with the block motion", "[sequence]") {
   const Frames fr = translatedWithGeometry({5, -3, 2});
   std::vector<SequenceFrameStats> still, moved;
   std::vector<std::vector<Vec3>> stillPositions, movedPositions;
-  encodeFrames(fr, 100, true, &still, &stillPositions, /*motion=*/false, false);
-  const std::vector<std::uint8_t> bytes = encodeFrames(fr, 100, true, &moved, &movedPositions, /*motion=*/true, false);
+  encodeFrames(fr, 100, true, &still, &stillPositions, /*motion=*/false, false, true, nearestBins());
+  const std::vector<std::uint8_t> bytes =
+      encodeFrames(fr, 100, true, &moved, &movedPositions, /*motion=*/true, false, true, nearestBins());
   INFO("frame 1 geometry: reference at the same point " << still[1].stream.geometryChunkBytes
                                                           << " B, moved by the motion " << moved[1].stream.geometryChunkBytes << " B");
   CHECK(moved[1].stream.geometryChunkBytes * 100 < still[1].stream.geometryChunkBytes * 25);
@@ -304,7 +341,7 @@ TEST_CASE("an inter frame does not decode without its sequence", "[sequence]") {
   // With geometry coded against the previous frame's vertices (bit 6 of the
   // contexts byte), the octree reference alone is not enough.
   const Frames g = framesWithGeometry(2, false);
-  const std::vector<std::uint8_t> withGeometry = encodeFrames(g, 100, true, nullptr, nullptr, false, false);
+  const std::vector<std::uint8_t> withGeometry = encodeFrames(g, 100, true, nullptr, nullptr, false, false, true, nearestBins());
   const ParsedSequence q = parseSequence(withGeometry.data(), withGeometry.size());
   REQUIRE(q.frames.size() == 2);
   const std::uint8_t* second = withGeometry.data() + q.frames[1].offset;
@@ -327,7 +364,7 @@ TEST_CASE("an inter frame does not decode without its sequence", "[sequence]") {
   // vertices. 2.2 frames, whose vertex reference did not move with the
   // motion, are still read: without motion they are 2.3's bytes. Mixed
   // geometry (contexts byte 2) marked as an earlier version is corrupt.
-  EncodeOptions unmixed;
+  EncodeOptions unmixed = nearestBins();
   unmixed.mixedGeometry = false;
   const std::vector<std::uint8_t> plain = encodeFrames(g, 100, true, nullptr, nullptr, false, false, true, unmixed);
   const ParsedSequence pq = parseSequence(plain.data(), plain.size());

@@ -186,7 +186,8 @@ std::vector<std::uint8_t> encodeSplit(const BrickSplit& split, const std::vector
           header.geometryReference ? options.vertexReference : nullptr, domain, split.bricks[b].domain(),
           options.reference ? options.reference->motion() : nullptr);
       bricks[b].geometry = encodeGeometry(split.bricks[b], geometryContexts(options.scheme, options.mixedGeometry), params, residuals[b],
-                                          decodedPositions ? &bricks[b].decoded : nullptr, reference, geometryThreads);
+                                          decodedPositions ? &bricks[b].decoded : nullptr, reference, geometryThreads,
+                                          {options.rdoNormal, options.rdoTangent});
       residuals[b] = GeometryResiduals{};
     });
     ByteWriter shared;

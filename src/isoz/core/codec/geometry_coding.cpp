@@ -138,6 +138,9 @@ GeometryParams chooseGeometryParams(const EncodeOptions& options, const std::vec
   if (!(options.normalError >= 0) || !(options.tangentError >= 0) || !std::isfinite(options.normalError) ||
       !std::isfinite(options.tangentError))
     throw std::invalid_argument("geometry errors must be finite and positive (0: use the bins)");
+  if (!(options.rdoNormal >= 0) || !(options.rdoTangent >= 0) || !std::isfinite(options.rdoNormal) ||
+      !std::isfinite(options.rdoTangent))
+    throw std::invalid_argument("rate-distortion lambdas must be finite and not negative (0: nearest bins)");
   Vec3 lo{0, 0, 0}, hi{0, 0, 0};
   bool any = false;
   for (const GeometryResiduals& b : bricks) {
@@ -162,7 +165,7 @@ GeometryParams chooseGeometryParams(const EncodeOptions& options, const std::vec
 
 GeometryStreams encodeGeometry(const SignOctree& octree, GeometryContexts scheme, const GeometryParams& params,
                                const GeometryResiduals& residuals, std::vector<Vec3>* decoded,
-                               const GeometryReference& reference, int threads) {
+                               const GeometryReference& reference, int threads, const std::array<double, 2>& rdoLambda) {
   const std::vector<SurfaceVertex>& vertices = residuals.vertices;
   SheetFrameCache frames;
   std::vector<std::uint8_t> q[3];
@@ -178,16 +181,40 @@ GeometryStreams encodeGeometry(const SignOctree& octree, GeometryContexts scheme
   RangeEncoder normalCoder, tangentCoder;
   const std::vector<std::uint32_t> neighbours =
       scheme == GeometryContexts::Paper ? std::vector<std::uint32_t>() : earlierFaceNeighbours(octree, vertices);
-  // The encoder has every bin, so the two passes never wait on each other.
+  // Rate-distortion optimised bins: mixed geometry only (the models it asks
+  // are the mixed ones).
+  RateDistortion rdo;
+  const bool optimise = scheme == GeometryContexts::Mixed && (rdoLambda[0] > 0 || rdoLambda[1] > 0);
+  if (optimise) {
+    rdo.lambdaNormal = rdoLambda[0];
+    rdo.lambdaTangent = rdoLambda[1];
+    rdo.residual = &residuals.residual;
+    for (int a = 0; a < 3; ++a) {
+      for (int b = 0; b < params.bins(a); ++b) rdo.value[std::size_t(a)].push_back(params.dequantize(a, b));
+      rdo.width[std::size_t(a)] = (double(params.hi[std::size_t(a)]) - double(params.lo[std::size_t(a)])) / params.bins(a);
+      if (!(rdo.width[std::size_t(a)] > 0)) rdo.width[std::size_t(a)] = 1;
+    }
+  }
+  // The encoder has every bin, so the two passes never wait on each other,
+  // unless the normal pass chooses its bins (RDO) for mixed tangent contexts
+  // to read: then the tangent pass follows it, as in the decoder.
+  NormalProgress progress;
+  NormalProgress* follow = optimise && rdo.lambdaNormal > 0 ? &progress : nullptr;
   SheetFrameCache normalFrames;  // the cache is not shared between threads
   parallelFor(2, threads, [&](std::size_t pass) {
     if (pass == 0) {
-      const std::vector<Vec3> normals = frameNormals(vertices, normalFrames);
-      const NormalNeighbourhood neighbourhood = params.neighbourhood(neighbours, normals);
-      traversal.normalPass(normalCoder, vertices, q[2], &neighbourhood, ref);
+      try {
+        const std::vector<Vec3> normals = frameNormals(vertices, normalFrames);
+        const NormalNeighbourhood neighbourhood = params.neighbourhood(neighbours, normals);
+        traversal.normalPass(normalCoder, vertices, q[2], &neighbourhood, ref, follow, optimise ? &rdo : nullptr);
+      } catch (...) {
+        if (follow) follow->publish(0, true);  // release a waiting tangent pass
+        throw;
+      }
     } else if (scheme == GeometryContexts::Mixed) {
       const TangentNeighbourhood neighbourhood = params.tangentNeighbourhood(neighbours, frameTangents(vertices, frames));
-      traversal.tangentPass(tangentCoder, vertices, q[0], q[1], &q[2], ref, &neighbourhood);
+      traversal.tangentPass(tangentCoder, vertices, q[0], q[1], &q[2], ref, &neighbourhood, follow,
+                            optimise ? &rdo : nullptr);
     } else {
       traversal.tangentPass(tangentCoder, vertices, q[0], q[1], &q[2], ref);
     }

@@ -54,7 +54,8 @@ struct GeometryStreams {
 // bytes are the same.
 GeometryStreams encodeGeometry(const SignOctree& octree, GeometryContexts scheme, const GeometryParams& params,
                                const GeometryResiduals& residuals, std::vector<Vec3>* decoded,
-                               const GeometryReference& reference = {}, int threads = 1);
+                               const GeometryReference& reference = {}, int threads = 1,
+                               const std::array<double, 2>& rdoLambda = {0, 0});
 
 struct DecodedGeometry {
   std::vector<SurfaceVertex> vertices;  // surfaceVertices(octree)

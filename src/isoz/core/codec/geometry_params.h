@@ -27,11 +27,14 @@ struct GeometryParams {
   static constexpr std::size_t kBytes = 2 + 6 * 4;
 
   int bins(int axis) const { return axis == 2 ? binsNormal : binsTangent; }
-  int quantize(int axis, double r) const {
-    const double width = double(hi[axis]) - double(lo[axis]);
-    if (!(width > 0)) return 0;
-    const int q = int(std::floor((r - double(lo[axis])) / width * bins(axis)));
-    return q < 0 ? 0 : (q >= bins(axis) ? bins(axis) - 1 : q);
+  AxisQuantizer quantizer(int axis) const {
+    return {double(lo[std::size_t(axis)]), double(hi[std::size_t(axis)]) - double(lo[std::size_t(axis)]), bins(axis)};
+  }
+  int quantize(int axis, double r) const { return quantizer(axis)(r); }
+  std::vector<double> values(int axis) const {
+    std::vector<double> v(std::size_t(bins(axis)));
+    for (int q = 0; q < bins(axis); ++q) v[std::size_t(q)] = dequantize(axis, q);
+    return v;
   }
   double dequantize(int axis, int q) const {
     const double width = double(hi[axis]) - double(lo[axis]);
@@ -39,16 +42,12 @@ struct GeometryParams {
   }
   // neighbours: earlierFaceNeighbours of the vertices (kept by reference).
   NormalNeighbourhood neighbourhood(const std::vector<std::uint32_t>& neighbours, const std::vector<Vec3>& normals) const {
-    return NormalNeighbourhood(
-        neighbours, normals, [this](int q) { return dequantize(2, q); }, [this](double r) { return quantize(2, r); },
-        binsNormal);
+    return NormalNeighbourhood(neighbours, normals, values(2), quantizer(2));
   }
   // axes[i]: vertex i's frame x axis, then y axis.
   TangentNeighbourhood tangentNeighbourhood(const std::vector<std::uint32_t>& neighbours,
                                             std::vector<std::array<double, 6>> axes) const {
-    return TangentNeighbourhood(
-        neighbours, std::move(axes), [this](int a, int q) { return dequantize(a, q); },
-        [this](int a, double r) { return quantize(a, r); }, binsTangent);
+    return TangentNeighbourhood(neighbours, std::move(axes), {values(0), values(1)}, {quantizer(0), quantizer(1)});
   }
   // Bins and ranges for a largest quantisation error: `normalError` along the
   // normal, `tangentError` along each tangent, in voxels (lattice units), given

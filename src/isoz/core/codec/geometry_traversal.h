@@ -23,10 +23,9 @@
 // several adaptive models (logistic mixing, logistic_mixer.h) with weights
 // learnt per node of the bin tree. The normal: the isoz context above, the
 // neighbour state alone and the signs alone. Each tangent: the isoz context,
-// the normal bin with the number of sign-changing edges, the normal bin with
-// what the earlier face neighbours' decoded tangent displacements say
-// (TangentNeighbourhood), and for y the x bin (for x, one model of all
-// vertices). The tangents so depend on the normals: the decoder's tangent
+// the normal bin with the number of sign-changing edges, and the normal bin
+// with what the earlier face neighbours' decoded tangent displacements say
+// (TangentNeighbourhood; for y, also with the x bin). The tangents so depend on the normals: the decoder's tangent
 // pass follows the normal pass (NormalProgress) instead of running beside it.
 //
 // Inter frames of a sequence whose stream says so: a vertex whose index-space
@@ -39,6 +38,7 @@
 
 #include <array>
 #include <atomic>
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <cstdlib>
@@ -116,9 +116,8 @@ struct GeometryModels {
         xEdges(mixed(s) ? kEdgeCounts * std::size_t(binsNormal) * tangentNodes : 0),
         yEdges(mixed(s) ? kEdgeCounts * std::size_t(binsNormal) * tangentNodes : 0),
         xNear(mixed(s) ? std::size_t(binsTangent + 1) * std::size_t(binsNormal) * tangentNodes : 0),
-        yNear(mixed(s) ? std::size_t(binsTangent + 1) * std::size_t(binsNormal) * tangentNodes : 0),
-        xAll(mixed(s) ? tangentNodes : 0),
-        yOfX(mixed(s) ? std::size_t(binsTangent) * tangentNodes : 0),
+        yNear(mixed(s) ? std::size_t(binsTangent + 1) * std::size_t(binsNormal) * std::size_t(binsTangent) * tangentNodes
+                       : 0),
         normalIntraMixer(mixed(s) ? normalNodes : 0),
         tangentIntraMixer(mixed(s) ? 2 * tangentNodes : 0) {}
   static bool mixed(GeometryContexts s) { return s == GeometryContexts::Mixed; }
@@ -131,11 +130,11 @@ struct GeometryModels {
   LogisticMixer<3> normalMixer;
   // Mixed geometry (see the header comment): the normal's neighbour state
   // alone and signs alone; each tangent's edge count x normal bin and
-  // neighbour state x normal bin; x over all vertices, y given the x bin.
+  // neighbour state x normal bin (for y also x the x bin).
   BitModelTable zNear, zSigns;
-  BitModelTable xEdges, yEdges, xNear, yNear, xAll, yOfX;
+  BitModelTable xEdges, yEdges, xNear, yNear;
   LogisticMixer<3> normalIntraMixer;
-  LogisticMixer<4> tangentIntraMixer;  // x's weight sets, then y's
+  LogisticMixer<3> tangentIntraMixer;  // x's weight sets, then y's
 };
 
 constexpr std::uint32_t kNoNeighbour = ~std::uint32_t(0);
@@ -145,6 +144,19 @@ constexpr std::uint32_t kNoNeighbour = ~std::uint32_t(0);
 // i, else kNoNeighbour.
 std::vector<std::uint32_t> earlierFaceNeighbours(const SignOctree& octree, const std::vector<SurfaceVertex>& vertices);
 
+// The bin of a residual on one frame axis: clamp(floor((r - lo) / (hi - lo) x
+// bins), 0, bins - 1), 0 for an empty range (docs/FORMAT.md, "The geometry
+// streams"). One function for the coded bins and the context states alike.
+struct AxisQuantizer {
+  double lo = 0, width = 0;  // width = hi - lo
+  int bins = 1;
+  int operator()(double r) const {
+    if (!(width > 0)) return 0;
+    const int q = int(std::floor((r - lo) / width * bins));
+    return q < 0 ? 0 : (q >= bins ? bins - 1 : q);
+  }
+};
+
 // What the earlier face neighbours of each vertex say about its normal
 // residual (see the header comment). Built identically by encoder and decoder.
 class NormalNeighbourhood {
@@ -152,14 +164,10 @@ class NormalNeighbourhood {
   // normals[i]: vertex i's frame normal; dequantize(q): a normal bin's value;
   // bin(r): the bin of a normal value.
   // neighbours: earlierFaceNeighbours of the vertices; kept by reference.
-  template <class Dequantize, class Bin>
+  // values[q]: a normal bin's value; bin: the normal axis's quantiser.
   NormalNeighbourhood(const std::vector<std::uint32_t>& neighbours, const std::vector<std::array<double, 3>>& normals,
-                      Dequantize dequantize, Bin bin, int bins)
-      : normals_(normals), neighbours_(neighbours) {
-    value_.resize(std::size_t(bins));
-    for (int q = 0; q < bins; ++q) value_[std::size_t(q)] = dequantize(q);
-    bin_ = [bin](double r) { return bin(r); };
-  }
+                      std::vector<double> values, AxisQuantizer bin)
+      : normals_(normals), neighbours_(neighbours), value_(std::move(values)), bin_(bin) {}
 
   // 0 when no earlier face neighbour exists, else 1 + the bin of the mean
   // projected displacement. z: the normal bins coded so far.
@@ -201,7 +209,7 @@ class NormalNeighbourhood {
   const std::vector<std::array<double, 3>>& normals_;
   const std::vector<std::uint32_t>& neighbours_;  // 3 per vertex: the -x, -y, -z cell's first vertex
   std::vector<double> value_;
-  std::function<int(double)> bin_;
+  AxisQuantizer bin_;
 };
 
 // What the earlier face neighbours of each vertex say about its tangent
@@ -212,18 +220,11 @@ class NormalNeighbourhood {
 // encoder and decoder, in IEEE double.
 class TangentNeighbourhood {
  public:
-  // axes[i]: vertex i's frame x axis, then y axis; dequantize(a, q), bin(a, r)
-  // for the tangent axes a = 0, 1.
-  template <class Dequantize, class Bin>
+  // axes[i]: vertex i's frame x axis, then y axis; values[a][q], bins[a]: the
+  // bin values and quantisers of the tangent axes a = 0, 1.
   TangentNeighbourhood(const std::vector<std::uint32_t>& neighbours, std::vector<std::array<double, 6>> axes,
-                       Dequantize dequantize, Bin bin, int bins)
-      : neighbours_(neighbours), axes_(std::move(axes)) {
-    for (int a = 0; a < 2; ++a) {
-      value_[a].resize(std::size_t(bins));
-      for (int q = 0; q < bins; ++q) value_[a][std::size_t(q)] = dequantize(a, q);
-    }
-    bin_ = [bin](int a, double r) { return bin(a, r); };
-  }
+                       std::array<std::vector<double>, 2> values, std::array<AxisQuantizer, 2> bins)
+      : neighbours_(neighbours), axes_(std::move(axes)), value_(std::move(values)), bin_(bins) {}
 
   // {x state, y state} of vertex i; x, y: the tangent bins coded so far.
   std::array<std::size_t, 2> state(std::size_t i, const std::vector<std::uint8_t>& x,
@@ -243,14 +244,14 @@ class TangentNeighbourhood {
       ++count;
     }
     if (count == 0) return {0, 0};
-    return {1 + std::size_t(bin_(0, sx / count)), 1 + std::size_t(bin_(1, sy / count))};
+    return {1 + std::size_t(bin_[0](sx / count)), 1 + std::size_t(bin_[1](sy / count))};
   }
 
  private:
   const std::vector<std::uint32_t>& neighbours_;
   std::vector<std::array<double, 6>> axes_;
   std::array<std::vector<double>, 2> value_;
-  std::function<int(int, double)> bin_;
+  std::array<AxisQuantizer, 2> bin_;
 };
 
 // How far a normal pass running in another thread has come, for a tangent
@@ -278,6 +279,18 @@ class NormalProgress {
   std::atomic<bool> done_{false};
 };
 
+// Rate-distortion optimised quantisation (the encoder only; the decoder
+// reads bins whichever way they were chosen): a residual may take the bin
+// next to its nearest when that saves more bits, as the models stand, than
+// lambda x the added squared error in bin widths. The bins' values and the
+// residuals are the encoder's.
+struct RateDistortion {
+  double lambdaNormal = 0, lambdaTangent = 0;  // bits per squared bin width; 0: nearest bin
+  const std::vector<std::array<double, 3>>* residual = nullptr;
+  std::array<std::vector<double>, 3> value;    // each axis's bin values
+  std::array<double, 3> width{};               // each axis's bin width
+};
+
 template <class Coder>
 class GeometryTraversal {
  public:
@@ -292,8 +305,8 @@ class GeometryTraversal {
   // follows in another thread).
   std::size_t normalPass(Coder& coder, const std::vector<SurfaceVertex>& vertices, std::vector<std::uint8_t>& z,
                          const NormalNeighbourhood* neighbourhood, const std::vector<ReferenceBins>* reference = nullptr,
-                         NormalProgress* progress = nullptr) {
-    const std::size_t n = normalBins(coder, vertices, z, neighbourhood, reference, progress);
+                         NormalProgress* progress = nullptr, const RateDistortion* rdo = nullptr) {
+    const std::size_t n = normalBins(coder, vertices, z, neighbourhood, reference, progress, rdo);
     if (progress) progress->publish(n, true);
     return n;
   }
@@ -304,7 +317,8 @@ class GeometryTraversal {
   std::size_t tangentPass(Coder& coder, const std::vector<SurfaceVertex>& vertices, std::vector<std::uint8_t>& x,
                           std::vector<std::uint8_t>& y, const std::vector<std::uint8_t>* z = nullptr,
                           const std::vector<ReferenceBins>* reference = nullptr,
-                          const TangentNeighbourhood* neighbourhood = nullptr, const NormalProgress* progress = nullptr) {
+                          const TangentNeighbourhood* neighbourhood = nullptr, const NormalProgress* progress = nullptr,
+                          const RateDistortion* rdo = nullptr) {
     const int bits = binBits(binsT_);
     const std::size_t nodes = models_.tangentNodes, bn = std::size_t(binsN_);
     const bool mixed = scheme_ == GeometryContexts::Mixed;
@@ -322,15 +336,24 @@ class GeometryTraversal {
         if (mixed) {
           const std::size_t qz = (*z)[i], edges = std::size_t(__builtin_popcount(vertices[i].edges));
           const std::array<std::size_t, 2> near = neighbourhood->state(i, x, y);
-          qx = codeMixedBin<4>(coder,
-                               {ix, models_.xEdges.group((edges * bn + qz) * nodes, nodes),
-                                models_.xAll.group(0, nodes), models_.xNear.group((near[0] * bn + qz) * nodes, nodes)},
-                               models_.tangentIntraMixer, 0, bits, binsT_, x[i]);
-          qy = codeMixedBin<4>(coder,
-                               {iy, models_.yEdges.group((edges * bn + qz) * nodes, nodes),
-                                models_.yOfX.group(std::size_t(qx) * nodes, nodes),
-                                models_.yNear.group((near[1] * bn + qz) * nodes, nodes)},
-                               models_.tangentIntraMixer, nodes, bits, binsT_, y[i]);
+          const std::array<BitModel*, 3> mx{ix, models_.xEdges.group((edges * bn + qz) * nodes, nodes),
+                                            models_.xNear.group((near[0] * bn + qz) * nodes, nodes)};
+          if constexpr (Coder::kEncoding)
+            if (rdo && rdo->lambdaTangent > 0)
+              x[i] = std::uint8_t(chooseBin(*rdo, 0, rdo->lambdaTangent, i, x[i], binsT_, [&](int v) {
+                return costMixedBin<3>(mx, models_.tangentIntraMixer, 0, bits, v);
+              }));
+          qx = codeMixedBin<3>(coder, mx, models_.tangentIntraMixer, 0, bits, binsT_, x[i]);
+          const std::size_t bt = std::size_t(binsT_);
+          const std::array<BitModel*, 3> my{
+              iy, models_.yEdges.group((edges * bn + qz) * nodes, nodes),
+              models_.yNear.group(((near[1] * bn + qz) * bt + std::size_t(qx)) * nodes, nodes)};
+          if constexpr (Coder::kEncoding)
+            if (rdo && rdo->lambdaTangent > 0)
+              y[i] = std::uint8_t(chooseBin(*rdo, 1, rdo->lambdaTangent, i, y[i], binsT_, [&](int v) {
+                return costMixedBin<3>(my, models_.tangentIntraMixer, nodes, bits, v);
+              }));
+          qy = codeMixedBin<3>(coder, my, models_.tangentIntraMixer, nodes, bits, binsT_, y[i]);
         } else {
           qx = codeBin(coder, ix, bits, binsT_, x[i]);
           qy = codeBin(coder, iy, bits, binsT_, y[i]);
@@ -356,7 +379,7 @@ class GeometryTraversal {
 
   std::size_t normalBins(Coder& coder, const std::vector<SurfaceVertex>& vertices, std::vector<std::uint8_t>& z,
                          const NormalNeighbourhood* neighbourhood, const std::vector<ReferenceBins>* reference,
-                         NormalProgress* progress) {
+                         NormalProgress* progress, const RateDistortion* rdo) {
     const int bits = binBits(binsN_);
     const std::size_t nodes = models_.normalNodes, b1 = std::size_t(binsN_ + 1);
     const bool paper = scheme_ == GeometryContexts::Paper, mixed = scheme_ == GeometryContexts::Mixed;
@@ -367,10 +390,14 @@ class GeometryTraversal {
       const std::size_t r = reference ? (*reference)[i][2] : 0;
       int q;
       if (r == 0 && mixed) {
-        q = codeMixedBin<3>(coder,
-                            {models_.z.group(ctx * nodes, nodes), models_.zNear.group(near * nodes, nodes),
-                             models_.zSigns.group(std::size_t(vertices[i].corners) * nodes, nodes)},
-                            models_.normalIntraMixer, 0, bits, binsN_, z[i]);
+        const std::array<BitModel*, 3> m{models_.z.group(ctx * nodes, nodes), models_.zNear.group(near * nodes, nodes),
+                                         models_.zSigns.group(std::size_t(vertices[i].corners) * nodes, nodes)};
+        if constexpr (Coder::kEncoding)
+          if (rdo && rdo->lambdaNormal > 0)
+            z[i] = std::uint8_t(chooseBin(*rdo, 2, rdo->lambdaNormal, i, z[i], binsN_, [&](int v) {
+              return costMixedBin<3>(m, models_.normalIntraMixer, 0, bits, v);
+            }));
+        q = codeMixedBin<3>(coder, m, models_.normalIntraMixer, 0, bits, binsN_, z[i]);
       } else if (r == 0) {
         q = codeBin(coder, models_.z.group(ctx * nodes, nodes), bits, binsN_, z[i]);
       } else {
@@ -400,6 +427,40 @@ class GeometryTraversal {
     if (moved > 0) return {moved - 1, plain};
     return {plain, kind + bn + (r - 1) * (bn + 1) + near};
   }
+  // Bits that coding `value` would take now, in the models and mixer as they
+  // stand (nothing learns).
+  template <int N>
+  static double costMixedBin(const std::array<BitModel*, N>& models, LogisticMixer<N>& mixer, std::size_t firstSet,
+                             int bits, int value) {
+    double cost = 0;
+    int node = 1;
+    for (int b = bits - 1; b >= 0; --b) {
+      std::array<const BitModel*, N> at;
+      for (int m = 0; m < N; ++m) at[std::size_t(m)] = models[std::size_t(m)] + node;
+      const std::uint32_t p = mixer.mix(firstSet + std::size_t(node), at);
+      const int bit = (value >> b) & 1;
+      cost -= std::log2(double(bit ? p : BitModel::kOne - p) / BitModel::kOne);
+      node = node * 2 + bit;
+    }
+    return cost;
+  }
+  // The bin among `nearest` and its two neighbours with the least bits +
+  // lambda x (error / width)^2 (RateDistortion).
+  template <class Cost>
+  static int chooseBin(const RateDistortion& rdo, int axis, double lambda, std::size_t i, int nearest, int bins,
+                       Cost&& cost) {
+    const double r = (*rdo.residual)[i][std::size_t(axis)];
+    const std::vector<double>& value = rdo.value[std::size_t(axis)];
+    const double w = rdo.width[std::size_t(axis)];
+    int best = nearest;
+    double bestCost = INFINITY;
+    for (int q = std::max(0, nearest - 1); q <= std::min(bins - 1, nearest + 1); ++q) {
+      const double e = (r - value[std::size_t(q)]) / w;
+      const double j = cost(q) + lambda * e * e;
+      if (j < bestCost) bestCost = j, best = q;
+    }
+    return best;
+  }
   static int codeBin(Coder& coder, BitModel* nodes, int bits, int bins, int value) {
     int node = 1;
     for (int b = bits - 1; b >= 0; --b) {
@@ -412,7 +473,7 @@ class GeometryTraversal {
   // codeBin with each node's bit from the mix of an intra and a reference
   // model (weight set firstSet + node); both models learn every bit.
   template <int N>
-  static int codeMixedBin(Coder& coder, const std::array<BitModel*, N>& models, LogisticMixer<N>& mixer,
+  __attribute__((always_inline)) static int codeMixedBin(Coder& coder, const std::array<BitModel*, N>& models, LogisticMixer<N>& mixer,
                           std::size_t firstSet, int bits, int bins, int value) {
     int node = 1;
     for (int b = bits - 1; b >= 0; --b) {

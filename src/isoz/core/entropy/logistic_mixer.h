@@ -22,20 +22,21 @@ namespace isoz {
 
 namespace detail {
 // squash(d) = 4096 / (1 + e^(-d / 256)), d in -2047..2047: interpolated from 33 points.
-inline int squash(int d) {
-  static constexpr int t[33] = {1,    2,    3,    6,    10,   16,   27,   45,   73,   120,  194,
-                                310,  488,  747,  1101, 1546, 2047, 2549, 2994, 3348, 3607, 3785,
-                                3901, 3975, 4022, 4050, 4068, 4079, 4085, 4089, 4092, 4093, 4094};
+inline constexpr int kSquashPoints[33] = {1,    2,    3,    6,    10,   16,   27,   45,   73,   120,  194,
+                                          310,  488,  747,  1101, 1546, 2047, 2549, 2994, 3348, 3607, 3785,
+                                          3901, 3975, 4022, 4050, 4068, 4079, 4085, 4089, 4092, 4093, 4094};
+constexpr int squash(int d) {
   if (d > 2047) return 4095;
   if (d < -2047) return 1;
   const int w = d & 127;
   const int i = (d >> 7) + 16;
-  return (t[i] * (128 - w) + t[i + 1] * w + 64) >> 7;
+  return (kSquashPoints[i] * (128 - w) + kSquashPoints[i + 1] * w + 64) >> 7;
 }
-// stretch(p) = ln(p / (1 - p)) x 256, p in 12 bits: the inverse of squash.
+// stretch = squash^-1 on 12-bit probabilities, made at compile time (a
+// function-local static would cost a guard check on every call).
 struct StretchTable {
   std::array<std::int16_t, 4096> s{};
-  StretchTable() {
+  constexpr StretchTable() {
     int pi = 0;
     for (int x = -2047; x <= 2047; ++x) {
       const int v = squash(x);
@@ -45,13 +46,10 @@ struct StretchTable {
     for (int j = pi; j < 4096; ++j) s[std::size_t(j)] = 2047;
   }
 };
-inline int stretch(std::uint32_t p16) {
-  static const StretchTable table;
-  return table.s[p16 >> 4];
-}
+inline constexpr StretchTable kStretch{};
+inline int stretch(std::uint32_t p16) { return kStretch.s[p16 >> 4]; }
 }  // namespace detail
 
-// N models and a bias.
 template <int N>
 class LogisticMixer {
  public:
@@ -59,7 +57,8 @@ class LogisticMixer {
   explicit LogisticMixer(std::size_t sets = 0) : w_(sets, initial()) {}
 
   // The mixed probability of a 1 (BitModel units), for weight set `set`.
-  std::uint32_t mix(std::size_t set, const std::array<const BitModel*, N>& models) {
+  // Inlined always: it is the inner loop of mixed geometry (twice a bit).
+  __attribute__((always_inline)) std::uint32_t mix(std::size_t set, const std::array<const BitModel*, N>& models) {
     set_ = set;
     for (int i = 0; i < N; ++i) x_[std::size_t(i)] = detail::stretch(models[std::size_t(i)]->p1());
     x_[N] = 256;
@@ -71,7 +70,7 @@ class LogisticMixer {
     return p < kMinP ? kMinP : (p > BitModel::kOne - kMinP ? BitModel::kOne - kMinP : p);
   }
   // After the bit mix() was asked for was coded.
-  void update(int bit) {
+  __attribute__((always_inline)) void update(int bit) {
     const int err = ((bit ? 4096 : 0) - p12_) * kRate;
     Weights& w = w_[set_];
     // Bounded, so that no stream (a hostile one included) overflows them;

@@ -49,18 +49,24 @@ SequenceFrameStats SequenceEncoder::add(SignOctree octree, const StreamHeader& h
   std::vector<std::uint8_t> stream =
       encodeStream(octree, header, o, &out.stream, vertexPositions, wantDecoded ? &decoded : nullptr);
   if (!out.key && sequence_.keepCheaper) {
-    // The decoded positions are the same both ways (the contexts differ, not
-    // the quantisation). With the geometry coded alike both ways (no vertex
-    // reference), compare the octrees, and code the geometry again only for a
-    // frame that goes alone; else compare the whole streams.
+    // The decoded positions may differ both ways: the bins are the same, but
+    // the rate-distortion optimised ones are chosen by the models, which
+    // differ. So a frame that goes alone takes its own decoded positions,
+    // which the next frame refers to. With the geometry coded alike both ways
+    // (no vertex reference), compare the octrees, and code the geometry again
+    // only for a frame that goes alone; else compare the whole streams.
     StreamStats alone;
     o.reference = nullptr;
     o.vertexReference = nullptr;
     const bool whole = referToVertices;
-    std::vector<std::uint8_t> key = encodeStream(octree, header, o, &alone, whole ? vertexPositions : nullptr);
+    std::vector<Vec3> decodedAlone;
+    std::vector<std::uint8_t> key = encodeStream(octree, header, o, &alone, whole ? vertexPositions : nullptr,
+                                                 whole && wantDecoded ? &decodedAlone : nullptr);
     const std::size_t inter = stream.size() - (whole ? 0 : out.stream.geometryChunkBytes) + motionBytes.size();
     if (key.size() <= inter) {
-      if (vertexPositions && !whole) key = encodeStream(octree, header, o, &alone, vertexPositions);
+      if (vertexPositions && !whole)
+        key = encodeStream(octree, header, o, &alone, vertexPositions, wantDecoded ? &decodedAlone : nullptr);
+      if (vertexPositions && wantDecoded) decoded = std::move(decodedAlone);
       out.key = true;
       stream = std::move(key);
       out.stream = alone;
