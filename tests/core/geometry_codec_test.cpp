@@ -269,3 +269,15 @@ TEST_CASE("a vertex's earlier face neighbours: the Morton search finds what a ta
     }
   }
 }
+
+TEST_CASE("a residual's bin is clamped, whatever a hostile range makes of the quotient", "[geometry]") {
+  // Found by fuzz_decode: a tiny range put (r - lo) / width x bins beyond int.
+  const AxisQuantizer q{0.0, 1e-300, 21};
+  CHECK(q(1e10) == 20);
+  CHECK(q(-1e10) == 0);
+  CHECK(q(std::nan("")) == 0);
+  CHECK(q(INFINITY) == 20);
+  const AxisQuantizer normal{-0.5, 1.0, 20};
+  for (int b = 0; b < 20; ++b) CHECK(normal(-0.5 + (b + 0.5) / 20) == b);
+  CHECK(AxisQuantizer{0.0, 0.0, 7}(3.0) == 0);  // an empty range: bin 0
+}

@@ -2,6 +2,9 @@
 # Makes the fuzzers' seed corpora (tests/fuzz/corpus/TARGET) from small real
 # inputs of the shared data set, with the isoz command line. The seeds are
 # kept in the repository (a few kB each); rerun this after a format change.
+# It rebuilds the folders whole: the crash-* seeds of fuzz_decode (earlier
+# findings) and the format 2.0 seeds (the names without _v2_4, made before
+# format 2.4, which decoders still read) must be restored from git after it.
 #
 #   tests/fuzz/make_corpus.sh [ISOZ] [DATA]   (defaults: build/apps/isoz/isoz, ../shared/data)
 set -euo pipefail

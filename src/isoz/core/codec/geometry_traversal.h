@@ -152,8 +152,10 @@ struct AxisQuantizer {
   int bins = 1;
   int operator()(double r) const {
     if (!(width > 0)) return 0;
-    const int q = int(std::floor((r - lo) / width * bins));
-    return q < 0 ? 0 : (q >= bins ? bins - 1 : q);
+    // Clamped before the conversion: a hostile stream's range may put the
+    // quotient beyond int (or make it NaN, taken as bin 0).
+    const double q = std::floor((r - lo) / width * bins);
+    return !(q >= 0) ? 0 : (q >= bins ? bins - 1 : int(q));
   }
 };
 
