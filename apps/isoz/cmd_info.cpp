@@ -45,7 +45,8 @@ int runInfo(const InfoArgs& a) {
             << ")\n"
             << "voxel size      " << A[0] << " x " << A[5] << " x " << A[10]
             << (h.transform.isScaleTranslate() ? "" : " (general affine transform)") << "\n"
-            << "contexts        " << schemeName(h.scheme) << "\n";
+            << "contexts        " << schemeName(h.scheme)
+            << (h.mixedGeometry ? ", mixed geometry (format 2.4)" : "") << "\n";
   printRateTable(std::cout, s);
   return 0;
 }

@@ -70,6 +70,7 @@ nlohmann::json toJson(const StreamSummary& s) {
       {"iso", h.iso},
       {"inside", insideName(h.inside)},
       {"contexts", schemeName(h.scheme)},
+      {"mixed_geometry", h.mixedGeometry},
       {"levels", h.domain.levels},
       {"brick_level", st.brickLevel},
       {"bricks", st.bricks},

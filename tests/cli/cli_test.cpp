@@ -330,3 +330,20 @@ TEST_CASE("decode runs without OpenVDB, and the commands that need it load the t
   }
   REQUIRE(std::system(("rm -rf " + folder).c_str()) == 0);
 }
+
+TEST_CASE("info names the format version and whether the geometry contexts are mixed", "[cli]") {
+  const std::string old = std::string(ISOZ_SOURCE_DIR) + "/tests/data/head_mr_format_2_0.isoz";
+  const std::string file = tmp("mixed.isoz");
+  REQUIRE(run("encode " + data("volumes/head_mr_vtk_48x62x42_uint8.raw.gz") + " --iso 60 -q -o " + file).status == 0);
+  for (const auto& [path, version, mixed] :
+       {std::tuple<std::string, std::string, bool>{old, "2.0", false}, {file, "2.4", true}}) {
+    Run info = run("info " + path + " --json");
+    CAPTURE(path, info.out);
+    REQUIRE(info.status == 0);
+    const nlohmann::json j = nlohmann::json::parse(info.out);
+    CHECK(j["format_version"] == version);
+    CHECK(j["mixed_geometry"] == mixed);
+    Run text = run("info " + path);
+    CHECK((text.out.find("mixed geometry") != std::string::npos) == mixed);
+  }
+}
