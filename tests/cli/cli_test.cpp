@@ -173,14 +173,13 @@ TEST_CASE("encode --error: a finer error gives more bytes and less distortion; b
     CHECK(rms < previousRms);
     previousBytes = bytes;
     previousRms = rms;
-    // --nearest-bins: every residual in its nearest bin, so more bytes and no more distortion.
+    // --nearest-bins: every residual in its nearest bin, so more bytes. (Not
+    // always less RMS: nearest bins minimise each vertex's error, not the
+    // surface's; the per-vertex bounds are geometry_codec_test's.)
     Run nearest = run("encode " + in + " --error " + e + " --nearest-bins --json -o " + file);
     REQUIRE(nearest.status == 0);
     CHECK(nlohmann::json::parse(nearest.out)["bytes_total"].get<long>() > bytes);
     REQUIRE(run("decode " + file + " --triangulate -q -o " + mesh).status == 0);
-    Run nearestDist = run("distance " + mesh + " " + ref + " --json --drop-degenerate");
-    REQUIRE(nearestDist.status == 0);
-    CHECK(nlohmann::json::parse(nearestDist.out)["rms_e4"].get<double>() <= rms);
   }
   for (const char* bad : {"--error 0", "--error -0.1", "--error 5", "--error abc", "--error 0.05 --bins-normal 12",
                           "--error 0.05 --no-geometry"}) {

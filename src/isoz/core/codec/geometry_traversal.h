@@ -441,10 +441,20 @@ class GeometryTraversal {
       for (int m = 0; m < N; ++m) at[std::size_t(m)] = models[std::size_t(m)] + node;
       const std::uint32_t p = mixer.mix(firstSet + std::size_t(node), at);
       const int bit = (value >> b) & 1;
-      cost -= std::log2(double(bit ? p : BitModel::kOne - p) / BitModel::kOne);
+      cost += bitCost(bit ? p : BitModel::kOne - p);
       node = node * 2 + bit;
     }
     return cost;
+  }
+  // -log2(p / 2^16) for a probability in units of 2^-16, from a table of
+  // 4,096 steps: std::log2 per digit made the optimised encode half again slower.
+  static double bitCost(std::uint32_t p16) {
+    static const std::array<float, 4097> table = [] {
+      std::array<float, 4097> t{};
+      for (int i = 0; i <= 4096; ++i) t[std::size_t(i)] = float(-std::log2((i + 0.5) / 4096.0));
+      return t;
+    }();
+    return table[std::min<std::uint32_t>(p16 >> 4, 4096)];
   }
   // The bin among `nearest` and its two neighbours with the least bits +
   // lambda x (error / width)^2 (RateDistortion).
@@ -454,11 +464,19 @@ class GeometryTraversal {
     const double r = (*rdo.residual)[i][std::size_t(axis)];
     const std::vector<double>& value = rdo.value[std::size_t(axis)];
     const double w = rdo.width[std::size_t(axis)];
-    int best = nearest;
-    double bestCost = INFINITY;
-    for (int q = std::max(0, nearest - 1); q <= std::min(bins - 1, nearest + 1); ++q) {
+    auto distortion = [&](int q) {
       const double e = (r - value[std::size_t(q)]) / w;
-      const double j = cost(q) + lambda * e * e;
+      return lambda * e * e;
+    };
+    int best = nearest;
+    double bestCost = cost(nearest) + distortion(nearest);
+    for (int q : {nearest - 1, nearest + 1}) {
+      if (q < 0 || q >= bins) continue;
+      // Bits are never negative: a neighbour whose distortion alone exceeds
+      // the best is not asked for its bits (the same choice, fewer mixes).
+      const double d = distortion(q);
+      if (d >= bestCost) continue;
+      const double j = cost(q) + d;
       if (j < bestCost) bestCost = j, best = q;
     }
     return best;
