@@ -22,6 +22,8 @@ target_compile_options(isoz_tools PRIVATE ${ISOZ_WARNINGS})
 add_dependencies(isoz_cli isoz_tools)
 
 include(sources.cmake)
+# Freed memory kept for reuse (allocator_tuning.cpp).
+target_sources(isoz_cli PRIVATE allocator_tuning.cpp)
 # Huge pages for large blocks (huge_pages.cpp). Not under the sanitizers,
 # whose own operator new checks every delete.
 if(NOT ISOZ_SANITIZE)

@@ -44,11 +44,15 @@ std::vector<std::uint32_t> earlierFaceNeighbours(const SignOctree& octree, const
       }
     return out;
   }
+  // The code one step down axis a is the code with a's interleaved bits
+  // decremented (the other bits kept): no unpacking and spreading again.
+  constexpr std::uint64_t kAxisBits = 0x1249249249249249ull;  // bits 0, 3, 6, ... 60
   for (std::size_t i = 0; i < n; ++i) {
+    const std::uint64_t code = morton[i];
     for (int a = 0; a < 3; ++a) {
-      Key m;
-      if (!stepDown(finest[vertices[i].cell].key, a, m)) continue;
-      const std::uint64_t target = mortonCode(m);
+      const std::uint64_t mask = kAxisBits << a;
+      if ((code & mask) == 0) continue;  // on the domain's low face
+      const std::uint64_t target = (((code & mask) - 1) & mask) | (code & ~mask);
       // Gallop down from i (morton[hi] >= target throughout), then bisect.
       std::size_t hi = i, lo = 0;
       for (std::size_t step = 1;; step *= 2) {

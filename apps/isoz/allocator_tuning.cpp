@@ -1,0 +1,35 @@
+// The isoz executable keeps freed memory for reuse instead of returning it
+// to the kernel at once.
+//
+// A decode or encode allocates and frees arrays of 1-60 MB in turn (a
+// brick's cells, vertices, frames, the mesh's growing polygon list). glibc
+// gives blocks above its mmap threshold (128 KiB at first, raised as blocks
+// are freed, at most 32 MiB) pages of their own and unmaps them on free, and
+// trims the heap's top above 128 KiB free: so each new array takes its pages
+// from the kernel again, a 4 KiB first-touch fault each. On bonsai's one-core
+// decode that was a fifth of the process time; with blocks up to 64 MiB
+// served from the heap and up to 256 MiB kept free at its top, the faults
+// fall from about 9,000 to 5,000 and the decode takes 0.87x the time (paired
+// whole-process runs, benchmarks/README.md, "Allocator"). Peak memory grows by
+// at most the memory kept free, and by about 1 MB on bonsai.
+//
+// Only the executable does it, before main: the library (and Python, and a
+// user's program linking it) keeps the allocator settings it is given.
+#include <cstdlib>  // defines __GLIBC__ where the C library is glibc
+
+#if defined(__GLIBC__)
+#include <malloc.h>
+
+namespace {
+
+struct AllocatorTuning {
+  AllocatorTuning() {
+    mallopt(M_MMAP_THRESHOLD, 64 << 20);
+    mallopt(M_TRIM_THRESHOLD, 256 << 20);
+  }
+};
+
+const AllocatorTuning tuning;
+
+}  // namespace
+#endif
