@@ -6,9 +6,11 @@
 # intra decode of the same frame. Inter frames' geometry is coded in contexts
 # that also see the previous frame's vertices, and also, for
 # comparison, as a key frame's (--no-geometry-reference); and the whole
-# frames once more without block motion (--no-motion). The contexts
-# differ, not the quantisation, so every variant decodes to the same
-# vertices: equal RMS by construction (tests/sequence checks the positions).
+# frames once more without block motion (--no-motion). Every encode takes
+# the nearest bins (--nearest-bins): the contexts differ, not the
+# quantisation, so every variant decodes to the same vertices, equal RMS by
+# construction (tests/sequence checks the positions). The default optimised
+# bins would let each variant choose other bins from its own models.
 #
 #   benchmarks/sequence.sh [BUILD_DIR] [--frames=N] [--resolution=N] [--only=enright|rigid|morph|sphere]
 #
@@ -66,13 +68,13 @@ for kind in enright rigid morph sphere; do
   mkdir -p "$tmp"
   # Connectivity: --no-geometry. Whole frames: default settings.
   for geo in octree total; do
-    flag=""; [ "$geo" = octree ] && flag="--no-geometry"
+    flag="--nearest-bins"; [ "$geo" = octree ] && flag="--no-geometry"
     "$isoz" encode --sequence $files $flag --key-interval 1 -o "$tmp/intra_$geo.isozs" --json -q > "$tmp/intra_$geo.json"
     "$isoz" encode --sequence $files $flag --key-interval 100000 -o "$tmp/inter_$geo.isozs" --json -q > "$tmp/inter_$geo.json"
   done
-  "$isoz" encode --sequence $files --no-geometry-reference --key-interval 100000 -o "$tmp/inter_plain.isozs" --json -q \
+  "$isoz" encode --sequence $files --nearest-bins --no-geometry-reference --key-interval 100000 -o "$tmp/inter_plain.isozs" --json -q \
     > "$tmp/inter_plain.json"
-  "$isoz" encode --sequence $files --no-motion --key-interval 100000 -o "$tmp/inter_still.isozs" --json -q \
+  "$isoz" encode --sequence $files --nearest-bins --no-motion --key-interval 100000 -o "$tmp/inter_still.isozs" --json -q \
     > "$tmp/inter_still.json"
   # Decode every frame after the one before it (inter) or alone (intra);
   # the per-frame times are read from isoz decode --all.

@@ -109,31 +109,47 @@ int runEncode(const EncodeArgs& a) {
   InputGrid in = loadInput(a.input, opt);
   const double loadSeconds = t.seconds();
   t.restart();
-  progress("building the sign octree");
-  BuiltOctree built = buildOctree(in);
-  const double buildSeconds = t.seconds();
-  t.restart();
   const Placement placement = a.placement.empty() ? defaultPlacement(in) : parsePlacement(a.placement);
   std::vector<Vec3> positions;
-  if (!a.noGeometry) {
-    progress(std::string("placing vertices (") + placementName(placement) + ")");
-    positions = placeVertices(in, built.octree, surfaceVertices(built.octree), placement);
+  BuiltOctree built;   // --no-geometry: the whole octree
+  BuiltBricks bricks;  // else its top and bricks: the whole octree is never held
+  StreamHeader header;
+  Domain d;
+  std::size_t meshVertices = 0, surfaceCells = 0;  // the final mesh's vertex count is the rate's denominator
+  double buildSeconds = 0, placeSeconds = 0, meshSeconds = 0;
+  if (a.noGeometry) {
+    progress("building the sign octree");
+    built = buildOctree(in);
+    in.grid.reset();  // the samples are not needed any more: give their memory back before coding
+    buildSeconds = t.seconds();
+    t.restart();
+    meshVertices = meshVertexCount(built.octree);
+    meshSeconds = t.seconds();
+    header = built.header;
+    d = built.octree.domain();
+    surfaceCells = built.octree.surfaceCellCount();
+  } else {
+    // The vertices are placed from the surface cells, then the samples are
+    // released, then the octree is built as bricks: never the samples and the
+    // octree at once, nor the octree whole.
+    progress(std::string("building the sign octree and placing vertices (") + placementName(placement) + ")");
+    bricks = buildBricksAndPlace(in, placement, BrickChoice{enc.brickLevel, enc.brickSurfaceCells, enc.threads}, positions);
+    in.grid.reset();
+    placeSeconds = bricks.stats.placeSeconds;
+    meshSeconds = bricks.countSeconds;
+    buildSeconds = t.seconds() - placeSeconds - meshSeconds;
+    meshVertices = bricks.meshVertices;
+    header = bricks.header;
+    d = bricks.split.top.domain();
+    surfaceCells = bricks.stats.surfaceCells;
   }
-  const double placeSeconds = t.seconds();
-  in.grid.reset();  // the samples are not needed any more: give their memory back before coding
-  t.restart();
-  // The final mesh's vertex count is the rate's denominator.
-  const std::size_t meshVertices = meshVertexCount(built.octree);
-  const double meshSeconds = t.seconds();
-  const Domain d = built.octree.domain();
-  const std::size_t surfaceCells = built.octree.surfaceCellCount();
   t.restart();
   progress("encoding");
   StreamStats stats;
-  // The octree is consumed: cut into bricks rather than copied.
+  // The octree is consumed: cut into bricks (or its bricks taken) rather than copied.
   std::vector<std::uint8_t> bytes =
       a.noGeometry ? encodeStream(std::move(built.octree), built.header, enc, &stats)
-                   : encodeStream(std::move(built.octree), built.header, enc, &stats, std::move(positions));
+                   : encodeStream(std::move(bricks.split), bricks.header, enc, &stats, std::move(positions));
   const double encodeSeconds = t.seconds();
   {
     std::ofstream f(output, std::ios::binary);
@@ -143,7 +159,7 @@ int runEncode(const EncodeArgs& a) {
   if (a.batch) return 0;
 
   StreamSummary s;
-  s.header = built.header;
+  s.header = header;
   s.header.domain = d;
   s.header.scheme = enc.scheme;
   s.stats = stats;

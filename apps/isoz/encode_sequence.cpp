@@ -55,12 +55,11 @@ int encodeSequence(const EncodeArgs& a) {
     } catch (const InputError& e) {
       throw InputError("frame " + std::to_string(f) + " (" + inputs[f] + "): " + e.what());
     }
-    BuiltOctree built = buildOctree(in);
     std::vector<Vec3> positions;
-    if (!a.noGeometry) {
-      const Placement placement = a.placement.empty() ? defaultPlacement(in) : parsePlacement(a.placement);
-      positions = placeVertices(in, built.octree, surfaceVertices(built.octree), placement);
-    }
+    BuiltOctree built = a.noGeometry ? buildOctree(in)
+                                     : buildOctreeAndPlace(in, a.placement.empty() ? defaultPlacement(in)
+                                                                                   : parsePlacement(a.placement),
+                                                           positions);
     in.grid.reset();
     row.vertices = meshVertexCount(built.octree);
     const SequenceFrameStats s =

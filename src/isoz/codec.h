@@ -123,6 +123,14 @@ std::vector<std::uint8_t> encodeStream(SignOctree&& octree, StreamHeader header,
 // bricks, about a sixth of the peak at 2048^3.
 std::vector<std::uint8_t> encodeStream(SignOctree&& octree, StreamHeader header, const EncodeOptions& options,
                                        StreamStats* stats, std::vector<Vec3>&& vertexPositions);
+struct BrickSplit;  // isoz/core/octree/bricks.h
+// The same bytes from an octree built as its top and bricks
+// (buildSignOctreeBricks, with the options' brick level or rule), consuming
+// it and the positions: the encoder at scale never holds the whole octree.
+// The split is trusted to be complete; a brick level other than the one
+// options.brickLevel asks for is std::invalid_argument.
+std::vector<std::uint8_t> encodeStream(BrickSplit&& split, StreamHeader header, const EncodeOptions& options,
+                                       StreamStats* stats, std::vector<Vec3>&& vertexPositions);
 
 struct DecodeOptions {
   // Decode a prefix: a stream cut anywhere after its header is not an error;

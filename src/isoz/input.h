@@ -90,7 +90,8 @@ InputGrid loadVolume(const VolumeView& volume, const InputOptions& options, cons
 InputGrid inputFromGrid(openvdb::FloatGrid::Ptr grid, const InputOptions& options = {});
 
 struct BuildStats {
-  double seconds = 0;            // wall time of buildOctree
+  double seconds = 0;            // wall time of buildOctree (buildOctreeAndPlace: of both)
+  double placeSeconds = 0;       // of which placing the vertices (buildOctreeAndPlace)
   std::size_t surfaceCells = 0;  // unit cells whose corners disagree
   std::array<int, 3> insideMin{0, 0, 0}, insideMax{0, 0, 0};  // index bbox of the inside points
 };

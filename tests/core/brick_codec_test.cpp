@@ -3,11 +3,14 @@
 // encoder's octree and positions exactly, whatever the thread count.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <random>
 
 #include "isoz/codec.h"
 #include "isoz/core/codec/surface_vertices.h"
 #include "isoz/core/octree/bricks.h"
+#include "isoz/core/octree/octree_build.h"
+#include "support/implicit_octree.h"
 #include "support/shapes.h"
 
 using namespace isoz;
@@ -80,6 +83,60 @@ TEST_CASE("a split that consumes the octree gives the copying split, and the enc
     CHECK(moved.cellCount() == 0);
     CHECK(quantisedA == quantisedB);
     CHECK(a.totalBytes == b.totalBytes);
+  }
+}
+
+TEST_CASE("building the bricks straight from the surface cells gives the split of the whole octree", "[bricks]") {
+  // The encoder at scale never holds the whole octree: the builder makes the
+  // top and the bricks itself, and the encoder takes them as they are.
+  struct Case {
+    const char* name;
+    int levels;
+    InsideFn inside;
+  };
+  for (const Case& c : std::vector<Case>{{"gyroid", 6, gyroid(32, 28, 14)},
+                                         {"two spheres", 7, [](int x, int y, int z) {
+                                            return sphere(30, 40, 50, 20)(x, y, z) || sphere(95, 90, 80, 25)(x, y, z);
+                                          }},
+                                         {"random signs", 4, randomSigns(5, 0.5, 16)}}) {
+    CAPTURE(c.name);
+    ImplicitSignSource source(c.levels, c.inside);
+    Domain d;
+    d.levels = c.levels;
+    const SignOctree octree = buildSignOctree(d, source.surfaceCells(), source);
+    const std::vector<Vec3> positions = jitteredPositions(octree);
+    std::vector<BrickChoice> choices;
+    for (int B = 0; B < c.levels; ++B) choices.push_back(BrickChoice{B, 0, 2});
+    choices.push_back(BrickChoice{-1, octree.surfaceCellCount() / 8, 1});  // the rule
+    choices.push_back(BrickChoice{c.levels + 3, 0, 0});                    // clamped to L - 1
+    for (const BrickChoice& choice : choices) {
+      CAPTURE(choice.level, choice.surfaceCells, choice.threads);
+      const int B = choice.level >= 0 ? std::min(choice.level, c.levels - 1)
+                                      : chooseBrickLevel(octree, choice.surfaceCells);
+      BrickSplit built = buildSignOctreeBricks(d, source.surfaceCells(), source, choice);
+      const BrickSplit split = splitIntoBricks(octree, B);
+      CHECK(built.brickLevel == B);
+      CHECK(built.top == split.top);
+      CHECK(built.keys == split.keys);
+      CHECK(built.bricks == split.bricks);
+      CHECK(built.unitCellBrick.empty());
+      CHECK(std::is_sorted(split.unitCellBrick.begin(), split.unitCellBrick.end()));  // what empty stands for
+
+      EncodeOptions opt;
+      opt.brickLevel = choice.level;
+      opt.brickSurfaceCells = choice.surfaceCells;
+      const std::vector<std::uint8_t> bytes = encodeStream(octree, {}, opt, nullptr, &positions);
+      std::vector<Vec3> moved = positions;
+      CHECK(encodeStream(std::move(built), {}, opt, nullptr, std::move(moved)) == bytes);
+      CHECK(moved.empty());
+    }
+    // A split at another level than the options ask for is refused.
+    EncodeOptions other;
+    other.brickLevel = 1;
+    std::vector<Vec3> p = positions;
+    CHECK_THROWS_AS(encodeStream(buildSignOctreeBricks(d, source.surfaceCells(), source, BrickChoice{0, 0, 1}), {},
+                                 other, nullptr, std::move(p)),
+                    std::invalid_argument);
   }
 }
 

@@ -222,7 +222,9 @@ TEST_CASE("a vertex's earlier face neighbours: the Morton search finds what a ta
   for (int t = 0; t < 1000; ++t) {
     const Key k = packKey(rng() % (1u << 20), rng() % (1u << 20), rng() % (1u << 20));
     for (int c = 0; c < 8; ++c) REQUIRE(mortonCode(childKey(k, c)) == mortonCode(k) * 8 + std::uint64_t(c));
+    REQUIRE(keyFromMorton(mortonCode(k)) == k);  // the inverse (the encoder sorts surface cells by code)
   }
+  static_assert(keyFromMorton(mortonCode(packKey(kKeyMask, 0, kKeyMask))) == packKey(kKeyMask, 0, kKeyMask));
   for (const auto& [levels, shape] : std::vector<std::pair<int, InsideFn>>{
            {5, gyroid(16, 14, 9)}, {6, sphere(31.2, 30.1, 33.4, 21.7)}, {4, randomSigns(7, 0.5, 16)}}) {
     const SignOctree octree = implicitOctree(levels, shape);

@@ -1,5 +1,6 @@
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <random>
 
 #include "dc/dc_cases.h"
@@ -31,6 +32,17 @@ void checkFinalMesh(const SignOctree& t, const DcCase& c, std::size_t* faceVerti
   CHECK(faceVerts == stats.faceVertices);
   // The count without meshing (the encoder's rate denominator) agrees.
   CHECK(meshVertexCount(t) == dc.mesh.vertexCount());
+  {
+    // ... and so does the count from the surface cells alone, in any order
+    // (the encoder counts before it builds the octree).
+    std::vector<Key> cells;
+    std::vector<std::uint8_t> corners;
+    for (const OctreeCell& cell : t.level(t.depth()).cells())
+      if (!cell.homogeneous()) cells.push_back(cell.key), corners.push_back(cell.corners);
+    std::reverse(cells.begin(), cells.end());
+    std::reverse(corners.begin(), corners.end());
+    CHECK(meshVertexCount(t.depth(), cells, corners) == dc.mesh.vertexCount());
+  }
   if (faceVertices) *faceVertices += faceVerts;
   // Topology from the signs alone.
   const std::int64_t chi = surfaceEulerCharacteristic(t);

@@ -7,6 +7,9 @@
 
 #include "input_test_support.h"
 #include "isoz/codec.h"
+#include "isoz/core/codec/surface_vertices.h"
+#include "isoz/core/mesh/dual_contour.h"
+#include "isoz/input/vertex_placement.h"
 #include "support/shapes.h"
 
 using namespace isoz;
@@ -105,6 +108,33 @@ void checkBuilt(const InputGrid& in, const openvdb::CoordBBox& region) {
       for (int x = 0; x <= n; ++x)
         wrong += built.octree.pointSign(x, y, z) != int(sign(d.origin[0] + x, d.origin[1] + y, d.origin[2] + z));
   CHECK(wrong == 0);
+
+  // Placing the vertices before the octree is built, from the surface cells
+  // alone (the encoder's order at scale), gives the same octree and positions.
+  for (const Placement placement : {Placement::Barycenter, Placement::Qef}) {
+    CAPTURE(placementName(placement));
+    const std::vector<Vec3> expected = placeVertices(in, built.octree, surfaceVertices(built.octree), placement);
+    InputGrid copy = in;
+    std::vector<Vec3> positions;
+    const BuiltOctree both = buildOctreeAndPlace(copy, placement, positions);
+    CHECK(!copy.grid);  // released in between
+    CHECK(both.octree == built.octree);
+    CHECK(both.stats.surfaceCells == built.stats.surfaceCells);
+    CHECK(positions == expected);
+
+    // ... and as bricks (the encoder at scale), the same stream.
+    EncodeOptions opt;
+    opt.brickSurfaceCells = std::max<std::size_t>(built.stats.surfaceCells / 16, 1);  // several bricks
+    InputGrid again = in;
+    std::vector<Vec3> brickPositions;
+    BuiltBricks bricks = buildBricksAndPlace(again, placement, BrickChoice{-1, opt.brickSurfaceCells, 2}, brickPositions);
+    CHECK(!again.grid);
+    CHECK(brickPositions == expected);
+    CHECK(bricks.meshVertices == meshVertexCount(built.octree));
+    CHECK(bricks.stats.surfaceCells == built.stats.surfaceCells);
+    const std::vector<std::uint8_t> whole = encodeStream(built.octree, built.header, opt, nullptr, &expected);
+    CHECK(encodeStream(std::move(bricks.split), bricks.header, opt, nullptr, std::move(brickPositions)) == whole);
+  }
 
   std::vector<std::uint8_t> bytes = encodeStream(built.octree, built.header);
   Decoded dec = decodeStream(bytes.data(), bytes.size());

@@ -6,16 +6,23 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <functional>
 #include <sstream>
+#include <stdexcept>
+#include <string>
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
+#include "isoz/core/mesh/cell_sheets.h"
+#include "isoz/core/mesh/dual_contour.h"
 #include "isoz/core/octree/octree_build.h"
+#include "isoz/core/util/radix_sort.h"
 #include "isoz/input.h"
 #include "isoz/input/grid_transform.h"
 #include "isoz/input/inside_mask.h"
 #include "isoz/input/surface_cells.h"
+#include "isoz/input/vertex_placement.h"
 
 namespace isoz {
 namespace {
@@ -105,9 +112,29 @@ void requireFiniteValues(const InputGrid& in) {
         }
 }
 
-}  // namespace
+// Unit cell keys in Morton order (the octree's finest level order), once each.
+void sortByMorton(std::vector<Key>& cells, int levels) {
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, cells.size(), 1 << 16), [&](const tbb::blocked_range<std::size_t>& r) {
+    for (std::size_t i = r.begin(); i != r.end(); ++i) cells[i] = mortonCode(cells[i]);
+  });
+  radixSort(cells, 3 * levels);
+  cells.erase(std::unique(cells.begin(), cells.end()), cells.end());
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, cells.size(), 1 << 16), [&](const tbb::blocked_range<std::size_t>& r) {
+    for (std::size_t i = r.begin(); i != r.end(); ++i) cells[i] = keyFromMorton(cells[i]);
+  });
+}
 
-BuiltOctree buildOctree(const InputGrid& input) {
+// Called once the surface cells are known (in Morton order, with their
+// corner signs), before the octree is built.
+using BeforeOctree =
+    std::function<void(const Domain& domain, const std::vector<Key>& cells, const std::vector<std::uint8_t>& corners)>;
+
+// buildOctree; with `before`, which may release the input's grid: nothing
+// after it reads the samples (the octree's signs come from the inside mask).
+// With `bricks`, the octree is built as its top and bricks, into `split`
+// (built.octree stays empty).
+BuiltOctree build(const InputGrid& input, const BeforeOctree* before, const BrickChoice* bricks = nullptr,
+                  BrickSplit* split = nullptr) {
   const auto start = std::chrono::steady_clock::now();
   if (!input.grid) throw InputError("no grid to encode");
   if (!std::isfinite(input.iso)) throw InputError("the iso value must be a finite number");
@@ -159,8 +186,67 @@ BuiltOctree buildOctree(const InputGrid& input) {
   const Coord origin(d.origin[0], d.origin[1], d.origin[2]);
   std::vector<Key> cells = input::findSurfaceCells(*mask, origin);
   built.stats.surfaceCells = cells.size();
-  built.octree = buildSignOctree(d, std::move(cells), MaskSignSource(*mask, origin));
+  const MaskSignSource signs(*mask, origin);
+  if (before) {
+    sortByMorton(cells, d.levels);
+    std::vector<std::uint8_t> corners(cells.size());
+    signs.cornerSigns(d, d.levels, cells.data(), cells.size(), corners.data());
+    (*before)(d, cells, corners);  // `tree` may be gone from here on
+  }
+  if (bricks) *split = buildSignOctreeBricks(d, std::move(cells), signs, *bricks);
+  else built.octree = buildSignOctree(d, std::move(cells), signs);
   built.stats.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return built;
+}
+
+}  // namespace
+
+BuiltOctree buildOctree(const InputGrid& input) { return build(input, nullptr); }
+
+BuiltBricks buildBricksAndPlace(InputGrid& input, Placement placement, const BrickChoice& choice,
+                                std::vector<Vec3>& positions) {
+  BuiltBricks out;
+  double placeSeconds = 0;
+  const BeforeOctree place = [&](const Domain& domain, const std::vector<Key>& cells,
+                                 const std::vector<std::uint8_t>& corners) {
+    const auto start = std::chrono::steady_clock::now();
+    positions = placeCellVertices(input, domain, cells, corners, placement);
+    input.grid.reset();
+    placeSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const auto counting = std::chrono::steady_clock::now();
+    out.meshVertices = meshVertexCount(domain.levels, cells, corners);
+    out.countSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - counting).count();
+  };
+  BuiltOctree built = build(input, &place, &choice, &out.split);
+  out.header = built.header;
+  out.stats = built.stats;
+  out.stats.placeSeconds = placeSeconds;
+  std::size_t sheets = 0;
+  for (const SignOctree& brick : out.split.bricks)
+    for (const OctreeCell& c : brick.level(brick.depth()).cells()) sheets += cellSheets(c.corners).count;
+  if (sheets != positions.size())
+    throw std::logic_error("buildBricksAndPlace: " + std::to_string(positions.size()) + " positions for " +
+                           std::to_string(sheets) + " surface vertices");
+  return out;
+}
+
+BuiltOctree buildOctreeAndPlace(InputGrid& input, Placement placement, std::vector<Vec3>& positions) {
+  double placeSeconds = 0;
+  const BeforeOctree place = [&](const Domain& domain, const std::vector<Key>& cells,
+                                 const std::vector<std::uint8_t>& corners) {
+    const auto start = std::chrono::steady_clock::now();
+    positions = placeCellVertices(input, domain, cells, corners, placement);
+    input.grid.reset();
+    placeSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  };
+  BuiltOctree built = build(input, &place);
+  built.stats.placeSeconds = placeSeconds;
+  // The octree's vertices are the cells' sheets, in the same order.
+  std::size_t sheets = 0;
+  for (const OctreeCell& c : built.octree.level(built.octree.depth()).cells()) sheets += cellSheets(c.corners).count;
+  if (sheets != positions.size())
+    throw std::logic_error("buildOctreeAndPlace: " + std::to_string(positions.size()) + " positions for " +
+                           std::to_string(sheets) + " surface vertices");
   return built;
 }
 

@@ -3,6 +3,8 @@
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "isoz/core/mesh/cell_sheets.h"
@@ -59,66 +61,103 @@ Placement parsePlacement(const std::string& name) {
 
 const char* placementName(Placement placement) { return placement == Placement::Qef ? "qef" : "barycenter"; }
 
+namespace {
+
+// The position (lattice coordinates of the domain) of the vertex of the sheet
+// with sign-changing `edges` in the unit cell `key`.
+Vec3 placeVertex(const Accessor& acc, const std::array<std::int32_t, 3>& origin, Key key, std::uint16_t edges,
+                 double iso, Placement placement) {
+  const openvdb::Coord base(origin[0] + int(keyX(key)), origin[1] + int(keyY(key)), origin[2] + int(keyZ(key)));
+  float value[8];
+  for (int c = 0; c < 8; ++c) value[c] = acc.getValue(base + openvdb::Coord(c & 1, (c >> 1) & 1, (c >> 2) & 1));
+  Vec3 points[kCellEdgeCount], normals[kCellEdgeCount];
+  int n = 0;
+  Vec3 mass{0, 0, 0};
+  for (int e = 0; e < kCellEdgeCount; ++e) {
+    if (!((edges >> e) & 1)) continue;
+    const int c0 = edgeCorner0(e), c1 = edgeCorner1(e);
+    const double d = double(value[c1]) - double(value[c0]);
+    double t = d != 0 ? (iso - double(value[c0])) / d : 0.5;
+    // A sample exactly at the iso value would put every vertex around it on
+    // that grid point, collapsing faces to zero area: keep crossings inside their edge.
+    t = t < kMinCrossing ? kMinCrossing : (t > 1 - kMinCrossing ? 1 - kMinCrossing : t);
+    Vec3 p{double(c0 & 1), double((c0 >> 1) & 1), double((c0 >> 2) & 1)};
+    p[edgeAxis(e)] = t;
+    points[n] = p;
+    for (int a = 0; a < 3; ++a) mass[a] += p[a];
+    if (placement == Placement::Qef) {
+      const openvdb::Coord p0 = base + openvdb::Coord(c0 & 1, (c0 >> 1) & 1, (c0 >> 2) & 1);
+      const openvdb::Coord p1 = base + openvdb::Coord(c1 & 1, (c1 >> 1) & 1, (c1 >> 2) & 1);
+      const Vec3 g0 = gradientAt(acc, p0), g1 = gradientAt(acc, p1);
+      Vec3 g{};
+      for (int a = 0; a < 3; ++a) g[a] = (1 - t) * g0[a] + t * g1[a];
+      const double len = std::sqrt(g[0] * g[0] + g[1] * g[1] + g[2] * g[2]);
+      normals[n] = len > 0 ? Vec3{g[0] / len, g[1] / len, g[2] / len} : Vec3{0, 0, 0};
+    }
+    ++n;
+  }
+  for (double& m : mass) m /= n;
+  Vec3 p = mass;
+  if (placement == Placement::Qef) {
+    // Minimise sum (n_i . (x - p_i))^2 + w n |x - mass|^2, solved around the mass point.
+    double m[3][3] = {};
+    Vec3 b{0, 0, 0};
+    for (int k = 0; k < n; ++k) {
+      const Vec3& nk = normals[k];
+      const double dist =
+          nk[0] * (points[k][0] - mass[0]) + nk[1] * (points[k][1] - mass[1]) + nk[2] * (points[k][2] - mass[2]);
+      for (int a = 0; a < 3; ++a) {
+        for (int c = 0; c < 3; ++c) m[a][c] += nk[a] * nk[c];
+        b[a] += nk[a] * dist;
+      }
+    }
+    for (int a = 0; a < 3; ++a) m[a][a] += kMassPointWeight * n;
+    const Vec3 dx = solve3(m, b);
+    for (int a = 0; a < 3; ++a) p[a] = std::min(1.0, std::max(0.0, mass[a] + dx[a]));
+  }
+  return {double(keyX(key)) + p[0], double(keyY(key)) + p[1], double(keyZ(key)) + p[2]};
+}
+
+}  // namespace
+
 std::vector<Vec3> placeVertices(const InputGrid& input, const SignOctree& octree,
                                 const std::vector<SurfaceVertex>& vertices, Placement placement) {
   std::vector<Vec3> out(vertices.size());
   const OctreeLevel& finest = octree.level(octree.depth());
   const auto& origin = octree.domain().origin;
-  const double iso = input.iso;
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, vertices.size(), 1024), [&](const tbb::blocked_range<std::size_t>& r) {
     Accessor acc = input.grid->getConstAccessor();
-    for (std::size_t i = r.begin(); i != r.end(); ++i) {
-      const SurfaceVertex& v = vertices[i];
-      const Key key = finest[v.cell].key;
-      const openvdb::Coord base(origin[0] + int(keyX(key)), origin[1] + int(keyY(key)), origin[2] + int(keyZ(key)));
-      float value[8];
-      for (int c = 0; c < 8; ++c) value[c] = acc.getValue(base + openvdb::Coord(c & 1, (c >> 1) & 1, (c >> 2) & 1));
-      Vec3 points[kCellEdgeCount], normals[kCellEdgeCount];
-      int n = 0;
-      Vec3 mass{0, 0, 0};
-      for (int e = 0; e < kCellEdgeCount; ++e) {
-        if (!((v.edges >> e) & 1)) continue;
-        const int c0 = edgeCorner0(e), c1 = edgeCorner1(e);
-        const double d = double(value[c1]) - double(value[c0]);
-        double t = d != 0 ? (iso - double(value[c0])) / d : 0.5;
-        // A sample exactly at the iso value would put every vertex around it on
-        // that grid point, collapsing faces to zero area: keep crossings inside their edge.
-        t = t < kMinCrossing ? kMinCrossing : (t > 1 - kMinCrossing ? 1 - kMinCrossing : t);
-        Vec3 p{double(c0 & 1), double((c0 >> 1) & 1), double((c0 >> 2) & 1)};
-        p[edgeAxis(e)] = t;
-        points[n] = p;
-        for (int a = 0; a < 3; ++a) mass[a] += p[a];
-        if (placement == Placement::Qef) {
-          const openvdb::Coord p0 = base + openvdb::Coord(c0 & 1, (c0 >> 1) & 1, (c0 >> 2) & 1);
-          const openvdb::Coord p1 = base + openvdb::Coord(c1 & 1, (c1 >> 1) & 1, (c1 >> 2) & 1);
-          const Vec3 g0 = gradientAt(acc, p0), g1 = gradientAt(acc, p1);
-          Vec3 g{};
-          for (int a = 0; a < 3; ++a) g[a] = (1 - t) * g0[a] + t * g1[a];
-          const double len = std::sqrt(g[0] * g[0] + g[1] * g[1] + g[2] * g[2]);
-          normals[n] = len > 0 ? Vec3{g[0] / len, g[1] / len, g[2] / len} : Vec3{0, 0, 0};
-        }
-        ++n;
+    for (std::size_t i = r.begin(); i != r.end(); ++i)
+      out[i] = placeVertex(acc, origin, finest[vertices[i].cell].key, vertices[i].edges, input.iso, placement);
+  });
+  return out;
+}
+
+std::vector<Vec3> placeCellVertices(const InputGrid& input, const Domain& domain, const std::vector<Key>& cells,
+                                    const std::vector<std::uint8_t>& corners, Placement placement) {
+  // Cells in chunks: a chunk's first vertex is the sum of the sheets before
+  // it (no per-cell offsets: this runs beside the grid, at the encoder's peak).
+  constexpr std::size_t kChunk = 4096;
+  const std::size_t chunks = (cells.size() + kChunk - 1) / kChunk;
+  std::vector<std::size_t> first(chunks + 1, 0);
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, chunks), [&](const tbb::blocked_range<std::size_t>& r) {
+    for (std::size_t c = r.begin(); c != r.end(); ++c) {
+      std::size_t n = 0;
+      for (std::size_t i = c * kChunk; i < std::min(cells.size(), (c + 1) * kChunk); ++i) n += cellSheets(corners[i]).count;
+      first[c + 1] = n;
+    }
+  });
+  for (std::size_t c = 0; c < chunks; ++c) first[c + 1] += first[c];
+  std::vector<Vec3> out(first[chunks]);
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, chunks), [&](const tbb::blocked_range<std::size_t>& r) {
+    Accessor acc = input.grid->getConstAccessor();
+    for (std::size_t c = r.begin(); c != r.end(); ++c) {
+      std::size_t v = first[c];
+      for (std::size_t i = c * kChunk; i < std::min(cells.size(), (c + 1) * kChunk); ++i) {
+        const CellSheets& sheets = cellSheets(corners[i]);
+        for (int s = 0; s < sheets.count; ++s)
+          out[v++] = placeVertex(acc, domain.origin, cells[i], sheets.edges[s], input.iso, placement);
       }
-      for (double& m : mass) m /= n;
-      Vec3 p = mass;
-      if (placement == Placement::Qef) {
-        // Minimise sum (n_i . (x - p_i))^2 + w n |x - mass|^2, solved around the mass point.
-        double m[3][3] = {};
-        Vec3 b{0, 0, 0};
-        for (int k = 0; k < n; ++k) {
-          const Vec3& nk = normals[k];
-          const double dist = nk[0] * (points[k][0] - mass[0]) + nk[1] * (points[k][1] - mass[1]) +
-                              nk[2] * (points[k][2] - mass[2]);
-          for (int a = 0; a < 3; ++a) {
-            for (int c = 0; c < 3; ++c) m[a][c] += nk[a] * nk[c];
-            b[a] += nk[a] * dist;
-          }
-        }
-        for (int a = 0; a < 3; ++a) m[a][a] += kMassPointWeight * n;
-        const Vec3 dx = solve3(m, b);
-        for (int a = 0; a < 3; ++a) p[a] = std::min(1.0, std::max(0.0, mass[a] + dx[a]));
-      }
-      out[i] = {double(keyX(key)) + p[0], double(keyY(key)) + p[1], double(keyZ(key)) + p[2]};
     }
   });
   return out;

@@ -132,7 +132,18 @@ GeometryResiduals geometryResiduals(const SignOctree& octree, const std::vector<
   return out;
 }
 
+ResidualRange residualRange(const GeometryResiduals& residuals) {
+  return ResidualRange{!residuals.vertices.empty(), residuals.lo, residuals.hi};
+}
+
 GeometryParams chooseGeometryParams(const EncodeOptions& options, const std::vector<GeometryResiduals>& bricks) {
+  std::vector<ResidualRange> ranges;
+  ranges.reserve(bricks.size());
+  for (const GeometryResiduals& b : bricks) ranges.push_back(residualRange(b));
+  return chooseGeometryParams(options, ranges);
+}
+
+GeometryParams chooseGeometryParams(const EncodeOptions& options, const std::vector<ResidualRange>& bricks) {
   if (options.binsTangent < 2 || options.binsTangent > 255 || options.binsNormal < 2 || options.binsNormal > 255)
     throw std::invalid_argument("geometry bins must be in 2..255");
   if (!(options.normalError >= 0) || !(options.tangentError >= 0) || !std::isfinite(options.normalError) ||
@@ -143,8 +154,8 @@ GeometryParams chooseGeometryParams(const EncodeOptions& options, const std::vec
     throw std::invalid_argument("rate-distortion lambdas must be finite and not negative (0: nearest bins)");
   Vec3 lo{0, 0, 0}, hi{0, 0, 0};
   bool any = false;
-  for (const GeometryResiduals& b : bricks) {
-    if (b.vertices.empty()) continue;
+  for (const ResidualRange& b : bricks) {
+    if (!b.any) continue;
     for (int a = 0; a < 3; ++a) {
       lo[a] = any ? std::min(lo[a], b.lo[a]) : b.lo[a];
       hi[a] = any ? std::max(hi[a], b.hi[a]) : b.hi[a];

@@ -26,8 +26,16 @@ struct GeometryResiduals {
 // `positions`: lattice coordinates of surfaceVertices(octree), in that order.
 GeometryResiduals geometryResiduals(const SignOctree& octree, const std::vector<Vec3>& positions);
 
+// The extent of a brick's residuals: all the stream's parameters depend on.
+struct ResidualRange {
+  bool any = false;  // the brick has vertices
+  Vec3 lo{0, 0, 0}, hi{0, 0, 0};
+};
+ResidualRange residualRange(const GeometryResiduals& residuals);
+
 // Step 2: the parameters of the whole stream, from every brick's residuals.
 GeometryParams chooseGeometryParams(const EncodeOptions& options, const std::vector<GeometryResiduals>& bricks);
+GeometryParams chooseGeometryParams(const EncodeOptions& options, const std::vector<ResidualRange>& bricks);
 
 // The previous frame's vertices for an inter frame's geometry
 // (geometry_traversal.h); `offset`: the index-space point of the coded

@@ -28,6 +28,8 @@
 #include "isoz/core/mesh/dual_contour.h"
 
 #include <algorithm>
+#include <stdexcept>
+#include <string>
 #include <utility>
 
 #include "isoz/core/format/byte_io.h"
@@ -536,18 +538,37 @@ std::size_t splitDoubledEdges(int L, ContourPolygons& polygons, const std::vecto
   return splitDoubled(L, polygons.faceStart, polygons.faceVertices, recordOf, candidate, origins, facePositions);
 }
 
-std::size_t meshVertexCount(const SignOctree& octree) {
-  if (octree.depth() < 1 || octree.level(0).size() == 0) return 0;
-  if (!isComplete(octree)) return dualContour(octree).mesh.vertexCount();
-  const int L = octree.depth();
-  const OctreeLevel& unit = octree.level(L);
+namespace {
+
+// The unit cells meshVertexCount reads: a complete octree's finest level, or
+// its surface cells alone (the homogeneous cells have no sheets and lie
+// around no sign-changing edge).
+struct LevelUnitCells {
+  const OctreeLevel& level;
+  std::size_t size() const { return level.size(); }
+  Key key(std::size_t i) const { return level[i].key; }
+  std::uint8_t corners(std::size_t i) const { return level[i].corners; }
+};
+struct SurfaceUnitCells {
+  const std::vector<Key>& keys;
+  const std::vector<std::uint8_t>& cornerSigns;
+  std::size_t size() const { return keys.size(); }
+  Key key(std::size_t i) const { return keys[i]; }
+  std::uint8_t corners(std::size_t i) const { return cornerSigns[i]; }
+};
+
+// meshVertexCount of a complete octree of depth L from its unit cells; false
+// when a cell around a doubled edge is missing (not a complete octree).
+template <class Unit>
+bool countMeshVertices(const Unit& unit, int L, std::size_t& count) {
   const std::int64_t n = std::int64_t(1) << L;
   std::size_t sheets = 0;
   // Minimal edges that may have a doubled dual edge: sign-changing unit
   // edges served by a candidate sheet (a polygon with two consecutive
   // candidates has a candidate at each end). Keyed by (start, axis).
   std::vector<std::pair<Key, std::uint8_t>> edges;
-  for (const OctreeCell& c : unit.cells()) {
+  for (std::size_t i = 0; i < unit.size(); ++i) {
+    const OctreeCell c{unit.key(i), unit.corners(i), CellState::Leaf};
     const CellSheets& cs = cellSheets(c.corners);
     sheets += std::size_t(cs.count);
     bool any = false;
@@ -578,7 +599,7 @@ std::size_t meshVertexCount(const SignOctree& octree) {
     }
   if (!around.empty())
     for (std::size_t i = 0; i < unit.size(); ++i)
-      if (std::uint32_t* at = around.find(unit[i].key)) *at = std::uint32_t(i);
+      if (std::uint32_t* at = around.find(unit.key(i))) *at = std::uint32_t(i);
   // Their polygons, as dualContour makes them, in (cell, sheet) ids.
   ContourPolygons polygons;
   std::vector<std::uint64_t> ids;  // cell index << 2 | sheet, per polygon corner
@@ -599,16 +620,16 @@ std::size_t meshVertexCount(const SignOctree& octree) {
         break;
       }
       const std::uint32_t* at = around.find(packKey(std::uint32_t(q[0]), std::uint32_t(q[1]), std::uint32_t(q[2])));
-      if (!at || *at == ~std::uint32_t(0)) return dualContour(octree).mesh.vertexCount();  // not what a complete octree has
+      if (!at || *at == ~std::uint32_t(0)) return false;  // not what a complete octree has
       const std::size_t i = *at;
-      const std::uint8_t corners = unit[std::size_t(i)].corners;
+      const std::uint8_t corners = unit.corners(i);
       const int sheet = cellSheets(corners).edgeSheet[cellEdge(a, 1 - j1, 1 - j2)];
       v[s] = (std::uint64_t(i) << 2) | std::uint64_t(sheet);
       cand[s] = cellSheets(corners).doubleCrossFaces[sheet] != 0;
     }
     if (!inside) continue;
     // Slot 2, (1, 1), is the cell whose corner 0 starts the edge.
-    const std::uint8_t startInside = unit[std::size_t(v[2] >> 2)].corners & 1;
+    const std::uint8_t startInside = unit.corners(std::size_t(v[2] >> 2)) & 1;
     if (!startInside) std::swap(v[1], v[3]), std::swap(cand[1], cand[3]);
     bool mayDouble = false;
     for (int s = 0; s < 4; ++s) mayDouble = mayDouble || (cand[s] && cand[(s + 1) % 4]);
@@ -630,11 +651,32 @@ std::size_t meshVertexCount(const SignOctree& octree) {
   for (std::size_t k = 0; k < ids.size(); ++k) {
     const std::uint32_t d = std::uint32_t(std::lower_bound(distinct.begin(), distinct.end(), ids[k]) - distinct.begin());
     candidate[d] = cornerIsCandidate[k];
-    origins[d] = VertexOrigin{L, unit[std::size_t(ids[k] >> 2)].key, std::uint8_t(ids[k] & 3), false};
+    origins[d] = VertexOrigin{L, unit.key(std::size_t(ids[k] >> 2)), std::uint8_t(ids[k] & 3), false};
     polygons.faceVertices[k] = d;
   }
   std::vector<Vec3> facePositions;
-  return sheets + splitDoubledEdges(L, polygons, candidate, origins, facePositions);
+  count = sheets + splitDoubledEdges(L, polygons, candidate, origins, facePositions);
+  return true;
+}
+
+}  // namespace
+
+std::size_t meshVertexCount(const SignOctree& octree) {
+  if (octree.depth() < 1 || octree.level(0).size() == 0) return 0;
+  std::size_t count = 0;
+  if (isComplete(octree) && countMeshVertices(LevelUnitCells{octree.level(octree.depth())}, octree.depth(), count))
+    return count;
+  return dualContour(octree).mesh.vertexCount();
+}
+
+std::size_t meshVertexCount(int levels, const std::vector<Key>& surfaceCells, const std::vector<std::uint8_t>& corners) {
+  if (surfaceCells.size() != corners.size())
+    throw std::invalid_argument("meshVertexCount: " + std::to_string(corners.size()) + " corner signs for " +
+                                std::to_string(surfaceCells.size()) + " cells");
+  std::size_t count = 0;
+  if (!countMeshVertices(SurfaceUnitCells{surfaceCells, corners}, levels, count))
+    throw std::invalid_argument("meshVertexCount: the surface cells are not those of a complete octree");
+  return count;
 }
 
 BrickContour contourBrick(const SignOctree& brick) {

@@ -65,6 +65,11 @@ DualContourMesh dualContour(const SignOctree& octree, const DualContourOptions& 
 // edges, found from the few cells whose sheets cross a face twice (a small
 // part of dualContour's time and memory); otherwise dualContour's own count.
 std::size_t meshVertexCount(const SignOctree& octree);
+// The same count for the complete octree of depth `levels` whose surface
+// cells (unit cells with mixed corner signs, any order) and their corner
+// signs these are: the encoder counts its vertices before it builds the
+// octree. Throws std::invalid_argument when they cannot be a complete octree's.
+std::size_t meshVertexCount(int levels, const std::vector<Key>& surfaceCells, const std::vector<std::uint8_t>& corners);
 
 // ---------------------------------------------------------------------------
 // Meshing a complete octree brick by brick (brick_surface.h), so that no

@@ -1,5 +1,6 @@
 #include "isoz/core/octree/bricks.h"
 
+#include <algorithm>
 #include <stdexcept>
 #include <string>
 
@@ -37,17 +38,23 @@ std::array<double, 3> brickOffset(const Domain& whole, const Domain& brick) {
           double(brick.origin[2] - whole.origin[2])};
 }
 
-int chooseBrickLevel(const SignOctree& octree, std::size_t targetSurfaceCells) {
-  const int L = octree.depth();
-  const std::size_t surface = octree.surfaceCellCount();
+int chooseBrickLevel(const std::vector<std::size_t>& refinedCells, std::size_t surfaceCells,
+                     std::size_t targetSurfaceCells) {
   int best = 0;
-  for (int l = 1; l < L; ++l) {
-    std::size_t refined = 0;
-    for (const OctreeCell& c : octree.level(l).cells()) refined += c.state == CellState::Refined;
-    if (refined < 2 || surface / refined < targetSurfaceCells) break;
-    best = l;
+  for (std::size_t l = 1; l < refinedCells.size(); ++l) {
+    const std::size_t refined = refinedCells[l];
+    if (refined < 2 || surfaceCells / refined < targetSurfaceCells) break;
+    best = int(l);
   }
   return best;
+}
+
+int chooseBrickLevel(const SignOctree& octree, std::size_t targetSurfaceCells) {
+  const int L = octree.depth();
+  std::vector<std::size_t> refined(std::size_t(std::max(L, 0)), 0);
+  for (int l = 1; l < L; ++l)
+    for (const OctreeCell& c : octree.level(l).cells()) refined[std::size_t(l)] += c.state == CellState::Refined;
+  return chooseBrickLevel(refined, octree.surfaceCellCount(), targetSurfaceCells);
 }
 
 namespace {
@@ -58,6 +65,7 @@ BrickSplit split(const SignOctree& octree, int B, SignOctree* consumed) {
   const int L = octree.depth();
   if (B < 0 || B >= L) throw std::invalid_argument("brick level " + std::to_string(B) + " outside 0.." + std::to_string(L - 1));
   BrickSplit s;
+  s.brickLevel = B;
   s.top = SignOctree(octree.domain());
   for (int l = 0; l <= B; ++l) {
     s.top.level(l).reserve(octree.level(l).size());
@@ -85,6 +93,14 @@ BrickSplit split(const SignOctree& octree, int B, SignOctree* consumed) {
     // Children come in the order of their refined parents, 8 each.
     const OctreeLevel& lev = octree.level(l);
     const OctreeLevel& next = octree.level(l + 1);
+    // Each brick's level sized exactly first: grown by doubling, the bricks'
+    // finest levels (most of the octree) would hold up to twice their cells.
+    {
+      std::vector<std::size_t> count(s.bricks.size(), 0);
+      for (std::size_t i = 0; i < lev.size(); ++i)
+        if (lev[i].state == CellState::Refined) count[brickOf[i]] += 8;
+      for (std::size_t b = 0; b < s.bricks.size(); ++b) s.bricks[b].level(l + 1 - B).reserve(count[b]);
+    }
     std::vector<std::uint32_t> nextBrick;
     nextBrick.reserve(next.size());
     std::size_t child = 0;

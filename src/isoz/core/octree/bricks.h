@@ -34,12 +34,19 @@ std::array<double, 3> brickOffset(const Domain& whole, const Domain& brick);
 // hold at least `targetSurfaceCells` surface (unit) cells each on average, or
 // 0 (one brick) when even two bricks would be smaller than that.
 int chooseBrickLevel(const SignOctree& octree, std::size_t targetSurfaceCells);
+// The same rule on counts: refinedCells[l] = refined cells of level l (l = 0..L-1).
+int chooseBrickLevel(const std::vector<std::size_t>& refinedCells, std::size_t surfaceCells,
+                     std::size_t targetSurfaceCells);
 
 struct BrickSplit {
+  int brickLevel = 0;                        // B
   SignOctree top;                            // levels 0..B; finer levels empty
   std::vector<Key> keys;                     // brickKeys(top, B)
   std::vector<SignOctree> bricks;            // one per key, local coordinates
-  std::vector<std::uint32_t> unitCellBrick;  // per finest-level cell of the whole octree: its brick
+  // Per finest-level cell of the whole octree: its brick. Empty when the
+  // whole finest level is the bricks' finest levels one after another, in
+  // brick order (an octree in Morton order: buildSignOctreeBricks).
+  std::vector<std::uint32_t> unitCellBrick;
 };
 
 // Splits a complete octree (throws std::invalid_argument for B outside 0..L-1).

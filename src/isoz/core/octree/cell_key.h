@@ -52,6 +52,20 @@ constexpr std::uint64_t spreadBits3(std::uint64_t v) {
 constexpr std::uint64_t mortonCode(Key k) {
   return spreadBits3(keyX(k)) | (spreadBits3(keyY(k)) << 1) | (spreadBits3(keyZ(k)) << 2);
 }
+// spreadBits3's inverse: every third bit from bit 0, packed.
+constexpr std::uint64_t compactBits3(std::uint64_t v) {
+  v &= 0x1249249249249249ull;
+  v = (v | (v >> 2)) & 0x10c30c30c30c30c3ull;
+  v = (v | (v >> 4)) & 0x100f00f00f00f00full;
+  v = (v | (v >> 8)) & 0x1f0000ff0000ffull;
+  v = (v | (v >> 16)) & 0x1f00000000ffffull;
+  v = (v | (v >> 32)) & kKeyMask;
+  return v;
+}
+// The key of a Morton code (mortonCode's inverse).
+constexpr Key keyFromMorton(std::uint64_t m) {
+  return packKey(std::uint32_t(compactBits3(m)), std::uint32_t(compactBits3(m >> 1)), std::uint32_t(compactBits3(m >> 2)));
+}
 
 // Mixes a key into a well-spread 64-bit hash (splitmix64 finaliser).
 constexpr std::uint64_t hashKey(Key k) {

@@ -11,6 +11,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "isoz/core/octree/bricks.h"
 #include "isoz/core/octree/sign_octree.h"
 
 namespace isoz {
@@ -21,6 +22,7 @@ class CornerSignSource {
  public:
   virtual ~CornerSignSource() = default;
   // out[i] = corner signs (bit c = corner c, 1 = inside) of cell cells[i] at `level`.
+  // buildSignOctreeBricks calls it from several threads at once.
   virtual void cornerSigns(const Domain& domain, int level, const Key* cells, std::size_t count,
                            std::uint8_t* out) const = 0;
 };
@@ -28,5 +30,21 @@ class CornerSignSource {
 // `surfaceCells`: keys (finest level) of every unit cell whose corners disagree.
 // Throws std::invalid_argument if the source contradicts them.
 SignOctree buildSignOctree(const Domain& domain, std::vector<Key> surfaceCells, const CornerSignSource& source);
+
+// Where the bricks are cut (EncodeOptions::brickLevel and brickSurfaceCells).
+struct BrickChoice {
+  int level = -1;                // >= 0: this level (at most L - 1); -1: chooseBrickLevel's rule
+  std::size_t surfaceCells = 0;  // the rule's target
+  int threads = 0;               // bricks built at once (0: all cores)
+};
+
+// The same octree made as its top and bricks, never whole: what
+// splitIntoBricks(buildSignOctree(...), B) gives, with B as encodeStream
+// would choose it (`choice`) and an empty unitCellBrick (the bricks' unit
+// cells are the whole level's in brick order). Bricks are built in parallel,
+// so `source` must answer from several threads at once. The encoder's form
+// at scale: the whole octree and its bricks are never held together.
+BrickSplit buildSignOctreeBricks(const Domain& domain, std::vector<Key> surfaceCells, const CornerSignSource& source,
+                                 const BrickChoice& choice);
 
 }  // namespace isoz
