@@ -28,6 +28,7 @@ target_sources(isoz_cli PRIVATE allocator_tuning.cpp)
 # whose own operator new checks every delete.
 if(NOT ISOZ_SANITIZE)
   target_sources(isoz_cli PRIVATE huge_pages.cpp)
+  target_compile_definitions(isoz_cli PRIVATE ISOZ_HUGE_PAGES)
 else()
   # Under the sanitizers the module's code is linked in, not loaded:
   # LeakSanitizer's exit check crashes now and then on the dynamic TLS of

@@ -1,21 +1,36 @@
-// Large allocations of the isoz executable ask for transparent huge pages.
+// Huge pages for the isoz executable's memory.
 //
-// A decode fills a few arrays of 10-100 MB (cells, vertices, faces) once, so
-// its cost is largely first-touch page faults: 4 KiB each, about a fifth of a
-// bonsai decode on the project's machine, and more at 2048^3. Where the
-// kernel gives huge pages only on request (transparent_hugepage=madvise, as
+// A decode or encode fills arrays of 10-100 MB (cells, vertices, faces), and
+// an encode of a .vdb reads hundreds of thousands of 2 KiB leaves, so much of
+// its cost is first-touch page faults: 4 KiB each. Where the kernel gives
+// transparent huge pages only on request (transparent_hugepage=madvise, as
 // here and in many distributions), a 2 MiB page takes one fault instead of
-// 512. This is what glibc does with GLIBC_TUNABLES=glibc.malloc.hugetlb=1,
-// for this process only and without asking the user to set it.
+// 512. Two requests, for this process only and without asking the user:
+//
+// - runWithHugePages: glibc asks for huge pages for all its heaps with
+//   GLIBC_TUNABLES=glibc.malloc.hugetlb=1, a setting read only when a
+//   process starts; so the executable runs itself again with it once.
+//   Bonsai's one-core decode then takes 0.85x the time and the 2048^3
+//   sphere's .vdb loads in 2.9 s instead of 4.5 (benchmarks/README.md,
+//   "Allocator"). ISOZ_NO_HUGE_PAGES=1, or a hugetlb tunable of the user's
+//   own, keeps the process as it was started.
+// - operator new below advises blocks of 4 MiB and more itself, for the
+//   process that could not run itself again.
 //
 // Only the executable does it: the library (and Python, and a user's program
 // linking it) keeps the allocator it is given. Blocks stay malloc's own, so
 // the standard operator delete frees them.
 #include <sys/mman.h>
 
+#include <unistd.h>
+
 #include <cstdint>
 #include <cstdlib>
+#include <fstream>
 #include <new>
+#include <string>
+
+#include "huge_pages.h"
 
 namespace {
 
@@ -47,3 +62,29 @@ void* operator new[](std::size_t size) {
 }
 void* operator new(std::size_t size, const std::nothrow_t&) noexcept { return allocate(size); }
 void* operator new[](std::size_t size, const std::nothrow_t&) noexcept { return allocate(size); }
+
+namespace isoz::cli {
+
+void runWithHugePages(char** argv) {
+#if defined(__linux__) && defined(__GLIBC__)
+  if (std::getenv("ISOZ_NO_HUGE_PAGES")) return;
+  const char* given = std::getenv("GLIBC_TUNABLES");
+  std::string tunables = given ? given : "";
+  if (tunables.find("glibc.malloc.hugetlb") != std::string::npos) return;  // ours (the second start), or the user's
+  // Only where huge pages come on request: with "always" they come anyway,
+  // with "never" not at all.
+  std::string mode;
+  std::getline(std::ifstream("/sys/kernel/mm/transparent_hugepage/enabled"), mode);
+  if (mode.find("[madvise]") == std::string::npos) return;
+  tunables += std::string(tunables.empty() ? "" : ":") + "glibc.malloc.hugetlb=1";
+  if (setenv("GLIBC_TUNABLES", tunables.c_str(), 1) != 0) return;
+  execv("/proc/self/exe", argv);
+  // No second start (no /proc, say): go on as started, without the tunable.
+  if (given) setenv("GLIBC_TUNABLES", given, 1);
+  else unsetenv("GLIBC_TUNABLES");
+#else
+  (void)argv;
+#endif
+}
+
+}  // namespace isoz::cli

@@ -4,11 +4,17 @@
 #include <cstring>
 
 #include "command.h"
+#ifdef ISOZ_HUGE_PAGES
+#include "huge_pages.h"
+#endif
 #include "isoz/core/format/byte_io.h"
 #include "isoz/version.h"
 #include "tools_module.h"
 
 int main(int argc, char** argv) {
+#ifdef ISOZ_HUGE_PAGES
+  isoz::cli::runWithHugePages(argv);
+#endif
   CLI::App app{
       "isoz " + isoz::versionString() +
       ": progressive isosurface compression (Lee, Desbrun & Schroeder 2003).\n"

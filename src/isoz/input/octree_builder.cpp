@@ -81,9 +81,12 @@ void requireFiniteValues(const InputGrid& in) {
     throw InputError(s.str());
   };
   if (!std::isfinite(tree.background())) fail(tree.background(), nullptr);
-  // Tiles: every value above the leaf level.
-  for (openvdb::FloatTree::ValueAllCIter it = tree.cbeginValueAll(); it; ++it) {
-    if (it.getDepth() == openvdb::FloatTree::ValueAllCIter::LEAF_DEPTH) continue;
+  // Tiles: every value above the leaf level. (The iterator is kept out of
+  // the leaves: stepping over their voxels one by one took 0.7 s of a
+  // 2048^3 level set's encode.)
+  openvdb::FloatTree::ValueAllCIter it = tree.cbeginValueAll();
+  it.setMaxDepth(openvdb::FloatTree::ValueAllCIter::LEAF_DEPTH - 1);
+  for (; it; ++it) {
     if (!std::isfinite(*it)) {
       const Coord c = it.getCoord();
       fail(*it, &c);

@@ -120,7 +120,7 @@ class FdBuf : public std::streambuf {
   }
 
  private:
-  static constexpr std::size_t kSize = std::size_t(1) << 16;
+  static constexpr std::size_t kSize = std::size_t(1) << 20;  // the pipe's size (vdb_sandbox.cpp)
   int fd_;
   std::vector<char> in_, out_;
 };

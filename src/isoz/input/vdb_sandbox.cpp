@@ -128,6 +128,13 @@ void runChild(const std::string& path, const VdbReadLimits& limits, const std::f
     close(fds[0]), close(fds[1]);
     throw InputError("cannot read " + path + ": pipe failed (" + std::to_string(errno) + ")");
   }
+#ifdef F_SETPIPE_SZ
+  // The grid comes back through this pipe (a 2048^3 level set: 1 GB). A
+  // 64 KiB pipe switches between the two processes every 64 KiB; as large a
+  // pipe as an unprivileged process may have (1 MiB by default) is a
+  // sixteenth of the switches. Advice: a smaller pipe still works.
+  if (receive) fcntl(result[1], F_SETPIPE_SZ, 1 << 20);
+#endif
   std::fflush(nullptr);  // the child must not write the parent's buffered output again
   const pid_t pid = fork();
   if (pid < 0) {

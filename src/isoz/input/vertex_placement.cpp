@@ -14,14 +14,6 @@ namespace {
 
 using Accessor = openvdb::FloatGrid::ConstAccessor;
 
-// Central-difference gradient of the samples at an index point.
-Vec3 gradientAt(const Accessor& acc, const openvdb::Coord& p) {
-  using openvdb::Coord;
-  return {0.5 * (acc.getValue(p + Coord(1, 0, 0)) - acc.getValue(p - Coord(1, 0, 0))),
-          0.5 * (acc.getValue(p + Coord(0, 1, 0)) - acc.getValue(p - Coord(0, 1, 0))),
-          0.5 * (acc.getValue(p + Coord(0, 0, 1)) - acc.getValue(p - Coord(0, 0, 1)))};
-}
-
 // Solves the symmetric 3x3 system m x = b (Cramer's rule; m is positive definite here).
 Vec3 solve3(const double m[3][3], const Vec3& b) {
   const double det = m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1]) -
@@ -73,6 +65,27 @@ Vec3 placeVertex(const Accessor& acc, const std::array<std::int32_t, 3>& origin,
   Vec3 points[kCellEdgeCount], normals[kCellEdgeCount];
   int n = 0;
   Vec3 mass{0, 0, 0};
+  // Central differences at the corners, each made once: edges share corners,
+  // and of a corner's six neighbours three are corners of the cell (values
+  // already read), so a corner costs three look-ups. The same numbers as
+  // gradientAt's.
+  Vec3 cornerGradient[8];
+  unsigned haveGradient = 0;
+  auto gradient = [&](int c) -> const Vec3& {
+    if (!((haveGradient >> c) & 1)) {
+      const openvdb::Coord p = base + openvdb::Coord(c & 1, (c >> 1) & 1, (c >> 2) & 1);
+      for (int a = 0; a < 3; ++a) {
+        const int bit = 1 << a;
+        openvdb::Coord step(0, 0, 0);
+        step[a] = 1;
+        const float plus = (c & bit) ? acc.getValue(p + step) : value[c | bit];
+        const float minus = (c & bit) ? value[c & ~bit] : acc.getValue(p - step);
+        cornerGradient[c][a] = 0.5 * (plus - minus);
+      }
+      haveGradient |= 1u << c;
+    }
+    return cornerGradient[c];
+  };
   for (int e = 0; e < kCellEdgeCount; ++e) {
     if (!((edges >> e) & 1)) continue;
     const int c0 = edgeCorner0(e), c1 = edgeCorner1(e);
@@ -86,9 +99,7 @@ Vec3 placeVertex(const Accessor& acc, const std::array<std::int32_t, 3>& origin,
     points[n] = p;
     for (int a = 0; a < 3; ++a) mass[a] += p[a];
     if (placement == Placement::Qef) {
-      const openvdb::Coord p0 = base + openvdb::Coord(c0 & 1, (c0 >> 1) & 1, (c0 >> 2) & 1);
-      const openvdb::Coord p1 = base + openvdb::Coord(c1 & 1, (c1 >> 1) & 1, (c1 >> 2) & 1);
-      const Vec3 g0 = gradientAt(acc, p0), g1 = gradientAt(acc, p1);
+      const Vec3 g0 = gradient(c0), g1 = gradient(c1);
       Vec3 g{};
       for (int a = 0; a < 3; ++a) g[a] = (1 - t) * g0[a] + t * g1[a];
       const double len = std::sqrt(g[0] * g[0] + g[1] * g[1] + g[2] * g[2]);
