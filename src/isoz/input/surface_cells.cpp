@@ -10,13 +10,14 @@
 // volume away from the surface is ever visited.
 #include "isoz/input/surface_cells.h"
 
+#include "isoz/core/util/radix_sort.h"
+
 #include <algorithm>
 #include <cstdint>
 
 #include <tbb/blocked_range.h>
 #include <tbb/enumerable_thread_specific.h>
 #include <tbb/parallel_for.h>
-#include <tbb/parallel_sort.h>
 
 namespace isoz::input {
 namespace {
@@ -59,7 +60,10 @@ std::vector<std::uint64_t> candidateBlocks(const MaskTree& inside, const BlockPa
         for (int x = lo.x(); x <= hi.x(); x += step) blocks.push_back(packer.pack(Coord(x, y, z)));
       }
   }
-  tbb::parallel_sort(blocks.begin(), blocks.end());
+  // Radix passes (the high digits of each 21-bit field are mostly equal, and
+  // a pass of equal digits is skipped): a comparison sort of the 8 copies a
+  // leaf gives was 3% of a 2048^3 level set's one-core encode.
+  radixSort(blocks, 63);
   blocks.erase(std::unique(blocks.begin(), blocks.end()), blocks.end());
   return blocks;
 }
