@@ -206,16 +206,40 @@ BuiltOctree build(const InputGrid& input, const BeforeOctree* before, const Bric
 
 BuiltOctree buildOctree(const InputGrid& input) { return build(input, nullptr); }
 
+namespace {
+
+// The `before` of buildOctreeAndPlace and buildBricksAndPlace: places the
+// vertices from the surface cells, then releases the samples.
+BeforeOctree placeThenRelease(InputGrid& input, Placement placement, std::vector<Vec3>& positions, double& seconds) {
+  return [&input, placement, &positions, &seconds](const Domain& domain, const std::vector<Key>& cells,
+                                                   const std::vector<std::uint8_t>& corners) {
+    const auto start = std::chrono::steady_clock::now();
+    positions = placeCellVertices(input, domain, cells, corners, placement);
+    input.grid.reset();
+    seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  };
+}
+
+// The octree's vertices are its unit cells' sheets, in order: one position each.
+void addSheets(const OctreeLevel& finest, std::size_t& sheets) {
+  for (const OctreeCell& c : finest.cells()) sheets += std::size_t(cellSheets(c.corners).count);
+}
+void requireOnePositionPerVertex(const char* who, std::size_t sheets, const std::vector<Vec3>& positions) {
+  if (sheets != positions.size())
+    throw std::logic_error(std::string(who) + ": " + std::to_string(positions.size()) + " positions for " +
+                           std::to_string(sheets) + " surface vertices");
+}
+
+}  // namespace
+
 BuiltBricks buildBricksAndPlace(InputGrid& input, Placement placement, const BrickChoice& choice,
                                 std::vector<Vec3>& positions) {
   BuiltBricks out;
   double placeSeconds = 0;
+  const BeforeOctree placeOnly = placeThenRelease(input, placement, positions, placeSeconds);
   const BeforeOctree place = [&](const Domain& domain, const std::vector<Key>& cells,
                                  const std::vector<std::uint8_t>& corners) {
-    const auto start = std::chrono::steady_clock::now();
-    positions = placeCellVertices(input, domain, cells, corners, placement);
-    input.grid.reset();
-    placeSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    placeOnly(domain, cells, corners);
     const auto counting = std::chrono::steady_clock::now();
     out.meshVertices = meshVertexCount(domain.levels, cells, corners);
     out.countSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - counting).count();
@@ -225,31 +249,19 @@ BuiltBricks buildBricksAndPlace(InputGrid& input, Placement placement, const Bri
   out.stats = built.stats;
   out.stats.placeSeconds = placeSeconds;
   std::size_t sheets = 0;
-  for (const SignOctree& brick : out.split.bricks)
-    for (const OctreeCell& c : brick.level(brick.depth()).cells()) sheets += cellSheets(c.corners).count;
-  if (sheets != positions.size())
-    throw std::logic_error("buildBricksAndPlace: " + std::to_string(positions.size()) + " positions for " +
-                           std::to_string(sheets) + " surface vertices");
+  for (const SignOctree& brick : out.split.bricks) addSheets(brick.level(brick.depth()), sheets);
+  requireOnePositionPerVertex("buildBricksAndPlace", sheets, positions);
   return out;
 }
 
 BuiltOctree buildOctreeAndPlace(InputGrid& input, Placement placement, std::vector<Vec3>& positions) {
   double placeSeconds = 0;
-  const BeforeOctree place = [&](const Domain& domain, const std::vector<Key>& cells,
-                                 const std::vector<std::uint8_t>& corners) {
-    const auto start = std::chrono::steady_clock::now();
-    positions = placeCellVertices(input, domain, cells, corners, placement);
-    input.grid.reset();
-    placeSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  };
+  const BeforeOctree place = placeThenRelease(input, placement, positions, placeSeconds);
   BuiltOctree built = build(input, &place);
   built.stats.placeSeconds = placeSeconds;
-  // The octree's vertices are the cells' sheets, in the same order.
   std::size_t sheets = 0;
-  for (const OctreeCell& c : built.octree.level(built.octree.depth()).cells()) sheets += cellSheets(c.corners).count;
-  if (sheets != positions.size())
-    throw std::logic_error("buildOctreeAndPlace: " + std::to_string(positions.size()) + " positions for " +
-                           std::to_string(sheets) + " surface vertices");
+  addSheets(built.octree.level(built.octree.depth()), sheets);
+  requireOnePositionPerVertex("buildOctreeAndPlace", sheets, positions);
   return built;
 }
 
