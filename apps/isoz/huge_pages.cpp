@@ -13,7 +13,8 @@
 //   Bonsai's one-core decode then takes 0.85x the time and the 2048^3
 //   sphere's .vdb loads in 2.9 s instead of 4.5 (benchmarks/README.md,
 //   "Allocator"). ISOZ_NO_HUGE_PAGES=1, or a hugetlb tunable of the user's
-//   own, keeps the process as it was started.
+//   own, keeps the process as it was started; so does running under
+//   valgrind.
 // - operator new below advises blocks of 4 MiB and more itself, for the
 //   process that could not run itself again.
 //
@@ -71,6 +72,10 @@ void runWithHugePages(char** argv) {
   const char* given = std::getenv("GLIBC_TUNABLES");
   std::string tunables = given ? given : "";
   if (tunables.find("glibc.malloc.hugetlb") != std::string::npos) return;  // ours (the second start), or the user's
+  // Under valgrind a second start would run outside it (it does not follow
+  // exec unless asked): stay.
+  const char* preload = std::getenv("LD_PRELOAD");
+  if (preload && std::string(preload).find("vgpreload") != std::string::npos) return;
   // Only where huge pages come on request: with "always" they come anyway,
   // with "never" not at all.
   std::string mode;
