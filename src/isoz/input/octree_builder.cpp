@@ -14,7 +14,7 @@
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
-#include "isoz/core/mesh/cell_sheets.h"
+#include "isoz/core/codec/surface_vertices.h"
 #include "isoz/core/mesh/dual_contour.h"
 #include "isoz/core/octree/octree_build.h"
 #include "isoz/core/util/radix_sort.h"
@@ -220,10 +220,7 @@ BeforeOctree placeThenRelease(InputGrid& input, Placement placement, std::vector
   };
 }
 
-// The octree's vertices are its unit cells' sheets, in order: one position each.
-void addSheets(const OctreeLevel& finest, std::size_t& sheets) {
-  for (const OctreeCell& c : finest.cells()) sheets += std::size_t(cellSheets(c.corners).count);
-}
+// One position per surface vertex of the octree (or of its bricks).
 void requireOnePositionPerVertex(const char* who, std::size_t sheets, const std::vector<Vec3>& positions) {
   if (sheets != positions.size())
     throw std::logic_error(std::string(who) + ": " + std::to_string(positions.size()) + " positions for " +
@@ -249,7 +246,7 @@ BuiltBricks buildBricksAndPlace(InputGrid& input, Placement placement, const Bri
   out.stats = built.stats;
   out.stats.placeSeconds = placeSeconds;
   std::size_t sheets = 0;
-  for (const SignOctree& brick : out.split.bricks) addSheets(brick.level(brick.depth()), sheets);
+  for (const SignOctree& brick : out.split.bricks) sheets += surfaceVertexCount(brick);
   requireOnePositionPerVertex("buildBricksAndPlace", sheets, positions);
   return out;
 }
@@ -259,9 +256,7 @@ BuiltOctree buildOctreeAndPlace(InputGrid& input, Placement placement, std::vect
   const BeforeOctree place = placeThenRelease(input, placement, positions, placeSeconds);
   BuiltOctree built = build(input, &place);
   built.stats.placeSeconds = placeSeconds;
-  std::size_t sheets = 0;
-  addSheets(built.octree.level(built.octree.depth()), sheets);
-  requireOnePositionPerVertex("buildOctreeAndPlace", sheets, positions);
+  requireOnePositionPerVertex("buildOctreeAndPlace", surfaceVertexCount(built.octree), positions);
   return built;
 }
 

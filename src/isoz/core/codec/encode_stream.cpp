@@ -116,12 +116,6 @@ void forEachVertexBrick(const BrickSplit& split, Visit&& visit) {
   }
 }
 
-std::size_t vertexCount(const SignOctree& brick) {
-  std::size_t n = 0;
-  for (const OctreeCell& c : brick.level(brick.depth()).cells()) n += std::size_t(cellSheets(c.corners).count);
-  return n;
-}
-
 // The stream of an octree already split into bricks; `vertexPositions` are
 // the positions of the whole octree's surfaceVertices when given.
 std::vector<std::uint8_t> encodeSplit(const BrickSplit& split, const StreamHeader& header, const EncodeOptions& options,
@@ -151,7 +145,7 @@ std::vector<std::uint8_t> encodeSplit(const BrickSplit& split, const StreamHeade
   for (std::size_t b = 0; b < nb; ++b) offset[b] = brickOffset(domain, split.bricks[b].domain());
   const bool runs = std::is_sorted(split.unitCellBrick.begin(), split.unitCellBrick.end());
   if (geometry) {
-    for (std::size_t b = 0; b < nb; ++b) brickFirst[b + 1] = brickFirst[b] + vertexCount(split.bricks[b]);
+    for (std::size_t b = 0; b < nb; ++b) brickFirst[b + 1] = brickFirst[b] + surfaceVertexCount(split.bricks[b]);
     if (brickFirst[nb] != vertexPositions->size())
       throw std::invalid_argument("encodeStream: " + std::to_string(vertexPositions->size()) + " vertex positions for " +
                                   std::to_string(brickFirst[nb]) + " surface vertices");

@@ -19,6 +19,12 @@ std::vector<SurfaceVertex> surfaceVertices(const SignOctree& octree) {
   return out;
 }
 
+std::size_t surfaceVertexCount(const SignOctree& octree) {
+  std::size_t n = 0;
+  for (const OctreeCell& c : octree.level(octree.depth()).cells()) n += std::size_t(cellSheets(c.corners).count);
+  return n;
+}
+
 FlatMap<std::uint32_t> firstVertexOfCell(const SignOctree&, const std::vector<SurfaceVertex>& vertices) {
   FlatMap<std::uint32_t> first;
   first.reserve(vertices.size());

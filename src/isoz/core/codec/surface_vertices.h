@@ -1,6 +1,7 @@
 // The surface vertices of an octree's finest level, in geometry coding order.
 #pragma once
 
+#include <cstddef>
 #include <vector>
 
 #include "isoz/core/codec/geometry_traversal.h"
@@ -11,6 +12,8 @@ namespace isoz {
 // One vertex per sheet of each unit cell whose corners disagree, in the order
 // of the finest level's cells, then by sheet (cell_sheets.h).
 std::vector<SurfaceVertex> surfaceVertices(const SignOctree& octree);
+// surfaceVertices(octree).size(), without making them.
+std::size_t surfaceVertexCount(const SignOctree& octree);
 
 // First vertex of each unit cell in that order (cell position in the finest
 // level -> index into surfaceVertices), for cells that have vertices.

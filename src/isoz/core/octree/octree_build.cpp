@@ -90,19 +90,27 @@ void makeLevel(const Domain& domain, int l, const std::vector<Key>& parents, con
   if (seen != count) throw std::invalid_argument("surface cells lie outside the octree domain");
 }
 
-}  // namespace
-
-SignOctree buildSignOctree(const Domain& domain, std::vector<Key> surfaceCells, const CornerSignSource& source) {
-  const std::vector<std::vector<std::uint64_t>> refined = refinedCodes(domain, std::move(surfaceCells));
-  SignOctree tree(domain);
+// Levels 0..last of the whole domain into `tree`; returns the refined cells
+// of level `last` (whole-domain keys).
+std::vector<Key> makeTopLevels(const Domain& domain, const std::vector<std::vector<std::uint64_t>>& refined, int last,
+                               const CornerSignSource& source, SignOctree& tree) {
   std::vector<Key> parents;
-  for (int l = 0; l <= domain.levels; ++l) {
+  for (int l = 0; l <= last; ++l) {
     std::vector<Key> next;
     next.reserve(refined[std::size_t(l)].size());
     makeLevel(domain, l, parents, refined[std::size_t(l)].data(), refined[std::size_t(l)].size(), source, 0,
               tree.level(l), next);
     parents = std::move(next);
   }
+  return parents;
+}
+
+}  // namespace
+
+SignOctree buildSignOctree(const Domain& domain, std::vector<Key> surfaceCells, const CornerSignSource& source) {
+  const std::vector<std::vector<std::uint64_t>> refined = refinedCodes(domain, std::move(surfaceCells));
+  SignOctree tree(domain);
+  makeTopLevels(domain, refined, domain.levels, source, tree);
   return tree;
 }
 
@@ -118,15 +126,7 @@ BrickSplit buildSignOctreeBricks(const Domain& domain, std::vector<Key> surfaceC
   BrickSplit s;
   s.brickLevel = B;
   s.top = SignOctree(domain);
-  std::vector<Key> parents;
-  for (int l = 0; l <= B; ++l) {
-    std::vector<Key> next;
-    next.reserve(refined[std::size_t(l)].size());
-    makeLevel(domain, l, parents, refined[std::size_t(l)].data(), refined[std::size_t(l)].size(), source, 0,
-              s.top.level(l), next);
-    parents = std::move(next);
-  }
-  s.keys = std::move(parents);  // the refined level-B cells, in order: brickKeys(top, B)
+  s.keys = makeTopLevels(domain, refined, B, source, s.top);  // the refined level-B cells, in order: brickKeys(top, B)
   const std::size_t nb = s.keys.size();
   s.bricks.resize(nb);
   // Each brick's levels: its cells' codes are one run of each level's (a
