@@ -53,19 +53,26 @@ struct Coder {
     nodes = 1 << bits;
     for (auto c : ctxCounts) tables.emplace_back(c * nodes);
   }
-  template <int N>
-  void codeMixed(LogisticMixer<N>& mixer, std::size_t set, const std::array<std::size_t, N>& ctx, int value) {
+  // One digit loop for both: `refine(p, node, bit)` gives the probability
+  // coded from the mixed one (and may learn from the bit).
+  template <int N, class Refine>
+  void codeMixedWith(LogisticMixer<N>& mixer, std::size_t set, const std::array<std::size_t, N>& ctx, int value,
+                     Refine&& refine) {
     int node = 1;
     for (int b = bits - 1; b >= 0; --b) {
       const int bit = (value >> b) & 1;
       std::array<const BitModel*, N> at;
       for (int m = 0; m < N; ++m) at[m] = &tables[m][ctx[m] * nodes + node];
-      std::uint32_t p = mixer.mix(set * nodes + node, at);
-      cost.addp(p, bit);
+      const std::uint32_t p = mixer.mix(set * nodes + node, at);
+      cost.addp(refine(p, node, bit), bit);
       mixer.update(bit);
       for (int m = 0; m < N; ++m) tables[m][ctx[m] * nodes + node].update(bit);
       node = node * 2 + bit;
     }
+  }
+  template <int N>
+  void codeMixed(LogisticMixer<N>& mixer, std::size_t set, const std::array<std::size_t, N>& ctx, int value) {
+    codeMixedWith<N>(mixer, set, ctx, value, [](std::uint32_t p, int, int) { return p; });
   }
   // mixed then APM keyed by actx (per node), final = (p + 3 apm)/4
   std::vector<std::array<std::uint16_t, 33>> apm;
@@ -73,26 +80,18 @@ struct Coder {
   template <int N>
   void codeMixedApm(LogisticMixer<N>& mixer, std::size_t set, const std::array<std::size_t, N>& ctx, std::size_t actx, std::size_t actxCount, int value) {
     if (apm.empty()) { apm.resize(actxCount * nodes); for (auto& a : apm) for (int j = 0; j < 33; ++j) a[j] = std::uint16_t(detail::squash((j - 16) * 128) * 16); }
-    int node = 1;
-    for (int b = bits - 1; b >= 0; --b) {
-      const int bit = (value >> b) & 1;
-      std::array<const BitModel*, N> at;
-      for (int m = 0; m < N; ++m) at[m] = &tables[m][ctx[m] * nodes + node];
-      std::uint32_t p = mixer.mix(set * nodes + node, at);
+    codeMixedWith<N>(mixer, set, ctx, value, [&](std::uint32_t p, int node, int bit) {
       const int st = detail::stretch(p) + 2048;  // 0..4095
       const int lo = st >> 7, w = st & 127;
       auto& a = apm[actx * nodes + node];
       const int pa = (a[lo] * (128 - w) + a[lo + 1] * w) >> 7;
       std::uint32_t pf = (p + 3 * std::uint32_t(pa)) / 4;
       pf = std::min<std::uint32_t>(65536 - 31, std::max<std::uint32_t>(31, pf));
-      cost.addp(pf, bit);
       const int target = bit ? 65535 : 0;
       a[lo] += (target - a[lo]) * (128 - w) >> (apmRate + 7);
       a[lo + 1] += (target - a[lo + 1]) * w >> (apmRate + 7);
-      mixer.update(bit);
-      for (int m = 0; m < N; ++m) tables[m][ctx[m] * nodes + node].update(bit);
-      node = node * 2 + bit;
-    }
+      return pf;
+    });
   }
   void code(std::size_t ctx, int value) {
     int node = 1;
