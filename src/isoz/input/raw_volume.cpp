@@ -227,6 +227,30 @@ struct SparseVolume {
   float lo = 0, hi = 0;  // finite sample range, for messages (lo > hi: none)
 };
 
+// One slice's signs (1: inside) and what the volume's checks and messages
+// need of it. One pass without branches, so that it vectorises: it was a
+// fifth of a one-core bonsai encode as a loop that tested each sample.
+struct SliceSummary {
+  bool finite = true, anyInside = false;
+  float lo = 0, hi = 0, insideExtreme = 0;  // lo, hi: meaningful when finite
+};
+template <bool kAbove>
+SliceSummary summariseSlice(const float* v, std::uint8_t* s, std::size_t n, float bound) {
+  constexpr float inf = std::numeric_limits<float>::infinity();
+  float lo = inf, hi = -inf, extreme = kAbove ? -inf : inf;
+  std::uint8_t any = 0, finite = 1;
+  for (std::size_t i = 0; i < n; ++i) {
+    const float x = v[i];
+    finite &= std::uint8_t(std::fabs(x) < inf);  // false for NaN and both infinities
+    const std::uint8_t in = kAbove ? x >= bound : x <= bound;
+    s[i] = in;
+    any |= in;
+    lo = std::min(lo, x), hi = std::max(hi, x);
+    extreme = kAbove ? std::max(extreme, in ? x : -inf) : std::min(extreme, in ? x : inf);
+  }
+  return SliceSummary{finite != 0, any != 0, lo, hi, extreme};
+}
+
 // The sparse grid of a volume whose z-slices nextSlice(values) delivers in
 // order (nx * ny floats each, x fastest). `source` names the volume in messages.
 SparseVolume buildSparseVolume(const std::string& source, int nx, int ny, int nz, float background,
@@ -249,25 +273,26 @@ SparseVolume buildSparseVolume(const std::string& source, int nx, int ny, int nz
       return;
     }
     nextSlice(v);
-    for (std::size_t i = 0; i < w.slice; ++i) {
-      if (!std::isfinite(v[i])) {
-        std::ostringstream m;
-        m << source << " holds the sample " << v[i] << " at (" << i % std::size_t(nx) << ", " << i / std::size_t(nx)
-          << ", " << z << "); isoz needs finite samples";
-        throw InputError(m.str());
-      }
-      const bool in = inside(v[i]);
-      s[i] = in;
-      if (std::isfinite(v[i])) lo = std::min(lo, v[i]), hi = std::max(hi, v[i]);
-      if (in) insideExtreme = inside.above() ? std::max(insideExtreme, v[i]) : std::min(insideExtreme, v[i]);
+    const SliceSummary sum = inside.above() ? summariseSlice<true>(v, s, w.slice, inside.bound())
+                                            : summariseSlice<false>(v, s, w.slice, inside.bound());
+    if (!sum.finite) {
+      const std::size_t i = std::size_t(std::find_if(v, v + w.slice, [](float x) { return !std::isfinite(x); }) - v);
+      std::ostringstream m;
+      m << source << " holds the sample " << v[i] << " at (" << i % std::size_t(nx) << ", " << i / std::size_t(nx)
+        << ", " << z << "); isoz needs finite samples";
+      throw InputError(m.str());
     }
-    anyInside |= std::find(s, s + w.slice, 1) != s + w.slice;
+    lo = std::min(lo, sum.lo), hi = std::max(hi, sum.hi);
+    if (sum.anyInside)
+      insideExtreme = inside.above() ? std::max(insideExtreme, sum.insideExtreme) : std::min(insideExtreme, sum.insideExtreme);
+    anyInside |= sum.anyInside;
   };
 
   const int nbx = (nx + 7) / 8, nby = (ny + 7) / 8;
   std::vector<std::unique_ptr<FloatLeaf>> leaves(std::size_t(nbx) * nby);
   std::vector<std::uint8_t> insideBlock(leaves.size());
   std::vector<Coord> insideTiles;
+  std::vector<std::uint8_t> columnAny(w.slice), columnAll(w.slice);
 
   for (int p = kMargin; p < kWindow; ++p) readSlice(p - kMargin, p);  // slots below kMargin: z < 0, outside
   for (w.z0 = 0; w.z0 < nz; w.z0 += 8) {
@@ -277,23 +302,34 @@ SparseVolume buildSparseVolume(const std::string& source, int nx, int ny, int nz
       std::copy(w.sign.begin() + 8 * w.slice, w.sign.end(), w.sign.begin());
       for (int p = 2 * kMargin; p < kWindow; ++p) readSlice(w.z0 - kMargin + p, p);
     }
+    // Per column (x, y) of the window: whether any, and whether every one,
+    // of its kWindow signs is inside (slices outside the volume hold 0).
+    // A block then reads 12 x 12 columns instead of 12^3 signs.
+    tbb::parallel_for(tbb::blocked_range<int>(0, ny), [&](const tbb::blocked_range<int>& r) {
+      for (int y = r.begin(); y != r.end(); ++y) {
+        std::uint8_t* any = columnAny.data() + std::size_t(y) * nx;
+        std::uint8_t* all = columnAll.data() + std::size_t(y) * nx;
+        std::fill(any, any + nx, 0);
+        std::fill(all, all + nx, 1);
+        for (int p = 0; p < kWindow; ++p) {
+          const std::uint8_t* s = w.signAt(p) + std::size_t(y) * nx;
+          for (int x = 0; x < nx; ++x) any[x] |= s[x], all[x] &= s[x];
+        }
+      }
+    });
     tbb::parallel_for(tbb::blocked_range<int>(0, nby), [&](const tbb::blocked_range<int>& r) {
       for (int by = r.begin(); by != r.end(); ++by)
         for (int bx = 0; bx < nbx; ++bx) {
           // Signs of the block and its kMargin neighbourhood (outside the volume is outside).
           const int x0 = std::max(0, bx * 8 - kMargin), x1 = std::min(nx, bx * 8 + 8 + kMargin);
           const int y0 = std::max(0, by * 8 - kMargin), y1 = std::min(ny, by * 8 + 8 + kMargin);
-          int count = 0;
-          for (int p = 0; p < kWindow; ++p) {
-            if (!w.valid(p)) continue;
-            const std::uint8_t* s = w.signAt(p);
-            for (int y = y0; y < y1; ++y)
-              for (int x = x0; x < x1; ++x) count += s[std::size_t(y) * nx + x];
-          }
+          std::uint8_t someInside = 0, allInside = x1 - x0 == kSide && y1 - y0 == kSide;  // else a point is outside the volume
+          for (int y = y0; y < y1; ++y)
+            for (int x = x0; x < x1; ++x)
+              someInside |= columnAny[std::size_t(y) * nx + x], allInside &= columnAll[std::size_t(y) * nx + x];
           const std::size_t b = std::size_t(by) * nbx + bx;
-          constexpr int all = kSide * kSide * kSide;  // reached only when every point is in the volume
-          insideBlock[b] = count == all;
-          if (count == 0 || count == all) continue;  // all outside: background; all inside: a tile
+          insideBlock[b] = allInside;
+          if (!someInside || allInside) continue;  // all outside: background; all inside: a tile
           auto leaf = std::make_unique<FloatLeaf>(Coord(bx * 8, by * 8, w.z0), background, false);
           for (int z = 0; z < 8 && w.z0 + z < nz; ++z) {
             const float* v = w.valuesAt(z + kMargin);
