@@ -106,13 +106,18 @@ class BitModelTable {
 
   // The n models i, i+1, ..., i+n-1 for writing, contiguous: n must be a
   // power of two <= kBlock and i a multiple of n, so they share one block.
-  BitModel* group(std::size_t i, std::size_t n) {
-    if (n == 0 || n > kBlock || (n & (n - 1)) != 0 || i % n != 0 || i + n > n_)
-      throw std::logic_error("BitModelTable::group: not an aligned power-of-two group");
+  // Inline, with the check's throw out of line: the geometry passes ask for
+  // 3-6 groups a vertex, and the call was 3% of a decode.
+  __attribute__((always_inline)) BitModel* group(std::size_t i, std::size_t n) {
+    if (__builtin_expect(n == 0 || n > kBlock || (n & (n - 1)) != 0 || (i & (n - 1)) != 0 || i + n > n_, 0))
+      notAGroup();
     return &(*this)[i];
   }
 
  private:
+  [[noreturn]] __attribute__((noinline, cold)) static void notAGroup() {
+    throw std::logic_error("BitModelTable::group: not an aligned power-of-two group");
+  }
   BitModelTable() = default;
   std::size_t blockSize(std::size_t k) const { return std::min(kBlock, n_ - k * kBlock); }
   // Block k for writing: copied first unless this table is its only holder
