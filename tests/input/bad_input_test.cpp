@@ -394,6 +394,31 @@ TEST_CASE("a .vdb read in a child process gives the same grid, or the same error
   CHECK_THROWS_WITH(loadInput(path, tight), Contains("OpenVDB needs more than 1 MiB to read") && Contains("--vdb-memory"));
 }
 
+// The limits themselves, on reads that break them for sure (OpenVDB's own
+// misbehaviour on a corrupt file depends on how it reads: the fuzz findings
+// that looped in its stream reader fail at once from the mapped file).
+TEST_CASE("the limited read ends a read that outruns its CPU time or memory, and says how to raise each",
+          "[input][errors][vdb]") {
+  VdbReadLimits limits;
+  limits.cpuSeconds = 1;
+  limits.memoryBytes = std::uint64_t(64) << 20;
+  const auto start = std::chrono::steady_clock::now();
+  CHECK_THROWS_WITH(input::runLimited("spin.vdb", limits,
+                                      [] {
+                                        volatile std::uint64_t spin = 0;
+                                        for (;;) spin = spin + 1;
+                                      }),
+                    Contains("OpenVDB read spin.vdb for more than 1 s of CPU time") && Contains("--vdb-seconds"));
+  CHECK(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() < 20);
+  if (!input::limitsMemory()) return;  // not under AddressSanitizer
+  CHECK_THROWS_WITH(input::runLimited("big.vdb", limits,
+                                      [] {
+                                        // A call of operator new itself: a new-expression may be elided.
+                                        ::operator delete(::operator new(std::size_t(1) << 30));  // 1 GiB > 64 MiB
+                                      }),
+                    Contains("OpenVDB needs more than 64 MiB to read big.vdb") && Contains("--vdb-memory"));
+}
+
 TEST_CASE("the grid a limited read hands back through its pipe is the file's grid, value for value", "[input][vdb]") {
   ScratchDir dir;
   const std::string path = smallLevelSetFile(dir);

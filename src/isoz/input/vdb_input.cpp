@@ -38,7 +38,20 @@ openvdb::FloatGrid::Ptr readFloatGrid(const std::string& path, const InputOption
   openvdb::GridBase::Ptr base;
   openvdb::GridPtrVecPtr metas;
   try {
-    file.open(/*delayLoad=*/false);  // read everything now: timing is honest and later access thread-safe
+    // Mapped (delayLoad), then every buffer read at once below: OpenVDB's
+    // stream reading makes a seek and a read call per leaf, which took a
+    // 2048^3 level set (404 k leaves) 3.7-4.6 s here, against 2.2-3.3 s
+    // from the mapping. Nothing stays out of core: timing is honest and
+    // later access thread-safe.
+    try {
+      file.open(/*delayLoad=*/true);
+    } catch (const std::bad_alloc&) {
+      throw;
+    } catch (const std::exception&) {
+      // Not mappable (under a tight address-space limit: ENOMEM; or not a
+      // regular file): OpenVDB's stream reading, whose error is the one said.
+      file.open(/*delayLoad=*/false);
+    }
     metas = file.readAllGridMetadata();
   } catch (const std::bad_alloc&) {
     throw;
@@ -70,6 +83,7 @@ openvdb::FloatGrid::Ptr readFloatGrid(const std::string& path, const InputOption
 
   try {
     base = file.readGrid(chosen->getName());
+    base->readNonresidentBuffers();
   } catch (const std::bad_alloc&) {
     throw;
   } catch (const std::exception& e) {
