@@ -33,6 +33,7 @@
 // brick asks it for its own points without seeing any other brick.
 #pragma once
 
+#include <algorithm>
 #include <array>
 #include <stdexcept>
 #include <string>
@@ -177,9 +178,10 @@ class OctreeTraversal {
       const std::uint32_t sentOutside = sentOutside_.grid27(at, 1, kSharedPoints);
       // Isoz's contexts also know the points a neighbouring leaf implies.
       const std::uint32_t unsent = scheme_ == ContextScheme::Isoz ? kSharedPoints & ~(sentInside | sentOutside) : 0;
+      NeighbourLeafSigns neighbours;
       for (std::uint32_t m = unsent; m; m &= m - 1) {
         const int gi = __builtin_ctz(m);
-        const int s2 = signFromNeighbourLeaf(l, cell.key, gi % 3, (gi / 3) % 3, gi / 9);
+        const int s2 = signFromNeighbourLeaf(l, cell.key, gi % 3, (gi / 3) % 3, gi / 9, neighbours);
         if (s2 >= 0) {
           g.sign[gi] = std::uint8_t(s2);
           g.known[gi] = 1;
@@ -221,7 +223,7 @@ class OctreeTraversal {
           // implies; an encoder's always agree with the leaf (the surface
           // would have a hole there otherwise).
           if (!truth_ && scheme_ == ContextScheme::Paper && gi != 13 && !coder.unreliable()) {
-            const int implied = signFromNeighbourLeaf(l, cell.key, gi % 3, (gi / 3) % 3, gi / 9);
+            const int implied = signFromNeighbourLeaf(l, cell.key, gi % 3, (gi / 3) % 3, gi / 9, neighbours);
             if (implied >= 0 && implied != bit)
               throw FormatError("corrupted stream: octree level " + std::to_string(brickLevel_ + l) + " cell " +
                                 std::to_string(i) + ": a sign contradicts the leaf next to it");
@@ -312,35 +314,54 @@ class OctreeTraversal {
     throw FormatError("corrupted stream: an inside sign on the domain boundary (" + where + ")");
   }
 
+  // What the 26 level-l neighbours of one cell say (neighbourLeafSign), each
+  // asked at most once: the points of a cell's child grid share neighbours
+  // (a face's centre and its 4 edge midpoints all ask the face neighbour),
+  // and the look-ups were a twelfth of a decode. Valid while one cell's
+  // signs are coded: leaves are decided in the leaf pass, before.
+  struct NeighbourLeafSigns {
+    std::int8_t sign[27];  // by (dx + 1) + 3 (dy + 1) + 9 (dz + 1); kUnasked until asked
+    static constexpr std::int8_t kUnasked = -2;
+    NeighbourLeafSigns() { std::fill(sign, sign + 27, kUnasked); }
+  };
+
   // Sign implied by a leaf cell that shares point (a, b, c) of cell `key`'s
-  // child grid, or -1. Candidates are the level-l cells around the point; a
-  // missing one is covered by its deepest existing ancestor, which then must
-  // be a leaf.
-  int signFromNeighbourLeaf(int l, Key key, int a, int b, int c) const {
-    const std::int64_t limit = std::int64_t(1) << l;
+  // child grid, or -1. Candidates are the level-l cells around the point.
+  // (Two leaves that share a point agree on its sign, so the order in which
+  // they are asked does not matter.)
+  int signFromNeighbourLeaf(int l, Key key, int a, int b, int c, NeighbourLeafSigns& memo) const {
     const int off[3] = {a, b, c};
-    const std::int64_t base[3] = {keyX(key), keyY(key), keyZ(key)};
-    std::int64_t lo[3], hi[3];
+    int lo[3], hi[3];
     for (int d = 0; d < 3; ++d) {
-      lo[d] = off[d] == 0 ? base[d] - 1 : base[d];
-      hi[d] = off[d] == 2 ? base[d] + 1 : base[d];
+      lo[d] = off[d] == 0 ? -1 : 0;
+      hi[d] = off[d] == 2 ? 1 : 0;
     }
-    const int shift = view_.depth() - l;
-    for (std::int64_t cz = lo[2]; cz <= hi[2]; ++cz)
-      for (std::int64_t cy = lo[1]; cy <= hi[1]; ++cy)
-        for (std::int64_t cx = lo[0]; cx <= hi[0]; ++cx) {
-          if (cx == base[0] && cy == base[1] && cz == base[2]) continue;
-          if (cx < 0 || cy < 0 || cz < 0 || cx >= limit || cy >= limit || cz >= limit) {
-            if (!top_) continue;  // outside the domain
-            const int s = signFromTopLeaf(l, cx, cy, cz);
-            if (s >= 0) return s;
-            continue;
-          }
-          // A leaf at level l or above holds the cell iff its region holds
-          // the cell's first point (a leaf has no cells below it).
-          const std::uint32_t o[3] = {std::uint32_t(cx) << shift, std::uint32_t(cy) << shift, std::uint32_t(cz) << shift};
-          if (leafCover_.test(o[0], o[1], o[2])) return leafInside_.test(o[0], o[1], o[2]) ? 1 : 0;
+    for (int dz = lo[2]; dz <= hi[2]; ++dz)
+      for (int dy = lo[1]; dy <= hi[1]; ++dy)
+        for (int dx = lo[0]; dx <= hi[0]; ++dx) {
+          if (dx == 0 && dy == 0 && dz == 0) continue;
+          std::int8_t& s = memo.sign[(dx + 1) + 3 * (dy + 1) + 9 * (dz + 1)];
+          if (s == NeighbourLeafSigns::kUnasked) s = std::int8_t(neighbourLeafSign(l, key, dx, dy, dz));
+          if (s >= 0) return s;
         }
+    return -1;
+  }
+
+  // The sign of the leaf that holds the level-l cell `key` + (dx, dy, dz), or
+  // -1 (no leaf: the cell exists and is refined; or outside the domain). A
+  // missing cell is covered by its deepest existing ancestor, which then must
+  // be a leaf.
+  int neighbourLeafSign(int l, Key key, int dx, int dy, int dz) const {
+    const std::int64_t limit = std::int64_t(1) << l;
+    const std::int64_t cx = std::int64_t(keyX(key)) + dx, cy = std::int64_t(keyY(key)) + dy,
+                       cz = std::int64_t(keyZ(key)) + dz;
+    if (cx < 0 || cy < 0 || cz < 0 || cx >= limit || cy >= limit || cz >= limit)
+      return top_ ? signFromTopLeaf(l, cx, cy, cz) : -1;  // outside the brick; without a top, the domain
+    // A leaf at level l or above holds the cell iff its region holds the
+    // cell's first point (a leaf has no cells below it).
+    const int shift = view_.depth() - l;
+    const std::uint32_t o[3] = {std::uint32_t(cx) << shift, std::uint32_t(cy) << shift, std::uint32_t(cz) << shift};
+    if (leafCover_.test(o[0], o[1], o[2])) return leafInside_.test(o[0], o[1], o[2]) ? 1 : 0;
     return -1;
   }
 
