@@ -45,6 +45,10 @@ class MaskSignSource : public CornerSignSource {
         const Key k = cells[i];
         const Coord c0(origin_.x() + (std::int32_t(keyX(k)) << shift), origin_.y() + (std::int32_t(keyY(k)) << shift),
                        origin_.z() + (std::int32_t(keyZ(k)) << shift));
+        if (shift == 0 && unitCellInOneLeaf(c0)) {
+          out[i] = unitCellSigns(acc, c0);
+          continue;
+        }
         const std::int32_t s = std::int32_t(1) << shift;
         std::uint8_t m = 0;
         for (int c = 0; c < 8; ++c)
@@ -55,6 +59,26 @@ class MaskSignSource : public CornerSignSource {
   }
 
  private:
+  // The unit cells (the finest level: most cells) whose 2^3 corners lie in
+  // one 8^3 leaf, 343 of 512, take their signs from the leaf's mask words:
+  // one probe instead of 8 look-ups, which were 6% of a 2048^3 encode.
+  static bool unitCellInOneLeaf(const Coord& c0) { return (c0.x() & 7) != 7 && (c0.y() & 7) != 7 && (c0.z() & 7) != 7; }
+  static std::uint8_t unitCellSigns(Accessor& acc, const Coord& c0) {
+    const MaskTree::LeafNodeType* leaf = acc.probeConstLeaf(c0);
+    if (!leaf) return acc.isValueOn(c0) ? 0xFF : 0;  // a tile (or the background) holds all 8
+    // LeafNode offsets are x * 64 + y * 8 + z: word x, bit 8 y + z.
+    const auto& mask = leaf->getValueMask();
+    const int x = c0.x() & 7, b = ((c0.y() & 7) << 3) | (c0.z() & 7);
+    const std::uint64_t w0 = mask.getWord<std::uint64_t>(openvdb::Index(x)) >> b;
+    const std::uint64_t w1 = mask.getWord<std::uint64_t>(openvdb::Index(x + 1)) >> b;
+    std::uint8_t m = 0;
+    for (int c = 0; c < 8; ++c) {
+      const std::uint64_t w = cornerDx(c) ? w1 : w0;
+      m |= std::uint8_t(((w >> (8 * cornerDy(c) + cornerDz(c))) & 1) << c);
+    }
+    return m;
+  }
+
   const MaskTree& inside_;
   Coord origin_;
 };

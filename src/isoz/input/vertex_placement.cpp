@@ -55,33 +55,64 @@ const char* placementName(Placement placement) { return placement == Placement::
 
 namespace {
 
+// The values a cell's placement reads, gathered once per cell (all its
+// sheets share them): the 8 corners, and for QEF their central-difference
+// neighbours, i.e. the box [base - 1, base + 2]^3. One probe per 8^3 leaf the
+// box meets (at most 8, mostly 1 or 2) and then the leaf's buffer, instead of
+// an accessor look-up per value: 24 look-ups a vertex were the largest part
+// of a 2048^3 encode's placement. The same values, so the same positions.
+class CellValues {
+ public:
+  CellValues(const Accessor& acc, const openvdb::Coord& base, Placement placement)
+      : n_(placement == Placement::Qef ? 4 : 2), margin_(placement == Placement::Qef ? 1 : 0) {
+    gather(acc, base.offsetBy(-margin_));
+  }
+  // The value at base + (dx, dy, dz), each in -margin..1 + margin.
+  float at(int dx, int dy, int dz) const { return v_[((dz + margin_) * n_ + dy + margin_) * n_ + dx + margin_]; }
+
+ private:
+  void gather(const Accessor& acc, const openvdb::Coord& lo) {
+    const openvdb::Coord hi = lo.offsetBy(n_ - 1);
+    for (int lz = lo.z() & ~7; lz <= hi.z(); lz += 8)
+      for (int ly = lo.y() & ~7; ly <= hi.y(); ly += 8)
+        for (int lx = lo.x() & ~7; lx <= hi.x(); lx += 8) {
+          const openvdb::Coord o(lx, ly, lz);
+          const int x0 = std::max(lo.x(), lx), x1 = std::min(hi.x(), lx + 7);
+          const int y0 = std::max(lo.y(), ly), y1 = std::min(hi.y(), ly + 7);
+          const int z0 = std::max(lo.z(), lz), z1 = std::min(hi.z(), lz + 7);
+          const openvdb::FloatGrid::TreeType::LeafNodeType* leaf = acc.probeConstLeaf(o);
+          // No leaf: a tile (or the background) holds the whole 8^3 region.
+          const float* data = leaf ? leaf->buffer().data() : nullptr;
+          const float tile = leaf ? 0.0f : acc.getValue(o);
+          for (int z = z0; z <= z1; ++z)
+            for (int y = y0; y <= y1; ++y)
+              for (int x = x0; x <= x1; ++x)
+                v_[((z - lo.z()) * n_ + (y - lo.y())) * n_ + (x - lo.x())] =
+                    data ? data[((x - lx) << 6) | ((y - ly) << 3) | (z - lz)] : tile;  // LeafNode::coordToOffset
+        }
+  }
+  int n_, margin_;
+  float v_[64];
+};
+
 // The position (lattice coordinates of the domain) of the vertex of the sheet
-// with sign-changing `edges` in the unit cell `key`.
-Vec3 placeVertex(const Accessor& acc, const std::array<std::int32_t, 3>& origin, Key key, std::uint16_t edges,
-                 double iso, Placement placement) {
-  const openvdb::Coord base(origin[0] + int(keyX(key)), origin[1] + int(keyY(key)), origin[2] + int(keyZ(key)));
+// with sign-changing `edges` in the unit cell `key`, from its CellValues.
+Vec3 placeVertex(const CellValues& cell, Key key, std::uint16_t edges, double iso, Placement placement) {
   float value[8];
-  for (int c = 0; c < 8; ++c) value[c] = acc.getValue(base + openvdb::Coord(c & 1, (c >> 1) & 1, (c >> 2) & 1));
+  for (int c = 0; c < 8; ++c) value[c] = cell.at(c & 1, (c >> 1) & 1, (c >> 2) & 1);
   Vec3 points[kCellEdgeCount], normals[kCellEdgeCount];
   int n = 0;
   Vec3 mass{0, 0, 0};
-  // Central differences at the corners, each made once: edges share corners,
-  // and of a corner's six neighbours three are corners of the cell (values
-  // already read), so a corner costs three look-ups. The same numbers as
-  // gradientAt's.
+  // Central differences at the corners, each made once (edges share corners).
+  // The same numbers as gradientAt's.
   Vec3 cornerGradient[8];
   unsigned haveGradient = 0;
   auto gradient = [&](int c) -> const Vec3& {
     if (!((haveGradient >> c) & 1)) {
-      const openvdb::Coord p = base + openvdb::Coord(c & 1, (c >> 1) & 1, (c >> 2) & 1);
-      for (int a = 0; a < 3; ++a) {
-        const int bit = 1 << a;
-        openvdb::Coord step(0, 0, 0);
-        step[a] = 1;
-        const float plus = (c & bit) ? acc.getValue(p + step) : value[c | bit];
-        const float minus = (c & bit) ? value[c & ~bit] : acc.getValue(p - step);
-        cornerGradient[c][a] = 0.5 * (plus - minus);
-      }
+      const int x = c & 1, y = (c >> 1) & 1, z = (c >> 2) & 1;
+      const float plus[3] = {cell.at(x + 1, y, z), cell.at(x, y + 1, z), cell.at(x, y, z + 1)};
+      const float minus[3] = {cell.at(x - 1, y, z), cell.at(x, y - 1, z), cell.at(x, y, z - 1)};
+      for (int a = 0; a < 3; ++a) cornerGradient[c][a] = 0.5 * (plus[a] - minus[a]);
       haveGradient |= 1u << c;
     }
     return cornerGradient[c];
@@ -129,6 +160,11 @@ Vec3 placeVertex(const Accessor& acc, const std::array<std::int32_t, 3>& origin,
   return {double(keyX(key)) + p[0], double(keyY(key)) + p[1], double(keyZ(key)) + p[2]};
 }
 
+// The grid coordinate of unit cell `key`'s first corner.
+openvdb::Coord cellBase(const std::array<std::int32_t, 3>& origin, Key key) {
+  return openvdb::Coord(origin[0] + int(keyX(key)), origin[1] + int(keyY(key)), origin[2] + int(keyZ(key)));
+}
+
 }  // namespace
 
 std::vector<Vec3> placeVertices(const InputGrid& input, const SignOctree& octree,
@@ -138,8 +174,10 @@ std::vector<Vec3> placeVertices(const InputGrid& input, const SignOctree& octree
   const auto& origin = octree.domain().origin;
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, vertices.size(), 1024), [&](const tbb::blocked_range<std::size_t>& r) {
     Accessor acc = input.grid->getConstAccessor();
-    for (std::size_t i = r.begin(); i != r.end(); ++i)
-      out[i] = placeVertex(acc, origin, finest[vertices[i].cell].key, vertices[i].edges, input.iso, placement);
+    for (std::size_t i = r.begin(); i != r.end(); ++i) {
+      const Key key = finest[vertices[i].cell].key;
+      out[i] = placeVertex(CellValues(acc, cellBase(origin, key), placement), key, vertices[i].edges, input.iso, placement);
+    }
   });
   return out;
 }
@@ -166,8 +204,9 @@ std::vector<Vec3> placeCellVertices(const InputGrid& input, const Domain& domain
       std::size_t v = first[c];
       for (std::size_t i = c * kChunk; i < std::min(cells.size(), (c + 1) * kChunk); ++i) {
         const CellSheets& sheets = cellSheets(corners[i]);
+        const CellValues values(acc, cellBase(domain.origin, cells[i]), placement);
         for (int s = 0; s < sheets.count; ++s)
-          out[v++] = placeVertex(acc, domain.origin, cells[i], sheets.edges[s], input.iso, placement);
+          out[v++] = placeVertex(values, cells[i], sheets.edges[s], input.iso, placement);
       }
     }
   });
