@@ -63,9 +63,10 @@ struct Coder {
       const int bit = (value >> b) & 1;
       std::array<const BitModel*, N> at;
       for (int m = 0; m < N; ++m) at[m] = &tables[m][ctx[m] * nodes + node];
-      const std::uint32_t p = mixer.mix(set * nodes + node, at);
-      cost.addp(refine(p, node, bit), bit);
-      mixer.update(bit);
+      mixer.mixAndUpdate(set * nodes + node, at, [&](std::uint32_t p) {
+        cost.addp(refine(p, node, bit), bit);
+        return bit;
+      });
       for (int m = 0; m < N; ++m) tables[m][ctx[m] * nodes + node].update(bit);
       node = node * 2 + bit;
     }

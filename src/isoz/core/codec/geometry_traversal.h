@@ -499,9 +499,9 @@ class GeometryTraversal {
     for (int b = bits - 1; b >= 0; --b) {
       std::array<const BitModel*, N> at;
       for (int m = 0; m < N; ++m) at[std::size_t(m)] = models[std::size_t(m)] + node;
-      const std::uint32_t p = mixer.mix(firstSet + std::size_t(node), at);
-      const int bit = coder.codeWith(p, [&] { return (value >> b) & 1; });
-      mixer.update(bit);
+      const int bit = mixer.mixAndUpdate(firstSet + std::size_t(node), at, [&](std::uint32_t p) {
+        return coder.codeWith(p, [&] { return (value >> b) & 1; });
+      });
       for (int m = 0; m < N; ++m) models[std::size_t(m)][node].update(bit);
       node = node * 2 + bit;
     }

@@ -209,9 +209,9 @@ class OctreeTraversal {
           if (ref_) {
             const ReferenceSignContext rc = referenceSignContext(g, ch, k, refGrid, view_.depth() - 1 - l);
             BitModel& reference = models_.referenceSign[rc.context];
-            bit = coder.codeWith(models_.mixer.mix(rc.mixerSet, {&model, &reference}),
-                                 [&] { return (truthChildren[ch].corners >> k) & 1; });
-            models_.mixer.update(bit);
+            bit = models_.mixer.mixAndUpdate(rc.mixerSet, {&model, &reference}, [&](std::uint32_t p) {
+              return coder.codeWith(p, [&] { return (truthChildren[ch].corners >> k) & 1; });
+            });
             model.update(bit);
             reference.update(bit);
           } else {

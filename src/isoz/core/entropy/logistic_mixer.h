@@ -56,29 +56,35 @@ class LogisticMixer {
   // `sets`: how many weight sets (the caller picks one per bit).
   explicit LogisticMixer(std::size_t sets = 0) : w_(sets, initial()) {}
 
-  // The mixed probability of a 1 (BitModel units), for weight set `set`.
-  // Inlined always: it is the inner loop of mixed geometry (twice a bit).
-  __attribute__((always_inline)) std::uint32_t mix(std::size_t set, const std::array<const BitModel*, N>& models) {
-    set_ = set;
-    for (int i = 0; i < N; ++i) x_[std::size_t(i)] = detail::stretch(models[std::size_t(i)]->p1());
-    x_[N] = 256;
-    const Weights& w = w_[set];
-    std::int64_t dot = 0;
-    for (int i = 0; i <= N; ++i) dot += std::int64_t(w[std::size_t(i)]) * x_[std::size_t(i)];
-    p12_ = detail::squash(int(dot >> 16));
-    const std::uint32_t p = std::uint32_t(p12_) << 4;
-    return p < kMinP ? kMinP : (p > BitModel::kOne - kMinP ? BitModel::kOne - kMinP : p);
+  // The mixed probability of a 1 (BitModel units), for weight set `set`;
+  // nothing learns (what a bit would cost, for rate-distortion choices).
+  std::uint32_t mix(std::size_t set, const std::array<const BitModel*, N>& models) const {
+    int x[N + 1];
+    stretchInputs(models, x);
+    return probability(mix12(w_[set], x));
   }
-  // After the bit mix() was asked for was coded.
-  __attribute__((always_inline)) void update(int bit) {
-    const int err = ((bit ? 4096 : 0) - p12_) * kRate;
-    Weights& w = w_[set_];
+  // Codes one bit: codeBit(p) is given the mixed probability and returns the
+  // coded bit; then the weights of `set` learn from it (the caller updates
+  // its models). Inlined always, one function: the inputs and the mixed
+  // probability stay in registers through the coding loop of mixed
+  // geometry, where each bit's node depends on the last bit (a mix() and an
+  // update() through members took a sixth longer to decode bonsai).
+  template <class CodeBit>
+  __attribute__((always_inline)) int mixAndUpdate(std::size_t set, const std::array<const BitModel*, N>& models,
+                                                 CodeBit&& codeBit) {
+    int x[N + 1];
+    stretchInputs(models, x);
+    Weights& w = w_[set];
+    const int p12 = mix12(w, x);
+    const int bit = codeBit(probability(p12));
+    const int err = ((bit ? 4096 : 0) - p12) * kRate;
     // Bounded, so that no stream (a hostile one included) overflows them;
     // real streams stay far below (|w| of a few units).
     for (int i = 0; i <= N; ++i) {
-      const std::int32_t next = w[std::size_t(i)] + ((x_[std::size_t(i)] * err) >> 10);
+      const std::int32_t next = w[std::size_t(i)] + ((x[i] * err) >> 10);
       w[std::size_t(i)] = next > kMaxWeight ? kMaxWeight : (next < -kMaxWeight ? -kMaxWeight : next);
     }
+    return bit;
   }
 
  private:
@@ -88,13 +94,24 @@ class LogisticMixer {
     for (int i = 0; i < N; ++i) w[std::size_t(i)] = (1 << 16) / N;  // the mean of the stretched inputs
     return w;
   }
+  __attribute__((always_inline)) static void stretchInputs(const std::array<const BitModel*, N>& models, int x[N + 1]) {
+    for (int i = 0; i < N; ++i) x[i] = detail::stretch(models[std::size_t(i)]->p1());
+    x[N] = 256;
+  }
+  // squash(w . x) in 12 bits.
+  __attribute__((always_inline)) static int mix12(const Weights& w, const int x[N + 1]) {
+    std::int64_t dot = 0;
+    for (int i = 0; i <= N; ++i) dot += std::int64_t(w[std::size_t(i)]) * x[i];
+    return detail::squash(int(dot >> 16));
+  }
+  static std::uint32_t probability(int p12) {
+    const std::uint32_t p = std::uint32_t(p12) << 4;
+    return p < kMinP ? kMinP : (p > BitModel::kOne - kMinP ? BitModel::kOne - kMinP : p);
+  }
   static constexpr int kRate = 3;  // of 1, 2, 3, 4, 8: 3 codes the shared sequences smallest
   static constexpr std::uint32_t kMinP = 31;
   static constexpr std::int32_t kMaxWeight = std::int32_t(1) << 22;  // 64.0
   std::vector<Weights> w_;
-  std::size_t set_ = 0;
-  std::array<int, N + 1> x_{};
-  int p12_ = 2048;
 };
 
 }  // namespace isoz
