@@ -229,26 +229,44 @@ struct SparseVolume {
 
 // One slice's signs (1: inside) and what the volume's checks and messages
 // need of it. One pass without branches, so that it vectorises: it was a
-// fifth of a one-core bonsai encode as a loop that tested each sample.
+// fifth of a one-core bonsai encode as a loop that tested each sample. The
+// extremes are taken over the floats' bits made into integers that sort as
+// the (finite) floats do: a float minimum does not vectorise without
+// fast-math, integers' does.
 struct SliceSummary {
   bool finite = true, anyInside = false;
   float lo = 0, hi = 0, insideExtreme = 0;  // lo, hi: meaningful when finite
 };
+inline std::int32_t sortableBits(float x) {
+  std::int32_t i;
+  std::memcpy(&i, &x, 4);
+  return i ^ ((i >> 31) & 0x7FFFFFFF);  // negative floats: the magnitude bits reversed
+}
+inline float fromSortableBits(std::int32_t k) {
+  const std::int32_t i = k ^ ((k >> 31) & 0x7FFFFFFF);
+  float x;
+  std::memcpy(&x, &i, 4);
+  return x;
+}
 template <bool kAbove>
 SliceSummary summariseSlice(const float* v, std::uint8_t* s, std::size_t n, float bound) {
-  constexpr float inf = std::numeric_limits<float>::infinity();
-  float lo = inf, hi = -inf, extreme = kAbove ? -inf : inf;
-  std::uint8_t any = 0, finite = 1;
+  constexpr std::int32_t kLowest = std::numeric_limits<std::int32_t>::min(), kHighest = std::numeric_limits<std::int32_t>::max();
+  std::int32_t lo = kHighest, hi = kLowest, extreme = kAbove ? kLowest : kHighest;
+  std::uint8_t any = 0;
+  std::uint32_t nonFinite = 0;
   for (std::size_t i = 0; i < n; ++i) {
     const float x = v[i];
-    finite &= std::uint8_t(std::fabs(x) < inf);  // false for NaN and both infinities
+    std::uint32_t u;
+    std::memcpy(&u, &x, 4);
+    nonFinite |= std::uint32_t((u & 0x7F800000u) == 0x7F800000u);  // NaN and both infinities
     const std::uint8_t in = kAbove ? x >= bound : x <= bound;
     s[i] = in;
     any |= in;
-    lo = std::min(lo, x), hi = std::max(hi, x);
-    extreme = kAbove ? std::max(extreme, in ? x : -inf) : std::min(extreme, in ? x : inf);
+    const std::int32_t k = sortableBits(x);
+    lo = std::min(lo, k), hi = std::max(hi, k);
+    extreme = kAbove ? std::max(extreme, in ? k : kLowest) : std::min(extreme, in ? k : kHighest);
   }
-  return SliceSummary{finite != 0, any != 0, lo, hi, extreme};
+  return SliceSummary{nonFinite == 0, any != 0, fromSortableBits(lo), fromSortableBits(hi), fromSortableBits(extreme)};
 }
 
 // The sparse grid of a volume whose z-slices nextSlice(values) delivers in
