@@ -16,59 +16,85 @@ bool stepDown(Key k, int a, Key& out) {
 
 }  // namespace
 
+namespace {
+
+// For every cell of the finest level, the cell one step down each axis
+// (3 entries a cell, kNoNeighbour where that cell is not in the octree), top
+// down: a child whose bit of axis a is 1 has its neighbour among its
+// siblings; otherwise it is the matching child of the parent's neighbour, if
+// that one was refined. Needs each level to be the 8 children of the refined
+// cells above in order (the octrees the codecs make); returns false otherwise.
+bool finestFaceNeighbours(const SignOctree& octree, std::vector<std::uint32_t>& out) {
+  std::vector<std::uint32_t> near(3 * octree.level(0).size(), kNoNeighbour), next;
+  std::vector<std::uint32_t> firstChild;
+  if (octree.level(0).size() != 1) return false;  // several roots: not one Morton order
+  for (int l = 0; l < octree.depth(); ++l) {
+    const OctreeLevel& level = octree.level(l);
+    const OctreeLevel& below = octree.level(l + 1);
+    firstChild.assign(level.size(), kNoNeighbour);
+    std::uint32_t children = 0;
+    for (std::size_t i = 0; i < level.size(); ++i)
+      if (level[i].state == CellState::Refined) firstChild[i] = children, children += 8;
+    if (below.size() != children || children > kNoNeighbour - 8) return false;
+    next.assign(3 * std::size_t(children), kNoNeighbour);
+    for (std::size_t i = 0; i < level.size(); ++i) {
+      const std::uint32_t first = firstChild[i];
+      if (first == kNoNeighbour) continue;
+      for (int ch = 0; ch < 8; ++ch) {
+        const std::uint32_t c = first + std::uint32_t(ch);
+        if (below[c].key != childKey(level[i].key, ch)) return false;
+        for (int a = 0; a < 3; ++a) {
+          const int bit = 1 << a;
+          std::uint32_t& n = next[3 * std::size_t(c) + std::size_t(a)];
+          if (ch & bit) {
+            n = first + std::uint32_t(ch & ~bit);
+          } else {
+            const std::uint32_t q = near[3 * i + std::size_t(a)];
+            if (q != kNoNeighbour && firstChild[q] != kNoNeighbour) n = firstChild[q] + std::uint32_t(ch | bit);
+          }
+        }
+      }
+    }
+    near.swap(next);
+  }
+  out.swap(near);
+  return true;
+}
+
+}  // namespace
+
 std::vector<std::uint32_t> earlierFaceNeighbours(const SignOctree& octree, const std::vector<SurfaceVertex>& vertices) {
   const OctreeLevel& finest = octree.level(octree.depth());
   const std::size_t n = vertices.size();
   std::vector<std::uint32_t> out(n * 3, kNoNeighbour);
-  // Vertices come in the order of their cells, which is Morton order in the
-  // octrees the codecs make; a neighbour one step down an axis has a smaller
-  // code, so it is found by a search back from the vertex, among close
-  // entries mostly: no table of all cells.
-  std::vector<std::uint64_t> morton(n);
-  bool sorted = true;
-  for (std::size_t i = 0; i < n; ++i) {
-    morton[i] = mortonCode(finest[vertices[i].cell].key);
-    if (i > 0 && morton[i] < morton[i - 1]) sorted = false;
-  }
-  if (!sorted) {
-    // Any other order (an octree made by hand): the same answer by a table.
-    FlatMap<std::uint32_t> firstOfCell;
-    firstOfCell.reserve(n);
-    for (std::size_t i = 0; i < n; ++i) firstOfCell.insert(finest[vertices[i].cell].key, std::uint32_t(i));
+  // The octrees the codecs make: neighbours from the octree's structure
+  // (a search back through the vertices' Morton codes was 5% of a decode),
+  // and the first vertex of each finest cell. Such an octree's levels are in
+  // Morton order, so a cell one step down an axis, and its vertices, come
+  // before the cell's own.
+  std::vector<std::uint32_t> cellNear;
+  if (finestFaceNeighbours(octree, cellNear)) {
+    std::vector<std::uint32_t> firstVertex(finest.size(), kNoNeighbour);
+    for (std::size_t i = n; i-- > 0;) firstVertex[vertices[i].cell] = std::uint32_t(i);
     for (std::size_t i = 0; i < n; ++i)
-      for (int a = 0; a < 3; ++a) {
-        Key m;
-        if (!stepDown(finest[vertices[i].cell].key, a, m)) continue;
-        const std::uint32_t* j = firstOfCell.find(m);
-        if (j && *j < i) out[i * 3 + std::size_t(a)] = *j;
+      for (std::size_t a = 0; a < 3; ++a) {
+        const std::uint32_t c = cellNear[3 * std::size_t(vertices[i].cell) + a];
+        const std::uint32_t j = c == kNoNeighbour ? kNoNeighbour : firstVertex[c];
+        if (j < i) out[i * 3 + a] = j;
       }
     return out;
   }
-  // The code one step down axis a is the code with a's interleaved bits
-  // decremented (the other bits kept): no unpacking and spreading again.
-  constexpr std::uint64_t kAxisBits = 0x1249249249249249ull;  // bits 0, 3, 6, ... 60
-  for (std::size_t i = 0; i < n; ++i) {
-    const std::uint64_t code = morton[i];
+  // Any other octree (one made by hand): the same answer by a table.
+  FlatMap<std::uint32_t> firstOfCell;
+  firstOfCell.reserve(n);
+  for (std::size_t i = 0; i < n; ++i) firstOfCell.insert(finest[vertices[i].cell].key, std::uint32_t(i));
+  for (std::size_t i = 0; i < n; ++i)
     for (int a = 0; a < 3; ++a) {
-      const std::uint64_t mask = kAxisBits << a;
-      if ((code & mask) == 0) continue;  // on the domain's low face
-      const std::uint64_t target = (((code & mask) - 1) & mask) | (code & ~mask);
-      // Gallop down from i (morton[hi] >= target throughout), then bisect.
-      std::size_t hi = i, lo = 0;
-      for (std::size_t step = 1;; step *= 2) {
-        if (step > hi) break;
-        if (morton[hi - step] < target) {
-          lo = hi - step + 1;
-          break;
-        }
-        hi -= step;
-      }
-      const std::size_t j = std::size_t(std::lower_bound(morton.begin() + std::ptrdiff_t(lo),
-                                                         morton.begin() + std::ptrdiff_t(hi), target) -
-                                        morton.begin());
-      if (j < i && morton[j] == target) out[i * 3 + std::size_t(a)] = std::uint32_t(j);
+      Key m;
+      if (!stepDown(finest[vertices[i].cell].key, a, m)) continue;
+      const std::uint32_t* j = firstOfCell.find(m);
+      if (j && *j < i) out[i * 3 + std::size_t(a)] = *j;
     }
-  }
   return out;
 }
 
