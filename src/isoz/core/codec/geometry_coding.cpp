@@ -27,20 +27,12 @@ Vec3 placeVertex(const SignOctree& octree, const SurfaceVertex& v, const LocalFr
   return {o[0] + p[0], o[1] + p[1], o[2] + p[2]};
 }
 
-std::vector<Vec3> frameNormals(const std::vector<SurfaceVertex>& vertices, SheetFrameCache& frames) {
-  std::vector<Vec3> normals(vertices.size());
-  for (std::size_t i = 0; i < vertices.size(); ++i) normals[i] = frames.get(vertices[i].corners, vertices[i].edges).axis[2];
-  return normals;
-}
-
-// Each vertex's frame x axis, then y axis.
-std::vector<std::array<double, 6>> frameTangents(const std::vector<SurfaceVertex>& vertices, SheetFrameCache& frames) {
-  std::vector<std::array<double, 6>> axes(vertices.size());
-  for (std::size_t i = 0; i < vertices.size(); ++i) {
-    const LocalFrame& f = frames.get(vertices[i].corners, vertices[i].edges);
-    axes[i] = {f.axis[0][0], f.axis[0][1], f.axis[0][2], f.axis[1][0], f.axis[1][1], f.axis[1][2]};
-  }
-  return axes;
+VertexFrames vertexFrames(const std::vector<SurfaceVertex>& vertices, SheetFrameCache& cache) {
+  VertexFrames out;
+  out.of.resize(vertices.size());
+  for (std::size_t i = 0; i < vertices.size(); ++i) out.of[i] = cache.index(vertices[i].corners, vertices[i].edges);
+  out.frames = cache.frames();
+  return out;
 }
 
 // Each vertex's ReferenceBins: of the previous frame's vertices in its unit
@@ -211,19 +203,18 @@ GeometryStreams encodeGeometry(const SignOctree& octree, GeometryContexts scheme
   // to read: then the tangent pass follows it, as in the decoder.
   NormalProgress progress;
   NormalProgress* follow = optimise && rdo.lambdaNormal > 0 ? &progress : nullptr;
-  SheetFrameCache normalFrames;  // the cache is not shared between threads
+  const VertexFrames vertexFrame = vertexFrames(vertices, frames);  // read by both passes
   parallelFor(2, threads, [&](std::size_t pass) {
     if (pass == 0) {
       try {
-        const std::vector<Vec3> normals = frameNormals(vertices, normalFrames);
-        const NormalNeighbourhood neighbourhood = params.neighbourhood(neighbours, normals);
+        const NormalNeighbourhood neighbourhood = params.neighbourhood(neighbours, vertexFrame);
         traversal.normalPass(normalCoder, vertices, q[2], &neighbourhood, ref, follow, optimise ? &rdo : nullptr);
       } catch (...) {
         if (follow) follow->publish(0, true);  // release a waiting tangent pass
         throw;
       }
     } else if (scheme == GeometryContexts::Mixed) {
-      const TangentNeighbourhood neighbourhood = params.tangentNeighbourhood(neighbours, frameTangents(vertices, frames));
+      const TangentNeighbourhood neighbourhood = params.tangentNeighbourhood(neighbours, vertexFrame);
       traversal.tangentPass(tangentCoder, vertices, q[0], q[1], &q[2], ref, &neighbourhood, follow,
                             optimise ? &rdo : nullptr);
     } else {
@@ -236,7 +227,7 @@ GeometryStreams encodeGeometry(const SignOctree& octree, GeometryContexts scheme
   if (decoded) {
     decoded->resize(vertices.size());
     for (std::size_t i = 0; i < vertices.size(); ++i)
-      (*decoded)[i] = placeVertex(octree, vertices[i], frames.get(vertices[i].corners, vertices[i].edges),
+      (*decoded)[i] = placeVertex(octree, vertices[i], vertexFrame[i],
                                   {params.dequantize(0, q[0][i]), params.dequantize(1, q[1][i]),
                                    params.dequantize(2, q[2][i])});
   }
@@ -250,6 +241,7 @@ DecodedGeometry decodeGeometry(const SignOctree& octree, GeometryContexts scheme
   out.vertices = surfaceVertices(octree);
   const std::size_t n = out.vertices.size();
   SheetFrameCache frames;
+  const VertexFrames vertexFrame = vertexFrames(out.vertices, frames);  // read by both passes and the placement
   std::vector<std::uint8_t> q[3];
   for (auto& a : q) a.assign(n, 0);
   if (params && normal.present()) {
@@ -264,12 +256,9 @@ DecodedGeometry decodeGeometry(const SignOctree& octree, GeometryContexts scheme
     // Mixed geometry: the tangent contexts read the normal bins, so a tangent
     // pass in the other thread follows the normal pass through `progress`.
     NormalProgress progress;
-    std::vector<std::array<double, 6>> axes;
-    if (mixed) axes = frameTangents(out.vertices, frames);
     auto normalPass = [&](NormalProgress* report) {
       try {
-        const std::vector<Vec3> normals = frameNormals(out.vertices, frames);
-        const NormalNeighbourhood neighbourhood = params->neighbourhood(neighbours, normals);
+        const NormalNeighbourhood neighbourhood = params->neighbourhood(neighbours, vertexFrame);
         RangeDecoder coder(normal.data, normal.available, !normal.complete());
         out.normals = traversal.normalPass(coder, out.vertices, q[2], &neighbourhood, ref, report);
       } catch (...) {
@@ -280,14 +269,13 @@ DecodedGeometry decodeGeometry(const SignOctree& octree, GeometryContexts scheme
     auto tangentPass = [&](const NormalProgress* follow) {
       RangeDecoder tcoder(tangent.data, tangent.available, !tangent.complete());
       if (mixed) {
-        const TangentNeighbourhood neighbourhood = params->tangentNeighbourhood(neighbours, std::move(axes));
+        const TangentNeighbourhood neighbourhood = params->tangentNeighbourhood(neighbours, vertexFrame);
         out.tangents = traversal.tangentPass(tcoder, out.vertices, q[0], q[1], &q[2], ref, &neighbourhood, follow);
       } else {
         out.tangents = traversal.tangentPass(tcoder, out.vertices, q[0], q[1], &q[2], ref);
       }
     };
     if (threads > 1 && !ref && normal.complete() && tangent.present()) {
-      // frames is used by the normal pass only, until both are done.
       parallelFor(2, threads, [&](std::size_t pass) { pass == 0 ? normalPass(&progress) : tangentPass(&progress); });
       if (out.normals != n) out.tangents = 0;  // as if never read: tangents follow whole normals
     } else {
@@ -301,7 +289,7 @@ DecodedGeometry decodeGeometry(const SignOctree& octree, GeometryContexts scheme
     if (i < out.normals) r[2] = params->dequantize(2, q[2][i]);
     if (i < out.tangents) r[0] = params->dequantize(0, q[0][i]), r[1] = params->dequantize(1, q[1][i]);
     const SurfaceVertex& v = out.vertices[i];
-    out.positions[i] = placeVertex(octree, v, frames.get(v.corners, v.edges), r);
+    out.positions[i] = placeVertex(octree, v, vertexFrame[i], r);
   }
   return out;
 }

@@ -40,14 +40,13 @@ struct GeometryParams {
     const double width = double(hi[axis]) - double(lo[axis]);
     return double(lo[axis]) + (q + 0.5) * width / bins(axis);
   }
-  // neighbours: earlierFaceNeighbours of the vertices (kept by reference).
-  NormalNeighbourhood neighbourhood(const std::vector<std::uint32_t>& neighbours, const std::vector<Vec3>& normals) const {
-    return NormalNeighbourhood(neighbours, normals, values(2), quantizer(2));
+  // neighbours: earlierFaceNeighbours of the vertices; frames: theirs (both kept by reference).
+  NormalNeighbourhood neighbourhood(const std::vector<std::uint32_t>& neighbours, const VertexFrames& frames) const {
+    return NormalNeighbourhood(neighbours, frames, values(2), quantizer(2));
   }
-  // axes[i]: vertex i's frame x axis, then y axis.
   TangentNeighbourhood tangentNeighbourhood(const std::vector<std::uint32_t>& neighbours,
-                                            std::vector<std::array<double, 6>> axes) const {
-    return TangentNeighbourhood(neighbours, std::move(axes), {values(0), values(1)}, {quantizer(0), quantizer(1)});
+                                            const VertexFrames& frames) const {
+    return TangentNeighbourhood(neighbours, frames, {values(0), values(1)}, {quantizer(0), quantizer(1)});
   }
   // Bins and ranges for a largest quantisation error: `normalError` along the
   // normal, `tangentError` along each tangent, in voxels (lattice units), given

@@ -47,6 +47,7 @@
 #include <vector>
 
 #include "isoz/core/entropy/bit_model.h"
+#include "isoz/core/codec/local_frame.h"
 #include "isoz/core/entropy/logistic_mixer.h"
 #include "isoz/core/format/stream_format.h"
 #include "isoz/core/octree/sign_octree.h"
@@ -163,13 +164,12 @@ struct AxisQuantizer {
 // residual (see the header comment). Built identically by encoder and decoder.
 class NormalNeighbourhood {
  public:
-  // normals[i]: vertex i's frame normal; dequantize(q): a normal bin's value;
-  // bin(r): the bin of a normal value.
-  // neighbours: earlierFaceNeighbours of the vertices; kept by reference.
+  // frames[i]: vertex i's frame (its z axis is the normal);
+  // neighbours: earlierFaceNeighbours of the vertices; both kept by reference.
   // values[q]: a normal bin's value; bin: the normal axis's quantiser.
-  NormalNeighbourhood(const std::vector<std::uint32_t>& neighbours, const std::vector<std::array<double, 3>>& normals,
+  NormalNeighbourhood(const std::vector<std::uint32_t>& neighbours, const VertexFrames& frames,
                       std::vector<double> values, AxisQuantizer bin)
-      : normals_(normals), neighbours_(neighbours), value_(std::move(values)), bin_(bin) {}
+      : frames_(frames), neighbours_(neighbours), value_(std::move(values)), bin_(bin) {}
 
   // 0 when no earlier face neighbour exists, else 1 + the bin of the mean
   // projected displacement. z: the normal bins coded so far.
@@ -179,8 +179,8 @@ class NormalNeighbourhood {
     for (int a = 0; a < 3; ++a) {
       const std::uint32_t j = neighbours_[i * 3 + std::size_t(a)];
       if (j == kNone) continue;
-      const auto& ni = normals_[i];
-      const auto& nj = normals_[j];
+      const auto& ni = frames_[i].axis[2];
+      const auto& nj = frames_[j].axis[2];
       sum += value_[z[j]] * (ni[0] * nj[0] + ni[1] * nj[1] + ni[2] * nj[2]);
       ++count;
     }
@@ -198,8 +198,8 @@ class NormalNeighbourhood {
     for (int a = 0; a < 3; ++a) {
       const std::uint32_t j = neighbours_[i * 3 + std::size_t(a)];
       if (j == kNone || ref[j][2] == 0) continue;
-      const auto& ni = normals_[i];
-      const auto& nj = normals_[j];
+      const auto& ni = frames_[i].axis[2];
+      const auto& nj = frames_[j].axis[2];
       sum += (value_[z[j]] - value_[ref[j][2] - 1u]) * (ni[0] * nj[0] + ni[1] * nj[1] + ni[2] * nj[2]);
       ++count;
     }
@@ -208,7 +208,7 @@ class NormalNeighbourhood {
 
  private:
   static constexpr std::uint32_t kNone = kNoNeighbour;
-  const std::vector<std::array<double, 3>>& normals_;
+  const VertexFrames& frames_;
   const std::vector<std::uint32_t>& neighbours_;  // 3 per vertex: the -x, -y, -z cell's first vertex
   std::vector<double> value_;
   AxisQuantizer bin_;
@@ -222,27 +222,27 @@ class NormalNeighbourhood {
 // encoder and decoder, in IEEE double.
 class TangentNeighbourhood {
  public:
-  // axes[i]: vertex i's frame x axis, then y axis; values[a][q], bins[a]: the
-  // bin values and quantisers of the tangent axes a = 0, 1.
-  TangentNeighbourhood(const std::vector<std::uint32_t>& neighbours, std::vector<std::array<double, 6>> axes,
+  // frames[i]: vertex i's frame (x and y axes); both kept by reference.
+  // values[a][q], bins[a]: the bin values and quantisers of the tangent axes a = 0, 1.
+  TangentNeighbourhood(const std::vector<std::uint32_t>& neighbours, const VertexFrames& frames,
                        std::array<std::vector<double>, 2> values, std::array<AxisQuantizer, 2> bins)
-      : neighbours_(neighbours), axes_(std::move(axes)), value_(std::move(values)), bin_(bins) {}
+      : neighbours_(neighbours), frames_(frames), value_(std::move(values)), bin_(bins) {}
 
   // {x state, y state} of vertex i; x, y: the tangent bins coded so far.
   std::array<std::size_t, 2> state(std::size_t i, const std::vector<std::uint8_t>& x,
                                    const std::vector<std::uint8_t>& y) const {
     double sx = 0, sy = 0;
     int count = 0;
-    const auto& ai = axes_[i];
+    const auto& fi = frames_[i].axis;
     for (int a = 0; a < 3; ++a) {
       const std::uint32_t j = neighbours_[i * 3 + std::size_t(a)];
       if (j == kNoNeighbour) continue;
-      const auto& aj = axes_[j];
+      const auto& fj = frames_[j].axis;
       const double dx = value_[0][x[j]], dy = value_[1][y[j]];
       double t[3];
-      for (int k = 0; k < 3; ++k) t[k] = dx * aj[std::size_t(k)] + dy * aj[std::size_t(3 + k)];
-      sx += t[0] * ai[0] + t[1] * ai[1] + t[2] * ai[2];
-      sy += t[0] * ai[3] + t[1] * ai[4] + t[2] * ai[5];
+      for (int k = 0; k < 3; ++k) t[k] = dx * fj[0][std::size_t(k)] + dy * fj[1][std::size_t(k)];
+      sx += t[0] * fi[0][0] + t[1] * fi[0][1] + t[2] * fi[0][2];
+      sy += t[0] * fi[1][0] + t[1] * fi[1][1] + t[2] * fi[1][2];
       ++count;
     }
     if (count == 0) return {0, 0};
@@ -251,7 +251,7 @@ class TangentNeighbourhood {
 
  private:
   const std::vector<std::uint32_t>& neighbours_;
-  std::vector<std::array<double, 6>> axes_;
+  const VertexFrames& frames_;
   std::array<std::vector<double>, 2> value_;
   std::array<AxisQuantizer, 2> bin_;
 };

@@ -32,17 +32,32 @@ LocalFrame computeSheetFrame(std::uint8_t corners, std::uint16_t edges);
 // Frames of the configurations met so far (a few hundred at most).
 class SheetFrameCache {
  public:
-  const LocalFrame& get(std::uint8_t corners, std::uint16_t edges) {
+  // (The reference is valid until the next configuration is met.)
+  const LocalFrame& get(std::uint8_t corners, std::uint16_t edges) { return frames_[index(corners, edges)]; }
+  // The configuration's place in frames().
+  std::uint32_t index(std::uint8_t corners, std::uint16_t edges) {
     const Key key = (Key(corners) << 16) | edges;
-    if (const std::uint32_t* i = index_.find(key)) return frames_[*i];
+    if (const std::uint32_t* i = index_.find(key)) return *i;
     index_.insert(key, std::uint32_t(frames_.size()));
     frames_.push_back(computeSheetFrame(corners, edges));
-    return frames_.back();
+    return std::uint32_t(frames_.size() - 1);
   }
+  const std::vector<LocalFrame>& frames() const { return frames_; }
 
  private:
   FlatMap<std::uint32_t> index_;
   std::vector<LocalFrame> frames_;
+};
+
+// The frame of every vertex of a list, as its configuration's place in a
+// table of the configurations' frames: 4 bytes a vertex where copies of the
+// axes took 72, and the table stays in cache while the geometry passes read
+// the frames of a vertex's neighbours. Read-only once made, so the normal
+// and the tangent pass (two threads) share it.
+struct VertexFrames {
+  std::vector<std::uint32_t> of;   // per vertex: its frame in `frames`
+  std::vector<LocalFrame> frames;  // per configuration met
+  const LocalFrame& operator[](std::size_t vertex) const { return frames[of[vertex]]; }
 };
 
 }  // namespace isoz
