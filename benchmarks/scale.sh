@@ -105,7 +105,19 @@ print("%.2f" % (j["read_seconds"] + j["mesh_seconds"]))' "$out/last.log")
     run "$name" isoz "encode" "$threads" "$out/$name.isoz" -- \
       "$isoz" encode "$input" -o "$out/$name.isoz" --threads "$threads" -q
     run "$name" isoz "decode -> ply" "$threads" "$out/$name.ply" -- \
-      "$isoz" decode "$out/$name.isoz" -o "$out/$name.ply" --threads "$threads" -q
+      "$isoz" decode "$out/$name.isoz" -o "$out/$name.ply" --threads "$threads"
+    # The decoder's own clock (decode + mesh, without starting and writing
+    # the PLY) and the vertices it made per second of it.
+    rate=$(/usr/bin/python3 -c 'import re,sys
+t = open(sys.argv[1]).read()
+m = re.search(r"decode \+ mesh ([0-9.]+) (ms|s)", t)
+v = re.search(r"^mesh +([0-9,]+) vertices", t, re.M)
+s = float(m.group(1)) / (1000.0 if m.group(2) == "ms" else 1.0)
+n = int(v.group(1).replace(",", ""))
+print("%.2f %.2f" % (s, n / s / 1e6))' "$out/last.log")
+    read -r own mvs <<< "$rate"
+    echo "$name,isoz,decode+mesh (own clock),$threads,$own,,," >> "$csv"
+    printf "  %-9s %-26s %2s thread(s)  wall %7.2f s  (in process: %.2f M vertices/s)\n" isoz "decode + mesh" "$threads" "$own" "$mvs"
     # The level-set output (meshToLevelSet of the decoded mesh) is timed on the dragon.
     if [ "$input" = "$dragon" ]; then
       run "$name" isoz "decode -> vdb" "$threads" "$out/$name.dec.vdb" -- \
