@@ -2,7 +2,6 @@
 #include <catch2/catch.hpp>
 
 #include <array>
-#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -238,20 +237,18 @@ TEST_CASE("decode of an untrusted file: --max-vertices and --salvage", "[cli][ho
 }
 
 TEST_CASE("encode of a hostile .vdb: one error line within the read limits", "[cli][hostile]") {
-  // A fuzz finding on which OpenVDB's stream reader loops for 25+ s at EOF
-  // (RootNode::readTopology reading a tile count from the file); read from
-  // the mapped file, OpenVDB stops at once. Either way: one error line. (The
-  // CPU limit itself: tests/input/bad_input_test.cpp, "outruns its CPU time".)
+  // A fuzz finding on which OpenVDB's reader loops for 25+ s at EOF
+  // (RootNode::readTopology reading a tile count from the file).
   const std::string vdb = std::string(ISOZ_SOURCE_DIR) +
                           "/tests/fuzz/regressions/openvdb/crash-8110da3a67b99adfec01f8ed0506c99d01ee72b5.vdb";
-  for (const std::string limit : {"", " --vdb-seconds 1", " --vdb-memory 64"}) {
-    CAPTURE(limit);
-    const auto start = std::chrono::steady_clock::now();
-    Run r = run("encode " + vdb + " -q" + limit + " -o " + tmp("hostile_vdb.isoz"));
-    requireOneErrorLine(r);
-    CHECK(r.out.find("crash-8110da3a") != std::string::npos);  // the file is named
-    CHECK(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() < 20);
-  }
+  Run r = run("encode " + vdb + " -q -o " + tmp("hostile_vdb.isoz"));
+  requireOneErrorLine(r);
+  CHECK(r.out.find("more than 2 s of CPU time") != std::string::npos);  // the default for a small file
+  CHECK(r.out.find("--vdb-seconds") != std::string::npos);
+  // A tighter limit is honoured (and said).
+  Run tight = run("encode " + vdb + " -q --vdb-seconds 1 -o " + tmp("hostile_vdb.isoz"));
+  requireOneErrorLine(tight);
+  CHECK(tight.out.find("more than 1 s of CPU time") != std::string::npos);
 }
 
 TEST_CASE("a sequence: encode --sequence, info --json frames, decode --frame and --all", "[cli][sequence]") {

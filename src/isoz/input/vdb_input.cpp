@@ -1,5 +1,8 @@
 #include "isoz/input/vdb_input.h"
 
+#include <fcntl.h>
+#include <sys/mman.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -30,6 +33,60 @@ std::string allGridList(const openvdb::GridPtrVec& grids) {
   return list;
 }
 
+// std::streambuf over bytes in memory, seekable within them; a read past the
+// end gets end of file.
+class MemoryBuf : public std::streambuf {
+ public:
+  MemoryBuf(const char* data, std::size_t size) {
+    char* p = const_cast<char*>(data);  // only ever read
+    setg(p, p, p + size);
+  }
+
+ protected:
+  pos_type seekoff(off_type off, std::ios_base::seekdir dir, std::ios_base::openmode) override {
+    const off_type base = dir == std::ios_base::beg ? 0 : (dir == std::ios_base::cur ? gptr() - eback() : egptr() - eback());
+    if (off < -base || off > (egptr() - eback()) - base) return pos_type(off_type(-1));
+    setg(eback(), eback() + base + off, egptr());
+    return pos_type(base + off);
+  }
+  pos_type seekpos(pos_type pos, std::ios_base::openmode which) override {
+    return seekoff(off_type(pos), std::ios_base::beg, which);
+  }
+};
+
+// The grid of a one-grid .vdb file, parsed from the file mapped into memory
+// as an OpenVDB stream (a .vdb file is one, with its grids' offsets besides).
+// io::File reads through a std::ifstream with a seek and a read call per
+// leaf: a 2048^3 level set (404 k leaves) took 3.7-4.6 s that way here. Its
+// delayed loading maps the file too and is as fast, but on corrupt files it
+// reads past what the file holds: the fuzz regressions gave a different error
+// from run to run. Here a read past the end is end of file, the same every
+// time. Null when the file cannot be mapped (then io::File reads it).
+openvdb::GridBase::Ptr readOnlyGrid(const std::string& path) {
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) return nullptr;
+  struct stat st {};
+  if (fstat(fd, &st) != 0 || !S_ISREG(st.st_mode) || st.st_size <= 0) {
+    ::close(fd);
+    return nullptr;
+  }
+  const std::size_t size = std::size_t(st.st_size);
+  void* map = mmap(nullptr, size, PROT_READ, MAP_PRIVATE, fd, 0);
+  ::close(fd);
+  if (map == MAP_FAILED) return nullptr;  // e.g. under a tight address-space limit
+  struct Unmap {
+    void* p;
+    std::size_t n;
+    ~Unmap() { munmap(p, n); }
+  } unmap{map, size};
+  MemoryBuf buf(static_cast<const char*>(map), size);
+  std::istream in(&buf);
+  openvdb::io::Stream stream(in, /*delayLoad=*/false);
+  openvdb::GridPtrVecPtr grids = stream.getGrids();
+  if (!grids || grids->size() != 1) throw InputError("expected one grid");
+  return grids->front();
+}
+
 // Opens `path` and reads the chosen grid. Throws InputError, or std::bad_alloc
 // as it is (the limited read tells running out of memory from other errors).
 openvdb::FloatGrid::Ptr readFloatGrid(const std::string& path, const InputOptions& options) {
@@ -38,20 +95,7 @@ openvdb::FloatGrid::Ptr readFloatGrid(const std::string& path, const InputOption
   openvdb::GridBase::Ptr base;
   openvdb::GridPtrVecPtr metas;
   try {
-    // Mapped (delayLoad), then every buffer read at once below: OpenVDB's
-    // stream reading makes a seek and a read call per leaf, which took a
-    // 2048^3 level set (404 k leaves) 3.7-4.6 s here, against 2.2-3.3 s
-    // from the mapping. Nothing stays out of core: timing is honest and
-    // later access thread-safe.
-    try {
-      file.open(/*delayLoad=*/true);
-    } catch (const std::bad_alloc&) {
-      throw;
-    } catch (const std::exception&) {
-      // Not mappable (under a tight address-space limit: ENOMEM; or not a
-      // regular file): OpenVDB's stream reading, whose error is the one said.
-      file.open(/*delayLoad=*/false);
-    }
+    file.open(/*delayLoad=*/false);
     metas = file.readAllGridMetadata();
   } catch (const std::bad_alloc&) {
     throw;
@@ -82,8 +126,8 @@ openvdb::FloatGrid::Ptr readFloatGrid(const std::string& path, const InputOption
   }
 
   try {
-    base = file.readGrid(chosen->getName());
-    base->readNonresidentBuffers();
+    if (metas->size() == 1) base = readOnlyGrid(path);
+    if (!base) base = file.readGrid(chosen->getName());
   } catch (const std::bad_alloc&) {
     throw;
   } catch (const std::exception& e) {
