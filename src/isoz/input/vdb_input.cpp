@@ -61,7 +61,9 @@ class MemoryBuf : public std::streambuf {
 // delayed loading maps the file too and is as fast, but on corrupt files it
 // reads past what the file holds: the fuzz regressions gave a different error
 // from run to run. Here a read past the end is end of file, the same every
-// time. Null when the file cannot be mapped (then io::File reads it).
+// time. Null when the file cannot be mapped (then io::File reads it). (A
+// file cut short while it is mapped ends the reading process with SIGBUS:
+// the limited child's is reported as a crash; --vdb-trusted trusts it.)
 openvdb::GridBase::Ptr readOnlyGrid(const std::string& path) {
   const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
   if (fd < 0) return nullptr;
@@ -83,7 +85,8 @@ openvdb::GridBase::Ptr readOnlyGrid(const std::string& path) {
   std::istream in(&buf);
   openvdb::io::Stream stream(in, /*delayLoad=*/false);
   openvdb::GridPtrVecPtr grids = stream.getGrids();
-  if (!grids || grids->size() != 1) throw InputError("expected one grid");
+  if (!grids || grids->size() != 1)
+    throw InputError("its data holds " + std::to_string(grids ? grids->size() : 0) + " grids where its header names one");
   return grids->front();
 }
 
@@ -95,7 +98,7 @@ openvdb::FloatGrid::Ptr readFloatGrid(const std::string& path, const InputOption
   openvdb::GridBase::Ptr base;
   openvdb::GridPtrVecPtr metas;
   try {
-    file.open(/*delayLoad=*/false);
+    file.open(/*delayLoad=*/false);  // no delayed loading: timing is honest and later access thread-safe
     metas = file.readAllGridMetadata();
   } catch (const std::bad_alloc&) {
     throw;
