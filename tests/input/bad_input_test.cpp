@@ -1,5 +1,6 @@
 // Every kind of bad input is one InputError with a message that says what is wrong.
 #include <catch2/catch.hpp>
+#include <unistd.h>
 
 #include <chrono>
 #include <climits>
@@ -397,7 +398,7 @@ TEST_CASE("a .vdb read in a child process gives the same grid, or the same error
 // The limits themselves, on reads that break them for sure (OpenVDB's own
 // misbehaviour on a corrupt file depends on how it reads: the fuzz findings
 // that looped in its stream reader fail at once from the mapped file).
-TEST_CASE("the limited read ends a read that outruns its CPU time or memory, and says how to raise each",
+TEST_CASE("the limited read ends a read that outruns its CPU time, wall time or memory, and says how to raise each",
           "[input][errors][vdb]") {
   VdbReadLimits limits;
   limits.cpuSeconds = 1;
@@ -410,6 +411,16 @@ TEST_CASE("the limited read ends a read that outruns its CPU time or memory, and
                                       }),
                     Contains("OpenVDB read spin.vdb for more than 1 s of CPU time") && Contains("--vdb-seconds"));
   CHECK(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() < 20);
+  // A read that blocks uses no CPU: the wall-clock bound (4 x 1 s + 5 s) ends it.
+  const auto blocked = std::chrono::steady_clock::now();
+  CHECK_THROWS_WITH(input::runLimited("blocked.vdb", limits,
+                                      [] {
+                                        for (;;) pause();
+                                      }),
+                    Contains("OpenVDB's read of blocked.vdb took more than 9 s of wall time"));
+  const double waited = std::chrono::duration<double>(std::chrono::steady_clock::now() - blocked).count();
+  CHECK(waited > 8);
+  CHECK(waited < 30);
   if (!input::limitsMemory()) return;  // not under AddressSanitizer
   CHECK_THROWS_WITH(input::runLimited("big.vdb", limits,
                                       [] {

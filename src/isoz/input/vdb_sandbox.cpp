@@ -70,6 +70,9 @@ std::string mib(std::uint64_t bytes) {
   return s.str();
 }
 
+// The wall-clock bound of a limited read: 4x its CPU time, and 5 s more.
+unsigned wallSeconds(const VdbReadLimits& limits) { return unsigned(std::ceil(4 * limits.cpuSeconds)) + 5; }
+
 [[noreturn]] void child(int out, const VdbReadLimits& limits, const std::function<void()>& read) {
   // (read() may write its result to a pipe of its own: runLimited's second form.)
   // OpenVDB's warnings come again from the parent's own read.
@@ -78,7 +81,7 @@ std::string mib(std::uint64_t bytes) {
   // A crash must end the child, not run the parent's crash handlers (a test
   // framework's would report a failure from the child; an application's
   // might write a crash report): the parent reports the signal.
-  for (int sig : {SIGABRT, SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGXCPU, SIGTRAP}) signal(sig, SIG_DFL);
+  for (int sig : {SIGABRT, SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGXCPU, SIGTRAP, SIGALRM}) signal(sig, SIG_DFL);
 #ifdef ISOZ_FUZZING_BUILD
   // Likewise libFuzzer's death callback, which a sanitizer's report in the
   // child would run: it would save the input as a crash the parent survives.
@@ -87,6 +90,9 @@ std::string mib(std::uint64_t bytes) {
   rlimit cpu{};
   cpu.rlim_cur = cpu.rlim_max = rlim_t(std::ceil(limits.cpuSeconds));
   setrlimit(RLIMIT_CPU, &cpu);
+  // Wall time too: a child that blocks (it uses no CPU then) must not keep
+  // the parent waiting on its pipe for ever. Generous, for a busy machine.
+  alarm(wallSeconds(limits));
   const std::uint64_t used = limitsMemory() ? addressSpaceBytes() : 0;
   if (used > 0) {
     rlimit as{};
@@ -195,6 +201,12 @@ void runChild(const std::string& path, const VdbReadLimits& limits, const std::f
     if (sig == SIGXCPU || sig == SIGKILL) {
       std::ostringstream s;
       s << "OpenVDB read " << path << " for more than " << std::ceil(limits.cpuSeconds) << " s of CPU time" << raise;
+      throw InputError(s.str());
+    }
+    if (sig == SIGALRM) {
+      std::ostringstream s;
+      s << "OpenVDB's read of " << path << " took more than " << wallSeconds(limits)
+        << " s of wall time (4x --vdb-seconds, and 5 s more)" << raise;
       throw InputError(s.str());
     }
     throw InputError("OpenVDB crashed reading " + path + " (signal " + std::to_string(sig) + "): the file is corrupt");

@@ -19,7 +19,8 @@ bool limitsMemory();
 
 // Runs read() in a child process under `limits` (already resolved) and
 // returns if it returned. Throws InputError naming `path` if it threw (its
-// message), ran out of memory or CPU time, or died of a signal. read() runs
+// message), ran out of memory or CPU time, took more than 4x its CPU time and
+// 5 s of wall time (a child that blocks), or died of a signal. read() runs
 // in a forked copy of this process: it must not need other threads (OpenVDB's
 // file reading does not). Without fork (not POSIX), calls nothing.
 void runLimited(const std::string& path, const VdbReadLimits& limits, const std::function<void()>& read);
