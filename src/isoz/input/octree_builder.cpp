@@ -66,11 +66,12 @@ class MaskSignSource : public CornerSignSource {
   static std::uint8_t unitCellSigns(Accessor& acc, const Coord& c0) {
     const MaskTree::LeafNodeType* leaf = acc.probeConstLeaf(c0);
     if (!leaf) return acc.isValueOn(c0) ? 0xFF : 0;  // a tile (or the background) holds all 8
-    // LeafNode offsets are x * 64 + y * 8 + z: word x, bit 8 y + z.
+    // LeafNode offsets are x * 64 + y * 8 + z: word x, bit 8 y + z; the +x
+    // corners are the next word's same bits.
     const auto& mask = leaf->getValueMask();
-    const int x = c0.x() & 7, b = ((c0.y() & 7) << 3) | (c0.z() & 7);
-    const std::uint64_t w0 = mask.getWord<std::uint64_t>(openvdb::Index(x)) >> b;
-    const std::uint64_t w1 = mask.getWord<std::uint64_t>(openvdb::Index(x + 1)) >> b;
+    const openvdb::Index n = MaskTree::LeafNodeType::coordToOffset(c0), b = n & 63;
+    const std::uint64_t w0 = mask.getWord<std::uint64_t>(n >> 6) >> b;
+    const std::uint64_t w1 = mask.getWord<std::uint64_t>((n >> 6) + 1) >> b;
     std::uint8_t m = 0;
     for (int c = 0; c < 8; ++c) {
       const std::uint64_t w = cornerDx(c) ? w1 : w0;

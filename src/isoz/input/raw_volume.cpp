@@ -129,7 +129,6 @@ struct Window {
   std::vector<std::uint8_t> sign;  // 1 = inside; 0 outside or outside the volume
   int z0 = 0;
 
-  bool valid(int p) const { return z0 - kMargin + p >= 0 && z0 - kMargin + p < nz; }
   const float* valuesAt(int p) const { return values.data() + std::size_t(p) * slice; }
   const std::uint8_t* signAt(int p) const { return sign.data() + std::size_t(p) * slice; }
 };

@@ -62,6 +62,8 @@ namespace {
 // an accessor look-up per value: 24 look-ups a vertex were the largest part
 // of a 2048^3 encode's placement. The same values, so the same positions.
 class CellValues {
+  using Leaf = openvdb::FloatGrid::TreeType::LeafNodeType;
+
  public:
   CellValues(const Accessor& acc, const openvdb::Coord& base, Placement placement)
       : n_(placement == Placement::Qef ? 4 : 2), margin_(placement == Placement::Qef ? 1 : 0) {
@@ -80,7 +82,7 @@ class CellValues {
           const int x0 = std::max(lo.x(), lx), x1 = std::min(hi.x(), lx + 7);
           const int y0 = std::max(lo.y(), ly), y1 = std::min(hi.y(), ly + 7);
           const int z0 = std::max(lo.z(), lz), z1 = std::min(hi.z(), lz + 7);
-          const openvdb::FloatGrid::TreeType::LeafNodeType* leaf = acc.probeConstLeaf(o);
+          const Leaf* leaf = acc.probeConstLeaf(o);
           // No leaf: a tile (or the background) holds the whole 8^3 region.
           const float* data = leaf ? leaf->buffer().data() : nullptr;
           const float tile = leaf ? 0.0f : acc.getValue(o);
@@ -88,7 +90,7 @@ class CellValues {
             for (int y = y0; y <= y1; ++y)
               for (int x = x0; x <= x1; ++x)
                 v_[((z - lo.z()) * n_ + (y - lo.y())) * n_ + (x - lo.x())] =
-                    data ? data[((x - lx) << 6) | ((y - ly) << 3) | (z - lz)] : tile;  // LeafNode::coordToOffset
+                    data ? data[Leaf::coordToOffset(openvdb::Coord(x, y, z))] : tile;
         }
   }
   int n_, margin_;

@@ -1,7 +1,5 @@
 #include "isoz/core/codec/geometry_traversal.h"
 
-#include <algorithm>
-
 namespace isoz {
 namespace {
 
@@ -13,10 +11,6 @@ bool stepDown(Key k, int a, Key& out) {
   out = packKey(c[0], c[1], c[2]);
   return true;
 }
-
-}  // namespace
-
-namespace {
 
 // For every cell of the finest level, the cell one step down each axis
 // (3 entries a cell, kNoNeighbour where that cell is not in the octree), top
