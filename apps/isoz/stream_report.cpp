@@ -71,6 +71,7 @@ nlohmann::json toJson(const StreamSummary& s) {
       {"inside", insideName(h.inside)},
       {"contexts", schemeName(h.scheme)},
       {"mixed_geometry", h.mixedGeometry},
+      {"ranked_bins", h.rankedBins},
       {"levels", h.domain.levels},
       {"brick_level", st.brickLevel},
       {"bricks", st.bricks},

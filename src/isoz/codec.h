@@ -57,6 +57,10 @@ struct EncodeOptions {
   // 10% smaller on CT scans); false writes the single contexts of format 2.0
   // (inter frames 2.3), which older decoders read. The paper scheme ignores it.
   bool mixedGeometry = true;
+  // Mixed geometry: send each bin as its rank by distance from a prediction
+  // (format 2.5; the decoder codes about 5 bits a vertex instead of 11);
+  // false writes 2.4's binary digits, which 2.4 decoders read.
+  bool rankedBins = true;
   // Quantisation bins of the two tangent residuals and of the normal one
   // (2..255 each). Tangent errors slide along the surface and cost little
   // distortion, normal ones do not: 6 / 20 gives lower distortion than the

@@ -335,14 +335,16 @@ TEST_CASE("info names the format version and whether the geometry contexts are m
   const std::string file = tmp("mixed.isoz");
   REQUIRE(run("encode " + data("volumes/head_mr_vtk_48x62x42_uint8.raw.gz") + " --iso 60 -q -o " + file).status == 0);
   for (const auto& [path, version, mixed] :
-       {std::tuple<std::string, std::string, bool>{old, "2.0", false}, {file, "2.4", true}}) {
+       {std::tuple<std::string, std::string, bool>{old, "2.0", false}, {file, "2.5", true}}) {
     Run info = run("info " + path + " --json");
     CAPTURE(path, info.out);
     REQUIRE(info.status == 0);
     const nlohmann::json j = nlohmann::json::parse(info.out);
     CHECK(j["format_version"] == version);
     CHECK(j["mixed_geometry"] == mixed);
+    CHECK(j["ranked_bins"] == mixed);  // the encoder's default with mixed geometry
     Run text = run("info " + path);
     CHECK((text.out.find("mixed geometry") != std::string::npos) == mixed);
+    CHECK((text.out.find("ranked bins (format 2.5)") != std::string::npos) == mixed);
   }
 }

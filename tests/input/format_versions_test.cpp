@@ -3,7 +3,8 @@
 // head_mr_vtk_48x62x42_uint8.raw.gz --iso 60` at commit 446cac3) still
 // decodes, the single geometry contexts still write it byte for byte, and the
 // mixed geometry of 2.4 codes the same vertices in fewer bytes (with nearest
-// bins; the default optimised tangent bins move some).
+// bins; the default optimised tangent bins move some). The ranked bins of 2.5
+// code the same bins again, in other bits.
 #include <catch2/catch.hpp>
 
 #include <fstream>
@@ -26,7 +27,7 @@ std::vector<std::uint8_t> readFile(const std::string& path) {
 }
 
 // The stream `isoz encode` makes of the source, with the geometry contexts asked for.
-std::vector<std::uint8_t> encodeHeadMr(bool mixed, double rdoTangent = 0) {
+std::vector<std::uint8_t> encodeHeadMr(bool mixed, double rdoTangent = 0, bool ranked = false) {
   InputOptions in;
   in.iso = 60;
   const InputGrid grid = loadInput(test::sharedData("volumes/head_mr_vtk_48x62x42_uint8.raw.gz"), in);
@@ -36,6 +37,7 @@ std::vector<std::uint8_t> encodeHeadMr(bool mixed, double rdoTangent = 0) {
   EncodeOptions options;
   options.mixedGeometry = mixed;
   options.rdoTangent = rdoTangent;
+  options.rankedBins = ranked;
   return encodeStream(std::move(built.octree), built.header, options, nullptr, &positions);
 }
 
@@ -62,9 +64,35 @@ TEST_CASE("a format 2.0 stream still decodes, and mixed geometry codes its verti
   CHECK(mixed.size() * 100 < old.size() * 95);
   // The default rate-distortion optimised tangent bins: fewer bytes still,
   // the same octree, normals as before.
-  const std::vector<std::uint8_t> optimised = encodeHeadMr(true, EncodeOptions().rdoTangent);
+  const std::vector<std::uint8_t> optimised = encodeHeadMr(true, EncodeOptions().rdoTangent, false);
   CHECK(optimised.size() < mixed.size());
   const Decoded c = decodeStream(optimised.data(), optimised.size());
   CHECK(c.octree == a.octree);
   CHECK(c.vertexPositions != a.vertexPositions);
+}
+
+TEST_CASE("ranked bins (format 2.5) code the bins of 2.4's mixed geometry, and a decoder reads both", "[format]") {
+  const std::vector<std::uint8_t> digits = encodeHeadMr(true, 0, false);
+  const std::vector<std::uint8_t> ranked = encodeHeadMr(true, 0, true);
+  CHECK(digits[5] == kFormatMinorMixed);
+  CHECK(ranked[5] == kFormatMinorRanked);
+  const Decoded a = decodeStream(digits.data(), digits.size());
+  const Decoded b = decodeStream(ranked.data(), ranked.size());
+  CHECK_FALSE(a.header.rankedBins);
+  CHECK(b.header.rankedBins);
+  CHECK(b.header.mixedGeometry);
+  CHECK(a.octree == b.octree);
+  // Nearest bins both: the same quantised positions, from other bits.
+  CHECK(a.vertexPositions == b.vertexPositions);
+  CHECK(digits != ranked);
+  // Every prefix of the ranked geometry decodes (positions of the vertices
+  // not reached stay at their predictions).
+  for (std::size_t cut = ranked.size() - 1; cut > ranked.size() * 9 / 10; cut -= 97) {
+    DecodeOptions o;
+    o.allowPrefix = true;
+    o.maxBytes = cut;
+    const Decoded p = decodeStream(ranked.data(), ranked.size(), o);
+    CHECK(p.octree == b.octree);
+    CHECK(p.normalsDecoded <= b.normalsDecoded);
+  }
 }

@@ -195,7 +195,7 @@ Decoded decode(const std::uint8_t* data, std::size_t size, const DecodeOptions& 
       const GeometryReference gref =
           brickGeometryReference(h.geometryReference ? options.vertexReference : nullptr, h.domain, domain,
                                  reference && h.versionMinor != kFormatMinorInterUnmoved ? reference->motion() : nullptr);
-      r.geometry = decodeGeometry(r.octree, geometryContexts(h.scheme, h.mixedGeometry), params ? &*params : nullptr, normal, tangent, gref, geometryThreads);
+      r.geometry = decodeGeometry(r.octree, geometryContexts(h.scheme, h.mixedGeometry, h.rankedBins), params ? &*params : nullptr, normal, tangent, gref, geometryThreads);
       r.geometryDecoded = whole;
       r.normals = r.geometry.normals, r.tangents = r.geometry.tangents;
     }

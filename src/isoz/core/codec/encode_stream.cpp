@@ -75,6 +75,7 @@ void fillHeader(const Domain& domain, std::uint8_t rootCorners, int B, StreamHea
   header.domain = domain;
   header.scheme = options.scheme;
   header.mixedGeometry = options.mixedGeometry;
+  header.rankedBins = options.rankedBins;
   header.interFrame = options.reference != nullptr;
   header.geometryReference = header.interFrame && geometry && options.vertexReference != nullptr;
   header.rootCorners = rootCorners;
@@ -240,7 +241,7 @@ std::vector<std::uint8_t> encodeSplit(const BrickSplit& split, const StreamHeade
       const GeometryResiduals residuals = geometryResiduals(split.bricks[b], positionsOf(b, cut));
       std::vector<Vec3>().swap(cut);
       std::vector<Vec3>().swap(brickPositions[b]);
-      bricks[b].geometry = encodeGeometry(split.bricks[b], geometryContexts(options.scheme, options.mixedGeometry), params, residuals,
+      bricks[b].geometry = encodeGeometry(split.bricks[b], geometryContexts(options.scheme, options.mixedGeometry, options.rankedBins), params, residuals,
                                           decodedPositions ? &bricks[b].decoded : nullptr, reference, geometryThreads,
                                           {options.rdoNormal, options.rdoTangent});
     });

@@ -187,7 +187,7 @@ GeometryStreams encodeGeometry(const SignOctree& octree, GeometryContexts scheme
   // Rate-distortion optimised bins: mixed geometry only (the models it asks
   // are the mixed ones).
   RateDistortion rdo;
-  const bool optimise = scheme == GeometryContexts::Mixed && (rdoLambda[0] > 0 || rdoLambda[1] > 0);
+  const bool optimise = mixedContexts(scheme) && (rdoLambda[0] > 0 || rdoLambda[1] > 0);
   if (optimise) {
     rdo.lambdaNormal = rdoLambda[0];
     rdo.lambdaTangent = rdoLambda[1];
@@ -213,7 +213,7 @@ GeometryStreams encodeGeometry(const SignOctree& octree, GeometryContexts scheme
         if (follow) follow->publish(0, true);  // release a waiting tangent pass
         throw;
       }
-    } else if (scheme == GeometryContexts::Mixed) {
+    } else if (mixedContexts(scheme)) {
       const TangentNeighbourhood neighbourhood = params.tangentNeighbourhood(neighbours, vertexFrame);
       traversal.tangentPass(tangentCoder, vertices, q[0], q[1], &q[2], ref, &neighbourhood, follow,
                             optimise ? &rdo : nullptr);
@@ -250,7 +250,7 @@ DecodedGeometry decodeGeometry(const SignOctree& octree, GeometryContexts scheme
     std::vector<ReferenceBins> bins;
     if (reference.frame) bins = referenceBins(octree, out.vertices, frames, *params, reference);
     const std::vector<ReferenceBins>* ref = reference.frame ? &bins : nullptr;
-    const bool mixed = scheme == GeometryContexts::Mixed;
+    const bool mixed = mixedContexts(scheme);
     const std::vector<std::uint32_t> neighbours =
         scheme == GeometryContexts::Paper ? std::vector<std::uint32_t>() : earlierFaceNeighbours(octree, out.vertices);
     // Mixed geometry: the tangent contexts read the normal bins, so a tangent

@@ -28,6 +28,16 @@
 // (TangentNeighbourhood; for y, also with the x bin). The tangents so depend on the normals: the decoder's tangent
 // pass follows the normal pass (NormalProgress) instead of running beside it.
 //
+// Ranked bins (the isoz scheme from format 2.5): with mixed geometry, a bin
+// is sent not as its binary digits but as its rank in the order of the bins'
+// distances from a prediction (BinOrder), one "is it this one?" bit per rank
+// until the answer is yes. The normal's prediction is what the earlier face
+// neighbours say (the mean the neighbour state quantises), or, without one,
+// the zero residual; each tangent's is the zero residual. Residuals cluster
+// around their predictions, so a vertex takes about 5 coded bits on average
+// instead of 11 (6 tangent and 20 normal bins: 3 + 3 + 5), with the same
+// contexts and mixing: the decoder does half the arithmetic coding work.
+//
 // Inter frames of a sequence whose stream says so: a vertex whose index-space
 // unit cell held a vertex in the previous decoded frame (vertex_reference.h)
 // codes its bins in contexts of the bins that vertex has in this vertex's
@@ -71,11 +81,16 @@ inline int binBits(int bins) {
 }
 
 // The geometry contexts of a stream: the paper's, the isoz scheme's single
-// contexts (format 2.0-2.3), or the isoz scheme's mixed ones (2.4).
-enum class GeometryContexts : std::uint8_t { Paper, Isoz, Mixed };
-inline GeometryContexts geometryContexts(ContextScheme s, bool mixed) {
-  return s == ContextScheme::Paper ? GeometryContexts::Paper : (mixed ? GeometryContexts::Mixed : GeometryContexts::Isoz);
+// contexts (format 2.0-2.3), its mixed ones with bins sent as binary digits
+// (2.4), or mixed with ranked bins (2.5).
+enum class GeometryContexts : std::uint8_t { Paper, Isoz, Mixed, Ranked };
+inline GeometryContexts geometryContexts(ContextScheme s, bool mixed, bool ranked) {
+  if (s == ContextScheme::Paper) return GeometryContexts::Paper;
+  if (!mixed) return GeometryContexts::Isoz;
+  return ranked ? GeometryContexts::Ranked : GeometryContexts::Mixed;
 }
+// Mixed geometry: 2.4's and 2.5's (the same contexts and mixing).
+inline bool mixedContexts(GeometryContexts s) { return s == GeometryContexts::Mixed || s == GeometryContexts::Ranked; }
 
 inline std::size_t tangentContext(GeometryContexts s, const SurfaceVertex& v) {
   return s == GeometryContexts::Paper ? v.corners : std::size_t(v.corners) * kMaxSheetsPerCell + v.sheet;
@@ -112,8 +127,11 @@ struct GeometryModels {
         zr(reference ? normalReferenceContextCount(binsNormal) * normalNodes : 0),
         tangentMixer(reference ? 6 * tangentNodes : 0),
         normalMixer(reference ? 2 * normalNodes : 0),
-        zNear(mixed(s) ? std::size_t(binsNormal + 1) * normalNodes : 0),
-        zSigns(mixed(s) ? 256 * normalNodes : 0),
+        zNear(mixed(s) ? std::size_t(binsNormal + 1) * (ranked(s) ? 4 : 1) * normalNodes : 0),
+        zSigns(mixed(s) ? 256 * (ranked(s) ? 2 : 1) * normalNodes : 0),
+        zRank(ranked(s) ? normalContextCount(s, binsNormal) * 4 * normalNodes : 0),
+        xRank(ranked(s) ? tangentContextCount(s) * tangentNodes : 0),
+        yRank(ranked(s) ? tangentContextCount(s) * tangentNodes : 0),
         xEdges(mixed(s) ? kEdgeCounts * std::size_t(binsNormal) * tangentNodes : 0),
         yEdges(mixed(s) ? kEdgeCounts * std::size_t(binsNormal) * tangentNodes : 0),
         xNear(mixed(s) ? std::size_t(binsTangent + 1) * std::size_t(binsNormal) * tangentNodes : 0),
@@ -121,7 +139,8 @@ struct GeometryModels {
                        : 0),
         normalIntraMixer(mixed(s) ? normalNodes : 0),
         tangentIntraMixer(mixed(s) ? 2 * tangentNodes : 0) {}
-  static bool mixed(GeometryContexts s) { return s == GeometryContexts::Mixed; }
+  static bool mixed(GeometryContexts s) { return mixedContexts(s); }
+  static bool ranked(GeometryContexts s) { return s == GeometryContexts::Ranked; }
   std::size_t tangentNodes, normalNodes;
   // Tables allocated as they are written: garbage may claim 255 normal bins
   // (16.8 M models), and a small stream touches few of them.
@@ -132,7 +151,13 @@ struct GeometryModels {
   // Mixed geometry (see the header comment): the normal's neighbour state
   // alone and signs alone; each tangent's edge count x normal bin and
   // neighbour state x normal bin (for y also x the x bin).
+  // With ranked bins, zNear also x the quarter of its bin the prediction
+  // lies in (BinOrder::quarter) and zSigns x its half.
   BitModelTable zNear, zSigns;
+  // Ranked bins: the first model of each mixed bin, which 2.4 takes from z,
+  // x, y (those keep the binary digits of an inter frame's vertices with a
+  // reference): the normal's x the quarter too.
+  BitModelTable zRank, xRank, yRank;
   BitModelTable xEdges, yEdges, xNear, yNear;
   LogisticMixer<3> normalIntraMixer;
   LogisticMixer<3> tangentIntraMixer;  // x's weight sets, then y's
@@ -151,13 +176,47 @@ std::vector<std::uint32_t> earlierFaceNeighbours(const SignOctree& octree, const
 struct AxisQuantizer {
   double lo = 0, width = 0;  // width = hi - lo
   int bins = 1;
-  int operator()(double r) const {
-    if (!(width > 0)) return 0;
-    // Clamped before the conversion: a hostile stream's range may put the
-    // quotient beyond int (or make it NaN, taken as bin 0).
-    const double q = std::floor((r - lo) / width * bins);
+  int operator()(double r) const { return binAt(position(r)); }
+  // Where r falls, in bin units: bin q spans [q, q + 1); 0 for an empty range.
+  double position(double r) const { return width > 0 ? (r - lo) / width * bins : 0.0; }
+  // The bin of a position. Clamped before the conversion: a hostile
+  // stream's range may put the quotient beyond int (or make it NaN, taken as
+  // bin 0).
+  int binAt(double position) const {
+    const double q = std::floor(position);
     return !(q >= 0) ? 0 : (q >= bins ? bins - 1 : int(q));
   }
+};
+
+// The bins of an axis by the distance of their centres from a position p
+// (AxisQuantizer::position), nearest first (ranked bins, see the header
+// comment): the bin holding p, then alternately the next ones above and
+// below it, starting on the side of p's half of its bin (above from the
+// middle on), then the rest of the side that remains. Encoder and decoder
+// walk it alike.
+class BinOrder {
+ public:
+  BinOrder(double p, int bins) : bins_(bins) {
+    if (!(p >= 0)) p = 0;  // also NaN (a hostile stream's range)
+    if (p > bins) p = bins;
+    centre_ = std::min(int(p), bins - 1);
+    upTurn_ = p - centre_ >= 0.5;
+    quarter_ = std::min(3, int(4 * (p - centre_)));
+  }
+  int first() const { return centre_; }
+  // Which quarter of its bin p lies in (0..3; the last bin's top edge in 3).
+  int quarter() const { return quarter_; }
+  // The bin of the next rank; at most bins - 1 calls.
+  int next() {
+    const bool canUp = centre_ + up_ < bins_, canDown = centre_ >= down_;
+    const bool goUp = canUp && (upTurn_ || !canDown);
+    upTurn_ = !goUp;
+    return goUp ? centre_ + up_++ : centre_ - down_++;
+  }
+
+ private:
+  int bins_, centre_ = 0, up_ = 1, down_ = 1, quarter_ = 0;
+  bool upTurn_ = false;
 };
 
 // What the earlier face neighbours of each vertex say about its normal
@@ -173,7 +232,16 @@ class NormalNeighbourhood {
 
   // 0 when no earlier face neighbour exists, else 1 + the bin of the mean
   // projected displacement. z: the normal bins coded so far.
-  std::size_t state(std::size_t i, const std::vector<std::uint8_t>& z) const {
+  std::size_t state(std::size_t i, const std::vector<std::uint8_t>& z) const { return predict(i, z).state; }
+
+  // The state, and the position (AxisQuantizer::position) of the mean
+  // projected displacement, or of the zero residual without a neighbour:
+  // the prediction of ranked bins.
+  struct Prediction {
+    std::size_t state;
+    double position;
+  };
+  Prediction predict(std::size_t i, const std::vector<std::uint8_t>& z) const {
     double sum = 0;
     int count = 0;
     for (int a = 0; a < 3; ++a) {
@@ -184,7 +252,9 @@ class NormalNeighbourhood {
       sum += value_[z[j]] * (ni[0] * nj[0] + ni[1] * nj[1] + ni[2] * nj[2]);
       ++count;
     }
-    return count == 0 ? 0 : 1 + std::size_t(bin_(sum / count));
+    if (count == 0) return {0, bin_.position(0.0)};
+    const double p = bin_.position(sum / count);
+    return {1 + std::size_t(bin_.binAt(p)), p};
   }
 
   // For a vertex with a reference (ref[i][2] > 0): 0 when no earlier face
@@ -248,6 +318,10 @@ class TangentNeighbourhood {
     if (count == 0) return {0, 0};
     return {1 + std::size_t(bin_[0](sx / count)), 1 + std::size_t(bin_[1](sy / count))};
   }
+
+  // Where the zero residual of tangent axis a falls (AxisQuantizer::position):
+  // the prediction of its ranked bins.
+  double zeroPosition(int a) const { return bin_[std::size_t(a)].position(0.0); }
 
  private:
   const std::vector<std::uint32_t>& neighbours_;
@@ -323,7 +397,7 @@ class GeometryTraversal {
                           const RateDistortion* rdo = nullptr) {
     const int bits = binBits(binsT_);
     const std::size_t nodes = models_.tangentNodes, bn = std::size_t(binsN_);
-    const bool mixed = scheme_ == GeometryContexts::Mixed;
+    const bool mixed = mixedContexts(scheme_), ranked = scheme_ == GeometryContexts::Ranked;
     std::size_t ready = progress ? 0 : vertices.size();
     for (std::size_t i = 0; i < vertices.size(); ++i) {
       if (i >= ready) {
@@ -331,31 +405,40 @@ class GeometryTraversal {
         if (i >= ready) return i;  // the normals stopped here: so do the tangents
       }
       const std::size_t ctx = tangentContext(scheme_, vertices[i]);
-      BitModel* ix = models_.x.group(ctx * nodes, nodes);
-      BitModel* iy = models_.y.group(ctx * nodes, nodes);
+      const bool intra = !reference || (*reference)[i][0] == 0;
+      // Ranked bins have first models of their own (a reference vertex's
+      // binary digits keep x and y).
+      BitModel* ix = (ranked && intra ? models_.xRank : models_.x).group(ctx * nodes, nodes);
+      BitModel* iy = (ranked && intra ? models_.yRank : models_.y).group(ctx * nodes, nodes);
       int qx, qy;
-      if (!reference || (*reference)[i][0] == 0) {
+      if (intra) {
         if (mixed) {
           const std::size_t qz = (*z)[i], edges = std::size_t(__builtin_popcount(vertices[i].edges));
           const std::array<std::size_t, 2> near = neighbourhood->state(i, x, y);
           const std::array<BitModel*, 3> mx{ix, models_.xEdges.group((edges * bn + qz) * nodes, nodes),
                                             models_.xNear.group((near[0] * bn + qz) * nodes, nodes)};
+          const BinOrder ox(ranked ? neighbourhood->zeroPosition(0) : 0.0, binsT_);
           if constexpr (Coder::kEncoding)
             if (rdo && rdo->lambdaTangent > 0)
               x[i] = std::uint8_t(chooseBin(*rdo, 0, rdo->lambdaTangent, i, x[i], binsT_, [&](int v) {
-                return costMixedBin<3>(mx, models_.tangentIntraMixer, 0, bits, v);
+                return ranked ? costRankedBin<3>(mx, models_.tangentIntraMixer, 0, ox, binsT_, v)
+                              : costMixedBin<3>(mx, models_.tangentIntraMixer, 0, bits, v);
               }));
-          qx = codeMixedBin<3>(coder, mx, models_.tangentIntraMixer, 0, bits, binsT_, x[i]);
+          qx = ranked ? codeRankedBin<3>(coder, mx, models_.tangentIntraMixer, 0, ox, binsT_, x[i])
+                      : codeMixedBin<3>(coder, mx, models_.tangentIntraMixer, 0, bits, binsT_, x[i]);
           const std::size_t bt = std::size_t(binsT_);
           const std::array<BitModel*, 3> my{
               iy, models_.yEdges.group((edges * bn + qz) * nodes, nodes),
               models_.yNear.group(((near[1] * bn + qz) * bt + std::size_t(qx)) * nodes, nodes)};
+          const BinOrder oy(ranked ? neighbourhood->zeroPosition(1) : 0.0, binsT_);
           if constexpr (Coder::kEncoding)
             if (rdo && rdo->lambdaTangent > 0)
               y[i] = std::uint8_t(chooseBin(*rdo, 1, rdo->lambdaTangent, i, y[i], binsT_, [&](int v) {
-                return costMixedBin<3>(my, models_.tangentIntraMixer, nodes, bits, v);
+                return ranked ? costRankedBin<3>(my, models_.tangentIntraMixer, nodes, oy, binsT_, v)
+                              : costMixedBin<3>(my, models_.tangentIntraMixer, nodes, bits, v);
               }));
-          qy = codeMixedBin<3>(coder, my, models_.tangentIntraMixer, nodes, bits, binsT_, y[i]);
+          qy = ranked ? codeRankedBin<3>(coder, my, models_.tangentIntraMixer, nodes, oy, binsT_, y[i])
+                      : codeMixedBin<3>(coder, my, models_.tangentIntraMixer, nodes, bits, binsT_, y[i]);
         } else {
           qx = codeBin(coder, ix, bits, binsT_, x[i]);
           qy = codeBin(coder, iy, bits, binsT_, y[i]);
@@ -384,22 +467,34 @@ class GeometryTraversal {
                          NormalProgress* progress, const RateDistortion* rdo) {
     const int bits = binBits(binsN_);
     const std::size_t nodes = models_.normalNodes, b1 = std::size_t(binsN_ + 1);
-    const bool paper = scheme_ == GeometryContexts::Paper, mixed = scheme_ == GeometryContexts::Mixed;
+    const bool paper = scheme_ == GeometryContexts::Paper, mixed = mixedContexts(scheme_),
+               ranked = scheme_ == GeometryContexts::Ranked;
     for (std::size_t i = 0; i < vertices.size(); ++i) {
       if (progress && i % kProgressStep == 0) progress->publish(i);
-      const std::size_t near = paper ? 0 : neighbourhood->state(i, z);
+      const NormalNeighbourhood::Prediction predicted =
+          paper ? NormalNeighbourhood::Prediction{0, 0.0} : neighbourhood->predict(i, z);
+      const std::size_t near = predicted.state;
       const std::size_t ctx = paper ? vertices[i].corners : std::size_t(vertices[i].corners) * b1 + near;
       const std::size_t r = reference ? (*reference)[i][2] : 0;
       int q;
       if (r == 0 && mixed) {
-        const std::array<BitModel*, 3> m{models_.z.group(ctx * nodes, nodes), models_.zNear.group(near * nodes, nodes),
-                                         models_.zSigns.group(std::size_t(vertices[i].corners) * nodes, nodes)};
+        // Ranked bins also see where in its bin the prediction lies: the
+        // order alone does not say how far the nearest bin's centre is.
+        const BinOrder order(predicted.position, binsN_);
+        const std::size_t quarter = ranked ? std::size_t(order.quarter()) : 0;
+        const std::size_t corners = vertices[i].corners;
+        const std::array<BitModel*, 3> m{
+            ranked ? models_.zRank.group((ctx * 4 + quarter) * nodes, nodes) : models_.z.group(ctx * nodes, nodes),
+            models_.zNear.group((ranked ? near * 4 + quarter : near) * nodes, nodes),
+            models_.zSigns.group((ranked ? corners * 2 + quarter / 2 : corners) * nodes, nodes)};
         if constexpr (Coder::kEncoding)
           if (rdo && rdo->lambdaNormal > 0)
             z[i] = std::uint8_t(chooseBin(*rdo, 2, rdo->lambdaNormal, i, z[i], binsN_, [&](int v) {
-              return costMixedBin<3>(m, models_.normalIntraMixer, 0, bits, v);
+              return ranked ? costRankedBin<3>(m, models_.normalIntraMixer, 0, order, binsN_, v)
+                            : costMixedBin<3>(m, models_.normalIntraMixer, 0, bits, v);
             }));
-        q = codeMixedBin<3>(coder, m, models_.normalIntraMixer, 0, bits, binsN_, z[i]);
+        q = ranked ? codeRankedBin<3>(coder, m, models_.normalIntraMixer, 0, order, binsN_, z[i])
+                   : codeMixedBin<3>(coder, m, models_.normalIntraMixer, 0, bits, binsN_, z[i]);
       } else if (r == 0) {
         q = codeBin(coder, models_.z.group(ctx * nodes, nodes), bits, binsN_, z[i]);
       } else {
@@ -443,6 +538,23 @@ class GeometryTraversal {
       const int bit = (value >> b) & 1;
       cost += bitCost(bit ? p : BitModel::kOne - p);
       node = node * 2 + bit;
+    }
+    return cost;
+  }
+  // costMixedBin for ranked bins: one bit per rank, at node rank + 1.
+  template <int N>
+  static double costRankedBin(const std::array<BitModel*, N>& models, LogisticMixer<N>& mixer, std::size_t firstSet,
+                              BinOrder order, int bins, int value) {
+    double cost = 0;
+    int bin = order.first();
+    for (int k = 1; k < bins; ++k) {
+      std::array<const BitModel*, N> at;
+      for (int m = 0; m < N; ++m) at[std::size_t(m)] = models[std::size_t(m)] + k;
+      const std::uint32_t p = mixer.mix(firstSet + std::size_t(k), at);
+      const bool hit = bin == value;
+      cost += bitCost(hit ? p : BitModel::kOne - p);
+      if (hit) break;
+      bin = order.next();
     }
     return cost;
   }
@@ -507,6 +619,27 @@ class GeometryTraversal {
     }
     const int q = node - (1 << bits);
     return q < bins ? q : bins - 1;
+  }
+
+  // A ranked bin (see the header comment): for each rank in turn, at node
+  // rank + 1 of the models (a bin tree's nodes 1 .. 2^bits - 1 hold them),
+  // whether the bin is that rank's; the last rank is implied.
+  template <int N>
+  __attribute__((always_inline)) static int codeRankedBin(Coder& coder, const std::array<BitModel*, N>& models,
+                                                          LogisticMixer<N>& mixer, std::size_t firstSet, BinOrder order,
+                                                          int bins, int value) {
+    int bin = order.first();
+    for (int k = 1; k < bins; ++k) {
+      std::array<const BitModel*, N> at;
+      for (int m = 0; m < N; ++m) at[std::size_t(m)] = models[std::size_t(m)] + k;
+      const int hit = mixer.mixAndUpdate(firstSet + std::size_t(k), at, [&](std::uint32_t p) {
+        return coder.codeWith(p, [&] { return bin == value; });
+      });
+      for (int m = 0; m < N; ++m) models[std::size_t(m)][k].update(hit);
+      if (hit) return bin;
+      bin = order.next();
+    }
+    return bin;
   }
 
   GeometryContexts scheme_;

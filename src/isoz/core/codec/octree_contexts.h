@@ -1,6 +1,7 @@
 // Context selection for the octree bits (Section 3.2 of Lee et al. 2003).
 #pragma once
 
+#include <array>
 #include <cstddef>
 #include <cstdint>
 
@@ -20,6 +21,56 @@ struct ChildGrid {
   }
 };
 
+// ChildGrid::of(ch, j) for the 7 corners j != k of child ch, in order of j,
+// at [8 ch + k]: the points a sign's context reads (a table: these indices
+// were the sign pass's hottest arithmetic).
+inline constexpr std::array<std::array<std::uint8_t, 7>, 64> kOtherCorners = [] {
+  std::array<std::array<std::uint8_t, 7>, 64> t{};
+  for (int ch = 0; ch < 8; ++ch)
+    for (int k = 0; k < 8; ++k)
+      for (int j = 0, n = 0; j < 8; ++j)
+        if (j != k) t[std::size_t(8 * ch + k)][std::size_t(n++)] = std::uint8_t(ChildGrid::of(ch, j));
+  return t;
+}();
+
+// The order in which a sign pass visits the points of a child grid: child
+// by child, corner by corner, each point where it is first met (a point met
+// again is known by then). A point's signs are coded in this order, with the
+// context of its first (child, corner).
+struct SignVisitOrder {
+  struct Visit {
+    std::uint8_t point, child, corner;
+  };
+  std::array<Visit, 27> visit{};
+  // A mask of points (bit = grid index) as a mask of visits (bit = rank), 9
+  // grid bits at a time: order(m) = byRank[0][m & 511] | byRank[1][(m >> 9) & 511] | byRank[2][m >> 18].
+  std::array<std::array<std::uint32_t, 512>, 3> byRank{};
+  std::uint32_t order(std::uint32_t points) const {
+    return byRank[0][points & 511] | byRank[1][(points >> 9) & 511] | byRank[2][(points >> 18) & 511];
+  }
+  static const SignVisitOrder& get() {
+    static const SignVisitOrder o = [] {
+      SignVisitOrder t;
+      std::array<int, 27> rank{};
+      rank.fill(-1);
+      int n = 0;
+      for (int ch = 0; ch < 8; ++ch)
+        for (int k = 0; k < 8; ++k) {
+          const int gi = ChildGrid::of(ch, k);
+          if (rank[std::size_t(gi)] >= 0) continue;
+          rank[std::size_t(gi)] = n;
+          t.visit[std::size_t(n++)] = {std::uint8_t(gi), std::uint8_t(ch), std::uint8_t(k)};
+        }
+      for (int c = 0; c < 3; ++c)
+        for (std::uint32_t m = 0; m < 512; ++m)
+          for (int b = 0; b < 9; ++b)
+            if (m >> b & 1) t.byRank[std::size_t(c)][m] |= 1u << rank[std::size_t(9 * c + b)];
+      return t;
+    }();
+    return o;
+  }
+};
+
 inline std::size_t signContextCount(ContextScheme s) {
   return s == ContextScheme::Paper ? (std::size_t(1) << 15) : std::size_t(2187) * 256;
 }
@@ -31,21 +82,13 @@ inline std::size_t signContext(ContextScheme s, const ChildGrid& g, int ch, int 
     // JBIG-style: the 7 other corners of the same child in order (unknown = 0),
     // then the 8 parent corners.
     std::size_t ctx = 0;
-    for (int j = 0; j < 8; ++j) {
-      if (j == k) continue;
-      const int i = ChildGrid::of(ch, j);
-      ctx = (ctx << 1) | (g.known[i] & g.sign[i]);
-    }
+    for (std::uint8_t i : kOtherCorners[std::size_t(8 * ch + k)]) ctx = (ctx << 1) | (g.known[i] & g.sign[i]);
     return (ctx << 8) | parentCorners;
   }
   // Isoz: the same neighbours, but ternary (unknown / outside / inside), so an
   // unknown corner is not confused with an outside one.
   std::size_t t = 0;
-  for (int j = 0; j < 8; ++j) {
-    if (j == k) continue;
-    const int i = ChildGrid::of(ch, j);
-    t = t * 3 + (g.known[i] ? 1u + g.sign[i] : 0u);
-  }
+  for (std::uint8_t i : kOtherCorners[std::size_t(8 * ch + k)]) t = t * 3 + std::size_t(g.known[i] + (g.known[i] & g.sign[i]));
   return t * 256 + parentCorners;
 }
 

@@ -158,6 +158,7 @@ class OctreeTraversal {
     sentInside_ = SparseBitGrid(l + 2);  // level-(l+1) points run to 2^(l+1)
     sentOutside_ = SparseBitGrid(l + 2);
     std::size_t childCursor = 0;  // children of this level coded so far
+    const SignVisitOrder& order = SignVisitOrder::get();
     for (std::size_t i = 0; i < level.size(); ++i) {
       const OctreeCell& cell = level[i];
       if (cell.state != CellState::Refined) continue;
@@ -197,41 +198,41 @@ class OctreeTraversal {
       std::uint8_t refGrid[27];
       if (ref_) referenceGrid(l + 1, x, y, z, refGrid);
 
-      int newPoints[27];
-      int newCount = 0;
-      for (int ch = 0; ch < 8; ++ch) {
-        for (int k = 0; k < 8; ++k) {
-          const int gi = ChildGrid::of(ch, k);
-          if (g.known[gi]) continue;
-          const std::size_t intraCtx = signContext(scheme_, g, ch, k, cell.corners);
-          BitModel& model = models_.sign[intraCtx];
-          int bit;
-          if (ref_) {
-            const ReferenceSignContext rc = referenceSignContext(g, ch, k, refGrid, view_.depth() - 1 - l);
-            BitModel& reference = models_.referenceSign[rc.context];
-            bit = models_.mixer.mixAndUpdate(rc.mixerSet, {&model, &reference}, [&](std::uint32_t p) {
-              return coder.codeWith(p, [&] { return (truthChildren[ch].corners >> k) & 1; });
-            });
-            model.update(bit);
-            reference.update(bit);
-          } else {
-            bit = coder.code(model, [&] { return (truthChildren[ch].corners >> k) & 1; });
-          }
-          // (Past the end of a cut stream bits are noise: the cell is dropped below.)
-          if (bit && onDomainBoundary(l, x, y, z, gi) && !coder.unreliable()) insideOnBoundary(l, i);
-          // The paper's contexts send signs a neighbouring leaf already
-          // implies; an encoder's always agree with the leaf (the surface
-          // would have a hole there otherwise).
-          if (!truth_ && scheme_ == ContextScheme::Paper && gi != 13 && !coder.unreliable()) {
-            const int implied = signFromNeighbourLeaf(l, cell.key, gi % 3, (gi / 3) % 3, gi / 9, neighbours);
-            if (implied >= 0 && implied != bit)
-              throw FormatError("corrupted stream: octree level " + std::to_string(brickLevel_ + l) + " cell " +
-                                std::to_string(i) + ": a sign contradicts the leaf next to it");
-          }
-          g.sign[gi] = std::uint8_t(bit);
-          g.known[gi] = 1;
-          newPoints[newCount++] = gi;
+      // The points not known yet, in the order the children's corners meet them.
+      std::uint32_t knownPoints = 0;
+      for (int gi = 0; gi < 27; ++gi) knownPoints |= std::uint32_t(g.known[gi]) << gi;
+      std::uint32_t newInside = 0, newOutside = 0;
+      for (std::uint32_t visits = order.order(~knownPoints & ((1u << 27) - 1)); visits; visits &= visits - 1) {
+        const SignVisitOrder::Visit& v = order.visit[std::size_t(__builtin_ctz(visits))];
+        const int gi = v.point, ch = v.child, k = v.corner;
+        const std::size_t intraCtx = signContext(scheme_, g, ch, k, cell.corners);
+        BitModel& model = models_.sign[intraCtx];
+        int bit;
+        if (ref_) {
+          const ReferenceSignContext rc = referenceSignContext(g, ch, k, refGrid, view_.depth() - 1 - l);
+          BitModel& reference = models_.referenceSign[rc.context];
+          bit = models_.mixer.mixAndUpdate(rc.mixerSet, {&model, &reference}, [&](std::uint32_t p) {
+            return coder.codeWith(p, [&] { return (truthChildren[ch].corners >> k) & 1; });
+          });
+          model.update(bit);
+          reference.update(bit);
+        } else {
+          bit = coder.code(model, [&] { return (truthChildren[ch].corners >> k) & 1; });
         }
+        // (Past the end of a cut stream bits are noise: the cell is dropped below.)
+        if (bit && onDomainBoundary(l, x, y, z, gi) && !coder.unreliable()) insideOnBoundary(l, i);
+        // The paper's contexts send signs a neighbouring leaf already
+        // implies; an encoder's always agree with the leaf (the surface
+        // would have a hole there otherwise).
+        if (!truth_ && scheme_ == ContextScheme::Paper && gi != 13 && !coder.unreliable()) {
+          const int implied = signFromNeighbourLeaf(l, cell.key, gi % 3, (gi / 3) % 3, gi / 9, neighbours);
+          if (implied >= 0 && implied != bit)
+            throw FormatError("corrupted stream: octree level " + std::to_string(brickLevel_ + l) + " cell " +
+                              std::to_string(i) + ": a sign contradicts the leaf next to it");
+        }
+        g.sign[gi] = std::uint8_t(bit);
+        g.known[gi] = 1;
+        (bit ? newInside : newOutside) |= 1u << gi;
       }
       if (coder.unreliable()) {
         // This cell's children are not all trustworthy: it and every later
@@ -239,11 +240,6 @@ class OctreeTraversal {
         for (std::size_t j = i; j < level.size(); ++j)
           if (level[j].state == CellState::Refined) setState(l, j, CellState::Pending);
         return false;
-      }
-      std::uint32_t newInside = 0, newOutside = 0;
-      for (int n = 0; n < newCount; ++n) {
-        const int gi = newPoints[n];
-        (g.sign[gi] ? newInside : newOutside) |= 1u << gi;
       }
       sentInside_.set27(at, 1, newInside & kSharedPoints);
       sentOutside_.set27(at, 1, newOutside & kSharedPoints);

@@ -17,8 +17,10 @@ constexpr std::uint8_t kMagic[4] = {'I', 'S', 'O', 'Z'};
 constexpr std::uint8_t kInterBit = 0x80;
 // Bit 6, with bit 7: the geometry is coded against the previous frame's vertices.
 constexpr std::uint8_t kGeometryReferenceBit = 0x40;
-// The contexts byte of the isoz scheme with mixed geometry (2.4).
+// The contexts byte of the isoz scheme with mixed geometry (2.4), and with
+// mixed geometry and ranked bins (2.5).
 constexpr std::uint8_t kMixedGeometryScheme = 2;
+constexpr std::uint8_t kRankedBinsScheme = 3;
 
 enum TransformKind : std::uint8_t { kIdentity = 0, kScaleTranslate = 1, kAffine = 2 };
 
@@ -50,8 +52,9 @@ std::vector<std::uint8_t> headerPayload(const StreamHeader& h) {
   w.u8(std::uint8_t(h.domain.levels));
   w.u8(h.brickLevel);
   for (int a = 0; a < 3; ++a) w.svarint(h.domain.origin[a]);
-  const std::uint8_t scheme =
-      h.scheme == ContextScheme::Isoz && h.mixedGeometry ? kMixedGeometryScheme : std::uint8_t(h.scheme);
+  const std::uint8_t scheme = h.scheme == ContextScheme::Isoz && h.mixedGeometry
+                                   ? (h.rankedBins ? kRankedBinsScheme : kMixedGeometryScheme)
+                                   : std::uint8_t(h.scheme);
   w.u8(std::uint8_t(scheme | (h.interFrame ? kInterBit : 0) |
                     (h.interFrame && h.geometryReference ? kGeometryReferenceBit : 0)));
   w.u8(std::uint8_t(h.inside));
@@ -101,11 +104,12 @@ StreamHeader readHeaderPayload(ByteReader& r, std::uint8_t major, std::uint8_t m
       scheme = std::uint8_t(scheme & ~kGeometryReferenceBit);
     }
   }
-  h.mixedGeometry = scheme == kMixedGeometryScheme && minor >= kFormatMinorMixed;
+  h.rankedBins = scheme == kRankedBinsScheme && minor >= kFormatMinorRanked;
+  h.mixedGeometry = (scheme == kMixedGeometryScheme && minor >= kFormatMinorMixed) || h.rankedBins;
   if (h.mixedGeometry) scheme = std::uint8_t(ContextScheme::Isoz);
   if (scheme > std::uint8_t(ContextScheme::Isoz)) throw FormatError("header: unknown context scheme " + std::to_string(scheme));
   h.scheme = ContextScheme(scheme);
-  if (h.scheme == ContextScheme::Paper) h.mixedGeometry = false;
+  if (!h.mixedGeometry) h.rankedBins = false;
   std::uint8_t inside = r.u8();
   if (inside > 1) throw FormatError("header: unknown inside convention " + std::to_string(inside));
   h.inside = Inside(inside);
@@ -135,7 +139,7 @@ StreamHeader readHeaderPayload(ByteReader& r, std::uint8_t major, std::uint8_t m
 
 bool StreamHeader::operator==(const StreamHeader& o) const {
   return versionMajor == o.versionMajor && versionMinor == o.versionMinor && domain == o.domain &&
-         scheme == o.scheme && mixedGeometry == o.mixedGeometry && interFrame == o.interFrame && geometryReference == o.geometryReference && inside == o.inside && iso == o.iso && rootCorners == o.rootCorners &&
+         scheme == o.scheme && mixedGeometry == o.mixedGeometry && rankedBins == o.rankedBins && interFrame == o.interFrame && geometryReference == o.geometryReference && inside == o.inside && iso == o.iso && rootCorners == o.rootCorners &&
          brickLevel == o.brickLevel &&
          transform == o.transform && gridName == o.gridName && source == o.source && chunkCount == o.chunkCount;
 }
@@ -154,11 +158,15 @@ std::vector<std::uint8_t> writeStream(StreamHeader header, const std::vector<Chu
   header.versionMajor = kFormatMajor;
   if (!header.interFrame) header.geometryReference = false;
   if (header.scheme == ContextScheme::Paper) header.mixedGeometry = false;
-  // Without mixed geometry (and so with the paper scheme), the bytes of the
-  // versions before it (2.0, inter frames 2.3), which older readers read.
-  const bool mixed = header.mixedGeometry;
-  header.versionMinor = header.interFrame ? (mixed ? kFormatMinorInter : kFormatMinorInterUnmixed)
-                                          : (mixed ? kFormatMinor : kFormatMinorUnmixed);
+  if (!header.mixedGeometry) header.rankedBins = false;
+  // Without ranked bins, or without mixed geometry (and so with the paper
+  // scheme), the bytes of the versions before them (2.4; 2.0, inter frames
+  // 2.3), which older readers read.
+  const bool mixed = header.mixedGeometry, ranked = header.rankedBins;
+  header.versionMinor =
+      header.interFrame
+          ? (ranked ? kFormatMinorInter : (mixed ? kFormatMinorInterMixed : kFormatMinorInterUnmixed))
+          : (ranked ? kFormatMinor : (mixed ? kFormatMinorMixed : kFormatMinorUnmixed));
   header.chunkCount = std::uint32_t(chunks.size());
   ByteWriter w;
   for (std::uint8_t m : kMagic) w.u8(m);
