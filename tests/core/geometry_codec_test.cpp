@@ -283,3 +283,34 @@ TEST_CASE("a residual's bin is clamped, whatever a hostile range makes of the qu
   for (int b = 0; b < 20; ++b) CHECK(normal(-0.5 + (b + 0.5) / 20) == b);
   CHECK(AxisQuantizer{0.0, 0.0, 7}(3.0) == 0);  // an empty range: bin 0
 }
+
+TEST_CASE("ranked bins: ranks order the bins by distance from the prediction, and map back", "[geometry]") {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-3.0, 300.0);
+  for (int bins = 2; bins <= 255; ++bins) {
+    // The rank code's nodes fit a bin tree's (the model tables keep their sizes).
+    const RankCode code(bins);
+    CHECK(code.qmax + (1 << code.k) <= (1 << binBits(bins)));
+    CHECK(((code.qmax + 1) << code.k) >= bins);  // every rank is reachable
+    for (int trial = 0; trial < 8; ++trial) {
+      const double p = trial == 0 ? std::nan("") : (trial == 1 ? double(bins) : u(rng));
+      const BinOrder order(p, bins);
+      const double q = std::isnan(p) ? 0.0 : std::min(std::max(p, 0.0), double(bins));
+      std::vector<int> seen(std::size_t(bins), 0);
+      double last = -1;
+      for (int r = 0; r < bins; ++r) {
+        const int b = order.at(r);
+        REQUIRE(b >= 0);
+        REQUIRE(b < bins);
+        CHECK(order.rankOf(b) == r);
+        ++seen[std::size_t(b)];
+        // Nearest first: the distances of the bins' centres never fall
+        // (ties: the side of p's half first, which this does not check).
+        const double d = std::fabs(b + 0.5 - q);
+        CHECK(d >= last - 1e-9);
+        last = std::max(last, d);
+      }
+      for (int s : seen) CHECK(s == 1);
+    }
+  }
+}

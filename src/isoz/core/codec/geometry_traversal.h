@@ -190,33 +190,62 @@ struct AxisQuantizer {
 
 // The bins of an axis by the distance of their centres from a position p
 // (AxisQuantizer::position), nearest first (ranked bins, see the header
-// comment): the bin holding p, then alternately the next ones above and
-// below it, starting on the side of p's half of its bin (above from the
-// middle on), then the rest of the side that remains. Encoder and decoder
-// walk it alike.
+// comment): rank 0 is the bin holding p, then alternately the next bins
+// above and below it, starting on the side of p's half of its bin (above
+// from the middle on), then the rest of the side that remains. Encoder and
+// decoder map ranks and bins alike.
 class BinOrder {
  public:
   BinOrder(double p, int bins) : bins_(bins) {
     if (!(p >= 0)) p = 0;  // also NaN (a hostile stream's range)
     if (p > bins) p = bins;
     centre_ = std::min(int(p), bins - 1);
-    upTurn_ = p - centre_ >= 0.5;
+    upFirst_ = p - centre_ >= 0.5;
     quarter_ = std::min(3, int(4 * (p - centre_)));
+    both_ = std::min(bins - 1 - centre_, centre_);
   }
-  int first() const { return centre_; }
   // Which quarter of its bin p lies in (0..3; the last bin's top edge in 3).
   int quarter() const { return quarter_; }
-  // The bin of the next rank; at most bins - 1 calls.
-  int next() {
-    const bool canUp = centre_ + up_ < bins_, canDown = centre_ >= down_;
-    const bool goUp = canUp && (upTurn_ || !canDown);
-    upTurn_ = !goUp;
-    return goUp ? centre_ + up_++ : centre_ - down_++;
+  // The bin of rank r (0 <= r < bins).
+  int at(int r) const {
+    if (r == 0) return centre_;
+    if (r <= 2 * both_) {  // alternating while both sides have bins
+      const int offset = (r + 1) / 2;
+      return ((r & 1) != 0) == upFirst_ ? centre_ + offset : centre_ - offset;
+    }
+    const int offset = r - both_;  // the side that remains
+    return bins_ - 1 - centre_ > centre_ ? centre_ + offset : centre_ - offset;
+  }
+  // The rank of a bin (0 <= bin < bins).
+  int rankOf(int bin) const {
+    const int d = bin - centre_, offset = d < 0 ? -d : d;
+    if (offset == 0) return 0;
+    if (offset > both_) return offset + both_;
+    return 2 * offset - ((d > 0) == upFirst_ ? 1 : 0);
   }
 
  private:
-  int bins_, centre_ = 0, up_ = 1, down_ = 1, quarter_ = 0;
-  bool upTurn_ = false;
+  int bins_, centre_ = 0, both_ = 0, quarter_ = 0;
+  bool upFirst_ = false;
+};
+
+// How a rank is sent (ranked bins): Golomb-Rice with parameter k = 0 below
+// 32 bins (plain unary), else floor(log2 bins) - 3: the quotient r >> k in
+// unary (one "is it this one?" bit per value, at nodes 1 .. qmax; the last
+// value qmax = (bins - 1) >> k implied), then the k low bits, most
+// significant first, at nodes qmax + t of their binary tree's nodes t = 1 ..
+// 2^k - 1. The wide bin ranges of fine quantisation (--error) so take about
+// as many bits as their residuals' spread needs, not one a rank; below 32
+// bins unary took the fewest bytes (benchmarks/README.md, "Ranked bins").
+// qmax + 2^k <= 2^ceil(log2 bins): the nodes of a bin tree hold them.
+struct RankCode {
+  explicit RankCode(int bins) {
+    int floorLog2 = 0;
+    while ((2 << floorLog2) <= bins) ++floorLog2;
+    k = floorLog2 >= 5 ? floorLog2 - 3 : 0;
+    qmax = (bins - 1) >> k;
+  }
+  int k = 0, qmax = 0;
 };
 
 // What the earlier face neighbours of each vertex say about its normal
@@ -541,21 +570,29 @@ class GeometryTraversal {
     }
     return cost;
   }
-  // costMixedBin for ranked bins: one bit per rank, at node rank + 1.
+  // The bits of a rank (RankCode): bit(node, truth) codes one, with the
+  // encoder's truth, and returns it. Returns the rank the bits say.
+  template <class Bit>
+  __attribute__((always_inline)) static int rankBits(const RankCode& code, int rank, Bit&& bit) {
+    const int q = rank >> code.k;
+    int quotient = 0;
+    while (quotient < code.qmax && !bit(1 + quotient, q == quotient)) ++quotient;
+    int t = 1;
+    for (int b = code.k - 1; b >= 0; --b) t = 2 * t + bit(code.qmax + t, (rank >> b) & 1);
+    return (quotient << code.k) | (t - (1 << code.k));
+  }
+  // costMixedBin for ranked bins.
   template <int N>
   static double costRankedBin(const std::array<BitModel*, N>& models, LogisticMixer<N>& mixer, std::size_t firstSet,
-                              BinOrder order, int bins, int value) {
+                              const BinOrder& order, int bins, int value) {
     double cost = 0;
-    int bin = order.first();
-    for (int k = 1; k < bins; ++k) {
+    rankBits(RankCode(bins), order.rankOf(value), [&](int node, int truth) {
       std::array<const BitModel*, N> at;
-      for (int m = 0; m < N; ++m) at[std::size_t(m)] = models[std::size_t(m)] + k;
-      const std::uint32_t p = mixer.mix(firstSet + std::size_t(k), at);
-      const bool hit = bin == value;
-      cost += bitCost(hit ? p : BitModel::kOne - p);
-      if (hit) break;
-      bin = order.next();
-    }
+      for (int m = 0; m < N; ++m) at[std::size_t(m)] = models[std::size_t(m)] + node;
+      const std::uint32_t p = mixer.mix(firstSet + std::size_t(node), at);
+      cost += bitCost(truth ? p : BitModel::kOne - p);
+      return truth;
+    });
     return cost;
   }
   // -log2(p / 2^16) for a probability in units of 2^-16, from a table of
@@ -621,25 +658,24 @@ class GeometryTraversal {
     return q < bins ? q : bins - 1;
   }
 
-  // A ranked bin (see the header comment): for each rank in turn, at node
-  // rank + 1 of the models (a bin tree's nodes 1 .. 2^bits - 1 hold them),
-  // whether the bin is that rank's; the last rank is implied.
+  // A ranked bin (see the header comment): its rank's bits (RankCode), each
+  // a mix of the models at its node.
   template <int N>
   __attribute__((always_inline)) static int codeRankedBin(Coder& coder, const std::array<BitModel*, N>& models,
-                                                          LogisticMixer<N>& mixer, std::size_t firstSet, BinOrder order,
-                                                          int bins, int value) {
-    int bin = order.first();
-    for (int k = 1; k < bins; ++k) {
+                                                          LogisticMixer<N>& mixer, std::size_t firstSet,
+                                                          const BinOrder& order, int bins, int value) {
+    int rank = 0;
+    if constexpr (Coder::kEncoding) rank = order.rankOf(value);
+    rank = rankBits(RankCode(bins), rank, [&](int node, int truth) {
       std::array<const BitModel*, N> at;
-      for (int m = 0; m < N; ++m) at[std::size_t(m)] = models[std::size_t(m)] + k;
-      const int hit = mixer.mixAndUpdate(firstSet + std::size_t(k), at, [&](std::uint32_t p) {
-        return coder.codeWith(p, [&] { return bin == value; });
+      for (int m = 0; m < N; ++m) at[std::size_t(m)] = models[std::size_t(m)] + node;
+      const int bit = mixer.mixAndUpdate(firstSet + std::size_t(node), at, [&](std::uint32_t p) {
+        return coder.codeWith(p, [&] { return truth; });
       });
-      for (int m = 0; m < N; ++m) models[std::size_t(m)][k].update(hit);
-      if (hit) return bin;
-      bin = order.next();
-    }
-    return bin;
+      for (int m = 0; m < N; ++m) models[std::size_t(m)][node].update(bit);
+      return bit;
+    });
+    return order.at(rank < bins ? rank : bins - 1);  // beyond: only a corrupted stream
   }
 
   GeometryContexts scheme_;
