@@ -3,8 +3,10 @@
 # inputs of the shared data set, with the isoz command line. The seeds are
 # kept in the repository (a few kB each); rerun this after a format change.
 # It rebuilds the folders whole: the crash-* seeds of fuzz_decode (earlier
-# findings) and the format 2.0 seeds (the names without _v2_4, made before
-# format 2.4, which decoders still read) must be restored from git after it.
+# findings) and the seeds of earlier formats, which decoders still read (the
+# names without a suffix: 2.0; _v2_4: 2.4; _v2_5 the ones made since, with
+# ranked bins, among them sphere12_fine_v2_5: 93 normal bins, --resolution 12
+# --error 0.004) must be restored from git after it.
 #
 #   tests/fuzz/make_corpus.sh [ISOZ] [DATA]   (defaults: build/apps/isoz/isoz, ../shared/data)
 set -euo pipefail

@@ -30,13 +30,15 @@
 //
 // Ranked bins (the isoz scheme from format 2.5): with mixed geometry, a bin
 // is sent not as its binary digits but as its rank in the order of the bins'
-// distances from a prediction (BinOrder), one "is it this one?" bit per rank
-// until the answer is yes. The normal's prediction is what the earlier face
-// neighbours say (the mean the neighbour state quantises), or, without one,
-// the zero residual; each tangent's is the zero residual. Residuals cluster
-// around their predictions, so a vertex takes about 5 coded bits on average
-// instead of 11 (6 tangent and 20 normal bins: 3 + 3 + 5), with the same
-// contexts and mixing: the decoder does half the arithmetic coding work.
+// distances from a prediction (BinOrder), in a Golomb-Rice code (RankCode:
+// below 32 bins, one "is it this one?" bit per rank until the answer is
+// yes). The normal's prediction is what the earlier face neighbours say (the
+// mean the neighbour state quantises), or, without one, the zero residual;
+// each tangent's is the zero residual. Residuals cluster around their
+// predictions, so a vertex takes about 5 coded bits on average instead of 11
+// (6 tangent and 20 normal bins: 3 + 3 + 5), with the same contexts and
+// mixing, and the normal's models also see where in its bin the prediction
+// lies: the decoder does half the arithmetic coding work.
 //
 // Inter frames of a sequence whose stream says so: a vertex whose index-space
 // unit cell held a vertex in the previous decoded frame (vertex_reference.h)
