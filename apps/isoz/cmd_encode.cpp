@@ -292,7 +292,8 @@ void addEncodeCommand(CommandRegistry& registry) {
               "against the previous frame moved by it)");
   c->add_flag("--always-inter", a->alwaysInter,
               "--sequence: code every frame between key frames against the one before it, even where it is smaller "
-              "coded alone (by default isoz codes each inter frame both ways and keeps the smaller)");
+              "coded alone (by default isoz codes each inter frame both ways and keeps the smaller, or the inter octree "
+              "with its vertices coded as a key frame's where that is smaller still)");
   c->add_flag("--no-geometry-reference", a->noGeometryReference,
               "--sequence: code an inter frame's vertex positions as a key frame's are, instead of in contexts that "
               "also see the previous frame's vertex in the same voxel");

@@ -32,6 +32,9 @@ namespace isoz {
 
 struct SequenceFrameStats {
   bool key = true;
+  // An inter frame whose geometry is coded against the previous frame's
+  // vertices (false: as a key frame's).
+  bool geometryReference = false;
   std::size_t motionBytes = 0;  // the block motion of an inter frame
   StreamStats stream;  // the frame's stream: totalBytes, sign / leaf / geometry parts
 };
@@ -52,6 +55,9 @@ struct SequenceOptions {
   // frame): a sequence is never larger than its frames coded alone (but for
   // the container's few bytes a frame). Costs a second encode of each inter
   // frame (of its octree only when the geometry is coded alike both ways).
+  // With geometryReference, a third choice: the inter octree with the
+  // geometry coded as a key frame's, when that is the smallest (its size is
+  // known from the other two; it is encoded only when kept).
   bool keepCheaper = true;
   // Code an inter frame's geometry in contexts that also see the previous
   // frame's decoded vertex in the same unit cell (vertex_reference.h; bit 6

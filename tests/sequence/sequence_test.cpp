@@ -196,27 +196,34 @@ TEST_CASE("every frame of a sequence decodes to its input, in any order", "[sequ
             CHECK(s.decoded.vertexPositions == decodedPositions[k]);
             CHECK(dec.keyFrameOf(k) == keyOf[k]);
             CHECK((dec.container().frames[k].motionLength > 0) == (motion && !stats[k].key));
-            CHECK(s.decoded.header.geometryReference == (geometryReference && !stats[k].key));
+            // (Keeping the cheaper may also code an inter frame's vertices as a key frame's.)
+            CHECK(s.decoded.header.geometryReference == stats[k].geometryReference);
+            if (!geometryReference || stats[k].key) CHECK_FALSE(stats[k].geometryReference);
+            if (geometryReference && !keepCheaper) CHECK(stats[k].geometryReference == !stats[k].key);
           }
         }
 }
 
-TEST_CASE("a frame kept alone is referred to with its own decoded vertices", "[sequence]") {
-  // Frame 1 (random signs) is unlike frame 0, so coding it alone is cheaper; its rate-
-  // distortion optimised tangent bins then differ from those of its inter
-  // coding (the models differ), and frame 2 must refer to the vertices of the
-  // frame that was kept.
+TEST_CASE("a frame kept alone, or with key-frame geometry, is referred to with its own decoded vertices",
+          "[sequence]") {
+  // Frame 1 (random signs) is unlike frame 0, so coding its vertices against
+  // frame 0's costs more than coding them as a key frame's (the frame goes
+  // alone, or keeps the inter octree with key-frame geometry); their rate-
+  // distortion optimised tangent bins then differ from those of the coding
+  // against frame 0 (the models differ), and frame 2 must refer to the
+  // vertices of the coding that was kept.
   Frames fr;
   const std::vector<InsideFn> shapes = {randomSigns(1, 0.5, 32), randomSigns(2, 0.5, 32), randomSigns(2, 0.5, 32)};
+  // Frame 2 repeats frame 1, vertices too: it codes them against frame 1's.
   for (std::size_t f = 0; f < shapes.size(); ++f) {
     fr.octrees.push_back(octreeAt(5, {0, 0, 0}, shapes[f]));
-    fr.positions.push_back(jittered(fr.octrees.back(), std::uint32_t(10 + f)));
+    fr.positions.push_back(jittered(fr.octrees.back(), std::uint32_t(f == 2 ? 11 : 10 + f)));
   }
   std::vector<SequenceFrameStats> stats;
   std::vector<std::vector<Vec3>> decodedPositions;
   const std::vector<std::uint8_t> bytes = encodeFrames(fr, 100, true, &stats, &decodedPositions, false, true, true);
-  REQUIRE(stats[1].key);   // kept alone, though not on the key interval
-  REQUIRE_FALSE(stats[2].key);
+  REQUIRE_FALSE(stats[1].geometryReference);  // alone or key-frame geometry, though not on the key interval
+  REQUIRE(stats[2].geometryReference);
   SequenceDecoder dec(bytes.data(), bytes.size());
   for (std::size_t k = 0; k < 3; ++k) {
     INFO("frame " << k);
@@ -454,6 +461,38 @@ TEST_CASE("a cut sequence decodes up to the cut, and a damaged one is refused", 
       CHECK_THROWS_AS(SequenceDecoder(bad.data(), bad.size()).frame(3), FormatError);
     }
   }
+}
+
+TEST_CASE("an inter frame is kept as the smallest of three codings: against the previous vertices, with key-frame geometry, or alone",
+          "[sequence]") {
+  // Vertices jittered anew each frame: the previous frame's vertices say
+  // little of them, while the octree moves little.
+  const Frames fr = framesWithGeometry(3, false);
+  auto sizes = [&](int keyInterval, bool keepCheaper, bool geometryReference, std::vector<SequenceFrameStats>& stats) {
+    std::vector<std::vector<Vec3>> decoded;
+    const std::vector<std::uint8_t> bytes =
+        encodeFrames(fr, keyInterval, true, &stats, &decoded, false, keepCheaper, geometryReference);
+    SequenceDecoder dec(bytes.data(), bytes.size());
+    for (std::size_t k = 0; k < fr.octrees.size(); ++k) CHECK(dec.frame(k).decoded.vertexPositions == decoded[k]);
+    std::vector<std::size_t> out;
+    for (const SequenceFrameStats& s : stats) out.push_back(s.stream.totalBytes + s.motionBytes);
+    return out;
+  };
+  std::vector<SequenceFrameStats> chosen, againstVertices, keyGeometry, alone;
+  const std::vector<std::size_t> c = sizes(100, true, true, chosen);
+  const std::vector<std::size_t> a = sizes(100, false, true, againstVertices);
+  const std::vector<std::size_t> g = sizes(100, false, false, keyGeometry);
+  const std::vector<std::size_t> k = sizes(1, true, true, alone);
+  // Frame 1 follows the same frame 0 in every run.
+  CAPTURE(c[1], a[1], g[1], k[1]);
+  CHECK(c[1] == std::min({a[1], g[1], k[1]}));
+  CHECK(againstVertices[1].geometryReference);
+  CHECK_FALSE(keyGeometry[1].geometryReference);
+  // Here the key-frame geometry wins: an inter frame without the vertex reference.
+  CHECK(g[1] < a[1]);
+  CHECK(g[1] < k[1]);
+  CHECK_FALSE(chosen[1].key);
+  CHECK_FALSE(chosen[1].geometryReference);
 }
 
 }  // namespace isoz::test

@@ -44,6 +44,7 @@ SequenceFrameStats SequenceEncoder::add(SignOctree octree, const StreamHeader& h
   EncodeOptions o = options_;
   o.reference = out.key ? nullptr : &*reference;
   o.vertexReference = referToVertices ? &vertices : nullptr;
+  bool usesVertices = referToVertices;  // the frame's geometry refers to the previous frame's vertices
   std::vector<Vec3> decoded;
   const bool wantDecoded = decodedPositions || (geometry && sequence_.geometryReference);
   std::vector<std::uint8_t> stream =
@@ -63,7 +64,17 @@ SequenceFrameStats SequenceEncoder::add(SignOctree octree, const StreamHeader& h
     std::vector<std::uint8_t> key = encodeStream(octree, header, o, &alone, whole ? vertexPositions : nullptr,
                                                  whole && wantDecoded ? &decodedAlone : nullptr);
     const std::size_t inter = stream.size() - (whole ? 0 : out.stream.geometryChunkBytes) + motionBytes.size();
-    if (key.size() <= inter) {
+    // The third choice: the inter octree, the geometry as a key frame's. Its
+    // stream is the inter one with the key frame's geometry chunks (the same
+    // octree, bricks and models; the header differs in one bit).
+    const std::size_t plain = whole ? stream.size() - out.stream.geometryChunkBytes + alone.geometryChunkBytes +
+                                          motionBytes.size()
+                                    : inter;
+    if (whole && plain < inter && plain < key.size()) {
+      o.reference = &*reference;
+      stream = encodeStream(octree, header, o, &out.stream, vertexPositions, wantDecoded ? &decoded : nullptr);
+      usesVertices = false;
+    } else if (key.size() <= inter) {
       if (vertexPositions && !whole)
         key = encodeStream(octree, header, o, &alone, vertexPositions, wantDecoded ? &decodedAlone : nullptr);
       if (vertexPositions && wantDecoded) decoded = std::move(decodedAlone);
@@ -74,6 +85,7 @@ SequenceFrameStats SequenceEncoder::add(SignOctree octree, const StreamHeader& h
     }
   }
   out.motionBytes = motionBytes.size();
+  out.geometryReference = !out.key && usesVertices;
   writer_.add(out.key ? FrameKind::Key : FrameKind::Inter, motionBytes, stream);
   if (decodedPositions) *decodedPositions = decoded;
   previousPositions_ = std::move(decoded);
