@@ -261,13 +261,10 @@ class NormalNeighbourhood {
                       std::vector<double> values, AxisQuantizer bin)
       : frames_(frames), neighbours_(neighbours), value_(std::move(values)), bin_(bin) {}
 
-  // 0 when no earlier face neighbour exists, else 1 + the bin of the mean
-  // projected displacement. z: the normal bins coded so far.
-  std::size_t state(std::size_t i, const std::vector<std::uint8_t>& z) const { return predict(i, z).state; }
-
-  // The state, and the position (AxisQuantizer::position) of the mean
-  // projected displacement, or of the zero residual without a neighbour:
-  // the prediction of ranked bins.
+  // The state: 0 when no earlier face neighbour exists, else 1 + the bin of
+  // the mean projected displacement; and the position (AxisQuantizer::
+  // position) of that mean, or of the zero residual without a neighbour: the
+  // prediction of ranked bins. z: the normal bins coded so far.
   struct Prediction {
     std::size_t state;
     double position;
@@ -402,7 +399,7 @@ template <class Coder>
 class GeometryTraversal {
  public:
   GeometryTraversal(GeometryContexts scheme, int binsTangent, int binsNormal, GeometryModels& models)
-      : scheme_(scheme), binsT_(binsTangent), binsN_(binsNormal), models_(models) {}
+      : scheme_(scheme), binsT_(binsTangent), binsN_(binsNormal), rankT_(binsTangent), rankN_(binsNormal), models_(models) {}
 
   // Codes bins[axis][i] for every vertex (the encoder reads them, the decoder
   // writes them). Returns how many vertices were coded reliably.
@@ -452,11 +449,9 @@ class GeometryTraversal {
           if constexpr (Coder::kEncoding)
             if (rdo && rdo->lambdaTangent > 0)
               x[i] = std::uint8_t(chooseBin(*rdo, 0, rdo->lambdaTangent, i, x[i], binsT_, [&](int v) {
-                return ranked ? costRankedBin<3>(mx, models_.tangentIntraMixer, 0, ox, binsT_, v)
-                              : costMixedBin<3>(mx, models_.tangentIntraMixer, 0, bits, v);
+                return costIntraBin<3>(mx, models_.tangentIntraMixer, 0, ox, rankT_, bits, v);
               }));
-          qx = ranked ? codeRankedBin<3>(coder, mx, models_.tangentIntraMixer, 0, ox, binsT_, x[i])
-                      : codeMixedBin<3>(coder, mx, models_.tangentIntraMixer, 0, bits, binsT_, x[i]);
+          qx = codeIntraBin<3>(coder, mx, models_.tangentIntraMixer, 0, ox, rankT_, bits, binsT_, x[i]);
           const std::size_t bt = std::size_t(binsT_);
           const std::array<BitModel*, 3> my{
               iy, models_.yEdges.group((edges * bn + qz) * nodes, nodes),
@@ -465,11 +460,9 @@ class GeometryTraversal {
           if constexpr (Coder::kEncoding)
             if (rdo && rdo->lambdaTangent > 0)
               y[i] = std::uint8_t(chooseBin(*rdo, 1, rdo->lambdaTangent, i, y[i], binsT_, [&](int v) {
-                return ranked ? costRankedBin<3>(my, models_.tangentIntraMixer, nodes, oy, binsT_, v)
-                              : costMixedBin<3>(my, models_.tangentIntraMixer, nodes, bits, v);
+                return costIntraBin<3>(my, models_.tangentIntraMixer, nodes, oy, rankT_, bits, v);
               }));
-          qy = ranked ? codeRankedBin<3>(coder, my, models_.tangentIntraMixer, nodes, oy, binsT_, y[i])
-                      : codeMixedBin<3>(coder, my, models_.tangentIntraMixer, nodes, bits, binsT_, y[i]);
+          qy = codeIntraBin<3>(coder, my, models_.tangentIntraMixer, nodes, oy, rankT_, bits, binsT_, y[i]);
         } else {
           qx = codeBin(coder, ix, bits, binsT_, x[i]);
           qy = codeBin(coder, iy, bits, binsT_, y[i]);
@@ -521,11 +514,9 @@ class GeometryTraversal {
         if constexpr (Coder::kEncoding)
           if (rdo && rdo->lambdaNormal > 0)
             z[i] = std::uint8_t(chooseBin(*rdo, 2, rdo->lambdaNormal, i, z[i], binsN_, [&](int v) {
-              return ranked ? costRankedBin<3>(m, models_.normalIntraMixer, 0, order, binsN_, v)
-                            : costMixedBin<3>(m, models_.normalIntraMixer, 0, bits, v);
+              return costIntraBin<3>(m, models_.normalIntraMixer, 0, order, rankN_, bits, v);
             }));
-        q = ranked ? codeRankedBin<3>(coder, m, models_.normalIntraMixer, 0, order, binsN_, z[i])
-                   : codeMixedBin<3>(coder, m, models_.normalIntraMixer, 0, bits, binsN_, z[i]);
+        q = codeIntraBin<3>(coder, m, models_.normalIntraMixer, 0, order, rankN_, bits, binsN_, z[i]);
       } else if (r == 0) {
         q = codeBin(coder, models_.z.group(ctx * nodes, nodes), bits, binsN_, z[i]);
       } else {
@@ -586,9 +577,9 @@ class GeometryTraversal {
   // costMixedBin for ranked bins.
   template <int N>
   static double costRankedBin(const std::array<BitModel*, N>& models, LogisticMixer<N>& mixer, std::size_t firstSet,
-                              const BinOrder& order, int bins, int value) {
+                              const BinOrder& order, const RankCode& code, int value) {
     double cost = 0;
-    rankBits(RankCode(bins), order.rankOf(value), [&](int node, int truth) {
+    rankBits(code, order.rankOf(value), [&](int node, int truth) {
       std::array<const BitModel*, N> at;
       for (int m = 0; m < N; ++m) at[std::size_t(m)] = models[std::size_t(m)] + node;
       const std::uint32_t p = mixer.mix(firstSet + std::size_t(node), at);
@@ -665,10 +656,11 @@ class GeometryTraversal {
   template <int N>
   __attribute__((always_inline)) static int codeRankedBin(Coder& coder, const std::array<BitModel*, N>& models,
                                                           LogisticMixer<N>& mixer, std::size_t firstSet,
-                                                          const BinOrder& order, int bins, int value) {
+                                                          const BinOrder& order, const RankCode& code, int bins,
+                                                          int value) {
     int rank = 0;
     if constexpr (Coder::kEncoding) rank = order.rankOf(value);
-    rank = rankBits(RankCode(bins), rank, [&](int node, int truth) {
+    rank = rankBits(code, rank, [&](int node, int truth) {
       std::array<const BitModel*, N> at;
       for (int m = 0; m < N; ++m) at[std::size_t(m)] = models[std::size_t(m)] + node;
       const int bit = mixer.mixAndUpdate(firstSet + std::size_t(node), at, [&](std::uint32_t p) {
@@ -680,8 +672,24 @@ class GeometryTraversal {
     return order.at(rank < bins ? rank : bins - 1);  // beyond: only a corrupted stream
   }
 
+  // An intra vertex's mixed bin: ranked (2.5) or in binary digits (2.4).
+  template <int N>
+  __attribute__((always_inline)) int codeIntraBin(Coder& coder, const std::array<BitModel*, N>& models,
+                                                  LogisticMixer<N>& mixer, std::size_t firstSet, const BinOrder& order,
+                                                  const RankCode& code, int bits, int bins, int value) const {
+    return scheme_ == GeometryContexts::Ranked ? codeRankedBin<N>(coder, models, mixer, firstSet, order, code, bins, value)
+                                               : codeMixedBin<N>(coder, models, mixer, firstSet, bits, bins, value);
+  }
+  template <int N>
+  double costIntraBin(const std::array<BitModel*, N>& models, LogisticMixer<N>& mixer, std::size_t firstSet,
+                      const BinOrder& order, const RankCode& code, int bits, int value) const {
+    return scheme_ == GeometryContexts::Ranked ? costRankedBin<N>(models, mixer, firstSet, order, code, value)
+                                               : costMixedBin<N>(models, mixer, firstSet, bits, value);
+  }
+
   GeometryContexts scheme_;
   int binsT_, binsN_;
+  RankCode rankT_, rankN_;  // the ranks' codes of the tangent and normal bins
   GeometryModels& models_;
 };
 

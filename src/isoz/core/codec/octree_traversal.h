@@ -168,11 +168,13 @@ class OctreeTraversal {
       if (truth_) truthChildren = &truth_->level(l + 1)[base];
 
       ChildGrid g;
+      std::uint32_t knownPoints = 0;  // g.known as a mask
       const std::uint32_t x = keyX(cell.key) * 2, y = keyY(cell.key) * 2, z = keyZ(cell.key) * 2;
       for (int c = 0; c < 8; ++c) {
         const int gi = ChildGrid::index(cornerDx(c) * 2, cornerDy(c) * 2, cornerDz(c) * 2);
         g.sign[gi] = (cell.corners >> c) & 1;
         g.known[gi] = 1;
+        knownPoints |= 1u << gi;
       }
       const std::uint32_t at[3] = {x, y, z};
       const std::uint32_t sentInside = sentInside_.grid27(at, 1, kSharedPoints);
@@ -186,6 +188,7 @@ class OctreeTraversal {
         if (s2 >= 0) {
           g.sign[gi] = std::uint8_t(s2);
           g.known[gi] = 1;
+          knownPoints |= 1u << gi;
         }
       }
       for (std::uint32_t m = sentInside | sentOutside; m; m &= m - 1) {
@@ -193,14 +196,13 @@ class OctreeTraversal {
         g.sign[gi] = std::uint8_t((sentInside >> gi) & 1);
         g.known[gi] = 1;
       }
+      knownPoints |= sentInside | sentOutside;
 
       // Inter frame: the reference's signs at the 27 points, asked once.
       std::uint8_t refGrid[27];
       if (ref_) referenceGrid(l + 1, x, y, z, refGrid);
 
       // The points not known yet, in the order the children's corners meet them.
-      std::uint32_t knownPoints = 0;
-      for (int gi = 0; gi < 27; ++gi) knownPoints |= std::uint32_t(g.known[gi]) << gi;
       std::uint32_t newInside = 0, newOutside = 0;
       for (std::uint32_t visits = order.order(~knownPoints & ((1u << 27) - 1)); visits; visits &= visits - 1) {
         const SignVisitOrder::Visit& v = order.visit[std::size_t(__builtin_ctz(visits))];
