@@ -126,16 +126,21 @@ TEST_CASE("mutated streams with recomputed CRCs: one clear error, or a closed ma
       } catch (const FormatError& e) {
         ++refusedBy[checkOf(e.what())];
       }
-      // Brick by brick (its seam check sees the bricks' faces only): the same
+      // Brick by brick (its seam check sees the bricks' faces only, each
+      // pair as soon as both are decoded, on one thread or two): the same
       // stream is accepted, with the same mesh, or refused.
-      try {
-        const DecodedSurface d = decodeSurfaceByBricks(s.data(), s.size(), limits);
-        REQUIRE(whole);
-        REQUIRE(d.mesh.positions == whole->positions);
-        REQUIRE(canonicalFaces(d.mesh) == canonicalFaces(*whole));
-      } catch (const FormatError& e) {
-        CAPTURE(e.what());
-        REQUIRE_FALSE(whole);
+      for (int threads : {1, 2}) {
+        DecodeOptions o = limits;
+        o.threads = threads;
+        try {
+          const DecodedSurface d = decodeSurfaceByBricks(s.data(), s.size(), o);
+          REQUIRE(whole);
+          REQUIRE(d.mesh.positions == whole->positions);
+          REQUIRE(canonicalFaces(d.mesh) == canonicalFaces(*whole));
+        } catch (const FormatError& e) {
+          CAPTURE(threads, e.what());
+          REQUIRE_FALSE(whole);
+        }
       }
       // A prefix of the same garbage: watertight, or refused.
       DecodeOptions prefix = limits;

@@ -51,6 +51,41 @@ SignOctree brickFace(const SignOctree& brick, int axis, bool high) {
   return face;
 }
 
+std::string brickSeamFailure(int brickLevel, std::size_t lowBrick, std::size_t highBrick, int axis,
+                             const SignOctree& high, const SignOctree& low) {
+  // Both ways: a point may be a cell corner on one side and lie inside a
+  // leaf's face on the other.
+  for (int side = 0; side < 2; ++side) {
+    const SignOctree& from = side == 0 ? high : low;
+    const SignOctree& to = side == 0 ? low : high;
+    const int L = from.depth();
+    const std::uint32_t size = std::uint32_t(1) << L;
+    for (int l = 0; l <= L; ++l) {
+      const std::uint32_t face = side == 0 ? (std::uint32_t(1) << l) - 1 : 0;
+      const int shift = L - l;
+      for (const OctreeCell& c : from.level(l).cells()) {
+        const std::uint32_t ck[3] = {keyX(c.key), keyY(c.key), keyZ(c.key)};
+        if (ck[axis] != face) continue;
+        for (int corner = 0; corner < 8; ++corner) {
+          const std::uint32_t d[3] = {std::uint32_t(cornerDx(corner)), std::uint32_t(cornerDy(corner)),
+                                      std::uint32_t(cornerDz(corner))};
+          if (d[axis] != (side == 0 ? 1u : 0u)) continue;  // the corners on the shared face
+          std::uint32_t p[3];
+          for (int a = 0; a < 3; ++a) p[a] = (ck[a] + d[a]) << shift;
+          p[axis] = side == 0 ? 0 : size;  // the same point in the other brick
+          // -1: the other brick does not tell yet (a prefix).
+          const int s = to.pointSign(p[0], p[1], p[2]);
+          if (s >= 0 && s != ((c.corners >> corner) & 1))
+            return "corrupted stream: bricks " + std::to_string(lowBrick) + " and " + std::to_string(highBrick) +
+                   " disagree on the sign of a point on their shared face (octree level " +
+                   std::to_string(brickLevel + l) + ")";
+        }
+      }
+    }
+  }
+  return std::string();
+}
+
 void checkBrickSeams(int brickLevel, const std::vector<Key>& keys, const BrickFaceOf& faceOf) {
   FlatMap<std::uint32_t> index;
   index.reserve(keys.size());
@@ -66,36 +101,8 @@ void checkBrickSeams(int brickLevel, const std::vector<Key>& keys, const BrickFa
       const SignOctree* high = faceOf(b, axis, true);  // b's face towards n
       const SignOctree* low = faceOf(*n, axis, false);  // n's face towards b
       if (!high || !low) continue;
-      // Both ways: a point may be a cell corner on one side and lie inside a
-      // leaf's face on the other.
-      for (int side = 0; side < 2; ++side) {
-        const SignOctree& from = side == 0 ? *high : *low;
-        const SignOctree& to = side == 0 ? *low : *high;
-        const int L = from.depth();
-        const std::uint32_t size = std::uint32_t(1) << L;
-        for (int l = 0; l <= L; ++l) {
-          const std::uint32_t face = side == 0 ? (std::uint32_t(1) << l) - 1 : 0;
-          const int shift = L - l;
-          for (const OctreeCell& c : from.level(l).cells()) {
-            const std::uint32_t ck[3] = {keyX(c.key), keyY(c.key), keyZ(c.key)};
-            if (ck[axis] != face) continue;
-            for (int corner = 0; corner < 8; ++corner) {
-              const std::uint32_t d[3] = {std::uint32_t(cornerDx(corner)), std::uint32_t(cornerDy(corner)),
-                                          std::uint32_t(cornerDz(corner))};
-              if (d[axis] != (side == 0 ? 1u : 0u)) continue;  // the corners on the shared face
-              std::uint32_t p[3];
-              for (int a = 0; a < 3; ++a) p[a] = (ck[a] + d[a]) << shift;
-              p[axis] = side == 0 ? 0 : size;  // the same point in the other brick
-              // -1: the other brick does not tell yet (a prefix).
-              const int s = to.pointSign(p[0], p[1], p[2]);
-              if (s >= 0 && s != ((c.corners >> corner) & 1))
-                throw FormatError("corrupted stream: bricks " + std::to_string(b) + " and " + std::to_string(*n) +
-                                  " disagree on the sign of a point on their shared face (octree level " +
-                                  std::to_string(brickLevel + l) + ")");
-            }
-          }
-        }
-      }
+      const std::string failure = brickSeamFailure(brickLevel, b, *n, axis, *high, *low);
+      if (!failure.empty()) throw FormatError(failure);
     }
   }
 }

@@ -35,6 +35,13 @@ void checkBrickSeams(int brickLevel, const std::vector<Key>& keys, const std::ve
 using BrickFaceOf = std::function<const SignOctree*(std::size_t brick, int axis, bool high)>;
 void checkBrickSeams(int brickLevel, const std::vector<Key>& keys, const BrickFaceOf& face);
 
+// The check of one shared face: `lowBrick`'s face at the far end of `axis`
+// (`high`, brickFace(.., axis, true)) against `highBrick`'s near face
+// (`low`). The message checkBrickSeams throws, or empty when they agree. For
+// a decoder that checks each pair as soon as both bricks are decoded.
+std::string brickSeamFailure(int brickLevel, std::size_t lowBrick, std::size_t highBrick, int axis,
+                             const SignOctree& high, const SignOctree& low);
+
 // The cells of `brick` that touch one of its faces (high: the one at the far
 // end of `axis`), at every level: all that pointSign needs for a point on
 // that face, so it answers there exactly as the whole brick does.

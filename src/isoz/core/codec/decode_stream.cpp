@@ -207,7 +207,7 @@ Decoded decode(const std::uint8_t* data, std::size_t size, const DecodeOptions& 
       throw FormatError("corrupted stream: geometry of brick " + std::to_string(b) +
                         " ends before every vertex is decoded");
     budget.vertices(consumedVertices += r.geometry.vertices.size());
-    (*consume)(DecodedBrick{b, keys[b], &r.octree, &r.geometry, brickOffset(h.domain, domain), geometryReached});
+    (*consume)(DecodedBrick{b, keys[b], &r.octree, &r.geometry, brickOffset(h.domain, domain), geometryReached, &h, &keys});
     r.octree = SignOctree(domain);
     r.geometry = DecodedGeometry();
   });

@@ -12,17 +12,22 @@ bool stepDown(Key k, int a, Key& out) {
   return true;
 }
 
-// For every cell of the finest level, the cell one step down each axis
-// (3 entries a cell, kNoNeighbour where that cell is not in the octree), top
-// down: a child whose bit of axis a is 1 has its neighbour among its
-// siblings; otherwise it is the matching child of the parent's neighbour, if
-// that one was refined. Needs each level to be the 8 children of the refined
-// cells above in order (the octrees the codecs make); returns false otherwise.
-bool finestFaceNeighbours(const SignOctree& octree, std::vector<std::uint32_t>& out) {
-  std::vector<std::uint32_t> near(3 * octree.level(0).size(), kNoNeighbour), next;
-  std::vector<std::uint32_t> firstChild;
-  if (octree.level(0).size() != 1) return false;  // several roots: not one Morton order
-  for (int l = 0; l < octree.depth(); ++l) {
+// For every cell of level depth - 1, the cell one step down each axis (3
+// entries a cell, kNoNeighbour where that cell is not in the octree), and the
+// first child of each refined one, top down: a child whose bit of axis a is 1
+// has its neighbour among its siblings; otherwise it is the matching child of
+// the parent's neighbour, if that one was refined. Needs each level to be the
+// 8 children of the refined cells above in order (the octrees the codecs
+// make); returns false otherwise. The finest level gets no table of its own:
+// at 3 entries a finest cell it was the largest array of a decode (a third
+// more memory than the vertices' positions), and only cells with vertices
+// need theirs.
+bool parentFaceNeighbours(const SignOctree& octree, std::vector<std::uint32_t>& near,
+                          std::vector<std::uint32_t>& firstChild) {
+  near.assign(3 * octree.level(0).size(), kNoNeighbour);
+  std::vector<std::uint32_t> next;
+  if (octree.level(0).size() != 1 || octree.depth() < 1) return false;  // several roots: not one Morton order
+  for (int l = 0;; ++l) {
     const OctreeLevel& level = octree.level(l);
     const OctreeLevel& below = octree.level(l + 1);
     firstChild.assign(level.size(), kNoNeighbour);
@@ -30,13 +35,19 @@ bool finestFaceNeighbours(const SignOctree& octree, std::vector<std::uint32_t>& 
     for (std::size_t i = 0; i < level.size(); ++i)
       if (level[i].state == CellState::Refined) firstChild[i] = children, children += 8;
     if (below.size() != children || children > kNoNeighbour - 8) return false;
+    for (std::size_t i = 0; i < level.size(); ++i) {
+      const std::uint32_t first = firstChild[i];
+      if (first == kNoNeighbour) continue;
+      for (int ch = 0; ch < 8; ++ch)
+        if (below[first + std::uint32_t(ch)].key != childKey(level[i].key, ch)) return false;
+    }
+    if (l + 1 == octree.depth()) return true;
     next.assign(3 * std::size_t(children), kNoNeighbour);
     for (std::size_t i = 0; i < level.size(); ++i) {
       const std::uint32_t first = firstChild[i];
       if (first == kNoNeighbour) continue;
       for (int ch = 0; ch < 8; ++ch) {
         const std::uint32_t c = first + std::uint32_t(ch);
-        if (below[c].key != childKey(level[i].key, ch)) return false;
         for (int a = 0; a < 3; ++a) {
           const int bit = 1 << a;
           std::uint32_t& n = next[3 * std::size_t(c) + std::size_t(a)];
@@ -51,8 +62,6 @@ bool finestFaceNeighbours(const SignOctree& octree, std::vector<std::uint32_t>& 
     }
     near.swap(next);
   }
-  out.swap(near);
-  return true;
 }
 
 }  // namespace
@@ -66,16 +75,31 @@ std::vector<std::uint32_t> earlierFaceNeighbours(const SignOctree& octree, const
   // and the first vertex of each finest cell. Such an octree's levels are in
   // Morton order, so a cell one step down an axis, and its vertices, come
   // before the cell's own.
-  std::vector<std::uint32_t> cellNear;
-  if (finestFaceNeighbours(octree, cellNear)) {
+  std::vector<std::uint32_t> parentNear, firstChild;
+  if (parentFaceNeighbours(octree, parentNear, firstChild)) {
+    // The parent of finest cell c is the (c / 8)-th refined cell above.
+    std::vector<std::uint32_t> refined;
+    refined.reserve(finest.size() / 8);
+    for (std::size_t i = 0; i < firstChild.size(); ++i)
+      if (firstChild[i] != kNoNeighbour) refined.push_back(std::uint32_t(i));
     std::vector<std::uint32_t> firstVertex(finest.size(), kNoNeighbour);
     for (std::size_t i = n; i-- > 0;) firstVertex[vertices[i].cell] = std::uint32_t(i);
-    for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t i = 0; i < n; ++i) {
+      const std::uint32_t cell = vertices[i].cell;
+      const std::uint32_t ch = cell & 7, first = cell - ch, parent = refined[cell >> 3];
       for (std::size_t a = 0; a < 3; ++a) {
-        const std::uint32_t c = cellNear[3 * std::size_t(vertices[i].cell) + a];
+        const std::uint32_t bit = 1u << a;
+        std::uint32_t c = kNoNeighbour;
+        if (ch & bit) {
+          c = first + (ch & ~bit);
+        } else {
+          const std::uint32_t q = parentNear[3 * std::size_t(parent) + a];
+          if (q != kNoNeighbour && firstChild[q] != kNoNeighbour) c = firstChild[q] + (ch | bit);
+        }
         const std::uint32_t j = c == kNoNeighbour ? kNoNeighbour : firstVertex[c];
         if (j < i) out[i * 3 + a] = j;
       }
+    }
     return out;
   }
   // Any other octree (one made by hand): the same answer by a table.

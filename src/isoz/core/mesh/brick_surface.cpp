@@ -3,7 +3,8 @@
 // Each brick, as soon as decodeStreamBricks has decoded it (in parallel),
 // is meshed on its own (contourBrick: the minimal edges whose four cells it
 // holds) and reduced to what the rest of the mesh needs from it:
-//   * its vertex positions and polygons (brick-local vertex ids);
+//   * its vertex positions, in world coordinates, and polygons (brick-local
+//     vertex ids);
 //   * its polygons that may use a doubled dual edge, set apart;
 //   * its surface unit cells on the brick faces ("seam cells");
 //   * its six faces as small octrees (brickFace), for the seam sign check;
@@ -19,6 +20,7 @@
 #include <memory>
 #include <mutex>
 #include <stdexcept>
+#include <string>
 
 #include "isoz/core/codec/decode_bricks.h"
 #include "isoz/core/codec/decode_checks.h"
@@ -48,7 +50,7 @@ struct SheetOrigin {
 };
 
 struct BrickPart {
-  std::vector<Vec3> positions;  // whole-octree lattice coordinates
+  std::vector<Vec3> positions;  // world coordinates
   PolygonMesh faces;            // brick-local vertex ids, no positions
   ContourPolygons deferred;     // brick-local vertex ids, whole-octree edge records
   std::vector<SheetOrigin> deferredSheets;
@@ -103,16 +105,21 @@ BrickPart reduceBrick(const DecodedBrick& d) {
       throw FormatError("corrupted stream: brick " + std::to_string(d.index) + " has " +
                         std::to_string(d.geometry->positions.size()) + " vertex positions for " +
                         std::to_string(c.vertexCount) + " vertices");
-    p.positions.resize(c.vertexCount);
-    for (std::size_t i = 0; i < c.vertexCount; ++i) {
-      const Vec3& q = d.geometry->positions[i];
-      p.positions[i] = {q[0] + d.offset[0], q[1] + d.offset[1], q[2] + d.offset[2]};
-    }
+    // Taken, not copied: a fresh array as large as the brick's mesh, first
+    // touched, cost more than the copy.
+    p.positions = std::move(d.geometry->positions);
+    for (Vec3& q : p.positions) q = {q[0] + d.offset[0], q[1] + d.offset[1], q[2] + d.offset[2]};
   } else {
     p.positions.resize(c.vertexCount);
     for (std::size_t i = 0; i < unit.size(); ++i)
       if (!unit[i].homogeneous())
         barycenters(unit[i].corners, unpackKey(shiftKey(unit[i].key, offset)), &p.positions[c.unitBase[i]]);
+  }
+  // To world coordinates here, in the decoding threads (latticeToWorld's
+  // arithmetic, so the same bits), not in one pass over the joined mesh.
+  {
+    const auto& o = d.header->domain.origin;
+    for (Vec3& q : p.positions) q = d.header->transform.apply(q[0] + o[0], q[1] + o[1], q[2] + o[2]);
   }
 
   // Seam cells.
@@ -155,16 +162,59 @@ DecodedSurface decodeSurfaceByBricks(const std::uint8_t* data, std::size_t size,
   DecodedSurface s;
   std::vector<std::unique_ptr<BrickPart>> parts;
   std::mutex partsLock;
+  // The signs on every shared face agree (decodeStream's check, on faces),
+  // checked by whichever of the two bricks is reduced second, in the
+  // decoding threads (after all bricks it was a serial tenth of a 2048^3
+  // decode). seamFailure[3 b + axis]: the message for brick b's high face of
+  // `axis`; the first in that order is thrown, as checkBrickSeams would.
+  std::once_flag setUp;
+  FlatMap<std::uint32_t> brickIndex;  // brick key -> index
+  std::vector<BrickPart*> ready;      // by index; null until reduced
+  std::vector<std::string> seamFailure;
   // The whole lattice's inside points; the header gives its depth (and is checked again by the decode).
   if (insidePoints) *insidePoints = SparseBitGrid(std::max(1, parseStreamHeader(data, size).domain.levels));
   s.decoded = decodeStreamBricks(data, size, options, [&](const DecodedBrick& d) {
     auto p = std::make_unique<BrickPart>(reduceBrick(d));
-    std::lock_guard<std::mutex> lock(partsLock);
-    if (insidePoints)
-      addInsidePoints(*d.octree, {std::uint32_t(d.offset[0]), std::uint32_t(d.offset[1]), std::uint32_t(d.offset[2])},
-                      *insidePoints);
-    if (parts.size() <= d.index) parts.resize(d.index + 1);
-    parts[d.index] = std::move(p);
+    const std::vector<Key>& keys = *d.brickKeys;
+    std::call_once(setUp, [&] {
+      brickIndex.reserve(keys.size());
+      for (std::size_t b = 0; b < keys.size(); ++b) brickIndex.insert(keys[b], std::uint32_t(b));
+      ready.assign(keys.size(), nullptr);
+      seamFailure.resize(3 * keys.size());
+    });
+    struct Seam {
+      std::size_t low, high;
+      int axis;
+      const BrickPart *lowPart, *highPart;
+    };
+    Seam seams[6];
+    int seamCount = 0;
+    {
+      std::lock_guard<std::mutex> lock(partsLock);
+      if (insidePoints)
+        addInsidePoints(*d.octree, {std::uint32_t(d.offset[0]), std::uint32_t(d.offset[1]), std::uint32_t(d.offset[2])},
+                        *insidePoints);
+      if (parts.size() <= d.index) parts.resize(d.index + 1);
+      BrickPart* mine = p.get();
+      parts[d.index] = std::move(p);
+      ready[d.index] = mine;
+      const int B = d.header->brickLevel;
+      const std::uint32_t last = (std::uint32_t(1) << B) - 1;
+      for (int axis = 0; axis < 3; ++axis)
+        for (int up = 0; up < 2; ++up) {
+          std::uint32_t k[3] = {keyX(d.key), keyY(d.key), keyZ(d.key)};
+          if (up ? k[axis] == last : k[axis] == 0) continue;
+          k[axis] = up ? k[axis] + 1 : k[axis] - 1;
+          const std::uint32_t* n = brickIndex.find(packKey(k[0], k[1], k[2]));
+          if (!n || !ready[*n]) continue;
+          seams[seamCount++] = up ? Seam{d.index, *n, axis, mine, ready[*n]} : Seam{*n, d.index, axis, ready[*n], mine};
+        }
+    }
+    for (int i = 0; i < seamCount; ++i) {
+      const Seam& m = seams[i];
+      seamFailure[3 * m.low + std::size_t(m.axis)] = brickSeamFailure(
+          d.header->brickLevel, m.low, m.high, m.axis, m.lowPart->face[m.axis][1], m.highPart->face[m.axis][0]);
+    }
   });
   const Decoded& dec = s.decoded;
   const int L = dec.header.domain.levels, B = dec.header.brickLevel;
@@ -173,9 +223,8 @@ DecodedSurface decodeSurfaceByBricks(const std::uint8_t* data, std::size_t size,
   for (const auto& p : parts)
     if (!p) throw std::logic_error("decodeSurfaceByBricks: a brick was not handed over");
   if (insidePoints) addInsidePoints(dec.octree, {0, 0, 0}, *insidePoints);  // the top's cells above the bricks
-
-  // The signs on every shared face agree (decodeStream's check, on faces).
-  checkBrickSeams(B, keys, [&](std::size_t b, int axis, bool high) { return &parts[b]->face[axis][high ? 1 : 0]; });
+  for (const std::string& f : seamFailure)
+    if (!f.empty()) throw FormatError(f);
   for (auto& p : parts)
     for (auto& f : p->face) f[0] = SignOctree(), f[1] = SignOctree();
 
@@ -308,8 +357,7 @@ DecodedSurface decodeSurfaceByBricks(const std::uint8_t* data, std::size_t size,
     m.positions = std::move(p.positions);
     for (std::uint32_t& v : m.faceVertices) v += base[b];
     parts[b].reset();
-    latticeToWorld(m, dec.header);
-    out.push_back(std::move(m));
+    out.push_back(std::move(m));  // positions in world coordinates already (reduceBrick)
   }
   PolygonMesh rest;
   rest.positions = std::move(facePositions);
