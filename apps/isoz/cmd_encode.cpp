@@ -273,7 +273,7 @@ void addEncodeCommand(CommandRegistry& registry) {
               "Send the octree only: vertices decode at their predicted positions (connectivity rate only)");
   c->add_option("--brick-level", a->brickLevel,
                 "Octree level B below which bricks (independent subtrees) are coded apart, for parallel and "
-                "region-of-interest decoding; -1 picks it from the surface (about 131k surface cells a brick), 0 is "
+                "region-of-interest decoding; -1 picks it from the surface (about 100k surface cells a brick), 0 is "
                 "one brick")
       ->check(CLI::Range(-1, 19));
   c->add_option("--threads", a->threads, "Threads coding bricks (0: all cores); the bytes do not depend on it")

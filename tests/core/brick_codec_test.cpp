@@ -7,6 +7,7 @@
 #include <random>
 
 #include "isoz/codec.h"
+#include "isoz/core/codec/decode_checks.h"
 #include "isoz/core/codec/surface_vertices.h"
 #include "isoz/core/octree/bricks.h"
 #include "isoz/core/octree/octree_build.h"
@@ -53,6 +54,26 @@ TEST_CASE("splitting an octree into bricks and joining them gives it back", "[br
     CHECK(cells == octree.cellCount());
     CHECK(s.unitCellBrick.size() == octree.level(octree.depth()).size());
     CHECK(joinBricks(s.top, B, s.bricks) == octree);
+    // The six faces the seam check compares, made in one pass, are the
+    // faces made one at a time; together they hold every cell on a face.
+    for (const SignOctree& b : s.bricks) {
+      const auto faces = brickFaces(b);
+      std::size_t onFace = 0;
+      for (int l = 0; l <= b.depth(); ++l) {
+        const std::uint32_t last = (std::uint32_t(1) << l) - 1;
+        for (const OctreeCell& c : b.level(l).cells()) {
+          const std::array<std::uint32_t, 3> k = unpackKey(c.key);
+          onFace += std::count(k.begin(), k.end(), 0u) + std::count(k.begin(), k.end(), last);
+        }
+      }
+      std::size_t inFaces = 0;
+      for (int a = 0; a < 3; ++a)
+        for (int h = 0; h < 2; ++h) {
+          REQUIRE(faces[std::size_t(a)][std::size_t(h)] == brickFace(b, a, h == 1));
+          inFaces += faces[std::size_t(a)][std::size_t(h)].cellCount();
+        }
+      CHECK(inFaces == onFace);
+    }
   }
   CHECK_THROWS_AS(splitIntoBricks(octree, octree.depth()), std::invalid_argument);
 }

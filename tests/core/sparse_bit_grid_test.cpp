@@ -1,7 +1,8 @@
-// SparseBitGrid against a plain array of bits, and insidePoints against the
-// octree's own point signs.
+// SparseBitGrid (and its two-set form) against plain arrays of bits, and
+// insidePoints against the octree's own point signs.
 #include <catch2/catch.hpp>
 
+#include <array>
 #include <random>
 #include <vector>
 
@@ -104,6 +105,74 @@ TEST_CASE("SparseBitGrid::fill sets aligned cubes of every size, small and whole
           for (std::uint32_t x = o[0]; x < o[0] + size; ++x) dense.at(x, y, z) = 1;
     }
     requireSame(grid, dense, rng);
+  }
+}
+
+TEST_CASE("SparseBitPlanes<2> holds two sets over one tree: cubes, points and grid27 sets in either or both",
+          "[core][sparse]") {
+  std::mt19937 rng(23);
+  for (int levels : {3, 5, 7}) {
+    CAPTURE(levels);
+    const std::uint32_t n = std::uint32_t(1) << levels;
+    SparseBitPlanes<2> grid(levels);
+    DenseBits dense[2] = {DenseBits(levels), DenseBits(levels)};
+    const auto mark = [&](std::uint32_t planes, std::uint32_t x, std::uint32_t y, std::uint32_t z) {
+      for (int k = 0; k < 2; ++k)
+        if ((planes >> k) & 1) dense[k].at(x, y, z) = 1;
+    };
+    for (int k = 0; k < 120; ++k) {
+      const std::uint32_t planes = 1 + std::uint32_t(rng() % 3);  // set 0, set 1 or both
+      switch (rng() % 3) {
+        case 0: {  // a cube, up to whole nodes: uniform children of one set, then the other on top
+          const std::uint32_t size = std::uint32_t(1) << (rng() % std::uint32_t(levels));
+          std::uint32_t o[3];
+          for (std::uint32_t& c : o) c = std::uint32_t(rng() % (n / size)) * size;
+          grid.fill(o, size, planes);
+          for (std::uint32_t z = o[2]; z < o[2] + size; ++z)
+            for (std::uint32_t y = o[1]; y < o[1] + size; ++y)
+              for (std::uint32_t x = o[0]; x < o[0] + size; ++x) mark(planes, x, y, z);
+          break;
+        }
+        case 1: {
+          const std::uint32_t q[3] = {std::uint32_t(rng() % n), std::uint32_t(rng() % n), std::uint32_t(rng() % n)};
+          grid.set(q[0], q[1], q[2], planes);
+          mark(planes, q[0], q[1], q[2]);
+          break;
+        }
+        default: {  // set27 with a mask for each set
+          std::uint32_t h = std::uint32_t(1) << (rng() % 3);
+          while (2 * h >= n) h /= 2;
+          std::uint32_t p[3];
+          for (std::uint32_t& c : p) c = std::uint32_t(rng() % (n - 2 * h));
+          const std::array<std::uint32_t, 2> m = {std::uint32_t(rng()) & ((1u << 27) - 1),
+                                                  std::uint32_t(rng()) & ((1u << 27) - 1)};
+          grid.set27(p, h, m);
+          for (int i = 0; i < 27; ++i)
+            mark(((m[0] >> i) & 1) | (((m[1] >> i) & 1) << 1), p[0] + std::uint32_t(i % 3) * h,
+                 p[1] + std::uint32_t(i / 3 % 3) * h, p[2] + std::uint32_t(i / 9) * h);
+        }
+      }
+    }
+    for (std::uint32_t z = 0; z < n; ++z)
+      for (std::uint32_t y = 0; y < n; ++y)
+        for (std::uint32_t x = 0; x < n; ++x)
+          REQUIRE(grid.sets(x, y, z) == std::uint32_t(dense[0].at(x, y, z) | (dense[1].at(x, y, z) << 1)));
+    for (int trial = 0; trial < 4000; ++trial) {
+      std::uint32_t h = std::uint32_t(1) << (rng() % 4);
+      while (2 * h >= n) h /= 2;
+      std::uint32_t p[3];
+      for (std::uint32_t& c : p) c = std::uint32_t(rng() % (n - 2 * h));
+      const std::uint32_t points = trial % 2 ? (1u << 27) - 1 : std::uint32_t(rng()) & ((1u << 27) - 1);
+      const std::array<std::uint32_t, 2> got = grid.grid27(p, h, points);
+      for (int i = 0; i < 27; ++i)
+        for (int k = 0; k < 2; ++k) {
+          const bool want = (points >> i & 1) && dense[k].at(p[0] + std::uint32_t(i % 3) * h,
+                                                             p[1] + std::uint32_t(i / 3 % 3) * h,
+                                                             p[2] + std::uint32_t(i / 9) * h);
+          CAPTURE(trial, p[0], p[1], p[2], h, i, k);
+          REQUIRE(bool(got[std::size_t(k)] >> i & 1) == want);
+        }
+    }
   }
 }
 

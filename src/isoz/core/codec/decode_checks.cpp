@@ -51,6 +51,24 @@ SignOctree brickFace(const SignOctree& brick, int axis, bool high) {
   return face;
 }
 
+std::array<std::array<SignOctree, 2>, 3> brickFaces(const SignOctree& brick) {
+  std::array<std::array<SignOctree, 2>, 3> faces;
+  for (auto& f : faces) f[0] = SignOctree(brick.domain()), f[1] = SignOctree(brick.domain());
+  for (int l = 0; l <= brick.depth(); ++l) {
+    const std::uint32_t last = (std::uint32_t(1) << l) - 1;
+    for (const OctreeCell& c : brick.level(l).cells()) {
+      const std::uint32_t k[3] = {keyX(c.key), keyY(c.key), keyZ(c.key)};
+      // Most cells touch no face: one test for all six.
+      if (k[0] != 0 && k[1] != 0 && k[2] != 0 && k[0] != last && k[1] != last && k[2] != last) continue;
+      for (std::size_t a = 0; a < 3; ++a) {
+        if (k[a] == 0) faces[a][0].level(l).add(c);
+        if (k[a] == last) faces[a][1].level(l).add(c);
+      }
+    }
+  }
+  return faces;
+}
+
 std::string brickSeamFailure(int brickLevel, std::size_t lowBrick, std::size_t highBrick, int axis,
                              const SignOctree& high, const SignOctree& low) {
   // Both ways: a point may be a cell corner on one side and lie inside a

@@ -7,6 +7,7 @@
 // 2-manifold. Each throws FormatError naming the level, cell and brick.
 #pragma once
 
+#include <array>
 #include <functional>
 #include <string>
 #include <vector>
@@ -46,5 +47,7 @@ std::string brickSeamFailure(int brickLevel, std::size_t lowBrick, std::size_t h
 // end of `axis`), at every level: all that pointSign needs for a point on
 // that face, so it answers there exactly as the whole brick does.
 SignOctree brickFace(const SignOctree& brick, int axis, bool high);
+// All six, in one pass over the brick: faces[axis][high] = brickFace(brick, axis, high).
+std::array<std::array<SignOctree, 2>, 3> brickFaces(const SignOctree& brick);
 
 }  // namespace isoz

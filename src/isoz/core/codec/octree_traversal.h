@@ -77,14 +77,12 @@ class OctreeTraversal {
  public:
   // `truth`: the complete octree when encoding, nullptr when decoding.
   OctreeTraversal(SignOctree& out, const SignOctree* truth, ContextScheme scheme, OctreeModels& models)
-      : out_(&out), view_(out), truth_(truth), scheme_(scheme), models_(models), leafCover_(gridLevels()),
-        leafInside_(gridLevels()) {}
+      : out_(&out), view_(out), truth_(truth), scheme_(scheme), models_(models), leaves_(gridLevels()) {}
   // Encoding without a reconstruction: the traversal walks the input octree
   // itself, which holds at every step exactly what a reconstruction would
   // (levels up to l are final when level l is coded). Faster, unchecked.
   OctreeTraversal(const SignOctree& truth, ContextScheme scheme, OctreeModels& models)
-      : out_(nullptr), view_(truth), truth_(&truth), scheme_(scheme), models_(models), leafCover_(gridLevels()),
-        leafInside_(gridLevels()) {}
+      : out_(nullptr), view_(truth), truth_(&truth), scheme_(scheme), models_(models), leaves_(gridLevels()) {}
 
   // Walk one brick: `top` holds levels 0..brickLevel of the whole octree,
   // `brickKey` is the brick's cell at brickLevel. The octree this traversal
@@ -155,8 +153,7 @@ class OctreeTraversal {
     const bool childrenAreLeaves = (l + 1 == view_.depth());
     const std::size_t refined = refinedCells(l);
     if (out_) out_->level(l + 1).reserve(out_->level(l + 1).size() + refined * 8);
-    sentInside_ = SparseBitGrid(l + 2);  // level-(l+1) points run to 2^(l+1)
-    sentOutside_ = SparseBitGrid(l + 2);
+    sent_ = SparseBitPlanes<2>(l + 2);  // level-(l+1) points run to 2^(l+1)
     std::size_t childCursor = 0;  // children of this level coded so far
     const SignVisitOrder& order = SignVisitOrder::get();
     for (std::size_t i = 0; i < level.size(); ++i) {
@@ -177,8 +174,8 @@ class OctreeTraversal {
         knownPoints |= 1u << gi;
       }
       const std::uint32_t at[3] = {x, y, z};
-      const std::uint32_t sentInside = sentInside_.grid27(at, 1, kSharedPoints);
-      const std::uint32_t sentOutside = sentOutside_.grid27(at, 1, kSharedPoints);
+      const std::array<std::uint32_t, 2> sent = sent_.grid27(at, 1, kSharedPoints);
+      const std::uint32_t sentInside = sent[0], sentOutside = sent[1];
       // Isoz's contexts also know the points a neighbouring leaf implies.
       const std::uint32_t unsent = scheme_ == ContextScheme::Isoz ? kSharedPoints & ~(sentInside | sentOutside) : 0;
       NeighbourLeafSigns neighbours;
@@ -243,8 +240,7 @@ class OctreeTraversal {
           if (level[j].state == CellState::Refined) setState(l, j, CellState::Pending);
         return false;
       }
-      sentInside_.set27(at, 1, newInside & kSharedPoints);
-      sentOutside_.set27(at, 1, newOutside & kSharedPoints);
+      sent_.set27(at, 1, {newInside & kSharedPoints, newOutside & kSharedPoints});
       if (!out_) continue;
       for (int ch = 0; ch < 8; ++ch) {
         OctreeCell child;
@@ -359,8 +355,8 @@ class OctreeTraversal {
     // cell's first point (a leaf has no cells below it).
     const int shift = view_.depth() - l;
     const std::uint32_t o[3] = {std::uint32_t(cx) << shift, std::uint32_t(cy) << shift, std::uint32_t(cz) << shift};
-    if (leafCover_.test(o[0], o[1], o[2])) return leafInside_.test(o[0], o[1], o[2]) ? 1 : 0;
-    return -1;
+    const std::uint32_t in = leaves_.sets(o[0], o[1], o[2]);
+    return in & kUnderLeaf ? int(in & kUnderInsideLeaf ? 1 : 0) : -1;
   }
 
   // A brick's neighbour cell (cx, cy, cz) at local level l, outside the brick:
@@ -393,8 +389,7 @@ class OctreeTraversal {
   void markLeaf(int l, const OctreeCell& cell) {
     const int shift = view_.depth() - l;
     const std::uint32_t o[3] = {keyX(cell.key) << shift, keyY(cell.key) << shift, keyZ(cell.key) << shift};
-    leafCover_.fill(o, std::uint32_t(1) << shift);
-    if (cell.corners & 1) leafInside_.fill(o, std::uint32_t(1) << shift);
+    leaves_.fill(o, std::uint32_t(1) << shift, cell.corners & 1 ? kUnderLeaf | kUnderInsideLeaf : kUnderLeaf);
   }
 
   SignOctree* out_;          // the reconstruction (null: encoding straight from the input)
@@ -407,10 +402,12 @@ class OctreeTraversal {
   static constexpr std::uint32_t kSharedPoints =
       ((1u << 27) - 1) & ~((1u << 0) | (1u << 2) | (1u << 6) | (1u << 8) | (1u << 13) | (1u << 18) | (1u << 20) |
                            (1u << 24) | (1u << 26));
-  SparseBitGrid sentInside_;    // points of level l+1 sent in this pass, inside
-  SparseBitGrid sentOutside_;   // ... and outside
-  SparseBitGrid leafCover_;     // finest-lattice points under a leaf (markLeaf)
-  SparseBitGrid leafInside_;    // ... under an inside one
+  // Points of level l+1 sent in this pass: set 0 inside, set 1 outside (one
+  // descent for both).
+  SparseBitPlanes<2> sent_;
+  // Finest-lattice points under a leaf (markLeaf), and under an inside one.
+  static constexpr std::uint32_t kUnderLeaf = 1, kUnderInsideLeaf = 2;
+  SparseBitPlanes<2> leaves_;
   const SignOctree* top_ = nullptr;  // brick mode: levels 0..brickLevel_ of the whole octree
   int brickLevel_ = 0;
   Key brickKey_ = 0;

@@ -7,7 +7,7 @@
 //     vertex ids);
 //   * its polygons that may use a doubled dual edge, set apart;
 //   * its surface unit cells on the brick faces ("seam cells");
-//   * its six faces as small octrees (brickFace), for the seam sign check;
+//   * its six faces as small octrees (brickFaces), for the seam sign check;
 // then the brick's octree is dropped. Once every brick is done, vertex ids
 // become global (brick b's first vertex is the number of vertices of the
 // bricks before it: the whole octree's finest level is the concatenation of
@@ -17,6 +17,7 @@
 // seam cells, and the doubled dual edges are split among all set-apart
 // polygons at once, as dualContour does (same face vertices, same order).
 #include <algorithm>
+#include <array>
 #include <memory>
 #include <mutex>
 #include <stdexcept>
@@ -55,7 +56,7 @@ struct BrickPart {
   ContourPolygons deferred;     // brick-local vertex ids, whole-octree edge records
   std::vector<SheetOrigin> deferredSheets;
   std::vector<SeamCell> seam;
-  SignOctree face[3][2];
+  std::array<std::array<SignOctree, 2>, 3> face;  // brickFaces
   std::uint32_t vertexCount = 0;
 };
 
@@ -150,8 +151,7 @@ BrickPart reduceBrick(const DecodedBrick& d) {
                                            std::uint8_t(cellSheets(unit[i].corners).doubleCrossFaces[sheet] != 0)});
   }
 
-  for (int a = 0; a < 3; ++a)
-    for (int h = 0; h < 2; ++h) p.face[a][h] = brickFace(t, a, h == 1);
+  p.face = brickFaces(t);
   return p;
 }
 

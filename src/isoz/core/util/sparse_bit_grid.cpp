@@ -13,9 +13,26 @@ struct GridPoint {
       : x(p[0] + std::uint32_t(i % 3) * h), y(p[1] + std::uint32_t(i / 3 % 3) * h), z(p[2] + std::uint32_t(i / 9) * h) {}
 };
 
+std::uint64_t leafKeyOf(const GridPoint& q) {
+  return std::uint64_t(q.x >> 3) | (std::uint64_t(q.y >> 3) << 21) | (std::uint64_t(q.z >> 3) << 42);
+}
+
+// Masks as an array, for one set or two.
+template <int P>
+std::array<std::uint32_t, P> asArray(const typename SparseBitPlanes<P>::Masks& m) {
+  if constexpr (P == 1) return {m};
+  else return m;
+}
+template <int P>
+typename SparseBitPlanes<P>::Masks fromArray(const std::array<std::uint32_t, P>& a) {
+  if constexpr (P == 1) return a[0];
+  else return a;
+}
+
 }  // namespace
 
-SparseBitGrid::SparseBitGrid(int levels) {
+template <int P>
+SparseBitPlanes<P>::SparseBitPlanes(int levels) {
   if (levels < 1 || levels > 21) throw std::invalid_argument("SparseBitGrid: levels out of range");
   // Enough node levels that the root's 8^3 children cover the 2^levels
   // lattice above the 8^3-point leaves.
@@ -23,75 +40,123 @@ SparseBitGrid::SparseBitGrid(int levels) {
   nodes_.assign(512, 0);
 }
 
-std::uint32_t SparseBitGrid::childOf(std::size_t slot, int d) {
-  if (nodes_[slot] == 0) {
-    if (d + 1 < nodeLevels_) {
-      nodes_[slot] = kFirstChild + std::uint32_t(nodes_.size() / 512);
-      nodes_.resize(nodes_.size() + 512, 0);
-    } else {
-      nodes_[slot] = kFirstChild + std::uint32_t(leaves_.size() / 8);
-      leaves_.resize(leaves_.size() + 8, 0);
-    }
+template <int P>
+std::uint32_t SparseBitPlanes<P>::childOf(std::size_t slot, int d) {
+  const std::uint32_t u = nodes_[slot];
+  if (u >= kFirstChild) return u;
+  if (d + 1 < nodeLevels_) {
+    const std::uint32_t code = kFirstChild + std::uint32_t(nodes_.size() / 512);
+    nodes_.resize(nodes_.size() + 512, u);
+    nodes_[slot] = code;
+  } else {
+    const std::uint32_t code = kFirstChild + std::uint32_t(leaves_.size() / kLeafWords);
+    leaves_.resize(leaves_.size() + kLeafWords, 0);
+    std::uint64_t* leaf = &leaves_[leaves_.size() - kLeafWords];
+    for (int k = 0; k < P; ++k)
+      if ((u >> k) & 1) std::fill(leaf + 8 * k, leaf + 8 * k + 8, ~std::uint64_t(0));
+    nodes_[slot] = code;
   }
   return nodes_[slot];
 }
 
-void SparseBitGrid::fill(const std::uint32_t o[3], std::uint32_t size) {
+template <int P>
+void SparseBitPlanes<P>::fillAll(std::uint32_t code, int d, std::uint32_t planes) {
+  if (d == nodeLevels_) {
+    std::uint64_t* leaf = &leaves_[std::size_t(code - kFirstChild) * kLeafWords];
+    for (int k = 0; k < P; ++k)
+      if ((planes >> k) & 1) std::fill(leaf + 8 * k, leaf + 8 * k + 8, ~std::uint64_t(0));
+    return;
+  }
+  const std::size_t base = std::size_t(code - kFirstChild) * 512;
+  for (std::size_t i = 0; i < 512; ++i) {
+    const std::uint32_t c = nodes_[base + i];
+    if (c < kFirstChild) nodes_[base + i] = c | planes;
+    else fillAll(c, d + 1, planes);
+  }
+}
+
+template <int P>
+void SparseBitPlanes<P>::fill(const std::uint32_t o[3], std::uint32_t size, std::uint32_t planes) {
+  planes &= kAllPlanes;
+  if (!planes) return;
   std::uint32_t code = kFirstChild;
   for (int d = 0; d < nodeLevels_; ++d) {
     const int s = shift(d);
     const std::size_t base = std::size_t(code - kFirstChild) * 512;
     if (size >= (std::uint32_t(1) << s)) {
       // Whole children: one code each (the cube lies in this node, so at
-      // most 8 a side).
+      // most 8 a side); a child all in every set becomes uniform whatever it
+      // held.
       const std::uint32_t n = size >> s;
       for (std::uint32_t c = 0; c < n; ++c)
         for (std::uint32_t b = 0; b < n; ++b)
-          for (std::uint32_t a = 0; a < n; ++a)
-            nodes_[base + childIndex(o[0] + (a << s), o[1] + (b << s), o[2] + (c << s), s)] = 1;
+          for (std::uint32_t a = 0; a < n; ++a) {
+            std::uint32_t& slot = nodes_[base + childIndex(o[0] + (a << s), o[1] + (b << s), o[2] + (c << s), s)];
+            if (slot < kFirstChild) slot |= planes;
+            else if (planes == kAllPlanes) slot = kAllPlanes;
+            else fillAll(slot, d + 1, planes);
+          }
       return;
     }
     const std::size_t slot = base + childIndex(o[0], o[1], o[2], s);
-    if (nodes_[slot] == 1) return;  // already all in
+    if (nodes_[slot] < kFirstChild && (nodes_[slot] & planes) == planes) return;  // already all in
     code = childOf(slot, d);
   }
-  std::uint64_t* leaf = &leaves_[std::size_t(code - kFirstChild) * 8];
+  std::uint64_t* leaf = &leaves_[std::size_t(code - kFirstChild) * kLeafWords];
   for (std::uint32_t z = o[2]; z < o[2] + size; ++z)
     for (std::uint32_t y = o[1]; y < o[1] + size; ++y)
       for (std::uint32_t x = o[0]; x < o[0] + size; ++x) {
         const std::uint32_t b = childIndex(x, y, z, 0);
-        leaf[b >> 6] |= std::uint64_t(1) << (b & 63);
+        for (int k = 0; k < P; ++k)
+          if ((planes >> k) & 1) leaf[8 * k + (b >> 6)] |= std::uint64_t(1) << (b & 63);
       }
 }
 
-std::uint64_t* SparseBitGrid::leafToSet(std::uint32_t x, std::uint32_t y, std::uint32_t z) {
+template <int P>
+std::uint64_t* SparseBitPlanes<P>::leafToSet(std::uint32_t x, std::uint32_t y, std::uint32_t z, std::uint32_t planes) {
   std::uint32_t code = kFirstChild;
   for (int d = 0; d < nodeLevels_; ++d) {
     const std::size_t slot = std::size_t(code - kFirstChild) * 512 + childIndex(x, y, z, shift(d));
-    if (nodes_[slot] == 1) return nullptr;
+    if (nodes_[slot] < kFirstChild && (nodes_[slot] & planes) == planes) return nullptr;
     code = childOf(slot, d);
   }
-  return &leaves_[std::size_t(code - kFirstChild) * 8];
+  return &leaves_[std::size_t(code - kFirstChild) * kLeafWords];
 }
 
-void SparseBitGrid::set27(const std::uint32_t p[3], std::uint32_t h, std::uint32_t points) {
+template <int P>
+void SparseBitPlanes<P>::set27(const std::uint32_t p[3], std::uint32_t h, const Masks& points) {
+  const std::array<std::uint32_t, P> m = asArray<P>(points);
+  std::uint32_t any = 0;
+  for (std::uint32_t v : m) any |= v;
   std::uint64_t leafKey = ~std::uint64_t(0);
   std::uint64_t* leaf = nullptr;
-  for (std::uint32_t m = points; m; m &= m - 1) {
-    const GridPoint q(p, h, __builtin_ctz(m));
-    const std::uint64_t key = std::uint64_t(q.x >> 3) | (std::uint64_t(q.y >> 3) << 21) | (std::uint64_t(q.z >> 3) << 42);
-    // (A pointer into leaves_ stays valid until the next leaf is made.)
-    if (key != leafKey) leafKey = key, leaf = leafToSet(q.x, q.y, q.z);
+  for (std::uint32_t rest = any; rest; rest &= rest - 1) {
+    const int i = __builtin_ctz(rest);
+    const GridPoint q(p, h, i);
+    std::uint32_t planes = 0;
+    for (int k = 0; k < P; ++k) planes |= ((m[std::size_t(k)] >> i) & 1) << k;
+    const std::uint64_t key = leafKeyOf(q);
+    // (A pointer into leaves_ stays valid until the next leaf is made.) A
+    // leaf found for one point's sets is the leaf of every point in its
+    // region; null only where those sets were all in already.
+    if (key != leafKey || !leaf) leafKey = key, leaf = leafToSet(q.x, q.y, q.z, planes);
     if (!leaf) continue;
     const std::uint32_t b = childIndex(q.x, q.y, q.z, 0);
-    leaf[b >> 6] |= std::uint64_t(1) << (b & 63);
+    for (int k = 0; k < P; ++k)
+      if ((planes >> k) & 1) leaf[8 * k + (b >> 6)] |= std::uint64_t(1) << (b & 63);
   }
 }
 
-std::uint32_t SparseBitGrid::grid27(const std::uint32_t p[3], std::uint32_t h, std::uint32_t points) const {
+template <int P>
+typename SparseBitPlanes<P>::Masks SparseBitPlanes<P>::grid27(const std::uint32_t p[3], std::uint32_t h,
+                                                              std::uint32_t points) const {
   const std::uint32_t q[3] = {p[0] + 2 * h, p[1] + 2 * h, p[2] + 2 * h};
   std::uint32_t code = kFirstChild;
-  std::uint32_t out = 0;
+  std::array<std::uint32_t, P> out{};
+  const auto uniform = [&](std::uint32_t u) {
+    for (int k = 0; k < P; ++k) out[std::size_t(k)] = ((u >> k) & 1) ? points : 0;
+    return fromArray<P>(out);
+  };
   for (int d = 0; d < nodeLevels_; ++d) {
     const int s = shift(d);
     if ((p[0] >> s) != (q[0] >> s) || (p[1] >> s) != (q[1] >> s) || (p[2] >> s) != (q[2] >> s)) {
@@ -101,36 +166,44 @@ std::uint32_t SparseBitGrid::grid27(const std::uint32_t p[3], std::uint32_t h, s
       std::uint32_t leaf = 0;
       for (std::uint32_t m = points; m; m &= m - 1) {
         const int i = __builtin_ctz(m);
-        const GridPoint q(p, h, i);
-        const std::uint64_t key = std::uint64_t(q.x >> 3) | (std::uint64_t(q.y >> 3) << 21) | (std::uint64_t(q.z >> 3) << 42);
-        if (key != leafKey) leafKey = key, leaf = leafFrom(code, d, q.x, q.y, q.z);
-        if (leaf < kFirstChild ? leaf != 0 : leafBit(leaf, q.x, q.y, q.z)) out |= 1u << i;
+        const GridPoint g(p, h, i);
+        const std::uint64_t key = leafKeyOf(g);
+        if (key != leafKey) leafKey = key, leaf = leafFrom(code, d, g.x, g.y, g.z);
+        const std::uint32_t in = leaf < kFirstChild ? leaf : leafBits(leaf, childIndex(g.x, g.y, g.z, 0));
+        for (int k = 0; k < P; ++k) out[std::size_t(k)] |= ((in >> k) & 1) << i;
       }
-      return out;
+      return fromArray<P>(out);
     }
     code = nodes_[std::size_t(code - kFirstChild) * 512 + childIndex(p[0], p[1], p[2], s)];
-    if (code < kFirstChild) return code ? points : 0;
+    if (code < kFirstChild) return uniform(code);
   }
   // One leaf holds the whole box.
-  const std::uint64_t* leaf = &leaves_[std::size_t(code - kFirstChild) * 8];
+  const std::uint64_t* leaf = &leaves_[std::size_t(code - kFirstChild) * kLeafWords];
   if (h == 1) {
     // Rows of 3 consecutive x bits.
     const std::uint32_t x = p[0] & 7, y = p[1] & 7, z = p[2] & 7;
-    for (std::uint32_t c = 0; c < 3; ++c)
-      for (std::uint32_t b = 0; b < 3; ++b)
-        out |= std::uint32_t((leaf[z + c] >> (8 * (y + b) + x)) & 7) << (3 * b + 9 * c);
-    return out & points;
+    for (int k = 0; k < P; ++k) {
+      const std::uint64_t* plane = leaf + 8 * k;
+      std::uint32_t o = 0;
+      for (std::uint32_t c = 0; c < 3; ++c)
+        for (std::uint32_t b = 0; b < 3; ++b) o |= std::uint32_t((plane[z + c] >> (8 * (y + b) + x)) & 7) << (3 * b + 9 * c);
+      out[std::size_t(k)] = o & points;
+    }
+    return fromArray<P>(out);
   }
   for (std::uint32_t m = points; m; m &= m - 1) {
     const int i = __builtin_ctz(m);
-    const GridPoint q(p, h, i);
-    if (leafBit(code, q.x, q.y, q.z)) out |= 1u << i;
+    const GridPoint g(p, h, i);
+    const std::uint32_t in = leafBits(code, childIndex(g.x, g.y, g.z, 0));
+    for (int k = 0; k < P; ++k) out[std::size_t(k)] |= ((in >> k) & 1) << i;
   }
-  return out;
+  return fromArray<P>(out);
 }
 
-void SparseBitGrid::finishRanks() {
-  const std::size_t n = leaves_.size() / 8;
+template <int P>
+void SparseBitPlanes<P>::finishRanks() {
+  if (P != 1) throw std::logic_error("SparseBitPlanes: ranks of a one-set grid only");
+  const std::size_t n = leaves_.size() / kLeafWords;
   leafRank_.resize(n);
   std::uint32_t total = 0;
   for (std::size_t i = 0; i < n; ++i) {
@@ -139,7 +212,9 @@ void SparseBitGrid::finishRanks() {
   }
 }
 
-std::uint32_t SparseBitGrid::leafFrom(std::uint32_t code, int d, std::uint32_t x, std::uint32_t y, std::uint32_t z) const {
+template <int P>
+std::uint32_t SparseBitPlanes<P>::leafFrom(std::uint32_t code, int d, std::uint32_t x, std::uint32_t y,
+                                           std::uint32_t z) const {
   for (; d < nodeLevels_; ++d) {
     code = nodes_[std::size_t(code - kFirstChild) * 512 + childIndex(x, y, z, shift(d))];
     if (code < kFirstChild) return code;
@@ -147,7 +222,9 @@ std::uint32_t SparseBitGrid::leafFrom(std::uint32_t code, int d, std::uint32_t x
   return code;
 }
 
-std::int64_t SparseBitGrid::rank(std::uint32_t x, std::uint32_t y, std::uint32_t z) const {
+template <int P>
+std::int64_t SparseBitPlanes<P>::rank(std::uint32_t x, std::uint32_t y, std::uint32_t z) const {
+  if (P != 1) throw std::logic_error("SparseBitPlanes: ranks of a one-set grid only");
   if (leafRank_.size() * 8 != leaves_.size()) throw std::logic_error("SparseBitGrid::rank before finishRanks()");
   const std::uint32_t code = leafFrom(kFirstChild, 0, x, y, z);
   if (code < kFirstChild) return -1;
@@ -159,5 +236,8 @@ std::int64_t SparseBitGrid::rank(std::uint32_t x, std::uint32_t y, std::uint32_t
   for (std::uint32_t w = 0; w < (b >> 6); ++w) r += __builtin_popcountll(leaves_[leaf * 8 + w]);
   return r + __builtin_popcountll(word & ((std::uint64_t(1) << (b & 63)) - 1));
 }
+
+template class SparseBitPlanes<1>;
+template class SparseBitPlanes<2>;
 
 }  // namespace isoz
