@@ -166,7 +166,20 @@ Decoded decode(const std::uint8_t* data, std::size_t size, const DecodeOptions& 
   // Threads to spare beyond one a brick (a one-brick stream on two cores)
   // decode a brick's normal and tangent substreams at once.
   const int geometryThreads = threadsPerItem(options.threads, nb);
-  parallelFor(nb, options.threads, [&](std::size_t b) {
+  // Largest bricks first, by their bytes (which track their work).
+  std::vector<std::size_t> order;
+  {
+    std::vector<std::size_t> bytes(nb, 0);
+    for (const SubstreamTable* t : {&normalTable, &tangentTable})
+      if (t->tableComplete)
+        for (std::size_t b = 0; b < nb; ++b) bytes[b] += t->streams[b].length;
+    for (const SubstreamTable& t : tables)
+      if (t.tableComplete)
+        for (std::size_t b = 0; b < nb; ++b) bytes[b] += t.streams[b].length;
+    order = heaviestFirst(bytes);
+  }
+  parallelFor(nb, options.threads, [&](std::size_t k) {
+    const std::size_t b = order[k];
     BrickResult& r = bricks[b];
     const Domain domain = brickDomain(h.domain, B, keys[b]);
     r.octree = SignOctree(domain);

@@ -208,7 +208,12 @@ std::vector<std::uint8_t> encodeSplit(const BrickSplit& split, const StreamHeade
     }
     return cut;
   };
-  parallelFor(nb, options.threads, [&](std::size_t b) {
+  // Largest bricks first, by their cells.
+  std::vector<std::size_t> cells(nb);
+  for (std::size_t b = 0; b < nb; ++b) cells[b] = split.bricks[b].cellCount();
+  const std::vector<std::size_t> order = heaviestFirst(cells);
+  parallelFor(nb, options.threads, [&](std::size_t k) {
+    const std::size_t b = order[k];
     std::vector<Vec3> cut;
     bricks[b] = encodeBrick(split, b, models, options, geometry ? &positionsOf(b, cut) : nullptr, geometryThreads);
   });
@@ -233,7 +238,8 @@ std::vector<std::uint8_t> encodeSplit(const BrickSplit& split, const StreamHeade
     const GeometryParams params = chooseGeometryParams(options, ranges);
     st.binsTangent = params.binsTangent;
     st.binsNormal = params.binsNormal;
-    parallelFor(nb, options.threads, [&](std::size_t b) {
+    parallelFor(nb, options.threads, [&](std::size_t k) {
+      const std::size_t b = order[k];
       const GeometryReference reference = brickGeometryReference(
           header.geometryReference ? options.vertexReference : nullptr, domain, split.bricks[b].domain(),
           options.reference ? options.reference->motion() : nullptr);

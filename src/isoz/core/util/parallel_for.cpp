@@ -1,5 +1,6 @@
 #include "isoz/core/util/parallel_for.h"
 
+#include <algorithm>
 #include <atomic>
 #include <exception>
 #include <mutex>
@@ -17,6 +18,13 @@ int effectiveThreads(int threads, std::size_t items) {
 
 int threadsPerItem(int threads, std::size_t items) {
   return effectiveThreads(threads, 2 * items) >= int(2 * items) ? 2 : 1;
+}
+
+std::vector<std::size_t> heaviestFirst(const std::vector<std::size_t>& weights) {
+  std::vector<std::size_t> order(weights.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return weights[a] > weights[b]; });
+  return order;
 }
 
 void parallelFor(std::size_t n, int threads, const std::function<void(std::size_t)>& body) {

@@ -6,6 +6,7 @@
 
 #include <cstddef>
 #include <functional>
+#include <vector>
 
 namespace isoz {
 
@@ -21,5 +22,10 @@ int threadsPerItem(int threads, std::size_t items);
 // inline. The first exception a body throws is rethrown after all threads
 // stop; items not yet started are then skipped.
 void parallelFor(std::size_t n, int threads, const std::function<void(std::size_t)>& body);
+
+// The items by decreasing weight (ties in index order): the order to hand
+// them out in, so that the threads do not end on one large item while the
+// others idle.
+std::vector<std::size_t> heaviestFirst(const std::vector<std::size_t>& weights);
 
 }  // namespace isoz
