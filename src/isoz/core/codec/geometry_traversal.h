@@ -184,11 +184,18 @@ struct AxisQuantizer {
   // The bin of a position. Clamped before the conversion: a hostile
   // stream's range may put the quotient beyond int (or make it NaN, taken as
   // bin 0).
+  // (floor(position) clamped, without the floor: below 0 and NaN give 0,
+  // at or above `bins` the last bin, and in between truncation is floor. The
+  // same bins as std::floor, which is a library call on baseline x86-64 and
+  // was a sixth of the tangent contexts' time.)
   int binAt(double position) const {
-    const double q = std::floor(position);
-    return !(q >= 0) ? 0 : (q >= bins ? bins - 1 : int(q));
+    return !(position >= 0) ? 0 : (position >= bins ? bins - 1 : int(position));
   }
 };
+
+// sum / count for count 1..3, bit for bit: halving is exact, so only a
+// mean of three divides (a division is ~20 cycles on the contexts' path).
+inline double meanOf(double sum, int count) { return count == 1 ? sum : (count == 2 ? sum * 0.5 : sum / count); }
 
 // The bins of an axis by the distance of their centres from a position p
 // (AxisQuantizer::position), nearest first (ranked bins, see the header
@@ -281,7 +288,7 @@ class NormalNeighbourhood {
       ++count;
     }
     if (count == 0) return {0, bin_.position(0.0)};
-    const double p = bin_.position(sum / count);
+    const double p = bin_.position(meanOf(sum, count));
     return {1 + std::size_t(bin_.binAt(p)), p};
   }
 
@@ -301,7 +308,7 @@ class NormalNeighbourhood {
       sum += (value_[z[j]] - value_[ref[j][2] - 1u]) * (ni[0] * nj[0] + ni[1] * nj[1] + ni[2] * nj[2]);
       ++count;
     }
-    return count == 0 ? 0 : 1 + std::size_t(bin_(value_[ref[i][2] - 1u] + sum / count));
+    return count == 0 ? 0 : 1 + std::size_t(bin_(value_[ref[i][2] - 1u] + meanOf(sum, count)));
   }
 
  private:
@@ -344,7 +351,7 @@ class TangentNeighbourhood {
       ++count;
     }
     if (count == 0) return {0, 0};
-    return {1 + std::size_t(bin_[0](sx / count)), 1 + std::size_t(bin_[1](sy / count))};
+    return {1 + std::size_t(bin_[0](meanOf(sx, count))), 1 + std::size_t(bin_[1](meanOf(sy, count)))};
   }
 
   // Where the zero residual of tangent axis a falls (AxisQuantizer::position):
@@ -660,7 +667,9 @@ class GeometryTraversal {
                                                           int value) {
     int rank = 0;
     if constexpr (Coder::kEncoding) rank = order.rankOf(value);
-    rank = rankBits(code, rank, [&](int node, int truth) {
+    // The lambda inlined too: out of line (clang's choice, it is called from
+    // two loops) it spilled the coder's state to the stack on every bit.
+    rank = rankBits(code, rank, [&](int node, int truth) __attribute__((always_inline)) {
       std::array<const BitModel*, N> at;
       for (int m = 0; m < N; ++m) at[std::size_t(m)] = models[std::size_t(m)] + node;
       const int bit = mixer.mixAndUpdate(firstSet + std::size_t(node), at, [&](std::uint32_t p) {

@@ -154,6 +154,10 @@ class OctreeTraversal {
     const std::size_t refined = refinedCells(l);
     if (out_) out_->level(l + 1).reserve(out_->level(l + 1).size() + refined * 8);
     sent_ = SparseBitPlanes<2>(l + 2);  // level-(l+1) points run to 2^(l+1)
+    // The leaves of level l are decided now: a new pass number invalidates
+    // the memo's older answers without clearing it.
+    if (neighbourMemo_.empty()) neighbourMemo_.resize(kNeighbourMemoSize);
+    ++pass_;
     std::size_t childCursor = 0;  // children of this level coded so far
     const SignVisitOrder& order = SignVisitOrder::get();
     for (std::size_t i = 0; i < level.size(); ++i) {
@@ -351,13 +355,27 @@ class OctreeTraversal {
                        cz = std::int64_t(keyZ(key)) + dz;
     if (cx < 0 || cy < 0 || cz < 0 || cx >= limit || cy >= limit || cz >= limit)
       return top_ ? signFromTopLeaf(l, cx, cy, cz) : -1;  // outside the brick; without a top, the domain
+    // The 8 children of a cell, and the cells after them, ask the same
+    // neighbours again: a direct-mapped memo of this pass's answers by the
+    // cell's low coordinate bits (a hit is a compare; a descent of leaves_
+    // three dependent loads).
+    const Key k = packKey(std::uint32_t(cx), std::uint32_t(cy), std::uint32_t(cz));
+    NeighbourMemo& e = neighbourMemo_[(cx & 15) | ((cy & 15) << 4) | ((cz & 15) << 8)];
+    if (e.key == k && e.pass == pass_) return e.sign;
     // A leaf at level l or above holds the cell iff its region holds the
     // cell's first point (a leaf has no cells below it).
     const int shift = view_.depth() - l;
     const std::uint32_t o[3] = {std::uint32_t(cx) << shift, std::uint32_t(cy) << shift, std::uint32_t(cz) << shift};
     const std::uint32_t in = leaves_.sets(o[0], o[1], o[2]);
-    return in & kUnderLeaf ? int(in & kUnderInsideLeaf ? 1 : 0) : -1;
+    const int sign = in & kUnderLeaf ? int(in & kUnderInsideLeaf ? 1 : 0) : -1;
+    e = NeighbourMemo{k, sign, pass_};
+    return sign;
   }
+  struct NeighbourMemo {
+    Key key = 0;
+    std::int32_t sign = -1;
+    std::uint32_t pass = 0;  // the sign pass that asked (0: none)
+  };
 
   // A brick's neighbour cell (cx, cy, cz) at local level l, outside the brick:
   // the sign of the top leaf that covers it, or -1 (outside the domain, or in
@@ -408,6 +426,9 @@ class OctreeTraversal {
   // Finest-lattice points under a leaf (markLeaf), and under an inside one.
   static constexpr std::uint32_t kUnderLeaf = 1, kUnderInsideLeaf = 2;
   SparseBitPlanes<2> leaves_;
+  static constexpr std::size_t kNeighbourMemoSize = 4096;
+  mutable std::vector<NeighbourMemo> neighbourMemo_;  // neighbourLeafSign's answers, by pass
+  std::uint32_t pass_ = 0;                            // sign passes begun
   const SignOctree* top_ = nullptr;  // brick mode: levels 0..brickLevel_ of the whole octree
   int brickLevel_ = 0;
   Key brickKey_ = 0;

@@ -160,6 +160,7 @@ typename SparseBitPlanes<P>::Masks SparseBitPlanes<P>::grid27(const std::uint32_
   for (int d = 0; d < nodeLevels_; ++d) {
     const int s = shift(d);
     if ((p[0] >> s) != (q[0] >> s) || (p[1] >> s) != (q[1] >> s) || (p[2] >> s) != (q[2] >> s)) {
+      if (h == 1) return rows27(code, d, p, points);
       // The box spans this node's children: each point on from here, with
       // its leaf remembered (the points meet at most 8, in runs).
       std::uint64_t leafKey = ~std::uint64_t(0);
@@ -197,6 +198,50 @@ typename SparseBitPlanes<P>::Masks SparseBitPlanes<P>::grid27(const std::uint32_
     const std::uint32_t in = leafBits(code, childIndex(g.x, g.y, g.z, 0));
     for (int k = 0; k < P; ++k) out[std::size_t(k)] |= ((in >> k) & 1) << i;
   }
+  return fromArray<P>(out);
+}
+
+template <int P>
+typename SparseBitPlanes<P>::Masks SparseBitPlanes<P>::rows27(std::uint32_t code, int d, const std::uint32_t p[3],
+                                                              std::uint32_t points) const {
+  // The 9 rows of 3 points along x, each read from its leaf (or two, where
+  // the row crosses a leaf's x face) with a shift: the box meets at most 8
+  // leaves, each found once.
+  std::uint64_t keys[8];
+  std::uint32_t codes[8];
+  int found = 0;
+  const auto leafAt = [&](std::uint32_t x, std::uint32_t y, std::uint32_t z) {
+    const std::uint64_t key = std::uint64_t(x >> 3) | (std::uint64_t(y >> 3) << 21) | (std::uint64_t(z >> 3) << 42);
+    for (int i = 0; i < found; ++i)
+      if (keys[i] == key) return codes[i];
+    const std::uint32_t c = leafFrom(code, d, x, y, z);
+    keys[found] = key, codes[found] = c, ++found;
+    return c;
+  };
+  std::array<std::uint32_t, P> out{};
+  for (std::uint32_t c = 0; c < 3; ++c)
+    for (std::uint32_t b = 0; b < 3; ++b) {
+      const std::uint32_t y = p[1] + b, z = p[2] + c;
+      const int row = int(3 * b + 9 * c);
+      for (std::uint32_t i = 0; i < 3;) {
+        const std::uint32_t x = p[0] + i;
+        const std::uint32_t n = std::min<std::uint32_t>(3 - i, 8 - (x & 7));  // points of the row in this leaf
+        const std::uint32_t mask = (1u << n) - 1;
+        const std::uint32_t leaf = leafAt(x, y, z);
+        for (int k = 0; k < P; ++k) {
+          std::uint32_t bits;
+          if (leaf < kFirstChild) {
+            bits = ((leaf >> k) & 1) ? mask : 0;
+          } else {
+            const std::uint64_t word = leaves_[std::size_t(leaf - kFirstChild) * kLeafWords + 8 * std::size_t(k) + (z & 7)];
+            bits = std::uint32_t(word >> (8 * (y & 7) + (x & 7))) & mask;
+          }
+          out[std::size_t(k)] |= bits << (row + int(i));
+        }
+        i += n;
+      }
+    }
+  for (int k = 0; k < P; ++k) out[std::size_t(k)] &= points;
   return fromArray<P>(out);
 }
 

@@ -102,6 +102,9 @@ class SparseBitPlanes {
   // The leaf of (x, y, z), made if missing, or null when its region is all
   // in the sets of `planes` already.
   std::uint64_t* leafToSet(std::uint32_t x, std::uint32_t y, std::uint32_t z, std::uint32_t planes);
+  // grid27 with h = 1 from the node `code` at node level d, whose children
+  // the box spans: row by row.
+  Masks rows27(std::uint32_t code, int d, const std::uint32_t p[3], std::uint32_t points) const;
   // The leaf code holding (x, y, z), or a uniform code, from the node with
   // this code at node level d on.
   std::uint32_t leafFrom(std::uint32_t code, int d, std::uint32_t x, std::uint32_t y, std::uint32_t z) const;
