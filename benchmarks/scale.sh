@@ -3,7 +3,8 @@
 # on large surfaces, 1 and 2 threads, whole processes. Prints wall time, CPU
 # time (user + sys) and peak memory (max RSS) per step, and writes
 # benchmarks/out/scale.csv. OpenVDB's read + volumeToMesh is also given by
-# its own clock, without the PLY writing its process does after it.
+# its own clock, without the PLY writing its process does after it; isoz's
+# decode + mesh by its own clock is the median of 5 decodes.
 #
 #   benchmarks/scale.sh [BUILD_DIR] [DATA_DIR] [--quick] [--no-draco] [--only=sphere|dragon]
 #
@@ -19,7 +20,7 @@
 # and isoz's TBB pools and isoz's brick threads all see one core.
 # Needs: the build's isoz_cli and isoz_bench_vdb_mesh targets, /usr/bin/python3
 # with python3-openvdb, /usr/bin/time; draco (optional) for the Draco rows.
-# About 15 minutes on 2 cores (2 minutes with --quick).
+# About 17 minutes on 2 cores (2 minutes with --quick).
 set -euo pipefail
 here="$(cd "$(dirname "$0")" && pwd)"
 repo="$(dirname "$here")"
@@ -92,6 +93,8 @@ for input in "${inputs[@]}"; do
   name="$(basename "$input" .vdb)"
   echo "== $name ($(stat -c %s "$input") B .vdb)"
   for threads in 1 2; do
+    pin=()
+    [ "$threads" = 1 ] && pin=(taskset -c 0)
     run "$name" openvdb "read+volumeToMesh+ply" "$threads" "$out/$name.vdb.ply" -- \
       "$vdbtool" mesh "$input" --iso 0 --inside below -o "$out/$name.vdb.ply"
     # What OpenVDB itself takes, from the tool's own clocks (the process above
@@ -107,17 +110,26 @@ print("%.2f" % (j["read_seconds"] + j["mesh_seconds"]))' "$out/last.log")
     run "$name" isoz "decode -> ply" "$threads" "$out/$name.ply" -- \
       "$isoz" decode "$out/$name.isoz" -o "$out/$name.ply" --threads "$threads"
     # The decoder's own clock (decode + mesh, without starting and writing
-    # the PLY) and the vertices it made per second of it.
+    # the PLY) and the vertices it made per second of it: the median of this
+    # run and 4 more (one run drifts by a tenth on this machine).
+    cp "$out/last.log" "$out/own.1.log"
+    for k in 2 3 4 5; do
+      "${pin[@]}" "$isoz" decode "$out/$name.isoz" -o "$out/$name.ply" --threads "$threads" > "$out/own.$k.log" 2>&1
+    done
     rate=$(/usr/bin/python3 -c 'import re,sys
-t = open(sys.argv[1]).read()
-m = re.search(r"decode \+ mesh ([0-9.]+) (ms|s)", t)
-v = re.search(r"^mesh +([0-9,]+) vertices", t, re.M)
-s = float(m.group(1)) / (1000.0 if m.group(2) == "ms" else 1.0)
-n = int(v.group(1).replace(",", ""))
-print("%.2f %.2f" % (s, n / s / 1e6))' "$out/last.log")
-    read -r own mvs <<< "$rate"
-    echo "$name,isoz,decode+mesh (own clock),$threads,$own,,," >> "$csv"
-    printf "  %-9s %-26s %2s thread(s)  wall %7.2f s  (in process: %.2f M vertices/s)\n" isoz "decode + mesh" "$threads" "$own" "$mvs"
+runs = []
+for f in sys.argv[1:]:
+    t = open(f).read()
+    m = re.search(r"decode \+ mesh ([0-9.]+) (ms|s)", t)
+    v = re.search(r"^mesh +([0-9,]+) vertices", t, re.M)
+    runs.append(float(m.group(1)) / (1000.0 if m.group(2) == "ms" else 1.0))
+    n = int(v.group(1).replace(",", ""))
+runs.sort()
+s = runs[len(runs) // 2]
+print("%.2f %.2f %.2f %.2f" % (s, n / s / 1e6, runs[0], runs[-1]))' "$out"/own.[1-5].log)
+    read -r own mvs lo hi <<< "$rate"
+    echo "$name,isoz,decode+mesh (own clock; median of 5),$threads,$own,,," >> "$csv"
+    printf "  %-9s %-26s %2s thread(s)  wall %7.2f s  (in process, median of 5, %s-%s s: %.2f M vertices/s)\n" isoz "decode + mesh" "$threads" "$own" "$lo" "$hi" "$mvs"
     # The level-set output (meshToLevelSet of the decoded mesh) is timed on the dragon.
     if [ "$input" = "$dragon" ]; then
       run "$name" isoz "decode -> vdb" "$threads" "$out/$name.dec.vdb" -- \
