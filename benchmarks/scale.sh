@@ -20,7 +20,7 @@
 # and isoz's TBB pools and isoz's brick threads all see one core.
 # Needs: the build's isoz_cli and isoz_bench_vdb_mesh targets, /usr/bin/python3
 # with python3-openvdb, /usr/bin/time; draco (optional) for the Draco rows.
-# About 17 minutes on 2 cores (2 minutes with --quick).
+# About 6 minutes on 2 cores once its inputs exist (2 minutes with --quick).
 set -euo pipefail
 here="$(cd "$(dirname "$0")" && pwd)"
 repo="$(dirname "$here")"
