@@ -37,8 +37,10 @@ VertexFrames vertexFrames(const std::vector<SurfaceVertex>& vertices, SheetFrame
 
 // Each vertex's ReferenceBins: of the previous frame's vertices in its unit
 // cell, the one nearest its predicted position, in its frame, quantised.
+// frameOf(i): vertex i's local frame.
+template <class FrameOf>
 std::vector<ReferenceBins> referenceBins(const SignOctree& octree, const std::vector<SurfaceVertex>& vertices,
-                                         SheetFrameCache& frames, const GeometryParams& params,
+                                         FrameOf&& frameOf, const GeometryParams& params,
                                          const GeometryReference& reference) {
   std::vector<ReferenceBins> out(vertices.size(), ReferenceBins{0, 0, 0, 0});
   for (std::size_t i = 0; i < vertices.size(); ++i) {
@@ -51,14 +53,10 @@ std::vector<ReferenceBins> referenceBins(const SignOctree& octree, const std::ve
     }
     // Lattice points: whole numbers, exactly.
     const std::int64_t gx = std::int64_t(g[0]), gy = std::int64_t(g[1]), gz = std::int64_t(g[2]);
-    const std::uint32_t around = reference.frame->neighbourhood(gx, gy, gz);
-    if (around == 0) continue;
-    const LocalFrame& frame = frames.get(v.corners, v.edges);
     Vec3 best{0, 0, 0};
     double bestDistance = INFINITY;
-    auto nearest = [&](int cell) {
-      std::size_t first = 0;
-      const int count = reference.frame->cellVertices(gx + cell % 3 - 1, gy + cell / 3 % 3 - 1, gz + cell / 9 - 1, &first);
+    const LocalFrame& frame = frameOf(i);
+    auto consider = [&](std::size_t first, int count) {
       for (int k = 0; k < count; ++k) {
         const Vec3& p = reference.frame->position(first + std::size_t(k));
         const Vec3 r = frame.toLocal({p[0] - g[0], p[1] - g[1], p[2] - g[2]});
@@ -66,16 +64,26 @@ std::vector<ReferenceBins> referenceBins(const SignOctree& octree, const std::ve
         if (d < bestDistance) bestDistance = d, best = r;
       }
     };
-    constexpr int kSame = 13;  // (0, 0, 0)
-    if (!(around >> kSame & 1)) {
-      // Neighbouring cells, in z, y, x order from -1 to +1.
-      for (std::uint32_t m = around; m; m &= m - 1) nearest(__builtin_ctz(m));
-      out[i][2] = std::uint8_t(1 + params.quantize(2, best[2]));
-      out[i][3] = 1;
+    // The same cell first: where it holds vertices (the common case) the
+    // neighbouring cells are not asked.
+    std::size_t first = 0;
+    const int same = reference.frame->cellVertices(gx, gy, gz, &first);
+    if (same > 0) {
+      consider(first, same);
+      for (int a = 0; a < 3; ++a) out[i][std::size_t(a)] = std::uint8_t(1 + params.quantize(a, best[a]));
       continue;
     }
-    nearest(kSame);
-    for (int a = 0; a < 3; ++a) out[i][std::size_t(a)] = std::uint8_t(1 + params.quantize(a, best[a]));
+    // Neighbouring cells, in z, y, x order from -1 to +1.
+    const std::uint32_t around = reference.frame->neighbourhood(gx, gy, gz);
+    if (around == 0) continue;
+    for (std::uint32_t m = around; m; m &= m - 1) {
+      const int cell = __builtin_ctz(m);
+      const int count =
+          reference.frame->cellVertices(gx + cell % 3 - 1, gy + cell / 3 % 3 - 1, gz + cell / 9 - 1, &first);
+      consider(first, count);
+    }
+    out[i][2] = std::uint8_t(1 + params.quantize(2, best[2]));
+    out[i][3] = 1;
   }
   return out;
 }
@@ -179,7 +187,11 @@ GeometryStreams encodeGeometry(const SignOctree& octree, GeometryContexts scheme
   GeometryModels models(scheme, params.binsTangent, params.binsNormal, reference.frame != nullptr);
   GeometryTraversal<RangeEncoder> traversal(scheme, params.binsTangent, params.binsNormal, models);
   std::vector<ReferenceBins> bins;
-  if (reference.frame) bins = referenceBins(octree, vertices, frames, params, reference);
+  if (reference.frame)
+    bins = referenceBins(
+        octree, vertices,
+        [&](std::size_t i) -> const LocalFrame& { return frames.get(vertices[i].corners, vertices[i].edges); }, params,
+        reference);
   const std::vector<ReferenceBins>* ref = reference.frame ? &bins : nullptr;
   RangeEncoder normalCoder, tangentCoder;
   const std::vector<std::uint32_t> neighbours =
@@ -248,7 +260,9 @@ DecodedGeometry decodeGeometry(const SignOctree& octree, GeometryContexts scheme
     GeometryModels models(scheme, params->binsTangent, params->binsNormal, reference.frame != nullptr);
     GeometryTraversal<RangeDecoder> traversal(scheme, params->binsTangent, params->binsNormal, models);
     std::vector<ReferenceBins> bins;
-    if (reference.frame) bins = referenceBins(octree, out.vertices, frames, *params, reference);
+    if (reference.frame)
+      bins = referenceBins(
+          octree, out.vertices, [&](std::size_t i) -> const LocalFrame& { return vertexFrame[i]; }, *params, reference);
     const std::vector<ReferenceBins>* ref = reference.frame ? &bins : nullptr;
     const bool mixed = mixedContexts(scheme);
     const std::vector<std::uint32_t> neighbours =
