@@ -23,6 +23,16 @@ struct DenseBits {
   std::vector<std::uint8_t> bits;
 };
 
+// A grid27 question in a 2^levels cube of side n: the box's corner p and
+// step h (1, 2, 4 or 8, the box inside the cube; boxes at step 1 cross
+// leaves as often as not) and the point mask, all points on odd trials.
+std::uint32_t randomGrid27(std::mt19937& rng, std::uint32_t n, int trial, std::uint32_t p[3], std::uint32_t& h) {
+  h = std::uint32_t(1) << (rng() % 4);
+  while (2 * h >= n) h /= 2;
+  for (int a = 0; a < 3; ++a) p[a] = std::uint32_t(rng() % (n - 2 * h));
+  return trial % 2 ? (1u << 27) - 1 : std::uint32_t(rng()) & ((1u << 27) - 1);
+}
+
 // Every look-up of `grid` agrees with `dense`: test() everywhere, grid27 at
 // random boxes of every step, with random point masks.
 void requireSame(const SparseBitGrid& grid, DenseBits& dense, std::mt19937& rng) {
@@ -31,11 +41,8 @@ void requireSame(const SparseBitGrid& grid, DenseBits& dense, std::mt19937& rng)
     for (std::uint32_t y = 0; y < n; ++y)
       for (std::uint32_t x = 0; x < n; ++x) REQUIRE(grid.test(x, y, z) == (dense.at(x, y, z) != 0));
   for (int trial = 0; trial < 4000; ++trial) {
-    std::uint32_t h = std::uint32_t(1) << (rng() % 4);
-    while (2 * h >= n) h /= 2;
-    std::uint32_t p[3];
-    for (std::uint32_t& c : p) c = std::uint32_t(rng() % (n - 2 * h));
-    const std::uint32_t points = trial % 2 ? (1u << 27) - 1 : std::uint32_t(rng()) & ((1u << 27) - 1);
+    std::uint32_t p[3], h;
+    const std::uint32_t points = randomGrid27(rng, n, trial, p, h);
     const std::uint32_t got = grid.grid27(p, h, points);
     for (int i = 0; i < 27; ++i) {
       const bool want = (points >> i & 1) && dense.at(p[0] + std::uint32_t(i % 3) * h, p[1] + std::uint32_t(i / 3 % 3) * h,
@@ -158,11 +165,8 @@ TEST_CASE("SparseBitPlanes<2> holds two sets over one tree: cubes, points and gr
         for (std::uint32_t x = 0; x < n; ++x)
           REQUIRE(grid.sets(x, y, z) == std::uint32_t(dense[0].at(x, y, z) | (dense[1].at(x, y, z) << 1)));
     for (int trial = 0; trial < 4000; ++trial) {
-      std::uint32_t h = std::uint32_t(1) << (rng() % 4);
-      while (2 * h >= n) h /= 2;
-      std::uint32_t p[3];
-      for (std::uint32_t& c : p) c = std::uint32_t(rng() % (n - 2 * h));
-      const std::uint32_t points = trial % 2 ? (1u << 27) - 1 : std::uint32_t(rng()) & ((1u << 27) - 1);
+      std::uint32_t p[3], h;
+      const std::uint32_t points = randomGrid27(rng, n, trial, p, h);
       const std::array<std::uint32_t, 2> got = grid.grid27(p, h, points);
       for (int i = 0; i < 27; ++i)
         for (int k = 0; k < 2; ++k) {
