@@ -67,12 +67,18 @@ if [ ! -s "$dragon" ]; then
   "$vdbtool" save-vdb "$data/meshes/dragon_vrip.ply.gz" --resolution "$res" -o "$dragon" > /dev/null
 fi
 
+# pinFor THREADS: sets pin, the prefix that holds a one-thread run to one core.
+pinFor() {
+  pin=()
+  if [ "$1" = 1 ]; then pin=(taskset -c 0); fi
+}
+
 # run NAME TOOL STEP THREADS OUTPUT_FILE -- COMMAND...: one timed process.
 run() {
   local name="$1" tool="$2" step="$3" threads="$4" product="$5"
   shift 6
-  local pin=()
-  [ "$threads" = 1 ] && pin=(taskset -c 0)
+  local pin
+  pinFor "$threads"
   local log="$out/time.$$.txt"
   /usr/bin/time -f "%e %U %S %M" -o "$log" "${pin[@]}" "$@" > "$out/last.log" 2>&1 || {
     echo "scale.sh: failed: $*" >&2; cat "$out/last.log" >&2; exit 1; }
@@ -93,8 +99,7 @@ for input in "${inputs[@]}"; do
   name="$(basename "$input" .vdb)"
   echo "== $name ($(stat -c %s "$input") B .vdb)"
   for threads in 1 2; do
-    pin=()
-    [ "$threads" = 1 ] && pin=(taskset -c 0)
+    pinFor "$threads"
     run "$name" openvdb "read+volumeToMesh+ply" "$threads" "$out/$name.vdb.ply" -- \
       "$vdbtool" mesh "$input" --iso 0 --inside below -o "$out/$name.vdb.ply"
     # What OpenVDB itself takes, from the tool's own clocks (the process above
