@@ -16,13 +16,20 @@ target_compile_options(isoz_bench_vdb_mesh PRIVATE ${ISOZ_WARNINGS})
 add_executable(isoz_bench_geometry_contexts geometry_contexts_lab.cpp)
 target_link_libraries(isoz_bench_geometry_contexts PRIVATE isoz CLI11::CLI11)
 
+# How much of an inter frame's normal bins the previous frame predicts
+# (README.md, "Sequences": what the previous frame leaves to send).
+add_executable(isoz_bench_sequence_predictors sequence_predictors_lab.cpp)
+target_link_libraries(isoz_bench_sequence_predictors PRIVATE isoz CLI11::CLI11)
+target_compile_options(isoz_bench_sequence_predictors PRIVATE ${ISOZ_WARNINGS})
+
 # Animated level sets (one .vdb per frame): Enright test, rigid motion, morph.
 add_executable(isoz_make_sequence make_sequence.cpp)
 target_link_libraries(isoz_make_sequence PRIVATE isoz CLI11::CLI11)
 target_compile_options(isoz_make_sequence PRIVATE ${ISOZ_WARNINGS})
 
 # The benchmarks share the command line's timer and memory reading.
-foreach(bench isoz_bench_codec isoz_bench_meshing isoz_bench_vdb_mesh isoz_make_sequence isoz_bench_geometry_contexts)
+foreach(bench isoz_bench_codec isoz_bench_meshing isoz_bench_vdb_mesh isoz_make_sequence isoz_bench_geometry_contexts
+              isoz_bench_sequence_predictors)
   if(TARGET ${bench})
     target_include_directories(${bench} PRIVATE ${PROJECT_SOURCE_DIR}/apps/isoz)
   endif()

@@ -12,10 +12,15 @@
 # construction (tests/sequence checks the positions). The default optimised
 # bins would let each variant choose other bins from its own models.
 #
-#   benchmarks/sequence.sh [BUILD_DIR] [--frames=N] [--resolution=N] [--only=enright|rigid|morph|sphere]
+#   benchmarks/sequence.sh [BUILD_DIR] [--frames=N] [--period=P] [--resolution=N] [--only=enright|rigid|morph|sphere]
 #
 # Frames are made by isoz_make_sequence into benchmarks/out/seq/<name><res>/
-# (never committed) unless they are there already. Writes
+# (never committed) unless they are there already; each sequence codes its
+# first N frames. Enright's test is made with P frames over its period
+# (default 60, issue 12's data: ">= 60 frames over a period") into
+# enright<res>_p<P>/, whatever N is: with N = 30 it codes the first half
+# period. (Until 2026-12-23 it was made with N frames a period, so
+# --frames=30 measured twice the motion a frame.) Writes
 # benchmarks/out/sequence.csv, the bytes of every frame in
 # benchmarks/out/sequence_frames.csv and their plot in
 # benchmarks/out/sequence_bytes.svg (--only replaces that sequence's rows and
@@ -25,11 +30,13 @@ here="$(cd "$(dirname "$0")" && pwd)"
 repo="$(dirname "$here")"
 build="$repo/build"
 frames=60
+period=60
 res=256
 only=""
 for a in "$@"; do
   case "$a" in
     --frames=*) frames="${a#--frames=}" ;;
+    --period=*) period="${a#--period=}" ;;
     --resolution=*) res="${a#--resolution=}" ;;
     --only=*) only="${a#--only=}" ;;
     *) build="$a" ;;
@@ -45,9 +52,9 @@ header="sequence,frames,vertices_per_frame,octree_intra_B,octree_inter_B,octree_
 frames_header="sequence,frame,intra_B,inter_B,inter_plain_geometry_B,inter_key"
 if [ -n "$only" ] && [ -f "$csv" ] && [ "$(head -n 1 "$csv")" = "$header" ] && [ -f "$frames_csv" ]; then
   # Keep the other sequences' rows.
-  grep -v "^$only$res," "$csv" > "$csv.tmp" || true
+  grep -v -E "^$only$res(_p[0-9]+)?," "$csv" > "$csv.tmp" || true
   mv "$csv.tmp" "$csv"
-  grep -v "^$only$res," "$frames_csv" > "$frames_csv.tmp" || true
+  grep -v -E "^$only$res(_p[0-9]+)?," "$frames_csv" > "$frames_csv.tmp" || true
   mv "$frames_csv.tmp" "$frames_csv"
 else
   echo "$header" > "$csv"
@@ -59,12 +66,19 @@ printf "%-12s %6s %9s | %12s %12s %6s | %12s %12s %6s | %12s %6s | %12s %6s | %5
   "dec intra" "dec inter"
 for kind in enright rigid morph sphere; do
   [ -n "$only" ] && [ "$only" != "$kind" ] && continue
-  dir="$out/$kind$res"
-  if [ "$(ls "$dir"/frame_*.vdb 2>/dev/null | wc -l)" -lt "$frames" ]; then
-    "$make" "$kind" --resolution "$res" --frames "$frames" -o "$dir" --quiet
+  dir="$out/$kind$res" make_frames=$frames
+  if [ "$kind" = enright ]; then
+    if [ "$frames" -gt "$period" ]; then
+      echo "sequence.sh: --frames=$frames is more than Enright's period of $period frames" >&2
+      exit 2
+    fi
+    dir="$out/$kind${res}_p$period" make_frames=$period
+  fi
+  if [ "$(ls "$dir"/frame_*.vdb 2>/dev/null | wc -l)" -lt "$make_frames" ]; then
+    "$make" "$kind" --resolution "$res" --frames "$make_frames" -o "$dir" --quiet
   fi
   files=$(ls "$dir"/frame_*.vdb | head -n "$frames")
-  tmp="$out/$kind$res.tmp"
+  tmp="$dir.tmp"
   mkdir -p "$tmp"
   # Connectivity: --no-geometry. Whole frames: default settings.
   for geo in octree total; do
@@ -81,7 +95,7 @@ for kind in enright rigid morph sphere; do
   for m in intra inter; do
     "$isoz" decode "$tmp/${m}_total.isozs" --all -o "$tmp/$m/" > "$tmp/${m}_decode.txt"
   done
-  /usr/bin/python3 - "$tmp" "$kind$res" "$csv" "$frames_csv" <<'PY'
+  /usr/bin/python3 - "$tmp" "$(basename "$dir")" "$csv" "$frames_csv" <<'PY'
 import json, re, sys
 tmp, name, csv, frames_csv = sys.argv[1:5]
 def load(n): return json.load(open(f"{tmp}/{n}.json"))
