@@ -12,7 +12,7 @@
 # construction (tests/sequence checks the positions). The default optimised
 # bins would let each variant choose other bins from its own models.
 #
-#   benchmarks/sequence.sh [BUILD_DIR] [--frames=N] [--period=P] [--resolution=N] [--only=enright|rigid|morph|sphere]
+#   benchmarks/sequence.sh [BUILD_DIR] [--frames=N] [--period=P] [--sphere-step=S] [--resolution=N] [--only=enright|rigid|morph|sphere]
 #
 # Frames are made by isoz_make_sequence into benchmarks/out/seq/<name><res>/
 # (never committed) unless they are there already; each sequence codes its
@@ -20,7 +20,8 @@
 # (default 60, issue 12's data: ">= 60 frames over a period") into
 # enright<res>_p<P>/, whatever N is: with N = 30 it codes the first half
 # period. (Until 2026-12-23 it was made with N frames a period, so
-# --frames=30 measured twice the motion a frame.) Writes
+# --frames=30 measured twice the motion a frame.) --sphere-step=S moves the
+# sphere S voxels a frame (default the generator's 0.5) into sphere<res>_s<S>/. Writes
 # benchmarks/out/sequence.csv, the bytes of every frame in
 # benchmarks/out/sequence_frames.csv and their plot in
 # benchmarks/out/sequence_bytes.svg (--only replaces that sequence's rows and
@@ -31,12 +32,14 @@ repo="$(dirname "$here")"
 build="$repo/build"
 frames=60
 period=60
+sphere_step=""
 res=256
 only=""
 for a in "$@"; do
   case "$a" in
     --frames=*) frames="${a#--frames=}" ;;
     --period=*) period="${a#--period=}" ;;
+    --sphere-step=*) sphere_step="${a#--sphere-step=}" ;;
     --resolution=*) res="${a#--resolution=}" ;;
     --only=*) only="${a#--only=}" ;;
     *) build="$a" ;;
@@ -51,11 +54,7 @@ frames_csv="$repo/benchmarks/out/sequence_frames.csv"
 header="sequence,frames,vertices_per_frame,octree_intra_B,octree_inter_B,octree_ratio,total_intra_B,total_inter_B,total_ratio,total_inter_plain_geometry_B,plain_geometry_ratio,total_inter_no_motion_B,no_motion_ratio,inter_frames_kept,decode_intra_ms,decode_inter_ms"
 frames_header="sequence,frame,intra_B,inter_B,inter_plain_geometry_B,inter_key"
 if [ -n "$only" ] && [ -f "$csv" ] && [ "$(head -n 1 "$csv")" = "$header" ] && [ -f "$frames_csv" ]; then
-  # Keep the other sequences' rows.
-  grep -v -E "^$only$res(_p[0-9]+)?," "$csv" > "$csv.tmp" || true
-  mv "$csv.tmp" "$csv"
-  grep -v -E "^$only$res(_p[0-9]+)?," "$frames_csv" > "$frames_csv.tmp" || true
-  mv "$frames_csv.tmp" "$frames_csv"
+  : # keep the other sequences' rows; the loop replaces the rows it makes
 else
   echo "$header" > "$csv"
   echo "$frames_header" > "$frames_csv"
@@ -74,8 +73,12 @@ for kind in enright rigid morph sphere; do
     fi
     dir="$out/$kind${res}_p$period" make_frames=$period
   fi
+  extra=()
+  if [ "$kind" = sphere ] && [ -n "$sphere_step" ]; then
+    dir="$out/$kind${res}_s$sphere_step" extra=(--step "$sphere_step")
+  fi
   if [ "$(ls "$dir"/frame_*.vdb 2>/dev/null | wc -l)" -lt "$make_frames" ]; then
-    "$make" "$kind" --resolution "$res" --frames "$make_frames" -o "$dir" --quiet
+    "$make" "$kind" --resolution "$res" --frames "$make_frames" "${extra[@]}" -o "$dir" --quiet
   fi
   files=$(ls "$dir"/frame_*.vdb | head -n "$frames")
   tmp="$dir.tmp"
@@ -95,7 +98,12 @@ for kind in enright rigid morph sphere; do
   for m in intra inter; do
     "$isoz" decode "$tmp/${m}_total.isozs" --all -o "$tmp/$m/" > "$tmp/${m}_decode.txt"
   done
-  /usr/bin/python3 - "$tmp" "$(basename "$dir")" "$csv" "$frames_csv" <<'PY'
+  name="$(basename "$dir")"
+  for f in "$csv" "$frames_csv"; do
+    grep -v "^$name," "$f" > "$f.tmp" || true
+    mv "$f.tmp" "$f"
+  done
+  /usr/bin/python3 - "$tmp" "$name" "$csv" "$frames_csv" <<'PY'
 import json, re, sys
 tmp, name, csv, frames_csv = sys.argv[1:5]
 def load(n): return json.load(open(f"{tmp}/{n}.json"))
