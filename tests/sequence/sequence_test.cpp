@@ -57,13 +57,13 @@ Frames makeFrames(int count, bool moveDomain) {
 }
 
 // Vertex positions near the predicted ones (what decodeStream gives without
-// residuals), moved by up to 0.3 cells.
-std::vector<Vec3> jittered(const SignOctree& octree, std::uint32_t seed) {
+// residuals), moved by up to `amplitude` cells along each axis.
+std::vector<Vec3> jittered(const SignOctree& octree, std::uint32_t seed, double amplitude = 0.3) {
   StreamHeader h;
   const std::vector<std::uint8_t> plain = encodeStream(octree, h);
   std::vector<Vec3> p = decodeStream(plain.data(), plain.size()).vertexPositions;
   std::mt19937 rng(seed);
-  std::uniform_real_distribution<double> off(-0.3, 0.3);
+  std::uniform_real_distribution<double> off(-amplitude, amplitude);
   for (Vec3& v : p)
     for (double& c : v) c += off(rng);
   return p;
@@ -100,9 +100,9 @@ EncodeOptions nearestBins() {
   return o;
 }
 
-Frames framesWithGeometry(int count, bool moveDomain) {
+Frames framesWithGeometry(int count, bool moveDomain, double amplitude = 0.3) {
   Frames fr = makeFrames(count, moveDomain);
-  for (std::size_t f = 0; f < fr.octrees.size(); ++f) fr.positions[f] = jittered(fr.octrees[f], std::uint32_t(f));
+  for (std::size_t f = 0; f < fr.octrees.size(); ++f) fr.positions[f] = jittered(fr.octrees[f], std::uint32_t(f), amplitude);
   return fr;
 }
 
@@ -293,6 +293,41 @@ TEST_CASE("inter frames of a slow motion cost less than the same frames coded al
   CHECK(inter[0].stream.totalBytes == intra[0].stream.totalBytes);
 }
 
+TEST_CASE("referenced vertices' tangent bins are optimised by rate and distortion, as intra ones are", "[sequence]") {
+  // Where the surface stays, a bin next to the nearest may be the
+  // reference's, and cost far less: the default encoder takes it when that
+  // saves more bits than its error costs (EncodeOptions::rdoTangent).
+  const Frames fr = framesWithSmoothGeometry(8);
+  std::vector<SequenceFrameStats> nearest, optimised;
+  std::vector<std::vector<Vec3>> nearestPositions, optimisedPositions;
+  encodeFrames(fr, 100, true, &nearest, &nearestPositions, false, false, true, nearestBins());
+  const std::vector<std::uint8_t> bytes =
+      encodeFrames(fr, 100, true, &optimised, &optimisedPositions, false, false, true);
+  std::size_t nearestBytes = 0, optimisedBytes = 0, moved = 0;
+  double largest = 0;
+  for (std::size_t f = 1; f < fr.octrees.size(); ++f) {
+    REQUIRE(optimised[f].geometryReference);
+    nearestBytes += nearest[f].stream.geometryChunkBytes;
+    optimisedBytes += optimised[f].stream.geometryChunkBytes;
+    REQUIRE(optimisedPositions[f].size() == nearestPositions[f].size());
+    for (std::size_t i = 0; i < nearestPositions[f].size(); ++i) {
+      double d2 = 0;
+      for (int a = 0; a < 3; ++a) d2 += std::pow(optimisedPositions[f][i][a] - nearestPositions[f][i][a], 2);
+      if (d2 > 0) ++moved;
+      largest = std::max(largest, std::sqrt(d2));
+    }
+  }
+  INFO("geometry bytes of frames 1..7: nearest bins " << nearestBytes << ", optimised " << optimisedBytes << "; "
+                                                      << moved << " vertices moved, at most " << largest << " units");
+  CHECK(optimisedBytes < nearestBytes * 95 / 100);
+  CHECK(moved > 0);
+  // One tangent bin at most, along one or both tangent axes (the frames'
+  // bins span well under a unit cell).
+  CHECK(largest < 1.0);
+  SequenceDecoder dec(bytes.data(), bytes.size());
+  for (std::size_t k = 0; k < fr.octrees.size(); ++k) CHECK(dec.frame(k).decoded.vertexPositions == optimisedPositions[k]);
+}
+
 TEST_CASE("inter frames' geometry costs less against the previous frame's vertices", "[sequence]") {
   const Frames fr = framesWithSmoothGeometry(8);
   std::vector<SequenceFrameStats> plain, predicted;
@@ -465,9 +500,14 @@ TEST_CASE("a cut sequence decodes up to the cut, and a damaged one is refused", 
 
 TEST_CASE("an inter frame is kept as the smallest of three codings: against the previous vertices, with key-frame geometry, or alone",
           "[sequence]") {
-  // Vertices jittered anew each frame: the previous frame's vertices say
-  // little of them, while the octree moves little.
-  const Frames fr = framesWithGeometry(3, false);
+  // Frame 1's vertices at their predicted positions after a frame 0 jittered
+  // at random: the previous frame's vertices are noise to frame 1's sharp
+  // intra contexts (only mixing weights learnt from nothing), while the
+  // octree moves little. (With vertices jittered anew in every frame, the
+  // rate-distortion optimised tangent bins of referenced vertices make the
+  // vertex reference the smallest.)
+  Frames fr = framesWithGeometry(3, false);
+  fr.positions[1] = jittered(fr.octrees[1], 1, 0.0);
   auto sizes = [&](int keyInterval, bool keepCheaper, bool geometryReference, std::vector<SequenceFrameStats>& stats) {
     std::vector<std::vector<Vec3>> decoded;
     const std::vector<std::uint8_t> bytes =
