@@ -174,12 +174,11 @@ int main(int argc, char** argv) {
         for (int j = 0; j < m; ++j) {
           const Vec3 r = local(f0 + std::size_t(j));
           const double d2 = r[0] * r[0] + r[1] * r[1] + r[2] * r[2];
-          if ((same > 0 && c == 13) || (same == 0 && d2 < best)) {
-            if (same == 0 || d2 < best) {
-              best = d2;
-              plain[i] = r[2];
-              plainX[i] = same > 0 ? P.quantize(0, r[0]) : -1;
-            }
+          // The same cell's vertices when it has any, else those around.
+          if ((same == 0 || c == 13) && d2 < best) {
+            best = d2;
+            plain[i] = r[2];
+            plainX[i] = same > 0 ? P.quantize(0, r[0]) : -1;
           }
           const double t2 = r[0] * r[0] + r[1] * r[1];
           const double w = 1.0 / ((0.3 + t2) * (0.3 + t2));

@@ -100,9 +100,9 @@ EncodeOptions nearestBins() {
   return o;
 }
 
-Frames framesWithGeometry(int count, bool moveDomain, double amplitude = 0.3) {
+Frames framesWithGeometry(int count, bool moveDomain) {
   Frames fr = makeFrames(count, moveDomain);
-  for (std::size_t f = 0; f < fr.octrees.size(); ++f) fr.positions[f] = jittered(fr.octrees[f], std::uint32_t(f), amplitude);
+  for (std::size_t f = 0; f < fr.octrees.size(); ++f) fr.positions[f] = jittered(fr.octrees[f], std::uint32_t(f));
   return fr;
 }
 

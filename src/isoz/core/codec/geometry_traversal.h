@@ -480,20 +480,18 @@ class GeometryTraversal {
         const std::size_t still = dzr == 0 ? 1 : (dzr == 1 ? 2 : 0);
         BitModel* rx = models_.xr.group((std::size_t(r[0] - 1) * 3 + still) * nodes, nodes);
         BitModel* ry = models_.yr.group((std::size_t(r[1] - 1) * 3 + still) * nodes, nodes);
-        // The encoder may choose a tangent bin by rate and distortion here
-        // too, as for a vertex without a reference.
-        if constexpr (Coder::kEncoding)
-          if (rdo && rdo->lambdaTangent > 0)
-            x[i] = std::uint8_t(chooseBin(*rdo, 0, rdo->lambdaTangent, i, x[i], binsT_, [&](int v) {
-              return costMixedBin<2>({ix, rx}, models_.tangentMixer, still * nodes, bits, v);
-            }));
-        qx = codeMixedBin<2>(coder, {ix, rx}, models_.tangentMixer, still * nodes, bits, binsT_, x[i]);
-        if constexpr (Coder::kEncoding)
-          if (rdo && rdo->lambdaTangent > 0)
-            y[i] = std::uint8_t(chooseBin(*rdo, 1, rdo->lambdaTangent, i, y[i], binsT_, [&](int v) {
-              return costMixedBin<2>({iy, ry}, models_.tangentMixer, (3 + still) * nodes, bits, v);
-            }));
-        qy = codeMixedBin<2>(coder, {iy, ry}, models_.tangentMixer, (3 + still) * nodes, bits, binsT_, y[i]);
+        // One tangent axis's bin; the encoder may choose it by rate and
+        // distortion, as for a vertex without a reference.
+        auto referencedBin = [&](int axis, std::uint8_t& bin, const std::array<BitModel*, 2>& m, std::size_t set) {
+          if constexpr (Coder::kEncoding)
+            if (rdo && rdo->lambdaTangent > 0)
+              bin = std::uint8_t(chooseBin(*rdo, axis, rdo->lambdaTangent, i, bin, binsT_, [&](int v) {
+                return costMixedBin<2>(m, models_.tangentMixer, set, bits, v);
+              }));
+          return codeMixedBin<2>(coder, m, models_.tangentMixer, set, bits, binsT_, bin);
+        };
+        qx = referencedBin(0, x[i], {ix, rx}, still * nodes);
+        qy = referencedBin(1, y[i], {iy, ry}, (3 + still) * nodes);
       }
       if (coder.unreliable()) return i;
       x[i] = std::uint8_t(qx);
