@@ -12,6 +12,10 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
+# The decoder alone (isoz::decoder and isoz-decode): a C++17 compiler, CMake
+# and threads, nothing else (no OpenVDB, TBB, OpenMesh, Boost, pybind11,
+# Embree). What a stand-alone or WebAssembly decoder builds (web/).
+option(ISOZ_DECODER_ONLY "Build only the standard-C++ decoder library and isoz-decode" OFF)
 option(ISOZ_BUILD_TESTS "Build the Catch2 test suite" ON)
 option(ISOZ_BUILD_BENCHMARKS "Build the benchmark programs" ON)
 option(ISOZ_BUILD_PYTHON "Build the Python module isoz (when pybind11 and Python 3 are found)" ON)
@@ -60,9 +64,16 @@ if(ISOZ_FUZZ)
 endif()
 
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
-include(IsozDependencies)
-
 set(ISOZ_WARNINGS -Wall -Wextra)
+if(ISOZ_DECODER_ONLY)
+  # src/ builds the standard-C++ libraries only; no tests, Python, benchmarks.
+  add_subdirectory(src)
+  add_subdirectory(apps/isoz_decode)
+  include(IsozInstall)
+  return()
+endif()
+
+include(IsozDependencies)
 add_subdirectory(src)
 add_subdirectory(apps)
 if(ISOZ_BUILD_PYTHON)

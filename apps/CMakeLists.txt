@@ -1,1 +1,2 @@
 add_subdirectory(isoz)
+add_subdirectory(isoz_decode)

@@ -20,25 +20,12 @@ set(ISOZ_INSTALL_CMAKEDIR "${CMAKE_INSTALL_LIBDIR}/cmake/isoz" CACHE STRING "Whe
 set_property(TARGET isoz_core PROPERTY INTERFACE_INCLUDE_DIRECTORIES
              "$<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src>" "$<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>")
 
-add_library(isoz_decoder INTERFACE)
-target_link_libraries(isoz_decoder INTERFACE isoz_core isoz_dc isoz_sequence isoz_progressive)
-set_target_properties(isoz_decoder PROPERTIES EXPORT_NAME decoder)
-add_library(isoz::decoder ALIAS isoz_decoder)
-add_library(isoz::isoz ALIAS isoz)
-
+# isoz::decoder (isoz_decoder) is defined in src/CMakeLists.txt.
 set(ISOZ_DECODER_LIBRARIES isoz_core isoz_dc isoz_sequence isoz_progressive isoz_decoder)
-set(ISOZ_FULL_LIBRARIES isoz_input isoz_openmesh isoz_metrics isoz_render isoz)
 install(TARGETS ${ISOZ_DECODER_LIBRARIES} EXPORT isozDecoderTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
-install(TARGETS ${ISOZ_FULL_LIBRARIES} EXPORT isozTargets
-        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
-install(TARGETS isoz_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-install(TARGETS isoz_tools LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/isoz)
-install(DIRECTORY ${PROJECT_SOURCE_DIR}/src/isoz DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
-        FILES_MATCHING PATTERN "*.h")
-
+install(TARGETS isoz_decode RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(EXPORT isozDecoderTargets NAMESPACE isoz:: DESTINATION ${ISOZ_INSTALL_CMAKEDIR})
-install(EXPORT isozTargets NAMESPACE isoz:: DESTINATION ${ISOZ_INSTALL_CMAKEDIR})
 configure_package_config_file(${CMAKE_CURRENT_LIST_DIR}/isozConfig.cmake.in
                               ${CMAKE_CURRENT_BINARY_DIR}/isozConfig.cmake INSTALL_DESTINATION ${ISOZ_INSTALL_CMAKEDIR})
 # 0.x: a minor version may break the API.
@@ -46,3 +33,25 @@ write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/isozConfigVersion.c
                                   COMPATIBILITY SameMinorVersion)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/isozConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/isozConfigVersion.cmake
         DESTINATION ${ISOZ_INSTALL_CMAKEDIR})
+if(ISOZ_DECODER_ONLY)
+  # The headers of the decoder's folders (the full build installs them all).
+  install(FILES ${PROJECT_SOURCE_DIR}/src/isoz/codec.h ${PROJECT_SOURCE_DIR}/src/isoz/decoder.h
+                ${PROJECT_SOURCE_DIR}/src/isoz/stream_decoder.h ${PROJECT_SOURCE_DIR}/src/isoz/sequence.h
+                ${PROJECT_SOURCE_DIR}/src/isoz/version.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/isoz)
+  foreach(dir core progressive)
+    install(DIRECTORY ${PROJECT_SOURCE_DIR}/src/isoz/${dir} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/isoz
+            FILES_MATCHING PATTERN "*.h")
+  endforeach()
+  return()
+endif()
+
+add_library(isoz::isoz ALIAS isoz)
+set(ISOZ_FULL_LIBRARIES isoz_input isoz_openmesh isoz_metrics isoz_render isoz)
+install(TARGETS ${ISOZ_FULL_LIBRARIES} EXPORT isozTargets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(TARGETS isoz_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(TARGETS isoz_tools LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/isoz)
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/src/isoz DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
+        FILES_MATCHING PATTERN "*.h")
+
+install(EXPORT isozTargets NAMESPACE isoz:: DESTINATION ${ISOZ_INSTALL_CMAKEDIR})

@@ -12,7 +12,22 @@
 
 
 # Each module folder defines its own library target in its CMakeLists.txt.
-foreach(module core core/mesh core/sequence input openmesh metrics progressive render)
+set(_isoz_decoder_modules core core/mesh core/sequence progressive)
+foreach(module ${_isoz_decoder_modules})
+  add_subdirectory(isoz/${module})
+endforeach()
+
+# isoz::decoder: the standard-C++ decoder, in both builds (ISOZ_DECODER_ONLY
+# builds nothing else).
+add_library(isoz_decoder INTERFACE)
+target_link_libraries(isoz_decoder INTERFACE isoz_core isoz_dc isoz_sequence isoz_progressive)
+set_target_properties(isoz_decoder PROPERTIES EXPORT_NAME decoder)
+add_library(isoz::decoder ALIAS isoz_decoder)
+if(ISOZ_DECODER_ONLY)
+  return()
+endif()
+
+foreach(module input openmesh metrics render)
   add_subdirectory(isoz/${module})
 endforeach()
 

@@ -1,0 +1,207 @@
+#include "stream_info.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <cstring>
+
+#include "isoz/sequence.h"
+#include "json_writer.h"
+
+namespace isoz::decode_cli {
+namespace {
+
+struct Fnv1a {
+  std::uint32_t h = 2166136261u;
+  void add32(std::uint32_t v) {  // its four bytes, little endian
+    for (int i = 0; i < 4; ++i) h = (h ^ ((v >> (8 * i)) & 0xffu)) * 16777619u;
+  }
+  std::string hex() const {
+    char buf[16];
+    std::snprintf(buf, sizeof buf, "%08x", unsigned(h));
+    return buf;
+  }
+};
+
+double bitsPerVertex(std::uint64_t bytes, std::uint64_t vertices) {
+  return vertices ? 8.0 * double(bytes) / double(vertices) : 0.0;
+}
+
+const char* insideName(Inside inside) { return inside == Inside::Below ? "below" : "above"; }
+const char* schemeName(ContextScheme scheme) { return scheme == ContextScheme::Paper ? "paper" : "isoz"; }
+const char* sourceName(SourceKind source) {
+  switch (source) {
+    case SourceKind::LevelSet: return "level set";
+    case SourceKind::FogVolume: return "fog volume";
+    case SourceKind::RawVolume: return "raw volume";
+    case SourceKind::Mesh: return "scan-converted mesh";
+    case SourceKind::Unknown: break;
+  }
+  return "unknown";
+}
+
+std::string version(int major, int minor) { return std::to_string(major) + "." + std::to_string(minor); }
+
+}  // namespace
+
+std::string positionsChecksum(const PolygonMesh& mesh) {
+  Fnv1a f;
+  for (const Vec3& p : mesh.positions)
+    for (int a = 0; a < 3; ++a) {
+      const float c = float(p[std::size_t(a)]);
+      std::uint32_t bits;
+      std::memcpy(&bits, &c, 4);
+      f.add32(bits);
+    }
+  return f.hex();
+}
+
+std::string trianglesChecksum(const PolygonMesh& mesh) {
+  Fnv1a f;
+  for (const std::uint32_t v : triangulated(mesh).faceVertices) f.add32(v);
+  return f.hex();
+}
+
+int printStreamInfo(std::ostream& out, const InfoRequest& r, const std::vector<std::uint8_t>& bytes) {
+  DecodeOptions options;
+  options.threads = r.threads;
+  const bool prefix = r.maxBytes < bytes.size();
+  if (prefix) options.maxBytes = r.maxBytes, options.allowPrefix = true;
+  const DecodedSurface surface = decodeSurface(bytes.data(), bytes.size(), options);
+  const Decoded& d = surface.decoded;
+  const StreamHeader& h = d.header;
+  const StreamStats& st = d.stats;
+  const std::uint64_t v = surface.mesh.vertexCount();
+  const std::size_t used = std::min(r.maxBytes, bytes.size());
+  if (!r.json) {
+    out << "file            " << r.file << " (isoz bitstream " << version(h.versionMajor, h.versionMinor) << ")\n"
+        << "decoded         " << used << " of " << bytes.size() << " bytes, octree levels " << d.levelsComplete << "/"
+        << h.domain.levels << (d.complete ? " (complete)" : " (a prefix)") << "\n"
+        << "grid            " << (h.gridName.empty() ? "(unnamed)" : h.gridName) << ", " << sourceName(h.source) << "\n"
+        << "iso             " << h.iso << " (inside " << insideName(h.inside) << ")\n"
+        << "domain          " << h.domain.pointsPerAxis() << "^3 points (" << h.domain.levels << " levels)\n"
+        << "mesh            " << v << " vertices, " << surface.mesh.faceCount() << " faces\n";
+    if (d.hasGeometry)
+      out << "geometry        " << d.tangentsDecoded << "/" << d.surfaceVertices << " vertices (normals "
+          << d.normalsDecoded << ")\n";
+    out << "size            " << st.totalBytes << " B, " << bitsPerVertex(st.totalBytes, v) << " bits/vertex\n";
+    if (r.checksums)
+      out << "checksums       positions " << positionsChecksum(surface.mesh) << ", triangles "
+          << trianglesChecksum(surface.mesh) << "\n";
+    return 0;
+  }
+  JsonWriter j(out);
+  j.beginObject();
+  j.value("format_version", version(h.versionMajor, h.versionMinor));
+  j.value("grid", h.gridName);
+  j.value("source", sourceName(h.source));
+  j.value("iso", h.iso);
+  j.value("inside", insideName(h.inside));
+  j.value("contexts", schemeName(h.scheme));
+  j.value("mixed_geometry", h.mixedGeometry);
+  j.value("ranked_bins", h.rankedBins);
+  j.value("levels", int(h.domain.levels));
+  j.value("brick_level", st.brickLevel);
+  j.value("bricks", st.bricks);
+  j.beginObject("domain");
+  j.beginArray("origin");
+  for (const auto o : h.domain.origin) j.value(nullptr, o);
+  j.endArray();
+  j.value("points_per_axis", h.domain.pointsPerAxis());
+  j.endObject();
+  j.value("vertices", v);
+  j.value("faces", surface.mesh.faceCount());
+  j.value("bytes", used);
+  j.value("complete", d.complete);
+  j.value("levels_complete", d.levelsComplete);
+  j.value("normals_decoded", d.normalsDecoded);
+  j.value("bytes_total", st.totalBytes);
+  j.value("bytes_header", st.headerBytes);
+  j.value("bytes_sign", st.signBytes());
+  j.value("bytes_leaf", st.leafBytes());
+  j.value("bytes_geometry", st.geometryBytes());
+  j.value("bytes_geometry_normal", st.geometryNormalBytes);
+  j.value("bytes_geometry_tangent", st.geometryTangentBytes);
+  j.beginObject("bits_per_vertex");
+  j.value("connectivity", bitsPerVertex(st.signBytes() + st.leafBytes(), v));
+  j.value("sign", bitsPerVertex(st.signBytes(), v));
+  j.value("leaf", bitsPerVertex(st.leafBytes(), v));
+  j.value("geometry", bitsPerVertex(st.geometryBytes(), v));
+  j.value("total", bitsPerVertex(st.totalBytes, v));
+  j.endObject();
+  j.beginArray("per_level");
+  for (std::size_t l = 0; l < st.levels.size(); ++l) {
+    j.beginObject();
+    j.value("level", l);
+    j.value("bytes_leaf", st.levels[l].leafBytes);
+    j.value("bytes_sign", st.levels[l].signBytes);
+    j.value("bytes_chunk", st.levels[l].chunkBytes);
+    j.endObject();
+  }
+  j.endArray();
+  if (r.checksums) {
+    j.value("checksum_positions", positionsChecksum(surface.mesh));
+    j.value("checksum_triangles", trianglesChecksum(surface.mesh));
+  }
+  j.endObject();
+  return 0;
+}
+
+int printSequenceInfo(std::ostream& out, const InfoRequest& r, const std::vector<std::uint8_t>& bytes) {
+  DecodeOptions options;
+  options.threads = r.threads;
+  SequenceDecoder dec(bytes.data(), bytes.size(), options);
+  const ParsedSequence& p = dec.container();
+  JsonWriter j(out);
+  if (r.json) {
+    j.beginObject();
+    j.value("file", r.file);
+    j.value("version", version(p.versionMajor, p.versionMinor));
+    j.value("bytes", bytes.size());
+    j.value("key_interval", p.keyInterval);
+    j.beginArray("frames");
+  } else {
+    out << "file            " << r.file << " (isoz sequence " << version(p.versionMajor, p.versionMinor) << "), "
+        << dec.frameCount() << " frames, key interval " << p.keyInterval << "\n"
+        << "frame  kind      bytes   motion   vertices      faces\n";
+  }
+  std::size_t keys = 0, vertices = 0;
+  for (std::size_t k = 0; k < dec.frameCount(); ++k) {
+    const SequenceFrameView& f = p.frames[k];
+    const DecodedSurface& s = dec.frame(k);
+    const std::size_t record = (k + 1 < p.frames.size() ? p.frames[k + 1].recordOffset : bytes.size()) - f.recordOffset;
+    const std::size_t nv = s.mesh.vertexCount();
+    keys += f.kind == FrameKind::Key;
+    vertices += nv;
+    if (!r.json) {
+      char row[128];
+      std::snprintf(row, sizeof row, "%5zu  %-5s %10zu %8zu %10zu %10zu\n", k, f.kind == FrameKind::Key ? "key" : "inter",
+                    record, f.motionLength, nv, s.mesh.faceCount());
+      out << row;
+      continue;
+    }
+    j.beginObject();
+    j.value("frame", k);
+    j.value("key", f.kind == FrameKind::Key);
+    j.value("bytes", record);
+    j.value("motion_bytes", f.motionLength);
+    j.value("stream_bytes", f.length);
+    j.value("vertices", nv);
+    j.value("faces", s.mesh.faceCount());
+    j.value("bits_per_vertex", bitsPerVertex(record, std::max<std::size_t>(nv, 1)));
+    if (r.checksums) j.value("checksum_positions", positionsChecksum(s.mesh));
+    j.endObject();
+  }
+  if (!r.json) {
+    out << "total           " << bytes.size() << " B, " << keys << " key frames, "
+        << bitsPerVertex(bytes.size(), std::max<std::size_t>(vertices, 1)) << " bits/vertex over all frames\n";
+    return 0;
+  }
+  j.endArray();
+  j.value("key_frames", keys);
+  j.value("vertices", vertices);
+  j.value("bits_per_vertex", bitsPerVertex(bytes.size(), std::max<std::size_t>(vertices, 1)));
+  j.endObject();
+  return 0;
+}
+
+}  // namespace isoz::decode_cli
