@@ -17,7 +17,12 @@ packages=(
   pybind11-dev python3-dev python3-numpy python3-openvdb libboost-python-dev
   # tests
   catch2 python3-pytest python3-distributed python3-dask
+  # the WebAssembly decoder and the browser viewer (web/, tests/web/): em++ needs acorn
+  emscripten node-acorn chromium
 )
+# Node and npm: Debian's, unless a Node with its own npm is installed already
+# (NodeSource's nodejs conflicts with Debian's npm package).
+if ! command -v npm >/dev/null 2>&1; then packages+=(nodejs npm); fi
 if [ "${ISOZ_WITH_PEERS:-0}" = "1" ]; then
   # peers compared in benchmarks/
   packages+=(draco libopenvdb-tools libnanovdb-tools zfp hyperfine python3 python3-numpy)

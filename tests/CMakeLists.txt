@@ -26,6 +26,6 @@ function(isoz_add_tests name library)
   catch_discover_tests(${name} TEST_PREFIX "${name}: ")
 endfunction()
 
-foreach(module core dc sequence input openmesh metrics cli progressive accuracy python package decoder_only)
+foreach(module core dc sequence input openmesh metrics cli progressive accuracy python package decoder_only web)
   include(${module}/tests.cmake OPTIONAL)
 endforeach()

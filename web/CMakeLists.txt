@@ -1,0 +1,23 @@
+# The WebAssembly decoder (emscripten; configured by web/build.sh):
+#   isoz_wasm.js + isoz_wasm.wasm   the module, loaded by web/isoz.mjs
+# Built from the decoder-only libraries, without threads; C++ exceptions are
+# WebAssembly exceptions (-fwasm-exceptions, set for every file in the
+# top-level CMakeLists.txt) so that a FormatError reaches isoz_last_error().
+set(_isoz_wasm_exports
+    _isoz_last_error _isoz_alloc _isoz_free _isoz_info_count
+    _isoz_surface_positions _isoz_surface_normals _isoz_surface_indices _isoz_surface_info _isoz_surface_delete
+    _isoz_decode
+    _isoz_stream_new _isoz_stream_delete _isoz_stream_append _isoz_stream_bytes _isoz_stream_update _isoz_stream_surface
+    _isoz_sequence_new _isoz_sequence_delete _isoz_sequence_frame_count _isoz_sequence_is_key _isoz_sequence_frame
+    _isoz_sequence_surface)
+list(JOIN _isoz_wasm_exports "," _isoz_wasm_exports)
+
+add_executable(isoz_wasm src/isoz_wasm.cpp)
+set_target_properties(isoz_wasm PROPERTIES OUTPUT_NAME isoz_wasm SUFFIX .js
+                                           RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+target_link_libraries(isoz_wasm PRIVATE isoz::decoder)
+target_compile_options(isoz_wasm PRIVATE ${ISOZ_WARNINGS})
+target_link_options(isoz_wasm PRIVATE
+  -sMODULARIZE=1 -sEXPORT_NAME=createIsozModule -sENVIRONMENT=web,worker,node
+  -sALLOW_MEMORY_GROWTH=1 -sMAXIMUM_MEMORY=4GB -sFILESYSTEM=0
+  "-sEXPORTED_FUNCTIONS=[${_isoz_wasm_exports}]" "-sEXPORTED_RUNTIME_METHODS=[UTF8ToString]")
