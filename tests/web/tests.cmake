@@ -20,3 +20,14 @@ add_test(NAME isoz_wasm_decoder
          COMMAND ${ISOZ_NODE} ${CMAKE_CURRENT_LIST_DIR}/check_wasm.mjs $<TARGET_FILE:isoz_decode> ${_isoz_web_work}/wasm/web
                  ${_isoz_web_work}/streams/eight.isoz ${_isoz_web_work}/streams/sphere.isozs)
 set_tests_properties(isoz_wasm_decoder PROPERTIES FIXTURES_REQUIRED isoz_web TIMEOUT 300)
+if(ISOZ_CHROMIUM)
+  # Screenshots go to build/tests/web_artifacts/ (CI keeps them).
+  add_test(NAME isoz_web_viewer
+           COMMAND ${ISOZ_NODE} ${CMAKE_CURRENT_LIST_DIR}/check_page.mjs $<TARGET_FILE:isoz_decode> ${_isoz_web_work}/wasm/web
+                   ${_isoz_web_work}/streams/eight.isoz ${_isoz_web_work}/streams/sphere.isozs
+                   ${CMAKE_CURRENT_BINARY_DIR}/web_artifacts)
+  set_tests_properties(isoz_web_viewer PROPERTIES FIXTURES_REQUIRED isoz_web TIMEOUT 300
+                       ENVIRONMENT "ISOZ_CHROMIUM=${ISOZ_CHROMIUM}")
+else()
+  message(STATUS "web tests: no chromium, the viewer test is skipped (.ci/install-deps.sh installs it)")
+endif()
