@@ -13,7 +13,10 @@ import * as isoz from './isoz.mjs';
 const wasmDir = new URL('/wasm/', self.location.href).href;  // web/serve.mjs serves the module there
 let current = 0;          // the load in progress; older ones stop at their next step
 let sequence = null;      // a loaded sequence's decoder
-const redrawMs = 100;     // at most ~10 decodes a second while bytes arrive
+// While bytes arrive, a decode at most every 100 ms, and at most a third of
+// the time: each decode starts from the stream's first byte (StreamDecoder),
+// so on a large stream the bytes that come during one are taken in by the next.
+const redrawMs = 100;
 
 const sleep = (ms) => new Promise((r) => setTimeout(r, ms));
 
@@ -67,7 +70,7 @@ async function load(msg) {
   let received = 0;
   const chunks = [];
   let dec = null;
-  let last = 0;
+  let nextDecode = 0;
   let isSequence = null;
   let shown = null;  // the surface posted last (its arrays are transferred: never post it twice)
   try {
@@ -83,9 +86,10 @@ async function load(msg) {
       if (!dec) dec = await isoz.createStreamDecoder({ dir: wasmDir });
       dec.append(part);
       const now = performance.now();
-      if (now - last >= redrawMs) {
-        last = now;
+      if (now >= nextDecode) {
         const s = dec.current();
+        const spent = performance.now() - now;
+        nextDecode = performance.now() + Math.max(redrawMs, 2 * spent);
         if (s !== shown) post({ type: 'surface', id, surface: (shown = s), received, total });
       }
       post({ type: 'progress', id, received, total });

@@ -144,6 +144,10 @@ function request(message) {
 function load(source, options = {}) {
   stop();
   const bitsPerSecond = options.bitsPerSecond ?? Number($('rate').value);
+  const rate = $('rate');  // show the rate in use, also one a script chose
+  if (![...rate.options].some((o) => Number(o.value) === bitsPerSecond))
+    rate.add(new Option(`${bitsPerSecond / 1000} kbit/s`, String(bitsPerSecond)));
+  rate.value = String(bitsPerSecond);
   const { id, promise } = request();
   Object.assign(state, { id, received: 0, total: null, info: null, frame: null, frameCount: 0, error: '', done: false,
     history: [] });
