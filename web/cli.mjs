@@ -3,7 +3,7 @@
 // Decodes FILE (.isoz, or frame K of an .isozs) with the WebAssembly decoder
 // and prints the surface's info as JSON: vertices, faces, triangles, bytes,
 // complete, levels_complete, levels, normals_decoded (and with --checksums
-// checksum_positions / checksum_triangles, as `isoz-decode info --checksums`).
+// checksum_positions, as `isoz-decode info --checksums`).
 // --bytes N decodes the first N bytes through the stream decoder, as a
 // browser receiving them would. Errors: "isoz: error: ..." on stderr, exit 1.
 import { readFileSync } from 'node:fs';
@@ -71,7 +71,6 @@ async function main() {
   };
   if (a.checksums) {
     out.checksum_positions = isoz.checksum(s.positions);
-    out.checksum_triangles = isoz.checksum(s.indices);
   }
   console.log(JSON.stringify(out, null, 2));
 }

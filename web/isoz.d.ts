@@ -66,5 +66,5 @@ export function createSequenceDecoder(bytes: Uint8Array | ArrayBuffer, options?:
 export function decodeFrame(bytes: Uint8Array | ArrayBuffer, k: number, options?: InitOptions): Promise<Surface>;
 /** Does the buffer start like an .isozs sequence? */
 export function isSequence(bytes: Uint8Array): boolean;
-/** FNV-1a (32 bits, hex) of the array's bytes: `isoz-decode info --checksums` prints the same for the positions and triangles. */
+/** FNV-1a (32 bits, hex) of the array's bytes: `isoz-decode info --checksums` prints the same for the positions. */
 export function checksum(array: ArrayBufferView): string;

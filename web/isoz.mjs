@@ -191,8 +191,7 @@ export function isSequence(bytes) {
 }
 
 // FNV-1a (32 bits, hex) of a typed array's bytes, little endian: what
-// `isoz-decode info --checksums` prints for the positions (Float32Array) and
-// the triangles (Uint32Array).
+// `isoz-decode info --checksums` prints for the positions (Float32Array).
 export function checksum(array) {
   const u8 = new Uint8Array(array.buffer, array.byteOffset, array.byteLength);
   let h = 0x811c9dc5;

@@ -46,7 +46,7 @@ const char* const kUsage =
     "  --max-vertices N     refuse streams that decode to more vertices (default 67108864)\n"
     "  --json               info: one JSON object (the keys of `isoz info --json`, plus faces, bytes,\n"
     "                       complete, levels_complete, normals_decoded)\n"
-    "  --checksums          info: add FNV-1a checksums of the positions and triangles\n"
+    "  --checksums          info: add an FNV-1a checksum of the positions (float32, little endian)\n"
     "  -q, --quiet          decode: print nothing\n"
     "\n"
     "Examples:\n"

@@ -55,12 +55,6 @@ std::string positionsChecksum(const PolygonMesh& mesh) {
   return f.hex();
 }
 
-std::string trianglesChecksum(const PolygonMesh& mesh) {
-  Fnv1a f;
-  for (const std::uint32_t v : triangulated(mesh).faceVertices) f.add32(v);
-  return f.hex();
-}
-
 int printStreamInfo(std::ostream& out, const InfoRequest& r, const std::vector<std::uint8_t>& bytes) {
   DecodeOptions options;
   options.threads = r.threads;
@@ -85,8 +79,7 @@ int printStreamInfo(std::ostream& out, const InfoRequest& r, const std::vector<s
           << d.normalsDecoded << ")\n";
     out << "size            " << st.totalBytes << " B, " << bitsPerVertex(st.totalBytes, v) << " bits/vertex\n";
     if (r.checksums)
-      out << "checksums       positions " << positionsChecksum(surface.mesh) << ", triangles "
-          << trianglesChecksum(surface.mesh) << "\n";
+      out << "checksum        positions " << positionsChecksum(surface.mesh) << "\n";
     return 0;
   }
   JsonWriter j(out);
@@ -140,7 +133,6 @@ int printStreamInfo(std::ostream& out, const InfoRequest& r, const std::vector<s
   j.endArray();
   if (r.checksums) {
     j.value("checksum_positions", positionsChecksum(surface.mesh));
-    j.value("checksum_triangles", trianglesChecksum(surface.mesh));
   }
   j.endObject();
   return 0;

@@ -1,8 +1,8 @@
 // `isoz-decode info`: what a stream or a sequence holds, as text or JSON.
 // The JSON has the keys of the full build's `isoz info --json` (README.md,
 // "Decoder-only build"), plus what a prefix decode adds: faces, bytes,
-// complete, levels_complete, normals_decoded, and optionally checksums of the
-// mesh that tests compare across decoders (the WebAssembly one included).
+// complete, levels_complete, normals_decoded, and optionally a checksum of
+// the positions that tests compare across decoders (the WebAssembly one too).
 #pragma once
 
 #include <cstdint>
@@ -18,15 +18,13 @@ struct InfoRequest {
   std::string file;
   bool json = false;
   std::size_t maxBytes = std::size_t(-1);  // a prefix: the first maxBytes bytes (streams only)
-  bool checksums = false;                   // add checksum_positions / checksum_triangles
+  bool checksums = false;                   // add checksum_positions
   int threads = 0;
 };
 
-// FNV-1a (32 bits) of the mesh's positions as float32 x y z, little endian,
-// and of its triangles (triangulated(): uint32 corner ids): what
-// web/isoz.mjs's checksums compute over its Float32Array / Uint32Array.
+// FNV-1a (32 bits, hex) of the mesh's positions as float32 x y z, little
+// endian: what web/isoz.mjs's checksum() computes over its Float32Array.
 std::string positionsChecksum(const PolygonMesh& mesh);
-std::string trianglesChecksum(const PolygonMesh& mesh);
 
 int printStreamInfo(std::ostream& out, const InfoRequest& r, const std::vector<std::uint8_t>& bytes);
 int printSequenceInfo(std::ostream& out, const InfoRequest& r, const std::vector<std::uint8_t>& bytes);
