@@ -2,11 +2,12 @@
 # The WebAssembly decoder (web/) against the native one, and its size against
 # Draco's browser decoder (npm draco3d):
 #
-#   benchmarks/wasm.sh [BUILD_DIR] [DATA_DIR] [--runs=N]
+#   benchmarks/wasm.sh [BUILD_DIR] [DATA_DIR] [--runs=N] [--wasm=DIR]
 #
 # BUILD_DIR: the full build (isoz encodes the streams and times the native
 # decode). The WebAssembly module is built with web/build.sh into
-# benchmarks/out/wasm (about 2 minutes the first time).
+# benchmarks/out/wasm (about 2 minutes the first time), or taken from
+# --wasm=DIR (a folder with isoz_wasm.js and isoz_wasm.wasm).
 #  - speed: decode + mesh of whole streams, best of N (default 5), on one
 #    thread: native `isoz decode --fraction 1 --threads 1` (its own
 #    "decode + mesh" time, decodeSurface as the browser calls it) against
@@ -24,10 +25,12 @@ repo="$(dirname "$here")"
 build="$repo/build"
 data="$repo/../shared/data"
 runs=5
+wasm=""
 pos=()
 for a in "$@"; do
   case "$a" in
     --runs=*) runs="${a#--runs=}" ;;
+    --wasm=*) wasm="$(cd "${a#--wasm=}" && pwd)" ;;
     *) pos+=("$a") ;;
   esac
 done
@@ -38,8 +41,10 @@ native="$build/apps/isoz_decode/isoz-decode"
 for p in "$isoz" "$native"; do [ -x "$p" ] || { echo "wasm.sh: $p not built" >&2; exit 2; }; done
 out="$here/out"
 mkdir -p "$out/wasm_streams"
-"$repo/web/build.sh" "$out/wasm" >/dev/null
-wasm="$out/wasm/web"
+if [ -z "$wasm" ]; then
+  "$repo/web/build.sh" "$out/wasm" >/dev/null
+  wasm="$out/wasm/web"
+fi
 
 # Streams: a CT scan, a level set, a sphere (models.tsv's options for bonsai).
 s="$out/wasm_streams"

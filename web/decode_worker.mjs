@@ -2,7 +2,8 @@
 // rate), feeds the WebAssembly stream decoder as bytes arrive, and posts each
 // new surface to the page, so that decoding never blocks the page.
 //
-// Messages in:  {type: 'load', id, url | buffer, bitsPerSecond}   (0: as fast as the bytes come)
+// Messages in:  {type: 'load', id, url | buffer, bitsPerSecond, stopAfter}
+//                 (bitsPerSecond 0: as fast as the bytes come; stopAfter: bytes, then the link "stalls")
 //               {type: 'frame', id, k}                              (a loaded sequence's frame k)
 //               {type: 'prefixes', id, url, fractions}             (tests: decode these prefixes)
 // Messages out: {type: 'progress', id, received, total}
@@ -72,10 +73,15 @@ async function load(msg) {
   let dec = null;
   let nextDecode = 0;
   let isSequence = null;
+  let stalled = false;  // stopAfter reached: decode what came, then stop
   let shown = null;  // the surface posted last (its arrays are transferred: never post it twice)
   try {
-    for await (const part of arrivals(msg, msg.bitsPerSecond, (t) => (total = t))) {
+    for await (let part of arrivals(msg, msg.bitsPerSecond, (t) => (total = t))) {
       if (current !== id) return;  // a newer load took over
+      if (msg.stopAfter != null && received + part.length >= msg.stopAfter) {
+        part = part.subarray(0, Math.max(0, msg.stopAfter - received));
+        stalled = true;
+      }
       received += part.length;
       if (isSequence === null) isSequence = isoz.isSequence(part);  // the magic is in the first piece
       if (isSequence) {
@@ -93,6 +99,7 @@ async function load(msg) {
         if (s !== shown) post({ type: 'surface', id, surface: (shown = s), received, total });
       }
       post({ type: 'progress', id, received, total });
+      if (stalled) break;
     }
     if (current !== id) return;
     if (isSequence) {

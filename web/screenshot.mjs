@@ -1,9 +1,9 @@
 #!/usr/bin/env node
 // node web/screenshot.mjs PAGE_URL OUT.png [--file data/X.isoz] [--rate BITS_PER_S] [--at FRACTION]
 // A picture of the viewer mid-stream in headless Chromium (puppeteer-core,
-// `npm ci` here): loads the file at the simulated link rate and takes the
-// picture once the first surface after FRACTION of the bytes is drawn (what
-// README.md shows). Serve the page first: node web/serve.mjs DIR.
+// `npm ci` here): streams the file at the simulated link rate, the link
+// stalling after FRACTION of its bytes, and takes the picture of that prefix
+// (what README.md shows). Serve the page first: node web/serve.mjs DIR.
 import path from 'node:path';
 import { mkdtempSync, rmSync } from 'node:fs';
 import { tmpdir } from 'node:os';
@@ -30,12 +30,9 @@ try {
   await page.setViewport({ width: 1000, height: 640 });
   await page.goto(url);
   await page.waitForFunction(() => window.isozViewer !== undefined);
-  await page.evaluate((f, r) => { window.isozViewer.load(f, { bitsPerSecond: r }); }, file, rate);
-  await page.waitForFunction((a) => {
-    const s = window.isozViewer.state;
-    const h = s.history[s.history.length - 1];
-    return h && h.total && h.received >= a * h.total;
-  }, { timeout: 120000, polling: 10 }, at);
+  const total = await page.evaluate(async (f) => (await (await fetch(f)).arrayBuffer()).byteLength, file);
+  await page.evaluate((f, r, n) => window.isozViewer.load(f, { bitsPerSecond: r, stopAfter: n }), file, rate,
+    Math.floor(at * total));
   await new Promise((r) => setTimeout(r, 200));  // the surface drawn
   await page.screenshot({ path: out });
   console.log(`${out}: ${await page.$eval('#label', (e) => e.textContent)}`);

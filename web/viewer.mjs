@@ -140,7 +140,9 @@ function request(message) {
   return { id, promise: new Promise((resolve, reject) => waiting.set(id, { resolve, reject })) };
 }
 
-// Loads a URL or an ArrayBuffer; resolves with the final info when every byte is decoded.
+// Loads a URL or an ArrayBuffer; resolves with the final info when every byte
+// is decoded. options: bitsPerSecond (else the page's choice), stopAfter
+// (bytes: the link stalls there, as if cut; for pictures of a prefix).
 function load(source, options = {}) {
   stop();
   const bitsPerSecond = options.bitsPerSecond ?? Number($('rate').value);
@@ -153,7 +155,7 @@ function load(source, options = {}) {
     history: [] });
   framed = false;
   $('sequence').hidden = true;
-  const message = { type: 'load', id, bitsPerSecond };
+  const message = { type: 'load', id, bitsPerSecond, stopAfter: options.stopAfter };
   if (source instanceof ArrayBuffer) worker.postMessage({ ...message, buffer: source }, [source]);
   else worker.postMessage({ ...message, url: source });
   updateStatus();
