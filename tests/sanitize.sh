@@ -22,6 +22,9 @@
 #   (9 meshes, ~2.5 min), and the whole-bonsai Dual Contouring test. Kept: the
 #   prefix tests of vdb/sphere, eight, the head MR volume and three meshes, and
 #   every byte of a small real stream.
+# - the builds of other configurations (isoz_decoder_only_build, and the web
+#   tests, which build the WebAssembly decoder): the sanitizers would not reach
+#   into those builds, which the normal run tests already.
 # - the two tests of hostile .vdb files ("hostile .vdb"): the limited read
 #   cannot bound memory under AddressSanitizer (which reserves terabytes of
 #   address space, so RLIMIT_AS is not set there) and these files make
@@ -40,5 +43,5 @@ export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1:strict_strin
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
 slow='prefixes of volumes/(bonsai|engine|stent|lidc2|embryo|frog|liver)|prefixes of vdb/(cube|armadillo|bunny)'
 slow+='|prefixes of the small shipped volumes|prefixes of the other shipped meshes|the whole bonsai'
-ctest --test-dir "$dir" -j2 --output-on-failure -E "$slow|isoz_package_consumers|hostile .vdb"
+ctest --test-dir "$dir" -j2 --output-on-failure -E "$slow|isoz_package_consumers|hostile .vdb|isoz_decoder_only_build|isoz_web_|isoz_wasm_"
 echo "sanitize.sh: build $((built - start)) s, tests $((SECONDS - built)) s"
