@@ -6,7 +6,7 @@
 //                 (bitsPerSecond 0: as fast as the bytes come; stopAfter: bytes, then the link "stalls")
 //               {type: 'frame', id, k}                              (a loaded sequence's frame k)
 //               {type: 'prefixes', id, url, fractions}             (tests: decode these prefixes)
-// Messages out: {type: 'progress', id, received, total}
+// Messages out: {type: 'progress', id, received, total} | {type: 'warning', id, message}
 //               {type: 'surface', id, surface, received, total, frame?, frameCount?}
 //               {type: 'done', id} | {type: 'error', id, message} | {type: 'prefixes', id, results}
 import * as isoz from './isoz.mjs';
@@ -111,7 +111,12 @@ async function load(msg) {
     } else {
       if (!dec) throw new Error('the file is empty');
       const s = dec.current();
+      const info = s.info;  // read before the arrays are transferred
       if (s !== shown) post({ type: 'surface', id, surface: s, received, total });
+      if (!info.headerReceived) throw new Error(`the file ends (${received} bytes) before its stream header does`);
+      // A cut file shows its prefix's surface, and says so.
+      if (!info.complete && !stalled)
+        post({ type: 'warning', id, message: `the file ends before its stream does: showing the surface of its ${received} bytes` });
     }
     post({ type: 'done', id });
   } catch (e) {

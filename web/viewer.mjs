@@ -118,6 +118,8 @@ worker.onmessage = (e) => {
   } else if (m.type === 'done') {
     if (ownLoad) state.done = true;
     finish(m.id, null, state.info);
+  } else if (m.type === 'warning' && ownLoad) {
+    state.error = m.message;  // shown, but the surface stands
   } else if (m.type === 'error') {
     if (ownLoad || waiting.has(m.id)) state.error = m.message;
     finish(m.id, new Error(m.message));

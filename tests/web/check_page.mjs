@@ -9,7 +9,8 @@
 //   covers a sensible part of the canvas (not blank, not one colour), in
 //   smooth and in flat shading;
 // - a sequence's frames have the native counts;
-// - a corrupt stream shows the decoder's message in the page;
+// - a corrupt stream shows the decoder's message in the page, a cut one its
+//   prefix with a message that says so;
 // - no uncaught error in the page or its worker.
 import { execFileSync, spawn, spawnSync } from 'node:child_process';
 import { copyFileSync, mkdirSync, mkdtempSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
@@ -46,6 +47,9 @@ copyFileSync(sequenceFile, path.join(data, 'sequence.isozs'));
 const corrupt = new Uint8Array(readFileSync(streamFile));
 corrupt.fill(0xff, 120, 130);
 writeFileSync(path.join(data, 'corrupt.isoz'), corrupt);
+const original = readFileSync(streamFile);
+writeFileSync(path.join(data, 'half.isoz'), original.subarray(0, original.length >> 1));
+writeFileSync(path.join(data, 'tiny.isoz'), original.subarray(0, 40));
 const r = spawnSync(native, ['info', path.join(data, 'corrupt.isoz')], { encoding: 'utf8' });
 const corruptMessage = r.stderr.replace(/^isoz: error: /, '').trim();
 
@@ -135,6 +139,16 @@ try {
   check(rejected === corruptMessage && shown === corruptMessage,
     `corrupt stream: page shows '${shown}', native '${corruptMessage}'`);
   console.log(`corrupt stream: the page shows "${shown}"`);
+  // A file cut short: its prefix's surface, and a message that says so; one
+  // cut inside the stream header: an error.
+  const half = await page.evaluate(() => window.isozViewer.load('data/half.isoz', { bitsPerSecond: 0 }));
+  const halfShown = await page.$eval('#error', (e) => e.textContent);
+  check(!half.complete && half.vertices > 0 && /ends before its stream does/.test(halfShown),
+    `a half file: ${half.vertices} vertices, complete ${half.complete}, page says '${halfShown}'`);
+  const tiny = await page.evaluate(() => window.isozViewer.load('data/tiny.isoz', { bitsPerSecond: 0 })
+    .then(() => null, (e) => e.message));
+  check(/before its stream header/.test(tiny ?? ''), `a 40-byte file: '${tiny}'`);
+  console.log(`cut files: "${halfShown}"; "${tiny}"`);
   // The page still works afterwards.
   const again = await page.evaluate(() => window.isozViewer.load('data/stream.isoz', { bitsPerSecond: 0 }));
   check(again.vertices === whole.vertices, 'a stream after the corrupt one decodes');

@@ -175,6 +175,7 @@ int isoz_stream_update(StreamSession* s) {
     if (!s->decoder.headerReceived()) {
       if (s->decoder.bytesReceived() >= 4 && isoz::isSequence(s->decoder.bytes().data(), s->decoder.bytesReceived()))
         throw isoz::FormatError("this is an .isozs sequence, not a stream: play it as a sequence");
+      s->decoder.current();  // throws on bad magic bytes already
       s->surface = Surface{};
       s->surface.info[kInfoBytes] = double(s->decoder.bytesReceived());
       return;
