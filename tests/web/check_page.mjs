@@ -8,7 +8,7 @@
 //   the native counts at the end; the picture (screenshot OUT_DIR/viewer.png)
 //   covers a sensible part of the canvas (not blank, not one colour), in
 //   smooth and in flat shading;
-// - a sequence's frames have the native counts;
+// - a sequence's frames have the native counts, and Play plays it;
 // - a corrupt stream shows the decoder's message in the page, a cut one its
 //   prefix with a message that says so;
 // - no uncaught error in the page or its worker.
@@ -130,7 +130,13 @@ try {
     check(info.vertices === seqWant.frames[k].vertices && info.faces === seqWant.frames[k].faces,
       `sequence frame ${k}: ${info.vertices} vertices, native ${seqWant.frames[k].vertices}`);
   }
-  console.log(`sequence: ${seqWant.frames.length} frames as native`);
+  // Play runs through the frames (the frame number moves on), Pause stops.
+  const before = await page.evaluate(() => window.isozViewer.state.frame);
+  await page.click('#play');
+  await page.waitForFunction((f) => window.isozViewer.state.frame !== f, { timeout: 20000 }, before);
+  await page.click('#play');
+  check(await page.$eval('#play', (e) => e.textContent) === 'Play', 'Pause stops the sequence');
+  console.log(`sequence: ${seqWant.frames.length} frames as native; Play moved from frame ${before}`);
 
   // A corrupt stream: the decoder's message in the page.
   const rejected = await page.evaluate(() => window.isozViewer.load('data/corrupt.isoz', { bitsPerSecond: 0 })
