@@ -91,14 +91,12 @@ struct EncodeOptions {
   // level whose refined cells hold >= brickSurfaceCells unit surface cells
   // each on average (so a 257^3 scan is one brick and a 2048^3 level set
   // dozens); 0 is one brick. Bricks are coded and decoded independently.
-  // 100,000 rather than 2^17: the 1024^3 dragon then gets 22 bricks, not 4
-  // of which two hold 85% of the surface, and decodes on two threads in
-  // 0.96x the time and half the memory (benchmarks/README, "Brick size").
+  // Why 100,000: docs/ARCHITECTURE.md, "Bricks".
   int brickLevel = -1;
   std::size_t brickSurfaceCells = 100000;
   // Threads coding bricks (0: all cores). The bytes do not depend on it.
   int threads = 0;
-  // An inter frame of a sequence (sequence/sequence_codec.h): the octree
+  // An inter frame of a sequence (sequence.h, core/sequence/sequence_codec.cpp): the octree
   // contexts also see this previous frame, and the stream is marked so
   // (StreamHeader::interFrame). Not owned; null for a stand-alone stream.
   const SignReference* reference = nullptr;

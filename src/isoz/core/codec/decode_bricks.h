@@ -1,7 +1,7 @@
 // decodeStreamBricks: a whole stream decoded brick by brick, each brick
 // handed over as soon as it is decoded and then dropped, so that no octree of
-// the whole domain is ever held (decodeStream joins them; brick_surface.h
-// meshes them one by one instead).
+// the whole domain is ever held (decodeStream joins them; decodeSurfaceByBricks,
+// decoder.h / core/mesh/brick_surface.cpp, meshes them one by one instead).
 #pragma once
 
 #include <array>

@@ -27,14 +27,14 @@ constexpr std::uint8_t kFormatMinor = 5;
 constexpr std::uint8_t kFormatMinorUnmixed = 0;     // plain streams without mixed geometry
 constexpr std::uint8_t kFormatMinorMixed = 4;       // the first with contexts byte 2
 constexpr std::uint8_t kFormatMinorRanked = 5;      // the first with contexts byte 3
-// Inter frames of a sequence (docs/FORMAT.md, "Sequences") are written as 2.3:
-// a 2.0 reader refuses them (their contexts byte is unknown to it) instead of
-// decoding them without the frame they refer to. 2.3 moves the vertex
-// reference by the block motion; 2.2 frames (which did not) are still read.
-// 2.1 inter frames (product contexts, written by isoz for a day) are refused
-// with a message saying so, and so are inter frames newer than 2.5. 2.4
-// frames differ from 2.3 only where their stream has mixed geometry, 2.5
-// from 2.4 only where it has ranked bins (the vertices without a reference).
+// Inter frames of a sequence (docs/FORMAT.md, "Sequences") are written as
+// kFormatMinorInter (2.5): a 2.0 reader refuses them (their contexts byte is
+// unknown to it) instead of decoding them without the frame they refer to.
+// 2.3 moved the vertex reference by the block motion; 2.2 frames (which did
+// not) are still read. 2.1 inter frames (product contexts) are refused with a
+// message saying so, and so are inter frames newer than 2.5. 2.4 frames
+// differ from 2.3 only where their stream has mixed geometry, 2.5 from 2.4
+// only where it has ranked bins (the vertices without a reference).
 constexpr std::uint8_t kFormatMinorInter = 5;
 constexpr std::uint8_t kFormatMinorInterMixed = 4;  // inter frames with mixed geometry, bins as binary digits
 constexpr std::uint8_t kFormatMinorInterUnmixed = 3;  // inter frames without mixed geometry

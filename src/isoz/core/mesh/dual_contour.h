@@ -72,7 +72,7 @@ std::size_t meshVertexCount(const SignOctree& octree);
 std::size_t meshVertexCount(int levels, const std::vector<Key>& surfaceCells, const std::vector<std::uint8_t>& corners);
 
 // ---------------------------------------------------------------------------
-// Meshing a complete octree brick by brick (brick_surface.h), so that no
+// Meshing a complete octree brick by brick (brick_surface.cpp), so that no
 // whole-domain octree is ever held. The pieces below give, put together, the
 // mesh dualContour gives for the joined octree.
 
