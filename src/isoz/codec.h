@@ -64,7 +64,7 @@ struct EncodeOptions {
   // Quantisation bins of the two tangent residuals and of the normal one
   // (2..255 each). Tangent errors slide along the surface and cost little
   // distortion, normal ones do not: 6 / 20 gives lower distortion than the
-  // paper's 8 / 16 at about the same rate (benchmarks/README.md, bins sweep).
+  // paper's 8 / 16 at about the same rate (docs/notes/2026-12-benchmark-rounds.md, bins sweep).
   int binsTangent = 6;
   int binsNormal = 20;
   // The quality knob (isoz encode --error): when > 0, the largest quantisation
@@ -79,7 +79,7 @@ struct EncodeOptions {
   // squared error in bin widths; 0 keeps the nearest bin. A tangent error
   // slides along the surface, so the tangents gain (lambda 16: 2.4% less rate
   // at equal RMS on CT scans; 4 and 32 gain less) and the normals do not
-  // (benchmarks/README.md, "Mixed geometry"). With it, a tangent residual is
+  // (docs/notes/2026-12-benchmark-rounds.md, "Mixed geometry"). With it, a tangent residual is
   // within 3 x the tangent error (the nearest bin's neighbour at most).
   double rdoNormal = 0;
   double rdoTangent = 16;

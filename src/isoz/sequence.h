@@ -47,7 +47,7 @@ struct SequenceOptions {
   // Block motion (motion_field.h): send per block the displacement that
   // aligns the previous frame with this one; the signs' and the vertices'
   // references both move by it. Off: they look at the same point of the
-  // previous frame, and no motion is sent (benchmarks/README.md, "Sequences":
+  // previous frame, and no motion is sent (docs/notes/2026-12-benchmark-rounds.md, "Sequences":
   // motion saves 3-8% on the shared sequences).
   bool motion = true;
   int motionBlockLog2 = -1;  // -1: motionBlockLog2(L)

@@ -44,7 +44,7 @@ std::vector<Vec3> placeCellVertices(const InputGrid& input, const Domain& domain
 // at once: the vertices are placed from the surface cells, then the grid is
 // released (input.grid is reset: the caller's other references keep it), then
 // the octree is built. The samples and the octree are never held together,
-// which at 2048^3 is the encoder's peak (benchmarks/README.md, "Encoder
+// which at 2048^3 is the encoder's peak (docs/notes/2026-12-benchmark-rounds.md, "Encoder
 // memory"). The octree and positions are buildOctree's and placeVertices'.
 BuiltOctree buildOctreeAndPlace(InputGrid& input, Placement placement, std::vector<Vec3>& positions);
 

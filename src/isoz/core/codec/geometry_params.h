@@ -17,7 +17,7 @@
 namespace isoz {
 
 // The tangent error that goes with a normal error (both in voxels) when only
-// the normal one is asked for: the rule from the sweep in benchmarks/README.md.
+// the normal one is asked for: the rule from the sweep in docs/notes/2026-12-benchmark-rounds.md.
 inline double tangentErrorFor(double normalError) { return 2.5 * normalError; }
 
 // Bin counts and the global range of each frame axis, as the normal chunk starts.

@@ -245,7 +245,7 @@ class BinOrder {
 // significant first, at nodes qmax + t of their binary tree's nodes t = 1 ..
 // 2^k - 1. The wide bin ranges of fine quantisation (--error) so take about
 // as many bits as their residuals' spread needs, not one a rank; below 32
-// bins unary took the fewest bytes (benchmarks/README.md, "Ranked bins").
+// bins unary took the fewest bytes (docs/notes/2026-12-benchmark-rounds.md, "Ranked bins").
 // qmax + 2^k <= 2^ceil(log2 bins): the nodes of a bin tree hold them.
 struct RankCode {
   explicit RankCode(int bins) {
