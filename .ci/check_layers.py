@@ -1,0 +1,147 @@
+#!/usr/bin/env python3
+"""Fails when a source file includes a header of a layer it may not see.
+
+Each folder of src/ (and apps/, python/) is one library; LAYERS says which
+others each may include. The public headers at src/isoz/*.h belong to the
+layer that implements them (PUBLIC_HEADERS). The decoder that travels
+(src/isoz/core) must also include no third-party library at all.
+
+KNOWN_DEBT lists the includes that break the layering today: each is
+allowed, printed, and meant to go (issue 32: break the codec/sequence cycle,
+move shared types to the layer that owns them). A new break fails.
+
+Usage: .ci/check_layers.py [REPO]   (exit 1 on a violation)
+"""
+import os
+import re
+import sys
+
+# Layer of every public header at src/isoz/ (what implements it).
+PUBLIC_HEADERS = {
+    "codec.h": "core/codec",
+    "decoder.h": "core/mesh",
+    "sequence.h": "core/sequence",
+    "version.h": "core/format",
+    "stream_decoder.h": "progressive",
+    "input.h": "input",
+    "topology.h": "openmesh",
+    "mesh_io.h": "openmesh",
+    "distance.h": "metrics",
+}
+
+CORE = ["core/util", "core/entropy", "core/format", "core/octree", "core/codec", "core/mesh", "core/sequence"]
+
+# Which layers each layer may include (besides itself).
+LAYERS = {
+    "core/util": [],
+    "core/entropy": ["core/util"],
+    "core/format": ["core/util"],
+    "core/octree": ["core/util"],
+    "core/codec": ["core/util", "core/entropy", "core/format", "core/octree"],
+    "core/mesh": ["core/util", "core/entropy", "core/format", "core/octree", "core/codec"],
+    "core/sequence": ["core/util", "core/entropy", "core/format", "core/octree", "core/codec", "core/mesh"],
+    "progressive": CORE,
+    "render": ["core/util", "core/mesh"],
+    "openmesh": ["core/util", "core/mesh"],
+    "metrics": ["core/util", "core/mesh"],
+    "input": CORE + ["openmesh"],
+}
+SRC_LAYERS = sorted(LAYERS)
+LAYERS["apps/isoz"] = SRC_LAYERS  # the command line may include every library
+LAYERS["python"] = SRC_LAYERS
+
+# Breaks of the layering that exist today: (from layer, included file).
+KNOWN_DEBT = {
+    ("core/util", "isoz/core/octree/cell_key.h"),          # flat_map.h: keys belong below octree
+    ("core/format", "isoz/core/octree/sign_octree.h"),     # stream_format.h needs Domain only
+    ("core/codec", "isoz/core/mesh/cell_sheets.h"),        # sheets are shared by codec and mesh
+    ("core/codec", "isoz/core/sequence/sign_reference.h"),  # inter coding through raw pointers
+    ("core/codec", "isoz/core/sequence/motion_field.h"),
+    ("core/codec", "isoz/core/sequence/vertex_reference.h"),
+    ("python", "apps/isoz/stream_report.h"),                # info's report wants a library of its own
+}
+
+THIRD_PARTY = re.compile(r"#\s*include\s*<(openvdb|nanovdb|tbb|OpenMesh|boost|embree3|pybind11|CLI|nlohmann|zlib\.h)")
+INCLUDE = re.compile(r'#\s*include\s*"([^"]+)"')
+
+
+def layer_of_path(rel):
+    """Layer of a file given as a path relative to the repository."""
+    if rel.startswith("src/isoz/"):
+        inner = rel[len("src/isoz/"):]
+        if "/" not in inner:
+            return PUBLIC_HEADERS.get(inner, "?public:" + inner)
+        parts = inner.split("/")
+        return "/".join(parts[:2]) if parts[0] == "core" else parts[0]
+    if rel.startswith("apps/"):
+        return "/".join(rel.split("/")[:2])
+    if rel.startswith("python/"):
+        return "python"
+    return None
+
+
+def layer_of_include(inc, including_dir, repo, sources):
+    if inc.startswith("isoz/"):
+        return layer_of_path("src/" + inc)
+    if inc.startswith("apps/"):
+        return layer_of_path(inc)
+    if os.path.exists(os.path.join(including_dir, inc)):
+        rel = os.path.relpath(os.path.join(including_dir, inc), repo).replace(os.sep, "/")
+        return layer_of_path(rel)
+    # Found through an include path: the project file of that name, if any.
+    matches = [s for s in sources if s == inc or s.endswith("/" + inc)]
+    return layer_of_path(matches[0]) if len(matches) == 1 else None
+
+
+def main():
+    repo = sys.argv[1] if len(sys.argv) > 1 else os.path.join(os.path.dirname(__file__), "..")
+    errors, debt = [], []
+    sources = []
+    for top in ("src", "apps", "python"):
+        for folder, _, files in os.walk(os.path.join(repo, top)):
+            sources += [os.path.relpath(os.path.join(folder, f), repo).replace(os.sep, "/") for f in files]
+    seen_debt = set()
+    for top in ("src", "apps", "python"):
+        for folder, _, files in os.walk(os.path.join(repo, top)):
+            for name in sorted(files):
+                if not name.endswith((".h", ".hpp", ".cpp", ".cc")):
+                    continue
+                path = os.path.join(folder, name)
+                rel = os.path.relpath(path, repo).replace(os.sep, "/")
+                layer = layer_of_path(rel)
+                if layer is None:
+                    continue
+                if layer not in LAYERS:
+                    errors.append(f"{rel}: layer '{layer}' is not in .ci/check_layers.py's table")
+                    continue
+                allowed = LAYERS[layer]
+                text = open(path, encoding="utf-8", errors="replace").read()
+                if layer.startswith("core/"):
+                    for m in THIRD_PARTY.finditer(text):
+                        errors.append(f"{rel}: the decoding core includes a third-party header <{m.group(1)}...>")
+                for m in INCLUDE.finditer(text):
+                    inc = m.group(1)
+                    target = layer_of_include(inc, folder, repo, sources)
+                    if target is None or target == layer:
+                        continue
+                    if target not in LAYERS:
+                        errors.append(f"{rel}: includes {inc} of unknown layer '{target}'")
+                    elif target not in allowed:
+                        key = (layer, inc if inc.startswith(("isoz/", "apps/")) else target + "/" + inc)
+                        if key in KNOWN_DEBT:
+                            debt.append(f"{rel}: {inc}")
+                            seen_debt.add(key)
+                        else:
+                            errors.append(f"{rel}: layer {layer} may not include {inc} (layer {target})")
+    for layer, inc in sorted(KNOWN_DEBT - seen_debt):
+        errors.append(f"KNOWN_DEBT lists {layer} -> {inc}, which no longer occurs: remove it from the table")
+    for d in debt:
+        print(f"check_layers: known debt: {d}")
+    for e in errors:
+        print(f"check_layers: error: {e}")
+    print(f"check_layers: {len(errors)} violation(s), {len(debt)} include(s) of known debt")
+    return 1 if errors else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
