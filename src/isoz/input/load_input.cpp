@@ -18,10 +18,10 @@ InputGrid loadInput(const std::string& path, const InputOptions& options) {
   if (kind == InputKind::Auto) {
     if (ext == ".vdb") kind = InputKind::Vdb;
     else if (ext == ".raw") kind = InputKind::Raw;
-    else if (ext == ".ply" || ext == ".obj" || ext == ".off") kind = InputKind::Mesh;
+    else if (ext == ".ply" || ext == ".obj" || ext == ".off" || ext == ".stl") kind = InputKind::Mesh;
     else
       throw InputError("unknown input format '" + fs::path(path).filename().string() +
-                       "': use .vdb, .raw or .raw.gz, or a mesh (.ply, .obj, .off, optionally .gz)");
+                       "': use .vdb, .raw or .raw.gz, or a mesh (.ply, .obj, .off, .stl, optionally .gz)");
   }
   if (kind == InputKind::Vdb && input::hasGzSuffix(path))
     throw InputError("OpenVDB cannot read gzip-compressed files: gunzip " + fs::path(path).filename().string() +
@@ -35,8 +35,8 @@ InputGrid loadInput(const std::string& path, const InputOptions& options) {
       case InputKind::Vdb: return input::loadVdb(path, options);
       case InputKind::Raw: return input::loadRawVolume(path, options);
       case InputKind::Mesh:
-        if (ext != ".ply" && ext != ".obj" && ext != ".off")
-          throw InputError("meshes are read from .ply, .obj or .off files (optionally .gz), not '" +
+        if (ext != ".ply" && ext != ".obj" && ext != ".off" && ext != ".stl")
+          throw InputError("meshes are read from .ply, .obj, .off or .stl files (optionally .gz), not '" +
                            fs::path(path).filename().string() + "'");
         return input::loadMesh(path, options);
       case InputKind::Auto: break;

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstring>
 #include <filesystem>
+#include <memory>
 #include <sstream>
 
 #include <OpenMesh/Core/IO/MeshIO.hh>
@@ -11,6 +12,8 @@
 #include "isoz/input/path_util.h"
 #include "isoz/mesh_io.h"
 #include "isoz/openmesh/gzip_file.h"
+#include "isoz/openmesh/line_endings.h"
+#include "isoz/openmesh/stl_file.h"
 #include "isoz/openmesh/ply_header.h"
 
 namespace isoz::input {
@@ -46,14 +49,18 @@ class CountingImporter : public OpenMesh::IO::ImporterT<TriMesh> {
   TriMesh& mesh_;
 };
 
-TriangleSoup readWithOpenMesh(const std::string& path, const std::string& shownName) {
-  if (path.size() >= 4 && path.compare(path.size() - 4, 4, ".ply") == 0) {
-    try {
-      checkPlyHeader(path, "the mesh " + shownName);  // OpenMesh's reader trusts the header
-    } catch (const MeshIOError& e) {
-      throw InputError(e.what());
-    }
+TriangleSoup readWithOpenMesh(const std::string& given, const std::string& shownName) {
+  const std::string format = innerExtension(given);
+  std::unique_ptr<TempFile> lf;  // a CR-only file, copied with LF line endings
+  StlLayout stl;
+  try {
+    if (format == ".stl") stl = stlLayout(given, "the mesh " + shownName);
+    lf = copyWithLfLineEndings(given, format, "the mesh " + shownName);
+    if (format == ".ply") checkPlyHeader(lf ? lf->path() : given, "the mesh " + shownName);  // OpenMesh's reader trusts the header
+  } catch (const MeshIOError& e) {
+    throw InputError(e.what());
   }
+  const std::string& path = lf ? lf->path() : given;
   TriMesh mesh;
   CountingImporter importer(mesh);
   OpenMesh::IO::Options opt;
@@ -85,6 +92,11 @@ TriangleSoup readWithOpenMesh(const std::string& path, const std::string& shownN
   TriangleSoup soup;
   soup.fileFaces = importer.faces;
   soup.rejectedFaces = importer.rejected;
+  if (format == ".stl" && stl.triangles > importer.faces) {
+    // OpenMesh's STL reader passes on no triangle with two equal corners.
+    soup.rejectedFaces += std::size_t(stl.triangles - importer.faces);
+    soup.fileFaces = std::size_t(stl.triangles);
+  }
   soup.separatedFaces = importer.separated;
   soup.points.reserve(mesh.n_vertices());
   for (auto v : mesh.vertices()) {

@@ -1,4 +1,4 @@
-// Triangle meshes (.ply, .obj, .off, and .gz of those) scan-converted to a level set.
+// Triangle meshes (.ply, .obj, .off, .stl, and .gz of those) scan-converted to a level set.
 #pragma once
 
 #include <cstddef>

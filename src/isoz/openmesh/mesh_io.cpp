@@ -3,6 +3,8 @@
 #include "isoz/mesh_io.h"
 #include "isoz/openmesh/ply_header.h"
 #include "isoz/openmesh/gzip_file.h"
+#include "isoz/openmesh/line_endings.h"
+#include "isoz/openmesh/stl_file.h"
 
 #include <algorithm>
 #include <cctype>
@@ -492,21 +494,7 @@ DeclaredCounts declaredCounts(const std::string& file, const std::string& format
         ++d.faces;
     }
   } else if (format == "stl") {
-    // Binary STL: 80-byte header, uint32 count, 50 bytes per triangle (the
-    // same size test OpenMesh's reader makes); else ascii, one "facet" each.
-    std::error_code ec;
-    const auto size = std::filesystem::file_size(file, ec);
-    unsigned char count[4] = {0, 0, 0, 0};
-    in.seekg(80);
-    in.read(reinterpret_cast<char*>(count), 4);
-    const std::uint64_t n = std::uint64_t(count[0]) | std::uint64_t(count[1]) << 8 | std::uint64_t(count[2]) << 16 |
-                            std::uint64_t(count[3]) << 24;
-    if (!ec && in && size == 84 + 50 * n) return d.faces = std::size_t(n), d;
-    in.clear();
-    in.seekg(0);
-    std::string word;
-    while (in >> word)
-      if (word == "facet") ++d.faces;
+    d.faces = std::size_t(stlLayout(file, file).triangles);
   }
   return d;
 }
@@ -547,7 +535,10 @@ PolygonMesh readMesh(const std::string& path, MeshReadInfo* infoOut) {
   info.format = name.format;
   info.gzip = name.gzip;
   PolygonMesh mesh;
-  auto read = [&](const std::string& file) {
+  auto read = [&](const std::string& given) {
+    if (name.format == "stl") stlLayout(given, path);  // one clear error for a file that is no STL
+    const std::unique_ptr<TempFile> lf = copyWithLfLineEndings(given, "." + name.format, path);
+    const std::string& file = lf ? lf->path() : given;
     if (name.format == "off" && readOffAscii(file, path, mesh, info)) return;
     readWithOpenMesh(file, path, name.format, mesh, info);
   };
