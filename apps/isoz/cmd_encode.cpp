@@ -13,6 +13,7 @@
 #include "isoz/core/mesh/dual_contour.h"
 #include "isoz/input.h"
 #include "isoz/input/vertex_placement.h"
+#include "list_grids.h"
 #include "process_stats.h"
 #include "stream_report.h"
 
@@ -107,6 +108,8 @@ int runEncode(const EncodeArgs& a) {
   Stopwatch t;
   progress("loading " + a.input);
   InputGrid in = loadInput(a.input, opt);
+  if (!a.quiet)
+    for (const std::string& note : in.notes) std::cerr << "isoz: " << note << "\n";
   const double loadSeconds = t.seconds();
   t.restart();
   const Placement placement = a.placement.empty() ? defaultPlacement(in) : parsePlacement(a.placement);
@@ -203,8 +206,9 @@ void addEncodeCommand(CommandRegistry& registry) {
   auto a = std::make_shared<EncodeArgs>();
   CLI::App* c = registry.add("encode",
                              "Compress an isosurface: a .vdb grid, a raw volume (.raw/.raw.gz) or a mesh "
-                             "(.ply/.obj/.off[.gz], scan-converted).",
+                             "(.ply/.obj/.off/.stl[.gz], scan-converted).",
                              [a] {
+                               if (a->listGrids) return listGrids(*a);
                                if (a->sequence) return encodeSequence(*a);
                                if (!isBatch(a->inputs, a->output)) return a->input = a->inputs[0], runEncode(*a);
                                BatchCommand b{"encoded", a->output, [](const std::string& in) { return defaultOutput(in); },
@@ -222,12 +226,19 @@ void addEncodeCommand(CommandRegistry& registry) {
       ->required();
   c->add_option("-o,--output", a->output,
                 "Output .isoz file (default: input name with .isoz, here); for a batch, a folder (DIR/)");
-  c->add_option("--grid", a->grid, ".vdb: name of the float grid to use (default: the first float grid)");
+  c->add_option("--grid", a->grid,
+                ".vdb: name of the float grid to use (default: the first level set, else the first float grid; "
+                "stderr says which was taken and which skipped; --list-grids shows them all)");
+  c->add_flag("--list-grids", a->listGrids,
+              ".vdb: list the file's grids (name, class, type, voxel size, active voxels; * marks the default) "
+              "and exit without encoding");
   c->add_option_function<double>("--iso", [a](double v) { a->iso = v, a->isoGiven = true; },
-                                 "Iso value (default 0 for .vdb and meshes; required for raw volumes)");
+                                 "Iso value (default 0 for level sets, other .vdb grids and meshes, 0.5 for fog "
+                                 "volumes; required for raw volumes)");
   c->add_option("--inside", a->inside,
                 "Which side is inside: 'below' (value <= iso; level sets) or 'above' (value >= iso; CT "
-                "material). Default: below for .vdb/meshes, above for raw volumes")
+                "material, fog volumes). Default: below for level sets, other .vdb grids and meshes, above for fog "
+                "volumes and raw volumes")
       ->check(CLI::IsMember({"below", "above"}));
   c->add_option("--dims", a->dims, "Raw volumes: NX,NY,NZ (default: from a name like engine_256x256x128_uint8.raw.gz)");
   c->add_option("--type", a->type, "Raw volumes: sample type u8|i16|u16|f32, little endian (default: from the name)");

@@ -23,6 +23,7 @@ struct EncodeArgs {
   int resolution = 256;
   double vdbMemoryMiB = 0, vdbSeconds = 0;  // 0: the defaults of VdbReadLimits
   bool vdbInProcess = false;
+  bool listGrids = false;  // --list-grids: list the .vdb's grids, encode nothing
   bool json = false, quiet = false;
   std::vector<std::string> inputs;  // as given (a batch when several: batch.h)
   bool batch = false;               // one file of a batch: write it, print nothing

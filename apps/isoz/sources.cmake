@@ -13,6 +13,7 @@ target_sources(isoz_cli PRIVATE
 target_sources(isoz_tools PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/tools_module.cpp
   ${CMAKE_CURRENT_LIST_DIR}/cmd_encode.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/list_grids.cpp
   ${CMAKE_CURRENT_LIST_DIR}/encode_sequence.cpp
   ${CMAKE_CURRENT_LIST_DIR}/cmd_distance.cpp
   ${CMAKE_CURRENT_LIST_DIR}/cmd_rd.cpp

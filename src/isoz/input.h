@@ -15,6 +15,7 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include <openvdb/openvdb.h>
 
@@ -46,9 +47,9 @@ enum class SampleType { U8, I16, U16, F32 };
 
 struct InputOptions {
   InputKind kind = InputKind::Auto;        // Auto: from the file name
-  std::string gridName;                    // .vdb: grid to use (default: the first float grid)
-  std::optional<double> iso;               // default 0 for .vdb and meshes; required for raw volumes
-  std::optional<Inside> inside;            // default Below for .vdb and meshes, Above for raw volumes
+  std::string gridName;                    // .vdb: grid to use (default: the first level set, else the first float grid)
+  std::optional<double> iso;               // default 0 for level sets and meshes, 0.5 for fog volumes; required for raw volumes
+  std::optional<Inside> inside;            // default Below for level sets and meshes, Above for fog and raw volumes
   std::optional<std::array<int, 3>> dims;  // raw: NX,NY,NZ (default: parsed from the file name)
   std::optional<SampleType> type;          // raw: sample type (default: parsed from the file name)
   int resolution = 256;                    // meshes: voxels along the longest bounding-box side
@@ -63,7 +64,28 @@ struct InputGrid {
   SourceKind source = SourceKind::Unknown;
   std::string name;         // grid name (the .vdb grid's, else the file's stem)
   std::string description;  // one line for people, e.g. "raw volume 256x256x256 u8, iso 60 (inside above)"
+  // Lines for people on what was chosen for the user (which grid of a .vdb,
+  // a fog volume's defaults); `isoz encode` prints them on stderr.
+  std::vector<std::string> notes;
+  // A .vdb with several grids: its grids and "--grid NAME", which errors
+  // about the chosen grid end with (buildOctree's too).
+  std::string gridHint;
 };
+
+// One grid of a .vdb file, as its metadata describes it.
+struct VdbGridInfo {
+  std::string name;
+  std::string gridClass;  // "level set", "fog volume", "staggered" or "unknown" (OpenVDB's names)
+  std::string valueType;  // "float", "vec3s", ...
+  std::array<double, 3> voxelSize{0, 0, 0};
+  std::optional<std::uint64_t> activeVoxels;  // the statistics OpenVDB writes with a grid, when the file has them
+};
+
+// The grids of a .vdb file in the order OpenVDB lists them (by name, as
+// vdb_print does; not the order they were written in), reading only
+// their metadata (first within `limits`, as loadInput does). Throws InputError.
+std::vector<VdbGridInfo> listVdbGrids(const std::string& path,
+                                      const std::optional<VdbReadLimits>& limits = VdbReadLimits{});
 
 // Throws InputError.
 InputGrid loadInput(const std::string& path, const InputOptions& options = {});
@@ -85,8 +107,8 @@ struct VolumeView {
 InputGrid loadVolume(const VolumeView& volume, const InputOptions& options, const std::string& name = "volume");
 
 // A FloatGrid already in memory (shared, not copied): what loadInput makes of
-// a .vdb file holding it (iso 0 and inside below unless the options say
-// otherwise; name from the grid). Throws InputError for a null or empty grid.
+// a .vdb file holding it (unless the options say otherwise iso 0 and inside
+// below, a fog volume iso 0.5 and inside above; name from the grid). Throws InputError for a null or empty grid.
 InputGrid inputFromGrid(openvdb::FloatGrid::Ptr grid, const InputOptions& options = {});
 
 struct BuildStats {

@@ -37,8 +37,8 @@ openvdb::FloatGrid::Ptr smallLevelSet(const std::string& name) {
 
 TEST_CASE("file-level errors", "[input][errors]") {
   ScratchDir dir;
-  CHECK_THROWS_AS(loadInput(dir.file("model.stl")), InputError);
-  CHECK_THROWS_WITH(loadInput(dir.file("model.stl")), Contains("unknown input format") && Contains(".vdb"));
+  CHECK_THROWS_AS(loadInput(dir.file("model.3mf")), InputError);
+  CHECK_THROWS_WITH(loadInput(dir.file("model.3mf")), Contains("unknown input format") && Contains(".vdb"));
   CHECK_THROWS_WITH(loadInput(dir.file("missing.vdb")), Contains("no such file"));
   CHECK_THROWS_WITH(loadInput(dir.file("missing_8x8x8_u8.raw.gz"), withIso(1)), Contains("no such file"));
   CHECK_THROWS_WITH(loadInput(dir.file("missing.ply")), Contains("no such file"));
@@ -96,9 +96,9 @@ TEST_CASE("VDB grid choice errors", "[input][errors][vdb]") {
   writeVdb(dir.file("mixed.vdb"), {vec, smallLevelSet("surface"), smallLevelSet("other")});
   InputOptions opt;
   opt.gridName = "velocity";
-  CHECK_THROWS_WITH(loadInput(dir.file("mixed.vdb"), opt), Contains("not float") && Contains("'other', 'surface'"));
+  CHECK_THROWS_WITH(loadInput(dir.file("mixed.vdb"), opt), Contains("not float") && Contains("'other' (level set, float), 'surface' (level set, float)"));
   opt.gridName = "nope";
-  CHECK_THROWS_WITH(loadInput(dir.file("mixed.vdb"), opt), Contains("no grid named 'nope'") && Contains("'other', 'surface'"));
+  CHECK_THROWS_WITH(loadInput(dir.file("mixed.vdb"), opt), Contains("no grid named 'nope'") && Contains("'other' (level set, float), 'surface' (level set, float)"));
   opt.gridName = "other";
   CHECK(loadInput(dir.file("mixed.vdb"), opt).name == "other");
   opt.gridName = "surface";
@@ -138,14 +138,17 @@ TEST_CASE("grids whose inside is empty, unbounded, or not affinely placed", "[in
   InputGrid none;
   CHECK_THROWS_AS(buildOctree(none), InputError);
 
-  // A fog volume with the default convention (inside below 0): its zero background is inside.
+  // A fog volume with the level-set convention (inside below 0): its zero background is inside.
   ScratchDir dir;
   auto fog = openvdb::FloatGrid::create(0.0f);
   fog->setName("density");
   fog->setGridClass(openvdb::GRID_FOG_VOLUME);
   fog->tree().setValueOn(Coord(4, 4, 4), 1.0f);
   writeVdb(dir.file("fog.vdb"), {fog});
-  const InputGrid f = loadInput(dir.file("fog.vdb"));
+  InputOptions below;
+  below.inside = Inside::Below;
+  below.iso = 0;
+  const InputGrid f = loadInput(dir.file("fog.vdb"), below);
   CHECK(f.source == SourceKind::FogVolume);
   CHECK_THROWS_WITH(buildOctree(f), Contains("unbounded") && Contains("--inside above"));
   InputOptions above;
@@ -169,7 +172,7 @@ TEST_CASE("mesh errors", "[input][errors][mesh]") {
   InputOptions raw;
   raw.kind = InputKind::Mesh;
   writeText(dir.file("tet.txt"), "OFF\n");
-  CHECK_THROWS_WITH(loadInput(dir.file("tet.txt"), raw), Contains(".ply, .obj or .off"));
+  CHECK_THROWS_WITH(loadInput(dir.file("tet.txt"), raw), Contains(".ply, .obj, .off or .stl"));
 }
 
 // Hostile samples and files (issue 9): every one is one InputError, no crash.

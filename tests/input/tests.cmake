@@ -8,3 +8,9 @@ isoz_add_tests(isoz_input_tests isoz_input
   ${CMAKE_CURRENT_LIST_DIR}/format_versions_test.cpp
 )
 target_compile_definitions(isoz_input_tests PRIVATE ISOZ_SOURCE_DIR="${PROJECT_SOURCE_DIR}")  # tests/fuzz/regressions
+# Issue 30, reading inputs as users have them: every mesh format and line
+# ending, bad mesh files, and the grid a multi-grid .vdb gives.
+target_sources(isoz_input_tests PRIVATE
+  ${CMAKE_CURRENT_LIST_DIR}/mesh_formats_test.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/vdb_grid_choice_test.cpp
+)

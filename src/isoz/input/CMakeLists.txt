@@ -3,6 +3,7 @@ add_library(isoz_input STATIC
   dependency_versions.cpp
   load_input.cpp
   vdb_input.cpp
+  vdb_grid_choice.cpp
   vdb_sandbox.cpp
   raw_volume.cpp
   mesh_input.cpp

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstring>
 #include <filesystem>
+#include <fstream>
 #include <memory>
 #include <sstream>
 
@@ -49,8 +50,50 @@ class CountingImporter : public OpenMesh::IO::ImporterT<TriMesh> {
   TriMesh& mesh_;
 };
 
+// OFF through isoz::readMesh (OpenMesh 9's ascii OFF reader stops at a '#'
+// comment and reports an empty mesh; see mesh_io.h), its vertices and faces
+// then handed to `importer` as OpenMesh's reader would hand them.
+bool readOffInto(const std::string& path, CountingImporter& importer) {
+  PolygonMesh mesh;
+  try {
+    mesh = readMesh(path);
+  } catch (const MeshIOError& e) {
+    std::string why = e.what();
+    if (why.compare(0, path.size(), path) == 0) why = why.substr(path.size());  // the name of a temporary copy
+    if (why.compare(0, 2, ": ") == 0) why = why.substr(2);
+    throw InputError(why);  // readWithOpenMesh names the mesh
+  }
+  for (const Vec3& p : mesh.positions) importer.add_vertex(OpenMesh::Vec3f(float(p[0]), float(p[1]), float(p[2])));
+  OpenMesh::IO::BaseImporter::VHandles face;
+  for (std::size_t f = 0; f < mesh.faceCount(); ++f) {
+    face.clear();
+    for (std::size_t k = 0; k < mesh.faceSize(f); ++k) face.emplace_back(int(mesh.face(f)[k]));
+    importer.add_face(face);
+  }
+  return true;
+}
+
+// OpenMesh's OBJ reader skips a vertex line it cannot parse ("v 1 nan 0"),
+// so that a later face seems to refer past the end: name the real cause.
+void requireEveryObjVertexRead(const std::string& path, const std::string& shownName, std::size_t read) {
+  std::ifstream in(path, std::ios::binary);
+  std::string line;
+  std::size_t lines = 0;
+  while (std::getline(in, line)) {
+    const std::size_t i = line.find_first_not_of(" \t");
+    if (i != std::string::npos && line.compare(i, 2, "v ") == 0) ++lines;
+  }
+  if (lines > read)
+    throw InputError("the mesh " + shownName + " has " + std::to_string(lines) + " vertex lines ('v') but only " +
+                     std::to_string(read) + " could be read: a coordinate that is not a finite number (nan, inf)?");
+}
+
 TriangleSoup readWithOpenMesh(const std::string& given, const std::string& shownName) {
   const std::string format = innerExtension(given);
+  {
+    std::error_code ec;
+    if (std::filesystem::file_size(given, ec) == 0 && !ec) throw InputError("the mesh " + shownName + " is an empty file");
+  }
   std::unique_ptr<TempFile> lf;  // a CR-only file, copied with LF line endings
   StlLayout stl;
   try {
@@ -69,9 +112,10 @@ TriangleSoup readWithOpenMesh(const std::string& given, const std::string& shown
   ::omerr().disable();
   bool ok = false;
   try {
-    ok = OpenMesh::IO::IOManager().read(path, importer, opt);
+    ok = format == ".off" ? readOffInto(path, importer) : OpenMesh::IO::IOManager().read(path, importer, opt);
   } catch (const InputError& e) {
     if (wasEnabled) ::omerr().enable();
+    if (format == ".obj") requireEveryObjVertexRead(path, shownName, mesh.n_vertices());
     throw InputError("the mesh " + shownName + ": " + e.what());
   } catch (...) {
     if (wasEnabled) ::omerr().enable();
@@ -114,6 +158,17 @@ TriangleSoup readWithOpenMesh(const std::string& given, const std::string& shown
   return soup;
 }
 
+// A mesh whose every face has no area (corners repeated or on one line) has
+// no surface to encode: say so, rather than that no point is inside.
+void requireSomeArea(const TriangleSoup& soup, const std::string& name) {
+  for (const openvdb::Vec3I& t : soup.triangles) {
+    const openvdb::Vec3d a(soup.points[t[0]]), b(soup.points[t[1]]), c(soup.points[t[2]]);
+    if ((b - a).cross(c - a).lengthSqr() > 0) return;
+  }
+  throw InputError("the mesh " + name + " has no face of positive area (its " + std::to_string(soup.triangles.size()) +
+                   " triangles are degenerate: repeated corners, or corners on one line)");
+}
+
 }  // namespace
 
 TriangleSoup readMeshFile(const std::string& path) {
@@ -135,6 +190,7 @@ InputGrid loadMesh(const std::string& path, const InputOptions& options) {
   const TriangleSoup soup = readMeshFile(path);
   const std::string name = std::filesystem::path(path).filename().string();
   if (soup.triangles.empty()) throw InputError("the mesh " + name + " has no usable faces");
+  requireSomeArea(soup, name);
 
   InputGrid in;
   in.grid = soupToLevelSet(soup, options.resolution);

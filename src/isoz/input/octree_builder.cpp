@@ -161,8 +161,8 @@ using BeforeOctree =
 // after it reads the samples (the octree's signs come from the inside mask).
 // With `bricks`, the octree is built as its top and bricks, into `split`
 // (built.octree stays empty).
-BuiltOctree build(const InputGrid& input, const BeforeOctree* before, const BrickChoice* bricks = nullptr,
-                  BrickSplit* split = nullptr) {
+BuiltOctree buildUnhinted(const InputGrid& input, const BeforeOctree* before, const BrickChoice* bricks,
+                          BrickSplit* split) {
   const auto start = std::chrono::steady_clock::now();
   if (!input.grid) throw InputError("no grid to encode");
   if (!std::isfinite(input.iso)) throw InputError("the iso value must be a finite number");
@@ -225,6 +225,18 @@ BuiltOctree build(const InputGrid& input, const BeforeOctree* before, const Bric
   else built.octree = buildSignOctree(d, std::move(cells), signs);
   built.stats.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return built;
+}
+
+// buildUnhinted, whose errors about the grid end with the other grids of its
+// file and how to choose one (InputGrid::gridHint).
+BuiltOctree build(const InputGrid& input, const BeforeOctree* before, const BrickChoice* bricks = nullptr,
+                  BrickSplit* split = nullptr) {
+  try {
+    return buildUnhinted(input, before, bricks, split);
+  } catch (const InputError& e) {
+    if (input.gridHint.empty()) throw;
+    throw InputError(std::string(e.what()) + "; " + input.gridHint);
+  }
 }
 
 }  // namespace

@@ -15,23 +15,11 @@
 
 #include <openvdb/io/Stream.h>
 
+#include "isoz/input/vdb_grid_choice.h"
 #include "isoz/input/vdb_sandbox.h"
 
 namespace isoz::input {
 namespace {
-
-std::string floatGridList(const openvdb::GridPtrVec& grids) {
-  std::string list;
-  for (const auto& g : grids)
-    if (g->isType<openvdb::FloatGrid>()) list += (list.empty() ? "" : ", ") + ("'" + g->getName() + "'");
-  return list.empty() ? "none" : list;
-}
-
-std::string allGridList(const openvdb::GridPtrVec& grids) {
-  std::string list;
-  for (const auto& g : grids) list += (list.empty() ? "" : ", ") + ("'" + g->getName() + "' (" + g->valueType() + ")");
-  return list;
-}
 
 // std::streambuf over bytes in memory, seekable within them; a read past the
 // end gets end of file.
@@ -107,26 +95,14 @@ openvdb::FloatGrid::Ptr readFloatGrid(const std::string& path, const InputOption
   }
   if (!metas || metas->empty()) throw InputError(path + " holds no grids");
 
+  // chooseVdbGrid has chosen a float grid by name from the same metadata.
   openvdb::GridBase::Ptr chosen;
-  if (!options.gridName.empty()) {
-    for (const auto& g : *metas)
-      if (g->getName() == options.gridName) {
-        chosen = g;
-        break;
-      }
-    if (!chosen)
-      throw InputError("no grid named '" + options.gridName + "' in " + path + "; its float grids: " + floatGridList(*metas));
-    if (!chosen->isType<openvdb::FloatGrid>())
-      throw InputError("grid '" + options.gridName + "' in " + path + " holds " + chosen->valueType() +
-                       " values, not float; its float grids: " + floatGridList(*metas));
-  } else {
-    for (const auto& g : *metas)
-      if (g->isType<openvdb::FloatGrid>()) {
-        chosen = g;
-        break;
-      }
-    if (!chosen) throw InputError(path + " has no float grid; its grids: " + allGridList(*metas));
-  }
+  for (const auto& g : *metas)
+    if (g->getName() == options.gridName && g->isType<openvdb::FloatGrid>()) {
+      chosen = g;
+      break;
+    }
+  if (!chosen) throw InputError("no float grid named '" + options.gridName + "' in " + path);
 
   try {
     if (metas->size() == 1) base = readOnlyGrid(path);
@@ -191,16 +167,36 @@ class FdBuf : public std::streambuf {
 // file a second time, which took as long as the child's read (7 s of a 2048^3
 // level set's 35 s encode). What the parent parses is OpenVDB's own writing
 // of a grid that the limited read accepted.
-openvdb::FloatGrid::Ptr readFloatGridLimited(const std::string& path, const InputOptions& options,
-                                             const VdbReadLimits& limits, bool& done) {
+// Lists the file's grids into `grids`, chooses one (vdb_grid_choice.h) and
+// reads it; errors after the choice end with its hint.
+openvdb::FloatGrid::Ptr readChosenGrid(const std::string& path, const InputOptions& given,
+                                       std::vector<VdbGridInfo>& grids) {
+  grids = readGridMetadata(path);
+  const GridChoice choice = chooseVdbGrid(grids, given.gridName, path);
+  InputOptions options = given;
+  options.gridName = choice.name;
+  try {
+    return readFloatGrid(path, options);
+  } catch (const InputError& e) {
+    throw InputError(e.what() + (choice.hint.empty() ? "" : "; " + choice.hint));
+  }
+}
+
+openvdb::FloatGrid::Ptr readChosenGridLimited(const std::string& path, const InputOptions& options,
+                                              const VdbReadLimits& limits, std::vector<VdbGridInfo>& grids,
+                                              bool& done) {
   openvdb::initialize();  // the parent parses grids too
   openvdb::FloatGrid::Ptr grid;
   done = runLimited(
       path, limits,
       [&](int fd) {
-        openvdb::FloatGrid::Ptr g = readFloatGrid(path, options);
+        std::vector<VdbGridInfo> list;
+        openvdb::FloatGrid::Ptr g = readChosenGrid(path, options, list);
         FdBuf buf(fd);
         std::ostream out(&buf);
+        // The listing (its length on a line of its own), then the grid.
+        const std::string listing = serialized(list);
+        out << listing.size() << "\n" << listing;
         openvdb::io::Stream stream(out);
         stream.setCompression(openvdb::io::COMPRESS_NONE);
         stream.write(openvdb::GridCPtrVec{g});
@@ -210,10 +206,18 @@ openvdb::FloatGrid::Ptr readFloatGridLimited(const std::string& path, const Inpu
       [&](int fd) {
         FdBuf buf(fd);
         std::istream in(&buf);
+        std::size_t length = 0;
+        std::string listing;
+        if (in >> length && in.get() == '\n' && length < (std::size_t(1) << 30)) {
+          listing.resize(length);
+          in.read(&listing[0], std::streamsize(length));
+        }
+        if (!in) throw InputError("the reading process of " + path + " handed back no grid");
+        grids = deserialized(listing, path);
         openvdb::io::Stream stream(in, /*delayLoad=*/false);
-        openvdb::GridPtrVecPtr grids = stream.getGrids();
-        if (!grids || grids->size() != 1) throw InputError("the reading process of " + path + " handed back no grid");
-        grid = openvdb::gridPtrCast<openvdb::FloatGrid>(grids->front());
+        openvdb::GridPtrVecPtr got = stream.getGrids();
+        if (!got || got->size() != 1) throw InputError("the reading process of " + path + " handed back no grid");
+        grid = openvdb::gridPtrCast<openvdb::FloatGrid>(got->front());
       });
   return grid;
 }
@@ -222,33 +226,48 @@ openvdb::FloatGrid::Ptr readFloatGridLimited(const std::string& path, const Inpu
 
 InputGrid loadVdb(const std::string& path, const InputOptions& options) {
   openvdb::FloatGrid::Ptr grid;
+  std::vector<VdbGridInfo> grids;
   try {
     bool limited = false;
     if (options.vdbLimits) {
       std::error_code ec;
       const std::uintmax_t bytes = std::filesystem::file_size(path, ec);
-      if (!ec) grid = readFloatGridLimited(path, options, resolvedLimits(*options.vdbLimits, bytes), limited);
+      if (!ec) grid = readChosenGridLimited(path, options, resolvedLimits(*options.vdbLimits, bytes), grids, limited);
     }
-    if (!limited) grid = readFloatGrid(path, options);
+    if (!limited) grid = readChosenGrid(path, options, grids);
   } catch (const std::bad_alloc&) {
     throw InputError("not enough memory to read " + path);
   }
-  if (!grid) throw InputError("cannot read " + path);
-  if (grid->tree().empty()) throw InputError("grid '" + grid->getName() + "' in " + path + " is empty");
-  return floatGridInput(grid, options, " from " + path);
+  // The same choice the reading made, from the same listing: what to say.
+  const GridChoice choice = chooseVdbGrid(grids, options.gridName, path);
+  const std::string hint = choice.hint.empty() ? "" : "; " + choice.hint;
+  if (!grid) throw InputError("cannot read grid '" + choice.name + "' of " + path + hint);
+  if (grid->tree().empty()) throw InputError("grid '" + grid->getName() + "' in " + path + " is empty" + hint);
+  InputOptions chosen = options;
+  chosen.gridName = choice.name;
+  InputGrid in = floatGridInput(grid, chosen, " from " + path);
+  in.notes.insert(in.notes.begin(), choice.notes.begin(), choice.notes.end());
+  in.gridHint = choice.hint;
+  return in;
 }
 
 InputGrid floatGridInput(openvdb::FloatGrid::Ptr grid, const InputOptions& options, const std::string& from) {
   InputGrid in;
   in.grid = std::move(grid);
   const bool levelSet = in.grid->getGridClass() == openvdb::GRID_LEVEL_SET;
+  const bool fog = in.grid->getGridClass() == openvdb::GRID_FOG_VOLUME;
   in.source = levelSet ? SourceKind::LevelSet : SourceKind::FogVolume;
-  in.iso = options.iso.value_or(0.0);
-  in.inside = options.inside.value_or(Inside::Below);
+  // A fog volume is a density in [0, 1] that is 0 outside: its surface is
+  // where it crosses one half, and the inside is above.
+  in.iso = options.iso.value_or(fog ? 0.5 : 0.0);
+  in.inside = options.inside.value_or(fog ? Inside::Above : Inside::Below);
   in.name = in.grid->getName();
+  if (fog && (!options.iso || !options.inside))
+    in.notes.push_back("grid '" + in.name + "' is a fog volume: " + (options.iso ? "" : "--iso 0.5 ") +
+                       (options.inside ? "" : "--inside above ") + "by default");
 
   std::ostringstream s;
-  s << (levelSet ? "level set" : "float grid") << " '" << in.name << "'" << from << ", voxel size "
+  s << (levelSet ? "level set" : fog ? "fog volume" : "float grid") << " '" << in.name << "'" << from << ", voxel size "
     << in.grid->voxelSize()[0] << ", " << in.grid->activeVoxelCount() << " active voxels, iso " << in.iso
     << " (inside " << (in.inside == Inside::Above ? "above" : "below") << ")";
   in.description = s.str();
