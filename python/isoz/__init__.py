@@ -64,7 +64,7 @@ def encode(source, iso=None, inside=None, *, error=None, bins_tangent=None, bins
            type=None, resolution=None, geometry=True, nearest_bins=False):
     """Compresses an isosurface to .isoz bytes, as `isoz encode` does.
 
-    source:  a path (.vdb, .raw[.gz], .ply/.obj/.off[.gz]); a 3-D numpy array of
+    source:  a path (.vdb, .raw[.gz], .ply/.obj/.off/.stl[.gz]); a 3-D numpy array of
              uint8, int16, uint16 or float32 samples; or a pyopenvdb.FloatGrid.
     iso, inside ('below' | 'above'), error (voxels: `--error`, the largest
              quantisation error along the normal; it chooses the bins),
@@ -75,7 +75,9 @@ def encode(source, iso=None, inside=None, *, error=None, bins_tangent=None, bins
              (np.fromfile(f, dtype).reshape(NZ, NY, NX)); 'xyz' is a[x, y, z].
              Any strides are read in place. `name` names the grid in the stream
              (the CLI uses the file stem), `spacing` is the voxel size (sx, sy, sz).
-    Paths:   grid (.vdb grid name), dims (NX, NY, NZ) and type ('u8' ...) for raw
+    Paths:   grid (.vdb grid name; default, as `isoz encode`: the first level
+             set, else the first float grid; a fog volume defaults to iso 0.5,
+             inside 'above'), dims (NX, NY, NZ) and type ('u8' ...) for raw
              files, resolution for meshes.
     geometry=False is `--no-geometry`; nearest_bins=True is `--nearest-bins`
     (every residual in its nearest bin, no rate-distortion optimised tangents).
