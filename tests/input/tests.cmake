@@ -8,3 +8,8 @@ isoz_add_tests(isoz_input_tests isoz_input
   ${CMAKE_CURRENT_LIST_DIR}/format_versions_test.cpp
 )
 target_compile_definitions(isoz_input_tests PRIVATE ISOZ_SOURCE_DIR="${PROJECT_SOURCE_DIR}")  # tests/fuzz/regressions
+
+# Meshes of any quality: winding numbers, open meshes, coverage.
+isoz_add_tests(isoz_winding_tests isoz_input
+  ${CMAKE_CURRENT_LIST_DIR}/winding_number_test.cpp
+)

@@ -6,6 +6,7 @@ add_library(isoz_input STATIC
   vdb_sandbox.cpp
   raw_volume.cpp
   mesh_input.cpp
+  winding_number.cpp
   mesh_level_set.cpp
   narrow_band.cpp
   grid_transform.cpp
