@@ -65,6 +65,12 @@ InputOptions inputOptions(const EncodeArgs& a) {
   if (!a.dims.empty()) opt.dims = parseDims(a.dims);
   if (!a.type.empty()) opt.type = parseType(a.type);
   opt.resolution = a.resolution;
+  if (a.sign == "closed") opt.sign = MeshSign::Closed;
+  else if (a.sign == "winding") opt.sign = MeshSign::Winding;
+  else if (a.sign == "shell") opt.sign = MeshSign::Shell;
+  if (a.shellGiven && a.sign != "shell" && a.sign != "auto")
+    throw UsageError("--shell sets the half-width of a shell: it goes with --sign shell or auto, not --sign " + a.sign);
+  opt.shellHalfWidth = a.shell;
   if (a.vdbInProcess) {
     opt.vdbLimits.reset();
   } else {
@@ -107,6 +113,11 @@ int runEncode(const EncodeArgs& a) {
   Stopwatch t;
   progress("loading " + a.input);
   InputGrid in = loadInput(a.input, opt);
+  for (const std::string& note : in.notes) progress(note);
+  for (const std::string& warning : in.warnings) {
+    if (a.strict) throw InputError(warning + " (--strict)");
+    std::cerr << "isoz: warning: " << (a.batch ? a.input + ": " : std::string()) << warning << "\n";
+  }
   const double loadSeconds = t.seconds();
   t.restart();
   const Placement placement = a.placement.empty() ? defaultPlacement(in) : parsePlacement(a.placement);
@@ -173,6 +184,7 @@ int runEncode(const EncodeArgs& a) {
     j["bins"] = {{"tangent", stats.binsTangent}, {"normal", stats.binsNormal}};
     if (enc.normalError > 0) j["error"] = {{"normal", enc.normalError}, {"tangent", tangentErrorFor(enc.normalError)}};
     j["surface_cells"] = surfaceCells;
+    if (in.coverage) j["coverage"] = *in.coverage;
     j["peak_memory_bytes"] = peakMemoryBytes();
     std::cout << j.dump(2) << "\n";
     return 0;
@@ -188,6 +200,9 @@ int runEncode(const EncodeArgs& a) {
                                    " tangent / " + std::to_string(stats.binsNormal) + " normal bins" +
                                    (enc.normalError > 0 ? " (--error " + errorText(enc.normalError) + " voxel)" : ""))
             << "\n";
+  if (in.coverage)
+    std::cout << "coverage        " << fixed(100 * *in.coverage, 1)
+              << "% of the mesh's area within 2 voxels of the encoded surface\n";
   printRateTable(std::cout, s);
   std::cout << "output          " << output << " (" << bytesText(bytes.size()) << ")\n"
             << "time            load " << secondsText(loadSeconds) << ", octree " << secondsText(buildSeconds)
@@ -234,6 +249,21 @@ void addEncodeCommand(CommandRegistry& registry) {
   c->add_option("--resolution", a->resolution, "Meshes: voxels along the longest bounding-box side")
       ->capture_default_str()
       ->check(CLI::Range(8, 1 << 20));
+  c->add_option("--sign", a->sign,
+                "Meshes: how the inside is found. 'auto' (default): a closed, consistently oriented mesh by "
+                "OpenVDB's flood fill; an open, non-manifold or inconsistently oriented one (a scan with holes, a "
+                "soup) by the generalized winding number (inside where |w| >= 0.5; holes are closed by caps); a "
+                "sheet that encloses nothing (a single face, a terrain) as a thin shell. 'closed', 'winding' or "
+                "'shell' forces one. One stderr line says which was taken")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"auto", "closed", "winding", "shell"}));
+  c->add_option_function<double>("--shell", [a](double v) { a->shell = v, a->shellGiven = true; },
+                                 "Meshes: half-width in voxels of the shell |distance| <= W that encodes a sheet "
+                                 "(default 0.5)")
+      ->check(CLI::Range(0.05, 16.0));
+  c->add_flag("--strict", a->strict,
+              "Meshes: fail when less than 99% of the mesh's area lies within 2 voxels of the encoded surface "
+              "(by default a warning names the share; 'coverage' in --json)");
   c->add_option("--vdb-memory", a->vdbMemoryMiB,
                 ".vdb: memory OpenVDB may use to read the file, in MiB (default 0: 1024 + 32 x the file size). "
                 "isoz reads a .vdb first in a child process held to this and --vdb-seconds, because OpenVDB "

@@ -21,6 +21,10 @@ struct EncodeArgs {
   double iso = 0;
   bool isoGiven = false;
   int resolution = 256;
+  std::string sign = "auto";  // meshes: auto|closed|winding|shell
+  double shell = 0.5;         // meshes, --sign shell: half-width in voxels
+  bool shellGiven = false;
+  bool strict = false;        // a mesh whose surface is not all encoded is an error
   double vdbMemoryMiB = 0, vdbSeconds = 0;  // 0: the defaults of VdbReadLimits
   bool vdbInProcess = false;
   bool json = false, quiet = false;

@@ -15,6 +15,7 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include <openvdb/openvdb.h>
 
@@ -44,6 +45,14 @@ struct VdbReadLimits {
 };
 enum class SampleType { U8, I16, U16, F32 };
 
+// How a mesh's inside is found (README "Meshes of any quality").
+enum class MeshSign {
+  Auto,     // Closed for a closed, consistently oriented mesh, else Winding (Shell when nothing is enclosed)
+  Closed,   // OpenVDB's meshToLevelSet and its flood fill (right for closed meshes only)
+  Winding,  // inside where the generalized winding number |w| >= 0.5
+  Shell,    // a thin shell |distance| <= shellHalfWidth voxels around the surface
+};
+
 struct InputOptions {
   InputKind kind = InputKind::Auto;        // Auto: from the file name
   std::string gridName;                    // .vdb: grid to use (default: the first float grid)
@@ -52,6 +61,8 @@ struct InputOptions {
   std::optional<std::array<int, 3>> dims;  // raw: NX,NY,NZ (default: parsed from the file name)
   std::optional<SampleType> type;          // raw: sample type (default: parsed from the file name)
   int resolution = 256;                    // meshes: voxels along the longest bounding-box side
+  MeshSign sign = MeshSign::Auto;          // meshes: how the inside is found
+  double shellHalfWidth = 0.5;             // meshes, MeshSign::Shell: half-width of the shell in voxels
   std::optional<std::array<double, 3>> spacing;  // raw: voxel size per axis (default 1,1,1: index = voxel)
   std::optional<VdbReadLimits> vdbLimits = VdbReadLimits{};  // .vdb: unset reads in this process, unbounded
 };
@@ -63,6 +74,11 @@ struct InputGrid {
   SourceKind source = SourceKind::Unknown;
   std::string name;         // grid name (the .vdb grid's, else the file's stem)
   std::string description;  // one line for people, e.g. "raw volume 256x256x256 u8, iso 60 (inside above)"
+  std::vector<std::string> notes;     // lines to show on stderr, e.g. how a mesh was signed
+  std::vector<std::string> warnings;  // lines to show even when quiet, e.g. a mesh's surface not all encoded
+  // Meshes: the share of the input's area within 2 voxels of a change of sign
+  // of the encoded lattice (so of the encoded surface); see README.
+  std::optional<double> coverage;
 };
 
 // Throws InputError.

@@ -7,6 +7,10 @@ add_library(isoz_input STATIC
   raw_volume.cpp
   mesh_input.cpp
   winding_number.cpp
+  mesh_classify.cpp
+  winding_sign.cpp
+  mesh_sign.cpp
+  mesh_coverage.cpp
   mesh_level_set.cpp
   narrow_band.cpp
   grid_transform.cpp

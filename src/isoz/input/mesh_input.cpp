@@ -8,6 +8,8 @@
 #include <OpenMesh/Core/IO/MeshIO.hh>
 #include <OpenMesh/Core/Mesh/TriMesh_ArrayKernelT.hh>
 
+#include "isoz/input/mesh_coverage.h"
+#include "isoz/input/mesh_sign.h"
 #include "isoz/input/path_util.h"
 #include "isoz/mesh_io.h"
 #include "isoz/openmesh/gzip_file.h"
@@ -125,7 +127,9 @@ InputGrid loadMesh(const std::string& path, const InputOptions& options) {
   if (soup.triangles.empty()) throw InputError("the mesh " + name + " has no usable faces");
 
   InputGrid in;
-  in.grid = soupToLevelSet(soup, options.resolution);
+  SignedMesh sign = signMesh(soup, options);  // mesh_sign.h: closed, winding number or shell
+  in.grid = sign.grid;
+  in.notes.push_back(sign.note);
   in.iso = options.iso.value_or(0.0);
   in.inside = options.inside.value_or(Inside::Below);
   in.source = SourceKind::Mesh;
@@ -139,6 +143,7 @@ InputGrid loadMesh(const std::string& path, const InputOptions& options) {
   if (soup.separatedFaces) s << ", " << soup.separatedFaces << " non-manifold faces kept apart";
   s << ", iso " << in.iso << " (inside " << (in.inside == Inside::Above ? "above" : "below") << ")";
   in.description = s.str();
+  reportCoverage(soup, in);
   return in;
 }
 

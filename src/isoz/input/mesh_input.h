@@ -28,6 +28,14 @@ TriangleSoup readMeshFile(const std::string& path);
 // resolution 2^L the inside fits 2^L + 1 points with an outside margin.
 openvdb::FloatGrid::Ptr soupToLevelSet(const TriangleSoup& soup, int resolution);
 
+// The index-to-world map soupToLevelSet uses.
+openvdb::math::Transform::Ptr meshTransform(const TriangleSoup& soup, int resolution);
+
+// Unsigned distances (world units) within halfWidth voxels of the triangles:
+// meshToVolume with UNSIGNED_DISTANCE_FIELD, no flood fill.
+openvdb::FloatGrid::Ptr soupToUnsignedBand(const TriangleSoup& soup, const openvdb::math::Transform& xform,
+                                           float halfWidth);
+
 InputGrid loadMesh(const std::string& path, const InputOptions& options);
 
 }  // namespace isoz::input

@@ -18,7 +18,7 @@
 namespace isoz {
 namespace input {
 
-openvdb::FloatGrid::Ptr soupToLevelSet(const TriangleSoup& soup, int resolution) {
+openvdb::math::Transform::Ptr meshTransform(const TriangleSoup& soup, int resolution) {
   openvdb::initialize();
   // Bounding box of the vertices the triangles use (files may carry unreferenced ones).
   openvdb::Vec3d lo(std::numeric_limits<double>::infinity()), hi(-std::numeric_limits<double>::infinity());
@@ -39,9 +39,27 @@ openvdb::FloatGrid::Ptr soupToLevelSet(const TriangleSoup& soup, int resolution)
   // lattice points, so no vertex sits exactly on one.
   auto xform = openvdb::math::Transform::createLinearTransform(voxel);
   xform->postTranslate(lo - openvdb::Vec3d(0.5 * voxel));
+  return xform;
+}
+
+openvdb::FloatGrid::Ptr soupToLevelSet(const TriangleSoup& soup, int resolution) {
+  const openvdb::math::Transform::Ptr xform = meshTransform(soup, resolution);
   auto grid = openvdb::tools::meshToLevelSet<openvdb::FloatGrid>(*xform, soup.points, soup.triangles, 3.0f);
   grid->setGridClass(openvdb::GRID_LEVEL_SET);
   return grid;
+}
+
+openvdb::FloatGrid::Ptr soupToUnsignedBand(const TriangleSoup& soup, const openvdb::math::Transform& xform,
+                                           float halfWidth) {
+  // Index-space points, as meshToVolume takes them.
+  std::vector<openvdb::Vec3s> points(soup.points.size());
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, points.size(), 65536), [&](const tbb::blocked_range<std::size_t>& r) {
+    for (std::size_t i = r.begin(); i != r.end(); ++i) points[i] = openvdb::Vec3s(xform.worldToIndex(soup.points[i]));
+  });
+  openvdb::util::NullInterrupter interrupter;
+  openvdb::tools::QuadAndTriangleDataAdapter<openvdb::Vec3s, openvdb::Vec3I> mesh(points, soup.triangles);
+  return openvdb::tools::meshToVolume<openvdb::FloatGrid>(interrupter, mesh, xform, halfWidth, halfWidth,
+                                                          openvdb::tools::UNSIGNED_DISTANCE_FIELD);
 }
 
 }  // namespace input

@@ -1,0 +1,78 @@
+#include "isoz/input/mesh_sign.h"
+
+#include <algorithm>
+#include <sstream>
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
+namespace isoz::input {
+namespace {
+
+constexpr float kBandHalfWidth = 3.0f;  // voxels, as soupToLevelSet's
+
+std::string shellText(double w) {
+  std::ostringstream s;
+  s << "a thin shell |distance| <= " << w << " voxel" << (w == 1 ? "" : "s") << " (--shell W sets the half-width)";
+  return s.str();
+}
+
+}  // namespace
+
+SignedMesh signMesh(const TriangleSoup& soup, const InputOptions& options) {
+  std::vector<std::array<float, 3>> points(soup.points.size());
+  for (std::size_t i = 0; i < points.size(); ++i) points[i] = {soup.points[i][0], soup.points[i][1], soup.points[i][2]};
+  std::vector<std::array<std::uint32_t, 3>> triangles(soup.triangles.size());
+  for (std::size_t t = 0; t < triangles.size(); ++t)
+    for (int k = 0; k < 3; ++k) {
+      if (soup.triangles[t][k] >= points.size()) throw InputError("a mesh face refers to a vertex that does not exist");
+      triangles[t][k] = soup.triangles[t][k];
+    }
+  SignedMesh out;
+  out.meshClass = classifyMesh(points, triangles);
+  const std::string cls = "mesh: " + out.meshClass.describe() + ": ";
+  MeshSign mode = options.sign;
+  if (mode == MeshSign::Auto) mode = out.meshClass.closed() ? MeshSign::Closed : MeshSign::Winding;
+
+  if (mode == MeshSign::Closed) {
+    out.grid = soupToLevelSet(soup, options.resolution);
+    out.used = MeshSign::Closed;
+    out.note = cls + "signed by OpenVDB's flood fill" +
+               (out.meshClass.closed() ? "" : " (--sign closed: right only for closed meshes)");
+    return out;
+  }
+  const openvdb::math::Transform::Ptr xform = meshTransform(soup, options.resolution);
+  if (mode == MeshSign::Winding) {
+    const openvdb::FloatGrid::Ptr band = soupToUnsignedBand(soup, *xform, kBandHalfWidth);
+    // The winding number in the band's index space: queries are lattice points.
+    std::vector<std::array<float, 3>> indexPoints(points.size());
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, points.size(), 65536), [&](const tbb::blocked_range<std::size_t>& r) {
+      for (std::size_t i = r.begin(); i != r.end(); ++i) {
+        const openvdb::Vec3d q = xform->worldToIndex(openvdb::Vec3d(points[i][0], points[i][1], points[i][2]));
+        indexPoints[i] = {float(q[0]), float(q[1]), float(q[2])};
+      }
+    });
+    const WindingNumber winding(indexPoints, triangles);
+    out.grid = signByWindingNumber(*band, winding, &out.winding);
+    if (out.winding.anyInside() || options.sign == MeshSign::Winding) {
+      out.used = MeshSign::Winding;
+      out.note = cls + "signed by winding number";
+      if (out.winding.capVoxels > 0) out.note += " (holes closed by caps)";
+      if (!out.winding.anyInside()) out.note += ", but it encloses no volume: try --sign shell";
+      out.grid->setGridClass(openvdb::GRID_LEVEL_SET);
+      return out;
+    }
+    out.note = cls + "no volume enclosed (no point has winding number >= 0.5): encoded as " +
+               shellText(options.shellHalfWidth);
+  } else {
+    out.note = cls + "encoded as " + shellText(options.shellHalfWidth) + " (--sign shell)";
+  }
+  const float width = std::max(kBandHalfWidth, float(options.shellHalfWidth) + 2.0f);
+  const openvdb::FloatGrid::Ptr band = soupToUnsignedBand(soup, *xform, width);
+  out.grid = shellFromUnsigned(*band, options.shellHalfWidth);
+  out.grid->setGridClass(openvdb::GRID_LEVEL_SET);
+  out.used = MeshSign::Shell;
+  return out;
+}
+
+}  // namespace isoz::input
