@@ -53,7 +53,8 @@ std::string MeshClass::describe() const {
 }
 
 MeshClass classifyMesh(const std::vector<std::array<float, 3>>& points,
-                       const std::vector<std::array<std::uint32_t, 3>>& triangles) {
+                       const std::vector<std::array<std::uint32_t, 3>>& triangles,
+                       std::vector<std::array<std::uint32_t, 2>>* boundary) {
   // Weld: each position's first vertex stands for all (+0 and -0 are one).
   std::vector<std::uint32_t> weld(points.size());
   std::unordered_map<PointKey, std::uint32_t, PointHash> first;
@@ -101,6 +102,7 @@ MeshClass classifyMesh(const std::vector<std::array<float, 3>>& points,
       const std::uint32_t a = std::uint32_t(edges[i].key >> 32), b = std::uint32_t(edges[i].key & 0xffffffffu);
       loops.unite(a, b);
       onBoundary[a] = onBoundary[b] = 1;
+      if (boundary) boundary->push_back({a, b});
     } else if (n > 2) {
       ++c.nonManifoldEdges;
     } else if (forward != 0) {

@@ -24,9 +24,11 @@ struct MeshClass {
   std::string describe() const;
 };
 
-// Positions equal in all three floats are one vertex.
+// Positions equal in all three floats are one vertex. With `boundary`, the
+// boundary edges (pairs of indices into points) are appended to it.
 MeshClass classifyMesh(const std::vector<std::array<float, 3>>& points,
-                       const std::vector<std::array<std::uint32_t, 3>>& triangles);
+                       const std::vector<std::array<std::uint32_t, 3>>& triangles,
+                       std::vector<std::array<std::uint32_t, 2>>* boundary = nullptr);
 
 // 4270 -> "4,270".
 std::string withThousands(std::size_t n);

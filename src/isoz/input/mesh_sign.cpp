@@ -29,7 +29,8 @@ SignedMesh signMesh(const TriangleSoup& soup, const InputOptions& options) {
       triangles[t][k] = soup.triangles[t][k];
     }
   SignedMesh out;
-  out.meshClass = classifyMesh(points, triangles);
+  std::vector<std::array<std::uint32_t, 2>> boundary;
+  out.meshClass = classifyMesh(points, triangles, &boundary);
   const std::string cls = "mesh: " + out.meshClass.describe() + ": ";
   MeshSign mode = options.sign;
   if (mode == MeshSign::Auto) mode = out.meshClass.closed() ? MeshSign::Closed : MeshSign::Winding;
@@ -53,7 +54,13 @@ SignedMesh signMesh(const TriangleSoup& soup, const InputOptions& options) {
       }
     });
     const WindingNumber winding(indexPoints, triangles);
-    out.grid = signByWindingNumber(*band, winding, &out.winding);
+    std::vector<std::array<WindingNumber::Vec3, 2>> rims(boundary.size());
+    for (std::size_t e = 0; e < boundary.size(); ++e)
+      for (int k = 0; k < 2; ++k) {
+        const std::array<float, 3>& p = indexPoints[boundary[e][k]];
+        rims[e][k] = {p[0], p[1], p[2]};
+      }
+    out.grid = signByWindingNumber(*band, winding, rims, &out.winding);
     if (out.winding.anyInside() || options.sign == MeshSign::Winding) {
       out.used = MeshSign::Winding;
       out.note = cls + "signed by winding number";

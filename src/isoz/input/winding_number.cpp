@@ -163,7 +163,11 @@ double WindingNumber::solidAngles(std::uint32_t first, std::uint32_t count, cons
   return sum;
 }
 
-double WindingNumber::operator()(const Vec3& q) const {
+double WindingNumber::operator()(const Vec3& q) const { return evaluateWith(q, beta2_); }
+
+double WindingNumber::operator()(const Vec3& q, double beta) const { return evaluateWith(q, beta * beta); }
+
+double WindingNumber::evaluateWith(const Vec3& q, double beta2) const {
   if (nodes_.empty()) return 0;
   std::uint32_t stack[128];
   int top = 0;
@@ -173,7 +177,7 @@ double WindingNumber::operator()(const Vec3& q) const {
     const Node& node = nodes_[stack[--top]];
     const Vec3 r = sub(node.centre, q);  // from q to the expansion centre
     const double r2 = dot(r, r);
-    if (r2 > beta2_ * node.radius2) {
+    if (r2 > beta2 * node.radius2) {
       // Far field: f(r + y) = r/|r|^3 + J y + H[y, y] / 2 with J and H the
       // first and second derivatives of x/|x|^3, integrated against n.
       const double inv = 1.0 / std::sqrt(r2), inv2 = inv * inv, inv3 = inv2 * inv, inv5 = inv3 * inv2,

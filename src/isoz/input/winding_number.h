@@ -36,6 +36,8 @@ class WindingNumber {
 
   // Fast (hierarchical) winding number at q.
   double operator()(const Vec3& q) const;
+  // The same with another accuracy (a larger beta opens more nodes: slower, closer to exact).
+  double operator()(const Vec3& q, double beta) const;
 
   // The exact sum of solid angles over every triangle (O(triangles); for tests
   // and benchmarks).
@@ -63,6 +65,7 @@ class WindingNumber {
 
   void build(std::vector<std::uint32_t>& order);  // the nodes' topology; sorts `order` into tree order
   void computeExpansion(Node& node) const;
+  double evaluateWith(const Vec3& q, double beta2) const;
   double solidAngles(std::uint32_t first, std::uint32_t count, const Vec3& q) const;
 
   std::vector<Tri> tris_;  // in tree order

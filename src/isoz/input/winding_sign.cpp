@@ -4,6 +4,7 @@
 #include <atomic>
 #include <cmath>
 #include <memory>
+#include <unordered_set>
 #include <vector>
 
 #include <tbb/blocked_range.h>
@@ -18,6 +19,8 @@ using openvdb::Coord;
 constexpr double kNoSurfaceBetween = 1.01;  // voxels: d(p) + d(q) above this, no surface between p and q
 constexpr double kClearBand = 0.25;         // band pieces: | |w| - 0.5 | above this at both samples
 constexpr double kClearRegion = 0.1;        // regions away from the band: at all nine samples
+constexpr double kRefine = 0.02;            // | |w| - 0.5 | below this: evaluated again, more accurately
+constexpr int kIsland = 8;                  // lattice points: an island of one sign smaller than this near 0.5 is noise
 constexpr int kRegion = 128;                // the top regions: OpenVDB's level-2 tiles
 
 inline int voxelIndex(int x, int y, int z) { return (x << 6) | (y << 3) | z; }  // OpenVDB leaves: z fastest
@@ -32,9 +35,14 @@ class Signer {
       : band_(band), w_(w), counts_(counts), voxel_(band.voxelSize()[0]), background_(band.background()),
         backgroundVoxels_(background_ / voxel_) {}
 
+  // |w| at a lattice point; near 0.5, where the sign depends on it, again
+  // with the far field opened four times as far (about 1e-5 off instead of 1e-3).
   double winding(const Coord& c) const {
     counts_.queries.fetch_add(1, std::memory_order_relaxed);
-    return std::abs(w_({double(c.x()), double(c.y()), double(c.z())}));
+    const WindingNumber::Vec3 q{double(c.x()), double(c.y()), double(c.z())};
+    const double w = std::abs(w_(q));
+    if (std::abs(w - 0.5) >= kRefine) return w;
+    return std::abs(w_(q, 8.0));
   }
 
   // Moves |value| so that the linear crossing to each evaluated neighbour of
@@ -59,7 +67,7 @@ class Signer {
     return moved;
   }
 
-  std::unique_ptr<Leaf> signBandLeaf(const Leaf& in) const {
+  std::unique_ptr<Leaf> signBandLeaf(const Leaf& in, bool nearRim) const {
     double d[512], w[512], value[512];
     for (int i = 0; i < 512; ++i) {
       d[i] = in.isValueOn(openvdb::Index(i)) ? double(in.getValue(openvdb::Index(i))) / voxel_ : backgroundVoxels_;
@@ -105,7 +113,7 @@ class Signer {
       const int a = best[r], b = far[r];
       w[a] = winding(coordOf(a));
       if (b != a) w[b] = winding(coordOf(b));
-      const bool clear = std::abs(w[a] - 0.5) > kClearBand && std::abs(w[b] - 0.5) > kClearBand &&
+      const bool clear = !nearRim && std::abs(w[a] - 0.5) > kClearBand && std::abs(w[b] - 0.5) > kClearBand &&
                          (w[a] >= 0.5) == (w[b] >= 0.5);
       pieceSign[r] = static_cast<signed char>(clear ? (w[a] >= 0.5 ? 1 : 0) : -1);
     }
@@ -231,6 +239,52 @@ class Signer {
     for (int k = 0; k < 8; ++k) region(o + Coord((k & 4) ? h : 0, (k & 2) ? h : 0, (k & 1) ? h : 0), h, out);
   }
 
+  // Islands: where the cap meets the rim of a hole, |w| takes every value
+  // within a voxel of the rim, and a lattice point or two can land on the
+  // far side of 0.5 from all their neighbours: a speck in the decoded mesh.
+  // A component of one sign smaller than kIsland points whose |w| are all
+  // near 0.5 takes its neighbours' sign (a genuine thin feature has w far
+  // from 0.5 and stays). Returns the points to flip.
+  std::vector<Coord> islands(const openvdb::FloatGrid& grid) const {
+    std::vector<const Leaf*> leaves;
+    grid.tree().getNodes(leaves);
+    std::vector<std::vector<Coord>> found(leaves.size());
+    const Coord step[6] = {Coord(1, 0, 0), Coord(-1, 0, 0), Coord(0, 1, 0), Coord(0, -1, 0), Coord(0, 0, 1), Coord(0, 0, -1)};
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, leaves.size(), 16), [&](const tbb::blocked_range<std::size_t>& r) {
+      openvdb::FloatGrid::ConstAccessor acc = grid.getConstAccessor();
+      std::vector<Coord> component;
+      for (std::size_t l = r.begin(); l != r.end(); ++l)
+        for (openvdb::Index i = 0; i < Leaf::SIZE; ++i) {
+          const Coord v = leaves[l]->offsetToGlobalCoord(i);
+          const bool in = leaves[l]->getValue(i) < 0;
+          int same = 0;
+          for (const Coord& d : step) same += (acc.getValue(v + d) < 0) == in;
+          if (same > 1) continue;  // islands start at a point with at most one neighbour of its sign
+          component.assign(1, v);
+          bool closed = true;
+          for (std::size_t k = 0; k < component.size() && closed; ++k)
+            for (const Coord& d : step) {
+              const Coord n = component[k] + d;
+              if ((acc.getValue(n) < 0) != in || std::find(component.begin(), component.end(), n) != component.end()) continue;
+              if (component.size() + 1 >= std::size_t(kIsland)) {
+                closed = false;
+                break;
+              }
+              component.push_back(n);
+            }
+          if (!closed) continue;
+          // Found once: from its smallest point.
+          if (*std::min_element(component.begin(), component.end()) != v) continue;
+          bool noise = true;
+          for (const Coord& c : component) noise = noise && std::abs(winding(c) - 0.5) < kClearBand;
+          if (noise) found[l].insert(found[l].end(), component.begin(), component.end());
+        }
+    });
+    std::vector<Coord> all;
+    for (auto& f : found) all.insert(all.end(), f.begin(), f.end());
+    return all;
+  }
+
  private:
   const openvdb::FloatGrid& band_;
   const WindingNumber& w_;
@@ -245,15 +299,34 @@ int floorTo(int v, int step) { return int(std::floor(double(v) / step)) * step; 
 }  // namespace
 
 openvdb::FloatGrid::Ptr signByWindingNumber(const openvdb::FloatGrid& band, const WindingNumber& winding,
+                                            const std::vector<std::array<WindingNumber::Vec3, 2>>& rims,
                                             WindingSignStats* stats) {
   Counts counts;
+  // Leaves within the band's half width (and a voxel) of a rim.
+  auto key = [](const Coord& c) {
+    return (std::uint64_t(std::uint32_t(c.x() >> 3) & 0x1fffff) << 42) | (std::uint64_t(std::uint32_t(c.y() >> 3) & 0x1fffff) << 21) |
+           std::uint64_t(std::uint32_t(c.z() >> 3) & 0x1fffff);
+  };
+  std::unordered_set<std::uint64_t> rimLeaves;
+  const double reach = band.background() / band.voxelSize()[0] + 1.0;
+  for (const auto& e : rims) {
+    Coord lo, hi;
+    for (int a = 0; a < 3; ++a) {
+      lo[a] = int(std::floor(std::min(e[0][a], e[1][a]) - reach)) & ~7;
+      hi[a] = int(std::ceil(std::max(e[0][a], e[1][a]) + reach));
+    }
+    for (int x = lo.x(); x <= hi.x(); x += 8)
+      for (int y = lo.y(); y <= hi.y(); y += 8)
+        for (int z = lo.z(); z <= hi.z(); z += 8) rimLeaves.insert(key(Coord(x, y, z)));
+  }
   const Signer signer(band, winding, counts);
   std::vector<const Leaf*> leaves;
   leaves.reserve(band.tree().leafCount());
   band.tree().getNodes(leaves);
   std::vector<std::unique_ptr<Leaf>> signedLeaves(leaves.size());
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, leaves.size(), 16), [&](const tbb::blocked_range<std::size_t>& r) {
-    for (std::size_t i = r.begin(); i != r.end(); ++i) signedLeaves[i] = signer.signBandLeaf(*leaves[i]);
+    for (std::size_t i = r.begin(); i != r.end(); ++i)
+      signedLeaves[i] = signer.signBandLeaf(*leaves[i], rimLeaves.count(key(leaves[i]->origin())) > 0);
   });
 
   // Everything within one region of the band's box.
@@ -278,7 +351,18 @@ openvdb::FloatGrid::Ptr signByWindingNumber(const openvdb::FloatGrid& band, cons
     for (auto& leaf : out.leaves) grid->tree().addLeaf(leaf.release());
     for (const auto& [origin, level] : out.tiles) grid->tree().addTile(openvdb::Index(level), origin, -band.background(), false), ++tiles;
   }
+  const std::vector<Coord> flips = signer.islands(*grid);
+  {
+    openvdb::FloatGrid::Accessor acc = grid->getAccessor();
+    for (const Coord& c : flips) {
+      const float v = acc.getValue(c);
+      acc.setValueOn(c, v == 0 ? std::nextafter(0.0f, 1.0f) : -v);
+      if (v < 0) counts.insideVoxels.fetch_sub(1);
+      else counts.insideVoxels.fetch_add(1);
+    }
+  }
   if (stats) {
+    stats->islandVoxels = flips.size();
     stats->queries = counts.queries;
     stats->bandVoxels = bandVoxels;
     stats->insideVoxels = counts.insideVoxels;

@@ -12,18 +12,23 @@
 //    pieces of one side; w is evaluated at two voxels of each piece (the
 //    farthest from the surface and the voxel farthest from that) and given
 //    to the whole piece when both agree clearly (| |w| - 0.5 | > 0.25); else,
-//    and for the voxels right at the surface that join nothing, at every
-//    voxel;
+//    for the voxels right at the surface that join nothing, and in the
+//    leaves near a hole's rim (where a piece can reach through the hole), at
+//    every voxel;
 //  * away from the band: 128^3 regions, halved down to 8^3 blocks while they
 //    hold band leaves or their corner and centre values of w disagree or come
 //    near 0.5, become inside tiles where w says inside;
 //  * caps: where |w| crosses 0.5 with no surface in between (the cap that
 //    closes a hole), the voxels on both sides are evaluated and made active
 //    with values that put the crossing where w crosses 0.5, so the band holds
-//    the cap and the hole is closed in the octree.
+//    the cap and the hole is closed in the octree;
+//  * specks: islands of a few lattice points whose |w| is near 0.5 (where a
+//    cap meets its rim) take the sign around them.
 #pragma once
 
+#include <array>
 #include <cstddef>
+#include <vector>
 
 #include <openvdb/openvdb.h>
 
@@ -37,12 +42,16 @@ struct WindingSignStats {
   std::size_t insideVoxels = 0;   // band and cap voxels made inside
   std::size_t insideTiles = 0;    // tiles made inside (any level)
   std::size_t capVoxels = 0;      // voxels added or moved where w crosses 0.5 away from the surface
+  std::size_t islandVoxels = 0;   // lattice points of specks near 0.5 given their neighbours' sign
   bool anyInside() const { return insideVoxels > 0 || insideTiles > 0; }
 };
 
 // `unsignedBand`: distances in world units, background = the band's half
-// width. `winding`: built over the mesh in the grid's INDEX space.
+// width. `winding`: built over the mesh in the grid's INDEX space. `rims`:
+// the mesh's boundary edges, in index space; band leaves near them are signed
+// voxel by voxel (a piece of one side may pass through the hole there).
 openvdb::FloatGrid::Ptr signByWindingNumber(const openvdb::FloatGrid& unsignedBand, const WindingNumber& winding,
+                                            const std::vector<std::array<WindingNumber::Vec3, 2>>& rims,
                                             WindingSignStats* stats = nullptr);
 
 // The thin shell |distance| <= halfWidth voxels around an open sheet, as a
