@@ -7,6 +7,11 @@ add_executable(isoz_bench_meshing meshing_bench.cpp)
 target_link_libraries(isoz_bench_meshing PRIVATE isoz CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_options(isoz_bench_meshing PRIVATE ${ISOZ_WARNINGS})
 
+# The winding-number sign pass against meshToVolume (README.md, "Meshes of any quality").
+add_executable(isoz_bench_winding winding_bench.cpp)
+target_link_libraries(isoz_bench_winding PRIVATE isoz CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_compile_options(isoz_bench_winding PRIVATE ${ISOZ_WARNINGS})
+
 # OpenVDB side of peers.sh: reference surfaces (volumeToMesh), .vdb files, dense volumes for ZFP.
 add_executable(isoz_bench_vdb_mesh vdb_mesh_bench.cpp)
 target_link_libraries(isoz_bench_vdb_mesh PRIVATE isoz CLI11::CLI11 nlohmann_json::nlohmann_json ZLIB::ZLIB)
@@ -28,7 +33,7 @@ target_link_libraries(isoz_make_sequence PRIVATE isoz CLI11::CLI11)
 target_compile_options(isoz_make_sequence PRIVATE ${ISOZ_WARNINGS})
 
 # The benchmarks share the command line's timer and memory reading.
-foreach(bench isoz_bench_codec isoz_bench_meshing isoz_bench_vdb_mesh isoz_make_sequence isoz_bench_geometry_contexts
+foreach(bench isoz_bench_codec isoz_bench_winding isoz_bench_meshing isoz_bench_vdb_mesh isoz_make_sequence isoz_bench_geometry_contexts
               isoz_bench_sequence_predictors)
   if(TARGET ${bench})
     target_include_directories(${bench} PRIVATE ${PROJECT_SOURCE_DIR}/apps/isoz)

@@ -133,9 +133,8 @@ void WindingNumber::computeExpansion(Node& node) const {
   }
   node.centre = centre;
   node.radius2 = 0;
-  node.n = {0, 0, 0};
-  node.m1.fill(0);
-  node.m2.fill(0);
+  double m1[3][3] = {}, m2[3][3][3] = {};  // m1[j][i], m2[i][j][k]
+  Vec3 n{0, 0, 0};
   for (std::uint32_t t = node.first; t < node.first + node.count; ++t) {
     const Tri& tr = tris_[t];
     const Vec3 y[3] = {sub(tr.a, centre), sub(tr.b, centre), sub(tr.c, centre)};
@@ -144,16 +143,24 @@ void WindingNumber::computeExpansion(Node& node) const {
     const Vec3 an{0.5 * c2[0], 0.5 * c2[1], 0.5 * c2[2]};  // area times unit normal
     const Vec3 s{y[0][0] + y[1][0] + y[2][0], y[0][1] + y[1][1] + y[2][1], y[0][2] + y[1][2] + y[2][2]};
     for (int i = 0; i < 3; ++i) {
-      node.n[i] += an[i];
+      n[i] += an[i];
       for (int j = 0; j < 3; ++j) {
-        node.m1[j * 3 + i] += an[i] * s[j] / 3.0;  // integral of y_j over the triangle: area * centroid_j
-        for (int k = 0; k < 3; ++k) {
-          // integral of y_j y_k: area / 12 * (sum over vertices of y_j y_k + s_j s_k)
-          const double second = (y[0][j] * y[0][k] + y[1][j] * y[1][k] + y[2][j] * y[2][k] + s[j] * s[k]) / 12.0;
-          node.m2[(j * 3 + k) * 3 + i] += an[i] * second;
-        }
+        m1[j][i] += an[i] * s[j] / 3.0;  // integral of y_j over the triangle: area * centroid_j
+        for (int k = 0; k < 3; ++k)      // integral of y_j y_k: area / 12 * (sum over vertices of y_j y_k + s_j s_k)
+          m2[i][j][k] += an[i] * (y[0][j] * y[0][k] + y[1][j] * y[1][k] + y[2][j] * y[2][k] + s[j] * s[k]) / 12.0;
       }
     }
+  }
+  node.n = n;
+  node.trace1 = m1[0][0] + m1[1][1] + m1[2][2];
+  auto sym = [](const double (&m)[3][3], double* out) {
+    out[0] = m[0][0], out[1] = m[1][1], out[2] = m[2][2];
+    out[3] = 0.5 * (m[0][1] + m[1][0]), out[4] = 0.5 * (m[0][2] + m[2][0]), out[5] = 0.5 * (m[1][2] + m[2][1]);
+  };
+  sym(m1, node.m1.data());
+  for (int i = 0; i < 3; ++i) {
+    sym(m2[i], node.m2.data() + 6 * i);
+    node.u[i] = 2.0 * (m2[0][i][0] + m2[1][i][1] + m2[2][i][2]) + (m2[i][0][0] + m2[i][1][1] + m2[i][2][2]);
   }
 }
 
@@ -178,23 +185,17 @@ double WindingNumber::evaluateWith(const Vec3& q, double beta2) const {
     const Vec3 r = sub(node.centre, q);  // from q to the expansion centre
     const double r2 = dot(r, r);
     if (r2 > beta2 * node.radius2) {
-      // Far field: f(r + y) = r/|r|^3 + J y + H[y, y] / 2 with J and H the
-      // first and second derivatives of x/|x|^3, integrated against n.
       const double inv = 1.0 / std::sqrt(r2), inv2 = inv * inv, inv3 = inv2 * inv, inv5 = inv3 * inv2,
                    inv7 = inv5 * inv2;
-      double s0 = dot(r, node.n) * inv3;
-      double s1 = 0, s2 = 0;
-      for (int i = 0; i < 3; ++i)
-        for (int j = 0; j < 3; ++j) {
-          const double jij = (i == j ? inv3 : 0.0) - 3.0 * r[i] * r[j] * inv5;
-          s1 += jij * node.m1[j * 3 + i];
-          for (int k = 0; k < 3; ++k) {
-            const double h = -3.0 * ((i == j ? r[k] : 0.0) + (i == k ? r[j] : 0.0) + (j == k ? r[i] : 0.0)) * inv5 +
-                             15.0 * r[i] * r[j] * r[k] * inv7;
-            s2 += h * node.m2[(j * 3 + k) * 3 + i];
-          }
-        }
-      sum += s0 + s1 + 0.5 * s2;
+      auto quad = [&](const double* m) {  // r.M.r for a symmetric M stored as xx yy zz xy xz yz
+        return m[0] * r[0] * r[0] + m[1] * r[1] * r[1] + m[2] * r[2] * r[2] +
+               2.0 * (m[3] * r[0] * r[1] + m[4] * r[0] * r[2] + m[5] * r[1] * r[2]);
+      };
+      const double order0 = dot(r, node.n) * inv3;
+      const double order1 = node.trace1 * inv3 - 3.0 * quad(node.m1.data()) * inv5;
+      const double cubic = r[0] * quad(node.m2.data()) + r[1] * quad(node.m2.data() + 6) + r[2] * quad(node.m2.data() + 12);
+      const double order2 = -1.5 * dot(node.u, r) * inv5 + 7.5 * cubic * inv7;
+      sum += order0 + order1 + order2;
     } else if (node.left == 0) {
       sum += solidAngles(node.first, node.count, q);
     } else {
