@@ -12,4 +12,6 @@ target_compile_definitions(isoz_input_tests PRIVATE ISOZ_SOURCE_DIR="${PROJECT_S
 # Meshes of any quality: winding numbers, open meshes, coverage.
 isoz_add_tests(isoz_winding_tests isoz_input
   ${CMAKE_CURRENT_LIST_DIR}/winding_number_test.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/open_mesh_test.cpp
 )
+target_link_libraries(isoz_winding_tests PRIVATE isoz_metrics)
