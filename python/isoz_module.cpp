@@ -45,6 +45,8 @@ struct EncodeSettings {
   std::string contexts = "isoz";
   bool geometry = true;
   bool nearestBins = false;  // --nearest-bins
+  std::optional<std::string> sign;  // meshes: --sign auto|closed|winding|shell
+  std::optional<double> shell;      // meshes: --shell W
 };
 
 InputOptions inputOptions(const EncodeSettings& s) {
@@ -54,6 +56,17 @@ InputOptions inputOptions(const EncodeSettings& s) {
     if (*s.inside != "below" && *s.inside != "above")
       throw InputError("inside must be 'below' (value <= iso) or 'above' (value >= iso), not '" + *s.inside + "'");
     o.inside = *s.inside == "below" ? Inside::Below : Inside::Above;
+  }
+  if (s.sign) {
+    if (*s.sign == "auto") o.sign = MeshSign::Auto;
+    else if (*s.sign == "closed") o.sign = MeshSign::Closed;
+    else if (*s.sign == "winding") o.sign = MeshSign::Winding;
+    else if (*s.sign == "shell") o.sign = MeshSign::Shell;
+    else throw InputError("sign must be 'auto', 'closed', 'winding' or 'shell', not '" + *s.sign + "'");
+  }
+  if (s.shell) {
+    if (!(*s.shell >= 0.05 && *s.shell <= 16)) throw InputError("shell must be between 0.05 and 16 voxels");
+    o.shellHalfWidth = *s.shell;
   }
   return o;
 }
@@ -121,6 +134,9 @@ InputGrid loadPath(const std::string& path, const EncodeSettings& s, const std::
     py::gil_scoped_release nogil;
     in = loadInput(path, o);
   }
+  // A mesh whose surface is not all encoded: a Python warning (an error under -W error).
+  for (const std::string& w : in.warnings)
+    if (PyErr_WarnEx(PyExc_UserWarning, w.c_str(), 1) < 0) throw py::error_already_set();
   return in;
 }
 
@@ -425,7 +441,9 @@ PYBIND11_MODULE(_isoz, m) {
       .def_readwrite("placement", &EncodeSettings::placement)
       .def_readwrite("contexts", &EncodeSettings::contexts)
       .def_readwrite("geometry", &EncodeSettings::geometry)
-      .def_readwrite("nearest_bins", &EncodeSettings::nearestBins);
+      .def_readwrite("nearest_bins", &EncodeSettings::nearestBins)
+      .def_readwrite("sign", &EncodeSettings::sign)
+      .def_readwrite("shell", &EncodeSettings::shell);
 
   m.def("encode_path", &encodePath, py::arg("path"), py::arg("settings"), py::arg("grid") = "",
         py::arg("dims") = std::nullopt, py::arg("type") = std::nullopt, py::arg("resolution") = std::nullopt);

@@ -61,7 +61,7 @@ def _is_pyopenvdb_grid(source):
 
 def encode(source, iso=None, inside=None, *, error=None, bins_tangent=None, bins_normal=None, placement=None,
            contexts="isoz", order="zyx", name="volume", spacing=None, grid="", dims=None,
-           type=None, resolution=None, geometry=True, nearest_bins=False):
+           type=None, resolution=None, geometry=True, nearest_bins=False, sign=None, shell=None):
     """Compresses an isosurface to .isoz bytes, as `isoz encode` does.
 
     source:  a path (.vdb, .raw[.gz], .ply/.obj/.off[.gz]); a 3-D numpy array of
@@ -77,12 +77,19 @@ def encode(source, iso=None, inside=None, *, error=None, bins_tangent=None, bins
              (the CLI uses the file stem), `spacing` is the voxel size (sx, sy, sz).
     Paths:   grid (.vdb grid name), dims (NX, NY, NZ) and type ('u8' ...) for raw
              files, resolution for meshes.
+    Meshes:  sign ('auto' | 'closed' | 'winding' | 'shell', `--sign`) says how
+             the inside is found (auto: closed meshes by flood fill, open or
+             broken ones by winding number, sheets as a thin shell of
+             half-width `shell` voxels); a UserWarning names the share of the
+             mesh's area that did not arrive, when more than 1%.
     geometry=False is `--no-geometry`; nearest_bins=True is `--nearest-bins`
     (every residual in its nearest bin, no rate-distortion optimised tangents).
     Options after `inside` are keyword-only.
     """
     settings = _settings(iso, inside, bins_tangent, bins_normal, placement, contexts, geometry, nearest_bins)
     settings.error = None if error is None else float(error)
+    settings.sign = sign
+    settings.shell = None if shell is None else float(shell)
     if isinstance(source, (str, bytes, _os.PathLike)):
         path = _os.fsdecode(source)
         return _isoz.encode_path(path, settings, grid=grid, dims=None if dims is None else tuple(dims),
