@@ -13,5 +13,8 @@ target_compile_definitions(isoz_input_tests PRIVATE ISOZ_SOURCE_DIR="${PROJECT_S
 isoz_add_tests(isoz_winding_tests isoz_input
   ${CMAKE_CURRENT_LIST_DIR}/winding_number_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/open_mesh_test.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/mesh_sign_cli_test.cpp
 )
 target_link_libraries(isoz_winding_tests PRIVATE isoz_metrics)
+target_compile_definitions(isoz_winding_tests PRIVATE ISOZ_BINARY="$<TARGET_FILE:isoz_cli>")
+add_dependencies(isoz_winding_tests isoz_cli)

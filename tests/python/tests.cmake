@@ -5,7 +5,7 @@ if(TARGET isoz_python)
   set(_isoz_pytest ${CMAKE_COMMAND} -E env PYTHONPATH=${ISOZ_PYTHON_BUILD_DIR} ISOZ_BINARY=$<TARGET_FILE:isoz_cli>
       ISOZ_SHARED_DATA=${ISOZ_SHARED_DATA} ISOZ_SOURCE_DIR=${PROJECT_SOURCE_DIR}
       ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider -W ignore::DeprecationWarning)
-  foreach(t module dask readme)
+  foreach(t module mesh_sign dask readme)
     add_test(NAME isoz_python_${t} COMMAND ${_isoz_pytest} ${CMAKE_CURRENT_LIST_DIR}/test_${t}.py
              WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
   endforeach()
