@@ -76,7 +76,7 @@ TEST_CASE("Winding number: the tree agrees with the exact sum near and far from 
 
 TEST_CASE("Winding number on the shared scans: signs agree with the exact sum except where |w - 0.5| < 0.02",
           "[input][winding][data]") {
-  for (const char* file : {"meshes/bun_zipper.ply.gz"}) {
+  for (const char* file : {"meshes/bun_zipper.ply.gz", "meshes/armadillo_26k.off.gz", "meshes/dragon_10k.obj"}) {
     const input::TriangleSoup soup = input::readMeshFile(sharedData(file));
     std::vector<std::array<float, 3>> points(soup.points.size());
     for (std::size_t i = 0; i < points.size(); ++i) points[i] = {soup.points[i][0], soup.points[i][1], soup.points[i][2]};
