@@ -21,8 +21,13 @@ struct EncodeArgs {
   double iso = 0;
   bool isoGiven = false;
   int resolution = 256;
+  std::string sign = "auto";  // meshes: auto|closed|winding|shell
+  double shell = 0.5;         // meshes, --sign shell: half-width in voxels
+  bool shellGiven = false;
+  bool strict = false;        // a mesh whose surface is not all encoded is an error
   double vdbMemoryMiB = 0, vdbSeconds = 0;  // 0: the defaults of VdbReadLimits
   bool vdbInProcess = false;
+  bool listGrids = false;  // --list-grids: list the .vdb's grids, encode nothing
   bool json = false, quiet = false;
   std::vector<std::string> inputs;  // as given (a batch when several: batch.h)
   bool batch = false;               // one file of a batch: write it, print nothing

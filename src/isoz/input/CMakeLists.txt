@@ -3,9 +3,15 @@ add_library(isoz_input STATIC
   dependency_versions.cpp
   load_input.cpp
   vdb_input.cpp
+  vdb_grid_choice.cpp
   vdb_sandbox.cpp
   raw_volume.cpp
   mesh_input.cpp
+  winding_number.cpp
+  mesh_classify.cpp
+  winding_sign.cpp
+  mesh_sign.cpp
+  mesh_coverage.cpp
   mesh_level_set.cpp
   narrow_band.cpp
   grid_transform.cpp

@@ -1,4 +1,4 @@
-// Triangle meshes (.ply, .obj, .off, and .gz of those) scan-converted to a level set.
+// Triangle meshes (.ply, .obj, .off, .stl, and .gz of those) scan-converted to a level set.
 #pragma once
 
 #include <cstddef>
@@ -27,6 +27,14 @@ TriangleSoup readMeshFile(const std::string& path);
 // the bounding box of the used vertices span resolution - 2 voxels, so at
 // resolution 2^L the inside fits 2^L + 1 points with an outside margin.
 openvdb::FloatGrid::Ptr soupToLevelSet(const TriangleSoup& soup, int resolution);
+
+// The index-to-world map soupToLevelSet uses.
+openvdb::math::Transform::Ptr meshTransform(const TriangleSoup& soup, int resolution);
+
+// Unsigned distances (world units) within halfWidth voxels of the triangles:
+// meshToVolume with UNSIGNED_DISTANCE_FIELD, no flood fill.
+openvdb::FloatGrid::Ptr soupToUnsignedBand(const TriangleSoup& soup, const openvdb::math::Transform& xform,
+                                           float halfWidth);
 
 InputGrid loadMesh(const std::string& path, const InputOptions& options);
 
