@@ -4,7 +4,8 @@
 Each folder of src/ (and apps/, python/) is one library; LAYERS says which
 others each may include. The public headers at src/isoz/*.h belong to the
 layer that implements them (PUBLIC_HEADERS). The decoder that travels
-(src/isoz/core) must also include no third-party library at all.
+(src/isoz/core), the decoder-only program (apps/isoz_decode) and the
+WebAssembly decoder (web/src) must also include no third-party library at all.
 
 KNOWN_DEBT lists the includes that break the layering today: each is
 allowed, printed, and meant to go (issue 32: break the codec/sequence cycle,
@@ -49,6 +50,9 @@ LAYERS = {
 SRC_LAYERS = sorted(LAYERS)
 LAYERS["apps/isoz"] = SRC_LAYERS  # the command line may include every library
 LAYERS["python"] = SRC_LAYERS
+# The decoder-only build's program and the WebAssembly decoder: isoz::decoder only.
+LAYERS["apps/isoz_decode"] = CORE + ["progressive"]
+LAYERS["web"] = CORE + ["progressive"]
 
 # Breaks of the layering that exist today: (from layer, included file).
 KNOWN_DEBT = {
@@ -77,6 +81,8 @@ def layer_of_path(rel):
         return "/".join(rel.split("/")[:2])
     if rel.startswith("python/"):
         return "python"
+    if rel.startswith("web/src/"):
+        return "web"
     return None
 
 
@@ -97,11 +103,11 @@ def main():
     repo = sys.argv[1] if len(sys.argv) > 1 else os.path.join(os.path.dirname(__file__), "..")
     errors, debt = [], []
     sources = []
-    for top in ("src", "apps", "python"):
+    for top in ("src", "apps", "python", "web/src"):
         for folder, _, files in os.walk(os.path.join(repo, top)):
             sources += [os.path.relpath(os.path.join(folder, f), repo).replace(os.sep, "/") for f in files]
     seen_debt = set()
-    for top in ("src", "apps", "python"):
+    for top in ("src", "apps", "python", "web/src"):
         for folder, _, files in os.walk(os.path.join(repo, top)):
             for name in sorted(files):
                 if not name.endswith((".h", ".hpp", ".cpp", ".cc")):
@@ -116,7 +122,7 @@ def main():
                     continue
                 allowed = LAYERS[layer]
                 text = open(path, encoding="utf-8", errors="replace").read()
-                if layer.startswith("core/"):
+                if layer.startswith("core/") or layer in ("apps/isoz_decode", "web"):
                     for m in THIRD_PARTY.finditer(text):
                         errors.append(f"{rel}: the decoding core includes a third-party header <{m.group(1)}...>")
                 for m in INCLUDE.finditer(text):
