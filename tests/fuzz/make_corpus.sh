@@ -139,6 +139,10 @@ endfacet
 endsolid tet
 STL
 { printf '\x03'; cat "$tmp/tet.stl"; } >"$out/fuzz_mesh/tet_stl"
+# Binary STL (one with a header that starts with "solid") and CR line endings: tests/data/meshes.
+{ printf '\x03'; cat tests/data/meshes/solid-header/octahedron.stl; } >"$out/fuzz_mesh/octahedron_solid_header_stl"
+{ printf '\x00'; cat tests/data/meshes/cr-binary/octahedron.ply; } >"$out/fuzz_mesh/octahedron_cr_binary_ply"
+{ printf '\x02'; cat tests/data/meshes/cr/octahedron.off; } >"$out/fuzz_mesh/octahedron_cr_off"
 
 # .vdb: a small level-set sphere written by OpenVDB (byte 0 odd: select the
 # grid 'ls_sphere' by name).

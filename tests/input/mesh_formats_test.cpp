@@ -297,6 +297,15 @@ TEST_CASE("a bad mesh file of any format is one InputError line", "[input][mesh]
       requireOneLineError(out, "refers to vertex 6");
     }
   }
+  // A PLY version that is not 1.0 (a number OpenMesh cannot read made its
+  // reader loop for ever), with either line ending.
+  for (const char* eol : {"\n", "\r"}) {
+    std::string ply = binaryPly(shape, eol);
+    ply.replace(ply.find("1.0"), 3, "\xa2.0");
+    const std::string path = dir.file("version.ply");
+    isoz::test::writeText(path, ply);
+    requireOneLineError(path, "malformed PLY header, line 2");
+  }
   // Neither binary STL by its size nor ASCII STL by its first word.
   const std::string cut = dir.file("cut.stl");
   std::string bytes = binaryStl(shape, "binary");

@@ -55,7 +55,11 @@ void checkPlyHeader(const std::string& path, const std::string& shownName) {
     if (lineNo == 2) {
       std::string format, version;
       words >> format >> version;
-      if (w != "format" || (format != "ascii" && format != "binary_little_endian" && format != "binary_big_endian"))
+      // PLY has one version; OpenMesh 9's reader loops for ever on a version
+      // that is not a number.
+      std::string extra;
+      if (w != "format" || (format != "ascii" && format != "binary_little_endian" && format != "binary_big_endian") ||
+          version != "1.0" || (words >> extra))
         fail("expected 'format ascii|binary_little_endian|binary_big_endian 1.0'");
       continue;
     }
