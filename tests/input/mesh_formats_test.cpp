@@ -273,6 +273,10 @@ TEST_CASE("a bad mesh file of any format is one InputError line", "[input][mesh]
       if (e == ".stl") text = binaryStl(s, "binary");
       isoz::test::writeText(path, text);
       requireOneLineError(path, "finite");
+      if (e == ".stl") {  // and as ASCII STL prints it
+        isoz::test::writeText(path, asciiStl(s, "\n"));
+        requireOneLineError(path, "finite");
+      }
     }
 
     // No face of positive area: every triangle's corners on one line.

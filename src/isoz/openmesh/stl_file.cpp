@@ -1,6 +1,9 @@
 #include "isoz/openmesh/stl_file.h"
 
 #include <cctype>
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 
@@ -40,8 +43,24 @@ StlLayout stlLayout(const std::string& file, const std::string& shownName) {
              std::to_string(84 + 50 * n) + " bytes, the file has " + std::to_string(size) + ")";
     throw MeshIOError(why + ", and not ASCII STL (which starts with 'solid')");
   }
-  while (in >> word)
+  // OpenMesh's ASCII reader takes a coordinate it cannot parse ("nan",
+  // "1e999") for whatever its float held: check them here.
+  std::uint64_t vertices = 0;
+  while (in >> word) {
     if (word == "facet" || word == "FACET") ++layout.triangles;
+    if (word != "vertex" && word != "VERTEX") continue;
+    ++vertices;
+    for (int k = 0; k < 3; ++k) {
+      std::string number;
+      in >> number;
+      char* end = nullptr;
+      errno = 0;
+      const double v = std::strtod(number.c_str(), &end);
+      if (number.empty() || *end != '\0' || errno == ERANGE || !std::isfinite(v))
+        throw MeshIOError(shownName + ": ASCII STL vertex " + std::to_string(vertices) + " has the coordinate '" +
+                          number + "'; isoz needs finite numbers");
+    }
+  }
   return layout;
 }
 

@@ -17,8 +17,9 @@ struct StlLayout {
   std::uint64_t triangles = 0;  // binary: the stated count; ASCII: the "facet" keywords
 };
 
-// Throws MeshIOError (naming `shownName`) for an empty file, or one that is
-// neither binary by its size nor ASCII by its first word.
+// Throws MeshIOError (naming `shownName`) for an empty file, one that is
+// neither binary by its size nor ASCII by its first word, or an ASCII one
+// with a vertex coordinate that is not a finite number.
 StlLayout stlLayout(const std::string& file, const std::string& shownName);
 
 }  // namespace isoz
