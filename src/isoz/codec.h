@@ -64,7 +64,7 @@ struct EncodeOptions {
   // Quantisation bins of the two tangent residuals and of the normal one
   // (2..255 each). Tangent errors slide along the surface and cost little
   // distortion, normal ones do not: 6 / 20 gives lower distortion than the
-  // paper's 8 / 16 at about the same rate (benchmarks/README.md, bins sweep).
+  // paper's 8 / 16 at about the same rate (docs/notes/2026-12-benchmark-rounds.md, bins sweep).
   int binsTangent = 6;
   int binsNormal = 20;
   // The quality knob (isoz encode --error): when > 0, the largest quantisation
@@ -79,7 +79,7 @@ struct EncodeOptions {
   // squared error in bin widths; 0 keeps the nearest bin. A tangent error
   // slides along the surface, so the tangents gain (lambda 16: 2.4% less rate
   // at equal RMS on CT scans; 4 and 32 gain less) and the normals do not
-  // (benchmarks/README.md, "Mixed geometry"). With it, a tangent residual is
+  // (docs/notes/2026-12-benchmark-rounds.md, "Mixed geometry"). With it, a tangent residual is
   // within 3 x the tangent error (the nearest bin's neighbour at most).
   double rdoNormal = 0;
   double rdoTangent = 16;
@@ -91,14 +91,12 @@ struct EncodeOptions {
   // level whose refined cells hold >= brickSurfaceCells unit surface cells
   // each on average (so a 257^3 scan is one brick and a 2048^3 level set
   // dozens); 0 is one brick. Bricks are coded and decoded independently.
-  // 100,000 rather than 2^17: the 1024^3 dragon then gets 22 bricks, not 4
-  // of which two hold 85% of the surface, and decodes on two threads in
-  // 0.96x the time and half the memory (benchmarks/README, "Brick size").
+  // Why 100,000: docs/ARCHITECTURE.md, "Bricks".
   int brickLevel = -1;
   std::size_t brickSurfaceCells = 100000;
   // Threads coding bricks (0: all cores). The bytes do not depend on it.
   int threads = 0;
-  // An inter frame of a sequence (sequence/sequence_codec.h): the octree
+  // An inter frame of a sequence (sequence.h, core/sequence/sequence_codec.cpp): the octree
   // contexts also see this previous frame, and the stream is marked so
   // (StreamHeader::interFrame). Not owned; null for a stand-alone stream.
   const SignReference* reference = nullptr;

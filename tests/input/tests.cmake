@@ -14,3 +14,13 @@ target_sources(isoz_input_tests PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/mesh_formats_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/vdb_grid_choice_test.cpp
 )
+
+# Meshes of any quality: winding numbers, open meshes, coverage.
+isoz_add_tests(isoz_winding_tests isoz_input
+  ${CMAKE_CURRENT_LIST_DIR}/winding_number_test.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/open_mesh_test.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/mesh_sign_cli_test.cpp
+)
+target_link_libraries(isoz_winding_tests PRIVATE isoz_metrics)
+target_compile_definitions(isoz_winding_tests PRIVATE ISOZ_BINARY="$<TARGET_FILE:isoz_cli>")
+add_dependencies(isoz_winding_tests isoz_cli)

@@ -10,6 +10,8 @@
 #include <OpenMesh/Core/IO/MeshIO.hh>
 #include <OpenMesh/Core/Mesh/TriMesh_ArrayKernelT.hh>
 
+#include "isoz/input/mesh_coverage.h"
+#include "isoz/input/mesh_sign.h"
 #include "isoz/input/path_util.h"
 #include "isoz/mesh_io.h"
 #include "isoz/openmesh/gzip_file.h"
@@ -193,7 +195,9 @@ InputGrid loadMesh(const std::string& path, const InputOptions& options) {
   requireSomeArea(soup, name);
 
   InputGrid in;
-  in.grid = soupToLevelSet(soup, options.resolution);
+  SignedMesh sign = signMesh(soup, options);  // mesh_sign.h: closed, winding number or shell
+  in.grid = sign.grid;
+  in.notes.push_back(sign.note);
   in.iso = options.iso.value_or(0.0);
   in.inside = options.inside.value_or(Inside::Below);
   in.source = SourceKind::Mesh;
@@ -207,6 +211,7 @@ InputGrid loadMesh(const std::string& path, const InputOptions& options) {
   if (soup.separatedFaces) s << ", " << soup.separatedFaces << " non-manifold faces kept apart";
   s << ", iso " << in.iso << " (inside " << (in.inside == Inside::Above ? "above" : "below") << ")";
   in.description = s.str();
+  reportCoverage(soup, in);
   return in;
 }
 
