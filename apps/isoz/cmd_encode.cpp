@@ -186,6 +186,7 @@ int runEncode(const EncodeArgs& a) {
     if (enc.normalError > 0) j["error"] = {{"normal", enc.normalError}, {"tangent", tangentErrorFor(enc.normalError)}};
     j["surface_cells"] = surfaceCells;
     if (in.coverage) j["coverage"] = *in.coverage;
+    j["notes"] = in.notes;  // what stderr says without --json: the grid taken, a fog volume's defaults, the mesh's class
     j["peak_memory_bytes"] = peakMemoryBytes();
     std::cout << j.dump(2) << "\n";
     return 0;

@@ -128,7 +128,12 @@ TEST_CASE("encode takes a simulation cache's level set and says so; --list-grids
   Run fog = run("encode " + cache + " --grid density --json -o " + dir + "/fog.isoz");
   CAPTURE(fog.out);
   REQUIRE(fog.status == 0);
-  CHECK(fog.out.find("isoz: grid 'density' is a fog volume: --iso 0.5 --inside above by default") != std::string::npos);
+  // --json keeps stderr quiet: the notes are in the JSON.
+  const nlohmann::json fogJson = nlohmann::json::parse(fog.out);
+  REQUIRE(fogJson["notes"].size() == 1);
+  CHECK(fogJson["notes"][0] == "grid 'density' is a fog volume: --iso 0.5 --inside above by default");
+  Run fogText = run("encode " + cache + " --grid density -o " + dir + "/fog.isoz");
+  CHECK(fogText.out.find("isoz: grid 'density' is a fog volume: --iso 0.5 --inside above by default") != std::string::npos);
 
   // An error about the chosen grid lists the grids and names --grid.
   Run bad = run("encode " + cache + " --grid density --iso 0 --inside below -q -o " + dir + "/x.isoz");
