@@ -273,6 +273,10 @@ TEST_CASE("a bad mesh file of any format is one InputError line", "[input][mesh]
       if (e == ".stl") text = binaryStl(s, "binary");
       isoz::test::writeText(path, text);
       requireOneLineError(path, "finite");
+      if (e == ".stl") {  // and as ASCII STL prints it
+        isoz::test::writeText(path, asciiStl(s, "\n"));
+        requireOneLineError(path, "finite");
+      }
     }
 
     // No face of positive area: every triangle's corners on one line.
@@ -296,6 +300,15 @@ TEST_CASE("a bad mesh file of any format is one InputError line", "[input][mesh]
       if (e == ".off") isoz::test::writeText(out, off(s, "\n"));
       requireOneLineError(out, "refers to vertex 6");
     }
+  }
+  // A PLY version that is not 1.0 (a number OpenMesh cannot read made its
+  // reader loop for ever), with either line ending.
+  for (const char* eol : {"\n", "\r"}) {
+    std::string ply = binaryPly(shape, eol);
+    ply.replace(ply.find("1.0"), 3, "\xa2.0");
+    const std::string path = dir.file("version.ply");
+    isoz::test::writeText(path, ply);
+    requireOneLineError(path, "malformed PLY header, line 2");
   }
   // Neither binary STL by its size nor ASCII STL by its first word.
   const std::string cut = dir.file("cut.stl");
