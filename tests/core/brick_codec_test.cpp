@@ -12,6 +12,7 @@
 #include "isoz/core/octree/bricks.h"
 #include "isoz/core/octree/octree_build.h"
 #include "support/implicit_octree.h"
+#include "support/quantisation_bound.h"
 #include "support/shapes.h"
 
 using namespace isoz;
@@ -182,7 +183,8 @@ TEST_CASE("the brick level follows the surface", "[bricks]") {
   CHECK(previous >= 2);
 }
 
-TEST_CASE("bricked streams decode to the encoder's octree and positions at every brick level", "[bricks]") {
+TEST_CASE("bricked streams decode to the encoder's octree and positions at every brick level, within the quantiser's bound of the input",
+          "[bricks]") {
   struct Case {
     const char* name;
     int levels;
@@ -198,6 +200,8 @@ TEST_CASE("bricked streams decode to the encoder's octree and positions at every
   for (const Case& c : cases) {
     const SignOctree octree = implicitOctree(c.levels, c.inside);
     const std::vector<Vec3> positions = jitteredPositions(octree);
+    const double rmax = residualReach(octree, positions);
+    REQUIRE(rmax > 0);
     for (ContextScheme scheme : {ContextScheme::Paper, ContextScheme::Isoz})
       for (int B = 0; B < std::min(octree.depth(), 4); ++B) {
         CAPTURE(c.name, int(scheme), B);
@@ -224,6 +228,9 @@ TEST_CASE("bricked streams decode to the encoder's octree and positions at every
           CHECK(d.stats.bricks == st.bricks);
           REQUIRE(d.octree == octree);
           REQUIRE(d.vertexPositions == quantised);
+          // Against the input, not the encoder: every brick's vertices.
+          REQUIRE(d.vertexPositions.size() == positions.size());
+          CHECK(largestDistance(d.vertexPositions, positions) <= quantisationBound(rmax, opt));
           CHECK(d.stats.leafBytes() == st.leafBytes());
           CHECK(d.stats.signBytes() == st.signBytes());
         }

@@ -11,6 +11,7 @@
 #include "isoz/core/format/crc32.h"
 #include "isoz/sequence.h"
 #include "support/implicit_octree.h"
+#include "support/quantisation_bound.h"
 #include "support/shapes.h"
 
 namespace isoz::test {
@@ -162,6 +163,23 @@ Frames translatedWithGeometry(const std::array<int, 3>& shift) {
   return fr;
 }
 
+// The quantiser's bound (support/quantisation_bound.h) on |decoded - input|
+// of each frame's vertices, lattice units.
+std::vector<double> inputBounds(const Frames& fr, const EncodeOptions& o = {}) {
+  std::vector<double> out;
+  for (std::size_t f = 0; f < fr.octrees.size(); ++f)
+    out.push_back(quantisationBound(residualReach(fr.octrees[f], fr.positions[f]), o));
+  return out;
+}
+
+// Frame k's decoded vertices against the frame's INPUT positions.
+void checkAgainstInput(const Frames& fr, std::size_t k, const std::vector<Vec3>& decoded, double bound) {
+  REQUIRE(decoded.size() == fr.positions[k].size());
+  const double largest = largestDistance(decoded, fr.positions[k]);
+  INFO("frame " << k << ": decoded vertices at most " << largest << " from the input (bound " << bound << ")");
+  CHECK(largest <= bound);
+}
+
 }  // namespace
 
 TEST_CASE("every frame of a sequence decodes to its input, in any order", "[sequence]") {
@@ -174,6 +192,7 @@ TEST_CASE("every frame of a sequence decodes to its input, in any order", "[sequ
           INFO("domain moves: " << moveDomain << ", key interval " << keyInterval << ", motion " << motion
                                 << ", keep the cheaper " << keepCheaper << ", geometry reference " << geometryReference);
           const Frames fr = framesWithGeometry(5, moveDomain);
+          const std::vector<double> bounds = inputBounds(fr);
           std::vector<SequenceFrameStats> stats;
           std::vector<std::vector<Vec3>> decodedPositions;
           const std::vector<std::uint8_t> bytes =
@@ -194,6 +213,7 @@ TEST_CASE("every frame of a sequence decodes to its input, in any order", "[sequ
             CHECK(s.decoded.octree == fr.octrees[k]);
             CHECK(s.decoded.header.interFrame == !stats[k].key);
             CHECK(s.decoded.vertexPositions == decodedPositions[k]);
+            checkAgainstInput(fr, k, s.decoded.vertexPositions, bounds[k]);
             CHECK(dec.keyFrameOf(k) == keyOf[k]);
             CHECK((dec.container().frames[k].motionLength > 0) == (motion && !stats[k].key));
             // (Keeping the cheaper may also code an inter frame's vertices as a key frame's.)
@@ -225,9 +245,11 @@ TEST_CASE("a frame kept alone, or with key-frame geometry, is referred to with i
   REQUIRE_FALSE(stats[1].geometryReference);  // alone or key-frame geometry, though not on the key interval
   REQUIRE(stats[2].geometryReference);
   SequenceDecoder dec(bytes.data(), bytes.size());
+  const std::vector<double> bounds = inputBounds(fr);
   for (std::size_t k = 0; k < 3; ++k) {
     INFO("frame " << k);
     CHECK(dec.frame(k).decoded.vertexPositions == decodedPositions[k]);
+    checkAgainstInput(fr, k, dec.frame(k).decoded.vertexPositions, bounds[k]);
   }
   // The inter coding of frame 1 would have decoded elsewhere: what the check above is about.
   std::vector<std::vector<Vec3>> interPositions;
@@ -304,28 +326,35 @@ TEST_CASE("referenced vertices' tangent bins are optimised by rate and distortio
   const std::vector<std::uint8_t> bytes =
       encodeFrames(fr, 100, true, &optimised, &optimisedPositions, false, false, true);
   std::size_t nearestBytes = 0, optimisedBytes = 0, moved = 0;
-  double largest = 0;
   for (std::size_t f = 1; f < fr.octrees.size(); ++f) {
     REQUIRE(optimised[f].geometryReference);
     nearestBytes += nearest[f].stream.geometryChunkBytes;
     optimisedBytes += optimised[f].stream.geometryChunkBytes;
     REQUIRE(optimisedPositions[f].size() == nearestPositions[f].size());
+    // One tangent bin at most from the nearest, along one or both tangent
+    // axes: a bin is at most 2 rmax / Bt wide (support/quantisation_bound.h).
+    const double rmax = residualReach(fr.octrees[f], fr.positions[f]);
+    const double oneBin = std::sqrt(2.0) * 2 * rmax / EncodeOptions{}.binsTangent * (1 + 1e-6);
+    double largest = 0;
     for (std::size_t i = 0; i < nearestPositions[f].size(); ++i) {
-      double d2 = 0;
-      for (int a = 0; a < 3; ++a) d2 += std::pow(optimisedPositions[f][i][a] - nearestPositions[f][i][a], 2);
-      if (d2 > 0) ++moved;
-      largest = std::max(largest, std::sqrt(d2));
+      const double d = distance(optimisedPositions[f][i], nearestPositions[f][i]);
+      moved += d > 0;
+      largest = std::max(largest, d);
     }
+    INFO("frame " << f << ": optimised bins at most " << largest << " from the nearest (one bin: " << oneBin << ")");
+    CHECK(largest <= oneBin);
   }
   INFO("geometry bytes of frames 1..7: nearest bins " << nearestBytes << ", optimised " << optimisedBytes << "; "
-                                                      << moved << " vertices moved, at most " << largest << " units");
+                                                      << moved << " vertices moved");
   CHECK(optimisedBytes < nearestBytes * 95 / 100);
   CHECK(moved > 0);
-  // One tangent bin at most, along one or both tangent axes (the frames'
-  // bins span well under a unit cell).
-  CHECK(largest < 1.0);
   SequenceDecoder dec(bytes.data(), bytes.size());
-  for (std::size_t k = 0; k < fr.octrees.size(); ++k) CHECK(dec.frame(k).decoded.vertexPositions == optimisedPositions[k]);
+  const std::vector<double> bounds = inputBounds(fr), nearestBounds = inputBounds(fr, nearestBins());
+  for (std::size_t k = 0; k < fr.octrees.size(); ++k) {
+    CHECK(dec.frame(k).decoded.vertexPositions == optimisedPositions[k]);
+    checkAgainstInput(fr, k, dec.frame(k).decoded.vertexPositions, bounds[k]);
+    checkAgainstInput(fr, k, nearestPositions[k], nearestBounds[k]);
+  }
 }
 
 TEST_CASE("inter frames' geometry costs less against the previous frame's vertices", "[sequence]") {
@@ -345,7 +374,11 @@ TEST_CASE("inter frames' geometry costs less against the previous frame's vertic
   INFO("geometry bytes of frames 1..7: coded as in a key frame " << plainBytes << ", predicted " << predictedBytes);
   CHECK(predictedBytes < plainBytes * 90 / 100);
   SequenceDecoder dec(bytes.data(), bytes.size());
-  for (std::size_t k = 0; k < fr.octrees.size(); ++k) CHECK(dec.frame(k).decoded.vertexPositions == predictedPositions[k]);
+  const std::vector<double> bounds = inputBounds(fr, nearestBins());
+  for (std::size_t k = 0; k < fr.octrees.size(); ++k) {
+    CHECK(dec.frame(k).decoded.vertexPositions == predictedPositions[k]);
+    checkAgainstInput(fr, k, dec.frame(k).decoded.vertexPositions, bounds[k]);
+  }
 }
 
 TEST_CASE("the vertex reference moves with the block motion", "[sequence]") {
@@ -361,6 +394,7 @@ TEST_CASE("the vertex reference moves with the block motion", "[sequence]") {
   CHECK(stillPositions[1] == movedPositions[1]);
   SequenceDecoder dec(bytes.data(), bytes.size());
   CHECK(dec.frame(1).decoded.vertexPositions == movedPositions[1]);
+  checkAgainstInput(fr, 1, dec.frame(1).decoded.vertexPositions, inputBounds(fr, nearestBins())[1]);
 }
 
 TEST_CASE("an inter frame does not decode without its sequence", "[sequence]") {
@@ -508,12 +542,16 @@ TEST_CASE("an inter frame is kept as the smallest of three codings: against the 
   // vertex reference the smallest.)
   Frames fr = framesWithGeometry(3, false);
   fr.positions[1] = jittered(fr.octrees[1], 1, 0.0);
+  const std::vector<double> bounds = inputBounds(fr);
   auto sizes = [&](int keyInterval, bool keepCheaper, bool geometryReference, std::vector<SequenceFrameStats>& stats) {
     std::vector<std::vector<Vec3>> decoded;
     const std::vector<std::uint8_t> bytes =
         encodeFrames(fr, keyInterval, true, &stats, &decoded, false, keepCheaper, geometryReference);
     SequenceDecoder dec(bytes.data(), bytes.size());
-    for (std::size_t k = 0; k < fr.octrees.size(); ++k) CHECK(dec.frame(k).decoded.vertexPositions == decoded[k]);
+    for (std::size_t k = 0; k < fr.octrees.size(); ++k) {
+      CHECK(dec.frame(k).decoded.vertexPositions == decoded[k]);
+      checkAgainstInput(fr, k, dec.frame(k).decoded.vertexPositions, bounds[k]);
+    }
     std::vector<std::size_t> out;
     for (const SequenceFrameStats& s : stats) out.push_back(s.stream.totalBytes + s.motionBytes);
     return out;
