@@ -29,10 +29,11 @@ std::string tmp(const std::string& name) {
 }
 
 // What `isoz decode` says of its mesh: the whole status line, as it prints it
-// ("watertight, manifold, ..." or "NOT watertight, non-manifold, ..."), so
-// that "NOT watertight" never passes for "watertight".
+// ("check  watertight, manifold, ..." or "NOT watertight, non-manifold, ...";
+// a sequence's frame: "mesh  N vertices, ..., watertight, manifold"), so that
+// "NOT watertight" never passes for "watertight".
 bool decodeSaysWatertightManifold(const std::string& out) {
-  static const std::regex line(R"((^|\n)check +watertight, manifold, )");
+  static const std::regex line(R"((^|\n)(check +|mesh +[^\n]*, )watertight, manifold)");
   return std::regex_search(out, line) && out.find("NOT watertight") == std::string::npos &&
          out.find("non-manifold") == std::string::npos;
 }
@@ -237,19 +238,74 @@ TEST_CASE("decode of an untrusted file: --max-vertices and --salvage", "[cli][ho
 }
 
 TEST_CASE("encode of a hostile .vdb: one error line within the read limits", "[cli][hostile]") {
-  // A fuzz finding on which OpenVDB's reader loops for 25+ s at EOF
-  // (RootNode::readTopology reading a tile count from the file).
+  // A fuzz finding on which OpenVDB's reader loops for 25+ s of CPU at EOF
+  // (RootNode::readTopology reading a tile count from the file). The outcome
+  // is asserted, not the time it takes: one error line that names the file,
+  // the limit it broke with the value in force, and how to raise it.
   const std::string vdb = std::string(ISOZ_SOURCE_DIR) +
                           "/tests/fuzz/regressions/openvdb/crash-8110da3a67b99adfec01f8ed0506c99d01ee72b5.vdb";
-  Run r = run("encode " + vdb + " -q -o " + tmp("hostile_vdb.isoz"));
-  requireOneErrorLine(r);
-  CHECK(r.out.find("more than 2 s of CPU time") != std::string::npos);  // the default for a small file
-  CHECK(r.out.find("--vdb-seconds") != std::string::npos);
-  // A tighter limit is honoured (and said).
-  Run tight = run("encode " + vdb + " -q --vdb-seconds 1 -o " + tmp("hostile_vdb.isoz"));
+  for (const auto& [option, limit] : {std::pair<std::string, std::string>{"", "more than 2 s of CPU time"},  // the default for a small file
+                                      {"--vdb-seconds 1", "more than 1 s of CPU time"}}) {
+    Run r = run("encode " + vdb + " -q " + option + " -o " + tmp("hostile_vdb.isoz"));
+    CAPTURE(option);
+    requireOneErrorLine(r);
+    CHECK(r.out.find("crash-8110da3a67b99adfec01f8ed0506c99d01ee72b5.vdb") != std::string::npos);
+    CHECK(r.out.find(limit) != std::string::npos);
+    CHECK(r.out.find("--vdb-seconds") != std::string::npos);
+  }
+  // The memory limit, on a valid file, where the limit is enforced: not under
+  // AddressSanitizer (it reserves terabytes of address space, so no address
+  // space limit is set there), where the file must then read.
+  const std::string sphere = data("vdb/sphere.vdb");
+  Run tight = run("encode " + sphere + " -q --vdb-memory 1 -o " + tmp("hostile_vdb.isoz"));
+#ifdef ISOZ_SANITIZE_BUILD
+  CAPTURE(tight.out);
+  CHECK(tight.status == 0);
+#else
   requireOneErrorLine(tight);
-  CHECK(tight.out.find("more than 1 s of CPU time") != std::string::npos);
+  CHECK(tight.out.find("OpenVDB needs more than 1 MiB to read " + sphere) != std::string::npos);
+  CHECK(tight.out.find("--vdb-memory") != std::string::npos);
+#endif
 }
+
+namespace {
+
+// The OFF file `in` scaled by `scale` about the origin, written to `out`.
+void writeScaledOff(const std::string& in, double scale, const std::string& out) {
+  std::ifstream f(in);
+  std::string magic;
+  long nv = 0, nf = 0, ne = 0;
+  f >> magic >> nv >> nf >> ne;
+  REQUIRE(magic == "OFF");
+  std::ofstream o(out);
+  o.precision(17);
+  o << "OFF\n" << nv << " " << nf << " 0\n";
+  for (long i = 0; i < nv; ++i) {
+    double x, y, z;
+    f >> x >> y >> z;
+    o << x * scale << " " << y * scale << " " << z * scale << "\n";
+  }
+  std::string line;
+  std::getline(f, line);
+  while (std::getline(f, line)) o << line << "\n";
+}
+
+nlohmann::json statsOf(const std::string& mesh) {
+  const Run r = run("stats --json " + mesh);
+  CAPTURE(mesh, r.out);
+  REQUIRE(r.status == 0);
+  return nlohmann::json::parse(r.out);
+}
+
+// The symmetric Hausdorff distance of two meshes, by `isoz distance`.
+double hausdorff(const std::string& a, const std::string& b) {
+  const Run r = run("distance " + a + " " + b + " --json");
+  CAPTURE(a, b, r.out);
+  REQUIRE(r.status == 0);
+  return nlohmann::json::parse(r.out)["max"].get<double>();
+}
+
+}  // namespace
 
 TEST_CASE("a sequence: encode --sequence, info --json frames, decode --frame and --all", "[cli][sequence]") {
   // The same shape three times: the inter frames' octrees cost almost nothing.
@@ -268,11 +324,11 @@ TEST_CASE("a sequence: encode --sequence, info --json frames, decode --frame and
   CHECK(j["frames"][1]["bytes"].get<double>() < j["frames"][0]["bytes"].get<double>());
 
   const Run one = run("decode " + seq + " --frame 2 --check -o " + tmp("anim_f2.ply"));
+  CAPTURE(one.out);
   CHECK(one.status == 0);
-  CHECK(one.out.find("watertight, manifold") != std::string::npos);
-  const Run all = run("decode " + seq + " --all -o " + tmp("anim_frames/"));
-  CHECK(all.status == 0);
-  CHECK(std::ifstream(tmp("anim_frames/frame_0002.ply")).good());
+  CHECK(decodeSaysWatertightManifold(one.out));
+  requireWatertightManifoldFile(tmp("anim_f2.ply"));
+  CHECK(hausdorff(tmp("anim_f2.ply"), in) < 1.0 / 30);  // one voxel: side 1 at resolution 32 is 1/30
 
   // What a user gets wrong, said in one line.
   const Run noFrame = run("decode " + seq + " -o " + tmp("anim_x.ply"));
@@ -286,6 +342,54 @@ TEST_CASE("a sequence: encode --sequence, info --json frames, decode --frame and
   CHECK(noOutput.out.find("-o anim.isozs") != std::string::npos);
 }
 
+TEST_CASE("a sequence of distinct frames: each decoded frame, --frame and --all, is its own input", "[cli][sequence]") {
+  // The sphere at scales 1, 1.25, 1.5: a frame swapped, repeated or decoded
+  // from the wrong input is an eighth of a side or more away from its own
+  // input, while a right one is within a voxel of it (scan conversion at
+  // resolution 32: the side over 30).
+  const double scales[3] = {1.0, 1.25, 1.5};
+  std::string inputs[3], list;
+  for (int k = 0; k < 3; ++k) {
+    inputs[k] = tmp("scaled_" + std::to_string(k) + ".off");
+    writeScaledOff(data("meshes/sphere_162v.off"), scales[k], inputs[k]);
+    list += " " + inputs[k];
+  }
+  const std::string seq = tmp("distinct.isozs"), folder = tmp("distinct_frames/");
+  REQUIRE(run("encode --sequence" + list + " --resolution 32 -q -o " + seq).status == 0);
+  const Run info = run("info " + seq + " --json");
+  REQUIRE(info.status == 0);
+  const nlohmann::json j = nlohmann::json::parse(info.out);
+  REQUIRE(j["frames"].size() == 3);
+  REQUIRE(std::system(("rm -rf " + folder).c_str()) == 0);
+  const Run all = run("decode " + seq + " --all -q -o " + folder);
+  CAPTURE(all.out);
+  REQUIRE(all.status == 0);
+  for (int k = 0; k < 3; ++k) {
+    CAPTURE(k);
+    const std::string single = tmp("distinct_f" + std::to_string(k) + ".ply");
+    const Run one = run("decode " + seq + " --frame " + std::to_string(k) + " --check -o " + single);
+    CAPTURE(one.out);
+    REQUIRE(one.status == 0);
+    CHECK(decodeSaysWatertightManifold(one.out));
+    char name[32];
+    std::snprintf(name, sizeof name, "frame_%04d.ply", k);
+    for (const std::string& mesh : {single, folder + name}) {
+      CAPTURE(mesh);
+      requireWatertightManifoldFile(mesh);
+      CHECK(statsOf(mesh)["vertices"] == j["frames"][k]["vertices"]);
+      const double voxel = scales[k] / 30;
+      for (int other = 0; other < 3; ++other) {
+        const double d = hausdorff(mesh, inputs[other]);
+        CAPTURE(other, d, voxel);
+        if (other == k) CHECK(d < voxel);
+        else CHECK(d > 0.1);
+      }
+    }
+  }
+  for (const std::string& f : inputs) std::remove(f.c_str());
+  REQUIRE(std::system(("rm -rf " + folder).c_str()) == 0);
+}
+
 namespace {
 
 // The isoz binary at `binary`, with the loader's library trace on.
@@ -296,12 +400,21 @@ isoz::test::Run runTraced(const std::string& binary, const std::string& args) {
 }  // namespace
 
 TEST_CASE("decode runs without OpenVDB, and the commands that need it load the tools module", "[cli]") {
-#ifdef ISOZ_SANITIZE_BUILD
-  // Sanitizer builds link the module's code in (apps/isoz/CMakeLists.txt).
-  WARN("sanitizer build: the executable has the tools module linked in; nothing to check");
-  return;
-#endif
   const std::string file = tmp("module.isoz"), mesh = tmp("module.ply");
+#ifdef ISOZ_SANITIZE_BUILD
+  // Sanitizer builds link the module's code in (apps/isoz/CMakeLists.txt):
+  // what holds there is that no module is loaded and the executable alone,
+  // copied to a folder of its own, encodes and decodes.
+  const std::string folder = tmp("alone"), alone = folder + "/isoz";
+  REQUIRE(std::system(("rm -rf " + folder + " && mkdir " + folder + " && cp " + std::string(ISOZ_BINARY) + " " + alone).c_str()) == 0);
+  const Run enc = runTraced(alone, "encode " + data("volumes/head_mr_vtk_48x62x42_uint8.raw.gz") + " --iso 60 -q -o " + file);
+  REQUIRE(enc.status == 0);
+  CHECK(enc.out.find("libisoz_tools.so") == std::string::npos);
+  const Run dec = runTraced(alone, "decode " + file + " -q -o " + mesh);
+  REQUIRE(dec.status == 0);
+  requireWatertightManifoldFile(mesh);
+  REQUIRE(std::system(("rm -rf " + folder).c_str()) == 0);
+#else
   const Run enc = runTraced(ISOZ_BINARY, "encode " + data("volumes/head_mr_vtk_48x62x42_uint8.raw.gz") +
                                              " --iso 60 -q -o " + file);
   REQUIRE(enc.status == 0);
@@ -328,6 +441,7 @@ TEST_CASE("decode runs without OpenVDB, and the commands that need it load the t
     CHECK(r.out.find("tools module") != std::string::npos);
   }
   REQUIRE(std::system(("rm -rf " + folder).c_str()) == 0);
+#endif
 }
 
 TEST_CASE("info names the format version and whether the geometry contexts are mixed", "[cli]") {

@@ -17,6 +17,20 @@ using namespace isoz::test;
 using Catch::Contains;
 using openvdb::Coord;
 
+// Whether this test program is built with AddressSanitizer: there the limited
+// .vdb read sets no memory limit (isoz/input/vdb_sandbox.h), and says so.
+#if defined(__SANITIZE_ADDRESS__)
+constexpr bool kAddressSanitizer = true;
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+constexpr bool kAddressSanitizer = true;
+#else
+constexpr bool kAddressSanitizer = false;
+#endif
+#else
+constexpr bool kAddressSanitizer = false;
+#endif
+
 namespace {
 
 InputOptions withIso(double iso) {
@@ -331,12 +345,19 @@ TEST_CASE("OpenVDB's reader is held to limits on hostile .vdb files", "[input][e
     if (entry.path().extension() != ".vdb") continue;
     ++files;
     CAPTURE(entry.path().filename().string());
-    const auto start = std::chrono::steady_clock::now();
-    CHECK_THROWS_AS(loadInput(entry.path().string()), InputError);
-    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    // The default limit is 2 s of CPU time for files this small; wall time on
-    // a loaded 2-core machine may be a few times more.
-    CHECK(seconds < 20);
+    // The outcome, not the time (times are the benchmarks'): one InputError
+    // that names the file and, for a broken limit, the limit and how to raise it.
+    std::string message;
+    try {
+      loadInput(entry.path().string());
+    } catch (const InputError& e) {
+      message = e.what();
+    }
+    CAPTURE(message);
+    CHECK_THAT(message, Contains(entry.path().filename().string()));
+    if (message.find("the file is corrupt, or raise the limit") != std::string::npos)
+      CHECK_THAT(message, (Contains("for more than 2 s of CPU time") || Contains("needs more than 1025 MiB")) &&
+                              Contains("--vdb-seconds") && Contains("--vdb-memory"));
   }
   CHECK(files >= 9);
 }
@@ -386,13 +407,19 @@ TEST_CASE("a .vdb read in a child process gives the same grid, or the same error
   CHECK_THAT(childMessage, Contains("no grid named 'no such grid'"));
   CHECK(childMessage == ownMessage);
 
-  // A limit a real file breaks names itself and how to raise it (where the
-  // memory limit is set: not under AddressSanitizer).
-  if (!input::limitsMemory()) return;
+  // A limit a real file breaks names itself and how to raise it, where the
+  // memory limit is set; under AddressSanitizer it is not, and the file reads.
+  // (The limit is on address space beyond what the process has: run alone,
+  // as ctest runs each test case, this process has not yet freed heap the
+  // child could reuse for the grid.)
   InputOptions tight;
   tight.vdbLimits = VdbReadLimits{};
   tight.vdbLimits->memoryBytes = 1;  // one byte more than the process has
-  CHECK_THROWS_WITH(loadInput(path, tight), Contains("OpenVDB needs more than 1 MiB to read") && Contains("--vdb-memory"));
+  CHECK(input::limitsMemory() == !kAddressSanitizer);
+  if (input::limitsMemory())
+    CHECK_THROWS_WITH(loadInput(path, tight), Contains("OpenVDB needs more than 1 MiB to read") && Contains("--vdb-memory"));
+  else
+    CHECK(loadInput(path, tight).grid->activeVoxelCount() == trusted.grid->activeVoxelCount());
 }
 
 // The limits themselves, on reads that break them for sure (OpenVDB's own
@@ -403,31 +430,29 @@ TEST_CASE("the limited read ends a read that outruns its CPU time, wall time or 
   VdbReadLimits limits;
   limits.cpuSeconds = 1;
   limits.memoryBytes = std::uint64_t(64) << 20;
-  const auto start = std::chrono::steady_clock::now();
+  // The outcomes, not the times: the message names the limit that ended the read.
   CHECK_THROWS_WITH(input::runLimited("spin.vdb", limits,
                                       [] {
                                         volatile std::uint64_t spin = 0;
                                         for (;;) spin = spin + 1;
                                       }),
                     Contains("OpenVDB read spin.vdb for more than 1 s of CPU time") && Contains("--vdb-seconds"));
-  CHECK(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() < 20);
   // A read that blocks uses no CPU: the wall-clock bound (4 x 1 s + 5 s) ends it.
-  const auto blocked = std::chrono::steady_clock::now();
   CHECK_THROWS_WITH(input::runLimited("blocked.vdb", limits,
                                       [] {
                                         for (;;) pause();
                                       }),
                     Contains("OpenVDB's read of blocked.vdb took more than 9 s of wall time"));
-  const double waited = std::chrono::duration<double>(std::chrono::steady_clock::now() - blocked).count();
-  CHECK(waited > 8);
-  CHECK(waited < 30);
-  if (!input::limitsMemory()) return;  // not under AddressSanitizer
-  CHECK_THROWS_WITH(input::runLimited("big.vdb", limits,
-                                      [] {
-                                        // A call of operator new itself: a new-expression may be elided.
-                                        ::operator delete(::operator new(std::size_t(1) << 30));  // 1 GiB > 64 MiB
-                                      }),
-                    Contains("OpenVDB needs more than 64 MiB to read big.vdb") && Contains("--vdb-memory"));
+  auto big = [] {
+    // A call of operator new itself: a new-expression may be elided.
+    ::operator delete(::operator new(std::size_t(1) << 30));  // 1 GiB > 64 MiB
+  };
+  CHECK(input::limitsMemory() == !kAddressSanitizer);
+  if (input::limitsMemory())
+    CHECK_THROWS_WITH(input::runLimited("big.vdb", limits, big),
+                      Contains("OpenVDB needs more than 64 MiB to read big.vdb") && Contains("--vdb-memory"));
+  else
+    CHECK_NOTHROW(input::runLimited("big.vdb", limits, big));  // under AddressSanitizer: no memory limit, said in --help
 }
 
 TEST_CASE("the grid a limited read hands back through its pipe is the file's grid, value for value", "[input][vdb]") {
