@@ -1,19 +1,6 @@
-// libFuzzer target: the sequence decoder (container, block motion, inter
-// frames), strict and, for inputs whose first byte is odd, as a prefix. Every
-// frame decodes to a closed manifold (a cut last frame to a watertight mesh),
-// or the input ends in one FormatError.
-#include "fuzz_support.h"
-#include "isoz/sequence.h"
+// libFuzzer target fuzz_sequence: what it checks is in fuzz_sequence_check.h.
+#include "fuzz_sequence_check.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  if (size < 1) return 0;
-  isoz::DecodeOptions o = isoz::fuzz::fuzzOptions();
-  o.allowPrefix = data[0] & 1;
-  data += 1, size -= 1;
-  try {
-    isoz::SequenceDecoder dec(data, size, o);
-    for (std::size_t k = 0; k < dec.frameCount() && k < 16; ++k) isoz::fuzz::checkSurface(dec.frame(k), "sequence frame");
-  } catch (const isoz::FormatError&) {
-  }
-  return 0;
+  return isoz::fuzz::sequenceTarget(data, size);
 }

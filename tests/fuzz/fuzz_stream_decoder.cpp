@@ -1,27 +1,6 @@
-// libFuzzer target: StreamDecoder fed in pieces the input chooses. The first
-// byte seeds the piece sizes; current() is asked for after some pieces. Every
-// surface it gives is watertight, until a FormatError ends the stream.
-#include "fuzz_support.h"
-#include "isoz/stream_decoder.h"
+// libFuzzer target fuzz_stream_decoder: what it checks is in fuzz_stream_decoder_check.h.
+#include "fuzz_stream_decoder_check.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  if (size < 1) return 0;
-  std::uint32_t state = data[0] * 2654435761u + 1;
-  ++data, --size;
-  isoz::StreamDecoder dec(isoz::fuzz::fuzzOptions());
-  std::size_t at = 0;
-  try {
-    while (at < size) {
-      state = state * 1664525u + 1013904223u;
-      const std::size_t piece = std::min<std::size_t>(size - at, 1 + (state >> 8) % 4096);
-      dec.append(data + at, piece);
-      at += piece;
-      if (((state >> 4) & 3) == 0 || at == size) {
-        const isoz::DecodedSurface& s = dec.current();
-        if (dec.headerReceived()) isoz::fuzz::checkSurface(s, "stream decoder");
-      }
-    }
-  } catch (const isoz::FormatError&) {
-  }
-  return 0;
+  return isoz::fuzz::streamDecoderTarget(data, size);
 }

@@ -106,39 +106,9 @@ end_header
 3 1 2 3
 PLY
 { printf '\x00'; cat "$tmp/tet.ply"; } >"$out/fuzz_mesh/tet_ply"
-cat >"$tmp/tet.stl" <<'STL'
-solid tet
-facet normal 0 0 -1
-outer loop
-vertex 0 0 0
-vertex 0 1 0
-vertex 1 0 0
-endloop
-endfacet
-facet normal 0 -1 0
-outer loop
-vertex 0 0 0
-vertex 1 0 0
-vertex 0 0 1
-endloop
-endfacet
-facet normal -1 0 0
-outer loop
-vertex 0 0 0
-vertex 0 0 1
-vertex 0 1 0
-endloop
-endfacet
-facet normal 1 1 1
-outer loop
-vertex 1 0 0
-vertex 0 1 0
-vertex 0 0 1
-endloop
-endfacet
-endsolid tet
-STL
-{ printf '\x03'; cat "$tmp/tet.stl"; } >"$out/fuzz_mesh/tet_stl"
+# Byte 3: a gzipped OFF (the encoder refuses .stl by its extension).
+printf 'OFF\n4 4 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n' >"$tmp/tet.off"
+{ printf '\x03'; gzip -9n -c "$tmp/tet.off"; } >"$out/fuzz_mesh/tet_off_gz"
 
 # .vdb: a small level-set sphere written by OpenVDB (byte 0 odd: select the
 # grid 'ls_sphere' by name).
