@@ -45,6 +45,7 @@
 
 #include <openvdb/openvdb.h>
 
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <functional>
@@ -57,6 +58,7 @@
 #include "isoz/input/vertex_placement.h"
 #include "isoz/metrics/triangle_index.h"
 #include "isoz/topology.h"
+#include "support/quantisation_bound.h"
 
 using namespace isoz;
 
@@ -176,17 +178,26 @@ InputGrid exactGrid(const Shape& s) {
 struct Run {
   std::vector<Vec3> placed, decoded;  // world coordinates of the surface vertices
   double rmax = 0;                    // max |placed - predicted| (world)
+  GeometryParams params;              // the bins and ranges the stream carries
   PolygonMesh mesh;                   // decoded, world coordinates
 };
 
-Run encodeDecode(const Shape& s, Placement placement, int binsTangent, int binsNormal) {
+// Expert bins, every residual in its nearest bin: what the half-bin
+// quantisation term at the top assumes.
+EncodeOptions nearestBins(int binsTangent, int binsNormal) {
+  EncodeOptions opt;
+  opt.binsTangent = binsTangent;
+  opt.binsNormal = binsNormal;
+  opt.rdoTangent = 0;
+  opt.rdoNormal = 0;
+  return opt;
+}
+
+Run encodeDecode(const Shape& s, Placement placement, const EncodeOptions& opt) {
   const InputGrid in = exactGrid(s);
   const BuiltOctree built = buildOctree(in);
   const std::vector<SurfaceVertex> vertices = surfaceVertices(built.octree);
   const std::vector<Vec3> placed = placeVertices(in, built.octree, vertices, placement);
-  EncodeOptions opt;
-  opt.binsTangent = binsTangent;
-  opt.binsNormal = binsNormal;
   std::vector<Vec3> quantised;
   const std::vector<std::uint8_t> bytes = encodeStream(built.octree, built.header, opt, nullptr, &placed, &quantised);
   const std::vector<std::uint8_t> plain = encodeStream(built.octree, built.header, opt);
@@ -203,6 +214,7 @@ Run encodeDecode(const Shape& s, Placement placement, int binsTangent, int binsN
     return Vec3{w[0], w[1], w[2]};
   };
   Run r;
+  r.params = test::streamGeometryParams(bytes, d.decoded.stats.bricks);
   for (const Vec3& p : placed) r.placed.push_back(world(p));
   for (std::size_t i = 0; i < placed.size(); ++i) r.rmax = std::max(r.rmax, kH * len(sub(placed[i], predicted[i])));
   REQUIRE(r.rmax <= std::sqrt(3.0) * kH);
@@ -294,6 +306,38 @@ double quantMax(double rmax, int bt, int bn) {
 }
 double quantRms(double rmax, int bt, int bn) { return quantMax(rmax, bt, bn) / std::sqrt(3.0); }
 
+// The default encoder's: rate-distortion optimised tangent bins, a tangent
+// residual within one and a half of its axis's bins (the nearest bin's
+// neighbour), the normal one within half a bin, the bins' widths those the
+// stream carries (support/quantisation_bound.h); world units.
+double quantMaxOptimised(const GeometryParams& p, const EncodeOptions& o) { return kH * test::quantisationBound(p, o); }
+
+// A thin plate: 12.2 x 12.2 voxels, 2.4 voxels thick (a box; faces off the
+// lattice). Its two large faces are 2.4 voxels apart, so the central
+// differences of the corners between them straddle the mid-plane.
+constexpr double kPlateHalf[3] = {6.1, 6.1, 0.6};
+
+Shape plateShape() {
+  return {"plate 2.4 h",
+          [](const Vec3& p) {
+            double qmax = -1e300, out2 = 0;
+            for (int a = 0; a < 3; ++a) {
+              const double q = std::fabs(p[a] - kC[a]) - kPlateHalf[a];
+              qmax = std::max(qmax, q);
+              if (q > 0) out2 += q * q;
+            }
+            return qmax > 0 ? std::sqrt(out2) : qmax;
+          },
+          0,
+          kPlateHalf[0] + 1,
+          [](std::mt19937& rng) {
+            std::uniform_real_distribution<double> u(-1, 1);
+            Vec3 p{u(rng) * kPlateHalf[0], u(rng) * kPlateHalf[1], u(rng) < 0 ? -kPlateHalf[2] : kPlateHalf[2]};
+            return Vec3{kC[0] + p[0], kC[1] + p[1], kC[2] + p[2]};
+          },
+          0};
+}
+
 }  // namespace
 
 TEST_CASE("decoded sphere and torus stay within the derived distance of the exact surface", "[accuracy]") {
@@ -302,7 +346,7 @@ TEST_CASE("decoded sphere and torus stay within the derived distance of the exac
       CAPTURE(s.name, bt, bn);
       // Barycenter placement: the derivation above.
       const double placeBound = s.kappa * kH * kH / 2 + kClamp + kEta;
-      const Run r = encodeDecode(s, Placement::Barycenter, bt, bn);
+      const Run r = encodeDecode(s, Placement::Barycenter, nearestBins(bt, bn));
       const Stats placed = vertexDistance(s, r.placed);
       CHECK(placed.max <= placeBound);
       // Each decoded vertex is within dq of its placed one...
@@ -346,7 +390,7 @@ TEST_CASE("QEF placement keeps the cube's sharp edges, barycenter rounds them", 
     return n;
   };
   Stats edge[2], face[2];
-  const Run runs[2] = {encodeDecode(s, Placement::Barycenter, 64, 64), encodeDecode(s, Placement::Qef, 64, 64)};
+  const Run runs[2] = {encodeDecode(s, Placement::Barycenter, nearestBins(64, 64)), encodeDecode(s, Placement::Qef, nearestBins(64, 64))};
   // The same vertices (same octree) for both, classified by the barycenter's position.
   std::vector<std::size_t> edgeVertices, faceVertices;
   for (std::size_t i = 0; i < runs[0].placed.size(); ++i) {
@@ -382,4 +426,81 @@ TEST_CASE("QEF placement keeps the cube's sharp edges, barycenter rounds them", 
   }
   CHECK(edge[1].max < edge[0].max);
   CHECK(edge[1].rms < edge[0].rms);
+}
+
+// The default path, as `isoz encode` runs it on a level set: QEF placement,
+// 6 / 20 expert bins, rate-distortion optimised tangent bins; positions taken
+// from the DECODED mesh and compared with the exact surface.
+//
+// QEF placement has no derivation here as tight as the barycenter's: on the
+// smooth shapes it is held to the barycenter's derived bound (it solves the
+// crossings' tangent planes, which the barycenter only averages), and on the
+// faces of the cube and the plate to the exact bound of a flat face (every
+// crossing exact, every normal exact: the QEF point is on the plane).
+TEST_CASE("the default pipeline (QEF, optimised tangent bins) stays within derived bounds of the exact surface",
+          "[accuracy][default]") {
+  const EncodeOptions opt;  // the encoder's defaults
+  REQUIRE(opt.rdoTangent > 0);
+  for (const Shape& s : {sphereShape(), torusShape()}) {
+    CAPTURE(s.name);
+    const double placeBound = s.kappa * kH * kH / 2 + kClamp + kEta;
+    const Run r = encodeDecode(s, Placement::Qef, opt);
+    CHECK(vertexDistance(s, r.placed).max <= placeBound);
+    const double dq = quantMaxOptimised(r.params, opt);
+    std::vector<Vec3> decoded(r.mesh.positions.begin(), r.mesh.positions.begin() + std::ptrdiff_t(r.decoded.size()));
+    double moved = 0;
+    for (std::size_t i = 0; i < r.placed.size(); ++i) moved = std::max(moved, len(sub(decoded[i], r.placed[i])));
+    CHECK(moved <= dq);
+    const Stats vert = vertexDistance(s, decoded);
+    CHECK(vert.max <= placeBound + dq);
+    double l = 0;
+    const Stats m2s = meshToSurface(s, r.mesh, &l);
+    const Stats s2m = surfaceToMesh(s, r.mesh);
+    CHECK(m2s.max <= placeBound + dq + s.kappa * l * l / 6);
+    CHECK(s2m.max <= std::sqrt(3.0) * kH + dq);
+    const MeshTopology t = computeTopology(r.mesh);
+    CHECK(t.watertight);
+    REQUIRE(t.genus);
+    CHECK(*t.genus == s.genus);
+    std::printf("default %-14s: decoded vertices max %.4f h (bound %.4f h), moved by quantisation max %.4f h (bound %.4f h); "
+                "mesh->surface max %.4f h (bound %.4f h); surface->mesh max %.4f h (bound %.4f h)\n",
+                s.name, vert.max / kH, (placeBound + dq) / kH, moved / kH, dq / kH, m2s.max / kH,
+                (placeBound + dq + s.kappa * l * l / 6) / kH, s2m.max / kH, (std::sqrt(3.0) * kH + dq) / kH);
+  }
+  // Flat faces: the vertices of cells 3 h from any other face are exact but
+  // for the clamp and the rounding; decoded, within dq more.
+  struct Box {
+    Shape shape;
+    std::array<double, 3> half;
+  };
+  for (const Box& b : {Box{cubeShape(), {kB, kB, kB}}, Box{plateShape(), {kPlateHalf[0], kPlateHalf[1], kPlateHalf[2]}}}) {
+    const Shape& s = b.shape;
+    CAPTURE(s.name);
+    const Run r = encodeDecode(s, Placement::Qef, opt);
+    const double dq = quantMaxOptimised(r.params, opt);
+    std::vector<Vec3> onFace;
+    for (std::size_t i = 0; i < r.placed.size(); ++i) {
+      const Vec3& p = r.placed[i];
+      int near = 0, clear = 0;
+      for (int a = 0; a < 3; ++a) {
+        const double d = std::fabs(std::fabs(p[a] - kC[a]) - b.half[a]);
+        near += d <= kH;
+        clear += std::fabs(p[a] - kC[a]) <= b.half[a] - 3 * kH;
+      }
+      if (near == 1 && clear == 2) onFace.push_back(r.mesh.positions[i]);
+    }
+    REQUIRE(onFace.size() > 2 * 300);
+    const Stats face = vertexDistance(s, onFace);
+    CHECK(face.max <= kClamp + kEta + dq);
+    const MeshTopology t = computeTopology(r.mesh);
+    CHECK(t.watertight);
+    REQUIRE(t.genus);
+    CHECK(*t.genus == 0);
+    double l = 0;
+    const Stats s2m = surfaceToMesh(s, r.mesh);
+    CHECK(s2m.max <= std::sqrt(3.0) * kH + dq);
+    std::printf("default %-14s: %zu face vertices decoded max %.4f h (bound %.4f h); surface->mesh max %.4f h (bound %.4f h)\n",
+                s.name, onFace.size(), face.max / kH, (kClamp + kEta + dq) / kH, s2m.max / kH, (std::sqrt(3.0) * kH + dq) / kH);
+    (void)l;
+  }
 }

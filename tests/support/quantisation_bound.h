@@ -16,9 +16,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 #include <vector>
 
 #include "isoz/codec.h"
+#include "isoz/core/codec/geometry_params.h"
+#include "isoz/core/format/byte_io.h"
+#include "isoz/core/format/stream_format.h"
+#include "isoz/core/format/substreams.h"
 
 namespace isoz::test {
 
@@ -56,6 +61,33 @@ inline double quantisationBound(double rmax, const EncodeOptions& o) {
   const double fn = o.rdoNormal > 0 && o.mixedGeometry && o.scheme == ContextScheme::Isoz ? 1.5 : 0.5;
   const double t = 2 * ft / o.binsTangent, n = 2 * fn / o.binsNormal;
   return rmax * std::sqrt(2 * t * t + n * n) * (1 + 1e-6);
+}
+
+// The geometry parameters a complete stream carries (the 'N' chunk's shared
+// part, docs/FORMAT.md); `bricks`: the stream's brick count (a decode's
+// stats.bricks).
+inline GeometryParams streamGeometryParams(const std::vector<std::uint8_t>& bytes, std::size_t bricks) {
+  const ParsedStream parsed = parseStream(bytes.data(), bytes.size());
+  for (const ChunkView& v : parsed.chunks)
+    if (v.type == ChunkType::GeometryNormal) {
+      const SubstreamTable t = readSubstreams(bytes.data() + v.offset, v.available, v.length, bricks, "geometry normals");
+      ByteReader r(t.shared.data, t.shared.length, "geometry parameters");
+      return GeometryParams::read(r);
+    }
+  throw std::runtime_error("the stream has no geometry");
+}
+
+// The tighter bound from the bins the stream uses: each axis within f of
+// its bin width (hi - lo) / B, f as above.
+inline double quantisationBound(const GeometryParams& p, const EncodeOptions& o) {
+  const double ft = optimisedTangentBins(o) ? 1.5 : 0.5;
+  const double fn = o.rdoNormal > 0 && o.mixedGeometry && o.scheme == ContextScheme::Isoz ? 1.5 : 0.5;
+  double sum = 0;
+  for (int a = 0; a < 3; ++a) {
+    const double w = (double(p.hi[std::size_t(a)]) - double(p.lo[std::size_t(a)])) / p.bins(a) * (a == 2 ? fn : ft);
+    sum += w * w;
+  }
+  return std::sqrt(sum) * (1 + 1e-9);
 }
 
 }  // namespace isoz::test
