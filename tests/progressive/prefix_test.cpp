@@ -8,6 +8,7 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <map>
 
 #include "isoz/distance.h"
 #include "isoz/input.h"
@@ -15,7 +16,9 @@
 #include "isoz/mesh_io.h"
 #include "isoz/stream_decoder.h"
 #include "isoz/topology.h"
+#include <openvdb/tools/VolumeToMesh.h>
 #include "progressive/progressive_support.h"
+#include "support/quantisation_bound.h"
 #include "support/shapes.h"
 #include "support/shared_data.h"
 
@@ -226,10 +229,11 @@ void checkShipped(const std::string& relative, const InputOptions& opt, const st
     d.dropDegenerateFaces = true;
     const DistanceReport r = surfaceDistance(full.mesh, ref, d);
     CHECK(r.aToB.max <= bound);
-    CHECK(r.aToB.rms <= bound);
     CHECK(r.aToB.max > 0);  // a lossy pipeline, measured
-    std::printf("%-42s decoded -> original max %.3f h, rms %.3f h (bound %.3f h)\n", relative.c_str(), r.aToB.max / h,
-                r.aToB.rms / h, bound / h);
+    // (No RMS check: the bound above is on the largest distance, and an RMS
+    // bound would have to model where in its cell a vertex lies.)
+    std::printf("%-42s decoded -> original max %.3f h, rms %.3f h (bound %.3f h); original -> decoded max %.3f h\n",
+                relative.c_str(), r.aToB.max / h, r.aToB.rms / h, bound / h, r.bToA.max / h);
   }
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   std::printf("%-42s %2d levels %7zu bytes %7zu faces %3zu prefixes (%zu meshes) %6.2f s\n", relative.c_str(), e.levels,
@@ -386,4 +390,109 @@ TEST_CASE("every byte of a small real stream decodes to a watertight surface", "
   CHECK(decoder.complete());
   CHECK(decoder.current().decoded.octree == e.octree);
   std::printf("byte sweep: %zu bytes, %zu prefixes with a surface, %zu connectivities\n", bytes.size(), surfaces, meshes);
+}
+
+namespace {
+
+// OpenVDB's own mesher (volumeToMesh, adaptivity 0) of the input grid at the
+// input's iso value, world coordinates: a reference made without isoz.
+PolygonMesh openVdbMesh(const InputGrid& in) {
+  std::vector<openvdb::Vec3s> points;
+  std::vector<openvdb::Vec3I> triangles;
+  std::vector<openvdb::Vec4I> quads;
+  openvdb::tools::volumeToMesh(*in.grid, points, triangles, quads, in.iso, 0.0);
+  PolygonMesh m;
+  for (const openvdb::Vec3s& p : points) m.addVertex({p[0], p[1], p[2]});
+  for (const openvdb::Vec3I& t : triangles) {
+    const std::uint32_t v[3] = {t[0], t[1], t[2]};
+    m.addFace(v, 3);
+  }
+  for (const openvdb::Vec4I& q : quads) {
+    const std::uint32_t v[4] = {q[0], q[1], q[2], q[3]};
+    m.addFace(v, 4);
+  }
+  return m;
+}
+
+double longestEdge(const PolygonMesh& mesh) {
+  const PolygonMesh tri = triangulated(mesh);
+  double l = 0;
+  for (std::size_t f = 0; f < tri.faceCount(); ++f)
+    for (int k = 0; k < 3; ++k) {
+      const Vec3 &a = tri.positions[tri.face(f)[k]], &b = tri.positions[tri.face(f)[(k + 1) % 3]];
+      l = std::max(l, std::hypot(a[0] - b[0], a[1] - b[1], a[2] - b[2]));
+    }
+  return l;
+}
+
+}  // namespace
+
+// The decoded surface of a level set and of a raw volume against OpenVDB's
+// mesh of the same grid at the same iso value, both ways. Both meshers put one
+// vertex in each cell whose corners change sign (the same cells: the same
+// samples), so a decoded vertex is within the cell's diagonal sqrt(3) h of the
+// reference's vertex of that cell plus the quantisation error dq, and the
+// other way round; a point of a triangle is within l / sqrt(3) of one of its
+// vertices (l: that mesh's longest edge). Each direction: <= sqrt(3) h + dq +
+// l / sqrt(3), h the voxel. RMS, for each direction: at most the RMS of its
+// terms' bounds, with dq at its RMS for a uniform error in a bin and a half.
+TEST_CASE("decoded level sets and volumes against OpenVDB's mesh of the same grid, both ways", "[prefix][reference]") {
+  for (const auto& [relative, opt] : {std::pair<std::string, InputOptions>{"vdb/sphere.vdb", {}},
+                                      {"volumes/hydrogen_orbital_64x64x64_float32le.raw.gz", iso(0.1)},
+                                      {"volumes/skull_cgal_64x64x64_float32le.raw.gz", iso(2.9)}}) {
+    CAPTURE(relative);
+    const InputGrid in = loadInput(sharedData(relative), opt);
+    const PolygonMesh ref = openVdbMesh(in);
+    REQUIRE(ref.faceCount() > 0);
+    const Encoded e = encodeFile(sharedData(relative), opt);
+    const DecodedSurface full = decodeSurface(e.bytes.data(), e.bytes.size());
+    REQUIRE(full.decoded.complete);
+    const GridTransform& tr = full.decoded.header.transform;
+    REQUIRE(tr.isScaleTranslate());
+    const double h = std::max({std::fabs(tr.affine[0]), std::fabs(tr.affine[5]), std::fabs(tr.affine[10])});
+    const double dq = quantisationBound(e) * h;
+    const double la = longestEdge(full.mesh), lb = longestEdge(ref);
+    DistanceOptions d;
+    d.samples = 20000;
+    d.dropDegenerateFaces = true;
+    const DistanceReport r = surfaceDistance(full.mesh, ref, d);
+    const double boundA = std::sqrt(3.0) * h + dq + la / std::sqrt(3.0), boundB = std::sqrt(3.0) * h + dq + lb / std::sqrt(3.0);
+    CHECK(r.aToB.max <= boundA);
+    CHECK(r.bToA.max <= boundB);
+    CHECK(r.aToB.max > 0);
+    // Volumes: isoz places a vertex at the barycenter of its cell's linear edge
+    // crossings (kept 1e-3 of an edge from its ends), as OpenVDB does, so each
+    // decoded vertex is within dq + 1e-3 sqrt(3) h (+ float rounding) of the
+    // reference's vertex in the same cell: a tight check of every position.
+    // (Where a cell holds two sheets the meshers may split it differently:
+    // the skull has such cells, the orbital none.)
+    if (defaultPlacement(in) == Placement::Barycenter && relative.find("hydrogen") != std::string::npos) {
+      std::map<std::array<long, 3>, std::vector<Vec3>> byCell;
+      for (const Vec3& p : ref.positions)
+        byCell[{long(std::floor(p[0] / h)), long(std::floor(p[1] / h)), long(std::floor(p[2] / h))}].push_back(p);
+      double worst = 0;
+      for (std::size_t i = 0; i < full.decoded.vertexPositions.size(); ++i) {
+        const Vec3& p = full.mesh.positions[i];
+        const std::array<long, 3> c{long(std::floor(p[0] / h)), long(std::floor(p[1] / h)), long(std::floor(p[2] / h))};
+        double nearest = 1e300;
+        for (long dz = -1; dz <= 1; ++dz)
+          for (long dy = -1; dy <= 1; ++dy)
+            for (long dx = -1; dx <= 1; ++dx) {
+              const auto it = byCell.find({c[0] + dx, c[1] + dy, c[2] + dz});
+              if (it == byCell.end()) continue;
+              for (const Vec3& q : it->second) nearest = std::min(nearest, std::hypot(p[0] - q[0], p[1] - q[1], p[2] - q[2]));
+            }
+        worst = std::max(worst, nearest);
+      }
+      // The quantisation term from the bins the stream carries (tighter than dq).
+      const double bins = quantisationBound(streamGeometryParams(e.bytes, full.decoded.stats.bricks), EncodeOptions{}) * h;
+      const double vertexBound = bins + 1e-3 * std::sqrt(3.0) * h + 1e-5 * h;
+      CHECK(worst <= vertexBound);
+      std::printf("%-42s decoded vertices at most %.4f h from OpenVDB's (bound %.4f h)\n", relative.c_str(), worst / h,
+                  vertexBound / h);
+    }
+    std::printf("%-42s decoded -> OpenVDB mesh max %.3f h rms %.3f h (bound %.3f h); OpenVDB -> decoded max %.3f h rms %.3f h "
+                "(bound %.3f h)\n",
+                relative.c_str(), r.aToB.max / h, r.aToB.rms / h, boundA / h, r.bToA.max / h, r.bToA.rms / h, boundB / h);
+  }
 }
