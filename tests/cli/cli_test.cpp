@@ -151,10 +151,17 @@ TEST_CASE("bad input gives one clear error line and a non-zero exit", "[cli]") {
 }
 
 TEST_CASE("encode --error: a finer error gives more bytes and less distortion; bad values are refused", "[cli]") {
-  const std::string in = data("volumes/head_mr_vtk_48x62x42_uint8.raw.gz") + " --iso 60 -q";
-  const std::string ref = tmp("err_ref.ply"), file = tmp("err.isoz"), mesh = tmp("err.ply");
-  REQUIRE(run("encode " + in + " --error 0.002 -o " + file).status == 0);
-  REQUIRE(run("decode " + file + " --triangulate -q -o " + ref).status == 0);
+  // The distortion is measured against an independent reference: the mesh
+  // the level set was made from (vdb/eight_ls_128.vdb is meshes/eight.off
+  // scan-converted, data/MANIFEST.md), not against isoz's own finer decode.
+  const std::string in = data("vdb/eight_ls_128.vdb") + " -q";
+  const std::string ref = data("meshes/eight.off"), file = tmp("err.isoz"), mesh = tmp("err.ply");
+  auto rmsToInput = [&](const std::string& decoded) {
+    Run dist = run("distance " + decoded + " " + ref + " --json --drop-degenerate");
+    CAPTURE(dist.out);
+    REQUIRE(dist.status == 0);
+    return nlohmann::json::parse(dist.out)["rms_e4"].get<double>();
+  };
   long previousBytes = 0;
   double previousRms = 1e9;
   for (const char* e : {"0.1", "0.05", "0.025", "0.0125"}) {
@@ -165,22 +172,25 @@ TEST_CASE("encode --error: a finer error gives more bytes and less distortion; b
     CHECK(j["bins"]["tangent"].get<int>() % 2 == 1);
     CHECK(j["error"]["normal"].get<double>() == Approx(std::atof(e)));
     REQUIRE(run("decode " + file + " --triangulate -q -o " + mesh).status == 0);
-    Run dist = run("distance " + mesh + " " + ref + " --json --drop-degenerate");
-    REQUIRE(dist.status == 0);
-    const double rms = nlohmann::json::parse(dist.out)["rms_e4"].get<double>();
+    const double rms = rmsToInput(mesh);
     const long bytes = j["bytes_total"].get<long>();
     CAPTURE(bytes, rms);
     CHECK(bytes > previousBytes);
     CHECK(rms < previousRms);
-    previousBytes = bytes;
-    previousRms = rms;
     // --nearest-bins: every residual in its nearest bin, so more bytes. (Not
     // always less RMS: nearest bins minimise each vertex's error, not the
-    // surface's; the per-vertex bounds are geometry_codec_test's.)
+    // surface's; the per-vertex bounds are geometry_codec_test's.) Its
+    // distortion at this error is still below that of the coarser error.
     Run nearest = run("encode " + in + " --error " + e + " --nearest-bins --json -o " + file);
     REQUIRE(nearest.status == 0);
     CHECK(nlohmann::json::parse(nearest.out)["bytes_total"].get<long>() > bytes);
     REQUIRE(run("decode " + file + " --triangulate -q -o " + mesh).status == 0);
+    requireWatertightManifoldFile(mesh);
+    const double nearestRms = rmsToInput(mesh);
+    CAPTURE(nearestRms);
+    CHECK(nearestRms < previousRms);
+    previousBytes = bytes;
+    previousRms = rms;
   }
   for (const char* bad : {"--error 0", "--error -0.1", "--error 5", "--error abc", "--error 0.05 --bins-normal 12",
                           "--error 0.05 --no-geometry"}) {
@@ -190,7 +200,6 @@ TEST_CASE("encode --error: a finer error gives more bytes and less distortion; b
     if (std::string(bad) != "--error abc") CHECK(r.out.rfind("isoz: error: ", 0) == 0);  // else CLI11's message
     CHECK(r.out.find("--error") != std::string::npos);
   }
-  std::remove(ref.c_str());
   std::remove(file.c_str());
   std::remove(mesh.c_str());
 }
