@@ -1,6 +1,7 @@
 # cmake -P consume.cmake: installs the build tree into a fresh prefix, then
 # builds and runs the two consumer projects against it (tests/package/).
-# Variables: BUILD_DIR, SOURCE, WORK, CXX, GENERATOR, DATA, PYTHON.
+# Variables: BUILD_DIR, SOURCE, WORK, CXX, GENERATOR, DATA, PYTHON,
+# PYTHON_MODULE (1 when the build has the Python module).
 function(run)
   execute_process(COMMAND ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
   if(NOT rc EQUAL 0)
@@ -11,8 +12,8 @@ endfunction()
 
 set(vdb "${DATA}/vdb/sphere.vdb")
 if(NOT EXISTS "${vdb}")
-  message("shared data not found: ${vdb}")  # the test's SKIP_REGULAR_EXPRESSION
-  return()
+  # A data test never skips: missing data fails it (tests/support/shared_data.h).
+  message(FATAL_ERROR "shared data file ${vdb} is missing (configure with -DISOZ_SHARED_DATA=/path/to/shared/data)")
 endif()
 
 file(REMOVE_RECURSE "${WORK}")
@@ -52,8 +53,13 @@ if(NOT a STREQUAL b)
   message(FATAL_ERROR "encode_vdb wrote other bytes than isoz encode")
 endif()
 
-# The installed Python module imports from the prefix.
-if(PYTHON AND EXISTS "${prefix}/lib/python3/dist-packages/isoz/__init__.py")
+# The installed Python module imports from the prefix. A build with the
+# module (PYTHON_MODULE) must install it: its absence is the failure to catch.
+if(PYTHON_MODULE AND NOT EXISTS "${prefix}/lib/python3/dist-packages/isoz/__init__.py")
+  message(FATAL_ERROR "the build has the Python module, but the install has no "
+                      "${prefix}/lib/python3/dist-packages/isoz/__init__.py")
+endif()
+if(PYTHON_MODULE)
   run(${CMAKE_COMMAND} -E env "PYTHONPATH=${prefix}/lib/python3/dist-packages" ${PYTHON} -c
       "import isoz\nprint(isoz.__file__)\nprint(isoz.info(open('${WORK}/cli.isoz', 'rb').read())['vertices'])")
   if(NOT out MATCHES "^${prefix}/lib/python3/dist-packages/isoz/__init__.py\n${vertices}\n")

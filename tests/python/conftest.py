@@ -16,7 +16,8 @@ DATA = os.environ.get("ISOZ_SHARED_DATA", os.path.join(os.path.dirname(__file__)
 def data(*parts):
     path = os.path.join(DATA, *parts)
     if not os.path.exists(path):
-        pytest.skip("shared data not found: " + path)
+        # A data test never skips (tests/support/shared_data.h): missing data fails it.
+        pytest.fail("shared data file %s is missing (configure with -DISOZ_SHARED_DATA=/path/to/shared/data)" % path)
     return path
 
 

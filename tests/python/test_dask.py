@@ -8,8 +8,9 @@ import pytest
 
 import isoz
 
-pyopenvdb = pytest.importorskip("pyopenvdb")
-distributed = pytest.importorskip("distributed")
+# Dependencies of the suite (.ci/install-deps.sh): missing, the test fails, never skips.
+import distributed  # noqa: E402
+import pyopenvdb  # noqa: E402
 
 EXAMPLES = os.path.join(os.environ.get("ISOZ_SOURCE_DIR", os.path.join(os.path.dirname(__file__), "../..")),
                         "python", "examples")

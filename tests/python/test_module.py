@@ -215,7 +215,9 @@ def test_mesh_write(tmp_path, stream):
 
 # ---------------------------------------------------------------- pyopenvdb
 
-pyopenvdb = pytest.importorskip("pyopenvdb")
+# A dependency of the suite (.ci/install-deps.sh, python3-openvdb): missing, the
+# module fails to import and every test of it fails, instead of skipping.
+import pyopenvdb  # noqa: E402
 
 
 def test_the_bridge_is_built():
@@ -382,14 +384,30 @@ def test_sequence_of_arrays_gives_the_cli_sequence_of_files(tmp_path):
     assert np.array_equal(isoz.decode_frame(data, 2).faces, dec.frame(2).faces)
 
 
-def test_nearest_bins_costs_bytes_and_keeps_every_residual_nearest():
-    volume = moving_volumes()[0]
-    default = isoz.encode(volume, iso=300, error=0.02)
-    nearest = isoz.encode(volume, iso=300, error=0.02, nearest_bins=True)
+def test_nearest_bins_costs_bytes_and_both_stay_within_the_error_of_the_input_sphere():
+    # The input is the exact distance to a sphere (radius R, voxel 1): the
+    # decoded vertices are compared with it, not with another decode.
+    # Barycenter placement (a volume's default) is within kappa h^2 / 2 + 1e-3 h
+    # of the surface (tests/accuracy/exact_surface_test.cpp, kappa = 1 / (R - 2
+    # sqrt(3)) near it); --error E puts each residual within E along the normal
+    # and 2.5 E along each tangent, the default optimised tangent bins within 3 x
+    # 2.5 E (docs/FORMAT.md).
+    n, R, E = 40, 11.3, 0.02
+    z, y, x = np.mgrid[0:n, 0:n, 0:n].astype(np.float64)
+    c = np.array([n / 2 + 0.137, n / 2 - 0.211, n / 2 + 0.093])
+    volume = (R - np.sqrt((x - c[0]) ** 2 + (y - c[1]) ** 2 + (z - c[2]) ** 2)).astype(np.float32)
+    default = isoz.encode(volume, iso=0, inside="above", error=E)
+    nearest = isoz.encode(volume, iso=0, inside="above", error=E, nearest_bins=True)
     assert len(nearest) > len(default)
     a, b = isoz.decode(default), isoz.decode(nearest)
     assert np.array_equal(a.faces, b.faces)
     assert not np.array_equal(a.vertices, b.vertices)
+    place = 0.5 / (R - 2 * np.sqrt(3)) + 1e-3 + 1e-5
+    for mesh, tangent in ((b, 2.5 * E), (a, 3 * 2.5 * E)):
+        off = np.abs(np.linalg.norm(mesh.vertices.astype(np.float64) - c, axis=1) - R)
+        bound = place + np.sqrt(2 * tangent ** 2 + E ** 2)
+        assert mesh.vertices.shape[0] > 1000
+        assert off.max() <= bound, (off.max(), bound)
 
 
 def test_sequence_motion_and_geometry_reference_switch_contexts_not_vertices():

@@ -26,7 +26,7 @@ def python_blocks():
 
 def test_readme_python_examples(tmp_path, monkeypatch):
     if not os.path.isdir(DATA):
-        pytest.skip("shared data not found")
+        pytest.fail("shared data folder %s is missing (configure with -DISOZ_SHARED_DATA=...)" % DATA)
     (tmp_path / "shared").mkdir()
     os.symlink(os.path.abspath(DATA), tmp_path / "shared" / "data")
     work = tmp_path / "work"
