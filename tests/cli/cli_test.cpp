@@ -1,6 +1,7 @@
 // The isoz command line as a user meets it: real files, real exit codes.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <array>
 #include <cstdio>
 #include <cstdlib>
@@ -9,6 +10,7 @@
 #include <iterator>
 #include <limits>
 #include <regex>
+#include <set>
 #include <string>
 #include <sys/wait.h>
 
@@ -470,4 +472,113 @@ TEST_CASE("info names the format version and whether the geometry contexts are m
     CHECK((text.out.find("mixed geometry") != std::string::npos) == mixed);
     CHECK((text.out.find("ranked bins (format 2.5)") != std::string::npos) == mixed);
   }
+}
+
+namespace {
+
+// The vertices of an OBJ file that isoz wrote ("v x y z" lines), as text, so
+// that two decodes compare exactly.
+std::vector<std::array<double, 3>> objVertices(const std::string& path) {
+  std::ifstream in(path);
+  REQUIRE(in);
+  std::vector<std::array<double, 3>> out;
+  std::string tag;
+  while (in >> tag) {
+    if (tag == "v") {
+      std::array<double, 3> p{};
+      in >> p[0] >> p[1] >> p[2];
+      out.push_back(p);
+    }
+    std::string rest;
+    std::getline(in, rest);
+  }
+  return out;
+}
+
+std::string fileBytes(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  REQUIRE(in);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+}  // namespace
+
+TEST_CASE("decode --bbox: index space with the domain's origin, argument errors, no sequences", "[cli][bbox]") {
+  // eight_ls_128.vdb: voxel 0.00780178, domain origin (-32, -14, -64) in index
+  // space, 8 bricks at --brick-level 2. The box is in the input grid's index
+  // space, so it must be placed with the origin: every vertex of the full
+  // decode inside the box (a voxel in from its faces) is in the --bbox decode,
+  // at the same position, and the decode outside it stays coarse (fewer
+  // vertices). A box taken as lattice coordinates would miss most of them.
+  const std::string file = tmp("bbox.isoz"), full = tmp("bbox_full.obj"), part = tmp("bbox_part.obj");
+  REQUIRE(run("encode " + data("vdb/eight_ls_128.vdb") + " --brick-level 2 -q -o " + file).status == 0);
+  REQUIRE(run("decode " + file + " -q -o " + full).status == 0);
+  const double voxel = 0.00780178;
+  const std::array<double, 3> lo{-32, -14, -64}, hi{0, 16, 0};
+  const Run r = run("decode " + file + " --bbox -32,-14,-64,0,16,0 --check -o " + part);
+  CAPTURE(r.out);
+  REQUIRE(r.status == 0);
+  CHECK(decodeSaysWatertightManifold(r.out));
+  CHECK(r.out.find("bricks 6/8 (--bbox)") != std::string::npos);
+  const auto all = objVertices(full), some = objVertices(part);
+  CHECK(some.size() < all.size());
+  std::set<std::array<double, 3>> have(some.begin(), some.end());
+  std::size_t inside = 0, missing = 0;
+  for (const auto& p : all) {
+    bool in = true;
+    for (int a = 0; a < 3; ++a) in = in && p[a] / voxel >= lo[a] + 1 && p[a] / voxel <= hi[a] - 1;
+    if (!in) continue;
+    ++inside;
+    missing += !have.count(p);
+  }
+  CAPTURE(inside, missing);
+  CHECK(inside > 1000);
+  CHECK(missing == 0);
+  // The whole index domain: every brick, the full mesh's vertices (the
+  // region decode orders them its own way).
+  REQUIRE(run("decode " + file + " --bbox -32,-14,-64,96,114,64 -q -o " + part).status == 0);
+  auto sorted = [](std::vector<std::array<double, 3>> v) {
+    std::sort(v.begin(), v.end());
+    return v;
+  };
+  CHECK(sorted(objVertices(part)) == sorted(all));
+  // What a user gets wrong, in one line.
+  for (const std::string bad : {"--bbox 1,2,3", "--bbox a,b,c,d,e,f"}) {
+    const Run e = run("decode " + file + " " + bad + " -o " + part);
+    CAPTURE(bad);
+    requireOneErrorLine(e);
+    CHECK(e.out.find("--bbox") != std::string::npos);
+  }
+  const std::string seq = std::string(ISOZ_SOURCE_DIR) + "/tests/data/golden/moving.isozs";
+  const Run s = run("decode " + seq + " --frame 1 --bbox 0,0,0,4,4,4 -o " + part);
+  requireOneErrorLine(s);
+  CHECK(s.out.find("--bbox") != std::string::npos);
+  for (const std::string& f : {file, full, part}) std::remove(f.c_str());
+}
+
+TEST_CASE("decode --max-cells refuses a stream with more octree cells, and names the option", "[cli][hostile]") {
+  const std::string file = tmp("cells.isoz");
+  REQUIRE(run("encode " + data("vdb/eight_ls_128.vdb") + " -q -o " + file).status == 0);
+  const Run over = run("decode " + file + " --max-cells 100 -o " + tmp("cells.ply"));
+  requireOneErrorLine(over);
+  CHECK(over.out.find("more than 100 octree cells") != std::string::npos);
+  CHECK(over.out.find("--max-cells") != std::string::npos);
+  CHECK(run("decode " + file + " --max-cells 10000000 -q -o " + tmp("cells.ply")).status == 0);
+  std::remove(file.c_str());
+}
+
+TEST_CASE("--threads changes no byte: a multi-brick real stream encoded and decoded on 1 and 2 threads", "[cli]") {
+  const std::string one = tmp("threads1.isoz"), two = tmp("threads2.isoz");
+  const std::string in = data("volumes/head_mr_vtk_48x62x42_uint8.raw.gz") + " --iso 60 --brick-level 2 -q";
+  REQUIRE(run("encode " + in + " --threads 1 -o " + one).status == 0);
+  REQUIRE(run("encode " + in + " --threads 2 -o " + two).status == 0);
+  const Run info = run("info --json " + one);
+  REQUIRE(info.status == 0);
+  CHECK(nlohmann::json::parse(info.out)["bricks"].get<int>() > 1);
+  CHECK(fileBytes(one) == fileBytes(two));
+  REQUIRE(run("decode " + one + " --threads 1 -q -o " + tmp("threads1.ply")).status == 0);
+  REQUIRE(run("decode " + one + " --threads 2 -q -o " + tmp("threads2.ply")).status == 0);
+  CHECK(fileBytes(tmp("threads1.ply")) == fileBytes(tmp("threads2.ply")));
+  requireWatertightManifoldFile(tmp("threads1.ply"));
+  for (const std::string& f : {one, two, tmp("threads1.ply"), tmp("threads2.ply")}) std::remove(f.c_str());
 }
