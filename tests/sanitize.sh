@@ -5,34 +5,47 @@
 #
 #   tests/sanitize.sh [BUILD_DIR]     (default: build-sanitize)
 #
-# Built: the libraries, the CLI and the test programs; no benchmarks, and no
-# Python module (ISOZ_BUILD_PYTHON=OFF): Debian's python3 is not built with
-# ASan, so the module would need the ASan runtime LD_PRELOADed into the
-# interpreter, and tests/python only drives the same libraries again.
+# Built: the libraries, the CLI, the test programs and the Python module; no
+# benchmarks.
+#
+# Run: every ctest of the normal build (README.md, "Tests") except those below,
+# among them the fuzz corpus replay (isoz_fuzz_replay_tests: every file of
+# tests/fuzz/corpus), the golden streams, and the Python module's tests as
+# isoz_python_module_asan: a subset of tests/python/test_module.py (numpy
+# volumes of every sample type, strided and negative-stride views, meshes,
+# decodes, hostile streams) in Debian's python3 with the ASan runtime
+# LD_PRELOADed and detect_leaks=0 (tests/python/tests.cmake).
 #
 # Skipped (-E below):
 # - isoz_package_consumers: it builds two small consumer projects against the
 #   installed package without -fsanitize, and they do not link against the
 #   instrumented static libraries (undefined __asan_* symbols).
+# - isoz_python_dask and isoz_python_readme (not registered in this build):
+#   Dask worker processes and the README's examples drive the same module
+#   code as the subset above.
 # - Slow data tests: under the sanitizers they take minutes each and exercise
 #   the same code as the smaller data tests that do run: the prefix tests of
 #   the large volumes (bonsai, engine, stent, lidc2, embryo, frog, liver), of
 #   the three large level sets (vdb/cube, armadillo, bunny), of the small
 #   shipped volumes (7 volumes, ~5 min) and of the other shipped meshes at 48
 #   (9 meshes, ~2.5 min), and the whole-bonsai Dual Contouring test. Kept: the
-#   prefix tests of vdb/sphere, eight, the head MR volume and three meshes, and
-#   every byte of a small real stream.
+#   prefix tests of vdb/sphere, eight, the head MR volume and three meshes,
+#   every byte of a small real stream, and the small cases that stand for the
+#   skipped ones ("prefixes of a gzipped PLY with holes, an OBJ, an open mesh
+#   and an int16 volume, small"; float32 volumes against OpenVDB's mesher).
 # - the two tests of hostile .vdb files ("hostile .vdb"): the limited read
 #   cannot bound memory under AddressSanitizer (which reserves terabytes of
 #   address space, so RLIMIT_AS is not set there) and these files make
 #   OpenVDB allocate gigabytes; and UBSan stops the child at the invalid bool
-#   one of them loads, which the CLI test expects to hit the CPU limit.
+#   one of them loads, which the CLI test expects to hit the CPU limit. Kept:
+#   that file alone ("a .vdb on which OpenVDB's reader loops"), which needs
+#   no memory, and the 140 TB Blosc chunk, which ASan's allocator refuses.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 dir=${1:-build-sanitize}
 start=$SECONDS
 CXX=${CXX:-clang++} cmake -S . -B "$dir" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DISOZ_SANITIZE=ON \
-  -DISOZ_BUILD_BENCHMARKS=OFF -DISOZ_BUILD_PYTHON=OFF
+  -DISOZ_BUILD_BENCHMARKS=OFF -DISOZ_BUILD_PYTHON=ON
 cmake --build "$dir" -j2
 built=$SECONDS
 # Leaks are reported too; undefined behaviour aborts (-fno-sanitize-recover).

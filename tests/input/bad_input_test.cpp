@@ -362,6 +362,17 @@ TEST_CASE("OpenVDB's reader is held to limits on hostile .vdb files", "[input][e
   CHECK(files >= 9);
 }
 
+// The one finding above that needs no memory to misbehave (OpenVDB loops on
+// it, CPU-bound): run by the sanitizer stage too, which leaves the others out
+// (tests/sanitize.sh: without a memory limit under AddressSanitizer they make
+// OpenVDB allocate gigabytes). Under UBSan the child stops at the invalid
+// bool it loads; either way the outcome is one InputError naming the file.
+TEST_CASE("a .vdb on which OpenVDB's reader loops is one InputError naming the file", "[input][errors][vdb][fuzz]") {
+  const std::string name = "crash-8110da3a67b99adfec01f8ed0506c99d01ee72b5.vdb";
+  const std::string path = std::string(ISOZ_SOURCE_DIR) + "/tests/fuzz/regressions/openvdb/" + name;
+  CHECK_THROWS_WITH(loadInput(path), Contains(name) && Contains("the file is corrupt"));
+}
+
 namespace {
 
 // A small level set in a .vdb file of `dir`.

@@ -292,6 +292,31 @@ TEST_CASE("prefixes of meshes/triceratops.off at 96", "[prefix][shipped]") {
   checkShipped("meshes/triceratops.off", resolution(96), "meshes/triceratops.off");
 }
 
+// Small cases of what the sanitizer stage leaves out of the cases above
+// (tests/sanitize.sh): a gzipped PLY with holes, an OBJ, an open mesh (a cube
+// without its top: the scan conversion closes it), and an int16 volume, at a
+// resolution small enough for AddressSanitizer.
+TEST_CASE("prefixes of a gzipped PLY with holes, an OBJ, an open mesh and an int16 volume, small", "[prefix][shipped][small]") {
+  checkShipped("meshes/bun_zipper.ply.gz", resolution(24));
+  checkShipped("meshes/feline_5k.obj", resolution(24));
+  const std::string open = (std::filesystem::temp_directory_path() / "isoz_prefix_open_cube.off").string();
+  {
+    std::FILE* f = std::fopen(open.c_str(), "w");
+    REQUIRE(f);
+    std::fputs("OFF\n8 10 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n0 0 1\n1 0 1\n1 1 1\n0 1 1\n"
+               "3 0 2 1\n3 0 3 2\n3 0 1 5\n3 0 5 4\n3 1 2 6\n3 1 6 5\n3 2 3 7\n3 2 7 6\n3 3 0 4\n3 3 4 7\n",
+               f);
+    std::fclose(f);
+  }
+  const Encoded e = encodeFile(open, resolution(16));
+  const PrefixReport rep = checkAllPrefixes(e, 20, false);
+  CHECK(rep.withSurface > 0);
+  std::remove(open.c_str());
+  // The int16 volume at a dozen cuts only (its 32k faces are the slow part).
+  const Encoded v = encodeFile(sharedData("volumes/headsq_quarter_64x64x93_int16le.raw.gz"), iso(500));
+  CHECK(checkAllPrefixes(v, 6, false).withSurface > 0);
+}
+
 // The rest of the shipped data: every mesh at a small resolution, every
 // volume at an iso value its source suggests (or one inside its material).
 TEST_CASE("prefixes of the other shipped meshes at 48", "[prefix][shipped]") {
