@@ -107,18 +107,34 @@ TEST_CASE("VDB grid choice errors", "[input][errors][vdb]") {
   writeVdb(dir.file("nofloat.vdb"), {vec, ints});
   CHECK_THROWS_WITH(loadInput(dir.file("nofloat.vdb")), Contains("no float grid") && Contains("velocity") && Contains("labels"));
 
-  writeVdb(dir.file("mixed.vdb"), {vec, smallLevelSet("surface"), smallLevelSet("other")});
+  // Two float grids that differ (one inside voxel, three), so that choosing
+  // the wrong one is seen in the grid itself, not only in its name.
+  auto other = smallLevelSet("other");
+  other->tree().setValueOn(Coord(5, 2, 3), -1.0f);
+  other->tree().setValueOn(Coord(6, 2, 3), -1.0f);
+  writeVdb(dir.file("mixed.vdb"), {vec, smallLevelSet("surface"), other});
+  auto insideVoxels = [](const InputGrid& g) {
+    std::size_t n = 0;
+    for (auto it = g.grid->cbeginValueOn(); it; ++it) n += *it < 0;
+    return n;
+  };
   InputOptions opt;
   opt.gridName = "velocity";
   CHECK_THROWS_WITH(loadInput(dir.file("mixed.vdb"), opt), Contains("not float") && Contains("'other', 'surface'"));
   opt.gridName = "nope";
   CHECK_THROWS_WITH(loadInput(dir.file("mixed.vdb"), opt), Contains("no grid named 'nope'") && Contains("'other', 'surface'"));
   opt.gridName = "other";
-  CHECK(loadInput(dir.file("mixed.vdb"), opt).name == "other");
+  const InputGrid o = loadInput(dir.file("mixed.vdb"), opt);
+  CHECK(o.name == "other");
+  CHECK(insideVoxels(o) == 3);
   opt.gridName = "surface";
-  CHECK(loadInput(dir.file("mixed.vdb"), opt).name == "surface");
+  const InputGrid s = loadInput(dir.file("mixed.vdb"), opt);
+  CHECK(s.name == "surface");
+  CHECK(insideVoxels(s) == 1);
   // By default the first float grid as OpenVDB (and vdb_print) lists them: by name.
-  CHECK(loadInput(dir.file("mixed.vdb")).name == "other");
+  const InputGrid first = loadInput(dir.file("mixed.vdb"));
+  CHECK(first.name == "other");
+  CHECK(insideVoxels(first) == 3);
 
   auto empty = openvdb::FloatGrid::create(1.0f);
   empty->setName("nothing");

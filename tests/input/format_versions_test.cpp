@@ -7,6 +7,8 @@
 // code the same bins again, in other bits.
 #include <catch2/catch.hpp>
 
+#include "isoz/core/format/stream_format.h"
+
 #include <fstream>
 #include <iterator>
 
@@ -69,6 +71,18 @@ TEST_CASE("a format 2.0 stream still decodes, and mixed geometry codes its verti
   const Decoded c = decodeStream(optimised.data(), optimised.size());
   CHECK(c.octree == a.octree);
   CHECK(c.vertexPositions != a.vertexPositions);
+  // Normals as before: the normal bins are coded first (the 'N' chunk) with
+  // contexts that see only normal bins, so the same bins are the same bytes.
+  auto normalChunk = [](const std::vector<std::uint8_t>& bytes) {
+    const ParsedStream p = parseStream(bytes.data(), bytes.size());
+    for (const ChunkView& v : p.chunks)
+      if (v.type == ChunkType::GeometryNormal)
+        return std::vector<std::uint8_t>(bytes.begin() + std::ptrdiff_t(v.offset),
+                                         bytes.begin() + std::ptrdiff_t(v.offset + v.length));
+    FAIL("no normal chunk");
+    return std::vector<std::uint8_t>{};
+  };
+  CHECK(normalChunk(optimised) == normalChunk(mixed));
 }
 
 TEST_CASE("ranked bins (format 2.5) code the bins of 2.4's mixed geometry, and a decoder reads both", "[format]") {

@@ -164,7 +164,10 @@ PrefixReport checkAllPrefixes(const isoz::test::TestStream& t, int randomCuts, b
 // earlier ones in most pairs.
 void checkLevelTrend(const PrefixReport& rep) {
   const auto& e = rep.levelEndError;
-  if (e.size() < 3) return;
+  // A trend needs three level ends with a surface: fewer is a case that
+  // cannot show one, said instead of passed.
+  INFO("level ends with a surface: " << e.size());
+  REQUIRE(e.size() >= 3);
   CHECK(e.back().second < e.front().second);
   std::size_t pairs = 0, better = 0;
   for (std::size_t i = 0; i < e.size(); ++i)
@@ -200,7 +203,7 @@ void checkShipped(const std::string& relative, const InputOptions& opt, const st
   const PrefixReport rep = checkAllPrefixes(e, 50, e.faces < 100000);
   CHECK(rep.withSurface > 0);
   CHECK(rep.signsCompared > 0);
-  checkLevelTrend(rep);
+  if (e.faces < 100000) checkLevelTrend(rep);  // measured only there (above)
   // The decoded mesh against the original mesh it was scan-converted from.
   // meshToLevelSet samples the exact distance to the original (with its
   // inside/outside sign), so every cell with a sign change contains a point of
