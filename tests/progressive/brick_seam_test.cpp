@@ -109,12 +109,17 @@ TEST_CASE("a region decode equals the full decode inside the bricks it meets", "
   opt.region = DecodeOptions::Box{{20, 3, 40}, {30, 12, 60}};
   const DecodedSurface part = decodeSurface(bytes.data(), bytes.size(), opt);
   requireClosedManifold(part);
+  // Worked out by hand, not with the decoder's formula: bricks start at 0,
+  // 16, 32, 48 on each axis; x in [20, 30] meets the brick at 16, y in [3, 12]
+  // the one at 0, z in [40, 60] those at 32 and 48. (An origin other than 0:
+  // tests/cli/cli_test.cpp, "decode --bbox".)
   const BrickSplit split = splitIntoBricks(octree, 2);
   std::size_t expected = 0;
   for (const SignOctree& b : split.bricks) {
     const auto& o = b.domain().origin;
-    expected += o[0] <= 30 && o[0] + 16 >= 20 && o[1] <= 12 && o[1] + 16 >= 3 && o[2] <= 60 && o[2] + 16 >= 40;
+    expected += o[0] == 16 && o[1] == 0 && (o[2] == 32 || o[2] == 48);
   }
+  CHECK(expected == 2);  // both hold some of the gyroid
   CHECK(part.decoded.bricksDecoded == expected);
   CHECK(part.decoded.bricksDecoded < part.decoded.stats.bricks);
   CHECK_FALSE(part.decoded.complete);
