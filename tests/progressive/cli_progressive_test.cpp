@@ -115,6 +115,36 @@ TEST_CASE("isoz rd writes the r/d CSV and SVG of a stream", "[cli][rd]") {
     }
   }
 
+  // Against an independent reference: the mesh a level set was made from
+  // (vdb/eight_ls_128.vdb is meshes/eight.off scan-converted). The curve
+  // falls from the first prefix to the whole stream, and the whole stream's
+  // point is what `isoz distance` measures between the decoded mesh and the
+  // input, to the sampling noise.
+  {
+    const std::string eight = tmp("eight.isoz"), eightMesh = tmp("eight.ply"), eightCsv = tmp("eight.csv");
+    REQUIRE(run("encode " + data("vdb/eight_ls_128.vdb") + " -q -o " + eight).status == 0);
+    Run r = run("rd " + eight + " --reference " + data("meshes/eight.off") + " --csv " + eightCsv +
+                " --samples 20000 --points 1 -q");
+    CAPTURE(r.out);
+    REQUIRE(r.status == 0);
+    std::istringstream in3(slurp(eightCsv));
+    std::getline(in3, line);
+    std::vector<std::vector<std::string>> rows3;
+    while (std::getline(in3, line)) rows3.push_back(split(line, ','));
+    REQUIRE(rows3.size() > 5);
+    const double endRms = std::stod(rows3.back()[4]);
+    CHECK(std::stod(rows3.back()[1]) == 1.0);
+    CHECK(endRms > 0);  // lossy, measured against the input
+    CHECK(std::stod(rows3.front()[4]) > 5 * endRms);
+    REQUIRE(run("decode " + eight + " --triangulate -q -o " + eightMesh).status == 0);
+    Run d = run("distance " + eightMesh + " " + data("meshes/eight.off") + " --json --samples 20000");
+    REQUIRE(d.status == 0);
+    const double distanceRms = nlohmann::json::parse(d.out)["rms_e4"].get<double>();
+    CAPTURE(endRms, distanceRms);
+    CHECK(endRms == Approx(distanceRms).epsilon(0.1));
+    for (const std::string& f : {eight, eightMesh, eightCsv}) std::remove(f.c_str());
+  }
+
   // Usage errors say what to do.
   Run none = run("rd " + file);
   CHECK(none.status != 0);
