@@ -255,13 +255,19 @@ TEST_CASE("encode of a hostile .vdb: one error line within the read limits", "[c
   // the limit it broke with the value in force, and how to raise it.
   const std::string vdb = std::string(ISOZ_SOURCE_DIR) +
                           "/tests/fuzz/regressions/openvdb/crash-8110da3a67b99adfec01f8ed0506c99d01ee72b5.vdb";
-  for (const auto& [option, limit] : {std::pair<std::string, std::string>{"", "more than 2 s of CPU time"},  // the default for a small file
-                                      {"--vdb-seconds 1", "more than 1 s of CPU time"}}) {
-    Run r = run("encode " + vdb + " -q " + option + " -o " + tmp("hostile_vdb.isoz"));
-    CAPTURE(option);
+  // The CPU limit ends the read, or on a machine so loaded that the child
+  // gets less than a quarter of a core, the wall-clock limit derived from it
+  // (4 x --vdb-seconds + 5 s): either names the value in force.
+  struct Limit {
+    std::string option, cpu, wall;
+  };
+  for (const Limit& l : {Limit{"", "more than 2 s of CPU time", "more than 13 s of wall time"},  // the default for a small file
+                         Limit{"--vdb-seconds 1", "more than 1 s of CPU time", "more than 9 s of wall time"}}) {
+    Run r = run("encode " + vdb + " -q " + l.option + " -o " + tmp("hostile_vdb.isoz"));
+    CAPTURE(l.option);
     requireOneErrorLine(r);
     CHECK(r.out.find("crash-8110da3a67b99adfec01f8ed0506c99d01ee72b5.vdb") != std::string::npos);
-    CHECK(r.out.find(limit) != std::string::npos);
+    CHECK((r.out.find(l.cpu) != std::string::npos || r.out.find(l.wall) != std::string::npos));
     CHECK(r.out.find("--vdb-seconds") != std::string::npos);
   }
   // The memory limit, on a valid file, where the limit is enforced: not under
@@ -567,7 +573,7 @@ TEST_CASE("decode --max-cells refuses a stream with more octree cells, and names
   std::remove(file.c_str());
 }
 
-TEST_CASE("--threads changes no byte: a multi-brick real stream encoded and decoded on 1 and 2 threads", "[cli]") {
+TEST_CASE("encode and decode --threads change no byte: a multi-brick real stream encoded and decoded on 1 and 2 threads", "[cli]") {
   const std::string one = tmp("threads1.isoz"), two = tmp("threads2.isoz");
   const std::string in = data("volumes/head_mr_vtk_48x62x42_uint8.raw.gz") + " --iso 60 --brick-level 2 -q";
   REQUIRE(run("encode " + in + " --threads 1 -o " + one).status == 0);

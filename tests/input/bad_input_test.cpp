@@ -372,7 +372,8 @@ TEST_CASE("OpenVDB's reader is held to limits on hostile .vdb files", "[input][e
     CAPTURE(message);
     CHECK_THAT(message, Contains(entry.path().filename().string()));
     if (message.find("the file is corrupt, or raise the limit") != std::string::npos)
-      CHECK_THAT(message, (Contains("for more than 2 s of CPU time") || Contains("needs more than 1025 MiB")) &&
+      CHECK_THAT(message, (Contains("for more than 2 s of CPU time") || Contains("needs more than 1025 MiB") ||
+                           Contains("took more than 13 s of wall time")) &&
                               Contains("--vdb-seconds") && Contains("--vdb-memory"));
   }
   CHECK(files >= 9);
@@ -463,7 +464,11 @@ TEST_CASE("the limited read ends a read that outruns its CPU time, wall time or 
                                         volatile std::uint64_t spin = 0;
                                         for (;;) spin = spin + 1;
                                       }),
-                    Contains("OpenVDB read spin.vdb for more than 1 s of CPU time") && Contains("--vdb-seconds"));
+                    // On a machine so loaded that the child gets less than a quarter of a
+                    // core, the wall-clock bound derived from the CPU limit ends it first.
+                    (Contains("OpenVDB read spin.vdb for more than 1 s of CPU time") ||
+                     Contains("OpenVDB's read of spin.vdb took more than 9 s of wall time")) &&
+                        Contains("--vdb-seconds"));
   // A read that blocks uses no CPU: the wall-clock bound (4 x 1 s + 5 s) ends it.
   CHECK_THROWS_WITH(input::runLimited("blocked.vdb", limits,
                                       [] {
