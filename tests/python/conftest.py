@@ -21,8 +21,15 @@ def data(*parts):
     return path
 
 
+# The isoz binary without the interpreter's LD_PRELOAD: the sanitizer stage
+# preloads the ASan runtime into python3 (tests/python/tests.cmake), and the
+# instrumented binary has its own, static one.
+_CLI_ENV = {k: v for k, v in os.environ.items() if k != "LD_PRELOAD"}
+
+
 def run_isoz(*args, check=True):
-    r = subprocess.run([ISOZ, *map(str, args)], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    r = subprocess.run([ISOZ, *map(str, args)], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+                       env=_CLI_ENV)
     if check and r.returncode != 0:
         raise AssertionError("isoz %s failed: %s" % (" ".join(map(str, args)), r.stderr))
     return r
