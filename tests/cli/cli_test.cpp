@@ -1,6 +1,7 @@
 // The isoz command line as a user meets it: real files, real exit codes.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <array>
 #include <cstdio>
 #include <cstdlib>
@@ -9,6 +10,7 @@
 #include <iterator>
 #include <limits>
 #include <regex>
+#include <set>
 #include <string>
 #include <sys/wait.h>
 
@@ -29,10 +31,11 @@ std::string tmp(const std::string& name) {
 }
 
 // What `isoz decode` says of its mesh: the whole status line, as it prints it
-// ("watertight, manifold, ..." or "NOT watertight, non-manifold, ..."), so
-// that "NOT watertight" never passes for "watertight".
+// ("check  watertight, manifold, ..." or "NOT watertight, non-manifold, ...";
+// a sequence's frame: "mesh  N vertices, ..., watertight, manifold"), so that
+// "NOT watertight" never passes for "watertight".
 bool decodeSaysWatertightManifold(const std::string& out) {
-  static const std::regex line(R"((^|\n)check +watertight, manifold, )");
+  static const std::regex line(R"((^|\n)(check +|mesh +[^\n]*, )watertight, manifold)");
   return std::regex_search(out, line) && out.find("NOT watertight") == std::string::npos &&
          out.find("non-manifold") == std::string::npos;
 }
@@ -150,10 +153,17 @@ TEST_CASE("bad input gives one clear error line and a non-zero exit", "[cli]") {
 }
 
 TEST_CASE("encode --error: a finer error gives more bytes and less distortion; bad values are refused", "[cli]") {
-  const std::string in = data("volumes/head_mr_vtk_48x62x42_uint8.raw.gz") + " --iso 60 -q";
-  const std::string ref = tmp("err_ref.ply"), file = tmp("err.isoz"), mesh = tmp("err.ply");
-  REQUIRE(run("encode " + in + " --error 0.002 -o " + file).status == 0);
-  REQUIRE(run("decode " + file + " --triangulate -q -o " + ref).status == 0);
+  // The distortion is measured against an independent reference: the mesh
+  // the level set was made from (vdb/eight_ls_128.vdb is meshes/eight.off
+  // scan-converted, data/MANIFEST.md), not against isoz's own finer decode.
+  const std::string in = data("vdb/eight_ls_128.vdb") + " -q";
+  const std::string ref = data("meshes/eight.off"), file = tmp("err.isoz"), mesh = tmp("err.ply");
+  auto rmsToInput = [&](const std::string& decoded) {
+    Run dist = run("distance " + decoded + " " + ref + " --json --drop-degenerate");
+    CAPTURE(dist.out);
+    REQUIRE(dist.status == 0);
+    return nlohmann::json::parse(dist.out)["rms_e4"].get<double>();
+  };
   long previousBytes = 0;
   double previousRms = 1e9;
   for (const char* e : {"0.1", "0.05", "0.025", "0.0125"}) {
@@ -164,22 +174,25 @@ TEST_CASE("encode --error: a finer error gives more bytes and less distortion; b
     CHECK(j["bins"]["tangent"].get<int>() % 2 == 1);
     CHECK(j["error"]["normal"].get<double>() == Approx(std::atof(e)));
     REQUIRE(run("decode " + file + " --triangulate -q -o " + mesh).status == 0);
-    Run dist = run("distance " + mesh + " " + ref + " --json --drop-degenerate");
-    REQUIRE(dist.status == 0);
-    const double rms = nlohmann::json::parse(dist.out)["rms_e4"].get<double>();
+    const double rms = rmsToInput(mesh);
     const long bytes = j["bytes_total"].get<long>();
     CAPTURE(bytes, rms);
     CHECK(bytes > previousBytes);
     CHECK(rms < previousRms);
-    previousBytes = bytes;
-    previousRms = rms;
     // --nearest-bins: every residual in its nearest bin, so more bytes. (Not
     // always less RMS: nearest bins minimise each vertex's error, not the
-    // surface's; the per-vertex bounds are geometry_codec_test's.)
+    // surface's; the per-vertex bounds are geometry_codec_test's.) Its
+    // distortion at this error is still below that of the coarser error.
     Run nearest = run("encode " + in + " --error " + e + " --nearest-bins --json -o " + file);
     REQUIRE(nearest.status == 0);
     CHECK(nlohmann::json::parse(nearest.out)["bytes_total"].get<long>() > bytes);
     REQUIRE(run("decode " + file + " --triangulate -q -o " + mesh).status == 0);
+    requireWatertightManifoldFile(mesh);
+    const double nearestRms = rmsToInput(mesh);
+    CAPTURE(nearestRms);
+    CHECK(nearestRms < previousRms);
+    previousBytes = bytes;
+    previousRms = rms;
   }
   for (const char* bad : {"--error 0", "--error -0.1", "--error 5", "--error abc", "--error 0.05 --bins-normal 12",
                           "--error 0.05 --no-geometry"}) {
@@ -189,7 +202,6 @@ TEST_CASE("encode --error: a finer error gives more bytes and less distortion; b
     if (std::string(bad) != "--error abc") CHECK(r.out.rfind("isoz: error: ", 0) == 0);  // else CLI11's message
     CHECK(r.out.find("--error") != std::string::npos);
   }
-  std::remove(ref.c_str());
   std::remove(file.c_str());
   std::remove(mesh.c_str());
 }
@@ -237,19 +249,80 @@ TEST_CASE("decode of an untrusted file: --max-vertices and --salvage", "[cli][ho
 }
 
 TEST_CASE("encode of a hostile .vdb: one error line within the read limits", "[cli][hostile]") {
-  // A fuzz finding on which OpenVDB's reader loops for 25+ s at EOF
-  // (RootNode::readTopology reading a tile count from the file).
+  // A fuzz finding on which OpenVDB's reader loops for 25+ s of CPU at EOF
+  // (RootNode::readTopology reading a tile count from the file). The outcome
+  // is asserted, not the time it takes: one error line that names the file,
+  // the limit it broke with the value in force, and how to raise it.
   const std::string vdb = std::string(ISOZ_SOURCE_DIR) +
                           "/tests/fuzz/regressions/openvdb/crash-8110da3a67b99adfec01f8ed0506c99d01ee72b5.vdb";
-  Run r = run("encode " + vdb + " -q -o " + tmp("hostile_vdb.isoz"));
-  requireOneErrorLine(r);
-  CHECK(r.out.find("more than 2 s of CPU time") != std::string::npos);  // the default for a small file
-  CHECK(r.out.find("--vdb-seconds") != std::string::npos);
-  // A tighter limit is honoured (and said).
-  Run tight = run("encode " + vdb + " -q --vdb-seconds 1 -o " + tmp("hostile_vdb.isoz"));
+  // The CPU limit ends the read, or on a machine so loaded that the child
+  // gets less than a quarter of a core, the wall-clock limit derived from it
+  // (4 x --vdb-seconds + 5 s): either names the value in force.
+  struct Limit {
+    std::string option, cpu, wall;
+  };
+  for (const Limit& l : {Limit{"", "more than 2 s of CPU time", "more than 13 s of wall time"},  // the default for a small file
+                         Limit{"--vdb-seconds 1", "more than 1 s of CPU time", "more than 9 s of wall time"}}) {
+    Run r = run("encode " + vdb + " -q " + l.option + " -o " + tmp("hostile_vdb.isoz"));
+    CAPTURE(l.option);
+    requireOneErrorLine(r);
+    CHECK(r.out.find("crash-8110da3a67b99adfec01f8ed0506c99d01ee72b5.vdb") != std::string::npos);
+    CHECK((r.out.find(l.cpu) != std::string::npos || r.out.find(l.wall) != std::string::npos));
+    CHECK(r.out.find("--vdb-seconds") != std::string::npos);
+  }
+  // The memory limit, on a valid file, where the limit is enforced: not under
+  // AddressSanitizer (it reserves terabytes of address space, so no address
+  // space limit is set there), where the file must then read.
+  const std::string sphere = data("vdb/sphere.vdb");
+  Run tight = run("encode " + sphere + " -q --vdb-memory 1 -o " + tmp("hostile_vdb.isoz"));
+#ifdef ISOZ_SANITIZE_BUILD
+  CAPTURE(tight.out);
+  CHECK(tight.status == 0);
+#else
   requireOneErrorLine(tight);
-  CHECK(tight.out.find("more than 1 s of CPU time") != std::string::npos);
+  CHECK(tight.out.find("OpenVDB needs more than 1 MiB to read " + sphere) != std::string::npos);
+  CHECK(tight.out.find("--vdb-memory") != std::string::npos);
+#endif
 }
+
+namespace {
+
+// The OFF file `in` scaled by `scale` about the origin, written to `out`.
+void writeScaledOff(const std::string& in, double scale, const std::string& out) {
+  std::ifstream f(in);
+  std::string magic;
+  long nv = 0, nf = 0, ne = 0;
+  f >> magic >> nv >> nf >> ne;
+  REQUIRE(magic == "OFF");
+  std::ofstream o(out);
+  o.precision(17);
+  o << "OFF\n" << nv << " " << nf << " 0\n";
+  for (long i = 0; i < nv; ++i) {
+    double x, y, z;
+    f >> x >> y >> z;
+    o << x * scale << " " << y * scale << " " << z * scale << "\n";
+  }
+  std::string line;
+  std::getline(f, line);
+  while (std::getline(f, line)) o << line << "\n";
+}
+
+nlohmann::json statsOf(const std::string& mesh) {
+  const Run r = run("stats --json " + mesh);
+  CAPTURE(mesh, r.out);
+  REQUIRE(r.status == 0);
+  return nlohmann::json::parse(r.out);
+}
+
+// The symmetric Hausdorff distance of two meshes, by `isoz distance`.
+double hausdorff(const std::string& a, const std::string& b) {
+  const Run r = run("distance " + a + " " + b + " --json");
+  CAPTURE(a, b, r.out);
+  REQUIRE(r.status == 0);
+  return nlohmann::json::parse(r.out)["max"].get<double>();
+}
+
+}  // namespace
 
 TEST_CASE("a sequence: encode --sequence, info --json frames, decode --frame and --all", "[cli][sequence]") {
   // The same shape three times: the inter frames' octrees cost almost nothing.
@@ -268,11 +341,11 @@ TEST_CASE("a sequence: encode --sequence, info --json frames, decode --frame and
   CHECK(j["frames"][1]["bytes"].get<double>() < j["frames"][0]["bytes"].get<double>());
 
   const Run one = run("decode " + seq + " --frame 2 --check -o " + tmp("anim_f2.ply"));
+  CAPTURE(one.out);
   CHECK(one.status == 0);
-  CHECK(one.out.find("watertight, manifold") != std::string::npos);
-  const Run all = run("decode " + seq + " --all -o " + tmp("anim_frames/"));
-  CHECK(all.status == 0);
-  CHECK(std::ifstream(tmp("anim_frames/frame_0002.ply")).good());
+  CHECK(decodeSaysWatertightManifold(one.out));
+  requireWatertightManifoldFile(tmp("anim_f2.ply"));
+  CHECK(hausdorff(tmp("anim_f2.ply"), in) < 1.0 / 30);  // one voxel: side 1 at resolution 32 is 1/30
 
   // What a user gets wrong, said in one line.
   const Run noFrame = run("decode " + seq + " -o " + tmp("anim_x.ply"));
@@ -286,6 +359,54 @@ TEST_CASE("a sequence: encode --sequence, info --json frames, decode --frame and
   CHECK(noOutput.out.find("-o anim.isozs") != std::string::npos);
 }
 
+TEST_CASE("a sequence of distinct frames: each decoded frame, --frame and --all, is its own input", "[cli][sequence]") {
+  // The sphere at scales 1, 1.25, 1.5: a frame swapped, repeated or decoded
+  // from the wrong input is an eighth of a side or more away from its own
+  // input, while a right one is within a voxel of it (scan conversion at
+  // resolution 32: the side over 30).
+  const double scales[3] = {1.0, 1.25, 1.5};
+  std::string inputs[3], list;
+  for (int k = 0; k < 3; ++k) {
+    inputs[k] = tmp("scaled_" + std::to_string(k) + ".off");
+    writeScaledOff(data("meshes/sphere_162v.off"), scales[k], inputs[k]);
+    list += " " + inputs[k];
+  }
+  const std::string seq = tmp("distinct.isozs"), folder = tmp("distinct_frames/");
+  REQUIRE(run("encode --sequence" + list + " --resolution 32 -q -o " + seq).status == 0);
+  const Run info = run("info " + seq + " --json");
+  REQUIRE(info.status == 0);
+  const nlohmann::json j = nlohmann::json::parse(info.out);
+  REQUIRE(j["frames"].size() == 3);
+  REQUIRE(std::system(("rm -rf " + folder).c_str()) == 0);
+  const Run all = run("decode " + seq + " --all -q -o " + folder);
+  CAPTURE(all.out);
+  REQUIRE(all.status == 0);
+  for (int k = 0; k < 3; ++k) {
+    CAPTURE(k);
+    const std::string single = tmp("distinct_f" + std::to_string(k) + ".ply");
+    const Run one = run("decode " + seq + " --frame " + std::to_string(k) + " --check -o " + single);
+    CAPTURE(one.out);
+    REQUIRE(one.status == 0);
+    CHECK(decodeSaysWatertightManifold(one.out));
+    char name[32];
+    std::snprintf(name, sizeof name, "frame_%04d.ply", k);
+    for (const std::string& mesh : {single, folder + name}) {
+      CAPTURE(mesh);
+      requireWatertightManifoldFile(mesh);
+      CHECK(statsOf(mesh)["vertices"] == j["frames"][k]["vertices"]);
+      const double voxel = scales[k] / 30;
+      for (int other = 0; other < 3; ++other) {
+        const double d = hausdorff(mesh, inputs[other]);
+        CAPTURE(other, d, voxel);
+        if (other == k) CHECK(d < voxel);
+        else CHECK(d > 0.1);
+      }
+    }
+  }
+  for (const std::string& f : inputs) std::remove(f.c_str());
+  REQUIRE(std::system(("rm -rf " + folder).c_str()) == 0);
+}
+
 namespace {
 
 // The isoz binary at `binary`, with the loader's library trace on.
@@ -296,12 +417,21 @@ isoz::test::Run runTraced(const std::string& binary, const std::string& args) {
 }  // namespace
 
 TEST_CASE("decode runs without OpenVDB, and the commands that need it load the tools module", "[cli]") {
-#ifdef ISOZ_SANITIZE_BUILD
-  // Sanitizer builds link the module's code in (apps/isoz/CMakeLists.txt).
-  WARN("sanitizer build: the executable has the tools module linked in; nothing to check");
-  return;
-#endif
   const std::string file = tmp("module.isoz"), mesh = tmp("module.ply");
+#ifdef ISOZ_SANITIZE_BUILD
+  // Sanitizer builds link the module's code in (apps/isoz/CMakeLists.txt):
+  // what holds there is that no module is loaded and the executable alone,
+  // copied to a folder of its own, encodes and decodes.
+  const std::string folder = tmp("alone"), alone = folder + "/isoz";
+  REQUIRE(std::system(("rm -rf " + folder + " && mkdir " + folder + " && cp " + std::string(ISOZ_BINARY) + " " + alone).c_str()) == 0);
+  const Run enc = runTraced(alone, "encode " + data("volumes/head_mr_vtk_48x62x42_uint8.raw.gz") + " --iso 60 -q -o " + file);
+  REQUIRE(enc.status == 0);
+  CHECK(enc.out.find("libisoz_tools.so") == std::string::npos);
+  const Run dec = runTraced(alone, "decode " + file + " -q -o " + mesh);
+  REQUIRE(dec.status == 0);
+  requireWatertightManifoldFile(mesh);
+  REQUIRE(std::system(("rm -rf " + folder).c_str()) == 0);
+#else
   const Run enc = runTraced(ISOZ_BINARY, "encode " + data("volumes/head_mr_vtk_48x62x42_uint8.raw.gz") +
                                              " --iso 60 -q -o " + file);
   REQUIRE(enc.status == 0);
@@ -328,6 +458,7 @@ TEST_CASE("decode runs without OpenVDB, and the commands that need it load the t
     CHECK(r.out.find("tools module") != std::string::npos);
   }
   REQUIRE(std::system(("rm -rf " + folder).c_str()) == 0);
+#endif
 }
 
 TEST_CASE("info names the format version and whether the geometry contexts are mixed", "[cli]") {
@@ -347,4 +478,113 @@ TEST_CASE("info names the format version and whether the geometry contexts are m
     CHECK((text.out.find("mixed geometry") != std::string::npos) == mixed);
     CHECK((text.out.find("ranked bins (format 2.5)") != std::string::npos) == mixed);
   }
+}
+
+namespace {
+
+// The vertices of an OBJ file that isoz wrote ("v x y z" lines), as text, so
+// that two decodes compare exactly.
+std::vector<std::array<double, 3>> objVertices(const std::string& path) {
+  std::ifstream in(path);
+  REQUIRE(in);
+  std::vector<std::array<double, 3>> out;
+  std::string tag;
+  while (in >> tag) {
+    if (tag == "v") {
+      std::array<double, 3> p{};
+      in >> p[0] >> p[1] >> p[2];
+      out.push_back(p);
+    }
+    std::string rest;
+    std::getline(in, rest);
+  }
+  return out;
+}
+
+std::string fileBytes(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  REQUIRE(in);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+}  // namespace
+
+TEST_CASE("decode --bbox: index space with the domain's origin, argument errors, no sequences", "[cli][bbox]") {
+  // eight_ls_128.vdb: voxel 0.00780178, domain origin (-32, -14, -64) in index
+  // space, 8 bricks at --brick-level 2. The box is in the input grid's index
+  // space, so it must be placed with the origin: every vertex of the full
+  // decode inside the box (a voxel in from its faces) is in the --bbox decode,
+  // at the same position, and the decode outside it stays coarse (fewer
+  // vertices). A box taken as lattice coordinates would miss most of them.
+  const std::string file = tmp("bbox.isoz"), full = tmp("bbox_full.obj"), part = tmp("bbox_part.obj");
+  REQUIRE(run("encode " + data("vdb/eight_ls_128.vdb") + " --brick-level 2 -q -o " + file).status == 0);
+  REQUIRE(run("decode " + file + " -q -o " + full).status == 0);
+  const double voxel = 0.00780178;
+  const std::array<double, 3> lo{-32, -14, -64}, hi{0, 16, 0};
+  const Run r = run("decode " + file + " --bbox -32,-14,-64,0,16,0 --check -o " + part);
+  CAPTURE(r.out);
+  REQUIRE(r.status == 0);
+  CHECK(decodeSaysWatertightManifold(r.out));
+  CHECK(r.out.find("bricks 6/8 (--bbox)") != std::string::npos);
+  const auto all = objVertices(full), some = objVertices(part);
+  CHECK(some.size() < all.size());
+  std::set<std::array<double, 3>> have(some.begin(), some.end());
+  std::size_t inside = 0, missing = 0;
+  for (const auto& p : all) {
+    bool in = true;
+    for (int a = 0; a < 3; ++a) in = in && p[a] / voxel >= lo[a] + 1 && p[a] / voxel <= hi[a] - 1;
+    if (!in) continue;
+    ++inside;
+    missing += !have.count(p);
+  }
+  CAPTURE(inside, missing);
+  CHECK(inside > 1000);
+  CHECK(missing == 0);
+  // The whole index domain: every brick, the full mesh's vertices (the
+  // region decode orders them its own way).
+  REQUIRE(run("decode " + file + " --bbox -32,-14,-64,96,114,64 -q -o " + part).status == 0);
+  auto sorted = [](std::vector<std::array<double, 3>> v) {
+    std::sort(v.begin(), v.end());
+    return v;
+  };
+  CHECK(sorted(objVertices(part)) == sorted(all));
+  // What a user gets wrong, in one line.
+  for (const std::string bad : {"--bbox 1,2,3", "--bbox a,b,c,d,e,f"}) {
+    const Run e = run("decode " + file + " " + bad + " -o " + part);
+    CAPTURE(bad);
+    requireOneErrorLine(e);
+    CHECK(e.out.find("--bbox") != std::string::npos);
+  }
+  const std::string seq = std::string(ISOZ_SOURCE_DIR) + "/tests/data/golden/moving.isozs";
+  const Run s = run("decode " + seq + " --frame 1 --bbox 0,0,0,4,4,4 -o " + part);
+  requireOneErrorLine(s);
+  CHECK(s.out.find("--bbox") != std::string::npos);
+  for (const std::string& f : {file, full, part}) std::remove(f.c_str());
+}
+
+TEST_CASE("decode --max-cells refuses a stream with more octree cells, and names the option", "[cli][hostile]") {
+  const std::string file = tmp("cells.isoz");
+  REQUIRE(run("encode " + data("vdb/eight_ls_128.vdb") + " -q -o " + file).status == 0);
+  const Run over = run("decode " + file + " --max-cells 100 -o " + tmp("cells.ply"));
+  requireOneErrorLine(over);
+  CHECK(over.out.find("more than 100 octree cells") != std::string::npos);
+  CHECK(over.out.find("--max-cells") != std::string::npos);
+  CHECK(run("decode " + file + " --max-cells 10000000 -q -o " + tmp("cells.ply")).status == 0);
+  std::remove(file.c_str());
+}
+
+TEST_CASE("encode and decode --threads change no byte: a multi-brick real stream encoded and decoded on 1 and 2 threads", "[cli]") {
+  const std::string one = tmp("threads1.isoz"), two = tmp("threads2.isoz");
+  const std::string in = data("volumes/head_mr_vtk_48x62x42_uint8.raw.gz") + " --iso 60 --brick-level 2 -q";
+  REQUIRE(run("encode " + in + " --threads 1 -o " + one).status == 0);
+  REQUIRE(run("encode " + in + " --threads 2 -o " + two).status == 0);
+  const Run info = run("info --json " + one);
+  REQUIRE(info.status == 0);
+  CHECK(nlohmann::json::parse(info.out)["bricks"].get<int>() > 1);
+  CHECK(fileBytes(one) == fileBytes(two));
+  REQUIRE(run("decode " + one + " --threads 1 -q -o " + tmp("threads1.ply")).status == 0);
+  REQUIRE(run("decode " + one + " --threads 2 -q -o " + tmp("threads2.ply")).status == 0);
+  CHECK(fileBytes(tmp("threads1.ply")) == fileBytes(tmp("threads2.ply")));
+  requireWatertightManifoldFile(tmp("threads1.ply"));
+  for (const std::string& f : {one, two, tmp("threads1.ply"), tmp("threads2.ply")}) std::remove(f.c_str());
 }

@@ -143,6 +143,9 @@ STL
 { printf '\x03'; cat tests/data/meshes/solid-header/octahedron.stl; } >"$out/fuzz_mesh/octahedron_solid_header_stl"
 { printf '\x00'; cat tests/data/meshes/cr-binary/octahedron.ply; } >"$out/fuzz_mesh/octahedron_cr_binary_ply"
 { printf '\x02'; cat tests/data/meshes/cr/octahedron.off; } >"$out/fuzz_mesh/octahedron_cr_off"
+# Byte 4: a gzipped OFF.
+printf 'OFF\n4 4 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n' >"$tmp/tet.off"
+{ printf '\x04'; gzip -9n -c "$tmp/tet.off"; } >"$out/fuzz_mesh/tet_off_gz"
 
 # .vdb: a small level-set sphere written by OpenVDB (byte 0 odd: select the
 # grid 'ls_sphere' by name).

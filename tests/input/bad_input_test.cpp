@@ -17,6 +17,20 @@ using namespace isoz::test;
 using Catch::Contains;
 using openvdb::Coord;
 
+// Whether this test program is built with AddressSanitizer: there the limited
+// .vdb read sets no memory limit (isoz/input/vdb_sandbox.h), and says so.
+#if defined(__SANITIZE_ADDRESS__)
+constexpr bool kAddressSanitizer = true;
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+constexpr bool kAddressSanitizer = true;
+#else
+constexpr bool kAddressSanitizer = false;
+#endif
+#else
+constexpr bool kAddressSanitizer = false;
+#endif
+
 namespace {
 
 InputOptions withIso(double iso) {
@@ -93,18 +107,34 @@ TEST_CASE("VDB grid choice errors", "[input][errors][vdb]") {
   writeVdb(dir.file("nofloat.vdb"), {vec, ints});
   CHECK_THROWS_WITH(loadInput(dir.file("nofloat.vdb")), Contains("no float grid") && Contains("velocity") && Contains("labels"));
 
-  writeVdb(dir.file("mixed.vdb"), {vec, smallLevelSet("surface"), smallLevelSet("other")});
+  // Two float grids that differ (one inside voxel, three), so that choosing
+  // the wrong one is seen in the grid itself, not only in its name.
+  auto other = smallLevelSet("other");
+  other->tree().setValueOn(Coord(5, 2, 3), -1.0f);
+  other->tree().setValueOn(Coord(6, 2, 3), -1.0f);
+  writeVdb(dir.file("mixed.vdb"), {vec, smallLevelSet("surface"), other});
+  auto insideVoxels = [](const InputGrid& g) {
+    std::size_t n = 0;
+    for (auto it = g.grid->cbeginValueOn(); it; ++it) n += *it < 0;
+    return n;
+  };
   InputOptions opt;
   opt.gridName = "velocity";
   CHECK_THROWS_WITH(loadInput(dir.file("mixed.vdb"), opt), Contains("not float") && Contains("'other' (level set, float), 'surface' (level set, float)"));
   opt.gridName = "nope";
   CHECK_THROWS_WITH(loadInput(dir.file("mixed.vdb"), opt), Contains("no grid named 'nope'") && Contains("'other' (level set, float), 'surface' (level set, float)"));
   opt.gridName = "other";
-  CHECK(loadInput(dir.file("mixed.vdb"), opt).name == "other");
+  const InputGrid o = loadInput(dir.file("mixed.vdb"), opt);
+  CHECK(o.name == "other");
+  CHECK(insideVoxels(o) == 3);
   opt.gridName = "surface";
-  CHECK(loadInput(dir.file("mixed.vdb"), opt).name == "surface");
+  const InputGrid s = loadInput(dir.file("mixed.vdb"), opt);
+  CHECK(s.name == "surface");
+  CHECK(insideVoxels(s) == 1);
   // By default the first float grid as OpenVDB (and vdb_print) lists them: by name.
-  CHECK(loadInput(dir.file("mixed.vdb")).name == "other");
+  const InputGrid first = loadInput(dir.file("mixed.vdb"));
+  CHECK(first.name == "other");
+  CHECK(insideVoxels(first) == 3);
 
   auto empty = openvdb::FloatGrid::create(1.0f);
   empty->setName("nothing");
@@ -334,14 +364,33 @@ TEST_CASE("OpenVDB's reader is held to limits on hostile .vdb files", "[input][e
     if (entry.path().extension() != ".vdb") continue;
     ++files;
     CAPTURE(entry.path().filename().string());
-    const auto start = std::chrono::steady_clock::now();
-    CHECK_THROWS_AS(loadInput(entry.path().string()), InputError);
-    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    // The default limit is 2 s of CPU time for files this small; wall time on
-    // a loaded 2-core machine may be a few times more.
-    CHECK(seconds < 20);
+    // The outcome, not the time (times are the benchmarks'): one InputError
+    // that names the file and, for a broken limit, the limit and how to raise it.
+    std::string message;
+    try {
+      loadInput(entry.path().string());
+    } catch (const InputError& e) {
+      message = e.what();
+    }
+    CAPTURE(message);
+    CHECK_THAT(message, Contains(entry.path().filename().string()));
+    if (message.find("the file is corrupt, or raise the limit") != std::string::npos)
+      CHECK_THAT(message, (Contains("for more than 2 s of CPU time") || Contains("needs more than 1025 MiB") ||
+                           Contains("took more than 13 s of wall time")) &&
+                              Contains("--vdb-seconds") && Contains("--vdb-memory"));
   }
   CHECK(files >= 9);
+}
+
+// The one finding above that needs no memory to misbehave (OpenVDB loops on
+// it, CPU-bound): run by the sanitizer stage too, which leaves the others out
+// (tests/sanitize.sh: without a memory limit under AddressSanitizer they make
+// OpenVDB allocate gigabytes). Under UBSan the child stops at the invalid
+// bool it loads; either way the outcome is one InputError naming the file.
+TEST_CASE("a .vdb on which OpenVDB's reader loops is one InputError naming the file", "[input][errors][vdb][fuzz]") {
+  const std::string name = "crash-8110da3a67b99adfec01f8ed0506c99d01ee72b5.vdb";
+  const std::string path = std::string(ISOZ_SOURCE_DIR) + "/tests/fuzz/regressions/openvdb/" + name;
+  CHECK_THROWS_WITH(loadInput(path), Contains(name) && Contains("the file is corrupt"));
 }
 
 namespace {
@@ -389,13 +438,19 @@ TEST_CASE("a .vdb read in a child process gives the same grid, or the same error
   CHECK_THAT(childMessage, Contains("no grid named 'no such grid'"));
   CHECK(childMessage == ownMessage);
 
-  // A limit a real file breaks names itself and how to raise it (where the
-  // memory limit is set: not under AddressSanitizer).
-  if (!input::limitsMemory()) return;
+  // A limit a real file breaks names itself and how to raise it, where the
+  // memory limit is set; under AddressSanitizer it is not, and the file reads.
+  // (The limit is on address space beyond what the process has: run alone,
+  // as ctest runs each test case, this process has not yet freed heap the
+  // child could reuse for the grid.)
   InputOptions tight;
   tight.vdbLimits = VdbReadLimits{};
   tight.vdbLimits->memoryBytes = 1;  // one byte more than the process has
-  CHECK_THROWS_WITH(loadInput(path, tight), Contains("OpenVDB needs more than 1 MiB to read") && Contains("--vdb-memory"));
+  CHECK(input::limitsMemory() == !kAddressSanitizer);
+  if (input::limitsMemory())
+    CHECK_THROWS_WITH(loadInput(path, tight), Contains("OpenVDB needs more than 1 MiB to read") && Contains("--vdb-memory"));
+  else
+    CHECK(loadInput(path, tight).grid->activeVoxelCount() == trusted.grid->activeVoxelCount());
 }
 
 // The limits themselves, on reads that break them for sure (OpenVDB's own
@@ -406,31 +461,33 @@ TEST_CASE("the limited read ends a read that outruns its CPU time, wall time or 
   VdbReadLimits limits;
   limits.cpuSeconds = 1;
   limits.memoryBytes = std::uint64_t(64) << 20;
-  const auto start = std::chrono::steady_clock::now();
+  // The outcomes, not the times: the message names the limit that ended the read.
   CHECK_THROWS_WITH(input::runLimited("spin.vdb", limits,
                                       [] {
                                         volatile std::uint64_t spin = 0;
                                         for (;;) spin = spin + 1;
                                       }),
-                    Contains("OpenVDB read spin.vdb for more than 1 s of CPU time") && Contains("--vdb-seconds"));
-  CHECK(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() < 20);
+                    // On a machine so loaded that the child gets less than a quarter of a
+                    // core, the wall-clock bound derived from the CPU limit ends it first.
+                    (Contains("OpenVDB read spin.vdb for more than 1 s of CPU time") ||
+                     Contains("OpenVDB's read of spin.vdb took more than 9 s of wall time")) &&
+                        Contains("--vdb-seconds"));
   // A read that blocks uses no CPU: the wall-clock bound (4 x 1 s + 5 s) ends it.
-  const auto blocked = std::chrono::steady_clock::now();
   CHECK_THROWS_WITH(input::runLimited("blocked.vdb", limits,
                                       [] {
                                         for (;;) pause();
                                       }),
                     Contains("OpenVDB's read of blocked.vdb took more than 9 s of wall time"));
-  const double waited = std::chrono::duration<double>(std::chrono::steady_clock::now() - blocked).count();
-  CHECK(waited > 8);
-  CHECK(waited < 30);
-  if (!input::limitsMemory()) return;  // not under AddressSanitizer
-  CHECK_THROWS_WITH(input::runLimited("big.vdb", limits,
-                                      [] {
-                                        // A call of operator new itself: a new-expression may be elided.
-                                        ::operator delete(::operator new(std::size_t(1) << 30));  // 1 GiB > 64 MiB
-                                      }),
-                    Contains("OpenVDB needs more than 64 MiB to read big.vdb") && Contains("--vdb-memory"));
+  auto big = [] {
+    // A call of operator new itself: a new-expression may be elided.
+    ::operator delete(::operator new(std::size_t(1) << 30));  // 1 GiB > 64 MiB
+  };
+  CHECK(input::limitsMemory() == !kAddressSanitizer);
+  if (input::limitsMemory())
+    CHECK_THROWS_WITH(input::runLimited("big.vdb", limits, big),
+                      Contains("OpenVDB needs more than 64 MiB to read big.vdb") && Contains("--vdb-memory"));
+  else
+    CHECK_NOTHROW(input::runLimited("big.vdb", limits, big));  // under AddressSanitizer: no memory limit, said in --help
 }
 
 TEST_CASE("the grid a limited read hands back through its pipe is the file's grid, value for value", "[input][vdb]") {
