@@ -27,7 +27,7 @@ add_library(isoz::decoder ALIAS isoz_decoder)
 add_library(isoz::isoz ALIAS isoz)
 
 set(ISOZ_DECODER_LIBRARIES isoz_core isoz_dc isoz_sequence isoz_progressive isoz_decoder)
-set(ISOZ_FULL_LIBRARIES isoz_input isoz_openmesh isoz_metrics isoz_render isoz)
+set(ISOZ_FULL_LIBRARIES isoz_input isoz_levelset isoz_openmesh isoz_metrics isoz_render isoz)
 install(TARGETS ${ISOZ_DECODER_LIBRARIES} EXPORT isozDecoderTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(TARGETS ${ISOZ_FULL_LIBRARIES} EXPORT isozTargets

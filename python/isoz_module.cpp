@@ -18,7 +18,7 @@
 #include "isoz/decoder.h"
 #include "isoz/sequence.h"
 #include "isoz/input.h"
-#include "isoz/input/level_set_output.h"
+#include "isoz/levelset/level_set_output.h"
 #include "isoz/input/vertex_placement.h"
 #include "isoz/mesh_io.h"
 #include "isoz/stream_decoder.h"
@@ -350,13 +350,24 @@ std::optional<SparseBitGrid> insideOf(const DecodedSurface& s) {
   return insidePoints(s.decoded.octree);
 }
 
-openvdb::FloatGrid::Ptr decodeGrid(const py::buffer& data, const std::optional<long long>& maxBytes) {
-  const std::vector<std::uint8_t> bytes = bytesOf(data);
-  py::gil_scoped_release nogil;
+LevelSetOptions levelSetOptions(float halfWidth, const std::optional<double>& background, bool compress) {
+  LevelSetOptions o;
+  if (!(halfWidth > 0)) throw InputError("half_width must be a positive number of voxels");
+  if (background && !(*background > 0)) throw InputError("background must be a positive distance");
+  o.halfWidth = halfWidth, o.background = background, o.compress = compress;
+  return o;
+}
+
+// A whole stream as `isoz decode -o x.vdb` does it (decodeLevelSet: the band
+// brick by brick, the mesh never whole); a prefix through its mesh.
+openvdb::FloatGrid::Ptr decodeGrid(const std::vector<std::uint8_t>& bytes, const std::optional<long long>& maxBytes,
+                                   const LevelSetOptions& o) {
   const DecodeOptions opt = decodeOptions(bytes, maxBytes, std::nullopt);
+  if (!opt.allowPrefix && std::min(opt.maxBytes, bytes.size()) == bytes.size())
+    return decodeLevelSet(bytes.data(), bytes.size(), opt, o).grid;
   const DecodedSurface s = decodeSurface(bytes.data(), bytes.size(), opt);
   const std::optional<SparseBitGrid> inside = insideOf(s);
-  return levelSetGrid(s.mesh, s.decoded.header, inside ? &*inside : nullptr);
+  return levelSetGrid(s.mesh, s.decoded.header, inside ? &*inside : nullptr, o);
 }
 
 template <typename T>
@@ -520,26 +531,35 @@ PYBIND11_MODULE(_isoz, m) {
   m.def("decode", &decode, py::arg("data"), py::arg("max_bytes") = std::nullopt, py::arg("level") = std::nullopt,
         py::arg("max_vertices") = std::nullopt, py::arg("salvage") = false);
   m.def("decode_to_vdb_file",
-        [](const py::buffer& data, const std::string& path, std::optional<long long> maxBytes) {
+        [](const py::buffer& data, const std::string& path, std::optional<long long> maxBytes, float halfWidth,
+           std::optional<double> background, bool compress) {
           const std::vector<std::uint8_t> bytes = bytesOf(data);
           py::gil_scoped_release nogil;
-          const DecodeOptions opt = decodeOptions(bytes, maxBytes, std::nullopt);
-          const DecodedSurface s = decodeSurface(bytes.data(), bytes.size(), opt);
-          const std::optional<SparseBitGrid> inside = insideOf(s);
-          writeLevelSetVdb(s.mesh, s.decoded.header, path, inside ? &*inside : nullptr);
+          const LevelSetOptions o = levelSetOptions(halfWidth, background, compress);
+          writeLevelSetFile(decodeGrid(bytes, maxBytes, o), path, o);
         },
-        py::arg("data"), py::arg("path"), py::arg("max_bytes") = std::nullopt);
-  m.def("decode_to_grid", [](const py::buffer& data, std::optional<long long> maxBytes) -> py::object {
+        py::arg("data"), py::arg("path"), py::arg("max_bytes") = std::nullopt, py::arg("half_width") = 3.0f,
+        py::arg("background") = std::nullopt, py::arg("compress") = true,
+        "Decodes to an OpenVDB level set file, as `isoz decode -o x.vdb` (half_width in voxels; background in "
+        "world units, default half_width voxels; compress: Blosc when OpenVDB has it, else zip)");
+  m.def("decode_to_grid", [](const py::buffer& data, std::optional<long long> maxBytes, float halfWidth,
+                             std::optional<double> background) -> py::object {
 #ifdef ISOZ_PYOPENVDB_BRIDGE
-    const openvdb::FloatGrid::Ptr grid = decodeGrid(data, maxBytes);
+    openvdb::FloatGrid::Ptr grid;
+    {
+      const std::vector<std::uint8_t> bytes = bytesOf(data);
+      py::gil_scoped_release nogil;
+      grid = decodeGrid(bytes, maxBytes, levelSetOptions(halfWidth, background, true));
+    }
     PyObject* o = floatGridToPyopenvdb(grid);
     if (!o) throw py::error_already_set();
     return py::reinterpret_steal<py::object>(o);
 #else
-    (void)data, (void)maxBytes;
+    (void)data, (void)maxBytes, (void)halfWidth, (void)background;
     throw std::logic_error("built without the pyopenvdb bridge");
 #endif
-  }, py::arg("data"), py::arg("max_bytes") = std::nullopt);
+  }, py::arg("data"), py::arg("max_bytes") = std::nullopt, py::arg("half_width") = 3.0f,
+     py::arg("background") = std::nullopt);
 
   m.def("info_json", [](const py::buffer& data) {
     const std::vector<std::uint8_t> bytes = bytesOf(data);

@@ -4,6 +4,7 @@
 #   isoz_dc        Dual Contouring of any (partial) octree into arrays      std C++ only
 #   isoz_sequence  time sequences (.isozs): inter-frame coding              std C++ only
 #   isoz_input     OpenVDB inputs and the TBB-parallel octree builder       OpenVDB, TBB
+#   isoz_levelset  decoded surfaces as OpenVDB level sets (decode -o .vdb)   OpenVDB, TBB
 #   isoz_openmesh  half-edge meshes: topology checks, mesh file I/O         OpenMesh
 #   isoz_metrics   Metro-style surface distance                             Embree, TBB
 #   isoz           everything above (what the command line links)
@@ -12,12 +13,12 @@
 
 
 # Each module folder defines its own library target in its CMakeLists.txt.
-foreach(module core core/mesh core/sequence input openmesh metrics progressive render)
+foreach(module core core/mesh core/sequence input levelset openmesh metrics progressive render)
   add_subdirectory(isoz/${module})
 endforeach()
 
 add_library(isoz INTERFACE)
-foreach(lib isoz_core isoz_dc isoz_sequence isoz_input isoz_openmesh isoz_metrics isoz_progressive isoz_render)
+foreach(lib isoz_core isoz_dc isoz_sequence isoz_input isoz_levelset isoz_openmesh isoz_metrics isoz_progressive isoz_render)
   if(TARGET ${lib})
     target_link_libraries(isoz INTERFACE ${lib})
   endif()

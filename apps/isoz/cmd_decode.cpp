@@ -14,6 +14,7 @@
 #include "isoz/openmesh/convert.h"
 #include "isoz/topology.h"
 #include "process_stats.h"
+#include "isoz/levelset/level_set_options.h"
 #include "tools_module.h"
 #include "stream_file.h"
 
@@ -33,6 +34,8 @@ struct DecodeArgs {
   std::string format = "ply";      // a batch's (or a sequence's --all) output format
   long long frame = -1;            // a sequence: --frame K
   bool all = false;                // a sequence: --all
+  LevelSetOptions levelSet;        // a .vdb output: --half-width, --background, --no-compress
+  bool noCompress = false;
 };
 
 bool endsWith(const std::string& s, const std::string& e) {
@@ -67,6 +70,35 @@ DecodeOptions::Box parseBox(const std::string& text) {
   return box;
 }
 
+// The "decoded ..." line: how much of the stream, and of its geometry, was decoded.
+void printDecoded(const Decoded& d, std::size_t used, std::size_t total, bool region) {
+  std::cout << "decoded         " << withCommas(used) << " of " << withCommas(total) << " bytes ("
+            << fixed(100.0 * double(used) / double(total), 1) << "%), octree levels " << d.levelsComplete << "/"
+            << d.header.domain.levels;
+  if (d.hasGeometry)
+    std::cout << ", geometry " << withCommas(d.tangentsDecoded) << "/" << withCommas(d.surfaceVertices)
+              << " vertices (normals " << withCommas(d.normalsDecoded) << ")";
+  if (region) std::cout << ", bricks " << withCommas(d.bricksDecoded) << "/" << withCommas(d.stats.bricks) << " (--bbox)";
+  std::cout << "\n";
+}
+
+// A whole stream to a .vdb level set: decoded, meshed and scan-converted
+// brick by brick in the tools module, the mesh never held whole.
+int decodeWholeToVdb(const DecodeArgs& a, const std::vector<std::uint8_t>& bytes, const DecodeOptions& opt) {
+  const LevelSetWritten w =
+      toolsModule("writing a .vdb level set").decodeToLevelSetVdb(bytes.data(), bytes.size(), opt, a.levelSet, a.output);
+  if (a.quiet) return 0;
+  printDecoded(w.surface.decoded, bytes.size(), bytes.size(), false);
+  std::cout << "mesh            " << withCommas(w.vertices) << " vertices, " << withCommas(w.faces) << " faces\n"
+            << "level set       half width " << fixed(a.levelSet.halfWidth, 1) << " voxels, "
+            << (w.local ? "band brick by brick, signed by the octree" : "OpenVDB meshToLevelSet of the whole mesh")
+            << ", compression " << w.compression << "\n"
+            << "output          " << a.output << "\n"
+            << "time            decode + mesh + band " << secondsText(w.decodeSeconds) << ", write "
+            << secondsText(w.writeSeconds) << "\n";
+  return 0;
+}
+
 int runDecode(const DecodeArgs& a) {
   const std::vector<std::uint8_t> bytes = readStreamFile(a.file);
   const int prefixOptions = (a.bytes >= 0) + (a.fraction >= 0) + (a.level >= 0);
@@ -87,10 +119,13 @@ int runDecode(const DecodeArgs& a) {
     s.file = a.file, s.output = a.output, s.frame = a.frame, s.all = a.all, s.format = a.format;
     s.ascii = a.ascii, s.triangulate = a.triangulate, s.check = a.check, s.quiet = a.quiet;
     s.options = opt;
+    s.levelSet = a.levelSet;
     return decodeSequenceFile(s, bytes);
   }
   if (a.frame >= 0 || a.all) throw UsageError("--frame and --all are for .isozs sequences; " + a.file + " is one stream");
   std::size_t used = std::min(opt.maxBytes, bytes.size());
+  const bool toVdb = endsWith(a.output, ".vdb");
+  if (toVdb && !a.salvage && !opt.allowPrefix && !opt.region && !a.check) return decodeWholeToVdb(a, bytes, opt);
 
   Stopwatch t;
   DecodedSurface s;
@@ -110,9 +145,9 @@ int runDecode(const DecodeArgs& a) {
     // bricks' arrays are written as they are, never joined.
     const bool asPieces = (endsWith(a.output, ".ply") || endsWith(a.output, ".ply.gz")) && !a.ascii &&
                           !a.triangulate && !a.check;
-    // A .vdb level set takes its voxels' signs from the octree (level_set_output.h).
+    // A .vdb level set (here with --check) takes its voxels' signs from the octree (level_set_output.h).
     s = decodeSurfaceByBricks(bytes.data(), bytes.size(), opt, asPieces ? &pieces : nullptr,
-                              endsWith(a.output, ".vdb") ? &inside.emplace() : nullptr);
+                              toVdb ? &inside.emplace() : nullptr);
   } else {
     s = decodeSurface(bytes.data(), bytes.size(), opt);
   }
@@ -131,8 +166,9 @@ int runDecode(const DecodeArgs& a) {
     checkSeconds = t.seconds();
   }
   t.restart();
-  if (endsWith(a.output, ".vdb")) {
-    toolsModule("writing a .vdb level set").writeLevelSetVdb(s.mesh, s.decoded.header, a.output, inside ? &*inside : nullptr);
+  if (toVdb) {
+    toolsModule("writing a .vdb level set")
+        .writeLevelSetVdb(s.mesh, s.decoded.header, a.output, inside ? &*inside : nullptr, a.levelSet);
   } else {
     WriteOptions w;
     w.ascii = a.ascii;
@@ -144,16 +180,8 @@ int runDecode(const DecodeArgs& a) {
   for (const PolygonMesh& p : pieces) vertices += p.vertexCount(), faces += p.faceCount();
   const double writeSeconds = t.seconds();
   if (a.quiet) return 0;
-  const Decoded& d = s.decoded;
-  std::cout << "decoded         " << withCommas(used) << " of " << withCommas(bytes.size()) << " bytes ("
-            << fixed(100.0 * double(used) / double(bytes.size()), 1) << "%), octree levels " << d.levelsComplete << "/"
-            << d.header.domain.levels;
-  if (d.hasGeometry)
-    std::cout << ", geometry " << withCommas(d.tangentsDecoded) << "/" << withCommas(d.surfaceVertices)
-              << " vertices (normals " << withCommas(d.normalsDecoded) << ")";
-  if (opt.region) std::cout << ", bricks " << withCommas(d.bricksDecoded) << "/" << withCommas(d.stats.bricks) << " (--bbox)";
-  std::cout << "\n"
-            << "mesh            " << withCommas(vertices) << " vertices, " << withCommas(faces) << " faces";
+  printDecoded(s.decoded, used, bytes.size(), bool(opt.region));
+  std::cout << "mesh            " << withCommas(vertices) << " vertices, " << withCommas(faces) << " faces";
   if (topo) {
     std::cout << ", " << topo->components << " components";
     if (topo->genus) std::cout << ", genus " << *topo->genus;
@@ -196,6 +224,7 @@ void addDecodeCommand(CommandRegistry& registry) {
                              "Decode an .isoz file (or a prefix of it) to a mesh (.ply .obj .off, optionally .gz) or "
                              "to an OpenVDB level set (.vdb) in the input's own transform.",
                              [a] {
+                               a->levelSet.compress = !a->noCompress;
                                // A .vdb output needs the tools module: say so before any decoding.
                                const bool batch = isBatch(a->files, a->output);
                                if ((batch || a->all) ? a->format == "vdb" : endsWith(a->output, ".vdb"))
@@ -234,6 +263,19 @@ void addDecodeCommand(CommandRegistry& registry) {
               "prefix) and say on stderr what was dropped, instead of failing");
   c->add_flag("--check", a->check,
               "Verify the mesh: OpenMesh accepts every face; print components, genus, watertight and manifold");
+  c->add_option("--half-width", a->levelSet.halfWidth,
+                "A .vdb output: the narrow band's half width in voxels (up to 5 the band is computed brick by brick "
+                "as the mesh is decoded, signed by the octree; wider goes through OpenVDB's meshToLevelSet of the "
+                "whole mesh, slower)")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  c->add_option("--background", a->levelSet.background,
+                "A .vdb output: the level set's background (outside) value in world units (default: the half "
+                "width times the voxel size)")
+      ->check(CLI::PositiveNumber);
+  c->add_flag("--no-compress", a->noCompress,
+              "A .vdb output: write the grid uncompressed (default: OpenVDB's own compression, Blosc when the "
+              "library has it, else zip; `isoz --version` names the OpenVDB)");
   c->add_flag("-q,--quiet", a->quiet, "Print nothing");
 }
 

@@ -48,7 +48,8 @@ std::string writeFrame(const SequenceDecodeArgs& a, const DecodedSurface& s, con
     // A whole frame's own signs (level_set_output.h).
     const std::optional<SparseBitGrid> inside =
         s.decoded.complete ? std::optional<SparseBitGrid>(insidePoints(s.decoded.octree)) : std::nullopt;
-    toolsModule("writing a .vdb level set").writeLevelSetVdb(s.mesh, s.decoded.header, path, inside ? &*inside : nullptr);
+    toolsModule("writing a .vdb level set")
+        .writeLevelSetVdb(s.mesh, s.decoded.header, path, inside ? &*inside : nullptr, a.levelSet);
   } else {
     WriteOptions w;
     w.ascii = a.ascii;

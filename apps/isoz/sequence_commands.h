@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "isoz/codec.h"
+#include "isoz/levelset/level_set_options.h"
 
 namespace isoz::cli {
 
@@ -16,6 +17,7 @@ struct SequenceDecodeArgs {
   std::string format = "ply";  // --all: the files' format
   bool ascii = false, triangulate = false, check = false, quiet = false;
   DecodeOptions options;
+  LevelSetOptions levelSet;  // .vdb frames
 };
 
 int decodeSequenceFile(const SequenceDecodeArgs& a, const std::vector<std::uint8_t>& bytes);

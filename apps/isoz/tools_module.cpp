@@ -2,13 +2,29 @@
 // that need OpenVDB, TBB or Embree.
 #include "tools_module.h"
 
-#include "isoz/input/level_set_output.h"
+#include "isoz/levelset/level_set_output.h"
 #include "isoz/version.h"
+#include "process_stats.h"
 
 namespace isoz::cli {
 namespace {
 
 std::string versions() { return dependencyVersions(); }
+
+LevelSetWritten decodeToLevelSetVdb(const std::uint8_t* data, std::size_t size, const DecodeOptions& decodeOptions,
+                                    const LevelSetOptions& options, const std::string& path) {
+  Stopwatch t;
+  DecodedLevelSet d = decodeLevelSet(data, size, decodeOptions, options);
+  LevelSetWritten w;
+  w.decodeSeconds = t.seconds();
+  t.restart();
+  writeLevelSetFile(d.grid, path, options);
+  w.writeSeconds = t.seconds();
+  w.surface = std::move(d.surface);
+  w.vertices = d.vertices, w.faces = d.faces, w.local = d.local;
+  w.compression = levelSetCompression(options);
+  return w;
+}
 
 const std::string& version() {
   static const std::string v = versionString();
@@ -21,6 +37,7 @@ const std::string& version() {
 extern "C" __attribute__((visibility("default"))) const isoz::cli::ToolsModule* isoz_tools_module() {
   using namespace isoz::cli;
   static const ToolsModule module{kToolsModuleInterface, version().c_str(), &addEncodeCommand, &addDistanceCommand,
-                                  &addRdCommand,         &addRenderCommand, &isoz::writeLevelSetVdb, &versions};
+                                  &addRdCommand,         &addRenderCommand, &isoz::writeLevelSetVdb,
+                                  &decodeToLevelSetVdb, &versions};
   return &module;
 }

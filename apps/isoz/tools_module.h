@@ -19,10 +19,22 @@
 #include "isoz/core/format/stream_format.h"
 #include "isoz/core/mesh/polygon_mesh.h"
 #include "isoz/core/util/sparse_bit_grid.h"
+#include "isoz/decoder.h"
+#include "isoz/levelset/level_set_options.h"
 
 namespace isoz::cli {
 
-constexpr int kToolsModuleInterface = 2;
+constexpr int kToolsModuleInterface = 3;
+
+// What decodeToLevelSetVdb did.
+struct LevelSetWritten {
+  DecodedSurface surface;  // header and statistics; no mesh
+  std::size_t vertices = 0, faces = 0;
+  double decodeSeconds = 0;  // decode, mesh and band (they overlap)
+  double writeSeconds = 0;
+  std::string compression;  // "blosc", "zip" or "none"
+  bool local = true;        // false: OpenVDB's meshToLevelSet of the whole mesh (a wide band)
+};
 
 struct ToolsModule {
   int interfaceVersion;
@@ -32,9 +44,12 @@ struct ToolsModule {
   void (*addDistanceCommand)(CommandRegistry&);
   void (*addRdCommand)(CommandRegistry&);
   void (*addRenderCommand)(CommandRegistry&);
-  // isoz/input/level_set_output.h
+  // isoz/levelset/level_set_output.h: a mesh's level set, and a whole
+  // stream's, decoded brick by brick into the band (decodeLevelSet).
   void (*writeLevelSetVdb)(const PolygonMesh& worldMesh, const StreamHeader& header, const std::string& path,
-                           const SparseBitGrid* insidePoints);
+                           const SparseBitGrid* insidePoints, const LevelSetOptions& options);
+  LevelSetWritten (*decodeToLevelSetVdb)(const std::uint8_t* data, std::size_t size, const DecodeOptions& decodeOptions,
+                                         const LevelSetOptions& options, const std::string& path);
   // isoz/version.h: OpenVDB, TBB and OpenMesh versions, for --version.
   std::string (*dependencyVersions)();
 };

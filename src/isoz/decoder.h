@@ -7,6 +7,7 @@
 // links isoz_core and isoz_dc only.
 #pragma once
 
+#include <functional>
 #include <string>
 
 #include "isoz/codec.h"
@@ -48,6 +49,22 @@ DecodedSurface decodeSurface(const std::uint8_t* data, std::size_t size, const D
 DecodedSurface decodeSurfaceByBricks(const std::uint8_t* data, std::size_t size, const DecodeOptions& options = {},
                                      std::vector<PolygonMesh>* pieces = nullptr,
                                      SparseBitGrid* insidePoints = nullptr);
+
+// Receives a surface piece by piece: a self-contained mesh (its own
+// vertices, world coordinates, ids local to the piece).
+using SurfacePieceSink = std::function<void(PolygonMesh&& piece)>;
+
+// decodeSurfaceByBricks, with the mesh handed to `sink` as it is made and
+// never held whole: each brick's own polygons with all its vertices, from the
+// decoding threads as each brick is meshed (so the sink must be thread
+// safe), then, after every brick, one piece with the seam and set-apart
+// polygons (on the calling thread; its vertices repeat the bricks' that it
+// uses). Together the pieces' polygons are decodeSurface's, each once. The
+// result holds no mesh; its vertex count is decoded.surfaceVertices +
+// meshing.faceVertices. For consumers whose output is local, as a level
+// set's narrow band (src/isoz/levelset/).
+DecodedSurface decodeSurfaceToSink(const std::uint8_t* data, std::size_t size, const SurfacePieceSink& sink,
+                                   const DecodeOptions& options = {}, SparseBitGrid* insidePoints = nullptr);
 
 // What salvageSurface kept of a damaged stream.
 struct SalvagedSurface {

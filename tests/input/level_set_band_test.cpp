@@ -16,11 +16,11 @@
 #include "isoz/core/octree/point_signs.h"
 #include "isoz/decoder.h"
 #include "isoz/input.h"
-#include "isoz/input/level_set_output.h"
-#include "isoz/input/narrow_band.h"
+#include "isoz/levelset/level_set_output.h"
+#include "isoz/levelset/narrow_band.h"
 
 using namespace isoz;
-using namespace isoz::input;
+using namespace isoz::levelset;
 
 namespace {
 

@@ -4,7 +4,7 @@
 #include <cmath>
 
 #include "input_test_support.h"
-#include "isoz/input/level_set_output.h"
+#include "isoz/levelset/level_set_output.h"
 #include "isoz/input/mesh_input.h"
 
 using namespace isoz;

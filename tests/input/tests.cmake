@@ -1,4 +1,4 @@
-isoz_add_tests(isoz_input_tests isoz_input
+isoz_add_tests(isoz_input_tests isoz_levelset
   ${CMAKE_CURRENT_LIST_DIR}/synthetic_grid_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/raw_volume_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/bad_input_test.cpp

@@ -7,7 +7,6 @@ add_library(isoz_input STATIC
   raw_volume.cpp
   mesh_input.cpp
   mesh_level_set.cpp
-  narrow_band.cpp
   grid_transform.cpp
   inside_mask.cpp
   surface_cells.cpp

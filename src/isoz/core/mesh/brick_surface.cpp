@@ -58,6 +58,10 @@ struct BrickPart {
   std::vector<SeamCell> seam;
   std::array<std::array<SignOctree, 2>, 3> face;  // brickFaces
   std::uint32_t vertexCount = 0;
+  // When the brick's own polygons went to a sink: the brick-local ids (sorted)
+  // and positions of the vertices the seams and set-apart polygons may use.
+  std::vector<std::uint32_t> keptIds;
+  std::vector<Vec3> keptPositions;
 };
 
 Key shiftKey(Key k, const std::array<std::uint32_t, 3>& by) {
@@ -155,10 +159,65 @@ BrickPart reduceBrick(const DecodedBrick& d) {
   return p;
 }
 
+// Hands the brick's own polygons (and all its positions) to the sink and
+// keeps only the positions of the vertices used after all bricks: those of
+// its seam cells' sheets and of its set-apart polygons.
+void sinkBrick(BrickPart& p, const SurfacePieceSink& sink) {
+  std::vector<std::uint32_t>& kept = p.keptIds;
+  for (const SeamCell& c : p.seam)
+    for (int k = 0; k < cellSheets(c.corners).count; ++k) kept.push_back(c.firstVertex + std::uint32_t(k));
+  for (const SheetOrigin& o : p.deferredSheets) kept.push_back(o.vertex);
+  std::sort(kept.begin(), kept.end());
+  kept.erase(std::unique(kept.begin(), kept.end()), kept.end());
+  p.keptPositions.reserve(kept.size());
+  for (std::uint32_t v : kept) {
+    if (v >= p.positions.size()) throw std::logic_error("decodeSurfaceByBricks: a seam vertex beyond its brick");
+    p.keptPositions.push_back(p.positions[v]);
+  }
+  PolygonMesh m = std::move(p.faces);
+  m.positions = std::move(p.positions);
+  p.faces = PolygonMesh();
+  p.positions = std::vector<Vec3>();
+  sink(std::move(m));
+}
+
+// The last piece for a sink: the seam and set-apart polygons with their own
+// vertices (positions from the bricks' kept ones and the face vertices).
+PolygonMesh ownVerticesPiece(const PolygonMesh& faces, const std::vector<std::unique_ptr<BrickPart>>& parts,
+                             const std::vector<std::uint32_t>& base, const std::vector<Vec3>& worldFacePositions) {
+  const std::uint32_t total = base.back();
+  std::vector<std::uint32_t> ids(faces.faceVertices);
+  std::sort(ids.begin(), ids.end());
+  ids.erase(std::unique(ids.begin(), ids.end()), ids.end());
+  PolygonMesh out;
+  out.positions.reserve(ids.size());
+  for (std::uint32_t v : ids) {
+    if (v >= total) {
+      if (v - total >= worldFacePositions.size()) throw std::logic_error("decodeSurfaceByBricks: unknown face vertex");
+      out.positions.push_back(worldFacePositions[v - total]);
+      continue;
+    }
+    const std::size_t b = std::size_t(std::upper_bound(base.begin(), base.end(), v) - base.begin()) - 1;
+    const std::vector<std::uint32_t>& kept = parts[b]->keptIds;
+    const auto it = std::lower_bound(kept.begin(), kept.end(), v - base[b]);
+    if (it == kept.end() || *it != v - base[b]) throw std::logic_error("decodeSurfaceByBricks: a seam vertex was not kept");
+    out.positions.push_back(parts[b]->keptPositions[std::size_t(it - kept.begin())]);
+  }
+  out.faceStart = faces.faceStart;
+  out.faceVertices.resize(faces.faceVertices.size());
+  for (std::size_t i = 0; i < faces.faceVertices.size(); ++i)
+    out.faceVertices[i] =
+        std::uint32_t(std::lower_bound(ids.begin(), ids.end(), faces.faceVertices[i]) - ids.begin());
+  return out;
+}
+
 }  // namespace
 
-DecodedSurface decodeSurfaceByBricks(const std::uint8_t* data, std::size_t size, const DecodeOptions& options,
-                                     std::vector<PolygonMesh>* pieces, SparseBitGrid* insidePoints) {
+namespace {
+
+DecodedSurface bricksToSurface(const std::uint8_t* data, std::size_t size, const DecodeOptions& options,
+                               std::vector<PolygonMesh>* pieces, SparseBitGrid* insidePoints,
+                               const SurfacePieceSink* sink) {
   DecodedSurface s;
   std::vector<std::unique_ptr<BrickPart>> parts;
   std::mutex partsLock;
@@ -175,6 +234,7 @@ DecodedSurface decodeSurfaceByBricks(const std::uint8_t* data, std::size_t size,
   if (insidePoints) *insidePoints = SparseBitGrid(std::max(1, parseStreamHeader(data, size).domain.levels));
   s.decoded = decodeStreamBricks(data, size, options, [&](const DecodedBrick& d) {
     auto p = std::make_unique<BrickPart>(reduceBrick(d));
+    if (sink) sinkBrick(*p, *sink);
     const std::vector<Key>& keys = *d.brickKeys;
     std::call_once(setUp, [&] {
       brickIndex.reserve(keys.size());
@@ -343,6 +403,21 @@ DecodedSurface decodeSurfaceByBricks(const std::uint8_t* data, std::size_t size,
   const std::uint32_t nc = std::uint32_t(sheets.size());
   for (std::uint32_t& v : deferred.faceVertices) v = v < nc ? sheets[v].vertex : total + (v - nc);
 
+  if (sink) {
+    PolygonMesh faces;
+    faces.faceStart = std::move(seamFaces.faceStart);
+    faces.faceVertices = std::move(seamFaces.faceVertices);
+    for (std::size_t f = 0; f < deferred.size(); ++f)
+      faces.addFace(deferred.faceVertices.data() + deferred.faceStart[f], deferred.faceStart[f + 1] - deferred.faceStart[f]);
+    PolygonMesh world;
+    world.positions = std::move(facePositions);
+    latticeToWorld(world, dec.header);
+    PolygonMesh last = ownVerticesPiece(faces, parts, base, world.positions);
+    parts.clear();
+    (*sink)(std::move(last));
+    return s;
+  }
+
   // The mesh: the bricks' vertices in order, then the face vertices; the
   // bricks' polygons, the seams', the set-apart ones. As pieces (each
   // brick's arrays, ids made global in place, then one piece for the rest)
@@ -369,6 +444,18 @@ DecodedSurface decodeSurfaceByBricks(const std::uint8_t* data, std::size_t size,
   out.push_back(std::move(rest));
   if (!pieces) s.mesh = joinPieces(std::move(own));
   return s;
+}
+
+}  // namespace
+
+DecodedSurface decodeSurfaceByBricks(const std::uint8_t* data, std::size_t size, const DecodeOptions& options,
+                                     std::vector<PolygonMesh>* pieces, SparseBitGrid* insidePoints) {
+  return bricksToSurface(data, size, options, pieces, insidePoints, nullptr);
+}
+
+DecodedSurface decodeSurfaceToSink(const std::uint8_t* data, std::size_t size, const SurfacePieceSink& sink,
+                                   const DecodeOptions& options, SparseBitGrid* insidePoints) {
+  return bricksToSurface(data, size, options, nullptr, insidePoints, &sink);
 }
 
 }  // namespace isoz

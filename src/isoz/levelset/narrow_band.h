@@ -34,7 +34,7 @@
 #include <utility>
 #include <vector>
 
-namespace isoz::input {
+namespace isoz::levelset {
 
 // std::allocator, except that resize() leaves trivial values uninitialised:
 // the band's arrays (hundreds of MB at 1024^3) are then first touched by
@@ -78,4 +78,4 @@ std::optional<NarrowBand> narrowBandDistances(const std::vector<std::array<float
                                               const std::vector<std::array<std::uint32_t, 3>>& triangles,
                                               float halfWidth, float maxTriangleExtent = 6.0f);
 
-}  // namespace isoz::input
+}  // namespace isoz::levelset

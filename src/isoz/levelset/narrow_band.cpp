@@ -1,4 +1,4 @@
-#include "isoz/input/narrow_band.h"
+#include "isoz/levelset/narrow_band.h"
 
 #include <algorithm>
 #include <climits>
@@ -13,7 +13,7 @@
 #include "isoz/core/octree/cell_key.h"
 #include "isoz/core/util/radix_sort.h"
 
-namespace isoz::input {
+namespace isoz::levelset {
 namespace {
 
 constexpr std::uint32_t kNone = std::numeric_limits<std::uint32_t>::max();
@@ -495,4 +495,4 @@ std::optional<NarrowBand> narrowBandDistances(const std::vector<std::array<float
   return builder.build();
 }
 
-}  // namespace isoz::input
+}  // namespace isoz::levelset

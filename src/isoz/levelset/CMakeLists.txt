@@ -1,0 +1,9 @@
+# isoz_levelset: decoded surfaces as OpenVDB level sets (decode -o x.vdb):
+# the narrow band computed where the mesh is made, brick by brick.
+add_library(isoz_levelset STATIC
+  narrow_band.cpp
+  band_grid.cpp
+  mesh_level_set.cpp
+)
+target_link_libraries(isoz_levelset PUBLIC isoz_core isoz_dc isoz_input OpenVDB::openvdb TBB::tbb)
+target_compile_options(isoz_levelset PRIVATE ${ISOZ_WARNINGS})

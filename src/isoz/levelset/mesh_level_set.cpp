@@ -1,0 +1,140 @@
+// Everything that needs tools/MeshToVolume.h, kept in this one translation unit.
+#include <atomic>
+#include <cmath>
+#include <stdexcept>
+
+#include <openvdb/io/File.h>
+#include <openvdb/tools/MeshToVolume.h>
+
+#include "isoz/input/grid_transform.h"
+#include "isoz/levelset/band_grid.h"
+#include "isoz/levelset/level_set_output.h"
+
+namespace isoz {
+namespace {
+
+openvdb::FloatGrid::Ptr meshToLevelSet(const PolygonMesh& worldMesh, const openvdb::math::Transform& xform,
+                                       float halfWidth, const std::optional<double>& background) {
+  const PolygonMesh tri = triangulated(worldMesh);
+  if (tri.faceCount() == 0) throw std::invalid_argument("cannot write a level set of a mesh without faces");
+  std::vector<openvdb::Vec3s> points;
+  points.reserve(tri.positions.size());
+  for (const Vec3& p : tri.positions) points.emplace_back(float(p[0]), float(p[1]), float(p[2]));
+  std::vector<openvdb::Vec3I> triangles;
+  triangles.reserve(tri.faceCount());
+  for (std::size_t f = 0; f < tri.faceCount(); ++f) {
+    const std::uint32_t* v = tri.face(f);
+    triangles.emplace_back(v[0], v[1], v[2]);
+  }
+  openvdb::FloatGrid::Ptr grid = openvdb::tools::meshToLevelSet<openvdb::FloatGrid>(xform, points, triangles, halfWidth);
+  if (background) {
+    // meshToLevelSet's background is the half width; a user's replaces it in inactive values.
+    const float now = float(*background);
+    for (auto it = grid->tree().beginValueOff(); it; ++it) it.setValue(*it < 0 ? -now : now);
+    grid->tree().root().setBackground(now, false);
+  }
+  return grid;
+}
+
+void nameLevelSet(openvdb::FloatGrid& grid, const StreamHeader& header) {
+  grid.setGridClass(openvdb::GRID_LEVEL_SET);
+  grid.setName(header.gridName.empty() ? std::string("surface") : header.gridName);
+}
+
+bool bandIsLocal(const openvdb::math::Transform& xform, const LevelSetOptions& options) {
+  return xform.hasUniformScale() && options.halfWidth <= kMaxLocalHalfWidth;
+}
+
+void checkOptions(const LevelSetOptions& options) {
+  if (!(options.halfWidth > 0) || !std::isfinite(options.halfWidth))
+    throw std::invalid_argument("the level set's half width must be a positive number of voxels");
+  if (options.background && !(*options.background > 0 && std::isfinite(*options.background)))
+    throw std::invalid_argument("the level set's background must be a positive distance");
+}
+
+}  // namespace
+
+openvdb::FloatGrid::Ptr levelSetGrid(const PolygonMesh& worldMesh, const StreamHeader& header,
+                                     const SparseBitGrid* insidePoints, const LevelSetOptions& options) {
+  openvdb::initialize();
+  checkOptions(options);
+  // Scan-converting under the stream's own index-to-world map puts the output
+  // on the input's voxels: same voxel size, origin and orientation.
+  openvdb::math::Transform::Ptr xform = input::vdbTransform(header.transform);
+  if (worldMesh.faceCount() == 0) throw std::invalid_argument("cannot write a level set of a mesh without faces");
+  if (insidePoints && bandIsLocal(*xform, options)) {
+    levelset::BandGrid band(header, options);
+    if (band.add(worldMesh)) return band.finish(*insidePoints);
+  }
+  openvdb::FloatGrid::Ptr grid = meshToLevelSet(worldMesh, *xform, options.halfWidth, options.background);
+  nameLevelSet(*grid, header);
+  return grid;
+}
+
+DecodedLevelSet decodeLevelSet(const std::uint8_t* data, std::size_t size, const DecodeOptions& decodeOptions,
+                               const LevelSetOptions& options) {
+  openvdb::initialize();
+  checkOptions(options);
+  DecodedLevelSet out;
+  const StreamHeader header = parseStreamHeader(data, size);
+  const openvdb::math::Transform::Ptr xform = input::vdbTransform(header.transform);
+  if (bandIsLocal(*xform, options)) {
+    levelset::BandGrid band(header, options);
+    std::atomic<std::size_t> faces{0};
+    std::atomic<bool> tooCoarse{false};
+    SparseBitGrid inside;
+    out.surface = decodeSurfaceToSink(
+        data, size,
+        [&](PolygonMesh&& piece) {
+          faces += piece.faceCount();
+          if (!tooCoarse && !band.add(piece)) tooCoarse = true;
+          piece = PolygonMesh();  // dropped as soon as its band is in
+        },
+        decodeOptions, &inside);
+    if (!tooCoarse) {
+      out.faces = faces;
+      out.vertices = out.surface.decoded.surfaceVertices + out.surface.meshing.faceVertices;
+      if (out.faces == 0) throw std::invalid_argument("cannot write a level set of a mesh without faces");
+      out.grid = band.finish(inside);
+      return out;
+    }
+  }
+  // The whole mesh, scan-converted by OpenVDB.
+  out.local = false;
+  out.surface = decodeSurfaceByBricks(data, size, decodeOptions);
+  out.vertices = out.surface.mesh.vertexCount();
+  out.faces = out.surface.mesh.faceCount();
+  if (out.faces == 0) throw std::invalid_argument("cannot write a level set of a mesh without faces");
+  out.grid = meshToLevelSet(out.surface.mesh, *xform, options.halfWidth, options.background);
+  nameLevelSet(*out.grid, out.surface.decoded.header);
+  out.surface.mesh = PolygonMesh();
+  return out;
+}
+
+std::string levelSetCompression(const LevelSetOptions& options) {
+  if (!options.compress) return "none";
+  return openvdb::io::Archive::hasBloscCompression() ? "blosc" : "zip";
+}
+
+void writeLevelSetFile(const openvdb::FloatGrid::Ptr& grid, const std::string& path, const LevelSetOptions& options) {
+  try {
+    openvdb::io::File file(path);
+    // OpenVDB's own default (io::Archive::DEFAULT_COMPRESSION_FLAGS), named so that it is what we say.
+    if (!options.compress) file.setCompression(openvdb::io::COMPRESS_NONE);
+    else if (openvdb::io::Archive::hasBloscCompression())
+      file.setCompression(openvdb::io::COMPRESS_BLOSC | openvdb::io::COMPRESS_ACTIVE_MASK);
+    else
+      file.setCompression(openvdb::io::COMPRESS_ZIP | openvdb::io::COMPRESS_ACTIVE_MASK);
+    file.write(openvdb::GridCPtrVec{grid});
+    file.close();
+  } catch (const std::exception& e) {
+    throw std::runtime_error("cannot write " + path + ": " + e.what());
+  }
+}
+
+void writeLevelSetVdb(const PolygonMesh& worldMesh, const StreamHeader& header, const std::string& path,
+                      const SparseBitGrid* insidePoints, const LevelSetOptions& options) {
+  writeLevelSetFile(levelSetGrid(worldMesh, header, insidePoints, options), path, options);
+}
+
+}  // namespace isoz

@@ -1,0 +1,269 @@
+// decodeLevelSet: a whole stream's level set with its band computed brick by
+// brick. Against the band of the whole mesh (what decode -o x.vdb wrote
+// before), the exact distances of analytic shapes, the decoded octree's
+// inside set, and the signs of the shared level sets.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+#include <openvdb/tools/LevelSetSphere.h>
+#include <openvdb/tools/Prune.h>
+
+#include "isoz/core/octree/point_signs.h"
+#include "isoz/decoder.h"
+#include "isoz/levelset/level_set_output.h"
+#include "levelset/level_set_streams.h"
+
+using namespace isoz;
+
+namespace {
+
+// An exact signed distance function (world units) sampled into a level set
+// of half width 3 voxels: every voxel of the box signed (no flood fill to
+// trust), then pruned to tiles.
+template <typename Sdf>
+openvdb::FloatGrid::Ptr sampledLevelSet(const Sdf& sdf, double voxel, const openvdb::CoordBBox& box) {
+  const float w = float(3 * voxel);
+  openvdb::FloatGrid::Ptr g = openvdb::FloatGrid::create(w);
+  g->setTransform(openvdb::math::Transform::createLinearTransform(voxel));
+  g->setGridClass(openvdb::GRID_LEVEL_SET);
+  auto acc = g->getAccessor();
+  for (auto it = box.begin(); it; ++it) {
+    const float d = float(sdf(g->transform().indexToWorld(*it)));
+    if (std::fabs(d) < w) acc.setValue(*it, d);
+    else acc.setValueOff(*it, d < 0 ? -w : w);
+  }
+  openvdb::tools::pruneLevelSet(g->tree());
+  return g;
+}
+
+struct Sphere {
+  openvdb::Vec3d c;
+  double r;
+  double operator()(const openvdb::Vec3d& p) const { return (p - c).length() - r; }
+};
+
+struct Torus {  // around the z axis through c
+  openvdb::Vec3d c;
+  double R, r;
+  double operator()(const openvdb::Vec3d& p) const {
+    const openvdb::Vec3d q = p - c;
+    const double ring = std::sqrt(q.x() * q.x() + q.y() * q.y()) - R;
+    return std::sqrt(ring * ring + q.z() * q.z()) - r;
+  }
+};
+
+// The band's error against the exact distance, in voxels.
+template <typename Sdf>
+void bandError(const openvdb::FloatGrid& g, const Sdf& sdf, double& rms, double& worst, std::size_t& n) {
+  const double voxel = g.voxelSize()[0];
+  double sum = 0;
+  worst = 0, n = 0;
+  for (auto it = g.cbeginValueOn(); it; ++it) {
+    const double e = std::fabs(double(*it) - sdf(g.transform().indexToWorld(it.getCoord()))) / voxel;
+    sum += e * e, worst = std::max(worst, e), ++n;
+  }
+  rms = n ? std::sqrt(sum / double(n)) : 0;
+}
+
+bool insideAt(const SparseBitGrid& inside, const Domain& d, const openvdb::Coord& c) {
+  const std::int64_t n = std::int64_t(1) << d.levels;
+  const std::int64_t x = c.x() - d.origin[0], y = c.y() - d.origin[1], z = c.z() - d.origin[2];
+  return x >= 0 && y >= 0 && z >= 0 && x < n && y < n && z < n &&
+         inside.test(std::uint32_t(x), std::uint32_t(y), std::uint32_t(z));
+}
+
+}  // namespace
+
+TEST_CASE("the band brick by brick is the whole mesh's band", "[levelset]") {
+  openvdb::initialize();
+  const std::vector<std::uint8_t> bytes = test::encodeLevelSet(
+      openvdb::tools::createLevelSetSphere<openvdb::FloatGrid>(31.3f, openvdb::Vec3f(1.7f, -4.2f, 30.1f), 0.5f), 3,
+      "ball");
+  const DecodedLevelSet ours = decodeLevelSet(bytes.data(), bytes.size(), {});
+  REQUIRE(ours.local);
+  REQUIRE(ours.surface.decoded.bricksDecoded > 1);
+  // Before: the whole mesh decoded, then its band in one piece.
+  SparseBitGrid inside;
+  const DecodedSurface s = decodeSurfaceByBricks(bytes.data(), bytes.size(), {}, nullptr, &inside);
+  const openvdb::FloatGrid::Ptr before = levelSetGrid(s.mesh, s.decoded.header, &inside);
+  CHECK(ours.vertices == s.mesh.vertexCount());
+  CHECK(ours.faces == s.mesh.faceCount());
+  const openvdb::FloatGrid& g = *ours.grid;
+  CHECK(g.getName() == "ball");
+  CHECK(g.getGridClass() == openvdb::GRID_LEVEL_SET);
+  CHECK(g.background() == before->background());
+  CHECK(g.voxelSize() == before->voxelSize());
+  REQUIRE(g.activeVoxelCount() > 50000);
+  const double voxel = g.voxelSize()[0];
+  auto acc = before->getConstAccessor();
+  // Both bands are upper bounds of the distance to the mesh (each value is a
+  // distance to some triangle): the expansion step of narrow_band.h may miss
+  // a point's nearest triangle, and which it misses depends on the triangles
+  // it is given, so the two differ a little.
+  std::size_t missing = 0, differ = 0, nearer = 0;
+  double worst = 0, sum = 0;
+  for (auto it = g.cbeginValueOn(); it; ++it) {
+    float v;
+    if (!acc.probeValue(it.getCoord(), v)) {
+      ++missing;
+      continue;
+    }
+    const double e = std::fabs(double(v) - double(*it)) / voxel;
+    worst = std::max(worst, e), sum += e;
+    if (e > 1e-3) ++differ, nearer += std::fabs(*it) < std::fabs(v);
+  }
+  const std::size_t active = std::size_t(g.activeVoxelCount());
+  INFO(active << " band voxels (before " << before->activeVoxelCount() << "), " << missing << " not in the band before, "
+              << differ << " differ by more than 0.001 voxels (" << nearer << " of them nearer now), at worst by "
+              << worst << " voxels");
+  CHECK(double(missing) <= 5e-4 * double(active));
+  CHECK(std::fabs(double(active) - double(before->activeVoxelCount())) <= 5e-4 * double(active));
+  // Piece by piece the expansion is misled less (6.6% of this band differs
+  // by more than 0.001 voxels, 96% of those nearer than before): nearer is
+  // better, both being upper bounds.
+  CHECK(double(nearer) >= 0.9 * double(differ));
+  CHECK(sum / double(active) <= 1e-3);
+  CHECK(worst <= 0.1);
+  // The same inside tiles and inactive values: every lattice point's value.
+  const Domain& d = s.decoded.header.domain;
+  const int n = 1 << d.levels;
+  std::size_t otherValue = 0;
+  auto mine = g.getConstAccessor();
+  for (int z = -2; z <= n + 2; z += 1)
+    for (int y = -2; y <= n + 2; ++y)
+      for (int x = -2; x <= n + 2; ++x) {
+        const openvdb::Coord c(d.origin[0] + x, d.origin[1] + y, d.origin[2] + z);
+        if (mine.isValueOn(c) || acc.isValueOn(c)) continue;
+        otherValue += mine.getValue(c) != acc.getValue(c);
+      }
+  CHECK(otherValue == 0);
+}
+
+TEST_CASE("the band is the exact distance of a sphere and a torus, to a fiftieth of a voxel", "[levelset]") {
+  openvdb::initialize();
+  const Sphere sphere{{30.37, 28.09, 32.23}, 14.2};
+  const Torus torus{{30.6, 30.35, 29.2}, 9.1, 3.3};
+  const double voxel = 0.25;  // world units, so the band is compared in voxels
+  for (int shape = 0; shape < 2; ++shape) {
+    INFO((shape ? "torus" : "sphere"));
+    const double reach = shape ? torus.R + torus.r : sphere.r;
+    const openvdb::Vec3d centre = (shape ? torus.c : sphere.c) / voxel;
+    const int e = int(std::ceil(reach / voxel)) + 8;
+    const openvdb::Coord c(int(centre.x()), int(centre.y()), int(centre.z()));
+    const openvdb::CoordBBox box(c.offsetBy(-e), c.offsetBy(e));
+    const openvdb::FloatGrid::Ptr input =
+        shape ? sampledLevelSet(torus, voxel, box) : sampledLevelSet(sphere, voxel, box);
+    const std::vector<std::uint8_t> bytes = test::encodeLevelSet(input, 3);
+    const DecodedLevelSet out = decodeLevelSet(bytes.data(), bytes.size(), {});
+    REQUIRE(out.surface.decoded.bricksDecoded > 1);
+    double rms = 0, worst = 0;
+    std::size_t n = 0;
+    if (shape) bandError(*out.grid, torus, rms, worst, n);
+    else bandError(*out.grid, sphere, rms, worst, n);
+    INFO("band voxels " << n << ", RMS " << rms << " voxels, max " << worst);
+    REQUIRE(n > std::size_t(0.9 * double(input->activeVoxelCount())));
+    CHECK(rms <= 0.02);
+    // The target is 0.1; the band's expansion step (narrow_band.h)
+    // overestimates by up to 0.125 voxels here (sphere of radius 57 voxels,
+    // two voxels off the surface), the whole mesh's band as much.
+    CHECK(worst <= 0.13);
+  }
+}
+
+TEST_CASE("the level set's inside voxels and tiles are the decoded octree's", "[levelset]") {
+  openvdb::initialize();
+  const Torus torus{{60.1, 60.2, 60.3}, 30.4, 16.7};
+  const openvdb::CoordBBox box(openvdb::Coord(5), openvdb::Coord(116));
+  const std::vector<std::uint8_t> bytes = test::encodeLevelSet(sampledLevelSet(torus, 1.0, box), 3);
+  const DecodedLevelSet out = decodeLevelSet(bytes.data(), bytes.size(), {});
+  const DecodedSurface s = decodeSurface(bytes.data(), bytes.size());
+  const SparseBitGrid inside = insidePoints(s.decoded.octree);
+  const Domain& d = s.decoded.header.domain;
+  const int n = 1 << d.levels;
+  auto acc = out.grid->getConstAccessor();
+  std::size_t wrong = 0, in = 0, tiles = 0;
+  for (int z = -3; z <= n + 3; ++z)
+    for (int y = -3; y <= n + 3; ++y)
+      for (int x = -3; x <= n + 3; ++x) {
+        const openvdb::Coord c(d.origin[0] + x, d.origin[1] + y, d.origin[2] + z);
+        const bool o = insideAt(inside, d, c);
+        in += o;
+        tiles += o && !acc.probeConstLeaf(c);
+        wrong += (acc.getValue(c) < 0) != o;
+      }
+  CHECK(in > 150000);
+  CHECK(tiles > 4096);  // deep inside is tiles, as OpenVDB's level sets have it
+  CHECK(wrong == 0);
+}
+
+TEST_CASE("the level set's half width and background are the user's", "[levelset]") {
+  openvdb::initialize();
+  const std::vector<std::uint8_t> bytes =
+      test::encodeLevelSet(openvdb::tools::createLevelSetSphere<openvdb::FloatGrid>(20.2f, openvdb::Vec3f(0.f), 1.0f), 3);
+  const DecodedLevelSet standard = decodeLevelSet(bytes.data(), bytes.size(), {});
+  LevelSetOptions o;
+  o.halfWidth = 2;
+  o.background = 7.5;
+  const DecodedLevelSet thin = decodeLevelSet(bytes.data(), bytes.size(), {}, o);
+  CHECK(thin.local);
+  CHECK(thin.grid->background() == 7.5f);
+  CHECK(thin.grid->tree().getValue(openvdb::Coord(60, 0, 0)) == 7.5f);
+  CHECK(thin.grid->tree().getValue(openvdb::Coord(0, 0, 0)) == -7.5f);
+  float widest = 0;
+  for (auto it = thin.grid->cbeginValueOn(); it; ++it) widest = std::max(widest, std::fabs(*it));
+  CHECK(widest < 2.0f);
+  CHECK(widest > 1.8f);
+  CHECK(thin.grid->activeVoxelCount() < standard.grid->activeVoxelCount() * 3 / 4);
+  // Wider than the local search reaches: OpenVDB's meshToLevelSet of the whole mesh.
+  o.halfWidth = 6;
+  o.background.reset();
+  const DecodedLevelSet wide = decodeLevelSet(bytes.data(), bytes.size(), {}, o);
+  CHECK_FALSE(wide.local);
+  CHECK(wide.grid->background() == Approx(6.0f));
+  CHECK(wide.grid->activeVoxelCount() > standard.grid->activeVoxelCount() * 3 / 2);
+  o.halfWidth = -1;
+  CHECK_THROWS_AS(decodeLevelSet(bytes.data(), bytes.size(), {}, o), std::invalid_argument);
+}
+
+TEST_CASE("the level set does not depend on the thread count", "[levelset]") {
+  openvdb::initialize();
+  const std::vector<std::uint8_t> bytes =
+      test::encodeLevelSet(openvdb::tools::createLevelSetSphere<openvdb::FloatGrid>(25.7f, openvdb::Vec3f(0.4f), 1.0f), 3);
+  DecodeOptions one;
+  one.threads = 1;
+  const DecodedLevelSet a = decodeLevelSet(bytes.data(), bytes.size(), one);
+  const DecodedLevelSet b = decodeLevelSet(bytes.data(), bytes.size(), {});
+  REQUIRE(a.grid->activeVoxelCount() == b.grid->activeVoxelCount());
+  auto acc = b.grid->getConstAccessor();
+  std::size_t differ = 0;
+  for (auto it = a.grid->cbeginValueOn(); it; ++it) differ += !acc.isValueOn(it.getCoord()) || acc.getValue(it.getCoord()) != *it;
+  CHECK(differ == 0);
+}
+
+TEST_CASE("the band's signs are the original level set's on the shared level sets", "[levelset][data]") {
+  openvdb::initialize();
+  for (const char* name : {"bunny_watertight_ls_256.vdb", "armadillo_ls_256.vdb", "eight_ls_128.vdb", "sphere.vdb"}) {
+    const std::string path = std::string(ISOZ_SHARED_DATA) + "/vdb/" + name;
+    const InputGrid in = loadInput(path);
+    const std::vector<std::uint8_t> bytes = test::encodeLevelSet(in.grid, -1);
+    const DecodedLevelSet out = decodeLevelSet(bytes.data(), bytes.size(), {});
+    auto orig = in.grid->getConstAccessor();
+    // Where the original is active too (outside its band its inactive values
+    // are its background, signed or not).
+    std::size_t band = 0, both = 0, flips = 0;
+    for (auto it = out.grid->cbeginValueOn(); it; ++it) {
+      ++band;
+      float v;
+      if (!orig.probeValue(it.getCoord(), v)) continue;
+      ++both;
+      flips += (*it < 0) != (v <= in.iso);  // inside_mask.h: value <= iso is inside
+    }
+    INFO(name << ": " << band << " band voxels, " << both << " active in the original, " << flips
+              << " of them with the other sign");
+    CHECK(both > band * 9 / 10);
+    CHECK(flips == 0);
+  }
+}
