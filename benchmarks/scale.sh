@@ -14,13 +14,15 @@
 #   dragon1024  meshes/dragon_vrip.ply.gz scan-converted at 1024 voxels
 #               (isoz_bench_vdb_mesh save-vdb, the grid isoz encodes)
 # --quick: sphere of radius 250 (512^3) and the dragon at 512, for a try-out.
-# Draco (decoding the triangulated surface at -qp 12) and the .vdb output run
-# on the dragon only.
+# Draco (decoding the triangulated surface at -qp 12) runs on the dragon only;
+# the .vdb output (decode -o x.vdb, against OpenVDB reading the original
+# .vdb whole: isoz_bench_vdb_mesh read) on the dragon, and on the sphere at two
+# threads.
 # One thread = the process pinned to one core (taskset -c 0), so OpenVDB's
 # and isoz's TBB pools and isoz's brick threads all see one core.
 # Needs: the build's isoz_cli and isoz_bench_vdb_mesh targets, /usr/bin/python3
 # with python3-openvdb, /usr/bin/time; draco (optional) for the Draco rows.
-# About 6 minutes on 2 cores once its inputs exist (2 minutes with --quick).
+# About 8 minutes on 2 cores once its inputs exist (3 minutes with --quick).
 set -euo pipefail
 here="$(cd "$(dirname "$0")" && pwd)"
 repo="$(dirname "$here")"
@@ -135,10 +137,17 @@ print("%.2f %.2f %.2f %.2f" % (s, n / s / 1e6, runs[0], runs[-1]))' "$out"/own.[
     read -r own mvs lo hi <<< "$rate"
     echo "$name,isoz,decode+mesh (own clock; median of 5),$threads,$own,,," >> "$csv"
     printf "  %-9s %-26s %2s thread(s)  wall %7.2f s  (in process, median of 5, %s-%s s: %.2f M vertices/s)\n" isoz "decode + mesh" "$threads" "$own" "$lo" "$hi" "$mvs"
-    # The level-set output (meshToLevelSet of the decoded mesh) is timed on the dragon.
-    if [ "$input" = "$dragon" ]; then
+    # The level-set output (decode -o x.vdb: the band brick by brick, Blosc)
+    # against OpenVDB reading the original .vdb whole, in the same run: on
+    # the dragon at both thread counts, on the sphere (about 90 s of CPU) on two.
+    if [ "$input" = "$dragon" ] || [ "$threads" = 2 ]; then
+      run "$name" openvdb "read .vdb" "$threads" "" -- "$vdbtool" read "$input"
+      readWall=$(tail -1 "$csv" | cut -d, -f5)
       run "$name" isoz "decode -> vdb" "$threads" "$out/$name.dec.vdb" -- \
         "$isoz" decode "$out/$name.isoz" -o "$out/$name.dec.vdb" --threads "$threads" -q
+      vdbWall=$(tail -1 "$csv" | cut -d, -f5)
+      printf "  %-9s %-26s %2s thread(s)  %.1fx OpenVDB's read\n" isoz "decode -> vdb" "$threads" \
+        "$(awk -v a="$vdbWall" -v b="$readWall" 'BEGIN { print a / b }')"
     fi
   done
   if [ $draco = 1 ] && [ "$input" = "$dragon" ]; then

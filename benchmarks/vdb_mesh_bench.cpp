@@ -17,6 +17,9 @@
 //       refuses those; Draco's quantisation makes some).
 //   isoz_bench_vdb_mesh mesh GRID.vdb --iso V --inside below|above -o out.ply
 //       Reads the first float grid of a .vdb file and meshes it (volumeToMesh).
+//   isoz_bench_vdb_mesh read GRID.vdb
+//       Reads the first float grid of a .vdb file whole (no delayed loading):
+//       the yardstick for isoz decode -o x.vdb (benchmarks/scale.sh).
 //   isoz_bench_vdb_mesh dense INPUT [...] -o vol.f32
 //       The dense float32 array (x fastest) that ZFP compresses: a raw volume's
 //       samples as they are in the file, or a level set's values over its
@@ -240,6 +243,8 @@ int main(int argc, char** argv) {
   mesh->add_option("--iso", iso);
   mesh->add_option("--inside", insideName)->check(CLI::IsMember({"below", "above"}));
   mesh->add_option("-o,--output", out)->required();
+  auto* read = app.add_subcommand("read", "reads the first float grid of a .vdb file whole");
+  read->add_option("grid", gridPath)->required();
   CLI11_PARSE(app, argc, argv);
 
   try {
@@ -251,6 +256,21 @@ int main(int argc, char** argv) {
       writeMesh(nondegenerateTriangles(m, &dropped), out);
       j["vertices"] = m.vertexCount();
       j["dropped_degenerate"] = dropped;
+      std::cout << j.dump() << "\n";
+      return 0;
+    }
+    if (read->parsed()) {
+      bench::Stopwatch t;
+      openvdb::io::File file(gridPath);
+      file.open(false);  // every leaf read now, as a consumer of the grid would need it
+      openvdb::FloatGrid::Ptr grid;
+      for (auto it = file.beginName(); it != file.endName() && !grid; ++it)
+        grid = openvdb::gridPtrCast<openvdb::FloatGrid>(file.readGrid(it.gridName()));
+      file.close();
+      if (!grid) throw std::runtime_error("no float grid in " + gridPath);
+      j["read_seconds"] = t.seconds();
+      j["active_voxels"] = grid->activeVoxelCount();
+      j["memory_bytes"] = grid->memUsage();
       std::cout << j.dump() << "\n";
       return 0;
     }
