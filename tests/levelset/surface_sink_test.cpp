@@ -13,8 +13,12 @@
 #include "isoz/decoder.h"
 #include "isoz/input.h"
 #include "levelset/level_set_streams.h"
+#include "support/implicit_octree.h"
+#include "support/shapes.h"
 
 using namespace isoz;
+using isoz::test::gyroid;
+using isoz::test::implicitOctree;
 
 namespace {
 
@@ -44,9 +48,24 @@ std::vector<std::uint8_t> bricksStream(int brickLevel, bool geometry) {
 
 }  // namespace
 
+// Shapes whose doubled dual edges lie on brick faces (brick_seam_test.cpp):
+// the set-apart polygons, which use vertices of several bricks.
+std::vector<std::uint8_t> doubledEdgesStream(int shape) {
+  const SignOctree octree =
+      shape ? implicitOctree(6, [](double x, double y, double z) {
+        return std::fabs(std::fmod(x + 0.5 * y + 0.25 * z, 7.0) - 3.5) < 0.6 && x > 2 && y > 2 && z > 2 && x < 62 &&
+               y < 62 && z < 62;
+      })
+            : implicitOctree(6, gyroid(32, 29, 16));
+  EncodeOptions opt;
+  opt.brickLevel = 2;
+  return encodeStream(octree, {}, opt);
+}
+
 TEST_CASE("decodeSurfaceToSink hands over every polygon of the whole decode once", "[levelset][sink]") {
-  for (const bool geometry : {true, false}) {
-    const std::vector<std::uint8_t> bytes = bricksStream(2, geometry);
+  std::size_t doubled = 0;
+  for (int input = 0; input < 4; ++input) {
+    const std::vector<std::uint8_t> bytes = input < 2 ? bricksStream(2, input == 0) : doubledEdgesStream(input - 2);
     const DecodedSurface whole = decodeSurfaceByBricks(bytes.data(), bytes.size());
     std::vector<Polygon> expected, got;
     addPolygons(whole.mesh, expected);
@@ -67,6 +86,7 @@ TEST_CASE("decodeSurfaceToSink hands over every polygon of the whole decode once
     CHECK(pieces == s.decoded.bricksDecoded + 1);
     CHECK(s.mesh.faceCount() == 0);
     CHECK(s.decoded.surfaceVertices + s.meshing.faceVertices == whole.mesh.vertexCount());
+    doubled += s.meshing.faceVertices;
     std::sort(expected.begin(), expected.end());
     std::sort(got.begin(), got.end());
     CHECK(got.size() == expected.size());
@@ -78,6 +98,7 @@ TEST_CASE("decodeSurfaceToSink hands over every polygon of the whole decode once
         for (std::uint32_t x = 0; x < n; ++x) differ += inside.test(x, y, z) != wholeInside.test(x, y, z);
     CHECK(differ == 0);
   }
+  CHECK(doubled > 0);  // the set-apart polygons were there
 }
 
 TEST_CASE("decodeSurfaceToSink refuses what decodeSurfaceByBricks refuses", "[levelset][sink]") {
