@@ -76,3 +76,20 @@ TEST_CASE("decode -o x.vdb: half width, background and compression from the comm
   const isoz::test::Run bad = runIsoz("decode " + stream + " -o " + tmp("bad.vdb") + " --half-width -1");
   CHECK(bad.status != 0);
 }
+
+TEST_CASE("decode --all --format vdb: sequence frames take the level set options", "[levelset][cli][sequence]") {
+  using isoz::test::runIsoz;
+  const std::string in = std::string(ISOZ_SHARED_DATA) + "/meshes/sphere_162v.off", seq = tmp("anim.isozs");
+  REQUIRE(runIsoz("encode --sequence " + in + " " + in + " --resolution 32 -q -o " + seq).status == 0);
+  std::filesystem::remove_all(tmp("frames"));
+  const isoz::test::Run all =
+      runIsoz("decode " + seq + " --all --format vdb --half-width 2 --background 0.5 -o " + tmp("frames/"));
+  CAPTURE(all.out);
+  REQUIRE(all.status == 0);
+  for (const char* frame : {"frame_0000.vdb", "frame_0001.vdb"}) {
+    const openvdb::FloatGrid::Ptr g = readGrid(tmp("frames/") + frame);
+    CHECK(g->background() == 0.5f);
+    CHECK(g->activeVoxelCount() > 1000);
+    CHECK(widestActive(*g) < 2.0f);
+  }
+}
