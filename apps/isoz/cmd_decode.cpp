@@ -268,7 +268,7 @@ void addDecodeCommand(CommandRegistry& registry) {
                 "as the mesh is decoded, signed by the octree; wider goes through OpenVDB's meshToLevelSet of the "
                 "whole mesh, slower)")
       ->capture_default_str()
-      ->check(CLI::PositiveNumber);
+      ->check(CLI::Range(0.01, 100.0));
   c->add_option("--background", a->levelSet.background,
                 "A .vdb output: the level set's background (outside) value in world units (default: the half "
                 "width times the voxel size)")
