@@ -250,7 +250,7 @@ void addDecodeCommand(CommandRegistry& registry) {
   c->add_option("--bbox", a->bbox,
                 "Region of interest x0,y0,z0,x1,y1,z1 in index space (voxels of the input grid): decode only the "
                 "bricks that meet it, the rest stays coarse (still watertight)");
-  c->add_option("--threads", a->threads, "Threads decoding bricks (0: all cores)")->check(CLI::NonNegativeNumber);
+  c->add_option("--threads", a->threads, "Threads decoding bricks, and for a .vdb computing its band (0: all cores)")->check(CLI::NonNegativeNumber);
   c->add_option("--max-vertices", a->maxVertices,
                  "Refuse streams that decode to more vertices than this, before allocating them (a guard "
                  "against hostile files: a few kB can describe billions of cells; a decode needs up to about 330 B "

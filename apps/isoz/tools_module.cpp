@@ -2,6 +2,10 @@
 // that need OpenVDB, TBB or Embree.
 #include "tools_module.h"
 
+#include <optional>
+
+#include <tbb/global_control.h>
+
 #include "isoz/levelset/level_set_output.h"
 #include "isoz/version.h"
 #include "process_stats.h"
@@ -13,6 +17,10 @@ std::string versions() { return dependencyVersions(); }
 
 LevelSetWritten decodeToLevelSetVdb(const std::uint8_t* data, std::size_t size, const DecodeOptions& decodeOptions,
                                     const LevelSetOptions& options, const std::string& path) {
+  // --threads holds the band's TBB loops too, not only the decoding threads.
+  std::optional<tbb::global_control> threads;
+  if (decodeOptions.threads > 0)
+    threads.emplace(tbb::global_control::max_allowed_parallelism, std::size_t(decodeOptions.threads));
   Stopwatch t;
   DecodedLevelSet d = decodeLevelSet(data, size, decodeOptions, options);
   LevelSetWritten w;
