@@ -13,6 +13,7 @@
 #include "isoz/core/mesh/dual_contour.h"
 #include "isoz/input.h"
 #include "isoz/input/vertex_placement.h"
+#include "list_grids.h"
 #include "process_stats.h"
 #include "stream_report.h"
 
@@ -65,6 +66,12 @@ InputOptions inputOptions(const EncodeArgs& a) {
   if (!a.dims.empty()) opt.dims = parseDims(a.dims);
   if (!a.type.empty()) opt.type = parseType(a.type);
   opt.resolution = a.resolution;
+  if (a.sign == "closed") opt.sign = MeshSign::Closed;
+  else if (a.sign == "winding") opt.sign = MeshSign::Winding;
+  else if (a.sign == "shell") opt.sign = MeshSign::Shell;
+  if (a.shellGiven && a.sign != "shell" && a.sign != "auto")
+    throw UsageError("--shell sets the half-width of a shell: it goes with --sign shell or auto, not --sign " + a.sign);
+  opt.shellHalfWidth = a.shell;
   if (a.vdbInProcess) {
     opt.vdbLimits.reset();
   } else {
@@ -107,6 +114,11 @@ int runEncode(const EncodeArgs& a) {
   Stopwatch t;
   progress("loading " + a.input);
   InputGrid in = loadInput(a.input, opt);
+  for (const std::string& note : in.notes) progress(note);
+  for (const std::string& warning : in.warnings) {
+    if (a.strict) throw InputError(warning + " (--strict)");
+    std::cerr << "isoz: warning: " << (a.batch ? a.input + ": " : std::string()) << warning << "\n";
+  }
   const double loadSeconds = t.seconds();
   t.restart();
   const Placement placement = a.placement.empty() ? defaultPlacement(in) : parsePlacement(a.placement);
@@ -173,6 +185,7 @@ int runEncode(const EncodeArgs& a) {
     j["bins"] = {{"tangent", stats.binsTangent}, {"normal", stats.binsNormal}};
     if (enc.normalError > 0) j["error"] = {{"normal", enc.normalError}, {"tangent", tangentErrorFor(enc.normalError)}};
     j["surface_cells"] = surfaceCells;
+    if (in.coverage) j["coverage"] = *in.coverage;
     j["peak_memory_bytes"] = peakMemoryBytes();
     std::cout << j.dump(2) << "\n";
     return 0;
@@ -188,6 +201,9 @@ int runEncode(const EncodeArgs& a) {
                                    " tangent / " + std::to_string(stats.binsNormal) + " normal bins" +
                                    (enc.normalError > 0 ? " (--error " + errorText(enc.normalError) + " voxel)" : ""))
             << "\n";
+  if (in.coverage)
+    std::cout << "coverage        " << fixed(100 * *in.coverage, 1)
+              << "% of the mesh's area within 2 voxels of the encoded surface\n";
   printRateTable(std::cout, s);
   std::cout << "output          " << output << " (" << bytesText(bytes.size()) << ")\n"
             << "time            load " << secondsText(loadSeconds) << ", octree " << secondsText(buildSeconds)
@@ -203,8 +219,9 @@ void addEncodeCommand(CommandRegistry& registry) {
   auto a = std::make_shared<EncodeArgs>();
   CLI::App* c = registry.add("encode",
                              "Compress an isosurface: a .vdb grid, a raw volume (.raw/.raw.gz) or a mesh "
-                             "(.ply/.obj/.off[.gz], scan-converted).",
+                             "(.ply/.obj/.off/.stl[.gz], scan-converted).",
                              [a] {
+                               if (a->listGrids) return listGrids(*a);
                                if (a->sequence) return encodeSequence(*a);
                                if (!isBatch(a->inputs, a->output)) return a->input = a->inputs[0], runEncode(*a);
                                BatchCommand b{"encoded", a->output, [](const std::string& in) { return defaultOutput(in); },
@@ -222,18 +239,40 @@ void addEncodeCommand(CommandRegistry& registry) {
       ->required();
   c->add_option("-o,--output", a->output,
                 "Output .isoz file (default: input name with .isoz, here); for a batch, a folder (DIR/)");
-  c->add_option("--grid", a->grid, ".vdb: name of the float grid to use (default: the first float grid)");
+  c->add_option("--grid", a->grid,
+                ".vdb: name of the float grid to use (default: the first level set, else the first float grid; "
+                "stderr says which was taken and which skipped; --list-grids shows them all)");
+  c->add_flag("--list-grids", a->listGrids,
+              ".vdb: list the file's grids (name, class, type, voxel size, active voxels; * marks the default) "
+              "and exit without encoding");
   c->add_option_function<double>("--iso", [a](double v) { a->iso = v, a->isoGiven = true; },
-                                 "Iso value (default 0 for .vdb and meshes; required for raw volumes)");
+                                 "Iso value (default 0 for level sets, other .vdb grids and meshes, 0.5 for fog "
+                                 "volumes; required for raw volumes)");
   c->add_option("--inside", a->inside,
                 "Which side is inside: 'below' (value <= iso; level sets) or 'above' (value >= iso; CT "
-                "material). Default: below for .vdb/meshes, above for raw volumes")
+                "material, fog volumes). Default: below for level sets, other .vdb grids and meshes, above for fog "
+                "volumes and raw volumes")
       ->check(CLI::IsMember({"below", "above"}));
   c->add_option("--dims", a->dims, "Raw volumes: NX,NY,NZ (default: from a name like engine_256x256x128_uint8.raw.gz)");
   c->add_option("--type", a->type, "Raw volumes: sample type u8|i16|u16|f32, little endian (default: from the name)");
   c->add_option("--resolution", a->resolution, "Meshes: voxels along the longest bounding-box side")
       ->capture_default_str()
       ->check(CLI::Range(8, 1 << 20));
+  c->add_option("--sign", a->sign,
+                "Meshes: how the inside is found. 'auto' (default): a closed, consistently oriented mesh by "
+                "OpenVDB's flood fill; an open, non-manifold or inconsistently oriented one (a scan with holes, a "
+                "soup) by the generalized winding number (inside where |w| >= 0.5; holes are closed by caps); a "
+                "sheet that encloses nothing (a single face, a terrain) as a thin shell. 'closed', 'winding' or "
+                "'shell' forces one. One stderr line says which was taken")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"auto", "closed", "winding", "shell"}));
+  c->add_option_function<double>("--shell", [a](double v) { a->shell = v, a->shellGiven = true; },
+                                 "Meshes: half-width in voxels of the shell |distance| <= W that encodes a sheet "
+                                 "(default 0.5)")
+      ->check(CLI::Range(0.05, 16.0));
+  c->add_flag("--strict", a->strict,
+              "Meshes: fail when less than 99% of the mesh's area lies within 2 voxels of the encoded surface "
+              "(by default a warning names the share; 'coverage' in --json)");
   c->add_option("--vdb-memory", a->vdbMemoryMiB,
                 ".vdb: memory OpenVDB may use to read the file, in MiB (default 0: 1024 + 32 x the file size). "
                 "isoz reads a .vdb first in a child process held to this and --vdb-seconds, because OpenVDB "
