@@ -46,6 +46,7 @@ LAYERS = {
     "openmesh": ["core/util", "core/mesh"],
     "metrics": ["core/util", "core/mesh"],
     "input": CORE + ["openmesh"],
+    "levelset": CORE + ["input"],  # decoded surfaces as OpenVDB level sets (decode -o x.vdb)
 }
 SRC_LAYERS = sorted(LAYERS)
 LAYERS["apps/isoz"] = SRC_LAYERS  # the command line may include every library

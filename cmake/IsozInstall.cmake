@@ -46,7 +46,7 @@ if(ISOZ_DECODER_ONLY)
 endif()
 
 add_library(isoz::isoz ALIAS isoz)
-set(ISOZ_FULL_LIBRARIES isoz_input isoz_openmesh isoz_metrics isoz_render isoz)
+set(ISOZ_FULL_LIBRARIES isoz_input isoz_levelset isoz_openmesh isoz_metrics isoz_render isoz)
 install(TARGETS ${ISOZ_FULL_LIBRARIES} EXPORT isozTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(TARGETS isoz_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -13,7 +13,6 @@ add_library(isoz_input STATIC
   mesh_sign.cpp
   mesh_coverage.cpp
   mesh_level_set.cpp
-  narrow_band.cpp
   grid_transform.cpp
   inside_mask.cpp
   surface_cells.cpp
