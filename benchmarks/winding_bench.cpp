@@ -65,6 +65,7 @@ int main(int argc, char** argv) {
   input::WindingSignStats stats;
   const openvdb::FloatGrid::Ptr grid = input::signByWindingNumber(*band, winding, rims, &stats);
   const double signSeconds = t.seconds();
+  if (!grid) std::cerr << "the sign pass went over its budget (the encoder encodes a shell then)\n";
 
   double levelSetSeconds = 0;
   if (levelSet) {
@@ -84,6 +85,9 @@ int main(int argc, char** argv) {
   j["queries"] = stats.queries;
   j["queries_per_second"] = double(stats.queries) / signSeconds;
   j["cap_voxels"] = stats.capVoxels;
+  j["terms"] = stats.work;  // far-field nodes and exact triangles summed
+  j["terms_per_band_voxel"] = double(stats.work) / double(std::max<std::size_t>(1, stats.bandVoxels));
+  j["over_budget"] = stats.overBudget;
   j["island_voxels"] = stats.islandVoxels;
   j["sign_over_band"] = (treeSeconds + signSeconds) / bandSeconds;
   std::cout << j.dump(2) << "\n";

@@ -1,5 +1,7 @@
 #include "isoz/input/mesh_sign.h"
 
+#include "isoz/input/mesh_coverage.h"
+
 #include <algorithm>
 #include <sstream>
 
@@ -15,6 +17,14 @@ std::string shellText(double w) {
   std::ostringstream s;
   s << "a thin shell |distance| <= " << w << " voxel" << (w == 1 ? "" : "s") << " (--shell W sets the half-width)";
   return s.str();
+}
+
+// Whether the winding number's inside keeps at least half of the mesh's area
+// (a scan with holes keeps all of it, a union all but its inner walls; a soup
+// of small sheets next to nothing).
+bool keepsEnough(const TriangleSoup& soup, const openvdb::FloatGrid& grid, const InputOptions& options) {
+  const InsideTest inside(options.iso.value_or(0.0), options.inside.value_or(Inside::Below));
+  return meshCoverage(soup, grid, inside, 2.0, 20000).fraction >= 0.5;
 }
 
 }  // namespace
@@ -61,16 +71,24 @@ SignedMesh signMesh(const TriangleSoup& soup, const InputOptions& options) {
         rims[e][k] = {p[0], p[1], p[2]};
       }
     out.grid = signByWindingNumber(*band, winding, rims, &out.winding);
-    if (out.winding.anyInside() || options.sign == MeshSign::Winding) {
+    if (!out.grid) {
+      out.note = cls + "too costly to sign by winding number (large faces overlapping everywhere: more than " +
+                 withThousands(out.winding.work) + " terms for " + withThousands(out.winding.bandVoxels) +
+                 " band voxels): encoded as " + shellText(options.shellHalfWidth);
+    } else if (options.sign == MeshSign::Winding || (out.winding.anyInside() && keepsEnough(soup, *out.grid, options))) {
       out.used = MeshSign::Winding;
       out.note = cls + "signed by winding number";
       if (out.winding.capVoxels > 0) out.note += " (holes closed by caps)";
       if (!out.winding.anyInside()) out.note += ", but it encloses no volume: try --sign shell";
       out.grid->setGridClass(openvdb::GRID_LEVEL_SET);
       return out;
+    } else if (out.winding.anyInside()) {
+      out.note = cls + "signed by winding number, it keeps less than half its area (a soup of sheets): encoded as " +
+                 shellText(options.shellHalfWidth);
+    } else {
+      out.note = cls + "no volume enclosed (no point has winding number >= 0.5): encoded as " +
+                 shellText(options.shellHalfWidth);
     }
-    out.note = cls + "no volume enclosed (no point has winding number >= 0.5): encoded as " +
-               shellText(options.shellHalfWidth);
   } else {
     out.note = cls + "encoded as " + shellText(options.shellHalfWidth) + " (--sign shell)";
   }

@@ -39,6 +39,9 @@ double solidAngle(const Vec3& pa, const Vec3& pb, const Vec3& pc, const Vec3& q)
   const Vec3 a = sub(pa, q), b = sub(pb, q), c = sub(pc, q);
   const double la = norm(a), lb = norm(b), lc = norm(c);
   const double det = dot(a, cross(b, c));
+  // q in the triangle's plane (or a degenerate triangle): no solid angle;
+  // atan2(0, negative) would say 2 pi.
+  if (det == 0) return 0;
   const double den = la * lb * lc + dot(a, b) * lc + dot(b, c) * la + dot(c, a) * lb;
   return 2.0 * std::atan2(det, den);
 }
@@ -172,10 +175,13 @@ double WindingNumber::solidAngles(std::uint32_t first, std::uint32_t count, cons
 
 double WindingNumber::operator()(const Vec3& q) const { return evaluateWith(q, beta2_); }
 
-double WindingNumber::operator()(const Vec3& q, double beta) const { return evaluateWith(q, beta * beta); }
+double WindingNumber::operator()(const Vec3& q, double beta, std::size_t* work) const {
+  return evaluateWith(q, beta * beta, work);
+}
 
-double WindingNumber::evaluateWith(const Vec3& q, double beta2) const {
+double WindingNumber::evaluateWith(const Vec3& q, double beta2, std::size_t* work) const {
   if (nodes_.empty()) return 0;
+  std::size_t terms = 0;
   std::uint32_t stack[128];
   int top = 0;
   stack[top++] = 0;
@@ -196,13 +202,16 @@ double WindingNumber::evaluateWith(const Vec3& q, double beta2) const {
       const double cubic = r[0] * quad(node.m2.data()) + r[1] * quad(node.m2.data() + 6) + r[2] * quad(node.m2.data() + 12);
       const double order2 = -1.5 * dot(node.u, r) * inv5 + 7.5 * cubic * inv7;
       sum += order0 + order1 + order2;
+      ++terms;
     } else if (node.left == 0) {
       sum += solidAngles(node.first, node.count, q);
+      terms += node.count;
     } else {
       stack[top++] = node.right;
       stack[top++] = node.left;
     }
   }
+  if (work) *work += terms;
   return sum * kInv4Pi;
 }
 

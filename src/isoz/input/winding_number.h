@@ -36,8 +36,10 @@ class WindingNumber {
 
   // Fast (hierarchical) winding number at q.
   double operator()(const Vec3& q) const;
-  // The same with another accuracy (a larger beta opens more nodes: slower, closer to exact).
-  double operator()(const Vec3& q, double beta) const;
+  // The same with another accuracy (a larger beta opens more nodes: slower,
+  // closer to exact). With `work`, adds the number of terms summed (far-field
+  // nodes and exact triangles) to it: what the query cost.
+  double operator()(const Vec3& q, double beta, std::size_t* work = nullptr) const;
 
   // The exact sum of solid angles over every triangle (O(triangles); for tests
   // and benchmarks).
@@ -74,7 +76,7 @@ class WindingNumber {
 
   void build(std::vector<std::uint32_t>& order);  // the nodes' topology; sorts `order` into tree order
   void computeExpansion(Node& node) const;
-  double evaluateWith(const Vec3& q, double beta2) const;
+  double evaluateWith(const Vec3& q, double beta2, std::size_t* work = nullptr) const;
   double solidAngles(std::uint32_t first, std::uint32_t count, const Vec3& q) const;
 
   std::vector<Tri> tris_;  // in tree order

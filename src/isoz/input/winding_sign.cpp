@@ -21,28 +21,36 @@ constexpr double kClearBand = 0.25;         // band pieces: | |w| - 0.5 | above 
 constexpr double kClearRegion = 0.1;        // regions away from the band: at all nine samples
 constexpr double kRefine = 0.02;            // | |w| - 0.5 | below this: evaluated again, more accurately
 constexpr int kIsland = 8;                  // lattice points: an island of one sign smaller than this near 0.5 is noise
+constexpr std::size_t kBudgetPerVoxel = 200;         // winding-number terms a band voxel may cost
+constexpr std::size_t kMinBudget = std::size_t(2e8);  // ... and at least this many (a few seconds)
 constexpr int kRegion = 128;                // the top regions: OpenVDB's level-2 tiles
 
 inline int voxelIndex(int x, int y, int z) { return (x << 6) | (y << 3) | z; }  // OpenVDB leaves: z fastest
 
 struct Counts {
-  std::atomic<std::size_t> queries{0}, insideVoxels{0}, insideTiles{0}, capVoxels{0};
+  std::atomic<std::size_t> queries{0}, insideVoxels{0}, insideTiles{0}, capVoxels{0}, work{0};
+  std::atomic<bool> overBudget{false};
 };
 
 class Signer {
  public:
-  Signer(const openvdb::FloatGrid& band, const WindingNumber& w, Counts& counts)
+  Signer(const openvdb::FloatGrid& band, const WindingNumber& w, Counts& counts, std::size_t budget)
       : band_(band), w_(w), counts_(counts), voxel_(band.voxelSize()[0]), background_(band.background()),
-        backgroundVoxels_(background_ / voxel_) {}
+        backgroundVoxels_(background_ / voxel_), budget_(budget) {}
 
   // |w| at a lattice point; near 0.5, where the sign depends on it, again
   // with the far field opened four times as far (about 1e-5 off instead of 1e-3).
+  // Past the work budget every answer is 0 and the caller falls back.
   double winding(const Coord& c) const {
+    if (counts_.overBudget.load(std::memory_order_relaxed)) return 0;
     counts_.queries.fetch_add(1, std::memory_order_relaxed);
     const WindingNumber::Vec3 q{double(c.x()), double(c.y()), double(c.z())};
-    const double w = std::abs(w_(q));
-    if (std::abs(w - 0.5) >= kRefine) return w;
-    return std::abs(w_(q, 8.0));
+    std::size_t work = 0;
+    double w = std::abs(w_(q, beta_, &work));
+    if (std::abs(w - 0.5) < kRefine) w = std::abs(w_(q, 8.0, &work));
+    if (counts_.work.fetch_add(work, std::memory_order_relaxed) + work > budget_)
+      counts_.overBudget.store(true, std::memory_order_relaxed);
+    return w;
   }
 
   // Moves |value| so that the linear crossing to each evaluated neighbour of
@@ -292,6 +300,8 @@ class Signer {
   double voxel_;
   float background_;
   double backgroundVoxels_;
+  std::size_t budget_;
+  double beta_ = 2.0;
 };
 
 int floorTo(int v, int step) { return int(std::floor(double(v) / step)) * step; }
@@ -302,6 +312,12 @@ openvdb::FloatGrid::Ptr signByWindingNumber(const openvdb::FloatGrid& band, cons
                                             const std::vector<std::array<WindingNumber::Vec3, 2>>& rims,
                                             WindingSignStats* stats) {
   Counts counts;
+  std::size_t bandVoxels = 0;
+  for (auto leaf = band.tree().cbeginLeaf(); leaf; ++leaf) bandVoxels += leaf->onVoxelCount();
+  // A few hundred terms a band voxel at most (a closed scan takes about 5,
+  // the dragon at 1024 ...): large triangles that overlap everywhere (a soup
+  // of big random faces) would otherwise cost hours.
+  const std::size_t budget = std::max<std::size_t>(kMinBudget, kBudgetPerVoxel * bandVoxels);
   // Leaves within the band's half width (and a voxel) of a rim.
   auto key = [](const Coord& c) {
     return (std::uint64_t(std::uint32_t(c.x() >> 3) & 0x1fffff) << 42) | (std::uint64_t(std::uint32_t(c.y() >> 3) & 0x1fffff) << 21) |
@@ -319,7 +335,7 @@ openvdb::FloatGrid::Ptr signByWindingNumber(const openvdb::FloatGrid& band, cons
       for (int y = lo.y(); y <= hi.y(); y += 8)
         for (int z = lo.z(); z <= hi.z(); z += 8) rimLeaves.insert(key(Coord(x, y, z)));
   }
-  const Signer signer(band, winding, counts);
+  const Signer signer(band, winding, counts, budget);
   std::vector<const Leaf*> leaves;
   leaves.reserve(band.tree().leafCount());
   band.tree().getNodes(leaves);
@@ -343,13 +359,15 @@ openvdb::FloatGrid::Ptr signByWindingNumber(const openvdb::FloatGrid& band, cons
 
   openvdb::FloatGrid::Ptr grid = openvdb::FloatGrid::create(band.background());
   grid->setTransform(band.transform().copy());
-  std::size_t bandVoxels = 0;
-  for (const Leaf* leaf : leaves) bandVoxels += leaf->onVoxelCount();
   for (auto& leaf : signedLeaves) grid->tree().addLeaf(leaf.release());
   std::size_t tiles = 0;
   for (auto& out : outputs) {
     for (auto& leaf : out.leaves) grid->tree().addLeaf(leaf.release());
     for (const auto& [origin, level] : out.tiles) grid->tree().addTile(openvdb::Index(level), origin, -band.background(), false), ++tiles;
+  }
+  if (counts.overBudget) {
+    if (stats) stats->overBudget = true, stats->work = counts.work, stats->bandVoxels = bandVoxels;
+    return nullptr;
   }
   const std::vector<Coord> flips = signer.islands(*grid);
   {
@@ -363,6 +381,7 @@ openvdb::FloatGrid::Ptr signByWindingNumber(const openvdb::FloatGrid& band, cons
   }
   if (stats) {
     stats->islandVoxels = flips.size();
+    stats->work = counts.work;
     stats->queries = counts.queries;
     stats->bandVoxels = bandVoxels;
     stats->insideVoxels = counts.insideVoxels;

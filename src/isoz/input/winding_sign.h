@@ -42,10 +42,14 @@ struct WindingSignStats {
   std::size_t insideVoxels = 0;   // band and cap voxels made inside
   std::size_t insideTiles = 0;    // tiles made inside (any level)
   std::size_t capVoxels = 0;      // voxels added or moved where w crosses 0.5 away from the surface
+  std::size_t work = 0;           // terms summed by the winding number (far-field nodes and triangles)
+  bool overBudget = false;        // the pass gave up: more than a few hundred terms a band voxel
   std::size_t islandVoxels = 0;   // lattice points of specks near 0.5 given their neighbours' sign
   bool anyInside() const { return insideVoxels > 0 || insideTiles > 0; }
 };
 
+// Null when the pass would cost more than a few hundred winding-number terms
+// per band voxel (stats->overBudget): large triangles overlapping everywhere.
 // `unsignedBand`: distances in world units, background = the band's half
 // width. `winding`: built over the mesh in the grid's INDEX space. `rims`:
 // the mesh's boundary edges, in index space; band leaves near them are signed
