@@ -250,3 +250,33 @@ TEST_CASE("The Stanford bunny scan (open) decodes to one closed genus-0 surface 
   CHECK(f.inputCovered >= 0.99);
   CHECK(f.coverage >= 0.99);
 }
+
+TEST_CASE("The winding sign pass gives up past its work budget, and the mesh is encoded as a shell",
+          "[input][mesh][winding]") {
+  // Large random faces crossing everywhere: every query is near most of them.
+  input::TriangleSoup soup;
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<float> u(0, 1);
+  for (std::uint32_t t = 0; t < 60; ++t) {
+    for (int k = 0; k < 3; ++k) soup.points.emplace_back(u(rng), u(rng), u(rng));
+    soup.triangles.emplace_back(3 * t, 3 * t + 1, 3 * t + 2);
+  }
+  const openvdb::math::Transform::Ptr xform = input::meshTransform(soup, 32);
+  const openvdb::FloatGrid::Ptr band = input::soupToUnsignedBand(soup, *xform, 3.0f);
+  std::vector<std::array<float, 3>> points;
+  for (const auto& p : soup.points) {
+    const openvdb::Vec3d q = xform->worldToIndex(openvdb::Vec3d(p));
+    points.push_back({float(q[0]), float(q[1]), float(q[2])});
+  }
+  std::vector<std::array<std::uint32_t, 3>> tris;
+  for (const auto& t : soup.triangles) tris.push_back({t[0], t[1], t[2]});
+  const input::WindingNumber w(points, tris);
+  input::WindingSignStats stats;
+  CHECK(input::signByWindingNumber(*band, w, {}, &stats, 100000) == nullptr);
+  CHECK(stats.overBudget);
+  CHECK(stats.work > 100000);
+  input::WindingSignStats unbounded;
+  CHECK(input::signByWindingNumber(*band, w, {}, &unbounded) != nullptr);
+  CHECK(!unbounded.overBudget);
+  CHECK(unbounded.work > 100000);
+}

@@ -310,14 +310,15 @@ int floorTo(int v, int step) { return int(std::floor(double(v) / step)) * step; 
 
 openvdb::FloatGrid::Ptr signByWindingNumber(const openvdb::FloatGrid& band, const WindingNumber& winding,
                                             const std::vector<std::array<WindingNumber::Vec3, 2>>& rims,
-                                            WindingSignStats* stats) {
+                                            WindingSignStats* stats, std::size_t givenBudget) {
   Counts counts;
   std::size_t bandVoxels = 0;
   for (auto leaf = band.tree().cbeginLeaf(); leaf; ++leaf) bandVoxels += leaf->onVoxelCount();
-  // A few hundred terms a band voxel at most (a closed scan takes about 5,
-  // the dragon at 1024 ...): large triangles that overlap everywhere (a soup
+  // A few hundred terms a band voxel at most (the bunny scan at 256 takes 41,
+  // the dragon at 1024 24): large triangles that overlap everywhere (a soup
   // of big random faces) would otherwise cost hours.
-  const std::size_t budget = std::max<std::size_t>(kMinBudget, kBudgetPerVoxel * bandVoxels);
+  const std::size_t budget =
+      givenBudget ? givenBudget : std::max<std::size_t>(kMinBudget, kBudgetPerVoxel * bandVoxels);
   // Leaves within the band's half width (and a voxel) of a rim.
   auto key = [](const Coord& c) {
     return (std::uint64_t(std::uint32_t(c.x() >> 3) & 0x1fffff) << 42) | (std::uint64_t(std::uint32_t(c.y() >> 3) & 0x1fffff) << 21) |

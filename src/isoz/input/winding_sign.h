@@ -48,15 +48,16 @@ struct WindingSignStats {
   bool anyInside() const { return insideVoxels > 0 || insideTiles > 0; }
 };
 
-// Null when the pass would cost more than a few hundred winding-number terms
-// per band voxel (stats->overBudget): large triangles overlapping everywhere.
+// Null when the pass would cost more than `budget` winding-number terms
+// (stats->overBudget; 0: 200 per band voxel, at least 2e8): large triangles
+// overlapping everywhere.
 // `unsignedBand`: distances in world units, background = the band's half
 // width. `winding`: built over the mesh in the grid's INDEX space. `rims`:
 // the mesh's boundary edges, in index space; band leaves near them are signed
 // voxel by voxel (a piece of one side may pass through the hole there).
 openvdb::FloatGrid::Ptr signByWindingNumber(const openvdb::FloatGrid& unsignedBand, const WindingNumber& winding,
                                             const std::vector<std::array<WindingNumber::Vec3, 2>>& rims,
-                                            WindingSignStats* stats = nullptr);
+                                            WindingSignStats* stats = nullptr, std::size_t budget = 0);
 
 // The thin shell |distance| <= halfWidth voxels around an open sheet, as a
 // level set (negative inside the shell).
