@@ -21,8 +21,8 @@ constexpr double kClearBand = 0.25;         // band pieces: | |w| - 0.5 | above 
 constexpr double kClearRegion = 0.1;        // regions away from the band: at all nine samples
 constexpr double kRefine = 0.02;            // | |w| - 0.5 | below this: evaluated again, more accurately
 constexpr int kIsland = 8;                  // lattice points: an island of one sign smaller than this near 0.5 is noise
-constexpr std::size_t kBudgetPerVoxel = 200;         // winding-number terms a band voxel may cost
-constexpr std::size_t kMinBudget = std::size_t(2e8);  // ... and at least this many (a few seconds)
+constexpr std::size_t kBudgetPerVoxel = 100;         // winding-number terms a band voxel may cost
+constexpr std::size_t kMinBudget = std::size_t(1e8);  // ... and at least this many (a few seconds)
 constexpr int kRegion = 128;                // the top regions: OpenVDB's level-2 tiles
 
 inline int voxelIndex(int x, int y, int z) { return (x << 6) | (y << 3) | z; }  // OpenVDB leaves: z fastest
@@ -314,7 +314,7 @@ openvdb::FloatGrid::Ptr signByWindingNumber(const openvdb::FloatGrid& band, cons
   Counts counts;
   std::size_t bandVoxels = 0;
   for (auto leaf = band.tree().cbeginLeaf(); leaf; ++leaf) bandVoxels += leaf->onVoxelCount();
-  // A few hundred terms a band voxel at most (the bunny scan at 256 takes 41,
+  // A hundred terms a band voxel at most (the bunny scan at 256 takes 41,
   // the dragon at 1024 24): large triangles that overlap everywhere (a soup
   // of big random faces) would otherwise cost hours.
   const std::size_t budget =

@@ -49,7 +49,7 @@ struct WindingSignStats {
 };
 
 // Null when the pass would cost more than `budget` winding-number terms
-// (stats->overBudget; 0: 200 per band voxel, at least 2e8): large triangles
+// (stats->overBudget; 0: 100 per band voxel, at least 1e8): large triangles
 // overlapping everywhere.
 // `unsignedBand`: distances in world units, background = the band's half
 // width. `winding`: built over the mesh in the grid's INDEX space. `rims`:
