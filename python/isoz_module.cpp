@@ -19,6 +19,7 @@
 #include "isoz/sequence.h"
 #include "isoz/input.h"
 #include "isoz/levelset/level_set_output.h"
+#include "isoz/input/option_scope.h"
 #include "isoz/input/vertex_placement.h"
 #include "isoz/mesh_io.h"
 #include "isoz/stream_decoder.h"
@@ -118,6 +119,13 @@ py::bytes encodeInput(const InputGrid& in, const EncodeSettings& s) {
 InputGrid loadPath(const std::string& path, const EncodeSettings& s, const std::string& grid,
                    const std::optional<std::array<int, 3>>& dims, const std::optional<std::string>& type,
                    const std::optional<int>& resolution) {
+  // As `isoz encode`: an option of another input kind is an error, not a no-op.
+  if (!grid.empty()) input::requireOptionKind(path, InputKind::Vdb, "grid");
+  if (dims) input::requireOptionKind(path, InputKind::Raw, "dims");
+  if (type) input::requireOptionKind(path, InputKind::Raw, "type");
+  if (resolution) input::requireOptionKind(path, InputKind::Mesh, "resolution");
+  if (s.sign) input::requireOptionKind(path, InputKind::Mesh, "sign");
+  if (s.shell) input::requireOptionKind(path, InputKind::Mesh, "shell");
   InputOptions o = inputOptions(s);
   o.gridName = grid;
   o.dims = dims;

@@ -12,6 +12,7 @@
 #include "isoz/core/codec/surface_vertices.h"
 #include "isoz/core/mesh/dual_contour.h"
 #include "isoz/input.h"
+#include "isoz/input/option_scope.h"
 #include "isoz/input/vertex_placement.h"
 #include "list_grids.h"
 #include "process_stats.h"
@@ -100,9 +101,28 @@ EncodeOptions encodeOptions(const EncodeArgs& a) {
   return enc;
 }
 
+void checkOptionsApply(const EncodeArgs& a, const std::string& path) {
+  auto need = [&](bool given, InputKind kind, const char* option) {
+    if (!given) return;
+    try {
+      input::requireOptionKind(path, kind, option);
+    } catch (const InputError& e) {
+      throw UsageError(e.what());
+    }
+  };
+  need(!a.grid.empty(), InputKind::Vdb, "--grid");
+  need(a.listGrids, InputKind::Vdb, "--list-grids");
+  need(!a.dims.empty(), InputKind::Raw, "--dims");
+  need(!a.type.empty(), InputKind::Raw, "--type");
+  need(a.resolutionGiven, InputKind::Mesh, "--resolution");
+  need(a.signGiven, InputKind::Mesh, "--sign");
+  need(a.shellGiven, InputKind::Mesh, "--shell");
+}
+
 namespace {
 
 int runEncode(const EncodeArgs& a) {
+  checkOptionsApply(a, a.input);
   const InputOptions opt = inputOptions(a);
   const EncodeOptions enc = encodeOptions(a);
   const std::string output = a.output.empty() ? defaultOutput(a.input) : a.output;
@@ -232,7 +252,10 @@ void addEncodeCommand(CommandRegistry& registry) {
                                                 runEncode(one);
                                               },
                                               a->quiet, a->json};
-                               return runBatch(expandInputs(a->inputs), b);
+                               const std::vector<std::string> inputs = expandInputs(a->inputs);
+                               // A usage error before any file, not a failure of each file.
+                               for (const std::string& in : inputs) checkOptionsApply(*a, in);
+                               return runBatch(inputs, b);
                              });
   c->add_option("input", a->inputs,
                 "Input file(s): .vdb, .raw[.gz], .ply/.obj/.off/.stl[.gz]; several files or a quoted pattern "
@@ -258,7 +281,8 @@ void addEncodeCommand(CommandRegistry& registry) {
   c->add_option("--type", a->type, "Raw volumes: sample type u8|i16|u16|f32, little endian (default: from the name)");
   c->add_option("--resolution", a->resolution, "Meshes: voxels along the longest bounding-box side")
       ->capture_default_str()
-      ->check(CLI::Range(8, 1 << 20));
+      ->check(CLI::Range(8, 1 << 20))
+      ->each([a](const std::string&) { a->resolutionGiven = true; });
   c->add_option("--sign", a->sign,
                 "Meshes: how the inside is found. 'auto' (default): a closed, consistently oriented mesh by "
                 "OpenVDB's flood fill; an open, non-manifold or inconsistently oriented one (a scan with holes, a "
@@ -266,7 +290,8 @@ void addEncodeCommand(CommandRegistry& registry) {
                 "sheet that encloses nothing (a single face, a terrain) as a thin shell. 'closed', 'winding' or "
                 "'shell' forces one. One stderr line says which was taken")
       ->capture_default_str()
-      ->check(CLI::IsMember({"auto", "closed", "winding", "shell"}));
+      ->check(CLI::IsMember({"auto", "closed", "winding", "shell"}))
+      ->each([a](const std::string&) { a->signGiven = true; });
   c->add_option_function<double>("--shell", [a](double v) { a->shell = v, a->shellGiven = true; },
                                  "Meshes: half-width in voxels of the shell |distance| <= W that encodes a sheet "
                                  "(default 0.5)")

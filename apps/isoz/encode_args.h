@@ -21,6 +21,7 @@ struct EncodeArgs {
   double iso = 0;
   bool isoGiven = false;
   int resolution = 256;
+  bool resolutionGiven = false, signGiven = false;  // meshes only: an error with another input
   std::string sign = "auto";  // meshes: auto|closed|winding|shell
   double shell = 0.5;         // meshes, --sign shell: half-width in voxels
   bool shellGiven = false;
@@ -44,6 +45,10 @@ struct EncodeArgs {
 // combination).
 InputOptions inputOptions(const EncodeArgs& a);
 EncodeOptions encodeOptions(const EncodeArgs& a);
+
+// UsageError when an option of one input kind (--sign, --dims, --grid...) is
+// given with `path`, an input of another kind: it would do nothing.
+void checkOptionsApply(const EncodeArgs& a, const std::string& path);
 
 // isoz encode --sequence (encode_sequence.cpp).
 int encodeSequence(const EncodeArgs& a);

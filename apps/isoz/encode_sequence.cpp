@@ -24,6 +24,7 @@ int encodeSequence(const EncodeArgs& a) {
   const std::vector<std::string> inputs = expandInputs(a.inputs);
   if (a.output.empty()) throw UsageError("--sequence writes one file: give it with -o anim.isozs");
   if (a.output.back() == '/') throw UsageError("--sequence writes one file, not a folder: -o anim.isozs");
+  for (const std::string& in : inputs) checkOptionsApply(a, in);
   const InputOptions opt = inputOptions(a);
   const EncodeOptions enc = encodeOptions(a);
   auto progress = [&](const std::string& what) {

@@ -28,6 +28,7 @@ int listGrids(const EncodeArgs& a) {
   if (a.inputs.size() != 1) throw UsageError("--list-grids takes one .vdb file");
   const std::string& path = a.inputs[0];
   if (input::innerExtension(path) != ".vdb") throw UsageError("--list-grids lists the grids of a .vdb file, not '" + path + "'");
+  checkOptionsApply(a, path);
   const InputOptions opt = inputOptions(a);  // the same read limits as encoding
   const std::vector<VdbGridInfo> grids = listVdbGrids(path, opt.vdbLimits);
   std::string chosen;

@@ -96,12 +96,25 @@ def encode(source, iso=None, inside=None, *, error=None, bins_tangent=None, bins
         path = _os.fsdecode(source)
         return _isoz.encode_path(path, settings, grid=grid, dims=None if dims is None else tuple(dims),
                                  type=type, resolution=resolution)
+    _no_file_options(grid=grid, dims=dims, type=type, resolution=resolution, sign=sign, shell=shell)
     if _is_pyopenvdb_grid(source):
         return _encode_pyopenvdb(source, settings)
     import numpy as np
     array = np.asarray(source)
     return _isoz.encode_array(array, order, settings, name,
                               spacing=None if spacing is None else tuple(float(s) for s in spacing))
+
+
+def _no_file_options(**given):
+    """ValueError when an option of a file kind (grid for .vdb files, dims and
+    type for raw files, resolution, sign and shell for meshes) is given with an
+    array or a pyopenvdb grid, where it would do nothing. Returns False."""
+    for option, value in given.items():
+        if value is not None and value != "":
+            kind = ".vdb files" if option == "grid" else "raw volumes" if option in ("dims", "type") else "meshes"
+            raise ValueError("%s applies to %s read from a path only; this source is an array or a pyopenvdb grid"
+                             % (option, kind))
+    return False
 
 
 def _encode_pyopenvdb(source, settings):
@@ -146,7 +159,7 @@ def encode_sequence(frames, iso=None, inside=None, *, key_interval=30, always_in
         if isinstance(source, (str, bytes, _os.PathLike)):
             enc.add_path(_os.fsdecode(source), settings, grid=grid, dims=None if dims is None else tuple(dims),
                          type=type, resolution=resolution)
-        elif _is_pyopenvdb_grid(source):
+        elif _no_file_options(grid=grid, dims=dims, type=type, resolution=resolution) or _is_pyopenvdb_grid(source):
             if _isoz.pyopenvdb_bridge and enc.add_vdb_object(source, settings) is not None:
                 continue
             if _builtins.type(source).__name__ != "FloatGrid":
