@@ -63,9 +63,19 @@ DecodeOptions::Box parseBox(const std::string& text) {
       throw UsageError("--bbox takes six numbers x0,y0,z0,x1,y1,z1 (index space), got '" + text + "'");
   }
   if (in.peek() != EOF) throw UsageError("--bbox takes six numbers x0,y0,z0,x1,y1,z1 (index space), got '" + text + "'");
+  // An inverted box is a slip (a corner typed in the wrong place), not a box
+  // to straighten silently: say which axis.
   for (int a = 0; a < 3; ++a) {
-    box.lo[std::size_t(a)] = std::min(v[std::size_t(a)], v[std::size_t(a + 3)]);
-    box.hi[std::size_t(a)] = std::max(v[std::size_t(a)], v[std::size_t(a + 3)]);
+    const double lo = v[std::size_t(a)], hi = v[std::size_t(a + 3)];
+    if (!(lo <= hi)) {
+      const char axis = char('x' + a);
+      std::ostringstream o;
+      o << "--bbox is inverted along " << axis << ": " << axis << "1 = " << hi << " is below " << axis << "0 = " << lo
+        << " (give x0,y0,z0 as the low corner and x1,y1,z1 as the high one)";
+      throw UsageError(o.str());
+    }
+    box.lo[std::size_t(a)] = lo;
+    box.hi[std::size_t(a)] = hi;
   }
   return box;
 }
