@@ -2,6 +2,7 @@
 #include <iostream>
 
 #include <cstring>
+#include <string>
 
 #include "command.h"
 #ifdef ISOZ_HUGE_PAGES
@@ -9,6 +10,7 @@
 #endif
 #include "isoz/core/format/byte_io.h"
 #include "isoz/version.h"
+#include "parse_error_text.h"
 #include "tools_module.h"
 
 int main(int argc, char** argv) {
@@ -55,7 +57,12 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e);
+    // --help and --version are "errors" of status 0: CLI11 prints them. Any
+    // other (an unknown option, a value a ->check refuses) follows the rule of
+    // every isoz error: one line "isoz: error: ...", exit status 1.
+    if (e.get_exit_code() == 0) return app.exit(e);
+    std::cerr << "isoz: error: " << isoz::cli::parseErrorText(e.what()) << "\n";
+    return 1;
   }
   try {
     return registry.runParsed();
