@@ -13,3 +13,10 @@ target_link_libraries(isoz_cli_input_tests PRIVATE nlohmann_json::nlohmann_json)
 target_compile_definitions(isoz_cli_input_tests PRIVATE ISOZ_BINARY="$<TARGET_FILE:isoz_cli>"
                                                 ISOZ_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(isoz_cli_input_tests isoz_cli isoz_tools)
+
+# Options isoz cannot honour (another input kind's, an inverted --bbox, a value
+# out of range): one "isoz: error:" line, exit 1.
+isoz_add_tests(isoz_cli_option_errors_tests isoz_core ${CMAKE_CURRENT_LIST_DIR}/cli_option_errors_test.cpp)
+target_compile_definitions(isoz_cli_option_errors_tests PRIVATE ISOZ_BINARY="$<TARGET_FILE:isoz_cli>"
+                                                        ISOZ_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(isoz_cli_option_errors_tests isoz_cli isoz_tools)
