@@ -258,8 +258,8 @@ void addDecodeCommand(CommandRegistry& registry) {
   c->add_option("--fraction", a->fraction, "Decode only this fraction (0..1) of the file")->check(CLI::Range(0.0, 1.0));
   c->add_option("--level", a->level, "Decode the octree up to and including level chunk L (0-based), no geometry");
   c->add_option("--bbox", a->bbox,
-                "Region of interest x0,y0,z0,x1,y1,z1 in index space (voxels of the input grid): decode only the "
-                "bricks that meet it, the rest stays coarse (still watertight)");
+                "Region of interest x0,y0,z0,x1,y1,z1 in index space (voxels of the input grid), low corner "
+                "first: decode only the bricks that meet it, the rest stays coarse (still watertight)");
   c->add_option("--threads", a->threads, "Threads decoding bricks, and for a .vdb computing its band (0: all cores)")->check(CLI::NonNegativeNumber);
   c->add_option("--max-vertices", a->maxVertices,
                  "Refuse streams that decode to more vertices than this, before allocating them (a guard "

@@ -440,3 +440,22 @@ def test_sequence_errors_are_value_errors():
         isoz.decode_frame(data, 2)
     with pytest.raises(ValueError, match="cut short"):
         isoz.SequenceDecoder(data[:len(data) - 10])
+
+
+# ---------------------------------------------------------------- options of another input kind
+
+@pytest.mark.parametrize("source,options,kind", [
+    ("x.vdb", dict(sign="closed"), "meshes"),
+    ("x.raw", dict(resolution=64), "meshes"),
+    ("x.vdb", dict(shell=1.0), "meshes"),
+    ("x.ply", dict(grid="surface"), ".vdb"),
+    ("x.vdb", dict(dims=(4, 4, 4)), "raw volumes"),
+    ("x.ply", dict(type="u8"), "raw volumes"),
+])
+def test_an_option_of_another_input_kind_is_a_value_error(tmp_path, source, options, kind):
+    # As `isoz encode`: the check comes before the file is read.
+    option = next(iter(options))
+    with pytest.raises(ValueError, match="%s applies to %s" % (option, kind)):
+        isoz.encode(str(tmp_path / source), iso=0.5, **options)
+    with pytest.raises(ValueError, match="%s applies to %s" % (option, kind)):
+        isoz.encode(sphere_volume(16), iso=500, **options)  # an array is no file of that kind either
