@@ -30,3 +30,7 @@ fi
 
 $SUDO apt-get update -qq
 $SUDO apt-get install -y -qq --no-install-recommends "${packages[@]}"
+
+# The viewer's npm packages (three, puppeteer-core for its test), exactly as
+# web/package-lock.json pins them.
+(cd "$(dirname "$0")/../web" && npm ci --no-audit --no-fund)

@@ -6,7 +6,7 @@
 set -euo pipefail
 source="$1" work="$2" isoz="$3" data="$4"
 vdb="$data/vdb/eight_ls_128.vdb" sphere="$data/vdb/sphere.vdb"
-if [ ! -f "$vdb" ] || [ ! -f "$sphere" ]; then echo "shared data not found: $vdb"; exit 0; fi
+if [ ! -f "$vdb" ] || [ ! -f "$sphere" ]; then echo "shared data not found: $vdb" >&2; exit 1; fi
 mkdir -p "$work/streams"
 "$source/web/build.sh" "$work/wasm" >/dev/null
 # 64 bricks, so that prefixes cut inside brick substreams; and a 3-frame sequence (1 key, 2 inter).

@@ -14,8 +14,7 @@ set(_isoz_web_work ${CMAKE_CURRENT_BINARY_DIR}/web_test)
 add_test(NAME isoz_web_setup
          COMMAND ${CMAKE_CURRENT_LIST_DIR}/setup.sh ${CMAKE_SOURCE_DIR} ${_isoz_web_work} $<TARGET_FILE:isoz_cli>
                  ${ISOZ_SHARED_DATA})
-set_tests_properties(isoz_web_setup PROPERTIES FIXTURES_SETUP isoz_web TIMEOUT 900
-                     SKIP_REGULAR_EXPRESSION "shared data not found")
+set_tests_properties(isoz_web_setup PROPERTIES FIXTURES_SETUP isoz_web TIMEOUT 900)
 add_test(NAME isoz_wasm_decoder
          COMMAND ${ISOZ_NODE} ${CMAKE_CURRENT_LIST_DIR}/check_wasm.mjs $<TARGET_FILE:isoz_decode> ${_isoz_web_work}/wasm/web
                  ${_isoz_web_work}/streams/eight.isoz ${_isoz_web_work}/streams/sphere.isozs)
