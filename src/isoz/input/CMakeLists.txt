@@ -8,6 +8,8 @@ add_library(isoz_input STATIC
   raw_volume.cpp
   mesh_input.cpp
   winding_number.cpp
+  point_winding.cpp
+  point_cloud.cpp
   mesh_classify.cpp
   winding_sign.cpp
   mesh_sign.cpp

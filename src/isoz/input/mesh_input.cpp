@@ -13,6 +13,7 @@
 #include "isoz/input/mesh_coverage.h"
 #include "isoz/input/mesh_sign.h"
 #include "isoz/input/path_util.h"
+#include "isoz/input/point_cloud.h"
 #include "isoz/mesh_io.h"
 #include "isoz/openmesh/gzip_file.h"
 #include "isoz/openmesh/line_endings.h"
@@ -90,6 +91,26 @@ void requireEveryObjVertexRead(const std::string& path, const std::string& shown
                      std::to_string(read) + " could be read: a coordinate that is not a finite number (nan, inf)?");
 }
 
+// OpenMesh's OBJ reader gives a vertex its normal through the faces
+// ("f 1//1"); a point cloud has none, so its 'vn' lines are matched to its
+// 'v' lines one to one. Empty unless there are as many as vertices.
+std::vector<openvdb::Vec3s> objPointNormals(const std::string& path, std::size_t vertices) {
+  std::ifstream in(path, std::ios::binary);
+  std::string line;
+  std::vector<openvdb::Vec3s> normals;
+  while (std::getline(in, line)) {
+    const std::size_t i = line.find_first_not_of(" \t");
+    if (i == std::string::npos || line.compare(i, 3, "vn ") != 0) continue;
+    std::istringstream s(line.substr(i + 3));
+    float x = 0, y = 0, z = 0;
+    if (!(s >> x >> y >> z) || !std::isfinite(x) || !std::isfinite(y) || !std::isfinite(z)) return {};
+    normals.emplace_back(x, y, z);
+    if (normals.size() > vertices) return {};
+  }
+  if (normals.size() != vertices) return {};
+  return normals;
+}
+
 TriangleSoup readWithOpenMesh(const std::string& given, const std::string& shownName) {
   const std::string format = innerExtension(given);
   {
@@ -108,7 +129,8 @@ TriangleSoup readWithOpenMesh(const std::string& given, const std::string& shown
   const std::string& path = lf ? lf->path() : given;
   TriMesh mesh;
   CountingImporter importer(mesh);
-  OpenMesh::IO::Options opt;
+  OpenMesh::IO::Options opt = OpenMesh::IO::Options::VertexNormal;  // a point cloud's normals
+  mesh.request_vertex_normals();
   // OpenMesh reports every refused face on its error stream; count them instead.
   const bool wasEnabled = ::omerr().is_enabled();
   ::omerr().disable();
@@ -149,6 +171,14 @@ TriangleSoup readWithOpenMesh(const std::string& given, const std::string& shown
     const auto& p = mesh.point(v);
     soup.points.emplace_back(p[0], p[1], p[2]);
   }
+  if (opt.check(OpenMesh::IO::Options::VertexNormal) && format == ".ply") {
+    soup.normals.reserve(mesh.n_vertices());
+    for (auto v : mesh.vertices()) {
+      const auto& n = mesh.normal(v);
+      soup.normals.emplace_back(n[0], n[1], n[2]);
+    }
+  }
+  if (format == ".obj" && mesh.n_faces() == 0) soup.normals = objPointNormals(path, mesh.n_vertices());
   soup.triangles.reserve(mesh.n_faces());
   for (auto f : mesh.faces()) {
     openvdb::Vec3I t;
@@ -191,6 +221,7 @@ InputGrid loadMesh(const std::string& path, const InputOptions& options) {
                      std::to_string(options.resolution));
   const TriangleSoup soup = readMeshFile(path);
   const std::string name = std::filesystem::path(path).filename().string();
+  if (soup.triangles.empty() && soup.fileFaces == 0) return loadPointCloud(soup, path, options);
   if (soup.triangles.empty()) throw InputError("the mesh " + name + " has no usable faces");
   requireSomeArea(soup, name);
 

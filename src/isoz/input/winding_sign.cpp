@@ -32,9 +32,12 @@ struct Counts {
   std::atomic<bool> overBudget{false};
 };
 
+// W: WindingNumber (triangles) or PointWinding (oriented points); both
+// answer w(q, beta, &work).
+template <class W>
 class Signer {
  public:
-  Signer(const openvdb::FloatGrid& band, const WindingNumber& w, Counts& counts, std::size_t budget)
+  Signer(const openvdb::FloatGrid& band, const W& w, Counts& counts, std::size_t budget)
       : band_(band), w_(w), counts_(counts), voxel_(band.voxelSize()[0]), background_(band.background()),
         backgroundVoxels_(background_ / voxel_), budget_(budget) {}
 
@@ -295,7 +298,7 @@ class Signer {
 
  private:
   const openvdb::FloatGrid& band_;
-  const WindingNumber& w_;
+  const W& w_;
   Counts& counts_;
   double voxel_;
   float background_;
@@ -306,11 +309,10 @@ class Signer {
 
 int floorTo(int v, int step) { return int(std::floor(double(v) / step)) * step; }
 
-}  // namespace
-
-openvdb::FloatGrid::Ptr signByWindingNumber(const openvdb::FloatGrid& band, const WindingNumber& winding,
-                                            const std::vector<std::array<WindingNumber::Vec3, 2>>& rims,
-                                            WindingSignStats* stats, std::size_t givenBudget) {
+template <class W>
+openvdb::FloatGrid::Ptr signBy(const openvdb::FloatGrid& band, const W& winding,
+                               const std::vector<std::array<WindingNumber::Vec3, 2>>& rims, bool everyVoxel,
+                               WindingSignStats* stats, std::size_t givenBudget) {
   Counts counts;
   std::size_t bandVoxels = 0;
   for (auto leaf = band.tree().cbeginLeaf(); leaf; ++leaf) bandVoxels += leaf->onVoxelCount();
@@ -336,14 +338,14 @@ openvdb::FloatGrid::Ptr signByWindingNumber(const openvdb::FloatGrid& band, cons
       for (int y = lo.y(); y <= hi.y(); y += 8)
         for (int z = lo.z(); z <= hi.z(); z += 8) rimLeaves.insert(key(Coord(x, y, z)));
   }
-  const Signer signer(band, winding, counts, budget);
+  const Signer<W> signer(band, winding, counts, budget);
   std::vector<const Leaf*> leaves;
   leaves.reserve(band.tree().leafCount());
   band.tree().getNodes(leaves);
   std::vector<std::unique_ptr<Leaf>> signedLeaves(leaves.size());
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, leaves.size(), 16), [&](const tbb::blocked_range<std::size_t>& r) {
     for (std::size_t i = r.begin(); i != r.end(); ++i)
-      signedLeaves[i] = signer.signBandLeaf(*leaves[i], rimLeaves.count(key(leaves[i]->origin())) > 0);
+      signedLeaves[i] = signer.signBandLeaf(*leaves[i], everyVoxel || rimLeaves.count(key(leaves[i]->origin())) > 0);
   });
 
   // Everything within one region of the band's box.
@@ -353,7 +355,7 @@ openvdb::FloatGrid::Ptr signByWindingNumber(const openvdb::FloatGrid& band, cons
     for (int x = floorTo(box.min().x() - 1, kRegion); x <= box.max().x() + 1; x += kRegion)
       for (int y = floorTo(box.min().y() - 1, kRegion); y <= box.max().y() + 1; y += kRegion)
         for (int z = floorTo(box.min().z() - 1, kRegion); z <= box.max().z() + 1; z += kRegion) regions.emplace_back(x, y, z);
-  std::vector<Signer::RegionOutput> outputs(regions.size());
+  std::vector<typename Signer<W>::RegionOutput> outputs(regions.size());
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, regions.size(), 1), [&](const tbb::blocked_range<std::size_t>& r) {
     for (std::size_t i = r.begin(); i != r.end(); ++i) signer.region(regions[i], kRegion, outputs[i]);
   });
@@ -390,6 +392,19 @@ openvdb::FloatGrid::Ptr signByWindingNumber(const openvdb::FloatGrid& band, cons
     stats->capVoxels = counts.capVoxels;
   }
   return grid;
+}
+
+}  // namespace
+
+openvdb::FloatGrid::Ptr signByWindingNumber(const openvdb::FloatGrid& band, const WindingNumber& winding,
+                                            const std::vector<std::array<WindingNumber::Vec3, 2>>& rims,
+                                            WindingSignStats* stats, std::size_t budget) {
+  return signBy(band, winding, rims, false, stats, budget);
+}
+
+openvdb::FloatGrid::Ptr signByPointWinding(const openvdb::FloatGrid& band, const PointWinding& winding,
+                                           WindingSignStats* stats, std::size_t budget) {
+  return signBy(band, winding, {}, true, stats, budget);
 }
 
 openvdb::FloatGrid::Ptr shellFromUnsigned(const openvdb::FloatGrid& band, double halfWidthVoxels) {

@@ -32,6 +32,7 @@
 
 #include <openvdb/openvdb.h>
 
+#include "isoz/input/point_winding.h"
 #include "isoz/input/winding_number.h"
 
 namespace isoz::input {
@@ -58,6 +59,12 @@ struct WindingSignStats {
 openvdb::FloatGrid::Ptr signByWindingNumber(const openvdb::FloatGrid& unsignedBand, const WindingNumber& winding,
                                             const std::vector<std::array<WindingNumber::Vec3, 2>>& rims,
                                             WindingSignStats* stats = nullptr, std::size_t budget = 0);
+
+// The same for a point cloud with normals: `unsignedBand` holds the distance
+// to the nearest point, which overestimates the distance to the surface
+// between samples, so every band voxel is evaluated (as near a rim).
+openvdb::FloatGrid::Ptr signByPointWinding(const openvdb::FloatGrid& unsignedBand, const PointWinding& winding,
+                                           WindingSignStats* stats = nullptr, std::size_t budget = 0);
 
 // The thin shell |distance| <= halfWidth voxels around an open sheet, as a
 // level set (negative inside the shell).
