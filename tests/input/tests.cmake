@@ -20,6 +20,7 @@ isoz_add_tests(isoz_winding_tests isoz_input
   ${CMAKE_CURRENT_LIST_DIR}/winding_number_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/open_mesh_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/mesh_sign_cli_test.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/point_cloud_test.cpp
 )
 target_link_libraries(isoz_winding_tests PRIVATE isoz_metrics)
 target_compile_definitions(isoz_winding_tests PRIVATE ISOZ_BINARY="$<TARGET_FILE:isoz_cli>")
