@@ -264,7 +264,8 @@ void addEncodeCommand(CommandRegistry& registry) {
                 "OpenVDB's flood fill; an open, non-manifold or inconsistently oriented one (a scan with holes, a "
                 "soup) by the generalized winding number (inside where |w| >= 0.5; holes are closed by caps); a "
                 "sheet that encloses nothing (a single face, a terrain) as a thin shell. 'closed', 'winding' or "
-                "'shell' forces one. One stderr line says which was taken")
+                "'shell' forces one. One stderr line says which was taken. A point cloud (a PLY or OBJ with "
+                "vertices and no faces) needs per-point normals and is always signed by its point winding number")
       ->capture_default_str()
       ->check(CLI::IsMember({"auto", "closed", "winding", "shell"}));
   c->add_option_function<double>("--shell", [a](double v) { a->shell = v, a->shellGiven = true; },
