@@ -18,6 +18,16 @@ namespace {
 constexpr float kBandHalfWidth = 3.0f;  // voxels, as the meshes' band
 constexpr int kNeighbours = 20;         // k of the k-nearest-neighbour areas
 constexpr std::size_t kMinPoints = 4;
+// Winding-number terms a band voxel may cost: a query near a dense cloud
+// opens every leaf within twice its radius (a sphere of a million points at
+// 256 takes about 150 a voxel), more than a mesh's 100.
+constexpr std::size_t kTermsPerVoxel = 1000;
+
+std::size_t bandVoxels(const openvdb::FloatGrid& band) {
+  std::size_t n = 0;
+  for (auto leaf = band.tree().cbeginLeaf(); leaf; ++leaf) n += leaf->onVoxelCount();
+  return n;
+}
 
 // As meshTransform, over every point: the longest side spans resolution - 2
 // voxels, the box's corner between lattice points.
@@ -28,6 +38,7 @@ openvdb::math::Transform::Ptr cloudTransform(const TriangleSoup& cloud, int reso
     for (int a = 0; a < 3; ++a) lo[a] = std::min(lo[a], double(p[a])), hi[a] = std::max(hi[a], double(p[a]));
   const double longest = std::max({hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]});
   if (!(longest > 0)) throw InputError("the point cloud is degenerate: its bounding box has no extent");
+  if (!std::isfinite(longest)) throw InputError("the point cloud spans more than a float can hold");
   const double voxel = longest / (resolution - 2);
   auto xform = openvdb::math::Transform::createLinearTransform(voxel);
   xform->postTranslate(lo - openvdb::Vec3d(0.5 * voxel));
@@ -83,7 +94,7 @@ InputGrid loadPointCloud(const TriangleSoup& cloud, const std::string& path, con
   band->setTransform(xform->copy());
   WindingSignStats stats;
   InputGrid in;
-  in.grid = signByPointWinding(*band, winding, &stats);
+  in.grid = signByPointWinding(*band, winding, &stats, std::max<std::size_t>(std::size_t(1e8), kTermsPerVoxel * bandVoxels(*band)));
   const std::string cls = "mesh: point cloud (" + withThousands(cloud.points.size()) + " points with normals): ";
   if (!in.grid)
     throw InputError("the point cloud " + name + " is too costly to sign by winding number (more than " +
@@ -92,7 +103,10 @@ InputGrid loadPointCloud(const TriangleSoup& cloud, const std::string& path, con
     throw InputError("the point cloud " + name +
                      " encloses no volume (no point has winding number >= 0.5): are its normals those of a closed surface?");
   in.grid->setGridClass(openvdb::GRID_LEVEL_SET);
-  in.notes.push_back(cls + "signed by point winding number");
+  in.notes.push_back(cls + "signed by point winding number" +
+                     (options.sign == MeshSign::Closed || options.sign == MeshSign::Shell
+                          ? std::string(" (--sign is for meshes with faces: not used)")
+                          : std::string()));
   in.iso = options.iso.value_or(0.0);
   in.inside = options.inside.value_or(Inside::Below);
   in.source = SourceKind::Mesh;

@@ -12,6 +12,7 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 constexpr std::uint32_t kLeafSize = 8;
+constexpr int kCellCap = 32;  // k-NN: points looked at in one grid cell, in multiples of k
 
 }  // namespace
 
@@ -56,7 +57,11 @@ std::vector<double> pointAreas(const std::vector<std::array<float, 3>>& points, 
               if (x < 0 || y < 0 || z < 0 || x >= cellsPerSide || y >= cellsPerSide || z >= cellsPerSide) continue;
               const auto it = grid.find(key(x, y, z));
               if (it == grid.end()) continue;
-              for (std::uint32_t j : it->second) {
+              // A cell crowded with repeated points: its first few suffice
+              // (the k-th distance is about 0 there), and time stays bounded.
+              const std::size_t cap = std::min(it->second.size(), std::size_t(kCellCap) * want);
+              for (std::size_t m = 0; m < cap; ++m) {
+                const std::uint32_t j = it->second[m];
                 if (j == i) continue;
                 double e = 0;
                 for (int a = 0; a < 3; ++a) e += (double(points[j][a]) - points[i][a]) * (double(points[j][a]) - points[i][a]);
