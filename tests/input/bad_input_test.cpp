@@ -192,7 +192,7 @@ TEST_CASE("grids whose inside is empty, unbounded, or not affinely placed", "[in
 TEST_CASE("mesh errors", "[input][errors][mesh]") {
   ScratchDir dir;
   writeText(dir.file("nofaces.off"), "OFF\n3 0 0\n0 0 0\n1 0 0\n0 1 0\n");
-  CHECK_THROWS_WITH(loadInput(dir.file("nofaces.off")), Contains("no usable faces"));
+  CHECK_THROWS_WITH(loadInput(dir.file("nofaces.off")), Contains("is a point cloud without normals (3 vertices, no faces)"));
   writeText(dir.file("flat.off"), "OFF\n3 1 0\n0 0 0\n0 0 0\n0 0 0\n3 0 1 2\n");
   CHECK_THROWS_WITH(loadInput(dir.file("flat.off")), Contains("degenerate"));
   writeText(dir.file("tet.off"), "OFF\n4 4 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n");
