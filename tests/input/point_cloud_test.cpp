@@ -7,6 +7,7 @@
 // without normals, the error says they are needed.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <random>
@@ -145,6 +146,24 @@ TEST_CASE("Point clouds: a sphere and a torus sampled with outward normals decod
   SECTION("sphere, PLY") { checkSolid(encodeDecode(dir.file("sphere.ply"), ball, 64), ball); }
   SECTION("torus, PLY") { checkSolid(encodeDecode(dir.file("torus.ply"), ring, 64), ring); }
   SECTION("torus, OBJ (vn matched to v one to one)") { checkSolid(encodeDecode(dir.file("torus.obj"), ring, 64), ring); }
+}
+
+TEST_CASE("Point clouds: a sphere scanned with a hole is closed by a cap", "[input][mesh][winding][pointcloud]") {
+  ScratchDir dir;
+  Shape holed = sphere(20000);
+  const double rim = 0.7;  // no points above z = 0.7
+  holed.points.erase(std::remove_if(holed.points.begin(), holed.points.end(), [&](const Oriented& o) { return o.p[2] > rim; }),
+                     holed.points.end());
+  writeText(dir.file("holed.ply"), ply(holed, true));
+  const Result r = encodeDecode(dir.file("holed.ply"), holed, 64);
+  CHECK(r.pointsNear >= 0.99);
+  // Only the cap (a disc of radius sqrt(1 - rim^2)) may lie farther from the sphere.
+  const double cap = kPi * (1 - rim * rim), kept = 2 * kPi * (1 + rim);
+  CHECK(1 - r.decodedNear <= cap / (cap + kept) + 0.01);
+  CHECK(r.topology.watertight);
+  CHECK(r.topology.components == 1);
+  REQUIRE(r.topology.genus);
+  CHECK(*r.topology.genus == 0);
 }
 
 TEST_CASE("Point clouds: inward normals give the same solid", "[input][mesh][winding][pointcloud]") {
