@@ -6,18 +6,6 @@
 
 namespace isoz::cli {
 
-const char* insideName(Inside inside) { return inside == Inside::Below ? "below" : "above"; }
-const char* schemeName(ContextScheme scheme) { return scheme == ContextScheme::Paper ? "paper" : "isoz"; }
-const char* sourceName(SourceKind source) {
-  switch (source) {
-    case SourceKind::LevelSet: return "level set";
-    case SourceKind::FogVolume: return "fog volume";
-    case SourceKind::RawVolume: return "raw volume";
-    case SourceKind::Mesh: return "scan-converted mesh";
-    case SourceKind::Unknown: break;
-  }
-  return "unknown";
-}
 
 namespace {
 

@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "isoz/codec.h"
+#include "isoz/core/format/stream_names.h"  // insideName, schemeName, sourceName
 
 namespace isoz::cli {
 
@@ -22,8 +23,5 @@ struct StreamSummary {
 void printRateTable(std::ostream& out, const StreamSummary& s);
 nlohmann::json toJson(const StreamSummary& s);
 
-const char* insideName(Inside inside);
-const char* schemeName(ContextScheme scheme);
-const char* sourceName(SourceKind source);
 
 }  // namespace isoz::cli

@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <cstring>
 
+#include "isoz/core/format/stream_names.h"
 #include "isoz/sequence.h"
 #include "json_writer.h"
 
@@ -26,18 +27,6 @@ double bitsPerVertex(std::uint64_t bytes, std::uint64_t vertices) {
   return vertices ? 8.0 * double(bytes) / double(vertices) : 0.0;
 }
 
-const char* insideName(Inside inside) { return inside == Inside::Below ? "below" : "above"; }
-const char* schemeName(ContextScheme scheme) { return scheme == ContextScheme::Paper ? "paper" : "isoz"; }
-const char* sourceName(SourceKind source) {
-  switch (source) {
-    case SourceKind::LevelSet: return "level set";
-    case SourceKind::FogVolume: return "fog volume";
-    case SourceKind::RawVolume: return "raw volume";
-    case SourceKind::Mesh: return "scan-converted mesh";
-    case SourceKind::Unknown: break;
-  }
-  return "unknown";
-}
 
 std::string version(int major, int minor) { return std::to_string(major) + "." + std::to_string(minor); }
 

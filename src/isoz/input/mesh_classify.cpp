@@ -5,18 +5,10 @@
 #include <numeric>
 #include <unordered_map>
 
+#include "isoz/core/util/union_find.h"
+
 namespace isoz::input {
 namespace {
-
-struct UnionFind {
-  std::vector<std::uint32_t> parent;
-  explicit UnionFind(std::size_t n) : parent(n) { std::iota(parent.begin(), parent.end(), 0u); }
-  std::uint32_t find(std::uint32_t x) {
-    while (parent[x] != x) x = parent[x] = parent[parent[x]];
-    return x;
-  }
-  void unite(std::uint32_t a, std::uint32_t b) { parent[find(a)] = find(b); }
-};
 
 struct PointKey {
   std::uint32_t bits[3];

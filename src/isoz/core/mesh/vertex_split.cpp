@@ -1,22 +1,10 @@
 #include "isoz/core/mesh/vertex_split.h"
 
 #include <algorithm>
-#include <numeric>
+
+#include "isoz/core/util/union_find.h"
 
 namespace isoz {
-namespace {
-
-struct UnionFind {
-  std::vector<std::uint32_t> parent;
-  explicit UnionFind(std::size_t n) : parent(n) { std::iota(parent.begin(), parent.end(), 0u); }
-  std::uint32_t find(std::uint32_t x) {
-    while (parent[x] != x) x = parent[x] = parent[parent[x]];
-    return x;
-  }
-  void unite(std::uint32_t a, std::uint32_t b) { parent[find(a)] = find(b); }
-};
-
-}  // namespace
 
 std::size_t splitNonManifoldVertices(PolygonMesh& mesh, std::vector<std::uint32_t>* copyOf) {
   // Corners grouped by vertex (counting sort); corner c is faceVertices[c].
