@@ -8,7 +8,7 @@ if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
 
 packages=(
   # build
-  cmake ninja-build clang g++ pkg-config
+  cmake ninja-build clang clang-format g++ pkg-config
   # libraries (libopenvdb-dev needs Boost iostreams but does not depend on it)
   libopenvdb-dev libboost-iostreams-dev libtbb-dev libopenmesh-dev zlib1g-dev
   libcli11-dev nlohmann-json3-dev libembree-dev

@@ -19,7 +19,8 @@ struct InputArgs {
 
   void add(CLI::App& app) {
     app.add_option("input", path, "Input file (.vdb, .raw[.gz], mesh)")->required();
-    app.add_option_function<double>("--iso", [this](double v) { iso = v, isoGiven = true; }, "Iso value");
+    app.add_option_function<double>(
+        "--iso", [this](double v) { iso = v, isoGiven = true; }, "Iso value");
     app.add_option("--inside", inside, "below | above")->check(CLI::IsMember({"below", "above"}));
     app.add_option("--resolution", resolution, "Mesh inputs: voxels along the longest side");
   }
@@ -33,7 +34,7 @@ struct InputArgs {
 };
 
 // The CLI's own timer and memory reading, so the two report alike.
-using cli::Stopwatch;
 using cli::peakMemoryBytes;
+using cli::Stopwatch;
 
 }  // namespace isoz::bench

@@ -105,9 +105,13 @@ int main(int argc, char** argv) {
         {"bpv_connectivity", bpv(double(st.signBytes() + st.leafBytes()))},
         {"bpv_geometry", bpv(double(st.geometryBytes()))},
         {"bpv_total", bpv(double(bytes.size()))},
-        {"seconds", {{"load", loadSeconds}, {"build", buildSeconds}, {"place", placeSeconds},
-                     {"encode", encodeSeconds}, {"decode_and_mesh", decodeSeconds},
-                     {"decode_by_bricks", byBricksSeconds}}},
+        {"seconds",
+         {{"load", loadSeconds},
+          {"build", buildSeconds},
+          {"place", placeSeconds},
+          {"encode", encodeSeconds},
+          {"decode_and_mesh", decodeSeconds},
+          {"decode_by_bricks", byBricksSeconds}}},
     };
     if (!writeExact.empty()) {
       DualContourMesh exactMesh = decoded.lattice;

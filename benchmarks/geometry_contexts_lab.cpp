@@ -79,8 +79,13 @@ struct Coder {
   std::vector<std::array<std::uint16_t, 33>> apm;
   int apmRate = 7;
   template <int N>
-  void codeMixedApm(LogisticMixer<N>& mixer, std::size_t set, const std::array<std::size_t, N>& ctx, std::size_t actx, std::size_t actxCount, int value) {
-    if (apm.empty()) { apm.resize(actxCount * nodes); for (auto& a : apm) for (int j = 0; j < 33; ++j) a[j] = std::uint16_t(detail::squash((j - 16) * 128) * 16); }
+  void codeMixedApm(LogisticMixer<N>& mixer, std::size_t set, const std::array<std::size_t, N>& ctx, std::size_t actx,
+                    std::size_t actxCount, int value) {
+    if (apm.empty()) {
+      apm.resize(actxCount * nodes);
+      for (auto& a : apm)
+        for (int j = 0; j < 33; ++j) a[j] = std::uint16_t(detail::squash((j - 16) * 128) * 16);
+    }
     codeMixedWith<N>(mixer, set, ctx, value, [&](std::uint32_t p, int node, int bit) {
       const int st = detail::stretch(p) + 2048;  // 0..4095
       const int lo = st >> 7, w = st & 127;
@@ -169,7 +174,8 @@ int main(int argc, char** argv) {
     double sd = 0, sg = 0, sg26 = 0, sd26 = 0, w26 = 0;
     int cf = 0;
     for (auto [j, d] : nb[i]) {
-      const Vec3 pj{c[j][0] + deqz(qz[j]) * nrm[j][0], c[j][1] + deqz(qz[j]) * nrm[j][1], c[j][2] + deqz(qz[j]) * nrm[j][2]};
+      const Vec3 pj{c[j][0] + deqz(qz[j]) * nrm[j][0], c[j][1] + deqz(qz[j]) * nrm[j][1],
+                    c[j][2] + deqz(qz[j]) * nrm[j][2]};
       const double g = dot(nrm[i], Vec3{pj[0] - c[i][0], pj[1] - c[i][1], pj[2] - c[i][2]});
       const double dd = deqz(qz[j]) * dot(nrm[i], nrm[j]);
       const double w = d == 1 ? 1.0 : (d == 2 ? 0.5 : 0.25);
@@ -184,168 +190,365 @@ int main(int argc, char** argv) {
   }
   const std::size_t B1 = Bn + 1;
   auto runN = [&](const char* name, std::function<double()> f) { std::printf("N %-28s %.4f b/v\n", name, f() / n); };
-  runN("corners x face (current)", [&] { Coder k(Bn, {256 * B1}); for (std::size_t i = 0; i < n; ++i) k.code(V[i].corners * B1 + stFace[i], qz[i]); return k.cost.bits; });
-  runN("face only", [&] { Coder k(Bn, {B1}); for (std::size_t i = 0; i < n; ++i) k.code(stFace[i], qz[i]); return k.cost.bits; });
-  runN("corners only", [&] { Coder k(Bn, {256}); for (std::size_t i = 0; i < n; ++i) k.code(V[i].corners, qz[i]); return k.cost.bits; });
-  runN("geo face only", [&] { Coder k(Bn, {B1}); for (std::size_t i = 0; i < n; ++i) k.code(stGeo[i], qz[i]); return k.cost.bits; });
-  runN("corners x geo face", [&] { Coder k(Bn, {256 * B1}); for (std::size_t i = 0; i < n; ++i) k.code(V[i].corners * B1 + stGeo[i], qz[i]); return k.cost.bits; });
-  runN("geo26 only", [&] { Coder k(Bn, {B1}); for (std::size_t i = 0; i < n; ++i) k.code(stGeo26[i], qz[i]); return k.cost.bits; });
-  runN("disp26 only", [&] { Coder k(Bn, {B1}); for (std::size_t i = 0; i < n; ++i) k.code(stDisp26[i], qz[i]); return k.cost.bits; });
-  runN("corners x disp26", [&] { Coder k(Bn, {256 * B1}); for (std::size_t i = 0; i < n; ++i) k.code(V[i].corners * B1 + stDisp26[i], qz[i]); return k.cost.bits; });
-  runN("corners x geo26", [&] { Coder k(Bn, {256 * B1}); for (std::size_t i = 0; i < n; ++i) k.code(V[i].corners * B1 + stGeo26[i], qz[i]); return k.cost.bits; });
+  runN("corners x face (current)", [&] {
+    Coder k(Bn, {256 * B1});
+    for (std::size_t i = 0; i < n; ++i) k.code(V[i].corners * B1 + stFace[i], qz[i]);
+    return k.cost.bits;
+  });
+  runN("face only", [&] {
+    Coder k(Bn, {B1});
+    for (std::size_t i = 0; i < n; ++i) k.code(stFace[i], qz[i]);
+    return k.cost.bits;
+  });
+  runN("corners only", [&] {
+    Coder k(Bn, {256});
+    for (std::size_t i = 0; i < n; ++i) k.code(V[i].corners, qz[i]);
+    return k.cost.bits;
+  });
+  runN("geo face only", [&] {
+    Coder k(Bn, {B1});
+    for (std::size_t i = 0; i < n; ++i) k.code(stGeo[i], qz[i]);
+    return k.cost.bits;
+  });
+  runN("corners x geo face", [&] {
+    Coder k(Bn, {256 * B1});
+    for (std::size_t i = 0; i < n; ++i) k.code(V[i].corners * B1 + stGeo[i], qz[i]);
+    return k.cost.bits;
+  });
+  runN("geo26 only", [&] {
+    Coder k(Bn, {B1});
+    for (std::size_t i = 0; i < n; ++i) k.code(stGeo26[i], qz[i]);
+    return k.cost.bits;
+  });
+  runN("disp26 only", [&] {
+    Coder k(Bn, {B1});
+    for (std::size_t i = 0; i < n; ++i) k.code(stDisp26[i], qz[i]);
+    return k.cost.bits;
+  });
+  runN("corners x disp26", [&] {
+    Coder k(Bn, {256 * B1});
+    for (std::size_t i = 0; i < n; ++i) k.code(V[i].corners * B1 + stDisp26[i], qz[i]);
+    return k.cost.bits;
+  });
+  runN("corners x geo26", [&] {
+    Coder k(Bn, {256 * B1});
+    for (std::size_t i = 0; i < n; ++i) k.code(V[i].corners * B1 + stGeo26[i], qz[i]);
+    return k.cost.bits;
+  });
   runN("mix cur, face, corners", [&] {
-    Coder k(Bn, {256 * B1, B1, 256}); LogisticMixer<3> mx(k.nodes);
-    for (std::size_t i = 0; i < n; ++i) k.codeMixed<3>(mx, 0, {V[i].corners * B1 + stFace[i], std::size_t(stFace[i]), V[i].corners}, qz[i]);
-    return k.cost.bits; });
+    Coder k(Bn, {256 * B1, B1, 256});
+    LogisticMixer<3> mx(k.nodes);
+    for (std::size_t i = 0; i < n; ++i)
+      k.codeMixed<3>(mx, 0, {V[i].corners * B1 + stFace[i], std::size_t(stFace[i]), V[i].corners}, qz[i]);
+    return k.cost.bits;
+  });
   runN("mix cur, disp26, geo26", [&] {
-    Coder k(Bn, {256 * B1, B1, B1}); LogisticMixer<3> mx(k.nodes);
-    for (std::size_t i = 0; i < n; ++i) k.codeMixed<3>(mx, 0, {V[i].corners * B1 + stFace[i], std::size_t(stDisp26[i]), std::size_t(stGeo26[i])}, qz[i]);
-    return k.cost.bits; });
+    Coder k(Bn, {256 * B1, B1, B1});
+    LogisticMixer<3> mx(k.nodes);
+    for (std::size_t i = 0; i < n; ++i)
+      k.codeMixed<3>(mx, 0, {V[i].corners * B1 + stFace[i], std::size_t(stDisp26[i]), std::size_t(stGeo26[i])}, qz[i]);
+    return k.cost.bits;
+  });
   runN("mix cur, c x disp26, c x geo26", [&] {
-    Coder k(Bn, {256 * B1, 256 * B1, 256 * B1}); LogisticMixer<3> mx(k.nodes);
-    for (std::size_t i = 0; i < n; ++i) k.codeMixed<3>(mx, 0, {V[i].corners * B1 + stFace[i], V[i].corners * B1 + stDisp26[i], V[i].corners * B1 + stGeo26[i]}, qz[i]);
-    return k.cost.bits; });
+    Coder k(Bn, {256 * B1, 256 * B1, 256 * B1});
+    LogisticMixer<3> mx(k.nodes);
+    for (std::size_t i = 0; i < n; ++i)
+      k.codeMixed<3>(mx, 0,
+                     {V[i].corners * B1 + stFace[i], V[i].corners * B1 + stDisp26[i], V[i].corners * B1 + stGeo26[i]},
+                     qz[i]);
+    return k.cost.bits;
+  });
   runN("mix4 cur, d26, g26, disp26xgeo26", [&] {
-    Coder k(Bn, {256 * B1, B1, B1, B1 * B1}); LogisticMixer<4> mx(k.nodes);
-    for (std::size_t i = 0; i < n; ++i) k.codeMixed<4>(mx, 0, {V[i].corners * B1 + stFace[i], std::size_t(stDisp26[i]), std::size_t(stGeo26[i]), stDisp26[i] * B1 + stGeo26[i]}, qz[i]);
-    return k.cost.bits; });
+    Coder k(Bn, {256 * B1, B1, B1, B1 * B1});
+    LogisticMixer<4> mx(k.nodes);
+    for (std::size_t i = 0; i < n; ++i)
+      k.codeMixed<4>(mx, 0,
+                     {V[i].corners * B1 + stFace[i], std::size_t(stDisp26[i]), std::size_t(stGeo26[i]),
+                      stDisp26[i] * B1 + stGeo26[i]},
+                     qz[i]);
+    return k.cost.bits;
+  });
   // tangents
   auto runT = [&](const char* name, std::function<double()> f) { std::printf("T %-28s %.4f b/v\n", name, f() / n); };
   const std::size_t tc = 256 * 4;
-  runT("corners x sheet (current)", [&] { Coder kx(Bt, {tc}), ky(Bt, {tc}); for (std::size_t i = 0; i < n; ++i) { kx.code(V[i].corners * 4 + V[i].sheet, qx[i]); ky.code(V[i].corners * 4 + V[i].sheet, qy[i]); } return kx.cost.bits + ky.cost.bits; });
-  runT("x: +qz ctx", [&] { Coder kx(Bt, {tc * Bn}), ky(Bt, {tc * Bn}); for (std::size_t i = 0; i < n; ++i) { kx.code((V[i].corners * 4 + V[i].sheet) * Bn + qz[i], qx[i]); ky.code((V[i].corners * 4 + V[i].sheet) * Bn + qz[i], qy[i]); } return kx.cost.bits + ky.cost.bits; });
+  runT("corners x sheet (current)", [&] {
+    Coder kx(Bt, {tc}), ky(Bt, {tc});
+    for (std::size_t i = 0; i < n; ++i) {
+      kx.code(V[i].corners * 4 + V[i].sheet, qx[i]);
+      ky.code(V[i].corners * 4 + V[i].sheet, qy[i]);
+    }
+    return kx.cost.bits + ky.cost.bits;
+  });
+  runT("x: +qz ctx", [&] {
+    Coder kx(Bt, {tc * Bn}), ky(Bt, {tc * Bn});
+    for (std::size_t i = 0; i < n; ++i) {
+      kx.code((V[i].corners * 4 + V[i].sheet) * Bn + qz[i], qx[i]);
+      ky.code((V[i].corners * 4 + V[i].sheet) * Bn + qz[i], qy[i]);
+    }
+    return kx.cost.bits + ky.cost.bits;
+  });
   runT("mix cur, qz, y|x", [&] {
-    Coder kx(Bt, {tc, std::size_t(Bn), 1}), ky(Bt, {tc, std::size_t(Bn), std::size_t(Bt)}); LogisticMixer<3> mx(kx.nodes), my(ky.nodes);
-    for (std::size_t i = 0; i < n; ++i) { const std::size_t t = V[i].corners * 4 + V[i].sheet;
-      kx.codeMixed<3>(mx, 0, {t, std::size_t(qz[i]), 0}, qx[i]); ky.codeMixed<3>(my, 0, {t, std::size_t(qz[i]), std::size_t(qx[i])}, qy[i]); }
-    return kx.cost.bits + ky.cost.bits; });
+    Coder kx(Bt, {tc, std::size_t(Bn), 1}), ky(Bt, {tc, std::size_t(Bn), std::size_t(Bt)});
+    LogisticMixer<3> mx(kx.nodes), my(ky.nodes);
+    for (std::size_t i = 0; i < n; ++i) {
+      const std::size_t t = V[i].corners * 4 + V[i].sheet;
+      kx.codeMixed<3>(mx, 0, {t, std::size_t(qz[i]), 0}, qx[i]);
+      ky.codeMixed<3>(my, 0, {t, std::size_t(qz[i]), std::size_t(qx[i])}, qy[i]);
+    }
+    return kx.cost.bits + ky.cost.bits;
+  });
 
   // more normal variants
   std::vector<int> nEdges(n);
   for (std::size_t i = 0; i < n; ++i) nEdges[i] = __builtin_popcount(V[i].edges);
   runN("mix4 cur, face, corners, disp26", [&] {
-    Coder k(Bn, {256 * B1, B1, 256, B1}); LogisticMixer<4> mx(k.nodes);
-    for (std::size_t i = 0; i < n; ++i) k.codeMixed<4>(mx, 0, {V[i].corners * B1 + stFace[i], std::size_t(stFace[i]), V[i].corners, std::size_t(stDisp26[i])}, qz[i]);
-    return k.cost.bits; });
+    Coder k(Bn, {256 * B1, B1, 256, B1});
+    LogisticMixer<4> mx(k.nodes);
+    for (std::size_t i = 0; i < n; ++i)
+      k.codeMixed<4>(mx, 0,
+                     {V[i].corners * B1 + stFace[i], std::size_t(stFace[i]), V[i].corners, std::size_t(stDisp26[i])},
+                     qz[i]);
+    return k.cost.bits;
+  });
   runN("mix4 +edges x disp26", [&] {
-    Coder k(Bn, {256 * B1, B1, 256, 13 * B1}); LogisticMixer<4> mx(k.nodes);
-    for (std::size_t i = 0; i < n; ++i) k.codeMixed<4>(mx, 0, {V[i].corners * B1 + stFace[i], std::size_t(stFace[i]), V[i].corners, nEdges[i] * B1 + stDisp26[i]}, qz[i]);
-    return k.cost.bits; });
+    Coder k(Bn, {256 * B1, B1, 256, 13 * B1});
+    LogisticMixer<4> mx(k.nodes);
+    for (std::size_t i = 0; i < n; ++i)
+      k.codeMixed<4>(
+          mx, 0, {V[i].corners * B1 + stFace[i], std::size_t(stFace[i]), V[i].corners, nEdges[i] * B1 + stDisp26[i]},
+          qz[i]);
+    return k.cost.bits;
+  });
   runN("mix5 cur face corners d26 e*d26", [&] {
-    Coder k(Bn, {256 * B1, B1, 256, B1, 13 * B1}); LogisticMixer<5> mx(k.nodes);
-    for (std::size_t i = 0; i < n; ++i) k.codeMixed<5>(mx, 0, {V[i].corners * B1 + stFace[i], std::size_t(stFace[i]), V[i].corners, std::size_t(stDisp26[i]), nEdges[i] * B1 + stDisp26[i]}, qz[i]);
-    return k.cost.bits; });
+    Coder k(Bn, {256 * B1, B1, 256, B1, 13 * B1});
+    LogisticMixer<5> mx(k.nodes);
+    for (std::size_t i = 0; i < n; ++i)
+      k.codeMixed<5>(mx, 0,
+                     {V[i].corners * B1 + stFace[i], std::size_t(stFace[i]), V[i].corners, std::size_t(stDisp26[i]),
+                      nEdges[i] * B1 + stDisp26[i]},
+                     qz[i]);
+    return k.cost.bits;
+  });
   runN("mix5, sets by face>0", [&] {
-    Coder k(Bn, {256 * B1, B1, 256, B1, 13 * B1}); LogisticMixer<5> mx(4 * k.nodes);
-    for (std::size_t i = 0; i < n; ++i) k.codeMixed<5>(mx, std::size_t(stFace[i] > 0) + 2 * (stDisp26[i] > 0), {V[i].corners * B1 + stFace[i], std::size_t(stFace[i]), V[i].corners, std::size_t(stDisp26[i]), nEdges[i] * B1 + stDisp26[i]}, qz[i]);
-    return k.cost.bits; });
+    Coder k(Bn, {256 * B1, B1, 256, B1, 13 * B1});
+    LogisticMixer<5> mx(4 * k.nodes);
+    for (std::size_t i = 0; i < n; ++i)
+      k.codeMixed<5>(mx, std::size_t(stFace[i] > 0) + 2 * (stDisp26[i] > 0),
+                     {V[i].corners * B1 + stFace[i], std::size_t(stFace[i]), V[i].corners, std::size_t(stDisp26[i]),
+                      nEdges[i] * B1 + stDisp26[i]},
+                     qz[i]);
+    return k.cost.bits;
+  });
   runN("mix5 face x d26 instead", [&] {
-    Coder k(Bn, {256 * B1, B1 * B1, 256, B1, 13 * B1}); LogisticMixer<5> mx(k.nodes);
-    for (std::size_t i = 0; i < n; ++i) k.codeMixed<5>(mx, 0, {V[i].corners * B1 + stFace[i], stFace[i] * B1 + stDisp26[i], V[i].corners, std::size_t(stDisp26[i]), nEdges[i] * B1 + stDisp26[i]}, qz[i]);
-    return k.cost.bits; });
+    Coder k(Bn, {256 * B1, B1 * B1, 256, B1, 13 * B1});
+    LogisticMixer<5> mx(k.nodes);
+    for (std::size_t i = 0; i < n; ++i)
+      k.codeMixed<5>(mx, 0,
+                     {V[i].corners * B1 + stFace[i], stFace[i] * B1 + stDisp26[i], V[i].corners,
+                      std::size_t(stDisp26[i]), nEdges[i] * B1 + stDisp26[i]},
+                     qz[i]);
+    return k.cost.bits;
+  });
   // tangent neighbour states
   std::vector<int> tnx(n), tny(n);
   auto binT = [&](double r) { return P.quantize(0, r); };
   for (std::size_t i = 0; i < n; ++i) {
-    double sx = 0, sy = 0; int cf = 0;
+    double sx = 0, sy = 0;
+    int cf = 0;
     for (auto [j, d] : nb[i]) {
       if (d != 1) continue;
       Vec3 t{0, 0, 0};
       for (int k = 0; k < 3; ++k) t[k] = deqx(qx[j]) * ax[j][0][k] + deqx(qy[j]) * ax[j][1][k];
-      sx += dot(t, ax[i][0]); sy += dot(t, ax[i][1]); ++cf;
+      sx += dot(t, ax[i][0]);
+      sy += dot(t, ax[i][1]);
+      ++cf;
     }
     tnx[i] = cf ? 1 + binT(sx / cf) : 0;
     tny[i] = cf ? 1 + binT(sy / cf) : 0;
   }
   const std::size_t T1 = Bt + 1;
   runT("mix4 cur, qz, y|x, tn", [&] {
-    Coder kx(Bt, {tc, std::size_t(Bn), 1, T1}), ky(Bt, {tc, std::size_t(Bn), std::size_t(Bt), T1}); LogisticMixer<4> mx(kx.nodes), my(ky.nodes);
-    for (std::size_t i = 0; i < n; ++i) { const std::size_t t = V[i].corners * 4 + V[i].sheet;
-      kx.codeMixed<4>(mx, 0, {t, std::size_t(qz[i]), 0, std::size_t(tnx[i])}, qx[i]); ky.codeMixed<4>(my, 0, {t, std::size_t(qz[i]), std::size_t(qx[i]), std::size_t(tny[i])}, qy[i]); }
-    return kx.cost.bits + ky.cost.bits; });
+    Coder kx(Bt, {tc, std::size_t(Bn), 1, T1}), ky(Bt, {tc, std::size_t(Bn), std::size_t(Bt), T1});
+    LogisticMixer<4> mx(kx.nodes), my(ky.nodes);
+    for (std::size_t i = 0; i < n; ++i) {
+      const std::size_t t = V[i].corners * 4 + V[i].sheet;
+      kx.codeMixed<4>(mx, 0, {t, std::size_t(qz[i]), 0, std::size_t(tnx[i])}, qx[i]);
+      ky.codeMixed<4>(my, 0, {t, std::size_t(qz[i]), std::size_t(qx[i]), std::size_t(tny[i])}, qy[i]);
+    }
+    return kx.cost.bits + ky.cost.bits;
+  });
   runT("mix4 cur, e x qz, y|x, tn", [&] {
-    Coder kx(Bt, {tc, 13 * std::size_t(Bn), 1, T1}), ky(Bt, {tc, 13 * std::size_t(Bn), std::size_t(Bt), T1}); LogisticMixer<4> mx(kx.nodes), my(ky.nodes);
-    for (std::size_t i = 0; i < n; ++i) { const std::size_t t = V[i].corners * 4 + V[i].sheet;
-      kx.codeMixed<4>(mx, 0, {t, nEdges[i] * Bn + std::size_t(qz[i]), 0, std::size_t(tnx[i])}, qx[i]); ky.codeMixed<4>(my, 0, {t, nEdges[i] * Bn + std::size_t(qz[i]), std::size_t(qx[i]), std::size_t(tny[i])}, qy[i]); }
-    return kx.cost.bits + ky.cost.bits; });
+    Coder kx(Bt, {tc, 13 * std::size_t(Bn), 1, T1}), ky(Bt, {tc, 13 * std::size_t(Bn), std::size_t(Bt), T1});
+    LogisticMixer<4> mx(kx.nodes), my(ky.nodes);
+    for (std::size_t i = 0; i < n; ++i) {
+      const std::size_t t = V[i].corners * 4 + V[i].sheet;
+      kx.codeMixed<4>(mx, 0, {t, nEdges[i] * Bn + std::size_t(qz[i]), 0, std::size_t(tnx[i])}, qx[i]);
+      ky.codeMixed<4>(my, 0, {t, nEdges[i] * Bn + std::size_t(qz[i]), std::size_t(qx[i]), std::size_t(tny[i])}, qy[i]);
+    }
+    return kx.cost.bits + ky.cost.bits;
+  });
   runT("mix5 cur, qz, y|x, tn, c x qz", [&] {
-    Coder kx(Bt, {tc, std::size_t(Bn), 1, T1, tc * Bn}), ky(Bt, {tc, std::size_t(Bn), std::size_t(Bt), T1, tc * Bn}); LogisticMixer<5> mx(kx.nodes), my(ky.nodes);
-    for (std::size_t i = 0; i < n; ++i) { const std::size_t t = V[i].corners * 4 + V[i].sheet;
-      kx.codeMixed<5>(mx, 0, {t, std::size_t(qz[i]), 0, std::size_t(tnx[i]), t * Bn + qz[i]}, qx[i]); ky.codeMixed<5>(my, 0, {t, std::size_t(qz[i]), std::size_t(qx[i]), std::size_t(tny[i]), t * Bn + qz[i]}, qy[i]); }
-    return kx.cost.bits + ky.cost.bits; });
+    Coder kx(Bt, {tc, std::size_t(Bn), 1, T1, tc * Bn}), ky(Bt, {tc, std::size_t(Bn), std::size_t(Bt), T1, tc * Bn});
+    LogisticMixer<5> mx(kx.nodes), my(ky.nodes);
+    for (std::size_t i = 0; i < n; ++i) {
+      const std::size_t t = V[i].corners * 4 + V[i].sheet;
+      kx.codeMixed<5>(mx, 0, {t, std::size_t(qz[i]), 0, std::size_t(tnx[i]), t * Bn + qz[i]}, qx[i]);
+      ky.codeMixed<5>(my, 0, {t, std::size_t(qz[i]), std::size_t(qx[i]), std::size_t(tny[i]), t * Bn + qz[i]}, qy[i]);
+    }
+    return kx.cost.bits + ky.cost.bits;
+  });
 
   std::vector<int> nFace(n);
-  for (std::size_t i = 0; i < n; ++i) { int cf = 0; for (auto [j, d] : nb[i]) cf += d == 1; nFace[i] = cf; }
+  for (std::size_t i = 0; i < n; ++i) {
+    int cf = 0;
+    for (auto [j, d] : nb[i]) cf += d == 1;
+    nFace[i] = cf;
+  }
   runN("mix3 sets by nFace", [&] {
-    Coder k(Bn, {256 * B1, B1, 256}); LogisticMixer<3> mx(4 * k.nodes);
-    for (std::size_t i = 0; i < n; ++i) k.codeMixed<3>(mx, nFace[i], {V[i].corners * B1 + stFace[i], std::size_t(stFace[i]), V[i].corners}, qz[i]);
-    return k.cost.bits; });
+    Coder k(Bn, {256 * B1, B1, 256});
+    LogisticMixer<3> mx(4 * k.nodes);
+    for (std::size_t i = 0; i < n; ++i)
+      k.codeMixed<3>(mx, nFace[i], {V[i].corners * B1 + stFace[i], std::size_t(stFace[i]), V[i].corners}, qz[i]);
+    return k.cost.bits;
+  });
   runN("mix3 sets by stFace", [&] {
-    Coder k(Bn, {256 * B1, B1, 256}); LogisticMixer<3> mx(B1 * k.nodes);
-    for (std::size_t i = 0; i < n; ++i) k.codeMixed<3>(mx, stFace[i], {V[i].corners * B1 + stFace[i], std::size_t(stFace[i]), V[i].corners}, qz[i]);
-    return k.cost.bits; });
+    Coder k(Bn, {256 * B1, B1, 256});
+    LogisticMixer<3> mx(B1 * k.nodes);
+    for (std::size_t i = 0; i < n; ++i)
+      k.codeMixed<3>(mx, stFace[i], {V[i].corners * B1 + stFace[i], std::size_t(stFace[i]), V[i].corners}, qz[i]);
+    return k.cost.bits;
+  });
   runN("mix4 cur face corners, nFace x face; sets nFace", [&] {
-    Coder k(Bn, {256 * B1, B1, 256, 4 * B1}); LogisticMixer<4> mx(4 * k.nodes);
-    for (std::size_t i = 0; i < n; ++i) k.codeMixed<4>(mx, nFace[i], {V[i].corners * B1 + stFace[i], std::size_t(stFace[i]), V[i].corners, nFace[i] * B1 + stFace[i]}, qz[i]);
-    return k.cost.bits; });
+    Coder k(Bn, {256 * B1, B1, 256, 4 * B1});
+    LogisticMixer<4> mx(4 * k.nodes);
+    for (std::size_t i = 0; i < n; ++i)
+      k.codeMixed<4>(mx, nFace[i],
+                     {V[i].corners * B1 + stFace[i], std::size_t(stFace[i]), V[i].corners, nFace[i] * B1 + stFace[i]},
+                     qz[i]);
+    return k.cost.bits;
+  });
   runT("mix4 e x qz; sets by nFace", [&] {
-    Coder kx(Bt, {tc, 13 * std::size_t(Bn), 1, T1}), ky(Bt, {tc, 13 * std::size_t(Bn), std::size_t(Bt), T1}); LogisticMixer<4> mx(4 * kx.nodes), my(4 * ky.nodes);
-    for (std::size_t i = 0; i < n; ++i) { const std::size_t t = V[i].corners * 4 + V[i].sheet;
-      kx.codeMixed<4>(mx, nFace[i], {t, nEdges[i] * Bn + std::size_t(qz[i]), 0, std::size_t(tnx[i])}, qx[i]); ky.codeMixed<4>(my, nFace[i], {t, nEdges[i] * Bn + std::size_t(qz[i]), std::size_t(qx[i]), std::size_t(tny[i])}, qy[i]); }
-    return kx.cost.bits + ky.cost.bits; });
+    Coder kx(Bt, {tc, 13 * std::size_t(Bn), 1, T1}), ky(Bt, {tc, 13 * std::size_t(Bn), std::size_t(Bt), T1});
+    LogisticMixer<4> mx(4 * kx.nodes), my(4 * ky.nodes);
+    for (std::size_t i = 0; i < n; ++i) {
+      const std::size_t t = V[i].corners * 4 + V[i].sheet;
+      kx.codeMixed<4>(mx, nFace[i], {t, nEdges[i] * Bn + std::size_t(qz[i]), 0, std::size_t(tnx[i])}, qx[i]);
+      ky.codeMixed<4>(my, nFace[i], {t, nEdges[i] * Bn + std::size_t(qz[i]), std::size_t(qx[i]), std::size_t(tny[i])},
+                      qy[i]);
+    }
+    return kx.cost.bits + ky.cost.bits;
+  });
   runT("mix4 e x qz, tn x qz", [&] {
-    Coder kx(Bt, {tc, 13 * std::size_t(Bn), 1, T1 * Bn}), ky(Bt, {tc, 13 * std::size_t(Bn), std::size_t(Bt), T1 * Bn}); LogisticMixer<4> mx(kx.nodes), my(ky.nodes);
-    for (std::size_t i = 0; i < n; ++i) { const std::size_t t = V[i].corners * 4 + V[i].sheet;
-      kx.codeMixed<4>(mx, 0, {t, nEdges[i] * Bn + std::size_t(qz[i]), 0, std::size_t(tnx[i]) * Bn + qz[i]}, qx[i]); ky.codeMixed<4>(my, 0, {t, nEdges[i] * Bn + std::size_t(qz[i]), std::size_t(qx[i]), std::size_t(tny[i]) * Bn + qz[i]}, qy[i]); }
-    return kx.cost.bits + ky.cost.bits; });
+    Coder kx(Bt, {tc, 13 * std::size_t(Bn), 1, T1 * Bn}), ky(Bt, {tc, 13 * std::size_t(Bn), std::size_t(Bt), T1 * Bn});
+    LogisticMixer<4> mx(kx.nodes), my(ky.nodes);
+    for (std::size_t i = 0; i < n; ++i) {
+      const std::size_t t = V[i].corners * 4 + V[i].sheet;
+      kx.codeMixed<4>(mx, 0, {t, nEdges[i] * Bn + std::size_t(qz[i]), 0, std::size_t(tnx[i]) * Bn + qz[i]}, qx[i]);
+      ky.codeMixed<4>(
+          my, 0, {t, nEdges[i] * Bn + std::size_t(qz[i]), std::size_t(qx[i]), std::size_t(tny[i]) * Bn + qz[i]}, qy[i]);
+    }
+    return kx.cost.bits + ky.cost.bits;
+  });
   runT("mix4 e x qz, y|x x t, tn", [&] {
-    Coder kx(Bt, {tc, 13 * std::size_t(Bn), 1, T1}), ky(Bt, {tc, 13 * std::size_t(Bn), std::size_t(Bt) * tc, T1}); LogisticMixer<4> mx(kx.nodes), my(ky.nodes);
-    for (std::size_t i = 0; i < n; ++i) { const std::size_t t = V[i].corners * 4 + V[i].sheet;
-      kx.codeMixed<4>(mx, 0, {t, nEdges[i] * Bn + std::size_t(qz[i]), 0, std::size_t(tnx[i])}, qx[i]); ky.codeMixed<4>(my, 0, {t, nEdges[i] * Bn + std::size_t(qz[i]), t * Bt + std::size_t(qx[i]), std::size_t(tny[i])}, qy[i]); }
-    return kx.cost.bits + ky.cost.bits; });
+    Coder kx(Bt, {tc, 13 * std::size_t(Bn), 1, T1}), ky(Bt, {tc, 13 * std::size_t(Bn), std::size_t(Bt) * tc, T1});
+    LogisticMixer<4> mx(kx.nodes), my(ky.nodes);
+    for (std::size_t i = 0; i < n; ++i) {
+      const std::size_t t = V[i].corners * 4 + V[i].sheet;
+      kx.codeMixed<4>(mx, 0, {t, nEdges[i] * Bn + std::size_t(qz[i]), 0, std::size_t(tnx[i])}, qx[i]);
+      ky.codeMixed<4>(my, 0, {t, nEdges[i] * Bn + std::size_t(qz[i]), t * Bt + std::size_t(qx[i]), std::size_t(tny[i])},
+                      qy[i]);
+    }
+    return kx.cost.bits + ky.cost.bits;
+  });
 
   runT("NOQZ mix4 t, e, y|x, tn", [&] {
-    Coder kx(Bt, {tc, 13, 1, T1}), ky(Bt, {tc, 13, std::size_t(Bt), T1}); LogisticMixer<4> mx(kx.nodes), my(ky.nodes);
-    for (std::size_t i = 0; i < n; ++i) { const std::size_t t = V[i].corners * 4 + V[i].sheet;
-      kx.codeMixed<4>(mx, 0, {t, std::size_t(nEdges[i]), 0, std::size_t(tnx[i])}, qx[i]); ky.codeMixed<4>(my, 0, {t, std::size_t(nEdges[i]), std::size_t(qx[i]), std::size_t(tny[i])}, qy[i]); }
-    return kx.cost.bits + ky.cost.bits; });
+    Coder kx(Bt, {tc, 13, 1, T1}), ky(Bt, {tc, 13, std::size_t(Bt), T1});
+    LogisticMixer<4> mx(kx.nodes), my(ky.nodes);
+    for (std::size_t i = 0; i < n; ++i) {
+      const std::size_t t = V[i].corners * 4 + V[i].sheet;
+      kx.codeMixed<4>(mx, 0, {t, std::size_t(nEdges[i]), 0, std::size_t(tnx[i])}, qx[i]);
+      ky.codeMixed<4>(my, 0, {t, std::size_t(nEdges[i]), std::size_t(qx[i]), std::size_t(tny[i])}, qy[i]);
+    }
+    return kx.cost.bits + ky.cost.bits;
+  });
   runT("NOQZ mix4 t, tn x e, y|x, tn x tn'", [&] {
-    Coder kx(Bt, {tc, 13 * T1, T1, T1 * T1}), ky(Bt, {tc, 13 * T1, std::size_t(Bt) * T1, T1 * T1}); LogisticMixer<4> mx(kx.nodes), my(ky.nodes);
-    for (std::size_t i = 0; i < n; ++i) { const std::size_t t = V[i].corners * 4 + V[i].sheet;
-      kx.codeMixed<4>(mx, 0, {t, nEdges[i] * T1 + tnx[i], std::size_t(tny[i]), std::size_t(tnx[i] * T1 + tny[i])}, qx[i]); ky.codeMixed<4>(my, 0, {t, nEdges[i] * T1 + tny[i], std::size_t(qx[i] * T1 + tny[i]), std::size_t(tny[i] * T1 + tnx[i])}, qy[i]); }
-    return kx.cost.bits + ky.cost.bits; });
+    Coder kx(Bt, {tc, 13 * T1, T1, T1 * T1}), ky(Bt, {tc, 13 * T1, std::size_t(Bt) * T1, T1 * T1});
+    LogisticMixer<4> mx(kx.nodes), my(ky.nodes);
+    for (std::size_t i = 0; i < n; ++i) {
+      const std::size_t t = V[i].corners * 4 + V[i].sheet;
+      kx.codeMixed<4>(mx, 0, {t, nEdges[i] * T1 + tnx[i], std::size_t(tny[i]), std::size_t(tnx[i] * T1 + tny[i])},
+                      qx[i]);
+      ky.codeMixed<4>(my, 0,
+                      {t, nEdges[i] * T1 + tny[i], std::size_t(qx[i] * T1 + tny[i]), std::size_t(tny[i] * T1 + tnx[i])},
+                      qy[i]);
+    }
+    return kx.cost.bits + ky.cost.bits;
+  });
 
   runN("APM(face) on mix3", [&] {
-    Coder k(Bn, {256 * B1, B1, 256}); LogisticMixer<3> mx(k.nodes);
-    for (std::size_t i = 0; i < n; ++i) k.codeMixedApm<3>(mx, 0, {V[i].corners * B1 + stFace[i], std::size_t(stFace[i]), V[i].corners}, stFace[i], B1, qz[i]);
-    return k.cost.bits; });
+    Coder k(Bn, {256 * B1, B1, 256});
+    LogisticMixer<3> mx(k.nodes);
+    for (std::size_t i = 0; i < n; ++i)
+      k.codeMixedApm<3>(mx, 0, {V[i].corners * B1 + stFace[i], std::size_t(stFace[i]), V[i].corners}, stFace[i], B1,
+                        qz[i]);
+    return k.cost.bits;
+  });
   runN("APM(d26) on mix3", [&] {
-    Coder k(Bn, {256 * B1, B1, 256}); LogisticMixer<3> mx(k.nodes);
-    for (std::size_t i = 0; i < n; ++i) k.codeMixedApm<3>(mx, 0, {V[i].corners * B1 + stFace[i], std::size_t(stFace[i]), V[i].corners}, stDisp26[i], B1, qz[i]);
-    return k.cost.bits; });
+    Coder k(Bn, {256 * B1, B1, 256});
+    LogisticMixer<3> mx(k.nodes);
+    for (std::size_t i = 0; i < n; ++i)
+      k.codeMixedApm<3>(mx, 0, {V[i].corners * B1 + stFace[i], std::size_t(stFace[i]), V[i].corners}, stDisp26[i], B1,
+                        qz[i]);
+    return k.cost.bits;
+  });
   runN("APM(0) on mix3", [&] {
-    Coder k(Bn, {256 * B1, B1, 256}); LogisticMixer<3> mx(k.nodes);
-    for (std::size_t i = 0; i < n; ++i) k.codeMixedApm<3>(mx, 0, {V[i].corners * B1 + stFace[i], std::size_t(stFace[i]), V[i].corners}, 0, 1, qz[i]);
-    return k.cost.bits; });
+    Coder k(Bn, {256 * B1, B1, 256});
+    LogisticMixer<3> mx(k.nodes);
+    for (std::size_t i = 0; i < n; ++i)
+      k.codeMixedApm<3>(mx, 0, {V[i].corners * B1 + stFace[i], std::size_t(stFace[i]), V[i].corners}, 0, 1, qz[i]);
+    return k.cost.bits;
+  });
   runT("APM(qz) on mix4 e x qz, tn x qz", [&] {
-    Coder kx(Bt, {tc, 13 * std::size_t(Bn), 1, T1 * Bn}), ky(Bt, {tc, 13 * std::size_t(Bn), std::size_t(Bt), T1 * Bn}); LogisticMixer<4> mx(kx.nodes), my(ky.nodes);
-    for (std::size_t i = 0; i < n; ++i) { const std::size_t t = V[i].corners * 4 + V[i].sheet;
-      kx.codeMixedApm<4>(mx, 0, {t, nEdges[i] * Bn + std::size_t(qz[i]), 0, std::size_t(tnx[i]) * Bn + qz[i]}, tnx[i], T1, qx[i]); ky.codeMixedApm<4>(my, 0, {t, nEdges[i] * Bn + std::size_t(qz[i]), std::size_t(qx[i]), std::size_t(tny[i]) * Bn + qz[i]}, tny[i], T1, qy[i]); }
-    return kx.cost.bits + ky.cost.bits; });
+    Coder kx(Bt, {tc, 13 * std::size_t(Bn), 1, T1 * Bn}), ky(Bt, {tc, 13 * std::size_t(Bn), std::size_t(Bt), T1 * Bn});
+    LogisticMixer<4> mx(kx.nodes), my(ky.nodes);
+    for (std::size_t i = 0; i < n; ++i) {
+      const std::size_t t = V[i].corners * 4 + V[i].sheet;
+      kx.codeMixedApm<4>(mx, 0, {t, nEdges[i] * Bn + std::size_t(qz[i]), 0, std::size_t(tnx[i]) * Bn + qz[i]}, tnx[i],
+                         T1, qx[i]);
+      ky.codeMixedApm<4>(my, 0,
+                         {t, nEdges[i] * Bn + std::size_t(qz[i]), std::size_t(qx[i]), std::size_t(tny[i]) * Bn + qz[i]},
+                         tny[i], T1, qy[i]);
+    }
+    return kx.cost.bits + ky.cost.bits;
+  });
 
   runT("mix3 t, e x qz, tn x qz", [&] {
-    Coder kx(Bt, {tc, 13 * std::size_t(Bn), T1 * Bn}), ky(Bt, {tc, 13 * std::size_t(Bn), T1 * Bn}); LogisticMixer<3> mx(kx.nodes), my(ky.nodes);
-    for (std::size_t i = 0; i < n; ++i) { const std::size_t t = V[i].corners * 4 + V[i].sheet;
-      kx.codeMixed<3>(mx, 0, {t, nEdges[i] * Bn + std::size_t(qz[i]), std::size_t(tnx[i]) * Bn + qz[i]}, qx[i]); ky.codeMixed<3>(my, 0, {t, nEdges[i] * Bn + std::size_t(qz[i]), std::size_t(tny[i]) * Bn + qz[i]}, qy[i]); }
-    return kx.cost.bits + ky.cost.bits; });
+    Coder kx(Bt, {tc, 13 * std::size_t(Bn), T1 * Bn}), ky(Bt, {tc, 13 * std::size_t(Bn), T1 * Bn});
+    LogisticMixer<3> mx(kx.nodes), my(ky.nodes);
+    for (std::size_t i = 0; i < n; ++i) {
+      const std::size_t t = V[i].corners * 4 + V[i].sheet;
+      kx.codeMixed<3>(mx, 0, {t, nEdges[i] * Bn + std::size_t(qz[i]), std::size_t(tnx[i]) * Bn + qz[i]}, qx[i]);
+      ky.codeMixed<3>(my, 0, {t, nEdges[i] * Bn + std::size_t(qz[i]), std::size_t(tny[i]) * Bn + qz[i]}, qy[i]);
+    }
+    return kx.cost.bits + ky.cost.bits;
+  });
   runT("mix3 t, e x qz, tn x qz x (y: qx)", [&] {
-    Coder kx(Bt, {tc, 13 * std::size_t(Bn), T1 * Bn}), ky(Bt, {tc, 13 * std::size_t(Bn), T1 * Bn * Bt}); LogisticMixer<3> mx(kx.nodes), my(ky.nodes);
-    for (std::size_t i = 0; i < n; ++i) { const std::size_t t = V[i].corners * 4 + V[i].sheet;
-      kx.codeMixed<3>(mx, 0, {t, nEdges[i] * Bn + std::size_t(qz[i]), std::size_t(tnx[i]) * Bn + qz[i]}, qx[i]); ky.codeMixed<3>(my, 0, {t, nEdges[i] * Bn + std::size_t(qz[i]), (std::size_t(tny[i]) * Bn + qz[i]) * Bt + qx[i]}, qy[i]); }
-    return kx.cost.bits + ky.cost.bits; });
+    Coder kx(Bt, {tc, 13 * std::size_t(Bn), T1 * Bn}), ky(Bt, {tc, 13 * std::size_t(Bn), T1 * Bn * Bt});
+    LogisticMixer<3> mx(kx.nodes), my(ky.nodes);
+    for (std::size_t i = 0; i < n; ++i) {
+      const std::size_t t = V[i].corners * 4 + V[i].sheet;
+      kx.codeMixed<3>(mx, 0, {t, nEdges[i] * Bn + std::size_t(qz[i]), std::size_t(tnx[i]) * Bn + qz[i]}, qx[i]);
+      ky.codeMixed<3>(my, 0, {t, nEdges[i] * Bn + std::size_t(qz[i]), (std::size_t(tny[i]) * Bn + qz[i]) * Bt + qx[i]},
+                      qy[i]);
+    }
+    return kx.cost.bits + ky.cost.bits;
+  });
   runN("mix2 cur, face", [&] {
-    Coder k(Bn, {256 * B1, B1}); LogisticMixer<2> mx(k.nodes);
-    for (std::size_t i = 0; i < n; ++i) k.codeMixed<2>(mx, 0, {V[i].corners * B1 + stFace[i], std::size_t(stFace[i])}, qz[i]);
-    return k.cost.bits; });
+    Coder k(Bn, {256 * B1, B1});
+    LogisticMixer<2> mx(k.nodes);
+    for (std::size_t i = 0; i < n; ++i)
+      k.codeMixed<2>(mx, 0, {V[i].corners * B1 + stFace[i], std::size_t(stFace[i])}, qz[i]);
+    return k.cost.bits;
+  });
   return 0;
 }

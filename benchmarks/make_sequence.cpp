@@ -31,7 +31,6 @@
 #include <system_error>
 #include <vector>
 
-#include <CLI/CLI.hpp>
 #include <openvdb/openvdb.h>
 #include <openvdb/tools/Composite.h>
 #include <openvdb/tools/Interpolation.h>
@@ -41,15 +40,16 @@
 #include <openvdb/tools/LevelSetRebuild.h>
 #include <openvdb/tools/LevelSetSphere.h>
 #include <openvdb/tools/MeshToVolume.h>
+#include <CLI/CLI.hpp>
 
 #include "process_stats.h"
 
 namespace fs = std::filesystem;
+using isoz::cli::Stopwatch;
 using openvdb::FloatGrid;
 using openvdb::Vec3d;
 using openvdb::Vec3s;
 using openvdb::math::Transform;
-using isoz::cli::Stopwatch;
 
 namespace {
 
@@ -128,22 +128,22 @@ class SequenceWriter {
     bytes_ += bytes;
     active_.push_back(active);
     if (!c_.quiet)
-      std::cerr << "frame " << k << "/" << c_.frames << ": " << note << ", " << withCommas(active)
-                << " active voxels, " << fixed(computeSeconds + w.seconds(), 2) << " s\n";
+      std::cerr << "frame " << k << "/" << c_.frames << ": " << note << ", " << withCommas(active) << " active voxels, "
+                << fixed(computeSeconds + w.seconds(), 2) << " s\n";
   }
 
   void summary(double totalSeconds) const {
     const int f = int(active_.size());
     if (f == 0) return;
-    std::cerr << kind_ << ": " << f << " frames of " << c_.resolution << "^3 (voxel 1/" << c_.resolution
-              << ") in " << c_.outDir << "\n"
+    std::cerr << kind_ << ": " << f << " frames of " << c_.resolution << "^3 (voxel 1/" << c_.resolution << ") in "
+              << c_.outDir << "\n"
               << "  active voxels: first " << withCommas(active_.front()) << ", middle (frame " << f / 2 << ") "
               << withCommas(active_[std::size_t(f / 2)]) << ", last " << withCommas(active_.back()) << "\n"
-              << "  files: " << fixed(double(bytes_) / 1e6, 1) << " MB total, "
-              << fixed(double(bytes_) / 1e6 / f, 2) << " MB per frame\n"
+              << "  files: " << fixed(double(bytes_) / 1e6, 1) << " MB total, " << fixed(double(bytes_) / 1e6 / f, 2)
+              << " MB per frame\n"
               << "  time: " << fixed(totalSeconds, 1) << " s total (" << fixed(totalSeconds / f, 2)
-              << " s per frame; simulation " << fixed(computeSeconds_, 1) << " s, writing "
-              << fixed(writeSeconds_, 1) << " s)\n";
+              << " s per frame; simulation " << fixed(computeSeconds_, 1) << " s, writing " << fixed(writeSeconds_, 1)
+              << " s)\n";
     // Frames left from an earlier, longer run would make DIR look like one sequence.
     if (fs::exists(fs::path(c_.outDir) / frameName(f)))
       std::cerr << "  warning: " << c_.outDir << " also holds " << frameName(f)
@@ -206,8 +206,7 @@ void runEnright(const Common& c) {
   SequenceWriter out(c, "enright");
   const double period = 3.0;  // EnrightField's velocity carries cos(pi t / 3)
   const float dx = float(1.0 / c.resolution);
-  FloatGrid::Ptr grid =
-      openvdb::tools::createLevelSetSphere<FloatGrid>(0.15f, openvdb::Vec3f(0.35f), dx, kHalfWidth);
+  FloatGrid::Ptr grid = openvdb::tools::createLevelSetSphere<FloatGrid>(0.15f, openvdb::Vec3f(0.35f), dx, kHalfWidth);
   grid->setTransform(frameTransform(c.resolution));  // exactly 1/N, as in the other modes
 
   using Field = openvdb::tools::EnrightField<float>;
@@ -244,8 +243,7 @@ void runEnright(const Common& c) {
 // An axis-aligned box as a closed quad mesh, for meshToLevelSet.
 void addBox(const Vec3s& lo, const Vec3s& hi, std::vector<Vec3s>& pts, std::vector<openvdb::Vec4I>& quads) {
   const auto base = openvdb::Index32(pts.size());
-  for (int i = 0; i < 8; ++i)
-    pts.emplace_back(i & 1 ? hi[0] : lo[0], i & 2 ? hi[1] : lo[1], i & 4 ? hi[2] : lo[2]);
+  for (int i = 0; i < 8; ++i) pts.emplace_back(i & 1 ? hi[0] : lo[0], i & 2 ? hi[1] : lo[1], i & 4 ? hi[2] : lo[2]);
   const int faces[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4}, {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
   for (const auto& f : faces) quads.emplace_back(base + f[0], base + f[1], base + f[2], base + f[3]);
 }
@@ -292,8 +290,8 @@ void runRigid(const Common& c, double degreesPerFrame, double stepVoxels) {
   const double dxWorld = 1.0 / c.resolution;
   const double x0 = 0.5 - 0.5 * (c.frames - 1) * stepVoxels * dxWorld;
   if (!c.quiet)
-    std::cerr << "rigid: shape built in " << fixed(setupSeconds, 2) << " s, "
-              << withCommas(shape->activeVoxelCount()) << " active voxels at the origin\n";
+    std::cerr << "rigid: shape built in " << fixed(setupSeconds, 2) << " s, " << withCommas(shape->activeVoxelCount())
+              << " active voxels at the origin\n";
 
   for (int k = 0; k < c.frames; ++k) {
     Stopwatch w;
@@ -309,8 +307,7 @@ void runRigid(const Common& c, double degreesPerFrame, double stepVoxels) {
     moved.setTransform(xf);
     FloatGrid::Ptr frame = openvdb::tools::levelSetRebuild(moved, 0.0f, kHalfWidth, frameXform.get());
     frame->setTransform(frameXform->copy());
-    const std::string note =
-        "angle=" + fixed(degrees, 1) + " deg, shift=" + fixed(k * stepVoxels + 0.0, 1) + " voxels";
+    const std::string note = "angle=" + fixed(degrees, 1) + " deg, shift=" + fixed(k * stepVoxels + 0.0, 1) + " voxels";
     out.write(k, *frame, double(k), note, w.seconds());
   }
   out.summary(total.seconds());
@@ -347,28 +344,26 @@ void runSphere(const Common& c, double radiusVoxels, double stepVoxels) {
 // morph
 
 FloatGrid::Ptr readLevelSet(const std::string& path) {
-  if (!fs::is_regular_file(path))
-    throw UsageError("target " + path + " not found (pass --target PATH.vdb)");
+  if (!fs::is_regular_file(path)) throw UsageError("target " + path + " not found (pass --target PATH.vdb)");
   openvdb::io::File file(path);
   try {
     file.open();
-  } catch (const openvdb::Exception& e) {
-    throw UsageError("cannot read " + path + " as a .vdb file: " + e.what());
-  }
+  } catch (const openvdb::Exception& e) { throw UsageError("cannot read " + path + " as a .vdb file: " + e.what()); }
   FloatGrid::Ptr best, anyFloat;
   for (auto it = file.beginName(); it != file.endName() && !best; ++it) {
     FloatGrid::Ptr g = openvdb::gridPtrCast<FloatGrid>(file.readGrid(it.gridName()));
     if (!g) continue;
-    if (g->getGridClass() == openvdb::GRID_LEVEL_SET) best = g;
-    else if (!anyFloat) anyFloat = g;
+    if (g->getGridClass() == openvdb::GRID_LEVEL_SET)
+      best = g;
+    else if (!anyFloat)
+      anyFloat = g;
   }
   file.close();
   if (!best) {
     throw UsageError(anyFloat ? path + ": its float grids are not level sets (grid class)"
                               : path + " holds no float grid");
   }
-  if (!best->transform().isLinear())
-    throw UsageError(path + ": the level set has a non-linear (frustum) transform");
+  if (!best->transform().isLinear()) throw UsageError(path + ": the level set has a non-linear (frustum) transform");
   return best;
 }
 
@@ -414,8 +409,8 @@ double morphDistance(const FloatGrid& target, const Vec3d& centre, double radius
     const int ring = std::max(1, int(std::lround(360 * std::sin(theta))));
     for (int j = 0; j < ring; ++j) {
       const double phi = 2 * M_PI * j / ring;
-      const Vec3d p = centre + radius * Vec3d(std::sin(theta) * std::cos(phi), std::sin(theta) * std::sin(phi),
-                                              std::cos(theta));
+      const Vec3d p =
+          centre + radius * Vec3d(std::sin(theta) * std::cos(phi), std::sin(theta) * std::sin(phi), std::cos(theta));
       d = std::max(d, std::abs(double(sample.wsSample(p))));
     }
   }
@@ -470,8 +465,8 @@ void runMorph(const Common& c, const std::string& targetPath, std::optional<doub
     const double d = morphDistance(*target, centre, radius);
     T = std::max(0.0, d * c.resolution / kHalfWidth - 1.0) + 3.0;
     if (!c.quiet)
-      std::cerr << "morph: largest sphere-target gap " << fixed(d * c.resolution, 1)
-                << " voxels, morph time " << fixed(T, 2) << "\n";
+      std::cerr << "morph: largest sphere-target gap " << fixed(d * c.resolution, 1) << " voxels, morph time "
+                << fixed(T, 2) << "\n";
   }
   if (!c.quiet)
     std::cerr << "morph: target " << targetPath << ", " << withCommas(target->activeVoxelCount())
@@ -494,8 +489,8 @@ void runMorph(const Common& c, const std::string& targetPath, std::optional<doub
     t = t1;
     std::string note = "t=" + fixed(t, 3);
     if (k > 0) note += " (" + std::to_string(steps) + " CFL steps)";
-    note += ", gap to target " + fixed(gapVoxels(*source, *target), 3) + " / " +
-            fixed(gapVoxels(*target, *source), 3) + " voxels";
+    note += ", gap to target " + fixed(gapVoxels(*source, *target), 3) + " / " + fixed(gapVoxels(*target, *source), 3) +
+            " voxels";
     out.write(k, *source, t, note, w.seconds());
   }
   out.summary(total.seconds());
@@ -525,19 +520,18 @@ int main(int argc, char** argv) {
       "Enright's deformation test: a sphere of radius 0.15 at (0.35, 0.35, 0.35) advected by OpenVDB's\n"
       "EnrightField (WENO5, TVD-RK2), which stretches it into a thin sheet and brings it back over one\n"
       "period of 3 time units; frame k is at t = 3k/F, frame 0 the initial sphere.");
-  auto* rigid = app.add_subcommand(
-      "rigid",
-      "Rigid motion: a solid about 0.32 across with no symmetry (a cube with a square tunnel, a\n"
-      "spherical bite and a bump) rotating about the fixed axis (1,2,3) and sliding along x, path\n"
-      "centred in the cube; each frame is rebuilt exactly from the moved shape (levelSetRebuild).");
+  auto* rigid =
+      app.add_subcommand("rigid",
+                         "Rigid motion: a solid about 0.32 across with no symmetry (a cube with a square tunnel, a\n"
+                         "spherical bite and a bump) rotating about the fixed axis (1,2,3) and sliding along x, path\n"
+                         "centred in the cube; each frame is rebuilt exactly from the moved shape (levelSetRebuild).");
   auto* morph = app.add_subcommand(
-      "morph",
-      std::string("LevelSetMorphing from a sphere of radius 0.3 at the cube centre into a target level set\n"
-                  "(default ") +
-          kDefaultTarget +
-          ", the armadillo, relative to the\n"
-          "repository root), scaled so its longest side is 0.7 and centred; equal morph-time steps,\n"
-          "frame 0 the sphere, the last frame the converged target.");
+      "morph", std::string("LevelSetMorphing from a sphere of radius 0.3 at the cube centre into a target level set\n"
+                           "(default ") +
+                   kDefaultTarget +
+                   ", the armadillo, relative to the\n"
+                   "repository root), scaled so its longest side is 0.7 and centred; equal morph-time steps,\n"
+                   "frame 0 the sphere, the last frame the converged target.");
 
   auto* sphere = app.add_subcommand(
       "sphere",
@@ -580,14 +574,18 @@ int main(int argc, char** argv) {
 
   std::unique_ptr<tbb::global_control> threads;
   if (c.threads > 0)
-    threads = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism,
-                                                    std::size_t(c.threads));
+    threads =
+        std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism, std::size_t(c.threads));
   try {
     openvdb::initialize();
-    if (enright->parsed()) runEnright(c);
-    else if (rigid->parsed()) runRigid(c, degreesPerFrame, stepVoxels);
-    else if (sphere->parsed()) runSphere(c, sphereRadius, sphereStep);
-    else runMorph(c, target, morphTime);
+    if (enright->parsed())
+      runEnright(c);
+    else if (rigid->parsed())
+      runRigid(c, degreesPerFrame, stepVoxels);
+    else if (sphere->parsed())
+      runSphere(c, sphereRadius, sphereStep);
+    else
+      runMorph(c, target, morphTime);
   } catch (const UsageError& e) {
     std::cerr << "isoz_make_sequence: error: " << e.what() << "\n";
     return 2;

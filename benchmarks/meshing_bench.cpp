@@ -5,10 +5,10 @@
 // Prints one JSON object per model.
 #include <iostream>
 
-#include <nlohmann/json.hpp>
 #include <openvdb/tools/ChangeBackground.h>
 #include <openvdb/tools/ValueTransformer.h>
 #include <openvdb/tools/VolumeToMesh.h>
+#include <nlohmann/json.hpp>
 
 #include "bench_common.h"
 #include "isoz/core/mesh/dual_contour.h"
@@ -20,10 +20,14 @@ using namespace isoz;
 namespace {
 
 nlohmann::json topologyJson(const MeshTopology& t) {
-  nlohmann::json j = {{"vertices", t.vertices},     {"faces", t.faces},
-                      {"edges", t.edges},           {"components", t.components},
-                      {"watertight", t.watertight}, {"manifold", t.manifold},
-                      {"nonmanifold_edges", t.nonmanifoldEdges}, {"boundary_edges", t.boundaryEdges}};
+  nlohmann::json j = {{"vertices", t.vertices},
+                      {"faces", t.faces},
+                      {"edges", t.edges},
+                      {"components", t.components},
+                      {"watertight", t.watertight},
+                      {"manifold", t.manifold},
+                      {"nonmanifold_edges", t.nonmanifoldEdges},
+                      {"boundary_edges", t.boundaryEdges}};
   j["genus"] = t.genus ? nlohmann::json(*t.genus) : nlohmann::json(nullptr);
   return j;
 }
@@ -52,7 +56,8 @@ int main(int argc, char** argv) {
     double iso = grid.iso;
     if (grid.inside == Inside::Above) {
       g = grid.grid->deepCopy();
-      openvdb::tools::foreach(g->beginValueAll(), [](const openvdb::FloatGrid::ValueAllIter& it) { it.setValue(-*it); });
+      openvdb::tools::foreach (g->beginValueAll(),
+                               [](const openvdb::FloatGrid::ValueAllIter& it) { it.setValue(-*it); });
       openvdb::tools::changeBackground(g->tree(), -grid.grid->background());
       iso = -iso;
     }
@@ -68,15 +73,16 @@ int main(int argc, char** argv) {
     for (const auto& tri : triangles) vm.addFace({tri[0], tri[1], tri[2]});
     const MeshTopology theirs = computeTopology(vm);
 
-    nlohmann::json j = {{"input", in.path},
-                        {"iso", grid.iso},
-                        {"surface_cells", built.octree.surfaceCellCount()},
-                        {"isoz", topologyJson(ours)},
-                        {"isoz_expected_euler", surfaceEulerCharacteristic(built.octree)},
-                        {"isoz_expected_components", signComponents(denseSigns(built.octree)).surfaces},
-                        {"isoz_doubled_edges_split", dcStats.faceVertices},
-                        {"openvdb", topologyJson(theirs)},
-                        {"seconds", {{"octree", buildSeconds}, {"isoz_mesh", dcSeconds}, {"openvdb_mesh", vdbSeconds}}}};
+    nlohmann::json j = {
+        {"input", in.path},
+        {"iso", grid.iso},
+        {"surface_cells", built.octree.surfaceCellCount()},
+        {"isoz", topologyJson(ours)},
+        {"isoz_expected_euler", surfaceEulerCharacteristic(built.octree)},
+        {"isoz_expected_components", signComponents(denseSigns(built.octree)).surfaces},
+        {"isoz_doubled_edges_split", dcStats.faceVertices},
+        {"openvdb", topologyJson(theirs)},
+        {"seconds", {{"octree", buildSeconds}, {"isoz_mesh", dcSeconds}, {"openvdb_mesh", vdbSeconds}}}};
     j["isoz"]["euler"] = ours.eulerCharacteristic;
     j["openvdb"]["euler"] = theirs.eulerCharacteristic;
     std::cout << j.dump() << "\n";

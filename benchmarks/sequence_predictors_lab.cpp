@@ -30,11 +30,11 @@
 // between predictors say how much any coder can gain from them.
 //
 //   isoz_bench_sequence_predictors FRAME.vdb FRAME.vdb [FRAME.vdb ...]
+#include <algorithm>
 #include <array>
 #include <cmath>
-#include <cstdlib>
-#include <algorithm>
 #include <cstdio>
+#include <cstdlib>
 #include <vector>
 
 #include "bench_common.h"
@@ -249,9 +249,10 @@ int main(int argc, char** argv) {
     std::printf("\n");
     previous = std::move(current);
   }
-  std::printf("\n%zu frame pairs, %.0f vertices with every prediction (normal bins: %d, tangent: %d); "
-              "largest block motion %d voxels along an axis\n",
-              paths.size() - 1, all[0].total(), previous.params.bins(2), previous.params.bins(0), largestMotion);
+  std::printf(
+      "\n%zu frame pairs, %.0f vertices with every prediction (normal bins: %d, tangent: %d); "
+      "largest block motion %d voxels along an axis\n",
+      paths.size() - 1, all[0].total(), previous.params.bins(2), previous.params.bins(0), largestMotion);
   std::printf("%-30s %10s %10s %14s\n", "normal bin predicted by", "H0 bits", "vs intra", "exact share");
   for (int p = 0; p < kPredictors; ++p)
     std::printf("%-30s %10.3f %10.3f %14.3f\n", kNames[p], all[std::size_t(p)].entropy(),

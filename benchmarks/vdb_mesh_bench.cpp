@@ -43,11 +43,11 @@
 #include <optional>
 #include <vector>
 
-#include <nlohmann/json.hpp>
 #include <openvdb/openvdb.h>
 #include <openvdb/tools/Dense.h>
 #include <openvdb/tools/Interpolation.h>
 #include <openvdb/tools/VolumeToMesh.h>
+#include <nlohmann/json.hpp>
 
 #include "bench_common.h"
 #include "isoz/input/raw_volume.h"
@@ -78,12 +78,16 @@ PolygonMesh toPolygonMesh(const Surface& s, Inside inside) {
   m.positions.reserve(s.points.size());
   for (const auto& p : s.points) m.addVertex({double(p[0]), double(p[1]), double(p[2])});
   for (const auto& t : s.triangles) {
-    if (reverse) m.addFace({t[2], t[1], t[0]});
-    else m.addFace({t[0], t[1], t[2]});
+    if (reverse)
+      m.addFace({t[2], t[1], t[0]});
+    else
+      m.addFace({t[0], t[1], t[2]});
   }
   for (const auto& q : s.quads) {
-    if (reverse) m.addFace({q[3], q[2], q[1], q[0]});
-    else m.addFace({q[0], q[1], q[2], q[3]});
+    if (reverse)
+      m.addFace({q[3], q[2], q[1], q[0]});
+    else
+      m.addFace({q[0], q[1], q[2], q[3]});
   }
   return m;
 }
@@ -117,7 +121,9 @@ PolygonMesh nondegenerateTriangles(const PolygonMesh& mesh, std::size_t* dropped
 json writeSurface(const Surface& s, Inside inside, const std::string& path) {
   std::size_t dropped = 0;
   writeMesh(nondegenerateTriangles(toPolygonMesh(s, inside), &dropped), path);
-  return {{"vertices", s.points.size()}, {"triangles", s.triangles.size()}, {"quads", s.quads.size()},
+  return {{"vertices", s.points.size()},
+          {"triangles", s.triangles.size()},
+          {"quads", s.quads.size()},
           {"dropped_degenerate", dropped}};
 }
 

@@ -4,9 +4,9 @@
 // and the winding-number queries per second. Also meshToLevelSet's time, the
 // closed-mesh path, for reference.
 //   isoz_bench_winding dragon_vrip.ply.gz --resolution 1024 --threads 2
+#include <tbb/global_control.h>
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
-#include <tbb/global_control.h>
 
 #include <iostream>
 #include <memory>
@@ -34,7 +34,8 @@ int main(int argc, char** argv) {
   std::vector<std::array<float, 3>> points(soup.points.size());
   std::vector<std::array<std::uint32_t, 3>> tris(soup.triangles.size());
   for (std::size_t i = 0; i < points.size(); ++i) points[i] = {soup.points[i][0], soup.points[i][1], soup.points[i][2]};
-  for (std::size_t i = 0; i < tris.size(); ++i) tris[i] = {soup.triangles[i][0], soup.triangles[i][1], soup.triangles[i][2]};
+  for (std::size_t i = 0; i < tris.size(); ++i)
+    tris[i] = {soup.triangles[i][0], soup.triangles[i][1], soup.triangles[i][2]};
 
   bench::Stopwatch t;
   std::vector<std::array<std::uint32_t, 2>> boundary;
@@ -79,8 +80,11 @@ int main(int argc, char** argv) {
   j["threads"] = threads;
   j["triangles"] = tris.size();
   j["class"] = cls.describe();
-  j["seconds"] = {{"classify", classifySeconds}, {"unsigned_band", bandSeconds}, {"tree", treeSeconds},
-                  {"sign", signSeconds}, {"level_set", levelSetSeconds}};
+  j["seconds"] = {{"classify", classifySeconds},
+                  {"unsigned_band", bandSeconds},
+                  {"tree", treeSeconds},
+                  {"sign", signSeconds},
+                  {"level_set", levelSetSeconds}};
   j["band_voxels"] = stats.bandVoxels;
   j["queries"] = stats.queries;
   j["queries_per_second"] = double(stats.queries) / signSeconds;

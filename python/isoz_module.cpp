@@ -16,12 +16,12 @@
 #include "isoz/core/format/byte_io.h"
 #include "isoz/core/octree/point_signs.h"
 #include "isoz/decoder.h"
-#include "isoz/sequence.h"
 #include "isoz/input.h"
-#include "isoz/levelset/level_set_output.h"
 #include "isoz/input/option_scope.h"
 #include "isoz/input/vertex_placement.h"
+#include "isoz/levelset/level_set_output.h"
 #include "isoz/mesh_io.h"
+#include "isoz/sequence.h"
 #include "isoz/stream_decoder.h"
 #include "isoz/version.h"
 #include "stream_report.h"  // apps/isoz: the fields of `isoz info --json`
@@ -45,7 +45,7 @@ struct EncodeSettings {
   std::optional<std::string> placement;
   std::string contexts = "isoz";
   bool geometry = true;
-  bool nearestBins = false;  // --nearest-bins
+  bool nearestBins = false;         // --nearest-bins
   std::optional<std::string> sign;  // meshes: --sign auto|closed|winding|shell
   std::optional<double> shell;      // meshes: --shell W
 };
@@ -59,11 +59,16 @@ InputOptions inputOptions(const EncodeSettings& s) {
     o.inside = *s.inside == "below" ? Inside::Below : Inside::Above;
   }
   if (s.sign) {
-    if (*s.sign == "auto") o.sign = MeshSign::Auto;
-    else if (*s.sign == "closed") o.sign = MeshSign::Closed;
-    else if (*s.sign == "winding") o.sign = MeshSign::Winding;
-    else if (*s.sign == "shell") o.sign = MeshSign::Shell;
-    else throw InputError("sign must be 'auto', 'closed', 'winding' or 'shell', not '" + *s.sign + "'");
+    if (*s.sign == "auto")
+      o.sign = MeshSign::Auto;
+    else if (*s.sign == "closed")
+      o.sign = MeshSign::Closed;
+    else if (*s.sign == "winding")
+      o.sign = MeshSign::Winding;
+    else if (*s.sign == "shell")
+      o.sign = MeshSign::Shell;
+    else
+      throw InputError("sign must be 'auto', 'closed', 'winding' or 'shell', not '" + *s.sign + "'");
   }
   if (s.shell) {
     if (!(*s.shell >= 0.05 && *s.shell <= 16)) throw InputError("shell must be between 0.05 and 16 voxels");
@@ -79,8 +84,7 @@ EncodeOptions encodeOptions(const EncodeSettings& s) {
   e.scheme = s.contexts == "paper" ? ContextScheme::Paper : ContextScheme::Isoz;
   auto bins = [](const std::optional<int>& v, int fallback, const char* name) {
     if (!v) return fallback;
-    if (*v < 2 || *v > 255)
-      throw InputError(std::string(name) + " must be in 2..255, not " + std::to_string(*v));
+    if (*v < 2 || *v > 255) throw InputError(std::string(name) + " must be in 2..255, not " + std::to_string(*v));
     return *v;
   };
   e.binsTangent = bins(s.binsTangent, e.binsTangent, "bins_tangent");
@@ -130,11 +134,16 @@ InputGrid loadPath(const std::string& path, const EncodeSettings& s, const std::
   o.gridName = grid;
   o.dims = dims;
   if (type) {
-    if (*type == "u8") o.type = SampleType::U8;
-    else if (*type == "i16") o.type = SampleType::I16;
-    else if (*type == "u16") o.type = SampleType::U16;
-    else if (*type == "f32") o.type = SampleType::F32;
-    else throw InputError("type must be u8, i16, u16 or f32 (got '" + *type + "')");
+    if (*type == "u8")
+      o.type = SampleType::U8;
+    else if (*type == "i16")
+      o.type = SampleType::I16;
+    else if (*type == "u16")
+      o.type = SampleType::U16;
+    else if (*type == "f32")
+      o.type = SampleType::F32;
+    else
+      throw InputError("type must be u8, i16, u16 or f32 (got '" + *type + "')");
   }
   if (resolution) o.resolution = *resolution;
   InputGrid in;
@@ -160,16 +169,22 @@ py::bytes encodePath(const std::string& path, const EncodeSettings& s, const std
 InputGrid loadArray(const py::array& a, const std::string& order, const EncodeSettings& s, const std::string& name,
                     const std::optional<std::array<double, 3>>& spacing) {
   if (a.ndim() != 3) throw InputError("a volume must be a 3-D array, not " + std::to_string(a.ndim()) + "-D");
-  if (order != "zyx" && order != "xyz") throw InputError("order must be 'zyx' (a[z, y, x]) or 'xyz', not '" + order + "'");
+  if (order != "zyx" && order != "xyz")
+    throw InputError("order must be 'zyx' (a[z, y, x]) or 'xyz', not '" + order + "'");
   const py::dtype dt = a.dtype();
   const char kind = dt.kind();
   const char byteorder = dt.attr("byteorder").cast<std::string>()[0];
-  if (byteorder == '>') throw InputError("big-endian samples: convert them first, e.g. a.astype(a.dtype.newbyteorder('='))");
+  if (byteorder == '>')
+    throw InputError("big-endian samples: convert them first, e.g. a.astype(a.dtype.newbyteorder('='))");
   VolumeView v;
-  if (kind == 'u' && dt.itemsize() == 1) v.type = SampleType::U8;
-  else if (kind == 'i' && dt.itemsize() == 2) v.type = SampleType::I16;
-  else if (kind == 'u' && dt.itemsize() == 2) v.type = SampleType::U16;
-  else if (kind == 'f' && dt.itemsize() == 4) v.type = SampleType::F32;
+  if (kind == 'u' && dt.itemsize() == 1)
+    v.type = SampleType::U8;
+  else if (kind == 'i' && dt.itemsize() == 2)
+    v.type = SampleType::I16;
+  else if (kind == 'u' && dt.itemsize() == 2)
+    v.type = SampleType::U16;
+  else if (kind == 'f' && dt.itemsize() == 4)
+    v.type = SampleType::F32;
   else
     throw InputError("volume samples must be uint8, int16, uint16 or float32 (the raw types), not " +
                      py::str(dt).cast<std::string>() + "; convert with a.astype(numpy.float32)");
@@ -347,7 +362,8 @@ Mesh decode(const py::buffer& data, const std::optional<long long>& maxBytes, co
   const std::vector<std::uint8_t> bytes = bytesOf(data);
   py::gil_scoped_release nogil;
   if (salvage && (maxBytes || level))
-    throw InputError("salvage decodes the whole stream or its longest intact prefix: give it without max_bytes and level");
+    throw InputError(
+        "salvage decodes the whole stream or its longest intact prefix: give it without max_bytes and level");
   DecodeOptions opt = decodeOptions(bytes, maxBytes, level);
   if (maxVertices) {
     if (*maxVertices < 1) throw InputError("max_vertices must be positive");
@@ -356,15 +372,16 @@ Mesh decode(const py::buffer& data, const std::optional<long long>& maxBytes, co
   if (!salvage) {
     const std::size_t used = std::min(opt.maxBytes, bytes.size());
     // A whole stream as `isoz decode` does it: brick by brick, never the whole octree.
-    if (!opt.allowPrefix && used == bytes.size()) return meshOf(decodeSurfaceByBricks(bytes.data(), bytes.size(), opt), used);
+    if (!opt.allowPrefix && used == bytes.size())
+      return meshOf(decodeSurfaceByBricks(bytes.data(), bytes.size(), opt), used);
     return meshOf(decodeSurface(bytes.data(), bytes.size(), opt), used);
   }
   SalvagedSurface s = salvageSurface(bytes.data(), bytes.size(), opt);
   const nlohmann::json salvaged = {{"salvaged", s.salvaged},
-                                    {"bytes_kept", s.bytesKept},
-                                    {"chunks_kept", s.chunksKept},
-                                    {"chunks_total", s.chunksTotal},
-                                    {"salvage_error", s.error}};
+                                   {"bytes_kept", s.bytesKept},
+                                   {"chunks_kept", s.chunksKept},
+                                   {"chunks_total", s.chunksTotal},
+                                   {"salvage_error", s.error}};
   return meshOf(std::move(s.surface), s.bytesKept, salvaged);
 }
 
@@ -422,15 +439,11 @@ py::array triangles(const PolygonMesh& m) {
 void translateErrors(std::exception_ptr p) {
   try {
     if (p) std::rethrow_exception(p);
-  } catch (const InputError& e) {
-    PyErr_SetString(PyExc_ValueError, e.what());
-  } catch (const FormatError& e) {
+  } catch (const InputError& e) { PyErr_SetString(PyExc_ValueError, e.what()); } catch (const FormatError& e) {
     PyErr_SetString(PyExc_ValueError, e.what());
   } catch (const MeshIOError& e) {
     PyErr_SetString(PyExc_ValueError, e.what());
-  } catch (const std::invalid_argument& e) {
-    PyErr_SetString(PyExc_ValueError, e.what());
-  }
+  } catch (const std::invalid_argument& e) { PyErr_SetString(PyExc_ValueError, e.what()); }
 }
 
 }  // namespace
@@ -486,18 +499,20 @@ PYBIND11_MODULE(_isoz, m) {
       .def(py::init<std::uint32_t, const EncodeSettings&, int, bool, bool, bool>(), py::arg("frames"),
            py::arg("settings"), py::arg("key_interval"), py::arg("always_inter"), py::arg("motion") = true,
            py::arg("geometry_reference") = true)
-      .def("add_path",
-           [](SequenceEncoderPy& e, const std::string& path, const EncodeSettings& s, const std::string& grid,
-              const std::optional<std::array<int, 3>>& dims, const std::optional<std::string>& type,
-              const std::optional<int>& resolution) { return e.add(loadPath(path, s, grid, dims, type, resolution)); },
-           py::arg("path"), py::arg("settings"), py::arg("grid") = "", py::arg("dims") = std::nullopt,
-           py::arg("type") = std::nullopt, py::arg("resolution") = std::nullopt)
-      .def("add_array",
-           [](SequenceEncoderPy& e, const py::array& a, const std::string& order, const EncodeSettings& s,
-              const std::string& name, const std::optional<std::array<double, 3>>& spacing) {
-             return e.add(loadArray(a, order, s, name, spacing));
-           },
-           py::arg("array"), py::arg("order"), py::arg("settings"), py::arg("name"), py::arg("spacing") = std::nullopt)
+      .def(
+          "add_path",
+          [](SequenceEncoderPy& e, const std::string& path, const EncodeSettings& s, const std::string& grid,
+             const std::optional<std::array<int, 3>>& dims, const std::optional<std::string>& type,
+             const std::optional<int>& resolution) { return e.add(loadPath(path, s, grid, dims, type, resolution)); },
+          py::arg("path"), py::arg("settings"), py::arg("grid") = "", py::arg("dims") = std::nullopt,
+          py::arg("type") = std::nullopt, py::arg("resolution") = std::nullopt)
+      .def(
+          "add_array",
+          [](SequenceEncoderPy& e, const py::array& a, const std::string& order, const EncodeSettings& s,
+             const std::string& name, const std::optional<std::array<double, 3>>& spacing) {
+            return e.add(loadArray(a, order, s, name, spacing));
+          },
+          py::arg("array"), py::arg("order"), py::arg("settings"), py::arg("name"), py::arg("spacing") = std::nullopt)
       .def("add_vdb_object",
            [](SequenceEncoderPy& e, py::object grid, const EncodeSettings& s) -> py::object {
 #ifdef ISOZ_PYOPENVDB_BRIDGE
@@ -540,52 +555,60 @@ PYBIND11_MODULE(_isoz, m) {
           "faces", [](const Mesh& self) { return paddedFaces(self.mesh); },
           "(F, K) int32, one polygon per row, counter-clockwise seen from outside; K is the largest face size "
           "(4: quads, unless a doubled edge was split), shorter faces padded with -1 (a triangle: [a, b, c, -1])")
-      .def("triangles", [](const Mesh& self) { return triangles(self.mesh); },
-           "(T, 3) uint32: the faces split into triangles (quads along the shorter diagonal)")
+      .def(
+          "triangles", [](const Mesh& self) { return triangles(self.mesh); },
+          "(T, 3) uint32: the faces split into triangles (quads along the shorter diagonal)")
       .def_property_readonly("vertex_count", [](const Mesh& self) { return self.mesh.vertexCount(); })
       .def_property_readonly("face_count", [](const Mesh& self) { return self.mesh.faceCount(); })
       .def_readonly("complete", &Mesh::complete, "True when the whole stream was decoded")
       .def_readonly("info_json", &Mesh::infoJson)
-      .def("write", [](const Mesh& self, const std::string& path, bool ascii, bool triangulate) {
+      .def(
+          "write",
+          [](const Mesh& self, const std::string& path, bool ascii, bool triangulate) {
             WriteOptions w;
             w.ascii = ascii;
             w.triangulate = triangulate;
             writeMesh(self.mesh, path, w);
-          }, py::arg("path"), py::arg("ascii") = false, py::arg("triangulate") = false,
+          },
+          py::arg("path"), py::arg("ascii") = false, py::arg("triangulate") = false,
           "Writes .ply/.obj/.off[.gz] as `isoz decode -o` does");
 
   m.def("decode", &decode, py::arg("data"), py::arg("max_bytes") = std::nullopt, py::arg("level") = std::nullopt,
         py::arg("max_vertices") = std::nullopt, py::arg("salvage") = false);
-  m.def("decode_to_vdb_file",
-        [](const py::buffer& data, const std::string& path, std::optional<long long> maxBytes, float halfWidth,
-           std::optional<double> background, bool compress) {
+  m.def(
+      "decode_to_vdb_file",
+      [](const py::buffer& data, const std::string& path, std::optional<long long> maxBytes, float halfWidth,
+         std::optional<double> background, bool compress) {
+        const std::vector<std::uint8_t> bytes = bytesOf(data);
+        py::gil_scoped_release nogil;
+        const LevelSetOptions o = levelSetOptions(halfWidth, background, compress);
+        writeLevelSetFile(decodeGrid(bytes, maxBytes, o), path, o);
+      },
+      py::arg("data"), py::arg("path"), py::arg("max_bytes") = std::nullopt, py::arg("half_width") = 3.0f,
+      py::arg("background") = std::nullopt, py::arg("compress") = true,
+      "Decodes to an OpenVDB level set file, as `isoz decode -o x.vdb` (half_width in voxels; background in "
+      "world units, default half_width voxels; compress: Blosc when OpenVDB has it, else zip)");
+  m.def(
+      "decode_to_grid",
+      [](const py::buffer& data, std::optional<long long> maxBytes, float halfWidth,
+         std::optional<double> background) -> py::object {
+#ifdef ISOZ_PYOPENVDB_BRIDGE
+        openvdb::FloatGrid::Ptr grid;
+        {
           const std::vector<std::uint8_t> bytes = bytesOf(data);
           py::gil_scoped_release nogil;
-          const LevelSetOptions o = levelSetOptions(halfWidth, background, compress);
-          writeLevelSetFile(decodeGrid(bytes, maxBytes, o), path, o);
-        },
-        py::arg("data"), py::arg("path"), py::arg("max_bytes") = std::nullopt, py::arg("half_width") = 3.0f,
-        py::arg("background") = std::nullopt, py::arg("compress") = true,
-        "Decodes to an OpenVDB level set file, as `isoz decode -o x.vdb` (half_width in voxels; background in "
-        "world units, default half_width voxels; compress: Blosc when OpenVDB has it, else zip)");
-  m.def("decode_to_grid", [](const py::buffer& data, std::optional<long long> maxBytes, float halfWidth,
-                             std::optional<double> background) -> py::object {
-#ifdef ISOZ_PYOPENVDB_BRIDGE
-    openvdb::FloatGrid::Ptr grid;
-    {
-      const std::vector<std::uint8_t> bytes = bytesOf(data);
-      py::gil_scoped_release nogil;
-      grid = decodeGrid(bytes, maxBytes, levelSetOptions(halfWidth, background, true));
-    }
-    PyObject* o = floatGridToPyopenvdb(grid);
-    if (!o) throw py::error_already_set();
-    return py::reinterpret_steal<py::object>(o);
+          grid = decodeGrid(bytes, maxBytes, levelSetOptions(halfWidth, background, true));
+        }
+        PyObject* o = floatGridToPyopenvdb(grid);
+        if (!o) throw py::error_already_set();
+        return py::reinterpret_steal<py::object>(o);
 #else
-    (void)data, (void)maxBytes, (void)halfWidth, (void)background;
-    throw std::logic_error("built without the pyopenvdb bridge");
+        (void)data, (void)maxBytes, (void)halfWidth, (void)background;
+        throw std::logic_error("built without the pyopenvdb bridge");
 #endif
-  }, py::arg("data"), py::arg("max_bytes") = std::nullopt, py::arg("half_width") = 3.0f,
-     py::arg("background") = std::nullopt);
+      },
+      py::arg("data"), py::arg("max_bytes") = std::nullopt, py::arg("half_width") = 3.0f,
+      py::arg("background") = std::nullopt);
 
   m.def("info_json", [](const py::buffer& data) {
     const std::vector<std::uint8_t> bytes = bytesOf(data);
@@ -600,19 +623,21 @@ PYBIND11_MODULE(_isoz, m) {
 
   py::class_<StreamDecoder>(m, "StreamDecoder")
       .def(py::init<>())
-      .def("append", [](StreamDecoder& d, const py::buffer& chunk) {
-        const std::vector<std::uint8_t> bytes = bytesOf(chunk);
-        d.append(bytes);
-      })
-      .def("current", [](StreamDecoder& d) {
-        // With the GIL held: two Python threads must not rebuild one decoder at once.
-        Mesh m;
-        const DecodedSurface& s = d.current();
-        m.complete = s.decoded.complete;
-        m.infoJson = d.headerReceived() ? infoJson(s, d.bytesReceived()) : std::string("{}");
-        m.mesh = s.mesh;  // a copy: the decoder keeps its own for the next rebuild
-        return m;
-      })
+      .def("append",
+           [](StreamDecoder& d, const py::buffer& chunk) {
+             const std::vector<std::uint8_t> bytes = bytesOf(chunk);
+             d.append(bytes);
+           })
+      .def("current",
+           [](StreamDecoder& d) {
+             // With the GIL held: two Python threads must not rebuild one decoder at once.
+             Mesh m;
+             const DecodedSurface& s = d.current();
+             m.complete = s.decoded.complete;
+             m.infoJson = d.headerReceived() ? infoJson(s, d.bytesReceived()) : std::string("{}");
+             m.mesh = s.mesh;  // a copy: the decoder keeps its own for the next rebuild
+             return m;
+           })
       .def_property_readonly("bytes_received", &StreamDecoder::bytesReceived)
       .def_property_readonly("header_received", &StreamDecoder::headerReceived)
       .def_property_readonly("complete", &StreamDecoder::complete)

@@ -62,7 +62,8 @@ int runBatch(const std::vector<std::string>& inputs, const BatchCommand& c) {
   for (const std::string& in : inputs) {
     const std::string out = (fs::path(c.outDir) / c.outputName(in)).string();
     const auto [it, fresh] = seen.emplace(out, in);
-    if (!fresh) throw UsageError(it->second + " and " + in + " would both write " + out + ": give them different names");
+    if (!fresh)
+      throw UsageError(it->second + " and " + in + " would both write " + out + ": give them different names");
     outputs.push_back(out);
   }
   std::error_code ec;
@@ -103,12 +104,8 @@ int runBatch(const std::vector<std::string>& inputs, const BatchCommand& c) {
   const double seconds = total.seconds();
   const std::size_t done = inputs.size() - failed;
   if (c.json) {
-    std::cout << nlohmann::json{{"files", files},
-                                {"succeeded", done},
-                                {"failed", failed},
-                                {"bytes_in", bytesIn},
-                                {"bytes_out", bytesOut},
-                                {"seconds", seconds}}
+    std::cout << nlohmann::json{{"files", files},      {"succeeded", done},     {"failed", failed},
+                                {"bytes_in", bytesIn}, {"bytes_out", bytesOut}, {"seconds", seconds}}
                      .dump(2)
               << "\n";
   } else {

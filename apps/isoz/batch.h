@@ -26,8 +26,8 @@ std::vector<std::string> expandInputs(const std::vector<std::string>& args);
 bool isBatch(const std::vector<std::string>& args, const std::string& output);
 
 struct BatchCommand {
-  std::string verb;     // "encoded", "decoded": the summary's wording
-  std::string outDir;   // -o
+  std::string verb;    // "encoded", "decoded": the summary's wording
+  std::string outDir;  // -o
   // The output file name (no folder) for an input: "frame_001.isoz".
   std::function<std::string(const std::string& input)> outputName;
   // Processes one file (prints nothing on stdout; throws on failure).

@@ -7,16 +7,16 @@
 #include "batch.h"
 #include "command.h"
 #include "format_util.h"
-#include "isoz/sequence.h"
-#include "sequence_commands.h"
 #include "isoz/decoder.h"
+#include "isoz/levelset/level_set_options.h"
 #include "isoz/mesh_io.h"
 #include "isoz/openmesh/convert.h"
+#include "isoz/sequence.h"
 #include "isoz/topology.h"
 #include "process_stats.h"
-#include "isoz/levelset/level_set_options.h"
-#include "tools_module.h"
+#include "sequence_commands.h"
 #include "stream_file.h"
+#include "tools_module.h"
 
 namespace isoz::cli {
 namespace {
@@ -62,7 +62,8 @@ DecodeOptions::Box parseBox(const std::string& text) {
     if (!(in >> v[std::size_t(i)]) || (i < 5 && (!(in >> comma) || comma != ',')))
       throw UsageError("--bbox takes six numbers x0,y0,z0,x1,y1,z1 (index space), got '" + text + "'");
   }
-  if (in.peek() != EOF) throw UsageError("--bbox takes six numbers x0,y0,z0,x1,y1,z1 (index space), got '" + text + "'");
+  if (in.peek() != EOF)
+    throw UsageError("--bbox takes six numbers x0,y0,z0,x1,y1,z1 (index space), got '" + text + "'");
   // An inverted box is a slip (a corner typed in the wrong place), not a box
   // to straighten silently: say which axis.
   for (int a = 0; a < 3; ++a) {
@@ -88,15 +89,16 @@ void printDecoded(const Decoded& d, std::size_t used, std::size_t total, bool re
   if (d.hasGeometry)
     std::cout << ", geometry " << withCommas(d.tangentsDecoded) << "/" << withCommas(d.surfaceVertices)
               << " vertices (normals " << withCommas(d.normalsDecoded) << ")";
-  if (region) std::cout << ", bricks " << withCommas(d.bricksDecoded) << "/" << withCommas(d.stats.bricks) << " (--bbox)";
+  if (region)
+    std::cout << ", bricks " << withCommas(d.bricksDecoded) << "/" << withCommas(d.stats.bricks) << " (--bbox)";
   std::cout << "\n";
 }
 
 // A whole stream to a .vdb level set: decoded, meshed and scan-converted
 // brick by brick in the tools module, the mesh never held whole.
 int decodeWholeToVdb(const DecodeArgs& a, const std::vector<std::uint8_t>& bytes, const DecodeOptions& opt) {
-  const LevelSetWritten w =
-      toolsModule("writing a .vdb level set").decodeToLevelSetVdb(bytes.data(), bytes.size(), opt, a.levelSet, a.output);
+  const LevelSetWritten w = toolsModule("writing a .vdb level set")
+                                .decodeToLevelSetVdb(bytes.data(), bytes.size(), opt, a.levelSet, a.output);
   if (a.quiet) return 0;
   printDecoded(w.surface.decoded, bytes.size(), bytes.size(), false);
   std::cout << "mesh            " << withCommas(w.vertices) << " vertices, " << withCommas(w.faces) << " faces\n"
@@ -124,7 +126,8 @@ int runDecode(const DecodeArgs& a) {
   if (!a.bbox.empty()) opt.region = parseBox(a.bbox);
   if (isSequence(bytes.data(), bytes.size())) {
     if (prefixOptions || opt.region || a.salvage)
-      throw UsageError("a sequence decodes whole frames: --bytes, --fraction, --level, --bbox and --salvage do not apply");
+      throw UsageError(
+          "a sequence decodes whole frames: --bytes, --fraction, --level, --bbox and --salvage do not apply");
     SequenceDecodeArgs s;
     s.file = a.file, s.output = a.output, s.frame = a.frame, s.all = a.all, s.format = a.format;
     s.ascii = a.ascii, s.triangulate = a.triangulate, s.check = a.check, s.quiet = a.quiet;
@@ -132,14 +135,15 @@ int runDecode(const DecodeArgs& a) {
     s.levelSet = a.levelSet;
     return decodeSequenceFile(s, bytes);
   }
-  if (a.frame >= 0 || a.all) throw UsageError("--frame and --all are for .isozs sequences; " + a.file + " is one stream");
+  if (a.frame >= 0 || a.all)
+    throw UsageError("--frame and --all are for .isozs sequences; " + a.file + " is one stream");
   std::size_t used = std::min(opt.maxBytes, bytes.size());
   const bool toVdb = endsWith(a.output, ".vdb");
   if (toVdb && !a.salvage && !opt.allowPrefix && !opt.region && !a.check) return decodeWholeToVdb(a, bytes, opt);
 
   Stopwatch t;
   DecodedSurface s;
-  std::vector<PolygonMesh> pieces;  // the mesh when non-empty (decodeSurfaceByBricks)
+  std::vector<PolygonMesh> pieces;      // the mesh when non-empty (decodeSurfaceByBricks)
   std::optional<SparseBitGrid> inside;  // the octree's inside points, for a whole stream's .vdb output
   if (a.salvage) {
     SalvagedSurface r = salvageSurface(bytes.data(), bytes.size(), opt);
@@ -153,8 +157,8 @@ int runDecode(const DecodeArgs& a) {
   } else if (!opt.allowPrefix && !opt.region) {
     // The whole stream: never the whole octree, and for a binary PLY the
     // bricks' arrays are written as they are, never joined.
-    const bool asPieces = (endsWith(a.output, ".ply") || endsWith(a.output, ".ply.gz")) && !a.ascii &&
-                          !a.triangulate && !a.check;
+    const bool asPieces =
+        (endsWith(a.output, ".ply") || endsWith(a.output, ".ply.gz")) && !a.ascii && !a.triangulate && !a.check;
     // A .vdb level set (here with --check) takes its voxels' signs from the octree (level_set_output.h).
     s = decodeSurfaceByBricks(bytes.data(), bytes.size(), opt, asPieces ? &pieces : nullptr,
                               toVdb ? &inside.emplace() : nullptr);
@@ -183,8 +187,10 @@ int runDecode(const DecodeArgs& a) {
     WriteOptions w;
     w.ascii = a.ascii;
     w.triangulate = a.triangulate;
-    if (pieces.empty()) writeMesh(s.mesh, a.output, w);
-    else writeMesh(pieces, a.output, w);
+    if (pieces.empty())
+      writeMesh(s.mesh, a.output, w);
+    else
+      writeMesh(pieces, a.output, w);
   }
   std::size_t vertices = s.mesh.vertexCount(), faces = s.mesh.faceCount();
   for (const PolygonMesh& p : pieces) vertices += p.vertexCount(), faces += p.faceCount();
@@ -203,7 +209,8 @@ int runDecode(const DecodeArgs& a) {
   }
   std::cout << "\n"
             << "output          " << a.output << "\n"
-            << "time            decode + mesh " << secondsText(decodeSeconds) << ", write " << secondsText(writeSeconds);
+            << "time            decode + mesh " << secondsText(decodeSeconds) << ", write "
+            << secondsText(writeSeconds);
   if (topo) std::cout << ", check " << secondsText(checkSeconds);
   std::cout << "\n";
   return 0;
@@ -242,10 +249,13 @@ void addDecodeCommand(CommandRegistry& registry) {
                                if (!batch || a->all) return a->file = a->files[0], runDecode(*a);
                                return runBatch(expandInputs(a->files), decodeBatch(a));
                              });
-  c->add_option("file", a->files, "An .isoz file; several files or a quoted pattern ('out/*.isoz') decode a batch "
-                                  "into the folder -o DIR/")->required();
+  c->add_option("file", a->files,
+                "An .isoz file; several files or a quoted pattern ('out/*.isoz') decode a batch "
+                "into the folder -o DIR/")
+      ->required();
   c->add_option("-o,--output", a->output,
-                "Output: .ply (binary unless --ascii), .obj, .off, or .vdb; for a batch, a folder (DIR/)")->required();
+                "Output: .ply (binary unless --ascii), .obj, .off, or .vdb; for a batch, a folder (DIR/)")
+      ->required();
   c->add_option("--format", a->format, "A batch's output format: ply, obj, off or vdb (optionally .gz: ply.gz)")
       ->capture_default_str();
   c->add_option("--frame", a->frame, "An .isozs sequence: decode frame K (0-based) to -o FILE")
@@ -254,17 +264,19 @@ void addDecodeCommand(CommandRegistry& registry) {
               "An .isozs sequence: decode every frame into the folder -o DIR/ (frame_0000.ply ..., --format)");
   c->add_flag("--ascii", a->ascii, "Write PLY as ascii text");
   c->add_flag("--triangulate", a->triangulate, "Split quads into triangles along their shorter diagonal");
-  c->add_option("--bytes", a->bytes, "Decode only the first K bytes, as a receiver would")->check(CLI::NonNegativeNumber);
+  c->add_option("--bytes", a->bytes, "Decode only the first K bytes, as a receiver would")
+      ->check(CLI::NonNegativeNumber);
   c->add_option("--fraction", a->fraction, "Decode only this fraction (0..1) of the file")->check(CLI::Range(0.0, 1.0));
   c->add_option("--level", a->level, "Decode the octree up to and including level chunk L (0-based), no geometry");
   c->add_option("--bbox", a->bbox,
                 "Region of interest x0,y0,z0,x1,y1,z1 in index space (voxels of the input grid), low corner "
                 "first: decode only the bricks that meet it, the rest stays coarse (still watertight)");
-  c->add_option("--threads", a->threads, "Threads decoding bricks, and for a .vdb computing its band (0: all cores)")->check(CLI::NonNegativeNumber);
+  c->add_option("--threads", a->threads, "Threads decoding bricks, and for a .vdb computing its band (0: all cores)")
+      ->check(CLI::NonNegativeNumber);
   c->add_option("--max-vertices", a->maxVertices,
-                 "Refuse streams that decode to more vertices than this, before allocating them (a guard "
-                 "against hostile files: a few kB can describe billions of cells; a decode needs up to about 330 B "
-                 "a vertex)")
+                "Refuse streams that decode to more vertices than this, before allocating them (a guard "
+                "against hostile files: a few kB can describe billions of cells; a decode needs up to about 330 B "
+                "a vertex)")
       ->capture_default_str();
   c->add_option("--max-cells", a->maxCells, "Refuse streams with more octree cells than this (0: 8 x --max-vertices)")
       ->capture_default_str();

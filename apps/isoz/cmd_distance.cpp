@@ -57,9 +57,9 @@ int runDistance(const DistanceArgs& args) {
   std::cout << "A               " << args.a << " (" << withCommas(r.a.triangles) << " triangles)\n"
             << "B (reference)   " << args.b << " (" << withCommas(r.b.triangles) << " triangles, bbox diagonal "
             << r.diagonal << ")\n"
-            << std::setprecision(6) << "  " << std::left << std::setw(10) << "" << std::right << std::setw(14)
-            << "mean" << std::setw(14) << "rms" << std::setw(14) << "max" << std::setw(10) << "mean e-4"
-            << std::setw(10) << "rms e-4" << std::setw(10) << "max e-4" << std::setw(12) << "samples\n";
+            << std::setprecision(6) << "  " << std::left << std::setw(10) << "" << std::right << std::setw(14) << "mean"
+            << std::setw(14) << "rms" << std::setw(14) << "max" << std::setw(10) << "mean e-4" << std::setw(10)
+            << "rms e-4" << std::setw(10) << "max e-4" << std::setw(12) << "samples\n";
   row("A to B", r.aToB);
   row("B to A", r.bToA);
   row("symmetric", r.symmetric);

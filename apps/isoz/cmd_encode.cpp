@@ -1,8 +1,8 @@
 // isoz encode: input grid -> sign octree -> .isoz stream.
 #include <fstream>
+#include <iostream>
 #include <memory>
 #include <sstream>
-#include <iostream>
 
 #include "batch.h"
 #include "command.h"
@@ -67,9 +67,12 @@ InputOptions inputOptions(const EncodeArgs& a) {
   if (!a.dims.empty()) opt.dims = parseDims(a.dims);
   if (!a.type.empty()) opt.type = parseType(a.type);
   opt.resolution = a.resolution;
-  if (a.sign == "closed") opt.sign = MeshSign::Closed;
-  else if (a.sign == "winding") opt.sign = MeshSign::Winding;
-  else if (a.sign == "shell") opt.sign = MeshSign::Shell;
+  if (a.sign == "closed")
+    opt.sign = MeshSign::Closed;
+  else if (a.sign == "winding")
+    opt.sign = MeshSign::Winding;
+  else if (a.sign == "shell")
+    opt.sign = MeshSign::Shell;
   if (a.shellGiven && a.sign != "shell" && a.sign != "auto")
     throw UsageError("--shell sets the half-width of a shell: it goes with --sign shell or auto, not --sign " + a.sign);
   opt.shellHalfWidth = a.shell;
@@ -106,9 +109,7 @@ void checkOptionsApply(const EncodeArgs& a, const std::string& path) {
     if (!given) return;
     try {
       input::requireOptionKind(path, kind, option);
-    } catch (const InputError& e) {
-      throw UsageError(e.what());
-    }
+    } catch (const InputError& e) { throw UsageError(e.what()); }
   };
   need(!a.grid.empty(), InputKind::Vdb, "--grid");
   need(a.listGrids, InputKind::Vdb, "--list-grids");
@@ -165,7 +166,8 @@ int runEncode(const EncodeArgs& a) {
     // released, then the octree is built as bricks: never the samples and the
     // octree at once, nor the octree whole.
     progress(std::string("building the sign octree and placing vertices (") + placementName(placement) + ")");
-    bricks = buildBricksAndPlace(in, placement, BrickChoice{enc.brickLevel, enc.brickSurfaceCells, enc.threads}, positions);
+    bricks =
+        buildBricksAndPlace(in, placement, BrickChoice{enc.brickLevel, enc.brickSurfaceCells, enc.threads}, positions);
     in.grid.reset();
     placeSeconds = bricks.stats.placeSeconds;
     meshSeconds = bricks.countSeconds;
@@ -206,7 +208,8 @@ int runEncode(const EncodeArgs& a) {
     if (enc.normalError > 0) j["error"] = {{"normal", enc.normalError}, {"tangent", tangentErrorFor(enc.normalError)}};
     j["surface_cells"] = surfaceCells;
     if (in.coverage) j["coverage"] = *in.coverage;
-    j["notes"] = in.notes;  // what stderr says without --json: the grid taken, a fog volume's defaults, the mesh's class
+    j["notes"] =
+        in.notes;  // what stderr says without --json: the grid taken, a fog volume's defaults, the mesh's class
     j["peak_memory_bytes"] = peakMemoryBytes();
     std::cout << j.dump(2) << "\n";
     return 0;
@@ -217,10 +220,11 @@ int runEncode(const EncodeArgs& a) {
             << d.origin[0] << ", " << d.origin[1] << ", " << d.origin[2] << ")\n"
             << "contexts        " << schemeName(enc.scheme) << "\n"
             << "geometry        "
-            << (a.noGeometry ? std::string("none (--no-geometry)")
-                             : std::string(placementName(placement)) + " placement, " + std::to_string(stats.binsTangent) +
-                                   " tangent / " + std::to_string(stats.binsNormal) + " normal bins" +
-                                   (enc.normalError > 0 ? " (--error " + errorText(enc.normalError) + " voxel)" : ""))
+            << (a.noGeometry
+                    ? std::string("none (--no-geometry)")
+                    : std::string(placementName(placement)) + " placement, " + std::to_string(stats.binsTangent) +
+                          " tangent / " + std::to_string(stats.binsNormal) + " normal bins" +
+                          (enc.normalError > 0 ? " (--error " + errorText(enc.normalError) + " voxel)" : ""))
             << "\n";
   if (in.coverage)
     std::cout << "coverage        " << fixed(100 * *in.coverage, 1)
@@ -245,13 +249,16 @@ void addEncodeCommand(CommandRegistry& registry) {
                                if (a->listGrids) return listGrids(*a);
                                if (a->sequence) return encodeSequence(*a);
                                if (!isBatch(a->inputs, a->output)) return a->input = a->inputs[0], runEncode(*a);
-                               BatchCommand b{"encoded", a->output, [](const std::string& in) { return defaultOutput(in); },
+                               BatchCommand b{"encoded",
+                                              a->output,
+                                              [](const std::string& in) { return defaultOutput(in); },
                                               [a](const std::string& in, const std::string& out) {
                                                 EncodeArgs one = *a;
                                                 one.input = in, one.output = out, one.batch = true, one.quiet = true;
                                                 runEncode(one);
                                               },
-                                              a->quiet, a->json};
+                                              a->quiet,
+                                              a->json};
                                const std::vector<std::string> inputs = expandInputs(a->inputs);
                                // A usage error before any file, not a failure of each file.
                                for (const std::string& in : inputs) checkOptionsApply(*a, in);
@@ -269,9 +276,10 @@ void addEncodeCommand(CommandRegistry& registry) {
   c->add_flag("--list-grids", a->listGrids,
               ".vdb: list the file's grids (name, class, type, voxel size, active voxels; * marks the default) "
               "and exit without encoding");
-  c->add_option_function<double>("--iso", [a](double v) { a->iso = v, a->isoGiven = true; },
-                                 "Iso value (default 0 for level sets, other .vdb grids and meshes, 0.5 for fog "
-                                 "volumes; required for raw volumes)");
+  c->add_option_function<double>(
+      "--iso", [a](double v) { a->iso = v, a->isoGiven = true; },
+      "Iso value (default 0 for level sets, other .vdb grids and meshes, 0.5 for fog "
+      "volumes; required for raw volumes)");
   c->add_option("--inside", a->inside,
                 "Which side is inside: 'below' (value <= iso; level sets) or 'above' (value >= iso; CT "
                 "material, fog volumes). Default: below for level sets, other .vdb grids and meshes, above for fog "
@@ -293,9 +301,10 @@ void addEncodeCommand(CommandRegistry& registry) {
       ->capture_default_str()
       ->check(CLI::IsMember({"auto", "closed", "winding", "shell"}))
       ->each([a](const std::string&) { a->signGiven = true; });
-  c->add_option_function<double>("--shell", [a](double v) { a->shell = v, a->shellGiven = true; },
-                                 "Meshes: half-width in voxels of the shell |distance| <= W that encodes a sheet "
-                                 "(default 0.5)")
+  c->add_option_function<double>(
+       "--shell", [a](double v) { a->shell = v, a->shellGiven = true; },
+       "Meshes: half-width in voxels of the shell |distance| <= W that encodes a sheet "
+       "(default 0.5)")
       ->check(CLI::Range(0.05, 16.0));
   c->add_flag("--strict", a->strict,
               "Meshes: fail when less than 99% of the mesh's area lies within 2 voxels of the encoded surface "
@@ -319,10 +328,12 @@ void addEncodeCommand(CommandRegistry& registry) {
                 "Vertex placement: 'qef' (Dual Contouring's quadric, keeps sharp features; default for level "
                 "sets and meshes) or 'barycenter' (mean of the edge crossings; default for scalar volumes)")
       ->check(CLI::IsMember({"qef", "barycenter"}));
-  c->add_option_function<double>("--error", [a](double v) { a->error = v, a->errorGiven = true; },
-                "Quality knob: the largest quantisation error along the surface normal, in voxels (0.002..1; the default bins are about 0.025; "
-                "smaller is finer and larger). Tangent errors are 2.5x it; the bins follow (odd counts, "
-                "centred on the prediction). Replaces --bins-*. Levels and what they give: benchmarks/README.md");
+  c->add_option_function<double>(
+      "--error", [a](double v) { a->error = v, a->errorGiven = true; },
+      "Quality knob: the largest quantisation error along the surface normal, in voxels (0.002..1; the default bins "
+      "are about 0.025; "
+      "smaller is finer and larger). Tangent errors are 2.5x it; the bins follow (odd counts, "
+      "centred on the prediction). Replaces --bins-*. Levels and what they give: benchmarks/README.md");
   c->add_flag("--nearest-bins", a->nearestBins,
               "Code every residual in its nearest bin. By default a tangent residual may take the bin next to it "
               "when that saves more bits than it adds error (about 2% smaller at equal distortion; tangent errors "
@@ -356,10 +367,11 @@ void addEncodeCommand(CommandRegistry& registry) {
               "--sequence: send no block motion (by default each inter frame sends, per block of about 16 voxels, "
               "the displacement that aligns the previous frame with it, and its signs and vertices are coded "
               "against the previous frame moved by it)");
-  c->add_flag("--always-inter", a->alwaysInter,
-              "--sequence: code every frame between key frames against the one before it, even where it is smaller "
-              "coded alone (by default isoz codes each inter frame both ways and keeps the smaller, or the inter octree "
-              "with its vertices coded as a key frame's where that is smaller still)");
+  c->add_flag(
+      "--always-inter", a->alwaysInter,
+      "--sequence: code every frame between key frames against the one before it, even where it is smaller "
+      "coded alone (by default isoz codes each inter frame both ways and keeps the smaller, or the inter octree "
+      "with its vertices coded as a key frame's where that is smaller still)");
   c->add_flag("--no-geometry-reference", a->noGeometryReference,
               "--sequence: code an inter frame's vertex positions as a key frame's are, instead of in contexts that "
               "also see the previous frame's vertex in the same voxel");

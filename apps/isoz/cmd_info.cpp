@@ -6,11 +6,11 @@
 
 #include "command.h"
 #include "format_util.h"
+#include "isoz/decoder.h"
 #include "isoz/sequence.h"
 #include "sequence_commands.h"
-#include "isoz/decoder.h"
-#include "stream_report.h"
 #include "stream_file.h"
+#include "stream_report.h"
 
 namespace isoz::cli {
 namespace {
@@ -58,8 +58,9 @@ int runInfo(const InfoArgs& a) {
 
 void addInfoCommand(CommandRegistry& registry) {
   auto a = std::make_shared<InfoArgs>();
-  CLI::App* c = registry.add("info", "Decode an .isoz file (or an .isozs sequence) and report its contents, sizes and rates.",
-                             [a] { return runInfo(*a); });
+  CLI::App* c =
+      registry.add("info", "Decode an .isoz file (or an .isozs sequence) and report its contents, sizes and rates.",
+                   [a] { return runInfo(*a); });
   c->add_option("file", a->file, "An .isoz file, or an .isozs sequence (every frame is decoded)")->required();
   c->add_flag("--json", a->json,
               "One JSON object: vertices (of the final mesh), levels, bytes_total/sign/leaf/geometry/header, "

@@ -42,9 +42,7 @@ double parseNumber(const std::string& s, const std::string& what) {
     const double v = std::stod(s, &used);
     if (used != s.size()) throw std::invalid_argument(s);
     return v;
-  } catch (const std::exception&) {
-    throw UsageError(what + ": '" + s + "' is not a number");
-  }
+  } catch (const std::exception&) { throw UsageError(what + ": '" + s + "' is not a number"); }
 }
 
 // "12000" bytes, "25%" of the file, "L5" the end of octree level chunk 5, "end".
@@ -164,9 +162,7 @@ int runRender(const RenderArgs& a) {
         const DistanceReport r = surfaceDistance(s.mesh, ref, dopt);
         metroSeconds += r.seconds;
         line2 = "RMS " + fixed(r.symmetric.rms_e4, r.symmetric.rms_e4 < 10 ? 2 : 1) + " x1e-4";
-      } catch (const std::invalid_argument&) {
-        line2 = "RMS n/a (no area)";
-      }
+      } catch (const std::invalid_argument&) { line2 = "RMS n/a (no area)"; }
     } else {
       sheet.fillRect(x, y, W, H, {245, 245, 245});
     }

@@ -36,11 +36,21 @@ std::string jsonString(const std::string& s) {
   std::string out = "\"";
   for (unsigned char c : s) {
     switch (c) {
-      case '"': out += "\\\""; break;
-      case '\\': out += "\\\\"; break;
-      case '\n': out += "\\n"; break;
-      case '\t': out += "\\t"; break;
-      case '\r': out += "\\r"; break;
+      case '"':
+        out += "\\\"";
+        break;
+      case '\\':
+        out += "\\\\";
+        break;
+      case '\n':
+        out += "\\n";
+        break;
+      case '\t':
+        out += "\\t";
+        break;
+      case '\r':
+        out += "\\r";
+        break;
       default:
         if (c < 0x20) {
           char esc[8];
@@ -89,16 +99,16 @@ int runStats(const StatsOptions& o) {
       << ", \"boundary_edges\": " << t.boundaryEdges << ", \"nonmanifold_edges\": " << t.nonmanifoldEdges
       << ", \"nonmanifold_vertices\": " << t.nonmanifoldVertices << ", \"manifold\": " << trueFalse(t.manifold)
       << ", \"watertight\": " << trueFalse(t.watertight) << ", \"bbox\": {\"min\": " << vec(t.bbox.min, true)
-      << ", \"max\": " << vec(t.bbox.max, true) << ", \"diagonal\": " << number(t.bbox.diagonal) << "}"
+      << ", \"max\": " << vec(t.bbox.max, true) << ", \"diagonal\": " << number(t.bbox.diagonal)
+      << "}"
       // Beyond the required keys:
       << ", \"file\": " << jsonString(o.path) << ", \"format\": " << jsonString(info.format)
       << ", \"gzip\": " << trueFalse(info.gzip) << ", \"unreferenced_vertices\": " << t.unreferencedVertices
       << ", \"triangles\": " << t.triangles << ", \"quads\": " << t.quads << ", \"other_faces\": " << otherFaces
       << ", \"degenerate_faces\": " << t.degenerateFaces << ", \"skipped_faces\": " << info.skippedFaces
       << ", \"euler_characteristic\": " << t.eulerCharacteristic << ", \"oriented\": " << trueFalse(t.oriented)
-      << ", \"orientable\": " << trueFalse(t.orientable)
-      << ", \"volume\": " << (volume ? number(*volume) : "null") << ", \"read_seconds\": " << number(readSeconds)
-      << ", \"stats_seconds\": " << number(statsSeconds) << "}\n";
+      << ", \"orientable\": " << trueFalse(t.orientable) << ", \"volume\": " << (volume ? number(*volume) : "null")
+      << ", \"read_seconds\": " << number(readSeconds) << ", \"stats_seconds\": " << number(statsSeconds) << "}\n";
     std::cout << j.str();
     return 0;
   }
@@ -106,14 +116,16 @@ int runStats(const StatsOptions& o) {
   std::vector<std::pair<std::string, std::string>> rows;
   auto row = [&](std::string name, std::string value) { rows.emplace_back(std::move(name), std::move(value)); };
   row("file", o.path + " (" + info.format + (info.gzip ? ", gzip" : "") + ")");
-  row("vertices", std::to_string(t.vertices) + (t.unreferencedVertices
-                                                    ? " (+ " + std::to_string(t.unreferencedVertices) + " unreferenced)"
-                                                    : ""));
+  row("vertices",
+      std::to_string(t.vertices) +
+          (t.unreferencedVertices ? " (+ " + std::to_string(t.unreferencedVertices) + " unreferenced)" : ""));
   row("edges", std::to_string(t.edges));
   row("faces", std::to_string(t.faces) + " (" + std::to_string(t.triangles) + " triangles, " + std::to_string(t.quads) +
                    " quads, " + std::to_string(otherFaces) + " other)");
   if (t.degenerateFaces) row("degenerate faces", std::to_string(t.degenerateFaces));
-  if (info.skippedFaces) row("skipped faces", std::to_string(info.skippedFaces) + " (in the file, not read: fewer than 3 distinct vertices)");
+  if (info.skippedFaces)
+    row("skipped faces",
+        std::to_string(info.skippedFaces) + " (in the file, not read: fewer than 3 distinct vertices)");
   row("components", std::to_string(t.components));
   row("euler characteristic", std::to_string(t.eulerCharacteristic));
   row("genus", t.genus ? std::to_string(*t.genus) : "- (not a closed orientable 2-manifold)");
@@ -127,7 +139,7 @@ int runStats(const StatsOptions& o) {
   row("bbox min", vec(t.bbox.min, false) + " file units");
   row("bbox max", vec(t.bbox.max, false) + " file units");
   row("bbox diagonal", shortNumber(t.bbox.diagonal) + " file units");
-  row("volume", !volume      ? "- (not watertight)"
+  row("volume", !volume       ? "- (not watertight)"
                 : *volume < 0 ? shortNumber(*volume) + " file units^3 (negative: the faces point inward)"
                               : shortNumber(*volume) + " file units^3");
   char times[96];

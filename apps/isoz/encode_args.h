@@ -22,10 +22,10 @@ struct EncodeArgs {
   bool isoGiven = false;
   int resolution = 256;
   bool resolutionGiven = false, signGiven = false;  // meshes only: an error with another input
-  std::string sign = "auto";  // meshes: auto|closed|winding|shell
-  double shell = 0.5;         // meshes, --sign shell: half-width in voxels
+  std::string sign = "auto";                        // meshes: auto|closed|winding|shell
+  double shell = 0.5;                               // meshes, --sign shell: half-width in voxels
   bool shellGiven = false;
-  bool strict = false;        // a mesh whose surface is not all encoded is an error
+  bool strict = false;                      // a mesh whose surface is not all encoded is an error
   double vdbMemoryMiB = 0, vdbSeconds = 0;  // 0: the defaults of VdbReadLimits
   bool vdbInProcess = false;
   bool listGrids = false;  // --list-grids: list the .vdb's grids, encode nothing
@@ -39,7 +39,6 @@ struct EncodeArgs {
   bool noGeometryReference = false;
   int motionBlockLog2 = -1;
 };
-
 
 // The input and codec options the arguments describe (UsageError for a bad
 // combination).

@@ -57,10 +57,10 @@ int encodeSequence(const EncodeArgs& a) {
       throw InputError("frame " + std::to_string(f) + " (" + inputs[f] + "): " + e.what());
     }
     std::vector<Vec3> positions;
-    BuiltOctree built = a.noGeometry ? buildOctree(in)
-                                     : buildOctreeAndPlace(in, a.placement.empty() ? defaultPlacement(in)
-                                                                                   : parsePlacement(a.placement),
-                                                           positions);
+    BuiltOctree built =
+        a.noGeometry ? buildOctree(in)
+                     : buildOctreeAndPlace(in, a.placement.empty() ? defaultPlacement(in) : parsePlacement(a.placement),
+                                           positions);
     in.grid.reset();
     row.vertices = meshVertexCount(built.octree);
     const SequenceFrameStats s =
@@ -72,10 +72,10 @@ int encodeSequence(const EncodeArgs& a) {
     row.bytes += s.motionBytes;
     row.octreeBytes = row.bytes - row.geometryBytes - row.motionBytes;
     row.seconds = t.seconds();
-    progress("frame " + std::to_string(f + 1) + "/" + std::to_string(inputs.size()) + " " + (s.key ? "key  " : "inter") +
-             " " + bytesText(row.bytes) + ", " + withCommas(row.vertices) + " vertices, " +
-             fixed(8.0 * double(row.bytes) / double(std::max<std::size_t>(row.vertices, 1)), 2) + " b/v, " +
-             secondsText(row.seconds));
+    progress("frame " + std::to_string(f + 1) + "/" + std::to_string(inputs.size()) + " " +
+             (s.key ? "key  " : "inter") + " " + bytesText(row.bytes) + ", " + withCommas(row.vertices) +
+             " vertices, " + fixed(8.0 * double(row.bytes) / double(std::max<std::size_t>(row.vertices, 1)), 2) +
+             " b/v, " + secondsText(row.seconds));
     rows.push_back(row);
   }
   const std::vector<std::uint8_t>& bytes = sequence.bytes();
@@ -99,12 +99,9 @@ int encodeSequence(const EncodeArgs& a) {
                         {"vertices", r.vertices},
                         {"bits_per_vertex", 8.0 * double(r.bytes) / double(std::max<std::size_t>(r.vertices, 1))},
                         {"seconds", r.seconds}});
-    std::cout << nlohmann::json{{"output", a.output},
-                                {"bytes", bytes.size()},
-                                {"frames", frames},
-                                {"key_interval", a.keyInterval},
-                                {"seconds", total.seconds()},
-                                {"peak_memory_bytes", peakMemoryBytes()}}
+    std::cout << nlohmann::json{{"output", a.output},         {"bytes", bytes.size()},
+                                {"frames", frames},           {"key_interval", a.keyInterval},
+                                {"seconds", total.seconds()}, {"peak_memory_bytes", peakMemoryBytes()}}
                      .dump(2)
               << "\n";
     return 0;

@@ -85,8 +85,10 @@ void runWithHugePages(char** argv) {
   if (setenv("GLIBC_TUNABLES", tunables.c_str(), 1) != 0) return;
   execv("/proc/self/exe", argv);
   // No second start (no /proc, say): go on as started, without the tunable.
-  if (given) setenv("GLIBC_TUNABLES", given, 1);
-  else unsetenv("GLIBC_TUNABLES");
+  if (given)
+    setenv("GLIBC_TUNABLES", given, 1);
+  else
+    unsetenv("GLIBC_TUNABLES");
 #else
   (void)argv;
 #endif

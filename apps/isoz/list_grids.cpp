@@ -27,7 +27,8 @@ std::string voxelText(const std::array<double, 3>& v) {
 int listGrids(const EncodeArgs& a) {
   if (a.inputs.size() != 1) throw UsageError("--list-grids takes one .vdb file");
   const std::string& path = a.inputs[0];
-  if (input::innerExtension(path) != ".vdb") throw UsageError("--list-grids lists the grids of a .vdb file, not '" + path + "'");
+  if (input::innerExtension(path) != ".vdb")
+    throw UsageError("--list-grids lists the grids of a .vdb file, not '" + path + "'");
   checkOptionsApply(a, path);
   const InputOptions opt = inputOptions(a);  // the same read limits as encoding
   const std::vector<VdbGridInfo> grids = listVdbGrids(path, opt.vdbLimits);
@@ -63,8 +64,10 @@ int listGrids(const EncodeArgs& a) {
   for (const VdbGridInfo& g : grids)
     row(g.name == chosen ? "* " : "  ", g.name, g.gridClass, g.valueType, voxelText(g.voxelSize),
         g.activeVoxels ? withCommas(*g.activeVoxels) : "(not stated)");
-  if (!chosen.empty()) std::cout << "* encoded by default; --grid NAME encodes another float grid\n";
-  else std::cout << "no float grid: isoz encodes float grids\n";
+  if (!chosen.empty())
+    std::cout << "* encoded by default; --grid NAME encodes another float grid\n";
+  else
+    std::cout << "no float grid: isoz encodes float grids\n";
   return 0;
 }
 

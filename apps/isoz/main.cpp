@@ -17,16 +17,15 @@ int main(int argc, char** argv) {
 #ifdef ISOZ_HUGE_PAGES
   isoz::cli::runWithHugePages(argv);
 #endif
-  CLI::App app{
-      "isoz " + isoz::versionString() +
-      ": progressive isosurface compression (Lee, Desbrun & Schroeder 2003).\n"
-      "Any prefix of an .isoz file decodes to a watertight surface; the whole file to a manifold\n"
-      "mesh with the topology of the input.\n\n"
-      "Examples:\n"
-      "  isoz encode bonsai_256x256x256_uint8.raw.gz --iso 60 -o bonsai.isoz\n"
-      "  isoz encode bunny.vdb -o bunny.isoz          (level set: iso 0, inside below)\n"
-      "  isoz encode horse.ply.gz -o horse.isoz       (mesh, scan-converted at 256)\n"
-      "  isoz info bonsai.isoz --json\n"};
+  CLI::App app{"isoz " + isoz::versionString() +
+               ": progressive isosurface compression (Lee, Desbrun & Schroeder 2003).\n"
+               "Any prefix of an .isoz file decodes to a watertight surface; the whole file to a manifold\n"
+               "mesh with the topology of the input.\n\n"
+               "Examples:\n"
+               "  isoz encode bonsai_256x256x256_uint8.raw.gz --iso 60 -o bonsai.isoz\n"
+               "  isoz encode bunny.vdb -o bunny.isoz          (level set: iso 0, inside below)\n"
+               "  isoz encode horse.ply.gz -o horse.isoz       (mesh, scan-converted at 256)\n"
+               "  isoz info bonsai.isoz --json\n"};
   app.require_subcommand(1);
   // decode, info and stats run without the tools module (tools_module.h);
   // anything else (other commands, --help, --version) loads it first.
@@ -40,8 +39,8 @@ int main(int argc, char** argv) {
       std::cerr << "isoz: error: " << why << "\n";
       return 1;
     }
-    app.set_version_flag("--version", "isoz " + isoz::versionString() + " (bitstream " +
-                                          isoz::formatVersionString() + "; " + tools->dependencyVersions() + ")");
+    app.set_version_flag("--version", "isoz " + isoz::versionString() + " (bitstream " + isoz::formatVersionString() +
+                                          "; " + tools->dependencyVersions() + ")");
   }
   isoz::cli::CommandRegistry registry(app);
   if (tools) tools->addEncodeCommand(registry);

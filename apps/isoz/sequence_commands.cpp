@@ -37,7 +37,8 @@ std::string writeFrame(const SequenceDecodeArgs& a, const DecodedSurface& s, con
   if (a.check) {
     const OpenMeshConversion om = toOpenMesh(s.mesh);
     if (om.rejectedFaces > 0)
-      throw std::runtime_error("OpenMesh rejected " + std::to_string(om.rejectedFaces) + " faces (a decoder bug: please report it)");
+      throw std::runtime_error("OpenMesh rejected " + std::to_string(om.rejectedFaces) +
+                               " faces (a decoder bug: please report it)");
     const MeshTopology t = computeTopology(s.mesh);
     line += ", " + std::to_string(t.components) + " components";
     if (t.genus) line += ", genus " + std::to_string(*t.genus);
@@ -70,14 +71,15 @@ int decodeSequenceFile(const SequenceDecodeArgs& a, const std::vector<std::uint8
   Stopwatch total;
   if (a.frame >= 0) {
     if (std::size_t(a.frame) >= n)
-      throw UsageError("--frame " + std::to_string(a.frame) + ": " + a.file + " has frames 0.." + std::to_string(n - 1));
+      throw UsageError("--frame " + std::to_string(a.frame) + ": " + a.file + " has frames 0.." +
+                       std::to_string(n - 1));
     Stopwatch t;
     const DecodedSurface& s = dec.frame(std::size_t(a.frame));
     const double seconds = t.seconds();
     const std::string line = writeFrame(a, s, a.output);
     if (!a.quiet)
-      std::cout << "decoded         frame " << a.frame << " of " << n << " (from key frame " << dec.keyFrameOf(std::size_t(a.frame))
-                << ")\n"
+      std::cout << "decoded         frame " << a.frame << " of " << n << " (from key frame "
+                << dec.keyFrameOf(std::size_t(a.frame)) << ")\n"
                 << "mesh            " << line << "\n"
                 << "output          " << a.output << "\n"
                 << "time            " << secondsText(seconds) << " decode + mesh, " << secondsText(total.seconds())
@@ -130,8 +132,8 @@ int sequenceInfo(const std::string& file, const std::vector<std::uint8_t>& bytes
                       {"bits_per_vertex", bpv}});
     if (!json) {
       char row[128];
-      std::snprintf(row, sizeof row, "%5zu  %-5s %10zu %8zu %10zu %8.2f\n", k, v.kind == FrameKind::Key ? "key" : "inter",
-                    record, v.motionLength, nv, bpv);
+      std::snprintf(row, sizeof row, "%5zu  %-5s %10zu %8zu %10zu %8.2f\n", k,
+                    v.kind == FrameKind::Key ? "key" : "inter", record, v.motionLength, nv, bpv);
       std::cout << row;
     }
   }
@@ -142,7 +144,8 @@ int sequenceInfo(const std::string& file, const std::vector<std::uint8_t>& bytes
                                 {"key_interval", p.keyInterval},
                                 {"key_frames", keys},
                                 {"vertices", vertices},
-                                {"bits_per_vertex", 8.0 * double(bytes.size()) / double(std::max<std::size_t>(vertices, 1))},
+                                {"bits_per_vertex",
+                                 8.0 * double(bytes.size()) / double(std::max<std::size_t>(vertices, 1))},
                                 {"frames", frames}}
                      .dump(2)
               << "\n";

@@ -11,9 +11,9 @@
 namespace isoz::cli {
 
 struct SequenceDecodeArgs {
-  std::string file, output;  // output: a mesh or .vdb file (--frame), a folder (--all)
-  long long frame = -1;      // --frame K
-  bool all = false;          // --all
+  std::string file, output;    // output: a mesh or .vdb file (--frame), a folder (--all)
+  long long frame = -1;        // --frame K
+  bool all = false;            // --all
   std::string format = "ply";  // --all: the files' format
   bool ascii = false, triangulate = false, check = false, quiet = false;
   DecodeOptions options;

@@ -6,7 +6,6 @@
 
 namespace isoz::cli {
 
-
 namespace {
 
 double bitsPerVertex(std::uint64_t bytes, std::uint64_t vertices) {

@@ -18,10 +18,8 @@ struct StreamSummary {
   std::uint64_t vertices = 0;  // vertices of the final mesh
 };
 
-
 // The rate table: bytes and bits per vertex of each part of the stream.
 void printRateTable(std::ostream& out, const StreamSummary& s);
 nlohmann::json toJson(const StreamSummary& s);
-
 
 }  // namespace isoz::cli

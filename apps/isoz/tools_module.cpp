@@ -44,8 +44,8 @@ const std::string& version() {
 
 extern "C" __attribute__((visibility("default"))) const isoz::cli::ToolsModule* isoz_tools_module() {
   using namespace isoz::cli;
-  static const ToolsModule module{kToolsModuleInterface, version().c_str(), &addEncodeCommand, &addDistanceCommand,
-                                  &addRdCommand,         &addRenderCommand, &isoz::writeLevelSetVdb,
-                                  &decodeToLevelSetVdb, &versions};
+  static const ToolsModule module{kToolsModuleInterface,   version().c_str(),    &addEncodeCommand,
+                                  &addDistanceCommand,     &addRdCommand,        &addRenderCommand,
+                                  &isoz::writeLevelSetVdb, &decodeToLevelSetVdb, &versions};
   return &module;
 }

@@ -83,25 +83,38 @@ Args parseArgs(int argc, char** argv) {
       if (i + 1 >= argc) throw UsageError(arg + " needs a value");
       return argv[++i];
     };
-    if (arg == "-o" || arg == "--output") a.output = next();
-    else if (arg == "--bytes") a.bytes = std::size_t(parseCount(arg, next()));
+    if (arg == "-o" || arg == "--output")
+      a.output = next();
+    else if (arg == "--bytes")
+      a.bytes = std::size_t(parseCount(arg, next()));
     else if (arg == "--fraction") {
       const char* t = next();
       char* end = nullptr;
       a.fraction = std::strtod(t, &end);
       if (end == t || *end || !(a.fraction >= 0 && a.fraction <= 1))
         throw UsageError("--fraction takes a number in 0..1, got '" + std::string(t) + "'");
-    } else if (arg == "--frame") a.frame = (long long)parseCount(arg, next());
-    else if (arg == "--threads") a.threads = int(parseCount(arg, next()));
-    else if (arg == "--max-vertices") a.maxVertices = std::size_t(parseCount(arg, next()));
-    else if (arg == "--all") a.all = true;
-    else if (arg == "--ascii") a.ascii = true;
-    else if (arg == "--triangulate") a.triangulate = true;
-    else if (arg == "--json") a.json = true;
-    else if (arg == "--checksums") a.checksums = true;
-    else if (arg == "-q" || arg == "--quiet") a.quiet = true;
-    else if (arg.size() > 1 && arg[0] == '-') throw UsageError("unknown option " + arg);
-    else positional.push_back(arg);
+    } else if (arg == "--frame")
+      a.frame = (long long)parseCount(arg, next());
+    else if (arg == "--threads")
+      a.threads = int(parseCount(arg, next()));
+    else if (arg == "--max-vertices")
+      a.maxVertices = std::size_t(parseCount(arg, next()));
+    else if (arg == "--all")
+      a.all = true;
+    else if (arg == "--ascii")
+      a.ascii = true;
+    else if (arg == "--triangulate")
+      a.triangulate = true;
+    else if (arg == "--json")
+      a.json = true;
+    else if (arg == "--checksums")
+      a.checksums = true;
+    else if (arg == "-q" || arg == "--quiet")
+      a.quiet = true;
+    else if (arg.size() > 1 && arg[0] == '-')
+      throw UsageError("unknown option " + arg);
+    else
+      positional.push_back(arg);
   }
   if (positional.size() != 2 || (positional[0] != "decode" && positional[0] != "info"))
     throw UsageError("expected `isoz-decode decode FILE -o OUT` or `isoz-decode info FILE`");
@@ -137,15 +150,18 @@ int decodeSequence(const Args& a, const std::vector<std::uint8_t>& bytes, const 
   if (a.bytes != std::size_t(-1) || a.fraction >= 0)
     throw UsageError("a sequence decodes whole frames: --bytes and --fraction do not apply");
   if ((a.frame >= 0) == a.all)
-    throw UsageError(a.file + " is a sequence: give --frame K (one frame to -o FILE) or --all (every frame into -o DIR)");
+    throw UsageError(a.file +
+                     " is a sequence: give --frame K (one frame to -o FILE) or --all (every frame into -o DIR)");
   SequenceDecoder dec(bytes.data(), bytes.size(), options);
   const std::size_t n = dec.frameCount();
   if (a.frame >= 0) {
     if (std::size_t(a.frame) >= n)
-      throw UsageError("--frame " + std::to_string(a.frame) + ": " + a.file + " has frames 0.." + std::to_string(n - 1));
+      throw UsageError("--frame " + std::to_string(a.frame) + ": " + a.file + " has frames 0.." +
+                       std::to_string(n - 1));
     const DecodedSurface& s = dec.frame(std::size_t(a.frame));
     writeSurface(a, s.mesh, {}, a.output);
-    if (!a.quiet) std::cout << "frame " << a.frame << " of " << n << ": " << meshLine(s.mesh, {}) << " -> " << a.output << "\n";
+    if (!a.quiet)
+      std::cout << "frame " << a.frame << " of " << n << ": " << meshLine(s.mesh, {}) << " -> " << a.output << "\n";
     return 0;
   }
   std::string dir = a.output;
@@ -167,7 +183,8 @@ int runDecode(const Args& a) {
   options.threads = a.threads;
   options.maxVertices = a.maxVertices;
   if (isSequence(bytes.data(), bytes.size())) return decodeSequence(a, bytes, options);
-  if (a.frame >= 0 || a.all) throw UsageError("--frame and --all are for .isozs sequences; " + a.file + " is one stream");
+  if (a.frame >= 0 || a.all)
+    throw UsageError("--frame and --all are for .isozs sequences; " + a.file + " is one stream");
   std::size_t used = bytes.size();
   if (a.bytes != std::size_t(-1)) used = std::min(a.bytes, bytes.size());
   if (a.fraction >= 0) used = std::size_t(a.fraction * double(bytes.size()));
@@ -196,7 +213,8 @@ int runInfo(const Args& a) {
   if (a.bytes != std::size_t(-1)) r.maxBytes = a.bytes;
   if (a.fraction >= 0) r.maxBytes = std::size_t(a.fraction * double(bytes.size()));
   if (isSequence(bytes.data(), bytes.size())) {
-    if (r.maxBytes != std::size_t(-1)) throw UsageError("a sequence's info decodes whole frames: no --bytes, --fraction");
+    if (r.maxBytes != std::size_t(-1))
+      throw UsageError("a sequence's info decodes whole frames: no --bytes, --fraction");
     return printSequenceInfo(std::cout, r, bytes);
   }
   return printStreamInfo(std::cout, r, bytes);
@@ -219,8 +237,6 @@ int main(int argc, char** argv) {
     return a.command == "decode" ? runDecode(a) : runInfo(a);
   } catch (const UsageError& e) {
     std::cerr << "isoz: error: " << e.what() << " (see isoz-decode --help)\n";
-  } catch (const std::exception& e) {
-    std::cerr << "isoz: error: " << e.what() << "\n";
-  }
+  } catch (const std::exception& e) { std::cerr << "isoz: error: " << e.what() << "\n"; }
   return 1;
 }

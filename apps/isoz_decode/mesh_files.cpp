@@ -79,9 +79,10 @@ void writePly(const PolygonMesh* pieces, std::size_t count, const std::string& p
                             " vertices, PLY allows 255 (write .obj or .off)");
   }
   Output out(path);
-  out.printf("ply\nformat %s 1.0\nelement vertex %zu\nproperty float x\nproperty float y\nproperty float z\n"
-             "element face %zu\nproperty list uchar int vertex_indices\nend_header\n",
-             ascii ? "ascii" : "binary_little_endian", vertices, faces);
+  out.printf(
+      "ply\nformat %s 1.0\nelement vertex %zu\nproperty float x\nproperty float y\nproperty float z\n"
+      "element face %zu\nproperty list uchar int vertex_indices\nend_header\n",
+      ascii ? "ascii" : "binary_little_endian", vertices, faces);
   static_assert(sizeof(float) == 4, "PLY floats are 4 bytes");
   forEachVertex(pieces, count, [&](float x, float y, float z) {
     if (ascii) return out.printf("%.9g %.9g %.9g\n", double(x), double(y), double(z));
@@ -140,15 +141,19 @@ MeshFileFormat meshFileFormat(const std::string& path) {
   if (endsWith(path, ".ply")) return MeshFileFormat::Ply;
   if (endsWith(path, ".obj")) return MeshFileFormat::Obj;
   if (endsWith(path, ".off")) return MeshFileFormat::Off;
-  throw MeshFileError(path + ": unknown mesh file extension (expected .ply, .obj or .off; the full build's "
-                             "`isoz decode` also writes .gz and .vdb)");
+  throw MeshFileError(path +
+                      ": unknown mesh file extension (expected .ply, .obj or .off; the full build's "
+                      "`isoz decode` also writes .gz and .vdb)");
 }
 
 void writeMeshFile(const PolygonMesh* pieces, std::size_t count, const std::string& path, bool ascii) {
   switch (meshFileFormat(path)) {
-    case MeshFileFormat::Ply: return writePly(pieces, count, path, ascii);
-    case MeshFileFormat::Obj: return writeObj(pieces, count, path);
-    case MeshFileFormat::Off: return writeOff(pieces, count, path);
+    case MeshFileFormat::Ply:
+      return writePly(pieces, count, path, ascii);
+    case MeshFileFormat::Obj:
+      return writeObj(pieces, count, path);
+    case MeshFileFormat::Off:
+      return writeOff(pieces, count, path);
   }
 }
 

@@ -27,7 +27,6 @@ double bitsPerVertex(std::uint64_t bytes, std::uint64_t vertices) {
   return vertices ? 8.0 * double(bytes) / double(vertices) : 0.0;
 }
 
-
 std::string version(int major, int minor) { return std::to_string(major) + "." + std::to_string(minor); }
 
 }  // namespace
@@ -67,8 +66,7 @@ int printStreamInfo(std::ostream& out, const InfoRequest& r, const std::vector<s
       out << "geometry        " << d.tangentsDecoded << "/" << d.surfaceVertices << " vertices (normals "
           << d.normalsDecoded << ")\n";
     out << "size            " << st.totalBytes << " B, " << bitsPerVertex(st.totalBytes, v) << " bits/vertex\n";
-    if (r.checksums)
-      out << "checksum        positions " << positionsChecksum(surface.mesh) << "\n";
+    if (r.checksums) out << "checksum        positions " << positionsChecksum(surface.mesh) << "\n";
     return 0;
   }
   JsonWriter j(out);
@@ -120,9 +118,7 @@ int printStreamInfo(std::ostream& out, const InfoRequest& r, const std::vector<s
     j.endObject();
   }
   j.endArray();
-  if (r.checksums) {
-    j.value("checksum_positions", positionsChecksum(surface.mesh));
-  }
+  if (r.checksums) { j.value("checksum_positions", positionsChecksum(surface.mesh)); }
   j.endObject();
   return 0;
 }
@@ -155,8 +151,8 @@ int printSequenceInfo(std::ostream& out, const InfoRequest& r, const std::vector
     vertices += nv;
     if (!r.json) {
       char row[128];
-      std::snprintf(row, sizeof row, "%5zu  %-5s %10zu %8zu %10zu %10zu\n", k, f.kind == FrameKind::Key ? "key" : "inter",
-                    record, f.motionLength, nv, s.mesh.faceCount());
+      std::snprintf(row, sizeof row, "%5zu  %-5s %10zu %8zu %10zu %10zu\n", k,
+                    f.kind == FrameKind::Key ? "key" : "inter", record, f.motionLength, nv, s.mesh.faceCount());
       out << row;
       continue;
     }

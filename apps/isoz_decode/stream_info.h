@@ -18,7 +18,7 @@ struct InfoRequest {
   std::string file;
   bool json = false;
   std::size_t maxBytes = std::size_t(-1);  // a prefix: the first maxBytes bytes (streams only)
-  bool checksums = false;                   // add checksum_positions
+  bool checksums = false;                  // add checksum_positions
   int threads = 0;
 };
 

@@ -7,9 +7,9 @@
 // The input side that turns OpenVDB grids into a SignOctree is in input.h.
 #pragma once
 
+#include <array>
 #include <cstddef>
 #include <cstdint>
-#include <array>
 #include <limits>
 #include <optional>
 #include <vector>
@@ -33,11 +33,11 @@ struct LevelStats {
 };
 
 struct StreamStats {
-  int brickLevel = 0;          // B: levels >= B are coded per brick
-  std::size_t bricks = 0;      // refined level-B cells (independent substreams per level)
+  int brickLevel = 0;      // B: levels >= B are coded per brick
+  std::size_t bricks = 0;  // refined level-B cells (independent substreams per level)
   std::size_t headerBytes = 0;
   std::size_t totalBytes = 0;
-  std::vector<LevelStats> levels;  // one per octree level chunk (0 .. L-1), summed over bricks
+  std::vector<LevelStats> levels;        // one per octree level chunk (0 .. L-1), summed over bricks
   std::size_t geometryNormalBytes = 0;   // normal-pass stream (with its 26-byte parameters)
   std::size_t geometryTangentBytes = 0;  // tangent-pass stream
   std::size_t geometryChunkBytes = 0;    // both geometry chunks with their framing
@@ -114,9 +114,8 @@ struct EncodeOptions {
 // coded as geometry residuals. `decodedPositions`, when given, receives what a
 // decoder will reconstruct from them (the quantised positions).
 // Throws std::invalid_argument for an incomplete octree or a wrong vertex count.
-std::vector<std::uint8_t> encodeStream(const SignOctree& octree, StreamHeader header,
-                                       const EncodeOptions& options = {}, StreamStats* stats = nullptr,
-                                       const std::vector<Vec3>* vertexPositions = nullptr,
+std::vector<std::uint8_t> encodeStream(const SignOctree& octree, StreamHeader header, const EncodeOptions& options = {},
+                                       StreamStats* stats = nullptr, const std::vector<Vec3>* vertexPositions = nullptr,
                                        std::vector<Vec3>* decodedPositions = nullptr);
 // The same bytes, consuming the octree (left empty): it is cut into the
 // bricks as they are made instead of copied, which halves the encoder's peak.
@@ -171,15 +170,15 @@ struct Decoded {
   StreamHeader header;
   SignOctree octree;
   StreamStats stats;
-  bool complete = false;   // every chunk decoded
-  int levelsComplete = 0;  // octree level chunks fully decoded (in every brick decoded)
-  std::size_t bricksDecoded = 0;          // bricks decoded (all unless DecodeOptions::region)
-  bool hasGeometry = false;               // the stream carries geometry chunks
-  std::vector<SurfaceVertex> vertices;    // surface vertices of the finest level (once geometry chunks are reached)
-  std::size_t surfaceVertices = 0;        // their number (also when decodeStreamBricks keeps none)
-  std::vector<Vec3> vertexPositions;      // their positions, lattice coordinates
-  std::size_t normalsDecoded = 0;         // vertices whose normal residual arrived
-  std::size_t tangentsDecoded = 0;        // ... and whose tangent residuals arrived
+  bool complete = false;                // every chunk decoded
+  int levelsComplete = 0;               // octree level chunks fully decoded (in every brick decoded)
+  std::size_t bricksDecoded = 0;        // bricks decoded (all unless DecodeOptions::region)
+  bool hasGeometry = false;             // the stream carries geometry chunks
+  std::vector<SurfaceVertex> vertices;  // surface vertices of the finest level (once geometry chunks are reached)
+  std::size_t surfaceVertices = 0;      // their number (also when decodeStreamBricks keeps none)
+  std::vector<Vec3> vertexPositions;    // their positions, lattice coordinates
+  std::size_t normalsDecoded = 0;       // vertices whose normal residual arrived
+  std::size_t tangentsDecoded = 0;      // ... and whose tangent residuals arrived
 };
 
 // A stream that needs more than DecodeOptions' limits allow. It may be valid

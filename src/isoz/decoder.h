@@ -47,8 +47,7 @@ DecodedSurface decodeSurface(const std::uint8_t* data, std::size_t size, const D
 // points (point_signs.h), gathered from each brick before it is dropped:
 // what the .vdb output signs its voxels by.
 DecodedSurface decodeSurfaceByBricks(const std::uint8_t* data, std::size_t size, const DecodeOptions& options = {},
-                                     std::vector<PolygonMesh>* pieces = nullptr,
-                                     SparseBitGrid* insidePoints = nullptr);
+                                     std::vector<PolygonMesh>* pieces = nullptr, SparseBitGrid* insidePoints = nullptr);
 
 // Receives a surface piece by piece: a self-contained mesh (its own
 // vertices, world coordinates, ids local to the piece).
@@ -73,7 +72,7 @@ struct SalvagedSurface {
   std::size_t bytesKept = 0;   // the prefix decoded
   std::size_t chunksKept = 0;  // whole chunks in it, of chunksTotal
   std::size_t chunksTotal = 0;
-  std::string error;           // why the whole stream did not decode
+  std::string error;  // why the whole stream did not decode
 };
 
 // decodeSurface, and when the stream is corrupt or cut short, the surface of

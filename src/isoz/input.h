@@ -54,15 +54,15 @@ enum class MeshSign {
 };
 
 struct InputOptions {
-  InputKind kind = InputKind::Auto;        // Auto: from the file name
-  std::string gridName;                    // .vdb: grid to use (default: the first level set, else the first float grid)
-  std::optional<double> iso;               // default 0 for level sets and meshes, 0.5 for fog volumes; required for raw volumes
-  std::optional<Inside> inside;            // default Below for level sets and meshes, Above for fog and raw volumes
-  std::optional<std::array<int, 3>> dims;  // raw: NX,NY,NZ (default: parsed from the file name)
-  std::optional<SampleType> type;          // raw: sample type (default: parsed from the file name)
-  int resolution = 256;                    // meshes: voxels along the longest bounding-box side
-  MeshSign sign = MeshSign::Auto;          // meshes: how the inside is found
-  double shellHalfWidth = 0.5;             // meshes, MeshSign::Shell: half-width of the shell in voxels
+  InputKind kind = InputKind::Auto;  // Auto: from the file name
+  std::string gridName;              // .vdb: grid to use (default: the first level set, else the first float grid)
+  std::optional<double> iso;     // default 0 for level sets and meshes, 0.5 for fog volumes; required for raw volumes
+  std::optional<Inside> inside;  // default Below for level sets and meshes, Above for fog and raw volumes
+  std::optional<std::array<int, 3>> dims;        // raw: NX,NY,NZ (default: parsed from the file name)
+  std::optional<SampleType> type;                // raw: sample type (default: parsed from the file name)
+  int resolution = 256;                          // meshes: voxels along the longest bounding-box side
+  MeshSign sign = MeshSign::Auto;                // meshes: how the inside is found
+  double shellHalfWidth = 0.5;                   // meshes, MeshSign::Shell: half-width of the shell in voxels
   std::optional<std::array<double, 3>> spacing;  // raw: voxel size per axis (default 1,1,1: index = voxel)
   std::optional<VdbReadLimits> vdbLimits = VdbReadLimits{};  // .vdb: unset reads in this process, unbounded
 };
@@ -126,9 +126,9 @@ InputGrid loadVolume(const VolumeView& volume, const InputOptions& options, cons
 InputGrid inputFromGrid(openvdb::FloatGrid::Ptr grid, const InputOptions& options = {});
 
 struct BuildStats {
-  double seconds = 0;            // wall time of buildOctree (buildOctreeAndPlace: of both)
-  double placeSeconds = 0;       // of which placing the vertices (buildOctreeAndPlace)
-  std::size_t surfaceCells = 0;  // unit cells whose corners disagree
+  double seconds = 0;                                         // wall time of buildOctree (buildOctreeAndPlace: of both)
+  double placeSeconds = 0;                                    // of which placing the vertices (buildOctreeAndPlace)
+  std::size_t surfaceCells = 0;                               // unit cells whose corners disagree
   std::array<int, 3> insideMin{0, 0, 0}, insideMax{0, 0, 0};  // index bbox of the inside points
 };
 

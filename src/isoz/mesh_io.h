@@ -55,9 +55,9 @@ class MeshIOError : public std::runtime_error {
 };
 
 struct MeshReadInfo {
-  std::string format;             // "ply", "obj", "off" or "stl" (the inner one for .gz)
-  bool gzip = false;              // the file was gzip-compressed
-  std::size_t skippedFaces = 0;   // faces in the file that are not in the mesh (see above)
+  std::string format;            // "ply", "obj", "off" or "stl" (the inner one for .gz)
+  bool gzip = false;             // the file was gzip-compressed
+  std::size_t skippedFaces = 0;  // faces in the file that are not in the mesh (see above)
 };
 
 // Throws MeshIOError.

@@ -36,7 +36,7 @@ struct SequenceFrameStats {
   // vertices (false: as a key frame's).
   bool geometryReference = false;
   std::size_t motionBytes = 0;  // the block motion of an inter frame
-  StreamStats stream;  // the frame's stream: totalBytes, sign / leaf / geometry parts
+  StreamStats stream;           // the frame's stream: totalBytes, sign / leaf / geometry parts
 };
 
 struct SequenceOptions {
@@ -71,7 +71,8 @@ class SequenceEncoder {
 
   // Codes the next frame (a complete octree; positions as for encodeStream)
   // and keeps its octree as the next frame's reference.
-  SequenceFrameStats add(SignOctree octree, const StreamHeader& header, const std::vector<Vec3>* vertexPositions = nullptr,
+  SequenceFrameStats add(SignOctree octree, const StreamHeader& header,
+                         const std::vector<Vec3>* vertexPositions = nullptr,
                          std::vector<Vec3>* decodedPositions = nullptr);
   std::uint32_t framesAdded() const { return writer_.framesWritten(); }
   // The file; std::logic_error before every announced frame was added.

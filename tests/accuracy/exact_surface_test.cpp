@@ -69,8 +69,8 @@ using Sdf = std::function<double(const Vec3&)>;
 struct Shape {
   const char* name;
   Sdf f;
-  double kappa;                  // bound on |Hessian of f| within 2 sqrt(3) h of the surface; 0: not smooth
-  double extent;                 // |x|, |y|, |z| <= extent holds the surface
+  double kappa;   // bound on |Hessian of f| within 2 sqrt(3) h of the surface; 0: not smooth
+  double extent;  // |x|, |y|, |z| <= extent holds the surface
   std::function<Vec3(std::mt19937&)> surfacePoint;  // uniform by area
   long genus;
 };
@@ -263,8 +263,8 @@ Stats meshToSurface(const Shape& s, const PolygonMesh& mesh, double* longestEdge
   std::uniform_real_distribution<double> u(0, 1);
   const int samples = 200000;
   for (int i = 0; i < samples; ++i) {
-    const std::size_t f = std::size_t(std::lower_bound(cumulative.begin(), cumulative.end(), u(rng) * area) -
-                                      cumulative.begin());
+    const std::size_t f =
+        std::size_t(std::lower_bound(cumulative.begin(), cumulative.end(), u(rng) * area) - cumulative.begin());
     const std::uint32_t* t = tri.face(std::min(f, tri.faceCount() - 1));
     double a = u(rng), b = u(rng);
     if (a + b > 1) a = 1 - a, b = 1 - b;
@@ -368,13 +368,14 @@ TEST_CASE("decoded sphere and torus stay within the derived distance of the exac
       CHECK(t.components == 1);
       REQUIRE(t.genus);
       CHECK(*t.genus == s.genus);
-      std::printf("%-14s bins %2d/%2d: placed max %.4f h (bound %.4f h); moved by quantisation max %.4f h (bound %.4f h); "
-                  "decoded vertices max %.4f h (bound %.4f h); mesh->surface max %.4f h (bound %.4f h), rms %.4f h "
-                  "(bound %.4f h); surface->mesh max %.4f h (bound %.4f h); longest edge %.3f h\n",
-                  s.name, bt, bn, placed.max / kH, placeBound / kH, moved / kH, dq / kH, vert.max / kH,
-                  (placeBound + dq) / kH, m2s.max / kH, (placeBound + dq + s.kappa * l * l / 6) / kH, m2s.rms / kH,
-                  (placeBound + quantRms(r.rmax, bt, bn) + s.kappa * l * l / 6) / kH, s2m.max / kH,
-                  (std::sqrt(3.0) * kH + dq) / kH, l / kH);
+      std::printf(
+          "%-14s bins %2d/%2d: placed max %.4f h (bound %.4f h); moved by quantisation max %.4f h (bound %.4f h); "
+          "decoded vertices max %.4f h (bound %.4f h); mesh->surface max %.4f h (bound %.4f h), rms %.4f h "
+          "(bound %.4f h); surface->mesh max %.4f h (bound %.4f h); longest edge %.3f h\n",
+          s.name, bt, bn, placed.max / kH, placeBound / kH, moved / kH, dq / kH, vert.max / kH, (placeBound + dq) / kH,
+          m2s.max / kH, (placeBound + dq + s.kappa * l * l / 6) / kH, m2s.rms / kH,
+          (placeBound + quantRms(r.rmax, bt, bn) + s.kappa * l * l / 6) / kH, s2m.max / kH,
+          (std::sqrt(3.0) * kH + dq) / kH, l / kH);
     }
   }
 }
@@ -390,13 +391,16 @@ TEST_CASE("QEF placement keeps the cube's sharp edges, barycenter rounds them", 
     return n;
   };
   Stats edge[2], face[2];
-  const Run runs[2] = {encodeDecode(s, Placement::Barycenter, nearestBins(64, 64)), encodeDecode(s, Placement::Qef, nearestBins(64, 64))};
+  const Run runs[2] = {encodeDecode(s, Placement::Barycenter, nearestBins(64, 64)),
+                       encodeDecode(s, Placement::Qef, nearestBins(64, 64))};
   // The same vertices (same octree) for both, classified by the barycenter's position.
   std::vector<std::size_t> edgeVertices, faceVertices;
   for (std::size_t i = 0; i < runs[0].placed.size(); ++i) {
     const Vec3& p = runs[0].placed[i];
-    if (nearFaces(p, kH) >= 2) edgeVertices.push_back(i);
-    else if (nearFaces(p, 3 * kH) == 1 && nearFaces(p, kH) == 1) faceVertices.push_back(i);
+    if (nearFaces(p, kH) >= 2)
+      edgeVertices.push_back(i);
+    else if (nearFaces(p, 3 * kH) == 1 && nearFaces(p, kH) == 1)
+      faceVertices.push_back(i);
   }
   for (int q = 0; q < 2; ++q) {
     const Placement placement = q ? Placement::Qef : Placement::Barycenter;
@@ -462,10 +466,11 @@ TEST_CASE("the default pipeline (QEF, optimised tangent bins) stays within deriv
     CHECK(t.watertight);
     REQUIRE(t.genus);
     CHECK(*t.genus == s.genus);
-    std::printf("default %-14s: decoded vertices max %.4f h (bound %.4f h), moved by quantisation max %.4f h (bound %.4f h); "
-                "mesh->surface max %.4f h (bound %.4f h); surface->mesh max %.4f h (bound %.4f h)\n",
-                s.name, vert.max / kH, (placeBound + dq) / kH, moved / kH, dq / kH, m2s.max / kH,
-                (placeBound + dq + s.kappa * l * l / 6) / kH, s2m.max / kH, (std::sqrt(3.0) * kH + dq) / kH);
+    std::printf(
+        "default %-14s: decoded vertices max %.4f h (bound %.4f h), moved by quantisation max %.4f h (bound %.4f h); "
+        "mesh->surface max %.4f h (bound %.4f h); surface->mesh max %.4f h (bound %.4f h)\n",
+        s.name, vert.max / kH, (placeBound + dq) / kH, moved / kH, dq / kH, m2s.max / kH,
+        (placeBound + dq + s.kappa * l * l / 6) / kH, s2m.max / kH, (std::sqrt(3.0) * kH + dq) / kH);
   }
   // Flat faces: the vertices of cells 3 h from any other face are exact but
   // for the clamp and the rounding; decoded, within dq more.
@@ -473,7 +478,8 @@ TEST_CASE("the default pipeline (QEF, optimised tangent bins) stays within deriv
     Shape shape;
     std::array<double, 3> half;
   };
-  for (const Box& b : {Box{cubeShape(), {kB, kB, kB}}, Box{plateShape(), {kPlateHalf[0], kPlateHalf[1], kPlateHalf[2]}}}) {
+  for (const Box& b :
+       {Box{cubeShape(), {kB, kB, kB}}, Box{plateShape(), {kPlateHalf[0], kPlateHalf[1], kPlateHalf[2]}}}) {
     const Shape& s = b.shape;
     CAPTURE(s.name);
     const Run r = encodeDecode(s, Placement::Qef, opt);
@@ -499,8 +505,9 @@ TEST_CASE("the default pipeline (QEF, optimised tangent bins) stays within deriv
     double l = 0;
     const Stats s2m = surfaceToMesh(s, r.mesh);
     CHECK(s2m.max <= std::sqrt(3.0) * kH + dq);
-    std::printf("default %-14s: %zu face vertices decoded max %.4f h (bound %.4f h); surface->mesh max %.4f h (bound %.4f h)\n",
-                s.name, onFace.size(), face.max / kH, (kClamp + kEta + dq) / kH, s2m.max / kH, (std::sqrt(3.0) * kH + dq) / kH);
+    std::printf(
+        "default %-14s: %zu face vertices decoded max %.4f h (bound %.4f h); surface->mesh max %.4f h (bound %.4f h)\n",
+        s.name, onFace.size(), face.max / kH, (kClamp + kEta + dq) / kH, s2m.max / kH, (std::sqrt(3.0) * kH + dq) / kH);
     (void)l;
   }
 }

@@ -63,12 +63,12 @@ TEST_CASE("encode: an option of another input kind is an error naming it and its
     std::string input, args, option, kind;
   };
   const std::vector<Case> cases = {
-      {vdb, "--sign closed", "--sign", "meshes"},          {vdb, "--shell 1", "--shell", "meshes"},
-      {vdb, "--resolution 64", "--resolution", "meshes"},  {raw, "--iso 128 --sign auto", "--sign", "meshes"},
-      {raw, "--iso 128 --shell 1", "--shell", "meshes"},   {raw, "--iso 128 --resolution 64", "--resolution", "meshes"},
-      {mesh(), "--grid surface", "--grid", ".vdb"},        {raw, "--iso 128 --grid surface", "--grid", ".vdb"},
-      {mesh(), "--dims 4,4,4", "--dims", "raw volumes"},   {vdb, "--type u8", "--type", "raw volumes"},
-      {mesh(), "--list-grids", "--list-grids", ".vdb"},    {vdb, "--list-grids --sign auto", "--sign", "meshes"},
+      {vdb, "--sign closed", "--sign", "meshes"},         {vdb, "--shell 1", "--shell", "meshes"},
+      {vdb, "--resolution 64", "--resolution", "meshes"}, {raw, "--iso 128 --sign auto", "--sign", "meshes"},
+      {raw, "--iso 128 --shell 1", "--shell", "meshes"},  {raw, "--iso 128 --resolution 64", "--resolution", "meshes"},
+      {mesh(), "--grid surface", "--grid", ".vdb"},       {raw, "--iso 128 --grid surface", "--grid", ".vdb"},
+      {mesh(), "--dims 4,4,4", "--dims", "raw volumes"},  {vdb, "--type u8", "--type", "raw volumes"},
+      {mesh(), "--list-grids", "--list-grids", ".vdb"},   {vdb, "--list-grids --sign auto", "--sign", "meshes"},
   };
   for (const Case& c : cases) {
     const Run r = run("encode " + c.input + " " + c.args + out);
@@ -76,9 +76,10 @@ TEST_CASE("encode: an option of another input kind is an error naming it and its
     CHECK(r.out.find(c.kind) != std::string::npos);
   }
   SECTION("in a batch and a sequence too") {
-    requireOptionError(run("encode " + mesh() + " " + raw + " --resolution 32 -q -o " + dir + "/batch/"), "--resolution");
-    requireOptionError(run("encode --sequence " + raw + " " + raw + " --iso 128 --sign closed -q -o " + dir + "/a.isozs"),
-                       "--sign");
+    requireOptionError(run("encode " + mesh() + " " + raw + " --resolution 32 -q -o " + dir + "/batch/"),
+                       "--resolution");
+    requireOptionError(
+        run("encode --sequence " + raw + " " + raw + " --iso 128 --sign closed -q -o " + dir + "/a.isozs"), "--sign");
   }
   SECTION("the same options on their own kind of input still work") {
     CHECK(run("encode " + mesh() + " --resolution 32 --sign auto --shell 0.5" + out).status == 0);

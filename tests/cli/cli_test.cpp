@@ -1,6 +1,7 @@
 // The isoz command line as a user meets it: real files, real exit codes.
 #include <catch2/catch.hpp>
 
+#include <sys/wait.h>
 #include <algorithm>
 #include <array>
 #include <cstdio>
@@ -12,7 +13,6 @@
 #include <regex>
 #include <set>
 #include <string>
-#include <sys/wait.h>
 
 #include <nlohmann/json.hpp>
 
@@ -75,8 +75,7 @@ TEST_CASE("encode, info and decode a shipped volume from the command line", "[cl
   const nlohmann::json j = nlohmann::json::parse(info.out);
   CHECK(j["vertices"].get<long>() > 1000);
   CHECK(j["levels"].get<int>() == 6);  // 48x62x42 inside fits 2^6 + 1 points
-  CHECK(j["bytes_total"].get<long>() ==
-        long(std::ifstream(file, std::ios::binary | std::ios::ate).tellg()));
+  CHECK(j["bytes_total"].get<long>() == long(std::ifstream(file, std::ios::binary | std::ios::ate).tellg()));
   CHECK(j["bytes_sign"].get<long>() + j["bytes_leaf"].get<long>() + j["bytes_geometry"].get<long>() +
             j["bytes_header"].get<long>() <
         j["bytes_total"].get<long>());
@@ -261,8 +260,9 @@ TEST_CASE("encode of a hostile .vdb: one error line within the read limits", "[c
   struct Limit {
     std::string option, cpu, wall;
   };
-  for (const Limit& l : {Limit{"", "more than 2 s of CPU time", "more than 13 s of wall time"},  // the default for a small file
-                         Limit{"--vdb-seconds 1", "more than 1 s of CPU time", "more than 9 s of wall time"}}) {
+  for (const Limit& l :
+       {Limit{"", "more than 2 s of CPU time", "more than 13 s of wall time"},  // the default for a small file
+        Limit{"--vdb-seconds 1", "more than 1 s of CPU time", "more than 9 s of wall time"}}) {
     Run r = run("encode " + vdb + " -q " + l.option + " -o " + tmp("hostile_vdb.isoz"));
     CAPTURE(l.option);
     requireOneErrorLine(r);
@@ -328,7 +328,8 @@ TEST_CASE("a sequence: encode --sequence, info --json frames, decode --frame and
   // The same shape three times: the inter frames' octrees cost almost nothing.
   const std::string in = data("meshes/sphere_162v.off");
   const std::string seq = tmp("anim.isozs");
-  const Run enc = run("encode --sequence " + in + " " + in + " " + in + " --resolution 32 --key-interval 10 -q -o " + seq);
+  const Run enc =
+      run("encode --sequence " + in + " " + in + " " + in + " --resolution 32 --key-interval 10 -q -o " + seq);
   REQUIRE(enc.status == 0);
   const Run info = run("info " + seq + " --json");
   REQUIRE(info.status == 0);
@@ -398,8 +399,10 @@ TEST_CASE("a sequence of distinct frames: each decoded frame, --frame and --all,
       for (int other = 0; other < 3; ++other) {
         const double d = hausdorff(mesh, inputs[other]);
         CAPTURE(other, d, voxel);
-        if (other == k) CHECK(d < voxel);
-        else CHECK(d > 0.1);
+        if (other == k)
+          CHECK(d < voxel);
+        else
+          CHECK(d > 0.1);
       }
     }
   }
@@ -423,8 +426,10 @@ TEST_CASE("decode runs without OpenVDB, and the commands that need it load the t
   // what holds there is that no module is loaded and the executable alone,
   // copied to a folder of its own, encodes and decodes.
   const std::string folder = tmp("alone"), alone = folder + "/isoz";
-  REQUIRE(std::system(("rm -rf " + folder + " && mkdir " + folder + " && cp " + std::string(ISOZ_BINARY) + " " + alone).c_str()) == 0);
-  const Run enc = runTraced(alone, "encode " + data("volumes/head_mr_vtk_48x62x42_uint8.raw.gz") + " --iso 60 -q -o " + file);
+  REQUIRE(std::system(("rm -rf " + folder + " && mkdir " + folder + " && cp " + std::string(ISOZ_BINARY) + " " + alone)
+                          .c_str()) == 0);
+  const Run enc =
+      runTraced(alone, "encode " + data("volumes/head_mr_vtk_48x62x42_uint8.raw.gz") + " --iso 60 -q -o " + file);
   REQUIRE(enc.status == 0);
   CHECK(enc.out.find("libisoz_tools.so") == std::string::npos);
   const Run dec = runTraced(alone, "decode " + file + " -q -o " + mesh);
@@ -432,8 +437,8 @@ TEST_CASE("decode runs without OpenVDB, and the commands that need it load the t
   requireWatertightManifoldFile(mesh);
   REQUIRE(std::system(("rm -rf " + folder).c_str()) == 0);
 #else
-  const Run enc = runTraced(ISOZ_BINARY, "encode " + data("volumes/head_mr_vtk_48x62x42_uint8.raw.gz") +
-                                             " --iso 60 -q -o " + file);
+  const Run enc =
+      runTraced(ISOZ_BINARY, "encode " + data("volumes/head_mr_vtk_48x62x42_uint8.raw.gz") + " --iso 60 -q -o " + file);
   REQUIRE(enc.status == 0);
   CHECK(enc.out.find("libisoz_tools.so") != std::string::npos);
   CHECK(enc.out.find("libopenvdb") != std::string::npos);
@@ -447,12 +452,13 @@ TEST_CASE("decode runs without OpenVDB, and the commands that need it load the t
   // The executable alone, without its module: decode still works, encode
   // and a .vdb output say what is missing, in one line.
   const std::string folder = tmp("alone"), alone = folder + "/isoz";  // a folder of its own: no module beside it
-  REQUIRE(std::system(("rm -rf " + folder + " && mkdir " + folder + " && cp " + std::string(ISOZ_BINARY) + " " + alone).c_str()) == 0);
+  REQUIRE(std::system(("rm -rf " + folder + " && mkdir " + folder + " && cp " + std::string(ISOZ_BINARY) + " " + alone)
+                          .c_str()) == 0);
   const Run aloneDecode = runTraced(alone, "decode " + file + " -q -o " + tmp("alone.ply"));
   REQUIRE(aloneDecode.status == 0);
-  for (const std::string args : {"encode " + data("volumes/head_mr_vtk_48x62x42_uint8.raw.gz") + " --iso 60 -o " +
-                                     tmp("alone.isoz"),
-                                 "decode " + file + " -o " + tmp("alone.vdb")}) {
+  for (const std::string args :
+       {"encode " + data("volumes/head_mr_vtk_48x62x42_uint8.raw.gz") + " --iso 60 -o " + tmp("alone.isoz"),
+        "decode " + file + " -o " + tmp("alone.vdb")}) {
     const Run r = isoz::test::runShell(alone + " " + args);
     requireOneErrorLine(r);
     CHECK(r.out.find("tools module") != std::string::npos);
@@ -573,7 +579,9 @@ TEST_CASE("decode --max-cells refuses a stream with more octree cells, and names
   std::remove(file.c_str());
 }
 
-TEST_CASE("encode and decode --threads change no byte: a multi-brick real stream encoded and decoded on 1 and 2 threads", "[cli]") {
+TEST_CASE(
+    "encode and decode --threads change no byte: a multi-brick real stream encoded and decoded on 1 and 2 threads",
+    "[cli]") {
   const std::string one = tmp("threads1.isoz"), two = tmp("threads2.isoz");
   const std::string in = data("volumes/head_mr_vtk_48x62x42_uint8.raw.gz") + " --iso 60 --brick-level 2 -q";
   REQUIRE(run("encode " + in + " --threads 1 -o " + one).status == 0);

@@ -13,10 +13,10 @@
 #include <string>
 #include <vector>
 
-#include <nlohmann/json.hpp>
 #include <openvdb/openvdb.h>
 #include <openvdb/tools/LevelSetSphere.h>
 #include <openvdb/tools/LevelSetUtil.h>
+#include <nlohmann/json.hpp>
 
 #include "support/run_cli.h"
 
@@ -79,8 +79,8 @@ TEST_CASE("the shipped test meshes encode, each to the bytes of the CR ascii PLY
   CAPTURE(ref.out);
   REQUIRE(ref.status == 0);
   REQUIRE(fileBytes(reference).size() > 20);
-  for (const char* file : {"cr-binary/octahedron.ply", "crlf/octahedron.obj", "cr/octahedron.off", "ascii/octahedron.stl",
-                           "binary/octahedron.stl", "solid-header/octahedron.stl"}) {
+  for (const char* file : {"cr-binary/octahedron.ply", "crlf/octahedron.obj", "cr/octahedron.off",
+                           "ascii/octahedron.stl", "binary/octahedron.stl", "solid-header/octahedron.stl"}) {
     CAPTURE(file);
     const std::string out = dir + "/out.isoz";
     Run r = run("encode " + meshData(file) + " --resolution 32 -o " + out);
@@ -133,7 +133,8 @@ TEST_CASE("encode takes a simulation cache's level set and says so; --list-grids
   REQUIRE(fogJson["notes"].size() == 1);
   CHECK(fogJson["notes"][0] == "grid 'density' is a fog volume: --iso 0.5 --inside above by default");
   Run fogText = run("encode " + cache + " --grid density -o " + dir + "/fog.isoz");
-  CHECK(fogText.out.find("isoz: grid 'density' is a fog volume: --iso 0.5 --inside above by default") != std::string::npos);
+  CHECK(fogText.out.find("isoz: grid 'density' is a fog volume: --iso 0.5 --inside above by default") !=
+        std::string::npos);
 
   // An error about the chosen grid lists the grids and names --grid.
   Run bad = run("encode " + cache + " --grid density --iso 0 --inside below -q -o " + dir + "/x.isoz");

@@ -116,11 +116,11 @@ TEST_CASE("building the bricks straight from the surface cells gives the split o
     int levels;
     InsideFn inside;
   };
-  for (const Case& c : std::vector<Case>{{"gyroid", 6, gyroid(32, 28, 14)},
-                                         {"two spheres", 7, [](int x, int y, int z) {
-                                            return sphere(30, 40, 50, 20)(x, y, z) || sphere(95, 90, 80, 25)(x, y, z);
-                                          }},
-                                         {"random signs", 4, randomSigns(5, 0.5, 16)}}) {
+  for (const Case& c : std::vector<Case>{
+           {"gyroid", 6, gyroid(32, 28, 14)},
+           {"two spheres", 7,
+            [](int x, int y, int z) { return sphere(30, 40, 50, 20)(x, y, z) || sphere(95, 90, 80, 25)(x, y, z); }},
+           {"random signs", 4, randomSigns(5, 0.5, 16)}}) {
     CAPTURE(c.name);
     ImplicitSignSource source(c.levels, c.inside);
     Domain d;
@@ -133,8 +133,8 @@ TEST_CASE("building the bricks straight from the surface cells gives the split o
     choices.push_back(BrickChoice{c.levels + 3, 0, 0});                    // clamped to L - 1
     for (const BrickChoice& choice : choices) {
       CAPTURE(choice.level, choice.surfaceCells, choice.threads);
-      const int B = choice.level >= 0 ? std::min(choice.level, c.levels - 1)
-                                      : chooseBrickLevel(octree, choice.surfaceCells);
+      const int B =
+          choice.level >= 0 ? std::min(choice.level, c.levels - 1) : chooseBrickLevel(octree, choice.surfaceCells);
       BrickSplit built = buildSignOctreeBricks(d, source.surfaceCells(), source, choice);
       const BrickSplit split = splitIntoBricks(octree, B);
       CHECK(built.brickLevel == B);
@@ -183,8 +183,10 @@ TEST_CASE("the brick level follows the surface", "[bricks]") {
   CHECK(previous >= 2);
 }
 
-TEST_CASE("bricked streams decode to the encoder's octree and positions at every brick level, within the quantiser's bound of the input",
-          "[bricks]") {
+TEST_CASE(
+    "bricked streams decode to the encoder's octree and positions at every brick level, within the quantiser's bound "
+    "of the input",
+    "[bricks]") {
   struct Case {
     const char* name;
     int levels;

@@ -18,7 +18,8 @@ namespace {
 
 // A position for each surface vertex: its predicted point moved by a random
 // offset that stays inside the cell.
-std::vector<Vec3> jitteredPositions(const SignOctree& octree, const std::vector<SurfaceVertex>& vertices, unsigned seed) {
+std::vector<Vec3> jitteredPositions(const SignOctree& octree, const std::vector<SurfaceVertex>& vertices,
+                                    unsigned seed) {
   std::mt19937 rng(seed);
   std::uniform_real_distribution<double> u(-0.3, 0.3);
   std::vector<Vec3> out;
@@ -78,32 +79,32 @@ TEST_CASE("geometry round-trips: the decoder reconstructs the encoder's quantise
     // ones; decoded on one thread and on two (mixed: the tangent pass follows
     // the normal pass in the other thread).
     for (int contexts = 0; contexts < 3; ++contexts)
-    for (int threads : {1, 2}) {
-      EncodeOptions opt;
-      opt.scheme = contexts == 0 ? ContextScheme::Paper : ContextScheme::Isoz;
-      opt.mixedGeometry = contexts == 2;
-      opt.binsTangent = 8;
-      opt.binsNormal = 16;
-      opt.threads = threads;
-      StreamStats st;
-      std::vector<Vec3> quantised;
-      const std::vector<std::uint8_t> bytes = encodeStream(octree, {}, opt, &st, &actual, &quantised);
-      CHECK(st.geometryBytes() > 0);
-      DecodeOptions dopt;
-      dopt.threads = threads;
-      const Decoded d = decodeStream(bytes.data(), bytes.size(), dopt);
-      CHECK(d.header.mixedGeometry == (contexts == 2));
-      REQUIRE(d.hasGeometry);
-      REQUIRE(d.octree == octree);
-      REQUIRE(d.vertexPositions.size() == actual.size());
-      CHECK(d.normalsDecoded == actual.size());
-      CHECK(d.tangentsDecoded == actual.size());
-      CHECK(d.vertexPositions == quantised);  // bit-exact
-      // Quantisation error is at most half a bin on each frame axis; ranges
-      // here are below 1.3 cells (offsets of 0.3 per axis around the prediction).
-      const double bound = 0.5 * std::sqrt(2 * (1.3 / 8) * (1.3 / 8) + (1.3 / 16) * (1.3 / 16));
-      CHECK(maxDistance(d.vertexPositions, actual) <= bound);
-    }
+      for (int threads : {1, 2}) {
+        EncodeOptions opt;
+        opt.scheme = contexts == 0 ? ContextScheme::Paper : ContextScheme::Isoz;
+        opt.mixedGeometry = contexts == 2;
+        opt.binsTangent = 8;
+        opt.binsNormal = 16;
+        opt.threads = threads;
+        StreamStats st;
+        std::vector<Vec3> quantised;
+        const std::vector<std::uint8_t> bytes = encodeStream(octree, {}, opt, &st, &actual, &quantised);
+        CHECK(st.geometryBytes() > 0);
+        DecodeOptions dopt;
+        dopt.threads = threads;
+        const Decoded d = decodeStream(bytes.data(), bytes.size(), dopt);
+        CHECK(d.header.mixedGeometry == (contexts == 2));
+        REQUIRE(d.hasGeometry);
+        REQUIRE(d.octree == octree);
+        REQUIRE(d.vertexPositions.size() == actual.size());
+        CHECK(d.normalsDecoded == actual.size());
+        CHECK(d.tangentsDecoded == actual.size());
+        CHECK(d.vertexPositions == quantised);  // bit-exact
+        // Quantisation error is at most half a bin on each frame axis; ranges
+        // here are below 1.3 cells (offsets of 0.3 per axis around the prediction).
+        const double bound = 0.5 * std::sqrt(2 * (1.3 / 8) * (1.3 / 8) + (1.3 / 16) * (1.3 / 16));
+        CHECK(maxDistance(d.vertexPositions, actual) <= bound);
+      }
   }
 }
 
@@ -155,7 +156,7 @@ TEST_CASE("error knob (--error): every normal residual within E, tangents within
       CHECK(st.binsNormal % 2 == 1);
       const Decoded d = decodeStream(bytes.data(), bytes.size());
       REQUIRE(d.vertexPositions == quantised);  // bit-exact
-      const double et = e * 2.5;  // tangentErrorFor
+      const double et = e * 2.5;                // tangentErrorFor
       for (std::size_t i = 0; i < vertices.size(); ++i) {
         const LocalFrame f = computeSheetFrame(vertices[i].corners, vertices[i].edges);
         Vec3 delta;

@@ -123,7 +123,8 @@ TEST_CASE("a prefix decodes to an octree that agrees with the full one", "[codec
   }
 }
 
-TEST_CASE("the octree builder: any order of surface cells gives one octree, and bad cell lists are refused", "[codec]") {
+TEST_CASE("the octree builder: any order of surface cells gives one octree, and bad cell lists are refused",
+          "[codec]") {
   const int levels = 5;
   const ImplicitSignSource src(levels, gyroid(16, 13, 8));
   Domain d;

@@ -45,8 +45,9 @@ void requireSame(const SparseBitGrid& grid, DenseBits& dense, std::mt19937& rng)
     const std::uint32_t points = randomGrid27(rng, n, trial, p, h);
     const std::uint32_t got = grid.grid27(p, h, points);
     for (int i = 0; i < 27; ++i) {
-      const bool want = (points >> i & 1) && dense.at(p[0] + std::uint32_t(i % 3) * h, p[1] + std::uint32_t(i / 3 % 3) * h,
-                                                      p[2] + std::uint32_t(i / 9) * h);
+      const bool want =
+          (points >> i & 1) && dense.at(p[0] + std::uint32_t(i % 3) * h, p[1] + std::uint32_t(i / 3 % 3) * h,
+                                        p[2] + std::uint32_t(i / 9) * h);
       CAPTURE(trial, p[0], p[1], p[2], h, i);
       REQUIRE(bool(got >> i & 1) == want);
     }
@@ -170,9 +171,9 @@ TEST_CASE("SparseBitPlanes<2> holds two sets over one tree: cubes, points and gr
       const std::array<std::uint32_t, 2> got = grid.grid27(p, h, points);
       for (int i = 0; i < 27; ++i)
         for (int k = 0; k < 2; ++k) {
-          const bool want = (points >> i & 1) && dense[k].at(p[0] + std::uint32_t(i % 3) * h,
-                                                             p[1] + std::uint32_t(i / 3 % 3) * h,
-                                                             p[2] + std::uint32_t(i / 9) * h);
+          const bool want =
+              (points >> i & 1) && dense[k].at(p[0] + std::uint32_t(i % 3) * h, p[1] + std::uint32_t(i / 3 % 3) * h,
+                                               p[2] + std::uint32_t(i / 9) * h);
           CAPTURE(trial, p[0], p[1], p[2], h, i, k);
           REQUIRE(bool(got[std::size_t(k)] >> i & 1) == want);
         }

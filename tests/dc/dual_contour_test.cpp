@@ -189,7 +189,8 @@ TEST_CASE("the general path gives the same mesh as the complete-octree sweep", "
   }
 }
 
-TEST_CASE("meshes of partly decoded octrees are watertight after every level and at random prefixes", "[dc][progressive]") {
+TEST_CASE("meshes of partly decoded octrees are watertight after every level and at random prefixes",
+          "[dc][progressive]") {
   PrefixTally tally;
   std::uint32_t seed = 1;
   for (const DcCase& c : shapeCases()) {
@@ -228,7 +229,8 @@ TEST_CASE("a partial octree with coarse inhomogeneous leaves still meshes crack-
             if (l > cut && (keyX(cell.key) << (L - l)) >= half) continue;
           }
           OctreeCell copy = cell;
-          if (l == cut && copy.state == CellState::Refined && (keyX(cell.key) << (L - l)) >= half && (keyY(cell.key) & 1))
+          if (l == cut && copy.state == CellState::Refined && (keyX(cell.key) << (L - l)) >= half &&
+              (keyY(cell.key) & 1))
             copy.state = CellState::Pending;
           t.level(l).add(copy);
         }

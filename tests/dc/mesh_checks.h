@@ -14,17 +14,17 @@
 namespace isoz::test {
 
 struct MeshTopology {
-  std::size_t vertices = 0;   // vertices used by some face
+  std::size_t vertices = 0;  // vertices used by some face
   std::size_t unusedVertices = 0;
-  std::size_t edges = 0;      // undirected
+  std::size_t edges = 0;  // undirected
   std::size_t faces = 0;
-  std::size_t degenerateFaces = 0;   // fewer than 3 vertices, or a vertex twice
-  std::size_t boundaryEdges = 0;     // used by one face
-  std::size_t overusedEdges = 0;     // used by more than two faces
-  std::size_t repeatedHalfEdges = 0; // a directed edge in two faces: not consistently oriented
+  std::size_t degenerateFaces = 0;      // fewer than 3 vertices, or a vertex twice
+  std::size_t boundaryEdges = 0;        // used by one face
+  std::size_t overusedEdges = 0;        // used by more than two faces
+  std::size_t repeatedHalfEdges = 0;    // a directed edge in two faces: not consistently oriented
   std::size_t nonManifoldVertices = 0;  // faces around the vertex are not one disk
   std::size_t components = 0;
-  double volume = 0;                 // divergence theorem over fan triangles
+  double volume = 0;  // divergence theorem over fan triangles
 
   std::int64_t euler() const { return std::int64_t(vertices) - std::int64_t(edges) + std::int64_t(faces); }
   bool watertight() const { return boundaryEdges == 0 && overusedEdges == 0 && degenerateFaces == 0; }
@@ -36,8 +36,8 @@ struct MeshTopology {
            " unused=" + std::to_string(unusedVertices) + " degenerate=" + std::to_string(degenerateFaces) +
            " boundary=" + std::to_string(boundaryEdges) + " overused=" + std::to_string(overusedEdges) +
            " repeatedHalfEdges=" + std::to_string(repeatedHalfEdges) +
-           " nonManifoldVertices=" + std::to_string(nonManifoldVertices) +
-           " components=" + std::to_string(components) + " volume=" + std::to_string(volume);
+           " nonManifoldVertices=" + std::to_string(nonManifoldVertices) + " components=" + std::to_string(components) +
+           " volume=" + std::to_string(volume);
   }
 };
 
@@ -93,8 +93,7 @@ inline MeshTopology analyze(const PolygonMesh& m) {
     und[i] = {std::min(half[i].first, half[i].second), std::max(half[i].first, half[i].second)};
   std::sort(und.begin(), und.end());
   for (std::size_t i = 0, j; i < und.size(); i = j) {
-    for (j = i + 1; j < und.size() && und[j] == und[i]; ++j) {
-    }
+    for (j = i + 1; j < und.size() && und[j] == und[i]; ++j) {}
     ++t.edges;
     if (j - i == 1) ++t.boundaryEdges;
     if (j - i > 2) ++t.overusedEdges;
@@ -103,14 +102,14 @@ inline MeshTopology analyze(const PolygonMesh& m) {
   // one cycle: every link vertex has degree two and the link is connected.
   std::sort(corners.begin(), corners.end());
   for (std::size_t i = 0, j; i < corners.size(); i = j) {
-    for (j = i + 1; j < corners.size() && corners[j][0] == corners[i][0]; ++j) {
-    }
+    for (j = i + 1; j < corners.size() && corners[j][0] == corners[i][0]; ++j) {}
     std::vector<std::uint32_t> ends;
     for (std::size_t k = i; k < j; ++k) ends.push_back(corners[k][1]), ends.push_back(corners[k][2]);
     std::vector<std::uint32_t> s = ends;
     std::sort(s.begin(), s.end());
     bool ok = true;
-    for (std::size_t k = 0; k < s.size(); k += 2) ok = ok && k + 1 < s.size() && s[k] == s[k + 1] && (k + 2 >= s.size() || s[k + 2] != s[k]);
+    for (std::size_t k = 0; k < s.size(); k += 2)
+      ok = ok && k + 1 < s.size() && s[k] == s[k + 1] && (k + 2 >= s.size() || s[k + 2] != s[k]);
     if (ok) {
       // Connected: walk the cycle from the first corner.
       const std::size_t count = j - i;

@@ -51,7 +51,9 @@ TEST_CASE("Euler characteristic of hand-made sign fields", "[topology]") {
        points({{4, 4, 5}, {5, 4, 5}, {6, 4, 5}, {6, 5, 5}, {6, 6, 5}, {5, 6, 5}, {4, 6, 5}, {4, 5, 5}}), 0, 1},
       {"ring of four diagonal points: four balls", points({{5, 4, 5}, {6, 5, 5}, {5, 6, 5}, {4, 5, 5}}), 4, 4},
       {"3x3x3 block with its centre outside: a ball with a cavity",
-       [](int x, int y, int z) { return x >= 4 && x <= 6 && y >= 4 && y <= 6 && z >= 4 && z <= 6 && !(x == 5 && y == 5 && z == 5); },
+       [](int x, int y, int z) {
+         return x >= 4 && x <= 6 && y >= 4 && y <= 6 && z >= 4 && z <= 6 && !(x == 5 && y == 5 && z == 5);
+       },
        2, 2},
   };
   for (const Hand& h : hands) {

@@ -15,7 +15,8 @@ namespace {
 // A closed cube of 6 quads with outward faces, corner at (x, y, z).
 void addCube(PolygonMesh& m, double x, double y, double z, std::uint32_t shared = ~0u) {
   std::uint32_t v[8];
-  for (int c = 0; c < 8; ++c) v[c] = (c == 0 && shared != ~0u) ? shared : m.addVertex({x + (c & 1), y + ((c >> 1) & 1), z + ((c >> 2) & 1)});
+  for (int c = 0; c < 8; ++c)
+    v[c] = (c == 0 && shared != ~0u) ? shared : m.addVertex({x + (c & 1), y + ((c >> 1) & 1), z + ((c >> 2) & 1)});
   m.addFace({v[0], v[2], v[3], v[1]});
   m.addFace({v[4], v[5], v[7], v[6]});
   m.addFace({v[0], v[1], v[5], v[4]});

@@ -1,7 +1,7 @@
 // Dual Contouring of shipped scan volumes (gzip'd raw, read with zlib here
 // only), and timings of 257^3-sized cases (hidden: run with "[.bench]").
-#include <catch2/catch.hpp>
 #include <zlib.h>
+#include <catch2/catch.hpp>
 
 #include <chrono>
 #include <cstring>
@@ -53,9 +53,12 @@ Volume loadVolume(const std::string& name) {
   vol.nx = nx, vol.ny = ny, vol.nz = nz;
   vol.v.resize(count);
   for (std::size_t i = 0; i < count; ++i) {
-    if (width == 1) vol.v[i] = raw[i];
-    else if (width == 2) vol.v[i] = float(std::int16_t(raw[2 * i] | (raw[2 * i + 1] << 8)));
-    else std::memcpy(&vol.v[i], &raw[4 * i], 4);
+    if (width == 1)
+      vol.v[i] = raw[i];
+    else if (width == 2)
+      vol.v[i] = float(std::int16_t(raw[2 * i] | (raw[2 * i + 1] << 8)));
+    else
+      std::memcpy(&vol.v[i], &raw[4 * i], 4);
   }
   return vol;
 }
@@ -119,7 +122,8 @@ TEST_CASE("bonsai and head sub-blocks: manifold final mesh, watertight prefixes"
     const std::vector<std::uint8_t> bytes = encodeStream(t, {}, {}, &st);
     std::size_t cut = st.headerBytes;
     std::vector<std::size_t> cuts;
-    for (const LevelStats& ls : st.levels) cuts.push_back(cut), cuts.push_back(cut + ls.chunkBytes / 3), cut += ls.chunkBytes;
+    for (const LevelStats& ls : st.levels)
+      cuts.push_back(cut), cuts.push_back(cut + ls.chunkBytes / 3), cut += ls.chunkBytes;
     for (std::size_t c : cuts) {
       CAPTURE(c);
       DecodeOptions opt;
@@ -136,10 +140,10 @@ TEST_CASE("the whole bonsai at iso 60: a closed manifold with the signs' Euler c
   const auto bonsai = std::make_shared<const Volume>(loadVolume("bonsai_256x256x256_uint8.raw.gz"));
   const SignOctree t = implicitOctree(8, above(bonsai, 60, 0, 0, 0));
   const Report r = meshAndCheck(t, true);
-  WARN("bonsai 257^3 iso 60: surface cells " << t.surfaceCellCount() << ", V " << r.topo.vertices << ", F "
-                                             << r.topo.faces << ", components " << r.topo.components
-                                             << ", chi " << r.topo.euler() << ", face vertices "
-                                             << r.stats.faceVertices << ", meshing " << r.meshSeconds << " s");
+  WARN("bonsai 257^3 iso 60: surface cells "
+       << t.surfaceCellCount() << ", V " << r.topo.vertices << ", F " << r.topo.faces << ", components "
+       << r.topo.components << ", chi " << r.topo.euler() << ", face vertices " << r.stats.faceVertices << ", meshing "
+       << r.meshSeconds << " s");
 }
 
 TEST_CASE("doubled-edge splits in the shipped CT / MR volumes", "[.bench][volume]") {
@@ -148,9 +152,12 @@ TEST_CASE("doubled-edge splits in the shipped CT / MR volumes", "[.bench][volume
     float iso;
   };
   const Scan scans[] = {
-      {"bonsai_256x256x256_uint8.raw.gz", 40},  {"bonsai_256x256x256_uint8.raw.gz", 60},
-      {"engine_256x256x128_uint8.raw.gz", 100}, {"lidc2_chest_ct_256x256x133_uint8.raw.gz", 80},
-      {"embryo_256x256x256_uint8.raw.gz", 60},  {"stent_128x128x256_int16le.raw.gz", 1200},
+      {"bonsai_256x256x256_uint8.raw.gz", 40},
+      {"bonsai_256x256x256_uint8.raw.gz", 60},
+      {"engine_256x256x128_uint8.raw.gz", 100},
+      {"lidc2_chest_ct_256x256x133_uint8.raw.gz", 80},
+      {"embryo_256x256x256_uint8.raw.gz", 60},
+      {"stent_128x128x256_int16le.raw.gz", 1200},
       {"mri_t1_head_itk_128x128x62_int16le.raw.gz", 100},
   };
   for (const Scan& s : scans) {
@@ -189,8 +196,8 @@ TEST_CASE("meshing time of 257^3 octrees", "[.bench]") {
         v = dc.mesh.vertexCount(), f = dc.mesh.faceCount();
       }
       WARN(b.name << (st.fastPath ? " [sweep]" : " [general]") << ": surface cells " << t.surfaceCellCount()
-                  << ", cells " << t.cellCount() << ", V " << v << ", F " << f << ", face vertices "
-                  << st.faceVertices << ", " << best << " s");
+                  << ", cells " << t.cellCount() << ", V " << v << ", F " << f << ", face vertices " << st.faceVertices
+                  << ", " << best << " s");
     }
     const auto t0 = std::chrono::steady_clock::now();
     const std::int64_t chi = surfaceEulerCharacteristic(t);

@@ -18,8 +18,7 @@ inline int decodeTarget(const std::uint8_t* data, std::size_t size) {
   try {
     whole = isoz::decodeSurface(data, size, fuzzOptions());
     checkSurface(*whole, "strict decode");
-  } catch (const isoz::FormatError&) {
-  }
+  } catch (const isoz::FormatError&) {}
   try {
     const isoz::DecodedSurface bricks = isoz::decodeSurfaceByBricks(data, size, fuzzOptions());
     if (!whole) fail("decode by bricks accepts a stream the strict decoder refuses");

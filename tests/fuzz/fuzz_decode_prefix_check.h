@@ -22,14 +22,12 @@ inline int decodePrefixTarget(const std::uint8_t* data, std::size_t size) {
   o.maxBytes = std::size_t(double(cut) / 4294967295.0 * double(size));
   try {
     checkSurface(isoz::decodeSurface(data, size, o), "prefix decode");
-  } catch (const isoz::FormatError&) {
-  }
+  } catch (const isoz::FormatError&) {}
   if ((cut & 7) != 0) return 0;
   try {
     isoz::SalvagedSurface s = isoz::salvageSurface(data, size, fuzzOptions());
     checkSurface(s.surface, "salvage");
-  } catch (const isoz::FormatError&) {
-  }
+  } catch (const isoz::FormatError&) {}
   return 0;
 }
 

@@ -2,11 +2,11 @@
 // input is written to a file in a per-process temporary folder first.
 #pragma once
 
+#include <unistd.h>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <string>
-#include <unistd.h>
 
 #include "isoz/codec.h"
 #include "isoz/input.h"

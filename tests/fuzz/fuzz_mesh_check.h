@@ -18,8 +18,7 @@ inline int meshTarget(const std::uint8_t* data, std::size_t size) {
     o.resolution = 16;
     encodeInput(isoz::loadInput(path, o));
   } catch (const isoz::InputError&) {
-  } catch (const isoz::MeshIOError&) {
-  }
+  } catch (const isoz::MeshIOError&) {}
   return 0;
 }
 

@@ -32,8 +32,7 @@ inline int rawVolumeTarget(const std::uint8_t* data, std::size_t size) {
     isoz::InputOptions o;
     o.iso = iso;
     encodeInput(isoz::loadInput(path, o));
-  } catch (const isoz::InputError&) {
-  }
+  } catch (const isoz::InputError&) {}
   return 0;
 }
 

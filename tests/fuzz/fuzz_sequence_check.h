@@ -19,8 +19,7 @@ inline int sequenceTarget(const std::uint8_t* data, std::size_t size) {
   try {
     isoz::SequenceDecoder dec(data, size, o);
     for (std::size_t k = 0; k < dec.frameCount() && k < 16; ++k) checkSurface(dec.frame(k), "sequence frame");
-  } catch (const isoz::FormatError&) {
-  }
+  } catch (const isoz::FormatError&) {}
   return 0;
 }
 

@@ -27,8 +27,7 @@ inline int streamDecoderTarget(const std::uint8_t* data, std::size_t size) {
         if (dec.headerReceived()) checkSurface(s, "stream decoder");
       }
     }
-  } catch (const isoz::FormatError&) {
-  }
+  } catch (const isoz::FormatError&) {}
   return 0;
 }
 

@@ -17,8 +17,7 @@ inline int vdbTarget(const std::uint8_t* data, std::size_t size) {
     isoz::InputOptions o;
     if (named) o.gridName = "ls_sphere";
     encodeInput(isoz::loadInput(path, o));
-  } catch (const isoz::InputError&) {
-  }
+  } catch (const isoz::InputError&) {}
   return 0;
 }
 

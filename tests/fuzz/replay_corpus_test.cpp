@@ -65,7 +65,9 @@ TEST_CASE("fuzz corpus replay: fuzz_decode_prefix", "[fuzz]") {
 TEST_CASE("fuzz corpus replay: fuzz_stream_decoder", "[fuzz]") {
   CHECK(replay("fuzz_stream_decoder", isoz::fuzz::streamDecoderTarget) >= 13);
 }
-TEST_CASE("fuzz corpus replay: fuzz_sequence", "[fuzz]") { CHECK(replay("fuzz_sequence", isoz::fuzz::sequenceTarget) >= 10); }
+TEST_CASE("fuzz corpus replay: fuzz_sequence", "[fuzz]") {
+  CHECK(replay("fuzz_sequence", isoz::fuzz::sequenceTarget) >= 10);
+}
 TEST_CASE("fuzz corpus replay: fuzz_raw_volume", "[fuzz]") {
   CHECK(replay("fuzz_raw_volume", isoz::fuzz::rawVolumeTarget) >= 2);
 }

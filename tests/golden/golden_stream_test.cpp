@@ -46,9 +46,10 @@ MeshSum sum(const PolygonMesh& m) {
   s.vertices = m.positions.size();
   s.faces = m.faceCount();
   s.crc = crc32(reinterpret_cast<const std::uint8_t*>(m.positions.data()), m.positions.size() * sizeof(Vec3));
-  s.crc = crc32(reinterpret_cast<const std::uint8_t*>(m.faceStart.data()), m.faceStart.size() * sizeof(std::uint32_t), s.crc);
-  s.crc = crc32(reinterpret_cast<const std::uint8_t*>(m.faceVertices.data()), m.faceVertices.size() * sizeof(std::uint32_t),
+  s.crc = crc32(reinterpret_cast<const std::uint8_t*>(m.faceStart.data()), m.faceStart.size() * sizeof(std::uint32_t),
                 s.crc);
+  s.crc = crc32(reinterpret_cast<const std::uint8_t*>(m.faceVertices.data()),
+                m.faceVertices.size() * sizeof(std::uint32_t), s.crc);
   return s;
 }
 
@@ -95,11 +96,21 @@ TEST_CASE("golden streams of every format version decode to their saved meshes",
 
 TEST_CASE("golden sequences decode to their saved meshes, frame by frame", "[golden][sequence]") {
   const std::vector<Golden> sequences = {
-      {"data/golden/moving.isozs", "2.0 2.3 2.3 2.0", {{680, 678, 0x6355770d}, {666, 664, 0x280fc49e}, {660, 658, 0x89e01e49}, {662, 660, 0xf0200cfd}}},
-      {"data/golden/moving_plain.isozs", "2.0 2.3 2.3 2.3", {{680, 678, 0x6355770d}, {666, 664, 0x280fc49e}, {660, 658, 0x89e01e49}, {662, 660, 0xf0200cfd}}},
-      {"data/golden/moving_motion.isozs", "2.0 2.3 2.3 2.3", {{680, 678, 0x1623a4c3}, {666, 664, 0x609d3431}, {660, 658, 0xdee105d5}, {662, 660, 0xfb49782b}}},
-      {"data/golden/moving_motion_v2_4.isozs", "2.4 2.4 2.4 2.4", {{680, 678, 0x1623a4c3}, {666, 664, 0x609d3431}, {660, 658, 0xdee105d5}, {662, 660, 0xfb49782b}}},
-      {"data/golden/moving_motion_v2_5.isozs", "2.5 2.5 2.5 2.5", {{680, 678, 0x1623a4c3}, {666, 664, 0x609d3431}, {660, 658, 0xdee105d5}, {662, 660, 0xfb49782b}}},
+      {"data/golden/moving.isozs",
+       "2.0 2.3 2.3 2.0",
+       {{680, 678, 0x6355770d}, {666, 664, 0x280fc49e}, {660, 658, 0x89e01e49}, {662, 660, 0xf0200cfd}}},
+      {"data/golden/moving_plain.isozs",
+       "2.0 2.3 2.3 2.3",
+       {{680, 678, 0x6355770d}, {666, 664, 0x280fc49e}, {660, 658, 0x89e01e49}, {662, 660, 0xf0200cfd}}},
+      {"data/golden/moving_motion.isozs",
+       "2.0 2.3 2.3 2.3",
+       {{680, 678, 0x1623a4c3}, {666, 664, 0x609d3431}, {660, 658, 0xdee105d5}, {662, 660, 0xfb49782b}}},
+      {"data/golden/moving_motion_v2_4.isozs",
+       "2.4 2.4 2.4 2.4",
+       {{680, 678, 0x1623a4c3}, {666, 664, 0x609d3431}, {660, 658, 0xdee105d5}, {662, 660, 0xfb49782b}}},
+      {"data/golden/moving_motion_v2_5.isozs",
+       "2.5 2.5 2.5 2.5",
+       {{680, 678, 0x1623a4c3}, {666, 664, 0x609d3431}, {660, 658, 0xdee105d5}, {662, 660, 0xfb49782b}}},
   };
   for (const Golden& g : sequences) {
     CAPTURE(g.file);

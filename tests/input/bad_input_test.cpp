@@ -1,6 +1,6 @@
 // Every kind of bad input is one InputError with a message that says what is wrong.
-#include <catch2/catch.hpp>
 #include <unistd.h>
+#include <catch2/catch.hpp>
 
 #include <chrono>
 #include <climits>
@@ -105,7 +105,8 @@ TEST_CASE("VDB grid choice errors", "[input][errors][vdb]") {
   ints->setName("labels");
   ints->tree().setValueOn(Coord(0), 4);
   writeVdb(dir.file("nofloat.vdb"), {vec, ints});
-  CHECK_THROWS_WITH(loadInput(dir.file("nofloat.vdb")), Contains("no float grid") && Contains("velocity") && Contains("labels"));
+  CHECK_THROWS_WITH(loadInput(dir.file("nofloat.vdb")),
+                    Contains("no float grid") && Contains("velocity") && Contains("labels"));
 
   // Two float grids that differ (one inside voxel, three), so that choosing
   // the wrong one is seen in the grid itself, not only in its name.
@@ -120,9 +121,12 @@ TEST_CASE("VDB grid choice errors", "[input][errors][vdb]") {
   };
   InputOptions opt;
   opt.gridName = "velocity";
-  CHECK_THROWS_WITH(loadInput(dir.file("mixed.vdb"), opt), Contains("not float") && Contains("'other' (level set, float), 'surface' (level set, float)"));
+  CHECK_THROWS_WITH(loadInput(dir.file("mixed.vdb"), opt),
+                    Contains("not float") && Contains("'other' (level set, float), 'surface' (level set, float)"));
   opt.gridName = "nope";
-  CHECK_THROWS_WITH(loadInput(dir.file("mixed.vdb"), opt), Contains("no grid named 'nope'") && Contains("'other' (level set, float), 'surface' (level set, float)"));
+  CHECK_THROWS_WITH(
+      loadInput(dir.file("mixed.vdb"), opt),
+      Contains("no grid named 'nope'") && Contains("'other' (level set, float), 'surface' (level set, float)"));
   opt.gridName = "other";
   const InputGrid o = loadInput(dir.file("mixed.vdb"), opt);
   CHECK(o.name == "other");
@@ -192,7 +196,8 @@ TEST_CASE("grids whose inside is empty, unbounded, or not affinely placed", "[in
 TEST_CASE("mesh errors", "[input][errors][mesh]") {
   ScratchDir dir;
   writeText(dir.file("nofaces.off"), "OFF\n3 0 0\n0 0 0\n1 0 0\n0 1 0\n");
-  CHECK_THROWS_WITH(loadInput(dir.file("nofaces.off")), Contains("is a point cloud without normals (3 vertices, no faces)"));
+  CHECK_THROWS_WITH(loadInput(dir.file("nofaces.off")),
+                    Contains("is a point cloud without normals (3 vertices, no faces)"));
   writeText(dir.file("flat.off"), "OFF\n3 1 0\n0 0 0\n0 0 0\n0 0 0\n3 0 1 2\n");
   CHECK_THROWS_WITH(loadInput(dir.file("flat.off")), Contains("degenerate"));
   writeText(dir.file("tet.off"), "OFF\n4 4 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n");
@@ -306,7 +311,8 @@ TEST_CASE("meshes with NaN coordinates or vertex indices out of range", "[input]
       ply.append(reinterpret_cast<const char*>(f), sizeof f);
     }
     writeText(dir.file("nan.ply"), ply);
-    CHECK_THROWS_WITH(loadInput(dir.file("nan.ply")), Contains("nan.ply") && Contains("vertex 2") && Contains("finite"));
+    CHECK_THROWS_WITH(loadInput(dir.file("nan.ply")),
+                      Contains("nan.ply") && Contains("vertex 2") && Contains("finite"));
   }
   writeText(dir.file("index.off"), "OFF\n4 4 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 0 3 9\n3 1 2 3\n");
   CHECK_THROWS_WITH(loadInput(dir.file("index.off")), Contains("index.off") && Contains("refers to vertex 9"));
@@ -318,9 +324,10 @@ TEST_CASE("meshes with NaN coordinates or vertex indices out of range", "[input]
 // element line, so isoz checks the header grammar first (openmesh/ply_header.h).
 TEST_CASE("malformed PLY headers are refused before OpenMesh reads them", "[input][errors][mesh][fuzz]") {
   ScratchDir dir;
-  const std::string body = "property float x\nproperty float y\nproperty float z\nelement face 4\n"
-                           "property list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n"
-                           "3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n";
+  const std::string body =
+      "property float x\nproperty float y\nproperty float z\nelement face 4\n"
+      "property list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n"
+      "3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n";
   const std::string good = "ply\nformat ascii 1.0\nelement vertex 4\n" + body;
   writeText(dir.file("good.ply"), good);
   InputOptions opt;
@@ -369,9 +376,7 @@ TEST_CASE("OpenVDB's reader is held to limits on hostile .vdb files", "[input][e
     std::string message;
     try {
       loadInput(entry.path().string());
-    } catch (const InputError& e) {
-      message = e.what();
-    }
+    } catch (const InputError& e) { message = e.what(); }
     CAPTURE(message);
     CHECK_THAT(message, Contains(entry.path().filename().string()));
     if (message.find("the file is corrupt, or raise the limit") != std::string::npos)
@@ -427,14 +432,10 @@ TEST_CASE("a .vdb read in a child process gives the same grid, or the same error
   std::string childMessage, ownMessage;
   try {
     loadInput(path, named);
-  } catch (const InputError& e) {
-    childMessage = e.what();
-  }
+  } catch (const InputError& e) { childMessage = e.what(); }
   try {
     loadInput(path, namedInProcess);
-  } catch (const InputError& e) {
-    ownMessage = e.what();
-  }
+  } catch (const InputError& e) { ownMessage = e.what(); }
   CHECK_THAT(childMessage, Contains("no grid named 'no such grid'"));
   CHECK(childMessage == ownMessage);
 
@@ -448,7 +449,8 @@ TEST_CASE("a .vdb read in a child process gives the same grid, or the same error
   tight.vdbLimits->memoryBytes = 1;  // one byte more than the process has
   CHECK(input::limitsMemory() == !kAddressSanitizer);
   if (input::limitsMemory())
-    CHECK_THROWS_WITH(loadInput(path, tight), Contains("OpenVDB needs more than 1 MiB to read") && Contains("--vdb-memory"));
+    CHECK_THROWS_WITH(loadInput(path, tight),
+                      Contains("OpenVDB needs more than 1 MiB to read") && Contains("--vdb-memory"));
   else
     CHECK(loadInput(path, tight).grid->activeVoxelCount() == trusted.grid->activeVoxelCount());
 }
@@ -487,7 +489,8 @@ TEST_CASE("the limited read ends a read that outruns its CPU time, wall time or 
     CHECK_THROWS_WITH(input::runLimited("big.vdb", limits, big),
                       Contains("OpenVDB needs more than 64 MiB to read big.vdb") && Contains("--vdb-memory"));
   else
-    CHECK_NOTHROW(input::runLimited("big.vdb", limits, big));  // under AddressSanitizer: no memory limit, said in --help
+    CHECK_NOTHROW(
+        input::runLimited("big.vdb", limits, big));  // under AddressSanitizer: no memory limit, said in --help
 }
 
 TEST_CASE("the grid a limited read hands back through its pipe is the file's grid, value for value", "[input][vdb]") {

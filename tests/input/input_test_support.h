@@ -24,7 +24,8 @@ namespace isoz::test {
 // background included), independent of the builder's mask.
 class GridSign {
  public:
-  explicit GridSign(const InputGrid& in) : acc_(in.grid->getConstAccessor()), iso_(in.iso), above_(in.inside == Inside::Above) {}
+  explicit GridSign(const InputGrid& in)
+      : acc_(in.grid->getConstAccessor()), iso_(in.iso), above_(in.inside == Inside::Above) {}
   bool operator()(const openvdb::Coord& ijk) const {
     const double v = acc_.getValue(ijk);
     return above_ ? v >= iso_ : v <= iso_;
@@ -42,7 +43,8 @@ class GridSign {
 inline SignOctree referenceOctree(const InputGrid& in, const Domain& domain) {
   auto sign = std::make_shared<GridSign>(in);
   const auto o = domain.origin;
-  ImplicitSignSource src(domain.levels, [sign, o](int x, int y, int z) { return (*sign)(o[0] + x, o[1] + y, o[2] + z); });
+  ImplicitSignSource src(domain.levels,
+                         [sign, o](int x, int y, int z) { return (*sign)(o[0] + x, o[1] + y, o[2] + z); });
   return buildSignOctree(domain, src.surfaceCells(), src);
 }
 

@@ -112,8 +112,8 @@ TEST_CASE("the narrow band holds every point closer than the half width, at its 
   std::vector<openvdb::Vec3I> vt;
   for (const auto& t : s.triangles) vt.emplace_back(t[0], t[1], t[2]);
   openvdb::initialize();
-  const auto vdb = openvdb::tools::meshToLevelSet<openvdb::FloatGrid>(*openvdb::math::Transform::createLinearTransform(1.0),
-                                                                       vp, vt, w);
+  const auto vdb = openvdb::tools::meshToLevelSet<openvdb::FloatGrid>(
+      *openvdb::math::Transform::createLinearTransform(1.0), vp, vt, w);
   auto acc = vdb->getConstAccessor();
   std::size_t inBand = 0, inexact = 0, missing = 0, extra = 0, vdbInexact = 0;
   double worst = 0, sum = 0, vdbWorst = 0, vdbSum = 0;
@@ -145,7 +145,8 @@ TEST_CASE("the narrow band holds every point closer than the half width, at its 
         }
       }
   INFO(inBand << " points in the band; isoz: " << inexact << " inexact, mean error " << sum / inBand << ", worst "
-              << worst << "; OpenVDB: " << vdbInexact << " inexact, mean " << vdbSum / inBand << ", worst " << vdbWorst);
+              << worst << "; OpenVDB: " << vdbInexact << " inexact, mean " << vdbSum / inBand << ", worst "
+              << vdbWorst);
   CHECK(inBand > 2500);
   CHECK(missing == 0);
   CHECK(extra == 0);

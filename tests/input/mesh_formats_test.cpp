@@ -52,10 +52,16 @@ std::string joinLines(const std::vector<std::string>& lines, const std::string& 
 }
 
 std::vector<std::string> plyHeader(const Shape& s, const std::string& format) {
-  return {"ply", "format " + format + " 1.0", "comment written by mesh_formats_test",
-          "element vertex " + std::to_string(s.points.size()), "property float x", "property float y",
-          "property float z", "element face " + std::to_string(s.triangles.size()),
-          "property list uchar int vertex_indices", "end_header"};
+  return {"ply",
+          "format " + format + " 1.0",
+          "comment written by mesh_formats_test",
+          "element vertex " + std::to_string(s.points.size()),
+          "property float x",
+          "property float y",
+          "property float z",
+          "element face " + std::to_string(s.triangles.size()),
+          "property list uchar int vertex_indices",
+          "end_header"};
 }
 
 std::string asciiPly(const Shape& s, const std::string& eol) {
@@ -93,7 +99,8 @@ std::string obj(const Shape& s, const std::string& eol) {
 }
 
 std::string off(const Shape& s, const std::string& eol) {
-  std::vector<std::string> lines = {"OFF", std::to_string(s.points.size()) + " " + std::to_string(s.triangles.size()) + " 0"};
+  std::vector<std::string> lines = {"OFF",
+                                    std::to_string(s.points.size()) + " " + std::to_string(s.triangles.size()) + " 0"};
   for (const auto& p : s.points) lines.push_back(num(p[0]) + " " + num(p[1]) + " " + num(p[2]));
   for (const auto& t : s.triangles)
     lines.push_back("3 " + std::to_string(t[0]) + " " + std::to_string(t[1]) + " " + std::to_string(t[2]));
@@ -239,9 +246,7 @@ void requireOneLineError(const std::string& path, const std::string& words) {
   std::string message;
   try {
     encodeFile(path);
-  } catch (const isoz::InputError& e) {
-    message = e.what();
-  }
+  } catch (const isoz::InputError& e) { message = e.what(); }
   CAPTURE(message);
   REQUIRE(!message.empty());
   CHECK(message.find('\n') == std::string::npos);

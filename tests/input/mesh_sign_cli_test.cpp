@@ -17,10 +17,13 @@ TEST_CASE("isoz encode: a sheet is encoded as a shell and said so; --sign and --
   CHECK(r.status == 0);
   CHECK_THAT(r.out, Catch::Contains("isoz: mesh: open (1 hole, 3 boundary edges): no volume enclosed (no point has "
                                     "winding number >= 0.5): encoded as a thin shell |distance| <= 0.5 voxel"));
-  CHECK_THAT(r.out, Catch::Contains("coverage        100.0% of the mesh's area within 2 voxels of the encoded surface"));
+  CHECK_THAT(r.out,
+             Catch::Contains("coverage        100.0% of the mesh's area within 2 voxels of the encoded surface"));
   r = runIsoz("encode " + face + " -o " + out + " --resolution 32 --sign shell --shell 1.5");
   CHECK(r.status == 0);
-  CHECK_THAT(r.out, Catch::Contains("encoded as a thin shell |distance| <= 1.5 voxels (--shell W sets the half-width) (--sign shell)"));
+  CHECK_THAT(r.out,
+             Catch::Contains(
+                 "encoded as a thin shell |distance| <= 1.5 voxels (--shell W sets the half-width) (--sign shell)"));
   // Forced flood fill: the sheet encloses nothing, and the error says so.
   r = runIsoz("encode " + face + " -o " + out + " --resolution 32 --sign closed");
   CHECK(r.status == 1);

@@ -4,8 +4,8 @@
 #include <cmath>
 
 #include "input_test_support.h"
-#include "isoz/levelset/level_set_output.h"
 #include "isoz/input/mesh_input.h"
+#include "isoz/levelset/level_set_output.h"
 
 using namespace isoz;
 using namespace isoz::test;
@@ -103,8 +103,8 @@ TEST_CASE("writeLevelSetVdb scan-converts on the header's lattice", "[input][mes
   auto valueAt = [&](double x, double y, double z) {
     return acc.getValue(grid->transform().worldToIndexCellCentered(openvdb::Vec3d(x, y, z)));
   };
-  CHECK(valueAt(0.8, 0.3, 1.2) < 0);    // centre, deep inside
-  CHECK(valueAt(2.5, 0.3, 1.2) > 0);    // far outside
+  CHECK(valueAt(0.8, 0.3, 1.2) < 0);  // centre, deep inside
+  CHECK(valueAt(2.5, 0.3, 1.2) > 0);  // far outside
   // Index x = 5 and 6 are world x = 0.26 and 0.31, either side of the face x = 0.3;
   // the values are their signed distances to it.
   CHECK(acc.getValue(Coord(5, 6, 23)) == Approx(0.04).margin(1e-5));

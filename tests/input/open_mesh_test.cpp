@@ -28,11 +28,11 @@ using namespace isoz::test;
 namespace {
 
 struct Fidelity {
-  double inputCovered = 0;    // share of the input's area samples within 2 voxels of the decoded surface
-  double decodedNear = 0;     // share of the decoded vertices within 2 voxels of the input
+  double inputCovered = 0;  // share of the input's area samples within 2 voxels of the decoded surface
+  double decodedNear = 0;   // share of the decoded vertices within 2 voxels of the input
   MeshTopology topology;
   std::string note;
-  double coverage = -1;       // the encoder's own figure
+  double coverage = -1;  // the encoder's own figure
   std::vector<std::string> warnings;
 };
 
@@ -56,7 +56,8 @@ std::vector<Vec3> areaSamples(const std::vector<Vec3>& p, const std::vector<std:
   std::vector<Vec3> out;
   for (int k = 0; k < n; ++k) {
     const double at = u01(rng) * cumulative.back();
-    const std::size_t i = std::min<std::size_t>(t.size() - 1, std::upper_bound(cumulative.begin(), cumulative.end(), at) - cumulative.begin() - 1);
+    const std::size_t i = std::min<std::size_t>(
+        t.size() - 1, std::upper_bound(cumulative.begin(), cumulative.end(), at) - cumulative.begin() - 1);
     double a = u01(rng), b = u01(rng);
     if (a + b > 1) a = 1 - a, b = 1 - b;
     const Vec3 &o = p[t[i][0]], e1 = sub(p[t[i][1]], o), e2 = sub(p[t[i][2]], o);
@@ -82,7 +83,8 @@ Fidelity encodeDecode(const std::string& path, const InputOptions& options,
   f.warnings = in.warnings;
   std::vector<Vec3> positions;
   const BuiltOctree built = buildOctreeAndPlace(in, Placement::Qef, positions);
-  const std::vector<std::uint8_t> bytes = encodeStream(built.octree, built.header, EncodeOptions{}, nullptr, &positions);
+  const std::vector<std::uint8_t> bytes =
+      encodeStream(built.octree, built.header, EncodeOptions{}, nullptr, &positions);
   const DecodedSurface d = decodeSurface(bytes.data(), bytes.size());
   f.topology = computeTopology(d.mesh);
 
@@ -91,7 +93,8 @@ Fidelity encodeDecode(const std::string& path, const InputOptions& options,
   for (std::size_t i = 0; i < pf.size(); ++i) pf[i] = {soup.points[i][0], soup.points[i][1], soup.points[i][2]};
   const std::vector<Vec3> inputPoints = toVec3(pf);
   std::vector<metrics::Triangle> inputTris(soup.triangles.size());
-  for (std::size_t i = 0; i < inputTris.size(); ++i) inputTris[i] = {soup.triangles[i][0], soup.triangles[i][1], soup.triangles[i][2]};
+  for (std::size_t i = 0; i < inputTris.size(); ++i)
+    inputTris[i] = {soup.triangles[i][0], soup.triangles[i][1], soup.triangles[i][2]};
   const PolygonMesh decoded = triangulated(d.mesh);
   std::vector<metrics::Triangle> decodedTris(decoded.faceCount());
   for (std::size_t i = 0; i < decodedTris.size(); ++i) {
@@ -101,7 +104,9 @@ Fidelity encodeDecode(const std::string& path, const InputOptions& options,
   const metrics::TriangleIndex toDecoded(decoded.positions, decodedTris, {0, 0, 0}, 10.0);
   const metrics::TriangleIndex toInput(inputPoints, inputTris, {0, 0, 0}, 10.0);
   std::vector<Vec3> samples = areaSamples(inputPoints, inputTris, 4000);
-  if (counts) samples.erase(std::remove_if(samples.begin(), samples.end(), [&](const Vec3& q) { return !counts(q); }), samples.end());
+  if (counts)
+    samples.erase(std::remove_if(samples.begin(), samples.end(), [&](const Vec3& q) { return !counts(q); }),
+                  samples.end());
   f.inputCovered = shareWithin(toDecoded, samples, 2 * voxel);
   f.decodedNear = shareWithin(toInput, d.mesh.positions, 2 * voxel);
   return f;
@@ -140,10 +145,12 @@ TEST_CASE("Open meshes: spheres with holes of several sizes are closed by caps a
   }
 }
 
-TEST_CASE("Open sheets: a single face and a fan of non-manifold pages encode as a thin shell", "[input][mesh][winding]") {
+TEST_CASE("Open sheets: a single face and a fan of non-manifold pages encode as a thin shell",
+          "[input][mesh][winding]") {
   ScratchDir dir;
   TestMesh fan;  // four pages on the edge x = y = 0, 0 <= z <= 1 (an edge of four faces)
-  fan.points = {{0, 0, 0}, {0, 0, 1}, {1, 0, 0}, {1, 0, 1}, {0, 1, 0}, {0, 1, 1}, {-1, 0, 0}, {-1, 0, 1}, {0, -1, 0}, {0, -1, 1}};
+  fan.points = {{0, 0, 0}, {0, 0, 1},  {1, 0, 0},  {1, 0, 1},  {0, 1, 0},
+                {0, 1, 1}, {-1, 0, 0}, {-1, 0, 1}, {0, -1, 0}, {0, -1, 1}};
   for (std::uint32_t p = 0; p < 4; ++p) {
     fan.triangles.push_back({0, 2 + 2 * p, 3 + 2 * p});
     fan.triangles.push_back({0, 3 + 2 * p, 1});
@@ -189,8 +196,8 @@ TEST_CASE("Soups, flipped components and self-intersecting unions are signed by 
   TestMesh unionMesh = uvSphere(1.0, {0, 0, 0}, 32, 64);
   unionMesh.append(uvSphere(0.8, {0.9, 0.2, 0}, 28, 56));
   unionMesh.append(uvSphere(0.5, {0.0, 0.0, 0.9}, 20, 40, 0.5));
-  for (const auto& [name, mesh] : {std::pair<std::string, TestMesh>{"soup.off", soup}, {"flipped.off", flipped},
-                                   {"union.off", unionMesh}}) {
+  for (const auto& [name, mesh] :
+       {std::pair<std::string, TestMesh>{"soup.off", soup}, {"flipped.off", flipped}, {"union.off", unionMesh}}) {
     CAPTURE(name);
     writeText(dir.file(name), mesh.off());
     // The union's walls inside the other spheres are inside the solid: not

@@ -61,7 +61,8 @@ Shape torus(int n, double R, double r) {
     const double u = 2 * kPi * u01(rng), v = 2 * kPi * u01(rng);
     if (u01(rng) * (R + r) > R + r * std::cos(v)) continue;  // area element (R + r cos v)
     const Vec3 nrm{std::cos(u) * std::cos(v), std::sin(u) * std::cos(v), std::sin(v)};
-    s.points.push_back({{(R + r * std::cos(v)) * std::cos(u), (R + r * std::cos(v)) * std::sin(u), r * std::sin(v)}, nrm});
+    s.points.push_back(
+        {{(R + r * std::cos(v)) * std::cos(u), (R + r * std::cos(v)) * std::sin(u), r * std::sin(v)}, nrm});
   }
   s.distance = [R, r](const Vec3& q) { return std::abs(std::hypot(std::hypot(q[0], q[1]) - R, q[2]) - r); };
   return s;
@@ -106,7 +107,8 @@ Result encodeDecode(const std::string& path, const Shape& s, int resolution) {
   r.note = in.notes.empty() ? "" : in.notes.front();
   std::vector<Vec3> positions;
   const BuiltOctree built = buildOctreeAndPlace(in, Placement::Qef, positions);
-  const std::vector<std::uint8_t> bytes = encodeStream(built.octree, built.header, EncodeOptions{}, nullptr, &positions);
+  const std::vector<std::uint8_t> bytes =
+      encodeStream(built.octree, built.header, EncodeOptions{}, nullptr, &positions);
   const DecodedSurface d = decodeSurface(bytes.data(), bytes.size());
   r.topology = computeTopology(d.mesh);
   const PolygonMesh decoded = triangulated(d.mesh);
@@ -145,15 +147,18 @@ TEST_CASE("Point clouds: a sphere and a torus sampled with outward normals decod
   writeText(dir.file("torus.obj"), obj(ring));
   SECTION("sphere, PLY") { checkSolid(encodeDecode(dir.file("sphere.ply"), ball, 64), ball); }
   SECTION("torus, PLY") { checkSolid(encodeDecode(dir.file("torus.ply"), ring, 64), ring); }
-  SECTION("torus, OBJ (vn matched to v one to one)") { checkSolid(encodeDecode(dir.file("torus.obj"), ring, 64), ring); }
+  SECTION("torus, OBJ (vn matched to v one to one)") {
+    checkSolid(encodeDecode(dir.file("torus.obj"), ring, 64), ring);
+  }
 }
 
 TEST_CASE("Point clouds: a sphere scanned with a hole is closed by a cap", "[input][mesh][winding][pointcloud]") {
   ScratchDir dir;
   Shape holed = sphere(20000);
   const double rim = 0.7;  // no points above z = 0.7
-  holed.points.erase(std::remove_if(holed.points.begin(), holed.points.end(), [&](const Oriented& o) { return o.p[2] > rim; }),
-                     holed.points.end());
+  holed.points.erase(
+      std::remove_if(holed.points.begin(), holed.points.end(), [&](const Oriented& o) { return o.p[2] > rim; }),
+      holed.points.end());
   writeText(dir.file("holed.ply"), ply(holed, true));
   const Result r = encodeDecode(dir.file("holed.ply"), holed, 64);
   CHECK(r.pointsNear >= 0.99);

@@ -75,7 +75,7 @@ constexpr int NX = 21, NY = 13, NZ = 30;
 
 double field(int x, int y, int z) {
   const double d = std::sqrt((x - 11.2) * (x - 11.2) + (y - 6.1) * (y - 6.1) + (z - 18.4) * (z - 18.4));
-  double v = 100 - 12 * d;   // ball: high inside
+  double v = 100 - 12 * d;      // ball: high inside
   if (x <= 2 && z < 6) v = 80;  // slab on the volume boundary
   return v;
 }
@@ -87,11 +87,14 @@ std::vector<std::uint8_t> encode(SampleType type, double scale, double bias) {
       for (int x = 0; x < NX; ++x) {
         const double v = field(x, y, z) * scale + bias;
         switch (type) {
-          case SampleType::U8: bytes.push_back(std::uint8_t(std::clamp(v, 0.0, 255.0))); break;
+          case SampleType::U8:
+            bytes.push_back(std::uint8_t(std::clamp(v, 0.0, 255.0)));
+            break;
           case SampleType::I16:
           case SampleType::U16: {
-            const std::uint16_t u = type == SampleType::I16 ? std::uint16_t(std::int16_t(std::clamp(v, -32768.0, 32767.0)))
-                                                            : std::uint16_t(std::clamp(v, 0.0, 65535.0));
+            const std::uint16_t u = type == SampleType::I16
+                                        ? std::uint16_t(std::int16_t(std::clamp(v, -32768.0, 32767.0)))
+                                        : std::uint16_t(std::clamp(v, 0.0, 65535.0));
             bytes.push_back(std::uint8_t(u & 0xFF));
             bytes.push_back(std::uint8_t(u >> 8));
             break;
@@ -128,8 +131,7 @@ TEST_CASE("raw volumes load with the file's signs everywhere and its samples nea
       for (Inside side : {Inside::Above, Inside::Below}) {
         CAPTURE(c.suffix, gz, int(side));
         const std::vector<std::uint8_t> bytes = encode(c.type, c.scale, c.bias);
-        const std::string path =
-            dir.file(std::string("vol_21x13x30_") + c.suffix + ".raw" + (gz ? ".gz" : ""));
+        const std::string path = dir.file(std::string("vol_21x13x30_") + c.suffix + ".raw" + (gz ? ".gz" : ""));
         gz ? writeGz(path, bytes) : writeBytes(path, bytes);
         std::vector<float> expect(std::size_t(NX) * NY * NZ);
         decodeSamples(bytes.data(), expect.size(), c.type, expect.data());

@@ -68,7 +68,8 @@ void checkModel(const InputGrid& in) {
 }  // namespace
 
 TEST_CASE("shipped .vdb level sets", "[input][data][vdb]") {
-  for (const char* name : {"sphere.vdb", "cube.vdb", "bunny_watertight_ls_256.vdb", "armadillo_ls_256.vdb", "eight_ls_128.vdb"}) {
+  for (const char* name :
+       {"sphere.vdb", "cube.vdb", "bunny_watertight_ls_256.vdb", "armadillo_ls_256.vdb", "eight_ls_128.vdb"}) {
     CAPTURE(name);
     const InputGrid in = loadInput(kData + "/vdb/" + name);
     CHECK(in.source == SourceKind::LevelSet);
@@ -100,8 +101,8 @@ TEST_CASE("shipped meshes scan-convert into the requested resolution", "[input][
     const char* file;
     int resolution;
   };
-  for (const M& m : {M{"sphere_162v.off", 64}, M{"eight.off", 128}, M{"armadillo_26k.off.gz", 64}, M{"feline_5k.obj", 64},
-                     M{"horse.ply.gz", 32}}) {
+  for (const M& m : {M{"sphere_162v.off", 64}, M{"eight.off", 128}, M{"armadillo_26k.off.gz", 64},
+                     M{"feline_5k.obj", 64}, M{"horse.ply.gz", 32}}) {
     CAPTURE(m.file);
     InputOptions opt;
     opt.resolution = m.resolution;
@@ -133,9 +134,11 @@ void bench(const std::string& path, InputOptions opt) {
   const double load = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const double afterLoad = peakMiB();
   const BuiltOctree built = buildOctree(in);
-  std::printf("%s: load %.3f s, build %.3f s, %zu surface cells, %zu cells, depth %d, %zu leaves in the grid, peak RSS %.0f MiB after load, %.0f MiB after build\n",
-              path.substr(path.rfind('/') + 1).c_str(), load, built.stats.seconds, built.stats.surfaceCells,
-              built.octree.cellCount(), built.octree.depth(), std::size_t(in.grid->tree().leafCount()), afterLoad, peakMiB());
+  std::printf(
+      "%s: load %.3f s, build %.3f s, %zu surface cells, %zu cells, depth %d, %zu leaves in the grid, peak RSS %.0f "
+      "MiB after load, %.0f MiB after build\n",
+      path.substr(path.rfind('/') + 1).c_str(), load, built.stats.seconds, built.stats.surfaceCells,
+      built.octree.cellCount(), built.octree.depth(), std::size_t(in.grid->tree().leafCount()), afterLoad, peakMiB());
 }
 
 }  // namespace

@@ -127,7 +127,8 @@ void checkBuilt(const InputGrid& in, const openvdb::CoordBBox& region) {
     opt.brickSurfaceCells = std::max<std::size_t>(built.stats.surfaceCells / 16, 1);  // several bricks
     InputGrid again = in;
     std::vector<Vec3> brickPositions;
-    BuiltBricks bricks = buildBricksAndPlace(again, placement, BrickChoice{-1, opt.brickSurfaceCells, 2}, brickPositions);
+    BuiltBricks bricks =
+        buildBricksAndPlace(again, placement, BrickChoice{-1, opt.brickSurfaceCells, 2}, brickPositions);
     CHECK(!again.grid);
     CHECK(brickPositions == expected);
     CHECK(bricks.meshVertices == meshVertexCount(built.octree));
@@ -211,7 +212,8 @@ TEST_CASE("the header carries the grid's affine transform", "[input][transform]"
   in.grid = grid;
   const BuiltOctree built = buildOctree(in);
   CHECK(!built.header.transform.isScaleTranslate());
-  for (const Coord& ijk : {Coord(0, 0, 0), Coord(1, 0, 0), Coord(0, 1, 0), Coord(0, 0, 1), Coord(3, -4, 5), Coord(-70, 12, 9)}) {
+  for (const Coord& ijk :
+       {Coord(0, 0, 0), Coord(1, 0, 0), Coord(0, 1, 0), Coord(0, 0, 1), Coord(3, -4, 5), Coord(-70, 12, 9)}) {
     const openvdb::Vec3d w = grid->transform().indexToWorld(ijk);
     const auto a = built.header.transform.apply(ijk.x(), ijk.y(), ijk.z());
     for (int i = 0; i < 3; ++i) CHECK(a[i] == Approx(w[i]).margin(1e-12));

@@ -109,7 +109,8 @@ TEST_CASE("with no level set the first float grid is taken; a fog volume default
   CHECK(in.inside == isoz::Inside::Above);
   const std::string notes = joined(in.notes);
   CAPTURE(notes);
-  CHECK_THAT(notes, Contains("no level set") && Contains("'vel' (unknown, vec3s)") && Contains("fog volume: --iso 0.5 --inside above"));
+  CHECK_THAT(notes, Contains("no level set") && Contains("'vel' (unknown, vec3s)") &&
+                        Contains("fog volume: --iso 0.5 --inside above"));
   // Its surface is the density's one-half crossing. sdfToFogVolume makes
   // the fog -distance / 1.5 (three voxels of 0.5) inside the radius-3 sphere:
   // one half at distance -0.75, a sphere of diameter 4.5.
@@ -143,7 +144,8 @@ TEST_CASE("errors about the chosen grid list the file's grids and name --grid", 
   o.gridName = "vel";
   CHECK_THROWS_WITH(isoz::loadInput(path, o), Contains("not float") && Contains("'vel' (unknown, vec3s)"));
   o.gridName = "pressure";
-  CHECK_THROWS_WITH(isoz::loadInput(path, o), Contains("no grid named 'pressure'") && Contains("'surface' (level set, float)"));
+  CHECK_THROWS_WITH(isoz::loadInput(path, o),
+                    Contains("no grid named 'pressure'") && Contains("'surface' (level set, float)"));
   // The density at the level-set convention: its zero background is inside.
   o.gridName = "density";
   o.iso = 0;
@@ -153,7 +155,8 @@ TEST_CASE("errors about the chosen grid list the file's grids and name --grid", 
   // Above every value: nothing is inside.
   o.iso = 2;
   o.inside = isoz::Inside::Above;
-  CHECK_THROWS_WITH(isoz::buildOctree(isoz::loadInput(path, o)), Contains("no point") && Contains(grids) && Contains("--grid NAME"));
+  CHECK_THROWS_WITH(isoz::buildOctree(isoz::loadInput(path, o)),
+                    Contains("no point") && Contains(grids) && Contains("--grid NAME"));
   // A file with one grid has nothing to choose from: no listing.
   const std::string alone = dir.file("alone.vdb");
   isoz::test::writeVdb(alone, {density()});

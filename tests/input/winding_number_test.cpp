@@ -22,7 +22,8 @@ WindingNumber::Vec3 randomPoint(std::mt19937& rng, double lo, double hi) {
 
 }  // namespace
 
-TEST_CASE("Winding number: 1 inside and 0 outside a closed sphere, -1 inside it turned inside out", "[input][winding]") {
+TEST_CASE("Winding number: 1 inside and 0 outside a closed sphere, -1 inside it turned inside out",
+          "[input][winding]") {
   TestMesh sphere = uvSphere(1.0, {0, 0, 0}, 24, 48);
   const WindingNumber w(sphere.points, sphere.triangles);
   std::mt19937 rng(1);
@@ -70,7 +71,7 @@ TEST_CASE("Winding number: the tree agrees with the exact sum near and far from 
     CHECK(w(q) == Approx(w.exact(q)).margin(0.01));
   }
   // Through the hole, w falls smoothly from inside to outside.
-  CHECK(w({0, 0, 0}) > 0.6);   // the centre: most of the sphere is around it
+  CHECK(w({0, 0, 0}) > 0.6);    // the centre: most of the sphere is around it
   CHECK(w({0, 0, 1.5}) < 0.2);  // above the hole, outside
 }
 
@@ -79,9 +80,11 @@ TEST_CASE("Winding number on the shared scans: signs agree with the exact sum ex
   for (const char* file : {"meshes/bun_zipper.ply.gz", "meshes/armadillo_26k.off.gz", "meshes/dragon_10k.obj"}) {
     const input::TriangleSoup soup = input::readMeshFile(sharedData(file));
     std::vector<std::array<float, 3>> points(soup.points.size());
-    for (std::size_t i = 0; i < points.size(); ++i) points[i] = {soup.points[i][0], soup.points[i][1], soup.points[i][2]};
+    for (std::size_t i = 0; i < points.size(); ++i)
+      points[i] = {soup.points[i][0], soup.points[i][1], soup.points[i][2]};
     std::vector<std::array<std::uint32_t, 3>> tris(soup.triangles.size());
-    for (std::size_t i = 0; i < tris.size(); ++i) tris[i] = {soup.triangles[i][0], soup.triangles[i][1], soup.triangles[i][2]};
+    for (std::size_t i = 0; i < tris.size(); ++i)
+      tris[i] = {soup.triangles[i][0], soup.triangles[i][1], soup.triangles[i][2]};
     const WindingNumber w(points, tris);
     // Band voxels at resolution 256: points within 3 voxels of the surface,
     // on the lattice, near random vertices (every query's exact sum costs
@@ -100,7 +103,8 @@ TEST_CASE("Winding number on the shared scans: signs agree with the exact sum ex
       for (int a = 0; a < 3; ++a) q[a] = lo[a] + (std::round((p[a] - lo[a]) / voxel) + step(rng) + 0.5) * voxel;
       const double fast = w(q), exact = w.exact(q);
       ++queries;
-      if ((fast >= 0.5) == (exact >= 0.5)) ++agree;
+      if ((fast >= 0.5) == (exact >= 0.5))
+        ++agree;
       else {
         INFO(file << ": fast " << fast << ", exact " << exact);
         CHECK(std::abs(exact - 0.5) < 0.02);

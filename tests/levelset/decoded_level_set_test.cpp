@@ -32,8 +32,10 @@ openvdb::FloatGrid::Ptr sampledLevelSet(const Sdf& sdf, double voxel, const open
   auto acc = g->getAccessor();
   for (auto it = box.begin(); it; ++it) {
     const float d = float(sdf(g->transform().indexToWorld(*it)));
-    if (std::fabs(d) < w) acc.setValue(*it, d);
-    else acc.setValueOff(*it, d < 0 ? -w : w);
+    if (std::fabs(d) < w)
+      acc.setValue(*it, d);
+    else
+      acc.setValueOff(*it, d < 0 ? -w : w);
   }
   openvdb::tools::pruneLevelSet(g->tree());
   return g;
@@ -116,9 +118,9 @@ TEST_CASE("the band brick by brick is the whole mesh's band", "[levelset]") {
     if (e > 1e-3) ++differ, nearer += std::fabs(*it) < std::fabs(v);
   }
   const std::size_t active = std::size_t(g.activeVoxelCount());
-  INFO(active << " band voxels (before " << before->activeVoxelCount() << "), " << missing << " not in the band before, "
-              << differ << " differ by more than 0.001 voxels (" << nearer << " of them nearer now), at worst by "
-              << worst << " voxels");
+  INFO(active << " band voxels (before " << before->activeVoxelCount() << "), " << missing
+              << " not in the band before, " << differ << " differ by more than 0.001 voxels (" << nearer
+              << " of them nearer now), at worst by " << worst << " voxels");
   CHECK(double(missing) <= 5e-4 * double(active));
   CHECK(std::fabs(double(active) - double(before->activeVoxelCount())) <= 5e-4 * double(active));
   // Piece by piece the expansion is misled less (6.6% of this band differs
@@ -161,8 +163,10 @@ TEST_CASE("the band is the exact distance of a sphere and a torus, to a fiftieth
     REQUIRE(out.surface.decoded.bricksDecoded > 1);
     double rms = 0, worst = 0;
     std::size_t n = 0;
-    if (shape) bandError(*out.grid, torus, rms, worst, n);
-    else bandError(*out.grid, sphere, rms, worst, n);
+    if (shape)
+      bandError(*out.grid, torus, rms, worst, n);
+    else
+      bandError(*out.grid, sphere, rms, worst, n);
     INFO("band voxels " << n << ", RMS " << rms << " voxels, max " << worst);
     REQUIRE(n > std::size_t(0.9 * double(input->activeVoxelCount())));
     CHECK(rms <= 0.02);
@@ -201,8 +205,8 @@ TEST_CASE("the level set's inside voxels and tiles are the decoded octree's", "[
 
 TEST_CASE("the level set's half width and background are the user's", "[levelset]") {
   openvdb::initialize();
-  const std::vector<std::uint8_t> bytes =
-      test::encodeLevelSet(openvdb::tools::createLevelSetSphere<openvdb::FloatGrid>(20.2f, openvdb::Vec3f(0.f), 1.0f), 3);
+  const std::vector<std::uint8_t> bytes = test::encodeLevelSet(
+      openvdb::tools::createLevelSetSphere<openvdb::FloatGrid>(20.2f, openvdb::Vec3f(0.f), 1.0f), 3);
   const DecodedLevelSet standard = decodeLevelSet(bytes.data(), bytes.size(), {});
   LevelSetOptions o;
   o.halfWidth = 2;
@@ -230,8 +234,8 @@ TEST_CASE("the level set's half width and background are the user's", "[levelset
 
 TEST_CASE("the level set does not depend on the thread count", "[levelset]") {
   openvdb::initialize();
-  const std::vector<std::uint8_t> bytes =
-      test::encodeLevelSet(openvdb::tools::createLevelSetSphere<openvdb::FloatGrid>(25.7f, openvdb::Vec3f(0.4f), 1.0f), 3);
+  const std::vector<std::uint8_t> bytes = test::encodeLevelSet(
+      openvdb::tools::createLevelSetSphere<openvdb::FloatGrid>(25.7f, openvdb::Vec3f(0.4f), 1.0f), 3);
   DecodeOptions one;
   one.threads = 1;
   const DecodedLevelSet a = decodeLevelSet(bytes.data(), bytes.size(), one);
@@ -239,7 +243,8 @@ TEST_CASE("the level set does not depend on the thread count", "[levelset]") {
   REQUIRE(a.grid->activeVoxelCount() == b.grid->activeVoxelCount());
   auto acc = b.grid->getConstAccessor();
   std::size_t differ = 0;
-  for (auto it = a.grid->cbeginValueOn(); it; ++it) differ += !acc.isValueOn(it.getCoord()) || acc.getValue(it.getCoord()) != *it;
+  for (auto it = a.grid->cbeginValueOn(); it; ++it)
+    differ += !acc.isValueOn(it.getCoord()) || acc.getValue(it.getCoord()) != *it;
   CHECK(differ == 0);
 }
 

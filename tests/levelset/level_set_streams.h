@@ -12,7 +12,8 @@
 
 namespace isoz::test {
 
-inline std::vector<std::uint8_t> encodeLevelSet(openvdb::FloatGrid::Ptr grid, int brickLevel, const std::string& name = "") {
+inline std::vector<std::uint8_t> encodeLevelSet(openvdb::FloatGrid::Ptr grid, int brickLevel,
+                                                const std::string& name = "") {
   InputGrid in = inputFromGrid(grid);
   if (!name.empty()) in.name = name;
   std::vector<Vec3> positions;

@@ -52,10 +52,11 @@ std::vector<std::uint8_t> bricksStream(int brickLevel, bool geometry) {
 // the set-apart polygons, which use vertices of several bricks.
 std::vector<std::uint8_t> doubledEdgesStream(int shape) {
   const SignOctree octree =
-      shape ? implicitOctree(6, [](double x, double y, double z) {
-        return std::fabs(std::fmod(x + 0.5 * y + 0.25 * z, 7.0) - 3.5) < 0.6 && x > 2 && y > 2 && z > 2 && x < 62 &&
-               y < 62 && z < 62;
-      })
+      shape ? implicitOctree(6,
+                             [](double x, double y, double z) {
+                               return std::fabs(std::fmod(x + 0.5 * y + 0.25 * z, 7.0) - 3.5) < 0.6 && x > 2 && y > 2 &&
+                                      z > 2 && x < 62 && y < 62 && z < 62;
+                             })
             : implicitOctree(6, gyroid(32, 29, 16));
   EncodeOptions opt;
   opt.brickLevel = 2;

@@ -214,9 +214,12 @@ TEST_CASE("sample budget and kinds follow the options", "[metrics]") {
 
 TEST_CASE("quads and polygons are measured as their triangulation", "[metrics]") {
   // Non-planar quads: the surface is the triangulation isoz::triangulated() makes.
-  const PolygonMesh quads = test::heightField(24, [](double x, double y) { return 0.2 * std::sin(5 * x) * std::cos(4 * y); });
-  const PolygonMesh third = test::transformed(test::heightField(17, [](double x, double y) { return 0.1 * x * y; }),
-                                              [](const Vec3& p) { return Vec3{p[0] * 1.1, p[1] * 0.9, p[2] + 0.15}; });
+  const PolygonMesh quads =
+      test::heightField(24, [](double x, double y) { return 0.2 * std::sin(5 * x) * std::cos(4 * y); });
+  const PolygonMesh third =
+      test::transformed(test::heightField(17, [](double x, double y) { return 0.1 * x * y; }), [](const Vec3& p) {
+        return Vec3{p[0] * 1.1, p[1] * 0.9, p[2] + 0.15};
+      });
   const DistanceReport q = surfaceDistance(quads, third), t = surfaceDistance(triangulated(quads), third);
   CHECK(q.a.triangles == 2 * 24 * 24);
   checkIdentical(q.aToB, t.aToB);

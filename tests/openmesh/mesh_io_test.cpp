@@ -56,7 +56,8 @@ PolygonMesh mixedMesh() {
   append(m, fourFacesOnAnEdge());
   append(m, bowtie());
   const std::uint32_t base = std::uint32_t(m.vertexCount());
-  for (int k = 0; k < 5; ++k) m.addVertex({10 + std::cos(k * 1.2566370614359172), std::sin(k * 1.2566370614359172), -1e-3});
+  for (int k = 0; k < 5; ++k)
+    m.addVertex({10 + std::cos(k * 1.2566370614359172), std::sin(k * 1.2566370614359172), -1e-3});
   m.addFace({base, base + 1, base + 2, base + 3, base + 4});
   m.addVertex({123.456, -7.0e-5, 1e4});  // unreferenced
   return m;
@@ -103,7 +104,7 @@ void checkSameMesh(const PolygonMesh& a, const PolygonMesh& b, bool binaryFloat)
 TEST_CASE("write then read keeps topology, faces and positions", "[mesh_io]") {
   const PolygonMesh mesh = mixedMesh();
   const MeshTopology before = computeTopology(mesh);
-  REQUIRE(before.nonmanifoldEdges == 1);   // the mesh really is one OpenMesh cannot hold
+  REQUIRE(before.nonmanifoldEdges == 1);  // the mesh really is one OpenMesh cannot hold
   REQUIRE(before.nonmanifoldVertices == 3);
   TempDir dir;
 
@@ -127,7 +128,8 @@ TEST_CASE("write then read keeps topology, faces and positions", "[mesh_io]") {
     MeshReadInfo info;
     const PolygonMesh back = readMesh(path, &info);
     CHECK(info.skippedFaces == 0);
-    CHECK(info.gzip == (std::string(c.name).size() > 3 && std::string(c.name).substr(std::string(c.name).size() - 3) == ".gz"));
+    CHECK(info.gzip ==
+          (std::string(c.name).size() > 3 && std::string(c.name).substr(std::string(c.name).size() - 3) == ".gz"));
     checkSameMesh(mesh, back, c.binaryFloat);
     checkSameTopology(before, computeTopology(back));
   }
@@ -294,17 +296,17 @@ TEST_CASE("mesh I/O errors are MeshIOError with the file name", "[mesh_io]") {
   auto message = [](auto&& f) {
     try {
       f();
-    } catch (const MeshIOError& e) {
-      return std::string(e.what());
-    }
+    } catch (const MeshIOError& e) { return std::string(e.what()); }
     return std::string("no MeshIOError");
   };
   const std::string unknown = dir.file("x.xyz");
   writeText(unknown, "hello");
-  CHECK_THAT(message([&] { readMesh(unknown); }), Catch::Contains("x.xyz") && Catch::Contains("unknown mesh file extension"));
+  CHECK_THAT(message([&] { readMesh(unknown); }),
+             Catch::Contains("x.xyz") && Catch::Contains("unknown mesh file extension"));
   CHECK_THAT(message([&] { writeMesh(mesh, dir.file("x.vtk")); }), Catch::Contains("unknown mesh file extension"));
   CHECK_THAT(message([&] { writeMesh(mesh, dir.file("x.stl")); }), Catch::Contains("unknown mesh file extension"));
-  CHECK_THAT(message([&] { readMesh(dir.file("missing.ply")); }), Catch::Contains("missing.ply") && Catch::Contains("cannot open"));
+  CHECK_THAT(message([&] { readMesh(dir.file("missing.ply")); }),
+             Catch::Contains("missing.ply") && Catch::Contains("cannot open"));
   CHECK_THAT(message([&] { readMesh(dir.path.string() + "/"); }), Catch::Contains("no mesh file extension"));
   CHECK_THAT(message([&] { readMesh(dir.file("x.gz")); }), Catch::Contains("no mesh file extension"));
   CHECK_THAT(message([&] { writeMesh(mesh, dir.file("no/such/folder/x.ply")); }), Catch::Contains("x.ply"));
@@ -313,7 +315,8 @@ TEST_CASE("mesh I/O errors are MeshIOError with the file name", "[mesh_io]") {
   CHECK_THAT(message([&] { readMesh(dir.file("garbage.ply")); }), Catch::Contains("garbage.ply"));
 
   writeText(dir.file("bad_index.off"), "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 7\n");
-  CHECK_THAT(message([&] { readMesh(dir.file("bad_index.off")); }), Catch::Contains("bad_index.off") && Catch::Contains("vertex 7"));
+  CHECK_THAT(message([&] { readMesh(dir.file("bad_index.off")); }),
+             Catch::Contains("bad_index.off") && Catch::Contains("vertex 7"));
 
   // A gzip stream cut in half.
   writeMesh(torusGrid(30, 30), dir.file("whole.off.gz"));
@@ -332,9 +335,7 @@ TEST_CASE("what OpenMesh's readers would lose silently is reported", "[mesh_io]"
   auto message = [](const std::string& path) {
     try {
       readMesh(path);
-    } catch (const MeshIOError& e) {
-      return std::string(e.what());
-    }
+    } catch (const MeshIOError& e) { return std::string(e.what()); }
     return std::string("no MeshIOError");
   };
   // An ascii PLY cut short: OpenMesh stops at the end and reports success.

@@ -25,7 +25,8 @@ inline void append(PolygonMesh& mesh, const PolygonMesh& part) {
 // counter-clockwise seen from outside.
 inline PolygonMesh cube(double size = 1, Vec3 o = {0, 0, 0}) {
   PolygonMesh m;
-  for (int i = 0; i < 8; ++i) m.addVertex({o[0] + size * (i & 1), o[1] + size * ((i >> 1) & 1), o[2] + size * ((i >> 2) & 1)});
+  for (int i = 0; i < 8; ++i)
+    m.addVertex({o[0] + size * (i & 1), o[1] + size * ((i >> 1) & 1), o[2] + size * ((i >> 2) & 1)});
   m.addFace({0, 2, 3, 1});  // -z
   m.addFace({4, 5, 7, 6});  // +z
   m.addFace({0, 1, 5, 4});  // -y
@@ -96,7 +97,8 @@ inline PolygonMesh moebius(int n) {
   for (int i = 0; i < n; ++i)
     for (int side = -1; side <= 1; side += 2) {
       const double u = 2 * pi * i / n, w = 0.5 * side;
-      s.addVertex({(2 + w * std::cos(u / 2)) * std::cos(u), (2 + w * std::cos(u / 2)) * std::sin(u), w * std::sin(u / 2)});
+      s.addVertex(
+          {(2 + w * std::cos(u / 2)) * std::cos(u), (2 + w * std::cos(u / 2)) * std::sin(u), w * std::sin(u / 2)});
     }
   for (int i = 0; i < n; ++i) {
     const std::uint32_t a0 = 2 * i, a1 = 2 * i + 1;

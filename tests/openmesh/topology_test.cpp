@@ -96,8 +96,8 @@ TEST_CASE("two cubes sharing one corner: components count edge-connectivity", "[
   CHECK(t.vertices == 15);
   CHECK(t.unreferencedVertices == 1);  // the old index 8
   CHECK(t.edges == 24);
-  CHECK(t.components == 2);            // shared vertex only: not edge-connected
-  CHECK(t.nonmanifoldVertices == 1);   // vertex 7: two separate fans
+  CHECK(t.components == 2);           // shared vertex only: not edge-connected
+  CHECK(t.nonmanifoldVertices == 1);  // vertex 7: two separate fans
   CHECK(t.nonmanifoldEdges == 0);
   CHECK(t.boundaryEdges == 0);
   CHECK(!t.manifold);
@@ -188,9 +188,9 @@ TEST_CASE("Moebius strip: not orientable", "[topology]") {
 
 TEST_CASE("unreferenced vertices and degenerate faces are reported apart", "[topology]") {
   PolygonMesh m = cube();
-  m.addVertex({5, 5, 5});   // unreferenced, outside the bounding box of the surface
-  m.addFace({0, 1, 0});     // degenerate: repeated vertex
-  m.addFace({2, 3});        // degenerate: two vertices
+  m.addVertex({5, 5, 5});  // unreferenced, outside the bounding box of the surface
+  m.addFace({0, 1, 0});    // degenerate: repeated vertex
+  m.addFace({2, 3});       // degenerate: two vertices
   const std::uint32_t lone = m.addVertex({0.5, 0.5, 0.5});
   m.addFace({lone, lone, 0});  // degenerate: its vertex 'lone' is in no other face
   const MeshTopology t = computeTopology(m);

@@ -150,9 +150,10 @@ TEST_CASE("a decode brick by brick gives decodeSurface's mesh: same vertices in 
   const std::vector<std::pair<const char*, InsideFn>> shapes = {
       {"sphere through the centre", sphere(32.0, 32.0, 32.0, 20.5)},
       {"gyroid (many handles, doubled edges on brick faces)", gyroid(32, 29, 16)},
-      {"thin slabs crossing every brick face", [](double x, double y, double z) {
-         return std::fabs(std::fmod(x + 0.5 * y + 0.25 * z, 7.0) - 3.5) < 0.6 && x > 2 && y > 2 && z > 2 &&
-                x < 62 && y < 62 && z < 62;
+      {"thin slabs crossing every brick face",
+       [](double x, double y, double z) {
+         return std::fabs(std::fmod(x + 0.5 * y + 0.25 * z, 7.0) - 3.5) < 0.6 && x > 2 && y > 2 && z > 2 && x < 62 &&
+                y < 62 && z < 62;
        }},
   };
   std::size_t faceVertices = 0;

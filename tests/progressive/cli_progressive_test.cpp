@@ -105,8 +105,8 @@ TEST_CASE("isoz rd writes the r/d CSV and SVG of a stream", "[cli][rd]") {
     const double roundingE4 = 1e4 * std::sqrt(3.0) * maxAbs * std::ldexp(1.0, -24) / diagonal;
     const auto& end = rows2.back();
     CHECK(std::stod(end[1]) == 1.0);
-    CHECK(std::stod(end[4]) <= roundingE4);  // rms_e4
-    CHECK(std::stod(end[5]) <= roundingE4);  // max_e4
+    CHECK(std::stod(end[4]) <= roundingE4);                 // rms_e4
+    CHECK(std::stod(end[5]) <= roundingE4);                 // max_e4
     CHECK(std::stod(rows2.front()[4]) > 100 * roundingE4);  // the first prefix is far from it
     for (std::size_t i = 0; i < rows2.size(); ++i) {
       CAPTURE(i);

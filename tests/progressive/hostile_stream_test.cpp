@@ -123,9 +123,7 @@ TEST_CASE("mutated streams with recomputed CRCs: one clear error, or a closed ma
         REQUIRE(t.closedOrientedManifold());
         whole = d.mesh;
         ++accepted;
-      } catch (const FormatError& e) {
-        ++refusedBy[checkOf(e.what())];
-      }
+      } catch (const FormatError& e) { ++refusedBy[checkOf(e.what())]; }
       // Brick by brick (its seam check sees the bricks' faces only, each
       // pair as soon as both are decoded, on one thread or two): the same
       // stream is accepted, with the same mesh, or refused.
@@ -150,8 +148,7 @@ TEST_CASE("mutated streams with recomputed CRCs: one clear error, or a closed ma
         const MeshTopology t = analyze(d.mesh);
         CAPTURE(prefix.maxBytes, t.summary());
         REQUIRE(t.watertight());
-      } catch (const FormatError&) {
-      }
+      } catch (const FormatError&) {}
     }
   }
   std::string tally = "accepted " + std::to_string(accepted);
@@ -246,7 +243,8 @@ TEST_CASE("an encoder refuses an octree with inside points on the domain boundar
   CHECK_THROWS_WITH(encodeStream(octree, {}), Catch::Contains("domain boundary"));
 }
 
-TEST_CASE("a header whose transform is not a number, or too large, is corrupt, and no encoder writes one", "[hostile]") {
+TEST_CASE("a header whose transform is not a number, or too large, is corrupt, and no encoder writes one",
+          "[hostile]") {
   const SignOctree octree = implicitOctree(4, torus(8, 8, 8, 4, 1.5));
   StreamHeader header;
   header.transform.affine[0] = 0.75;  // a scale: its f64 sits in the header payload
@@ -257,8 +255,8 @@ TEST_CASE("a header whose transform is not a number, or too large, is corrupt, a
   const double v = 0.75;
   std::memcpy(scale, &v, 8);
   const Region h = regionsOf(s).front();
-  const auto at = std::search(s.begin() + std::ptrdiff_t(h.payloadFrom), s.begin() + std::ptrdiff_t(h.payloadTo),
-                              scale, scale + 8);
+  const auto at =
+      std::search(s.begin() + std::ptrdiff_t(h.payloadFrom), s.begin() + std::ptrdiff_t(h.payloadTo), scale, scale + 8);
   REQUIRE(at != s.begin() + std::ptrdiff_t(h.payloadTo));
   const double nan = std::numeric_limits<double>::quiet_NaN();
   // A NaN, and a finite scale whose world coordinates overflow (fuzz_decode found it).
@@ -269,8 +267,10 @@ TEST_CASE("a header whose transform is not a number, or too large, is corrupt, a
     for (bool bricks : {false, true}) {
       CAPTURE(bad, bricks);
       try {
-        if (bricks) decodeSurfaceByBricks(t.data(), t.size());
-        else decodeSurface(t.data(), t.size());
+        if (bricks)
+          decodeSurfaceByBricks(t.data(), t.size());
+        else
+          decodeSurface(t.data(), t.size());
         FAIL("the transform was accepted");
       } catch (const FormatError& e) {
         CHECK(std::string(e.what()).find("grid transform maps the domain beyond") != std::string::npos);

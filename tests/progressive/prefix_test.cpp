@@ -10,13 +10,13 @@
 #include <filesystem>
 #include <map>
 
+#include <openvdb/tools/VolumeToMesh.h>
 #include "isoz/distance.h"
 #include "isoz/input.h"
 #include "isoz/input/vertex_placement.h"
 #include "isoz/mesh_io.h"
 #include "isoz/stream_decoder.h"
 #include "isoz/topology.h"
-#include <openvdb/tools/VolumeToMesh.h>
 #include "progressive/progressive_support.h"
 #include "support/quantisation_bound.h"
 #include "support/shapes.h"
@@ -52,7 +52,8 @@ PrefixReport checkAllPrefixes(const isoz::test::TestStream& t, int randomCuts, b
     for (std::size_t i = 0; i < t.positions.size(); ++i) {
       double d2 = 0;
       for (int k = 0; k < 3; ++k)
-        d2 += (full.decoded.vertexPositions[i][k] - t.positions[i][k]) * (full.decoded.vertexPositions[i][k] - t.positions[i][k]);
+        d2 += (full.decoded.vertexPositions[i][k] - t.positions[i][k]) *
+              (full.decoded.vertexPositions[i][k] - t.positions[i][k]);
       worst = std::max(worst, std::sqrt(d2));
     }
     CHECK(worst <= bound);
@@ -258,12 +259,8 @@ InputOptions iso(double v) {
 }  // namespace
 
 TEST_CASE("every prefix of synthetic shapes is watertight and agrees with the full decode", "[prefix]") {
-  SECTION("sphere") {
-    checkLevelTrend(checkAllPrefixes(syntheticStream(6, sphere(31.3, 32.6, 30.2, 20.5)), 50, true));
-  }
-  SECTION("torus") {
-    checkLevelTrend(checkAllPrefixes(syntheticStream(6, torus(32, 32, 32, 17, 6.5)), 50, true));
-  }
+  SECTION("sphere") { checkLevelTrend(checkAllPrefixes(syntheticStream(6, sphere(31.3, 32.6, 30.2, 20.5)), 50, true)); }
+  SECTION("torus") { checkLevelTrend(checkAllPrefixes(syntheticStream(6, torus(32, 32, 32, 17, 6.5)), 50, true)); }
   SECTION("nested shells") { checkAllPrefixes(syntheticStream(6, nestedShells(32, 6, 13, 22)), 50, false); }
   SECTION("gyroid, paper contexts") {
     checkAllPrefixes(syntheticStream(6, gyroid(32, 27, 14), ContextScheme::Paper), 50, false);
@@ -299,16 +296,18 @@ TEST_CASE("prefixes of meshes/triceratops.off at 96", "[prefix][shipped]") {
 // (tests/sanitize.sh): a gzipped PLY with holes, an OBJ, an open mesh (a cube
 // without its top: the scan conversion closes it), and an int16 volume, at a
 // resolution small enough for AddressSanitizer.
-TEST_CASE("prefixes of a gzipped PLY with holes, an OBJ, an open mesh and an int16 volume, small", "[prefix][shipped][small]") {
+TEST_CASE("prefixes of a gzipped PLY with holes, an OBJ, an open mesh and an int16 volume, small",
+          "[prefix][shipped][small]") {
   checkShipped("meshes/bun_zipper.ply.gz", resolution(24));
   checkShipped("meshes/feline_5k.obj", resolution(24));
   const std::string open = (std::filesystem::temp_directory_path() / "isoz_prefix_open_cube.off").string();
   {
     std::FILE* f = std::fopen(open.c_str(), "w");
     REQUIRE(f);
-    std::fputs("OFF\n8 10 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n0 0 1\n1 0 1\n1 1 1\n0 1 1\n"
-               "3 0 2 1\n3 0 3 2\n3 0 1 5\n3 0 5 4\n3 1 2 6\n3 1 6 5\n3 2 3 7\n3 2 7 6\n3 3 0 4\n3 3 4 7\n",
-               f);
+    std::fputs(
+        "OFF\n8 10 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n0 0 1\n1 0 1\n1 1 1\n0 1 1\n"
+        "3 0 2 1\n3 0 3 2\n3 0 1 5\n3 0 5 4\n3 1 2 6\n3 1 6 5\n3 2 3 7\n3 2 7 6\n3 3 0 4\n3 3 4 7\n",
+        f);
     std::fclose(f);
   }
   const Encoded e = encodeFile(open, resolution(16));
@@ -417,7 +416,8 @@ TEST_CASE("every byte of a small real stream decodes to a watertight surface", "
   CHECK(surfaces > bytes.size() / 2);
   CHECK(decoder.complete());
   CHECK(decoder.current().decoded.octree == e.octree);
-  std::printf("byte sweep: %zu bytes, %zu prefixes with a surface, %zu connectivities\n", bytes.size(), surfaces, meshes);
+  std::printf("byte sweep: %zu bytes, %zu prefixes with a surface, %zu connectivities\n", bytes.size(), surfaces,
+              meshes);
 }
 
 namespace {
@@ -484,7 +484,8 @@ TEST_CASE("decoded level sets and volumes against OpenVDB's mesh of the same gri
     d.samples = 20000;
     d.dropDegenerateFaces = true;
     const DistanceReport r = surfaceDistance(full.mesh, ref, d);
-    const double boundA = std::sqrt(3.0) * h + dq + la / std::sqrt(3.0), boundB = std::sqrt(3.0) * h + dq + lb / std::sqrt(3.0);
+    const double boundA = std::sqrt(3.0) * h + dq + la / std::sqrt(3.0),
+                 boundB = std::sqrt(3.0) * h + dq + lb / std::sqrt(3.0);
     CHECK(r.aToB.max <= boundA);
     CHECK(r.bToA.max <= boundB);
     CHECK(r.aToB.max > 0);
@@ -508,19 +509,22 @@ TEST_CASE("decoded level sets and volumes against OpenVDB's mesh of the same gri
             for (long dx = -1; dx <= 1; ++dx) {
               const auto it = byCell.find({c[0] + dx, c[1] + dy, c[2] + dz});
               if (it == byCell.end()) continue;
-              for (const Vec3& q : it->second) nearest = std::min(nearest, std::hypot(p[0] - q[0], p[1] - q[1], p[2] - q[2]));
+              for (const Vec3& q : it->second)
+                nearest = std::min(nearest, std::hypot(p[0] - q[0], p[1] - q[1], p[2] - q[2]));
             }
         worst = std::max(worst, nearest);
       }
       // The quantisation term from the bins the stream carries (tighter than dq).
-      const double bins = quantisationBound(streamGeometryParams(e.bytes, full.decoded.stats.bricks), EncodeOptions{}) * h;
+      const double bins =
+          quantisationBound(streamGeometryParams(e.bytes, full.decoded.stats.bricks), EncodeOptions{}) * h;
       const double vertexBound = bins + 1e-3 * std::sqrt(3.0) * h + 1e-5 * h;
       CHECK(worst <= vertexBound);
       std::printf("%-42s decoded vertices at most %.4f h from OpenVDB's (bound %.4f h)\n", relative.c_str(), worst / h,
                   vertexBound / h);
     }
-    std::printf("%-42s decoded -> OpenVDB mesh max %.3f h rms %.3f h (bound %.3f h); OpenVDB -> decoded max %.3f h rms %.3f h "
-                "(bound %.3f h)\n",
-                relative.c_str(), r.aToB.max / h, r.aToB.rms / h, boundA / h, r.bToA.max / h, r.bToA.rms / h, boundB / h);
+    std::printf(
+        "%-42s decoded -> OpenVDB mesh max %.3f h rms %.3f h (bound %.3f h); OpenVDB -> decoded max %.3f h rms %.3f h "
+        "(bound %.3f h)\n",
+        relative.c_str(), r.aToB.max / h, r.aToB.rms / h, boundA / h, r.bToA.max / h, r.bToA.rms / h, boundB / h);
   }
 }

@@ -18,9 +18,9 @@ namespace isoz::test {
 
 struct TestStream {
   std::vector<std::uint8_t> bytes;
-  SignOctree octree;             // the complete octree that was encoded
-  std::vector<Vec3> positions;   // the encoder's vertex positions (lattice); empty without geometry
-  std::vector<Vec3> predicted;   // the decoder's predicted positions (before any residual)
+  SignOctree octree;            // the complete octree that was encoded
+  std::vector<Vec3> positions;  // the encoder's vertex positions (lattice); empty without geometry
+  std::vector<Vec3> predicted;  // the decoder's predicted positions (before any residual)
   int binsTangent = 6, binsNormal = 20;
 };
 

@@ -101,7 +101,8 @@ TEST_CASE("an oblique cube shows three faces in three shades and fills its fitte
     for (int f = 0; f < 6; ++f) {
       const double facing = faceSign[f] * cam.toEye[faceAxis[f]];
       if (facing <= 0) continue;
-      const double i = std::min(1.0, sh.ambient + (1 - sh.ambient) * std::max(0.0, faceSign[f] * lightWorld[faceAxis[f]]));
+      const double i =
+          std::min(1.0, sh.ambient + (1 - sh.ambient) * std::max(0.0, faceSign[f] * lightWorld[faceAxis[f]]));
       const Rgb c{std::uint8_t(std::lround(sh.surface.r * i)), std::uint8_t(std::lround(sh.surface.g * i)),
                   std::uint8_t(std::lround(sh.surface.b * i))};
       double perimeter = 0;
@@ -124,7 +125,8 @@ TEST_CASE("an oblique cube shows three faces in three shades and fills its fitte
       for (int y = 0; y < img.height; ++y)
         for (int x = 0; x < img.width; ++x) {
           const Rgb c = img.at(x, y);
-          count += std::abs(c.r - f.colour.r) <= 1 && std::abs(c.g - f.colour.g) <= 1 && std::abs(c.b - f.colour.b) <= 1;
+          count +=
+              std::abs(c.r - f.colour.r) <= 1 && std::abs(c.g - f.colour.g) <= 1 && std::abs(c.b - f.colour.b) <= 1;
         }
       CAPTURE(f.share / sum, f.perimeter, count, st.pixelsCovered);
       CHECK(double(count) >= f.share / sum * double(st.pixelsCovered) - 2 * f.perimeter);

@@ -31,7 +31,8 @@ SignOctree octreeAt(int levels, std::array<std::int32_t, 3> origin, InsideFn ins
   Domain d;
   d.levels = levels;
   d.origin = origin;
-  ImplicitSignSource src(levels, [=](int x, int y, int z) { return inside(x + origin[0], y + origin[1], z + origin[2]); });
+  ImplicitSignSource src(levels,
+                         [=](int x, int y, int z) { return inside(x + origin[0], y + origin[1], z + origin[2]); });
   return buildSignOctree(d, src.surfaceCells(), src);
 }
 
@@ -45,7 +46,8 @@ Frames makeFrames(int count, bool moveDomain) {
   std::mt19937 rng(3);
   std::uniform_real_distribution<double> off(-0.3, 0.3);
   for (int f = 0; f < count; ++f) {
-    const std::array<std::int32_t, 3> origin = moveDomain ? std::array<std::int32_t, 3>{f - 3, -2 * f, 1} : std::array<std::int32_t, 3>{0, 0, 0};
+    const std::array<std::int32_t, 3> origin =
+        moveDomain ? std::array<std::int32_t, 3>{f - 3, -2 * f, 1} : std::array<std::int32_t, 3>{0, 0, 0};
     out.octrees.push_back(octreeAt(6, origin, movingShape(f)));
     std::vector<Vec3> p;
     for (const SurfaceVertex& v : surfaceVertices(out.octrees.back())) {
@@ -148,7 +150,8 @@ Frames translatedWithGeometry(const std::array<int, 3>& shift) {
   Frames fr;
   for (int f = 0; f < 2; ++f) {
     const std::array<int, 3> s = {f * shift[0], f * shift[1], f * shift[2]};
-    fr.octrees.push_back(octreeAt(6, {0, 0, 0}, [=](int x, int y, int z) { return shape(x - s[0], y - s[1], z - s[2]); }));
+    fr.octrees.push_back(
+        octreeAt(6, {0, 0, 0}, [=](int x, int y, int z) { return shape(x - s[0], y - s[1], z - s[2]); }));
     StreamHeader h;
     const std::vector<std::uint8_t> plain = encodeStream(fr.octrees.back(), h);
     std::vector<Vec3> p = decodeStream(plain.data(), plain.size()).vertexPositions;
@@ -188,40 +191,42 @@ TEST_CASE("every frame of a sequence decodes to its input, in any order", "[sequ
       for (bool motion : {false, true})
         for (bool keepCheaper : {false, true})
           for (bool geometryReference : {true, false}) {
-          if ((motion || !keepCheaper || !geometryReference) && keyInterval != 3) continue;
-          INFO("domain moves: " << moveDomain << ", key interval " << keyInterval << ", motion " << motion
-                                << ", keep the cheaper " << keepCheaper << ", geometry reference " << geometryReference);
-          const Frames fr = framesWithGeometry(5, moveDomain);
-          const std::vector<double> bounds = inputBounds(fr);
-          std::vector<SequenceFrameStats> stats;
-          std::vector<std::vector<Vec3>> decodedPositions;
-          const std::vector<std::uint8_t> bytes =
-              encodeFrames(fr, keyInterval, true, &stats, &decodedPositions, motion, keepCheaper, geometryReference);
-          std::vector<std::size_t> keyOf(stats.size());
-          for (std::size_t f = 0; f < stats.size(); ++f) {
-            if (f % std::size_t(keyInterval) == 0 || !keepCheaper) CHECK(stats[f].key == (f % std::size_t(keyInterval) == 0));
-            keyOf[f] = stats[f].key ? f : keyOf[f - 1];
-          }
+            if ((motion || !keepCheaper || !geometryReference) && keyInterval != 3) continue;
+            INFO("domain moves: " << moveDomain << ", key interval " << keyInterval << ", motion " << motion
+                                  << ", keep the cheaper " << keepCheaper << ", geometry reference "
+                                  << geometryReference);
+            const Frames fr = framesWithGeometry(5, moveDomain);
+            const std::vector<double> bounds = inputBounds(fr);
+            std::vector<SequenceFrameStats> stats;
+            std::vector<std::vector<Vec3>> decodedPositions;
+            const std::vector<std::uint8_t> bytes =
+                encodeFrames(fr, keyInterval, true, &stats, &decodedPositions, motion, keepCheaper, geometryReference);
+            std::vector<std::size_t> keyOf(stats.size());
+            for (std::size_t f = 0; f < stats.size(); ++f) {
+              if (f % std::size_t(keyInterval) == 0 || !keepCheaper)
+                CHECK(stats[f].key == (f % std::size_t(keyInterval) == 0));
+              keyOf[f] = stats[f].key ? f : keyOf[f - 1];
+            }
 
-          SequenceDecoder dec(bytes.data(), bytes.size());
-          REQUIRE(dec.frameCount() == 5);
-          // In order, then backwards, then skipping: the same frames.
-          for (std::size_t k : {0, 1, 2, 3, 4, 4, 3, 1, 4, 0, 2}) {
-            INFO("frame " << k);
-            const DecodedSurface& s = dec.frame(k);
-            CHECK(s.decoded.complete);
-            CHECK(s.decoded.octree == fr.octrees[k]);
-            CHECK(s.decoded.header.interFrame == !stats[k].key);
-            CHECK(s.decoded.vertexPositions == decodedPositions[k]);
-            checkAgainstInput(fr, k, s.decoded.vertexPositions, bounds[k]);
-            CHECK(dec.keyFrameOf(k) == keyOf[k]);
-            CHECK((dec.container().frames[k].motionLength > 0) == (motion && !stats[k].key));
-            // (Keeping the cheaper may also code an inter frame's vertices as a key frame's.)
-            CHECK(s.decoded.header.geometryReference == stats[k].geometryReference);
-            if (!geometryReference || stats[k].key) CHECK_FALSE(stats[k].geometryReference);
-            if (geometryReference && !keepCheaper) CHECK(stats[k].geometryReference == !stats[k].key);
+            SequenceDecoder dec(bytes.data(), bytes.size());
+            REQUIRE(dec.frameCount() == 5);
+            // In order, then backwards, then skipping: the same frames.
+            for (std::size_t k : {0, 1, 2, 3, 4, 4, 3, 1, 4, 0, 2}) {
+              INFO("frame " << k);
+              const DecodedSurface& s = dec.frame(k);
+              CHECK(s.decoded.complete);
+              CHECK(s.decoded.octree == fr.octrees[k]);
+              CHECK(s.decoded.header.interFrame == !stats[k].key);
+              CHECK(s.decoded.vertexPositions == decodedPositions[k]);
+              checkAgainstInput(fr, k, s.decoded.vertexPositions, bounds[k]);
+              CHECK(dec.keyFrameOf(k) == keyOf[k]);
+              CHECK((dec.container().frames[k].motionLength > 0) == (motion && !stats[k].key));
+              // (Keeping the cheaper may also code an inter frame's vertices as a key frame's.)
+              CHECK(s.decoded.header.geometryReference == stats[k].geometryReference);
+              if (!geometryReference || stats[k].key) CHECK_FALSE(stats[k].geometryReference);
+              if (geometryReference && !keepCheaper) CHECK(stats[k].geometryReference == !stats[k].key);
+            }
           }
-        }
 }
 
 TEST_CASE("a frame kept alone, or with key-frame geometry, is referred to with its own decoded vertices",
@@ -261,7 +266,8 @@ TEST_CASE("block motion: found for a translated shape, and coded losslessly", "[
   const InsideFn shape = movingShape(0);
   const std::array<int, 3> shift = {5, -3, 2};
   const SignOctree before = octreeAt(6, {0, 0, 0}, shape);
-  const SignOctree after = octreeAt(6, {0, 0, 0}, [&](int x, int y, int z) { return shape(x - shift[0], y - shift[1], z - shift[2]); });
+  const SignOctree after =
+      octreeAt(6, {0, 0, 0}, [&](int x, int y, int z) { return shape(x - shift[0], y - shift[1], z - shift[2]); });
   const MotionField m = estimateMotion(after, SignReference(before), 3);
   // The reference's point p - shift is the current frame's p.
   std::size_t blocks = 0, right = 0;
@@ -294,8 +300,7 @@ TEST_CASE("block motion: found for a translated shape, and coded losslessly", "[
     if (!junk.empty()) junk[0] = std::uint8_t(n % 8);
     try {
       decodeMotion(junk.data(), junk.size(), after.domain());
-    } catch (const FormatError&) {
-    }
+    } catch (const FormatError&) {}
   }
 }
 
@@ -388,8 +393,9 @@ TEST_CASE("the vertex reference moves with the block motion", "[sequence]") {
   encodeFrames(fr, 100, true, &still, &stillPositions, /*motion=*/false, false, true, nearestBins());
   const std::vector<std::uint8_t> bytes =
       encodeFrames(fr, 100, true, &moved, &movedPositions, /*motion=*/true, false, true, nearestBins());
-  INFO("frame 1 geometry: reference at the same point " << still[1].stream.geometryChunkBytes
-                                                          << " B, moved by the motion " << moved[1].stream.geometryChunkBytes << " B");
+  INFO("frame 1 geometry: reference at the same point "
+       << still[1].stream.geometryChunkBytes << " B, moved by the motion " << moved[1].stream.geometryChunkBytes
+       << " B");
   CHECK(moved[1].stream.geometryChunkBytes * 100 < still[1].stream.geometryChunkBytes * 25);
   CHECK(stillPositions[1] == movedPositions[1]);
   SequenceDecoder dec(bytes.data(), bytes.size());
@@ -417,7 +423,8 @@ TEST_CASE("an inter frame does not decode without its sequence", "[sequence]") {
   // With geometry coded against the previous frame's vertices (bit 6 of the
   // contexts byte), the octree reference alone is not enough.
   const Frames g = framesWithGeometry(2, false);
-  const std::vector<std::uint8_t> withGeometry = encodeFrames(g, 100, true, nullptr, nullptr, false, false, true, nearestBins());
+  const std::vector<std::uint8_t> withGeometry =
+      encodeFrames(g, 100, true, nullptr, nullptr, false, false, true, nearestBins());
   const ParsedSequence q = parseSequence(withGeometry.data(), withGeometry.size());
   REQUIRE(q.frames.size() == 2);
   const std::uint8_t* second = withGeometry.data() + q.frames[1].offset;
@@ -460,16 +467,12 @@ TEST_CASE("an inter frame does not decode without its sequence", "[sequence]") {
   try {
     decodeStream(retired.data(), retired.size(), o);
     FAIL("a 2.1 inter frame decoded");
-  } catch (const FormatError& e) {
-    CHECK(std::string(e.what()).find("format 2.1") != std::string::npos);
-  }
+  } catch (const FormatError& e) { CHECK(std::string(e.what()).find("format 2.1") != std::string::npos); }
   const std::vector<std::uint8_t> newer = withMinor(second, q.frames[1].length, kFormatMinorInter + 1);
   try {
     decodeStream(newer.data(), newer.size(), o);
     FAIL("an inter frame newer than the decoder decoded");
-  } catch (const FormatError& e) {
-    CHECK(std::string(e.what()).find("newer than this decoder") != std::string::npos);
-  }
+  } catch (const FormatError& e) { CHECK(std::string(e.what()).find("newer than this decoder") != std::string::npos); }
 }
 
 TEST_CASE("a cut sequence decodes up to the cut, and a damaged one is refused", "[sequence]") {
@@ -515,9 +518,7 @@ TEST_CASE("a cut sequence decodes up to the cut, and a damaged one is refused", 
       try {
         SequenceDecoder dec(bad.data(), bad.size());
         for (std::size_t k = 0; k < dec.frameCount(); ++k) dec.frame(k);
-      } catch (const FormatError&) {
-        ++refused;
-      }
+      } catch (const FormatError&) { ++refused; }
     }
     // Every byte is covered by a CRC (framing, or the frame's own stream).
     CHECK(refused == (bytes.size() + kStride - 1) / kStride);
@@ -532,8 +533,10 @@ TEST_CASE("a cut sequence decodes up to the cut, and a damaged one is refused", 
   }
 }
 
-TEST_CASE("an inter frame is kept as the smallest of three codings: against the previous vertices, with key-frame geometry, or alone",
-          "[sequence]") {
+TEST_CASE(
+    "an inter frame is kept as the smallest of three codings: against the previous vertices, with key-frame geometry, "
+    "or alone",
+    "[sequence]") {
   // Frame 1's vertices at their predicted positions after a frame 0 jittered
   // at random: the previous frame's vertices are noise to frame 1's sharp
   // intra contexts (only mixing weights learnt from nothing), while the

@@ -70,7 +70,8 @@ inline GeometryParams streamGeometryParams(const std::vector<std::uint8_t>& byte
   const ParsedStream parsed = parseStream(bytes.data(), bytes.size());
   for (const ChunkView& v : parsed.chunks)
     if (v.type == ChunkType::GeometryNormal) {
-      const SubstreamTable t = readSubstreams(bytes.data() + v.offset, v.available, v.length, bricks, "geometry normals");
+      const SubstreamTable t =
+          readSubstreams(bytes.data() + v.offset, v.available, v.length, bricks, "geometry normals");
       ByteReader r(t.shared.data, t.shared.length, "geometry parameters");
       return GeometryParams::read(r);
     }

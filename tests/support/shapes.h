@@ -31,7 +31,8 @@ inline InsideFn nestedShells(double c, double r1, double r2, double r3) {
 inline InsideFn gyroid(double c, double radius, double period) {
   return [=](int x, int y, int z) {
     const double k = 2 * M_PI / period;
-    double g = std::sin(k * x) * std::cos(k * y) + std::sin(k * y) * std::cos(k * z) + std::sin(k * z) * std::cos(k * x);
+    double g =
+        std::sin(k * x) * std::cos(k * y) + std::sin(k * y) * std::cos(k * z) + std::sin(k * z) * std::cos(k * x);
     double d2 = (x - c) * (x - c) + (y - c) * (y - c) + (z - c) * (z - c);
     return std::fabs(g) < 0.6 && d2 <= radius * radius;
   };

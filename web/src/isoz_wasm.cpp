@@ -32,7 +32,7 @@ enum Info {
   kInfoNormalsDecoded,  // vertices whose normal residual arrived
   kInfoComplete,        // 1 when every chunk decoded
   kInfoVertices,
-  kInfoFaces,           // polygons of the decoder's mesh (before triangulation)
+  kInfoFaces,  // polygons of the decoder's mesh (before triangulation)
   kInfoTriangles,
   kInfoHeaderReceived,  // a stream decoder: 1 once the stream header is whole
   kInfoCount
@@ -84,7 +84,8 @@ struct Surface {
     normals.resize(3 * nv);
     for (std::size_t v = 0; v < nv; ++v) {
       const double len = std::sqrt(n[3 * v] * n[3 * v] + n[3 * v + 1] * n[3 * v + 1] + n[3 * v + 2] * n[3 * v + 2]);
-      for (int a = 0; a < 3; ++a) normals[3 * v + std::size_t(a)] = len > 0 ? float(n[3 * v + std::size_t(a)] / len) : 0.f;
+      for (int a = 0; a < 3; ++a)
+        normals[3 * v + std::size_t(a)] = len > 0 ? float(n[3 * v + std::size_t(a)] / len) : 0.f;
     }
     const isoz::Decoded& d = s.decoded;
     info[kInfoBytes] = double(bytes);
@@ -107,9 +108,7 @@ int guarded(F f) {
     return 0;
   } catch (const std::bad_alloc&) {
     lastError = "out of memory (the WebAssembly heap is full: the stream is too large for the browser)";
-  } catch (const std::exception& e) {
-    lastError = e.what();
-  }
+  } catch (const std::exception& e) { lastError = e.what(); }
   return -1;
 }
 

@@ -12,7 +12,8 @@ namespace isoz::input {
 GridTransform gridTransform(const openvdb::GridBase& grid) {
   const openvdb::math::Transform& xf = grid.transform();
   if (!xf.isLinear())
-    throw InputError("the grid transform (" + xf.mapType() + ") is not affine; resample the grid to a linear transform");
+    throw InputError("the grid transform (" + xf.mapType() +
+                     ") is not affine; resample the grid to a linear transform");
   const openvdb::math::Mat4d m = xf.baseMap()->getAffineMap()->getMat4();
   GridTransform t;
   for (int r = 0; r < 3; ++r) {

@@ -35,22 +35,23 @@ MaskTree::Ptr buildInsideMask(const FloatTree& tree, const InsideTest& inside) {
   // One mask leaf per float leaf that holds an inside value; built in
   // parallel, inserted serially (tree insertion is not thread-safe).
   std::vector<std::unique_ptr<MaskLeaf>> masks(leaves.size());
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, leaves.size(), 64), [&](const tbb::blocked_range<std::size_t>& r) {
-    for (std::size_t i = r.begin(); i != r.end(); ++i) {
-      const float* v = leaves[i]->buffer().data();
-      openvdb::util::NodeMask<3> bits;
-      bool any = false;
-      for (openvdb::Index w = 0; w < 8; ++w) {
-        openvdb::Index64 word = 0;
-        for (int b = 0; b < 64; ++b) word |= openvdb::Index64(inside(v[w * 64 + b])) << b;
-        bits.getWord<openvdb::Index64>(w) = word;
-        any |= word != 0;
-      }
-      if (!any) continue;
-      masks[i] = std::make_unique<MaskLeaf>(leaves[i]->origin(), false);
-      masks[i]->setValueMask(bits);
-    }
-  });
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, leaves.size(), 64),
+                    [&](const tbb::blocked_range<std::size_t>& r) {
+                      for (std::size_t i = r.begin(); i != r.end(); ++i) {
+                        const float* v = leaves[i]->buffer().data();
+                        openvdb::util::NodeMask<3> bits;
+                        bool any = false;
+                        for (openvdb::Index w = 0; w < 8; ++w) {
+                          openvdb::Index64 word = 0;
+                          for (int b = 0; b < 64; ++b) word |= openvdb::Index64(inside(v[w * 64 + b])) << b;
+                          bits.getWord<openvdb::Index64>(w) = word;
+                          any |= word != 0;
+                        }
+                        if (!any) continue;
+                        masks[i] = std::make_unique<MaskLeaf>(leaves[i]->origin(), false);
+                        masks[i]->setValueMask(bits);
+                      }
+                    });
 
   auto mask = std::make_shared<MaskTree>(false);
   for (auto& m : masks)

@@ -16,9 +16,12 @@ InputGrid loadInput(const std::string& path, const InputOptions& options) {
   InputKind kind = options.kind;
   const std::string ext = input::innerExtension(path);
   if (kind == InputKind::Auto) {
-    if (ext == ".vdb") kind = InputKind::Vdb;
-    else if (ext == ".raw") kind = InputKind::Raw;
-    else if (ext == ".ply" || ext == ".obj" || ext == ".off" || ext == ".stl") kind = InputKind::Mesh;
+    if (ext == ".vdb")
+      kind = InputKind::Vdb;
+    else if (ext == ".raw")
+      kind = InputKind::Raw;
+    else if (ext == ".ply" || ext == ".obj" || ext == ".off" || ext == ".stl")
+      kind = InputKind::Mesh;
     else
       throw InputError("unknown input format '" + fs::path(path).filename().string() +
                        "': use .vdb, .raw or .raw.gz, or a mesh (.ply, .obj, .off, .stl, optionally .gz)");
@@ -32,18 +35,19 @@ InputGrid loadInput(const std::string& path, const InputOptions& options) {
   if (fs::is_directory(path, ec)) throw InputError("cannot open " + path + ": it is a directory");
   try {
     switch (kind) {
-      case InputKind::Vdb: return input::loadVdb(path, options);
-      case InputKind::Raw: return input::loadRawVolume(path, options);
+      case InputKind::Vdb:
+        return input::loadVdb(path, options);
+      case InputKind::Raw:
+        return input::loadRawVolume(path, options);
       case InputKind::Mesh:
         if (ext != ".ply" && ext != ".obj" && ext != ".off" && ext != ".stl")
           throw InputError("meshes are read from .ply, .obj, .off or .stl files (optionally .gz), not '" +
                            fs::path(path).filename().string() + "'");
         return input::loadMesh(path, options);
-      case InputKind::Auto: break;
+      case InputKind::Auto:
+        break;
     }
-  } catch (const InputError&) {
-    throw;
-  } catch (const std::bad_alloc&) {
+  } catch (const InputError&) { throw; } catch (const std::bad_alloc&) {
     throw InputError("out of memory while reading " + path);
   } catch (const std::exception& e) {
     // OpenVDB, OpenMesh and the file system report in their own types.

@@ -16,7 +16,8 @@ struct PointKey {
 };
 struct PointHash {
   std::size_t operator()(const PointKey& k) const {
-    return (std::size_t(k.bits[0]) * 73856093u) ^ (std::size_t(k.bits[1]) * 19349663u) ^ (std::size_t(k.bits[2]) * 83492791u);
+    return (std::size_t(k.bits[0]) * 73856093u) ^ (std::size_t(k.bits[1]) * 19349663u) ^
+           (std::size_t(k.bits[2]) * 83492791u);
   }
 };
 
@@ -34,9 +35,12 @@ std::string withThousands(std::size_t n) {
 std::string MeshClass::describe() const {
   std::string s;
   auto add = [&](const std::string& part) { s += (s.empty() ? "" : ", ") + part; };
-  auto plural = [](std::size_t n, const char* one, const char* many) { return withThousands(n) + " " + (n == 1 ? one : many); };
+  auto plural = [](std::size_t n, const char* one, const char* many) {
+    return withThousands(n) + " " + (n == 1 ? one : many);
+  };
   if (boundaryEdges)
-    add("open (" + plural(holes, "hole", "holes") + ", " + plural(boundaryEdges, "boundary edge", "boundary edges") + ")");
+    add("open (" + plural(holes, "hole", "holes") + ", " + plural(boundaryEdges, "boundary edge", "boundary edges") +
+        ")");
   if (nonManifoldEdges) add("non-manifold (" + plural(nonManifoldEdges, "edge", "edges") + " on three or more faces)");
   if (inconsistentEdges) add("inconsistently oriented (" + plural(inconsistentEdges, "edge", "edges") + ")");
   if (s.empty()) s = "closed";

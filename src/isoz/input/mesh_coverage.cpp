@@ -11,8 +11,8 @@
 
 namespace isoz::input {
 
-Coverage meshCoverage(const TriangleSoup& soup, const openvdb::FloatGrid& grid, const InsideTest& inside,
-                      double radius, std::size_t samples) {
+Coverage meshCoverage(const TriangleSoup& soup, const openvdb::FloatGrid& grid, const InsideTest& inside, double radius,
+                      std::size_t samples) {
   Coverage c;
   const std::size_t n = soup.triangles.size();
   std::vector<double> cumulative(n + 1, 0.0);
@@ -35,8 +35,8 @@ Coverage meshCoverage(const TriangleSoup& soup, const openvdb::FloatGrid& grid, 
       // Systematic sampling over the cumulative area; in the triangle, a
       // low-discrepancy pair folded onto it.
       const double at = (double(k) + 0.5) / double(samples) * total;
-      const std::size_t t =
-          std::min<std::size_t>(n - 1, std::size_t(std::upper_bound(cumulative.begin(), cumulative.end(), at) - cumulative.begin()) - 1);
+      const std::size_t t = std::min<std::size_t>(
+          n - 1, std::size_t(std::upper_bound(cumulative.begin(), cumulative.end(), at) - cumulative.begin()) - 1);
       double u = std::fmod(double(k) * 0.7548776662466927, 1.0), v = std::fmod(double(k) * 0.5698402909980532, 1.0);
       if (u + v > 1) u = 1 - u, v = 1 - v;
       const openvdb::Vec3I& f = soup.triangles[t];

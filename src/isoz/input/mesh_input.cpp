@@ -17,8 +17,8 @@
 #include "isoz/mesh_io.h"
 #include "isoz/openmesh/gzip_file.h"
 #include "isoz/openmesh/line_endings.h"
-#include "isoz/openmesh/stl_file.h"
 #include "isoz/openmesh/ply_header.h"
+#include "isoz/openmesh/stl_file.h"
 
 namespace isoz::input {
 namespace {
@@ -43,8 +43,10 @@ class CountingImporter : public OpenMesh::IO::ImporterT<TriMesh> {
       }
     const std::size_t before = mesh_.n_vertices();
     OpenMesh::FaceHandle fh = ImporterT<TriMesh>::add_face(indices);
-    if (!fh.is_valid()) ++rejected;
-    else if (mesh_.n_vertices() != before) ++separated;
+    if (!fh.is_valid())
+      ++rejected;
+    else if (mesh_.n_vertices() != before)
+      ++separated;
     return fh;
   }
   std::size_t faces = 0, rejected = 0, separated = 0;
@@ -115,17 +117,17 @@ TriangleSoup readWithOpenMesh(const std::string& given, const std::string& shown
   const std::string format = innerExtension(given);
   {
     std::error_code ec;
-    if (std::filesystem::file_size(given, ec) == 0 && !ec) throw InputError("the mesh " + shownName + " is an empty file");
+    if (std::filesystem::file_size(given, ec) == 0 && !ec)
+      throw InputError("the mesh " + shownName + " is an empty file");
   }
   std::unique_ptr<TempFile> lf;  // a CR-only file, copied with LF line endings
   StlLayout stl;
   try {
     if (format == ".stl") stl = stlLayout(given, "the mesh " + shownName);
     lf = copyWithLfLineEndings(given, format, "the mesh " + shownName);
-    if (format == ".ply") checkPlyHeader(lf ? lf->path() : given, "the mesh " + shownName);  // OpenMesh's reader trusts the header
-  } catch (const MeshIOError& e) {
-    throw InputError(e.what());
-  }
+    if (format == ".ply")
+      checkPlyHeader(lf ? lf->path() : given, "the mesh " + shownName);  // OpenMesh's reader trusts the header
+  } catch (const MeshIOError& e) { throw InputError(e.what()); }
   const std::string& path = lf ? lf->path() : given;
   TriMesh mesh;
   CountingImporter importer(mesh);

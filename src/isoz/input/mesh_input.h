@@ -15,9 +15,9 @@ struct TriangleSoup {
   std::vector<openvdb::Vec3s> points;
   std::vector<openvdb::Vec3I> triangles;
   std::vector<openvdb::Vec3s> normals;  // per vertex, when the file has them (PLY nx ny nz; OBJ vn, one per v)
-  std::size_t fileFaces = 0;       // faces the file lists
-  std::size_t rejectedFaces = 0;   // faces OpenMesh refused (invalid or repeated vertex indices): lost
-  std::size_t separatedFaces = 0;  // non-manifold faces OpenMesh kept on duplicated vertices: still scan-converted
+  std::size_t fileFaces = 0;            // faces the file lists
+  std::size_t rejectedFaces = 0;        // faces OpenMesh refused (invalid or repeated vertex indices): lost
+  std::size_t separatedFaces = 0;       // non-manifold faces OpenMesh kept on duplicated vertices: still scan-converted
 };
 
 // Reads with OpenMesh into a TriMesh (polygons are fan-triangulated); a .gz

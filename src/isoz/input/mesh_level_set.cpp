@@ -49,9 +49,11 @@ openvdb::FloatGrid::Ptr soupToUnsignedBand(const TriangleSoup& soup, const openv
                                            float halfWidth) {
   // Index-space points, as meshToVolume takes them.
   std::vector<openvdb::Vec3s> points(soup.points.size());
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, points.size(), 65536), [&](const tbb::blocked_range<std::size_t>& r) {
-    for (std::size_t i = r.begin(); i != r.end(); ++i) points[i] = openvdb::Vec3s(xform.worldToIndex(soup.points[i]));
-  });
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, points.size(), 65536),
+                    [&](const tbb::blocked_range<std::size_t>& r) {
+                      for (std::size_t i = r.begin(); i != r.end(); ++i)
+                        points[i] = openvdb::Vec3s(xform.worldToIndex(soup.points[i]));
+                    });
   openvdb::util::NullInterrupter interrupter;
   openvdb::tools::QuadAndTriangleDataAdapter<openvdb::Vec3s, openvdb::Vec3I> mesh(points, soup.triangles);
   return openvdb::tools::meshToVolume<openvdb::FloatGrid>(interrupter, mesh, xform, halfWidth, halfWidth,

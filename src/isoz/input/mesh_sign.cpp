@@ -57,12 +57,13 @@ SignedMesh signMesh(const TriangleSoup& soup, const InputOptions& options) {
     const openvdb::FloatGrid::Ptr band = soupToUnsignedBand(soup, *xform, kBandHalfWidth);
     // The winding number in the band's index space: queries are lattice points.
     std::vector<std::array<float, 3>> indexPoints(points.size());
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, points.size(), 65536), [&](const tbb::blocked_range<std::size_t>& r) {
-      for (std::size_t i = r.begin(); i != r.end(); ++i) {
-        const openvdb::Vec3d q = xform->worldToIndex(openvdb::Vec3d(points[i][0], points[i][1], points[i][2]));
-        indexPoints[i] = {float(q[0]), float(q[1]), float(q[2])};
-      }
-    });
+    tbb::parallel_for(
+        tbb::blocked_range<std::size_t>(0, points.size(), 65536), [&](const tbb::blocked_range<std::size_t>& r) {
+          for (std::size_t i = r.begin(); i != r.end(); ++i) {
+            const openvdb::Vec3d q = xform->worldToIndex(openvdb::Vec3d(points[i][0], points[i][1], points[i][2]));
+            indexPoints[i] = {float(q[0]), float(q[1]), float(q[2])};
+          }
+        });
     const WindingNumber winding(indexPoints, triangles);
     std::vector<std::array<WindingNumber::Vec3, 2>> rims(boundary.size());
     for (std::size_t e = 0; e < boundary.size(); ++e)
@@ -75,7 +76,8 @@ SignedMesh signMesh(const TriangleSoup& soup, const InputOptions& options) {
       out.note = cls + "too costly to sign by winding number (large faces overlapping everywhere: more than " +
                  withThousands(out.winding.work) + " terms for " + withThousands(out.winding.bandVoxels) +
                  " band voxels): encoded as " + shellText(options.shellHalfWidth);
-    } else if (options.sign == MeshSign::Winding || (out.winding.anyInside() && keepsEnough(soup, *out.grid, options))) {
+    } else if (options.sign == MeshSign::Winding ||
+               (out.winding.anyInside() && keepsEnough(soup, *out.grid, options))) {
       out.used = MeshSign::Winding;
       out.note = cls + "signed by winding number";
       if (out.winding.capVoxels > 0) out.note += " (holes closed by caps)";

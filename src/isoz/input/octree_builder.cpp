@@ -90,7 +90,9 @@ std::string isoText(const InputGrid& in) {
   return s.str();
 }
 
-std::string gridLabel(const InputGrid& in) { return in.name.empty() ? std::string("the grid") : "grid '" + in.name + "'"; }
+std::string gridLabel(const InputGrid& in) {
+  return in.name.empty() ? std::string("the grid") : "grid '" + in.name + "'";
+}
 
 // Refuses a tree that stores a NaN or an infinite value anywhere: background,
 // tiles (active or not) and leaf voxels (active or not) all decide signs, and
@@ -100,8 +102,10 @@ void requireFiniteValues(const InputGrid& in) {
   auto fail = [&](float v, const Coord* at) {
     std::ostringstream s;
     s << gridLabel(in) << " holds the value " << v;
-    if (at) s << " at voxel (" << at->x() << ", " << at->y() << ", " << at->z() << ")";
-    else s << " as its background";
+    if (at)
+      s << " at voxel (" << at->x() << ", " << at->y() << ", " << at->z() << ")";
+    else
+      s << " as its background";
     s << "; isoz needs finite samples (replace NaN and infinite values, e.g. by the background)";
     throw InputError(s.str());
   };
@@ -121,16 +125,17 @@ void requireFiniteValues(const InputGrid& in) {
   std::vector<const openvdb::FloatTree::LeafNodeType*> leaves;
   tree.getNodes(leaves);
   std::vector<std::uint8_t> bad(leaves.size(), 0);
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, leaves.size(), 64), [&](const tbb::blocked_range<std::size_t>& r) {
-    for (std::size_t i = r.begin(); i != r.end(); ++i) {
-      const auto& buffer = leaves[i]->buffer();
-      for (openvdb::Index j = 0; j < openvdb::FloatTree::LeafNodeType::SIZE; ++j)
-        if (!std::isfinite(buffer[j])) {
-          bad[i] = 1;
-          break;
-        }
-    }
-  });
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, leaves.size(), 64),
+                    [&](const tbb::blocked_range<std::size_t>& r) {
+                      for (std::size_t i = r.begin(); i != r.end(); ++i) {
+                        const auto& buffer = leaves[i]->buffer();
+                        for (openvdb::Index j = 0; j < openvdb::FloatTree::LeafNodeType::SIZE; ++j)
+                          if (!std::isfinite(buffer[j])) {
+                            bad[i] = 1;
+                            break;
+                          }
+                      }
+                    });
   for (std::size_t i = 0; i < leaves.size(); ++i)
     if (bad[i])
       for (openvdb::Index j = 0; j < openvdb::FloatTree::LeafNodeType::SIZE; ++j)
@@ -142,14 +147,16 @@ void requireFiniteValues(const InputGrid& in) {
 
 // Unit cell keys in Morton order (the octree's finest level order), once each.
 void sortByMorton(std::vector<Key>& cells, int levels) {
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, cells.size(), 1 << 16), [&](const tbb::blocked_range<std::size_t>& r) {
-    for (std::size_t i = r.begin(); i != r.end(); ++i) cells[i] = mortonCode(cells[i]);
-  });
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, cells.size(), 1 << 16),
+                    [&](const tbb::blocked_range<std::size_t>& r) {
+                      for (std::size_t i = r.begin(); i != r.end(); ++i) cells[i] = mortonCode(cells[i]);
+                    });
   radixSort(cells, 3 * levels);
   cells.erase(std::unique(cells.begin(), cells.end()), cells.end());
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, cells.size(), 1 << 16), [&](const tbb::blocked_range<std::size_t>& r) {
-    for (std::size_t i = r.begin(); i != r.end(); ++i) cells[i] = keyFromMorton(cells[i]);
-  });
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, cells.size(), 1 << 16),
+                    [&](const tbb::blocked_range<std::size_t>& r) {
+                      for (std::size_t i = r.begin(); i != r.end(); ++i) cells[i] = keyFromMorton(cells[i]);
+                    });
 }
 
 // Called once the surface cells are known (in Morton order, with their
@@ -180,7 +187,8 @@ BuiltOctree buildUnhinted(const InputGrid& input, const BeforeOctree* before, co
 
   if (inside(tree.background())) {
     std::ostringstream s;
-    s << "the background value " << tree.background() << " of " << gridLabel(input) << " is inside at " << isoText(input)
+    s << "the background value " << tree.background() << " of " << gridLabel(input) << " is inside at "
+      << isoText(input)
       << ", so the inside would be unbounded; pick another iso value or the other inside side (--inside "
       << (input.inside == Inside::Above ? "below" : "above") << ")";
     throw InputError(s.str());
@@ -198,8 +206,10 @@ BuiltOctree buildUnhinted(const InputGrid& input, const BeforeOctree* before, co
   // One outside point of margin on every side, so the domain boundary is outside.
   Domain& d = h.domain;
   d.origin = {box.min().x() - 1, box.min().y() - 1, box.min().z() - 1};
-  const std::int64_t span = std::max({std::int64_t(box.max().x()) - box.min().x(), std::int64_t(box.max().y()) - box.min().y(),
-                                      std::int64_t(box.max().z()) - box.min().z()}) + 2;
+  const std::int64_t span =
+      std::max({std::int64_t(box.max().x()) - box.min().x(), std::int64_t(box.max().y()) - box.min().y(),
+                std::int64_t(box.max().z()) - box.min().z()}) +
+      2;
   d.levels = 1;
   while (d.levels <= kMaxLevels && (std::int64_t(1) << d.levels) < span) ++d.levels;
   if (d.levels > kMaxLevels) {
@@ -221,8 +231,10 @@ BuiltOctree buildUnhinted(const InputGrid& input, const BeforeOctree* before, co
     signs.cornerSigns(d, d.levels, cells.data(), cells.size(), corners.data());
     (*before)(d, cells, corners);  // `tree` may be gone from here on
   }
-  if (bricks) *split = buildSignOctreeBricks(d, std::move(cells), signs, *bricks);
-  else built.octree = buildSignOctree(d, std::move(cells), signs);
+  if (bricks)
+    *split = buildSignOctreeBricks(d, std::move(cells), signs, *bricks);
+  else
+    built.octree = buildSignOctree(d, std::move(cells), signs);
   built.stats.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return built;
 }

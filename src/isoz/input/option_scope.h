@@ -23,10 +23,14 @@ inline InputKind kindFromName(const std::string& path) {
 
 inline const char* inputKindText(InputKind k) {
   switch (k) {
-    case InputKind::Vdb: return ".vdb files";
-    case InputKind::Raw: return "raw volumes (.raw, .raw.gz)";
-    case InputKind::Mesh: return "meshes (.ply, .obj, .off, .stl)";
-    case InputKind::Auto: break;
+    case InputKind::Vdb:
+      return ".vdb files";
+    case InputKind::Raw:
+      return "raw volumes (.raw, .raw.gz)";
+    case InputKind::Mesh:
+      return "meshes (.ply, .obj, .off, .stl)";
+    case InputKind::Auto:
+      break;
   }
   return "inputs of another kind";
 }

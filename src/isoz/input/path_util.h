@@ -24,7 +24,8 @@ inline std::string innerExtension(const std::string& path) {
   return lowerCase(p.extension().string());
 }
 
-// File name without ".gz" and the format extension: "dir/engine_256x256x128_uint8.raw.gz" -> "engine_256x256x128_uint8".
+// File name without ".gz" and the format extension: "dir/engine_256x256x128_uint8.raw.gz" ->
+// "engine_256x256x128_uint8".
 inline std::string fileStem(const std::string& path) {
   std::filesystem::path p = std::filesystem::path(path).filename();
   if (hasGzSuffix(path)) p = p.stem();

@@ -6,8 +6,8 @@
 #include <limits>
 #include <sstream>
 
-#include "isoz/input/mesh_coverage.h"
 #include "isoz/input/mesh_classify.h"
+#include "isoz/input/mesh_coverage.h"
 #include "isoz/input/path_util.h"
 #include "isoz/input/point_winding.h"
 #include "isoz/input/winding_sign.h"
@@ -94,14 +94,16 @@ InputGrid loadPointCloud(const TriangleSoup& cloud, const std::string& path, con
   band->setTransform(xform->copy());
   WindingSignStats stats;
   InputGrid in;
-  in.grid = signByPointWinding(*band, winding, &stats, std::max<std::size_t>(std::size_t(1e8), kTermsPerVoxel * bandVoxels(*band)));
+  in.grid = signByPointWinding(*band, winding, &stats,
+                               std::max<std::size_t>(std::size_t(1e8), kTermsPerVoxel * bandVoxels(*band)));
   const std::string cls = "mesh: point cloud (" + withThousands(cloud.points.size()) + " points with normals): ";
   if (!in.grid)
     throw InputError("the point cloud " + name + " is too costly to sign by winding number (more than " +
                      withThousands(stats.work) + " terms for " + withThousands(stats.bandVoxels) + " band voxels)");
   if (!stats.anyInside())
-    throw InputError("the point cloud " + name +
-                     " encloses no volume (no point has winding number >= 0.5): are its normals those of a closed surface?");
+    throw InputError(
+        "the point cloud " + name +
+        " encloses no volume (no point has winding number >= 0.5): are its normals those of a closed surface?");
   in.grid->setGridClass(openvdb::GRID_LEVEL_SET);
   in.notes.push_back(cls + "signed by point winding number" +
                      (options.sign == MeshSign::Closed || options.sign == MeshSign::Shell

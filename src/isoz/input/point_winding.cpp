@@ -33,7 +33,8 @@ std::vector<double> pointAreas(const std::vector<std::array<float, 3>>& points, 
     return c;
   };
   auto key = [](int x, int y, int z) {
-    return (std::uint64_t(std::uint32_t(x)) << 42) | (std::uint64_t(std::uint32_t(y)) << 21) | std::uint64_t(std::uint32_t(z));
+    return (std::uint64_t(std::uint32_t(x)) << 42) | (std::uint64_t(std::uint32_t(y)) << 21) |
+           std::uint64_t(std::uint32_t(z));
   };
   std::unordered_map<std::uint64_t, std::vector<std::uint32_t>> grid;
   for (std::size_t i = 0; i < n; ++i) {
@@ -64,7 +65,8 @@ std::vector<double> pointAreas(const std::vector<std::array<float, 3>>& points, 
                 const std::uint32_t j = it->second[m];
                 if (j == i) continue;
                 double e = 0;
-                for (int a = 0; a < 3; ++a) e += (double(points[j][a]) - points[i][a]) * (double(points[j][a]) - points[i][a]);
+                for (int a = 0; a < 3; ++a)
+                  e += (double(points[j][a]) - points[i][a]) * (double(points[j][a]) - points[i][a]);
                 d2.push_back(e);
               }
             }
@@ -134,8 +136,9 @@ std::uint32_t PointWinding::build(std::uint32_t first, std::uint32_t count) {
     for (int k = 1; k < 3; ++k)
       if (hi[k] - lo[k] > hi[axis] - lo[axis]) axis = k;
     const std::uint32_t half = count / 2;
-    std::nth_element(pts_.begin() + first, pts_.begin() + first + half, pts_.begin() + first + count,
-                     [axis](const Dipole& a, const Dipole& b) { return a.p[std::size_t(axis)] < b.p[std::size_t(axis)]; });
+    std::nth_element(
+        pts_.begin() + first, pts_.begin() + first + half, pts_.begin() + first + count,
+        [axis](const Dipole& a, const Dipole& b) { return a.p[std::size_t(axis)] < b.p[std::size_t(axis)]; });
     node.left = build(first, half);
     node.right = build(first + half, count - half);
   }

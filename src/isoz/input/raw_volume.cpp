@@ -47,15 +47,26 @@ float outsideValue(SampleType type, double iso, const InsideTest& inside) {
   double v;
   const bool above = inside.above();
   switch (type) {
-    case SampleType::U8: v = above ? 0.0 : 255.0; break;
-    case SampleType::U16: v = above ? 0.0 : 65535.0; break;
-    case SampleType::I16: v = above ? -32768.0 : 32767.0; break;
-    default: v = above ? iso - std::max(1.0, std::fabs(iso)) : iso + std::max(1.0, std::fabs(iso)); break;
+    case SampleType::U8:
+      v = above ? 0.0 : 255.0;
+      break;
+    case SampleType::U16:
+      v = above ? 0.0 : 65535.0;
+      break;
+    case SampleType::I16:
+      v = above ? -32768.0 : 32767.0;
+      break;
+    default:
+      v = above ? iso - std::max(1.0, std::fabs(iso)) : iso + std::max(1.0, std::fabs(iso));
+      break;
   }
-  if (above) v = std::min(v, std::floor(iso) - 1);
-  else v = std::max(v, std::ceil(iso) + 1);
+  if (above)
+    v = std::min(v, std::floor(iso) - 1);
+  else
+    v = std::max(v, std::ceil(iso) + 1);
   float f = float(v);
-  while (inside(f)) f = std::nextafter(f, above ? -std::numeric_limits<float>::infinity() : std::numeric_limits<float>::infinity());
+  while (inside(f))
+    f = std::nextafter(f, above ? -std::numeric_limits<float>::infinity() : std::numeric_limits<float>::infinity());
   return f;
 }
 
@@ -94,8 +105,7 @@ class GzReader {
   std::uint64_t countRest() {
     std::vector<std::uint8_t> buf(1 << 16);
     std::uint64_t before = total_;
-    while (read(buf.data(), buf.size()) == buf.size()) {
-    }
+    while (read(buf.data(), buf.size()) == buf.size()) {}
     return total_ - before;
   }
   std::uint64_t total() const { return total_; }
@@ -125,7 +135,7 @@ constexpr int kSide = 8 + 2 * kMargin;    // points per axis of a block's neighb
 struct Window {
   int nx, ny, nz;
   std::size_t slice;
-  std::vector<float> values;   // [p][y][x]
+  std::vector<float> values;       // [p][y][x]
   std::vector<std::uint8_t> sign;  // 1 = inside; 0 outside or outside the volume
   int z0 = 0;
 
@@ -137,20 +147,27 @@ struct Window {
 
 int bytesPerSample(SampleType type) {
   switch (type) {
-    case SampleType::U8: return 1;
+    case SampleType::U8:
+      return 1;
     case SampleType::I16:
-    case SampleType::U16: return 2;
-    case SampleType::F32: return 4;
+    case SampleType::U16:
+      return 2;
+    case SampleType::F32:
+      return 4;
   }
   return 1;
 }
 
 const char* sampleTypeName(SampleType type) {
   switch (type) {
-    case SampleType::U8: return "u8";
-    case SampleType::I16: return "i16";
-    case SampleType::U16: return "u16";
-    case SampleType::F32: return "f32";
+    case SampleType::U8:
+      return "u8";
+    case SampleType::I16:
+      return "i16";
+    case SampleType::U16:
+      return "u16";
+    case SampleType::F32:
+      return "f32";
   }
   return "?";
 }
@@ -175,8 +192,10 @@ std::optional<std::array<int, 3>> parseRawDims(const std::string& path) {
     while (ok && n < 3) {
       std::size_t j = i;
       while (j < t.size() && std::isdigit(static_cast<unsigned char>(t[j]))) ++j;
-      if (j == i || j - i > 9) ok = false;
-      else d[n++] = std::stoll(t.substr(i, j - i));
+      if (j == i || j - i > 9)
+        ok = false;
+      else
+        d[n++] = std::stoll(t.substr(i, j - i));
       if (!ok) break;
       if (n < 3) {
         if (j >= t.size() || t[j] != 'x') ok = false;
@@ -203,7 +222,8 @@ void decodeSamples(const std::uint8_t* b, std::size_t count, SampleType type, fl
       for (std::size_t i = 0; i < count; ++i) out[i] = float(b[i]);
       break;
     case SampleType::I16:
-      for (std::size_t i = 0; i < count; ++i) out[i] = float(std::int16_t(std::uint16_t(b[2 * i] | (b[2 * i + 1] << 8))));
+      for (std::size_t i = 0; i < count; ++i)
+        out[i] = float(std::int16_t(std::uint16_t(b[2 * i] | (b[2 * i + 1] << 8))));
       break;
     case SampleType::U16:
       for (std::size_t i = 0; i < count; ++i) out[i] = float(std::uint16_t(b[2 * i] | (b[2 * i + 1] << 8)));
@@ -249,7 +269,8 @@ inline float fromSortableBits(std::int32_t k) {
 }
 template <bool kAbove>
 SliceSummary summariseSlice(const float* v, std::uint8_t* s, std::size_t n, float bound) {
-  constexpr std::int32_t kLowest = std::numeric_limits<std::int32_t>::min(), kHighest = std::numeric_limits<std::int32_t>::max();
+  constexpr std::int32_t kLowest = std::numeric_limits<std::int32_t>::min(),
+                         kHighest = std::numeric_limits<std::int32_t>::max();
   std::int32_t lo = kHighest, hi = kLowest, extreme = kAbove ? kLowest : kHighest;
   std::uint8_t any = 0;
   std::uint32_t nonFinite = 0;
@@ -301,7 +322,8 @@ SparseVolume buildSparseVolume(const std::string& source, int nx, int ny, int nz
     }
     lo = std::min(lo, sum.lo), hi = std::max(hi, sum.hi);
     if (sum.anyInside)
-      insideExtreme = inside.above() ? std::max(insideExtreme, sum.insideExtreme) : std::min(insideExtreme, sum.insideExtreme);
+      insideExtreme =
+          inside.above() ? std::max(insideExtreme, sum.insideExtreme) : std::min(insideExtreme, sum.insideExtreme);
     anyInside |= sum.anyInside;
   };
 
@@ -340,7 +362,8 @@ SparseVolume buildSparseVolume(const std::string& source, int nx, int ny, int nz
           // Signs of the block and its kMargin neighbourhood (outside the volume is outside).
           const int x0 = std::max(0, bx * 8 - kMargin), x1 = std::min(nx, bx * 8 + 8 + kMargin);
           const int y0 = std::max(0, by * 8 - kMargin), y1 = std::min(ny, by * 8 + 8 + kMargin);
-          std::uint8_t someInside = 0, allInside = x1 - x0 == kSide && y1 - y0 == kSide;  // else a point is outside the volume
+          std::uint8_t someInside = 0,
+                       allInside = x1 - x0 == kSide && y1 - y0 == kSide;  // else a point is outside the volume
           for (int y = y0; y < y1; ++y)
             for (int x = x0; x < x1; ++x)
               someInside |= columnAny[std::size_t(y) * nx + x], allInside &= columnAll[std::size_t(y) * nx + x];
@@ -368,7 +391,8 @@ SparseVolume buildSparseVolume(const std::string& source, int nx, int ny, int nz
 }
 
 void checkVolumeOptions(const std::array<int, 3>& dims, const InputOptions& options) {
-  if (!options.iso) throw InputError("raw volumes need --iso (the iso value of the surface, e.g. --iso 60 for 8-bit CT)");
+  if (!options.iso)
+    throw InputError("raw volumes need --iso (the iso value of the surface, e.g. --iso 60 for 8-bit CT)");
   if (!std::isfinite(*options.iso)) throw InputError("the iso value must be a finite number");
   for (int d : dims)
     if (d < 1 || d > (1 << kMaxLevels))
@@ -487,19 +511,25 @@ InputGrid loadVolume(const VolumeView& volume, const InputOptions& options, cons
   int z = 0;
   SparseVolume built;
   try {
-    built = buildSparseVolume("the volume", v.dims[0], v.dims[1], v.dims[2], outsideValue(v.type, *options.iso, inside), inside,
-                              [&](float* out) {
+    built = buildSparseVolume("the volume", v.dims[0], v.dims[1], v.dims[2], outsideValue(v.type, *options.iso, inside),
+                              inside, [&](float* out) {
                                 switch (v.type) {
-                                  case SampleType::U8: gatherSlice<std::uint8_t>(v, z, out); break;
-                                  case SampleType::I16: gatherSlice<std::int16_t>(v, z, out); break;
-                                  case SampleType::U16: gatherSlice<std::uint16_t>(v, z, out); break;
-                                  case SampleType::F32: gatherSlice<float>(v, z, out); break;
+                                  case SampleType::U8:
+                                    gatherSlice<std::uint8_t>(v, z, out);
+                                    break;
+                                  case SampleType::I16:
+                                    gatherSlice<std::int16_t>(v, z, out);
+                                    break;
+                                  case SampleType::U16:
+                                    gatherSlice<std::uint16_t>(v, z, out);
+                                    break;
+                                  case SampleType::F32:
+                                    gatherSlice<float>(v, z, out);
+                                    break;
                                 }
                                 ++z;
                               });
-  } catch (const std::bad_alloc&) {
-    throw InputError("out of memory while building the grid of " + name);
-  }
+  } catch (const std::bad_alloc&) { throw InputError("out of memory while building the grid of " + name); }
   return volumeInput(std::move(built), v.dims, v.type, options, name, name);
 }
 

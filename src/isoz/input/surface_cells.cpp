@@ -45,7 +45,8 @@ std::vector<std::uint64_t> candidateBlocks(const MaskTree& inside, const BlockPa
   blocks.reserve(inside.leafCount() * 8);
   for (auto leaf = inside.cbeginLeaf(); leaf; ++leaf) {
     const Coord o = leaf->origin();
-    for (int d = 0; d < 8; ++d) blocks.push_back(packer.pack(o - Coord((d & 1) * 8, (d >> 1 & 1) * 8, (d >> 2 & 1) * 8)));
+    for (int d = 0; d < 8; ++d)
+      blocks.push_back(packer.pack(o - Coord((d & 1) * 8, (d >> 1 & 1) * 8, (d >> 2 & 1) * 8)));
   }
   auto tile = inside.cbeginValueOn();
   tile.setMaxDepth(MaskTree::ValueOnCIter::LEAF_DEPTH - 1);
@@ -117,11 +118,13 @@ std::vector<Key> findSurfaceCells(const MaskTree& inside, const Coord& origin) {
   const std::vector<std::uint64_t> blocks = candidateBlocks(inside, packer);
 
   tbb::enumerable_thread_specific<std::vector<Key>> found;
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, blocks.size(), 256), [&](const tbb::blocked_range<std::size_t>& r) {
-    Accessor acc(inside);
-    std::vector<Key>& out = found.local();
-    for (std::size_t i = r.begin(); i != r.end(); ++i) scanBlock(acc, packer.unpack(blocks[i]), origin, out);
-  });
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, blocks.size(), 256),
+                    [&](const tbb::blocked_range<std::size_t>& r) {
+                      Accessor acc(inside);
+                      std::vector<Key>& out = found.local();
+                      for (std::size_t i = r.begin(); i != r.end(); ++i)
+                        scanBlock(acc, packer.unpack(blocks[i]), origin, out);
+                    });
   std::size_t n = 0;
   for (const auto& v : found) n += v.size();
   std::vector<Key> keys;

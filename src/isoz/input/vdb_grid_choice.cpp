@@ -20,9 +20,7 @@ std::vector<VdbGridInfo> readGridMetadata(const std::string& path) {
     file.open(/*delayLoad=*/false);
     metas = file.readAllGridMetadata();
     file.close();
-  } catch (const std::bad_alloc&) {
-    throw;
-  } catch (const std::exception& e) {
+  } catch (const std::bad_alloc&) { throw; } catch (const std::exception& e) {
     throw InputError("cannot read the VDB file " + path + ": " + e.what());
   }
   std::vector<VdbGridInfo> grids;
@@ -66,7 +64,9 @@ std::string serialized(const std::vector<VdbGridInfo>& grids) {
 
 std::vector<VdbGridInfo> deserialized(const std::string& in, const std::string& path) {
   std::size_t at = 0;
-  auto fail = [&]() -> InputError { return InputError("the reading process of " + path + " handed back no grid list"); };
+  auto fail = [&]() -> InputError {
+    return InputError("the reading process of " + path + " handed back no grid list");
+  };
   auto line = [&]() {
     const std::size_t end = in.find('\n', at);
     if (end == std::string::npos) throw fail();
@@ -162,7 +162,10 @@ GridChoice chooseVdbGrid(const std::vector<VdbGridInfo>& grids, const std::strin
     std::string skipped;
     for (const VdbGridInfo& g : grids)
       if (&g != taken) skipped += (skipped.empty() ? "" : ", ") + gridText(g);
-    choice.notes.push_back("grid " + gridText(*taken) + " taken from " + fileName(path) + (taken->gridClass == "level set" ? " (the first level set)" : " (the first float grid; no level set)") + "; skipped " + skipped + "; --grid NAME takes another");
+    choice.notes.push_back(
+        "grid " + gridText(*taken) + " taken from " + fileName(path) +
+        (taken->gridClass == "level set" ? " (the first level set)" : " (the first float grid; no level set)") +
+        "; skipped " + skipped + "; --grid NAME takes another");
   }
   return choice;
 }
@@ -189,9 +192,7 @@ std::vector<VdbGridInfo> listVdbGrids(const std::string& path, const std::option
         return input::deserialized(listing, path);
     }
     return input::readGridMetadata(path);
-  } catch (const std::bad_alloc&) {
-    throw InputError("not enough memory to read " + path);
-  }
+  } catch (const std::bad_alloc&) { throw InputError("not enough memory to read " + path); }
 }
 
 }  // namespace isoz

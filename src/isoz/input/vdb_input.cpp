@@ -32,7 +32,8 @@ class MemoryBuf : public std::streambuf {
 
  protected:
   pos_type seekoff(off_type off, std::ios_base::seekdir dir, std::ios_base::openmode) override {
-    const off_type base = dir == std::ios_base::beg ? 0 : (dir == std::ios_base::cur ? gptr() - eback() : egptr() - eback());
+    const off_type base =
+        dir == std::ios_base::beg ? 0 : (dir == std::ios_base::cur ? gptr() - eback() : egptr() - eback());
     if (off < -base || off > (egptr() - eback()) - base) return pos_type(off_type(-1));
     setg(eback(), eback() + base + off, egptr());
     return pos_type(base + off);
@@ -74,7 +75,8 @@ openvdb::GridBase::Ptr readOnlyGrid(const std::string& path) {
   openvdb::io::Stream stream(in, /*delayLoad=*/false);
   openvdb::GridPtrVecPtr grids = stream.getGrids();
   if (!grids || grids->size() != 1)
-    throw InputError("its data holds " + std::to_string(grids ? grids->size() : 0) + " grids where its header names one");
+    throw InputError("its data holds " + std::to_string(grids ? grids->size() : 0) +
+                     " grids where its header names one");
   return grids->front();
 }
 
@@ -88,9 +90,7 @@ openvdb::FloatGrid::Ptr readFloatGrid(const std::string& path, const InputOption
   try {
     file.open(/*delayLoad=*/false);  // no delayed loading: timing is honest and later access thread-safe
     metas = file.readAllGridMetadata();
-  } catch (const std::bad_alloc&) {
-    throw;
-  } catch (const std::exception& e) {
+  } catch (const std::bad_alloc&) { throw; } catch (const std::exception& e) {
     throw InputError("cannot read the VDB file " + path + ": " + e.what());
   }
   if (!metas || metas->empty()) throw InputError(path + " holds no grids");
@@ -107,9 +107,7 @@ openvdb::FloatGrid::Ptr readFloatGrid(const std::string& path, const InputOption
   try {
     if (metas->size() == 1) base = readOnlyGrid(path);
     if (!base) base = file.readGrid(chosen->getName());
-  } catch (const std::bad_alloc&) {
-    throw;
-  } catch (const std::exception& e) {
+  } catch (const std::bad_alloc&) { throw; } catch (const std::exception& e) {
     throw InputError("cannot read grid '" + chosen->getName() + "' from " + path + ": " + e.what());
   }
   file.close();
@@ -177,9 +175,7 @@ openvdb::FloatGrid::Ptr readChosenGrid(const std::string& path, const InputOptio
   options.gridName = choice.name;
   try {
     return readFloatGrid(path, options);
-  } catch (const InputError& e) {
-    throw InputError(e.what() + (choice.hint.empty() ? "" : "; " + choice.hint));
-  }
+  } catch (const InputError& e) { throw InputError(e.what() + (choice.hint.empty() ? "" : "; " + choice.hint)); }
 }
 
 openvdb::FloatGrid::Ptr readChosenGridLimited(const std::string& path, const InputOptions& options,
@@ -235,9 +231,7 @@ InputGrid loadVdb(const std::string& path, const InputOptions& options) {
       if (!ec) grid = readChosenGridLimited(path, options, resolvedLimits(*options.vdbLimits, bytes), grids, limited);
     }
     if (!limited) grid = readChosenGrid(path, options, grids);
-  } catch (const std::bad_alloc&) {
-    throw InputError("not enough memory to read " + path);
-  }
+  } catch (const std::bad_alloc&) { throw InputError("not enough memory to read " + path); }
   // The same choice the reading made, from the same listing: what to say.
   const GridChoice choice = chooseVdbGrid(grids, options.gridName, path);
   const std::string hint = choice.hint.empty() ? "" : "; " + choice.hint;
@@ -267,9 +261,12 @@ InputGrid floatGridInput(openvdb::FloatGrid::Ptr grid, const InputOptions& optio
                        (options.inside ? "" : "--inside above ") + "by default");
 
   std::ostringstream s;
-  s << (levelSet ? "level set" : fog ? "fog volume" : "float grid") << " '" << in.name << "'" << from << ", voxel size "
-    << in.grid->voxelSize()[0] << ", " << in.grid->activeVoxelCount() << " active voxels, iso " << in.iso
-    << " (inside " << (in.inside == Inside::Above ? "above" : "below") << ")";
+  s << (levelSet ? "level set"
+        : fog    ? "fog volume"
+                 : "float grid")
+    << " '" << in.name << "'" << from << ", voxel size " << in.grid->voxelSize()[0] << ", "
+    << in.grid->activeVoxelCount() << " active voxels, iso " << in.iso << " (inside "
+    << (in.inside == Inside::Above ? "above" : "below") << ")";
   in.description = s.str();
   return in;
 }

@@ -103,9 +103,7 @@ unsigned wallSeconds(const VdbReadLimits& limits) { return unsigned(std::ceil(4 
   std::string message;
   try {
     read();
-  } catch (const std::bad_alloc&) {
-    code = kReadOutOfMemory;
-  } catch (const std::exception& e) {
+  } catch (const std::bad_alloc&) { code = kReadOutOfMemory; } catch (const std::exception& e) {
     code = kReadThrew;
     message = e.what();
   } catch (...) {
@@ -161,9 +159,7 @@ void runChild(const std::string& path, const VdbReadLimits& limits, const std::f
     close(result[1]);
     try {
       (*receive)(result[0]);
-    } catch (...) {
-      received = std::current_exception();
-    }
+    } catch (...) { received = std::current_exception(); }
     close(result[0]);
   }
   std::string message;
@@ -217,7 +213,8 @@ void runChild(const std::string& path, const VdbReadLimits& limits, const std::f
 }  // namespace
 
 void runLimited(const std::string& path, const VdbReadLimits& limits, const std::function<void()>& read) {
-  runChild(path, limits, [&](int) { read(); }, nullptr);
+  runChild(
+      path, limits, [&](int) { read(); }, nullptr);
 }
 
 bool runLimited(const std::string& path, const VdbReadLimits& limits, const std::function<void(int)>& work,

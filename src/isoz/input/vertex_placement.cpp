@@ -174,13 +174,15 @@ std::vector<Vec3> placeVertices(const InputGrid& input, const SignOctree& octree
   std::vector<Vec3> out(vertices.size());
   const OctreeLevel& finest = octree.level(octree.depth());
   const auto& origin = octree.domain().origin;
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, vertices.size(), 1024), [&](const tbb::blocked_range<std::size_t>& r) {
-    Accessor acc = input.grid->getConstAccessor();
-    for (std::size_t i = r.begin(); i != r.end(); ++i) {
-      const Key key = finest[vertices[i].cell].key;
-      out[i] = placeVertex(CellValues(acc, cellBase(origin, key), placement), key, vertices[i].edges, input.iso, placement);
-    }
-  });
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, vertices.size(), 1024),
+                    [&](const tbb::blocked_range<std::size_t>& r) {
+                      Accessor acc = input.grid->getConstAccessor();
+                      for (std::size_t i = r.begin(); i != r.end(); ++i) {
+                        const Key key = finest[vertices[i].cell].key;
+                        out[i] = placeVertex(CellValues(acc, cellBase(origin, key), placement), key, vertices[i].edges,
+                                             input.iso, placement);
+                      }
+                    });
   return out;
 }
 
@@ -194,7 +196,8 @@ std::vector<Vec3> placeCellVertices(const InputGrid& input, const Domain& domain
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, chunks), [&](const tbb::blocked_range<std::size_t>& r) {
     for (std::size_t c = r.begin(); c != r.end(); ++c) {
       std::size_t n = 0;
-      for (std::size_t i = c * kChunk; i < std::min(cells.size(), (c + 1) * kChunk); ++i) n += cellSheets(corners[i]).count;
+      for (std::size_t i = c * kChunk; i < std::min(cells.size(), (c + 1) * kChunk); ++i)
+        n += cellSheets(corners[i]).count;
       first[c + 1] = n;
     }
   });

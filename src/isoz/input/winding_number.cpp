@@ -54,30 +54,34 @@ WindingNumber::WindingNumber(const std::vector<std::array<float, 3>>& points,
   tris_.resize(triangles.size());
   for (std::size_t t = 0; t < triangles.size(); ++t)
     for (int k = 0; k < 3; ++k)
-      if (triangles[t][k] >= points.size()) throw std::out_of_range("a triangle refers to a vertex that does not exist");
+      if (triangles[t][k] >= points.size())
+        throw std::out_of_range("a triangle refers to a vertex that does not exist");
   std::vector<std::uint32_t> order(triangles.size());
   for (std::size_t t = 0; t < order.size(); ++t) order[t] = std::uint32_t(t);
   // Unsorted copies first; build() sorts `order`, and tris_ follows it below.
   std::vector<Tri> input(triangles.size());
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, triangles.size(), 4096), [&](const tbb::blocked_range<std::size_t>& r) {
-    for (std::size_t t = r.begin(); t != r.end(); ++t) {
-      auto v = [&](int k) {
-        const std::array<float, 3>& p = points[triangles[t][k]];
-        return Vec3{p[0], p[1], p[2]};
-      };
-      input[t] = {v(0), v(1), v(2)};
-    }
-  });
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, triangles.size(), 4096),
+                    [&](const tbb::blocked_range<std::size_t>& r) {
+                      for (std::size_t t = r.begin(); t != r.end(); ++t) {
+                        auto v = [&](int k) {
+                          const std::array<float, 3>& p = points[triangles[t][k]];
+                          return Vec3{p[0], p[1], p[2]};
+                        };
+                        input[t] = {v(0), v(1), v(2)};
+                      }
+                    });
   tris_ = input;  // build() partitions tris_ in place through `order`
   if (tris_.empty()) return;
   nodes_.resize(subtreeNodes(std::uint32_t(tris_.size())));
   build(order);
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, tris_.size(), 4096), [&](const tbb::blocked_range<std::size_t>& r) {
-    for (std::size_t t = r.begin(); t != r.end(); ++t) tris_[t] = input[order[t]];
-  });
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, nodes_.size(), 64), [&](const tbb::blocked_range<std::size_t>& r) {
-    for (std::size_t n = r.begin(); n != r.end(); ++n) computeExpansion(nodes_[n]);
-  });
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, tris_.size(), 4096),
+                    [&](const tbb::blocked_range<std::size_t>& r) {
+                      for (std::size_t t = r.begin(); t != r.end(); ++t) tris_[t] = input[order[t]];
+                    });
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, nodes_.size(), 64),
+                    [&](const tbb::blocked_range<std::size_t>& r) {
+                      for (std::size_t n = r.begin(); n != r.end(); ++n) computeExpansion(nodes_[n]);
+                    });
 }
 
 // Median splits along the longest side of the centroids' box. The node of
@@ -111,8 +115,10 @@ void WindingNumber::build(std::vector<std::uint32_t>& order) {
     const Job left{j.slot + 1, j.first, half};
     const Job right{j.slot + 1 + subtreeNodes(half), j.first + half, j.count - half};
     node.left = left.slot, node.right = right.slot;
-    if (j.count >= kParallelBelow) tbb::parallel_invoke([&] { run(left); }, [&] { run(right); });
-    else run(left), run(right);
+    if (j.count >= kParallelBelow)
+      tbb::parallel_invoke([&] { run(left); }, [&] { run(right); });
+    else
+      run(left), run(right);
   };
   run(Job{0, 0, std::uint32_t(order.size())});
 }
@@ -156,7 +162,7 @@ void WindingNumber::computeExpansion(Node& node) const {
   }
   node.n = n;
   node.trace1 = m1[0][0] + m1[1][1] + m1[2][2];
-  auto sym = [](const double (&m)[3][3], double* out) {
+  auto sym = [](const double(&m)[3][3], double* out) {
     out[0] = m[0][0], out[1] = m[1][1], out[2] = m[2][2];
     out[3] = 0.5 * (m[0][1] + m[1][0]), out[4] = 0.5 * (m[0][2] + m[2][0]), out[5] = 0.5 * (m[1][2] + m[2][1]);
   };
@@ -199,7 +205,8 @@ double WindingNumber::evaluateWith(const Vec3& q, double beta2, std::size_t* wor
       };
       const double order0 = dot(r, node.n) * inv3;
       const double order1 = node.trace1 * inv3 - 3.0 * quad(node.m1.data()) * inv5;
-      const double cubic = r[0] * quad(node.m2.data()) + r[1] * quad(node.m2.data() + 6) + r[2] * quad(node.m2.data() + 12);
+      const double cubic =
+          r[0] * quad(node.m2.data()) + r[1] * quad(node.m2.data() + 6) + r[2] * quad(node.m2.data() + 12);
       const double order2 = -1.5 * dot(node.u, r) * inv5 + 7.5 * cubic * inv7;
       sum += order0 + order1 + order2;
       ++terms;
@@ -215,15 +222,14 @@ double WindingNumber::evaluateWith(const Vec3& q, double beta2, std::size_t* wor
   return sum * kInv4Pi;
 }
 
-double WindingNumber::exact(const Vec3& q) const {
-  return solidAngles(0, std::uint32_t(tris_.size()), q) * kInv4Pi;
-}
+double WindingNumber::exact(const Vec3& q) const { return solidAngles(0, std::uint32_t(tris_.size()), q) * kInv4Pi; }
 
 void WindingNumber::evaluate(const std::vector<Vec3>& queries, std::vector<double>& out) const {
   out.resize(queries.size());
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, queries.size(), 256), [&](const tbb::blocked_range<std::size_t>& r) {
-    for (std::size_t i = r.begin(); i != r.end(); ++i) out[i] = (*this)(queries[i]);
-  });
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, queries.size(), 256),
+                    [&](const tbb::blocked_range<std::size_t>& r) {
+                      for (std::size_t i = r.begin(); i != r.end(); ++i) out[i] = (*this)(queries[i]);
+                    });
 }
 
 }  // namespace isoz::input

@@ -63,13 +63,13 @@ class WindingNumber {
   // with M1_ji = integral of y_j n_i, M2_i,jk = integral of y_j y_k n_i and
   // u_i = 2 sum_k M2_k,ik + sum_j M2_i,jj (the trace terms of H).
   struct Node {
-    Vec3 centre{};                // area-weighted centroid of the node's triangles
-    double radius2 = 0;           // squared distance from centre to its farthest vertex
-    Vec3 n{};                     // order 0: sum of area * normal
-    double trace1 = 0;            // order 1: tr(M1)
-    std::array<double, 6> m1{};   // order 1: symmetric part of M1 (xx yy zz xy xz yz)
-    Vec3 u{};                     // order 2: the trace terms
-    std::array<double, 18> m2{};  // order 2: M2_i for i = 0, 1, 2, each as xx yy zz xy xz yz
+    Vec3 centre{};                       // area-weighted centroid of the node's triangles
+    double radius2 = 0;                  // squared distance from centre to its farthest vertex
+    Vec3 n{};                            // order 0: sum of area * normal
+    double trace1 = 0;                   // order 1: tr(M1)
+    std::array<double, 6> m1{};          // order 1: symmetric part of M1 (xx yy zz xy xz yz)
+    Vec3 u{};                            // order 2: the trace terms
+    std::array<double, 18> m2{};         // order 2: M2_i for i = 0, 1, 2, each as xx yy zz xy xz yz
     std::uint32_t first = 0, count = 0;  // leaf: triangles [first, first + count)
     std::uint32_t left = 0, right = 0;   // inner: children (0 for a leaf)
   };

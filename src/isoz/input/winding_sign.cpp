@@ -21,9 +21,9 @@ constexpr double kClearBand = 0.25;         // band pieces: | |w| - 0.5 | above 
 constexpr double kClearRegion = 0.1;        // regions away from the band: at all nine samples
 constexpr double kRefine = 0.02;            // | |w| - 0.5 | below this: evaluated again, more accurately
 constexpr int kIsland = 8;                  // lattice points: an island of one sign smaller than this near 0.5 is noise
-constexpr std::size_t kBudgetPerVoxel = 100;         // winding-number terms a band voxel may cost
+constexpr std::size_t kBudgetPerVoxel = 100;          // winding-number terms a band voxel may cost
 constexpr std::size_t kMinBudget = std::size_t(1e8);  // ... and at least this many (a few seconds)
-constexpr int kRegion = 128;                // the top regions: OpenVDB's level-2 tiles
+constexpr int kRegion = 128;                          // the top regions: OpenVDB's level-2 tiles
 
 inline int voxelIndex(int x, int y, int z) { return (x << 6) | (y << 3) | z; }  // OpenVDB leaves: z fastest
 
@@ -38,8 +38,13 @@ template <class W>
 class Signer {
  public:
   Signer(const openvdb::FloatGrid& band, const W& w, Counts& counts, std::size_t budget)
-      : band_(band), w_(w), counts_(counts), voxel_(band.voxelSize()[0]), background_(band.background()),
-        backgroundVoxels_(background_ / voxel_), budget_(budget) {}
+      : band_(band),
+        w_(w),
+        counts_(counts),
+        voxel_(band.voxelSize()[0]),
+        background_(band.background()),
+        backgroundVoxels_(background_ / voxel_),
+        budget_(budget) {}
 
   // |w| at a lattice point; near 0.5, where the sign depends on it, again
   // with the far field opened four times as far (about 1e-5 off instead of 1e-3).
@@ -156,8 +161,10 @@ class Signer {
     auto out = std::make_unique<Leaf>(in.origin(), background_);
     for (int i = 0; i < 512; ++i) {
       const float v = float(value[i] * voxel_);
-      if (active[i]) out->setValueOn(openvdb::Index(i), v);
-      else out->setValueOff(openvdb::Index(i), v);
+      if (active[i])
+        out->setValueOn(openvdb::Index(i), v);
+      else
+        out->setValueOff(openvdb::Index(i), v);
     }
     return out;
   }
@@ -190,8 +197,10 @@ class Signer {
     std::size_t caps = 0;
     for (int i = 0; i < 512; ++i) {
       const float v = float(value[i] * voxel_);
-      if (value[i] != before[i]) leaf->setValueOn(openvdb::Index(i), v), ++caps;
-      else leaf->setValueOff(openvdb::Index(i), v);
+      if (value[i] != before[i])
+        leaf->setValueOn(openvdb::Index(i), v), ++caps;
+      else
+        leaf->setValueOff(openvdb::Index(i), v);
     }
     counts_.capVoxels.fetch_add(caps, std::memory_order_relaxed);
     counts_.insideVoxels.fetch_add(inside, std::memory_order_relaxed);
@@ -199,7 +208,8 @@ class Signer {
   }
 
   bool hasBand(const Coord& o, int s) const {
-    if (s == kRegion) return band_.tree().probeConstNode<openvdb::FloatTree::RootNodeType::ChildNodeType::ChildNodeType>(o) != nullptr;
+    if (s == kRegion)
+      return band_.tree().probeConstNode<openvdb::FloatTree::RootNodeType::ChildNodeType::ChildNodeType>(o) != nullptr;
     for (int x = 0; x < s; x += 8)
       for (int y = 0; y < s; y += 8)
         for (int z = 0; z < s; z += 8)
@@ -260,37 +270,41 @@ class Signer {
     std::vector<const Leaf*> leaves;
     grid.tree().getNodes(leaves);
     std::vector<std::vector<Coord>> found(leaves.size());
-    const Coord step[6] = {Coord(1, 0, 0), Coord(-1, 0, 0), Coord(0, 1, 0), Coord(0, -1, 0), Coord(0, 0, 1), Coord(0, 0, -1)};
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, leaves.size(), 16), [&](const tbb::blocked_range<std::size_t>& r) {
-      openvdb::FloatGrid::ConstAccessor acc = grid.getConstAccessor();
-      std::vector<Coord> component;
-      for (std::size_t l = r.begin(); l != r.end(); ++l)
-        for (openvdb::Index i = 0; i < Leaf::SIZE; ++i) {
-          const Coord v = leaves[l]->offsetToGlobalCoord(i);
-          const bool in = leaves[l]->getValue(i) < 0;
-          int same = 0;
-          for (const Coord& d : step) same += (acc.getValue(v + d) < 0) == in;
-          if (same > 1) continue;  // islands start at a point with at most one neighbour of its sign
-          component.assign(1, v);
-          bool closed = true;
-          for (std::size_t k = 0; k < component.size() && closed; ++k)
-            for (const Coord& d : step) {
-              const Coord n = component[k] + d;
-              if ((acc.getValue(n) < 0) != in || std::find(component.begin(), component.end(), n) != component.end()) continue;
-              if (component.size() + 1 >= std::size_t(kIsland)) {
-                closed = false;
-                break;
-              }
-              component.push_back(n);
-            }
-          if (!closed) continue;
-          // Found once: from its smallest point.
-          if (*std::min_element(component.begin(), component.end()) != v) continue;
-          bool noise = true;
-          for (const Coord& c : component) noise = noise && std::abs(winding(c) - 0.5) < kClearBand;
-          if (noise) found[l].insert(found[l].end(), component.begin(), component.end());
-        }
-    });
+    const Coord step[6] = {Coord(1, 0, 0),  Coord(-1, 0, 0), Coord(0, 1, 0),
+                           Coord(0, -1, 0), Coord(0, 0, 1),  Coord(0, 0, -1)};
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, leaves.size(), 16),
+                      [&](const tbb::blocked_range<std::size_t>& r) {
+                        openvdb::FloatGrid::ConstAccessor acc = grid.getConstAccessor();
+                        std::vector<Coord> component;
+                        for (std::size_t l = r.begin(); l != r.end(); ++l)
+                          for (openvdb::Index i = 0; i < Leaf::SIZE; ++i) {
+                            const Coord v = leaves[l]->offsetToGlobalCoord(i);
+                            const bool in = leaves[l]->getValue(i) < 0;
+                            int same = 0;
+                            for (const Coord& d : step) same += (acc.getValue(v + d) < 0) == in;
+                            if (same > 1) continue;  // islands start at a point with at most one neighbour of its sign
+                            component.assign(1, v);
+                            bool closed = true;
+                            for (std::size_t k = 0; k < component.size() && closed; ++k)
+                              for (const Coord& d : step) {
+                                const Coord n = component[k] + d;
+                                if ((acc.getValue(n) < 0) != in ||
+                                    std::find(component.begin(), component.end(), n) != component.end())
+                                  continue;
+                                if (component.size() + 1 >= std::size_t(kIsland)) {
+                                  closed = false;
+                                  break;
+                                }
+                                component.push_back(n);
+                              }
+                            if (!closed) continue;
+                            // Found once: from its smallest point.
+                            if (*std::min_element(component.begin(), component.end()) != v) continue;
+                            bool noise = true;
+                            for (const Coord& c : component) noise = noise && std::abs(winding(c) - 0.5) < kClearBand;
+                            if (noise) found[l].insert(found[l].end(), component.begin(), component.end());
+                          }
+                      });
     std::vector<Coord> all;
     for (auto& f : found) all.insert(all.end(), f.begin(), f.end());
     return all;
@@ -323,7 +337,8 @@ openvdb::FloatGrid::Ptr signBy(const openvdb::FloatGrid& band, const W& winding,
       givenBudget ? givenBudget : std::max<std::size_t>(kMinBudget, kBudgetPerVoxel * bandVoxels);
   // Leaves within the band's half width (and a voxel) of a rim.
   auto key = [](const Coord& c) {
-    return (std::uint64_t(std::uint32_t(c.x() >> 3) & 0x1fffff) << 42) | (std::uint64_t(std::uint32_t(c.y() >> 3) & 0x1fffff) << 21) |
+    return (std::uint64_t(std::uint32_t(c.x() >> 3) & 0x1fffff) << 42) |
+           (std::uint64_t(std::uint32_t(c.y() >> 3) & 0x1fffff) << 21) |
            std::uint64_t(std::uint32_t(c.z() >> 3) & 0x1fffff);
   };
   std::unordered_set<std::uint64_t> rimLeaves;
@@ -343,10 +358,12 @@ openvdb::FloatGrid::Ptr signBy(const openvdb::FloatGrid& band, const W& winding,
   leaves.reserve(band.tree().leafCount());
   band.tree().getNodes(leaves);
   std::vector<std::unique_ptr<Leaf>> signedLeaves(leaves.size());
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, leaves.size(), 16), [&](const tbb::blocked_range<std::size_t>& r) {
-    for (std::size_t i = r.begin(); i != r.end(); ++i)
-      signedLeaves[i] = signer.signBandLeaf(*leaves[i], everyVoxel || rimLeaves.count(key(leaves[i]->origin())) > 0);
-  });
+  tbb::parallel_for(
+      tbb::blocked_range<std::size_t>(0, leaves.size(), 16), [&](const tbb::blocked_range<std::size_t>& r) {
+        for (std::size_t i = r.begin(); i != r.end(); ++i)
+          signedLeaves[i] =
+              signer.signBandLeaf(*leaves[i], everyVoxel || rimLeaves.count(key(leaves[i]->origin())) > 0);
+      });
 
   // Everything within one region of the band's box.
   const openvdb::CoordBBox box = band.evalActiveVoxelBoundingBox();
@@ -354,11 +371,13 @@ openvdb::FloatGrid::Ptr signBy(const openvdb::FloatGrid& band, const W& winding,
   if (!box.empty())
     for (int x = floorTo(box.min().x() - 1, kRegion); x <= box.max().x() + 1; x += kRegion)
       for (int y = floorTo(box.min().y() - 1, kRegion); y <= box.max().y() + 1; y += kRegion)
-        for (int z = floorTo(box.min().z() - 1, kRegion); z <= box.max().z() + 1; z += kRegion) regions.emplace_back(x, y, z);
+        for (int z = floorTo(box.min().z() - 1, kRegion); z <= box.max().z() + 1; z += kRegion)
+          regions.emplace_back(x, y, z);
   std::vector<typename Signer<W>::RegionOutput> outputs(regions.size());
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, regions.size(), 1), [&](const tbb::blocked_range<std::size_t>& r) {
-    for (std::size_t i = r.begin(); i != r.end(); ++i) signer.region(regions[i], kRegion, outputs[i]);
-  });
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, regions.size(), 1),
+                    [&](const tbb::blocked_range<std::size_t>& r) {
+                      for (std::size_t i = r.begin(); i != r.end(); ++i) signer.region(regions[i], kRegion, outputs[i]);
+                    });
 
   openvdb::FloatGrid::Ptr grid = openvdb::FloatGrid::create(band.background());
   grid->setTransform(band.transform().copy());
@@ -366,7 +385,8 @@ openvdb::FloatGrid::Ptr signBy(const openvdb::FloatGrid& band, const W& winding,
   std::size_t tiles = 0;
   for (auto& out : outputs) {
     for (auto& leaf : out.leaves) grid->tree().addLeaf(leaf.release());
-    for (const auto& [origin, level] : out.tiles) grid->tree().addTile(openvdb::Index(level), origin, -band.background(), false), ++tiles;
+    for (const auto& [origin, level] : out.tiles)
+      grid->tree().addTile(openvdb::Index(level), origin, -band.background(), false), ++tiles;
   }
   if (counts.overBudget) {
     if (stats) stats->overBudget = true, stats->work = counts.work, stats->bandVoxels = bandVoxels;
@@ -378,8 +398,10 @@ openvdb::FloatGrid::Ptr signBy(const openvdb::FloatGrid& band, const W& winding,
     for (const Coord& c : flips) {
       const float v = acc.getValue(c);
       acc.setValueOn(c, v == 0 ? std::nextafter(0.0f, 1.0f) : -v);
-      if (v < 0) counts.insideVoxels.fetch_sub(1);
-      else counts.insideVoxels.fetch_add(1);
+      if (v < 0)
+        counts.insideVoxels.fetch_sub(1);
+      else
+        counts.insideVoxels.fetch_add(1);
     }
   }
   if (stats) {

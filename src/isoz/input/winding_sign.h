@@ -38,14 +38,14 @@
 namespace isoz::input {
 
 struct WindingSignStats {
-  std::size_t queries = 0;        // winding-number evaluations
-  std::size_t bandVoxels = 0;     // active voxels of the unsigned band
-  std::size_t insideVoxels = 0;   // band and cap voxels made inside
-  std::size_t insideTiles = 0;    // tiles made inside (any level)
-  std::size_t capVoxels = 0;      // voxels added or moved where w crosses 0.5 away from the surface
-  std::size_t work = 0;           // terms summed by the winding number (far-field nodes and triangles)
-  bool overBudget = false;        // the pass gave up: more than a few hundred terms a band voxel
-  std::size_t islandVoxels = 0;   // lattice points of specks near 0.5 given their neighbours' sign
+  std::size_t queries = 0;       // winding-number evaluations
+  std::size_t bandVoxels = 0;    // active voxels of the unsigned band
+  std::size_t insideVoxels = 0;  // band and cap voxels made inside
+  std::size_t insideTiles = 0;   // tiles made inside (any level)
+  std::size_t capVoxels = 0;     // voxels added or moved where w crosses 0.5 away from the surface
+  std::size_t work = 0;          // terms summed by the winding number (far-field nodes and triangles)
+  bool overBudget = false;       // the pass gave up: more than a few hundred terms a band voxel
+  std::size_t islandVoxels = 0;  // lattice points of specks near 0.5 given their neighbours' sign
   bool anyInside() const { return insideVoxels > 0 || insideTiles > 0; }
 };
 

@@ -57,7 +57,8 @@ BandGrid::BandGrid(const StreamHeader& header, const LevelSetOptions& options)
     : header_(header), halfWidth_(options.halfWidth), stripes_(new Stripe[kStripes]) {
   openvdb::initialize();
   if (!(halfWidth_ > 0) || halfWidth_ > kMaxLocalHalfWidth)
-    throw std::invalid_argument("BandGrid: the half width must be in (0, " + std::to_string(kMaxLocalHalfWidth) + "] voxels");
+    throw std::invalid_argument("BandGrid: the half width must be in (0, " + std::to_string(kMaxLocalHalfWidth) +
+                                "] voxels");
   xform_ = input::vdbTransform(header.transform);
   if (!xform_->hasUniformScale()) throw std::invalid_argument("BandGrid: the stream's voxels are not cubes");
   voxel_ = float(xform_->voxelSize()[0]);
@@ -107,31 +108,33 @@ openvdb::FloatGrid::Ptr BandGrid::finish(const SparseBitGrid& inside) {
     std::unordered_map<std::uint64_t, std::unique_ptr<Leaf>>().swap(stripes_[i].leaves);
   }
   const std::array<std::int32_t, 3> origin = header_.domain.origin;
-  const std::int64_t extent = std::int64_t(1) << header_.domain.levels;  // lattice points >= this are on the boundary: outside
+  const std::int64_t extent = std::int64_t(1)
+                              << header_.domain.levels;  // lattice points >= this are on the boundary: outside
   auto isInside = [&](std::int64_t x, std::int64_t y, std::int64_t z) {
     x -= origin[0], y -= origin[1], z -= origin[2];
     if (x < 0 || y < 0 || z < 0 || x >= extent || y >= extent || z >= extent) return false;
     return inside.test(std::uint32_t(x), std::uint32_t(y), std::uint32_t(z));
   };
   const float w = halfWidth_, voxel = voxel_, background = background_;
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, leaves.size(), 64), [&](const tbb::blocked_range<std::size_t>& r) {
-    for (std::size_t i = r.begin(); i != r.end(); ++i) {
-      Leaf& leaf = *leaves[i];
-      const openvdb::Coord o = leaf.origin();
-      float* v = leaf.buffer().data();
-      for (openvdb::Index n = 0; n < Leaf::SIZE; ++n) {
-        const openvdb::Coord p = Leaf::offsetToLocalCoord(n) + o;
-        const bool in = isInside(p[0], p[1], p[2]);
-        const float d = v[n];
-        if (d < w) {
-          v[n] = (in ? -d : d) * voxel;
-          leaf.setActiveState(n, true);
-        } else {
-          v[n] = in ? -background : background;
-        }
-      }
-    }
-  });
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, leaves.size(), 64),
+                    [&](const tbb::blocked_range<std::size_t>& r) {
+                      for (std::size_t i = r.begin(); i != r.end(); ++i) {
+                        Leaf& leaf = *leaves[i];
+                        const openvdb::Coord o = leaf.origin();
+                        float* v = leaf.buffer().data();
+                        for (openvdb::Index n = 0; n < Leaf::SIZE; ++n) {
+                          const openvdb::Coord p = Leaf::offsetToLocalCoord(n) + o;
+                          const bool in = isInside(p[0], p[1], p[2]);
+                          const float d = v[n];
+                          if (d < w) {
+                            v[n] = (in ? -d : d) * voxel;
+                            leaf.setActiveState(n, true);
+                          } else {
+                            v[n] = in ? -background : background;
+                          }
+                        }
+                      }
+                    });
   openvdb::FloatGrid::Ptr grid = openvdb::FloatGrid::create(background);
   grid->setTransform(xform_->copy());
   for (std::unique_ptr<Leaf>& leaf : leaves) grid->tree().addLeaf(leaf.release());

@@ -8,9 +8,9 @@
 namespace isoz {
 
 struct LevelSetOptions {
-  float halfWidth = 3.0f;             // the narrow band's half width, in voxels
-  std::optional<double> background;   // world units; halfWidth voxels when unset
-  bool compress = true;               // OpenVDB's default file compression (Blosc when built with it, else zip)
+  float halfWidth = 3.0f;            // the narrow band's half width, in voxels
+  std::optional<double> background;  // world units; halfWidth voxels when unset
+  bool compress = true;              // OpenVDB's default file compression (Blosc when built with it, else zip)
 };
 
 // The widest half width the band of a whole decode is computed for brick by

@@ -26,7 +26,8 @@ openvdb::FloatGrid::Ptr meshToLevelSet(const PolygonMesh& worldMesh, const openv
     const std::uint32_t* v = tri.face(f);
     triangles.emplace_back(v[0], v[1], v[2]);
   }
-  openvdb::FloatGrid::Ptr grid = openvdb::tools::meshToLevelSet<openvdb::FloatGrid>(xform, points, triangles, halfWidth);
+  openvdb::FloatGrid::Ptr grid =
+      openvdb::tools::meshToLevelSet<openvdb::FloatGrid>(xform, points, triangles, halfWidth);
   if (background) {
     // meshToLevelSet's background is the half width; a user's replaces it in inactive values.
     const float now = float(*background);
@@ -120,16 +121,15 @@ void writeLevelSetFile(const openvdb::FloatGrid::Ptr& grid, const std::string& p
   try {
     openvdb::io::File file(path);
     // OpenVDB's own default (io::Archive::DEFAULT_COMPRESSION_FLAGS), named so that it is what we say.
-    if (!options.compress) file.setCompression(openvdb::io::COMPRESS_NONE);
+    if (!options.compress)
+      file.setCompression(openvdb::io::COMPRESS_NONE);
     else if (openvdb::io::Archive::hasBloscCompression())
       file.setCompression(openvdb::io::COMPRESS_BLOSC | openvdb::io::COMPRESS_ACTIVE_MASK);
     else
       file.setCompression(openvdb::io::COMPRESS_ZIP | openvdb::io::COMPRESS_ACTIVE_MASK);
     file.write(openvdb::GridCPtrVec{grid});
     file.close();
-  } catch (const std::exception& e) {
-    throw std::runtime_error("cannot write " + path + ": " + e.what());
-  }
+  } catch (const std::exception& e) { throw std::runtime_error("cannot write " + path + ": " + e.what()); }
 }
 
 void writeLevelSetVdb(const PolygonMesh& worldMesh, const StreamHeader& header, const std::string& path,

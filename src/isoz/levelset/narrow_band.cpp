@@ -147,18 +147,20 @@ class BandBuilder {
     dist_.resize(n * NarrowBand::kBlockPoints);
     nearest_.resize(n * NarrowBand::kBlockPoints);
     stamp_.resize(n * NarrowBand::kBlockPoints);
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, dist_.size(), 1 << 16), [&](const tbb::blocked_range<std::size_t>& r) {
-      std::fill(dist_.begin() + std::ptrdiff_t(r.begin()), dist_.begin() + std::ptrdiff_t(r.end()), kInf);
-      std::fill(nearest_.begin() + std::ptrdiff_t(r.begin()), nearest_.begin() + std::ptrdiff_t(r.end()), kNone);
-    });
+    tbb::parallel_for(
+        tbb::blocked_range<std::size_t>(0, dist_.size(), 1 << 16), [&](const tbb::blocked_range<std::size_t>& r) {
+          std::fill(dist_.begin() + std::ptrdiff_t(r.begin()), dist_.begin() + std::ptrdiff_t(r.end()), kInf);
+          std::fill(nearest_.begin() + std::ptrdiff_t(r.begin()), nearest_.begin() + std::ptrdiff_t(r.end()), kNone);
+        });
     exactPasses();
     // Step 2 in place, in the 27 phases of step 1: a block's neighbours are
     // never in its phase, so no two blocks at work read what the other
     // writes, and the order (hence the result) is fixed. Each point's
     // stamp says at which step its nearest triangle last changed.
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, stamp_.size(), 1 << 16), [&](const tbb::blocked_range<std::size_t>& r) {
-      for (std::size_t i = r.begin(); i != r.end(); ++i) stamp_[i] = nearest_[i] != kNone ? 1 : 0;
-    });
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, stamp_.size(), 1 << 16),
+                      [&](const tbb::blocked_range<std::size_t>& r) {
+                        for (std::size_t i = r.begin(); i != r.end(); ++i) stamp_[i] = nearest_[i] != kNone ? 1 : 0;
+                      });
     const std::vector<std::vector<std::uint32_t>> phases = blockPhases(false);
     const int rounds = int(std::ceil(halfWidth_));
     for (int round = 0; round < rounds; ++round)
@@ -298,9 +300,10 @@ class BandBuilder {
   // by (x, y, z) mod 3 and blocks of one phase are filled in parallel.
   void exactPasses() {
     for (const std::vector<std::uint32_t>& blocks : blockPhases(true))
-      tbb::parallel_for(tbb::blocked_range<std::size_t>(0, blocks.size(), 8), [&](const tbb::blocked_range<std::size_t>& r) {
-        for (std::size_t i = r.begin(); i != r.end(); ++i) exactFrom(blocks[i]);
-      });
+      tbb::parallel_for(tbb::blocked_range<std::size_t>(0, blocks.size(), 8),
+                        [&](const tbb::blocked_range<std::size_t>& r) {
+                          for (std::size_t i = r.begin(); i != r.end(); ++i) exactFrom(blocks[i]);
+                        });
   }
 
   // The blocks by (x, y, z) mod 3 of their block coordinates (only those
@@ -311,7 +314,8 @@ class BandBuilder {
       if (withTriangles && bucketStart_[b] == bucketStart_[b + 1]) continue;
       const std::uint64_t k = keys_[b];
       const std::array<std::int64_t, 3> c = blockCoords(k);
-      const std::uint64_t x = std::uint64_t(c[0] + kBias), y = std::uint64_t(c[1] + kBias), z = std::uint64_t(c[2] + kBias);
+      const std::uint64_t x = std::uint64_t(c[0] + kBias), y = std::uint64_t(c[1] + kBias),
+                          z = std::uint64_t(c[2] + kBias);
       phase[std::size_t(x % 3 + 3 * (y % 3) + 9 * (z % 3))].push_back(std::uint32_t(b));
     }
     return phase;
@@ -338,8 +342,8 @@ class BandBuilder {
             const int jx = int((x >> 3) - (o[0] >> 3)) + 1, jy = int((y >> 3) - (o[1] >> 3)) + 1,
                       jz = int((z >> 3) - (o[2] >> 3)) + 1;
             const std::int32_t nb = nbs[jx + 3 * jy + 9 * jz];
-            const std::size_t k = std::size_t(nb) * NarrowBand::kBlockPoints +
-                                  std::size_t((x & 7) + 8 * (y & 7) + 64 * (z & 7));
+            const std::size_t k =
+                std::size_t(nb) * NarrowBand::kBlockPoints + std::size_t((x & 7) + 8 * (y & 7) + 64 * (z & 7));
             // The plane's distance bounds the triangle's from below: no better than what the point has.
             const double have = dist_[k];
             if (h * h > have * have) continue;
@@ -473,7 +477,7 @@ class BandBuilder {
   const std::vector<std::array<std::uint32_t, 3>>& tris_;
   const float halfWidth_;
   std::vector<std::uint64_t> centre_;  // per input triangle: its centre block's key (until bucketed)
-  NoInitVector<Triangle> tri_;          // in bucket order
+  NoInitVector<Triangle> tri_;         // in bucket order
   std::vector<std::uint64_t> keys_;
   std::vector<std::int32_t> neighbours_;
   std::vector<std::size_t> bucketStart_;  // per block: its triangles are tri_[bucketStart_[b], bucketStart_[b + 1])

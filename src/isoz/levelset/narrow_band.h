@@ -62,8 +62,9 @@ template <typename T>
 using NoInitVector = std::vector<T, NoInitAllocator<T>>;
 
 struct NarrowBand {
-  static constexpr int kBlockPoints = 512;                // 8^3, x fastest, then y, then z
-  std::vector<std::array<std::int32_t, 3>> blockOrigins;  // index coordinates of each block's first point, multiples of 8
+  static constexpr int kBlockPoints = 512;  // 8^3, x fastest, then y, then z
+  std::vector<std::array<std::int32_t, 3>>
+      blockOrigins;              // index coordinates of each block's first point, multiples of 8
   NoInitVector<float> distance;  // kBlockPoints per block, in voxels; +inf at points no closer than halfWidth
 };
 

@@ -47,8 +47,7 @@ inline Vec3 closestPointOnTriangle(const Vec3& p, const Vec3& a, const Vec3& b, 
   const double vb = d5 * d2 - d1 * d6;
   if (vb <= 0 && d2 >= 0 && d6 <= 0) return madd(a, d2 / (d2 - d6), ac);
   const double va = d3 * d6 - d5 * d4;
-  if (va <= 0 && (d4 - d3) >= 0 && (d5 - d6) >= 0)
-    return madd(b, (d4 - d3) / ((d4 - d3) + (d5 - d6)), sub(c, b));
+  if (va <= 0 && (d4 - d3) >= 0 && (d5 - d6) >= 0) return madd(b, (d4 - d3) / ((d4 - d3) + (d5 - d6)), sub(c, b));
   const double denom = va + vb + vc;
   if (!(denom > 0) || !std::isfinite(denom)) {
     // Degenerate (or numerically so): the nearest of the three edges.

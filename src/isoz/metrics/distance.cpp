@@ -84,7 +84,8 @@ Prepared prepare(const PolygonMesh& mesh, const char* name, const DistanceOption
   std::vector<char> referenced(nv, 0);
   for (std::size_t i = 0; i < mesh.faceVertices.size(); ++i) {
     const std::uint32_t v = mesh.faceVertices[i];
-    if (v >= nv) fail(who + ": vertex index " + std::to_string(v) + " out of range (" + std::to_string(nv) + " vertices)");
+    if (v >= nv)
+      fail(who + ": vertex index " + std::to_string(v) + " out of range (" + std::to_string(nv) + " vertices)");
     referenced[v] = 1;
   }
   for (std::size_t v = 0; v < nv; ++v)
@@ -210,8 +211,8 @@ Accumulator measure(const Prepared& from, const TriangleIndex& to, std::size_t b
   const std::vector<Vec3>& P = *from.positions;
   const std::size_t nVertex = o.vertexSamples ? from.vertices.size() : 0;
   const std::size_t nEdge = o.edgeSamples ? budget / 5 : 0;
-  const std::size_t nFace = std::max(budget > nVertex + nEdge ? budget - nVertex - nEdge : 0,
-                                     std::max<std::size_t>(1, budget / 2));
+  const std::size_t nFace =
+      std::max(budget > nVertex + nEdge ? budget - nVertex - nEdge : 0, std::max<std::size_t>(1, budget / 2));
   Accumulator total;
 
   if (nVertex) {
@@ -301,10 +302,18 @@ DistanceReport surfaceDistance(const PolygonMesh& meshA, const PolygonMesh& mesh
   }
   const double extent = 0.5 * std::sqrt(metrics::distance2(lo, hi));
   switch (options.diagonal) {
-    case DistanceOptions::Diagonal::B: report.diagonal = B.summary.diagonal; break;
-    case DistanceOptions::Diagonal::A: report.diagonal = A.summary.diagonal; break;
-    case DistanceOptions::Diagonal::Union: report.diagonal = 2 * extent; break;
-    case DistanceOptions::Diagonal::Explicit: report.diagonal = options.explicitDiagonal; break;
+    case DistanceOptions::Diagonal::B:
+      report.diagonal = B.summary.diagonal;
+      break;
+    case DistanceOptions::Diagonal::A:
+      report.diagonal = A.summary.diagonal;
+      break;
+    case DistanceOptions::Diagonal::Union:
+      report.diagonal = 2 * extent;
+      break;
+    case DistanceOptions::Diagonal::Explicit:
+      report.diagonal = options.explicitDiagonal;
+      break;
   }
 
   std::size_t budget = options.samples;

@@ -26,9 +26,7 @@ struct Query {
 // so far, rounded up and widened by a margin that covers the float rounding of
 // the vertices, of the query point and of the box tests (all well below
 // 1e-6 × extent), so no triangle that could be closer is culled.
-inline float searchRadius(double distance, float margin) {
-  return float(distance * (1 + 1e-6)) + margin;
-}
+inline float searchRadius(double distance, float margin) { return float(distance * (1 + 1e-6)) + margin; }
 
 bool pointQueryCallback(RTCPointQueryFunctionArguments* args) {
   Query& s = *static_cast<Query*>(args->userPtr);

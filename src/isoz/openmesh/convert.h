@@ -21,9 +21,9 @@ namespace isoz {
 using OpenMeshPoly = OpenMesh::PolyMesh_ArrayKernelT<>;
 
 struct OpenMeshConversion {
-  OpenMeshPoly mesh;                       // vertex i of the PolygonMesh is vertex handle i
-  std::size_t rejectedFaces = 0;           // faces add_face refused
-  std::vector<std::size_t> rejected;       // their indices in the PolygonMesh, ascending
+  OpenMeshPoly mesh;                  // vertex i of the PolygonMesh is vertex handle i
+  std::size_t rejectedFaces = 0;      // faces add_face refused
+  std::vector<std::size_t> rejected;  // their indices in the PolygonMesh, ascending
 };
 
 // Every position becomes a vertex (unreferenced ones too; as float, OpenMesh's

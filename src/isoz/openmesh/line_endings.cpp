@@ -46,8 +46,10 @@ void copyConverted(std::ifstream& in, std::uint64_t at, std::ofstream& out) {
         afterCr = false;
         if (c == '\n') continue;
       }
-      if (c == '\r') afterCr = true;
-      else out.put(c);
+      if (c == '\r')
+        afterCr = true;
+      else
+        out.put(c);
     }
   }
   if (afterCr) out.put('\n');

@@ -1,17 +1,17 @@
 // Mesh file I/O through OpenMesh's reader and writer modules, with importer
 // and exporter classes that talk to a PolygonMesh directly (see mesh_io.h).
 #include "isoz/mesh_io.h"
-#include "isoz/openmesh/ply_header.h"
 #include "isoz/openmesh/gzip_file.h"
 #include "isoz/openmesh/line_endings.h"
+#include "isoz/openmesh/ply_header.h"
 #include "isoz/openmesh/stl_file.h"
 
 #include <algorithm>
+#include <array>
 #include <cctype>
 #include <cerrno>
-#include <cstdlib>
 #include <cstdio>
-#include <array>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -23,10 +23,10 @@
 
 #include <unistd.h>  // mkstemps, close
 
+#include <zlib.h>
 #include <OpenMesh/Core/IO/MeshIO.hh>
 #include <OpenMesh/Core/IO/exporter/BaseExporter.hh>
 #include <OpenMesh/Core/IO/importer/BaseImporter.hh>
-#include <zlib.h>
 
 namespace isoz {
 namespace {
@@ -79,7 +79,6 @@ MeshFileName parseFileName(const std::string& path) {
 }
 
 // ---------------------------------------------------------------- temporary files and gzip
-
 
 void gzipTo(const std::string& from, const std::string& to) {
   std::ifstream in(from, std::ios::binary);
@@ -367,8 +366,7 @@ bool readOffAscii(const std::string& file, const std::string& shownPath, Polygon
   for (long long f = 0; f < nf; ++f) {
     if (!lines.next(tok)) throw fail("file ends after " + std::to_string(f) + " of " + std::to_string(nf) + " faces");
     long long n = 0;
-    if (!parseIndex(tok[0], n) || n < 0 || std::size_t(n) + 1 > tok.size())
-      throw fail("expected a face 'n i1 .. in'");
+    if (!parseIndex(tok[0], n) || n < 0 || std::size_t(n) + 1 > tok.size()) throw fail("expected a face 'n i1 .. in'");
     face.clear();
     for (long long k = 0; k < n; ++k) {
       long long v = 0;
@@ -414,7 +412,8 @@ void writeObj(const PolygonMesh& mesh, const std::string& file, const std::strin
 // exporter costs a virtual call per vertex, face and index, which was most of
 // a large decode's writing time.
 // The mesh may come in pieces back to back (vertex ids counting across them).
-void writeBinaryPly(const PolygonMesh* pieces, std::size_t count, const std::string& file, const std::string& shownPath) {
+void writeBinaryPly(const PolygonMesh* pieces, std::size_t count, const std::string& file,
+                    const std::string& shownPath) {
   std::FILE* out = std::fopen(file.c_str(), "wb");
   if (!out) throw MeshIOError(shownPath + ": cannot create: " + std::strerror(errno));
   std::unique_ptr<std::FILE, int (*)(std::FILE*)> guard(out, std::fclose);
@@ -490,7 +489,8 @@ DeclaredCounts declaredCounts(const std::string& file, const std::string& format
   } else if (format == "obj") {
     while (std::getline(in, line)) {
       std::size_t i = line.find_first_not_of(" \t");
-      if (i != std::string::npos && line[i] == 'f' && i + 1 < line.size() && (line[i + 1] == ' ' || line[i + 1] == '\t'))
+      if (i != std::string::npos && line[i] == 'f' && i + 1 < line.size() &&
+          (line[i + 1] == ' ' || line[i + 1] == '\t'))
         ++d.faces;
     }
   } else if (format == "stl") {
@@ -505,15 +505,17 @@ void readWithOpenMesh(const std::string& file, const std::string& shownPath, con
   RawImporter importer(mesh);
   OMIO::Options options;  // positions and faces only
   if (!OMIO::IOManager().read(file, importer, options))
-    throw MeshIOError(shownPath + ": OpenMesh could not read it as " + upper(format) + " (malformed or truncated file?)");
+    throw MeshIOError(shownPath + ": OpenMesh could not read it as " + upper(format) +
+                      " (malformed or truncated file?)");
   if (importer.error) throw MeshIOError(shownPath + ": malformed " + upper(format) + " file: " + *importer.error);
   const DeclaredCounts declared = declaredCounts(file, format);
   const std::size_t delivered = mesh.faceCount() + importer.skippedFaces;
-  if (format == "ply" && (delivered != declared.faces || (declared.vertices && mesh.vertexCount() != *declared.vertices)))
+  if (format == "ply" &&
+      (delivered != declared.faces || (declared.vertices && mesh.vertexCount() != *declared.vertices)))
     throw MeshIOError(shownPath + ": truncated or malformed PLY file: its header declares " +
-                      std::to_string(declared.vertices.value_or(0)) + " vertices and " + std::to_string(declared.faces) +
-                      " faces, OpenMesh read " + std::to_string(mesh.vertexCount()) + " and " +
-                      std::to_string(delivered));
+                      std::to_string(declared.vertices.value_or(0)) + " vertices and " +
+                      std::to_string(declared.faces) + " faces, OpenMesh read " + std::to_string(mesh.vertexCount()) +
+                      " and " + std::to_string(delivered));
   // Faces the reader dropped before they reached the importer.
   info.skippedFaces = importer.skippedFaces + (declared.faces > delivered ? declared.faces - delivered : 0);
 }
@@ -549,7 +551,8 @@ PolygonMesh readMesh(const std::string& path, MeshReadInfo* infoOut) {
   } else {
     read(path);
   }
-  if (mesh.vertexCount() == 0) throw MeshIOError(path + ": no vertices in it (empty, or not really " + upper(name.format) + "?)");
+  if (mesh.vertexCount() == 0)
+    throw MeshIOError(path + ": no vertices in it (empty, or not really " + upper(name.format) + "?)");
   if (infoOut) *infoOut = info;
   return mesh;
 }
@@ -578,7 +581,8 @@ void writeMesh(const PolygonMesh& input, const std::string& path, const WriteOpt
     if (name.format == "obj") return writeObj(mesh, file, path);
     if (name.format == "ply" && !options.ascii) return writeBinaryPly(&mesh, 1, file, path);
     if (!OMIO::IOManager().write(file, exporter, om, kPrecision))
-      throw MeshIOError(path + ": OpenMesh could not write the " + upper(name.format) + " file (is the folder writable?)");
+      throw MeshIOError(path + ": OpenMesh could not write the " + upper(name.format) +
+                        " file (is the folder writable?)");
   };
   if (name.gzip) {
     TempFile temp("." + name.format);

@@ -12,8 +12,8 @@ namespace isoz {
 namespace {
 
 bool knownType(const std::string& t) {
-  static const char* types[] = {"char",  "uchar", "short",  "ushort", "int",    "uint",   "float",  "double",
-                                "int8",  "uint8", "int16",  "uint16", "int32",  "uint32", "float32", "float64"};
+  static const char* types[] = {"char", "uchar", "short", "ushort", "int",   "uint",   "float",   "double",
+                                "int8", "uint8", "int16", "uint16", "int32", "uint32", "float32", "float64"};
   for (const char* k : types)
     if (t == k) return true;
   return false;

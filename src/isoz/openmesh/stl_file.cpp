@@ -37,7 +37,8 @@ StlLayout stlLayout(const std::string& file, const std::string& shownName) {
   for (char& c : word) c = char(std::tolower(static_cast<unsigned char>(c)));
   if (word != "solid") {
     std::string why = shownName + ": not an STL file: not binary STL (";
-    if (size < 84) why += "a binary STL has at least 84 bytes, this file " + std::to_string(size) + ")";
+    if (size < 84)
+      why += "a binary STL has at least 84 bytes, this file " + std::to_string(size) + ")";
     else
       why += "by its triangle count " + std::to_string(n) + " it would have 84 + 50 x " + std::to_string(n) + " = " +
              std::to_string(84 + 50 * n) + " bytes, the file has " + std::to_string(size) + ")";

@@ -54,7 +54,7 @@ class ParityUnionFind {
 struct EdgeUse {
   std::uint32_t lo, hi;  // lo < hi
   std::uint32_t face;
-  bool forward;          // the face traverses lo -> hi
+  bool forward;  // the face traverses lo -> hi
 };
 
 bool isDegenerate(const std::uint32_t* v, std::size_t n) {

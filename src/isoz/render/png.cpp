@@ -40,12 +40,18 @@ int paeth(int a, int b, int c) {
 // The PNG predictor of filter type t from the left, up and upper-left bytes.
 int predictor(int t, int a, int b, int c) {
   switch (t) {
-    case 0: return 0;
-    case 1: return a;
-    case 2: return b;
-    case 3: return (a + b) / 2;
-    case 4: return paeth(a, b, c);
-    default: throw std::runtime_error("PNG: unknown scanline filter " + std::to_string(t));
+    case 0:
+      return 0;
+    case 1:
+      return a;
+    case 2:
+      return b;
+    case 3:
+      return (a + b) / 2;
+    case 4:
+      return paeth(a, b, c);
+    default:
+      throw std::runtime_error("PNG: unknown scanline filter " + std::to_string(t));
   }
 }
 

@@ -16,15 +16,15 @@
 namespace isoz {
 
 struct DecodedBrick {
-  std::size_t index = 0;                 // in brick order (the breadth-first order of level B)
-  Key key = 0;                           // its level-B cell
-  const SignOctree* octree = nullptr;    // complete, in the brick's own coordinates
+  std::size_t index = 0;               // in brick order (the breadth-first order of level B)
+  Key key = 0;                         // its level-B cell
+  const SignOctree* octree = nullptr;  // complete, in the brick's own coordinates
   // Its vertices, positions in the brick's lattice coordinates. The consumer
   // may take the arrays: the brick's geometry is dropped after the call.
   DecodedGeometry* geometry = nullptr;
-  std::array<double, 3> offset{};        // brick lattice -> whole lattice (bricks.h, brickOffset)
-  bool streamHasGeometry = false;        // the positions are decoded ones (else predictions)
-  const StreamHeader* header = nullptr;  // the stream's (its domain origin and transform)
+  std::array<double, 3> offset{};               // brick lattice -> whole lattice (bricks.h, brickOffset)
+  bool streamHasGeometry = false;               // the positions are decoded ones (else predictions)
+  const StreamHeader* header = nullptr;         // the stream's (its domain origin and transform)
   const std::vector<Key>* brickKeys = nullptr;  // every brick's level-B cell, by index
 };
 

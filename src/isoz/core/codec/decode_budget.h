@@ -40,14 +40,14 @@ class DecodeBudget {
   void refine(int level, std::size_t refined) {
     const std::size_t r = refined_[std::size_t(level)] += refined;
     if (r > maxVertices_)
-      throw LimitError("the stream describes more than " + std::to_string(maxVertices_) +
-                       " vertices (octree level " + std::to_string(level) + " refines " + std::to_string(r) +
+      throw LimitError("the stream describes more than " + std::to_string(maxVertices_) + " vertices (octree level " +
+                       std::to_string(level) + " refines " + std::to_string(r) +
                        " cells, each holding one at least); raise the limit with --max-vertices "
                        "(DecodeOptions::maxVertices) if the stream is trusted");
     const std::size_t c = cells_ += refined * 8;
     if (c > maxCells_)
-      throw LimitError("the stream describes more than " + std::to_string(maxCells_) +
-                       " octree cells (at level " + std::to_string(level + 1) +
+      throw LimitError("the stream describes more than " + std::to_string(maxCells_) + " octree cells (at level " +
+                       std::to_string(level + 1) +
                        "); raise the limit with --max-cells (DecodeOptions::maxCells) if the stream is trusted");
   }
 

@@ -116,7 +116,7 @@ void checkBrickSeams(int brickLevel, const std::vector<Key>& keys, const BrickFa
       ++k[axis];
       const std::uint32_t* n = index.find(packKey(k[0], k[1], k[2]));
       if (!n) continue;
-      const SignOctree* high = faceOf(b, axis, true);  // b's face towards n
+      const SignOctree* high = faceOf(b, axis, true);   // b's face towards n
       const SignOctree* low = faceOf(*n, axis, false);  // n's face towards b
       if (!high || !low) continue;
       const std::string failure = brickSeamFailure(brickLevel, b, *n, axis, *high, *low);

@@ -26,7 +26,9 @@
 namespace isoz {
 namespace {
 
-ByteSpan spanOf(const std::uint8_t* data, const ChunkView& v) { return ByteSpan{data + v.offset, v.length, v.available}; }
+ByteSpan spanOf(const std::uint8_t* data, const ChunkView& v) {
+  return ByteSpan{data + v.offset, v.length, v.available};
+}
 
 std::string levelName(int l) { return "octree level " + std::to_string(l); }
 
@@ -44,7 +46,7 @@ struct BrickResult {
   int levelsComplete = 0;  // local levels fully decoded
   std::vector<LevelStats> stats;
   DecodedGeometry geometry;
-  bool geometryDecoded = false;  // complete octree: its residuals were read
+  bool geometryDecoded = false;           // complete octree: its residuals were read
   std::size_t normals = 0, tangents = 0;  // geometry.normals / tangents (kept when a consumer took the brick)
 };
 
@@ -65,11 +67,12 @@ Decoded decode(const std::uint8_t* data, std::size_t size, const DecodeOptions& 
                       std::to_string(L) + " stream has " + std::to_string(L) + " (octree only) or " +
                       std::to_string(L + 2) + " (with geometry)");
   if (h.rootCorners != 0)
-    throw FormatError("corrupted stream: header: the root cell has inside corners (every point on the domain "
-                      "boundary is outside)");
+    throw FormatError(
+        "corrupted stream: header: the root cell has inside corners (every point on the domain "
+        "boundary is outside)");
   for (std::size_t ci = 0; ci < parsed.chunks.size(); ++ci) {
-    const ChunkType want = ci < std::size_t(B)   ? ChunkType::OctreeLevel
-                           : ci < std::size_t(L) ? ChunkType::BrickLevel
+    const ChunkType want = ci < std::size_t(B)    ? ChunkType::OctreeLevel
+                           : ci < std::size_t(L)  ? ChunkType::BrickLevel
                            : ci == std::size_t(L) ? ChunkType::GeometryNormal
                                                   : ChunkType::GeometryTangent;
     if (parsed.chunks[ci].type != want)
@@ -77,8 +80,9 @@ Decoded decode(const std::uint8_t* data, std::size_t size, const DecodeOptions& 
                         " but has type " + std::to_string(int(parsed.chunks[ci].type)));
   }
   if (h.interFrame && !options.reference)
-    throw FormatError("this stream is an inter frame of a sequence: it decodes only from its .isozs file, after the "
-                      "frames before it");
+    throw FormatError(
+        "this stream is an inter frame of a sequence: it decodes only from its .isozs file, after the "
+        "frames before it");
   if (h.geometryReference && h.chunkCount != std::uint32_t(L) + 2)
     throw FormatError("corrupted stream: header: geometry coded against the previous frame, but no geometry chunks");
   if (h.geometryReference && !options.vertexReference)
@@ -205,10 +209,11 @@ Decoded decode(const std::uint8_t* data, std::size_t size, const DecodeOptions& 
       // (where Dual Contouring would put them too).
       const ByteSpan normal = whole && normalTable.tableComplete ? normalTable.streams[b] : ByteSpan{};
       const ByteSpan tangent = whole && tangentTable.tableComplete ? tangentTable.streams[b] : ByteSpan{};
-      const GeometryReference gref =
-          brickGeometryReference(h.geometryReference ? options.vertexReference : nullptr, h.domain, domain,
-                                 reference && h.versionMinor != kFormatMinorInterUnmoved ? reference->motion() : nullptr);
-      r.geometry = decodeGeometry(r.octree, geometryContexts(h.scheme, h.mixedGeometry, h.rankedBins), params ? &*params : nullptr, normal, tangent, gref, geometryThreads);
+      const GeometryReference gref = brickGeometryReference(
+          h.geometryReference ? options.vertexReference : nullptr, h.domain, domain,
+          reference && h.versionMinor != kFormatMinorInterUnmoved ? reference->motion() : nullptr);
+      r.geometry = decodeGeometry(r.octree, geometryContexts(h.scheme, h.mixedGeometry, h.rankedBins),
+                                  params ? &*params : nullptr, normal, tangent, gref, geometryThreads);
       r.geometryDecoded = whole;
       r.normals = r.geometry.normals, r.tangents = r.geometry.tangents;
     }
@@ -220,7 +225,8 @@ Decoded decode(const std::uint8_t* data, std::size_t size, const DecodeOptions& 
       throw FormatError("corrupted stream: geometry of brick " + std::to_string(b) +
                         " ends before every vertex is decoded");
     budget.vertices(consumedVertices += r.geometry.vertices.size());
-    (*consume)(DecodedBrick{b, keys[b], &r.octree, &r.geometry, brickOffset(h.domain, domain), geometryReached, &h, &keys});
+    (*consume)(
+        DecodedBrick{b, keys[b], &r.octree, &r.geometry, brickOffset(h.domain, domain), geometryReached, &h, &keys});
     r.octree = SignOctree(domain);
     r.geometry = DecodedGeometry();
   });
@@ -266,7 +272,8 @@ Decoded decode(const std::uint8_t* data, std::size_t size, const DecodeOptions& 
 
   out.surfaceVertices = consumedVertices;
   if (consume) {
-    for (std::size_t b = 0; b < nb; ++b) out.normalsDecoded += bricks[b].normals, out.tangentsDecoded += bricks[b].tangents;
+    for (std::size_t b = 0; b < nb; ++b)
+      out.normalsDecoded += bricks[b].normals, out.tangentsDecoded += bricks[b].tangents;
     out.complete = out.levelsComplete == L && !parsed.truncated && out.bricksDecoded == nb;
     if (!out.complete) throw FormatError("stream cut short: the octree is incomplete");
     out.octree = std::move(top);

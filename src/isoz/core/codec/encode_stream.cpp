@@ -42,8 +42,8 @@ struct BrickOutput {
 // Codes one brick's levels and (when positions are given) computes its
 // vertices' residuals: the geometry is coded once the whole stream's
 // parameters are known.
-BrickOutput encodeBrick(const BrickSplit& split, std::size_t b, const OctreeModels& topModels, const EncodeOptions& options,
-                        const std::vector<Vec3>* positions, int threads) {
+BrickOutput encodeBrick(const BrickSplit& split, std::size_t b, const OctreeModels& topModels,
+                        const EncodeOptions& options, const std::vector<Vec3>* positions, int threads) {
   const SignOctree& brick = split.bricks[b];
   const int depth = brick.depth();
   BrickOutput out;
@@ -51,8 +51,9 @@ BrickOutput encodeBrick(const BrickSplit& split, std::size_t b, const OctreeMode
   OctreeModels models = topModels.fork();
   SignOctree mirror(brick.domain());
   mirror.level(0).add(brick.level(0)[0]);  // the brick cell: refined, corners from the top
-  OctreeTraversal<RangeEncoder> t = options.verify ? OctreeTraversal<RangeEncoder>(mirror, &brick, options.scheme, models)
-                                                   : OctreeTraversal<RangeEncoder>(brick, options.scheme, models);
+  OctreeTraversal<RangeEncoder> t = options.verify
+                                        ? OctreeTraversal<RangeEncoder>(mirror, &brick, options.scheme, models)
+                                        : OctreeTraversal<RangeEncoder>(brick, options.scheme, models);
   t.setBrick(&split.top, split.top.depth() - depth, split.keys[b]);
   t.setReference(options.reference, split.top.domain());
   // The residuals need only the octree and the positions: with a thread to
@@ -63,10 +64,10 @@ BrickOutput encodeBrick(const BrickSplit& split, std::size_t b, const OctreeMode
     else
       out.residuals = residualRange(geometryResiduals(brick, *positions));
   });
-  if (options.verify && mirror != brick) throw std::logic_error("encoder mirror differs from brick " + std::to_string(b));
+  if (options.verify && mirror != brick)
+    throw std::logic_error("encoder mirror differs from brick " + std::to_string(b));
   return out;
 }
-
 
 // Fills in the header for an octree of `domain` cut at brick level B.
 void fillHeader(const Domain& domain, std::uint8_t rootCorners, int B, StreamHeader& header,
@@ -148,8 +149,8 @@ std::vector<std::uint8_t> encodeSplit(const BrickSplit& split, const StreamHeade
   if (geometry) {
     for (std::size_t b = 0; b < nb; ++b) brickFirst[b + 1] = brickFirst[b] + surfaceVertexCount(split.bricks[b]);
     if (brickFirst[nb] != vertexPositions->size())
-      throw std::invalid_argument("encodeStream: " + std::to_string(vertexPositions->size()) + " vertex positions for " +
-                                  std::to_string(brickFirst[nb]) + " surface vertices");
+      throw std::invalid_argument("encodeStream: " + std::to_string(vertexPositions->size()) +
+                                  " vertex positions for " + std::to_string(brickFirst[nb]) + " surface vertices");
     if (!runs) {
       for (std::size_t b = 0; b < nb; ++b) brickPositions[b].reserve(brickFirst[b + 1] - brickFirst[b]);
       std::size_t i = 0;
@@ -185,7 +186,8 @@ std::vector<std::uint8_t> encodeSplit(const BrickSplit& split, const StreamHeade
     sharedLeaf = leafCoder.finish();
     st.levels[std::size_t(B)].leafBytes += sharedLeaf.size();
   }
-  if (options.verify && mirror != split.top) throw std::logic_error("encoder mirror differs from the input octree's top");
+  if (options.verify && mirror != split.top)
+    throw std::logic_error("encoder mirror differs from the input octree's top");
 
   // The bricks, each on its own, from the top's models (shared until written).
   models.freeze();
@@ -225,9 +227,11 @@ std::vector<std::uint8_t> encodeSplit(const BrickSplit& split, const StreamHeade
       subs[b] = std::move(bricks[b].levels[j]);
       LevelStats& ls = st.levels[std::size_t(l)];
       const LevelStats& bs = bricks[b].stats[j];
-      ls.leafBytes += bs.leafBytes, ls.signBytes += bs.signBytes, ls.leafBits += bs.leafBits, ls.signBits += bs.signBits;
+      ls.leafBytes += bs.leafBytes, ls.signBytes += bs.signBytes, ls.leafBits += bs.leafBits,
+          ls.signBits += bs.signBits;
     }
-    chunks.push_back(Chunk{ChunkType::BrickLevel, writeSubstreams(l == B ? sharedLeaf : std::vector<std::uint8_t>{}, subs)});
+    chunks.push_back(
+        Chunk{ChunkType::BrickLevel, writeSubstreams(l == B ? sharedLeaf : std::vector<std::uint8_t>{}, subs)});
   }
   for (std::size_t l = 0; l < std::size_t(L); ++l) st.levels[l].chunkBytes = chunkSize(chunks[l]);
 
@@ -240,16 +244,17 @@ std::vector<std::uint8_t> encodeSplit(const BrickSplit& split, const StreamHeade
     st.binsNormal = params.binsNormal;
     parallelFor(nb, options.threads, [&](std::size_t k) {
       const std::size_t b = order[k];
-      const GeometryReference reference = brickGeometryReference(
-          header.geometryReference ? options.vertexReference : nullptr, domain, split.bricks[b].domain(),
-          options.reference ? options.reference->motion() : nullptr);
+      const GeometryReference reference =
+          brickGeometryReference(header.geometryReference ? options.vertexReference : nullptr, domain,
+                                 split.bricks[b].domain(), options.reference ? options.reference->motion() : nullptr);
       std::vector<Vec3> cut;
       const GeometryResiduals residuals = geometryResiduals(split.bricks[b], positionsOf(b, cut));
       std::vector<Vec3>().swap(cut);
       std::vector<Vec3>().swap(brickPositions[b]);
-      bricks[b].geometry = encodeGeometry(split.bricks[b], geometryContexts(options.scheme, options.mixedGeometry, options.rankedBins), params, residuals,
-                                          decodedPositions ? &bricks[b].decoded : nullptr, reference, geometryThreads,
-                                          {options.rdoNormal, options.rdoTangent});
+      bricks[b].geometry =
+          encodeGeometry(split.bricks[b], geometryContexts(options.scheme, options.mixedGeometry, options.rankedBins),
+                         params, residuals, decodedPositions ? &bricks[b].decoded : nullptr, reference, geometryThreads,
+                         {options.rdoNormal, options.rdoTangent});
     });
     if (consumedPositions) std::vector<Vec3>().swap(*consumedPositions);
     vertexPositions = nullptr;
@@ -309,7 +314,8 @@ std::vector<std::uint8_t> encodeStream(SignOctree&& octree, StreamHeader header,
   const int B = prepare(octree, header, options, true);
   BrickSplit split = splitIntoBricks(std::move(octree), B);
   octree = SignOctree();
-  std::vector<std::uint8_t> bytes = encodeSplit(split, header, options, stats, &vertexPositions, nullptr, &vertexPositions);
+  std::vector<std::uint8_t> bytes =
+      encodeSplit(split, header, options, stats, &vertexPositions, nullptr, &vertexPositions);
   std::vector<Vec3>().swap(vertexPositions);  // left empty, whatever happened above
   return bytes;
 }
@@ -324,7 +330,8 @@ std::vector<std::uint8_t> encodeStream(BrickSplit&& split, StreamHeader header, 
     throw std::invalid_argument("encodeStream: the bricks were cut at level " + std::to_string(B) +
                                 ", the options ask for level " + std::to_string(options.brickLevel));
   fillHeader(top.domain(), top.level(0)[0].corners, B, header, options, true);
-  std::vector<std::uint8_t> bytes = encodeSplit(split, header, options, stats, &vertexPositions, nullptr, &vertexPositions);
+  std::vector<std::uint8_t> bytes =
+      encodeSplit(split, header, options, stats, &vertexPositions, nullptr, &vertexPositions);
   std::vector<Vec3>().swap(vertexPositions);
   split = BrickSplit();
   return bytes;

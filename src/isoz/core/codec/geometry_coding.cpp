@@ -176,13 +176,15 @@ GeometryParams chooseGeometryParams(const EncodeOptions& options, const std::vec
 
 GeometryStreams encodeGeometry(const SignOctree& octree, GeometryContexts scheme, const GeometryParams& params,
                                const GeometryResiduals& residuals, std::vector<Vec3>* decoded,
-                               const GeometryReference& reference, int threads, const std::array<double, 2>& rdoLambda) {
+                               const GeometryReference& reference, int threads,
+                               const std::array<double, 2>& rdoLambda) {
   const std::vector<SurfaceVertex>& vertices = residuals.vertices;
   SheetFrameCache frames;
   std::vector<std::uint8_t> q[3];
   for (int a = 0; a < 3; ++a) {
     q[a].resize(vertices.size());
-    for (std::size_t i = 0; i < vertices.size(); ++i) q[a][i] = std::uint8_t(params.quantize(a, residuals.residual[i][a]));
+    for (std::size_t i = 0; i < vertices.size(); ++i)
+      q[a][i] = std::uint8_t(params.quantize(a, residuals.residual[i][a]));
   }
   GeometryModels models(scheme, params.binsTangent, params.binsNormal, reference.frame != nullptr);
   GeometryTraversal<RangeEncoder> traversal(scheme, params.binsTangent, params.binsNormal, models);
@@ -206,7 +208,8 @@ GeometryStreams encodeGeometry(const SignOctree& octree, GeometryContexts scheme
     rdo.residual = &residuals.residual;
     for (int a = 0; a < 3; ++a) {
       for (int b = 0; b < params.bins(a); ++b) rdo.value[std::size_t(a)].push_back(params.dequantize(a, b));
-      rdo.width[std::size_t(a)] = (double(params.hi[std::size_t(a)]) - double(params.lo[std::size_t(a)])) / params.bins(a);
+      rdo.width[std::size_t(a)] =
+          (double(params.hi[std::size_t(a)]) - double(params.lo[std::size_t(a)])) / params.bins(a);
       if (!(rdo.width[std::size_t(a)] > 0)) rdo.width[std::size_t(a)] = 1;
     }
   }
@@ -239,9 +242,9 @@ GeometryStreams encodeGeometry(const SignOctree& octree, GeometryContexts scheme
   if (decoded) {
     decoded->resize(vertices.size());
     for (std::size_t i = 0; i < vertices.size(); ++i)
-      (*decoded)[i] = placeVertex(octree, vertices[i], vertexFrame[i],
-                                  {params.dequantize(0, q[0][i]), params.dequantize(1, q[1][i]),
-                                   params.dequantize(2, q[2][i])});
+      (*decoded)[i] =
+          placeVertex(octree, vertices[i], vertexFrame[i],
+                      {params.dequantize(0, q[0][i]), params.dequantize(1, q[1][i]), params.dequantize(2, q[2][i])});
   }
   return out;
 }

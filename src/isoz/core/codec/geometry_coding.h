@@ -20,7 +20,7 @@ namespace isoz {
 struct GeometryResiduals {
   std::vector<SurfaceVertex> vertices;  // surfaceVertices(octree)
   std::vector<Vec3> residual;
-  Vec3 lo{0, 0, 0}, hi{0, 0, 0};        // per axis, over the vertices (zeros when there are none)
+  Vec3 lo{0, 0, 0}, hi{0, 0, 0};  // per axis, over the vertices (zeros when there are none)
 };
 
 // `positions`: lattice coordinates of surfaceVertices(octree), in that order.

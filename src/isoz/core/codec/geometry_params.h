@@ -68,9 +68,8 @@ struct GeometryParams {
     binsNormal = bins(maxAbs[2], 2 * normalError);
     set(2, binsNormal, binsNormal == 255 ? std::max(2 * normalError, 2 * maxAbs[2] / 254.0) : 2 * normalError);
     binsTangent = std::max(bins(maxAbs[0], 2 * tangentError), bins(maxAbs[1], 2 * tangentError));
-    const double wt = binsTangent == 255
-                          ? std::max(2 * tangentError, 2 * std::max(maxAbs[0], maxAbs[1]) / 254.0)
-                          : 2 * tangentError;
+    const double wt =
+        binsTangent == 255 ? std::max(2 * tangentError, 2 * std::max(maxAbs[0], maxAbs[1]) / 254.0) : 2 * tangentError;
     set(0, binsTangent, wt);
     set(1, binsTangent, wt);
   }

@@ -58,8 +58,8 @@
 #include <thread>
 #include <vector>
 
-#include "isoz/core/entropy/bit_model.h"
 #include "isoz/core/codec/local_frame.h"
+#include "isoz/core/entropy/bit_model.h"
 #include "isoz/core/entropy/logistic_mixer.h"
 #include "isoz/core/format/stream_format.h"
 #include "isoz/core/octree/sign_octree.h"
@@ -68,10 +68,10 @@ namespace isoz {
 
 // A surface vertex of the finest level.
 struct SurfaceVertex {
-  std::uint32_t cell = 0;      // position of its unit cell in the finest level
-  std::uint8_t corners = 0;    // that cell's corner signs
-  std::uint8_t sheet = 0;      // sheet index within the cell
-  std::uint16_t edges = 0;     // the sheet's sign-changing edges (cell_sheets.h numbering)
+  std::uint32_t cell = 0;    // position of its unit cell in the finest level
+  std::uint8_t corners = 0;  // that cell's corner signs
+  std::uint8_t sheet = 0;    // sheet index within the cell
+  std::uint16_t edges = 0;   // the sheet's sign-changing edges (cell_sheets.h numbering)
 };
 
 constexpr int kMaxSheetsPerCell = 4;  // = kMaxCellSheets of cell_sheets.h
@@ -137,8 +137,9 @@ struct GeometryModels {
         xEdges(mixed(s) ? kEdgeCounts * std::size_t(binsNormal) * tangentNodes : 0),
         yEdges(mixed(s) ? kEdgeCounts * std::size_t(binsNormal) * tangentNodes : 0),
         xNear(mixed(s) ? std::size_t(binsTangent + 1) * std::size_t(binsNormal) * tangentNodes : 0),
-        yNear(mixed(s) ? std::size_t(binsTangent + 1) * std::size_t(binsNormal) * std::size_t(binsTangent) * tangentNodes
-                       : 0),
+        yNear(mixed(s)
+                  ? std::size_t(binsTangent + 1) * std::size_t(binsNormal) * std::size_t(binsTangent) * tangentNodes
+                  : 0),
         normalIntraMixer(mixed(s) ? normalNodes : 0),
         tangentIntraMixer(mixed(s) ? 2 * tangentNodes : 0) {}
   static bool mixed(GeometryContexts s) { return mixedContexts(s); }
@@ -188,9 +189,7 @@ struct AxisQuantizer {
   // at or above `bins` the last bin, and in between truncation is floor. The
   // same bins as std::floor, which is a library call on baseline x86-64 and
   // was a sixth of the tangent contexts' time.)
-  int binAt(double position) const {
-    return !(position >= 0) ? 0 : (position >= bins ? bins - 1 : int(position));
-  }
+  int binAt(double position) const { return !(position >= 0) ? 0 : (position >= bins ? bins - 1 : int(position)); }
 };
 
 // sum / count for count 1..3, bit for bit: halving is exact, so only a
@@ -297,7 +296,8 @@ class NormalNeighbourhood {
   // by the neighbours' mean normal motion (decoded minus reference value,
   // projected on this vertex's normal): a moving surface moves its
   // neighbouring vertices alike.
-  std::size_t motionState(std::size_t i, const std::vector<std::uint8_t>& z, const std::vector<ReferenceBins>& ref) const {
+  std::size_t motionState(std::size_t i, const std::vector<std::uint8_t>& z,
+                          const std::vector<ReferenceBins>& ref) const {
     double sum = 0;
     int count = 0;
     for (int a = 0; a < 3; ++a) {
@@ -398,15 +398,20 @@ class NormalProgress {
 struct RateDistortion {
   double lambdaNormal = 0, lambdaTangent = 0;  // bits per squared bin width; 0: nearest bin
   const std::vector<std::array<double, 3>>* residual = nullptr;
-  std::array<std::vector<double>, 3> value;    // each axis's bin values
-  std::array<double, 3> width{};               // each axis's bin width
+  std::array<std::vector<double>, 3> value;  // each axis's bin values
+  std::array<double, 3> width{};             // each axis's bin width
 };
 
 template <class Coder>
 class GeometryTraversal {
  public:
   GeometryTraversal(GeometryContexts scheme, int binsTangent, int binsNormal, GeometryModels& models)
-      : scheme_(scheme), binsT_(binsTangent), binsN_(binsNormal), rankT_(binsTangent), rankN_(binsNormal), models_(models) {}
+      : scheme_(scheme),
+        binsT_(binsTangent),
+        binsN_(binsNormal),
+        rankT_(binsTangent),
+        rankN_(binsNormal),
+        models_(models) {}
 
   // Codes bins[axis][i] for every vertex (the encoder reads them, the decoder
   // writes them). Returns how many vertices were coded reliably.
@@ -415,8 +420,9 @@ class GeometryTraversal {
   // when given, hears how many vertices are done (for a tangent pass that
   // follows in another thread).
   std::size_t normalPass(Coder& coder, const std::vector<SurfaceVertex>& vertices, std::vector<std::uint8_t>& z,
-                         const NormalNeighbourhood* neighbourhood, const std::vector<ReferenceBins>* reference = nullptr,
-                         NormalProgress* progress = nullptr, const RateDistortion* rdo = nullptr) {
+                         const NormalNeighbourhood* neighbourhood,
+                         const std::vector<ReferenceBins>* reference = nullptr, NormalProgress* progress = nullptr,
+                         const RateDistortion* rdo = nullptr) {
     const std::size_t n = normalBins(coder, vertices, z, neighbourhood, reference, progress, rdo);
     if (progress) progress->publish(n, true);
     return n;
@@ -540,9 +546,10 @@ class GeometryTraversal {
         const std::size_t moved = paper ? 0 : neighbourhood->motionState(i, z, *reference);
         const std::array<std::size_t, 2> rc = normalReferenceContexts(r, (*reference)[i][3] != 0, moved, near);
         const std::size_t second = rc[0], third = rc[1];
-        q = codeMixedBin<3>(coder, {models_.z.group(ctx * nodes, nodes), models_.zr.group(second * nodes, nodes),
-                                    models_.zr.group(third * nodes, nodes)},
-                         models_.normalMixer, (moved > 0 ? nodes : 0), bits, binsN_, z[i]);
+        q = codeMixedBin<3>(coder,
+                            {models_.z.group(ctx * nodes, nodes), models_.zr.group(second * nodes, nodes),
+                             models_.zr.group(third * nodes, nodes)},
+                            models_.normalMixer, (moved > 0 ? nodes : 0), bits, binsN_, z[i]);
       }
       if (coder.unreliable()) return i;
       z[i] = std::uint8_t(q);
@@ -652,8 +659,9 @@ class GeometryTraversal {
   // codeBin with each node's bit from the mix of an intra and a reference
   // model (weight set firstSet + node); both models learn every bit.
   template <int N>
-  __attribute__((always_inline)) static int codeMixedBin(Coder& coder, const std::array<BitModel*, N>& models, LogisticMixer<N>& mixer,
-                          std::size_t firstSet, int bits, int bins, int value) {
+  __attribute__((always_inline)) static int codeMixedBin(Coder& coder, const std::array<BitModel*, N>& models,
+                                                         LogisticMixer<N>& mixer, std::size_t firstSet, int bits,
+                                                         int bins, int value) {
     int node = 1;
     for (int b = bits - 1; b >= 0; --b) {
       std::array<const BitModel*, N> at;
@@ -679,15 +687,15 @@ class GeometryTraversal {
     if constexpr (Coder::kEncoding) rank = order.rankOf(value);
     // The lambda inlined too: out of line (clang's choice, it is called from
     // two loops) it spilled the coder's state to the stack on every bit.
-    rank = rankBits(code, rank, [&](int node, int truth) __attribute__((always_inline)) {
-      std::array<const BitModel*, N> at;
-      for (int m = 0; m < N; ++m) at[std::size_t(m)] = models[std::size_t(m)] + node;
-      const int bit = mixer.mixAndUpdate(firstSet + std::size_t(node), at, [&](std::uint32_t p) {
-        return coder.codeWith(p, [&] { return truth; });
-      });
-      for (int m = 0; m < N; ++m) models[std::size_t(m)][node].update(bit);
-      return bit;
-    });
+    rank = rankBits(
+        code, rank, [&](int node, int truth) __attribute__((always_inline)) {
+          std::array<const BitModel*, N> at;
+          for (int m = 0; m < N; ++m) at[std::size_t(m)] = models[std::size_t(m)] + node;
+          const int bit = mixer.mixAndUpdate(firstSet + std::size_t(node), at,
+                                             [&](std::uint32_t p) { return coder.codeWith(p, [&] { return truth; }); });
+          for (int m = 0; m < N; ++m) models[std::size_t(m)][node].update(bit);
+          return bit;
+        });
     return order.at(rank < bins ? rank : bins - 1);  // beyond: only a corrupted stream
   }
 
@@ -696,8 +704,9 @@ class GeometryTraversal {
   __attribute__((always_inline)) int codeIntraBin(Coder& coder, const std::array<BitModel*, N>& models,
                                                   LogisticMixer<N>& mixer, std::size_t firstSet, const BinOrder& order,
                                                   const RankCode& code, int bits, int bins, int value) const {
-    return scheme_ == GeometryContexts::Ranked ? codeRankedBin<N>(coder, models, mixer, firstSet, order, code, bins, value)
-                                               : codeMixedBin<N>(coder, models, mixer, firstSet, bits, bins, value);
+    return scheme_ == GeometryContexts::Ranked
+               ? codeRankedBin<N>(coder, models, mixer, firstSet, order, code, bins, value)
+               : codeMixedBin<N>(coder, models, mixer, firstSet, bits, bins, value);
   }
   template <int N>
   double costIntraBin(const std::array<BitModel*, N>& models, LogisticMixer<N>& mixer, std::size_t firstSet,

@@ -51,7 +51,8 @@ inline bool decodeLevel(OctreeTraversal<RangeDecoder>& t, int l, bool leafPass, 
   }
   if (payload.complete() && leafLen > r.remaining())
     throw FormatError("corrupted stream: " + what + ": leaf stream longer than its payload");
-  if (!leafPass && leafLen != 0) throw FormatError("corrupted stream: " + what + ": a brick's own cell has no leaf bit");
+  if (!leafPass && leafLen != 0)
+    throw FormatError("corrupted stream: " + what + ": a brick's own cell has no leaf bit");
   const std::size_t leafAvail = std::size_t(std::min<std::uint64_t>(leafLen, r.remaining()));
   ls.leafBytes += std::size_t(leafLen);
   ls.signBytes += payload.length - std::min<std::size_t>(payload.length, r.offset() + std::size_t(leafLen));

@@ -88,7 +88,8 @@ inline std::size_t signContext(ContextScheme s, const ChildGrid& g, int ch, int 
   // Isoz: the same neighbours, but ternary (unknown / outside / inside), so an
   // unknown corner is not confused with an outside one.
   std::size_t t = 0;
-  for (std::uint8_t i : kOtherCorners[std::size_t(8 * ch + k)]) t = t * 3 + std::size_t(g.known[i] + (g.known[i] & g.sign[i]));
+  for (std::uint8_t i : kOtherCorners[std::size_t(8 * ch + k)])
+    t = t * 3 + std::size_t(g.known[i] + (g.known[i] & g.sign[i]));
   return t * 256 + parentCorners;
 }
 

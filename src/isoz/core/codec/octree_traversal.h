@@ -252,7 +252,9 @@ class OctreeTraversal {
         for (int k = 0; k < 8; ++k) child.corners |= std::uint8_t(g.sign[ChildGrid::of(ch, k)] << k);
         child.state = childrenAreLeaves ? CellState::Leaf : CellState::Pending;
         if (truthChildren && (truthChildren[ch].key != child.key || truthChildren[ch].corners != child.corners))
-          throw std::logic_error("octree traversal diverged from the input octree at level " + std::to_string(l + 1) + " cell " + std::to_string(base + ch) + " corners " + std::to_string(child.corners) + " vs " + std::to_string(truthChildren[ch].corners));
+          throw std::logic_error("octree traversal diverged from the input octree at level " + std::to_string(l + 1) +
+                                 " cell " + std::to_string(base + ch) + " corners " + std::to_string(child.corners) +
+                                 " vs " + std::to_string(truthChildren[ch].corners));
         out_->level(l + 1).add(child);
       }
     }
@@ -410,16 +412,16 @@ class OctreeTraversal {
     leaves_.fill(o, std::uint32_t(1) << shift, cell.corners & 1 ? kUnderLeaf | kUnderInsideLeaf : kUnderLeaf);
   }
 
-  SignOctree* out_;          // the reconstruction (null: encoding straight from the input)
-  const SignOctree& view_;   // what the traversal walks: *out_, or the input octree
+  SignOctree* out_;         // the reconstruction (null: encoding straight from the input)
+  const SignOctree& view_;  // what the traversal walks: *out_, or the input octree
   const SignOctree* truth_;
   ContextScheme scheme_;
   OctreeModels& models_;
   // The points of a child grid that other cells' child grids share: all but
   // the 8 corners of the cell (known already) and the centre.
   static constexpr std::uint32_t kSharedPoints =
-      ((1u << 27) - 1) & ~((1u << 0) | (1u << 2) | (1u << 6) | (1u << 8) | (1u << 13) | (1u << 18) | (1u << 20) |
-                           (1u << 24) | (1u << 26));
+      ((1u << 27) - 1) &
+      ~((1u << 0) | (1u << 2) | (1u << 6) | (1u << 8) | (1u << 13) | (1u << 18) | (1u << 20) | (1u << 24) | (1u << 26));
   // Points of level l+1 sent in this pass: set 0 inside, set 1 outside (one
   // descent for both).
   SparseBitPlanes<2> sent_;
@@ -429,7 +431,7 @@ class OctreeTraversal {
   static constexpr std::size_t kNeighbourMemoSize = 4096;
   mutable std::vector<NeighbourMemo> neighbourMemo_;  // neighbourLeafSign's answers, by pass
   std::uint32_t pass_ = 0;                            // sign passes begun
-  const SignOctree* top_ = nullptr;  // brick mode: levels 0..brickLevel_ of the whole octree
+  const SignOctree* top_ = nullptr;                   // brick mode: levels 0..brickLevel_ of the whole octree
   int brickLevel_ = 0;
   Key brickKey_ = 0;
   const SignReference* ref_ = nullptr;  // inter frame: the previous frame

@@ -137,7 +137,7 @@ class BitModelTable {
   static_assert(std::is_trivially_copyable_v<BitModel>, "blocks are copied with memcpy");
   std::size_t n_ = 0;
   std::vector<std::shared_ptr<BitModel[]>> blocks_;  // null: never written, all fresh models
-  std::vector<BitModel*> writable_;  // null: not (yet) written through this table
+  std::vector<BitModel*> writable_;                  // null: not (yet) written through this table
 };
 
 }  // namespace isoz

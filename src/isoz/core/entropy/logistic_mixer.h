@@ -71,7 +71,7 @@ class LogisticMixer {
   // update() through members took a sixth longer to decode bonsai).
   template <class CodeBit>
   __attribute__((always_inline)) int mixAndUpdate(std::size_t set, const std::array<const BitModel*, N>& models,
-                                                 CodeBit&& codeBit) {
+                                                  CodeBit&& codeBit) {
     int x[N + 1];
     stretchInputs(models, x);
     Weights& w = w_[set];

@@ -69,8 +69,10 @@ class RangeEncoder {
   static constexpr std::uint32_t kTop = 1u << 24;
   void shiftLow();
   void emit(std::uint8_t b) {
-    if (dropFirst_) dropFirst_ = false;  // always zero, see the header comment
-    else out_.push_back(b);
+    if (dropFirst_)
+      dropFirst_ = false;  // always zero, see the header comment
+    else
+      out_.push_back(b);
   }
 
   std::uint64_t low_ = 0;

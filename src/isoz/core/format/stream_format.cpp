@@ -46,15 +46,16 @@ bool finiteNumbers(const StreamHeader& h) {
 
 std::vector<std::uint8_t> headerPayload(const StreamHeader& h) {
   if (!finiteNumbers(h))
-    throw std::invalid_argument("isoz stream: the iso value must be a finite number and the grid transform must map "
-                                "the domain into |world| <= 1e30");
+    throw std::invalid_argument(
+        "isoz stream: the iso value must be a finite number and the grid transform must map "
+        "the domain into |world| <= 1e30");
   ByteWriter w;
   w.u8(std::uint8_t(h.domain.levels));
   w.u8(h.brickLevel);
   for (int a = 0; a < 3; ++a) w.svarint(h.domain.origin[a]);
   const std::uint8_t scheme = h.scheme == ContextScheme::Isoz && h.mixedGeometry
-                                   ? (h.rankedBins ? kRankedBinsScheme : kMixedGeometryScheme)
-                                   : std::uint8_t(h.scheme);
+                                  ? (h.rankedBins ? kRankedBinsScheme : kMixedGeometryScheme)
+                                  : std::uint8_t(h.scheme);
   w.u8(std::uint8_t(scheme | (h.interFrame ? kInterBit : 0) |
                     (h.interFrame && h.geometryReference ? kGeometryReferenceBit : 0)));
   w.u8(std::uint8_t(h.inside));
@@ -91,8 +92,9 @@ StreamHeader readHeaderPayload(ByteReader& r, std::uint8_t major, std::uint8_t m
   for (int a = 0; a < 3; ++a) h.domain.origin[a] = std::int32_t(r.svarint());
   std::uint8_t scheme = r.u8();
   if ((scheme & kInterBit) && minor == kFormatMinorInterRetired)
-    throw FormatError("header: an inter frame of format 2.1, whose octree contexts this version no longer reads "
-                      "(2.1 was written by isoz for a day in December 2026); encode the sequence again");
+    throw FormatError(
+        "header: an inter frame of format 2.1, whose octree contexts this version no longer reads "
+        "(2.1 was written by isoz for a day in December 2026); encode the sequence again");
   if ((scheme & kInterBit) && minor > kFormatMinorInter)
     throw FormatError("header: an inter frame of format 2." + std::to_string(minor) +
                       ", newer than this decoder reads (2." + std::to_string(kFormatMinorInter) + ")");
@@ -107,7 +109,8 @@ StreamHeader readHeaderPayload(ByteReader& r, std::uint8_t major, std::uint8_t m
   h.rankedBins = scheme == kRankedBinsScheme && minor >= kFormatMinorRanked;
   h.mixedGeometry = (scheme == kMixedGeometryScheme && minor >= kFormatMinorMixed) || h.rankedBins;
   if (h.mixedGeometry) scheme = std::uint8_t(ContextScheme::Isoz);
-  if (scheme > std::uint8_t(ContextScheme::Isoz)) throw FormatError("header: unknown context scheme " + std::to_string(scheme));
+  if (scheme > std::uint8_t(ContextScheme::Isoz))
+    throw FormatError("header: unknown context scheme " + std::to_string(scheme));
   h.scheme = ContextScheme(scheme);
   if (!h.mixedGeometry) h.rankedBins = false;
   std::uint8_t inside = r.u8();
@@ -117,18 +120,21 @@ StreamHeader readHeaderPayload(ByteReader& r, std::uint8_t major, std::uint8_t m
   h.rootCorners = r.u8();
   auto& A = h.transform.affine;
   switch (r.u8()) {
-    case kIdentity: break;
+    case kIdentity:
+      break;
     case kScaleTranslate:
       for (int i : {0, 5, 10, 3, 7, 11}) A[i] = r.f64();
       break;
     case kAffine:
       for (double& v : A) v = r.f64();
       break;
-    default: throw FormatError("header: unknown transform kind");
+    default:
+      throw FormatError("header: unknown transform kind");
   }
   if (!finiteNumbers(h))
-    throw FormatError("corrupted stream: header: the iso value is not a finite number, or the grid transform maps "
-                      "the domain beyond |world| <= 1e30");
+    throw FormatError(
+        "corrupted stream: header: the iso value is not a finite number, or the grid transform maps "
+        "the domain beyond |world| <= 1e30");
   h.gridName = r.string();
   h.source = SourceKind(r.u8());
   h.chunkCount = std::uint32_t(r.varint());
@@ -138,18 +144,23 @@ StreamHeader readHeaderPayload(ByteReader& r, std::uint8_t major, std::uint8_t m
 }  // namespace
 
 bool StreamHeader::operator==(const StreamHeader& o) const {
-  return versionMajor == o.versionMajor && versionMinor == o.versionMinor && domain == o.domain &&
-         scheme == o.scheme && mixedGeometry == o.mixedGeometry && rankedBins == o.rankedBins && interFrame == o.interFrame && geometryReference == o.geometryReference && inside == o.inside && iso == o.iso && rootCorners == o.rootCorners &&
-         brickLevel == o.brickLevel &&
-         transform == o.transform && gridName == o.gridName && source == o.source && chunkCount == o.chunkCount;
+  return versionMajor == o.versionMajor && versionMinor == o.versionMinor && domain == o.domain && scheme == o.scheme &&
+         mixedGeometry == o.mixedGeometry && rankedBins == o.rankedBins && interFrame == o.interFrame &&
+         geometryReference == o.geometryReference && inside == o.inside && iso == o.iso &&
+         rootCorners == o.rootCorners && brickLevel == o.brickLevel && transform == o.transform &&
+         gridName == o.gridName && source == o.source && chunkCount == o.chunkCount;
 }
 
 const char* chunkTypeName(ChunkType type) {
   switch (type) {
-    case ChunkType::OctreeLevel: return "octree level";
-    case ChunkType::BrickLevel: return "brick level";
-    case ChunkType::GeometryNormal: return "geometry normals";
-    case ChunkType::GeometryTangent: return "geometry tangents";
+    case ChunkType::OctreeLevel:
+      return "octree level";
+    case ChunkType::BrickLevel:
+      return "brick level";
+    case ChunkType::GeometryNormal:
+      return "geometry normals";
+    case ChunkType::GeometryTangent:
+      return "geometry tangents";
   }
   return "unknown";
 }
@@ -163,10 +174,9 @@ std::vector<std::uint8_t> writeStream(StreamHeader header, const std::vector<Chu
   // scheme), the bytes of the versions before them (2.4; 2.0, inter frames
   // 2.3), which older readers read.
   const bool mixed = header.mixedGeometry, ranked = header.rankedBins;
-  header.versionMinor =
-      header.interFrame
-          ? (ranked ? kFormatMinorInter : (mixed ? kFormatMinorInterMixed : kFormatMinorInterUnmixed))
-          : (ranked ? kFormatMinor : (mixed ? kFormatMinorMixed : kFormatMinorUnmixed));
+  header.versionMinor = header.interFrame
+                            ? (ranked ? kFormatMinorInter : (mixed ? kFormatMinorInterMixed : kFormatMinorInterUnmixed))
+                            : (ranked ? kFormatMinor : (mixed ? kFormatMinorMixed : kFormatMinorUnmixed));
   header.chunkCount = std::uint32_t(chunks.size());
   ByteWriter w;
   for (std::uint8_t m : kMagic) w.u8(m);
@@ -183,7 +193,8 @@ std::vector<std::uint8_t> writeStream(StreamHeader header, const std::vector<Chu
     ByteWriter framing;
     framing.u8(std::uint8_t(c.type));
     framing.varint(c.payload.size());
-    const std::uint32_t crc = crc32(c.payload.data(), c.payload.size(), crc32(framing.bytes().data(), framing.bytes().size()));
+    const std::uint32_t crc =
+        crc32(c.payload.data(), c.payload.size(), crc32(framing.bytes().data(), framing.bytes().size()));
     w.bytes(framing.bytes());
     w.u32(crc);
     w.bytes(c.payload);
@@ -203,12 +214,14 @@ StreamHeader parseStreamHeader(const std::uint8_t* data, std::size_t size, std::
     throw FormatError("unsupported isoz format version " + std::to_string(major) + "." + std::to_string(minor) +
                       " (this decoder reads " + std::to_string(kFormatMajor) + ".x)");
   std::uint64_t headerLen = r.varint();
-  if (headerLen > r.remaining()) throw FormatError("isoz header: truncated (header needs " + std::to_string(headerLen) + " bytes)");
+  if (headerLen > r.remaining())
+    throw FormatError("isoz header: truncated (header needs " + std::to_string(headerLen) + " bytes)");
   const std::size_t prefixBytes = r.offset();
   const std::uint8_t* payload = r.cursor();
   r.skip(std::size_t(headerLen));
   std::uint32_t stored = r.u32();
-  if (kCheckCrc && crc32(payload, std::size_t(headerLen), crc32(data, prefixBytes)) != stored) throw FormatError("isoz header: CRC mismatch (corrupted header)");
+  if (kCheckCrc && crc32(payload, std::size_t(headerLen), crc32(data, prefixBytes)) != stored)
+    throw FormatError("isoz header: CRC mismatch (corrupted header)");
   ByteReader hr(payload, std::size_t(headerLen), "isoz header");
   // Newer minor versions may append fields: they are ignored here.
   const StreamHeader h = readHeaderPayload(hr, major, minor);
@@ -227,7 +240,10 @@ ParsedStream parseStream(const std::uint8_t* data, std::size_t size, bool allowP
     ChunkView view;
     view.headerOffset = r.offset();
     if (r.remaining() == 0) {
-      if (allowPrefix) { out.truncated = true; return out; }
+      if (allowPrefix) {
+        out.truncated = true;
+        return out;
+      }
       throw FormatError("stream cut short: " + what + " is missing (file ends at byte " + std::to_string(size) + ")");
     }
     std::size_t rest = r.remaining();
@@ -240,7 +256,10 @@ ParsedStream parseStream(const std::uint8_t* data, std::size_t size, bool allowP
       length = r.varint();
       crc = r.u32();
     } catch (const FormatError&) {
-      if (allowPrefix) { out.truncated = true; return out; }
+      if (allowPrefix) {
+        out.truncated = true;
+        return out;
+      }
       throw FormatError("stream cut short in the header of " + what + " (" + std::to_string(rest) + " bytes left)");
     }
     view.type = ChunkType(type);
@@ -279,9 +298,7 @@ ChunkLayout chunkLayout(const std::uint8_t* data, std::size_t size) {
       r.u32();
       if (length > r.remaining()) break;
       r.skip(std::size_t(length));
-    } catch (const FormatError&) {
-      break;
-    }
+    } catch (const FormatError&) { break; }
     out.chunkEnds.push_back(r.offset());
   }
   return out;

@@ -24,9 +24,9 @@ constexpr std::uint8_t kFormatMajor = 2;
 // refuses it by that byte). 2.4 streams (EncodeOptions::rankedBins = false)
 // are still written when asked for, and read.
 constexpr std::uint8_t kFormatMinor = 5;
-constexpr std::uint8_t kFormatMinorUnmixed = 0;     // plain streams without mixed geometry
-constexpr std::uint8_t kFormatMinorMixed = 4;       // the first with contexts byte 2
-constexpr std::uint8_t kFormatMinorRanked = 5;      // the first with contexts byte 3
+constexpr std::uint8_t kFormatMinorUnmixed = 0;  // plain streams without mixed geometry
+constexpr std::uint8_t kFormatMinorMixed = 4;    // the first with contexts byte 2
+constexpr std::uint8_t kFormatMinorRanked = 5;   // the first with contexts byte 3
 // Inter frames of a sequence (docs/FORMAT.md, "Sequences") are written as
 // kFormatMinorInter (2.5): a 2.0 reader refuses them (their contexts byte is
 // unknown to it) instead of decoding them without the frame they refer to.
@@ -36,7 +36,7 @@ constexpr std::uint8_t kFormatMinorRanked = 5;      // the first with contexts b
 // differ from 2.3 only where their stream has mixed geometry, 2.5 from 2.4
 // only where it has ranked bins (the vertices without a reference).
 constexpr std::uint8_t kFormatMinorInter = 5;
-constexpr std::uint8_t kFormatMinorInterMixed = 4;  // inter frames with mixed geometry, bins as binary digits
+constexpr std::uint8_t kFormatMinorInterMixed = 4;    // inter frames with mixed geometry, bins as binary digits
 constexpr std::uint8_t kFormatMinorInterUnmixed = 3;  // inter frames without mixed geometry
 constexpr std::uint8_t kFormatMinorInterUnmoved = 2;  // vertex reference not moved by the motion
 constexpr std::uint8_t kFormatMinorInterRetired = 1;
@@ -147,8 +147,8 @@ ParsedStream parseStream(const std::uint8_t* data, std::size_t size, bool allowP
 // that is not all there. For salvaging the intact prefix of a damaged file.
 struct ChunkLayout {
   std::size_t headerBytes = 0;
-  std::uint32_t chunkCount = 0;       // as the header says
-  std::vector<std::size_t> chunkEnds; // one past each whole chunk's last byte
+  std::uint32_t chunkCount = 0;        // as the header says
+  std::vector<std::size_t> chunkEnds;  // one past each whole chunk's last byte
 };
 ChunkLayout chunkLayout(const std::uint8_t* data, std::size_t size);
 

@@ -13,11 +13,16 @@ inline const char* schemeName(ContextScheme scheme) { return scheme == ContextSc
 
 inline const char* sourceName(SourceKind source) {
   switch (source) {
-    case SourceKind::LevelSet: return "level set";
-    case SourceKind::FogVolume: return "fog volume";
-    case SourceKind::RawVolume: return "raw volume";
-    case SourceKind::Mesh: return "scan-converted mesh";
-    case SourceKind::Unknown: break;
+    case SourceKind::LevelSet:
+      return "level set";
+    case SourceKind::FogVolume:
+      return "fog volume";
+    case SourceKind::RawVolume:
+      return "raw volume";
+    case SourceKind::Mesh:
+      return "scan-converted mesh";
+    case SourceKind::Unknown:
+      break;
   }
   return "unknown";
 }

@@ -25,9 +25,7 @@ bool readShared(ByteReader& r, std::size_t length, const std::string& what, Byte
   std::uint64_t sharedLen;
   try {
     sharedLen = r.varint();
-  } catch (const FormatError&) {
-    return false;
-  }
+  } catch (const FormatError&) { return false; }
   if (sharedLen > length - std::min(length, r.offset()))
     throw FormatError("corrupted stream: " + what + ": shared part longer than its chunk");
   shared.data = payload + r.offset();
@@ -39,8 +37,8 @@ bool readShared(ByteReader& r, std::size_t length, const std::string& what, Byte
 }
 
 // Reads the table from the present bytes; returns false when they end inside it.
-bool readTable(ByteReader& r, std::size_t length, std::size_t expectedCount, const std::string& what,
-               SubstreamTable& t, const std::uint8_t* payload) {
+bool readTable(ByteReader& r, std::size_t length, std::size_t expectedCount, const std::string& what, SubstreamTable& t,
+               const std::uint8_t* payload) {
   if (!readShared(r, length, what, t.shared, payload)) return false;
   std::uint64_t count;
   std::vector<std::uint64_t> lengths;
@@ -50,14 +48,12 @@ bool readTable(ByteReader& r, std::size_t length, std::size_t expectedCount, con
     return false;  // cut inside the table
   }
   if (count != expectedCount)
-    throw FormatError("corrupted stream: " + what + " lists " + std::to_string(count) + " brick substreams, the octree has " +
-                      std::to_string(expectedCount) + " bricks");
+    throw FormatError("corrupted stream: " + what + " lists " + std::to_string(count) +
+                      " brick substreams, the octree has " + std::to_string(expectedCount) + " bricks");
   lengths.resize(std::size_t(count));
   try {
     for (auto& l : lengths) l = r.varint();
-  } catch (const FormatError&) {
-    return false;
-  }
+  } catch (const FormatError&) { return false; }
   std::uint64_t offset = r.offset();
   for (std::uint64_t l : lengths) {
     if (l > length || offset + l > length)

@@ -16,8 +16,8 @@ namespace isoz {
 // Bytes of one substream in a (possibly cut) buffer.
 struct ByteSpan {
   const std::uint8_t* data = nullptr;  // null: the substream is not in the buffer at all
-  std::size_t length = 0;     // as written
-  std::size_t available = 0;  // present in the buffer (< length when the stream is cut)
+  std::size_t length = 0;              // as written
+  std::size_t available = 0;           // present in the buffer (< length when the stream is cut)
   bool complete() const { return available == length; }
   // Some of it is in the buffer (or it is empty): a default span is absent.
   bool present() const { return data != nullptr && (available > 0 || length == 0); }
@@ -27,9 +27,9 @@ std::vector<std::uint8_t> writeSubstreams(const std::vector<std::uint8_t>& share
                                           const std::vector<std::vector<std::uint8_t>>& substreams);
 
 struct SubstreamTable {
-  bool tableComplete = false;      // shared part and length table are all present
-  ByteSpan shared;                 // the shared bytes (may be cut)
-  std::vector<ByteSpan> streams;   // empty unless tableComplete
+  bool tableComplete = false;     // shared part and length table are all present
+  ByteSpan shared;                // the shared bytes (may be cut)
+  std::vector<ByteSpan> streams;  // empty unless tableComplete
 };
 
 // The shared part alone (readable before the brick count is known). Returns

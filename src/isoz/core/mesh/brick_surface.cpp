@@ -36,10 +36,10 @@ namespace {
 
 // A surface unit cell on a brick face.
 struct SeamCell {
-  Key key = 0;                 // whole-octree finest-level coordinates
+  Key key = 0;                    // whole-octree finest-level coordinates
   std::uint32_t firstVertex = 0;  // brick-local, then global
   std::uint8_t corners = 0;
-  std::uint8_t lowFaces = 0;   // bit a: on the brick's low face of axis a (local coordinate 0)
+  std::uint8_t lowFaces = 0;  // bit a: on the brick's low face of axis a (local coordinate 0)
 };
 
 // A vertex of a set-apart polygon: which unit sheet it is.
@@ -149,7 +149,8 @@ BrickPart reduceBrick(const DecodedBrick& d) {
   std::sort(used.begin(), used.end());
   used.erase(std::unique(used.begin(), used.end()), used.end());
   for (std::uint32_t v : used) {
-    const std::size_t i = std::size_t(std::upper_bound(c.unitBase.begin(), c.unitBase.end(), v) - c.unitBase.begin()) - 1;
+    const std::size_t i =
+        std::size_t(std::upper_bound(c.unitBase.begin(), c.unitBase.end(), v) - c.unitBase.begin()) - 1;
     const std::uint8_t sheet = std::uint8_t(v - c.unitBase[i]);
     p.deferredSheets.push_back(SheetOrigin{v, shiftKey(unit[i].key, offset), sheet,
                                            std::uint8_t(cellSheets(unit[i].corners).doubleCrossFaces[sheet] != 0)});
@@ -200,14 +201,14 @@ PolygonMesh ownVerticesPiece(const PolygonMesh& faces, const std::vector<std::un
     const std::size_t b = std::size_t(std::upper_bound(base.begin(), base.end(), v) - base.begin()) - 1;
     const std::vector<std::uint32_t>& kept = parts[b]->keptIds;
     const auto it = std::lower_bound(kept.begin(), kept.end(), v - base[b]);
-    if (it == kept.end() || *it != v - base[b]) throw std::logic_error("decodeSurfaceByBricks: a seam vertex was not kept");
+    if (it == kept.end() || *it != v - base[b])
+      throw std::logic_error("decodeSurfaceByBricks: a seam vertex was not kept");
     out.positions.push_back(parts[b]->keptPositions[std::size_t(it - kept.begin())]);
   }
   out.faceStart = faces.faceStart;
   out.faceVertices.resize(faces.faceVertices.size());
   for (std::size_t i = 0; i < faces.faceVertices.size(); ++i)
-    out.faceVertices[i] =
-        std::uint32_t(std::lower_bound(ids.begin(), ids.end(), faces.faceVertices[i]) - ids.begin());
+    out.faceVertices[i] = std::uint32_t(std::lower_bound(ids.begin(), ids.end(), faces.faceVertices[i]) - ids.begin());
   return out;
 }
 
@@ -359,7 +360,8 @@ DecodedSurface bricksToSurface(const std::uint8_t* data, std::size_t size, const
         const std::uint32_t* i = seamIndex.find(packKey(q[0], q[1], q[2]));
         if (!i) throw FormatError("corrupted stream: a surface edge on a brick face has no cell beyond it");
         cells[k] = &seam[*i];
-        v[k] = cells[k]->firstVertex + std::uint32_t(cellSheets(cells[k]->corners).edgeSheet[cellEdge(a, 1 - j1, 1 - j2)]);
+        v[k] =
+            cells[k]->firstVertex + std::uint32_t(cellSheets(cells[k]->corners).edgeSheet[cellEdge(a, 1 - j1, 1 - j2)]);
       }
       if (!s0) std::swap(v[1], v[3]), std::swap(cells[1], cells[3]);
       bool mayDouble = false;
@@ -381,7 +383,8 @@ DecodedSurface bricksToSurface(const std::uint8_t* data, std::size_t size, const
 
   // Doubled dual edges, among all set-apart polygons, in compact ids that
   // keep the global order (so face vertices come out in dualContour's order).
-  std::sort(sheets.begin(), sheets.end(), [](const SheetOrigin& x, const SheetOrigin& y) { return x.vertex < y.vertex; });
+  std::sort(sheets.begin(), sheets.end(),
+            [](const SheetOrigin& x, const SheetOrigin& y) { return x.vertex < y.vertex; });
   sheets.erase(std::unique(sheets.begin(), sheets.end(),
                            [](const SheetOrigin& x, const SheetOrigin& y) { return x.vertex == y.vertex; }),
                sheets.end());
@@ -408,7 +411,8 @@ DecodedSurface bricksToSurface(const std::uint8_t* data, std::size_t size, const
     faces.faceStart = std::move(seamFaces.faceStart);
     faces.faceVertices = std::move(seamFaces.faceVertices);
     for (std::size_t f = 0; f < deferred.size(); ++f)
-      faces.addFace(deferred.faceVertices.data() + deferred.faceStart[f], deferred.faceStart[f + 1] - deferred.faceStart[f]);
+      faces.addFace(deferred.faceVertices.data() + deferred.faceStart[f],
+                    deferred.faceStart[f + 1] - deferred.faceStart[f]);
     PolygonMesh world;
     world.positions = std::move(facePositions);
     latticeToWorld(world, dec.header);
@@ -439,7 +443,8 @@ DecodedSurface bricksToSurface(const std::uint8_t* data, std::size_t size, const
   rest.faceStart = std::move(seamFaces.faceStart);
   rest.faceVertices = std::move(seamFaces.faceVertices);
   for (std::size_t f = 0; f < deferred.size(); ++f)
-    rest.addFace(deferred.faceVertices.data() + deferred.faceStart[f], deferred.faceStart[f + 1] - deferred.faceStart[f]);
+    rest.addFace(deferred.faceVertices.data() + deferred.faceStart[f],
+                 deferred.faceStart[f + 1] - deferred.faceStart[f]);
   latticeToWorld(rest, dec.header);
   out.push_back(std::move(rest));
   if (!pieces) s.mesh = joinPieces(std::move(own));

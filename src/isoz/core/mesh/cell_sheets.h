@@ -87,7 +87,8 @@ constexpr std::uint16_t changingEdges(std::uint8_t corners) {
 // True when face f is ambiguous (diagonal corners agree, neighbours disagree).
 constexpr bool faceAmbiguous(std::uint8_t corners, int f) {
   const std::array<int, 4> q = faceCorners(f);
-  const int s0 = (corners >> q[0]) & 1, s1 = (corners >> q[1]) & 1, s2 = (corners >> q[2]) & 1, s3 = (corners >> q[3]) & 1;
+  const int s0 = (corners >> q[0]) & 1, s1 = (corners >> q[1]) & 1, s2 = (corners >> q[2]) & 1,
+            s3 = (corners >> q[3]) & 1;
   return s0 == s2 && s1 == s3 && s0 != s1;
 }
 

@@ -45,8 +45,8 @@ struct Builder {
   // Edge records of the polygons that may need a face vertex (with two
   // consecutive candidate vertices), by increasing polygon index.
   std::vector<std::pair<std::uint32_t, EdgeRecord>> edges;
-  std::vector<Vec3> sum;                // per vertex: sum of served midpoints
-  std::vector<std::uint32_t> served;    // per vertex: number of served edges
+  std::vector<Vec3> sum;                                 // per vertex: sum of served midpoints
+  std::vector<std::uint32_t> served;                     // per vertex: number of served edges
   const std::vector<std::uint8_t>* candidate = nullptr;  // unit vertices; later ids (coarse) are candidates
   // Meshing a brick (contourBrick): no barycenters, and the polygons that may
   // use a doubled dual edge go to `deferred` instead, for the seam stage.
@@ -87,8 +87,8 @@ struct Builder {
 };
 
 struct LevelInfo {
-  std::vector<std::uint8_t> leaf;       // acts as a leaf
-  std::vector<std::int32_t> vertex;     // coarse levels: vertex id or -1
+  std::vector<std::uint8_t> leaf;    // acts as a leaf
+  std::vector<std::int32_t> vertex;  // coarse levels: vertex id or -1
 };
 
 std::uint8_t sheetOf(std::uint8_t corners, int edge) { return std::uint8_t(cellSheets(corners).edgeSheet[edge]); }
@@ -251,8 +251,10 @@ bool isComplete(const SignOctree& t) {
     std::size_t refined = 0;
     for (const OctreeCell& c : t.level(l).cells()) {
       if (c.state == CellState::Pending) return false;
-      if (c.state == CellState::Refined) ++refined;
-      else if (!c.homogeneous()) return false;
+      if (c.state == CellState::Refined)
+        ++refined;
+      else if (!c.homogeneous())
+        return false;
     }
     if (refined * 8 != t.level(l + 1).size()) return false;
   }
@@ -335,8 +337,7 @@ bool fastMesh(const SignOctree& t, const std::vector<std::uint32_t>& unitBase, B
           p[a1] += j1 - 1;
           p[a2] += j2 - 1;
           if (p[0] < 0 || p[1] < 0 || p[2] < 0) return false;
-          const std::uint32_t idx1 =
-              (p[2] == z ? cur : prev)[std::size_t(p[1]) * n + std::size_t(p[0])];
+          const std::uint32_t idx1 = (p[2] == z ? cur : prev)[std::size_t(p[1]) * n + std::size_t(p[0])];
           if (!idx1) return false;
           const std::uint32_t j = idx1 - 1;
           v[s] = unitBase[j] + sheetOf(lev[j].corners, cellEdge(a, 1 - j1, 1 - j2));
@@ -403,8 +404,7 @@ std::size_t splitDoubled(int L, std::vector<std::uint32_t>& faceStart, std::vect
   };
   std::vector<Item> items;
   for (std::size_t g0 = 0, g1; g0 < uses.size(); g0 = g1) {
-    for (g1 = g0 + 1; g1 < uses.size() && uses[g1].first == uses[g0].first; ++g1) {
-    }
+    for (g1 = g0 + 1; g1 < uses.size() && uses[g1].first == uses[g0].first; ++g1) {}
     if (g1 - g0 <= 2) continue;
     const std::uint32_t u = std::uint32_t(uses[g0].first >> 32), w = std::uint32_t(uses[g0].first);
     const Box A = cellBox(origins[u], L), B = cellBox(origins[w], L);
@@ -436,11 +436,16 @@ std::size_t splitDoubled(int L, std::vector<std::uint32_t>& faceStart, std::vect
       it.polygon = uses[k].second;
       for (int d = 0; d < 3; ++d) it.mid[d] = 0.5 * double(m[d]);
       bool forward;  // the walk runs along +axis
-      if (r.axis == ab && m[ac] == c0) it.t = m[ab] - b0, forward = true;
-      else if (r.axis == ac && m[ab] == b1) it.t = W + (m[ac] - c0), forward = true;
-      else if (r.axis == ab && m[ac] == c1) it.t = W + H + (b1 - m[ab]), forward = false;
-      else if (r.axis == ac && m[ab] == b0) it.t = 2 * W + H + (c1 - m[ac]), forward = false;
-      else ok = false, forward = true;
+      if (r.axis == ab && m[ac] == c0)
+        it.t = m[ab] - b0, forward = true;
+      else if (r.axis == ac && m[ab] == b1)
+        it.t = W + (m[ac] - c0), forward = true;
+      else if (r.axis == ab && m[ac] == c1)
+        it.t = W + H + (b1 - m[ab]), forward = false;
+      else if (r.axis == ac && m[ab] == b0)
+        it.t = 2 * W + H + (c1 - m[ac]), forward = false;
+      else
+        ok = false, forward = true;
       const bool firstInside = forward ? r.startInside : !r.startInside;
       it.entering = !firstInside;
       items.push_back(it);
@@ -456,8 +461,8 @@ std::size_t splitDoubled(int L, std::vector<std::uint32_t>& faceStart, std::vect
     for (std::size_t k = 0; k < cnt; ++k) ok = ok && items[(i0 + k) % cnt].entering == (k % 2 == 0);
     if (!ok) continue;
     // The face vertex belongs to the smaller cell (the lower one if equal).
-    const bool uOwns = origins[u].level > origins[w].level ||
-                       (origins[u].level == origins[w].level && A.lo[n] < B.lo[n]);
+    const bool uOwns =
+        origins[u].level > origins[w].level || (origins[u].level == origins[w].level && A.lo[n] < B.lo[n]);
     VertexOrigin fo = origins[uOwns ? u : w];
     fo.faceVertex = true;
     for (std::size_t k = 0; k < cnt; k += 2) {
@@ -509,8 +514,9 @@ std::size_t splitDoubled(int L, std::vector<std::uint32_t>& faceStart, std::vect
 std::size_t splitDoubledEdges(int L, Builder& b, const std::vector<std::uint8_t>& candidate,
                               std::vector<VertexOrigin>& origins, std::vector<Vec3>& positions) {
   const auto recordOf = [&](std::uint32_t p) -> const EdgeRecord* {
-    const auto it = std::lower_bound(b.edges.begin(), b.edges.end(), p,
-                                     [](const std::pair<std::uint32_t, EdgeRecord>& x, std::uint32_t q) { return x.first < q; });
+    const auto it =
+        std::lower_bound(b.edges.begin(), b.edges.end(), p,
+                         [](const std::pair<std::uint32_t, EdgeRecord>& x, std::uint32_t q) { return x.first < q; });
     return it == b.edges.end() || it->first != p ? nullptr : &it->second;
   };
   return splitDoubled(L, b.faceStart, b.faceVertices, recordOf, candidate, origins, positions);
@@ -649,7 +655,8 @@ bool countMeshVertices(const Unit& unit, int L, std::size_t& count) {
   std::vector<std::uint8_t> candidate(distinct.size());
   std::vector<VertexOrigin> origins(distinct.size());
   for (std::size_t k = 0; k < ids.size(); ++k) {
-    const std::uint32_t d = std::uint32_t(std::lower_bound(distinct.begin(), distinct.end(), ids[k]) - distinct.begin());
+    const std::uint32_t d =
+        std::uint32_t(std::lower_bound(distinct.begin(), distinct.end(), ids[k]) - distinct.begin());
     candidate[d] = cornerIsCandidate[k];
     origins[d] = VertexOrigin{L, unit.key(std::size_t(ids[k] >> 2)), std::uint8_t(ids[k] & 3), false};
     polygons.faceVertices[k] = d;
@@ -669,7 +676,8 @@ std::size_t meshVertexCount(const SignOctree& octree) {
   return dualContour(octree).mesh.vertexCount();
 }
 
-std::size_t meshVertexCount(int levels, const std::vector<Key>& surfaceCells, const std::vector<std::uint8_t>& corners) {
+std::size_t meshVertexCount(int levels, const std::vector<Key>& surfaceCells,
+                            const std::vector<std::uint8_t>& corners) {
   if (surfaceCells.size() != corners.size())
     throw std::invalid_argument("meshVertexCount: " + std::to_string(corners.size()) + " corner signs for " +
                                 std::to_string(surfaceCells.size()) + " cells");

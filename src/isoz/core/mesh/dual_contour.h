@@ -19,10 +19,10 @@ namespace isoz {
 
 // Where a mesh vertex comes from.
 struct VertexOrigin {
-  std::int32_t level = 0;     // octree level of its cell
-  Key cell = 0;               // level-local cell key
-  std::uint8_t sheet = 0;     // sheet index within a unit cell (0 for coarser cells)
-  bool faceVertex = false;    // a vertex added on a cell face to split a doubled edge
+  std::int32_t level = 0;   // octree level of its cell
+  Key cell = 0;             // level-local cell key
+  std::uint8_t sheet = 0;   // sheet index within a unit cell (0 for coarser cells)
+  bool faceVertex = false;  // a vertex added on a cell face to split a doubled edge
   // A face vertex lies on the face shared by two cells whose vertices would
   // otherwise be joined by a dual edge of four (or more) polygons, one per
   // crossing of the surface through that face; its level / cell / sheet are
@@ -53,8 +53,8 @@ struct DualContourOptions {
 };
 
 struct DualContourStats {
-  bool fastPath = false;        // the complete-octree sweep was used
-  std::size_t faceVertices = 0; // doubled dual edges split (one vertex per crossing)
+  bool fastPath = false;         // the complete-octree sweep was used
+  std::size_t faceVertices = 0;  // doubled dual edges split (one vertex per crossing)
 };
 
 DualContourMesh dualContour(const SignOctree& octree, const DualContourOptions& options,
@@ -78,9 +78,9 @@ std::size_t meshVertexCount(int levels, const std::vector<Key>& surfaceCells, co
 
 // The minimal edge a polygon was made for.
 struct EdgeRecord {
-  Key start = 0;                // lattice point with the lower coordinate
+  Key start = 0;  // lattice point with the lower coordinate
   std::uint8_t axis = 0;
-  std::uint8_t shift = 0;       // length 2^shift
+  std::uint8_t shift = 0;  // length 2^shift
   std::uint8_t startInside = 0;
 };
 
@@ -109,7 +109,7 @@ struct ContourPolygons {
 struct BrickContour {
   std::vector<std::uint32_t> unitBase;  // per finest-level cell: its first vertex
   std::uint32_t vertexCount = 0;
-  PolygonMesh faces;                    // positions empty
+  PolygonMesh faces;  // positions empty
   ContourPolygons deferred;
 };
 BrickContour contourBrick(const SignOctree& brick);

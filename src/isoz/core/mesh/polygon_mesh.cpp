@@ -57,8 +57,7 @@ PolygonMesh triangulated(const PolygonMesh& mesh) {
         bestLen = len, best = s, bestFree = free;
     }
     for (std::size_t k = 2; k + 1 < n; ++k) edges.insert(edgeKey(v[best], v[(best + k) % n]), 1);
-    for (std::size_t k = 1; k + 1 < n; ++k)
-      out.addFace({v[best], v[(best + k) % n], v[(best + k + 1) % n]});
+    for (std::size_t k = 1; k + 1 < n; ++k) out.addFace({v[best], v[(best + k) % n], v[(best + k + 1) % n]});
   }
   return out;
 }
@@ -66,7 +65,8 @@ PolygonMesh triangulated(const PolygonMesh& mesh) {
 PolygonMesh joinPieces(std::vector<PolygonMesh>&& pieces) {
   PolygonMesh m;
   std::size_t vertices = 0, faces = 0, corners = 0;
-  for (const PolygonMesh& p : pieces) vertices += p.vertexCount(), faces += p.faceCount(), corners += p.faceVertices.size();
+  for (const PolygonMesh& p : pieces)
+    vertices += p.vertexCount(), faces += p.faceCount(), corners += p.faceVertices.size();
   m.positions.reserve(vertices);
   m.faceStart.reserve(faces + 1);
   m.faceVertices.reserve(corners);

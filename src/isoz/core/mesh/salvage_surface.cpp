@@ -10,9 +10,7 @@ SalvagedSurface salvageSurface(const std::uint8_t* data, std::size_t size, const
     out.surface = decodeSurface(data, size, options);
     out.bytesKept = size;
     return out;
-  } catch (const LimitError&) {
-    throw;
-  } catch (const FormatError& e) {
+  } catch (const LimitError&) { throw; } catch (const FormatError& e) {
     out.error = e.what();
   }
   out.salvaged = true;
@@ -30,9 +28,7 @@ SalvagedSurface salvageSurface(const std::uint8_t* data, std::size_t size, const
     prefix.maxBytes = ends[i];
     try {
       out.surface = decodeSurface(data, size, prefix);
-    } catch (const LimitError&) {
-      throw;
-    } catch (const FormatError&) {
+    } catch (const LimitError&) { throw; } catch (const FormatError&) {
       continue;
     }
     out.bytesKept = ends[i];

@@ -135,7 +135,8 @@ SignGrid denseSigns(const SignOctree& octree) {
       } else if (c.corners) {
         for (int k = 0; k < 8; ++k)
           if ((c.corners >> k) & 1)
-            g.sign[(std::size_t(z0 + (k >> 2) * size) * g.n + y0 + ((k >> 1) & 1) * size) * g.n + x0 + (k & 1) * size] = 1;
+            g.sign[(std::size_t(z0 + (k >> 2) * size) * g.n + y0 + ((k >> 1) & 1) * size) * g.n + x0 + (k & 1) * size] =
+                1;
       }
     }
   }
@@ -168,7 +169,7 @@ std::int64_t insideEulerCharacteristicBruteForce(const SignGrid& g) {
         const bool fxy = ex && ey && s(x + 1, y + 1, z);
         const bool fxz = ex && ez && s(x + 1, y, z + 1);
         const bool fyz = ey && ez && s(x, y + 1, z + 1);
-        chi += fxy + fxz + fyz;  // squares with this lowest corner
+        chi += fxy + fxz + fyz;                              // squares with this lowest corner
         chi -= fxy && fxz && fyz && s(x + 1, y + 1, z + 1);  // the cube
       }
   // Surface cells: loops - inside corner groups.

@@ -46,7 +46,7 @@ inline std::int64_t surfaceEulerCharacteristic(const SignOctree& octree) {
 // Every lattice point's sign, densely: (2^L + 1)^3 bytes. For tests on small
 // domains and for component counts in benchmarks.
 struct SignGrid {
-  std::uint32_t n = 0;  // points per axis
+  std::uint32_t n = 0;             // points per axis
   std::vector<std::uint8_t> sign;  // x fastest, 1 = inside
   std::uint8_t at(std::uint32_t x, std::uint32_t y, std::uint32_t z) const {
     return sign[(std::size_t(z) * n + y) * n + x];
@@ -59,8 +59,8 @@ SignGrid denseSigns(const SignOctree& octree);
 std::int64_t insideEulerCharacteristicBruteForce(const SignGrid& grid);
 
 struct SignComponents {
-  std::size_t inside = 0;    // 6-connected components of inside points
-  std::size_t outside = 0;   // 18-connected components of outside points
+  std::size_t inside = 0;   // 6-connected components of inside points
+  std::size_t outside = 0;  // 18-connected components of outside points
   // Connected surfaces: each separates one inside component from one
   // adjacent outside component, and these adjacencies form a tree, so
   // surfaces = inside + outside - 1.

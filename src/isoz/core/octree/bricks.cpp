@@ -63,7 +63,8 @@ namespace {
 // is split.
 BrickSplit split(const SignOctree& octree, int B, SignOctree* consumed) {
   const int L = octree.depth();
-  if (B < 0 || B >= L) throw std::invalid_argument("brick level " + std::to_string(B) + " outside 0.." + std::to_string(L - 1));
+  if (B < 0 || B >= L)
+    throw std::invalid_argument("brick level " + std::to_string(B) + " outside 0.." + std::to_string(L - 1));
   BrickSplit s;
   s.brickLevel = B;
   s.top = SignOctree(octree.domain());

@@ -39,10 +39,10 @@ int chooseBrickLevel(const std::vector<std::size_t>& refinedCells, std::size_t s
                      std::size_t targetSurfaceCells);
 
 struct BrickSplit {
-  int brickLevel = 0;                        // B
-  SignOctree top;                            // levels 0..B; finer levels empty
-  std::vector<Key> keys;                     // brickKeys(top, B)
-  std::vector<SignOctree> bricks;            // one per key, local coordinates
+  int brickLevel = 0;              // B
+  SignOctree top;                  // levels 0..B; finer levels empty
+  std::vector<Key> keys;           // brickKeys(top, B)
+  std::vector<SignOctree> bricks;  // one per key, local coordinates
   // Per finest-level cell of the whole octree: its brick. Empty when the
   // whole finest level is the bricks' finest levels one after another, in
   // brick order (an octree in Morton order: buildSignOctreeBricks).

@@ -64,7 +64,8 @@ constexpr std::uint64_t compactBits3(std::uint64_t v) {
 }
 // The key of a Morton code (mortonCode's inverse).
 constexpr Key keyFromMorton(std::uint64_t m) {
-  return packKey(std::uint32_t(compactBits3(m)), std::uint32_t(compactBits3(m >> 1)), std::uint32_t(compactBits3(m >> 2)));
+  return packKey(std::uint32_t(compactBits3(m)), std::uint32_t(compactBits3(m >> 1)),
+                 std::uint32_t(compactBits3(m >> 2)));
 }
 
 // Mixes a key into a well-spread 64-bit hash (splitmix64 finaliser).

@@ -24,7 +24,8 @@ std::vector<std::vector<std::uint64_t>> refinedCodes(const Domain& domain, std::
   const std::uint32_t n = std::uint32_t(1) << L;
   for (std::size_t i = 0; i < surfaceCells.size(); ++i) {
     const Key k = surfaceCells[i];
-    if (keyX(k) >= n || keyY(k) >= n || keyZ(k) >= n) throw std::invalid_argument("surface cells lie outside the octree domain");
+    if (keyX(k) >= n || keyY(k) >= n || keyZ(k) >= n)
+      throw std::invalid_argument("surface cells lie outside the octree domain");
     unit[i] = mortonCode(k);
   }
   std::vector<Key>().swap(surfaceCells);

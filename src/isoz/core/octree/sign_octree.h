@@ -42,14 +42,12 @@ enum class CellState : std::uint8_t {
 };
 
 struct OctreeCell {
-  Key key = 0;                 // level-local cell coordinates
-  std::uint8_t corners = 0;    // corner signs, bit c = corner c, 1 = inside
+  Key key = 0;               // level-local cell coordinates
+  std::uint8_t corners = 0;  // corner signs, bit c = corner c, 1 = inside
   CellState state = CellState::Pending;
 
   bool homogeneous() const { return corners == 0 || corners == 0xFF; }
-  bool operator==(const OctreeCell& o) const {
-    return key == o.key && corners == o.corners && state == o.state;
-  }
+  bool operator==(const OctreeCell& o) const { return key == o.key && corners == o.corners && state == o.state; }
 };
 
 class OctreeLevel {

@@ -98,7 +98,8 @@ std::vector<std::vector<Sample>> blockSamples(const SignOctree& current, int blo
   for (const OctreeCell& c : finest.cells()) {
     if (c.homogeneous()) continue;
     const std::int64_t x = keyX(c.key), y = keyY(c.key), z = keyZ(c.key);
-    const std::size_t b = (std::size_t(z >> blockLog2) * n + std::size_t(y >> blockLog2)) * n + std::size_t(x >> blockLog2);
+    const std::size_t b =
+        (std::size_t(z >> blockLog2) * n + std::size_t(y >> blockLog2)) * n + std::size_t(x >> blockLog2);
     // A spread of the block's cells: every cell until full, then one in
     // `seen / kSamples` (deterministic, no random numbers).
     const std::size_t k = seen[b]++;
@@ -107,10 +108,13 @@ std::vector<std::vector<Sample>> blockSamples(const SignOctree& current, int blo
     for (int q = 0; q < 8; ++q) ((c.corners >> q) & 1 ? in : out) = q;
     for (int q : {in, out}) {
       Sample s;
-      s.p[0] = d.origin[0] + x + cornerDx(q), s.p[1] = d.origin[1] + y + cornerDy(q), s.p[2] = d.origin[2] + z + cornerDz(q);
+      s.p[0] = d.origin[0] + x + cornerDx(q), s.p[1] = d.origin[1] + y + cornerDy(q),
+      s.p[2] = d.origin[2] + z + cornerDz(q);
       s.sign = (c.corners >> q) & 1;
-      if (cells[b].size() < 2 * kSamples) cells[b].push_back(s);
-      else cells[b][(k * 2 + std::size_t(q == out)) % (2 * kSamples)] = s;
+      if (cells[b].size() < 2 * kSamples)
+        cells[b].push_back(s);
+      else
+        cells[b][(k * 2 + std::size_t(q == out)) % (2 * kSamples)] = s;
     }
   }
   return cells;
@@ -135,8 +139,8 @@ int distance(const std::array<int, 3>& a, const std::array<int, 3>& b) {
   return std::abs(a[0] - b[0]) + std::abs(a[1] - b[1]) + std::abs(a[2] - b[2]);
 }
 
-std::array<int, 3> search(const std::vector<Sample>& samples, const SignReference& ref, std::vector<std::array<int, 3>> start,
-                          std::initializer_list<int> steps) {
+std::array<int, 3> search(const std::vector<Sample>& samples, const SignReference& ref,
+                          std::vector<std::array<int, 3>> start, std::initializer_list<int> steps) {
   const std::array<int, 3> anchor = start[0];
   auto costOf = [&](const std::array<int, 3>& v, int bound) {
     const int p = kPenalty * distance(v, anchor);
@@ -200,7 +204,8 @@ MotionField estimateMotion(const SignOctree& current, const SignReference& refer
       for (int x = 0; x < n; ++x) {
         auto& dst = coarseSamples[(std::size_t(z / 4) * nc + y / 4) * nc + x / 4];
         const auto& src = samples[(std::size_t(z) * n + y) * n + x];
-        for (std::size_t i = 0; i < src.size() && dst.size() < 8 * kSamples; i += 2) dst.push_back(src[i]), dst.push_back(src[i + 1]);
+        for (std::size_t i = 0; i < src.size() && dst.size() < 8 * kSamples; i += 2)
+          dst.push_back(src[i]), dst.push_back(src[i + 1]);
       }
   std::vector<std::array<int, 3>> coarse(coarseSamples.size(), {0, 0, 0});
   parallelFor(coarse.size(), threads, [&](std::size_t i) {
@@ -211,7 +216,8 @@ MotionField estimateMotion(const SignOctree& current, const SignReference& refer
   std::vector<std::uint8_t> found(samples.size(), 0);
   parallelFor(samples.size(), threads, [&](std::size_t i) {
     if (samples[i].empty()) return;
-    const int x = int(i % std::size_t(n)), y = int(i / std::size_t(n) % std::size_t(n)), z = int(i / (std::size_t(n) * n));
+    const int x = int(i % std::size_t(n)), y = int(i / std::size_t(n) % std::size_t(n)),
+              z = int(i / (std::size_t(n) * n));
     const std::array<int, 3> c = coarse[(std::size_t(z / 4) * nc + y / 4) * nc + x / 4];
     fine[i] = search(samples[i], reference, {c, {0, 0, 0}}, {2, 1});
     found[i] = 1;

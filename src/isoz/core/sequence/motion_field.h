@@ -23,8 +23,8 @@ struct MotionField {
   static constexpr int kMaxDisplacement = 63;  // index units, per axis
 
   int blockLog2 = 0;
-  std::array<std::int32_t, 3> origin{0, 0, 0};  // index coordinate where block (0, 0, 0) starts
-  int blocksPerAxis = 0;                        // 0: no motion (every displacement zero)
+  std::array<std::int32_t, 3> origin{0, 0, 0};      // index coordinate where block (0, 0, 0) starts
+  int blocksPerAxis = 0;                            // 0: no motion (every displacement zero)
   std::vector<std::array<std::int8_t, 3>> vectors;  // x fastest
 
   // The blocks that cover a frame's domain (every displacement zero).

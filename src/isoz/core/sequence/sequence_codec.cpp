@@ -11,7 +11,8 @@
 
 namespace isoz {
 
-SequenceEncoder::SequenceEncoder(std::uint32_t frameCount, const EncodeOptions& options, const SequenceOptions& sequence)
+SequenceEncoder::SequenceEncoder(std::uint32_t frameCount, const EncodeOptions& options,
+                                 const SequenceOptions& sequence)
     : writer_(frameCount, std::uint32_t(sequence.keyInterval < 1 ? 1 : sequence.keyInterval)),
       options_(options),
       sequence_(sequence) {
@@ -37,8 +38,7 @@ SequenceFrameStats SequenceEncoder::add(SignOctree octree, const StreamHeader& h
     reference->setMotion(&motion);
   }
   const bool geometry = vertexPositions != nullptr;
-  const bool referToVertices =
-      !out.key && geometry && sequence_.geometryReference && previousHasGeometry_;
+  const bool referToVertices = !out.key && geometry && sequence_.geometryReference && previousHasGeometry_;
   VertexReference vertices;
   if (referToVertices) vertices = VertexReference(previous_, surfaceVertices(previous_), previousPositions_);
   EncodeOptions o = options_;
@@ -67,9 +67,8 @@ SequenceFrameStats SequenceEncoder::add(SignOctree octree, const StreamHeader& h
     // The third choice: the inter octree, the geometry as a key frame's. Its
     // stream is the inter one with the key frame's geometry chunks (the same
     // octree, bricks and models; the header differs in one bit).
-    const std::size_t plain = whole ? stream.size() - out.stream.geometryChunkBytes + alone.geometryChunkBytes +
-                                          motionBytes.size()
-                                    : inter;
+    const std::size_t plain =
+        whole ? stream.size() - out.stream.geometryChunkBytes + alone.geometryChunkBytes + motionBytes.size() : inter;
     if (whole && plain < inter && plain < key.size()) {
       o.reference = &*reference;
       stream = encodeStream(octree, header, o, &out.stream, vertexPositions, wantDecoded ? &decoded : nullptr);
@@ -148,8 +147,8 @@ const DecodedSurface& SequenceDecoder::frame(std::size_t k) {
     // The container and the stream must agree on what the frame is, and an
     // inter frame shares its reference's index space.
     const char* problem = nullptr;
-    if (next.decoded.header.interFrame != inter) problem = inter ? "an inter frame holds a key frame's stream"
-                                                                 : "a key frame holds an inter frame's stream";
+    if (next.decoded.header.interFrame != inter)
+      problem = inter ? "an inter frame holds a key frame's stream" : "a key frame holds an inter frame's stream";
     else if (inter && !(next.decoded.header.transform == surface_.decoded.header.transform))
       problem = "an inter frame's transform differs from the frame before it";
     if (problem) {

@@ -25,9 +25,11 @@ SequenceWriter::SequenceWriter(std::uint32_t frameCount, std::uint32_t keyInterv
   w_.u32(crc32(w_.bytes().data(), w_.bytes().size()));
 }
 
-void SequenceWriter::add(FrameKind kind, const std::vector<std::uint8_t>& motion, const std::vector<std::uint8_t>& stream) {
+void SequenceWriter::add(FrameKind kind, const std::vector<std::uint8_t>& motion,
+                         const std::vector<std::uint8_t>& stream) {
   if (written_ == frameCount_) throw std::logic_error("SequenceWriter: more frames than announced");
-  if (written_ == 0 && kind != FrameKind::Key) throw std::logic_error("SequenceWriter: the first frame must be a key frame");
+  if (written_ == 0 && kind != FrameKind::Key)
+    throw std::logic_error("SequenceWriter: the first frame must be a key frame");
   if (kind == FrameKind::Key && !motion.empty()) throw std::logic_error("SequenceWriter: a key frame has no motion");
   ByteWriter framing;
   framing.u8(std::uint8_t(kind));
@@ -58,12 +60,14 @@ ParsedSequence parseSequence(const std::uint8_t* data, std::size_t size, bool al
   out.versionMinor = r.u8();
   if (out.versionMajor != kSequenceMajor)
     throw FormatError("unsupported isoz sequence version " + std::to_string(out.versionMajor) + "." +
-                      std::to_string(out.versionMinor) + " (this decoder reads " + std::to_string(kSequenceMajor) + ".x)");
+                      std::to_string(out.versionMinor) + " (this decoder reads " + std::to_string(kSequenceMajor) +
+                      ".x)");
   const std::uint64_t frames = r.varint();
   const std::uint64_t keyInterval = r.varint();
   const std::size_t crcOffset = r.offset();
   const std::uint32_t stored = r.u32();
-  if (kCheckCrc && crc32(data, crcOffset) != stored) throw FormatError("isoz sequence header: CRC mismatch (corrupted header)");
+  if (kCheckCrc && crc32(data, crcOffset) != stored)
+    throw FormatError("isoz sequence header: CRC mismatch (corrupted header)");
   // Every frame record takes at least 6 bytes: a count beyond that is a lie.
   if (frames == 0 || frames > 0xFFFFFFFFull || (!allowPrefix && frames > r.remaining() / 6))
     throw FormatError("corrupted sequence: header announces " + std::to_string(frames) + " frames in " +
@@ -94,7 +98,9 @@ ParsedSequence parseSequence(const std::uint8_t* data, std::size_t size, bool al
         out.truncated = true;
         return out;
       }
-      if (cut) throw FormatError("sequence cut short: " + what + " is missing (file ends at byte " + std::to_string(size) + ")");
+      if (cut)
+        throw FormatError("sequence cut short: " + what + " is missing (file ends at byte " + std::to_string(size) +
+                          ")");
       throw FormatError("corrupted sequence: " + what + ": " + e.what());
     }
     if (motionLength > r.remaining()) {  // cut inside the motion (its CRC cannot be checked)

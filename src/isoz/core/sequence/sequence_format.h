@@ -22,11 +22,11 @@ enum class FrameKind : std::uint8_t { Key = 0, Inter = 1 };
 
 struct SequenceFrameView {
   FrameKind kind = FrameKind::Key;
-  std::size_t recordOffset = 0;  // the frame record's first byte (its kind)
+  std::size_t recordOffset = 0;                    // the frame record's first byte (its kind)
   std::size_t motionOffset = 0, motionLength = 0;  // inter frames: the block motion (motion_field.h)
-  std::size_t offset = 0;     // first byte of the frame's isoz stream
-  std::size_t length = 0;     // its length as written
-  std::size_t available = 0;  // bytes present (< length in a cut file)
+  std::size_t offset = 0;                          // first byte of the frame's isoz stream
+  std::size_t length = 0;                          // its length as written
+  std::size_t available = 0;                       // bytes present (< length in a cut file)
   bool complete() const { return available == length; }
 };
 

@@ -27,7 +27,8 @@ VertexReference::VertexReference(const SignOctree& frame, const std::vector<Surf
     std::size_t j = i + 1;
     while (j < vertices.size() && vertices[j].cell == vertices[i].cell) ++j;
     const Key k = finest[vertices[i].cell].key;
-    cells_[std::size_t(occupied_.rank(keyX(k), keyY(k), keyZ(k)))] = std::uint32_t(i) | (std::uint32_t(j - i) << kCountShift);
+    cells_[std::size_t(occupied_.rank(keyX(k), keyY(k), keyZ(k)))] =
+        std::uint32_t(i) | (std::uint32_t(j - i) << kCountShift);
     i = j;
   }
 }

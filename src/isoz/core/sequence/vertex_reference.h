@@ -25,7 +25,8 @@ class VertexReference {
   VertexReference() = default;
   // `vertices`: surfaceVertices(frame); `positions`: their decoded positions
   // (lattice coordinates of the frame's domain), as many.
-  VertexReference(const SignOctree& frame, const std::vector<SurfaceVertex>& vertices, const std::vector<Vec3>& positions);
+  VertexReference(const SignOctree& frame, const std::vector<SurfaceVertex>& vertices,
+                  const std::vector<Vec3>& positions);
 
   // The frame's vertices in the unit cell whose minimum corner is index-space
   // point (x, y, z): how many (0 when none), and in *first the index of the
@@ -67,7 +68,7 @@ class VertexReference {
   std::int64_t size_ = 0;
   SparseBitGrid occupied_;            // cells holding vertices
   std::vector<std::uint32_t> cells_;  // by occupied_.rank: count << 29 | first vertex
-  std::vector<Vec3> positions_;         // index space
+  std::vector<Vec3> positions_;       // index space
 };
 
 }  // namespace isoz

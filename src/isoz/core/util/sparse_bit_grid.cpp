@@ -10,7 +10,9 @@ namespace {
 struct GridPoint {
   std::uint32_t x, y, z;
   GridPoint(const std::uint32_t p[3], std::uint32_t h, int i)
-      : x(p[0] + std::uint32_t(i % 3) * h), y(p[1] + std::uint32_t(i / 3 % 3) * h), z(p[2] + std::uint32_t(i / 9) * h) {}
+      : x(p[0] + std::uint32_t(i % 3) * h),
+        y(p[1] + std::uint32_t(i / 3 % 3) * h),
+        z(p[2] + std::uint32_t(i / 9) * h) {}
 };
 
 std::uint64_t leafKeyOf(const GridPoint& q) {
@@ -20,13 +22,17 @@ std::uint64_t leafKeyOf(const GridPoint& q) {
 // Masks as an array, for one set or two.
 template <int P>
 std::array<std::uint32_t, P> asArray(const typename SparseBitPlanes<P>::Masks& m) {
-  if constexpr (P == 1) return {m};
-  else return m;
+  if constexpr (P == 1)
+    return {m};
+  else
+    return m;
 }
 template <int P>
 typename SparseBitPlanes<P>::Masks fromArray(const std::array<std::uint32_t, P>& a) {
-  if constexpr (P == 1) return a[0];
-  else return a;
+  if constexpr (P == 1)
+    return a[0];
+  else
+    return a;
 }
 
 }  // namespace
@@ -70,8 +76,10 @@ void SparseBitPlanes<P>::fillAll(std::uint32_t code, int d, std::uint32_t planes
   const std::size_t base = std::size_t(code - kFirstChild) * 512;
   for (std::size_t i = 0; i < 512; ++i) {
     const std::uint32_t c = nodes_[base + i];
-    if (c < kFirstChild) nodes_[base + i] = c | planes;
-    else fillAll(c, d + 1, planes);
+    if (c < kFirstChild)
+      nodes_[base + i] = c | planes;
+    else
+      fillAll(c, d + 1, planes);
   }
 }
 
@@ -92,9 +100,12 @@ void SparseBitPlanes<P>::fill(const std::uint32_t o[3], std::uint32_t size, std:
         for (std::uint32_t b = 0; b < n; ++b)
           for (std::uint32_t a = 0; a < n; ++a) {
             std::uint32_t& slot = nodes_[base + childIndex(o[0] + (a << s), o[1] + (b << s), o[2] + (c << s), s)];
-            if (slot < kFirstChild) slot |= planes;
-            else if (planes == kAllPlanes) slot = kAllPlanes;
-            else fillAll(slot, d + 1, planes);
+            if (slot < kFirstChild)
+              slot |= planes;
+            else if (planes == kAllPlanes)
+              slot = kAllPlanes;
+            else
+              fillAll(slot, d + 1, planes);
           }
       return;
     }
@@ -187,7 +198,8 @@ typename SparseBitPlanes<P>::Masks SparseBitPlanes<P>::grid27(const std::uint32_
       const std::uint64_t* plane = leaf + 8 * k;
       std::uint32_t o = 0;
       for (std::uint32_t c = 0; c < 3; ++c)
-        for (std::uint32_t b = 0; b < 3; ++b) o |= std::uint32_t((plane[z + c] >> (8 * (y + b) + x)) & 7) << (3 * b + 9 * c);
+        for (std::uint32_t b = 0; b < 3; ++b)
+          o |= std::uint32_t((plane[z + c] >> (8 * (y + b) + x)) & 7) << (3 * b + 9 * c);
       out[std::size_t(k)] = o & points;
     }
     return fromArray<P>(out);
@@ -233,7 +245,8 @@ typename SparseBitPlanes<P>::Masks SparseBitPlanes<P>::rows27(std::uint32_t code
           if (leaf < kFirstChild) {
             bits = ((leaf >> k) & 1) ? mask : 0;
           } else {
-            const std::uint64_t word = leaves_[std::size_t(leaf - kFirstChild) * kLeafWords + 8 * std::size_t(k) + (z & 7)];
+            const std::uint64_t word =
+                leaves_[std::size_t(leaf - kFirstChild) * kLeafWords + 8 * std::size_t(k) + (z & 7)];
             bits = std::uint32_t(word >> (8 * (y & 7) + (x & 7))) & mask;
           }
           out[std::size_t(k)] |= bits << (row + int(i));

@@ -109,10 +109,10 @@ class SparseBitPlanes {
   // this code at node level d on.
   std::uint32_t leafFrom(std::uint32_t code, int d, std::uint32_t x, std::uint32_t y, std::uint32_t z) const;
 
-  int nodeLevels_ = 0;                  // internal node levels above the leaves; the root covers 2^(3 nodeLevels_ + 3)
-  std::vector<std::uint32_t> nodes_;    // 512 child codes per node, node 0 the root
-  std::vector<std::uint64_t> leaves_;   // kLeafWords words per 8^3-point leaf
-  std::vector<std::uint32_t> leafRank_; // finishRanks(): points in the leaves before each
+  int nodeLevels_ = 0;                   // internal node levels above the leaves; the root covers 2^(3 nodeLevels_ + 3)
+  std::vector<std::uint32_t> nodes_;     // 512 child codes per node, node 0 the root
+  std::vector<std::uint64_t> leaves_;    // kLeafWords words per 8^3-point leaf
+  std::vector<std::uint32_t> leafRank_;  // finishRanks(): points in the leaves before each
 };
 
 using SparseBitGrid = SparseBitPlanes<1>;
