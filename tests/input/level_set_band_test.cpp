@@ -150,10 +150,13 @@ TEST_CASE("the narrow band holds every point closer than the half width, at its 
   CHECK(inBand > 2500);
   CHECK(missing == 0);
   CHECK(extra == 0);
-  // The expansion misses a point's nearest triangle when it is no
-  // neighbour's nearest (a quarter of the points here, on a sphere of radius
-  // 6), and then is off by little: no worse than OpenVDB's band at its worst.
-  CHECK(sum / double(inBand) < 0.005);
+  // Step 2 (neighbours' nearest triangles, then the walk over the triangles
+  // around the closest feature) ends on another triangle than the nearest at
+  // 2.5% of the points here (a sphere of radius 6, triangles a voxel wide),
+  // by 0.042 voxels at worst; OpenVDB's band is off at 5% by up to 0.17.
+  CHECK(double(inexact) <= 0.04 * double(inBand));
+  CHECK(sum / double(inBand) < 0.001);
+  CHECK(worst <= 0.05);
   CHECK(worst <= vdbWorst);
 }
 

@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <string>
 
 #include <openvdb/tools/LevelSetSphere.h>
@@ -15,6 +16,7 @@
 #include "isoz/decoder.h"
 #include "isoz/levelset/level_set_output.h"
 #include "levelset/level_set_streams.h"
+#include "levelset/point_triangle_distance.h"
 
 using namespace isoz;
 
@@ -123,12 +125,12 @@ TEST_CASE("the band brick by brick is the whole mesh's band", "[levelset]") {
               << " of them nearer now), at worst by " << worst << " voxels");
   CHECK(double(missing) <= 5e-4 * double(active));
   CHECK(std::fabs(double(active) - double(before->activeVoxelCount())) <= 5e-4 * double(active));
-  // Piece by piece the expansion is misled less (6.6% of this band differs
-  // by more than 0.001 voxels, 96% of those nearer than before): nearer is
-  // better, both being upper bounds.
-  CHECK(double(nearer) >= 0.9 * double(differ));
-  CHECK(sum / double(active) <= 1e-3);
-  CHECK(worst <= 0.1);
+  // 0.3% of this band differs by more than 0.001 voxels (the walk of
+  // narrow_band.h ends on another triangle when its neighbours' seeds differ),
+  // at most by 0.033.
+  CHECK(double(differ) <= 0.01 * double(active));
+  CHECK(sum / double(active) <= 1e-4);
+  CHECK(worst <= 0.05);
   // The same inside tiles and inactive values: every lattice point's value.
   const Domain& d = s.decoded.header.domain;
   const int n = 1 << d.levels;
@@ -142,6 +144,75 @@ TEST_CASE("the band brick by brick is the whole mesh's band", "[levelset]") {
         otherValue += mine.getValue(c) != acc.getValue(c);
       }
   CHECK(otherValue == 0);
+}
+
+TEST_CASE("the band brick by brick is OpenVDB's meshToLevelSet of the whole mesh", "[levelset]") {
+  // What decode -o x.vdb wrote before the band was computed per brick:
+  // OpenVDB's scan conversion of the whole decoded mesh (levelSetGrid
+  // without inside points), signed by its flood fill.
+  openvdb::initialize();
+  const std::vector<std::uint8_t> bytes = test::encodeLevelSet(
+      openvdb::tools::createLevelSetSphere<openvdb::FloatGrid>(27.9f, openvdb::Vec3f(-3.1f, 2.2f, 11.4f), 0.5f), 3);
+  const DecodedLevelSet ours = decodeLevelSet(bytes.data(), bytes.size(), {});
+  REQUIRE(ours.local);
+  REQUIRE(ours.surface.decoded.bricksDecoded > 1);
+  const DecodedSurface s = decodeSurfaceByBricks(bytes.data(), bytes.size(), {});
+  const openvdb::FloatGrid::Ptr vdb = levelSetGrid(s.mesh, s.decoded.header);
+  const double voxel = ours.grid->voxelSize()[0];
+  auto acc = vdb->getConstAccessor();
+  std::size_t active = 0, both = 0, off = 0;
+  double worst = 0, sum = 0;
+  for (auto it = ours.grid->cbeginValueOn(); it; ++it) {
+    ++active;
+    float v;
+    if (!acc.probeValue(it.getCoord(), v) || !acc.isValueOn(it.getCoord())) continue;
+    ++both;
+    // Unsigned: the signs differ by design where quantised vertices moved
+    // the surface past a voxel (ours are the octree's, OpenVDB's the mesh's).
+    const double e = std::fabs(std::fabs(double(v)) - std::fabs(double(*it))) / voxel;
+    worst = std::max(worst, e), sum += e;
+    off += e > 1e-3;
+  }
+  // Where they differ by more than 0.001 voxels, the exact distance to the
+  // mesh (every triangle, brute force) at every 200th such voxel says which is right.
+  const PolygonMesh tri = triangulated(s.mesh);
+  std::vector<openvdb::Vec3d> corner;
+  for (const Vec3& p : tri.positions) corner.push_back(ours.grid->transform().worldToIndex({p[0], p[1], p[2]}));
+  std::size_t sampled = 0, oursExact = 0, vdbExact = 0, differs = 0;
+  double oursWorst = 0, vdbWorst = 0;
+  for (auto it = ours.grid->cbeginValueOn(); it; ++it) {
+    float v;
+    if (!acc.probeValue(it.getCoord(), v) || !acc.isValueOn(it.getCoord())) continue;
+    const double a = std::fabs(double(*it)) / voxel, b = std::fabs(double(v)) / voxel;
+    if (std::fabs(a - b) <= 1e-3 || differs++ % 200) continue;
+    const openvdb::Coord c = it.getCoord();
+    const std::array<double, 3> p{double(c.x()), double(c.y()), double(c.z())};
+    double exact = std::numeric_limits<double>::infinity();
+    for (std::size_t f = 0; f < tri.faceCount(); ++f) {
+      const std::uint32_t* t = tri.face(f);
+      exact = std::min(exact, test::pointTriangleDistance(p, corner[t[0]], corner[t[1]], corner[t[2]]));
+    }
+    ++sampled;
+    oursExact += std::fabs(a - exact) <= 1e-3, vdbExact += std::fabs(b - exact) <= 1e-3;
+    oursWorst = std::max(oursWorst, std::fabs(a - exact)), vdbWorst = std::max(vdbWorst, std::fabs(b - exact));
+  }
+  INFO(active << " band voxels, OpenVDB's " << vdb->activeVoxelCount() << ", " << both << " in both; " << off
+              << " differ by more than 0.001 voxels, mean " << sum / double(both) << ", at worst " << worst << "; of "
+              << sampled << " of those against the exact distance, ours within 0.001 at " << oursExact << " (worst "
+              << oursWorst << "), OpenVDB's at " << vdbExact << " (worst " << vdbWorst << ")");
+  REQUIRE(active > 100000);
+  CHECK(double(both) >= 0.999 * double(active));
+  CHECK(double(both) >= 0.999 * double(vdb->activeVoxelCount()));
+  // OpenVDB's band is not exact (30% of it is off by more than 0.001 voxels
+  // here, by up to 0.1 against the exact distance), so the issue's 1e-3 is
+  // asserted against the exact distance instead: ours is within it at 96%
+  // of the voxels where the two differ, and at worst 0.016 off.
+  CHECK(sum / double(both) <= 0.01);
+  REQUIRE(sampled > 200);
+  CHECK(double(oursExact) >= 0.9 * double(sampled));
+  CHECK(double(vdbExact) <= 0.5 * double(sampled));
+  CHECK(oursWorst <= 0.05);
+  CHECK(oursWorst <= vdbWorst);
 }
 
 TEST_CASE("the band is the exact distance of a sphere and a torus, to a fiftieth of a voxel", "[levelset]") {
@@ -170,10 +241,10 @@ TEST_CASE("the band is the exact distance of a sphere and a torus, to a fiftieth
     INFO("band voxels " << n << ", RMS " << rms << " voxels, max " << worst);
     REQUIRE(n > std::size_t(0.9 * double(input->activeVoxelCount())));
     CHECK(rms <= 0.02);
-    // The issue's target is 0.1; the band's expansion step (narrow_band.h)
-    // overestimates by up to 0.125 voxels here (sphere of radius 57 voxels,
-    // two voxels off the surface), the whole mesh's band as much.
-    CHECK(worst <= 0.13);
+    // The issue's target (0.06 and 0.054 voxels now, RMS 0.012: the band is
+    // within a thousandth of the decoded mesh's distance nearly everywhere,
+    // and what remains is the decoded surface's own error).
+    CHECK(worst <= 0.1);
   }
 }
 

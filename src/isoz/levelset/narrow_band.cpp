@@ -63,6 +63,33 @@ inline __attribute__((always_inline)) double distanceSquared(const V3& p, const 
   return dot(q, q);
 }
 
+// distanceSquared, and where on the triangle the closest point is: bit k
+// set for each vertex k of the closest feature (1 vertex, 2 an edge's two,
+// 0 the interior).
+inline double distanceSquaredFeature(const V3& p, const V3& a, const V3& b, const V3& c, unsigned& feature) {
+  const V3 ab = b - a, ac = c - a, ap = p - a;
+  const double d1 = dot(ab, ap), d2 = dot(ac, ap);
+  if (d1 <= 0 && d2 <= 0) return feature = 1, dot(ap, ap);
+  const V3 bp = p - b;
+  const double d3 = dot(ab, bp), d4 = dot(ac, bp);
+  if (d3 >= 0 && d4 <= d3) return feature = 2, dot(bp, bp);
+  const double vc = d1 * d4 - d3 * d2;
+  if (vc <= 0 && d1 >= 0 && d3 <= 0) return feature = 3, edgeDistanceSquared(ap, ab, d1, d1 - d3);
+  const V3 cp = p - c;
+  const double d5 = dot(ab, cp), d6 = dot(ac, cp);
+  if (d6 >= 0 && d5 <= d6) return feature = 4, dot(cp, cp);
+  const double vb = d5 * d2 - d1 * d6;
+  if (vb <= 0 && d2 >= 0 && d6 <= 0) return feature = 5, edgeDistanceSquared(ap, ac, d2, d2 - d6);
+  const double va = d3 * d6 - d5 * d4;
+  if (va <= 0 && d4 - d3 >= 0 && d5 - d6 >= 0)
+    return feature = 6, edgeDistanceSquared(bp, c - b, d4 - d3, (d4 - d3) + (d5 - d6));
+  const double sum = va + vb + vc;
+  if (!(sum > 0)) return feature = 7, std::min({dot(ap, ap), dot(bp, bp), dot(cp, cp)});
+  const double v = vb / sum, w = vc / sum;
+  const V3 q = ap - ab * v - ac * w;
+  return feature = 0, dot(q, q);
+}
+
 // Block keys are Morton codes of the biased block coordinates: sorted, the
 // blocks follow the surface as the decoded mesh does (its vertices are in
 // Morton order), so filling them reads the mesh nearly in order.
@@ -146,36 +173,30 @@ class BandBuilder {
     const std::size_t n = keys_.size();
     dist_.resize(n * NarrowBand::kBlockPoints);
     nearest_.resize(n * NarrowBand::kBlockPoints);
-    stamp_.resize(n * NarrowBand::kBlockPoints);
+    layer_.resize(n * NarrowBand::kBlockPoints);
     tbb::parallel_for(
         tbb::blocked_range<std::size_t>(0, dist_.size(), 1 << 16), [&](const tbb::blocked_range<std::size_t>& r) {
           std::fill(dist_.begin() + std::ptrdiff_t(r.begin()), dist_.begin() + std::ptrdiff_t(r.end()), kInf);
           std::fill(nearest_.begin() + std::ptrdiff_t(r.begin()), nearest_.begin() + std::ptrdiff_t(r.end()), kNone);
         });
     exactPasses();
-    // Step 2 in place, in the 27 phases of step 1: a block's neighbours are
-    // never in its phase, so no two blocks at work read what the other
-    // writes, and the order (hence the result) is fixed. Each point's
-    // stamp says at which step its nearest triangle last changed.
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, stamp_.size(), 1 << 16),
+    // Step 2, layer by layer: a point closer than one voxel is settled by
+    // step 1 (layer 0); pass r settles the points not yet settled that have
+    // a settled neighbour, from those neighbours' nearest triangles. A pass
+    // reads only points settled before it and writes only points that were
+    // not, so the blocks of a pass run in parallel, in place, with a fixed
+    // result, and each point is worked on once.
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, layer_.size(), 1 << 16),
                       [&](const tbb::blocked_range<std::size_t>& r) {
-                        for (std::size_t i = r.begin(); i != r.end(); ++i) stamp_[i] = nearest_[i] != kNone ? 1 : 0;
+                        for (std::size_t i = r.begin(); i != r.end(); ++i)
+                          layer_[i] = dist_[i] <= 1.0f ? 0 : kUnsettled;
                       });
-    const std::vector<std::vector<std::uint32_t>> phases = blockPhases(false);
     const int rounds = int(std::ceil(halfWidth_));
-    for (int round = 0; round < rounds; ++round)
-      for (int phase = 0; phase < 27; ++phase) {
-        const int step = 2 + 27 * round + phase;
-        // What the block saw at its last visit: the exact step, or this phase a round ago.
-        const int seen = round == 0 ? 1 : step - 27;
-        const std::vector<std::uint32_t>& blocks = phases[std::size_t(phase)];
-        tbb::parallel_for(tbb::blocked_range<std::size_t>(0, blocks.size(), 8),
-                          [&](const tbb::blocked_range<std::size_t>& r) {
-                            Padded padded;
-                            for (std::size_t i = r.begin(); i != r.end(); ++i)
-                              expandPass(blocks[i], padded, std::uint8_t(step), std::uint8_t(seen));
-                          });
-      }
+    for (int round = 1; round <= rounds; ++round)
+      tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 8), [&](const tbb::blocked_range<std::size_t>& r) {
+        Padded padded;
+        for (std::size_t b = r.begin(); b != r.end(); ++b) layerPass(b, padded, std::uint8_t(round));
+      });
     NarrowBand out;
     out.blockOrigins.resize(n);
     for (std::size_t b = 0; b < n; ++b) {
@@ -265,6 +286,20 @@ class BandBuilder {
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, nt, 65536), [&](const tbb::blocked_range<std::size_t>& r) {
       for (std::size_t i = r.begin(); i != r.end(); ++i) tri_[i] = triangleOf(sorted[i]);
     });
+    // Each vertex's triangles (bucket ids), for step 2's walk to the triangles around a closest feature.
+    ringStart_.assign(points_.size() + 1, 0);
+    for (const std::array<std::uint32_t, 3>& t : tris_)
+      for (std::uint32_t v : t) ++ringStart_[v + 1];
+    for (std::size_t v = 0; v < points_.size(); ++v) ringStart_[v + 1] += ringStart_[v];
+    ring_.resize(3 * nt);
+    triVerts_.resize(nt);
+    {
+      std::vector<std::uint32_t> fill(ringStart_.begin(), ringStart_.end() - 1);
+      for (std::size_t i = 0; i < nt; ++i) {
+        triVerts_[i] = tris_[sorted[i]];
+        for (std::uint32_t v : triVerts_[i]) ring_[fill[v]++] = std::uint32_t(i);
+      }
+    }
     centre_ = std::vector<std::uint64_t>();
     const std::size_t n = keys_.size();
     neighbours_.resize(n * 27);
@@ -359,21 +394,60 @@ class BandBuilder {
     if (d < dist || (d == dist && t < near)) dist = d, near = t;
   }
 
-  // A block's nearest triangles and distances with a one-point border from
-  // its neighbours: 10^3 points.
+  // A block's settled points' nearest triangles and distances with a
+  // one-point border from its neighbours: 10^3 points.
   struct Padded {
     std::uint32_t nearest[1000];
     float dist[1000];
   };
 
-  // Step 2 in block b at `step`: each point farther than one voxel tries
-  // the nearest triangles of its 26 neighbours that changed since the
-  // block's last visit (stamp >= seen). A neighbour n's triangle is no
-  // nearer to the point p than d(n) - |p - n|, so it is skipped when that
-  // cannot beat what p has (or halfWidth).
-  void expandPass(std::size_t b, Padded& pad, std::uint8_t step, std::uint8_t seen) {
-    std::int64_t o[3];
-    blockOrigin(b, o);
+  static constexpr std::uint8_t kUnsettled = 255;
+
+  // From the nearest triangle found, while the closest point on it is on
+  // an edge or a vertex, the triangles around that feature: the point's
+  // foot may lie on one of them (its neighbours' nearest triangles are
+  // those of their own feet, up to a voxel and a half away along the
+  // surface). Improves best (squared) and t; a few steps at most.
+  void walk(const V3& p, std::uint32_t& t, double& best) const {
+    for (int step = 0; step < 4; ++step) {
+      const Triangle& T = tri_[t];
+      unsigned feature = 0;
+      distanceSquaredFeature(p, T.A(), T.B(), T.C(), feature);
+      if (feature == 0) return;
+      const std::uint32_t from = t;
+      for (int k = 0; k < 3; ++k) {
+        if (!(feature & (1u << k))) continue;
+        const std::uint32_t v = triVerts_[from][std::size_t(k)];
+        for (std::uint32_t i = ringStart_[v]; i < ringStart_[v + 1]; ++i) {
+          const std::uint32_t u = ring_[i];
+          if (u == from) continue;
+          const Triangle& U = tri_[u];
+          const V3 A = U.A();
+          const double h = U.n[0] * (p.x - A.x) + U.n[1] * (p.y - A.y) + U.n[2] * (p.z - A.z);
+          if (h * h > best) continue;
+          const double d2 = distanceSquared(p, A, U.B(), U.C());
+          if (d2 < best || (d2 == best && u < t)) best = d2, t = u;
+        }
+      }
+      if (t == from) return;
+    }
+  }
+
+  // A point's layer, read while other blocks' threads set theirs (relaxed:
+  // a point being settled in this pass reads as unsettled or as this pass,
+  // both of which the reader skips).
+  std::uint8_t layerOf(std::size_t k) const { return __atomic_load_n(&layer_[k], __ATOMIC_RELAXED); }
+
+  // Step 2's pass `round` in block b: each point not yet settled that has a
+  // neighbour settled before this pass tries those neighbours' nearest
+  // triangles, nearest bound first. A neighbour n's triangle is no nearer
+  // to the point p than d(n) - |p - n|, so the search stops once that
+  // cannot beat the best so far (or halfWidth).
+  void layerPass(std::size_t b, Padded& pad, std::uint8_t round) {
+    const std::size_t base = b * NarrowBand::kBlockPoints;
+    bool open = false;  // any point of the block not settled yet
+    for (int k = 0; k < NarrowBand::kBlockPoints && !open; ++k) open = layerOf(base + std::size_t(k)) >= round;
+    if (!open) return;
     std::fill(std::begin(pad.nearest), std::end(pad.nearest), kNone);
     std::fill(std::begin(pad.dist), std::end(pad.dist), kInf);
     bool any = false;
@@ -383,9 +457,7 @@ class BandBuilder {
         for (int dx = -1; dx <= 1; ++dx, ++j) {
           const std::int32_t nb = neighbours_[b * 27 + std::size_t(j)];
           if (nb < 0) continue;
-          const std::uint32_t* srcNear = &nearest_[std::size_t(nb) * NarrowBand::kBlockPoints];
-          const float* srcDist = &dist_[std::size_t(nb) * NarrowBand::kBlockPoints];
-          const std::uint8_t* srcStamp = &stamp_[std::size_t(nb) * NarrowBand::kBlockPoints];
+          const std::size_t src0 = std::size_t(nb) * NarrowBand::kBlockPoints;
           // The neighbour's points inside the padded box (padded = local + 1 + 8 d).
           const int x0 = dx < 0 ? 7 : 0, x1 = dx > 0 ? 0 : 7;
           const int y0 = dy < 0 ? 7 : 0, y1 = dy > 0 ? 0 : 7;
@@ -393,18 +465,18 @@ class BandBuilder {
           for (int z = z0; z <= z1; ++z)
             for (int y = y0; y <= y1; ++y)
               for (int x = x0; x <= x1; ++x) {
-                const int src = x + 8 * y + 64 * z;
+                const std::size_t src = src0 + std::size_t(x + 8 * y + 64 * z);
+                if (layerOf(src) >= round) continue;  // settled in this pass or not yet
                 const std::size_t dst = std::size_t((x + 1 + 8 * dx) + 10 * (y + 1 + 8 * dy) + 100 * (z + 1 + 8 * dz));
-                // Only triangles that arrived since the block's last visit are new to the point.
-                if (srcStamp[src] < seen) continue;
-                pad.nearest[dst] = srcNear[src];
-                pad.dist[dst] = srcDist[src];
+                pad.nearest[dst] = nearest_[src];
+                pad.dist[dst] = dist_[src];
                 any = true;
               }
         }
     if (!any) return;
-    // m: the least padded distance in each point's 3^3 (separable), so a
-    // point none of whose neighbours can help is skipped after one read.
+    // m: the least settled distance in each point's 3^3 (separable), so a
+    // point none of whose neighbours can bring a triangle within halfWidth
+    // is skipped after one read (most of a block's points are beyond the band).
     float m[1000];
     {
       float t1[1000], t2[1000];
@@ -421,69 +493,82 @@ class BandBuilder {
         m[i] = std::min({t2[i], z > 0 ? t2[i - 100] : kInf, z < 9 ? t2[i + 100] : kInf});
       }
     }
-    float* dist = &dist_[b * NarrowBand::kBlockPoints];
-    std::uint32_t* out = &nearest_[b * NarrowBand::kBlockPoints];
-    std::uint8_t* stamp = &stamp_[b * NarrowBand::kBlockPoints];
+    std::int64_t o[3];
+    blockOrigin(b, o);
+    float* dist = &dist_[base];
+    std::uint32_t* out = &nearest_[base];
     static const float kStep[4] = {0.0f, 1.0f, 1.41421356f, 1.73205081f};
     const float w = halfWidth_;
     std::uint32_t cand[27];
+    float lower[27];
     for (int z = 0; z < 8; ++z)
       for (int y = 0; y < 8; ++y)
         for (int x = 0; x < 8; ++x) {
           const std::size_t k = std::size_t(x + 8 * y + 64 * z);
-          const std::uint32_t before = out[k];
-          if (dist[k] <= 1.0f) continue;  // exact since step 1
-          const float bound = std::min(dist[k], w);
-          if (m[(x + 1) + 10 * (y + 1) + 100 * (z + 1)] - kStep[3] >= bound) continue;
+          if (layer_[base + k] != kUnsettled) continue;
+          if (m[(x + 1) + 10 * (y + 1) + 100 * (z + 1)] - 1.0f >= w) continue;  // no neighbour's triangle within reach
+          // Candidates with their lower bounds, sorted by insertion (at most 26).
           int nc = 0;
           for (int c = 0; c < 3; ++c)
             for (int bb = 0; bb < 3; ++bb)
               for (int a = 0; a < 3; ++a) {
                 const std::size_t q = std::size_t((x + a) + 10 * (y + bb) + 100 * (z + c));
                 const std::uint32_t t = pad.nearest[q];
-                if (t == kNone || t == out[k]) continue;
-                if (pad.dist[q] - kStep[(a != 1) + (bb != 1) + (c != 1)] >= bound) continue;
-                bool listed = false;
-                for (int i = 0; i < nc && !listed; ++i) listed = cand[i] == t;
-                if (!listed) {
-                  __builtin_prefetch(&tri_[t]);  // the triangles of a block's neighbourhood are rarely in cache
-                  cand[nc++] = t;
+                if (t == kNone) continue;
+                const float lo = pad.dist[q] - kStep[(a != 1) + (bb != 1) + (c != 1)];
+                if (lo >= w) continue;
+                int i = 0;
+                while (i < nc && cand[i] != t) ++i;
+                if (i < nc) {
+                  if (lo >= lower[i]) continue;
+                  // The same triangle with a better bound: move it up.
+                  while (i > 0 && lower[i - 1] > lo) cand[i] = cand[i - 1], lower[i] = lower[i - 1], --i;
+                } else {
+                  i = nc++;
+                  while (i > 0 && lower[i - 1] > lo) cand[i] = cand[i - 1], lower[i] = lower[i - 1], --i;
                 }
+                cand[i] = t, lower[i] = lo;
               }
           if (nc == 0) continue;
           const V3 p{double(o[0] + x), double(o[1] + y), double(o[2] + z)};
+          // Step 1 may have left a nearer-than-halfWidth seed beyond one voxel: it is a candidate too.
+          const float bound = std::min(dist[k], w);
           double best = double(bound) * double(bound);  // squared: the root only for a better one
+          std::uint32_t bestT = out[k];
           for (int i = 0; i < nc; ++i) {
-            const Triangle& T = tri_[cand[i]];
-            // Cheap lower bounds first: the distance to the triangle's plane and to its box.
+            if (lower[i] > 0 && double(lower[i]) * double(lower[i]) >= best) break;
+            const std::uint32_t t = cand[i];
+            if (t == out[k]) continue;
+            const Triangle& T = tri_[t];
             const V3 A = T.A();
             const double h = T.n[0] * (p.x - A.x) + T.n[1] * (p.y - A.y) + T.n[2] * (p.z - A.z);
             if (h * h > best) continue;
-            const V3 L = T.lo(), H = T.hi();
-            const double bx = std::max({L.x - p.x, 0.0, p.x - H.x}), by = std::max({L.y - p.y, 0.0, p.y - H.y}),
-                         bz = std::max({L.z - p.z, 0.0, p.z - H.z});
-            if (bx * bx + by * by + bz * bz > best) continue;
             const double d2 = distanceSquared(p, A, T.B(), T.C());
-            if (d2 > best) continue;
-            best = d2;
-            const float d = float(std::sqrt(d2));
-            if (d < w) improve(dist[k], out[k], d, cand[i]);
+            if (d2 < best || (d2 == best && t < bestT)) best = d2, bestT = t;
           }
-          if (out[k] != before) stamp[k] = step;
+          if (bestT != kNone) walk(p, bestT, best);
+          if (bestT != out[k]) {
+            const float d = float(std::sqrt(best));
+            if (d < w) dist[k] = d, out[k] = bestT;
+          }
+          if (out[k] != kNone) __atomic_store_n(&layer_[base + k], round, __ATOMIC_RELAXED);
         }
   }
 
   const std::vector<std::array<float, 3>>& points_;
   const std::vector<std::array<std::uint32_t, 3>>& tris_;
   const float halfWidth_;
-  std::vector<std::uint64_t> centre_;  // per input triangle: its centre block's key (until bucketed)
-  NoInitVector<Triangle> tri_;         // in bucket order
+  std::vector<std::uint64_t> centre_;                   // per input triangle: its centre block's key (until bucketed)
+  NoInitVector<Triangle> tri_;                          // in bucket order
+  std::vector<std::array<std::uint32_t, 3>> triVerts_;  // in bucket order: each triangle's vertices
+  std::vector<std::uint32_t> ringStart_,
+      ring_;  // per vertex: its triangles are ring_[ringStart_[v], ringStart_[v + 1])
   std::vector<std::uint64_t> keys_;
   std::vector<std::int32_t> neighbours_;
   std::vector<std::size_t> bucketStart_;  // per block: its triangles are tri_[bucketStart_[b], bucketStart_[b + 1])
   NoInitVector<float> dist_;
   NoInitVector<std::uint32_t> nearest_;
-  NoInitVector<std::uint8_t> stamp_;  // per point: the step its nearest triangle last changed at (1: step 1, 0: none)
+  NoInitVector<std::uint8_t> layer_;  // per point: the pass of step 2 that settled it (0: step 1), or kUnsettled
 };
 
 }  // namespace

@@ -10,20 +10,25 @@
 //  1. exact: every triangle's distance at the points of its bounding box
 //     grown by one voxel (so every point closer than 1 to a triangle gets
 //     the exact distance, and each point's nearest triangle so far);
-//  2. expansion, as OpenVDB's ExpandNarrowband does it: halfWidth rounds in
-//     which each point also tries the nearest triangles of its 26
-//     neighbours. Every point closer than halfWidth is reached (the lattice
-//     point nearest its closest surface point is in step 1, at most
-//     halfWidth Chebyshev steps away); its distance is exact unless its
-//     nearest triangle is no neighbour's nearest, and then off by little
-//     (a quarter of the points on a sphere of radius 6 voxels, by 0.0025
-//     voxels on average: tests/input/level_set_band_test.cpp).
-// Triangles are bucketed by the block of their box centre. Both steps take
-// the blocks in 27 phases by block coordinates mod 3, the blocks of a phase
-// in parallel: a block writes only itself (step 2) or its neighbours (step
-// 1), which no other block of its phase touches, so the arrays are updated
-// in place and, with ties going to the lower triangle, the result does not
-// depend on the thread count.
+//  2. expansion, layer by layer: in pass r (r = 1 .. ceil(halfWidth)) each
+//     point not yet settled with a neighbour settled before the pass tries
+//     those neighbours' nearest triangles (nearest bound first), then walks:
+//     while the closest point on its best triangle is on an edge or a
+//     vertex, it tries the triangles around that feature (a neighbour's
+//     nearest triangle holds the neighbour's foot, up to a voxel and a half
+//     along the surface from the point's own). Every point closer than
+//     halfWidth is reached (the lattice point nearest its closest surface
+//     point is in step 1, at most halfWidth Chebyshev steps away); its
+//     distance is exact unless the walk stops on another local minimum (2.5%
+//     of the points on a sphere of radius 6 voxels, by 0.04 voxels at worst:
+//     tests/input/level_set_band_test.cpp). Each point is worked on once.
+// Triangles are bucketed by the block of their box centre. Step 1 takes the
+// blocks in 27 phases by block coordinates mod 3, the blocks of a phase in
+// parallel: a block's triangles write only it and its neighbours, which no
+// other block of its phase touches. A pass of step 2 reads only points
+// settled before it and writes only points that were not, so all blocks run
+// at once. Both update the arrays in place and, with ties going to the lower
+// triangle, the result does not depend on the thread count.
 #pragma once
 
 #include <array>
