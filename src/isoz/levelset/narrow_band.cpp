@@ -402,21 +402,25 @@ class BandBuilder {
   };
 
   static constexpr std::uint8_t kUnsettled = 255;
+  static constexpr unsigned kUnknownFeature = 8;
 
   // From the nearest triangle found, while the closest point on it is on
   // an edge or a vertex, the triangles around that feature: the point's
   // foot may lie on one of them (its neighbours' nearest triangles are
   // those of their own feet, up to a voxel and a half away along the
   // surface). Improves best (squared) and t; a few steps at most.
-  void walk(const V3& p, std::uint32_t& t, double& best) const {
+  // feature: t's closest feature at p, kUnknownFeature when not computed yet.
+  void walk(const V3& p, std::uint32_t& t, double& best, unsigned feature) const {
     for (int step = 0; step < 4; ++step) {
-      const Triangle& T = tri_[t];
-      unsigned feature = 0;
-      distanceSquaredFeature(p, T.A(), T.B(), T.C(), feature);
+      if (feature == kUnknownFeature) {
+        const Triangle& T = tri_[t];
+        distanceSquaredFeature(p, T.A(), T.B(), T.C(), feature);
+      }
       if (feature == 0) return;
       const std::uint32_t from = t;
+      const unsigned at = feature;  // feature follows the best triangle as it changes
       for (int k = 0; k < 3; ++k) {
-        if (!(feature & (1u << k))) continue;
+        if (!(at & (1u << k))) continue;
         const std::uint32_t v = triVerts_[from][std::size_t(k)];
         for (std::uint32_t i = ringStart_[v]; i < ringStart_[v + 1]; ++i) {
           const std::uint32_t u = ring_[i];
@@ -425,8 +429,9 @@ class BandBuilder {
           const V3 A = U.A();
           const double h = U.n[0] * (p.x - A.x) + U.n[1] * (p.y - A.y) + U.n[2] * (p.z - A.z);
           if (h * h > best) continue;
-          const double d2 = distanceSquared(p, A, U.B(), U.C());
-          if (d2 < best || (d2 == best && u < t)) best = d2, t = u;
+          unsigned f;
+          const double d2 = distanceSquaredFeature(p, A, U.B(), U.C(), f);
+          if (d2 < best || (d2 == best && u < t)) best = d2, t = u, feature = f;
         }
       }
       if (t == from) return;
@@ -535,6 +540,7 @@ class BandBuilder {
           const float bound = std::min(dist[k], w);
           double best = double(bound) * double(bound);  // squared: the root only for a better one
           std::uint32_t bestT = out[k];
+          unsigned bestFeature = kUnknownFeature;  // the seed's (step 1's) is not known
           for (int i = 0; i < nc; ++i) {
             if (lower[i] > 0 && double(lower[i]) * double(lower[i]) >= best) break;
             const std::uint32_t t = cand[i];
@@ -543,10 +549,11 @@ class BandBuilder {
             const V3 A = T.A();
             const double h = T.n[0] * (p.x - A.x) + T.n[1] * (p.y - A.y) + T.n[2] * (p.z - A.z);
             if (h * h > best) continue;
-            const double d2 = distanceSquared(p, A, T.B(), T.C());
-            if (d2 < best || (d2 == best && t < bestT)) best = d2, bestT = t;
+            unsigned f;
+            const double d2 = distanceSquaredFeature(p, A, T.B(), T.C(), f);
+            if (d2 < best || (d2 == best && t < bestT)) best = d2, bestT = t, bestFeature = f;
           }
-          if (bestT != kNone) walk(p, bestT, best);
+          if (bestT != kNone) walk(p, bestT, best, bestFeature);
           if (bestT != out[k]) {
             const float d = float(std::sqrt(best));
             if (d < w) dist[k] = d, out[k] = bestT;
