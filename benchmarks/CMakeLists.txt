@@ -27,6 +27,13 @@ add_executable(isoz_bench_sequence_predictors sequence_predictors_lab.cpp)
 target_link_libraries(isoz_bench_sequence_predictors PRIVATE isoz CLI11::CLI11)
 target_compile_options(isoz_bench_sequence_predictors PRIVATE ${ISOZ_WARNINGS})
 
+# The decode loop of the WebAssembly decoder, native (benchmarks/wasm.sh runs
+# both; web/CMakeLists.txt builds the WebAssembly one).
+add_executable(isoz_bench_decode_loop decode_loop.cpp ${PROJECT_SOURCE_DIR}/web/src/draw_surface.cpp)
+target_include_directories(isoz_bench_decode_loop PRIVATE ${PROJECT_SOURCE_DIR}/web/src)
+target_link_libraries(isoz_bench_decode_loop PRIVATE isoz::decoder)
+target_compile_options(isoz_bench_decode_loop PRIVATE ${ISOZ_WARNINGS})
+
 # Animated level sets (one .vdb per frame): Enright test, rigid motion, morph.
 add_executable(isoz_make_sequence make_sequence.cpp)
 target_link_libraries(isoz_make_sequence PRIVATE isoz CLI11::CLI11)

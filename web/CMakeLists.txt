@@ -12,7 +12,7 @@ set(_isoz_wasm_exports
     _isoz_sequence_surface)
 list(JOIN _isoz_wasm_exports "," _isoz_wasm_exports)
 
-add_executable(isoz_wasm src/isoz_wasm.cpp)
+add_executable(isoz_wasm src/isoz_wasm.cpp src/draw_surface.cpp)
 set_target_properties(isoz_wasm PROPERTIES OUTPUT_NAME isoz_wasm SUFFIX .js
                                            RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 target_link_libraries(isoz_wasm PRIVATE isoz::decoder)
@@ -21,3 +21,13 @@ target_link_options(isoz_wasm PRIVATE
   -sMODULARIZE=1 -sEXPORT_NAME=createIsozModule -sENVIRONMENT=web,worker,node
   -sALLOW_MEMORY_GROWTH=1 -sMAXIMUM_MEMORY=4GB -sFILESYSTEM=0
   "-sEXPORTED_FUNCTIONS=[${_isoz_wasm_exports}]" "-sEXPORTED_RUNTIME_METHODS=[UTF8ToString]")
+
+# benchmarks/decode_loop.cpp as a Node program (benchmarks/wasm.sh builds it):
+# the native benchmark's decode loop, compiled as the module is, reading files
+# through Node (NODERAWFS).
+add_executable(isoz_decode_loop EXCLUDE_FROM_ALL ${PROJECT_SOURCE_DIR}/benchmarks/decode_loop.cpp src/draw_surface.cpp)
+set_target_properties(isoz_decode_loop PROPERTIES SUFFIX .js RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+target_include_directories(isoz_decode_loop PRIVATE src)
+target_link_libraries(isoz_decode_loop PRIVATE isoz::decoder)
+target_compile_options(isoz_decode_loop PRIVATE ${ISOZ_WARNINGS})
+target_link_options(isoz_decode_loop PRIVATE -sENVIRONMENT=node -sNODERAWFS=1 -sSINGLE_FILE=1 -sALLOW_MEMORY_GROWTH=1 -sMAXIMUM_MEMORY=4GB)
