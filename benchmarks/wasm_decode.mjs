@@ -1,9 +1,10 @@
-// Decode time of the WebAssembly decoder inside Node, for benchmarks/wasm.sh:
+// Decode time of the WebAssembly decoder's JavaScript API inside Node, for
+// benchmarks/wasm.sh:
 //   node wasm_decode.mjs WASM_DIR FILE RUNS
-// Prints "BEST_MS VERTICES": the best of RUNS calls of isoz.decode(bytes) on
-// the whole stream (decode, Dual Contouring, triangles, normals and the copy
-// out of the heap), after one warm-up call. The module's load and compile are
-// not counted (they happen once per page).
+// Prints "MEDIAN_MS VERTICES": the median of RUNS calls of isoz.decode(bytes)
+// on the whole stream (decode, Dual Contouring, triangles, normals and the
+// copy out of the heap), after one warm-up call. The module's load and
+// compile are not counted (they happen once per page).
 import { readFileSync } from 'node:fs';
 import * as isoz from '../web/isoz.mjs';
 
@@ -11,10 +12,13 @@ const [dir, file, runs] = process.argv.slice(2);
 const bytes = new Uint8Array(readFileSync(file));
 await isoz.init({ dir });
 let s = await isoz.decode(bytes);
-let best = Infinity;
+const ms = [];
 for (let i = 0; i < Number(runs); i++) {
   const t = performance.now();
   s = await isoz.decode(bytes);
-  best = Math.min(best, performance.now() - t);
+  ms.push(performance.now() - t);
 }
-console.log(`${best.toFixed(1)} ${s.info.vertices}`);
+ms.sort((a, b) => a - b);
+const n = ms.length;
+const median = n % 2 ? ms[(n - 1) / 2] : (ms[n / 2 - 1] + ms[n / 2]) / 2;
+console.log(`${median.toFixed(1)} ${s.info.vertices}`);
