@@ -17,7 +17,10 @@ set_target_properties(isoz_wasm PROPERTIES OUTPUT_NAME isoz_wasm SUFFIX .js
                                            RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 target_link_libraries(isoz_wasm PRIVATE isoz::decoder)
 target_compile_options(isoz_wasm PRIVATE ${ISOZ_WARNINGS})
-target_link_options(isoz_wasm PRIVATE
+# emmalloc: 2.7 kB (gzip) smaller than dlmalloc, decode time within the noise
+# of paired runs (README.md, "Browser viewer"); the decode loop uses it too.
+set(ISOZ_WASM_MALLOC -sMALLOC=emmalloc)
+target_link_options(isoz_wasm PRIVATE ${ISOZ_WASM_MALLOC}
   -sMODULARIZE=1 -sEXPORT_NAME=createIsozModule -sENVIRONMENT=web,worker,node
   -sALLOW_MEMORY_GROWTH=1 -sMAXIMUM_MEMORY=4GB -sFILESYSTEM=0
   "-sEXPORTED_FUNCTIONS=[${_isoz_wasm_exports}]" "-sEXPORTED_RUNTIME_METHODS=[UTF8ToString]")
@@ -30,4 +33,4 @@ set_target_properties(isoz_decode_loop PROPERTIES SUFFIX .js RUNTIME_OUTPUT_DIRE
 target_include_directories(isoz_decode_loop PRIVATE src)
 target_link_libraries(isoz_decode_loop PRIVATE isoz::decoder)
 target_compile_options(isoz_decode_loop PRIVATE ${ISOZ_WARNINGS})
-target_link_options(isoz_decode_loop PRIVATE -sENVIRONMENT=node -sNODERAWFS=1 -sSINGLE_FILE=1 -sALLOW_MEMORY_GROWTH=1 -sMAXIMUM_MEMORY=4GB)
+target_link_options(isoz_decode_loop PRIVATE ${ISOZ_WASM_MALLOC} -sENVIRONMENT=node -sNODERAWFS=1 -sSINGLE_FILE=1 -sALLOW_MEMORY_GROWTH=1 -sMAXIMUM_MEMORY=4GB)
