@@ -28,8 +28,8 @@ target_link_libraries(isoz_bench_sequence_predictors PRIVATE isoz CLI11::CLI11)
 target_compile_options(isoz_bench_sequence_predictors PRIVATE ${ISOZ_WARNINGS})
 
 # Animated level sets (one .vdb per frame): Enright test, rigid motion, morph.
-add_executable(isoz_make_sequence make_sequence.cpp)
-target_link_libraries(isoz_make_sequence PRIVATE isoz CLI11::CLI11)
+add_executable(isoz_make_sequence make_sequence.cpp sequence_motion.cpp)
+target_link_libraries(isoz_make_sequence PRIVATE isoz isoz_metrics CLI11::CLI11)
 target_compile_options(isoz_make_sequence PRIVATE ${ISOZ_WARNINGS})
 
 # The benchmarks share the command line's timer and memory reading.

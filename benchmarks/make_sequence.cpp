@@ -2,9 +2,10 @@
 // simulation writes them (DIR/frame_0000.vdb, frame_0001.vdb, ...), each with
 // one FloatGrid level set "surface" of half width 3 voxels.
 //
-//   isoz_make_sequence enright [--resolution N] [--frames F] -o DIR
-//       Enright's deformation test: a sphere in OpenVDB's EnrightField, one
-//       period (3 time units), frame k at t = 3k/F.
+//   isoz_make_sequence enright [--resolution N] [--frames F] [--frames-per-period P] -o DIR
+//       Enright's deformation test: a sphere in OpenVDB's EnrightField, P
+//       frames a period of 3 time units (default P = F, one period), frame k
+//       at t = 3k/P.
 //   isoz_make_sequence rigid [--degrees-per-frame D] [--step S] ... -o DIR
 //       A non-symmetric solid (cube with a tunnel, a bite and a bump) rotating
 //       about a fixed axis and sliding along x, rebuilt each frame.
@@ -13,6 +14,13 @@
 //   isoz_make_sequence sphere [--radius R] [--step S] ... -o DIR
 //       A sphere translating along x by a fraction of a voxel a frame: the
 //       simplest motion, where every frame's surface is exact.
+//   isoz_make_sequence liquid [--fall V] [--churn V] ... -o DIR
+//       Drops falling into a pool, splashing and merging with it under a
+//       churning divergence-free flow (LevelSetAdvection; liquid_field.h).
+//
+// Every mode also measures how far the surface moves a frame (volumeToMesh of
+// each frame against the one before, sequence_motion.h): per-frame median and
+// 90th percentile in voxels on the progress line and in DIR/motion.tsv.
 //
 // Every frame uses the same transform (voxel size 1/N, index origin at world
 // 0), so a codec can compare frames voxel by voxel in index space.
@@ -42,7 +50,9 @@
 #include <openvdb/tools/MeshToVolume.h>
 #include <CLI/CLI.hpp>
 
+#include "liquid_field.h"
 #include "process_stats.h"
+#include "sequence_motion.h"
 
 namespace fs = std::filesystem;
 using isoz::cli::Stopwatch;
@@ -93,6 +103,7 @@ class SequenceWriter {
     fs::create_directories(c.outDir, ec);
     if (ec || !fs::is_directory(c.outDir))
       throw UsageError("cannot create output directory " + c.outDir + (ec ? ": " + ec.message() : ""));
+    motionTable_ = std::make_unique<isoz::bench::MotionTable>((fs::path(c.outDir) / "motion.tsv").string());
   }
 
   static std::string frameName(int k) {
@@ -127,9 +138,17 @@ class SequenceWriter {
     const std::uint64_t bytes = fs::file_size(final);
     bytes_ += bytes;
     active_.push_back(active);
+    Stopwatch m;
+    isoz::bench::FrameMotion motion;
+    std::string moved;
+    if (motionMeter_.add(grid, motion)) {
+      motionTable_->row(k, time, motion);
+      moved = ", moved " + fixed(motion.median, 2) + " / " + fixed(motion.p90, 2) + " voxels (median / 90th pct)";
+    }
+    motionSeconds_ += m.seconds();
     if (!c_.quiet)
-      std::cerr << "frame " << k << "/" << c_.frames << ": " << note << ", " << withCommas(active) << " active voxels, "
-                << fixed(computeSeconds + w.seconds(), 2) << " s\n";
+      std::cerr << "frame " << k << "/" << c_.frames << ": " << note << ", " << withCommas(active) << " active voxels"
+                << moved << ", " << fixed(computeSeconds + w.seconds(), 2) << " s\n";
   }
 
   void summary(double totalSeconds) const {
@@ -143,7 +162,12 @@ class SequenceWriter {
               << " MB per frame\n"
               << "  time: " << fixed(totalSeconds, 1) << " s total (" << fixed(totalSeconds / f, 2)
               << " s per frame; simulation " << fixed(computeSeconds_, 1) << " s, writing " << fixed(writeSeconds_, 1)
-              << " s)\n";
+              << " s, measuring motion " << fixed(motionSeconds_, 1) << " s)\n";
+    if (f > 1)
+      std::cerr << "  surface motion a frame: median " << fixed(motionTable_->medianOfMedians(), 2)
+                << " voxels, 90th percentile " << fixed(motionTable_->medianOfP90(), 2)
+                << " voxels (medians over frames 1.." << f - 1 << "; per frame in "
+                << (fs::path(c_.outDir) / "motion.tsv").string() << ")\n";
     // Frames left from an earlier, longer run would make DIR look like one sequence.
     if (fs::exists(fs::path(c_.outDir) / frameName(f)))
       std::cerr << "  warning: " << c_.outDir << " also holds " << frameName(f)
@@ -155,7 +179,9 @@ class SequenceWriter {
   std::string kind_;
   std::vector<std::uint64_t> active_;
   std::uint64_t bytes_ = 0;
-  double writeSeconds_ = 0, computeSeconds_ = 0;
+  double writeSeconds_ = 0, computeSeconds_ = 0, motionSeconds_ = 0;
+  isoz::bench::MotionMeter motionMeter_;
+  std::unique_ptr<isoz::bench::MotionTable> motionTable_;
 };
 
 // ---------------------------------------------------------------------------
@@ -202,7 +228,7 @@ std::size_t advectEnright(Advection& advect, double t0, double t1, double maxSte
   return steps;
 }
 
-void runEnright(const Common& c) {
+void runEnright(const Common& c, int framesPerPeriod) {
   SequenceWriter out(c, "enright");
   const double period = 3.0;  // EnrightField's velocity carries cos(pi t / 3)
   const float dx = float(1.0 / c.resolution);
@@ -226,7 +252,7 @@ void runEnright(const Common& c) {
   double t = 0;
   for (int k = 0; k < c.frames; ++k) {
     Stopwatch w;
-    const double t1 = period * k / c.frames;
+    const double t1 = period * k / framesPerPeriod;
     std::size_t steps = 0;
     if (k > 0) steps = advectEnright(advect, t, t1, maxStep);
     t = t1;
@@ -496,6 +522,63 @@ void runMorph(const Common& c, const std::string& targetPath, std::optional<doub
   out.summary(total.seconds());
 }
 
+// ---------------------------------------------------------------------------
+// liquid
+
+// The pool (a slab whose top lies half a voxel below LiquidField::kFloor, where
+// the drift stops) and five drops above it, two of them close enough to merge
+// on the way down.
+FloatGrid::Ptr liquidStart(int n) {
+  namespace tools = openvdb::tools;
+  const float dx = float(1.0 / n);
+  const Transform::Ptr xform = frameTransform(n);
+  const float top = float(isoz::bench::LiquidField::kFloor) - 0.5f * dx;
+  FloatGrid::Ptr pool = tools::createLevelSetBox<FloatGrid>(
+      openvdb::math::BBox<Vec3s>(Vec3s(0.2f, 0.16f, 0.2f), Vec3s(0.8f, top, 0.8f)), *xform, kHalfWidth);
+  struct Drop {
+    float x, y, z, r;
+  };
+  const Drop drops[] = {{0.45f, 0.52f, 0.50f, 0.09f},
+                        {0.62f, 0.58f, 0.42f, 0.06f},  // touches the first soon
+                        {0.35f, 0.74f, 0.62f, 0.07f},
+                        {0.60f, 0.82f, 0.65f, 0.05f},
+                        {0.50f, 0.90f, 0.35f, 0.04f}};
+  for (const Drop& d : drops) {
+    FloatGrid::Ptr s = tools::createLevelSetSphere<FloatGrid>(d.r, openvdb::Vec3f(d.x, d.y, d.z), dx, kHalfWidth);
+    s->setTransform(xform->copy());
+    tools::csgUnion(*pool, *s);
+  }
+  pool->setTransform(xform->copy());
+  pool->setGridClass(openvdb::GRID_LEVEL_SET);
+  return pool;
+}
+
+void runLiquid(const Common& c, double fallVoxels, double churnVoxels) {
+  SequenceWriter out(c, "liquid");
+  Stopwatch total;
+  FloatGrid::Ptr grid = liquidStart(c.resolution);
+  // Speeds are given in voxels a frame at 256^3 and kept in world units, so a
+  // finer grid sees the same flow (more voxels a frame), as a re-simulation would.
+  isoz::bench::LiquidField field(fallVoxels / 256.0, churnVoxels / 256.0);
+  openvdb::tools::LevelSetAdvection<FloatGrid, isoz::bench::LiquidField> advect(*grid, field);
+  advect.setSpatialScheme(openvdb::math::HJWENO5_BIAS);
+  // TVD-RK2 as for Enright: OpenVDB's CFL number is 0.9/sqrt(3) with it and
+  // 0.3/sqrt(3) with RK1, so RK2 takes a third of the steps at twice the cost
+  // each. The renormalisation is first order (cheaper; a smooth flow needs no more).
+  advect.setTemporalScheme(openvdb::math::TVD_RK2);
+  advect.setTrackerSpatialScheme(openvdb::math::FIRST_BIAS);
+  advect.setTrackerTemporalScheme(openvdb::math::TVD_RK1);
+  for (int k = 0; k < c.frames; ++k) {
+    Stopwatch w;
+    std::size_t steps = 0;
+    if (k > 0) steps = advect.advect(float(k - 1), float(k));  // time in frames
+    std::string note = "t=" + std::to_string(k);
+    if (k > 0) note += " (" + std::to_string(steps) + " CFL steps)";
+    out.write(k, *grid, double(k), note, w.seconds());
+  }
+  out.summary(total.seconds());
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -514,6 +597,8 @@ int main(int argc, char** argv) {
   double sphereRadius = 70, sphereStep = 0.5;
   std::string target = kDefaultTarget;
   std::optional<double> morphTime;
+  int framesPerPeriod = 0;
+  double liquidFall = 2.0, liquidChurn = 3.0;
 
   auto* enright = app.add_subcommand(
       "enright",
@@ -538,7 +623,14 @@ int main(int argc, char** argv) {
       "A sphere (radius --radius voxels) translating along x by --step voxels a frame, its path centred in\n"
       "the cube; every frame an exact level set (createLevelSetSphere).");
 
-  for (auto* s : {enright, rigid, morph, sphere}) {
+  auto* liquid = app.add_subcommand(
+      "liquid",
+      "A liquid-like surface: five drops above a pool (0.2..0.8 across, surface at y = 0.3) falling,\n"
+      "merging, splashing into the pool and spreading, advected by LevelSetAdvection (WENO5, TVD-RK2) in\n"
+      "a divergence-free velocity (a pulsing gravity-like drift that stops at the pool plus curl noise);\n"
+      "one time unit a frame. Default 240 frames.");
+
+  for (auto* s : {enright, rigid, morph, sphere, liquid}) {
     s->add_option("-o,--output", c.outDir, "Output directory (created if missing)")->required();
     s->add_option("--resolution", c.resolution, "Voxels across the unit cube, N (voxel size 1/N)")
         ->check(CLI::Range(16, 4096))
@@ -547,6 +639,18 @@ int main(int argc, char** argv) {
     s->add_option("--threads", c.threads, "Worker threads (0: all cores)")->check(CLI::Range(0, 1024));
     s->add_flag("--quiet", c.quiet, "No per-frame lines, only the summary");
   }
+  enright
+      ->add_option("--frames-per-period", framesPerPeriod,
+                   "Frames over the field's period of 3 time units, P (default: F, so the frames span one period; "
+                   "with F < P the first F frames of a finer sampling, less motion a frame)")
+      ->check(CLI::Range(1, 100000));
+  liquid
+      ->add_option("--fall", liquidFall, "Drift speed over the pool's middle, voxels a frame at 256^3 (scaled with N)")
+      ->check(CLI::Range(0.0, 64.0))
+      ->capture_default_str();
+  liquid->add_option("--churn", liquidChurn, "Curl noise speed, voxels a frame at 256^3 (scaled with N)")
+      ->check(CLI::Range(0.0, 64.0))
+      ->capture_default_str();
   rigid->add_option("--degrees-per-frame", degreesPerFrame, "Rotation per frame about the axis (1,2,3)")
       ->check(CLI::Range(-360.0, 360.0))
       ->capture_default_str();
@@ -578,8 +682,11 @@ int main(int argc, char** argv) {
         std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism, std::size_t(c.threads));
   try {
     openvdb::initialize();
+    if (liquid->parsed() && liquid->count("--frames") == 0) c.frames = 240;
     if (enright->parsed())
-      runEnright(c);
+      runEnright(c, framesPerPeriod > 0 ? framesPerPeriod : c.frames);
+    else if (liquid->parsed())
+      runLiquid(c, liquidFall, liquidChurn);
     else if (rigid->parsed())
       runRigid(c, degreesPerFrame, stepVoxels);
     else if (sphere->parsed())
