@@ -1,0 +1,185 @@
+#!/usr/bin/env python3
+"""Inter against intra coding of a sequence at equal distortion (run through sequence_bdrate.sh).
+
+For the first N frames of a frame folder (isoz_make_sequence's DIR/frame_*.vdb):
+
+* reference of each frame: OpenVDB's volumeToMesh of the frame's grid at its
+  iso (isoz_bench_vdb_mesh reference), the frame's ground truth;
+* intra: `isoz encode --sequence --key-interval 1` (every frame coded alone),
+  inter: `--key-interval 100000` (frame 0 a key frame, every later frame coded
+  against the one before it, as the encoder chooses today), each at every
+  `--error` point;
+* rate: the bytes of frames 1..N-1 (frame 0 is the same key frame in both),
+  motion bytes included (they are part of each frame's bytes);
+* distortion: `isoz distance` (symmetric Metro) of each decoded frame 1..N-1 to
+  its reference, mean / RMS / Hausdorff in 1e-4 of the reference's bounding-box
+  diagonal, averaged over the frames;
+* BD-rate (bdrate.py) of inter against intra, with quality -20 log10 of the mean
+  distance (the headline), of the RMS and of the Hausdorff distance;
+* time: each encode's whole process (wall), inter / intra; the decode of every
+  frame on one core (`isoz decode --all --threads 1`, its per-frame decode
+  times, frames 1..N-1, summed), inter / intra.
+
+Appends one row per (sequence, mode, error) to benchmarks/out/sequence_bdrate.csv
+and one summary row per sequence to benchmarks/out/sequence_bdrate_summary.csv
+(rows of the same sequence name are replaced).
+"""
+import argparse
+import csv
+import glob
+import json
+import math
+import os
+import re
+import subprocess
+import sys
+import time
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from bdrate import bd_rate, quality  # noqa: E402
+
+ERRORS = [0.2, 0.1, 0.05, 0.025, 0.0125]
+ROWS = ["sequence", "mode", "error", "frames", "bytes", "bytes_per_frame", "motion_bytes", "inter_frames_kept",
+        "mean_e4", "rms_e4", "hausdorff_e4", "encode_s", "decode_ms"]
+SUMMARY = ["sequence", "frames", "motion_median_vox", "motion_p90_vox", "bd_rate_mean_pct", "bd_rate_rms_pct",
+           "bd_rate_hausdorff_pct", "bytes_ratio_at_default_error", "decode_ratio", "encode_ratio"]
+
+
+def log(msg):
+    print(msg, file=sys.stderr, flush=True)
+
+
+def run(cmd, **kw):
+    r = subprocess.run(cmd, capture_output=True, text=True, **kw)
+    if r.returncode != 0:
+        raise SystemExit("sequence_bdrate: failed (%d): %s\n%s" % (r.returncode, " ".join(cmd), r.stderr[-2000:]))
+    return r.stdout
+
+
+def motion_of(folder, frames):
+    """Median over frames 1..N-1 of the per-frame median and 90th percentile motion (motion.tsv)."""
+    path = os.path.join(folder, "motion.tsv")
+    if not os.path.exists(path):
+        return float("nan"), float("nan")
+    med, p90 = [], []
+    with open(path) as f:
+        for row in csv.DictReader(f, delimiter="\t"):
+            if 1 <= int(row["frame"]) < frames:
+                med.append(float(row["median_vox"]))
+                p90.append(float(row["p90_vox"]))
+
+    def median(v):
+        v = sorted(v)
+        return v[len(v) // 2] if v else float("nan")
+
+    return median(med), median(p90)
+
+
+def decode_times(text):
+    """Per-frame decode times (ms) from isoz decode --all's lines."""
+    out = []
+    for line in text.splitlines():
+        m = re.search(r"frame_\d+\.\w+\s.*, ([0-9.]+) (ms|s)$", line.strip())
+        if m:
+            out.append(float(m.group(1)) * (1 if m.group(2) == "ms" else 1000))
+    return out
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("folder", help="frame folder (frame_*.vdb, motion.tsv)")
+    ap.add_argument("--name", help="sequence name in the tables (default: the folder's name)")
+    ap.add_argument("--frames", type=int, default=16, help="code the first N frames (default 16)")
+    ap.add_argument("--errors", default=",".join(str(e) for e in ERRORS), help="--error points, comma separated")
+    ap.add_argument("--build", default=os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))), "build"))
+    ap.add_argument("--work", help="scratch folder (default FOLDER.bdrate)")
+    ap.add_argument("--out", default=os.path.join(os.path.dirname(os.path.abspath(__file__)), "out"))
+    a = ap.parse_args()
+    isoz = os.path.join(a.build, "apps", "isoz", "isoz")
+    helper = os.path.join(a.build, "benchmarks", "isoz_bench_vdb_mesh")
+    name = a.name or os.path.basename(os.path.normpath(a.folder))
+    work = a.work or os.path.normpath(a.folder) + ".bdrate"
+    os.makedirs(work, exist_ok=True)
+    os.makedirs(a.out, exist_ok=True)
+    files = sorted(glob.glob(os.path.join(a.folder, "frame_*.vdb")))[: a.frames]
+    if len(files) < 2:
+        raise SystemExit("sequence_bdrate: %s holds fewer than 2 frames" % a.folder)
+    n = len(files)
+    errors = [float(e) for e in a.errors.split(",")]
+
+    # Ground truth, once per frame.
+    refs = []
+    for k, f in enumerate(files):
+        ref = os.path.join(work, "ref_%04d.ply" % k)
+        if not os.path.exists(ref):
+            run([helper, "reference", f, "-o", ref])
+        refs.append(ref)
+    log("%s: %d references (volumeToMesh)" % (name, n))
+
+    rows = []
+    for e in errors:
+        for mode, interval in (("intra", "1"), ("inter", "100000")):
+            stream = os.path.join(work, "%s_%g.isozs" % (mode, e))
+            t0 = time.perf_counter()
+            j = json.loads(run([isoz, "encode", "--sequence", *files, "--error", str(e), "--key-interval", interval,
+                                "-o", stream, "--json", "-q"]))
+            enc = time.perf_counter() - t0
+            fr = j["frames"][1:]
+            dec_dir = os.path.join(work, "%s_%g" % (mode, e)) + "/"
+            dec = decode_times(run([isoz, "decode", stream, "--all", "--threads", "1", "-o", dec_dir]))
+            dist = []
+            for k in range(1, n):
+                d = json.loads(run([isoz, "distance", os.path.join(dec_dir, "frame_%04d.ply" % k), refs[k], "--json"]))
+                dist.append(d["symmetric"])
+            m = lambda key: sum(x[key] for x in dist) / len(dist)  # noqa: E731
+            row = dict(sequence=name, mode=mode, error=e, frames=n, bytes=sum(f["bytes"] for f in fr),
+                       bytes_per_frame=sum(f["bytes"] for f in fr) / len(fr),
+                       motion_bytes=sum(f.get("motion_bytes", 0) for f in fr),
+                       inter_frames_kept=sum(1 for f in fr if not f["key"]), mean_e4=m("mean_e4"), rms_e4=m("rms_e4"),
+                       hausdorff_e4=m("max_e4"), encode_s=enc, decode_ms=sum(dec[1:]))
+            rows.append(row)
+            log("  %-5s --error %-7g %9d B (%5.1f kB a frame, motion %d B, %d inter) mean %.3f rms %.3f "
+                "Hausdorff %.2f e-4; encode %.1f s, decode %.0f ms" %
+                (mode, e, row["bytes"], row["bytes_per_frame"] / 1e3, row["motion_bytes"], row["inter_frames_kept"],
+                 row["mean_e4"], row["rms_e4"], row["hausdorff_e4"], enc, row["decode_ms"]))
+
+    def curve(mode, key):
+        return [(r["bytes"], quality(r[key] * 1e-4)) for r in rows if r["mode"] == mode]
+
+    bd = {key: bd_rate(curve("intra", key), curve("inter", key))[0] for key in ("mean_e4", "rms_e4", "hausdorff_e4")}
+    tot = lambda mode, key: sum(r[key] for r in rows if r["mode"] == mode)  # noqa: E731
+    near = min(errors, key=lambda e: abs(math.log(e / 0.025)))
+    at = {r["mode"]: r["bytes"] for r in rows if r["error"] == near}
+    med, p90 = motion_of(a.folder, n)
+    summary = dict(sequence=name, frames=n, motion_median_vox=med, motion_p90_vox=p90, bd_rate_mean_pct=bd["mean_e4"],
+                   bd_rate_rms_pct=bd["rms_e4"], bd_rate_hausdorff_pct=bd["hausdorff_e4"],
+                   bytes_ratio_at_default_error=at["inter"] / at["intra"],
+                   decode_ratio=tot("inter", "decode_ms") / tot("intra", "decode_ms"),
+                   encode_ratio=tot("inter", "encode_s") / tot("intra", "encode_s"))
+
+    def fmt(v):
+        return "n/a" if v is None else ("%+.1f%%" % v)
+
+    print("%s (%d frames, motion median %.2f / 90th pct %.2f voxels a frame): BD-rate inter vs intra %s (mean "
+          "distance), %s (RMS), %s (Hausdorff); bytes inter/intra at --error %g: %.3f; decode inter/intra %.2fx, "
+          "encode %.2fx" % (name, n, med, p90, fmt(bd["mean_e4"]), fmt(bd["rms_e4"]), fmt(bd["hausdorff_e4"]), near,
+                            summary["bytes_ratio_at_default_error"], summary["decode_ratio"], summary["encode_ratio"]))
+
+    def write(path, head, new):
+        old = []
+        if os.path.exists(path):
+            with open(path) as f:
+                r = csv.DictReader(f)
+                if r.fieldnames == head:
+                    old = [x for x in r if x["sequence"] != name]
+        with open(path, "w", newline="") as f:
+            w = csv.DictWriter(f, fieldnames=head)
+            w.writeheader()
+            w.writerows(old + new)
+
+    write(os.path.join(a.out, "sequence_bdrate.csv"), ROWS, rows)
+    write(os.path.join(a.out, "sequence_bdrate_summary.csv"), SUMMARY, [summary])
+
+
+if __name__ == "__main__":
+    main()
