@@ -51,5 +51,8 @@ if(ISOZ_BUILD_TESTS)
     if(isoz_numpy EQUAL 0)
       add_test(NAME bdrate_self_test COMMAND ${ISOZ_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/bdrate.py)
     endif()
+    # isoz_make_sequence's motion.tsv against a sphere's motion in closed form (no numpy needed).
+    add_test(NAME make_sequence_motion COMMAND ${ISOZ_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/motion_check.py
+                                               $<TARGET_FILE:isoz_make_sequence> ${CMAKE_CURRENT_BINARY_DIR})
   endif()
 endif()
