@@ -56,15 +56,15 @@ def run(cmd, **kw):
     return r.stdout
 
 
-def motion_of(folder, frames):
-    """Median over frames 1..N-1 of the per-frame median and 90th percentile motion (motion.tsv)."""
+def motion_of(folder, start, frames):
+    """Median over the coded frames after the first of the per-frame median and 90th percentile motion (motion.tsv)."""
     path = os.path.join(folder, "motion.tsv")
     if not os.path.exists(path):
         return float("nan"), float("nan")
     med, p90 = [], []
     with open(path) as f:
         for row in csv.DictReader(f, delimiter="\t"):
-            if 1 <= int(row["frame"]) < frames:
+            if start + 1 <= int(row["frame"]) < start + frames:
                 med.append(float(row["median_vox"]))
                 p90.append(float(row["p90_vox"]))
 
@@ -85,23 +85,41 @@ def decode_times(text):
     return out
 
 
+def markdown(path):
+    """The summary CSV as README's table."""
+    print("| sequence | frames | motion a frame, median / 90th pct (voxels) | BD-rate inter vs intra: mean / RMS / "
+          "Hausdorff | bytes inter / intra at --error 0.025 | decode inter / intra (one core) | encode inter / intra |")
+    print("|---|---:|---:|---:|---:|---:|---:|")
+    for r in csv.DictReader(open(path)):
+        f = lambda k: "n/a" if r[k] in ("", "None") else "%+.1f%%" % float(r[k])  # noqa: E731
+        print("| %s | %s | %.2f / %.2f | **%s** / %s / %s | %.3f | %.2fx | %.2fx |" %
+              (r["sequence"], r["frames"], float(r["motion_median_vox"]), float(r["motion_p90_vox"]),
+               f("bd_rate_mean_pct"), f("bd_rate_rms_pct"), f("bd_rate_hausdorff_pct"),
+               float(r["bytes_ratio_at_default_error"]), float(r["decode_ratio"]), float(r["encode_ratio"])))
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("folder", help="frame folder (frame_*.vdb, motion.tsv)")
+    ap.add_argument("folder", nargs="?", help="frame folder (frame_*.vdb, motion.tsv)")
     ap.add_argument("--name", help="sequence name in the tables (default: the folder's name)")
-    ap.add_argument("--frames", type=int, default=16, help="code the first N frames (default 16)")
+    ap.add_argument("--frames", type=int, default=16, help="code N frames (default 16)")
+    ap.add_argument("--start", type=int, default=0, help="from frame S of the folder (default 0; it becomes the key frame)")
     ap.add_argument("--errors", default=",".join(str(e) for e in ERRORS), help="--error points, comma separated")
     ap.add_argument("--build", default=os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))), "build"))
     ap.add_argument("--work", help="scratch folder (default FOLDER.bdrate)")
     ap.add_argument("--out", default=os.path.join(os.path.dirname(os.path.abspath(__file__)), "out"))
+    ap.add_argument("--table", action="store_true", help="only print the summary CSV as a markdown table")
     a = ap.parse_args()
+    if a.table:
+        markdown(os.path.join(a.out, "sequence_bdrate_summary.csv"))
+        return
     isoz = os.path.join(a.build, "apps", "isoz", "isoz")
     helper = os.path.join(a.build, "benchmarks", "isoz_bench_vdb_mesh")
-    name = a.name or os.path.basename(os.path.normpath(a.folder))
-    work = a.work or os.path.normpath(a.folder) + ".bdrate"
+    name = a.name or os.path.basename(os.path.normpath(a.folder)) + ("_from%d" % a.start if a.start else "")
+    work = a.work or os.path.join(os.path.dirname(os.path.normpath(a.folder)), name + ".bdrate")
     os.makedirs(work, exist_ok=True)
     os.makedirs(a.out, exist_ok=True)
-    files = sorted(glob.glob(os.path.join(a.folder, "frame_*.vdb")))[: a.frames]
+    files = sorted(glob.glob(os.path.join(a.folder, "frame_*.vdb")))[a.start : a.start + a.frames]
     if len(files) < 2:
         raise SystemExit("sequence_bdrate: %s holds fewer than 2 frames" % a.folder)
     n = len(files)
@@ -150,7 +168,7 @@ def main():
     tot = lambda mode, key: sum(r[key] for r in rows if r["mode"] == mode)  # noqa: E731
     near = min(errors, key=lambda e: abs(math.log(e / 0.025)))
     at = {r["mode"]: r["bytes"] for r in rows if r["error"] == near}
-    med, p90 = motion_of(a.folder, n)
+    med, p90 = motion_of(a.folder, a.start, n)
     summary = dict(sequence=name, frames=n, motion_median_vox=med, motion_p90_vox=p90, bd_rate_mean_pct=bd["mean_e4"],
                    bd_rate_rms_pct=bd["rms_e4"], bd_rate_hausdorff_pct=bd["hausdorff_e4"],
                    bytes_ratio_at_default_error=at["inter"] / at["intra"],

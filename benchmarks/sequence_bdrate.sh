@@ -8,11 +8,14 @@
 #
 # Sequences (made by isoz_make_sequence into BUILD_DIR/seq/ unless there):
 # enright<R>_p60, _p240, _p600 (Enright's test at 60, 240 and 600 frames a
-# period, first N frames) and liquid<R> (240 frames; the first N are coded).
-# Default N = 16, R = 256. Tables: benchmarks/out/sequence_bdrate.csv (every
-# point) and sequence_bdrate_summary.csv (one row a sequence). About 10 minutes
-# a sequence on 2 shared cores at 256^3, after its frames exist (Enright 16
-# frames: 1-3 min; the liquid's 240 frames: ~45 min).
+# period, first N frames) and liquid<R> (frames 16..16+N-1, where the drops
+# meet the pool; only those are made, the same as the first frames of the
+# generator's 240). Default N = 16, R = 256, --errors=0.2,0.1,0.05,0.025,0.0125.
+# Tables: benchmarks/out/sequence_bdrate.csv (every point) and
+# sequence_bdrate_summary.csv (one row a sequence), printed as markdown at the
+# end. About 10-20 minutes a sequence on 2 shared cores at 256^3, after its
+# frames exist (Enright 16 frames: 3-10 min; the liquid ~10 s a frame on a
+# quiet machine).
 set -euo pipefail
 here="$(cd "$(dirname "$0")" && pwd)"
 repo="$(dirname "$here")"
@@ -36,15 +39,16 @@ mkdir -p "$seq"
 for name in "enright${res}_p60" "enright${res}_p240" "enright${res}_p600" "liquid${res}"; do
   [ -n "$only" ] && [ "$only" != "$name" ] && continue
   dir="$seq/$name"
-  need=$frames
+  need=$frames start=0
   case "$name" in
     enright*) period="${name##*_p}" args=(enright --frames "$frames" --frames-per-period "$period") ;;
-    liquid*) need=240 args=(liquid --frames 240) ;;
+    liquid*) start=16 need=$((16 + frames)) args=(liquid --frames "$need") ;;
   esac
   if [ "$(ls "$dir"/frame_*.vdb 2>/dev/null | wc -l)" -lt "$need" ] || [ ! -f "$dir/motion.tsv" ]; then
     "$make" "${args[@]}" --resolution "$res" -o "$dir" --quiet
   fi
-  opts=(--frames "$frames" --build "$build")
+  opts=(--frames "$frames" --start "$start" --build "$build")
   [ -n "$errors" ] && opts+=(--errors "$errors")
   /usr/bin/python3 "$here/sequence_bdrate.py" "$dir" "${opts[@]}"
 done
+/usr/bin/python3 "$here/sequence_bdrate.py" --table
