@@ -35,8 +35,8 @@ target_link_libraries(isoz_bench_decode_loop PRIVATE isoz::decoder)
 target_compile_options(isoz_bench_decode_loop PRIVATE ${ISOZ_WARNINGS})
 
 # Animated level sets (one .vdb per frame): Enright test, rigid motion, morph.
-add_executable(isoz_make_sequence make_sequence.cpp)
-target_link_libraries(isoz_make_sequence PRIVATE isoz CLI11::CLI11)
+add_executable(isoz_make_sequence make_sequence.cpp sequence_motion.cpp)
+target_link_libraries(isoz_make_sequence PRIVATE isoz isoz_metrics CLI11::CLI11)
 target_compile_options(isoz_make_sequence PRIVATE ${ISOZ_WARNINGS})
 
 # The benchmarks share the command line's timer and memory reading.
@@ -58,5 +58,8 @@ if(ISOZ_BUILD_TESTS)
     if(isoz_numpy EQUAL 0)
       add_test(NAME bdrate_self_test COMMAND ${ISOZ_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/bdrate.py)
     endif()
+    # isoz_make_sequence's motion.tsv against a sphere's motion in closed form (no numpy needed).
+    add_test(NAME make_sequence_motion COMMAND ${ISOZ_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/motion_check.py
+                                               $<TARGET_FILE:isoz_make_sequence> ${CMAKE_CURRENT_BINARY_DIR})
   endif()
 endif()
