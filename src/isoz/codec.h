@@ -14,9 +14,9 @@
 #include <optional>
 #include <vector>
 
-#include "isoz/core/codec/geometry_traversal.h"
 #include "isoz/core/format/stream_format.h"
 #include "isoz/core/octree/sign_octree.h"
+#include "isoz/core/octree/surface_vertex.h"
 #include "isoz/core/sequence/sign_reference.h"
 #include "isoz/core/sequence/vertex_reference.h"
 #include "isoz/core/util/vec3.h"

@@ -63,16 +63,9 @@
 #include "isoz/core/entropy/logistic_mixer.h"
 #include "isoz/core/format/stream_format.h"
 #include "isoz/core/octree/sign_octree.h"
+#include "isoz/core/octree/surface_vertex.h"
 
 namespace isoz {
-
-// A surface vertex of the finest level.
-struct SurfaceVertex {
-  std::uint32_t cell = 0;    // position of its unit cell in the finest level
-  std::uint8_t corners = 0;  // that cell's corner signs
-  std::uint8_t sheet = 0;    // sheet index within the cell
-  std::uint16_t edges = 0;   // the sheet's sign-changing edges (cell_sheets.h numbering)
-};
 
 constexpr int kMaxSheetsPerCell = 4;  // = kMaxCellSheets of cell_sheets.h
 

@@ -4,8 +4,9 @@
 #include <cstddef>
 #include <vector>
 
-#include "isoz/core/codec/geometry_traversal.h"
 #include "isoz/core/octree/sign_octree.h"
+#include "isoz/core/octree/surface_vertex.h"
+#include "isoz/core/util/flat_map.h"
 
 namespace isoz {
 
