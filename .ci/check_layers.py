@@ -8,8 +8,8 @@ layer that implements them (PUBLIC_HEADERS). The decoder that travels
 WebAssembly decoder (web/src) must also include no third-party library at all.
 
 KNOWN_DEBT lists the includes that break the layering today: each is
-allowed, printed, and meant to go (issue 32: break the codec/sequence cycle,
-move shared types to the layer that owns them). A new break fails.
+allowed, printed, and meant to go (issue 32: break the codec/sequence cycle).
+A new break fails, and so does a listed one that no longer occurs.
 
 Usage: .ci/check_layers.py [REPO]   (exit 1 on a violation)
 """
@@ -36,7 +36,7 @@ CORE = ["core/util", "core/entropy", "core/format", "core/octree", "core/codec",
 LAYERS = {
     "core/util": [],
     "core/entropy": ["core/util"],
-    "core/format": ["core/util"],
+    "core/format": ["core/util", "core/octree"],  # the header records the octree's Domain (octree/domain.h)
     "core/octree": ["core/util"],
     "core/codec": ["core/util", "core/entropy", "core/format", "core/octree"],
     "core/mesh": ["core/util", "core/entropy", "core/format", "core/octree", "core/codec"],
@@ -57,9 +57,6 @@ LAYERS["web"] = CORE + ["progressive"]
 
 # Breaks of the layering that exist today: (from layer, included file).
 KNOWN_DEBT = {
-    ("core/util", "isoz/core/octree/cell_key.h"),          # flat_map.h: keys belong below octree
-    ("core/format", "isoz/core/octree/sign_octree.h"),     # stream_format.h needs Domain only
-    ("core/codec", "isoz/core/mesh/cell_sheets.h"),        # sheets are shared by codec and mesh
     ("core/codec", "isoz/core/sequence/sign_reference.h"),  # inter coding through raw pointers
     ("core/codec", "isoz/core/sequence/motion_field.h"),
     ("core/codec", "isoz/core/sequence/vertex_reference.h"),

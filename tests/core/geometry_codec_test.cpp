@@ -8,7 +8,7 @@
 #include "isoz/core/codec/geometry_traversal.h"
 #include "isoz/core/codec/local_frame.h"
 #include "isoz/core/codec/surface_vertices.h"
-#include "isoz/core/mesh/cell_sheets.h"
+#include "isoz/core/octree/cell_sheets.h"
 #include "support/shapes.h"
 
 using namespace isoz;

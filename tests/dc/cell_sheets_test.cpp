@@ -3,8 +3,8 @@
 #include <array>
 #include <vector>
 
-#include "isoz/core/mesh/cell_sheets.h"
 #include "isoz/core/mesh/sign_topology.h"
+#include "isoz/core/octree/cell_sheets.h"
 
 using namespace isoz;
 

@@ -6,9 +6,9 @@
 #include "dc/dc_cases.h"
 #include "dc/mesh_checks.h"
 #include "isoz/codec.h"
-#include "isoz/core/mesh/cell_sheets.h"
 #include "isoz/core/mesh/dual_contour.h"
 #include "isoz/core/mesh/sign_topology.h"
+#include "isoz/core/octree/cell_sheets.h"
 
 using namespace isoz;
 using namespace isoz::test;

@@ -7,7 +7,7 @@
 #include <array>
 #include <cmath>
 
-#include "isoz/core/mesh/cell_sheets.h"
+#include "isoz/core/octree/cell_sheets.h"
 
 namespace isoz {
 namespace {

@@ -15,8 +15,8 @@
 #include "isoz/core/codec/geometry_coding.h"
 #include "isoz/core/codec/level_coding.h"
 #include "isoz/core/codec/surface_vertices.h"
-#include "isoz/core/mesh/cell_sheets.h"
 #include "isoz/core/octree/bricks.h"
+#include "isoz/core/octree/cell_sheets.h"
 #include "isoz/core/util/parallel_for.h"
 
 namespace isoz {

@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "isoz/core/mesh/cell_sheets.h"
+#include "isoz/core/octree/cell_sheets.h"
 
 namespace isoz {
 namespace {

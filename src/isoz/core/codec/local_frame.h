@@ -13,6 +13,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "isoz/core/octree/cell_key.h"
 #include "isoz/core/util/flat_map.h"
 
 namespace isoz {

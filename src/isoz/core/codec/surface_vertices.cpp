@@ -1,7 +1,7 @@
 #include "isoz/core/codec/surface_vertices.h"
 
 #include "isoz/core/codec/geometry_traversal.h"  // kMaxSheetsPerCell
-#include "isoz/core/mesh/cell_sheets.h"
+#include "isoz/core/octree/cell_sheets.h"
 
 namespace isoz {
 

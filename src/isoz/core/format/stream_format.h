@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "isoz/core/format/byte_io.h"
-#include "isoz/core/octree/sign_octree.h"
+#include "isoz/core/octree/domain.h"
 
 namespace isoz {
 

@@ -25,8 +25,8 @@
 
 #include "isoz/core/codec/decode_bricks.h"
 #include "isoz/core/codec/decode_checks.h"
-#include "isoz/core/mesh/cell_sheets.h"
 #include "isoz/core/octree/bricks.h"
+#include "isoz/core/octree/cell_sheets.h"
 #include "isoz/core/octree/point_signs.h"
 #include "isoz/core/util/flat_map.h"
 #include "isoz/decoder.h"

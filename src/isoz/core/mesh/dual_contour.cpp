@@ -33,7 +33,7 @@
 #include <utility>
 
 #include "isoz/core/format/byte_io.h"
-#include "isoz/core/mesh/cell_sheets.h"
+#include "isoz/core/octree/cell_sheets.h"
 
 namespace isoz {
 namespace {

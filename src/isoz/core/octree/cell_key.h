@@ -68,12 +68,4 @@ constexpr Key keyFromMorton(std::uint64_t m) {
                  std::uint32_t(compactBits3(m >> 2)));
 }
 
-// Mixes a key into a well-spread 64-bit hash (splitmix64 finaliser).
-constexpr std::uint64_t hashKey(Key k) {
-  k += 0x9e3779b97f4a7c15ull;
-  k = (k ^ (k >> 30)) * 0xbf58476d1ce4e5b9ull;
-  k = (k ^ (k >> 27)) * 0x94d049bb133111ebull;
-  return k ^ (k >> 31);
-}
-
 }  // namespace isoz

@@ -20,20 +20,10 @@
 #include <vector>
 
 #include "isoz/core/octree/cell_key.h"
+#include "isoz/core/octree/domain.h"
 #include "isoz/core/util/flat_map.h"
 
 namespace isoz {
-
-// Where the octree sits in the input grid's index space.
-struct Domain {
-  std::array<std::int32_t, 3> origin{0, 0, 0};  // index coordinate of lattice point (0,0,0)
-  int levels = 0;                               // L: N = 2^L + 1 points per axis
-
-  std::uint32_t cellsPerAxis(int level) const { return std::uint32_t(1) << level; }
-  std::uint32_t pointsPerAxis() const { return (std::uint32_t(1) << levels) + 1; }
-  bool operator==(const Domain& o) const { return origin == o.origin && levels == o.levels; }
-  bool operator!=(const Domain& o) const { return !(*this == o); }
-};
 
 enum class CellState : std::uint8_t {
   Leaf = 0,     // all points of the cell share one sign (or it is a unit cell)

@@ -2,20 +2,21 @@
 //
 // std::unordered_map costs a node allocation per entry; the octree holds
 // millions of cells and points, so a flat table with linear probing is both
-// smaller and several times faster. Keys are never erased.
+// smaller and several times faster. Keys are 64-bit values other than ~0
+// (the octree's packed cell and point keys, cell_key.h), never erased.
 #pragma once
 
 #include <cstddef>
 #include <cstdint>
+#include <utility>
 #include <vector>
-
-#include "isoz/core/octree/cell_key.h"
 
 namespace isoz {
 
 template <class Value>
 class FlatMap {
  public:
+  using Key = std::uint64_t;
   static constexpr Key kEmpty = ~Key(0);
 
   FlatMap() { clear(); }
@@ -66,6 +67,15 @@ class FlatMap {
     Key key;
     Value value;
   };
+
+  // Mixes a key into a well-spread 64-bit hash (splitmix64 finaliser):
+  // packed coordinates differ in a few low bits of each field.
+  static constexpr std::uint64_t hashKey(Key k) {
+    k += 0x9e3779b97f4a7c15ull;
+    k = (k ^ (k >> 30)) * 0xbf58476d1ce4e5b9ull;
+    k = (k ^ (k >> 27)) * 0x94d049bb133111ebull;
+    return k ^ (k >> 31);
+  }
 
   std::size_t slot(Key key) const {
     const std::size_t mask = slots_.size() - 1;
