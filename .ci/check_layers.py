@@ -47,6 +47,7 @@ LAYERS = {
     "metrics": ["core/util", "core/mesh"],
     "input": CORE + ["openmesh"],
     "levelset": CORE + ["input"],  # decoded surfaces as OpenVDB level sets (decode -o x.vdb)
+    "report": ["core/util", "core/format", "core/octree", "core/codec"],  # info's rate table and JSON fields
 }
 SRC_LAYERS = sorted(LAYERS)
 LAYERS["apps/isoz"] = SRC_LAYERS  # the command line may include every library
@@ -60,7 +61,6 @@ KNOWN_DEBT = {
     ("core/codec", "isoz/core/sequence/sign_reference.h"),  # inter coding through raw pointers
     ("core/codec", "isoz/core/sequence/motion_field.h"),
     ("core/codec", "isoz/core/sequence/vertex_reference.h"),
-    ("python", "apps/isoz/stream_report.h"),                # info's report wants a library of its own
 }
 
 THIRD_PARTY = re.compile(r"#\s*include\s*<(openvdb|nanovdb|tbb|OpenMesh|boost|embree3|pybind11|CLI|nlohmann|zlib\.h)")

@@ -24,10 +24,10 @@ endif()
 set(_isoz_boost_python "python${Python_VERSION_MAJOR}${Python_VERSION_MINOR}")
 find_package(Boost 1.70 QUIET COMPONENTS ${_isoz_boost_python})
 
-pybind11_add_module(isoz_python MODULE isoz_module.cpp ${PROJECT_SOURCE_DIR}/apps/isoz/stream_report.cpp)
+pybind11_add_module(isoz_python MODULE isoz_module.cpp)
 set_target_properties(isoz_python PROPERTIES OUTPUT_NAME _isoz LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/python/isoz)
-target_include_directories(isoz_python PRIVATE ${PROJECT_SOURCE_DIR}/apps/isoz)
-target_link_libraries(isoz_python PRIVATE isoz_input isoz_levelset isoz_progressive isoz_sequence isoz_openmesh nlohmann_json::nlohmann_json)
+target_link_libraries(isoz_python PRIVATE isoz_input isoz_levelset isoz_progressive isoz_sequence isoz_openmesh isoz_report
+                                          nlohmann_json::nlohmann_json)
 target_compile_options(isoz_python PRIVATE ${ISOZ_WARNINGS})
 if(Boost_FOUND AND TARGET Boost::${_isoz_boost_python})
   target_sources(isoz_python PRIVATE pyopenvdb_bridge.cpp)

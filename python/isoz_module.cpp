@@ -21,10 +21,10 @@
 #include "isoz/input/vertex_placement.h"
 #include "isoz/levelset/level_set_output.h"
 #include "isoz/mesh_io.h"
+#include "isoz/report/stream_report.h"  // the fields of `isoz info --json`
 #include "isoz/sequence.h"
 #include "isoz/stream_decoder.h"
 #include "isoz/version.h"
-#include "stream_report.h"  // apps/isoz: the fields of `isoz info --json`
 #ifdef ISOZ_PYOPENVDB_BRIDGE
 #include "pyopenvdb_bridge.h"
 #endif
@@ -291,11 +291,11 @@ struct Mesh {
 std::string infoJson(const DecodedSurface& s, std::size_t bytesUsed,
                      const nlohmann::json& extra = nlohmann::json::object()) {
   const Decoded& d = s.decoded;
-  cli::StreamSummary summary;
+  report::StreamSummary summary;
   summary.header = d.header;
   summary.stats = d.stats;
   summary.vertices = s.mesh.vertexCount();
-  nlohmann::json j = cli::toJson(summary);
+  nlohmann::json j = report::toJson(summary);
   j["bytes_used"] = bytesUsed;
   j["complete"] = d.complete;
   j["levels_complete"] = d.levelsComplete;
@@ -614,11 +614,11 @@ PYBIND11_MODULE(_isoz, m) {
     const std::vector<std::uint8_t> bytes = bytesOf(data);
     py::gil_scoped_release nogil;
     const DecodedSurface surface = decodeSurface(bytes.data(), bytes.size());
-    cli::StreamSummary s;
+    report::StreamSummary s;
     s.header = surface.decoded.header;
     s.stats = surface.decoded.stats;
     s.vertices = surface.mesh.vertexCount();
-    return cli::toJson(s).dump();
+    return report::toJson(s).dump();
   });
 
   py::class_<StreamDecoder>(m, "StreamDecoder")

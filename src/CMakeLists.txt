@@ -7,6 +7,7 @@
 #   isoz_levelset  decoded surfaces as OpenVDB level sets (decode -o .vdb)   OpenVDB, TBB
 #   isoz_openmesh  half-edge meshes: topology checks, mesh file I/O         OpenMesh
 #   isoz_metrics   Metro-style surface distance                             Embree, TBB
+#   isoz_report    what isoz reports about a stream (info, encode, Python)   nlohmann/json
 #   isoz           everything above (what the command line links)
 #
 # The first two are what a stand-alone decoder (or a WebAssembly build) needs.
@@ -28,7 +29,7 @@ if(ISOZ_DECODER_ONLY)
   return()
 endif()
 
-foreach(module input levelset openmesh metrics render)
+foreach(module input levelset openmesh metrics render report)
   add_subdirectory(isoz/${module})
 endforeach()
 

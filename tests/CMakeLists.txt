@@ -26,6 +26,6 @@ function(isoz_add_tests name library)
   catch_discover_tests(${name} TEST_PREFIX "${name}: ")
 endfunction()
 
-foreach(module core dc sequence input levelset openmesh metrics cli progressive accuracy python package fuzz golden decoder_only web)
+foreach(module core dc sequence input levelset openmesh metrics cli progressive accuracy python package fuzz golden decoder_only web layers)
   include(${module}/tests.cmake OPTIONAL)
 endforeach()

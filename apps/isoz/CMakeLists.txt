@@ -4,7 +4,7 @@ include(GNUInstallDirs)
 
 add_executable(isoz_cli)
 set_target_properties(isoz_cli PROPERTIES OUTPUT_NAME isoz)
-target_link_libraries(isoz_cli PRIVATE isoz_core isoz_dc isoz_sequence isoz_openmesh CLI11::CLI11
+target_link_libraries(isoz_cli PRIVATE isoz_core isoz_dc isoz_sequence isoz_openmesh isoz_report CLI11::CLI11
                                        nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS})
 target_compile_options(isoz_cli PRIVATE ${ISOZ_WARNINGS})
 # Where the module lies relative to the installed executable.
@@ -15,7 +15,7 @@ add_library(isoz_tools MODULE)
 set_target_properties(isoz_tools PROPERTIES OUTPUT_NAME isoz_tools PREFIX lib
                                             LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
                                             CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
-target_link_libraries(isoz_tools PRIVATE isoz CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(isoz_tools PRIVATE isoz isoz_report CLI11::CLI11 nlohmann_json::nlohmann_json)
 # Only isoz_tools_module() is exported, not the static libraries inside.
 target_link_options(isoz_tools PRIVATE -Wl,--exclude-libs,ALL)
 target_compile_options(isoz_tools PRIVATE ${ISOZ_WARNINGS})
@@ -34,7 +34,7 @@ else()
   # LeakSanitizer's exit check crashes now and then on the dynamic TLS of
   # libraries a process dlopens (TBB's, OpenVDB's), a sanitizer limitation.
   get_target_property(_isoz_tools_sources isoz_tools SOURCES)
-  list(REMOVE_ITEM _isoz_tools_sources ${CMAKE_CURRENT_LIST_DIR}/stream_report.cpp ${CMAKE_CURRENT_LIST_DIR}/batch.cpp)
+  list(REMOVE_ITEM _isoz_tools_sources ${CMAKE_CURRENT_LIST_DIR}/batch.cpp)
   target_sources(isoz_cli PRIVATE ${_isoz_tools_sources})
   target_link_libraries(isoz_cli PRIVATE isoz)
   target_compile_definitions(isoz_cli PRIVATE ISOZ_TOOLS_BUILTIN)

@@ -14,9 +14,9 @@
 #include "isoz/input.h"
 #include "isoz/input/option_scope.h"
 #include "isoz/input/vertex_placement.h"
+#include "isoz/report/stream_report.h"
 #include "list_grids.h"
 #include "process_stats.h"
-#include "stream_report.h"
 
 namespace isoz::cli {
 namespace {
@@ -192,7 +192,7 @@ int runEncode(const EncodeArgs& a) {
   }
   if (a.batch) return 0;
 
-  StreamSummary s;
+  report::StreamSummary s;
   s.header = header;
   s.header.domain = d;
   s.header.scheme = enc.scheme;

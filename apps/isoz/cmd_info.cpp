@@ -7,10 +7,10 @@
 #include "command.h"
 #include "format_util.h"
 #include "isoz/decoder.h"
+#include "isoz/report/stream_report.h"
 #include "isoz/sequence.h"
 #include "sequence_commands.h"
 #include "stream_file.h"
-#include "stream_report.h"
 
 namespace isoz::cli {
 namespace {
@@ -25,7 +25,7 @@ int runInfo(const InfoArgs& a) {
   if (isSequence(bytes.data(), bytes.size())) return sequenceInfo(a.file, bytes, a.json);
   const DecodedSurface surface = decodeSurface(bytes.data(), bytes.size());
   const Decoded& d = surface.decoded;
-  StreamSummary s;
+  report::StreamSummary s;
   s.header = d.header;
   s.stats = d.stats;
   s.vertices = surface.mesh.vertexCount();

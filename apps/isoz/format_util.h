@@ -1,34 +1,14 @@
-// Number formatting for people: thousands separators, units, fixed decimals.
+// The command line's number formatting: isoz/report/number_text.h, whose
+// functions the commands (namespace isoz::cli) call unqualified.
 #pragma once
 
-#include <cstdint>
-#include <cstdio>
-#include <string>
+#include "isoz/report/number_text.h"
 
 namespace isoz::cli {
 
-inline std::string withCommas(std::uint64_t n) {
-  std::string s = std::to_string(n);
-  for (int i = int(s.size()) - 3; i > 0; i -= 3) s.insert(std::size_t(i), ",");
-  return s;
-}
-
-inline std::string fixed(double v, int decimals) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
-  return buf;
-}
-
-// "12,345 B" below 10 kB, else "123.4 kB" / "12.3 MB" (decimal units).
-inline std::string bytesText(std::uint64_t n) {
-  if (n < 10000) return withCommas(n) + " B";
-  if (n < 10000000) return fixed(n / 1e3, 1) + " kB";
-  return fixed(n / 1e6, 1) + " MB";
-}
-
-inline std::string secondsText(double s) {
-  if (s < 1) return fixed(s * 1e3, 0) + " ms";
-  return fixed(s, 2) + " s";
-}
+using report::bytesText;
+using report::fixed;
+using report::secondsText;
+using report::withCommas;
 
 }  // namespace isoz::cli

@@ -6,7 +6,6 @@ target_sources(isoz_cli PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/cmd_decode.cpp
   ${CMAKE_CURRENT_LIST_DIR}/cmd_stats.cpp
   ${CMAKE_CURRENT_LIST_DIR}/sequence_commands.cpp
-  ${CMAKE_CURRENT_LIST_DIR}/stream_report.cpp
   ${CMAKE_CURRENT_LIST_DIR}/batch.cpp
 )
 # The tools module: the commands that read inputs or measure distances.
@@ -18,6 +17,5 @@ target_sources(isoz_tools PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/cmd_distance.cpp
   ${CMAKE_CURRENT_LIST_DIR}/cmd_rd.cpp
   ${CMAKE_CURRENT_LIST_DIR}/cmd_render.cpp
-  ${CMAKE_CURRENT_LIST_DIR}/stream_report.cpp
   ${CMAKE_CURRENT_LIST_DIR}/batch.cpp
 )

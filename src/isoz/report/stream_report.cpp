@@ -1,10 +1,10 @@
-#include "stream_report.h"
+#include "isoz/report/stream_report.h"
 
 #include <iomanip>
 
-#include "format_util.h"
+#include "isoz/report/number_text.h"
 
-namespace isoz::cli {
+namespace isoz::report {
 
 namespace {
 
@@ -81,4 +81,4 @@ nlohmann::json toJson(const StreamSummary& s) {
   };
 }
 
-}  // namespace isoz::cli
+}  // namespace isoz::report

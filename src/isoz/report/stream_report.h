@@ -1,4 +1,5 @@
-// What `isoz encode` and `isoz info` print about a stream.
+// What `isoz encode`, `isoz info` and the Python module (isoz.info) report
+// about a stream: the rate table and the fields of `info --json`.
 #pragma once
 
 #include <cstdint>
@@ -10,7 +11,7 @@
 #include "isoz/codec.h"
 #include "isoz/core/format/stream_names.h"  // insideName, schemeName, sourceName
 
-namespace isoz::cli {
+namespace isoz::report {
 
 struct StreamSummary {
   StreamHeader header;
@@ -22,4 +23,4 @@ struct StreamSummary {
 void printRateTable(std::ostream& out, const StreamSummary& s);
 nlohmann::json toJson(const StreamSummary& s);
 
-}  // namespace isoz::cli
+}  // namespace isoz::report

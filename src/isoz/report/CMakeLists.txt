@@ -1,0 +1,10 @@
+# isoz_report: what isoz reports about a stream, for people and programs.
+#   stream_report.cpp  the rate table and the fields of `info --json`       isoz/report/stream_report.h
+#   number_text.h      thousands separators, units, fixed decimals
+# Used by the command line (apps/isoz) and the Python module. Standard C++
+# plus nlohmann/json (header only).
+add_library(isoz_report STATIC
+  stream_report.cpp
+)
+target_link_libraries(isoz_report PUBLIC isoz_core nlohmann_json::nlohmann_json)
+target_compile_options(isoz_report PRIVATE ${ISOZ_WARNINGS})
