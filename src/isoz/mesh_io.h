@@ -27,15 +27,13 @@
 // ascii PLY up to its end and reports success), a file with no vertex at all.
 // Unreferenced vertices are kept. Nothing else (normals, colours) is read.
 //
-// Writing, chosen by extension, optionally followed by .gz:
-//  * .ply: OpenMesh's writer, binary little-endian (ascii with WriteOptions::ascii);
-//  * .off: OpenMesh's writer, ascii;
-//  * .obj: written here (OpenMesh 9's OBJ writer prints fixed-point numbers,
-//    which loses the digits of small coordinates).
-// The writer modules read the PolygonMesh through an exporter of our own, so
-// what is written is exactly the face list (non-manifold meshes included).
-// Positions are written at float precision: binary float, or 9 significant
-// digits, which read back to the same float.
+// Writing, chosen by extension, optionally followed by .gz: .ply (binary
+// little-endian, ascii with WriteOptions::ascii), .obj and ascii .off, all
+// from the arrays by core/mesh/mesh_writer.h (the decoder-only build's writer
+// too; OpenMesh 9's OBJ writer prints fixed-point numbers, which loses the
+// digits of small coordinates). What is written is exactly the face list
+// (non-manifold meshes included). Positions are written at float precision:
+// binary float, or 9 significant digits, which read back to the same float.
 #pragma once
 
 #include <cstddef>
@@ -72,8 +70,8 @@ struct WriteOptions {
 void writeMesh(const PolygonMesh& mesh, const std::string& path, const WriteOptions& options = {});
 
 // A mesh in pieces back to back, as decodeSurfaceByBricks leaves it (vertex
-// ids count across the pieces): binary PLY (also .ply.gz) is written piece by
-// piece, so the mesh is never joined; other formats and options join a copy.
+// ids count across the pieces): written piece by piece, so the mesh is never
+// joined (WriteOptions::triangulate joins a copy).
 void writeMesh(const std::vector<PolygonMesh>& pieces, const std::string& path, const WriteOptions& options = {});
 
 // True if readMesh understands the file name's extension (".ply", ".off.gz", ...).

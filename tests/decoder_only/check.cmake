@@ -1,7 +1,7 @@
 # cmake -P check.cmake: builds isoz with -DISOZ_DECODER_ONLY=ON in WORK, with
 # OpenVDB, TBB and OpenMesh hidden from find_package, then checks that its
 # isoz-decode writes the same files as the full build's `isoz decode` (binary
-# and ascii PLY and OBJ byte for byte, OFF up to trailing blanks; a whole
+# and ascii PLY, OBJ and OFF byte for byte: one writer, core/mesh/mesh_writer.h; a whole
 # stream of 64 bricks, a prefix, a sequence frame), reports the same `info
 # --json`, rejects a corrupt stream with the decoder's error, and links none
 # of the libraries the decoder must not need.
@@ -61,8 +61,8 @@ function(same a b what)
   endif()
 endfunction()
 
-foreach(case "whole.ply" "whole_ascii.ply;--ascii" "whole.obj" "prefix.ply;--bytes;2500" "prefix.obj;--bytes;2500"
-             "whole_tri.ply;--triangulate")
+foreach(case "whole.ply" "whole_ascii.ply;--ascii" "whole.obj" "whole.off" "prefix.ply;--bytes;2500"
+             "prefix.obj;--bytes;2500" "whole_tri.ply;--triangulate")
   set(options ${case})
   list(POP_FRONT options name)
   run("${ISOZ}" decode "${stream}" -o "${WORK}/full_${name}" ${options} -q)
@@ -72,16 +72,6 @@ endforeach()
 run("${ISOZ}" decode "${sequence}" --frame 2 -o "${WORK}/full_frame2.ply" -q)
 run("${dec}" decode "${sequence}" --frame 2 -o "${WORK}/dec_frame2.ply" -q)
 same("${WORK}/full_frame2.ply" "${WORK}/dec_frame2.ply" "sequence frame 2")
-
-# OFF: the full build's comes from OpenMesh, which ends face lines with a blank.
-run("${ISOZ}" decode "${stream}" -o "${WORK}/full.off" -q)
-run("${dec}" decode "${stream}" -o "${WORK}/dec.off" -q)
-file(READ "${WORK}/full.off" a)
-file(READ "${WORK}/dec.off" b)
-string(REPLACE " \n" "\n" a "${a}")
-if(NOT a STREQUAL b)
-  message(FATAL_ERROR "OFF: isoz-decode's ${WORK}/dec.off is not isoz's ${WORK}/full.off (up to trailing blanks)")
-endif()
 
 # info --json: every key of the full build's, with the same values.
 run("${ISOZ}" info "${stream}" --json)

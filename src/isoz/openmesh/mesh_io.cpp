@@ -1,6 +1,8 @@
-// Mesh file I/O through OpenMesh's reader and writer modules, with importer
-// and exporter classes that talk to a PolygonMesh directly (see mesh_io.h).
+// Mesh file I/O: reading through OpenMesh's reader modules, with an importer
+// that talks to a PolygonMesh directly; writing from the arrays by
+// core/mesh/mesh_writer.h (see mesh_io.h).
 #include "isoz/mesh_io.h"
+#include "isoz/core/mesh/mesh_writer.h"
 #include "isoz/openmesh/gzip_file.h"
 #include "isoz/openmesh/line_endings.h"
 #include "isoz/openmesh/ply_header.h"
@@ -25,7 +27,6 @@
 
 #include <zlib.h>
 #include <OpenMesh/Core/IO/MeshIO.hh>
-#include <OpenMesh/Core/IO/exporter/BaseExporter.hh>
 #include <OpenMesh/Core/IO/importer/BaseImporter.hh>
 
 namespace isoz {
@@ -193,87 +194,6 @@ class RawImporter : public OMIO::BaseImporter {
   OpenMesh::BaseKernel noProperties_;
 };
 
-// ---------------------------------------------------------------- exporter
-
-// Presents a PolygonMesh (positions and faces only) to a writer module.
-class RawExporter : public OMIO::BaseExporter {
- public:
-  explicit RawExporter(const PolygonMesh& mesh) : mesh_(mesh) {}
-
-  OpenMesh::Vec3f point(VertexHandle vh) const override {
-    const Vec3& p = mesh_.positions[vh.idx()];
-    return {float(p[0]), float(p[1]), float(p[2])};
-  }
-  OpenMesh::Vec3d pointd(VertexHandle vh) const override {
-    const Vec3& p = mesh_.positions[vh.idx()];
-    return {p[0], p[1], p[2]};
-  }
-  bool is_point_double() const override { return false; }
-  unsigned int get_vhandles(FaceHandle fh, std::vector<VertexHandle>& vs) const override {
-    vs.clear();
-    const std::uint32_t* v = mesh_.face(fh.idx());
-    for (std::size_t k = 0; k < mesh_.faceSize(fh.idx()); ++k) vs.emplace_back(int(v[k]));
-    return unsigned(vs.size());
-  }
-  size_t n_vertices() const override { return mesh_.vertexCount(); }
-  size_t n_faces() const override { return mesh_.faceCount(); }
-  size_t n_edges() const override { return 0; }
-  // OpenMesh 9's PLY writer asks the kernel for custom properties without
-  // checking for a null kernel: offer an empty one.
-  const OpenMesh::BaseKernel* kernel() override { return &noProperties_; }
-  bool is_triangle_mesh() const override {
-    for (std::size_t f = 0; f < mesh_.faceCount(); ++f)
-      if (mesh_.faceSize(f) != 3) return false;
-    return true;
-  }
-
-  // No attributes: the has_*() queries of BaseExporter all say false.
-  OpenMesh::Vec3f normal(VertexHandle) const override { return {0, 0, 0}; }
-  OpenMesh::Vec3d normald(VertexHandle) const override { return {0, 0, 0}; }
-  bool is_normal_double() const override { return false; }
-  OpenMesh::Vec3uc color(VertexHandle) const override { return {0, 0, 0}; }
-  OpenMesh::Vec4uc colorA(VertexHandle) const override { return {0, 0, 0, 0}; }
-  OpenMesh::Vec3ui colori(VertexHandle) const override { return {0, 0, 0}; }
-  OpenMesh::Vec4ui colorAi(VertexHandle) const override { return {0, 0, 0, 0}; }
-  OpenMesh::Vec3f colorf(VertexHandle) const override { return {0, 0, 0}; }
-  OpenMesh::Vec4f colorAf(VertexHandle) const override { return {0, 0, 0, 0}; }
-  OpenMesh::Vec2f texcoord(VertexHandle) const override { return {0, 0}; }
-  OpenMesh::Vec2f texcoord(HalfedgeHandle) const override { return {0, 0}; }
-  OpenMesh::Attributes::StatusInfo status(VertexHandle) const override { return {}; }
-  HalfedgeHandle getHeh(FaceHandle, VertexHandle) const override { return HalfedgeHandle(); }
-  unsigned int get_face_texcoords(std::vector<OpenMesh::Vec2f>& t) const override {
-    t.clear();
-    return 0;
-  }
-  OpenMesh::Vec3f normal(FaceHandle) const override { return {0, 0, 0}; }
-  OpenMesh::Vec3d normald(FaceHandle) const override { return {0, 0, 0}; }
-  OpenMesh::Vec3uc color(FaceHandle) const override { return {0, 0, 0}; }
-  OpenMesh::Vec4uc colorA(FaceHandle) const override { return {0, 0, 0, 0}; }
-  OpenMesh::Vec3ui colori(FaceHandle) const override { return {0, 0, 0}; }
-  OpenMesh::Vec4ui colorAi(FaceHandle) const override { return {0, 0, 0, 0}; }
-  OpenMesh::Vec3f colorf(FaceHandle) const override { return {0, 0, 0}; }
-  OpenMesh::Vec4f colorAf(FaceHandle) const override { return {0, 0, 0, 0}; }
-  OpenMesh::Attributes::StatusInfo status(FaceHandle) const override { return {}; }
-  OpenMesh::Vec3uc color(EdgeHandle) const override { return {0, 0, 0}; }
-  OpenMesh::Vec4uc colorA(EdgeHandle) const override { return {0, 0, 0, 0}; }
-  OpenMesh::Vec3ui colori(EdgeHandle) const override { return {0, 0, 0}; }
-  OpenMesh::Vec4ui colorAi(EdgeHandle) const override { return {0, 0, 0, 0}; }
-  OpenMesh::Vec3f colorf(EdgeHandle) const override { return {0, 0, 0}; }
-  OpenMesh::Vec4f colorAf(EdgeHandle) const override { return {0, 0, 0, 0}; }
-  OpenMesh::Attributes::StatusInfo status(EdgeHandle) const override { return {}; }
-  OpenMesh::Attributes::StatusInfo status(HalfedgeHandle) const override { return {}; }
-  // Halfedge ids are used by the OM writer only, which is not offered here.
-  int get_halfedge_id(VertexHandle) override { return -1; }
-  int get_halfedge_id(FaceHandle) override { return -1; }
-  int get_next_halfedge_id(HalfedgeHandle) override { return -1; }
-  int get_to_vertex_id(HalfedgeHandle) override { return -1; }
-  int get_face_id(HalfedgeHandle) override { return -1; }
-
- private:
-  const PolygonMesh& mesh_;
-  OpenMesh::BaseKernel noProperties_;
-};
-
 // ---------------------------------------------------------------- OFF (ascii), parsed here
 
 // OpenMesh 9's OFF reader stops at a '#' comment and returns an empty mesh
@@ -384,79 +304,20 @@ bool readOffAscii(const std::string& file, const std::string& shownPath, Polygon
   return true;
 }
 
-// ---------------------------------------------------------------- OBJ, written here
+// ---------------------------------------------------------------- writing
 
-// OpenMesh 9's OBJ writer prints coordinates in fixed point with `precision`
-// decimals (small coordinates lose their digits) and logs every call, so OBJ
-// is written here: "v x y z" with 9 significant digits, "f" with 1-based indices.
-void writeObj(const PolygonMesh& mesh, const std::string& file, const std::string& shownPath) {
-  std::FILE* out = std::fopen(file.c_str(), "wb");
-  if (!out) throw MeshIOError(shownPath + ": cannot create: " + std::strerror(errno));
-  std::unique_ptr<std::FILE, int (*)(std::FILE*)> guard(out, std::fclose);
-  std::fprintf(out, "# isoz: %zu vertices, %zu faces\n", mesh.vertexCount(), mesh.faceCount());
-  for (const Vec3& p : mesh.positions)
-    std::fprintf(out, "v %.9g %.9g %.9g\n", double(float(p[0])), double(float(p[1])), double(float(p[2])));
-  for (std::size_t f = 0; f < mesh.faceCount(); ++f) {
-    std::fputc('f', out);
-    for (std::size_t k = 0; k < mesh.faceSize(f); ++k) std::fprintf(out, " %u", unsigned(mesh.face(f)[k]) + 1);
-    std::fputc('\n', out);
-  }
-  const bool failed = std::ferror(out) != 0;
-  if (std::fclose(guard.release()) != 0 || failed) throw MeshIOError(shownPath + ": write failed");
-}
-
-// ---------------------------------------------------------------- binary PLY, written here
-
-// Binary little-endian PLY straight from the arrays, the header OpenMesh
-// writes (float x y z, uchar-int face lists): going through OpenMesh's
-// exporter costs a virtual call per vertex, face and index, which was most of
-// a large decode's writing time.
-// The mesh may come in pieces back to back (vertex ids counting across them).
-void writeBinaryPly(const PolygonMesh* pieces, std::size_t count, const std::string& file,
-                    const std::string& shownPath) {
-  std::FILE* out = std::fopen(file.c_str(), "wb");
-  if (!out) throw MeshIOError(shownPath + ": cannot create: " + std::strerror(errno));
-  std::unique_ptr<std::FILE, int (*)(std::FILE*)> guard(out, std::fclose);
-  std::size_t vertices = 0, faces = 0;
-  for (std::size_t i = 0; i < count; ++i) vertices += pieces[i].vertexCount(), faces += pieces[i].faceCount();
-  std::fprintf(out,
-               "ply\nformat binary_little_endian 1.0\nelement vertex %zu\nproperty float x\nproperty float y\n"
-               "property float z\nelement face %zu\nproperty list uchar int vertex_indices\nend_header\n",
-               vertices, faces);
-  static_assert(sizeof(float) == 4 && sizeof(std::int32_t) == 4, "PLY float and int are 4 bytes");
-  std::vector<std::uint8_t> buffer;
-  buffer.reserve(std::size_t(1) << 20);
-  auto put = [&](const void* p, std::size_t n) {
-    const auto* b = static_cast<const std::uint8_t*>(p);
-    buffer.insert(buffer.end(), b, b + n);
-    if (buffer.size() >= (std::size_t(1) << 20)) {
-      std::fwrite(buffer.data(), 1, buffer.size(), out);
-      buffer.clear();
-    }
-  };
-  auto le32 = [](std::uint32_t v) {  // little endian whatever the host
-    std::array<std::uint8_t, 4> b{std::uint8_t(v), std::uint8_t(v >> 8), std::uint8_t(v >> 16), std::uint8_t(v >> 24)};
-    return b;
-  };
-  for (std::size_t i = 0; i < count; ++i)
-    for (const Vec3& p : pieces[i].positions)
-      for (int a = 0; a < 3; ++a) {
-        const float f = float(p[std::size_t(a)]);
-        std::uint32_t bits;
-        std::memcpy(&bits, &f, 4);
-        put(le32(bits).data(), 4);
-      }
-  for (std::size_t i = 0; i < count; ++i) {
-    const PolygonMesh& mesh = pieces[i];
-    for (std::size_t f = 0; f < mesh.faceCount(); ++f) {
-      const std::uint8_t n = std::uint8_t(mesh.faceSize(f));
-      put(&n, 1);
-      for (std::size_t k = 0; k < n; ++k) put(le32(mesh.face(f)[k]).data(), 4);
-    }
-  }
-  std::fwrite(buffer.data(), 1, buffer.size(), out);
-  const bool failed = std::ferror(out) != 0;
-  if (std::fclose(guard.release()) != 0 || failed) throw MeshIOError(shownPath + ": write failed");
+// Every format is written from the arrays by core/mesh/mesh_writer.h, the
+// writer of the decoder-only build too: OpenMesh 9's OBJ writer prints fixed
+// point (small coordinates lose their digits), and its exporter costs a
+// virtual call per vertex, face and index.
+void writePieces(const PolygonMesh* pieces, std::size_t count, const MeshFileName& name, bool ascii,
+                 const std::string& file, const std::string& shownPath) {
+  const MeshFileFormat format = name.format == "ply"   ? MeshFileFormat::Ply
+                                : name.format == "obj" ? MeshFileFormat::Obj
+                                                       : MeshFileFormat::Off;
+  try {
+    writeMeshPieces(pieces, count, format, ascii, file, shownPath);
+  } catch (const MeshWriteError& e) { throw MeshIOError(e.what()); }
 }
 
 // What the file itself says it holds, to check what OpenMesh's reader
@@ -567,56 +428,35 @@ void writeMesh(const PolygonMesh& input, const std::string& path, const WriteOpt
   PolygonMesh triangles;
   if (options.triangulate) triangles = triangulated(input);
   const PolygonMesh& mesh = options.triangulate ? triangles : input;
-  if (name.format == "ply")
-    for (std::size_t f = 0; f < mesh.faceCount(); ++f)
-      if (mesh.faceSize(f) > 255)  // "property list uchar int vertex_indices"
-        throw MeshIOError(path + ": not written: face " + std::to_string(f) + " has " +
-                          std::to_string(mesh.faceSize(f)) + " vertices, PLY (as OpenMesh writes it) allows 255");
-
-  OMIO::Options om;
-  if (name.format == "ply" && !options.ascii) om = OMIO::Options(OMIO::Options::Binary | OMIO::Options::LSB);
-  RawExporter exporter(mesh);
-  constexpr std::streamsize kPrecision = 9;  // round-trips a float
-  auto write = [&](const std::string& file) {
-    if (name.format == "obj") return writeObj(mesh, file, path);
-    if (name.format == "ply" && !options.ascii) return writeBinaryPly(&mesh, 1, file, path);
-    if (!OMIO::IOManager().write(file, exporter, om, kPrecision))
-      throw MeshIOError(path + ": OpenMesh could not write the " + upper(name.format) +
-                        " file (is the folder writable?)");
-  };
   if (name.gzip) {
     TempFile temp("." + name.format);
-    write(temp.path());
+    writePieces(&mesh, 1, name, options.ascii, temp.path(), path);
     gzipTo(temp.path(), path);
   } else {
-    write(path);
+    writePieces(&mesh, 1, name, options.ascii, path, path);
   }
 }
 
 void writeMesh(const std::vector<PolygonMesh>& pieces, const std::string& path, const WriteOptions& options) {
   const MeshFileName name = parseFileName(path);
-  if (name.format != "ply" || options.ascii || options.triangulate) {
+  if (options.triangulate) {
     std::vector<PolygonMesh> copy(pieces);
     return writeMesh(joinPieces(std::move(copy)), path, options);
   }
+  if (name.format.empty() || name.format == "stl") unknownExtension(path, name, true);
   std::size_t vertices = 0;
   for (const PolygonMesh& p : pieces) vertices += p.vertexCount();
-  for (std::size_t i = 0; i < pieces.size(); ++i)
-    for (std::size_t f = 0; f < pieces[i].faceCount(); ++f) {
-      if (pieces[i].faceSize(f) > 255)
-        throw MeshIOError(path + ": not written: a face has " + std::to_string(pieces[i].faceSize(f)) +
-                          " vertices, PLY (as OpenMesh writes it) allows 255");
-      for (std::size_t k = 0; k < pieces[i].faceSize(f); ++k)
-        if (pieces[i].face(f)[k] >= vertices)
-          throw MeshIOError(path + ": not written: a face refers to vertex " + std::to_string(pieces[i].face(f)[k]) +
-                            " of a mesh with " + std::to_string(vertices) + " vertices");
-    }
+  for (const PolygonMesh& p : pieces)
+    for (std::uint32_t v : p.faceVertices)
+      if (v >= vertices)
+        throw MeshIOError(path + ": not written: a face refers to vertex " + std::to_string(v) + " of a mesh with " +
+                          std::to_string(vertices) + " vertices");
   if (name.gzip) {
-    TempFile temp(".ply");
-    writeBinaryPly(pieces.data(), pieces.size(), temp.path(), path);
+    TempFile temp("." + name.format);
+    writePieces(pieces.data(), pieces.size(), name, options.ascii, temp.path(), path);
     gzipTo(temp.path(), path);
   } else {
-    writeBinaryPly(pieces.data(), pieces.size(), path, path);
+    writePieces(pieces.data(), pieces.size(), name, options.ascii, path, path);
   }
 }
 

@@ -7,6 +7,7 @@ add_library(isoz_dc STATIC
   dual_contour.cpp
   sign_topology.cpp
   vertex_split.cpp
+  mesh_writer.cpp
 )
 target_link_libraries(isoz_dc PUBLIC isoz_core)
 target_compile_options(isoz_dc PRIVATE ${ISOZ_WARNINGS})
