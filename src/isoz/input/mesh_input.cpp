@@ -217,6 +217,17 @@ TriangleSoup readMeshFile(const std::string& path) {
   }
 }
 
+void finishMeshInput(InputGrid& in, const std::string& path, const InputOptions& options, const std::string& what) {
+  in.iso = options.iso.value_or(0.0);
+  in.inside = options.inside.value_or(Inside::Below);
+  in.source = SourceKind::Mesh;
+  in.name = fileStem(path);
+  in.grid->setName(in.name);
+  std::ostringstream s;
+  s << what << ", iso " << in.iso << " (inside " << (in.inside == Inside::Above ? "above" : "below") << ")";
+  in.description = s.str();
+}
+
 InputGrid loadMesh(const std::string& path, const InputOptions& options) {
   if (options.resolution < 4 || options.resolution > (1 << kMaxLevels))
     throw InputError("the mesh resolution must be between 4 and " + std::to_string(1 << kMaxLevels) + ", not " +
@@ -231,19 +242,13 @@ InputGrid loadMesh(const std::string& path, const InputOptions& options) {
   SignedMesh sign = signMesh(soup, options);  // mesh_sign.h: closed, winding number or shell
   in.grid = sign.grid;
   in.notes.push_back(sign.note);
-  in.iso = options.iso.value_or(0.0);
-  in.inside = options.inside.value_or(Inside::Below);
-  in.source = SourceKind::Mesh;
-  in.name = fileStem(path);
-  in.grid->setName(in.name);
   std::ostringstream s;
   s << "mesh " << name << ", " << soup.points.size() << " vertices, " << soup.triangles.size()
     << " triangles, scan-converted at resolution " << options.resolution << " (voxel size " << in.grid->voxelSize()[0]
     << ")";
   if (soup.rejectedFaces) s << ", " << soup.rejectedFaces << " faces rejected by OpenMesh";
   if (soup.separatedFaces) s << ", " << soup.separatedFaces << " non-manifold faces kept apart";
-  s << ", iso " << in.iso << " (inside " << (in.inside == Inside::Above ? "above" : "below") << ")";
-  in.description = s.str();
+  finishMeshInput(in, path, options, s.str());
   reportCoverage(soup, in);
   return in;
 }

@@ -31,6 +31,16 @@ openvdb::FloatGrid::Ptr soupToLevelSet(const TriangleSoup& soup, int resolution)
 
 // The index-to-world map soupToLevelSet uses.
 openvdb::math::Transform::Ptr meshTransform(const TriangleSoup& soup, int resolution);
+// The same map for the box [lo, hi]: its longest side spans resolution - 2
+// voxels, its corner falls between lattice points. InputError naming `what`
+// ("mesh", "point cloud") for a box without extent or beyond a float's range.
+openvdb::math::Transform::Ptr boxTransform(const openvdb::Vec3d& lo, const openvdb::Vec3d& hi, int resolution,
+                                           const std::string& what);
+
+// What a mesh or point cloud input becomes once `in.grid` is its level set:
+// iso, inside (level-set defaults), source, name (the file's stem, also the
+// grid's), and the description `what` followed by the iso and inside.
+void finishMeshInput(InputGrid& in, const std::string& path, const InputOptions& options, const std::string& what);
 
 // Unsigned distances (world units) within halfWidth voxels of the triangles:
 // meshToVolume with UNSIGNED_DISTANCE_FIELD, no flood fill.

@@ -28,8 +28,15 @@ openvdb::math::Transform::Ptr meshTransform(const TriangleSoup& soup, int resolu
         hi[a] = std::max(hi[a], double(p[a]));
       }
     }
+  return boxTransform(lo, hi, resolution, "mesh");
+}
+
+openvdb::math::Transform::Ptr boxTransform(const openvdb::Vec3d& lo, const openvdb::Vec3d& hi, int resolution,
+                                           const std::string& what) {
+  openvdb::initialize();
   const double longest = std::max({hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]});
-  if (!(longest > 0)) throw InputError("the mesh is degenerate: its bounding box has no extent");
+  if (!(longest > 0)) throw InputError("the " + what + " is degenerate: its bounding box has no extent");
+  if (!std::isfinite(longest)) throw InputError("the " + what + " spans more than a float can hold");
   const double voxel = longest / (resolution - 2);
   // Index = (world - lo) / voxel + 0.5: the box's corner falls between
   // lattice points, so no vertex sits exactly on one.

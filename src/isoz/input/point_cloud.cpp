@@ -29,20 +29,12 @@ std::size_t bandVoxels(const openvdb::FloatGrid& band) {
   return n;
 }
 
-// As meshTransform, over every point: the longest side spans resolution - 2
-// voxels, the box's corner between lattice points.
+// As meshTransform, over every point.
 openvdb::math::Transform::Ptr cloudTransform(const TriangleSoup& cloud, int resolution) {
-  openvdb::initialize();
   openvdb::Vec3d lo(std::numeric_limits<double>::infinity()), hi(-std::numeric_limits<double>::infinity());
   for (const openvdb::Vec3s& p : cloud.points)
     for (int a = 0; a < 3; ++a) lo[a] = std::min(lo[a], double(p[a])), hi[a] = std::max(hi[a], double(p[a]));
-  const double longest = std::max({hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]});
-  if (!(longest > 0)) throw InputError("the point cloud is degenerate: its bounding box has no extent");
-  if (!std::isfinite(longest)) throw InputError("the point cloud spans more than a float can hold");
-  const double voxel = longest / (resolution - 2);
-  auto xform = openvdb::math::Transform::createLinearTransform(voxel);
-  xform->postTranslate(lo - openvdb::Vec3d(0.5 * voxel));
-  return xform;
+  return boxTransform(lo, hi, resolution, "point cloud");
 }
 
 // Distance (world units) to the nearest point at every voxel within
@@ -109,16 +101,10 @@ InputGrid loadPointCloud(const TriangleSoup& cloud, const std::string& path, con
                      (options.sign == MeshSign::Closed || options.sign == MeshSign::Shell
                           ? std::string(" (--sign is for meshes with faces: not used)")
                           : std::string()));
-  in.iso = options.iso.value_or(0.0);
-  in.inside = options.inside.value_or(Inside::Below);
-  in.source = SourceKind::Mesh;
-  in.name = fileStem(path);
-  in.grid->setName(in.name);
   std::ostringstream s;
   s << "point cloud " << name << ", " << cloud.points.size() << " points with normals, scan-converted at resolution "
-    << options.resolution << " (voxel size " << voxel << "), iso " << in.iso << " (inside "
-    << (in.inside == Inside::Above ? "above" : "below") << ")";
-  in.description = s.str();
+    << options.resolution << " (voxel size " << voxel << ")";
+  finishMeshInput(in, path, options, s.str());
   return in;
 }
 
