@@ -14,8 +14,8 @@
 #include <string>
 #include <vector>
 
-#include "isoz/core/octree/surface_vertex.h"
 #include "isoz/core/octree/octree_build.h"
+#include "isoz/core/octree/surface_vertex.h"
 #include "isoz/core/util/vec3.h"
 #include "isoz/input.h"
 

@@ -13,8 +13,8 @@
 #include <cstdint>
 #include <vector>
 
-#include "isoz/core/octree/surface_vertex.h"
 #include "isoz/core/octree/sign_octree.h"
+#include "isoz/core/octree/surface_vertex.h"
 #include "isoz/core/util/sparse_bit_grid.h"
 #include "isoz/core/util/vec3.h"
 
