@@ -8,8 +8,8 @@ layer that implements them (PUBLIC_HEADERS). The decoder that travels
 WebAssembly decoder (web/src) must also include no third-party library at all.
 
 KNOWN_DEBT lists the includes that break the layering today: each is
-allowed, printed, and meant to go (issue 32: break the codec/sequence cycle,
-move shared types to the layer that owns them). A new break fails.
+allowed, printed, and meant to go (issue 32: break the codec/sequence cycle).
+A new break fails, and so does a listed one that no longer occurs.
 
 Usage: .ci/check_layers.py [REPO]   (exit 1 on a violation)
 """
@@ -36,7 +36,7 @@ CORE = ["core/util", "core/entropy", "core/format", "core/octree", "core/codec",
 LAYERS = {
     "core/util": [],
     "core/entropy": ["core/util"],
-    "core/format": ["core/util"],
+    "core/format": ["core/util", "core/octree"],  # the header records the octree's Domain (octree/domain.h)
     "core/octree": ["core/util"],
     "core/codec": ["core/util", "core/entropy", "core/format", "core/octree"],
     "core/mesh": ["core/util", "core/entropy", "core/format", "core/octree", "core/codec"],
@@ -47,6 +47,7 @@ LAYERS = {
     "metrics": ["core/util", "core/mesh"],
     "input": CORE + ["openmesh"],
     "levelset": CORE + ["input"],  # decoded surfaces as OpenVDB level sets (decode -o x.vdb)
+    "report": ["core/util", "core/format", "core/octree", "core/codec"],  # info's rate table and JSON fields
 }
 SRC_LAYERS = sorted(LAYERS)
 LAYERS["apps/isoz"] = SRC_LAYERS  # the command line may include every library
@@ -57,13 +58,9 @@ LAYERS["web"] = CORE + ["progressive"]
 
 # Breaks of the layering that exist today: (from layer, included file).
 KNOWN_DEBT = {
-    ("core/util", "isoz/core/octree/cell_key.h"),          # flat_map.h: keys belong below octree
-    ("core/format", "isoz/core/octree/sign_octree.h"),     # stream_format.h needs Domain only
-    ("core/codec", "isoz/core/mesh/cell_sheets.h"),        # sheets are shared by codec and mesh
     ("core/codec", "isoz/core/sequence/sign_reference.h"),  # inter coding through raw pointers
     ("core/codec", "isoz/core/sequence/motion_field.h"),
     ("core/codec", "isoz/core/sequence/vertex_reference.h"),
-    ("python", "apps/isoz/stream_report.h"),                # info's report wants a library of its own
 }
 
 THIRD_PARTY = re.compile(r"#\s*include\s*<(openvdb|nanovdb|tbb|OpenMesh|boost|embree3|pybind11|CLI|nlohmann|zlib\.h)")
