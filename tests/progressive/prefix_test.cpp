@@ -18,6 +18,7 @@
 #include "isoz/stream_decoder.h"
 #include "isoz/topology.h"
 #include "progressive/progressive_support.h"
+#include "progressive/source_distance.h"
 #include "support/quantisation_bound.h"
 #include "support/shapes.h"
 #include "support/shared_data.h"
@@ -176,6 +177,17 @@ void checkLevelTrend(const PrefixReport& rep) {
   CHECK(double(better) >= 0.8 * double(pairs));
 }
 
+double longestEdge(const PolygonMesh& mesh) {
+  const PolygonMesh tri = triangulated(mesh);
+  double l = 0;
+  for (std::size_t f = 0; f < tri.faceCount(); ++f)
+    for (int k = 0; k < 3; ++k) {
+      const Vec3 &a = tri.positions[tri.face(f)[k]], &b = tri.positions[tri.face(f)[(k + 1) % 3]];
+      l = std::max(l, std::hypot(a[0] - b[0], a[1] - b[1], a[2] - b[2]));
+    }
+  return l;
+}
+
 struct Encoded : isoz::test::TestStream {
   int levels = 0;
   std::size_t faces = 0;
@@ -205,39 +217,20 @@ void checkShipped(const std::string& relative, const InputOptions& opt, const st
   CHECK(rep.withSurface > 0);
   CHECK(rep.signsCompared > 0);
   if (e.faces < 100000) checkLevelTrend(rep);  // measured only there (above)
-  // The decoded mesh against the original mesh it was scan-converted from.
-  // meshToLevelSet samples the exact distance to the original (with its
-  // inside/outside sign), so every cell with a sign change contains a point of
-  // the original surface, and the placed vertex (kept in its cell) is within
-  // sqrt(3) h of it; the decoded vertex is within dq more (quantisation bound,
-  // progressive_support.h); a point of a decoded triangle is within l / sqrt(3)
-  // of one of its vertices (l: longest edge; the distance is 1-Lipschitz).
-  // Hence decoded -> original <= sqrt(3) h + dq + l / sqrt(3). (The other
-  // direction has no such bound: features thinner than a voxel vanish.)
+  // The decoded mesh against the original mesh it was scan-converted from,
+  // both ways (source_distance.h: within the placement error plus the
+  // quantisation error, largest and RMS). The placement error itself has a
+  // loose absolute bound: meshToLevelSet samples the exact distance to the
+  // original (with its inside/outside sign), so every cell with a sign change
+  // contains a point of the original surface, and the placed vertex (kept in
+  // its cell) is within sqrt(3) h of it; a point of a triangle is within
+  // l / sqrt(3) of one of its vertices (l: longest edge; the distance is
+  // 1-Lipschitz). (Not the other way: features thinner than a voxel vanish.)
   if (!referenceMesh.empty()) {
     const PolygonMesh ref = readMesh(sharedData(referenceMesh));
     const DecodedSurface full = decodeSurface(e.bytes.data(), e.bytes.size());
-    const GridTransform& tr = full.decoded.header.transform;
-    REQUIRE(tr.isScaleTranslate());
-    const double h = std::max({std::fabs(tr.affine[0]), std::fabs(tr.affine[5]), std::fabs(tr.affine[10])});  // voxel
-    const PolygonMesh tri = triangulated(full.mesh);
-    double l = 0;
-    for (std::size_t f = 0; f < tri.faceCount(); ++f)
-      for (int k = 0; k < 3; ++k) {
-        const Vec3 &a = tri.positions[tri.face(f)[k]], &b = tri.positions[tri.face(f)[(k + 1) % 3]];
-        l = std::max(l, std::hypot(a[0] - b[0], a[1] - b[1], a[2] - b[2]));
-      }
-    const double bound = std::sqrt(3.0) * h + quantisationBound(e) * h + l / std::sqrt(3.0);
-    DistanceOptions d;
-    d.samples = 20000;
-    d.dropDegenerateFaces = true;
-    const DistanceReport r = surfaceDistance(full.mesh, ref, d);
-    CHECK(r.aToB.max <= bound);
-    CHECK(r.aToB.max > 0);  // a lossy pipeline, measured
-    // (No RMS check: the bound above is on the largest distance, and an RMS
-    // bound would have to model where in its cell a vertex lies.)
-    std::printf("%-42s decoded -> original max %.3f h, rms %.3f h (bound %.3f h); original -> decoded max %.3f h\n",
-                relative.c_str(), r.aToB.max / h, r.aToB.rms / h, bound / h, r.bToA.max / h);
+    const SourceDistance s = checkAgainstSource(relative, e.bytes, full, e.positions, ref);
+    CHECK(s.unquantised.aToB.max <= std::sqrt(3.0) * s.h + longestEdge(full.mesh) / std::sqrt(3.0));
   }
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   std::printf("%-42s %2d levels %7zu bytes %7zu faces %3zu prefixes (%zu meshes) %6.2f s\n", relative.c_str(), e.levels,
@@ -442,17 +435,6 @@ PolygonMesh openVdbMesh(const InputGrid& in) {
   return m;
 }
 
-double longestEdge(const PolygonMesh& mesh) {
-  const PolygonMesh tri = triangulated(mesh);
-  double l = 0;
-  for (std::size_t f = 0; f < tri.faceCount(); ++f)
-    for (int k = 0; k < 3; ++k) {
-      const Vec3 &a = tri.positions[tri.face(f)[k]], &b = tri.positions[tri.face(f)[(k + 1) % 3]];
-      l = std::max(l, std::hypot(a[0] - b[0], a[1] - b[1], a[2] - b[2]));
-    }
-  return l;
-}
-
 }  // namespace
 
 // The decoded surface of a level set and of a raw volume against OpenVDB's
@@ -462,12 +444,16 @@ double longestEdge(const PolygonMesh& mesh) {
 // reference's vertex of that cell plus the quantisation error dq, and the
 // other way round; a point of a triangle is within l / sqrt(3) of one of its
 // vertices (l: that mesh's longest edge). Each direction: <= sqrt(3) h + dq +
-// l / sqrt(3), h the voxel. RMS, for each direction: at most the RMS of its
-// terms' bounds, with dq at its RMS for a uniform error in a bin and a half.
+// l / sqrt(3), h the voxel. That bound is loose (about three voxels); the
+// tight ones, largest and RMS each way, are checkAgainstSource's: the
+// decoded mesh is within the quantisation error of the encoder's unquantised
+// mesh, whose own distance to the reference is the placement error.
 TEST_CASE("decoded level sets and volumes against OpenVDB's mesh of the same grid, both ways", "[prefix][reference]") {
   for (const auto& [relative, opt] : {std::pair<std::string, InputOptions>{"vdb/sphere.vdb", {}},
                                       {"volumes/hydrogen_orbital_64x64x64_float32le.raw.gz", iso(0.1)},
-                                      {"volumes/skull_cgal_64x64x64_float32le.raw.gz", iso(2.9)}}) {
+                                      {"volumes/skull_cgal_64x64x64_float32le.raw.gz", iso(2.9)},
+                                      {"volumes/headsq_quarter_64x64x93_int16le.raw.gz", iso(500)},
+                                      {"volumes/neghip_66x66x66_uint8.raw.gz", iso(60)}}) {
     CAPTURE(relative);
     const InputGrid in = loadInput(sharedData(relative), opt);
     const PolygonMesh ref = openVdbMesh(in);
@@ -478,17 +464,16 @@ TEST_CASE("decoded level sets and volumes against OpenVDB's mesh of the same gri
     const GridTransform& tr = full.decoded.header.transform;
     REQUIRE(tr.isScaleTranslate());
     const double h = std::max({std::fabs(tr.affine[0]), std::fabs(tr.affine[5]), std::fabs(tr.affine[10])});
-    const double dq = quantisationBound(e) * h;
+    // Largest and RMS, both ways, within the placement error plus the
+    // quantisation error (source_distance.h) ...
+    const SourceDistance s = checkAgainstSource(relative, e.bytes, full, e.positions, ref);
+    const DistanceReport& r = s.decoded;
+    // ... and the loose absolute bound above, on the largest.
     const double la = longestEdge(full.mesh), lb = longestEdge(ref);
-    DistanceOptions d;
-    d.samples = 20000;
-    d.dropDegenerateFaces = true;
-    const DistanceReport r = surfaceDistance(full.mesh, ref, d);
-    const double boundA = std::sqrt(3.0) * h + dq + la / std::sqrt(3.0),
-                 boundB = std::sqrt(3.0) * h + dq + lb / std::sqrt(3.0);
+    const double boundA = std::sqrt(3.0) * h + s.dq + la / std::sqrt(3.0),
+                 boundB = std::sqrt(3.0) * h + s.dq + lb / std::sqrt(3.0);
     CHECK(r.aToB.max <= boundA);
     CHECK(r.bToA.max <= boundB);
-    CHECK(r.aToB.max > 0);
     // Volumes: isoz places a vertex at the barycenter of its cell's linear edge
     // crossings (kept 1e-3 of an edge from its ends), as OpenVDB does, so each
     // decoded vertex is within dq + 1e-3 sqrt(3) h (+ float rounding) of the
