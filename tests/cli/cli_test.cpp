@@ -16,6 +16,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "support/analytic_sphere.h"
 #include "support/run_cli.h"
 
 namespace {
@@ -203,6 +204,33 @@ TEST_CASE("encode --error: a finer error gives more bytes and less distortion; b
   }
   std::remove(file.c_str());
   std::remove(mesh.c_str());
+}
+
+// The same knob against an analytic reference (support/analytic_sphere.h): a
+// float32 volume of a sphere's exact distance, decoded, every vertex within
+// the derived bound of the sphere itself and their RMS within the derived RMS.
+TEST_CASE("encode --error: the decoded vertices of an analytic sphere are within the derived bounds of it", "[cli]") {
+  const isoz::test::AnalyticSphere sphere;
+  const std::string raw = tmp(sphere.fileName()), file = tmp("sphere.isoz"), mesh = tmp("sphere.off");
+  sphere.writeRaw(raw);
+  double previousRms = 1e9;
+  for (const double e : {0.1, 0.025, 0.0125}) {
+    CAPTURE(e);
+    REQUIRE(run("encode " + raw + " --iso 0 --error " + std::to_string(e) + " -q -o " + file).status == 0);
+    REQUIRE(run("decode " + file + " -q -o " + mesh).status == 0);
+    const auto vertices = isoz::test::readOffVertices(mesh);
+    REQUIRE(vertices.size() > 1000);
+    const isoz::test::RadialErrors got = isoz::test::radialErrors(sphere, vertices);
+    const double maxBound = sphere.placementBound() + sphere.quantisationBound(e) + sphere.rounding();
+    const double rmsBound = sphere.placementBound() + sphere.quantisationRms(e) + sphere.rounding();
+    CAPTURE(vertices.size(), got.max, maxBound, got.rms, rmsBound);
+    CHECK(got.max <= maxBound);
+    CHECK(got.rms <= rmsBound);
+    CHECK(got.rms < previousRms);
+    CHECK(got.max > 0);
+    previousRms = got.rms;
+  }
+  for (const std::string& f : {raw, file, mesh}) std::remove(f.c_str());
 }
 
 TEST_CASE("help teaches: every command documents its options", "[cli]") {

@@ -17,6 +17,7 @@
 
 #include "isoz/render/render.h"
 
+#include "support/analytic_sphere.h"
 #include "support/run_cli.h"
 
 namespace {
@@ -143,6 +144,43 @@ TEST_CASE("isoz rd writes the r/d CSV and SVG of a stream", "[cli][rd]") {
     CAPTURE(endRms, distanceRms);
     CHECK(endRms == Approx(distanceRms).epsilon(0.1));
     for (const std::string& f : {eight, eightMesh, eightCsv}) std::remove(f.c_str());
+  }
+
+  // Against an analytic reference (support/analytic_sphere.h): a float32
+  // volume of a sphere's exact distance, the curve measured against a fine UV
+  // sphere inscribed in it. The whole stream's RMS is within the derived
+  // bound: a decoded vertex's (placement + quantisation RMS at --error E),
+  // plus how far a point of a decoded triangle can sit inside the sphere (its
+  // vertices are in neighbouring cells, so its edges are at most 3 voxels and
+  // its circumradius sqrt(3): a cap sqrt(3)^2 / (2 (r - 1)) deep), plus the
+  // reference's own gap to the sphere; relative to the reference's diagonal.
+  {
+    const isoz::test::AnalyticSphere sphere;
+    const int rings = 128;
+    const double e = 0.0125;
+    const std::string raw = tmp(sphere.fileName()), stream = tmp("sphere.isoz"), ref = tmp("sphere_ref.off"),
+                      sphereCsv = tmp("sphere.csv");
+    sphere.writeRaw(raw);
+    isoz::test::writeUvSphereOff(sphere, ref, rings);
+    REQUIRE(run("encode " + raw + " --iso 0 --error 0.0125 -q -o " + stream).status == 0);
+    Run r = run("rd " + stream + " --reference " + ref + " --csv " + sphereCsv + " --samples 20000 --points 4 -q");
+    CAPTURE(r.out);
+    REQUIRE(r.status == 0);
+    std::istringstream in4(slurp(sphereCsv));
+    std::getline(in4, line);
+    std::vector<std::vector<std::string>> rows4;
+    while (std::getline(in4, line)) rows4.push_back(split(line, ','));
+    REQUIRE(rows4.size() > 5);
+    REQUIRE(std::stod(rows4.back()[1]) == 1.0);
+    const double diagonal = 2 * sphere.r * std::sqrt(3.0);  // the reference's bounding box
+    const double bound = sphere.placementBound() + sphere.quantisationRms(e) + 3 / (2 * (sphere.r - 1)) +
+                         isoz::test::inscribedGap(sphere, rings) + sphere.rounding();
+    const double endRms = std::stod(rows4.back()[4]) * 1e-4 * diagonal;
+    CAPTURE(endRms, bound);
+    CHECK(endRms <= bound);
+    CHECK(endRms > 0);
+    CHECK(std::stod(rows4.front()[4]) * 1e-4 * diagonal > 2 * bound);  // the first prefix is far from it
+    for (const std::string& f : {raw, stream, ref, sphereCsv}) std::remove(f.c_str());
   }
 
   // Usage errors say what to do.
