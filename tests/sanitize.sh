@@ -32,7 +32,10 @@
 #   prefix tests of vdb/sphere, eight, the head MR volume and three meshes,
 #   every byte of a small real stream, and the small cases that stand for the
 #   skipped ones ("prefixes of a gzipped PLY with holes, an OBJ, an open mesh
-#   and an int16 volume, small"; float32 volumes against OpenVDB's mesher).
+#   and an int16 volume, small"; a .vdb level set and float32, int16 and uint8
+#   volumes against OpenVDB's mesher, "decoded level sets and volumes against
+#   OpenVDB's mesh of the same grid, both ways"; the strided VolumeView reader
+#   of every sample type, negative strides included, "a strided VolumeView").
 # - the builds of other configurations (isoz_decoder_only_build, and the web
 #   tests, which build the WebAssembly decoder): the sanitizers would not reach
 #   into those builds, which the normal run tests already.
