@@ -38,10 +38,6 @@ int main(int argc, char** argv) {
   double rdoNormal = EncodeOptions().rdoNormal, rdoTangent = EncodeOptions().rdoTangent;
   app.add_option("--rdo-normal", rdoNormal, "RDO lambda of the normal bins (bits per squared bin width)");
   app.add_option("--rdo-tangent", rdoTangent, "RDO lambda of the tangent bins");
-  bool singleGeometry = false;
-  app.add_flag("--single-geometry", singleGeometry, "The single geometry contexts of format 2.0 (no mixing, no RDO)");
-  bool binaryBins = false;
-  app.add_flag("--binary-bins", binaryBins, "Mixed geometry with bins as binary digits (format 2.4), not ranks (2.5)");
   app.add_flag("!--no-distortion", distortion, "Skip the distance measurements");
   app.add_option("--write-exact", writeExact,
                  "Write the unquantised Dual Contouring mesh (world space, triangulated) to this file");
@@ -67,8 +63,6 @@ int main(int argc, char** argv) {
     opt.tangentError = tangentError;
     opt.rdoNormal = rdoNormal;
     opt.rdoTangent = rdoTangent;
-    opt.mixedGeometry = !singleGeometry;
-    opt.rankedBins = !binaryBins;
     StreamStats st;
     const int levels = built.octree.depth();
     const std::size_t surfaceCells = built.octree.surfaceCellCount();

@@ -12,8 +12,8 @@ change is measured before rd.sh sets it against Draco.
     benchmarks/geometry_bdrate.py [--build build] [--data ../shared/data]
         [--models bonsai,engine,stent,lidc2,headsq] [--anchor "OPTS"] [--test "OPTS"] [-j 2]
 
-Example (what mixed geometry and RDO gain over format 2.0's contexts):
-    benchmarks/geometry_bdrate.py --anchor "--single-geometry" --test ""
+Example (what the tangents' rate-distortion optimised bins gain):
+    benchmarks/geometry_bdrate.py --anchor "--rdo-tangent 0" --test ""
 """
 import argparse
 import json
@@ -34,7 +34,7 @@ def main():
     ap.add_argument("--build", default=os.path.join(os.path.dirname(here), "build"))
     ap.add_argument("--data", default=os.path.join(os.path.dirname(here), "..", "shared", "data"))
     ap.add_argument("--models", default="bonsai,engine,stent,lidc2,headsq")
-    ap.add_argument("--anchor", default="--single-geometry", help="isoz_bench_codec options of the anchor")
+    ap.add_argument("--anchor", default="--rdo-tangent 0", help="isoz_bench_codec options of the anchor")
     ap.add_argument("--test", default="", help="isoz_bench_codec options of the test")
     ap.add_argument("-j", type=int, default=2, help="parallel runs")
     args = ap.parse_args()

@@ -46,10 +46,7 @@ int runInfo(const InfoArgs& a) {
             << "voxel size      " << A[0] << " x " << A[5] << " x " << A[10]
             << (h.transform.isScaleTranslate() ? "" : " (general affine transform)") << "\n"
             << "contexts        " << schemeName(h.scheme)
-            << (h.rankedBins      ? ", mixed geometry, ranked bins (format 2.5)"
-                : h.mixedGeometry ? ", mixed geometry (format 2.4)"
-                                  : "")
-            << "\n";
+            << (h.scheme == ContextScheme::Isoz ? " (mixed geometry, ranked bins)" : "") << "\n";
   printRateTable(std::cout, s);
   return 0;
 }

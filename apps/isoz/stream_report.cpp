@@ -57,8 +57,6 @@ nlohmann::json toJson(const StreamSummary& s) {
       {"iso", h.iso},
       {"inside", insideName(h.inside)},
       {"contexts", schemeName(h.scheme)},
-      {"mixed_geometry", h.mixedGeometry},
-      {"ranked_bins", h.rankedBins},
       {"levels", h.domain.levels},
       {"brick_level", st.brickLevel},
       {"bricks", st.bricks},

@@ -77,8 +77,6 @@ int printStreamInfo(std::ostream& out, const InfoRequest& r, const std::vector<s
   j.value("iso", h.iso);
   j.value("inside", insideName(h.inside));
   j.value("contexts", schemeName(h.scheme));
-  j.value("mixed_geometry", h.mixedGeometry);
-  j.value("ranked_bins", h.rankedBins);
   j.value("levels", int(h.domain.levels));
   j.value("brick_level", st.brickLevel);
   j.value("bricks", st.bricks);

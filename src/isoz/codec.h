@@ -53,14 +53,6 @@ struct StreamStats {
 
 struct EncodeOptions {
   ContextScheme scheme = ContextScheme::Isoz;
-  // Isoz scheme: code the geometry with mixed contexts (format 2.4, about
-  // 10% smaller on CT scans); false writes the single contexts of format 2.0
-  // (inter frames 2.3), which older decoders read. The paper scheme ignores it.
-  bool mixedGeometry = true;
-  // Mixed geometry: send each bin as its rank by distance from a prediction
-  // (format 2.5; the decoder codes about 5 bits a vertex instead of 11);
-  // false writes 2.4's binary digits, which 2.4 decoders read.
-  bool rankedBins = true;
   // Quantisation bins of the two tangent residuals and of the normal one
   // (2..255 each). Tangent errors slide along the surface and cost little
   // distortion, normal ones do not: 6 / 20 gives lower distortion than the
@@ -74,7 +66,7 @@ struct EncodeOptions {
   // tangent error is tangentError when > 0, else tangentErrorFor(normalError).
   double normalError = 0;
   double tangentError = 0;
-  // Rate-distortion optimised bins (mixed geometry only): a residual takes a
+  // Rate-distortion optimised bins (the isoz scheme only): a residual takes a
   // bin next to its nearest when that saves more bits than lambda x the added
   // squared error in bin widths; 0 keeps the nearest bin. A tangent error
   // slides along the surface, so the tangents gain (lambda 16: 2.4% less rate
@@ -87,7 +79,7 @@ struct EncodeOptions {
   // the input (throws std::logic_error on a mismatch). Costs about a third of
   // the encoding time; the tests check the same by decoding.
   bool verify = false;
-  // Brick level B (format 2): -1 chooses it from the surface, the finest
+  // Brick level B: -1 chooses it from the surface, the finest
   // level whose refined cells hold >= brickSurfaceCells unit surface cells
   // each on average (so a 257^3 scan is one brick and a 2048^3 level set
   // dozens); 0 is one brick. Bricks are coded and decoded independently.
@@ -101,8 +93,8 @@ struct EncodeOptions {
   // (StreamHeader::interFrame). Not owned; null for a stand-alone stream.
   const SignReference* reference = nullptr;
   // With `reference`: the previous frame's decoded vertices, which the
-  // geometry contexts then see too (StreamHeader::geometryReference, format
-  // 2.2 and 2.3), moved by the reference's motion. Not owned; ignored without
+  // geometry contexts then see too (StreamHeader::geometryReference), moved
+  // by the reference's motion. Not owned; ignored without
   // `reference` or without positions.
   const VertexReference* vertexReference = nullptr;
 };

@@ -467,22 +467,24 @@ TEST_CASE("decode runs without OpenVDB, and the commands that need it load the t
 #endif
 }
 
-TEST_CASE("info names the format version and whether the geometry contexts are mixed", "[cli]") {
-  const std::string old = std::string(ISOZ_SOURCE_DIR) + "/tests/data/head_mr_format_2_0.isoz";
+TEST_CASE("info names the format version and the contexts; a 2.x stream is refused with one error", "[cli]") {
   const std::string file = tmp("mixed.isoz");
   REQUIRE(run("encode " + data("volumes/head_mr_vtk_48x62x42_uint8.raw.gz") + " --iso 60 -q -o " + file).status == 0);
-  for (const auto& [path, version, mixed] :
-       {std::tuple<std::string, std::string, bool>{old, "2.0", false}, {file, "2.5", true}}) {
-    Run info = run("info " + path + " --json");
-    CAPTURE(path, info.out);
-    REQUIRE(info.status == 0);
-    const nlohmann::json j = nlohmann::json::parse(info.out);
-    CHECK(j["format_version"] == version);
-    CHECK(j["mixed_geometry"] == mixed);
-    CHECK(j["ranked_bins"] == mixed);  // the encoder's default with mixed geometry
-    Run text = run("info " + path);
-    CHECK((text.out.find("mixed geometry") != std::string::npos) == mixed);
-    CHECK((text.out.find("ranked bins (format 2.5)") != std::string::npos) == mixed);
+  Run info = run("info " + file + " --json");
+  CAPTURE(info.out);
+  REQUIRE(info.status == 0);
+  const nlohmann::json j = nlohmann::json::parse(info.out);
+  CHECK(j["format_version"] == "3.0");
+  CHECK(j["contexts"] == "isoz");
+  CHECK(run("info " + file).out.find("isoz (mixed geometry, ranked bins)") != std::string::npos);
+  const std::string old = std::string(ISOZ_SOURCE_DIR) + "/tests/data/refused/sphere16_octree_v2_0.isoz";
+  for (const std::string& command : {"info " + old, "decode " + old + " -o " + tmp("old.obj")}) {
+    const Run r = run(command);
+    CAPTURE(command);
+    CHECK(r.status == 1);
+    requireOneErrorLine(r);
+    CHECK(r.out.find("isoz format 2.0 stream: this isoz reads format 3.x only; re-encode it from the source") !=
+          std::string::npos);
   }
 }
 
@@ -561,7 +563,7 @@ TEST_CASE("decode --bbox: index space with the domain's origin, argument errors,
     requireOneErrorLine(e);
     CHECK(e.out.find("--bbox") != std::string::npos);
   }
-  const std::string seq = std::string(ISOZ_SOURCE_DIR) + "/tests/data/golden/moving.isozs";
+  const std::string seq = std::string(ISOZ_SOURCE_DIR) + "/tests/data/golden/moving_motion.isozs";
   const Run s = run("decode " + seq + " --frame 1 --bbox 0,0,0,4,4,4 -o " + part);
   requireOneErrorLine(s);
   CHECK(s.out.find("--bbox") != std::string::npos);

@@ -75,14 +75,13 @@ TEST_CASE("geometry round-trips: the decoder reconstructs the encoder's quantise
     const SignOctree octree = implicitOctree(levels, shape);
     const std::vector<SurfaceVertex> vertices = surfaceVertices(octree);
     const std::vector<Vec3> actual = jitteredPositions(octree, vertices, 9);
-    // The paper's contexts, the isoz scheme's single (2.0) and mixed (2.4)
-    // ones; decoded on one thread and on two (mixed: the tangent pass follows
-    // the normal pass in the other thread).
-    for (int contexts = 0; contexts < 3; ++contexts)
+    // The paper's contexts and the isoz scheme's mixed ones; decoded on one
+    // thread and on two (mixed: the tangent pass follows the normal pass in
+    // the other thread).
+    for (const ContextScheme scheme : {ContextScheme::Paper, ContextScheme::Isoz})
       for (int threads : {1, 2}) {
         EncodeOptions opt;
-        opt.scheme = contexts == 0 ? ContextScheme::Paper : ContextScheme::Isoz;
-        opt.mixedGeometry = contexts == 2;
+        opt.scheme = scheme;
         opt.binsTangent = 8;
         opt.binsNormal = 16;
         opt.threads = threads;
@@ -93,7 +92,7 @@ TEST_CASE("geometry round-trips: the decoder reconstructs the encoder's quantise
         DecodeOptions dopt;
         dopt.threads = threads;
         const Decoded d = decodeStream(bytes.data(), bytes.size(), dopt);
-        CHECK(d.header.mixedGeometry == (contexts == 2));
+        CHECK(formatFeatures(d.header).scheme == scheme);
         REQUIRE(d.hasGeometry);
         REQUIRE(d.octree == octree);
         REQUIRE(d.vertexPositions.size() == actual.size());

@@ -3,10 +3,9 @@
 # inputs of the shared data set, with the isoz command line. The seeds are
 # kept in the repository (a few kB each); rerun this after a format change.
 # It rebuilds the folders whole: the crash-* seeds of fuzz_decode (earlier
-# findings) and the seeds of earlier formats, which decoders still read (the
-# names without a suffix: 2.0; _v2_4: 2.4; _v2_5 the ones made since, with
-# ranked bins, among them sphere12_fine_v2_5: 93 normal bins, --resolution 12
-# --error 0.004) must be restored from git after it.
+# findings, in format 3.0), and the seeds of the input parsers that it does
+# not make (fuzz_mesh's octahedron_* and tet_off_gz), must be restored from
+# git after it.
 #
 #   tests/fuzz/make_corpus.sh [ISOZ] [DATA]   (defaults: build/apps/isoz/isoz, ../shared/data)
 set -euo pipefail
@@ -31,6 +30,7 @@ enc sphere24_bricks "$sphere" --resolution 24 --brick-level 1
 enc sphere16_octree "$sphere" --resolution 16 --no-geometry
 enc eight20_bricks "$data/meshes/eight.off" --resolution 20 --brick-level 2
 enc head_mr "$data/volumes/head_mr_vtk_48x62x42_uint8.raw.gz" --iso 90 --error 0.2
+enc sphere12_fine "$sphere" --resolution 12 --error 0.004  # 93 normal bins
 for f in "$tmp"/*.isoz; do
   n=$(basename "$f" .isoz)
   cp "$f" "$out/fuzz_decode/$n"

@@ -1,5 +1,5 @@
-// Replays every file of tests/fuzz/corpus/TARGET (the seeds, the saved 2.4 /
-// 2.5 / sequence streams, and the crash-* inputs fuzzing found) through the
+// Replays every file of tests/fuzz/corpus/TARGET (the seeds, in format 3.0,
+// and the crash-* inputs fuzzing found, their versions made 3.0) through the
 // check of the libFuzzer target TARGET (TARGET_check.h, the same code), in an
 // ordinary build: the decoder's promise (a closed manifold, a watertight
 // prefix, or one FormatError) and the input parsers' (an InputError or an
@@ -56,17 +56,16 @@ std::size_t replay(const std::string& name, Target target) {
 
 }  // namespace
 
-// The saved streams of every format version the decoder reads, and their
-// findings: at least the seeds that tests/fuzz/make_corpus.sh writes.
-TEST_CASE("fuzz corpus replay: fuzz_decode", "[fuzz]") { CHECK(replay("fuzz_decode", isoz::fuzz::decodeTarget) >= 13); }
+// The seeds that tests/fuzz/make_corpus.sh writes, at least, and the findings.
+TEST_CASE("fuzz corpus replay: fuzz_decode", "[fuzz]") { CHECK(replay("fuzz_decode", isoz::fuzz::decodeTarget) >= 12); }
 TEST_CASE("fuzz corpus replay: fuzz_decode_prefix", "[fuzz]") {
-  CHECK(replay("fuzz_decode_prefix", isoz::fuzz::decodePrefixTarget) >= 13);
+  CHECK(replay("fuzz_decode_prefix", isoz::fuzz::decodePrefixTarget) >= 7);
 }
 TEST_CASE("fuzz corpus replay: fuzz_stream_decoder", "[fuzz]") {
-  CHECK(replay("fuzz_stream_decoder", isoz::fuzz::streamDecoderTarget) >= 13);
+  CHECK(replay("fuzz_stream_decoder", isoz::fuzz::streamDecoderTarget) >= 7);
 }
 TEST_CASE("fuzz corpus replay: fuzz_sequence", "[fuzz]") {
-  CHECK(replay("fuzz_sequence", isoz::fuzz::sequenceTarget) >= 10);
+  CHECK(replay("fuzz_sequence", isoz::fuzz::sequenceTarget) >= 6);
 }
 TEST_CASE("fuzz corpus replay: fuzz_raw_volume", "[fuzz]") {
   CHECK(replay("fuzz_raw_volume", isoz::fuzz::rawVolumeTarget) >= 2);

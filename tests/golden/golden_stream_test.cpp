@@ -1,16 +1,17 @@
-// Golden streams: one saved stream (tests/data/golden) of every format version
-// the decoder promises to read (docs/FORMAT.md: 2.0 to 2.5, inter frames 2.3
-// to 2.5; sequence container 1.0), octree and geometry, bricked or not, the
-// paper's contexts and isoz's, and sequences with and without motion and
-// vertex references. Each decodes to the mesh it decoded to when it was saved:
-// a checksum (CRC-32) of the decoded positions' bytes and of the faces, with
-// the vertex and face counts. A decoder change that moves one vertex by one
-// bit fails here; if a change is meant to (never for these versions' bytes),
+// Golden streams: one saved stream (tests/data/golden) of each kind the
+// decoder promises to read, in every supported format version (docs/FORMAT.md,
+// "Versions": 3.0, sequence container 1.0): octree and geometry, a bricked
+// stream, and a sequence with block motion and inter frames' vertex
+// references. Each decodes to the mesh it decoded to when it was saved: a
+// checksum (CRC-32) of the decoded positions' bytes and of the faces, with the
+// vertex and face counts. A decoder change that moves one vertex by one bit
+// fails here; if a change is meant to (never for a released version's bytes),
 // the message prints the new values.
 //
-// The streams were written by the encoders of their versions (the seeds of
-// tests/fuzz/make_corpus.sh; head_mr_format_2_0.isoz by isoz 2.0) and are
-// never rewritten.
+// The streams were written by the 3.0 encoder (the seeds sphere16,
+// sphere24_bricks and moving_motion of tests/fuzz/make_corpus.sh) and are
+// never rewritten. Their chunks are the bytes 2.5 wrote for the same input,
+// and the checksums those of 2.5's golden streams.
 #include <catch2/catch.hpp>
 
 #include <cstdint>
@@ -69,16 +70,8 @@ struct Golden {
 
 TEST_CASE("golden streams of every format version decode to their saved meshes", "[golden]") {
   const std::vector<Golden> streams = {
-      {"data/head_mr_format_2_0.isoz", "2.0", {{27510, 27344, 0xb67040fc}}},
-      {"data/golden/sphere16.isoz", "2.0", {{890, 888, 0xdc8f907b}}},
-      {"data/golden/sphere16_paper.isoz", "2.0", {{890, 888, 0xdc8f907b}}},
-      {"data/golden/sphere16_octree.isoz", "2.0", {{890, 888, 0xda5390b8}}},
-      {"data/golden/eight20_bricks.isoz", "2.0", {{434, 436, 0x25772ed3}}},
-      {"data/golden/sphere16_v2_4.isoz", "2.4", {{890, 888, 0x8a9cccb4}}},
-      {"data/golden/sphere24_bricks_v2_4.isoz", "2.4", {{2258, 2256, 0x899841ba}}},
-      {"data/golden/sphere16_v2_5.isoz", "2.5", {{890, 888, 0x88b11bd6}}},
-      {"data/golden/sphere24_bricks_v2_5.isoz", "2.5", {{2258, 2256, 0x88a857f0}}},
-      {"data/golden/head_mr_v2_5.isoz", "2.5", {{19878, 19468, 0xa15344c6}}},
+      {"data/golden/sphere16.isoz", "3.0", {{890, 888, 0x88b11bd6}}},
+      {"data/golden/sphere24_bricks.isoz", "3.0", {{2258, 2256, 0x88a857f0}}},
   };
   for (const Golden& g : streams) {
     CAPTURE(g.file);
@@ -92,24 +85,15 @@ TEST_CASE("golden streams of every format version decode to their saved meshes",
     INFO("decoded " << text(got) << ", saved " << text(g.frames[0]));
     CHECK(got == g.frames[0]);
   }
+  // The bricked one is bricked.
+  const std::vector<std::uint8_t> bricked = readFile("data/golden/sphere24_bricks.isoz");
+  CHECK(decodeStream(bricked.data(), bricked.size()).stats.bricks > 1);
 }
 
 TEST_CASE("golden sequences decode to their saved meshes, frame by frame", "[golden][sequence]") {
   const std::vector<Golden> sequences = {
-      {"data/golden/moving.isozs",
-       "2.0 2.3 2.3 2.0",
-       {{680, 678, 0x6355770d}, {666, 664, 0x280fc49e}, {660, 658, 0x89e01e49}, {662, 660, 0xf0200cfd}}},
-      {"data/golden/moving_plain.isozs",
-       "2.0 2.3 2.3 2.3",
-       {{680, 678, 0x6355770d}, {666, 664, 0x280fc49e}, {660, 658, 0x89e01e49}, {662, 660, 0xf0200cfd}}},
       {"data/golden/moving_motion.isozs",
-       "2.0 2.3 2.3 2.3",
-       {{680, 678, 0x1623a4c3}, {666, 664, 0x609d3431}, {660, 658, 0xdee105d5}, {662, 660, 0xfb49782b}}},
-      {"data/golden/moving_motion_v2_4.isozs",
-       "2.4 2.4 2.4 2.4",
-       {{680, 678, 0x1623a4c3}, {666, 664, 0x609d3431}, {660, 658, 0xdee105d5}, {662, 660, 0xfb49782b}}},
-      {"data/golden/moving_motion_v2_5.isozs",
-       "2.5 2.5 2.5 2.5",
+       "3.0 3.0 3.0 3.0",
        {{680, 678, 0x1623a4c3}, {666, 664, 0x609d3431}, {660, 658, 0xdee105d5}, {662, 660, 0xfb49782b}}},
   };
   for (const Golden& g : sequences) {
@@ -129,5 +113,12 @@ TEST_CASE("golden sequences decode to their saved meshes, frame by frame", "[gol
     }
     INFO("frame versions " << versions);
     CHECK(versions == g.version);
+  }
+  // With motion: every frame after the key frame is an inter frame with block motion.
+  const std::vector<std::uint8_t> bytes = readFile("data/golden/moving_motion.isozs");
+  const ParsedSequence p = parseSequence(bytes.data(), bytes.size());
+  for (std::size_t k = 1; k < p.frames.size(); ++k) {
+    CHECK(p.frames[k].kind == FrameKind::Inter);
+    CHECK(p.frames[k].motionLength > 0);
   }
 }

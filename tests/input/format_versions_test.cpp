@@ -1,19 +1,20 @@
-// Streams of earlier format versions: a 2.0 stream written by the encoder of
-// that version (tests/data/head_mr_format_2_0.isoz, `isoz encode
-// head_mr_vtk_48x62x42_uint8.raw.gz --iso 60` at commit 446cac3) still
-// decodes, the single geometry contexts still write it byte for byte, and the
-// mixed geometry of 2.4 codes the same vertices in fewer bytes (with nearest
-// bins; the default optimised tangent bins move some). The ranked bins of 2.5
-// code the same bins again, in other bits.
+// Format versions (docs/FORMAT.md, "Versions"): this isoz writes 3.0 and
+// reads every 3.x stream; a 1.x or 2.x stream (tests/data/refused/, written by
+// isoz 2.0) is refused with one error naming its version. A 3.x minor version
+// only adds: header fields appended by a later minor are skipped, unknown
+// contexts values refused. The rate-distortion optimised tangent bins leave
+// the normals' bytes as they are.
 #include <catch2/catch.hpp>
 
 #include "isoz/core/format/stream_format.h"
 
 #include <fstream>
 #include <iterator>
+#include <string>
 
 #include "isoz/codec.h"
 #include "isoz/core/codec/surface_vertices.h"
+#include "isoz/core/format/crc32.h"
 #include "isoz/input.h"
 #include "isoz/input/vertex_placement.h"
 #include "support/shared_data.h"
@@ -28,8 +29,8 @@ std::vector<std::uint8_t> readFile(const std::string& path) {
   return {std::istreambuf_iterator<char>(f), std::istreambuf_iterator<char>()};
 }
 
-// The stream `isoz encode` makes of the source, with the geometry contexts asked for.
-std::vector<std::uint8_t> encodeHeadMr(bool mixed, double rdoTangent = 0, bool ranked = false) {
+// The stream `isoz encode head_mr_vtk_48x62x42_uint8.raw.gz --iso 60` makes, with the tangent RDO asked for.
+std::vector<std::uint8_t> encodeHeadMr(double rdoTangent = EncodeOptions().rdoTangent) {
   InputOptions in;
   in.iso = 60;
   const InputGrid grid = loadInput(test::sharedData("volumes/head_mr_vtk_48x62x42_uint8.raw.gz"), in);
@@ -37,42 +38,121 @@ std::vector<std::uint8_t> encodeHeadMr(bool mixed, double rdoTangent = 0, bool r
   const std::vector<Vec3> positions =
       placeVertices(grid, built.octree, surfaceVertices(built.octree), defaultPlacement(grid));
   EncodeOptions options;
-  options.mixedGeometry = mixed;
   options.rdoTangent = rdoTangent;
-  options.rankedBins = ranked;
   return encodeStream(std::move(built.octree), built.header, options, nullptr, &positions);
+}
+
+// Where the header payload starts (after magic, version, length) and how long it is.
+std::pair<std::size_t, std::size_t> headerPayload(const std::vector<std::uint8_t>& s) {
+  std::size_t pos = 6, length = 0;
+  for (int shift = 0;; shift += 7) {
+    const std::uint8_t b = s[pos++];
+    length |= std::size_t(b & 0x7F) << shift;
+    if (!(b & 0x80)) break;
+  }
+  return {pos, length};
+}
+
+// `stream` with version major.minor, `extra` bytes appended to its header
+// payload (a one-byte length, as these headers have) and the contexts byte
+// set to `contexts` (if >= 0), its header CRC made right.
+std::vector<std::uint8_t> rewritten(const std::vector<std::uint8_t>& stream, std::uint8_t major, std::uint8_t minor,
+                                    const std::vector<std::uint8_t>& extra = {}, int contexts = -1) {
+  const auto [pos, length] = headerPayload(stream);
+  REQUIRE(pos == 7);  // one length byte
+  std::vector<std::uint8_t> payload(stream.begin() + 7, stream.begin() + std::ptrdiff_t(7 + length));
+  // The contexts byte follows depth, brick level and the three origin varints.
+  std::size_t c = 2;
+  for (int a = 0; a < 3; ++a)
+    while (payload[c++] & 0x80) {}
+  if (contexts >= 0) payload[c] = std::uint8_t(contexts);
+  payload.insert(payload.end(), extra.begin(), extra.end());
+  REQUIRE(payload.size() < 128);
+  std::vector<std::uint8_t> out(stream.begin(), stream.begin() + 4);
+  out.push_back(major);
+  out.push_back(minor);
+  out.push_back(std::uint8_t(payload.size()));
+  const std::uint32_t crc = crc32(payload.data(), payload.size(), crc32(out.data(), out.size()));
+  out.insert(out.end(), payload.begin(), payload.end());
+  for (int i = 0; i < 4; ++i) out.push_back(std::uint8_t(crc >> (8 * i)));
+  out.insert(out.end(), stream.begin() + std::ptrdiff_t(7 + length + 4), stream.end());
+  return out;
+}
+
+std::string refusal(const std::vector<std::uint8_t>& bytes) {
+  try {
+    decodeStream(bytes.data(), bytes.size());
+  } catch (const FormatError& e) { return e.what(); }
+  FAIL("decoded");
+  return {};
 }
 
 }  // namespace
 
-TEST_CASE("a format 2.0 stream still decodes, and mixed geometry codes its vertices in fewer bytes", "[format]") {
-  const std::vector<std::uint8_t> old = readFile(std::string(ISOZ_SOURCE_DIR) + "/tests/data/head_mr_format_2_0.isoz");
+TEST_CASE("a format 2.x or 1.x stream is refused with one error naming its version", "[format]") {
+  const std::vector<std::uint8_t> old =
+      readFile(std::string(ISOZ_SOURCE_DIR) + "/tests/data/refused/sphere16_octree_v2_0.isoz");
   REQUIRE(old.size() > 6);
   CHECK(old[4] == 2);
-  CHECK(old[5] == kFormatMinorUnmixed);
+  CHECK(refusal(old) == "isoz format 2.0 stream: this isoz reads format 3.x only; re-encode it from the source");
+  const std::vector<std::uint8_t> now = encodeHeadMr();
+  CHECK(now[4] == kFormatMajor);
+  CHECK(now[5] == kFormatMinor);
+  CHECK(decodeStream(now.data(), now.size()).complete);
+  // The versions before 3.0, and a later major one, by name.
+  CHECK(refusal(rewritten(now, 2, 5)) ==
+        "isoz format 2.5 stream: this isoz reads format 3.x only; re-encode it from the source");
+  CHECK(refusal(rewritten(now, 1, 0)) ==
+        "isoz format 1.0 stream: this isoz reads format 3.x only; re-encode it from the source");
+  CHECK(refusal(rewritten(now, 4, 0)).find("isoz format 4.0 stream: this isoz reads format 3.x only") == 0);
+}
 
-  const std::vector<std::uint8_t> single = encodeHeadMr(false);
-  CHECK(single == old);  // the 2.0 writer is unchanged, byte for byte
+TEST_CASE("a 3.x minor version only adds: appended header fields are skipped, unknown contexts refused", "[format]") {
+  const std::vector<std::uint8_t> now = encodeHeadMr();
+  const Decoded plain = decodeStream(now.data(), now.size());
+  // The bytes as written, rebuilt: the helper itself changes nothing.
+  CHECK(rewritten(now, kFormatMajor, kFormatMinor) == now);
+  // A later 3.x header with a field this decoder does not know: the same surface.
+  const std::vector<std::uint8_t> later = rewritten(now, kFormatMajor, 7, {0x2A, 0x00, 0x13});
+  const Decoded d = decodeStream(later.data(), later.size());
+  CHECK(d.header.versionMinor == 7);
+  CHECK(d.octree == plain.octree);
+  CHECK(d.vertexPositions == plain.vertexPositions);
+  // The contexts byte: 0 paper, 1 isoz, bit 7 inter frame, bit 6 geometry
+  // reference; other values are refused, never guessed at.
+  for (int contexts : {2, 3, 5, 0x3F})
+    CHECK(refusal(rewritten(now, kFormatMajor, 1, {}, contexts)).find("unknown context scheme") != std::string::npos);
+  CHECK(refusal(rewritten(now, kFormatMajor, 0, {}, 0x41)).find("no inter frame") != std::string::npos);
+  CHECK(refusal(rewritten(now, kFormatMajor, 0, {}, 0x81)).find("inter frame of a sequence") != std::string::npos);
+}
 
-  const std::vector<std::uint8_t> mixed = encodeHeadMr(true);  // nearest bins, as 2.0 had
-  CHECK(mixed[5] == kFormatMinorMixed);
-  const Decoded a = decodeStream(old.data(), old.size());
-  const Decoded b = decodeStream(mixed.data(), mixed.size());
-  CHECK(a.octree == b.octree);
-  CHECK(a.vertexPositions == b.vertexPositions);  // same quantisation, other contexts
-  CHECK_FALSE(a.header.mixedGeometry);
-  CHECK(b.header.mixedGeometry);
-  // Measured: 24,783 B against 22,403 B (-9.6%); the bound leaves room for model tuning.
-  CHECK(mixed.size() * 100 < old.size() * 95);
-  // The default rate-distortion optimised tangent bins: fewer bytes still,
-  // the same octree, normals as before.
-  const std::vector<std::uint8_t> optimised = encodeHeadMr(true, EncodeOptions().rdoTangent, false);
-  CHECK(optimised.size() < mixed.size());
+TEST_CASE("FormatFeatures say what a header holds, and survive writing and parsing", "[format]") {
+  for (const ContextScheme scheme : {ContextScheme::Paper, ContextScheme::Isoz})
+    for (int inter = 0; inter < 2; ++inter)
+      for (int geometryReference = 0; geometryReference < 2; ++geometryReference) {
+        StreamHeader h;
+        h.domain.levels = 3;
+        h.scheme = scheme;
+        h.interFrame = inter != 0;
+        h.geometryReference = geometryReference != 0;
+        const std::vector<std::uint8_t> bytes = writeStream(h, {});
+        const FormatFeatures f = formatFeatures(parseStreamHeader(bytes.data(), bytes.size()));
+        CHECK(f.scheme == scheme);
+        CHECK(f.interFrame == (inter != 0));
+        CHECK(f.geometryReference == (inter != 0 && geometryReference != 0));  // only an inter frame refers
+      }
+}
+
+TEST_CASE("the optimised tangent bins leave the normals' bytes as they are", "[format]") {
+  const std::vector<std::uint8_t> nearest = encodeHeadMr(0);
+  const std::vector<std::uint8_t> optimised = encodeHeadMr();
+  CHECK(optimised.size() < nearest.size());
+  const Decoded a = decodeStream(nearest.data(), nearest.size());
   const Decoded c = decodeStream(optimised.data(), optimised.size());
   CHECK(c.octree == a.octree);
   CHECK(c.vertexPositions != a.vertexPositions);
-  // Normals as before: the normal bins are coded first (the 'N' chunk) with
-  // contexts that see only normal bins, so the same bins are the same bytes.
+  // The normal bins are coded first (the 'N' chunk) with contexts that see
+  // only normal bins, so the same bins are the same bytes.
   auto normalChunk = [](const std::vector<std::uint8_t>& bytes) {
     const ParsedStream p = parseStream(bytes.data(), bytes.size());
     for (const ChunkView& v : p.chunks)
@@ -82,31 +162,5 @@ TEST_CASE("a format 2.0 stream still decodes, and mixed geometry codes its verti
     FAIL("no normal chunk");
     return std::vector<std::uint8_t>{};
   };
-  CHECK(normalChunk(optimised) == normalChunk(mixed));
-}
-
-TEST_CASE("ranked bins (format 2.5) code the bins of 2.4's mixed geometry, and a decoder reads both", "[format]") {
-  const std::vector<std::uint8_t> digits = encodeHeadMr(true, 0, false);
-  const std::vector<std::uint8_t> ranked = encodeHeadMr(true, 0, true);
-  CHECK(digits[5] == kFormatMinorMixed);
-  CHECK(ranked[5] == kFormatMinorRanked);
-  const Decoded a = decodeStream(digits.data(), digits.size());
-  const Decoded b = decodeStream(ranked.data(), ranked.size());
-  CHECK_FALSE(a.header.rankedBins);
-  CHECK(b.header.rankedBins);
-  CHECK(b.header.mixedGeometry);
-  CHECK(a.octree == b.octree);
-  // Nearest bins both: the same quantised positions, from other bits.
-  CHECK(a.vertexPositions == b.vertexPositions);
-  CHECK(digits != ranked);
-  // Every prefix of the ranked geometry decodes (positions of the vertices
-  // not reached stay at their predictions).
-  for (std::size_t cut = ranked.size() - 1; cut > ranked.size() * 9 / 10; cut -= 97) {
-    DecodeOptions o;
-    o.allowPrefix = true;
-    o.maxBytes = cut;
-    const Decoded p = decodeStream(ranked.data(), ranked.size(), o);
-    CHECK(p.octree == b.octree);
-    CHECK(p.normalsDecoded <= b.normalsDecoded);
-  }
+  CHECK(normalChunk(optimised) == normalChunk(nearest));
 }

@@ -8,7 +8,6 @@
 #include <random>
 
 #include "isoz/core/codec/surface_vertices.h"
-#include "isoz/core/format/crc32.h"
 #include "isoz/sequence.h"
 #include "support/implicit_octree.h"
 #include "support/quantisation_bound.h"
@@ -126,21 +125,6 @@ Frames framesWithSmoothGeometry(int count) {
     }
   }
   return fr;
-}
-
-// A stream marked as format 2.`minor`, its header CRC made right.
-std::vector<std::uint8_t> withMinor(const std::uint8_t* stream, std::size_t size, std::uint8_t minor) {
-  std::vector<std::uint8_t> out(stream, stream + size);
-  out[5] = minor;
-  std::size_t pos = 6, headerLength = 0;
-  for (int shift = 0;; shift += 7) {
-    const std::uint8_t b = out[pos++];
-    headerLength |= std::size_t(b & 0x7F) << shift;
-    if (!(b & 0x80)) break;
-  }
-  const std::uint32_t crc = crc32(out.data() + pos, headerLength, crc32(out.data(), pos));
-  for (int i = 0; i < 4; ++i) out[pos + headerLength + std::size_t(i)] = std::uint8_t(crc >> (8 * i));
-  return out;
 }
 
 // Two frames of one shape, the second translated by `shift`, with vertices
@@ -410,7 +394,7 @@ TEST_CASE("an inter frame does not decode without its sequence", "[sequence]") {
   REQUIRE(p.frames.size() == 2);
   REQUIRE(p.frames[1].kind == FrameKind::Inter);
   const std::uint8_t* inter = bytes.data() + p.frames[1].offset;
-  CHECK(inter[5] == kFormatMinorInter);  // written as 2.4
+  CHECK(inter[4] == kFormatMajor);
   try {
     decodeStream(inter, p.frames[1].length);
     FAIL("an inter frame decoded alone");
@@ -428,7 +412,7 @@ TEST_CASE("an inter frame does not decode without its sequence", "[sequence]") {
   const ParsedSequence q = parseSequence(withGeometry.data(), withGeometry.size());
   REQUIRE(q.frames.size() == 2);
   const std::uint8_t* second = withGeometry.data() + q.frames[1].offset;
-  CHECK(second[5] == kFormatMinorInter);
+  CHECK(second[4] == kFormatMajor);
   const Decoded first = decodeStream(withGeometry.data() + q.frames[0].offset, q.frames[0].length);
   const SignReference ref(first.octree);
   DecodeOptions o;
@@ -442,37 +426,6 @@ TEST_CASE("an inter frame does not decode without its sequence", "[sequence]") {
   const VertexReference vertices(first.octree, first.vertices, first.vertexPositions);
   o.vertexReference = &vertices;
   CHECK(decodeStream(second, q.frames[1].length, o).octree == g.octrees[1]);
-
-  // Frames without mixed geometry are written as 2.3, and decode to the same
-  // vertices. 2.2 frames, whose vertex reference did not move with the
-  // motion, are still read: without motion they are 2.3's bytes. Mixed
-  // geometry (contexts byte 2) marked as an earlier version is corrupt.
-  EncodeOptions unmixed = nearestBins();
-  unmixed.mixedGeometry = false;
-  const std::vector<std::uint8_t> plain = encodeFrames(g, 100, true, nullptr, nullptr, false, false, true, unmixed);
-  const ParsedSequence pq = parseSequence(plain.data(), plain.size());
-  const std::uint8_t* second23 = plain.data() + pq.frames[1].offset;
-  CHECK(second23[5] == kFormatMinorInterUnmixed);
-  CHECK(plain.data()[pq.frames[0].offset + 5] == kFormatMinorUnmixed);
-  CHECK(decodeStream(second23, pq.frames[1].length, o).vertexPositions ==
-        decodeStream(second, q.frames[1].length, o).vertexPositions);
-  const std::vector<std::uint8_t> older = withMinor(second23, pq.frames[1].length, kFormatMinorInterUnmoved);
-  CHECK(decodeStream(older.data(), older.size(), o).vertexPositions ==
-        decodeStream(second, q.frames[1].length, o).vertexPositions);
-  const std::vector<std::uint8_t> mislabelled = withMinor(second, q.frames[1].length, kFormatMinorInterUnmixed);
-  CHECK_THROWS_AS(decodeStream(mislabelled.data(), mislabelled.size(), o), FormatError);
-  // The retired 2.1 inter frames (product contexts) are refused by name, and
-  // so are inter frames newer than this decoder.
-  const std::vector<std::uint8_t> retired = withMinor(second, q.frames[1].length, kFormatMinorInterRetired);
-  try {
-    decodeStream(retired.data(), retired.size(), o);
-    FAIL("a 2.1 inter frame decoded");
-  } catch (const FormatError& e) { CHECK(std::string(e.what()).find("format 2.1") != std::string::npos); }
-  const std::vector<std::uint8_t> newer = withMinor(second, q.frames[1].length, kFormatMinorInter + 1);
-  try {
-    decodeStream(newer.data(), newer.size(), o);
-    FAIL("an inter frame newer than the decoder decoded");
-  } catch (const FormatError& e) { CHECK(std::string(e.what()).find("newer than this decoder") != std::string::npos); }
 }
 
 TEST_CASE("a cut sequence decodes up to the cut, and a damaged one is refused", "[sequence]") {

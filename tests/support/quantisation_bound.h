@@ -51,14 +51,12 @@ inline double residualReach(const SignOctree& octree, const std::vector<Vec3>& i
 }
 
 // Whether `o` lets a tangent residual take the nearest bin's neighbour.
-inline bool optimisedTangentBins(const EncodeOptions& o) {
-  return o.rdoTangent > 0 && o.mixedGeometry && o.scheme == ContextScheme::Isoz;
-}
+inline bool optimisedTangentBins(const EncodeOptions& o) { return o.rdoTangent > 0 && o.scheme == ContextScheme::Isoz; }
 
 // The bound above, lattice units, for expert bins.
 inline double quantisationBound(double rmax, const EncodeOptions& o) {
   const double ft = optimisedTangentBins(o) ? 1.5 : 0.5;
-  const double fn = o.rdoNormal > 0 && o.mixedGeometry && o.scheme == ContextScheme::Isoz ? 1.5 : 0.5;
+  const double fn = o.rdoNormal > 0 && o.scheme == ContextScheme::Isoz ? 1.5 : 0.5;
   const double t = 2 * ft / o.binsTangent, n = 2 * fn / o.binsNormal;
   return rmax * std::sqrt(2 * t * t + n * n) * (1 + 1e-6);
 }
@@ -82,7 +80,7 @@ inline GeometryParams streamGeometryParams(const std::vector<std::uint8_t>& byte
 // its bin width (hi - lo) / B, f as above.
 inline double quantisationBound(const GeometryParams& p, const EncodeOptions& o) {
   const double ft = optimisedTangentBins(o) ? 1.5 : 0.5;
-  const double fn = o.rdoNormal > 0 && o.mixedGeometry && o.scheme == ContextScheme::Isoz ? 1.5 : 0.5;
+  const double fn = o.rdoNormal > 0 && o.scheme == ContextScheme::Isoz ? 1.5 : 0.5;
   double sum = 0;
   for (int a = 0; a < 3; ++a) {
     const double w = (double(p.hi[std::size_t(a)]) - double(p.lo[std::size_t(a)])) / p.bins(a) * (a == 2 ? fn : ft);

@@ -60,6 +60,7 @@ Decoded decode(const std::uint8_t* data, std::size_t size, const DecodeOptions& 
   Decoded out;
   out.header = parsed.header;
   const StreamHeader& h = out.header;
+  const FormatFeatures features = formatFeatures(h);
   const int L = h.domain.levels;
   const int B = h.brickLevel;
   if (h.chunkCount != std::uint32_t(L) && h.chunkCount != std::uint32_t(L) + 2)
@@ -79,15 +80,15 @@ Decoded decode(const std::uint8_t* data, std::size_t size, const DecodeOptions& 
       throw FormatError("corrupted stream: chunk " + std::to_string(ci + 1) + " should be " + chunkTypeName(want) +
                         " but has type " + std::to_string(int(parsed.chunks[ci].type)));
   }
-  if (h.interFrame && !options.reference)
+  if (features.interFrame && !options.reference)
     throw FormatError(
         "this stream is an inter frame of a sequence: it decodes only from its .isozs file, after the "
         "frames before it");
-  if (h.geometryReference && h.chunkCount != std::uint32_t(L) + 2)
+  if (features.geometryReference && h.chunkCount != std::uint32_t(L) + 2)
     throw FormatError("corrupted stream: header: geometry coded against the previous frame, but no geometry chunks");
-  if (h.geometryReference && !options.vertexReference)
+  if (features.geometryReference && !options.vertexReference)
     throw FormatError("this inter frame's geometry refers to the previous frame's vertices, which were not given");
-  const SignReference* reference = h.interFrame ? options.reference : nullptr;
+  const SignReference* reference = features.interFrame ? options.reference : nullptr;
   out.stats.headerBytes = parsed.headerBytes;
   out.stats.totalBytes = size;
   out.stats.brickLevel = B;
@@ -102,10 +103,10 @@ Decoded decode(const std::uint8_t* data, std::size_t size, const DecodeOptions& 
   DecodeBudget budget(options, L);
   SignOctree top(h.domain);
   top.level(0).add(OctreeCell{packKey(0, 0, 0), h.rootCorners, CellState::Pending});
-  OctreeModels models(h.scheme, reference != nullptr);
+  OctreeModels models(features.scheme, reference != nullptr);
   bool topComplete = false;
   {
-    OctreeTraversal<RangeDecoder> t(top, nullptr, h.scheme, models);
+    OctreeTraversal<RangeDecoder> t(top, nullptr, features.scheme, models);
     t.setReference(reference, h.domain);
     int l = 0;
     for (; l < B && present(l); ++l) {
@@ -191,7 +192,7 @@ Decoded decode(const std::uint8_t* data, std::size_t size, const DecodeOptions& 
     r.stats.resize(std::size_t(domain.levels));
     if (!selected[b]) return;
     OctreeModels m = models.fork();
-    OctreeTraversal<RangeDecoder> t(r.octree, nullptr, h.scheme, m);
+    OctreeTraversal<RangeDecoder> t(r.octree, nullptr, features.scheme, m);
     t.setBrick(&top, B, keys[b]);
     t.setReference(reference, h.domain);
     for (int j = 0; j < domain.levels && std::size_t(j) < tables.size(); ++j) {
@@ -209,11 +210,11 @@ Decoded decode(const std::uint8_t* data, std::size_t size, const DecodeOptions& 
       // (where Dual Contouring would put them too).
       const ByteSpan normal = whole && normalTable.tableComplete ? normalTable.streams[b] : ByteSpan{};
       const ByteSpan tangent = whole && tangentTable.tableComplete ? tangentTable.streams[b] : ByteSpan{};
-      const GeometryReference gref = brickGeometryReference(
-          h.geometryReference ? options.vertexReference : nullptr, h.domain, domain,
-          reference && h.versionMinor != kFormatMinorInterUnmoved ? reference->motion() : nullptr);
-      r.geometry = decodeGeometry(r.octree, geometryContexts(h.scheme, h.mixedGeometry, h.rankedBins),
-                                  params ? &*params : nullptr, normal, tangent, gref, geometryThreads);
+      const GeometryReference gref =
+          brickGeometryReference(features.geometryReference ? options.vertexReference : nullptr, h.domain, domain,
+                                 reference ? reference->motion() : nullptr);
+      r.geometry = decodeGeometry(r.octree, features.scheme, params ? &*params : nullptr, normal, tangent, gref,
+                                  geometryThreads);
       r.geometryDecoded = whole;
       r.normals = r.geometry.normals, r.tangents = r.geometry.tangents;
     }

@@ -75,8 +75,6 @@ void fillHeader(const Domain& domain, std::uint8_t rootCorners, int B, StreamHea
   if (geometry) chooseGeometryParams(options, std::vector<ResidualRange>());  // bad options fail before any work
   header.domain = domain;
   header.scheme = options.scheme;
-  header.mixedGeometry = options.mixedGeometry;
-  header.rankedBins = options.rankedBins;
   header.interFrame = options.reference != nullptr;
   header.geometryReference = header.interFrame && geometry && options.vertexReference != nullptr;
   header.rootCorners = rootCorners;
@@ -242,19 +240,19 @@ std::vector<std::uint8_t> encodeSplit(const BrickSplit& split, const StreamHeade
     const GeometryParams params = chooseGeometryParams(options, ranges);
     st.binsTangent = params.binsTangent;
     st.binsNormal = params.binsNormal;
+    const FormatFeatures features = formatFeatures(header);
     parallelFor(nb, options.threads, [&](std::size_t k) {
       const std::size_t b = order[k];
       const GeometryReference reference =
-          brickGeometryReference(header.geometryReference ? options.vertexReference : nullptr, domain,
+          brickGeometryReference(features.geometryReference ? options.vertexReference : nullptr, domain,
                                  split.bricks[b].domain(), options.reference ? options.reference->motion() : nullptr);
       std::vector<Vec3> cut;
       const GeometryResiduals residuals = geometryResiduals(split.bricks[b], positionsOf(b, cut));
       std::vector<Vec3>().swap(cut);
       std::vector<Vec3>().swap(brickPositions[b]);
-      bricks[b].geometry =
-          encodeGeometry(split.bricks[b], geometryContexts(options.scheme, options.mixedGeometry, options.rankedBins),
-                         params, residuals, decodedPositions ? &bricks[b].decoded : nullptr, reference, geometryThreads,
-                         {options.rdoNormal, options.rdoTangent});
+      bricks[b].geometry = encodeGeometry(split.bricks[b], features.scheme, params, residuals,
+                                          decodedPositions ? &bricks[b].decoded : nullptr, reference, geometryThreads,
+                                          {options.rdoNormal, options.rdoTangent});
     });
     if (consumedPositions) std::vector<Vec3>().swap(*consumedPositions);
     vertexPositions = nullptr;

@@ -174,7 +174,7 @@ GeometryParams chooseGeometryParams(const EncodeOptions& options, const std::vec
   return params;
 }
 
-GeometryStreams encodeGeometry(const SignOctree& octree, GeometryContexts scheme, const GeometryParams& params,
+GeometryStreams encodeGeometry(const SignOctree& octree, ContextScheme scheme, const GeometryParams& params,
                                const GeometryResiduals& residuals, std::vector<Vec3>* decoded,
                                const GeometryReference& reference, int threads,
                                const std::array<double, 2>& rdoLambda) {
@@ -197,11 +197,11 @@ GeometryStreams encodeGeometry(const SignOctree& octree, GeometryContexts scheme
   const std::vector<ReferenceBins>* ref = reference.frame ? &bins : nullptr;
   RangeEncoder normalCoder, tangentCoder;
   const std::vector<std::uint32_t> neighbours =
-      scheme == GeometryContexts::Paper ? std::vector<std::uint32_t>() : earlierFaceNeighbours(octree, vertices);
+      scheme == ContextScheme::Paper ? std::vector<std::uint32_t>() : earlierFaceNeighbours(octree, vertices);
   // Rate-distortion optimised bins: mixed geometry only (the models it asks
   // are the mixed ones).
   RateDistortion rdo;
-  const bool optimise = mixedContexts(scheme) && (rdoLambda[0] > 0 || rdoLambda[1] > 0);
+  const bool optimise = GeometryModels::mixed(scheme) && (rdoLambda[0] > 0 || rdoLambda[1] > 0);
   if (optimise) {
     rdo.lambdaNormal = rdoLambda[0];
     rdo.lambdaTangent = rdoLambda[1];
@@ -228,7 +228,7 @@ GeometryStreams encodeGeometry(const SignOctree& octree, GeometryContexts scheme
         if (follow) follow->publish(0, true);  // release a waiting tangent pass
         throw;
       }
-    } else if (mixedContexts(scheme)) {
+    } else if (GeometryModels::mixed(scheme)) {
       const TangentNeighbourhood neighbourhood = params.tangentNeighbourhood(neighbours, vertexFrame);
       traversal.tangentPass(tangentCoder, vertices, q[0], q[1], &q[2], ref, &neighbourhood, follow,
                             optimise ? &rdo : nullptr);
@@ -249,7 +249,7 @@ GeometryStreams encodeGeometry(const SignOctree& octree, GeometryContexts scheme
   return out;
 }
 
-DecodedGeometry decodeGeometry(const SignOctree& octree, GeometryContexts scheme, const GeometryParams* params,
+DecodedGeometry decodeGeometry(const SignOctree& octree, ContextScheme scheme, const GeometryParams* params,
                                const ByteSpan& normal, const ByteSpan& tangent, const GeometryReference& reference,
                                int threads) {
   DecodedGeometry out;
@@ -267,9 +267,9 @@ DecodedGeometry decodeGeometry(const SignOctree& octree, GeometryContexts scheme
       bins = referenceBins(
           octree, out.vertices, [&](std::size_t i) -> const LocalFrame& { return vertexFrame[i]; }, *params, reference);
     const std::vector<ReferenceBins>* ref = reference.frame ? &bins : nullptr;
-    const bool mixed = mixedContexts(scheme);
+    const bool mixed = GeometryModels::mixed(scheme);
     const std::vector<std::uint32_t> neighbours =
-        scheme == GeometryContexts::Paper ? std::vector<std::uint32_t>() : earlierFaceNeighbours(octree, out.vertices);
+        scheme == ContextScheme::Paper ? std::vector<std::uint32_t>() : earlierFaceNeighbours(octree, out.vertices);
     // Mixed geometry: the tangent contexts read the normal bins, so a tangent
     // pass in the other thread follows the normal pass through `progress`.
     NormalProgress progress;

@@ -41,7 +41,7 @@ GeometryParams chooseGeometryParams(const EncodeOptions& options, const std::vec
 // (geometry_traversal.h); `offset`: the index-space point of the coded
 // octree's lattice origin (its domain origin, plus the brick's offset);
 // `motion`, when given, moves each vertex's look-up by its block's
-// displacement, as it moves the sign reference (format 2.3).
+// displacement, as it moves the sign reference.
 struct GeometryReference {
   const VertexReference* frame = nullptr;
   Vec3 offset{0, 0, 0};
@@ -60,7 +60,7 @@ struct GeometryStreams {
 // reconstructs (lattice coordinates). With threads > 1 the normal and the
 // tangent substreams are coded at once (their models are disjoint); the
 // bytes are the same.
-GeometryStreams encodeGeometry(const SignOctree& octree, GeometryContexts scheme, const GeometryParams& params,
+GeometryStreams encodeGeometry(const SignOctree& octree, ContextScheme scheme, const GeometryParams& params,
                                const GeometryResiduals& residuals, std::vector<Vec3>* decoded,
                                const GeometryReference& reference = {}, int threads = 1,
                                const std::array<double, 2>& rdoLambda = {0, 0});
@@ -77,7 +77,7 @@ struct DecodedGeometry {
 // arrived. With threads > 1, an intra frame's tangents (whose contexts do
 // not involve the normals) are decoded while the normals are; an inter
 // frame's tangent contexts read the decoded normals, so they wait.
-DecodedGeometry decodeGeometry(const SignOctree& octree, GeometryContexts scheme, const GeometryParams* params,
+DecodedGeometry decodeGeometry(const SignOctree& octree, ContextScheme scheme, const GeometryParams* params,
                                const ByteSpan& normal, const ByteSpan& tangent, const GeometryReference& reference = {},
                                int threads = 1);
 

@@ -18,7 +18,7 @@
 // state for "no such neighbour"); surfaces are smooth, so neighbours move
 // alike. For the tangents: the cell's signs and the vertex's sheet.
 //
-// Mixed geometry (the isoz scheme from format 2.4): one context is too few
+// Mixed geometry (the isoz scheme): one context is too few
 // for a small model and too coarse for a large one, so each bit mixes
 // several adaptive models (logistic mixing, logistic_mixer.h) with weights
 // learnt per node of the bin tree. The normal: the isoz context above, the
@@ -28,7 +28,7 @@
 // (TangentNeighbourhood; for y, also with the x bin). The tangents so depend on the normals: the decoder's tangent
 // pass follows the normal pass (NormalProgress) instead of running beside it.
 //
-// Ranked bins (the isoz scheme from format 2.5): with mixed geometry, a bin
+// Ranked bins (the isoz scheme): with mixed geometry, a bin
 // is sent not as its binary digits but as its rank in the order of the bins'
 // distances from a prediction (BinOrder), in a Golomb-Rice code (RankCode:
 // below 32 bins, one "is it this one?" bit per rank until the answer is
@@ -82,26 +82,16 @@ inline int binBits(int bins) {
   return b;
 }
 
-// The geometry contexts of a stream: the paper's, the isoz scheme's single
-// contexts (format 2.0-2.3), its mixed ones with bins sent as binary digits
-// (2.4), or mixed with ranked bins (2.5).
-enum class GeometryContexts : std::uint8_t { Paper, Isoz, Mixed, Ranked };
-inline GeometryContexts geometryContexts(ContextScheme s, bool mixed, bool ranked) {
-  if (s == ContextScheme::Paper) return GeometryContexts::Paper;
-  if (!mixed) return GeometryContexts::Isoz;
-  return ranked ? GeometryContexts::Ranked : GeometryContexts::Mixed;
+// The geometry contexts of a stream are its context scheme's (FormatFeatures):
+// the paper's single contexts, or the isoz scheme's mixed geometry with ranked bins.
+inline std::size_t tangentContext(ContextScheme s, const SurfaceVertex& v) {
+  return s == ContextScheme::Paper ? v.corners : std::size_t(v.corners) * kMaxSheetsPerCell + v.sheet;
 }
-// Mixed geometry: 2.4's and 2.5's (the same contexts and mixing).
-inline bool mixedContexts(GeometryContexts s) { return s == GeometryContexts::Mixed || s == GeometryContexts::Ranked; }
-
-inline std::size_t tangentContext(GeometryContexts s, const SurfaceVertex& v) {
-  return s == GeometryContexts::Paper ? v.corners : std::size_t(v.corners) * kMaxSheetsPerCell + v.sheet;
+inline std::size_t tangentContextCount(ContextScheme s) {
+  return s == ContextScheme::Paper ? 256 : 256 * kMaxSheetsPerCell;
 }
-inline std::size_t tangentContextCount(GeometryContexts s) {
-  return s == GeometryContexts::Paper ? 256 : 256 * kMaxSheetsPerCell;
-}
-inline std::size_t normalContextCount(GeometryContexts s, int binsNormal) {
-  return s == GeometryContexts::Paper ? 256 : 256 * std::size_t(binsNormal + 1);
+inline std::size_t normalContextCount(ContextScheme s, int binsNormal) {
+  return s == ContextScheme::Paper ? 256 : 256 * std::size_t(binsNormal + 1);
 }
 constexpr std::size_t kEdgeCounts = 13;  // sign-changing edges of a sheet: 0..12
 
@@ -118,7 +108,7 @@ inline std::size_t tangentReferenceContextCount(int binsTangent) { return 3 * st
 struct GeometryModels {
   // `reference`: with the models and mixers of an inter frame's vertices
   // that have a reference (see the header comment).
-  GeometryModels(GeometryContexts s, int binsTangent, int binsNormal, bool reference = false)
+  GeometryModels(ContextScheme s, int binsTangent, int binsNormal, bool reference = false)
       : tangentNodes(1 << binBits(binsTangent)),
         normalNodes(1 << binBits(binsNormal)),
         x(tangentContextCount(s) * tangentNodes),
@@ -129,11 +119,11 @@ struct GeometryModels {
         zr(reference ? normalReferenceContextCount(binsNormal) * normalNodes : 0),
         tangentMixer(reference ? 6 * tangentNodes : 0),
         normalMixer(reference ? 2 * normalNodes : 0),
-        zNear(mixed(s) ? std::size_t(binsNormal + 1) * (ranked(s) ? 4 : 1) * normalNodes : 0),
-        zSigns(mixed(s) ? 256 * (ranked(s) ? 2 : 1) * normalNodes : 0),
-        zRank(ranked(s) ? normalContextCount(s, binsNormal) * 4 * normalNodes : 0),
-        xRank(ranked(s) ? tangentContextCount(s) * tangentNodes : 0),
-        yRank(ranked(s) ? tangentContextCount(s) * tangentNodes : 0),
+        zNear(mixed(s) ? std::size_t(binsNormal + 1) * 4 * normalNodes : 0),
+        zSigns(mixed(s) ? 256 * 2 * normalNodes : 0),
+        zRank(mixed(s) ? normalContextCount(s, binsNormal) * 4 * normalNodes : 0),
+        xRank(mixed(s) ? tangentContextCount(s) * tangentNodes : 0),
+        yRank(mixed(s) ? tangentContextCount(s) * tangentNodes : 0),
         xEdges(mixed(s) ? kEdgeCounts * std::size_t(binsNormal) * tangentNodes : 0),
         yEdges(mixed(s) ? kEdgeCounts * std::size_t(binsNormal) * tangentNodes : 0),
         xNear(mixed(s) ? std::size_t(binsTangent + 1) * std::size_t(binsNormal) * tangentNodes : 0),
@@ -142,8 +132,8 @@ struct GeometryModels {
                   : 0),
         normalIntraMixer(mixed(s) ? normalNodes : 0),
         tangentIntraMixer(mixed(s) ? 2 * tangentNodes : 0) {}
-  static bool mixed(GeometryContexts s) { return mixedContexts(s); }
-  static bool ranked(GeometryContexts s) { return s == GeometryContexts::Ranked; }
+  // Mixed geometry with ranked bins: the isoz scheme's.
+  static bool mixed(ContextScheme s) { return s == ContextScheme::Isoz; }
   std::size_t tangentNodes, normalNodes;
   // Tables allocated as they are written: garbage may claim 255 normal bins
   // (16.8 M models), and a small stream touches few of them.
@@ -153,13 +143,13 @@ struct GeometryModels {
   LogisticMixer<3> normalMixer;
   // Mixed geometry (see the header comment): the normal's neighbour state
   // alone and signs alone; each tangent's edge count x normal bin and
-  // neighbour state x normal bin (for y also x the x bin).
-  // With ranked bins, zNear also x the quarter of its bin the prediction
-  // lies in (BinOrder::quarter) and zSigns x its half.
+  // neighbour state x normal bin (for y also x the x bin). zNear also x the
+  // quarter of its bin the prediction lies in (BinOrder::quarter) and zSigns
+  // x its half.
   BitModelTable zNear, zSigns;
-  // Ranked bins: the first model of each mixed bin, which 2.4 takes from z,
-  // x, y (those keep the binary digits of an inter frame's vertices with a
-  // reference): the normal's x the quarter too.
+  // The first model of each ranked bin (z, x, y keep the binary digits of the
+  // paper scheme and of an inter frame's vertices with a reference): the
+  // normal's x the quarter too.
   BitModelTable zRank, xRank, yRank;
   BitModelTable xEdges, yEdges, xNear, yNear;
   LogisticMixer<3> normalIntraMixer;
@@ -405,7 +395,7 @@ struct RateDistortion {
 template <class Coder>
 class GeometryTraversal {
  public:
-  GeometryTraversal(GeometryContexts scheme, int binsTangent, int binsNormal, GeometryModels& models)
+  GeometryTraversal(ContextScheme scheme, int binsTangent, int binsNormal, GeometryModels& models)
       : scheme_(scheme),
         binsT_(binsTangent),
         binsN_(binsNormal),
@@ -438,7 +428,7 @@ class GeometryTraversal {
                           const RateDistortion* rdo = nullptr) {
     const int bits = binBits(binsT_);
     const std::size_t nodes = models_.tangentNodes, bn = std::size_t(binsN_);
-    const bool mixed = mixedContexts(scheme_), ranked = scheme_ == GeometryContexts::Ranked;
+    const bool mixed = GeometryModels::mixed(scheme_);
     std::size_t ready = progress ? 0 : vertices.size();
     for (std::size_t i = 0; i < vertices.size(); ++i) {
       if (i >= ready) {
@@ -449,8 +439,8 @@ class GeometryTraversal {
       const bool intra = !reference || (*reference)[i][0] == 0;
       // Ranked bins have first models of their own (a reference vertex's
       // binary digits keep x and y).
-      BitModel* ix = (ranked && intra ? models_.xRank : models_.x).group(ctx * nodes, nodes);
-      BitModel* iy = (ranked && intra ? models_.yRank : models_.y).group(ctx * nodes, nodes);
+      BitModel* ix = (mixed && intra ? models_.xRank : models_.x).group(ctx * nodes, nodes);
+      BitModel* iy = (mixed && intra ? models_.yRank : models_.y).group(ctx * nodes, nodes);
       int qx, qy;
       if (intra) {
         if (mixed) {
@@ -458,24 +448,24 @@ class GeometryTraversal {
           const std::array<std::size_t, 2> near = neighbourhood->state(i, x, y);
           const std::array<BitModel*, 3> mx{ix, models_.xEdges.group((edges * bn + qz) * nodes, nodes),
                                             models_.xNear.group((near[0] * bn + qz) * nodes, nodes)};
-          const BinOrder ox(ranked ? neighbourhood->zeroPosition(0) : 0.0, binsT_);
+          const BinOrder ox(neighbourhood->zeroPosition(0), binsT_);
           if constexpr (Coder::kEncoding)
             if (rdo && rdo->lambdaTangent > 0)
               x[i] = std::uint8_t(chooseBin(*rdo, 0, rdo->lambdaTangent, i, x[i], binsT_, [&](int v) {
-                return costIntraBin<3>(mx, models_.tangentIntraMixer, 0, ox, rankT_, bits, v);
+                return costRankedBin<3>(mx, models_.tangentIntraMixer, 0, ox, rankT_, v);
               }));
-          qx = codeIntraBin<3>(coder, mx, models_.tangentIntraMixer, 0, ox, rankT_, bits, binsT_, x[i]);
+          qx = codeRankedBin<3>(coder, mx, models_.tangentIntraMixer, 0, ox, rankT_, binsT_, x[i]);
           const std::size_t bt = std::size_t(binsT_);
           const std::array<BitModel*, 3> my{
               iy, models_.yEdges.group((edges * bn + qz) * nodes, nodes),
               models_.yNear.group(((near[1] * bn + qz) * bt + std::size_t(qx)) * nodes, nodes)};
-          const BinOrder oy(ranked ? neighbourhood->zeroPosition(1) : 0.0, binsT_);
+          const BinOrder oy(neighbourhood->zeroPosition(1), binsT_);
           if constexpr (Coder::kEncoding)
             if (rdo && rdo->lambdaTangent > 0)
               y[i] = std::uint8_t(chooseBin(*rdo, 1, rdo->lambdaTangent, i, y[i], binsT_, [&](int v) {
-                return costIntraBin<3>(my, models_.tangentIntraMixer, nodes, oy, rankT_, bits, v);
+                return costRankedBin<3>(my, models_.tangentIntraMixer, nodes, oy, rankT_, v);
               }));
-          qy = codeIntraBin<3>(coder, my, models_.tangentIntraMixer, nodes, oy, rankT_, bits, binsT_, y[i]);
+          qy = codeRankedBin<3>(coder, my, models_.tangentIntraMixer, nodes, oy, rankT_, binsT_, y[i]);
         } else {
           qx = codeBin(coder, ix, bits, binsT_, x[i]);
           qy = codeBin(coder, iy, bits, binsT_, y[i]);
@@ -514,8 +504,7 @@ class GeometryTraversal {
                          NormalProgress* progress, const RateDistortion* rdo) {
     const int bits = binBits(binsN_);
     const std::size_t nodes = models_.normalNodes, b1 = std::size_t(binsN_ + 1);
-    const bool paper = scheme_ == GeometryContexts::Paper, mixed = mixedContexts(scheme_),
-               ranked = scheme_ == GeometryContexts::Ranked;
+    const bool paper = scheme_ == ContextScheme::Paper, mixed = GeometryModels::mixed(scheme_);
     for (std::size_t i = 0; i < vertices.size(); ++i) {
       if (progress && i % kProgressStep == 0) progress->publish(i);
       const NormalNeighbourhood::Prediction predicted =
@@ -528,18 +517,17 @@ class GeometryTraversal {
         // Ranked bins also see where in its bin the prediction lies: the
         // order alone does not say how far the nearest bin's centre is.
         const BinOrder order(predicted.position, binsN_);
-        const std::size_t quarter = ranked ? std::size_t(order.quarter()) : 0;
+        const std::size_t quarter = std::size_t(order.quarter());
         const std::size_t corners = vertices[i].corners;
-        const std::array<BitModel*, 3> m{
-            ranked ? models_.zRank.group((ctx * 4 + quarter) * nodes, nodes) : models_.z.group(ctx * nodes, nodes),
-            models_.zNear.group((ranked ? near * 4 + quarter : near) * nodes, nodes),
-            models_.zSigns.group((ranked ? corners * 2 + quarter / 2 : corners) * nodes, nodes)};
+        const std::array<BitModel*, 3> m{models_.zRank.group((ctx * 4 + quarter) * nodes, nodes),
+                                         models_.zNear.group((near * 4 + quarter) * nodes, nodes),
+                                         models_.zSigns.group((corners * 2 + quarter / 2) * nodes, nodes)};
         if constexpr (Coder::kEncoding)
           if (rdo && rdo->lambdaNormal > 0)
             z[i] = std::uint8_t(chooseBin(*rdo, 2, rdo->lambdaNormal, i, z[i], binsN_, [&](int v) {
-              return costIntraBin<3>(m, models_.normalIntraMixer, 0, order, rankN_, bits, v);
+              return costRankedBin<3>(m, models_.normalIntraMixer, 0, order, rankN_, v);
             }));
-        q = codeIntraBin<3>(coder, m, models_.normalIntraMixer, 0, order, rankN_, bits, binsN_, z[i]);
+        q = codeRankedBin<3>(coder, m, models_.normalIntraMixer, 0, order, rankN_, binsN_, z[i]);
       } else if (r == 0) {
         q = codeBin(coder, models_.z.group(ctx * nodes, nodes), bits, binsN_, z[i]);
       } else {
@@ -699,23 +687,7 @@ class GeometryTraversal {
     return order.at(rank < bins ? rank : bins - 1);  // beyond: only a corrupted stream
   }
 
-  // An intra vertex's mixed bin: ranked (2.5) or in binary digits (2.4).
-  template <int N>
-  __attribute__((always_inline)) int codeIntraBin(Coder& coder, const std::array<BitModel*, N>& models,
-                                                  LogisticMixer<N>& mixer, std::size_t firstSet, const BinOrder& order,
-                                                  const RankCode& code, int bits, int bins, int value) const {
-    return scheme_ == GeometryContexts::Ranked
-               ? codeRankedBin<N>(coder, models, mixer, firstSet, order, code, bins, value)
-               : codeMixedBin<N>(coder, models, mixer, firstSet, bits, bins, value);
-  }
-  template <int N>
-  double costIntraBin(const std::array<BitModel*, N>& models, LogisticMixer<N>& mixer, std::size_t firstSet,
-                      const BinOrder& order, const RankCode& code, int bits, int value) const {
-    return scheme_ == GeometryContexts::Ranked ? costRankedBin<N>(models, mixer, firstSet, order, code, value)
-                                               : costMixedBin<N>(models, mixer, firstSet, bits, value);
-  }
-
-  GeometryContexts scheme_;
+  ContextScheme scheme_;
   int binsT_, binsN_;
   RankCode rankT_, rankN_;  // the ranks' codes of the tangent and normal bins
   GeometryModels& models_;

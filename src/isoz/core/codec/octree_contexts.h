@@ -101,7 +101,7 @@ inline std::size_t signContext(ContextScheme s, const ChildGrid& g, int ch, int 
 // the mixer's weight set is that level, the reference's sign and whether it
 // is locally right (every known corner agrees, one at least is known).
 // Measured (docs/notes/2026-12-benchmark-rounds.md, "Sequences"): the intra context split 4
-// ways by the reference (format 2.1) kept the intra statistics diluted and
+// ways by the reference (an early trial) kept the intra statistics diluted and
 // gave 0.96-0.97 of intra on Enright and the rigid motion; mixing gives
 // 0.82-0.83, and 0.49 on the morph.
 constexpr std::size_t kReferenceSignContexts = 2 * 8 * 8 * 4;

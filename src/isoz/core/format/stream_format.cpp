@@ -13,14 +13,10 @@ namespace {
 
 constexpr std::uint8_t kMagic[4] = {'I', 'S', 'O', 'Z'};
 
-// Bit 7 of the contexts byte: an inter frame (format 2.2 to 2.4).
+// The contexts byte: bits 0-5 the ContextScheme, bit 7 an inter frame, bit 6
+// (with bit 7) geometry coded against the previous frame's vertices.
 constexpr std::uint8_t kInterBit = 0x80;
-// Bit 6, with bit 7: the geometry is coded against the previous frame's vertices.
 constexpr std::uint8_t kGeometryReferenceBit = 0x40;
-// The contexts byte of the isoz scheme with mixed geometry (2.4), and with
-// mixed geometry and ranked bins (2.5).
-constexpr std::uint8_t kMixedGeometryScheme = 2;
-constexpr std::uint8_t kRankedBinsScheme = 3;
 
 enum TransformKind : std::uint8_t { kIdentity = 0, kScaleTranslate = 1, kAffine = 2 };
 
@@ -53,10 +49,7 @@ std::vector<std::uint8_t> headerPayload(const StreamHeader& h) {
   w.u8(std::uint8_t(h.domain.levels));
   w.u8(h.brickLevel);
   for (int a = 0; a < 3; ++a) w.svarint(h.domain.origin[a]);
-  const std::uint8_t scheme = h.scheme == ContextScheme::Isoz && h.mixedGeometry
-                                  ? (h.rankedBins ? kRankedBinsScheme : kMixedGeometryScheme)
-                                  : std::uint8_t(h.scheme);
-  w.u8(std::uint8_t(scheme | (h.interFrame ? kInterBit : 0) |
+  w.u8(std::uint8_t(std::uint8_t(h.scheme) | (h.interFrame ? kInterBit : 0) |
                     (h.interFrame && h.geometryReference ? kGeometryReferenceBit : 0)));
   w.u8(std::uint8_t(h.inside));
   w.f64(h.iso);
@@ -90,29 +83,15 @@ StreamHeader readHeaderPayload(ByteReader& r, std::uint8_t major, std::uint8_t m
     throw FormatError("header: brick level " + std::to_string(h.brickLevel) + " is not below the octree depth " +
                       std::to_string(h.domain.levels));
   for (int a = 0; a < 3; ++a) h.domain.origin[a] = std::int32_t(r.svarint());
-  std::uint8_t scheme = r.u8();
-  if ((scheme & kInterBit) && minor == kFormatMinorInterRetired)
-    throw FormatError(
-        "header: an inter frame of format 2.1, whose octree contexts this version no longer reads "
-        "(2.1 was written by isoz for a day in December 2026); encode the sequence again");
-  if ((scheme & kInterBit) && minor > kFormatMinorInter)
-    throw FormatError("header: an inter frame of format 2." + std::to_string(minor) +
-                      ", newer than this decoder reads (2." + std::to_string(kFormatMinorInter) + ")");
-  if ((scheme & kInterBit) && minor >= kFormatMinorInterUnmoved) {
-    h.interFrame = true;
-    scheme = std::uint8_t(scheme & ~kInterBit);
-    if (scheme & kGeometryReferenceBit) {
-      h.geometryReference = true;
-      scheme = std::uint8_t(scheme & ~kGeometryReferenceBit);
-    }
-  }
-  h.rankedBins = scheme == kRankedBinsScheme && minor >= kFormatMinorRanked;
-  h.mixedGeometry = (scheme == kMixedGeometryScheme && minor >= kFormatMinorMixed) || h.rankedBins;
-  if (h.mixedGeometry) scheme = std::uint8_t(ContextScheme::Isoz);
+  const std::uint8_t contexts = r.u8();
+  h.interFrame = (contexts & kInterBit) != 0;
+  h.geometryReference = (contexts & kGeometryReferenceBit) != 0;
+  if (h.geometryReference && !h.interFrame)
+    throw FormatError("header: geometry coded against a previous frame in a stream that is no inter frame");
+  const std::uint8_t scheme = std::uint8_t(contexts & ~(kInterBit | kGeometryReferenceBit));
   if (scheme > std::uint8_t(ContextScheme::Isoz))
     throw FormatError("header: unknown context scheme " + std::to_string(scheme));
   h.scheme = ContextScheme(scheme);
-  if (!h.mixedGeometry) h.rankedBins = false;
   std::uint8_t inside = r.u8();
   if (inside > 1) throw FormatError("header: unknown inside convention " + std::to_string(inside));
   h.inside = Inside(inside);
@@ -145,10 +124,17 @@ StreamHeader readHeaderPayload(ByteReader& r, std::uint8_t major, std::uint8_t m
 
 bool StreamHeader::operator==(const StreamHeader& o) const {
   return versionMajor == o.versionMajor && versionMinor == o.versionMinor && domain == o.domain && scheme == o.scheme &&
-         mixedGeometry == o.mixedGeometry && rankedBins == o.rankedBins && interFrame == o.interFrame &&
-         geometryReference == o.geometryReference && inside == o.inside && iso == o.iso &&
+         interFrame == o.interFrame && geometryReference == o.geometryReference && inside == o.inside && iso == o.iso &&
          rootCorners == o.rootCorners && brickLevel == o.brickLevel && transform == o.transform &&
          gridName == o.gridName && source == o.source && chunkCount == o.chunkCount;
+}
+
+FormatFeatures formatFeatures(const StreamHeader& header) {
+  FormatFeatures f;
+  f.scheme = header.scheme;
+  f.interFrame = header.interFrame;
+  f.geometryReference = header.interFrame && header.geometryReference;
+  return f;
 }
 
 const char* chunkTypeName(ChunkType type) {
@@ -168,15 +154,7 @@ const char* chunkTypeName(ChunkType type) {
 std::vector<std::uint8_t> writeStream(StreamHeader header, const std::vector<Chunk>& chunks) {
   header.versionMajor = kFormatMajor;
   if (!header.interFrame) header.geometryReference = false;
-  if (header.scheme == ContextScheme::Paper) header.mixedGeometry = false;
-  if (!header.mixedGeometry) header.rankedBins = false;
-  // Without ranked bins, or without mixed geometry (and so with the paper
-  // scheme), the bytes of the versions before them (2.4; 2.0, inter frames
-  // 2.3), which older readers read.
-  const bool mixed = header.mixedGeometry, ranked = header.rankedBins;
-  header.versionMinor = header.interFrame
-                            ? (ranked ? kFormatMinorInter : (mixed ? kFormatMinorInterMixed : kFormatMinorInterUnmixed))
-                            : (ranked ? kFormatMinor : (mixed ? kFormatMinorMixed : kFormatMinorUnmixed));
+  header.versionMinor = kFormatMinor;
   header.chunkCount = std::uint32_t(chunks.size());
   ByteWriter w;
   for (std::uint8_t m : kMagic) w.u8(m);
@@ -207,12 +185,12 @@ StreamHeader parseStreamHeader(const std::uint8_t* data, std::size_t size, std::
   if (size < 4 || std::memcmp(data, kMagic, 4) != 0) throw FormatError("not an isoz stream (bad magic bytes)");
   r.skip(4);
   std::uint8_t major = r.u8(), minor = r.u8();
-  if (major == 1)
-    throw FormatError("isoz format 1." + std::to_string(minor) +
-                      " stream: this decoder reads format 2 only (bricks); encode the source again with this version");
+  // Formats 1.x and 2.x came before the first stable format; no decoder of
+  // this isoz reads them (docs/FORMAT.md, "Versions").
   if (major != kFormatMajor)
-    throw FormatError("unsupported isoz format version " + std::to_string(major) + "." + std::to_string(minor) +
-                      " (this decoder reads " + std::to_string(kFormatMajor) + ".x)");
+    throw FormatError("isoz format " + std::to_string(major) + "." + std::to_string(minor) +
+                      " stream: this isoz reads format " + std::to_string(kFormatMajor) + ".x only" +
+                      (major < kFormatMajor ? "; re-encode it from the source" : " (a newer major version)"));
   std::uint64_t headerLen = r.varint();
   if (headerLen > r.remaining())
     throw FormatError("isoz header: truncated (header needs " + std::to_string(headerLen) + " bytes)");

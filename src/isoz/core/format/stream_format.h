@@ -13,33 +13,11 @@
 
 namespace isoz {
 
-constexpr std::uint8_t kFormatMajor = 2;
-// 2.4: the isoz scheme's intra geometry contexts mix several models (contexts
-// byte 2, "Mixed geometry" in docs/FORMAT.md). A 2.0-2.3 reader refuses such a
-// stream by its unknown contexts byte. Streams with the earlier geometry
-// contexts (contexts byte 1) are written as before (2.0, inter frames 2.3)
-// when asked for (EncodeOptions::mixedGeometry = false) and are still read.
-// 2.5: mixed geometry sends each bin as its rank by distance from a
-// prediction ("Ranked bins" in docs/FORMAT.md, contexts byte 3; a 2.4 reader
-// refuses it by that byte). 2.4 streams (EncodeOptions::rankedBins = false)
-// are still written when asked for, and read.
-constexpr std::uint8_t kFormatMinor = 5;
-constexpr std::uint8_t kFormatMinorUnmixed = 0;  // plain streams without mixed geometry
-constexpr std::uint8_t kFormatMinorMixed = 4;    // the first with contexts byte 2
-constexpr std::uint8_t kFormatMinorRanked = 5;   // the first with contexts byte 3
-// Inter frames of a sequence (docs/FORMAT.md, "Sequences") are written as
-// kFormatMinorInter (2.5): a 2.0 reader refuses them (their contexts byte is
-// unknown to it) instead of decoding them without the frame they refer to.
-// 2.3 moved the vertex reference by the block motion; 2.2 frames (which did
-// not) are still read. 2.1 inter frames (product contexts) are refused with a
-// message saying so, and so are inter frames newer than 2.5. 2.4 frames
-// differ from 2.3 only where their stream has mixed geometry, 2.5 from 2.4
-// only where it has ranked bins (the vertices without a reference).
-constexpr std::uint8_t kFormatMinorInter = 5;
-constexpr std::uint8_t kFormatMinorInterMixed = 4;    // inter frames with mixed geometry, bins as binary digits
-constexpr std::uint8_t kFormatMinorInterUnmixed = 3;  // inter frames without mixed geometry
-constexpr std::uint8_t kFormatMinorInterUnmoved = 2;  // vertex reference not moved by the motion
-constexpr std::uint8_t kFormatMinorInterRetired = 1;
+// Format 3.0 (docs/FORMAT.md). Every release decodes every 3.x stream; a
+// minor version only adds (docs/FORMAT.md, "Versions"). Streams of format 1.x
+// and 2.x are refused: re-encode them from the source.
+constexpr std::uint8_t kFormatMajor = 3;
+constexpr std::uint8_t kFormatMinor = 0;
 
 // Which side of the iso value is inside: Below means value <= iso is inside
 // (level sets, negative inside); Above means value >= iso (dense CT material).
@@ -74,12 +52,6 @@ struct StreamHeader {
   std::uint8_t versionMinor = kFormatMinor;
   Domain domain;
   ContextScheme scheme = ContextScheme::Isoz;
-  // Isoz scheme only: the intra geometry contexts mix several models (2.4,
-  // contexts byte 2); false: the single contexts of 2.0-2.3 (contexts byte 1).
-  bool mixedGeometry = true;
-  // Mixed geometry only: bins sent as ranks (2.5, contexts byte 3); false:
-  // as binary digits (2.4, contexts byte 2).
-  bool rankedBins = true;
   // An inter frame of a sequence: its octree contexts also see the previous
   // frame (sequence/sign_reference.h), without which it does not decode.
   bool interFrame = false;
@@ -99,6 +71,21 @@ struct StreamHeader {
 
   bool operator==(const StreamHeader& o) const;
 };
+
+// What a stream holds, derived once from its header (formatFeatures): the
+// coding loops ask this, never the version numbers. A 3.x minor version that
+// adds a feature adds its field here, set from the header.
+struct FormatFeatures {
+  // The octree's and the geometry's contexts (Isoz: with mixed geometry and
+  // ranked bins, geometry_traversal.h).
+  ContextScheme scheme = ContextScheme::Isoz;
+  // An inter frame: the octree contexts also see the previous frame.
+  bool interFrame = false;
+  // An inter frame whose geometry contexts see the previous frame's decoded
+  // vertices, moved by the frame's block motion.
+  bool geometryReference = false;
+};
+FormatFeatures formatFeatures(const StreamHeader& header);
 
 enum class ChunkType : std::uint8_t {
   OctreeLevel = 'O',      // a level above the bricks: its leaf bits, then the signs of the next level's points

@@ -2,8 +2,8 @@
 // docs/FORMAT.md, "Sequences", describes it byte by byte.
 //
 // Each frame is a whole isoz stream (header, chunks, CRCs): a key frame is an
-// ordinary 2.0 stream, an inter frame a 2.3 stream whose contexts also see
-// the previous frame. The container only frames them, so any frame's
+// ordinary stream, an inter frame one whose contexts also see the previous
+// frame (StreamHeader::interFrame). The container only frames them, so any frame's
 // bytes can be handed to the stream decoder as they are.
 #pragma once
 
