@@ -1,13 +1,8 @@
 #include "isoz/stream_decoder.h"
 
-#include <cstring>
+#include "isoz/core/format/stream_format.h"
 
 namespace isoz {
-namespace {
-
-constexpr std::uint8_t kMagic[4] = {'I', 'S', 'O', 'Z'};
-
-}  // namespace
 
 StreamDecoder::StreamDecoder(const DecodeOptions& options) : options_(options) {
   options_.allowPrefix = true;
@@ -18,22 +13,7 @@ void StreamDecoder::append(const std::uint8_t* data, std::size_t size) {
   if (size) bytes_.insert(bytes_.end(), data, data + size);
 }
 
-bool StreamDecoder::headerReceived() const {
-  // docs/FORMAT.md: magic (4), major (1), minor (1), varint payload length,
-  // payload, CRC-32 (4).
-  const std::size_t n = bytes_.size();
-  if (n < 7) return false;
-  std::uint64_t length = 0;
-  std::size_t pos = 6;
-  for (int shift = 0;; shift += 7) {
-    if (pos >= n) return false;
-    if (shift > 63) return true;  // malformed: let the decoder say so
-    const std::uint8_t b = bytes_[pos++];
-    length |= std::uint64_t(b & 0x7F) << shift;
-    if (!(b & 0x80)) break;
-  }
-  return length <= n && pos + length + 4 <= n;
-}
+bool StreamDecoder::headerReceived() const { return streamHeaderReceived(bytes_.data(), bytes_.size()); }
 
 StreamDecoder::Progress StreamDecoder::progressOf(const Decoded& d) {
   Progress p;
@@ -47,7 +27,7 @@ const DecodedSurface& StreamDecoder::current() {
   if (!stale()) return surface_;
   if (!headerReceived()) {
     // Fail early on something that is not an isoz stream at all.
-    if (bytes_.size() >= 4 && std::memcmp(bytes_.data(), kMagic, 4) != 0)
+    if (bytes_.size() >= 4 && !hasStreamMagic(bytes_.data(), bytes_.size()))
       throw FormatError("not an isoz stream (bad magic bytes)");
     surface_ = DecodedSurface{};
     progress_ = Progress{};

@@ -4,14 +4,11 @@
 #include <stdexcept>
 
 #include <algorithm>
-#include <cstring>
 
 #include "isoz/core/format/crc32.h"
 
 namespace isoz {
 namespace {
-
-constexpr std::uint8_t kMagic[4] = {'I', 'S', 'O', 'Z'};
 
 // The contexts byte: bits 0-5 the ContextScheme, bit 7 an inter frame, bit 6
 // (with bit 7) geometry coded against the previous frame's vertices.
@@ -157,7 +154,7 @@ std::vector<std::uint8_t> writeStream(StreamHeader header, const std::vector<Chu
   header.versionMinor = kFormatMinor;
   header.chunkCount = std::uint32_t(chunks.size());
   ByteWriter w;
-  for (std::uint8_t m : kMagic) w.u8(m);
+  for (std::uint8_t m : kStreamMagic) w.u8(m);
   w.u8(header.versionMajor);
   w.u8(header.versionMinor);
   std::vector<std::uint8_t> payload = headerPayload(header);
@@ -180,9 +177,25 @@ std::vector<std::uint8_t> writeStream(StreamHeader header, const std::vector<Chu
   return std::move(w.bytes());
 }
 
+bool streamHeaderReceived(const std::uint8_t* data, std::size_t size) {
+  // docs/FORMAT.md, "Header": magic (4), major (1), minor (1), varint payload
+  // length, payload, CRC-32 (4).
+  if (size < 7) return false;
+  std::uint64_t length = 0;
+  std::size_t pos = 6;
+  for (int shift = 0;; shift += 7) {
+    if (pos >= size) return false;
+    if (shift > 63) return true;  // malformed: let the parser say so
+    const std::uint8_t b = data[pos++];
+    length |= std::uint64_t(b & 0x7F) << shift;
+    if (!(b & 0x80)) break;
+  }
+  return length <= size && pos + length + 4 <= size;
+}
+
 StreamHeader parseStreamHeader(const std::uint8_t* data, std::size_t size, std::size_t* headerBytes) {
   ByteReader r(data, size, "isoz header");
-  if (size < 4 || std::memcmp(data, kMagic, 4) != 0) throw FormatError("not an isoz stream (bad magic bytes)");
+  if (!hasStreamMagic(data, size)) throw FormatError("not an isoz stream (bad magic bytes)");
   r.skip(4);
   std::uint8_t major = r.u8(), minor = r.u8();
   // Formats 1.x and 2.x came before the first stable format; no decoder of

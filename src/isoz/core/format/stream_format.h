@@ -116,6 +116,18 @@ struct ParsedStream {
   bool truncated = false;         // fewer bytes than the header promises
 };
 
+// The four bytes every isoz stream starts with ("ISOZ").
+constexpr std::array<std::uint8_t, 4> kStreamMagic{'I', 'S', 'O', 'Z'};
+inline bool hasStreamMagic(const std::uint8_t* data, std::size_t size) {
+  return size >= 4 && data[0] == kStreamMagic[0] && data[1] == kStreamMagic[1] && data[2] == kStreamMagic[2] &&
+         data[3] == kStreamMagic[3];
+}
+
+// Whether the buffer holds a whole header (magic, versions, length, payload,
+// CRC), so that parseStreamHeader says more than "cut short". Checks nothing
+// else: a malformed length counts as whole, for parseStreamHeader to refuse.
+bool streamHeaderReceived(const std::uint8_t* data, std::size_t size);
+
 std::vector<std::uint8_t> writeStream(StreamHeader header, const std::vector<Chunk>& chunks);
 
 // The header alone (magic, versions, payload, CRC; FormatError as parseStream
