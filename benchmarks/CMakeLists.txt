@@ -7,7 +7,7 @@ add_executable(isoz_bench_meshing meshing_bench.cpp)
 target_link_libraries(isoz_bench_meshing PRIVATE isoz CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_options(isoz_bench_meshing PRIVATE ${ISOZ_WARNINGS})
 
-# The winding-number sign pass against meshToVolume (README.md, "Meshes of any quality").
+# The winding-number sign pass against meshToVolume (docs/USAGE.md, "Meshes of any quality").
 add_executable(isoz_bench_winding winding_bench.cpp)
 target_link_libraries(isoz_bench_winding PRIVATE isoz CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_options(isoz_bench_winding PRIVATE ${ISOZ_WARNINGS})
@@ -17,12 +17,12 @@ add_executable(isoz_bench_vdb_mesh vdb_mesh_bench.cpp)
 target_link_libraries(isoz_bench_vdb_mesh PRIVATE isoz CLI11::CLI11 nlohmann_json::nlohmann_json ZLIB::ZLIB)
 target_compile_options(isoz_bench_vdb_mesh PRIVATE ${ISOZ_WARNINGS})
 
-# Candidate geometry contexts: ideal code lengths (README.md, "Mixed geometry").
+# Candidate geometry contexts: ideal code lengths (docs/notes/2026-12-benchmark-rounds.md, "Mixed geometry").
 add_executable(isoz_bench_geometry_contexts geometry_contexts_lab.cpp)
 target_link_libraries(isoz_bench_geometry_contexts PRIVATE isoz CLI11::CLI11)
 
 # How much of an inter frame's normal bins the previous frame predicts
-# (README.md, "Sequences": what the previous frame leaves to send).
+# (docs/notes/2026-12-benchmark-rounds.md, "What the previous frame predicts").
 add_executable(isoz_bench_sequence_predictors sequence_predictors_lab.cpp)
 target_link_libraries(isoz_bench_sequence_predictors PRIVATE isoz CLI11::CLI11)
 target_compile_options(isoz_bench_sequence_predictors PRIVATE ${ISOZ_WARNINGS})

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Time to a picture over a simulated link: isoz's progressive stream against a
 # Draco file of the same surface, computed from byte counts and measured
-# decode times (README.md, "Browser viewer"):
+# decode times (docs/RESULTS.md, "WebAssembly decoder"):
 #
 #   benchmarks/first_picture.sh BUILD_DIR WASM_DIR [DATA_DIR] [--rate=BITS_PER_S] [--qp=Q] [--runs=N]
 #

@@ -8,7 +8,7 @@
 # Built: the libraries, the CLI, the test programs and the Python module; no
 # benchmarks.
 #
-# Run: every ctest of the normal build (README.md, "Tests") except those below,
+# Run: every ctest of the normal build (docs/USAGE.md, "Build and tests") except those below,
 # among them the fuzz corpus replay (isoz_fuzz_replay_tests: every file of
 # tests/fuzz/corpus), the golden streams, and the Python module's tests as
 # isoz_python_module_asan: a subset of tests/python/test_module.py (numpy

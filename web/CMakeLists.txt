@@ -18,7 +18,7 @@ set_target_properties(isoz_wasm PROPERTIES OUTPUT_NAME isoz_wasm SUFFIX .js
 target_link_libraries(isoz_wasm PRIVATE isoz::decoder)
 target_compile_options(isoz_wasm PRIVATE ${ISOZ_WARNINGS})
 # emmalloc: 2.7 kB (gzip) smaller than dlmalloc, decode time within the noise
-# of paired runs (README.md, "Browser viewer"); the decode loop uses it too.
+# of paired runs (docs/RESULTS.md, "WebAssembly decoder"); the decode loop uses it too.
 set(ISOZ_WASM_MALLOC -sMALLOC=emmalloc)
 target_link_options(isoz_wasm PRIVATE ${ISOZ_WASM_MALLOC}
   -sMODULARIZE=1 -sEXPORT_NAME=createIsozModule -sENVIRONMENT=web,worker,node

@@ -1,4 +1,4 @@
-// isoz in JavaScript: the WebAssembly decoder's API (types: isoz.d.ts; README.md, "Browser viewer").
+// isoz in JavaScript: the WebAssembly decoder's API (types: isoz.d.ts; docs/USAGE.md, "Browser viewer").
 //
 //   import * as isoz from './isoz.mjs';
 //   const dec = await isoz.createStreamDecoder();
