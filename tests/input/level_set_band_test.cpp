@@ -18,6 +18,7 @@
 #include "isoz/input.h"
 #include "isoz/levelset/level_set_output.h"
 #include "isoz/levelset/narrow_band.h"
+#include "levelset/point_triangle_distance.h"
 
 using namespace isoz;
 using namespace isoz::levelset;
@@ -54,40 +55,6 @@ Soup uvSphere(double cx, double cy, double cz, double r, int slices, int stacks)
   return s;
 }
 
-double pointTriangleDistance(const std::array<double, 3>& p, const std::array<float, 3>& a,
-                             const std::array<float, 3>& b, const std::array<float, 3>& c) {
-  // Brute force: the plane's foot if it falls inside, else the nearest of
-  // the three edges (independent of narrow_band.cpp's Voronoi regions).
-  auto sub = [](auto u, auto v) { return std::array<double, 3>{u[0] - v[0], u[1] - v[1], u[2] - v[2]}; };
-  auto dot = [](auto u, auto v) { return u[0] * v[0] + u[1] * v[1] + u[2] * v[2]; };
-  auto toD = [](const std::array<float, 3>& f) { return std::array<double, 3>{f[0], f[1], f[2]}; };
-  const std::array<double, 3> A = toD(a), B = toD(b), C = toD(c);
-  auto segment = [&](const std::array<double, 3>& u, const std::array<double, 3>& v) {
-    const auto d = sub(v, u);
-    const double len2 = dot(d, d);
-    const double t = len2 > 0 ? std::clamp(dot(sub(p, u), d) / len2, 0.0, 1.0) : 0.0;
-    const std::array<double, 3> q{u[0] + t * d[0], u[1] + t * d[1], u[2] + t * d[2]};
-    return std::sqrt(dot(sub(p, q), sub(p, q)));
-  };
-  double best = std::min({segment(A, B), segment(B, C), segment(C, A)});
-  const auto e1 = sub(B, A), e2 = sub(C, A);
-  const std::array<double, 3> n{e1[1] * e2[2] - e1[2] * e2[1], e1[2] * e2[0] - e1[0] * e2[2],
-                                e1[0] * e2[1] - e1[1] * e2[0]};
-  const double n2 = dot(n, n);
-  if (n2 > 0) {
-    const double h = dot(sub(p, A), n) / n2;
-    const std::array<double, 3> f{p[0] - h * n[0], p[1] - h * n[1], p[2] - h * n[2]};
-    // Inside when the three sub-triangles agree in orientation with n.
-    auto side = [&](const std::array<double, 3>& u, const std::array<double, 3>& v) {
-      const auto x = sub(v, u), y = sub(f, u);
-      const std::array<double, 3> c2{x[1] * y[2] - x[2] * y[1], x[2] * y[0] - x[0] * y[2], x[0] * y[1] - x[1] * y[0]};
-      return dot(c2, n) >= 0;
-    };
-    if (side(A, B) && side(B, C) && side(C, A)) best = std::min(best, std::fabs(h) * std::sqrt(n2));
-  }
-  return best;
-}
-
 // The band's distance at an index point, +inf where it has none.
 float bandAt(const NarrowBand& band, int x, int y, int z) {
   for (std::size_t b = 0; b < band.blockOrigins.size(); ++b) {
@@ -122,8 +89,8 @@ TEST_CASE("the narrow band holds every point closer than the half width, at its 
       for (int x = -14; x <= 8; ++x) {
         double d = std::numeric_limits<double>::infinity();
         for (const auto& t : s.triangles)
-          d = std::min(d, pointTriangleDistance({double(x), double(y), double(z)}, s.points[t[0]], s.points[t[1]],
-                                                s.points[t[2]]));
+          d = std::min(d, test::pointTriangleDistance({double(x), double(y), double(z)}, s.points[t[0]], s.points[t[1]],
+                                                      s.points[t[2]]));
         const float got = bandAt(*band, x, y, z);
         if (d < w - 1e-4) {
           ++inBand;
