@@ -410,6 +410,20 @@ class BandBuilder {
   // those of their own feet, up to a voxel and a half away along the
   // surface). Improves best (squared) and t; a few steps at most.
   // feature: t's closest feature at p, kUnknownFeature when not computed yet.
+  // Triangle u against the nearest so far (best, t, feature): skipped when its
+  // plane is already farther; ties go to the lower index, so the result does
+  // not depend on the order the candidates come in.
+  inline __attribute__((always_inline)) void tryTriangle(const V3& p, std::uint32_t u, double& best, std::uint32_t& t,
+                                                         unsigned& feature) const {
+    const Triangle& U = tri_[u];
+    const V3 A = U.A();
+    const double h = U.n[0] * (p.x - A.x) + U.n[1] * (p.y - A.y) + U.n[2] * (p.z - A.z);
+    if (h * h > best) return;
+    unsigned f;
+    const double d2 = distanceSquaredFeature(p, A, U.B(), U.C(), f);
+    if (d2 < best || (d2 == best && u < t)) best = d2, t = u, feature = f;
+  }
+
   void walk(const V3& p, std::uint32_t& t, double& best, unsigned feature) const {
     for (int step = 0; step < 4; ++step) {
       if (feature == kUnknownFeature) {
@@ -425,13 +439,7 @@ class BandBuilder {
         for (std::uint32_t i = ringStart_[v]; i < ringStart_[v + 1]; ++i) {
           const std::uint32_t u = ring_[i];
           if (u == from) continue;
-          const Triangle& U = tri_[u];
-          const V3 A = U.A();
-          const double h = U.n[0] * (p.x - A.x) + U.n[1] * (p.y - A.y) + U.n[2] * (p.z - A.z);
-          if (h * h > best) continue;
-          unsigned f;
-          const double d2 = distanceSquaredFeature(p, A, U.B(), U.C(), f);
-          if (d2 < best || (d2 == best && u < t)) best = d2, t = u, feature = f;
+          tryTriangle(p, u, best, t, feature);
         }
       }
       if (t == from) return;
@@ -545,13 +553,7 @@ class BandBuilder {
             if (lower[i] > 0 && double(lower[i]) * double(lower[i]) >= best) break;
             const std::uint32_t t = cand[i];
             if (t == out[k]) continue;
-            const Triangle& T = tri_[t];
-            const V3 A = T.A();
-            const double h = T.n[0] * (p.x - A.x) + T.n[1] * (p.y - A.y) + T.n[2] * (p.z - A.z);
-            if (h * h > best) continue;
-            unsigned f;
-            const double d2 = distanceSquaredFeature(p, A, T.B(), T.C(), f);
-            if (d2 < best || (d2 == best && t < bestT)) best = d2, bestT = t, bestFeature = f;
+            tryTriangle(p, t, best, bestT, bestFeature);
           }
           if (bestT != kNone) walk(p, bestT, best, bestFeature);
           if (bestT != out[k]) {
