@@ -7,9 +7,9 @@ layer that implements them (PUBLIC_HEADERS). The decoder that travels
 (src/isoz/core), the decoder-only program (apps/isoz_decode) and the
 WebAssembly decoder (web/src) must also include no third-party library at all.
 
-KNOWN_DEBT lists the includes that break the layering today: each is
-allowed, printed, and meant to go (issue 32: break the codec/sequence cycle).
-A new break fails, and so does a listed one that no longer occurs.
+KNOWN_DEBT lists the includes that break the layering (none today): each is
+allowed, printed, and meant to go. A new break fails, and so does a listed
+one that no longer occurs.
 
 Usage: .ci/check_layers.py [REPO]   (exit 1 on a violation)
 """
@@ -30,7 +30,9 @@ PUBLIC_HEADERS = {
     "distance.h": "metrics",
 }
 
-CORE = ["core/util", "core/entropy", "core/format", "core/octree", "core/codec", "core/mesh", "core/sequence"]
+CORE = [
+    "core/util", "core/entropy", "core/format", "core/octree", "core/reference", "core/codec", "core/mesh", "core/sequence"
+]
 
 # Which layers each layer may include (besides itself).
 LAYERS = {
@@ -38,9 +40,12 @@ LAYERS = {
     "core/entropy": ["core/util"],
     "core/format": ["core/util", "core/octree"],  # the header records the octree's Domain (octree/domain.h)
     "core/octree": ["core/util"],
-    "core/codec": ["core/util", "core/entropy", "core/format", "core/octree"],
-    "core/mesh": ["core/util", "core/entropy", "core/format", "core/octree", "core/codec"],
-    "core/sequence": ["core/util", "core/entropy", "core/format", "core/octree", "core/codec", "core/mesh"],
+    # What an inter frame is coded against (the previous frame's signs, motion, vertices).
+    "core/reference": ["core/util", "core/entropy", "core/format", "core/octree"],
+    "core/codec": ["core/util", "core/entropy", "core/format", "core/octree", "core/reference"],
+    "core/mesh": ["core/util", "core/entropy", "core/format", "core/octree", "core/reference", "core/codec"],
+    "core/sequence": ["core/util", "core/entropy", "core/format", "core/octree", "core/reference", "core/codec",
+                      "core/mesh"],
     "progressive": CORE,
     "render": ["core/util", "core/mesh"],
     "openmesh": ["core/util", "core/mesh"],
@@ -57,11 +62,7 @@ LAYERS["apps/isoz_decode"] = CORE + ["progressive"]
 LAYERS["web"] = CORE + ["progressive"]
 
 # Breaks of the layering that exist today: (from layer, included file).
-KNOWN_DEBT = {
-    ("core/codec", "isoz/core/sequence/sign_reference.h"),  # inter coding through raw pointers
-    ("core/codec", "isoz/core/sequence/motion_field.h"),
-    ("core/codec", "isoz/core/sequence/vertex_reference.h"),
-}
+KNOWN_DEBT = set()
 
 THIRD_PARTY = re.compile(r"#\s*include\s*<(openvdb|nanovdb|tbb|OpenMesh|boost|embree3|pybind11|CLI|nlohmann|zlib\.h)")
 INCLUDE = re.compile(r'#\s*include\s*"([^"]+)"')

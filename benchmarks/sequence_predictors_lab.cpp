@@ -43,9 +43,9 @@
 #include "isoz/core/codec/local_frame.h"
 #include "isoz/core/codec/surface_vertices.h"
 #include "isoz/core/octree/cell_key.h"
-#include "isoz/core/sequence/motion_field.h"
-#include "isoz/core/sequence/sign_reference.h"
-#include "isoz/core/sequence/vertex_reference.h"
+#include "isoz/core/reference/motion_field.h"
+#include "isoz/core/reference/sign_reference.h"
+#include "isoz/core/reference/vertex_reference.h"
 #include "isoz/input/vertex_placement.h"
 
 using namespace isoz;

@@ -17,8 +17,7 @@
 #include "isoz/core/format/stream_format.h"
 #include "isoz/core/octree/sign_octree.h"
 #include "isoz/core/octree/surface_vertex.h"
-#include "isoz/core/sequence/sign_reference.h"
-#include "isoz/core/sequence/vertex_reference.h"
+#include "isoz/core/reference/inter_reference.h"
 #include "isoz/core/util/vec3.h"
 
 namespace isoz {
@@ -88,15 +87,11 @@ struct EncodeOptions {
   std::size_t brickSurfaceCells = 100000;
   // Threads coding bricks (0: all cores). The bytes do not depend on it.
   int threads = 0;
-  // An inter frame of a sequence (sequence.h, core/sequence/sequence_codec.cpp): the octree
-  // contexts also see this previous frame, and the stream is marked so
-  // (StreamHeader::interFrame). Not owned; null for a stand-alone stream.
-  const SignReference* reference = nullptr;
-  // With `reference`: the previous frame's decoded vertices, which the
-  // geometry contexts then see too (StreamHeader::geometryReference), moved
-  // by the reference's motion. Not owned; ignored without
-  // `reference` or without positions.
-  const VertexReference* vertexReference = nullptr;
+  // An inter frame of a sequence (sequence.h, core/sequence/sequence_codec.cpp):
+  // the contexts also see the previous frame (inter_reference.h), and the
+  // stream is marked so (StreamHeader::interFrame, geometryReference).
+  // Empty for a stand-alone stream.
+  InterReference inter;
 };
 
 // Encodes a complete octree. `header` supplies the metadata (transform, iso,
@@ -152,10 +147,9 @@ struct DecodeOptions {
   };
   std::optional<Box> region;
   // The previous frame, for an inter frame of a sequence (which does not
-  // decode without it). Ignored for other streams. Not owned.
-  const SignReference* reference = nullptr;
-  // Its decoded vertices, for an inter frame whose geometry refers to them.
-  const VertexReference* vertexReference = nullptr;
+  // decode without it; its geometry needs inter.vertices when the stream's
+  // geometry refers to them). Ignored for other streams.
+  InterReference inter;
 };
 
 struct Decoded {

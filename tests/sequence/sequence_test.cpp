@@ -8,6 +8,9 @@
 #include <random>
 
 #include "isoz/core/codec/surface_vertices.h"
+#include "isoz/core/reference/motion_field.h"
+#include "isoz/core/reference/sign_reference.h"
+#include "isoz/core/reference/vertex_reference.h"
 #include "isoz/sequence.h"
 #include "support/implicit_octree.h"
 #include "support/quantisation_bound.h"
@@ -271,12 +274,12 @@ TEST_CASE("block motion: found for a translated shape, and coded losslessly", "[
   encodeStream(after, h, {}, &alone);
   const SignReference ref(before, &m);
   EncodeOptions o;
-  o.reference = &ref;
+  o.inter.signs = &ref;
   const std::vector<std::uint8_t> stream = encodeStream(after, h, o, &inter);
   INFO("alone " << alone.totalBytes << " B, inter " << inter.totalBytes << " + " << bytes.size() << " B of motion");
   CHECK(inter.totalBytes + bytes.size() < alone.totalBytes);
   DecodeOptions d;
-  d.reference = &ref;
+  d.inter.signs = &ref;
   CHECK(decodeStream(stream.data(), stream.size(), d).octree == after);
   // Garbage motion is refused, never a crash.
   for (std::size_t n = 0; n < 64; ++n) {
@@ -416,7 +419,7 @@ TEST_CASE("an inter frame does not decode without its sequence", "[sequence]") {
   const Decoded first = decodeStream(withGeometry.data() + q.frames[0].offset, q.frames[0].length);
   const SignReference ref(first.octree);
   DecodeOptions o;
-  o.reference = &ref;
+  o.inter.signs = &ref;
   try {
     decodeStream(second, q.frames[1].length, o);
     FAIL("an inter frame decoded without the previous frame's vertices");
@@ -424,7 +427,7 @@ TEST_CASE("an inter frame does not decode without its sequence", "[sequence]") {
     CHECK(std::string(e.what()).find("previous frame's vertices") != std::string::npos);
   }
   const VertexReference vertices(first.octree, first.vertices, first.vertexPositions);
-  o.vertexReference = &vertices;
+  o.inter.vertices = &vertices;
   CHECK(decodeStream(second, q.frames[1].length, o).octree == g.octrees[1]);
 }
 

@@ -7,9 +7,8 @@ add_library(isoz_core STATIC
   octree/octree_build.cpp
   octree/bricks.cpp
   octree/point_signs.cpp
-  sequence/sequence_format.cpp
-  sequence/motion_field.cpp
-  sequence/vertex_reference.cpp
+  reference/motion_field.cpp
+  reference/vertex_reference.cpp
   codec/codec.cpp
   codec/encode_stream.cpp
   codec/decode_checks.cpp

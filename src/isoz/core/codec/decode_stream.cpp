@@ -80,15 +80,15 @@ Decoded decode(const std::uint8_t* data, std::size_t size, const DecodeOptions& 
       throw FormatError("corrupted stream: chunk " + std::to_string(ci + 1) + " should be " + chunkTypeName(want) +
                         " but has type " + std::to_string(int(parsed.chunks[ci].type)));
   }
-  if (features.interFrame && !options.reference)
+  if (features.interFrame && !options.inter.signs)
     throw FormatError(
         "this stream is an inter frame of a sequence: it decodes only from its .isozs file, after the "
         "frames before it");
   if (features.geometryReference && h.chunkCount != std::uint32_t(L) + 2)
     throw FormatError("corrupted stream: header: geometry coded against the previous frame, but no geometry chunks");
-  if (features.geometryReference && !options.vertexReference)
+  if (features.geometryReference && !options.inter.vertices)
     throw FormatError("this inter frame's geometry refers to the previous frame's vertices, which were not given");
-  const SignReference* reference = features.interFrame ? options.reference : nullptr;
+  const SignReference* reference = features.interFrame ? options.inter.signs : nullptr;
   out.stats.headerBytes = parsed.headerBytes;
   out.stats.totalBytes = size;
   out.stats.brickLevel = B;
@@ -211,8 +211,7 @@ Decoded decode(const std::uint8_t* data, std::size_t size, const DecodeOptions& 
       const ByteSpan normal = whole && normalTable.tableComplete ? normalTable.streams[b] : ByteSpan{};
       const ByteSpan tangent = whole && tangentTable.tableComplete ? tangentTable.streams[b] : ByteSpan{};
       const GeometryReference gref =
-          brickGeometryReference(features.geometryReference ? options.vertexReference : nullptr, h.domain, domain,
-                                 reference ? reference->motion() : nullptr);
+          brickGeometryReference(features.interFrame ? options.inter : InterReference{}, features, h.domain, domain);
       r.geometry = decodeGeometry(r.octree, features.scheme, params ? &*params : nullptr, normal, tangent, gref,
                                   geometryThreads);
       r.geometryDecoded = whole;

@@ -55,7 +55,7 @@ BrickOutput encodeBrick(const BrickSplit& split, std::size_t b, const OctreeMode
                                         ? OctreeTraversal<RangeEncoder>(mirror, &brick, options.scheme, models)
                                         : OctreeTraversal<RangeEncoder>(brick, options.scheme, models);
   t.setBrick(&split.top, split.top.depth() - depth, split.keys[b]);
-  t.setReference(options.reference, split.top.domain());
+  t.setReference(options.inter.signs, split.top.domain());
   // The residuals need only the octree and the positions: with a thread to
   // spare they are made while the octree is coded.
   parallelFor(positions ? 2 : 1, threads, [&](std::size_t task) {
@@ -75,8 +75,8 @@ void fillHeader(const Domain& domain, std::uint8_t rootCorners, int B, StreamHea
   if (geometry) chooseGeometryParams(options, std::vector<ResidualRange>());  // bad options fail before any work
   header.domain = domain;
   header.scheme = options.scheme;
-  header.interFrame = options.reference != nullptr;
-  header.geometryReference = header.interFrame && geometry && options.vertexReference != nullptr;
+  header.interFrame = options.inter.inter();
+  header.geometryReference = header.interFrame && geometry && options.inter.vertices != nullptr;
   header.rootCorners = rootCorners;
   // The surface is closed because the domain boundary is outside (a decoder
   // refuses inside signs there as corrupt); the traversal checks the rest.
@@ -167,7 +167,7 @@ std::vector<std::uint8_t> encodeSplit(const BrickSplit& split, const StreamHeade
   st.brickLevel = B;
   st.bricks = nb;
   st.levels.resize(std::size_t(L));
-  OctreeModels models(options.scheme, options.reference != nullptr);
+  OctreeModels models(options.scheme, options.inter.inter());
   SignOctree mirror(domain);
   mirror.level(0).add(OctreeCell{split.top.level(0)[0].key, header.rootCorners, CellState::Pending});
   std::vector<std::uint8_t> sharedLeaf;
@@ -175,7 +175,7 @@ std::vector<std::uint8_t> encodeSplit(const BrickSplit& split, const StreamHeade
     OctreeTraversal<RangeEncoder> top = options.verify
                                             ? OctreeTraversal<RangeEncoder>(mirror, &split.top, options.scheme, models)
                                             : OctreeTraversal<RangeEncoder>(split.top, options.scheme, models);
-    top.setReference(options.reference, domain);
+    top.setReference(options.inter.signs, domain);
     for (int l = 0; l < B; ++l)
       chunks.push_back(Chunk{ChunkType::OctreeLevel, encodeLevel(top, l, true, st.levels[std::size_t(l)])});
     RangeEncoder leafCoder;
@@ -244,8 +244,7 @@ std::vector<std::uint8_t> encodeSplit(const BrickSplit& split, const StreamHeade
     parallelFor(nb, options.threads, [&](std::size_t k) {
       const std::size_t b = order[k];
       const GeometryReference reference =
-          brickGeometryReference(features.geometryReference ? options.vertexReference : nullptr, domain,
-                                 split.bricks[b].domain(), options.reference ? options.reference->motion() : nullptr);
+          brickGeometryReference(options.inter, features, domain, split.bricks[b].domain());
       std::vector<Vec3> cut;
       const GeometryResiduals residuals = geometryResiduals(split.bricks[b], positionsOf(b, cut));
       std::vector<Vec3>().swap(cut);

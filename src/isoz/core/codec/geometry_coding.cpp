@@ -9,6 +9,7 @@
 #include "isoz/core/codec/surface_vertices.h"
 #include "isoz/core/entropy/range_coder.h"
 #include "isoz/core/octree/bricks.h"
+#include "isoz/core/reference/sign_reference.h"
 #include "isoz/core/util/parallel_for.h"
 
 namespace isoz {
@@ -99,10 +100,11 @@ float floatAbove(double v) {
 
 }  // namespace
 
-GeometryReference brickGeometryReference(const VertexReference* frame, const Domain& whole, const Domain& brick,
-                                         const MotionField* motion) {
+GeometryReference brickGeometryReference(const InterReference& inter, const FormatFeatures& features,
+                                         const Domain& whole, const Domain& brick) {
   GeometryReference r;
-  r.motion = motion;
+  r.motion = inter.signs ? inter.signs->motion() : nullptr;
+  const VertexReference* frame = features.geometryReference ? inter.vertices : nullptr;
   if (!frame) return r;
   const Vec3 o = brickOffset(whole, brick);
   r.frame = frame;

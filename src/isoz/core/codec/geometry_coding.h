@@ -11,8 +11,8 @@
 #include "isoz/codec.h"
 #include "isoz/core/codec/geometry_params.h"
 #include "isoz/core/format/substreams.h"
-#include "isoz/core/sequence/motion_field.h"
-#include "isoz/core/sequence/vertex_reference.h"
+#include "isoz/core/reference/motion_field.h"
+#include "isoz/core/reference/vertex_reference.h"
 
 namespace isoz {
 
@@ -47,9 +47,12 @@ struct GeometryReference {
   Vec3 offset{0, 0, 0};
   const MotionField* motion = nullptr;
 };
-// The reference of the brick `brick` of a stream over `whole` (none without `frame`).
-GeometryReference brickGeometryReference(const VertexReference* frame, const Domain& whole, const Domain& brick,
-                                         const MotionField* motion = nullptr);
+// The reference of the brick `brick` of a stream over `whole`, the same rule
+// in both directions: the previous frame's vertices when the stream's
+// geometry refers to them (features.geometryReference), moved by the sign
+// reference's motion; none for a stand-alone stream.
+GeometryReference brickGeometryReference(const InterReference& inter, const FormatFeatures& features,
+                                         const Domain& whole, const Domain& brick);
 
 struct GeometryStreams {
   std::vector<std::uint8_t> normal;   // normal bins

@@ -44,7 +44,7 @@
 #include "isoz/core/entropy/logistic_mixer.h"
 #include "isoz/core/format/byte_io.h"
 #include "isoz/core/octree/sign_octree.h"
-#include "isoz/core/sequence/sign_reference.h"
+#include "isoz/core/reference/sign_reference.h"
 #include "isoz/core/util/sparse_bit_grid.h"
 
 namespace isoz {

@@ -1,7 +1,7 @@
 // A surface vertex of a sign octree's finest level: one sheet of a unit cell
 // whose corners disagree (cell_sheets.h). The codec codes their positions in
 // the order of surfaceVertices (core/codec/surface_vertices.h); inter frames
-// (core/sequence/vertex_reference.h) and vertex placement name them so too.
+// (core/reference/vertex_reference.h) and vertex placement name them so too.
 #pragma once
 
 #include <cstdint>

@@ -1,5 +1,6 @@
 # isoz_sequence: time sequences (.isozs), frames coded against the previous one. Standard C++ only.
 add_library(isoz_sequence STATIC
+  sequence_format.cpp
   sequence_codec.cpp
 )
 target_link_libraries(isoz_sequence PUBLIC isoz_dc)

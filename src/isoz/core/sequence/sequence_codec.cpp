@@ -8,6 +8,9 @@
 #include "isoz/sequence.h"
 
 #include "isoz/core/codec/surface_vertices.h"
+#include "isoz/core/reference/motion_field.h"
+#include "isoz/core/reference/sign_reference.h"
+#include "isoz/core/reference/vertex_reference.h"
 
 namespace isoz {
 
@@ -18,7 +21,7 @@ SequenceEncoder::SequenceEncoder(std::uint32_t frameCount, const EncodeOptions& 
       sequence_(sequence) {
   if (frameCount == 0) throw std::invalid_argument("a sequence needs at least one frame");
   if (sequence.keyInterval < 1) throw std::invalid_argument("the key frame interval must be at least 1");
-  options_.reference = nullptr;
+  options_.inter = {};
 }
 
 SequenceFrameStats SequenceEncoder::add(SignOctree octree, const StreamHeader& header,
@@ -42,8 +45,8 @@ SequenceFrameStats SequenceEncoder::add(SignOctree octree, const StreamHeader& h
   VertexReference vertices;
   if (referToVertices) vertices = VertexReference(previous_, surfaceVertices(previous_), previousPositions_);
   EncodeOptions o = options_;
-  o.reference = out.key ? nullptr : &*reference;
-  o.vertexReference = referToVertices ? &vertices : nullptr;
+  o.inter.signs = out.key ? nullptr : &*reference;
+  o.inter.vertices = referToVertices ? &vertices : nullptr;
   bool usesVertices = referToVertices;  // the frame's geometry refers to the previous frame's vertices
   std::vector<Vec3> decoded;
   const bool wantDecoded = decodedPositions || (geometry && sequence_.geometryReference);
@@ -57,8 +60,8 @@ SequenceFrameStats SequenceEncoder::add(SignOctree octree, const StreamHeader& h
     // (no vertex reference), compare the octrees, and code the geometry again
     // only for a frame that goes alone; else compare the whole streams.
     StreamStats alone;
-    o.reference = nullptr;
-    o.vertexReference = nullptr;
+    o.inter.signs = nullptr;
+    o.inter.vertices = nullptr;
     const bool whole = referToVertices;
     std::vector<Vec3> decodedAlone;
     std::vector<std::uint8_t> key = encodeStream(octree, header, o, &alone, whole ? vertexPositions : nullptr,
@@ -70,7 +73,7 @@ SequenceFrameStats SequenceEncoder::add(SignOctree octree, const StreamHeader& h
     const std::size_t plain =
         whole ? stream.size() - out.stream.geometryChunkBytes + alone.geometryChunkBytes + motionBytes.size() : inter;
     if (whole && plain < inter && plain < key.size()) {
-      o.reference = &*reference;
+      o.inter.signs = &*reference;
       stream = encodeStream(octree, header, o, &out.stream, vertexPositions, wantDecoded ? &decoded : nullptr);
       usesVertices = false;
     } else if (key.size() <= inter) {
@@ -98,7 +101,7 @@ SequenceDecoder::SequenceDecoder(const std::uint8_t* data, std::size_t size, con
     : data_(data), options_(options), parsed_(parseSequence(data, size, options.allowPrefix)) {
   if (options.region) throw std::invalid_argument("a sequence decodes whole frames (no region)");
   if (options.maxBytes < size) throw std::invalid_argument("a sequence decodes whole frames (no byte budget)");
-  options_.reference = nullptr;
+  options_.inter = {};
 }
 
 std::size_t SequenceDecoder::keyFrameOf(std::size_t k) const {
@@ -129,13 +132,13 @@ const DecodedSurface& SequenceDecoder::frame(std::size_t k) {
         const StreamHeader header = parseStreamHeader(data_ + v.offset, v.available);
         if (v.motionLength > 0) motion = decodeMotion(data_ + v.motionOffset, v.motionLength, header.domain);
         reference.emplace(surface_.decoded.octree, &motion);
-        o.reference = &*reference;
+        o.inter.signs = &*reference;
         if (header.geometryReference) {
           const Decoded& p = surface_.decoded;
           if (p.vertexPositions.size() != p.vertices.size() || !p.complete)
             throw FormatError("an inter frame's geometry refers to vertices the frame before it lacks");
           vertices = VertexReference(p.octree, p.vertices, p.vertexPositions);
-          o.vertexReference = &vertices;
+          o.inter.vertices = &vertices;
         }
       }
       next = decodeSurface(data_ + v.offset, v.available, o);

@@ -13,7 +13,7 @@
 
 #include "isoz/core/octree/point_signs.h"
 #include "isoz/core/octree/sign_octree.h"
-#include "isoz/core/sequence/motion_field.h"
+#include "isoz/core/reference/motion_field.h"
 
 namespace isoz {
 

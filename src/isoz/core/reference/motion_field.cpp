@@ -1,4 +1,4 @@
-#include "isoz/core/sequence/motion_field.h"
+#include "isoz/core/reference/motion_field.h"
 
 #include <algorithm>
 #include <cstdlib>
@@ -7,7 +7,7 @@
 #include "isoz/core/entropy/bit_model.h"
 #include "isoz/core/entropy/range_coder.h"
 #include "isoz/core/format/byte_io.h"
-#include "isoz/core/sequence/sign_reference.h"
+#include "isoz/core/reference/sign_reference.h"
 #include "isoz/core/util/parallel_for.h"
 
 namespace isoz {

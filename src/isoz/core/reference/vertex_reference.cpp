@@ -1,4 +1,4 @@
-#include "isoz/core/sequence/vertex_reference.h"
+#include "isoz/core/reference/vertex_reference.h"
 
 #include <stdexcept>
 

@@ -1,0 +1,25 @@
+// What an inter frame of a sequence is coded against: one value in the
+// encoder's and decoder's options instead of loose pointers.
+//
+// Both parts describe the previous frame as the decoder has it (the octree
+// is lossless; the vertices are the previous frame's *decoded* positions),
+// so encoder and decoder see the same contexts. Neither is owned.
+#pragma once
+
+namespace isoz {
+
+class SignReference;    // sign_reference.h: the previous frame's signs, moved by its motion field
+class VertexReference;  // vertex_reference.h: the previous frame's decoded vertices
+
+struct InterReference {
+  // The previous frame's signs: set for an inter frame (its octree contexts
+  // see them); null for a stand-alone stream or a key frame.
+  const SignReference* signs = nullptr;
+  // Its decoded vertices, which the geometry contexts then see too (the
+  // stream's geometry-reference bit). Ignored without `signs`.
+  const VertexReference* vertices = nullptr;
+
+  bool inter() const { return signs != nullptr; }
+};
+
+}  // namespace isoz
