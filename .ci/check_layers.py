@@ -11,6 +11,9 @@ KNOWN_DEBT lists the includes that break the layering (none today): each is
 allowed, printed, and meant to go. A new break fails, and so does a listed
 one that no longer occurs.
 
+It also runs .ci/check_module_table.py: docs/ARCHITECTURE.md's "Libraries"
+table must name every library CMake builds, with the folders of LAYERS.
+
 Usage: .ci/check_layers.py [REPO]   (exit 1 on a violation)
 """
 import os
@@ -140,6 +143,10 @@ def main():
                             errors.append(f"{rel}: layer {layer} may not include {inc} (layer {target})")
     for layer, inc in sorted(KNOWN_DEBT - seen_debt):
         errors.append(f"KNOWN_DEBT lists {layer} -> {inc}, which no longer occurs: remove it from the table")
+    # The module table of docs/ARCHITECTURE.md against CMake and the folders of LAYERS.
+    sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+    import check_module_table
+    errors += check_module_table.check(repo, SRC_LAYERS)
     for d in debt:
         print(f"check_layers: known debt: {d}")
     for e in errors:
