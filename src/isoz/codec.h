@@ -68,15 +68,15 @@ struct EncodeOptions {
   // Rate-distortion optimised bins (the isoz scheme only): a residual takes a
   // bin next to its nearest when that saves more bits than lambda x the added
   // squared error in bin widths; 0 keeps the nearest bin. A tangent error
-  // slides along the surface, so the tangents gain (lambda 16: 2.4% less rate
-  // at equal RMS on CT scans; 4 and 32 gain less) and the normals do not
-  // (docs/notes/2026-12-benchmark-rounds.md, "Mixed geometry"). With it, a tangent residual is
-  // within 3 x the tangent error (the nearest bin's neighbour at most).
+  // slides along the surface, so the tangents gain and the normals do not;
+  // 16 is the best lambda of a sweep (docs/notes/2026-12-24-figures-from-comments.md).
+  // With it, a tangent residual is within 3 x the tangent error (the nearest
+  // bin's neighbour at most).
   double rdoNormal = 0;
   double rdoTangent = 16;
   // Rebuild the octree as the decoder will while encoding, and compare it with
-  // the input (throws std::logic_error on a mismatch). Costs about a third of
-  // the encoding time; the tests check the same by decoding.
+  // the input (throws std::logic_error on a mismatch). Costs a decode's octree
+  // rebuild on top of the encode; the tests check the same by decoding.
   bool verify = false;
   // Brick level B: -1 chooses it from the surface, the finest
   // level whose refined cells hold >= brickSurfaceCells unit surface cells
@@ -111,7 +111,8 @@ std::vector<std::uint8_t> encodeStream(SignOctree&& octree, StreamHeader header,
                                        std::vector<Vec3>* decodedPositions = nullptr);
 // The same bytes, consuming the octree and the vertex positions (both left
 // empty): the positions are given back as soon as they are split into the
-// bricks, about a sixth of the peak at 2048^3.
+// bricks, which lowers the peak of a large encode
+// (docs/notes/2026-12-24-figures-from-comments.md).
 std::vector<std::uint8_t> encodeStream(SignOctree&& octree, StreamHeader header, const EncodeOptions& options,
                                        StreamStats* stats, std::vector<Vec3>&& vertexPositions);
 struct BrickSplit;  // isoz/core/octree/bricks.h
@@ -132,9 +133,10 @@ struct DecodeOptions {
   // Bounds against hostile streams (decode_budget.h): past one, decoding
   // stops with a LimitError before it allocates, whatever the stream claims.
   // maxVertices: mesh vertices of the finest level (the default, 2^26 = 67 M,
-  // is 3.5x the 2048^3 sphere level set; a decode needs up to about 330 bytes a
-  // vertex). maxCells: octree cells over all levels; 0 is 8 x maxVertices
-  // (real surfaces have 2.1 to 2.7 cells a vertex).
+  // leaves room above the largest surface of the shared data, the 2048^3
+  // sphere level set). maxCells: octree cells over all levels; 0 is 8 x
+  // maxVertices, well above what real surfaces have
+  // (docs/notes/2026-12-24-figures-from-comments.md).
   std::size_t maxVertices = std::size_t(1) << 26;
   std::size_t maxCells = 0;
   // Threads decoding bricks (0: all cores). The result does not depend on it.

@@ -38,7 +38,8 @@ enum class InputKind { Auto, Vdb, Raw, Mesh };
 // first reads the grid in a child process (POSIX fork) held to them, and reads
 // it itself only after the child succeeded; a file that breaks a limit, or
 // crashes OpenVDB, is one InputError. The cost is a second read of the file
-// (OpenVDB reads ~200 MB/s). Not on platforms without fork.
+// (docs/notes/2026-12-24-figures-from-comments.md).
+// Not on platforms without fork.
 struct VdbReadLimits {
   std::uint64_t memoryBytes = 0;  // address space the read may add; 0: 1 GiB + 32 x the file size
   double cpuSeconds = 0;          // CPU time of the read; 0: 2 s + 1 s per whole 10 MB of file

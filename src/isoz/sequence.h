@@ -47,8 +47,8 @@ struct SequenceOptions {
   // Block motion (motion_field.h): send per block the displacement that
   // aligns the previous frame with this one; the signs' and the vertices'
   // references both move by it. Off: they look at the same point of the
-  // previous frame, and no motion is sent (docs/notes/2026-12-benchmark-rounds.md, "Sequences":
-  // motion saves 3-8% on the shared sequences).
+  // previous frame, and no motion is sent (motion pays on the shared
+  // sequences: docs/RESULTS.md, "Time sequences").
   bool motion = true;
   int motionBlockLog2 = -1;  // -1: motionBlockLog2(L)
   // Code each inter frame also alone, and keep the smaller (then it is a key

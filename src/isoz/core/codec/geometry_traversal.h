@@ -171,7 +171,8 @@ struct AxisQuantizer {
   // (floor(position) clamped, without the floor: below 0 and NaN give 0,
   // at or above `bins` the last bin, and in between truncation is floor. The
   // same bins as std::floor, which is a library call on baseline x86-64 and
-  // was a sixth of the tangent contexts' time.)
+  // a large share of the tangent contexts' time:
+  // docs/notes/2026-12-24-figures-from-comments.md.)
   int binAt(double position) const { return !(position >= 0) ? 0 : (position >= bins ? bins - 1 : int(position)); }
 };
 
@@ -594,7 +595,8 @@ class GeometryTraversal {
     return cost;
   }
   // -log2(p / 2^16) for a probability in units of 2^-16, from a table of
-  // 4,096 steps: std::log2 per digit made the optimised encode half again slower.
+  // 4,096 steps: std::log2 per digit slowed the optimised encode
+  // (docs/notes/2026-12-24-figures-from-comments.md).
   static double bitCost(std::uint32_t p16) {
     static const std::array<float, 4097> table = [] {
       std::array<float, 4097> t{};

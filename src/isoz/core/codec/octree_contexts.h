@@ -100,10 +100,9 @@ inline std::size_t signContext(ContextScheme s, const ChildGrid& g, int ch, int 
 // disagree with the reference there, and the level (0..3 from the bottom);
 // the mixer's weight set is that level, the reference's sign and whether it
 // is locally right (every known corner agrees, one at least is known).
-// Measured (docs/notes/2026-12-benchmark-rounds.md, "Sequences"): the intra context split 4
-// ways by the reference (an early trial) kept the intra statistics diluted and
-// gave 0.96-0.97 of intra on Enright and the rigid motion; mixing gives
-// 0.82-0.83, and 0.49 on the morph.
+// Mixed, not split: the intra context split 4 ways by the reference (an early
+// trial) diluted the intra statistics and gained far less than mixing
+// (docs/notes/2026-12-24-figures-from-comments.md).
 constexpr std::size_t kReferenceSignContexts = 2 * 8 * 8 * 4;
 constexpr std::size_t kReferenceSignMixerSets = 4 * 4;
 struct ReferenceSignContext {

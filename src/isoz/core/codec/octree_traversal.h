@@ -26,7 +26,7 @@
 // so bricks decode independently of each other.
 //
 // Inter frames (sequences): with a reference (the previous frame,
-// sequence/sign_reference.h), every context also holds what the reference
+// reference/sign_reference.h), every context also holds what the reference
 // says: its sign at the point coded and whether it agrees with the corners
 // known around it (signs), or whether it differs from the cell's sign inside
 // the cell (leaf bits). The reference is in index space, so a

@@ -107,7 +107,8 @@ class BitModelTable {
   // The n models i, i+1, ..., i+n-1 for writing, contiguous: n must be a
   // power of two <= kBlock and i a multiple of n, so they share one block.
   // Inline, with the check's throw out of line: the geometry passes ask for
-  // 3-6 groups a vertex, and the call was 3% of a decode.
+  // 3-6 groups a vertex, so the call shows in a decode's profile
+  // (docs/notes/2026-12-24-figures-from-comments.md).
   __attribute__((always_inline)) BitModel* group(std::size_t i, std::size_t n) {
     if (__builtin_expect(n == 0 || n > kBlock || (n & (n - 1)) != 0 || (i & (n - 1)) != 0 || i + n > n_, 0))
       notAGroup();

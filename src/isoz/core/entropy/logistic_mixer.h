@@ -68,7 +68,8 @@ class LogisticMixer {
   // its models). Inlined always, one function: the inputs and the mixed
   // probability stay in registers through the coding loop of mixed
   // geometry, where each bit's node depends on the last bit (a mix() and an
-  // update() through members took a sixth longer to decode bonsai).
+  // update() through members were slower:
+  // docs/notes/2026-12-24-figures-from-comments.md).
   template <class CodeBit>
   __attribute__((always_inline)) int mixAndUpdate(std::size_t set, const std::array<const BitModel*, N>& models,
                                                   CodeBit&& codeBit) {

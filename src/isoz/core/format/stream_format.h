@@ -53,10 +53,10 @@ struct StreamHeader {
   Domain domain;
   ContextScheme scheme = ContextScheme::Isoz;
   // An inter frame of a sequence: its octree contexts also see the previous
-  // frame (sequence/sign_reference.h), without which it does not decode.
+  // frame (reference/sign_reference.h), without which it does not decode.
   bool interFrame = false;
   // ... and its geometry contexts see the previous frame's decoded vertices
-  // (sequence/vertex_reference.h). Only with interFrame.
+  // (reference/vertex_reference.h). Only with interFrame.
   bool geometryReference = false;
   Inside inside = Inside::Below;
   double iso = 0.0;

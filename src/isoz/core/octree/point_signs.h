@@ -2,7 +2,8 @@
 //
 // SignOctree::pointSign descends the octree with a hash look-up per level;
 // an inter frame asks the previous frame's sign at up to 27 points for every
-// cell it codes, and that descent was a quarter of a sequence's decode time.
+// cell it codes, and that descent dominated a sequence's decode
+// (docs/notes/2026-12-24-figures-from-comments.md).
 //
 // Each point's sign is that of the deepest non-refined cell holding it in its
 // half-open extent [origin, origin + size)^3: a leaf's corners all agree

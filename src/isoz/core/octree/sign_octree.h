@@ -84,7 +84,8 @@ class OctreeLevel {
  private:
   // The key index, built by the first find(): the codecs walk levels in
   // order and never look a cell up by key, so a decode does not pay for an
-  // index (it was 13% of a bonsai decode: the table and its page faults).
+  // index (the table and its page faults:
+  // docs/notes/2026-12-24-figures-from-comments.md).
   // Safe to call from several threads at once (bricks share the top levels).
   const FlatMap<std::uint32_t>& index() const {
     if (const FlatMap<std::uint32_t>* index = index_.load(std::memory_order_acquire)) return *index;

@@ -1,8 +1,9 @@
 // Sorting 64-bit codes by their low bits: LSD radix sort, 11 bits a pass.
 //
-// The octree builder sorts the Morton codes of every surface cell (18.8 M at
-// 2048^3); only the low 3 L bits are ever set, so three or four passes over
-// the array replace std::sort's ~24 (about 6x less time there).
+// The octree builder sorts the Morton codes of every surface cell (millions
+// at scale); only the low 3 L bits are ever set, so three or four passes over
+// the array replace std::sort's ~log2 n
+// (docs/notes/2026-12-24-figures-from-comments.md).
 #pragma once
 
 #include <array>

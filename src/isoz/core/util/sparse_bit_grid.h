@@ -5,8 +5,8 @@
 // memory follows the set's boundary, not the volume (a child wholly in or
 // wholly out of the set is one code, not a node). The sequence coder asks the
 // previous frame's signs, and which cells held its vertices, at every cell it
-// codes; an octree descent with a hash look-up per level was a quarter of its
-// decode time.
+// codes; an octree descent with a hash look-up per level dominated its decode
+// (docs/notes/2026-12-24-figures-from-comments.md).
 //
 // SparseBitPlanes<P> holds P sets over one tree (P bits a point, as OpenVDB's
 // value and active masks share a leaf): the octree traversal asks two sets at
