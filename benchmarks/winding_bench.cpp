@@ -1,5 +1,5 @@
 // The winding-number sign pass against the meshToVolume it follows
-// (README.md, "Meshes of any quality"): on an open scan at a resolution, the
+// (docs/USAGE.md, "Meshes of any quality"): on an open scan at a resolution, the
 // time of OpenVDB's unsigned band, of the tree build and of the sign pass,
 // and the winding-number queries per second. Also meshToLevelSet's time, the
 // closed-mesh path, for reference.

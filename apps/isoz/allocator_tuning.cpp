@@ -10,7 +10,7 @@
 // decode that was a fifth of the process time; with blocks up to 64 MiB
 // served from the heap and up to 256 MiB kept free at its top, the faults
 // fall from about 9,000 to 5,000 and the decode takes 0.87x the time (paired
-// whole-process runs, benchmarks/README.md, "Allocator"). Peak memory grows by
+// whole-process runs, docs/notes/2026-12-benchmark-rounds.md, "Allocator"). Peak memory grows by
 // at most the memory kept free, and by about 1 MB on bonsai.
 //
 // Only the executable does it, before main: the library (and Python, and a

@@ -11,7 +11,7 @@
 //   GLIBC_TUNABLES=glibc.malloc.hugetlb=1, a setting read only when a
 //   process starts; so the executable runs itself again with it once.
 //   Bonsai's one-core decode then takes 0.85x the time and the 2048^3
-//   sphere's .vdb loads in 2.9 s instead of 4.5 (benchmarks/README.md,
+//   sphere's .vdb loads in 2.9 s instead of 4.5 (docs/notes/2026-12-benchmark-rounds.md,
 //   "Allocator"). ISOZ_NO_HUGE_PAGES=1, or a hugetlb tunable of the user's
 //   own, keeps the process as it was started; so does running under
 //   valgrind.

@@ -1,6 +1,6 @@
 // Test support: how far a decoded vertex may be from the encoder's INPUT
-// position, derived from the quantiser alone (docs/FORMAT.md, "Geometry
-// parameters"), so that a test compares the decoder with the input and not
+// position, derived from the quantiser alone (docs/FORMAT.md, "The geometry
+// streams"), so that a test compares the decoder with the input and not
 // with the encoder's own reconstruction (a bug both share would pass that).
 //
 // With expert bins (EncodeOptions::normalError == 0) an axis's residuals span

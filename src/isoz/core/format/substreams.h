@@ -1,6 +1,6 @@
 // Brick substreams: a chunk payload that holds one byte string per brick.
 //
-// Layout (docs/FORMAT.md, "Brick chunks"): varint `sharedLength`, the shared
+// Layout (docs/FORMAT.md, "Brick tables"): varint `sharedLength`, the shared
 // bytes, varint `count`, `count` varint lengths, then the substreams back to
 // back. The table comes first so that a reader can find any brick's bytes
 // without reading the others (parallel decoding, regions of interest).
