@@ -11,8 +11,9 @@
 //     grown by one voxel (so every point closer than 1 to a triangle gets
 //     the exact distance, and each point's nearest triangle so far);
 //  2. expansion, layer by layer: in pass r (r = 1 .. ceil(halfWidth)) each
-//     point not yet settled with a neighbour settled before the pass tries
-//     those neighbours' nearest triangles (nearest bound first), then walks:
+//     point not yet settled with a neighbour settled in pass r - 1 (0: step
+//     1) tries those neighbours' nearest triangles (nearest bound first;
+//     earlier neighbours' were tried in an earlier pass), then walks:
 //     while the closest point on its best triangle is on an edge or a
 //     vertex, it tries the triangles around that feature (a neighbour's
 //     nearest triangle holds the neighbour's foot, up to a voxel and a half
@@ -22,6 +23,10 @@
 //     distance is exact unless the walk stops on another local minimum (2.5%
 //     of the points on a sphere of radius 6 voxels, by 0.04 voxels at worst:
 //     tests/input/level_set_band_test.cpp). Each point is worked on once.
+// Both steps dismiss a triangle without its exact distance when a lower
+// bound (its plane, and the disc about its centroid that holds it) is no
+// better than the point's best so far: about half the exact distances of
+// before, with the same result.
 // Triangles are bucketed by the block of their box centre. Step 1 takes the
 // blocks in 27 phases by block coordinates mod 3, the blocks of a phase in
 // parallel: a block's triangles write only it and its neighbours, which no
