@@ -7,8 +7,10 @@
 # /usr/bin/time, and the CPU ratio this / base. On a loaded machine compare
 # CPU and the paired ratios, not wall times.
 #
-#   benchmarks/vdb_output.sh BASE_BUILD [BUILD] [INPUT.vdb] [REPEATS]
+#   benchmarks/vdb_output.sh BASE_BUILD [BUILD] [INPUT.vdb] [REPEATS] [THREADS]
 #
+# THREADS: the thread counts to run, quoted ("1 2", the default; "2" for the
+# 2048^3 sphere, whose one-thread runs take minutes).
 # INPUT.vdb defaults to benchmarks/out/scale/dragon1024.vdb (benchmarks/scale.sh
 # makes it); it is encoded once with this build (benchmarks/out/vdb_output/).
 # One thread = the process pinned to one core (taskset -c 0).
@@ -16,11 +18,12 @@
 set -euo pipefail
 here="$(cd "$(dirname "$0")" && pwd)"
 repo="$(dirname "$here")"
-[ $# -ge 1 ] || { sed -n '2,16p' "$0" >&2; exit 2; }
+[ $# -ge 1 ] || { sed -n '2,19p' "$0" >&2; exit 2; }
 base="$1"
 build="${2:-$repo/build}"
 input="${3:-$here/out/scale/dragon1024.vdb}"
 repeats="${4:-2}"
+threadCounts="${5:-1 2}"
 for t in "$base/apps/isoz/isoz" "$build/apps/isoz/isoz" "$build/benchmarks/isoz_bench_vdb_mesh"; do
   [ -x "$t" ] || { echo "vdb_output.sh: $t not built" >&2; exit 2; }
 done
@@ -47,7 +50,7 @@ run() {
 }
 
 echo "== $name: $(stat -L -c %s "$input") B .vdb, $(stat -c %s "$stream") B .isoz; load average $(cut -d' ' -f1-3 /proc/loadavg)"
-for threads in 1 2; do
+for threads in $threadCounts; do
   for ((k = 1; k <= repeats; ++k)); do
     run "OpenVDB reads the .vdb" "$threads" "$build/benchmarks/isoz_bench_vdb_mesh" read "$input"
     run "base decode -> .vdb" "$threads" "$base/apps/isoz/isoz" decode "$stream" -o "$out/base.vdb" --threads "$threads" -q

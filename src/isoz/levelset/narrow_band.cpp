@@ -28,7 +28,6 @@ struct V3 {
 };
 V3 operator-(const V3& a, const V3& b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
 V3 operator*(const V3& a, double s) { return {a.x * s, a.y * s, a.z * s}; }
-V3 operator+(const V3& a, const V3& b) { return {a.x + b.x, a.y + b.y, a.z + b.z}; }
 double dot(const V3& a, const V3& b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
 
 // Squared distance from p to the point `from` - t `along` of an edge, with
@@ -115,42 +114,18 @@ std::array<std::int64_t, 3> blockCoords(std::uint64_t key) {
           std::int64_t(compactBits3(key >> 2)) - kBias};
 }
 
-// 64 bytes (a cache line), kept in bucket order: step 2 reads the
-// triangles of a block's neighbourhood, and with the mesh's order and 144
-// bytes a triangle its loads were a third of the time.
+// 48 bytes, kept in bucket order: step 2 reads the triangles of a block's
+// neighbourhood, and with the mesh's order and 144 bytes a triangle its
+// loads were a third of the time.
 struct Triangle {
   std::array<float, 3> a, b, c;
   std::array<float, 3> n;  // unit normal (zero when degenerate): |n . (p - a)| bounds the distance from below
-  std::array<float, 3> m;  // centroid
-  float r;                 // radius about m that holds the triangle, with a margin for rounding (boundSquared)
   V3 A() const { return {a[0], a[1], a[2]}; }
   V3 B() const { return {b[0], b[1], b[2]}; }
   V3 C() const { return {c[0], c[1], c[2]}; }
   V3 lo() const { return {std::min({a[0], b[0], c[0]}), std::min({a[1], b[1], c[1]}), std::min({a[2], b[2], c[2]})}; }
   V3 hi() const { return {std::max({a[0], b[0], c[0]}), std::max({a[1], b[1], c[1]}), std::max({a[2], b[2], c[2]})}; }
 };
-
-// What boundSquared gives away for the rounding of the stored normal,
-// centroid and radius (voxels): far more than float rounding at the
-// coordinates this method takes, far less than a distance that matters.
-constexpr double kBoundMargin = 1e-4;
-
-// A lower bound on the squared distance from p to U, given h = n . (p - a):
-// U lies in its plane, within the disc of radius r about its centroid m, so
-// the distance is at least |h| across the plane and (rho - r) along it, rho
-// being the distance in the plane from p's projection to m. The plane
-// alone (h^2) prunes little where the surface is smooth, since the
-// triangles around a point's foot share nearly one plane; the disc tells
-// them apart, so most candidates are dismissed without the exact distance.
-// A degenerate triangle (n = 0) gets the bound of its ball about m.
-inline double boundSquared(const V3& p, const Triangle& U, double h) {
-  const V3 q{p.x - U.m[0], p.y - U.m[1], p.z - U.m[2]};
-  const double hm = U.n[0] * q.x + U.n[1] * q.y + U.n[2] * q.z;
-  const double rho2 = dot(q, q) - hm * hm;
-  const double along = rho2 > 0 ? std::sqrt(rho2) - U.r : 0;
-  const double across = std::fabs(h) - kBoundMargin;
-  return (across > 0 ? across * across : 0) + (along > 0 ? along * along : 0);
-}
 
 class BandBuilder {
  public:
@@ -190,12 +165,6 @@ class BandBuilder {
     const double len = std::sqrt(dot(cr, cr));
     const V3 n = len > 1e-12 ? cr * (1.0 / len) : V3{0, 0, 0};
     T.n = {float(n.x), float(n.y), float(n.z)};
-    const V3 m = (T.A() + T.B() + T.C()) * (1.0 / 3.0);
-    T.m = {float(m.x), float(m.y), float(m.z)};
-    const V3 M{T.m[0], T.m[1], T.m[2]};
-    const V3 ma = T.A() - M, mb = T.B() - M, mc = T.C() - M;
-    const double r = std::sqrt(std::max({dot(ma, ma), dot(mb, mb), dot(mc, mc)}));
-    T.r = float(r * (1 + 1e-6) + kBoundMargin);
     return T;
   }
 
@@ -412,7 +381,7 @@ class BandBuilder {
                 std::size_t(nb) * NarrowBand::kBlockPoints + std::size_t((x & 7) + 8 * (y & 7) + 64 * (z & 7));
             // The plane's distance bounds the triangle's from below: no better than what the point has.
             const double have = dist_[k];
-            if (h * h > have * have || boundSquared(p, T, h) > have * have) continue;
+            if (h * h > have * have) continue;
             const double d = std::sqrt(distanceSquared(p, A, Bv, Cv));
             if (d < w) improve(dist_[k], nearest_[k], float(d), t);
           }
@@ -449,7 +418,7 @@ class BandBuilder {
     const Triangle& U = tri_[u];
     const V3 A = U.A();
     const double h = U.n[0] * (p.x - A.x) + U.n[1] * (p.y - A.y) + U.n[2] * (p.z - A.z);
-    if (h * h > best || boundSquared(p, U, h) > best) return;
+    if (h * h > best) return;
     unsigned f;
     const double d2 = distanceSquaredFeature(p, A, U.B(), U.C(), f);
     if (d2 < best || (d2 == best && u < t)) best = d2, t = u, feature = f;
@@ -488,7 +457,8 @@ class BandBuilder {
   // settled earlier are left out: they were this point's candidates in an
   // earlier pass already, and none came within halfWidth (or the point
   // would be settled), so they cannot now (same result; on the dragon at
-  // 1024, 145 M candidates tried instead of 157 M).
+  // 1024, 145 M candidates tried instead of 157 M, for no CPU time that
+  // paired runs could tell apart). A neighbour n's triangle is no nearer
   // to the point p than d(n) - |p - n|, so the search stops once that
   // cannot beat the best so far (or halfWidth).
   void layerPass(std::size_t b, Padded& pad, std::uint8_t round) {

@@ -23,10 +23,6 @@
 //     distance is exact unless the walk stops on another local minimum (2.5%
 //     of the points on a sphere of radius 6 voxels, by 0.04 voxels at worst:
 //     tests/input/level_set_band_test.cpp). Each point is worked on once.
-// Both steps dismiss a triangle without its exact distance when a lower
-// bound (its plane, and the disc about its centroid that holds it) is no
-// better than the point's best so far: about half the exact distances of
-// before, with the same result.
 // Triangles are bucketed by the block of their box centre. Step 1 takes the
 // blocks in 27 phases by block coordinates mod 3, the blocks of a phase in
 // parallel: a block's triangles write only it and its neighbours, which no
