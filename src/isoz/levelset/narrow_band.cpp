@@ -452,8 +452,13 @@ class BandBuilder {
   std::uint8_t layerOf(std::size_t k) const { return __atomic_load_n(&layer_[k], __ATOMIC_RELAXED); }
 
   // Step 2's pass `round` in block b: each point not yet settled that has a
-  // neighbour settled before this pass tries those neighbours' nearest
-  // triangles, nearest bound first. A neighbour n's triangle is no nearer
+  // neighbour settled in the pass before (round - 1; 0 is step 1) tries
+  // those neighbours' nearest triangles, nearest bound first. Neighbours
+  // settled earlier are left out: they were this point's candidates in an
+  // earlier pass already, and none came within halfWidth (or the point
+  // would be settled), so they cannot now (same result; on the dragon at
+  // 1024, 145 M candidates tried instead of 157 M, for no CPU time that
+  // paired runs could tell apart). A neighbour n's triangle is no nearer
   // to the point p than d(n) - |p - n|, so the search stops once that
   // cannot beat the best so far (or halfWidth).
   void layerPass(std::size_t b, Padded& pad, std::uint8_t round) {
@@ -479,7 +484,7 @@ class BandBuilder {
             for (int y = y0; y <= y1; ++y)
               for (int x = x0; x <= x1; ++x) {
                 const std::size_t src = src0 + std::size_t(x + 8 * y + 64 * z);
-                if (layerOf(src) >= round) continue;  // settled in this pass or not yet
+                if (layerOf(src) != round - 1) continue;  // only the last pass's points bring new candidates
                 const std::size_t dst = std::size_t((x + 1 + 8 * dx) + 10 * (y + 1 + 8 * dy) + 100 * (z + 1 + 8 * dz));
                 pad.nearest[dst] = nearest_[src];
                 pad.dist[dst] = dist_[src];

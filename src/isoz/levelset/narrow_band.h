@@ -11,8 +11,9 @@
 //     grown by one voxel (so every point closer than 1 to a triangle gets
 //     the exact distance, and each point's nearest triangle so far);
 //  2. expansion, layer by layer: in pass r (r = 1 .. ceil(halfWidth)) each
-//     point not yet settled with a neighbour settled before the pass tries
-//     those neighbours' nearest triangles (nearest bound first), then walks:
+//     point not yet settled with a neighbour settled in pass r - 1 (0: step
+//     1) tries those neighbours' nearest triangles (nearest bound first;
+//     earlier neighbours' were tried in an earlier pass), then walks:
 //     while the closest point on its best triangle is on an edge or a
 //     vertex, it tries the triangles around that feature (a neighbour's
 //     nearest triangle holds the neighbour's foot, up to a voxel and a half
