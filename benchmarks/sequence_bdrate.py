@@ -109,6 +109,10 @@ def main():
     ap.add_argument("--work", help="scratch folder (default FOLDER.bdrate)")
     ap.add_argument("--out", default=os.path.join(os.path.dirname(os.path.abspath(__file__)), "out"))
     ap.add_argument("--table", action="store_true", help="only print the summary CSV as a markdown table")
+    ap.add_argument("--inter-args", default="", help="more `isoz encode` arguments for the inter runs, space "
+                    "separated (e.g. --no-reference-tangents, the first design's inter frames)")
+    ap.add_argument("--reuse-intra", action="store_true", help="take the intra rows of an earlier run in the same "
+                    "scratch folder (intra coding does not depend on the inter arguments)")
     a = ap.parse_args()
     if a.table:
         markdown(os.path.join(a.out, "sequence_bdrate_summary.csv"))
@@ -135,12 +139,21 @@ def main():
     log("%s: %d references (volumeToMesh)" % (name, n))
 
     rows = []
+    extra = a.inter_args.split()
     for e in errors:
         for mode, interval in (("intra", "1"), ("inter", "100000")):
             stream = os.path.join(work, "%s_%g.isozs" % (mode, e))
+            cached = os.path.join(work, "row_intra_%g.json" % e)
+            if mode == "intra" and a.reuse_intra and os.path.exists(cached):
+                with open(cached) as f:
+                    row = json.load(f)
+                row["sequence"] = name
+                rows.append(row)
+                log("  intra --error %-7g %9d B (an earlier run's)" % (e, row["bytes"]))
+                continue
             t0 = time.perf_counter()
             j = json.loads(run([isoz, "encode", "--sequence", *files, "--error", str(e), "--key-interval", interval,
-                                "-o", stream, "--json", "-q"]))
+                                *(extra if mode == "inter" else []), "-o", stream, "--json", "-q"]))
             enc = time.perf_counter() - t0
             fr = j["frames"][1:]
             dec_dir = os.path.join(work, "%s_%g" % (mode, e)) + "/"
@@ -156,6 +169,9 @@ def main():
                        inter_frames_kept=sum(1 for f in fr if not f["key"]), mean_e4=m("mean_e4"), rms_e4=m("rms_e4"),
                        hausdorff_e4=m("max_e4"), encode_s=enc, decode_ms=sum(dec[1:]))
             rows.append(row)
+            if mode == "intra":
+                with open(cached, "w") as f:
+                    json.dump(row, f)
             log("  %-5s --error %-7g %9d B (%5.1f kB a frame, motion %d B, %d inter) mean %.3f rms %.3f "
                 "Hausdorff %.2f e-4; encode %.1f s, decode %.0f ms" %
                 (mode, e, row["bytes"], row["bytes_per_frame"] / 1e3, row["motion_bytes"], row["inter_frames_kept"],

@@ -375,6 +375,11 @@ void addEncodeCommand(CommandRegistry& registry) {
   c->add_flag("--no-geometry-reference", a->noGeometryReference,
               "--sequence: code an inter frame's vertex positions as a key frame's are, instead of in contexts that "
               "also see the previous frame's vertex in the same voxel");
+  c->add_flag("--no-reference-tangents", a->noReferenceTangents,
+              "--sequence: code every inter-frame vertex's position along the surface (format 3.0 inter frames). "
+              "By default a vertex whose voxel (moved by the motion) held a vertex of the previous decoded frame "
+              "takes its position along the surface from that vertex and codes only its offset along the normal "
+              "(format 3.1: fewer bytes at the same distance to the input)");
   c->add_option("--motion-block", a->motionBlockLog2,
                 "--sequence, expert: motion blocks of 2^N voxels a side (-1: about 16, at most 33 blocks a side)")
       ->check(CLI::Range(-1, 20));

@@ -37,6 +37,7 @@ struct EncodeArgs {
   bool noMotion = false;
   bool alwaysInter = false;
   bool noGeometryReference = false;
+  bool noReferenceTangents = false;
   int motionBlockLog2 = -1;
 };
 

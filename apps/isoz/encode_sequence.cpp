@@ -44,6 +44,7 @@ int encodeSequence(const EncodeArgs& a) {
   so.motion = !a.noMotion;
   so.keepCheaper = !a.alwaysInter;
   so.geometryReference = !a.noGeometryReference;
+  so.referenceTangents = !a.noReferenceTangents;
   so.motionBlockLog2 = a.motionBlockLog2;
   SequenceEncoder sequence(std::uint32_t(inputs.size()), enc, so);
   for (std::size_t f = 0; f < inputs.size(); ++f) {

@@ -63,6 +63,14 @@ struct SequenceOptions {
   // frame's decoded vertex in the same unit cell (vertex_reference.h; bit 6
   // of the contexts byte). Off: the geometry is coded as in a key frame.
   bool geometryReference = true;
+  // With geometryReference: a vertex whose unit cell (moved by the motion)
+  // held a previous decoded vertex takes its tangent position from it and
+  // codes only its normal bin (format 3.1, bit 5 of the contexts byte):
+  // fewer bytes and, as the encoder codes the normal where the vertex's
+  // fitted plane meets the reference's tangents, no more distance to the
+  // input (docs/notes/2026-12-24-reference-tangents.md). Off: every vertex
+  // codes its tangent bins (format 3.0 inter frames).
+  bool referenceTangents = true;
 };
 
 class SequenceEncoder {

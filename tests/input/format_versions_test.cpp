@@ -97,7 +97,7 @@ TEST_CASE("a format 2.x or 1.x stream is refused with one error naming its versi
   CHECK(refusal(old) == "isoz format 2.0 stream: this isoz reads format 3.x only; re-encode it from the source");
   const std::vector<std::uint8_t> now = encodeHeadMr();
   CHECK(now[4] == kFormatMajor);
-  CHECK(now[5] == kFormatMinor);
+  CHECK(now[5] == 0);  // a stream without 3.1's features keeps 3.0's bytes
   CHECK(decodeStream(now.data(), now.size()).complete);
   // The versions before 3.0, and a later major one, by name.
   CHECK(refusal(rewritten(now, 2, 5)) ==
@@ -111,7 +111,7 @@ TEST_CASE("a 3.x minor version only adds: appended header fields are skipped, un
   const std::vector<std::uint8_t> now = encodeHeadMr();
   const Decoded plain = decodeStream(now.data(), now.size());
   // The bytes as written, rebuilt: the helper itself changes nothing.
-  CHECK(rewritten(now, kFormatMajor, kFormatMinor) == now);
+  CHECK(rewritten(now, kFormatMajor, 0) == now);
   // A later 3.x header with a field this decoder does not know: the same surface.
   const std::vector<std::uint8_t> later = rewritten(now, kFormatMajor, 7, {0x2A, 0x00, 0x13});
   const Decoded d = decodeStream(later.data(), later.size());

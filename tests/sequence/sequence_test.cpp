@@ -78,12 +78,15 @@ std::vector<std::uint8_t> encodeFrames(const Frames& frames, int keyInterval, bo
                                        std::vector<SequenceFrameStats>* stats = nullptr,
                                        std::vector<std::vector<Vec3>>* decoded = nullptr, bool motion = false,
                                        bool keepCheaper = true, bool geometryReference = true,
-                                       const EncodeOptions& options = {}) {
+                                       const EncodeOptions& options = {}, bool referenceTangents = false) {
   SequenceOptions so;
   so.keyInterval = keyInterval;
   so.motion = motion;
   so.keepCheaper = keepCheaper;
   so.geometryReference = geometryReference;
+  // The tests above the reference tangents' own (at the end) are about the
+  // tangent bins of format 3.0's inter frames.
+  so.referenceTangents = referenceTangents;
   SequenceEncoder enc(std::uint32_t(frames.octrees.size()), options, so);
   for (std::size_t f = 0; f < frames.octrees.size(); ++f) {
     StreamHeader h;
@@ -530,6 +533,96 @@ TEST_CASE(
   CHECK(g[1] < k[1]);
   CHECK_FALSE(chosen[1].key);
   CHECK_FALSE(chosen[1].geometryReference);
+}
+
+}  // namespace isoz::test
+
+namespace isoz::test {
+namespace {
+
+// A sphere of radius 12 moving 0.4 voxel a frame along (1, 0.5, 0.25), its
+// vertices on the exact sphere (the predicted positions, jittered by up to
+// 0.3 voxel as a fitted vertex lies anywhere along the surface in its cell,
+// projected onto it): the distance of a decoded vertex to the input surface
+// is then known exactly, whatever its tangent position.
+struct MovingSphere {
+  static Vec3 centre(int f) { return {31.3 + 0.4 * f, 30.7 + 0.2 * f, 32.2 + 0.1 * f}; }
+  static constexpr double kRadius = 12;
+  static Frames frames(int count) {
+    Frames fr;
+    for (int f = 0; f < count; ++f) {
+      const Vec3 c = centre(f);
+      fr.octrees.push_back(octreeAt(6, {0, 0, 0}, sphere(c[0], c[1], c[2], kRadius)));
+      StreamHeader h;
+      const std::vector<std::uint8_t> plain = encodeStream(fr.octrees.back(), h);
+      std::vector<Vec3> p = decodeStream(plain.data(), plain.size()).vertexPositions;
+      std::mt19937 rng{std::uint32_t(f)};
+      std::uniform_real_distribution<double> off(-0.3, 0.3);
+      for (Vec3& v : p) {
+        for (double& x : v) x += off(rng);
+        const Vec3 d{v[0] - c[0], v[1] - c[1], v[2] - c[2]};
+        const double n = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+        for (int a = 0; a < 3; ++a) v[a] = c[a] + d[a] * kRadius / n;
+      }
+      fr.positions.push_back(std::move(p));
+    }
+    return fr;
+  }
+  // The largest distance of frame f's vertices to its sphere.
+  static double offSurface(int f, const std::vector<Vec3>& vertices) {
+    const Vec3 c = centre(f);
+    double largest = 0;
+    for (const Vec3& v : vertices) {
+      const double d =
+          std::sqrt((v[0] - c[0]) * (v[0] - c[0]) + (v[1] - c[1]) * (v[1] - c[1]) + (v[2] - c[2]) * (v[2] - c[2]));
+      largest = std::max(largest, std::fabs(d - kRadius));
+    }
+    return largest;
+  }
+};
+
+}  // namespace
+
+TEST_CASE(
+    "reference tangents: inter frames code no tangent bins for referenced vertices, stay on the surface, "
+    "and decode to the encoder's vertices",
+    "[sequence]") {
+  const int count = 6;
+  const Frames fr = MovingSphere::frames(count);
+  EncodeOptions o;
+  o.normalError = 0.05;  // normal bins 0.1 voxel wide; tangent bins 0.25
+  std::vector<SequenceFrameStats> plainStats, stats;
+  std::vector<std::vector<Vec3>> plainDecoded, decoded;
+  encodeFrames(fr, 100, true, &plainStats, &plainDecoded, true, false, true, o, /*referenceTangents=*/false);
+  const std::vector<std::uint8_t> bytes =
+      encodeFrames(fr, 100, true, &stats, &decoded, true, false, true, o, /*referenceTangents=*/true);
+  SequenceDecoder dec(bytes.data(), bytes.size());
+  std::size_t plainGeometry = 0, geometry = 0;
+  for (int f = 0; f < count; ++f) {
+    INFO("frame " << f);
+    const DecodedSurface& s = dec.frame(std::size_t(f));
+    // Exact topology, and the decoder places every vertex where the encoder did.
+    CHECK(s.decoded.octree == fr.octrees[std::size_t(f)]);
+    REQUIRE(s.decoded.vertexPositions.size() == decoded[std::size_t(f)].size());
+    CHECK(largestDistance(s.decoded.vertexPositions, decoded[std::size_t(f)]) == 0.0);
+    CHECK(s.decoded.header.referenceTangents == (f > 0));
+    CHECK(int(s.decoded.header.versionMinor) == (f > 0 ? 1 : 0));  // a key frame keeps 3.0's bytes
+    // On the sphere: the normal bin's half width, plus the plane's sag over
+    // the tangent offset (under 1.5 voxels: 1.5^2 / (2 R) < 0.1). Coding the
+    // vertex's own normal coordinate at the reference's tangents instead
+    // (no plane fit) puts vertices ~0.3 voxel off.
+    const double off = MovingSphere::offSurface(f, s.decoded.vertexPositions);
+    const double plainOff = MovingSphere::offSurface(f, plainDecoded[std::size_t(f)]);
+    INFO("largest distance to the sphere " << off << " voxel (with tangent bins " << plainOff << ")");
+    CHECK(off <= 0.05 + 0.1);
+    if (f > 0) {
+      plainGeometry += plainStats[std::size_t(f)].stream.geometryChunkBytes;
+      geometry += stats[std::size_t(f)].stream.geometryChunkBytes;
+    }
+  }
+  // No tangent bins for most vertices: far fewer geometry bytes.
+  INFO("inter geometry " << geometry << " B, with tangent bins " << plainGeometry << " B");
+  CHECK(double(geometry) < 0.8 * double(plainGeometry));
 }
 
 }  // namespace isoz::test

@@ -1,5 +1,6 @@
 #include "isoz/core/codec/geometry_coding.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -9,6 +10,7 @@
 #include "isoz/core/codec/surface_vertices.h"
 #include "isoz/core/entropy/range_coder.h"
 #include "isoz/core/octree/bricks.h"
+#include "isoz/core/reference/plane_fit.h"
 #include "isoz/core/reference/sign_reference.h"
 #include "isoz/core/util/parallel_for.h"
 
@@ -38,12 +40,15 @@ VertexFrames vertexFrames(const std::vector<SurfaceVertex>& vertices, SheetFrame
 
 // Each vertex's ReferenceBins: of the previous frame's vertices in its unit
 // cell, the one nearest its predicted position, in its frame, quantised.
-// frameOf(i): vertex i's local frame.
+// frameOf(i): vertex i's local frame. `local`, when given, receives that
+// vertex's unquantised frame coordinates (zeros where the cell holds none;
+// read for referenceTangents).
 template <class FrameOf>
 std::vector<ReferenceBins> referenceBins(const SignOctree& octree, const std::vector<SurfaceVertex>& vertices,
                                          FrameOf&& frameOf, const GeometryParams& params,
-                                         const GeometryReference& reference) {
+                                         const GeometryReference& reference, std::vector<Vec3>* local = nullptr) {
   std::vector<ReferenceBins> out(vertices.size(), ReferenceBins{0, 0, 0, 0});
+  if (local) local->assign(vertices.size(), Vec3{0, 0, 0});
   for (std::size_t i = 0; i < vertices.size(); ++i) {
     const SurfaceVertex& v = vertices[i];
     const Vec3 o = cellOrigin(octree, v.cell);
@@ -72,6 +77,7 @@ std::vector<ReferenceBins> referenceBins(const SignOctree& octree, const std::ve
     if (same > 0) {
       consider(first, same);
       for (int a = 0; a < 3; ++a) out[i][std::size_t(a)] = std::uint8_t(1 + params.quantize(a, best[a]));
+      if (local) (*local)[i] = best;
       continue;
     }
     // Neighbouring cells, in z, y, x order from -1 to +1.
@@ -87,6 +93,78 @@ std::vector<ReferenceBins> referenceBins(const SignOctree& octree, const std::ve
     out[i][3] = 1;
   }
   return out;
+}
+
+// Whether vertex i takes its tangents from its reference (referenceTangents):
+// its unit cell itself held previous vertices (not only a neighbouring one).
+bool tangentsFromReference(const GeometryReference& reference, const std::vector<ReferenceBins>& bins, std::size_t i) {
+  return reference.referenceTangents && bins[i][0] != 0;
+}
+
+// referenceTangents, before the tangent pass: such a vertex's tangent bins
+// are its reference's (no bins are coded for it; later vertices' tangent
+// contexts read these).
+void referenceTangentBins(const GeometryReference& reference, const std::vector<ReferenceBins>& bins,
+                          std::vector<std::uint8_t>& x, std::vector<std::uint8_t>& y) {
+  for (std::size_t i = 0; i < bins.size(); ++i)
+    if (tangentsFromReference(reference, bins, i))
+      x[i] = std::uint8_t(bins[i][0] - 1), y[i] = std::uint8_t(bins[i][1] - 1);
+}
+
+// The tangent coordinate such a vertex is placed at: its reference's,
+// clamped to the range of the tangent bins (where any bin would place it).
+double referenceTangent(const GeometryParams& params, int axis, double t) {
+  return std::min(std::max(t, double(params.lo[std::size_t(axis)])), double(params.hi[std::size_t(axis)]));
+}
+
+// referenceTangents, the encoder: the normal coordinate a vertex that takes
+// its reference's tangents codes. Its own residual's would put it off the
+// surface wherever the sheet's frame is tilted against the true surface (the
+// error then grows with the tangent offset); so it takes the point at the
+// reference's tangent coordinates on the plane through its input position
+// fitted to it and its face neighbours' input positions. Encoder only (the
+// decoder reads the bin).
+void normalsAtReferenceTangents(const SignOctree& octree, const GeometryParams& params,
+                                const GeometryResiduals& residuals, const VertexFrames& frames,
+                                const std::vector<std::uint32_t>& earlier, const GeometryReference& reference,
+                                const std::vector<ReferenceBins>& bins, const std::vector<Vec3>& local,
+                                std::vector<std::uint8_t>& z) {
+  const std::vector<SurfaceVertex>& vertices = residuals.vertices;
+  const std::size_t n = vertices.size();
+  if (earlier.size() != 3 * n) return;  // the paper scheme: no neighbours, its own residual
+  std::vector<Vec3> position(n);
+  for (std::size_t i = 0; i < n; ++i) position[i] = placeVertex(octree, vertices[i], frames[i], residuals.residual[i]);
+  std::vector<std::uint32_t> later(3 * n, kNoNeighbour);  // the +x, +y, +z cells' vertices
+  for (std::size_t i = 0; i < n; ++i)
+    for (int a = 0; a < 3; ++a)
+      if (earlier[3 * i + std::size_t(a)] != kNoNeighbour)
+        later[3 * std::size_t(earlier[3 * i + std::size_t(a)]) + std::size_t(a)] = std::uint32_t(i);
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!tangentsFromReference(reference, bins, i)) continue;
+    Vec3 points[7];
+    std::size_t count = 0;
+    points[count++] = position[i];
+    for (const std::vector<std::uint32_t>* side : {&earlier, static_cast<const std::vector<std::uint32_t>*>(&later)})
+      for (int a = 0; a < 3; ++a) {
+        const std::uint32_t j = (*side)[3 * i + std::size_t(a)];
+        if (j == kNoNeighbour) continue;
+        const Vec3& p = position[j];
+        const double dx = p[0] - position[i][0], dy = p[1] - position[i][1], dz = p[2] - position[i][2];
+        if (dx * dx + dy * dy + dz * dz <= 2.5 * 2.5) points[count++] = p;  // another sheet's vertex is no neighbour
+      }
+    const Vec3 m = fittedPlaneNormal(points, count);
+    const LocalFrame& f = frames[i];
+    double ml[3];
+    for (int k = 0; k < 3; ++k) ml[k] = m[0] * f.axis[k][0] + m[1] * f.axis[k][1] + m[2] * f.axis[k][2];
+    const Vec3& r = residuals.residual[i];
+    double normal = r[2];
+    if (std::fabs(ml[2]) >= 0.5) {  // within 60 degrees of the frame's normal; else its own residual
+      const double tx = referenceTangent(params, 0, local[i][0]), ty = referenceTangent(params, 1, local[i][1]);
+      const double shift = -(ml[0] * (tx - r[0]) + ml[1] * (ty - r[1])) / ml[2];
+      normal += std::max(-1.0, std::min(1.0, shift));
+    }
+    z[i] = std::uint8_t(params.quantize(2, normal));
+  }
 }
 
 float floatBelow(double v) {
@@ -106,6 +184,7 @@ GeometryReference brickGeometryReference(const InterReference& inter, const Form
   r.motion = inter.signs ? inter.signs->motion() : nullptr;
   const VertexReference* frame = features.geometryReference ? inter.vertices : nullptr;
   if (!frame) return r;
+  r.referenceTangents = features.referenceTangents;
   const Vec3 o = brickOffset(whole, brick);
   r.frame = frame;
   for (int a = 0; a < 3; ++a) r.offset[a] = o[a] + double(whole.origin[a]);
@@ -189,17 +268,24 @@ GeometryStreams encodeGeometry(const SignOctree& octree, ContextScheme scheme, c
       q[a][i] = std::uint8_t(params.quantize(a, residuals.residual[i][a]));
   }
   GeometryModels models(scheme, params.binsTangent, params.binsNormal, reference.frame != nullptr);
-  GeometryTraversal<RangeEncoder> traversal(scheme, params.binsTangent, params.binsNormal, models);
+  GeometryTraversal<RangeEncoder> traversal(scheme, params.binsTangent, params.binsNormal, models,
+                                            reference.frame && reference.referenceTangents);
   std::vector<ReferenceBins> bins;
-  if (reference.frame)
+  std::vector<Vec3> local;
+  if (reference.frame) {
     bins = referenceBins(
         octree, vertices,
         [&](std::size_t i) -> const LocalFrame& { return frames.get(vertices[i].corners, vertices[i].edges); }, params,
-        reference);
+        reference, &local);
+    referenceTangentBins(reference, bins, q[0], q[1]);
+  }
   const std::vector<ReferenceBins>* ref = reference.frame ? &bins : nullptr;
   RangeEncoder normalCoder, tangentCoder;
   const std::vector<std::uint32_t> neighbours =
       scheme == ContextScheme::Paper ? std::vector<std::uint32_t>() : earlierFaceNeighbours(octree, vertices);
+  const VertexFrames vertexFrame = vertexFrames(vertices, frames);  // read by both passes
+  if (reference.frame && reference.referenceTangents)
+    normalsAtReferenceTangents(octree, params, residuals, vertexFrame, neighbours, reference, bins, local, q[2]);
   // Rate-distortion optimised bins: mixed geometry only (the models it asks
   // are the mixed ones).
   RateDistortion rdo;
@@ -220,7 +306,6 @@ GeometryStreams encodeGeometry(const SignOctree& octree, ContextScheme scheme, c
   // to read: then the tangent pass follows it, as in the decoder.
   NormalProgress progress;
   NormalProgress* follow = optimise && rdo.lambdaNormal > 0 ? &progress : nullptr;
-  const VertexFrames vertexFrame = vertexFrames(vertices, frames);  // read by both passes
   parallelFor(2, threads, [&](std::size_t pass) {
     if (pass == 0) {
       try {
@@ -243,10 +328,12 @@ GeometryStreams encodeGeometry(const SignOctree& octree, ContextScheme scheme, c
   out.tangent = tangentCoder.finish();
   if (decoded) {
     decoded->resize(vertices.size());
-    for (std::size_t i = 0; i < vertices.size(); ++i)
-      (*decoded)[i] =
-          placeVertex(octree, vertices[i], vertexFrame[i],
-                      {params.dequantize(0, q[0][i]), params.dequantize(1, q[1][i]), params.dequantize(2, q[2][i])});
+    for (std::size_t i = 0; i < vertices.size(); ++i) {
+      Vec3 r{params.dequantize(0, q[0][i]), params.dequantize(1, q[1][i]), params.dequantize(2, q[2][i])};
+      if (ref && tangentsFromReference(reference, bins, i))
+        r[0] = referenceTangent(params, 0, local[i][0]), r[1] = referenceTangent(params, 1, local[i][1]);
+      (*decoded)[i] = placeVertex(octree, vertices[i], vertexFrame[i], r);
+    }
   }
   return out;
 }
@@ -261,13 +348,18 @@ DecodedGeometry decodeGeometry(const SignOctree& octree, ContextScheme scheme, c
   const VertexFrames vertexFrame = vertexFrames(out.vertices, frames);  // read by both passes and the placement
   std::vector<std::uint8_t> q[3];
   for (auto& a : q) a.assign(n, 0);
+  std::vector<ReferenceBins> bins;
+  std::vector<Vec3> local;  // referenceTangents: each vertex's reference, unquantised
   if (params && normal.present()) {
     GeometryModels models(scheme, params->binsTangent, params->binsNormal, reference.frame != nullptr);
-    GeometryTraversal<RangeDecoder> traversal(scheme, params->binsTangent, params->binsNormal, models);
-    std::vector<ReferenceBins> bins;
-    if (reference.frame)
+    GeometryTraversal<RangeDecoder> traversal(scheme, params->binsTangent, params->binsNormal, models,
+                                              reference.frame && reference.referenceTangents);
+    if (reference.frame) {
       bins = referenceBins(
-          octree, out.vertices, [&](std::size_t i) -> const LocalFrame& { return vertexFrame[i]; }, *params, reference);
+          octree, out.vertices, [&](std::size_t i) -> const LocalFrame& { return vertexFrame[i]; }, *params, reference,
+          &local);
+      referenceTangentBins(reference, bins, q[0], q[1]);
+    }
     const std::vector<ReferenceBins>* ref = reference.frame ? &bins : nullptr;
     const bool mixed = GeometryModels::mixed(scheme);
     const std::vector<std::uint32_t> neighbours =
@@ -307,6 +399,10 @@ DecodedGeometry decodeGeometry(const SignOctree& octree, ContextScheme scheme, c
     Vec3 r{0, 0, 0};
     if (i < out.normals) r[2] = params->dequantize(2, q[2][i]);
     if (i < out.tangents) r[0] = params->dequantize(0, q[0][i]), r[1] = params->dequantize(1, q[1][i]);
+    // (bins is empty unless the normal stream was read; the tangents then
+    // need no tangent stream.)
+    if (!bins.empty() && tangentsFromReference(reference, bins, i))
+      r[0] = referenceTangent(*params, 0, local[i][0]), r[1] = referenceTangent(*params, 1, local[i][1]);
     const SurfaceVertex& v = out.vertices[i];
     out.positions[i] = placeVertex(octree, v, vertexFrame[i], r);
   }

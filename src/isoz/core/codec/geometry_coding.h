@@ -42,10 +42,15 @@ GeometryParams chooseGeometryParams(const EncodeOptions& options, const std::vec
 // octree's lattice origin (its domain origin, plus the brick's offset);
 // `motion`, when given, moves each vertex's look-up by its block's
 // displacement, as it moves the sign reference.
+// `referenceTangents` (format 3.1): a vertex whose moved unit cell holds
+// previous vertices takes the tangent coordinates of the nearest of them
+// (in its own local frame, clamped to the tangent bins' range) and sends
+// only its normal bin.
 struct GeometryReference {
   const VertexReference* frame = nullptr;
   Vec3 offset{0, 0, 0};
   const MotionField* motion = nullptr;
+  bool referenceTangents = false;
 };
 // The reference of the brick `brick` of a stream over `whole`, the same rule
 // in both directions: the previous frame's vertices when the stream's

@@ -388,12 +388,16 @@ struct RateDistortion {
 template <class Coder>
 class GeometryTraversal {
  public:
-  GeometryTraversal(ContextScheme scheme, int binsTangent, int binsNormal, GeometryModels& models)
+  // `referenceTangents` (format 3.1): the tangent pass skips the vertices
+  // with a reference in their own unit cell (their tangents come from it).
+  GeometryTraversal(ContextScheme scheme, int binsTangent, int binsNormal, GeometryModels& models,
+                    bool referenceTangents = false)
       : scheme_(scheme),
         binsT_(binsTangent),
         binsN_(binsNormal),
         rankT_(binsTangent),
         rankN_(binsNormal),
+        referenceTangents_(referenceTangents),
         models_(models) {}
 
   // Codes bins[axis][i] for every vertex (the encoder reads them, the decoder
@@ -428,8 +432,10 @@ class GeometryTraversal {
         ready = progress->waitBeyond(i);
         if (i >= ready) return i;  // the normals stopped here: so do the tangents
       }
-      const std::size_t ctx = tangentContext(scheme_, vertices[i]);
       const bool intra = !reference || (*reference)[i][0] == 0;
+      // Its tangent bins are its reference's, set by the caller in both directions.
+      if (!intra && referenceTangents_) continue;
+      const std::size_t ctx = tangentContext(scheme_, vertices[i]);
       // Ranked bins have first models of their own (a reference vertex's
       // binary digits keep x and y).
       BitModel* ix = (mixed && intra ? models_.xRank : models_.x).group(ctx * nodes, nodes);
@@ -683,6 +689,7 @@ class GeometryTraversal {
   ContextScheme scheme_;
   int binsT_, binsN_;
   RankCode rankT_, rankN_;  // the ranks' codes of the tangent and normal bins
+  bool referenceTangents_;
   GeometryModels& models_;
 };
 

@@ -10,10 +10,14 @@
 namespace isoz {
 namespace {
 
-// The contexts byte: bits 0-5 the ContextScheme, bit 7 an inter frame, bit 6
-// (with bit 7) geometry coded against the previous frame's vertices.
+// The contexts byte: bits 0-4 the ContextScheme, bit 7 an inter frame, bit 6
+// (with bit 7) geometry coded against the previous frame's vertices, bit 5
+// (3.1, with bit 6) tangents taken from those vertices. Bit 5 was part of the
+// scheme in 3.0, so a 3.0 decoder refuses such a stream as an unknown scheme
+// instead of misreading its geometry.
 constexpr std::uint8_t kInterBit = 0x80;
 constexpr std::uint8_t kGeometryReferenceBit = 0x40;
+constexpr std::uint8_t kReferenceTangentsBit = 0x20;
 
 enum TransformKind : std::uint8_t { kIdentity = 0, kScaleTranslate = 1, kAffine = 2 };
 
@@ -47,7 +51,8 @@ std::vector<std::uint8_t> headerPayload(const StreamHeader& h) {
   w.u8(h.brickLevel);
   for (int a = 0; a < 3; ++a) w.svarint(h.domain.origin[a]);
   w.u8(std::uint8_t(std::uint8_t(h.scheme) | (h.interFrame ? kInterBit : 0) |
-                    (h.interFrame && h.geometryReference ? kGeometryReferenceBit : 0)));
+                    (h.interFrame && h.geometryReference ? kGeometryReferenceBit : 0) |
+                    (h.interFrame && h.geometryReference && h.referenceTangents ? kReferenceTangentsBit : 0)));
   w.u8(std::uint8_t(h.inside));
   w.f64(h.iso);
   w.u8(h.rootCorners);
@@ -85,7 +90,14 @@ StreamHeader readHeaderPayload(ByteReader& r, std::uint8_t major, std::uint8_t m
   h.geometryReference = (contexts & kGeometryReferenceBit) != 0;
   if (h.geometryReference && !h.interFrame)
     throw FormatError("header: geometry coded against a previous frame in a stream that is no inter frame");
-  const std::uint8_t scheme = std::uint8_t(contexts & ~(kInterBit | kGeometryReferenceBit));
+  h.referenceTangents = (contexts & kReferenceTangentsBit) != 0;
+  if (h.referenceTangents && !h.geometryReference)
+    throw FormatError(
+        "header: tangents taken from a previous frame's vertices in a stream whose geometry does not "
+        "refer to them");
+  if (h.referenceTangents && minor < 1)
+    throw FormatError("header: tangents taken from a previous frame's vertices (format 3.1) in a 3.0 stream");
+  const std::uint8_t scheme = std::uint8_t(contexts & ~(kInterBit | kGeometryReferenceBit | kReferenceTangentsBit));
   if (scheme > std::uint8_t(ContextScheme::Isoz))
     throw FormatError("header: unknown context scheme " + std::to_string(scheme));
   h.scheme = ContextScheme(scheme);
@@ -121,7 +133,8 @@ StreamHeader readHeaderPayload(ByteReader& r, std::uint8_t major, std::uint8_t m
 
 bool StreamHeader::operator==(const StreamHeader& o) const {
   return versionMajor == o.versionMajor && versionMinor == o.versionMinor && domain == o.domain && scheme == o.scheme &&
-         interFrame == o.interFrame && geometryReference == o.geometryReference && inside == o.inside && iso == o.iso &&
+         interFrame == o.interFrame && geometryReference == o.geometryReference &&
+         referenceTangents == o.referenceTangents && inside == o.inside && iso == o.iso &&
          rootCorners == o.rootCorners && brickLevel == o.brickLevel && transform == o.transform &&
          gridName == o.gridName && source == o.source && chunkCount == o.chunkCount;
 }
@@ -131,8 +144,11 @@ FormatFeatures formatFeatures(const StreamHeader& header) {
   f.scheme = header.scheme;
   f.interFrame = header.interFrame;
   f.geometryReference = header.interFrame && header.geometryReference;
+  f.referenceTangents = f.geometryReference && header.referenceTangents;
   return f;
 }
+
+std::uint8_t formatMinorFor(const StreamHeader& header) { return formatFeatures(header).referenceTangents ? 1 : 0; }
 
 const char* chunkTypeName(ChunkType type) {
   switch (type) {
@@ -151,7 +167,8 @@ const char* chunkTypeName(ChunkType type) {
 std::vector<std::uint8_t> writeStream(StreamHeader header, const std::vector<Chunk>& chunks) {
   header.versionMajor = kFormatMajor;
   if (!header.interFrame) header.geometryReference = false;
-  header.versionMinor = kFormatMinor;
+  if (!header.geometryReference) header.referenceTangents = false;
+  header.versionMinor = formatMinorFor(header);
   header.chunkCount = std::uint32_t(chunks.size());
   ByteWriter w;
   for (std::uint8_t m : kStreamMagic) w.u8(m);

@@ -13,11 +13,14 @@
 
 namespace isoz {
 
-// Format 3.0 (docs/FORMAT.md). Every release decodes every 3.x stream; a
+// Format 3.1 (docs/FORMAT.md). Every release decodes every 3.x stream; a
 // minor version only adds (docs/FORMAT.md, "Versions"). Streams of format 1.x
-// and 2.x are refused: re-encode them from the source.
+// and 2.x are refused: re-encode them from the source. kFormatMinor is the
+// newest minor this release knows; a stream is marked with the lowest minor
+// whose features it uses (formatMinorFor), so streams without 3.1's
+// features keep 3.0's bytes.
 constexpr std::uint8_t kFormatMajor = 3;
-constexpr std::uint8_t kFormatMinor = 0;
+constexpr std::uint8_t kFormatMinor = 1;
 
 // Which side of the iso value is inside: Below means value <= iso is inside
 // (level sets, negative inside); Above means value >= iso (dense CT material).
@@ -58,6 +61,9 @@ struct StreamHeader {
   // ... and its geometry contexts see the previous frame's decoded vertices
   // (sequence/vertex_reference.h). Only with interFrame.
   bool geometryReference = false;
+  // ... and its vertices that have a reference take their tangent position
+  // from it, coding only a normal bin (format 3.1). Only with geometryReference.
+  bool referenceTangents = false;
   Inside inside = Inside::Below;
   double iso = 0.0;
   std::uint8_t rootCorners = 0;
@@ -84,8 +90,16 @@ struct FormatFeatures {
   // An inter frame whose geometry contexts see the previous frame's decoded
   // vertices, moved by the frame's block motion.
   bool geometryReference = false;
+  // 3.1: with geometryReference, a vertex whose unit cell (moved by the
+  // motion) held a vertex of the previous decoded frame takes its tangent
+  // coordinates from that vertex and sends no tangent bins.
+  bool referenceTangents = false;
 };
 FormatFeatures formatFeatures(const StreamHeader& header);
+
+// The lowest format minor whose features the header uses: 1 with
+// referenceTangents, else 0.
+std::uint8_t formatMinorFor(const StreamHeader& header);
 
 enum class ChunkType : std::uint8_t {
   OctreeLevel = 'O',      // a level above the bricks: its leaf bits, then the signs of the next level's points

@@ -18,6 +18,10 @@ struct InterReference {
   // Its decoded vertices, which the geometry contexts then see too (the
   // stream's geometry-reference bit). Ignored without `signs`.
   const VertexReference* vertices = nullptr;
+  // With `vertices`: a vertex that has one in its (moved) unit cell takes
+  // its tangent coordinates from it and codes only its normal bin (the
+  // stream's reference-tangents bit, format 3.1).
+  bool referenceTangents = false;
 
   bool inter() const { return signs != nullptr; }
 };

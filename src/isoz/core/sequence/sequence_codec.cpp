@@ -47,6 +47,7 @@ SequenceFrameStats SequenceEncoder::add(SignOctree octree, const StreamHeader& h
   EncodeOptions o = options_;
   o.inter.signs = out.key ? nullptr : &*reference;
   o.inter.vertices = referToVertices ? &vertices : nullptr;
+  o.inter.referenceTangents = referToVertices && sequence_.referenceTangents;
   bool usesVertices = referToVertices;  // the frame's geometry refers to the previous frame's vertices
   std::vector<Vec3> decoded;
   const bool wantDecoded = decodedPositions || (geometry && sequence_.geometryReference);
