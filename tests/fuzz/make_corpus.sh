@@ -49,9 +49,12 @@ for k in range(4):
     g.name = "surface"
     vdb.write(f"{sys.argv[1]}/seq_{k}.vdb", grids=[g])
 PY
-"$isoz" encode --sequence "$tmp"/seq_?.vdb -o "$tmp/moving.isozs" -q --key-interval 3 --always-inter --no-motion >/dev/null
-"$isoz" encode --sequence "$tmp"/seq_?.vdb -o "$tmp/moving_motion.isozs" -q --always-inter --error 0.2 >/dev/null
+"$isoz" encode --sequence "$tmp"/seq_?.vdb -o "$tmp/moving.isozs" -q --key-interval 3 --always-inter --no-motion --no-reference-tangents >/dev/null
+"$isoz" encode --sequence "$tmp"/seq_?.vdb -o "$tmp/moving_motion.isozs" -q --always-inter --error 0.2 --no-reference-tangents >/dev/null
 "$isoz" encode --sequence "$tmp"/seq_?.vdb -o "$tmp/moving_plain.isozs" -q --always-inter --no-geometry-reference >/dev/null
+# Format 3.1 inter frames (reference tangents, the default since); the three
+# above keep their 3.0 bytes (made before it, with tangent bins).
+"$isoz" encode --sequence "$tmp"/seq_?.vdb -o "$tmp/moving_tangents.isozs" -q --always-inter --error 0.05 >/dev/null
 for f in "$tmp"/*.isozs; do
   n=$(basename "$f" .isozs)
   { printf '\x00'; cat "$f"; } >"$out/fuzz_sequence/$n"
