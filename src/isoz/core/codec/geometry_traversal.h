@@ -46,6 +46,9 @@
 // frame (ReferenceBins): the normal with the neighbour state above, each
 // tangent with whether the normal bin came out equal to the reference's
 // (the surface did not move there). Other vertices keep the intra contexts.
+// With reference tangents (format 3.1) a vertex with a same-cell reference
+// codes no tangent bins at all: the tangent pass skips it, and the caller
+// places it at its reference's tangent coordinates (geometry_coding.cpp).
 #pragma once
 
 #include <array>
