@@ -10,7 +10,10 @@
 # the nearest bins (--nearest-bins): the contexts differ, not the
 # quantisation, so every variant decodes to the same vertices, equal RMS by
 # construction (tests/sequence checks the positions). The default optimised
-# bins would let each variant choose other bins from its own models.
+# bins would let each variant choose other bins from its own models. For the
+# same reason the inter frames keep their tangent bins
+# (--no-reference-tangents): reference tangents move vertices, so they are
+# measured at equal distortion instead (sequence_bdrate.sh).
 #
 #   benchmarks/sequence.sh [BUILD_DIR] [--frames=N] [--period=P] [--sphere-step=S] [--resolution=N] [--only=enright|rigid|morph|sphere]
 #
@@ -87,11 +90,11 @@ for kind in enright rigid morph sphere; do
   for geo in octree total; do
     flag="--nearest-bins"; [ "$geo" = octree ] && flag="--no-geometry"
     "$isoz" encode --sequence $files $flag --key-interval 1 -o "$tmp/intra_$geo.isozs" --json -q > "$tmp/intra_$geo.json"
-    "$isoz" encode --sequence $files $flag --key-interval 100000 -o "$tmp/inter_$geo.isozs" --json -q > "$tmp/inter_$geo.json"
+    "$isoz" encode --sequence $files $flag --no-reference-tangents --key-interval 100000 -o "$tmp/inter_$geo.isozs" --json -q > "$tmp/inter_$geo.json"
   done
-  "$isoz" encode --sequence $files --nearest-bins --no-geometry-reference --key-interval 100000 -o "$tmp/inter_plain.isozs" --json -q \
+  "$isoz" encode --sequence $files --nearest-bins --no-reference-tangents --no-geometry-reference --key-interval 100000 -o "$tmp/inter_plain.isozs" --json -q \
     > "$tmp/inter_plain.json"
-  "$isoz" encode --sequence $files --nearest-bins --no-motion --key-interval 100000 -o "$tmp/inter_still.isozs" --json -q \
+  "$isoz" encode --sequence $files --nearest-bins --no-reference-tangents --no-motion --key-interval 100000 -o "$tmp/inter_still.isozs" --json -q \
     > "$tmp/inter_still.json"
   # Decode every frame after the one before it (inter) or alone (intra);
   # the per-frame times are read from isoz decode --all.
