@@ -1,9 +1,8 @@
-// Format versions (docs/FORMAT.md, "Versions"): this isoz writes 3.0 and
-// reads every 3.x stream; a 1.x or 2.x stream (tests/data/refused/, written by
-// isoz 2.0) is refused with one error naming its version. A 3.x minor version
-// only adds: header fields appended by a later minor are skipped, unknown
-// contexts values refused. The rate-distortion optimised tangent bins leave
-// the normals' bytes as they are.
+// Format versions (docs/FORMAT.md, "Versions"): this isoz writes 3.0, or 3.1
+// for an inter frame with reference tangents, and reads every 3.x stream; a 1.x or 2.x stream (tests/data/refused/,
+// written by isoz 2.0) is refused with one error naming its version. A 3.x minor version only adds: header fields
+// appended by a later minor are skipped, unknown contexts values refused. The rate-distortion optimised tangent bins
+// leave the normals' bytes as they are.
 #include <catch2/catch.hpp>
 
 #include "isoz/core/format/stream_format.h"
@@ -119,28 +118,40 @@ TEST_CASE("a 3.x minor version only adds: appended header fields are skipped, un
   CHECK(d.octree == plain.octree);
   CHECK(d.vertexPositions == plain.vertexPositions);
   // The contexts byte: 0 paper, 1 isoz, bit 7 inter frame, bit 6 geometry
-  // reference; other values are refused, never guessed at.
-  for (int contexts : {2, 3, 5, 0x3F})
+  // reference, bit 5 (3.1) reference tangents; other values are refused,
+  // never guessed at.
+  for (int contexts : {2, 3, 5, 0x1F})
     CHECK(refusal(rewritten(now, kFormatMajor, 1, {}, contexts)).find("unknown context scheme") != std::string::npos);
   CHECK(refusal(rewritten(now, kFormatMajor, 0, {}, 0x41)).find("no inter frame") != std::string::npos);
   CHECK(refusal(rewritten(now, kFormatMajor, 0, {}, 0x81)).find("inter frame of a sequence") != std::string::npos);
+  // Bit 5 only with bit 6, and only from minor 1 on (a 3.0 decoder reads it
+  // as part of the scheme, so a 3.0 stream cannot hold it).
+  CHECK(refusal(rewritten(now, kFormatMajor, 1, {}, 0xA1)).find("does not refer to them") != std::string::npos);
+  CHECK(refusal(rewritten(now, kFormatMajor, 0, {}, 0xE1)).find("(format 3.1) in a 3.0 stream") != std::string::npos);
+  const std::vector<std::uint8_t> v31 = rewritten(now, kFormatMajor, 1, {}, 0xE1);
+  CHECK(formatFeatures(parseStreamHeader(v31.data(), v31.size())).referenceTangents);
 }
 
 TEST_CASE("FormatFeatures say what a header holds, and survive writing and parsing", "[format]") {
   for (const ContextScheme scheme : {ContextScheme::Paper, ContextScheme::Isoz})
     for (int inter = 0; inter < 2; ++inter)
-      for (int geometryReference = 0; geometryReference < 2; ++geometryReference) {
-        StreamHeader h;
-        h.domain.levels = 3;
-        h.scheme = scheme;
-        h.interFrame = inter != 0;
-        h.geometryReference = geometryReference != 0;
-        const std::vector<std::uint8_t> bytes = writeStream(h, {});
-        const FormatFeatures f = formatFeatures(parseStreamHeader(bytes.data(), bytes.size()));
-        CHECK(f.scheme == scheme);
-        CHECK(f.interFrame == (inter != 0));
-        CHECK(f.geometryReference == (inter != 0 && geometryReference != 0));  // only an inter frame refers
-      }
+      for (int geometryReference = 0; geometryReference < 2; ++geometryReference)
+        for (int tangents = 0; tangents < 2; ++tangents) {
+          StreamHeader h;
+          h.domain.levels = 3;
+          h.scheme = scheme;
+          h.interFrame = inter != 0;
+          h.geometryReference = geometryReference != 0;
+          h.referenceTangents = tangents != 0;
+          const std::vector<std::uint8_t> bytes = writeStream(h, {});
+          const StreamHeader read = parseStreamHeader(bytes.data(), bytes.size());
+          const FormatFeatures f = formatFeatures(read);
+          CHECK(f.scheme == scheme);
+          CHECK(f.interFrame == (inter != 0));
+          CHECK(f.geometryReference == (inter != 0 && geometryReference != 0));  // only an inter frame refers
+          CHECK(f.referenceTangents == (f.geometryReference && tangents != 0));  // only with the vertex reference
+          CHECK(int(read.versionMinor) == (f.referenceTangents ? 1 : 0));        // the lowest minor that holds it
+        }
 }
 
 TEST_CASE("the optimised tangent bins leave the normals' bytes as they are", "[format]") {
