@@ -46,6 +46,9 @@
 // frame (ReferenceBins): the normal with the neighbour state above, each
 // tangent with whether the normal bin came out equal to the reference's
 // (the surface did not move there). Other vertices keep the intra contexts.
+// With reference tangents (format 3.1) a vertex with a same-cell reference
+// codes no tangent bins at all: the tangent pass skips it, and the caller
+// places it at its reference's tangent coordinates (geometry_coding.cpp).
 #pragma once
 
 #include <array>
@@ -389,12 +392,16 @@ struct RateDistortion {
 template <class Coder>
 class GeometryTraversal {
  public:
-  GeometryTraversal(ContextScheme scheme, int binsTangent, int binsNormal, GeometryModels& models)
+  // `referenceTangents` (format 3.1): the tangent pass skips the vertices
+  // with a reference in their own unit cell (their tangents come from it).
+  GeometryTraversal(ContextScheme scheme, int binsTangent, int binsNormal, GeometryModels& models,
+                    bool referenceTangents = false)
       : scheme_(scheme),
         binsT_(binsTangent),
         binsN_(binsNormal),
         rankT_(binsTangent),
         rankN_(binsNormal),
+        referenceTangents_(referenceTangents),
         models_(models) {}
 
   // Codes bins[axis][i] for every vertex (the encoder reads them, the decoder
@@ -429,8 +436,10 @@ class GeometryTraversal {
         ready = progress->waitBeyond(i);
         if (i >= ready) return i;  // the normals stopped here: so do the tangents
       }
-      const std::size_t ctx = tangentContext(scheme_, vertices[i]);
       const bool intra = !reference || (*reference)[i][0] == 0;
+      // Its tangent bins are its reference's, set by the caller in both directions.
+      if (!intra && referenceTangents_) continue;
+      const std::size_t ctx = tangentContext(scheme_, vertices[i]);
       // Ranked bins have first models of their own (a reference vertex's
       // binary digits keep x and y).
       BitModel* ix = (mixed && intra ? models_.xRank : models_.x).group(ctx * nodes, nodes);
@@ -685,6 +694,7 @@ class GeometryTraversal {
   ContextScheme scheme_;
   int binsT_, binsN_;
   RankCode rankT_, rankN_;  // the ranks' codes of the tangent and normal bins
+  bool referenceTangents_;
   GeometryModels& models_;
 };
 
