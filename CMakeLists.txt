@@ -71,7 +71,7 @@ if(ISOZ_DECODER_ONLY)
     # The WebAssembly decoder (web/build.sh): exceptions in every file, as WebAssembly's.
     add_compile_options(-fwasm-exceptions)
     add_link_options(-fwasm-exceptions)
-    # Size: every file at -Os, but the decoder's hot files at -O3 (web/CMakeLists.txt
+    # Size: every file at -Os, the decoder's hot files with inlining back (web/CMakeLists.txt
     # lists them) and the link (wasm-opt) at -O3; a link at -Os makes decoding 3-4x slower.
     add_compile_options(-Os)
     add_link_options(-O3)

@@ -13,20 +13,28 @@ set(_isoz_wasm_exports
 list(JOIN _isoz_wasm_exports "," _isoz_wasm_exports)
 
 # Size against speed (issue 34): the top-level CMakeLists.txt compiles every file
-# at -Os and links at -O3; the files a profile of decoding shows on top (entropy
-# coder, octree and geometry traversals, vertices, Dual Contouring, the draw
-# arrays) stay at -O3. benchmarks/wasm.sh, 5 pairs on a loaded machine: 94,731 B
-# gzip (-O3 everywhere: 108,676 B; Draco 99,931 B), decode 1.07x / 1.30x / 1.09x
-# native (bonsai / horse / armadillo); -Os everywhere with the -O3 link: 93,666 B
-# but 1.12x / 1.58x / 1.11x; a link at -Os: 3.0-4.1x (README.md, "Browser viewer").
+# at -Os and links at -O3 (a link at -Os makes decoding 3-4x slower). emcc 3.1.6's
+# -Os also turns inlining off (its INLINING_LIMIT adds -fno-inline-functions to
+# every compile, and a later -O3 does not undo it), which left BitModel::update,
+# the bin order and std::vector's growth as calls in the decoder's loops. The
+# files on top of a profile of decoding (entropy coder, octree and geometry
+# traversals, vertices, Dual Contouring, the draw arrays) get inlining back at
+# clang's -Os; benchmarks/wasm.sh on a loaded machine, gzip total and horse
+# decode against native (docs/notes/2026-12-24-wasm-inlining.md):
+#   hot files -Os -finline-functions (this)     97,967 B   1.05x
+#   hot files -O3 without inlining (before)     94,731 B   1.30x
+#   hot files -O3 -finline-functions           106,937 B   ~0.9x
+#   range coder, decode_stream, geometry_traversal -O3 -finline-functions, the rest as here
+#                                              100,526 B   0.92x (over Draco's 99,931 B)
+set(_hot -Os -finline-functions)
 set(_core ${PROJECT_SOURCE_DIR}/src/isoz/core)
 set_source_files_properties(${_core}/entropy/range_coder.cpp ${_core}/codec/decode_stream.cpp
   ${_core}/codec/geometry_coding.cpp ${_core}/codec/geometry_traversal.cpp ${_core}/codec/surface_vertices.cpp
   ${_core}/util/sparse_bit_grid.cpp
-  DIRECTORY ${_core} PROPERTIES COMPILE_OPTIONS -O3)
+  DIRECTORY ${_core} PROPERTIES COMPILE_OPTIONS "${_hot}")
 set_source_files_properties(${_core}/mesh/dual_contour.cpp ${_core}/mesh/brick_surface.cpp
-  DIRECTORY ${_core}/mesh PROPERTIES COMPILE_OPTIONS -O3)
-set_source_files_properties(src/draw_surface.cpp PROPERTIES COMPILE_OPTIONS -O3)
+  DIRECTORY ${_core}/mesh PROPERTIES COMPILE_OPTIONS "${_hot}")
+set_source_files_properties(src/draw_surface.cpp PROPERTIES COMPILE_OPTIONS "${_hot}")
 
 add_executable(isoz_wasm src/isoz_wasm.cpp src/draw_surface.cpp)
 set_target_properties(isoz_wasm PROPERTIES OUTPUT_NAME isoz_wasm SUFFIX .js
