@@ -3,7 +3,7 @@
 # Draco file of the same surface, computed from byte counts and measured
 # decode times (docs/RESULTS.md, "WebAssembly decoder"):
 #
-#   benchmarks/first_picture.sh BUILD_DIR WASM_DIR [DATA_DIR] [--rate=BITS_PER_S] [--qp=Q] [--runs=N]
+#   benchmarks/first_picture.sh BUILD_DIR WASM_DIR [DATA_DIR] [--rate=BITS_PER_S] [--qp=Q] [--runs=N] [--distance]
 #
 # BUILD_DIR: the full build (isoz_cli, isoz_decode, isoz_bench_vdb_mesh);
 # WASM_DIR: isoz_wasm.js/.wasm and isoz_decode_loop.js (benchmarks/wasm.sh
@@ -19,15 +19,23 @@
 # the "cached" column leaves it out. Decode times: medians of N (default 3)
 # in Node (isoz_decode_loop.js: decode + draw arrays; draco_decode.mjs:
 # decode + arrays copied out). Latency, module compile and drawing are left out.
+# --distance: also the final distortion of both against the reference (`isoz
+# distance`, 1 to 2 minutes), each direction apart. Draco's reference-to-Draco
+# Hausdorff is not Draco's error (about 2325e-4 at -qp 12): the reference holds
+# specks, single voxels barely above the iso value that volumeToMesh closes into
+# boxes a few 1e-4 voxel wide; -qp's grid collapses each to a point, `clean` drops
+# those zero-area triangles (isoz distance refuses them), and the speck's samples
+# then measure their distance to the rest of the surface (88 voxels for one).
 set -euo pipefail
 here="$(cd "$(dirname "$0")" && pwd)"
 repo="$(dirname "$here")"
-rate=2000000 qp=12 runs=3 pos=()
+rate=2000000 qp=12 runs=3 distance=0 pos=()
 for a in "$@"; do
   case "$a" in
     --rate=*) rate="${a#--rate=}" ;;
     --qp=*) qp="${a#--qp=}" ;;
     --runs=*) runs="${a#--runs=}" ;;
+    --distance) distance=1 ;;
     *) pos+=("$a") ;;
   esac
 done
@@ -86,3 +94,26 @@ for n in "$first" "$level7" "$total"; do
 done
 read -r dms _ dfaces < <(node "$here/draco_decode.mjs" "$d3" "$drc" "$runs")
 row "Draco -qp $qp, whole file (only)" "$(stat -c %s "$drc")" "$dfaces" "$dms" "$draco_dec"
+
+[ "$distance" = 1 ] || exit 0
+# Final distortion against the reference, x1e-4 of its bounding-box diagonal.
+"$isoz" decode "$f" -o "$out/bonsai.isoz.ply" >/dev/null
+draco_decoder -i "$drc" -o "$out/bonsai.drc.ply" >/dev/null
+dropped=$("$vdbmesh" clean "$out/bonsai.drc.ply" -o "$out/bonsai.drc.clean.ply" | sed -n 's/.*"dropped_degenerate":\([0-9]*\).*/\1/p')
+e4() {  # JSON of isoz distance, direction -> "mean/rms/max" (e-4)
+  /usr/bin/python3 -c 'import json, sys
+d = json.load(sys.stdin)[sys.argv[1]]
+print("%.3f/%.3f/%.3f" % (d["mean_e4"], d["rms_e4"], d["max_e4"]))' "$1"
+}
+printf "\nfinal distortion against the reference (volumeToMesh), x1e-4 of its diagonal\n"
+printf "%-34s %-24s %s\n" "" "surface to reference" "reference to surface"
+printf "%-34s %-24s %s\n" "" "mean / RMS / Hausdorff" "mean / RMS / Hausdorff"
+for pair in "isoz, whole stream:$out/bonsai.isoz.ply" "Draco -qp $qp, cleaned:$out/bonsai.drc.clean.ply"; do
+  label="${pair%%:*}" mesh="${pair#*:}"
+  j=$("$isoz" distance "$mesh" "$out/bonsai.ref.ply" --json)
+  printf "%-34s %-24s %s\n" "$label" "$(e4 a_to_b <<<"$j")" "$(e4 b_to_a <<<"$j")"
+done
+echo "Draco's -qp $qp decode has $dropped zero-area triangles, which clean drops. Among them are the"
+echo "reference's specks: single voxels just above the iso value, which volumeToMesh closes into boxes a few"
+echo "1e-4 voxel wide and -qp's grid collapses to points. Draco's reference-to-surface Hausdorff is a speck's"
+echo "distance to the rest of the surface, not an error anyone sees: compare surface to reference, and the RMS."

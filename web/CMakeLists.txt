@@ -19,13 +19,11 @@ list(JOIN _isoz_wasm_exports "," _isoz_wasm_exports)
 # the bin order and std::vector's growth as calls in the decoder's loops. The
 # files on top of a profile of decoding (entropy coder, octree and geometry
 # traversals, vertices, Dual Contouring, the draw arrays) get inlining back at
-# clang's -Os; benchmarks/wasm.sh on a loaded machine, gzip total and horse
-# decode against native (docs/notes/2026-12-24-wasm-inlining.md):
-#   hot files -Os -finline-functions (this)     97,967 B   1.05x
-#   hot files -O3 without inlining (before)     94,731 B   1.30x
-#   hot files -O3 -finline-functions           106,937 B   ~0.9x
-#   range coder, decode_stream, geometry_traversal -O3 -finline-functions, the rest as here
-#                                              100,526 B   0.92x (over Draco's 99,931 B)
+# clang's -Os. benchmarks/wasm.sh --pairs=5 on a loaded machine, gzip total and
+# decode against native, bonsai / horse / armadillo (docs/notes/2026-12-24-wasm-inlining.md):
+#   hot files -Os -finline-functions (this)     97,967 B   0.86x / 0.96x / 0.90x
+#   hot files -O3 without inlining (before)     94,719 B   1.10x / 1.33x / 1.08x
+#   hot files -O3 -finline-functions           106,937 B   horse 0.83x (Draco: 99,931 B)
 set(_hot -Os -finline-functions)
 set(_core ${PROJECT_SOURCE_DIR}/src/isoz/core)
 set_source_files_properties(${_core}/entropy/range_coder.cpp ${_core}/codec/decode_stream.cpp
