@@ -51,7 +51,7 @@ LAYERS = {
     "openmesh": ["core/util", "core/mesh"],
     "metrics": ["core/util", "core/mesh"],
     "input": CORE + ["openmesh"],
-    "levelset": CORE + ["input"],  # decoded surfaces as OpenVDB level sets (decode -o x.vdb)
+    "levelset": CORE,  # decoded surfaces as OpenVDB level sets (decode -o x.vdb)
     "report": ["core/util", "core/format", "core/octree", "core/codec"],  # info's rate table and JSON fields
 }
 SRC_LAYERS = sorted(LAYERS)

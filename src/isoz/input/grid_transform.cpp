@@ -1,14 +1,14 @@
 #include "isoz/input/grid_transform.h"
 
 #include <cmath>
-#include <stdexcept>
 
 #include "isoz/input.h"
 
 namespace isoz::input {
 
 // OpenVDB multiplies row vectors: world = (i, j, k, 1) * M, so M's column r
-// (rows 0..2) and its translation row 3 give row r of the stream's matrix.
+// (rows 0..2) and its translation row 3 give row r of the stream's matrix
+// (levelset/vdb_transform.cpp writes it back the same way).
 GridTransform gridTransform(const openvdb::GridBase& grid) {
   const openvdb::math::Transform& xf = grid.transform();
   if (!xf.isLinear())
@@ -23,17 +23,6 @@ GridTransform gridTransform(const openvdb::GridBase& grid) {
   for (double v : t.affine)
     if (!std::isfinite(v)) throw InputError("the grid transform has a non-finite entry");
   return t;
-}
-
-openvdb::math::Transform::Ptr vdbTransform(const GridTransform& t) {
-  openvdb::math::Mat4d m = openvdb::math::Mat4d::identity();
-  for (int r = 0; r < 3; ++r) {
-    for (int c = 0; c < 3; ++c) m(c, r) = t.affine[r * 4 + c];
-    m(3, r) = t.affine[r * 4 + 3];
-  }
-  const double det = m.getMat3().det();
-  if (!std::isfinite(det) || std::fabs(det) < 1e-300) throw std::invalid_argument("the grid transform is singular");
-  return openvdb::math::Transform::createLinearTransform(m);
 }
 
 }  // namespace isoz::input

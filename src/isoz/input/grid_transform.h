@@ -1,4 +1,5 @@
-// OpenVDB transform <-> the stream's GridTransform (row-major 3x4, column vectors).
+// An OpenVDB grid's transform as the stream's GridTransform (row-major 3x4,
+// column vectors); levelset/vdb_transform.h converts back.
 #pragma once
 
 #include <openvdb/openvdb.h>
@@ -9,9 +10,5 @@ namespace isoz::input {
 
 // Throws InputError when the grid's transform is not affine (e.g. a frustum).
 GridTransform gridTransform(const openvdb::GridBase& grid);
-
-// The OpenVDB transform with the same index-to-world map. Throws
-// std::invalid_argument when the matrix is singular.
-openvdb::math::Transform::Ptr vdbTransform(const GridTransform& t);
 
 }  // namespace isoz::input

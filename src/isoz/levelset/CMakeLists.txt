@@ -4,6 +4,7 @@ add_library(isoz_levelset STATIC
   narrow_band.cpp
   band_grid.cpp
   mesh_level_set.cpp
+  vdb_transform.cpp
 )
-target_link_libraries(isoz_levelset PUBLIC isoz_core isoz_dc isoz_input OpenVDB::openvdb TBB::tbb)
+target_link_libraries(isoz_levelset PUBLIC isoz_core isoz_dc OpenVDB::openvdb TBB::tbb)
 target_compile_options(isoz_levelset PRIVATE ${ISOZ_WARNINGS})

@@ -9,8 +9,8 @@
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
-#include "isoz/input/grid_transform.h"
 #include "isoz/levelset/narrow_band.h"
+#include "isoz/levelset/vdb_transform.h"
 
 namespace isoz::levelset {
 namespace {
@@ -59,7 +59,7 @@ BandGrid::BandGrid(const StreamHeader& header, const LevelSetOptions& options)
   if (!(halfWidth_ > 0) || halfWidth_ > kMaxLocalHalfWidth)
     throw std::invalid_argument("BandGrid: the half width must be in (0, " + std::to_string(kMaxLocalHalfWidth) +
                                 "] voxels");
-  xform_ = input::vdbTransform(header.transform);
+  xform_ = levelset::vdbTransform(header.transform);
   if (!xform_->hasUniformScale()) throw std::invalid_argument("BandGrid: the stream's voxels are not cubes");
   voxel_ = float(xform_->voxelSize()[0]);
   background_ = options.background ? float(*options.background) : halfWidth_ * voxel_;

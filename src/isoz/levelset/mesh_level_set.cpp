@@ -6,9 +6,9 @@
 #include <openvdb/io/File.h>
 #include <openvdb/tools/MeshToVolume.h>
 
-#include "isoz/input/grid_transform.h"
 #include "isoz/levelset/band_grid.h"
 #include "isoz/levelset/level_set_output.h"
+#include "isoz/levelset/vdb_transform.h"
 
 namespace isoz {
 namespace {
@@ -61,7 +61,7 @@ openvdb::FloatGrid::Ptr levelSetGrid(const PolygonMesh& worldMesh, const StreamH
   checkOptions(options);
   // Scan-converting under the stream's own index-to-world map puts the output
   // on the input's voxels: same voxel size, origin and orientation.
-  openvdb::math::Transform::Ptr xform = input::vdbTransform(header.transform);
+  openvdb::math::Transform::Ptr xform = levelset::vdbTransform(header.transform);
   if (worldMesh.faceCount() == 0) throw std::invalid_argument("cannot write a level set of a mesh without faces");
   if (insidePoints && bandIsLocal(*xform, options)) {
     levelset::BandGrid band(header, options);
@@ -78,7 +78,7 @@ DecodedLevelSet decodeLevelSet(const std::uint8_t* data, std::size_t size, const
   checkOptions(options);
   DecodedLevelSet out;
   const StreamHeader header = parseStreamHeader(data, size);
-  const openvdb::math::Transform::Ptr xform = input::vdbTransform(header.transform);
+  const openvdb::math::Transform::Ptr xform = levelset::vdbTransform(header.transform);
   if (bandIsLocal(*xform, options)) {
     levelset::BandGrid band(header, options);
     std::atomic<std::size_t> faces{0};
