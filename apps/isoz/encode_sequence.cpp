@@ -34,6 +34,7 @@ int encodeSequence(const EncodeArgs& a) {
   struct FrameRow {
     std::string input;
     bool key = true;
+    std::string coding;  // the candidate chosen (frame_candidates.h)
     std::size_t bytes = 0, octreeBytes = 0, geometryBytes = 0, motionBytes = 0, vertices = 0;
     double seconds = 0;
   };
@@ -66,6 +67,7 @@ int encodeSequence(const EncodeArgs& a) {
     const SequenceFrameStats s =
         sequence.add(std::move(built.octree), built.header, a.noGeometry ? nullptr : &positions);
     row.key = s.key;
+    row.coding = s.coding;
     row.bytes = s.stream.totalBytes;
     row.geometryBytes = s.stream.geometryChunkBytes;
     row.motionBytes = s.motionBytes;
@@ -92,6 +94,7 @@ int encodeSequence(const EncodeArgs& a) {
     for (const FrameRow& r : rows)
       frames.push_back({{"input", r.input},
                         {"key", r.key},
+                        {"coding", r.coding},
                         {"bytes", r.bytes},
                         {"octree_bytes", r.octreeBytes},
                         {"geometry_bytes", r.geometryBytes},

@@ -32,6 +32,10 @@ namespace isoz {
 
 struct SequenceFrameStats {
   bool key = true;
+  // How the frame was coded (core/sequence/frame_candidates.h): "intra"
+  // (alone), "inter" (against the previous frame) or "inter-octree" (the
+  // octree against it, the geometry as a key frame's).
+  const char* coding = "intra";
   // An inter frame whose geometry is coded against the previous frame's
   // vertices (false: as a key frame's).
   bool geometryReference = false;

@@ -11,6 +11,7 @@
 #include "isoz/core/reference/motion_field.h"
 #include "isoz/core/reference/sign_reference.h"
 #include "isoz/core/reference/vertex_reference.h"
+#include "isoz/core/sequence/frame_candidates.h"
 #include "isoz/sequence.h"
 #include "support/implicit_octree.h"
 #include "support/quantisation_bound.h"
@@ -530,6 +531,93 @@ TEST_CASE(
   CHECK(g[1] < k[1]);
   CHECK_FALSE(chosen[1].key);
   CHECK_FALSE(chosen[1].geometryReference);
+}
+
+// The candidates of a frame (frame_candidates.h): the size each states,
+// some derived from the streams coded before it, is the size its coding
+// has; and the frame takes the first of the fewest bytes.
+TEST_CASE("sequence: each candidate's stated size is its coding's, and the frame takes the smallest",
+          "[sequence][candidates]") {
+  const Frames fr = framesWithSmoothGeometry(2);
+  for (bool referToVertices : {true, false}) {
+    for (bool withGeometry : {true, false}) {
+      if (referToVertices && !withGeometry) continue;
+      INFO("vertex reference " << referToVertices << ", geometry " << withGeometry);
+      const EncodeOptions options;
+      StreamHeader h;
+      std::vector<Vec3> decoded0;
+      encodeStream(fr.octrees[0], h, options, nullptr, &fr.positions[0], &decoded0);
+      const SignReference signs(fr.octrees[0]);
+      const VertexReference vertices(fr.octrees[0], surfaceVertices(fr.octrees[0]), decoded0);
+      FrameTrials::Frame frame{fr.octrees[1], h, options, withGeometry ? &fr.positions[1] : nullptr};
+      frame.wantDecoded = true;
+      frame.signs = &signs;
+      frame.vertices = referToVertices ? &vertices : nullptr;
+      frame.motionBytes = 7;  // any: inter candidates count it, intra ones do not
+      const std::vector<Candidate> candidates = frameCandidates(frame, /*keepCheaper=*/true);
+      REQUIRE(candidates.size() == (referToVertices ? 3u : 2u));
+      std::size_t smallest = std::size_t(-1);
+      for (const Candidate& c : candidates) {
+        INFO(c.name);
+        FrameTrials stated(frame), coded(frame);
+        const std::optional<std::size_t> bytes = c.bytes(stated);
+        REQUIRE(bytes);
+        const FrameCoding coding = c.code(coded);
+        CHECK(std::string(coding.name) == c.name);
+        CHECK(*bytes == coding.stream.size() + (coding.key ? 0 : frame.motionBytes));
+        CHECK(coding.stats.totalBytes == coding.stream.size());
+        if (withGeometry) CHECK(coding.decoded.size() == fr.positions[1].size());
+        smallest = std::min(smallest, *bytes);
+      }
+      FrameTrials trials(frame);
+      const FrameCoding chosen = chooseCoding(candidates, trials);
+      CHECK(chosen.stream.size() + (chosen.key ? 0 : frame.motionBytes) == smallest);
+    }
+  }
+}
+
+TEST_CASE("sequence: the choice takes the first candidate of fewest bytes and codes only it",
+          "[sequence][candidates]") {
+  const SignOctree octree = octreeAt(4, {0, 0, 0}, sphere(8, 8, 8, 5));
+  const StreamHeader h;
+  const EncodeOptions options;
+  FrameTrials trials(FrameTrials::Frame{octree, h, options, nullptr});
+  std::vector<std::string> coded;
+  auto candidate = [&](const char* name, std::optional<std::size_t> bytes) {
+    return Candidate{name, [bytes](FrameTrials&) { return bytes; },
+                     [&coded, name](FrameTrials&) {
+                       coded.push_back(name);
+                       FrameCoding c;
+                       c.name = name;
+                       return c;
+                     }};
+  };
+  CHECK(std::string(
+            chooseCoding({candidate("a", 9), candidate("b", 5), candidate("c", 5), candidate("d", 7)}, trials).name) ==
+        "b");
+  CHECK(std::string(chooseCoding({candidate("none", std::nullopt), candidate("e", 100)}, trials).name) == "e");
+  CHECK(coded == std::vector<std::string>{"b", "e"});
+  CHECK_THROWS_AS(chooseCoding({candidate("none", std::nullopt)}, trials), std::logic_error);
+  // A key frame has one way: alone.
+  const std::vector<Candidate> key = frameCandidates(trials.frame(), true);
+  REQUIRE(key.size() == 1);
+  CHECK(std::string(key[0].name) == "intra");
+}
+
+TEST_CASE("sequence: the stats name the coding each frame took", "[sequence][candidates]") {
+  const Frames fr = framesWithSmoothGeometry(6);
+  for (bool keepCheaper : {true, false}) {
+    std::vector<SequenceFrameStats> stats;
+    encodeFrames(fr, 3, true, &stats, nullptr, true, keepCheaper);
+    for (std::size_t k = 0; k < stats.size(); ++k) {
+      INFO("frame " << k << ", keepCheaper " << keepCheaper);
+      const std::string coding = stats[k].coding;
+      CHECK(stats[k].key == (coding == "intra"));
+      if (k % 3 == 0) CHECK(coding == "intra");
+      CHECK(stats[k].geometryReference == (coding == "inter"));
+      if (!keepCheaper && k % 3 != 0) CHECK(coding == "inter");
+    }
+  }
 }
 
 }  // namespace isoz::test

@@ -1,5 +1,6 @@
 // SequenceEncoder and SequenceDecoder: the frames' streams, each coded with
-// the previous frame as its reference (inter) or alone (key).
+// the previous frame as its reference (inter) or alone (key); which, the
+// candidates of frame_candidates.h decide.
 #include <algorithm>
 #include <optional>
 #include <stdexcept>
@@ -11,6 +12,7 @@
 #include "isoz/core/reference/motion_field.h"
 #include "isoz/core/reference/sign_reference.h"
 #include "isoz/core/reference/vertex_reference.h"
+#include "isoz/core/sequence/frame_candidates.h"
 
 namespace isoz {
 
@@ -27,13 +29,14 @@ SequenceEncoder::SequenceEncoder(std::uint32_t frameCount, const EncodeOptions& 
 SequenceFrameStats SequenceEncoder::add(SignOctree octree, const StreamHeader& header,
                                         const std::vector<Vec3>* vertexPositions, std::vector<Vec3>* decodedPositions) {
   const std::uint32_t k = writer_.framesWritten();
-  SequenceFrameStats out;
-  out.key = k % std::uint32_t(sequence_.keyInterval) == 0 || !(header.transform == previousTransform_);
+  const bool key = k % std::uint32_t(sequence_.keyInterval) == 0 || !(header.transform == previousTransform_);
+  // What an inter frame is coded against: the previous frame's signs (moved
+  // by the block motion) and, when both frames have geometry, its vertices.
   MotionField motion;
   std::vector<std::uint8_t> motionBytes;
   std::optional<SignReference> reference;
-  if (!out.key) reference.emplace(previous_);
-  if (!out.key && sequence_.motion) {
+  if (!key) reference.emplace(previous_);
+  if (!key && sequence_.motion) {
     const int blockLog2 = sequence_.motionBlockLog2 >= 0 ? std::min(sequence_.motionBlockLog2, octree.depth())
                                                          : motionBlockLog2(octree.depth());
     motion = estimateMotion(octree, *reference, blockLog2, options_.threads);
@@ -41,56 +44,28 @@ SequenceFrameStats SequenceEncoder::add(SignOctree octree, const StreamHeader& h
     reference->setMotion(&motion);
   }
   const bool geometry = vertexPositions != nullptr;
-  const bool referToVertices = !out.key && geometry && sequence_.geometryReference && previousHasGeometry_;
+  const bool referToVertices = !key && geometry && sequence_.geometryReference && previousHasGeometry_;
   VertexReference vertices;
   if (referToVertices) vertices = VertexReference(previous_, surfaceVertices(previous_), previousPositions_);
-  EncodeOptions o = options_;
-  o.inter.signs = out.key ? nullptr : &*reference;
-  o.inter.vertices = referToVertices ? &vertices : nullptr;
-  bool usesVertices = referToVertices;  // the frame's geometry refers to the previous frame's vertices
-  std::vector<Vec3> decoded;
-  const bool wantDecoded = decodedPositions || (geometry && sequence_.geometryReference);
-  std::vector<std::uint8_t> stream =
-      encodeStream(octree, header, o, &out.stream, vertexPositions, wantDecoded ? &decoded : nullptr);
-  if (!out.key && sequence_.keepCheaper) {
-    // The decoded positions may differ both ways: the bins are the same, but
-    // the rate-distortion optimised ones are chosen by the models, which
-    // differ. So a frame that goes alone takes its own decoded positions,
-    // which the next frame refers to. With the geometry coded alike both ways
-    // (no vertex reference), compare the octrees, and code the geometry again
-    // only for a frame that goes alone; else compare the whole streams.
-    StreamStats alone;
-    o.inter.signs = nullptr;
-    o.inter.vertices = nullptr;
-    const bool whole = referToVertices;
-    std::vector<Vec3> decodedAlone;
-    std::vector<std::uint8_t> key = encodeStream(octree, header, o, &alone, whole ? vertexPositions : nullptr,
-                                                 whole && wantDecoded ? &decodedAlone : nullptr);
-    const std::size_t inter = stream.size() - (whole ? 0 : out.stream.geometryChunkBytes) + motionBytes.size();
-    // The third choice: the inter octree, the geometry as a key frame's. Its
-    // stream is the inter one with the key frame's geometry chunks (the same
-    // octree, bricks and models; the header differs in one bit).
-    const std::size_t plain =
-        whole ? stream.size() - out.stream.geometryChunkBytes + alone.geometryChunkBytes + motionBytes.size() : inter;
-    if (whole && plain < inter && plain < key.size()) {
-      o.inter.signs = &*reference;
-      stream = encodeStream(octree, header, o, &out.stream, vertexPositions, wantDecoded ? &decoded : nullptr);
-      usesVertices = false;
-    } else if (key.size() <= inter) {
-      if (vertexPositions && !whole)
-        key = encodeStream(octree, header, o, &alone, vertexPositions, wantDecoded ? &decodedAlone : nullptr);
-      if (vertexPositions && wantDecoded) decoded = std::move(decodedAlone);
-      out.key = true;
-      stream = std::move(key);
-      out.stream = alone;
-      motionBytes.clear();
-    }
-  }
+
+  FrameTrials::Frame frame{octree, header, options_, vertexPositions};
+  frame.wantDecoded = decodedPositions || (geometry && sequence_.geometryReference);
+  frame.signs = key ? nullptr : &*reference;
+  frame.vertices = referToVertices ? &vertices : nullptr;
+  frame.motionBytes = motionBytes.size();
+  FrameTrials trials(frame);
+  FrameCoding coded = chooseCoding(frameCandidates(frame, sequence_.keepCheaper), trials);
+  if (coded.key) motionBytes.clear();
+
+  SequenceFrameStats out;
+  out.key = coded.key;
+  out.coding = coded.name;
+  out.geometryReference = coded.geometryReference;
   out.motionBytes = motionBytes.size();
-  out.geometryReference = !out.key && usesVertices;
-  writer_.add(out.key ? FrameKind::Key : FrameKind::Inter, motionBytes, stream);
-  if (decodedPositions) *decodedPositions = decoded;
-  previousPositions_ = std::move(decoded);
+  out.stream = coded.stats;
+  writer_.add(out.key ? FrameKind::Key : FrameKind::Inter, motionBytes, coded.stream);
+  if (decodedPositions) *decodedPositions = coded.decoded;
+  previousPositions_ = std::move(coded.decoded);
   previousHasGeometry_ = geometry && sequence_.geometryReference;
   previous_ = std::move(octree);
   previousTransform_ = header.transform;

@@ -1,0 +1,89 @@
+// The ways SequenceEncoder::add may code a frame, and the choice among them.
+//
+// An inter frame is coded against the previous one and, unless the options
+// say always inter, also alone; the frame takes the candidate of fewest
+// bytes. Each candidate is a name, its size, and the function that gives its
+// coding: a candidate may derive its size from what the ones before it coded
+// (FrameTrials keeps every stream coded so far, each coded once) and code
+// itself only when it is chosen. To add a way of coding a frame, add a Candidate to the list
+// frameCandidates() makes; the ones before it win ties.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "isoz/codec.h"
+#include "isoz/core/reference/sign_reference.h"
+#include "isoz/core/reference/vertex_reference.h"
+
+namespace isoz {
+
+// A frame as one candidate codes it.
+struct FrameCoding {
+  const char* name = "";             // the candidate's (SequenceFrameStats::coding)
+  bool key = true;                   // coded alone: a key frame
+  bool geometryReference = false;    // its geometry refers to the previous frame's vertices
+  std::vector<std::uint8_t> stream;  // the frame's stream
+  StreamStats stats;                 // ... its parts
+  std::vector<Vec3> decoded;         // its decoded vertex positions (when asked for)
+};
+
+// What every candidate codes, and the streams coded so far (each at most
+// once: the choice costs no more encodes than it needs).
+class FrameTrials {
+ public:
+  struct Frame {
+    const SignOctree& octree;
+    const StreamHeader& header;
+    const EncodeOptions& options;               // no inter reference
+    const std::vector<Vec3>* positions;         // null: no geometry
+    bool wantDecoded = false;                   // the decoded positions are needed
+    const SignReference* signs = nullptr;       // the previous frame (null: a key frame)
+    const VertexReference* vertices = nullptr;  // its vertices, when the geometry may refer to them
+    std::size_t motionBytes = 0;                // the block motion an inter frame sends
+  };
+  explicit FrameTrials(const Frame& frame) : frame_(frame) {}
+  const Frame& frame() const { return frame_; }
+
+  // The frame against the previous one: its signs, and its vertices when
+  // the geometry may refer to them.
+  const FrameCoding& inter();
+  // The frame alone, and its octree alone (with no geometry: what the frame
+  // alone costs less its geometry, where that is coded alike both ways).
+  const FrameCoding& intra();
+  const FrameCoding& intraOctree();
+  // A coding, moved out (for the candidate chosen; coded first if need be).
+  FrameCoding takeInter() { return inter(), std::move(*inter_); }
+  FrameCoding takeIntra() { return intra(), std::move(*intra_); }
+  // Codes the frame as `name` says with these references (no memo).
+  FrameCoding code(const char* name, bool againstSigns, bool againstVertices, bool withGeometry) const;
+
+ private:
+  Frame frame_;
+  std::optional<FrameCoding> inter_, intra_, intraOctree_;
+};
+
+struct Candidate {
+  const char* name;
+  // The frame's bytes coded this way (stream and motion), or none where the
+  // candidate does not apply.
+  std::function<std::optional<std::size_t>(FrameTrials&)> bytes;
+  // Its coding (may reuse a trial's stream).
+  std::function<FrameCoding(FrameTrials&)> code;
+};
+
+// The candidates for a frame, in order of preference on ties: a key frame
+// has one ("intra"); an inter frame "intra" (when keepCheaper), "inter" and
+// "inter-octree" (the inter octree with the geometry as a key frame's, when
+// keepCheaper and the geometry may refer to the previous vertices).
+std::vector<Candidate> frameCandidates(const FrameTrials::Frame& frame, bool keepCheaper);
+
+// The first candidate of fewest bytes, coded; std::logic_error when none applies.
+FrameCoding chooseCoding(const std::vector<Candidate>& candidates, FrameTrials& trials);
+
+}  // namespace isoz
