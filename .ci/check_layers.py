@@ -25,6 +25,7 @@ PUBLIC_HEADERS = {
     "version.h": "core/format",
     "stream_decoder.h": "progressive",
     "input.h": "input",
+    "encode.h": "input",
     "topology.h": "openmesh",
     "mesh_io.h": "openmesh",
     "distance.h": "metrics",

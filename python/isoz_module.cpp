@@ -16,6 +16,7 @@
 #include "isoz/core/format/byte_io.h"
 #include "isoz/core/octree/point_signs.h"
 #include "isoz/decoder.h"
+#include "isoz/encode.h"
 #include "isoz/input.h"
 #include "isoz/input/option_scope.h"
 #include "isoz/input/vertex_placement.h"
@@ -77,45 +78,36 @@ InputOptions inputOptions(const EncodeSettings& s) {
   return o;
 }
 
-EncodeOptions encodeOptions(const EncodeSettings& s) {
+// The options checked as `isoz encode` checks them (EncodeOptions::validate),
+// the messages naming them as Python does.
+InputEncodeOptions encodeOptions(const EncodeSettings& s) {
   if (s.contexts != "isoz" && s.contexts != "paper")
     throw InputError("contexts must be 'isoz' or 'paper', not '" + s.contexts + "'");
-  EncodeOptions e;
+  InputEncodeOptions o;
+  EncodeOptions& e = o.codec;
   e.scheme = s.contexts == "paper" ? ContextScheme::Paper : ContextScheme::Isoz;
-  auto bins = [](const std::optional<int>& v, int fallback, const char* name) {
-    if (!v) return fallback;
-    if (*v < 2 || *v > 255) throw InputError(std::string(name) + " must be in 2..255, not " + std::to_string(*v));
-    return *v;
-  };
-  e.binsTangent = bins(s.binsTangent, e.binsTangent, "bins_tangent");
-  e.binsNormal = bins(s.binsNormal, e.binsNormal, "bins_normal");
-  if (s.error) {
-    // The CLI's range and rules (apps/isoz/cmd_encode.cpp).
-    if (!(*s.error >= 0.002 && *s.error <= 1.0))
-      throw InputError("error must be between 0.002 and 1.0 voxels, not " + std::to_string(*s.error));
-    if (s.binsTangent || s.binsNormal)
-      throw InputError("error chooses the bins: give either error or bins_tangent/bins_normal");
-    if (!s.geometry) throw InputError("error needs geometry: it cannot go with geometry=False");
-    e.normalError = *s.error;
-  }
+  if (s.binsTangent) e.binsTangent = *s.binsTangent;
+  if (s.binsNormal) e.binsNormal = *s.binsNormal;
+  if (s.error) e.normalError = *s.error;
   if (s.nearestBins) e.rdoTangent = 0;
-  return e;
+  o.geometry = s.geometry;
+  if (s.placement) o.placement = parsePlacement(*s.placement);
+  o.given.error = s.error.has_value();
+  o.given.bins = s.binsTangent || s.binsNormal;
+  o.given.names = {"error", "bins_tangent", "bins_normal", "bins_tangent/bins_normal", "geometry=False"};
+  o.validate();
+  return o;
 }
 
-// What `isoz encode` does after loading: octree, vertices, stream. Runs
-// without the GIL; `in` is released by the caller (with the GIL: a pyopenvdb
-// grid holds a Python reference).
-py::bytes encodeInput(const InputGrid& in, const EncodeSettings& s) {
-  const EncodeOptions enc = encodeOptions(s);
+// What `isoz encode` does after loading (encodeInput), without the GIL. The
+// caller keeps a reference to a pyopenvdb grid, which it releases with the
+// GIL; encodeInput only drops `in`'s own.
+py::bytes encodeLoaded(InputGrid& in, const EncodeSettings& s) {
+  const InputEncodeOptions options = encodeOptions(s);
   std::vector<std::uint8_t> bytes;
   {
     py::gil_scoped_release nogil;
-    BuiltOctree built = buildOctree(in);
-    const Placement placement = s.placement ? parsePlacement(*s.placement) : defaultPlacement(in);
-    std::vector<Vec3> positions;
-    if (s.geometry) positions = placeVertices(in, built.octree, surfaceVertices(built.octree), placement);
-    bytes = s.geometry ? encodeStream(std::move(built.octree), built.header, enc, nullptr, std::move(positions))
-                       : encodeStream(std::move(built.octree), built.header, enc);
+    bytes = encodeInput(in, options).bytes;
   }
   return py::bytes(reinterpret_cast<const char*>(bytes.data()), bytes.size());
 }
@@ -160,7 +152,8 @@ InputGrid loadPath(const std::string& path, const EncodeSettings& s, const std::
 py::bytes encodePath(const std::string& path, const EncodeSettings& s, const std::string& grid,
                      const std::optional<std::array<int, 3>>& dims, const std::optional<std::string>& type,
                      const std::optional<int>& resolution) {
-  return encodeInput(loadPath(path, s, grid, dims, type, resolution), s);
+  InputGrid in = loadPath(path, s, grid, dims, type, resolution);
+  return encodeLoaded(in, s);
 }
 
 // A 3-D numpy array of u8, i16, u16 or f32 samples, read in place (any strides).
@@ -204,7 +197,8 @@ InputGrid loadArray(const py::array& a, const std::string& order, const EncodeSe
 
 py::bytes encodeArray(const py::array& a, const std::string& order, const EncodeSettings& s, const std::string& name,
                       const std::optional<std::array<double, 3>>& spacing) {
-  return encodeInput(loadArray(a, order, s, name, spacing), s);
+  InputGrid in = loadArray(a, order, s, name, spacing);
+  return encodeLoaded(in, s);
 }
 
 // `isoz encode --sequence`, one frame at a time: each frame is built, coded
@@ -212,8 +206,7 @@ py::bytes encodeArray(const py::array& a, const std::string& order, const Encode
 class SequenceEncoderPy {
  public:
   SequenceEncoderPy(std::uint32_t frames, const EncodeSettings& s, int keyInterval, bool alwaysInter, bool motion,
-                    bool geometryReference)
-      : settings_(s) {
+                    bool geometryReference) {
     if (frames == 0) throw InputError("a sequence needs at least one frame");
     if (keyInterval < 1) throw InputError("key_interval must be at least 1, not " + std::to_string(keyInterval));
     SequenceOptions so;
@@ -221,19 +214,16 @@ class SequenceEncoderPy {
     so.keepCheaper = !alwaysInter;
     so.motion = motion;
     so.geometryReference = geometryReference;
-    encoder_ = std::make_unique<SequenceEncoder>(frames, encodeOptions(s), so);
+    encoder_ = std::make_unique<InputSequenceEncoder>(frames, encodeOptions(s), so);
     frames_ = frames;
   }
-  // Returns whether the frame became a key frame.
-  bool add(const InputGrid& in) {
+  // Returns whether the frame became a key frame. As encodeLoaded, the
+  // caller keeps a pyopenvdb grid's reference.
+  bool add(InputGrid& in) {
     if (encoder_->framesAdded() == frames_)
       throw InputError("this sequence was announced with " + std::to_string(frames_) + " frames");
     py::gil_scoped_release nogil;
-    BuiltOctree built = buildOctree(in);
-    const Placement placement = settings_.placement ? parsePlacement(*settings_.placement) : defaultPlacement(in);
-    std::vector<Vec3> positions;
-    if (settings_.geometry) positions = placeVertices(in, built.octree, surfaceVertices(built.octree), placement);
-    return encoder_->add(std::move(built.octree), built.header, settings_.geometry ? &positions : nullptr).key;
+    return encoder_->add(in).stats.key;
   }
   py::bytes bytes() const {
     if (encoder_->framesAdded() != frames_)
@@ -243,8 +233,7 @@ class SequenceEncoderPy {
   }
 
  private:
-  EncodeSettings settings_;
-  std::unique_ptr<SequenceEncoder> encoder_;
+  std::unique_ptr<InputSequenceEncoder> encoder_;
   std::uint32_t frames_ = 0;
 };
 
@@ -486,9 +475,8 @@ PYBIND11_MODULE(_isoz, m) {
     openvdb::FloatGrid::Ptr g = floatGridFromPyopenvdb(grid.ptr());
     if (!g) return py::none();  // not a FloatGrid: the caller says so
     InputGrid in = inputFromGrid(g, inputOptions(s));
-    g.reset();
-    py::bytes out = encodeInput(in, s);
-    return std::move(out);  // `in` (and its Python reference) is released here, with the GIL
+    py::bytes out = encodeLoaded(in, s);
+    return std::move(out);  // `g` (and its Python reference) is released here, with the GIL
 #else
     (void)grid, (void)s;
     throw std::logic_error("built without the pyopenvdb bridge");
@@ -503,14 +491,18 @@ PYBIND11_MODULE(_isoz, m) {
           "add_path",
           [](SequenceEncoderPy& e, const std::string& path, const EncodeSettings& s, const std::string& grid,
              const std::optional<std::array<int, 3>>& dims, const std::optional<std::string>& type,
-             const std::optional<int>& resolution) { return e.add(loadPath(path, s, grid, dims, type, resolution)); },
+             const std::optional<int>& resolution) {
+            InputGrid in = loadPath(path, s, grid, dims, type, resolution);
+            return e.add(in);
+          },
           py::arg("path"), py::arg("settings"), py::arg("grid") = "", py::arg("dims") = std::nullopt,
           py::arg("type") = std::nullopt, py::arg("resolution") = std::nullopt)
       .def(
           "add_array",
           [](SequenceEncoderPy& e, const py::array& a, const std::string& order, const EncodeSettings& s,
              const std::string& name, const std::optional<std::array<double, 3>>& spacing) {
-            return e.add(loadArray(a, order, s, name, spacing));
+            InputGrid in = loadArray(a, order, s, name, spacing);
+            return e.add(in);
           },
           py::arg("array"), py::arg("order"), py::arg("settings"), py::arg("name"), py::arg("spacing") = std::nullopt)
       .def("add_vdb_object",
@@ -519,8 +511,7 @@ PYBIND11_MODULE(_isoz, m) {
              openvdb::FloatGrid::Ptr g = floatGridFromPyopenvdb(grid.ptr());
              if (!g) return py::none();
              InputGrid in = inputFromGrid(g, inputOptions(s));
-             g.reset();
-             return py::bool_(e.add(in));
+             return py::bool_(e.add(in));  // `g` is released after, with the GIL
 #else
              (void)e, (void)grid, (void)s;
              throw std::logic_error("built without the pyopenvdb bridge");

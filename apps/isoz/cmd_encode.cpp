@@ -11,6 +11,7 @@
 #include "isoz/core/codec/geometry_params.h"
 #include "isoz/core/codec/surface_vertices.h"
 #include "isoz/core/mesh/dual_contour.h"
+#include "isoz/encode.h"
 #include "isoz/input.h"
 #include "isoz/input/option_scope.h"
 #include "isoz/input/vertex_placement.h"
@@ -20,8 +21,6 @@
 
 namespace isoz::cli {
 namespace {
-
-constexpr double kMinError = 0.002, kMaxError = 1.0;  // voxels
 
 std::string errorText(double e) {
   std::ostringstream o;
@@ -85,23 +84,25 @@ InputOptions inputOptions(const EncodeArgs& a) {
   return opt;
 }
 
-EncodeOptions encodeOptions(const EncodeArgs& a) {
-  EncodeOptions enc;
+InputEncodeOptions encodeOptions(const EncodeArgs& a) {
+  InputEncodeOptions o;
+  EncodeOptions& enc = o.codec;
   enc.scheme = a.contexts == "paper" ? ContextScheme::Paper : ContextScheme::Isoz;
   enc.binsTangent = a.binsTangent;
   enc.binsNormal = a.binsNormal;
   if (a.nearestBins) enc.rdoTangent = 0;
   enc.brickLevel = a.brickLevel;
   enc.threads = a.threads;
-  if (a.errorGiven) {
-    if (!(a.error >= kMinError && a.error <= kMaxError))
-      throw UsageError("--error must be between " + fixed(kMinError, 3) + " and " + fixed(kMaxError, 1) +
-                       " voxels (got " + errorText(a.error) + ")");
-    if (a.binsGiven) throw UsageError("--error chooses the bins: give either --error or --bins-tangent/--bins-normal");
-    if (a.noGeometry) throw UsageError("--error needs geometry: it cannot go with --no-geometry");
-    enc.normalError = a.error;
-  }
-  return enc;
+  if (a.errorGiven) enc.normalError = a.error;
+  o.geometry = !a.noGeometry;
+  if (!a.placement.empty()) o.placement = parsePlacement(a.placement);
+  o.given.error = a.errorGiven;
+  o.given.bins = a.binsGiven;
+  try {
+    o.validate();  // the messages name the options as the command line spells them (the default)
+  } catch (const std::invalid_argument& e) { throw UsageError(e.what()); }
+  if (!a.quiet && !a.json) o.progress = [](const std::string& what) { std::cerr << "isoz: " << what << "\n"; };
+  return o;
 }
 
 void checkOptionsApply(const EncodeArgs& a, const std::string& path) {
@@ -125,10 +126,11 @@ namespace {
 int runEncode(const EncodeArgs& a) {
   checkOptionsApply(a, a.input);
   const InputOptions opt = inputOptions(a);
-  const EncodeOptions enc = encodeOptions(a);
+  const InputEncodeOptions options = encodeOptions(a);
+  const EncodeOptions& enc = options.codec;
   const std::string output = a.output.empty() ? defaultOutput(a.input) : a.output;
   auto progress = [&](const std::string& what) {
-    if (!a.quiet && !a.json) std::cerr << "isoz: " << what << "\n";
+    if (options.progress) options.progress(what);
   };
 
   Stopwatch total;
@@ -141,50 +143,9 @@ int runEncode(const EncodeArgs& a) {
     std::cerr << "isoz: warning: " << (a.batch ? a.input + ": " : std::string()) << warning << "\n";
   }
   const double loadSeconds = t.seconds();
-  t.restart();
-  const Placement placement = a.placement.empty() ? defaultPlacement(in) : parsePlacement(a.placement);
-  std::vector<Vec3> positions;
-  BuiltOctree built;   // --no-geometry: the whole octree
-  BuiltBricks bricks;  // else its top and bricks: the whole octree is never held
-  StreamHeader header;
-  Domain d;
-  std::size_t meshVertices = 0, surfaceCells = 0;  // the final mesh's vertex count is the rate's denominator
-  double buildSeconds = 0, placeSeconds = 0, meshSeconds = 0;
-  if (a.noGeometry) {
-    progress("building the sign octree");
-    built = buildOctree(in);
-    in.grid.reset();  // the samples are not needed any more: give their memory back before coding
-    buildSeconds = t.seconds();
-    t.restart();
-    meshVertices = meshVertexCount(built.octree);
-    meshSeconds = t.seconds();
-    header = built.header;
-    d = built.octree.domain();
-    surfaceCells = built.octree.surfaceCellCount();
-  } else {
-    // The vertices are placed from the surface cells, then the samples are
-    // released, then the octree is built as bricks: never the samples and the
-    // octree at once, nor the octree whole.
-    progress(std::string("building the sign octree and placing vertices (") + placementName(placement) + ")");
-    bricks =
-        buildBricksAndPlace(in, placement, BrickChoice{enc.brickLevel, enc.brickSurfaceCells, enc.threads}, positions);
-    in.grid.reset();
-    placeSeconds = bricks.stats.placeSeconds;
-    meshSeconds = bricks.countSeconds;
-    buildSeconds = t.seconds() - placeSeconds - meshSeconds;
-    meshVertices = bricks.meshVertices;
-    header = bricks.header;
-    d = bricks.split.top.domain();
-    surfaceCells = bricks.stats.surfaceCells;
-  }
-  t.restart();
-  progress("encoding");
-  StreamStats stats;
-  // The octree is consumed: cut into bricks (or its bricks taken) rather than copied.
-  std::vector<std::uint8_t> bytes =
-      a.noGeometry ? encodeStream(std::move(built.octree), built.header, enc, &stats)
-                   : encodeStream(std::move(bricks.split), bricks.header, enc, &stats, std::move(positions));
-  const double encodeSeconds = t.seconds();
+  const EncodedInput out = encodeInput(in, options);
+  const std::vector<std::uint8_t>& bytes = out.bytes;
+  const StreamStats& stats = out.stats;
   {
     std::ofstream f(output, std::ios::binary);
     f.write(reinterpret_cast<const char*>(bytes.data()), std::streamsize(bytes.size()));
@@ -192,21 +153,21 @@ int runEncode(const EncodeArgs& a) {
   }
   if (a.batch) return 0;
 
+  const Domain& d = out.header.domain;
+  const char* placement = out.placement ? placementName(*out.placement) : "none";
   report::StreamSummary s;
-  s.header = header;
-  s.header.domain = d;
-  s.header.scheme = enc.scheme;
+  s.header = out.header;
   s.stats = stats;
-  s.vertices = meshVertices;
+  s.vertices = out.meshVertices;
   if (a.json) {
     nlohmann::json j = toJson(s);
     j["output"] = output;
-    j["seconds"] = {{"load", loadSeconds},     {"build", buildSeconds}, {"place", placeSeconds},
-                    {"encode", encodeSeconds}, {"mesh", meshSeconds},   {"total", total.seconds()}};
-    j["placement"] = a.noGeometry ? "none" : placementName(placement);
+    j["seconds"] = {{"load", loadSeconds},          {"build", out.seconds.build}, {"place", out.seconds.place},
+                    {"encode", out.seconds.encode}, {"mesh", out.seconds.mesh},   {"total", total.seconds()}};
+    j["placement"] = placement;
     j["bins"] = {{"tangent", stats.binsTangent}, {"normal", stats.binsNormal}};
     if (enc.normalError > 0) j["error"] = {{"normal", enc.normalError}, {"tangent", tangentErrorFor(enc.normalError)}};
-    j["surface_cells"] = surfaceCells;
+    j["surface_cells"] = out.surfaceCells;
     if (in.coverage) j["coverage"] = *in.coverage;
     j["notes"] =
         in.notes;  // what stderr says without --json: the grid taken, a fog volume's defaults, the mesh's class
@@ -220,20 +181,19 @@ int runEncode(const EncodeArgs& a) {
             << d.origin[0] << ", " << d.origin[1] << ", " << d.origin[2] << ")\n"
             << "contexts        " << schemeName(enc.scheme) << "\n"
             << "geometry        "
-            << (a.noGeometry
-                    ? std::string("none (--no-geometry)")
-                    : std::string(placementName(placement)) + " placement, " + std::to_string(stats.binsTangent) +
-                          " tangent / " + std::to_string(stats.binsNormal) + " normal bins" +
-                          (enc.normalError > 0 ? " (--error " + errorText(enc.normalError) + " voxel)" : ""))
+            << (a.noGeometry ? std::string("none (--no-geometry)")
+                             : std::string(placement) + " placement, " + std::to_string(stats.binsTangent) +
+                                   " tangent / " + std::to_string(stats.binsNormal) + " normal bins" +
+                                   (enc.normalError > 0 ? " (--error " + errorText(enc.normalError) + " voxel)" : ""))
             << "\n";
   if (in.coverage)
     std::cout << "coverage        " << fixed(100 * *in.coverage, 1)
               << "% of the mesh's area within 2 voxels of the encoded surface\n";
   printRateTable(std::cout, s);
   std::cout << "output          " << output << " (" << bytesText(bytes.size()) << ")\n"
-            << "time            load " << secondsText(loadSeconds) << ", octree " << secondsText(buildSeconds)
-            << ", vertices " << secondsText(placeSeconds) << ", encode " << secondsText(encodeSeconds)
-            << " (meshing to count V: " << secondsText(meshSeconds) << ")\n"
+            << "time            load " << secondsText(loadSeconds) << ", octree " << secondsText(out.seconds.build)
+            << ", vertices " << secondsText(out.seconds.place) << ", encode " << secondsText(out.seconds.encode)
+            << " (meshing to count V: " << secondsText(out.seconds.mesh) << ")\n"
             << "peak memory     " << fixed(peakMemoryBytes() / 1048576.0, 1) << " MiB\n";
   return 0;
 }

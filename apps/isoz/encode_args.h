@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "isoz/codec.h"
+#include "isoz/encode.h"
 #include "isoz/input.h"
 
 namespace isoz::cli {
@@ -40,10 +41,10 @@ struct EncodeArgs {
   int motionBlockLog2 = -1;
 };
 
-// The input and codec options the arguments describe (UsageError for a bad
-// combination).
+// The input and encoding options the arguments describe, checked
+// (UsageError for a bad value or combination; EncodeOptions::validate).
 InputOptions inputOptions(const EncodeArgs& a);
-EncodeOptions encodeOptions(const EncodeArgs& a);
+InputEncodeOptions encodeOptions(const EncodeArgs& a);
 
 // UsageError when an option of one input kind (--sign, --dims, --grid...) is
 // given with `path`, an input of another kind: it would do nothing.

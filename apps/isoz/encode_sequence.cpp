@@ -12,10 +12,7 @@
 #include "command.h"
 #include "encode_args.h"
 #include "format_util.h"
-#include "isoz/core/codec/surface_vertices.h"
-#include "isoz/core/mesh/dual_contour.h"
-#include "isoz/input/vertex_placement.h"
-#include "isoz/sequence.h"
+#include "isoz/encode.h"
 #include "process_stats.h"
 
 namespace isoz::cli {
@@ -26,9 +23,9 @@ int encodeSequence(const EncodeArgs& a) {
   if (a.output.back() == '/') throw UsageError("--sequence writes one file, not a folder: -o anim.isozs");
   for (const std::string& in : inputs) checkOptionsApply(a, in);
   const InputOptions opt = inputOptions(a);
-  const EncodeOptions enc = encodeOptions(a);
+  const InputEncodeOptions options = encodeOptions(a);
   auto progress = [&](const std::string& what) {
-    if (!a.quiet && !a.json) std::cerr << "isoz: " << what << "\n";
+    if (options.progress) options.progress(what);
   };
 
   struct FrameRow {
@@ -46,7 +43,7 @@ int encodeSequence(const EncodeArgs& a) {
   so.keepCheaper = !a.alwaysInter;
   so.geometryReference = !a.noGeometryReference;
   so.motionBlockLog2 = a.motionBlockLog2;
-  SequenceEncoder sequence(std::uint32_t(inputs.size()), enc, so);
+  InputSequenceEncoder sequence(std::uint32_t(inputs.size()), options, so);
   for (std::size_t f = 0; f < inputs.size(); ++f) {
     Stopwatch t;
     FrameRow row;
@@ -57,15 +54,9 @@ int encodeSequence(const EncodeArgs& a) {
     } catch (const InputError& e) {
       throw InputError("frame " + std::to_string(f) + " (" + inputs[f] + "): " + e.what());
     }
-    std::vector<Vec3> positions;
-    BuiltOctree built =
-        a.noGeometry ? buildOctree(in)
-                     : buildOctreeAndPlace(in, a.placement.empty() ? defaultPlacement(in) : parsePlacement(a.placement),
-                                           positions);
-    in.grid.reset();
-    row.vertices = meshVertexCount(built.octree);
-    const SequenceFrameStats s =
-        sequence.add(std::move(built.octree), built.header, a.noGeometry ? nullptr : &positions);
+    const InputSequenceEncoder::Frame frame = sequence.add(in, /*countVertices=*/true);
+    const SequenceFrameStats& s = frame.stats;
+    row.vertices = frame.meshVertices;
     row.key = s.key;
     row.coding = s.coding;
     row.bytes = s.stream.totalBytes;

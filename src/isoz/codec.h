@@ -92,6 +92,32 @@ struct EncodeOptions {
   // stream is marked so (StreamHeader::interFrame, geometryReference).
   // Empty for a stand-alone stream.
   InterReference inter;
+
+  // The one home of the encoder's option checks (the command line, the
+  // Python module and the input pipeline, encode.h, all call it): throws
+  // std::invalid_argument, one line naming the option as `given` spells it,
+  // for a value out of range or a combination that cannot be honoured.
+  struct Given;
+  void validate(const Given& given) const;
+  void validate() const;  // as given by a C++ caller: geometry coded, nothing set but what differs from the default
+};
+
+// What validate() needs to know of the caller besides the values: what the
+// user set (a bin count set together with an error is a conflict, since the
+// error chooses the bins; an error set to 0 is out of range, not "unset"),
+// whether vertex positions will be coded, and the names of the options in
+// the caller's language (default: the command line's).
+struct EncodeOptions::Given {
+  bool error = false;    // normalError was set (else it is set when nonzero)
+  bool bins = false;     // binsTangent or binsNormal was set
+  bool geometry = true;  // vertex positions will be coded
+  struct Names {
+    const char* error = "--error";
+    const char* binsTangent = "--bins-tangent";
+    const char* binsNormal = "--bins-normal";
+    const char* bins = "--bins-tangent/--bins-normal";
+    const char* noGeometry = "--no-geometry";
+  } names;
 };
 
 // Encodes a complete octree. `header` supplies the metadata (transform, iso,

@@ -26,3 +26,6 @@ isoz_add_tests(isoz_winding_tests isoz_input
 target_link_libraries(isoz_winding_tests PRIVATE isoz_metrics)
 target_compile_definitions(isoz_winding_tests PRIVATE ISOZ_BINARY="$<TARGET_FILE:isoz_cli>")
 add_dependencies(isoz_winding_tests isoz_cli)
+
+# The encoder's entry point (encode.h): the pipeline of the command line and Python.
+isoz_add_tests(isoz_encode_input_tests isoz_input ${CMAKE_CURRENT_LIST_DIR}/encode_input_test.cpp)

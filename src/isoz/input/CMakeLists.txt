@@ -20,6 +20,7 @@ add_library(isoz_input STATIC
   surface_cells.cpp
   octree_builder.cpp
   vertex_placement.cpp
+  encode_input.cpp
 )
-target_link_libraries(isoz_input PUBLIC isoz_core isoz_dc isoz_openmesh OpenVDB::openvdb TBB::tbb OpenMeshCore ZLIB::ZLIB)
+target_link_libraries(isoz_input PUBLIC isoz_core isoz_dc isoz_sequence isoz_openmesh OpenVDB::openvdb TBB::tbb OpenMeshCore ZLIB::ZLIB)
 target_compile_options(isoz_input PRIVATE ${ISOZ_WARNINGS})

@@ -23,6 +23,7 @@ SequenceEncoder::SequenceEncoder(std::uint32_t frameCount, const EncodeOptions& 
       sequence_(sequence) {
   if (frameCount == 0) throw std::invalid_argument("a sequence needs at least one frame");
   if (sequence.keyInterval < 1) throw std::invalid_argument("the key frame interval must be at least 1");
+  options.validate();
   options_.inter = {};
 }
 
