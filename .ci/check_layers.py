@@ -5,7 +5,8 @@ Each folder of src/ (and apps/, python/) is one library; LAYERS says which
 others each may include. The public headers at src/isoz/*.h belong to the
 layer that implements them (PUBLIC_HEADERS). The decoder that travels
 (src/isoz/core), the decoder-only program (apps/isoz_decode) and the
-WebAssembly decoder (web/src) must also include no third-party library at all.
+WebAssembly decoder (web/src) must also include no third-party library at all,
+directly or through the project headers they include.
 
 KNOWN_DEBT lists the includes that break the layering (none today): each is
 allowed, printed, and meant to go. A new break fails, and so does a listed
@@ -58,8 +59,10 @@ LAYERS = {
 SRC_LAYERS = sorted(LAYERS)
 LAYERS["apps/isoz"] = SRC_LAYERS  # the command line may include every library
 LAYERS["python"] = SRC_LAYERS
-# The decoder-only build's program and the WebAssembly decoder: isoz::decoder only.
-LAYERS["apps/isoz_decode"] = CORE + ["progressive"]
+# The decoder-only build's program and the WebAssembly decoder: isoz::decoder
+# only, and for isoz_decode the field list of `info --json`
+# (report/stream_fields.h, standard C++: the transitive check below holds it to that).
+LAYERS["apps/isoz_decode"] = CORE + ["progressive", "report"]
 LAYERS["web"] = CORE + ["progressive"]
 
 # Breaks of the layering that exist today: (from layer, included file).
@@ -99,6 +102,42 @@ def layer_of_include(inc, including_dir, repo, sources):
     return layer_of_path(matches[0]) if len(matches) == 1 else None
 
 
+def resolve(inc, including_dir, repo, sources):
+    """The project file (relative path) that an include names, if any."""
+    for rel in (("src/" + inc) if inc.startswith("isoz/") else None, inc if inc.startswith("apps/") else None):
+        if rel and os.path.exists(os.path.join(repo, rel)):
+            return rel
+    local = os.path.join(including_dir, inc)
+    if os.path.exists(local):
+        return os.path.relpath(local, repo).replace(os.sep, "/")
+    matches = [s for s in sources if s == inc or s.endswith("/" + inc)]
+    return matches[0] if len(matches) == 1 else None
+
+
+def third_party_via(rel, repo, sources, memo, depth=0):
+    """The project headers through which `rel` reaches a third-party header
+    (ending with that header's name), or None."""
+    if rel in memo:
+        return memo[rel]
+    memo[rel] = None  # cycles: none found along this path
+    text = open(os.path.join(repo, rel), encoding="utf-8", errors="replace").read()
+    found = None
+    if depth > 0:
+        m = THIRD_PARTY.search(text)
+        if m:
+            found = [rel, "<" + m.group(1) + ">"]
+    if found is None:
+        for m in INCLUDE.finditer(text):
+            target = resolve(m.group(1), os.path.dirname(os.path.join(repo, rel)), repo, sources)
+            if target and target != rel:
+                via = third_party_via(target, repo, sources, memo, depth + 1)
+                if via:
+                    found = ([rel] if depth > 0 else []) + via
+                    break
+    memo[rel] = found
+    return found
+
+
 def main():
     repo = sys.argv[1] if len(sys.argv) > 1 else os.path.join(os.path.dirname(__file__), "..")
     errors, debt = [], []
@@ -125,6 +164,10 @@ def main():
                 if layer.startswith("core/") or layer in ("apps/isoz_decode", "web"):
                     for m in THIRD_PARTY.finditer(text):
                         errors.append(f"{rel}: the decoding core includes a third-party header <{m.group(1)}...>")
+                    if layer in ("apps/isoz_decode", "web"):
+                        via = third_party_via(rel, repo, sources, {})
+                        if via:
+                            errors.append(f"{rel}: includes a third-party header through {' -> '.join(via)}")
                 for m in INCLUDE.finditer(text):
                     inc = m.group(1)
                     target = layer_of_include(inc, folder, repo, sources)

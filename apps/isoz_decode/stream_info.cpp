@@ -5,10 +5,13 @@
 #include <cstring>
 
 #include "isoz/core/format/stream_names.h"
+#include "isoz/report/stream_fields.h"
 #include "isoz/sequence.h"
 #include "json_writer.h"
 
 namespace isoz::decode_cli {
+using report::bitsPerVertex;
+
 namespace {
 
 struct Fnv1a {
@@ -22,10 +25,6 @@ struct Fnv1a {
     return buf;
   }
 };
-
-double bitsPerVertex(std::uint64_t bytes, std::uint64_t vertices) {
-  return vertices ? 8.0 * double(bytes) / double(vertices) : 0.0;
-}
 
 std::string version(int major, int minor) { return std::to_string(major) + "." + std::to_string(minor); }
 
@@ -71,51 +70,13 @@ int printStreamInfo(std::ostream& out, const InfoRequest& r, const std::vector<s
   }
   JsonWriter j(out);
   j.beginObject();
-  j.value("format_version", version(h.versionMajor, h.versionMinor));
-  j.value("grid", h.gridName);
-  j.value("source", sourceName(h.source));
-  j.value("iso", h.iso);
-  j.value("inside", insideName(h.inside));
-  j.value("contexts", schemeName(h.scheme));
-  j.value("levels", int(h.domain.levels));
-  j.value("brick_level", st.brickLevel);
-  j.value("bricks", st.bricks);
-  j.beginObject("domain");
-  j.beginArray("origin");
-  for (const auto o : h.domain.origin) j.value(nullptr, o);
-  j.endArray();
-  j.value("points_per_axis", h.domain.pointsPerAxis());
-  j.endObject();
-  j.value("vertices", v);
+  writeStreamFields(j, report::StreamSummary{h, st, v});
+  // What a prefix decode adds.
   j.value("faces", surface.mesh.faceCount());
   j.value("bytes", used);
   j.value("complete", d.complete);
   j.value("levels_complete", d.levelsComplete);
   j.value("normals_decoded", d.normalsDecoded);
-  j.value("bytes_total", st.totalBytes);
-  j.value("bytes_header", st.headerBytes);
-  j.value("bytes_sign", st.signBytes());
-  j.value("bytes_leaf", st.leafBytes());
-  j.value("bytes_geometry", st.geometryBytes());
-  j.value("bytes_geometry_normal", st.geometryNormalBytes);
-  j.value("bytes_geometry_tangent", st.geometryTangentBytes);
-  j.beginObject("bits_per_vertex");
-  j.value("connectivity", bitsPerVertex(st.signBytes() + st.leafBytes(), v));
-  j.value("sign", bitsPerVertex(st.signBytes(), v));
-  j.value("leaf", bitsPerVertex(st.leafBytes(), v));
-  j.value("geometry", bitsPerVertex(st.geometryBytes(), v));
-  j.value("total", bitsPerVertex(st.totalBytes, v));
-  j.endObject();
-  j.beginArray("per_level");
-  for (std::size_t l = 0; l < st.levels.size(); ++l) {
-    j.beginObject();
-    j.value("level", l);
-    j.value("bytes_leaf", st.levels[l].leafBytes);
-    j.value("bytes_sign", st.levels[l].signBytes);
-    j.value("bytes_chunk", st.levels[l].chunkBytes);
-    j.endObject();
-  }
-  j.endArray();
   if (r.checksums) { j.value("checksum_positions", positionsChecksum(surface.mesh)); }
   j.endObject();
   return 0;

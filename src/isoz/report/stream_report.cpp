@@ -1,6 +1,8 @@
 #include "isoz/report/stream_report.h"
 
 #include <iomanip>
+#include <utility>
+#include <vector>
 
 #include "isoz/report/number_text.h"
 
@@ -8,9 +10,43 @@ namespace isoz::report {
 
 namespace {
 
-double bitsPerVertex(std::uint64_t bytes, std::uint64_t vertices) {
-  return vertices ? 8.0 * double(bytes) / double(vertices) : 0.0;
-}
+// writeStreamFields' Writer that builds a nlohmann::json value.
+class JsonBuilder {
+ public:
+  void beginObject(const char* key = nullptr) { open(key, nlohmann::json::object()); }
+  void endObject() { open_.pop_back(); }
+  void beginArray(const char* key = nullptr) { open(key, nlohmann::json::array()); }
+  void endArray() { open_.pop_back(); }
+  template <class T>
+  void value(const char* key, const T& v) {
+    nlohmann::json& top = *open_.back();
+    if (top.is_array())
+      top.push_back(v);
+    else
+      top[key] = v;
+  }
+  nlohmann::json take() { return std::move(root_); }
+
+ private:
+  // Only the innermost open container grows, so the pointers to the outer
+  // ones (each an element of the one around it) stay valid.
+  void open(const char* key, nlohmann::json empty) {
+    if (open_.empty()) {
+      root_ = std::move(empty);
+      open_.push_back(&root_);
+      return;
+    }
+    nlohmann::json& top = *open_.back();
+    if (top.is_array()) {
+      top.push_back(std::move(empty));
+      open_.push_back(&top.back());
+    } else {
+      open_.push_back(&(top[key] = std::move(empty)));
+    }
+  }
+  nlohmann::json root_;
+  std::vector<nlohmann::json*> open_;
+};
 
 }  // namespace
 
@@ -41,42 +77,11 @@ void printRateTable(std::ostream& out, const StreamSummary& s) {
 }
 
 nlohmann::json toJson(const StreamSummary& s) {
-  const StreamStats& st = s.stats;
-  const StreamHeader& h = s.header;
-  const std::uint64_t v = s.vertices;
-  nlohmann::json levels = nlohmann::json::array();
-  for (std::size_t l = 0; l < st.levels.size(); ++l)
-    levels.push_back({{"level", l},
-                      {"bytes_leaf", st.levels[l].leafBytes},
-                      {"bytes_sign", st.levels[l].signBytes},
-                      {"bytes_chunk", st.levels[l].chunkBytes}});
-  return {
-      {"format_version", std::to_string(h.versionMajor) + "." + std::to_string(h.versionMinor)},
-      {"grid", h.gridName},
-      {"source", sourceName(h.source)},
-      {"iso", h.iso},
-      {"inside", insideName(h.inside)},
-      {"contexts", schemeName(h.scheme)},
-      {"levels", h.domain.levels},
-      {"brick_level", st.brickLevel},
-      {"bricks", st.bricks},
-      {"domain", {{"origin", h.domain.origin}, {"points_per_axis", h.domain.pointsPerAxis()}}},
-      {"vertices", v},
-      {"bytes_total", st.totalBytes},
-      {"bytes_header", st.headerBytes},
-      {"bytes_sign", st.signBytes()},
-      {"bytes_leaf", st.leafBytes()},
-      {"bytes_geometry", st.geometryBytes()},
-      {"bytes_geometry_normal", st.geometryNormalBytes},
-      {"bytes_geometry_tangent", st.geometryTangentBytes},
-      {"bits_per_vertex",
-       {{"connectivity", bitsPerVertex(st.signBytes() + st.leafBytes(), v)},
-        {"sign", bitsPerVertex(st.signBytes(), v)},
-        {"leaf", bitsPerVertex(st.leafBytes(), v)},
-        {"geometry", bitsPerVertex(st.geometryBytes(), v)},
-        {"total", bitsPerVertex(st.totalBytes, v)}}},
-      {"per_level", levels},
-  };
+  JsonBuilder b;
+  b.beginObject();
+  writeStreamFields(b, s);
+  b.endObject();
+  return b.take();
 }
 
 }  // namespace isoz::report

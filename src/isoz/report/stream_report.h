@@ -1,5 +1,6 @@
 // What `isoz encode`, `isoz info` and the Python module (isoz.info) report
-// about a stream: the rate table and the fields of `info --json`.
+// about a stream: the rate table and the fields of `info --json` (their list:
+// stream_fields.h) as a nlohmann::json object.
 #pragma once
 
 #include <cstdint>
@@ -8,16 +9,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "isoz/codec.h"
-#include "isoz/core/format/stream_names.h"  // insideName, schemeName, sourceName
+#include "isoz/report/stream_fields.h"
 
 namespace isoz::report {
-
-struct StreamSummary {
-  StreamHeader header;
-  StreamStats stats;
-  std::uint64_t vertices = 0;  // vertices of the final mesh
-};
 
 // The rate table: bytes and bits per vertex of each part of the stream.
 void printRateTable(std::ostream& out, const StreamSummary& s);
