@@ -7,8 +7,8 @@
 #   P/lib/cmake/isoz/isozConfig.cmake   find_package(isoz):
 #       isoz::decoder  isoz_core + isoz_dc + isoz_sequence + isoz_progressive: standard C++ only,
 #                      decodeSurface (decoder.h), StreamDecoder (stream_decoder.h), SequenceDecoder (sequence.h)
-#       isoz::isoz     everything (input.h, mesh_io.h, distance.h ...); the config
-#                      finds OpenVDB, TBB, OpenMesh, zlib and Embree for the consumer
+#       isoz::isoz     everything (input.h, encode.h, mesh_io.h, distance.h, report/ ...); the
+#                      config finds OpenVDB, TBB, OpenMesh, zlib, Embree and nlohmann_json for the consumer
 #   `find_package(isoz COMPONENTS decoder)` looks for none of those.
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
@@ -46,7 +46,7 @@ if(ISOZ_DECODER_ONLY)
 endif()
 
 add_library(isoz::isoz ALIAS isoz)
-set(ISOZ_FULL_LIBRARIES isoz_input isoz_levelset isoz_openmesh isoz_metrics isoz_render isoz)
+set(ISOZ_FULL_LIBRARIES isoz_input isoz_levelset isoz_openmesh isoz_metrics isoz_render isoz_report isoz)
 install(TARGETS ${ISOZ_FULL_LIBRARIES} EXPORT isozTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(TARGETS isoz_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -34,7 +34,8 @@ foreach(module input levelset openmesh metrics render report)
 endforeach()
 
 add_library(isoz INTERFACE)
-foreach(lib isoz_core isoz_dc isoz_sequence isoz_input isoz_levelset isoz_openmesh isoz_metrics isoz_progressive isoz_render)
+foreach(lib isoz_core isoz_dc isoz_sequence isoz_input isoz_levelset isoz_openmesh isoz_metrics isoz_progressive isoz_render
+           isoz_report)
   if(TARGET ${lib})
     target_link_libraries(isoz INTERFACE ${lib})
   endif()

@@ -47,6 +47,9 @@ if(NOT out MATCHES "complete 0")
 endif()
 
 run("${WORK}/full_consumer/encode_vdb" "${vdb}" "${WORK}/consumer.isoz")
+if(NOT out MATCHES "^[0-9]+ bytes, [0-9.]+ bits/vertex")  # isoz_report's fields, through the package
+  message(FATAL_ERROR "encode_vdb: ${out}")
+endif()
 file(SHA256 "${WORK}/cli.isoz" a)
 file(SHA256 "${WORK}/consumer.isoz" b)
 if(NOT a STREQUAL b)
