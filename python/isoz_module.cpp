@@ -12,7 +12,6 @@
 #include <string>
 #include <vector>
 
-#include "isoz/core/codec/surface_vertices.h"
 #include "isoz/core/format/byte_io.h"
 #include "isoz/core/octree/point_signs.h"
 #include "isoz/decoder.h"

@@ -9,8 +9,6 @@
 #include "encode_args.h"
 #include "format_util.h"
 #include "isoz/core/codec/geometry_params.h"
-#include "isoz/core/codec/surface_vertices.h"
-#include "isoz/core/mesh/dual_contour.h"
 #include "isoz/encode.h"
 #include "isoz/input.h"
 #include "isoz/input/option_scope.h"
