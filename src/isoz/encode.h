@@ -6,8 +6,8 @@
 // What `isoz encode`, the Python module (isoz.encode) and their sequence
 // forms run: the options are checked once (EncodeOptions::validate), the
 // vertices are placed from the surface cells, the samples are released, and
-// the octree is built as its top and bricks and coded from them, so the
-// samples, the octree whole and its stream are never held at once.
+// the octree is built as its top and bricks and coded from them: the
+// samples and the octree are never held at once, nor the octree whole.
 #pragma once
 
 #include <cstddef>
