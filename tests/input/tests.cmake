@@ -9,6 +9,7 @@ isoz_add_tests(isoz_input_tests isoz_levelset
   ${CMAKE_CURRENT_LIST_DIR}/volume_view_test.cpp
 )
 target_compile_definitions(isoz_input_tests PRIVATE ISOZ_SOURCE_DIR="${PROJECT_SOURCE_DIR}")  # tests/fuzz/regressions
+target_link_libraries(isoz_input_tests PRIVATE isoz_input)  # and isoz_levelset for the band tests
 # Issue 30, reading inputs as users have them: every mesh format and line
 # ending, bad mesh files, and the grid a multi-grid .vdb gives.
 target_sources(isoz_input_tests PRIVATE
