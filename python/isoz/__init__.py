@@ -136,14 +136,17 @@ def _encode_pyopenvdb(source, settings):
 def encode_sequence(frames, iso=None, inside=None, *, key_interval=30, always_inter=False, error=None,
                     bins_tangent=None, bins_normal=None, placement=None, contexts="isoz", order="zyx", name="volume",
                     spacing=None, grid="", dims=None, type=None, resolution=None, geometry=True, motion=True,
-                    geometry_reference=True, nearest_bins=False):
+                    geometry_reference=True, reference_tangents=True, nearest_bins=False):
     """Compresses the frames of an animation to .isozs bytes, as
     `isoz encode --sequence` does: each frame is coded against the one before
     it (a key frame every key_interval frames, and wherever a frame is smaller
     coded alone, unless always_inter).
 
     motion=False sends no block motion (`--no-motion`); geometry_reference=False
-    codes inter frames' vertices as a key frame's (`--no-geometry-reference`).
+    codes inter frames' vertices as a key frame's (`--no-geometry-reference`);
+    reference_tangents=False codes the tangent bins of vertices that have a
+    previous vertex too (`--no-reference-tangents`; with it, inter frames
+    decode to the same vertices as intra ones at the same settings).
 
     frames: a sequence of what `encode` takes (paths, 3-D numpy arrays or
     pyopenvdb.FloatGrids; they may be mixed), in order. Frames are built and
@@ -154,7 +157,7 @@ def encode_sequence(frames, iso=None, inside=None, *, key_interval=30, always_in
     settings = _settings(iso, inside, bins_tangent, bins_normal, placement, contexts, geometry, nearest_bins)
     settings.error = None if error is None else float(error)
     enc = _isoz.SequenceEncoder(len(frames), settings, int(key_interval), bool(always_inter), bool(motion),
-                                bool(geometry_reference))
+                                bool(geometry_reference), bool(reference_tangents))
     for source in frames:
         if isinstance(source, (str, bytes, _os.PathLike)):
             enc.add_path(_os.fsdecode(source), settings, grid=grid, dims=None if dims is None else tuple(dims),

@@ -417,11 +417,13 @@ def test_sequence_motion_and_geometry_reference_switch_contexts_not_vertices():
         for geometry_reference in (True, False):
             streams[motion, geometry_reference] = isoz.encode_sequence(
                 frames, iso=300, always_inter=True, motion=motion, geometry_reference=geometry_reference,
-                nearest_bins=True)
+                reference_tangents=False, nearest_bins=True)
     # Each switch changes what the inter frames are coded against...
     assert len(set(streams.values())) == 4
     # ... and none changes a vertex (with nearest bins: the default
-    # rate-distortion optimised tangent bins follow the models, which differ).
+    # rate-distortion optimised tangent bins follow the models, which differ;
+    # and without reference tangents, which take a referenced vertex's
+    # tangents from the previous frame).
     default = isoz.SequenceDecoder(streams[True, True])
     for data in streams.values():
         dec = isoz.SequenceDecoder(data)
