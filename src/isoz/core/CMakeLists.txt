@@ -2,6 +2,7 @@ add_library(isoz_core STATIC
   entropy/range_coder.cpp
   format/crc32.cpp
   format/stream_format.cpp
+  format/stream_layout.cpp
   format/substreams.cpp
   octree/sign_octree.cpp
   octree/octree_build.cpp
