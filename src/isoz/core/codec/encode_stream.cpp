@@ -1,4 +1,4 @@
-// encodeStream: the whole octree and its geometry as a format-2 stream.
+// encodeStream: the whole octree and its geometry as a stream.
 //
 // The octree is split at the brick level B (octree/bricks.h). The top (levels
 // 0..B-1, and the leaf bits of level B that say which level-B cells are
@@ -12,9 +12,11 @@
 #include <string>
 
 #include "isoz/codec.h"
+#include "isoz/core/codec/brick_coding.h"
 #include "isoz/core/codec/geometry_coding.h"
 #include "isoz/core/codec/level_coding.h"
 #include "isoz/core/codec/surface_vertices.h"
+#include "isoz/core/format/stream_layout.h"
 #include "isoz/core/octree/bricks.h"
 #include "isoz/core/octree/cell_sheets.h"
 #include "isoz/core/util/parallel_for.h"
@@ -42,20 +44,17 @@ struct BrickOutput {
 // Codes one brick's levels and (when positions are given) computes its
 // vertices' residuals: the geometry is coded once the whole stream's
 // parameters are known.
-BrickOutput encodeBrick(const BrickSplit& split, std::size_t b, const OctreeModels& topModels,
+BrickOutput encodeBrick(const BrickSplit& split, std::size_t b, const StreamCoding& coding,
                         const EncodeOptions& options, const std::vector<Vec3>* positions, int threads) {
   const SignOctree& brick = split.bricks[b];
   const int depth = brick.depth();
   BrickOutput out;
   out.stats.resize(std::size_t(depth));
-  OctreeModels models = topModels.fork();
-  SignOctree mirror(brick.domain());
-  mirror.level(0).add(brick.level(0)[0]);  // the brick cell: refined, corners from the top
-  OctreeTraversal<RangeEncoder> t = options.verify
-                                        ? OctreeTraversal<RangeEncoder>(mirror, &brick, options.scheme, models)
-                                        : OctreeTraversal<RangeEncoder>(brick, options.scheme, models);
-  t.setBrick(&split.top, split.top.depth() - depth, split.keys[b]);
-  t.setReference(options.inter.signs, split.top.domain());
+  OctreeModels models = coding.brickModels();
+  SignOctree mirror = options.verify ? coding.brickStart(split.top, split.keys[b]) : SignOctree();
+  OctreeTraversal<RangeEncoder> t =
+      options.verify ? coding.brickTraversal<RangeEncoder>(models, split.top, split.keys[b], mirror, &brick)
+                     : coding.brickTraversal<RangeEncoder>(models, split.top, split.keys[b], brick);
   // The residuals need only the octree and the positions: with a thread to
   // spare they are made while the octree is coded.
   parallelFor(positions ? 2 : 1, threads, [&](std::size_t task) {
@@ -116,16 +115,54 @@ void forEachVertexBrick(const BrickSplit& split, Visit&& visit) {
   }
 }
 
-// The stream of an octree already split into bricks; `vertexPositions` are
-// the positions of the whole octree's surfaceVertices when given.
-std::vector<std::uint8_t> encodeSplit(const BrickSplit& split, const StreamHeader& header, const EncodeOptions& options,
-                                      StreamStats* stats, const std::vector<Vec3>* vertexPositions,
-                                      std::vector<Vec3>* decodedPositions,
-                                      std::vector<Vec3>* consumedPositions = nullptr) {
-  const Domain domain = header.domain;
-  const int L = domain.levels;
-  const int B = header.brickLevel;
-  const std::size_t nb = split.bricks.size();
+// Every brick's cells (which track its work), for the schedule.
+std::vector<std::size_t> brickCells(const BrickSplit& split) {
+  std::vector<std::size_t> cells(split.bricks.size());
+  for (std::size_t b = 0; b < cells.size(); ++b) cells[b] = split.bricks[b].cellCount();
+  return cells;
+}
+
+// The stream of an octree already split into bricks, phase by phase (run());
+// `vertexPositions` are the positions of the whole octree's surfaceVertices
+// when given (then the stream has geometry).
+class SplitEncode {
+ public:
+  SplitEncode(const BrickSplit& split, const StreamHeader& header, const EncodeOptions& options,
+              const std::vector<Vec3>* vertexPositions, std::vector<Vec3>* decodedPositions,
+              std::vector<Vec3>* consumedPositions)
+      : split_(split),
+        header_(header),
+        options_(options),
+        layout_(header.domain.levels, header.brickLevel, vertexPositions != nullptr),
+        coding_(header, options.inter),
+        schedule_(brickCells(split), options.threads),
+        positions_(vertexPositions),
+        decodedPositions_(decodedPositions),
+        consumedPositions_(consumedPositions),
+        chunks_(layout_.chunkCount()) {}
+
+  std::vector<std::uint8_t> run(StreamStats* stats) {
+    placePositions();
+    encodeTop();
+    encodeBricks();
+    writeLevelChunks();
+    if (layout_.hasGeometry()) {
+      encodeGeometries();
+      if (decodedPositions_) gatherDecoded();
+    }
+    std::vector<std::uint8_t> bytes = writeStream(header_, chunks_);
+    st_.totalBytes = bytes.size();
+    st_.headerBytes = bytes.size() - st_.geometryChunkBytes;
+    for (const auto& ls : st_.levels) st_.headerBytes -= ls.chunkBytes;
+    if (stats) *stats = st_;
+    return bytes;
+  }
+
+ private:
+  std::size_t bricks() const { return split_.bricks.size(); }
+  void setChunk(std::size_t index, std::vector<std::uint8_t> payload) {
+    chunks_[index] = Chunk{layout_.type(index), std::move(payload)};
+  }
 
   // Vertex positions per brick, in brick coordinates (each brick's vertices
   // keep their relative order: splitting is a stable filter). The positions
@@ -134,158 +171,175 @@ std::vector<std::uint8_t> encodeSplit(const BrickSplit& split, const StreamHeade
   // - when the bricks' unit cells come one brick after another in the whole
   //   level (an octree in Morton order, as the builder and the decoders make
   //   them: a brick is a subtree), so do their vertices, and a brick's
-  //   positions are cut from the whole ones while it is coded;
+  //   positions are cut from the whole ones while it is coded (positionsOf);
   // - otherwise they are sorted into bricks up front, sized exactly (growing
   //   by doubling would hold up to twice them), and the caller's given back
   //   here when it hands them over.
-  const bool geometry = vertexPositions != nullptr;
-  std::vector<std::vector<Vec3>> brickPositions(nb);
-  std::vector<std::size_t> brickFirst(nb + 1, 0);  // runs: brick b's vertices are [brickFirst[b], brickFirst[b + 1])
-  std::vector<Vec3> offset(nb);
-  for (std::size_t b = 0; b < nb; ++b) offset[b] = brickOffset(domain, split.bricks[b].domain());
-  const bool runs = std::is_sorted(split.unitCellBrick.begin(), split.unitCellBrick.end());
-  if (geometry) {
-    for (std::size_t b = 0; b < nb; ++b) brickFirst[b + 1] = brickFirst[b] + surfaceVertexCount(split.bricks[b]);
-    if (brickFirst[nb] != vertexPositions->size())
-      throw std::invalid_argument("encodeStream: " + std::to_string(vertexPositions->size()) +
-                                  " vertex positions for " + std::to_string(brickFirst[nb]) + " surface vertices");
-    if (!runs) {
-      for (std::size_t b = 0; b < nb; ++b) brickPositions[b].reserve(brickFirst[b + 1] - brickFirst[b]);
-      std::size_t i = 0;
-      forEachVertexBrick(split, [&](std::uint32_t b) {
-        const Vec3& p = (*vertexPositions)[i++];
-        brickPositions[b].push_back({p[0] - offset[b][0], p[1] - offset[b][1], p[2] - offset[b][2]});
-      });
-      if (consumedPositions) std::vector<Vec3>().swap(*consumedPositions);
-      vertexPositions = nullptr;
-    }
+  void placePositions() {
+    const std::size_t nb = bricks();
+    brickPositions_.resize(nb);
+    brickFirst_.assign(nb + 1, 0);
+    offset_.resize(nb);
+    for (std::size_t b = 0; b < nb; ++b) offset_[b] = brickOffset(header_.domain, split_.bricks[b].domain());
+    runs_ = std::is_sorted(split_.unitCellBrick.begin(), split_.unitCellBrick.end());
+    if (!layout_.hasGeometry()) return;
+    for (std::size_t b = 0; b < nb; ++b) brickFirst_[b + 1] = brickFirst_[b] + surfaceVertexCount(split_.bricks[b]);
+    if (brickFirst_[nb] != positions_->size())
+      throw std::invalid_argument("encodeStream: " + std::to_string(positions_->size()) + " vertex positions for " +
+                                  std::to_string(brickFirst_[nb]) + " surface vertices");
+    if (runs_) return;
+    for (std::size_t b = 0; b < nb; ++b) brickPositions_[b].reserve(brickFirst_[b + 1] - brickFirst_[b]);
+    std::size_t i = 0;
+    forEachVertexBrick(split_, [&](std::uint32_t b) {
+      const Vec3& p = (*positions_)[i++];
+      brickPositions_[b].push_back({p[0] - offset_[b][0], p[1] - offset_[b][1], p[2] - offset_[b][2]});
+    });
+    releasePositions();
+  }
+  // The caller's positions are not read again.
+  void releasePositions() {
+    if (consumedPositions_) std::vector<Vec3>().swap(*consumedPositions_);
+    positions_ = nullptr;
   }
 
-  // The top: levels 0..B-1, then the leaf bits of level B.
-  std::vector<Chunk> chunks;
-  StreamStats st;
-  st.brickLevel = B;
-  st.bricks = nb;
-  st.levels.resize(std::size_t(L));
-  OctreeModels models(options.scheme, options.inter.inter());
-  SignOctree mirror(domain);
-  mirror.level(0).add(OctreeCell{split.top.level(0)[0].key, header.rootCorners, CellState::Pending});
-  std::vector<std::uint8_t> sharedLeaf;
-  {
-    OctreeTraversal<RangeEncoder> top = options.verify
-                                            ? OctreeTraversal<RangeEncoder>(mirror, &split.top, options.scheme, models)
-                                            : OctreeTraversal<RangeEncoder>(split.top, options.scheme, models);
-    top.setReference(options.inter.signs, domain);
-    for (int l = 0; l < B; ++l)
-      chunks.push_back(Chunk{ChunkType::OctreeLevel, encodeLevel(top, l, true, st.levels[std::size_t(l)])});
-    RangeEncoder leafCoder;
-    top.leafPass(B, leafCoder);
-    st.levels[std::size_t(B)].leafBits += leafCoder.symbols();
-    sharedLeaf = leafCoder.finish();
-    st.levels[std::size_t(B)].leafBytes += sharedLeaf.size();
-  }
-  if (options.verify && mirror != split.top)
-    throw std::logic_error("encoder mirror differs from the input octree's top");
-
-  // The bricks, each on its own, from the top's models (shared until written).
-  models.freeze();
-  std::vector<BrickOutput> bricks(nb);
-  // Threads to spare beyond one a brick (a one-brick stream on two cores)
-  // work inside a brick: its residuals beside its octree, its two geometry
-  // substreams at once.
-  const int geometryThreads = threadsPerItem(options.threads, nb);
   // Brick b's positions: cut from the whole ones into `cut` (runs), else
   // sorted already. Asked twice, for the residuals' extent beside the octree
   // and for the geometry: all bricks' residuals at once would be a third
   // more than the positions.
-  auto positionsOf = [&](std::size_t b, std::vector<Vec3>& cut) -> const std::vector<Vec3>& {
-    if (!runs) return brickPositions[b];
+  const std::vector<Vec3>& positionsOf(std::size_t b, std::vector<Vec3>& cut) const {
+    if (!runs_) return brickPositions_[b];
     cut.clear();
-    cut.reserve(brickFirst[b + 1] - brickFirst[b]);
-    for (std::size_t i = brickFirst[b]; i < brickFirst[b + 1]; ++i) {
-      const Vec3& q = (*vertexPositions)[i];
-      cut.push_back({q[0] - offset[b][0], q[1] - offset[b][1], q[2] - offset[b][2]});
+    cut.reserve(brickFirst_[b + 1] - brickFirst_[b]);
+    for (std::size_t i = brickFirst_[b]; i < brickFirst_[b + 1]; ++i) {
+      const Vec3& q = (*positions_)[i];
+      cut.push_back({q[0] - offset_[b][0], q[1] - offset_[b][1], q[2] - offset_[b][2]});
     }
     return cut;
-  };
-  // Largest bricks first, by their cells.
-  std::vector<std::size_t> cells(nb);
-  for (std::size_t b = 0; b < nb; ++b) cells[b] = split.bricks[b].cellCount();
-  const std::vector<std::size_t> order = heaviestFirst(cells);
-  parallelFor(nb, options.threads, [&](std::size_t k) {
-    const std::size_t b = order[k];
-    std::vector<Vec3> cut;
-    bricks[b] = encodeBrick(split, b, models, options, geometry ? &positionsOf(b, cut) : nullptr, geometryThreads);
-  });
-
-  for (int l = B; l < L; ++l) {
-    const std::size_t j = std::size_t(l - B);
-    std::vector<std::vector<std::uint8_t>> subs(nb);
-    for (std::size_t b = 0; b < nb; ++b) {
-      subs[b] = std::move(bricks[b].levels[j]);
-      LevelStats& ls = st.levels[std::size_t(l)];
-      const LevelStats& bs = bricks[b].stats[j];
-      ls.leafBytes += bs.leafBytes, ls.signBytes += bs.signBytes, ls.leafBits += bs.leafBits,
-          ls.signBits += bs.signBits;
-    }
-    chunks.push_back(
-        Chunk{ChunkType::BrickLevel, writeSubstreams(l == B ? sharedLeaf : std::vector<std::uint8_t>{}, subs)});
   }
-  for (std::size_t l = 0; l < std::size_t(L); ++l) st.levels[l].chunkBytes = chunkSize(chunks[l]);
 
-  if (geometry) {
-    // One set of parameters for every brick (equal quantisation, whatever the bricks).
-    std::vector<ResidualRange> ranges(nb);
-    for (std::size_t b = 0; b < nb; ++b) ranges[b] = bricks[b].residuals;
-    const GeometryParams params = chooseGeometryParams(options, ranges);
-    st.binsTangent = params.binsTangent;
-    st.binsNormal = params.binsNormal;
-    const FormatFeatures features = formatFeatures(header);
-    parallelFor(nb, options.threads, [&](std::size_t k) {
-      const std::size_t b = order[k];
-      const GeometryReference reference =
-          brickGeometryReference(options.inter, features, domain, split.bricks[b].domain());
+  // The top: levels 0..B-1 (a chunk each), then the leaf bits of level B
+  // (the shared part of its chunk).
+  void encodeTop() {
+    const int B = layout_.brickLevel();
+    st_.brickLevel = B;
+    st_.bricks = bricks();
+    st_.levels.resize(std::size_t(layout_.levels()));
+    SignOctree mirror(header_.domain);
+    mirror.level(0).add(OctreeCell{split_.top.level(0)[0].key, header_.rootCorners, CellState::Pending});
+    {
+      OctreeTraversal<RangeEncoder> top = options_.verify ? coding_.topTraversal<RangeEncoder>(mirror, &split_.top)
+                                                          : coding_.topTraversal<RangeEncoder>(split_.top);
+      for (int l = 0; l < B; ++l)
+        setChunk(layout_.levelChunk(l), encodeLevel(top, l, true, st_.levels[std::size_t(l)]));
+      RangeEncoder leafCoder;
+      top.leafPass(B, leafCoder);
+      st_.levels[std::size_t(B)].leafBits += leafCoder.symbols();
+      sharedLeaf_ = leafCoder.finish();
+      st_.levels[std::size_t(B)].leafBytes += sharedLeaf_.size();
+    }
+    if (options_.verify && mirror != split_.top)
+      throw std::logic_error("encoder mirror differs from the input octree's top");
+  }
+
+  // The bricks, each on its own, from the top's models, largest first.
+  void encodeBricks() {
+    coding_.freezeTop();
+    bricks_.resize(bricks());
+    schedule_.run([&](std::size_t b) {
       std::vector<Vec3> cut;
-      const GeometryResiduals residuals = geometryResiduals(split.bricks[b], positionsOf(b, cut));
-      std::vector<Vec3>().swap(cut);
-      std::vector<Vec3>().swap(brickPositions[b]);
-      bricks[b].geometry = encodeGeometry(split.bricks[b], features.scheme, params, residuals,
-                                          decodedPositions ? &bricks[b].decoded : nullptr, reference, geometryThreads,
-                                          {options.rdoNormal, options.rdoTangent});
+      bricks_[b] = encodeBrick(split_, b, coding_, options_, layout_.hasGeometry() ? &positionsOf(b, cut) : nullptr,
+                               schedule_.threadsPerBrick());
     });
-    if (consumedPositions) std::vector<Vec3>().swap(*consumedPositions);
-    vertexPositions = nullptr;
+  }
+
+  // The 'B' chunks: level B + j of every brick, interleaved.
+  void writeLevelChunks() {
+    const int B = layout_.brickLevel(), L = layout_.levels();
+    for (int l = B; l < L; ++l) {
+      const std::size_t j = std::size_t(l - B);
+      std::vector<std::vector<std::uint8_t>> subs(bricks());
+      for (std::size_t b = 0; b < bricks(); ++b) {
+        subs[b] = std::move(bricks_[b].levels[j]);
+        LevelStats& ls = st_.levels[std::size_t(l)];
+        const LevelStats& bs = bricks_[b].stats[j];
+        ls.leafBytes += bs.leafBytes, ls.signBytes += bs.signBytes, ls.leafBits += bs.leafBits,
+            ls.signBits += bs.signBits;
+      }
+      setChunk(layout_.levelChunk(l), writeSubstreams(l == B ? sharedLeaf_ : std::vector<std::uint8_t>{}, subs));
+    }
+    for (int l = 0; l < L; ++l) st_.levels[std::size_t(l)].chunkBytes = chunkSize(chunks_[layout_.levelChunk(l)]);
+  }
+
+  // The geometry: one set of parameters for every brick (equal
+  // quantisation, whatever the bricks), then each brick's substreams.
+  void encodeGeometries() {
+    const std::size_t nb = bricks();
+    std::vector<ResidualRange> ranges(nb);
+    for (std::size_t b = 0; b < nb; ++b) ranges[b] = bricks_[b].residuals;
+    const GeometryParams params = chooseGeometryParams(options_, ranges);
+    st_.binsTangent = params.binsTangent;
+    st_.binsNormal = params.binsNormal;
+    schedule_.run([&](std::size_t b) {
+      std::vector<Vec3> cut;
+      const GeometryResiduals residuals = geometryResiduals(split_.bricks[b], positionsOf(b, cut));
+      std::vector<Vec3>().swap(cut);
+      std::vector<Vec3>().swap(brickPositions_[b]);
+      bricks_[b].geometry = encodeGeometry(split_.bricks[b], coding_.scheme(), params, residuals,
+                                           decodedPositions_ ? &bricks_[b].decoded : nullptr,
+                                           coding_.geometryReference(split_.bricks[b].domain()),
+                                           schedule_.threadsPerBrick(), {options_.rdoNormal, options_.rdoTangent});
+    });
+    releasePositions();
     ByteWriter shared;
     params.write(shared);
-    st.geometryNormalBytes += shared.bytes().size();
+    st_.geometryNormalBytes += shared.bytes().size();
     std::vector<std::vector<std::uint8_t>> normal(nb), tangent(nb);
     for (std::size_t b = 0; b < nb; ++b) {
-      normal[b] = std::move(bricks[b].geometry.normal);
-      tangent[b] = std::move(bricks[b].geometry.tangent);
-      st.geometryNormalBytes += normal[b].size();
-      st.geometryTangentBytes += tangent[b].size();
+      normal[b] = std::move(bricks_[b].geometry.normal);
+      tangent[b] = std::move(bricks_[b].geometry.tangent);
+      st_.geometryNormalBytes += normal[b].size();
+      st_.geometryTangentBytes += tangent[b].size();
     }
-    chunks.push_back(Chunk{ChunkType::GeometryNormal, writeSubstreams(shared.bytes(), normal)});
-    chunks.push_back(Chunk{ChunkType::GeometryTangent, writeSubstreams({}, tangent)});
-    st.geometryChunkBytes = chunkSize(chunks[chunks.size() - 2]) + chunkSize(chunks.back());
-    if (decodedPositions) {
-      // Back to the whole octree's vertex order.
-      decodedPositions->clear();
-      decodedPositions->reserve(brickFirst[nb]);
-      std::vector<std::size_t> cursor(nb, 0);
-      forEachVertexBrick(split, [&](std::uint32_t b) {
-        const Vec3& p = bricks[b].decoded[cursor[b]++];
-        decodedPositions->push_back({p[0] + offset[b][0], p[1] + offset[b][1], p[2] + offset[b][2]});
-      });
-    }
+    setChunk(layout_.normalChunk(), writeSubstreams(shared.bytes(), normal));
+    setChunk(layout_.tangentChunk(), writeSubstreams({}, tangent));
+    st_.geometryChunkBytes = chunkSize(chunks_[layout_.normalChunk()]) + chunkSize(chunks_[layout_.tangentChunk()]);
   }
 
-  std::vector<std::uint8_t> bytes = writeStream(header, chunks);
-  st.totalBytes = bytes.size();
-  st.headerBytes = bytes.size() - st.geometryChunkBytes;
-  for (const auto& ls : st.levels) st.headerBytes -= ls.chunkBytes;
-  if (stats) *stats = st;
-  return bytes;
+  // The decoder's positions, back in the whole octree's vertex order.
+  void gatherDecoded() {
+    decodedPositions_->clear();
+    decodedPositions_->reserve(brickFirst_[bricks()]);
+    std::vector<std::size_t> cursor(bricks(), 0);
+    forEachVertexBrick(split_, [&](std::uint32_t b) {
+      const Vec3& p = bricks_[b].decoded[cursor[b]++];
+      decodedPositions_->push_back({p[0] + offset_[b][0], p[1] + offset_[b][1], p[2] + offset_[b][2]});
+    });
+  }
+
+  const BrickSplit& split_;
+  const StreamHeader& header_;
+  const EncodeOptions& options_;
+  const StreamLayout layout_;
+  StreamCoding coding_;
+  const BrickSchedule schedule_;
+  const std::vector<Vec3>* positions_;  // null once not read again
+  std::vector<Vec3>* decodedPositions_;
+  std::vector<Vec3>* consumedPositions_;
+  std::vector<Chunk> chunks_;  // in the layout's order
+  StreamStats st_;
+  bool runs_ = false;                              // the bricks' vertices come one brick after another
+  std::vector<std::vector<Vec3>> brickPositions_;  // sorted into bricks (when not runs)
+  std::vector<std::size_t> brickFirst_;            // runs: brick b's vertices are [brickFirst[b], brickFirst[b + 1])
+  std::vector<Vec3> offset_;                       // brick lattice -> whole lattice
+  std::vector<std::uint8_t> sharedLeaf_;           // level B's leaf bits
+  std::vector<BrickOutput> bricks_;
+};
+
+std::vector<std::uint8_t> encodeSplit(const BrickSplit& split, const StreamHeader& header, const EncodeOptions& options,
+                                      StreamStats* stats, const std::vector<Vec3>* vertexPositions,
+                                      std::vector<Vec3>* decodedPositions,
+                                      std::vector<Vec3>* consumedPositions = nullptr) {
+  return SplitEncode(split, header, options, vertexPositions, decodedPositions, consumedPositions).run(stats);
 }
 
 }  // namespace
