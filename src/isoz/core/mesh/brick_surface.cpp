@@ -216,109 +216,136 @@ PolygonMesh ownVerticesPiece(const PolygonMesh& faces, const std::vector<std::un
 
 namespace {
 
-DecodedSurface bricksToSurface(const std::uint8_t* data, std::size_t size, const DecodeOptions& options,
-                               std::vector<PolygonMesh>* pieces, SparseBitGrid* insidePoints,
-                               const SurfacePieceSink* sink) {
-  DecodedSurface s;
-  std::vector<std::unique_ptr<BrickPart>> parts;
-  std::mutex partsLock;
-  // The signs on every shared face agree (decodeStream's check, on faces),
-  // checked by whichever of the two bricks is reduced second, in the
-  // decoding threads (after all bricks it was a serial tenth of a 2048^3
-  // decode). seamFailure[3 b + axis]: the message for brick b's high face of
-  // `axis`; the first in that order is thrown, as checkBrickSeams would.
-  std::once_flag setUp;
-  FlatMap<std::uint32_t> brickIndex;  // brick key -> index
-  std::vector<BrickPart*> ready;      // by index; null until reduced
-  std::vector<std::string> seamFailure;
-  // The whole lattice's inside points; the header gives its depth (and is checked again by the decode).
-  if (insidePoints) *insidePoints = SparseBitGrid(std::max(1, parseStreamHeader(data, size).domain.levels));
-  s.decoded = decodeStreamBricks(data, size, options, [&](const DecodedBrick& d) {
+// Phase 1, in the decoding threads: each brick reduced (reduceBrick) and
+// kept under a lock, its inside points added, and the signs on each face it
+// shares with a brick reduced before it compared (decodeStream's check, on
+// faces, by whichever of the two bricks is reduced second: after all bricks
+// it was a serial tenth of a 2048^3 decode).
+class BrickParts {
+ public:
+  BrickParts(SparseBitGrid* insidePoints, const SurfacePieceSink* sink) : insidePoints_(insidePoints), sink_(sink) {}
+
+  void take(const DecodedBrick& d) {
     auto p = std::make_unique<BrickPart>(reduceBrick(d));
-    if (sink) sinkBrick(*p, *sink);
-    const std::vector<Key>& keys = *d.brickKeys;
-    std::call_once(setUp, [&] {
-      brickIndex.reserve(keys.size());
-      for (std::size_t b = 0; b < keys.size(); ++b) brickIndex.insert(keys[b], std::uint32_t(b));
-      ready.assign(keys.size(), nullptr);
-      seamFailure.resize(3 * keys.size());
-    });
-    struct Seam {
-      std::size_t low, high;
-      int axis;
-      const BrickPart *lowPart, *highPart;
-    };
+    if (sink_) sinkBrick(*p, *sink_);
+    std::call_once(setUp_, [&] { index(*d.brickKeys); });
     Seam seams[6];
-    int seamCount = 0;
-    {
-      std::lock_guard<std::mutex> lock(partsLock);
-      if (insidePoints)
-        addInsidePoints(*d.octree, {std::uint32_t(d.offset[0]), std::uint32_t(d.offset[1]), std::uint32_t(d.offset[2])},
-                        *insidePoints);
-      if (parts.size() <= d.index) parts.resize(d.index + 1);
-      BrickPart* mine = p.get();
-      parts[d.index] = std::move(p);
-      ready[d.index] = mine;
-      const int B = d.header->brickLevel;
-      const std::uint32_t last = (std::uint32_t(1) << B) - 1;
-      for (int axis = 0; axis < 3; ++axis)
-        for (int up = 0; up < 2; ++up) {
-          std::uint32_t k[3] = {keyX(d.key), keyY(d.key), keyZ(d.key)};
-          if (up ? k[axis] == last : k[axis] == 0) continue;
-          k[axis] = up ? k[axis] + 1 : k[axis] - 1;
-          const std::uint32_t* n = brickIndex.find(packKey(k[0], k[1], k[2]));
-          if (!n || !ready[*n]) continue;
-          seams[seamCount++] = up ? Seam{d.index, *n, axis, mine, ready[*n]} : Seam{*n, d.index, axis, ready[*n], mine};
-        }
-    }
+    const int seamCount = keep(d, std::move(p), seams);
     for (int i = 0; i < seamCount; ++i) {
       const Seam& m = seams[i];
-      seamFailure[3 * m.low + std::size_t(m.axis)] = brickSeamFailure(
+      seamFailure_[3 * m.low + std::size_t(m.axis)] = brickSeamFailure(
           d.header->brickLevel, m.low, m.high, m.axis, m.lowPart->face[m.axis][1], m.highPart->face[m.axis][0]);
     }
-  });
-  const Decoded& dec = s.decoded;
-  const int L = dec.header.domain.levels, B = dec.header.brickLevel;
-  const std::vector<Key> keys = brickKeys(dec.octree, B);
-  if (parts.size() != keys.size()) throw std::logic_error("decodeSurfaceByBricks: a brick was not handed over");
-  for (const auto& p : parts)
-    if (!p) throw std::logic_error("decodeSurfaceByBricks: a brick was not handed over");
-  if (insidePoints) addInsidePoints(dec.octree, {0, 0, 0}, *insidePoints);  // the top's cells above the bricks
-  for (const std::string& f : seamFailure)
-    if (!f.empty()) throw FormatError(f);
-  for (auto& p : parts)
-    for (auto& f : p->face) f[0] = SignOctree(), f[1] = SignOctree();
+  }
 
-  // Global vertex ids.
+  // Once every brick is decoded: all of them, their seams agreeing (the
+  // first failure in brick order is thrown, as checkBrickSeams would).
+  std::vector<std::unique_ptr<BrickPart>> finish(const Decoded& dec) {
+    const std::vector<Key> keys = brickKeys(dec.octree, dec.header.brickLevel);
+    if (parts_.size() != keys.size()) throw std::logic_error("decodeSurfaceByBricks: a brick was not handed over");
+    for (const auto& p : parts_)
+      if (!p) throw std::logic_error("decodeSurfaceByBricks: a brick was not handed over");
+    if (insidePoints_) addInsidePoints(dec.octree, {0, 0, 0}, *insidePoints_);  // the top's cells above the bricks
+    for (const std::string& f : seamFailure_)
+      if (!f.empty()) throw FormatError(f);
+    for (auto& p : parts_)
+      for (auto& f : p->face) f[0] = SignOctree(), f[1] = SignOctree();
+    return std::move(parts_);
+  }
+
+ private:
+  // A face shared with a brick reduced before: `low` is the brick below it on `axis`.
+  struct Seam {
+    std::size_t low, high;
+    int axis;
+    const BrickPart *lowPart, *highPart;
+  };
+
+  void index(const std::vector<Key>& keys) {
+    brickIndex_.reserve(keys.size());
+    for (std::size_t b = 0; b < keys.size(); ++b) brickIndex_.insert(keys[b], std::uint32_t(b));
+    ready_.assign(keys.size(), nullptr);
+    seamFailure_.resize(3 * keys.size());
+  }
+
+  // Under the lock: the part kept, and its seams with the bricks ready before it.
+  int keep(const DecodedBrick& d, std::unique_ptr<BrickPart> p, Seam* seams) {
+    std::lock_guard<std::mutex> lock(lock_);
+    if (insidePoints_)
+      addInsidePoints(*d.octree, {std::uint32_t(d.offset[0]), std::uint32_t(d.offset[1]), std::uint32_t(d.offset[2])},
+                      *insidePoints_);
+    if (parts_.size() <= d.index) parts_.resize(d.index + 1);
+    BrickPart* mine = p.get();
+    parts_[d.index] = std::move(p);
+    ready_[d.index] = mine;
+    const std::uint32_t last = (std::uint32_t(1) << d.header->brickLevel) - 1;
+    int seamCount = 0;
+    for (int axis = 0; axis < 3; ++axis)
+      for (int up = 0; up < 2; ++up) {
+        std::uint32_t k[3] = {keyX(d.key), keyY(d.key), keyZ(d.key)};
+        if (up ? k[axis] == last : k[axis] == 0) continue;
+        k[axis] = up ? k[axis] + 1 : k[axis] - 1;
+        const std::uint32_t* n = brickIndex_.find(packKey(k[0], k[1], k[2]));
+        if (!n || !ready_[*n]) continue;
+        seams[seamCount++] = up ? Seam{d.index, *n, axis, mine, ready_[*n]} : Seam{*n, d.index, axis, ready_[*n], mine};
+      }
+    return seamCount;
+  }
+
+  SparseBitGrid* insidePoints_;
+  const SurfacePieceSink* sink_;
+  std::vector<std::unique_ptr<BrickPart>> parts_;
+  std::mutex lock_;
+  std::once_flag setUp_;
+  FlatMap<std::uint32_t> brickIndex_;  // brick key -> index
+  std::vector<BrickPart*> ready_;      // by index; null until reduced
+  // seamFailure_[3 b + axis]: the message for brick b's high face of `axis`.
+  std::vector<std::string> seamFailure_;
+};
+
+// Phase 2: global vertex ids. base[b] is brick b's first vertex, base.back()
+// the bricks' vertex count.
+std::vector<std::uint32_t> globalBases(const std::vector<std::unique_ptr<BrickPart>>& parts) {
   std::vector<std::uint32_t> base(parts.size() + 1, 0);
   for (std::size_t b = 0; b < parts.size(); ++b) {
     if (std::uint64_t(base[b]) + parts[b]->vertexCount > 0xFFFFFFFFu)
       throw LimitError("the stream decodes to more than 2^32 - 1 vertices");
     base[b + 1] = base[b] + parts[b]->vertexCount;
   }
-  const std::uint32_t total = base.back();
+  return base;
+}
 
-  // Seam cells, by key.
-  std::vector<SeamCell> seam;
-  {
-    std::size_t n = 0;
-    for (const auto& p : parts) n += p->seam.size();
-    seam.reserve(n);
-  }
+// Every brick's seam cells with global ids, found by key.
+struct SeamCells {
+  std::vector<SeamCell> cells;
+  FlatMap<std::uint32_t> index;
+};
+SeamCells gatherSeamCells(const std::vector<std::unique_ptr<BrickPart>>& parts,
+                          const std::vector<std::uint32_t>& base) {
+  SeamCells s;
+  std::size_t n = 0;
+  for (const auto& p : parts) n += p->seam.size();
+  s.cells.reserve(n);
   for (std::size_t b = 0; b < parts.size(); ++b) {
     for (SeamCell c : parts[b]->seam) {
       c.firstVertex += base[b];
-      seam.push_back(c);
+      s.cells.push_back(c);
     }
     parts[b]->seam = std::vector<SeamCell>();
   }
-  FlatMap<std::uint32_t> seamIndex;
-  seamIndex.reserve(seam.size());
-  for (std::size_t i = 0; i < seam.size(); ++i) seamIndex.insert(seam[i].key, std::uint32_t(i));
+  s.index.reserve(s.cells.size());
+  for (std::size_t i = 0; i < s.cells.size(); ++i) s.index.insert(s.cells[i].key, std::uint32_t(i));
+  return s;
+}
 
-  // The set-apart polygons of every brick, with global ids, and the sheets they use.
-  ContourPolygons deferred;
+// The set-apart polygons (that may use a doubled dual edge) of every brick
+// and of the seams, and the sheets they use; global ids.
+struct SetApart {
+  ContourPolygons polygons;
   std::vector<SheetOrigin> sheets;
+};
+void gatherSetApart(const std::vector<std::unique_ptr<BrickPart>>& parts, const std::vector<std::uint32_t>& base,
+                    SetApart& out) {
   for (std::size_t b = 0; b < parts.size(); ++b) {
     const ContourPolygons& d = parts[b]->deferred;
     for (std::size_t f = 0; f < d.size(); ++f) {
@@ -326,21 +353,24 @@ DecodedSurface bricksToSurface(const std::uint8_t* data, std::size_t size, const
       const std::uint32_t n = d.faceStart[f + 1] - d.faceStart[f];
       if (n > 4) throw std::logic_error("decodeSurfaceByBricks: a brick polygon with more than 4 vertices");
       for (std::uint32_t k = 0; k < n; ++k) v[k] = d.faceVertices[d.faceStart[f] + k] + base[b];
-      deferred.add(v, n, d.edges[f]);
+      out.polygons.add(v, n, d.edges[f]);
     }
     for (SheetOrigin o : parts[b]->deferredSheets) {
       o.vertex += base[b];
-      sheets.push_back(o);
+      out.sheets.push_back(o);
     }
     parts[b]->deferred = ContourPolygons();
     parts[b]->deferredSheets = std::vector<SheetOrigin>();
   }
+}
 
-  // Seam polygons: each minimal edge on a brick face is emitted by the cell
-  // whose corner 0 starts it, as dualContour's sweep does; that cell is on a
-  // low face of its brick across the edge's other axes.
-  PolygonMesh seamFaces;
-  for (const SeamCell& c : seam) {
+// Phase 3, seam polygons: each minimal edge on a brick face is emitted by the
+// cell whose corner 0 starts it, as dualContour's sweep does; that cell is on
+// a low face of its brick across the edge's other axes. The polygons that
+// may use a doubled dual edge are set apart, the others returned.
+PolygonMesh seamPolygons(const SeamCells& seam, SetApart& setApart) {
+  PolygonMesh faces;
+  for (const SeamCell& c : seam.cells) {
     if (!c.lowFaces) continue;
     const std::uint8_t m = c.corners;
     const int s0 = m & 1;
@@ -357,9 +387,9 @@ DecodedSurface bricksToSurface(const std::uint8_t* data, std::size_t size, const
         std::uint32_t q[3] = {at[0], at[1], at[2]};
         q[a1] += std::uint32_t(j1) - 1;
         q[a2] += std::uint32_t(j2) - 1;
-        const std::uint32_t* i = seamIndex.find(packKey(q[0], q[1], q[2]));
+        const std::uint32_t* i = seam.index.find(packKey(q[0], q[1], q[2]));
         if (!i) throw FormatError("corrupted stream: a surface edge on a brick face has no cell beyond it");
-        cells[k] = &seam[*i];
+        cells[k] = &seam.cells[*i];
         v[k] =
             cells[k]->firstVertex + std::uint32_t(cellSheets(cells[k]->corners).edgeSheet[cellEdge(a, 1 - j1, 1 - j2)]);
       }
@@ -370,19 +400,24 @@ DecodedSurface bricksToSurface(const std::uint8_t* data, std::size_t size, const
         cand[k] = cellSheets(cells[k]->corners).doubleCrossFaces[v[k] - cells[k]->firstVertex] != 0;
       for (int k = 0; k < 4; ++k) mayDouble = mayDouble || (cand[k] && cand[(k + 1) % 4]);
       if (!mayDouble) {
-        seamFaces.addFace(v, 4);
+        faces.addFace(v, 4);
         continue;
       }
-      deferred.add(v, 4, EdgeRecord{c.key, std::uint8_t(a), 0, std::uint8_t(s0)});
+      setApart.polygons.add(v, 4, EdgeRecord{c.key, std::uint8_t(a), 0, std::uint8_t(s0)});
       for (int k = 0; k < 4; ++k)
-        sheets.push_back(SheetOrigin{v[k], cells[k]->key, std::uint8_t(v[k] - cells[k]->firstVertex), cand[k]});
+        setApart.sheets.push_back(
+            SheetOrigin{v[k], cells[k]->key, std::uint8_t(v[k] - cells[k]->firstVertex), cand[k]});
     }
   }
-  seam = std::vector<SeamCell>();
-  seamIndex = FlatMap<std::uint32_t>();
+  return faces;
+}
 
-  // Doubled dual edges, among all set-apart polygons, in compact ids that
-  // keep the global order (so face vertices come out in dualContour's order).
+// Phase 4, doubled dual edges, among all set-apart polygons at once, in
+// compact ids that keep the global order (so face vertices come out in
+// dualContour's order). The new face vertices get ids from `total` on, their
+// lattice positions go to `facePositions`; returns their count.
+std::size_t splitSetApart(int L, std::uint32_t total, SetApart& s, std::vector<Vec3>& facePositions) {
+  std::vector<SheetOrigin>& sheets = s.sheets;
   std::sort(sheets.begin(), sheets.end(),
             [](const SheetOrigin& x, const SheetOrigin& y) { return x.vertex < y.vertex; });
   sheets.erase(std::unique(sheets.begin(), sheets.end(),
@@ -400,23 +435,54 @@ DecodedSurface bricksToSurface(const std::uint8_t* data, std::size_t size, const
     if (it == sheets.end() || it->vertex != v) throw std::logic_error("decodeSurfaceByBricks: unknown sheet");
     return std::uint32_t(it - sheets.begin());
   };
-  for (std::uint32_t& v : deferred.faceVertices) v = compact(v);
-  std::vector<Vec3> facePositions;
-  s.meshing.faceVertices = splitDoubledEdges(L, deferred, candidate, origins, facePositions);
+  ContourPolygons& polygons = s.polygons;
+  for (std::uint32_t& v : polygons.faceVertices) v = compact(v);
+  const std::size_t faceVertices = splitDoubledEdges(L, polygons, candidate, origins, facePositions);
   const std::uint32_t nc = std::uint32_t(sheets.size());
-  for (std::uint32_t& v : deferred.faceVertices) v = v < nc ? sheets[v].vertex : total + (v - nc);
+  for (std::uint32_t& v : polygons.faceVertices) v = v < nc ? sheets[v].vertex : total + (v - nc);
+  return faceVertices;
+}
+
+// The seam polygons, then the set-apart ones.
+PolygonMesh afterBrickFaces(PolygonMesh seamFaces, const ContourPolygons& setApart) {
+  PolygonMesh faces;
+  faces.faceStart = std::move(seamFaces.faceStart);
+  faces.faceVertices = std::move(seamFaces.faceVertices);
+  for (std::size_t f = 0; f < setApart.size(); ++f)
+    faces.addFace(setApart.faceVertices.data() + setApart.faceStart[f],
+                  setApart.faceStart[f + 1] - setApart.faceStart[f]);
+  return faces;
+}
+
+DecodedSurface bricksToSurface(const std::uint8_t* data, std::size_t size, const DecodeOptions& options,
+                               std::vector<PolygonMesh>* pieces, SparseBitGrid* insidePoints,
+                               const SurfacePieceSink* sink) {
+  DecodedSurface s;
+  BrickParts collect(insidePoints, sink);
+  // The whole lattice's inside points; the header gives its depth (and is checked again by the decode).
+  if (insidePoints) *insidePoints = SparseBitGrid(std::max(1, parseStreamHeader(data, size).domain.levels));
+  s.decoded = decodeStreamBricks(data, size, options, [&](const DecodedBrick& d) { collect.take(d); });
+  const Decoded& dec = s.decoded;
+  std::vector<std::unique_ptr<BrickPart>> parts = collect.finish(dec);
+
+  const std::vector<std::uint32_t> base = globalBases(parts);
+  SetApart setApart;
+  PolygonMesh seamFaces;
+  {
+    const SeamCells seam = gatherSeamCells(parts, base);
+    gatherSetApart(parts, base, setApart);
+    seamFaces = seamPolygons(seam, setApart);
+  }
+  std::vector<Vec3> facePositions;
+  s.meshing.faceVertices = splitSetApart(dec.header.domain.levels, base.back(), setApart, facePositions);
+  PolygonMesh rest = afterBrickFaces(std::move(seamFaces), setApart.polygons);
+  setApart = SetApart();
 
   if (sink) {
-    PolygonMesh faces;
-    faces.faceStart = std::move(seamFaces.faceStart);
-    faces.faceVertices = std::move(seamFaces.faceVertices);
-    for (std::size_t f = 0; f < deferred.size(); ++f)
-      faces.addFace(deferred.faceVertices.data() + deferred.faceStart[f],
-                    deferred.faceStart[f + 1] - deferred.faceStart[f]);
     PolygonMesh world;
     world.positions = std::move(facePositions);
     latticeToWorld(world, dec.header);
-    PolygonMesh last = ownVerticesPiece(faces, parts, base, world.positions);
+    PolygonMesh last = ownVerticesPiece(rest, parts, base, world.positions);
     parts.clear();
     (*sink)(std::move(last));
     return s;
@@ -438,13 +504,7 @@ DecodedSurface bricksToSurface(const std::uint8_t* data, std::size_t size, const
     parts[b].reset();
     out.push_back(std::move(m));  // positions in world coordinates already (reduceBrick)
   }
-  PolygonMesh rest;
   rest.positions = std::move(facePositions);
-  rest.faceStart = std::move(seamFaces.faceStart);
-  rest.faceVertices = std::move(seamFaces.faceVertices);
-  for (std::size_t f = 0; f < deferred.size(); ++f)
-    rest.addFace(deferred.faceVertices.data() + deferred.faceStart[f],
-                 deferred.faceStart[f + 1] - deferred.faceStart[f]);
   latticeToWorld(rest, dec.header);
   out.push_back(std::move(rest));
   if (!pieces) s.mesh = joinPieces(std::move(own));
