@@ -72,6 +72,10 @@ struct SalvagedSurface {
   std::size_t bytesKept = 0;   // the prefix decoded
   std::size_t chunksKept = 0;  // whole chunks in it, of chunksTotal
   std::size_t chunksTotal = 0;
+  // What the last whole chunk kept holds, by the stream's layout
+  // (stream_layout.h): "octree level 4", "geometry normals"; empty when no
+  // chunk is whole.
+  std::string lastChunkKept;
   std::string error;  // why the whole stream did not decode
 };
 

@@ -9,6 +9,7 @@
 #include "isoz/codec.h"
 #include "isoz/core/codec/decode_checks.h"
 #include "isoz/core/codec/surface_vertices.h"
+#include "isoz/core/format/stream_layout.h"
 #include "isoz/core/octree/bricks.h"
 #include "isoz/core/octree/octree_build.h"
 #include "support/implicit_octree.h"
@@ -238,6 +239,46 @@ TEST_CASE(
         }
       }
   }
+}
+
+TEST_CASE("the stream layout names every chunk a writer writes, and refuses other chunk counts", "[bricks][format]") {
+  // docs/FORMAT.md, "Chunks": B 'O' chunks, L - B 'B' chunks, then 'N' and 'T' when the stream has geometry.
+  const SignOctree octree = implicitOctree(6, torus(32, 32, 32, 18, 6.5));
+  const std::vector<Vec3> positions = jitteredPositions(octree);
+  const int L = octree.depth();
+  for (int B = 0; B < L; ++B)
+    for (bool geometry : {false, true}) {
+      CAPTURE(B, geometry);
+      EncodeOptions opt;
+      opt.brickLevel = B;
+      const std::vector<std::uint8_t> bytes = encodeStream(octree, {}, opt, nullptr, geometry ? &positions : nullptr);
+      const ParsedStream p = parseStream(bytes.data(), bytes.size());
+      const std::string want =
+          std::string(std::size_t(B), 'O') + std::string(std::size_t(L - B), 'B') + (geometry ? "NT" : "");
+      std::string written, named;
+      for (const ChunkView& v : p.chunks) written += char(v.type);
+      CHECK(written == want);
+      const StreamLayout layout = StreamLayout::of(p.header);
+      CHECK(layout.levels() == L);
+      CHECK(layout.brickLevel() == B);
+      CHECK(layout.hasGeometry() == geometry);
+      REQUIRE(layout.chunkCount() == want.size());
+      for (std::size_t ci = 0; ci < layout.chunkCount(); ++ci) {
+        named += char(layout.type(ci));
+        CHECK(layout.level(ci) == (ci < std::size_t(L) ? int(ci) : -1));
+        CHECK(layout.chunkName(ci) == (ci < std::size_t(L) ? "octree level " + std::to_string(ci)
+                                                           : std::string(chunkTypeName(layout.type(ci)))));
+      }
+      CHECK(named == want);
+      if (geometry)
+        CHECK(std::string{char(layout.type(layout.normalChunk())), char(layout.type(layout.tangentChunk()))} == "NT");
+      // Any other chunk count is a corrupt header.
+      for (std::uint32_t count : {0u, std::uint32_t(L - 1), std::uint32_t(L + 1), std::uint32_t(L + 3)}) {
+        StreamHeader h = p.header;
+        h.chunkCount = count;
+        CHECK_THROWS_AS(StreamLayout::of(h), FormatError);
+      }
+    }
 }
 
 TEST_CASE("finer bricks cost bytes only at their seams", "[bricks]") {

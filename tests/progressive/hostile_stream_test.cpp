@@ -206,6 +206,13 @@ TEST_CASE("salvaging a damaged stream keeps its longest intact prefix", "[hostil
       CHECK(r.error.find("CRC mismatch") != std::string::npos);
       CHECK(r.chunksTotal == chunks);
       CHECK(r.chunksKept == k - 1);
+      // docs/FORMAT.md, "Chunks": the octree levels, then the normals and the tangents.
+      const int L = r.surface.decoded.header.domain.levels;
+      const int last = int(k) - 2;
+      CHECK(r.lastChunkKept == (last < 0    ? std::string()
+                                : last < L  ? "octree level " + std::to_string(last)
+                                : last == L ? std::string("geometry normals")
+                                            : std::string("geometry tangents")));
       const std::size_t end = k == 1 ? regions[0].payloadTo + 4 : regions[k - 1].payloadTo;
       CHECK(r.bytesKept == end);
       DecodeOptions prefix;

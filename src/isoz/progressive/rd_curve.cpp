@@ -7,6 +7,8 @@
 #include <map>
 #include <sstream>
 
+#include "isoz/core/format/stream_layout.h"
+
 namespace isoz {
 
 const char* rdPhaseName(RdPhase phase) {
@@ -25,16 +27,16 @@ const char* rdPhaseName(RdPhase phase) {
 
 std::vector<RdCut> planRdCuts(const std::uint8_t* data, std::size_t size, int perChunk) {
   const ParsedStream p = parseStream(data, size, true);
-  const int L = p.header.domain.levels;
+  const StreamLayout layout = StreamLayout::of(p.header);
   std::map<std::size_t, RdCut> cuts;  // by length; a chunk end wins over an inner point
   for (std::size_t i = 0; i < p.chunks.size(); ++i) {
     const ChunkView& c = p.chunks[i];
     RdCut cut;
     cut.chunk = int(i);
-    cut.level = int(i) < L ? int(i) : -1;
-    cut.phase = int(i) < L                            ? RdPhase::Octree
-                : c.type == ChunkType::GeometryNormal ? RdPhase::Normals
-                                                      : RdPhase::Tangents;
+    cut.level = layout.level(i);
+    cut.phase = layout.isLevel(i)                             ? RdPhase::Octree
+                : layout.type(i) == ChunkType::GeometryNormal ? RdPhase::Normals
+                                                              : RdPhase::Tangents;
     const std::size_t end = c.offset + c.available;
     // Inner points: spread over the payload (a cut in the chunk's framing
     // decodes like the previous chunk's end).

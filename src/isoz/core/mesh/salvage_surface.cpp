@@ -1,6 +1,8 @@
 // salvageSurface: the longest intact prefix of a damaged stream (decoder.h).
 #include "isoz/decoder.h"
 
+#include "isoz/core/format/stream_layout.h"
+
 namespace isoz {
 
 SalvagedSurface salvageSurface(const std::uint8_t* data, std::size_t size, const DecodeOptions& options) {
@@ -34,6 +36,9 @@ SalvagedSurface salvageSurface(const std::uint8_t* data, std::size_t size, const
     out.bytesKept = ends[i];
     out.chunksKept = 0;
     for (std::size_t e : layout.chunkEnds) out.chunksKept += e <= ends[i];
+    // The header's layout is valid: a prefix of the stream decoded.
+    if (out.chunksKept > 0)
+      out.lastChunkKept = StreamLayout::of(out.surface.decoded.header).chunkName(out.chunksKept - 1);
     return out;
   }
   throw FormatError(out.error);  // not even the header's prefix decodes (cannot happen once the header parsed)
