@@ -5,7 +5,9 @@
 # Prints the median wall time and CPU time (user + sys, /usr/bin/time) of
 # each whole process and the ratios this / base; checks that both builds
 # write the same stream bytes. On a loaded machine compare CPU and the
-# paired ratios, not wall times.
+# paired ratios, not wall times. Give an even REPEATS: the second process of
+# a pair ran up to a tenth faster here (caches), so each build must run
+# second as often as first.
 #
 #   benchmarks/paired_codec.sh BASE_BUILD [BUILD] [REPEATS] [DATA_DIR]
 #
@@ -15,10 +17,10 @@
 set -euo pipefail
 here="$(cd "$(dirname "$0")" && pwd)"
 repo="$(dirname "$here")"
-[ $# -ge 1 ] || { sed -n '2,14p' "$0" >&2; exit 2; }
+[ $# -ge 1 ] || { sed -n '2,16p' "$0" >&2; exit 2; }
 base="$1"
 build="${2:-$repo/build}"
-repeats="${3:-3}"
+repeats="${3:-4}"
 data="${4:-$repo/../shared/data}"
 for t in "$base/apps/isoz/isoz" "$build/apps/isoz/isoz"; do
   [ -x "$t" ] || { echo "paired_codec.sh: $t not built" >&2; exit 2; }
