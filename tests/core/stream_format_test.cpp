@@ -30,6 +30,7 @@ TEST_CASE("header and chunks round-trip", "[format]") {
     ParsedStream p = parseStream(bytes.data(), bytes.size());
     StreamHeader expected = h;
     expected.chunkCount = 3;
+    expected.versionMinor = 0;  // the writer names the lowest minor that holds the stream's features (3.0 here)
     CHECK(p.header == expected);
     REQUIRE(p.chunks.size() == 3);
     CHECK(p.chunks[2].length == 300);
