@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
@@ -167,6 +168,53 @@ void normalsAtReferenceTangents(const SignOctree& octree, const GeometryParams& 
   }
 }
 
+// What both directions build before the two passes, from the octree, the
+// parameters and the reference alone, so that the encoder and the decoder
+// cannot drift apart: the models and the traversal, an inter frame's
+// reference bins (and the tangent bins they give), and the isoz schemes'
+// earlier face neighbours. `frames`: the vertices' frames (vertexFrames).
+template <typename Coder>
+struct GeometrySetup {
+  GeometrySetup(const SignOctree& octree, const std::vector<SurfaceVertex>& vertices, const VertexFrames& frames,
+                ContextScheme scheme, const GeometryParams& params, const GeometryReference& reference,
+                std::vector<std::uint8_t> (&q)[3])
+      : models(scheme, params.binsTangent, params.binsNormal, reference.frame != nullptr),
+        traversal(scheme, params.binsTangent, params.binsNormal, models,
+                  reference.frame && reference.referenceTangents) {
+    if (reference.frame) {
+      bins = referenceBins(
+          octree, vertices, [&](std::size_t i) -> const LocalFrame& { return frames[i]; }, params, reference, &local);
+      referenceTangentBins(reference, bins, q[0], q[1]);
+      ref = &bins;
+    }
+    if (scheme != ContextScheme::Paper) neighbours = earlierFaceNeighbours(octree, vertices);
+  }
+  GeometrySetup(const GeometrySetup&) = delete;  // the traversal and `ref` point into it
+  GeometrySetup& operator=(const GeometrySetup&) = delete;
+
+  GeometryModels models;
+  GeometryTraversal<Coder> traversal;
+  std::vector<ReferenceBins> bins;                  // an inter frame's, else empty
+  std::vector<Vec3> local;                          // referenceTangents: each vertex's reference, unquantised
+  const std::vector<ReferenceBins>* ref = nullptr;  // &bins for an inter frame
+  std::vector<std::uint32_t> neighbours;            // the isoz schemes' earlier face neighbours
+};
+
+// Vertex i's position from the bins that arrived (a bin that did not is the
+// prediction, 0), with its reference's tangents where the stream gives them:
+// what the decoder places and the encoder reports as `decoded`.
+Vec3 positionFromBins(const SignOctree& octree, const SurfaceVertex& v, const LocalFrame& frame,
+                      const GeometryParams* params, const std::vector<std::uint8_t> (&q)[3], std::size_t i, bool normal,
+                      bool tangents, const Vec3* referenceTangents) {
+  Vec3 r{0, 0, 0};
+  if (normal) r[2] = params->dequantize(2, q[2][i]);
+  if (tangents) r[0] = params->dequantize(0, q[0][i]), r[1] = params->dequantize(1, q[1][i]);
+  if (referenceTangents)
+    r[0] = referenceTangent(*params, 0, (*referenceTangents)[0]),
+    r[1] = referenceTangent(*params, 1, (*referenceTangents)[1]);
+  return placeVertex(octree, v, frame, r);
+}
+
 float floatBelow(double v) {
   float f = float(v);
   return double(f) > v ? std::nextafter(f, -INFINITY) : f;
@@ -260,32 +308,22 @@ GeometryStreams encodeGeometry(const SignOctree& octree, ContextScheme scheme, c
                                const GeometryReference& reference, int threads,
                                const std::array<double, 2>& rdoLambda) {
   const std::vector<SurfaceVertex>& vertices = residuals.vertices;
-  SheetFrameCache frames;
   std::vector<std::uint8_t> q[3];
   for (int a = 0; a < 3; ++a) {
     q[a].resize(vertices.size());
     for (std::size_t i = 0; i < vertices.size(); ++i)
       q[a][i] = std::uint8_t(params.quantize(a, residuals.residual[i][a]));
   }
-  GeometryModels models(scheme, params.binsTangent, params.binsNormal, reference.frame != nullptr);
-  GeometryTraversal<RangeEncoder> traversal(scheme, params.binsTangent, params.binsNormal, models,
-                                            reference.frame && reference.referenceTangents);
-  std::vector<ReferenceBins> bins;
-  std::vector<Vec3> local;
-  if (reference.frame) {
-    bins = referenceBins(
-        octree, vertices,
-        [&](std::size_t i) -> const LocalFrame& { return frames.get(vertices[i].corners, vertices[i].edges); }, params,
-        reference, &local);
-    referenceTangentBins(reference, bins, q[0], q[1]);
-  }
-  const std::vector<ReferenceBins>* ref = reference.frame ? &bins : nullptr;
+  SheetFrameCache cache;
+  const VertexFrames vertexFrame = vertexFrames(vertices, cache);  // read by both passes
+  GeometrySetup<RangeEncoder> setup(octree, vertices, vertexFrame, scheme, params, reference, q);
+  GeometryTraversal<RangeEncoder>& traversal = setup.traversal;
+  const std::vector<ReferenceBins>* ref = setup.ref;
+  const std::vector<std::uint32_t>& neighbours = setup.neighbours;
   RangeEncoder normalCoder, tangentCoder;
-  const std::vector<std::uint32_t> neighbours =
-      scheme == ContextScheme::Paper ? std::vector<std::uint32_t>() : earlierFaceNeighbours(octree, vertices);
-  const VertexFrames vertexFrame = vertexFrames(vertices, frames);  // read by both passes
   if (reference.frame && reference.referenceTangents)
-    normalsAtReferenceTangents(octree, params, residuals, vertexFrame, neighbours, reference, bins, local, q[2]);
+    normalsAtReferenceTangents(octree, params, residuals, vertexFrame, neighbours, reference, setup.bins, setup.local,
+                               q[2]);
   // Rate-distortion optimised bins: mixed geometry only (the models it asks
   // are the mixed ones).
   RateDistortion rdo;
@@ -329,10 +367,9 @@ GeometryStreams encodeGeometry(const SignOctree& octree, ContextScheme scheme, c
   if (decoded) {
     decoded->resize(vertices.size());
     for (std::size_t i = 0; i < vertices.size(); ++i) {
-      Vec3 r{params.dequantize(0, q[0][i]), params.dequantize(1, q[1][i]), params.dequantize(2, q[2][i])};
-      if (ref && tangentsFromReference(reference, bins, i))
-        r[0] = referenceTangent(params, 0, local[i][0]), r[1] = referenceTangent(params, 1, local[i][1]);
-      (*decoded)[i] = placeVertex(octree, vertices[i], vertexFrame[i], r);
+      const bool fromReference = ref && tangentsFromReference(reference, setup.bins, i);
+      (*decoded)[i] = positionFromBins(octree, vertices[i], vertexFrame[i], &params, q, i, true, true,
+                                       fromReference ? &setup.local[i] : nullptr);
     }
   }
   return out;
@@ -344,26 +381,17 @@ DecodedGeometry decodeGeometry(const SignOctree& octree, ContextScheme scheme, c
   DecodedGeometry out;
   out.vertices = surfaceVertices(octree);
   const std::size_t n = out.vertices.size();
-  SheetFrameCache frames;
-  const VertexFrames vertexFrame = vertexFrames(out.vertices, frames);  // read by both passes and the placement
+  SheetFrameCache cache;
+  const VertexFrames vertexFrame = vertexFrames(out.vertices, cache);  // read by both passes and the placement
   std::vector<std::uint8_t> q[3];
   for (auto& a : q) a.assign(n, 0);
-  std::vector<ReferenceBins> bins;
-  std::vector<Vec3> local;  // referenceTangents: each vertex's reference, unquantised
+  std::optional<GeometrySetup<RangeDecoder>> setup;  // with the normal stream only
   if (params && normal.present()) {
-    GeometryModels models(scheme, params->binsTangent, params->binsNormal, reference.frame != nullptr);
-    GeometryTraversal<RangeDecoder> traversal(scheme, params->binsTangent, params->binsNormal, models,
-                                              reference.frame && reference.referenceTangents);
-    if (reference.frame) {
-      bins = referenceBins(
-          octree, out.vertices, [&](std::size_t i) -> const LocalFrame& { return vertexFrame[i]; }, *params, reference,
-          &local);
-      referenceTangentBins(reference, bins, q[0], q[1]);
-    }
-    const std::vector<ReferenceBins>* ref = reference.frame ? &bins : nullptr;
+    setup.emplace(octree, out.vertices, vertexFrame, scheme, *params, reference, q);
+    GeometryTraversal<RangeDecoder>& traversal = setup->traversal;
+    const std::vector<ReferenceBins>* ref = setup->ref;
+    const std::vector<std::uint32_t>& neighbours = setup->neighbours;
     const bool mixed = GeometryModels::mixed(scheme);
-    const std::vector<std::uint32_t> neighbours =
-        scheme == ContextScheme::Paper ? std::vector<std::uint32_t>() : earlierFaceNeighbours(octree, out.vertices);
     // Mixed geometry: the tangent contexts read the normal bins, so a tangent
     // pass in the other thread follows the normal pass through `progress`.
     NormalProgress progress;
@@ -396,15 +424,10 @@ DecodedGeometry decodeGeometry(const SignOctree& octree, ContextScheme scheme, c
   }
   out.positions.resize(n);
   for (std::size_t i = 0; i < n; ++i) {
-    Vec3 r{0, 0, 0};
-    if (i < out.normals) r[2] = params->dequantize(2, q[2][i]);
-    if (i < out.tangents) r[0] = params->dequantize(0, q[0][i]), r[1] = params->dequantize(1, q[1][i]);
-    // (bins is empty unless the normal stream was read; the tangents then
-    // need no tangent stream.)
-    if (!bins.empty() && tangentsFromReference(reference, bins, i))
-      r[0] = referenceTangent(*params, 0, local[i][0]), r[1] = referenceTangent(*params, 1, local[i][1]);
-    const SurfaceVertex& v = out.vertices[i];
-    out.positions[i] = placeVertex(octree, v, vertexFrame[i], r);
+    // (The tangents from the reference need no tangent stream, only the normal one.)
+    const bool fromReference = setup && setup->ref && tangentsFromReference(reference, setup->bins, i);
+    out.positions[i] = positionFromBins(octree, out.vertices[i], vertexFrame[i], params, q, i, i < out.normals,
+                                        i < out.tangents, fromReference ? &setup->local[i] : nullptr);
   }
   return out;
 }
