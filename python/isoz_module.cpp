@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "isoz/core/format/byte_io.h"
+#include "isoz/core/format/stream_layout.h"
 #include "isoz/core/octree/point_signs.h"
 #include "isoz/decoder.h"
 #include "isoz/encode.h"
@@ -259,11 +260,11 @@ DecodeOptions decodeOptions(const std::vector<std::uint8_t>& bytes, const std::o
   }
   if (level) {
     const ParsedStream p = parseStream(bytes.data(), bytes.size(), true);
-    if (*level < 0 || *level >= int(p.chunks.size()) || *level >= p.header.domain.levels)
+    const std::optional<std::size_t> end = bytesThroughLevel(p, *level);
+    if (!end)
       throw InputError("level must be in 0.." + std::to_string(p.header.domain.levels - 1) +
                        " (the octree level chunks of this stream)");
-    const ChunkView& c = p.chunks[std::size_t(*level)];
-    opt.maxBytes = c.offset + c.length;
+    opt.maxBytes = *end;
     opt.allowPrefix = true;
   }
   return opt;

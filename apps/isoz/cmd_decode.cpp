@@ -7,6 +7,7 @@
 #include "batch.h"
 #include "command.h"
 #include "format_util.h"
+#include "isoz/core/format/stream_layout.h"
 #include "isoz/decoder.h"
 #include "isoz/levelset/level_set_options.h"
 #include "isoz/mesh_io.h"
@@ -45,11 +46,11 @@ bool endsWith(const std::string& s, const std::string& e) {
 // Bytes of the prefix that ends with octree level `level` (0 = the root's chunk).
 std::size_t bytesThroughLevel(const std::vector<std::uint8_t>& bytes, int level) {
   const ParsedStream p = parseStream(bytes.data(), bytes.size(), true);
-  if (level < 0 || level >= int(p.chunks.size()) || level >= p.header.domain.levels)
+  const std::optional<std::size_t> end = isoz::bytesThroughLevel(p, level);
+  if (!end)
     throw UsageError("--level must be in 0.." + std::to_string(p.header.domain.levels - 1) +
                      " (the octree level chunks of this stream)");
-  const ChunkView& c = p.chunks[std::size_t(level)];
-  return c.offset + c.length;
+  return *end;
 }
 
 // "x0,y0,z0,x1,y1,z1" in index space (voxels of the input grid).

@@ -17,6 +17,7 @@
 
 #include "command.h"
 #include "format_util.h"
+#include "isoz/core/format/stream_layout.h"
 #include "isoz/decoder.h"
 #include "isoz/distance.h"
 #include "isoz/mesh_io.h"
@@ -51,9 +52,7 @@ int runRd(const RdArgs& a) {
   const std::vector<std::uint8_t> bytes = readStreamFile(a.file);
   const ParsedStream parsed = parseStream(bytes.data(), bytes.size());  // strict: a whole, intact stream
   const int L = parsed.header.domain.levels;
-  const std::size_t octreeBytes = parsed.chunks.size() >= std::size_t(L) ? parsed.chunks[std::size_t(L) - 1].offset +
-                                                                               parsed.chunks[std::size_t(L) - 1].length
-                                                                         : bytes.size();
+  const std::size_t octreeBytes = bytesThroughLevel(parsed, L - 1).value_or(bytes.size());
 
   PolygonMesh reference;
   std::string referenceName;

@@ -9,6 +9,7 @@
 
 #include "command.h"
 #include "format_util.h"
+#include "isoz/core/format/stream_layout.h"
 #include "isoz/decoder.h"
 #include "isoz/distance.h"
 #include "isoz/mesh_io.h"
@@ -51,10 +52,10 @@ std::size_t parsePrefix(const std::string& s, const std::vector<std::uint8_t>& b
   if (s[0] == 'L' || s[0] == 'l') {
     const double l = parseNumber(s.substr(1), "--bytes");
     const int L = p.header.domain.levels;
-    if (l < 0 || l >= L || l != double(int(l)))
-      throw UsageError("--bytes: " + s + ": octree levels of this stream are L0..L" + std::to_string(L - 1));
-    const ChunkView& c = p.chunks[std::size_t(l)];
-    return c.offset + c.length;
+    const std::optional<std::size_t> end =
+        l >= 0 && l < L && l == double(int(l)) ? bytesThroughLevel(p, int(l)) : std::nullopt;
+    if (!end) throw UsageError("--bytes: " + s + ": octree levels of this stream are L0..L" + std::to_string(L - 1));
+    return *end;
   }
   if (s.back() == '%') {
     const double f = parseNumber(s.substr(0, s.size() - 1), "--bytes");

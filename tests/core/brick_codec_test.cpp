@@ -272,6 +272,19 @@ TEST_CASE("the stream layout names every chunk a writer writes, and refuses othe
       CHECK(named == want);
       if (geometry)
         CHECK(std::string{char(layout.type(layout.normalChunk())), char(layout.type(layout.tangentChunk()))} == "NT");
+      // The prefix through level l ends where its chunk does (the next
+      // chunk's header starts there), also in a cut stream that reaches it.
+      for (int l = 0; l < L; ++l) {
+        CAPTURE(l);
+        const std::size_t end = p.chunks[std::size_t(l)].offset + p.chunks[std::size_t(l)].length;
+        CHECK(bytesThroughLevel(p, l) == end);
+        CHECK((std::size_t(l) + 1 < p.chunks.size() ? p.chunks[std::size_t(l) + 1].headerOffset : bytes.size()) == end);
+        const ParsedStream cut = parseStream(bytes.data(), end, true);
+        CHECK(bytesThroughLevel(cut, l) == end);
+        if (l + 1 < L) CHECK(!bytesThroughLevel(cut, l + 1) == (cut.chunks.size() == std::size_t(l) + 1));
+      }
+      CHECK(!bytesThroughLevel(p, -1));
+      CHECK(!bytesThroughLevel(p, L));
       // Any other chunk count is a corrupt header.
       for (std::uint32_t count : {0u, std::uint32_t(L - 1), std::uint32_t(L + 1), std::uint32_t(L + 3)}) {
         StreamHeader h = p.header;

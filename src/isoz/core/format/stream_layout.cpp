@@ -16,4 +16,13 @@ std::string StreamLayout::chunkName(std::size_t index) const {
   return chunkTypeName(type(index));
 }
 
+std::optional<std::size_t> bytesThroughLevel(const ParsedStream& stream, int level) {
+  if (level < 0 || level >= stream.header.domain.levels) return std::nullopt;
+  const std::size_t index =
+      StreamLayout(stream.header.domain.levels, stream.header.brickLevel, false).levelChunk(level);
+  if (index >= stream.chunks.size()) return std::nullopt;
+  const ChunkView& c = stream.chunks[index];
+  return c.offset + c.length;  // past the buffer's end when the chunk is cut: the decoder stops where the bytes do
+}
+
 }  // namespace isoz

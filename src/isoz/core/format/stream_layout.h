@@ -10,6 +10,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <string>
 
 #include "isoz/core/format/stream_format.h"
@@ -52,5 +53,12 @@ class StreamLayout {
   int brickLevel_;
   bool geometry_;
 };
+
+// The bytes of a stream's prefix through octree level `level` (that level's
+// chunk whole): what `isoz decode --level`, `isoz render --bytes L5`, the r/d
+// curves and Python's decode(level=) cut at. None when `level` is not a level
+// of the stream or the parsed bytes do not reach its chunk (a cut chunk
+// counts: the prefix then ends where the bytes do).
+std::optional<std::size_t> bytesThroughLevel(const ParsedStream& stream, int level);
 
 }  // namespace isoz
