@@ -377,6 +377,37 @@ TEST_CASE("inter frames' geometry costs less against the previous frame's vertic
   }
 }
 
+TEST_CASE("the moved reference's grid27 is its sign() at each of the 27 points, across blocks and edges",
+          "[sequence]") {
+  // Random block motion (small blocks, so grids straddle 2 to 8 of them, and
+  // displacements that carry points over the domain's edge) on a frame whose
+  // domain is not at the index origin.
+  const SignOctree frame = octreeAt(6, {3, -2, 1}, movingShape(2));
+  std::mt19937 rng(11);
+  MotionField m = MotionField::forDomain(frame.domain(), 2);
+  std::uniform_int_distribution<int> v(-9, 9);
+  for (auto& d : m.vectors) d = {std::int8_t(v(rng)), std::int8_t(v(rng)), std::int8_t(v(rng))};
+  const SignReference ref(frame, &m);
+  std::uniform_int_distribution<int> at(-6, 70), mask(0, (1 << 27) - 1);
+  std::size_t compared = 0, inside = 0;
+  for (int trial = 0; trial < 4000; ++trial) {
+    const std::int64_t h = std::int64_t(1) << (trial % 4);
+    const std::int64_t x = at(rng), y = at(rng), z = at(rng);
+    const std::uint32_t points = trial % 3 ? std::uint32_t(mask(rng)) : (1u << 27) - 1;
+    std::uint8_t out[27];
+    std::fill(out, out + 27, std::uint8_t(7));
+    ref.grid27(x, y, z, h, out, points);
+    for (int i = 0; i < 27; ++i) {
+      const int want = points >> i & 1 ? ref.sign(x + i % 3 * h, y + i / 3 % 3 * h, z + i / 9 * h) : 7;
+      if (out[i] != want) FAIL("point " << i << " of the grid at (" << x << ", " << y << ", " << z << ") step " << h);
+      ++compared;
+      inside += want == 1;
+    }
+  }
+  CHECK(compared == 4000 * 27);
+  CHECK(inside > 1000);  // the grids meet the shape, not only empty space
+}
+
 TEST_CASE("the vertex reference moves with the block motion", "[sequence]") {
   const Frames fr = translatedWithGeometry({5, -3, 2});
   std::vector<SequenceFrameStats> still, moved;
