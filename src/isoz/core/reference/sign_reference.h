@@ -9,7 +9,6 @@
 // octree) is exactly the decoder's (the previous decoded one).
 #pragma once
 
-#include <array>
 #include <cstdint>
 
 #include "isoz/core/octree/point_signs.h"
@@ -48,51 +47,16 @@ class SignReference {
   // sign() at the 27 points (x + a h, y + b h, z + c h), a, b, c in 0..2,
   // into out[a + 3 b + 9 c]. `points`: which of the 27 to answer (bit i:
   // point i; the others are left as they are). One block's displacement
-  // moves them all unless they straddle blocks; then the points of each
-  // block move together (a third of a frame's finest cells straddle a
-  // 16-unit block, and a descent per point was a twentieth of an inter
-  // frame's decode).
+  // moves them all unless they straddle blocks.
   void grid27(std::int64_t x, std::int64_t y, std::int64_t z, std::int64_t h, std::uint8_t out[27],
               std::uint32_t points = (1u << 27) - 1) const {
-    if (!motion_ || motion_->blocksPerAxis == 0)
-      return moved(x, y, z, h, std::array<std::int8_t, 3>{0, 0, 0}, out, points);
-    const std::size_t b = motion_->block(x, y, z);
-    if (motion_->block(x + 2 * h, y + 2 * h, z + 2 * h) == b)
-      return moved(x, y, z, h, motion_->vectors[b], out, points);
-    // Straddling: group the points by their block (at most 27 groups, most
-    // often 2 to 4).
-    std::size_t blockOf[3][3];  // per axis a and offset j: the block coordinate's share of the index
-    const std::int64_t p[3] = {x, y, z};
-    std::size_t stride = 1;
-    for (int a = 0; a < 3; ++a) {
-      for (int j = 0; j < 3; ++j) {
-        std::int64_t c = (p[a] + j * h - motion_->origin[std::size_t(a)]) >> motion_->blockLog2;
-        c = c < 0 ? 0 : (c >= motion_->blocksPerAxis ? motion_->blocksPerAxis - 1 : c);
-        blockOf[a][j] = std::size_t(c) * stride;
-      }
-      stride *= std::size_t(motion_->blocksPerAxis);
+    std::int64_t p[3] = {x, y, z};
+    if (motion_ && motion_->blocksPerAxis > 0) {
+      const std::size_t b = motion_->block(x, y, z);
+      if (motion_->block(x + 2 * h, y + 2 * h, z + 2 * h) != b) return pointByPoint(x, y, z, h, out, points);
+      for (int a = 0; a < 3; ++a) p[a] += motion_->vectors[b][a];
     }
-    std::size_t groupBlock[27];
-    std::uint32_t groupPoints[27];
-    int groups = 0;
-    for (std::uint32_t m = points; m; m &= m - 1) {
-      const int i = __builtin_ctz(m);
-      const std::size_t bi = blockOf[0][i % 3] + blockOf[1][i / 3 % 3] + blockOf[2][i / 9];
-      int g = 0;
-      while (g < groups && groupBlock[g] != bi) ++g;
-      if (g == groups) groupBlock[groups] = bi, groupPoints[groups++] = 0;
-      groupPoints[g] |= 1u << i;
-    }
-    for (int g = 0; g < groups; ++g) moved(x, y, z, h, motion_->vectors[groupBlock[g]], out, groupPoints[g]);
-  }
-
- private:
-  // grid27's points, all moved by v.
-  template <class Vector>
-  void moved(std::int64_t x, std::int64_t y, std::int64_t z, std::int64_t h, const Vector& v, std::uint8_t out[27],
-             std::uint32_t points) const {
-    const std::int64_t p[3] = {x + v[0] - domain_.origin[0], y + v[1] - domain_.origin[1],
-                               z + v[2] - domain_.origin[2]};
+    for (int a = 0; a < 3; ++a) p[a] -= domain_.origin[a];
     const std::int64_t n = std::int64_t(1) << domain_.levels;
     for (std::int64_t c : p)
       if (c <= 0 || c + 2 * h >= n) return pointByPoint(x, y, z, h, out, points);  // the boundary: sign() decides
@@ -104,6 +68,7 @@ class SignReference {
     }
   }
 
+ private:
   void pointByPoint(std::int64_t x, std::int64_t y, std::int64_t z, std::int64_t h, std::uint8_t out[27],
                     std::uint32_t points) const {
     for (std::uint32_t m = points; m; m &= m - 1) {
