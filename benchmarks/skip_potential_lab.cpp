@@ -119,6 +119,7 @@ int main(int argc, char** argv) {
   CLI11_PARSE(app, argc, argv);
 
   std::array<std::array<std::size_t, 4>, kGranularities> signSum{}, vertexSum{};
+  std::array<std::size_t, kGranularities> surfaceSkipSum{};  // blocks with vertices whose signs skip
   std::array<std::size_t, 5> withinSum{};  // vertices with a copy; within error, 2x, 4x along the normal; 3-D within
   std::size_t verticesSum = 0;
   Frame previous = loadFrame(paths[0], error);
@@ -191,11 +192,16 @@ int main(int argc, char** argv) {
     for (int g = 0; g < kGranularities; ++g) {
       const std::array<std::size_t, 4> s = signBlocks[std::size_t(g)].totals(),
                                        v = vertexBlocks[std::size_t(g)].totals();
+      // Of the blocks that hold vertices (the surface crosses them), those whose signs skip.
+      const BlockMap &sb = signBlocks[std::size_t(g)], &vb = vertexBlocks[std::size_t(g)];
+      std::size_t surfaceSkipped = 0;
+      for (std::size_t b = 0; b < vb.visited.size(); ++b) surfaceSkipped += vb.visited[b] && sb.ok[b];
+      surfaceSkipSum[std::size_t(g)] += surfaceSkipped;
       std::printf(
-          "  blocks of %2d: signs: %zu of %zu blocks skippable, %.1f%% of the points; vertices: %zu of %zu blocks, "
-          "%.1f%% of the vertices\n",
-          1 << (g + 2), s[1], s[0], 100.0 * double(s[3]) / double(std::max<std::size_t>(1, s[2])), v[1], v[0],
-          100.0 * double(v[3]) / double(std::max<std::size_t>(1, v[2])));
+          "  blocks of %2d: signs: %zu of %zu blocks skippable (%zu of the %zu with vertices), %.1f%% of the points; "
+          "vertices: %zu of %zu blocks, %.1f%% of the vertices\n",
+          1 << (g + 2), s[1], s[0], surfaceSkipped, v[0], 100.0 * double(s[3]) / double(std::max<std::size_t>(1, s[2])),
+          v[1], v[0], 100.0 * double(v[3]) / double(std::max<std::size_t>(1, v[2])));
       for (int t = 0; t < 4; ++t)
         signSum[std::size_t(g)][std::size_t(t)] += s[std::size_t(t)],
             vertexSum[std::size_t(g)][std::size_t(t)] += v[std::size_t(t)];
@@ -210,12 +216,14 @@ int main(int argc, char** argv) {
       paths.size() - 1, error, verticesSum, 100.0 * double(withinSum[0]) / double(verticesSum),
       100.0 * double(withinSum[1]) / double(verticesSum), 100.0 * double(withinSum[2]) / double(verticesSum),
       100.0 * double(withinSum[3]) / double(verticesSum), 100.0 * double(withinSum[4]) / double(verticesSum));
-  std::printf("%-10s %22s %22s %22s %22s\n", "block", "sign-skippable blocks", "their points", "vertex-skip blocks",
-              "their vertices");
+  std::printf("%-10s %22s %22s %22s %22s %22s\n", "block", "sign-skippable blocks", "of those with vertices",
+              "their points", "vertex-skip blocks", "their vertices");
   for (int g = 0; g < kGranularities; ++g) {
     const auto& s = signSum[std::size_t(g)];
     const auto& v = vertexSum[std::size_t(g)];
-    std::printf("%-10d %21.1f%% %21.1f%% %21.1f%% %21.1f%%\n", 1 << (g + 2), 100.0 * double(s[1]) / double(s[0]),
+    std::printf("%-10d %21.1f%% %21.1f%% %21.1f%% %21.1f%% %21.1f%%\n", 1 << (g + 2),
+                100.0 * double(s[1]) / double(s[0]),
+                100.0 * double(surfaceSkipSum[std::size_t(g)]) / double(std::max<std::size_t>(1, v[0])),
                 100.0 * double(s[3]) / double(s[2]), 100.0 * double(v[1]) / double(std::max<std::size_t>(1, v[0])),
                 100.0 * double(v[3]) / double(std::max<std::size_t>(1, v[2])));
   }
