@@ -16,9 +16,12 @@ For the first N frames of a frame folder (isoz_make_sequence's DIR/frame_*.vdb):
   diagonal, averaged over the frames;
 * BD-rate (bdrate.py) of inter against intra, with quality -20 log10 of the mean
   distance (the headline), of the RMS and of the Hausdorff distance;
-* time: each encode's whole process (wall), inter / intra; the decode of every
-  frame on one core (`isoz decode --all --threads 1`, its per-frame decode
-  times, frames 1..N-1, summed), inter / intra.
+* time: each encode's whole process (CPU time, user + system, over its threads),
+  inter / intra; the decode of the
+  whole sequence on one core (`isoz decode --all --threads 1`, every frame to a
+  binary PLY), the whole process's CPU time (user + system), inter / intra.
+  CPU time, not the per-frame wall times the decoder prints: on a loaded
+  machine those count the time the process waited for a core.
 
 Appends one row per (sequence, mode, error) to benchmarks/out/sequence_bdrate.csv
 and one summary row per sequence to benchmarks/out/sequence_bdrate_summary.csv
@@ -30,10 +33,9 @@ import glob
 import json
 import math
 import os
-import re
+import resource
 import subprocess
 import sys
-import time
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from bdrate import bd_rate, quality  # noqa: E402
@@ -75,14 +77,12 @@ def motion_of(folder, start, frames):
     return median(med), median(p90)
 
 
-def decode_times(text):
-    """Per-frame decode times (ms) from isoz decode --all's lines."""
-    out = []
-    for line in text.splitlines():
-        m = re.search(r"frame_\d+\.\w+\s.*, ([0-9.]+) (ms|s)$", line.strip())
-        if m:
-            out.append(float(m.group(1)) * (1 if m.group(2) == "ms" else 1000))
-    return out
+def run_cpu(cmd):
+    """(stdout, CPU time in s: user + system) of one whole child process running cmd."""
+    before = resource.getrusage(resource.RUSAGE_CHILDREN)
+    out = run(cmd)
+    after = resource.getrusage(resource.RUSAGE_CHILDREN)
+    return out, (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime)
 
 
 def markdown(path):
@@ -151,13 +151,12 @@ def main():
                 rows.append(row)
                 log("  intra --error %-7g %9d B (an earlier run's)" % (e, row["bytes"]))
                 continue
-            t0 = time.perf_counter()
-            j = json.loads(run([isoz, "encode", "--sequence", *files, "--error", str(e), "--key-interval", interval,
-                                *(extra if mode == "inter" else []), "-o", stream, "--json", "-q"]))
-            enc = time.perf_counter() - t0
+            out, enc = run_cpu([isoz, "encode", "--sequence", *files, "--error", str(e), "--key-interval", interval,
+                                *(extra if mode == "inter" else []), "-o", stream, "--json", "-q"])
+            j = json.loads(out)
             fr = j["frames"][1:]
             dec_dir = os.path.join(work, "%s_%g" % (mode, e)) + "/"
-            dec = decode_times(run([isoz, "decode", stream, "--all", "--threads", "1", "-o", dec_dir]))
+            dec_ms = 1e3 * run_cpu([isoz, "decode", stream, "--all", "--threads", "1", "-o", dec_dir])[1]
             dist = []
             for k in range(1, n):
                 d = json.loads(run([isoz, "distance", os.path.join(dec_dir, "frame_%04d.ply" % k), refs[k], "--json"]))
@@ -167,7 +166,7 @@ def main():
                        bytes_per_frame=sum(f["bytes"] for f in fr) / len(fr),
                        motion_bytes=sum(f.get("motion_bytes", 0) for f in fr),
                        inter_frames_kept=sum(1 for f in fr if not f["key"]), mean_e4=m("mean_e4"), rms_e4=m("rms_e4"),
-                       hausdorff_e4=m("max_e4"), encode_s=enc, decode_ms=sum(dec[1:]))
+                       hausdorff_e4=m("max_e4"), encode_s=enc, decode_ms=dec_ms)
             rows.append(row)
             if mode == "intra":
                 with open(cached, "w") as f:
