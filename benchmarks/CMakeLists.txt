@@ -27,6 +27,13 @@ add_executable(isoz_bench_sequence_predictors sequence_predictors_lab.cpp)
 target_link_libraries(isoz_bench_sequence_predictors PRIVATE isoz CLI11::CLI11)
 target_compile_options(isoz_bench_sequence_predictors PRIVATE ${ISOZ_WARNINGS})
 
+# Whether a smooth sub-voxel motion field pays for an inter frame's normal
+# bins: the geometry coder's bytes with block and smooth motion
+# (docs/notes/2026-12-24-smooth-motion.md).
+add_executable(isoz_bench_smooth_motion smooth_motion_lab.cpp)
+target_link_libraries(isoz_bench_smooth_motion PRIVATE isoz CLI11::CLI11)
+target_compile_options(isoz_bench_smooth_motion PRIVATE ${ISOZ_WARNINGS})
+
 # The decode loop of the WebAssembly decoder, native (benchmarks/wasm.sh runs
 # both; web/CMakeLists.txt builds the WebAssembly one).
 add_executable(isoz_bench_decode_loop decode_loop.cpp ${PROJECT_SOURCE_DIR}/web/src/draw_surface.cpp)
@@ -41,7 +48,7 @@ target_compile_options(isoz_make_sequence PRIVATE ${ISOZ_WARNINGS})
 
 # The benchmarks share the command line's timer and memory reading.
 foreach(bench isoz_bench_codec isoz_bench_winding isoz_bench_meshing isoz_bench_vdb_mesh isoz_make_sequence isoz_bench_geometry_contexts
-              isoz_bench_sequence_predictors)
+              isoz_bench_sequence_predictors isoz_bench_smooth_motion)
   if(TARGET ${bench})
     target_include_directories(${bench} PRIVATE ${PROJECT_SOURCE_DIR}/apps/isoz)
   endif()
