@@ -62,6 +62,7 @@
 #include "isoz/core/reference/motion_field.h"
 #include "isoz/core/reference/plane_fit.h"
 #include "isoz/core/reference/sign_reference.h"
+#include "isoz/core/reference/smooth_motion.h"
 #include "isoz/core/reference/vertex_reference.h"
 #include "isoz/input/vertex_placement.h"
 
@@ -71,12 +72,9 @@ namespace {
 
 struct Options {
   double error = 0.025;
-  int spacing = 16;      // index units between field nodes
-  int precision = 8;     // field steps a voxel
-  double smooth = 4.0;   // weight of (D_a - D_b)^2 per grid edge, against 1 a matched pair
-  double anchor = 0.05;  // weight of (D_a - block vector)^2 per node
-  int rounds = 3;        // least-squares rounds, each dropping pairs more than `reject` voxels off
-  double reject = 0.75;
+  int spacingLog2 = 5;  // 2^5 = 32 index units between field nodes
+  int stepsLog2 = 3;    // 1/8 voxel steps
+  SmoothFitOptions fit;
 };
 
 struct Frame {
@@ -97,136 +95,10 @@ Frame loadFrame(const std::string& path) {
   return f;
 }
 
-// A grid of displacement vectors, trilinear between its nodes.
-struct Field {
-  std::array<double, 3> origin{};
-  int spacing = 16, nodes = 0;  // nodes a side
-  std::vector<Vec3> d;
-
-  std::size_t node(int x, int y, int z) const { return (std::size_t(z) * nodes + y) * nodes + x; }
-  // The 8 nodes and weights of point p.
-  void weights(const Vec3& p, std::size_t (&at)[8], double (&w)[8]) const {
-    int i0[3];
-    double f[3];
-    for (int a = 0; a < 3; ++a) {
-      const double u = (p[a] - origin[a]) / spacing;
-      i0[a] = std::max(0, std::min(nodes - 2, int(std::floor(u))));
-      f[a] = std::max(0.0, std::min(1.0, u - i0[a]));
-    }
-    for (int c = 0; c < 8; ++c) {
-      const int dx = c & 1, dy = c >> 1 & 1, dz = c >> 2;
-      at[c] = node(i0[0] + dx, i0[1] + dy, i0[2] + dz);
-      w[c] = (dx ? f[0] : 1 - f[0]) * (dy ? f[1] : 1 - f[1]) * (dz ? f[2] : 1 - f[2]);
-    }
-  }
-  Vec3 at(const Vec3& p) const {
-    std::size_t n[8];
-    double w[8];
-    weights(p, n, w);
-    Vec3 out{0, 0, 0};
-    for (int c = 0; c < 8; ++c)
-      for (int a = 0; a < 3; ++a) out[a] += w[c] * d[n[c]][a];
-    return out;
-  }
-};
-
-// One matched pair: the field at previous decoded vertex p, along the
-// current vertex's normal m, should be t.
-struct Pair {
-  Vec3 p, m;
-  double t;
-};
-
-// Least squares: sum over pairs (m . D(p) - t)^2 + smooth sum over
-// grid edges |D_a - D_b|^2 + anchor sum over nodes |D_a - D0_a|^2, by
-// conjugate gradients on the normal equations (matrix-free).
-void fitField(Field& field, const std::vector<Pair>& pairs, const std::vector<Vec3>& d0, const Options& o) {
-  const std::size_t N = field.d.size();
-  auto apply = [&](const std::vector<Vec3>& x, std::vector<Vec3>& y) {
-    y.assign(N, Vec3{0, 0, 0});
-    for (const Pair& q : pairs) {
-      std::size_t n[8];
-      double w[8];
-      field.weights(q.p, n, w);
-      double s = 0;
-      for (int c = 0; c < 8; ++c) s += w[c] * (q.m[0] * x[n[c]][0] + q.m[1] * x[n[c]][1] + q.m[2] * x[n[c]][2]);
-      for (int c = 0; c < 8; ++c)
-        for (int a = 0; a < 3; ++a) y[n[c]][a] += w[c] * q.m[a] * s;
-    }
-    const int K = field.nodes;
-    for (int z = 0; z < K; ++z)
-      for (int yy = 0; yy < K; ++yy)
-        for (int xx = 0; xx < K; ++xx) {
-          const std::size_t i = field.node(xx, yy, z);
-          for (int a = 0; a < 3; ++a) y[i][a] += o.anchor * x[i][a];
-          const int c[3] = {xx, yy, z};
-          for (int e = 0; e < 3; ++e) {
-            if (c[e] + 1 >= K) continue;
-            const std::size_t j = i + (e == 0 ? 1 : (e == 1 ? std::size_t(K) : std::size_t(K) * K));
-            for (int a = 0; a < 3; ++a) {
-              const double diff = o.smooth * (x[i][a] - x[j][a]);
-              y[i][a] += diff, y[j][a] -= diff;
-            }
-          }
-        }
-  };
-  std::vector<Vec3> b(N, Vec3{0, 0, 0});
-  for (const Pair& q : pairs) {
-    std::size_t n[8];
-    double w[8];
-    field.weights(q.p, n, w);
-    const double t = q.t;
-    for (int c = 0; c < 8; ++c)
-      for (int a = 0; a < 3; ++a) b[n[c]][a] += w[c] * q.m[a] * t;
-  }
-  for (std::size_t i = 0; i < N; ++i)
-    for (int a = 0; a < 3; ++a) b[i][a] += o.anchor * d0[i][a];
-  auto dot = [&](const std::vector<Vec3>& u, const std::vector<Vec3>& v) {
-    double s = 0;
-    for (std::size_t i = 0; i < N; ++i) s += u[i][0] * v[i][0] + u[i][1] * v[i][1] + u[i][2] * v[i][2];
-    return s;
-  };
-  std::vector<Vec3>& x = field.d;
-  std::vector<Vec3> r, Ap;
-  apply(x, Ap);
-  r.resize(N);
-  for (std::size_t i = 0; i < N; ++i)
-    for (int a = 0; a < 3; ++a) r[i][a] = b[i][a] - Ap[i][a];
-  std::vector<Vec3> p = r;
-  double rr = dot(r, r);
-  const double stop = 1e-10 * std::max(1.0, dot(b, b));
-  for (int it = 0; it < 200 && rr > stop; ++it) {
-    apply(p, Ap);
-    const double alpha = rr / dot(p, Ap);
-    for (std::size_t i = 0; i < N; ++i)
-      for (int a = 0; a < 3; ++a) x[i][a] += alpha * p[i][a], r[i][a] -= alpha * Ap[i][a];
-    const double next = dot(r, r);
-    for (std::size_t i = 0; i < N; ++i)
-      for (int a = 0; a < 3; ++a) p[i][a] = r[i][a] + next / rr * p[i][a];
-    rr = next;
-  }
-}
-
-// Adaptive code length (Krichevsky-Trofimov over the values met, plus an
-// escape-free alphabet of `alphabet` symbols) of a sequence of integers.
-double adaptiveBits(const std::vector<int>& values, int alphabet) {
-  std::map<int, double> count;
-  double bits = 0, total = 0;
-  for (int v : values) {
-    const double c = count[v];
-    bits -= std::log2((c + 0.5) / (total + 0.5 * alphabet));
-    count[v] = c + 1;
-    total += 1;
-  }
-  return bits;
-}
-
 struct Variant {
   const char* name;
   bool smooth;
   std::vector<Vec3> previous;  // the previous frame's decoded vertices, lattice coordinates
-  Field field;                 // smooth: the previous frame's quantised field (empty before)
-  std::vector<bool> fieldActive;
   double normalBytes = 0, tangentBytes = 0, fieldBytes = 0, distance = 0, far = 0, vertices = 0, referenced = 0;
 };
 
@@ -242,11 +114,12 @@ int main(int argc, char** argv) {
   std::vector<std::string> paths;
   app.add_option("frames", paths, "Consecutive frames (.vdb), at least two")->required()->expected(2, 1 << 20);
   app.add_option("--error", o.error, "Largest normal quantisation error, voxels (isoz encode --error)");
-  app.add_option("--spacing", o.spacing, "Index units between the field's nodes");
-  app.add_option("--precision", o.precision, "Field steps a voxel (8: 1/8 voxel)");
-  app.add_option("--smooth", o.smooth, "Weight of a grid edge's difference, against 1 a matched pair");
-  app.add_option("--anchor", o.anchor, "Weight of a node's distance from its block vector");
-  app.add_option("--rounds", o.rounds, "Least-squares rounds (each drops pairs beyond --reject)");
+  app.add_option("--spacing-log2", o.spacingLog2, "Nodes every 2^N index units (5: 32)");
+  app.add_option("--steps-log2", o.stepsLog2, "Node components in steps of 2^-N voxel (3: 1/8)");
+  app.add_option("--smooth", o.fit.smooth, "Weight of a grid edge's difference, against 1 a matched pair");
+  app.add_option("--anchor", o.fit.anchor, "Weight of a node's distance from its block vector");
+  app.add_option("--rounds", o.fit.rounds, "Least-squares rounds (each drops the pairs beyond --reject voxels)");
+  app.add_option("--reject", o.fit.reject, "Voxels along the normal beyond which a pair is dropped");
   CLI11_PARSE(app, argc, argv);
 
   Frame previous = loadFrame(paths[0]);
@@ -414,21 +287,8 @@ int main(int argc, char** argv) {
         // the reference's tangents along the vertex's normal z: the
         // reference's z plus (m . c) / (m . z). Pairs: the same-cell
         // references, m . D(p) = (target - reference's z)(m . z) - m . mv.
-        Field f;
-        f.spacing = o.spacing;
-        for (int a = 0; a < 3; ++a) f.origin[std::size_t(a)] = double(dom.origin[a]);
-        f.nodes = int((std::int64_t(1) << dom.levels) / o.spacing) + 2;
-        std::vector<Vec3> d0(std::size_t(f.nodes) * f.nodes * f.nodes);
-        for (int z = 0; z < f.nodes; ++z)
-          for (int y = 0; y < f.nodes; ++y)
-            for (int x = 0; x < f.nodes; ++x) {
-              const std::array<int, 3> mv = motion.at(std::int64_t(f.origin[0]) + std::int64_t(x) * o.spacing,
-                                                      std::int64_t(f.origin[1]) + std::int64_t(y) * o.spacing,
-                                                      std::int64_t(f.origin[2]) + std::int64_t(z) * o.spacing);
-              d0[f.node(x, y, z)] = {double(-mv[0]), double(-mv[1]), double(-mv[2])};
-            }
-        f.d = d0;
-        std::vector<Pair> pairs;
+        const SmoothMotion prediction = blockPrediction(motion, dom, o.spacingLog2, o.stepsLog2);
+        std::vector<MotionPair> pairs;
         for (std::size_t i = 0; i < n; ++i) {
           if (bins[i][0] == 0) continue;
           const std::array<int, 3> mv = motion.at(cell[i][0], cell[i][1], cell[i][2]);
@@ -439,55 +299,40 @@ int main(int argc, char** argv) {
           const double t = (target[i] - local[i][2]) * mz - (m[0] * mv[0] + m[1] * mv[1] + m[2] * mv[2]);
           pairs.push_back({ref.position(chosen[i]), m, t});
         }
-        auto misfit = [&](const Field& field, const std::vector<Pair>& ps) {
+        auto misfit = [&](const SmoothMotion& field, const std::vector<MotionPair>& ps) {
           double s = 0;
-          for (const Pair& p : ps) {
+          for (const MotionPair& p : ps) {
             const Vec3 d = field.at(p.p);
             s += std::fabs(p.m[0] * d[0] + p.m[1] * d[1] + p.m[2] * d[2] - p.t);
           }
           return s / double(std::max<std::size_t>(1, ps.size()));
         };
-        std::fprintf(stderr, "  pairs %zu, misfit (voxels along the normal): block field %.4f", pairs.size(),
-                     misfit(f, pairs));
-        for (int round = 0; round < o.rounds; ++round) {
-          fitField(f, pairs, d0, o);
-          std::fprintf(stderr, ", round %d %.4f over %zu", round, misfit(f, pairs), pairs.size());
-          if (round + 1 == o.rounds) break;
-          std::vector<Pair> kept;
-          for (const Pair& p : pairs) {
-            const Vec3 d = f.at(p.p);
-            if (std::fabs(p.m[0] * d[0] + p.m[1] * d[1] + p.m[2] * d[2] - p.t) <= o.reject) kept.push_back(p);
-          }
-          pairs.swap(kept);
-        }
-        // Quantise; the nodes the referenced vertices touch are sent (the
-        // decoder knows them before the geometry).
-        Field quantised = f;
-        std::vector<bool> active(f.d.size(), false);
+        std::vector<MotionPair> kept;
+        SmoothMotion field = fitSmoothMotion(pairs, prediction, o.fit, &kept);
+        // Nodes no referenced vertex reads keep the prediction (free to
+        // code; the decoder knows the references before the geometry).
+        std::vector<bool> read(field.nodes.size(), false);
         for (std::size_t i = 0; i < n; ++i) {
-          if (bins[i][0] == 0) continue;
+          if (bins[i][2] == 0) continue;
           std::size_t nn[8];
           double w[8];
-          f.weights(ref.position(chosen[i]), nn, w);
-          for (std::size_t c : nn) active[c] = true;
+          field.weights(ref.position(chosen[i]), nn, w);
+          for (std::size_t c : nn) read[c] = true;
         }
-        std::vector<int> fromBlock, fromPrevious;
-        for (std::size_t i = 0; i < f.d.size(); ++i)
-          for (int a = 0; a < 3; ++a) {
-            const int v = int(std::lround(f.d[i][a] * o.precision));
-            quantised.d[i][a] = double(v) / o.precision;
-            if (!active[i]) continue;
-            const int b = int(std::lround(d0[i][a] * o.precision));
-            fromBlock.push_back(v - b);
-            const bool had = !var.fieldActive.empty() && var.fieldActive[i];
-            fromPrevious.push_back(had ? v - int(std::lround(var.field.d[i][a] * o.precision)) : v - b);
-          }
-        std::fprintf(stderr, ", quantised %.4f\n", misfit(quantised, pairs));
-        const int alphabet = 2 * 64 * o.precision + 1;
-        thisField = (std::min(adaptiveBits(fromBlock, alphabet), adaptiveBits(fromPrevious, alphabet)) + 1) / 8;
+        for (std::size_t i = 0; i < field.nodes.size(); ++i)
+          if (!read[i]) field.nodes[i] = prediction.nodes[i];
+        std::fprintf(stderr,
+                     "  %zu pairs, mean misfit along the normal (voxels): block field %.4f, fitted %.4f (over the "
+                     "%zu pairs kept)\n",
+                     pairs.size(), misfit(prediction, pairs), misfit(field, kept), kept.size());
+        const std::vector<std::uint8_t> bytes = encodeSmoothMotion(field, prediction);
+        if (!(decodeSmoothMotion(bytes.data(), bytes.size(), dom, motion) == field)) {
+          std::fprintf(stderr, "isoz: error: the smooth motion did not decode to itself\n");
+          return 1;
+        }
+        thisField = double(bytes.size());
         var.fieldBytes += thisField;
-        var.field = quantised;
-        var.fieldActive = active;
+        const SmoothMotion& quantised = field;
         // The warped reference's normal bin: the context.
         for (std::size_t i = 0; i < n; ++i) {
           if (bins[i][2] == 0) continue;
@@ -541,8 +386,8 @@ int main(int argc, char** argv) {
     }
     previous = std::move(current);
   }
-  std::printf("\nframes 1-%zu, --error %g, field every %d voxels at 1/%d voxel\n", paths.size() - 1, o.error, o.spacing,
-              o.precision);
+  std::printf("\nframes 1-%zu, --error %g, field every %d voxels in 1/%d voxel steps\n", paths.size() - 1, o.error,
+              1 << o.spacingLog2, 1 << o.stepsLog2);
   std::printf("%-12s %10s %10s %10s %10s %8s %10s %12s\n", "variant", "normal B", "tangent B", "field B", "total B",
               "ratio", "mean dist", "beyond 0.25");
   const double base = variants[0].normalBytes + variants[0].tangentBytes;

@@ -1,0 +1,267 @@
+#include "isoz/core/reference/smooth_motion.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <stdexcept>
+#include <string>
+
+#include "isoz/core/entropy/bit_model.h"
+#include "isoz/core/entropy/range_coder.h"
+#include "isoz/core/format/byte_io.h"
+#include "isoz/core/reference/motion_field.h"
+
+namespace isoz {
+
+SmoothMotion SmoothMotion::forDomain(const Domain& domain, int spacingLog2, int stepsLog2) {
+  if (spacingLog2 < 0 || spacingLog2 > 30 || stepsLog2 < 0 || stepsLog2 > 8)
+    throw std::invalid_argument("SmoothMotion: spacing 2^" + std::to_string(spacingLog2) + ", steps 2^-" +
+                                std::to_string(stepsLog2) + " out of range");
+  const std::int64_t n = std::max<std::int64_t>(2, ((std::int64_t(1) << domain.levels) >> spacingLog2) + 1);
+  if (n > kMaxNodesPerAxis)
+    throw std::invalid_argument("SmoothMotion: " + std::to_string(n) + " nodes a side (at most " +
+                                std::to_string(kMaxNodesPerAxis) + ")");
+  SmoothMotion f;
+  f.spacingLog2 = spacingLog2;
+  f.stepsLog2 = stepsLog2;
+  f.origin = domain.origin;
+  f.nodesPerAxis = int(n);
+  f.nodes.assign(std::size_t(n * n * n), {0, 0, 0});
+  return f;
+}
+
+void SmoothMotion::weights(const Vec3& p, std::size_t (&at)[8], double (&w)[8]) const {
+  const double spacing = double(std::int64_t(1) << spacingLog2);
+  int i0[3];
+  double f[3];
+  for (int a = 0; a < 3; ++a) {
+    const double u = (p[a] - double(origin[std::size_t(a)])) / spacing;  // a power of two: exact
+    const double fl = std::floor(u);
+    // NaN and far points: the boundary cells.
+    i0[a] = !(fl >= 0) ? 0 : (fl > nodesPerAxis - 2 ? nodesPerAxis - 2 : int(fl));
+    const double t = u - i0[a];
+    f[a] = !(t >= 0) ? 0 : (t > 1 ? 1 : t);
+  }
+  for (int c = 0; c < 8; ++c) {
+    const int dx = c & 1, dy = c >> 1 & 1, dz = c >> 2;
+    at[c] = node(i0[0] + dx, i0[1] + dy, i0[2] + dz);
+    w[c] = (dx ? f[0] : 1 - f[0]) * (dy ? f[1] : 1 - f[1]) * (dz ? f[2] : 1 - f[2]);
+  }
+}
+
+Vec3 SmoothMotion::at(const Vec3& p) const {
+  std::size_t n[8];
+  double w[8];
+  weights(p, n, w);
+  const double step = 1.0 / double(1 << stepsLog2);
+  Vec3 out{0, 0, 0};
+  for (int a = 0; a < 3; ++a) {
+    double s = 0;
+    for (int c = 0; c < 8; ++c) s += w[c] * double(nodes[n[c]][std::size_t(a)]);
+    out[a] = s * step;
+  }
+  return out;
+}
+
+SmoothMotion blockPrediction(const MotionField& blocks, const Domain& domain, int spacingLog2, int stepsLog2) {
+  SmoothMotion f = SmoothMotion::forDomain(domain, spacingLog2, stepsLog2);
+  const std::int64_t spacing = std::int64_t(1) << spacingLog2;
+  for (int z = 0; z < f.nodesPerAxis; ++z)
+    for (int y = 0; y < f.nodesPerAxis; ++y)
+      for (int x = 0; x < f.nodesPerAxis; ++x) {
+        const std::array<int, 3> v =
+            blocks.at(f.origin[0] + x * spacing, f.origin[1] + y * spacing, f.origin[2] + z * spacing);
+        for (int a = 0; a < 3; ++a) f.nodes[f.node(x, y, z)][std::size_t(a)] = -v[std::size_t(a)] * (1 << stepsLog2);
+      }
+  return f;
+}
+
+namespace {
+
+// Least squares over the nodes (see fitSmoothMotion), in voxels.
+void solve(const SmoothMotion& grid, const std::vector<MotionPair>& pairs, const std::vector<Vec3>& anchor,
+           const SmoothFitOptions& o, std::vector<Vec3>& x) {
+  const std::size_t N = x.size();
+  const int K = grid.nodesPerAxis;
+  auto apply = [&](const std::vector<Vec3>& v, std::vector<Vec3>& y) {
+    y.assign(N, Vec3{0, 0, 0});
+    for (const MotionPair& q : pairs) {
+      std::size_t n[8];
+      double w[8];
+      grid.weights(q.p, n, w);
+      double s = 0;
+      for (int c = 0; c < 8; ++c) s += w[c] * (q.m[0] * v[n[c]][0] + q.m[1] * v[n[c]][1] + q.m[2] * v[n[c]][2]);
+      for (int c = 0; c < 8; ++c)
+        for (int a = 0; a < 3; ++a) y[n[c]][a] += w[c] * q.m[a] * s;
+    }
+    for (int z = 0; z < K; ++z)
+      for (int yy = 0; yy < K; ++yy)
+        for (int xx = 0; xx < K; ++xx) {
+          const std::size_t i = grid.node(xx, yy, z);
+          for (int a = 0; a < 3; ++a) y[i][a] += o.anchor * v[i][a];
+          const int c[3] = {xx, yy, z};
+          for (int e = 0; e < 3; ++e) {
+            if (c[e] + 1 >= K) continue;
+            const std::size_t j = i + (e == 0 ? 1 : (e == 1 ? std::size_t(K) : std::size_t(K) * std::size_t(K)));
+            for (int a = 0; a < 3; ++a) {
+              const double d = o.smooth * (v[i][a] - v[j][a]);
+              y[i][a] += d, y[j][a] -= d;
+            }
+          }
+        }
+  };
+  std::vector<Vec3> b(N, Vec3{0, 0, 0});
+  for (const MotionPair& q : pairs) {
+    std::size_t n[8];
+    double w[8];
+    grid.weights(q.p, n, w);
+    for (int c = 0; c < 8; ++c)
+      for (int a = 0; a < 3; ++a) b[n[c]][a] += w[c] * q.m[a] * q.t;
+  }
+  for (std::size_t i = 0; i < N; ++i)
+    for (int a = 0; a < 3; ++a) b[i][a] += o.anchor * anchor[i][a];
+  auto dot = [&](const std::vector<Vec3>& u, const std::vector<Vec3>& v) {
+    double s = 0;
+    for (std::size_t i = 0; i < N; ++i) s += u[i][0] * v[i][0] + u[i][1] * v[i][1] + u[i][2] * v[i][2];
+    return s;
+  };
+  std::vector<Vec3> r(N), Ap;
+  apply(x, Ap);
+  for (std::size_t i = 0; i < N; ++i)
+    for (int a = 0; a < 3; ++a) r[i][a] = b[i][a] - Ap[i][a];
+  std::vector<Vec3> p = r;
+  double rr = dot(r, r);
+  const double stop = 1e-12 * std::max(1.0, dot(b, b));
+  for (int it = 0; it < 2000 && rr > stop; ++it) {
+    apply(p, Ap);
+    const double pAp = dot(p, Ap);
+    if (!(pAp > 0)) break;
+    const double alpha = rr / pAp;
+    for (std::size_t i = 0; i < N; ++i)
+      for (int a = 0; a < 3; ++a) x[i][a] += alpha * p[i][a], r[i][a] -= alpha * Ap[i][a];
+    const double next = dot(r, r);
+    for (std::size_t i = 0; i < N; ++i)
+      for (int a = 0; a < 3; ++a) p[i][a] = r[i][a] + next / rr * p[i][a];
+    rr = next;
+  }
+}
+
+double misfit(const SmoothMotion& grid, const std::vector<Vec3>& x, const MotionPair& q) {
+  std::size_t n[8];
+  double w[8];
+  grid.weights(q.p, n, w);
+  double s = 0;
+  for (int c = 0; c < 8; ++c) s += w[c] * (q.m[0] * x[n[c]][0] + q.m[1] * x[n[c]][1] + q.m[2] * x[n[c]][2]);
+  return s - q.t;
+}
+
+// The residuals, written once for both directions: per node in raster
+// order, per component, a zero flag (in the context of the previous
+// component's), a sign and an Elias-gamma magnitude with adaptive bits.
+template <class Coder>
+class SmoothMotionTraversal {
+ public:
+  explicit SmoothMotionTraversal(Coder& coder) : coder_(coder) {}
+
+  void run(SmoothMotion& f, const SmoothMotion& prediction) {
+    const std::int32_t limit = SmoothMotion::kMaxVoxels * (1 << f.stepsLog2);
+    int previousZero = 1;
+    for (std::size_t i = 0; i < f.nodes.size(); ++i)
+      for (int a = 0; a < 3; ++a) {
+        const std::int32_t p = prediction.nodes[i][std::size_t(a)];
+        const int d = codeDifference(previousZero, int(f.nodes[i][std::size_t(a)] - p));
+        const std::int64_t value = std::int64_t(p) + d;
+        if (value > limit || value < -limit)
+          throw FormatError("corrupted sequence: a smooth motion node of " + std::to_string(value) +
+                            " steps (at most " + std::to_string(limit) + ")");
+        f.nodes[i][std::size_t(a)] = std::int32_t(value);
+        previousZero = d == 0;
+      }
+  }
+
+ private:
+  int codeDifference(int context, int d) {
+    const int nonzero = coder_.code(zero_[context], [&] { return d != 0; });
+    if (!nonzero) return 0;
+    const int negative = coder_.code(sign_, [&] { return d < 0; });
+    const unsigned m = unsigned(std::abs(d));
+    int bits = 0;
+    if (Coder::kEncoding)
+      while ((m >> (bits + 1)) != 0) ++bits;
+    int length = 0;
+    while (length < kMaxLength && coder_.code(prefix_[length], [&] { return length < bits; })) ++length;
+    unsigned value = 1;
+    for (int b = length - 1; b >= 0; --b)
+      value = (value << 1) | unsigned(coder_.code(suffix_[b], [&] { return (m >> b) & 1; }));
+    return negative ? -int(value) : int(value);
+  }
+
+  static constexpr int kMaxLength = 16;  // |d| <= 2 x 64 x 256 < 2^16
+  Coder& coder_;
+  BitModel zero_[2], sign_, prefix_[kMaxLength], suffix_[kMaxLength];
+};
+
+}  // namespace
+
+SmoothMotion fitSmoothMotion(const std::vector<MotionPair>& pairs, const SmoothMotion& prediction,
+                             const SmoothFitOptions& options, std::vector<MotionPair>* kept) {
+  const double step = 1.0 / double(1 << prediction.stepsLog2);
+  std::vector<Vec3> anchor(prediction.nodes.size());
+  for (std::size_t i = 0; i < anchor.size(); ++i)
+    for (int a = 0; a < 3; ++a) anchor[i][a] = prediction.nodes[i][std::size_t(a)] * step;
+  std::vector<Vec3> x = anchor;
+  std::vector<MotionPair> used = pairs;
+  for (int round = 0; round < std::max(1, options.rounds); ++round) {
+    solve(prediction, used, anchor, options, x);
+    if (round + 1 >= options.rounds) break;
+    std::vector<MotionPair> next;
+    for (const MotionPair& q : used)
+      if (std::fabs(misfit(prediction, x, q)) <= options.reject) next.push_back(q);
+    used.swap(next);
+  }
+  SmoothMotion out = prediction;
+  const double limit = double(SmoothMotion::kMaxVoxels * (1 << prediction.stepsLog2));
+  for (std::size_t i = 0; i < x.size(); ++i)
+    for (int a = 0; a < 3; ++a) {
+      const double v = std::round(x[i][a] / step);
+      out.nodes[i][std::size_t(a)] = std::int32_t(!(v >= -limit) ? -limit : (v > limit ? limit : v));
+    }
+  if (kept) *kept = std::move(used);
+  return out;
+}
+
+std::vector<std::uint8_t> encodeSmoothMotion(const SmoothMotion& field, const SmoothMotion& prediction) {
+  if (field.nodes.size() != prediction.nodes.size() || field.stepsLog2 != prediction.stepsLog2 ||
+      field.spacingLog2 != prediction.spacingLog2)
+    throw std::invalid_argument("encodeSmoothMotion: the field and its prediction differ in layout");
+  ByteWriter w;
+  w.u8(std::uint8_t(field.spacingLog2));
+  w.u8(std::uint8_t(field.stepsLog2));
+  RangeEncoder coder;
+  SmoothMotion copy = field;
+  SmoothMotionTraversal<RangeEncoder>(coder).run(copy, prediction);
+  w.bytes(coder.finish());
+  return std::move(w.bytes());
+}
+
+SmoothMotion decodeSmoothMotion(const std::uint8_t* data, std::size_t size, const Domain& domain,
+                                const MotionField& blocks) {
+  ByteReader r(data, size, "smooth motion");
+  const int spacingLog2 = r.u8(), stepsLog2 = r.u8();
+  SmoothMotion prediction;
+  try {
+    prediction = blockPrediction(blocks, domain, spacingLog2, stepsLog2);
+  } catch (const std::invalid_argument&) {
+    throw FormatError("corrupted sequence: smooth motion nodes every 2^" + std::to_string(spacingLog2) +
+                      " index units in steps of 2^-" + std::to_string(stepsLog2) + " voxel for a depth-" +
+                      std::to_string(domain.levels) + " frame");
+  }
+  SmoothMotion f = prediction;
+  RangeDecoder coder(r.cursor(), r.remaining());
+  SmoothMotionTraversal<RangeDecoder>(coder).run(f, prediction);
+  // A range coder reads at most a few bytes ahead of what it decoded.
+  if (coder.overrun() > 4) throw FormatError("corrupted sequence: smooth motion ends early");
+  return f;
+}
+
+}  // namespace isoz
