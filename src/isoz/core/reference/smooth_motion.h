@@ -67,7 +67,8 @@ struct MotionPair {
   double t;
 };
 struct SmoothFitOptions {
-  double smooth = 4.0;   // weight of (D_a - D_b)^2 per grid edge, against 1 a pair
+  double smooth = 0.25;  // weight of (D_a - D_b)^2 per grid edge, against 1 a pair (a sweep:
+                         // docs/notes/2026-12-24-smooth-motion.md)
   double anchor = 0.05;  // weight of (D_a - prediction_a)^2 per node
   int rounds = 3;        // least-squares rounds, each dropping the pairs more than `reject` voxels off
   double reject = 0.75;
