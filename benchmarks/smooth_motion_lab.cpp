@@ -96,10 +96,12 @@ Frame loadFrame(const std::string& path) {
 }
 
 struct Variant {
-  const char* name;
-  bool smooth;
+  const char* name = "";
+  bool smooth = false;
   std::vector<Vec3> previous;  // the previous frame's decoded vertices, lattice coordinates
   double normalBytes = 0, tangentBytes = 0, fieldBytes = 0, distance = 0, far = 0, vertices = 0, referenced = 0;
+  SmoothMotion previousField;     // smooth: the previous inter frame's field
+  double temporalFieldBytes = 0;  // the fields as residuals from the previous frame's
 };
 
 double clampTangent(const GeometryParams& P, int a, double t) {
@@ -126,7 +128,9 @@ int main(int argc, char** argv) {
   EncodeOptions eo;
   eo.normalError = o.error;
   const ContextScheme scheme = ContextScheme::Isoz;
-  std::vector<Variant> variants = {{"block (3.1)", false, {}, {}, {}}, {"smooth", true, {}, {}, {}}};
+  std::vector<Variant> variants(2);
+  variants[0].name = "block (3.1)", variants[0].smooth = false;
+  variants[1].name = "smooth", variants[1].smooth = true;
   {  // frame 0: an intra frame's nearest bins
     const GeometryParams P = chooseGeometryParams(eo, {previous.residuals});
     SheetFrameCache cache;
@@ -332,6 +336,20 @@ int main(int argc, char** argv) {
         }
         thisField = double(bytes.size());
         var.fieldBytes += thisField;
+        // The same field as a residual from the previous frame's (its unread
+        // nodes then keep that one's values; they change no vertex): the
+        // motion of a liquid is coherent in time. Frame 1 has only the block
+        // prediction.
+        if (var.previousField.nodes.size() == field.nodes.size()) {
+          SmoothMotion temporal = field;
+          for (std::size_t i = 0; i < field.nodes.size(); ++i)
+            if (!read[i]) temporal.nodes[i] = var.previousField.nodes[i];
+          var.temporalFieldBytes += double(encodeSmoothMotion(temporal, var.previousField).size());
+          var.previousField = temporal;
+        } else {
+          var.temporalFieldBytes += thisField;
+          var.previousField = field;
+        }
         const SmoothMotion& quantised = field;
         // The warped reference's normal bin: the context.
         for (std::size_t i = 0; i < n; ++i) {
@@ -396,5 +414,7 @@ int main(int argc, char** argv) {
     std::printf("%-12s %10.0f %10.0f %10.0f %10.0f %8.3f %10.4f %12.0f\n", v.name, v.normalBytes, v.tangentBytes,
                 v.fieldBytes, t, t / base, v.distance / v.vertices, v.far);
   }
+  std::printf("(the smooth fields as residuals from the previous frame's field, not the block motion: %.0f B)\n",
+              variants[1].temporalFieldBytes);
   return 0;
 }
