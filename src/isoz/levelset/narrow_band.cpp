@@ -12,6 +12,7 @@
 
 #include "isoz/core/octree/cell_key.h"
 #include "isoz/core/util/radix_sort.h"
+#include "isoz/levelset/region_scan.h"
 
 namespace isoz::levelset {
 namespace {
@@ -61,33 +62,6 @@ inline __attribute__((always_inline)) double distanceSquared(const V3& p, const 
   const double v = vb / sum, w = vc / sum;
   const V3 q = ap - ab * v - ac * w;
   return dot(q, q);
-}
-
-// distanceSquared, and where on the triangle the closest point is: bit k
-// set for each vertex k of the closest feature (1 vertex, 2 an edge's two,
-// 0 the interior).
-inline double distanceSquaredFeature(const V3& p, const V3& a, const V3& b, const V3& c, unsigned& feature) {
-  const V3 ab = b - a, ac = c - a, ap = p - a;
-  const double d1 = dot(ab, ap), d2 = dot(ac, ap);
-  if (d1 <= 0 && d2 <= 0) return feature = 1, dot(ap, ap);
-  const V3 bp = p - b;
-  const double d3 = dot(ab, bp), d4 = dot(ac, bp);
-  if (d3 >= 0 && d4 <= d3) return feature = 2, dot(bp, bp);
-  const double vc = d1 * d4 - d3 * d2;
-  if (vc <= 0 && d1 >= 0 && d3 <= 0) return feature = 3, edgeDistanceSquared(ap, ab, d1, d1 - d3);
-  const V3 cp = p - c;
-  const double d5 = dot(ab, cp), d6 = dot(ac, cp);
-  if (d6 >= 0 && d5 <= d6) return feature = 4, dot(cp, cp);
-  const double vb = d5 * d2 - d1 * d6;
-  if (vb <= 0 && d2 >= 0 && d6 <= 0) return feature = 5, edgeDistanceSquared(ap, ac, d2, d2 - d6);
-  const double va = d3 * d6 - d5 * d4;
-  if (va <= 0 && d4 - d3 >= 0 && d5 - d6 >= 0)
-    return feature = 6, edgeDistanceSquared(bp, c - b, d4 - d3, (d4 - d3) + (d5 - d6));
-  const double sum = va + vb + vc;
-  if (!(sum > 0)) return feature = 7, std::min({dot(ap, ap), dot(bp, bp), dot(cp, cp)});
-  const double v = vb / sum, w = vc / sum;
-  const V3 q = ap - ab * v - ac * w;
-  return feature = 0, dot(q, q);
 }
 
 // Block keys are Morton codes of the biased block coordinates: sorted, the
@@ -172,31 +146,11 @@ class BandBuilder {
     bucket();
     const std::size_t n = keys_.size();
     dist_.resize(n * NarrowBand::kBlockPoints);
-    nearest_.resize(n * NarrowBand::kBlockPoints);
-    layer_.resize(n * NarrowBand::kBlockPoints);
     tbb::parallel_for(
         tbb::blocked_range<std::size_t>(0, dist_.size(), 1 << 16), [&](const tbb::blocked_range<std::size_t>& r) {
           std::fill(dist_.begin() + std::ptrdiff_t(r.begin()), dist_.begin() + std::ptrdiff_t(r.end()), kInf);
-          std::fill(nearest_.begin() + std::ptrdiff_t(r.begin()), nearest_.begin() + std::ptrdiff_t(r.end()), kNone);
         });
-    exactPasses();
-    // Step 2, layer by layer: a point closer than one voxel is settled by
-    // step 1 (layer 0); pass r settles the points not yet settled that have
-    // a settled neighbour, from those neighbours' nearest triangles. A pass
-    // reads only points settled before it and writes only points that were
-    // not, so the blocks of a pass run in parallel, in place, with a fixed
-    // result, and each point is worked on once.
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, layer_.size(), 1 << 16),
-                      [&](const tbb::blocked_range<std::size_t>& r) {
-                        for (std::size_t i = r.begin(); i != r.end(); ++i)
-                          layer_[i] = dist_[i] <= 1.0f ? 0 : kUnsettled;
-                      });
-    const int rounds = int(std::ceil(halfWidth_));
-    for (int round = 1; round <= rounds; ++round)
-      tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 8), [&](const tbb::blocked_range<std::size_t>& r) {
-        Padded padded;
-        for (std::size_t b = r.begin(); b != r.end(); ++b) layerPass(b, padded, std::uint8_t(round));
-      });
+    scanPhases();
     NarrowBand out;
     out.blockOrigins.resize(n);
     for (std::size_t b = 0; b < n; ++b) {
@@ -329,20 +283,21 @@ class BandBuilder {
     o[0] = c[0] * 8, o[1] = c[1] * 8, o[2] = c[2] * 8;
   }
 
-  // Step 1: every triangle at the points of its box grown by one voxel
-  // that lie within one voxel of its plane. A triangle centred in block b
-  // writes only b and its neighbours, so the blocks are taken in 27 phases
-  // by (x, y, z) mod 3 and blocks of one phase are filled in parallel.
-  void exactPasses() {
+  // Every feature's region, from the triangles centred in each block: a
+  // triangle centred in block b writes only b and its neighbours, so the
+  // blocks are taken in 27 phases by (x, y, z) mod 3 and blocks of one phase
+  // are filled in parallel. Each value is a minimum, so the result does not
+  // depend on the order or the thread count.
+  void scanPhases() {
     for (const std::vector<std::uint32_t>& blocks : blockPhases(true))
       tbb::parallel_for(tbb::blocked_range<std::size_t>(0, blocks.size(), 8),
                         [&](const tbb::blocked_range<std::size_t>& r) {
-                          for (std::size_t i = r.begin(); i != r.end(); ++i) exactFrom(blocks[i]);
+                          for (std::size_t i = r.begin(); i != r.end(); ++i) scanFrom(blocks[i]);
                         });
   }
 
   // The blocks by (x, y, z) mod 3 of their block coordinates (only those
-  // with triangles, for step 1).
+  // with triangles).
   std::vector<std::vector<std::uint32_t>> blockPhases(bool withTriangles) const {
     std::vector<std::vector<std::uint32_t>> phase(27);
     for (std::size_t b = 0; b < keys_.size(); ++b) {
@@ -356,217 +311,249 @@ class BandBuilder {
     return phase;
   }
 
-  void exactFrom(std::size_t b) {
-    const double w = halfWidth_;
-    const std::int32_t* nbs = &neighbours_[b * 27];
-    std::int64_t o[3];
-    blockOrigin(b, o);
-    for (std::size_t i = bucketStart_[b]; i < bucketStart_[b + 1]; ++i) {
-      const std::uint32_t t = std::uint32_t(i);
-      const Triangle& T = tri_[t];
-      const V3 A = T.A(), Bv = T.B(), Cv = T.C(), N{T.n[0], T.n[1], T.n[2]};
-      std::int64_t lo[3], hi[3];
-      pointRange(T, 1.0, lo, hi);
-      for (std::int64_t z = lo[2]; z <= hi[2]; ++z)
-        for (std::int64_t y = lo[1]; y <= hi[1]; ++y)
-          for (std::int64_t x = lo[0]; x <= hi[0]; ++x) {
-            const V3 p{double(x), double(y), double(z)};
-            const double h = dot(N, p - A);
-            if (std::fabs(h) >= 1.0) continue;  // no nearer than one voxel: left to step 2
-            // The block of (x, y, z) among b's neighbours (-1, 0 or +1 on each axis).
-            const int jx = int((x >> 3) - (o[0] >> 3)) + 1, jy = int((y >> 3) - (o[1] >> 3)) + 1,
-                      jz = int((z >> 3) - (o[2] >> 3)) + 1;
-            const std::int32_t nb = nbs[jx + 3 * jy + 9 * jz];
-            const std::size_t k =
-                std::size_t(nb) * NarrowBand::kBlockPoints + std::size_t((x & 7) + 8 * (y & 7) + 64 * (z & 7));
-            // The plane's distance bounds the triangle's from below: no better than what the point has.
-            const double have = dist_[k];
-            if (h * h > have * have) continue;
-            const double d = std::sqrt(distanceSquared(p, A, Bv, Cv));
-            if (d < w) improve(dist_[k], nearest_[k], float(d), t);
-          }
+  V3 vertex(std::uint32_t v) const { return {points_[v][0], points_[v][1], points_[v][2]}; }
+
+  // Keeps d at the lattice point (x, y, z) when nearer than what it has and
+  // than halfWidth; the point lies in block b or one of its neighbours.
+  struct Writer {
+    float* dist;
+    const std::int32_t* neighbours;  // block b's 27
+    std::int64_t bx, by, bz;         // block b's block coordinates
+    void keep(std::int64_t x, std::int64_t y, std::int64_t z, float d) const {
+      const int jx = int((x >> 3) - bx) + 1, jy = int((y >> 3) - by) + 1, jz = int((z >> 3) - bz) + 1;
+      if (unsigned(jx) > 2u || unsigned(jy) > 2u || unsigned(jz) > 2u)
+        return;  // beyond the neighbours: cannot be within halfWidth
+      const std::int32_t nb = neighbours[jx + 3 * jy + 9 * jz];
+      if (nb < 0) return;
+      float& have =
+          dist[std::size_t(nb) * NarrowBand::kBlockPoints + std::size_t((x & 7) + 8 * (y & 7) + 64 * (z & 7))];
+      have = std::min(have, d);
     }
-  }
-
-  // Keeps the nearer triangle (the lower index on a tie, so the result does
-  // not depend on the order the triangles are tried in).
-  static void improve(float& dist, std::uint32_t& near, float d, std::uint32_t t) {
-    if (d < dist || (d == dist && t < near)) dist = d, near = t;
-  }
-
-  // A block's settled points' nearest triangles and distances with a
-  // one-point border from its neighbours: 10^3 points.
-  struct Padded {
-    std::uint32_t nearest[1000];
-    float dist[1000];
   };
 
-  static constexpr std::uint8_t kUnsettled = 255;
-  static constexpr unsigned kUnknownFeature = 8;
-
-  // From the nearest triangle found, while the closest point on it is on
-  // an edge or a vertex, the triangles around that feature: the point's
-  // foot may lie on one of them (its neighbours' nearest triangles are
-  // those of their own feet, up to a voxel and a half away along the
-  // surface). Improves best (squared) and t; a few steps at most.
-  // feature: t's closest feature at p, kUnknownFeature when not computed yet.
-  // Triangle u against the nearest so far (best, t, feature): skipped when its
-  // plane is already farther; ties go to the lower index, so the result does
-  // not depend on the order the candidates come in.
-  inline __attribute__((always_inline)) void tryTriangle(const V3& p, std::uint32_t u, double& best, std::uint32_t& t,
-                                                         unsigned& feature) const {
-    const Triangle& U = tri_[u];
-    const V3 A = U.A();
-    const double h = U.n[0] * (p.x - A.x) + U.n[1] * (p.y - A.y) + U.n[2] * (p.z - A.z);
-    if (h * h > best) return;
-    unsigned f;
-    const double d2 = distanceSquaredFeature(p, A, U.B(), U.C(), f);
-    if (d2 < best || (d2 == best && u < t)) best = d2, t = u, feature = f;
+  // The lattice points of the box [l, h] grown by `grow`, clipped to
+  // [clipLo, clipHi] when given.
+  static void latticeBox(const V3& l, const V3& h, double grow, std::int64_t lo[3], std::int64_t hi[3]) {
+    const double L[3] = {l.x, l.y, l.z}, H[3] = {h.x, h.y, h.z};
+    for (int a = 0; a < 3; ++a) {
+      lo[a] = std::int64_t(std::ceil(L[a] - grow - 1e-6));
+      hi[a] = std::int64_t(std::floor(H[a] + grow + 1e-6));
+    }
   }
+  static void clipBox(std::int64_t lo[3], std::int64_t hi[3], const std::int64_t clipLo[3],
+                      const std::int64_t clipHi[3]) {
+    for (int a = 0; a < 3; ++a) lo[a] = std::max(lo[a], clipLo[a]), hi[a] = std::min(hi[a], clipHi[a]);
+  }
+  static V3 cross(const V3& a, const V3& b) {
+    return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
+  }
+  static V3 unit(const V3& a) {
+    const double l = std::sqrt(dot(a, a));
+    return l > 0 ? a * (1.0 / l) : V3{0, 0, 0};
+  }
+  static V3 add(const V3& a, const V3& b) { return {a.x + b.x, a.y + b.y, a.z + b.z}; }
+  static HalfSpace halfSpace(const V3& g, double c) { return {{g.x, g.y, g.z}, c}; }
 
-  void walk(const V3& p, std::uint32_t& t, double& best, unsigned feature) const {
-    for (int step = 0; step < 4; ++step) {
-      if (feature == kUnknownFeature) {
-        const Triangle& T = tri_[t];
-        distanceSquaredFeature(p, T.A(), T.B(), T.C(), feature);
-      }
-      if (feature == 0) return;
-      const std::uint32_t from = t;
-      const unsigned at = feature;  // feature follows the best triangle as it changes
-      for (int k = 0; k < 3; ++k) {
-        if (!(at & (1u << k))) continue;
-        const std::uint32_t v = triVerts_[from][std::size_t(k)];
-        for (std::uint32_t i = ringStart_[v]; i < ringStart_[v + 1]; ++i) {
-          const std::uint32_t u = ring_[i];
-          if (u == from) continue;
-          tryTriangle(p, u, best, t, feature);
-        }
-      }
-      if (t == from) return;
+  // A point's nearest point on the piece is inside a triangle, inside an
+  // edge or at a vertex, and lies in that feature's region: the triangle's
+  // prism (its projection inside the triangle), the edge's wedge (beyond
+  // every triangle at the edge, between their normals) or the vertex's cone
+  // (opposite every edge from it). Each triangle scans its own prism and
+  // the edges and vertices it is the lowest-numbered triangle of, computing
+  // the feature's distance at the points of its region within halfWidth:
+  // the least of these is each point's exact distance. On a smooth surface
+  // the wedges and cones are thin, so a band point is visited about once.
+  void scanFrom(std::size_t b) {
+    const std::array<std::int64_t, 3> bc = blockCoords(keys_[b]);
+    const Writer out{dist_.data(), &neighbours_[b * 27], bc[0], bc[1], bc[2]};
+    for (std::size_t i = bucketStart_[b]; i < bucketStart_[b + 1]; ++i) {
+      const std::uint32_t t = std::uint32_t(i);
+      scanFace(t, out);
+      for (int k = 0; k < 3; ++k) scanEdge(t, k, out);
+      for (int k = 0; k < 3; ++k) scanVertex(t, k, out);
     }
   }
 
-  // A point's layer, read while other blocks' threads set theirs (relaxed:
-  // a point being settled in this pass reads as unsettled or as this pass,
-  // both of which the reader skips).
-  std::uint8_t layerOf(std::size_t k) const { return __atomic_load_n(&layer_[k], __ATOMIC_RELAXED); }
+  void scanFace(std::uint32_t t, const Writer& out) const {
+    const Triangle& T = tri_[t];
+    const V3 A = T.A(), B = T.B(), C = T.C(), N{T.n[0], T.n[1], T.n[2]};
+    if (dot(N, N) == 0) return;  // degenerate: its edges and vertices cover it
+    const double w = halfWidth_;
+    HalfSpace h[5];
+    const V3 v[3] = {A, B, C};
+    for (int k = 0; k < 3; ++k) {
+      const V3 from = v[k], e = v[(k + 1) % 3] - from;
+      V3 m = unit(cross(e, N));  // in the plane, across the edge
+      if (dot(m, v[(k + 2) % 3] - from) > 0) m = m * -1.0;
+      h[k] = halfSpace(m, dot(m, from - A));  // not beyond this edge
+    }
+    h[3] = halfSpace(N, w), h[4] = halfSpace(N * -1.0, w);
+    const V3 reach{w * std::fabs(N.x), w * std::fabs(N.y), w * std::fabs(N.z)};
+    std::int64_t lo[3], hi[3];
+    latticeBox(T.lo() - reach, add(T.hi(), reach), 0.0, lo, hi);
+    const double origin[3] = {A.x, A.y, A.z};
+    const float wf = halfWidth_;
+    scanRegion(origin, h, 5, lo, hi, [&](std::int64_t x, std::int64_t y, std::int64_t z) {
+      const float d = float(std::sqrt(distanceSquared({double(x), double(y), double(z)}, A, B, C)));
+      if (d < wf) out.keep(x, y, z, d);
+    });
+  }
 
-  // Step 2's pass `round` in block b: each point not yet settled that has a
-  // neighbour settled in the pass before (round - 1; 0 is step 1) tries
-  // those neighbours' nearest triangles, nearest bound first. Neighbours
-  // settled earlier are left out: they were this point's candidates in an
-  // earlier pass already, and none came within halfWidth (or the point
-  // would be settled), so they cannot now (same result; on the dragon at
-  // 1024, 145 M candidates tried instead of 157 M, for no CPU time that
-  // paired runs could tell apart). A neighbour n's triangle is no nearer
-  // to the point p than d(n) - |p - n|, so the search stops once that
-  // cannot beat the best so far (or halfWidth).
-  void layerPass(std::size_t b, Padded& pad, std::uint8_t round) {
-    const std::size_t base = b * NarrowBand::kBlockPoints;
-    bool open = false;  // any point of the block not settled yet
-    for (int k = 0; k < NarrowBand::kBlockPoints && !open; ++k) open = layerOf(base + std::size_t(k)) >= round;
-    if (!open) return;
-    std::fill(std::begin(pad.nearest), std::end(pad.nearest), kNone);
-    std::fill(std::begin(pad.dist), std::end(pad.dist), kInf);
-    bool any = false;
-    int j = 0;
-    for (int dz = -1; dz <= 1; ++dz)
-      for (int dy = -1; dy <= 1; ++dy)
-        for (int dx = -1; dx <= 1; ++dx, ++j) {
-          const std::int32_t nb = neighbours_[b * 27 + std::size_t(j)];
-          if (nb < 0) continue;
-          const std::size_t src0 = std::size_t(nb) * NarrowBand::kBlockPoints;
-          // The neighbour's points inside the padded box (padded = local + 1 + 8 d).
-          const int x0 = dx < 0 ? 7 : 0, x1 = dx > 0 ? 0 : 7;
-          const int y0 = dy < 0 ? 7 : 0, y1 = dy > 0 ? 0 : 7;
-          const int z0 = dz < 0 ? 7 : 0, z1 = dz > 0 ? 0 : 7;
-          for (int z = z0; z <= z1; ++z)
-            for (int y = y0; y <= y1; ++y)
-              for (int x = x0; x <= x1; ++x) {
-                const std::size_t src = src0 + std::size_t(x + 8 * y + 64 * z);
-                if (layerOf(src) != round - 1) continue;  // only the last pass's points bring new candidates
-                const std::size_t dst = std::size_t((x + 1 + 8 * dx) + 10 * (y + 1 + 8 * dy) + 100 * (z + 1 + 8 * dz));
-                pad.nearest[dst] = nearest_[src];
-                pad.dist[dst] = dist_[src];
-                any = true;
-              }
-        }
-    if (!any) return;
-    // m: the least settled distance in each point's 3^3 (separable), so a
-    // point none of whose neighbours can bring a triangle within halfWidth
-    // is skipped after one read (most of a block's points are beyond the band).
-    float m[1000];
-    {
-      float t1[1000], t2[1000];
-      for (int i = 0; i < 1000; ++i) {
-        const int x = i % 10;
-        t1[i] = std::min({pad.dist[i], x > 0 ? pad.dist[i - 1] : kInf, x < 9 ? pad.dist[i + 1] : kInf});
+  // Edge k of triangle t (its vertices k and k + 1), when t is the lowest
+  // of the edge's triangles.
+  void scanEdge(std::uint32_t t, int k, const Writer& out) const {
+    const std::uint32_t va = triVerts_[t][std::size_t(k)], vb = triVerts_[t][std::size_t((k + 1) % 3)];
+    if (va == vb) return;
+    const V3 A = vertex(va), B = vertex(vb);
+    const V3 e = B - A;
+    const double len = std::sqrt(dot(e, e));
+    if (!(len > 1e-9)) return;  // a point: the vertices' regions cover it
+    const V3 u = e * (1.0 / len);
+    constexpr int kMaxFaces = 8;
+    HalfSpace h[2 + kMaxFaces];
+    int n = 0;
+    h[n++] = halfSpace(u * -1.0, 0.0), h[n++] = halfSpace(u, len);
+    V3 across[kMaxFaces];  // each triangle's direction away from it, across the edge
+    int faces = 0;
+    bool many = false;
+    for (std::uint32_t r = ringStart_[va]; r < ringStart_[va + 1]; ++r) {
+      const std::uint32_t f = ring_[r];
+      const std::array<std::uint32_t, 3>& fv = triVerts_[f];
+      if (fv[0] != vb && fv[1] != vb && fv[2] != vb) continue;
+      if (f < t) return;  // a lower triangle scans this edge
+      std::uint32_t third = kNone;
+      for (std::uint32_t q : fv)
+        if (q != va && q != vb) third = q;
+      if (third == kNone) continue;
+      const V3 d = vertex(third) - A;
+      const V3 perp = d - u * dot(d, u);
+      if (!(dot(perp, perp) > 1e-18)) continue;  // degenerate: no constraint (a larger region)
+      if (faces == kMaxFaces) {
+        many = true;
+        continue;
       }
-      for (int i = 0; i < 1000; ++i) {
-        const int y = (i / 10) % 10;
-        t2[i] = std::min({t1[i], y > 0 ? t1[i - 10] : kInf, y < 9 ? t1[i + 10] : kInf});
-      }
-      for (int i = 0; i < 1000; ++i) {
-        const int z = i / 100;
-        m[i] = std::min({t2[i], z > 0 ? t2[i - 100] : kInf, z < 9 ? t2[i + 100] : kInf});
+      const V3 m = unit(perp) * -1.0;
+      across[faces++] = m;
+      h[n++] = halfSpace(m * -1.0, 0.0);  // m . (p - A) >= 0
+    }
+    const double w = halfWidth_;
+    std::int64_t lo[3], hi[3], clipLo[3], clipHi[3];
+    const V3 lA{std::min(A.x, B.x), std::min(A.y, B.y), std::min(A.z, B.z)};
+    const V3 hA{std::max(A.x, B.x), std::max(A.y, B.y), std::max(A.z, B.z)};
+    latticeBox(lA, hA, w, clipLo, clipHi);  // the cylinder's box
+    std::copy(clipLo, clipLo + 3, lo), std::copy(clipHi, clipHi + 3, hi);
+    if (faces == 2 && !many) {
+      // Two triangles: the wedge between their normals, r1 and r2, on the
+      // side where the surface bends away; within halfWidth it lies in the
+      // kite of A, w r1, w r2 and the tangents' meeting point on the bisector.
+      V3 r1 = unit(cross(u, across[0])), r2 = unit(cross(u, across[1]));
+      if (dot(r1, across[1]) < 0) r1 = r1 * -1.0;
+      if (dot(r2, across[0]) < 0) r2 = r2 * -1.0;
+      const double cosAngle = dot(r1, r2);
+      if (cosAngle > 0) {  // narrower than a right angle (else the cylinder's box)
+        const V3 bis = unit(add(r1, r2));
+        const double far = w / std::sqrt(0.5 * (1 + cosAngle));
+        const V3 pts[4] = {V3{0, 0, 0}, r1 * w, r2 * w, bis * far};
+        V3 l{kInf, kInf, kInf}, hgh{-kInf, -kInf, -kInf};
+        for (const V3& q : pts)
+          for (const V3& end : {A, B}) {
+            const V3 s = add(end, q);
+            l = {std::min(l.x, s.x), std::min(l.y, s.y), std::min(l.z, s.z)};
+            hgh = {std::max(hgh.x, s.x), std::max(hgh.y, s.y), std::max(hgh.z, s.z)};
+          }
+        latticeBox(l, hgh, 0.0, lo, hi);
+        clipBox(lo, hi, clipLo, clipHi);
       }
     }
-    std::int64_t o[3];
-    blockOrigin(b, o);
-    float* dist = &dist_[base];
-    std::uint32_t* out = &nearest_[base];
-    static const float kStep[4] = {0.0f, 1.0f, 1.41421356f, 1.73205081f};
-    const float w = halfWidth_;
-    std::uint32_t cand[27];
-    float lower[27];
-    for (int z = 0; z < 8; ++z)
-      for (int y = 0; y < 8; ++y)
-        for (int x = 0; x < 8; ++x) {
-          const std::size_t k = std::size_t(x + 8 * y + 64 * z);
-          if (layer_[base + k] != kUnsettled) continue;
-          if (m[(x + 1) + 10 * (y + 1) + 100 * (z + 1)] - 1.0f >= w) continue;  // no neighbour's triangle within reach
-          // Candidates with their lower bounds, sorted by insertion (at most 26).
-          int nc = 0;
-          for (int c = 0; c < 3; ++c)
-            for (int bb = 0; bb < 3; ++bb)
-              for (int a = 0; a < 3; ++a) {
-                const std::size_t q = std::size_t((x + a) + 10 * (y + bb) + 100 * (z + c));
-                const std::uint32_t t = pad.nearest[q];
-                if (t == kNone) continue;
-                const float lo = pad.dist[q] - kStep[(a != 1) + (bb != 1) + (c != 1)];
-                if (lo >= w) continue;
-                int i = 0;
-                while (i < nc && cand[i] != t) ++i;
-                if (i < nc) {
-                  if (lo >= lower[i]) continue;
-                  // The same triangle with a better bound: move it up.
-                  while (i > 0 && lower[i - 1] > lo) cand[i] = cand[i - 1], lower[i] = lower[i - 1], --i;
-                } else {
-                  i = nc++;
-                  while (i > 0 && lower[i - 1] > lo) cand[i] = cand[i - 1], lower[i] = lower[i - 1], --i;
-                }
-                cand[i] = t, lower[i] = lo;
-              }
-          if (nc == 0) continue;
-          const V3 p{double(o[0] + x), double(o[1] + y), double(o[2] + z)};
-          // Step 1 may have left a nearer-than-halfWidth seed beyond one voxel: it is a candidate too.
-          const float bound = std::min(dist[k], w);
-          double best = double(bound) * double(bound);  // squared: the root only for a better one
-          std::uint32_t bestT = out[k];
-          unsigned bestFeature = kUnknownFeature;  // the seed's (step 1's) is not known
-          for (int i = 0; i < nc; ++i) {
-            if (lower[i] > 0 && double(lower[i]) * double(lower[i]) >= best) break;
-            const std::uint32_t t = cand[i];
-            if (t == out[k]) continue;
-            tryTriangle(p, t, best, bestT, bestFeature);
-          }
-          if (bestT != kNone) walk(p, bestT, best, bestFeature);
-          if (bestT != out[k]) {
-            const float d = float(std::sqrt(best));
-            if (d < w) dist[k] = d, out[k] = bestT;
-          }
-          if (out[k] != kNone) __atomic_store_n(&layer_[base + k], round, __ATOMIC_RELAXED);
+    const double origin[3] = {A.x, A.y, A.z};
+    const float wf = halfWidth_;
+    scanRegion(origin, h, n, lo, hi, [&](std::int64_t x, std::int64_t y, std::int64_t z) {
+      const V3 ap = V3{double(x), double(y), double(z)} - A;
+      const double along = std::min(std::max(dot(ap, u), 0.0), len);
+      const V3 q = ap - u * along;
+      const float d = float(std::sqrt(dot(q, q)));
+      if (d < wf) out.keep(x, y, z, d);
+    });
+  }
+
+  // Vertex k of triangle t, when t is the lowest of the vertex's triangles.
+  void scanVertex(std::uint32_t t, int k, const Writer& out) const {
+    const std::uint32_t v = triVerts_[t][std::size_t(k)];
+    if (ring_[ringStart_[v]] != t) return;  // rings are in increasing order: a lower triangle scans it
+    const V3 P = vertex(v);
+    constexpr int kMaxEdges = 24;
+    std::uint32_t other[kMaxEdges];
+    HalfSpace h[kMaxEdges];
+    V3 dir[kMaxEdges];
+    int n = 0;
+    bool many = false;
+    for (std::uint32_t r = ringStart_[v]; r < ringStart_[v + 1] && !many; ++r)
+      for (std::uint32_t q : triVerts_[ring_[r]]) {
+        if (q == v || std::find(other, other + n, q) != other + n) continue;
+        const V3 d = vertex(q) - P;
+        if (!(dot(d, d) > 1e-18)) continue;  // the same place: no constraint (a larger region)
+        if (n == kMaxEdges) {
+          many = true;
+          break;
         }
+        other[n] = q, dir[n] = unit(d), h[n] = halfSpace(dir[n], 0.0);  // not along any edge from v
+        ++n;
+      }
+    const double w = halfWidth_;
+    std::int64_t lo[3], hi[3], clipLo[3], clipHi[3];
+    latticeBox(P, P, w, clipLo, clipHi);  // the ball's box
+    std::copy(clipLo, clipLo + 3, lo), std::copy(clipHi, clipHi + 3, hi);
+    if (many) n = 0;  // too many edges to bound the cone: the whole ball, every point a candidate
+    if (n > 0) {
+      // The cone's extreme rays lie where two edges' planes meet.
+      V3 sum{0, 0, 0};
+      V3 rays[2 * kMaxEdges * (kMaxEdges - 1) / 2];
+      int nr = 0;
+      bool rank3 = false;
+      for (int i = 0; i < n; ++i)
+        for (int j = i + 1; j < n; ++j) {
+          const V3 c = cross(dir[i], dir[j]);
+          if (!(dot(c, c) > 1e-18)) continue;
+          const V3 r = unit(c);
+          double most = -kInf, least = kInf;
+          for (int q = 0; q < n; ++q) {
+            const double s = dot(dir[q], r);
+            most = std::max(most, s), least = std::min(least, s);
+            rank3 = rank3 || std::fabs(s) > 1e-9;
+          }
+          if (most <= 1e-6) rays[nr++] = r, sum = add(sum, r);
+          if (least >= -1e-6) rays[nr++] = r * -1.0, sum = sum - r;
+        }
+      if (nr == 0 && rank3) return;  // the cone is the vertex alone: its neighbours' regions cover it
+      const double sl = std::sqrt(dot(sum, sum));
+      double cosMax = -1;
+      V3 axis{0, 0, 0};
+      if (nr > 0 && sl > 1e-6) {
+        axis = sum * (1.0 / sl);
+        cosMax = 1;
+        for (int i = 0; i < nr; ++i) cosMax = std::min(cosMax, dot(rays[i], axis));
+      }
+      if (cosMax >= 0.5) {
+        // Within the circular cone about the axis through its widest ray,
+        // cut at w along the axis: the box of P and that disc.
+        const double radius = w * std::sqrt(1 - cosMax * cosMax) / cosMax;
+        const V3 c = add(P, axis * w);
+        const V3 ext{radius * std::sqrt(std::max(0.0, 1 - axis.x * axis.x)),
+                     radius * std::sqrt(std::max(0.0, 1 - axis.y * axis.y)),
+                     radius * std::sqrt(std::max(0.0, 1 - axis.z * axis.z))};
+        const V3 l{std::min(P.x, c.x - ext.x), std::min(P.y, c.y - ext.y), std::min(P.z, c.z - ext.z)};
+        const V3 hgh{std::max(P.x, c.x + ext.x), std::max(P.y, c.y + ext.y), std::max(P.z, c.z + ext.z)};
+        latticeBox(l, hgh, 0.0, lo, hi);
+        clipBox(lo, hi, clipLo, clipHi);
+      }
+    }
+    const double origin[3] = {P.x, P.y, P.z};
+    const float wf = halfWidth_;
+    scanRegion(origin, h, n, lo, hi, [&](std::int64_t x, std::int64_t y, std::int64_t z) {
+      const V3 d = V3{double(x), double(y), double(z)} - P;
+      const float dd = float(std::sqrt(dot(d, d)));
+      if (dd < wf) out.keep(x, y, z, dd);
+    });
   }
 
   const std::vector<std::array<float, 3>>& points_;
@@ -576,13 +563,11 @@ class BandBuilder {
   NoInitVector<Triangle> tri_;                          // in bucket order
   std::vector<std::array<std::uint32_t, 3>> triVerts_;  // in bucket order: each triangle's vertices
   std::vector<std::uint32_t> ringStart_,
-      ring_;  // per vertex: its triangles are ring_[ringStart_[v], ringStart_[v + 1])
+      ring_;  // per vertex: its triangles (bucket ids, increasing) are ring_[ringStart_[v], ringStart_[v + 1])
   std::vector<std::uint64_t> keys_;
   std::vector<std::int32_t> neighbours_;
   std::vector<std::size_t> bucketStart_;  // per block: its triangles are tri_[bucketStart_[b], bucketStart_[b + 1])
   NoInitVector<float> dist_;
-  NoInitVector<std::uint32_t> nearest_;
-  NoInitVector<std::uint8_t> layer_;  // per point: the pass of step 2 that settled it (0: step 1), or kUnsettled
 };
 
 }  // namespace
