@@ -36,27 +36,51 @@ inline void scanRegion(const double origin[3], const HalfSpace* planes, int coun
   for (int a = 1; a < 3; ++a)
     if (hi[a] - lo[a] > hi[s] - lo[s]) s = a;
   const int u = (s + 1) % 3, v = (s + 2) % 3;
+  // Each half-space as a bound on the scan coordinate, linear in the
+  // column's (U, V): S <= (or >=) k0 + ku U + kv V; set up once, so a column
+  // costs two multiply-adds a half-space and no division.
+  constexpr int kMax = 32;  // more are left out: fewer half-spaces only enlarge the region
+  double k0[kMax], ku[kMax], kv[kMax];
+  bool upper[kMax];
+  int bounds = 0;
+  double fixedRest[kMax], fu[kMax], fv[kMax];  // half-spaces along the scan axis: rest must be >= 0
+  int fixed = 0;
+  // Nearly along the scan axis (|g_s| tiny), a half-space is a test of the
+  // column alone, loosened by the most g_s (S - origin_s) could add.
+  const double span = std::max(std::fabs(double(lo[s]) - origin[s]), std::fabs(double(hi[s]) - origin[s]));
+  for (int i = 0; i < count && i < kMax; ++i) {
+    const HalfSpace& h = planes[i];
+    // g_s (S - origin_s) <= c + slack - g_u (U - origin_u) - g_v (V - origin_v), all relative to origin
+    const double c = h.c + kRegionSlack;
+    const double gs = h.g[s];
+    if (std::fabs(gs) > 1e-7) {
+      const double inv = 1.0 / gs;
+      k0[bounds] = c * inv, ku[bounds] = -h.g[u] * inv, kv[bounds] = -h.g[v] * inv;
+      upper[bounds++] = gs > 0;
+    } else {
+      fixedRest[fixed] = c + std::fabs(gs) * span, fu[fixed] = -h.g[u], fv[fixed] = -h.g[v];
+      ++fixed;
+    }
+  }
   std::int64_t p[3];
   for (std::int64_t V = lo[v]; V <= hi[v]; ++V)
     for (std::int64_t U = lo[u]; U <= hi[u]; ++U) {
-      double from = double(lo[s]), to = double(hi[s]);
       const double du = double(U) - origin[u], dv = double(V) - origin[v];
       bool empty = false;
-      for (int i = 0; i < count && !empty; ++i) {
-        const HalfSpace& h = planes[i];
-        const double rest = h.c + kRegionSlack - h.g[u] * du - h.g[v] * dv;  // g_s (p_s - origin_s) <= rest
-        const double gs = h.g[s];
-        if (gs > 1e-12)
-          to = std::min(to, origin[s] + rest / gs);
-        else if (gs < -1e-12)
-          from = std::max(from, origin[s] + rest / gs);
+      for (int i = 0; i < fixed; ++i) empty = empty || fixedRest[i] + fu[i] * du + fv[i] * dv < 0;
+      double from = double(lo[s]) - origin[s], to = double(hi[s]) - origin[s];
+      for (int i = 0; i < bounds; ++i) {
+        const double bound = k0[i] + ku[i] * du + kv[i] * dv;
+        if (upper[i])
+          to = std::min(to, bound);
         else
-          empty = rest < 0;
-        empty = empty || from > to;
+          from = std::max(from, bound);
       }
+      empty = empty || from > to;
       if (empty) continue;
       p[u] = U, p[v] = V;
-      const std::int64_t first = std::int64_t(std::ceil(from)), last = std::int64_t(std::floor(to));
+      const std::int64_t first = std::int64_t(std::ceil(from + origin[s])),
+                         last = std::int64_t(std::floor(to + origin[s]));
       for (std::int64_t S = first; S <= last; ++S) {
         p[s] = S;
         visit(p[0], p[1], p[2]);
