@@ -99,7 +99,7 @@ TEST_CASE("the narrow band holds every point closer than the half width, at its 
           vdbSum += vdbErr;
           vdbInexact += vdbErr > 1e-4;
           if (!std::isfinite(got)) {
-            missing += d < w - 0.2;  // at the band's edge, a point whose nearest triangle went unseen may fall out
+            ++missing;
             continue;
           }
           const double err = double(got) - d;
@@ -117,13 +117,11 @@ TEST_CASE("the narrow band holds every point closer than the half width, at its 
   CHECK(inBand > 2500);
   CHECK(missing == 0);
   CHECK(extra == 0);
-  // Step 2 (neighbours' nearest triangles, then the walk over the triangles
-  // around the closest feature) ends on another triangle than the nearest at
-  // 2.5% of the points here (a sphere of radius 6, triangles a voxel wide),
-  // by 0.042 voxels at worst; OpenVDB's band is off at 5% by up to 0.17.
-  CHECK(double(inexact) <= 0.04 * double(inBand));
-  CHECK(sum / double(inBand) < 0.001);
-  CHECK(worst <= 0.05);
+  // Every point's nearest feature (a triangle's inside, an edge, a vertex)
+  // scans its region, so every value is the exact distance (to float
+  // rounding); OpenVDB's band is off at 5% of the points by up to 0.17.
+  CHECK(inexact == 0);
+  CHECK(worst <= 1e-4);
   CHECK(worst <= vdbWorst);
 }
 

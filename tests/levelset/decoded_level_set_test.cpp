@@ -103,10 +103,9 @@ TEST_CASE("the band brick by brick is the whole mesh's band", "[levelset]") {
   REQUIRE(g.activeVoxelCount() > 50000);
   const double voxel = g.voxelSize()[0];
   auto acc = before->getConstAccessor();
-  // Both bands are upper bounds of the distance to the mesh (each value is a
-  // distance to some triangle): the expansion step of narrow_band.h may miss
-  // a point's nearest triangle, and which it misses depends on the triangles
-  // it is given, so the two differ a little.
+  // Both bands are the exact distance to the mesh (narrow_band.h scans every
+  // feature's closest-point region), whether the triangles come piece by
+  // piece or all at once: the same active set, the same values.
   std::size_t missing = 0, differ = 0, nearer = 0;
   double worst = 0, sum = 0;
   for (auto it = g.cbeginValueOn(); it; ++it) {
@@ -123,14 +122,12 @@ TEST_CASE("the band brick by brick is the whole mesh's band", "[levelset]") {
   INFO(active << " band voxels (before " << before->activeVoxelCount() << "), " << missing
               << " not in the band before, " << differ << " differ by more than 0.001 voxels (" << nearer
               << " of them nearer now), at worst by " << worst << " voxels");
-  CHECK(double(missing) <= 5e-4 * double(active));
-  CHECK(std::fabs(double(active) - double(before->activeVoxelCount())) <= 5e-4 * double(active));
-  // 0.3% of this band differs by more than 0.001 voxels (the walk of
-  // narrow_band.h ends on another triangle when its neighbours' seeds differ),
-  // at most by 0.033.
-  CHECK(double(differ) <= 0.01 * double(active));
-  CHECK(sum / double(active) <= 1e-4);
-  CHECK(worst <= 0.05);
+  CHECK(missing == 0);
+  CHECK(active == std::size_t(before->activeVoxelCount()));
+  // Both are the exact distance to the same triangles, brick by brick or
+  // whole: they differ by float rounding only.
+  CHECK(differ == 0);
+  CHECK(worst <= 1e-4);
   // The same inside tiles and inactive values: every lattice point's value.
   const Domain& d = s.decoded.header.domain;
   const int n = 1 << d.levels;
@@ -205,13 +202,13 @@ TEST_CASE("the band brick by brick is OpenVDB's meshToLevelSet of the whole mesh
   CHECK(double(both) >= 0.999 * double(vdb->activeVoxelCount()));
   // OpenVDB's band is not exact (30% of it is off by more than 0.001 voxels
   // here, by up to 0.1 against the exact distance), so the issue's 1e-3 is
-  // asserted against the exact distance instead: ours is within it at 96%
-  // of the voxels where the two differ, and at worst 0.016 off.
+  // asserted against the exact distance instead: ours is within it at every
+  // sampled voxel where the two differ (3e-6 off at worst: float rounding).
   CHECK(sum / double(both) <= 0.01);
   REQUIRE(sampled > 200);
-  CHECK(double(oursExact) >= 0.9 * double(sampled));
+  CHECK(oursExact == sampled);
   CHECK(double(vdbExact) <= 0.5 * double(sampled));
-  CHECK(oursWorst <= 0.05);
+  CHECK(oursWorst <= 1e-3);
   CHECK(oursWorst <= vdbWorst);
 }
 
@@ -241,9 +238,8 @@ TEST_CASE("the band is the exact distance of a sphere and a torus, to a fiftieth
     INFO("band voxels " << n << ", RMS " << rms << " voxels, max " << worst);
     REQUIRE(n > std::size_t(0.9 * double(input->activeVoxelCount())));
     CHECK(rms <= 0.02);
-    // The issue's target (0.06 and 0.054 voxels now, RMS 0.012: the band is
-    // within a thousandth of the decoded mesh's distance nearly everywhere,
-    // and what remains is the decoded surface's own error).
+    // The issue's target (0.054 and 0.057 voxels now, RMS 0.012: the band is
+    // the decoded mesh's exact distance, so this is the decoded surface's own error).
     CHECK(worst <= 0.1);
   }
 }

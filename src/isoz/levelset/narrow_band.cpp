@@ -88,9 +88,8 @@ std::array<std::int64_t, 3> blockCoords(std::uint64_t key) {
           std::int64_t(compactBits3(key >> 2)) - kBias};
 }
 
-// 48 bytes, kept in bucket order: step 2 reads the triangles of a block's
-// neighbourhood, and with the mesh's order and 144 bytes a triangle its
-// loads were a third of the time.
+// 48 bytes, kept in bucket order: a block's triangles are read one after
+// the other.
 struct Triangle {
   std::array<float, 3> a, b, c;
   std::array<float, 3> n;  // unit normal (zero when degenerate): |n . (p - a)| bounds the distance from below
@@ -240,7 +239,8 @@ class BandBuilder {
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, nt, 65536), [&](const tbb::blocked_range<std::size_t>& r) {
       for (std::size_t i = r.begin(); i != r.end(); ++i) tri_[i] = triangleOf(sorted[i]);
     });
-    // Each vertex's triangles (bucket ids), for step 2's walk to the triangles around a closest feature.
+    // Each vertex's triangles (bucket ids, increasing): an edge's triangles and a vertex's edges, and the lowest
+    // of them, which scans the edge's or vertex's region.
     ringStart_.assign(points_.size() + 1, 0);
     for (const std::array<std::uint32_t, 3>& t : tris_)
       for (std::uint32_t v : t) ++ringStart_[v + 1];

@@ -3,33 +3,25 @@
 //
 // OpenVDB's meshToLevelSet took 26 s on two threads (48 s of CPU) for the
 // dragon decoded at 1024^3, nearly all in its voxelisation and band
-// expansion, which flood from every triangle through tree accessors. A full
-// decode's triangles are small (a Dual Contouring quad spans the cells
-// around one lattice edge), so this does the same two steps with plain
-// arrays instead:
-//  1. exact: every triangle's distance at the points of its bounding box
-//     grown by one voxel (so every point closer than 1 to a triangle gets
-//     the exact distance, and each point's nearest triangle so far);
-//  2. expansion, layer by layer: in pass r (r = 1 .. ceil(halfWidth)) each
-//     point not yet settled with a neighbour settled in pass r - 1 (0: step
-//     1) tries those neighbours' nearest triangles (nearest bound first;
-//     earlier neighbours' were tried in an earlier pass), then walks:
-//     while the closest point on its best triangle is on an edge or a
-//     vertex, it tries the triangles around that feature (a neighbour's
-//     nearest triangle holds the neighbour's foot, up to a voxel and a half
-//     along the surface from the point's own). Every point closer than
-//     halfWidth is reached (the lattice point nearest its closest surface
-//     point is in step 1, at most halfWidth Chebyshev steps away); its
-//     distance is exact unless the walk stops on another local minimum (2.5%
-//     of the points on a sphere of radius 6 voxels, by 0.04 voxels at worst:
-//     tests/input/level_set_band_test.cpp). Each point is worked on once.
-// Triangles are bucketed by the block of their box centre. Step 1 takes the
-// blocks in 27 phases by block coordinates mod 3, the blocks of a phase in
-// parallel: a block's triangles write only it and its neighbours, which no
-// other block of its phase touches. A pass of step 2 reads only points
-// settled before it and writes only points that were not, so all blocks run
-// at once. Both update the arrays in place and, with ties going to the lower
-// triangle, the result does not depend on the thread count.
+// expansion, which flood from every triangle through tree accessors. Here
+// every point's distance is found where its nearest point on the surface
+// is: inside a triangle, inside an edge or at a vertex. The points nearest
+// to a feature lie in its region (Mauch's characteristics, 2000): a
+// triangle's prism (the points whose projection falls inside it), an edge's
+// wedge (beyond each of the edge's triangles, between their normals) or a
+// vertex's cone (opposite every edge from it). Each region, cut at the half
+// width, is scanned column by column (region_scan.h) and each of its
+// points takes the feature's distance if nearer than what it has. The least
+// over all regions is the exact distance (to float rounding) at every point
+// closer than halfWidth, and +inf elsewhere. On a smooth surface the wedges
+// and cones are thin, so a band point is visited about 1.4 times (the
+// dragon at 1024: 15.7 M visits for 10.8 M band points).
+// Triangles are bucketed by the block of their box centre; a triangle scans
+// its prism and the edges and vertices it is the lowest-numbered triangle
+// of, all within halfWidth of it, so it writes only its block and that
+// block's neighbours. The blocks are taken in 27 phases by block coordinates
+// mod 3, the blocks of a phase in parallel; every value is a minimum, so the
+// result does not depend on the thread count.
 #pragma once
 
 #include <array>
