@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "isoz/core/octree/point_signs.h"
+#include "isoz/core/util/lattice_bits.h"
 #include "isoz/core/util/sparse_bit_grid.h"
 #include "support/shapes.h"
 
@@ -208,5 +209,78 @@ TEST_CASE("insidePoints gives every lattice point the octree's own sign", "[core
           insideCount += want == 1;
         }
     REQUIRE(insideCount > 0);  // the shapes are not empty
+  }
+}
+
+TEST_CASE("DenseBitVolume, and LatticeBits made from a SparseBitGrid, answer as the SparseBitGrid does",
+          "[core][sparse]") {
+  // Cubes of every size (whole uniform nodes included) and clusters of
+  // points, at depths below a leaf's 8 and past a 64-bit word's row.
+  std::mt19937 rng(31);
+  for (int levels : {1, 2, 3, 5, 7}) {
+    CAPTURE(levels);
+    const std::uint32_t n = std::uint32_t(1) << levels;
+    SparseBitGrid grid(levels);
+    DenseBits dense(levels);
+    for (int k = 0; k < 30; ++k) {
+      const std::uint32_t size = std::uint32_t(1) << (rng() % std::uint32_t(levels));
+      std::uint32_t o[3];
+      for (std::uint32_t& c : o) c = std::uint32_t(rng() % (n / size)) * size;
+      grid.fill(o, size);
+      for (std::uint32_t z = o[2]; z < o[2] + size; ++z)
+        for (std::uint32_t y = o[1]; y < o[1] + size; ++y)
+          for (std::uint32_t x = o[0]; x < o[0] + size; ++x) dense.at(x, y, z) = 1;
+      const std::uint32_t q[3] = {std::uint32_t(rng() % n), std::uint32_t(rng() % n), std::uint32_t(rng() % n)};
+      grid.set(q[0], q[1], q[2]);
+      dense.at(q[0], q[1], q[2]) = 1;
+    }
+    SparseBitGrid copy = grid;
+    const LatticeBits lattice(std::move(copy), levels);
+    REQUIRE(lattice.dense());
+    for (std::uint32_t z = 0; z < n; ++z)
+      for (std::uint32_t y = 0; y < n; ++y)
+        for (std::uint32_t x = 0; x < n; ++x) REQUIRE(lattice.test(x, y, z) == (dense.at(x, y, z) != 0));
+    if (n < 4) continue;  // no 3 x 3 x 3 box of step 1 fits below
+    for (int trial = 0; trial < 4000; ++trial) {
+      std::uint32_t p[3], h;
+      const std::uint32_t points = randomGrid27(rng, n, trial, p, h);
+      if (trial % 4 == 0) p[0] = n - 1 - 2 * h;  // the box at the far x face (rows across words at 128)
+      CAPTURE(trial, p[0], p[1], p[2], h);
+      REQUIRE(lattice.grid27(p, h, points) == grid.grid27(p, h, points));
+    }
+  }
+}
+
+TEST_CASE("LatticeBits numbers its points 0..count-1 in either layout", "[core][sparse]") {
+  std::mt19937 rng(41);
+  for (LatticeBits::Layout layout : {LatticeBits::Layout::Auto, LatticeBits::Layout::Sparse}) {
+    const int levels = 7;
+    const std::uint32_t n = std::uint32_t(1) << levels;
+    LatticeBits bits(levels, layout);
+    REQUIRE(bits.dense() == (layout == LatticeBits::Layout::Auto));
+    DenseBits dense(levels);
+    for (int k = 0; k < 3000; ++k) {
+      const std::uint32_t q[3] = {std::uint32_t(rng() % n), std::uint32_t(rng() % n), std::uint32_t(rng() % 8)};
+      bits.set(q[0], q[1], q[2]);
+      dense.at(q[0], q[1], q[2]) = 1;
+    }
+    bits.finishRanks();
+    std::size_t count = 0;
+    for (std::uint8_t b : dense.bits) count += b;
+    std::vector<int> seen(count, 0);
+    for (std::uint32_t z = 0; z < n; ++z)
+      for (std::uint32_t y = 0; y < n; ++y)
+        for (std::uint32_t x = 0; x < n; ++x) {
+          const std::int64_t r = bits.rank(x, y, z);
+          REQUIRE(bits.test(x, y, z) == (dense.at(x, y, z) != 0));
+          if (!dense.at(x, y, z)) {
+            REQUIRE(r == -1);
+            continue;
+          }
+          REQUIRE(r >= 0);
+          REQUIRE(std::size_t(r) < count);
+          seen[std::size_t(r)]++;
+        }
+    for (int s : seen) REQUIRE(s == 1);
   }
 }

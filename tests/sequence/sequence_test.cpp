@@ -394,6 +394,70 @@ TEST_CASE("the vertex reference moves with the block motion", "[sequence]") {
   checkAgainstInput(fr, 1, dec.frame(1).decoded.vertexPositions, inputBounds(fr, nearestBins())[1]);
 }
 
+TEST_CASE("the references answer alike in dense bits and in a sparse grid: every point, across blocks and edges",
+          "[sequence][reference]") {
+  // A frame of 64^3 away from the index origin, with motion blocks of 8 (the
+  // displacements random, some pushing points past the frame's domain), asked
+  // at every point of a box larger than the domain.
+  const SignOctree frame = octreeAt(6, {3, -5, 2}, movingShape(4));
+  MotionField motion = MotionField::forDomain(frame.domain(), 3);
+  std::mt19937 rng(5);
+  for (auto& v : motion.vectors)
+    for (auto& c : v) c = std::int8_t(int(rng() % 15) - 7);
+  const MotionField* none = nullptr;
+  const MotionField* moved = &motion;
+  for (const MotionField* m : {none, moved}) {
+    const SignReference dense(frame, m), sparse(frame, m, LatticeBits::Layout::Sparse);
+    const std::int64_t lo[3] = {3 - 4, -5 - 4, 2 - 4};
+    for (std::int64_t z = lo[2]; z < lo[2] + 72; ++z)
+      for (std::int64_t y = lo[1]; y < lo[1] + 72; ++y)
+        for (std::int64_t x = lo[0]; x < lo[0] + 72; ++x) {
+          CAPTURE(x, y, z);
+          REQUIRE(dense.sign(x, y, z) == sparse.sign(x, y, z));
+        }
+    int straddling = 0;
+    for (int trial = 0; trial < 20000; ++trial) {
+      const std::int64_t h = std::int64_t(1) << (rng() % 4);
+      const std::int64_t p[3] = {lo[0] + std::int64_t(rng() % 72), lo[1] + std::int64_t(rng() % 72),
+                                 lo[2] + std::int64_t(rng() % 72)};
+      const std::uint32_t points = trial % 2 ? (1u << 27) - 1 : std::uint32_t(rng()) & ((1u << 27) - 1);
+      std::uint8_t a[27], b[27], one[27];
+      std::fill(a, a + 27, 9), std::fill(b, b + 27, 9);
+      dense.grid27(p[0], p[1], p[2], h, a, points);
+      sparse.grid27(p[0], p[1], p[2], h, b, points);
+      if (m && motion.block(p[0], p[1], p[2]) != motion.block(p[0] + 2 * h, p[1] + 2 * h, p[2] + 2 * h)) ++straddling;
+      for (int i = 0; i < 27; ++i) {
+        CAPTURE(trial, p[0], p[1], p[2], h, i);
+        REQUIRE(a[i] == b[i]);
+        one[i] = std::uint8_t(dense.sign(p[0] + (i % 3) * h, p[1] + (i / 3 % 3) * h, p[2] + (i / 9) * h));
+        REQUIRE(a[i] == ((points >> i) & 1 ? one[i] : 9));
+      }
+    }
+    if (m) CHECK(straddling > 1000);
+  }
+
+  // The vertex reference: the same vertices in each unit cell, and the same
+  // neighbourhoods, at every cell of a box larger than the domain.
+  const std::vector<SurfaceVertex> vertices = surfaceVertices(frame);
+  REQUIRE(vertices.size() > 100);
+  const std::vector<Vec3> positions = jittered(frame, 3);
+  const VertexReference dense(frame, vertices, positions),
+      sparse(frame, vertices, positions, LatticeBits::Layout::Sparse);
+  std::size_t found = 0;
+  for (std::int64_t z = -1; z < 68; ++z)
+    for (std::int64_t y = -7; y < 62; ++y)
+      for (std::int64_t x = 1; x < 70; ++x) {
+        CAPTURE(x, y, z);
+        std::size_t fa = 0, fb = 0;
+        const int na = dense.cellVertices(x, y, z, &fa), nb = sparse.cellVertices(x, y, z, &fb);
+        REQUIRE(na == nb);
+        if (na > 0) REQUIRE(fa == fb);
+        found += std::size_t(na);
+        REQUIRE(dense.neighbourhood(x, y, z) == sparse.neighbourhood(x, y, z));
+      }
+  CHECK(found == vertices.size());
+}
+
 TEST_CASE("an inter frame does not decode without its sequence", "[sequence]") {
   const Frames fr = makeFrames(2, false);
   const std::vector<std::uint8_t> bytes = encodeFrames(fr, 100, false, nullptr, nullptr, false, false);

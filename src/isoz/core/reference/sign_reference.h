@@ -14,6 +14,7 @@
 #include "isoz/core/octree/point_signs.h"
 #include "isoz/core/octree/sign_octree.h"
 #include "isoz/core/reference/motion_field.h"
+#include "isoz/core/util/lattice_bits.h"
 
 namespace isoz {
 
@@ -22,8 +23,10 @@ class SignReference {
   // Holds the signs of `frame`, which must be complete; `motion` (the
   // displacement of each block of the frame being coded), when given, must
   // outlive the reference.
-  explicit SignReference(const SignOctree& frame, const MotionField* motion = nullptr)
-      : signs_(insidePoints(frame)), domain_(frame.domain()), motion_(motion) {}
+  // `layout`: LatticeBits' (Auto: dense bits where the frame is small enough).
+  explicit SignReference(const SignOctree& frame, const MotionField* motion = nullptr,
+                         LatticeBits::Layout layout = LatticeBits::Layout::Auto)
+      : signs_(insidePoints(frame), frame.depth(), layout), domain_(frame.domain()), motion_(motion) {}
 
   // The motion to apply from now on (null: none); the encoder estimates it
   // against this same reference first.
@@ -77,7 +80,7 @@ class SignReference {
     }
   }
 
-  SparseBitGrid signs_;  // the frame's inside points
+  LatticeBits signs_;  // the frame's inside points
   Domain domain_;
   const MotionField* motion_;
 };

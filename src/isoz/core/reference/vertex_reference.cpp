@@ -5,7 +5,7 @@
 namespace isoz {
 
 VertexReference::VertexReference(const SignOctree& frame, const std::vector<SurfaceVertex>& vertices,
-                                 const std::vector<Vec3>& positions) {
+                                 const std::vector<Vec3>& positions, LatticeBits::Layout layout) {
   if (vertices.size() != positions.size())
     throw std::invalid_argument("VertexReference: as many positions as vertices are needed");
   if (vertices.size() > kIndexMask) throw std::invalid_argument("VertexReference: too many vertices");
@@ -16,7 +16,7 @@ VertexReference::VertexReference(const SignOctree& frame, const std::vector<Surf
   for (std::size_t i = 0; i < positions.size(); ++i)
     for (int a = 0; a < 3; ++a) positions_[i][a] = positions[i][a] + double(origin_[std::size_t(a)]);
   const OctreeLevel& finest = frame.level(frame.depth());
-  occupied_ = SparseBitGrid(d.levels);
+  occupied_ = LatticeBits(d.levels, layout);
   for (const SurfaceVertex& v : vertices) {
     const Key k = finest[v.cell].key;
     occupied_.set(keyX(k), keyY(k), keyZ(k));

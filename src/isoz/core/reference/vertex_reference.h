@@ -15,7 +15,7 @@
 
 #include "isoz/core/octree/sign_octree.h"
 #include "isoz/core/octree/surface_vertex.h"
-#include "isoz/core/util/sparse_bit_grid.h"
+#include "isoz/core/util/lattice_bits.h"
 #include "isoz/core/util/vec3.h"
 
 namespace isoz {
@@ -25,8 +25,9 @@ class VertexReference {
   VertexReference() = default;
   // `vertices`: surfaceVertices(frame); `positions`: their decoded positions
   // (lattice coordinates of the frame's domain), as many.
+  // `layout`: LatticeBits' (Auto: dense bits where the frame is small enough).
   VertexReference(const SignOctree& frame, const std::vector<SurfaceVertex>& vertices,
-                  const std::vector<Vec3>& positions);
+                  const std::vector<Vec3>& positions, LatticeBits::Layout layout = LatticeBits::Layout::Auto);
 
   // The frame's vertices in the unit cell whose minimum corner is index-space
   // point (x, y, z): how many (0 when none), and in *first the index of the
@@ -66,7 +67,7 @@ class VertexReference {
   static constexpr std::uint32_t kIndexMask = (1u << kCountShift) - 1;
   std::array<std::int64_t, 3> origin_{};
   std::int64_t size_ = 0;
-  SparseBitGrid occupied_;            // cells holding vertices
+  LatticeBits occupied_;              // cells holding vertices
   std::vector<std::uint32_t> cells_;  // by occupied_.rank: count << 29 | first vertex
   std::vector<Vec3> positions_;       // index space
 };
