@@ -72,11 +72,38 @@ class SignReference {
   }
 
  private:
+  // sign() at each point asked, for boxes that straddle motion blocks or
+  // the domain's edge (a third of the finest cells' boxes at 16-voxel blocks):
+  // each point's block from its three per-axis block coordinates, found once.
   void pointByPoint(std::int64_t x, std::int64_t y, std::int64_t z, std::int64_t h, std::uint8_t out[27],
                     std::uint32_t points) const {
+    const std::int64_t p[3] = {x, y, z};
+    const bool moved = motion_ && motion_->blocksPerAxis > 0;
+    std::size_t stride[3] = {0, 0, 0}, block[3][3] = {};
+    if (moved) {
+      const std::size_t nb = std::size_t(motion_->blocksPerAxis);
+      stride[0] = 1, stride[1] = nb, stride[2] = nb * nb;
+      for (int a = 0; a < 3; ++a)
+        for (int k = 0; k < 3; ++k) {
+          std::int64_t b = (p[a] + k * h - motion_->origin[std::size_t(a)]) >> motion_->blockLog2;
+          b = b < 0 ? 0 : (b >= std::int64_t(nb) ? std::int64_t(nb) - 1 : b);
+          block[a][k] = std::size_t(b) * stride[a];
+        }
+    }
+    const std::int64_t n = std::int64_t(1) << domain_.levels;
     for (std::uint32_t m = points; m; m &= m - 1) {
       const int i = __builtin_ctz(m);
-      out[i] = std::uint8_t(sign(x + (i % 3) * h, y + (i / 3 % 3) * h, z + (i / 9) * h));
+      const int k[3] = {i % 3, i / 3 % 3, i / 9};
+      std::int64_t q[3];
+      for (int a = 0; a < 3; ++a) q[a] = p[a] + k[a] * h - domain_.origin[a];
+      if (moved) {
+        const auto& v = motion_->vectors[block[0][k[0]] + block[1][k[1]] + block[2][k[2]]];
+        for (int a = 0; a < 3; ++a) q[a] += v[std::size_t(a)];
+      }
+      // The domain boundary is outside in every stream.
+      const bool inside = q[0] > 0 && q[1] > 0 && q[2] > 0 && q[0] < n && q[1] < n && q[2] < n &&
+                          signs_.test(std::uint32_t(q[0]), std::uint32_t(q[1]), std::uint32_t(q[2]));
+      out[i] = std::uint8_t(inside);
     }
   }
 
