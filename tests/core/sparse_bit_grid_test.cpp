@@ -198,6 +198,7 @@ TEST_CASE("insidePoints gives every lattice point the octree's own sign", "[core
     CAPTURE(s.name);
     const SignOctree octree = implicitOctree(s.levels, s.inside);
     const SparseBitGrid inside = insidePoints(octree);
+    const LatticeBits dense = insideLattice(octree), sparse = insideLattice(octree, LatticeBits::Layout::Sparse);
     const std::uint32_t n = std::uint32_t(1) << s.levels;
     std::size_t insideCount = 0;
     for (std::uint32_t z = 0; z < n; ++z)
@@ -206,14 +207,15 @@ TEST_CASE("insidePoints gives every lattice point the octree's own sign", "[core
           const int want = octree.pointSign(x, y, z);
           REQUIRE(want >= 0);
           REQUIRE(inside.test(x, y, z) == (want == 1));
+          REQUIRE(dense.test(x, y, z) == (want == 1));
+          REQUIRE(sparse.test(x, y, z) == (want == 1));
           insideCount += want == 1;
         }
     REQUIRE(insideCount > 0);  // the shapes are not empty
   }
 }
 
-TEST_CASE("DenseBitVolume, and LatticeBits made from a SparseBitGrid, answer as the SparseBitGrid does",
-          "[core][sparse]") {
+TEST_CASE("LatticeBits in dense bits answers as a SparseBitGrid of the same points does", "[core][sparse]") {
   // Cubes of every size (whole uniform nodes included) and clusters of
   // points, at depths below a leaf's 8 and past a 64-bit word's row.
   std::mt19937 rng(31);
@@ -221,22 +223,23 @@ TEST_CASE("DenseBitVolume, and LatticeBits made from a SparseBitGrid, answer as 
     CAPTURE(levels);
     const std::uint32_t n = std::uint32_t(1) << levels;
     SparseBitGrid grid(levels);
+    LatticeBits lattice(levels);
+    REQUIRE(lattice.dense());
     DenseBits dense(levels);
     for (int k = 0; k < 30; ++k) {
       const std::uint32_t size = std::uint32_t(1) << (rng() % std::uint32_t(levels));
       std::uint32_t o[3];
       for (std::uint32_t& c : o) c = std::uint32_t(rng() % (n / size)) * size;
       grid.fill(o, size);
+      lattice.fill(o, size);
       for (std::uint32_t z = o[2]; z < o[2] + size; ++z)
         for (std::uint32_t y = o[1]; y < o[1] + size; ++y)
           for (std::uint32_t x = o[0]; x < o[0] + size; ++x) dense.at(x, y, z) = 1;
       const std::uint32_t q[3] = {std::uint32_t(rng() % n), std::uint32_t(rng() % n), std::uint32_t(rng() % n)};
       grid.set(q[0], q[1], q[2]);
+      lattice.set(q[0], q[1], q[2]);
       dense.at(q[0], q[1], q[2]) = 1;
     }
-    SparseBitGrid copy = grid;
-    const LatticeBits lattice(std::move(copy), levels);
-    REQUIRE(lattice.dense());
     for (std::uint32_t z = 0; z < n; ++z)
       for (std::uint32_t y = 0; y < n; ++y)
         for (std::uint32_t x = 0; x < n; ++x) REQUIRE(lattice.test(x, y, z) == (dense.at(x, y, z) != 0));

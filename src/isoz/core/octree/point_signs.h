@@ -16,11 +16,15 @@
 #include <cstdint>
 
 #include "isoz/core/octree/sign_octree.h"
+#include "isoz/core/util/lattice_bits.h"
 #include "isoz/core/util/sparse_bit_grid.h"
 
 namespace isoz {
 
 SparseBitGrid insidePoints(const SignOctree& octree);
+// The same points in LatticeBits' `layout` (dense bits written directly, not
+// through a SparseBitGrid).
+LatticeBits insideLattice(const SignOctree& octree, LatticeBits::Layout layout = LatticeBits::Layout::Auto);
 
 // Adds the inside points of `octree` (a brick, say), moved by `offset`
 // lattice points, to `out`, which must hold them (coordinates below 2^levels).

@@ -26,7 +26,7 @@ class SignReference {
   // `layout`: LatticeBits' (Auto: dense bits where the frame is small enough).
   explicit SignReference(const SignOctree& frame, const MotionField* motion = nullptr,
                          LatticeBits::Layout layout = LatticeBits::Layout::Auto)
-      : signs_(insidePoints(frame), frame.depth(), layout), domain_(frame.domain()), motion_(motion) {}
+      : signs_(insideLattice(frame, layout)), domain_(frame.domain()), motion_(motion) {}
 
   // The motion to apply from now on (null: none); the encoder estimates it
   // against this same reference first.

@@ -70,16 +70,6 @@ class SparseBitPlanes {
   // and most boxes end in a uniform child or a single leaf.
   Masks grid27(const std::uint32_t p[3], std::uint32_t h, std::uint32_t points = (1u << 27) - 1) const;
 
-  // Every part of the (first) set, in no particular order:
-  // cube(origin, size) for a child wholly in it (origin[3] and size: a
-  // power of two) and leaf(origin, words) for each 8^3-point leaf (its 8
-  // words: word z, bit 8 y + x). Parts may reach past 2^levels.
-  template <class Cube, class Leaf>
-  void forEachPart(Cube&& cube, Leaf&& leaf) const {
-    const std::uint32_t origin[3] = {0, 0, 0};
-    visit(kFirstChild, 0, origin, cube, leaf);
-  }
-
   // Numbers the points (see above; one set only).
   void finishRanks();
   // The number of (x, y, z), or -1 when it is not in the set.
@@ -118,21 +108,6 @@ class SparseBitPlanes {
   // The leaf code holding (x, y, z), or a uniform code, from the node with
   // this code at node level d on.
   std::uint32_t leafFrom(std::uint32_t code, int d, std::uint32_t x, std::uint32_t y, std::uint32_t z) const;
-
-  template <class Cube, class Leaf>
-  void visit(std::uint32_t code, int d, const std::uint32_t o[3], Cube& cube, Leaf& leaf) const {
-    if (d == nodeLevels_) return leaf(o, &leaves_[std::size_t(code - kFirstChild) * kLeafWords]);
-    const int s = shift(d);
-    const std::size_t base = std::size_t(code - kFirstChild) * 512;
-    for (std::uint32_t i = 0; i < 512; ++i) {
-      const std::uint32_t c = nodes_[base + i];
-      const std::uint32_t q[3] = {o[0] + ((i & 7) << s), o[1] + (((i >> 3) & 7) << s), o[2] + ((i >> 6) << s)};
-      if (c >= kFirstChild)
-        visit(c, d + 1, q, cube, leaf);
-      else if (c & 1)
-        cube(q, std::uint32_t(1) << s);
-    }
-  }
 
   int nodeLevels_ = 0;                   // internal node levels above the leaves; the root covers 2^(3 nodeLevels_ + 3)
   std::vector<std::uint32_t> nodes_;     // 512 child codes per node, node 0 the root
