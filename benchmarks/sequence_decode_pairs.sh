@@ -1,0 +1,71 @@
+#!/usr/bin/env bash
+# Decode speed of sequences, two builds paired (issue 33's target: a
+# sequence's inter frames decode no slower than the same frames as intra
+# streams). For each sequence: encodes inter (--key-interval 100000) and
+# intra (--key-interval 1) streams with both builds and checks that they are
+# byte for byte the same; then PAIRS pairs of whole-process decodes
+# (`isoz decode S --all --threads 1`, pinned to one core with taskset -c 0,
+# user seconds by /usr/bin/time), base and this build one after the other,
+# the order alternating. Prints each run, then the medians, this / base,
+# and inter / intra of each build.
+#
+#   benchmarks/sequence_decode_pairs.sh BASE_BUILD [BUILD] [PAIRS] [SEQDATA]
+#
+# SEQDATA (default /work/seqdata) holds the frames isoz_make_sequence wrote:
+# enright256_p240 (all its frames) and liquid256 (frames 16-23). --error 0.025.
+# Streams and decoded meshes go to benchmarks/out/sequence_decode_pairs.
+set -euo pipefail
+here="$(cd "$(dirname "$0")" && pwd)"
+repo="$(dirname "$here")"
+[ $# -ge 1 ] || { sed -n '2,16p' "$0" >&2; exit 2; }
+base="$1/apps/isoz/isoz"
+this="${2:-$repo/build}/apps/isoz/isoz"
+pairs="${3:-6}"
+seqdata="${4:-/work/seqdata}"
+for t in "$base" "$this"; do [ -x "$t" ] || { echo "sequence_decode_pairs.sh: $t not built" >&2; exit 2; }; done
+out="$here/out/sequence_decode_pairs"
+mkdir -p "$out"
+
+median() { sort -n | awk '{v[NR] = $1} END {print (NR % 2) ? v[(NR + 1) / 2] : (v[NR / 2] + v[NR / 2 + 1]) / 2}'; }
+# user seconds of one decode of stream $2 by isoz $1
+user_s() {
+  { /usr/bin/time -f %U taskset -c 0 "$1" decode "$2" --all --threads 1 -q -o "$out/mesh/" >/dev/null; } 2>&1 | tail -1
+}
+
+run_sequence() {
+  local name="$1"
+  shift
+  for kind in inter intra; do
+    local k=100000
+    [ "$kind" = intra ] && k=1
+    "$base" encode --sequence "$@" --error 0.025 --key-interval $k -q -o "$out/${name}_$kind.isozs" >/dev/null
+    "$this" encode --sequence "$@" --error 0.025 --key-interval $k -q -o "$out/${name}_$kind.this.isozs" >/dev/null
+    cmp "$out/${name}_$kind.isozs" "$out/${name}_$kind.this.isozs" ||
+      { echo "sequence_decode_pairs.sh: $name $kind: the builds write different bytes" >&2; exit 1; }
+  done
+  local csv="$out/$name.csv"
+  echo "stream,build,user_s" > "$csv"
+  for ((r = 0; r < pairs; ++r)); do
+    for kind in inter intra; do
+      local s="$out/${name}_$kind.isozs" b t
+      if ((r % 2 == 0)); then b=$(user_s "$base" "$s"); t=$(user_s "$this" "$s");
+      else t=$(user_s "$this" "$s"); b=$(user_s "$base" "$s"); fi
+      echo "$kind,base,$b" >> "$csv"
+      echo "$kind,this,$t" >> "$csv"
+      echo "$name $kind pair $((r + 1)): base $b s, this $t s user"
+    done
+  done
+  local m=()
+  for kind in inter intra; do
+    for build in base this; do
+      m+=("$(grep "^$kind,$build," "$csv" | cut -d, -f3 | median)")
+    done
+  done
+  awk -v n="$name" -v ib="${m[0]}" -v it="${m[1]}" -v ab="${m[2]}" -v at="${m[3]}" 'BEGIN {
+    printf "%s medians: inter base %.3f s, this %.3f s (this/base %.2fx); intra base %.3f s, this %.3f s (%.2fx)\n",
+           n, ib, it, it / ib, ab, at, at / ab
+    printf "%s inter/intra: base %.2fx, this %.2fx\n", n, ib / ab, it / at }'
+}
+
+run_sequence enright240 "$seqdata"/enright256_p240/frame_*.vdb
+run_sequence liquid16-23 "$seqdata"/liquid256/frame_00{16..23}.vdb
