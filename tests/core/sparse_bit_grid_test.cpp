@@ -287,3 +287,12 @@ TEST_CASE("LatticeBits numbers its points 0..count-1 in either layout", "[core][
     for (int s : seen) REQUIRE(s == 1);
   }
 }
+
+TEST_CASE("LatticeBits takes dense bits only for a set of cells enough in a cube up to 512^3", "[core][sparse]") {
+  // Clearing 2^(3 levels) bits must cost at most 128 bytes a cell.
+  CHECK(LatticeBits(7, LatticeBits::Layout::Auto, 2048).dense());
+  CHECK_FALSE(LatticeBits(7, LatticeBits::Layout::Auto, 2047).dense());
+  CHECK_FALSE(LatticeBits(7, LatticeBits::Layout::Sparse, 1u << 21).dense());
+  CHECK(LatticeBits(9).dense());
+  CHECK_FALSE(LatticeBits(10).dense());
+}

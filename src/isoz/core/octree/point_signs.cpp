@@ -30,7 +30,7 @@ SparseBitGrid insidePoints(const SignOctree& octree) {
 }
 
 LatticeBits insideLattice(const SignOctree& octree, LatticeBits::Layout layout) {
-  LatticeBits out(octree.depth(), layout);
+  LatticeBits out(octree.depth(), layout, octree.cellCount());
   fillInside(octree, {0, 0, 0}, out);
   return out;
 }

@@ -23,7 +23,7 @@ class SignReference {
   // Holds the signs of `frame`, which must be complete; `motion` (the
   // displacement of each block of the frame being coded), when given, must
   // outlive the reference.
-  // `layout`: LatticeBits' (Auto: dense bits where the frame is small enough).
+  // `layout`: LatticeBits' (Auto: dense bits up to 512^3 where the frame has cells enough).
   explicit SignReference(const SignOctree& frame, const MotionField* motion = nullptr,
                          LatticeBits::Layout layout = LatticeBits::Layout::Auto)
       : signs_(insideLattice(frame, layout)), domain_(frame.domain()), motion_(motion) {}

@@ -16,7 +16,7 @@ VertexReference::VertexReference(const SignOctree& frame, const std::vector<Surf
   for (std::size_t i = 0; i < positions.size(); ++i)
     for (int a = 0; a < 3; ++a) positions_[i][a] = positions[i][a] + double(origin_[std::size_t(a)]);
   const OctreeLevel& finest = frame.level(frame.depth());
-  occupied_ = LatticeBits(d.levels, layout);
+  occupied_ = LatticeBits(d.levels, layout, vertices.size());
   for (const SurfaceVertex& v : vertices) {
     const Key k = finest[v.cell].key;
     occupied_.set(keyX(k), keyY(k), keyZ(k));

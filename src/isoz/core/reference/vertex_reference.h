@@ -25,7 +25,7 @@ class VertexReference {
   VertexReference() = default;
   // `vertices`: surfaceVertices(frame); `positions`: their decoded positions
   // (lattice coordinates of the frame's domain), as many.
-  // `layout`: LatticeBits' (Auto: dense bits where the frame is small enough).
+  // `layout`: LatticeBits' (Auto: dense bits up to 512^3 where the frame has cells enough).
   VertexReference(const SignOctree& frame, const std::vector<SurfaceVertex>& vertices,
                   const std::vector<Vec3>& positions, LatticeBits::Layout layout = LatticeBits::Layout::Auto);
 

@@ -6,6 +6,7 @@
 #pragma once
 
 #include <algorithm>
+#include <cstddef>
 #include <cstdint>
 
 #include "isoz/core/util/dense_bit_volume.h"
@@ -18,9 +19,15 @@ class LatticeBits {
   enum class Layout { Auto, Sparse };  // Sparse: whatever the size (tests compare the two)
 
   LatticeBits() = default;
-  // An empty set of the points with coordinates in [0, 2^levels).
-  explicit LatticeBits(int levels, Layout layout = Layout::Auto)
-      : useDense_(layout == Layout::Auto && levels <= DenseBitVolume::kMaxLevels) {
+  // An empty set of the points with coordinates in [0, 2^levels). Auto:
+  // dense bits when the cube is at most 2^kMaxLevels a side and `cells`, the
+  // cells the caller will set the points of (an octree's, a frame's
+  // vertices), are at least 1/1024 of the cube's points: clearing the bits
+  // then costs at most 128 bytes a cell, so a small frame (or a hostile
+  // stream's) in a large domain costs what its cells cost.
+  explicit LatticeBits(int levels, Layout layout = Layout::Auto, std::size_t cells = SIZE_MAX)
+      : useDense_(layout == Layout::Auto && levels <= DenseBitVolume::kMaxLevels &&
+                  cells >= (std::size_t(1) << (3 * levels)) / 1024) {
     if (useDense_)
       denseBits_ = DenseBitVolume(levels);
     else
