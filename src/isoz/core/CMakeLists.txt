@@ -21,6 +21,7 @@ add_library(isoz_core STATIC
   codec/surface_vertices.cpp
   util/parallel_for.cpp
   util/sparse_bit_grid.cpp
+  util/symmetric_eigen3.cpp
 )
 find_package(Threads REQUIRED)
 target_link_libraries(isoz_core PUBLIC Threads::Threads)

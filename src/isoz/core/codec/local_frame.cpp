@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "isoz/core/octree/cell_sheets.h"
+#include "isoz/core/util/symmetric_eigen3.h"
 
 namespace isoz {
 namespace {
@@ -25,42 +26,6 @@ V3 edgeMidpoint(int e) {
 V3 normalized(V3 v) {
   const double n = std::sqrt(dot(v, v));
   return {v[0] / n, v[1] / n, v[2] / n};
-}
-
-// Eigenvector of the smallest eigenvalue of a symmetric 3x3 matrix (cyclic Jacobi:
-// deterministic and exact enough for these tiny, well-conditioned matrices).
-V3 smallestEigenvector(double m[3][3]) {
-  double v[3][3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
-  for (int sweep = 0; sweep < 50; ++sweep) {
-    const double off = m[0][1] * m[0][1] + m[0][2] * m[0][2] + m[1][2] * m[1][2];
-    if (off < 1e-30) break;
-    for (int p = 0; p < 2; ++p)
-      for (int q = p + 1; q < 3; ++q) {
-        if (std::fabs(m[p][q]) < 1e-300) continue;
-        const double theta = (m[q][q] - m[p][p]) / (2 * m[p][q]);
-        const double t = (theta >= 0 ? 1.0 : -1.0) / (std::fabs(theta) + std::sqrt(theta * theta + 1));
-        const double c = 1 / std::sqrt(t * t + 1), s = t * c;
-        for (int k = 0; k < 3; ++k) {  // m = J^T m J
-          const double mkp = m[k][p], mkq = m[k][q];
-          m[k][p] = c * mkp - s * mkq;
-          m[k][q] = s * mkp + c * mkq;
-        }
-        for (int k = 0; k < 3; ++k) {
-          const double mpk = m[p][k], mqk = m[q][k];
-          m[p][k] = c * mpk - s * mqk;
-          m[q][k] = s * mpk + c * mqk;
-        }
-        for (int k = 0; k < 3; ++k) {
-          const double vkp = v[k][p], vkq = v[k][q];
-          v[k][p] = c * vkp - s * vkq;
-          v[k][q] = s * vkp + c * vkq;
-        }
-      }
-  }
-  int best = 0;
-  for (int i = 1; i < 3; ++i)
-    if (m[i][i] < m[best][best] - 1e-12) best = i;
-  return normalized({v[0][best], v[1][best], v[2][best]});
 }
 
 }  // namespace
@@ -99,7 +64,9 @@ LocalFrame computeSheetFrame(std::uint8_t corners, std::uint16_t edges) {
       for (int i = 0; i < 3; ++i)
         for (int j = 0; j < 3; ++j) cov[i][j] += (m[i] - f.origin[i]) * (m[j] - f.origin[j]);
     }
-  V3 z = smallestEigenvector(cov);
+  // The normal: the direction of least spread of the crossed edges' midpoints.
+  const SymmetricEigen3 eigen = symmetricEigen3(cov);
+  V3 z = normalized(eigen.vector(eigen.smallest()));
   // Orient from inside to outside: the mean outside corner minus the mean inside one.
   V3 outward{0, 0, 0};
   for (int c = 0; c < 8; ++c) {
