@@ -208,13 +208,13 @@ class SequenceEncoderPy {
   SequenceEncoderPy(std::uint32_t frames, const EncodeSettings& s, int keyInterval, bool alwaysInter, bool motion,
                     bool geometryReference, bool referenceTangents) {
     if (frames == 0) throw InputError("a sequence needs at least one frame");
-    if (keyInterval < 1) throw InputError("key_interval must be at least 1, not " + std::to_string(keyInterval));
     SequenceOptions so;
     so.keyInterval = keyInterval;
     so.keepCheaper = !alwaysInter;
     so.motion = motion;
     so.geometryReference = geometryReference;
     so.referenceTangents = referenceTangents;
+    so.validate({"key_interval", "motion_block"});  // the rule and message of `isoz encode --key-interval`
     encoder_ = std::make_unique<InputSequenceEncoder>(frames, encodeOptions(s), so);
     frames_ = frames;
   }

@@ -220,6 +220,7 @@ void addEncodeCommand(CommandRegistry& registry) {
                                const std::vector<std::string> inputs = expandInputs(a->inputs);
                                // A usage error before any file, not a failure of each file.
                                for (const std::string& in : inputs) checkOptionsApply(*a, in);
+                               encodeOptions(*a);
                                return runBatch(inputs, b);
                              });
   c->add_option("input", a->inputs,
@@ -296,31 +297,31 @@ void addEncodeCommand(CommandRegistry& registry) {
               "Code every residual in its nearest bin. By default a tangent residual may take the bin next to it "
               "when that saves more bits than it adds error (about 2% smaller at equal distortion; tangent errors "
               "then stay within 3x their bound, normal errors within --error)");
-  c->add_option("--bins-tangent", a->binsTangent, "Expert: quantisation bins of the two tangent residuals")
+  // The ranges of the encoder's options are EncodeOptions::validate's and
+  // SequenceOptions::validate's alone (one message for the command line, Python
+  // and C++): no CLI11 checks of their own here.
+  c->add_option("--bins-tangent", a->binsTangent, "Expert: quantisation bins of the two tangent residuals (2..255)")
       ->capture_default_str()
-      ->check(CLI::Range(2, 255))
       ->each([a](const std::string&) { a->binsGiven = true; });
-  c->add_option("--bins-normal", a->binsNormal, "Expert: quantisation bins of the normal residual")
+  c->add_option("--bins-normal", a->binsNormal, "Expert: quantisation bins of the normal residual (2..255)")
       ->capture_default_str()
-      ->check(CLI::Range(2, 255))
       ->each([a](const std::string&) { a->binsGiven = true; });
   c->add_flag("--no-geometry", a->noGeometry,
               "Send the octree only: vertices decode at their predicted positions (connectivity rate only)");
   c->add_option("--brick-level", a->brickLevel,
                 "Octree level B below which bricks (independent subtrees) are coded apart, for parallel and "
-                "region-of-interest decoding; -1 picks it from the surface (about 100k surface cells a brick), 0 is "
-                "one brick")
-      ->check(CLI::Range(-1, 19));
-  c->add_option("--threads", a->threads, "Threads coding bricks (0: all cores); the bytes do not depend on it")
-      ->check(CLI::NonNegativeNumber);
+                "region-of-interest decoding (0..19); -1 picks it from the surface (about 100k surface cells a "
+                "brick), 0 is one brick")
+      ->capture_default_str();
+  c->add_option("--threads", a->threads,
+                "Threads coding bricks (0: all cores, the default); the bytes do not depend on it");
   c->add_flag("--sequence", a->sequence,
               "The inputs are the frames of an animation, in order (e.g. 'frames/*.vdb', sorted by name): write one "
               ".isozs sequence (-o anim.isozs) whose frames are coded against the frame before them");
   c->add_option("--key-interval", a->keyInterval,
                 "--sequence: a key frame (coded alone, where decoding can start) every this many frames; 1 codes "
                 "every frame alone")
-      ->capture_default_str()
-      ->check(CLI::Range(1, 1 << 20));
+      ->capture_default_str();
   c->add_flag("--no-motion", a->noMotion,
               "--sequence: send no block motion (by default each inter frame sends, per block of about 16 voxels, "
               "the displacement that aligns the previous frame with it, and its signs and vertices are coded "
@@ -339,8 +340,9 @@ void addEncodeCommand(CommandRegistry& registry) {
               "takes its position along the surface from that vertex and codes only its offset along the normal "
               "(format 3.1: fewer bytes at the same distance to the input)");
   c->add_option("--motion-block", a->motionBlockLog2,
-                "--sequence, expert: motion blocks of 2^N voxels a side (-1: about 16, at most 33 blocks a side)")
-      ->check(CLI::Range(-1, 20));
+                "--sequence, expert: motion blocks of 2^N voxels a side (0..20; -1: about 16, at most 33 blocks a "
+                "side)")
+      ->capture_default_str();
   c->add_flag("--json", a->json, "Print the summary as one JSON object");
   c->add_flag("-q,--quiet", a->quiet, "No progress lines on stderr");
 }

@@ -44,6 +44,9 @@ int encodeSequence(const EncodeArgs& a) {
   so.geometryReference = !a.noGeometryReference;
   so.referenceTangents = !a.noReferenceTangents;
   so.motionBlockLog2 = a.motionBlockLog2;
+  try {
+    so.validate();  // before the first frame is read; the messages name the options as the command line does
+  } catch (const std::invalid_argument& e) { throw UsageError(e.what()); }
   InputSequenceEncoder sequence(std::uint32_t(inputs.size()), options, so);
   for (std::size_t f = 0; f < inputs.size(); ++f) {
     Stopwatch t;

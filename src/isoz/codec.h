@@ -94,7 +94,8 @@ struct EncodeOptions {
   InterReference inter;
 
   // The one home of the encoder's option checks (the command line, the
-  // Python module and the input pipeline, encode.h, all call it): throws
+  // Python module, the input pipeline, encode.h, and encodeStream itself
+  // all call it; the command line has no range checks of its own): throws
   // std::invalid_argument, one line naming the option as `given` spells it,
   // for a value out of range or a combination that cannot be honoured.
   struct Given;
@@ -117,6 +118,8 @@ struct EncodeOptions::Given {
     const char* binsNormal = "--bins-normal";
     const char* bins = "--bins-tangent/--bins-normal";
     const char* noGeometry = "--no-geometry";
+    const char* brickLevel = "--brick-level";
+    const char* threads = "--threads";
   } names;
 };
 
@@ -126,7 +129,8 @@ struct EncodeOptions::Given {
 // (lattice coordinates) of surfaceVertices(octree), in that order: they are
 // coded as geometry residuals. `decodedPositions`, when given, receives what a
 // decoder will reconstruct from them (the quantised positions).
-// Throws std::invalid_argument for an incomplete octree or a wrong vertex count.
+// Throws std::invalid_argument for an incomplete octree, a wrong vertex count
+// or options that EncodeOptions::validate() refuses.
 std::vector<std::uint8_t> encodeStream(const SignOctree& octree, StreamHeader header, const EncodeOptions& options = {},
                                        StreamStats* stats = nullptr, const std::vector<Vec3>* vertexPositions = nullptr,
                                        std::vector<Vec3>* decodedPositions = nullptr);

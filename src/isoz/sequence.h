@@ -75,6 +75,16 @@ struct SequenceOptions {
   // input (docs/notes/2026-12-24-reference-tangents.md). Off: every vertex
   // codes its tangent bins (format 3.0 inter frames).
   bool referenceTangents = true;
+
+  // The one home of these options' checks (SequenceEncoder, the command
+  // line and the Python module call it): throws std::invalid_argument, one
+  // line naming the option as `names` spells it (default: the command line).
+  struct Names {
+    const char* keyInterval = "--key-interval";
+    const char* motionBlock = "--motion-block";
+  };
+  void validate(const Names& names) const;
+  void validate() const;  // the command line's names
 };
 
 class SequenceEncoder {

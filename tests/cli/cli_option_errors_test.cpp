@@ -87,6 +87,46 @@ TEST_CASE("encode: an option of another input kind is an error naming it and its
   }
 }
 
+TEST_CASE("encode: a value out of range is refused with the encoder's own line (validate), not CLI11's",
+          "[cli][options]") {
+  const std::string dir = scratch("range");
+  const std::string raw = rawBall(dir), out = " -q -o " + dir + "/out.isoz";
+  // The messages are EncodeOptions::validate's and SequenceOptions::validate's
+  // (tests/core/encode_options_test.cpp, tests/sequence/sequence_test.cpp), word for word.
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"--bins-tangent 1", "--bins-tangent must be in 2..255 (got 1)"},
+      {"--bins-normal 256", "--bins-normal must be in 2..255 (got 256)"},
+      {"--brick-level -2", "--brick-level must be -1 (chosen from the surface) or 0..19 (got -2)"},
+      {"--brick-level 20", "--brick-level must be -1 (chosen from the surface) or 0..19 (got 20)"},
+      {"--threads -1", "--threads must be >= 0 (0: all cores; got -1)"},
+      {"--error 5", "--error must be between 0.002 and 1.0 voxels (got 5)"},
+  };
+  for (const auto& [args, message] : cases) {
+    const Run r = run("encode " + raw + " --iso 128 " + args + out);
+    requireOptionError(r, args.substr(0, args.find(' ')));
+    CHECK(r.out == "isoz: error: " + message + "\n");
+  }
+  // A batch says it once, before any file (not once a file).
+  const Run batch = run("encode " + raw + " " + raw + " --iso 128 --bins-tangent 1 -q -o " + dir + "/batch/");
+  CHECK(batch.out == "isoz: error: --bins-tangent must be in 2..255 (got 1)\n");
+  CHECK(batch.status == 1);
+  const std::vector<std::pair<std::string, std::string>> sequence = {
+      {"--key-interval 0", "--key-interval must be at least 1 (got 0)"},
+      {"--motion-block 21", "--motion-block must be -1 (about 16 voxels) or 0..20 (got 21)"},
+  };
+  for (const auto& [args, message] : sequence) {
+    const Run r = run("encode --sequence " + raw + " " + raw + " --iso 128 " + args + " -q -o " + dir + "/a.isozs");
+    requireOptionError(r, args.substr(0, args.find(' ')));
+    CHECK(r.out == "isoz: error: " + message + "\n");
+  }
+  // The bounds themselves are accepted.
+  CHECK(run("encode " + raw + " --iso 128 --bins-tangent 2 --bins-normal 255 --brick-level 19 --threads 0" + out)
+            .status == 0);
+  CHECK(run("encode --sequence " + raw + " " + raw + " --iso 128 --key-interval 1 --motion-block 20 -q -o " + dir +
+            "/b.isozs")
+            .status == 0);
+}
+
 TEST_CASE("decode --bbox: an inverted box is an error naming its axis", "[cli][options][bbox]") {
   const std::string dir = scratch("bbox");
   const std::string stream = dir + "/octahedron.isoz", out = " -q -o " + dir + "/part.obj";

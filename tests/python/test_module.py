@@ -432,6 +432,33 @@ def test_sequence_motion_and_geometry_reference_switch_contexts_not_vertices():
             assert np.array_equal(dec.frame(k).vertices, default.frame(k).vertices)
 
 
+def test_bad_options_raise_the_command_lines_message_in_pythons_words(tmp_path):
+    # One rule and one message (EncodeOptions::validate, SequenceOptions::validate):
+    # Python's ValueError is `isoz encode`'s error with the options as Python spells them.
+    vol = sphere_volume(16, np.uint8)
+    raw = tmp_path / "ball_16x16x16_uint8.raw"
+    raw.write_bytes(vol.tobytes())
+    out = tmp_path / "x.isoz"
+    for kwargs, args in [
+        ({"bins_tangent": 1}, ["--bins-tangent", "1"]),
+        ({"bins_normal": 256}, ["--bins-normal", "256"]),
+        ({"error": 5}, ["--error", "5"]),
+        ({"error": 0.05, "bins_normal": 12}, ["--error", "0.05", "--bins-normal", "12"]),
+    ]:
+        expected = cli_error("encode", raw, "--iso", 100, *args, "-q", "-o", out)
+        for cli, py in [("--bins-tangent/--bins-normal", "bins_tangent/bins_normal"), ("--bins-tangent", "bins_tangent"),
+                        ("--bins-normal", "bins_normal"), ("--error", "error")]:
+            expected = expected.replace(cli, py)
+        with pytest.raises(ValueError) as e:
+            isoz.encode(vol, iso=100, **kwargs)
+        assert str(e.value) == expected
+    expected = cli_error("encode", "--sequence", raw, raw, "--iso", 100, "--key-interval", 0, "-q", "-o",
+                         tmp_path / "a.isozs")
+    with pytest.raises(ValueError) as e:
+        isoz.encode_sequence(moving_volumes(2), iso=300, key_interval=0)
+    assert str(e.value) == expected.replace("--key-interval", "key_interval")
+
+
 def test_sequence_errors_are_value_errors():
     with pytest.raises(ValueError, match="at least 1"):
         isoz.encode_sequence(moving_volumes(2), iso=300, key_interval=0)

@@ -6,6 +6,8 @@
 #include <cmath>
 #include <map>
 #include <random>
+#include <stdexcept>
+#include <string>
 
 #include "isoz/core/codec/surface_vertices.h"
 #include "isoz/core/reference/motion_field.h"
@@ -711,6 +713,43 @@ TEST_CASE(
   // No tangent bins for most vertices: far fewer geometry bytes.
   INFO("inter geometry " << geometry << " B, with tangent bins " << plainGeometry << " B");
   CHECK(double(geometry) < 0.8 * double(plainGeometry));
+}
+
+}  // namespace isoz::test
+
+namespace isoz::test {
+
+TEST_CASE("SequenceOptions::validate: the one rule of each option, in the caller's words", "[sequence][options]") {
+  auto refusal = [](const SequenceOptions& o, const SequenceOptions::Names& names = SequenceOptions::Names{}) {
+    try {
+      o.validate(names);
+    } catch (const std::invalid_argument& e) { return std::string(e.what()); }
+    return std::string();
+  };
+  SequenceOptions o;
+  CHECK(refusal(o) == "");
+  for (int k : {1, 30, 1 << 30}) {
+    o.keyInterval = k;
+    CHECK(refusal(o) == "");
+  }
+  o.keyInterval = 0;
+  CHECK(refusal(o) == "--key-interval must be at least 1 (got 0)");
+  CHECK(refusal(o, {"key_interval", "motion_block"}) == "key_interval must be at least 1 (got 0)");
+  // SequenceEncoder refuses with the same line before any frame.
+  std::string refused;
+  try {
+    SequenceEncoder enc(2, EncodeOptions{}, o);
+  } catch (const std::invalid_argument& e) { refused = e.what(); }
+  CHECK(refused == "--key-interval must be at least 1 (got 0)");
+  o.keyInterval = 30;
+  for (int b : {-1, 0, 4, 20}) {
+    o.motionBlockLog2 = b;
+    CHECK(refusal(o) == "");
+  }
+  o.motionBlockLog2 = 21;
+  CHECK(refusal(o) == "--motion-block must be -1 (about 16 voxels) or 0..20 (got 21)");
+  o.motionBlockLog2 = -2;
+  CHECK(refusal(o) == "--motion-block must be -1 (about 16 voxels) or 0..20 (got -2)");
 }
 
 }  // namespace isoz::test

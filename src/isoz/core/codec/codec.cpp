@@ -5,6 +5,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "isoz/core/octree/cell_key.h"
+
 namespace isoz {
 namespace {
 
@@ -39,10 +41,11 @@ void EncodeOptions::validate(const Given& given) const {
   if (!(tangentError >= 0 && std::isfinite(tangentError))) fail("the tangent error must be a finite number >= 0");
   if (!(rdoNormal >= 0 && std::isfinite(rdoNormal)) || !(rdoTangent >= 0 && std::isfinite(rdoTangent)))
     fail("the rate-distortion weights must be finite numbers >= 0");
-  if (brickLevel < -1)
-    fail("the brick level must be -1 (chosen from the surface) or >= 0 (got " + std::to_string(brickLevel) + ")");
+  if (brickLevel < -1 || brickLevel >= kMaxLevels)
+    fail(std::string(n.brickLevel) + " must be -1 (chosen from the surface) or 0.." + std::to_string(kMaxLevels - 1) +
+         " (got " + std::to_string(brickLevel) + ")");
   if (brickSurfaceCells == 0) fail("brickSurfaceCells must be positive");
-  if (threads < 0) fail("the thread count must be >= 0 (0: all cores; got " + std::to_string(threads) + ")");
+  if (threads < 0) fail(std::string(n.threads) + " must be >= 0 (0: all cores; got " + std::to_string(threads) + ")");
 }
 
 std::size_t StreamStats::leafBytes() const {

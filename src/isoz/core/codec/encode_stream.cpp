@@ -87,6 +87,7 @@ void fillHeader(const Domain& domain, std::uint8_t rootCorners, int B, StreamHea
 
 // Checks the octree and fills in the header; returns the brick level.
 int prepare(const SignOctree& octree, StreamHeader& header, const EncodeOptions& options, bool geometry) {
+  options.validate();  // a C++ caller's options are checked as the command line's are
   if (!octree.complete()) throw std::invalid_argument("encodeStream needs a complete octree");
   const int L = octree.depth();
   const int B = options.brickLevel >= 0 ? std::min(options.brickLevel, L - 1)
@@ -374,6 +375,7 @@ std::vector<std::uint8_t> encodeStream(SignOctree&& octree, StreamHeader header,
 
 std::vector<std::uint8_t> encodeStream(BrickSplit&& split, StreamHeader header, const EncodeOptions& options,
                                        StreamStats* stats, std::vector<Vec3>&& vertexPositions) {
+  options.validate();
   const SignOctree& top = split.top;
   const int L = top.depth(), B = split.brickLevel;
   if (L < 1 || top.level(0).size() != 1 || B < 0 || B >= L || split.keys.size() != split.bricks.size())

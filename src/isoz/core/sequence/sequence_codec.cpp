@@ -9,6 +9,7 @@
 #include "isoz/sequence.h"
 
 #include "isoz/core/codec/surface_vertices.h"
+#include "isoz/core/octree/cell_key.h"
 #include "isoz/core/reference/motion_field.h"
 #include "isoz/core/reference/sign_reference.h"
 #include "isoz/core/reference/vertex_reference.h"
@@ -16,13 +17,25 @@
 
 namespace isoz {
 
+void SequenceOptions::validate() const { validate(Names{}); }
+
+void SequenceOptions::validate(const Names& names) const {
+  if (keyInterval < 1)
+    throw std::invalid_argument(std::string(names.keyInterval) + " must be at least 1 (got " +
+                                std::to_string(keyInterval) + ")");
+  // Blocks of 2^N voxels a side: no domain is wider than 2^kMaxLevels.
+  if (motionBlockLog2 < -1 || motionBlockLog2 > kMaxLevels)
+    throw std::invalid_argument(std::string(names.motionBlock) + " must be -1 (about 16 voxels) or 0.." +
+                                std::to_string(kMaxLevels) + " (got " + std::to_string(motionBlockLog2) + ")");
+}
+
 SequenceEncoder::SequenceEncoder(std::uint32_t frameCount, const EncodeOptions& options,
                                  const SequenceOptions& sequence)
     : writer_(frameCount, std::uint32_t(sequence.keyInterval < 1 ? 1 : sequence.keyInterval)),
       options_(options),
       sequence_(sequence) {
   if (frameCount == 0) throw std::invalid_argument("a sequence needs at least one frame");
-  if (sequence.keyInterval < 1) throw std::invalid_argument("the key frame interval must be at least 1");
+  sequence.validate();
   options.validate();
   options_.inter = {};
 }
