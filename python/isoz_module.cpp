@@ -367,11 +367,9 @@ Mesh decode(const py::buffer& data, const std::optional<long long>& maxBytes, co
     return meshOf(decodeSurface(bytes.data(), bytes.size(), opt), used);
   }
   SalvagedSurface s = salvageSurface(bytes.data(), bytes.size(), opt);
-  const nlohmann::json salvaged = {{"salvaged", s.salvaged},
-                                   {"bytes_kept", s.bytesKept},
-                                   {"chunks_kept", s.chunksKept},
-                                   {"chunks_total", s.chunksTotal},
-                                   {"salvage_error", s.error}};
+  const nlohmann::json salvaged = {
+      {"salvaged", s.salvaged},        {"bytes_kept", s.bytesKept},          {"chunks_kept", s.chunksKept},
+      {"chunks_total", s.chunksTotal}, {"last_chunk_kept", s.lastChunkKept}, {"salvage_error", s.error}};
   return meshOf(std::move(s.surface), s.bytesKept, salvaged);
 }
 

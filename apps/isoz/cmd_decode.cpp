@@ -151,8 +151,9 @@ int runDecode(const DecodeArgs& a) {
     if (r.salvaged)
       std::cerr << "isoz: warning: " << r.error << "\n"
                 << "isoz: warning: salvaged the first " << withCommas(r.bytesKept) << " of " << withCommas(used)
-                << " bytes (" << r.chunksKept << " of " << r.chunksTotal << " chunks whole); dropped "
-                << withCommas(used - r.bytesKept) << " bytes\n";
+                << " bytes (" << r.chunksKept << " of " << r.chunksTotal << " chunks whole"
+                << (r.lastChunkKept.empty() ? std::string() : ", the last whole one: " + r.lastChunkKept)
+                << "); dropped " << withCommas(used - r.bytesKept) << " bytes\n";
     used = r.bytesKept;
     s = std::move(r.surface);
   } else if (!opt.allowPrefix && !opt.region) {
@@ -283,7 +284,8 @@ void addDecodeCommand(CommandRegistry& registry) {
       ->capture_default_str();
   c->add_flag("--salvage", a->salvage,
               "If the file is corrupt or cut short, decode its longest intact prefix (watertight, like any "
-              "prefix) and say on stderr what was dropped, instead of failing");
+              "prefix) and say on stderr what was kept (the bytes, and the last whole chunk by name: 'octree level 5', "
+              "'geometry normals') and what was dropped, instead of failing");
   c->add_flag("--check", a->check,
               "Verify the mesh: OpenMesh accepts every face; print components, genus, watertight and manifold");
   c->add_option("--half-width", a->levelSet.halfWidth,

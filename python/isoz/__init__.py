@@ -215,7 +215,9 @@ def decode(data, max_bytes=None, level=None, max_vertices=None, salvage=False):
     default 2**26; info["geometry_vertices"] counts them).
     salvage: a damaged stream gives the mesh of its longest intact prefix
     (`--salvage`); info then has salvaged, bytes_kept, chunks_kept,
-    chunks_total and salvage_error (why the whole stream did not decode).
+    chunks_total, last_chunk_kept (the last whole chunk kept, by its layout
+    name: "octree level 4", "geometry normals"; "" when none is whole) and
+    salvage_error (why the whole stream did not decode).
 
     Mesh: vertices (N, 3) float64 world space; faces (F, K) int32, one polygon
     per row (quads; -1 pads triangles of prefixes and K > 4 only where a doubled

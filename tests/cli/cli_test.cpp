@@ -16,6 +16,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "isoz/core/format/stream_format.h"
 #include "support/analytic_sphere.h"
 #include "support/run_cli.h"
 
@@ -271,6 +272,14 @@ TEST_CASE("decode of an untrusted file: --max-vertices and --salvage", "[cli][ho
   REQUIRE(salvaged.status == 0);
   CHECK(salvaged.out.find("isoz: warning: salvaged the first") != std::string::npos);
   CHECK(salvaged.out.find("dropped") != std::string::npos);
+  // Which chunk was the last kept, by its layout name, and the bytes kept: the
+  // bad byte is in the tangents, so everything up to them.
+  const isoz::ChunkLayout layout = isoz::chunkLayout(reinterpret_cast<const std::uint8_t*>(bytes.data()), bytes.size());
+  REQUIRE(layout.chunkCount >= 2);
+  std::string tangentsFrom = std::to_string(layout.chunkEnds[layout.chunkCount - 2]);
+  for (std::size_t i = tangentsFrom.size(); i > 3; i -= 3) tangentsFrom.insert(i - 3, ",");  // as the CLI writes it
+  CHECK(salvaged.out.find("salvaged the first " + tangentsFrom + " of ") != std::string::npos);
+  CHECK(salvaged.out.find(" chunks whole, the last whole one: geometry normals); dropped") != std::string::npos);
   CHECK(decodeSaysWatertightManifold(salvaged.out));
   requireWatertightManifoldFile(mesh);
 }

@@ -174,6 +174,9 @@ def test_untrusted_streams_max_vertices_and_salvage(tmp_path, stream):
     info = salvaged.info
     assert info["salvaged"] and "CRC mismatch" in info["salvage_error"]
     assert 0 < info["bytes_kept"] < len(stream) and info["chunks_kept"] < info["chunks_total"]
+    # The tangents (the last chunk) are dropped: the normals are the last chunk kept.
+    assert info["last_chunk_kept"] == "geometry normals"
+    assert info["chunks_kept"] == info["chunks_total"] - 1
     check_same_mesh(salvaged, cli_mesh(tmp_path, bytes(bad), "--salvage"))
     prefix = isoz.decode(stream, max_bytes=info["bytes_kept"])
     assert np.array_equal(salvaged.vertices, prefix.vertices)
