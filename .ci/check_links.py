@@ -5,7 +5,7 @@ Checks every [text](target) outside code blocks: the file or folder must
 exist, and a #fragment into a Markdown file must name one of its headings
 (GitHub's anchors: lower case, punctuation dropped, spaces as hyphens, -1,
 -2 ... for repeats). Links with a scheme (https:, mailto:) are not fetched.
-Not run by CI (a docs check for whoever edits the docs); about 0.1 s.
+.ci/run runs it after the format check; about 0.3 s of CPU (21 files).
 
 Usage: .ci/check_links.py [FILE.md ...]   (default: every tracked *.md; exit 1 on a broken link)
 """
