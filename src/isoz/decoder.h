@@ -30,6 +30,9 @@ struct DecodedSurface {
 // where several sheets meet in one coarse cell are split (vertex_split.h), so
 // every decode is a 2-manifold. Throws FormatError like decodeStream.
 DecodedSurface decodeSurface(const std::uint8_t* data, std::size_t size, const DecodeOptions& options = {});
+// decodeSurface's second half, for a caller that has decoded already
+// (StreamDecoder): the surface of `decoded`, which it takes over.
+DecodedSurface surfaceOf(Decoded&& decoded);
 
 // decodeSurface for a whole stream (std::invalid_argument for a prefix or a
 // region), meshed brick by brick: every brick is decoded, meshed and dropped

@@ -13,8 +13,18 @@
 // is no surface yet: current() returns an empty one (no vertex, no face).
 //
 // Cost: a rebuild decodes the received prefix from its start (a fraction of a
-// second for a 257^3 model), so call current() when a picture is wanted, not
-// after every byte. Meshing is skipped where it can be: when the new bytes
+// second for a 257^3 model) and meshes it whole, so a caller that asks for a
+// picture after every append of p bytes pays O(n^2 / p) for n bytes: the
+// bonsai scan (140 kB) fed in 16 pieces costs 4.5 times the CPU of one
+// current() of the whole stream, in 64 pieces 15 times
+// (benchmarks/stream_feed.py). Call current() when a picture is wanted, at a
+// bounded rate (the web viewer's worker: every 100 ms, at most a third of the
+// time), not after every byte; the total is then a few whole decodes.
+// It does not resume: the decode could keep its traversal and range decoders
+// between calls (the decisions before the first that read past the received
+// bytes cannot change), but the traversal cannot suspend inside a level's
+// passes, and every picture still remeshes the whole surface, which a resumed
+// decode would not save. Meshing is skipped where it can be: when the new bytes
 // decided no new octree cell, the Dual Contouring connectivity is kept and
 // only the vertices move (the geometry phase: residuals arriving), and when
 // they decided nothing at all (they ended inside one range-coder symbol) the
@@ -59,7 +69,7 @@ class StreamDecoder {
 
   // How often current() decoded the prefix, ran Dual Contouring, and only
   // moved the vertices of the previous mesh.
-  std::size_t decodes() const { return decodes_; }  // remeshing decodes twice: see stream_decoder.cpp
+  std::size_t decodes() const { return decodes_; }  // one a rebuild
   std::size_t meshings() const { return meshings_; }
   std::size_t repositionings() const { return repositionings_; }
 

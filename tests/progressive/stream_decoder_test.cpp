@@ -41,8 +41,8 @@ TEST_CASE("a byte at a time, the stream decoder matches decodeSurface at every p
     CHECK(dec.complete() == (k == bytes.size()));
   }
   // Work was saved: not every byte needed Dual Contouring.
-  // One decode per rebuild, and a second one for each remeshing.
-  CHECK(dec.decodes() == bytes.size() - headerBytes + 1 + dec.meshings());
+  // One decode per rebuild, also when it remeshes.
+  CHECK(dec.decodes() == bytes.size() - headerBytes + 1);
   CHECK(dec.meshings() < dec.decodes());
   CHECK(dec.repositionings() > 0);
 }

@@ -60,9 +60,8 @@ const DecodedSurface& StreamDecoder::current() {
     latticeToWorld(surface_.mesh, surface_.decoded.header);  // maps positions only
     ++repositionings_;
   } else {
-    // Meshing everything: decodeSurface (decoder.h) is the one definition of
-    // a prefix's surface, so it runs here as it is, decoding once more (a
-    // fraction of the cost of meshing). An incremental version would remesh
+    // Meshing everything: decodeSurface's meshing half (surfaceOf, decoder.h,
+    // the one definition of a prefix's surface) on this decode. An incremental version would remesh
     // only around the cells decided since the last call: Dual Contouring makes
     // one quad per minimal sign-changing edge, so a cell that turned from
     // Pending to Refined (or whose children's signs arrived) changes only the
@@ -72,8 +71,7 @@ const DecodedSurface& StreamDecoder::current() {
     // of each level, plus the Pending cells that got decided), collect the
     // touched cells with their face neighbours, and patch surface_.lattice
     // and the vertex splitting around them.
-    surface_ = decodeSurface(bytes_.data(), bytes_.size(), options_);
-    ++decodes_;
+    surface_ = surfaceOf(std::move(d));
     ++meshings_;
   }
   progress_ = p;

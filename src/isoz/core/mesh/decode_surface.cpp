@@ -17,8 +17,12 @@ void applyVertexPositions(DualContourMesh& mesh, const std::vector<Vec3>& positi
 }
 
 DecodedSurface decodeSurface(const std::uint8_t* data, std::size_t size, const DecodeOptions& options) {
+  return surfaceOf(decodeStream(data, size, options));
+}
+
+DecodedSurface surfaceOf(Decoded&& decoded) {
   DecodedSurface s;
-  s.decoded = decodeStream(data, size, options);
+  s.decoded = std::move(decoded);
   s.lattice = dualContour(s.decoded.octree, DualContourOptions{}, &s.meshing);
   if (s.decoded.hasGeometry) applyVertexPositions(s.lattice, s.decoded.vertexPositions);
   s.mesh = s.lattice.mesh;
