@@ -108,7 +108,7 @@ int runBatch(const std::vector<std::string>& inputs, const BatchCommand& c) {
                                 {"bytes_in", bytesIn}, {"bytes_out", bytesOut}, {"seconds", seconds}}
                      .dump(2)
               << "\n";
-  } else {
+  } else if (!c.quiet) {  // -q: the failures were said one by one, on stderr
     std::cout << c.verb << " " << done << " of " << inputs.size() << " files: " << withCommas(bytesIn) << " B -> "
               << withCommas(bytesOut) << " B (ratio " << (bytesOut ? fixed(double(bytesIn) / double(bytesOut), 2) : "-")
               << " : 1), " << secondsText(seconds);

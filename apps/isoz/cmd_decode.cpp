@@ -301,7 +301,7 @@ void addDecodeCommand(CommandRegistry& registry) {
   c->add_flag("--no-compress", a->noCompress,
               "A .vdb output: write the grid uncompressed (default: OpenVDB's own compression, Blosc when the "
               "library has it, else zip; `isoz --version` names the OpenVDB)");
-  c->add_flag("-q,--quiet", a->quiet, "Print nothing");
+  c->add_flag("-q,--quiet", a->quiet, "Print nothing but warnings and errors: no progress lines, no summary");
 }
 
 }  // namespace isoz::cli

@@ -150,6 +150,7 @@ int runEncode(const EncodeArgs& a) {
     if (!f) throw UsageError("cannot write " + output);
   }
   if (a.batch) return 0;
+  if (a.quiet && !a.json) return 0;  // -q: no summary either (as zstd -q); --json, asked for, still prints
 
   const Domain& d = out.header.domain;
   const char* placement = out.placement ? placementName(*out.placement) : "none";
@@ -344,7 +345,8 @@ void addEncodeCommand(CommandRegistry& registry) {
                 "side)")
       ->capture_default_str();
   c->add_flag("--json", a->json, "Print the summary as one JSON object");
-  c->add_flag("-q,--quiet", a->quiet, "No progress lines on stderr");
+  c->add_flag("-q,--quiet", a->quiet,
+              "Print nothing but warnings and errors: no progress lines, no summary (--json still prints its object)");
 }
 
 }  // namespace isoz::cli

@@ -260,7 +260,7 @@ void addRdCommand(CommandRegistry& registry) {
               "Do not sample every mesh vertex (Metro does by default: the Hausdorff distance is often at a vertex, "
               "e.g. a spike of the original mesh). Faster on big meshes; RMS is unchanged in expectation");
   c->add_option("--title", a->title, "Model name in the plot's title (default: the grid name or the file name)");
-  c->add_flag("-q,--quiet", a->quiet, "Print nothing");
+  c->add_flag("-q,--quiet", a->quiet, "Print nothing but warnings and errors: no progress lines, no summary");
 }
 
 }  // namespace isoz::cli

@@ -224,7 +224,7 @@ void addRenderCommand(CommandRegistry& registry) {
                 "Metro samples per direction for each label (plus every vertex). Default 30000")
       ->check(CLI::Range(std::size_t(100), std::size_t(100000000)));
   c->add_option("--title", a->title, "Title above the pictures (default: the grid name or the file name)");
-  c->add_flag("-q,--quiet", a->quiet, "Print nothing");
+  c->add_flag("-q,--quiet", a->quiet, "Print nothing but warnings and errors: no progress lines, no summary");
 }
 
 }  // namespace isoz::cli

@@ -104,6 +104,7 @@ int encodeSequence(const EncodeArgs& a) {
               << "\n";
     return 0;
   }
+  if (a.quiet) return 0;  // -q: no summary either (as zstd -q); --json, asked for, still prints
   std::cout << "frames          " << rows.size() << " (" << keys << " key, " << rows.size() - keys
             << " inter; a key frame every " << a.keyInterval << ")\n"
             << "vertices        " << withCommas(vertices) << " over all frames\n"

@@ -7,12 +7,14 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <limits>
 #include <regex>
 #include <set>
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -67,7 +69,7 @@ void requireOneErrorLine(const Run& r) {
 
 TEST_CASE("encode, info and decode a shipped volume from the command line", "[cli]") {
   const std::string file = tmp("head.isoz"), mesh = tmp("head.ply");
-  Run enc = run("encode " + data("volumes/head_mr_vtk_48x62x42_uint8.raw.gz") + " --iso 60 -q -o " + file);
+  Run enc = run("encode " + data("volumes/head_mr_vtk_48x62x42_uint8.raw.gz") + " --iso 60 -o " + file);
   CAPTURE(enc.out);
   REQUIRE(enc.status == 0);
   CHECK(enc.out.find("b/v") != std::string::npos);
@@ -634,4 +636,49 @@ TEST_CASE(
   CHECK(fileBytes(tmp("threads1.ply")) == fileBytes(tmp("threads2.ply")));
   requireWatertightManifoldFile(tmp("threads1.ply"));
   for (const std::string& f : {one, two, tmp("threads1.ply"), tmp("threads2.ply")}) std::remove(f.c_str());
+}
+
+// -q as zstd -q: nothing on success but warnings (what was dropped must still
+// be said) and errors, in every command that has it; --json, asked for, still prints.
+TEST_CASE("quiet (-q) prints nothing but warnings and errors, in every command", "[cli][quiet]") {
+  const std::string vol = data("volumes/head_mr_vtk_48x62x42_uint8.raw.gz");
+  const std::string stream = tmp("quiet.isoz"), mesh = tmp("quiet.ply"), seq = tmp("quiet.isozs");
+  REQUIRE(run("encode " + vol + " --iso 60 -q -o " + stream).status == 0);
+  REQUIRE(run("decode " + stream + " -q -o " + mesh).status == 0);
+  const std::string copy = tmp("quiet_copy_48x62x42_uint8.raw.gz");  // a batch needs two names
+  std::filesystem::copy_file(vol, copy, std::filesystem::copy_options::overwrite_existing);
+  const std::vector<std::string> commands = {
+      "encode " + vol + " --iso 60 -o " + tmp("quiet2.isoz"),
+      "encode --sequence " + vol + " " + vol + " --iso 60 -o " + seq,
+      "encode " + vol + " " + copy + " --iso 60 -o " + tmp("quiet_batch/"),
+      "decode " + stream + " -o " + tmp("quiet2.ply"),
+      "decode " + stream + " --bytes 2000 -o " + tmp("quiet3.ply"),
+      "decode " + seq + " --frame 1 -o " + tmp("quiet4.ply"),
+      "decode " + seq + " --all -o " + tmp("quiet_frames/"),
+      "decode " + stream + " " + tmp("quiet2.isoz") + " -o " + tmp("quiet_decoded/"),
+      "rd " + stream + " --samples 100 --points 0 --no-vertex-samples -j 1 --csv " + tmp("quiet.csv"),
+      "render " + stream + " --bytes L4,end -o " + tmp("quiet.png"),
+  };
+  for (const std::string& c : commands) {
+    CAPTURE(c);
+    const Run loud = run(c);
+    REQUIRE(loud.status == 0);
+    CHECK_FALSE(loud.out.empty());  // so that the quiet run below is a test
+    const Run quiet = run(c + " -q");
+    CHECK(quiet.status == 0);
+    CHECK(quiet.out == "");
+  }
+  // --json is what was asked for: -q leaves it.
+  const Run json = run("encode " + vol + " --iso 60 --json -q -o " + tmp("quiet2.isoz"));
+  REQUIRE(json.status == 0);
+  CHECK(nlohmann::json::parse(json.out)["bytes_total"].get<long>() > 0);
+  // A warning stays: a salvaged decode says what it dropped under -q too.
+  std::ifstream in(stream, std::ios::binary);
+  std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  bytes[bytes.size() - 3] = char(bytes[bytes.size() - 3] ^ 0x40);
+  std::ofstream(tmp("quiet_bad.isoz"), std::ios::binary) << bytes;
+  const Run salvaged = run("decode " + tmp("quiet_bad.isoz") + " --salvage -q -o " + tmp("quiet5.ply"));
+  CHECK(salvaged.status == 0);
+  CHECK(salvaged.out.find("isoz: warning: salvaged the first") != std::string::npos);
+  CHECK(salvaged.out.find("decoded ") == std::string::npos);  // no summary
 }
