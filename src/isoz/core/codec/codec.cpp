@@ -44,7 +44,8 @@ void EncodeOptions::validate(const Given& given) const {
   if (brickLevel < -1 || brickLevel >= kMaxLevels)
     fail(std::string(n.brickLevel) + " must be -1 (chosen from the surface) or 0.." + std::to_string(kMaxLevels - 1) +
          " (got " + std::to_string(brickLevel) + ")");
-  if (brickSurfaceCells == 0) fail("brickSurfaceCells must be positive");
+  // The target of the brick-level rule: only used, so only checked, when the rule chooses.
+  if (brickLevel == -1 && brickSurfaceCells == 0) fail("brickSurfaceCells must be positive");
   if (threads < 0) fail(std::string(n.threads) + " must be >= 0 (0: all cores; got " + std::to_string(threads) + ")");
 }
 
