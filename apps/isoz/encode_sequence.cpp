@@ -34,6 +34,7 @@ int encodeSequence(const EncodeArgs& a) {
     std::string coding;  // the candidate chosen (frame_candidates.h)
     std::size_t bytes = 0, octreeBytes = 0, geometryBytes = 0, motionBytes = 0, vertices = 0;
     double seconds = 0;
+    std::vector<SequenceCandidateStats> candidates;  // what the encoder weighed
   };
   std::vector<FrameRow> rows;
   Stopwatch total;
@@ -65,6 +66,7 @@ int encodeSequence(const EncodeArgs& a) {
     row.motionBytes = s.motionBytes;
     row.bytes += s.motionBytes;
     row.octreeBytes = row.bytes - row.geometryBytes - row.motionBytes;
+    row.candidates = s.candidates;
     row.seconds = t.seconds();
     progress("frame " + std::to_string(f + 1) + "/" + std::to_string(inputs.size()) + " " +
              (s.key ? "key  " : "inter") + " " + bytesText(row.bytes) + ", " + withCommas(row.vertices) +
@@ -83,7 +85,17 @@ int encodeSequence(const EncodeArgs& a) {
   for (const FrameRow& r : rows) keys += r.key, vertices += r.vertices;
   if (a.json) {
     nlohmann::json frames = nlohmann::json::array();
-    for (const FrameRow& r : rows)
+    for (const FrameRow& r : rows) {
+      nlohmann::json candidates = nlohmann::json::array();
+      for (const SequenceCandidateStats& c : r.candidates) {
+        nlohmann::json j = {{"name", c.name}, {"bytes", c.bytes}, {"cost", c.cost}, {"refused", c.refused}};
+        if (c.distortion >= 0) {
+          j["distortion_vox2"] = c.distortion;
+          j["largest_offset_vox"] = c.largestOffset;
+          j["beyond_bound"] = c.beyondBound;
+        }
+        candidates.push_back(j);
+      }
       frames.push_back({{"input", r.input},
                         {"key", r.key},
                         {"coding", r.coding},
@@ -93,7 +105,9 @@ int encodeSequence(const EncodeArgs& a) {
                         {"motion_bytes", r.motionBytes},
                         {"vertices", r.vertices},
                         {"bits_per_vertex", 8.0 * double(r.bytes) / double(std::max<std::size_t>(r.vertices, 1))},
+                        {"candidates", candidates},
                         {"seconds", r.seconds}});
+    }
     std::cout << nlohmann::json{{"output", a.output},         {"bytes", bytes.size()},
                                 {"frames", frames},           {"key_interval", a.keyInterval},
                                 {"seconds", total.seconds()}, {"peak_memory_bytes", peakMemoryBytes()}}

@@ -30,12 +30,29 @@
 
 namespace isoz {
 
+// One way a frame could be coded, as the encoder weighed it.
+struct SequenceCandidateStats {
+  const char* name = "";
+  std::size_t bytes = 0;  // stream and motion
+  // Its decoded vertices' distance to the input along the input surface's
+  // normals (core/sequence/frame_cost.h): sum of squares (voxels^2), largest
+  // (voxels), how many beyond the bound; unknown (-1) without geometry.
+  double distortion = -1;
+  double largestOffset = -1;
+  std::size_t beyondBound = 0;
+  double cost = 0;       // bytes + lambda x distortion
+  bool refused = false;  // a vertex beyond the bound
+};
+
 struct SequenceFrameStats {
   bool key = true;
   // How the frame was coded (core/sequence/frame_candidates.h): "intra"
-  // (alone), "inter" (against the previous frame) or "inter-octree" (the
+  // (alone), "inter" (against the previous frame), "inter-tangent-bins"
+  // (against it, every vertex with its tangent bins: reference tangents
+  // would have misplaced vertices, or cost more) or "inter-octree" (the
   // octree against it, the geometry as a key frame's).
   const char* coding = "intra";
+  std::vector<SequenceCandidateStats> candidates;  // every one weighed, the chosen among them
   // An inter frame whose geometry is coded against the previous frame's
   // vertices (false: as a key frame's).
   bool geometryReference = false;

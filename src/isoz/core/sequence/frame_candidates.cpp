@@ -5,7 +5,8 @@
 
 namespace isoz {
 
-FrameCoding FrameTrials::code(const char* name, bool againstSigns, bool againstVertices, bool withGeometry) const {
+FrameCoding FrameTrials::code(const char* name, bool againstSigns, bool againstVertices, bool withGeometry,
+                              bool referenceTangents) const {
   FrameCoding c;
   c.name = name;
   c.key = !againstSigns;
@@ -13,10 +14,12 @@ FrameCoding FrameTrials::code(const char* name, bool againstSigns, bool againstV
   EncodeOptions o = frame_.options;
   o.inter.signs = againstSigns ? frame_.signs : nullptr;
   o.inter.vertices = againstVertices ? frame_.vertices : nullptr;
-  o.inter.referenceTangents = againstVertices && frame_.referenceTangents;
+  o.inter.referenceTangents = againstVertices && frame_.referenceTangents && referenceTangents;
   const std::vector<Vec3>* positions = withGeometry ? frame_.positions : nullptr;
+  const bool measure = positions && frame_.normals;
   c.stream = encodeStream(frame_.octree, frame_.header, o, &c.stats, positions,
-                          positions && frame_.wantDecoded ? &c.decoded : nullptr);
+                          positions && (frame_.wantDecoded || measure) ? &c.decoded : nullptr);
+  if (measure) c.distortion = measureDistortion(*frame_.normals, *positions, c.decoded, frame_.cost.bound);
   return c;
 }
 
@@ -30,6 +33,11 @@ const FrameCoding& FrameTrials::intra() {
   return *intra_;
 }
 
+const FrameCoding& FrameTrials::interTangentBins() {
+  if (!interTangentBins_) interTangentBins_ = code("inter-tangent-bins", true, true, true, false);
+  return *interTangentBins_;
+}
+
 const FrameCoding& FrameTrials::intraOctree() {
   if (!intraOctree_) intraOctree_ = code("intra", false, false, false);
   return *intraOctree_;
@@ -40,7 +48,7 @@ std::vector<Candidate> frameCandidates(const FrameTrials::Frame& frame, bool kee
   if (!frame.signs) {
     // A key frame: coded alone.
     list.push_back({"intra", [](FrameTrials& t) { return std::optional<std::size_t>(t.intra().stream.size()); },
-                    [](FrameTrials& t) { return t.takeIntra(); }});
+                    [](FrameTrials& t) { return t.takeIntra(); }, [](FrameTrials& t) { return t.intra().distortion; }});
     return list;
   }
   // The decoded positions may differ between the ways: the bins are the
@@ -60,12 +68,26 @@ std::vector<Candidate> frameCandidates(const FrameTrials::Frame& frame, bool kee
                                                                     t.inter().stats.geometryChunkBytes
                                                               : t.intra().stream.size());
                     },
-                    [](FrameTrials& t) { return t.takeIntra(); }});
+                    [](FrameTrials& t) { return t.takeIntra(); },
+                    // The trial's geometry is the inter one's (coded alike).
+                    [trial](FrameTrials& t) { return trial ? t.inter().distortion : t.intra().distortion; }});
   }
   list.push_back(
       {"inter",
        [](FrameTrials& t) { return std::optional<std::size_t>(t.inter().stream.size() + t.frame().motionBytes); },
-       [](FrameTrials& t) { return t.takeInter(); }});
+       [](FrameTrials& t) { return t.takeInter(); }, [](FrameTrials& t) { return t.inter().distortion; }});
+  if (whole && frame.referenceTangents) {
+    // Reference tangents can misplace vertices where the encoder's plane
+    // through a vertex's neighbours is poor (a thin sheet, a splash): the
+    // same frame with every tangent bin sent is the fallback the bound and
+    // the distortion choose.
+    list.push_back({"inter-tangent-bins",
+                    [](FrameTrials& t) {
+                      return std::optional<std::size_t>(t.interTangentBins().stream.size() + t.frame().motionBytes);
+                    },
+                    [](FrameTrials& t) { return t.takeInterTangentBins(); },
+                    [](FrameTrials& t) { return t.interTangentBins().distortion; }});
+  }
   if (keepCheaper && whole) {
     // The inter octree, the geometry as a key frame's. Its stream is the
     // inter one with the intra one's geometry chunks (the same octree,
@@ -76,20 +98,34 @@ std::vector<Candidate> frameCandidates(const FrameTrials::Frame& frame, bool kee
                       return std::optional<std::size_t>(t.inter().stream.size() - t.inter().stats.geometryChunkBytes +
                                                         t.intra().stats.geometryChunkBytes + t.frame().motionBytes);
                     },
-                    [](FrameTrials& t) { return t.code("inter-octree", true, false, true); }});
+                    [](FrameTrials& t) { return t.code("inter-octree", true, false, true); },
+                    // The key frame's geometry on the same octree: the intra coding's vertices.
+                    [](FrameTrials& t) { return t.intra().distortion; }});
   }
   return list;
 }
 
-FrameCoding chooseCoding(const std::vector<Candidate>& candidates, FrameTrials& trials) {
-  const Candidate* best = nullptr;
-  std::size_t bestBytes = 0;
+FrameCoding chooseCoding(const std::vector<Candidate>& candidates, FrameTrials& trials,
+                         std::vector<CandidateReport>* report) {
+  const FrameCost& cost = trials.frame().cost;
+  // The best kept candidate, and the best of all (taken when the bound refuses every one).
+  const Candidate *best = nullptr, *bestOfAll = nullptr;
+  double bestCost = 0, bestOfAllCost = 0;
   for (const Candidate& c : candidates) {
     const std::optional<std::size_t> bytes = c.bytes(trials);
-    if (bytes && (!best || *bytes < bestBytes)) best = &c, bestBytes = *bytes;
+    if (!bytes) continue;
+    CandidateReport r;
+    r.name = c.name;
+    r.bytes = *bytes;
+    if (c.distortion) r.distortion = c.distortion(trials);
+    r.cost = r.distortion ? cost.of(*bytes, *r.distortion) : double(*bytes);
+    r.refused = r.distortion && cost.refuses(*r.distortion);
+    if (!bestOfAll || r.cost < bestOfAllCost) bestOfAll = &c, bestOfAllCost = r.cost;
+    if (!r.refused && (!best || r.cost < bestCost)) best = &c, bestCost = r.cost;
+    if (report) report->push_back(r);
   }
-  if (!best) throw std::logic_error("no way to code the frame");
-  return best->code(trials);
+  if (!bestOfAll) throw std::logic_error("no way to code the frame");
+  return (best ? best : bestOfAll)->code(trials);
 }
 
 }  // namespace isoz

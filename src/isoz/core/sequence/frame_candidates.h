@@ -1,11 +1,14 @@
 // The ways SequenceEncoder::add may code a frame, and the choice among them.
 //
 // An inter frame is coded against the previous one and, unless the options
-// say always inter, also alone; the frame takes the candidate of fewest
-// bytes. Each candidate is a name, its size, and the function that gives its
-// coding: a candidate may derive its size from what the ones before it coded
-// (FrameTrials keeps every stream coded so far, each coded once) and code
-// itself only when it is chosen. To add a way of coding a frame, add a Candidate to the list
+// say always inter, also alone; the frame takes the candidate of least cost
+// (frame_cost.h: bytes plus lambda times the distortion of its decoded
+// vertices, where the frame gives the input's normals), and refuses one that
+// places a vertex beyond the cost's bound. Each candidate is a name, its size,
+// its distortion, and the function that gives its coding: a candidate may
+// derive its size from what the ones before it coded (FrameTrials keeps every
+// stream coded so far, each coded once) and code itself only when it is
+// chosen. To add a way of coding a frame, add a Candidate to the list
 // frameCandidates() makes; the ones before it win ties.
 #pragma once
 
@@ -20,17 +23,19 @@
 #include "isoz/codec.h"
 #include "isoz/core/reference/sign_reference.h"
 #include "isoz/core/reference/vertex_reference.h"
+#include "isoz/core/sequence/frame_cost.h"
 
 namespace isoz {
 
 // A frame as one candidate codes it.
 struct FrameCoding {
-  const char* name = "";             // the candidate's (SequenceFrameStats::coding)
-  bool key = true;                   // coded alone: a key frame
-  bool geometryReference = false;    // its geometry refers to the previous frame's vertices
-  std::vector<std::uint8_t> stream;  // the frame's stream
-  StreamStats stats;                 // ... its parts
-  std::vector<Vec3> decoded;         // its decoded vertex positions (when asked for)
+  const char* name = "";                 // the candidate's (SequenceFrameStats::coding)
+  bool key = true;                       // coded alone: a key frame
+  bool geometryReference = false;        // its geometry refers to the previous frame's vertices
+  std::vector<std::uint8_t> stream;      // the frame's stream
+  StreamStats stats;                     // ... its parts
+  std::vector<Vec3> decoded;             // its decoded vertex positions (when asked for)
+  std::optional<Distortion> distortion;  // of `decoded` against the input (when the frame has input normals)
 };
 
 // What every candidate codes, and the streams coded so far (each at most
@@ -47,6 +52,10 @@ class FrameTrials {
     const VertexReference* vertices = nullptr;  // its vertices, when the geometry may refer to them
     bool referenceTangents = false;             // with vertices: referenced vertices take their tangents (3.1)
     std::size_t motionBytes = 0;                // the block motion an inter frame sends
+    // With positions: the input surface's normals at them (inputNormals),
+    // for each coding's distortion; null: candidates compare bytes alone.
+    const std::vector<Vec3>* normals = nullptr;
+    FrameCost cost = {};
   };
   explicit FrameTrials(const Frame& frame) : frame_(frame) {}
   const Frame& frame() const { return frame_; }
@@ -58,15 +67,21 @@ class FrameTrials {
   // alone costs less its geometry, where that is coded alike both ways).
   const FrameCoding& intra();
   const FrameCoding& intraOctree();
+  // With referenceTangents: the frame against the previous one, every
+  // vertex with its tangent bins (3.0's inter geometry).
+  const FrameCoding& interTangentBins();
   // A coding, moved out (for the candidate chosen; coded first if need be).
   FrameCoding takeInter() { return inter(), std::move(*inter_); }
   FrameCoding takeIntra() { return intra(), std::move(*intra_); }
-  // Codes the frame as `name` says with these references (no memo).
-  FrameCoding code(const char* name, bool againstSigns, bool againstVertices, bool withGeometry) const;
+  FrameCoding takeInterTangentBins() { return interTangentBins(), std::move(*interTangentBins_); }
+  // Codes the frame as `name` says with these references (no memo);
+  // referenceTangents: as the frame says, when against its vertices.
+  FrameCoding code(const char* name, bool againstSigns, bool againstVertices, bool withGeometry,
+                   bool referenceTangents = true) const;
 
  private:
   Frame frame_;
-  std::optional<FrameCoding> inter_, intra_, intraOctree_;
+  std::optional<FrameCoding> inter_, intra_, intraOctree_, interTangentBins_;
 };
 
 struct Candidate {
@@ -76,15 +91,32 @@ struct Candidate {
   std::function<std::optional<std::size_t>(FrameTrials&)> bytes;
   // Its coding (may reuse a trial's stream).
   std::function<FrameCoding(FrameTrials&)> code;
+  // The distortion of its decoded vertices (may be a trial's), or none
+  // (unknown: the candidate is compared by its bytes and never refused).
+  std::function<std::optional<Distortion>(FrameTrials&)> distortion = {};
 };
 
 // The candidates for a frame, in order of preference on ties: a key frame
-// has one ("intra"); an inter frame "intra" (when keepCheaper), "inter" and
-// "inter-octree" (the inter octree with the geometry as a key frame's, when
-// keepCheaper and the geometry may refer to the previous vertices).
+// has one ("intra"); an inter frame "intra" (when keepCheaper), "inter",
+// "inter-tangent-bins" (with reference tangents: the inter frame without
+// them) and "inter-octree" (the inter octree with the geometry as a key
+// frame's, when keepCheaper and the geometry may refer to the previous
+// vertices).
 std::vector<Candidate> frameCandidates(const FrameTrials::Frame& frame, bool keepCheaper);
 
-// The first candidate of fewest bytes, coded; std::logic_error when none applies.
-FrameCoding chooseCoding(const std::vector<Candidate>& candidates, FrameTrials& trials);
+// What the choice saw of one candidate.
+struct CandidateReport {
+  const char* name = "";
+  std::size_t bytes = 0;
+  std::optional<Distortion> distortion;
+  double cost = 0;       // FrameCost::of
+  bool refused = false;  // a vertex beyond the bound
+};
+
+// The first candidate of least cost that the bound does not refuse (of least
+// cost among all when it refuses every one), coded; std::logic_error when
+// none applies. `report`, when given, receives every applicable candidate.
+FrameCoding chooseCoding(const std::vector<Candidate>& candidates, FrameTrials& trials,
+                         std::vector<CandidateReport>* report = nullptr);
 
 }  // namespace isoz

@@ -55,8 +55,15 @@ SequenceFrameStats SequenceEncoder::add(SignOctree octree, const StreamHeader& h
   frame.vertices = referToVertices ? &vertices : nullptr;
   frame.referenceTangents = referToVertices && sequence_.referenceTangents;
   frame.motionBytes = motionBytes.size();
+  // Each candidate's decoded vertices are weighed against the input surface
+  // (frame_cost.h): bytes plus lambda x distortion, and a bound.
+  std::vector<Vec3> normals;
+  if (geometry) normals = inputNormals(octree, *vertexPositions);
+  frame.normals = geometry ? &normals : nullptr;
+  frame.cost = FrameCost::forError(options_.normalError);
   FrameTrials trials(frame);
-  FrameCoding coded = chooseCoding(frameCandidates(frame, sequence_.keepCheaper), trials);
+  std::vector<CandidateReport> report;
+  FrameCoding coded = chooseCoding(frameCandidates(frame, sequence_.keepCheaper), trials, &report);
   if (coded.key) motionBytes.clear();
 
   SequenceFrameStats out;
@@ -65,6 +72,17 @@ SequenceFrameStats SequenceEncoder::add(SignOctree octree, const StreamHeader& h
   out.geometryReference = coded.geometryReference;
   out.motionBytes = motionBytes.size();
   out.stream = coded.stats;
+  for (const CandidateReport& r : report) {
+    SequenceCandidateStats c;
+    c.name = r.name;
+    c.bytes = r.bytes;
+    if (r.distortion)
+      c.distortion = r.distortion->squared, c.largestOffset = r.distortion->largest,
+      c.beyondBound = r.distortion->beyond;
+    c.cost = r.cost;
+    c.refused = r.refused;
+    out.candidates.push_back(c);
+  }
   writer_.add(out.key ? FrameKind::Key : FrameKind::Inter, motionBytes, coded.stream);
   if (decodedPositions) *decodedPositions = coded.decoded;
   previousPositions_ = std::move(coded.decoded);

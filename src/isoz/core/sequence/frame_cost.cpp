@@ -1,0 +1,66 @@
+#include "isoz/core/sequence/frame_cost.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "isoz/core/mesh/dual_contour.h"
+
+namespace isoz {
+
+std::vector<Vec3> inputNormals(const SignOctree& octree, const std::vector<Vec3>& positions) {
+  const std::size_t n = positions.size();
+  std::vector<Vec3> normal(n, Vec3{0, 0, 0});
+  DualContourMesh dc = dualContour(octree);
+  // The unit cells' sheets come first, in surfaceVertices' order; the face
+  // vertices after them keep their predicted positions.
+  if (dc.mesh.positions.size() < n) return normal;
+  for (std::size_t i = 0; i < n; ++i) dc.mesh.positions[i] = positions[i];
+  const PolygonMesh& m = dc.mesh;
+  for (std::size_t f = 0; f < m.faceCount(); ++f) {
+    const std::uint32_t* v = m.face(f);
+    const std::size_t k = m.faceSize(f);
+    Vec3 a{0, 0, 0};  // Newell: twice the polygon's area vector
+    for (std::size_t j = 0; j < k; ++j) {
+      const Vec3& p = m.positions[v[j]];
+      const Vec3& q = m.positions[v[(j + 1) % k]];
+      a[0] += (p[1] - q[1]) * (p[2] + q[2]);
+      a[1] += (p[2] - q[2]) * (p[0] + q[0]);
+      a[2] += (p[0] - q[0]) * (p[1] + q[1]);
+    }
+    for (std::size_t j = 0; j < k; ++j)
+      if (v[j] < n)
+        for (int c = 0; c < 3; ++c) normal[v[j]][c] += a[c];
+  }
+  for (Vec3& a : normal) {
+    const double l = std::sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]);
+    if (l > 0)
+      for (double& c : a) c /= l;
+  }
+  return normal;
+}
+
+Distortion measureDistortion(const std::vector<Vec3>& normals, const std::vector<Vec3>& input,
+                             const std::vector<Vec3>& decoded, double bound) {
+  Distortion d;
+  const std::size_t n = std::min({normals.size(), input.size(), decoded.size()});
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec3 e{decoded[i][0] - input[i][0], decoded[i][1] - input[i][1], decoded[i][2] - input[i][2]};
+    const Vec3& u = normals[i];
+    const bool none = u[0] == 0 && u[1] == 0 && u[2] == 0;
+    const double along =
+        none ? std::sqrt(e[0] * e[0] + e[1] * e[1] + e[2] * e[2]) : std::fabs(e[0] * u[0] + e[1] * u[1] + e[2] * u[2]);
+    d.squared += along * along;
+    d.largest = std::max(d.largest, along);
+    d.beyond += along > bound;
+  }
+  return d;
+}
+
+FrameCost FrameCost::forError(double normalError) {
+  FrameCost c;
+  if (normalError > 0) c.lambda = kLambdaTimesError2 / (normalError * normalError);
+  c.bound = std::max(kQuarterVoxel, 2 * normalError);
+  return c;
+}
+
+}  // namespace isoz

@@ -1,0 +1,59 @@
+// What a frame's candidate codings (frame_candidates.h) are compared by:
+// their bytes plus lambda times the distortion of their decoded vertices
+// against the input, and a bound that no decoded vertex may pass.
+//
+// The distortion is measured along the input surface's normal: a vertex
+// that slides along the surface (as a referenced vertex does when it takes
+// its reference's tangents) costs nothing, one that leaves it costs its
+// squared distance. The normal at a vertex is the input mesh's (Dual
+// Contouring of the frame's octree at the input positions: each sheet's
+// polygons join only that sheet's vertices, so a thin splash's two sheets
+// keep their own normals). Encoder only.
+#pragma once
+
+#include <cstddef>
+#include <limits>
+#include <vector>
+
+#include "isoz/core/octree/sign_octree.h"
+#include "isoz/core/util/vec3.h"
+
+namespace isoz {
+
+// The unit normal of the input surface at each vertex (surfaceVertices'
+// order): the area-weighted normals of the Dual Contouring polygons around
+// it, with the vertices at `positions`; {0, 0, 0} where it has none.
+std::vector<Vec3> inputNormals(const SignOctree& octree, const std::vector<Vec3>& positions);
+
+// A candidate's decoded vertices against the input vertices.
+struct Distortion {
+  double squared = 0;      // sum of the squared distances along the input normals, voxels^2
+  double largest = 0;      // the largest such distance, voxels
+  std::size_t beyond = 0;  // vertices farther than the bound
+};
+// Where a vertex has no normal, its whole distance counts.
+Distortion measureDistortion(const std::vector<Vec3>& normals, const std::vector<Vec3>& input,
+                             const std::vector<Vec3>& decoded, double bound);
+
+struct FrameCost {
+  // Bytes per voxel^2 of distortion: the slope of intra coding's rate
+  // against its distortion, which at --error e is kLambdaTimesError2 / e^2
+  // (measured by benchmarks/sequence_lambda.py; see
+  // docs/notes/2026-12-24-sequence-rd-choice.md). 0 (no --error): bytes alone.
+  double lambda = 0;
+  // The largest distance a decoded vertex may have from the input surface,
+  // voxels: a quarter voxel, or the normal bin's width where that is wider.
+  // A candidate that places any vertex farther is refused (intra coding
+  // never does: its nearest normal bin is within half a bin).
+  double bound = std::numeric_limits<double>::infinity();
+
+  static constexpr double kLambdaTimesError2 = 0.25;
+  static constexpr double kQuarterVoxel = 0.25;
+  // normalError: EncodeOptions::normalError (0: bins chosen by count).
+  static FrameCost forError(double normalError);
+
+  double of(std::size_t bytes, const Distortion& d) const { return double(bytes) + lambda * d.squared; }
+  bool refuses(const Distortion& d) const { return d.largest > bound; }
+};
+
+}  // namespace isoz
