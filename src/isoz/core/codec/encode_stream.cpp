@@ -218,6 +218,23 @@ class SplitEncode {
     return cut;
   }
 
+  // Brick b's share of the input normals (options.inter.inputNormals, in the
+  // whole octree's vertex order), or none.
+  std::vector<Vec3> normalsOf(std::size_t b) const {
+    std::vector<Vec3> out;
+    const std::vector<Vec3>* n = options_.inter.inputNormals;
+    if (!n || n->size() != brickFirst_[bricks()]) return out;
+    if (runs_)
+      return std::vector<Vec3>(n->begin() + std::ptrdiff_t(brickFirst_[b]),
+                               n->begin() + std::ptrdiff_t(brickFirst_[b + 1]));
+    std::size_t i = 0;
+    forEachVertexBrick(split_, [&](std::uint32_t c) {
+      if (c == b) out.push_back((*n)[i]);
+      ++i;
+    });
+    return out;
+  }
+
   // The top: levels 0..B-1 (a chunk each), then the leaf bits of level B
   // (the shared part of its chunk).
   void encodeTop() {
@@ -285,9 +302,10 @@ class SplitEncode {
       const GeometryResiduals residuals = geometryResiduals(split_.bricks[b], positionsOf(b, cut));
       std::vector<Vec3>().swap(cut);
       std::vector<Vec3>().swap(brickPositions_[b]);
+      GeometryReference reference = coding_.geometryReference(split_.bricks[b].domain());
+      if (reference.referenceTangents) reference.inputNormals = normalsOf(b);
       bricks_[b].geometry = encodeGeometry(split_.bricks[b], coding_.scheme(), params, residuals,
-                                           decodedPositions_ ? &bricks_[b].decoded : nullptr,
-                                           coding_.geometryReference(split_.bricks[b].domain()),
+                                           decodedPositions_ ? &bricks_[b].decoded : nullptr, reference,
                                            schedule_.threadsPerBrick(), {options_.rdoNormal, options_.rdoTangent});
     });
     releasePositions();

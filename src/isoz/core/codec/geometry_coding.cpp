@@ -153,7 +153,13 @@ void normalsAtReferenceTangents(const SignOctree& octree, const GeometryParams& 
         const double dx = p[0] - position[i][0], dy = p[1] - position[i][1], dz = p[2] - position[i][2];
         if (dx * dx + dy * dy + dz * dz <= 2.5 * 2.5) points[count++] = p;  // another sheet's vertex is no neighbour
       }
-    const Vec3 m = fittedPlaneNormal(points, count);
+    // The input surface's own normal where the encoder has it (the input
+    // mesh's: a face neighbour's first vertex may sit on another sheet of a
+    // thin splash, and tilt the fitted plane by tens of degrees).
+    const bool given =
+        i < reference.inputNormals.size() &&
+        (reference.inputNormals[i][0] != 0 || reference.inputNormals[i][1] != 0 || reference.inputNormals[i][2] != 0);
+    const Vec3 m = given ? reference.inputNormals[i] : fittedPlaneNormal(points, count);
     const LocalFrame& f = frames[i];
     double ml[3];
     for (int k = 0; k < 3; ++k) ml[k] = m[0] * f.axis[k][0] + m[1] * f.axis[k][1] + m[2] * f.axis[k][2];

@@ -51,6 +51,9 @@ struct GeometryReference {
   Vec3 offset{0, 0, 0};
   const MotionField* motion = nullptr;
   bool referenceTangents = false;
+  // Encoder only: the input surface's normals at the brick's vertices (its
+  // order), for the referenced vertices' normal bins; empty: fitted planes.
+  std::vector<Vec3> inputNormals;
 };
 // The reference of the brick `brick` of a stream over `whole`, the same rule
 // in both directions: the previous frame's vertices when the stream's

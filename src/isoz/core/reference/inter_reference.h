@@ -6,6 +6,10 @@
 // so encoder and decoder see the same contexts. Neither is owned.
 #pragma once
 
+#include <vector>
+
+#include "isoz/core/util/vec3.h"
+
 namespace isoz {
 
 class SignReference;    // sign_reference.h: the previous frame's signs, moved by its motion field
@@ -22,6 +26,11 @@ struct InterReference {
   // its tangent coordinates from it and codes only its normal bin (the
   // stream's reference-tangents bit, format 3.1).
   bool referenceTangents = false;
+  // Encoder only, with referenceTangents: the input surface's unit normal at
+  // each vertex (the whole octree's surfaceVertices order; frame_cost.h's
+  // inputNormals), the plane such a vertex's normal bin is placed on; null:
+  // a plane fitted to its face neighbours. The decoder reads the bins.
+  const std::vector<Vec3>* inputNormals = nullptr;
 
   bool inter() const { return signs != nullptr; }
 };

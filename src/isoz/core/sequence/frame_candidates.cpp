@@ -15,6 +15,7 @@ FrameCoding FrameTrials::code(const char* name, bool againstSigns, bool againstV
   o.inter.signs = againstSigns ? frame_.signs : nullptr;
   o.inter.vertices = againstVertices ? frame_.vertices : nullptr;
   o.inter.referenceTangents = againstVertices && frame_.referenceTangents && referenceTangents;
+  o.inter.inputNormals = o.inter.referenceTangents ? frame_.normals : nullptr;
   const std::vector<Vec3>* positions = withGeometry ? frame_.positions : nullptr;
   const bool measure = positions && frame_.normals;
   c.stream = encodeStream(frame_.octree, frame_.header, o, &c.stats, positions,
