@@ -1,4 +1,5 @@
 # isoz_sequence: .isozs time sequences (standard C++ only, synthetic frames).
 isoz_add_tests(isoz_sequence_tests isoz_sequence
   ${CMAKE_CURRENT_LIST_DIR}/sequence_test.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/frame_cost_test.cpp
 )
