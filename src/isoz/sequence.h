@@ -41,7 +41,7 @@ struct SequenceCandidateStats {
   double largestOffset = -1;
   std::size_t beyondBound = 0;
   double cost = 0;       // bytes + lambda x distortion
-  bool refused = false;  // a vertex beyond the bound
+  bool refused = false;  // a vertex beyond the bound (and beyond the best candidate's largest distance)
 };
 
 struct SequenceFrameStats {

@@ -1,5 +1,7 @@
 #include "isoz/core/sequence/frame_candidates.h"
 
+#include <algorithm>
+#include <limits>
 #include <stdexcept>
 #include <utility>
 
@@ -109,9 +111,8 @@ std::vector<Candidate> frameCandidates(const FrameTrials::Frame& frame, bool kee
 FrameCoding chooseCoding(const std::vector<Candidate>& candidates, FrameTrials& trials,
                          std::vector<CandidateReport>* report) {
   const FrameCost& cost = trials.frame().cost;
-  // The best kept candidate, and the best of all (taken when the bound refuses every one).
-  const Candidate *best = nullptr, *bestOfAll = nullptr;
-  double bestCost = 0, bestOfAllCost = 0;
+  std::vector<CandidateReport> seen;
+  std::vector<const Candidate*> which;
   for (const Candidate& c : candidates) {
     const std::optional<std::size_t> bytes = c.bytes(trials);
     if (!bytes) continue;
@@ -120,13 +121,26 @@ FrameCoding chooseCoding(const std::vector<Candidate>& candidates, FrameTrials& 
     r.bytes = *bytes;
     if (c.distortion) r.distortion = c.distortion(trials);
     r.cost = r.distortion ? cost.of(*bytes, *r.distortion) : double(*bytes);
-    r.refused = r.distortion && cost.refuses(*r.distortion);
-    if (!bestOfAll || r.cost < bestOfAllCost) bestOfAll = &c, bestOfAllCost = r.cost;
-    if (!r.refused && (!best || r.cost < bestCost)) best = &c, bestCost = r.cost;
-    if (report) report->push_back(r);
+    seen.push_back(r);
+    which.push_back(&c);
   }
-  if (!bestOfAll) throw std::logic_error("no way to code the frame");
-  return (best ? best : bestOfAll)->code(trials);
+  if (seen.empty()) throw std::logic_error("no way to code the frame");
+  // The bound, or the best any candidate does where none keeps it (the
+  // tangent bins' error, seen along a normal tilted against the sheet's
+  // frame, can pass a coarse bound): a candidate is refused for placing a
+  // vertex farther than the others must.
+  double best = std::numeric_limits<double>::infinity();
+  for (const CandidateReport& r : seen)
+    if (r.distortion) best = std::min(best, r.distortion->largest);
+  const double bound = std::max(cost.bound, best);
+  std::size_t chosen = seen.size();
+  for (std::size_t k = 0; k < seen.size(); ++k) {
+    CandidateReport& r = seen[k];
+    r.refused = r.distortion && r.distortion->largest > bound;
+    if (!r.refused && (chosen == seen.size() || r.cost < seen[chosen].cost)) chosen = k;
+  }
+  if (report) report->insert(report->end(), seen.begin(), seen.end());
+  return which[chosen]->code(trials);
 }
 
 }  // namespace isoz

@@ -110,12 +110,14 @@ struct CandidateReport {
   std::size_t bytes = 0;
   std::optional<Distortion> distortion;
   double cost = 0;       // FrameCost::of
-  bool refused = false;  // a vertex beyond the bound
+  bool refused = false;  // a vertex beyond the bound and beyond the best candidate's largest distance
 };
 
-// The first candidate of least cost that the bound does not refuse (of least
-// cost among all when it refuses every one), coded; std::logic_error when
-// none applies. `report`, when given, receives every applicable candidate.
+// The first candidate of least cost that is not refused, coded: refused is
+// one that places a vertex beyond the cost's bound and beyond the largest
+// distance of the candidate that places its vertices best (so one is always
+// kept); std::logic_error when none applies. `report`, when given, receives
+// every applicable candidate.
 FrameCoding chooseCoding(const std::vector<Candidate>& candidates, FrameTrials& trials,
                          std::vector<CandidateReport>* report = nullptr);
 

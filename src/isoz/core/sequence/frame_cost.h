@@ -43,8 +43,11 @@ struct FrameCost {
   double lambda = 0;
   // The largest distance a decoded vertex may have from the input surface,
   // voxels: a quarter voxel, or the normal bin's width where that is wider.
-  // A candidate that places any vertex farther is refused (intra coding
-  // never does: its nearest normal bin is within half a bin).
+  // A candidate that places any vertex farther is refused, unless no
+  // candidate keeps the bound (chooseCoding: then the best one's largest
+  // distance is the bound). Intra coding's normal bin is within half a bin,
+  // but its tangent bins' error counts where the input normal is tilted
+  // against the sheet's frame.
   double bound = std::numeric_limits<double>::infinity();
 
   static constexpr double kLambdaTimesError2 = 0.25;
@@ -53,7 +56,6 @@ struct FrameCost {
   static FrameCost forError(double normalError);
 
   double of(std::size_t bytes, const Distortion& d) const { return double(bytes) + lambda * d.squared; }
-  bool refuses(const Distortion& d) const { return d.largest > bound; }
 };
 
 }  // namespace isoz
