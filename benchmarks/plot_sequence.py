@@ -6,7 +6,8 @@
 One panel per sequence (benchmarks/sequence.sh writes the CSV): kB per frame
 coded alone (intra), inter with geometry coded as a key frame's
 (--no-geometry-reference), and inter with geometry against the previous
-frame's vertices (the default).
+frame's vertices (the default); a CSV without one of these columns
+(benchmarks/sequence_frames.py writes intra and inter only) plots the others.
 Standard library only.
 """
 import csv
@@ -20,6 +21,8 @@ for r in csv.DictReader(open(sys.argv[1])):
 W, H, PAD_L, PAD_B, PAD_T = 340, 240, 52, 36, 28
 series = [("intra_B", "#888888", "intra"), ("inter_plain_geometry_B", "#e08a2c", "inter, geometry as key"),
           ("inter_B", "#1f5fbf", "inter (default)")]
+first = next(iter(rows.values()))[0]
+series = [s for s in series if s[0] in first]
 out = ['<svg xmlns="http://www.w3.org/2000/svg" width="%d" height="%d" font-family="sans-serif" font-size="11">'
        % (W * len(rows), H + 24), '<rect width="100%" height="100%" fill="white"/>']
 for p, (name, frames) in enumerate(rows.items()):

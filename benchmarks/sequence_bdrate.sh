@@ -5,12 +5,18 @@
 # ratios. See sequence_bdrate.py for what is measured.
 #
 #   benchmarks/sequence_bdrate.sh [BUILD_DIR] [--frames=N] [--resolution=R] [--only=NAME] [--errors=E1,E2,...]
+#                                 [--seq=DIR]
 #
-# Sequences (made by isoz_make_sequence into BUILD_DIR/seq/ unless there):
+# The headline rows (the frames made once in a shared folder, e.g. /work/seqdata):
+#   benchmarks/sequence_bdrate.sh build --seq=/work/seqdata
+#
+# Sequences (made by isoz_make_sequence into DIR, default BUILD_DIR/seq/, unless
+# there; the scratch files always go to BUILD_DIR/seq/NAME.bdrate):
 # enright<R>_p60, _p240, _p600 (Enright's test at 60, 240 and 600 frames a
 # period, first N frames) and liquid<R> (frames 16..16+N-1, where the drops
 # meet the pool; only those are made, the same as the first frames of the
-# generator's 240). Default N = 16, R = 256, --errors=0.2,0.1,0.05,0.025,0.0125.
+# generator's 240). Default N = 16 (8 for Enright at 600 a period and the
+# liquid), R = 256, --errors=0.2,0.1,0.05,0.025,0.0125 (0.2-0.025 where N is 8).
 # Tables: benchmarks/out/sequence_bdrate.csv (every point) and
 # sequence_bdrate_summary.csv (one row a sequence), printed as markdown at the
 # end. About 10-20 minutes a sequence on 2 shared cores at 256^3, after its
@@ -20,8 +26,9 @@ set -euo pipefail
 here="$(cd "$(dirname "$0")" && pwd)"
 repo="$(dirname "$here")"
 build="$repo/build"
-frames=16
+frames=""
 res=256
+seq=
 only=""
 errors=""
 for a in "$@"; do
@@ -30,25 +37,33 @@ for a in "$@"; do
     --resolution=*) res="${a#--resolution=}" ;;
     --only=*) only="${a#--only=}" ;;
     --errors=*) errors="${a#--errors=}" ;;
+    --seq=*) seq="${a#--seq=}" ;;
     *) build="$a" ;;
   esac
 done
 make="$build/benchmarks/isoz_make_sequence"
-seq="$build/seq"
-mkdir -p "$seq"
+[ -n "$seq" ] || seq="$build/seq"
+mkdir -p "$seq" "$build/seq"
 for name in "enright${res}_p60" "enright${res}_p240" "enright${res}_p600" "liquid${res}"; do
   [ -n "$only" ] && [ "$only" != "$name" ] && continue
   dir="$seq/$name"
-  need=$frames start=0
+  n=$frames e=$errors
   case "$name" in
-    enright*) period="${name##*_p}" args=(enright --frames "$frames" --frames-per-period "$period") ;;
-    liquid*) start=16 need=$((16 + frames)) args=(liquid --frames "$need") ;;
+    enright*_p600 | liquid*) [ -n "$n" ] || { n=8; [ -n "$e" ] || e=0.2,0.1,0.05,0.025; } ;;
+  esac
+  [ -n "$n" ] || n=16
+  need=$n start=0
+  case "$name" in
+    enright*) period="${name##*_p}" args=(enright --frames "$n" --frames-per-period "$period") ;;
+    liquid*) start=16 need=$((16 + n)) args=(liquid --frames "$need") ;;
   esac
   if [ "$(ls "$dir"/frame_*.vdb 2>/dev/null | wc -l)" -lt "$need" ] || [ ! -f "$dir/motion.tsv" ]; then
     "$make" "${args[@]}" --resolution "$res" -o "$dir" --quiet
   fi
-  opts=(--frames "$frames" --start "$start" --build "$build")
-  [ -n "$errors" ] && opts+=(--errors "$errors")
+  label="$name"
+  [ "$start" -gt 0 ] && label="${name}_from$start"  # sequence_bdrate.py's default name
+  opts=(--frames "$n" --start "$start" --build "$build" --work "$build/seq/$label.bdrate")
+  [ -n "$e" ] && opts+=(--errors "$e")
   /usr/bin/python3 "$here/sequence_bdrate.py" "$dir" "${opts[@]}"
 done
 /usr/bin/python3 "$here/sequence_bdrate.py" --table
