@@ -160,7 +160,9 @@ def main():
             dec = decode_times(run([isoz, "decode", stream, "--all", "--threads", "1", "-o", dec_dir]))
             dist = []
             for k in range(1, n):
-                d = json.loads(run([isoz, "distance", os.path.join(dec_dir, "frame_%04d.ply" % k), refs[k], "--json"]))
+                # A zero-area face (reference tangents can make one) has no area to sample.
+                d = json.loads(run([isoz, "distance", os.path.join(dec_dir, "frame_%04d.ply" % k), refs[k], "--json",
+                                    "--drop-degenerate"]))
                 dist.append(d["symmetric"])
             m = lambda key: sum(x[key] for x in dist) / len(dist)  # noqa: E731
             row = dict(sequence=name, mode=mode, error=e, frames=n, bytes=sum(f["bytes"] for f in fr),
