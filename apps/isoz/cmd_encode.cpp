@@ -325,11 +325,13 @@ void addEncodeCommand(CommandRegistry& registry) {
               "--sequence: send no block motion (by default each inter frame sends, per block of about 16 voxels, "
               "the displacement that aligns the previous frame with it, and its signs and vertices are coded "
               "against the previous frame moved by it)");
-  c->add_flag(
-      "--always-inter", a->alwaysInter,
-      "--sequence: code every frame between key frames against the one before it, even where it is smaller "
-      "coded alone (by default isoz codes each inter frame both ways and keeps the smaller, or the inter octree "
-      "with its vertices coded as a key frame's where that is smaller still)");
+  c->add_flag("--always-inter", a->alwaysInter,
+              "--sequence: code every frame between key frames against the one before it, even where it is smaller "
+              "coded alone (by default isoz codes each inter frame both ways, and the inter octree with its vertices "
+              "coded as a key frame's, and keeps the one of least bytes + lambda x squared distance of its vertices to "
+              "the input along the surface normal, lambda = 0.25 / error^2 bytes per voxel^2; a way that puts a vertex "
+              "more than 0.25 voxel (or the normal bin's width) off the input surface is refused where another does "
+              "not; --json lists every way weighed)");
   c->add_flag("--no-geometry-reference", a->noGeometryReference,
               "--sequence: code an inter frame's vertex positions as a key frame's are, instead of in contexts that "
               "also see the previous frame's vertex in the same voxel");
@@ -337,7 +339,8 @@ void addEncodeCommand(CommandRegistry& registry) {
               "--sequence: code every inter-frame vertex's position along the surface (format 3.0 inter frames). "
               "By default a vertex whose voxel (moved by the motion) held a vertex of the previous decoded frame "
               "takes its position along the surface from that vertex and codes only its offset along the normal "
-              "(format 3.1: fewer bytes at the same distance to the input)");
+              "(format 3.1: fewer bytes at the same distance to the input). A frame where that would put a vertex "
+              "off the input surface (see --always-inter) sends every vertex's position along the surface instead");
   c->add_option("--motion-block", a->motionBlockLog2,
                 "--sequence, expert: motion blocks of 2^N voxels a side (-1: about 16, at most 33 blocks a side)")
       ->check(CLI::Range(-1, 20));
