@@ -45,8 +45,9 @@ for p, (name, frames) in enumerate(rows.items()):
     for key, colour, _ in series:
         pts = " ".join("%.1f,%.1f" % (px(i), py(float(f[key]) / 1000)) for i, f in enumerate(frames))
         out.append('<polyline fill="none" stroke="%s" stroke-width="1.5" points="%s"/>' % (colour, pts))
+step = min(230, (W * len(rows) - 20) // len(series))  # one narrow panel: the legend still fits
 for j, (_, colour, label) in enumerate(series):
-    x = 20 + j * 230
+    x = 20 + j * step
     out.append('<line x1="%d" y1="%d" x2="%d" y2="%d" stroke="%s" stroke-width="2"/>' % (x, H + 12, x + 20, H + 12, colour))
     out.append('<text x="%d" y="%d">%s</text>' % (x + 26, H + 16, label))
 out.append("</svg>")
