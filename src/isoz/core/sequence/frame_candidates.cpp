@@ -1,11 +1,14 @@
 #include "isoz/core/sequence/frame_candidates.h"
 
+#include <algorithm>
+#include <limits>
 #include <stdexcept>
 #include <utility>
 
 namespace isoz {
 
-FrameCoding FrameTrials::code(const char* name, bool againstSigns, bool againstVertices, bool withGeometry) const {
+FrameCoding FrameTrials::code(const char* name, bool againstSigns, bool againstVertices, bool withGeometry,
+                              bool referenceTangents) const {
   FrameCoding c;
   c.name = name;
   c.key = !againstSigns;
@@ -13,10 +16,13 @@ FrameCoding FrameTrials::code(const char* name, bool againstSigns, bool againstV
   EncodeOptions o = frame_.options;
   o.inter.signs = againstSigns ? frame_.signs : nullptr;
   o.inter.vertices = againstVertices ? frame_.vertices : nullptr;
-  o.inter.referenceTangents = againstVertices && frame_.referenceTangents;
+  o.inter.referenceTangents = againstVertices && frame_.referenceTangents && referenceTangents;
+  o.inter.inputNormals = o.inter.referenceTangents ? frame_.normals : nullptr;
   const std::vector<Vec3>* positions = withGeometry ? frame_.positions : nullptr;
+  const bool measure = positions && frame_.normals;
   c.stream = encodeStream(frame_.octree, frame_.header, o, &c.stats, positions,
-                          positions && frame_.wantDecoded ? &c.decoded : nullptr);
+                          positions && (frame_.wantDecoded || measure) ? &c.decoded : nullptr);
+  if (measure) c.distortion = measureDistortion(*frame_.normals, *positions, c.decoded, frame_.cost.bound);
   return c;
 }
 
@@ -30,6 +36,11 @@ const FrameCoding& FrameTrials::intra() {
   return *intra_;
 }
 
+const FrameCoding& FrameTrials::interTangentBins() {
+  if (!interTangentBins_) interTangentBins_ = code("inter-tangent-bins", true, true, true, false);
+  return *interTangentBins_;
+}
+
 const FrameCoding& FrameTrials::intraOctree() {
   if (!intraOctree_) intraOctree_ = code("intra", false, false, false);
   return *intraOctree_;
@@ -40,7 +51,7 @@ std::vector<Candidate> frameCandidates(const FrameTrials::Frame& frame, bool kee
   if (!frame.signs) {
     // A key frame: coded alone.
     list.push_back({"intra", [](FrameTrials& t) { return std::optional<std::size_t>(t.intra().stream.size()); },
-                    [](FrameTrials& t) { return t.takeIntra(); }});
+                    [](FrameTrials& t) { return t.takeIntra(); }, [](FrameTrials& t) { return t.intra().distortion; }});
     return list;
   }
   // The decoded positions may differ between the ways: the bins are the
@@ -60,12 +71,26 @@ std::vector<Candidate> frameCandidates(const FrameTrials::Frame& frame, bool kee
                                                                     t.inter().stats.geometryChunkBytes
                                                               : t.intra().stream.size());
                     },
-                    [](FrameTrials& t) { return t.takeIntra(); }});
+                    [](FrameTrials& t) { return t.takeIntra(); },
+                    // The trial's geometry is the inter one's (coded alike).
+                    [trial](FrameTrials& t) { return trial ? t.inter().distortion : t.intra().distortion; }});
   }
   list.push_back(
       {"inter",
        [](FrameTrials& t) { return std::optional<std::size_t>(t.inter().stream.size() + t.frame().motionBytes); },
-       [](FrameTrials& t) { return t.takeInter(); }});
+       [](FrameTrials& t) { return t.takeInter(); }, [](FrameTrials& t) { return t.inter().distortion; }});
+  if (whole && frame.referenceTangents) {
+    // Reference tangents can misplace vertices where the encoder's plane
+    // through a vertex's neighbours is poor (a thin sheet, a splash): the
+    // same frame with every tangent bin sent is the fallback the bound and
+    // the distortion choose.
+    list.push_back({"inter-tangent-bins",
+                    [](FrameTrials& t) {
+                      return std::optional<std::size_t>(t.interTangentBins().stream.size() + t.frame().motionBytes);
+                    },
+                    [](FrameTrials& t) { return t.takeInterTangentBins(); },
+                    [](FrameTrials& t) { return t.interTangentBins().distortion; }});
+  }
   if (keepCheaper && whole) {
     // The inter octree, the geometry as a key frame's. Its stream is the
     // inter one with the intra one's geometry chunks (the same octree,
@@ -76,20 +101,46 @@ std::vector<Candidate> frameCandidates(const FrameTrials::Frame& frame, bool kee
                       return std::optional<std::size_t>(t.inter().stream.size() - t.inter().stats.geometryChunkBytes +
                                                         t.intra().stats.geometryChunkBytes + t.frame().motionBytes);
                     },
-                    [](FrameTrials& t) { return t.code("inter-octree", true, false, true); }});
+                    [](FrameTrials& t) { return t.code("inter-octree", true, false, true); },
+                    // The key frame's geometry on the same octree: the intra coding's vertices.
+                    [](FrameTrials& t) { return t.intra().distortion; }});
   }
   return list;
 }
 
-FrameCoding chooseCoding(const std::vector<Candidate>& candidates, FrameTrials& trials) {
-  const Candidate* best = nullptr;
-  std::size_t bestBytes = 0;
+FrameCoding chooseCoding(const std::vector<Candidate>& candidates, FrameTrials& trials,
+                         std::vector<CandidateReport>* report) {
+  const FrameCost& cost = trials.frame().cost;
+  std::vector<CandidateReport> seen;
+  std::vector<const Candidate*> which;
   for (const Candidate& c : candidates) {
     const std::optional<std::size_t> bytes = c.bytes(trials);
-    if (bytes && (!best || *bytes < bestBytes)) best = &c, bestBytes = *bytes;
+    if (!bytes) continue;
+    CandidateReport r;
+    r.name = c.name;
+    r.bytes = *bytes;
+    if (c.distortion) r.distortion = c.distortion(trials);
+    r.cost = r.distortion ? cost.of(*bytes, *r.distortion) : double(*bytes);
+    seen.push_back(r);
+    which.push_back(&c);
   }
-  if (!best) throw std::logic_error("no way to code the frame");
-  return best->code(trials);
+  if (seen.empty()) throw std::logic_error("no way to code the frame");
+  // The bound, or the best any candidate does where none keeps it (the
+  // tangent bins' error, seen along a normal tilted against the sheet's
+  // frame, can pass a coarse bound): a candidate is refused for placing a
+  // vertex farther than the others must.
+  double best = std::numeric_limits<double>::infinity();
+  for (const CandidateReport& r : seen)
+    if (r.distortion) best = std::min(best, r.distortion->largest);
+  const double bound = std::max(cost.bound, best);
+  std::size_t chosen = seen.size();
+  for (std::size_t k = 0; k < seen.size(); ++k) {
+    CandidateReport& r = seen[k];
+    r.refused = r.distortion && r.distortion->largest > bound;
+    if (!r.refused && (chosen == seen.size() || r.cost < seen[chosen].cost)) chosen = k;
+  }
+  if (report) report->insert(report->end(), seen.begin(), seen.end());
+  return which[chosen]->code(trials);
 }
 
 }  // namespace isoz
