@@ -7,8 +7,8 @@
 #   benchmarks/sequence_bdrate.sh [BUILD_DIR] [--frames=N] [--resolution=R] [--only=NAME] [--errors=E1,E2,...]
 #                                 [--seq=DIR]
 #
-# The headline rows (the frames made once in a shared folder, e.g. /work/seqdata):
-#   benchmarks/sequence_bdrate.sh build --seq=/work/seqdata
+# The headline rows (the frames made once in a shared folder SEQ):
+#   benchmarks/sequence_bdrate.sh build --seq=SEQ
 #
 # Sequences (made by isoz_make_sequence into DIR, default BUILD_DIR/seq/, unless
 # there; the scratch files always go to BUILD_DIR/seq/NAME.bdrate):

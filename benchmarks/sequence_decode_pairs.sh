@@ -11,7 +11,7 @@
 #
 #   benchmarks/sequence_decode_pairs.sh BASE_BUILD [BUILD] [PAIRS] [SEQDATA]
 #
-# SEQDATA (default /work/seqdata) holds the frames isoz_make_sequence wrote:
+# SEQDATA (default build/seq, where sequence_bdrate.sh makes them) holds the frames isoz_make_sequence wrote:
 # enright256_p240 (all its frames) and liquid256 (frames 16-23). --error 0.025.
 # Streams and decoded meshes go to benchmarks/out/sequence_decode_pairs.
 set -euo pipefail
@@ -21,7 +21,7 @@ repo="$(dirname "$here")"
 base="$1/apps/isoz/isoz"
 this="${2:-$repo/build}/apps/isoz/isoz"
 pairs="${3:-6}"
-seqdata="${4:-/work/seqdata}"
+seqdata="${4:-$repo/build/seq}"
 for t in "$base" "$this"; do [ -x "$t" ] || { echo "sequence_decode_pairs.sh: $t not built" >&2; exit 2; }; done
 out="$here/out/sequence_decode_pairs"
 mkdir -p "$out"
