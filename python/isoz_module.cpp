@@ -373,9 +373,11 @@ Mesh decode(const py::buffer& data, const std::optional<long long>& maxBytes, co
   return meshOf(std::move(s.surface), s.bytesKept, salvaged);
 }
 
-// A whole decode's level set takes its voxels' signs from the octree (level_set_output.h).
+// A level set takes its voxels' signs from the octree when it is complete
+// (a whole decode, a prefix past the octree's levels), else from the mesh
+// (band_grid.h), as isoz decode does.
 std::optional<SparseBitGrid> insideOf(const DecodedSurface& s) {
-  if (!s.decoded.complete) return std::nullopt;
+  if (!s.decoded.octree.complete()) return std::nullopt;
   return insidePoints(s.decoded.octree);
 }
 

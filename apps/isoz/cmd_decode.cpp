@@ -8,6 +8,7 @@
 #include "command.h"
 #include "format_util.h"
 #include "isoz/core/format/stream_layout.h"
+#include "isoz/core/octree/point_signs.h"
 #include "isoz/decoder.h"
 #include "isoz/levelset/level_set_options.h"
 #include "isoz/mesh_io.h"
@@ -95,6 +96,17 @@ void printDecoded(const Decoded& d, std::size_t used, std::size_t total, bool re
   std::cout << "\n";
 }
 
+// How a .vdb output's band was made (mesh_level_set.cpp, band_grid.h).
+std::string levelSetLine(const LevelSetOptions& o, bool byOctree) {
+  std::string how;
+  if (o.halfWidth > kMaxLocalHalfWidth)
+    how = "OpenVDB meshToLevelSet of the whole mesh (wider than " + fixed(kMaxLocalHalfWidth, 0) + " voxels)";
+  else
+    how = byOctree ? "band of the whole mesh, signed by the octree"
+                   : "band of the whole mesh, signed by its pseudo-normals (the octree is not complete)";
+  return "level set       half width " + fixed(o.halfWidth, 1) + " voxels, " + how;
+}
+
 // A whole stream to a .vdb level set: decoded, meshed and scan-converted
 // brick by brick in the tools module, the mesh never held whole.
 int decodeWholeToVdb(const DecodeArgs& a, const std::vector<std::uint8_t>& bytes, const DecodeOptions& opt) {
@@ -104,7 +116,9 @@ int decodeWholeToVdb(const DecodeArgs& a, const std::vector<std::uint8_t>& bytes
   printDecoded(w.surface.decoded, bytes.size(), bytes.size(), false);
   std::cout << "mesh            " << withCommas(w.vertices) << " vertices, " << withCommas(w.faces) << " faces\n"
             << "level set       half width " << fixed(a.levelSet.halfWidth, 1) << " voxels, "
-            << (w.local ? "band brick by brick, signed by the octree" : "OpenVDB meshToLevelSet of the whole mesh")
+            << (w.local ? "band brick by brick, signed by the octree"
+                        : "OpenVDB meshToLevelSet of the whole mesh (wider than " + fixed(kMaxLocalHalfWidth, 0) +
+                              " voxels)")
             << ", compression " << w.compression << "\n"
             << "output          " << a.output << "\n"
             << "time            decode + mesh + band " << secondsText(w.decodeSeconds) << ", write "
@@ -167,6 +181,12 @@ int runDecode(const DecodeArgs& a) {
   } else {
     s = decodeSurface(bytes.data(), bytes.size(), opt);
   }
+  // A prefix past the octree's levels (or a salvaged stream) has its whole
+  // octree: its level set is signed by it, as a whole decode's. Within the
+  // levels, or for a --bbox region, the octree does not say on which side
+  // of a coarse cell's surface a voxel in it lies: the band is signed by the
+  // mesh (band_grid.h).
+  if (toVdb && !inside && s.decoded.octree.complete()) inside = insidePoints(s.decoded.octree);
   const double decodeSeconds = t.seconds();
   // The decoder's promise, checked with --check: OpenMesh accepts every
   // face, and the topology is what the signs say.
@@ -209,8 +229,9 @@ int runDecode(const DecodeArgs& a) {
               << " doubled edges split";
     if (s.splitVertices) std::cout << ", " << s.splitVertices << " vertices shared by several sheets split";
   }
-  std::cout << "\n"
-            << "output          " << a.output << "\n"
+  std::cout << "\n";
+  if (toVdb) std::cout << levelSetLine(a.levelSet, bool(inside)) << "\n";
+  std::cout << "output          " << a.output << "\n"
             << "time            decode + mesh " << secondsText(decodeSeconds) << ", write "
             << secondsText(writeSeconds);
   if (topo) std::cout << ", check " << secondsText(checkSeconds);
@@ -289,9 +310,11 @@ void addDecodeCommand(CommandRegistry& registry) {
   c->add_flag("--check", a->check,
               "Verify the mesh: OpenMesh accepts every face; print components, genus, watertight and manifold");
   c->add_option("--half-width", a->levelSet.halfWidth,
-                "A .vdb output: the narrow band's half width in voxels (up to 5 the band is computed brick by brick "
-                "as the mesh is decoded, signed by the octree; wider goes through OpenVDB's meshToLevelSet of the "
-                "whole mesh, slower)")
+                "A .vdb output: the narrow band's half width in voxels. Up to 7 the band is the exact distance to "
+                "the decoded mesh, computed where the mesh is made: brick by brick for a whole stream, signed by "
+                "the octree; from the mesh of a prefix (--bytes, --fraction, --level, --salvage) or a --bbox "
+                "region, signed by its angle-weighted pseudo-normals. Wider goes through OpenVDB's meshToLevelSet "
+                "of the whole mesh (slower, and more memory)")
       ->capture_default_str()
       ->check(CLI::Range(0.01, 100.0));
   c->add_option("--background", a->levelSet.background,

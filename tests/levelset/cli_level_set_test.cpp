@@ -66,12 +66,23 @@ TEST_CASE("decode -o x.vdb: half width, background and compression from the comm
   // Uncompressed, fewer voxels take more bytes.
   CHECK(std::filesystem::file_size(tmp("thin.vdb")) > std::filesystem::file_size(tmp("standard.vdb")));
 
-  // A --bbox decode takes the options too (OpenVDB's meshToLevelSet of its mesh).
+  // A --bbox decode takes the options too (the local band of its mesh; one brick here, so all of it and signed by the
+  // octree).
   const isoz::test::Run region =
       runIsoz("decode " + stream + " -o " + tmp("region.vdb") + " --bbox -10,-10,-10,10,10,10 --half-width 2");
   CAPTURE(region.out);
   REQUIRE(region.status == 0);
   CHECK(widestActive(*readGrid(tmp("region.vdb"))) < 2.0f);
+  // A prefix beyond the octree's levels is signed by the octree; within them, by the mesh.
+  const isoz::test::Run late = runIsoz("decode " + stream + " -o " + tmp("late.vdb") + " --fraction 0.7");
+  CAPTURE(late.out);
+  REQUIRE(late.status == 0);
+  CHECK(late.out.find("signed by the octree") != std::string::npos);
+  const isoz::test::Run early = runIsoz("decode " + stream + " -o " + tmp("early.vdb") + " --level 4");
+  CAPTURE(early.out);
+  REQUIRE(early.status == 0);
+  CHECK(early.out.find("signed by its pseudo-normals") != std::string::npos);
+  CHECK(readGrid(tmp("early.vdb"))->activeVoxelCount() > 1000);
 
   const isoz::test::Run bad = runIsoz("decode " + stream + " -o " + tmp("bad.vdb") + " --half-width -1");
   CHECK(bad.status != 0);

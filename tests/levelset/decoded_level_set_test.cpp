@@ -16,6 +16,7 @@
 #include "isoz/decoder.h"
 #include "isoz/levelset/level_set_output.h"
 #include "levelset/level_set_streams.h"
+#include "levelset/openvdb_level_set.h"
 #include "levelset/point_triangle_distance.h"
 
 using namespace isoz;
@@ -145,8 +146,7 @@ TEST_CASE("the band brick by brick is the whole mesh's band", "[levelset]") {
 
 TEST_CASE("the band brick by brick is OpenVDB's meshToLevelSet of the whole mesh", "[levelset]") {
   // What decode -o x.vdb wrote before the band was computed per brick:
-  // OpenVDB's scan conversion of the whole decoded mesh (levelSetGrid
-  // without inside points), signed by its flood fill.
+  // OpenVDB's scan conversion of the whole decoded mesh, signed by its flood fill.
   openvdb::initialize();
   const std::vector<std::uint8_t> bytes = test::encodeLevelSet(
       openvdb::tools::createLevelSetSphere<openvdb::FloatGrid>(27.9f, openvdb::Vec3f(-3.1f, 2.2f, 11.4f), 0.5f), 3);
@@ -154,7 +154,7 @@ TEST_CASE("the band brick by brick is OpenVDB's meshToLevelSet of the whole mesh
   REQUIRE(ours.local);
   REQUIRE(ours.surface.decoded.bricksDecoded > 1);
   const DecodedSurface s = decodeSurfaceByBricks(bytes.data(), bytes.size(), {});
-  const openvdb::FloatGrid::Ptr vdb = levelSetGrid(s.mesh, s.decoded.header);
+  const openvdb::FloatGrid::Ptr vdb = test::openvdbLevelSet(s.mesh, s.decoded.header);
   const double voxel = ours.grid->voxelSize()[0];
   auto acc = vdb->getConstAccessor();
   std::size_t active = 0, both = 0, off = 0;
@@ -288,13 +288,19 @@ TEST_CASE("the level set's half width and background are the user's", "[levelset
   CHECK(widest < 2.0f);
   CHECK(widest > 1.8f);
   CHECK(thin.grid->activeVoxelCount() < standard.grid->activeVoxelCount() * 3 / 4);
-  // Wider than the local search reaches: OpenVDB's meshToLevelSet of the whole mesh.
-  o.halfWidth = 6;
+  // Up to kMaxLocalHalfWidth (7) the band is local; wider, OpenVDB's meshToLevelSet of the whole mesh.
   o.background.reset();
-  const DecodedLevelSet wide = decodeLevelSet(bytes.data(), bytes.size(), {}, o);
-  CHECK_FALSE(wide.local);
-  CHECK(wide.grid->background() == Approx(6.0f));
-  CHECK(wide.grid->activeVoxelCount() > standard.grid->activeVoxelCount() * 3 / 2);
+  for (const float width : {6.5f, 7.5f}) {
+    o.halfWidth = width;
+    const DecodedLevelSet wide = decodeLevelSet(bytes.data(), bytes.size(), {}, o);
+    CHECK(wide.local == (width <= kMaxLocalHalfWidth));
+    CHECK(wide.grid->background() == Approx(width));
+    CHECK(wide.grid->activeVoxelCount() > standard.grid->activeVoxelCount() * 2);
+    float most = 0;
+    for (auto it = wide.grid->cbeginValueOn(); it; ++it) most = std::max(most, std::fabs(*it));
+    CHECK(most < width);
+    CHECK(most > width - 0.2f);
+  }
   o.halfWidth = -1;
   CHECK_THROWS_AS(decodeLevelSet(bytes.data(), bytes.size(), {}, o), std::invalid_argument);
 }

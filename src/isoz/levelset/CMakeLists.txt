@@ -3,6 +3,7 @@
 add_library(isoz_levelset STATIC
   narrow_band.cpp
   band_grid.cpp
+  split_triangles.cpp
   mesh_level_set.cpp
   vdb_transform.cpp
 )

@@ -4,8 +4,18 @@
 // band), merged into shared OpenVDB leaves by their minimum, and the piece
 // is dropped. The distance to a union of triangle sets is the least of the
 // distances to each, so the pieces may come in any order and from any
-// thread. finish() signs the band by the decoded octree's own inside set,
-// so the grid's inside voxels and tiles are exactly the stream's.
+// thread. A whole decode's band is signed by the decoded octree's own inside
+// set (Signs::Octree), so the grid's inside voxels and tiles are exactly the
+// stream's. A prefix's or a --bbox decode's octree does not say on which
+// side of its coarse cells' surface a voxel inside such a cell lies, so
+// their band is signed by the mesh itself (Signs::Mesh): each voxel by the
+// angle-weighted pseudo-normal of its nearest feature (narrow_band.h; exact
+// on a closed 2-manifold, which every decode is), the rest by OpenVDB's
+// signedFloodFill.
+// Triangles wider than the local search takes (a prefix's coarse cells)
+// are cut first (split_triangles.h). Distances are in index space, times
+// the voxel size along x: for voxels that are not cubes (a non-uniform
+// scale or a shear), what OpenVDB's meshToLevelSet computes too.
 #pragma once
 
 #include <array>
@@ -31,19 +41,25 @@ void indexTriangles(const PolygonMesh& worldMesh, const openvdb::math::Transform
 
 class BandGrid {
  public:
-  // Throws std::invalid_argument when the stream's transform is singular or
-  // not a uniform scale, or the half width is out of (0, kMaxLocalHalfWidth].
-  BandGrid(const StreamHeader& header, const LevelSetOptions& options);
+  enum class Signs {
+    Octree,  // finish(inside): a whole decode's inside lattice points
+    Mesh,    // finish(): the nearest feature's side, then signedFloodFill
+  };
+  // Throws std::invalid_argument when the stream's transform is singular,
+  // or the half width is out of (0, kMaxLocalHalfWidth].
+  BandGrid(const StreamHeader& header, const LevelSetOptions& options, Signs signs = Signs::Octree);
   ~BandGrid();
 
-  // Adds a piece's distances; thread safe. False (and nothing added) when a
-  // triangle is too wide for the local search (a coarse mesh).
-  bool add(const PolygonMesh& worldPiece);
+  // Adds a piece's distances; thread safe. Throws std::invalid_argument
+  // for a piece the search cannot take (coordinates beyond 2^22 voxels).
+  void add(const PolygonMesh& worldPiece);
 
   // The signed level set (class level set, named as the stream's grid or
   // "surface"); the band is given to the grid, so finish() is called once.
   // inside: the whole octree's inside lattice points (decodeSurfaceToSink).
   openvdb::FloatGrid::Ptr finish(const SparseBitGrid& inside);
+  // Signs::Mesh: signed by the band's own sides.
+  openvdb::FloatGrid::Ptr finish();
 
  private:
   using Leaf = openvdb::FloatTree::LeafNodeType;
@@ -53,8 +69,13 @@ class BandGrid {
   };
   static constexpr std::size_t kStripes = 64;
 
+  std::vector<std::unique_ptr<Leaf>> takeLeaves();
+  openvdb::FloatGrid::Ptr gridOf(std::vector<std::unique_ptr<Leaf>>& leaves) const;
+
   StreamHeader header_;
   openvdb::math::Transform::Ptr xform_;
+  Signs signs_;
+  bool mirrored_;  // the transform turns triangles over (negative determinant)
   float halfWidth_;
   float voxel_;       // world units
   float background_;  // world units

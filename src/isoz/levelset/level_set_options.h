@@ -13,9 +13,12 @@ struct LevelSetOptions {
   bool compress = true;              // OpenVDB's default file compression (Blosc when built with it, else zip)
 };
 
-// The widest half width the band of a whole decode is computed for brick by
-// brick (narrow_band.h: halfWidth + the widest triangle / 2 <= 8 voxels);
-// wider bands go through OpenVDB's meshToLevelSet of the whole mesh.
-constexpr float kMaxLocalHalfWidth = 5.0f;
+// The widest half width the band is computed for locally (band_grid.h):
+// narrow_band.h's blocks need halfWidth + the widest triangle / 2 <= 8
+// voxels, and a whole decode's triangles are under 2 voxels wide (a quad's
+// corners lie in the four cells around an edge), so up to 7 they go in as
+// they are; wider triangles are cut (split_triangles.h). Wider bands go
+// through OpenVDB's meshToLevelSet of the whole mesh.
+constexpr float kMaxLocalHalfWidth = 7.0f;
 
 }  // namespace isoz

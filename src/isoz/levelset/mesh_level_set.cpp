@@ -42,9 +42,8 @@ void nameLevelSet(openvdb::FloatGrid& grid, const StreamHeader& header) {
   grid.setName(header.gridName.empty() ? std::string("surface") : header.gridName);
 }
 
-bool bandIsLocal(const openvdb::math::Transform& xform, const LevelSetOptions& options) {
-  return xform.hasUniformScale() && options.halfWidth <= kMaxLocalHalfWidth;
-}
+// Every band is local up to kMaxLocalHalfWidth (band_grid.h), whatever the transform.
+bool bandIsLocal(const LevelSetOptions& options) { return options.halfWidth <= kMaxLocalHalfWidth; }
 
 void checkOptions(const LevelSetOptions& options) {
   if (!(options.halfWidth > 0) || !std::isfinite(options.halfWidth))
@@ -63,9 +62,11 @@ openvdb::FloatGrid::Ptr levelSetGrid(const PolygonMesh& worldMesh, const StreamH
   // on the input's voxels: same voxel size, origin and orientation.
   openvdb::math::Transform::Ptr xform = levelset::vdbTransform(header.transform);
   if (worldMesh.faceCount() == 0) throw std::invalid_argument("cannot write a level set of a mesh without faces");
-  if (insidePoints && bandIsLocal(*xform, options)) {
-    levelset::BandGrid band(header, options);
-    if (band.add(worldMesh)) return band.finish(*insidePoints);
+  if (bandIsLocal(options)) {
+    using Signs = levelset::BandGrid::Signs;
+    levelset::BandGrid band(header, options, insidePoints ? Signs::Octree : Signs::Mesh);
+    band.add(worldMesh);  // one piece: whole vertex rings, as the pseudo-normals need
+    return insidePoints ? band.finish(*insidePoints) : band.finish();
   }
   openvdb::FloatGrid::Ptr grid = meshToLevelSet(worldMesh, *xform, options.halfWidth, options.background);
   nameLevelSet(*grid, header);
@@ -79,28 +80,25 @@ DecodedLevelSet decodeLevelSet(const std::uint8_t* data, std::size_t size, const
   DecodedLevelSet out;
   const StreamHeader header = parseStreamHeader(data, size);
   const openvdb::math::Transform::Ptr xform = levelset::vdbTransform(header.transform);
-  if (bandIsLocal(*xform, options)) {
+  if (bandIsLocal(options)) {
     levelset::BandGrid band(header, options);
     std::atomic<std::size_t> faces{0};
-    std::atomic<bool> tooCoarse{false};
     SparseBitGrid inside;
     out.surface = decodeSurfaceToSink(
         data, size,
         [&](PolygonMesh&& piece) {
           faces += piece.faceCount();
-          if (!tooCoarse && !band.add(piece)) tooCoarse = true;
+          band.add(piece);
           piece = PolygonMesh();  // dropped as soon as its band is in
         },
         decodeOptions, &inside);
-    if (!tooCoarse) {
-      out.faces = faces;
-      out.vertices = out.surface.decoded.surfaceVertices + out.surface.meshing.faceVertices;
-      if (out.faces == 0) throw std::invalid_argument("cannot write a level set of a mesh without faces");
-      out.grid = band.finish(inside);
-      return out;
-    }
+    out.faces = faces;
+    out.vertices = out.surface.decoded.surfaceVertices + out.surface.meshing.faceVertices;
+    if (out.faces == 0) throw std::invalid_argument("cannot write a level set of a mesh without faces");
+    out.grid = band.finish(inside);
+    return out;
   }
-  // The whole mesh, scan-converted by OpenVDB.
+  // Wider than the local search: the whole mesh, scan-converted by OpenVDB.
   out.local = false;
   out.surface = decodeSurfaceByBricks(data, size, decodeOptions);
   out.vertices = out.surface.mesh.vertexCount();

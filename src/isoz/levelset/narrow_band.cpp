@@ -103,8 +103,8 @@ struct Triangle {
 class BandBuilder {
  public:
   BandBuilder(const std::vector<std::array<float, 3>>& points, const std::vector<std::array<std::uint32_t, 3>>& tris,
-              float halfWidth)
-      : points_(points), tris_(tris), halfWidth_(halfWidth) {}
+              float halfWidth, bool sides)
+      : points_(points), tris_(tris), halfWidth_(halfWidth), sides_(sides) {}
 
   // Checks the triangles and finds each one's centre block. False when a
   // triangle is too large or too far out for this method.
@@ -149,6 +149,10 @@ class BandBuilder {
         tbb::blocked_range<std::size_t>(0, dist_.size(), 1 << 16), [&](const tbb::blocked_range<std::size_t>& r) {
           std::fill(dist_.begin() + std::ptrdiff_t(r.begin()), dist_.begin() + std::ptrdiff_t(r.end()), kInf);
         });
+    if (sides_) {
+      behind_.resize(dist_.size());
+      std::fill(behind_.begin(), behind_.end(), std::uint8_t(0));
+    }
     scanPhases();
     NarrowBand out;
     out.blockOrigins.resize(n);
@@ -158,6 +162,7 @@ class BandBuilder {
       out.blockOrigins[b] = {std::int32_t(o[0]), std::int32_t(o[1]), std::int32_t(o[2])};
     }
     out.distance = std::move(dist_);
+    out.behind = std::move(behind_);
     return out;
   }
 
@@ -315,19 +320,26 @@ class BandBuilder {
 
   // Keeps d at the lattice point (x, y, z) when nearer than what it has and
   // than halfWidth; the point lies in block b or one of its neighbours.
+  // With sides, `behind` takes the side of the feature whose distance the point keeps.
   struct Writer {
     float* dist;
     const std::int32_t* neighbours;  // block b's 27
     std::int64_t bx, by, bz;         // block b's block coordinates
-    void keep(std::int64_t x, std::int64_t y, std::int64_t z, float d) const {
+    std::uint8_t* behind;            // null without sides
+    void keep(std::int64_t x, std::int64_t y, std::int64_t z, float d, bool back = false) const {
       const int jx = int((x >> 3) - bx) + 1, jy = int((y >> 3) - by) + 1, jz = int((z >> 3) - bz) + 1;
       if (unsigned(jx) > 2u || unsigned(jy) > 2u || unsigned(jz) > 2u)
         return;  // beyond the neighbours: cannot be within halfWidth
       const std::int32_t nb = neighbours[jx + 3 * jy + 9 * jz];
       if (nb < 0) return;
-      float& have =
-          dist[std::size_t(nb) * NarrowBand::kBlockPoints + std::size_t((x & 7) + 8 * (y & 7) + 64 * (z & 7))];
-      have = std::min(have, d);
+      const std::size_t at =
+          std::size_t(nb) * NarrowBand::kBlockPoints + std::size_t((x & 7) + 8 * (y & 7) + 64 * (z & 7));
+      float& have = dist[at];
+      if (!behind) {
+        have = std::min(have, d);
+      } else if (d < have) {
+        have = d, behind[at] = back;
+      }
     }
   };
 
@@ -365,7 +377,7 @@ class BandBuilder {
   // the wedges and cones are thin, so a band point is visited about once.
   void scanFrom(std::size_t b) {
     const std::array<std::int64_t, 3> bc = blockCoords(keys_[b]);
-    const Writer out{dist_.data(), &neighbours_[b * 27], bc[0], bc[1], bc[2]};
+    const Writer out{dist_.data(), &neighbours_[b * 27], bc[0], bc[1], bc[2], sides_ ? behind_.data() : nullptr};
     for (std::size_t i = bucketStart_[b]; i < bucketStart_[b + 1]; ++i) {
       const std::uint32_t t = std::uint32_t(i);
       scanFace(t, out);
@@ -394,8 +406,9 @@ class BandBuilder {
     const double origin[3] = {A.x, A.y, A.z};
     const float wf = halfWidth_;
     scanRegion(origin, h, 5, lo, hi, [&](std::int64_t x, std::int64_t y, std::int64_t z) {
-      const float d = float(std::sqrt(distanceSquared({double(x), double(y), double(z)}, A, B, C)));
-      if (d < wf) out.keep(x, y, z, d);
+      const V3 p{double(x), double(y), double(z)};
+      const float d = float(std::sqrt(distanceSquared(p, A, B, C)));
+      if (d < wf) out.keep(x, y, z, d, out.behind && dot(N, p - A) < 0);
     });
   }
 
@@ -416,11 +429,13 @@ class BandBuilder {
     V3 across[kMaxFaces];  // each triangle's direction away from it, across the edge
     int faces = 0;
     bool many = false;
+    V3 pseudoNormal{0, 0, 0};  // the sum of the edge's triangles' normals (NarrowBand::behind)
     for (std::uint32_t r = ringStart_[va]; r < ringStart_[va + 1]; ++r) {
       const std::uint32_t f = ring_[r];
       const std::array<std::uint32_t, 3>& fv = triVerts_[f];
       if (fv[0] != vb && fv[1] != vb && fv[2] != vb) continue;
       if (f < t) return;  // a lower triangle scans this edge
+      pseudoNormal = add(pseudoNormal, V3{tri_[f].n[0], tri_[f].n[1], tri_[f].n[2]});
       std::uint32_t third = kNone;
       for (std::uint32_t q : fv)
         if (q != va && q != vb) third = q;
@@ -472,7 +487,7 @@ class BandBuilder {
       const double along = std::min(std::max(dot(ap, u), 0.0), len);
       const V3 q = ap - u * along;
       const float d = float(std::sqrt(dot(q, q)));
-      if (d < wf) out.keep(x, y, z, d);
+      if (d < wf) out.keep(x, y, z, d, out.behind && dot(q, pseudoNormal) < 0);
     });
   }
 
@@ -547,18 +562,35 @@ class BandBuilder {
         clipBox(lo, hi, clipLo, clipHi);
       }
     }
+    const V3 pseudoNormal = out.behind ? vertexPseudoNormal(v) : V3{0, 0, 0};
     const double origin[3] = {P.x, P.y, P.z};
     const float wf = halfWidth_;
     scanRegion(origin, h, n, lo, hi, [&](std::int64_t x, std::int64_t y, std::int64_t z) {
       const V3 d = V3{double(x), double(y), double(z)} - P;
       const float dd = float(std::sqrt(dot(d, d)));
-      if (dd < wf) out.keep(x, y, z, dd);
+      if (dd < wf) out.keep(x, y, z, dd, out.behind && dot(d, pseudoNormal) < 0);
     });
+  }
+
+  // The angle-weighted sum of the normals of vertex v's triangles.
+  V3 vertexPseudoNormal(std::uint32_t v) const {
+    const V3 P = vertex(v);
+    V3 sum{0, 0, 0};
+    for (std::uint32_t r = ringStart_[v]; r < ringStart_[v + 1]; ++r) {
+      const std::uint32_t f = ring_[r];
+      const std::array<std::uint32_t, 3>& fv = triVerts_[f];
+      const int k = fv[0] == v ? 0 : fv[1] == v ? 1 : 2;
+      const V3 a = unit(vertex(fv[std::size_t((k + 1) % 3)]) - P), b = unit(vertex(fv[std::size_t((k + 2) % 3)]) - P);
+      const double angle = std::acos(std::max(-1.0, std::min(1.0, dot(a, b))));
+      sum = add(sum, V3{tri_[f].n[0], tri_[f].n[1], tri_[f].n[2]} * angle);
+    }
+    return sum;
   }
 
   const std::vector<std::array<float, 3>>& points_;
   const std::vector<std::array<std::uint32_t, 3>>& tris_;
   const float halfWidth_;
+  const bool sides_;                                    // NarrowBand::behind asked for
   std::vector<std::uint64_t> centre_;                   // per input triangle: its centre block's key (until bucketed)
   NoInitVector<Triangle> tri_;                          // in bucket order
   std::vector<std::array<std::uint32_t, 3>> triVerts_;  // in bucket order: each triangle's vertices
@@ -568,17 +600,18 @@ class BandBuilder {
   std::vector<std::int32_t> neighbours_;
   std::vector<std::size_t> bucketStart_;  // per block: its triangles are tri_[bucketStart_[b], bucketStart_[b + 1])
   NoInitVector<float> dist_;
+  NoInitVector<std::uint8_t> behind_;  // with sides_
 };
 
 }  // namespace
 
 std::optional<NarrowBand> narrowBandDistances(const std::vector<std::array<float, 3>>& points,
                                               const std::vector<std::array<std::uint32_t, 3>>& triangles,
-                                              float halfWidth, float maxTriangleExtent) {
+                                              float halfWidth, float maxTriangleExtent, bool sides) {
   if (!(halfWidth > 0)) throw std::invalid_argument("the band half width must be positive");
   if (halfWidth + 0.5f * maxTriangleExtent > 8.0f)
     throw std::invalid_argument("narrowBandDistances: halfWidth + maxTriangleExtent / 2 must be at most 8 voxels");
-  BandBuilder builder(points, triangles, halfWidth);
+  BandBuilder builder(points, triangles, halfWidth, sides);
   if (!builder.prepare(maxTriangleExtent)) return std::nullopt;
   return builder.build();
 }

@@ -64,6 +64,14 @@ struct NarrowBand {
   std::vector<std::array<std::int32_t, 3>>
       blockOrigins;              // index coordinates of each block's first point, multiples of 8
   NoInitVector<float> distance;  // kBlockPoints per block, in voxels; +inf at points no closer than halfWidth
+  // With sides asked for, as distance: 1 where the point is behind its
+  // nearest feature (dot(p - q, pseudo-normal) < 0, q its nearest point),
+  // else 0. The pseudo-normal is a triangle's normal, the sum of an edge's
+  // triangles' normals, or a vertex's angle-weighted sum (Baerentzen and
+  // Aanaes, "Signed distance computation using the angle weighted
+  // pseudonormal", 2005): on a closed 2-manifold whose triangles turn
+  // counter-clockwise seen from outside, 1 is exactly inside. Empty otherwise.
+  NoInitVector<std::uint8_t> behind;
 };
 
 // Points and triangles in index space (voxel units). Returns nothing when a
@@ -72,9 +80,10 @@ struct NarrowBand {
 // uses OpenVDB's method there. Throws std::invalid_argument for a vertex
 // index out of range, a non-finite coordinate, or halfWidth +
 // maxTriangleExtent / 2 above 8 (a triangle is bucketed in the block of its
-// box centre and must reach no farther than the next block).
+// box centre and must reach no farther than the next block). With
+// `sides`, NarrowBand::behind too.
 std::optional<NarrowBand> narrowBandDistances(const std::vector<std::array<float, 3>>& points,
                                               const std::vector<std::array<std::uint32_t, 3>>& triangles,
-                                              float halfWidth, float maxTriangleExtent = 6.0f);
+                                              float halfWidth, float maxTriangleExtent = 6.0f, bool sides = false);
 
 }  // namespace isoz::levelset
