@@ -103,7 +103,8 @@ std::string levelSetLine(const LevelSetOptions& o, bool byOctree) {
     how = "OpenVDB meshToLevelSet of the whole mesh (wider than " + fixed(kMaxLocalHalfWidth, 0) + " voxels)";
   else
     how = byOctree ? "band of the whole mesh, signed by the octree"
-                   : "band of the whole mesh, signed by its pseudo-normals (the octree is not complete)";
+                   : "band of the whole mesh, signed by its pseudo-normals (a prefix within the octree's levels, or "
+                     "a --bbox region)";
   return "level set       half width " + fixed(o.halfWidth, 1) + " voxels, " + how;
 }
 
@@ -183,10 +184,11 @@ int runDecode(const DecodeArgs& a) {
   }
   // A prefix past the octree's levels (or a salvaged stream) has its whole
   // octree: its level set is signed by it, as a whole decode's. Within the
-  // levels, or for a --bbox region, the octree does not say on which side
-  // of a coarse cell's surface a voxel in it lies: the band is signed by the
-  // mesh (band_grid.h).
-  if (toVdb && !inside && s.decoded.octree.complete()) inside = insidePoints(s.decoded.octree);
+  // levels, or for a --bbox region (whose octree has no pending cell, but
+  // the bricks left out are coarse mixed cells), the octree does not say on
+  // which side of a coarse cell's surface a voxel in it lies: the band is
+  // signed by the mesh (band_grid.h).
+  if (toVdb && !inside && !opt.region && s.decoded.octree.complete()) inside = insidePoints(s.decoded.octree);
   const double decodeSeconds = t.seconds();
   // The decoder's promise, checked with --check: OpenMesh accepts every
   // face, and the topology is what the signs say.

@@ -66,12 +66,12 @@ TEST_CASE("decode -o x.vdb: half width, background and compression from the comm
   // Uncompressed, fewer voxels take more bytes.
   CHECK(std::filesystem::file_size(tmp("thin.vdb")) > std::filesystem::file_size(tmp("standard.vdb")));
 
-  // A --bbox decode takes the options too (the local band of its mesh; one brick here, so all of it and signed by the
-  // octree).
+  // A --bbox decode takes the options too: the local band of its mesh, signed by the mesh.
   const isoz::test::Run region =
       runIsoz("decode " + stream + " -o " + tmp("region.vdb") + " --bbox -10,-10,-10,10,10,10 --half-width 2");
   CAPTURE(region.out);
   REQUIRE(region.status == 0);
+  CHECK(region.out.find("signed by its pseudo-normals") != std::string::npos);
   CHECK(widestActive(*readGrid(tmp("region.vdb"))) < 2.0f);
   // A prefix beyond the octree's levels is signed by the octree; within them, by the mesh.
   const isoz::test::Run late = runIsoz("decode " + stream + " -o " + tmp("late.vdb") + " --fraction 0.7");

@@ -270,3 +270,34 @@ TEST_CASE("a --bbox decode's level set is the whole decode's inside the box, and
   CHECK(double(inside) <= double(insideWhole));
   CHECK(double(inside) >= 0.85 * double(insideWhole));
 }
+
+TEST_CASE("voxels that are not cubes, in a mirroring transform: the local band is OpenVDB's", "[levelset]") {
+  // Both measure in index space and scale by the voxel size along x; the
+  // sides are taken in index space, where the decoded mesh turns one way
+  // whatever the transform's handedness.
+  openvdb::initialize();
+  const std::vector<std::uint8_t> bytes = test::encodeLevelSet(
+      openvdb::tools::createLevelSetSphere<openvdb::FloatGrid>(20.3f, openvdb::Vec3f(1.7f, -4.2f, 3.1f), 0.5f), 3);
+  DecodeOptions opt;
+  opt.allowPrefix = true;
+  opt.maxBytes = bytes.size() / 10;
+  DecodedSurface s = decodeSurface(bytes.data(), bytes.size(), opt);
+  // x mirrored, y stretched by 1.5: world rows of the 3x4 map, and the mesh with them.
+  StreamHeader header = s.decoded.header;
+  for (int c = 0; c < 4; ++c)
+    header.transform.affine[std::size_t(c)] *= -1, header.transform.affine[std::size_t(4 + c)] *= 1.5;
+  for (Vec3& p : s.mesh.positions) p[0] = -p[0], p[1] *= 1.5;
+  const openvdb::FloatGrid::Ptr ours = levelSetGrid(s.mesh, header);
+  const openvdb::FloatGrid::Ptr vdb = test::openvdbLevelSet(s.mesh, header);
+  REQUIRE_FALSE(ours->transform().hasUniformScale());
+  const Domain& d = header.domain;
+  const openvdb::Coord lo(d.origin[0] - 3, d.origin[1] - 3, d.origin[2] - 3);
+  const Comparison c = compare(*ours, *vdb, s.mesh, openvdb::CoordBBox(lo, lo.offsetBy((1 << d.levels) + 6)), 1000);
+  INFO(describe(c));
+  REQUIRE(c.active > 10000);
+  CHECK(double(c.both) >= 0.99 * double(c.active));
+  CHECK(c.onlyWrong == 0);
+  CHECK(c.oursExact == c.sampled);
+  CHECK(c.oursWrong <= 2 * s.splitVertices);
+  CHECK(ours->tree().getValue(openvdb::Coord(3, -8, 6)) < 0);  // the centre, in index space
+}

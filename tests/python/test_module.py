@@ -272,6 +272,26 @@ def test_decode_to_grid_is_the_cli_level_set(tmp_path):
     assert len(isoz.decode(isoz.encode(grid)).vertices) > 0
 
 
+def test_decode_to_grid_of_a_prefix_is_the_cli_level_set(tmp_path):
+    # A prefix within the octree's levels: the local band of its mesh, signed
+    # by the mesh's pseudo-normals (band_grid.h), in Python as in isoz decode.
+    stream = cli_encode(tmp_path, data("vdb", "sphere.vdb"))
+    n = len(stream) // 20
+    grid = isoz.decode_to_grid(stream, max_bytes=n)
+    src, out = tmp_path / "s.isoz", tmp_path / "prefix.vdb"
+    src.write_bytes(stream)
+    assert "signed by its pseudo-normals" in run_isoz("decode", src, "-o", out, "--bytes", str(n)).stdout
+    cli = pyopenvdb.read(str(out), pyopenvdb.readAllGridMetadata(str(out))[0].name)
+    assert grid.activeVoxelCount() == cli.activeVoxelCount() > 1000
+    lo, hi = cli.evalActiveVoxelBoundingBox()
+    assert grid.evalActiveVoxelBoundingBox() == (lo, hi)
+    shape = tuple(h - l + 1 for l, h in zip(lo, hi))
+    a, b = np.zeros(shape, np.float32), np.zeros(shape, np.float32)
+    grid.copyToArray(a, ijk=lo)
+    cli.copyToArray(b, ijk=lo)
+    assert np.array_equal(a, b)
+
+
 # ---------------------------------------------------------------- errors
 
 def test_errors_are_value_errors_with_the_cli_message(tmp_path):

@@ -65,7 +65,6 @@ BandGrid::BandGrid(const StreamHeader& header, const LevelSetOptions& options, S
     throw std::invalid_argument("BandGrid: the half width must be in (0, " + std::to_string(kMaxLocalHalfWidth) +
                                 "] voxels");
   xform_ = levelset::vdbTransform(header.transform);
-  mirrored_ = xform_->baseMap()->getAffineMap()->getConstMat4().getMat3().det() < 0;
   // OpenVDB's meshToLevelSet measures in index space and scales by the x voxel size: so do we.
   voxel_ = float(xform_->voxelSize()[0]);
   background_ = options.background ? float(*options.background) : halfWidth_ * voxel_;
@@ -109,13 +108,15 @@ void BandGrid::add(const PolygonMesh& piece) {
           }
       continue;
     }
-    // Signed distances, the nearest piece's side kept (a mirroring transform turns the triangles' sides over).
+    // Signed distances, the nearest piece's side kept. Sides are taken in
+    // index space, where a decoded mesh always turns one way (the lattice's),
+    // whether or not the transform mirrors it in world space.
     for (int z = 0; z < 8; ++z)
       for (int y = 0; y < 8; ++y)
         for (int x = 0; x < 8; ++x) {
           float& dst = v[(x << 6) | (y << 3) | z];
           const int k = x + 8 * y + 64 * z;
-          if (d[k] < std::fabs(dst)) dst = (bool(behind[k]) != mirrored_) ? -d[k] : d[k];
+          if (d[k] < std::fabs(dst)) dst = behind[k] ? -d[k] : d[k];
         }
   }
 }

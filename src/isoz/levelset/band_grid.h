@@ -75,7 +75,6 @@ class BandGrid {
   StreamHeader header_;
   openvdb::math::Transform::Ptr xform_;
   Signs signs_;
-  bool mirrored_;  // the transform turns triangles over (negative determinant)
   float halfWidth_;
   float voxel_;       // world units
   float background_;  // world units
