@@ -18,6 +18,7 @@
 #include "isoz/input.h"
 #include "isoz/levelset/level_set_output.h"
 #include "isoz/levelset/narrow_band.h"
+#include "levelset/openvdb_level_set.h"
 #include "levelset/point_triangle_distance.h"
 
 using namespace isoz;
@@ -183,7 +184,7 @@ TEST_CASE("a decoded stream's level set has the stream's signs and OpenVDB's dis
   CHECK(differ == 0);
 
   const openvdb::FloatGrid::Ptr ours = levelSetGrid(s.mesh, s.decoded.header, &inside);
-  const openvdb::FloatGrid::Ptr theirs = levelSetGrid(s.mesh, s.decoded.header);
+  const openvdb::FloatGrid::Ptr theirs = test::openvdbLevelSet(s.mesh, s.decoded.header);
   CHECK(ours->getName() == "ball");
   CHECK(ours->getGridClass() == openvdb::GRID_LEVEL_SET);
   CHECK(ours->background() == Approx(theirs->background()));
