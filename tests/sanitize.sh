@@ -36,6 +36,10 @@
 #   volumes against OpenVDB's mesher, "decoded level sets and volumes against
 #   OpenVDB's mesh of the same grid, both ways"; the strided VolumeView reader
 #   of every sample type, negative strides included, "a strided VolumeView").
+#   And the level sets of a torus's and the bunny's prefixes against
+#   OpenVDB's band (brute-force distances and parities over 180 k triangles);
+#   the sphere's prefixes and --bbox, "a prefix's and a region's level set",
+#   run the same code.
 # - the builds of other configurations (isoz_decoder_only_build, and the web
 #   tests, which build the WebAssembly decoder): the sanitizers would not reach
 #   into those builds, which the normal run tests already.
@@ -59,5 +63,6 @@ export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1:strict_strin
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
 slow='prefixes of volumes/(bonsai|engine|stent|lidc2|embryo|frog|liver)|prefixes of vdb/(cube|armadillo|bunny)'
 slow+='|prefixes of the small shipped volumes|prefixes of the other shipped meshes|the whole bonsai'
+slow+="|a torus's and a shared level set's prefixes and regions"
 ctest --test-dir "$dir" -j2 --output-on-failure -E "$slow|isoz_package_consumers|hostile .vdb|isoz_decoder_only_build|isoz_web_|isoz_wasm_"
 echo "sanitize.sh: build $((built - start)) s, tests $((SECONDS - built)) s"

@@ -27,9 +27,10 @@ std::uint64_t leafKey(const std::array<std::int32_t, 3>& o) {
 
 std::size_t stripeOf(std::uint64_t key) { return std::size_t((key * 0x9E3779B97F4A7C15ull) >> 58); }
 
-// A piece's triangles after splitWideTriangles: at 2^31 (tens of GB of band)
-// a hostile prefix's huge cells are refused, not allocated.
-constexpr std::size_t kMaxPieceTriangles = std::size_t(1) << 31;
+// A piece's triangles after splitWideTriangles: above 2^28 (some 6 GB of
+// triangles and band; the 2048^3 sphere whole has 37 M) a hostile prefix's
+// huge cells are refused, not allocated.
+constexpr std::size_t kMaxPieceTriangles = std::size_t(1) << 28;
 
 }  // namespace
 

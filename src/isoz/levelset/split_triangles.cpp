@@ -28,6 +28,18 @@ void splitWideTriangles(std::vector<std::array<float, 3>>& points, std::vector<s
                         float maxExtent, std::size_t maxTriangles) {
   using Tri = std::array<std::uint32_t, 3>;
   auto wide = [&](std::uint32_t a, std::uint32_t b) { return a != b && extent(points[a], points[b]) > maxExtent; };
+  // Refused before any is cut: a triangle k halvings too wide becomes at
+  // most 4^k (a hostile prefix's few huge cells would otherwise fill memory first).
+  double bound = 0;
+  for (const Tri& t : triangles) {
+    const float e = std::max(
+        {extent(points[t[0]], points[t[1]]), extent(points[t[1]], points[t[2]]), extent(points[t[2]], points[t[0]])});
+    bound += e > maxExtent ? std::pow(4.0, std::ceil(std::log2(double(e) / double(maxExtent)))) : 1.0;
+  }
+  if (bound > double(maxTriangles))
+    throw std::length_error("the level set's band would need about " + std::to_string(std::llround(bound)) +
+                            " triangles, more than " + std::to_string(maxTriangles) +
+                            " (a coarse prefix of a very large domain)");
   for (;;) {
     // The midpoint of every wide edge, made once for both its triangles:
     // (p + q) / 2 rounds the same whichever end comes first.
@@ -82,9 +94,8 @@ void splitWideTriangles(std::vector<std::array<float, 3>>& points, std::vector<s
               out.push_back({ab, bc, ca});
       }
     }
-    if (out.size() > maxTriangles)
-      throw std::length_error("the level set's band needs more than " + std::to_string(maxTriangles) +
-                              " triangles (a coarse prefix of a very large domain)");
+    if (out.size() > maxTriangles)  // not reached when the bound above holds
+      throw std::length_error("the level set's band needs more than " + std::to_string(maxTriangles) + " triangles");
     triangles = std::move(out);
   }
 }
