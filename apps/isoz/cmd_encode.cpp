@@ -342,7 +342,12 @@ void addEncodeCommand(CommandRegistry& registry) {
               "By default a vertex whose voxel (moved by the motion) held a vertex of the previous decoded frame "
               "takes its position along the surface from that vertex and codes only its offset along the normal "
               "(format 3.1: fewer bytes at the same distance to the input). A frame where that would put a vertex "
-              "off the input surface (see --always-inter) sends every vertex's position along the surface instead");
+              "off the input surface (see --always-inter) flags those vertices, which send their own position "
+              "along the surface (format 3.2), or else sends every vertex's position along the surface");
+  c->add_flag("--no-tangent-flags", a->noTangentFlags,
+              "--sequence: never flag single vertices to send their own position along the surface; where the "
+              "previous frame's would put a vertex off the input surface, the whole frame sends every vertex's "
+              "(format 3.1 inter frames only)");
   c->add_option("--motion-block", a->motionBlockLog2,
                 "--sequence, expert: motion blocks of 2^N voxels a side (0..20; -1: about 16, at most 33 blocks a "
                 "side)")

@@ -92,6 +92,12 @@ struct SequenceOptions {
   // input (docs/notes/2026-12-24-reference-tangents.md). Off: every vertex
   // codes its tangent bins (format 3.0 inter frames).
   bool referenceTangents = true;
+  // With referenceTangents: where the reference's tangents would place a
+  // vertex beyond the frame cost's bound (frame_cost.h), that vertex codes
+  // its own tangent bins, flagged (format 3.2, bit 4 of the contexts byte),
+  // instead of the whole frame sending tangent bins. A frame with no such
+  // vertex sends no flags. Off: the frame choice alone (format 3.1 frames).
+  bool tangentFlags = true;
 
   // The one home of these options' checks (SequenceEncoder, the command
   // line and the Python module call it): throws std::invalid_argument, one

@@ -18,6 +18,7 @@ add_library(isoz_core STATIC
   codec/decode_stream.cpp
   codec/geometry_coding.cpp
   codec/geometry_traversal.cpp
+  codec/tangent_flags.cpp
   codec/local_frame.cpp
   codec/surface_vertices.cpp
   util/parallel_for.cpp

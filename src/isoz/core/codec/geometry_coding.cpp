@@ -9,6 +9,7 @@
 #include "isoz/core/codec/geometry_params.h"
 #include "isoz/core/codec/local_frame.h"
 #include "isoz/core/codec/surface_vertices.h"
+#include "isoz/core/codec/tangent_flags.h"
 #include "isoz/core/entropy/range_coder.h"
 #include "isoz/core/octree/bricks.h"
 #include "isoz/core/reference/plane_fit.h"
@@ -185,8 +186,9 @@ struct GeometrySetup {
                 ContextScheme scheme, const GeometryParams& params, const GeometryReference& reference,
                 std::vector<std::uint8_t> (&q)[3])
       : models(scheme, params.binsTangent, params.binsNormal, reference.frame != nullptr),
-        traversal(scheme, params.binsTangent, params.binsNormal, models,
-                  reference.frame && reference.referenceTangents) {
+        traversal(scheme, params.binsTangent, params.binsNormal, models, reference.frame && reference.referenceTangents,
+                  reference.tangentFlags ? &flags : nullptr) {
+    if (reference.tangentFlags) flags.flag.assign(vertices.size(), 0);
     if (reference.frame) {
       bins = referenceBins(
           octree, vertices, [&](std::size_t i) -> const LocalFrame& { return frames[i]; }, params, reference, &local);
@@ -198,6 +200,7 @@ struct GeometrySetup {
   GeometrySetup(const GeometrySetup&) = delete;  // the traversal and `ref` point into it
   GeometrySetup& operator=(const GeometrySetup&) = delete;
 
+  TangentFlags flags;  // 3.2: the referenced vertices' flags (all 0 without the feature)
   GeometryModels models;
   GeometryTraversal<Coder> traversal;
   std::vector<ReferenceBins> bins;                  // an inter frame's, else empty
@@ -221,6 +224,27 @@ Vec3 positionFromBins(const SignOctree& octree, const SurfaceVertex& v, const Lo
   return placeVertex(octree, v, frame, r);
 }
 
+// Tangent flags (3.2), the encoder: flags the vertices that take their
+// reference's tangents where those tangents, with the normal bin chosen for
+// them, would place the vertex beyond the bound (tangent_flags.h); a
+// flagged vertex codes its own residual's bins, as a vertex without a
+// reference does. Encoder only.
+void chooseTangentFlags(const SignOctree& octree, const GeometryParams& params, const GeometryResiduals& residuals,
+                        const VertexFrames& frames, const GeometryReference& reference,
+                        const std::vector<ReferenceBins>& bins, const std::vector<Vec3>& local,
+                        std::vector<std::uint8_t> (&q)[3], TangentFlags& flags) {
+  const std::vector<SurfaceVertex>& vertices = residuals.vertices;
+  for (std::size_t i = 0; i < vertices.size(); ++i) {
+    if (!tangentsFromReference(reference, bins, i)) continue;
+    const Vec3 at = positionFromBins(octree, vertices[i], frames[i], &params, q, i, true, false, &local[i]);
+    const Vec3 input = placeVertex(octree, vertices[i], frames[i], residuals.residual[i]);
+    const Vec3 normal = i < reference.inputNormals.size() ? reference.inputNormals[i] : Vec3{0, 0, 0};
+    if (!tangentFlagNeeded(at, input, normal, reference.tangentFlagBound)) continue;
+    flags.flag[i] = 1;
+    for (int a = 0; a < 3; ++a) q[a][i] = std::uint8_t(params.quantize(a, residuals.residual[i][std::size_t(a)]));
+  }
+}
+
 float floatBelow(double v) {
   float f = float(v);
   return double(f) > v ? std::nextafter(f, -INFINITY) : f;
@@ -239,6 +263,8 @@ GeometryReference brickGeometryReference(const InterReference& inter, const Form
   const VertexReference* frame = features.geometryReference ? inter.vertices : nullptr;
   if (!frame) return r;
   r.referenceTangents = features.referenceTangents;
+  r.tangentFlags = features.tangentFlags;
+  r.tangentFlagBound = inter.tangentFlagBound;
   const Vec3 o = brickOffset(whole, brick);
   r.frame = frame;
   for (int a = 0; a < 3; ++a) r.offset[a] = o[a] + double(whole.origin[a]);
@@ -330,6 +356,8 @@ GeometryStreams encodeGeometry(const SignOctree& octree, ContextScheme scheme, c
   if (reference.frame && reference.referenceTangents)
     normalsAtReferenceTangents(octree, params, residuals, vertexFrame, neighbours, reference, setup.bins, setup.local,
                                q[2]);
+  if (reference.frame && reference.tangentFlags)
+    chooseTangentFlags(octree, params, residuals, vertexFrame, reference, setup.bins, setup.local, q, setup.flags);
   // Rate-distortion optimised bins: mixed geometry only (the models it asks
   // are the mixed ones).
   RateDistortion rdo;
@@ -373,7 +401,7 @@ GeometryStreams encodeGeometry(const SignOctree& octree, ContextScheme scheme, c
   if (decoded) {
     decoded->resize(vertices.size());
     for (std::size_t i = 0; i < vertices.size(); ++i) {
-      const bool fromReference = ref && tangentsFromReference(reference, setup.bins, i);
+      const bool fromReference = ref && tangentsFromReference(reference, setup.bins, i) && !setup.flags.set(i);
       (*decoded)[i] = positionFromBins(octree, vertices[i], vertexFrame[i], &params, q, i, true, true,
                                        fromReference ? &setup.local[i] : nullptr);
     }
@@ -431,7 +459,9 @@ DecodedGeometry decodeGeometry(const SignOctree& octree, ContextScheme scheme, c
   out.positions.resize(n);
   for (std::size_t i = 0; i < n; ++i) {
     // (The tangents from the reference need no tangent stream, only the normal one.)
-    const bool fromReference = setup && setup->ref && tangentsFromReference(reference, setup->bins, i);
+    // (A flagged vertex whose tangent bins did not arrive takes them too.)
+    const bool fromReference = setup && setup->ref && tangentsFromReference(reference, setup->bins, i) &&
+                               !(setup->flags.set(i) && i < out.tangents);
     out.positions[i] = positionFromBins(octree, out.vertices[i], vertexFrame[i], params, q, i, i < out.normals,
                                         i < out.tangents, fromReference ? &setup->local[i] : nullptr);
   }

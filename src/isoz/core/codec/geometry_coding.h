@@ -6,6 +6,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 #include "isoz/codec.h"
@@ -54,6 +55,10 @@ struct GeometryReference {
   // Encoder only: the input surface's normals at the brick's vertices (its
   // order), for the referenced vertices' normal bins; empty: fitted planes.
   std::vector<Vec3> inputNormals;
+  // Format 3.2, with referenceTangents: such vertices code a flag first
+  // (tangent_flags.h); the encoder sets it beyond this distance (voxels).
+  bool tangentFlags = false;
+  double tangentFlagBound = std::numeric_limits<double>::infinity();
 };
 // The reference of the brick `brick` of a stream over `whole`, the same rule
 // in both directions: the previous frame's vertices when the stream's

@@ -49,6 +49,9 @@
 // With reference tangents (format 3.1) a vertex with a same-cell reference
 // codes no tangent bins at all: the tangent pass skips it, and the caller
 // places it at its reference's tangent coordinates (geometry_coding.cpp).
+// With tangent flags (format 3.2, tangent_flags.h) such a vertex first codes
+// a flag in the normal pass; a flagged one is then coded as a vertex without
+// a reference.
 #pragma once
 
 #include <array>
@@ -62,6 +65,7 @@
 #include <vector>
 
 #include "isoz/core/codec/local_frame.h"
+#include "isoz/core/codec/tangent_flags.h"
 #include "isoz/core/entropy/bit_model.h"
 #include "isoz/core/entropy/logistic_mixer.h"
 #include "isoz/core/format/stream_format.h"
@@ -394,14 +398,16 @@ class GeometryTraversal {
  public:
   // `referenceTangents` (format 3.1): the tangent pass skips the vertices
   // with a reference in their own unit cell (their tangents come from it).
+  // `flags` (3.2, with referenceTangents): each of those codes a flag first.
   GeometryTraversal(ContextScheme scheme, int binsTangent, int binsNormal, GeometryModels& models,
-                    bool referenceTangents = false)
+                    bool referenceTangents = false, TangentFlags* flags = nullptr)
       : scheme_(scheme),
         binsT_(binsTangent),
         binsN_(binsNormal),
         rankT_(binsTangent),
         rankN_(binsNormal),
         referenceTangents_(referenceTangents),
+        flags_(referenceTangents ? flags : nullptr),
         models_(models) {}
 
   // Codes bins[axis][i] for every vertex (the encoder reads them, the decoder
@@ -436,7 +442,7 @@ class GeometryTraversal {
         ready = progress->waitBeyond(i);
         if (i >= ready) return i;  // the normals stopped here: so do the tangents
       }
-      const bool intra = !reference || (*reference)[i][0] == 0;
+      const bool intra = !reference || (*reference)[i][0] == 0 || (flags_ && flags_->set(i));
       // Its tangent bins are its reference's, set by the caller in both directions.
       if (!intra && referenceTangents_) continue;
       const std::size_t ctx = tangentContext(scheme_, vertices[i]);
@@ -514,7 +520,12 @@ class GeometryTraversal {
           paper ? NormalNeighbourhood::Prediction{0, 0.0} : neighbourhood->predict(i, z);
       const std::size_t near = predicted.state;
       const std::size_t ctx = paper ? vertices[i].corners : std::size_t(vertices[i].corners) * b1 + near;
-      const std::size_t r = reference ? (*reference)[i][2] : 0;
+      std::size_t r = reference ? (*reference)[i][2] : 0;
+      if (flags_ && r != 0 && (*reference)[i][0] != 0) {  // 3.2: a flag, then a flagged vertex's bins as intra
+        flags_->code(coder, i);
+        if (coder.unreliable()) return i;
+        if (flags_->set(i)) r = 0;
+      }
       int q;
       if (r == 0 && mixed) {
         // Ranked bins also see where in its bin the prediction lies: the
@@ -695,6 +706,7 @@ class GeometryTraversal {
   int binsT_, binsN_;
   RankCode rankT_, rankN_;  // the ranks' codes of the tangent and normal bins
   bool referenceTangents_;
+  TangentFlags* flags_;
   GeometryModels& models_;
 };
 

@@ -14,10 +14,13 @@ namespace {
 // (with bit 7) geometry coded against the previous frame's vertices, bit 5
 // (3.1, with bit 6) tangents taken from those vertices. Bit 5 was part of the
 // scheme in 3.0, so a 3.0 decoder refuses such a stream as an unknown scheme
-// instead of misreading its geometry.
+// instead of misreading its geometry. Bit 4 (3.2, with bit 5): a flag per
+// referenced vertex, which may code its own tangent bins; a 3.1 decoder
+// refuses it alike.
 constexpr std::uint8_t kInterBit = 0x80;
 constexpr std::uint8_t kGeometryReferenceBit = 0x40;
 constexpr std::uint8_t kReferenceTangentsBit = 0x20;
+constexpr std::uint8_t kTangentFlagsBit = 0x10;  // 3.2 (tangent_flags.h)
 
 enum TransformKind : std::uint8_t { kIdentity = 0, kScaleTranslate = 1, kAffine = 2 };
 
@@ -50,9 +53,11 @@ std::vector<std::uint8_t> headerPayload(const StreamHeader& h) {
   w.u8(std::uint8_t(h.domain.levels));
   w.u8(h.brickLevel);
   for (int a = 0; a < 3; ++a) w.svarint(h.domain.origin[a]);
-  w.u8(std::uint8_t(std::uint8_t(h.scheme) | (h.interFrame ? kInterBit : 0) |
-                    (h.interFrame && h.geometryReference ? kGeometryReferenceBit : 0) |
-                    (h.interFrame && h.geometryReference && h.referenceTangents ? kReferenceTangentsBit : 0)));
+  w.u8(std::uint8_t(
+      std::uint8_t(h.scheme) | (h.interFrame ? kInterBit : 0) |
+      (h.interFrame && h.geometryReference ? kGeometryReferenceBit : 0) |
+      (h.interFrame && h.geometryReference && h.referenceTangents ? kReferenceTangentsBit : 0) |
+      (h.interFrame && h.geometryReference && h.referenceTangents && h.tangentFlags ? kTangentFlagsBit : 0)));
   w.u8(std::uint8_t(h.inside));
   w.f64(h.iso);
   w.u8(h.rootCorners);
@@ -97,7 +102,13 @@ StreamHeader readHeaderPayload(ByteReader& r, std::uint8_t major, std::uint8_t m
         "refer to them");
   if (h.referenceTangents && minor < 1)
     throw FormatError("header: tangents taken from a previous frame's vertices (format 3.1) in a 3.0 stream");
-  const std::uint8_t scheme = std::uint8_t(contexts & ~(kInterBit | kGeometryReferenceBit | kReferenceTangentsBit));
+  h.tangentFlags = (contexts & kTangentFlagsBit) != 0;
+  if (h.tangentFlags && !h.referenceTangents)
+    throw FormatError("header: per-vertex tangent flags in a stream whose vertices take no reference tangents");
+  if (h.tangentFlags && minor < 2)
+    throw FormatError("header: per-vertex tangent flags (format 3.2) in a 3." + std::to_string(minor) + " stream");
+  const std::uint8_t scheme =
+      std::uint8_t(contexts & ~(kInterBit | kGeometryReferenceBit | kReferenceTangentsBit | kTangentFlagsBit));
   if (scheme > std::uint8_t(ContextScheme::Isoz))
     throw FormatError("header: unknown context scheme " + std::to_string(scheme));
   h.scheme = ContextScheme(scheme);
@@ -134,8 +145,8 @@ StreamHeader readHeaderPayload(ByteReader& r, std::uint8_t major, std::uint8_t m
 bool StreamHeader::operator==(const StreamHeader& o) const {
   return versionMajor == o.versionMajor && versionMinor == o.versionMinor && domain == o.domain && scheme == o.scheme &&
          interFrame == o.interFrame && geometryReference == o.geometryReference &&
-         referenceTangents == o.referenceTangents && inside == o.inside && iso == o.iso &&
-         rootCorners == o.rootCorners && brickLevel == o.brickLevel && transform == o.transform &&
+         referenceTangents == o.referenceTangents && tangentFlags == o.tangentFlags && inside == o.inside &&
+         iso == o.iso && rootCorners == o.rootCorners && brickLevel == o.brickLevel && transform == o.transform &&
          gridName == o.gridName && source == o.source && chunkCount == o.chunkCount;
 }
 
@@ -145,10 +156,14 @@ FormatFeatures formatFeatures(const StreamHeader& header) {
   f.interFrame = header.interFrame;
   f.geometryReference = header.interFrame && header.geometryReference;
   f.referenceTangents = f.geometryReference && header.referenceTangents;
+  f.tangentFlags = f.referenceTangents && header.tangentFlags;
   return f;
 }
 
-std::uint8_t formatMinorFor(const StreamHeader& header) { return formatFeatures(header).referenceTangents ? 1 : 0; }
+std::uint8_t formatMinorFor(const StreamHeader& header) {
+  const FormatFeatures f = formatFeatures(header);
+  return f.tangentFlags ? 2 : (f.referenceTangents ? 1 : 0);
+}
 
 const char* chunkTypeName(ChunkType type) {
   switch (type) {
@@ -168,6 +183,7 @@ std::vector<std::uint8_t> writeStream(StreamHeader header, const std::vector<Chu
   header.versionMajor = kFormatMajor;
   if (!header.interFrame) header.geometryReference = false;
   if (!header.geometryReference) header.referenceTangents = false;
+  if (!header.referenceTangents) header.tangentFlags = false;
   header.versionMinor = formatMinorFor(header);
   header.chunkCount = std::uint32_t(chunks.size());
   ByteWriter w;

@@ -13,14 +13,14 @@
 
 namespace isoz {
 
-// Format 3.1 (docs/FORMAT.md). Every release decodes every 3.x stream; a
+// Format 3.2 (docs/FORMAT.md). Every release decodes every 3.x stream; a
 // minor version only adds (docs/FORMAT.md, "Versions"). Streams of format 1.x
 // and 2.x are refused: re-encode them from the source. kFormatMinor is the
 // newest minor this release knows; a stream is marked with the lowest minor
 // whose features it uses (formatMinorFor), so streams without 3.1's
 // features keep 3.0's bytes.
 constexpr std::uint8_t kFormatMajor = 3;
-constexpr std::uint8_t kFormatMinor = 1;
+constexpr std::uint8_t kFormatMinor = 2;
 
 // Which side of the iso value is inside: Below means value <= iso is inside
 // (level sets, negative inside); Above means value >= iso (dense CT material).
@@ -64,6 +64,9 @@ struct StreamHeader {
   // ... and its vertices that have a reference take their tangent position
   // from it, coding only a normal bin (format 3.1). Only with geometryReference.
   bool referenceTangents = false;
+  // ... and each such vertex first codes a flag: set, it codes its own
+  // tangent bins instead (format 3.2, codec/tangent_flags.h). Only with referenceTangents.
+  bool tangentFlags = false;
   Inside inside = Inside::Below;
   double iso = 0.0;
   std::uint8_t rootCorners = 0;
@@ -94,11 +97,14 @@ struct FormatFeatures {
   // motion) held a vertex of the previous decoded frame takes its tangent
   // coordinates from that vertex and sends no tangent bins.
   bool referenceTangents = false;
+  // 3.2: with referenceTangents, such a vertex first codes a flag that says
+  // whether it codes its own tangent bins instead (codec/tangent_flags.h).
+  bool tangentFlags = false;
 };
 FormatFeatures formatFeatures(const StreamHeader& header);
 
-// The lowest format minor whose features the header uses: 1 with
-// referenceTangents, else 0.
+// The lowest format minor whose features the header uses: 2 with
+// tangentFlags, 1 with referenceTangents, else 0.
 std::uint8_t formatMinorFor(const StreamHeader& header);
 
 enum class ChunkType : std::uint8_t {

@@ -6,6 +6,7 @@
 // so encoder and decoder see the same contexts. Neither is owned.
 #pragma once
 
+#include <limits>
 #include <vector>
 
 #include "isoz/core/util/vec3.h"
@@ -31,6 +32,13 @@ struct InterReference {
   // inputNormals), the plane such a vertex's normal bin is placed on; null:
   // a plane fitted to its face neighbours. The decoder reads the bins.
   const std::vector<Vec3>* inputNormals = nullptr;
+  // With referenceTangents: each such vertex first codes a flag, set where
+  // it codes its own tangent bins instead (the stream's tangent-flags bit,
+  // format 3.2; codec/tangent_flags.h). Encoder only: the encoder flags the
+  // vertices that the reference's tangents would place farther than
+  // `tangentFlagBound` voxels from the input surface (infinite: none).
+  bool tangentFlags = false;
+  double tangentFlagBound = std::numeric_limits<double>::infinity();
 
   bool inter() const { return signs != nullptr; }
 };

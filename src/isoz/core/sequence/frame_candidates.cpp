@@ -8,7 +8,7 @@
 namespace isoz {
 
 FrameCoding FrameTrials::code(const char* name, bool againstSigns, bool againstVertices, bool withGeometry,
-                              bool referenceTangents) const {
+                              bool referenceTangents, bool tangentFlags) const {
   FrameCoding c;
   c.name = name;
   c.key = !againstSigns;
@@ -18,6 +18,8 @@ FrameCoding FrameTrials::code(const char* name, bool againstSigns, bool againstV
   o.inter.vertices = againstVertices ? frame_.vertices : nullptr;
   o.inter.referenceTangents = againstVertices && frame_.referenceTangents && referenceTangents;
   o.inter.inputNormals = o.inter.referenceTangents ? frame_.normals : nullptr;
+  o.inter.tangentFlags = o.inter.referenceTangents && tangentFlags;
+  o.inter.tangentFlagBound = frame_.cost.bound;
   const std::vector<Vec3>* positions = withGeometry ? frame_.positions : nullptr;
   const bool measure = positions && frame_.normals;
   c.stream = encodeStream(frame_.octree, frame_.header, o, &c.stats, positions,
@@ -39,6 +41,11 @@ const FrameCoding& FrameTrials::intra() {
 const FrameCoding& FrameTrials::interTangentBins() {
   if (!interTangentBins_) interTangentBins_ = code("inter-tangent-bins", true, true, true, false);
   return *interTangentBins_;
+}
+
+const FrameCoding& FrameTrials::interFlags() {
+  if (!interFlags_) interFlags_ = code("inter-flags", true, true, true, true, true);
+  return *interFlags_;
 }
 
 const FrameCoding& FrameTrials::intraOctree() {
@@ -79,6 +86,18 @@ std::vector<Candidate> frameCandidates(const FrameTrials::Frame& frame, bool kee
       {"inter",
        [](FrameTrials& t) { return std::optional<std::size_t>(t.inter().stream.size() + t.frame().motionBytes); },
        [](FrameTrials& t) { return t.takeInter(); }, [](FrameTrials& t) { return t.inter().distortion; }});
+  if (whole && frame.referenceTangents && frame.tangentFlags) {
+    // Only where reference tangents misplace a vertex (else the flags would
+    // all be 0, and cost bytes): those vertices opt out, the others keep them.
+    list.push_back({"inter-flags",
+                    [](FrameTrials& t) -> std::optional<std::size_t> {
+                      const std::optional<Distortion>& d = t.inter().distortion;
+                      if (!d || d->beyond == 0) return std::nullopt;
+                      return t.interFlags().stream.size() + t.frame().motionBytes;
+                    },
+                    [](FrameTrials& t) { return t.takeInterFlags(); },
+                    [](FrameTrials& t) { return t.interFlags().distortion; }});
+  }
   if (whole && frame.referenceTangents) {
     // Reference tangents can misplace vertices where the encoder's plane
     // through a vertex's neighbours is poor (a thin sheet, a splash): the

@@ -51,6 +51,7 @@ class FrameTrials {
     const SignReference* signs = nullptr;       // the previous frame (null: a key frame)
     const VertexReference* vertices = nullptr;  // its vertices, when the geometry may refer to them
     bool referenceTangents = false;             // with vertices: referenced vertices take their tangents (3.1)
+    bool tangentFlags = false;                  // ... and may opt out of them, vertex by vertex (3.2)
     std::size_t motionBytes = 0;                // the block motion an inter frame sends
     // With positions: the input surface's normals at them (inputNormals),
     // for each coding's distortion; null: candidates compare bytes alone.
@@ -70,18 +71,23 @@ class FrameTrials {
   // With referenceTangents: the frame against the previous one, every
   // vertex with its tangent bins (3.0's inter geometry).
   const FrameCoding& interTangentBins();
+  // With tangentFlags: the inter frame whose referenced vertices that the
+  // reference's tangents would place beyond the bound code their own
+  // tangent bins (codec/tangent_flags.h).
+  const FrameCoding& interFlags();
   // A coding, moved out (for the candidate chosen; coded first if need be).
   FrameCoding takeInter() { return inter(), std::move(*inter_); }
   FrameCoding takeIntra() { return intra(), std::move(*intra_); }
   FrameCoding takeInterTangentBins() { return interTangentBins(), std::move(*interTangentBins_); }
+  FrameCoding takeInterFlags() { return interFlags(), std::move(*interFlags_); }
   // Codes the frame as `name` says with these references (no memo);
   // referenceTangents: as the frame says, when against its vertices.
   FrameCoding code(const char* name, bool againstSigns, bool againstVertices, bool withGeometry,
-                   bool referenceTangents = true) const;
+                   bool referenceTangents = true, bool tangentFlags = false) const;
 
  private:
   Frame frame_;
-  std::optional<FrameCoding> inter_, intra_, intraOctree_, interTangentBins_;
+  std::optional<FrameCoding> inter_, intra_, intraOctree_, interTangentBins_, interFlags_;
 };
 
 struct Candidate {
@@ -98,7 +104,8 @@ struct Candidate {
 
 // The candidates for a frame, in order of preference on ties: a key frame
 // has one ("intra"); an inter frame "intra" (when keepCheaper), "inter",
-// "inter-tangent-bins" (with reference tangents: the inter frame without
+// "inter-flags" (with tangent flags, where "inter" places a vertex beyond the
+// bound), "inter-tangent-bins" (with reference tangents: the inter frame without
 // them) and "inter-octree" (the inter octree with the geometry as a key
 // frame's, when keepCheaper and the geometry may refer to the previous
 // vertices).

@@ -67,6 +67,7 @@ SequenceFrameStats SequenceEncoder::add(SignOctree octree, const StreamHeader& h
   frame.signs = key ? nullptr : &*reference;
   frame.vertices = referToVertices ? &vertices : nullptr;
   frame.referenceTangents = referToVertices && sequence_.referenceTangents;
+  frame.tangentFlags = frame.referenceTangents && sequence_.tangentFlags;
   frame.motionBytes = motionBytes.size();
   // Each candidate's decoded vertices are weighed against the input surface
   // (frame_cost.h): bytes plus lambda x distortion, and a bound.
