@@ -49,7 +49,9 @@ struct SequenceFrameStats {
   // How the frame was coded (core/sequence/frame_candidates.h): "intra"
   // (alone), "inter" (against the previous frame), "inter-tangent-bins"
   // (against it, every vertex with its tangent bins: reference tangents
-  // would have misplaced vertices, or cost more) or "inter-octree" (the
+  // would have misplaced vertices, or cost more), "inter-flags" (against it,
+  // the vertices that reference tangents would misplace flagged to send
+  // their tangent bins: format 3.2) or "inter-octree" (the
   // octree against it, the geometry as a key frame's).
   const char* coding = "intra";
   std::vector<SequenceCandidateStats> candidates;  // every one weighed, the chosen among them

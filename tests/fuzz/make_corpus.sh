@@ -55,6 +55,10 @@ PY
 # Format 3.1 inter frames (reference tangents, the default since); the three
 # above keep their 3.0 bytes (made before it, with tangent bins).
 "$isoz" encode --sequence "$tmp"/seq_?.vdb -o "$tmp/moving_tangents.isozs" -q --always-inter --error 0.05 >/dev/null
+# Format 3.2 inter frames (tangent flags): vertices the command line's
+# spheres never misplace, so the seed is the golden stream that
+# tests/sequence/tangent_flags_test.cpp wrote (ISOZ_WRITE_GOLDEN=FILE).
+cp tests/data/golden/flagged_tangents.isozs "$tmp/"  # (run from the repository: cd above)
 for f in "$tmp"/*.isozs; do
   n=$(basename "$f" .isozs)
   { printf '\x00'; cat "$f"; } >"$out/fuzz_sequence/$n"

@@ -120,7 +120,7 @@ TEST_CASE("a 3.x minor version only adds: appended header fields are skipped, un
   // The contexts byte: 0 paper, 1 isoz, bit 7 inter frame, bit 6 geometry
   // reference, bit 5 (3.1) reference tangents; other values are refused,
   // never guessed at.
-  for (int contexts : {2, 3, 5, 0x1F})
+  for (int contexts : {2, 3, 5, 0x0F})
     CHECK(refusal(rewritten(now, kFormatMajor, 1, {}, contexts)).find("unknown context scheme") != std::string::npos);
   CHECK(refusal(rewritten(now, kFormatMajor, 0, {}, 0x41)).find("no inter frame") != std::string::npos);
   CHECK(refusal(rewritten(now, kFormatMajor, 0, {}, 0x81)).find("inter frame of a sequence") != std::string::npos);
@@ -130,19 +130,30 @@ TEST_CASE("a 3.x minor version only adds: appended header fields are skipped, un
   CHECK(refusal(rewritten(now, kFormatMajor, 0, {}, 0xE1)).find("(format 3.1) in a 3.0 stream") != std::string::npos);
   const std::vector<std::uint8_t> v31 = rewritten(now, kFormatMajor, 1, {}, 0xE1);
   CHECK(formatFeatures(parseStreamHeader(v31.data(), v31.size())).referenceTangents);
+  // Bit 4 (3.2, tangent flags) only with bit 5, and only from minor 2 on: a
+  // 3.1 decoder reads it as part of the scheme (bits 0-4), an unknown one,
+  // so a 3.1 stream cannot hold it.
+  CHECK(refusal(rewritten(now, kFormatMajor, 2, {}, 0x11)).find("take no reference tangents") != std::string::npos);
+  CHECK(refusal(rewritten(now, kFormatMajor, 2, {}, 0xD1)).find("take no reference tangents") != std::string::npos);
+  CHECK(refusal(rewritten(now, kFormatMajor, 1, {}, 0xF1)).find("(format 3.2) in a 3.1 stream") != std::string::npos);
+  CHECK(refusal(rewritten(now, kFormatMajor, 0, {}, 0xF1)).find("in a 3.0 stream") != std::string::npos);
+  const std::vector<std::uint8_t> v32 = rewritten(now, kFormatMajor, 2, {}, 0xF1);
+  CHECK(formatFeatures(parseStreamHeader(v32.data(), v32.size())).tangentFlags);
+  CHECK_FALSE(formatFeatures(parseStreamHeader(v31.data(), v31.size())).tangentFlags);
 }
 
 TEST_CASE("FormatFeatures say what a header holds, and survive writing and parsing", "[format]") {
   for (const ContextScheme scheme : {ContextScheme::Paper, ContextScheme::Isoz})
     for (int inter = 0; inter < 2; ++inter)
       for (int geometryReference = 0; geometryReference < 2; ++geometryReference)
-        for (int tangents = 0; tangents < 2; ++tangents) {
+        for (int tangents = 0; tangents < 3; ++tangents) {  // 2: with tangent flags (3.2)
           StreamHeader h;
           h.domain.levels = 3;
           h.scheme = scheme;
           h.interFrame = inter != 0;
           h.geometryReference = geometryReference != 0;
           h.referenceTangents = tangents != 0;
+          h.tangentFlags = tangents == 2;
           const std::vector<std::uint8_t> bytes = writeStream(h, {});
           const StreamHeader read = parseStreamHeader(bytes.data(), bytes.size());
           const FormatFeatures f = formatFeatures(read);
@@ -150,7 +161,8 @@ TEST_CASE("FormatFeatures say what a header holds, and survive writing and parsi
           CHECK(f.interFrame == (inter != 0));
           CHECK(f.geometryReference == (inter != 0 && geometryReference != 0));  // only an inter frame refers
           CHECK(f.referenceTangents == (f.geometryReference && tangents != 0));  // only with the vertex reference
-          CHECK(int(read.versionMinor) == (f.referenceTangents ? 1 : 0));        // the lowest minor that holds it
+          CHECK(f.tangentFlags == (f.referenceTangents && tangents == 2));       // only with reference tangents
+          CHECK(int(read.versionMinor) == (f.tangentFlags ? 2 : (f.referenceTangents ? 1 : 0)));  // the lowest minor
         }
 }
 
