@@ -342,12 +342,12 @@ void addEncodeCommand(CommandRegistry& registry) {
               "By default a vertex whose voxel (moved by the motion) held a vertex of the previous decoded frame "
               "takes its position along the surface from that vertex and codes only its offset along the normal "
               "(format 3.1: fewer bytes at the same distance to the input). A frame where that would put a vertex "
-              "off the input surface (see --always-inter) flags those vertices, which send their own position "
-              "along the surface (format 3.2), or else sends every vertex's position along the surface");
-  c->add_flag("--no-tangent-flags", a->noTangentFlags,
-              "--sequence: never flag single vertices to send their own position along the surface; where the "
-              "previous frame's would put a vertex off the input surface, the whole frame sends every vertex's "
-              "(format 3.1 inter frames only)");
+              "off the input surface (see --always-inter) sends every vertex's position along the surface instead");
+  c->add_flag("--tangent-flags", a->tangentFlags,
+              "--sequence, experimental: where the previous frame's position along the surface would put a few "
+              "vertices off the input surface, flag those vertices to send their own (format 3.2) instead of "
+              "sending every vertex's. Fewer bytes (0.80 on the liquid at --error 0.025), but a larger Hausdorff "
+              "distance: docs/notes/2026-12-24-tangent-opt-out.md");
   c->add_option("--motion-block", a->motionBlockLog2,
                 "--sequence, expert: motion blocks of 2^N voxels a side (0..20; -1: about 16, at most 33 blocks a "
                 "side)")

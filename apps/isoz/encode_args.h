@@ -39,7 +39,7 @@ struct EncodeArgs {
   bool alwaysInter = false;
   bool noGeometryReference = false;
   bool noReferenceTangents = false;
-  bool noTangentFlags = false;
+  bool tangentFlags = false;
   int motionBlockLog2 = -1;
 };
 

@@ -44,7 +44,7 @@ int encodeSequence(const EncodeArgs& a) {
   so.keepCheaper = !a.alwaysInter;
   so.geometryReference = !a.noGeometryReference;
   so.referenceTangents = !a.noReferenceTangents;
-  so.tangentFlags = !a.noTangentFlags;
+  so.tangentFlags = a.tangentFlags;
   so.motionBlockLog2 = a.motionBlockLog2;
   try {
     so.validate();  // before the first frame is read; the messages name the options as the command line does

@@ -98,8 +98,11 @@ struct SequenceOptions {
   // vertex beyond the frame cost's bound (frame_cost.h), that vertex codes
   // its own tangent bins, flagged (format 3.2, bit 4 of the contexts byte),
   // instead of the whole frame sending tangent bins. A frame with no such
-  // vertex sends no flags. Off: the frame choice alone (format 3.1 frames).
-  bool tangentFlags = true;
+  // vertex sends no flags. Off by default: on the liquid it keeps 0.80 of
+  // the bytes at --error 0.025 but doubles the Hausdorff distance (the
+  // unflagged vertices that slid along a curved sheet; the bound sees
+  // distance along the normal only): docs/notes/2026-12-24-tangent-opt-out.md.
+  bool tangentFlags = false;
 
   // The one home of these options' checks (SequenceEncoder, the command
   // line and the Python module call it): throws std::invalid_argument, one

@@ -69,6 +69,7 @@ TEST_CASE(
   o.normalError = 0.05;
   SequenceOptions so;
   so.keyInterval = 100;
+  so.tangentFlags = true;
   SequenceEncoder enc(std::uint32_t(in.octrees.size()), o, so);
   const FrameCost cost = FrameCost::forError(o.normalError);
   std::vector<std::vector<Vec3>> decoded(in.octrees.size());
