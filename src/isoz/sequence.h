@@ -49,7 +49,9 @@ struct SequenceFrameStats {
   // How the frame was coded (core/sequence/frame_candidates.h): "intra"
   // (alone), "inter" (against the previous frame), "inter-tangent-bins"
   // (against it, every vertex with its tangent bins: reference tangents
-  // would have misplaced vertices, or cost more) or "inter-octree" (the
+  // would have misplaced vertices, or cost more), "inter-flags" (against it,
+  // the vertices that reference tangents would misplace flagged to send
+  // their tangent bins: format 3.2) or "inter-octree" (the
   // octree against it, the geometry as a key frame's).
   const char* coding = "intra";
   std::vector<SequenceCandidateStats> candidates;  // every one weighed, the chosen among them
@@ -92,6 +94,15 @@ struct SequenceOptions {
   // input (docs/notes/2026-12-24-reference-tangents.md). Off: every vertex
   // codes its tangent bins (format 3.0 inter frames).
   bool referenceTangents = true;
+  // With referenceTangents: where the reference's tangents would place a
+  // vertex beyond the frame cost's bound (frame_cost.h), that vertex codes
+  // its own tangent bins, flagged (format 3.2, bit 4 of the contexts byte),
+  // instead of the whole frame sending tangent bins. A frame with no such
+  // vertex sends no flags. Off by default: on the liquid it keeps 0.80 of
+  // the bytes at --error 0.025 but doubles the Hausdorff distance (the
+  // unflagged vertices that slid along a curved sheet; the bound sees
+  // distance along the normal only): docs/notes/2026-12-24-tangent-opt-out.md.
+  bool tangentFlags = false;
 
   // The one home of these options' checks (SequenceEncoder, the command
   // line and the Python module call it): throws std::invalid_argument, one
