@@ -19,21 +19,6 @@ Vec3 normalized(const Vec3& a) {
   return n > 0 ? Vec3{a[0] / n, a[1] / n, a[2] / n} : Vec3{0, 0, 0};
 }
 
-// Newell's normal of a polygon: robust for non-planar quads.
-Vec3 polygonNormal(const PolygonMesh& m, std::size_t f) {
-  const std::uint32_t* v = m.face(f);
-  const std::size_t n = m.faceSize(f);
-  Vec3 s{0, 0, 0};
-  for (std::size_t i = 0; i < n; ++i) {
-    const Vec3& a = m.positions[v[i]];
-    const Vec3& b = m.positions[v[(i + 1) % n]];
-    s[0] += (a[1] - b[1]) * (a[2] + b[2]);
-    s[1] += (a[2] - b[2]) * (a[0] + b[0]);
-    s[2] += (a[0] - b[0]) * (a[1] + b[1]);
-  }
-  return normalized(s);
-}
-
 struct Target {
   int w, h;
   std::vector<float> depth;
@@ -174,7 +159,7 @@ Image renderMesh(const PolygonMesh& mesh, const Camera& camera, const Shading& s
   for (std::size_t f = 0; f < mesh.faceCount(); ++f) {
     const std::size_t k = mesh.faceSize(f);
     if (k < 3) continue;
-    Vec3 nrm = polygonNormal(mesh, f);
+    Vec3 nrm = normalized(newellNormal(mesh, f));                       // robust for non-planar quads
     if (dot(nrm, camera.toEye) < 0) nrm = {-nrm[0], -nrm[1], -nrm[2]};  // two-sided
     const double lambert = std::max(0.0, dot(nrm, lightWorld));
     const double i = std::min(1.0, shading.ambient + (1 - shading.ambient) * lambert);

@@ -13,6 +13,20 @@ double distance2(const Vec3& a, const Vec3& b) {
 
 }  // namespace
 
+Vec3 newellNormal(const PolygonMesh& mesh, std::size_t f) {
+  const std::uint32_t* v = mesh.face(f);
+  const std::size_t n = mesh.faceSize(f);
+  Vec3 s{0, 0, 0};
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec3& a = mesh.positions[v[i]];
+    const Vec3& b = mesh.positions[v[(i + 1) % n]];
+    s[0] += (a[1] - b[1]) * (a[2] + b[2]);
+    s[1] += (a[2] - b[2]) * (a[0] + b[0]);
+    s[2] += (a[0] - b[0]) * (a[1] + b[1]);
+  }
+  return s;
+}
+
 double fanDiagonalLength(const PolygonMesh& mesh, std::size_t f, std::size_t s) {
   const std::uint32_t* v = mesh.face(f);
   const std::size_t n = mesh.faceSize(f);

@@ -62,6 +62,14 @@ PolygonMesh triangulated(const PolygonMesh& mesh);
 // s-th vertex (what triangulated() minimises; 0 for a triangle).
 double fanDiagonalLength(const PolygonMesh& mesh, std::size_t f, std::size_t s);
 
+// Newell's normal of face f, not normalised: twice the polygon's vector area,
+// pointing out of a counter-clockwise face, exact for any planar polygon and
+// robust for non-planar quads (a cross product of two edges sees only three
+// of the vertices). Its length weighs a vertex normal by the faces' areas
+// (core/sequence/frame_cost); the renderer normalises it. Zero for a
+// degenerate face.
+Vec3 newellNormal(const PolygonMesh& mesh, std::size_t f);
+
 // Maps octree lattice coordinates to world space: index = domain origin +
 // lattice, world = header transform applied to index.
 void latticeToWorld(PolygonMesh& mesh, const StreamHeader& header);

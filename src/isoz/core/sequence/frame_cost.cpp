@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "isoz/core/mesh/dual_contour.h"
+#include "isoz/core/mesh/polygon_mesh.h"
 
 namespace isoz {
 
@@ -19,14 +20,7 @@ std::vector<Vec3> inputNormals(const SignOctree& octree, const std::vector<Vec3>
   for (std::size_t f = 0; f < m.faceCount(); ++f) {
     const std::uint32_t* v = m.face(f);
     const std::size_t k = m.faceSize(f);
-    Vec3 a{0, 0, 0};  // Newell: twice the polygon's area vector
-    for (std::size_t j = 0; j < k; ++j) {
-      const Vec3& p = m.positions[v[j]];
-      const Vec3& q = m.positions[v[(j + 1) % k]];
-      a[0] += (p[1] - q[1]) * (p[2] + q[2]);
-      a[1] += (p[2] - q[2]) * (p[0] + q[0]);
-      a[2] += (p[0] - q[0]) * (p[1] + q[1]);
-    }
+    const Vec3 a = newellNormal(m, f);  // twice the face's area vector: area-weighted normals
     for (std::size_t j = 0; j < k; ++j)
       if (v[j] < n)
         for (int c = 0; c < 3; ++c) normal[v[j]][c] += a[c];
