@@ -36,6 +36,31 @@ std::uint32_t randomGrid27(std::mt19937& rng, std::uint32_t n, int trial, std::u
 
 // Every look-up of `grid` agrees with `dense`: test() everywhere, grid27 at
 // random boxes of every step, with random point masks.
+// After finishRanks(): the set holds exactly dense's points, and rank()
+// numbers them 0..count-1, each point one rank (-1 off the set). Bits is a
+// SparseBitGrid or a LatticeBits of either layout.
+template <class Bits>
+void requireRanksNumberThePoints(const Bits& bits, DenseBits& dense) {
+  const std::uint32_t n = dense.n;
+  std::size_t count = 0;
+  for (std::uint8_t b : dense.bits) count += b;
+  std::vector<int> seen(count, 0);
+  for (std::uint32_t z = 0; z < n; ++z)
+    for (std::uint32_t y = 0; y < n; ++y)
+      for (std::uint32_t x = 0; x < n; ++x) {
+        const std::int64_t r = bits.rank(x, y, z);
+        REQUIRE(bits.test(x, y, z) == (dense.at(x, y, z) != 0));
+        if (!dense.at(x, y, z)) {
+          REQUIRE(r == -1);
+          continue;
+        }
+        REQUIRE(r >= 0);
+        REQUIRE(std::size_t(r) < count);
+        seen[std::size_t(r)]++;
+      }
+  for (int s : seen) REQUIRE(s == 1);
+}
+
 void requireSame(const SparseBitGrid& grid, DenseBits& dense, std::mt19937& rng) {
   const std::uint32_t n = dense.n;
   for (std::uint32_t z = 0; z < n; ++z)
@@ -76,24 +101,8 @@ TEST_CASE("SparseBitGrid holds exactly the points set, at every depth", "[core][
     }
     requireSame(grid, dense, rng);
 
-    // rank() numbers exactly the points in the set, each once.
     grid.finishRanks();
-    std::size_t count = 0;
-    for (std::uint8_t b : dense.bits) count += b;
-    std::vector<int> seen(count, 0);
-    for (std::uint32_t z = 0; z < n; ++z)
-      for (std::uint32_t y = 0; y < n; ++y)
-        for (std::uint32_t x = 0; x < n; ++x) {
-          const std::int64_t r = grid.rank(x, y, z);
-          if (!dense.at(x, y, z)) {
-            REQUIRE(r == -1);
-            continue;
-          }
-          REQUIRE(r >= 0);
-          REQUIRE(std::size_t(r) < count);
-          seen[std::size_t(r)]++;
-        }
-    for (int s : seen) REQUIRE(s == 1);
+    requireRanksNumberThePoints(grid, dense);
   }
 }
 
@@ -268,23 +277,7 @@ TEST_CASE("LatticeBits numbers its points 0..count-1 in either layout", "[core][
       dense.at(q[0], q[1], q[2]) = 1;
     }
     bits.finishRanks();
-    std::size_t count = 0;
-    for (std::uint8_t b : dense.bits) count += b;
-    std::vector<int> seen(count, 0);
-    for (std::uint32_t z = 0; z < n; ++z)
-      for (std::uint32_t y = 0; y < n; ++y)
-        for (std::uint32_t x = 0; x < n; ++x) {
-          const std::int64_t r = bits.rank(x, y, z);
-          REQUIRE(bits.test(x, y, z) == (dense.at(x, y, z) != 0));
-          if (!dense.at(x, y, z)) {
-            REQUIRE(r == -1);
-            continue;
-          }
-          REQUIRE(r >= 0);
-          REQUIRE(std::size_t(r) < count);
-          seen[std::size_t(r)]++;
-        }
-    for (int s : seen) REQUIRE(s == 1);
+    requireRanksNumberThePoints(bits, dense);
   }
 }
 
