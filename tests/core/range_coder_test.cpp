@@ -118,3 +118,38 @@ TEST_CASE("a model table reads fresh models until written, and forks do not see 
   CHECK_THROWS_AS(t.group(4992, 16), std::logic_error);         // past the end
   CHECK_THROWS_AS(t.group(0, 2048), std::logic_error);          // larger than a block
 }
+
+TEST_CASE("a vast model table costs the blocks written, and its far blocks behave as the near ones", "[entropy]") {
+  // 2^42 models: an array of its 4 G blocks would take 100 GB; the blocks
+  // past the first kIndexedBlocks are kept only once written.
+  const std::size_t n = std::size_t(1) << 42, firstFar = BitModelTable::kIndexedBlocks * BitModelTable::kBlock;
+  const BitModel fresh;
+  for (int copy = 0; copy < 100; ++copy) BitModelTable vast(n);  // cheap to make, many times
+  BitModelTable t(n);
+  const BitModelTable& ct = t;
+  const std::size_t near = firstFar - 1, far = firstFar + 5, last = n - 1;
+  for (std::size_t i : {near, far, last}) CHECK(ct[i].p1() == fresh.p1());
+  for (int k = 0; k < 20; ++k) t[near].update(1), t[far].update(1), t[last].update(0);
+  const std::uint32_t learnt = ct[far].p1();
+  CHECK(ct[near].p1() == learnt);  // the same symbols learn the same, near or far
+  CHECK(learnt > fresh.p1());
+  CHECK(ct[last].p1() < fresh.p1());
+  CHECK(ct[far + 1].p1() == fresh.p1());  // same block, not written
+  CHECK(ct[far + BitModelTable::kBlock].p1() == fresh.p1());
+
+  CHECK_THROWS_AS(t.fork(), std::logic_error);  // written since the last freeze(): far blocks count too
+  t.freeze();
+  BitModelTable a = t.fork(), b = t.fork();
+  for (int k = 0; k < 20; ++k) a[far].update(0), b[last - 3000].update(1);
+  const BitModelTable &ca = a, &cb = b;
+  CHECK(ca[far].p1() < learnt);   // a's own copy of the far block
+  CHECK(cb[far].p1() == learnt);  // b and the original still share it
+  CHECK(ct[far].p1() == learnt);
+  CHECK(cb[last - 3000].p1() > fresh.p1());  // a far block first written in a fork
+  CHECK(ca[last - 3000].p1() == fresh.p1());
+  CHECK(ct[last - 3000].p1() == fresh.p1());
+  CHECK(ca[last].p1() == ct[last].p1());  // written before the fork: shared
+  BitModel* g = t.group(firstFar + 4096, 256);
+  CHECK(g == &t[firstFar + 4096]);
+  CHECK(g + 255 == &t[firstFar + 4096 + 255]);
+}

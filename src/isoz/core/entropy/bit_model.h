@@ -13,6 +13,7 @@
 #include <memory>
 #include <stdexcept>
 #include <type_traits>
+#include <unordered_map>
 #include <vector>
 
 namespace isoz {
@@ -62,16 +63,27 @@ class BitModel {
 // models, allocated on their first write; fork() shares the blocks
 // (copy-on-write), and a shared block is copied on the first write to it.
 //
+// The first kIndexedBlocks blocks are found through an array, the blocks past
+// them through a hash map of the blocks written: a table may be vast (a
+// stream with 255 bins a residual, valid or garbage, gives the geometry one
+// table of 4.3 G models), and an array of its 4.2 M blocks cost 100 MB and
+// over 0.1 s to clear for every frame however few models the stream touched.
+// So a table costs memory and time for the blocks it touches, whatever its size.
+//
 //   models.freeze();                            // once, after the last write to `models`
-//   parallel: BitModelTable mine = models.fork();   // any thread; O(blocks)
+//   parallel: BitModelTable mine = models.fork();   // any thread; O(blocks touched)
 class BitModelTable {
  public:
   static constexpr int kBlockBits = 10;
   static constexpr std::size_t kBlock = std::size_t(1) << kBlockBits;
+  // 16 M models (an array of 384 KB): up to 63 bins a residual (isoz's
+  // defaults are 6 / 20) every geometry table has all its blocks in it.
+  static constexpr std::size_t kIndexedBlocks = std::size_t(1) << 14;
 
   // No memory is taken until a block is first written: a decode touching a
   // few hundred contexts (a small or garbage stream) costs what it touches.
-  explicit BitModelTable(std::size_t n) : n_(n), blocks_((n + kBlock - 1) / kBlock), writable_(blocks_.size()) {}
+  explicit BitModelTable(std::size_t n)
+      : n_(n), blocks_(std::min((n + kBlock - 1) / kBlock, kIndexedBlocks)), writable_(blocks_.size()) {}
   BitModelTable(BitModelTable&&) noexcept = default;
   BitModelTable& operator=(BitModelTable&&) noexcept = default;
   BitModelTable(const BitModelTable&) = delete;  // fork() says what it costs
@@ -79,28 +91,41 @@ class BitModelTable {
 
   // Makes every block shared, so that fork() may be called from any thread;
   // a later write to this table copies the block it writes to, as for a fork.
-  void freeze() { std::fill(writable_.begin(), writable_.end(), nullptr); }
+  void freeze() {
+    std::fill(writable_.begin(), writable_.end(), nullptr);
+    for (auto& [k, far] : far_) far.writable = nullptr;
+  }
 
   // A table holding the same models (freeze() first).
   BitModelTable fork() const {
-    for (BitModel* w : writable_)
-      if (w) throw std::logic_error("BitModelTable::fork() needs freeze() after the last write");
+    bool frozen = true;
+    for (BitModel* w : writable_) frozen = frozen && !w;
+    for (const auto& [k, far] : far_) frozen = frozen && !far.writable;
+    if (!frozen) throw std::logic_error("BitModelTable::fork() needs freeze() after the last write");
     BitModelTable t;
     t.n_ = n_;
     t.blocks_ = blocks_;
     t.writable_.assign(blocks_.size(), nullptr);
+    t.far_ = far_;
     return t;
   }
 
   std::size_t size() const { return n_; }
   BitModel& operator[](std::size_t i) {
-    BitModel* b = writable_[i >> kBlockBits];
-    if (!b) b = own(i >> kBlockBits);
+    const std::size_t k = i >> kBlockBits;
+    BitModel* b = k < writable_.size() ? writable_[k] : nullptr;
+    if (!b) b = own(k);
     return b[i & (kBlock - 1)];
   }
   const BitModel& operator[](std::size_t i) const {
     static const BitModel fresh{};
-    const auto& b = blocks_[i >> kBlockBits];
+    const std::size_t k = i >> kBlockBits;
+    const BitModel* b = nullptr;
+    if (k < blocks_.size()) {
+      b = blocks_[k].get();
+    } else if (const auto far = far_.find(k); far != far_.end()) {
+      b = far->second.block.get();
+    }
     return b ? b[i & (kBlock - 1)] : fresh;
   }
 
@@ -116,29 +141,44 @@ class BitModelTable {
   }
 
  private:
+  // A block past the array: null until written, as in blocks_ / writable_.
+  struct FarBlock {
+    std::shared_ptr<BitModel[]> block;
+    BitModel* writable = nullptr;
+  };
+
   [[noreturn]] __attribute__((noinline, cold)) static void notAGroup() {
     throw std::logic_error("BitModelTable::group: not an aligned power-of-two group");
   }
   BitModelTable() = default;
   std::size_t blockSize(std::size_t k) const { return std::min(kBlock, n_ - k * kBlock); }
-  // Block k for writing: copied first unless this table is its only holder
-  // (use_count is exact here: every other holder keeps its reference while
-  // this table lives, so a count of 1 cannot hide another holder).
+  // Block k for writing (not yet writable through the array).
   BitModel* own(std::size_t k) {
-    if (!blocks_[k]) {
-      blocks_[k] = std::shared_ptr<BitModel[]>(new BitModel[blockSize(k)]);
-    } else if (blocks_[k].use_count() != 1) {
+    if (k < blocks_.size()) return writable_[k] = ownBlock(blocks_[k], k);
+    FarBlock& far = far_[k];
+    if (!far.writable) far.writable = ownBlock(far.block, k);
+    return far.writable;
+  }
+  // Block k, held in `block`, made this table's to write: allocated if never
+  // written, copied first unless this table is its only holder (use_count is
+  // exact here: every other holder keeps its reference while this table
+  // lives, so a count of 1 cannot hide another holder).
+  BitModel* ownBlock(std::shared_ptr<BitModel[]>& block, std::size_t k) {
+    if (!block) {
+      block = std::shared_ptr<BitModel[]>(new BitModel[blockSize(k)]);
+    } else if (block.use_count() != 1) {
       std::shared_ptr<BitModel[]> copy(new BitModel[blockSize(k)]);
-      std::memcpy(static_cast<void*>(copy.get()), blocks_[k].get(), blockSize(k) * sizeof(BitModel));
-      blocks_[k] = std::move(copy);
+      std::memcpy(static_cast<void*>(copy.get()), block.get(), blockSize(k) * sizeof(BitModel));
+      block = std::move(copy);
     }
-    return writable_[k] = blocks_[k].get();
+    return block.get();
   }
 
   static_assert(std::is_trivially_copyable_v<BitModel>, "blocks are copied with memcpy");
   std::size_t n_ = 0;
-  std::vector<std::shared_ptr<BitModel[]>> blocks_;  // null: never written, all fresh models
+  std::vector<std::shared_ptr<BitModel[]>> blocks_;  // the first kIndexedBlocks; null: never written, all fresh models
   std::vector<BitModel*> writable_;                  // null: not (yet) written through this table
+  std::unordered_map<std::size_t, FarBlock> far_;    // the blocks past them that were written
 };
 
 }  // namespace isoz
