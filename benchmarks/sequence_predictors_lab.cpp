@@ -47,38 +47,13 @@
 #include "isoz/core/reference/sign_reference.h"
 #include "isoz/core/reference/vertex_reference.h"
 #include "isoz/input/vertex_placement.h"
+#include "lab_frame.h"
 
 using namespace isoz;
 
 namespace {
 
-// One frame as an encoder and a decoder see it.
-struct Frame {
-  SignOctree octree;
-  GeometryResiduals residuals;
-  GeometryParams params;
-  std::vector<Vec3> decoded;  // lattice coordinates of the frame's domain
-};
-
-Frame loadFrame(const std::string& path) {
-  const InputGrid grid = loadInput(path, {});
-  Frame f{buildOctree(grid).octree, {}, {}, {}};
-  const std::vector<Vec3> exact = placeVertices(grid, f.octree, surfaceVertices(f.octree), defaultPlacement(grid));
-  f.residuals = geometryResiduals(f.octree, exact);
-  f.params = chooseGeometryParams(EncodeOptions{}, {f.residuals});
-  SheetFrameCache frames;
-  const OctreeLevel& finest = f.octree.level(f.octree.depth());
-  f.decoded.resize(exact.size());
-  for (std::size_t i = 0; i < exact.size(); ++i) {
-    const SurfaceVertex& v = f.residuals.vertices[i];
-    Vec3 r;
-    for (int a = 0; a < 3; ++a) r[a] = f.params.dequantize(a, f.params.quantize(a, f.residuals.residual[i][a]));
-    const Vec3 p = frames.get(v.corners, v.edges).toCell(r);
-    const Key k = finest[v.cell].key;
-    f.decoded[i] = {double(keyX(k)) + p[0], double(keyY(k)) + p[1], double(keyZ(k)) + p[2]};
-  }
-  return f;
-}
+using Frame = bench::LabFrame;  // lab_frame.h
 
 // Offsets of bins from a prediction, and their order-0 entropy.
 struct Histogram {
@@ -114,9 +89,9 @@ int main(int argc, char** argv) {
   std::array<Histogram, kPredictors> all;
   Histogram tangentIntra, tangentReference;
   int largestMotion = 0;  // of the block displacements, voxels along one axis
-  Frame previous = loadFrame(paths[0]);
+  Frame previous = bench::loadLabFrame(paths[0], EncodeOptions{});
   for (std::size_t k = 1; k < paths.size(); ++k) {
-    Frame current = loadFrame(paths[k]);
+    Frame current = bench::loadLabFrame(paths[k], EncodeOptions{});
     const SignOctree& oct = current.octree;
     const GeometryParams& P = current.params;
     const std::vector<SurfaceVertex>& V = current.residuals.vertices;

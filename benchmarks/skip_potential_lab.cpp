@@ -41,41 +41,13 @@
 #include "isoz/core/reference/sign_reference.h"
 #include "isoz/core/reference/vertex_reference.h"
 #include "isoz/input/vertex_placement.h"
+#include "lab_frame.h"
 
 using namespace isoz;
 
 namespace {
 
-// One frame as an encoder and a decoder see it.
-struct Frame {
-  SignOctree octree;
-  GeometryResiduals residuals;
-  GeometryParams params;
-  std::vector<Vec3> exact;    // the encoder's vertex positions, lattice coordinates of the frame's domain
-  std::vector<Vec3> decoded;  // nearest bins, same coordinates
-};
-
-Frame loadFrame(const std::string& path, double error) {
-  const InputGrid grid = loadInput(path, {});
-  Frame f{buildOctree(grid).octree, {}, {}, {}, {}};
-  f.exact = placeVertices(grid, f.octree, surfaceVertices(f.octree), defaultPlacement(grid));
-  f.residuals = geometryResiduals(f.octree, f.exact);
-  EncodeOptions o;
-  o.normalError = error;
-  f.params = chooseGeometryParams(o, {f.residuals});
-  SheetFrameCache frames;
-  const OctreeLevel& finest = f.octree.level(f.octree.depth());
-  f.decoded.resize(f.exact.size());
-  for (std::size_t i = 0; i < f.exact.size(); ++i) {
-    const SurfaceVertex& v = f.residuals.vertices[i];
-    Vec3 r;
-    for (int a = 0; a < 3; ++a) r[a] = f.params.dequantize(a, f.params.quantize(a, f.residuals.residual[i][a]));
-    const Vec3 p = frames.get(v.corners, v.edges).toCell(r);
-    const Key k = finest[v.cell].key;
-    f.decoded[i] = {double(keyX(k)) + p[0], double(keyY(k)) + p[1], double(keyZ(k)) + p[2]};
-  }
-  return f;
-}
+using Frame = bench::LabFrame;  // lab_frame.h
 
 constexpr int kGranularities = 3;  // blocks of 2^2, 2^3, 2^4 voxels
 
@@ -122,9 +94,11 @@ int main(int argc, char** argv) {
   std::array<std::size_t, kGranularities> surfaceSkipSum{};  // blocks with vertices whose signs skip
   std::array<std::size_t, 5> withinSum{};  // vertices with a copy; within error, 2x, 4x along the normal; 3-D within
   std::size_t verticesSum = 0;
-  Frame previous = loadFrame(paths[0], error);
+  EncodeOptions options;
+  options.normalError = error;
+  Frame previous = bench::loadLabFrame(paths[0], options);
   for (std::size_t k = 1; k < paths.size(); ++k) {
-    Frame current = loadFrame(paths[k], error);
+    Frame current = bench::loadLabFrame(paths[k], options);
     const SignOctree& oct = current.octree;
     const Domain& d = oct.domain();
     const int L = oct.depth();
