@@ -1,11 +1,16 @@
 # libFuzzer targets (cmake -DISOZ_FUZZ=ON, clang). tests/fuzz/run.sh TARGET
 # SECONDS builds and runs one on its seed corpus (tests/fuzz/corpus/TARGET).
 function(isoz_add_fuzzer name library)
-  add_executable(${name} ${name}.cpp)
+  add_executable(${name} ${name}.cpp fuzz_support.cpp)
   target_link_libraries(${name} PRIVATE ${library})
   target_include_directories(${name} PRIVATE ${CMAKE_SOURCE_DIR}/tests)
   target_link_options(${name} PRIVATE -fsanitize=fuzzer)
 endfunction()
+
+# The check of every decoded mesh, without libFuzzer's coverage: it is not the
+# code under test, and traced it cost up to half of an execution and fed the
+# corpus inputs that differ only in the mesh's size (fuzz_support.cpp).
+set_source_files_properties(fuzz_support.cpp PROPERTIES COMPILE_OPTIONS -fno-sanitize=fuzzer-no-link)
 
 # The stream decoders: the decoding core only (no OpenVDB, no OpenMesh).
 isoz_add_fuzzer(fuzz_decode isoz_dc)

@@ -9,6 +9,7 @@
 #include <cstring>
 #include <optional>
 
+#include "dc/mesh_checks.h"
 #include "fuzz_support.h"
 
 namespace isoz::fuzz {

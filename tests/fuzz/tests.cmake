@@ -1,6 +1,7 @@
 # Every seed and finding of tests/fuzz/corpus/TARGET through the same checks as
 # the libFuzzer target TARGET (tests/fuzz/TARGET_check.h), in a normal build:
 # one ctest a target. (The libFuzzer targets themselves: tests/fuzz/CMakeLists.txt.)
-isoz_add_tests(isoz_fuzz_replay_tests isoz_input ${CMAKE_CURRENT_LIST_DIR}/replay_corpus_test.cpp)
+isoz_add_tests(isoz_fuzz_replay_tests isoz_input ${CMAKE_CURRENT_LIST_DIR}/replay_corpus_test.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/fuzz_support.cpp)
 target_link_libraries(isoz_fuzz_replay_tests PRIVATE isoz_progressive isoz_sequence isoz_dc)
 target_compile_definitions(isoz_fuzz_replay_tests PRIVATE ISOZ_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
