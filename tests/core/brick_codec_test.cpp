@@ -13,6 +13,7 @@
 #include "isoz/core/octree/bricks.h"
 #include "isoz/core/octree/octree_build.h"
 #include "support/implicit_octree.h"
+#include "support/octree_prefix.h"
 #include "support/quantisation_bound.h"
 #include "support/shapes.h"
 
@@ -332,13 +333,7 @@ TEST_CASE("bricked streams: every cut decodes to cells of the full octree, and d
       continue;
     }
     CHECK_FALSE(d.complete);
-    for (int l = 0; l <= octree.depth(); ++l)
-      for (const OctreeCell& c : d.octree.level(l).cells()) {
-        const OctreeCell* full = octree.find(l, c.key);
-        REQUIRE(full);
-        REQUIRE(full->corners == c.corners);
-        if (c.state != CellState::Pending) REQUIRE(full->state == c.state);
-      }
+    requireCellsOfFull(d.octree, octree);
   }
   for (std::size_t i = 0; i < bytes.size(); ++i) {
     std::vector<std::uint8_t> bad = bytes;

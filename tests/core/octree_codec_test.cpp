@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "isoz/codec.h"
+#include "support/octree_prefix.h"
 #include "support/shapes.h"
 
 using namespace isoz;
@@ -106,13 +107,7 @@ TEST_CASE("a prefix decodes to an octree that agrees with the full one", "[codec
     Decoded d = decodeStream(bytes.data(), bytes.size(), opt);
     CHECK(d.complete == (cut == bytes.size()));
     // Every cell it has is a cell of the full octree, with the same corners.
-    for (int l = 0; l <= octree.depth(); ++l)
-      for (const OctreeCell& c : d.octree.level(l).cells()) {
-        const OctreeCell* full = octree.find(l, c.key);
-        REQUIRE(full);
-        REQUIRE(full->corners == c.corners);
-        if (c.state != CellState::Pending) REQUIRE(full->state == c.state);
-      }
+    requireCellsOfFull(d.octree, octree);
     // Every sign it claims to know is right.
     for (int z = 0; z <= n; z += 3)
       for (int y = 0; y <= n; ++y)
