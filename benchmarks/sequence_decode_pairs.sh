@@ -13,11 +13,16 @@
 #
 # SEQDATA (default build/seq, where sequence_bdrate.sh makes them) holds the frames isoz_make_sequence wrote:
 # enright256_p240 (all its frames) and liquid256 (frames 16-23). --error 0.025.
-# Streams and decoded meshes go to benchmarks/out/sequence_decode_pairs.
+# Streams and decoded meshes go to benchmarks/out/sequence_decode_pairs. The
+# streams are kept there (cache/), named by the sha256 of the isoz binary that
+# wrote them, of the frames (names and bytes) and of the encode arguments: a
+# rerun with the same builds and frames only decodes (and still compares the
+# builds' bytes); a rebuilt isoz or other frames encode again (delete cache/
+# to free the space of old builds' streams).
 set -euo pipefail
 here="$(cd "$(dirname "$0")" && pwd)"
 repo="$(dirname "$here")"
-[ $# -ge 1 ] || { sed -n '2,16p' "$0" >&2; exit 2; }
+[ $# -ge 1 ] || { sed -n '2,21p' "$0" >&2; exit 2; }
 base="$1/apps/isoz/isoz"
 this="${2:-$repo/build}/apps/isoz/isoz"
 pairs="${3:-6}"
@@ -26,6 +31,29 @@ for t in "$base" "$this"; do [ -x "$t" ] || { echo "sequence_decode_pairs.sh: $t
 out="$here/out/sequence_decode_pairs"
 mkdir -p "$out"
 
+cache="$out/cache"
+mkdir -p "$cache"
+identity() { sha256sum "$@" | sha256sum | cut -c1-16; }
+base_id=$(identity "$base")
+this_id=$(identity "$this")
+
+# The stream of frames $5... encoded by isoz $1 (identity $2; $3 the frames'
+# identity) with the arguments $4, from the cache if it is there: prints its path.
+encoded() {
+  local isoz="$1" args="$4" s
+  s="$cache/$2_$3_$(printf '%s' "$args" | sha256sum | cut -c1-16).isozs"
+  shift 4
+  if [ -s "$s" ]; then
+    echo "  cached: $(basename "$s")" >&2
+  else
+    # shellcheck disable=SC2086 # $args: several words
+    "$isoz" encode --sequence "$@" $args -q -o "$s.part.isozs" >/dev/null ||
+      { echo "sequence_decode_pairs.sh: $isoz encode failed" >&2; return 1; }
+    mv "$s.part.isozs" "$s" || return 1
+  fi
+  echo "$s"
+}
+
 median() { sort -n | awk '{v[NR] = $1} END {print (NR % 2) ? v[(NR + 1) / 2] : (v[NR / 2] + v[NR / 2 + 1]) / 2}'; }
 # user seconds of one decode of stream $2 by isoz $1
 user_s() {
@@ -33,21 +61,23 @@ user_s() {
 }
 
 run_sequence() {
-  local name="$1"
+  local name="$1" frames
   shift
+  frames=$(identity "$@")
+  local -A stream
   for kind in inter intra; do
-    local k=100000
+    local k=100000 b t
     [ "$kind" = intra ] && k=1
-    "$base" encode --sequence "$@" --error 0.025 --key-interval $k -q -o "$out/${name}_$kind.isozs" >/dev/null
-    "$this" encode --sequence "$@" --error 0.025 --key-interval $k -q -o "$out/${name}_$kind.this.isozs" >/dev/null
-    cmp "$out/${name}_$kind.isozs" "$out/${name}_$kind.this.isozs" ||
-      { echo "sequence_decode_pairs.sh: $name $kind: the builds write different bytes" >&2; exit 1; }
+    b=$(encoded "$base" "$base_id" "$frames" "--error 0.025 --key-interval $k" "$@")
+    t=$(encoded "$this" "$this_id" "$frames" "--error 0.025 --key-interval $k" "$@")
+    cmp "$b" "$t" || { echo "sequence_decode_pairs.sh: $name $kind: the builds write different bytes" >&2; exit 1; }
+    stream[$kind]="$b"
   done
   local csv="$out/$name.csv"
   echo "stream,build,user_s" > "$csv"
   for ((r = 0; r < pairs; ++r)); do
     for kind in inter intra; do
-      local s="$out/${name}_$kind.isozs" b t
+      local s="${stream[$kind]}" b t
       if ((r % 2 == 0)); then b=$(user_s "$base" "$s"); t=$(user_s "$this" "$s");
       else t=$(user_s "$this" "$s"); b=$(user_s "$base" "$s"); fi
       echo "$kind,base,$b" >> "$csv"
