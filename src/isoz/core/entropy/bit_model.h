@@ -66,9 +66,10 @@ class BitModel {
 // The first kIndexedBlocks blocks are found through an array, the blocks past
 // them through a hash map of the blocks written: a table may be vast (a
 // stream with 255 bins a residual, valid or garbage, gives the geometry one
-// table of 4.3 G models), and an array of its 4.2 M blocks cost 100 MB and
-// over 0.1 s to clear for every frame however few models the stream touched.
-// So a table costs memory and time for the blocks it touches, whatever its size.
+// table of 4.3 G models), and an array of its 4.2 M blocks took 100 MB,
+// cleared for every frame however few models the stream touched
+// (docs/notes/2026-12-24-sequence-fuzz-speed.md). So a table costs memory and
+// time for the blocks it touches, whatever its size.
 //
 //   models.freeze();                            // once, after the last write to `models`
 //   parallel: BitModelTable mine = models.fork();   // any thread; O(blocks touched)
