@@ -217,6 +217,19 @@ json boxJson(const openvdb::CoordBBox& b) {
 
 std::uintmax_t fileBytes(const std::string& path) { return std::filesystem::file_size(path); }
 
+// The first float grid of the .vdb file at `path` (an error if it has none).
+// delayLoad: OpenVDB's File::open(delayLoad), leaves read on first access.
+openvdb::FloatGrid::Ptr firstFloatGrid(const std::string& path, bool delayLoad) {
+  openvdb::io::File file(path);
+  file.open(delayLoad);
+  openvdb::FloatGrid::Ptr grid;
+  for (auto it = file.beginName(); it != file.endName() && !grid; ++it)
+    grid = openvdb::gridPtrCast<openvdb::FloatGrid>(file.readGrid(it.gridName()));
+  file.close();
+  if (!grid) throw std::runtime_error("no float grid in " + path);
+  return grid;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -267,13 +280,8 @@ int main(int argc, char** argv) {
     }
     if (read->parsed()) {
       bench::Stopwatch t;
-      openvdb::io::File file(gridPath);
-      file.open(false);  // every leaf read now, as a consumer of the grid would need it
-      openvdb::FloatGrid::Ptr grid;
-      for (auto it = file.beginName(); it != file.endName() && !grid; ++it)
-        grid = openvdb::gridPtrCast<openvdb::FloatGrid>(file.readGrid(it.gridName()));
-      file.close();
-      if (!grid) throw std::runtime_error("no float grid in " + gridPath);
+      // every leaf read now, as a consumer of the grid would need it
+      const openvdb::FloatGrid::Ptr grid = firstFloatGrid(gridPath, false);
       j["read_seconds"] = t.seconds();
       j["active_voxels"] = grid->activeVoxelCount();
       j["memory_bytes"] = grid->memUsage();
@@ -282,13 +290,7 @@ int main(int argc, char** argv) {
     }
     if (mesh->parsed()) {
       bench::Stopwatch t;
-      openvdb::io::File file(gridPath);
-      file.open();
-      openvdb::FloatGrid::Ptr grid;
-      for (auto it = file.beginName(); it != file.endName() && !grid; ++it)
-        grid = openvdb::gridPtrCast<openvdb::FloatGrid>(file.readGrid(it.gridName()));
-      file.close();
-      if (!grid) throw std::runtime_error("no float grid in " + gridPath);
+      const openvdb::FloatGrid::Ptr grid = firstFloatGrid(gridPath, true);
       j["read_seconds"] = t.seconds();
       t.restart();
       const Surface s = meshGrid(*grid, iso);
