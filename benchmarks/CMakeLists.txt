@@ -17,6 +17,11 @@ add_executable(isoz_bench_vdb_mesh vdb_mesh_bench.cpp)
 target_link_libraries(isoz_bench_vdb_mesh PRIVATE isoz CLI11::CLI11 nlohmann_json::nlohmann_json ZLIB::ZLIB)
 target_compile_options(isoz_bench_vdb_mesh PRIVATE ${ISOZ_WARNINGS})
 
+# The narrow band's region scan alone, on one thread (issue 35; docs/notes/2026-12-24-vdb-output-setup-cost.md).
+add_executable(isoz_bench_band_scan band_scan_bench.cpp)
+target_link_libraries(isoz_bench_band_scan PRIVATE isoz isoz_levelset)
+target_compile_options(isoz_bench_band_scan PRIVATE ${ISOZ_WARNINGS})
+
 # Candidate geometry contexts: ideal code lengths (docs/notes/2026-12-benchmark-rounds.md, "Mixed geometry").
 add_executable(isoz_bench_geometry_contexts geometry_contexts_lab.cpp)
 target_link_libraries(isoz_bench_geometry_contexts PRIVATE isoz CLI11::CLI11)

@@ -17,7 +17,6 @@
 namespace isoz::levelset {
 namespace {
 
-constexpr std::uint32_t kNone = std::numeric_limits<std::uint32_t>::max();
 constexpr float kInf = std::numeric_limits<float>::infinity();
 // Block coordinates are biased into 21 bits each for the block key.
 constexpr std::int64_t kBias = std::int64_t(1) << 20;
@@ -336,8 +335,8 @@ class BandBuilder {
   static void latticeBox(const V3& l, const V3& h, double grow, std::int64_t lo[3], std::int64_t hi[3]) {
     const double L[3] = {l.x, l.y, l.z}, H[3] = {h.x, h.y, h.z};
     for (int a = 0; a < 3; ++a) {
-      lo[a] = std::int64_t(std::ceil(L[a] - grow - 1e-6));
-      hi[a] = std::int64_t(std::floor(H[a] + grow + 1e-6));
+      lo[a] = ceilToInt(L[a] - grow - 1e-6);
+      hi[a] = floorToInt(H[a] + grow + 1e-6);
     }
   }
   static void clipBox(std::int64_t lo[3], std::int64_t hi[3], const std::int64_t clipLo[3],
@@ -416,25 +415,28 @@ class BandBuilder {
     V3 across[kMaxFaces];  // each triangle's direction away from it, across the edge
     int faces = 0;
     bool many = false;
+    V3 normal[kMaxFaces];  // each triangle's unit normal
     for (std::uint32_t r = ringStart_[va]; r < ringStart_[va + 1]; ++r) {
       const std::uint32_t f = ring_[r];
       const std::array<std::uint32_t, 3>& fv = triVerts_[f];
       if (fv[0] != vb && fv[1] != vb && fv[2] != vb) continue;
       if (f < t) return;  // a lower triangle scans this edge
-      std::uint32_t third = kNone;
-      for (std::uint32_t q : fv)
-        if (q != va && q != vb) third = q;
-      if (third == kNone) continue;
-      const V3 d = vertex(third) - A;
-      const V3 perp = d - u * dot(d, u);
-      if (!(dot(perp, perp) > 1e-18)) continue;  // degenerate: no constraint (a larger region)
+      // The direction into f across the edge is n_f x e, with e the edge's
+      // direction in f's winding (va -> vb or vb -> va), for any triangle:
+      // no third vertex and no normalisation (n_f and u are unit and
+      // perpendicular).
+      const std::array<float, 3>& nf = tri_[f].n;
+      const V3 N{nf[0], nf[1], nf[2]};
+      if (dot(N, N) == 0) continue;  // degenerate: no constraint (a larger region)
       if (faces == kMaxFaces) {
         many = true;
         continue;
       }
-      const V3 m = unit(perp) * -1.0;
-      across[faces++] = m;
-      h[n++] = halfSpace(m * -1.0, 0.0);  // m . (p - A) >= 0
+      const bool forward = (fv[0] == va && fv[1] == vb) || (fv[1] == va && fv[2] == vb) || (fv[2] == va && fv[0] == vb);
+      const V3 into = cross(N, forward ? u : u * -1.0);
+      normal[faces] = N;
+      across[faces++] = into * -1.0;
+      h[n++] = halfSpace(into, 0.0);  // not into f: m . (p - A) >= 0 with m = -into
     }
     const double w = halfWidth_;
     std::int64_t lo[3], hi[3], clipLo[3], clipHi[3];
@@ -446,7 +448,8 @@ class BandBuilder {
       // Two triangles: the wedge between their normals, r1 and r2, on the
       // side where the surface bends away; within halfWidth it lies in the
       // kite of A, w r1, w r2 and the tangents' meeting point on the bisector.
-      V3 r1 = unit(cross(u, across[0])), r2 = unit(cross(u, across[1]));
+      // (u x across = +-normal: the normals are the wedge's rays.)
+      V3 r1 = normal[0], r2 = normal[1];
       if (dot(r1, across[1]) < 0) r1 = r1 * -1.0;
       if (dot(r2, across[0]) < 0) r2 = r2 * -1.0;
       const double cosAngle = dot(r1, r2);
@@ -513,16 +516,23 @@ class BandBuilder {
       for (int i = 0; i < n; ++i)
         for (int j = i + 1; j < n; ++j) {
           const V3 c = cross(dir[i], dir[j]);
-          if (!(dot(c, c) > 1e-18)) continue;
-          const V3 r = unit(c);
+          const double c2 = dot(c, c);
+          if (!(c2 > 1e-18)) continue;
+          // The tests of the unit ray r = c / |c|, scaled by |c|: a ray
+          // with edges on both sides is no extreme ray, and most pairs of a
+          // saddle's edges stop there, before normalising anything.
+          const double cl = std::sqrt(c2), tol = 1e-6 * cl;
           double most = -kInf, least = kInf;
           for (int q = 0; q < n; ++q) {
-            const double s = dot(dir[q], r);
+            const double s = dot(dir[q], c);
             most = std::max(most, s), least = std::min(least, s);
-            rank3 = rank3 || std::fabs(s) > 1e-9;
+            if (most > tol && least < -tol) break;  // neither r nor -r
           }
-          if (most <= 1e-6) rays[nr++] = r, sum = add(sum, r);
-          if (least >= -1e-6) rays[nr++] = r * -1.0, sum = sum - r;
+          rank3 = rank3 || std::max(most, -least) > 1e-9 * cl;
+          if (most > tol && least < -tol) continue;
+          const V3 r = c * (1.0 / cl);
+          if (most <= tol) rays[nr++] = r, sum = add(sum, r);
+          if (least >= -tol) rays[nr++] = r * -1.0, sum = sum - r;
         }
       if (nr == 0 && rank3) return;  // the cone is the vertex alone: its neighbours' regions cover it
       const double sl = std::sqrt(dot(sum, sum));

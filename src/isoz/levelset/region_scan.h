@@ -27,6 +27,18 @@ struct HalfSpace {
 // some point of the surface), never a wrong value.
 constexpr double kRegionSlack = 1e-4;
 
+// floor and ceil of values well inside the int64 range (lattice coordinates
+// below 2^23), without a call: built for baseline x86-64 (no SSE4.1), the
+// compilers make std::floor a library call, and a column takes two.
+inline std::int64_t floorToInt(double x) {
+  const std::int64_t i = std::int64_t(x);  // truncates toward zero
+  return i - std::int64_t(double(i) > x);
+}
+inline std::int64_t ceilToInt(double x) {
+  const std::int64_t i = std::int64_t(x);
+  return i + std::int64_t(double(i) < x);
+}
+
 // Calls visit(x, y, z) for every lattice point in [lo, hi] (inclusive
 // integer bounds) within kRegionSlack of every half-space.
 template <typename Visit>
@@ -79,8 +91,7 @@ inline void scanRegion(const double origin[3], const HalfSpace* planes, int coun
       empty = empty || from > to;
       if (empty) continue;
       p[u] = U, p[v] = V;
-      const std::int64_t first = std::int64_t(std::ceil(from + origin[s])),
-                         last = std::int64_t(std::floor(to + origin[s]));
+      const std::int64_t first = ceilToInt(from + origin[s]), last = floorToInt(to + origin[s]);
       for (std::int64_t S = first; S <= last; ++S) {
         p[s] = S;
         visit(p[0], p[1], p[2]);
