@@ -283,29 +283,40 @@ class BandBuilder {
   }
 
   // Every feature's region, from the triangles centred in each block: a
-  // triangle centred in block b writes only b and its neighbours, so the
-  // blocks are taken in 27 phases by (x, y, z) mod 3 and blocks of one phase
-  // are filled in parallel. Each value is a minimum, so the result does not
-  // depend on the order or the thread count.
+  // triangle centred in block b writes only b and its neighbours. The blocks
+  // are taken by super-blocks of 4^3 (a run of keys_, which are Morton
+  // codes), one super-block's blocks in order on one thread, in 8 phases by
+  // the super-block coordinates' parities: two super-blocks of one phase are
+  // at least one super-block apart, farther than a block's neighbours reach.
+  // Each value is a minimum, so the result does not depend on the order or
+  // the thread count. (Phases of single blocks by coordinates mod 3 made 27
+  // strided sweeps of the triangles and distances, and the ring look-ups of
+  // the edges and vertices waited on memory.)
   void scanPhases() {
-    for (const std::vector<std::uint32_t>& blocks : blockPhases(true))
-      tbb::parallel_for(tbb::blocked_range<std::size_t>(0, blocks.size(), 8),
+    for (const std::vector<std::pair<std::uint32_t, std::uint32_t>>& runs : superBlockPhases())
+      tbb::parallel_for(tbb::blocked_range<std::size_t>(0, runs.size(), 1),
                         [&](const tbb::blocked_range<std::size_t>& r) {
-                          for (std::size_t i = r.begin(); i != r.end(); ++i) scanFrom(blocks[i]);
+                          for (std::size_t i = r.begin(); i != r.end(); ++i)
+                            for (std::uint32_t b = runs[i].first; b < runs[i].second; ++b) scanFrom(b);
                         });
   }
 
-  // The blocks by (x, y, z) mod 3 of their block coordinates (only those
-  // with triangles).
-  std::vector<std::vector<std::uint32_t>> blockPhases(bool withTriangles) const {
-    std::vector<std::vector<std::uint32_t>> phase(27);
-    for (std::size_t b = 0; b < keys_.size(); ++b) {
-      if (withTriangles && bucketStart_[b] == bucketStart_[b + 1]) continue;
-      const std::uint64_t k = keys_[b];
-      const std::array<std::int64_t, 3> c = blockCoords(k);
-      const std::uint64_t x = std::uint64_t(c[0] + kBias), y = std::uint64_t(c[1] + kBias),
-                          z = std::uint64_t(c[2] + kBias);
-      phase[std::size_t(x % 3 + 3 * (y % 3) + 9 * (z % 3))].push_back(std::uint32_t(b));
+  static constexpr int kSuperBits = 2;  // a super-block is 2^kSuperBits blocks a side
+  static_assert(kSuperBits >= 1, "same-phase super-blocks must be a block's reach apart");
+
+  // Each super-block's blocks [first, second) in keys_, by the phase of its
+  // coordinates' parities.
+  std::vector<std::vector<std::pair<std::uint32_t, std::uint32_t>>> superBlockPhases() const {
+    std::vector<std::vector<std::pair<std::uint32_t, std::uint32_t>>> phase(8);
+    for (std::size_t b = 0; b < keys_.size();) {
+      const std::uint64_t super = keys_[b] >> (3 * kSuperBits);
+      std::size_t e = b + 1;
+      while (e < keys_.size() && (keys_[e] >> (3 * kSuperBits)) == super) ++e;
+      // The biased block coordinates' super-block parities (kBias is a multiple of 2^(kSuperBits + 1)).
+      const std::uint64_t p = compactBits3(super) & 1, q = compactBits3(super >> 1) & 1,
+                          r = compactBits3(super >> 2) & 1;
+      phase[std::size_t(p + 2 * q + 4 * r)].emplace_back(std::uint32_t(b), std::uint32_t(e));
+      b = e;
     }
     return phase;
   }

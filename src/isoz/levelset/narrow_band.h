@@ -19,9 +19,10 @@
 // Triangles are bucketed by the block of their box centre; a triangle scans
 // its prism and the edges and vertices it is the lowest-numbered triangle
 // of, all within halfWidth of it, so it writes only its block and that
-// block's neighbours. The blocks are taken in 27 phases by block coordinates
-// mod 3, the blocks of a phase in parallel; every value is a minimum, so the
-// result does not depend on the thread count.
+// block's neighbours. The blocks are taken by super-blocks of 4^3 blocks, in
+// 8 phases by the super-blocks' coordinate parities, the super-blocks of a
+// phase in parallel and each one's blocks in order (memory order); every
+// value is a minimum, so the result does not depend on the thread count.
 #pragma once
 
 #include <array>
