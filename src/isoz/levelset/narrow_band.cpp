@@ -17,7 +17,6 @@
 namespace isoz::levelset {
 namespace {
 
-constexpr std::uint32_t kNone = std::numeric_limits<std::uint32_t>::max();
 constexpr float kInf = std::numeric_limits<float>::infinity();
 // Block coordinates are biased into 21 bits each for the block key.
 constexpr std::int64_t kBias = std::int64_t(1) << 20;
@@ -289,29 +288,40 @@ class BandBuilder {
   }
 
   // Every feature's region, from the triangles centred in each block: a
-  // triangle centred in block b writes only b and its neighbours, so the
-  // blocks are taken in 27 phases by (x, y, z) mod 3 and blocks of one phase
-  // are filled in parallel. Each value is a minimum, so the result does not
-  // depend on the order or the thread count.
+  // triangle centred in block b writes only b and its neighbours. The blocks
+  // are taken by super-blocks of 4^3 (a run of keys_, which are Morton
+  // codes), one super-block's blocks in order on one thread, in 8 phases by
+  // the super-block coordinates' parities: two super-blocks of one phase are
+  // at least one super-block apart, farther than a block's neighbours reach.
+  // Each value is a minimum, so the result does not depend on the order or
+  // the thread count. (Phases of single blocks by coordinates mod 3 made 27
+  // strided sweeps of the triangles and distances, and the ring look-ups of
+  // the edges and vertices waited on memory.)
   void scanPhases() {
-    for (const std::vector<std::uint32_t>& blocks : blockPhases(true))
-      tbb::parallel_for(tbb::blocked_range<std::size_t>(0, blocks.size(), 8),
+    for (const std::vector<std::pair<std::uint32_t, std::uint32_t>>& runs : superBlockPhases())
+      tbb::parallel_for(tbb::blocked_range<std::size_t>(0, runs.size(), 1),
                         [&](const tbb::blocked_range<std::size_t>& r) {
-                          for (std::size_t i = r.begin(); i != r.end(); ++i) scanFrom(blocks[i]);
+                          for (std::size_t i = r.begin(); i != r.end(); ++i)
+                            for (std::uint32_t b = runs[i].first; b < runs[i].second; ++b) scanFrom(b);
                         });
   }
 
-  // The blocks by (x, y, z) mod 3 of their block coordinates (only those
-  // with triangles).
-  std::vector<std::vector<std::uint32_t>> blockPhases(bool withTriangles) const {
-    std::vector<std::vector<std::uint32_t>> phase(27);
-    for (std::size_t b = 0; b < keys_.size(); ++b) {
-      if (withTriangles && bucketStart_[b] == bucketStart_[b + 1]) continue;
-      const std::uint64_t k = keys_[b];
-      const std::array<std::int64_t, 3> c = blockCoords(k);
-      const std::uint64_t x = std::uint64_t(c[0] + kBias), y = std::uint64_t(c[1] + kBias),
-                          z = std::uint64_t(c[2] + kBias);
-      phase[std::size_t(x % 3 + 3 * (y % 3) + 9 * (z % 3))].push_back(std::uint32_t(b));
+  static constexpr int kSuperBits = 2;  // a super-block is 2^kSuperBits blocks a side
+  static_assert(kSuperBits >= 1, "same-phase super-blocks must be a block's reach apart");
+
+  // Each super-block's blocks [first, second) in keys_, by the phase of its
+  // coordinates' parities.
+  std::vector<std::vector<std::pair<std::uint32_t, std::uint32_t>>> superBlockPhases() const {
+    std::vector<std::vector<std::pair<std::uint32_t, std::uint32_t>>> phase(8);
+    for (std::size_t b = 0; b < keys_.size();) {
+      const std::uint64_t super = keys_[b] >> (3 * kSuperBits);
+      std::size_t e = b + 1;
+      while (e < keys_.size() && (keys_[e] >> (3 * kSuperBits)) == super) ++e;
+      // The biased block coordinates' super-block parities (kBias is a multiple of 2^(kSuperBits + 1)).
+      const std::uint64_t p = compactBits3(super) & 1, q = compactBits3(super >> 1) & 1,
+                          r = compactBits3(super >> 2) & 1;
+      phase[std::size_t(p + 2 * q + 4 * r)].emplace_back(std::uint32_t(b), std::uint32_t(e));
+      b = e;
     }
     return phase;
   }
@@ -348,8 +358,8 @@ class BandBuilder {
   static void latticeBox(const V3& l, const V3& h, double grow, std::int64_t lo[3], std::int64_t hi[3]) {
     const double L[3] = {l.x, l.y, l.z}, H[3] = {h.x, h.y, h.z};
     for (int a = 0; a < 3; ++a) {
-      lo[a] = std::int64_t(std::ceil(L[a] - grow - 1e-6));
-      hi[a] = std::int64_t(std::floor(H[a] + grow + 1e-6));
+      lo[a] = ceilToInt(L[a] - grow - 1e-6);
+      hi[a] = floorToInt(H[a] + grow + 1e-6);
     }
   }
   static void clipBox(std::int64_t lo[3], std::int64_t hi[3], const std::int64_t clipLo[3],
@@ -430,26 +440,29 @@ class BandBuilder {
     int faces = 0;
     bool many = false;
     V3 pseudoNormal{0, 0, 0};  // the sum of the edge's triangles' normals (NarrowBand::behind)
+    V3 normal[kMaxFaces];      // each triangle's unit normal
     for (std::uint32_t r = ringStart_[va]; r < ringStart_[va + 1]; ++r) {
       const std::uint32_t f = ring_[r];
       const std::array<std::uint32_t, 3>& fv = triVerts_[f];
       if (fv[0] != vb && fv[1] != vb && fv[2] != vb) continue;
       if (f < t) return;  // a lower triangle scans this edge
       pseudoNormal = add(pseudoNormal, V3{tri_[f].n[0], tri_[f].n[1], tri_[f].n[2]});
-      std::uint32_t third = kNone;
-      for (std::uint32_t q : fv)
-        if (q != va && q != vb) third = q;
-      if (third == kNone) continue;
-      const V3 d = vertex(third) - A;
-      const V3 perp = d - u * dot(d, u);
-      if (!(dot(perp, perp) > 1e-18)) continue;  // degenerate: no constraint (a larger region)
+      // The direction into f across the edge is n_f x e, with e the edge's
+      // direction in f's winding (va -> vb or vb -> va), for any triangle:
+      // no third vertex and no normalisation (n_f and u are unit and
+      // perpendicular).
+      const std::array<float, 3>& nf = tri_[f].n;
+      const V3 N{nf[0], nf[1], nf[2]};
+      if (dot(N, N) == 0) continue;  // degenerate: no constraint (a larger region)
       if (faces == kMaxFaces) {
         many = true;
         continue;
       }
-      const V3 m = unit(perp) * -1.0;
-      across[faces++] = m;
-      h[n++] = halfSpace(m * -1.0, 0.0);  // m . (p - A) >= 0
+      const bool forward = (fv[0] == va && fv[1] == vb) || (fv[1] == va && fv[2] == vb) || (fv[2] == va && fv[0] == vb);
+      const V3 into = cross(N, forward ? u : u * -1.0);
+      normal[faces] = N;
+      across[faces++] = into * -1.0;
+      h[n++] = halfSpace(into, 0.0);  // not into f: m . (p - A) >= 0 with m = -into
     }
     const double w = halfWidth_;
     std::int64_t lo[3], hi[3], clipLo[3], clipHi[3];
@@ -461,7 +474,8 @@ class BandBuilder {
       // Two triangles: the wedge between their normals, r1 and r2, on the
       // side where the surface bends away; within halfWidth it lies in the
       // kite of A, w r1, w r2 and the tangents' meeting point on the bisector.
-      V3 r1 = unit(cross(u, across[0])), r2 = unit(cross(u, across[1]));
+      // (u x across = +-normal: the normals are the wedge's rays.)
+      V3 r1 = normal[0], r2 = normal[1];
       if (dot(r1, across[1]) < 0) r1 = r1 * -1.0;
       if (dot(r2, across[0]) < 0) r2 = r2 * -1.0;
       const double cosAngle = dot(r1, r2);
@@ -528,16 +542,23 @@ class BandBuilder {
       for (int i = 0; i < n; ++i)
         for (int j = i + 1; j < n; ++j) {
           const V3 c = cross(dir[i], dir[j]);
-          if (!(dot(c, c) > 1e-18)) continue;
-          const V3 r = unit(c);
+          const double c2 = dot(c, c);
+          if (!(c2 > 1e-18)) continue;
+          // The tests of the unit ray r = c / |c|, scaled by |c|: a ray
+          // with edges on both sides is no extreme ray, and most pairs of a
+          // saddle's edges stop there, before normalising anything.
+          const double cl = std::sqrt(c2), tol = 1e-6 * cl;
           double most = -kInf, least = kInf;
           for (int q = 0; q < n; ++q) {
-            const double s = dot(dir[q], r);
+            const double s = dot(dir[q], c);
             most = std::max(most, s), least = std::min(least, s);
-            rank3 = rank3 || std::fabs(s) > 1e-9;
+            if (most > tol && least < -tol) break;  // neither r nor -r
           }
-          if (most <= 1e-6) rays[nr++] = r, sum = add(sum, r);
-          if (least >= -1e-6) rays[nr++] = r * -1.0, sum = sum - r;
+          rank3 = rank3 || std::max(most, -least) > 1e-9 * cl;
+          if (most > tol && least < -tol) continue;
+          const V3 r = c * (1.0 / cl);
+          if (most <= tol) rays[nr++] = r, sum = add(sum, r);
+          if (least >= -tol) rays[nr++] = r * -1.0, sum = sum - r;
         }
       if (nr == 0 && rank3) return;  // the cone is the vertex alone: its neighbours' regions cover it
       const double sl = std::sqrt(dot(sum, sum));
