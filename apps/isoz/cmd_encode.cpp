@@ -343,6 +343,12 @@ void addEncodeCommand(CommandRegistry& registry) {
               "takes its position along the surface from that vertex and codes only its offset along the normal "
               "(format 3.1: fewer bytes at the same distance to the input). A frame where that would put a vertex "
               "off the input surface (see --always-inter) sends every vertex's position along the surface instead");
+  c->add_flag("--no-smooth-motion", a->noSmoothMotion,
+              "--sequence: do not weigh inter frames with a smooth motion field. By default each inter frame with "
+              "reference tangents is also coded with a coarse displacement field (a vector every 32 voxels, 1/8 "
+              "voxel steps, ~100-200 bytes a frame) that moves the previous decoded surface to predict each "
+              "referenced vertex's offset along the normal (format 3.2), and keeps that coding where it costs less "
+              "(the same vertex positions, fewer bytes)");
   c->add_option("--motion-block", a->motionBlockLog2,
                 "--sequence, expert: motion blocks of 2^N voxels a side (0..20; -1: about 16, at most 33 blocks a "
                 "side)")

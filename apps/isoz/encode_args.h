@@ -39,6 +39,7 @@ struct EncodeArgs {
   bool alwaysInter = false;
   bool noGeometryReference = false;
   bool noReferenceTangents = false;
+  bool noSmoothMotion = false;
   int motionBlockLog2 = -1;
 };
 

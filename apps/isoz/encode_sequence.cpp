@@ -44,6 +44,7 @@ int encodeSequence(const EncodeArgs& a) {
   so.keepCheaper = !a.alwaysInter;
   so.geometryReference = !a.noGeometryReference;
   so.referenceTangents = !a.noReferenceTangents;
+  so.smoothMotion = !a.noSmoothMotion;
   so.motionBlockLog2 = a.motionBlockLog2;
   try {
     so.validate();  // before the first frame is read; the messages name the options as the command line does

@@ -25,6 +25,7 @@
 #include <vector>
 
 #include "isoz/codec.h"
+#include "isoz/core/reference/smooth_motion.h"
 #include "isoz/core/sequence/sequence_format.h"
 #include "isoz/decoder.h"
 
@@ -92,6 +93,14 @@ struct SequenceOptions {
   // input (docs/notes/2026-12-24-reference-tangents.md). Off: every vertex
   // codes its tangent bins (format 3.0 inter frames).
   bool referenceTangents = true;
+  // With referenceTangents and motion: also weigh each inter frame with a
+  // smooth motion field (a displacement every 32 voxels, in 1/8 voxel
+  // steps, fitted to the referenced vertices) that moves the previous
+  // decoded surface's plane at each reference to give its normal bin a
+  // sharper context (format 3.2, contexts bit 2; the "inter-field" coding;
+  // docs/notes/2026-12-24-smooth-motion.md). A frame where it does not pay
+  // keeps 3.1's bytes.
+  bool smoothMotion = true;
 
   // The one home of these options' checks (SequenceEncoder, the command
   // line and the Python module call it): throws std::invalid_argument, one
@@ -123,8 +132,9 @@ class SequenceEncoder {
   SequenceOptions sequence_;
   SignOctree previous_;
   GridTransform previousTransform_;
-  std::vector<Vec3> previousPositions_;  // its decoded vertices
-  bool previousHasGeometry_ = false;     // ... when it had geometry
+  std::vector<Vec3> previousPositions_;        // its decoded vertices
+  bool previousHasGeometry_ = false;           // ... when it had geometry
+  std::optional<SmoothMotion> previousField_;  // its smooth motion field (format 3.2), where it had one
 };
 
 class SequenceDecoder {
@@ -154,6 +164,7 @@ class SequenceDecoder {
   ParsedSequence parsed_;
   std::optional<std::size_t> current_;
   DecodedSurface surface_;
+  std::optional<SmoothMotion> field_;  // the smooth motion of frame *current_, where it had one
 };
 
 }  // namespace isoz

@@ -8,6 +8,7 @@
 
 #include "isoz/core/format/byte_io.h"
 #include "isoz/core/reference/motion_field.h"
+#include "isoz/core/reference/reference_planes.h"
 #include "isoz/core/reference/smooth_motion.h"
 
 using namespace isoz;
@@ -126,6 +127,7 @@ TEST_CASE("smooth motion bytes round-trip, and hostile bytes fail with a FormatE
       std::vector<std::uint8_t> b(2 + std::size_t(trial) * 3);
       for (auto& c : b) c = std::uint8_t(byte(rng));
       b[0] = 5, b[1] = std::uint8_t(trial % 9);
+      if (b.size() > 2) b[2] = 0;  // the block prediction's basis (another is refused: below)
       try {
         const SmoothMotion f = decodeSmoothMotion(b.data(), b.size(), kDomain, m);
         for (const auto& n : f.nodes)
@@ -133,4 +135,126 @@ TEST_CASE("smooth motion bytes round-trip, and hostile bytes fail with a FormatE
       } catch (const FormatError&) {}
     }
   }
+}
+
+TEST_CASE(
+    "a field coded against the previous frame's decodes only with that field, and costs less where motion "
+    "is coherent in time") {
+  std::mt19937 rng(5);
+  const MotionField m = blocks();
+  const SmoothMotion prediction = blockPrediction(m, kDomain, 5, 3);
+  const SmoothMotion previous = randomField(prediction, 2, rng);
+  SmoothMotion field = previous;  // the previous field, a few nodes moved by a step
+  for (std::size_t i = 0; i < field.nodes.size(); i += 7) field.nodes[i][1] += 1;
+  const std::vector<std::uint8_t> temporal = encodeSmoothMotion(field, previous, SmoothMotionBasis::PreviousField);
+  const std::vector<std::uint8_t> fromBlocks = encodeSmoothMotion(field, prediction, SmoothMotionBasis::Blocks);
+  CHECK(temporal[2] == 1);
+  CHECK(fromBlocks[2] == 0);
+  CHECK(decodeSmoothMotion(temporal.data(), temporal.size(), kDomain, m, &previous) == field);
+  CHECK(decodeSmoothMotion(fromBlocks.data(), fromBlocks.size(), kDomain, m, &previous) == field);
+  CHECK(decodeSmoothMotion(fromBlocks.data(), fromBlocks.size(), kDomain, m) == field);
+  INFO("against the previous field " << temporal.size() << " B, against the blocks " << fromBlocks.size() << " B");
+  CHECK(temporal.size() * 3 < fromBlocks.size());
+  // Refused: no previous field, one of another layout, a basis no encoder writes.
+  CHECK_THROWS_AS(decodeSmoothMotion(temporal.data(), temporal.size(), kDomain, m), FormatError);
+  const SmoothMotion other = blockPrediction(m, kDomain, 4, 3);
+  CHECK_THROWS_AS(decodeSmoothMotion(temporal.data(), temporal.size(), kDomain, m, &other), FormatError);
+  std::vector<std::uint8_t> b = temporal;
+  for (std::uint8_t basis : {2, 255}) {
+    b[2] = basis;
+    CHECK_THROWS_AS(decodeSmoothMotion(b.data(), b.size(), kDomain, m, &previous), FormatError);
+  }
+}
+
+TEST_CASE("the integer displacement the decoder's contexts read is the trilinear one, to 1/1024 of a cell") {
+  std::mt19937 rng(9);
+  const MotionField m = blocks();
+  const SmoothMotion field = randomField(blockPrediction(m, kDomain, 5, 3), 3, rng);
+  std::uniform_real_distribution<double> at(-20, 150);  // beyond the grid too (its boundary cells)
+  const double scale = std::ldexp(1.0, -(30 + field.stepsLog2));
+  // The largest change of a component over a cell, in voxels: a bound on the rounding.
+  double steepest = 0;
+  for (const auto& n : field.nodes)
+    for (auto c : n) steepest = std::max(steepest, 2.0 * std::abs(c) / double(1 << field.stepsLog2));
+  for (int k = 0; k < 500; ++k) {
+    const Vec3 p{at(rng), at(rng), at(rng)};
+    const Vec3 d = field.at(p);
+    const std::array<std::int64_t, 3> q = field.atFixed(p);
+    for (int a = 0; a < 3; ++a) REQUIRE(std::fabs(double(q[std::size_t(a)]) * scale - d[a]) <= 3 * steepest / 1024);
+  }
+  // On a node, exactly its value.
+  const Vec3 node{double(kDomain.origin[0] + 64), double(kDomain.origin[1] + 32), double(kDomain.origin[2] + 96)};
+  const auto& v = field.nodes[field.node(2, 1, 3)];
+  const std::array<std::int64_t, 3> q = field.atFixed(node);
+  for (int a = 0; a < 3; ++a) CHECK(q[std::size_t(a)] == std::int64_t(v[std::size_t(a)]) << 30);
+}
+
+TEST_CASE("the previous decoded surface's planes: a tilted sheet's normal, no plane across another sheet") {
+  // A sheet z = 0.3 x - 0.2 y + 0.1 sampled near the lattice, its vertices'
+  // face neighbours along x and y (kNone at the edges).
+  const int N = 9;
+  std::vector<Vec3> positions;
+  std::vector<std::uint32_t> earlier;
+  for (int y = 0; y < N; ++y)
+    for (int x = 0; x < N; ++x) {
+      const double px = x + 0.25 * (y % 2), py = y + 0.1;  // off the lattice a little, as decoded vertices are
+      positions.push_back({px, py, 0.3 * px - 0.2 * py + 0.1});
+      const std::uint32_t i = std::uint32_t(positions.size() - 1);
+      earlier.push_back(x > 0 ? i - 1 : ReferencePlanes::kNone);
+      earlier.push_back(y > 0 ? i - std::uint32_t(N) : ReferencePlanes::kNone);
+      earlier.push_back(ReferencePlanes::kNone);
+    }
+  // One vertex whose +x neighbour is on another sheet, 3 voxels up.
+  positions[5 * N + 5][2] += 3;
+  const ReferencePlanes planes(positions, earlier);
+  REQUIRE(planes.size() == positions.size());
+  const Vec3 n{-0.3, 0.2, 1};
+  const double nn = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+  for (std::size_t i = 0; i < positions.size(); ++i) {
+    CAPTURE(i);
+    const auto& m = planes.normal(i);
+    const double mm = std::sqrt(double(m[0]) * m[0] + double(m[1]) * m[1] + double(m[2]) * m[2]);
+    if (i == std::size_t(5 * N + 5)) {  // every neighbour of the moved vertex is beyond reach: no plane
+      CHECK(mm == 0);
+      continue;
+    }
+    REQUIRE(mm > 0);
+    const double cosine = std::fabs(m[0] * n[0] + m[1] * n[1] + m[2] * n[2]) / (mm * nn);
+    CHECK(cosine > 0.999);
+  }
+  // A vertex with no neighbour: no plane.
+  const ReferencePlanes alone({{1, 2, 3}}, {ReferencePlanes::kNone, ReferencePlanes::kNone, ReferencePlanes::kNone});
+  CHECK(alone.normal(0) == std::array<std::int64_t, 3>{0, 0, 0});
+}
+
+TEST_CASE("the shift of a referenced vertex's normal context is where the moved plane meets its normal line") {
+  std::mt19937 rng(2);
+  const MotionField m = blocks();
+  SmoothMotion field = blockPrediction(m, kDomain, 5, 3);
+  const std::array<std::int32_t, 3> c{3, -5, 2};  // (0.375, -0.625, 0.25) voxel everywhere
+  for (auto& n : field.nodes) n = c;
+  const std::vector<Vec3> positions{{10, 10, 10}, {11, 10.2, 10.1}, {10.1, 11, 9.8}};
+  const std::uint32_t kNone = ReferencePlanes::kNone;
+  const ReferencePlanes planes(positions, {kNone, kNone, kNone, 0, kNone, kNone, kNone, 0, kNone});
+  const SmoothMotionPrediction prediction{&field, &planes};
+  const auto& mi = planes.normal(0);
+  const Vec3 mv{double(1), double(0), double(-1)};
+  std::uniform_real_distribution<double> u(-1, 1);
+  int shifted = 0;
+  for (int k = 0; k < 200; ++k) {
+    Vec3 z{u(rng), u(rng), u(rng) + 1.5};
+    const double zl = std::sqrt(z[0] * z[0] + z[1] * z[1] + z[2] * z[2]);
+    for (double& x : z) x /= zl;
+    const double mz = mi[0] * z[0] + mi[1] * z[1] + mi[2] * z[2];
+    const double ml = std::sqrt(double(mi[0]) * mi[0] + double(mi[1]) * mi[1] + double(mi[2]) * mi[2]);
+    const double mc = mi[0] * (0.375 + mv[0]) + mi[1] * (-0.625 + mv[1]) + mi[2] * (0.25 + mv[2]);
+    const double s = prediction.shift(0, positions[0], {1, 0, -1}, z);
+    if (std::fabs(mz) < 0.5 * ml) {
+      CHECK(s == 0);
+    } else {
+      CHECK(s == Approx(mc / mz).margin(1e-12));
+      ++shifted;
+    }
+  }
+  CHECK(shifted > 50);
 }

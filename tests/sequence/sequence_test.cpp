@@ -90,6 +90,7 @@ std::vector<std::uint8_t> encodeFrames(const Frames& frames, int keyInterval, bo
   // The tests above the reference tangents' own (at the end) are about the
   // tangent bins of format 3.0's inter frames.
   so.referenceTangents = referenceTangents;
+  so.smoothMotion = false;  // format 3.2's field has its own tests (smooth_motion_sequence_test.cpp)
   SequenceEncoder enc(std::uint32_t(frames.octrees.size()), options, so);
   for (std::size_t f = 0; f < frames.octrees.size(); ++f) {
     StreamHeader h;

@@ -2,4 +2,5 @@
 isoz_add_tests(isoz_sequence_tests isoz_sequence
   ${CMAKE_CURRENT_LIST_DIR}/sequence_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/frame_cost_test.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/smooth_motion_sequence_test.cpp
 )

@@ -123,6 +123,8 @@ class StreamDecode {
       throw FormatError("corrupted stream: header: geometry coded against the previous frame, but no geometry chunks");
     if (features.geometryReference && !options_.inter.vertices)
       throw FormatError("this inter frame's geometry refers to the previous frame's vertices, which were not given");
+    if (features.smoothMotion && !options_.inter.smooth)
+      throw FormatError("this inter frame's geometry needs its smooth motion field, which was not given");
   }
 
   // Each level's chunk bytes; the coded bytes are added as they are decoded.

@@ -77,6 +77,7 @@ void fillHeader(const Domain& domain, std::uint8_t rootCorners, int B, StreamHea
   header.interFrame = options.inter.inter();
   header.geometryReference = header.interFrame && geometry && options.inter.vertices != nullptr;
   header.referenceTangents = header.geometryReference && options.inter.referenceTangents;
+  header.smoothMotion = header.referenceTangents && options.inter.smooth != nullptr;
   header.rootCorners = rootCorners;
   // The surface is closed because the domain boundary is outside (a decoder
   // refuses inside signs there as corrupt); the traversal checks the rest.

@@ -39,6 +39,13 @@ VertexFrames vertexFrames(const std::vector<SurfaceVertex>& vertices, SheetFrame
   return out;
 }
 
+// A referenced vertex's reference (the previous frame's vertex) and its
+// block vector: what the smooth motion's pairs are made of.
+struct ReferenceChoice {
+  std::size_t index = 0;
+  std::array<int, 3> mv{0, 0, 0};
+};
+
 // Each vertex's ReferenceBins: of the previous frame's vertices in its unit
 // cell, the one nearest its predicted position, in its frame, quantised.
 // frameOf(i): vertex i's local frame. `local`, when given, receives that
@@ -47,28 +54,32 @@ VertexFrames vertexFrames(const std::vector<SurfaceVertex>& vertices, SheetFrame
 template <class FrameOf>
 std::vector<ReferenceBins> referenceBins(const SignOctree& octree, const std::vector<SurfaceVertex>& vertices,
                                          FrameOf&& frameOf, const GeometryParams& params,
-                                         const GeometryReference& reference, std::vector<Vec3>* local = nullptr) {
+                                         const GeometryReference& reference, std::vector<Vec3>* local = nullptr,
+                                         std::vector<ReferenceChoice>* chosen = nullptr) {
   std::vector<ReferenceBins> out(vertices.size(), ReferenceBins{0, 0, 0, 0});
   if (local) local->assign(vertices.size(), Vec3{0, 0, 0});
+  if (chosen) chosen->assign(vertices.size(), ReferenceChoice{});
   for (std::size_t i = 0; i < vertices.size(); ++i) {
     const SurfaceVertex& v = vertices[i];
     const Vec3 o = cellOrigin(octree, v.cell);
     Vec3 g{o[0] + reference.offset[0], o[1] + reference.offset[1], o[2] + reference.offset[2]};
+    std::array<int, 3> mv{0, 0, 0};
     if (reference.motion) {
-      const std::array<int, 3> mv = reference.motion->at(std::int64_t(g[0]), std::int64_t(g[1]), std::int64_t(g[2]));
+      mv = reference.motion->at(std::int64_t(g[0]), std::int64_t(g[1]), std::int64_t(g[2]));
       for (int a = 0; a < 3; ++a) g[a] += mv[a];
     }
     // Lattice points: whole numbers, exactly.
     const std::int64_t gx = std::int64_t(g[0]), gy = std::int64_t(g[1]), gz = std::int64_t(g[2]);
     Vec3 best{0, 0, 0};
     double bestDistance = INFINITY;
+    std::size_t bestIndex = 0;
     const LocalFrame& frame = frameOf(i);
     auto consider = [&](std::size_t first, int count) {
       for (int k = 0; k < count; ++k) {
         const Vec3& p = reference.frame->position(first + std::size_t(k));
         const Vec3 r = frame.toLocal({p[0] - g[0], p[1] - g[1], p[2] - g[2]});
         const double d = r[0] * r[0] + r[1] * r[1] + r[2] * r[2];
-        if (d < bestDistance) bestDistance = d, best = r;
+        if (d < bestDistance) bestDistance = d, best = r, bestIndex = first + std::size_t(k);
       }
     };
     // The same cell first: where it holds vertices (the common case) the
@@ -78,7 +89,12 @@ std::vector<ReferenceBins> referenceBins(const SignOctree& octree, const std::ve
     if (same > 0) {
       consider(first, same);
       for (int a = 0; a < 3; ++a) out[i][std::size_t(a)] = std::uint8_t(1 + params.quantize(a, best[a]));
+      if (reference.smooth)  // 3.2: the normal context moved by the smooth motion (smooth_motion.h)
+        out[i][2] = std::uint8_t(
+            1 + params.quantize(2, best[2] + reference.smooth->shift(bestIndex, reference.frame->position(bestIndex),
+                                                                     mv, frame.axis[2])));
       if (local) (*local)[i] = best;
+      if (chosen) (*chosen)[i] = ReferenceChoice{bestIndex, mv};
       continue;
     }
     // Neighbouring cells, in z, y, x order from -1 to +1.
@@ -189,7 +205,8 @@ struct GeometrySetup {
                   reference.frame && reference.referenceTangents) {
     if (reference.frame) {
       bins = referenceBins(
-          octree, vertices, [&](std::size_t i) -> const LocalFrame& { return frames[i]; }, params, reference, &local);
+          octree, vertices, [&](std::size_t i) -> const LocalFrame& { return frames[i]; }, params, reference, &local,
+          reference.pairs ? &chosen : nullptr);
       referenceTangentBins(reference, bins, q[0], q[1]);
       ref = &bins;
     }
@@ -202,6 +219,7 @@ struct GeometrySetup {
   GeometryTraversal<Coder> traversal;
   std::vector<ReferenceBins> bins;                  // an inter frame's, else empty
   std::vector<Vec3> local;                          // referenceTangents: each vertex's reference, unquantised
+  std::vector<ReferenceChoice> chosen;              // encoder, with reference.pairs: each vertex's reference
   const std::vector<ReferenceBins>* ref = nullptr;  // &bins for an inter frame
   std::vector<std::uint32_t> neighbours;            // the isoz schemes' earlier face neighbours
 };
@@ -239,6 +257,8 @@ GeometryReference brickGeometryReference(const InterReference& inter, const Form
   const VertexReference* frame = features.geometryReference ? inter.vertices : nullptr;
   if (!frame) return r;
   r.referenceTangents = features.referenceTangents;
+  r.smooth = features.smoothMotion ? inter.smooth : nullptr;
+  r.pairs = features.referenceTangents && !features.smoothMotion ? inter.smoothPairs : nullptr;
   const Vec3 o = brickOffset(whole, brick);
   r.frame = frame;
   for (int a = 0; a < 3; ++a) r.offset[a] = o[a] + double(whole.origin[a]);
@@ -330,6 +350,22 @@ GeometryStreams encodeGeometry(const SignOctree& octree, ContextScheme scheme, c
   if (reference.frame && reference.referenceTangents)
     normalsAtReferenceTangents(octree, params, residuals, vertexFrame, neighbours, reference, setup.bins, setup.local,
                                q[2]);
+  if (reference.pairs && reference.frame && reference.referenceTangents) {
+    // What the smooth motion is fitted to: each referenced vertex's coded
+    // normal coordinate against its reference's (smooth_motion.h).
+    std::vector<SmoothMotionPairs::Pair> pairs;
+    std::vector<Vec3> read;
+    for (std::size_t i = 0; i < vertices.size(); ++i) {
+      if (!tangentsFromReference(reference, setup.bins, i)) continue;
+      const ReferenceChoice& c = setup.chosen[i];
+      const Vec3& p = reference.frame->position(c.index);
+      read.push_back(p);
+      const std::optional<MotionPair> pair = reference.pairs->pairFor(
+          c.index, p, c.mv, vertexFrame[i].axis[2], params.dequantize(2, q[2][i]) - setup.local[i][2]);
+      if (pair) pairs.push_back({c.index, *pair});
+    }
+    reference.pairs->add(std::move(pairs), std::move(read));
+  }
   // Rate-distortion optimised bins: mixed geometry only (the models it asks
   // are the mixed ones).
   RateDistortion rdo;

@@ -12,6 +12,7 @@
 #include "isoz/core/codec/geometry_params.h"
 #include "isoz/core/format/substreams.h"
 #include "isoz/core/reference/motion_field.h"
+#include "isoz/core/reference/smooth_motion.h"
 #include "isoz/core/reference/vertex_reference.h"
 
 namespace isoz {
@@ -54,6 +55,11 @@ struct GeometryReference {
   // Encoder only: the input surface's normals at the brick's vertices (its
   // order), for the referenced vertices' normal bins; empty: fitted planes.
   std::vector<Vec3> inputNormals;
+  // 3.2 (smooth_motion.h): moves a referenced vertex's normal context by
+  // the frame's smooth motion; null keeps 3.1's bins. Encoder only, `pairs`
+  // (without `smooth`): receives what the field is fitted to.
+  const SmoothMotionPrediction* smooth = nullptr;
+  SmoothMotionPairs* pairs = nullptr;
 };
 // The reference of the brick `brick` of a stream over `whole`, the same rule
 // in both directions: the previous frame's vertices when the stream's

@@ -18,6 +18,7 @@ namespace {
 constexpr std::uint8_t kInterBit = 0x80;
 constexpr std::uint8_t kGeometryReferenceBit = 0x40;
 constexpr std::uint8_t kReferenceTangentsBit = 0x20;
+constexpr std::uint8_t kSmoothMotionBit = 0x04;  // 3.2, with bit 5 (bits 0-1 stay the scheme's)
 
 enum TransformKind : std::uint8_t { kIdentity = 0, kScaleTranslate = 1, kAffine = 2 };
 
@@ -50,9 +51,11 @@ std::vector<std::uint8_t> headerPayload(const StreamHeader& h) {
   w.u8(std::uint8_t(h.domain.levels));
   w.u8(h.brickLevel);
   for (int a = 0; a < 3; ++a) w.svarint(h.domain.origin[a]);
-  w.u8(std::uint8_t(std::uint8_t(h.scheme) | (h.interFrame ? kInterBit : 0) |
-                    (h.interFrame && h.geometryReference ? kGeometryReferenceBit : 0) |
-                    (h.interFrame && h.geometryReference && h.referenceTangents ? kReferenceTangentsBit : 0)));
+  w.u8(std::uint8_t(
+      std::uint8_t(h.scheme) | (h.interFrame ? kInterBit : 0) |
+      (h.interFrame && h.geometryReference ? kGeometryReferenceBit : 0) |
+      (h.interFrame && h.geometryReference && h.referenceTangents ? kReferenceTangentsBit : 0) |
+      (h.interFrame && h.geometryReference && h.referenceTangents && h.smoothMotion ? kSmoothMotionBit : 0)));
   w.u8(std::uint8_t(h.inside));
   w.f64(h.iso);
   w.u8(h.rootCorners);
@@ -97,7 +100,12 @@ StreamHeader readHeaderPayload(ByteReader& r, std::uint8_t major, std::uint8_t m
         "refer to them");
   if (h.referenceTangents && minor < 1)
     throw FormatError("header: tangents taken from a previous frame's vertices (format 3.1) in a 3.0 stream");
-  const std::uint8_t scheme = std::uint8_t(contexts & ~(kInterBit | kGeometryReferenceBit | kReferenceTangentsBit));
+  // A 3.1 stream's bit 2 is part of its scheme (which then is unknown).
+  h.smoothMotion = minor >= 2 && (contexts & kSmoothMotionBit) != 0;
+  if (h.smoothMotion && !h.referenceTangents)
+    throw FormatError("header: a smooth motion field (format 3.2) in a stream without reference tangents");
+  const std::uint8_t scheme = std::uint8_t(
+      contexts & ~(kInterBit | kGeometryReferenceBit | kReferenceTangentsBit | (minor >= 2 ? kSmoothMotionBit : 0)));
   if (scheme > std::uint8_t(ContextScheme::Isoz))
     throw FormatError("header: unknown context scheme " + std::to_string(scheme));
   h.scheme = ContextScheme(scheme);
@@ -134,8 +142,8 @@ StreamHeader readHeaderPayload(ByteReader& r, std::uint8_t major, std::uint8_t m
 bool StreamHeader::operator==(const StreamHeader& o) const {
   return versionMajor == o.versionMajor && versionMinor == o.versionMinor && domain == o.domain && scheme == o.scheme &&
          interFrame == o.interFrame && geometryReference == o.geometryReference &&
-         referenceTangents == o.referenceTangents && inside == o.inside && iso == o.iso &&
-         rootCorners == o.rootCorners && brickLevel == o.brickLevel && transform == o.transform &&
+         referenceTangents == o.referenceTangents && smoothMotion == o.smoothMotion && inside == o.inside &&
+         iso == o.iso && rootCorners == o.rootCorners && brickLevel == o.brickLevel && transform == o.transform &&
          gridName == o.gridName && source == o.source && chunkCount == o.chunkCount;
 }
 
@@ -145,10 +153,14 @@ FormatFeatures formatFeatures(const StreamHeader& header) {
   f.interFrame = header.interFrame;
   f.geometryReference = header.interFrame && header.geometryReference;
   f.referenceTangents = f.geometryReference && header.referenceTangents;
+  f.smoothMotion = f.referenceTangents && header.smoothMotion;
   return f;
 }
 
-std::uint8_t formatMinorFor(const StreamHeader& header) { return formatFeatures(header).referenceTangents ? 1 : 0; }
+std::uint8_t formatMinorFor(const StreamHeader& header) {
+  const FormatFeatures f = formatFeatures(header);
+  return f.smoothMotion ? 2 : (f.referenceTangents ? 1 : 0);
+}
 
 const char* chunkTypeName(ChunkType type) {
   switch (type) {
@@ -168,6 +180,7 @@ std::vector<std::uint8_t> writeStream(StreamHeader header, const std::vector<Chu
   header.versionMajor = kFormatMajor;
   if (!header.interFrame) header.geometryReference = false;
   if (!header.geometryReference) header.referenceTangents = false;
+  if (!header.referenceTangents) header.smoothMotion = false;
   header.versionMinor = formatMinorFor(header);
   header.chunkCount = std::uint32_t(chunks.size());
   ByteWriter w;

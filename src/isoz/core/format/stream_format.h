@@ -20,7 +20,7 @@ namespace isoz {
 // whose features it uses (formatMinorFor), so streams without 3.1's
 // features keep 3.0's bytes.
 constexpr std::uint8_t kFormatMajor = 3;
-constexpr std::uint8_t kFormatMinor = 1;
+constexpr std::uint8_t kFormatMinor = 2;
 
 // Which side of the iso value is inside: Below means value <= iso is inside
 // (level sets, negative inside); Above means value >= iso (dense CT material).
@@ -64,6 +64,10 @@ struct StreamHeader {
   // ... and its vertices that have a reference take their tangent position
   // from it, coding only a normal bin (format 3.1). Only with geometryReference.
   bool referenceTangents = false;
+  // ... and a smooth motion field (sent in the sequence's frame record)
+  // gives those vertices' normal bins their context (format 3.2, contexts
+  // bit 2). Only with referenceTangents.
+  bool smoothMotion = false;
   Inside inside = Inside::Below;
   double iso = 0.0;
   std::uint8_t rootCorners = 0;
@@ -94,11 +98,15 @@ struct FormatFeatures {
   // motion) held a vertex of the previous decoded frame takes its tangent
   // coordinates from that vertex and sends no tangent bins.
   bool referenceTangents = false;
+  // 3.2: with referenceTangents, the frame's smooth motion field moves the
+  // previous decoded surface's plane at a reference to give the normal
+  // bin's context (reference/smooth_motion.h).
+  bool smoothMotion = false;
 };
 FormatFeatures formatFeatures(const StreamHeader& header);
 
-// The lowest format minor whose features the header uses: 1 with
-// referenceTangents, else 0.
+// The lowest format minor whose features the header uses: 2 with
+// smoothMotion, 1 with referenceTangents, else 0.
 std::uint8_t formatMinorFor(const StreamHeader& header);
 
 enum class ChunkType : std::uint8_t {

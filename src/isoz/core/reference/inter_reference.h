@@ -12,8 +12,10 @@
 
 namespace isoz {
 
-class SignReference;    // sign_reference.h: the previous frame's signs, moved by its motion field
-class VertexReference;  // vertex_reference.h: the previous frame's decoded vertices
+class SignReference;            // sign_reference.h: the previous frame's signs, moved by its motion field
+class VertexReference;          // vertex_reference.h: the previous frame's decoded vertices
+struct SmoothMotionPrediction;  // smooth_motion.h: the frame's smooth motion field, and the planes it moves
+struct SmoothMotionPairs;       // smooth_motion.h: what the encoder fits that field to
 
 struct InterReference {
   // The previous frame's signs: set for an inter frame (its octree contexts
@@ -31,6 +33,13 @@ struct InterReference {
   // inputNormals), the plane such a vertex's normal bin is placed on; null:
   // a plane fitted to its face neighbours. The decoder reads the bins.
   const std::vector<Vec3>* inputNormals = nullptr;
+  // With referenceTangents: the frame's smooth motion field gives the
+  // referenced vertices' normal bins their context (format 3.2, contexts
+  // bit 2; the field itself travels in the sequence's frame record).
+  const SmoothMotionPrediction* smooth = nullptr;
+  // Encoder only, with referenceTangents and no `smooth`: receives the
+  // pairs the field is fitted to (coding the frame changes no byte).
+  SmoothMotionPairs* smoothPairs = nullptr;
 
   bool inter() const { return signs != nullptr; }
 };

@@ -63,6 +63,98 @@ Vec3 SmoothMotion::at(const Vec3& p) const {
   return out;
 }
 
+std::array<std::int64_t, 3> SmoothMotion::atFixed(const Vec3& p) const {
+  std::int64_t i0[3], f[3];
+  for (int a = 0; a < 3; ++a) {
+    // Exact: a difference of index-space values, scaled by a power of two,
+    // floored, clamped to the grid (NaN and far points: its boundary cells).
+    const double u = std::floor(std::ldexp(p[a] - double(origin[std::size_t(a)]), 10 - spacingLog2));
+    const double top = double(nodesPerAxis - 1) * double(kWeightOne);
+    const std::int64_t c = !(u >= 0) ? 0 : (u > top ? std::int64_t(top) : std::int64_t(u));
+    i0[a] = std::min<std::int64_t>(c / kWeightOne, nodesPerAxis - 2);
+    f[a] = c - i0[a] * kWeightOne;  // 0..kWeightOne
+  }
+  std::array<std::int64_t, 3> out{0, 0, 0};
+  for (int c = 0; c < 8; ++c) {
+    const int dx = c & 1, dy = c >> 1 & 1, dz = c >> 2;
+    const std::int64_t w =
+        (dx ? f[0] : kWeightOne - f[0]) * (dy ? f[1] : kWeightOne - f[1]) * (dz ? f[2] : kWeightOne - f[2]);
+    const auto& n = nodes[node(int(i0[0]) + dx, int(i0[1]) + dy, int(i0[2]) + dz)];
+    for (int a = 0; a < 3; ++a) out[std::size_t(a)] += w * std::int64_t(n[std::size_t(a)]);
+  }
+  return out;
+}
+
+double SmoothMotionPrediction::shift(std::size_t reference, const Vec3& p, const std::array<int, 3>& mv,
+                                     const std::array<double, 3>& z) const {
+  const std::array<std::int64_t, 3>& mi = planes->normal(reference);
+  if (mi[0] == 0 && mi[1] == 0 && mi[2] == 0) return 0;
+  // Bit-exact in both directions on every platform: m is an integer vector
+  // (exact in a double: |m| < 2^30), the field's displacement an integer
+  // sum scaled by a power of two (exact: < 2^47), and what remains are
+  // IEEE-754 operations, each rounded correctly, one a statement, in a fixed
+  // order, so that no compiler fuses a multiply and an add (clang's default
+  // contracts within one expression only; GCC's in ISO mode not at all).
+  const std::array<std::int64_t, 3> d = field->atFixed(p);
+  const double scale = std::ldexp(1.0, -(30 + field->stepsLog2));  // kWeightOne^3 = 2^30
+  double m[3], c[3];
+  for (int a = 0; a < 3; ++a) {
+    m[a] = double(mi[std::size_t(a)]);
+    const double da = double(d[std::size_t(a)]) * scale;
+    c[a] = da + double(mv[std::size_t(a)]);
+  }
+  double mc = m[0] * c[0];
+  const double mc1 = m[1] * c[1];
+  mc = mc + mc1;
+  const double mc2 = m[2] * c[2];
+  mc = mc + mc2;
+  double mz = m[0] * z[0];
+  const double mz1 = m[1] * z[1];
+  mz = mz + mz1;
+  const double mz2 = m[2] * z[2];
+  mz = mz + mz2;
+  double mm = m[0] * m[0];
+  const double mm1 = m[1] * m[1];
+  mm = mm + mm1;
+  const double mm2 = m[2] * m[2];
+  mm = mm + mm2;
+  const double mz2sq = mz * mz;
+  const double quarter = 0.25 * mm;
+  if (mz2sq < quarter) return 0;  // more than 60 degrees from z: the shift would be large and unreliable
+  return mc / mz;
+}
+
+std::optional<MotionPair> SmoothMotionPairs::pairFor(std::size_t reference, const Vec3& p, const std::array<int, 3>& mv,
+                                                     const std::array<double, 3>& z, double normalOffset) const {
+  const std::array<std::int64_t, 3>& mi = planes->normal(reference);
+  const double length =
+      std::sqrt(double(mi[0]) * double(mi[0]) + double(mi[1]) * double(mi[1]) + double(mi[2]) * double(mi[2]));
+  if (!(length > 0)) return std::nullopt;
+  const Vec3 m{double(mi[0]) / length, double(mi[1]) / length, double(mi[2]) / length};
+  const double mz = m[0] * z[0] + m[1] * z[1] + m[2] * z[2];
+  if (std::fabs(mz) < 0.5) return std::nullopt;  // no shift there (SmoothMotionPrediction::shift)
+  return MotionPair{p, m, normalOffset * mz - (m[0] * mv[0] + m[1] * mv[1] + m[2] * mv[2])};
+}
+
+void SmoothMotionPairs::add(std::vector<Pair>&& pairs, std::vector<Vec3>&& read) {
+  const std::lock_guard<std::mutex> lock(mutex_);
+  pairs_.insert(pairs_.end(), pairs.begin(), pairs.end());
+  read_.insert(read_.end(), read.begin(), read.end());
+}
+
+std::vector<MotionPair> SmoothMotionPairs::sortedPairs() const {
+  std::vector<Pair> sorted = pairs_;
+  std::sort(sorted.begin(), sorted.end(), [](const Pair& a, const Pair& b) {
+    if (a.reference != b.reference) return a.reference < b.reference;
+    if (a.pair.t != b.pair.t) return a.pair.t < b.pair.t;
+    return a.pair.m < b.pair.m;
+  });
+  std::vector<MotionPair> out;
+  out.reserve(sorted.size());
+  for (const Pair& q : sorted) out.push_back(q.pair);
+  return out;
+}
+
 SmoothMotion blockPrediction(const MotionField& blocks, const Domain& domain, int spacingLog2, int stepsLog2) {
   SmoothMotion f = SmoothMotion::forDomain(domain, spacingLog2, stepsLog2);
   const std::int64_t spacing = std::int64_t(1) << spacingLog2;
@@ -230,13 +322,15 @@ SmoothMotion fitSmoothMotion(const std::vector<MotionPair>& pairs, const SmoothM
   return out;
 }
 
-std::vector<std::uint8_t> encodeSmoothMotion(const SmoothMotion& field, const SmoothMotion& prediction) {
+std::vector<std::uint8_t> encodeSmoothMotion(const SmoothMotion& field, const SmoothMotion& prediction,
+                                             SmoothMotionBasis basis) {
   if (field.nodes.size() != prediction.nodes.size() || field.stepsLog2 != prediction.stepsLog2 ||
       field.spacingLog2 != prediction.spacingLog2)
     throw std::invalid_argument("encodeSmoothMotion: the field and its prediction differ in layout");
   ByteWriter w;
   w.u8(std::uint8_t(field.spacingLog2));
   w.u8(std::uint8_t(field.stepsLog2));
+  w.u8(std::uint8_t(basis));
   RangeEncoder coder;
   SmoothMotion copy = field;
   SmoothMotionTraversal<RangeEncoder>(coder).run(copy, prediction);
@@ -245,9 +339,9 @@ std::vector<std::uint8_t> encodeSmoothMotion(const SmoothMotion& field, const Sm
 }
 
 SmoothMotion decodeSmoothMotion(const std::uint8_t* data, std::size_t size, const Domain& domain,
-                                const MotionField& blocks) {
+                                const MotionField& blocks, const SmoothMotion* previous) {
   ByteReader r(data, size, "smooth motion");
-  const int spacingLog2 = r.u8(), stepsLog2 = r.u8();
+  const int spacingLog2 = r.u8(), stepsLog2 = r.u8(), basis = r.u8();
   SmoothMotion prediction;
   try {
     prediction = blockPrediction(blocks, domain, spacingLog2, stepsLog2);
@@ -256,12 +350,50 @@ SmoothMotion decodeSmoothMotion(const std::uint8_t* data, std::size_t size, cons
                       " index units in steps of 2^-" + std::to_string(stepsLog2) + " voxel for a depth-" +
                       std::to_string(domain.levels) + " frame");
   }
+  if (basis == int(SmoothMotionBasis::PreviousField)) {
+    if (!previous)
+      throw FormatError("corrupted sequence: smooth motion coded against the previous frame's field, which it lacks");
+    if (previous->spacingLog2 != spacingLog2 || previous->stepsLog2 != stepsLog2 ||
+        previous->nodesPerAxis != prediction.nodesPerAxis || previous->origin != prediction.origin)
+      throw FormatError("corrupted sequence: smooth motion coded against a previous field of another layout");
+    prediction.nodes = previous->nodes;
+  } else if (basis != int(SmoothMotionBasis::Blocks)) {
+    throw FormatError("corrupted sequence: unknown smooth motion basis " + std::to_string(basis));
+  }
   SmoothMotion f = prediction;
   RangeDecoder coder(r.cursor(), r.remaining());
   SmoothMotionTraversal<RangeDecoder>(coder).run(f, prediction);
   // A range coder reads at most a few bytes ahead of what it decoded.
   if (coder.overrun() > 4) throw FormatError("corrupted sequence: smooth motion ends early");
   return f;
+}
+
+CodedSmoothMotion codeSmoothMotion(const SmoothMotionPairs& pairs, const MotionField& blocks, const Domain& domain,
+                                   const SmoothMotion* previous, int spacingLog2, int stepsLog2,
+                                   const SmoothFitOptions& options) {
+  const SmoothMotion prediction = blockPrediction(blocks, domain, spacingLog2, stepsLog2);
+  const SmoothMotion fitted = fitSmoothMotion(pairs.sortedPairs(), prediction, options);
+  std::vector<bool> read(fitted.nodes.size(), false);
+  for (const Vec3& p : pairs.read()) {
+    std::size_t n[8];
+    double w[8];
+    fitted.weights(p, n, w);
+    for (std::size_t c : n) read[c] = true;
+  }
+  auto against = [&](const SmoothMotion& basis, SmoothMotionBasis kind) {
+    CodedSmoothMotion out{fitted, {}};
+    for (std::size_t i = 0; i < read.size(); ++i)
+      if (!read[i]) out.field.nodes[i] = basis.nodes[i];
+    out.bytes = encodeSmoothMotion(out.field, basis, kind);
+    return out;
+  };
+  CodedSmoothMotion best = against(prediction, SmoothMotionBasis::Blocks);
+  if (previous && previous->spacingLog2 == spacingLog2 && previous->stepsLog2 == stepsLog2 &&
+      previous->nodesPerAxis == prediction.nodesPerAxis && previous->origin == prediction.origin) {
+    CodedSmoothMotion temporal = against(*previous, SmoothMotionBasis::PreviousField);
+    if (temporal.bytes.size() < best.bytes.size()) best = std::move(temporal);
+  }
+  return best;
 }
 
 }  // namespace isoz

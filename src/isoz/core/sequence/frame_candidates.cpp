@@ -5,10 +5,12 @@
 #include <stdexcept>
 #include <utility>
 
+#include "isoz/core/sequence/sequence_format.h"
+
 namespace isoz {
 
 FrameCoding FrameTrials::code(const char* name, bool againstSigns, bool againstVertices, bool withGeometry,
-                              bool referenceTangents) const {
+                              bool referenceTangents, const SmoothMotionPrediction* smooth) const {
   FrameCoding c;
   c.name = name;
   c.key = !againstSigns;
@@ -18,6 +20,8 @@ FrameCoding FrameTrials::code(const char* name, bool againstSigns, bool againstV
   o.inter.vertices = againstVertices ? frame_.vertices : nullptr;
   o.inter.referenceTangents = againstVertices && frame_.referenceTangents && referenceTangents;
   o.inter.inputNormals = o.inter.referenceTangents ? frame_.normals : nullptr;
+  o.inter.smooth = o.inter.referenceTangents ? smooth : nullptr;
+  o.inter.smoothPairs = o.inter.referenceTangents && !smooth && frame_.smooth ? frame_.smooth->pairs : nullptr;
   const std::vector<Vec3>* positions = withGeometry ? frame_.positions : nullptr;
   const bool measure = positions && frame_.normals;
   c.stream = encodeStream(frame_.octree, frame_.header, o, &c.stats, positions,
@@ -39,6 +43,19 @@ const FrameCoding& FrameTrials::intra() {
 const FrameCoding& FrameTrials::interTangentBins() {
   if (!interTangentBins_) interTangentBins_ = code("inter-tangent-bins", true, true, true, false);
   return *interTangentBins_;
+}
+
+const FrameCoding& FrameTrials::interField() {
+  if (!interField_) {
+    inter();  // its coding gave the pairs
+    const SmoothMotionFrame& s = *frame_.smooth;
+    CodedSmoothMotion f = codeSmoothMotion(*s.pairs, *s.blocks, s.domain, s.previous);
+    const SmoothMotionPrediction prediction{&f.field, s.planes};
+    interField_ = code("inter-field", true, true, true, true, &prediction);
+    interField_->field = std::move(f.field);
+    interField_->fieldBytes = std::move(f.bytes);
+  }
+  return *interField_;
 }
 
 const FrameCoding& FrameTrials::intraOctree() {
@@ -79,6 +96,21 @@ std::vector<Candidate> frameCandidates(const FrameTrials::Frame& frame, bool kee
       {"inter",
        [](FrameTrials& t) { return std::optional<std::size_t>(t.inter().stream.size() + t.frame().motionBytes); },
        [](FrameTrials& t) { return t.takeInter(); }, [](FrameTrials& t) { return t.inter().distortion; }});
+  if (whole && frame.referenceTangents && frame.smooth) {
+    // The smooth motion field: the same vertices (but for rate-distortion
+    // optimised bins), their normal bins in sharper contexts, the field's
+    // bytes (and its length's) added. Where no vertex has a plane to move,
+    // it does not apply.
+    list.push_back({"inter-field",
+                    [](FrameTrials& t) -> std::optional<std::size_t> {
+                      t.inter();
+                      if (t.frame().smooth->pairs->read().empty()) return std::nullopt;
+                      const FrameCoding& c = t.interField();
+                      return c.stream.size() + t.frame().motionBytes + joinFrameMotion({}, c.fieldBytes).size();
+                    },
+                    [](FrameTrials& t) { return t.takeInterField(); },
+                    [](FrameTrials& t) { return t.interField().distortion; }});
+  }
   if (whole && frame.referenceTangents) {
     // Reference tangents can misplace vertices where the encoder's plane
     // through a vertex's neighbours is poor (a thin sheet, a splash): the

@@ -21,7 +21,10 @@
 #include <vector>
 
 #include "isoz/codec.h"
+#include "isoz/core/reference/motion_field.h"
+#include "isoz/core/reference/reference_planes.h"
 #include "isoz/core/reference/sign_reference.h"
+#include "isoz/core/reference/smooth_motion.h"
 #include "isoz/core/reference/vertex_reference.h"
 #include "isoz/core/sequence/frame_cost.h"
 
@@ -36,6 +39,17 @@ struct FrameCoding {
   StreamStats stats;                     // ... its parts
   std::vector<Vec3> decoded;             // its decoded vertex positions (when asked for)
   std::optional<Distortion> distortion;  // of `decoded` against the input (when the frame has input normals)
+  std::optional<SmoothMotion> field;     // "inter-field": the frame's smooth motion (format 3.2) ...
+  std::vector<std::uint8_t> fieldBytes;  // ... as the frame record carries it
+};
+
+// What an inter frame's smooth motion field (format 3.2) is made from.
+struct SmoothMotionFrame {
+  const MotionField* blocks = nullptr;      // the frame's block motion
+  const ReferencePlanes* planes = nullptr;  // the previous decoded surface's planes
+  const SmoothMotion* previous = nullptr;   // the previous frame's field, where it had one
+  Domain domain;                            // the frame's
+  SmoothMotionPairs* pairs = nullptr;       // filled by the "inter" trial's coding
 };
 
 // What every candidate codes, and the streams coded so far (each at most
@@ -52,6 +66,8 @@ class FrameTrials {
     const VertexReference* vertices = nullptr;  // its vertices, when the geometry may refer to them
     bool referenceTangents = false;             // with vertices: referenced vertices take their tangents (3.1)
     std::size_t motionBytes = 0;                // the block motion an inter frame sends
+    // With referenceTangents: the smooth motion field's makings (null: no "inter-field" candidate).
+    const SmoothMotionFrame* smooth = nullptr;
     // With positions: the input surface's normals at them (inputNormals),
     // for each coding's distortion; null: candidates compare bytes alone.
     const std::vector<Vec3>* normals = nullptr;
@@ -70,18 +86,24 @@ class FrameTrials {
   // With referenceTangents: the frame against the previous one, every
   // vertex with its tangent bins (3.0's inter geometry).
   const FrameCoding& interTangentBins();
+  // With smooth: the inter frame with a smooth motion field fitted to what
+  // the inter trial's referenced vertices coded (format 3.2).
+  const FrameCoding& interField();
   // A coding, moved out (for the candidate chosen; coded first if need be).
   FrameCoding takeInter() { return inter(), std::move(*inter_); }
   FrameCoding takeIntra() { return intra(), std::move(*intra_); }
   FrameCoding takeInterTangentBins() { return interTangentBins(), std::move(*interTangentBins_); }
+  FrameCoding takeInterField() { return interField(), std::move(*interField_); }
   // Codes the frame as `name` says with these references (no memo);
   // referenceTangents: as the frame says, when against its vertices.
+  // `smooth`: with the frame's smooth motion field (3.2); without it, a
+  // coding with reference tangents fills frame().smooth->pairs.
   FrameCoding code(const char* name, bool againstSigns, bool againstVertices, bool withGeometry,
-                   bool referenceTangents = true) const;
+                   bool referenceTangents = true, const SmoothMotionPrediction* smooth = nullptr) const;
 
  private:
   Frame frame_;
-  std::optional<FrameCoding> inter_, intra_, intraOctree_, interTangentBins_;
+  std::optional<FrameCoding> inter_, intra_, intraOctree_, interTangentBins_, interField_;
 };
 
 struct Candidate {
@@ -98,6 +120,7 @@ struct Candidate {
 
 // The candidates for a frame, in order of preference on ties: a key frame
 // has one ("intra"); an inter frame "intra" (when keepCheaper), "inter",
+// "inter-field" (with a smooth motion field, format 3.2),
 // "inter-tangent-bins" (with reference tangents: the inter frame without
 // them) and "inter-octree" (the inter octree with the geometry as a key
 // frame's, when keepCheaper and the geometry may refer to the previous

@@ -8,9 +8,11 @@
 
 #include "isoz/sequence.h"
 
+#include "isoz/core/codec/geometry_traversal.h"
 #include "isoz/core/codec/surface_vertices.h"
 #include "isoz/core/octree/cell_key.h"
 #include "isoz/core/reference/motion_field.h"
+#include "isoz/core/reference/reference_planes.h"
 #include "isoz/core/reference/sign_reference.h"
 #include "isoz/core/reference/vertex_reference.h"
 #include "isoz/core/sequence/frame_candidates.h"
@@ -60,7 +62,22 @@ SequenceFrameStats SequenceEncoder::add(SignOctree octree, const StreamHeader& h
   const bool geometry = vertexPositions != nullptr;
   const bool referToVertices = !key && geometry && sequence_.geometryReference && previousHasGeometry_;
   VertexReference vertices;
-  if (referToVertices) vertices = VertexReference(previous_, surfaceVertices(previous_), previousPositions_);
+  // The smooth motion field's makings (format 3.2): the previous decoded
+  // surface's planes, and the pairs the inter trial's referenced vertices give.
+  ReferencePlanes planes;
+  SmoothMotionPairs pairs;
+  SmoothMotionFrame smooth;
+  const bool smoothMotion =
+      referToVertices && sequence_.referenceTangents && sequence_.smoothMotion && sequence_.motion;
+  if (referToVertices) {
+    const std::vector<SurfaceVertex> previousVertices = surfaceVertices(previous_);
+    vertices = VertexReference(previous_, previousVertices, previousPositions_);
+    if (smoothMotion) {
+      planes = ReferencePlanes(previousPositions_, earlierFaceNeighbours(previous_, previousVertices));
+      pairs.planes = &planes;
+      smooth = {&motion, &planes, previousField_ ? &*previousField_ : nullptr, octree.domain(), &pairs};
+    }
+  }
 
   FrameTrials::Frame frame{octree, header, options_, vertexPositions};
   frame.wantDecoded = decodedPositions || (geometry && sequence_.geometryReference);
@@ -68,6 +85,7 @@ SequenceFrameStats SequenceEncoder::add(SignOctree octree, const StreamHeader& h
   frame.vertices = referToVertices ? &vertices : nullptr;
   frame.referenceTangents = referToVertices && sequence_.referenceTangents;
   frame.motionBytes = motionBytes.size();
+  frame.smooth = smoothMotion ? &smooth : nullptr;
   // Each candidate's decoded vertices are weighed against the input surface
   // (frame_cost.h): bytes plus lambda x distortion, and a bound.
   std::vector<Vec3> normals;
@@ -78,6 +96,7 @@ SequenceFrameStats SequenceEncoder::add(SignOctree octree, const StreamHeader& h
   std::vector<CandidateReport> report;
   FrameCoding coded = chooseCoding(frameCandidates(frame, sequence_.keepCheaper), trials, &report);
   if (coded.key) motionBytes.clear();
+  if (coded.field) motionBytes = joinFrameMotion(motionBytes, coded.fieldBytes);
 
   SequenceFrameStats out;
   out.key = coded.key;
@@ -100,6 +119,7 @@ SequenceFrameStats SequenceEncoder::add(SignOctree octree, const StreamHeader& h
   if (decodedPositions) *decodedPositions = coded.decoded;
   previousPositions_ = std::move(coded.decoded);
   previousHasGeometry_ = geometry && sequence_.geometryReference;
+  previousField_ = std::move(coded.field);
   previous_ = std::move(octree);
   previousTransform_ = header.transform;
   return out;
@@ -133,12 +153,18 @@ const DecodedSurface& SequenceDecoder::frame(std::size_t k) {
     MotionField motion;
     std::optional<SignReference> reference;
     VertexReference vertices;
+    std::optional<SmoothMotion> field;  // this frame's, format 3.2
+    ReferencePlanes planes;
+    SmoothMotionPrediction smooth;
     DecodedSurface next;
     try {
       if (inter) {
         // The motion's blocks cover this frame's domain, which its header gives.
         const StreamHeader header = parseStreamHeader(data_ + v.offset, v.available);
-        if (v.motionLength > 0) motion = decodeMotion(data_ + v.motionOffset, v.motionLength, header.domain);
+        const FormatFeatures features = formatFeatures(header);
+        FrameMotionParts parts{data_ + v.motionOffset, v.motionLength, nullptr, 0};
+        if (features.smoothMotion) parts = splitFrameMotion(data_ + v.motionOffset, v.motionLength);
+        if (parts.blockLength > 0) motion = decodeMotion(parts.blocks, parts.blockLength, header.domain);
         reference.emplace(surface_.decoded.octree, &motion);
         o.inter.signs = &*reference;
         if (header.geometryReference) {
@@ -147,12 +173,22 @@ const DecodedSurface& SequenceDecoder::frame(std::size_t k) {
             throw FormatError("an inter frame's geometry refers to vertices the frame before it lacks");
           vertices = VertexReference(p.octree, p.vertices, p.vertexPositions);
           o.inter.vertices = &vertices;
+          if (features.smoothMotion) {
+            // The field (against the previous frame's, where it says so),
+            // and the previous decoded surface's planes it moves.
+            field = decodeSmoothMotion(parts.field, parts.fieldLength, header.domain, motion,
+                                       f > key && field_ ? &*field_ : nullptr);
+            planes = ReferencePlanes(p.vertexPositions, earlierFaceNeighbours(p.octree, p.vertices));
+            smooth = SmoothMotionPrediction{&*field, &planes};
+            o.inter.smooth = &smooth;
+          }
         }
       }
       next = decodeSurface(data_ + v.offset, v.available, o);
     } catch (const FormatError& e) {
       current_.reset();
       surface_ = DecodedSurface();
+      field_.reset();
       throw FormatError(what + ": " + e.what());
     }
     // The container and the stream must agree on what the frame is, and an
@@ -165,9 +201,11 @@ const DecodedSurface& SequenceDecoder::frame(std::size_t k) {
     if (problem) {
       current_.reset();
       surface_ = DecodedSurface();
+      field_.reset();
       throw FormatError("corrupted sequence: " + what + ": " + problem);
     }
     surface_ = std::move(next);
+    field_ = std::move(field);
     current_ = f;
   }
   return surface_;

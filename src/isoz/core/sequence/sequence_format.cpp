@@ -51,6 +51,29 @@ const std::vector<std::uint8_t>& SequenceWriter::bytes() const {
   return const_cast<ByteWriter&>(w_).bytes();
 }
 
+std::vector<std::uint8_t> joinFrameMotion(const std::vector<std::uint8_t>& blocks,
+                                          const std::vector<std::uint8_t>& field) {
+  ByteWriter w;
+  w.varint(field.size());
+  w.bytes(blocks);
+  w.bytes(field);
+  return std::move(w.bytes());
+}
+
+FrameMotionParts splitFrameMotion(const std::uint8_t* data, std::size_t length) {
+  ByteReader r(data, length, "frame motion");
+  const std::uint64_t field = r.varint();
+  if (field == 0 || field > r.remaining())
+    throw FormatError("corrupted sequence: a smooth motion field of " + std::to_string(field) + " bytes in " +
+                      std::to_string(r.remaining()) + " bytes of motion");
+  FrameMotionParts p;
+  p.blocks = r.cursor();
+  p.blockLength = r.remaining() - std::size_t(field);
+  p.field = p.blocks + p.blockLength;
+  p.fieldLength = std::size_t(field);
+  return p;
+}
+
 ParsedSequence parseSequence(const std::uint8_t* data, std::size_t size, bool allowPrefix) {
   if (!isSequence(data, size)) throw FormatError("not an isoz sequence (bad magic bytes)");
   ParsedSequence out;

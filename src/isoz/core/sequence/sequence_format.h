@@ -59,6 +59,21 @@ class SequenceWriter {
   std::uint32_t frameCount_, written_ = 0;
 };
 
+// An inter frame whose stream has contexts bit 2 (format 3.2, a smooth
+// motion field) holds two parts in its record's motion bytes: a varint F,
+// the block motion (the rest), then the F bytes of its smooth motion
+// (smooth_motion.h). docs/FORMAT.md, "Smooth motion (3.2)".
+struct FrameMotionParts {
+  const std::uint8_t* blocks = nullptr;
+  std::size_t blockLength = 0;
+  const std::uint8_t* field = nullptr;
+  std::size_t fieldLength = 0;
+};
+std::vector<std::uint8_t> joinFrameMotion(const std::vector<std::uint8_t>& blocks,
+                                          const std::vector<std::uint8_t>& field);
+// FormatError where F does not fit or the field is empty.
+FrameMotionParts splitFrameMotion(const std::uint8_t* data, std::size_t length);
+
 // Strict: FormatError for anything but a whole, intact container (the frames'
 // own streams are checked when they are decoded). Prefix: a file cut after
 // its header parses, and the frames present are returned, the last possibly
