@@ -54,7 +54,10 @@ PY
 "$isoz" encode --sequence "$tmp"/seq_?.vdb -o "$tmp/moving_plain.isozs" -q --always-inter --no-geometry-reference >/dev/null
 # Format 3.1 inter frames (reference tangents, the default since); the three
 # above keep their 3.0 bytes (made before it, with tangent bins).
-"$isoz" encode --sequence "$tmp"/seq_?.vdb -o "$tmp/moving_tangents.isozs" -q --always-inter --error 0.05 >/dev/null
+"$isoz" encode --sequence "$tmp"/seq_?.vdb -o "$tmp/moving_tangents.isozs" -q --always-inter --error 0.05 --no-smooth-motion >/dev/null
+# Format 3.2 inter frames: a smooth motion field (the default since; every
+# inter frame of this one takes it, and its bytes are tests/data/golden/moving_field.isozs).
+"$isoz" encode --sequence "$tmp"/seq_?.vdb -o "$tmp/moving_field.isozs" -q --always-inter --error 0.05 >/dev/null
 for f in "$tmp"/*.isozs; do
   n=$(basename "$f" .isozs)
   { printf '\x00'; cat "$f"; } >"$out/fuzz_sequence/$n"

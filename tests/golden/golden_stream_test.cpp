@@ -1,15 +1,17 @@
 // Golden streams: one saved stream (tests/data/golden) of each kind the
 // decoder promises to read, in every supported format version (docs/FORMAT.md,
-// "Versions": 3.0 and 3.1, sequence container 1.0): octree and geometry, a
+// "Versions": 3.0, 3.1 and 3.2, sequence container 1.0): octree and geometry, a
 // bricked stream, a sequence with block motion and inter frames' vertex
-// references (3.0), and one whose inter frames take reference tangents (3.1). Each decodes to the mesh it decoded to
+// references (3.0), one whose inter frames take reference tangents (3.1), and
+// one whose inter frames carry a smooth motion field (3.2). Each decodes to the mesh it decoded to
 // when it was saved: a checksum (CRC-32) of the decoded positions' bytes and of the faces, with the vertex and face
 // counts. A decoder change that moves one vertex by one bit fails here; if a change is meant to (never for a released
 // version's bytes), the message prints the new values.
 //
 // The streams were written by the 3.0 encoder (the seeds sphere16,
 // sphere24_bricks and moving_motion of tests/fuzz/make_corpus.sh) and the
-// 3.1 one (moving_tangents, without the fuzz seed's mode byte), and are
+// 3.1 one (moving_tangents, without the fuzz seed's mode byte), and the 3.2
+// one (moving_field, likewise), and are
 // never rewritten. Their chunks are the bytes 2.5 wrote for the same input,
 // and the checksums those of 2.5's golden streams.
 #include <catch2/catch.hpp>
@@ -99,6 +101,10 @@ TEST_CASE("golden sequences decode to their saved meshes, frame by frame", "[gol
       {"data/golden/moving_tangents.isozs",
        "3.0 3.1 3.1 3.1",
        {{680, 678, 0x00f59432}, {666, 664, 0xc9096c63}, {660, 658, 0x4b39e3b5}, {662, 660, 0xc61186b7}}},
+      // Format 3.2: inter frames whose referenced vertices' normal contexts follow a smooth motion field.
+      {"data/golden/moving_field.isozs",
+       "3.0 3.2 3.2 3.2",
+       {{680, 678, 0x00f59432}, {666, 664, 0x13033218}, {660, 658, 0x2a62cc65}, {662, 660, 0xdb122873}}},
   };
   for (const Golden& g : sequences) {
     CAPTURE(g.file);

@@ -175,12 +175,19 @@ void solve(const SmoothMotion& grid, const std::vector<MotionPair>& pairs, const
            const SmoothFitOptions& o, std::vector<Vec3>& x) {
   const std::size_t N = x.size();
   const int K = grid.nodesPerAxis;
+  // Each pair's nodes and weights, once: every iteration reads them.
+  struct Stencil {
+    std::size_t n[8];
+    double w[8];
+  };
+  std::vector<Stencil> stencil(pairs.size());
+  for (std::size_t k = 0; k < pairs.size(); ++k) grid.weights(pairs[k].p, stencil[k].n, stencil[k].w);
   auto apply = [&](const std::vector<Vec3>& v, std::vector<Vec3>& y) {
     y.assign(N, Vec3{0, 0, 0});
-    for (const MotionPair& q : pairs) {
-      std::size_t n[8];
-      double w[8];
-      grid.weights(q.p, n, w);
+    for (std::size_t k = 0; k < pairs.size(); ++k) {
+      const MotionPair& q = pairs[k];
+      const std::size_t(&n)[8] = stencil[k].n;
+      const double(&w)[8] = stencil[k].w;
       double s = 0;
       for (int c = 0; c < 8; ++c) s += w[c] * (q.m[0] * v[n[c]][0] + q.m[1] * v[n[c]][1] + q.m[2] * v[n[c]][2]);
       for (int c = 0; c < 8; ++c)
@@ -203,10 +210,10 @@ void solve(const SmoothMotion& grid, const std::vector<MotionPair>& pairs, const
         }
   };
   std::vector<Vec3> b(N, Vec3{0, 0, 0});
-  for (const MotionPair& q : pairs) {
-    std::size_t n[8];
-    double w[8];
-    grid.weights(q.p, n, w);
+  for (std::size_t k = 0; k < pairs.size(); ++k) {
+    const MotionPair& q = pairs[k];
+    const std::size_t(&n)[8] = stencil[k].n;
+    const double(&w)[8] = stencil[k].w;
     for (int c = 0; c < 8; ++c)
       for (int a = 0; a < 3; ++a) b[n[c]][a] += w[c] * q.m[a] * q.t;
   }
@@ -223,7 +230,9 @@ void solve(const SmoothMotion& grid, const std::vector<MotionPair>& pairs, const
     for (int a = 0; a < 3; ++a) r[i][a] = b[i][a] - Ap[i][a];
   std::vector<Vec3> p = r;
   double rr = dot(r, r);
-  const double stop = 1e-12 * std::max(1.0, dot(b, b));
+  // The nodes are then quantised to steps of 1/8 voxel or so: a relative
+  // residual of 1e-5 (1e-10 squared) is far below a step.
+  const double stop = 1e-10 * std::max(1.0, dot(b, b));
   for (int it = 0; it < 2000 && rr > stop; ++it) {
     apply(p, Ap);
     const double pAp = dot(p, Ap);
