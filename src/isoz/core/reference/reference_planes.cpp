@@ -32,7 +32,8 @@ ReferencePlanes::ReferencePlanes(const std::vector<Vec3>& positions, const std::
     auto offset = [&](std::uint32_t j, Fixed& out) {
       if (j == kNone || j >= n) return false;
       for (int a = 0; a < 3; ++a) {
-        const double d = std::ldexp(positions[j][std::size_t(a)] - positions[i][std::size_t(a)], 10);  // kOne = 2^10
+        // kOne = 2^10: a product by a power of two is exact (std::ldexp, the same, is a library call).
+        const double d = (positions[j][std::size_t(a)] - positions[i][std::size_t(a)]) * double(kOne);
         if (!(std::fabs(d) <= double(reach))) return false;
         out[std::size_t(a)] = std::int64_t(std::nearbyint(d));
       }

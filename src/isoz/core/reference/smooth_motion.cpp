@@ -65,10 +65,11 @@ Vec3 SmoothMotion::at(const Vec3& p) const {
 
 std::array<std::int64_t, 3> SmoothMotion::atFixed(const Vec3& p) const {
   std::int64_t i0[3], f[3];
+  const double scale = std::ldexp(1.0, 10 - spacingLog2);  // kWeightOne / spacing, a power of two
   for (int a = 0; a < 3; ++a) {
     // Exact: a difference of index-space values, scaled by a power of two,
     // floored, clamped to the grid (NaN and far points: its boundary cells).
-    const double u = std::floor(std::ldexp(p[a] - double(origin[std::size_t(a)]), 10 - spacingLog2));
+    const double u = std::floor((p[a] - double(origin[std::size_t(a)])) * scale);
     const double top = double(nodesPerAxis - 1) * double(kWeightOne);
     const std::int64_t c = !(u >= 0) ? 0 : (u > top ? std::int64_t(top) : std::int64_t(u));
     i0[a] = std::min<std::int64_t>(c / kWeightOne, nodesPerAxis - 2);
