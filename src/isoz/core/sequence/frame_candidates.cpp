@@ -100,10 +100,14 @@ std::vector<Candidate> frameCandidates(const FrameTrials::Frame& frame, bool kee
     // The smooth motion field: the same vertices (but for rate-distortion
     // optimised bins), their normal bins in sharper contexts, the field's
     // bytes (and its length's) added. Where no vertex has a plane to move,
-    // it does not apply.
+    // or the inter trial places a vertex beyond the bound, it does not apply.
     list.push_back({"inter-field",
                     [](FrameTrials& t) -> std::optional<std::size_t> {
-                      t.inter();
+                      // Its vertices are the inter trial's: where those go
+                      // beyond the bound, it would be refused alike, and the
+                      // fit (the costliest part on a large frame) is not run.
+                      const FrameCoding& inter = t.inter();
+                      if (inter.distortion && inter.distortion->largest > t.frame().cost.bound) return std::nullopt;
                       if (t.frame().smooth->pairs->read().empty()) return std::nullopt;
                       const FrameCoding& c = t.interField();
                       return c.stream.size() + t.frame().motionBytes + joinFrameMotion({}, c.fieldBytes).size();
