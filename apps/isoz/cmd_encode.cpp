@@ -348,6 +348,12 @@ void addEncodeCommand(CommandRegistry& registry) {
               "vertices off the input surface, flag those vertices to send their own (format 3.2) instead of "
               "sending every vertex's. Fewer bytes (0.80 on the liquid at --error 0.025), but a larger Hausdorff "
               "distance: docs/notes/2026-12-24-tangent-opt-out.md");
+  c->add_flag("--no-smooth-motion", a->noSmoothMotion,
+              "--sequence: do not weigh inter frames with a smooth motion field. By default each inter frame with "
+              "reference tangents is also coded with a coarse displacement field (a vector every 32 voxels, 1/8 "
+              "voxel steps, ~100-200 bytes a frame) that moves the previous decoded surface to predict each "
+              "referenced vertex's offset along the normal (format 3.2), and keeps that coding where it costs less "
+              "(the same vertex positions, fewer bytes)");
   c->add_option("--motion-block", a->motionBlockLog2,
                 "--sequence, expert: motion blocks of 2^N voxels a side (0..20; -1: about 16, at most 33 blocks a "
                 "side)")

@@ -40,6 +40,7 @@ struct EncodeArgs {
   bool noGeometryReference = false;
   bool noReferenceTangents = false;
   bool tangentFlags = false;
+  bool noSmoothMotion = false;
   int motionBlockLog2 = -1;
 };
 

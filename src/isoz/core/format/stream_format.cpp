@@ -21,6 +21,7 @@ constexpr std::uint8_t kInterBit = 0x80;
 constexpr std::uint8_t kGeometryReferenceBit = 0x40;
 constexpr std::uint8_t kReferenceTangentsBit = 0x20;
 constexpr std::uint8_t kTangentFlagsBit = 0x10;  // 3.2 (tangent_flags.h)
+constexpr std::uint8_t kSmoothMotionBit = 0x04;  // 3.2, with bit 5 (bits 0-1 stay the scheme's)
 
 enum TransformKind : std::uint8_t { kIdentity = 0, kScaleTranslate = 1, kAffine = 2 };
 
@@ -57,7 +58,8 @@ std::vector<std::uint8_t> headerPayload(const StreamHeader& h) {
       std::uint8_t(h.scheme) | (h.interFrame ? kInterBit : 0) |
       (h.interFrame && h.geometryReference ? kGeometryReferenceBit : 0) |
       (h.interFrame && h.geometryReference && h.referenceTangents ? kReferenceTangentsBit : 0) |
-      (h.interFrame && h.geometryReference && h.referenceTangents && h.tangentFlags ? kTangentFlagsBit : 0)));
+      (h.interFrame && h.geometryReference && h.referenceTangents && h.tangentFlags ? kTangentFlagsBit : 0) |
+      (h.interFrame && h.geometryReference && h.referenceTangents && h.smoothMotion ? kSmoothMotionBit : 0)));
   w.u8(std::uint8_t(h.inside));
   w.f64(h.iso);
   w.u8(h.rootCorners);
@@ -107,8 +109,12 @@ StreamHeader readHeaderPayload(ByteReader& r, std::uint8_t major, std::uint8_t m
     throw FormatError("header: per-vertex tangent flags in a stream whose vertices take no reference tangents");
   if (h.tangentFlags && minor < 2)
     throw FormatError("header: per-vertex tangent flags (format 3.2) in a 3." + std::to_string(minor) + " stream");
-  const std::uint8_t scheme =
-      std::uint8_t(contexts & ~(kInterBit | kGeometryReferenceBit | kReferenceTangentsBit | kTangentFlagsBit));
+  // A 3.1 stream's bit 2 is part of its scheme (which then is unknown).
+  h.smoothMotion = minor >= 2 && (contexts & kSmoothMotionBit) != 0;
+  if (h.smoothMotion && !h.referenceTangents)
+    throw FormatError("header: a smooth motion field (format 3.2) in a stream without reference tangents");
+  const std::uint8_t scheme = std::uint8_t(contexts & ~(kInterBit | kGeometryReferenceBit | kReferenceTangentsBit |
+                                                        kTangentFlagsBit | (minor >= 2 ? kSmoothMotionBit : 0)));
   if (scheme > std::uint8_t(ContextScheme::Isoz))
     throw FormatError("header: unknown context scheme " + std::to_string(scheme));
   h.scheme = ContextScheme(scheme);
@@ -145,9 +151,9 @@ StreamHeader readHeaderPayload(ByteReader& r, std::uint8_t major, std::uint8_t m
 bool StreamHeader::operator==(const StreamHeader& o) const {
   return versionMajor == o.versionMajor && versionMinor == o.versionMinor && domain == o.domain && scheme == o.scheme &&
          interFrame == o.interFrame && geometryReference == o.geometryReference &&
-         referenceTangents == o.referenceTangents && tangentFlags == o.tangentFlags && inside == o.inside &&
-         iso == o.iso && rootCorners == o.rootCorners && brickLevel == o.brickLevel && transform == o.transform &&
-         gridName == o.gridName && source == o.source && chunkCount == o.chunkCount;
+         referenceTangents == o.referenceTangents && tangentFlags == o.tangentFlags && smoothMotion == o.smoothMotion &&
+         inside == o.inside && iso == o.iso && rootCorners == o.rootCorners && brickLevel == o.brickLevel &&
+         transform == o.transform && gridName == o.gridName && source == o.source && chunkCount == o.chunkCount;
 }
 
 FormatFeatures formatFeatures(const StreamHeader& header) {
@@ -157,12 +163,13 @@ FormatFeatures formatFeatures(const StreamHeader& header) {
   f.geometryReference = header.interFrame && header.geometryReference;
   f.referenceTangents = f.geometryReference && header.referenceTangents;
   f.tangentFlags = f.referenceTangents && header.tangentFlags;
+  f.smoothMotion = f.referenceTangents && header.smoothMotion;
   return f;
 }
 
 std::uint8_t formatMinorFor(const StreamHeader& header) {
   const FormatFeatures f = formatFeatures(header);
-  return f.tangentFlags ? 2 : (f.referenceTangents ? 1 : 0);
+  return f.tangentFlags || f.smoothMotion ? 2 : (f.referenceTangents ? 1 : 0);
 }
 
 const char* chunkTypeName(ChunkType type) {
@@ -184,6 +191,7 @@ std::vector<std::uint8_t> writeStream(StreamHeader header, const std::vector<Chu
   if (!header.interFrame) header.geometryReference = false;
   if (!header.geometryReference) header.referenceTangents = false;
   if (!header.referenceTangents) header.tangentFlags = false;
+  if (!header.referenceTangents) header.smoothMotion = false;
   header.versionMinor = formatMinorFor(header);
   header.chunkCount = std::uint32_t(chunks.size());
   ByteWriter w;

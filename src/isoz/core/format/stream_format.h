@@ -67,6 +67,10 @@ struct StreamHeader {
   // ... and each such vertex first codes a flag: set, it codes its own
   // tangent bins instead (format 3.2, codec/tangent_flags.h). Only with referenceTangents.
   bool tangentFlags = false;
+  // ... and a smooth motion field (sent in the sequence's frame record)
+  // gives those vertices' normal bins their context (format 3.2, contexts
+  // bit 2). Only with referenceTangents.
+  bool smoothMotion = false;
   Inside inside = Inside::Below;
   double iso = 0.0;
   std::uint8_t rootCorners = 0;
@@ -100,11 +104,15 @@ struct FormatFeatures {
   // 3.2: with referenceTangents, such a vertex first codes a flag that says
   // whether it codes its own tangent bins instead (codec/tangent_flags.h).
   bool tangentFlags = false;
+  // 3.2: with referenceTangents, the frame's smooth motion field moves the
+  // previous decoded surface's plane at a reference to give the normal
+  // bin's context (reference/smooth_motion.h).
+  bool smoothMotion = false;
 };
 FormatFeatures formatFeatures(const StreamHeader& header);
 
 // The lowest format minor whose features the header uses: 2 with
-// tangentFlags, 1 with referenceTangents, else 0.
+// tangentFlags or smoothMotion, 1 with referenceTangents, else 0.
 std::uint8_t formatMinorFor(const StreamHeader& header);
 
 enum class ChunkType : std::uint8_t {

@@ -21,7 +21,10 @@
 #include <vector>
 
 #include "isoz/codec.h"
+#include "isoz/core/reference/motion_field.h"
+#include "isoz/core/reference/reference_planes.h"
 #include "isoz/core/reference/sign_reference.h"
+#include "isoz/core/reference/smooth_motion.h"
 #include "isoz/core/reference/vertex_reference.h"
 #include "isoz/core/sequence/frame_cost.h"
 
@@ -36,6 +39,17 @@ struct FrameCoding {
   StreamStats stats;                     // ... its parts
   std::vector<Vec3> decoded;             // its decoded vertex positions (when asked for)
   std::optional<Distortion> distortion;  // of `decoded` against the input (when the frame has input normals)
+  std::optional<SmoothMotion> field;     // "inter-field": the frame's smooth motion (format 3.2) ...
+  std::vector<std::uint8_t> fieldBytes;  // ... as the frame record carries it
+};
+
+// What an inter frame's smooth motion field (format 3.2) is made from.
+struct SmoothMotionFrame {
+  const MotionField* blocks = nullptr;      // the frame's block motion
+  const ReferencePlanes* planes = nullptr;  // the previous decoded surface's planes
+  const SmoothMotion* previous = nullptr;   // the previous frame's field, where it had one
+  Domain domain;                            // the frame's
+  SmoothMotionPairs* pairs = nullptr;       // filled by the "inter" trial's coding
 };
 
 // What every candidate codes, and the streams coded so far (each at most
@@ -53,6 +67,8 @@ class FrameTrials {
     bool referenceTangents = false;             // with vertices: referenced vertices take their tangents (3.1)
     bool tangentFlags = false;                  // ... and may opt out of them, vertex by vertex (3.2)
     std::size_t motionBytes = 0;                // the block motion an inter frame sends
+    // With referenceTangents: the smooth motion field's makings (null: no "inter-field" candidate).
+    const SmoothMotionFrame* smooth = nullptr;
     // With positions: the input surface's normals at them (inputNormals),
     // for each coding's distortion; null: candidates compare bytes alone.
     const std::vector<Vec3>* normals = nullptr;
@@ -75,19 +91,26 @@ class FrameTrials {
   // reference's tangents would place beyond the bound code their own
   // tangent bins (codec/tangent_flags.h).
   const FrameCoding& interFlags();
+  // With smooth: the inter frame with a smooth motion field fitted to what
+  // the inter trial's referenced vertices coded (format 3.2).
+  const FrameCoding& interField();
   // A coding, moved out (for the candidate chosen; coded first if need be).
   FrameCoding takeInter() { return inter(), std::move(*inter_); }
   FrameCoding takeIntra() { return intra(), std::move(*intra_); }
   FrameCoding takeInterTangentBins() { return interTangentBins(), std::move(*interTangentBins_); }
   FrameCoding takeInterFlags() { return interFlags(), std::move(*interFlags_); }
+  FrameCoding takeInterField() { return interField(), std::move(*interField_); }
   // Codes the frame as `name` says with these references (no memo);
   // referenceTangents: as the frame says, when against its vertices.
+  // `smooth`: with the frame's smooth motion field (3.2); without it, a
+  // coding with reference tangents fills frame().smooth->pairs.
   FrameCoding code(const char* name, bool againstSigns, bool againstVertices, bool withGeometry,
-                   bool referenceTangents = true, bool tangentFlags = false) const;
+                   bool referenceTangents = true, bool tangentFlags = false,
+                   const SmoothMotionPrediction* smooth = nullptr) const;
 
  private:
   Frame frame_;
-  std::optional<FrameCoding> inter_, intra_, intraOctree_, interTangentBins_, interFlags_;
+  std::optional<FrameCoding> inter_, intra_, intraOctree_, interTangentBins_, interFlags_, interField_;
 };
 
 struct Candidate {
@@ -105,7 +128,8 @@ struct Candidate {
 // The candidates for a frame, in order of preference on ties: a key frame
 // has one ("intra"); an inter frame "intra" (when keepCheaper), "inter",
 // "inter-flags" (with tangent flags, where "inter" places a vertex beyond the
-// bound), "inter-tangent-bins" (with reference tangents: the inter frame without
+// bound), "inter-field" (with a smooth motion field, format 3.2),
+// "inter-tangent-bins" (with reference tangents: the inter frame without
 // them) and "inter-octree" (the inter octree with the geometry as a key
 // frame's, when keepCheaper and the geometry may refer to the previous
 // vertices).
