@@ -142,6 +142,12 @@ int runEncode(const EncodeArgs& a) {
   }
   const double loadSeconds = t.seconds();
   const EncodedInput out = encodeInput(in, options);
+  // Not an error: an empty frame of a simulation is data, and its stream
+  // decodes to an empty mesh; but a user who expected a surface (a wrong
+  // --iso, the wrong grid) has to hear of it, even with -q.
+  if (!out.emptyReason.empty() && !a.json)
+    std::cerr << "isoz: note: " << (a.batch ? a.input + ": " : std::string()) << out.emptyReason
+              << ": the stream holds an empty surface (no vertices)\n";
   const std::vector<std::uint8_t>& bytes = out.bytes;
   const StreamStats& stats = out.stats;
   {
@@ -170,6 +176,8 @@ int runEncode(const EncodeArgs& a) {
     if (in.coverage) j["coverage"] = *in.coverage;
     j["notes"] =
         in.notes;  // what stderr says without --json: the grid taken, a fog volume's defaults, the mesh's class
+    if (!out.emptyReason.empty()) j["notes"].push_back(out.emptyReason + ": the stream holds an empty surface");
+    j["empty"] = !out.emptyReason.empty();
     j["peak_memory_bytes"] = peakMemoryBytes();
     std::cout << j.dump(2) << "\n";
     return 0;

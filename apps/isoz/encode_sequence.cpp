@@ -34,9 +34,11 @@ int encodeSequence(const EncodeArgs& a) {
     std::string coding;  // the candidate chosen (frame_candidates.h)
     std::size_t bytes = 0, octreeBytes = 0, geometryBytes = 0, motionBytes = 0, vertices = 0;
     double seconds = 0;
+    bool empty = false;                              // no surface (FrameRow::emptyReason said why)
     std::vector<SequenceCandidateStats> candidates;  // what the encoder weighed
   };
   std::vector<FrameRow> rows;
+  std::size_t emptyFrames = 0;
   Stopwatch total;
   SequenceOptions so;
   so.keyInterval = a.keyInterval;
@@ -61,6 +63,11 @@ int encodeSequence(const EncodeArgs& a) {
     }
     const InputSequenceEncoder::Frame frame = sequence.add(in, /*countVertices=*/true);
     const SequenceFrameStats& s = frame.stats;
+    row.empty = !frame.emptyReason.empty();
+    if (row.empty) ++emptyFrames;
+    if (row.empty && !a.json && !a.quiet)
+      std::cerr << "isoz: note: frame " << f << " (" << inputs[f] << "): " << frame.emptyReason
+                << ": an empty frame (no vertices)\n";
     row.vertices = frame.meshVertices;
     row.key = s.key;
     row.coding = s.coding;
@@ -107,6 +114,7 @@ int encodeSequence(const EncodeArgs& a) {
                         {"geometry_bytes", r.geometryBytes},
                         {"motion_bytes", r.motionBytes},
                         {"vertices", r.vertices},
+                        {"empty", r.empty},
                         {"bits_per_vertex", 8.0 * double(r.bytes) / double(std::max<std::size_t>(r.vertices, 1))},
                         {"candidates", candidates},
                         {"seconds", r.seconds}});
@@ -120,7 +128,8 @@ int encodeSequence(const EncodeArgs& a) {
   }
   if (a.quiet) return 0;  // -q: no summary either (as zstd -q); --json, asked for, still prints
   std::cout << "frames          " << rows.size() << " (" << keys << " key, " << rows.size() - keys
-            << " inter; a key frame every " << a.keyInterval << ")\n"
+            << " inter; a key frame every " << a.keyInterval << ")"
+            << (emptyFrames ? ", " + std::to_string(emptyFrames) + " of them empty" : std::string()) << "\n"
             << "vertices        " << withCommas(vertices) << " over all frames\n"
             << "rate            " << fixed(8.0 * double(bytes.size()) / double(std::max<std::size_t>(vertices, 1)), 2)
             << " bits/vertex\n"

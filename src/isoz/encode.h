@@ -46,6 +46,7 @@ struct EncodedInput {
   std::optional<Placement> placement;  // how the vertices were placed (none without geometry)
   std::size_t meshVertices = 0;        // the decoded mesh's vertex count (the rate's denominator)
   std::size_t surfaceCells = 0;        // unit cells the surface crosses
+  std::string emptyReason;             // BuildStats::emptyReason: why the surface is empty, if it is
   struct Seconds {
     double build = 0, place = 0, mesh = 0, encode = 0;  // mesh: meshing to count meshVertices
   } seconds;
@@ -54,7 +55,8 @@ struct EncodedInput {
 // Checks the options, then builds, places and codes `input`. Releases
 // input.grid (resets it; other references keep the samples) as soon as the
 // vertices are placed. Throws std::invalid_argument for bad options and
-// InputError for an input with no surface (buildOctree's errors).
+// InputError for an input buildOctree refuses; an empty surface is coded
+// (emptyReason says why it is empty).
 EncodedInput encodeInput(InputGrid& input, const InputEncodeOptions& options);
 
 // A sequence of loaded inputs (.isozs): each frame is built whole (the next
@@ -68,6 +70,7 @@ class InputSequenceEncoder {
   struct Frame {
     SequenceFrameStats stats;
     std::size_t meshVertices = 0;  // counted only when countVertices
+    std::string emptyReason;       // BuildStats::emptyReason: why the frame's surface is empty, if it is
   };
   // Codes the next frame; releases input.grid as encodeInput does.
   Frame add(InputGrid& input, bool countVertices = false);

@@ -123,7 +123,8 @@ InputGrid loadVolume(const VolumeView& volume, const InputOptions& options, cons
 
 // A FloatGrid already in memory (shared, not copied): what loadInput makes of
 // a .vdb file holding it (unless the options say otherwise iso 0 and inside
-// below, a fog volume iso 0.5 and inside above; name from the grid). Throws InputError for a null or empty grid.
+// below, a fog volume iso 0.5 and inside above; name from the grid). Throws
+// InputError for a null grid; an empty one has an empty surface (buildOctree).
 InputGrid inputFromGrid(openvdb::FloatGrid::Ptr grid, const InputOptions& options = {});
 
 struct BuildStats {
@@ -131,6 +132,10 @@ struct BuildStats {
   double placeSeconds = 0;                                    // of which placing the vertices (buildOctreeAndPlace)
   std::size_t surfaceCells = 0;                               // unit cells whose corners disagree
   std::array<int, 3> insideMin{0, 0, 0}, insideMax{0, 0, 0};  // index bbox of the inside points
+  // Empty when the surface is not; else why it is ("grid 'surface' is empty
+  // (no active voxels or tiles)", "no point of ... is inside at iso ..."):
+  // then the octree is the smallest domain's root, a leaf, and meshes to nothing.
+  std::string emptyReason;
 };
 
 struct BuiltOctree {
@@ -141,8 +146,10 @@ struct BuiltOctree {
 
 // The complete sign octree of the grid's isosurface. The domain is the
 // smallest cube of 2^L + 1 points that holds every inside point with a margin
-// of one outside point, so the surface is closed. Throws InputError when no
-// point is inside, when the background itself is inside (the inside would be
+// of one outside point, so the surface is closed. When no point is inside
+// (an empty grid, or one whose values are all outside), the surface is empty:
+// the domain is the smallest (L = 1) and stats.emptyReason says why. Throws
+// InputError when the background itself is inside (the inside would be
 // unbounded), or when the transform is not affine.
 BuiltOctree buildOctree(const InputGrid& input);
 

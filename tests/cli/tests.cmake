@@ -8,7 +8,8 @@ if(ISOZ_SANITIZE)
   target_compile_definitions(isoz_cli_tests PRIVATE ISOZ_SANITIZE_BUILD)  # the tools module is linked in there
 endif()
 # Inputs as users have them (issue 30): it writes .vdb files, so it links OpenVDB through isoz_input.
-isoz_add_tests(isoz_cli_input_tests isoz_input ${CMAKE_CURRENT_LIST_DIR}/input_formats_cli_test.cpp)
+isoz_add_tests(isoz_cli_input_tests isoz_input ${CMAKE_CURRENT_LIST_DIR}/input_formats_cli_test.cpp
+               ${CMAKE_CURRENT_LIST_DIR}/empty_frames_cli_test.cpp)
 target_link_libraries(isoz_cli_input_tests PRIVATE nlohmann_json::nlohmann_json)
 target_compile_definitions(isoz_cli_input_tests PRIVATE ISOZ_BINARY="$<TARGET_FILE:isoz_cli>"
                                                 ISOZ_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -143,7 +143,12 @@ TEST_CASE("VDB grid choice errors", "[input][errors][vdb]") {
   auto empty = openvdb::FloatGrid::create(1.0f);
   empty->setName("nothing");
   writeVdb(dir.file("empty.vdb"), {empty});
-  CHECK_THROWS_WITH(loadInput(dir.file("empty.vdb")), Contains("'nothing'") && Contains("empty"));
+  // An empty grid is an empty surface, not an error (a simulation's frame
+  // before the liquid is emitted): buildOctree says why it is empty.
+  const BuiltOctree nothing = buildOctree(loadInput(dir.file("empty.vdb")));
+  CHECK_THAT(nothing.stats.emptyReason, Contains("'nothing'") && Contains("is empty"));
+  CHECK(nothing.octree.domain().levels == 1);
+  CHECK(nothing.octree.surfaceCellCount() == 0);
   writeVdb(dir.file("nogrids.vdb"), {});
   CHECK_THROWS_WITH(loadInput(dir.file("nogrids.vdb")), Contains("no grids"));
 }
@@ -154,8 +159,11 @@ TEST_CASE("grids whose inside is empty, unbounded, or not affinely placed", "[in
   in.name = "ls";
   CHECK_NOTHROW(buildOctree(in));
 
-  in.iso = -2;  // below every value
-  CHECK_THROWS_WITH(buildOctree(in), Contains("no point of grid 'ls' is inside at iso -2"));
+  CHECK(buildOctree(in).stats.emptyReason.empty());
+  in.iso = -2;  // below every value: an empty surface, and why
+  const BuiltOctree nothingInside = buildOctree(in);
+  CHECK_THAT(nothingInside.stats.emptyReason, Contains("no point of grid 'ls' is inside at iso -2"));
+  CHECK(nothingInside.octree.surfaceCellCount() == 0);
   in.iso = 0;
   in.inside = Inside::Above;  // the background 3 is above 0: inside everywhere
   CHECK_THROWS_WITH(buildOctree(in), Contains("background") && Contains("unbounded") && Contains("--inside below"));
@@ -268,7 +276,7 @@ TEST_CASE("a grid of tiles only encodes its tiles' surface", "[input][errors][ti
   out.grid = openvdb::FloatGrid::create(1.0f);
   out.grid->tree().addTile(1, Coord(0), 2.0f, true);
   out.name = "outside";
-  CHECK_THROWS_WITH(buildOctree(out), Contains("no point of grid 'outside' is inside"));
+  CHECK_THAT(buildOctree(out).stats.emptyReason, Contains("no point of grid 'outside' is inside"));
 }
 
 TEST_CASE("raw sizes that do not fit, or whose product overflows", "[input][errors][raw]") {

@@ -46,6 +46,7 @@ EncodedInput encodeInput(InputGrid& input, const InputEncodeOptions& options) {
     out.header = built.header;
     out.header.domain = built.octree.domain();
     out.surfaceCells = built.octree.surfaceCellCount();
+    out.emptyReason = built.stats.emptyReason;
     say(options, "encoding");
     start = std::chrono::steady_clock::now();
     // The octree is consumed: cut into bricks rather than copied.
@@ -69,6 +70,7 @@ EncodedInput encodeInput(InputGrid& input, const InputEncodeOptions& options) {
     out.header = bricks.header;
     out.header.domain = bricks.split.top.domain();
     out.surfaceCells = bricks.stats.surfaceCells;
+    out.emptyReason = bricks.stats.emptyReason;
     say(options, "encoding");
     start = std::chrono::steady_clock::now();
     out.bytes = encodeStream(std::move(bricks.split), bricks.header, c, &out.stats, std::move(positions));
@@ -90,6 +92,7 @@ InputSequenceEncoder::Frame InputSequenceEncoder::add(InputGrid& input, bool cou
           ? buildOctreeAndPlace(input, options_.placement ? *options_.placement : defaultPlacement(input), positions)
           : buildOctree(input);
   input.grid.reset();
+  out.emptyReason = built.stats.emptyReason;
   if (countVertices) out.meshVertices = meshVertexCount(built.octree);
   out.stats = encoder_.add(std::move(built.octree), built.header, options_.geometry ? &positions : nullptr);
   return out;

@@ -59,7 +59,6 @@ InputGrid loadInput(const std::string& path, const InputOptions& options) {
 InputGrid inputFromGrid(openvdb::FloatGrid::Ptr grid, const InputOptions& options) {
   if (!grid) throw InputError("no grid given");
   if (options.iso && !std::isfinite(*options.iso)) throw InputError("the iso value must be a finite number");
-  if (grid->tree().empty()) throw InputError("grid '" + grid->getName() + "' is empty");
   return input::floatGridInput(std::move(grid), options, "");
 }
 

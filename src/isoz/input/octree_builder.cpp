@@ -196,15 +196,37 @@ BuiltOctree buildUnhinted(const InputGrid& input, const BeforeOctree* before, co
   MaskTree::Ptr mask = input::buildInsideMask(tree, inside);
 
   openvdb::CoordBBox box;
+  Domain& d = h.domain;
   if (!mask->evalActiveVoxelBoundingBox(box)) {
+    // An empty surface (a simulation's frame before the liquid is emitted, or
+    // after it drained) is data, not an error: the smallest domain (L = 1,
+    // 3^3 points, every one outside) codes it as one homogeneous root, a leaf.
+    // The domain sits where the grid's values are, if it has any, else at 0.
     std::ostringstream s;
-    s << "no point of " << gridLabel(input) << " is inside at " << isoText(input);
-    float lo, hi;
-    if (input::valueRange(tree, lo, hi)) s << "; its values span [" << lo << ", " << hi << "]";
-    throw InputError(s.str());
+    if (tree.empty()) {
+      s << gridLabel(input) << " is empty (no active voxels or tiles)";
+    } else {
+      s << "no point of " << gridLabel(input) << " is inside at " << isoText(input);
+      float lo, hi;
+      if (input::valueRange(tree, lo, hi)) s << " (its values span [" << lo << ", " << hi << "])";
+    }
+    built.stats.emptyReason = s.str();
+    openvdb::CoordBBox active;
+    const Coord at = tree.evalActiveVoxelBoundingBox(active) ? active.min() : Coord(0);
+    d.origin = {at.x(), at.y(), at.z()};
+    d.levels = 1;
+    const Coord origin(d.origin[0], d.origin[1], d.origin[2]);
+    const MaskSignSource signs(*mask, origin);
+    std::vector<Key> none;
+    if (before) (*before)(d, none, {});
+    if (bricks)
+      *split = buildSignOctreeBricks(d, std::move(none), signs, *bricks);
+    else
+      built.octree = buildSignOctree(d, std::move(none), signs);
+    built.stats.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    return built;
   }
   // One outside point of margin on every side, so the domain boundary is outside.
-  Domain& d = h.domain;
   d.origin = {box.min().x() - 1, box.min().y() - 1, box.min().z() - 1};
   const std::int64_t span =
       std::max({std::int64_t(box.max().x()) - box.min().x(), std::int64_t(box.max().y()) - box.min().y(),

@@ -236,7 +236,6 @@ InputGrid loadVdb(const std::string& path, const InputOptions& options) {
   const GridChoice choice = chooseVdbGrid(grids, options.gridName, path);
   const std::string hint = choice.hint.empty() ? "" : "; " + choice.hint;
   if (!grid) throw InputError("cannot read grid '" + choice.name + "' of " + path + hint);
-  if (grid->tree().empty()) throw InputError("grid '" + grid->getName() + "' in " + path + " is empty" + hint);
   InputOptions chosen = options;
   chosen.gridName = choice.name;
   InputGrid in = floatGridInput(grid, chosen, " from " + path);

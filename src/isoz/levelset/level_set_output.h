@@ -23,7 +23,8 @@ namespace isoz {
 // the mesh is never held whole. Half widths above kMaxLocalHalfWidth, and
 // voxels that are not cubes, go through OpenVDB's meshToLevelSet of the
 // whole mesh instead (signed by flood fill). Throws as decodeSurfaceByBricks
-// does, and std::invalid_argument for a singular transform or an empty mesh.
+// does, and std::invalid_argument for a singular transform. An empty surface
+// gives an empty level set: no voxels, the outside background.
 struct DecodedLevelSet {
   openvdb::FloatGrid::Ptr grid;
   DecodedSurface surface;  // header and statistics; no mesh
@@ -39,8 +40,9 @@ DecodedLevelSet decodeLevelSet(const std::uint8_t* data, std::size_t size, const
 // signed by flood fill, for what decodeLevelSet cannot take (a prefix's
 // coarse triangles, a --bbox region). With insidePoints (a whole decode's,
 // point_signs.h) and a half width up to kMaxLocalHalfWidth, the band is
-// band_grid.h's instead, signed by them. Throws std::invalid_argument for a
-// singular transform or an empty mesh.
+// band_grid.h's instead, signed by them. A mesh without faces gives an empty
+// level set (no voxels, the outside background). Throws
+// std::invalid_argument for a singular transform.
 openvdb::FloatGrid::Ptr levelSetGrid(const PolygonMesh& worldMesh, const StreamHeader& header,
                                      const SparseBitGrid* insidePoints = nullptr, const LevelSetOptions& options = {});
 

@@ -13,10 +13,23 @@
 namespace isoz {
 namespace {
 
+// The level set of an empty surface (a simulation's frame before the liquid
+// is emitted, or after it drained): no voxels, only the outside background,
+// the one meshToLevelSet would have (half width voxels) unless one is given.
+// What OpenVDB's tools and solvers make of an empty level set, and what
+// isoz encodes back to an empty surface.
+openvdb::FloatGrid::Ptr emptyLevelSet(const openvdb::math::Transform& xform, float halfWidth,
+                                      const std::optional<double>& background) {
+  const float outside = background ? float(*background) : halfWidth * float(xform.voxelSize()[0]);
+  openvdb::FloatGrid::Ptr grid = openvdb::FloatGrid::create(outside);
+  grid->setTransform(xform.copy());
+  return grid;
+}
+
 openvdb::FloatGrid::Ptr meshToLevelSet(const PolygonMesh& worldMesh, const openvdb::math::Transform& xform,
                                        float halfWidth, const std::optional<double>& background) {
   const PolygonMesh tri = triangulated(worldMesh);
-  if (tri.faceCount() == 0) throw std::invalid_argument("cannot write a level set of a mesh without faces");
+  if (tri.faceCount() == 0) return emptyLevelSet(xform, halfWidth, background);
   std::vector<openvdb::Vec3s> points;
   points.reserve(tri.positions.size());
   for (const Vec3& p : tri.positions) points.emplace_back(float(p[0]), float(p[1]), float(p[2]));
@@ -62,8 +75,7 @@ openvdb::FloatGrid::Ptr levelSetGrid(const PolygonMesh& worldMesh, const StreamH
   // Scan-converting under the stream's own index-to-world map puts the output
   // on the input's voxels: same voxel size, origin and orientation.
   openvdb::math::Transform::Ptr xform = levelset::vdbTransform(header.transform);
-  if (worldMesh.faceCount() == 0) throw std::invalid_argument("cannot write a level set of a mesh without faces");
-  if (insidePoints && bandIsLocal(*xform, options)) {
+  if (insidePoints && worldMesh.faceCount() > 0 && bandIsLocal(*xform, options)) {
     levelset::BandGrid band(header, options);
     if (band.add(worldMesh)) return band.finish(*insidePoints);
   }
@@ -95,8 +107,12 @@ DecodedLevelSet decodeLevelSet(const std::uint8_t* data, std::size_t size, const
     if (!tooCoarse) {
       out.faces = faces;
       out.vertices = out.surface.decoded.surfaceVertices + out.surface.meshing.faceVertices;
-      if (out.faces == 0) throw std::invalid_argument("cannot write a level set of a mesh without faces");
-      out.grid = band.finish(inside);
+      if (out.faces == 0) {
+        out.grid = emptyLevelSet(*xform, options.halfWidth, options.background);
+        nameLevelSet(*out.grid, out.surface.decoded.header);
+      } else {
+        out.grid = band.finish(inside);
+      }
       return out;
     }
   }
@@ -105,7 +121,6 @@ DecodedLevelSet decodeLevelSet(const std::uint8_t* data, std::size_t size, const
   out.surface = decodeSurfaceByBricks(data, size, decodeOptions);
   out.vertices = out.surface.mesh.vertexCount();
   out.faces = out.surface.mesh.faceCount();
-  if (out.faces == 0) throw std::invalid_argument("cannot write a level set of a mesh without faces");
   out.grid = meshToLevelSet(out.surface.mesh, *xform, options.halfWidth, options.background);
   nameLevelSet(*out.grid, out.surface.decoded.header);
   out.surface.mesh = PolygonMesh();
