@@ -47,7 +47,7 @@ target_link_libraries(isoz_bench_decode_loop PRIVATE isoz::decoder)
 target_compile_options(isoz_bench_decode_loop PRIVATE ${ISOZ_WARNINGS})
 
 # Animated level sets (one .vdb per frame): Enright test, rigid motion, morph.
-add_executable(isoz_make_sequence make_sequence.cpp sequence_motion.cpp)
+add_executable(isoz_make_sequence make_sequence.cpp sequence_motion.cpp surface_topology.cpp)
 target_link_libraries(isoz_make_sequence PRIVATE isoz isoz_metrics CLI11::CLI11)
 target_compile_options(isoz_make_sequence PRIVATE ${ISOZ_WARNINGS})
 

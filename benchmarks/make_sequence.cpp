@@ -14,13 +14,17 @@
 //   isoz_make_sequence sphere [--radius R] [--step S] ... -o DIR
 //       A sphere translating along x by a fraction of a voxel a frame: the
 //       simplest motion, where every frame's surface is exact.
-//   isoz_make_sequence liquid [--fall V] [--churn V] ... -o DIR
-//       Drops falling into a pool, splashing and merging with it under a
-//       churning divergence-free flow (LevelSetAdvection; liquid_field.h).
+//   isoz_make_sequence liquid [--fall V] [--churn V] [--seed S] [--drop-every K] ... -o DIR
+//       Drops falling into a pool in a closed tank, splashing, merging and
+//       separating under a churning divergence-free flow (LevelSetAdvection;
+//       liquid_field.h), a new drop every K frames, the volume held each
+//       frame to the liquid's (the first frame's plus the drops').
 //
 // Every mode also measures how far the surface moves a frame (volumeToMesh of
 // each frame against the one before, sequence_motion.h): per-frame median and
-// 90th percentile in voxels on the progress line and in DIR/motion.tsv.
+// 90th percentile in voxels on the progress line and in DIR/motion.tsv; and
+// each frame's volume (voxels), surfaces and genus (surface_topology.h) in
+// DIR/shape.tsv.
 //
 // Every frame uses the same transform (voxel size 1/N, index origin at world
 // 0), so a codec can compare frames voxel by voxel in index space.
@@ -30,9 +34,11 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <memory>
 #include <optional>
+#include <random>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -43,6 +49,8 @@
 #include <openvdb/tools/Composite.h>
 #include <openvdb/tools/Interpolation.h>
 #include <openvdb/tools/LevelSetAdvect.h>
+#include <openvdb/tools/LevelSetFilter.h>
+#include <openvdb/tools/LevelSetMeasure.h>
 #include <openvdb/tools/LevelSetMorph.h>
 #include <openvdb/tools/LevelSetPlatonic.h>
 #include <openvdb/tools/LevelSetRebuild.h>
@@ -104,6 +112,10 @@ class SequenceWriter {
     if (ec || !fs::is_directory(c.outDir))
       throw UsageError("cannot create output directory " + c.outDir + (ec ? ": " + ec.message() : ""));
     motionTable_ = std::make_unique<isoz::bench::MotionTable>((fs::path(c.outDir) / "motion.tsv").string());
+    shapePath_ = (fs::path(c.outDir) / "shape.tsv").string();
+    std::ofstream f(shapePath_);
+    f << "frame\ttime\tactive_voxels\tvolume_vox\tsurfaces\tgenus\n";
+    if (!f) throw UsageError("cannot write " + shapePath_);
   }
 
   static std::string frameName(int k) {
@@ -140,15 +152,28 @@ class SequenceWriter {
     active_.push_back(active);
     Stopwatch m;
     isoz::bench::FrameMotion motion;
+    isoz::bench::SurfaceTopology topology;
     std::string moved;
-    if (motionMeter_.add(grid, motion)) {
+    if (motionMeter_.add(grid, motion, &topology)) {
       motionTable_->row(k, time, motion);
       moved = ", moved " + fixed(motion.median, 2) + " / " + fixed(motion.p90, 2) + " voxels (median / 90th pct)";
     }
+    // The inside's volume in voxels (OpenVDB's measure, sub-voxel accurate):
+    // what a solver conserves, and what the liquid mode holds constant.
+    const double volume = active ? openvdb::tools::levelSetVolume(grid, false) : 0.0;
+    volumes_.push_back(volume);
+    {
+      std::ofstream f(shapePath_, std::ios::app);
+      f << k << "\t" << fixed(time, 6) << "\t" << active << "\t" << fixed(volume, 1) << "\t" << topology.surfaces
+        << "\t" << topology.genus() << "\n";
+      if (!f) throw std::runtime_error("cannot write " + shapePath_);
+    }
     motionSeconds_ += m.seconds();
     if (!c_.quiet)
-      std::cerr << "frame " << k << "/" << c_.frames << ": " << note << ", " << withCommas(active) << " active voxels"
-                << moved << ", " << fixed(computeSeconds + w.seconds(), 2) << " s\n";
+      std::cerr << "frame " << k << "/" << c_.frames << ": " << note << ", " << withCommas(active) << " active voxels, "
+                << "volume " << withCommas(std::uint64_t(std::llround(volume))) << " voxels, " << topology.surfaces
+                << (topology.surfaces == 1 ? " surface" : " surfaces") << " (genus " << topology.genus() << ")" << moved
+                << ", " << fixed(computeSeconds + w.seconds(), 2) << " s\n";
   }
 
   void summary(double totalSeconds) const {
@@ -158,6 +183,13 @@ class SequenceWriter {
               << c_.outDir << "\n"
               << "  active voxels: first " << withCommas(active_.front()) << ", middle (frame " << f / 2 << ") "
               << withCommas(active_[std::size_t(f / 2)]) << ", last " << withCommas(active_.back()) << "\n"
+              << "  volume (voxels): first " << withCommas(std::uint64_t(std::llround(volumes_.front())))
+              << ", smallest "
+              << withCommas(std::uint64_t(std::llround(*std::min_element(volumes_.begin(), volumes_.end()))))
+              << ", largest "
+              << withCommas(std::uint64_t(std::llround(*std::max_element(volumes_.begin(), volumes_.end()))))
+              << ", last " << withCommas(std::uint64_t(std::llround(volumes_.back())))
+              << " (per frame, with surfaces and genus, in " << shapePath_ << ")\n"
               << "  files: " << fixed(double(bytes_) / 1e6, 1) << " MB total, " << fixed(double(bytes_) / 1e6 / f, 2)
               << " MB per frame\n"
               << "  time: " << fixed(totalSeconds, 1) << " s total (" << fixed(totalSeconds / f, 2)
@@ -178,6 +210,8 @@ class SequenceWriter {
   const Common& c_;
   std::string kind_;
   std::vector<std::uint64_t> active_;
+  std::vector<double> volumes_;
+  std::string shapePath_;
   std::uint64_t bytes_ = 0;
   double writeSeconds_ = 0, computeSeconds_ = 0, motionSeconds_ = 0;
   isoz::bench::MotionMeter motionMeter_;
@@ -553,27 +587,74 @@ FloatGrid::Ptr liquidStart(int n) {
   return pool;
 }
 
-void runLiquid(const Common& c, double fallVoxels, double churnVoxels) {
+struct LiquidOptions {
+  double fallVoxels = 2.0, churnVoxels = 3.0;  // voxels a frame at 256^3
+  unsigned seed = 7;
+  int dropEvery = 12;      // frames between new drops (0: none)
+  bool keepVolume = true;  // the volume correction below
+};
+
+// A new drop from the tap: above the pool's middle, under the returning flow.
+FloatGrid::Ptr tapDrop(int n, std::mt19937& rng) {
+  std::uniform_real_distribution<float> across(0.32f, 0.68f), radius(0.03f, 0.05f);
+  const float x = across(rng), z = across(rng), r = radius(rng);
+  FloatGrid::Ptr s =
+      openvdb::tools::createLevelSetSphere<FloatGrid>(r, openvdb::Vec3f(x, 0.84f, z), float(1.0 / n), kHalfWidth);
+  s->setTransform(frameTransform(n));
+  return s;
+}
+
+void runLiquid(const Common& c, const LiquidOptions& o) {
   SequenceWriter out(c, "liquid");
   Stopwatch total;
   FloatGrid::Ptr grid = liquidStart(c.resolution);
+  const double dx = 1.0 / c.resolution;
   // Speeds are given in voxels a frame at 256^3 and kept in world units, so a
   // finer grid sees the same flow (more voxels a frame), as a re-simulation would.
-  isoz::bench::LiquidField field(fallVoxels / 256.0, churnVoxels / 256.0);
-  openvdb::tools::LevelSetAdvection<FloatGrid, isoz::bench::LiquidField> advect(*grid, field);
-  advect.setSpatialScheme(openvdb::math::HJWENO5_BIAS);
-  // TVD-RK2 as for Enright: OpenVDB's CFL number is 0.9/sqrt(3) with it and
-  // 0.3/sqrt(3) with RK1, so RK2 takes a third of the steps at twice the cost
-  // each. The renormalisation is first order (cheaper; a smooth flow needs no more).
-  advect.setTemporalScheme(openvdb::math::TVD_RK2);
-  advect.setTrackerSpatialScheme(openvdb::math::FIRST_BIAS);
-  advect.setTrackerTemporalScheme(openvdb::math::TVD_RK1);
+  isoz::bench::LiquidField field(o.fallVoxels / 256.0, o.churnVoxels / 256.0, o.seed);
+  std::mt19937 tap(o.seed + 1);
+  // The volume the liquid should have: the first frame's plus every drop added since.
+  double target = openvdb::tools::levelSetVolume(*grid);
   for (int k = 0; k < c.frames; ++k) {
     Stopwatch w;
     std::size_t steps = 0;
-    if (k > 0) steps = advect.advect(float(k - 1), float(k));  // time in frames
     std::string note = "t=" + std::to_string(k);
-    if (k > 0) note += " (" + std::to_string(steps) + " CFL steps)";
+    if (k > 0) {
+      // A new advection each frame: the drops and the volume correction below
+      // change the grid's leaves, which an advection's tracker keeps a list of.
+      openvdb::tools::LevelSetAdvection<FloatGrid, isoz::bench::LiquidField> advect(*grid, field);
+      advect.setSpatialScheme(openvdb::math::HJWENO5_BIAS);
+      // TVD-RK2 as for Enright: OpenVDB's CFL number is 0.9/sqrt(3) with it and
+      // 0.3/sqrt(3) with RK1, so RK2 takes a third of the steps at twice the cost
+      // each. Every step renormalises the band (first order: cheaper; a smooth flow needs no more).
+      advect.setTemporalScheme(openvdb::math::TVD_RK2);
+      advect.setTrackerSpatialScheme(openvdb::math::FIRST_BIAS);
+      advect.setTrackerTemporalScheme(openvdb::math::TVD_RK1);
+      steps = advect.advect(float(k - 1), float(k));  // time in frames
+      note += " (" + std::to_string(steps) + " CFL steps)";
+      if (o.dropEvery > 0 && k % o.dropEvery == 0) {
+        const double before = openvdb::tools::levelSetVolume(*grid);
+        openvdb::tools::csgUnion(*grid, *tapDrop(c.resolution, tap));
+        target += openvdb::tools::levelSetVolume(*grid) - before;
+        note += ", a drop";
+      }
+      // Advection loses volume where the surface is thin or sharp (numerical
+      // diffusion), and a real liquid does not: each frame the whole surface
+      // moves along its normal by the lost volume over the area (capped at half
+      // a voxel), back to the target. LevelSetFilter::offset renormalises after.
+      if (o.keepVolume) {
+        openvdb::tools::LevelSetMeasure<FloatGrid> measure(*grid);
+        const double volume = measure.volume(), area = measure.area();
+        if (area > 0) {
+          const double shift = std::clamp((target - volume) / area, -0.5 * dx, 0.5 * dx);
+          if (std::abs(shift) > 1e-3 * dx) {
+            openvdb::tools::LevelSetFilter<FloatGrid> filter(*grid);
+            filter.offset(float(-shift));  // a negative offset grows the inside
+          }
+          note += ", volume correction " + fixed(shift / dx, 3) + " voxel";
+        }
+      }
+    }
     out.write(k, *grid, double(k), note, w.seconds());
   }
   out.summary(total.seconds());
@@ -598,7 +679,8 @@ int main(int argc, char** argv) {
   std::string target = kDefaultTarget;
   std::optional<double> morphTime;
   int framesPerPeriod = 0;
-  double liquidFall = 2.0, liquidChurn = 3.0;
+  LiquidOptions liquidOptions;
+  bool liquidFreeVolume = false;
 
   auto* enright = app.add_subcommand(
       "enright",
@@ -625,10 +707,12 @@ int main(int argc, char** argv) {
 
   auto* liquid = app.add_subcommand(
       "liquid",
-      "A liquid-like surface: five drops above a pool (0.2..0.8 across, surface at y = 0.3) falling,\n"
-      "merging, splashing into the pool and spreading, advected by LevelSetAdvection (WENO5, TVD-RK2) in\n"
-      "a divergence-free velocity (a pulsing gravity-like drift that stops at the pool plus curl noise);\n"
-      "one time unit a frame. Default 240 frames.");
+      "A liquid-like surface in a closed tank (walls at 0.04 and 0.96): five drops above a pool (0.2..0.8\n"
+      "across, surface at y = 0.3) falling, merging, splashing into the pool and spreading, the splash\n"
+      "running up the walls and back over the top, a new drop from a tap every --drop-every frames;\n"
+      "LevelSetAdvection (WENO5, TVD-RK2) in a divergence-free velocity tangential at the walls (a pulsing\n"
+      "gravity-like drift that stops at the pool plus curl noise). Each frame the surface is offset along\n"
+      "its normal to keep the liquid's volume (advection loses it). one time unit a frame. Default 240 frames.");
 
   for (auto* s : {enright, rigid, morph, sphere, liquid}) {
     s->add_option("-o,--output", c.outDir, "Output directory (created if missing)")->required();
@@ -645,12 +729,20 @@ int main(int argc, char** argv) {
                    "with F < P the first F frames of a finer sampling, less motion a frame)")
       ->check(CLI::Range(1, 100000));
   liquid
-      ->add_option("--fall", liquidFall, "Drift speed over the pool's middle, voxels a frame at 256^3 (scaled with N)")
+      ->add_option("--fall", liquidOptions.fallVoxels,
+                   "Drift speed over the pool's middle, voxels a frame at 256^3 (scaled with N)")
       ->check(CLI::Range(0.0, 64.0))
       ->capture_default_str();
-  liquid->add_option("--churn", liquidChurn, "Curl noise speed, voxels a frame at 256^3 (scaled with N)")
+  liquid->add_option("--churn", liquidOptions.churnVoxels, "Curl noise speed, voxels a frame at 256^3 (scaled with N)")
       ->check(CLI::Range(0.0, 64.0))
       ->capture_default_str();
+  liquid->add_option("--seed", liquidOptions.seed, "Seed of the curl noise's modes and of the drops' sizes and places")
+      ->capture_default_str();
+  liquid->add_option("--drop-every", liquidOptions.dropEvery, "Frames between new drops from the tap (0: none)")
+      ->check(CLI::Range(0, 100000))
+      ->capture_default_str();
+  liquid->add_flag("--free-volume", liquidFreeVolume,
+                   "No volume correction: let advection's numerical loss shrink the liquid (for comparison)");
   rigid->add_option("--degrees-per-frame", degreesPerFrame, "Rotation per frame about the axis (1,2,3)")
       ->check(CLI::Range(-360.0, 360.0))
       ->capture_default_str();
@@ -683,10 +775,11 @@ int main(int argc, char** argv) {
   try {
     openvdb::initialize();
     if (liquid->parsed() && liquid->count("--frames") == 0) c.frames = 240;
+    liquidOptions.keepVolume = !liquidFreeVolume;
     if (enright->parsed())
       runEnright(c, framesPerPeriod > 0 ? framesPerPeriod : c.frames);
     else if (liquid->parsed())
-      runLiquid(c, liquidFall, liquidChurn);
+      runLiquid(c, liquidOptions);
     else if (rigid->parsed())
       runRigid(c, degreesPerFrame, stepVoxels);
     else if (sphere->parsed())

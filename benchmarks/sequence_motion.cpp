@@ -57,8 +57,9 @@ struct MotionMeter::Impl {
 MotionMeter::MotionMeter() : impl_(std::make_unique<Impl>()) {}
 MotionMeter::~MotionMeter() = default;
 
-bool MotionMeter::add(const openvdb::FloatGrid& grid, FrameMotion& out) {
+bool MotionMeter::add(const openvdb::FloatGrid& grid, FrameMotion& out, SurfaceTopology* topology) {
   Surface now = meshOf(grid);
+  if (topology) *topology = topologyOf(now.positions.size(), now.triangles);
   const double voxel = grid.voxelSize()[0];
   bool measured = false;
   if (impl_->index && !now.positions.empty()) {

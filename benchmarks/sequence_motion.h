@@ -15,6 +15,8 @@
 
 #include <openvdb/openvdb.h>
 
+#include "surface_topology.h"
+
 namespace isoz::bench {
 
 struct FrameMotion {
@@ -31,8 +33,9 @@ class MotionMeter {
   MotionMeter& operator=(const MotionMeter&) = delete;
 
   // Meshes `grid` and measures it against the previous call's grid. The first
-  // call (no previous frame) returns false and only keeps the surface.
-  bool add(const openvdb::FloatGrid& grid, FrameMotion& out);
+  // call (no previous frame) returns false and only keeps the surface. With
+  // `topology`, also counts the mesh's surfaces and genus there.
+  bool add(const openvdb::FloatGrid& grid, FrameMotion& out, SurfaceTopology* topology = nullptr);
 
  private:
   struct Impl;
