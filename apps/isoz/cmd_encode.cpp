@@ -326,7 +326,8 @@ void addEncodeCommand(CommandRegistry& registry) {
                 "Threads coding bricks (0: all cores, the default); the bytes do not depend on it");
   c->add_flag("--sequence", a->sequence,
               "The inputs are the frames of an animation, in order (e.g. 'frames/*.vdb', sorted by name): write one "
-              ".isozs sequence (-o anim.isozs) whose frames are coded against the frame before them");
+              ".isozs sequence (-o anim.isozs) whose frames are coded against the frame before them. A frame with "
+              "nothing inside (an empty grid: no liquid yet, or drained) is an empty frame, said in a note");
   c->add_option("--key-interval", a->keyInterval,
                 "--sequence: a key frame (coded alone, where decoding can start) every this many frames; 1 codes "
                 "every frame alone")

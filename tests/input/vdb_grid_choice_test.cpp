@@ -152,11 +152,11 @@ TEST_CASE("errors about the chosen grid list the file's grids and name --grid", 
   o.inside = isoz::Inside::Below;
   const isoz::InputGrid fog = isoz::loadInput(path, o);
   CHECK_THROWS_WITH(isoz::buildOctree(fog), Contains("unbounded") && Contains(grids) && Contains("--grid NAME"));
-  // Above every value: nothing is inside.
+  // Above every value: nothing is inside, an empty surface whose reason names the other grids.
   o.iso = 2;
   o.inside = isoz::Inside::Above;
-  CHECK_THROWS_WITH(isoz::buildOctree(isoz::loadInput(path, o)),
-                    Contains("no point") && Contains(grids) && Contains("--grid NAME"));
+  CHECK_THAT(isoz::buildOctree(isoz::loadInput(path, o)).stats.emptyReason,
+             Contains("no point") && Contains(grids) && Contains("--grid NAME"));
   // A file with one grid has nothing to choose from: no listing.
   const std::string alone = dir.file("alone.vdb");
   isoz::test::writeVdb(alone, {density()});

@@ -266,7 +266,10 @@ BuiltOctree buildUnhinted(const InputGrid& input, const BeforeOctree* before, co
 BuiltOctree build(const InputGrid& input, const BeforeOctree* before, const BrickChoice* bricks = nullptr,
                   BrickSplit* split = nullptr) {
   try {
-    return buildUnhinted(input, before, bricks, split);
+    BuiltOctree built = buildUnhinted(input, before, bricks, split);
+    // An empty surface from a file of several grids may be the wrong grid: say which others there are.
+    if (!built.stats.emptyReason.empty() && !input.gridHint.empty()) built.stats.emptyReason += "; " + input.gridHint;
+    return built;
   } catch (const InputError& e) {
     if (input.gridHint.empty()) throw;
     throw InputError(std::string(e.what()) + "; " + input.gridHint);
