@@ -18,31 +18,11 @@
 #include "levelset/level_set_streams.h"
 #include "levelset/openvdb_level_set.h"
 #include "levelset/point_triangle_distance.h"
+#include "levelset/sampled_level_set.h"
 
 using namespace isoz;
 
 namespace {
-
-// An exact signed distance function (world units) sampled into a level set
-// of half width 3 voxels: every voxel of the box signed (no flood fill to
-// trust), then pruned to tiles.
-template <typename Sdf>
-openvdb::FloatGrid::Ptr sampledLevelSet(const Sdf& sdf, double voxel, const openvdb::CoordBBox& box) {
-  const float w = float(3 * voxel);
-  openvdb::FloatGrid::Ptr g = openvdb::FloatGrid::create(w);
-  g->setTransform(openvdb::math::Transform::createLinearTransform(voxel));
-  g->setGridClass(openvdb::GRID_LEVEL_SET);
-  auto acc = g->getAccessor();
-  for (auto it = box.begin(); it; ++it) {
-    const float d = float(sdf(g->transform().indexToWorld(*it)));
-    if (std::fabs(d) < w)
-      acc.setValue(*it, d);
-    else
-      acc.setValueOff(*it, d < 0 ? -w : w);
-  }
-  openvdb::tools::pruneLevelSet(g->tree());
-  return g;
-}
 
 struct Sphere {
   openvdb::Vec3d c;
@@ -225,7 +205,7 @@ TEST_CASE("the band is the exact distance of a sphere and a torus, to a fiftieth
     const openvdb::Coord c(int(centre.x()), int(centre.y()), int(centre.z()));
     const openvdb::CoordBBox box(c.offsetBy(-e), c.offsetBy(e));
     const openvdb::FloatGrid::Ptr input =
-        shape ? sampledLevelSet(torus, voxel, box) : sampledLevelSet(sphere, voxel, box);
+        shape ? test::sampledLevelSet(torus, voxel, box) : test::sampledLevelSet(sphere, voxel, box);
     const std::vector<std::uint8_t> bytes = test::encodeLevelSet(input, 3);
     const DecodedLevelSet out = decodeLevelSet(bytes.data(), bytes.size(), {});
     REQUIRE(out.surface.decoded.bricksDecoded > 1);
@@ -248,7 +228,7 @@ TEST_CASE("the level set's inside voxels and tiles are the decoded octree's", "[
   openvdb::initialize();
   const Torus torus{{60.1, 60.2, 60.3}, 30.4, 16.7};
   const openvdb::CoordBBox box(openvdb::Coord(5), openvdb::Coord(116));
-  const std::vector<std::uint8_t> bytes = test::encodeLevelSet(sampledLevelSet(torus, 1.0, box), 3);
+  const std::vector<std::uint8_t> bytes = test::encodeLevelSet(test::sampledLevelSet(torus, 1.0, box), 3);
   const DecodedLevelSet out = decodeLevelSet(bytes.data(), bytes.size(), {});
   const DecodedSurface s = decodeSurface(bytes.data(), bytes.size());
   const SparseBitGrid inside = insidePoints(s.decoded.octree);

@@ -15,6 +15,7 @@
 #include "levelset/level_set_streams.h"
 #include "levelset/openvdb_level_set.h"
 #include "levelset/point_triangle_distance.h"
+#include "levelset/sampled_level_set.h"
 
 using namespace isoz;
 
@@ -167,36 +168,18 @@ TEST_CASE("a prefix's and a region's level set is OpenVDB's band of the same mes
   checkAgainstOpenVdb(bytes, region, "sphere, --bbox", 1000);
 }
 
-namespace {
-
-// An exact torus distance (world units, around the z axis through c)
-// sampled into a level set of half width 3 voxels, every voxel of the box.
-openvdb::FloatGrid::Ptr sampledTorus(const openvdb::Vec3d& c, double R, double r, double voxel,
-                                     const openvdb::CoordBBox& box) {
-  const float w = float(3 * voxel);
-  openvdb::FloatGrid::Ptr g = openvdb::FloatGrid::create(w);
-  g->setTransform(openvdb::math::Transform::createLinearTransform(voxel));
-  g->setGridClass(openvdb::GRID_LEVEL_SET);
-  auto acc = g->getAccessor();
-  for (auto it = box.begin(); it; ++it) {
-    const openvdb::Vec3d q = g->transform().indexToWorld(*it) - c;
-    const double ring = std::sqrt(q.x() * q.x() + q.y() * q.y()) - R;
-    const float d = float(std::sqrt(ring * ring + q.z() * q.z()) - r);
-    if (std::fabs(d) < w)
-      acc.setValue(*it, d);
-    else
-      acc.setValueOff(*it, d < 0 ? -w : w);
-  }
-  return g;
-}
-
-}  // namespace
-
 TEST_CASE("a torus's and a shared level set's prefixes and regions are OpenVDB's band of the same mesh",
           "[levelset][data]") {
   openvdb::initialize();
   const std::vector<std::uint8_t> torus = test::encodeLevelSet(
-      sampledTorus({15.3, 15.1, 14.6}, 9.1, 3.3, 0.25, openvdb::CoordBBox(openvdb::Coord(0), openvdb::Coord(124))), 3);
+      test::sampledLevelSet(
+          [](const openvdb::Vec3d& p) {  // an exact torus around the z axis through (15.3, 15.1, 14.6)
+            const openvdb::Vec3d q = p - openvdb::Vec3d(15.3, 15.1, 14.6);
+            const double ring = std::sqrt(q.x() * q.x() + q.y() * q.y()) - 9.1;
+            return std::sqrt(ring * ring + q.z() * q.z()) - 3.3;
+          },
+          0.25, openvdb::CoordBBox(openvdb::Coord(0), openvdb::Coord(124)), false),
+      3);
   DecodeOptions opt;
   opt.allowPrefix = true;
   opt.maxBytes = torus.size() / 4;

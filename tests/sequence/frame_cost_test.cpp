@@ -12,32 +12,9 @@
 #include "isoz/sequence.h"
 #include "support/implicit_octree.h"
 #include "support/shapes.h"
+#include "support/sphere_frames.h"
 
 namespace isoz::test {
-namespace {
-
-SignOctree sphereOctree(const Vec3& c, double r) {
-  Domain d;
-  d.levels = 6;
-  const InsideFn inside = sphere(c[0], c[1], c[2], r);
-  ImplicitSignSource src(6, inside);
-  return buildSignOctree(d, src.surfaceCells(), src);
-}
-
-// The predicted vertex positions (a stream without residuals decodes to them).
-std::vector<Vec3> predicted(const SignOctree& octree) {
-  StreamHeader h;
-  const std::vector<std::uint8_t> plain = encodeStream(octree, h);
-  return decodeStream(plain.data(), plain.size()).vertexPositions;
-}
-
-const SequenceCandidateStats* candidate(const SequenceFrameStats& s, const std::string& name) {
-  for (const SequenceCandidateStats& c : s.candidates)
-    if (name == c.name) return &c;
-  return nullptr;
-}
-
-}  // namespace
 
 TEST_CASE("frame cost: the input normals are the surface's, and distortion counts only the distance along them",
           "[sequence][cost]") {

@@ -14,29 +14,10 @@
 #include "isoz/sequence.h"
 #include "support/implicit_octree.h"
 #include "support/shapes.h"
+#include "support/sphere_frames.h"
 
 namespace isoz::test {
 namespace {
-
-SignOctree sphereOctree(const Vec3& c, double r) {
-  Domain d;
-  d.levels = 6;
-  const InsideFn inside = sphere(c[0], c[1], c[2], r);
-  ImplicitSignSource src(6, inside);
-  return buildSignOctree(d, src.surfaceCells(), src);
-}
-
-std::vector<Vec3> predicted(const SignOctree& octree) {
-  StreamHeader h;
-  const std::vector<std::uint8_t> plain = encodeStream(octree, h);
-  return decodeStream(plain.data(), plain.size()).vertexPositions;
-}
-
-const SequenceCandidateStats* candidate(const SequenceFrameStats& s, const std::string& name) {
-  for (const SequenceCandidateStats& c : s.candidates)
-    if (name == c.name) return &c;
-  return nullptr;
-}
 
 // A moving sphere whose input vertices lie up to `amplitude` voxel off
 // their predictions on each axis, independently per frame (frame_cost_test.cpp's
