@@ -248,6 +248,17 @@ def test_grid_made_in_python_round_trips(tmp_path):
     assert abs(r.mean() - 10) < 0.1 and r.max() < 10.5
 
 
+def assert_same_active_values(grid, other):
+    """The two grids' active voxels span the same box and hold the same values."""
+    lo, hi = other.evalActiveVoxelBoundingBox()
+    assert grid.evalActiveVoxelBoundingBox() == (lo, hi)
+    shape = tuple(h - l + 1 for l, h in zip(lo, hi))
+    a, b = np.zeros(shape, np.float32), np.zeros(shape, np.float32)
+    grid.copyToArray(a, ijk=lo)
+    other.copyToArray(b, ijk=lo)
+    assert np.array_equal(a, b)
+
+
 def test_decode_to_grid_is_the_cli_level_set(tmp_path):
     path = data("vdb", "sphere.vdb")
     stream = cli_encode(tmp_path, path)
@@ -261,13 +272,7 @@ def test_decode_to_grid_is_the_cli_level_set(tmp_path):
     assert grid.name == cli.name
     assert grid.transform.voxelSize() == cli.transform.voxelSize()
     assert grid.activeVoxelCount() == cli.activeVoxelCount()
-    lo, hi = cli.evalActiveVoxelBoundingBox()
-    assert grid.evalActiveVoxelBoundingBox() == (lo, hi)
-    shape = tuple(h - l + 1 for l, h in zip(lo, hi))
-    a, b = np.zeros(shape, np.float32), np.zeros(shape, np.float32)
-    grid.copyToArray(a, ijk=lo)
-    cli.copyToArray(b, ijk=lo)
-    assert np.array_equal(a, b)
+    assert_same_active_values(grid, cli)
     # And it encodes again, from memory.
     assert len(isoz.decode(isoz.encode(grid)).vertices) > 0
 
@@ -283,13 +288,7 @@ def test_decode_to_grid_of_a_prefix_is_the_cli_level_set(tmp_path):
     assert "signed by its pseudo-normals" in run_isoz("decode", src, "-o", out, "--bytes", str(n)).stdout
     cli = pyopenvdb.read(str(out), pyopenvdb.readAllGridMetadata(str(out))[0].name)
     assert grid.activeVoxelCount() == cli.activeVoxelCount() > 1000
-    lo, hi = cli.evalActiveVoxelBoundingBox()
-    assert grid.evalActiveVoxelBoundingBox() == (lo, hi)
-    shape = tuple(h - l + 1 for l, h in zip(lo, hi))
-    a, b = np.zeros(shape, np.float32), np.zeros(shape, np.float32)
-    grid.copyToArray(a, ijk=lo)
-    cli.copyToArray(b, ijk=lo)
-    assert np.array_equal(a, b)
+    assert_same_active_values(grid, cli)
 
 
 # ---------------------------------------------------------------- errors
