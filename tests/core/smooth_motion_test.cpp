@@ -186,7 +186,9 @@ TEST_CASE("the integer displacement the decoder's contexts read is the trilinear
   const Vec3 node{double(kDomain.origin[0] + 64), double(kDomain.origin[1] + 32), double(kDomain.origin[2] + 96)};
   const auto& v = field.nodes[field.node(2, 1, 3)];
   const std::array<std::int64_t, 3> q = field.atFixed(node);
-  for (int a = 0; a < 3; ++a) CHECK(q[std::size_t(a)] == std::int64_t(v[std::size_t(a)]) << 30);
+  for (int a = 0; a < 3; ++a)
+    CHECK(q[std::size_t(a)] ==
+          std::int64_t(v[std::size_t(a)]) * (std::int64_t(1) << 30));  // not a shift: v may be negative
 }
 
 TEST_CASE("the previous decoded surface's planes: a tilted sheet's normal, no plane across another sheet") {
