@@ -46,7 +46,8 @@ FIELDS = [
     "state",  # today's contexts: 1000 x moved (NormalNeighbourhood::motionState) + near (its predict().state)
     "x0", "x1", "x2",  # decoded position (brick lattice)
     "p0", "p1", "p2",  # the reference's position (index space)
-    "m0", "m1", "m2",  # the reference plane's integer normal
+    "m0", "m1",  # the reference plane's integer normal (x, y)
+    "spread",  # 10 x the plane's spread (1000 x (1 - least |cos| of an axis pair's normal against the plane's)) + its axis pairs
     "isoz",  # the isoz scheme's neighbours exist
 ]
 
@@ -221,6 +222,8 @@ def main():
             pr = np.where(np.isnan(prev), 99, prev)
             cd = np.where(pr == 99, 0, 1 + classes(pr, [-1.5, -0.5, 0.5, 1.5]))  # none, <=-2, -1, 0, 1, >=2
             ce = np.minimum(same, 3) * 4 + classes(mv, [0.5, 2.5, 6.5])
+            sp = col(b, "spread").astype(np.int64)
+            cr = np.where(sp % 10 <= 1, 0, 1 + classes(sp // 10, [0.5, 2.5, 9.5]))  # (c') plane reliability
             cspread = np.where(nbc == 0, 0, 1 + classes(nbmax, [0.5, 1.5, 3.5]))
             pa = np.where(nbc > 0, np.round(nbm).astype(np.int64), 0)  # prediction: the neighbours' mean
             pa_half = np.where(nbc > 0, np.round(0.5 * nbm).astype(np.int64), 0)
@@ -252,6 +255,9 @@ def main():
                 "offset | (a') neighbours' largest |residual|": offset_cost(d, cspread),
                 "offset | (b) field shift magnitude": offset_cost(d, cb),
                 "offset | (c) plane tilt": offset_cost(d, cc),
+                "offset | (c') plane spread (axis pairs' agreement)": offset_cost(d, cr),
+                "offset | (a) x (c')": offset_cost(d, ca * 6 + cr),
+                "digits of z | (a) x (c') spread": digits_cost(z, cand_a * 6 + cr, bits),
                 "offset | (d) previous residual at the reference": offset_cost(d, cd),
                 "offset | (e) references in the cell x block motion": offset_cost(d, ce),
                 "offset from reference + neighbours' mean (prediction)": offset_cost(d - pa, zero),
