@@ -260,3 +260,47 @@ TEST_CASE("the shift of a referenced vertex's normal context is where the moved 
   }
   CHECK(shifted > 50);
 }
+
+TEST_CASE("atFixed is the floored trilinear sum bit for bit: off the grid, on its steps, at its far edge, NaN") {
+  // The definition, as FORMAT.md states it: u = floor((p - origin) 1024 /
+  // spacing), clamped to [0, (nodes - 1) 1024], cell and weight from u.
+  auto definition = [](const SmoothMotion& f, const Vec3& p) {
+    std::int64_t i0[3], w[3];
+    for (int a = 0; a < 3; ++a) {
+      const double u = std::floor((p[a] - double(f.origin[std::size_t(a)])) * std::ldexp(1.0, 10 - f.spacingLog2));
+      const double top = double(f.nodesPerAxis - 1) * 1024.0;
+      const std::int64_t c = !(u >= 0) ? 0 : (u > top ? std::int64_t(top) : std::int64_t(u));
+      i0[a] = std::min<std::int64_t>(c / 1024, f.nodesPerAxis - 2);
+      w[a] = c - i0[a] * 1024;
+    }
+    std::array<std::int64_t, 3> out{0, 0, 0};
+    for (int c = 0; c < 8; ++c) {
+      const int dx = c & 1, dy = c >> 1 & 1, dz = c >> 2;
+      const std::int64_t weight = (dx ? w[0] : 1024 - w[0]) * (dy ? w[1] : 1024 - w[1]) * (dz ? w[2] : 1024 - w[2]);
+      const auto& n = f.nodes[f.node(int(i0[0]) + dx, int(i0[1]) + dy, int(i0[2]) + dz)];
+      for (int a = 0; a < 3; ++a) out[std::size_t(a)] += weight * std::int64_t(n[std::size_t(a)]);
+    }
+    return out;
+  };
+  std::mt19937 rng(10);
+  const MotionField m = blocks();
+  for (int spacing : {3, 5, 7}) {
+    CAPTURE(spacing);
+    const SmoothMotion field = randomField(blockPrediction(m, kDomain, spacing, 3), 3, rng);
+    const double span = double((field.nodesPerAxis - 1) << spacing);  // the grid's far edge, from its origin
+    std::uniform_real_distribution<double> at(-20, span + 20);
+    std::uniform_int_distribution<int> step(-2048, int(span) * 1024 / (1 << spacing) + 2048);
+    std::vector<double> offsets{0,       -0.0,  span,   span - 1e-9, span + 1e-9, span + double(1 << spacing) - 1e-9,
+                                -1e-300, 1e300, -1e300, INFINITY,    -INFINITY,   NAN};
+    for (int k = 0; k < 2000; ++k) offsets.push_back(at(rng));
+    for (int k = 0; k < 2000; ++k) offsets.push_back(double(step(rng)) * double(1 << spacing) / 1024);  // on steps
+    std::size_t differ = 0;
+    for (std::size_t k = 0; k < offsets.size(); ++k) {
+      const double x = offsets[k], y = offsets[(k * 7 + 3) % offsets.size()],
+                   z = offsets[(k * 13 + 5) % offsets.size()];
+      const Vec3 p{field.origin[0] + x, field.origin[1] + y, field.origin[2] + z};
+      differ += field.atFixed(p) != definition(field, p);
+    }
+    CHECK(differ == 0);
+  }
+}

@@ -12,6 +12,17 @@
 #include "isoz/core/reference/motion_field.h"
 
 namespace isoz {
+namespace {
+
+// 2^k, exactly: std::ldexp's answer without its library call (atFixed and
+// shift run once a referenced vertex).
+double powerOfTwo(int k) {
+  if (k >= 0 && k < 63) return double(std::int64_t(1) << k);
+  if (k < 0 && k > -63) return 1.0 / double(std::int64_t(1) << -k);  // a power of two's reciprocal is exact
+  return std::ldexp(1.0, k);
+}
+
+}  // namespace
 
 SmoothMotion SmoothMotion::forDomain(const Domain& domain, int spacingLog2, int stepsLog2) {
   if (spacingLog2 < 0 || spacingLog2 > 30 || stepsLog2 < 0 || stepsLog2 > 8)
@@ -65,11 +76,14 @@ Vec3 SmoothMotion::at(const Vec3& p) const {
 
 std::array<std::int64_t, 3> SmoothMotion::atFixed(const Vec3& p) const {
   std::int64_t i0[3], f[3];
-  const double scale = std::ldexp(1.0, 10 - spacingLog2);  // kWeightOne / spacing, a power of two
+  const double scale = powerOfTwo(10 - spacingLog2);  // kWeightOne / spacing
   for (int a = 0; a < 3; ++a) {
     // Exact: a difference of index-space values, scaled by a power of two,
     // floored, clamped to the grid (NaN and far points: its boundary cells).
-    const double u = std::floor((p[a] - double(origin[std::size_t(a)])) * scale);
+    // The floor is the truncation of a u in [0, top], and a u in (top,
+    // top + 1) floors to top, as one above clamps to it: so no std::floor,
+    // a library call where x86-64's baseline has no rounding instruction.
+    const double u = (p[a] - double(origin[std::size_t(a)])) * scale;
     const double top = double(nodesPerAxis - 1) * double(kWeightOne);
     const std::int64_t c = !(u >= 0) ? 0 : (u > top ? std::int64_t(top) : std::int64_t(u));
     i0[a] = std::min<std::int64_t>(c / kWeightOne, nodesPerAxis - 2);
@@ -97,7 +111,7 @@ double SmoothMotionPrediction::shift(std::size_t reference, const Vec3& p, const
   // order, so that no compiler fuses a multiply and an add (clang's default
   // contracts within one expression only; GCC's in ISO mode not at all).
   const std::array<std::int64_t, 3> d = field->atFixed(p);
-  const double scale = std::ldexp(1.0, -(30 + field->stepsLog2));  // kWeightOne^3 = 2^30
+  const double scale = powerOfTwo(-(30 + field->stepsLog2));  // kWeightOne^3 = 2^30
   double m[3], c[3];
   for (int a = 0; a < 3; ++a) {
     m[a] = double(mi[std::size_t(a)]);
