@@ -9,6 +9,7 @@
 // octree) is exactly the decoder's (the previous decoded one).
 #pragma once
 
+#include <array>
 #include <cstdint>
 
 #include "isoz/core/octree/point_signs.h"
@@ -73,33 +74,70 @@ class SignReference {
 
  private:
   // sign() at each point asked, for boxes that straddle motion blocks or
-  // the domain's edge (a third of the finest cells' boxes at 16-voxel blocks):
-  // each point's block from its three per-axis block coordinates, found once.
+  // the domain's edge (a third of the finest cells' boxes at 16-voxel
+  // blocks). Along each axis the box's three points fall in one or two
+  // blocks (three where h is a block or more): so the points split into at
+  // most 27 (mostly 2 or 4) groups that one block vector moves, and each
+  // group inside the domain is one grid27 of the bits, restricted to its
+  // points; a group at the domain's edge goes point by point.
   void pointByPoint(std::int64_t x, std::int64_t y, std::int64_t z, std::int64_t h, std::uint8_t out[27],
                     std::uint32_t points) const {
     const std::int64_t p[3] = {x, y, z};
-    const bool moved = motion_ && motion_->blocksPerAxis > 0;
-    std::size_t stride[3] = {0, 0, 0}, block[3][3] = {};
-    if (moved) {
-      const std::size_t nb = std::size_t(motion_->blocksPerAxis);
-      stride[0] = 1, stride[1] = nb, stride[2] = nb * nb;
-      for (int a = 0; a < 3; ++a)
-        for (int k = 0; k < 3; ++k) {
-          std::int64_t b = (p[a] + k * h - motion_->origin[std::size_t(a)]) >> motion_->blockLog2;
-          b = b < 0 ? 0 : (b >= std::int64_t(nb) ? std::int64_t(nb) - 1 : b);
-          block[a][k] = std::size_t(b) * stride[a];
+    if (!motion_ || motion_->blocksPerAxis <= 0) return onePointAtATime(p, h, out, points, {0, 0, 0});
+    // The 27 points by their coordinate index k along each axis (point i =
+    // k0 + 3 k1 + 9 k2): bit masks of the points with k_a = k.
+    static constexpr std::uint32_t kAlong[3][3] = {{0x1249249u, 0x2492492u, 0x4924924u},
+                                                   {0x01c0e07u, 0x0e07038u, 0x70381c0u},
+                                                   {0x00001ffu, 0x003fe00u, 0x7fc0000u}};
+    const std::size_t nb = std::size_t(motion_->blocksPerAxis);
+    const std::size_t stride[3] = {1, nb, nb * nb};
+    // Per axis: its groups of points in one block (k runs in order, so a
+    // block's points are consecutive), each group's block offset and mask.
+    int groups[3] = {0, 0, 0};
+    std::size_t block[3][3] = {};
+    std::uint32_t mask[3][3] = {};
+    for (int a = 0; a < 3; ++a)
+      for (int k = 0; k < 3; ++k) {
+        std::int64_t b = (p[a] + k * h - motion_->origin[std::size_t(a)]) >> motion_->blockLog2;
+        b = b < 0 ? 0 : (b >= std::int64_t(nb) ? std::int64_t(nb) - 1 : b);
+        const std::size_t offset = std::size_t(b) * stride[a];
+        if (groups[a] == 0 || block[a][groups[a] - 1] != offset) block[a][groups[a]++] = offset;
+        mask[a][groups[a] - 1] |= kAlong[a][k];
+      }
+    const std::int64_t n = std::int64_t(1) << domain_.levels;
+    for (int g2 = 0; g2 < groups[2]; ++g2)
+      for (int g1 = 0; g1 < groups[1]; ++g1)
+        for (int g0 = 0; g0 < groups[0]; ++g0) {
+          const std::uint32_t asked = points & mask[0][g0] & mask[1][g1] & mask[2][g2];
+          if (!asked) continue;
+          const std::array<std::int8_t, 3>& v = motion_->vectors[block[0][g0] + block[1][g1] + block[2][g2]];
+          std::int64_t q[3];
+          bool within = true;
+          for (int a = 0; a < 3; ++a) {
+            q[a] = p[a] + std::int64_t(v[std::size_t(a)]) - domain_.origin[a];
+            within = within && q[a] > 0 && q[a] + 2 * h < n;
+          }
+          if (!within) {
+            onePointAtATime(p, h, out, asked, v);
+            continue;
+          }
+          const std::uint32_t c[3] = {std::uint32_t(q[0]), std::uint32_t(q[1]), std::uint32_t(q[2])};
+          const std::uint32_t in = signs_.grid27(c, std::uint32_t(h), asked);
+          for (std::uint32_t m = asked; m; m &= m - 1) {
+            const int i = __builtin_ctz(m);
+            out[i] = std::uint8_t((in >> i) & 1);
+          }
         }
-    }
+  }
+  // sign() at each point asked of the box at p, all moved by v.
+  void onePointAtATime(const std::int64_t (&p)[3], std::int64_t h, std::uint8_t out[27], std::uint32_t points,
+                       const std::array<std::int8_t, 3>& v) const {
     const std::int64_t n = std::int64_t(1) << domain_.levels;
     for (std::uint32_t m = points; m; m &= m - 1) {
       const int i = __builtin_ctz(m);
       const int k[3] = {i % 3, i / 3 % 3, i / 9};
       std::int64_t q[3];
-      for (int a = 0; a < 3; ++a) q[a] = p[a] + k[a] * h - domain_.origin[a];
-      if (moved) {
-        const auto& v = motion_->vectors[block[0][k[0]] + block[1][k[1]] + block[2][k[2]]];
-        for (int a = 0; a < 3; ++a) q[a] += v[std::size_t(a)];
-      }
+      for (int a = 0; a < 3; ++a) q[a] = p[a] + k[a] * h - domain_.origin[a] + std::int64_t(v[std::size_t(a)]);
       // The domain boundary is outside in every stream.
       const bool inside = q[0] > 0 && q[1] > 0 && q[2] > 0 && q[0] < n && q[1] < n && q[2] < n &&
                           signs_.test(std::uint32_t(q[0]), std::uint32_t(q[1]), std::uint32_t(q[2]));
