@@ -5,14 +5,16 @@
 # intra (--key-interval 1) streams with both builds and checks that they are
 # byte for byte the same; then PAIRS pairs of whole-process decodes
 # (`isoz decode S --all --threads 1`, pinned to one core with taskset -c 0,
-# user seconds by /usr/bin/time), base and this build one after the other,
+# user + system seconds by /usr/bin/time), base and this build one after the other,
 # the order alternating. Prints each run, then the medians, this / base,
 # and inter / intra of each build.
 #
 #   benchmarks/sequence_decode_pairs.sh BASE_BUILD [BUILD] [PAIRS] [SEQDATA]
 #
 # SEQDATA (default build/seq, where sequence_bdrate.sh makes them) holds the frames isoz_make_sequence wrote:
-# enright256_p240 (all its frames) and liquid256 (frames 16-23). --error 0.025.
+# enright256_p240 (all its frames) and liquid256 (frames 16-23). --error 0.025. LIQUID=DIR takes
+# the liquid's frames 16-23 from DIR instead (e.g. the closed-tank liquid's liquid256 folder).
+# Times are whole-process CPU, user + system seconds.
 # Streams and decoded meshes go to benchmarks/out/sequence_decode_pairs. The
 # streams are kept there (cache/), named by the sha256 of the isoz binary that
 # wrote them, of the frames (names and bytes) and of the encode arguments: a
@@ -22,7 +24,7 @@
 set -euo pipefail
 here="$(cd "$(dirname "$0")" && pwd)"
 repo="$(dirname "$here")"
-[ $# -ge 1 ] || { sed -n '2,21p' "$0" >&2; exit 2; }
+[ $# -ge 1 ] || { sed -n '2,23p' "$0" >&2; exit 2; }
 base="$1/apps/isoz/isoz"
 this="${2:-$repo/build}/apps/isoz/isoz"
 pairs="${3:-6}"
@@ -55,9 +57,10 @@ encoded() {
 }
 
 median() { sort -n | awk '{v[NR] = $1} END {print (NR % 2) ? v[(NR + 1) / 2] : (v[NR / 2] + v[NR / 2 + 1]) / 2}'; }
-# user seconds of one decode of stream $2 by isoz $1
+# user + system seconds of one decode of stream $2 by isoz $1
 user_s() {
-  { /usr/bin/time -f %U taskset -c 0 "$1" decode "$2" --all --threads 1 -q -o "$out/mesh/" >/dev/null; } 2>&1 | tail -1
+  { /usr/bin/time -f "%U %S" taskset -c 0 "$1" decode "$2" --all --threads 1 -q -o "$out/mesh/" >/dev/null; } 2>&1 |
+    tail -1 | awk '{print $1 + $2}'
 }
 
 run_sequence() {
@@ -74,7 +77,7 @@ run_sequence() {
     stream[$kind]="$b"
   done
   local csv="$out/$name.csv"
-  echo "stream,build,user_s" > "$csv"
+  echo "stream,build,cpu_s" > "$csv"
   for ((r = 0; r < pairs; ++r)); do
     for kind in inter intra; do
       local s="${stream[$kind]}" b t
@@ -82,7 +85,7 @@ run_sequence() {
       else t=$(user_s "$this" "$s"); b=$(user_s "$base" "$s"); fi
       echo "$kind,base,$b" >> "$csv"
       echo "$kind,this,$t" >> "$csv"
-      echo "$name $kind pair $((r + 1)): base $b s, this $t s user"
+      echo "$name $kind pair $((r + 1)): base $b s, this $t s (user + sys)"
     done
   done
   local m=()
@@ -98,4 +101,4 @@ run_sequence() {
 }
 
 run_sequence enright240 "$seqdata"/enright256_p240/frame_*.vdb
-run_sequence liquid16-23 "$seqdata"/liquid256/frame_00{16..23}.vdb
+run_sequence liquid16-23 "${LIQUID:-$seqdata/liquid256}"/frame_00{16..23}.vdb
