@@ -2,7 +2,6 @@
 # the narrow band computed where the mesh is made, brick by brick.
 add_library(isoz_levelset STATIC
   narrow_band.cpp
-  edge_neighbours.cpp
   band_grid.cpp
   split_triangles.cpp
   mesh_level_set.cpp

@@ -12,7 +12,6 @@
 
 #include "isoz/core/octree/cell_key.h"
 #include "isoz/core/util/radix_sort.h"
-#include "isoz/levelset/edge_neighbours.h"
 #include "isoz/levelset/region_scan.h"
 
 namespace isoz::levelset {
@@ -109,7 +108,6 @@ class BandBuilder {
   // Checks the triangles and finds each one's centre block. False when a
   // triangle is too large or too far out for this method.
   bool prepare(float maxExtent) {
-    if (tris_.size() >= EdgeNeighbours::kIrregular) return false;  // triangle ids are 32 bits, below the edge marks
     centre_.resize(tris_.size());
     for (std::size_t t = 0; t < tris_.size(); ++t) {
       for (int k = 0; k < 3; ++k) {
@@ -260,7 +258,6 @@ class BandBuilder {
         for (std::uint32_t v : triVerts_[i]) ring_[fill[v]++] = std::uint32_t(i);
       }
     }
-    edges_ = edgeNeighbours(ringStart_, ring_, triVerts_);
     centre_ = std::vector<std::uint64_t>();
     const std::size_t n = keys_.size();
     neighbours_.resize(n * 27);
@@ -428,8 +425,6 @@ class BandBuilder {
   // Edge k of triangle t (its vertices k and k + 1), when t is the lowest
   // of the edge's triangles.
   void scanEdge(std::uint32_t t, int k, const Writer& out) const {
-    const std::uint32_t other = edges_.across[t][std::size_t(k)];
-    if (other < t) return;  // the lower triangle across the edge scans it (kBoundary and kIrregular are above any)
     const std::uint32_t va = triVerts_[t][std::size_t(k)], vb = triVerts_[t][std::size_t((k + 1) % 3)];
     if (va == vb) return;
     const V3 A = vertex(va), B = vertex(vb);
@@ -446,9 +441,11 @@ class BandBuilder {
     bool many = false;
     V3 pseudoNormal{0, 0, 0};  // the sum of the edge's triangles' normals (NarrowBand::behind)
     V3 normal[kMaxFaces];      // each triangle's unit normal
-    // Triangle f's constraint: the wedge lies beyond it, across the edge.
-    const auto addFace = [&](std::uint32_t f) {
+    for (std::uint32_t r = ringStart_[va]; r < ringStart_[va + 1]; ++r) {
+      const std::uint32_t f = ring_[r];
       const std::array<std::uint32_t, 3>& fv = triVerts_[f];
+      if (fv[0] != vb && fv[1] != vb && fv[2] != vb) continue;
+      if (f < t) return;  // a lower triangle scans this edge
       pseudoNormal = add(pseudoNormal, V3{tri_[f].n[0], tri_[f].n[1], tri_[f].n[2]});
       // The direction into f across the edge is n_f x e, with e the edge's
       // direction in f's winding (va -> vb or vb -> va), for any triangle:
@@ -456,30 +453,16 @@ class BandBuilder {
       // perpendicular).
       const std::array<float, 3>& nf = tri_[f].n;
       const V3 N{nf[0], nf[1], nf[2]};
-      if (dot(N, N) == 0) return;  // degenerate: no constraint (a larger region)
+      if (dot(N, N) == 0) continue;  // degenerate: no constraint (a larger region)
       if (faces == kMaxFaces) {
         many = true;
-        return;
+        continue;
       }
       const bool forward = (fv[0] == va && fv[1] == vb) || (fv[1] == va && fv[2] == vb) || (fv[2] == va && fv[0] == vb);
       const V3 into = cross(N, forward ? u : u * -1.0);
       normal[faces] = N;
       across[faces++] = into * -1.0;
       h[n++] = halfSpace(into, 0.0);  // not into f: m . (p - A) >= 0 with m = -into
-    };
-    if (other != EdgeNeighbours::kIrregular) {
-      // The edge's triangles are t and `other` (if any), in increasing order as the ring search would find them.
-      addFace(t);
-      if (other != EdgeNeighbours::kBoundary) addFace(other);
-    } else {
-      // Three or more triangles, or a repeated vertex: every triangle of va's ring that holds vb.
-      for (std::uint32_t r = ringStart_[va]; r < ringStart_[va + 1]; ++r) {
-        const std::uint32_t f = ring_[r];
-        const std::array<std::uint32_t, 3>& fv = triVerts_[f];
-        if (fv[0] != vb && fv[1] != vb && fv[2] != vb) continue;
-        if (f < t) return;  // a lower triangle scans this edge
-        addFace(f);
-      }
     }
     const double w = halfWidth_;
     std::int64_t lo[3], hi[3], clipLo[3], clipHi[3];
@@ -634,7 +617,6 @@ class BandBuilder {
   std::vector<std::array<std::uint32_t, 3>> triVerts_;  // in bucket order: each triangle's vertices
   std::vector<std::uint32_t> ringStart_,
       ring_;  // per vertex: its triangles (bucket ids, increasing) are ring_[ringStart_[v], ringStart_[v + 1])
-  EdgeNeighbours edges_;  // in bucket ids: each triangle's neighbours across its edges
   std::vector<std::uint64_t> keys_;
   std::vector<std::int32_t> neighbours_;
   std::vector<std::size_t> bucketStart_;  // per block: its triangles are tri_[bucketStart_[b], bucketStart_[b + 1])

@@ -77,8 +77,7 @@ struct NarrowBand {
 
 // Points and triangles in index space (voxel units). Returns nothing when a
 // triangle's bounding box is wider than maxTriangleExtent voxels on some
-// axis (a prefix's coarse cells), lies beyond 2^22 voxels, or there are 2^32 - 2
-// triangles or more (a piece is far smaller): the caller
+// axis (a prefix's coarse cells), or lies beyond 2^22 voxels: the caller
 // uses OpenVDB's method there. Throws std::invalid_argument for a vertex
 // index out of range, a non-finite coordinate, or halfWidth +
 // maxTriangleExtent / 2 above 8 (a triangle is bucketed in the block of its
