@@ -105,6 +105,8 @@ int encodeSequence(const EncodeArgs& a) {
           j["distortion_vox2"] = c.distortion;
           j["largest_offset_vox"] = c.largestOffset;
           j["beyond_bound"] = c.beyondBound;
+          j["largest_slide_vox"] = c.largestSlide;
+          j["beyond_slide"] = c.beyondSlide;
         }
         candidates.push_back(j);
       }

@@ -41,8 +41,12 @@ struct SequenceCandidateStats {
   double distortion = -1;
   double largestOffset = -1;
   std::size_t beyondBound = 0;
+  // Along the input surface: the largest slide (voxels) and how many slid
+  // beyond the slide rule (with tangent flags only; frame_cost.h).
+  double largestSlide = -1;
+  std::size_t beyondSlide = 0;
   double cost = 0;       // bytes + lambda x distortion
-  bool refused = false;  // a vertex beyond the bound (and beyond the best candidate's largest distance)
+  bool refused = false;  // beyond the bound or the slide rule (and beyond the best candidate's)
 };
 
 struct SequenceFrameStats {

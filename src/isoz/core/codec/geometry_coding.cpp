@@ -244,7 +244,8 @@ Vec3 positionFromBins(const SignOctree& octree, const SurfaceVertex& v, const Lo
 
 // Tangent flags (3.2), the encoder: flags the vertices that take their
 // reference's tangents where those tangents, with the normal bin chosen for
-// them, would place the vertex beyond the bound (tangent_flags.h); a
+// them, would place the vertex beyond the bound or the slide rule
+// (tangent_flags.h); a
 // flagged vertex codes its own residual's bins, as a vertex without a
 // reference does. Encoder only.
 void chooseTangentFlags(const SignOctree& octree, const GeometryParams& params, const GeometryResiduals& residuals,
@@ -257,7 +258,7 @@ void chooseTangentFlags(const SignOctree& octree, const GeometryParams& params, 
     const Vec3 at = positionFromBins(octree, vertices[i], frames[i], &params, q, i, true, false, &local[i]);
     const Vec3 input = placeVertex(octree, vertices[i], frames[i], residuals.residual[i]);
     const Vec3 normal = i < reference.inputNormals.size() ? reference.inputNormals[i] : Vec3{0, 0, 0};
-    if (!tangentFlagNeeded(at, input, normal, reference.tangentFlagBound)) continue;
+    if (!tangentFlagNeeded(at, input, normal, reference.tangentFlagRule)) continue;
     flags.flag[i] = 1;
     for (int a = 0; a < 3; ++a) q[a][i] = std::uint8_t(params.quantize(a, residuals.residual[i][std::size_t(a)]));
   }
@@ -282,7 +283,7 @@ GeometryReference brickGeometryReference(const InterReference& inter, const Form
   if (!frame) return r;
   r.referenceTangents = features.referenceTangents;
   r.tangentFlags = features.tangentFlags;
-  r.tangentFlagBound = inter.tangentFlagBound;
+  r.tangentFlagRule = {inter.tangentFlagBound, inter.tangentFlagSlide};
   r.smooth = features.smoothMotion ? inter.smooth : nullptr;
   r.pairs = features.referenceTangents && !features.smoothMotion ? inter.smoothPairs : nullptr;
   const Vec3 o = brickOffset(whole, brick);
@@ -380,11 +381,12 @@ GeometryStreams encodeGeometry(const SignOctree& octree, ContextScheme scheme, c
     chooseTangentFlags(octree, params, residuals, vertexFrame, reference, setup.bins, setup.local, q, setup.flags);
   if (reference.pairs && reference.frame && reference.referenceTangents) {
     // What the smooth motion is fitted to: each referenced vertex's coded
-    // normal coordinate against its reference's (smooth_motion.h).
+    // normal coordinate against its reference's (smooth_motion.h); a
+    // flagged vertex (3.2) codes its own bins and gives none.
     std::vector<SmoothMotionPairs::Pair> pairs;
     std::vector<Vec3> read;
     for (std::size_t i = 0; i < vertices.size(); ++i) {
-      if (!tangentsFromReference(reference, setup.bins, i)) continue;
+      if (!tangentsFromReference(reference, setup.bins, i) || setup.flags.set(i)) continue;
       const ReferenceChoice& c = setup.chosen[i];
       const Vec3& p = reference.frame->position(c.index);
       read.push_back(p);

@@ -11,6 +11,7 @@
 
 #include "isoz/codec.h"
 #include "isoz/core/codec/geometry_params.h"
+#include "isoz/core/codec/tangent_flags.h"
 #include "isoz/core/format/substreams.h"
 #include "isoz/core/reference/motion_field.h"
 #include "isoz/core/reference/smooth_motion.h"
@@ -57,9 +58,9 @@ struct GeometryReference {
   // order), for the referenced vertices' normal bins; empty: fitted planes.
   std::vector<Vec3> inputNormals;
   // Format 3.2, with referenceTangents: such vertices code a flag first
-  // (tangent_flags.h); the encoder sets it beyond this distance (voxels).
+  // (tangent_flags.h); the encoder sets it where this rule says.
   bool tangentFlags = false;
-  double tangentFlagBound = std::numeric_limits<double>::infinity();
+  TangentFlagRule tangentFlagRule;
   // 3.2 (smooth_motion.h): moves a referenced vertex's normal context by
   // the frame's smooth motion; null keeps 3.1's bins. Encoder only, `pairs`
   // (without `smooth`): receives what the field is fitted to.

@@ -14,6 +14,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 #include "isoz/core/entropy/bit_model.h"
@@ -39,8 +40,13 @@ struct TangentFlags {
 
 // The encoder's rule, for one referenced vertex: flag it when its reference's
 // tangents (with the normal bin it would code) place it farther than `bound`
-// from its input position, measured along the input surface's normal there
-// (frame_cost.h's distortion; a zero normal: the whole distance).
-bool tangentFlagNeeded(const Vec3& atReference, const Vec3& input, const Vec3& normal, double bound);
+// from its input position across the input surface (along its normal there;
+// a zero normal: the whole distance), or farther than `slide` along it
+// (core/util/surface_offset.h, as frame_cost.h's distortion measures them).
+struct TangentFlagRule {
+  double bound = std::numeric_limits<double>::infinity();  // voxels, across the surface
+  double slide = std::numeric_limits<double>::infinity();  // voxels, along it (infinite: no slide rule)
+};
+bool tangentFlagNeeded(const Vec3& atReference, const Vec3& input, const Vec3& normal, const TangentFlagRule& rule);
 
 }  // namespace isoz

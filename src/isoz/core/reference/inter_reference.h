@@ -38,9 +38,11 @@ struct InterReference {
   // it codes its own tangent bins instead (the stream's tangent-flags bit,
   // format 3.2; codec/tangent_flags.h). Encoder only: the encoder flags the
   // vertices that the reference's tangents would place farther than
-  // `tangentFlagBound` voxels from the input surface (infinite: none).
+  // `tangentFlagBound` voxels from the input surface (infinite: none), or
+  // farther than `tangentFlagSlide` along it (the slide rule; frame_cost.h).
   bool tangentFlags = false;
   double tangentFlagBound = std::numeric_limits<double>::infinity();
+  double tangentFlagSlide = std::numeric_limits<double>::infinity();
   // With referenceTangents: the frame's smooth motion field gives the
   // referenced vertices' normal bins their context (format 3.2, contexts
   // bit 2; the field itself travels in the sequence's frame record).

@@ -9,69 +9,138 @@
 
 namespace isoz {
 
-FrameCoding FrameTrials::code(const char* name, bool againstSigns, bool againstVertices, bool withGeometry,
-                              bool referenceTangents, bool tangentFlags, const SmoothMotionPrediction* smooth) const {
+FrameTrials::FrameTrials(const Frame& frame) : frame_(frame) {
+  if (frame_.smooth) {
+    flaggedPairs_ = std::make_unique<SmoothMotionPairs>();
+    flaggedPairs_->planes = frame_.smooth->planes;
+  }
+}
+
+FrameCoding FrameTrials::code(const char* name, const TrialOptions& how) const {
   FrameCoding c;
   c.name = name;
-  c.key = !againstSigns;
-  c.geometryReference = againstVertices;
+  c.key = !how.againstSigns;
+  c.geometryReference = how.againstVertices;
   EncodeOptions o = frame_.options;
-  o.inter.signs = againstSigns ? frame_.signs : nullptr;
-  o.inter.vertices = againstVertices ? frame_.vertices : nullptr;
-  o.inter.referenceTangents = againstVertices && frame_.referenceTangents && referenceTangents;
+  o.inter.signs = how.againstSigns ? frame_.signs : nullptr;
+  o.inter.vertices = how.againstVertices ? frame_.vertices : nullptr;
+  o.inter.referenceTangents = how.againstVertices && frame_.referenceTangents && how.referenceTangents;
   o.inter.inputNormals = o.inter.referenceTangents ? frame_.normals : nullptr;
-  o.inter.tangentFlags = o.inter.referenceTangents && tangentFlags;
+  o.inter.tangentFlags = o.inter.referenceTangents && how.tangentFlags;
   o.inter.tangentFlagBound = frame_.cost.bound;
-  o.inter.smooth = o.inter.referenceTangents ? smooth : nullptr;
-  // The pairs come from the plain inter trial only (not the flagged one: its
-  // flagged vertices code no reference's tangents).
-  o.inter.smoothPairs =
-      o.inter.referenceTangents && !tangentFlags && !smooth && frame_.smooth ? frame_.smooth->pairs : nullptr;
-  const std::vector<Vec3>* positions = withGeometry ? frame_.positions : nullptr;
+  o.inter.tangentFlagSlide = frame_.cost.slide;
+  o.inter.smooth = o.inter.referenceTangents ? how.smooth : nullptr;
+  o.inter.smoothPairs = o.inter.referenceTangents && !how.smooth ? how.pairs : nullptr;
+  const std::vector<Vec3>* positions = how.withGeometry ? frame_.positions : nullptr;
   const bool measure = positions && frame_.normals;
   c.stream = encodeStream(frame_.octree, frame_.header, o, &c.stats, positions,
                           positions && (frame_.wantDecoded || measure) ? &c.decoded : nullptr);
-  if (measure) c.distortion = measureDistortion(*frame_.normals, *positions, c.decoded, frame_.cost.bound);
+  if (measure)
+    c.distortion = measureDistortion(*frame_.normals, *positions, c.decoded, frame_.cost.bound, frame_.cost.slide);
   return c;
 }
 
 const FrameCoding& FrameTrials::inter() {
-  if (!inter_) inter_ = code("inter", true, frame_.vertices != nullptr, true);
+  if (!inter_) {
+    TrialOptions how;
+    how.againstVertices = frame_.vertices != nullptr;
+    how.pairs = frame_.smooth ? frame_.smooth->pairs : nullptr;  // the field's fit
+    inter_ = code("inter", how);
+  }
   return *inter_;
 }
 
 const FrameCoding& FrameTrials::intra() {
-  if (!intra_) intra_ = code("intra", false, false, true);
+  if (!intra_) {
+    TrialOptions how;
+    how.againstSigns = how.againstVertices = false;
+    intra_ = code("intra", how);
+  }
   return *intra_;
 }
 
 const FrameCoding& FrameTrials::interTangentBins() {
-  if (!interTangentBins_) interTangentBins_ = code("inter-tangent-bins", true, true, true, false);
+  if (!interTangentBins_) {
+    TrialOptions how;
+    how.referenceTangents = false;
+    interTangentBins_ = code("inter-tangent-bins", how);
+  }
   return *interTangentBins_;
 }
 
 const FrameCoding& FrameTrials::interFlags() {
-  if (!interFlags_) interFlags_ = code("inter-flags", true, true, true, true, true);
+  if (!interFlags_) {
+    TrialOptions how;
+    how.tangentFlags = true;
+    // Its unflagged vertices' pairs, for inter-field-flags' fit (the flagged
+    // ones code no reference's tangents and give none).
+    how.pairs = flaggedPairs_.get();
+    interFlags_ = code("inter-flags", how);
+  }
   return *interFlags_;
+}
+
+FrameCoding FrameTrials::withField(const char* name, const SmoothMotionPairs& pairs, TrialOptions how) const {
+  const SmoothMotionFrame& s = *frame_.smooth;
+  CodedSmoothMotion f = codeSmoothMotion(pairs, *s.blocks, s.domain, s.previous);
+  const SmoothMotionPrediction prediction{&f.field, s.planes};
+  how.smooth = &prediction;
+  FrameCoding c = code(name, how);
+  c.field = std::move(f.field);
+  c.fieldBytes = std::move(f.bytes);
+  return c;
 }
 
 const FrameCoding& FrameTrials::interField() {
   if (!interField_) {
     inter();  // its coding gave the pairs
-    const SmoothMotionFrame& s = *frame_.smooth;
-    CodedSmoothMotion f = codeSmoothMotion(*s.pairs, *s.blocks, s.domain, s.previous);
-    const SmoothMotionPrediction prediction{&f.field, s.planes};
-    interField_ = code("inter-field", true, true, true, true, false, &prediction);
-    interField_->field = std::move(f.field);
-    interField_->fieldBytes = std::move(f.bytes);
+    interField_ = withField("inter-field", *frame_.smooth->pairs, TrialOptions{});
   }
   return *interField_;
 }
 
+const FrameCoding& FrameTrials::interFieldFlags() {
+  if (!interFieldFlags_) {
+    interFlags();  // its coding gave the pairs (and chose the flags this coding chooses alike)
+    TrialOptions how;
+    how.tangentFlags = true;
+    interFieldFlags_ = withField("inter-field-flags", *flaggedPairs_, how);
+  }
+  return *interFieldFlags_;
+}
+
 const FrameCoding& FrameTrials::intraOctree() {
-  if (!intraOctree_) intraOctree_ = code("intra", false, false, false);
+  if (!intraOctree_) {
+    TrialOptions how;
+    how.againstSigns = how.againstVertices = how.withGeometry = false;
+    intraOctree_ = code("intra", how);
+  }
   return *intraOctree_;
 }
+
+namespace {
+
+// "inter-flags" applies where the inter trial places a vertex beyond the
+// bound or slides one beyond the slide rule.
+bool flagsApply(FrameTrials& t) {
+  const std::optional<Distortion>& d = t.inter().distortion;
+  return d && (d->beyond > 0 || d->slid > 0);
+}
+
+// Whether a coding's vertices keep the bound and the slide rule (unknown:
+// yes). A field's candidate has its trial's vertices: where those do not,
+// it would be refused alike, and the fit (the costliest part on a large
+// frame) is not run.
+bool keepsRules(const std::optional<Distortion>& d, const FrameCost& cost) {
+  return !d || (d->largest <= cost.bound && d->largestSlide <= cost.slide);
+}
+
+// A field's coding's bytes: its stream, the block motion, the field and its length.
+std::size_t withFieldBytes(FrameTrials& t, const FrameCoding& c) {
+  return c.stream.size() + t.frame().motionBytes + joinFrameMotion({}, c.fieldBytes).size();
+}
+
+}  // namespace
 
 std::vector<Candidate> frameCandidates(const FrameTrials::Frame& frame, bool keepCheaper) {
   std::vector<Candidate> list;
@@ -106,13 +175,14 @@ std::vector<Candidate> frameCandidates(const FrameTrials::Frame& frame, bool kee
       {"inter",
        [](FrameTrials& t) { return std::optional<std::size_t>(t.inter().stream.size() + t.frame().motionBytes); },
        [](FrameTrials& t) { return t.takeInter(); }, [](FrameTrials& t) { return t.inter().distortion; }});
-  if (whole && frame.referenceTangents && frame.tangentFlags) {
-    // Only where reference tangents misplace a vertex (else the flags would
-    // all be 0, and cost bytes): those vertices opt out, the others keep them.
+  const bool flags = whole && frame.referenceTangents && frame.tangentFlags;
+  if (flags) {
+    // Only where reference tangents misplace a vertex, across the surface or
+    // along it (else the flags would all be 0, and cost bytes): those
+    // vertices opt out, the others keep them.
     list.push_back({"inter-flags",
                     [](FrameTrials& t) -> std::optional<std::size_t> {
-                      const std::optional<Distortion>& d = t.inter().distortion;
-                      if (!d || d->beyond == 0) return std::nullopt;
+                      if (!flagsApply(t)) return std::nullopt;
                       return t.interFlags().stream.size() + t.frame().motionBytes;
                     },
                     [](FrameTrials& t) { return t.takeInterFlags(); },
@@ -128,14 +198,27 @@ std::vector<Candidate> frameCandidates(const FrameTrials::Frame& frame, bool kee
                       // Its vertices are the inter trial's: where those go
                       // beyond the bound, it would be refused alike, and the
                       // fit (the costliest part on a large frame) is not run.
-                      const FrameCoding& inter = t.inter();
-                      if (inter.distortion && inter.distortion->largest > t.frame().cost.bound) return std::nullopt;
+                      if (!keepsRules(t.inter().distortion, t.frame().cost)) return std::nullopt;
                       if (t.frame().smooth->pairs->read().empty()) return std::nullopt;
-                      const FrameCoding& c = t.interField();
-                      return c.stream.size() + t.frame().motionBytes + joinFrameMotion({}, c.fieldBytes).size();
+                      return withFieldBytes(t, t.interField());
                     },
                     [](FrameTrials& t) { return t.takeInterField(); },
                     [](FrameTrials& t) { return t.interField().distortion; }});
+  }
+  if (flags && frame.smooth) {
+    // Both (contexts bits 2 and 4): the flagged frame, its unflagged
+    // referenced vertices' normal bins in the field's contexts, the field
+    // fitted to them. Where "inter-flags" applies, and as "inter-field"
+    // where its vertices keep the rules.
+    list.push_back({"inter-field-flags",
+                    [](FrameTrials& t) -> std::optional<std::size_t> {
+                      if (!flagsApply(t)) return std::nullopt;
+                      if (!keepsRules(t.interFlags().distortion, t.frame().cost)) return std::nullopt;
+                      if (t.flaggedPairs().read().empty()) return std::nullopt;
+                      return withFieldBytes(t, t.interFieldFlags());
+                    },
+                    [](FrameTrials& t) { return t.takeInterFieldFlags(); },
+                    [](FrameTrials& t) { return t.interFieldFlags().distortion; }});
   }
   if (whole && frame.referenceTangents) {
     // Reference tangents can misplace vertices where the encoder's plane
@@ -159,7 +242,11 @@ std::vector<Candidate> frameCandidates(const FrameTrials::Frame& frame, bool kee
                       return std::optional<std::size_t>(t.inter().stream.size() - t.inter().stats.geometryChunkBytes +
                                                         t.intra().stats.geometryChunkBytes + t.frame().motionBytes);
                     },
-                    [](FrameTrials& t) { return t.code("inter-octree", true, false, true); },
+                    [](FrameTrials& t) {
+                      TrialOptions how;
+                      how.againstVertices = false;
+                      return t.code("inter-octree", how);
+                    },
                     // The key frame's geometry on the same octree: the intra coding's vertices.
                     [](FrameTrials& t) { return t.intra().distortion; }});
   }
@@ -191,10 +278,16 @@ FrameCoding chooseCoding(const std::vector<Candidate>& candidates, FrameTrials& 
   for (const CandidateReport& r : seen)
     if (r.distortion) best = std::min(best, r.distortion->largest);
   const double bound = std::max(cost.bound, best);
+  for (CandidateReport& r : seen) r.refused = r.distortion && r.distortion->largest > bound;
+  // The slide rule alike, among the candidates the bound kept (so one stays).
+  double bestSlide = std::numeric_limits<double>::infinity();
+  for (const CandidateReport& r : seen)
+    if (r.distortion && !r.refused) bestSlide = std::min(bestSlide, r.distortion->largestSlide);
+  const double slide = std::max(cost.slide, bestSlide);
   std::size_t chosen = seen.size();
   for (std::size_t k = 0; k < seen.size(); ++k) {
     CandidateReport& r = seen[k];
-    r.refused = r.distortion && r.distortion->largest > bound;
+    r.refused = r.refused || (r.distortion && r.distortion->largestSlide > slide);
     if (!r.refused && (chosen == seen.size() || r.cost < seen[chosen].cost)) chosen = k;
   }
   if (report) report->insert(report->end(), seen.begin(), seen.end());

@@ -15,6 +15,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <optional>
 #include <string>
 #include <utility>
@@ -39,7 +40,7 @@ struct FrameCoding {
   StreamStats stats;                     // ... its parts
   std::vector<Vec3> decoded;             // its decoded vertex positions (when asked for)
   std::optional<Distortion> distortion;  // of `decoded` against the input (when the frame has input normals)
-  std::optional<SmoothMotion> field;     // "inter-field": the frame's smooth motion (format 3.2) ...
+  std::optional<SmoothMotion> field;     // "inter-field(-flags)": the frame's smooth motion (format 3.2) ...
   std::vector<std::uint8_t> fieldBytes;  // ... as the frame record carries it
 };
 
@@ -50,6 +51,21 @@ struct SmoothMotionFrame {
   const SmoothMotion* previous = nullptr;   // the previous frame's field, where it had one
   Domain domain;                            // the frame's
   SmoothMotionPairs* pairs = nullptr;       // filled by the "inter" trial's coding
+};
+
+// How one trial codes the frame (FrameTrials::code): against what, and
+// with which of the inter geometry's features.
+struct TrialOptions {
+  bool againstSigns = true;       // an inter frame (false: a key frame's stream)
+  bool againstVertices = true;    // its geometry refers to the previous vertices
+  bool withGeometry = true;       // false: the octree alone
+  bool referenceTangents = true;  // as the frame says, when against its vertices (3.1)
+  bool tangentFlags = false;      // with them, the encoder's flags (3.2, bit 4)
+  // With reference tangents: the frame's smooth motion field (3.2, bit 2).
+  const SmoothMotionPrediction* smooth = nullptr;
+  // With reference tangents and no `smooth`: receives the pairs the field is
+  // fitted to (from the vertices that take their reference's tangents).
+  SmoothMotionPairs* pairs = nullptr;
 };
 
 // What every candidate codes, and the streams coded so far (each at most
@@ -74,7 +90,7 @@ class FrameTrials {
     const std::vector<Vec3>* normals = nullptr;
     FrameCost cost = {};
   };
-  explicit FrameTrials(const Frame& frame) : frame_(frame) {}
+  explicit FrameTrials(const Frame& frame);
   const Frame& frame() const { return frame_; }
 
   // The frame against the previous one: its signs, and its vertices when
@@ -88,29 +104,36 @@ class FrameTrials {
   // vertex with its tangent bins (3.0's inter geometry).
   const FrameCoding& interTangentBins();
   // With tangentFlags: the inter frame whose referenced vertices that the
-  // reference's tangents would place beyond the bound code their own
-  // tangent bins (codec/tangent_flags.h).
+  // reference's tangents would place beyond the bound or the slide rule
+  // code their own tangent bins (codec/tangent_flags.h).
   const FrameCoding& interFlags();
   // With smooth: the inter frame with a smooth motion field fitted to what
   // the inter trial's referenced vertices coded (format 3.2).
   const FrameCoding& interField();
+  // With smooth and tangentFlags: the flagged frame (interFlags' flags)
+  // with a field fitted to its unflagged referenced vertices (bits 2 and 4).
+  const FrameCoding& interFieldFlags();
+  // What interFlags' unflagged referenced vertices gave the field's fit
+  // (with smooth; empty until interFlags is coded).
+  const SmoothMotionPairs& flaggedPairs() const { return *flaggedPairs_; }
   // A coding, moved out (for the candidate chosen; coded first if need be).
   FrameCoding takeInter() { return inter(), std::move(*inter_); }
   FrameCoding takeIntra() { return intra(), std::move(*intra_); }
   FrameCoding takeInterTangentBins() { return interTangentBins(), std::move(*interTangentBins_); }
   FrameCoding takeInterFlags() { return interFlags(), std::move(*interFlags_); }
   FrameCoding takeInterField() { return interField(), std::move(*interField_); }
-  // Codes the frame as `name` says with these references (no memo);
-  // referenceTangents: as the frame says, when against its vertices.
-  // `smooth`: with the frame's smooth motion field (3.2); without it, a
-  // coding with reference tangents fills frame().smooth->pairs.
-  FrameCoding code(const char* name, bool againstSigns, bool againstVertices, bool withGeometry,
-                   bool referenceTangents = true, bool tangentFlags = false,
-                   const SmoothMotionPrediction* smooth = nullptr) const;
+  FrameCoding takeInterFieldFlags() { return interFieldFlags(), std::move(*interFieldFlags_); }
+  // Codes the frame as `name` and `how` say (no memo).
+  FrameCoding code(const char* name, const TrialOptions& how) const;
 
  private:
+  // The field fitted to `pairs`, and the frame coded with it as `how` says.
+  FrameCoding withField(const char* name, const SmoothMotionPairs& pairs, TrialOptions how) const;
+
   Frame frame_;
-  std::optional<FrameCoding> inter_, intra_, intraOctree_, interTangentBins_, interFlags_, interField_;
+  std::unique_ptr<SmoothMotionPairs> flaggedPairs_;  // with smooth: filled by interFlags' coding
+  std::optional<FrameCoding> inter_, intra_, intraOctree_, interTangentBins_, interFlags_, interField_,
+      interFieldFlags_;
 };
 
 struct Candidate {
@@ -128,7 +151,8 @@ struct Candidate {
 // The candidates for a frame, in order of preference on ties: a key frame
 // has one ("intra"); an inter frame "intra" (when keepCheaper), "inter",
 // "inter-flags" (with tangent flags, where "inter" places a vertex beyond the
-// bound), "inter-field" (with a smooth motion field, format 3.2),
+// bound or the slide rule), "inter-field" (with a smooth motion field, format
+// 3.2), "inter-field-flags" (both, where "inter-flags" applies),
 // "inter-tangent-bins" (with reference tangents: the inter frame without
 // them) and "inter-octree" (the inter octree with the geometry as a key
 // frame's, when keepCheaper and the geometry may refer to the previous
@@ -141,13 +165,14 @@ struct CandidateReport {
   std::size_t bytes = 0;
   std::optional<Distortion> distortion;
   double cost = 0;       // FrameCost::of
-  bool refused = false;  // a vertex beyond the bound and beyond the best candidate's largest distance
+  bool refused = false;  // a vertex beyond the bound (or slide) and beyond the best candidate's
 };
 
 // The first candidate of least cost that is not refused, coded: refused is
 // one that places a vertex beyond the cost's bound and beyond the largest
-// distance of the candidate that places its vertices best (so one is always
-// kept); std::logic_error when none applies. `report`, when given, receives
+// distance of the candidate that places its vertices best, or slides one
+// beyond the cost's slide rule and beyond the least largest slide (so one
+// is always kept); std::logic_error when none applies. `report`, when given, receives
 // every applicable candidate.
 FrameCoding chooseCoding(const std::vector<Candidate>& candidates, FrameTrials& trials,
                          std::vector<CandidateReport>* report = nullptr);

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "isoz/core/codec/geometry_params.h"
 #include "isoz/core/mesh/dual_contour.h"
 #include "isoz/core/mesh/polygon_mesh.h"
 
@@ -34,18 +35,17 @@ std::vector<Vec3> inputNormals(const SignOctree& octree, const std::vector<Vec3>
 }
 
 Distortion measureDistortion(const std::vector<Vec3>& normals, const std::vector<Vec3>& input,
-                             const std::vector<Vec3>& decoded, double bound) {
+                             const std::vector<Vec3>& decoded, double bound, double slide) {
   Distortion d;
   const std::size_t n = std::min({normals.size(), input.size(), decoded.size()});
   for (std::size_t i = 0; i < n; ++i) {
-    const Vec3 e{decoded[i][0] - input[i][0], decoded[i][1] - input[i][1], decoded[i][2] - input[i][2]};
-    const Vec3& u = normals[i];
-    const bool none = u[0] == 0 && u[1] == 0 && u[2] == 0;
-    const double along =
-        none ? std::sqrt(e[0] * e[0] + e[1] * e[1] + e[2] * e[2]) : std::fabs(e[0] * u[0] + e[1] * u[1] + e[2] * u[2]);
+    const double along = distanceAlongNormal(decoded[i], input[i], normals[i]);
     d.squared += along * along;
     d.largest = std::max(d.largest, along);
     d.beyond += along > bound;
+    const double slid = distanceAlongPlane(decoded[i], input[i], normals[i]);
+    d.largestSlide = std::max(d.largestSlide, slid);
+    d.slid += slid > slide;
   }
   return d;
 }
@@ -55,6 +55,12 @@ FrameCost FrameCost::forError(double normalError) {
   if (normalError > 0) c.lambda = kLambdaTimesError2 / (normalError * normalError);
   c.bound = std::max(kQuarterVoxel, 2 * normalError);
   return c;
+}
+
+double FrameCost::slideFor(double normalError, double tangentError) {
+  if (!(normalError > 0)) return std::numeric_limits<double>::infinity();
+  const double t = tangentError > 0 ? tangentError : tangentErrorFor(normalError);
+  return std::max(kQuarterVoxel, kSlideTimesTangentError * t);
 }
 
 }  // namespace isoz

@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "isoz/core/octree/sign_octree.h"
+#include "isoz/core/util/surface_offset.h"
 #include "isoz/core/util/vec3.h"
 
 namespace isoz {
@@ -30,10 +31,17 @@ struct Distortion {
   double squared = 0;      // sum of the squared distances along the input normals, voxels^2
   double largest = 0;      // the largest such distance, voxels
   std::size_t beyond = 0;  // vertices farther than the bound
+  // Along the input surface (surface_offset.h's distanceAlongPlane), which
+  // the squared distance does not weigh: the largest slide, voxels, and the
+  // vertices that slid farther than the cost's slide rule.
+  double largestSlide = 0;
+  std::size_t slid = 0;
 };
-// Where a vertex has no normal, its whole distance counts.
+// Where a vertex has no normal, its whole distance counts (across the
+// surface: it slides by nothing). distanceAlongNormal, per vertex.
 Distortion measureDistortion(const std::vector<Vec3>& normals, const std::vector<Vec3>& input,
-                             const std::vector<Vec3>& decoded, double bound);
+                             const std::vector<Vec3>& decoded, double bound,
+                             double slide = std::numeric_limits<double>::infinity());
 
 struct FrameCost {
   // Bytes per voxel^2 of distortion: the slope of intra coding's rate
@@ -50,10 +58,30 @@ struct FrameCost {
   // against the sheet's frame.
   double bound = std::numeric_limits<double>::infinity();
 
+  // The slide rule (with tangent flags only; infinite: none): the farthest
+  // a decoded vertex may slide along the input surface. The bound looks
+  // across the surface only, so a vertex that takes its reference's
+  // tangents could slide any distance along its plane unseen, which on a
+  // curved or thin sheet leaves the surface (the Hausdorff distance doubled:
+  // docs/notes/2026-12-24-tangent-opt-out.md). The encoder flags such
+  // vertices (tangent_flags.h) and a candidate that slides one farther is
+  // refused, as for the bound.
+  double slide = std::numeric_limits<double>::infinity();
+
   static constexpr double kLambdaTimesError2 = 0.25;
   static constexpr double kQuarterVoxel = 0.25;
+  // An intra vertex's tangent bins place it within the tangent error of its
+  // input on each axis (half a bin); the slide rule allows a referenced
+  // vertex four times that (two bins): 0.5 voxel at --error 0.05, where
+  // docs/notes/2026-12-24-tangent-opt-out.md measured it (0.25 voxel flagged
+  // so many vertices that the flags cost more than the tangent bins).
+  static constexpr double kSlideTimesTangentError = 4;
   // normalError: EncodeOptions::normalError (0: bins chosen by count).
   static FrameCost forError(double normalError);
+  // The slide rule at that error: max(a quarter voxel, 4 x the tangent
+  // error), tangentError being EncodeOptions::tangentError (0: the default
+  // for normalError, geometry_params.h); infinite without a normal error.
+  static double slideFor(double normalError, double tangentError);
 
   double of(std::size_t bytes, const Distortion& d) const { return double(bytes) + lambda * d.squared; }
 };

@@ -93,6 +93,7 @@ SequenceFrameStats SequenceEncoder::add(SignOctree octree, const StreamHeader& h
   if (geometry) normals = inputNormals(octree, *vertexPositions);
   frame.normals = geometry ? &normals : nullptr;
   frame.cost = FrameCost::forError(options_.normalError);
+  if (frame.tangentFlags) frame.cost.slide = FrameCost::slideFor(options_.normalError, options_.tangentError);
   FrameTrials trials(frame);
   std::vector<CandidateReport> report;
   FrameCoding coded = chooseCoding(frameCandidates(frame, sequence_.keepCheaper), trials, &report);
@@ -111,7 +112,8 @@ SequenceFrameStats SequenceEncoder::add(SignOctree octree, const StreamHeader& h
     c.bytes = r.bytes;
     if (r.distortion)
       c.distortion = r.distortion->squared, c.largestOffset = r.distortion->largest,
-      c.beyondBound = r.distortion->beyond;
+      c.beyondBound = r.distortion->beyond, c.largestSlide = r.distortion->largestSlide,
+      c.beyondSlide = r.distortion->slid;
     c.cost = r.cost;
     c.refused = r.refused;
     out.candidates.push_back(c);
