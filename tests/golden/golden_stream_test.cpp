@@ -12,7 +12,8 @@
 // The streams were written by the 3.0 encoder (the seeds sphere16,
 // sphere24_bricks and moving_motion of tests/fuzz/make_corpus.sh) and the
 // 3.1 one (moving_tangents, without the fuzz seed's mode byte), and the 3.2
-// ones (flagged_tangents; moving_field, likewise), and are never rewritten.
+// ones (flagged_tangents; moving_field, likewise; field_and_flags, the two
+// together), and are never rewritten.
 // Their chunks are the bytes 2.5 wrote for the same input,
 // and the checksums those of 2.5's golden streams.
 #include <catch2/catch.hpp>
@@ -111,6 +112,15 @@ TEST_CASE("golden sequences decode to their saved meshes, frame by frame", "[gol
       {"data/golden/moving_field.isozs",
        "3.0 3.2 3.2 3.2",
        {{680, 678, 0x00f59432}, {666, 664, 0x13033218}, {660, 658, 0x2a62cc65}, {662, 660, 0xdb122873}}},
+      // Format 3.2, contexts bits 2 and 4 together: inter frames with tangent flags and the smooth motion field
+      // (tests/sequence/field_and_flags_test.cpp wrote it: ISOZ_WRITE_GOLDEN=FILE, tag [smooth][tanflag]).
+      {"data/golden/field_and_flags.isozs",
+       "3.0 3.2 3.2 3.2 3.2",
+       {{3702, 3700, 0xa29ed217},
+        {3696, 3694, 0x207e863d},
+        {3664, 3662, 0xe89a5961},
+        {3704, 3702, 0xde55aa77},
+        {3706, 3704, 0x2a0948be}}},
   };
   for (const Golden& g : sequences) {
     CAPTURE(g.file);
@@ -129,6 +139,13 @@ TEST_CASE("golden sequences decode to their saved meshes, frame by frame", "[gol
     }
     INFO("frame versions " << versions);
     CHECK(versions == g.version);
+  }
+  // The stream of both bits has both on every inter frame.
+  const std::vector<std::uint8_t> both = readFile("data/golden/field_and_flags.isozs");
+  SequenceDecoder dec(both.data(), both.size());
+  for (std::size_t k = 1; k < dec.frameCount(); ++k) {
+    const StreamHeader& h = dec.frame(k).decoded.header;
+    CHECK((h.tangentFlags && h.smoothMotion));
   }
   // With motion: every frame after the key frame is an inter frame with block motion.
   const std::vector<std::uint8_t> bytes = readFile("data/golden/moving_motion.isozs");
