@@ -354,9 +354,10 @@ void addEncodeCommand(CommandRegistry& registry) {
               "off the input surface (see --always-inter) sends every vertex's position along the surface instead");
   c->add_flag("--tangent-flags", a->tangentFlags,
               "--sequence, experimental: where the previous frame's position along the surface would put a few "
-              "vertices off the input surface, flag those vertices to send their own (format 3.2) instead of "
-              "sending every vertex's. Fewer bytes (0.80 on the liquid at --error 0.025), but a larger Hausdorff "
-              "distance: docs/notes/2026-12-24-tangent-opt-out.md");
+              "vertices off the input surface, or slide them along it farther than 4x the tangent error (at least "
+              "0.25 voxel; 0.5 at --error 0.05), flag those vertices to send their own (format 3.2) instead of "
+              "sending every vertex's; with the smooth motion field the flagged frame is weighed with a field too. "
+              "Off by default: it does not pay on the measured sequences (docs/notes/2026-12-24-flags-and-field.md)");
   c->add_flag("--no-smooth-motion", a->noSmoothMotion,
               "--sequence: do not weigh inter frames with a smooth motion field. By default each inter frame with "
               "reference tangents is also coded with a coarse displacement field (a vector every 32 voxels, 1/8 "

@@ -100,13 +100,13 @@ struct SequenceOptions {
   // codes its tangent bins (format 3.0 inter frames).
   bool referenceTangents = true;
   // With referenceTangents: where the reference's tangents would place a
-  // vertex beyond the frame cost's bound (frame_cost.h), that vertex codes
+  // vertex beyond the frame cost's bound across the surface, or slide it
+  // farther than the slide rule along it (frame_cost.h), that vertex codes
   // its own tangent bins, flagged (format 3.2, bit 4 of the contexts byte),
-  // instead of the whole frame sending tangent bins. A frame with no such
-  // vertex sends no flags. Off by default: on the liquid it keeps 0.80 of
-  // the bytes at --error 0.025 but doubles the Hausdorff distance (the
-  // unflagged vertices that slid along a curved sheet; the bound sees
-  // distance along the normal only): docs/notes/2026-12-24-tangent-opt-out.md.
+  // instead of the whole frame sending tangent bins; with smoothMotion the
+  // flagged frame is also weighed with a field ("inter-field-flags"). A
+  // frame with no such vertex sends no flags. Off by default:
+  // docs/notes/2026-12-24-flags-and-field.md.
   bool tangentFlags = false;
   // With referenceTangents and motion: also weigh each inter frame with a
   // smooth motion field (a displacement every 32 voxels, in 1/8 voxel

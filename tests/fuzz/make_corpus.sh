@@ -59,6 +59,8 @@ PY
 # spheres never misplace, so the seed is the golden stream that
 # tests/sequence/tangent_flags_test.cpp wrote (ISOZ_WRITE_GOLDEN=FILE).
 cp tests/data/golden/flagged_tangents.isozs "$tmp/"  # (run from the repository: cd above)
+# Bits 2 and 4 together (flags with the field): tests/sequence/field_and_flags_test.cpp's golden stream.
+cp tests/data/golden/field_and_flags.isozs "$tmp/"
 # Format 3.2 inter frames: a smooth motion field (the default since; every
 # inter frame of this one takes it, and its bytes are tests/data/golden/moving_field.isozs).
 "$isoz" encode --sequence "$tmp"/seq_?.vdb -o "$tmp/moving_field.isozs" -q --always-inter --error 0.05 >/dev/null
