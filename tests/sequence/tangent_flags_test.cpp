@@ -71,8 +71,9 @@ TEST_CASE(
     REQUIRE(bins);
     INFO("inter " << tangents->bytes << " B (" << tangents->beyondBound << " beyond), tangent bins " << bins->bytes
                   << " B");
-    // The flags' candidate is offered exactly where reference tangents misplace a vertex.
-    CHECK((flags != nullptr) == (tangents->beyondBound > 0));
+    // The flags' candidate is offered exactly where reference tangents misplace a vertex
+    // (across the surface, or along it beyond the slide rule).
+    CHECK((flags != nullptr) == (tangents->beyondBound > 0 || tangents->beyondSlide > 0));
     if (!flags) {
       CHECK(std::string(s.coding) == "inter");
       continue;
