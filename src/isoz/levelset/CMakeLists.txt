@@ -6,6 +6,7 @@ add_library(isoz_levelset STATIC
   split_triangles.cpp
   mesh_level_set.cpp
   vdb_transform.cpp
+  parallel_leaf_write.cpp
 )
 target_link_libraries(isoz_levelset PUBLIC isoz_core isoz_dc OpenVDB::openvdb TBB::tbb)
 target_compile_options(isoz_levelset PRIVATE ${ISOZ_WARNINGS})

@@ -8,6 +8,7 @@
 
 #include "isoz/levelset/band_grid.h"
 #include "isoz/levelset/level_set_output.h"
+#include "isoz/levelset/parallel_leaf_write.h"
 #include "isoz/levelset/vdb_transform.h"
 
 namespace isoz {
@@ -145,7 +146,8 @@ void writeLevelSetFile(const openvdb::FloatGrid::Ptr& grid, const std::string& p
       file.setCompression(openvdb::io::COMPRESS_BLOSC | openvdb::io::COMPRESS_ACTIVE_MASK);
     else
       file.setCompression(openvdb::io::COMPRESS_ZIP | openvdb::io::COMPRESS_ACTIVE_MASK);
-    file.write(openvdb::GridCPtrVec{grid});
+    // The same bytes as file.write({grid}), the leaves serialised in parallel.
+    file.write(openvdb::GridCPtrVec{std::make_shared<levelset::ParallelWriteGrid>(*grid)});
     file.close();
   } catch (const std::exception& e) { throw std::runtime_error("cannot write " + path + ": " + e.what()); }
 }
