@@ -21,7 +21,9 @@ namespace isoz::levelset {
 
 // Shares `grid`'s tree, metadata and transform (a shallow copy): give it to
 // io::File::write in place of the grid. Half-float grids (saveFloatAsHalf)
-// are written by OpenVDB's own serial path.
+// are written by OpenVDB's own serial path. The leaves must be in memory
+// (a grid built in memory, as the level-set output's, or read without
+// delayed loading): a delay-loaded leaf loads its values as it is written.
 class ParallelWriteGrid final : public openvdb::FloatGrid {
  public:
   explicit ParallelWriteGrid(openvdb::FloatGrid& grid) : openvdb::FloatGrid(grid, openvdb::ShallowCopy()) {}
