@@ -75,6 +75,14 @@ if(ISOZ_BUILD_TESTS)
     if(isoz_numpy EQUAL 0)
       add_test(NAME bdrate_self_test COMMAND ${ISOZ_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/bdrate.py)
     endif()
+    # Each mode's --help shows its own default number of frames.
+    foreach(mode_frames liquid:240 sphere:60)
+      string(REPLACE ":" ";" mode_frames ${mode_frames})
+      list(GET mode_frames 0 mode)
+      list(GET mode_frames 1 frames)
+      add_test(NAME make_sequence_${mode}_help COMMAND isoz_make_sequence ${mode} --help)
+      set_tests_properties(make_sequence_${mode}_help PROPERTIES PASS_REGULAR_EXPRESSION "--frames INT:INT in \\[1 - 100000\\]=${frames}[^0-9]")
+    endforeach()
     # isoz_make_sequence's motion.tsv against a sphere's motion in closed form (no numpy needed).
     add_test(NAME make_sequence_motion COMMAND ${ISOZ_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/motion_check.py
                                                $<TARGET_FILE:isoz_make_sequence> ${CMAKE_CURRENT_BINARY_DIR})

@@ -36,6 +36,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <map>
 #include <memory>
 #include <optional>
 #include <random>
@@ -82,7 +83,7 @@ struct UsageError : std::runtime_error {
 
 struct Common {
   int resolution = 256;
-  int frames = 60;
+  int frames = 0;  // each mode's own default: main()
   std::string outDir;
   int threads = 0;
   bool quiet = false;
@@ -712,14 +713,16 @@ int main(int argc, char** argv) {
       "running up the walls and back over the top, a new drop from a tap every --drop-every frames;\n"
       "LevelSetAdvection (WENO5, TVD-RK2) in a divergence-free velocity tangential at the walls (a pulsing\n"
       "gravity-like drift that stops at the pool plus curl noise). Each frame the surface is offset along\n"
-      "its normal to keep the liquid's volume (advection loses it). one time unit a frame. Default 240 frames.");
+      "its normal to keep the liquid's volume (advection loses it). One time unit a frame.");
 
+  // Each mode's own number of frames, so that its --help shows its own default.
+  std::map<const CLI::App*, int> frames = {{enright, 60}, {rigid, 60}, {morph, 60}, {sphere, 60}, {liquid, 240}};
   for (auto* s : {enright, rigid, morph, sphere, liquid}) {
     s->add_option("-o,--output", c.outDir, "Output directory (created if missing)")->required();
     s->add_option("--resolution", c.resolution, "Voxels across the unit cube, N (voxel size 1/N)")
         ->check(CLI::Range(16, 4096))
         ->capture_default_str();
-    s->add_option("--frames", c.frames, "Number of frames F")->check(CLI::Range(1, 100000))->capture_default_str();
+    s->add_option("--frames", frames.at(s), "Number of frames F")->check(CLI::Range(1, 100000))->capture_default_str();
     s->add_option("--threads", c.threads, "Worker threads (0: all cores)")->check(CLI::Range(0, 1024));
     s->add_flag("--quiet", c.quiet, "No per-frame lines, only the summary");
   }
@@ -774,7 +777,8 @@ int main(int argc, char** argv) {
         std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism, std::size_t(c.threads));
   try {
     openvdb::initialize();
-    if (liquid->parsed() && liquid->count("--frames") == 0) c.frames = 240;
+    for (const auto& [mode, f] : frames)
+      if (mode->parsed()) c.frames = f;
     liquidOptions.keepVolume = !liquidFreeVolume;
     if (enright->parsed())
       runEnright(c, framesPerPeriod > 0 ? framesPerPeriod : c.frames);
