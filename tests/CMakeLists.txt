@@ -23,7 +23,12 @@ function(isoz_add_tests name library)
   target_link_libraries(${name} PRIVATE ${library} Catch2::Catch2WithMain)
   target_include_directories(${name} PRIVATE ${CMAKE_SOURCE_DIR}/tests)
   target_compile_definitions(${name} PRIVATE ISOZ_SHARED_DATA="${ISOZ_SHARED_DATA}")
-  catch_discover_tests(${name} TEST_PREFIX "${name}: ")
+  # Each test case runs as a ctest test of its own. --warn NoAssertions fails
+  # one that checked nothing; the regular expression one whose name matched
+  # no test case (a name cut by the discovery; Catch 2 takes one --warn).
+  # .ci/check_ctest_names.py checks that every name reaches ctest whole.
+  catch_discover_tests(${name} TEST_PREFIX "${name}: " EXTRA_ARGS --warn NoAssertions
+                       PROPERTIES FAIL_REGULAR_EXPRESSION "No test cases matched")
 endfunction()
 
 foreach(module core dc sequence input levelset openmesh metrics cli progressive accuracy python package fuzz golden decoder_only web layers)

@@ -155,7 +155,7 @@ TEST_CASE("bad input gives one clear error line and a non-zero exit", "[cli]") {
   std::remove(good.c_str());
 }
 
-TEST_CASE("encode --error: a finer error gives more bytes and less distortion; bad values are refused", "[cli]") {
+TEST_CASE("encode --error: a finer error gives more bytes and less distortion, bad values are refused", "[cli]") {
   // The distortion is measured against an independent reference: the mesh
   // the level set was made from (vdb/eight_ls_128.vdb is meshes/eight.off
   // scan-converted, data/MANIFEST.md), not against isoz's own finer decode.
@@ -506,7 +506,7 @@ TEST_CASE("decode runs without OpenVDB, and the commands that need it load the t
 #endif
 }
 
-TEST_CASE("info names the format version and the contexts; a 2.x stream is refused with one error", "[cli]") {
+TEST_CASE("info names the format version and the contexts, a 2.x stream is refused with one error", "[cli]") {
   const std::string file = tmp("mixed.isoz");
   REQUIRE(run("encode " + data("volumes/head_mr_vtk_48x62x42_uint8.raw.gz") + " --iso 60 -q -o " + file).status == 0);
   Run info = run("info " + file + " --json");

@@ -111,7 +111,7 @@ TEST_CASE("a bad mesh file is one error line, for STL too", "[cli][input][format
   CHECK(r.out.find("positive area") != std::string::npos);
 }
 
-TEST_CASE("encode takes a simulation cache's level set and says so; --list-grids lists the grids",
+TEST_CASE("encode takes a simulation cache's level set and says so, --list-grids lists the grids",
           "[cli][input][vdb][grids]") {
   const std::string dir = scratch("vdb");
   const std::string cache = cacheVdb(dir);

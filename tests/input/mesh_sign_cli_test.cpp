@@ -8,7 +8,7 @@
 
 using namespace isoz::test;
 
-TEST_CASE("isoz encode: a sheet is encoded as a shell and said so; --sign and --shell are checked",
+TEST_CASE("isoz encode: a sheet is encoded as a shell and said so, --sign and --shell are checked",
           "[cli][mesh][winding]") {
   ScratchDir dir;
   writeText(dir.file("face.off"), singleFace().off());

@@ -96,7 +96,7 @@ TEST_CASE("a simulation cache encodes its level set, and says which grids it ski
   CHECK(own.notes == in.notes);
 }
 
-TEST_CASE("with no level set the first float grid is taken; a fog volume defaults to iso 0.5, inside above",
+TEST_CASE("with no level set the first float grid is taken, a fog volume defaults to iso 0.5, inside above",
           "[input][vdb][grids]") {
   ScratchDir dir;
   openvdb::initialize();

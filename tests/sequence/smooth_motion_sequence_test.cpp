@@ -139,7 +139,7 @@ TEST_CASE(
   CHECK(withBytes < withoutBytes);
 }
 
-TEST_CASE("smooth motion: contexts bit 2 only with bit 5 and minor 2; a 3.1 reader refuses it; the record's parts",
+TEST_CASE("smooth motion: contexts bit 2 only with bit 5 and minor 2, a 3.1 reader refuses it, the record's parts",
           "[sequence][smooth]") {
   const Coded with = encodeDrifting(3, 30, true);
   const ParsedSequence parsed = parseSequence(with.bytes.data(), with.bytes.size());
