@@ -11,6 +11,7 @@
 #include "input_test_support.h"
 #include "isoz/input/vdb_sandbox.h"
 #include "isoz/mesh_io.h"
+#include "support/run_cli.h"
 
 using namespace isoz;
 using namespace isoz::test;
@@ -449,18 +450,20 @@ TEST_CASE("a .vdb read in a child process gives the same grid, or the same error
 
   // A limit a real file breaks names itself and how to raise it, where the
   // memory limit is set; under AddressSanitizer it is not, and the file reads.
-  // (The limit is on address space beyond what the process has: run alone,
-  // as ctest runs each test case, this process has not yet freed heap the
-  // child could reuse for the grid.)
-  InputOptions tight;
-  tight.vdbLimits = VdbReadLimits{};
-  tight.vdbLimits->memoryBytes = 1;  // one byte more than the process has
+  // The limit is on address space beyond what the reading process has, and
+  // the child may reuse the heap that process has freed: this test
+  // program, after the other [errors] test cases in one process, has freed
+  // enough for this file's grid, and the read broke no limit. So the read is
+  // the CLI's, a fresh process whatever ran before.
+  const Run tight = runIsoz("encode " + path + " --vdb-memory 0.000001 -o " + dir.file("tight.isoz"));  // 1 byte
+  CAPTURE(tight.out);
   CHECK(input::limitsMemory() == !kAddressSanitizer);
-  if (input::limitsMemory())
-    CHECK_THROWS_WITH(loadInput(path, tight),
-                      Contains("OpenVDB needs more than 1 MiB to read") && Contains("--vdb-memory"));
-  else
-    CHECK(loadInput(path, tight).grid->activeVoxelCount() == trusted.grid->activeVoxelCount());
+  if (input::limitsMemory()) {
+    CHECK(tight.status == 1);
+    CHECK_THAT(tight.out, Contains("isoz: error: OpenVDB needs more than 1 MiB to read") && Contains("--vdb-memory"));
+  } else {
+    CHECK(tight.status == 0);
+  }
 }
 
 // The limits themselves, on reads that break them for sure (OpenVDB's own

@@ -10,6 +10,9 @@ isoz_add_tests(isoz_input_tests isoz_levelset
 )
 target_compile_definitions(isoz_input_tests PRIVATE ISOZ_SOURCE_DIR="${PROJECT_SOURCE_DIR}")  # tests/fuzz/regressions
 target_link_libraries(isoz_input_tests PRIVATE isoz_input)  # and isoz_levelset for the band tests
+# bad_input_test: a read held to a memory limit runs in the CLI, a fresh process.
+target_compile_definitions(isoz_input_tests PRIVATE ISOZ_BINARY="$<TARGET_FILE:isoz_cli>")
+add_dependencies(isoz_input_tests isoz_cli)
 # Issue 30, reading inputs as users have them: every mesh format and line
 # ending, bad mesh files, and the grid a multi-grid .vdb gives.
 target_sources(isoz_input_tests PRIVATE
