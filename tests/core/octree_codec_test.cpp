@@ -151,3 +151,23 @@ TEST_CASE("the octree builder: any order of surface cells gives one octree, and 
   extra.push_back(packKey(1, 1, 1));  // next to the boundary: all its corners outside
   CHECK_THROWS_WITH(buildSignOctree(d, extra, src), Catch::Contains("disagree"));
 }
+
+TEST_CASE("SignOctree::complete: every point's sign is known, not merely no cell Pending", "[codec]") {
+  const SignOctree whole = implicitOctree(4, sphere(8.2, 7.9, 8.1, 5.3));
+  REQUIRE(whole.complete());
+  CHECK_FALSE(SignOctree().complete());
+  CHECK_FALSE(SignOctree(whole.domain()).complete());  // no root
+  // Each level's cells kept up to level l, none beyond: the refined cells of
+  // level l have no children (what a --bbox decode leaves of a brick).
+  for (int l = 0; l < whole.depth(); ++l) {
+    CAPTURE(l);
+    SignOctree coarse(whole.domain());
+    for (int k = 0; k <= l; ++k)
+      for (const OctreeCell& c : whole.level(k).cells()) coarse.level(k).add(c);
+    CHECK_FALSE(coarse.complete());
+  }
+  // One cell not decided.
+  SignOctree pending = whole;
+  pending.level(whole.depth())[0].state = CellState::Pending;
+  CHECK_FALSE(pending.complete());
+}

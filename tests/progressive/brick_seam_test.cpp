@@ -91,6 +91,8 @@ TEST_CASE("prefixes cut inside brick substreams are watertight", "[bricks]") {
     opt.maxBytes = cut;
     const DecodedSurface s = decodeSurface(bytes.data(), bytes.size(), opt);
     requireClosedManifold(s);
+    // An octree that calls itself complete is the source's, whole.
+    if (s.decoded.octree.complete()) CHECK(s.decoded.octree == octree);
     // Every sign the prefix claims agrees with the source octree.
     for (const auto& p : signSamplePoints(octree, 300, std::uint32_t(cut))) {
       const int sign = s.decoded.octree.pointSign(p[0], p[1], p[2]);
@@ -123,6 +125,10 @@ TEST_CASE("a region decode equals the full decode inside the bricks it meets", "
   CHECK(part.decoded.bricksDecoded == expected);
   CHECK(part.decoded.bricksDecoded < part.decoded.stats.bricks);
   CHECK_FALSE(part.decoded.complete);
+  // The bricks left out are coarse: the region's octree does not give every
+  // point's sign (isoz decode --bbox -o x.vdb signs its band by the mesh).
+  CHECK(full.decoded.octree.complete());
+  CHECK_FALSE(part.decoded.octree.complete());
   // Unit-cell vertices (one per sheet) of the decoded bricks sit exactly where
   // the full decode puts them.
   std::map<std::tuple<Key, int>, Vec3> fullVertex;

@@ -53,10 +53,20 @@ std::size_t SignOctree::cellCount() const {
 }
 
 bool SignOctree::complete() const {
-  for (const OctreeLevel& l : levels_)
-    for (const OctreeCell& c : l.cells())
+  if (levels_.empty() || levels_[0].size() != 1) return false;
+  for (std::size_t l = 0; l < levels_.size(); ++l) {
+    std::size_t refined = 0;
+    for (const OctreeCell& c : levels_[l].cells()) {
       if (c.state == CellState::Pending) return false;
-  return !levels_.empty();
+      refined += c.state == CellState::Refined;
+    }
+    // A refined cell without its children (a brick a --bbox decode left
+    // out, a level a prefix did not reach) is a coarse cell whose inner
+    // points have no sign: no Pending cell says so.
+    const std::size_t children = l + 1 < levels_.size() ? levels_[l + 1].size() : 0;
+    if (8 * refined != children) return false;
+  }
+  return true;
 }
 
 }  // namespace isoz

@@ -121,7 +121,11 @@ class SignOctree {
   std::size_t surfaceCellCount() const;
   // Total number of cells over all levels.
   std::size_t cellCount() const;
-  // True when no cell is Pending (a full decode).
+  // True when the octree gives every lattice point's sign: a root, no cell
+  // Pending, and every Refined cell's 8 children in the next level (a whole
+  // decode, or a prefix past the octree's levels). False for a --bbox
+  // region's decode: the bricks it leaves out are refined cells without
+  // children, coarse mixed cells.
   bool complete() const;
 
   bool operator==(const SignOctree& o) const { return domain_ == o.domain_ && levels_ == o.levels_; }
