@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "support/run_cli.h"
+#include "support/shared_data.h"
 
 namespace {
 
@@ -17,11 +18,10 @@ namespace fs = std::filesystem;
 using isoz::test::Run;
 Run run(const std::string& args) { return isoz::test::runIsoz(args); }
 
-std::string data(const std::string& rel) { return std::string(ISOZ_SHARED_DATA) + "/" + rel; }
+std::string data(const std::string& rel) { return isoz::test::sharedDataPath(rel); }
 
 std::string freshDir(const std::string& name) {
-  const char* t = std::getenv("TMPDIR");
-  const fs::path d = fs::path(t ? t : "/tmp") / ("isoz_batch_test_" + name);
+  const fs::path d = isoz::test::scratchPath("isoz_batch_test_" + name);
   fs::remove_all(d);
   fs::create_directories(d);
   return d.string();

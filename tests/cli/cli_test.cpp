@@ -21,18 +21,15 @@
 #include "isoz/core/format/stream_format.h"
 #include "support/analytic_sphere.h"
 #include "support/run_cli.h"
+#include "support/shared_data.h"
 
 namespace {
 
 using isoz::test::Run;
 Run run(const std::string& args) { return isoz::test::runIsoz(args); }
 
-std::string data(const std::string& rel) { return std::string(ISOZ_SHARED_DATA) + "/" + rel; }
-
-std::string tmp(const std::string& name) {
-  const char* dir = std::getenv("TMPDIR");
-  return std::string(dir ? dir : "/tmp") + "/isoz_cli_test_" + name;
-}
+std::string data(const std::string& rel) { return isoz::test::sharedDataPath(rel); }
+std::string tmp(const std::string& name) { return isoz::test::scratchPath("isoz_cli_test_" + name); }
 
 // What `isoz decode` says of its mesh: the whole status line, as it prints it
 // ("check  watertight, manifold, ..." or "NOT watertight, non-manifold, ...";

@@ -19,17 +19,16 @@
 
 #include "support/analytic_sphere.h"
 #include "support/run_cli.h"
+#include "support/shared_data.h"
 
 namespace {
 
 using isoz::test::Run;
 Run run(const std::string& args) { return isoz::test::runIsoz(args); }
 
-std::string data(const std::string& rel) { return std::string(ISOZ_SHARED_DATA) + "/" + rel; }
-
+std::string data(const std::string& rel) { return isoz::test::sharedDataPath(rel); }
 std::string tmp(const std::string& name) {
-  const char* dir = std::getenv("TMPDIR");
-  return std::string(dir ? dir : "/tmp") + "/isoz_progressive_test_" + std::to_string(::getpid()) + "_" + name;
+  return isoz::test::scratchPath("isoz_progressive_test_" + std::to_string(::getpid()) + "_" + name);
 }
 
 std::string slurp(const std::string& path) {

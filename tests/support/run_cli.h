@@ -6,6 +6,7 @@
 #include <array>
 #include <catch2/catch.hpp>
 #include <cstdio>
+#include <cstdlib>
 #include <string>
 
 namespace isoz::test {
@@ -30,5 +31,11 @@ inline Run runShell(const std::string& command) {
 }
 
 inline Run runIsoz(const std::string& args) { return runShell(std::string(ISOZ_BINARY) + " " + args); }
+
+// A scratch path for the CLI's files: $TMPDIR (or /tmp)/name.
+inline std::string scratchPath(const std::string& name) {
+  const char* dir = std::getenv("TMPDIR");
+  return std::string(dir ? dir : "/tmp") + "/" + name;
+}
 
 }  // namespace isoz::test

@@ -8,9 +8,15 @@
 
 namespace isoz::test {
 
+// ISOZ_SHARED_DATA/relative, not checked: for the CLI tests, which hand the
+// path to isoz (a missing file is then the CLI's error, which they see).
+inline std::string sharedDataPath(const std::string& relative) {
+  return std::string(ISOZ_SHARED_DATA) + "/" + relative;
+}
+
 // ISOZ_SHARED_DATA/relative; fails the test case when the file is not there.
 inline std::string sharedData(const std::string& relative) {
-  const std::string path = std::string(ISOZ_SHARED_DATA) + "/" + relative;
+  const std::string path = sharedDataPath(relative);
   if (!std::filesystem::exists(path))
     FAIL("shared data file " << path << " is missing (configure with -DISOZ_SHARED_DATA=/path/to/shared/data)");
   return path;
