@@ -27,6 +27,14 @@ bool keepsEnough(const TriangleSoup& soup, const openvdb::FloatGrid& grid, const
   return meshCoverage(soup, grid, inside, 2.0, 20000).fraction >= 0.5;
 }
 
+// Whether any value of the level set, voxel or tile, active or not, is
+// inside (negative); stops at the first.
+bool hasInside(const openvdb::FloatGrid& grid) {
+  for (auto v = grid.tree().cbeginValueAll(); v; ++v)
+    if (*v < 0.0f) return true;
+  return false;
+}
+
 }  // namespace
 
 SignedMesh signMesh(const TriangleSoup& soup, const InputOptions& options) {
@@ -47,6 +55,14 @@ SignedMesh signMesh(const TriangleSoup& soup, const InputOptions& options) {
 
   if (mode == MeshSign::Closed) {
     out.grid = soupToLevelSet(soup, options.resolution);
+    // An open mesh forced through the flood fill may enclose nothing. An
+    // empty surface is data for a grid (a simulation's empty frame), but here
+    // it is the wrong sign mode for this mesh: say so, rather than write an
+    // empty stream.
+    if (!out.meshClass.closed() && !hasInside(*out.grid))
+      throw InputError(cls +
+                       "OpenVDB's flood fill finds no inside (--sign closed: right only for closed meshes); "
+                       "--sign winding or --sign shell encodes an open mesh");
     out.used = MeshSign::Closed;
     out.note = cls + "signed by OpenVDB's flood fill" +
                (out.meshClass.closed() ? "" : " (--sign closed: right only for closed meshes)");
