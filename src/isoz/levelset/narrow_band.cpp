@@ -390,194 +390,94 @@ class BandBuilder {
     const Writer out{dist_.data(), &neighbours_[b * 27], bc[0], bc[1], bc[2], sides_ ? behind_.data() : nullptr};
     for (std::size_t i = bucketStart_[b]; i < bucketStart_[b + 1]; ++i) {
       const std::uint32_t t = std::uint32_t(i);
-      EdgeFaces edge[3];
-      double tilt[3];
-      V3 up[3] = {{0, 0, 0}, {0, 0, 0}, {0, 0, 0}};
-      for (int k = 0; k < 3; ++k) {
-        edgeFaces(t, k, edge[k]);
-        tilt[k] = flatEdgeTilt(edge[k], up[k]);
-      }
-      scanFace(t, tilt, up, out);
-      for (int k = 0; k < 3; ++k)
-        if (edge[k].owned && !(tilt[k] > 0)) scanEdge(edge[k], out);
+      scanFace(t, out);
+      for (int k = 0; k < 3; ++k) scanEdge(t, k, out);
       for (int k = 0; k < 3; ++k) scanVertex(t, k, out);
     }
   }
 
-  // An edge's triangles, as the lowest of them (its owner) finds them in
-  // its lower vertex's ring, and its wedge's half-spaces.
-  struct EdgeFaces {
-    static constexpr int kMaxFaces = 8;
-    bool owned = false;  // t is the lowest of the edge's triangles (and the edge is not a point)
-    V3 A, B, u;          // the edge, its unit direction
-    double len;
-    HalfSpace h[2 + kMaxFaces];
-    int n = 0;  // half-spaces
-    int faces = 0;
-    bool many = false, degenerate = false;  // more than kMaxFaces triangles; a triangle without a normal
-    V3 across[kMaxFaces];                   // each triangle's direction away from it, across the edge
-    V3 normal[kMaxFaces];                   // each triangle's unit normal
-    V3 pseudoNormal{0, 0, 0};               // the sum of the edge's triangles' normals (NarrowBand::behind)
-  };
-
-  // Edge k of triangle t (its vertices k and k + 1): its triangles, when t
-  // is the lowest of them (else e.owned stays false).
-  void edgeFaces(std::uint32_t t, int k, EdgeFaces& e) const {
-    const std::uint32_t va = triVerts_[t][std::size_t(k)], vb = triVerts_[t][std::size_t((k + 1) % 3)];
-    if (va == vb) return;
-    const V3 A = vertex(va), B = vertex(vb);
-    const V3 d = B - A;
-    const double len = std::sqrt(dot(d, d));
-    if (!(len > 1e-9)) return;  // a point: the vertices' regions cover it
-    const V3 u = d * (1.0 / len);
-    e.A = A, e.B = B, e.u = u, e.len = len;
-    e.h[e.n++] = halfSpace(u * -1.0, 0.0), e.h[e.n++] = halfSpace(u, len);
-    for (std::uint32_t r = ringStart_[va]; r < ringStart_[va + 1]; ++r) {
-      const std::uint32_t f = ring_[r];
-      const std::array<std::uint32_t, 3>& fv = triVerts_[f];
-      if (fv[0] != vb && fv[1] != vb && fv[2] != vb) continue;
-      if (f < t) return;  // a lower triangle scans this edge
-      e.pseudoNormal = add(e.pseudoNormal, V3{tri_[f].n[0], tri_[f].n[1], tri_[f].n[2]});
-      // The direction into f across the edge is n_f x e, with e the edge's
-      // direction in f's winding (va -> vb or vb -> va), for any triangle:
-      // no third vertex and no normalisation (n_f and u are unit and
-      // perpendicular).
-      const std::array<float, 3>& nf = tri_[f].n;
-      const V3 N{nf[0], nf[1], nf[2]};
-      if (dot(N, N) == 0) {
-        e.degenerate = true;
-        continue;  // no constraint (a larger region)
-      }
-      if (e.faces == EdgeFaces::kMaxFaces) {
-        e.many = true;
-        continue;
-      }
-      const bool forward = (fv[0] == va && fv[1] == vb) || (fv[1] == va && fv[2] == vb) || (fv[2] == va && fv[0] == vb);
-      const V3 into = cross(N, forward ? u : u * -1.0);
-      e.normal[e.faces] = N;
-      e.across[e.faces++] = into * -1.0;
-      e.h[e.n++] = halfSpace(into, 0.0);  // not into f: m . (p - A) >= 0 with m = -into
-    }
-    e.owned = true;
-  }
-
-  // The two rays of a two-triangle edge's wedge (each triangle's normal, on
-  // the side where the surface bends away from the other), r1 from the
-  // owner (the edge's first triangle), r2 from the other.
-  static void wedgeRays(const EdgeFaces& e, V3& r1, V3& r2) {
-    r1 = e.normal[0], r2 = e.normal[1];
-    if (dot(r1, e.across[1]) < 0) r1 = r1 * -1.0;
-    if (dot(r2, e.across[0]) < 0) r2 = r2 * -1.0;
-  }
-
-  // Fewer regions: a flat edge's wedge inside its owner's prism. For an
-  // edge of exactly two triangles whose wedge is narrower than kFlatEdge,
-  // the owner's wall at the edge is tilted outward instead of scanning the
-  // wedge. In the plane across the edge, with a along r1 (the owner's
-  // normal on the side the surface bends away from) and b along m (away
-  // from the owner across the edge), the wedge within w of the edge is
-  // the sector of radius w from r1 to r2 = cos phi r1 + sin phi m, and
-  // b <= (a + w) tan(phi / 2) holds on all of it (the line from (-w, 0)
-  // through the sector's far corner) and on all of the prism (b <= 0,
-  // |a| <= w). The prism computes the exact distance to the whole
-  // triangle, whose nearest point is then on the edge, so the region stays
-  // exact: a larger region only adds true distances. Returns the wall's
-  // tilt tan(phi / 2), 0 when the edge keeps its own wedge, and sets `up`
-  // to r1. Not with sides: a prism's point takes its side from the
-  // triangle's normal, which is the feature's only for the triangle's
-  // inside and its flat edges, not for a vertex it ties with.
-  double flatEdgeTilt(const EdgeFaces& e, V3& up) const {
-    if (sides_ || !e.owned || e.faces != 2 || e.many || e.degenerate) return 0;
-    // The wedge's angle is pi less the angle between the two directions
-    // across (a fold, both triangles on one side, has a wedge of pi).
-    const double cosAngle = -dot(e.across[0], e.across[1]);
-    if (!(cosAngle >= kFlatEdgeCos)) return 0;
-    V3 r2;
-    wedgeRays(e, up, r2);
-    return std::sqrt(std::max(0.0, 1 - cosAngle * cosAngle)) / (1 + cosAngle);  // tan(phi / 2)
-  }
-  static constexpr double kFlatEdgeCos = 0.9848077530122080;  // cos 10 degrees
-
-  // Triangle t's prism, each wall k (the edge from vertex k to k + 1)
-  // tilted out by tilt[k] towards up[k] (flatEdgeTilt). Past a tilted wall
-  // the region reaches at most 2 w tilt[k] (at a = w); the other walls are
-  // pushed out where an obtuse corner needs it to hold that band, and a
-  // sharp corner is cut, so that the region stays near the triangle.
-  void scanFace(std::uint32_t t, const double tilt[3], const V3 up[3], const Writer& out) const {
+  void scanFace(std::uint32_t t, const Writer& out) const {
     const Triangle& T = tri_[t];
     const V3 A = T.A(), B = T.B(), C = T.C(), N{T.n[0], T.n[1], T.n[2]};
     if (dot(N, N) == 0) return;  // degenerate: its edges and vertices cover it
     const double w = halfWidth_;
-    HalfSpace h[8];
+    HalfSpace h[5];
     const V3 v[3] = {A, B, C};
-    V3 m[3];
-    double reach[3];  // how far past wall k its band goes (0: none)
     for (int k = 0; k < 3; ++k) {
       const V3 from = v[k], e = v[(k + 1) % 3] - from;
-      m[k] = unit(cross(e, N));  // in the plane, across the edge
-      if (dot(m[k], v[(k + 2) % 3] - from) > 0) m[k] = m[k] * -1.0;
-      reach[k] = 2 * w * tilt[k];
+      V3 m = unit(cross(e, N));  // in the plane, across the edge
+      if (dot(m, v[(k + 2) % 3] - from) > 0) m = m * -1.0;
+      h[k] = halfSpace(m, dot(m, from - A));  // not beyond this edge
     }
-    int n = 0;
-    double grow = 0;
-    for (int k = 0; k < 3; ++k) {
-      double push = 0;  // the other walls' bands, where they cross this wall
-      for (int j = 0; j < 3; ++j)
-        if (j != k) push = std::max(push, reach[j] * dot(m[k], m[j]));
-      // m . x <= (a + w) tilt + push, with x = p - v[k] and a = up . x, scaled to a unit normal
-      const double s = 1 / std::sqrt(1 + tilt[k] * tilt[k]);
-      const V3 g = (m[k] - up[k] * tilt[k]) * s;
-      h[n++] = halfSpace(g, dot(g, v[k] - A) + (w * tilt[k] + push) * s);
-      grow = std::max(grow, reach[k] + push);
-    }
-    h[n++] = halfSpace(N, w), h[n++] = halfSpace(N * -1.0, w);
-    // At a sharp corner the pushed walls would meet far out: cut the corner
-    // with the outward bisector's plane, through the farthest of the bands'
-    // outer corners (a small triangle's far edge's band can be the one).
-    for (int k = 0; k < 3; ++k) {
-      const int j = (k + 2) % 3;  // the walls at vertex k: k and the previous one
-      // (Walls less than 120 degrees apart, a corner wider than 60, meet
-      // within twice their push: the box is enough there.)
-      if (!(reach[k] > 0 || reach[j] > 0) || dot(m[k], m[j]) > -0.5) continue;
-      const V3 c = unit(add(m[k], m[j]));
-      double most = 0;  // the triangle itself
-      for (int i = 0; i < 3; ++i)
-        if (reach[i] > 0)
-          for (int end = 0; end < 2; ++end)
-            most = std::max(most, dot(c, add(v[(i + end) % 3], m[i] * reach[i]) - v[k]));
-      h[n++] = halfSpace(c, dot(c, v[k] - A) + most);
-    }
-    // The slab along the normal and the push in the plane.
-    const auto extent = [&](double n) { return w * std::fabs(n) + grow * std::sqrt(std::max(0.0, 1 - n * n)); };
-    const V3 box{extent(N.x), extent(N.y), extent(N.z)};
+    h[3] = halfSpace(N, w), h[4] = halfSpace(N * -1.0, w);
+    const V3 reach{w * std::fabs(N.x), w * std::fabs(N.y), w * std::fabs(N.z)};
     std::int64_t lo[3], hi[3];
-    latticeBox(T.lo() - box, add(T.hi(), box), 0.0, lo, hi);
+    latticeBox(T.lo() - reach, add(T.hi(), reach), 0.0, lo, hi);
     const double origin[3] = {A.x, A.y, A.z};
     const float wf = halfWidth_;
-    scanRegion(origin, h, n, lo, hi, [&](std::int64_t x, std::int64_t y, std::int64_t z) {
+    scanRegion(origin, h, 5, lo, hi, [&](std::int64_t x, std::int64_t y, std::int64_t z) {
       const V3 p{double(x), double(y), double(z)};
       const float d = float(std::sqrt(distanceSquared(p, A, B, C)));
       if (d < wf) out.keep(x, y, z, d, out.behind && dot(N, p - A) < 0);
     });
   }
 
-  // An owned edge's wedge (beyond every triangle at the edge, between their normals).
-  void scanEdge(const EdgeFaces& e, const Writer& out) const {
-    const V3 A = e.A, B = e.B, u = e.u;
-    const double len = e.len;
+  // Edge k of triangle t (its vertices k and k + 1), when t is the lowest
+  // of the edge's triangles.
+  void scanEdge(std::uint32_t t, int k, const Writer& out) const {
+    const std::uint32_t va = triVerts_[t][std::size_t(k)], vb = triVerts_[t][std::size_t((k + 1) % 3)];
+    if (va == vb) return;
+    const V3 A = vertex(va), B = vertex(vb);
+    const V3 e = B - A;
+    const double len = std::sqrt(dot(e, e));
+    if (!(len > 1e-9)) return;  // a point: the vertices' regions cover it
+    const V3 u = e * (1.0 / len);
+    constexpr int kMaxFaces = 8;
+    HalfSpace h[2 + kMaxFaces];
+    int n = 0;
+    h[n++] = halfSpace(u * -1.0, 0.0), h[n++] = halfSpace(u, len);
+    V3 across[kMaxFaces];  // each triangle's direction away from it, across the edge
+    int faces = 0;
+    bool many = false;
+    V3 pseudoNormal{0, 0, 0};  // the sum of the edge's triangles' normals (NarrowBand::behind)
+    V3 normal[kMaxFaces];      // each triangle's unit normal
+    for (std::uint32_t r = ringStart_[va]; r < ringStart_[va + 1]; ++r) {
+      const std::uint32_t f = ring_[r];
+      const std::array<std::uint32_t, 3>& fv = triVerts_[f];
+      if (fv[0] != vb && fv[1] != vb && fv[2] != vb) continue;
+      if (f < t) return;  // a lower triangle scans this edge
+      pseudoNormal = add(pseudoNormal, V3{tri_[f].n[0], tri_[f].n[1], tri_[f].n[2]});
+      // The direction into f across the edge is n_f x e, with e the edge's
+      // direction in f's winding (va -> vb or vb -> va), for any triangle:
+      // no third vertex and no normalisation (n_f and u are unit and
+      // perpendicular).
+      const std::array<float, 3>& nf = tri_[f].n;
+      const V3 N{nf[0], nf[1], nf[2]};
+      if (dot(N, N) == 0) continue;  // degenerate: no constraint (a larger region)
+      if (faces == kMaxFaces) {
+        many = true;
+        continue;
+      }
+      const bool forward = (fv[0] == va && fv[1] == vb) || (fv[1] == va && fv[2] == vb) || (fv[2] == va && fv[0] == vb);
+      const V3 into = cross(N, forward ? u : u * -1.0);
+      normal[faces] = N;
+      across[faces++] = into * -1.0;
+      h[n++] = halfSpace(into, 0.0);  // not into f: m . (p - A) >= 0 with m = -into
+    }
     const double w = halfWidth_;
     std::int64_t lo[3], hi[3], clipLo[3], clipHi[3];
     const V3 lA{std::min(A.x, B.x), std::min(A.y, B.y), std::min(A.z, B.z)};
     const V3 hA{std::max(A.x, B.x), std::max(A.y, B.y), std::max(A.z, B.z)};
     latticeBox(lA, hA, w, clipLo, clipHi);  // the cylinder's box
     std::copy(clipLo, clipLo + 3, lo), std::copy(clipHi, clipHi + 3, hi);
-    if (e.faces == 2 && !e.many) {
+    if (faces == 2 && !many) {
       // Two triangles: the wedge between their normals, r1 and r2, on the
       // side where the surface bends away; within halfWidth it lies in the
       // kite of A, w r1, w r2 and the tangents' meeting point on the bisector.
       // (u x across = +-normal: the normals are the wedge's rays.)
-      V3 r1, r2;
-      wedgeRays(e, r1, r2);
+      V3 r1 = normal[0], r2 = normal[1];
+      if (dot(r1, across[1]) < 0) r1 = r1 * -1.0;
+      if (dot(r2, across[0]) < 0) r2 = r2 * -1.0;
       const double cosAngle = dot(r1, r2);
       if (cosAngle > 0) {  // narrower than a right angle (else the cylinder's box)
         const V3 bis = unit(add(r1, r2));
@@ -596,8 +496,7 @@ class BandBuilder {
     }
     const double origin[3] = {A.x, A.y, A.z};
     const float wf = halfWidth_;
-    const V3 pseudoNormal = e.pseudoNormal;
-    scanRegion(origin, e.h, e.n, lo, hi, [&](std::int64_t x, std::int64_t y, std::int64_t z) {
+    scanRegion(origin, h, n, lo, hi, [&](std::int64_t x, std::int64_t y, std::int64_t z) {
       const V3 ap = V3{double(x), double(y), double(z)} - A;
       const double along = std::min(std::max(dot(ap, u), 0.0), len);
       const V3 q = ap - u * along;
