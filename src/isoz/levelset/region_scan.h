@@ -44,6 +44,10 @@ inline std::int64_t ceilToInt(double x) {
 template <typename Visit>
 inline void scanRegion(const double origin[3], const HalfSpace* planes, int count, const std::int64_t lo[3],
                        const std::int64_t hi[3], Visit&& visit) {
+  // A thin region's box can hold no lattice point at all (on the dragon at
+  // 1024: 11% of the edge wedges' boxes, 27% of the vertex cones'): then
+  // there is nothing to set up.
+  if (lo[0] > hi[0] || lo[1] > hi[1] || lo[2] > hi[2]) return;
   int s = 0;  // the scan axis: the box's longest, for the fewest columns
   for (int a = 1; a < 3; ++a)
     if (hi[a] - lo[a] > hi[s] - lo[s]) s = a;
