@@ -107,6 +107,7 @@ int encodeSequence(const EncodeArgs& a) {
           j["beyond_bound"] = c.beyondBound;
           j["largest_slide_vox"] = c.largestSlide;
           j["beyond_slide"] = c.beyondSlide;
+          j["zero_area_faces"] = c.zeroAreaFaces;
         }
         candidates.push_back(j);
       }

@@ -45,8 +45,9 @@ struct SequenceCandidateStats {
   // beyond the slide rule (with tangent flags only; frame_cost.h).
   double largestSlide = -1;
   std::size_t beyondSlide = 0;
-  double cost = 0;       // bytes + lambda x distortion
-  bool refused = false;  // beyond the bound or the slide rule (and beyond the best candidate's)
+  std::size_t zeroAreaFaces = 0;  // decoded faces whose vertices are on one line (refused where another has fewer)
+  double cost = 0;                // bytes + lambda x distortion
+  bool refused = false;  // beyond the bound or the slide rule, or more zero-area faces (than the best candidate's)
 };
 
 struct SequenceFrameStats {

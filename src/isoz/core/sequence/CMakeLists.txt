@@ -4,6 +4,7 @@ add_library(isoz_sequence STATIC
   sequence_codec.cpp
   frame_candidates.cpp
   frame_cost.cpp
+  zero_area_faces.cpp
 )
 target_link_libraries(isoz_sequence PUBLIC isoz_dc)
 target_compile_options(isoz_sequence PRIVATE ${ISOZ_WARNINGS} -ffp-contract=off)

@@ -6,6 +6,7 @@
 #include <utility>
 
 #include "isoz/core/sequence/sequence_format.h"
+#include "isoz/core/sequence/zero_area_faces.h"
 
 namespace isoz {
 
@@ -37,6 +38,7 @@ FrameCoding FrameTrials::code(const char* name, const TrialOptions& how) const {
                           positions && (frame_.wantDecoded || measure) ? &c.decoded : nullptr);
   if (measure)
     c.distortion = measureDistortion(*frame_.normals, *positions, c.decoded, frame_.cost.bound, frame_.cost.slide);
+  if (measure && frame_.faces) c.distortion->zeroAreaFaces = zeroAreaFaces(*frame_.faces, c.decoded);
   return c;
 }
 
@@ -284,10 +286,16 @@ FrameCoding chooseCoding(const std::vector<Candidate>& candidates, FrameTrials& 
   for (const CandidateReport& r : seen)
     if (r.distortion && !r.refused) bestSlide = std::min(bestSlide, r.distortion->largestSlide);
   const double slide = std::max(cost.slide, bestSlide);
+  for (CandidateReport& r : seen) r.refused = r.refused || (r.distortion && r.distortion->largestSlide > slide);
+  // A decoded face with no area (zero_area_faces.h), among the ones kept so
+  // far: refused where another has fewer.
+  std::size_t fewest = std::numeric_limits<std::size_t>::max();
+  for (const CandidateReport& r : seen)
+    if (r.distortion && !r.refused) fewest = std::min(fewest, r.distortion->zeroAreaFaces);
   std::size_t chosen = seen.size();
   for (std::size_t k = 0; k < seen.size(); ++k) {
     CandidateReport& r = seen[k];
-    r.refused = r.refused || (r.distortion && r.distortion->largestSlide > slide);
+    r.refused = r.refused || (r.distortion && r.distortion->zeroAreaFaces > fewest);
     if (!r.refused && (chosen == seen.size() || r.cost < seen[chosen].cost)) chosen = k;
   }
   if (report) report->insert(report->end(), seen.begin(), seen.end());

@@ -88,6 +88,7 @@ class FrameTrials {
     // With positions: the input surface's normals at them (inputNormals),
     // for each coding's distortion; null: candidates compare bytes alone.
     const std::vector<Vec3>* normals = nullptr;
+    const PolygonMesh* faces = nullptr;  // with normals: the mesh they came from, for zeroAreaFaces
     FrameCost cost = {};
   };
   explicit FrameTrials(const Frame& frame);
@@ -165,15 +166,16 @@ struct CandidateReport {
   std::size_t bytes = 0;
   std::optional<Distortion> distortion;
   double cost = 0;       // FrameCost::of
-  bool refused = false;  // a vertex beyond the bound (or slide) and beyond the best candidate's
+  bool refused = false;  // a vertex beyond the bound (or slide), or a zero-area face, where the best has none
 };
 
 // The first candidate of least cost that is not refused, coded: refused is
 // one that places a vertex beyond the cost's bound and beyond the largest
 // distance of the candidate that places its vertices best, or slides one
-// beyond the cost's slide rule and beyond the least largest slide (so one
-// is always kept); std::logic_error when none applies. `report`, when given, receives
-// every applicable candidate.
+// beyond the cost's slide rule and beyond the least largest slide, or
+// decodes to more zero-area faces than the fewest of those kept (so one is
+// always kept); std::logic_error when none applies. `report`, when given,
+// receives every applicable candidate.
 FrameCoding chooseCoding(const std::vector<Candidate>& candidates, FrameTrials& trials,
                          std::vector<CandidateReport>* report = nullptr);
 

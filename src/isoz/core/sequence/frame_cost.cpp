@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 #include "isoz/core/codec/geometry_params.h"
 #include "isoz/core/mesh/dual_contour.h"
@@ -9,7 +10,7 @@
 
 namespace isoz {
 
-std::vector<Vec3> inputNormals(const SignOctree& octree, const std::vector<Vec3>& positions) {
+std::vector<Vec3> inputNormals(const SignOctree& octree, const std::vector<Vec3>& positions, PolygonMesh* faces) {
   const std::size_t n = positions.size();
   std::vector<Vec3> normal(n, Vec3{0, 0, 0});
   DualContourMesh dc = dualContour(octree);
@@ -31,6 +32,7 @@ std::vector<Vec3> inputNormals(const SignOctree& octree, const std::vector<Vec3>
     if (l > 0)
       for (double& c : a) c /= l;
   }
+  if (faces) *faces = std::move(dc.mesh);
   return normal;
 }
 

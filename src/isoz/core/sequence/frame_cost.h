@@ -15,6 +15,7 @@
 #include <limits>
 #include <vector>
 
+#include "isoz/core/mesh/polygon_mesh.h"
 #include "isoz/core/octree/sign_octree.h"
 #include "isoz/core/util/surface_offset.h"
 #include "isoz/core/util/vec3.h"
@@ -24,7 +25,9 @@ namespace isoz {
 // The unit normal of the input surface at each vertex (surfaceVertices'
 // order): the area-weighted normals of the Dual Contouring polygons around
 // it, with the vertices at `positions`; {0, 0, 0} where it has none.
-std::vector<Vec3> inputNormals(const SignOctree& octree, const std::vector<Vec3>& positions);
+// `faces`, when given, receives that mesh (for zeroAreaFaces).
+std::vector<Vec3> inputNormals(const SignOctree& octree, const std::vector<Vec3>& positions,
+                               PolygonMesh* faces = nullptr);
 
 // A candidate's decoded vertices against the input vertices.
 struct Distortion {
@@ -36,6 +39,8 @@ struct Distortion {
   // vertices that slid farther than the cost's slide rule.
   double largestSlide = 0;
   std::size_t slid = 0;
+  // Faces of the decoded mesh whose vertices are on one line (zero_area_faces.h).
+  std::size_t zeroAreaFaces = 0;
 };
 // Where a vertex has no normal, its whole distance counts (across the
 // surface: it slides by nothing). distanceAlongNormal, per vertex.

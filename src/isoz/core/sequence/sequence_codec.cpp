@@ -90,8 +90,10 @@ SequenceFrameStats SequenceEncoder::add(SignOctree octree, const StreamHeader& h
   // Each candidate's decoded vertices are weighed against the input surface
   // (frame_cost.h): bytes plus lambda x distortion, and a bound.
   std::vector<Vec3> normals;
-  if (geometry) normals = inputNormals(octree, *vertexPositions);
+  PolygonMesh faces;  // and the faces that candidates' decoded meshes share (zero_area_faces.h)
+  if (geometry) normals = inputNormals(octree, *vertexPositions, &faces);
   frame.normals = geometry ? &normals : nullptr;
+  frame.faces = geometry ? &faces : nullptr;
   frame.cost = FrameCost::forError(options_.normalError);
   if (frame.tangentFlags) frame.cost.slide = FrameCost::slideFor(options_.normalError, options_.tangentError);
   FrameTrials trials(frame);
@@ -113,7 +115,7 @@ SequenceFrameStats SequenceEncoder::add(SignOctree octree, const StreamHeader& h
     if (r.distortion)
       c.distortion = r.distortion->squared, c.largestOffset = r.distortion->largest,
       c.beyondBound = r.distortion->beyond, c.largestSlide = r.distortion->largestSlide,
-      c.beyondSlide = r.distortion->slid;
+      c.beyondSlide = r.distortion->slid, c.zeroAreaFaces = r.distortion->zeroAreaFaces;
     c.cost = r.cost;
     c.refused = r.refused;
     out.candidates.push_back(c);
