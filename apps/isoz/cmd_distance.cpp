@@ -43,6 +43,8 @@ int runDistance(const DistanceArgs& args) {
                                 {"mean_e4", r.symmetric.mean_e4},
                                 {"rms_e4", r.symmetric.rms_e4},
                                 {"max_e4", r.symmetric.max_e4},
+                                {"zero_area_faces", {{"a", r.a.zeroAreaFaces}, {"b", r.b.zeroAreaFaces}}},
+                                {"dropped_faces", {{"a", r.a.droppedFaces}, {"b", r.b.droppedFaces}}},
                                 {"seconds", r.seconds}}
                      .dump(2)
               << "\n";
@@ -54,9 +56,18 @@ int runDistance(const DistanceArgs& args) {
               << fixed(s.rms_e4, 3) << std::setw(10) << fixed(s.max_e4, 3) << std::setw(12) << withCommas(s.samples)
               << "\n";
   };
-  std::cout << "A               " << args.a << " (" << withCommas(r.a.triangles) << " triangles)\n"
-            << "B (reference)   " << args.b << " (" << withCommas(r.b.triangles) << " triangles, bbox diagonal "
-            << r.diagonal << ")\n"
+  // Faces of no area: measured as segments or points, or dropped.
+  auto degenerate = [](const MeshSummary& m) {
+    std::string s;
+    auto faces = [](std::size_t n) { return withCommas(n) + (n == 1 ? " zero-area face" : " zero-area faces"); };
+    if (m.zeroAreaFaces) s += ", " + faces(m.zeroAreaFaces) + " measured as segments or points";
+    if (m.droppedFaces) s += ", " + faces(m.droppedFaces) + " dropped";
+    return s;
+  };
+  std::cout << "A               " << args.a << " (" << withCommas(r.a.triangles) << " triangles" << degenerate(r.a)
+            << ")\n"
+            << "B (reference)   " << args.b << " (" << withCommas(r.b.triangles) << " triangles" << degenerate(r.b)
+            << ", bbox diagonal " << r.diagonal << ")\n"
             << std::setprecision(6) << "  " << std::left << std::setw(10) << "" << std::right << std::setw(14) << "mean"
             << std::setw(14) << "rms" << std::setw(14) << "max" << std::setw(10) << "mean e-4" << std::setw(10)
             << "rms e-4" << std::setw(10) << "max e-4" << std::setw(12) << "samples\n";
@@ -81,7 +92,9 @@ void addDistanceCommand(CommandRegistry& registry) {
   c->add_option("b", a->b, "Reference mesh B")->required();
   c->add_option("--samples", a->samples, "Samples per direction (default 10 x the larger triangle count)");
   c->add_flag("--drop-degenerate", a->dropDegenerate,
-              "Skip faces of zero area (they add no surface) instead of refusing the mesh");
+              "Skip faces of zero area (vertices on one line or at one point; fewer than 3 vertices) instead of "
+              "measuring them as the segments or points they are (their vertices and edges sampled, distances to "
+              "them too; they add no area)");
   c->add_flag("--json", a->json, "One JSON object");
 }
 

@@ -65,11 +65,14 @@ struct DistanceOptions {
   Diagonal diagonal = Diagonal::B;
   double explicitDiagonal = 0;  // > 0, used with Diagonal::Explicit
 
-  // A face whose area is zero (all of its triangles degenerate) or that has
-  // fewer than three vertices makes surfaceDistance throw; with this set such
-  // faces are dropped (and counted in MeshSummary::droppedFaces) instead.
-  // Zero-area triangles inside a face of positive area (a quad with a repeated
-  // vertex, say) are always dropped silently: they add nothing to the surface.
+  // A face whose area is zero (all of its triangles degenerate: its vertices
+  // on one line or at one point) or that has fewer than three vertices is a
+  // segment or a point, and is measured as one (MeshSummary::zeroAreaFaces):
+  // its vertices and edges are sampled and distances are to its points too,
+  // but it has no area, so no face samples. With this set such faces are
+  // dropped instead (and counted in MeshSummary::droppedFaces). Zero-area
+  // triangles inside a face of positive area (a quad with a repeated vertex,
+  // say) are always dropped silently: the face's other triangles hold them.
   bool dropDegenerateFaces = false;
 };
 
@@ -93,9 +96,10 @@ struct DistanceStats {
 
 // What was measured of one input mesh.
 struct MeshSummary {
-  std::size_t faces = 0;         // input polygons kept
-  std::size_t triangles = 0;     // non-degenerate triangles sampled and indexed
-  std::size_t droppedFaces = 0;  // only with DistanceOptions::dropDegenerateFaces
+  std::size_t faces = 0;          // input polygons kept
+  std::size_t triangles = 0;      // non-degenerate triangles sampled and indexed
+  std::size_t zeroAreaFaces = 0;  // faces of no area, measured as segments or points (kept in `faces`)
+  std::size_t droppedFaces = 0;   // ... dropped instead, with DistanceOptions::dropDegenerateFaces
   double area = 0;
   double diagonal = 0;  // of the bounding box of the vertices used by faces
 };
@@ -111,8 +115,8 @@ struct DistanceReport {
 
 // Distance between surface a and the reference surface b (world coordinates).
 // Throws std::invalid_argument for an empty mesh, a mesh without area,
-// malformed face arrays, out-of-range vertex indices, non-finite coordinates,
-// zero-area faces (unless options.dropDegenerateFaces) or bad options; throws
+// malformed face arrays, out-of-range vertex indices, non-finite coordinates
+// or bad options; throws
 // std::runtime_error if the spatial index cannot be built.
 // Uses TBB for parallelism (limit it with a tbb::task_arena or
 // tbb::global_control around the call).

@@ -4,6 +4,7 @@
 #include <sys/wait.h>
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -150,6 +151,32 @@ TEST_CASE("bad input gives one clear error line and a non-zero exit", "[cli]") {
   std::remove(cut.c_str());
   std::remove(flipped.c_str());
   std::remove(good.c_str());
+}
+
+TEST_CASE("distance measures a face of zero area as its segment, or drops it when asked", "[cli]") {
+  // A unit cube (12 triangles) and, in the other mesh, the same cube with a
+  // collinear triangle from its corner (1,1,1) out to (3,3,3): sqrt(12) from it.
+  const std::string cube = tmp("cube.off"), sliver = tmp("sliver.off");
+  const std::string corners = "0 0 0\n1 0 0\n1 1 0\n0 1 0\n0 0 1\n1 0 1\n1 1 1\n0 1 1\n";
+  const std::string faces =
+      "3 0 2 1\n3 0 3 2\n3 4 5 6\n3 4 6 7\n3 0 1 5\n3 0 5 4\n3 1 2 6\n3 1 6 5\n3 2 3 7\n3 2 7 6\n3 3 0 4\n3 3 4 7\n";
+  std::ofstream(cube) << "OFF\n8 12 0\n" << corners << faces;
+  std::ofstream(sliver) << "OFF\n10 13 0\n" << corners << "2 2 2\n3 3 3\n" << faces << "3 6 8 9\n";
+  Run r = run("distance " + sliver + " " + cube + " --json");
+  CAPTURE(r.out);
+  REQUIRE(r.status == 0);
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  CHECK(j["zero_area_faces"]["a"].get<long>() == 1);
+  CHECK(j["a_to_b"]["max"].get<double>() == Approx(std::sqrt(12.0)));
+  Run text = run("distance " + sliver + " " + cube);
+  CHECK(text.out.find("1 zero-area face measured as segments or points") != std::string::npos);
+  Run dropped = run("distance " + sliver + " " + cube + " --json --drop-degenerate");
+  REQUIRE(dropped.status == 0);
+  const nlohmann::json d = nlohmann::json::parse(dropped.out);
+  CHECK(d["dropped_faces"]["a"].get<long>() == 1);
+  CHECK(d["max"].get<double>() <= 1e-12);
+  std::remove(cube.c_str());
+  std::remove(sliver.c_str());
 }
 
 TEST_CASE("encode --error: a finer error gives more bytes and less distortion, bad values are refused", "[cli]") {

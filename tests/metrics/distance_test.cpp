@@ -289,6 +289,46 @@ TEST_CASE("quads and polygons are measured as their triangulation", "[metrics]")
   CHECK(poly.symmetric.max <= 1e-12);
 }
 
+TEST_CASE("a face of zero area is measured as the segment or point it is", "[metrics]") {
+  // The unit cube with a segment sticking out of it, as a collinear triangle
+  // (0,0,0)-(1,1,1)-(2,2,2), as a collinear quad, or as a 2-vertex face; its
+  // far end is sqrt(3) from the cube.
+  const PolygonMesh cube = test::gridCube(2);
+  auto withSegment = [&](const Vec3& from, const Vec3& to, int corners) {
+    PolygonMesh m = cube;
+    std::vector<std::uint32_t> face;
+    for (int k = 0; k < corners; ++k) {
+      const double s = corners == 1 ? 0 : double(k) / (corners - 1);
+      face.push_back(m.addVertex(
+          {from[0] + s * (to[0] - from[0]), from[1] + s * (to[1] - from[1]), from[2] + s * (to[2] - from[2])}));
+    }
+    m.addFace(face.data(), face.size());
+    return m;
+  };
+  for (int corners : {2, 3, 4}) {
+    INFO(corners << " corners");
+    const PolygonMesh a = withSegment({0, 0, 0}, {2, 2, 2}, corners);
+    const DistanceReport r = surfaceDistance(a, cube);
+    CHECK(r.a.zeroAreaFaces == 1);
+    CHECK(r.a.faces == cube.faceCount() + 1);
+    CHECK(r.a.area == Approx(r.b.area));
+    CHECK(r.aToB.max == Approx(std::sqrt(3.0)).epsilon(1e-12));  // its far end, a vertex sample
+    CHECK(r.bToA.max <= 1e-12);
+    CHECK(r.aToB.mean == Approx(0).margin(1e-12));  // no area: no face sample on it
+    // As the reference: the distance is to its points too. A parallel
+    // segment 0.1 away (outside the cube) is 0.1 from it, not ~1 from the cube.
+    const PolygonMesh b = withSegment({2, 2.1, 2}, {3, 3.1, 3}, corners);
+    const PolygonMesh a2 = withSegment({2, 2, 2}, {3, 3, 3}, corners);
+    const DistanceReport r2 = surfaceDistance(a2, b);
+    CHECK(r2.symmetric.max == Approx(0.1).epsilon(1e-9));  // the ends (the middles are 0.1 x sqrt(2/3) apart)
+    DistanceOptions drop;
+    drop.dropDegenerateFaces = true;
+    const DistanceReport dropped = surfaceDistance(a2, b, drop);
+    CHECK(dropped.a.droppedFaces == 1);
+    CHECK(dropped.symmetric.max <= 1e-12);  // the cubes alone
+  }
+}
+
 TEST_CASE("degenerate inputs are rejected with std::invalid_argument", "[metrics]") {
   const PolygonMesh good = test::gridCube(2);
   PolygonMesh empty;
@@ -302,13 +342,12 @@ TEST_CASE("degenerate inputs are rejected with std::invalid_argument", "[metrics
   PolygonMesh withSliver = good;
   const std::uint32_t p = withSliver.addVertex({0, 0, 0}), q = withSliver.addVertex({1, 1, 1}),
                       r = withSliver.addVertex({2, 2, 2});
-  withSliver.addFace({p, q, r});  // collinear: zero area
-  CHECK_THROWS_AS(surfaceDistance(withSliver, good), std::invalid_argument);
-  CHECK_THROWS_WITH(surfaceDistance(good, withSliver), Catch::Contains("zero area") && Catch::Contains("mesh B"));
+  withSliver.addFace({p, q, r});  // collinear: zero area, measured (the next test case) or dropped
   DistanceOptions drop;
   drop.dropDegenerateFaces = true;
   const DistanceReport dropped = surfaceDistance(withSliver, good, drop);
   CHECK(dropped.a.droppedFaces == 1);
+  CHECK(dropped.a.zeroAreaFaces == 0);
   CHECK(dropped.symmetric.max <= 1e-12);
 
   PolygonMesh onlySlivers;
@@ -320,7 +359,6 @@ TEST_CASE("degenerate inputs are rejected with std::invalid_argument", "[metrics
 
   PolygonMesh twoVertexFace = good;
   twoVertexFace.addFace({0, 1});
-  CHECK_THROWS_WITH(surfaceDistance(twoVertexFace, good), Catch::Contains("fewer than 3"));
   CHECK(surfaceDistance(twoVertexFace, good, drop).a.droppedFaces == 1);
 
   PolygonMesh badIndex = good;

@@ -58,8 +58,11 @@ std::size_t systematicCount(const std::vector<double>& cum, std::size_t i, doubl
 }
 
 // ---------------------------------------------------------------------------
-// A mesh as the distance sees it: non-degenerate triangles, their cumulative
-// area, the vertices and unique edges they use, with cumulative edge length.
+// A mesh as the distance sees it: its triangles, their cumulative area, the
+// vertices and unique edges they use, with cumulative edge length. A face of
+// no area is kept as what it is, a segment or a point: its triangles (of no
+// area, so no face samples) are in the list, so its vertices and edges are
+// sampled and its points are found by the closest-point queries.
 
 struct Prepared {
   const std::vector<Vec3>* positions = nullptr;
@@ -103,6 +106,7 @@ Prepared prepare(const PolygonMesh& mesh, const char* name, const DistanceOption
   for (std::size_t f = 0; f < mesh.faceCount(); ++f) {
     const std::size_t n = mesh.faceSize(f);
     std::size_t kept = 0;
+    const std::size_t first = t;
     for (std::size_t k = 0; n >= 3 && k < n - 2; ++k, ++t) {
       const std::uint32_t* v = tri.face(t);
       const Vec3 &a = P[v[0]], &b = P[v[1]], &c = P[v[2]];
@@ -114,22 +118,28 @@ Prepared prepare(const PolygonMesh& mesh, const char* name, const DistanceOption
       out.triangles.push_back({v[0], v[1], v[2]});
       out.cumArea.push_back(out.cumArea.back() + 0.5 * twice);
       ++kept;
+      ++out.summary.triangles;
     }
     if (kept == 0) {
-      if (!options.dropDegenerateFaces) {
-        std::string vs;
-        for (std::size_t k = 0; k < n; ++k) vs += (k ? " " : "") + std::to_string(mesh.face(f)[k]);
-        fail(who + ": face " + std::to_string(f) + " (vertices " + vs + ") " +
-             (n < 3 ? "has fewer than 3 vertices" : "has zero area") +
-             "; set DistanceOptions::dropDegenerateFaces to skip such faces");
+      if (options.dropDegenerateFaces) {
+        ++out.summary.droppedFaces;
+        continue;
       }
-      ++out.summary.droppedFaces;
-    } else {
-      ++out.summary.faces;
+      // A segment or a point: its triangles, or (fewer than 3 vertices) one
+      // triangle repeating its last vertex; none for a face of no vertex.
+      const std::uint32_t* v = mesh.face(f);
+      if (n >= 3)
+        for (std::size_t k = first; k < t; ++k)
+          out.triangles.push_back({tri.face(k)[0], tri.face(k)[1], tri.face(k)[2]});
+      else if (n > 0)
+        out.triangles.push_back({v[0], v[n - 1], v[n - 1]});
+      for (std::size_t k = out.cumArea.size(); k <= out.triangles.size(); ++k)
+        out.cumArea.push_back(out.cumArea.back());
+      ++out.summary.zeroAreaFaces;
     }
+    ++out.summary.faces;
   }
-  if (out.triangles.empty()) fail(who + " has no face with positive area");
-  out.summary.triangles = out.triangles.size();
+  if (out.summary.triangles == 0) fail(who + " has no face with positive area");
   out.summary.area = out.cumArea.back();
 
   std::vector<char> used(nv, 0);
@@ -318,7 +328,7 @@ DistanceReport surfaceDistance(const PolygonMesh& meshA, const PolygonMesh& mesh
 
   std::size_t budget = options.samples;
   if (budget == 0) {
-    const double n = std::ceil(options.samplesPerTriangle * double(std::max(A.triangles.size(), B.triangles.size())));
+    const double n = std::ceil(options.samplesPerTriangle * double(std::max(A.summary.triangles, B.summary.triangles)));
     if (!(n < 1e15)) fail("DistanceOptions::samplesPerTriangle is too large");
     budget = std::max<std::size_t>(1, std::size_t(n));
   }
