@@ -105,8 +105,7 @@ int encodeSequence(const EncodeArgs& a) {
           j["distortion_vox2"] = c.distortion;
           j["largest_offset_vox"] = c.largestOffset;
           j["beyond_bound"] = c.beyondBound;
-          j["largest_slide_vox"] = c.largestSlide;
-          j["beyond_slide"] = c.beyondSlide;
+          if (c.largestSlide >= 0) j["largest_slide_vox"] = c.largestSlide, j["beyond_slide"] = c.beyondSlide;
           j["zero_area_faces"] = c.zeroAreaFaces;
         }
         candidates.push_back(j);

@@ -42,7 +42,7 @@ struct SequenceCandidateStats {
   double largestOffset = -1;
   std::size_t beyondBound = 0;
   // Along the input surface: the largest slide (voxels) and how many slid
-  // beyond the slide rule (with tangent flags only; frame_cost.h).
+  // beyond the slide rule (with tangent flags only, frame_cost.h; else -1, 0).
   double largestSlide = -1;
   std::size_t beyondSlide = 0;
   std::size_t zeroAreaFaces = 0;  // decoded faces whose vertices are on one line (refused where another has fewer)

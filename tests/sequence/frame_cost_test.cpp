@@ -48,6 +48,14 @@ TEST_CASE("frame cost: the input normals are the surface's, and distortion count
   CHECK(out.beyond == 0);
   const Distortion slide = measureDistortion(normals, p, across, 0.25);
   CHECK(slide.largest < 1e-9);
+  // The slide is measured with a slide rule only (without one it is never
+  // compared with anything finite).
+  CHECK(slide.largestSlide == 0);
+  const Distortion ruled = measureDistortion(normals, p, across, 0.25, 0.4);
+  CHECK(ruled.largestSlide == Approx(0.5));
+  CHECK(ruled.slid == p.size());
+  CHECK(ruled.squared == slide.squared);
+  CHECK(ruled.largest == slide.largest);
   // The bound: a quarter voxel, or the normal bin's width where wider.
   CHECK(FrameCost::forError(0.025).bound == 0.25);
   CHECK(FrameCost::forError(0.2).bound == Approx(0.4));

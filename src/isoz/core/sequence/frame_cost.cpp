@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <utility>
 
 #include "isoz/core/codec/geometry_params.h"
@@ -40,11 +41,16 @@ Distortion measureDistortion(const std::vector<Vec3>& normals, const std::vector
                              const std::vector<Vec3>& decoded, double bound, double slide) {
   Distortion d;
   const std::size_t n = std::min({normals.size(), input.size(), decoded.size()});
+  // Without a slide rule the slides are not measured: chooseCoding and
+  // keepsRules compare them only with an infinite rule then, which none
+  // passes (and std::max never keeps a NaN), so the choice is the same.
+  const bool slides = slide < std::numeric_limits<double>::infinity();
   for (std::size_t i = 0; i < n; ++i) {
     const double along = distanceAlongNormal(decoded[i], input[i], normals[i]);
     d.squared += along * along;
     d.largest = std::max(d.largest, along);
     d.beyond += along > bound;
+    if (!slides) continue;
     const double slid = distanceAlongPlane(decoded[i], input[i], normals[i]);
     d.largestSlide = std::max(d.largestSlide, slid);
     d.slid += slid > slide;

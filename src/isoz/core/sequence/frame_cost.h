@@ -36,7 +36,8 @@ struct Distortion {
   std::size_t beyond = 0;  // vertices farther than the bound
   // Along the input surface (surface_offset.h's distanceAlongPlane), which
   // the squared distance does not weigh: the largest slide, voxels, and the
-  // vertices that slid farther than the cost's slide rule.
+  // vertices that slid farther than the cost's slide rule (0 and 0, not
+  // measured, without a slide rule).
   double largestSlide = 0;
   std::size_t slid = 0;
   // Faces of the decoded mesh whose vertices are on one line (zero_area_faces.h).

@@ -2,6 +2,7 @@
 // the previous frame as its reference (inter) or alone (key); which, the
 // candidates of frame_candidates.h decide.
 #include <algorithm>
+#include <cmath>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -112,10 +113,13 @@ SequenceFrameStats SequenceEncoder::add(SignOctree octree, const StreamHeader& h
     SequenceCandidateStats c;
     c.name = r.name;
     c.bytes = r.bytes;
-    if (r.distortion)
-      c.distortion = r.distortion->squared, c.largestOffset = r.distortion->largest,
-      c.beyondBound = r.distortion->beyond, c.largestSlide = r.distortion->largestSlide,
-      c.beyondSlide = r.distortion->slid, c.zeroAreaFaces = r.distortion->zeroAreaFaces;
+    if (r.distortion) {
+      c.distortion = r.distortion->squared, c.largestOffset = r.distortion->largest;
+      c.beyondBound = r.distortion->beyond, c.zeroAreaFaces = r.distortion->zeroAreaFaces;
+      // The slide is measured with a slide rule only.
+      if (std::isfinite(frame.cost.slide))
+        c.largestSlide = r.distortion->largestSlide, c.beyondSlide = r.distortion->slid;
+    }
     c.cost = r.cost;
     c.refused = r.refused;
     out.candidates.push_back(c);
