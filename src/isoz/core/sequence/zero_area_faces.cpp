@@ -1,5 +1,6 @@
 #include "isoz/core/sequence/zero_area_faces.h"
 
+#include <cstdint>
 #include <limits>
 
 namespace isoz {
