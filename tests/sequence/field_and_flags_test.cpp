@@ -51,15 +51,9 @@ struct SlidingSphere {
   }
 };
 
-struct Coded {
-  std::vector<std::uint8_t> bytes;
-  std::vector<SequenceFrameStats> stats;
-  std::vector<std::vector<Vec3>> decoded, input;
-  std::vector<SignOctree> octrees;
-};
-
 constexpr double kError = 0.0125;  // narrow normal bins: where the field pays
 
+using Coded = CodedFrames;
 Coded encodeSliding(int count, double slide, bool tangentFlags) {
   EncodeOptions o;
   o.normalError = kError;
@@ -67,20 +61,9 @@ Coded encodeSliding(int count, double slide, bool tangentFlags) {
   so.keyInterval = 100;
   so.keepCheaper = false;
   so.tangentFlags = tangentFlags;
-  SequenceEncoder enc(std::uint32_t(count), o, so);
-  Coded out;
-  for (int f = 0; f < count; ++f) {
-    SignOctree octree;
-    std::vector<Vec3> positions, decoded;
+  return encodeFrames(count, o, so, [slide](int f, SignOctree& octree, std::vector<Vec3>& positions) {
     SlidingSphere::frame(f, slide, 23, octree, positions);
-    out.octrees.push_back(octree);
-    StreamHeader h;
-    out.stats.push_back(enc.add(std::move(octree), h, &positions, &decoded));
-    out.decoded.push_back(std::move(decoded));
-    out.input.push_back(std::move(positions));
-  }
-  out.bytes = enc.bytes();
-  return out;
+  });
 }
 
 }  // namespace

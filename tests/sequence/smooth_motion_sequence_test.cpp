@@ -14,6 +14,7 @@
 #include "isoz/sequence.h"
 #include "support/implicit_octree.h"
 #include "support/shapes.h"
+#include "support/sphere_frames.h"
 
 namespace isoz::test {
 namespace {
@@ -38,13 +39,7 @@ struct DriftingSphere {
   }
 };
 
-struct Coded {
-  std::vector<std::uint8_t> bytes;
-  std::vector<SequenceFrameStats> stats;
-  std::vector<std::vector<Vec3>> decoded;
-  std::vector<SignOctree> octrees;
-};
-
+using Coded = CodedFrames;
 Coded encodeDrifting(int count, int keyInterval, bool smoothMotion) {
   EncodeOptions o;
   o.normalError = 0.0125;  // narrow normal bins: where the field pays
@@ -52,19 +47,7 @@ Coded encodeDrifting(int count, int keyInterval, bool smoothMotion) {
   so.keyInterval = keyInterval;
   so.keepCheaper = false;
   so.smoothMotion = smoothMotion;
-  SequenceEncoder enc(std::uint32_t(count), o, so);
-  Coded out;
-  for (int f = 0; f < count; ++f) {
-    SignOctree octree;
-    std::vector<Vec3> positions, decoded;
-    DriftingSphere::frame(f, octree, positions);
-    out.octrees.push_back(octree);
-    StreamHeader h;
-    out.stats.push_back(enc.add(std::move(octree), h, &positions, &decoded));
-    out.decoded.push_back(std::move(decoded));
-  }
-  out.bytes = enc.bytes();
-  return out;
+  return encodeFrames(count, o, so, DriftingSphere::frame);
 }
 
 // The frame's stream with its contexts byte and minor version replaced,

@@ -1,9 +1,12 @@
-// Small sequence frames for the frame-choice tests (frame_cost_test,
-// tangent_flags_test): a sphere's sign octree at 2^6, its predicted vertex
-// positions, and a candidate's report by name.
+// Small sequence frames for the sequence tests (frame_cost_test,
+// tangent_flags_test, field_and_flags_test, smooth_motion_sequence_test): a
+// sphere's sign octree at 2^6, its predicted vertex positions, a sequence
+// coded frame by frame, and a candidate's report by name.
 #pragma once
 
+#include <cstdint>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "isoz/core/codec/surface_vertices.h"
@@ -26,6 +29,32 @@ inline std::vector<Vec3> predicted(const SignOctree& octree) {
   StreamHeader h;
   const std::vector<std::uint8_t> plain = encodeStream(octree, h);
   return decodeStream(plain.data(), plain.size()).vertexPositions;
+}
+
+// A sequence coded frame by frame with SequenceEncoder: frame(f, octree,
+// positions) makes frame f's octree and input positions.
+struct CodedFrames {
+  std::vector<std::uint8_t> bytes;
+  std::vector<SequenceFrameStats> stats;
+  std::vector<std::vector<Vec3>> decoded, input;  // per frame: the encoder's decoded positions, the input's
+  std::vector<SignOctree> octrees;
+};
+template <class MakeFrame>
+CodedFrames encodeFrames(int count, const EncodeOptions& options, const SequenceOptions& sequence, MakeFrame&& frame) {
+  SequenceEncoder enc(std::uint32_t(count), options, sequence);
+  CodedFrames out;
+  for (int f = 0; f < count; ++f) {
+    SignOctree octree;
+    std::vector<Vec3> positions, decoded;
+    frame(f, octree, positions);
+    out.octrees.push_back(octree);
+    StreamHeader h;
+    out.stats.push_back(enc.add(std::move(octree), h, &positions, &decoded));
+    out.decoded.push_back(std::move(decoded));
+    out.input.push_back(std::move(positions));
+  }
+  out.bytes = enc.bytes();
+  return out;
 }
 
 inline const SequenceCandidateStats* candidate(const SequenceFrameStats& s, const std::string& name) {
