@@ -55,13 +55,7 @@ void requireWatertightManifoldFile(const std::string& mesh) {
   CHECK(s["nonmanifold_edges"].get<long>() == 0);
 }
 
-// Exactly one line, starting "isoz: error:".
-void requireOneErrorLine(const Run& r) {
-  CAPTURE(r.out);
-  REQUIRE(r.status != 0);
-  REQUIRE(r.out.rfind("isoz: error: ", 0) == 0);
-  REQUIRE(r.out.find('\n') == r.out.size() - 1);
-}
+using isoz::test::requireOneErrorLine;
 
 }  // namespace
 
@@ -339,8 +333,8 @@ TEST_CASE("encode of a hostile .vdb: one error line within the read limits", "[c
   const std::string sphere = data("vdb/sphere.vdb");
   Run tight = run("encode " + sphere + " -q --vdb-memory 1 -o " + tmp("hostile_vdb.isoz"));
 #ifdef ISOZ_SANITIZE_BUILD
-  CAPTURE(tight.out);
-  CHECK(tight.status == 0);
+  isoz::test::requireQuietSuccess(tight);                     // no error line, nor a warning
+  CHECK(run("info " + tmp("hostile_vdb.isoz")).status == 0);  // the stream it wrote decodes
 #else
   requireOneErrorLine(tight);
   CHECK(tight.out.find("OpenVDB needs more than 1 MiB to read " + sphere) != std::string::npos);

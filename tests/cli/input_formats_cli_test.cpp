@@ -40,13 +40,7 @@ std::vector<char> fileBytes(const std::string& path) {
   return {std::istreambuf_iterator<char>(f), std::istreambuf_iterator<char>()};
 }
 
-// Exactly one line, starting "isoz: error:", and a failing exit status.
-void requireOneErrorLine(const Run& r) {
-  CAPTURE(r.out);
-  REQUIRE(r.status != 0);
-  REQUIRE(r.out.rfind("isoz: error: ", 0) == 0);
-  REQUIRE(r.out.find('\n') == r.out.size() - 1);
-}
+using isoz::test::requireOneErrorLine;
 
 void writeBytes(const std::string& path, const std::string& bytes) {
   std::ofstream f(path, std::ios::binary);

@@ -455,14 +455,16 @@ TEST_CASE("a .vdb read in a child process gives the same grid, or the same error
   // program, after the other [errors] test cases in one process, has freed
   // enough for this file's grid, and the read broke no limit. So the read is
   // the CLI's, a fresh process whatever ran before.
-  const Run tight = runIsoz("encode " + path + " --vdb-memory 0.000001 -o " + dir.file("tight.isoz"));  // 1 byte
+  const Run tight = runIsoz("encode " + path + " -q --vdb-memory 0.000001 -o " + dir.file("tight.isoz"));  // 1 byte
   CAPTURE(tight.out);
   CHECK(input::limitsMemory() == !kAddressSanitizer);
   if (input::limitsMemory()) {
+    requireOneErrorLine(tight);
     CHECK(tight.status == 1);
     CHECK_THAT(tight.out, Contains("isoz: error: OpenVDB needs more than 1 MiB to read") && Contains("--vdb-memory"));
   } else {
-    CHECK(tight.status == 0);
+    requireQuietSuccess(tight);  // no error line, nor a warning
+    CHECK(std::filesystem::file_size(dir.file("tight.isoz")) > 0);
   }
 }
 

@@ -32,6 +32,22 @@ inline Run runShell(const std::string& command) {
 
 inline Run runIsoz(const std::string& args) { return runShell(std::string(ISOZ_BINARY) + " " + args); }
 
+// Exactly one line, starting "isoz: error: ", and a failing exit status.
+inline void requireOneErrorLine(const Run& r) {
+  CAPTURE(r.out);
+  REQUIRE(r.status != 0);
+  REQUIRE(r.out.rfind("isoz: error: ", 0) == 0);
+  REQUIRE(r.out.find('\n') == r.out.size() - 1);
+}
+
+// A quiet (-q) run that succeeded: exit status 0 and not a line printed (no
+// error, no warning).
+inline void requireQuietSuccess(const Run& r) {
+  CAPTURE(r.out);
+  CHECK(r.status == 0);
+  CHECK(r.out.empty());
+}
+
 // A scratch path for the CLI's files: $TMPDIR (or /tmp)/name.
 inline std::string scratchPath(const std::string& name) {
   const char* dir = std::getenv("TMPDIR");
