@@ -6,6 +6,7 @@
 
 #include "batch.h"
 #include "command.h"
+#include "common_options.h"
 #include "format_util.h"
 #include "isoz/core/format/stream_layout.h"
 #include "isoz/core/octree/point_signs.h"
@@ -326,7 +327,7 @@ void addDecodeCommand(CommandRegistry& registry) {
   c->add_flag("--no-compress", a->noCompress,
               "A .vdb output: write the grid uncompressed (default: OpenVDB's own compression, Blosc when the "
               "library has it, else zip; `isoz --version` names the OpenVDB)");
-  c->add_flag("-q,--quiet", a->quiet, "Print nothing but warnings and errors: no progress lines, no summary");
+  addQuietFlag(c, a->quiet);
 }
 
 }  // namespace isoz::cli

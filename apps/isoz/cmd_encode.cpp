@@ -6,6 +6,7 @@
 
 #include "batch.h"
 #include "command.h"
+#include "common_options.h"
 #include "encode_args.h"
 #include "format_util.h"
 #include "isoz/core/codec/geometry_params.h"
@@ -369,8 +370,7 @@ void addEncodeCommand(CommandRegistry& registry) {
                 "side)")
       ->capture_default_str();
   c->add_flag("--json", a->json, "Print the summary as one JSON object");
-  c->add_flag("-q,--quiet", a->quiet,
-              "Print nothing but warnings and errors: no progress lines, no summary (--json still prints its object)");
+  addQuietFlag(c, a->quiet, " (--json still prints its object)");
 }
 
 }  // namespace isoz::cli

@@ -16,6 +16,7 @@
 #include <thread>
 
 #include "command.h"
+#include "common_options.h"
 #include "format_util.h"
 #include "isoz/core/format/stream_layout.h"
 #include "isoz/decoder.h"
@@ -247,11 +248,10 @@ void addRdCommand(CommandRegistry& registry) {
                 "the full decode of the stream (then the curve ends at 0)");
   c->add_option("--csv", a->csv, "Write the measured points to this CSV file");
   c->add_option("--plot", a->plot, "Write the plot to this SVG file");
-  c->add_option("--samples", a->samples,
-                "Metro samples per direction and prefix, on edges and faces (more: a smoother RMS curve; the cost "
-                "of a prefix is mostly fixed, building both meshes' spatial indexes). Default 30000, plus every "
-                "vertex (see --no-vertex-samples)")
-      ->check(CLI::Range(std::size_t(100), std::size_t(100000000)));
+  addMetroSamplesOption(c, a->samples,
+                        "Metro samples per direction and prefix, on edges and faces (more: a smoother RMS curve; the "
+                        "cost of a prefix is mostly fixed, building both meshes' spatial indexes). Default 30000, plus "
+                        "every vertex (see --no-vertex-samples)");
   c->add_option("--points", a->points, "Prefixes measured inside each chunk, besides its end. Default 12");
   c->add_option("-j,--jobs", a->jobs,
                 "Distances measured at once, each on its own thread (memory: a few copies of the mesh). Default: "
@@ -260,7 +260,7 @@ void addRdCommand(CommandRegistry& registry) {
               "Do not sample every mesh vertex (Metro does by default: the Hausdorff distance is often at a vertex, "
               "e.g. a spike of the original mesh). Faster on big meshes; RMS is unchanged in expectation");
   c->add_option("--title", a->title, "Model name in the plot's title (default: the grid name or the file name)");
-  c->add_flag("-q,--quiet", a->quiet, "Print nothing but warnings and errors: no progress lines, no summary");
+  addQuietFlag(c, a->quiet);
 }
 
 }  // namespace isoz::cli

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "command.h"
+#include "common_options.h"
 #include "format_util.h"
 #include "isoz/core/format/stream_layout.h"
 #include "isoz/decoder.h"
@@ -220,11 +221,9 @@ void addRenderCommand(CommandRegistry& registry) {
   c->add_option("--columns", a->columns, "Pictures per row (default: all in one row)");
   c->add_option("-r,--reference", a->reference,
                 "Reference mesh for the distortion (default: the stream's full decode)");
-  c->add_option("--samples", a->samples,
-                "Metro samples per direction for each label (plus every vertex). Default 30000")
-      ->check(CLI::Range(std::size_t(100), std::size_t(100000000)));
+  addMetroSamplesOption(c, a->samples, "Metro samples per direction for each label (plus every vertex). Default 30000");
   c->add_option("--title", a->title, "Title above the pictures (default: the grid name or the file name)");
-  c->add_flag("-q,--quiet", a->quiet, "Print nothing but warnings and errors: no progress lines, no summary");
+  addQuietFlag(c, a->quiet);
 }
 
 }  // namespace isoz::cli
