@@ -9,14 +9,16 @@ model's reference surface.
 """
 import argparse
 import csv
-import json
 import os
 import re
 import shutil
-import subprocess
 import sys
 import tempfile
 import time
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import bench_runner  # noqa: E402
+from bench_runner import log  # noqa: E402
 
 # name, file (relative to the data folder), input options (isoz encode and the helper)
 MODELS = [
@@ -36,43 +38,18 @@ CSV_HEAD = ["model", "input", "reference", "V", "method", "bytes", "bits_per_ver
             "encode_s", "decode_s", "mesh_vertices", "note"]
 
 
-def log(msg):
-    print(msg, file=sys.stderr, flush=True)
-
-
-class Runner:
+class Runner(bench_runner.Runner):
     def __init__(self, args, work):
-        self.isoz = os.path.join(args.build, "apps", "isoz", "isoz")
-        self.helper = os.path.join(args.build, "benchmarks", "isoz_bench_vdb_mesh")
-        self.samples = args.samples
-        self.work = work
+        super().__init__(args, work)
         # The defaults of this build, for the isoz row's note (CLI11 help: "--bins-tangent INT:... =8").
-        _, help_text = self.run([self.isoz, "encode", "--help"])
+        help_text = self.run([self.isoz, "encode", "--help"])
         bins = [re.search(rf"--bins-{k}\b[^\n]*=(\d+)", help_text) for k in ("tangent", "normal")]
         self.default_bins = ("default bins " + " / ".join(f"{m.group(1)} {k}" for m, k in zip(bins, ("tangent", "normal")))
                              if all(bins) else "default bins")
 
-    def run(self, cmd, want_json=False):
-        """Runs cmd; returns (wall seconds, parsed JSON of stdout or stdout)."""
-        t = time.perf_counter()
-        p = subprocess.run([str(c) for c in cmd], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
-        sec = time.perf_counter() - t
-        if p.returncode != 0:
-            raise RuntimeError(f"{' '.join(map(str, cmd))} failed ({p.returncode}):\n{p.stderr.strip()[-2000:]}")
-        if want_json:
-            out = p.stdout.strip()
-            return sec, json.loads(out[out.index("{"):])
-        return sec, p.stdout
-
     def distance(self, mesh, ref):
-        cmd = [self.isoz, "distance", mesh, ref, "--json"]
-        if self.samples:
-            cmd += ["--samples", self.samples]
-        _, d = self.run(cmd, True)
+        d = self.distance_json(mesh, ref)
         return d["rms_e4"], d["max_e4"], d["diagonal"]
-
-    def path(self, name):
-        return os.path.join(self.work, name)
 
 
 def size(path):
@@ -88,7 +65,7 @@ def bench_model(r, name, src, opts, data_dir):
 
     # The grid isoz encodes, meshed by OpenVDB; the reference for volumes and .vdb inputs.
     grid_mesh = r.path(f"{name}.grid.ply")
-    _, g = r.run([r.helper, "reference", inp, *opts, "-o", grid_mesh], True)
+    _, g = r.timed([r.helper, "reference", inp, *opts, "-o", grid_mesh], True)
     ref = inp if is_mesh else grid_mesh
     iso, inside = g["iso"], g["inside"]
     mesh_opts = ["--iso", repr(g["mesh_iso"]), "--inside", inside]
@@ -105,8 +82,8 @@ def bench_model(r, name, src, opts, data_dir):
     for label, extra in (("isoz", []), ("isoz bins 6/12", ["--bins-tangent", "6", "--bins-normal", "12"])):
         tag = "isoz" if not extra else "isoz_b6"
         f, m = r.path(f"{name}.{tag}.isoz"), r.path(f"{name}.{tag}.ply")
-        _, e = r.run([r.isoz, "encode", inp, *opts, *extra, "-q", "--json", "-o", f], True)
-        dec, _ = r.run([r.isoz, "decode", f, "--triangulate", "-q", "-o", m])
+        _, e = r.timed([r.isoz, "encode", inp, *opts, *extra, "-q", "--json", "-o", f], True)
+        dec, _ = r.timed([r.isoz, "decode", f, "--triangulate", "-q", "-o", m])
         s = e["seconds"]
         d = r.distance(m, ref)
         if V is None:
@@ -118,10 +95,10 @@ def bench_model(r, name, src, opts, data_dir):
     # Draco on the decoded (triangulated) isoz mesh.
     for qp in (11, 14):
         f, m = r.path(f"{name}.qp{qp}.drc"), r.path(f"{name}.qp{qp}.ply")
-        enc, _ = r.run(["draco_encoder", "-i", isoz_mesh, "-o", f, "-qp", qp])
-        dec, _ = r.run(["draco_decoder", "-i", f, "-o", m])
+        enc, _ = r.timed(["draco_encoder", "-i", isoz_mesh, "-o", f, "-qp", qp])
+        dec, _ = r.timed(["draco_decoder", "-i", f, "-o", m])
         mc = r.path(f"{name}.qp{qp}.clean.ply")
-        _, c = r.run([r.helper, "clean", m, "-o", mc], True)
+        _, c = r.timed([r.helper, "clean", m, "-o", mc], True)
         add(f"Draco -qp {qp} (isoz mesh)", size(f), r.distance(mc, ref), enc, dec,
             f"{c['dropped_degenerate']:,} zero-area triangles dropped for the distance", c["vertices"])
 
@@ -131,8 +108,8 @@ def bench_model(r, name, src, opts, data_dir):
         vdb_variants.append(("OpenVDB .vdb full volume", ["--full"], "vdb_full"))
     for label, extra, tag in vdb_variants:
         f, m = r.path(f"{name}.{tag}.vdb"), r.path(f"{name}.{tag}.ply")
-        _, w = r.run([r.helper, "save-vdb", inp, *opts, *extra, "-o", f], True)
-        _, rd = r.run([r.helper, "mesh", f, *mesh_opts, "-o", m], True)
+        _, w = r.timed([r.helper, "save-vdb", inp, *opts, *extra, "-o", f], True)
+        _, rd = r.timed([r.helper, "mesh", f, *mesh_opts, "-o", m], True)
         note = w["compression"] + (", sparse grid isoz loads" if is_raw and not extra else "")
         if tag == "vdb_full":
             note += f", {w['active_voxels']:,} active voxels"
@@ -150,26 +127,26 @@ def bench_model(r, name, src, opts, data_dir):
     for label, flags, tag in (("NanoVDB Fp4", ["--fp4"], "fp4"), ("NanoVDB Fp8", ["--fp8"], "fp8"),
                               (f"NanoVDB FpN -a {tol_rms:.3g}", ["--fpN", "-a", f"{tol_rms:.6g}"], "fpN")):
         f, back, m = r.path(f"{name}.{tag}.nvdb"), r.path(f"{name}.{tag}.back.vdb"), r.path(f"{name}.{tag}.ply")
-        enc, _ = r.run(["nanovdb_convert", "-f", *flags, vdb, f])
+        enc, _ = r.timed(["nanovdb_convert", "-f", *flags, vdb, f])
         fz = r.path(f"{name}.{tag}.zip.nvdb")
-        encz, _ = r.run(["nanovdb_convert", "-f", "-z", *flags, vdb, fz])
-        dec, _ = r.run(["nanovdb_convert", "-f", f, back])
-        _, rd = r.run([r.helper, "mesh", back, *mesh_opts, "-o", m], True)
+        encz, _ = r.timed(["nanovdb_convert", "-f", "-z", *flags, vdb, fz])
+        dec, _ = r.timed(["nanovdb_convert", "-f", f, back])
+        _, rd = r.timed([r.helper, "mesh", back, *mesh_opts, "-o", m], True)
         d = r.distance(m, ref)
         add(label, size(f), d, enc, dec, NVDB_NOTE, rd["mesh"]["vertices"])
-        decz, _ = r.run(["nanovdb_convert", "-f", fz, back])
+        decz, _ = r.timed(["nanovdb_convert", "-f", fz, back])
         add(label.replace("NanoVDB", "NanoVDB zip"), size(fz), d, encz, decz, NVDB_ZIP_NOTE)
 
     # ZFP fixed accuracy on the dense volume.
     raw = r.path(f"{name}.dense.f32")
-    _, dn = r.run([r.helper, "dense", inp, *opts, "-o", raw], True)
+    _, dn = r.timed([r.helper, "dense", inp, *opts, "-o", raw], True)
     dims = [str(x) for x in dn["dims"]]
     for tol in (tol_rms, tol_max):
         f, out, m = r.path(f"{name}.zfp"), r.path(f"{name}.zfp.f32"), r.path(f"{name}.zfp.ply")
         zopt = ["-f", "-3", *dims, "-a", f"{tol:.6g}"]
-        enc, _ = r.run(["zfp", *zopt, "-i", raw, "-z", f])
-        dec, _ = r.run(["zfp", *zopt, "-z", f, "-o", out])
-        _, u = r.run([r.helper, "undense", inp, *opts, "--data", out, "--mesh-iso", repr(g["mesh_iso"]), "-o", m],
+        enc, _ = r.timed(["zfp", *zopt, "-i", raw, "-z", f])
+        dec, _ = r.timed(["zfp", *zopt, "-z", f, "-o", out])
+        _, u = r.timed([r.helper, "undense", inp, *opts, "--data", out, "--mesh-iso", repr(g["mesh_iso"]), "-o", m],
                      True)
         add(f"ZFP -a {tol:.3g}", size(f), r.distance(m, ref), enc, dec,
             f"dense {'x'.join(dims)} float32", u["mesh"]["vertices"])

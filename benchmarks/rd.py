@@ -23,18 +23,17 @@ Writes benchmarks/out/rd.csv, rd.txt and rd_<model>.svg for the plotted models.
 """
 import argparse
 import csv
-import gzip
-import json
 import math
 import os
 import shutil
-import subprocess
 import sys
 import tempfile
 import time
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import bench_runner  # noqa: E402
 from bdrate import bd_rate, quality  # noqa: E402
+from bench_runner import log  # noqa: E402
 
 # name, class, file (relative to the data folder), input options
 MODELS = [
@@ -65,36 +64,14 @@ CSV_HEAD = ["model", "class", "curve", "setting", "bytes", "bits_per_vertex", "r
             "V", "note"]
 
 
-def log(msg):
-    print(msg, file=sys.stderr, flush=True)
-
-
-class Runner:
+class Runner(bench_runner.Runner):
     def __init__(self, args, work):
-        self.isoz = os.path.join(args.build, "apps", "isoz", "isoz")
-        self.helper = os.path.join(args.build, "benchmarks", "isoz_bench_vdb_mesh")
+        super().__init__(args, work, distance_args=["--drop-degenerate"])
         self.codec = os.path.join(args.build, "benchmarks", "isoz_bench_codec")
-        self.samples = args.samples
-        self.work = work
-
-    def run(self, cmd, want_json=False):
-        p = subprocess.run([str(c) for c in cmd], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
-        if p.returncode != 0:
-            raise RuntimeError(f"{' '.join(map(str, cmd))} failed ({p.returncode}):\n{p.stderr.strip()[-2000:]}")
-        if want_json:
-            out = p.stdout.strip()
-            return json.loads(out[out.index("{"):])
-        return p.stdout
 
     def distance(self, mesh, ref):
-        cmd = [self.isoz, "distance", mesh, ref, "--json", "--drop-degenerate"]
-        if self.samples:
-            cmd += ["--samples", self.samples]
-        d = self.run(cmd, True)
+        d = self.distance_json(mesh, ref)
         return d["rms_e4"], d["max_e4"]
-
-    def path(self, name):
-        return os.path.join(self.work, name)
 
 
 def knob_points(args):
