@@ -16,16 +16,16 @@ build="$repo/build"
 data="$repo/../shared/data"
 runs=5
 only=""
-pos=()
-for a in "$@"; do
-  case "$a" in
-    --runs=*) runs="${a#--runs=}" ;;
-    --only=*) only="${a#--only=}" ;;
-    *) pos+=("$a") ;;
+option() {
+  case "$1" in
+    --runs=*) runs="${1#--runs=}" ;;
+    --only=*) only="${1#--only=}" ;;
+    *) return 1 ;;
   esac
-done
-[ ${#pos[@]} -gt 0 ] && build="${pos[0]}"
-[ ${#pos[@]} -gt 1 ] && data="${pos[1]}"
+}
+# shellcheck source=benchmarks/script_args.sh
+. "$here/script_args.sh"
+parseArgs "$@"
 isoz="$build/apps/isoz/isoz"
 [ -x "$isoz" ] || { echo "cli_speed.sh: $isoz not built" >&2; exit 2; }
 command -v draco_decoder > /dev/null || { echo "cli_speed.sh: needs draco (apt-get install draco)" >&2; exit 2; }

@@ -31,17 +31,17 @@ data="$repo/../shared/data"
 quick=0
 draco=1
 only=""
-pos=()
-for a in "$@"; do
-  case "$a" in
+option() {
+  case "$1" in
     --quick) quick=1 ;;
     --no-draco) draco=0 ;;
-    --only=*) only="${a#--only=}" ;;
-    *) pos+=("$a") ;;
+    --only=*) only="${1#--only=}" ;;
+    *) return 1 ;;
   esac
-done
-[ ${#pos[@]} -gt 0 ] && build="${pos[0]}"
-[ ${#pos[@]} -gt 1 ] && data="${pos[1]}"
+}
+# shellcheck source=benchmarks/script_args.sh
+. "$here/script_args.sh"
+parseArgs "$@"
 isoz="$build/apps/isoz/isoz"
 vdbtool="$build/benchmarks/isoz_bench_vdb_mesh"
 for t in "$isoz" "$vdbtool"; do
