@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <limits>
+#include <utility>
 
 #include "isoz/core/codec/geometry_params.h"
 #include "isoz/core/mesh/dual_contour.h"
@@ -9,7 +12,7 @@
 
 namespace isoz {
 
-std::vector<Vec3> inputNormals(const SignOctree& octree, const std::vector<Vec3>& positions) {
+std::vector<Vec3> inputNormals(const SignOctree& octree, const std::vector<Vec3>& positions, PolygonMesh* faces) {
   const std::size_t n = positions.size();
   std::vector<Vec3> normal(n, Vec3{0, 0, 0});
   DualContourMesh dc = dualContour(octree);
@@ -31,6 +34,7 @@ std::vector<Vec3> inputNormals(const SignOctree& octree, const std::vector<Vec3>
     if (l > 0)
       for (double& c : a) c /= l;
   }
+  if (faces) *faces = std::move(dc.mesh);
   return normal;
 }
 
@@ -38,11 +42,16 @@ Distortion measureDistortion(const std::vector<Vec3>& normals, const std::vector
                              const std::vector<Vec3>& decoded, double bound, double slide) {
   Distortion d;
   const std::size_t n = std::min({normals.size(), input.size(), decoded.size()});
+  // Without a slide rule the slides are not measured: chooseCoding and
+  // keepsRules compare them only with an infinite rule then, which none
+  // passes (and std::max never keeps a NaN), so the choice is the same.
+  const bool slides = slide < std::numeric_limits<double>::infinity();
   for (std::size_t i = 0; i < n; ++i) {
     const double along = distanceAlongNormal(decoded[i], input[i], normals[i]);
     d.squared += along * along;
     d.largest = std::max(d.largest, along);
     d.beyond += along > bound;
+    if (!slides) continue;
     const double slid = distanceAlongPlane(decoded[i], input[i], normals[i]);
     d.largestSlide = std::max(d.largestSlide, slid);
     d.slid += slid > slide;
