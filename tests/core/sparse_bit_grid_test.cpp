@@ -126,6 +126,70 @@ TEST_CASE("SparseBitGrid::fill sets aligned cubes of every size, small and whole
   }
 }
 
+TEST_CASE("SparseBitGrid::testBlock8 is test() at each point of an 8^3 block, at any corner", "[core][sparse]") {
+  std::mt19937 rng(31);
+  for (int levels : {2, 5, 6, 7}) {
+    CAPTURE(levels);
+    const std::uint32_t n = std::uint32_t(1) << levels;
+    SparseBitGrid grid(levels);
+    DenseBits dense(levels);
+    // Cubes (uniform children and whole leaves) and lone points (leaves with some bits).
+    for (int k = 0; k < 30; ++k) {
+      const std::uint32_t size = std::uint32_t(1) << (rng() % std::uint32_t(levels));
+      std::uint32_t o[3];
+      for (std::uint32_t& c : o) c = std::uint32_t(rng() % (n / size)) * size;
+      grid.fill(o, size);
+      for (std::uint32_t z = o[2]; z < o[2] + size; ++z)
+        for (std::uint32_t y = o[1]; y < o[1] + size; ++y)
+          for (std::uint32_t x = o[0]; x < o[0] + size; ++x) dense.at(x, y, z) = 1;
+    }
+    for (int k = 0; k < 400; ++k) {
+      const std::uint32_t q[3] = {std::uint32_t(rng() % n), std::uint32_t(rng() % n), std::uint32_t(rng() % n)};
+      grid.set(q[0], q[1], q[2]);
+      dense.at(q[0], q[1], q[2]) = 1;
+    }
+    const auto in = [&](std::int64_t x, std::int64_t y, std::int64_t z) {
+      const std::int64_t m = n;
+      return x >= 0 && y >= 0 && z >= 0 && x < m && y < m && z < m &&
+             dense.at(std::uint32_t(x), std::uint32_t(y), std::uint32_t(z)) != 0;
+    };
+    // Every corner from beyond the low faces to beyond the high ones
+    // (aligned or not) for the small grids, random ones for the largest.
+    std::size_t blocks = 0, wrong = 0, inPoints = 0;
+    const auto check = [&](std::int64_t x, std::int64_t y, std::int64_t z) {
+      std::uint64_t bits[8];
+      grid.testBlock8(x, y, z, bits);
+      ++blocks;
+      for (int c = 0; c < 8; ++c)
+        for (int b = 0; b < 8; ++b)
+          for (int a = 0; a < 8; ++a) {
+            const bool got = (bits[c] >> (8 * b + a)) & 1;
+            const bool want = in(x + a, y + b, z + c);
+            inPoints += want;
+            if (got != want && wrong++ == 0) {
+              CAPTURE(x, y, z, a, b, c, want);
+              CHECK(got == want);
+            }
+          }
+    };
+    const std::int64_t lo = -9, hi = std::int64_t(n) + 1;
+    if (levels < 7) {
+      for (std::int64_t z = lo; z < hi; ++z)
+        for (std::int64_t y = lo; y < hi; ++y)
+          for (std::int64_t x = lo; x < hi; ++x) check(x, y, z);
+    } else {
+      for (int t = 0; t < 20000; ++t) {
+        const auto r = [&] { return lo + std::int64_t(rng() % std::uint32_t(hi - lo)); };
+        const std::int64_t x = r(), y = r(), z = r();
+        check(x, y, z);
+      }
+    }
+    INFO(blocks << " blocks, " << inPoints << " points in the set");
+    CHECK(inPoints > blocks);  // the blocks met the set, not only empty space
+    REQUIRE(wrong == 0);
+  }
+}
+
 TEST_CASE("SparseBitPlanes<2> holds two sets over one tree: cubes, points and grid27 sets in either or both",
           "[core][sparse]") {
   std::mt19937 rng(23);

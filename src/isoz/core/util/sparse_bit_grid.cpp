@@ -43,6 +43,7 @@ SparseBitPlanes<P>::SparseBitPlanes(int levels) {
   // Enough node levels that the root's 8^3 children cover the 2^levels
   // lattice above the 8^3-point leaves.
   nodeLevels_ = std::max(1, (levels - 3 + 2) / 3);
+  side_ = std::int64_t(1) << levels;
   nodes_.assign(512, 0);
 }
 
@@ -293,6 +294,49 @@ std::int64_t SparseBitPlanes<P>::rank(std::uint32_t x, std::uint32_t y, std::uin
   std::int64_t r = leafRank_[leaf];
   for (std::uint32_t w = 0; w < (b >> 6); ++w) r += __builtin_popcountll(leaves_[leaf * 8 + w]);
   return r + __builtin_popcountll(word & ((std::uint64_t(1) << (b & 63)) - 1));
+}
+
+template <int P>
+void SparseBitPlanes<P>::leafWords(std::int64_t x, std::int64_t y, std::int64_t z, std::uint64_t words[8]) const {
+  if (x < 0 || y < 0 || z < 0 || x >= side_ || y >= side_ || z >= side_) {
+    std::fill(words, words + 8, 0);
+    return;
+  }
+  const std::uint32_t code = leafFrom(kFirstChild, 0, std::uint32_t(x), std::uint32_t(y), std::uint32_t(z));
+  if (code < kFirstChild) {
+    std::fill(words, words + 8, (code & 1) ? ~std::uint64_t(0) : 0);
+    return;
+  }
+  const std::uint64_t* leaf = &leaves_[std::size_t(code - kFirstChild) * kLeafWords];
+  std::copy(leaf, leaf + 8, words);
+}
+
+template <int P>
+void SparseBitPlanes<P>::testBlock8(std::int64_t x, std::int64_t y, std::int64_t z, std::uint64_t bits[8]) const {
+  // The leaves the box meets: corners x0 (and x0 + 8 unless aligned), per axis.
+  const std::int64_t x0 = x & ~std::int64_t(7), y0 = y & ~std::int64_t(7), z0 = z & ~std::int64_t(7);
+  const int sx = int(x - x0), sy = int(y - y0), sz = int(z - z0);
+  if (!(sx | sy | sz)) {
+    leafWords(x, y, z, bits);
+    return;
+  }
+  std::uint64_t words[2][2][2][8];  // [k][j][i]: the leaf at (x0 + 8 i, y0 + 8 j, z0 + 8 k)
+  for (int k = 0; k < (sz ? 2 : 1); ++k)
+    for (int j = 0; j < (sy ? 2 : 1); ++j)
+      for (int i = 0; i < (sx ? 2 : 1); ++i) leafWords(x0 + 8 * i, y0 + 8 * j, z0 + 8 * k, words[k][j][i]);
+  for (int c = 0; c < 8; ++c) {
+    const int k = (sz + c) >> 3, wz = (sz + c) & 7;
+    std::uint64_t plane = 0;
+    for (int b = 0; b < 8; ++b) {
+      const int j = (sy + b) >> 3, wy = (sy + b) & 7;
+      // The row's 8 - sx points in the low leaf along x, then sx in the high one.
+      std::uint64_t row = (words[k][j][0][wz] >> (8 * wy)) & 0xFF;
+      row >>= sx;
+      if (sx) row |= ((words[k][j][1][wz] >> (8 * wy)) << (8 - sx)) & 0xFF;
+      plane |= row << (8 * b);
+    }
+    bits[c] = plane;
+  }
 }
 
 template class SparseBitPlanes<1>;

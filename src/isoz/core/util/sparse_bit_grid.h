@@ -62,6 +62,13 @@ class SparseBitPlanes {
   }
   // Is (x, y, z) in the (first) set?
   bool test(std::uint32_t x, std::uint32_t y, std::uint32_t z) const { return sets(x, y, z) & 1; }
+  // test() at the 8^3 points (x + a, y + b, z + c), a, b, c in 0..7, as
+  // bits[c] bit 8 b + a (the layout of the grid's own leaves), for any
+  // corner: points outside [0, 2^levels) are not in the set. One descent
+  // and 8 word reads when the corner is a multiple of 8, else one descent
+  // for each of the (up to 8) leaves the box meets and shifted rows: what
+  // signs a whole 8^3 block of a level set at once (band_grid.cpp).
+  void testBlock8(std::int64_t x, std::int64_t y, std::int64_t z, std::uint64_t bits[8]) const;
 
   // test() at the 27 points p + (a, b, c) h, a, b, c in 0..2, as bit
   // a + 3 b + 9 c of the result (of set k: result[k]), for the points whose
@@ -109,6 +116,11 @@ class SparseBitPlanes {
   // this code at node level d on.
   std::uint32_t leafFrom(std::uint32_t code, int d, std::uint32_t x, std::uint32_t y, std::uint32_t z) const;
 
+  // The words of the first set's 8^3 leaf at this (multiple of 8) corner,
+  // all ones or zeros where the region is uniform or outside the grid.
+  void leafWords(std::int64_t x, std::int64_t y, std::int64_t z, std::uint64_t words[8]) const;
+
+  std::int64_t side_ = 2;                // 2^levels: coordinates in [0, side_)
   int nodeLevels_ = 0;                   // internal node levels above the leaves; the root covers 2^(3 nodeLevels_ + 3)
   std::vector<std::uint32_t> nodes_;     // 512 child codes per node, node 0 the root
   std::vector<std::uint64_t> leaves_;    // kLeafWords words per 8^3-point leaf
