@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <limits>
+#include <map>
 #include <optional>
 #include <stdexcept>
 
@@ -18,11 +19,12 @@ namespace {
 
 constexpr float kInf = std::numeric_limits<float>::infinity();
 
-// A leaf origin (multiples of 8, |coordinate| < 2^23) as one key: 21 bits a block coordinate.
-std::uint64_t leafKey(const std::array<std::int32_t, 3>& o) {
+// The origin of the 2^log2^3 block holding o (|coordinate| < 2^23) as one
+// key: 21 bits a block coordinate.
+std::uint64_t blockKey(const std::array<std::int32_t, 3>& o, int log2) {
   constexpr std::int64_t kBias = std::int64_t(1) << 20;
-  return std::uint64_t((o[0] >> 3) + kBias) | (std::uint64_t((o[1] >> 3) + kBias) << 21) |
-         (std::uint64_t((o[2] >> 3) + kBias) << 42);
+  return std::uint64_t((o[0] >> log2) + kBias) | (std::uint64_t((o[1] >> log2) + kBias) << 21) |
+         (std::uint64_t((o[2] >> log2) + kBias) << 42);
 }
 
 std::size_t stripeOf(std::uint64_t key) { return std::size_t((key * 0x9E3779B97F4A7C15ull) >> 58); }
@@ -94,11 +96,19 @@ void BandGrid::add(const PolygonMesh& piece) {
     for (int k = 0; k < NarrowBand::kBlockPoints && !any; ++k) any = d[k] < kInf;
     if (!any) continue;
     const std::array<std::int32_t, 3>& o = band->blockOrigins[b];
-    const std::uint64_t key = leafKey(o);
+    const openvdb::Coord origin(o[0], o[1], o[2]);
+    const std::uint64_t key = blockKey(o, int(Lower::TOTAL));
     Stripe& s = stripes_[stripeOf(key)];
     std::lock_guard<std::mutex> lock(s.lock);
-    std::unique_ptr<Leaf>& leaf = s.leaves[key];
-    if (!leaf) leaf = std::make_unique<Leaf>(openvdb::Coord(o[0], o[1], o[2]), kInf);
+    std::unique_ptr<Lower>& node = s.nodes[key];
+    // Tiles of the background, as Tree::addLeaf makes its nodes (signedFloodFill signs them).
+    if (!node) node = std::make_unique<Lower>(origin, background_, false);
+    Leaf* leaf = node->probeLeaf(origin);
+    if (!leaf) {
+      auto made = std::make_unique<Leaf>(origin, kInf);
+      leaf = made.get();
+      node->addLeaf(made.release());
+    }
     float* v = leaf->buffer().data();
     if (!sides) {
       for (int z = 0; z < 8; ++z)
@@ -122,20 +132,37 @@ void BandGrid::add(const PolygonMesh& piece) {
   }
 }
 
-std::vector<std::unique_ptr<BandGrid::Leaf>> BandGrid::takeLeaves() {
-  std::vector<std::unique_ptr<Leaf>> leaves;
+std::vector<std::unique_ptr<BandGrid::Lower>> BandGrid::takeNodes() {
+  std::vector<std::unique_ptr<Lower>> nodes;
   for (std::size_t i = 0; i < kStripes; ++i) {
-    for (auto& kv : stripes_[i].leaves) leaves.push_back(std::move(kv.second));
-    std::unordered_map<std::uint64_t, std::unique_ptr<Leaf>>().swap(stripes_[i].leaves);
+    for (auto& kv : stripes_[i].nodes) nodes.push_back(std::move(kv.second));
+    std::unordered_map<std::uint64_t, std::unique_ptr<Lower>>().swap(stripes_[i].nodes);
   }
-  return leaves;
+  return nodes;
 }
 
-openvdb::FloatGrid::Ptr BandGrid::gridOf(std::vector<std::unique_ptr<Leaf>>& leaves) const {
+template <class SignLeaf>
+void BandGrid::forEachLeaf(const std::vector<std::unique_ptr<Lower>>& nodes, const SignLeaf& sign) {
+  // A lower node holds up to 4,096 leaves (about 200 on a band): one task a node.
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, nodes.size(), 1), [&](const tbb::blocked_range<std::size_t>& r) {
+    for (std::size_t i = r.begin(); i != r.end(); ++i)
+      for (auto it = nodes[i]->beginChildOn(); it; ++it) sign(*it);
+  });
+}
+
+openvdb::FloatGrid::Ptr BandGrid::gridOf(std::vector<std::unique_ptr<Lower>>& nodes) const {
   openvdb::FloatGrid::Ptr grid = openvdb::FloatGrid::create(background_);
   grid->setTransform(xform_->copy());
-  for (std::unique_ptr<Leaf>& leaf : leaves) grid->tree().addLeaf(leaf.release());
-  leaves = std::vector<std::unique_ptr<Leaf>>();
+  // The lower nodes hung into upper ones (a few), and those into the root:
+  // the tree Tree::addLeaf of every leaf makes, without a descent a leaf.
+  std::map<openvdb::Coord, std::unique_ptr<Upper>> uppers;
+  for (std::unique_ptr<Lower>& node : nodes) {
+    std::unique_ptr<Upper>& upper = uppers[node->origin() & ~openvdb::Int32(Upper::DIM - 1)];
+    if (!upper) upper = std::make_unique<Upper>(node->origin(), background_, false);
+    upper->addChild(node.release());
+  }
+  nodes = std::vector<std::unique_ptr<Lower>>();
+  for (auto& kv : uppers) grid->tree().root().addChild(kv.second.release());
   // Inside regions with no leaf become inside tiles, as OpenVDB's own level sets have them.
   openvdb::tools::signedFloodFill(grid->tree());
   grid->setGridClass(openvdb::GRID_LEVEL_SET);
@@ -145,58 +172,53 @@ openvdb::FloatGrid::Ptr BandGrid::gridOf(std::vector<std::unique_ptr<Leaf>>& lea
 
 openvdb::FloatGrid::Ptr BandGrid::finish() {
   if (signs_ != Signs::Mesh) throw std::logic_error("BandGrid::finish(): the band has no sides (Signs::Octree)");
-  std::vector<std::unique_ptr<Leaf>> leaves = takeLeaves();
+  std::vector<std::unique_ptr<Lower>> nodes = takeNodes();
   const float w = halfWidth_, voxel = voxel_, background = background_;
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, leaves.size(), 64),
-                    [&](const tbb::blocked_range<std::size_t>& r) {
-                      for (std::size_t i = r.begin(); i != r.end(); ++i) {
-                        Leaf& leaf = *leaves[i];
-                        float* v = leaf.buffer().data();
-                        for (openvdb::Index n = 0; n < Leaf::SIZE; ++n) {
-                          if (std::fabs(v[n]) < w) {
-                            v[n] *= voxel;
-                            leaf.setActiveState(n, true);
-                          } else {
-                            v[n] = background;  // signedFloodFill signs it from the active voxels
-                          }
-                        }
-                      }
-                    });
-  return gridOf(leaves);
+  forEachLeaf(nodes, [&](Leaf& leaf) {
+    float* v = leaf.buffer().data();
+    for (openvdb::Index n = 0; n < Leaf::SIZE; ++n) {
+      if (std::fabs(v[n]) < w) {
+        v[n] *= voxel;
+        leaf.setActiveState(n, true);
+      } else {
+        v[n] = background;  // signedFloodFill signs it from the active voxels
+      }
+    }
+  });
+  return gridOf(nodes);
 }
 
 openvdb::FloatGrid::Ptr BandGrid::finish(const SparseBitGrid& inside) {
   if (signs_ != Signs::Octree) throw std::logic_error("BandGrid::finish(inside): the band is signed by the mesh");
-  std::vector<std::unique_ptr<Leaf>> leaves = takeLeaves();
+  std::vector<std::unique_ptr<Lower>> nodes = takeNodes();
+  // Lattice points outside [0, 2^levels) of the domain (its boundary and
+  // beyond) are outside: testBlock8 reads them as not in the set.
   const std::array<std::int32_t, 3> origin = header_.domain.origin;
-  const std::int64_t extent = std::int64_t(1)
-                              << header_.domain.levels;  // lattice points >= this are on the boundary: outside
-  auto isInside = [&](std::int64_t x, std::int64_t y, std::int64_t z) {
-    x -= origin[0], y -= origin[1], z -= origin[2];
-    if (x < 0 || y < 0 || z < 0 || x >= extent || y >= extent || z >= extent) return false;
-    return inside.test(std::uint32_t(x), std::uint32_t(y), std::uint32_t(z));
-  };
   const float w = halfWidth_, voxel = voxel_, background = background_;
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, leaves.size(), 64),
-                    [&](const tbb::blocked_range<std::size_t>& r) {
-                      for (std::size_t i = r.begin(); i != r.end(); ++i) {
-                        Leaf& leaf = *leaves[i];
-                        const openvdb::Coord o = leaf.origin();
-                        float* v = leaf.buffer().data();
-                        for (openvdb::Index n = 0; n < Leaf::SIZE; ++n) {
-                          const openvdb::Coord p = Leaf::offsetToLocalCoord(n) + o;
-                          const bool in = isInside(p[0], p[1], p[2]);
-                          const float d = v[n];
-                          if (d < w) {
-                            v[n] = (in ? -d : d) * voxel;
-                            leaf.setActiveState(n, true);
-                          } else {
-                            v[n] = in ? -background : background;
-                          }
-                        }
-                      }
-                    });
-  return gridOf(leaves);
+  forEachLeaf(nodes, [&](Leaf& leaf) {
+    const openvdb::Coord o = leaf.origin();
+    // The leaf's inside bits at once: bits[z] bit 8 y + x.
+    std::uint64_t bits[8];
+    inside.testBlock8(std::int64_t(o[0]) - origin[0], std::int64_t(o[1]) - origin[1], std::int64_t(o[2]) - origin[2],
+                      bits);
+    float* v = leaf.buffer().data();
+    Leaf::NodeMaskType active;
+    for (int x = 0; x < 8; ++x)
+      for (int y = 0; y < 8; ++y)
+        for (int z = 0; z < 8; ++z) {
+          const openvdb::Index n = openvdb::Index((x << 6) | (y << 3) | z);  // OpenVDB leaves: z fastest
+          const bool in = (bits[z] >> (8 * y + x)) & 1;
+          const float d = v[n];
+          if (d < w) {
+            v[n] = (in ? -d : d) * voxel;
+            active.setOn(n);
+          } else {
+            v[n] = in ? -background : background;
+          }
+        }
+    leaf.setValueMask(active);
+  });
+  return gridOf(nodes);
 }
 
 }  // namespace isoz::levelset

@@ -63,14 +63,26 @@ class BandGrid {
 
  private:
   using Leaf = openvdb::FloatTree::LeafNodeType;
+  using Upper = openvdb::FloatTree::RootNodeType::ChildNodeType;  // 4096^3 voxels
+  using Lower = Upper::ChildNodeType;                             // 128^3 voxels: 16^3 leaves
+  // The band's leaves are made in the tree's own lower internal nodes as
+  // the pieces come, so that the tree is built by the threads that add the
+  // band: a lower node's leaves are found by direct index, the nodes by a
+  // hash map in one of kStripes stripes (a lock each), and finish() hangs
+  // the lower nodes (thousands, not the hundreds of thousands of leaves)
+  // into upper ones.
   struct Stripe {
     std::mutex lock;
-    std::unordered_map<std::uint64_t, std::unique_ptr<Leaf>> leaves;  // by packed leaf origin
+    std::unordered_map<std::uint64_t, std::unique_ptr<Lower>> nodes;  // by packed node origin
   };
   static constexpr std::size_t kStripes = 64;
 
-  std::vector<std::unique_ptr<Leaf>> takeLeaves();
-  openvdb::FloatGrid::Ptr gridOf(std::vector<std::unique_ptr<Leaf>>& leaves) const;
+  // The lower nodes, taken from the stripes.
+  std::vector<std::unique_ptr<Lower>> takeNodes();
+  // Calls sign(leaf) for every leaf, in parallel.
+  template <class SignLeaf>
+  static void forEachLeaf(const std::vector<std::unique_ptr<Lower>>& nodes, const SignLeaf& sign);
+  openvdb::FloatGrid::Ptr gridOf(std::vector<std::unique_ptr<Lower>>& nodes) const;
 
   StreamHeader header_;
   openvdb::math::Transform::Ptr xform_;
