@@ -224,6 +224,30 @@ TEST_CASE("the band is the exact distance of a sphere and a torus, to a fiftieth
   }
 }
 
+// Every lattice point of the domain and 3 beyond it: how many the decoded
+// octree puts inside, how many of those lie in inside tiles (no leaf), and
+// how many of the grid's signs differ from the octree's.
+struct SignCount {
+  std::size_t in = 0, tiles = 0, wrong = 0;
+};
+SignCount signsAgainstOctree(const openvdb::FloatGrid& grid, const DecodedSurface& s) {
+  const SparseBitGrid inside = insidePoints(s.decoded.octree);
+  const Domain& d = s.decoded.header.domain;
+  const int n = 1 << d.levels;
+  auto acc = grid.getConstAccessor();
+  SignCount count;
+  for (int z = -3; z <= n + 3; ++z)
+    for (int y = -3; y <= n + 3; ++y)
+      for (int x = -3; x <= n + 3; ++x) {
+        const openvdb::Coord c(d.origin[0] + x, d.origin[1] + y, d.origin[2] + z);
+        const bool o = insideAt(inside, d, c);
+        count.in += o;
+        count.tiles += o && !acc.probeConstLeaf(c);
+        count.wrong += (acc.getValue(c) < 0) != o;
+      }
+  return count;
+}
+
 TEST_CASE("the level set's inside voxels and tiles are the decoded octree's", "[levelset]") {
   openvdb::initialize();
   const Torus torus{{60.1, 60.2, 60.3}, 30.4, 16.7};
@@ -231,23 +255,42 @@ TEST_CASE("the level set's inside voxels and tiles are the decoded octree's", "[
   const std::vector<std::uint8_t> bytes = test::encodeLevelSet(test::sampledLevelSet(torus, 1.0, box), 3);
   const DecodedLevelSet out = decodeLevelSet(bytes.data(), bytes.size(), {});
   const DecodedSurface s = decodeSurface(bytes.data(), bytes.size());
-  const SparseBitGrid inside = insidePoints(s.decoded.octree);
-  const Domain& d = s.decoded.header.domain;
-  const int n = 1 << d.levels;
-  auto acc = out.grid->getConstAccessor();
-  std::size_t wrong = 0, in = 0, tiles = 0;
-  for (int z = -3; z <= n + 3; ++z)
-    for (int y = -3; y <= n + 3; ++y)
-      for (int x = -3; x <= n + 3; ++x) {
-        const openvdb::Coord c(d.origin[0] + x, d.origin[1] + y, d.origin[2] + z);
-        const bool o = insideAt(inside, d, c);
-        in += o;
-        tiles += o && !acc.probeConstLeaf(c);
-        wrong += (acc.getValue(c) < 0) != o;
-      }
-  CHECK(in > 150000);
-  CHECK(tiles > 4096);  // deep inside is tiles, as OpenVDB's level sets have it
-  CHECK(wrong == 0);
+  const SignCount count = signsAgainstOctree(*out.grid, s);
+  CHECK(count.in > 150000);
+  CHECK(count.tiles > 4096);  // deep inside is tiles, as OpenVDB's level sets have it
+  CHECK(count.wrong == 0);
+}
+
+TEST_CASE("the level set's signs are the octree's wherever its domain starts, on the leaves' lattice or off it",
+          "[levelset]") {
+  // The band is signed a leaf at a time (SparseBitGrid::testBlock8): a leaf
+  // of the grid meets one leaf of the octree's inside set when the domain's
+  // origin is a multiple of 8, and up to eight when it is not.
+  openvdb::initialize();
+  // Centres that put the domain's origin at (10, 11, 30), (16, 16, 32) (all
+  // on the leaves' lattice), (13, 8, 36) and (22, -1, 54).
+  bool aligned = false, unaligned = false;
+  for (const openvdb::Vec3d shift :
+       {openvdb::Vec3d(0, 0, 0), openvdb::Vec3d(6, 5, 2), openvdb::Vec3d(3, -3, 6), openvdb::Vec3d(12, -12, 24)}) {
+    CAPTURE(shift);
+    const openvdb::Vec3d c = openvdb::Vec3d(40.3, 41.6, 39.8) + shift;
+    const Torus torus{c, 20.4, 9.7};
+    const openvdb::CoordBBox box(openvdb::Coord::round(c) - openvdb::Coord(34),
+                                 openvdb::Coord::round(c) + openvdb::Coord(34));
+    const std::vector<std::uint8_t> bytes = test::encodeLevelSet(test::sampledLevelSet(torus, 1.0, box), 3);
+    const DecodedLevelSet out = decodeLevelSet(bytes.data(), bytes.size(), {});
+    const DecodedSurface s = decodeSurface(bytes.data(), bytes.size());
+    const std::array<std::int32_t, 3> o = s.decoded.header.domain.origin;
+    CAPTURE(o[0], o[1], o[2]);
+    const bool onLattice = o[0] % 8 == 0 && o[1] % 8 == 0 && o[2] % 8 == 0;
+    aligned = aligned || onLattice;
+    unaligned = unaligned || (o[0] % 8 != 0 && o[1] % 8 != 0 && o[2] % 8 != 0);
+    const SignCount count = signsAgainstOctree(*out.grid, s);
+    CHECK(count.in > 20000);
+    CHECK(count.wrong == 0);
+  }
+  CHECK(aligned);
+  CHECK(unaligned);
 }
 
 TEST_CASE("the level set's half width and background are the user's", "[levelset]") {
