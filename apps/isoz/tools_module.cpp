@@ -28,6 +28,9 @@ LevelSetWritten decodeToLevelSetVdb(const std::uint8_t* data, std::size_t size, 
   t.restart();
   writeLevelSetFile(d.grid, path, options);
   w.writeSeconds = t.seconds();
+  // Tree::clear frees the leaves in a TBB loop, the grid's destructor one by
+  // one on this thread (0.1-0.2 s of CPU on the 2048^3 sphere).
+  d.grid->tree().clear();
   w.surface = std::move(d.surface);
   w.vertices = d.vertices, w.faces = d.faces, w.local = d.local;
   w.compression = levelSetCompression(options);

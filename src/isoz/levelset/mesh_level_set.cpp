@@ -154,7 +154,9 @@ void writeLevelSetFile(const openvdb::FloatGrid::Ptr& grid, const std::string& p
 
 void writeLevelSetVdb(const PolygonMesh& worldMesh, const StreamHeader& header, const std::string& path,
                       const SparseBitGrid* insidePoints, const LevelSetOptions& options) {
-  writeLevelSetFile(levelSetGrid(worldMesh, header, insidePoints, options), path, options);
+  const openvdb::FloatGrid::Ptr grid = levelSetGrid(worldMesh, header, insidePoints, options);
+  writeLevelSetFile(grid, path, options);
+  grid->tree().clear();  // the leaves freed in parallel (Tree::clear), not one by one by the destructor
 }
 
 }  // namespace isoz
