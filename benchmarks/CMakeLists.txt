@@ -44,6 +44,13 @@ add_executable(isoz_bench_smooth_motion smooth_motion_lab.cpp)
 target_link_libraries(isoz_bench_smooth_motion PRIVATE isoz CLI11::CLI11)
 target_compile_options(isoz_bench_smooth_motion PRIVATE ${ISOZ_WARNINGS})
 
+# What the previous frame, moved by no, the true or a sampled true motion,
+# predicts of the next (normal offsets, sign flips): the bound of any motion
+# field on a generated sequence (docs/notes/2026-12-24-liquid-inter.md).
+add_executable(isoz_bench_liquid_inter liquid_inter_lab.cpp)
+target_link_libraries(isoz_bench_liquid_inter PRIVATE isoz CLI11::CLI11)
+target_compile_options(isoz_bench_liquid_inter PRIVATE ${ISOZ_WARNINGS})
+
 # The decode loop of the WebAssembly decoder, native (benchmarks/wasm.sh runs
 # both; web/CMakeLists.txt builds the WebAssembly one).
 add_executable(isoz_bench_decode_loop decode_loop.cpp ${PROJECT_SOURCE_DIR}/web/src/draw_surface.cpp)
@@ -58,7 +65,7 @@ target_compile_options(isoz_make_sequence PRIVATE ${ISOZ_WARNINGS})
 
 # The benchmarks share the command line's timer and memory reading.
 foreach(bench isoz_bench_codec isoz_bench_winding isoz_bench_meshing isoz_bench_vdb_mesh isoz_make_sequence isoz_bench_geometry_contexts
-              isoz_bench_sequence_predictors isoz_bench_skip_potential isoz_bench_smooth_motion)
+              isoz_bench_sequence_predictors isoz_bench_skip_potential isoz_bench_smooth_motion isoz_bench_liquid_inter)
   if(TARGET ${bench})
     target_include_directories(${bench} PRIVATE ${PROJECT_SOURCE_DIR}/apps/isoz)
   endif()
