@@ -381,7 +381,17 @@ int main(int argc, char** argv) {
         file.close();
       }
     }
-    std::printf("frame %zu (t %.3f -> %.3f): %zu surface edges\n", f, a.time, b.time, edges);
+    // How far the surface's points travel, and how much of it is along the normal.
+    Offsets travel, across;
+    for (std::size_t i = 0; i < edges; ++i) {
+      travel.add(moves[i].length());
+      across.add(normals[i].dot(moves[i]));
+    }
+    std::printf(
+        "frame %zu (t %.3f -> %.3f): %zu surface edges; true travel median %.3f p90 %.3f vox, its normal part median "
+        "%.3f p90 %.3f vox\n",
+        f, a.time, b.time, edges, travel.quantile(0.5), travel.quantile(0.9), across.quantile(0.5),
+        across.quantile(0.9));
     for (int p = 0; p < kPredictors; ++p) {
       std::printf(
           "  %-8s |offset| median %.3f p90 %.3f vox, mean %+.3f, beyond 0.25 vox %.2f%%; sign flips %.0f (%.1f%% of "

@@ -47,11 +47,12 @@ def main():
     os.makedirs(a.work, exist_ok=True)
     names = ["intra", "inter", "inter-tangent-bins", "inter-octree"]
     print("reference\terror\tframes\t" + "\t".join(names) +
-          "\tchosen\tchosen_octree\tchosen_geometry\tchosen_motion\trefused_tangents\tcodings")
+          "\tchosen\tchosen_octree\tchosen_geometry\tchosen_motion\trefused_tangents\tinter_largest_slide_vox\tcodings")
     for error in [float(e) for e in a.errors.split(",")]:
         for ref in a.refs.split(","):
             sums = dict.fromkeys(names, 0)
             chosen = refused = octree = geometry = motion = 0
+            slide = 0.0
             codings = {}
             for k in range(a.first, a.last + 1):
                 frame = os.path.join(a.frames, "frame_%04d.vdb" % k)
@@ -66,10 +67,11 @@ def main():
                 geometry += f["geometry_bytes"]
                 motion += f["motion_bytes"]
                 refused += bool(cands.get("inter", {}).get("refused", False))
+                slide = max(slide, cands.get("inter", {}).get("largest_slide_vox", 0.0))
                 codings[f["coding"]] = codings.get(f["coding"], 0) + 1
-            print("%s\t%g\t%d\t%s\t%d\t%d\t%d\t%d\t%d\t%s" % (ref, error, a.last - a.first + 1,
+            print("%s\t%g\t%d\t%s\t%d\t%d\t%d\t%d\t%d\t%.2f\t%s" % (ref, error, a.last - a.first + 1,
                                                   "\t".join(str(sums[n]) for n in names), chosen, octree,
-                                                  geometry, motion, refused,
+                                                  geometry, motion, refused, slide,
                                                   ",".join("%s:%d" % kv for kv in sorted(codings.items()))))
             sys.stdout.flush()
 

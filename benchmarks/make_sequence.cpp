@@ -593,6 +593,11 @@ struct LiquidOptions {
   unsigned seed = 7;
   int dropEvery = 12;      // frames between new drops (0: none)
   bool keepVolume = true;  // the volume correction below
+  // The band's renormalisation after each CFL step: first order (the default,
+  // cheaper) or fifth-order WENO as Enright's. A first-order renormalisation
+  // moves the zero crossing a little every step, a change of the surface that
+  // no motion explains (docs/notes/2026-12-24-liquid-inter.md measures it).
+  bool wenoRenormalise = false;
 };
 
 // A new drop from the tap: above the pool's middle, under the returning flow.
@@ -629,7 +634,7 @@ void runLiquid(const Common& c, const LiquidOptions& o) {
       // 0.3/sqrt(3) with RK1, so RK2 takes a third of the steps at twice the cost
       // each. Every step renormalises the band (first order: cheaper; a smooth flow needs no more).
       advect.setTemporalScheme(openvdb::math::TVD_RK2);
-      advect.setTrackerSpatialScheme(openvdb::math::FIRST_BIAS);
+      advect.setTrackerSpatialScheme(o.wenoRenormalise ? openvdb::math::HJWENO5_BIAS : openvdb::math::FIRST_BIAS);
       advect.setTrackerTemporalScheme(openvdb::math::TVD_RK1);
       steps = advect.advect(float(k - 1), float(k));  // time in frames
       note += " (" + std::to_string(steps) + " CFL steps)";
@@ -746,6 +751,13 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   liquid->add_flag("--free-volume", liquidFreeVolume,
                    "No volume correction: let advection's numerical loss shrink the liquid (for comparison)");
+  std::string renormalise = "first";
+  liquid
+      ->add_option("--renormalise", renormalise,
+                   "The band's renormalisation after each advection step: first (first-order upwind, cheaper) or weno5 "
+                   "(as Enright's; moves the surface less where nothing moves it)")
+      ->check(CLI::IsMember({"first", "weno5"}))
+      ->capture_default_str();
   rigid->add_option("--degrees-per-frame", degreesPerFrame, "Rotation per frame about the axis (1,2,3)")
       ->check(CLI::Range(-360.0, 360.0))
       ->capture_default_str();
@@ -780,6 +792,7 @@ int main(int argc, char** argv) {
     for (const auto& [mode, f] : frames)
       if (mode->parsed()) c.frames = f;
     liquidOptions.keepVolume = !liquidFreeVolume;
+    liquidOptions.wenoRenormalise = renormalise == "weno5";
     if (enright->parsed())
       runEnright(c, framesPerPeriod > 0 ? framesPerPeriod : c.frames);
     else if (liquid->parsed())
