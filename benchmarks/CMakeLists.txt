@@ -93,5 +93,9 @@ if(ISOZ_BUILD_TESTS)
     # isoz_make_sequence's motion.tsv against a sphere's motion in closed form (no numpy needed).
     add_test(NAME make_sequence_motion COMMAND ${ISOZ_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/motion_check.py
                                                $<TARGET_FILE:isoz_make_sequence> ${CMAKE_CURRENT_BINARY_DIR})
+    # isoz_bench_liquid_inter's back-tracing: Enright's frames follow their true velocity.
+    add_test(NAME liquid_inter_lab COMMAND ${ISOZ_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/liquid_inter_check.py
+                                           $<TARGET_FILE:isoz_make_sequence> $<TARGET_FILE:isoz_bench_liquid_inter>
+                                           ${CMAKE_CURRENT_BINARY_DIR})
   endif()
 endif()
