@@ -12,10 +12,13 @@
 //            (RK4, 8 substeps) to where it came from in A; what is left is
 //            the surface's change that no motion explains (the advection's
 //            numerical diffusion, the band's renormalisation, the volume
-//            correction, a new drop): the bound of any motion field
-//   fieldS   the true backward displacement sampled every S voxels (S = 16,
+//            correction, a new drop): what a perfect motion leaves
+//   sampleS  the true backward displacement sampled every S voxels (S = 16,
 //            32: the smooth motion field's spacings, format 3.2), rounded to
 //            1/8 voxel and trilinear between nodes, as the format carries it
+//   fitS     the same nodes fitted by least squares to the true
+//            displacement's normal part at the surface (all a referenced
+//            vertex needs), rounded likewise: the best such a field could do
 //
 // Two measures per predictor:
 //   normal   at each point where B's surface crosses a lattice edge, A's
@@ -30,11 +33,16 @@
 //            A's at the predicted origin, against B's surface edges (a
 //            measure of its area).
 //
-// Not a codec: no decoder reads any of this. The entropies rank the
-// predictors and bound what a motion field could save; the codec's own bytes
+// --write-warped DIR writes frame k-1 moved to frame k's time (by the true
+// motion and by fit16 / fit32) for liquid_oracle.py, which codes frame k
+// against each with isoz itself: the codec's bytes with a perfect reference.
+//
+// Not a codec: no decoder reads any of this. The entropies only rank the
+// predictors (the coder also sees the neighbours); the codec's own bytes
 // come from `isoz encode --sequence --json`.
 //
-//   isoz_bench_liquid_inter [--field liquid|enright] [--fall V --churn V --seed S] FRAME.vdb FRAME.vdb [...]
+//   isoz_bench_liquid_inter [--field liquid|enright] [--fall V --churn V --seed S] [--write-warped DIR]
+//                           FRAME.vdb FRAME.vdb [...]
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -252,34 +260,15 @@ struct Offsets {
   }
 };
 
-}  // namespace
+Velocity velocityOf(const std::string& field, double fall, double churn, unsigned seed) {
+  Velocity v;
+  v.enright = field == "enright";
+  v.liquid = isoz::bench::LiquidField(fall / 256.0, churn / 256.0, seed);
+  return v;
+}
 
-int main(int argc, char** argv) {
-  CLI::App app{"What the previous frame, moved by no, the true or a sampled true motion, predicts of the next"};
-  std::string field = "liquid";
-  double fall = 2.0, churn = 3.0;
-  unsigned seed = 7;
-  std::vector<double> errors{0.1, 0.05, 0.025, 0.0125};
-  std::vector<std::string> paths;
-  app.add_option("--field", field, "The sequence's velocity: liquid (isoz_make_sequence liquid) or enright")
-      ->check(CLI::IsMember({"liquid", "enright"}));
-  app.add_option("--fall", fall, "liquid: --fall of isoz_make_sequence (voxels a frame at 256^3)");
-  app.add_option("--churn", churn, "liquid: --churn of isoz_make_sequence");
-  app.add_option("--seed", seed, "liquid: --seed of isoz_make_sequence");
-  app.add_option("--errors", errors, "--error values whose normal bins (2e voxels wide) the entropies use")
-      ->delimiter(',');
-  std::string warpedDir;
-  app.add_option("--write-warped", warpedDir,
-                 "Also write each frame k-1 moved to frame k's time by the true motion and by the fitted fields, as "
-                 "DIR/{true,fit16,fit32}_NNNN.vdb (NNNN: frame k's number), for `isoz encode --sequence A' B`: the "
-                 "codec's own bytes of frame k against a reference moved by that motion");
-  app.add_option("frames", paths, "Consecutive frames (.vdb, grid 'surface', 'time' metadata)")->required();
-  CLI11_PARSE(app, argc, argv);
-  openvdb::initialize();
-
-  Velocity velocity;
-  velocity.enright = field == "enright";
-  velocity.liquid = isoz::bench::LiquidField(fall / 256.0, churn / 256.0, seed);
+int run(const Velocity& velocity, const std::vector<double>& errors, const std::vector<std::string>& paths,
+        const std::string& warpedDir) {
   const char* names[] = {"zero", "true", "sample16", "sample32", "fit16", "fit32"};
   constexpr int kPredictors = 6;
   Offsets total[kPredictors];
@@ -419,4 +408,36 @@ int main(int argc, char** argv) {
     std::printf(" bits\n");
   }
   return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"What the previous frame, moved by no, the true or a sampled true motion, predicts of the next"};
+  std::string field = "liquid";
+  double fall = 2.0, churn = 3.0;
+  unsigned seed = 7;
+  std::vector<double> errors{0.1, 0.05, 0.025, 0.0125};
+  std::vector<std::string> paths;
+  app.add_option("--field", field, "The sequence's velocity: liquid (isoz_make_sequence liquid) or enright")
+      ->check(CLI::IsMember({"liquid", "enright"}));
+  app.add_option("--fall", fall, "liquid: --fall of isoz_make_sequence (voxels a frame at 256^3)");
+  app.add_option("--churn", churn, "liquid: --churn of isoz_make_sequence");
+  app.add_option("--seed", seed, "liquid: --seed of isoz_make_sequence");
+  app.add_option("--errors", errors, "--error values whose normal bins (2e voxels wide) the entropies use")
+      ->delimiter(',');
+  std::string warpedDir;
+  app.add_option("--write-warped", warpedDir,
+                 "Also write each frame k-1 moved to frame k's time by the true motion and by the fitted fields, as "
+                 "DIR/{true,fit16,fit32}_NNNN.vdb (NNNN: frame k's number), for `isoz encode --sequence A' B`: the "
+                 "codec's own bytes of frame k against a reference moved by that motion");
+  app.add_option("frames", paths, "Consecutive frames (.vdb, grid 'surface', 'time' metadata)")->required();
+  CLI11_PARSE(app, argc, argv);
+  openvdb::initialize();
+  try {
+    return run(velocityOf(field, fall, churn, seed), errors, paths, warpedDir);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "isoz_bench_liquid_inter: error: %s\n", e.what());
+    return 1;
+  }
 }
