@@ -47,6 +47,7 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <map>
 #include <string>
 #include <vector>
@@ -274,6 +275,7 @@ int run(const Velocity& velocity, const std::vector<double>& errors, const std::
   Offsets total[kPredictors];
   double flipsTotal[kPredictors] = {}, edgesTotal = 0;
 
+  if (!warpedDir.empty()) std::filesystem::create_directories(warpedDir);
   Frame a = load(paths.at(0));
   for (std::size_t f = 1; f < paths.size(); ++f) {
     Frame b = load(paths[f]);
