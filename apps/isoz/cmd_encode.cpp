@@ -364,6 +364,12 @@ void addEncodeCommand(CommandRegistry& registry) {
               "voxel steps, ~100-200 bytes a frame) that moves the previous decoded surface to predict each "
               "referenced vertex's offset along the normal (format 3.2), and keeps that coding where it costs less "
               "(the same vertex positions, fewer bytes)");
+  c->add_flag("--no-refined-references", a->noRefinedReferences,
+              "--sequence: do not weigh inter frames with refined references (format 3.3). By default each inter "
+              "frame with the smooth motion field is also coded with sharper contexts for the referenced vertices' "
+              "offsets along the normal, and a vertex whose voxel did not hold a previous vertex but a neighbouring "
+              "voxel did takes its position along the surface from that one too; kept where it costs less at the "
+              "distance it gives (frames without it keep format 3.2's bytes)");
   c->add_option("--motion-block", a->motionBlockLog2,
                 "--sequence, expert: motion blocks of 2^N voxels a side (0..20; -1: about 16, at most 33 blocks a "
                 "side)")

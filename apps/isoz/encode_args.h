@@ -41,6 +41,7 @@ struct EncodeArgs {
   bool noReferenceTangents = false;
   bool tangentFlags = false;
   bool noSmoothMotion = false;
+  bool noRefinedReferences = false;
   int motionBlockLog2 = -1;
 };
 

@@ -48,6 +48,7 @@ int encodeSequence(const EncodeArgs& a) {
   so.referenceTangents = !a.noReferenceTangents;
   so.tangentFlags = a.tangentFlags;
   so.smoothMotion = !a.noSmoothMotion;
+  so.refinedReferences = !a.noRefinedReferences;
   so.motionBlockLog2 = a.motionBlockLog2;
   try {
     so.validate();  // before the first frame is read; the messages name the options as the command line does

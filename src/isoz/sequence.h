@@ -116,6 +116,13 @@ struct SequenceOptions {
   // docs/notes/2026-12-24-smooth-motion.md). A frame where it does not pay
   // keeps 3.1's bytes.
   bool smoothMotion = true;
+  // With smoothMotion: also weigh each inter frame with the field and
+  // refined references (format 3.3, contexts bit 3; the
+  // "inter-field-refined" coding; codec/refined_references.h): sharper
+  // normal contexts, and a vertex whose reference lies in a neighbouring
+  // cell takes its tangents from it too. A frame where it does not pay
+  // keeps 3.2's bytes.
+  bool refinedReferences = true;
 
   // The one home of these options' checks (SequenceEncoder, the command
   // line and the Python module call it): throws std::invalid_argument, one

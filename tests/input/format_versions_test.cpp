@@ -140,13 +140,20 @@ TEST_CASE("a 3.x minor version only adds: appended header fields are skipped, un
   const std::vector<std::uint8_t> v32 = rewritten(now, kFormatMajor, 2, {}, 0xF1);
   CHECK(formatFeatures(parseStreamHeader(v32.data(), v32.size())).tangentFlags);
   CHECK_FALSE(formatFeatures(parseStreamHeader(v31.data(), v31.size())).tangentFlags);
+  // Bit 3 (3.3, refined references) only with bit 5, and only from minor 3
+  // on: a 3.2 decoder reads it as part of the scheme, an unknown one.
+  CHECK(refusal(rewritten(now, kFormatMajor, 3, {}, 0xC9)).find("without reference tangents") != std::string::npos);
+  CHECK(refusal(rewritten(now, kFormatMajor, 2, {}, 0xE9)).find("unknown context scheme 9") != std::string::npos);
+  const std::vector<std::uint8_t> v33 = rewritten(now, kFormatMajor, 3, {}, 0xE9);
+  CHECK(formatFeatures(parseStreamHeader(v33.data(), v33.size())).refinedReferences);
+  CHECK_FALSE(formatFeatures(parseStreamHeader(v32.data(), v32.size())).refinedReferences);
 }
 
 TEST_CASE("FormatFeatures say what a header holds, and survive writing and parsing", "[format]") {
   for (const ContextScheme scheme : {ContextScheme::Paper, ContextScheme::Isoz})
     for (int inter = 0; inter < 2; ++inter)
       for (int geometryReference = 0; geometryReference < 2; ++geometryReference)
-        for (int tangents = 0; tangents < 3; ++tangents) {  // 2: with tangent flags (3.2)
+        for (int tangents = 0; tangents < 4; ++tangents) {  // 2: with tangent flags (3.2), 3: refined (3.3)
           StreamHeader h;
           h.domain.levels = 3;
           h.scheme = scheme;
@@ -154,6 +161,7 @@ TEST_CASE("FormatFeatures say what a header holds, and survive writing and parsi
           h.geometryReference = geometryReference != 0;
           h.referenceTangents = tangents != 0;
           h.tangentFlags = tangents == 2;
+          h.refinedReferences = tangents == 3;
           const std::vector<std::uint8_t> bytes = writeStream(h, {});
           const StreamHeader read = parseStreamHeader(bytes.data(), bytes.size());
           const FormatFeatures f = formatFeatures(read);
@@ -162,7 +170,9 @@ TEST_CASE("FormatFeatures say what a header holds, and survive writing and parsi
           CHECK(f.geometryReference == (inter != 0 && geometryReference != 0));  // only an inter frame refers
           CHECK(f.referenceTangents == (f.geometryReference && tangents != 0));  // only with the vertex reference
           CHECK(f.tangentFlags == (f.referenceTangents && tangents == 2));       // only with reference tangents
-          CHECK(int(read.versionMinor) == (f.tangentFlags ? 2 : (f.referenceTangents ? 1 : 0)));  // the lowest minor
+          CHECK(f.refinedReferences == (f.referenceTangents && tangents == 3));  // only with reference tangents
+          CHECK(int(read.versionMinor) ==
+                (f.refinedReferences ? 3 : (f.tangentFlags ? 2 : (f.referenceTangents ? 1 : 0))));  // the lowest minor
         }
 }
 

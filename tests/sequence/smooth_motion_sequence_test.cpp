@@ -52,6 +52,7 @@ Coded encodeDrifting(int count, int keyInterval, bool smoothMotion) {
   so.keyInterval = keyInterval;
   so.keepCheaper = false;
   so.smoothMotion = smoothMotion;
+  so.refinedReferences = false;  // 3.2's field (3.3's: refined_references_test.cpp)
   SequenceEncoder enc(std::uint32_t(count), o, so);
   Coded out;
   for (int f = 0; f < count; ++f) {

@@ -5,4 +5,5 @@ isoz_add_tests(isoz_sequence_tests isoz_sequence
   ${CMAKE_CURRENT_LIST_DIR}/tangent_flags_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/smooth_motion_sequence_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/field_and_flags_test.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/refined_references_test.cpp
 )

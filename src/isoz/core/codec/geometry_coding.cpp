@@ -8,6 +8,7 @@
 
 #include "isoz/core/codec/geometry_params.h"
 #include "isoz/core/codec/local_frame.h"
+#include "isoz/core/codec/refined_references.h"
 #include "isoz/core/codec/surface_vertices.h"
 #include "isoz/core/codec/tangent_flags.h"
 #include "isoz/core/entropy/range_coder.h"
@@ -46,6 +47,13 @@ struct ReferenceChoice {
   std::size_t index = 0;
   std::array<int, 3> mv{0, 0, 0};
 };
+
+// 3.3: a reference's ReferenceBins[3], whose normal coordinate (shifted by
+// the field) is `normal` (refined_references.h).
+std::uint8_t refinedReferenceFlags(const GeometryParams& params, double normal, bool neighbouring) {
+  const int quarter = referenceQuarter(params.quantizer(2).position(normal), params.binsNormal);
+  return std::uint8_t((quarter << 1) | (neighbouring ? 1 : 0));
+}
 
 // Each vertex's ReferenceBins: of the previous frame's vertices in its unit
 // cell, the one nearest its predicted position, in its frame, quantised.
@@ -90,10 +98,11 @@ std::vector<ReferenceBins> referenceBins(const SignOctree& octree, const std::ve
     if (same > 0) {
       consider(first, same);
       for (int a = 0; a < 3; ++a) out[i][std::size_t(a)] = std::uint8_t(1 + params.quantize(a, best[a]));
+      double normal = best[2];
       if (reference.smooth)  // 3.2: the normal context moved by the smooth motion (smooth_motion.h)
-        out[i][2] = std::uint8_t(
-            1 + params.quantize(2, best[2] + reference.smooth->shift(bestIndex, reference.frame->position(bestIndex),
-                                                                     mv, frame.axis[2])));
+        normal += reference.smooth->shift(bestIndex, reference.frame->position(bestIndex), mv, frame.axis[2]);
+      out[i][2] = std::uint8_t(1 + params.quantize(2, normal));
+      if (reference.refinedReferences) out[i][3] = refinedReferenceFlags(params, normal, false);
       if (local) (*local)[i] = best;
       if (chosen) (*chosen)[i] = ReferenceChoice{bestIndex, mv};
       continue;
@@ -107,8 +116,20 @@ std::vector<ReferenceBins> referenceBins(const SignOctree& octree, const std::ve
           reference.frame->cellVertices(gx + cell % 3 - 1, gy + cell / 3 % 3 - 1, gz + cell / 9 - 1, &first);
       consider(first, count);
     }
-    out[i][2] = std::uint8_t(1 + params.quantize(2, best[2]));
-    out[i][3] = 1;
+    if (!reference.refinedReferences) {
+      out[i][2] = std::uint8_t(1 + params.quantize(2, best[2]));
+      out[i][3] = 1;
+      continue;
+    }
+    // 3.3: as a same-cell reference, moved by the field too (refined_references.h).
+    double normal = best[2];
+    if (reference.smooth)
+      normal += reference.smooth->shift(bestIndex, reference.frame->position(bestIndex), mv, frame.axis[2]);
+    for (int a = 0; a < 2; ++a) out[i][std::size_t(a)] = std::uint8_t(1 + params.quantize(a, best[a]));
+    out[i][2] = std::uint8_t(1 + params.quantize(2, normal));
+    out[i][3] = refinedReferenceFlags(params, normal, true);
+    if (local) (*local)[i] = best;
+    if (chosen) (*chosen)[i] = ReferenceChoice{bestIndex, mv};
   }
   return out;
 }
@@ -201,9 +222,9 @@ struct GeometrySetup {
   GeometrySetup(const SignOctree& octree, const std::vector<SurfaceVertex>& vertices, const VertexFrames& frames,
                 ContextScheme scheme, const GeometryParams& params, const GeometryReference& reference,
                 std::vector<std::uint8_t> (&q)[3])
-      : models(scheme, params.binsTangent, params.binsNormal, reference.frame != nullptr),
+      : models(scheme, params.binsTangent, params.binsNormal, reference.frame != nullptr, reference.refinedReferences),
         traversal(scheme, params.binsTangent, params.binsNormal, models, reference.frame && reference.referenceTangents,
-                  reference.tangentFlags ? &flags : nullptr) {
+                  reference.tangentFlags ? &flags : nullptr, reference.refinedReferences) {
     if (reference.tangentFlags) flags.flag.assign(vertices.size(), 0);
     if (reference.frame) {
       bins = referenceBins(
@@ -286,6 +307,7 @@ GeometryReference brickGeometryReference(const InterReference& inter, const Form
   r.tangentFlagRule = {inter.tangentFlagBound, inter.tangentFlagSlide};
   r.smooth = features.smoothMotion ? inter.smooth : nullptr;
   r.pairs = features.referenceTangents && !features.smoothMotion ? inter.smoothPairs : nullptr;
+  r.refinedReferences = features.refinedReferences;
   const Vec3 o = brickOffset(whole, brick);
   r.frame = frame;
   for (int a = 0; a < 3; ++a) r.offset[a] = o[a] + double(whole.origin[a]);

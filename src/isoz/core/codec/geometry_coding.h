@@ -66,6 +66,8 @@ struct GeometryReference {
   // (without `smooth`): receives what the field is fitted to.
   const SmoothMotionPrediction* smooth = nullptr;
   SmoothMotionPairs* pairs = nullptr;
+  // Format 3.3, with referenceTangents: refined references (refined_references.h).
+  bool refinedReferences = false;
 };
 // The reference of the brick `brick` of a stream over `whole`, the same rule
 // in both directions: the previous frame's vertices when the stream's

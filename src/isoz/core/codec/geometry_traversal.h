@@ -51,7 +51,10 @@
 // places it at its reference's tangent coordinates (geometry_coding.cpp).
 // With tangent flags (format 3.2, tangent_flags.h) such a vertex first codes
 // a flag in the normal pass; a flagged one is then coded as a vertex without
-// a reference.
+// a reference. With refined references (format 3.3, refined_references.h)
+// the moved value sees only same-cell referenced neighbours, both reference
+// models also see where in its bin the prediction lies, and a vertex with a
+// neighbouring-cell reference takes its tangents as a same-cell one does.
 #pragma once
 
 #include <array>
@@ -65,6 +68,7 @@
 #include <vector>
 
 #include "isoz/core/codec/local_frame.h"
+#include "isoz/core/codec/refined_references.h"
 #include "isoz/core/codec/tangent_flags.h"
 #include "isoz/core/entropy/bit_model.h"
 #include "isoz/core/entropy/logistic_mixer.h"
@@ -107,8 +111,9 @@ inline std::size_t tangentReferenceContextCount(int binsTangent) { return 3 * st
 
 struct GeometryModels {
   // `reference`: with the models and mixers of an inter frame's vertices
-  // that have a reference (see the header comment).
-  GeometryModels(ContextScheme s, int binsTangent, int binsNormal, bool reference = false)
+  // that have a reference (see the header comment); `refined` (3.3): their
+  // normal's reference models also by quarter.
+  GeometryModels(ContextScheme s, int binsTangent, int binsNormal, bool reference = false, bool refined = false)
       : tangentNodes(1 << binBits(binsTangent)),
         normalNodes(1 << binBits(binsNormal)),
         x(tangentContextCount(s) * tangentNodes),
@@ -116,7 +121,7 @@ struct GeometryModels {
         z(normalContextCount(s, binsNormal) * normalNodes),
         xr(reference ? tangentReferenceContextCount(binsTangent) * tangentNodes : 0),
         yr(reference ? tangentReferenceContextCount(binsTangent) * tangentNodes : 0),
-        zr(reference ? normalReferenceContextCount(binsNormal) * normalNodes : 0),
+        zr(reference ? (refined ? kReferenceQuarters : 1) * normalReferenceContextCount(binsNormal) * normalNodes : 0),
         tangentMixer(reference ? 6 * tangentNodes : 0),
         normalMixer(reference ? 2 * normalNodes : 0),
         zNear(mixed(s) ? std::size_t(binsNormal + 1) * 4 * normalNodes : 0),
@@ -286,20 +291,26 @@ class NormalNeighbourhood {
   // neighbour has one, else 1 + the bin of the reference's normal value moved
   // by the neighbours' mean normal motion (decoded minus reference value,
   // projected on this vertex's normal): a moving surface moves its
-  // neighbouring vertices alike.
-  std::size_t motionState(std::size_t i, const std::vector<std::uint8_t>& z,
-                          const std::vector<ReferenceBins>& ref) const {
+  // neighbouring vertices alike. `refined` (3.3, refined_references.h): only
+  // the neighbours with a same-cell reference that are not flagged count,
+  // and *quarter receives the quarter of its bin the moved value lies in.
+  std::size_t motionState(std::size_t i, const std::vector<std::uint8_t>& z, const std::vector<ReferenceBins>& ref,
+                          bool refined = false, const TangentFlags* flags = nullptr, int* quarter = nullptr) const {
     double sum = 0;
     int count = 0;
     for (int a = 0; a < 3; ++a) {
       const std::uint32_t j = neighbours_[i * 3 + std::size_t(a)];
       if (j == kNone || ref[j][2] == 0) continue;
+      if (refined && (neighbouringReference(ref[j]) || (flags && flags->set(j)))) continue;
       const auto& ni = frames_[i].axis[2];
       const auto& nj = frames_[j].axis[2];
       sum += (value_[z[j]] - value_[ref[j][2] - 1u]) * (ni[0] * nj[0] + ni[1] * nj[1] + ni[2] * nj[2]);
       ++count;
     }
-    return count == 0 ? 0 : 1 + std::size_t(bin_(value_[ref[i][2] - 1u] + meanOf(sum, count)));
+    if (count == 0) return 0;
+    const double p = bin_.position(value_[ref[i][2] - 1u] + meanOf(sum, count));
+    if (quarter) *quarter = referenceQuarter(p, bin_.bins);
+    return 1 + std::size_t(bin_.binAt(p));
   }
 
  private:
@@ -399,8 +410,10 @@ class GeometryTraversal {
   // `referenceTangents` (format 3.1): the tangent pass skips the vertices
   // with a reference in their own unit cell (their tangents come from it).
   // `flags` (3.2, with referenceTangents): each of those codes a flag first.
+  // `refined` (3.3, with referenceTangents): refined_references.h's contexts
+  // (the reference bins then carry their quarters).
   GeometryTraversal(ContextScheme scheme, int binsTangent, int binsNormal, GeometryModels& models,
-                    bool referenceTangents = false, TangentFlags* flags = nullptr)
+                    bool referenceTangents = false, TangentFlags* flags = nullptr, bool refined = false)
       : scheme_(scheme),
         binsT_(binsTangent),
         binsN_(binsNormal),
@@ -408,6 +421,7 @@ class GeometryTraversal {
         rankN_(binsNormal),
         referenceTangents_(referenceTangents),
         flags_(referenceTangents ? flags : nullptr),
+        refined_(referenceTangents && refined),
         models_(models) {}
 
   // Codes bins[axis][i] for every vertex (the encoder reads them, the decoder
@@ -545,9 +559,18 @@ class GeometryTraversal {
       } else if (r == 0) {
         q = codeBin(coder, models_.z.group(ctx * nodes, nodes), bits, binsN_, z[i]);
       } else {
-        const std::size_t moved = paper ? 0 : neighbourhood->motionState(i, z, *reference);
-        const std::array<std::size_t, 2> rc = normalReferenceContexts(r, (*reference)[i][3] != 0, moved, near);
-        const std::size_t second = rc[0], third = rc[1];
+        int movedQuarter = 0;
+        const std::size_t moved =
+            paper ? 0
+                  : neighbourhood->motionState(i, z, *reference, refined_, flags_, refined_ ? &movedQuarter : nullptr);
+        const std::array<std::size_t, 2> rc =
+            normalReferenceContexts(r, neighbouringReference((*reference)[i]), moved, near);
+        std::size_t second = rc[0], third = rc[1];
+        if (refined_) {  // 3.3: each context by quarter (refined_references.h)
+          const std::size_t quarter = referenceQuarterOf((*reference)[i]);
+          second = second * kReferenceQuarters + (moved > 0 ? std::size_t(movedQuarter) : quarter);
+          third = third * kReferenceQuarters + quarter;
+        }
         q = codeMixedBin<3>(coder,
                             {models_.z.group(ctx * nodes, nodes), models_.zr.group(second * nodes, nodes),
                              models_.zr.group(third * nodes, nodes)},
@@ -707,6 +730,7 @@ class GeometryTraversal {
   RankCode rankT_, rankN_;  // the ranks' codes of the tangent and normal bins
   bool referenceTangents_;
   TangentFlags* flags_;
+  bool refined_;  // 3.3 (refined_references.h)
   GeometryModels& models_;
 };
 

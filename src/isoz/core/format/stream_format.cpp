@@ -16,12 +16,15 @@ namespace {
 // scheme in 3.0, so a 3.0 decoder refuses such a stream as an unknown scheme
 // instead of misreading its geometry. Bit 4 (3.2, with bit 5): a flag per
 // referenced vertex, which may code its own tangent bins; a 3.1 decoder
-// refuses it alike.
+// refuses it alike. Bit 3 (3.3, with bit 5): refined reference contexts
+// (codec/refined_references.h); a 3.2 decoder reads it as part of the scheme
+// and refuses the stream.
 constexpr std::uint8_t kInterBit = 0x80;
 constexpr std::uint8_t kGeometryReferenceBit = 0x40;
 constexpr std::uint8_t kReferenceTangentsBit = 0x20;
-constexpr std::uint8_t kTangentFlagsBit = 0x10;  // 3.2 (tangent_flags.h)
-constexpr std::uint8_t kSmoothMotionBit = 0x04;  // 3.2, with bit 5 (bits 0-1 stay the scheme's)
+constexpr std::uint8_t kTangentFlagsBit = 0x10;       // 3.2 (tangent_flags.h)
+constexpr std::uint8_t kSmoothMotionBit = 0x04;       // 3.2, with bit 5 (bits 0-1 stay the scheme's)
+constexpr std::uint8_t kRefinedReferencesBit = 0x08;  // 3.3, with bit 5
 
 enum TransformKind : std::uint8_t { kIdentity = 0, kScaleTranslate = 1, kAffine = 2 };
 
@@ -59,7 +62,8 @@ std::vector<std::uint8_t> headerPayload(const StreamHeader& h) {
       (h.interFrame && h.geometryReference ? kGeometryReferenceBit : 0) |
       (h.interFrame && h.geometryReference && h.referenceTangents ? kReferenceTangentsBit : 0) |
       (h.interFrame && h.geometryReference && h.referenceTangents && h.tangentFlags ? kTangentFlagsBit : 0) |
-      (h.interFrame && h.geometryReference && h.referenceTangents && h.smoothMotion ? kSmoothMotionBit : 0)));
+      (h.interFrame && h.geometryReference && h.referenceTangents && h.smoothMotion ? kSmoothMotionBit : 0) |
+      (h.interFrame && h.geometryReference && h.referenceTangents && h.refinedReferences ? kRefinedReferencesBit : 0)));
   w.u8(std::uint8_t(h.inside));
   w.f64(h.iso);
   w.u8(h.rootCorners);
@@ -113,8 +117,13 @@ StreamHeader readHeaderPayload(ByteReader& r, std::uint8_t major, std::uint8_t m
   h.smoothMotion = minor >= 2 && (contexts & kSmoothMotionBit) != 0;
   if (h.smoothMotion && !h.referenceTangents)
     throw FormatError("header: a smooth motion field (format 3.2) in a stream without reference tangents");
-  const std::uint8_t scheme = std::uint8_t(contexts & ~(kInterBit | kGeometryReferenceBit | kReferenceTangentsBit |
-                                                        kTangentFlagsBit | (minor >= 2 ? kSmoothMotionBit : 0)));
+  // A 3.2 stream's bit 3 is part of its scheme alike.
+  h.refinedReferences = minor >= 3 && (contexts & kRefinedReferencesBit) != 0;
+  if (h.refinedReferences && !h.referenceTangents)
+    throw FormatError("header: refined reference contexts (format 3.3) in a stream without reference tangents");
+  const std::uint8_t scheme =
+      std::uint8_t(contexts & ~(kInterBit | kGeometryReferenceBit | kReferenceTangentsBit | kTangentFlagsBit |
+                                (minor >= 2 ? kSmoothMotionBit : 0) | (minor >= 3 ? kRefinedReferencesBit : 0)));
   if (scheme > std::uint8_t(ContextScheme::Isoz))
     throw FormatError("header: unknown context scheme " + std::to_string(scheme));
   h.scheme = ContextScheme(scheme);
@@ -152,8 +161,9 @@ bool StreamHeader::operator==(const StreamHeader& o) const {
   return versionMajor == o.versionMajor && versionMinor == o.versionMinor && domain == o.domain && scheme == o.scheme &&
          interFrame == o.interFrame && geometryReference == o.geometryReference &&
          referenceTangents == o.referenceTangents && tangentFlags == o.tangentFlags && smoothMotion == o.smoothMotion &&
-         inside == o.inside && iso == o.iso && rootCorners == o.rootCorners && brickLevel == o.brickLevel &&
-         transform == o.transform && gridName == o.gridName && source == o.source && chunkCount == o.chunkCount;
+         refinedReferences == o.refinedReferences && inside == o.inside && iso == o.iso &&
+         rootCorners == o.rootCorners && brickLevel == o.brickLevel && transform == o.transform &&
+         gridName == o.gridName && source == o.source && chunkCount == o.chunkCount;
 }
 
 FormatFeatures formatFeatures(const StreamHeader& header) {
@@ -164,11 +174,13 @@ FormatFeatures formatFeatures(const StreamHeader& header) {
   f.referenceTangents = f.geometryReference && header.referenceTangents;
   f.tangentFlags = f.referenceTangents && header.tangentFlags;
   f.smoothMotion = f.referenceTangents && header.smoothMotion;
+  f.refinedReferences = f.referenceTangents && header.refinedReferences;
   return f;
 }
 
 std::uint8_t formatMinorFor(const StreamHeader& header) {
   const FormatFeatures f = formatFeatures(header);
+  if (f.refinedReferences) return 3;
   return f.tangentFlags || f.smoothMotion ? 2 : (f.referenceTangents ? 1 : 0);
 }
 
@@ -192,6 +204,7 @@ std::vector<std::uint8_t> writeStream(StreamHeader header, const std::vector<Chu
   if (!header.geometryReference) header.referenceTangents = false;
   if (!header.referenceTangents) header.tangentFlags = false;
   if (!header.referenceTangents) header.smoothMotion = false;
+  if (!header.referenceTangents) header.refinedReferences = false;
   header.versionMinor = formatMinorFor(header);
   header.chunkCount = std::uint32_t(chunks.size());
   ByteWriter w;

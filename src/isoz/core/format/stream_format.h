@@ -13,14 +13,14 @@
 
 namespace isoz {
 
-// Format 3.2 (docs/FORMAT.md). Every release decodes every 3.x stream; a
+// Format 3.3 (docs/FORMAT.md). Every release decodes every 3.x stream; a
 // minor version only adds (docs/FORMAT.md, "Versions"). Streams of format 1.x
 // and 2.x are refused: re-encode them from the source. kFormatMinor is the
 // newest minor this release knows; a stream is marked with the lowest minor
 // whose features it uses (formatMinorFor), so streams without 3.1's
 // features keep 3.0's bytes.
 constexpr std::uint8_t kFormatMajor = 3;
-constexpr std::uint8_t kFormatMinor = 2;
+constexpr std::uint8_t kFormatMinor = 3;
 
 // Which side of the iso value is inside: Below means value <= iso is inside
 // (level sets, negative inside); Above means value >= iso (dense CT material).
@@ -71,6 +71,10 @@ struct StreamHeader {
   // gives those vertices' normal bins their context (format 3.2, contexts
   // bit 2). Only with referenceTangents.
   bool smoothMotion = false;
+  // ... and the referenced vertices' contexts refined, neighbouring-cell
+  // references taking their tangents too (format 3.3, contexts bit 3,
+  // codec/refined_references.h). Only with referenceTangents.
+  bool refinedReferences = false;
   Inside inside = Inside::Below;
   double iso = 0.0;
   std::uint8_t rootCorners = 0;
@@ -108,11 +112,16 @@ struct FormatFeatures {
   // previous decoded surface's plane at a reference to give the normal
   // bin's context (reference/smooth_motion.h).
   bool smoothMotion = false;
+  // 3.3: with referenceTangents, refined reference contexts, and a vertex
+  // whose reference lies in a neighbouring cell takes its tangents too
+  // (codec/refined_references.h).
+  bool refinedReferences = false;
 };
 FormatFeatures formatFeatures(const StreamHeader& header);
 
-// The lowest format minor whose features the header uses: 2 with
-// tangentFlags or smoothMotion, 1 with referenceTangents, else 0.
+// The lowest format minor whose features the header uses: 3 with
+// refinedReferences, 2 with tangentFlags or smoothMotion, 1 with
+// referenceTangents, else 0.
 std::uint8_t formatMinorFor(const StreamHeader& header);
 
 enum class ChunkType : std::uint8_t {

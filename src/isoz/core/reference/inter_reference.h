@@ -50,6 +50,10 @@ struct InterReference {
   // Encoder only, with referenceTangents and no `smooth`: receives the
   // pairs the field is fitted to (coding the frame changes no byte).
   SmoothMotionPairs* smoothPairs = nullptr;
+  // With referenceTangents: refined reference contexts, and neighbouring-cell
+  // references taking their tangents too (format 3.3, contexts bit 3;
+  // codec/refined_references.h).
+  bool refinedReferences = false;
 
   bool inter() const { return signs != nullptr; }
 };

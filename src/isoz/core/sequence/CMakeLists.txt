@@ -3,6 +3,7 @@ add_library(isoz_sequence STATIC
   sequence_format.cpp
   sequence_codec.cpp
   frame_candidates.cpp
+  refined_candidate.cpp
   frame_cost.cpp
 )
 target_link_libraries(isoz_sequence PUBLIC isoz_dc)

@@ -31,6 +31,7 @@ FrameCoding FrameTrials::code(const char* name, const TrialOptions& how) const {
   o.inter.tangentFlagSlide = frame_.cost.slide;
   o.inter.smooth = o.inter.referenceTangents ? how.smooth : nullptr;
   o.inter.smoothPairs = o.inter.referenceTangents && !how.smooth ? how.pairs : nullptr;
+  o.inter.refinedReferences = o.inter.referenceTangents && how.refinedReferences;
   const std::vector<Vec3>* positions = how.withGeometry ? frame_.positions : nullptr;
   const bool measure = positions && frame_.normals;
   c.stream = encodeStream(frame_.octree, frame_.header, o, &c.stats, positions,
@@ -204,6 +205,7 @@ std::vector<Candidate> frameCandidates(const FrameTrials::Frame& frame, bool kee
                     },
                     [](FrameTrials& t) { return t.takeInterField(); },
                     [](FrameTrials& t) { return t.interField().distortion; }});
+    addRefinedCandidate(frame, list);
   }
   if (flags && frame.smooth) {
     // Both (contexts bits 2 and 4): the flagged frame, its unflagged

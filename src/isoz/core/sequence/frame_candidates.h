@@ -66,6 +66,7 @@ struct TrialOptions {
   // With reference tangents and no `smooth`: receives the pairs the field is
   // fitted to (from the vertices that take their reference's tangents).
   SmoothMotionPairs* pairs = nullptr;
+  bool refinedReferences = false;  // with reference tangents: format 3.3 (contexts bit 3)
 };
 
 // What every candidate codes, and the streams coded so far (each at most
@@ -85,6 +86,8 @@ class FrameTrials {
     std::size_t motionBytes = 0;                // the block motion an inter frame sends
     // With referenceTangents: the smooth motion field's makings (null: no "inter-field" candidate).
     const SmoothMotionFrame* smooth = nullptr;
+    // With smooth: also weigh "inter-field-refined" (format 3.3, refined_candidate.cpp).
+    bool refinedReferences = false;
     // With positions: the input surface's normals at them (inputNormals),
     // for each coding's distortion; null: candidates compare bytes alone.
     const std::vector<Vec3>* normals = nullptr;
@@ -123,6 +126,10 @@ class FrameTrials {
   FrameCoding takeInterFlags() { return interFlags(), std::move(*interFlags_); }
   FrameCoding takeInterField() { return interField(), std::move(*interField_); }
   FrameCoding takeInterFieldFlags() { return interFieldFlags(), std::move(*interFieldFlags_); }
+  // With smooth and refinedReferences: interField's field, the referenced
+  // vertices' contexts refined (format 3.3; refined_candidate.cpp).
+  const FrameCoding& interFieldRefined();
+  FrameCoding takeInterFieldRefined() { return interFieldRefined(), std::move(*interFieldRefined_); }
   // Codes the frame as `name` and `how` say (no memo).
   FrameCoding code(const char* name, const TrialOptions& how) const;
 
@@ -133,7 +140,7 @@ class FrameTrials {
   Frame frame_;
   std::unique_ptr<SmoothMotionPairs> flaggedPairs_;  // with smooth: filled by interFlags' coding
   std::optional<FrameCoding> inter_, intra_, intraOctree_, interTangentBins_, interFlags_, interField_,
-      interFieldFlags_;
+      interFieldFlags_, interFieldRefined_;
 };
 
 struct Candidate {
@@ -158,6 +165,8 @@ struct Candidate {
 // frame's, when keepCheaper and the geometry may refer to the previous
 // vertices).
 std::vector<Candidate> frameCandidates(const FrameTrials::Frame& frame, bool keepCheaper);
+// "inter-field-refined" (format 3.3), where it applies (refined_candidate.cpp).
+void addRefinedCandidate(const FrameTrials::Frame& frame, std::vector<Candidate>& list);
 
 // What the choice saw of one candidate.
 struct CandidateReport {

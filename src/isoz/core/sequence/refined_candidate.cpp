@@ -1,0 +1,45 @@
+// The "inter-field-refined" candidate: format 3.3's refined references
+// (codec/refined_references.h) weighed against the 3.2 codings.
+#include <optional>
+#include <utility>
+
+#include "isoz/core/sequence/frame_candidates.h"
+#include "isoz/core/sequence/sequence_format.h"
+
+namespace isoz {
+
+// interField's field (fitted to the inter trial's pairs; refitting to this
+// coding's vertices would cost another fit for little), coded with bit 3:
+// the same field bytes, its own stream and vertices.
+const FrameCoding& FrameTrials::interFieldRefined() {
+  if (!interFieldRefined_) {
+    const FrameCoding& field = interField();
+    const SmoothMotionPrediction prediction{&*field.field, frame_.smooth->planes};
+    TrialOptions how;
+    how.smooth = &prediction;
+    how.refinedReferences = true;
+    FrameCoding c = code("inter-field-refined", how);
+    c.field = field.field;
+    c.fieldBytes = field.fieldBytes;
+    interFieldRefined_ = std::move(c);
+  }
+  return *interFieldRefined_;
+}
+
+void addRefinedCandidate(const FrameTrials::Frame& frame, std::vector<Candidate>& list) {
+  if (!frame.refinedReferences || !frame.smooth || !frame.referenceTangents || !frame.vertices) return;
+  list.push_back({"inter-field-refined",
+                  [](FrameTrials& t) -> std::optional<std::size_t> {
+                    // Where "inter-field" applies (the same field).
+                    const std::optional<Distortion>& d = t.inter().distortion;
+                    const FrameCost& cost = t.frame().cost;
+                    if (d && (d->largest > cost.bound || d->largestSlide > cost.slide)) return std::nullopt;
+                    if (t.frame().smooth->pairs->read().empty()) return std::nullopt;
+                    const FrameCoding& c = t.interFieldRefined();
+                    return c.stream.size() + t.frame().motionBytes + joinFrameMotion({}, c.fieldBytes).size();
+                  },
+                  [](FrameTrials& t) { return t.takeInterFieldRefined(); },
+                  [](FrameTrials& t) { return t.interFieldRefined().distortion; }});
+}
+
+}  // namespace isoz

@@ -1,0 +1,225 @@
+// Refined references in sequences (format 3.3, contexts bit 3;
+// codec/refined_references.h, docs/FORMAT.md "Refined references (3.3)"):
+// frames coded with them decode to the encoder's vertices bit for bit from
+// their key frame (the decoder predicts from decoded data only), keep the
+// exact topology and any prefix watertight, cost fewer bytes than the 3.2
+// field coding of the same frame, and the header refuses bit 3 where no
+// encoder writes it.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <limits>
+#include <map>
+#include <string>
+#include <utility>
+
+#include "isoz/core/codec/refined_references.h"
+#include "isoz/core/format/crc32.h"
+#include "isoz/sequence.h"
+#include "support/implicit_octree.h"
+#include "support/shapes.h"
+
+namespace isoz::test {
+namespace {
+
+// A sphere drifting by sub-voxel steps, so that many vertices cross a cell
+// face from one frame to the next (their references lie in a neighbouring
+// cell), its vertices on the sphere.
+struct DriftingSphere {
+  static Vec3 centre(int f) { return {31.3 + 0.45 * f, 30.7 + 0.3 * f, 32.2 - 0.2 * f}; }
+  static constexpr double kRadius = 14;
+  static void frame(int f, SignOctree& octree, std::vector<Vec3>& positions) {
+    const Vec3 c = centre(f);
+    octree = implicitOctree(6, sphere(c[0], c[1], c[2], kRadius));
+    StreamHeader h;
+    const std::vector<std::uint8_t> plain = encodeStream(octree, h);
+    positions = decodeStream(plain.data(), plain.size()).vertexPositions;
+    for (Vec3& v : positions) {
+      const Vec3 d{v[0] - c[0], v[1] - c[1], v[2] - c[2]};
+      const double n = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+      for (int a = 0; a < 3; ++a) v[a] = c[a] + d[a] * kRadius / n;
+    }
+  }
+};
+
+struct Coded {
+  std::vector<std::uint8_t> bytes;
+  std::vector<SequenceFrameStats> stats;
+  std::vector<std::vector<Vec3>> decoded;
+  std::vector<SignOctree> octrees;
+};
+
+Coded encodeDrifting(int count, int keyInterval, bool refined) {
+  EncodeOptions o;
+  o.normalError = 0.025;
+  SequenceOptions so;
+  so.keyInterval = keyInterval;
+  so.keepCheaper = false;
+  so.refinedReferences = refined;
+  SequenceEncoder enc(std::uint32_t(count), o, so);
+  Coded out;
+  for (int f = 0; f < count; ++f) {
+    SignOctree octree;
+    std::vector<Vec3> positions, decoded;
+    DriftingSphere::frame(f, octree, positions);
+    out.octrees.push_back(octree);
+    StreamHeader h;
+    out.stats.push_back(enc.add(std::move(octree), h, &positions, &decoded));
+    out.decoded.push_back(std::move(decoded));
+  }
+  out.bytes = enc.bytes();
+  return out;
+}
+
+bool refinedCoding(const SequenceFrameStats& s) { return std::string(s.coding) == "inter-field-refined"; }
+
+// A weighed candidate's bytes (none: not weighed).
+std::size_t candidateBytes(const SequenceFrameStats& s, const char* name) {
+  for (const SequenceCandidateStats& c : s.candidates)
+    if (std::string(c.name) == name) return c.bytes;
+  return 0;
+}
+
+// The frame's stream with its contexts byte and minor version replaced,
+// the header CRC made right (the header payload's length is one byte).
+std::vector<std::uint8_t> withContexts(const std::uint8_t* stream, std::size_t size, std::uint8_t minor,
+                                       std::uint8_t contexts) {
+  std::vector<std::uint8_t> s(stream, stream + size);
+  REQUIRE(s.size() > 7);
+  REQUIRE(s[6] < 0x80);
+  const std::size_t length = s[6];
+  std::size_t c = 7 + 2;  // depth, brick level, then the origin's three varints
+  for (int a = 0; a < 3; ++a)
+    while (s[c++] & 0x80) {}
+  s[5] = minor;
+  s[c] = contexts;
+  const std::uint32_t crc = crc32(s.data() + 7, length, crc32(s.data(), 7));
+  for (int i = 0; i < 4; ++i) s[7 + length + std::size_t(i)] = std::uint8_t(crc >> (8 * i));
+  return s;
+}
+
+std::string headerRefusal(const std::vector<std::uint8_t>& s) {
+  try {
+    parseStreamHeader(s.data(), s.size());
+  } catch (const FormatError& e) { return e.what(); }
+  return "";
+}
+
+// Every edge of the mesh has exactly two polygons.
+bool watertight(const PolygonMesh& mesh) {
+  std::map<std::pair<std::uint32_t, std::uint32_t>, int> edges;
+  for (std::size_t p = 0; p < mesh.faceCount(); ++p) {
+    const std::uint32_t* poly = mesh.face(p);
+    const std::size_t n = mesh.faceSize(p);
+    for (std::size_t i = 0; i < n; ++i) {
+      std::uint32_t a = poly[i], b = poly[(i + 1) % n];
+      if (a > b) std::swap(a, b);
+      ++edges[{a, b}];
+    }
+  }
+  for (const auto& e : edges)
+    if (e.second != 2) return false;
+  return !edges.empty();
+}
+
+}  // namespace
+
+TEST_CASE(
+    "refined references: 3.3 frames decode to the encoder's vertices bit for bit from their key frame, in fewer bytes "
+    "than the 3.2 field coding",
+    "[sequence][refined]") {
+  const int count = 8, keyInterval = 4;  // frames 0 and 4 are key frames
+  const Coded coded = encodeDrifting(count, keyInterval, true);
+  int refinedFrames = 0;
+  std::size_t refinedBytes = 0, fieldBytes = 0;
+  for (int f = 0; f < count; ++f) {
+    const SequenceFrameStats& st = coded.stats[std::size_t(f)];
+    INFO("frame " << f << " coded " << st.coding);
+    // Any frame decodes from its key frame alone: a fresh decoder each time.
+    SequenceDecoder dec(coded.bytes.data(), coded.bytes.size());
+    const DecodedSurface& s = dec.frame(std::size_t(f));
+    CHECK(s.decoded.octree == coded.octrees[std::size_t(f)]);  // exact topology
+    CHECK(s.decoded.vertexPositions == coded.decoded[std::size_t(f)]);
+    CHECK(watertight(s.mesh));
+    CHECK(s.decoded.header.refinedReferences == refinedCoding(st));
+    if (refinedCoding(st)) {
+      ++refinedFrames;
+      CHECK(int(s.decoded.header.versionMinor) == 3);
+      CHECK(s.decoded.header.smoothMotion);
+      refinedBytes += candidateBytes(st, "inter-field-refined");
+      fieldBytes += candidateBytes(st, "inter-field");
+    }
+  }
+  // The frames decode alike in any order with one decoder.
+  SequenceDecoder dec(coded.bytes.data(), coded.bytes.size());
+  for (int f = count - 1; f >= 0; --f)
+    CHECK(dec.frame(std::size_t(f)).decoded.vertexPositions == coded.decoded[std::size_t(f)]);
+  INFO(refinedFrames << " refined frames: " << refinedBytes << " B, " << fieldBytes << " B as 3.2's inter-field");
+  CHECK(refinedFrames >= 4);
+  CHECK(refinedBytes < fieldBytes);
+  // Off, no frame is 3.3 (a 3.2 decoder reads the sequence).
+  const Coded off = encodeDrifting(count, keyInterval, false);
+  SequenceDecoder offDec(off.bytes.data(), off.bytes.size());
+  for (int f = 0; f < count; ++f) CHECK(int(offDec.frame(std::size_t(f)).decoded.header.versionMinor) <= 2);
+}
+
+TEST_CASE("refined references: any prefix of a 3.3 frame decodes watertight, with its exact topology",
+          "[sequence][refined]") {
+  const Coded coded = encodeDrifting(3, 30, true);
+  const ParsedSequence parsed = parseSequence(coded.bytes.data(), coded.bytes.size());
+  REQUIRE(refinedCoding(coded.stats[2]));
+  const SequenceFrameView& last = parsed.frames[2];
+  int decoded = 0;
+  for (std::size_t cut = last.offset + 1; cut < coded.bytes.size(); cut += 97) {
+    INFO("cut at byte " << cut << " of " << coded.bytes.size());
+    DecodeOptions o;
+    o.allowPrefix = true;
+    SequenceDecoder dec(coded.bytes.data(), cut, o);
+    if (dec.frameCount() < 3) continue;
+    try {
+      const DecodedSurface& s = dec.frame(2);
+      if (s.decoded.octree.depth() == coded.octrees[2].depth() && s.decoded.complete)
+        CHECK(s.decoded.octree == coded.octrees[2]);
+      CHECK((s.mesh.faceCount() == 0 || watertight(s.mesh)));
+      ++decoded;
+    } catch (const FormatError&) {}  // a cut inside the header: one clear error
+  }
+  CHECK(decoded > 10);
+}
+
+TEST_CASE("refined references: contexts bit 3 only with bit 5 and minor 3, a 3.2 reader refuses it",
+          "[sequence][refined]") {
+  const Coded coded = encodeDrifting(3, 30, true);
+  const ParsedSequence parsed = parseSequence(coded.bytes.data(), coded.bytes.size());
+  const SequenceFrameView* frame = nullptr;
+  for (const SequenceFrameView& v : parsed.frames)
+    if (parseStreamHeader(coded.bytes.data() + v.offset, v.length).refinedReferences) frame = &v;
+  REQUIRE(frame);
+  const std::uint8_t* stream = coded.bytes.data() + frame->offset;
+  // As written: 3.3, contexts 0xED (inter, geometry reference, reference
+  // tangents, refined references, smooth motion, isoz).
+  CHECK(stream[5] == 3);
+  CHECK(withContexts(stream, frame->length, 3, 0xED) == std::vector<std::uint8_t>(stream, stream + frame->length));
+  // A 3.2 stream's bit 3 is part of the scheme: unknown (a 3.2 decoder refuses 3.3's streams alike).
+  CHECK(headerRefusal(withContexts(stream, frame->length, 2, 0xED)).find("unknown context scheme 9") !=
+        std::string::npos);
+  // Without bit 5 (reference tangents): corrupt.
+  CHECK(headerRefusal(withContexts(stream, frame->length, 3, 0xC9)).find("refined reference contexts") !=
+        std::string::npos);
+  CHECK(headerRefusal(withContexts(stream, frame->length, 3, 0xE5)).empty());  // 3.2's bits in a 3.3 stream
+  CHECK(headerRefusal(withContexts(stream, frame->length, 3, 0xE9)).empty());  // bit 3 without the field
+}
+
+TEST_CASE("refined references: the quarter of a bin, clamped as the ranked bins' is", "[sequence][refined]") {
+  CHECK(referenceQuarter(0.0, 8) == 0);
+  CHECK(referenceQuarter(2.24, 8) == 0);
+  CHECK(referenceQuarter(2.25, 8) == 1);
+  CHECK(referenceQuarter(2.6, 8) == 2);
+  CHECK(referenceQuarter(2.99, 8) == 3);
+  CHECK(referenceQuarter(-3.4, 8) == 0);  // below the bins: the first bin's bottom
+  CHECK(referenceQuarter(8.0, 8) == 3);   // the last bin's top edge
+  CHECK(referenceQuarter(1e300, 8) == 3);
+  CHECK(referenceQuarter(std::numeric_limits<double>::quiet_NaN(), 8) == 0);  // a hostile range
+}
+
+}  // namespace isoz::test
