@@ -63,7 +63,12 @@ cp tests/data/golden/flagged_tangents.isozs "$tmp/"  # (run from the repository:
 cp tests/data/golden/field_and_flags.isozs "$tmp/"
 # Format 3.2 inter frames: a smooth motion field (the default since; every
 # inter frame of this one takes it, and its bytes are tests/data/golden/moving_field.isozs).
-"$isoz" encode --sequence "$tmp"/seq_?.vdb -o "$tmp/moving_field.isozs" -q --always-inter --error 0.05 >/dev/null
+"$isoz" encode --sequence "$tmp"/seq_?.vdb -o "$tmp/moving_field.isozs" -q --always-inter --error 0.05 \
+  --no-refined-references >/dev/null
+# Format 3.3 inter frames (refined references with the field): the
+# command line's sphere takes inter-field (3.2) on every frame, so the seed is
+# the golden stream tests/sequence/refined_references_test.cpp wrote.
+cp tests/data/golden/refined_references.isozs "$tmp/"
 for f in "$tmp"/*.isozs; do
   n=$(basename "$f" .isozs)
   { printf '\x00'; cat "$f"; } >"$out/fuzz_sequence/$n"

@@ -1,9 +1,10 @@
 // Golden streams: one saved stream (tests/data/golden) of each kind the
 // decoder promises to read, in every supported format version (docs/FORMAT.md,
-// "Versions": 3.0, 3.1 and 3.2, sequence container 1.0): octree and geometry, a
+// "Versions": 3.0, 3.1, 3.2 and 3.3, sequence container 1.0): octree and geometry, a
 // bricked stream, a sequence with block motion and inter frames' vertex
 // references (3.0), one whose inter frames take reference tangents (3.1), and two 3.2 ones: inter frames that
-// flag vertices coding their own tangent bins, and inter frames that carry a smooth motion field. Each decodes to
+// flag vertices coding their own tangent bins, and inter frames that carry a smooth motion field, and a 3.3 one
+// (refined references). Each decodes to
 // the mesh it decoded to
 // when it was saved: a checksum (CRC-32) of the decoded positions' bytes and of the faces, with the vertex and face
 // counts. A decoder change that moves one vertex by one bit fails here; if a change is meant to (never for a released
@@ -13,7 +14,7 @@
 // sphere24_bricks and moving_motion of tests/fuzz/make_corpus.sh) and the
 // 3.1 one (moving_tangents, without the fuzz seed's mode byte), and the 3.2
 // ones (flagged_tangents; moving_field, likewise; field_and_flags, the two
-// together), and are never rewritten.
+// together), and the 3.3 one (refined_references), and are never rewritten.
 // Their chunks are the bytes 2.5 wrote for the same input,
 // and the checksums those of 2.5's golden streams.
 #include <catch2/catch.hpp>
@@ -121,6 +122,11 @@ TEST_CASE("golden sequences decode to their saved meshes, frame by frame", "[gol
         {3664, 3662, 0xe89a5961},
         {3704, 3702, 0xde55aa77},
         {3706, 3704, 0x2a0948be}}},
+      // Format 3.3: inter frames with refined references and the smooth motion field (contexts bits 2 and 3;
+      // tests/sequence/refined_references_test.cpp wrote it: ISOZ_WRITE_GOLDEN=FILE, tag [refined][header]).
+      {"data/golden/refined_references.isozs",
+       "3.0 3.3 3.3",
+       {{3702, 3700, 0xe5cd032d}, {3652, 3650, 0x16c80f59}, {3702, 3700, 0x7d3b8188}}},
   };
   for (const Golden& g : sequences) {
     CAPTURE(g.file);

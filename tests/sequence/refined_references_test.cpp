@@ -8,6 +8,8 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <cstdlib>
+#include <fstream>
 #include <limits>
 #include <map>
 #include <string>
@@ -187,8 +189,10 @@ TEST_CASE("refined references: any prefix of a 3.3 frame decodes watertight, wit
   CHECK(decoded > 10);
 }
 
+// Also writes the golden stream tests/data/golden/refined_references.isozs
+// (ISOZ_WRITE_GOLDEN=FILE isoz_sequence_tests "[refined][header]").
 TEST_CASE("refined references: contexts bit 3 only with bit 5 and minor 3, a 3.2 reader refuses it",
-          "[sequence][refined]") {
+          "[sequence][refined][header]") {
   const Coded coded = encodeDrifting(3, 30, true);
   const ParsedSequence parsed = parseSequence(coded.bytes.data(), coded.bytes.size());
   const SequenceFrameView* frame = nullptr;
@@ -208,6 +212,10 @@ TEST_CASE("refined references: contexts bit 3 only with bit 5 and minor 3, a 3.2
         std::string::npos);
   CHECK(headerRefusal(withContexts(stream, frame->length, 3, 0xE5)).empty());  // 3.2's bits in a 3.3 stream
   CHECK(headerRefusal(withContexts(stream, frame->length, 3, 0xE9)).empty());  // bit 3 without the field
+  if (const char* golden = std::getenv("ISOZ_WRITE_GOLDEN")) {  // tests/data/golden/refined_references.isozs
+    std::ofstream out(golden, std::ios::binary);
+    out.write(reinterpret_cast<const char*>(coded.bytes.data()), std::streamsize(coded.bytes.size()));
+  }
 }
 
 TEST_CASE("refined references: the quarter of a bin, clamped as the ranked bins' is", "[sequence][refined]") {
