@@ -47,6 +47,7 @@ Coded encodeDrifting(int count, int keyInterval, bool smoothMotion) {
   so.keyInterval = keyInterval;
   so.keepCheaper = false;
   so.smoothMotion = smoothMotion;
+  so.refinedReferences = false;  // 3.2's field (3.3's: refined_references_test.cpp)
   return encodeFrames(count, o, so, DriftingSphere::frame);
 }
 

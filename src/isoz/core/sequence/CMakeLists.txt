@@ -3,6 +3,7 @@ add_library(isoz_sequence STATIC
   sequence_format.cpp
   sequence_codec.cpp
   frame_candidates.cpp
+  refined_candidate.cpp
   frame_cost.cpp
   zero_area_faces.cpp
 )
