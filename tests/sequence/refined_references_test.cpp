@@ -170,23 +170,18 @@ TEST_CASE("refined references: contexts bit 3 only with bit 5 and minor 3, a 3.2
           "[sequence][refined][header]") {
   const Coded coded = encodeDrifting(3, 30, true);
   const ParsedSequence parsed = parseSequence(coded.bytes.data(), coded.bytes.size());
-  const SequenceFrameView* frame = nullptr;
-  for (const SequenceFrameView& v : parsed.frames)
-    if (parseStreamHeader(coded.bytes.data() + v.offset, v.length).refinedReferences) frame = &v;
-  REQUIRE(frame);
-  const std::uint8_t* stream = coded.bytes.data() + frame->offset;
+  const std::vector<std::uint8_t> stream =
+      firstFrameWith(parsed, coded.bytes, [](const StreamHeader& h) { return h.refinedReferences; });
   // As written: 3.3, contexts 0xED (inter, geometry reference, reference
   // tangents, refined references, smooth motion, isoz).
   CHECK(stream[5] == 3);
-  CHECK(withContexts(stream, frame->length, 3, 0xED) == std::vector<std::uint8_t>(stream, stream + frame->length));
+  CHECK(withContexts(stream, 3, 0xED) == stream);
   // A 3.2 stream's bit 3 is part of the scheme: unknown (a 3.2 decoder refuses 3.3's streams alike).
-  CHECK(headerRefusal(withContexts(stream, frame->length, 2, 0xED)).find("unknown context scheme 9") !=
-        std::string::npos);
+  CHECK(headerRefusal(withContexts(stream, 2, 0xED)).find("unknown context scheme 9") != std::string::npos);
   // Without bit 5 (reference tangents): corrupt.
-  CHECK(headerRefusal(withContexts(stream, frame->length, 3, 0xC9)).find("refined reference contexts") !=
-        std::string::npos);
-  CHECK(headerRefusal(withContexts(stream, frame->length, 3, 0xE5)).empty());  // 3.2's bits in a 3.3 stream
-  CHECK(headerRefusal(withContexts(stream, frame->length, 3, 0xE9)).empty());  // bit 3 without the field
+  CHECK(headerRefusal(withContexts(stream, 3, 0xC9)).find("refined reference contexts") != std::string::npos);
+  CHECK(headerRefusal(withContexts(stream, 3, 0xE5)).empty());  // 3.2's bits in a 3.3 stream
+  CHECK(headerRefusal(withContexts(stream, 3, 0xE9)).empty());  // bit 3 without the field
   if (const char* golden = std::getenv("ISOZ_WRITE_GOLDEN")) {  // tests/data/golden/refined_references.isozs
     std::ofstream out(golden, std::ios::binary);
     out.write(reinterpret_cast<const char*>(coded.bytes.data()), std::streamsize(coded.bytes.size()));

@@ -102,21 +102,16 @@ TEST_CASE("smooth motion: contexts bit 2 only with bit 5 and minor 2, a 3.1 read
           "[sequence][smooth]") {
   const Coded with = encodeDrifting(3, 30, true);
   const ParsedSequence parsed = parseSequence(with.bytes.data(), with.bytes.size());
-  const SequenceFrameView* field = nullptr;
-  for (const SequenceFrameView& v : parsed.frames)
-    if (parseStreamHeader(with.bytes.data() + v.offset, v.length).smoothMotion) field = &v;
-  REQUIRE(field);
-  const std::uint8_t* stream = with.bytes.data() + field->offset;
+  const std::vector<std::uint8_t> stream =
+      firstFrameWith(parsed, with.bytes, [](const StreamHeader& h) { return h.smoothMotion; });
   // As written: 3.2, contexts 0xE5 (inter, geometry reference, reference tangents, smooth motion, isoz).
   CHECK(stream[5] == 2);
-  CHECK(withContexts(stream, field->length, 2, 0xE5) == std::vector<std::uint8_t>(stream, stream + field->length));
+  CHECK(withContexts(stream, 2, 0xE5) == stream);
   // A 3.1 stream's bit 2 is part of the scheme: unknown (so a 3.1 decoder refuses 3.2's streams alike).
-  CHECK(headerRefusal(withContexts(stream, field->length, 1, 0xE5)).find("unknown context scheme 5") !=
-        std::string::npos);
+  CHECK(headerRefusal(withContexts(stream, 1, 0xE5)).find("unknown context scheme 5") != std::string::npos);
   // Without bit 5 (reference tangents): corrupt.
-  CHECK(headerRefusal(withContexts(stream, field->length, 2, 0xC5)).find("without reference tangents") !=
-        std::string::npos);
-  CHECK(headerRefusal(withContexts(stream, field->length, 2, 0xE1)).empty());  // 3.1's bits in a 3.2 stream
+  CHECK(headerRefusal(withContexts(stream, 2, 0xC5)).find("without reference tangents") != std::string::npos);
+  CHECK(headerRefusal(withContexts(stream, 2, 0xE1)).empty());  // 3.1's bits in a 3.2 stream
   // The record's motion: a field length that is zero or beyond the bytes is corrupt.
   for (const std::vector<std::uint8_t>& motion :
        {std::vector<std::uint8_t>{0x00, 0x01}, std::vector<std::uint8_t>{0x05, 0x01, 0x02},

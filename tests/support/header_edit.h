@@ -1,6 +1,7 @@
-// Test helpers that edit a stream's header in place: the contexts byte and
-// the minor version replaced with the header's CRC made right, so that a
-// test reaches the header's own rules (which contexts bits a minor version
+// Test helpers for a header feature's refusals: the first frame of a
+// sequence whose header has the feature, and its stream with the contexts
+// byte and the minor version replaced, the header's CRC made right, so that
+// a test reaches the header's own rules (which contexts bits a minor version
 // may set) rather than the CRC check.
 #pragma once
 
@@ -14,14 +15,27 @@
 #include "isoz/core/format/byte_io.h"
 #include "isoz/core/format/crc32.h"
 #include "isoz/core/format/stream_format.h"
+#include "isoz/core/sequence/sequence_format.h"
 
 namespace isoz::test {
 
+// The isoz stream of the first frame of a parsed sequence (bytes) whose
+// header has a feature (has(const StreamHeader&) is true); the test fails
+// where no frame has it.
+template <class Has>
+std::vector<std::uint8_t> firstFrameWith(const ParsedSequence& parsed, const std::vector<std::uint8_t>& bytes,
+                                         Has has) {
+  for (const SequenceFrameView& v : parsed.frames) {
+    const std::uint8_t* stream = bytes.data() + v.offset;
+    if (has(parseStreamHeader(stream, v.length))) return std::vector<std::uint8_t>(stream, stream + v.length);
+  }
+  FAIL("no frame's header has the feature");
+  return {};
+}
+
 // The frame's stream with its contexts byte and minor version replaced,
 // the header CRC made right (the header payload's length is one byte).
-inline std::vector<std::uint8_t> withContexts(const std::uint8_t* stream, std::size_t size, std::uint8_t minor,
-                                              std::uint8_t contexts) {
-  std::vector<std::uint8_t> s(stream, stream + size);
+inline std::vector<std::uint8_t> withContexts(std::vector<std::uint8_t> s, std::uint8_t minor, std::uint8_t contexts) {
   REQUIRE(s.size() > 7);
   REQUIRE(s[6] < 0x80);
   const std::size_t length = s[6];
