@@ -20,37 +20,12 @@
 #include "support/header_edit.h"
 #include "support/implicit_octree.h"
 #include "support/shapes.h"
+#include "support/sphere_frames.h"
 
 namespace isoz::test {
 namespace {
 
-// A sphere drifting by sub-voxel steps, so that many vertices cross a cell
-// face from one frame to the next (their references lie in a neighbouring
-// cell), its vertices on the sphere.
-struct DriftingSphere {
-  static Vec3 centre(int f) { return {31.3 + 0.45 * f, 30.7 + 0.3 * f, 32.2 - 0.2 * f}; }
-  static constexpr double kRadius = 14;
-  static void frame(int f, SignOctree& octree, std::vector<Vec3>& positions) {
-    const Vec3 c = centre(f);
-    octree = implicitOctree(6, sphere(c[0], c[1], c[2], kRadius));
-    StreamHeader h;
-    const std::vector<std::uint8_t> plain = encodeStream(octree, h);
-    positions = decodeStream(plain.data(), plain.size()).vertexPositions;
-    for (Vec3& v : positions) {
-      const Vec3 d{v[0] - c[0], v[1] - c[1], v[2] - c[2]};
-      const double n = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
-      for (int a = 0; a < 3; ++a) v[a] = c[a] + d[a] * kRadius / n;
-    }
-  }
-};
-
-struct Coded {
-  std::vector<std::uint8_t> bytes;
-  std::vector<SequenceFrameStats> stats;
-  std::vector<std::vector<Vec3>> decoded;
-  std::vector<SignOctree> octrees;
-};
-
+using Coded = CodedFrames;
 Coded encodeDrifting(int count, int keyInterval, bool refined) {
   EncodeOptions o;
   o.normalError = 0.025;
@@ -58,19 +33,9 @@ Coded encodeDrifting(int count, int keyInterval, bool refined) {
   so.keyInterval = keyInterval;
   so.keepCheaper = false;
   so.refinedReferences = refined;
-  SequenceEncoder enc(std::uint32_t(count), o, so);
-  Coded out;
-  for (int f = 0; f < count; ++f) {
-    SignOctree octree;
-    std::vector<Vec3> positions, decoded;
-    DriftingSphere::frame(f, octree, positions);
-    out.octrees.push_back(octree);
-    StreamHeader h;
-    out.stats.push_back(enc.add(std::move(octree), h, &positions, &decoded));
-    out.decoded.push_back(std::move(decoded));
-  }
-  out.bytes = enc.bytes();
-  return out;
+  // Steps large enough that many vertices cross a cell face from one frame
+  // to the next (their references lie in a neighbouring cell).
+  return encodeFrames(count, o, so, DriftingSphere{{0.45, 0.3, -0.2}});
 }
 
 bool refinedCoding(const SequenceFrameStats& s) { return std::string(s.coding) == "inter-field-refined"; }

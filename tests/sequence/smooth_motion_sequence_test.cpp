@@ -19,26 +19,6 @@
 namespace isoz::test {
 namespace {
 
-// A sphere drifting by sub-voxel steps (the block motion is integer: the
-// field carries the rest), its vertices on the sphere near where a key
-// frame would put them.
-struct DriftingSphere {
-  static Vec3 centre(int f) { return {31.3 + 0.35 * f, 30.7 + 0.25 * f, 32.2 - 0.15 * f}; }
-  static constexpr double kRadius = 14;
-  static void frame(int f, SignOctree& octree, std::vector<Vec3>& positions) {
-    const Vec3 c = centre(f);
-    octree = implicitOctree(6, sphere(c[0], c[1], c[2], kRadius));
-    StreamHeader h;
-    const std::vector<std::uint8_t> plain = encodeStream(octree, h);
-    positions = decodeStream(plain.data(), plain.size()).vertexPositions;
-    for (Vec3& v : positions) {
-      const Vec3 d{v[0] - c[0], v[1] - c[1], v[2] - c[2]};
-      const double n = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
-      for (int a = 0; a < 3; ++a) v[a] = c[a] + d[a] * kRadius / n;
-    }
-  }
-};
-
 using Coded = CodedFrames;
 Coded encodeDrifting(int count, int keyInterval, bool smoothMotion) {
   EncodeOptions o;
@@ -48,7 +28,7 @@ Coded encodeDrifting(int count, int keyInterval, bool smoothMotion) {
   so.keepCheaper = false;
   so.smoothMotion = smoothMotion;
   so.refinedReferences = false;  // 3.2's field (3.3's: refined_references_test.cpp)
-  return encodeFrames(count, o, so, DriftingSphere::frame);
+  return encodeFrames(count, o, so, DriftingSphere{{0.35, 0.25, -0.15}});
 }
 
 }  // namespace

@@ -1,9 +1,11 @@
 // Small sequence frames for the sequence tests (frame_cost_test,
-// tangent_flags_test, field_and_flags_test, smooth_motion_sequence_test): a
-// sphere's sign octree at 2^6, its predicted vertex positions, a sequence
-// coded frame by frame, and a candidate's report by name.
+// tangent_flags_test, field_and_flags_test, smooth_motion_sequence_test,
+// refined_references_test): a sphere's sign octree at 2^6, its predicted
+// vertex positions, a drifting sphere's frames, a sequence coded frame by
+// frame, and a candidate's report by name.
 #pragma once
 
+#include <cmath>
 #include <cstdint>
 #include <string>
 #include <utility>
@@ -30,6 +32,26 @@ inline std::vector<Vec3> predicted(const SignOctree& octree) {
   const std::vector<std::uint8_t> plain = encodeStream(octree, h);
   return decodeStream(plain.data(), plain.size()).vertexPositions;
 }
+
+// A sphere of radius 14 drifting by `step` voxels a frame (sub-voxel steps:
+// the block motion is integer, a field or refined references carry the
+// rest), its input vertices the predicted ones moved onto the sphere. Its
+// call is encodeFrames' frame(f, octree, positions).
+struct DriftingSphere {
+  Vec3 step;
+  static constexpr double kRadius = 14;
+  Vec3 centre(int f) const { return {31.3 + step[0] * f, 30.7 + step[1] * f, 32.2 + step[2] * f}; }
+  void operator()(int f, SignOctree& octree, std::vector<Vec3>& positions) const {
+    const Vec3 c = centre(f);
+    octree = implicitOctree(6, sphere(c[0], c[1], c[2], kRadius));
+    positions = predicted(octree);
+    for (Vec3& v : positions) {
+      const Vec3 d{v[0] - c[0], v[1] - c[1], v[2] - c[2]};
+      const double n = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+      for (int a = 0; a < 3; ++a) v[a] = c[a] + d[a] * kRadius / n;
+    }
+  }
+};
 
 // A sequence coded frame by frame with SequenceEncoder: frame(f, octree,
 // positions) makes frame f's octree and input positions.
