@@ -20,9 +20,33 @@ namespace {
 struct DenseBits {
   explicit DenseBits(int levels) : n(std::uint32_t(1) << levels), bits(std::size_t(n) * n * n, 0) {}
   std::uint8_t& at(std::uint32_t x, std::uint32_t y, std::uint32_t z) { return bits[(std::size_t(z) * n + y) * n + x]; }
+  // The points of the cube of side size at corner o, as SparseBitGrid::fill sets them.
+  void fill(const std::uint32_t o[3], std::uint32_t size) {
+    for (std::uint32_t z = o[2]; z < o[2] + size; ++z)
+      for (std::uint32_t y = o[1]; y < o[1] + size; ++y)
+        for (std::uint32_t x = o[0]; x < o[0] + size; ++x) at(x, y, z) = 1;
+  }
   std::uint32_t n;
   std::vector<std::uint8_t> bits;
 };
+
+// A random aligned cube in a cube of side n: its side (returned), a power
+// of two below 2^sizeLevels, and its corner o, a multiple of the side.
+std::uint32_t randomAlignedCube(std::mt19937& rng, std::uint32_t n, int sizeLevels, std::uint32_t o[3]) {
+  const std::uint32_t size = std::uint32_t(1) << (rng() % std::uint32_t(sizeLevels));
+  for (int a = 0; a < 3; ++a) o[a] = std::uint32_t(rng() % (n / size)) * size;
+  return size;
+}
+
+// A random aligned cube (randomAlignedCube) filled in dense and in each of
+// bits (SparseBitGrid, LatticeBits).
+template <class... Bits>
+void fillRandomCube(std::mt19937& rng, int sizeLevels, DenseBits& dense, Bits&... bits) {
+  std::uint32_t o[3];
+  const std::uint32_t size = randomAlignedCube(rng, dense.n, sizeLevels, o);
+  (bits.fill(o, size), ...);
+  dense.fill(o, size);
+}
 
 // A grid27 question in a 2^levels cube of side n: the box's corner p and
 // step h (1, 2, 4 or 8, the box inside the cube; boxes at step 1 cross
@@ -113,15 +137,7 @@ TEST_CASE("SparseBitGrid::fill sets aligned cubes of every size, small and whole
     const std::uint32_t n = std::uint32_t(1) << levels;
     SparseBitGrid grid(levels);
     DenseBits dense(levels);
-    for (int k = 0; k < 40; ++k) {
-      const std::uint32_t size = std::uint32_t(1) << (rng() % std::uint32_t(levels - 1));
-      std::uint32_t o[3];
-      for (std::uint32_t& c : o) c = std::uint32_t(rng() % (n / size)) * size;
-      grid.fill(o, size);
-      for (std::uint32_t z = o[2]; z < o[2] + size; ++z)
-        for (std::uint32_t y = o[1]; y < o[1] + size; ++y)
-          for (std::uint32_t x = o[0]; x < o[0] + size; ++x) dense.at(x, y, z) = 1;
-    }
+    for (int k = 0; k < 40; ++k) fillRandomCube(rng, levels - 1, dense, grid);
     requireSame(grid, dense, rng);
   }
 }
@@ -134,15 +150,7 @@ TEST_CASE("SparseBitGrid::testBlock8 is test() at each point of an 8^3 block, at
     SparseBitGrid grid(levels);
     DenseBits dense(levels);
     // Cubes (uniform children and whole leaves) and lone points (leaves with some bits).
-    for (int k = 0; k < 30; ++k) {
-      const std::uint32_t size = std::uint32_t(1) << (rng() % std::uint32_t(levels));
-      std::uint32_t o[3];
-      for (std::uint32_t& c : o) c = std::uint32_t(rng() % (n / size)) * size;
-      grid.fill(o, size);
-      for (std::uint32_t z = o[2]; z < o[2] + size; ++z)
-        for (std::uint32_t y = o[1]; y < o[1] + size; ++y)
-          for (std::uint32_t x = o[0]; x < o[0] + size; ++x) dense.at(x, y, z) = 1;
-    }
+    for (int k = 0; k < 30; ++k) fillRandomCube(rng, levels, dense, grid);
     for (int k = 0; k < 400; ++k) {
       const std::uint32_t q[3] = {std::uint32_t(rng() % n), std::uint32_t(rng() % n), std::uint32_t(rng() % n)};
       grid.set(q[0], q[1], q[2]);
@@ -206,13 +214,11 @@ TEST_CASE("SparseBitPlanes<2> holds two sets over one tree: cubes, points and gr
       const std::uint32_t planes = 1 + std::uint32_t(rng() % 3);  // set 0, set 1 or both
       switch (rng() % 3) {
         case 0: {  // a cube, up to whole nodes: uniform children of one set, then the other on top
-          const std::uint32_t size = std::uint32_t(1) << (rng() % std::uint32_t(levels));
           std::uint32_t o[3];
-          for (std::uint32_t& c : o) c = std::uint32_t(rng() % (n / size)) * size;
+          const std::uint32_t size = randomAlignedCube(rng, n, levels, o);
           grid.fill(o, size, planes);
-          for (std::uint32_t z = o[2]; z < o[2] + size; ++z)
-            for (std::uint32_t y = o[1]; y < o[1] + size; ++y)
-              for (std::uint32_t x = o[0]; x < o[0] + size; ++x) mark(planes, x, y, z);
+          for (int p = 0; p < 2; ++p)
+            if ((planes >> p) & 1) dense[p].fill(o, size);
           break;
         }
         case 1: {
@@ -300,14 +306,7 @@ TEST_CASE("LatticeBits in dense bits answers as a SparseBitGrid of the same poin
     REQUIRE(lattice.dense());
     DenseBits dense(levels);
     for (int k = 0; k < 30; ++k) {
-      const std::uint32_t size = std::uint32_t(1) << (rng() % std::uint32_t(levels));
-      std::uint32_t o[3];
-      for (std::uint32_t& c : o) c = std::uint32_t(rng() % (n / size)) * size;
-      grid.fill(o, size);
-      lattice.fill(o, size);
-      for (std::uint32_t z = o[2]; z < o[2] + size; ++z)
-        for (std::uint32_t y = o[1]; y < o[1] + size; ++y)
-          for (std::uint32_t x = o[0]; x < o[0] + size; ++x) dense.at(x, y, z) = 1;
+      fillRandomCube(rng, levels, dense, grid, lattice);
       const std::uint32_t q[3] = {std::uint32_t(rng() % n), std::uint32_t(rng() % n), std::uint32_t(rng() % n)};
       grid.set(q[0], q[1], q[2]);
       lattice.set(q[0], q[1], q[2]);
