@@ -14,10 +14,13 @@
 
 #include "command.h"
 #include "isoz/mesh_io.h"
+#include "isoz/report/json_text.h"
 #include "isoz/topology.h"
 
 namespace isoz::cli {
 namespace {
+
+using report::jsonQuoted;
 
 struct StatsOptions {
   std::string path;
@@ -30,38 +33,6 @@ std::string number(double x) {
   char buf[64];
   const auto r = std::to_chars(buf, buf + sizeof buf, x);
   return std::string(buf, r.ptr);
-}
-
-std::string jsonString(const std::string& s) {
-  std::string out = "\"";
-  for (unsigned char c : s) {
-    switch (c) {
-      case '"':
-        out += "\\\"";
-        break;
-      case '\\':
-        out += "\\\\";
-        break;
-      case '\n':
-        out += "\\n";
-        break;
-      case '\t':
-        out += "\\t";
-        break;
-      case '\r':
-        out += "\\r";
-        break;
-      default:
-        if (c < 0x20) {
-          char esc[8];
-          std::snprintf(esc, sizeof esc, "\\u%04x", c);
-          out += esc;
-        } else {
-          out += char(c);
-        }
-    }
-  }
-  return out + "\"";
 }
 
 // For people: 7 significant digits (float precision, which is what mesh files hold).
@@ -102,7 +73,7 @@ int runStats(const StatsOptions& o) {
       << ", \"max\": " << vec(t.bbox.max, true) << ", \"diagonal\": " << number(t.bbox.diagonal)
       << "}"
       // Beyond the required keys:
-      << ", \"file\": " << jsonString(o.path) << ", \"format\": " << jsonString(info.format)
+      << ", \"file\": " << jsonQuoted(o.path) << ", \"format\": " << jsonQuoted(info.format)
       << ", \"gzip\": " << trueFalse(info.gzip) << ", \"unreferenced_vertices\": " << t.unreferencedVertices
       << ", \"triangles\": " << t.triangles << ", \"quads\": " << t.quads << ", \"other_faces\": " << otherFaces
       << ", \"degenerate_faces\": " << t.degenerateFaces << ", \"skipped_faces\": " << info.skippedFaces

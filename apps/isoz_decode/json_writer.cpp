@@ -5,38 +5,6 @@
 
 namespace isoz::decode_cli {
 
-std::string jsonQuoted(const std::string& s) {
-  std::string q = "\"";
-  for (const char c : s) {
-    switch (c) {
-      case '"':
-        q += "\\\"";
-        break;
-      case '\\':
-        q += "\\\\";
-        break;
-      case '\n':
-        q += "\\n";
-        break;
-      case '\t':
-        q += "\\t";
-        break;
-      case '\r':
-        q += "\\r";
-        break;
-      default:
-        if (static_cast<unsigned char>(c) < 0x20) {
-          char buf[8];
-          std::snprintf(buf, sizeof buf, "\\u%04x", unsigned(static_cast<unsigned char>(c)));
-          q += buf;
-        } else {
-          q += c;  // UTF-8 passes through as it is
-        }
-    }
-  }
-  return q + "\"";
-}
-
 void JsonWriter::separator(const char* key) {
   if (!empty_.empty()) {
     if (!empty_.back()) out_ << ",";

@@ -9,6 +9,8 @@
 #include <type_traits>
 #include <vector>
 
+#include "isoz/report/json_text.h"
+
 namespace isoz::decode_cli {
 
 class JsonWriter {
@@ -39,7 +41,6 @@ class JsonWriter {
   std::vector<bool> empty_;  // per open container: nothing written in it yet
 };
 
-// s as a JSON string literal, quotes included.
-std::string jsonQuoted(const std::string& s);
+using report::jsonQuoted;  // s as a JSON string literal (isoz/report/json_text.h)
 
 }  // namespace isoz::decode_cli

@@ -20,6 +20,7 @@
 #include <nlohmann/json.hpp>
 
 #include "isoz/core/format/stream_format.h"
+#include "isoz/report/json_text.h"
 #include "support/analytic_sphere.h"
 #include "support/run_cli.h"
 #include "support/shared_data.h"
@@ -699,4 +700,20 @@ TEST_CASE("quiet (-q) prints nothing but warnings and errors, in every command",
   CHECK(salvaged.status == 0);
   CHECK(salvaged.out.find("isoz: warning: salvaged the first") != std::string::npos);
   CHECK(salvaged.out.find("decoded ") == std::string::npos);  // no summary
+}
+
+// `isoz stats --json` and `isoz-decode info --json` quote their strings with
+// report::jsonQuoted: a JSON parser reads every ASCII byte (control
+// characters, quote and backslash among them) and UTF-8 back as it was.
+TEST_CASE("jsonQuoted: a JSON parser reads the quoted string back as itself", "[cli][json]") {
+  std::string ascii;
+  for (int c = 1; c < 128; ++c) ascii += char(c);
+  for (const std::string& s : {std::string(), ascii, std::string("C:\\meshes\\\"bunny\".ply"),
+                               std::string("h\xc3\xa9lico\xc3\xaf"
+                                           "de \xe2\x80\x94 \xf0\x9f\x90\x87"),
+                               ascii + ascii}) {
+    const std::string quoted = isoz::report::jsonQuoted(s);
+    CAPTURE(quoted);
+    CHECK(nlohmann::json::parse(quoted).get<std::string>() == s);
+  }
 }

@@ -1,6 +1,7 @@
 # isoz_report: what isoz reports about a stream, for people and programs.
 #   stream_report.cpp  the rate table and the fields of `info --json`       isoz/report/stream_report.h
 #   number_text.h      thousands separators, units, fixed decimals
+#   json_text.h        a string as a JSON string literal (also isoz-decode's)
 # Used by the command line (apps/isoz) and the Python module. Standard C++
 # plus nlohmann/json (header only).
 add_library(isoz_report STATIC
