@@ -190,6 +190,14 @@ int runDecode(const DecodeArgs& a) {
   // which side of a coarse cell's surface a voxel in it lies: the band is
   // signed by the mesh (band_grid.h).
   if (toVdb && !inside && !opt.region && s.decoded.octree.complete()) inside = insidePoints(s.decoded.octree);
+  if (toVdb) {
+    // The band takes the mesh and the inside points only: the decode's
+    // octree, lattice mesh and vertex list go before it is computed.
+    s.decoded.octree = SignOctree();
+    s.lattice = DualContourMesh();
+    s.decoded.vertices = std::vector<SurfaceVertex>();
+    s.decoded.vertexPositions = std::vector<Vec3>();
+  }
   const double decodeSeconds = t.seconds();
   // The decoder's promise, checked with --check: OpenMesh accepts every
   // face, and the topology is what the signs say.

@@ -3,6 +3,7 @@ isoz_add_tests(isoz_levelset_tests isoz_levelset
   ${CMAKE_CURRENT_LIST_DIR}/surface_sink_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/decoded_level_set_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/partial_level_set_test.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/mesh_pieces_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/split_triangles_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/parallel_leaf_write_test.cpp
 )

@@ -5,6 +5,7 @@ add_library(isoz_levelset STATIC
   band_grid.cpp
   split_triangles.cpp
   mesh_level_set.cpp
+  mesh_pieces.cpp
   vdb_transform.cpp
   parallel_leaf_write.cpp
 )

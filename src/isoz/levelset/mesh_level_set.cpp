@@ -8,6 +8,7 @@
 
 #include "isoz/levelset/band_grid.h"
 #include "isoz/levelset/level_set_output.h"
+#include "isoz/levelset/mesh_pieces.h"
 #include "isoz/levelset/parallel_leaf_write.h"
 #include "isoz/levelset/vdb_transform.h"
 
@@ -82,9 +83,14 @@ openvdb::FloatGrid::Ptr levelSetGrid(const PolygonMesh& worldMesh, const StreamH
   }
   if (bandIsLocal(options)) {
     using Signs = levelset::BandGrid::Signs;
-    levelset::BandGrid band(header, options, insidePoints ? Signs::Octree : Signs::Mesh);
-    band.add(worldMesh);  // one piece: whole vertex rings, as the pseudo-normals need
-    return insidePoints ? band.finish(*insidePoints) : band.finish();
+    if (!insidePoints) {
+      levelset::BandGrid band(header, options, Signs::Mesh);
+      band.add(worldMesh);  // one piece: whole vertex rings, as the pseudo-normals need
+      return band.finish();
+    }
+    levelset::BandGrid band(header, options, Signs::Octree);
+    levelset::addInPieces(band, worldMesh);  // a few faces at a time: no pseudo-normals
+    return band.finish(*insidePoints);
   }
   openvdb::FloatGrid::Ptr grid = meshToLevelSet(worldMesh, *xform, options.halfWidth, options.background);
   nameLevelSet(*grid, header);
