@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <random>
 
 #include <openvdb/tools/LevelSetSphere.h>
 #include <openvdb/tools/MeshToVolume.h>
@@ -124,6 +125,52 @@ TEST_CASE("the narrow band holds every point closer than the half width, at its 
   CHECK(inexact == 0);
   CHECK(worst <= 1e-4);
   CHECK(worst <= vdbWorst);
+}
+
+TEST_CASE("the narrow band of a bumpy surface (saddles, sharp and wide vertices) is the brute force's",
+          "[input][output]") {
+  // A coarse sphere whose vertices move in or out by up to a third of its
+  // radius: folded fans, saddles and cones of every width, where the
+  // vertices' cones (and empty_cone.h's proof that most hold no point) matter.
+  const int slices = GENERATE(24, 16, 10);
+  Soup s = uvSphere(2.7, -1.4, 5.3, 5.5, slices, slices / 2);
+  std::mt19937 rng(static_cast<std::uint32_t>(slices));
+  std::uniform_real_distribution<double> bump(0.7, 1.3);
+  for (auto& p : s.points) {
+    const double k = bump(rng);
+    p = {float(2.7 + (p[0] - 2.7) * k), float(-1.4 + (p[1] + 1.4) * k), float(5.3 + (p[2] - 5.3) * k)};
+  }
+  const float w = 3.0f;
+  const std::optional<NarrowBand> band = narrowBandDistances(s.points, s.triangles, w);
+  REQUIRE(band);
+  std::size_t inBand = 0, inexact = 0, missing = 0, extra = 0;
+  double worst = 0;
+  for (int z = -7; z <= 18; ++z)
+    for (int y = -14; y <= 12; ++y)
+      for (int x = -11; x <= 16; ++x) {
+        double d = std::numeric_limits<double>::infinity();
+        for (const auto& t : s.triangles)
+          d = std::min(d, test::pointTriangleDistance({double(x), double(y), double(z)}, s.points[t[0]], s.points[t[1]],
+                                                      s.points[t[2]]));
+        const float got = bandAt(*band, x, y, z);
+        if (d < w - 1e-4) {
+          ++inBand;
+          if (!std::isfinite(got)) {
+            ++missing;
+            continue;
+          }
+          worst = std::max(worst, double(got) - d);
+          inexact += std::fabs(double(got) - d) > 1e-4;
+        } else if (d > w + 1e-4) {
+          extra += std::isfinite(got);
+        }
+      }
+  INFO(slices << " slices, " << inBand << " points in the band: " << missing << " missing, " << inexact
+              << " inexact, worst " << worst);
+  CHECK(inBand > 2000);
+  CHECK(missing == 0);
+  CHECK(extra == 0);
+  CHECK(inexact == 0);
 }
 
 TEST_CASE("the narrow band does not depend on the thread count", "[input][output]") {

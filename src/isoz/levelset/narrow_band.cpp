@@ -12,6 +12,7 @@
 
 #include "isoz/core/octree/cell_key.h"
 #include "isoz/core/util/radix_sort.h"
+#include "isoz/levelset/empty_cone.h"
 #include "isoz/levelset/region_scan.h"
 
 namespace isoz::levelset {
@@ -516,9 +517,22 @@ class BandBuilder {
     V3 dir[kMaxEdges];
     int n = 0;
     bool many = false;
-    for (std::uint32_t r = ringStart_[v]; r < ringStart_[v + 1] && !many; ++r)
-      for (std::uint32_t q : triVerts_[ring_[r]]) {
-        if (q == v || std::find(other, other + n, q) != other + n) continue;
+    // Each triangle's two edges at v in its winding (indices into dir; -1:
+    // none), for the empty-cone test.
+    int fan[kMaxEdges][2];
+    int faces = 0;
+    bool fanKnown = true;
+    for (std::uint32_t r = ringStart_[v]; r < ringStart_[v + 1] && !many; ++r) {
+      const std::array<std::uint32_t, 3>& fv = triVerts_[ring_[r]];
+      int local[3] = {-1, -1, -1};
+      for (int j = 0; j < 3; ++j) {
+        const std::uint32_t q = fv[std::size_t(j)];
+        if (q == v) continue;
+        const int found = int(std::find(other, other + n, q) - other);
+        if (found < n) {
+          local[j] = found;
+          continue;
+        }
         const V3 d = vertex(q) - P;
         if (!(dot(d, d) > 1e-18)) continue;  // the same place: no constraint (a larger region)
         if (n == kMaxEdges) {
@@ -526,9 +540,22 @@ class BandBuilder {
           break;
         }
         other[n] = q, dir[n] = unit(d), h[n] = halfSpace(dir[n], 0.0);  // not along any edge from v
-        ++n;
+        local[j] = n++;
       }
+      const int at = fv[0] == v ? 0 : fv[1] == v ? 1 : 2;
+      if (faces == kMaxEdges) {
+        fanKnown = false;
+        continue;
+      }
+      fan[faces][0] = local[(at + 1) % 3], fan[faces][1] = local[(at + 2) % 3];
+      ++faces;
+    }
     const double w = halfWidth_;
+    // Most cones hold no lattice point (a thin cone or the vertex alone):
+    // proved in O(n) and a few points (empty_cone.h), twice the region
+    // scan's slack and a little beyond the half width, so that nothing the
+    // scan would keep is skipped.
+    if (!many && fanKnown && coneHoldsNoLatticePoint(P, dir, n, fan, faces, w + 1e-3, 2 * kRegionSlack)) return;
     std::int64_t lo[3], hi[3], clipLo[3], clipHi[3];
     latticeBox(P, P, w, clipLo, clipHi);  // the ball's box
     std::copy(clipLo, clipLo + 3, lo), std::copy(clipHi, clipHi + 3, hi);
