@@ -77,10 +77,8 @@ bool bruteForceHoldsPoint(const Fan& f, double reach, double slack) {
 }
 
 bool proved(const Fan& f, double reach, double slack) {
-  std::vector<int> flat;
-  for (const auto& face : f.faces) flat.push_back(face[0]), flat.push_back(face[1]);
-  return coneHoldsNoLatticePoint(f.P, f.dir.data(), int(f.dir.size()), reinterpret_cast<const int(*)[2]>(flat.data()),
-                                 int(f.faces.size()), reach, slack);
+  return coneHoldsNoLatticePoint(f.P, f.dir.data(), int(f.dir.size()), f.faces.data(), int(f.faces.size()), reach,
+                                 slack);
 }
 
 }  // namespace

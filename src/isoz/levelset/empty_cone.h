@@ -27,6 +27,7 @@
 #pragma once
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 
@@ -84,7 +85,7 @@ constexpr int kEmptyConeMaxEdges = 32;
 // false also when the fan is not closed, not turning one way, or too folded
 // for the bound (the caller then finds the cone the exact way).
 template <typename V>
-bool coneHoldsNoLatticePoint(const V& P, const V* dir, int n, const int (*fan)[2], int faces, double reach,
+bool coneHoldsNoLatticePoint(const V& P, const V* dir, int n, const std::array<int, 2>* fan, int faces, double reach,
                              double slack) {
   using namespace empty_cone_detail;
   if (n < 3 || n > kEmptyConeMaxEdges || faces != n) return false;

@@ -519,7 +519,7 @@ class BandBuilder {
     bool many = false;
     // Each triangle's two edges at v in its winding (indices into dir; -1:
     // none), for the empty-cone test.
-    int fan[kMaxEdges][2];
+    std::array<int, 2> fan[kMaxEdges];
     int faces = 0;
     bool fanKnown = true;
     for (std::uint32_t r = ringStart_[v]; r < ringStart_[v + 1] && !many; ++r) {
@@ -547,8 +547,7 @@ class BandBuilder {
         fanKnown = false;
         continue;
       }
-      fan[faces][0] = local[(at + 1) % 3], fan[faces][1] = local[(at + 2) % 3];
-      ++faces;
+      fan[faces++] = {local[(at + 1) % 3], local[(at + 2) % 3]};
     }
     const double w = halfWidth_;
     // Most cones hold no lattice point (a thin cone or the vertex alone):
