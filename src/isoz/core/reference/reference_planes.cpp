@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "isoz/core/util/exact_round.h"
+
 namespace isoz {
 namespace {
 
@@ -32,10 +34,11 @@ ReferencePlanes::ReferencePlanes(const std::vector<Vec3>& positions, const std::
     auto offset = [&](std::uint32_t j, Fixed& out) {
       if (j == kNone || j >= n) return false;
       for (int a = 0; a < 3; ++a) {
-        // kOne = 2^10: a product by a power of two is exact (std::ldexp, the same, is a library call).
+        // kOne = 2^10: a product by a power of two is exact (std::ldexp, the same, is a library call);
+        // |d| <= reach, so roundToInteger is std::nearbyint (exact_round.h).
         const double d = (positions[j][std::size_t(a)] - positions[i][std::size_t(a)]) * double(kOne);
         if (!(std::fabs(d) <= double(reach))) return false;
-        out[std::size_t(a)] = std::int64_t(std::nearbyint(d));
+        out[std::size_t(a)] = roundToInteger(d);
       }
       return dot(out, out) <= reach * reach;
     };
