@@ -89,15 +89,26 @@ std::array<std::int64_t, 3> SmoothMotion::atFixed(const Vec3& p) const {
     i0[a] = std::min<std::int64_t>(c / kWeightOne, nodesPerAxis - 2);
     f[a] = c - i0[a] * kWeightOne;  // 0..kWeightOne
   }
-  std::array<std::int64_t, 3> out{0, 0, 0};
-  for (int c = 0; c < 8; ++c) {
-    const int dx = c & 1, dy = c >> 1 & 1, dz = c >> 2;
-    const std::int64_t w =
-        (dx ? f[0] : kWeightOne - f[0]) * (dy ? f[1] : kWeightOne - f[1]) * (dz ? f[2] : kWeightOne - f[2]);
-    const auto& n = nodes[node(int(i0[0]) + dx, int(i0[1]) + dy, int(i0[2]) + dz)];
-    for (int a = 0; a < 3; ++a) out[std::size_t(a)] += w * std::int64_t(n[std::size_t(a)]);
+  // The 8 corners from one index and the grid's strides, their weights
+  // from 4 products of the y and z weights: the same integers as a weight
+  // and a node() a corner (products below 2^30, node components below 2^15,
+  // sums below 2^48: no sum overflows, so its order does not matter).
+  const std::size_t stride = std::size_t(nodesPerAxis);
+  const std::array<std::int32_t, 3>* n = &nodes[node(int(i0[0]), int(i0[1]), int(i0[2]))];
+  const std::size_t corner[4] = {0, stride, stride * stride, stride * stride + stride};  // (y, z): 00, 10, 01, 11
+  const std::int64_t wx[2] = {kWeightOne - f[0], f[0]};
+  const std::int64_t wy[2] = {kWeightOne - f[1], f[1]}, wz[2] = {kWeightOne - f[2], f[2]};
+  std::int64_t out0 = 0, out1 = 0, out2 = 0;
+  for (int c = 0; c < 4; ++c) {
+    const std::int64_t wyz = wy[c & 1] * wz[c >> 1];
+    const std::array<std::int32_t, 3>& lo = n[corner[c]];
+    const std::array<std::int32_t, 3>& hi = n[corner[c] + 1];
+    const std::int64_t w0 = wx[0] * wyz, w1 = wx[1] * wyz;
+    out0 += w0 * lo[0] + w1 * hi[0];
+    out1 += w0 * lo[1] + w1 * hi[1];
+    out2 += w0 * lo[2] + w1 * hi[2];
   }
-  return out;
+  return {out0, out1, out2};
 }
 
 double SmoothMotionPrediction::shift(std::size_t reference, const Vec3& p, const std::array<int, 3>& mv,
