@@ -110,11 +110,15 @@ struct ReferenceSignContext {
 };
 inline ReferenceSignContext referenceSignContext(const ChildGrid& g, int ch, int k, const std::uint8_t ref[27],
                                                  int fromBottom) {
+  // The other corners from kOtherCorners, and counted without branches:
+  // which corners are known is as good as random to a branch predictor.
   int agree = 0, disagree = 0;
-  for (int j = 0; j < 8; ++j) {
-    if (j == k) continue;
-    const int i = ChildGrid::of(ch, j);
-    if (g.known[i]) (g.sign[i] == ref[i] ? agree : disagree)++;
+  const std::array<std::uint8_t, 7>& other = kOtherCorners[std::size_t(8 * ch + k)];
+  for (int j = 0; j < 7; ++j) {
+    const int i = other[std::size_t(j)];
+    const int known = g.known[i] != 0, same = g.sign[i] == ref[i];
+    agree += known & same;
+    disagree += known & (same ^ 1);
   }
   const int r = ref[ChildGrid::of(ch, k)];
   const int level = fromBottom < 3 ? fromBottom : 3;
