@@ -30,18 +30,6 @@ V3 normalized(V3 v) {
 
 }  // namespace
 
-std::array<double, 3> LocalFrame::toLocal(const std::array<double, 3>& p) const {
-  const V3 d{p[0] - origin[0], p[1] - origin[1], p[2] - origin[2]};
-  return {dot(d, axis[0]), dot(d, axis[1]), dot(d, axis[2])};
-}
-
-std::array<double, 3> LocalFrame::toCell(const std::array<double, 3>& q) const {
-  V3 p = origin;
-  for (int a = 0; a < 3; ++a)
-    for (int k = 0; k < 3; ++k) p[k] += q[a] * axis[a][k];
-  return p;
-}
-
 LocalFrame computeSheetFrame(std::uint8_t corners, std::uint16_t edges) {
   LocalFrame f;
   int n = 0;

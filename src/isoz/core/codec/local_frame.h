@@ -22,9 +22,26 @@ struct LocalFrame {
   std::array<double, 3> origin{};
   std::array<std::array<double, 3>, 3> axis{};  // x, y, z (z = normal)
 
-  // Cell-local point -> frame coordinates and back.
-  std::array<double, 3> toLocal(const std::array<double, 3>& p) const;
-  std::array<double, 3> toCell(const std::array<double, 3>& q) const;
+  // Cell-local point -> frame coordinates and back. Inline: an inter
+  // frame's reference bins put each candidate in the frame of the vertex, and
+  // through a call the result came back through memory, which the caller
+  // read in wider loads than the callee's stores (a stall per candidate).
+  // The same operations in the same order either way.
+  std::array<double, 3> toLocal(const std::array<double, 3>& p) const {
+    const std::array<double, 3> d{p[0] - origin[0], p[1] - origin[1], p[2] - origin[2]};
+    return {dot(d, axis[0]), dot(d, axis[1]), dot(d, axis[2])};
+  }
+  std::array<double, 3> toCell(const std::array<double, 3>& q) const {
+    std::array<double, 3> p = origin;
+    for (int a = 0; a < 3; ++a)
+      for (int k = 0; k < 3; ++k) p[std::size_t(k)] += q[std::size_t(a)] * axis[std::size_t(a)][std::size_t(k)];
+    return p;
+  }
+
+ private:
+  static double dot(const std::array<double, 3>& a, const std::array<double, 3>& b) {
+    return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+  }
 };
 
 // `edges`: bit e set for each sign-changing edge of the sheet (cell_sheets.h numbering).
