@@ -11,6 +11,8 @@
 // the encoder and the decoder get the same integers on every platform.
 #pragma once
 
+#include <cfloat>
+#include <cmath>
 #include <cstdint>
 
 namespace isoz {
@@ -21,9 +23,15 @@ inline constexpr double kRoundToIntegerLimit = 2251799813685248.0;  // 2^51
 // std::int64_t(std::nearbyint(d)) for |d| <= kRoundToIntegerLimit (the
 // caller bounds d; NaN and larger values give unspecified integers).
 inline std::int64_t roundToInteger(double d) {
+#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD == 0
   constexpr double kShift = 6755399441055744.0;  // 1.5 * 2^52
   const double shifted = d + kShift;
   return std::int64_t(shifted - kShift);
+#else
+  // Doubles evaluated in a wider format (x87): the sum would not round to
+  // an integer there, so the library call.
+  return std::int64_t(std::nearbyint(d));
+#endif
 }
 
 }  // namespace isoz
