@@ -42,6 +42,7 @@ struct EncodeArgs {
   bool tangentFlags = false;
   bool noSmoothMotion = false;
   bool noRefinedReferences = false;
+  bool noClampedTangents = false;
   int motionBlockLog2 = -1;
 };
 

@@ -49,6 +49,7 @@ int encodeSequence(const EncodeArgs& a) {
   so.tangentFlags = a.tangentFlags;
   so.smoothMotion = !a.noSmoothMotion;
   so.refinedReferences = !a.noRefinedReferences;
+  so.clampedTangents = !a.noClampedTangents;
   so.motionBlockLog2 = a.motionBlockLog2;
   try {
     so.validate();  // before the first frame is read; the messages name the options as the command line does

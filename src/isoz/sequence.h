@@ -124,6 +124,12 @@ struct SequenceOptions {
   // cell takes its tangents from it too. A frame where it does not pay
   // keeps 3.2's bytes.
   bool refinedReferences = true;
+  // With referenceTangents: a vertex that takes its reference's tangents is
+  // placed strictly inside its own cell (format 3.4, features bit 0;
+  // codec/clamped_tangents.h), so it cannot slide along the surface beyond
+  // it; every coding that takes reference tangents does so. Off: 3.3's
+  // streams, byte for byte.
+  bool clampedTangents = true;
 
   // The one home of these options' checks (SequenceEncoder, the command
   // line and the Python module call it): throws std::invalid_argument, one

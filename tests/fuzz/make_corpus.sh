@@ -69,6 +69,9 @@ cp tests/data/golden/field_and_flags.isozs "$tmp/"
 # command line's sphere takes inter-field (3.2) on every frame, so the seed is
 # the golden stream tests/sequence/refined_references_test.cpp wrote.
 cp tests/data/golden/refined_references.isozs "$tmp/"
+# Format 3.4 inter frames (clamped reference tangents, the features field):
+# the golden stream tests/sequence/clamped_tangents_test.cpp wrote.
+cp tests/data/golden/clamped_tangents.isozs "$tmp/"
 for f in "$tmp"/*.isozs; do
   n=$(basename "$f" .isozs)
   { printf '\x00'; cat "$f"; } >"$out/fuzz_sequence/$n"

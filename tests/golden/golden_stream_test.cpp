@@ -127,6 +127,12 @@ TEST_CASE("golden sequences decode to their saved meshes, frame by frame", "[gol
       {"data/golden/refined_references.isozs",
        "3.0 3.3 3.3",
        {{3702, 3700, 0xe5cd032d}, {3652, 3650, 0x16c80f59}, {3702, 3700, 0x7d3b8188}}},
+      // Format 3.4: inter frames whose vertices that take their reference's tangents stay inside their cells
+      // (features bit 0; tests/sequence/clamped_tangents_test.cpp wrote it: ISOZ_WRITE_GOLDEN=FILE, tag
+      // [clamped][header]).
+      {"data/golden/clamped_tangents.isozs",
+       "3.0 3.4 3.4",
+       {{3702, 3700, 0x932566f0}, {3652, 3650, 0xaf213afc}, {3702, 3700, 0x153cb7d3}}},
   };
   for (const Golden& g : sequences) {
     CAPTURE(g.file);

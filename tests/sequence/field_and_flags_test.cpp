@@ -58,6 +58,7 @@ Coded encodeSliding(int count, double slide, bool tangentFlags) {
   EncodeOptions o;
   o.normalError = kError;
   SequenceOptions so;
+  so.clampedTangents = false;  // 3.1-3.3's placement, which these tests pin (3.4's: clamped_tangents_test.cpp)
   so.keyInterval = 100;
   so.keepCheaper = false;
   so.tangentFlags = tangentFlags;

@@ -55,6 +55,7 @@ Coded encodeDrifting(int count, int keyInterval, bool refined) {
   EncodeOptions o;
   o.normalError = 0.025;
   SequenceOptions so;
+  so.clampedTangents = false;  // 3.1-3.3's placement, which these tests pin (3.4's: clamped_tangents_test.cpp)
   so.keyInterval = keyInterval;
   so.keepCheaper = false;
   so.refinedReferences = refined;

@@ -83,6 +83,7 @@ std::vector<std::uint8_t> encodeFrames(const Frames& frames, int keyInterval, bo
                                        bool keepCheaper = true, bool geometryReference = true,
                                        const EncodeOptions& options = {}, bool referenceTangents = false) {
   SequenceOptions so;
+  so.clampedTangents = false;  // 3.1-3.3's placement, which these tests pin (3.4's: clamped_tangents_test.cpp)
   so.keyInterval = keyInterval;
   so.motion = motion;
   so.keepCheaper = keepCheaper;

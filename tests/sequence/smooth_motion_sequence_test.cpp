@@ -44,6 +44,7 @@ Coded encodeDrifting(int count, int keyInterval, bool smoothMotion) {
   EncodeOptions o;
   o.normalError = 0.0125;  // narrow normal bins: where the field pays
   SequenceOptions so;
+  so.clampedTangents = false;  // 3.1-3.3's placement, which these tests pin (3.4's: clamped_tangents_test.cpp)
   so.keyInterval = keyInterval;
   so.keepCheaper = false;
   so.smoothMotion = smoothMotion;

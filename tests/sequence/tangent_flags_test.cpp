@@ -49,6 +49,7 @@ TEST_CASE(
   EncodeOptions o;
   o.normalError = 0.05;
   SequenceOptions so;
+  so.clampedTangents = false;  // 3.1-3.3's placement, which these tests pin (3.4's: clamped_tangents_test.cpp)
   so.keyInterval = 100;
   so.tangentFlags = true;
   SequenceEncoder enc(std::uint32_t(in.octrees.size()), o, so);

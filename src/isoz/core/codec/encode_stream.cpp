@@ -80,6 +80,7 @@ void fillHeader(const Domain& domain, std::uint8_t rootCorners, int B, StreamHea
   header.tangentFlags = header.referenceTangents && options.inter.tangentFlags;
   header.smoothMotion = header.referenceTangents && options.inter.smooth != nullptr;
   header.refinedReferences = header.referenceTangents && options.inter.refinedReferences;
+  header.clampedTangents = header.referenceTangents && options.inter.clampedTangents;
   header.rootCorners = rootCorners;
   // The surface is closed because the domain boundary is outside (a decoder
   // refuses inside signs there as corrupt); the traversal checks the rest.

@@ -6,6 +6,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "isoz/core/codec/clamped_tangents.h"
 #include "isoz/core/codec/geometry_params.h"
 #include "isoz/core/codec/local_frame.h"
 #include "isoz/core/codec/refined_references.h"
@@ -91,20 +92,26 @@ std::vector<ReferenceBins> referenceBins(const SignOctree& octree, const std::ve
         if (d < bestDistance) bestDistance = d, best = r, bestIndex = first + std::size_t(k);
       }
     };
+    // The reference `best` taken: its bins, the normal one moved by the
+    // smooth motion (3.2, smooth_motion.h), and what the caller reads. A
+    // same-cell reference always; a neighbouring-cell one with 3.3.
+    auto take = [&](bool neighbouring) {
+      double normal = best[2];
+      if (reference.smooth)
+        normal += reference.smooth->shift(bestIndex, reference.frame->position(bestIndex), mv, frame.axis[2]);
+      for (int a = 0; a < 2; ++a) out[i][std::size_t(a)] = std::uint8_t(1 + params.quantize(a, best[a]));
+      out[i][2] = std::uint8_t(1 + params.quantize(2, normal));
+      if (reference.refinedReferences) out[i][3] = refinedReferenceFlags(params, normal, neighbouring);
+      if (local) (*local)[i] = best;
+      if (chosen) (*chosen)[i] = ReferenceChoice{bestIndex, mv};
+    };
     // The same cell first: where it holds vertices (the common case) the
     // neighbouring cells are not asked.
     std::size_t first = 0;
     const int same = reference.frame->cellVertices(gx, gy, gz, &first);
     if (same > 0) {
       consider(first, same);
-      for (int a = 0; a < 3; ++a) out[i][std::size_t(a)] = std::uint8_t(1 + params.quantize(a, best[a]));
-      double normal = best[2];
-      if (reference.smooth)  // 3.2: the normal context moved by the smooth motion (smooth_motion.h)
-        normal += reference.smooth->shift(bestIndex, reference.frame->position(bestIndex), mv, frame.axis[2]);
-      out[i][2] = std::uint8_t(1 + params.quantize(2, normal));
-      if (reference.refinedReferences) out[i][3] = refinedReferenceFlags(params, normal, false);
-      if (local) (*local)[i] = best;
-      if (chosen) (*chosen)[i] = ReferenceChoice{bestIndex, mv};
+      take(false);
       continue;
     }
     // Neighbouring cells, in z, y, x order from -1 to +1.
@@ -121,15 +128,7 @@ std::vector<ReferenceBins> referenceBins(const SignOctree& octree, const std::ve
       out[i][3] = 1;
       continue;
     }
-    // 3.3: as a same-cell reference, moved by the field too (refined_references.h).
-    double normal = best[2];
-    if (reference.smooth)
-      normal += reference.smooth->shift(bestIndex, reference.frame->position(bestIndex), mv, frame.axis[2]);
-    for (int a = 0; a < 2; ++a) out[i][std::size_t(a)] = std::uint8_t(1 + params.quantize(a, best[a]));
-    out[i][2] = std::uint8_t(1 + params.quantize(2, normal));
-    out[i][3] = refinedReferenceFlags(params, normal, true);
-    if (local) (*local)[i] = best;
-    if (chosen) (*chosen)[i] = ReferenceChoice{bestIndex, mv};
+    take(true);  // 3.3: as a same-cell reference, moved by the field too (refined_references.h)
   }
   return out;
 }
@@ -209,6 +208,12 @@ void normalsAtReferenceTangents(const SignOctree& octree, const GeometryParams& 
       normal += std::max(-1.0, std::min(1.0, shift));
     }
     z[i] = std::uint8_t(params.quantize(2, normal));
+    if (reference.clampTangents) {  // 3.4: the bin for where the clamp places it (clamped_tangents.h)
+      const Vec3 o = cellOrigin(octree, vertices[i].cell);
+      const Vec3 input{position[i][0] - o[0], position[i][1] - o[1], position[i][2] - o[2]};
+      z[i] = std::uint8_t(clampedNormalBin(f, params, referenceTangent(params, 0, local[i][0]),
+                                           referenceTangent(params, 1, local[i][1]), z[i], input, m));
+    }
   }
 }
 
@@ -249,18 +254,21 @@ struct GeometrySetup {
 };
 
 // Vertex i's position from the bins that arrived (a bin that did not is the
-// prediction, 0), with its reference's tangents where the stream gives them:
-// what the decoder places and the encoder reports as `decoded`.
+// prediction, 0), with its reference's tangents where the stream gives them,
+// and then (3.4, `clamp`) kept inside its cell (clamped_tangents.h): what the
+// decoder places and the encoder reports as `decoded`.
 Vec3 positionFromBins(const SignOctree& octree, const SurfaceVertex& v, const LocalFrame& frame,
                       const GeometryParams* params, const std::vector<std::uint8_t> (&q)[3], std::size_t i, bool normal,
-                      bool tangents, const Vec3* referenceTangents) {
+                      bool tangents, const Vec3* referenceTangents, bool clamp) {
   Vec3 r{0, 0, 0};
   if (normal) r[2] = params->dequantize(2, q[2][i]);
   if (tangents) r[0] = params->dequantize(0, q[0][i]), r[1] = params->dequantize(1, q[1][i]);
-  if (referenceTangents)
-    r[0] = referenceTangent(*params, 0, (*referenceTangents)[0]),
-    r[1] = referenceTangent(*params, 1, (*referenceTangents)[1]);
-  return placeVertex(octree, v, frame, r);
+  if (!referenceTangents) return placeVertex(octree, v, frame, r);
+  r[0] = referenceTangent(*params, 0, (*referenceTangents)[0]);
+  r[1] = referenceTangent(*params, 1, (*referenceTangents)[1]);
+  if (!clamp) return placeVertex(octree, v, frame, r);
+  const Vec3 o = cellOrigin(octree, v.cell), p = clampIntoCell(frame, r);
+  return {o[0] + p[0], o[1] + p[1], o[2] + p[2]};
 }
 
 // Tangent flags (3.2), the encoder: flags the vertices that take their
@@ -276,7 +284,8 @@ void chooseTangentFlags(const SignOctree& octree, const GeometryParams& params, 
   const std::vector<SurfaceVertex>& vertices = residuals.vertices;
   for (std::size_t i = 0; i < vertices.size(); ++i) {
     if (!tangentsFromReference(reference, bins, i)) continue;
-    const Vec3 at = positionFromBins(octree, vertices[i], frames[i], &params, q, i, true, false, &local[i]);
+    const Vec3 at = positionFromBins(octree, vertices[i], frames[i], &params, q, i, true, false, &local[i],
+                                     reference.clampTangents);
     const Vec3 input = placeVertex(octree, vertices[i], frames[i], residuals.residual[i]);
     const Vec3 normal = i < reference.inputNormals.size() ? reference.inputNormals[i] : Vec3{0, 0, 0};
     if (!tangentFlagNeeded(at, input, normal, reference.tangentFlagRule)) continue;
@@ -308,6 +317,7 @@ GeometryReference brickGeometryReference(const InterReference& inter, const Form
   r.smooth = features.smoothMotion ? inter.smooth : nullptr;
   r.pairs = features.referenceTangents && !features.smoothMotion ? inter.smoothPairs : nullptr;
   r.refinedReferences = features.refinedReferences;
+  r.clampTangents = features.clampedTangents;
   const Vec3 o = brickOffset(whole, brick);
   r.frame = frame;
   for (int a = 0; a < 3; ++a) r.offset[a] = o[a] + double(whole.origin[a]);
@@ -463,7 +473,7 @@ GeometryStreams encodeGeometry(const SignOctree& octree, ContextScheme scheme, c
     for (std::size_t i = 0; i < vertices.size(); ++i) {
       const bool fromReference = ref && tangentsFromReference(reference, setup.bins, i) && !setup.flags.set(i);
       (*decoded)[i] = positionFromBins(octree, vertices[i], vertexFrame[i], &params, q, i, true, true,
-                                       fromReference ? &setup.local[i] : nullptr);
+                                       fromReference ? &setup.local[i] : nullptr, reference.clampTangents);
     }
   }
   return out;
@@ -522,8 +532,9 @@ DecodedGeometry decodeGeometry(const SignOctree& octree, ContextScheme scheme, c
     // (A flagged vertex whose tangent bins did not arrive takes them too.)
     const bool fromReference = setup && setup->ref && tangentsFromReference(reference, setup->bins, i) &&
                                !(setup->flags.set(i) && i < out.tangents);
-    out.positions[i] = positionFromBins(octree, out.vertices[i], vertexFrame[i], params, q, i, i < out.normals,
-                                        i < out.tangents, fromReference ? &setup->local[i] : nullptr);
+    out.positions[i] =
+        positionFromBins(octree, out.vertices[i], vertexFrame[i], params, q, i, i < out.normals, i < out.tangents,
+                         fromReference ? &setup->local[i] : nullptr, reference.clampTangents);
   }
   return out;
 }

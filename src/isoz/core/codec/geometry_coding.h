@@ -68,6 +68,9 @@ struct GeometryReference {
   SmoothMotionPairs* pairs = nullptr;
   // Format 3.3, with referenceTangents: refined references (refined_references.h).
   bool refinedReferences = false;
+  // Format 3.4, with referenceTangents: such vertices stay inside their own
+  // cell (clamped_tangents.h).
+  bool clampTangents = false;
 };
 // The reference of the brick `brick` of a stream over `whole`, the same rule
 // in both directions: the previous frame's vertices when the stream's

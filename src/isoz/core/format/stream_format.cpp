@@ -18,13 +18,34 @@ namespace {
 // referenced vertex, which may code its own tangent bins; a 3.1 decoder
 // refuses it alike. Bit 3 (3.3, with bit 5): refined reference contexts
 // (codec/refined_references.h); a 3.2 decoder reads it as part of the scheme
-// and refuses the stream.
+// and refuses the stream. Bit 1 (3.4): a features varint follows the byte,
+// whose bits carry 3.4's feature and later minors' (kFeature*); bit 1 was
+// the scheme's, so a 3.3 decoder refuses the stream ("unknown context
+// scheme"), and since 3.4 the scheme is bit 0 alone.
 constexpr std::uint8_t kInterBit = 0x80;
 constexpr std::uint8_t kGeometryReferenceBit = 0x40;
 constexpr std::uint8_t kReferenceTangentsBit = 0x20;
 constexpr std::uint8_t kTangentFlagsBit = 0x10;       // 3.2 (tangent_flags.h)
 constexpr std::uint8_t kSmoothMotionBit = 0x04;       // 3.2, with bit 5 (bits 0-1 stay the scheme's)
 constexpr std::uint8_t kRefinedReferencesBit = 0x08;  // 3.3, with bit 5
+constexpr std::uint8_t kFeaturesBit = 0x02;           // 3.4: the features varint follows
+
+// The features varint (3.4): a decoder refuses a bit it does not know (a
+// later minor's), as an earlier minor refuses a contexts bit.
+constexpr std::uint64_t kFeatureClampedTangents = 0x01;  // 3.4, with bit 5 (codec/clamped_tangents.h)
+constexpr std::uint64_t kKnownFeatures = kFeatureClampedTangents;
+
+std::uint64_t featureBits(const StreamHeader& h) {
+  return h.interFrame && h.geometryReference && h.referenceTangents && h.clampedTangents ? kFeatureClampedTangents : 0;
+}
+
+std::string hex(std::uint64_t v) {
+  static const char digits[] = "0123456789abcdef";
+  std::string s;
+  do s.insert(s.begin(), digits[v & 15]), v >>= 4;
+  while (v);
+  return s;
+}
 
 enum TransformKind : std::uint8_t { kIdentity = 0, kScaleTranslate = 1, kAffine = 2 };
 
@@ -63,7 +84,9 @@ std::vector<std::uint8_t> headerPayload(const StreamHeader& h) {
       (h.interFrame && h.geometryReference && h.referenceTangents ? kReferenceTangentsBit : 0) |
       (h.interFrame && h.geometryReference && h.referenceTangents && h.tangentFlags ? kTangentFlagsBit : 0) |
       (h.interFrame && h.geometryReference && h.referenceTangents && h.smoothMotion ? kSmoothMotionBit : 0) |
-      (h.interFrame && h.geometryReference && h.referenceTangents && h.refinedReferences ? kRefinedReferencesBit : 0)));
+      (h.interFrame && h.geometryReference && h.referenceTangents && h.refinedReferences ? kRefinedReferencesBit : 0) |
+      (featureBits(h) != 0 ? kFeaturesBit : 0)));
+  if (featureBits(h) != 0) w.varint(featureBits(h));
   w.u8(std::uint8_t(h.inside));
   w.f64(h.iso);
   w.u8(h.rootCorners);
@@ -121,9 +144,22 @@ StreamHeader readHeaderPayload(ByteReader& r, std::uint8_t major, std::uint8_t m
   h.refinedReferences = minor >= 3 && (contexts & kRefinedReferencesBit) != 0;
   if (h.refinedReferences && !h.referenceTangents)
     throw FormatError("header: refined reference contexts (format 3.3) in a stream without reference tangents");
+  // 3.4: bit 1 says a features varint follows (in a 3.0-3.3 stream it is
+  // part of the scheme alike).
+  if (minor >= 4 && (contexts & kFeaturesBit) != 0) {
+    const std::uint64_t features = r.varint();
+    if (features == 0) throw FormatError("header: a features field that sets no feature");
+    if ((features & ~kKnownFeatures) != 0)
+      throw FormatError("header: unknown format features 0x" + hex(features & ~kKnownFeatures) +
+                        " (a newer isoz wrote this stream)");
+    h.clampedTangents = (features & kFeatureClampedTangents) != 0;
+    if (h.clampedTangents && !h.referenceTangents)
+      throw FormatError("header: clamped reference tangents (format 3.4) in a stream without reference tangents");
+  }
   const std::uint8_t scheme =
       std::uint8_t(contexts & ~(kInterBit | kGeometryReferenceBit | kReferenceTangentsBit | kTangentFlagsBit |
-                                (minor >= 2 ? kSmoothMotionBit : 0) | (minor >= 3 ? kRefinedReferencesBit : 0)));
+                                (minor >= 2 ? kSmoothMotionBit : 0) | (minor >= 3 ? kRefinedReferencesBit : 0) |
+                                (minor >= 4 ? kFeaturesBit : 0)));
   if (scheme > std::uint8_t(ContextScheme::Isoz))
     throw FormatError("header: unknown context scheme " + std::to_string(scheme));
   h.scheme = ContextScheme(scheme);
@@ -161,8 +197,8 @@ bool StreamHeader::operator==(const StreamHeader& o) const {
   return versionMajor == o.versionMajor && versionMinor == o.versionMinor && domain == o.domain && scheme == o.scheme &&
          interFrame == o.interFrame && geometryReference == o.geometryReference &&
          referenceTangents == o.referenceTangents && tangentFlags == o.tangentFlags && smoothMotion == o.smoothMotion &&
-         refinedReferences == o.refinedReferences && inside == o.inside && iso == o.iso &&
-         rootCorners == o.rootCorners && brickLevel == o.brickLevel && transform == o.transform &&
+         refinedReferences == o.refinedReferences && clampedTangents == o.clampedTangents && inside == o.inside &&
+         iso == o.iso && rootCorners == o.rootCorners && brickLevel == o.brickLevel && transform == o.transform &&
          gridName == o.gridName && source == o.source && chunkCount == o.chunkCount;
 }
 
@@ -175,11 +211,13 @@ FormatFeatures formatFeatures(const StreamHeader& header) {
   f.tangentFlags = f.referenceTangents && header.tangentFlags;
   f.smoothMotion = f.referenceTangents && header.smoothMotion;
   f.refinedReferences = f.referenceTangents && header.refinedReferences;
+  f.clampedTangents = f.referenceTangents && header.clampedTangents;
   return f;
 }
 
 std::uint8_t formatMinorFor(const StreamHeader& header) {
   const FormatFeatures f = formatFeatures(header);
+  if (f.clampedTangents) return 4;
   if (f.refinedReferences) return 3;
   return f.tangentFlags || f.smoothMotion ? 2 : (f.referenceTangents ? 1 : 0);
 }
@@ -205,6 +243,7 @@ std::vector<std::uint8_t> writeStream(StreamHeader header, const std::vector<Chu
   if (!header.referenceTangents) header.tangentFlags = false;
   if (!header.referenceTangents) header.smoothMotion = false;
   if (!header.referenceTangents) header.refinedReferences = false;
+  if (!header.referenceTangents) header.clampedTangents = false;
   header.versionMinor = formatMinorFor(header);
   header.chunkCount = std::uint32_t(chunks.size());
   ByteWriter w;

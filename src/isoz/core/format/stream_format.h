@@ -13,14 +13,14 @@
 
 namespace isoz {
 
-// Format 3.3 (docs/FORMAT.md). Every release decodes every 3.x stream; a
+// Format 3.4 (docs/FORMAT.md). Every release decodes every 3.x stream; a
 // minor version only adds (docs/FORMAT.md, "Versions"). Streams of format 1.x
 // and 2.x are refused: re-encode them from the source. kFormatMinor is the
 // newest minor this release knows; a stream is marked with the lowest minor
 // whose features it uses (formatMinorFor), so streams without 3.1's
 // features keep 3.0's bytes.
 constexpr std::uint8_t kFormatMajor = 3;
-constexpr std::uint8_t kFormatMinor = 3;
+constexpr std::uint8_t kFormatMinor = 4;
 
 // Which side of the iso value is inside: Below means value <= iso is inside
 // (level sets, negative inside); Above means value >= iso (dense CT material).
@@ -75,6 +75,10 @@ struct StreamHeader {
   // references taking their tangents too (format 3.3, contexts bit 3,
   // codec/refined_references.h). Only with referenceTangents.
   bool refinedReferences = false;
+  // ... and a vertex that takes its reference's tangents is kept inside its
+  // own cell (format 3.4, features bit 0, codec/clamped_tangents.h). Only
+  // with referenceTangents.
+  bool clampedTangents = false;
   Inside inside = Inside::Below;
   double iso = 0.0;
   std::uint8_t rootCorners = 0;
@@ -116,11 +120,14 @@ struct FormatFeatures {
   // whose reference lies in a neighbouring cell takes its tangents too
   // (codec/refined_references.h).
   bool refinedReferences = false;
+  // 3.4: with referenceTangents, a vertex that takes its reference's
+  // tangents is placed strictly inside its own cell (codec/clamped_tangents.h).
+  bool clampedTangents = false;
 };
 FormatFeatures formatFeatures(const StreamHeader& header);
 
-// The lowest format minor whose features the header uses: 3 with
-// refinedReferences, 2 with tangentFlags or smoothMotion, 1 with
+// The lowest format minor whose features the header uses: 4 with
+// clampedTangents, 3 with refinedReferences, 2 with tangentFlags or smoothMotion, 1 with
 // referenceTangents, else 0.
 std::uint8_t formatMinorFor(const StreamHeader& header);
 

@@ -54,6 +54,9 @@ struct InterReference {
   // references taking their tangents too (format 3.3, contexts bit 3;
   // codec/refined_references.h).
   bool refinedReferences = false;
+  // With referenceTangents: such vertices stay inside their own cell
+  // (format 3.4, features bit 0; codec/clamped_tangents.h).
+  bool clampedTangents = false;
 
   bool inter() const { return signs != nullptr; }
 };

@@ -33,6 +33,7 @@ FrameCoding FrameTrials::code(const char* name, const TrialOptions& how) const {
   o.inter.smooth = o.inter.referenceTangents ? how.smooth : nullptr;
   o.inter.smoothPairs = o.inter.referenceTangents && !how.smooth ? how.pairs : nullptr;
   o.inter.refinedReferences = o.inter.referenceTangents && how.refinedReferences;
+  o.inter.clampedTangents = o.inter.referenceTangents && frame_.clampedTangents;
   const std::vector<Vec3>* positions = how.withGeometry ? frame_.positions : nullptr;
   const bool measure = positions && frame_.normals;
   c.stream = encodeStream(frame_.octree, frame_.header, o, &c.stats, positions,

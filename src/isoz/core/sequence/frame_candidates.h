@@ -88,6 +88,8 @@ class FrameTrials {
     const SmoothMotionFrame* smooth = nullptr;
     // With smooth: also weigh "inter-field-refined" (format 3.3, refined_candidate.cpp).
     bool refinedReferences = false;
+    // With referenceTangents: every coding that takes them keeps its vertices in their cells (3.4).
+    bool clampedTangents = false;
     // With positions: the input surface's normals at them (inputNormals),
     // for each coding's distortion; null: candidates compare bytes alone.
     const std::vector<Vec3>* normals = nullptr;

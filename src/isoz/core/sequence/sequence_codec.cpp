@@ -90,6 +90,7 @@ SequenceFrameStats SequenceEncoder::add(SignOctree octree, const StreamHeader& h
   frame.motionBytes = motionBytes.size();
   frame.smooth = smoothMotion ? &smooth : nullptr;
   frame.refinedReferences = smoothMotion && sequence_.refinedReferences;
+  frame.clampedTangents = frame.referenceTangents && sequence_.clampedTangents;
   // Each candidate's decoded vertices are weighed against the input surface
   // (frame_cost.h): bytes plus lambda x distortion, and a bound.
   std::vector<Vec3> normals;
