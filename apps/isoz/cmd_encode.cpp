@@ -374,7 +374,7 @@ void addEncodeCommand(CommandRegistry& registry) {
   c->add_flag("--no-clamped-tangents", a->noClampedTangents,
               "--sequence: let a vertex that takes its position along the surface from the previous frame lie "
               "outside its own voxel (format 3.3's placement). By default such a vertex is kept inside its voxel, "
-              "1/16 voxel from its faces (format 3.4), so a surface that moves along itself cannot carry it away "
+              "1/1024 voxel from its faces (format 3.4), so a surface that moves along itself cannot carry it away "
               "(a bounded slide; no zero-area faces from such vertices)");
   c->add_option("--motion-block", a->motionBlockLog2,
                 "--sequence, expert: motion blocks of 2^N voxels a side (0..20; -1: about 16, at most 33 blocks a "

@@ -132,7 +132,7 @@ TEST_CASE("golden sequences decode to their saved meshes, frame by frame", "[gol
       // [clamped][header]).
       {"data/golden/clamped_tangents.isozs",
        "3.0 3.4 3.4",
-       {{3702, 3700, 0x932566f0}, {3652, 3650, 0xaf213afc}, {3702, 3700, 0x153cb7d3}}},
+       {{3702, 3700, 0x932566f0}, {3652, 3650, 0xc8768222}, {3702, 3700, 0x4381e6c2}}},
   };
   for (const Golden& g : sequences) {
     CAPTURE(g.file);

@@ -35,8 +35,13 @@
 namespace isoz {
 
 // The margin, in voxels, that a clamped vertex keeps from every face of its
-// cell: 1/16 (exact in binary, so lattice + margin is exact).
-constexpr double kCellClampMargin = 1.0 / 16;
+// cell: 1/1024 (exact in binary, so lattice + margin is exact). Small: an
+// input vertex may lie on its cell's face (Dual Contouring's point is kept
+// in its cell), and 1/16 moved so many of them that on Enright 240 the
+// frames took 20% more bytes at a larger distance
+// (docs/notes/2026-12-24-format-3.4.md); any margin above 0 keeps the
+// vertex strictly inside.
+constexpr double kCellClampMargin = 1.0 / 1024;
 
 // The cell-local position (0..1 per axis in a unit cell) of a vertex whose
 // frame residual is `residual` (its tangents its reference's, already in the
