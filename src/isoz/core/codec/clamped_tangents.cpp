@@ -47,12 +47,16 @@ int clampedNormalBin(const LocalFrame& frame, const GeometryParams& params, doub
     const Vec3 p = clampIntoCell(frame, {tx, ty, params.dequantize(2, q)});
     return std::fabs(normal[0] * (p[0] - input[0]) + normal[1] * (p[1] - input[1]) + normal[2] * (p[2] - input[2]));
   };
-  // Every bin (a few dozen clamps, for the few vertices the clamp moves):
-  // the slide along a tangent plane tilted against the surface can move the
-  // vertex off it by more than a bin or two. Ties: the bin nearest `bin`.
+  // The bins in order of their distance from `bin` (a few dozen clamps,
+  // for the few vertices the clamp moves): the first within half a bin of
+  // the plane (as near as the vertex's own bin would put it), else the
+  // nearest to the plane. The nearest to `bin` costs the fewest bits (its
+  // context predicts `bin`); the slide along a tangent plane tilted against
+  // the surface can move the vertex off it by more than a bin or two.
+  const double half = 0.5 * (double(params.hi[2]) - double(params.lo[2])) / params.binsNormal;
   int best = bin;
   double bestOff = offPlane(bin);
-  for (int d = 1; d < params.binsNormal; ++d)
+  for (int d = 1; d < params.binsNormal && !(bestOff <= half); ++d)
     for (int q : {bin - d, bin + d}) {
       if (q < 0 || q >= params.binsNormal) continue;
       const double off = offPlane(q);

@@ -50,9 +50,11 @@ constexpr double kCellClampMargin = 1.0 / 1024;
 // low side.
 Vec3 clampIntoCell(const LocalFrame& frame, const Vec3& residual);
 
-// Encoder: the normal bin whose clamped position (clampIntoCell with tangents `tx`, `ty`) lies
-// nearest the plane through `input` (cell-local) with unit normal `normal`;
-// `bin` where the clamp does not move the vertex; on ties the one nearest `bin`.
+// Encoder: the normal bin for a vertex with tangents `tx`, `ty` that the
+// clamp moves: of the bins in order of their distance from `bin`, the first
+// whose clamped position lies within half a bin of the plane through `input`
+// (cell-local) with unit normal `normal`, else the one nearest that plane;
+// `bin` where the clamp does not move the vertex.
 int clampedNormalBin(const LocalFrame& frame, const GeometryParams& params, double tx, double ty, int bin,
                      const Vec3& input, const Vec3& normal);
 
