@@ -281,3 +281,29 @@ TEST_CASE("clamped tangents: the features field only from minor 4 and with bit 5
 }
 
 }  // namespace isoz::test
+
+namespace isoz::test {
+
+TEST_CASE("clamped tangents: the features field survives writing and parsing, with either scheme, minor 4",
+          "[sequence][clamped][header]") {
+  for (const ContextScheme scheme : {ContextScheme::Paper, ContextScheme::Isoz})
+    for (int tangents = 0; tangents < 2; ++tangents)
+      for (int refined = 0; refined < 2; ++refined) {
+        StreamHeader h;
+        h.domain.levels = 3;
+        h.scheme = scheme;
+        h.interFrame = h.geometryReference = true;
+        h.referenceTangents = tangents != 0;
+        h.refinedReferences = refined != 0;
+        h.clampedTangents = true;
+        const std::vector<std::uint8_t> bytes = writeStream(h, {});
+        const StreamHeader read = parseStreamHeader(bytes.data(), bytes.size());
+        const FormatFeatures f = formatFeatures(read);
+        CHECK(f.scheme == scheme);
+        CHECK(f.clampedTangents == (tangents != 0));  // only with reference tangents
+        CHECK(f.refinedReferences == (tangents != 0 && refined != 0));
+        CHECK(int(read.versionMinor) == (f.clampedTangents ? 4 : 0));  // the lowest minor
+      }
+}
+
+}  // namespace isoz::test
