@@ -96,3 +96,78 @@ TEST_CASE("a region's scan visits each lattice point within the slack of every h
   INFO("points within the slack of the region's boundary: " << nearWall);
   CHECK(nearWall > 100);  // where a wrong slack would show
 }
+
+TEST_CASE("a region's columns hold its lattice points, and their inner intervals the points strictly inside") {
+  std::mt19937 rng(35);
+  std::uniform_real_distribution<double> unit(0, 1);
+  const double tiny = 1e-9;  // rounding of the bounds' set-up
+  int cases = 0, visited = 0, innerPoints = 0, nearWall = 0;
+  for (int trial = 0; trial < 3000; ++trial) {
+    const double origin[3] = {10 + unit(rng), 20 + unit(rng), 30 + unit(rng)};
+    const int count = 3 + int(unit(rng) * 5), inner = std::min(count, int(unit(rng) * 4));
+    std::vector<HalfSpace> planes;
+    std::int64_t lo[3], hi[3];
+    for (int a = 0; a < 3; ++a)
+      lo[a] = std::int64_t(std::floor(origin[a] - 4 * unit(rng))),
+      hi[a] = std::int64_t(std::floor(origin[a] + 4 * unit(rng)));
+    for (int i = 0; i < count; ++i) {
+      planes.push_back(randomHalfSpace(rng, unit(rng) < 0.2));
+      if (unit(rng) < 0.5) {
+        // Its wall through a lattice point of the box, moved by up to 3e-4
+        // voxels: points at the slack's and the margin's distances.
+        std::int64_t q[3];
+        for (int a = 0; a < 3; ++a)
+          q[a] = lo[a] + std::int64_t(unit(rng) * double(std::max<std::int64_t>(0, hi[a] - lo[a]) + 1));
+        planes.back().c = 0;
+        planes.back().c = excess(planes.back(), origin, q) + 3e-4 * (2 * unit(rng) - 1);
+      }
+    }
+    // Every point the columns give, and whether it was inner.
+    std::vector<int> got(std::size_t((hi[0] - lo[0] + 1) * (hi[1] - lo[1] + 1) * (hi[2] - lo[2] + 1)), 0);
+    const auto at = [&](const std::int64_t p[3]) {
+      return std::size_t((p[0] - lo[0]) +
+                         (hi[0] - lo[0] + 1) * ((p[1] - lo[1]) + (hi[1] - lo[1] + 1) * (p[2] - lo[2])));
+    };
+    bool inBox = true;
+    scanRegionColumns(origin, planes.data(), count, inner, lo, hi,
+                      [&](std::int64_t* p, int s, std::int64_t first, std::int64_t last, std::int64_t innerFirst,
+                          std::int64_t innerLast) {
+                        inBox = inBox && first >= lo[s] && last <= hi[s];
+                        inBox = inBox && (innerFirst > innerLast || (innerFirst >= first && innerLast <= last));
+                        for (std::int64_t S = first; S <= last; ++S) {
+                          p[s] = S;
+                          got[at(p)] += S >= innerFirst && S <= innerLast ? 2 : 1;
+                        }
+                      });
+    REQUIRE(inBox);
+    ++cases;
+    std::int64_t p[3];
+    for (p[2] = lo[2]; p[2] <= hi[2]; ++p[2])
+      for (p[1] = lo[1]; p[1] <= hi[1]; ++p[1])
+        for (p[0] = lo[0]; p[0] <= hi[0]; ++p[0]) {
+          double most = -1e300, mostInner = -1e300;
+          for (int i = 0; i < count; ++i) {
+            const double e = excess(planes[std::size_t(i)], origin, p);
+            most = std::max(most, e);
+            if (i < inner) mostInner = std::max(mostInner, e);
+          }
+          const int g = got[at(p)];
+          REQUIRE(g <= 2);  // each point once
+          visited += g > 0, innerPoints += g == 2;
+          // In the region (within the slack of every half-space) or not, unless on its boundary.
+          if (most <= kRegionSlack - tiny) REQUIRE(g > 0);
+          if (most > kRegionSlack + tiny) REQUIRE(g == 0);
+          if (g == 0) continue;
+          // Inner: at least the margin inside each of the first `inner`, unless on that boundary.
+          nearWall += std::fabs(mostInner + kInnerMargin) < 2 * kRegionSlack;
+          if (g == 2) REQUIRE(mostInner <= -kInnerMargin + tiny);
+          if (mostInner <= -kInnerMargin - tiny) REQUIRE(g == 2);
+        }
+  }
+  CHECK(cases == 3000);
+  CHECK(visited > 30000);  // the regions are not all empty
+  CHECK(innerPoints > visited / 4);
+  CHECK(innerPoints < visited);
+  INFO("near an inner wall: " << nearWall);
+  CHECK(nearWall > 100);  // points near an inner wall, where a wrong shift would show
+}
