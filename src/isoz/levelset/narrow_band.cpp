@@ -463,19 +463,11 @@ class BandBuilder {
     bool many = false;
     V3 pseudoNormal{0, 0, 0};  // the sum of the edge's triangles' normals (NarrowBand::behind)
     V3 normal[kMaxFaces];      // each triangle's unit normal
-    // The edge's triangles are those in both vertices' rings: the two sorted
-    // rings merged, so that a triangle's vertices are read only for the
-    // edge's own triangles (each of va's ring entries in its order, a
-    // triangle with va twice twice).
-    std::uint32_t j = ringStart_[vb];
-    const std::uint32_t jEnd = ringStart_[vb + 1];
     for (std::uint32_t r = ringStart_[va]; r < ringStart_[va + 1]; ++r) {
       const std::uint32_t f = ring_[r];
-      while (j < jEnd && ring_[j] < f) ++j;
-      if (j == jEnd) break;
-      if (ring_[j] != f) continue;
-      if (f < t) return;  // a lower triangle scans this edge
       const std::array<std::uint32_t, 3>& fv = triVerts_[f];
+      if (fv[0] != vb && fv[1] != vb && fv[2] != vb) continue;
+      if (f < t) return;  // a lower triangle scans this edge
       pseudoNormal = add(pseudoNormal, V3{tri_[f].n[0], tri_[f].n[1], tri_[f].n[2]});
       // The direction into f across the edge is n_f x e, with e the edge's
       // direction in f's winding (va -> vb or vb -> va), for any triangle:
