@@ -416,32 +416,11 @@ class BandBuilder {
     latticeBox(T.lo() - reach, add(T.hi(), reach), 0.0, lo, hi);
     const double origin[3] = {A.x, A.y, A.z};
     const float wf = halfWidth_;
-    // Strictly inside the three edges' half-spaces the nearest point is the
-    // projection, so the distance is the plane's, |n . (p - A)|, with n the
-    // unit normal in double (T.n is rounded to float): the same value as
-    // Ericson's interior branch to double rounding, one dot product instead
-    // of his six and their branches. The rest of a column, within the
-    // slack of an edge, takes the exact point-triangle distance.
-    const V3 nd = unit(cross(B - A, C - A));
-    const auto keep = [&](std::int64_t x, std::int64_t y, std::int64_t z, float d) {
-      if (d < wf) out.keep(x, y, z, d, out.behind && dot(N, V3{double(x), double(y), double(z)} - A) < 0);
-    };
-    scanRegionColumns(origin, h, 5, 3, lo, hi,
-                      [&](std::int64_t* q, int s, std::int64_t first, std::int64_t last, std::int64_t innerFirst,
-                          std::int64_t innerLast) {
-                        const auto exact = [&](std::int64_t S) {
-                          q[s] = S;
-                          const V3 p{double(q[0]), double(q[1]), double(q[2])};
-                          keep(q[0], q[1], q[2], float(std::sqrt(distanceSquared(p, A, B, C))));
-                        };
-                        for (std::int64_t S = first; S < innerFirst; ++S) exact(S);
-                        for (std::int64_t S = innerFirst; S <= innerLast; ++S) {
-                          q[s] = S;
-                          const V3 p{double(q[0]), double(q[1]), double(q[2])};
-                          keep(q[0], q[1], q[2], float(std::fabs(dot(nd, p - A))));
-                        }
-                        for (std::int64_t S = std::max(first, innerLast + 1); S <= last; ++S) exact(S);
-                      });
+    scanRegion(origin, h, 5, lo, hi, [&](std::int64_t x, std::int64_t y, std::int64_t z) {
+      const V3 p{double(x), double(y), double(z)};
+      const float d = float(std::sqrt(distanceSquared(p, A, B, C)));
+      if (d < wf) out.keep(x, y, z, d, out.behind && dot(N, p - A) < 0);
+    });
   }
 
   // Edge k of triangle t (its vertices k and k + 1), when t is the lowest

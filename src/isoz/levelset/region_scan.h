@@ -39,21 +39,11 @@ inline std::int64_t ceilToInt(double x) {
   return i + std::int64_t(double(i) < x);
 }
 
-// How far inside a half-space (in voxels) a point must be to count as
-// strictly inside it for scanRegionColumns' inner interval: more than a
-// float-rounded normal tilts a prism's wall at the half width (about 1e-7
-// rad times 3 voxels), so the point is inside the exact prism as well.
-constexpr double kInnerMargin = 1e-6;
-
-// Calls column(p, s, first, last, innerFirst, innerLast) for every column of
-// [lo, hi] (inclusive integer bounds) along the scan axis s that holds a
-// lattice point within kRegionSlack of every half-space: p holds the
-// column's other two coordinates, [first, last] its points in the region,
-// and [innerFirst, innerLast] within it (possibly empty) the points at least kInnerMargin inside each of the first
-// `inner` half-spaces, where a region's closest feature is known without a test.
-template <typename Column>
-inline void scanRegionColumns(const double origin[3], const HalfSpace* planes, int count, int inner,
-                              const std::int64_t lo[3], const std::int64_t hi[3], Column&& column) {
+// Calls visit(x, y, z) for every lattice point in [lo, hi] (inclusive
+// integer bounds) within kRegionSlack of every half-space.
+template <typename Visit>
+inline void scanRegion(const double origin[3], const HalfSpace* planes, int count, const std::int64_t lo[3],
+                       const std::int64_t hi[3], Visit&& visit) {
   // A thin region's box can hold no lattice point at all (on the dragon at
   // 1024: 11% of the edge wedges' boxes, 27% of the vertex cones'): then
   // there is nothing to set up.
@@ -71,12 +61,6 @@ inline void scanRegionColumns(const double origin[3], const HalfSpace* planes, i
   int bounds = 0;
   double fixedRest[kMax], fu[kMax], fv[kMax];  // half-spaces along the scan axis: rest must be >= 0
   int fixed = 0;
-  // The inner half-spaces: their bound's index (or fixed's, as ~index), and
-  // how much tighter than the region's their inner bound is.
-  constexpr int kMaxInner = 4;
-  int innerAt[kMaxInner];
-  double innerShift[kMaxInner];
-  inner = std::min({inner, count, kMaxInner});
   // Nearly along the scan axis (|g_s| tiny), a half-space is a test of the
   // column alone, loosened by the most g_s (S - origin_s) could add.
   const double span = std::max(std::fabs(double(lo[s]) - origin[s]), std::fabs(double(hi[s]) - origin[s]));
@@ -87,12 +71,9 @@ inline void scanRegionColumns(const double origin[3], const HalfSpace* planes, i
     const double gs = h.g[s];
     if (std::fabs(gs) > 1e-7) {
       const double inv = 1.0 / gs;
-      if (i < inner) innerAt[i] = bounds, innerShift[i] = (kRegionSlack + kInnerMargin) * inv;
       k0[bounds] = c * inv, ku[bounds] = -h.g[u] * inv, kv[bounds] = -h.g[v] * inv;
       upper[bounds++] = gs > 0;
     } else {
-      // The column is inside this one by the margin where rest - slack - margin - 2 |g_s| span >= 0.
-      if (i < inner) innerAt[i] = ~fixed, innerShift[i] = kRegionSlack + kInnerMargin + 2 * std::fabs(gs) * span;
       fixedRest[fixed] = c + std::fabs(gs) * span, fu[fixed] = -h.g[u], fv[fixed] = -h.g[v];
       ++fixed;
     }
@@ -115,39 +96,11 @@ inline void scanRegionColumns(const double origin[3], const HalfSpace* planes, i
       if (empty) continue;
       p[u] = U, p[v] = V;
       const std::int64_t first = ceilToInt(from + origin[s]), last = floorToInt(to + origin[s]);
-      if (first > last) continue;
-      double innerFrom = from, innerTo = to;
-      for (int i = 0; i < inner; ++i) {
-        const int b = innerAt[i];
-        if (b < 0) {
-          const int f = ~b;
-          if (fixedRest[f] + fu[f] * du + fv[f] * dv - innerShift[i] < 0) innerFrom = 1, innerTo = 0;
-        } else {
-          const double bound = k0[b] + ku[b] * du + kv[b] * dv - innerShift[i];
-          if (upper[b])
-            innerTo = std::min(innerTo, bound);
-          else
-            innerFrom = std::max(innerFrom, bound);
-        }
+      for (std::int64_t S = first; S <= last; ++S) {
+        p[s] = S;
+        visit(p[0], p[1], p[2]);
       }
-      const std::int64_t innerFirst = innerFrom > innerTo ? last + 1 : ceilToInt(innerFrom + origin[s]);
-      const std::int64_t innerLast = innerFrom > innerTo ? last : floorToInt(innerTo + origin[s]);
-      column(p, s, first, last, innerFirst, innerLast);
     }
-}
-
-// Calls visit(x, y, z) for every lattice point in [lo, hi] (inclusive
-// integer bounds) within kRegionSlack of every half-space.
-template <typename Visit>
-inline void scanRegion(const double origin[3], const HalfSpace* planes, int count, const std::int64_t lo[3],
-                       const std::int64_t hi[3], Visit&& visit) {
-  scanRegionColumns(origin, planes, count, 0, lo, hi,
-                    [&](std::int64_t* p, int s, std::int64_t first, std::int64_t last, std::int64_t, std::int64_t) {
-                      for (std::int64_t S = first; S <= last; ++S) {
-                        p[s] = S;
-                        visit(p[0], p[1], p[2]);
-                      }
-                    });
 }
 
 }  // namespace isoz::levelset
