@@ -99,6 +99,42 @@ struct Triangle {
   V3 hi() const { return {std::max({a[0], b[0], c[0]}), std::max({a[1], b[1], c[1]}), std::max({a[2], b[2], c[2]})}; }
 };
 
+// The place of each of a sorted list of distinct block keys, by hashing:
+// the band's set-up looks up every triangle's centre block and every
+// block's 27 neighbours (a binary search each was 2% of the process).
+class KeyIndex {
+ public:
+  explicit KeyIndex(const std::vector<std::uint64_t>& keys) {
+    std::size_t capacity = 16;
+    while (capacity < 2 * keys.size()) capacity *= 2;
+    shift_ = 64;
+    for (std::size_t c = capacity; c > 1; c >>= 1) --shift_;
+    slots_.assign(capacity, Slot{kEmpty, 0});
+    for (std::size_t i = 0; i < keys.size(); ++i) {
+      std::size_t s = slot(keys[i]);
+      while (slots_[s].key != kEmpty) s = (s + 1) & (capacity - 1);
+      slots_[s] = Slot{keys[i], std::int32_t(i)};
+    }
+  }
+  // The key's place in the list, or -1.
+  std::int32_t find(std::uint64_t key) const {
+    for (std::size_t s = slot(key);; s = (s + 1) & (slots_.size() - 1)) {
+      if (slots_[s].key == key) return slots_[s].index;
+      if (slots_[s].key == kEmpty) return -1;
+    }
+  }
+
+ private:
+  static constexpr std::uint64_t kEmpty = ~std::uint64_t(0);  // no block key (they have 63 bits)
+  struct Slot {
+    std::uint64_t key;
+    std::int32_t index;
+  };
+  std::size_t slot(std::uint64_t key) const { return std::size_t((key * 0x9E3779B97F4A7C15ull) >> shift_); }
+  std::vector<Slot> slots_;
+  int shift_ = 64;
+};
+
 class BandBuilder {
  public:
   BandBuilder(const std::vector<std::array<float, 3>>& points, const std::vector<std::array<std::uint32_t, 3>>& tris,
@@ -106,7 +142,8 @@ class BandBuilder {
       : points_(points), tris_(tris), halfWidth_(halfWidth), sides_(sides) {}
 
   // Checks the triangles and finds each one's centre block. False when a
-  // triangle is too large or too far out for this method.
+  // triangle is too large or too far out for this method. (Only the box:
+  // the normal is made once, in bucket order, by triangleOf.)
   bool prepare(float maxExtent) {
     centre_.resize(tris_.size());
     for (std::size_t t = 0; t < tris_.size(); ++t) {
@@ -117,16 +154,23 @@ class BandBuilder {
         if (!std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2]))
           throw std::invalid_argument("a vertex has a non-finite coordinate");
       }
-      const Triangle T = triangleOf(t);
-      const V3 lo = T.lo(), hi = T.hi();
+      V3 lo, hi;
+      boxOf(t, lo, hi);
       const V3 e = hi - lo;
       if (std::max({e.x, e.y, e.z}) > maxExtent) return false;
       if (std::max({std::fabs(lo.x), std::fabs(lo.y), std::fabs(lo.z), std::fabs(hi.x), std::fabs(hi.y),
                     std::fabs(hi.z)}) > kMaxCoordinate)
         return false;
-      centre_[t] = centreKey(T);
+      centre_[t] = centreKey(lo, hi);
     }
     return true;
+  }
+
+  // Input triangle t's box, as Triangle::lo() and hi() give it.
+  void boxOf(std::size_t t, V3& lo, V3& hi) const {
+    const std::array<float, 3>&a = points_[tris_[t][0]], &b = points_[tris_[t][1]], &c = points_[tris_[t][2]];
+    lo = {std::min({a[0], b[0], c[0]}), std::min({a[1], b[1], c[1]}), std::min({a[2], b[2], c[2]})};
+    hi = {std::max({a[0], b[0], c[0]}), std::max({a[1], b[1], c[1]}), std::max({a[2], b[2], c[2]})};
   }
 
   Triangle triangleOf(std::size_t t) const {
@@ -185,8 +229,7 @@ class BandBuilder {
   // The block of each triangle's box centre (a triangle at most maxExtent
   // wide then reaches, within halfWidth, only that block's 26 neighbours:
   // halfWidth + maxExtent / 2 <= 8).
-  std::uint64_t centreKey(const Triangle& T) const {
-    const V3 L = T.lo(), H = T.hi();
+  static std::uint64_t centreKey(const V3& L, const V3& H) {
     return blockKey(std::int64_t(std::floor(0.5 * (L.x + H.x))) >> 3, std::int64_t(std::floor(0.5 * (L.y + H.y))) >> 3,
                     std::int64_t(std::floor(0.5 * (L.z + H.z))) >> 3);
   }
@@ -196,53 +239,68 @@ class BandBuilder {
   // block's 27 neighbours' indices (-1: none).
   void bucket() {
     const std::size_t nt = tris_.size();
-    const std::vector<std::uint64_t>& centre = centre_;
-    keys_ = centre;
-    radixSort(keys_, 63);
-    keys_.erase(std::unique(keys_.begin(), keys_.end()), keys_.end());
+    std::vector<std::uint64_t> centres = centre_;
+    radixSort(centres, 63);
+    centres.erase(std::unique(centres.begin(), centres.end()), centres.end());
     // Counting sort of the triangles by centre block.
     std::vector<std::uint32_t> block(nt);
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, nt, 65536), [&](const tbb::blocked_range<std::size_t>& r) {
-      for (std::size_t t = r.begin(); t != r.end(); ++t) block[t] = std::uint32_t(blockIndex(centre[t]));
-    });
-    std::vector<std::size_t> start(keys_.size() + 1, 0);
+    {
+      const KeyIndex centreIndex(centres);
+      tbb::parallel_for(tbb::blocked_range<std::size_t>(0, nt, 65536), [&](const tbb::blocked_range<std::size_t>& r) {
+        for (std::size_t t = r.begin(); t != r.end(); ++t) block[t] = std::uint32_t(centreIndex.find(centre_[t]));
+      });
+    }
+    std::vector<std::size_t> start(centres.size() + 1, 0);
     for (std::uint32_t b : block) ++start[b + 1];
-    for (std::size_t b = 0; b < keys_.size(); ++b) start[b + 1] += start[b];
+    for (std::size_t b = 0; b < centres.size(); ++b) start[b + 1] += start[b];
     std::vector<std::uint32_t> sorted(nt);
     {
       std::vector<std::size_t> fill(start.begin(), start.end() - 1);
       for (std::size_t t = 0; t < nt; ++t) sorted[fill[block[t]]++] = std::uint32_t(t);
     }
-    // Every block a point closer than halfWidth can lie in: those that the
-    // centre blocks' triangles, boxes grown by halfWidth, meet.
-    const std::vector<std::uint64_t> centres = std::move(keys_);
-    std::vector<std::uint64_t> all;
-    all.reserve(centres.size() * 3);
-    for (std::size_t c = 0; c < centres.size(); ++c) {
-      std::int64_t lo[3] = {INT64_MAX, INT64_MAX, INT64_MAX}, hi[3] = {INT64_MIN, INT64_MIN, INT64_MIN};
-      for (std::size_t i = start[c]; i < start[c + 1]; ++i) {
-        std::int64_t l[3], h[3];
-        blockRange(triangleOf(sorted[i]), l, h);
-        for (int a = 0; a < 3; ++a) lo[a] = std::min(lo[a], l[a]), hi[a] = std::max(hi[a], h[a]);
-      }
-      for (std::int64_t z = lo[2]; z <= hi[2]; ++z)
-        for (std::int64_t y = lo[1]; y <= hi[1]; ++y)
-          for (std::int64_t x = lo[0]; x <= hi[0]; ++x) all.push_back(blockKey(x, y, z));
-    }
-    radixSort(all, 63);
-    all.erase(std::unique(all.begin(), all.end()), all.end());
-    keys_ = std::move(all);
-    // The buckets, re-indexed to keys_ (which holds every centre block).
-    bucketStart_.assign(keys_.size() + 1, 0);
-    for (std::size_t c = 0; c < centres.size(); ++c)
-      bucketStart_[std::size_t(blockIndex(centres[c])) + 1] = start[c + 1] - start[c];
-    for (std::size_t b = 0; b < keys_.size(); ++b) bucketStart_[b + 1] += bucketStart_[b];
-    // The triangles in bucket order (centres and keys_ are both sorted, so
-    // the buckets follow each other); from here on a triangle's id is its place.
+    block = std::vector<std::uint32_t>();
+    centre_ = std::vector<std::uint64_t>();
+    // The triangles in bucket order (each made once, its normal with it);
+    // from here on a triangle's id is its place.
     tri_.resize(nt);
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, nt, 65536), [&](const tbb::blocked_range<std::size_t>& r) {
       for (std::size_t i = r.begin(); i != r.end(); ++i) tri_[i] = triangleOf(sorted[i]);
     });
+    // Every block a point closer than halfWidth can lie in: those that a
+    // triangle's box grown by halfWidth meets, all among its centre block's
+    // 27 (halfWidth + maxExtent / 2 <= 8), gathered per centre block as a
+    // 27-bit mask. (The union of the boxes, not the box of the union: a
+    // third of the blocks that box held had no band point.)
+    std::vector<std::uint64_t> all;
+    all.reserve(centres.size() * 8);
+    for (std::size_t c = 0; c < centres.size(); ++c) {
+      const std::array<std::int64_t, 3> cc = blockCoords(centres[c]);
+      std::uint32_t mask = 0;
+      for (std::size_t i = start[c]; i < start[c + 1]; ++i) {
+        std::int64_t l[3], h[3];
+        blockRange(tri_[i], l, h);
+        int lo[3], hi[3];
+        for (int a = 0; a < 3; ++a) {
+          lo[a] = int(std::max<std::int64_t>(l[a] - cc[std::size_t(a)], -1)) + 1;
+          hi[a] = int(std::min<std::int64_t>(h[a] - cc[std::size_t(a)], 1)) + 1;
+        }
+        for (int z = lo[2]; z <= hi[2]; ++z)
+          for (int y = lo[1]; y <= hi[1]; ++y)
+            for (int x = lo[0]; x <= hi[0]; ++x) mask |= std::uint32_t(1) << (x + 3 * y + 9 * z);
+      }
+      for (int j = 0; j < 27; ++j)
+        if (mask >> j & 1) all.push_back(blockKey(cc[0] + j % 3 - 1, cc[1] + j / 3 % 3 - 1, cc[2] + j / 9 - 1));
+    }
+    radixSort(all, 63);
+    all.erase(std::unique(all.begin(), all.end()), all.end());
+    keys_ = std::move(all);
+    // The buckets, re-indexed to keys_ (which holds every centre block; both are sorted).
+    bucketStart_.assign(keys_.size() + 1, 0);
+    for (std::size_t c = 0, b = 0; c < centres.size(); ++c) {
+      while (keys_[b] != centres[c]) ++b;
+      bucketStart_[b + 1] = start[c + 1] - start[c];
+    }
+    for (std::size_t b = 0; b < keys_.size(); ++b) bucketStart_[b + 1] += bucketStart_[b];
     // Each vertex's triangles (bucket ids, increasing): an edge's triangles and a vertex's edges, and the lowest
     // of them, which scans the edge's or vertex's region.
     ringStart_.assign(points_.size() + 1, 0);
@@ -258,8 +316,8 @@ class BandBuilder {
         for (std::uint32_t v : triVerts_[i]) ring_[fill[v]++] = std::uint32_t(i);
       }
     }
-    centre_ = std::vector<std::uint64_t>();
     const std::size_t n = keys_.size();
+    const KeyIndex blockIndex(keys_);
     neighbours_.resize(n * 27);
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 1024), [&](const tbb::blocked_range<std::size_t>& r) {
       for (std::size_t b = r.begin(); b != r.end(); ++b) {
@@ -268,17 +326,9 @@ class BandBuilder {
         for (int dz = -1; dz <= 1; ++dz)
           for (int dy = -1; dy <= 1; ++dy)
             for (int dx = -1; dx <= 1; ++dx)
-              neighbours_[b * 27 + std::size_t(i++)] =
-                  std::int32_t(blockIndex(blockKey(c[0] + dx, c[1] + dy, c[2] + dz)));
+              neighbours_[b * 27 + std::size_t(i++)] = blockIndex.find(blockKey(c[0] + dx, c[1] + dy, c[2] + dz));
       }
     });
-  }
-
-  // The index of the block with this key, or -1 (keys of blocks that wrap
-  // past a coordinate's 21 bits are never in the list).
-  std::int64_t blockIndex(std::uint64_t key) const {
-    const auto it = std::lower_bound(keys_.begin(), keys_.end(), key);
-    return it != keys_.end() && *it == key ? std::int64_t(it - keys_.begin()) : -1;
   }
 
   void blockOrigin(std::size_t b, std::int64_t o[3]) const {

@@ -31,15 +31,18 @@ void splitWideTriangles(std::vector<std::array<float, 3>>& points, std::vector<s
   // Refused before any is cut: a triangle k halvings too wide becomes at
   // most 4^k (a hostile prefix's few huge cells would otherwise fill memory first).
   double bound = 0;
+  bool anyWide = false;
   for (const Tri& t : triangles) {
     const float e = std::max(
         {extent(points[t[0]], points[t[1]]), extent(points[t[1]], points[t[2]]), extent(points[t[2]], points[t[0]])});
+    anyWide = anyWide || e > maxExtent;
     bound += e > maxExtent ? std::pow(4.0, std::ceil(std::log2(double(e) / double(maxExtent)))) : 1.0;
   }
   if (bound > double(maxTriangles))
     throw std::length_error("the level set's band would need about " + std::to_string(std::llround(bound)) +
                             " triangles, more than " + std::to_string(maxTriangles) +
                             " (a coarse prefix of a very large domain)");
+  if (!anyWide) return;  // a whole decode's fine cells: no second pass to find that nothing is cut
   for (;;) {
     // The midpoint of every wide edge, made once for both its triangles:
     // (p + q) / 2 rounds the same whichever end comes first.
