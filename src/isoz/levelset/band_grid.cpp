@@ -53,7 +53,10 @@ void indexTriangles(const PolygonMesh& mesh, const openvdb::math::Transform& xfo
     if (n < 3) continue;
     std::size_t best = 0;
     double bestLen = -1;
-    for (std::size_t s = 0; s < n && n > 3; ++s) {
+    // A quad's fans from vertices 2 and 3 take the diagonals of those from 0
+    // and 1 (the same length, and only a shorter one replaces the best).
+    const std::size_t fans = n == 4 ? 2 : n;
+    for (std::size_t s = 0; s < fans && n > 3; ++s) {
       const double len = fanDiagonalLength(mesh, f, s);
       if (bestLen < 0 || len < bestLen) bestLen = len, best = s;
     }
