@@ -13,6 +13,18 @@
 // whole-process runs, docs/notes/2026-12-benchmark-rounds.md, "Allocator"). Peak memory grows by
 // at most the memory kept free, and by about 1 MB on bonsai.
 //
+// One arena for every thread (M_ARENA_MAX 1). glibc gives each further
+// thread an arena of its own, made of 64 MiB heaps that it unmaps as soon
+// as one is wholly free; a decoding thread that frees a brick's arrays
+// (tens of MB) frees whole heaps, and the next brick faults them in again.
+// The dragon's decode -o x.vdb at two threads unmapped 49 such heaps
+// (3.3 GB, `strace -f -e trace=munmap`) and took 16,800 page faults
+// against 2,200 on one thread; with one arena, 1,900-2,100 faults, 0.2-0.3 s
+// less CPU and 15-35 MB less peak, and decode -> PLY 0.1 s less
+// (docs/notes/2026-12-24-vdb-output-serial-parts.md, "Outside the scan").
+// The decoder allocates by the array, not by the element, so the one
+// arena's lock is rarely contended.
+//
 // Only the executable does it, before main: the library (and Python, and a
 // user's program linking it) keeps the allocator settings it is given.
 #include <cstdlib>  // defines __GLIBC__ where the C library is glibc
@@ -26,6 +38,7 @@ struct AllocatorTuning {
   AllocatorTuning() {
     mallopt(M_MMAP_THRESHOLD, 64 << 20);
     mallopt(M_TRIM_THRESHOLD, 256 << 20);
+    mallopt(M_ARENA_MAX, 1);
   }
 };
 
