@@ -18,12 +18,12 @@
 // as one is wholly free; a decoding thread that frees a brick's arrays
 // (tens of MB) frees whole heaps, and the next brick faults them in again.
 // The dragon's decode -o x.vdb at two threads unmapped 49 such heaps
-// (3.3 GB, `strace -f -e trace=munmap`) and took 16,800 page faults
-// against 2,200 on one thread; with one arena, 1,900-2,100 faults, 0.2-0.3 s
-// less CPU and 15-35 MB less peak, and decode -> PLY 0.1 s less
-// (docs/notes/2026-12-24-vdb-output-serial-parts.md, "Outside the scan").
-// The decoder allocates by the array, not by the element, so the one
-// arena's lock is rarely contended.
+// (3.3 GB, `strace -f -e trace=munmap`) and took 16,500-18,100 page faults
+// against 2,200 on one thread; with one arena 1,900-2,100, 0.93-0.95x the
+// CPU and 30-40 MiB less peak; decode -> PLY and encode at two threads
+// 0.87-0.93x the CPU (docs/notes/2026-12-24-vdb-output-serial-parts.md,
+// "One malloc arena"). Threads then share one lock for malloc: not
+// measured beyond two cores.
 //
 // Only the executable does it, before main: the library (and Python, and a
 // user's program linking it) keeps the allocator settings it is given.
