@@ -251,16 +251,14 @@ TEST_CASE("clamped tangents: the features field only from minor 4 and with bit 5
   // As written: 3.4, the contexts byte's bit 1 set, the features varint 0x01 after it.
   CHECK(stream[5] == 4);
   const std::uint8_t contexts = h.refinedReferences ? 0xEF : 0xE7;  // with or without 3.3's bit 3
-  CHECK(withContexts(stream, frame.length, 4, contexts) == as);
+  CHECK(withContexts(as, 4, contexts) == as);
   // A 3.3 stream's bit 1 is part of the scheme: unknown (a 3.3 decoder refuses 3.4's streams alike).
-  CHECK(headerRefusal(withContexts(stream, frame.length, 3, contexts)).find("unknown context scheme") !=
-        std::string::npos);
+  CHECK(headerRefusal(withContexts(as, 3, contexts)).find("unknown context scheme") != std::string::npos);
   // Without bit 5 (reference tangents): corrupt (bits 2 and 3 need it too, so those go as well).
-  CHECK(headerRefusal(withContexts(stream, frame.length, 4, 0xC3)).find("clamped reference tangents") !=
-        std::string::npos);
+  CHECK(headerRefusal(withContexts(as, 4, 0xC3)).find("clamped reference tangents") != std::string::npos);
   // The features varint: an unknown bit (a later minor's) and an empty field are refused.
   auto withFeatures = [&](std::uint8_t features) {
-    std::vector<std::uint8_t> s = withContexts(stream, frame.length, 4, contexts);
+    std::vector<std::uint8_t> s = withContexts(as, 4, contexts);
     std::size_t c = 7 + 2;
     for (int a = 0; a < 3; ++a)
       while (s[c++] & 0x80) {}
