@@ -13,7 +13,6 @@
 #include "isoz/core/octree/cell_key.h"
 #include "isoz/core/util/radix_sort.h"
 #include "isoz/levelset/empty_cone.h"
-#include "isoz/levelset/empty_wedge.h"
 #include "isoz/levelset/region_scan.h"
 
 namespace isoz::levelset {
@@ -494,11 +493,6 @@ class BandBuilder {
           }
         latticeBox(l, hgh, 0.0, lo, hi);
         clipBox(lo, hi, clipLo, clipHi);
-        // Most such wedges are thin slivers holding no lattice point: prove it
-        // from the few points of a slab about them (empty_wedge.h) and set
-        // nothing up. The reach is the scan's half width, loosened as the cones'.
-        const double origin[3] = {A.x, A.y, A.z}, dirU[3] = {u.x, u.y, u.z};
-        if (wedgeHoldsNoLatticePoint(origin, h, n, 2, 3, dirU, len, w + 0.001, kRegionSlack, lo, hi)) return;
       }
     }
     const double origin[3] = {A.x, A.y, A.z};
