@@ -13,17 +13,14 @@
 // whole-process runs, docs/notes/2026-12-benchmark-rounds.md, "Allocator"). Peak memory grows by
 // at most the memory kept free, and by about 1 MB on bonsai.
 //
-// One arena for every thread (M_ARENA_MAX 1). glibc gives each further
-// thread an arena of its own, made of 64 MiB heaps that it unmaps as soon
-// as one is wholly free; a decoding thread that frees a brick's arrays
-// (tens of MB) frees whole heaps, and the next brick faults them in again.
-// The dragon's decode -o x.vdb at two threads unmapped 49 such heaps
-// (3.3 GB, `strace -f -e trace=munmap`) and took 16,500-18,100 page faults
-// against 2,200 on one thread; with one arena 1,900-2,100, 0.93-0.95x the
-// CPU and 30-40 MiB less peak; decode -> PLY and encode at two threads
-// 0.87-0.93x the CPU (docs/notes/2026-12-24-vdb-output-serial-parts.md,
-// "One malloc arena"). Threads then share one lock for malloc: not
-// measured beyond two cores.
+// Not one arena for every thread (M_ARENA_MAX 1), though it was tried:
+// glibc gives each further thread an arena of 64 MiB heaps that it unmaps
+// as soon as one is wholly free, so the dragon's decode -o x.vdb at two
+// threads takes 16,500-18,100 page faults (2,000 with one arena); but with
+// one arena the two threads wait on its lock (system time 0.18 -> 0.40 s)
+// and on a quiet machine the decode took 1.10x the wall time (paired
+// whole-process runs, docs/notes/2026-12-24-vdb-output-serial-parts.md,
+// "One malloc arena").
 //
 // Only the executable does it, before main: the library (and Python, and a
 // user's program linking it) keeps the allocator settings it is given.
@@ -38,7 +35,6 @@ struct AllocatorTuning {
   AllocatorTuning() {
     mallopt(M_MMAP_THRESHOLD, 64 << 20);
     mallopt(M_TRIM_THRESHOLD, 256 << 20);
-    mallopt(M_ARENA_MAX, 1);
   }
 };
 
