@@ -67,6 +67,15 @@ float bandAt(const NarrowBand& band, int x, int y, int z) {
   return std::numeric_limits<float>::infinity();
 }
 
+// The soup's distance at an index point, by brute force over its triangles.
+double bruteForceDistance(const Soup& s, int x, int y, int z) {
+  double d = std::numeric_limits<double>::infinity();
+  for (const auto& t : s.triangles)
+    d = std::min(d, test::pointTriangleDistance({double(x), double(y), double(z)}, s.points[t[0]], s.points[t[1]],
+                                                s.points[t[2]]));
+  return d;
+}
+
 }  // namespace
 
 TEST_CASE("the narrow band holds every point closer than the half width, at its distance", "[input][output]") {
@@ -89,10 +98,7 @@ TEST_CASE("the narrow band holds every point closer than the half width, at its 
   for (int z = -2; z <= 21; ++z)
     for (int y = -7; y <= 15; ++y)
       for (int x = -14; x <= 8; ++x) {
-        double d = std::numeric_limits<double>::infinity();
-        for (const auto& t : s.triangles)
-          d = std::min(d, test::pointTriangleDistance({double(x), double(y), double(z)}, s.points[t[0]], s.points[t[1]],
-                                                      s.points[t[2]]));
+        const double d = bruteForceDistance(s, x, y, z);
         const float got = bandAt(*band, x, y, z);
         if (d < w - 1e-4) {
           ++inBand;
@@ -148,10 +154,7 @@ TEST_CASE("the narrow band of a bumpy surface (saddles, sharp and wide vertices)
   for (int z = -7; z <= 18; ++z)
     for (int y = -14; y <= 12; ++y)
       for (int x = -11; x <= 16; ++x) {
-        double d = std::numeric_limits<double>::infinity();
-        for (const auto& t : s.triangles)
-          d = std::min(d, test::pointTriangleDistance({double(x), double(y), double(z)}, s.points[t[0]], s.points[t[1]],
-                                                      s.points[t[2]]));
+        const double d = bruteForceDistance(s, x, y, z);
         const float got = bandAt(*band, x, y, z);
         if (d < w - 1e-4) {
           ++inBand;

@@ -11,11 +11,11 @@
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
-#include <map>
 #include <random>
 #include <string>
 #include <utility>
 
+#include "dc/mesh_checks.h"
 #include "isoz/core/codec/clamped_tangents.h"
 #include "isoz/core/codec/surface_vertices.h"
 #include "isoz/core/octree/cell_sheets.h"
@@ -109,23 +109,6 @@ CellPlacement cellPlacement(const SignOctree& octree, const std::vector<Vec3>& p
   return out;
 }
 
-// Every edge of the mesh has exactly two polygons.
-bool watertight(const PolygonMesh& mesh) {
-  std::map<std::pair<std::uint32_t, std::uint32_t>, int> edges;
-  for (std::size_t p = 0; p < mesh.faceCount(); ++p) {
-    const std::uint32_t* poly = mesh.face(p);
-    const std::size_t n = mesh.faceSize(p);
-    for (std::size_t i = 0; i < n; ++i) {
-      std::uint32_t a = poly[i], b = poly[(i + 1) % n];
-      if (a > b) std::swap(a, b);
-      ++edges[{a, b}];
-    }
-  }
-  for (const auto& e : edges)
-    if (e.second != 2) return false;
-  return !edges.empty();
-}
-
 }  // namespace
 
 TEST_CASE(
@@ -143,7 +126,8 @@ TEST_CASE(
     const DecodedSurface& s = dec.frame(std::size_t(f));
     CHECK(s.decoded.octree == coded.octrees[std::size_t(f)]);  // exact topology
     CHECK(s.decoded.vertexPositions == coded.decoded[std::size_t(f)]);
-    CHECK(watertight(s.mesh));
+    CHECK(s.mesh.faceCount() > 0);
+    CHECK(analyze(s.mesh).watertight());
     const CellPlacement placed = cellPlacement(s.decoded.octree, s.decoded.vertexPositions);
     INFO("least distance inside a cell " << placed.leastInside);
     CHECK(placed.outside == 0);
@@ -192,7 +176,7 @@ TEST_CASE("clamped tangents: any prefix of a 3.4 frame decodes watertight, with 
       const DecodedSurface& s = dec.frame(2);
       if (s.decoded.octree.depth() == coded.octrees[2].depth() && s.decoded.complete)
         CHECK(s.decoded.octree == coded.octrees[2]);
-      CHECK((s.mesh.faceCount() == 0 || watertight(s.mesh)));
+      CHECK(analyze(s.mesh).watertight());
       ++decoded;
     } catch (const FormatError&) {}  // a cut inside the header: one clear error
   }

@@ -11,10 +11,10 @@
 #include <cstdlib>
 #include <fstream>
 #include <limits>
-#include <map>
 #include <string>
 #include <utility>
 
+#include "dc/mesh_checks.h"
 #include "isoz/core/codec/refined_references.h"
 #include "isoz/sequence.h"
 #include "support/header_edit.h"
@@ -48,23 +48,6 @@ std::size_t candidateBytes(const SequenceFrameStats& s, const char* name) {
   return 0;
 }
 
-// Every edge of the mesh has exactly two polygons.
-bool watertight(const PolygonMesh& mesh) {
-  std::map<std::pair<std::uint32_t, std::uint32_t>, int> edges;
-  for (std::size_t p = 0; p < mesh.faceCount(); ++p) {
-    const std::uint32_t* poly = mesh.face(p);
-    const std::size_t n = mesh.faceSize(p);
-    for (std::size_t i = 0; i < n; ++i) {
-      std::uint32_t a = poly[i], b = poly[(i + 1) % n];
-      if (a > b) std::swap(a, b);
-      ++edges[{a, b}];
-    }
-  }
-  for (const auto& e : edges)
-    if (e.second != 2) return false;
-  return !edges.empty();
-}
-
 }  // namespace
 
 TEST_CASE(
@@ -83,7 +66,8 @@ TEST_CASE(
     const DecodedSurface& s = dec.frame(std::size_t(f));
     CHECK(s.decoded.octree == coded.octrees[std::size_t(f)]);  // exact topology
     CHECK(s.decoded.vertexPositions == coded.decoded[std::size_t(f)]);
-    CHECK(watertight(s.mesh));
+    CHECK(s.mesh.faceCount() > 0);
+    CHECK(analyze(s.mesh).watertight());
     CHECK(s.decoded.header.refinedReferences == refinedCoding(st));
     if (refinedCoding(st)) {
       ++refinedFrames;
@@ -123,7 +107,7 @@ TEST_CASE("refined references: any prefix of a 3.3 frame decodes watertight, wit
       const DecodedSurface& s = dec.frame(2);
       if (s.decoded.octree.depth() == coded.octrees[2].depth() && s.decoded.complete)
         CHECK(s.decoded.octree == coded.octrees[2]);
-      CHECK((s.mesh.faceCount() == 0 || watertight(s.mesh)));
+      CHECK(analyze(s.mesh).watertight());
       ++decoded;
     } catch (const FormatError&) {}  // a cut inside the header: one clear error
   }
