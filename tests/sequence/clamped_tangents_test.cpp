@@ -23,6 +23,7 @@
 #include "support/header_edit.h"
 #include "support/implicit_octree.h"
 #include "support/shapes.h"
+#include "support/sphere_frames.h"
 
 namespace isoz::test {
 namespace {
@@ -35,34 +36,18 @@ namespace {
 // then stays inside its cell, and only one that takes its reference's
 // tangents can leave it.
 constexpr double kInputMargin = 0.1;
-struct DriftingSphere {
-  static Vec3 centre(int f) { return {31.3 + 0.45 * f, 30.7 + 0.3 * f, 32.2 - 0.2 * f}; }
-  static constexpr double kRadius = 14;
-  static void frame(int f, SignOctree& octree, std::vector<Vec3>& positions) {
-    const Vec3 c = centre(f);
-    octree = implicitOctree(6, sphere(c[0], c[1], c[2], kRadius));
-    StreamHeader h;
-    const std::vector<std::uint8_t> plain = encodeStream(octree, h);
-    positions = decodeStream(plain.data(), plain.size()).vertexPositions;
-    const std::vector<SurfaceVertex> vertices = surfaceVertices(octree);
-    for (std::size_t i = 0; i < positions.size(); ++i) {
-      Vec3& v = positions[i];
-      const Vec3 d{v[0] - c[0], v[1] - c[1], v[2] - c[2]};
-      const double n = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
-      const auto o = unpackKey(octree.level(octree.depth())[vertices[i].cell].key);
-      for (int a = 0; a < 3; ++a)
-        v[a] = std::clamp(c[a] + d[a] * kRadius / n, o[a] + kInputMargin, o[a] + 1 - kInputMargin);
-    }
+// Its frames: sphere_frames.h's drifting sphere, the input kept inside the cells.
+void clampedFrame(int f, SignOctree& octree, std::vector<Vec3>& positions) {
+  DriftingSphere{{0.45, 0.3, -0.2}}(f, octree, positions);
+  const std::vector<SurfaceVertex> vertices = surfaceVertices(octree);
+  for (std::size_t i = 0; i < positions.size(); ++i) {
+    const auto o = unpackKey(octree.level(octree.depth())[vertices[i].cell].key);
+    for (int a = 0; a < 3; ++a)
+      positions[i][a] = std::clamp(positions[i][a], o[a] + kInputMargin, o[a] + 1 - kInputMargin);
   }
-};
+}
 
-struct Coded {
-  std::vector<std::uint8_t> bytes;
-  std::vector<SequenceFrameStats> stats;
-  std::vector<std::vector<Vec3>> decoded;
-  std::vector<SignOctree> octrees;
-};
-
+using Coded = CodedFrames;
 Coded encodeDrifting(int count, int keyInterval, bool clamped) {
   EncodeOptions o;
   o.normalError = 0.025;
@@ -71,19 +56,7 @@ Coded encodeDrifting(int count, int keyInterval, bool clamped) {
   so.keyInterval = keyInterval;
   so.keepCheaper = false;
   so.clampedTangents = clamped;
-  SequenceEncoder enc(std::uint32_t(count), o, so);
-  Coded out;
-  for (int f = 0; f < count; ++f) {
-    SignOctree octree;
-    std::vector<Vec3> positions, decoded;
-    DriftingSphere::frame(f, octree, positions);
-    out.octrees.push_back(octree);
-    StreamHeader h;
-    out.stats.push_back(enc.add(std::move(octree), h, &positions, &decoded));
-    out.decoded.push_back(std::move(decoded));
-  }
-  out.bytes = enc.bytes();
-  return out;
+  return encodeFrames(count, o, so, clampedFrame);
 }
 
 // The vertices of a decoded frame that are not strictly inside their own
@@ -164,23 +137,7 @@ TEST_CASE("clamped tangents: any prefix of a 3.4 frame decodes watertight, with 
   const Coded coded = encodeDrifting(3, 30, true);
   const ParsedSequence parsed = parseSequence(coded.bytes.data(), coded.bytes.size());
   REQUIRE(parseStreamHeader(coded.bytes.data() + parsed.frames[2].offset, parsed.frames[2].length).clampedTangents);
-  const SequenceFrameView& last = parsed.frames[2];
-  int decoded = 0;
-  for (std::size_t cut = last.offset + 1; cut < coded.bytes.size(); cut += 97) {
-    INFO("cut at byte " << cut << " of " << coded.bytes.size());
-    DecodeOptions o;
-    o.allowPrefix = true;
-    SequenceDecoder dec(coded.bytes.data(), cut, o);
-    if (dec.frameCount() < 3) continue;
-    try {
-      const DecodedSurface& s = dec.frame(2);
-      if (s.decoded.octree.depth() == coded.octrees[2].depth() && s.decoded.complete)
-        CHECK(s.decoded.octree == coded.octrees[2]);
-      CHECK(analyze(s.mesh).watertight());
-      ++decoded;
-    } catch (const FormatError&) {}  // a cut inside the header: one clear error
-  }
-  CHECK(decoded > 10);
+  CHECK(checkPrefixesOf(coded, 2) > 10);
 }
 
 TEST_CASE("clamped tangents: a vertex is placed strictly inside its cell, its normal coordinate kept where it can be",

@@ -93,25 +93,8 @@ TEST_CASE(
 TEST_CASE("refined references: any prefix of a 3.3 frame decodes watertight, with its exact topology",
           "[sequence][refined]") {
   const Coded coded = encodeDrifting(3, 30, true);
-  const ParsedSequence parsed = parseSequence(coded.bytes.data(), coded.bytes.size());
   REQUIRE(refinedCoding(coded.stats[2]));
-  const SequenceFrameView& last = parsed.frames[2];
-  int decoded = 0;
-  for (std::size_t cut = last.offset + 1; cut < coded.bytes.size(); cut += 97) {
-    INFO("cut at byte " << cut << " of " << coded.bytes.size());
-    DecodeOptions o;
-    o.allowPrefix = true;
-    SequenceDecoder dec(coded.bytes.data(), cut, o);
-    if (dec.frameCount() < 3) continue;
-    try {
-      const DecodedSurface& s = dec.frame(2);
-      if (s.decoded.octree.depth() == coded.octrees[2].depth() && s.decoded.complete)
-        CHECK(s.decoded.octree == coded.octrees[2]);
-      CHECK(analyze(s.mesh).watertight());
-      ++decoded;
-    } catch (const FormatError&) {}  // a cut inside the header: one clear error
-  }
-  CHECK(decoded > 10);
+  CHECK(checkPrefixesOf(coded, 2) > 10);
 }
 
 // Also writes the golden stream tests/data/golden/refined_references.isozs

@@ -1,8 +1,9 @@
 // Small sequence frames for the sequence tests (frame_cost_test,
 // tangent_flags_test, field_and_flags_test, smooth_motion_sequence_test,
-// refined_references_test): a sphere's sign octree at 2^6, its predicted
-// vertex positions, a drifting sphere's frames, a sequence coded frame by
-// frame, and a candidate's report by name.
+// refined_references_test, clamped_tangents_test): a sphere's sign octree
+// at 2^6, its predicted vertex positions, a drifting sphere's frames, a
+// sequence coded frame by frame, a candidate's report by name, and the
+// check that every prefix of a coded frame decodes watertight.
 #pragma once
 
 #include <cmath>
@@ -11,6 +12,9 @@
 #include <utility>
 #include <vector>
 
+#include <catch2/catch.hpp>
+
+#include "dc/mesh_checks.h"
 #include "isoz/core/codec/surface_vertices.h"
 #include "isoz/sequence.h"
 #include "support/implicit_octree.h"
@@ -83,6 +87,32 @@ inline const SequenceCandidateStats* candidate(const SequenceFrameStats& s, cons
   for (const SequenceCandidateStats& c : s.candidates)
     if (name == c.name) return &c;
   return nullptr;
+}
+
+// Cuts the coded sequence every 97 bytes through frame `frame` (the last
+// frame) and decodes each cut as a prefix: a cut inside the frame's header
+// is one clear FormatError, any other decodes watertight, and a cut that
+// decodes the whole octree decodes the encoder's. Returns how many cuts
+// decoded (the caller checks there were enough to mean something).
+inline int checkPrefixesOf(const CodedFrames& coded, std::size_t frame) {
+  const ParsedSequence parsed = parseSequence(coded.bytes.data(), coded.bytes.size());
+  REQUIRE(frame + 1 == parsed.frames.size());
+  int decoded = 0;
+  for (std::size_t cut = parsed.frames[frame].offset + 1; cut < coded.bytes.size(); cut += 97) {
+    INFO("cut at byte " << cut << " of " << coded.bytes.size());
+    DecodeOptions o;
+    o.allowPrefix = true;
+    SequenceDecoder dec(coded.bytes.data(), cut, o);
+    if (dec.frameCount() <= frame) continue;
+    try {
+      const DecodedSurface& s = dec.frame(frame);
+      if (s.decoded.octree.depth() == coded.octrees[frame].depth() && s.decoded.complete)
+        CHECK(s.decoded.octree == coded.octrees[frame]);
+      CHECK(analyze(s.mesh).watertight());
+      ++decoded;
+    } catch (const FormatError&) {}  // a cut inside the header: one clear error
+  }
+  return decoded;
 }
 
 }  // namespace isoz::test
