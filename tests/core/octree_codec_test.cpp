@@ -1,10 +1,12 @@
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <cstdint>
 #include <random>
 #include <stdexcept>
 
 #include "isoz/codec.h"
+#include "isoz/core/codec/octree_contexts.h"
 #include "support/octree_prefix.h"
 #include "support/shapes.h"
 
@@ -170,4 +172,52 @@ TEST_CASE("SignOctree::complete: every point's sign is known, not merely no cell
   SignOctree pending = whole;
   pending.level(whole.depth())[0].state = CellState::Pending;
   CHECK_FALSE(pending.complete());
+}
+
+TEST_CASE("referenceSignContext from masks is its definition: the 7 other corners counted one by one", "[codec]") {
+  // The definition over bytes (a known corner agrees when its sign is the
+  // reference's there), against the masks' popcounts, on random grids with
+  // random known points, for every child, corner and level.
+  std::mt19937 rng(33);
+  std::uniform_int_distribution<std::uint32_t> bits(0, (1u << 27) - 1);
+  std::size_t cases = 0, locallyRight = 0;
+  for (int trial = 0; trial < 4000; ++trial) {
+    // Sparse and dense known sets, so that every count 0..7 occurs.
+    std::uint32_t known = bits(rng);
+    if (trial % 3 == 0) known &= bits(rng);
+    if (trial % 3 == 1) known |= bits(rng);
+    const std::uint32_t sign = bits(rng), ref = trial % 5 == 0 ? sign ^ (bits(rng) & bits(rng) & bits(rng)) : bits(rng);
+    // What the traversal holds: the signs of the known points only.
+    const std::uint32_t inside = sign & known;
+    std::uint8_t knownBytes[27], signBytes[27], refBytes[27];
+    for (int i = 0; i < 27; ++i) {
+      knownBytes[i] = std::uint8_t((known >> i) & 1);
+      // An unknown point's byte is whatever it is (never read).
+      signBytes[i] = std::uint8_t(knownBytes[i] ? (sign >> i) & 1 : (trial + i) & 1);
+      refBytes[i] = std::uint8_t((ref >> i) & 1);
+    }
+    for (int ch = 0; ch < 8; ++ch)
+      for (int k = 0; k < 8; ++k)
+        for (int fromBottom = 0; fromBottom < 6; fromBottom += 2) {
+          int agree = 0, disagree = 0;
+          for (int j = 0; j < 8; ++j) {
+            if (j == k) continue;
+            const int i = ChildGrid::of(ch, j);
+            if (!knownBytes[i]) continue;
+            (signBytes[i] == refBytes[i] ? agree : disagree) += 1;
+          }
+          const int r = refBytes[ChildGrid::of(ch, k)];
+          const int level = std::min(fromBottom, 3);
+          const bool right = disagree == 0 && agree > 0;
+          const ReferenceSignContext got = referenceSignContext(known, inside, ch, k, ref, fromBottom);
+          REQUIRE(got.context == std::size_t(r + 2 * agree + 16 * disagree + 128 * level));
+          REQUIRE(got.mixerSet == std::size_t(level * 4 + r + 2 * int(right)));
+          REQUIRE(got.context < kReferenceSignContexts);
+          REQUIRE(got.mixerSet < kReferenceSignMixerSets);
+          ++cases;
+          locallyRight += right;
+        }
+  }
+  REQUIRE(cases == 4000u * 8 * 8 * 3);
+  REQUIRE(locallyRight > cases / 50);  // the trials with few disagreements reach that branch
 }

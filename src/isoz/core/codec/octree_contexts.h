@@ -108,19 +108,23 @@ constexpr std::size_t kReferenceSignMixerSets = 4 * 4;
 struct ReferenceSignContext {
   std::size_t context, mixerSet;
 };
-inline ReferenceSignContext referenceSignContext(const ChildGrid& g, int ch, int k, const std::uint8_t ref[27],
-                                                 int fromBottom) {
-  // The other corners from kOtherCorners, and counted without branches:
-  // which corners are known is as good as random to a branch predictor.
-  int agree = 0, disagree = 0;
-  const std::array<std::uint8_t, 7>& other = kOtherCorners[std::size_t(8 * ch + k)];
-  for (int j = 0; j < 7; ++j) {
-    const int i = other[std::size_t(j)];
-    const int known = g.known[i] != 0, same = g.sign[i] == ref[i];
-    agree += known & same;
-    disagree += known & (same ^ 1);
-  }
-  const int r = ref[ChildGrid::of(ch, k)];
+// The 7 points of kOtherCorners[8 ch + k] as a mask (bit = grid index).
+inline constexpr std::array<std::uint32_t, 64> kOtherCornerMasks = [] {
+  std::array<std::uint32_t, 64> t{};
+  for (std::size_t i = 0; i < 64; ++i)
+    for (std::uint8_t p : kOtherCorners[i]) t[i] |= 1u << p;
+  return t;
+}();
+// `known`, `inside`: the child grid's known points and, of those, the inside
+// ones; `ref`: the reference's inside points (masks, bit = grid index). The
+// counts are two popcounts (as bytes, the 7 corners' loop and their loads
+// were a tenth of an inter frame's sign pass).
+inline ReferenceSignContext referenceSignContext(std::uint32_t known, std::uint32_t inside, int ch, int k,
+                                                 std::uint32_t ref, int fromBottom) {
+  const std::uint32_t asked = known & kOtherCornerMasks[std::size_t(8 * ch + k)];
+  const std::uint32_t differ = inside ^ ref;
+  const int agree = __builtin_popcount(asked & ~differ), disagree = __builtin_popcount(asked & differ);
+  const int r = int((ref >> ChildGrid::of(ch, k)) & 1);
   const int level = fromBottom < 3 ? fromBottom : 3;
   const bool locallyRight = disagree == 0 && agree > 0;
   return {std::size_t(r + 2 * agree + 16 * disagree + 128 * level), std::size_t(level * 4 + r + 2 * int(locallyRight))};

@@ -169,13 +169,15 @@ class OctreeTraversal {
       if (truth_) truthChildren = &truth_->level(l + 1)[base];
 
       ChildGrid g;
-      std::uint32_t knownPoints = 0;  // g.known as a mask
+      std::uint32_t knownPoints = 0;   // g.known as a mask
+      std::uint32_t insidePoints = 0;  // g.sign as a mask, at the known points
       const std::uint32_t x = keyX(cell.key) * 2, y = keyY(cell.key) * 2, z = keyZ(cell.key) * 2;
       for (int c = 0; c < 8; ++c) {
         const int gi = ChildGrid::index(cornerDx(c) * 2, cornerDy(c) * 2, cornerDz(c) * 2);
         g.sign[gi] = (cell.corners >> c) & 1;
         g.known[gi] = 1;
         knownPoints |= 1u << gi;
+        insidePoints |= std::uint32_t((cell.corners >> c) & 1) << gi;
       }
       const std::uint32_t at[3] = {x, y, z};
       const std::array<std::uint32_t, 2> sent = sent_.grid27(at, 1, kSharedPoints);
@@ -190,6 +192,7 @@ class OctreeTraversal {
           g.sign[gi] = std::uint8_t(s2);
           g.known[gi] = 1;
           knownPoints |= 1u << gi;
+          insidePoints |= std::uint32_t(s2) << gi;
         }
       }
       for (std::uint32_t m = sentInside | sentOutside; m; m &= m - 1) {
@@ -198,10 +201,10 @@ class OctreeTraversal {
         g.known[gi] = 1;
       }
       knownPoints |= sentInside | sentOutside;
+      insidePoints |= sentInside;
 
       // Inter frame: the reference's signs at the 27 points, asked once.
-      std::uint8_t refGrid[27];
-      if (ref_) referenceGrid(l + 1, x, y, z, refGrid);
+      const std::uint32_t refInside = ref_ ? referenceGrid(l + 1, x, y, z) : 0;
 
       // The points not known yet, in the order the children's corners meet them.
       std::uint32_t newInside = 0, newOutside = 0;
@@ -212,7 +215,8 @@ class OctreeTraversal {
         BitModel& model = models_.sign[intraCtx];
         int bit;
         if (ref_) {
-          const ReferenceSignContext rc = referenceSignContext(g, ch, k, refGrid, view_.depth() - 1 - l);
+          const ReferenceSignContext rc =
+              referenceSignContext(knownPoints, insidePoints, ch, k, refInside, view_.depth() - 1 - l);
           BitModel& reference = models_.referenceSign[rc.context];
           bit = models_.mixer.mixAndUpdate(rc.mixerSet, {&model, &reference}, [&](std::uint32_t p) {
             return coder.codeWith(p, [&] { return (truthChildren[ch].corners >> k) & 1; });
@@ -235,6 +239,8 @@ class OctreeTraversal {
         }
         g.sign[gi] = std::uint8_t(bit);
         g.known[gi] = 1;
+        knownPoints |= 1u << gi;
+        insidePoints |= std::uint32_t(bit) << gi;
         (bit ? newInside : newOutside) |= 1u << gi;
       }
       if (coder.unreliable()) {
@@ -263,14 +269,14 @@ class OctreeTraversal {
 
  private:
   // The reference's signs at the 3 x 3 x 3 lattice points from (px, py, pz)
-  // of local level m.
-  void referenceGrid(int m, std::uint32_t px, std::uint32_t py, std::uint32_t pz, std::uint8_t out[27],
-                     std::uint32_t points = (1u << 27) - 1) const {
+  // of local level m, as a mask of the inside ones among `points`.
+  std::uint32_t referenceGrid(int m, std::uint32_t px, std::uint32_t py, std::uint32_t pz,
+                              std::uint32_t points = (1u << 27) - 1) const {
     const int shift = whole_.levels - (brickLevel_ + m);
     const std::int64_t p[3] = {(std::int64_t(keyX(brickKey_)) << m) + px, (std::int64_t(keyY(brickKey_)) << m) + py,
                                (std::int64_t(keyZ(brickKey_)) << m) + pz};
-    ref_->grid27(whole_.origin[0] + (p[0] << shift), whole_.origin[1] + (p[1] << shift),
-                 whole_.origin[2] + (p[2] << shift), std::int64_t(1) << shift, out, points);
+    return ref_->inside27(whole_.origin[0] + (p[0] << shift), whole_.origin[1] + (p[1] << shift),
+                          whole_.origin[2] + (p[2] << shift), std::int64_t(1) << shift, points);
   }
 
   // Does the reference have, at the centre of the homogeneous level-l cell or
@@ -280,12 +286,8 @@ class OctreeTraversal {
     static constexpr int kPoints[7] = {13, 12, 14, 10, 16, 4, 22};  // the centre, then the face centres
     std::uint32_t mask = 0;
     for (int i : kPoints) mask |= 1u << i;
-    std::uint8_t g[27];
-    referenceGrid(l + 1, keyX(cell.key) * 2, keyY(cell.key) * 2, keyZ(cell.key) * 2, g, mask);
-    const int s = cell.corners & 1;
-    for (int i : kPoints)
-      if (g[i] != s) return 1;
-    return 0;
+    const std::uint32_t inside = referenceGrid(l + 1, keyX(cell.key) * 2, keyY(cell.key) * 2, keyZ(cell.key) * 2, mask);
+    return inside != ((cell.corners & 1) ? mask : 0u);
   }
 
   // Is point gi of the child grid of the level-l cell at (x, y, z) / 2 on the

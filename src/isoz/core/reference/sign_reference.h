@@ -49,23 +49,31 @@ class SignReference {
   }
 
   // sign() at the 27 points (x + a h, y + b h, z + c h), a, b, c in 0..2,
-  // into out[a + 3 b + 9 c]. `points`: which of the 27 to answer (bit i:
-  // point i; the others are left as they are). One block's displacement
-  // moves them all unless they straddle blocks.
-  void grid27(std::int64_t x, std::int64_t y, std::int64_t z, std::int64_t h, std::uint8_t out[27],
-              std::uint32_t points = (1u << 27) - 1) const {
+  // as bit a + 3 b + 9 c of the result, for the points in `points` (bit i:
+  // point i; the others are 0). One block's displacement moves them all
+  // unless they straddle blocks. A mask, so that the sign contexts count
+  // agreeing corners with popcounts (octree_contexts.h).
+  std::uint32_t inside27(std::int64_t x, std::int64_t y, std::int64_t z, std::int64_t h,
+                         std::uint32_t points = (1u << 27) - 1) const {
     std::int64_t p[3] = {x, y, z};
     if (motion_ && motion_->blocksPerAxis > 0) {
       const std::size_t b = motion_->block(x, y, z);
-      if (motion_->block(x + 2 * h, y + 2 * h, z + 2 * h) != b) return pointByPoint(x, y, z, h, out, points);
+      if (motion_->block(x + 2 * h, y + 2 * h, z + 2 * h) != b) return pointByPoint(x, y, z, h, points);
       for (int a = 0; a < 3; ++a) p[a] += motion_->vectors[b][a];
     }
     for (int a = 0; a < 3; ++a) p[a] -= domain_.origin[a];
     const std::int64_t n = std::int64_t(1) << domain_.levels;
     for (std::int64_t c : p)
-      if (c <= 0 || c + 2 * h >= n) return pointByPoint(x, y, z, h, out, points);  // the boundary: sign() decides
+      if (c <= 0 || c + 2 * h >= n) return pointByPoint(x, y, z, h, points);  // the boundary: sign() decides
     const std::uint32_t q[3] = {std::uint32_t(p[0]), std::uint32_t(p[1]), std::uint32_t(p[2])};
-    const std::uint32_t in = signs_.grid27(q, std::uint32_t(h), points);
+    return signs_.grid27(q, std::uint32_t(h), points);
+  }
+
+  // inside27 as bytes: out[i] for each point i in `points` (the others are
+  // left as they are).
+  void grid27(std::int64_t x, std::int64_t y, std::int64_t z, std::int64_t h, std::uint8_t out[27],
+              std::uint32_t points = (1u << 27) - 1) const {
+    const std::uint32_t in = inside27(x, y, z, h, points);
     for (std::uint32_t m = points; m; m &= m - 1) {
       const int i = __builtin_ctz(m);
       out[i] = std::uint8_t((in >> i) & 1);
@@ -73,17 +81,17 @@ class SignReference {
   }
 
  private:
-  // sign() at each point asked, for boxes that straddle motion blocks or
-  // the domain's edge (a third of the finest cells' boxes at 16-voxel
-  // blocks). Along each axis the box's three points fall in one or two
-  // blocks (three where h is a block or more): so the points split into at
-  // most 27 (mostly 2 or 4) groups that one block vector moves, and each
-  // group inside the domain is one grid27 of the bits, restricted to its
-  // points; a group at the domain's edge goes point by point.
-  void pointByPoint(std::int64_t x, std::int64_t y, std::int64_t z, std::int64_t h, std::uint8_t out[27],
-                    std::uint32_t points) const {
+  // inside27 for boxes that straddle motion blocks or the domain's edge (a
+  // third of the finest cells' boxes at 16-voxel blocks). Along each axis
+  // the box's three points fall in one or two blocks (three where h is a
+  // block or more): so the points split into at most 27 (mostly 2 or 4)
+  // groups that one block vector moves, and each group inside the domain is
+  // one grid27 of the bits, restricted to its points; a group at the
+  // domain's edge goes point by point.
+  std::uint32_t pointByPoint(std::int64_t x, std::int64_t y, std::int64_t z, std::int64_t h,
+                             std::uint32_t points) const {
     const std::int64_t p[3] = {x, y, z};
-    if (!motion_ || motion_->blocksPerAxis <= 0) return onePointAtATime(p, h, out, points, {0, 0, 0});
+    if (!motion_ || motion_->blocksPerAxis <= 0) return onePointAtATime(p, h, points, {0, 0, 0});
     // The 27 points by their coordinate index k along each axis (point i =
     // k0 + 3 k1 + 9 k2): bit masks of the points with k_a = k.
     static constexpr std::uint32_t kAlong[3][3] = {{0x1249249u, 0x2492492u, 0x4924924u},
@@ -105,6 +113,7 @@ class SignReference {
         mask[a][groups[a] - 1] |= kAlong[a][k];
       }
     const std::int64_t n = std::int64_t(1) << domain_.levels;
+    std::uint32_t out = 0;
     for (int g2 = 0; g2 < groups[2]; ++g2)
       for (int g1 = 0; g1 < groups[1]; ++g1)
         for (int g0 = 0; g0 < groups[0]; ++g0) {
@@ -118,21 +127,19 @@ class SignReference {
             within = within && q[a] > 0 && q[a] + 2 * h < n;
           }
           if (!within) {
-            onePointAtATime(p, h, out, asked, v);
+            out |= onePointAtATime(p, h, asked, v);
             continue;
           }
           const std::uint32_t c[3] = {std::uint32_t(q[0]), std::uint32_t(q[1]), std::uint32_t(q[2])};
-          const std::uint32_t in = signs_.grid27(c, std::uint32_t(h), asked);
-          for (std::uint32_t m = asked; m; m &= m - 1) {
-            const int i = __builtin_ctz(m);
-            out[i] = std::uint8_t((in >> i) & 1);
-          }
+          out |= signs_.grid27(c, std::uint32_t(h), asked);
         }
+    return out;
   }
-  // sign() at each point asked of the box at p, all moved by v.
-  void onePointAtATime(const std::int64_t (&p)[3], std::int64_t h, std::uint8_t out[27], std::uint32_t points,
-                       const std::array<std::int8_t, 3>& v) const {
+  // sign() at each point asked of the box at p, all moved by v, as a mask.
+  std::uint32_t onePointAtATime(const std::int64_t (&p)[3], std::int64_t h, std::uint32_t points,
+                                const std::array<std::int8_t, 3>& v) const {
     const std::int64_t n = std::int64_t(1) << domain_.levels;
+    std::uint32_t out = 0;
     for (std::uint32_t m = points; m; m &= m - 1) {
       const int i = __builtin_ctz(m);
       const int k[3] = {i % 3, i / 3 % 3, i / 9};
@@ -141,8 +148,9 @@ class SignReference {
       // The domain boundary is outside in every stream.
       const bool inside = q[0] > 0 && q[1] > 0 && q[2] > 0 && q[0] < n && q[1] < n && q[2] < n &&
                           signs_.test(std::uint32_t(q[0]), std::uint32_t(q[1]), std::uint32_t(q[2]));
-      out[i] = std::uint8_t(inside);
+      out |= std::uint32_t(inside) << i;
     }
+    return out;
   }
 
   LatticeBits signs_;  // the frame's inside points
