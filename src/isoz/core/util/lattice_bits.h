@@ -47,6 +47,7 @@ class LatticeBits {
     if (!useDense_) return sparseBits_.fill(o, size);
     const std::uint32_t n = denseBits_.side();
     if (o[0] >= n || o[1] >= n || o[2] >= n) return;
+    if (size == 1) return denseBits_.set(o[0], o[1], o[2]);  // most cells are the finest level's (insideLattice)
     const std::uint32_t end[3] = {std::min(n, o[0] + size), std::min(n, o[1] + size), std::min(n, o[2] + size)};
     for (std::uint32_t z = o[2]; z < end[2]; ++z)
       for (std::uint32_t y = o[1]; y < end[1]; ++y) denseBits_.setRun(o[0], end[0], y, z);
