@@ -63,6 +63,17 @@ class DenseBitVolume {
     if (h == 1) {
       // Rows of 3 consecutive bits, from one word or two.
       const std::uint32_t s = p[0] & 63, w = p[0] >> 6;
+      if (s <= 61) {
+        // One word a row (all but 2 of 64 columns), the 9 rows at fixed
+        // strides from the first: a load, a shift and a mask a row, where
+        // the general rows' addresses took a multiplication each.
+        const std::uint64_t* r = row(p[1], p[2]) + w;
+        const std::size_t y1 = rowWords_, z1 = std::size_t(n_) * rowWords_;
+        auto bits3 = [&](std::size_t at) { return std::uint32_t((r[at] >> s) & 7); };
+        out = bits3(0) | bits3(y1) << 3 | bits3(2 * y1) << 6 | bits3(z1) << 9 | bits3(z1 + y1) << 12 |
+              bits3(z1 + 2 * y1) << 15 | bits3(2 * z1) << 18 | bits3(2 * z1 + y1) << 21 | bits3(2 * z1 + 2 * y1) << 24;
+        return out & points;
+      }
       for (std::uint32_t c = 0; c < 3; ++c)
         for (std::uint32_t b = 0; b < 3; ++b) {
           const std::uint64_t* r = row(p[1] + b, p[2] + c);
@@ -72,12 +83,20 @@ class DenseBitVolume {
         }
       return out & points;
     }
-    for (std::uint32_t m = points; m; m &= m - 1) {
-      const int i = __builtin_ctz(m);
-      out |= std::uint32_t(test(p[0] + std::uint32_t(i % 3) * h, p[1] + std::uint32_t(i / 3 % 3) * h,
-                                p[2] + std::uint32_t(i / 9) * h))
-             << i;
-    }
+    // Coarser levels: row by row (a row's address once, not a point's), each
+    // of the 3 columns' word and shift worked out once.
+    std::uint32_t word[3], shift[3];
+    for (std::uint32_t a = 0; a < 3; ++a) word[a] = (p[0] + a * h) >> 6, shift[a] = (p[0] + a * h) & 63;
+    for (std::uint32_t c = 0; c < 3; ++c)
+      for (std::uint32_t b = 0; b < 3; ++b) {
+        const std::uint32_t at = 3 * b + 9 * c, asked = (points >> at) & 7;
+        if (!asked) continue;
+        const std::uint64_t* r = row(p[1] + b * h, p[2] + c * h);
+        const std::uint32_t bits = std::uint32_t((r[word[0]] >> shift[0]) & 1) |
+                                   std::uint32_t((r[word[1]] >> shift[1]) & 1) << 1 |
+                                   std::uint32_t((r[word[2]] >> shift[2]) & 1) << 2;
+        out |= (bits & asked) << at;
+      }
     return out;
   }
 
