@@ -33,6 +33,15 @@ inline constexpr std::array<std::array<std::uint8_t, 7>, 64> kOtherCorners = [] 
   return t;
 }();
 
+// The cell's corners (bit c: corner c inside) as a mask of child grid points.
+inline constexpr std::array<std::uint32_t, 256> kInsideCorners = [] {
+  std::array<std::uint32_t, 256> t{};
+  for (int m = 0; m < 256; ++m)
+    for (int c = 0; c < 8; ++c)
+      if (m >> c & 1) t[std::size_t(m)] |= 1u << ChildGrid::index((c & 1) * 2, (c >> 1 & 1) * 2, (c >> 2) * 2);
+  return t;
+}();
+
 // The order in which a sign pass visits the points of a child grid: child
 // by child, corner by corner, each point where it is first met (a point met
 // again is known by then). A point's signs are coded in this order, with the

@@ -170,14 +170,13 @@ class OctreeTraversal {
 
       ChildGrid g;
       std::uint32_t knownPoints = 0;   // g.known as a mask
-      std::uint32_t insidePoints = 0;  // g.sign as a mask, at the known points
+      std::uint32_t insidePoints = 0;  // inter frames: g.sign as a mask, at the known points
       const std::uint32_t x = keyX(cell.key) * 2, y = keyY(cell.key) * 2, z = keyZ(cell.key) * 2;
       for (int c = 0; c < 8; ++c) {
         const int gi = ChildGrid::index(cornerDx(c) * 2, cornerDy(c) * 2, cornerDz(c) * 2);
         g.sign[gi] = (cell.corners >> c) & 1;
         g.known[gi] = 1;
         knownPoints |= 1u << gi;
-        insidePoints |= std::uint32_t((cell.corners >> c) & 1) << gi;
       }
       const std::uint32_t at[3] = {x, y, z};
       const std::array<std::uint32_t, 2> sent = sent_.grid27(at, 1, kSharedPoints);
@@ -201,9 +200,12 @@ class OctreeTraversal {
         g.known[gi] = 1;
       }
       knownPoints |= sentInside | sentOutside;
-      insidePoints |= sentInside;
+      if (ref_) insidePoints |= kInsideCorners[cell.corners] | sentInside;  // (read by the reference's contexts only)
 
-      // Inter frame: the reference's signs at the 27 points, asked once.
+      // Inter frame: the reference's signs at the 27 points, asked once. Its
+      // contexts read the known points as masks: knownPoints and
+      // insidePoints as they stand here, with the signs coded since
+      // (newInside, newOutside).
       const std::uint32_t refInside = ref_ ? referenceGrid(l + 1, x, y, z) : 0;
 
       // The points not known yet, in the order the children's corners meet them.
@@ -215,8 +217,8 @@ class OctreeTraversal {
         BitModel& model = models_.sign[intraCtx];
         int bit;
         if (ref_) {
-          const ReferenceSignContext rc =
-              referenceSignContext(knownPoints, insidePoints, ch, k, refInside, view_.depth() - 1 - l);
+          const ReferenceSignContext rc = referenceSignContext(
+              knownPoints | newInside | newOutside, insidePoints | newInside, ch, k, refInside, view_.depth() - 1 - l);
           BitModel& reference = models_.referenceSign[rc.context];
           bit = models_.mixer.mixAndUpdate(rc.mixerSet, {&model, &reference}, [&](std::uint32_t p) {
             return coder.codeWith(p, [&] { return (truthChildren[ch].corners >> k) & 1; });
@@ -239,8 +241,6 @@ class OctreeTraversal {
         }
         g.sign[gi] = std::uint8_t(bit);
         g.known[gi] = 1;
-        knownPoints |= 1u << gi;
-        insidePoints |= std::uint32_t(bit) << gi;
         (bit ? newInside : newOutside) |= 1u << gi;
       }
       if (coder.unreliable()) {
