@@ -209,6 +209,7 @@ std::vector<Candidate> frameCandidates(const FrameTrials::Frame& frame, bool kee
                     [](FrameTrials& t) { return t.takeInterField(); },
                     [](FrameTrials& t) { return t.interField().distortion; }});
     addRefinedCandidate(frame, list);
+    addRefinedFlagsCandidate(frame, list);
   }
   if (flags && frame.smooth) {
     // Both (contexts bits 2 and 4): the flagged frame, its unflagged
