@@ -18,26 +18,29 @@ FrameFlagRule frameFlagRule(const SequenceOptions& options, bool referenceTangen
     r.flags = true;
     r.slide = FrameCost::slideFor(normalError, tangentError);
   } else if (options.boundFlags && clamped) {  // the bound's few vertices: the slide is the cell's
-    r.flags = true;
+    r.flags = r.boundOnly = true;
   }
   return r;
 }
 
-// The refined coding (format 3.3) with tangent flags: where the inter trial
-// keeps the rules, the refined references (a neighbouring cell's reference
-// takes its tangents too) are what may break them, by a vertex or two (the
-// liquid's frames 5-6 at --error 0.025: one vertex 0.26-0.30 voxel off, the
-// refined coding refused for 12% more bytes); where the inter trial breaks
-// them, its flagged frame's field.
+// The refined coding (format 3.3) with tangent flags, and interField's
+// field (fitted to the inter trial's referenced vertices: where that trial
+// breaks the rules, by the few vertices to be flagged, whose pairs change
+// the fit by little, and costs no flagged trial and second fit). Where the
+// inter trial keeps the rules, the refined references (a neighbouring
+// cell's reference takes its tangents too) are what may break them, by a
+// vertex or two (the liquid's frames 5-6 at --error 0.025: one vertex
+// 0.26-0.30 voxel off, the refined coding refused for 12% more bytes).
 namespace {
 
 bool breaksRules(const std::optional<Distortion>& d) { return d && (d->beyond > 0 || d->slid > 0); }
+bool keepsBound(const std::optional<Distortion>& d, const FrameCost& cost) { return !d || d->largest <= cost.bound; }
 
 }  // namespace
 
 const FrameCoding& FrameTrials::interFieldRefinedFlags() {
   if (!interFieldRefinedFlags_) {
-    const FrameCoding& field = breaksRules(inter().distortion) ? interFieldFlags() : interField();
+    const FrameCoding& field = interField();
     const SmoothMotionPrediction prediction{&*field.field, frame_.smooth->planes};
     TrialOptions how;
     how.smooth = &prediction;
@@ -57,14 +60,18 @@ void addRefinedFlagsCandidate(const FrameTrials::Frame& frame, std::vector<Candi
   list.push_back({"inter-field-refined-flags",
                   [](FrameTrials& t) -> std::optional<std::size_t> {
                     // Only where a vertex is to be flagged: the inter trial
-                    // breaks the rules (its flagged frame's field), or else
-                    // the refined coding does (interField's).
-                    if (breaksRules(t.inter().distortion)) {
-                      if (t.interFlags(), t.flaggedPairs().read().empty()) return std::nullopt;
-                    } else {
-                      if (t.frame().smooth->pairs->read().empty()) return std::nullopt;
-                      if (!breaksRules(t.interFieldRefined().distortion)) return std::nullopt;
-                    }
+                    // breaks the rules, or else the refined coding does.
+                    if (t.inter(), t.frame().smooth->pairs->read().empty()) return std::nullopt;
+                    if (!breaksRules(t.inter().distortion) && !breaksRules(t.interFieldRefined().distortion))
+                      return std::nullopt;
+                    // And only where the bound is in force: the fallback
+                    // (every tangent bin) keeps it. At coarse errors (0.1)
+                    // no coding keeps it, the bound becomes the best
+                    // coding's largest distance (chooseCoding), and a
+                    // flagged coding would only tighten that, refusing
+                    // cheaper codings for no gain the bound asked for (the
+                    // liquid at 0.1: +6% bytes).
+                    if (!keepsBound(t.interTangentBins().distortion, t.frame().cost)) return std::nullopt;
                     const FrameCoding& c = t.interFieldRefinedFlags();
                     return c.stream.size() + t.frame().motionBytes + joinFrameMotion({}, c.fieldBytes).size();
                   },

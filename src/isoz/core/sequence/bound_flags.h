@@ -25,6 +25,11 @@ namespace isoz {
 struct FrameFlagRule {
   bool flags = false;  // weigh "inter-flags" (and "inter-field-flags") where "inter" breaks the rule
   double slide = std::numeric_limits<double>::infinity();  // the frame cost's slide rule (infinite: none)
+  // The bound's few vertices (boundFlags): with the field and refined
+  // references only their refined coding is flagged
+  // ("inter-field-refined-flags"; "inter-flags" and "inter-field-flags",
+  // which it beat on every liquid frame, cost two encodes and a fit more).
+  bool boundOnly = false;
 };
 
 // For an inter frame whose referenced vertices take their reference's

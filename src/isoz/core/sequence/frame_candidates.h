@@ -83,7 +83,8 @@ class FrameTrials {
     const VertexReference* vertices = nullptr;  // its vertices, when the geometry may refer to them
     bool referenceTangents = false;             // with vertices: referenced vertices take their tangents (3.1)
     bool tangentFlags = false;                  // ... and may opt out of them, vertex by vertex (3.2)
-    std::size_t motionBytes = 0;                // the block motion an inter frame sends
+    bool boundFlags = false;  // ... for the bound alone (bound_flags.h): with refinedReferences, in that coding only
+    std::size_t motionBytes = 0;  // the block motion an inter frame sends
     // With referenceTangents: the smooth motion field's makings (null: no "inter-field" candidate).
     const SmoothMotionFrame* smooth = nullptr;
     // With smooth: also weigh "inter-field-refined" (format 3.3, refined_candidate.cpp).

@@ -94,6 +94,7 @@ SequenceFrameStats SequenceEncoder::add(SignOctree octree, const StreamHeader& h
   const FrameFlagRule flagRule = frameFlagRule(sequence_, frame.referenceTangents, frame.clampedTangents,
                                                options_.normalError, options_.tangentError);
   frame.tangentFlags = flagRule.flags;
+  frame.boundFlags = flagRule.boundOnly;
   // Each candidate's decoded vertices are weighed against the input surface
   // (frame_cost.h): bytes plus lambda x distortion, and a bound.
   std::vector<Vec3> normals;
