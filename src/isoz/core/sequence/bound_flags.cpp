@@ -55,7 +55,9 @@ const FrameCoding& FrameTrials::interFieldRefinedFlags() {
 }
 
 void addRefinedFlagsCandidate(const FrameTrials::Frame& frame, std::vector<Candidate>& list) {
-  if (!frame.tangentFlags || !frame.refinedReferences || !frame.smooth || !frame.referenceTangents || !frame.vertices)
+  // The bound's flags only: --tangent-flags (the slide rule) keeps its 3.2 codings.
+  if (!frame.tangentFlags || !frame.boundFlags || !frame.refinedReferences || !frame.smooth ||
+      !frame.referenceTangents || !frame.vertices)
     return;
   list.push_back({"inter-field-refined-flags",
                   [](FrameTrials& t) -> std::optional<std::size_t> {
