@@ -359,10 +359,6 @@ void addEncodeCommand(CommandRegistry& registry) {
               "0.25 voxel; 0.5 at --error 0.05), flag those vertices to send their own (format 3.2) instead of "
               "sending every vertex's; with the smooth motion field the flagged frame is weighed with a field too. "
               "Off by default: it does not pay on the measured sequences (docs/notes/2026-12-24-flags-and-field.md)");
-  c->add_flag("--bound-flags", a->boundFlags,
-              "--sequence, experimental: with the clamp (format 3.4), where the previous frame's position along the "
-              "surface would put a few vertices off the input surface, flag only those vertices to send their own "
-              "(format 3.2) and weigh that coding beside the others");
   c->add_flag("--no-smooth-motion", a->noSmoothMotion,
               "--sequence: do not weigh inter frames with a smooth motion field. By default each inter frame with "
               "reference tangents is also coded with a coarse displacement field (a vector every 32 voxels, 1/8 "

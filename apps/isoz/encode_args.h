@@ -40,7 +40,6 @@ struct EncodeArgs {
   bool noGeometryReference = false;
   bool noReferenceTangents = false;
   bool tangentFlags = false;
-  bool boundFlags = false;
   bool noSmoothMotion = false;
   bool noRefinedReferences = false;
   bool noClampedTangents = false;

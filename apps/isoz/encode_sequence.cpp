@@ -47,7 +47,6 @@ int encodeSequence(const EncodeArgs& a) {
   so.geometryReference = !a.noGeometryReference;
   so.referenceTangents = !a.noReferenceTangents;
   so.tangentFlags = a.tangentFlags;
-  so.boundFlags = a.boundFlags;
   so.smoothMotion = !a.noSmoothMotion;
   so.refinedReferences = !a.noRefinedReferences;
   so.clampedTangents = !a.noClampedTangents;

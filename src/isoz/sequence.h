@@ -109,12 +109,6 @@ struct SequenceOptions {
   // frame with no such vertex sends no flags. Off by default:
   // docs/notes/2026-12-24-flags-and-field.md.
   bool tangentFlags = false;
-  // With clampedTangents (and not tangentFlags): where the reference's
-  // tangents, clamped into the vertex's cell, would place a vertex beyond
-  // the frame cost's bound, that vertex alone is flagged (the bound alone,
-  // no slide rule: the clamp bounds the slide; core/sequence/bound_flags.h),
-  // and the flagged frame is weighed beside the others.
-  bool boundFlags = false;
   // With referenceTangents and motion: also weigh each inter frame with a
   // smooth motion field (a displacement every 32 voxels, in 1/8 voxel
   // steps, fitted to the referenced vertices) that moves the previous

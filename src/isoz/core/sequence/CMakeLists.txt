@@ -6,7 +6,6 @@ add_library(isoz_sequence STATIC
   refined_candidate.cpp
   frame_cost.cpp
   zero_area_faces.cpp
-  bound_flags.cpp
 )
 target_link_libraries(isoz_sequence PUBLIC isoz_dc)
 target_compile_options(isoz_sequence PRIVATE ${ISOZ_WARNINGS} -ffp-contract=off)

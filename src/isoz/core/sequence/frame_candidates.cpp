@@ -126,14 +126,9 @@ namespace {
 
 // "inter-flags" applies where the inter trial places a vertex beyond the
 // bound or slides one beyond the slide rule.
-// With the bound's flags (bound_flags.h) also only where the fallback, every
-// tangent bin, keeps the bound.
 bool flagsApply(FrameTrials& t) {
   const std::optional<Distortion>& d = t.inter().distortion;
-  if (!d || !(d->beyond > 0 || d->slid > 0)) return false;
-  if (!t.frame().boundFlags) return true;
-  const std::optional<Distortion>& bins = t.interTangentBins().distortion;
-  return !bins || bins->largest <= t.frame().cost.bound;
+  return d && (d->beyond > 0 || d->slid > 0);
 }
 
 // Whether a coding's vertices keep the bound and the slide rule (unknown:
@@ -184,8 +179,7 @@ std::vector<Candidate> frameCandidates(const FrameTrials::Frame& frame, bool kee
       {"inter",
        [](FrameTrials& t) { return std::optional<std::size_t>(t.inter().stream.size() + t.frame().motionBytes); },
        [](FrameTrials& t) { return t.takeInter(); }, [](FrameTrials& t) { return t.inter().distortion; }});
-  const bool flags = whole && frame.referenceTangents && frame.tangentFlags &&
-                     !(frame.boundFlags && frame.smooth && frame.refinedReferences);
+  const bool flags = whole && frame.referenceTangents && frame.tangentFlags;
   if (flags) {
     // Only where reference tangents misplace a vertex, across the surface or
     // along it (else the flags would all be 0, and cost bytes): those
@@ -215,7 +209,6 @@ std::vector<Candidate> frameCandidates(const FrameTrials::Frame& frame, bool kee
                     [](FrameTrials& t) { return t.takeInterField(); },
                     [](FrameTrials& t) { return t.interField().distortion; }});
     addRefinedCandidate(frame, list);
-    addRefinedFlagsCandidate(frame, list);
   }
   if (flags && frame.smooth) {
     // Both (contexts bits 2 and 4): the flagged frame, its unflagged

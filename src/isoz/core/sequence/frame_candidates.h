@@ -83,8 +83,7 @@ class FrameTrials {
     const VertexReference* vertices = nullptr;  // its vertices, when the geometry may refer to them
     bool referenceTangents = false;             // with vertices: referenced vertices take their tangents (3.1)
     bool tangentFlags = false;                  // ... and may opt out of them, vertex by vertex (3.2)
-    bool boundFlags = false;  // ... for the bound alone (bound_flags.h): with refinedReferences, in that coding only
-    std::size_t motionBytes = 0;  // the block motion an inter frame sends
+    std::size_t motionBytes = 0;                // the block motion an inter frame sends
     // With referenceTangents: the smooth motion field's makings (null: no "inter-field" candidate).
     const SmoothMotionFrame* smooth = nullptr;
     // With smooth: also weigh "inter-field-refined" (format 3.3, refined_candidate.cpp).
@@ -134,12 +133,6 @@ class FrameTrials {
   // vertices' contexts refined (format 3.3; refined_candidate.cpp).
   const FrameCoding& interFieldRefined();
   FrameCoding takeInterFieldRefined() { return interFieldRefined(), std::move(*interFieldRefined_); }
-  // With smooth, refinedReferences and tangentFlags: the refined coding with
-  // its vertices beyond the rules flagged (bits 2, 3 and 4; bound_flags.cpp),
-  // the field interFieldFlags' where the inter trial breaks the rules, else
-  // interField's.
-  const FrameCoding& interFieldRefinedFlags();
-  FrameCoding takeInterFieldRefinedFlags() { return interFieldRefinedFlags(), std::move(*interFieldRefinedFlags_); }
   // Codes the frame as `name` and `how` say (no memo).
   FrameCoding code(const char* name, const TrialOptions& how) const;
 
@@ -150,7 +143,7 @@ class FrameTrials {
   Frame frame_;
   std::unique_ptr<SmoothMotionPairs> flaggedPairs_;  // with smooth: filled by interFlags' coding
   std::optional<FrameCoding> inter_, intra_, intraOctree_, interTangentBins_, interFlags_, interField_,
-      interFieldFlags_, interFieldRefined_, interFieldRefinedFlags_;
+      interFieldFlags_, interFieldRefined_;
 };
 
 struct Candidate {
@@ -169,18 +162,14 @@ struct Candidate {
 // has one ("intra"); an inter frame "intra" (when keepCheaper), "inter",
 // "inter-flags" (with tangent flags, where "inter" places a vertex beyond the
 // bound or the slide rule), "inter-field" (with a smooth motion field, format
-// 3.2), "inter-field-refined" (3.3), "inter-field-refined-flags" (3.3 with
-// tangent flags, where a vertex breaks the rules: bound_flags.cpp),
-// "inter-field-flags" (with the field and flags, where "inter-flags"
-// applies), "inter-tangent-bins" (with reference tangents: the inter frame
-// without them) and "inter-octree" (the inter octree with the geometry as a
-// key frame's, when keepCheaper and the geometry may refer to the previous
+// 3.2), "inter-field-flags" (both, where "inter-flags" applies),
+// "inter-tangent-bins" (with reference tangents: the inter frame without
+// them) and "inter-octree" (the inter octree with the geometry as a key
+// frame's, when keepCheaper and the geometry may refer to the previous
 // vertices).
 std::vector<Candidate> frameCandidates(const FrameTrials::Frame& frame, bool keepCheaper);
 // "inter-field-refined" (format 3.3), where it applies (refined_candidate.cpp).
 void addRefinedCandidate(const FrameTrials::Frame& frame, std::vector<Candidate>& list);
-// "inter-field-refined-flags", where it applies (bound_flags.cpp).
-void addRefinedFlagsCandidate(const FrameTrials::Frame& frame, std::vector<Candidate>& list);
 
 // What the choice saw of one candidate.
 struct CandidateReport {

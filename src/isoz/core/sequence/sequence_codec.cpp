@@ -17,7 +17,6 @@
 #include "isoz/core/reference/reference_planes.h"
 #include "isoz/core/reference/sign_reference.h"
 #include "isoz/core/reference/vertex_reference.h"
-#include "isoz/core/sequence/bound_flags.h"
 #include "isoz/core/sequence/frame_candidates.h"
 
 namespace isoz {
@@ -87,14 +86,11 @@ SequenceFrameStats SequenceEncoder::add(SignOctree octree, const StreamHeader& h
   frame.signs = key ? nullptr : &*reference;
   frame.vertices = referToVertices ? &vertices : nullptr;
   frame.referenceTangents = referToVertices && sequence_.referenceTangents;
+  frame.tangentFlags = frame.referenceTangents && sequence_.tangentFlags;
   frame.motionBytes = motionBytes.size();
   frame.smooth = smoothMotion ? &smooth : nullptr;
   frame.refinedReferences = smoothMotion && sequence_.refinedReferences;
   frame.clampedTangents = frame.referenceTangents && sequence_.clampedTangents;
-  const FrameFlagRule flagRule = frameFlagRule(sequence_, frame.referenceTangents, frame.clampedTangents,
-                                               options_.normalError, options_.tangentError);
-  frame.tangentFlags = flagRule.flags;
-  frame.boundFlags = flagRule.boundOnly;
   // Each candidate's decoded vertices are weighed against the input surface
   // (frame_cost.h): bytes plus lambda x distortion, and a bound.
   std::vector<Vec3> normals;
@@ -103,7 +99,7 @@ SequenceFrameStats SequenceEncoder::add(SignOctree octree, const StreamHeader& h
   frame.normals = geometry ? &normals : nullptr;
   frame.faces = geometry ? &faces : nullptr;
   frame.cost = FrameCost::forError(options_.normalError);
-  frame.cost.slide = flagRule.slide;
+  if (frame.tangentFlags) frame.cost.slide = FrameCost::slideFor(options_.normalError, options_.tangentError);
   FrameTrials trials(frame);
   std::vector<CandidateReport> report;
   FrameCoding coded = chooseCoding(frameCandidates(frame, sequence_.keepCheaper), trials, &report);
