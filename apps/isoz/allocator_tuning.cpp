@@ -22,6 +22,16 @@
 // whole-process runs, docs/notes/2026-12-24-vdb-output-serial-parts.md,
 // "One malloc arena").
 //
+// A top pad of 64 MiB instead: glibc deletes a further thread's heap when a
+// free leaves it wholly free, unless the free space below it and the top pad
+// say to keep it; with the pad as large as a heap (HEAP_MAX_SIZE, 64 MiB) no
+// heap is deleted, so its pages stay mapped for the next brick, and the
+// threads keep their own arenas. The dragon's decode -o x.vdb at two threads
+// then takes 1,600 page faults instead of 19,000 and 0.98x the CPU (paired
+// whole-process runs, docs/notes/2026-12-24-vdb-output-serial-parts.md,
+// "2026-12-25"). The main arena grows by brk in steps of the pad, which costs
+// address space only: pages never touched are not resident.
+//
 // Only the executable does it, before main: the library (and Python, and a
 // user's program linking it) keeps the allocator settings it is given.
 #include <cstdlib>  // defines __GLIBC__ where the C library is glibc
@@ -35,6 +45,7 @@ struct AllocatorTuning {
   AllocatorTuning() {
     mallopt(M_MMAP_THRESHOLD, 64 << 20);
     mallopt(M_TRIM_THRESHOLD, 256 << 20);
+    mallopt(M_TOP_PAD, 64 << 20);
   }
 };
 
