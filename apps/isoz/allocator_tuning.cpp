@@ -27,10 +27,12 @@
 // say to keep it; with the pad as large as a heap (HEAP_MAX_SIZE, 64 MiB) no
 // heap is deleted, so its pages stay mapped for the next brick, and the
 // threads keep their own arenas. The dragon's decode -o x.vdb at two threads
-// then takes 1,600 page faults instead of 19,000 and 0.98x the CPU (paired
+// then takes 1,600-1,900 page faults instead of 19,000 and 0.96-0.99x the CPU (paired
 // whole-process runs, docs/notes/2026-12-24-vdb-output-serial-parts.md,
 // "2026-12-25"). The main arena grows by brk in steps of the pad, which costs
-// address space only: pages never touched are not resident.
+// address space only: pages never touched are not resident. A kept heap
+// serves only its own arena, so the peak can grow: the same for that
+// decode, 19 MiB more (348 against 329 MiB) for the dragon's encode.
 //
 // Only the executable does it, before main: the library (and Python, and a
 // user's program linking it) keeps the allocator settings it is given.
