@@ -130,6 +130,11 @@ struct SequenceOptions {
   // it; every coding that takes reference tangents does so. Off: 3.3's
   // streams, byte for byte.
   bool clampedTangents = true;
+  // Encoder only, the bytes alike either way: code the trials every
+  // candidate list codes two at once (FrameTrials::codeAhead), so that the
+  // field's serial fit overlaps the other codings. Off: one after another,
+  // as the choice asks for them (the tests compare the two).
+  bool codeAhead = true;
 
   // The one home of these options' checks (SequenceEncoder, the command
   // line and the Python module call it): throws std::invalid_argument, one

@@ -4,6 +4,7 @@ add_library(isoz_sequence STATIC
   sequence_codec.cpp
   frame_candidates.cpp
   refined_candidate.cpp
+  trials_ahead.cpp
   frame_cost.cpp
   zero_area_faces.cpp
 )

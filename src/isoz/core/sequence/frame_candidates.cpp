@@ -139,6 +139,14 @@ bool keepsRules(const std::optional<Distortion>& d, const FrameCost& cost) {
   return !d || (d->largest <= cost.bound && d->largestSlide <= cost.slide);
 }
 
+}  // namespace
+
+bool fieldApplies(FrameTrials& t) {
+  return keepsRules(t.inter().distortion, t.frame().cost) && !t.frame().smooth->pairs->read().empty();
+}
+
+namespace {
+
 // A field's coding's bytes: its stream, the block motion, the field and its length.
 std::size_t withFieldBytes(FrameTrials& t, const FrameCoding& c) {
   return c.stream.size() + t.frame().motionBytes + joinFrameMotion({}, c.fieldBytes).size();
@@ -199,11 +207,7 @@ std::vector<Candidate> frameCandidates(const FrameTrials::Frame& frame, bool kee
     // or the inter trial places a vertex beyond the bound, it does not apply.
     list.push_back({"inter-field",
                     [](FrameTrials& t) -> std::optional<std::size_t> {
-                      // Its vertices are the inter trial's: where those go
-                      // beyond the bound, it would be refused alike, and the
-                      // fit (the costliest part on a large frame) is not run.
-                      if (!keepsRules(t.inter().distortion, t.frame().cost)) return std::nullopt;
-                      if (t.frame().smooth->pairs->read().empty()) return std::nullopt;
+                      if (!fieldApplies(t)) return std::nullopt;
                       return withFieldBytes(t, t.interField());
                     },
                     [](FrameTrials& t) { return t.takeInterField(); },

@@ -136,6 +136,17 @@ class FrameTrials {
   // Codes the frame as `name` and `how` say (no memo).
   FrameCoding code(const char* name, const TrialOptions& how) const;
 
+  // Codes ahead, two at once where the options allow two threads, the
+  // trials that the candidates of an inter frame whose geometry refers to
+  // the previous vertices with reference tangents code whatever they find
+  // (trials_ahead.cpp): the inter trial and, where fieldApplies, its field's
+  // codings, beside the frame alone (with `alone`: keepCheaper) and the
+  // tangent bins. Each trial is the same as coded on demand (nothing it
+  // reads is written by another), so the choice and the bytes are the
+  // same; it only lets the field's fit, which runs on one thread, overlap
+  // the other codings. Elsewhere it codes nothing.
+  void codeAhead(bool alone);
+
  private:
   // The field fitted to `pairs`, and the frame coded with it as `how` says.
   FrameCoding withField(const char* name, const SmoothMotionPairs& pairs, TrialOptions how) const;
@@ -157,6 +168,13 @@ struct Candidate {
   // (unknown: the candidate is compared by its bytes and never refused).
   std::function<std::optional<Distortion>(FrameTrials&)> distortion = {};
 };
+
+// Whether "inter-field" and "inter-field-refined" apply: the inter trial's
+// vertices keep the bound and the slide rule (a field's coding has its
+// trial's vertices: where those do not, it would be refused alike, and the
+// fit, the costliest part on a large frame, is not run) and gave the field
+// pairs to fit. Codes the inter trial. With frame().smooth only.
+bool fieldApplies(FrameTrials& t);
 
 // The candidates for a frame, in order of preference on ties: a key frame
 // has one ("intra"); an inter frame "intra" (when keepCheaper), "inter",

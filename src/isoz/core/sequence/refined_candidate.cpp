@@ -30,11 +30,7 @@ void addRefinedCandidate(const FrameTrials::Frame& frame, std::vector<Candidate>
   if (!frame.refinedReferences || !frame.smooth || !frame.referenceTangents || !frame.vertices) return;
   list.push_back({"inter-field-refined",
                   [](FrameTrials& t) -> std::optional<std::size_t> {
-                    // Where "inter-field" applies (the same field).
-                    const std::optional<Distortion>& d = t.inter().distortion;
-                    const FrameCost& cost = t.frame().cost;
-                    if (d && (d->largest > cost.bound || d->largestSlide > cost.slide)) return std::nullopt;
-                    if (t.frame().smooth->pairs->read().empty()) return std::nullopt;
+                    if (!fieldApplies(t)) return std::nullopt;  // as "inter-field" (the same field)
                     const FrameCoding& c = t.interFieldRefined();
                     return c.stream.size() + t.frame().motionBytes + joinFrameMotion({}, c.fieldBytes).size();
                   },

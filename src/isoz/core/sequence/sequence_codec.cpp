@@ -101,6 +101,7 @@ SequenceFrameStats SequenceEncoder::add(SignOctree octree, const StreamHeader& h
   frame.cost = FrameCost::forError(options_.normalError);
   if (frame.tangentFlags) frame.cost.slide = FrameCost::slideFor(options_.normalError, options_.tangentError);
   FrameTrials trials(frame);
+  if (sequence_.codeAhead) trials.codeAhead(sequence_.keepCheaper);  // what the candidates code anyway, two at once
   std::vector<CandidateReport> report;
   FrameCoding coded = chooseCoding(frameCandidates(frame, sequence_.keepCheaper), trials, &report);
   if (coded.key) motionBytes.clear();
