@@ -3,6 +3,7 @@
 // fail cleanly on hostile input.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -303,4 +304,141 @@ TEST_CASE("atFixed is the floored trilinear sum bit for bit: off the grid, on it
     }
     CHECK(differ == 0);
   }
+}
+
+namespace {
+
+// The fit as it was first written, a pair at a time (each pair's terms added
+// to its nodes' sums in memory): the oracle for the fit's runs of one cell,
+// which must give the same doubles.
+void solveOnePairAtATime(const SmoothMotion& grid, const std::vector<MotionPair>& pairs,
+                         const std::vector<Vec3>& anchor, const SmoothFitOptions& o, std::vector<Vec3>& x) {
+  const std::size_t N = x.size();
+  const int K = grid.nodesPerAxis;
+  auto apply = [&](const std::vector<Vec3>& v, std::vector<Vec3>& y) {
+    y.assign(N, Vec3{0, 0, 0});
+    for (const MotionPair& q : pairs) {
+      std::size_t n[8];
+      double w[8];
+      grid.weights(q.p, n, w);
+      double s = 0;
+      for (int c = 0; c < 8; ++c) s += w[c] * (q.m[0] * v[n[c]][0] + q.m[1] * v[n[c]][1] + q.m[2] * v[n[c]][2]);
+      for (int c = 0; c < 8; ++c)
+        for (int a = 0; a < 3; ++a) y[n[c]][a] += w[c] * q.m[a] * s;
+    }
+    for (int z = 0; z < K; ++z)
+      for (int yy = 0; yy < K; ++yy)
+        for (int xx = 0; xx < K; ++xx) {
+          const std::size_t i = grid.node(xx, yy, z);
+          for (int a = 0; a < 3; ++a) y[i][a] += o.anchor * v[i][a];
+          const int c[3] = {xx, yy, z};
+          for (int e = 0; e < 3; ++e) {
+            if (c[e] + 1 >= K) continue;
+            const std::size_t j = i + (e == 0 ? 1 : (e == 1 ? std::size_t(K) : std::size_t(K) * std::size_t(K)));
+            for (int a = 0; a < 3; ++a) {
+              const double d = o.smooth * (v[i][a] - v[j][a]);
+              y[i][a] += d, y[j][a] -= d;
+            }
+          }
+        }
+  };
+  std::vector<Vec3> b(N, Vec3{0, 0, 0});
+  for (const MotionPair& q : pairs) {
+    std::size_t n[8];
+    double w[8];
+    grid.weights(q.p, n, w);
+    for (int c = 0; c < 8; ++c)
+      for (int a = 0; a < 3; ++a) b[n[c]][a] += w[c] * q.m[a] * q.t;
+  }
+  for (std::size_t i = 0; i < N; ++i)
+    for (int a = 0; a < 3; ++a) b[i][a] += o.anchor * anchor[i][a];
+  auto dot = [&](const std::vector<Vec3>& u, const std::vector<Vec3>& v) {
+    double s = 0;
+    for (std::size_t i = 0; i < N; ++i) s += u[i][0] * v[i][0] + u[i][1] * v[i][1] + u[i][2] * v[i][2];
+    return s;
+  };
+  std::vector<Vec3> r(N), Ap;
+  apply(x, Ap);
+  for (std::size_t i = 0; i < N; ++i)
+    for (int a = 0; a < 3; ++a) r[i][a] = b[i][a] - Ap[i][a];
+  std::vector<Vec3> p = r;
+  double rr = dot(r, r);
+  const double stop = 1e-10 * std::max(1.0, dot(b, b));
+  for (int it = 0; it < 2000 && rr > stop; ++it) {
+    apply(p, Ap);
+    const double pAp = dot(p, Ap);
+    if (!(pAp > 0)) break;
+    const double alpha = rr / pAp;
+    for (std::size_t i = 0; i < N; ++i)
+      for (int a = 0; a < 3; ++a) x[i][a] += alpha * p[i][a], r[i][a] -= alpha * Ap[i][a];
+    const double next = dot(r, r);
+    for (std::size_t i = 0; i < N; ++i)
+      for (int a = 0; a < 3; ++a) p[i][a] = r[i][a] + next / rr * p[i][a];
+    rr = next;
+  }
+}
+
+// fitSmoothMotion's rounds and quantisation around the oracle.
+SmoothMotion fitOnePairAtATime(const std::vector<MotionPair>& pairs, const SmoothMotion& prediction,
+                               const SmoothFitOptions& o, std::vector<MotionPair>& used, std::vector<Vec3>& x) {
+  const double step = 1.0 / double(1 << prediction.stepsLog2);
+  std::vector<Vec3> anchor(prediction.nodes.size());
+  for (std::size_t i = 0; i < anchor.size(); ++i)
+    for (int a = 0; a < 3; ++a) anchor[i][a] = prediction.nodes[i][std::size_t(a)] * step;
+  x = anchor;
+  used = pairs;
+  for (int round = 0; round < o.rounds; ++round) {
+    solveOnePairAtATime(prediction, used, anchor, o, x);
+    if (round + 1 >= o.rounds) break;
+    std::vector<MotionPair> next;
+    for (const MotionPair& q : used) {
+      std::size_t n[8];
+      double w[8];
+      prediction.weights(q.p, n, w);
+      double s = 0;
+      for (int c = 0; c < 8; ++c) s += w[c] * (q.m[0] * x[n[c]][0] + q.m[1] * x[n[c]][1] + q.m[2] * x[n[c]][2]);
+      if (std::fabs(s - q.t) <= o.reject) next.push_back(q);
+    }
+    used.swap(next);
+  }
+  SmoothMotion out = prediction;
+  const double limit = double(SmoothMotion::kMaxVoxels * (1 << prediction.stepsLog2));
+  for (std::size_t i = 0; i < x.size(); ++i)
+    for (int a = 0; a < 3; ++a) {
+      const double v = std::round(x[i][a] / step);
+      out.nodes[i][std::size_t(a)] = std::int32_t(!(v >= -limit) ? -limit : (v > limit ? limit : v));
+    }
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("the fit, taking its pairs as runs of one grid cell, gives the field a pair at a time gives",
+          "[smooth][fit]") {
+  std::mt19937 rng(11);
+  const SmoothMotion prediction = blockPrediction(blocks(), kDomain, 5, 3);
+  const SmoothMotion truth = randomField(prediction, 1.5, rng);
+  std::vector<MotionPair> pairs = pairsOf(truth, 6000, rng);
+  std::uniform_real_distribution<double> off(-1.5, 1.5);
+  for (std::size_t i = 0; i < pairs.size(); i += 7) pairs[i].t += off(rng);  // some beyond `reject`: rounds drop them
+  SECTION("pairs at random (runs of one or two)") {}
+  SECTION("pairs by cell (long runs), as a surface's vertex order gives them") {
+    std::stable_sort(pairs.begin(), pairs.end(), [&](const MotionPair& a, const MotionPair& b) {
+      std::size_t na[8], nb[8];
+      double w[8];
+      prediction.weights(a.p, na, w);
+      prediction.weights(b.p, nb, w);
+      return na[0] < nb[0];
+    });
+  }
+  const SmoothFitOptions o;  // the encoder's: 3 rounds
+  std::vector<MotionPair> kept, keptOracle;
+  std::vector<Vec3> solution, solutionOracle;
+  const SmoothMotion fitted = fitSmoothMotion(pairs, prediction, o, &kept, &solution);
+  const SmoothMotion oracle = fitOnePairAtATime(pairs, prediction, o, keptOracle, solutionOracle);
+  CHECK(solution == solutionOracle);  // the same doubles: the same sums in the same order
+  CHECK(fitted == oracle);
+  REQUIRE(kept.size() == keptOracle.size());
+  CHECK(kept.size() < pairs.size());  // the rounds dropped some: they saw the same misfits
+  for (std::size_t k = 0; k < kept.size(); ++k) CHECK(kept[k].t == keptOracle[k].t);
 }

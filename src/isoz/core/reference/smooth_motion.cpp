@@ -201,23 +201,63 @@ void solve(const SmoothMotion& grid, const std::vector<MotionPair>& pairs, const
            const SmoothFitOptions& o, std::vector<Vec3>& x) {
   const std::size_t N = x.size();
   const int K = grid.nodesPerAxis;
-  // Each pair's nodes and weights, once: every iteration reads them.
-  struct Stencil {
-    std::size_t n[8];
+  // Each pair's weights and direction, once: every iteration reads them.
+  // Consecutive pairs mostly fall in one cell of the grid (they come in the
+  // previous frame's vertex order), so they are taken as runs of one cell:
+  // its 8 nodes' values are read once a run, and each node's sum is carried
+  // through the run in a register rather than read and written back in
+  // memory a pair (which made each pair wait on the one before it). The
+  // arithmetic is the same to the bit as a pair at a time: each node still
+  // adds its terms in the pairs' order (a pair's 8 nodes are distinct), each
+  // term made by the same expression, so the fitted field and its bytes are
+  // too.
+  struct Row {
     double w[8];
+    double m[3];
   };
-  std::vector<Stencil> stencil(pairs.size());
-  for (std::size_t k = 0; k < pairs.size(); ++k) grid.weights(pairs[k].p, stencil[k].n, stencil[k].w);
+  struct Run {
+    std::size_t begin, end;  // rows [begin, end)
+    std::size_t n[8];        // the cell's nodes
+  };
+  std::vector<Row> rows(pairs.size());
+  std::vector<Run> runs;
+  for (std::size_t k = 0; k < pairs.size(); ++k) {
+    std::size_t n[8];
+    Row& r = rows[k];
+    grid.weights(pairs[k].p, n, r.w);
+    for (int a = 0; a < 3; ++a) r.m[a] = pairs[k].m[a];
+    if (runs.empty() || runs.back().n[0] != n[0]) {  // n[0] names the cell, and so all 8
+      runs.push_back(Run{k, k, {}});
+      for (int c = 0; c < 8; ++c) runs.back().n[c] = n[c];
+    }
+    runs.back().end = k + 1;
+  }
+  std::vector<double> sums(pairs.size());
   auto apply = [&](const std::vector<Vec3>& v, std::vector<Vec3>& y) {
     y.assign(N, Vec3{0, 0, 0});
-    for (std::size_t k = 0; k < pairs.size(); ++k) {
-      const MotionPair& q = pairs[k];
-      const std::size_t(&n)[8] = stencil[k].n;
-      const double(&w)[8] = stencil[k].w;
-      double s = 0;
-      for (int c = 0; c < 8; ++c) s += w[c] * (q.m[0] * v[n[c]][0] + q.m[1] * v[n[c]][1] + q.m[2] * v[n[c]][2]);
+    for (const Run& run : runs) {
+      Vec3 u[8];       // the run's nodes' values ...
+      double t[8][3];  // ... and their sums, in registers where the compiler can
+      for (int c = 0; c < 8; ++c) {
+        u[c] = v[run.n[c]];
+        for (int a = 0; a < 3; ++a) t[c][a] = y[run.n[c]][a];
+      }
+      // Each pair's projection first (the pairs' chains of adds overlap),
+      // then the sums.
+      for (std::size_t k = run.begin; k < run.end; ++k) {
+        const Row& r = rows[k];
+        double s = 0;
+        for (int c = 0; c < 8; ++c) s += r.w[c] * (r.m[0] * u[c][0] + r.m[1] * u[c][1] + r.m[2] * u[c][2]);
+        sums[k] = s;
+      }
+      for (std::size_t k = run.begin; k < run.end; ++k) {
+        const Row& r = rows[k];
+        const double s = sums[k];
+        for (int c = 0; c < 8; ++c)
+          for (int a = 0; a < 3; ++a) t[c][a] += r.w[c] * r.m[a] * s;
+      }
       for (int c = 0; c < 8; ++c)
-        for (int a = 0; a < 3; ++a) y[n[c]][a] += w[c] * q.m[a] * s;
+        for (int a = 0; a < 3; ++a) y[run.n[c]][a] = t[c][a];
     }
     for (int z = 0; z < K; ++z)
       for (int yy = 0; yy < K; ++yy)
@@ -236,13 +276,10 @@ void solve(const SmoothMotion& grid, const std::vector<MotionPair>& pairs, const
         }
   };
   std::vector<Vec3> b(N, Vec3{0, 0, 0});
-  for (std::size_t k = 0; k < pairs.size(); ++k) {
-    const MotionPair& q = pairs[k];
-    const std::size_t(&n)[8] = stencil[k].n;
-    const double(&w)[8] = stencil[k].w;
-    for (int c = 0; c < 8; ++c)
-      for (int a = 0; a < 3; ++a) b[n[c]][a] += w[c] * q.m[a] * q.t;
-  }
+  for (const Run& run : runs)
+    for (std::size_t k = run.begin; k < run.end; ++k)
+      for (int c = 0; c < 8; ++c)
+        for (int a = 0; a < 3; ++a) b[run.n[c]][a] += rows[k].w[c] * rows[k].m[a] * pairs[k].t;
   for (std::size_t i = 0; i < N; ++i)
     for (int a = 0; a < 3; ++a) b[i][a] += o.anchor * anchor[i][a];
   auto dot = [&](const std::vector<Vec3>& u, const std::vector<Vec3>& v) {
@@ -331,7 +368,8 @@ class SmoothMotionTraversal {
 }  // namespace
 
 SmoothMotion fitSmoothMotion(const std::vector<MotionPair>& pairs, const SmoothMotion& prediction,
-                             const SmoothFitOptions& options, std::vector<MotionPair>* kept) {
+                             const SmoothFitOptions& options, std::vector<MotionPair>* kept,
+                             std::vector<Vec3>* solution) {
   const double step = 1.0 / double(1 << prediction.stepsLog2);
   std::vector<Vec3> anchor(prediction.nodes.size());
   for (std::size_t i = 0; i < anchor.size(); ++i)
@@ -354,6 +392,7 @@ SmoothMotion fitSmoothMotion(const std::vector<MotionPair>& pairs, const SmoothM
       out.nodes[i][std::size_t(a)] = std::int32_t(!(v >= -limit) ? -limit : (v > limit ? limit : v));
     }
   if (kept) *kept = std::move(used);
+  if (solution) *solution = std::move(x);
   return out;
 }
 

@@ -88,9 +88,11 @@ struct SmoothFitOptions {
 };
 // The least-squares field (conjugate gradients on the normal equations),
 // quantised to the prediction's steps and clamped to kMaxVoxels.
-// `kept`, when given, receives the pairs of the last round.
+// `kept`, when given, receives the pairs of the last round; `solution` the
+// least-squares nodes before quantisation (voxels; the tests compare them).
 SmoothMotion fitSmoothMotion(const std::vector<MotionPair>& pairs, const SmoothMotion& prediction,
-                             const SmoothFitOptions& options = {}, std::vector<MotionPair>* kept = nullptr);
+                             const SmoothFitOptions& options = {}, std::vector<MotionPair>* kept = nullptr,
+                             std::vector<Vec3>* solution = nullptr);
 
 // What a field is coded as a residual from (the byte after its layout).
 enum class SmoothMotionBasis : std::uint8_t {
