@@ -421,24 +421,27 @@ TEST_CASE("the fit, taking its pairs as runs of one grid cell, gives the field a
   std::vector<MotionPair> pairs = pairsOf(truth, 6000, rng);
   std::uniform_real_distribution<double> off(-1.5, 1.5);
   for (std::size_t i = 0; i < pairs.size(); i += 7) pairs[i].t += off(rng);  // some beyond `reject`: rounds drop them
-  SECTION("pairs at random (runs of one or two)") {}
-  SECTION("pairs by cell (long runs), as a surface's vertex order gives them") {
-    std::stable_sort(pairs.begin(), pairs.end(), [&](const MotionPair& a, const MotionPair& b) {
-      std::size_t na[8], nb[8];
-      double w[8];
-      prediction.weights(a.p, na, w);
-      prediction.weights(b.p, nb, w);
-      return na[0] < nb[0];
-    });
+  // At random (runs of one or two pairs), then by cell (long runs, as a
+  // surface's vertex order gives them).
+  for (const bool byCell : {false, true}) {
+    INFO("pairs by cell " << byCell);
+    if (byCell)
+      std::stable_sort(pairs.begin(), pairs.end(), [&](const MotionPair& a, const MotionPair& b) {
+        std::size_t na[8], nb[8];
+        double w[8];
+        prediction.weights(a.p, na, w);
+        prediction.weights(b.p, nb, w);
+        return na[0] < nb[0];
+      });
+    const SmoothFitOptions o;  // the encoder's: 3 rounds
+    std::vector<MotionPair> kept, keptOracle;
+    std::vector<Vec3> solution, solutionOracle;
+    const SmoothMotion fitted = fitSmoothMotion(pairs, prediction, o, &kept, &solution);
+    const SmoothMotion oracle = fitOnePairAtATime(pairs, prediction, o, keptOracle, solutionOracle);
+    CHECK(solution == solutionOracle);  // the same doubles: the same sums in the same order
+    CHECK(fitted == oracle);
+    REQUIRE(kept.size() == keptOracle.size());
+    CHECK(kept.size() < pairs.size());  // the rounds dropped some: they saw the same misfits
+    for (std::size_t k = 0; k < kept.size(); ++k) CHECK(kept[k].t == keptOracle[k].t);
   }
-  const SmoothFitOptions o;  // the encoder's: 3 rounds
-  std::vector<MotionPair> kept, keptOracle;
-  std::vector<Vec3> solution, solutionOracle;
-  const SmoothMotion fitted = fitSmoothMotion(pairs, prediction, o, &kept, &solution);
-  const SmoothMotion oracle = fitOnePairAtATime(pairs, prediction, o, keptOracle, solutionOracle);
-  CHECK(solution == solutionOracle);  // the same doubles: the same sums in the same order
-  CHECK(fitted == oracle);
-  REQUIRE(kept.size() == keptOracle.size());
-  CHECK(kept.size() < pairs.size());  // the rounds dropped some: they saw the same misfits
-  for (std::size_t k = 0; k < kept.size(); ++k) CHECK(kept[k].t == keptOracle[k].t);
 }
