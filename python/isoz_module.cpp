@@ -89,7 +89,7 @@ InputEncodeOptions encodeOptions(const EncodeSettings& s) {
   if (s.binsTangent) e.binsTangent = *s.binsTangent;
   if (s.binsNormal) e.binsNormal = *s.binsNormal;
   if (s.error) e.normalError = *s.error;
-  if (s.nearestBins) e.rdoTangent = 0;
+  if (s.nearestBins) e.rdoTangent = 0, e.rdoReferencedNormal = 0;
   o.geometry = s.geometry;
   if (s.placement) o.placement = parsePlacement(*s.placement);
   o.given.error = s.error.has_value();

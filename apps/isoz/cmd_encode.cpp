@@ -89,7 +89,7 @@ InputEncodeOptions encodeOptions(const EncodeArgs& a) {
   enc.scheme = a.contexts == "paper" ? ContextScheme::Paper : ContextScheme::Isoz;
   enc.binsTangent = a.binsTangent;
   enc.binsNormal = a.binsNormal;
-  if (a.nearestBins) enc.rdoTangent = 0;
+  if (a.nearestBins) enc.rdoTangent = 0, enc.rdoReferencedNormal = 0;
   enc.brickLevel = a.brickLevel;
   enc.threads = a.threads;
   if (a.errorGiven) enc.normalError = a.error;
@@ -306,7 +306,9 @@ void addEncodeCommand(CommandRegistry& registry) {
   c->add_flag("--nearest-bins", a->nearestBins,
               "Code every residual in its nearest bin. By default a tangent residual may take the bin next to it "
               "when that saves more bits than it adds error (about 2% smaller at equal distortion; tangent errors "
-              "then stay within 3x their bound, normal errors within --error)");
+              "then stay within 3x their bound, normal errors within --error; in a sequence's inter frames a vertex "
+              "that takes the previous frame's position along the surface may likewise take the normal bin next to "
+              "its nearest, within 3x --error)");
   // The ranges of the encoder's options are EncodeOptions::validate's and
   // SequenceOptions::validate's alone (one message for the command line, Python
   // and C++): no CLI11 checks of their own here.

@@ -74,6 +74,12 @@ struct EncodeOptions {
   // bin's neighbour at most).
   double rdoNormal = 0;
   double rdoTangent = 16;
+  // The same for the normal bins of an inter frame's vertices that take
+  // their reference's tangents (referenced_normal_rdo.h): where they lie
+  // along the surface gives their distance to it a floor that the normal bin
+  // cannot lower, so precision below it costs bits for nothing. 16: the
+  // tangents' lambda (docs/notes/2026-12-24-format-3.4.md, "2026-12-25").
+  double rdoReferencedNormal = 16;
   // Rebuild the octree as the decoder will while encoding, and compare it with
   // the input (throws std::logic_error on a mismatch). Costs a decode's octree
   // rebuild on top of the encode; the tests check the same by decoding.

@@ -8,4 +8,5 @@ isoz_add_tests(isoz_sequence_tests isoz_sequence
   ${CMAKE_CURRENT_LIST_DIR}/zero_area_faces_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/refined_references_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/clamped_tangents_test.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/referenced_normal_rdo_test.cpp
 )

@@ -21,6 +21,7 @@ add_library(isoz_core STATIC
   codec/geometry_traversal.cpp
   codec/tangent_flags.cpp
   codec/clamped_tangents.cpp
+  codec/referenced_normal_rdo.cpp
   codec/local_frame.cpp
   codec/surface_vertices.cpp
   util/parallel_for.cpp

@@ -39,7 +39,8 @@ void EncodeOptions::validate(const Given& given) const {
     if (!given.geometry) fail(std::string(n.error) + " needs geometry: it cannot go with " + n.noGeometry);
   }
   if (!(tangentError >= 0 && std::isfinite(tangentError))) fail("the tangent error must be a finite number >= 0");
-  if (!(rdoNormal >= 0 && std::isfinite(rdoNormal)) || !(rdoTangent >= 0 && std::isfinite(rdoTangent)))
+  if (!(rdoNormal >= 0 && std::isfinite(rdoNormal)) || !(rdoTangent >= 0 && std::isfinite(rdoTangent)) ||
+      !(rdoReferencedNormal >= 0 && std::isfinite(rdoReferencedNormal)))
     fail("the rate-distortion weights must be finite numbers >= 0");
   if (brickLevel < -1 || brickLevel >= kMaxLevels)
     fail(std::string(n.brickLevel) + " must be -1 (chosen from the surface) or 0.." + std::to_string(kMaxLevels - 1) +

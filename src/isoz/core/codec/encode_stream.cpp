@@ -309,9 +309,10 @@ class SplitEncode {
       std::vector<Vec3>().swap(brickPositions_[b]);
       GeometryReference reference = coding_.geometryReference(split_.bricks[b].domain());
       if (reference.referenceTangents) reference.inputNormals = normalsOf(b);
-      bricks_[b].geometry = encodeGeometry(split_.bricks[b], coding_.scheme(), params, residuals,
-                                           decodedPositions_ ? &bricks_[b].decoded : nullptr, reference,
-                                           schedule_.threadsPerBrick(), {options_.rdoNormal, options_.rdoTangent});
+      bricks_[b].geometry =
+          encodeGeometry(split_.bricks[b], coding_.scheme(), params, residuals,
+                         decodedPositions_ ? &bricks_[b].decoded : nullptr, reference, schedule_.threadsPerBrick(),
+                         {options_.rdoNormal, options_.rdoTangent, options_.rdoReferencedNormal});
     });
     releasePositions();
     ByteWriter shared;

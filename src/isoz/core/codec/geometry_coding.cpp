@@ -9,6 +9,7 @@
 #include "isoz/core/codec/clamped_tangents.h"
 #include "isoz/core/codec/geometry_params.h"
 #include "isoz/core/codec/local_frame.h"
+#include "isoz/core/codec/referenced_normal_rdo.h"
 #include "isoz/core/codec/refined_references.h"
 #include "isoz/core/codec/surface_vertices.h"
 #include "isoz/core/codec/tangent_flags.h"
@@ -161,14 +162,17 @@ double referenceTangent(const GeometryParams& params, int axis, double t) {
 // error then grows with the tangent offset); so it takes the point at the
 // reference's tangent coordinates on the plane through its input position
 // fitted to it and its face neighbours' input positions. Encoder only (the
-// decoder reads the bin).
+// decoder reads the bin). `targets`, when given, receives each such vertex's
+// normal coordinate there where its bin may be optimised
+// (referenced_normal_rdo.h), NaN elsewhere.
 void normalsAtReferenceTangents(const SignOctree& octree, const GeometryParams& params,
                                 const GeometryResiduals& residuals, const VertexFrames& frames,
                                 const std::vector<std::uint32_t>& earlier, const GeometryReference& reference,
                                 const std::vector<ReferenceBins>& bins, const std::vector<Vec3>& local,
-                                std::vector<std::uint8_t>& z) {
+                                std::vector<std::uint8_t>& z, std::vector<double>* targets = nullptr) {
   const std::vector<SurfaceVertex>& vertices = residuals.vertices;
   const std::size_t n = vertices.size();
+  if (targets) targets->assign(n, NAN);
   if (earlier.size() != 3 * n) return;  // the paper scheme: no neighbours, its own residual
   std::vector<Vec3> position(n);
   for (std::size_t i = 0; i < n; ++i) position[i] = placeVertex(octree, vertices[i], frames[i], residuals.residual[i]);
@@ -208,12 +212,14 @@ void normalsAtReferenceTangents(const SignOctree& octree, const GeometryParams& 
       normal += std::max(-1.0, std::min(1.0, shift));
     }
     z[i] = std::uint8_t(params.quantize(2, normal));
+    const double tx = referenceTangent(params, 0, local[i][0]), ty = referenceTangent(params, 1, local[i][1]);
     if (reference.clampTangents) {  // 3.4: the bin for where the clamp places it (clamped_tangents.h)
       const Vec3 o = cellOrigin(octree, vertices[i].cell);
       const Vec3 input{position[i][0] - o[0], position[i][1] - o[1], position[i][2] - o[2]};
-      z[i] = std::uint8_t(clampedNormalBin(f, params, referenceTangent(params, 0, local[i][0]),
-                                           referenceTangent(params, 1, local[i][1]), z[i], input, m));
+      z[i] = std::uint8_t(clampedNormalBin(f, params, tx, ty, z[i], input, m));
     }
+    if (targets && (!reference.clampTangents || referencedBinsUnclamped(f, params, tx, ty, z[i])))
+      (*targets)[i] = normal;
   }
 }
 
@@ -391,7 +397,7 @@ GeometryParams chooseGeometryParams(const EncodeOptions& options, const std::vec
 GeometryStreams encodeGeometry(const SignOctree& octree, ContextScheme scheme, const GeometryParams& params,
                                const GeometryResiduals& residuals, std::vector<Vec3>* decoded,
                                const GeometryReference& reference, int threads,
-                               const std::array<double, 2>& rdoLambda) {
+                               const std::array<double, 3>& rdoLambda) {
   const std::vector<SurfaceVertex>& vertices = residuals.vertices;
   std::vector<std::uint8_t> q[3];
   for (int a = 0; a < 3; ++a) {
@@ -406,9 +412,12 @@ GeometryStreams encodeGeometry(const SignOctree& octree, ContextScheme scheme, c
   const std::vector<ReferenceBins>* ref = setup.ref;
   const std::vector<std::uint32_t>& neighbours = setup.neighbours;
   RangeEncoder normalCoder, tangentCoder;
+  const bool optimise = GeometryModels::mixed(scheme) && (rdoLambda[0] > 0 || rdoLambda[1] > 0 || rdoLambda[2] > 0);
+  const bool optimiseReferenced = optimise && rdoLambda[2] > 0 && reference.frame && reference.referenceTangents;
+  std::vector<double> referencedTarget;  // referenced_normal_rdo.h
   if (reference.frame && reference.referenceTangents)
     normalsAtReferenceTangents(octree, params, residuals, vertexFrame, neighbours, reference, setup.bins, setup.local,
-                               q[2]);
+                               q[2], optimiseReferenced ? &referencedTarget : nullptr);
   if (reference.frame && reference.tangentFlags)
     chooseTangentFlags(octree, params, residuals, vertexFrame, reference, setup.bins, setup.local, q, setup.flags);
   if (reference.pairs && reference.frame && reference.referenceTangents) {
@@ -431,10 +440,16 @@ GeometryStreams encodeGeometry(const SignOctree& octree, ContextScheme scheme, c
   // Rate-distortion optimised bins: mixed geometry only (the models it asks
   // are the mixed ones).
   RateDistortion rdo;
-  const bool optimise = GeometryModels::mixed(scheme) && (rdoLambda[0] > 0 || rdoLambda[1] > 0);
   if (optimise) {
     rdo.lambdaNormal = rdoLambda[0];
     rdo.lambdaTangent = rdoLambda[1];
+    if (optimiseReferenced) {
+      // A flagged vertex (3.2) codes its own residual's bins: no target.
+      for (std::size_t i = 0; i < vertices.size(); ++i)
+        if (setup.flags.set(i)) referencedTarget[i] = NAN;
+      rdo.lambdaReferenced = rdoLambda[2];
+      rdo.referencedTarget = &referencedTarget;
+    }
     rdo.residual = &residuals.residual;
     for (int a = 0; a < 3; ++a) {
       for (int b = 0; b < params.bins(a); ++b) rdo.value[std::size_t(a)].push_back(params.dequantize(a, b));
@@ -447,7 +462,7 @@ GeometryStreams encodeGeometry(const SignOctree& octree, ContextScheme scheme, c
   // unless the normal pass chooses its bins (RDO) for mixed tangent contexts
   // to read: then the tangent pass follows it, as in the decoder.
   NormalProgress progress;
-  NormalProgress* follow = optimise && rdo.lambdaNormal > 0 ? &progress : nullptr;
+  NormalProgress* follow = optimise && (rdo.lambdaNormal > 0 || rdo.lambdaReferenced > 0) ? &progress : nullptr;
   parallelFor(2, threads, [&](std::size_t pass) {
     if (pass == 0) {
       try {

@@ -400,6 +400,12 @@ class NormalProgress {
 struct RateDistortion {
   double lambdaNormal = 0, lambdaTangent = 0;  // bits per squared bin width; 0: nearest bin
   const std::vector<std::array<double, 3>>* residual = nullptr;
+  // A vertex that takes its reference's tangents (3.1) codes the normal
+  // coordinate of its point on the input surface at those tangents, not its
+  // own residual's: `referencedTarget` holds it (referenced_normal_rdo.h;
+  // NaN: its nearest bin stays), weighed with `lambdaReferenced`.
+  double lambdaReferenced = 0;
+  const std::vector<double>* referencedTarget = nullptr;
   std::array<std::vector<double>, 3> value;  // each axis's bin values
   std::array<double, 3> width{};             // each axis's bin width
 };
@@ -571,10 +577,15 @@ class GeometryTraversal {
           second = second * kReferenceQuarters + (moved > 0 ? std::size_t(movedQuarter) : quarter);
           third = third * kReferenceQuarters + quarter;
         }
-        q = codeMixedBin<3>(coder,
-                            {models_.z.group(ctx * nodes, nodes), models_.zr.group(second * nodes, nodes),
-                             models_.zr.group(third * nodes, nodes)},
-                            models_.normalMixer, (moved > 0 ? nodes : 0), bits, binsN_, z[i]);
+        const std::array<BitModel*, 3> m{models_.z.group(ctx * nodes, nodes), models_.zr.group(second * nodes, nodes),
+                                         models_.zr.group(third * nodes, nodes)};
+        const std::size_t set = moved > 0 ? nodes : 0;
+        if constexpr (Coder::kEncoding)
+          if (rdo && rdo->lambdaReferenced > 0 && rdo->referencedTarget && !std::isnan((*rdo->referencedTarget)[i]))
+            z[i] = std::uint8_t(
+                chooseBinFor(*rdo, 2, rdo->lambdaReferenced, (*rdo->referencedTarget)[i], z[i], binsN_,
+                             [&](int v) { return costMixedBin<3>(m, models_.normalMixer, set, bits, v); }));
+        q = codeMixedBin<3>(coder, m, models_.normalMixer, set, bits, binsN_, z[i]);
       }
       if (coder.unreliable()) return i;
       z[i] = std::uint8_t(q);
@@ -653,7 +664,12 @@ class GeometryTraversal {
   template <class Cost>
   static int chooseBin(const RateDistortion& rdo, int axis, double lambda, std::size_t i, int nearest, int bins,
                        Cost&& cost) {
-    const double r = (*rdo.residual)[i][std::size_t(axis)];
+    return chooseBinFor(rdo, axis, lambda, (*rdo.residual)[i][std::size_t(axis)], nearest, bins, cost);
+  }
+  // chooseBin for the value r (vertex i's residual there).
+  template <class Cost>
+  static int chooseBinFor(const RateDistortion& rdo, int axis, double lambda, double r, int nearest, int bins,
+                          Cost&& cost) {
     const std::vector<double>& value = rdo.value[std::size_t(axis)];
     const double w = rdo.width[std::size_t(axis)];
     auto distortion = [&](int q) {
