@@ -413,7 +413,10 @@ GeometryStreams encodeGeometry(const SignOctree& octree, ContextScheme scheme, c
   const std::vector<std::uint32_t>& neighbours = setup.neighbours;
   RangeEncoder normalCoder, tangentCoder;
   const bool optimise = GeometryModels::mixed(scheme) && (rdoLambda[0] > 0 || rdoLambda[1] > 0 || rdoLambda[2] > 0);
-  const bool optimiseReferenced = optimise && rdoLambda[2] > 0 && reference.frame && reference.referenceTangents;
+  // Not with tangent flags (3.2): their rule judged each vertex at the bin
+  // chosen above, and a neighbouring bin could take it past the bound.
+  const bool optimiseReferenced =
+      optimise && rdoLambda[2] > 0 && reference.frame && reference.referenceTangents && !reference.tangentFlags;
   std::vector<double> referencedTarget;  // referenced_normal_rdo.h
   if (reference.frame && reference.referenceTangents)
     normalsAtReferenceTangents(octree, params, residuals, vertexFrame, neighbours, reference, setup.bins, setup.local,
@@ -444,9 +447,6 @@ GeometryStreams encodeGeometry(const SignOctree& octree, ContextScheme scheme, c
     rdo.lambdaNormal = rdoLambda[0];
     rdo.lambdaTangent = rdoLambda[1];
     if (optimiseReferenced) {
-      // A flagged vertex (3.2) codes its own residual's bins: no target.
-      for (std::size_t i = 0; i < vertices.size(); ++i)
-        if (setup.flags.set(i)) referencedTarget[i] = NAN;
       rdo.lambdaReferenced = rdoLambda[2];
       rdo.referencedTarget = &referencedTarget;
     }

@@ -12,7 +12,9 @@
 // the nearest's neighbour where that saves more bits, in the context models
 // as they stand, than lambda x the added squared error in bin widths
 // (RateDistortion in geometry_traversal.h, as the tangent bins' optimisation
-// does). The decoder reads bins whichever way they were chosen.
+// does). Not in codings with tangent flags (3.2): their rule judged each
+// vertex at its nearest bin. The decoder reads bins whichever way they were
+// chosen.
 // docs/notes/2026-12-24-format-3.4.md, "2026-12-25".
 #pragma once
 
