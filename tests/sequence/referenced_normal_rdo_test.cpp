@@ -18,36 +18,19 @@
 #include "isoz/sequence.h"
 #include "support/implicit_octree.h"
 #include "support/shapes.h"
+#include "support/sphere_frames.h"
 
 namespace isoz::test {
 namespace {
 
 constexpr double kError = 0.0125;  // the normal error: bins 0.025 voxel wide
-constexpr double kRadius = 14;
-Vec3 centre(int f) { return {31.3 + 0.45 * f, 30.7 + 0.3 * f, 32.2 - 0.2 * f}; }
+// sphere_frames.h's drifting sphere (its input vertices on the sphere: an
+// exact surface to measure against).
+const DriftingSphere kSphere{{0.45, 0.3, -0.2}};
+constexpr double kRadius = DriftingSphere::kRadius;
+Vec3 centre(int f) { return kSphere.centre(f); }
 
-// Frame f: the sphere's octree, and its Dual Contouring vertices moved onto
-// the sphere (an exact surface to measure against).
-void frame(int f, SignOctree& octree, std::vector<Vec3>& positions) {
-  const Vec3 c = centre(f);
-  octree = implicitOctree(6, sphere(c[0], c[1], c[2], kRadius));
-  StreamHeader h;
-  const std::vector<std::uint8_t> plain = encodeStream(octree, h);
-  positions = decodeStream(plain.data(), plain.size()).vertexPositions;
-  for (Vec3& v : positions) {
-    const Vec3 d{v[0] - c[0], v[1] - c[1], v[2] - c[2]};
-    const double n = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
-    for (int a = 0; a < 3; ++a) v[std::size_t(a)] = c[std::size_t(a)] + d[std::size_t(a)] * kRadius / n;
-  }
-}
-
-struct Coded {
-  std::vector<std::uint8_t> bytes;
-  std::vector<SequenceFrameStats> stats;
-  std::vector<std::vector<Vec3>> decoded;
-  std::vector<SignOctree> octrees;
-};
-
+using Coded = CodedFrames;
 Coded encode(int count, double lambda, int threads) {
   EncodeOptions o;
   o.normalError = kError;
@@ -56,19 +39,7 @@ Coded encode(int count, double lambda, int threads) {
   SequenceOptions so;
   so.keyInterval = 100;
   so.keepCheaper = false;  // every later frame inter, so every one is measured
-  SequenceEncoder enc(std::uint32_t(count), o, so);
-  Coded out;
-  for (int f = 0; f < count; ++f) {
-    SignOctree octree;
-    std::vector<Vec3> positions, decoded;
-    frame(f, octree, positions);
-    out.octrees.push_back(octree);
-    StreamHeader h;
-    out.stats.push_back(enc.add(std::move(octree), h, &positions, &decoded));
-    out.decoded.push_back(std::move(decoded));
-  }
-  out.bytes = enc.bytes();
-  return out;
+  return encodeFrames(count, o, so, kSphere);
 }
 
 double largestOffSphere(const std::vector<Vec3>& positions, int f) {
