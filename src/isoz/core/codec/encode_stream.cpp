@@ -312,7 +312,7 @@ class SplitEncode {
       bricks_[b].geometry =
           encodeGeometry(split_.bricks[b], coding_.scheme(), params, residuals,
                          decodedPositions_ ? &bricks_[b].decoded : nullptr, reference, schedule_.threadsPerBrick(),
-                         {options_.rdoNormal, options_.rdoTangent, options_.rdoReferencedNormal});
+                         BinLambdas{options_.rdoNormal, options_.rdoTangent, options_.rdoReferencedNormal});
     });
     releasePositions();
     ByteWriter shared;

@@ -396,8 +396,7 @@ GeometryParams chooseGeometryParams(const EncodeOptions& options, const std::vec
 
 GeometryStreams encodeGeometry(const SignOctree& octree, ContextScheme scheme, const GeometryParams& params,
                                const GeometryResiduals& residuals, std::vector<Vec3>* decoded,
-                               const GeometryReference& reference, int threads,
-                               const std::array<double, 3>& rdoLambda) {
+                               const GeometryReference& reference, int threads, const BinLambdas& lambdas) {
   const std::vector<SurfaceVertex>& vertices = residuals.vertices;
   std::vector<std::uint8_t> q[3];
   for (int a = 0; a < 3; ++a) {
@@ -412,11 +411,11 @@ GeometryStreams encodeGeometry(const SignOctree& octree, ContextScheme scheme, c
   const std::vector<ReferenceBins>* ref = setup.ref;
   const std::vector<std::uint32_t>& neighbours = setup.neighbours;
   RangeEncoder normalCoder, tangentCoder;
-  const bool optimise = GeometryModels::mixed(scheme) && (rdoLambda[0] > 0 || rdoLambda[1] > 0 || rdoLambda[2] > 0);
+  const bool optimise = GeometryModels::mixed(scheme) && lambdas.any();
   // Not with tangent flags (3.2): their rule judged each vertex at the bin
   // chosen above, and a neighbouring bin could take it past the bound.
-  const bool optimiseReferenced =
-      optimise && rdoLambda[2] > 0 && reference.frame && reference.referenceTangents && !reference.tangentFlags;
+  const bool optimiseReferenced = optimise && lambdas.referencedNormal > 0 && reference.frame &&
+                                  reference.referenceTangents && !reference.tangentFlags;
   std::vector<double> referencedTarget;  // referenced_normal_rdo.h
   if (reference.frame && reference.referenceTangents)
     normalsAtReferenceTangents(octree, params, residuals, vertexFrame, neighbours, reference, setup.bins, setup.local,
@@ -444,10 +443,10 @@ GeometryStreams encodeGeometry(const SignOctree& octree, ContextScheme scheme, c
   // are the mixed ones).
   RateDistortion rdo;
   if (optimise) {
-    rdo.lambdaNormal = rdoLambda[0];
-    rdo.lambdaTangent = rdoLambda[1];
+    rdo.lambdaNormal = lambdas.normal;
+    rdo.lambdaTangent = lambdas.tangent;
     if (optimiseReferenced) {
-      rdo.lambdaReferenced = rdoLambda[2];
+      rdo.lambdaReferenced = lambdas.referencedNormal;
       rdo.referencedTarget = &referencedTarget;
     }
     rdo.residual = &residuals.residual;

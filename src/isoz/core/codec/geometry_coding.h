@@ -84,17 +84,23 @@ struct GeometryStreams {
   std::vector<std::uint8_t> tangent;  // tangent bins
 };
 
-// Step 3: one octree's bins. `rdoLambda`: the rate-distortion lambdas of the
-// normal bins, the tangent bins and the normal bins of vertices that take
-// their reference's tangents (EncodeOptions::rdoNormal, rdoTangent,
-// rdoReferencedNormal; 0: nearest bins). `decoded`, when given, receives what a decoder
+// The rate-distortion lambdas of the bins (EncodeOptions::rdoNormal,
+// rdoTangent, rdoReferencedNormal; 0: nearest bins).
+struct BinLambdas {
+  double normal = 0;            // the normal bins
+  double tangent = 0;           // the tangent bins
+  double referencedNormal = 0;  // the normal bins of vertices that take their reference's tangents
+  bool any() const { return normal > 0 || tangent > 0 || referencedNormal > 0; }
+};
+
+// Step 3: one octree's bins, chosen with `lambdas`. `decoded`, when given, receives what a decoder
 // reconstructs (lattice coordinates). With threads > 1 the normal and the
 // tangent substreams are coded at once (their models are disjoint); the
 // bytes are the same.
 GeometryStreams encodeGeometry(const SignOctree& octree, ContextScheme scheme, const GeometryParams& params,
                                const GeometryResiduals& residuals, std::vector<Vec3>* decoded,
                                const GeometryReference& reference = {}, int threads = 1,
-                               const std::array<double, 3>& rdoLambda = {0, 0, 0});
+                               const BinLambdas& lambdas = {});
 
 struct DecodedGeometry {
   std::vector<SurfaceVertex> vertices;  // surfaceVertices(octree)

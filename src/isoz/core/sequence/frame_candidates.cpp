@@ -145,14 +145,9 @@ bool fieldApplies(FrameTrials& t) {
   return keepsRules(t.inter().distortion, t.frame().cost) && !t.frame().smooth->pairs->read().empty();
 }
 
-namespace {
-
-// A field's coding's bytes: its stream, the block motion, the field and its length.
 std::size_t withFieldBytes(FrameTrials& t, const FrameCoding& c) {
   return c.stream.size() + t.frame().motionBytes + joinFrameMotion({}, c.fieldBytes).size();
 }
-
-}  // namespace
 
 std::vector<Candidate> frameCandidates(const FrameTrials::Frame& frame, bool keepCheaper) {
   std::vector<Candidate> list;

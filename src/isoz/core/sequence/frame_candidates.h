@@ -176,6 +176,10 @@ struct Candidate {
 // pairs to fit. Codes the inter trial. With frame().smooth only.
 bool fieldApplies(FrameTrials& t);
 
+// A field's coding's bytes: its stream, the block motion, the field and its
+// length (the "inter-field" candidates and "inter-field-refined").
+std::size_t withFieldBytes(FrameTrials& t, const FrameCoding& c);
+
 // The candidates for a frame, in order of preference on ties: a key frame
 // has one ("intra"); an inter frame "intra" (when keepCheaper), "inter",
 // "inter-flags" (with tangent flags, where "inter" places a vertex beyond the

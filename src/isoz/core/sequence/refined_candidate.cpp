@@ -4,7 +4,6 @@
 #include <utility>
 
 #include "isoz/core/sequence/frame_candidates.h"
-#include "isoz/core/sequence/sequence_format.h"
 
 namespace isoz {
 
@@ -31,8 +30,7 @@ void addRefinedCandidate(const FrameTrials::Frame& frame, std::vector<Candidate>
   list.push_back({"inter-field-refined",
                   [](FrameTrials& t) -> std::optional<std::size_t> {
                     if (!fieldApplies(t)) return std::nullopt;  // as "inter-field" (the same field)
-                    const FrameCoding& c = t.interFieldRefined();
-                    return c.stream.size() + t.frame().motionBytes + joinFrameMotion({}, c.fieldBytes).size();
+                    return withFieldBytes(t, t.interFieldRefined());
                   },
                   [](FrameTrials& t) { return t.takeInterFieldRefined(); },
                   [](FrameTrials& t) { return t.interFieldRefined().distortion; }});
