@@ -13,7 +13,7 @@ target_link_libraries(isoz_bench_winding PRIVATE isoz CLI11::CLI11 nlohmann_json
 target_compile_options(isoz_bench_winding PRIVATE ${ISOZ_WARNINGS})
 
 # OpenVDB side of peers.sh: reference surfaces (volumeToMesh), .vdb files, dense volumes for ZFP.
-add_executable(isoz_bench_vdb_mesh vdb_mesh_bench.cpp)
+add_executable(isoz_bench_vdb_mesh vdb_mesh_bench.cpp supersampled_grid.cpp)
 target_link_libraries(isoz_bench_vdb_mesh PRIVATE isoz CLI11::CLI11 nlohmann_json::nlohmann_json ZLIB::ZLIB)
 target_compile_options(isoz_bench_vdb_mesh PRIVATE ${ISOZ_WARNINGS})
 

@@ -1,9 +1,12 @@
 // Grid-side helper of benchmarks/peers.sh: everything the peer comparison
 // needs OpenVDB for, on exactly the grid isoz encodes (isoz::loadInput).
 //
-//   isoz_bench_vdb_mesh reference INPUT [--iso V] [--resolution N] -o ref.ply
+//   isoz_bench_vdb_mesh reference INPUT [--iso V] [--resolution N] [--supersample K] -o ref.ply
 //       volumeToMesh of the input grid at its iso value (the reference surface
-//       for volumes and .vdb inputs), plus grid facts as JSON: voxel size,
+//       for volumes and .vdb inputs); with --supersample K (>= 2), of the
+//       grid's trilinear iso level resampled at 1/K of the voxel size
+//       (supersampled_grid.h), a reference with about 1/K² of the chord
+//       error. Plus grid facts as JSON: voxel size,
 //       background, active bbox, and the median |gradient| of the grid at the
 //       surface (value units per world unit; 1 for a level set), which turns a
 //       surface tolerance into a value tolerance for ZFP and NanoVDB FpN.
@@ -52,6 +55,7 @@
 #include "bench_common.h"
 #include "isoz/input/raw_volume.h"
 #include "isoz/mesh_io.h"
+#include "supersampled_grid.h"
 
 using namespace isoz;
 using nlohmann::json;
@@ -118,13 +122,20 @@ PolygonMesh nondegenerateTriangles(const PolygonMesh& mesh, std::size_t* dropped
   return out;
 }
 
+double bboxDiagonal(const Surface& s) {
+  openvdb::BBoxd box;
+  for (const auto& p : s.points) box.expand(openvdb::Vec3d(p));
+  return s.points.empty() ? 0.0 : box.extents().length();
+}
+
 json writeSurface(const Surface& s, Inside inside, const std::string& path) {
   std::size_t dropped = 0;
   writeMesh(nondegenerateTriangles(toPolygonMesh(s, inside), &dropped), path);
   return {{"vertices", s.points.size()},
           {"triangles", s.triangles.size()},
           {"quads", s.quads.size()},
-          {"dropped_degenerate", dropped}};
+          {"dropped_degenerate", dropped},
+          {"bbox_diagonal", bboxDiagonal(s)}};
 }
 
 // Median |grad f| (value units per world unit) at up to 200k surface points.
@@ -238,6 +249,7 @@ int main(int argc, char** argv) {
   bench::InputArgs in;
   std::string out, data, gridPath, insideName = "below";
   double iso = 0;
+  int supersample = 1;
   bool half = false, full = false;
 
   auto* ref = app.add_subcommand("reference", "volumeToMesh of the input grid, and grid facts");
@@ -248,6 +260,9 @@ int main(int argc, char** argv) {
     in.add(*c);
     c->add_option("-o,--output", out)->required();
   }
+  ref->add_option("--supersample", supersample,
+                  "mesh the trilinear iso level sampled K times finer (1: the grid itself, the default)")
+      ->check(CLI::Range(1, 16));
   save->add_flag("--half", half, "save float values as half");
   save->add_flag("--full", full, "raw volumes: every sample of the file, not isoz's sparse grid");
   std::optional<double> meshIsoValue;
@@ -312,7 +327,18 @@ int main(int argc, char** argv) {
       j["mesh_seconds"] = t.seconds();
       const double gradient = medianGradient(*input.grid, s0);
       const double isoMesh = meshIso(input, gradient);
-      const Surface s = meshGrid(*input.grid, isoMesh);
+      Surface s;
+      if (supersample > 1) {
+        t.restart();
+        const bench::Supersampled fine = bench::supersampledNearIso(*input.grid, input.iso, supersample);
+        s = meshGrid(*fine.grid, isoMesh - input.iso);
+        j["supersample_seconds"] = t.seconds();
+        j["crossing_cells"] = fine.crossingCells;
+        j["fine_active_voxels"] = fine.grid->activeVoxelCount();
+      } else {
+        s = meshGrid(*input.grid, isoMesh);
+      }
+      j["supersample"] = supersample;
       j["mesh"] = writeSurface(s, input.inside, out);
       j["mesh_iso"] = isoMesh;
       j["median_gradient"] = gradient;

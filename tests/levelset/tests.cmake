@@ -14,3 +14,7 @@ target_link_libraries(isoz_levelset_tests PRIVATE isoz_input)  # the test stream
 isoz_add_tests(isoz_levelset_cli_tests isoz_levelset ${CMAKE_CURRENT_LIST_DIR}/cli_level_set_test.cpp)
 target_compile_definitions(isoz_levelset_cli_tests PRIVATE ISOZ_BINARY="$<TARGET_FILE:isoz_cli>")
 add_dependencies(isoz_levelset_cli_tests isoz_cli)
+# The sequence benchmarks' reference (benchmarks/supersampled_grid.h): nearer
+# the grid's trilinear level than volumeToMesh of the grid itself.
+isoz_add_tests(isoz_supersampled_reference_tests isoz ${CMAKE_CURRENT_LIST_DIR}/supersampled_reference_test.cpp
+  ${CMAKE_SOURCE_DIR}/benchmarks/supersampled_grid.cpp)
