@@ -4,7 +4,10 @@
 For the first N frames of a frame folder (isoz_make_sequence's DIR/frame_*.vdb):
 
 * reference of each frame: OpenVDB's volumeToMesh of the frame's grid at its
-  iso (isoz_bench_vdb_mesh reference), the frame's ground truth;
+  iso (isoz_bench_vdb_mesh reference), the frame's ground truth; with
+  --reference-supersample K, of the grid's trilinear level resampled at 1/K
+  of the voxel size (`reference --supersample K`), whose own chord error is
+  about 1/K² of the first's (docs/notes/2026-12-25-sequence-reference.md);
 * intra: `isoz encode --sequence --key-interval 1` (every frame coded alone),
   inter: `--key-interval 100000` (frame 0 a key frame, every later frame coded
   against the one before it, as the encoder chooses today), each at every
@@ -13,7 +16,8 @@ For the first N frames of a frame folder (isoz_make_sequence's DIR/frame_*.vdb):
   motion bytes included (they are part of each frame's bytes);
 * distortion: `isoz distance` (symmetric Metro) of each decoded frame 1..N-1 to
   its reference, mean / RMS / Hausdorff in 1e-4 of the reference's bounding-box
-  diagonal, averaged over the frames;
+  diagonal, averaged over the frames (against a K reference with the samples
+  of a 1x one: 10 x its triangles / K² a direction);
 * BD-rate (bdrate.py) of inter against intra, with quality -20 log10 of the mean
   distance (the headline), of the RMS and of the Hausdorff distance;
 * time: each encode's whole process (CPU time, user + system, over its threads),
@@ -43,6 +47,7 @@ from bdrate import bd_rate, quality  # noqa: E402
 ERRORS = [0.2, 0.1, 0.05, 0.025, 0.0125]
 ROWS = ["sequence", "mode", "error", "frames", "bytes", "bytes_per_frame", "motion_bytes", "inter_frames_kept",
         "mean_e4", "rms_e4", "hausdorff_e4", "encode_s", "decode_ms"]
+CODING = ["frames", "bytes", "bytes_per_frame", "motion_bytes", "inter_frames_kept", "encode_s", "decode_ms"]
 SUMMARY = ["sequence", "frames", "motion_median_vox", "motion_p90_vox", "bd_rate_mean_pct", "bd_rate_rms_pct",
            "bd_rate_hausdorff_pct", "bytes_ratio_at_default_error", "decode_ratio", "encode_ratio"]
 
@@ -113,6 +118,11 @@ def main():
                     "separated (e.g. --no-reference-tangents, the first design's inter frames)")
     ap.add_argument("--reuse-intra", action="store_true", help="take the intra rows of an earlier run in the same "
                     "scratch folder (intra coding does not depend on the inter arguments)")
+    ap.add_argument("--reference-supersample", type=int, default=1, metavar="K", help="measure against volumeToMesh "
+                    "of each frame's trilinear level sampled K times finer (default 1: of the grid itself)")
+    ap.add_argument("--reuse-decoded", action="store_true", help="take every stream's bytes, times and decoded frames "
+                    "from an earlier run in the same scratch folder and only measure the distances again (e.g. with "
+                    "another --reference-supersample); inter rows too, so only with the same inter arguments")
     a = ap.parse_args()
     if a.table:
         markdown(os.path.join(a.out, "sequence_bdrate_summary.csv"))
@@ -129,21 +139,39 @@ def main():
     n = len(files)
     errors = [float(e) for e in a.errors.split(",")]
 
-    # Ground truth, once per frame.
-    refs = []
+    # Ground truth, once per frame. A K reference's files and rows carry _kK.
+    sup = a.reference_supersample
+    tag = "" if sup == 1 else "_k%d" % sup
+    refs, samples, diagonals = [], [], []
     for k, f in enumerate(files):
-        ref = os.path.join(work, "ref_%04d.ply" % k)
-        if not os.path.exists(ref):
-            run([helper, "reference", f, "-o", ref])
+        ref = os.path.join(work, "ref%s_%04d.ply" % (tag, k))
+        facts = os.path.join(work, "ref%s_%04d.json" % (tag, k))
+        if not os.path.exists(ref) or (sup > 1 and not os.path.exists(facts)):
+            out = run([helper, "reference", f, "-o", ref, *(["--supersample", str(sup)] if sup > 1 else [])])
+            with open(facts, "w") as fo:
+                fo.write(out)
         refs.append(ref)
-    log("%s: %d references (volumeToMesh)" % (name, n))
+        mesh = json.load(open(facts))["mesh"] if os.path.exists(facts) else None
+        triangles = 2 * mesh["quads"] + mesh["triangles"] - mesh["dropped_degenerate"] if mesh else None
+        # a K reference has K² times the triangles: sample it as densely as a 1x one
+        samples.append(["--samples", str(10 * triangles // (sup * sup))] if sup > 1 else [])
+        if mesh and "bbox_diagonal" in mesh:
+            diagonals.append(mesh["bbox_diagonal"])
+    log("%s: %d references (volumeToMesh%s)%s" % (name, n, "" if sup == 1 else " of the grid sampled %d times finer" % sup,
+                                                  ", mean diagonal %.6f" % (sum(diagonals) / len(diagonals))
+                                                  if diagonals else ""))
 
     rows = []
     extra = a.inter_args.split()
     for e in errors:
         for mode, interval in (("intra", "1"), ("inter", "100000")):
             stream = os.path.join(work, "%s_%g.isozs" % (mode, e))
-            cached = os.path.join(work, "row_intra_%g.json" % e)
+            cached = os.path.join(work, "row_intra%s_%g.json" % (tag, e))
+            dec_dir = os.path.join(work, "%s_%g" % (mode, e)) + "/"
+            # bytes and times of the coding (a 1x row holds them too: main's folders have those)
+            coding = [c for c in (os.path.join(work, "coding_%s_%g.json" % (mode, e)),
+                                  os.path.join(work, "row_%s_%g.json" % (mode, e))) if os.path.exists(c)]
+            decoded = all(os.path.exists(os.path.join(dec_dir, "frame_%04d.ply" % k)) for k in range(n))
             if mode == "intra" and a.reuse_intra and os.path.exists(cached):
                 with open(cached) as f:
                     row = json.load(f)
@@ -151,32 +179,36 @@ def main():
                 rows.append(row)
                 log("  intra --error %-7g %9d B (an earlier run's)" % (e, row["bytes"]))
                 continue
-            out, enc = run_cpu([isoz, "encode", "--sequence", *files, "--error", str(e), "--key-interval", interval,
-                                *(extra if mode == "inter" else []), "-o", stream, "--json", "-q"])
-            j = json.loads(out)
-            fr = j["frames"][1:]
-            dec_dir = os.path.join(work, "%s_%g" % (mode, e)) + "/"
-            dec_ms = 1e3 * run_cpu([isoz, "decode", stream, "--all", "--threads", "1", "-o", dec_dir])[1]
+            if a.reuse_decoded and coding and decoded:
+                with open(coding[0]) as f:
+                    c = json.load(f)
+                code = {key: c[key] for key in CODING}
+            else:
+                out, enc = run_cpu([isoz, "encode", "--sequence", *files, "--error", str(e), "--key-interval",
+                                    interval, *(extra if mode == "inter" else []), "-o", stream, "--json", "-q"])
+                fr = json.loads(out)["frames"][1:]
+                dec_ms = 1e3 * run_cpu([isoz, "decode", stream, "--all", "--threads", "1", "-o", dec_dir])[1]
+                code = dict(frames=n, bytes=sum(f["bytes"] for f in fr), bytes_per_frame=sum(f["bytes"] for f in fr) /
+                            len(fr), motion_bytes=sum(f.get("motion_bytes", 0) for f in fr),
+                            inter_frames_kept=sum(1 for f in fr if not f["key"]), encode_s=enc, decode_ms=dec_ms)
+                with open(os.path.join(work, "coding_%s_%g.json" % (mode, e)), "w") as f:
+                    json.dump(code, f)
             dist = []
             for k in range(1, n):
                 # A zero-area face (reference tangents can make one) has no area to sample.
                 d = json.loads(run([isoz, "distance", os.path.join(dec_dir, "frame_%04d.ply" % k), refs[k], "--json",
-                                    "--drop-degenerate"]))
+                                    "--drop-degenerate", *samples[k]]))
                 dist.append(d["symmetric"])
             m = lambda key: sum(x[key] for x in dist) / len(dist)  # noqa: E731
-            row = dict(sequence=name, mode=mode, error=e, frames=n, bytes=sum(f["bytes"] for f in fr),
-                       bytes_per_frame=sum(f["bytes"] for f in fr) / len(fr),
-                       motion_bytes=sum(f.get("motion_bytes", 0) for f in fr),
-                       inter_frames_kept=sum(1 for f in fr if not f["key"]), mean_e4=m("mean_e4"), rms_e4=m("rms_e4"),
-                       hausdorff_e4=m("max_e4"), encode_s=enc, decode_ms=dec_ms)
+            row = dict(sequence=name, mode=mode, error=e, mean_e4=m("mean_e4"), rms_e4=m("rms_e4"),
+                       hausdorff_e4=m("max_e4"), **code)
             rows.append(row)
-            if mode == "intra":
-                with open(cached, "w") as f:
-                    json.dump(row, f)
+            with open(os.path.join(work, "row_%s%s_%g.json" % (mode, tag, e)), "w") as f:
+                json.dump(row, f)
             log("  %-5s --error %-7g %9d B (%5.1f kB a frame, motion %d B, %d inter) mean %.3f rms %.3f "
                 "Hausdorff %.2f e-4; encode %.1f s, decode %.0f ms" %
                 (mode, e, row["bytes"], row["bytes_per_frame"] / 1e3, row["motion_bytes"], row["inter_frames_kept"],
-                 row["mean_e4"], row["rms_e4"], row["hausdorff_e4"], enc, row["decode_ms"]))
+                 row["mean_e4"], row["rms_e4"], row["hausdorff_e4"], row["encode_s"], row["decode_ms"]))
 
     def curve(mode, key):
         return [(r["bytes"], quality(r[key] * 1e-4)) for r in rows if r["mode"] == mode]
