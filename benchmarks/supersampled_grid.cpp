@@ -1,5 +1,6 @@
 #include "supersampled_grid.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
