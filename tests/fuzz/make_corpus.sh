@@ -5,16 +5,19 @@
 # It rebuilds the folders whole: the crash-* seeds of fuzz_decode (earlier
 # findings, in format 3.0), and the seeds of the input parsers that it does
 # not make (fuzz_mesh's octahedron_* and tet_off_gz), must be restored from
-# git after it.
+# git after it. With a TARGET, only that folder is remade (the others' seeds
+# stay as committed: OpenVDB writes a different file each time).
 #
-#   tests/fuzz/make_corpus.sh [ISOZ] [DATA]   (defaults: build/apps/isoz/isoz, ../shared/data)
+#   tests/fuzz/make_corpus.sh [ISOZ] [DATA] [TARGET]   (defaults: build/apps/isoz/isoz, ../shared/data, all)
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 isoz=${1:-build/apps/isoz/isoz}
 data=${2:-../shared/data}
-out=tests/fuzz/corpus
+only=${3:-}
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
+out=tests/fuzz/corpus
+[ -z "$only" ] || out=$tmp/corpus
 rm -rf "$out"
 mkdir -p "$out"/{fuzz_decode,fuzz_decode_prefix,fuzz_stream_decoder,fuzz_sequence,fuzz_raw_volume,fuzz_mesh,fuzz_vdb}
 
@@ -39,43 +42,74 @@ for f in "$tmp"/*.isoz; do
   { printf '\x07'; cat "$f"; } >"$out/fuzz_stream_decoder/$n"
 done
 
-# Sequences: a small sphere moving half a voxel a frame (pyopenvdb), with and
-# without block motion, and with inter frames' geometry coded as a key
-# frame's; the target reads a mode byte first (odd: prefix).
-/usr/bin/python3 - "$tmp" <<'PY'
-import sys, pyopenvdb as vdb
-for k in range(4):
-    g = vdb.createLevelSetSphere(radius=6, center=(0.5 * k, 0.3 * k, 0), voxelSize=1.0, halfWidth=3)
+# Sequences: three frames each (a key frame and two inter frames, so that a
+# frame is also coded against an inter frame, and a smooth motion field
+# against the previous frame's) of a level-set sphere of radius 3-5 voxels (an
+# 8³ or 16³ octree, 100-300 vertices a frame) moving about half a voxel a
+# frame. An execution costs the surfaces it decodes, so the seeds are the
+# smallest that still make the encoder choose each coding (seq_dump.py lists
+# what each frame of a seed holds). Noise (a fixed hash of the voxel and the
+# frame on the values) misplaces the vertices that reference tangents would
+# carry: those take tangent flags. The target reads a mode byte first (odd:
+# prefix); each seed is also cut in its last frame, as a prefix.
+seqframes() {  # name radius step noise [frame with nothing inside]
+  /usr/bin/python3 - "$tmp" "$@" <<'PY'
+import math, sys
+import pyopenvdb as vdb
+d, name, r, step, noise = sys.argv[1], sys.argv[2], float(sys.argv[3]), float(sys.argv[4]), float(sys.argv[5])
+empty = int(sys.argv[6]) if len(sys.argv) > 6 else -1
+for k in range(3):
+    c = (step * k, 0.5 * step * k, 0.25 * step * k)
+    if k == empty or noise > 0:
+        g = vdb.FloatGrid(background=3.0)
+        g.gridClass = vdb.GridClass.LEVEL_SET
+    else:
+        g = vdb.createLevelSetSphere(radius=r, center=c, voxelSize=1.0, halfWidth=3)
+    if k != empty and noise > 0:
+        a, n = g.getAccessor(), int(r) + 4
+        for i in range(-n, n + 1):
+            for j in range(-n, n + 1):
+                for l in range(-n, n + 1):
+                    h = math.sin(12.9898 * i + 78.233 * j + 37.719 * l + 4.1 * k) * 43758.5453
+                    v = math.dist((i, j, l), c) - r + noise * (2 * (h - math.floor(h)) - 1)
+                    if v < 3:
+                        a.setValueOn((i, j, l), max(v, -3.0))
     g.name = "surface"
-    vdb.write(f"{sys.argv[1]}/seq_{k}.vdb", grids=[g])
+    vdb.write(f"{d}/{name}_{k}.vdb", grids=[g])
 PY
-"$isoz" encode --sequence "$tmp"/seq_?.vdb -o "$tmp/moving.isozs" -q --key-interval 3 --always-inter --no-motion --no-reference-tangents >/dev/null
-"$isoz" encode --sequence "$tmp"/seq_?.vdb -o "$tmp/moving_motion.isozs" -q --always-inter --error 0.2 --no-reference-tangents >/dev/null
-"$isoz" encode --sequence "$tmp"/seq_?.vdb -o "$tmp/moving_plain.isozs" -q --always-inter --no-geometry-reference >/dev/null
-# Format 3.1 inter frames (reference tangents, the default since); the three
-# above keep their 3.0 bytes (made before it, with tangent bins).
-"$isoz" encode --sequence "$tmp"/seq_?.vdb -o "$tmp/moving_tangents.isozs" -q --always-inter --error 0.05 --no-smooth-motion >/dev/null
-# Format 3.2 inter frames (tangent flags): vertices the command line's
-# spheres never misplace, so the seed is the golden stream that
-# tests/sequence/tangent_flags_test.cpp wrote (ISOZ_WRITE_GOLDEN=FILE).
-cp tests/data/golden/flagged_tangents.isozs "$tmp/"  # (run from the repository: cd above)
-# Bits 2 and 4 together (flags with the field): tests/sequence/field_and_flags_test.cpp's golden stream.
-cp tests/data/golden/field_and_flags.isozs "$tmp/"
-# Format 3.2 inter frames: a smooth motion field (the default since; every
-# inter frame of this one takes it, and its bytes are tests/data/golden/moving_field.isozs).
-"$isoz" encode --sequence "$tmp"/seq_?.vdb -o "$tmp/moving_field.isozs" -q --always-inter --error 0.05 \
-  --no-refined-references >/dev/null
-# Format 3.3 inter frames (refined references with the field): the
-# command line's sphere takes inter-field (3.2) on every frame, so the seed is
-# the golden stream tests/sequence/refined_references_test.cpp wrote.
-cp tests/data/golden/refined_references.isozs "$tmp/"
-# Format 3.4 inter frames (clamped reference tangents, the features field):
-# the golden stream tests/sequence/clamped_tangents_test.cpp wrote.
-cp tests/data/golden/clamped_tangents.isozs "$tmp/"
+}
+seqframes r3 3 0.5 0
+seqframes r4 4 0.5 0
+seqframes empty 4 0.5 0 1
+seqframes noisy4 4 0.5 0.1
+seqframes noisy5 5 0.5 0.1
+seq() {  # name frames options...: every frame between key frames coded inter
+  local name=$1 frames=$2
+  shift 2
+  "$isoz" encode --sequence "$tmp/$frames"_?.vdb -o "$tmp/$name.isozs" -q --always-inter "$@" >/dev/null
+}
+seq key_inter_key r4 --key-interval 2                 # K I K: a key frame after an inter frame
+seq octree_only r4 --no-geometry                      # inter signs only
+seq inter_plain r4 --no-geometry-reference            # 3.0: inter signs, vertices coded as a key frame's
+seq inter_vertices r4 --no-reference-tangents         # 3.0: vertices against the previous frame's
+seq no_motion r4 --no-motion --no-reference-tangents  # 3.0 without block motion (motion length 0)
+seq empty_frame empty --no-reference-tangents         # a frame with nothing inside between two spheres
+seq ref_tangents r3 --no-smooth-motion --no-clamped-tangents       # 3.1 reference tangents
+seq smooth_field r4 --no-refined-references --no-clamped-tangents  # 3.2 smooth motion field
+seq refined r4 --no-clamped-tangents                               # 3.3 refined references (with the field)
+seq clamped r4                                                     # 3.4 clamped tangents (refined, field)
+seq clamped_tangents_only r3                                       # 3.4: refined and field, then tangents alone
+seq clamped_no_motion r3 --no-motion                               # 3.4 without block motion
+seq flags noisy4 --error 0.05 --tangent-flags --no-smooth-motion --no-clamped-tangents       # 3.2 tangent flags
+seq flags_field noisy5 --error 0.05 --tangent-flags --no-refined-references --no-clamped-tangents  # 3.2 + field
+seq flags_clamped noisy5 --error 0.05 --tangent-flags  # 3.4: flags, field, clamped
+seq paper r4 --contexts paper                          # the paper's contexts in inter frames
+seq bricks r4 --brick-level 1                          # 'O' chunks and bricks in inter frames
 for f in "$tmp"/*.isozs; do
   n=$(basename "$f" .isozs)
+  size=$(wc -c <"$f")
   { printf '\x00'; cat "$f"; } >"$out/fuzz_sequence/$n"
-  { printf '\x01'; cat "$f"; } >"$out/fuzz_sequence/${n}_prefix"
+  { printf '\x01'; head -c $((size * 5 / 6)) "$f"; } >"$out/fuzz_sequence/${n}_prefix"
 done
 
 # Raw volumes: type byte, three size bytes (1 + b % 32), float iso, samples.
@@ -178,4 +212,11 @@ vdb.write(sys.argv[1], grids=[g])
 PY
 { printf '\x01'; cat "$tmp/sphere.vdb"; } >"$out/fuzz_vdb/sphere_named"
 { printf '\x00'; cat "$tmp/sphere.vdb"; } >"$out/fuzz_vdb/sphere_first"
-du -sh "$out"/*
+if [ -n "$only" ]; then
+  [ -d "$out/$only" ] || { echo "make_corpus.sh: no target $only" >&2; exit 2; }
+  rm -rf "tests/fuzz/corpus/$only"
+  cp -r "$out/$only" tests/fuzz/corpus/
+  du -sh "tests/fuzz/corpus/$only"
+else
+  du -sh "$out"/*
+fi
