@@ -83,6 +83,18 @@ seqframes r4 4 0.5 0
 seqframes empty 4 0.5 0 1
 seqframes noisy4 4 0.5 0.1
 seqframes noisy5 5 0.5 0.1
+# Two such spheres 30 voxels apart, closing in: a 64³ octree (deep enough for
+# the sparse bit sets' inner nodes) that holds as few vertices as one sphere.
+/usr/bin/python3 - "$tmp" <<'PY'
+import sys
+import pyopenvdb as vdb
+for k in range(3):
+    g = vdb.createLevelSetSphere(radius=3, center=(0.5 * k, 0.25 * k, 0.125 * k), voxelSize=1.0, halfWidth=3)
+    h = vdb.createLevelSetSphere(radius=3, center=(30 - 0.5 * k, 0.25 * k, 0), voxelSize=1.0, halfWidth=3)
+    g.combine(h, lambda a, b: min(a, b))
+    g.name = "surface"
+    vdb.write(f"{sys.argv[1]}/two_{k}.vdb", grids=[g])
+PY
 seq() {  # name frames options...: every frame between key frames coded inter
   local name=$1 frames=$2
   shift 2
@@ -105,6 +117,7 @@ seq flags_field noisy5 --error 0.05 --tangent-flags --no-refined-references --no
 seq flags_clamped noisy5 --error 0.05 --tangent-flags  # 3.4: flags, field, clamped
 seq paper r4 --contexts paper                          # the paper's contexts in inter frames
 seq bricks r4 --brick-level 1                          # 'O' chunks and bricks in inter frames
+seq two_spheres two                                    # a 64³ octree (3.4: refined, field, clamped)
 for f in "$tmp"/*.isozs; do
   n=$(basename "$f" .isozs)
   size=$(wc -c <"$f")
