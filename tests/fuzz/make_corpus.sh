@@ -95,6 +95,20 @@ for k in range(3):
     g.name = "surface"
     vdb.write(f"{sys.argv[1]}/two_{k}.vdb", grids=[g])
 PY
+# A sphere of radius 4 whose next frame is one of radius 9, 14 or 16: an
+# inter frame past the target's limits (fuzz_sequence_check.h: 1,024
+# vertices a frame, so 8,192 octree cells) at little cost. Radius 9 decodes
+# to 1,532 vertices (the final count's limit); 14 and 16, octree only, pass
+# the cell limit and a level's vertex bound before their finest level.
+/usr/bin/python3 - "$tmp" <<'PY'
+import sys
+import pyopenvdb as vdb
+for r in (9, 14, 16):
+    for k, radius in enumerate((4, r)):
+        g = vdb.createLevelSetSphere(radius=radius, center=(0.5 * k, 0.25 * k, 0.125 * k), voxelSize=1.0, halfWidth=3)
+        g.name = "surface"
+        vdb.write(f"{sys.argv[1]}/grow{r}_{k}.vdb", grids=[g])
+PY
 seq() {  # name frames options...: every frame between key frames coded inter
   local name=$1 frames=$2
   shift 2
@@ -118,6 +132,9 @@ seq flags_clamped noisy5 --error 0.05 --tangent-flags  # 3.4: flags, field, clam
 seq paper r4 --contexts paper                          # the paper's contexts in inter frames
 seq bricks r4 --brick-level 1                          # 'O' chunks and bricks in inter frames
 seq two_spheres two                                    # a 64³ octree (3.4: refined, field, clamped)
+seq vertex_limit grow9                                 # past the vertex limit (DecodeBudget::vertices)
+seq cell_limit grow14 --no-geometry                    # past the cell limit (DecodeBudget::refine)
+seq level_limit grow16 --no-geometry                   # a level refining more cells than the vertex limit
 for f in "$tmp"/*.isozs; do
   n=$(basename "$f" .isozs)
   size=$(wc -c <"$f")
