@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <climits>
 #include <cmath>
-#include <cstring>
 #include <limits>
 #include <memory>
 #include <stdexcept>
@@ -141,34 +140,7 @@ class BandBuilder {
  public:
   BandBuilder(const std::vector<std::array<float, 3>>& points, const std::vector<std::array<std::uint32_t, 3>>& tris,
               float halfWidth, bool sides)
-      : points_(points),
-        tris_(tris),
-        halfWidth_(halfWidth),
-        sides_(sides),
-        keepBelow_(leastSquareAtOrBeyond(halfWidth)) {}
-
-  // The least double q with float(sqrt(q)) >= w (w > 0): the squared
-  // distances below it are exactly those whose float distance is below w.
-  // float(sqrt(q)) is nondecreasing in q, and so are the bit patterns of
-  // non-negative doubles: a bisection over them.
-  static double leastSquareAtOrBeyond(float w) {
-    auto bits = [](double q) {
-      std::uint64_t b;
-      std::memcpy(&b, &q, sizeof b);
-      return b;
-    };
-    auto value = [](std::uint64_t b) {
-      double q;
-      std::memcpy(&q, &b, sizeof q);
-      return q;
-    };
-    std::uint64_t lo = 0, hi = bits(double(w) * double(w));  // float(sqrt(w²)) = w: hi qualifies, lo does not
-    while (hi - lo > 1) {
-      const std::uint64_t mid = lo + (hi - lo) / 2;
-      (float(std::sqrt(value(mid))) >= w ? hi : lo) = mid;
-    }
-    return value(hi);
-  }
+      : points_(points), tris_(tris), halfWidth_(halfWidth), sides_(sides) {}
 
   // Checks the triangles and finds each one's centre block. False when a
   // triangle is too large or too far out for this method. (Only the box:
@@ -226,7 +198,6 @@ class BandBuilder {
       std::fill(behind_.begin(), behind_.end(), std::uint8_t(0));
     }
     scanPhases();
-    squareRoots();
     NarrowBand out;
     out.blockOrigins.resize(n);
     for (std::size_t b = 0; b < n; ++b) {
@@ -406,39 +377,29 @@ class BandBuilder {
     return phase;
   }
 
-  // The stored squares to distances, in one vectorisable pass. A square
-  // was kept below keepBelow_, but its float may round up to a root of
-  // halfWidth: such a value is put just below halfWidth, as the distance
-  // main's float(sqrt(d2)) gave is (+inf stays +inf).
-  void squareRoots() {
-    const float w = halfWidth_, below = std::nextafter(w, 0.0f);
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, dist_.size(), 1 << 16),
-                      [&](const tbb::blocked_range<std::size_t>& r) {
-                        float* d = dist_.data();
-                        for (std::size_t i = r.begin(); i != r.end(); ++i) {
-                          const float root = std::sqrt(d[i]);
-                          d[i] = root >= w && root != kInf ? below : root;
-                        }
-                      });
-  }
-
   V3 vertex(std::uint32_t v) const { return {points_[v][0], points_[v][1], points_[v][2]}; }
 
-  // Keeps d (a squared distance) at the lattice point (x, y, z) when nearer
-  // than what it has; the point lies in block b or one of its neighbours.
+  // Keeps d at the lattice point (x, y, z) when nearer than what it has and
+  // than halfWidth; the point lies in block b or one of its neighbours.
   // With sides, `behind` takes the side of the feature whose distance the point keeps.
   struct Writer {
     float* dist;
     const std::int32_t* neighbours;  // block b's 27
     std::int64_t bx, by, bz;         // block b's block coordinates
     std::uint8_t* behind;            // null without sides
-    double keepBelow;                // BandBuilder::keepBelow_
-    // Keeps the squared distance d2 (as a float) when float(sqrt(d2)) <
-    // halfWidth: no square root per point; squareRoots() takes them once
-    // per stored value. `back` gives the side, asked only with sides.
+    float halfWidth;
+    double halfWidthSquared;  // halfWidth², exact in double
+    // keep(float(sqrt(d2))) when that is below halfWidth. The test on the
+    // square comes first, so that the branch does not wait on the square
+    // root: d2 >= halfWidth² gives sqrt(d2) >= halfWidth (sqrt is correctly
+    // rounded and halfWidth² is exact), so no point main keeps is skipped,
+    // and the float test after it is main's. `back` gives the side, asked
+    // only with sides.
     template <typename Back>
     void keepSquared(std::int64_t x, std::int64_t y, std::int64_t z, double d2, const Back& back) const {
-      if (d2 < keepBelow) keep(x, y, z, float(d2), behind && back());
+      if (!(d2 < halfWidthSquared)) return;
+      const float d = float(std::sqrt(d2));
+      if (d < halfWidth) keep(x, y, z, d, behind && back());
     }
     void keep(std::int64_t x, std::int64_t y, std::int64_t z, float d, bool back = false) const {
       const int jx = int((x >> 3) - bx) + 1, jy = int((y >> 3) - by) + 1, jz = int((z >> 3) - bz) + 1;
@@ -491,8 +452,10 @@ class BandBuilder {
   // the wedges and cones are thin, so a band point is visited about once.
   void scanFrom(std::size_t b) {
     const std::array<std::int64_t, 3> bc = blockCoords(keys_[b]);
-    const Writer out{dist_.data(), &neighbours_[b * 27], bc[0], bc[1], bc[2], sides_ ? behind_.data() : nullptr,
-                     keepBelow_};
+    const Writer out{dist_.data(), &neighbours_[b * 27],
+                     bc[0],        bc[1],
+                     bc[2],        sides_ ? behind_.data() : nullptr,
+                     halfWidth_,   double(halfWidth_) * double(halfWidth_)};
     for (std::size_t i = bucketStart_[b]; i < bucketStart_[b + 1]; ++i) {
       const std::uint32_t t = std::uint32_t(i);
       scanFace(t, out);
@@ -736,7 +699,6 @@ class BandBuilder {
   const std::vector<std::array<std::uint32_t, 3>>& tris_;
   const float halfWidth_;
   const bool sides_;                                    // NarrowBand::behind asked for
-  const double keepBelow_;                              // squared distances below this are kept
   std::vector<std::uint64_t> centre_;                   // per input triangle: its centre block's key (until bucketed)
   NoInitVector<Triangle> tri_;                          // in bucket order
   std::vector<std::array<std::uint32_t, 3>> triVerts_;  // in bucket order: each triangle's vertices
@@ -745,8 +707,8 @@ class BandBuilder {
   std::vector<std::uint64_t> keys_;
   std::vector<std::int32_t> neighbours_;
   std::vector<std::size_t> bucketStart_;  // per block: its triangles are tri_[bucketStart_[b], bucketStart_[b + 1])
-  NoInitVector<float> dist_;              // squared distances during the scan, then distances
-  NoInitVector<std::uint8_t> behind_;     // with sides_
+  NoInitVector<float> dist_;
+  NoInitVector<std::uint8_t> behind_;  // with sides_
 };
 
 }  // namespace
