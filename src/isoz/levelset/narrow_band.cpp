@@ -387,20 +387,6 @@ class BandBuilder {
     const std::int32_t* neighbours;  // block b's 27
     std::int64_t bx, by, bz;         // block b's block coordinates
     std::uint8_t* behind;            // null without sides
-    float halfWidth;
-    double halfWidthSquared;  // halfWidth², exact in double
-    // keep(float(sqrt(d2))) when that is below halfWidth. The test on the
-    // square comes first, so that the branch does not wait on the square
-    // root: d2 >= halfWidth² gives sqrt(d2) >= halfWidth (sqrt is correctly
-    // rounded and halfWidth² is exact), so no point main keeps is skipped,
-    // and the float test after it is main's. `back` gives the side, asked
-    // only with sides.
-    template <typename Back>
-    void keepSquared(std::int64_t x, std::int64_t y, std::int64_t z, double d2, const Back& back) const {
-      if (!(d2 < halfWidthSquared)) return;
-      const float d = float(std::sqrt(d2));
-      if (d < halfWidth) keep(x, y, z, d, behind && back());
-    }
     void keep(std::int64_t x, std::int64_t y, std::int64_t z, float d, bool back = false) const {
       const int jx = int((x >> 3) - bx) + 1, jy = int((y >> 3) - by) + 1, jz = int((z >> 3) - bz) + 1;
       if (unsigned(jx) > 2u || unsigned(jy) > 2u || unsigned(jz) > 2u)
@@ -452,10 +438,7 @@ class BandBuilder {
   // the wedges and cones are thin, so a band point is visited about once.
   void scanFrom(std::size_t b) {
     const std::array<std::int64_t, 3> bc = blockCoords(keys_[b]);
-    const Writer out{dist_.data(), &neighbours_[b * 27],
-                     bc[0],        bc[1],
-                     bc[2],        sides_ ? behind_.data() : nullptr,
-                     halfWidth_,   double(halfWidth_) * double(halfWidth_)};
+    const Writer out{dist_.data(), &neighbours_[b * 27], bc[0], bc[1], bc[2], sides_ ? behind_.data() : nullptr};
     for (std::size_t i = bucketStart_[b]; i < bucketStart_[b + 1]; ++i) {
       const std::uint32_t t = std::uint32_t(i);
       scanFace(t, out);
@@ -482,9 +465,11 @@ class BandBuilder {
     std::int64_t lo[3], hi[3];
     latticeBox(T.lo() - reach, add(T.hi(), reach), 0.0, lo, hi);
     const double origin[3] = {A.x, A.y, A.z};
+    const float wf = halfWidth_;
     scanRegion(origin, h, 5, lo, hi, [&](std::int64_t x, std::int64_t y, std::int64_t z) {
       const V3 p{double(x), double(y), double(z)};
-      out.keepSquared(x, y, z, distanceSquared(p, A, B, C), [&] { return dot(N, p - A) < 0; });
+      const float d = float(std::sqrt(distanceSquared(p, A, B, C)));
+      if (d < wf) out.keep(x, y, z, d, out.behind && dot(N, p - A) < 0);
     });
   }
 
@@ -561,11 +546,13 @@ class BandBuilder {
       }
     }
     const double origin[3] = {A.x, A.y, A.z};
+    const float wf = halfWidth_;
     scanRegion(origin, h, n, lo, hi, [&](std::int64_t x, std::int64_t y, std::int64_t z) {
       const V3 ap = V3{double(x), double(y), double(z)} - A;
       const double along = std::min(std::max(dot(ap, u), 0.0), len);
       const V3 q = ap - u * along;
-      out.keepSquared(x, y, z, dot(q, q), [&] { return dot(q, pseudoNormal) < 0; });
+      const float d = float(std::sqrt(dot(q, q)));
+      if (d < wf) out.keep(x, y, z, d, out.behind && dot(q, pseudoNormal) < 0);
     });
   }
 
@@ -674,9 +661,11 @@ class BandBuilder {
     }
     const V3 pseudoNormal = out.behind ? vertexPseudoNormal(v) : V3{0, 0, 0};
     const double origin[3] = {P.x, P.y, P.z};
+    const float wf = halfWidth_;
     scanRegion(origin, h, n, lo, hi, [&](std::int64_t x, std::int64_t y, std::int64_t z) {
       const V3 d = V3{double(x), double(y), double(z)} - P;
-      out.keepSquared(x, y, z, dot(d, d), [&] { return dot(d, pseudoNormal) < 0; });
+      const float dd = float(std::sqrt(dot(d, d)));
+      if (dd < wf) out.keep(x, y, z, dd, out.behind && dot(d, pseudoNormal) < 0);
     });
   }
 
