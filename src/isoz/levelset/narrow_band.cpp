@@ -235,6 +235,18 @@ class BandBuilder {
                     std::int64_t(std::floor(0.5 * (L.z + H.z))) >> 3);
   }
 
+  // The bits x + 3 y + 9 z of the box [lo, hi] of {0, 1, 2}^3: each axis's
+  // range as 3 bits, spread to the y and z strides and multiplied (the
+  // products' bits are distinct, so nothing carries), not a bit a point.
+  static std::uint32_t boxMask(const int lo[3], const int hi[3]) {
+    if (lo[0] > hi[0] || lo[1] > hi[1] || lo[2] > hi[2]) return 0;
+    std::uint32_t axis[3];
+    for (int a = 0; a < 3; ++a) axis[a] = (std::uint32_t(2) << hi[a]) - (std::uint32_t(1) << lo[a]);
+    const std::uint32_t ys = (axis[1] & 1) | (axis[1] & 2) << 2 | (axis[1] & 4) << 4;
+    const std::uint32_t zs = (axis[2] & 1) | (axis[2] & 2) << 8 | (axis[2] & 4) << 16;
+    return axis[0] * ys * zs;
+  }
+
   // keys_: the blocks where points closer than halfWidth lie, sorted;
   // bucketStart_: the triangles centred in each; neighbours_: each
   // block's 27 neighbours' indices (-1: none).
@@ -285,9 +297,7 @@ class BandBuilder {
           lo[a] = int(std::max<std::int64_t>(l[a] - cc[std::size_t(a)], -1)) + 1;
           hi[a] = int(std::min<std::int64_t>(h[a] - cc[std::size_t(a)], 1)) + 1;
         }
-        for (int z = lo[2]; z <= hi[2]; ++z)
-          for (int y = lo[1]; y <= hi[1]; ++y)
-            for (int x = lo[0]; x <= hi[0]; ++x) mask |= std::uint32_t(1) << (x + 3 * y + 9 * z);
+        mask |= boxMask(lo, hi);
       }
       for (int j = 0; j < 27; ++j)
         if (mask >> j & 1) all.push_back(blockKey(cc[0] + j % 3 - 1, cc[1] + j / 3 % 3 - 1, cc[2] + j / 9 - 1));
@@ -533,15 +543,15 @@ class BandBuilder {
       if (cosAngle > 0) {  // narrower than a right angle (else the cylinder's box)
         const V3 bis = unit(add(r1, r2));
         const double far = w / std::sqrt(0.5 * (1 + cosAngle));
-        const V3 pts[4] = {V3{0, 0, 0}, r1 * w, r2 * w, bis * far};
-        V3 l{kInf, kInf, kInf}, hgh{-kInf, -kInf, -kInf};
-        for (const V3& q : pts)
-          for (const V3& end : {A, B}) {
-            const V3 s = add(end, q);
-            l = {std::min(l.x, s.x), std::min(l.y, s.y), std::min(l.z, s.z)};
-            hgh = {std::max(hgh.x, s.x), std::max(hgh.y, s.y), std::max(hgh.z, s.z)};
-          }
-        latticeBox(l, hgh, 0.0, lo, hi);
+        // The box of the kite swept along the edge: the edge's box plus the
+        // kite's (a rounded sum is monotone in each term, so this is, to the
+        // bit, the box of the eight sums end + corner).
+        const V3 q1 = r1 * w, q2 = r2 * w, q3 = bis * far;
+        const V3 qLo{std::min({0.0, q1.x, q2.x, q3.x}), std::min({0.0, q1.y, q2.y, q3.y}),
+                     std::min({0.0, q1.z, q2.z, q3.z})};
+        const V3 qHi{std::max({0.0, q1.x, q2.x, q3.x}), std::max({0.0, q1.y, q2.y, q3.y}),
+                     std::max({0.0, q1.z, q2.z, q3.z})};
+        latticeBox(add(lA, qLo), add(hA, qHi), 0.0, lo, hi);
         clipBox(lo, hi, clipLo, clipHi);
       }
     }
@@ -597,7 +607,8 @@ class BandBuilder {
         fanKnown = false;
         continue;
       }
-      fan[faces++] = {local[(at + 1) % 3], local[(at + 2) % 3]};
+      static constexpr int kNext[3] = {1, 2, 0}, kPrev[3] = {2, 0, 1};  // (at + 1) % 3, (at + 2) % 3
+      fan[faces++] = {local[kNext[at]], local[kPrev[at]]};
     }
     const double w = halfWidth_;
     // Most cones hold no lattice point (a thin cone or the vertex alone):
