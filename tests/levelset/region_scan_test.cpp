@@ -40,22 +40,33 @@ HalfSpace randomHalfSpace(std::mt19937& rng, bool alongAxis) {
   return h;
 }
 
-}  // namespace
-
-TEST_CASE("a region's scan visits each lattice point within the slack of every half-space once, and no other") {
-  std::mt19937 rng(35);
+// Scans `trials` random regions of count half-spaces in [minCount,
+// maxCount] (with `slab`, two of them the sides of a slab at most a voxel
+// thick, as a prism's or a wedge's thin region) and checks every lattice
+// point of each box against brute force. Returns the points visited and
+// those within the slack of a region's boundary.
+std::pair<int, int> checkRandomRegions(std::uint32_t seed, int trials, int minCount, int maxCount, bool slab) {
+  std::mt19937 rng(seed);
   std::uniform_real_distribution<double> unit(0, 1);
   const double tiny = 1e-9;  // rounding of the bounds' set-up
   int visited = 0, nearWall = 0;
-  for (int trial = 0; trial < 3000; ++trial) {
+  for (int trial = 0; trial < trials; ++trial) {
     const double origin[3] = {10 + unit(rng), 20 + unit(rng), 30 + unit(rng)};
-    const int count = 3 + int(unit(rng) * 5);
+    const int count = minCount + int(unit(rng) * (maxCount - minCount + 1));
     std::int64_t lo[3], hi[3];
     for (int a = 0; a < 3; ++a)
       lo[a] = std::int64_t(std::floor(origin[a] - 4 * unit(rng))),
       hi[a] = std::int64_t(std::floor(origin[a] + 4 * unit(rng)));
     std::vector<HalfSpace> planes;
     for (int i = 0; i < count; ++i) {
+      if (slab && i == 1) {
+        // The other side of the first half-space, up to a voxel away.
+        HalfSpace h = planes[0];
+        for (double& g : h.g) g = -g;
+        h.c = unit(rng) - planes[0].c;
+        planes.push_back(h);
+        continue;
+      }
       planes.push_back(randomHalfSpace(rng, unit(rng) < 0.2));
       if (unit(rng) < 0.5) {
         // Its wall through a lattice point of the box, moved by up to 3e-4 voxels.
@@ -92,7 +103,30 @@ TEST_CASE("a region's scan visits each lattice point within the slack of every h
           if (most > kRegionSlack + tiny) REQUIRE(g == 0);
         }
   }
+  return {visited, nearWall};
+}
+
+}  // namespace
+
+TEST_CASE("a region's scan visits each lattice point within the slack of every half-space once, and no other") {
+  const auto [visited, nearWall] = checkRandomRegions(35, 3000, 3, 7, false);
   CHECK(visited > 30000);  // the regions are not all empty
   INFO("points within the slack of the region's boundary: " << nearWall);
   CHECK(nearWall > 100);  // where a wrong slack would show
+}
+
+// More than four lower or upper bounds take more than one group of the
+// column's bounds; a thin slab's rows hold short runs of columns with empty
+// columns on both sides (where a row's scan stops after its run).
+TEST_CASE("a region's scan is exact with many half-spaces and in thin slabs") {
+  {
+    const auto [visited, nearWall] = checkRandomRegions(36, 1500, 8, 20, false);
+    CHECK(visited > 1000);
+    CHECK(nearWall > 20);
+  }
+  {
+    const auto [visited, nearWall] = checkRandomRegions(37, 3000, 3, 7, true);
+    CHECK(visited > 10000);
+    CHECK(nearWall > 100);
+  }
 }
