@@ -533,15 +533,15 @@ class BandBuilder {
       if (cosAngle > 0) {  // narrower than a right angle (else the cylinder's box)
         const V3 bis = unit(add(r1, r2));
         const double far = w / std::sqrt(0.5 * (1 + cosAngle));
-        const V3 pts[3] = {r1 * w, r2 * w, bis * far};
-        // The box of the kite at both ends: the ends' box plus the kite's
-        // (rounding is monotone, so the same bounds as each end plus each corner).
-        V3 l{0, 0, 0}, hgh{0, 0, 0};
-        for (const V3& q : pts) {
-          l = {std::min(l.x, q.x), std::min(l.y, q.y), std::min(l.z, q.z)};
-          hgh = {std::max(hgh.x, q.x), std::max(hgh.y, q.y), std::max(hgh.z, q.z)};
-        }
-        latticeBox(add(lA, l), add(hA, hgh), 0.0, lo, hi);
+        const V3 pts[4] = {V3{0, 0, 0}, r1 * w, r2 * w, bis * far};
+        V3 l{kInf, kInf, kInf}, hgh{-kInf, -kInf, -kInf};
+        for (const V3& q : pts)
+          for (const V3& end : {A, B}) {
+            const V3 s = add(end, q);
+            l = {std::min(l.x, s.x), std::min(l.y, s.y), std::min(l.z, s.z)};
+            hgh = {std::max(hgh.x, s.x), std::max(hgh.y, s.y), std::max(hgh.z, s.z)};
+          }
+        latticeBox(l, hgh, 0.0, lo, hi);
         clipBox(lo, hi, clipLo, clipHi);
       }
     }
