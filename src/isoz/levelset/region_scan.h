@@ -79,10 +79,7 @@ inline void scanRegion(const double origin[3], const HalfSpace* planes, int coun
     }
   }
   std::int64_t p[3];
-  for (std::int64_t V = lo[v]; V <= hi[v]; ++V) {
-    // The region's columns in a row are one run of U (its shadow on the
-    // (U, V) plane is convex): past the run the row is done.
-    bool inRun = false;
+  for (std::int64_t V = lo[v]; V <= hi[v]; ++V)
     for (std::int64_t U = lo[u]; U <= hi[u]; ++U) {
       const double du = double(U) - origin[u], dv = double(V) - origin[v];
       bool empty = false;
@@ -96,11 +93,7 @@ inline void scanRegion(const double origin[3], const HalfSpace* planes, int coun
           from = std::max(from, bound);
       }
       empty = empty || from > to;
-      if (empty) {
-        if (inRun) break;
-        continue;
-      }
-      inRun = true;
+      if (empty) continue;
       p[u] = U, p[v] = V;
       const std::int64_t first = ceilToInt(from + origin[s]), last = floorToInt(to + origin[s]);
       for (std::int64_t S = first; S <= last; ++S) {
@@ -108,7 +101,6 @@ inline void scanRegion(const double origin[3], const HalfSpace* planes, int coun
         visit(p[0], p[1], p[2]);
       }
     }
-  }
 }
 
 }  // namespace isoz::levelset
