@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstdint>
 #include <random>
+#include <utility>
 #include <vector>
 
 #include "isoz/levelset/region_scan.h"
@@ -115,9 +116,10 @@ TEST_CASE("a region's scan visits each lattice point within the slack of every h
   CHECK(nearWall > 100);  // where a wrong slack would show
 }
 
-// More than four lower or upper bounds take more than one group of the
-// column's bounds; a thin slab's rows hold short runs of columns with empty
-// columns on both sides (where a row's scan stops after its run).
+// Many half-spaces (more than four bounds on a side, as a vertex's cone can
+// have) and thin slabs (as a prism's or a wedge's region: rows of short runs
+// of columns with empty columns on both sides): where a scan that takes the
+// bounds in groups, or stops a row after its run, would go wrong.
 TEST_CASE("a region's scan is exact with many half-spaces and in thin slabs") {
   {
     const auto [visited, nearWall] = checkRandomRegions(36, 1500, 8, 20, false);
