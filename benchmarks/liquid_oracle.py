@@ -22,6 +22,7 @@ import json
 import os
 import subprocess
 import sys
+import tempfile
 
 
 def encode(isoz, ref, frame, error, out):
@@ -42,7 +43,7 @@ def main():
     p.add_argument("--errors", default="0.05,0.025")
     p.add_argument("--isoz", default="build/apps/isoz/isoz")
     p.add_argument("--refs", default="previous,true,fit16,fit32")
-    p.add_argument("--work", default="/tmp/liquid_oracle")
+    p.add_argument("--work", default=os.path.join(tempfile.gettempdir(), "liquid_oracle"))
     a = p.parse_args()
     os.makedirs(a.work, exist_ok=True)
     names = ["intra", "inter", "inter-tangent-bins", "inter-octree"]

@@ -17,6 +17,7 @@ import glob
 import json
 import os
 import subprocess
+import tempfile
 
 here = os.path.dirname(os.path.abspath(__file__))
 
@@ -45,7 +46,8 @@ def main():
         with open(os.path.join(a.folder, "motion.tsv")) as f:
             motion = {int(r["frame"]): r["median_vox"] for r in csv.DictReader(f, delimiter="\t")}
     runs = {}
-    stream = "/tmp/sequence_frames_%d.isozs" % os.getpid()
+    fd, stream = tempfile.mkstemp(prefix="sequence_frames_", suffix=".isozs")
+    os.close(fd)
     for mode, interval in (("intra", "1"), ("inter", "100000")):
         j = json.loads(subprocess.run([isoz, "encode", "--sequence", *files, "--error", a.error, "--key-interval",
                                        interval, "-o", stream, "--json", "-q"], check=True, capture_output=True,

@@ -20,6 +20,7 @@ import json
 import math
 import os
 import subprocess
+import tempfile
 
 
 def main():
@@ -32,7 +33,8 @@ def main():
     a = ap.parse_args()
     isoz = os.path.join(a.build, "apps", "isoz", "isoz")
     files = sorted(glob.glob(os.path.join(a.folder, "frame_*.vdb")))[a.start : a.start + a.frames]
-    out = "/tmp/sequence_lambda_%d.isozs" % os.getpid()
+    fd, out = tempfile.mkstemp(prefix="sequence_lambda_", suffix=".isozs")
+    os.close(fd)
     points = []
     for e in [float(x) for x in a.errors.split(",")]:
         j = json.loads(subprocess.run([isoz, "encode", "--sequence", *files, "--error", str(e), "--key-interval", "1",

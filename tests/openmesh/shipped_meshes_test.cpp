@@ -1,4 +1,4 @@
-// The shared real meshes against the counts in /work/shared/data/MANIFEST.md.
+// The shared real meshes against the counts in the shared data's MANIFEST.md.
 // Only what the MANIFEST states is checked: V is the file's vertex count, F its
 // face count; "closed manifold: yes" means watertight; components and genus
 // where given.
