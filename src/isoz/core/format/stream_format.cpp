@@ -6,38 +6,10 @@
 #include <algorithm>
 
 #include "isoz/core/format/crc32.h"
+#include "isoz/core/format/header_bits.h"
 
 namespace isoz {
 namespace {
-
-// The contexts byte: bits 0-4 the ContextScheme, bit 7 an inter frame, bit 6
-// (with bit 7) geometry coded against the previous frame's vertices, bit 5
-// (3.1, with bit 6) tangents taken from those vertices. Bit 5 was part of the
-// scheme in 3.0, so a 3.0 decoder refuses such a stream as an unknown scheme
-// instead of misreading its geometry. Bit 4 (3.2, with bit 5): a flag per
-// referenced vertex, which may code its own tangent bins; a 3.1 decoder
-// refuses it alike. Bit 3 (3.3, with bit 5): refined reference contexts
-// (codec/refined_references.h); a 3.2 decoder reads it as part of the scheme
-// and refuses the stream. Bit 1 (3.4): a features varint follows the byte,
-// whose bits carry 3.4's feature and later minors' (kFeature*); bit 1 was
-// the scheme's, so a 3.3 decoder refuses the stream ("unknown context
-// scheme"), and since 3.4 the scheme is bit 0 alone.
-constexpr std::uint8_t kInterBit = 0x80;
-constexpr std::uint8_t kGeometryReferenceBit = 0x40;
-constexpr std::uint8_t kReferenceTangentsBit = 0x20;
-constexpr std::uint8_t kTangentFlagsBit = 0x10;       // 3.2 (tangent_flags.h)
-constexpr std::uint8_t kSmoothMotionBit = 0x04;       // 3.2, with bit 5 (bits 0-1 stay the scheme's)
-constexpr std::uint8_t kRefinedReferencesBit = 0x08;  // 3.3, with bit 5
-constexpr std::uint8_t kFeaturesBit = 0x02;           // 3.4: the features varint follows
-
-// The features varint (3.4): a decoder refuses a bit it does not know (a
-// later minor's), as an earlier minor refuses a contexts bit.
-constexpr std::uint64_t kFeatureClampedTangents = 0x01;  // 3.4, with bit 5 (codec/clamped_tangents.h)
-constexpr std::uint64_t kKnownFeatures = kFeatureClampedTangents;
-
-std::uint64_t featureBits(const StreamHeader& h) {
-  return h.interFrame && h.geometryReference && h.referenceTangents && h.clampedTangents ? kFeatureClampedTangents : 0;
-}
 
 std::string hex(std::uint64_t v) {
   static const char digits[] = "0123456789abcdef";
@@ -78,15 +50,8 @@ std::vector<std::uint8_t> headerPayload(const StreamHeader& h) {
   w.u8(std::uint8_t(h.domain.levels));
   w.u8(h.brickLevel);
   for (int a = 0; a < 3; ++a) w.svarint(h.domain.origin[a]);
-  w.u8(std::uint8_t(
-      std::uint8_t(h.scheme) | (h.interFrame ? kInterBit : 0) |
-      (h.interFrame && h.geometryReference ? kGeometryReferenceBit : 0) |
-      (h.interFrame && h.geometryReference && h.referenceTangents ? kReferenceTangentsBit : 0) |
-      (h.interFrame && h.geometryReference && h.referenceTangents && h.tangentFlags ? kTangentFlagsBit : 0) |
-      (h.interFrame && h.geometryReference && h.referenceTangents && h.smoothMotion ? kSmoothMotionBit : 0) |
-      (h.interFrame && h.geometryReference && h.referenceTangents && h.refinedReferences ? kRefinedReferencesBit : 0) |
-      (featureBits(h) != 0 ? kFeaturesBit : 0)));
-  if (featureBits(h) != 0) w.varint(featureBits(h));
+  w.u8(contextsByte(h));
+  if (featuresField(h) != 0) w.varint(featuresField(h));
   w.u8(std::uint8_t(h.inside));
   w.f64(h.iso);
   w.u8(h.rootCorners);
@@ -200,6 +165,19 @@ bool StreamHeader::operator==(const StreamHeader& o) const {
          refinedReferences == o.refinedReferences && clampedTangents == o.clampedTangents && inside == o.inside &&
          iso == o.iso && rootCorners == o.rootCorners && brickLevel == o.brickLevel && transform == o.transform &&
          gridName == o.gridName && source == o.source && chunkCount == o.chunkCount;
+}
+
+std::uint8_t contextsByte(const StreamHeader& h) {
+  const bool reference = h.interFrame && h.geometryReference && h.referenceTangents;
+  return std::uint8_t(
+      std::uint8_t(h.scheme) | (h.interFrame ? kInterBit : 0) |
+      (h.interFrame && h.geometryReference ? kGeometryReferenceBit : 0) | (reference ? kReferenceTangentsBit : 0) |
+      (reference && h.tangentFlags ? kTangentFlagsBit : 0) | (reference && h.smoothMotion ? kSmoothMotionBit : 0) |
+      (reference && h.refinedReferences ? kRefinedReferencesBit : 0) | (featuresField(h) != 0 ? kFeaturesBit : 0));
+}
+
+std::uint64_t featuresField(const StreamHeader& h) {
+  return h.interFrame && h.geometryReference && h.referenceTangents && h.clampedTangents ? kFeatureClampedTangents : 0;
 }
 
 FormatFeatures formatFeatures(const StreamHeader& header) {
