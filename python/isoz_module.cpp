@@ -610,6 +610,7 @@ PYBIND11_MODULE(_isoz, m) {
     s.header = surface.decoded.header;
     s.stats = surface.decoded.stats;
     s.vertices = surface.mesh.vertexCount();
+    s.layout = parseStream(bytes.data(), bytes.size());  // as `isoz info --json`: "header" and "chunks"
     return report::toJson(s).dump();
   });
 

@@ -7,6 +7,7 @@
 #include "command.h"
 #include "format_util.h"
 #include "isoz/decoder.h"
+#include "isoz/report/stream_layout_fields.h"
 #include "isoz/report/stream_report.h"
 #include "isoz/sequence.h"
 #include "sequence_commands.h"
@@ -18,17 +19,38 @@ namespace {
 struct InfoArgs {
   std::string file;
   bool json = false;
+  bool headers = false;  // --headers: the header and chunk table only, a cut file too
 };
+
+// --headers of an .isoz file: parsed as a prefix, decoded not at all.
+int streamHeadersInfo(const InfoArgs& a, const std::vector<std::uint8_t>& bytes) {
+  const ParsedStream p = parseStream(bytes.data(), bytes.size(), true);
+  const StreamHeader& h = p.header;
+  const std::string version = std::to_string(h.versionMajor) + "." + std::to_string(h.versionMinor);
+  if (a.json) {
+    nlohmann::json j = {
+        {"file", a.file}, {"format_version", version}, {"bytes", bytes.size()}, {"complete", !p.truncated}};
+    j.update(report::toJson(p));
+    std::cout << j.dump(2) << "\n";
+    return 0;
+  }
+  std::cout << "file            " << a.file << " (isoz bitstream " << version << "), " << bytesText(bytes.size())
+            << (p.truncated ? ", cut short" : "") << "\n"
+            << "header          " << report::streamLayoutLine(p) << "\n";
+  return 0;
+}
 
 int runInfo(const InfoArgs& a) {
   const std::vector<std::uint8_t> bytes = readStreamFile(a.file);
-  if (isSequence(bytes.data(), bytes.size())) return sequenceInfo(a.file, bytes, a.json);
+  if (isSequence(bytes.data(), bytes.size())) return sequenceInfo(a.file, bytes, a.json, a.headers);
+  if (a.headers) return streamHeadersInfo(a, bytes);
   const DecodedSurface surface = decodeSurface(bytes.data(), bytes.size());
   const Decoded& d = surface.decoded;
   report::StreamSummary s;
   s.header = d.header;
   s.stats = d.stats;
   s.vertices = surface.mesh.vertexCount();
+  s.layout = parseStream(bytes.data(), bytes.size());  // whole and intact: the decode refused anything else
   if (a.json) {
     std::cout << toJson(s).dump(2) << "\n";
     return 0;
@@ -46,7 +68,8 @@ int runInfo(const InfoArgs& a) {
             << "voxel size      " << A[0] << " x " << A[5] << " x " << A[10]
             << (h.transform.isScaleTranslate() ? "" : " (general affine transform)") << "\n"
             << "contexts        " << schemeName(h.scheme)
-            << (h.scheme == ContextScheme::Isoz ? " (mixed geometry, ranked bins)" : "") << "\n";
+            << (h.scheme == ContextScheme::Isoz ? " (mixed geometry, ranked bins)" : "") << "\n"
+            << "header          " << report::streamLayoutLine(*s.layout) << "\n";
   printRateTable(std::cout, s);
   return 0;
 }
@@ -58,12 +81,24 @@ void addInfoCommand(CommandRegistry& registry) {
   CLI::App* c =
       registry.add("info", "Decode an .isoz file (or an .isozs sequence) and report its contents, sizes and rates.",
                    [a] { return runInfo(*a); });
-  c->add_option("file", a->file, "An .isoz file, or an .isozs sequence (every frame is decoded)")->required();
+  c->add_option("file", a->file,
+                "An .isoz file, or an .isozs sequence (every frame is decoded). A file that is cut or corrupt is "
+                "an error (one line, exit 1) unless --headers is given")
+      ->required();
   c->add_flag("--json", a->json,
               "One JSON object: vertices (of the final mesh), levels, bytes_total/sign/leaf/geometry/header, "
-              "bits_per_vertex {connectivity, sign, leaf, geometry, total}, per_level. A sequence: bytes, "
-              "key_frames, vertices, bits_per_vertex, and frames [{frame, key, bytes, motion_bytes, stream_bytes, "
-              "vertices, bits_per_vertex}]");
+              "bits_per_vertex {connectivity, sign, leaf, geometry, total}, per_level, and what the stream's "
+              "header and chunk table say: header {format_version, format_minor, levels, brick_level, scheme, "
+              "contexts_byte, contexts_bits [names], features_field, features_bits [names], chunk_count, bytes}, "
+              "chunks [{type, name, offset, bytes, bytes_present, complete}]. A sequence: bytes, key_frames, "
+              "vertices, bits_per_vertex, and frames [{frame, kind (key or inter), key, empty (no vertices), "
+              "offset, bytes, motion_bytes, motion_block_bytes, motion_field_bytes, stream_bytes, "
+              "stream_bytes_present, complete, vertices, bits_per_vertex, header, chunks}]");
+  c->add_flag("--headers", a->headers,
+              "Read only the framing, the headers and the chunk tables (their CRCs checked), decode nothing: "
+              "no vertices, bits_per_vertex or empty. A file cut short is reported as far as it goes, with "
+              "complete false (a frame cut in its stream header has no header and no chunks), exit status 0; "
+              "a corrupt byte (a CRC that fails) is still one error line and exit status 1");
 }
 
 }  // namespace isoz::cli

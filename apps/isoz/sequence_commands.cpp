@@ -13,6 +13,8 @@
 #include "isoz/core/octree/point_signs.h"
 #include "isoz/mesh_io.h"
 #include "isoz/openmesh/convert.h"
+#include "isoz/report/stream_layout_fields.h"
+#include "isoz/report/stream_report.h"
 #include "isoz/sequence.h"
 #include "isoz/topology.h"
 #include "process_stats.h"
@@ -106,54 +108,110 @@ int decodeSequenceFile(const SequenceDecodeArgs& a, const std::vector<std::uint8
   return 0;
 }
 
-int sequenceInfo(const std::string& file, const std::vector<std::uint8_t>& bytes, bool json) {
-  SequenceDecoder dec(bytes.data(), bytes.size());
-  const ParsedSequence& p = dec.container();
+namespace {
+
+// What the container and frame k's own stream say of it, decoded or not: the
+// fields of a frame of `info --json` but its vertices, and its line for
+// people (empty when its stream header is cut).
+struct FrameLayout {
+  nlohmann::json json;
+  std::string line;
+};
+
+FrameLayout frameLayout(const ParsedSequence& p, std::size_t k, const std::vector<std::uint8_t>& bytes) {
+  const SequenceFrameView& v = p.frames[k];
+  const std::uint8_t* stream = bytes.data() + v.offset;
+  FrameLayout out;
+  nlohmann::json& j = out.json;
+  j = {{"frame", k},
+       {"kind", v.kind == FrameKind::Key ? "key" : "inter"},
+       {"key", v.kind == FrameKind::Key},
+       {"offset", v.recordOffset},
+       {"bytes", v.offset + v.available - v.recordOffset},
+       {"motion_bytes", v.motionLength},
+       {"stream_bytes", v.length},
+       {"stream_bytes_present", v.available},
+       {"complete", v.complete()}};
+  if (!streamHeaderReceived(stream, v.available)) return out;  // cut in its header: nothing more to say
+  const ParsedStream s = parseStream(stream, v.available, !v.complete());
+  // With a smooth motion field: varint F, the block motion, the field's F bytes (FormatError as the decoder's).
+  std::size_t blocks = v.motionLength, field = 0;
+  if (s.header.smoothMotion) {
+    const FrameMotionParts m = splitFrameMotion(bytes.data() + v.motionOffset, v.motionLength);
+    blocks = m.blockLength, field = m.fieldLength;
+  }
+  j["motion_block_bytes"] = blocks;
+  j["motion_field_bytes"] = field;
+  j.update(report::toJson(s));
+  out.line = report::streamLayoutLine(s);
+  return out;
+}
+
+}  // namespace
+
+int sequenceInfo(const std::string& file, const std::vector<std::uint8_t>& bytes, bool json, bool headersOnly) {
+  // --headers: the container as a prefix, no frame decoded.
+  std::optional<SequenceDecoder> dec;
+  std::optional<ParsedSequence> parsed;
+  if (headersOnly)
+    parsed = parseSequence(bytes.data(), bytes.size(), true);
+  else
+    dec.emplace(bytes.data(), bytes.size());
+  const ParsedSequence& p = dec ? dec->container() : *parsed;
   nlohmann::json frames = nlohmann::json::array();
   std::size_t keys = 0, vertices = 0;
-  if (!json)
+  if (!json) {
     std::cout << "file            " << file << " (isoz sequence " << int(p.versionMajor) << "." << int(p.versionMinor)
-              << "), " << dec.frameCount() << " frames, key interval " << p.keyInterval << "\n"
-              << "frame  kind      bytes   motion   vertices      b/v\n";
-  for (std::size_t k = 0; k < dec.frameCount(); ++k) {
+              << "), " << p.frameCount << " frames, key interval " << p.keyInterval;
+    if (p.truncated) std::cout << ", cut short: " << p.frames.size() << " frames present";
+    std::cout << "\n"
+              << (headersOnly ? "frame  kind      bytes   motion\n"
+                              : "frame  kind      bytes   motion   vertices      b/v\n");
+  }
+  for (std::size_t k = 0; k < p.frames.size(); ++k) {
     const SequenceFrameView& v = p.frames[k];
-    const DecodedSurface& s = dec.frame(k);
-    const std::size_t record = (k + 1 < p.frames.size() ? p.frames[k + 1].recordOffset : bytes.size()) - v.recordOffset;
-    const std::size_t nv = s.mesh.vertexCount();
-    const double bpv = 8.0 * double(record) / double(std::max<std::size_t>(nv, 1));
+    FrameLayout f = frameLayout(p, k, bytes);
+    const std::size_t record = f.json["bytes"].get<std::size_t>();
     keys += v.kind == FrameKind::Key;
-    vertices += nv;
-    frames.push_back({{"frame", k},
-                      {"key", v.kind == FrameKind::Key},
-                      {"bytes", record},
-                      {"motion_bytes", v.motionLength},
-                      {"stream_bytes", v.length},
-                      {"vertices", nv},
-                      {"bits_per_vertex", bpv}});
-    if (!json) {
-      char row[128];
-      std::snprintf(row, sizeof row, "%5zu  %-5s %10zu %8zu %10zu %8.2f\n", k,
-                    v.kind == FrameKind::Key ? "key" : "inter", record, v.motionLength, nv, bpv);
-      std::cout << row;
+    char row[128];
+    std::snprintf(row, sizeof row, "%5zu  %-5s %10zu %8zu", k, v.kind == FrameKind::Key ? "key" : "inter", record,
+                  v.motionLength);
+    std::string text = row;
+    if (dec) {
+      const std::size_t nv = dec->frame(k).mesh.vertexCount();
+      const double bpv = 8.0 * double(record) / double(std::max<std::size_t>(nv, 1));
+      vertices += nv;
+      f.json["empty"] = nv == 0;
+      f.json["vertices"] = nv;
+      f.json["bits_per_vertex"] = bpv;
+      std::snprintf(row, sizeof row, " %10zu %8.2f", nv, bpv);
+      text += row;
     }
+    if (!v.complete()) text += "  (cut: " + std::to_string(v.available) + " of " + std::to_string(v.length) + " B)";
+    frames.push_back(std::move(f.json));
+    if (!json) std::cout << text << "\n       " << (f.line.empty() ? "(stream header cut)" : f.line) << "\n";
   }
   if (json) {
-    std::cout << nlohmann::json{{"file", file},
-                                {"version", std::to_string(p.versionMajor) + "." + std::to_string(p.versionMinor)},
-                                {"bytes", bytes.size()},
-                                {"key_interval", p.keyInterval},
-                                {"key_frames", keys},
-                                {"vertices", vertices},
-                                {"bits_per_vertex",
-                                 8.0 * double(bytes.size()) / double(std::max<std::size_t>(vertices, 1))},
-                                {"frames", frames}}
-                     .dump(2)
-              << "\n";
+    nlohmann::json j{{"file", file},
+                     {"version", std::to_string(p.versionMajor) + "." + std::to_string(p.versionMinor)},
+                     {"bytes", bytes.size()},
+                     {"frame_count", p.frameCount},
+                     {"complete", !p.truncated},
+                     {"key_interval", p.keyInterval},
+                     {"key_frames", keys}};
+    if (dec) {
+      j["vertices"] = vertices;
+      j["bits_per_vertex"] = 8.0 * double(bytes.size()) / double(std::max<std::size_t>(vertices, 1));
+    }
+    j["frames"] = std::move(frames);
+    std::cout << j.dump(2) << "\n";
     return 0;
   }
-  std::cout << "total           " << bytesText(bytes.size()) << ", " << keys << " key frames, "
-            << fixed(8.0 * double(bytes.size()) / double(std::max<std::size_t>(vertices, 1)), 2)
-            << " bits/vertex over all frames\n";
+  std::cout << "total           " << bytesText(bytes.size()) << ", " << keys << " key frames";
+  if (dec)
+    std::cout << ", " << fixed(8.0 * double(bytes.size()) / double(std::max<std::size_t>(vertices, 1)), 2)
+              << " bits/vertex over all frames";
+  std::cout << "\n";
   return 0;
 }
 

@@ -21,6 +21,8 @@ struct SequenceDecodeArgs {
 };
 
 int decodeSequenceFile(const SequenceDecodeArgs& a, const std::vector<std::uint8_t>& bytes);
-int sequenceInfo(const std::string& file, const std::vector<std::uint8_t>& bytes, bool json);
+// headersOnly (--headers): the framing and every frame's header and chunk
+// table, a cut file as far as it goes; no frame decoded.
+int sequenceInfo(const std::string& file, const std::vector<std::uint8_t>& bytes, bool json, bool headersOnly);
 
 }  // namespace isoz::cli

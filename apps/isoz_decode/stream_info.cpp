@@ -70,7 +70,8 @@ int printStreamInfo(std::ostream& out, const InfoRequest& r, const std::vector<s
   }
   JsonWriter j(out);
   j.beginObject();
-  writeStreamFields(j, report::StreamSummary{h, st, v});
+  // The header and chunk table as parsed, of the bytes decoded (a prefix's too).
+  writeStreamFields(j, report::StreamSummary{h, st, v, parseStream(bytes.data(), used, prefix)});
   // What a prefix decode adds.
   j.value("faces", surface.mesh.faceCount());
   j.value("bytes", used);

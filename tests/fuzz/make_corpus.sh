@@ -6,9 +6,12 @@
 # findings, in format 3.0), and the seeds of the input parsers that it does
 # not make (fuzz_mesh's octahedron_* and tet_off_gz), must be restored from
 # git after it. With a TARGET, only that folder is remade (the others' seeds
-# stay as committed: OpenVDB writes a different file each time).
+# stay as committed: OpenVDB writes a different file each time). Every
+# fuzz_sequence seed it makes is checked to take the coding it is made for
+# (check_sequences, below); with --check, only the committed fuzz_sequence
+# seeds are checked and nothing is made.
 #
-#   tests/fuzz/make_corpus.sh [ISOZ] [DATA] [TARGET]   (defaults: build/apps/isoz/isoz, ../shared/data, all)
+#   tests/fuzz/make_corpus.sh [ISOZ] [DATA] [TARGET | --check]   (defaults: build/apps/isoz/isoz, ../shared/data, all)
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 isoz=${1:-build/apps/isoz/isoz}
@@ -16,6 +19,94 @@ data=${2:-../shared/data}
 only=${3:-}
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
+
+# What each fuzz_sequence seed's frames must hold, read by `isoz info --json
+# --headers` (which reads the framing and the headers, decodes nothing, and
+# lists a cut seed as far as it goes): per frame, between '|', words that must
+# be true of it, '!word' one that must not. A word is the frame's kind (key,
+# inter), a bit of its contexts byte or features field by its name in
+# docs/FORMAT.md with '_' for ' ' and '-' (inter_frame_geometry,
+# reference_tangents, tangent_flags, smooth_motion, refined_references,
+# clamped_reference_tangents), its scheme (isoz, paper), its format (3.2),
+# L=levels, B=brick level, a chunk type it has (O, N, T), motion (motion bytes
+# sent), field (a smooth motion field sent). A seed NAME_prefix, cut in its
+# last frame, must be cut and hold NAME's codings in every frame whose stream
+# header it has.
+check_sequences() {  # DIR: every seed of DIR
+  /usr/bin/python3 - "$isoz" "$1" "$tmp" <<'PY'
+import json, os, subprocess, sys
+isoz, folder, tmp = sys.argv[1:]
+inter = "inter inter_frame_geometry"
+clamped = inter + " reference_tangents 3.4 clamped_reference_tangents refined_references smooth_motion field"
+EXPECT = {
+    "key_inter_key": ["key", clamped, "key"],
+    "octree_only": ["key !N", "inter !N", "inter !N"],
+    "inter_plain": ["key", "inter !inter_frame_geometry N", "inter !inter_frame_geometry N"],
+    "inter_vertices": ["key"] + [inter + " 3.0 !reference_tangents motion"] * 2,
+    "no_motion": ["key"] + [inter + " 3.0 !reference_tangents !motion"] * 2,
+    "empty_frame": ["key L=4", inter + " L=1", inter + " L=4"],
+    "ref_tangents": ["key"] + [inter + " 3.1 reference_tangents !smooth_motion"] * 2,
+    "smooth_field": ["key"] + [inter + " 3.2 reference_tangents smooth_motion field !refined_references"] * 2,
+    "refined": ["key"] + [inter + " 3.3 refined_references smooth_motion field"] * 2,
+    "clamped": ["key", clamped, clamped],
+    "clamped_tangents_only": ["key", clamped, inter + " 3.4 clamped_reference_tangents !refined_references !smooth_motion"],
+    "clamped_no_motion": ["key"] + [inter + " 3.4 clamped_reference_tangents !motion"] * 2,
+    "flags": ["key"] + [inter + " 3.2 tangent_flags !smooth_motion"] * 2,
+    "flags_field": ["key", inter + " 3.2 tangent_flags smooth_motion field", inter + " tangent_flags !clamped_reference_tangents"],
+    "flags_clamped": ["key"] + [inter + " 3.4 tangent_flags smooth_motion clamped_reference_tangents"] * 2,
+    "paper": ["key paper", clamped + " paper", clamped + " paper"],
+    "bricks": ["key B=1 O", clamped + " B=1 O", clamped + " B=1 O"],
+    "two_spheres": ["key L=6", clamped + " L=6", clamped + " L=6"],
+    "vertex_limit": ["key L=4", inter + " L=5 N"],
+    "cell_limit": ["key L=4", "inter L=5 !N"],
+    "level_limit": ["key L=4", "inter L=6 !N"],
+}
+
+def words(f):
+    h = f.get("header")
+    w = {f["kind"]}
+    if f["motion_bytes"]: w.add("motion")
+    if h is None: return w
+    if f["motion_field_bytes"]: w.add("field")
+    for name in h["contexts_bits"] + h["features_bits"]:
+        w.add(name.replace(" ", "_").replace("-", "_"))
+    w |= {h["scheme"], h["format_version"], f"L={h['levels']}", f"B={h['brick_level']}"}
+    return w | {c["type"] for c in f["chunks"]}
+
+bad = []
+seeds = sorted(os.listdir(folder))
+for seed in seeds:
+    name = seed[:-len("_prefix")] if seed.endswith("_prefix") else seed
+    if name not in EXPECT:
+        bad.append(f"{seed}: no expected coding (add it to check_sequences)")
+        continue
+    stream = os.path.join(tmp, "seed.isozs")
+    with open(os.path.join(folder, seed), "rb") as src, open(stream, "wb") as dst:
+        dst.write(src.read()[1:])  # the target's mode byte
+    run = subprocess.run([isoz, "info", stream, "--json", "--headers"], capture_output=True, text=True)
+    if run.returncode != 0:
+        bad.append(f"{seed}: {run.stdout.strip()} {run.stderr.strip()}")
+        continue
+    info, want = json.loads(run.stdout), EXPECT[name]
+    cut = name != seed
+    if info["frame_count"] != len(want) or info["complete"] == cut or (not cut and len(info["frames"]) != len(want)):
+        bad.append(f"{seed}: {len(info['frames'])} of {info['frame_count']} frames, complete {info['complete']}")
+    for f in info["frames"]:
+        have = words(f)
+        for word in want[f["frame"]].split():
+            if f.get("header") is None and word not in ("key", "inter", "motion", "!motion"): continue
+            if (word[1:] in have) if word.startswith("!") else (word not in have):
+                bad.append(f"{seed}: frame {f['frame']}: not {word} ({' '.join(sorted(have))})")
+missing = set(EXPECT) - {s[:-len("_prefix")] if s.endswith("_prefix") else s for s in seeds}
+bad += [f"{name}: no seed" for name in sorted(missing)]
+print("\n".join(bad) if bad else f"{len(seeds)} fuzz_sequence seeds take their codings")
+sys.exit(1 if bad else 0)
+PY
+}
+if [ "$only" = --check ]; then
+  check_sequences tests/fuzz/corpus/fuzz_sequence
+  exit
+fi
 out=tests/fuzz/corpus
 [ -z "$only" ] || out=$tmp/corpus
 rm -rf "$out"
@@ -47,8 +138,8 @@ done
 # against the previous frame's) of a level-set sphere of radius 3-5 voxels (an
 # 8³ or 16³ octree, 100-300 vertices a frame) moving about half a voxel a
 # frame. An execution costs the surfaces it decodes, so the seeds are the
-# smallest that still make the encoder choose each coding (seq_dump.py lists
-# what each frame of a seed holds). Noise (a fixed hash of the voxel and the
+# smallest that still make the encoder choose each coding (check_sequences
+# checks what each frame of a seed holds). Noise (a fixed hash of the voxel and the
 # frame on the values) misplaces the vertices that reference tangents would
 # carry: those take tangent flags. The target reads a mode byte first (odd:
 # prefix); each seed is also cut in its last frame, as a prefix.
@@ -141,6 +232,7 @@ for f in "$tmp"/*.isozs; do
   { printf '\x00'; cat "$f"; } >"$out/fuzz_sequence/$n"
   { printf '\x01'; head -c $((size * 5 / 6)) "$f"; } >"$out/fuzz_sequence/${n}_prefix"
 done
+check_sequences "$out/fuzz_sequence"
 
 # Raw volumes: type byte, three size bytes (1 + b % 32), float iso, samples.
 python3 - "$out/fuzz_raw_volume" <<'PY'

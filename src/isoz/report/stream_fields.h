@@ -9,10 +9,12 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 
 #include "isoz/codec.h"
 #include "isoz/core/format/stream_names.h"  // insideName, schemeName, sourceName
+#include "isoz/report/stream_layout_fields.h"
 
 namespace isoz::report {
 
@@ -20,6 +22,9 @@ struct StreamSummary {
   StreamHeader header;
   StreamStats stats;
   std::uint64_t vertices = 0;  // vertices of the final mesh
+  // The stream as parsed (`isoz info`, isoz.info): adds "header" and
+  // "chunks" (stream_layout_fields.h).
+  std::optional<ParsedStream> layout;
 };
 
 inline double bitsPerVertex(std::uint64_t bytes, std::uint64_t vertices) {
@@ -72,6 +77,7 @@ void writeStreamFields(Writer& w, const StreamSummary& s) {
     w.endObject();
   }
   w.endArray();
+  if (s.layout) writeStreamLayout(w, *s.layout);
 }
 
 }  // namespace isoz::report

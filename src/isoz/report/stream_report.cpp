@@ -84,4 +84,12 @@ nlohmann::json toJson(const StreamSummary& s) {
   return b.take();
 }
 
+nlohmann::json toJson(const ParsedStream& p) {
+  JsonBuilder b;
+  b.beginObject();
+  writeStreamLayout(b, p);
+  b.endObject();
+  return b.take();
+}
+
 }  // namespace isoz::report

@@ -16,5 +16,7 @@ namespace isoz::report {
 // The rate table: bytes and bits per vertex of each part of the stream.
 void printRateTable(std::ostream& out, const StreamSummary& s);
 nlohmann::json toJson(const StreamSummary& s);
+// {"header": ..., "chunks": [...]} of a parsed stream (stream_layout_fields.h).
+nlohmann::json toJson(const ParsedStream& p);
 
 }  // namespace isoz::report

@@ -1,0 +1,92 @@
+// What a stream's header and chunk table say, as `isoz info` reports it for
+// an .isoz file and for each frame of an .isozs sequence: the fields "header"
+// and "chunks" of `info --json` (a Writer as in stream_fields.h), and the same
+// in one line for people. Taken from the reader's own parse (parseStream),
+// with the bits' names of format/header_bits.h. Standard C++ only.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "isoz/core/format/header_bits.h"
+#include "isoz/core/format/stream_format.h"
+#include "isoz/core/format/stream_names.h"
+
+namespace isoz::report {
+
+inline std::string hexByte(std::uint64_t v) {
+  static const char digits[] = "0123456789abcdef";
+  std::string s;
+  do s.insert(s.begin(), digits[v & 15]), v >>= 4;
+  while (v);
+  return "0x" + (s.size() < 2 ? "0" + s : s);
+}
+
+// "header": {format_version, format_minor, levels, brick_level, scheme,
+// contexts_byte, contexts_bits [names], features_field, features_bits
+// [names], chunk_count, bytes}; "chunks": [{type ("O"), name, offset (of its
+// type byte in the stream), bytes (payload, as written), bytes_present,
+// complete}]. A cut stream (parseStream's prefix mode) lists the chunks
+// present, the last possibly incomplete.
+template <class Writer>
+void writeStreamLayout(Writer& w, const ParsedStream& p) {
+  const StreamHeader& h = p.header;
+  w.beginObject("header");
+  w.value("format_version", std::to_string(h.versionMajor) + "." + std::to_string(h.versionMinor));
+  w.value("format_minor", int(h.versionMinor));
+  w.value("levels", int(h.domain.levels));
+  w.value("brick_level", int(h.brickLevel));
+  w.value("scheme", std::string(schemeName(h.scheme)));
+  w.value("contexts_byte", int(contextsByte(h)));
+  w.beginArray("contexts_bits");
+  for (const std::string& n : contextsBitNames(h)) w.value(nullptr, n);
+  w.endArray();
+  w.value("features_field", featuresField(h));
+  w.beginArray("features_bits");
+  for (const std::string& n : featureBitNames(h)) w.value(nullptr, n);
+  w.endArray();
+  w.value("chunk_count", h.chunkCount);
+  w.value("bytes", p.headerBytes);
+  w.endObject();
+  w.beginArray("chunks");
+  for (const ChunkView& c : p.chunks) {
+    w.beginObject();
+    w.value("type", std::string(1, char(c.type)));
+    w.value("name", std::string(chunkTypeName(c.type)));
+    w.value("offset", c.headerOffset);
+    w.value("bytes", c.length);
+    w.value("bytes_present", c.available);
+    w.value("complete", c.complete());
+    w.endObject();
+  }
+  w.endArray();
+}
+
+// "3.4, L 4, B 0, isoz, contexts 0xef (inter frame, ...), features 0x1
+// (clamped reference tangents), chunks B7 B8 ... N170 T3" (a cut chunk:
+// "N55/164").
+inline std::string streamLayoutLine(const ParsedStream& p) {
+  const StreamHeader& h = p.header;
+  auto list = [](const std::vector<std::string>& names) {
+    std::string s;
+    for (const std::string& n : names) s += (s.empty() ? "" : ", ") + n;
+    return s;
+  };
+  std::string line = std::to_string(h.versionMajor) + "." + std::to_string(h.versionMinor) + ", L " +
+                     std::to_string(h.domain.levels) + ", B " + std::to_string(h.brickLevel) + ", " +
+                     schemeName(h.scheme) + ", contexts " + hexByte(contextsByte(h));
+  const std::vector<std::string> bits = contextsBitNames(h);
+  if (!bits.empty()) line += " (" + list(bits) + ")";
+  if (featuresField(h) != 0) line += ", features " + hexByte(featuresField(h)) + " (" + list(featureBitNames(h)) + ")";
+  line += ", chunks";
+  for (const ChunkView& c : p.chunks) {
+    line += " " + std::string(1, char(c.type));
+    if (!c.complete()) line += std::to_string(c.available) + "/";
+    line += std::to_string(c.length);
+  }
+  if (p.chunks.size() < h.chunkCount) line += " (" + std::to_string(h.chunkCount - p.chunks.size()) + " missing)";
+  return line;
+}
+
+}  // namespace isoz::report
