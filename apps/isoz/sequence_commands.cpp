@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <iostream>
 #include <optional>
+#include <sstream>
 
 #include <nlohmann/json.hpp>
 
@@ -160,13 +161,15 @@ int sequenceInfo(const std::string& file, const std::vector<std::uint8_t>& bytes
   const ParsedSequence& p = dec ? dec->container() : *parsed;
   nlohmann::json frames = nlohmann::json::array();
   std::size_t keys = 0, vertices = 0;
+  // Printed at the end: a corrupt frame gives one error line, not a table cut by it.
+  std::ostringstream out;
   if (!json) {
-    std::cout << "file            " << file << " (isoz sequence " << int(p.versionMajor) << "." << int(p.versionMinor)
-              << "), " << p.frameCount << " frames, key interval " << p.keyInterval;
-    if (p.truncated) std::cout << ", cut short: " << p.frames.size() << " frames present";
-    std::cout << "\n"
-              << (headersOnly ? "frame  kind      bytes   motion\n"
-                              : "frame  kind      bytes   motion   vertices      b/v\n");
+    out << "file            " << file << " (isoz sequence " << int(p.versionMajor) << "." << int(p.versionMinor)
+        << "), " << p.frameCount << " frames, key interval " << p.keyInterval;
+    if (p.truncated) out << ", cut short: " << p.frames.size() << " frames present";
+    out << "\n"
+        << (headersOnly ? "frame  kind      bytes   motion\n"
+                        : "frame  kind      bytes   motion   vertices      b/v\n");
   }
   for (std::size_t k = 0; k < p.frames.size(); ++k) {
     const SequenceFrameView& v = p.frames[k];
@@ -189,7 +192,7 @@ int sequenceInfo(const std::string& file, const std::vector<std::uint8_t>& bytes
     }
     if (!v.complete()) text += "  (cut: " + std::to_string(v.available) + " of " + std::to_string(v.length) + " B)";
     frames.push_back(std::move(f.json));
-    if (!json) std::cout << text << "\n       " << (f.line.empty() ? "(stream header cut)" : f.line) << "\n";
+    if (!json) out << text << "\n       " << (f.line.empty() ? "(stream header cut)" : f.line) << "\n";
   }
   if (json) {
     nlohmann::json j{{"file", file},
@@ -207,11 +210,12 @@ int sequenceInfo(const std::string& file, const std::vector<std::uint8_t>& bytes
     std::cout << j.dump(2) << "\n";
     return 0;
   }
-  std::cout << "total           " << bytesText(bytes.size()) << ", " << keys << " key frames";
+  out << "total           " << bytesText(bytes.size()) << ", " << keys << " key frames";
   if (dec)
-    std::cout << ", " << fixed(8.0 * double(bytes.size()) / double(std::max<std::size_t>(vertices, 1)), 2)
-              << " bits/vertex over all frames";
-  std::cout << "\n";
+    out << ", " << fixed(8.0 * double(bytes.size()) / double(std::max<std::size_t>(vertices, 1)), 2)
+        << " bits/vertex over all frames";
+  out << "\n";
+  std::cout << out.str();
   return 0;
 }
 

@@ -1,5 +1,6 @@
 # End-to-end tests of the isoz program: they run the real binary.
-isoz_add_tests(isoz_cli_tests isoz_core ${CMAKE_CURRENT_LIST_DIR}/cli_test.cpp ${CMAKE_CURRENT_LIST_DIR}/batch_test.cpp)
+isoz_add_tests(isoz_cli_tests isoz_core ${CMAKE_CURRENT_LIST_DIR}/cli_test.cpp ${CMAKE_CURRENT_LIST_DIR}/batch_test.cpp
+               ${CMAKE_CURRENT_LIST_DIR}/info_layout_cli_test.cpp)
 target_link_libraries(isoz_cli_tests PRIVATE nlohmann_json::nlohmann_json)
 target_compile_definitions(isoz_cli_tests PRIVATE ISOZ_BINARY="$<TARGET_FILE:isoz_cli>"
                                           ISOZ_SOURCE_DIR="${PROJECT_SOURCE_DIR}")  # tests/fuzz/regressions
