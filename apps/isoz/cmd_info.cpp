@@ -82,18 +82,18 @@ void addInfoCommand(CommandRegistry& registry) {
       registry.add("info", "Decode an .isoz file (or an .isozs sequence) and report its contents, sizes and rates.",
                    [a] { return runInfo(*a); });
   c->add_option("file", a->file,
-                "An .isoz file, or an .isozs sequence (every frame is decoded). A file that is cut or corrupt is "
-                "an error (one line, exit 1) unless --headers is given")
+                "An .isoz file, or an .isozs sequence (every frame is decoded). A file cut short is an error "
+                "(one line, exit 1) unless --headers is given; a corrupt one always is")
       ->required();
   c->add_flag("--json", a->json,
               "One JSON object: vertices (of the final mesh), levels, bytes_total/sign/leaf/geometry/header, "
               "bits_per_vertex {connectivity, sign, leaf, geometry, total}, per_level, and what the stream's "
               "header and chunk table say: header {format_version, format_minor, levels, brick_level, scheme, "
               "contexts_byte, contexts_bits [names], features_field, features_bits [names], chunk_count, bytes}, "
-              "chunks [{type, name, offset, bytes, bytes_present, complete}]. A sequence: bytes, key_frames, "
-              "vertices, bits_per_vertex, and frames [{frame, kind (key or inter), key, empty (no vertices), "
-              "offset, bytes, motion_bytes, motion_block_bytes, motion_field_bytes, stream_bytes, "
-              "stream_bytes_present, complete, vertices, bits_per_vertex, header, chunks}]");
+              "chunks [{type, name, offset, bytes, bytes_present, complete}]. A sequence: bytes, frame_count, "
+              "complete, key_frames, vertices, bits_per_vertex, and frames [{frame, kind (key or inter), key, "
+              "empty (no vertices), offset, bytes, motion_bytes, motion_block_bytes, motion_field_bytes, "
+              "stream_bytes, stream_bytes_present, complete, vertices, bits_per_vertex, header, chunks}]");
   c->add_flag("--headers", a->headers,
               "Read only the framing, the headers and the chunk tables (their CRCs checked), decode nothing: "
               "no vertices, bits_per_vertex or empty. A file cut short is reported as far as it goes, with "

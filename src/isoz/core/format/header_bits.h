@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cstdint>
+#include <iterator>  // std::size
 #include <string>
 #include <vector>
 
