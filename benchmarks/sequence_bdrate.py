@@ -44,7 +44,7 @@ import sys
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from bdrate import bd_rate, quality  # noqa: E402
 
-ERRORS = [0.2, 0.1, 0.05, 0.025, 0.0125]
+ERRORS = [0.1, 0.05, 0.025, 0.0125]  # the README's rows
 ROWS = ["sequence", "mode", "error", "frames", "bytes", "bytes_per_frame", "motion_bytes", "inter_frames_kept",
         "mean_e4", "rms_e4", "hausdorff_e4", "encode_s", "decode_ms"]
 CODING = ["frames", "bytes", "bytes_per_frame", "motion_bytes", "inter_frames_kept", "encode_s", "decode_ms"]
@@ -106,7 +106,7 @@ def markdown(path):
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("folder", nargs="?", help="frame folder (frame_*.vdb, motion.tsv)")
-    ap.add_argument("--name", help="sequence name in the tables (default: the folder's name)")
+    ap.add_argument("--name", help="sequence name in the tables (default: the folder's name, with _kK for a K reference)")
     ap.add_argument("--frames", type=int, default=16, help="code N frames (default 16)")
     ap.add_argument("--start", type=int, default=0, help="from frame S of the folder (default 0; it becomes the key frame)")
     ap.add_argument("--errors", default=",".join(str(e) for e in ERRORS), help="--error points, comma separated")
@@ -129,8 +129,10 @@ def main():
         return
     isoz = os.path.join(a.build, "apps", "isoz", "isoz")
     helper = os.path.join(a.build, "benchmarks", "isoz_bench_vdb_mesh")
-    name = a.name or os.path.basename(os.path.normpath(a.folder)) + ("_from%d" % a.start if a.start else "")
-    work = a.work or os.path.join(os.path.dirname(os.path.normpath(a.folder)), name + ".bdrate")
+    base = os.path.basename(os.path.normpath(a.folder)) + ("_from%d" % a.start if a.start else "")
+    # A K reference's row is named apart, so that it sits beside the 1x row in the tables.
+    name = a.name or base + ("" if a.reference_supersample == 1 else "_k%d" % a.reference_supersample)
+    work = a.work or os.path.join(os.path.dirname(os.path.normpath(a.folder)), base + ".bdrate")
     os.makedirs(work, exist_ok=True)
     os.makedirs(a.out, exist_ok=True)
     files = sorted(glob.glob(os.path.join(a.folder, "frame_*.vdb")))[a.start : a.start + a.frames]

@@ -5,18 +5,25 @@
 # ratios. See sequence_bdrate.py for what is measured.
 #
 #   benchmarks/sequence_bdrate.sh [BUILD_DIR] [--frames=N] [--resolution=R] [--only=NAME] [--errors=E1,E2,...]
-#                                 [--seq=DIR]
+#                                 [--seq=DIR] [--reference-supersample=K]
 #
-# The headline rows (the frames made once in a shared folder SEQ):
+# The README's rows (the frames made once in a shared folder SEQ), then the same
+# decoded frames against the 4x supersampled reference (its column):
 #   benchmarks/sequence_bdrate.sh build --seq=SEQ
+#   benchmarks/sequence_bdrate.sh build --seq=SEQ --reference-supersample=4
+#   benchmarks/sequence_bdrate.sh build --seq=SEQ --resolution=512 --only=enright512_p240 --frames=8
 #
 # Sequences (made by isoz_make_sequence into DIR, default BUILD_DIR/seq/, unless
 # there; the scratch files always go to BUILD_DIR/seq/NAME.bdrate):
 # enright<R>_p60, _p240, _p600 (Enright's test at 60, 240 and 600 frames a
 # period, first N frames) and liquid<R> (frames 16..16+N-1, where the drops
 # meet the pool; only those are made, the same as the first frames of the
-# generator's 240). Default N = 16 (8 for Enright at 600 a period and the
-# liquid), R = 256, --errors=0.2,0.1,0.05,0.025,0.0125 (0.2-0.025 where N is 8).
+# generator's 240). Default N = 16 (8 for the liquid), R = 256,
+# --errors=0.1,0.05,0.025,0.0125: the README's rows. (Notes before 2026-12-25
+# ran Enright 600 on 8 frames and 0.2-0.0125, or 0.2-0.025 on 8 frames: pass
+# --frames and --errors to redo them.) --reference-supersample=K measures the
+# frames a previous run decoded (same work folder) against the K-times
+# supersampled reference (sequence_bdrate.py --reuse-decoded).
 # Tables: benchmarks/out/sequence_bdrate.csv (every point) and
 # sequence_bdrate_summary.csv (one row a sequence), printed as markdown at the
 # end. About 10-20 minutes a sequence on 2 shared cores at 256^3, after its
@@ -30,7 +37,8 @@ frames=""
 res=256
 seq=
 only=""
-errors=""
+errors="0.1,0.05,0.025,0.0125"
+supersample=""
 for a in "$@"; do
   case "$a" in
     --frames=*) frames="${a#--frames=}" ;;
@@ -38,6 +46,7 @@ for a in "$@"; do
     --only=*) only="${a#--only=}" ;;
     --errors=*) errors="${a#--errors=}" ;;
     --seq=*) seq="${a#--seq=}" ;;
+    --reference-supersample=*) supersample="${a#--reference-supersample=}" ;;
     *) build="$a" ;;
   esac
 done
@@ -49,7 +58,7 @@ for name in "enright${res}_p60" "enright${res}_p240" "enright${res}_p600" "liqui
   dir="$seq/$name"
   n=$frames e=$errors
   case "$name" in
-    enright*_p600 | liquid*) [ -n "$n" ] || { n=8; [ -n "$e" ] || e=0.2,0.1,0.05,0.025; } ;;
+    liquid*) [ -n "$n" ] || n=8 ;;
   esac
   [ -n "$n" ] || n=16
   need=$n start=0
@@ -63,7 +72,8 @@ for name in "enright${res}_p60" "enright${res}_p240" "enright${res}_p600" "liqui
   label="$name"
   [ "$start" -gt 0 ] && label="${name}_from$start"  # sequence_bdrate.py's default name
   opts=(--frames "$n" --start "$start" --build "$build" --work "$build/seq/$label.bdrate")
-  [ -n "$e" ] && opts+=(--errors "$e")
+  opts+=(--errors "$e")
+  [ -n "$supersample" ] && opts+=(--reference-supersample "$supersample" --reuse-decoded)
   /usr/bin/python3 "$here/sequence_bdrate.py" "$dir" "${opts[@]}"
 done
 /usr/bin/python3 "$here/sequence_bdrate.py" --table
