@@ -12,7 +12,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
-#include <limits>
 
 namespace isoz::levelset {
 
@@ -57,16 +56,9 @@ inline void scanRegion(const double origin[3], const HalfSpace* planes, int coun
   // column's (U, V): S <= (or >=) k0 + ku U + kv V; set up once, so a column
   // costs two multiply-adds a half-space and no division.
   constexpr int kMax = 32;  // more are left out: fewer half-spaces only enlarge the region
-  // The upper and the lower bounds apart, each padded to whole groups of
-  // kLanes with bounds that never bind (+-inf), so that a column's least and
-  // greatest are kLanes independent minima (maxima) the compiler makes one
-  // vector operation a group. A minimum is one of its arguments, whatever
-  // the order, so the bounds are the same doubles as one at a time.
-  constexpr int kLanes = 4;
-  constexpr double kInf = std::numeric_limits<double>::infinity();
-  alignas(32) double uk0[kMax + kLanes], uku[kMax + kLanes], ukv[kMax + kLanes];
-  alignas(32) double lk0[kMax + kLanes], lku[kMax + kLanes], lkv[kMax + kLanes];
-  int uppers = 0, lowers = 0;
+  double k0[kMax], ku[kMax], kv[kMax];
+  bool upper[kMax];
+  int bounds = 0;
   double fixedRest[kMax], fu[kMax], fv[kMax];  // half-spaces along the scan axis: rest must be >= 0
   int fixed = 0;
   // Nearly along the scan axis (|g_s| tiny), a half-space is a test of the
@@ -79,33 +71,27 @@ inline void scanRegion(const double origin[3], const HalfSpace* planes, int coun
     const double gs = h.g[s];
     if (std::fabs(gs) > 1e-7) {
       const double inv = 1.0 / gs;
-      if (gs > 0)
-        uk0[uppers] = c * inv, uku[uppers] = -h.g[u] * inv, ukv[uppers++] = -h.g[v] * inv;
-      else
-        lk0[lowers] = c * inv, lku[lowers] = -h.g[u] * inv, lkv[lowers++] = -h.g[v] * inv;
+      k0[bounds] = c * inv, ku[bounds] = -h.g[u] * inv, kv[bounds] = -h.g[v] * inv;
+      upper[bounds++] = gs > 0;
     } else {
       fixedRest[fixed] = c + std::fabs(gs) * span, fu[fixed] = -h.g[u], fv[fixed] = -h.g[v];
       ++fixed;
     }
   }
-  while (uppers % kLanes) uk0[uppers] = kInf, uku[uppers] = 0, ukv[uppers++] = 0;
-  while (lowers % kLanes) lk0[lowers] = -kInf, lku[lowers] = 0, lkv[lowers++] = 0;
   std::int64_t p[3];
   for (std::int64_t V = lo[v]; V <= hi[v]; ++V)
     for (std::int64_t U = lo[u]; U <= hi[u]; ++U) {
       const double du = double(U) - origin[u], dv = double(V) - origin[v];
       bool empty = false;
       for (int i = 0; i < fixed; ++i) empty = empty || fixedRest[i] + fu[i] * du + fv[i] * dv < 0;
-      double toLane[kLanes], fromLane[kLanes];
-      for (int l = 0; l < kLanes; ++l) toLane[l] = double(hi[s]) - origin[s], fromLane[l] = double(lo[s]) - origin[s];
-      for (int i = 0; i < uppers; i += kLanes)
-        for (int l = 0; l < kLanes; ++l)
-          toLane[l] = std::min(toLane[l], uk0[i + l] + uku[i + l] * du + ukv[i + l] * dv);
-      for (int i = 0; i < lowers; i += kLanes)
-        for (int l = 0; l < kLanes; ++l)
-          fromLane[l] = std::max(fromLane[l], lk0[i + l] + lku[i + l] * du + lkv[i + l] * dv);
-      const double to = std::min(std::min(toLane[0], toLane[1]), std::min(toLane[2], toLane[3]));
-      const double from = std::max(std::max(fromLane[0], fromLane[1]), std::max(fromLane[2], fromLane[3]));
+      double from = double(lo[s]) - origin[s], to = double(hi[s]) - origin[s];
+      for (int i = 0; i < bounds; ++i) {
+        const double bound = k0[i] + ku[i] * du + kv[i] * dv;
+        if (upper[i])
+          to = std::min(to, bound);
+        else
+          from = std::max(from, bound);
+      }
       empty = empty || from > to;
       if (empty) continue;
       p[u] = U, p[v] = V;
