@@ -8,7 +8,6 @@ isoz_add_tests(isoz_levelset_tests isoz_levelset
   ${CMAKE_CURRENT_LIST_DIR}/parallel_leaf_write_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/empty_cone_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/region_scan_test.cpp
-  ${CMAKE_CURRENT_LIST_DIR}/band_code_test.cpp
 )
 target_link_libraries(isoz_levelset_tests PRIVATE isoz_input)  # the test streams are encoded from grids
 # The same from the command line: runs the real binary.

@@ -1,5 +1,4 @@
 #include "isoz/levelset/narrow_band.h"
-#include "isoz/levelset/band_entries.h"
 
 #include <algorithm>
 #include <climits>
@@ -15,9 +14,6 @@
 #include "isoz/core/util/radix_sort.h"
 #include "isoz/levelset/empty_cone.h"
 #include "isoz/levelset/region_scan.h"
-
-// Everything from here on is compiled once per target (band_dispatch.cpp).
-#include "isoz/levelset/band_target_begin.h"
 
 namespace isoz::levelset {
 namespace {
@@ -717,9 +713,9 @@ class BandBuilder {
 
 }  // namespace
 
-std::optional<NarrowBand> ISOZ_BAND_ENTRY(const std::vector<std::array<float, 3>>& points,
-                                          const std::vector<std::array<std::uint32_t, 3>>& triangles, float halfWidth,
-                                          float maxTriangleExtent, bool sides) {
+std::optional<NarrowBand> narrowBandDistances(const std::vector<std::array<float, 3>>& points,
+                                              const std::vector<std::array<std::uint32_t, 3>>& triangles,
+                                              float halfWidth, float maxTriangleExtent, bool sides) {
   if (!(halfWidth > 0)) throw std::invalid_argument("the band half width must be positive");
   if (halfWidth + 0.5f * maxTriangleExtent > 8.0f)
     throw std::invalid_argument("narrowBandDistances: halfWidth + maxTriangleExtent / 2 must be at most 8 voxels");
@@ -729,5 +725,3 @@ std::optional<NarrowBand> ISOZ_BAND_ENTRY(const std::vector<std::array<float, 3>
 }
 
 }  // namespace isoz::levelset
-
-#include "isoz/levelset/band_target_end.h"
