@@ -176,6 +176,91 @@ TEST_CASE("the narrow band of a bumpy surface (saddles, sharp and wide vertices)
   CHECK(inexact == 0);
 }
 
+namespace {
+
+// A grid of jittered vertices, each quad split along a random diagonal: on
+// `surface` (u, v in [0, 1) -> a point), wrapping in u and v when asked.
+template <typename Surface>
+Soup jitteredGrid(int nu, int nv, bool wrapU, bool wrapV, double jitter, std::uint32_t seed, Surface&& surface) {
+  Soup s;
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> shake(-jitter, jitter);
+  std::bernoulli_distribution flip(0.5);
+  const int pu = wrapU ? nu : nu + 1, pv = wrapV ? nv : nv + 1;
+  for (int j = 0; j < pv; ++j)
+    for (int i = 0; i < pu; ++i) {
+      const std::array<double, 3> p = surface(double(i) / nu, double(j) / nv);
+      s.points.push_back({float(p[0] + shake(rng)), float(p[1] + shake(rng)), float(p[2] + shake(rng))});
+    }
+  auto at = [&](int i, int j) { return std::uint32_t((j % pv) * pu + (i % pu)); };
+  for (int j = 0; j < nv; ++j)
+    for (int i = 0; i < nu; ++i) {
+      const std::uint32_t a = at(i, j), b = at(i + 1, j), c = at(i + 1, j + 1), d = at(i, j + 1);
+      if (flip(rng)) {
+        s.triangles.push_back({a, b, c}), s.triangles.push_back({a, c, d});
+      } else {
+        s.triangles.push_back({a, b, d}), s.triangles.push_back({b, c, d});
+      }
+    }
+  return s;
+}
+
+}  // namespace
+
+TEST_CASE("the narrow band of saddles and noise (prisms that hold their halves of the edges' wedges) is exact",
+          "[input][output]") {
+  // Where a triangle's prism holds its half of an edge's wedge and the wedge
+  // is not scanned, the half can reach past the prism's other walls near the
+  // edge's ends (an edge bent the other way: a saddle; an obtuse corner):
+  // the torus's inside is saddles everywhere, the jitter bends neighbouring
+  // edges both ways and the random diagonals make obtuse corners; the egg
+  // crate has saddles, bumps, pits and a border.
+  const double pi = std::acos(-1.0);
+  const int seed = GENERATE(1, 2);
+  const bool torus = GENERATE(true, false);
+  const double jitter = GENERATE(0.0, 0.12, 0.3);
+  const Soup s = torus ? jitteredGrid(60, 26, true, true, jitter, std::uint32_t(seed),
+                                      [&](double u, double v) {
+                                        const double a = 2 * pi * u, b = 2 * pi * v, r = 9.3 + 4.1 * std::cos(b);
+                                        return std::array<double, 3>{0.37 + r * std::cos(a), -0.21 + r * std::sin(a),
+                                                                     0.13 + 4.1 * std::sin(b)};
+                                      })
+                       : jitteredGrid(30, 30, false, false, jitter, std::uint32_t(seed), [&](double u, double v) {
+                           const double x = -13.6 + 27 * u, y = -13.2 + 27 * v;
+                           return std::array<double, 3>{x, y, 0.3 + 2.6 * std::sin(x / 2.3) * std::sin(y / 1.9)};
+                         });
+  const float w = 3.0f;
+  const std::optional<NarrowBand> band = narrowBandDistances(s.points, s.triangles, w);
+  REQUIRE(band);
+  std::size_t inBand = 0, inexact = 0, missing = 0, extra = 0;
+  double worst = 0;
+  const int zr = torus ? 9 : 7;
+  for (int z = -zr; z <= zr; ++z)
+    for (int y = -17; y <= 17; ++y)
+      for (int x = -17; x <= 17; ++x) {
+        const double d = bruteForceDistance(s, x, y, z);
+        const float got = bandAt(*band, x, y, z);
+        if (d < w - 1e-5) {
+          ++inBand;
+          if (!std::isfinite(got)) {
+            ++missing;
+            continue;
+          }
+          worst = std::max(worst, std::fabs(double(got) - d));
+          inexact += std::fabs(double(got) - d) > 1e-5;
+        } else if (d > w + 1e-5) {
+          extra += std::isfinite(got);
+        }
+      }
+  INFO((torus ? "torus" : "egg crate") << ", jitter " << jitter << ", seed " << seed << ": " << inBand
+                                       << " points in the band: " << missing << " missing, " << inexact
+                                       << " inexact, worst " << worst);
+  CHECK(inBand > 7000);
+  CHECK(missing == 0);
+  CHECK(extra == 0);
+  CHECK(inexact == 0);
+}
+
 TEST_CASE("the narrow band does not depend on the thread count", "[input][output]") {
   const Soup s = uvSphere(20.5, 18.25, 21.75, 12.3, 80, 40);
   const std::optional<NarrowBand> two = narrowBandDistances(s.points, s.triangles, 3.0f);
