@@ -136,7 +136,7 @@ class KeyIndex {
   int shift_ = 64;
 };
 
-// Per triangle and edge k (BandBuilder::bendAt): whether the prism's
+// Per triangle and edge k (BandBuilder::splitWedges): whether the prism's
 // wall at k is tilted over its half of the edge's wedge, and whether that
 // half is then inside the prism.
 struct WedgeSplit {
@@ -144,7 +144,7 @@ struct WedgeSplit {
   float tau[3] = {0, 0, 0};               // the wall's tilt: tan(bend / 2) / 2
   std::int8_t side[3] = {0, 0, 0};        // +-1: the wedge's side of the triangle's plane (along n)
   std::uint8_t otherEdge[3] = {0, 0, 0};  // the edge's index in the other triangle
-  std::uint8_t tilted[3] = {0, 0, 0};     // edge k has exactly two triangles, bent by less than 30 degrees
+  std::uint8_t tilted[3] = {0, 0, 0};     // edge k has exactly two triangles, bent by less than kMaxSplitBend
   std::uint8_t covers[3] = {0, 0, 0};     // this prism holds its half of edge k's wedge
 };
 
@@ -209,6 +209,7 @@ class BandBuilder {
       behind_.resize(dist_.size());
       std::fill(behind_.begin(), behind_.end(), std::uint8_t(0));
     }
+    if (!sides_) splitWedges();
     scanPhases();
     NarrowBand out;
     out.blockOrigins.resize(n);
@@ -361,7 +362,7 @@ class BandBuilder {
   }
 
   // An edge of exactly two triangles, A and D, bent by less than
-  // 30 degrees: each triangle's wall at the edge is tilted so that its
+  // kMaxSplitBend: each triangle's wall at the edge is tilted so that its
   // prism holds its half of the edge's wedge (the wedge's part between its
   // own normal and the normals' bisector), and the edge's own wedge is not
   // scanned when both halves are held whole. In the plane across the edge,
@@ -383,78 +384,92 @@ class BandBuilder {
   // half wedge is inside the prism when
   //   tan(bend_k / 2) (m_j . m_k) <= tau_j (1 + s_j s_k)
   // for both other edges j (tau_j = 0 for an untilted wall): `covers`.
-  static constexpr double kCosMaxSplitBend = 0.8660254;  // cos(30 degrees)
+  static constexpr double kMaxSplitBend = 0.5236;  // radians (30 degrees)
 
-  // Edge k of triangle t: tilted (two triangles bent by less than
-  // 30 degrees), with the other triangle, its edge index, the tilt and
-  // t's side. Computed from the pair (lower, higher) whichever asks, so that
-  // both triangles get the same bend, tilt and decision to the bit.
-  void bendAt(std::uint32_t t, int k, WedgeSplit& S) const {
-    S.tilted[k] = 0, S.covers[k] = 0;
-    const std::uint32_t va = triVerts_[t][std::size_t(k)], vb = triVerts_[t][std::size_t((k + 1) % 3)];
-    if (va == vb || dot3(tri_[t].n) == 0) return;
-    std::uint32_t other = 0;
-    int count = 0;
-    for (std::uint32_t q = ringStart_[va]; q < ringStart_[va + 1]; ++q) {
-      const std::uint32_t f = ring_[q];
-      if (f == t) continue;
-      const std::array<std::uint32_t, 3>& fv = triVerts_[f];
-      if (fv[0] == vb || fv[1] == vb || fv[2] == vb) ++count, other = f;
-    }
-    if (count != 1 || dot3(tri_[other].n) == 0) return;  // a border, three or more triangles, a degenerate one
-    const std::uint32_t p = std::min(t, other), q = std::max(t, other);
-    const std::array<std::uint32_t, 3>&pv = triVerts_[p], &qv = triVerts_[q];
-    const int kp = p == t ? k : edgeIndex(pv, va, vb);
-    const int aq = qv[0] == pv[std::size_t(kp)] ? 0 : qv[1] == pv[std::size_t(kp)] ? 1 : 2;
-    const bool forward = qv[std::size_t((aq + 1) % 3)] == pv[std::size_t((kp + 1) % 3)];
-    const V3 e = vertex(pv[std::size_t((kp + 1) % 3)]) - vertex(pv[std::size_t(kp)]);
-    const double len = std::sqrt(dot(e, e));
-    if (!(len > 1e-9)) return;
-    const V3 u = e * (1.0 / len);
-    const V3 NP{tri_[p].n[0], tri_[p].n[1], tri_[p].n[2]}, NQ{tri_[q].n[0], tri_[q].n[1], tri_[q].n[2]};
-    const V3 m = cross(u, NP);                          // away from p across the edge
-    const V3 into = cross(NQ, forward ? u : u * -1.0);  // into q across the edge
-    const double cosBend = dot(into, m);                // 1 when flat, -1 for a fold
-    if (!(cosBend > kCosMaxSplitBend)) return;
-    // Rounded up: a wall tilted a little more only enlarges the prism.
-    S.tau[k] = float(0.5 * std::sqrt(std::max(0.0, 1 - cosBend) / (1 + cosBend)) * (1 + 1e-6));
-    // Each bends away from the wedge's side: into . (s n) <= 0.
-    S.side[k] = std::int8_t(p == t ? (dot(into, NP) <= 0 ? 1 : -1) : (dot(m, NQ) >= 0 ? 1 : -1));
-    S.other[k] = other;
-    S.otherEdge[k] = std::uint8_t(p == t ? (forward ? aq : (aq + 2) % 3) : kp);
-    S.tilted[k] = 1;
-  }
-  static double dot3(const std::array<float, 3>& n) {
-    return double(n[0]) * n[0] + double(n[1]) * n[1] + double(n[2]) * n[2];
-  }
-  // The index of edge {a, b} in a triangle's vertices.
-  static int edgeIndex(const std::array<std::uint32_t, 3>& v, std::uint32_t a, std::uint32_t b) {
-    for (int k = 0; k < 3; ++k) {
-      const std::uint32_t x = v[std::size_t(k)], y = v[std::size_t((k + 1) % 3)];
-      if ((x == a && y == b) || (x == b && y == a)) return k;
-    }
-    return 0;
-  }
-
-  // covers[k] of triangle t from its edges' tilts (the rule above). m_j . m_k
-  // is e_j . e_k of the unit edge directions (the m are the e turned a right
-  // angle in the plane), positive only at an obtuse corner, where it needs
-  // the other wall's tilt: `need(j)` gives edge j's (bendAt) when asked.
-  template <typename Need>
-  bool holdsHalf(const Triangle& T, const WedgeSplit& S, int k, Need&& need) const {
-    const V3 v[3] = {T.A(), T.B(), T.C()};
-    const V3 e[3] = {v[1] - v[0], v[2] - v[1], v[0] - v[2]};
-    for (int j = 0; j < 3; ++j) {
-      if (j == k) continue;
-      const double d = dot(e[j], e[k]);
-      if (!(d > 0)) continue;  // a corner of at most a right angle: the half wedge is inside wall j
-      need(j);
-      const double c = d / std::sqrt(dot(e[j], e[j]) * dot(e[k], e[k]));
-      const double tauJ = S.tilted[j] ? double(S.tau[j]) : 0.0;
-      const double sameSide = S.tilted[j] && S.side[j] == S.side[k] ? 2.0 : 0.0;
-      if (!(2 * double(S.tau[k]) * c <= tauJ * sameSide)) return false;
-    }
-    return true;
+  void splitWedges() {
+    const std::size_t nt = tri_.size();
+    split_.assign(nt, WedgeSplit{});
+    const double cosMax = std::cos(kMaxSplitBend);
+    // Each edge once, by its lowest triangle (the rings are in increasing
+    // order, so another triangle's search stops at it), written to both
+    // triangles: distinct bytes, so threads never write the same one.
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, nt, 4096), [&](const tbb::blocked_range<std::size_t>& r) {
+      for (std::size_t i = r.begin(); i != r.end(); ++i) {
+        const std::uint32_t t = std::uint32_t(i);
+        const Triangle& T = tri_[i];
+        const V3 N{T.n[0], T.n[1], T.n[2]};
+        if (dot(N, N) == 0) continue;
+        const V3 v[3] = {T.A(), T.B(), T.C()};
+        for (int k = 0; k < 3; ++k) {
+          const std::uint32_t va = triVerts_[i][std::size_t(k)], vb = triVerts_[i][std::size_t((k + 1) % 3)];
+          if (va == vb) continue;
+          std::uint32_t other = 0;
+          int count = 0;
+          bool owner = true;
+          for (std::uint32_t q = ringStart_[va]; q < ringStart_[va + 1]; ++q) {
+            const std::uint32_t f = ring_[q];
+            if (f == t) continue;
+            const std::array<std::uint32_t, 3>& fv = triVerts_[f];
+            if (fv[0] != vb && fv[1] != vb && fv[2] != vb) continue;
+            if (f < t) {
+              owner = false;  // the lower triangle does this edge
+              break;
+            }
+            ++count, other = f;
+          }
+          if (!owner || count != 1) continue;  // a border, or three or more triangles (or a repeated one)
+          const std::array<float, 3>& nf = tri_[other].n;
+          const V3 ND{nf[0], nf[1], nf[2]};
+          if (dot(ND, ND) == 0) continue;
+          const std::array<std::uint32_t, 3>& fv = triVerts_[other];
+          const int at = fv[0] == va ? 0 : fv[1] == va ? 1 : 2;
+          const bool forward = fv[std::size_t((at + 1) % 3)] == vb;
+          const V3 e = v[(k + 1) % 3] - v[k];
+          const double len = std::sqrt(dot(e, e));
+          if (!(len > 1e-9)) continue;
+          const V3 u = e * (1.0 / len);
+          V3 m = cross(u, N);  // away from t across the edge (t's winding: u x n points out)
+          const V3 into = cross(ND, forward ? u : u * -1.0);  // into the other triangle, across the edge
+          const double cosBend = dot(into, m);                // 1 when flat, -1 for a fold
+          if (!(cosBend > cosMax)) continue;
+          // Rounded up: a wall tilted a little more only enlarges the prism.
+          const float tau = float(0.5 * std::sqrt(std::max(0.0, 1 - cosBend) / (1 + cosBend)) * (1 + 1e-6));
+          const int kd = forward ? at : (at + 2) % 3;
+          WedgeSplit &S = split_[i], &D = split_[other];
+          S.other[k] = other, S.otherEdge[k] = std::uint8_t(kd), S.tau[k] = tau, S.tilted[k] = 1;
+          // Each bends away from the wedge's side: into . (s n) <= 0.
+          S.side[k] = dot(into, N) <= 0 ? 1 : -1;
+          D.other[kd] = t, D.otherEdge[kd] = std::uint8_t(k), D.tau[kd] = tau, D.tilted[kd] = 1;
+          D.side[kd] = dot(m, ND) >= 0 ? 1 : -1;
+        }
+      }
+    });
+    // covers: m_j . m_k is e_j . e_k of the unit edge directions (the m are
+    // the e turned a right angle in the plane), positive only at an obtuse
+    // corner, where it needs the other wall's tilt.
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, nt, 4096), [&](const tbb::blocked_range<std::size_t>& r) {
+      for (std::size_t i = r.begin(); i != r.end(); ++i) {
+        WedgeSplit& S = split_[i];
+        if (!(S.tilted[0] | S.tilted[1] | S.tilted[2])) continue;
+        const Triangle& T = tri_[i];
+        const V3 v[3] = {T.A(), T.B(), T.C()};
+        const V3 e[3] = {v[1] - v[0], v[2] - v[1], v[0] - v[2]};
+        for (int k = 0; k < 3; ++k) {
+          if (!S.tilted[k]) continue;
+          bool holds = true;
+          for (int j = 0; j < 3; ++j) {
+            if (j == k) continue;
+            const double d = dot(e[j], e[k]);
+            if (!(d > 0)) continue;  // a corner of at most a right angle: the half wedge is inside wall j
+            const double c = d / std::sqrt(dot(e[j], e[j]) * dot(e[k], e[k]));
+            const double tauJ = S.tilted[j] ? double(S.tau[j]) : 0.0;
+            const double sameSide = S.tilted[j] && S.side[j] == S.side[k] ? 2.0 : 0.0;
+            holds = holds && 2 * double(S.tau[k]) * c <= tauJ * sameSide;
+          }
+          if (holds) S.covers[k] = 1;
+        }
+      }
+    });
   }
 
   // Every feature's region, from the triangles centred in each block: a
@@ -560,13 +575,8 @@ class BandBuilder {
     const Writer out{dist_.data(), &neighbours_[b * 27], bc[0], bc[1], bc[2], sides_ ? behind_.data() : nullptr};
     for (std::size_t i = bucketStart_[b]; i < bucketStart_[b + 1]; ++i) {
       const std::uint32_t t = std::uint32_t(i);
-      WedgeSplit split;
-      if (!sides_) {
-        for (int k = 0; k < 3; ++k) bendAt(t, k, split);
-        for (int k = 0; k < 3; ++k) split.covers[k] = split.tilted[k] && holdsHalf(tri_[t], split, k, [](int) {});
-      }
-      scanFace(t, out, split);
-      for (int k = 0; k < 3; ++k) scanEdge(t, k, out, split);
+      scanFace(t, out);
+      for (int k = 0; k < 3; ++k) scanEdge(t, k, out);
       for (int k = 0; k < 3; ++k) scanVertex(t, k, out);
     }
   }
@@ -580,7 +590,7 @@ class BandBuilder {
     }
   }
 
-  void scanFace(std::uint32_t t, const Writer& out, const WedgeSplit& S) const {
+  void scanFace(std::uint32_t t, const Writer& out) const {
     const Triangle& T = tri_[t];
     const V3 A = T.A(), B = T.B(), C = T.C(), N{T.n[0], T.n[1], T.n[2]};
     if (dot(N, N) == 0) return;  // degenerate: its edges and vertices cover it
@@ -589,10 +599,10 @@ class BandBuilder {
     const V3 v[3] = {A, B, C};
     V3 m[3];
     outwardNormals(v, N, m);
-    const WedgeSplit* split = &S;
+    const WedgeSplit* split = split_.empty() ? nullptr : &split_[t];
     for (int k = 0; k < 3; ++k) {
       if (split && split->tilted[k]) {
-        // The wall tilted over its half of the edge's wedge (bendAt):
+        // The wall tilted over its half of the edge's wedge (splitWedges):
         // m . x <= tau (s n . x + w), with x = p - (the edge's start).
         const double tau = split->tau[k];
         const V3 g = m[k] - N * (tau * split->side[k]);
@@ -659,18 +669,16 @@ class BandBuilder {
 
   // Edge k of triangle t (its vertices k and k + 1), when t is the lowest
   // of the edge's triangles.
-  void scanEdge(std::uint32_t t, int k, const Writer& out, const WedgeSplit& S) const {
-    if (S.tilted[k]) {
+  void scanEdge(std::uint32_t t, int k, const Writer& out) const {
+    if (!split_.empty() && split_[t].tilted[k]) {
       // Two triangles: the lower one scans the edge, unless both prisms
-      // hold their halves of its wedge.
-      const std::uint32_t d = S.other[k];
+      // hold their halves of its wedge (splitWedges).
+      const WedgeSplit& s = split_[t];
+      const std::uint32_t d = s.other[k];
       if (d < t) return;
-      if (S.covers[k]) {
-        WedgeSplit sd;
-        const int kd = S.otherEdge[k];
-        bendAt(d, kd, sd);
-        if (sd.tilted[kd] && holdsHalf(tri_[d], sd, kd, [&](int j) { bendAt(d, j, sd); })) return;
-      }
+      const WedgeSplit& sd = split_[d];
+      const int kd = s.otherEdge[k];
+      if (s.covers[k] && sd.covers[kd]) return;
     }
     const std::uint32_t va = triVerts_[t][std::size_t(k)], vb = triVerts_[t][std::size_t((k + 1) % 3)];
     if (va == vb) return;
@@ -895,6 +903,7 @@ class BandBuilder {
   std::vector<std::size_t> bucketStart_;  // per block: its triangles are tri_[bucketStart_[b], bucketStart_[b + 1])
   NoInitVector<float> dist_;
   NoInitVector<std::uint8_t> behind_;  // with sides_
+  std::vector<WedgeSplit> split_;      // per triangle (bucket order), without sides_: splitWedges
 };
 
 }  // namespace
