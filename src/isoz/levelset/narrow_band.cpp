@@ -136,18 +136,6 @@ class KeyIndex {
   int shift_ = 64;
 };
 
-// Per triangle and edge k (BandBuilder::splitWedges): whether the prism's
-// wall at k is tilted over its half of the edge's wedge, and whether that
-// half is then inside the prism.
-struct WedgeSplit {
-  std::uint32_t other[3] = {0, 0, 0};     // the edge's other triangle (when tilted)
-  float tau[3] = {0, 0, 0};               // the wall's tilt: tan(bend / 2) / 2
-  std::int8_t side[3] = {0, 0, 0};        // +-1: the wedge's side of the triangle's plane (along n)
-  std::uint8_t otherEdge[3] = {0, 0, 0};  // the edge's index in the other triangle
-  std::uint8_t tilted[3] = {0, 0, 0};     // edge k has exactly two triangles, bent by less than kMaxSplitBend
-  std::uint8_t covers[3] = {0, 0, 0};     // this prism holds its half of edge k's wedge
-};
-
 class BandBuilder {
  public:
   BandBuilder(const std::vector<std::array<float, 3>>& points, const std::vector<std::array<std::uint32_t, 3>>& tris,
@@ -209,7 +197,6 @@ class BandBuilder {
       behind_.resize(dist_.size());
       std::fill(behind_.begin(), behind_.end(), std::uint8_t(0));
     }
-    if (!sides_) splitWedges();
     scanPhases();
     NarrowBand out;
     out.blockOrigins.resize(n);
@@ -361,117 +348,6 @@ class BandBuilder {
     o[0] = c[0] * 8, o[1] = c[1] * 8, o[2] = c[2] * 8;
   }
 
-  // An edge of exactly two triangles, A and D, bent by less than
-  // kMaxSplitBend: each triangle's wall at the edge is tilted so that its
-  // prism holds its half of the edge's wedge (the wedge's part between its
-  // own normal and the normals' bisector), and the edge's own wedge is not
-  // scanned when both halves are held whole. In the plane across the edge,
-  // with x = p - (a point of the edge), z = s n . x (n the triangle's
-  // normal, s = +-1 towards the wedge) and b = m . x (m away from the
-  // triangle across the edge), the wall b <= tau (z + w), tau = tan(bend/2)/2,
-  // is the line from (b, z) = (0, -w) to (w tan(bend/2), w): it holds the
-  // half wedge (within the triangle 0, (0, w), (w tan(bend/2), w)) and the
-  // whole of the prism on both sides (b <= 0, |z| <= w), so no point whose
-  // nearest point is inside the triangle is lost, on the concave side either.
-  // Each point of the larger prism takes the exact point-triangle distance
-  // (a true distance to the surface), so a larger region is never wrong.
-  //
-  // Near the edge's ends the half wedge can reach past the triangle's other
-  // walls j (where j bends the other way, or at an obtuse corner). At the
-  // half wedge's corner q + w s n + w tan(bend_k/2) m_k (q on edge k), wall j
-  // is at most tan(bend_k/2) (m_j . m_k) w - tau_j (s_j s_k + 1) w (its value
-  // at q is <= 0, and it is 0 at w s n and at 0 less its tau_j w), so the
-  // half wedge is inside the prism when
-  //   tan(bend_k / 2) (m_j . m_k) <= tau_j (1 + s_j s_k)
-  // for both other edges j (tau_j = 0 for an untilted wall): `covers`.
-  static constexpr double kMaxSplitBend = 0.5236;  // radians (30 degrees)
-
-  void splitWedges() {
-    const std::size_t nt = tri_.size();
-    split_.assign(nt, WedgeSplit{});
-    const double cosMax = std::cos(kMaxSplitBend);
-    // Each edge once, by its lowest triangle (the rings are in increasing
-    // order, so another triangle's search stops at it), written to both
-    // triangles: distinct bytes, so threads never write the same one.
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, nt, 4096), [&](const tbb::blocked_range<std::size_t>& r) {
-      for (std::size_t i = r.begin(); i != r.end(); ++i) {
-        const std::uint32_t t = std::uint32_t(i);
-        const Triangle& T = tri_[i];
-        const V3 N{T.n[0], T.n[1], T.n[2]};
-        if (dot(N, N) == 0) continue;
-        const V3 v[3] = {T.A(), T.B(), T.C()};
-        for (int k = 0; k < 3; ++k) {
-          const std::uint32_t va = triVerts_[i][std::size_t(k)], vb = triVerts_[i][std::size_t((k + 1) % 3)];
-          if (va == vb) continue;
-          std::uint32_t other = 0;
-          int count = 0;
-          bool owner = true;
-          for (std::uint32_t q = ringStart_[va]; q < ringStart_[va + 1]; ++q) {
-            const std::uint32_t f = ring_[q];
-            if (f == t) continue;
-            const std::array<std::uint32_t, 3>& fv = triVerts_[f];
-            if (fv[0] != vb && fv[1] != vb && fv[2] != vb) continue;
-            if (f < t) {
-              owner = false;  // the lower triangle does this edge
-              break;
-            }
-            ++count, other = f;
-          }
-          if (!owner || count != 1) continue;  // a border, or three or more triangles (or a repeated one)
-          const std::array<float, 3>& nf = tri_[other].n;
-          const V3 ND{nf[0], nf[1], nf[2]};
-          if (dot(ND, ND) == 0) continue;
-          const std::array<std::uint32_t, 3>& fv = triVerts_[other];
-          const int at = fv[0] == va ? 0 : fv[1] == va ? 1 : 2;
-          const bool forward = fv[std::size_t((at + 1) % 3)] == vb;
-          const V3 e = v[(k + 1) % 3] - v[k];
-          const double len = std::sqrt(dot(e, e));
-          if (!(len > 1e-9)) continue;
-          const V3 u = e * (1.0 / len);
-          V3 m = cross(u, N);  // away from t across the edge (t's winding: u x n points out)
-          const V3 into = cross(ND, forward ? u : u * -1.0);  // into the other triangle, across the edge
-          const double cosBend = dot(into, m);                // 1 when flat, -1 for a fold
-          if (!(cosBend > cosMax)) continue;
-          // Rounded up: a wall tilted a little more only enlarges the prism.
-          const float tau = float(0.5 * std::sqrt(std::max(0.0, 1 - cosBend) / (1 + cosBend)) * (1 + 1e-6));
-          const int kd = forward ? at : (at + 2) % 3;
-          WedgeSplit &S = split_[i], &D = split_[other];
-          S.other[k] = other, S.otherEdge[k] = std::uint8_t(kd), S.tau[k] = tau, S.tilted[k] = 1;
-          // Each bends away from the wedge's side: into . (s n) <= 0.
-          S.side[k] = dot(into, N) <= 0 ? 1 : -1;
-          D.other[kd] = t, D.otherEdge[kd] = std::uint8_t(k), D.tau[kd] = tau, D.tilted[kd] = 1;
-          D.side[kd] = dot(m, ND) >= 0 ? 1 : -1;
-        }
-      }
-    });
-    // covers: m_j . m_k is e_j . e_k of the unit edge directions (the m are
-    // the e turned a right angle in the plane), positive only at an obtuse
-    // corner, where it needs the other wall's tilt.
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, nt, 4096), [&](const tbb::blocked_range<std::size_t>& r) {
-      for (std::size_t i = r.begin(); i != r.end(); ++i) {
-        WedgeSplit& S = split_[i];
-        if (!(S.tilted[0] | S.tilted[1] | S.tilted[2])) continue;
-        const Triangle& T = tri_[i];
-        const V3 v[3] = {T.A(), T.B(), T.C()};
-        const V3 e[3] = {v[1] - v[0], v[2] - v[1], v[0] - v[2]};
-        for (int k = 0; k < 3; ++k) {
-          if (!S.tilted[k]) continue;
-          bool holds = true;
-          for (int j = 0; j < 3; ++j) {
-            if (j == k) continue;
-            const double d = dot(e[j], e[k]);
-            if (!(d > 0)) continue;  // a corner of at most a right angle: the half wedge is inside wall j
-            const double c = d / std::sqrt(dot(e[j], e[j]) * dot(e[k], e[k]));
-            const double tauJ = S.tilted[j] ? double(S.tau[j]) : 0.0;
-            const double sameSide = S.tilted[j] && S.side[j] == S.side[k] ? 2.0 : 0.0;
-            holds = holds && 2 * double(S.tau[k]) * c <= tauJ * sameSide;
-          }
-          if (holds) S.covers[k] = 1;
-        }
-      }
-    });
-  }
-
   // Every feature's region, from the triangles centred in each block: a
   // triangle centred in block b writes only b and its neighbours. The blocks
   // are taken by super-blocks of 4^3 (a run of keys_, which are Morton
@@ -581,15 +457,6 @@ class BandBuilder {
     }
   }
 
-  // The in-plane unit normal of each edge of a triangle, away from it.
-  static void outwardNormals(const V3 v[3], const V3& N, V3 m[3]) {
-    for (int k = 0; k < 3; ++k) {
-      const V3 from = v[k], e = v[(k + 1) % 3] - from;
-      m[k] = unit(cross(e, N));  // in the plane, across the edge
-      if (dot(m[k], v[(k + 2) % 3] - from) > 0) m[k] = m[k] * -1.0;
-    }
-  }
-
   void scanFace(std::uint32_t t, const Writer& out) const {
     const Triangle& T = tri_[t];
     const V3 A = T.A(), B = T.B(), C = T.C(), N{T.n[0], T.n[1], T.n[2]};
@@ -597,31 +464,16 @@ class BandBuilder {
     const double w = halfWidth_;
     HalfSpace h[5];
     const V3 v[3] = {A, B, C};
-    V3 m[3];
-    outwardNormals(v, N, m);
-    const WedgeSplit* split = split_.empty() ? nullptr : &split_[t];
     for (int k = 0; k < 3; ++k) {
-      if (split && split->tilted[k]) {
-        // The wall tilted over its half of the edge's wedge (splitWedges):
-        // m . x <= tau (s n . x + w), with x = p - (the edge's start).
-        const double tau = split->tau[k];
-        const V3 g = m[k] - N * (tau * split->side[k]);
-        // 1 / |g| = (1 + tau^2)^-1/2 (m and N are unit and perpendicular), to
-        // 2e-6 for tau^2 <= 0.02 (bends up to 31 degrees): no root or division.
-        const double x = tau * tau, inv = 1 - x * (0.5 - 0.375 * x);
-        h[k] = halfSpace(g * inv, (dot(g, v[k] - A) + tau * w) * inv);
-      } else {
-        h[k] = halfSpace(m[k], dot(m[k], v[k] - A));  // not beyond this edge
-      }
+      const V3 from = v[k], e = v[(k + 1) % 3] - from;
+      V3 m = unit(cross(e, N));  // in the plane, across the edge
+      if (dot(m, v[(k + 2) % 3] - from) > 0) m = m * -1.0;
+      h[k] = halfSpace(m, dot(m, from - A));  // not beyond this edge
     }
     h[3] = halfSpace(N, w), h[4] = halfSpace(N * -1.0, w);
+    const V3 reach{w * std::fabs(N.x), w * std::fabs(N.y), w * std::fabs(N.z)};
     std::int64_t lo[3], hi[3];
-    if (!split || !(split->tilted[0] | split->tilted[1] | split->tilted[2])) {
-      const V3 reach{w * std::fabs(N.x), w * std::fabs(N.y), w * std::fabs(N.z)};
-      latticeBox(T.lo() - reach, add(T.hi(), reach), 0.0, lo, hi);
-    } else {
-      tiltedPrismBox(T, v, m, N, *split, lo, hi);
-    }
+    latticeBox(T.lo() - reach, add(T.hi(), reach), 0.0, lo, hi);
     const double origin[3] = {A.x, A.y, A.z};
     const float wf = halfWidth_;
     scanRegion(origin, h, 5, lo, hi, [&](std::int64_t x, std::int64_t y, std::int64_t z) {
@@ -631,55 +483,9 @@ class BandBuilder {
     });
   }
 
-  // The box of a prism with tilted walls: of its six corners (each pair of
-  // walls meeting at the slab's two faces), clipped to the triangle's box
-  // grown by the half width (which holds every point within it).
-  void tiltedPrismBox(const Triangle& T, const V3 v[3], const V3 m[3], const V3& N, const WedgeSplit& split,
-                      std::int64_t lo[3], std::int64_t hi[3]) const {
-    const double w = halfWidth_;
-    std::int64_t clipLo[3], clipHi[3];
-    latticeBox(T.lo(), T.hi(), w, clipLo, clipHi);
-    V3 l{kInf, kInf, kInf}, u{-kInf, -kInf, -kInf};
-    bool sharp = false;
-    for (int i = 0; i < 3 && !sharp; ++i) {
-      const int a = (i + 2) % 3, b = i;  // the edges ending and starting at corner i
-      const double c = dot(m[a], m[b]), det = 1 - c * c;
-      if (!(det > 1e-9)) {
-        sharp = true;  // walls nearly parallel: the clip box alone
-        break;
-      }
-      for (int z = -1; z <= 1; z += 2) {
-        // At height z w, wall k is pushed out by o_k = tau_k (s_k z w + w); the
-        // corner moves by d with m_a . d = o_a and m_b . d = o_b.
-        const double oa = split.tilted[a] ? split.tau[a] * (split.side[a] * z * w + w) : 0.0;
-        const double ob = split.tilted[b] ? split.tau[b] * (split.side[b] * z * w + w) : 0.0;
-        const V3 d = add(m[a] * ((oa - c * ob) / det), m[b] * ((ob - c * oa) / det));
-        const V3 p = add(add(v[i], d), N * (z * w));
-        l = {std::min(l.x, p.x), std::min(l.y, p.y), std::min(l.z, p.z)};
-        u = {std::max(u.x, p.x), std::max(u.y, p.y), std::max(u.z, p.z)};
-      }
-    }
-    if (sharp) {
-      std::copy(clipLo, clipLo + 3, lo), std::copy(clipHi, clipHi + 3, hi);
-      return;
-    }
-    latticeBox(l, u, 0.0, lo, hi);
-    clipBox(lo, hi, clipLo, clipHi);
-  }
-
   // Edge k of triangle t (its vertices k and k + 1), when t is the lowest
   // of the edge's triangles.
   void scanEdge(std::uint32_t t, int k, const Writer& out) const {
-    if (!split_.empty() && split_[t].tilted[k]) {
-      // Two triangles: the lower one scans the edge, unless both prisms
-      // hold their halves of its wedge (splitWedges).
-      const WedgeSplit& s = split_[t];
-      const std::uint32_t d = s.other[k];
-      if (d < t) return;
-      const WedgeSplit& sd = split_[d];
-      const int kd = s.otherEdge[k];
-      if (s.covers[k] && sd.covers[kd]) return;
-    }
     const std::uint32_t va = triVerts_[t][std::size_t(k)], vb = triVerts_[t][std::size_t((k + 1) % 3)];
     if (va == vb) return;
     const V3 A = vertex(va), B = vertex(vb);
@@ -903,7 +709,6 @@ class BandBuilder {
   std::vector<std::size_t> bucketStart_;  // per block: its triangles are tri_[bucketStart_[b], bucketStart_[b + 1])
   NoInitVector<float> dist_;
   NoInitVector<std::uint8_t> behind_;  // with sides_
-  std::vector<WedgeSplit> split_;      // per triangle (bucket order), without sides_: splitWedges
 };
 
 }  // namespace
