@@ -76,6 +76,45 @@ double bruteForceDistance(const Soup& s, int x, int y, int z) {
   return d;
 }
 
+// The brute force for many points: exact up to `limit`, some value above
+// `limit` beyond it (a triangle whose box is farther than the best so far or
+// than the limit is not measured).
+class BoundedBruteForce {
+ public:
+  BoundedBruteForce(const Soup& s, double limit) : s_(s), limit_(limit) {
+    for (const auto& t : s.triangles) {
+      std::array<double, 6> b{};
+      for (int a = 0; a < 3; ++a) {
+        b[std::size_t(a)] = std::min({s.points[t[0]][a], s.points[t[1]][a], s.points[t[2]][a]});
+        b[std::size_t(a + 3)] = std::max({s.points[t[0]][a], s.points[t[1]][a], s.points[t[2]][a]});
+      }
+      boxes_.push_back(b);
+    }
+  }
+  double operator()(int x, int y, int z) const {
+    const double p[3] = {double(x), double(y), double(z)};
+    double d = std::numeric_limits<double>::infinity();
+    for (std::size_t i = 0; i < boxes_.size(); ++i) {
+      double gap2 = 0;
+      for (int a = 0; a < 3; ++a) {
+        const double g = std::max({boxes_[i][std::size_t(a)] - p[a], p[a] - boxes_[i][std::size_t(a + 3)], 0.0});
+        gap2 += g * g;
+      }
+      const double bound = std::min(d, limit_);
+      if (gap2 > bound * bound) continue;
+      const auto& t = s_.triangles[i];
+      d = std::min(d,
+                   test::pointTriangleDistance({p[0], p[1], p[2]}, s_.points[t[0]], s_.points[t[1]], s_.points[t[2]]));
+    }
+    return d;
+  }
+
+ private:
+  const Soup& s_;
+  double limit_;
+  std::vector<std::array<double, 6>> boxes_;
+};
+
 }  // namespace
 
 TEST_CASE("the narrow band holds every point closer than the half width, at its distance", "[input][output]") {
@@ -232,13 +271,14 @@ TEST_CASE("the narrow band of saddles and noise (prisms that hold their halves o
   const float w = 3.0f;
   const std::optional<NarrowBand> band = narrowBandDistances(s.points, s.triangles, w);
   REQUIRE(band);
+  const BoundedBruteForce bruteForce(s, w + 1e-3);
   std::size_t inBand = 0, inexact = 0, missing = 0, extra = 0;
   double worst = 0;
   const int zr = torus ? 9 : 7;
   for (int z = -zr; z <= zr; ++z)
     for (int y = -17; y <= 17; ++y)
       for (int x = -17; x <= 17; ++x) {
-        const double d = bruteForceDistance(s, x, y, z);
+        const double d = bruteForce(x, y, z);
         const float got = bandAt(*band, x, y, z);
         if (d < w - 1e-5) {
           ++inBand;
