@@ -309,8 +309,8 @@ TEST_CASE("atFixed is the floored trilinear sum bit for bit: off the grid, on it
 namespace {
 
 // The fit as it was first written, a pair at a time (each pair's terms added
-// to its nodes' sums in memory): the oracle for the fit's runs of one cell,
-// which must give the same doubles.
+// to its nodes' sums in memory, conjugate gradients over the pairs): the
+// oracle for the fit on assembled normal equations (smooth_fit_system.h).
 void solveOnePairAtATime(const SmoothMotion& grid, const std::vector<MotionPair>& pairs,
                          const std::vector<Vec3>& anchor, const SmoothFitOptions& o, std::vector<Vec3>& x) {
   const std::size_t N = x.size();
@@ -363,7 +363,7 @@ void solveOnePairAtATime(const SmoothMotion& grid, const std::vector<MotionPair>
     for (int a = 0; a < 3; ++a) r[i][a] = b[i][a] - Ap[i][a];
   std::vector<Vec3> p = r;
   double rr = dot(r, r);
-  const double stop = 1e-10 * std::max(1.0, dot(b, b));
+  const double stop = o.tolerance * o.tolerance * std::max(1.0, dot(b, b));
   for (int it = 0; it < 2000 && rr > stop; ++it) {
     apply(p, Ap);
     const double pAp = dot(p, Ap);
@@ -411,9 +411,17 @@ SmoothMotion fitOnePairAtATime(const std::vector<MotionPair>& pairs, const Smoot
   return out;
 }
 
+// The largest difference between two solutions, in voxels.
+double largestDifference(const std::vector<Vec3>& a, const std::vector<Vec3>& b) {
+  double e = 0;
+  for (std::size_t i = 0; i < a.size(); ++i)
+    for (int c = 0; c < 3; ++c) e = std::max(e, std::fabs(a[i][std::size_t(c)] - b[i][std::size_t(c)]));
+  return e;
+}
+
 }  // namespace
 
-TEST_CASE("the fit, taking its pairs as runs of one grid cell, gives the field a pair at a time gives",
+TEST_CASE("the fit on assembled normal equations gives the field a pair at a time gives, to 1e-6 voxel",
           "[smooth][fit]") {
   std::mt19937 rng(11);
   const SmoothMotion prediction = blockPrediction(blocks(), kDomain, 5, 3);
@@ -433,15 +441,46 @@ TEST_CASE("the fit, taking its pairs as runs of one grid cell, gives the field a
         prediction.weights(b.p, nb, w);
         return na[0] < nb[0];
       });
-    const SmoothFitOptions o;  // the encoder's: 3 rounds
+    SmoothFitOptions o;   // the encoder's: 3 rounds ...
+    o.tolerance = 1e-10;  // ... both solved to the end (the default stop leaves ~1e-3 voxel of either's own)
     std::vector<MotionPair> kept, keptOracle;
     std::vector<Vec3> solution, solutionOracle;
     const SmoothMotion fitted = fitSmoothMotion(pairs, prediction, o, &kept, &solution);
     const SmoothMotion oracle = fitOnePairAtATime(pairs, prediction, o, keptOracle, solutionOracle);
-    CHECK(solution == solutionOracle);  // the same doubles: the same sums in the same order
-    CHECK(fitted == oracle);
+    // Not the same doubles (other sums in another order, another
+    // iteration), the same least squares.
+    CHECK(largestDifference(solution, solutionOracle) <= 1e-6);
+    CHECK(largestNodeError(fitted, oracle) <= 1);  // a node within 1e-6 of a half step may round either way
     REQUIRE(kept.size() == keptOracle.size());
     CHECK(kept.size() < pairs.size());  // the rounds dropped some: they saw the same misfits
     for (std::size_t k = 0; k < kept.size(); ++k) CHECK(kept[k].t == keptOracle[k].t);
   }
+}
+
+TEST_CASE("the assembled fit would fail the oracle without any one of its terms", "[smooth][fit]") {
+  // What 1e-6 above distinguishes: a fit missing the smoothness, the
+  // anchor, or a pair's terms is far more than 1e-6 voxel from the full one.
+  std::mt19937 rng(12);
+  const SmoothMotion prediction = blockPrediction(blocks(), kDomain, 5, 3);
+  const SmoothMotion truth = randomField(prediction, 1.5, rng);
+  std::vector<MotionPair> pairs = pairsOf(truth, 3000, rng);
+  std::normal_distribution<double> noise(0, 0.2);
+  for (MotionPair& q : pairs) q.t += noise(rng);  // inconsistent pairs: every term moves the solution
+  SmoothFitOptions o;
+  o.rounds = 1;
+  o.tolerance = 1e-10;
+  std::vector<MotionPair> used;
+  std::vector<Vec3> full, solution;
+  fitSmoothMotion(pairs, prediction, o, nullptr, &full);
+  fitOnePairAtATime(pairs, prediction, o, used, solution);
+  CHECK(largestDifference(full, solution) <= 1e-6);
+  SmoothFitOptions noSmooth = o, noAnchor = o;
+  noSmooth.smooth = 0;
+  noAnchor.anchor = 0;
+  fitOnePairAtATime(pairs, prediction, noSmooth, used, solution);
+  CHECK(largestDifference(full, solution) > 1e-3);
+  fitOnePairAtATime(pairs, prediction, noAnchor, used, solution);
+  CHECK(largestDifference(full, solution) > 1e-3);
+  fitOnePairAtATime(std::vector<MotionPair>(pairs.begin() + 1, pairs.end()), prediction, o, used, solution);
+  CHECK(largestDifference(full, solution) > 1e-6);  // one pair of 3,000 dropped
 }

@@ -10,6 +10,7 @@ add_library(isoz_core STATIC
   octree/point_signs.cpp
   reference/motion_field.cpp
   reference/smooth_motion.cpp
+  reference/smooth_fit_system.cpp
   reference/reference_planes.cpp
   reference/plane_fit.cpp
   reference/vertex_reference.cpp

@@ -10,6 +10,7 @@
 #include "isoz/core/entropy/range_coder.h"
 #include "isoz/core/format/byte_io.h"
 #include "isoz/core/reference/motion_field.h"
+#include "isoz/core/reference/smooth_fit_system.h"
 
 namespace isoz {
 namespace {
@@ -196,120 +197,6 @@ SmoothMotion blockPrediction(const MotionField& blocks, const Domain& domain, in
 
 namespace {
 
-// Least squares over the nodes (see fitSmoothMotion), in voxels.
-void solve(const SmoothMotion& grid, const std::vector<MotionPair>& pairs, const std::vector<Vec3>& anchor,
-           const SmoothFitOptions& o, std::vector<Vec3>& x) {
-  const std::size_t N = x.size();
-  const int K = grid.nodesPerAxis;
-  // Each pair's weights and direction, once: every iteration reads them.
-  // Consecutive pairs mostly fall in one cell of the grid (they come in the
-  // previous frame's vertex order), so they are taken as runs of one cell:
-  // its 8 nodes' values are read once a run, and each node's sum is carried
-  // through the run in a register rather than read and written back in
-  // memory a pair (which made each pair wait on the one before it). The
-  // arithmetic is the same to the bit as a pair at a time: each node still
-  // adds its terms in the pairs' order (a pair's 8 nodes are distinct), each
-  // term made by the same expression, so the fitted field and its bytes are
-  // too.
-  struct Row {
-    double w[8];
-    double m[3];
-  };
-  struct Run {
-    std::size_t begin, end;  // rows [begin, end)
-    std::size_t n[8];        // the cell's nodes
-  };
-  std::vector<Row> rows(pairs.size());
-  std::vector<Run> runs;
-  for (std::size_t k = 0; k < pairs.size(); ++k) {
-    std::size_t n[8];
-    Row& r = rows[k];
-    grid.weights(pairs[k].p, n, r.w);
-    for (int a = 0; a < 3; ++a) r.m[a] = pairs[k].m[a];
-    if (runs.empty() || runs.back().n[0] != n[0]) {  // n[0] names the cell, and so all 8
-      runs.push_back(Run{k, k, {}});
-      for (int c = 0; c < 8; ++c) runs.back().n[c] = n[c];
-    }
-    runs.back().end = k + 1;
-  }
-  std::vector<double> sums(pairs.size());
-  auto apply = [&](const std::vector<Vec3>& v, std::vector<Vec3>& y) {
-    y.assign(N, Vec3{0, 0, 0});
-    for (const Run& run : runs) {
-      Vec3 u[8];       // the run's nodes' values ...
-      double t[8][3];  // ... and their sums, in registers where the compiler can
-      for (int c = 0; c < 8; ++c) {
-        u[c] = v[run.n[c]];
-        for (int a = 0; a < 3; ++a) t[c][a] = y[run.n[c]][a];
-      }
-      // Each pair's projection first (the pairs' chains of adds overlap),
-      // then the sums.
-      for (std::size_t k = run.begin; k < run.end; ++k) {
-        const Row& r = rows[k];
-        double s = 0;
-        for (int c = 0; c < 8; ++c) s += r.w[c] * (r.m[0] * u[c][0] + r.m[1] * u[c][1] + r.m[2] * u[c][2]);
-        sums[k] = s;
-      }
-      for (std::size_t k = run.begin; k < run.end; ++k) {
-        const Row& r = rows[k];
-        const double s = sums[k];
-        for (int c = 0; c < 8; ++c)
-          for (int a = 0; a < 3; ++a) t[c][a] += r.w[c] * r.m[a] * s;
-      }
-      for (int c = 0; c < 8; ++c)
-        for (int a = 0; a < 3; ++a) y[run.n[c]][a] = t[c][a];
-    }
-    for (int z = 0; z < K; ++z)
-      for (int yy = 0; yy < K; ++yy)
-        for (int xx = 0; xx < K; ++xx) {
-          const std::size_t i = grid.node(xx, yy, z);
-          for (int a = 0; a < 3; ++a) y[i][a] += o.anchor * v[i][a];
-          const int c[3] = {xx, yy, z};
-          for (int e = 0; e < 3; ++e) {
-            if (c[e] + 1 >= K) continue;
-            const std::size_t j = i + (e == 0 ? 1 : (e == 1 ? std::size_t(K) : std::size_t(K) * std::size_t(K)));
-            for (int a = 0; a < 3; ++a) {
-              const double d = o.smooth * (v[i][a] - v[j][a]);
-              y[i][a] += d, y[j][a] -= d;
-            }
-          }
-        }
-  };
-  std::vector<Vec3> b(N, Vec3{0, 0, 0});
-  for (const Run& run : runs)
-    for (std::size_t k = run.begin; k < run.end; ++k)
-      for (int c = 0; c < 8; ++c)
-        for (int a = 0; a < 3; ++a) b[run.n[c]][a] += rows[k].w[c] * rows[k].m[a] * pairs[k].t;
-  for (std::size_t i = 0; i < N; ++i)
-    for (int a = 0; a < 3; ++a) b[i][a] += o.anchor * anchor[i][a];
-  auto dot = [&](const std::vector<Vec3>& u, const std::vector<Vec3>& v) {
-    double s = 0;
-    for (std::size_t i = 0; i < N; ++i) s += u[i][0] * v[i][0] + u[i][1] * v[i][1] + u[i][2] * v[i][2];
-    return s;
-  };
-  std::vector<Vec3> r(N), Ap;
-  apply(x, Ap);
-  for (std::size_t i = 0; i < N; ++i)
-    for (int a = 0; a < 3; ++a) r[i][a] = b[i][a] - Ap[i][a];
-  std::vector<Vec3> p = r;
-  double rr = dot(r, r);
-  // The nodes are then quantised to steps of 1/8 voxel or so: a relative
-  // residual of 1e-5 (1e-10 squared) is far below a step.
-  const double stop = 1e-10 * std::max(1.0, dot(b, b));
-  for (int it = 0; it < 2000 && rr > stop; ++it) {
-    apply(p, Ap);
-    const double pAp = dot(p, Ap);
-    if (!(pAp > 0)) break;
-    const double alpha = rr / pAp;
-    for (std::size_t i = 0; i < N; ++i)
-      for (int a = 0; a < 3; ++a) x[i][a] += alpha * p[i][a], r[i][a] -= alpha * Ap[i][a];
-    const double next = dot(r, r);
-    for (std::size_t i = 0; i < N; ++i)
-      for (int a = 0; a < 3; ++a) p[i][a] = r[i][a] + next / rr * p[i][a];
-    rr = next;
-  }
-}
-
 double misfit(const SmoothMotion& grid, const std::vector<Vec3>& x, const MotionPair& q) {
   std::size_t n[8];
   double w[8];
@@ -376,12 +263,17 @@ SmoothMotion fitSmoothMotion(const std::vector<MotionPair>& pairs, const SmoothM
     for (int a = 0; a < 3; ++a) anchor[i][a] = prediction.nodes[i][std::size_t(a)] * step;
   std::vector<Vec3> x = anchor;
   std::vector<MotionPair> used = pairs;
+  // The normal equations once; each round after the first subtracts the
+  // pairs it drops (few) rather than assembling the kept ones again.
+  SmoothFitSystem system(prediction, anchor, options.smooth, options.anchor);
+  system.add(used);
   for (int round = 0; round < std::max(1, options.rounds); ++round) {
-    solve(prediction, used, anchor, options, x);
+    system.solve(x, options.tolerance);
     if (round + 1 >= options.rounds) break;
-    std::vector<MotionPair> next;
+    std::vector<MotionPair> next, dropped;
     for (const MotionPair& q : used)
-      if (std::fabs(misfit(prediction, x, q)) <= options.reject) next.push_back(q);
+      (std::fabs(misfit(prediction, x, q)) <= options.reject ? next : dropped).push_back(q);
+    system.add(dropped, -1);
     used.swap(next);
   }
   SmoothMotion out = prediction;

@@ -85,8 +85,12 @@ struct SmoothFitOptions {
   double anchor = 0.05;  // weight of (D_a - prediction_a)^2 per node
   int rounds = 3;        // least-squares rounds, each dropping the pairs more than `reject` voxels off
   double reject = 0.75;
+  // Each round's solve stops at this residual relative to the right-hand
+  // side's (or at 2,000 iterations): far below a quantisation step.
+  double tolerance = 1e-5;
 };
-// The least-squares field (conjugate gradients on the normal equations),
+// The least-squares field (the normal equations assembled on the nodes,
+// preconditioned conjugate gradients: smooth_fit_system.h),
 // quantised to the prediction's steps and clamped to kMaxVoxels.
 // `kept`, when given, receives the pairs of the last round; `solution` the
 // least-squares nodes before quantisation (voxels; the tests compare them).
