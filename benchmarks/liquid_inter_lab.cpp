@@ -19,6 +19,14 @@
 //   fitS     the same nodes fitted by least squares to the true
 //            displacement's normal part at the surface (all a referenced
 //            vertex needs), rounded likewise: the best such a field could do
+//   surfS    nodes every S voxels fitted to the surfaces alone, no velocity:
+//            A's signed distance at x + D(x) made to vanish at B's surface
+//            points (Gauss-Newton rounds of isoz's fitSmoothMotion), rounded
+//            likewise: what an encoder could fit and send (fitToSurface);
+//            "field" is its bytes as isoz codes a 3.2 field
+//   dzero, dsurfS  (with --previous-decoded) the same against frame k-1 as
+//            the decoder has it (`isoz decode F.isoz -o F.vdb`): unmoved, and
+//            a surface fit to it
 //
 // Two measures per predictor:
 //   normal   at each point where B's surface crosses a lattice edge, A's
@@ -34,20 +42,27 @@
 //            measure of its area).
 //
 // --write-warped DIR writes frame k-1 moved to frame k's time (by the true
-// motion and by fit16 / fit32) for liquid_oracle.py, which codes frame k
-// against each with isoz itself: the codec's bytes with a perfect reference.
+// motion, fit16 / fit32, and surfin16 / surfin32: the surface fits; with
+// --previous-decoded also surf16 / surf32, the decoded frame k-1 warped by
+// its own surface fit) for liquid_oracle.py, which codes frame k against
+// each with isoz itself: the codec's bytes with that reference re-meshed in
+// frame k's cells (docs/notes/2026-12-25-remeshed-warp-lab.md).
 //
 // Not a codec: no decoder reads any of this. The entropies only rank the
 // predictors (the coder also sees the neighbours); the codec's own bytes
 // come from `isoz encode --sequence --json`.
 //
 //   isoz_bench_liquid_inter [--field liquid|enright] [--fall V --churn V --seed S] [--write-warped DIR]
+//                           [--previous-decoded D0.vdb,D1.vdb,...] [--surface-only] [--rounds N]
 //                           FRAME.vdb FRAME.vdb [...]
 #include <algorithm>
 #include <array>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <ctime>
 #include <filesystem>
+#include <functional>
 #include <map>
 #include <string>
 #include <vector>
@@ -62,6 +77,8 @@
 #include <openvdb/tools/VelocityFields.h>
 #include <CLI/CLI.hpp>
 
+#include "isoz/core/octree/domain.h"
+#include "isoz/core/reference/smooth_motion.h"
 #include "liquid_field.h"
 
 namespace {
@@ -230,6 +247,80 @@ class NodeField {
   std::vector<Vec3d> d_;
 };
 
+// A field the encoder could fit from the two surfaces alone (issue 33,
+// item 2's design; docs/notes/2026-12-25-remeshed-warp-lab.md): nodes every
+// 2^spacingLog2 voxels such that A's signed distance at x + D(x) vanishes at
+// B's surface points x, no velocity used. Gauss-Newton: each round
+// linearises phiA(x + D(x)) around the current field, which makes one pair
+// m . D(x) = m . D0(x) - phiA(x + D0(x)) / |g| per point (m, g: A's unit
+// normal and gradient at the current origin), solved by isoz's own fit
+// (fitSmoothMotion: smoothness 0.25 per grid edge, a weak anchor to the
+// current field, which damps the step; pairs more than 0.75 voxel off
+// dropped), rounded to 1/8 voxel as the format's field is. A surface
+// sliding along itself shows nothing here, and needs nothing: a Dual
+// Contouring vertex depends on the shape in its cell, not on where the
+// material went.
+template <class Phi>
+isoz::SmoothMotion fitToSurface(const Phi& phiA, const std::vector<Vec3d>& points, const isoz::Domain& domain,
+                                int spacingLog2, const isoz::SmoothMotion* start, int rounds) {
+  isoz::SmoothMotion field = isoz::SmoothMotion::forDomain(domain, spacingLog2, 3);
+  if (start) {  // coarse to fine: the coarser field at this one's nodes
+    const int spacing = 1 << spacingLog2;
+    for (int z = 0; z < field.nodesPerAxis; ++z)
+      for (int y = 0; y < field.nodesPerAxis; ++y)
+        for (int x = 0; x < field.nodesPerAxis; ++x) {
+          const isoz::Vec3 at = start->at({double(field.origin[0] + x * spacing), double(field.origin[1] + y * spacing),
+                                           double(field.origin[2] + z * spacing)});
+          for (int a = 0; a < 3; ++a)
+            field.nodes[field.node(x, y, z)][std::size_t(a)] = std::int32_t(std::lround(at[std::size_t(a)] * 8));
+        }
+  }
+  for (int round = 0; round < rounds; ++round) {
+    std::vector<isoz::MotionPair> pairs;
+    pairs.reserve(points.size());
+    for (const Vec3d& x : points) {
+      const isoz::Vec3 d = field.at({x[0], x[1], x[2]});
+      const Vec3d o = x + Vec3d(d[0], d[1], d[2]);
+      const double phi = phiA(o);
+      Vec3d g;
+      for (int k = 0; k < 3; ++k) {
+        Vec3d h(0.0);
+        h[k] = 0.5;
+        g[k] = phiA(o + h) - phiA(o - h);
+      }
+      const double len = g.length();
+      if (len < 0.5 || std::abs(phi) > 2.5) continue;  // outside A's band: no surface to meet
+      const Vec3d m = g / len;
+      pairs.push_back({{x[0], x[1], x[2]}, {m[0], m[1], m[2]}, m[0] * d[0] + m[1] * d[1] + m[2] * d[2] - phi / len});
+    }
+    field = isoz::fitSmoothMotion(pairs, field);
+  }
+  // Nodes no point of B reads are left at zero (the basis), free to code,
+  // as isoz's codeSmoothMotion leaves them at its prediction.
+  std::vector<char> read(field.nodes.size(), 0);
+  for (const Vec3d& x : points) {
+    std::size_t at[8];
+    double w[8];
+    field.weights({x[0], x[1], x[2]}, at, w);
+    for (int k = 0; k < 8; ++k) read[at[k]] |= w[k] > 0;
+  }
+  for (std::size_t i = 0; i < read.size(); ++i)
+    if (!read[i]) field.nodes[i] = {0, 0, 0};
+  return field;
+}
+
+// The field's bytes as isoz codes a 3.2 field (encodeSmoothMotion): against
+// zero (no block motion here) or, where given, against the previous frame's
+// field, the smaller.
+std::size_t fieldBytes(const isoz::SmoothMotion& field, const isoz::SmoothMotion* previous) {
+  isoz::SmoothMotion zero = field;
+  for (auto& n : zero.nodes) n = {0, 0, 0};
+  std::size_t bytes = isoz::encodeSmoothMotion(field, zero).size();
+  if (previous && previous->nodes.size() == field.nodes.size())
+    bytes = std::min(bytes, isoz::encodeSmoothMotion(field, *previous, isoz::SmoothMotionBasis::PreviousField).size());
+  return bytes;
+}
+
 // Summary of one predictor's normal offsets.
 struct Offsets {
   std::vector<double> v;
@@ -268,17 +359,61 @@ Velocity velocityOf(const std::string& field, double fall, double churn, unsigne
   return v;
 }
 
-int run(const Velocity& velocity, const std::vector<double>& errors, const std::vector<std::string>& paths,
-        const std::string& warpedDir) {
-  const char* names[] = {"zero", "true", "sample16", "sample32", "fit16", "fit32"};
-  constexpr int kPredictors = 6;
+// The predictors, by index. dzero, dsurf16 and dsurf32 exist only with
+// --previous-decoded: A is then frame k-1 as the decoder has it, and their
+// offsets are measured against it.
+enum Predictor { kZero, kTrue, kSample16, kSample32, kFit16, kFit32, kSurf16, kSurf32, kDZero, kDSurf16, kDSurf32 };
+constexpr int kPredictors = 11;
+const char* const kNames[kPredictors] = {"zero",   "true",   "sample16", "sample32", "fit16",  "fit32",
+                                         "surf16", "surf32", "dzero",    "dsurf16",  "dsurf32"};
+
+struct RunOptions {
+  std::vector<double> errors;
+  std::string warpedDir;
+  std::vector<std::string> decoded;  // frame k-1 decoded, one per pair (may be empty)
+  bool surfaceOnly = false;          // skip the true motion and the fields fitted to it
+  int rounds = 4;                    // Gauss-Newton rounds of the surface fits
+};
+
+// Writes the level set `value` over `band` to `path`; returns the CPU
+// seconds of the sampling alone (what a decoder's warp would cost).
+double writeLevelSet(const FloatGrid& like, const openvdb::BoolGrid& band, double time, int number,
+                     const std::function<float(const openvdb::Coord&)>& value, const std::string& path) {
+  FloatGrid::Ptr moved = FloatGrid::create(like.background());
+  moved->setTransform(like.transform().copy());
+  FloatGrid::Accessor out = moved->getAccessor();
+  const std::clock_t start = std::clock();
+  for (auto it = band.cbeginValueOn(); it; ++it) out.setValue(it.getCoord(), value(it.getCoord()));
+  const double seconds = double(std::clock() - start) / CLOCKS_PER_SEC;
+  openvdb::tools::signedFloodFill(moved->tree());
+  moved->setName("surface");
+  moved->setGridClass(openvdb::GRID_LEVEL_SET);
+  moved->insertMeta("time", openvdb::DoubleMetadata(time));
+  moved->insertMeta("frame", openvdb::Int32Metadata(number));
+  openvdb::io::File file(path);
+  file.write({moved});
+  file.close();
+  return seconds;
+}
+
+int run(const Velocity& velocity, const std::vector<std::string>& paths, const RunOptions& o) {
+  if (!o.decoded.empty() && o.decoded.size() + 1 != paths.size())
+    throw std::runtime_error("--previous-decoded needs one file per pair (" + std::to_string(paths.size() - 1) + ")");
+  bool active[kPredictors];
+  for (int p = 0; p < kPredictors; ++p)
+    active[p] = (p < kDZero || !o.decoded.empty()) &&
+                !(o.surfaceOnly && (p == kTrue || p == kSample16 || p == kSample32 || p == kFit16 || p == kFit32));
   Offsets total[kPredictors];
   double flipsTotal[kPredictors] = {}, edgesTotal = 0;
+  std::size_t fieldBytesTotal[kPredictors] = {};
 
-  if (!warpedDir.empty()) std::filesystem::create_directories(warpedDir);
+  if (!o.warpedDir.empty()) std::filesystem::create_directories(o.warpedDir);
   Frame a = load(paths.at(0));
+  isoz::SmoothMotion previousField[kPredictors];
   for (std::size_t f = 1; f < paths.size(); ++f) {
     Frame b = load(paths[f]);
+    Frame dec;
+    if (!o.decoded.empty()) dec = load(o.decoded[f - 1]);
     const double dx = b.dx;
     openvdb::CoordBBox box = b.grid->evalActiveVoxelBoundingBox();
     box.expand(a.grid->evalActiveVoxelBoundingBox());
@@ -290,6 +425,11 @@ int run(const Velocity& velocity, const std::vector<double>& errors, const std::
     auto phiA = [&](const Vec3d& x) { return double(sampleA.isSample(x)) / dx; };  // voxels
     const openvdb::tools::GridSampler<FloatGrid::ConstAccessor, openvdb::tools::BoxSampler> sampleB(
         accB, b.grid->transform());
+    FloatGrid::Ptr decGrid = dec.grid ? dec.grid : a.grid;
+    FloatGrid::ConstAccessor accDec = decGrid->getConstAccessor();
+    const openvdb::tools::GridSampler<FloatGrid::ConstAccessor, openvdb::tools::BoxSampler> sampleDec(
+        accDec, decGrid->transform());
+    auto phiDec = [&](const Vec3d& x) { return double(sampleDec.isSample(x)) / dx; };
 
     // B's surface points (lattice edge crossings), their normals and true
     // backward displacements.
@@ -312,26 +452,65 @@ int run(const Velocity& velocity, const std::vector<double>& errors, const std::
         }
         points.push_back(x);
         normals.push_back(g.length() > 0 ? g / g.length() : Vec3d(0, 1, 0));
-        moves.push_back(traceBack(velocity, x, b.time, a.time, dx) - x);
+        moves.push_back(active[kTrue] ? traceBack(velocity, x, b.time, a.time, dx) - x : Vec3d(0.0));
       }
     }
-    const NodeField sample16(velocity, box, 16, b.time, a.time, dx), sample32(velocity, box, 32, b.time, a.time, dx);
-    NodeField fit16 = sample16, fit32 = sample32;
-    fit16.fitNormal(points, normals, moves, 0.25);
-    fit32.fitNormal(points, normals, moves, 0.25);
-    const NodeField* fields[] = {&sample16, &sample32, &fit16, &fit32};
+    std::vector<NodeField> nodeFields;  // sample16, sample32, fit16, fit32
+    if (active[kSample16]) {
+      nodeFields.emplace_back(velocity, box, 16, b.time, a.time, dx);
+      nodeFields.emplace_back(velocity, box, 32, b.time, a.time, dx);
+      nodeFields.push_back(nodeFields[0]);
+      nodeFields.push_back(nodeFields[1]);
+      nodeFields[2].fitNormal(points, normals, moves, 0.25);
+      nodeFields[3].fitNormal(points, normals, moves, 0.25);
+    }
+    // The surface fits: A's (input) and the decoded A's, 32 first, then 16 from it.
+    isoz::Domain domain;
+    for (int k = 0; k < 3; ++k) domain.origin[std::size_t(k)] = box.min()[k];
+    const int extent = std::max({box.dim()[0], box.dim()[1], box.dim()[2]});
+    while ((1 << domain.levels) < extent) ++domain.levels;
+    isoz::SmoothMotion surf[kPredictors];
+    const auto t0 = std::chrono::steady_clock::now();
+    surf[kSurf32] = fitToSurface(phiA, points, domain, 5, nullptr, o.rounds);
+    surf[kSurf16] = fitToSurface(phiA, points, domain, 4, &surf[kSurf32], o.rounds);
+    const double fitSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    if (dec.grid) {
+      surf[kDSurf32] = fitToSurface(phiDec, points, domain, 5, nullptr, o.rounds);
+      surf[kDSurf16] = fitToSurface(phiDec, points, domain, 4, &surf[kDSurf32], o.rounds);
+    }
+    std::size_t bytes[kPredictors] = {};
+    for (int p : {kSurf16, kSurf32, kDSurf16, kDSurf32})
+      if (active[p]) {
+        bytes[p] = fieldBytes(surf[p], f > 1 ? &previousField[p] : nullptr);
+        fieldBytesTotal[p] += bytes[p];
+        previousField[p] = surf[p];
+      }
     auto origin = [&](int p, const Vec3d& x) -> Vec3d {
-      if (p == 0) return x;
-      if (p == 1) return traceBack(velocity, x, b.time, a.time, dx);
-      return x + fields[p - 2]->at(x);
+      switch (p) {
+        case kZero:
+        case kDZero:
+          return x;
+        case kTrue:
+          return traceBack(velocity, x, b.time, a.time, dx);
+        case kSample16:
+        case kSample32:
+        case kFit16:
+        case kFit32:
+          return x + nodeFields[std::size_t(p - kSample16)].at(x);
+        default: {
+          const isoz::Vec3 d = surf[p].at({x[0], x[1], x[2]});
+          return x + Vec3d(d[0], d[1], d[2]);
+        }
+      }
     };
+    auto phiOf = [&](int p, const Vec3d& x) { return p >= kDZero ? phiDec(x) : phiA(x); };
 
     // Normal offsets at B's surface edges.
     Offsets frame[kPredictors];
     const std::size_t edges = points.size();
     for (std::size_t i = 0; i < edges; ++i)
       for (int p = 0; p < kPredictors; ++p)
-        frame[p].add(p == 1 ? phiA(points[i] + moves[i]) : phiA(origin(p, points[i])));
+        if (active[p]) frame[p].add(p == kTrue ? phiA(points[i] + moves[i]) : phiOf(p, origin(p, points[i])));
     // Sign changes over both frames' bands.
     openvdb::BoolGrid::Ptr mask = openvdb::BoolGrid::create(false);
     mask->topologyUnion(*b.grid);
@@ -341,35 +520,34 @@ int run(const Velocity& velocity, const std::vector<double>& errors, const std::
       const openvdb::Coord c = it.getCoord();
       const bool inB = accB.getValue(c) < 0;
       for (int p = 0; p < kPredictors; ++p) {
-        const bool inA = p == 0 ? accA.getValue(c) < 0 : phiA(origin(p, c.asVec3d())) < 0;
+        if (!active[p]) continue;
+        const bool inA = p == kZero ? accA.getValue(c) < 0 : phiOf(p, origin(p, c.asVec3d())) < 0;
         flips[p] += inA != inB;
       }
     }
-    if (!warpedDir.empty()) {
+    if (!o.warpedDir.empty()) {
       // A's signed distance at each lattice point's origin, over both frames'
       // bands (one voxel wider): A moved to B's time.
       openvdb::BoolGrid::Ptr band = openvdb::BoolGrid::create(false);
       band->topologyUnion(*b.grid);
       band->topologyUnion(*a.grid);
+      if (dec.grid) band->topologyUnion(*dec.grid);
       openvdb::tools::dilateActiveValues(band->tree(), 1);
-      const char* kinds[] = {"true", "fit16", "fit32"};
-      const int predictor[] = {1, 4, 5};
-      for (int w = 0; w < 3; ++w) {
-        FloatGrid::Ptr moved = FloatGrid::create(a.grid->background());
-        moved->setTransform(b.grid->transform().copy());
-        FloatGrid::Accessor out = moved->getAccessor();
-        for (auto it = band->cbeginValueOn(); it; ++it)
-          out.setValue(it.getCoord(), sampleA.isSample(origin(predictor[w], it.getCoord().asVec3d())));
-        openvdb::tools::signedFloodFill(moved->tree());
-        moved->setName("surface");
-        moved->setGridClass(openvdb::GRID_LEVEL_SET);
-        moved->insertMeta("time", openvdb::DoubleMetadata(b.time));
-        moved->insertMeta("frame", openvdb::Int32Metadata(b.number));
+      const std::pair<const char*, int> kinds[] = {{"true", kTrue},       {"fit16", kFit16},     {"fit32", kFit32},
+                                                   {"surfin16", kSurf16}, {"surfin32", kSurf32}, {"surf16", kDSurf16},
+                                                   {"surf32", kDSurf32}};
+      for (const auto& kindAndPredictor : kinds) {
+        const char* kind = kindAndPredictor.first;
+        const int p = kindAndPredictor.second;
+        if (!active[p]) continue;
+        const auto& sampler = p >= kDZero ? sampleDec : sampleA;
         char name[64];
-        std::snprintf(name, sizeof name, "/%s_%04d.vdb", kinds[w], b.number);
-        openvdb::io::File file(warpedDir + name);
-        file.write({moved});
-        file.close();
+        std::snprintf(name, sizeof name, "/%s_%04d.vdb", kind, b.number);
+        const double seconds = writeLevelSet(
+            *b.grid, *band, b.time, b.number,
+            [&](const openvdb::Coord& c) { return sampler.isSample(origin(p, c.asVec3d())); }, o.warpedDir + name);
+        if (p >= kSurf16)
+          std::printf("  warp %s: %zu band points sampled in %.3f s CPU\n", kind, band->activeVoxelCount(), seconds);
       }
     }
     // How far the surface's points travel, and how much of it is along the normal.
@@ -378,21 +556,25 @@ int run(const Velocity& velocity, const std::vector<double>& errors, const std::
       travel.add(moves[i].length());
       across.add(normals[i].dot(moves[i]));
     }
-    std::printf(
-        "frame %zu (t %.3f -> %.3f): %zu surface edges; true travel median %.3f p90 %.3f vox, its normal part median "
-        "%.3f p90 %.3f vox\n",
-        f, a.time, b.time, edges, travel.quantile(0.5), travel.quantile(0.9), across.quantile(0.5),
-        across.quantile(0.9));
+    std::printf("frame %zu (t %.3f -> %.3f): %zu surface edges; surface fits (A: 32, then 16) %.1f s", f, a.time,
+                b.time, edges, fitSeconds);
+    if (active[kTrue])
+      std::printf("; true travel median %.3f p90 %.3f vox, its normal part median %.3f p90 %.3f vox",
+                  travel.quantile(0.5), travel.quantile(0.9), across.quantile(0.5), across.quantile(0.9));
+    std::printf("\n");
     for (int p = 0; p < kPredictors; ++p) {
+      if (!active[p]) continue;
       std::printf(
           "  %-8s |offset| median %.3f p90 %.3f vox, mean %+.3f, beyond 0.25 vox %.2f%%; sign flips %.0f (%.1f%% of "
           "edges); H",
-          names[p], frame[p].quantile(0.5), frame[p].quantile(0.9), frame[p].mean(), 100 * frame[p].beyond(0.25),
+          kNames[p], frame[p].quantile(0.5), frame[p].quantile(0.9), frame[p].mean(), 100 * frame[p].beyond(0.25),
           flips[p], 100 * flips[p] / double(edges));
-      for (double e : errors) std::printf(" %.2f", frame[p].entropy(2 * e));
+      for (double e : o.errors) std::printf(" %.2f", frame[p].entropy(2 * e));
       std::printf(" bits (--error");
-      for (double e : errors) std::printf(" %g", e);
-      std::printf(")\n");
+      for (double e : o.errors) std::printf(" %g", e);
+      std::printf(")");
+      if (bytes[p]) std::printf("; field %zu B", bytes[p]);
+      std::printf("\n");
       total[p].v.insert(total[p].v.end(), frame[p].v.begin(), frame[p].v.end());
       flipsTotal[p] += flips[p];
     }
@@ -402,12 +584,15 @@ int run(const Velocity& velocity, const std::vector<double>& errors, const std::
   }
   std::printf("all %zu pairs: %.0f surface edges\n", paths.size() - 1, edgesTotal);
   for (int p = 0; p < kPredictors; ++p) {
+    if (!active[p]) continue;
     std::printf(
         "  %-8s |offset| median %.3f p90 %.3f vox, mean %+.3f, beyond 0.25 vox %.2f%%; sign flips %.1f%% of edges; H",
-        names[p], total[p].quantile(0.5), total[p].quantile(0.9), total[p].mean(), 100 * total[p].beyond(0.25),
+        kNames[p], total[p].quantile(0.5), total[p].quantile(0.9), total[p].mean(), 100 * total[p].beyond(0.25),
         100 * flipsTotal[p] / edgesTotal);
-    for (double e : errors) std::printf(" %.2f", total[p].entropy(2 * e));
-    std::printf(" bits\n");
+    for (double e : o.errors) std::printf(" %.2f", total[p].entropy(2 * e));
+    std::printf(" bits");
+    if (fieldBytesTotal[p]) std::printf("; field %zu B", fieldBytesTotal[p]);
+    std::printf("\n");
   }
   return 0;
 }
@@ -415,29 +600,46 @@ int run(const Velocity& velocity, const std::vector<double>& errors, const std::
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"What the previous frame, moved by no, the true or a sampled true motion, predicts of the next"};
+  CLI::App app{
+      "What the previous frame, moved by no, the true, a sampled true or a surface-fitted motion, predicts "
+      "of the next"};
   std::string field = "liquid";
   double fall = 2.0, churn = 3.0;
   unsigned seed = 7;
-  std::vector<double> errors{0.1, 0.05, 0.025, 0.0125};
+  RunOptions o;
+  o.errors = {0.1, 0.05, 0.025, 0.0125};
   std::vector<std::string> paths;
   app.add_option("--field", field, "The sequence's velocity: liquid (isoz_make_sequence liquid) or enright")
       ->check(CLI::IsMember({"liquid", "enright"}));
   app.add_option("--fall", fall, "liquid: --fall of isoz_make_sequence (voxels a frame at 256^3)");
   app.add_option("--churn", churn, "liquid: --churn of isoz_make_sequence");
   app.add_option("--seed", seed, "liquid: --seed of isoz_make_sequence");
-  app.add_option("--errors", errors, "--error values whose normal bins (2e voxels wide) the entropies use")
+  app.add_option("--errors", o.errors, "--error values whose normal bins (2e voxels wide) the entropies use")
       ->delimiter(',');
-  std::string warpedDir;
-  app.add_option("--write-warped", warpedDir,
-                 "Also write each frame k-1 moved to frame k's time by the true motion and by the fitted fields, as "
-                 "DIR/{true,fit16,fit32}_NNNN.vdb (NNNN: frame k's number), for `isoz encode --sequence A' B`: the "
-                 "codec's own bytes of frame k against a reference moved by that motion");
+  app.add_option("--write-warped", o.warpedDir,
+                 "Also write each frame k-1 moved to frame k's time by the true motion, the fitted fields and the "
+                 "surface fits, as DIR/{true,fit16,fit32,surfin16,surfin32}_NNNN.vdb (NNNN: frame k's number; "
+                 "surfin: fitted to the input frame k-1 and warping it) and, with --previous-decoded, "
+                 "DIR/{surf16,surf32}_NNNN.vdb (the decoded frame k-1 fitted and warped), for `isoz encode "
+                 "--sequence A' B`: the codec's own bytes of frame k against a reference moved by that motion");
+  std::string decoded;
+  app.add_option("--previous-decoded", decoded,
+                 "Frame k-1 as the decoder has it (`isoz decode F.isoz -o F.vdb`), one .vdb per pair, comma "
+                 "separated: adds the predictors dzero, dsurf16 and dsurf32, measured against it");
+  app.add_flag("--surface-only", o.surfaceOnly,
+               "Skip the true motion and the fields sampled from or fitted to it (zero and the surface fits only)");
+  app.add_option("--rounds", o.rounds, "Gauss-Newton rounds of the surface fits")->check(CLI::Range(1, 20));
   app.add_option("frames", paths, "Consecutive frames (.vdb, grid 'surface', 'time' metadata)")->required();
   CLI11_PARSE(app, argc, argv);
+  for (std::size_t at = 0; !decoded.empty();) {
+    const std::size_t comma = decoded.find(',', at);
+    o.decoded.push_back(decoded.substr(at, comma - at));
+    if (comma == std::string::npos) break;
+    at = comma + 1;
+  }
   openvdb::initialize();
   try {
-    return run(velocityOf(field, fall, churn, seed), errors, paths, warpedDir);
+    return run(velocityOf(field, fall, churn, seed), paths, o);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "isoz_bench_liquid_inter: error: %s\n", e.what());
     return 1;

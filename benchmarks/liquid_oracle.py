@@ -5,17 +5,24 @@ true motion: the oracle of docs/notes/2026-12-24-liquid-inter.md.
 For each frame k in the range, `isoz encode --sequence R B --json` codes B =
 frame k against a reference R: the frame before it (what isoz does), or that
 frame moved to frame k's time by the true motion or by a field fitted to it
-(written by `isoz_bench_liquid_inter --write-warped DIR`). Frame 1 of each
+(written by `isoz_bench_liquid_inter --write-warped DIR`), or by a field fitted
+to the two surfaces alone (surfin16, surfin32: the input frame k-1 warped;
+surf16, surf32: frame k-1 as the decoder has it, warped; one folder per
+--error, so WARPED_DIR may hold "{error}", replaced by each --error as %g).
+Frame 1 of each
 two-frame stream is the inter frame; its candidates give its bytes as intra,
 inter (reference tangents), inter-tangent-bins and inter-octree, so every row
 compares codings of the same frame B. Intra is the same file each time, so
 the rows differ only in the reference.
 
   liquid_oracle.py FRAMES_DIR WARPED_DIR --first 17 --last 23 --errors 0.05,0.025 [--isoz build/apps/isoz/isoz]
+                   [--refs previous,true,fit16,fit32,surfin16,surf16] [--keep]
 
 Prints one line per reference and --error: the sums over the frames of
 each candidate's bytes, the chosen coding's bytes, and how many frames had
-reference tangents refused (a vertex beyond the bound).
+reference tangents refused (a vertex beyond the bound). --keep keeps each
+two-frame stream as WORK/REF_ERROR_NNNN.isozs (NNNN: frame k), for `isoz
+decode --frame 1` and a distance to the input frame.
 """
 import argparse
 import json
@@ -44,6 +51,7 @@ def main():
     p.add_argument("--isoz", default="build/apps/isoz/isoz")
     p.add_argument("--refs", default="previous,true,fit16,fit32")
     p.add_argument("--work", default=os.path.join(tempfile.gettempdir(), "liquid_oracle"))
+    p.add_argument("--keep", action="store_true", help="keep every two-frame stream in --work")
     a = p.parse_args()
     os.makedirs(a.work, exist_ok=True)
     names = ["intra", "inter", "inter-tangent-bins", "inter-octree"]
@@ -58,8 +66,9 @@ def main():
             for k in range(a.first, a.last + 1):
                 frame = os.path.join(a.frames, "frame_%04d.vdb" % k)
                 r = (os.path.join(a.frames, "frame_%04d.vdb" % (k - 1)) if ref == "previous"
-                     else os.path.join(a.warped, "%s_%04d.vdb" % (ref, k)))
-                f = encode(a.isoz, r, frame, error, os.path.join(a.work, "pair.isozs"))
+                     else os.path.join(a.warped.replace("{error}", "%g" % error), "%s_%04d.vdb" % (ref, k)))
+                out = "%s_%g_%04d.isozs" % (ref, error, k) if a.keep else "pair.isozs"
+                f = encode(a.isoz, r, frame, error, os.path.join(a.work, out))
                 cands = {c["name"]: c for c in f["candidates"]}
                 for n in names:
                     sums[n] += cands[n]["bytes"] if n in cands else 0
