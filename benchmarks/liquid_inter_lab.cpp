@@ -57,7 +57,6 @@
 //                           FRAME.vdb FRAME.vdb [...]
 #include <algorithm>
 #include <array>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <ctime>
@@ -361,11 +360,25 @@ Velocity velocityOf(const std::string& field, double fall, double churn, unsigne
 
 // The predictors, by index. dzero, dsurf16 and dsurf32 exist only with
 // --previous-decoded: A is then frame k-1 as the decoder has it, and their
-// offsets are measured against it.
-enum Predictor { kZero, kTrue, kSample16, kSample32, kFit16, kFit32, kSurf16, kSurf32, kDZero, kDSurf16, kDSurf32 };
-constexpr int kPredictors = 11;
-const char* const kNames[kPredictors] = {"zero",   "true",   "sample16", "sample32", "fit16",  "fit32",
-                                         "surf16", "surf32", "dzero",    "dsurf16",  "dsurf32"};
+// offsets are measured against it. dsurf8 (nodes every 8 voxels, from
+// dsurf16) only with --fine too.
+enum Predictor {
+  kZero,
+  kTrue,
+  kSample16,
+  kSample32,
+  kFit16,
+  kFit32,
+  kSurf16,
+  kSurf32,
+  kDZero,
+  kDSurf16,
+  kDSurf32,
+  kDSurf8
+};
+constexpr int kPredictors = 12;
+const char* const kNames[kPredictors] = {"zero",   "true",   "sample16", "sample32", "fit16",   "fit32",
+                                         "surf16", "surf32", "dzero",    "dsurf16",  "dsurf32", "dsurf8"};
 
 struct RunOptions {
   std::vector<double> errors;
@@ -373,6 +386,7 @@ struct RunOptions {
   std::vector<std::string> decoded;  // frame k-1 decoded, one per pair (may be empty)
   bool surfaceOnly = false;          // skip the true motion and the fields fitted to it
   int rounds = 4;                    // Gauss-Newton rounds of the surface fits
+  bool fine = false;                 // also fit the decoded A every 8 voxels (dsurf8)
 };
 
 // Writes the level set `value` over `band` to `path`; returns the CPU
@@ -401,7 +415,7 @@ int run(const Velocity& velocity, const std::vector<std::string>& paths, const R
     throw std::runtime_error("--previous-decoded needs one file per pair (" + std::to_string(paths.size() - 1) + ")");
   bool active[kPredictors];
   for (int p = 0; p < kPredictors; ++p)
-    active[p] = (p < kDZero || !o.decoded.empty()) &&
+    active[p] = (p < kDZero || !o.decoded.empty()) && (p != kDSurf8 || o.fine) &&
                 !(o.surfaceOnly && (p == kTrue || p == kSample16 || p == kSample32 || p == kFit16 || p == kFit32));
   Offsets total[kPredictors];
   double flipsTotal[kPredictors] = {}, edgesTotal = 0;
@@ -470,16 +484,17 @@ int run(const Velocity& velocity, const std::vector<std::string>& paths, const R
     const int extent = std::max({box.dim()[0], box.dim()[1], box.dim()[2]});
     while ((1 << domain.levels) < extent) ++domain.levels;
     isoz::SmoothMotion surf[kPredictors];
-    const auto t0 = std::chrono::steady_clock::now();
+    const std::clock_t t0 = std::clock();  // CPU: the machine may be loaded
     surf[kSurf32] = fitToSurface(phiA, points, domain, 5, nullptr, o.rounds);
     surf[kSurf16] = fitToSurface(phiA, points, domain, 4, &surf[kSurf32], o.rounds);
-    const double fitSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const double fitSeconds = double(std::clock() - t0) / CLOCKS_PER_SEC;
     if (dec.grid) {
       surf[kDSurf32] = fitToSurface(phiDec, points, domain, 5, nullptr, o.rounds);
       surf[kDSurf16] = fitToSurface(phiDec, points, domain, 4, &surf[kDSurf32], o.rounds);
+      if (o.fine) surf[kDSurf8] = fitToSurface(phiDec, points, domain, 3, &surf[kDSurf16], o.rounds);
     }
     std::size_t bytes[kPredictors] = {};
-    for (int p : {kSurf16, kSurf32, kDSurf16, kDSurf32})
+    for (int p : {kSurf16, kSurf32, kDSurf16, kDSurf32, kDSurf8})
       if (active[p]) {
         bytes[p] = fieldBytes(surf[p], f > 1 ? &previousField[p] : nullptr);
         fieldBytesTotal[p] += bytes[p];
@@ -535,7 +550,7 @@ int run(const Velocity& velocity, const std::vector<std::string>& paths, const R
       openvdb::tools::dilateActiveValues(band->tree(), 1);
       const std::pair<const char*, int> kinds[] = {{"true", kTrue},       {"fit16", kFit16},     {"fit32", kFit32},
                                                    {"surfin16", kSurf16}, {"surfin32", kSurf32}, {"surf16", kDSurf16},
-                                                   {"surf32", kDSurf32}};
+                                                   {"surf32", kDSurf32},  {"surf8", kDSurf8}};
       for (const auto& kindAndPredictor : kinds) {
         const char* kind = kindAndPredictor.first;
         const int p = kindAndPredictor.second;
@@ -556,7 +571,7 @@ int run(const Velocity& velocity, const std::vector<std::string>& paths, const R
       travel.add(moves[i].length());
       across.add(normals[i].dot(moves[i]));
     }
-    std::printf("frame %zu (t %.3f -> %.3f): %zu surface edges; surface fits (A: 32, then 16) %.1f s", f, a.time,
+    std::printf("frame %zu (t %.3f -> %.3f): %zu surface edges; surface fits (A: 32, then 16) %.2f s CPU", f, a.time,
                 b.time, edges, fitSeconds);
     if (active[kTrue])
       std::printf("; true travel median %.3f p90 %.3f vox, its normal part median %.3f p90 %.3f vox",
@@ -628,6 +643,9 @@ int main(int argc, char** argv) {
                  "separated: adds the predictors dzero, dsurf16 and dsurf32, measured against it");
   app.add_flag("--surface-only", o.surfaceOnly,
                "Skip the true motion and the fields sampled from or fitted to it (zero and the surface fits only)");
+  app.add_flag(
+      "--fine", o.fine,
+      "With --previous-decoded: also fit the decoded frame k-1 every 8 voxels (dsurf8; writes surf8_NNNN.vdb)");
   app.add_option("--rounds", o.rounds, "Gauss-Newton rounds of the surface fits")->check(CLI::Range(1, 20));
   app.add_option("frames", paths, "Consecutive frames (.vdb, grid 'surface', 'time' metadata)")->required();
   CLI11_PARSE(app, argc, argv);
