@@ -78,6 +78,7 @@
 
 #include "isoz/core/octree/domain.h"
 #include "isoz/core/reference/smooth_motion.h"
+#include "isoz/mesh_io.h"
 #include "liquid_field.h"
 
 namespace {
@@ -320,6 +321,67 @@ std::size_t fieldBytes(const isoz::SmoothMotion& field, const isoz::SmoothMotion
   return bytes;
 }
 
+// A decoder's cheaper way to the warped reference's Hermite data, timed:
+// the previous decoded mesh (index space) moved into this frame by the
+// backward field (x with x + D(x) = p, two fixed-point steps from p), and
+// its triangles scan-converted onto the lattice lines of all three axes:
+// each crossing of a lattice edge with its point and the triangle's normal,
+// what a Dual Contouring vertex of the warped surface is computed from. No
+// distance band. Returns the crossings; `seconds` the CPU of both steps.
+struct Crossing {
+  openvdb::Coord edge;  // the edge from `edge` along `axis`
+  int axis;
+  float t;  // where along it (0..1)
+  Vec3d normal;
+};
+std::vector<Crossing> scanWarpedMesh(const isoz::PolygonMesh& mesh, const openvdb::math::Transform& xform,
+                                     const isoz::SmoothMotion& field, double& seconds) {
+  const std::clock_t start = std::clock();
+  std::vector<Vec3d> p(mesh.positions.size());
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const Vec3d q = xform.worldToIndex(Vec3d(mesh.positions[i][0], mesh.positions[i][1], mesh.positions[i][2]));
+    Vec3d x = q;
+    for (int step = 0; step < 2; ++step) {
+      const isoz::Vec3 d = field.at({x[0], x[1], x[2]});
+      x = q - Vec3d(d[0], d[1], d[2]);
+    }
+    p[i] = x;
+  }
+  std::vector<Crossing> out;
+  out.reserve(mesh.positions.size() * 2);
+  for (std::size_t f = 0; f < mesh.faceCount(); ++f) {
+    const std::uint32_t* v = mesh.face(f);
+    for (std::size_t k = 1; k + 1 < mesh.faceSize(f); ++k) {
+      const Vec3d& a = p[v[0]];
+      const Vec3d& b = p[v[k]];
+      const Vec3d& c = p[v[k + 1]];
+      const Vec3d n = (b - a).cross(c - a);
+      for (int axis = 0; axis < 3; ++axis) {
+        const int u = (axis + 1) % 3, w = (axis + 2) % 3;
+        const double area = (b[u] - a[u]) * (c[w] - a[w]) - (c[u] - a[u]) * (b[w] - a[w]);
+        if (std::abs(area) < 1e-12) continue;  // edge-on to these lines
+        const int u0 = int(std::ceil(std::min({a[u], b[u], c[u]}))), u1 = int(std::floor(std::max({a[u], b[u], c[u]})));
+        const int w0 = int(std::ceil(std::min({a[w], b[w], c[w]}))), w1 = int(std::floor(std::max({a[w], b[w], c[w]})));
+        for (int iu = u0; iu <= u1; ++iu)
+          for (int iw = w0; iw <= w1; ++iw) {
+            // Barycentric coordinates of the line (iu, iw) in the projected triangle.
+            const double l1 = ((iu - a[u]) * (c[w] - a[w]) - (c[u] - a[u]) * (iw - a[w])) / area;
+            const double l2 = ((b[u] - a[u]) * (iw - a[w]) - (iu - a[u]) * (b[w] - a[w])) / area;
+            if (l1 < 0 || l2 < 0 || l1 + l2 > 1) continue;
+            const double t = a[axis] + l1 * (b[axis] - a[axis]) + l2 * (c[axis] - a[axis]);
+            openvdb::Coord e;
+            e[axis] = int(std::floor(t));
+            e[u] = iu;
+            e[w] = iw;
+            out.push_back({e, axis, float(t - std::floor(t)), n});
+          }
+      }
+    }
+  }
+  seconds = double(std::clock() - start) / CLOCKS_PER_SEC;
+  return out;
+}
+
 // Summary of one predictor's normal offsets.
 struct Offsets {
   std::vector<double> v;
@@ -387,6 +449,7 @@ struct RunOptions {
   bool surfaceOnly = false;          // skip the true motion and the fields fitted to it
   int rounds = 4;                    // Gauss-Newton rounds of the surface fits
   bool fine = false;                 // also fit the decoded A every 8 voxels (dsurf8)
+  std::vector<std::string> meshes;   // frame k-1's decoded mesh, one per pair: time the mesh warp
 };
 
 // Writes the level set `value` over `band` to `path`; returns the CPU
@@ -500,6 +563,15 @@ int run(const Velocity& velocity, const std::vector<std::string>& paths, const R
         fieldBytesTotal[p] += bytes[p];
         previousField[p] = surf[p];
       }
+    if (!o.meshes.empty() && dec.grid) {
+      double seconds = 0;
+      const isoz::PolygonMesh mesh = isoz::readMesh(o.meshes[f - 1]);
+      const std::vector<Crossing> crossings = scanWarpedMesh(mesh, b.grid->transform(), surf[kDSurf16], seconds);
+      std::printf(
+          "  mesh warp (dsurf16): %zu vertices moved, %zu faces scanned, %zu lattice-edge crossings (B has %zu) "
+          "in %.3f s CPU\n",
+          mesh.vertexCount(), mesh.faceCount(), crossings.size(), points.size(), seconds);
+    }
     auto origin = [&](int p, const Vec3d& x) -> Vec3d {
       switch (p) {
         case kZero:
@@ -643,18 +715,26 @@ int main(int argc, char** argv) {
                  "separated: adds the predictors dzero, dsurf16 and dsurf32, measured against it");
   app.add_flag("--surface-only", o.surfaceOnly,
                "Skip the true motion and the fields sampled from or fitted to it (zero and the surface fits only)");
+  std::string meshes;
+  app.add_option("--mesh-warp", meshes,
+                 "With --previous-decoded: frame k-1's decoded mesh (`isoz decode F.isoz -o F.ply`), one per pair, "
+                 "comma separated: time moving it by dsurf16 and scan-converting it onto the lattice's edges");
   app.add_flag(
       "--fine", o.fine,
       "With --previous-decoded: also fit the decoded frame k-1 every 8 voxels (dsurf8; writes surf8_NNNN.vdb)");
   app.add_option("--rounds", o.rounds, "Gauss-Newton rounds of the surface fits")->check(CLI::Range(1, 20));
   app.add_option("frames", paths, "Consecutive frames (.vdb, grid 'surface', 'time' metadata)")->required();
   CLI11_PARSE(app, argc, argv);
-  for (std::size_t at = 0; !decoded.empty();) {
-    const std::size_t comma = decoded.find(',', at);
-    o.decoded.push_back(decoded.substr(at, comma - at));
-    if (comma == std::string::npos) break;
-    at = comma + 1;
-  }
+  auto split = [](const std::string& list, std::vector<std::string>& out) {
+    for (std::size_t at = 0; !list.empty();) {
+      const std::size_t comma = list.find(',', at);
+      out.push_back(list.substr(at, comma - at));
+      if (comma == std::string::npos) break;
+      at = comma + 1;
+    }
+  };
+  split(decoded, o.decoded);
+  split(meshes, o.meshes);
   openvdb::initialize();
   try {
     return run(velocityOf(field, fall, churn, seed), paths, o);
