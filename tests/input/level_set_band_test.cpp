@@ -301,6 +301,109 @@ TEST_CASE("the narrow band of saddles and noise (prisms that hold their halves o
   CHECK(inexact == 0);
 }
 
+// Quads as indexTriangles gives them, fans (c, a, b), (c, b, d), each bent
+// along its diagonal c b by a chosen angle: the band scans such a pair as
+// one region (narrow_band.cpp, quadRegion) where the bend is at most 45
+// degrees, and its triangles alone above. A grid of cells `size` voxels
+// wide, each cell its own four vertices (no shared edges, so every quad's
+// wedges and cones are its own), b and d lifted on either side of the
+// diagonal so that the two triangles' normals are `bend` apart, turned and
+// placed at random; every fourth cell nearly degenerate (d almost on the
+// diagonal, or a and b almost one point); some cells pentagons and
+// hexagons (fans of three and four, scanned triangle by triangle).
+Soup bentQuads(int cells, double maxBendDegrees, std::uint32_t seed) {
+  Soup s;
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  const double pi = std::acos(-1.0);
+  auto add = [&](const std::array<double, 3>& p) {
+    s.points.push_back({float(p[0]), float(p[1]), float(p[2])});
+    return std::uint32_t(s.points.size() - 1);
+  };
+  for (int k = 0; k < cells; ++k) {
+    const double size = 0.6 + 1.6 * unit(rng), bend = maxBendDegrees * pi / 180 * unit(rng);
+    const bool convex = unit(rng) < 0.5;
+    // A random rotation (axis and angle) and a place in a 24^3 box.
+    const double th = 2 * pi * unit(rng), ph = std::acos(2 * unit(rng) - 1), an = 2 * pi * unit(rng);
+    const std::array<double, 3> ax{std::sin(ph) * std::cos(th), std::sin(ph) * std::sin(th), std::cos(ph)};
+    const std::array<double, 3> at{-12 + 24 * unit(rng), -12 + 24 * unit(rng), -12 + 24 * unit(rng)};
+    auto place = [&](double x, double y, double z) {
+      // Rodrigues' rotation of (x, y, z) about ax by an, then the shift.
+      const double c = std::cos(an), sn = std::sin(an);
+      const double d = ax[0] * x + ax[1] * y + ax[2] * z;
+      const std::array<double, 3> cr{ax[1] * z - ax[2] * y, ax[2] * x - ax[0] * z, ax[0] * y - ax[1] * x};
+      return std::array<double, 3>{at[0] + x * c + cr[0] * sn + ax[0] * d * (1 - c),
+                                   at[1] + y * c + cr[1] * sn + ax[1] * d * (1 - c),
+                                   at[2] + z * c + cr[2] * sn + ax[2] * d * (1 - c)};
+    };
+    const int kind = k % 8;
+    if (kind == 6 || kind == 7) {
+      // A pentagon or hexagon: a fan from c over a bent arc of corners.
+      const int corners = kind == 6 ? 5 : 6;
+      std::vector<std::uint32_t> v;
+      for (int i = 0; i < corners; ++i) {
+        const double a = 2 * pi * i / corners;
+        v.push_back(add(
+            place(size * std::cos(a), size * std::sin(a), (convex ? 1 : -1) * 0.4 * size * std::sin(bend) * (i % 2))));
+      }
+      for (int i = 1; i + 1 < corners; ++i) s.triangles.push_back({v[0], v[std::size_t(i)], v[std::size_t(i + 1)]});
+      continue;
+    }
+    // The diagonal c b along x; a on one side (y < 0), d on the other, each
+    // triangle turned about the diagonal by half the bend.
+    const double half = 0.5 * bend * (convex ? 1 : -1);
+    double ay = -size * (0.4 + 0.6 * unit(rng)), dy = size * (0.4 + 0.6 * unit(rng));
+    double ax0 = size * unit(rng), dx0 = size * unit(rng), bx = size * (1 + 0.3 * unit(rng));
+    if (kind == 4) dy = 1e-4 * size;             // d nearly on the diagonal
+    if (kind == 5) ax0 = bx - 1e-5, ay = -1e-5;  // a nearly b
+    const std::uint32_t c = add(place(0, 0, 0)), b = add(place(bx, 0, 0));
+    const std::uint32_t a = add(place(ax0, ay * std::cos(half), -ay * std::sin(half)));
+    const std::uint32_t d = add(place(dx0, dy * std::cos(half), dy * std::sin(half)));
+    s.triangles.push_back({c, a, b}), s.triangles.push_back({c, b, d});
+  }
+  return s;
+}
+
+TEST_CASE("the narrow band of bent quads and of pentagons and hexagons scanned as polygons is exact",
+          "[input][output]") {
+  // Up to the 45 degrees a quad is scanned as one region at, and beyond
+  // (its triangles alone); the region is the hull of the prisms' corners
+  // and the diagonal's wedge: a slab of only the half width along the mean
+  // normal, or no wedge corner, loses points near the diagonal's ends.
+  const double maxBend = GENERATE(20.0, 45.0, 80.0);
+  const int seed = GENERATE(1, 2, 3);
+  const Soup s = bentQuads(400, maxBend, std::uint32_t(seed));
+  const float w = 3.0f;
+  const std::optional<NarrowBand> band = narrowBandDistances(s.points, s.triangles, w);
+  REQUIRE(band);
+  const BoundedBruteForce bruteForce(s, w + 1e-3);
+  std::size_t inBand = 0, inexact = 0, missing = 0, extra = 0;
+  double worst = 0;
+  for (int z = -16; z <= 16; ++z)
+    for (int y = -16; y <= 16; ++y)
+      for (int x = -16; x <= 16; ++x) {
+        const double d = bruteForce(x, y, z);
+        const float got = bandAt(*band, x, y, z);
+        if (d < w - 1e-5) {
+          ++inBand;
+          if (!std::isfinite(got)) {
+            ++missing;
+            continue;
+          }
+          worst = std::max(worst, std::fabs(double(got) - d));
+          inexact += std::fabs(double(got) - d) > 1e-5;
+        } else if (d > w + 1e-5) {
+          extra += std::isfinite(got);
+        }
+      }
+  INFO("bends up to " << maxBend << " degrees, seed " << seed << ": " << inBand << " points in the band: " << missing
+                      << " missing, " << inexact << " inexact, worst " << worst);
+  CHECK(inBand > 20000);
+  CHECK(missing == 0);
+  CHECK(extra == 0);
+  CHECK(inexact == 0);
+}
+
 TEST_CASE("the narrow band does not depend on the thread count", "[input][output]") {
   const Soup s = uvSphere(20.5, 18.25, 21.75, 12.3, 80, 40);
   const std::optional<NarrowBand> two = narrowBandDistances(s.points, s.triangles, 3.0f);
