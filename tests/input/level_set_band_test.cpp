@@ -302,15 +302,17 @@ TEST_CASE("the narrow band of saddles and noise (prisms that hold their halves o
 }
 
 // Quads as indexTriangles gives them, fans (c, a, b), (c, b, d), each bent
-// along its diagonal c b by a chosen angle: the band scans such a pair as
-// one region (narrow_band.cpp, quadRegion) where the bend is at most 45
-// degrees, and its triangles alone above. A grid of cells `size` voxels
-// wide, each cell its own four vertices (no shared edges, so every quad's
-// wedges and cones are its own), b and d lifted on either side of the
-// diagonal so that the two triangles' normals are `bend` apart, turned and
-// placed at random; every fourth cell nearly degenerate (d almost on the
-// diagonal, or a and b almost one point); some cells pentagons and
-// hexagons (fans of three and four, scanned triangle by triangle).
+// along its diagonal c b by a chosen angle, and pentagons and hexagons
+// (fans of three and four): `cells` cells 0.6-2.2 voxels wide, turned and
+// placed at random in a 24^3 box, each with its own vertices (every edge a
+// border but the diagonals), b and d on either side of the diagonal so that
+// the two triangles' normals are up to `maxBendDegrees` apart; every eighth
+// cell nearly degenerate in each of two ways (d almost on the diagonal, a
+// almost b). Made for a
+// band that scans a quad as one region (docs/notes/2026-12-25-band-by-polygon.md:
+// the region's hull had to hold the other triangle's normal at the
+// diagonal's ends and the diagonal's wedge), and kept: fans bent to 80
+// degrees, thin triangles and open borders.
 Soup bentQuads(int cells, double maxBendDegrees, std::uint32_t seed) {
   Soup s;
   std::mt19937 rng(seed);
@@ -364,12 +366,9 @@ Soup bentQuads(int cells, double maxBendDegrees, std::uint32_t seed) {
   return s;
 }
 
-TEST_CASE("the narrow band of bent quads and of pentagons and hexagons scanned as polygons is exact",
-          "[input][output]") {
-  // Up to the 45 degrees a quad is scanned as one region at, and beyond
-  // (its triangles alone); the region is the hull of the prisms' corners
-  // and the diagonal's wedge: a slab of only the half width along the mean
-  // normal, or no wedge corner, loses points near the diagonal's ends.
+TEST_CASE("the narrow band of bent quads and of pentagons and hexagons is exact", "[input][output]") {
+  // Bends of up to 20, 45 and 80 degrees: every point within the half width
+  // at the brute force's distance, none missing or extra.
   const double maxBend = GENERATE(20.0, 45.0, 80.0);
   const int seed = GENERATE(1, 2, 3);
   const Soup s = bentQuads(400, maxBend, std::uint32_t(seed));

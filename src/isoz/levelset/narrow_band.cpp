@@ -318,7 +318,6 @@ class BandBuilder {
     for (const std::array<std::uint32_t, 3>& t : tris_)
       for (std::uint32_t v : t) ++ringStart_[v + 1];
     for (std::size_t v = 0; v < points_.size(); ++v) ringStart_[v + 1] += ringStart_[v];
-    findQuads(sorted);
     ring_.resize(3 * nt);
     triVerts_.resize(nt);
     {
@@ -341,29 +340,6 @@ class BandBuilder {
               neighbours_[b * 27 + std::size_t(i++)] = blockIndex.find(blockKey(c[0] + dx, c[1] + dy, c[2] + dz));
       }
     });
-  }
-
-  // Quads: two input triangles in a row that are one polygon's fan,
-  // (c, a, b) then (c, b, d) (indexTriangles' order), their shared edge the
-  // fan's diagonal c b, and no third triangle in the run. partner_ holds each
-  // one's other triangle (bucket ids), kNoPartner otherwise. Found from the
-  // order alone: any such pair is two triangles that share that edge, so a
-  // pair that is not one polygon is only scanned as one region, still exactly.
-  void findQuads(const std::vector<std::uint32_t>& sorted) {
-    const std::size_t nt = tris_.size();
-    partner_.assign(nt, kNoPartner);
-    if (sides_) return;  // the sides of a point are its nearest triangle's: scanned triangle by triangle
-    std::vector<std::uint32_t> place(nt);
-    for (std::size_t i = 0; i < nt; ++i) place[sorted[i]] = std::uint32_t(i);
-    auto fanNext = [&](std::size_t t) {  // t + 1 continues t's fan
-      return t + 1 < nt && tris_[t][0] == tris_[t + 1][0] && tris_[t][2] == tris_[t + 1][1];
-    };
-    for (std::size_t t = 0; t + 1 < nt;) {
-      std::size_t e = t + 1;
-      while (fanNext(e - 1)) ++e;
-      if (e - t == 2) partner_[place[t]] = place[t + 1], partner_[place[t + 1]] = place[t];
-      t = e;
-    }
   }
 
   void blockOrigin(std::size_t b, std::int64_t o[3]) const {
@@ -475,135 +451,10 @@ class BandBuilder {
     const Writer out{dist_.data(), &neighbours_[b * 27], bc[0], bc[1], bc[2], sides_ ? behind_.data() : nullptr};
     for (std::size_t i = bucketStart_[b]; i < bucketStart_[b + 1]; ++i) {
       const std::uint32_t t = std::uint32_t(i);
-      // A quad (findQuads) is scanned as one region by its first triangle,
-      // its diagonal's wedge with it, when quadRegion takes it.
-      int skipEdge = -1;
-      const std::uint32_t p = partner_[t];
-      if (p == kNoPartner) { scanFace(t, out); }
-      if (p != kNoPartner) {
-        const bool first = triVerts_[t][0] == triVerts_[p][0] && triVerts_[t][2] == triVerts_[p][1];
-        const Triangle &F = tri_[first ? t : p], &G = tri_[first ? p : t];
-        if (quadTaken(F, G, first ? bc : centreBlock(F))) {
-          if (first) {
-            QuadRegion q;
-            quadRegion(F, G, q);
-            scanQuad(F, G, q, out);
-          }
-          skipEdge = first ? 2 : 0;
-        } else {
-          scanFace(t, out);
-        }
-      }
-      for (int k = 0; k < 3; ++k)
-        if (k != skipEdge) scanEdge(t, k, out);
+      scanFace(t, out);
+      for (int k = 0; k < 3; ++k) scanEdge(t, k, out);
       for (int k = 0; k < 3; ++k) scanVertex(t, k, out);
     }
-  }
-
-  static std::array<std::int64_t, 3> centreBlock(const Triangle& T) { return blockCoords(centreKey(T.lo(), T.hi())); }
-
-  struct QuadRegion {
-    HalfSpace h[6];
-    std::int64_t lo[3], hi[3];
-  };
-
-  // Whether the quad f = (c, a, b), g = (c, b, d) (findQuads) is scanned as
-  // one region (quadRegion), decided alike by both triangles: not when a
-  // triangle is degenerate, bent above about 45 degrees from the other or
-  // folded onto it, or when the region could reach beyond f's centre
-  // block's neighbours (block fb), which its scan may write.
-  bool quadTaken(const Triangle& F, const Triangle& G, const std::array<std::int64_t, 3>& fb) const {
-    const V3 nf{F.n[0], F.n[1], F.n[2]}, ng{G.n[0], G.n[1], G.n[2]};
-    if (dot(nf, nf) == 0 || dot(ng, ng) == 0 || !(dot(nf, ng) >= kQuadCosBend)) return false;
-    const V3 c = F.A(), b = F.C(), e = b - c;
-    if (!(dot(e, e) > 1e-18)) return false;
-    // The region lies within w / cos(22.5 degrees) < 1.09 w of the vertices (quadRegion's K).
-    const double grow = 1.09 * halfWidth_;
-    const V3 a = F.B(), d = G.C();
-    const double lo[3] = {std::min({a.x, b.x, c.x, d.x}), std::min({a.y, b.y, c.y, d.y}),
-                          std::min({a.z, b.z, c.z, d.z})};
-    const double hi[3] = {std::max({a.x, b.x, c.x, d.x}), std::max({a.y, b.y, c.y, d.y}),
-                          std::max({a.z, b.z, c.z, d.z})};
-    for (int axis = 0; axis < 3; ++axis)
-      if (lo[axis] - grow < double(8 * (fb[std::size_t(axis)] - 1)) ||
-          hi[axis] + grow > double(8 * (fb[std::size_t(axis)] + 2) - 1))
-        return false;
-    return true;
-  }
-  static constexpr double kQuadCosBend = 0.7071;  // 45 degrees
-
-  // The region of a quad that quadTaken takes: every point of f's and g's
-  // prisms and of the diagonal c b's wedge within the half width lies in
-  // the convex hull of the points K: each triangle's vertices +- w n (a
-  // prism's six corners), and c and b plus the wedge's far corner (w /
-  // cos(bend / 2) along the bisector of its rays: the wedge's section within
-  // w is inside the kite 0, w r1, w r2, that point). So every half-space that
-  // holds K holds them all: the four outer edges' walls (perpendicular to
-  // their own triangle, as scanFace's) and a slab along the mean normal, each
-  // moved out to the farthest point of K.
-  void quadRegion(const Triangle& F, const Triangle& G, QuadRegion& q) const {
-    const V3 nf{F.n[0], F.n[1], F.n[2]}, ng{G.n[0], G.n[1], G.n[2]};
-    const V3 c = F.A(), a = F.B(), b = F.C(), d = G.C();
-    const V3 u = unit(b - c);
-    // The wedge's rays (scanEdge's r1, r2): each normal towards where the other triangle bends away.
-    V3 r1 = nf, r2 = ng;
-    if (dot(r1, cross(ng, u)) > 0) r1 = r1 * -1.0;         // across g, away from it: -(n_g x u)
-    if (dot(r2, cross(nf, u * -1.0)) > 0) r2 = r2 * -1.0;  // f's winding has b -> c
-    const double w = halfWidth_;
-    // r1 . r2 is n_f . n_g >= kQuadCosBend (both normals flip or neither:
-    // u . (n_f x n_g) decides both), but for rounding when nearly flat, where
-    // the wedge is empty: the far corner stays within quadTaken's 1.09 w.
-    const double cosWedge = std::max(dot(r1, r2), kQuadCosBend);
-    const V3 farCorner = unit(add(r1, r2)) * (w / std::sqrt(0.5 * (1 + cosWedge)));
-    const V3 ac = a - c, bc = b - c, dc = d - c, bf = add(bc, farCorner);
-    // The box of K.
-    const double kx[6] = {0, ac.x, bc.x, dc.x, farCorner.x, bf.x}, ky[6] = {0, ac.y, bc.y, dc.y, farCorner.y, bf.y},
-                 kz[6] = {0, ac.z, bc.z, dc.z, farCorner.z, bf.z};
-    const double ex = w * std::max(std::fabs(nf.x), std::fabs(ng.x)),
-                 ey = w * std::max(std::fabs(nf.y), std::fabs(ng.y)),
-                 ez = w * std::max(std::fabs(nf.z), std::fabs(ng.z));
-    V3 lo{-ex, -ey, -ez}, hi{ex, ey, ez};
-    for (int k = 1; k < 4; ++k) {
-      lo = {std::min(lo.x, kx[k] - ex), std::min(lo.y, ky[k] - ey), std::min(lo.z, kz[k] - ez)};
-      hi = {std::max(hi.x, kx[k] + ex), std::max(hi.y, ky[k] + ey), std::max(hi.z, kz[k] + ez)};
-    }
-    for (int k = 4; k < 6; ++k) {
-      lo = {std::min(lo.x, kx[k]), std::min(lo.y, ky[k]), std::min(lo.z, kz[k])};
-      hi = {std::max(hi.x, kx[k]), std::max(hi.y, ky[k]), std::max(hi.z, kz[k])};
-    }
-    latticeBox(add(c, lo), add(c, hi), 0.0, q.lo, q.hi);
-    // The outer edges c a, a b (of f) and b d, d c (of g), each with its triangle's third vertex and normal.
-    const V3 from[4] = {c, a, b, d}, to[4] = {a, b, d, c}, third[4] = {b, c, c, b};
-    const V3 n4[4] = {nf, nf, ng, ng};
-    V3 dir[6];
-    for (int k = 0; k < 4; ++k) {
-      V3 m = unit(cross(to[k] - from[k], n4[k]));
-      if (dot(m, third[k] - from[k]) > 0) m = m * -1.0;
-      dir[k] = m;
-    }
-    const V3 mean = unit(add(nf, ng));
-    dir[4] = mean, dir[5] = mean * -1.0;
-    for (int j = 0; j < 6; ++j) {
-      // The farthest point of K along dir: a vertex's +- w n at |dir . n| w, or a far corner.
-      const V3& g = dir[j];
-      const double pf = w * std::fabs(dot(g, nf)), pg = w * std::fabs(dot(g, ng));
-      const double sa = dot(g, ac), sb = dot(g, bc), sd = dot(g, dc);
-      const double most =
-          std::max({std::max({0.0, sa, sb}) + pf, std::max({0.0, sb, sd}) + pg, dot(g, farCorner), dot(g, bf)});
-      q.h[j] = halfSpace(g, most);
-    }
-  }
-
-  // The quad's region (quadRegion), each point taking the nearer of the two triangles.
-  void scanQuad(const Triangle& F, const Triangle& G, const QuadRegion& q, const Writer& out) const {
-    const V3 c = F.A(), a = F.B(), b = F.C(), d = G.C();
-    const double origin[3] = {c.x, c.y, c.z};
-    const float wf = halfWidth_;
-    scanRegion(origin, q.h, 6, q.lo, q.hi, [&](std::int64_t x, std::int64_t y, std::int64_t z) {
-      const V3 p{double(x), double(y), double(z)};
-      const float dd = float(std::sqrt(std::min(distanceSquared(p, c, a, b), distanceSquared(p, c, b, d))));
-      if (dd < wf) out.keep(x, y, z, dd);
-    });
   }
 
   void scanFace(std::uint32_t t, const Writer& out) const {
@@ -847,9 +698,7 @@ class BandBuilder {
   const std::vector<std::array<float, 3>>& points_;
   const std::vector<std::array<std::uint32_t, 3>>& tris_;
   const float halfWidth_;
-  const bool sides_;  // NarrowBand::behind asked for
-  static constexpr std::uint32_t kNoPartner = ~std::uint32_t(0);
-  std::vector<std::uint32_t> partner_;                  // in bucket order: the other triangle of its quad (findQuads)
+  const bool sides_;                                    // NarrowBand::behind asked for
   std::vector<std::uint64_t> centre_;                   // per input triangle: its centre block's key (until bucketed)
   NoInitVector<Triangle> tri_;                          // in bucket order
   std::vector<std::array<std::uint32_t, 3>> triVerts_;  // in bucket order: each triangle's vertices
