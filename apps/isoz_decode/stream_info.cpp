@@ -5,6 +5,7 @@
 #include <cstring>
 
 #include "isoz/core/format/stream_names.h"
+#include "isoz/core/util/hex_digits.h"
 #include "isoz/report/stream_fields.h"
 #include "isoz/sequence.h"
 #include "json_writer.h"
@@ -19,11 +20,7 @@ struct Fnv1a {
   void add32(std::uint32_t v) {  // its four bytes, little endian
     for (int i = 0; i < 4; ++i) h = (h ^ ((v >> (8 * i)) & 0xffu)) * 16777619u;
   }
-  std::string hex() const {
-    char buf[16];
-    std::snprintf(buf, sizeof buf, "%08x", unsigned(h));
-    return buf;
-  }
+  std::string hex() const { return hexDigits(h, 8); }
 };
 
 std::string version(int major, int minor) { return std::to_string(major) + "." + std::to_string(minor); }

@@ -8,6 +8,7 @@ isoz_add_tests(isoz_core_tests isoz_core
   ${CMAKE_CURRENT_LIST_DIR}/radix_sort_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/symmetric_eigen3_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/exact_round_test.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/hex_digits_test.cpp
 )
 # EncodeOptions::validate, the encoder's option checks.
 isoz_add_tests(isoz_encode_options_tests isoz_core ${CMAKE_CURRENT_LIST_DIR}/encode_options_test.cpp)

@@ -12,16 +12,12 @@
 #include "isoz/core/format/header_bits.h"
 #include "isoz/core/format/stream_format.h"
 #include "isoz/core/format/stream_names.h"
+#include "isoz/core/util/hex_digits.h"
 
 namespace isoz::report {
 
-inline std::string hexByte(std::uint64_t v) {
-  static const char digits[] = "0123456789abcdef";
-  std::string s;
-  do s.insert(s.begin(), digits[v & 15]), v >>= 4;
-  while (v);
-  return "0x" + (s.size() < 2 ? "0" + s : s);
-}
+// "0x0f", "0xef", "0x1ff": at least two digits.
+inline std::string hexByte(std::uint64_t v) { return "0x" + hexDigits(v, 2); }
 
 // "header": {format_version, format_minor, levels, brick_level, scheme,
 // contexts_byte, contexts_bits [names], features_field, features_bits

@@ -7,17 +7,10 @@
 
 #include "isoz/core/format/crc32.h"
 #include "isoz/core/format/header_bits.h"
+#include "isoz/core/util/hex_digits.h"
 
 namespace isoz {
 namespace {
-
-std::string hex(std::uint64_t v) {
-  static const char digits[] = "0123456789abcdef";
-  std::string s;
-  do s.insert(s.begin(), digits[v & 15]), v >>= 4;
-  while (v);
-  return s;
-}
 
 enum TransformKind : std::uint8_t { kIdentity = 0, kScaleTranslate = 1, kAffine = 2 };
 
@@ -115,7 +108,7 @@ StreamHeader readHeaderPayload(ByteReader& r, std::uint8_t major, std::uint8_t m
     const std::uint64_t features = r.varint();
     if (features == 0) throw FormatError("header: a features field that sets no feature");
     if ((features & ~kKnownFeatures) != 0)
-      throw FormatError("header: unknown format features 0x" + hex(features & ~kKnownFeatures) +
+      throw FormatError("header: unknown format features 0x" + hexDigits(features & ~kKnownFeatures) +
                         " (a newer isoz wrote this stream)");
     h.clampedTangents = (features & kFeatureClampedTangents) != 0;
     if (h.clampedTangents && !h.referenceTangents)
