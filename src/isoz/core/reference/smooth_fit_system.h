@@ -3,11 +3,14 @@
 //
 // Each pair "m . D(p) = t" adds w_c w_d (m m^T) to the 3x3 block of the
 // nodes (c, d) of its grid cell, so the matrix is a 27-neighbour stencil of
-// 3x3 blocks a node: a few thousand nodes against up to a million pairs. An
-// iteration then costs a pass over the nodes' blocks, not over the pairs
-// (conjugate gradients over the pairs took a quarter of a 512^3 inter
-// encode: docs/notes/2026-12-25-smooth-fit-solve.md). The rounds that drop
-// outlier pairs subtract those pairs' terms (remove) instead of assembling
+// 3x3 blocks a node: hundreds of nodes (125 at 256^3, 729 at 512^3)
+// against tens of thousands of pairs a frame, one per referenced vertex
+// (counted at --error 0.025: Enright 240 frames a period 24-26 k at 256^3
+// and 76-96 k at 512^3, the liquid at 256^3 160-175 k). An iteration then
+// costs a pass over the nodes' blocks, not over the pairs (conjugate
+// gradients over the pairs took a quarter of a 512^3 inter encode:
+// docs/notes/2026-12-25-smooth-fit-solve.md). The rounds that drop outlier
+// pairs subtract those pairs' terms (remove) instead of assembling
 // again. Encoder only: the field is coded, so the decoder never solves.
 #pragma once
 
