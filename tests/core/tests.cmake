@@ -14,4 +14,5 @@ isoz_add_tests(isoz_core_tests isoz_core
 isoz_add_tests(isoz_encode_options_tests isoz_core ${CMAKE_CURRENT_LIST_DIR}/encode_options_test.cpp)
 # SmoothMotion: the smooth motion field's fit and bytes (issue 33).
 isoz_add_tests(isoz_smooth_motion_tests isoz_core ${CMAKE_CURRENT_LIST_DIR}/smooth_motion_test.cpp
-               ${CMAKE_CURRENT_LIST_DIR}/reference_planes_test.cpp)
+               ${CMAKE_CURRENT_LIST_DIR}/reference_planes_test.cpp
+               ${CMAKE_CURRENT_LIST_DIR}/smooth_motion_pairs_order_test.cpp)

@@ -169,16 +169,51 @@ void SmoothMotionPairs::add(std::vector<Pair>&& pairs, std::vector<Vec3>&& read)
   read_.insert(read_.end(), read.begin(), read.end());
 }
 
+// Why sort: bricks add their pairs as they finish (threads), and the fit's
+// floating-point sums depend on the order of the pairs, so the fit orders
+// them by (reference, t, m) to be the same every run. A counting sort by the
+// reference (the previous frame's vertex: an index below its vertex count,
+// about 1.1-1.5x the pairs) and std::sort of each run of one reference (1-5
+// pairs: vertices that took the same reference) give std::sort's order of the
+// whole in O(pairs + references): std::sort of the 64-byte pairs cost more
+// than the fit's solve (docs/notes/2026-12-25-smooth-fit-solve.md). The
+// pairs of one reference share its point p and plane normal m, so pairs the
+// order ties are equal, and any sort puts the same pairs in the same places.
 std::vector<MotionPair> SmoothMotionPairs::sortedPairs() const {
-  std::vector<Pair> sorted = pairs_;
-  std::sort(sorted.begin(), sorted.end(), [](const Pair& a, const Pair& b) {
+  const auto before = [](const Pair& a, const Pair& b) {
     if (a.reference != b.reference) return a.reference < b.reference;
     if (a.pair.t != b.pair.t) return a.pair.t < b.pair.t;
     return a.pair.m < b.pair.m;
-  });
+  };
   std::vector<MotionPair> out;
-  out.reserve(sorted.size());
-  for (const Pair& q : sorted) out.push_back(q.pair);
+  out.reserve(pairs_.size());
+  std::size_t top = 0;
+  for (const Pair& q : pairs_) top = std::max(top, q.reference);
+  if (top / 4 > pairs_.size()) {  // sparse references (no frame's: a test's), too many buckets
+    std::vector<Pair> sorted = pairs_;
+    std::sort(sorted.begin(), sorted.end(), before);
+    for (const Pair& q : sorted) out.push_back(q.pair);
+    return out;
+  }
+  std::vector<std::size_t> next(top + 1, 0);  // per reference, where its next pair goes
+  for (const Pair& q : pairs_) ++next[q.reference];
+  std::size_t sum = 0;
+  for (std::size_t& c : next) {
+    const std::size_t count = c;
+    c = sum;
+    sum += count;
+  }
+  std::vector<const Pair*> order(pairs_.size());
+  for (const Pair& q : pairs_) order[next[q.reference]++] = &q;
+  for (std::size_t i = 0; i < order.size();) {
+    std::size_t end = i + 1;
+    while (end < order.size() && order[end]->reference == order[i]->reference) ++end;
+    if (end - i > 1)
+      std::sort(order.begin() + std::ptrdiff_t(i), order.begin() + std::ptrdiff_t(end),
+                [&](const Pair* a, const Pair* b) { return before(*a, *b); });
+    i = end;
+  }
+  for (const Pair* q : order) out.push_back(q->pair);
   return out;
 }
 

@@ -123,7 +123,8 @@ SmoothMotion decodeSmoothMotion(const std::uint8_t* data, std::size_t size, cons
 // one MotionPair per referenced vertex whose reference has a plane within
 // 60 degrees of its frame's normal, and every reference point read (the
 // nodes no point reads keep their prediction: free). Bricks code at once,
-// so add() locks; sorted() orders them so the fit is the same every run.
+// so add() locks; sortedPairs() orders them by (reference, t, m), so that
+// the fit (whose sums depend on the order) is the same every run.
 struct SmoothMotionPairs {
   struct Pair {
     std::size_t reference;  // the previous frame's vertex
