@@ -277,14 +277,18 @@ struct Mesh {
   std::string infoJson;
 };
 
-// `extra`: fields added to the stream info (a salvaged decode's).
-std::string infoJson(const DecodedSurface& s, std::size_t bytesUsed,
+// `stream`: the bytes decoded, the first bytesUsed of them (a prefix, a
+// salvaged stream's kept chunks): their "header" and "chunks" as `isoz info
+// --json` gives them. `extra`: fields added to the stream info (a salvaged
+// decode's).
+std::string infoJson(const DecodedSurface& s, const std::uint8_t* stream, std::size_t bytesUsed,
                      const nlohmann::json& extra = nlohmann::json::object()) {
   const Decoded& d = s.decoded;
   report::StreamSummary summary;
   summary.header = d.header;
   summary.stats = d.stats;
   summary.vertices = s.mesh.vertexCount();
+  summary.layout = parseStream(stream, bytesUsed, /*allowPrefix=*/true);
   nlohmann::json j = report::toJson(summary);
   j["bytes_used"] = bytesUsed;
   j["complete"] = d.complete;
@@ -298,10 +302,11 @@ std::string infoJson(const DecodedSurface& s, std::size_t bytesUsed,
   return j.dump();
 }
 
-Mesh meshOf(DecodedSurface&& s, std::size_t bytesUsed, const nlohmann::json& extra = nlohmann::json::object()) {
+Mesh meshOf(DecodedSurface&& s, const std::uint8_t* stream, std::size_t bytesUsed,
+            const nlohmann::json& extra = nlohmann::json::object()) {
   Mesh m;
   m.complete = s.decoded.complete;
-  m.infoJson = infoJson(s, bytesUsed, extra);
+  m.infoJson = infoJson(s, stream, bytesUsed, extra);
   m.mesh = std::move(s.mesh);
   return m;
 }
@@ -330,7 +335,7 @@ class SequenceDecoderPy {
     const SequenceFrameView& v = decoder_->container().frames[k];
     Mesh m;
     m.complete = s.decoded.complete;
-    m.infoJson = infoJson(s, v.length, {{"frame", k}, {"key", v.kind == FrameKind::Key}});
+    m.infoJson = infoJson(s, bytes_.data() + v.offset, v.length, {{"frame", k}, {"key", v.kind == FrameKind::Key}});
     m.mesh = s.mesh;  // the decoder keeps its copy: the next frame refers to it
     return m;
   }
@@ -363,14 +368,14 @@ Mesh decode(const py::buffer& data, const std::optional<long long>& maxBytes, co
     const std::size_t used = std::min(opt.maxBytes, bytes.size());
     // A whole stream as `isoz decode` does it: brick by brick, never the whole octree.
     if (!opt.allowPrefix && used == bytes.size())
-      return meshOf(decodeSurfaceByBricks(bytes.data(), bytes.size(), opt), used);
-    return meshOf(decodeSurface(bytes.data(), bytes.size(), opt), used);
+      return meshOf(decodeSurfaceByBricks(bytes.data(), bytes.size(), opt), bytes.data(), used);
+    return meshOf(decodeSurface(bytes.data(), bytes.size(), opt), bytes.data(), used);
   }
   SalvagedSurface s = salvageSurface(bytes.data(), bytes.size(), opt);
   const nlohmann::json salvaged = {
       {"salvaged", s.salvaged},        {"bytes_kept", s.bytesKept},          {"chunks_kept", s.chunksKept},
       {"chunks_total", s.chunksTotal}, {"last_chunk_kept", s.lastChunkKept}, {"salvage_error", s.error}};
-  return meshOf(std::move(s.surface), s.bytesKept, salvaged);
+  return meshOf(std::move(s.surface), bytes.data(), s.bytesKept, salvaged);
 }
 
 // A level set takes its voxels' signs from the octree when it is complete
@@ -627,7 +632,7 @@ PYBIND11_MODULE(_isoz, m) {
              Mesh m;
              const DecodedSurface& s = d.current();
              m.complete = s.decoded.complete;
-             m.infoJson = d.headerReceived() ? infoJson(s, d.bytesReceived()) : std::string("{}");
+             m.infoJson = d.headerReceived() ? infoJson(s, d.bytes().data(), d.bytesReceived()) : std::string("{}");
              m.mesh = s.mesh;  // a copy: the decoder keeps its own for the next rebuild
              return m;
            })

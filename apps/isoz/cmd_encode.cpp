@@ -166,6 +166,7 @@ int runEncode(const EncodeArgs& a) {
   s.stats = stats;
   s.vertices = out.meshVertices;
   if (a.json) {
+    s.layout = parseStream(bytes.data(), bytes.size());  // "header" and "chunks", as `isoz info --json`
     nlohmann::json j = toJson(s);
     j["output"] = output;
     j["seconds"] = {{"load", loadSeconds},          {"build", out.seconds.build}, {"place", out.seconds.place},

@@ -13,6 +13,8 @@
 #include "encode_args.h"
 #include "format_util.h"
 #include "isoz/encode.h"
+#include "isoz/report/stream_report.h"
+#include "isoz/sequence.h"
 #include "process_stats.h"
 
 namespace isoz::cli {
@@ -98,8 +100,11 @@ int encodeSequence(const EncodeArgs& a) {
   std::size_t keys = 0, vertices = 0;
   for (const FrameRow& r : rows) keys += r.key, vertices += r.vertices;
   if (a.json) {
+    // Each frame's stream's "header" and "chunks", as `isoz info --json` gives them.
+    const ParsedSequence written = parseSequence(bytes.data(), bytes.size());
     nlohmann::json frames = nlohmann::json::array();
-    for (const FrameRow& r : rows) {
+    for (std::size_t k = 0; k < rows.size(); ++k) {
+      const FrameRow& r = rows[k];
       nlohmann::json candidates = nlohmann::json::array();
       for (const SequenceCandidateStats& c : r.candidates) {
         nlohmann::json j = {{"name", c.name}, {"bytes", c.bytes}, {"cost", c.cost}, {"refused", c.refused}};
@@ -124,6 +129,8 @@ int encodeSequence(const EncodeArgs& a) {
                         {"bits_per_vertex", 8.0 * double(r.bytes) / double(std::max<std::size_t>(r.vertices, 1))},
                         {"candidates", candidates},
                         {"seconds", r.seconds}});
+      const SequenceFrameView& v = written.frames.at(k);
+      frames.back().update(report::toJson(parseStream(bytes.data() + v.offset, v.length)));
     }
     std::cout << nlohmann::json{{"output", a.output},         {"bytes", bytes.size()},
                                 {"frames", frames},           {"key_interval", a.keyInterval},

@@ -14,6 +14,7 @@
 #include <nlohmann/json.hpp>
 
 #include "support/run_cli.h"
+#include "support/shared_data.h"
 
 namespace {
 
@@ -192,6 +193,44 @@ TEST_CASE("info --json of an .isoz file reports its header and chunks as a seque
   CHECK(h["complete"] == true);
   CHECK(h["header"] == j["header"]);
   CHECK(h["chunks"] == j["chunks"]);
+}
+
+TEST_CASE("encode --json reports each stream's header and chunks as info --json does: an .isoz, a sequence's frames",
+          "[cli][info]") {
+  const std::string in = isoz::test::sharedDataPath("meshes/sphere_162v.off");
+  const std::string file = tmp("encoded.isoz");
+  const Run enc = run("encode " + in + " --resolution 32 --json -q -o " + file);
+  CAPTURE(enc.out);
+  REQUIRE(enc.status == 0);
+  const nlohmann::json e = nlohmann::json::parse(enc.out);
+  const nlohmann::json i = infoJson(file);
+  REQUIRE(e.count("header") == 1);
+  CHECK(e["header"] == i["header"]);
+  CHECK(e["chunks"] == i["chunks"]);
+  const Bytes b = readFile(file);
+  requireLayoutMatchesBytes(e, b.data(), b.size());
+
+  // A key frame and two inter frames (the same shape).
+  const std::string seq = tmp("encoded.isozs");
+  const Run encSeq = run("encode --sequence " + in + " " + in + " " + in + " --resolution 32 --json -q -o " + seq);
+  CAPTURE(encSeq.out);
+  REQUIRE(encSeq.status == 0);
+  const nlohmann::json es = nlohmann::json::parse(encSeq.out);
+  const nlohmann::json is = infoJson(seq);
+  REQUIRE(es["frames"].size() == 3);
+  REQUIRE(is["frames"].size() == 3);
+  const Bytes sb = readFile(seq);
+  for (std::size_t k = 0; k < 3; ++k) {
+    const nlohmann::json &f = es["frames"][k], &g = is["frames"][k];
+    CAPTURE(k, f.dump());
+    REQUIRE(f.count("header") == 1);
+    CHECK(f["header"] == g["header"]);
+    CHECK(f["chunks"] == g["chunks"]);
+    const std::size_t stream =
+        g["offset"].get<std::size_t>() + g["bytes"].get<std::size_t>() - g["stream_bytes"].get<std::size_t>();
+    requireLayoutMatchesBytes(f, sb.data() + stream, g["stream_bytes"].get<std::size_t>());
+  }
+  CHECK(strings(es["frames"][1]["header"]["contexts_bits"]).front() == "inter frame");
 }
 
 TEST_CASE("info of a cut file: --headers lists what is there, without it one error line, never a crash",

@@ -207,6 +207,30 @@ def test_info_is_the_cli_json(tmp_path, stream):
     assert isoz.info(path) == isoz.info(stream)
 
 
+def test_mesh_info_has_the_header_and_chunks_of_the_bytes_decoded(tmp_path, stream):
+    # A whole decode: info --json's "header" and "chunks".
+    whole = isoz.info(stream)
+    mesh = isoz.decode(stream)
+    assert mesh.info["header"] == whole["header"] and mesh.info["chunks"] == whole["chunks"]
+    # A prefix: the chunks present, the last cut, as `isoz info --headers` of the cut file.
+    n = len(stream) // 2
+    cut = tmp_path / "cut.isoz"
+    cut.write_bytes(stream[:n])
+    headers = json.loads(run_isoz("info", cut, "--headers", "--json").stdout)
+    prefix = isoz.decode(stream, max_bytes=n).info
+    assert prefix["header"] == whole["header"] and prefix["chunks"] == headers["chunks"]
+    assert len(prefix["chunks"]) < len(whole["chunks"]) and not prefix["chunks"][-1]["complete"]
+    # The streaming decoder's current mesh, at the same prefix.
+    d = isoz.StreamDecoder()
+    d.append(stream[:n])
+    assert d.current().info["chunks"] == headers["chunks"]
+    # A salvaged decode: the chunks kept.
+    bad = bytearray(stream)
+    bad[-3] ^= 0x40
+    salvaged = isoz.decode(bytes(bad), salvage=True).info
+    assert [c["name"] for c in salvaged["chunks"]] == [c["name"] for c in whole["chunks"][:salvaged["chunks_kept"]]]
+
+
 def test_mesh_write(tmp_path, stream):
     mesh = isoz.decode(stream)
     mesh.write(str(tmp_path / "py.obj"))
@@ -394,11 +418,17 @@ def test_sequence_of_arrays_gives_the_cli_sequence_of_files(tmp_path):
     # The CLI names each grid after its file; the arrays are all "frame": compare the meshes.
     cli = out.read_bytes()
     dec, cli_dec = isoz.SequenceDecoder(data), isoz.SequenceDecoder(cli)
+    data_path = tmp_path / "py.isozs"
+    data_path.write_bytes(data)
+    cli_info = json.loads(run_isoz("info", data_path, "--json").stdout)
     assert dec.frame_count == cli_dec.frame_count == 4
     assert [dec.is_key(k) for k in range(4)] == [True, False, False, True]
     for k in [0, 1, 2, 3, 1]:
         mesh = dec.frame(k)
         assert mesh.complete and mesh.info["frame"] == k and mesh.info["key"] == dec.is_key(k)
+        # The frame's stream's header and chunks, as `isoz info --json` gives them.
+        assert mesh.info["header"] == cli_info["frames"][k]["header"]
+        assert mesh.info["chunks"] == cli_info["frames"][k]["chunks"]
         assert np.array_equal(mesh.vertices, cli_dec.frame(k).vertices)
         # The command line's --frame decode is the same mesh.
         run_isoz("decode", out, "--frame", k, "-o", tmp_path / "f.obj", "-q")
