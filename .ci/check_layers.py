@@ -57,7 +57,8 @@ LAYERS = {
     "metrics": ["core/util", "core/mesh"],
     "input": CORE + ["openmesh"],
     "levelset": CORE,  # decoded surfaces as OpenVDB level sets (decode -o x.vdb)
-    "report": ["core/util", "core/format", "core/octree", "core/codec"],  # info's rate table and JSON fields
+    # info's rate table and JSON fields; core/sequence: the frame records of `info --headers`
+    "report": ["core/util", "core/format", "core/octree", "core/codec", "core/sequence"],
 }
 SRC_LAYERS = sorted(LAYERS)
 LAYERS["apps/isoz"] = SRC_LAYERS  # the command line may include every library

@@ -7,6 +7,8 @@
 #include "command.h"
 #include "format_util.h"
 #include "isoz/decoder.h"
+#include "isoz/report/headers_fields.h"
+#include "isoz/report/json_builder.h"
 #include "isoz/report/stream_layout_fields.h"
 #include "isoz/report/stream_report.h"
 #include "isoz/sequence.h"
@@ -28,10 +30,11 @@ int streamHeadersInfo(const InfoArgs& a, const std::vector<std::uint8_t>& bytes)
   const StreamHeader& h = p.header;
   const std::string version = std::to_string(h.versionMajor) + "." + std::to_string(h.versionMinor);
   if (a.json) {
-    nlohmann::json j = {
-        {"file", a.file}, {"format_version", version}, {"bytes", bytes.size()}, {"complete", !p.truncated}};
-    j.update(report::toJson(p));
-    std::cout << j.dump(2) << "\n";
+    report::JsonBuilder b;  // the fields isoz-decode's --headers prints too
+    b.beginObject();
+    report::writeStreamHeaders(b, a.file, bytes.size(), p);
+    b.endObject();
+    std::cout << b.take().dump(2) << "\n";
     return 0;
   }
   std::cout << "file            " << a.file << " (isoz bitstream " << version << "), " << bytesText(bytes.size())

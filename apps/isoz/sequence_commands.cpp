@@ -14,7 +14,8 @@
 #include "isoz/core/octree/point_signs.h"
 #include "isoz/mesh_io.h"
 #include "isoz/openmesh/convert.h"
-#include "isoz/report/stream_layout_fields.h"
+#include "isoz/report/headers_fields.h"
+#include "isoz/report/json_builder.h"
 #include "isoz/report/stream_report.h"
 #include "isoz/sequence.h"
 #include "isoz/topology.h"
@@ -120,31 +121,12 @@ struct FrameLayout {
 };
 
 FrameLayout frameLayout(const ParsedSequence& p, std::size_t k, const std::vector<std::uint8_t>& bytes) {
-  const SequenceFrameView& v = p.frames[k];
-  const std::uint8_t* stream = bytes.data() + v.offset;
   FrameLayout out;
-  nlohmann::json& j = out.json;
-  j = {{"frame", k},
-       {"kind", v.kind == FrameKind::Key ? "key" : "inter"},
-       {"key", v.kind == FrameKind::Key},
-       {"offset", v.recordOffset},
-       {"bytes", v.offset + v.available - v.recordOffset},
-       {"motion_bytes", v.motionLength},
-       {"stream_bytes", v.length},
-       {"stream_bytes_present", v.available},
-       {"complete", v.complete()}};
-  if (!streamHeaderReceived(stream, v.available)) return out;  // cut in its header: nothing more to say
-  const ParsedStream s = parseStream(stream, v.available, !v.complete());
-  // With a smooth motion field: varint F, the block motion, the field's F bytes (FormatError as the decoder's).
-  std::size_t blocks = v.motionLength, field = 0;
-  if (s.header.smoothMotion) {
-    const FrameMotionParts m = splitFrameMotion(bytes.data() + v.motionOffset, v.motionLength);
-    blocks = m.blockLength, field = m.fieldLength;
-  }
-  j["motion_block_bytes"] = blocks;
-  j["motion_field_bytes"] = field;
-  j.update(report::toJson(s));
-  out.line = report::streamLayoutLine(s);
+  report::JsonBuilder b;
+  b.beginObject();
+  out.line = report::writeFrameLayout(b, p, k, bytes.data());  // the fields isoz-decode's --headers prints too
+  b.endObject();
+  out.json = b.take();
   return out;
 }
 
@@ -177,9 +159,7 @@ int sequenceInfo(const std::string& file, const std::vector<std::uint8_t>& bytes
     const std::size_t record = f.json["bytes"].get<std::size_t>();
     keys += v.kind == FrameKind::Key;
     char row[128];
-    std::snprintf(row, sizeof row, "%5zu  %-5s %10zu %8zu", k, v.kind == FrameKind::Key ? "key" : "inter", record,
-                  v.motionLength);
-    std::string text = row;
+    std::string text = report::frameRow(p, k);
     if (dec) {
       const std::size_t nv = dec->frame(k).mesh.vertexCount();
       const double bpv = 8.0 * double(record) / double(std::max<std::size_t>(nv, 1));
@@ -195,13 +175,11 @@ int sequenceInfo(const std::string& file, const std::vector<std::uint8_t>& bytes
     if (!json) out << text << "\n       " << (f.line.empty() ? "(stream header cut)" : f.line) << "\n";
   }
   if (json) {
-    nlohmann::json j{{"file", file},
-                     {"version", std::to_string(p.versionMajor) + "." + std::to_string(p.versionMinor)},
-                     {"bytes", bytes.size()},
-                     {"frame_count", p.frameCount},
-                     {"complete", !p.truncated},
-                     {"key_interval", p.keyInterval},
-                     {"key_frames", keys}};
+    report::JsonBuilder b;
+    b.beginObject();
+    report::writeSequenceFields(b, file, bytes.size(), p);
+    b.endObject();
+    nlohmann::json j = b.take();
     if (dec) {
       j["vertices"] = vertices;
       j["bits_per_vertex"] = 8.0 * double(bytes.size()) / double(std::max<std::size_t>(vertices, 1));

@@ -32,6 +32,7 @@ const char* const kUsage =
     "Usage:\n"
     "  isoz-decode decode FILE -o OUT [options]   FILE -> mesh file OUT (.ply .obj .off)\n"
     "  isoz-decode info FILE [--json] [options]   what FILE holds, decoded\n"
+    "  isoz-decode info FILE --headers [--json]   its header and chunk tables only, no decoding (a cut file too)\n"
     "  isoz-decode --help | --version\n"
     "\n"
     "Options:\n"
@@ -47,6 +48,9 @@ const char* const kUsage =
     "  --json               info: one JSON object (the keys of `isoz info --json`, plus faces, bytes,\n"
     "                       complete, levels_complete, normals_decoded)\n"
     "  --checksums          info: add an FNV-1a checksum of the positions (float32, little endian)\n"
+    "  --headers            info: read only the framing, the headers and the chunk tables (CRCs checked),\n"
+    "                       decode nothing; a file cut short is reported as far as it goes (exit 0), with\n"
+    "                       the fields of `isoz info --headers`\n"
     "  -q, --quiet          decode: print nothing\n"
     "\n"
     "Examples:\n"
@@ -60,7 +64,7 @@ struct Args {
   std::size_t bytes = std::size_t(-1);
   double fraction = -1;
   long long frame = -1;
-  bool all = false, ascii = false, triangulate = false, json = false, checksums = false, quiet = false;
+  bool all = false, ascii = false, triangulate = false, json = false, checksums = false, quiet = false, headers = false;
   int threads = 0;
   std::size_t maxVertices = DecodeOptions().maxVertices;
 };
@@ -109,6 +113,8 @@ Args parseArgs(int argc, char** argv) {
       a.json = true;
     else if (arg == "--checksums")
       a.checksums = true;
+    else if (arg == "--headers")
+      a.headers = true;
     else if (arg == "-q" || arg == "--quiet")
       a.quiet = true;
     else if (arg.size() > 1 && arg[0] == '-')
@@ -121,6 +127,8 @@ Args parseArgs(int argc, char** argv) {
   a.command = positional[0], a.file = positional[1];
   if (a.command == "decode" && a.output.empty()) throw UsageError("decode needs -o OUT (.ply, .obj or .off)");
   if (a.bytes != std::size_t(-1) && a.fraction >= 0) throw UsageError("give at most one of --bytes and --fraction");
+  if (a.headers && (a.command != "info" || a.bytes != std::size_t(-1) || a.fraction >= 0 || a.checksums))
+    throw UsageError("--headers is for info, and reads the whole file's framing: no --bytes, --fraction, --checksums");
   return a;
 }
 
@@ -210,6 +218,7 @@ int runInfo(const Args& a) {
   const std::vector<std::uint8_t> bytes = readFile(a.file);
   InfoRequest r;
   r.file = a.file, r.json = a.json, r.checksums = a.checksums, r.threads = a.threads;
+  if (a.headers) return printHeaders(std::cout, r, bytes);
   if (a.bytes != std::size_t(-1)) r.maxBytes = a.bytes;
   if (a.fraction >= 0) r.maxBytes = std::size_t(a.fraction * double(bytes.size()));
   if (isSequence(bytes.data(), bytes.size())) {

@@ -3,9 +3,11 @@
 #include <algorithm>
 #include <cstdio>
 #include <cstring>
+#include <sstream>
 
 #include "isoz/core/format/stream_names.h"
 #include "isoz/core/util/hex_digits.h"
+#include "isoz/report/headers_fields.h"
 #include "isoz/report/stream_fields.h"
 #include "isoz/sequence.h"
 #include "json_writer.h"
@@ -135,6 +137,55 @@ int printSequenceInfo(std::ostream& out, const InfoRequest& r, const std::vector
   j.value("vertices", vertices);
   j.value("bits_per_vertex", bitsPerVertex(bytes.size(), std::max<std::size_t>(vertices, 1)));
   j.endObject();
+  return 0;
+}
+
+int printHeaders(std::ostream& out, const InfoRequest& r, const std::vector<std::uint8_t>& bytes) {
+  JsonWriter j(out);
+  if (!isSequence(bytes.data(), bytes.size())) {
+    const ParsedStream p = parseStream(bytes.data(), bytes.size(), true);
+    if (r.json) {
+      j.beginObject();
+      report::writeStreamHeaders(j, r.file, bytes.size(), p);
+      j.endObject();
+      return 0;
+    }
+    out << "file            " << r.file << " (isoz bitstream " << version(p.header.versionMajor, p.header.versionMinor)
+        << "), " << bytes.size() << " B" << (p.truncated ? ", cut short" : "") << "\n"
+        << "header          " << report::streamLayoutLine(p) << "\n";
+    return 0;
+  }
+  const ParsedSequence p = parseSequence(bytes.data(), bytes.size(), true);
+  if (r.json) {
+    j.beginObject();
+    report::writeSequenceFields(j, r.file, bytes.size(), p);
+    j.beginArray("frames");
+    for (std::size_t k = 0; k < p.frames.size(); ++k) {
+      j.beginObject();
+      report::writeFrameLayout(j, p, k, bytes.data());
+      j.endObject();
+    }
+    j.endArray();
+    j.endObject();
+    return 0;
+  }
+  // Printed at the end: a corrupt frame gives one error line, not a table cut by it.
+  std::ostringstream text;
+  std::size_t keys = 0;
+  text << "file            " << r.file << " (isoz sequence " << version(p.versionMajor, p.versionMinor) << "), "
+       << p.frameCount << " frames, key interval " << p.keyInterval;
+  if (p.truncated) text << ", cut short: " << p.frames.size() << " frames present";
+  text << "\nframe  kind      bytes   motion\n";
+  for (std::size_t k = 0; k < p.frames.size(); ++k) {
+    const SequenceFrameView& v = p.frames[k];
+    keys += v.kind == FrameKind::Key;
+    const std::string line = report::frameLayoutLine(p, k, bytes.data());
+    text << report::frameRow(p, k);
+    if (!v.complete()) text << "  (cut: " << v.available << " of " << v.length << " B)";
+    text << "\n       " << (line.empty() ? "(stream header cut)" : line) << "\n";
+  }
+  text << "total           " << bytes.size() << " B, " << keys << " key frames\n";
+  out << text.str();
   return 0;
 }
 

@@ -28,5 +28,9 @@ std::string positionsChecksum(const PolygonMesh& mesh);
 
 int printStreamInfo(std::ostream& out, const InfoRequest& r, const std::vector<std::uint8_t>& bytes);
 int printSequenceInfo(std::ostream& out, const InfoRequest& r, const std::vector<std::uint8_t>& bytes);
+// info --headers: an .isoz or .isozs file's framing, headers and chunk tables,
+// decoded not at all, a cut file as far as it goes; the fields of `isoz info
+// --headers` (report/headers_fields.h, the same code).
+int printHeaders(std::ostream& out, const InfoRequest& r, const std::vector<std::uint8_t>& bytes);
 
 }  // namespace isoz::decode_cli

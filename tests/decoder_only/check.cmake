@@ -3,7 +3,7 @@
 # isoz-decode writes the same files as the full build's `isoz decode` (binary
 # and ascii PLY, OBJ and OFF byte for byte: one writer, core/mesh/mesh_writer.h; a whole
 # stream of 64 bricks, a prefix, a sequence frame), reports the same `info
-# --json`, rejects a corrupt stream with the decoder's error, and links none
+# --json` and `info --headers --json` (a cut sequence too), rejects a corrupt stream with the decoder's error, and links none
 # of the libraries the decoder must not need.
 # Variables: SOURCE, WORK, CXX, LAUNCHER (may be empty), GENERATOR, ISOZ (the full CLI), DATA.
 function(run)
@@ -99,6 +99,27 @@ if(NOT frames EQUAL 3 OR v0 LESS 1000)
   message(FATAL_ERROR "info --json of the sequence: ${out}")
 endif()
 
+# info --headers --json: the same object as the full build's (one code,
+# report/headers_fields.h), for the stream, the sequence and the sequence cut
+# short (frames as far as they go, the last cut: still exit 0).
+file(SIZE "${sequence}" size)
+math(EXPR cut "${size} - 100")  # inside the last frame's stream
+run(sh -c "head -c ${cut} '${sequence}' > '${WORK}/cut.isozs'")
+foreach(file "${stream}" "${sequence}" "${WORK}/cut.isozs")
+  run("${ISOZ}" info "${file}" --headers --json)
+  set(full "${out}")
+  run("${dec}" info "${file}" --headers --json)
+  string(JSON equal ERROR_VARIABLE why EQUAL "${full}" "${out}")
+  if(NOT equal)
+    message(FATAL_ERROR "info --headers --json of ${file}: isoz gives\n${full}\nisoz-decode gives\n${out}\n${why}")
+  endif()
+endforeach()
+string(JSON complete GET "${out}" complete)
+string(JSON cutFrames LENGTH "${out}" frames)
+if(complete OR NOT cutFrames EQUAL 3)
+  message(FATAL_ERROR "info --headers --json of the cut sequence: ${out}")
+endif()
+
 # A corrupt stream (ten bytes of the first chunk overwritten: its CRC fails):
 # one clear error, exit 1.
 file(COPY_FILE "${stream}" "${WORK}/corrupt.isoz")
@@ -113,5 +134,6 @@ execute_process(COMMAND "${dec}" decode "${WORK}/corrupt.isoz" -o "${WORK}/corru
 if(NOT rc EQUAL 1 OR NOT err MATCHES "^isoz: error: [^\n]+\n$")
   message(FATAL_ERROR "a corrupt stream: exit ${rc}, stderr '${err}' (expected exit 1 and one line 'isoz: error: ...')")
 endif()
-message("decoder-only build: same files as isoz (bricks, prefix, sequence frame, PLY/OBJ/OFF), same info; "
+message("decoder-only build: same files as isoz (bricks, prefix, sequence frame, PLY/OBJ/OFF), same info and "
+        "info --headers; "
         "corrupt stream: ${err}")

@@ -4,51 +4,10 @@
 #include <utility>
 #include <vector>
 
+#include "isoz/report/json_builder.h"
 #include "isoz/report/number_text.h"
 
 namespace isoz::report {
-
-namespace {
-
-// writeStreamFields' Writer that builds a nlohmann::json value.
-class JsonBuilder {
- public:
-  void beginObject(const char* key = nullptr) { open(key, nlohmann::json::object()); }
-  void endObject() { open_.pop_back(); }
-  void beginArray(const char* key = nullptr) { open(key, nlohmann::json::array()); }
-  void endArray() { open_.pop_back(); }
-  template <class T>
-  void value(const char* key, const T& v) {
-    nlohmann::json& top = *open_.back();
-    if (top.is_array())
-      top.push_back(v);
-    else
-      top[key] = v;
-  }
-  nlohmann::json take() { return std::move(root_); }
-
- private:
-  // Only the innermost open container grows, so the pointers to the outer
-  // ones (each an element of the one around it) stay valid.
-  void open(const char* key, nlohmann::json empty) {
-    if (open_.empty()) {
-      root_ = std::move(empty);
-      open_.push_back(&root_);
-      return;
-    }
-    nlohmann::json& top = *open_.back();
-    if (top.is_array()) {
-      top.push_back(std::move(empty));
-      open_.push_back(&top.back());
-    } else {
-      open_.push_back(&(top[key] = std::move(empty)));
-    }
-  }
-  nlohmann::json root_;
-  std::vector<nlohmann::json*> open_;
-};
-
-}  // namespace
 
 void printRateTable(std::ostream& out, const StreamSummary& s) {
   const StreamStats& st = s.stats;
