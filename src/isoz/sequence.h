@@ -66,6 +66,9 @@ struct SequenceFrameStats {
   bool geometryReference = false;
   std::size_t motionBytes = 0;  // the block motion of an inter frame
   StreamStats stream;           // the frame's stream: totalBytes, sign / leaf / geometry parts
+  // The trials (core/sequence/frame_candidates.h, Trial bits) coded ahead
+  // (SequenceOptions::codeAhead), and those the choice then asked for.
+  unsigned trialsAhead = 0, trialsAsked = 0;
 };
 
 struct SequenceOptions {

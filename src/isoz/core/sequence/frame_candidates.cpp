@@ -45,7 +45,9 @@ FrameCoding FrameTrials::code(const char* name, const TrialOptions& how) const {
 }
 
 const FrameCoding& FrameTrials::inter() {
+  asked_ |= kTrialInter;
   if (!inter_) {
+    coded_ |= kTrialInter;
     TrialOptions how;
     how.againstVertices = frame_.vertices != nullptr;
     how.pairs = frame_.smooth ? frame_.smooth->pairs : nullptr;  // the field's fit
@@ -55,7 +57,9 @@ const FrameCoding& FrameTrials::inter() {
 }
 
 const FrameCoding& FrameTrials::intra() {
+  asked_ |= kTrialIntra;
   if (!intra_) {
+    coded_ |= kTrialIntra;
     TrialOptions how;
     how.againstSigns = how.againstVertices = false;
     intra_ = code("intra", how);
@@ -64,7 +68,9 @@ const FrameCoding& FrameTrials::intra() {
 }
 
 const FrameCoding& FrameTrials::interTangentBins() {
+  asked_ |= kTrialTangentBins;
   if (!interTangentBins_) {
+    coded_ |= kTrialTangentBins;
     TrialOptions how;
     how.referenceTangents = false;
     interTangentBins_ = code("inter-tangent-bins", how);
@@ -73,7 +79,9 @@ const FrameCoding& FrameTrials::interTangentBins() {
 }
 
 const FrameCoding& FrameTrials::interFlags() {
+  asked_ |= kTrialFlags;
   if (!interFlags_) {
+    coded_ |= kTrialFlags;
     TrialOptions how;
     how.tangentFlags = true;
     // Its unflagged vertices' pairs, for inter-field-flags' fit (the flagged
@@ -96,7 +104,9 @@ FrameCoding FrameTrials::withField(const char* name, const SmoothMotionPairs& pa
 }
 
 const FrameCoding& FrameTrials::interField() {
+  asked_ |= kTrialField;
   if (!interField_) {
+    coded_ |= kTrialField;
     inter();  // its coding gave the pairs
     interField_ = withField("inter-field", *frame_.smooth->pairs, TrialOptions{});
   }
@@ -104,7 +114,9 @@ const FrameCoding& FrameTrials::interField() {
 }
 
 const FrameCoding& FrameTrials::interFieldFlags() {
+  asked_ |= kTrialFieldFlags;
   if (!interFieldFlags_) {
+    coded_ |= kTrialFieldFlags;
     interFlags();  // its coding gave the pairs (and chose the flags this coding chooses alike)
     TrialOptions how;
     how.tangentFlags = true;
@@ -114,7 +126,9 @@ const FrameCoding& FrameTrials::interFieldFlags() {
 }
 
 const FrameCoding& FrameTrials::intraOctree() {
+  asked_ |= kTrialIntraOctree;
   if (!intraOctree_) {
+    coded_ |= kTrialIntraOctree;
     TrialOptions how;
     how.againstSigns = how.againstVertices = how.withGeometry = false;
     intraOctree_ = code("intra", how);
@@ -154,7 +168,8 @@ std::vector<Candidate> frameCandidates(const FrameTrials::Frame& frame, bool kee
   if (!frame.signs) {
     // A key frame: coded alone.
     list.push_back({"intra", [](FrameTrials& t) { return std::optional<std::size_t>(t.intra().stream.size()); },
-                    [](FrameTrials& t) { return t.takeIntra(); }, [](FrameTrials& t) { return t.intra().distortion; }});
+                    [](FrameTrials& t) { return t.takeIntra(); }, [](FrameTrials& t) { return t.intra().distortion; },
+                    kTrialIntra});
     return list;
   }
   // The decoded positions may differ between the ways: the bins are the
@@ -176,12 +191,13 @@ std::vector<Candidate> frameCandidates(const FrameTrials::Frame& frame, bool kee
                     },
                     [](FrameTrials& t) { return t.takeIntra(); },
                     // The trial's geometry is the inter one's (coded alike).
-                    [trial](FrameTrials& t) { return trial ? t.inter().distortion : t.intra().distortion; }});
+                    [trial](FrameTrials& t) { return trial ? t.inter().distortion : t.intra().distortion; },
+                    trial ? kTrialIntraOctree | kTrialInter : kTrialIntra});
   }
   list.push_back(
       {"inter",
        [](FrameTrials& t) { return std::optional<std::size_t>(t.inter().stream.size() + t.frame().motionBytes); },
-       [](FrameTrials& t) { return t.takeInter(); }, [](FrameTrials& t) { return t.inter().distortion; }});
+       [](FrameTrials& t) { return t.takeInter(); }, [](FrameTrials& t) { return t.inter().distortion; }, kTrialInter});
   const bool flags = whole && frame.referenceTangents && frame.tangentFlags;
   if (flags) {
     // Only where reference tangents misplace a vertex, across the surface or
@@ -193,7 +209,7 @@ std::vector<Candidate> frameCandidates(const FrameTrials::Frame& frame, bool kee
                       return t.interFlags().stream.size() + t.frame().motionBytes;
                     },
                     [](FrameTrials& t) { return t.takeInterFlags(); },
-                    [](FrameTrials& t) { return t.interFlags().distortion; }});
+                    [](FrameTrials& t) { return t.interFlags().distortion; }, kTrialInter});  // flagsApply
   }
   if (whole && frame.referenceTangents && frame.smooth) {
     // The smooth motion field: the same vertices (but for rate-distortion
@@ -206,7 +222,8 @@ std::vector<Candidate> frameCandidates(const FrameTrials::Frame& frame, bool kee
                       return withFieldBytes(t, t.interField());
                     },
                     [](FrameTrials& t) { return t.takeInterField(); },
-                    [](FrameTrials& t) { return t.interField().distortion; }});
+                    [](FrameTrials& t) { return t.interField().distortion; }, kTrialInter,
+                    kTrialField});  // fieldApplies codes the inter trial
     addRefinedCandidate(frame, list);
   }
   if (flags && frame.smooth) {
@@ -222,7 +239,7 @@ std::vector<Candidate> frameCandidates(const FrameTrials::Frame& frame, bool kee
                       return withFieldBytes(t, t.interFieldFlags());
                     },
                     [](FrameTrials& t) { return t.takeInterFieldFlags(); },
-                    [](FrameTrials& t) { return t.interFieldFlags().distortion; }});
+                    [](FrameTrials& t) { return t.interFieldFlags().distortion; }, kTrialInter});  // flagsApply
   }
   if (whole && frame.referenceTangents) {
     // Reference tangents can misplace vertices where the encoder's plane
@@ -234,7 +251,7 @@ std::vector<Candidate> frameCandidates(const FrameTrials::Frame& frame, bool kee
                       return std::optional<std::size_t>(t.interTangentBins().stream.size() + t.frame().motionBytes);
                     },
                     [](FrameTrials& t) { return t.takeInterTangentBins(); },
-                    [](FrameTrials& t) { return t.interTangentBins().distortion; }});
+                    [](FrameTrials& t) { return t.interTangentBins().distortion; }, kTrialTangentBins});
   }
   if (keepCheaper && whole) {
     // The inter octree, the geometry as a key frame's. Its stream is the
@@ -252,7 +269,7 @@ std::vector<Candidate> frameCandidates(const FrameTrials::Frame& frame, bool kee
                       return t.code("inter-octree", how);
                     },
                     // The key frame's geometry on the same octree: the intra coding's vertices.
-                    [](FrameTrials& t) { return t.intra().distortion; }});
+                    [](FrameTrials& t) { return t.intra().distortion; }, kTrialInter | kTrialIntra});
   }
   return list;
 }

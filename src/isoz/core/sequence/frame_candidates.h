@@ -9,7 +9,9 @@
 // derive its size from what the ones before it coded (FrameTrials keeps every
 // stream coded so far, each coded once) and code itself only when it is
 // chosen. To add a way of coding a frame, add a Candidate to the list
-// frameCandidates() makes; the ones before it win ties.
+// frameCandidates() makes, with the trials its size codes whatever it finds
+// (Candidate::ahead: FrameTrials::codeAhead codes them two at once); the
+// ones before it win ties.
 #pragma once
 
 #include <cstddef>
@@ -52,6 +54,21 @@ struct SmoothMotionFrame {
   Domain domain;                            // the frame's
   SmoothMotionPairs* pairs = nullptr;       // filled by the "inter" trial's coding
 };
+
+// The trials FrameTrials keeps, a bit each: what a candidate's bytes code
+// (Candidate::ahead), what codeAhead coded and what the choice asked for.
+enum Trial : unsigned {
+  kTrialInter = 1,
+  kTrialIntra = 2,
+  kTrialIntraOctree = 4,
+  kTrialTangentBins = 8,
+  kTrialFlags = 16,
+  kTrialField = 32,
+  kTrialFieldFlags = 64,
+  kTrialFieldRefined = 128,
+};
+
+struct Candidate;
 
 // How one trial codes the frame (FrameTrials::code): against what, and
 // with which of the inter geometry's features.
@@ -137,21 +154,27 @@ class FrameTrials {
   FrameCoding code(const char* name, const TrialOptions& how) const;
 
   // Codes ahead, two at once where the options allow two threads, the
-  // trials that the candidates of an inter frame whose geometry refers to
-  // the previous vertices with reference tangents code whatever they find
-  // (trials_ahead.cpp): the inter trial and, where fieldApplies, its field's
-  // codings, beside the frame alone (with `alone`: keepCheaper) and the
-  // tangent bins. Each trial is the same as coded on demand (nothing it
-  // reads is written by another), so the choice and the bytes are the
-  // same; it only lets the field's fit, which runs on one thread, overlap
-  // the other codings. Elsewhere it codes nothing.
-  void codeAhead(bool alone);
+  // trials that `list`'s candidates code whatever they find (their
+  // Candidate::ahead; trials_ahead.cpp): the inter trial and, where
+  // fieldApplies, its field's codings, beside the frame alone and the
+  // tangent bins, where the list weighs "inter-tangent-bins" (an inter
+  // frame whose geometry takes reference tangents; elsewhere it codes
+  // nothing). Each trial is the same as coded on demand (nothing it reads is
+  // written by another), so the choice and the bytes are the same; it only
+  // lets the field's fit, which runs on one thread, overlap the other
+  // codings.
+  void codeAhead(const std::vector<Candidate>& list);
+  // Trial bits: those codeAhead coded, and those asked for since (by the
+  // choice: the accessors called, memo or not).
+  unsigned codedAhead() const { return codedAhead_; }
+  unsigned asked() const { return asked_; }
 
  private:
   // The field fitted to `pairs`, and the frame coded with it as `how` says.
   FrameCoding withField(const char* name, const SmoothMotionPairs& pairs, TrialOptions how) const;
 
   Frame frame_;
+  unsigned coded_ = 0, codedAhead_ = 0, asked_ = 0;  // Trial bits
   std::unique_ptr<SmoothMotionPairs> flaggedPairs_;  // with smooth: filled by interFlags' coding
   std::optional<FrameCoding> inter_, intra_, intraOctree_, interTangentBins_, interFlags_, interField_,
       interFieldFlags_, interFieldRefined_;
@@ -167,6 +190,9 @@ struct Candidate {
   // The distortion of its decoded vertices (may be a trial's), or none
   // (unknown: the candidate is compared by its bytes and never refused).
   std::function<std::optional<Distortion>(FrameTrials&)> distortion = {};
+  // The trials (Trial bits) its bytes code whatever they find, and those
+  // they code where fieldApplies: what codeAhead codes ahead for it.
+  unsigned ahead = 0, aheadWhereFieldApplies = 0;
 };
 
 // Whether "inter-field" and "inter-field-refined" apply: the inter trial's

@@ -11,7 +11,9 @@ namespace isoz {
 // coding's vertices would cost another fit for little), coded with bit 3:
 // the same field bytes, its own stream and vertices.
 const FrameCoding& FrameTrials::interFieldRefined() {
+  asked_ |= kTrialFieldRefined;
   if (!interFieldRefined_) {
+    coded_ |= kTrialFieldRefined;
     const FrameCoding& field = interField();
     const SmoothMotionPrediction prediction{&*field.field, frame_.smooth->planes};
     TrialOptions how;
@@ -33,7 +35,8 @@ void addRefinedCandidate(const FrameTrials::Frame& frame, std::vector<Candidate>
                     return withFieldBytes(t, t.interFieldRefined());
                   },
                   [](FrameTrials& t) { return t.takeInterFieldRefined(); },
-                  [](FrameTrials& t) { return t.interFieldRefined().distortion; }});
+                  [](FrameTrials& t) { return t.interFieldRefined().distortion; }, kTrialInter,
+                  kTrialFieldRefined});  // fieldApplies codes the inter trial
 }
 
 }  // namespace isoz

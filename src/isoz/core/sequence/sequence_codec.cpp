@@ -101,9 +101,10 @@ SequenceFrameStats SequenceEncoder::add(SignOctree octree, const StreamHeader& h
   frame.cost = FrameCost::forError(options_.normalError);
   if (frame.tangentFlags) frame.cost.slide = FrameCost::slideFor(options_.normalError, options_.tangentError);
   FrameTrials trials(frame);
-  if (sequence_.codeAhead) trials.codeAhead(sequence_.keepCheaper);  // what the candidates code anyway, two at once
+  const std::vector<Candidate> candidates = frameCandidates(frame, sequence_.keepCheaper);
+  if (sequence_.codeAhead) trials.codeAhead(candidates);  // what the candidates code anyway, two at once
   std::vector<CandidateReport> report;
-  FrameCoding coded = chooseCoding(frameCandidates(frame, sequence_.keepCheaper), trials, &report);
+  FrameCoding coded = chooseCoding(candidates, trials, &report);
   if (coded.key) motionBytes.clear();
   if (coded.field) motionBytes = joinFrameMotion(motionBytes, coded.fieldBytes);
 
@@ -113,6 +114,7 @@ SequenceFrameStats SequenceEncoder::add(SignOctree octree, const StreamHeader& h
   out.geometryReference = coded.geometryReference;
   out.motionBytes = motionBytes.size();
   out.stream = coded.stats;
+  out.trialsAhead = trials.codedAhead(), out.trialsAsked = trials.asked();
   for (const CandidateReport& r : report) {
     SequenceCandidateStats c;
     c.name = r.name;
