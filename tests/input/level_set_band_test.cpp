@@ -115,6 +115,37 @@ class BoundedBruteForce {
   std::vector<std::array<double, 6>> boxes_;
 };
 
+// Every lattice point of the box |x|, |y| <= xyReach, |z| <= zReach against
+// the brute force: the points closer than the half width w (to 1e-5), those
+// of them the band misses or holds at another distance (the worst by how
+// much), and the points beyond w that it holds.
+struct BandAgreement {
+  std::size_t inBand = 0, inexact = 0, missing = 0, extra = 0;
+  double worst = 0;
+};
+
+BandAgreement compareWithBruteForce(const NarrowBand& band, const BoundedBruteForce& bruteForce, float w, int xyReach,
+                                    int zReach) {
+  BandAgreement a;
+  for (int z = -zReach; z <= zReach; ++z)
+    for (int y = -xyReach; y <= xyReach; ++y)
+      for (int x = -xyReach; x <= xyReach; ++x) {
+        const double d = bruteForce(x, y, z);
+        const float got = bandAt(band, x, y, z);
+        if (d < w - 1e-5) {
+          ++a.inBand;
+          if (!std::isfinite(got)) {
+            ++a.missing;
+            continue;
+          }
+          a.worst = std::max(a.worst, std::fabs(double(got) - d));
+          a.inexact += std::fabs(double(got) - d) > 1e-5;
+        } else if (d > w + 1e-5) {
+          a.extra += std::isfinite(got);
+        }
+      }
+  return a;
+}
 }  // namespace
 
 TEST_CASE("the narrow band holds every point closer than the half width, at its distance", "[input][output]") {
@@ -272,26 +303,7 @@ TEST_CASE("the narrow band of saddles and noise (prisms that hold their halves o
   const std::optional<NarrowBand> band = narrowBandDistances(s.points, s.triangles, w);
   REQUIRE(band);
   const BoundedBruteForce bruteForce(s, w + 1e-3);
-  std::size_t inBand = 0, inexact = 0, missing = 0, extra = 0;
-  double worst = 0;
-  const int zr = torus ? 9 : 7;
-  for (int z = -zr; z <= zr; ++z)
-    for (int y = -17; y <= 17; ++y)
-      for (int x = -17; x <= 17; ++x) {
-        const double d = bruteForce(x, y, z);
-        const float got = bandAt(*band, x, y, z);
-        if (d < w - 1e-5) {
-          ++inBand;
-          if (!std::isfinite(got)) {
-            ++missing;
-            continue;
-          }
-          worst = std::max(worst, std::fabs(double(got) - d));
-          inexact += std::fabs(double(got) - d) > 1e-5;
-        } else if (d > w + 1e-5) {
-          extra += std::isfinite(got);
-        }
-      }
+  const auto [inBand, inexact, missing, extra, worst] = compareWithBruteForce(*band, bruteForce, w, 17, torus ? 9 : 7);
   INFO((torus ? "torus" : "egg crate") << ", jitter " << jitter << ", seed " << seed << ": " << inBand
                                        << " points in the band: " << missing << " missing, " << inexact
                                        << " inexact, worst " << worst);
@@ -376,25 +388,7 @@ TEST_CASE("the narrow band of bent quads and of pentagons and hexagons is exact"
   const std::optional<NarrowBand> band = narrowBandDistances(s.points, s.triangles, w);
   REQUIRE(band);
   const BoundedBruteForce bruteForce(s, w + 1e-3);
-  std::size_t inBand = 0, inexact = 0, missing = 0, extra = 0;
-  double worst = 0;
-  for (int z = -16; z <= 16; ++z)
-    for (int y = -16; y <= 16; ++y)
-      for (int x = -16; x <= 16; ++x) {
-        const double d = bruteForce(x, y, z);
-        const float got = bandAt(*band, x, y, z);
-        if (d < w - 1e-5) {
-          ++inBand;
-          if (!std::isfinite(got)) {
-            ++missing;
-            continue;
-          }
-          worst = std::max(worst, std::fabs(double(got) - d));
-          inexact += std::fabs(double(got) - d) > 1e-5;
-        } else if (d > w + 1e-5) {
-          extra += std::isfinite(got);
-        }
-      }
+  const auto [inBand, inexact, missing, extra, worst] = compareWithBruteForce(*band, bruteForce, w, 16, 16);
   INFO("bends up to " << maxBend << " degrees, seed " << seed << ": " << inBand << " points in the band: " << missing
                       << " missing, " << inexact << " inexact, worst " << worst);
   CHECK(inBand > 20000);
