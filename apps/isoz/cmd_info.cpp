@@ -27,8 +27,6 @@ struct InfoArgs {
 // --headers of an .isoz file: parsed as a prefix, decoded not at all.
 int streamHeadersInfo(const InfoArgs& a, const std::vector<std::uint8_t>& bytes) {
   const ParsedStream p = parseStream(bytes.data(), bytes.size(), true);
-  const StreamHeader& h = p.header;
-  const std::string version = std::to_string(h.versionMajor) + "." + std::to_string(h.versionMinor);
   if (a.json) {
     report::JsonBuilder b;  // the fields isoz-decode's --headers prints too
     b.beginObject();
@@ -37,9 +35,7 @@ int streamHeadersInfo(const InfoArgs& a, const std::vector<std::uint8_t>& bytes)
     std::cout << b.take().dump(2) << "\n";
     return 0;
   }
-  std::cout << "file            " << a.file << " (isoz bitstream " << version << "), " << bytesText(bytes.size())
-            << (p.truncated ? ", cut short" : "") << "\n"
-            << "header          " << report::streamLayoutLine(p) << "\n";
+  std::cout << report::streamHeadersText(a.file, bytes.size(), p);  // as isoz-decode's --headers prints it
   return 0;
 }
 

@@ -146,10 +146,7 @@ int sequenceInfo(const std::string& file, const std::vector<std::uint8_t>& bytes
   // Printed at the end: a corrupt frame gives one error line, not a table cut by it.
   std::ostringstream out;
   if (!json) {
-    out << "file            " << file << " (isoz sequence " << int(p.versionMajor) << "." << int(p.versionMinor)
-        << "), " << p.frameCount << " frames, key interval " << p.keyInterval;
-    if (p.truncated) out << ", cut short: " << p.frames.size() << " frames present";
-    out << "\n"
+    out << report::sequenceTitleText(file, p) << "\n"
         << (headersOnly ? "frame  kind      bytes   motion\n"
                         : "frame  kind      bytes   motion   vertices      b/v\n");
   }
@@ -170,7 +167,7 @@ int sequenceInfo(const std::string& file, const std::vector<std::uint8_t>& bytes
       std::snprintf(row, sizeof row, " %10zu %8.2f", nv, bpv);
       text += row;
     }
-    if (!v.complete()) text += "  (cut: " + std::to_string(v.available) + " of " + std::to_string(v.length) + " B)";
+    text += report::frameCutText(v);
     frames.push_back(std::move(f.json));
     if (!json) out << text << "\n       " << (f.line.empty() ? "(stream header cut)" : f.line) << "\n";
   }
@@ -188,7 +185,7 @@ int sequenceInfo(const std::string& file, const std::vector<std::uint8_t>& bytes
     std::cout << j.dump(2) << "\n";
     return 0;
   }
-  out << "total           " << bytesText(bytes.size()) << ", " << keys << " key frames";
+  out << report::sequenceTotalText(bytes.size(), keys);
   if (dec)
     out << ", " << fixed(8.0 * double(bytes.size()) / double(std::max<std::size_t>(vertices, 1)), 2)
         << " bits/vertex over all frames";

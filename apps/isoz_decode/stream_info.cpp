@@ -150,9 +150,7 @@ int printHeaders(std::ostream& out, const InfoRequest& r, const std::vector<std:
       j.endObject();
       return 0;
     }
-    out << "file            " << r.file << " (isoz bitstream " << version(p.header.versionMajor, p.header.versionMinor)
-        << "), " << bytes.size() << " B" << (p.truncated ? ", cut short" : "") << "\n"
-        << "header          " << report::streamLayoutLine(p) << "\n";
+    out << report::streamHeadersText(r.file, bytes.size(), p);
     return 0;
   }
   const ParsedSequence p = parseSequence(bytes.data(), bytes.size(), true);
@@ -172,19 +170,15 @@ int printHeaders(std::ostream& out, const InfoRequest& r, const std::vector<std:
   // Printed at the end: a corrupt frame gives one error line, not a table cut by it.
   std::ostringstream text;
   std::size_t keys = 0;
-  text << "file            " << r.file << " (isoz sequence " << version(p.versionMajor, p.versionMinor) << "), "
-       << p.frameCount << " frames, key interval " << p.keyInterval;
-  if (p.truncated) text << ", cut short: " << p.frames.size() << " frames present";
-  text << "\nframe  kind      bytes   motion\n";
+  text << report::sequenceTitleText(r.file, p) << "\nframe  kind      bytes   motion\n";
   for (std::size_t k = 0; k < p.frames.size(); ++k) {
     const SequenceFrameView& v = p.frames[k];
     keys += v.kind == FrameKind::Key;
     const std::string line = report::frameLayoutLine(p, k, bytes.data());
-    text << report::frameRow(p, k);
-    if (!v.complete()) text << "  (cut: " << v.available << " of " << v.length << " B)";
-    text << "\n       " << (line.empty() ? "(stream header cut)" : line) << "\n";
+    text << report::frameRow(p, k) << report::frameCutText(v) << "\n       "
+         << (line.empty() ? "(stream header cut)" : line) << "\n";
   }
-  text << "total           " << bytes.size() << " B, " << keys << " key frames\n";
+  text << report::sequenceTotalText(bytes.size(), keys) << "\n";
   out << text.str();
   return 0;
 }

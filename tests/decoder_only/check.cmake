@@ -3,7 +3,7 @@
 # isoz-decode writes the same files as the full build's `isoz decode` (binary
 # and ascii PLY, OBJ and OFF byte for byte: one writer, core/mesh/mesh_writer.h; a whole
 # stream of 64 bricks, a prefix, a sequence frame), reports the same `info
-# --json` and `info --headers --json` (a cut sequence too), rejects a corrupt stream with the decoder's error, and links none
+# --json` and `info --headers --json`, and the same `info --headers` text (a cut sequence too), rejects a corrupt stream with the decoder's error, and links none
 # of the libraries the decoder must not need.
 # Variables: SOURCE, WORK, CXX, LAUNCHER (may be empty), GENERATOR, ISOZ (the full CLI), DATA.
 function(run)
@@ -119,6 +119,19 @@ string(JSON cutFrames LENGTH "${out}" frames)
 if(complete OR NOT cutFrames EQUAL 3)
   message(FATAL_ERROR "info --headers --json of the cut sequence: ${out}")
 endif()
+# info --headers as text: the same lines too (report/headers_fields.h: the
+# sizes with their units, "12.3 kB", where isoz-decode printed "12345 B").
+foreach(file "${stream}" "${sequence}" "${WORK}/cut.isozs")
+  run("${ISOZ}" info "${file}" --headers)
+  set(full "${out}")
+  run("${dec}" info "${file}" --headers)
+  if(NOT full STREQUAL out)
+    message(FATAL_ERROR "info --headers of ${file}: isoz prints\n${full}\nisoz-decode prints\n${out}")
+  endif()
+endforeach()
+if(NOT out MATCHES "\ntotal +[0-9.]+ kB, ")
+  message(FATAL_ERROR "info --headers of the cut sequence: no size in kB on its total line:\n${out}")
+endif()
 
 # A corrupt stream (ten bytes of the first chunk overwritten: its CRC fails):
 # one clear error, exit 1.
@@ -135,5 +148,5 @@ if(NOT rc EQUAL 1 OR NOT err MATCHES "^isoz: error: [^\n]+\n$")
   message(FATAL_ERROR "a corrupt stream: exit ${rc}, stderr '${err}' (expected exit 1 and one line 'isoz: error: ...')")
 endif()
 message("decoder-only build: same files as isoz (bricks, prefix, sequence frame, PLY/OBJ/OFF), same info and "
-        "info --headers; "
+        "info --headers (JSON and text); "
         "corrupt stream: ${err}")

@@ -12,6 +12,7 @@
 
 #include "isoz/core/format/stream_format.h"
 #include "isoz/core/sequence/sequence_format.h"
+#include "isoz/report/number_text.h"
 #include "isoz/report/stream_layout_fields.h"
 
 namespace isoz::report {
@@ -25,6 +26,15 @@ void writeStreamHeaders(Writer& w, const std::string& file, std::size_t size, co
   w.value("bytes", size);
   w.value("complete", !p.truncated);
   writeStreamLayout(w, p);
+}
+
+// The text of an .isoz file's --headers, as both command lines print it:
+// "file            F (isoz bitstream 3.4), 12.3 kB[, cut short]" and
+// "header          " streamLayoutLine, each with its newline.
+inline std::string streamHeadersText(const std::string& file, std::size_t size, const ParsedStream& p) {
+  return "file            " + file + " (isoz bitstream " + std::to_string(p.header.versionMajor) + "." +
+         std::to_string(p.header.versionMinor) + "), " + bytesText(size) + (p.truncated ? ", cut short" : "") +
+         "\nheader          " + streamLayoutLine(p) + "\n";
 }
 
 // An .isozs file's own fields: file, version, bytes, frame_count (as its
@@ -101,6 +111,26 @@ inline std::string frameRow(const ParsedSequence& p, std::size_t k) {
   };
   return pad(std::to_string(k), 5) + "  " + kind + " " + pad(std::to_string(record), 10) + " " +
          pad(std::to_string(v.motionLength), 8);
+}
+
+// The first line of a sequence's text (no newline): "file            F
+// (isoz sequence 1.0), 3 frames, key interval 0[, cut short: 2 frames present]".
+inline std::string sequenceTitleText(const std::string& file, const ParsedSequence& p) {
+  std::string s = "file            " + file + " (isoz sequence " + std::to_string(p.versionMajor) + "." +
+                  std::to_string(p.versionMinor) + "), " + std::to_string(p.frameCount) + " frames, key interval " +
+                  std::to_string(p.keyInterval);
+  if (p.truncated) s += ", cut short: " + std::to_string(p.frames.size()) + " frames present";
+  return s;
+}
+
+// After a cut frame's row: "  (cut: 1,234 B of 5.6 kB)"; "" for a whole one.
+inline std::string frameCutText(const SequenceFrameView& v) {
+  return v.complete() ? std::string() : "  (cut: " + bytesText(v.available) + " of " + bytesText(v.length) + ")";
+}
+
+// The last line of a sequence's text (no newline): "total           12.3 kB, 2 key frames".
+inline std::string sequenceTotalText(std::size_t size, std::size_t keys) {
+  return "total           " + bytesText(size) + ", " + std::to_string(keys) + " key frames";
 }
 
 }  // namespace isoz::report
