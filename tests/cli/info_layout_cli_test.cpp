@@ -5,6 +5,7 @@
 // offsets and bytes are checked against the file's own bytes.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cstdint>
 #include <fstream>
 #include <iterator>
@@ -292,4 +293,30 @@ TEST_CASE("info of a cut file: --headers lists what is there, without it one err
     isoz::test::requireOneErrorLine(r);
     CHECK(r.out.find("CRC") != std::string::npos);
   }
+}
+
+// A chunk type no encoder writes (a newer format's, or a corrupt byte whose
+// CRC was made to match: tests/fuzz/corpus/fuzz_headers/chunk_type_0x80, the
+// last of sphere16_octree's four chunks, 'B' made 0x80): --headers lists it
+// by its value, in JSON that is UTF-8 and in text that is plain ASCII; the
+// decode refuses the stream with the decoder's error. (The raw byte made
+// `--json` fail in nlohmann's writer, "invalid UTF-8 byte", and went to the
+// terminal as it was.)
+TEST_CASE("info --headers lists a chunk type no encoder writes by its value", "[cli][info][hostile]") {
+  Bytes b = readFile(std::string(ISOZ_SOURCE_DIR) + "/tests/fuzz/corpus/fuzz_headers/chunk_type_0x80");
+  b.erase(b.begin());  // the target's cut byte
+  const std::string path = writeFile("type80.isoz", b, b.size());
+  const nlohmann::json j = infoJson(path + " --headers");
+  REQUIRE(j["chunks"].size() == 4);
+  CHECK(j["complete"] == true);
+  CHECK(j["chunks"][2]["type"] == "B");
+  CHECK(j["chunks"][3]["type"] == "0x80");
+  CHECK(j["chunks"][3]["name"] == "unknown");
+  const Run text = run("info --headers " + path);
+  REQUIRE(text.status == 0);
+  CAPTURE(text.out);
+  CHECK(text.out.find("chunks B8 B16 B45 0x80:80\n") != std::string::npos);
+  CHECK(std::all_of(text.out.begin(), text.out.end(),
+                    [](char c) { return static_cast<unsigned char>(c) < 0x80 && (c >= 0x20 || c == '\n'); }));
+  isoz::test::requireOneErrorLine(run("info " + path));
 }

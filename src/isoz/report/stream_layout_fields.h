@@ -19,9 +19,19 @@ namespace isoz::report {
 // "0x0f", "0xef", "0x1ff": at least two digits.
 inline std::string hexByte(std::uint64_t v) { return "0x" + hexDigits(v, 2); }
 
+// A chunk's type byte as reported: its letter ("O", "B", "N", "T"; any
+// printable ASCII character), else its value ("0x80"). The reader lists a
+// type no encoder writes (a newer format's, or a corrupt byte whose CRC was
+// made to match), and the raw byte is no text: not UTF-8 in the JSON, a
+// control character on a terminal.
+inline std::string chunkTypeText(ChunkType type) {
+  const auto b = std::uint8_t(type);
+  return b > 0x20 && b < 0x7f ? std::string(1, char(b)) : hexByte(b);
+}
+
 // "header": {format_version, format_minor, levels, brick_level, scheme,
 // contexts_byte, contexts_bits [names], features_field, features_bits
-// [names], chunk_count, bytes}; "chunks": [{type ("O"), name, offset (of its
+// [names], chunk_count, bytes}; "chunks": [{type ("O", chunkTypeText), name, offset (of its
 // type byte in the stream), bytes (payload, as written), bytes_present,
 // complete}]. A cut stream (parseStream's prefix mode) lists the chunks
 // present, the last possibly incomplete.
@@ -48,7 +58,7 @@ void writeStreamLayout(Writer& w, const ParsedStream& p) {
   w.beginArray("chunks");
   for (const ChunkView& c : p.chunks) {
     w.beginObject();
-    w.value("type", std::string(1, char(c.type)));
+    w.value("type", chunkTypeText(c.type));
     w.value("name", std::string(chunkTypeName(c.type)));
     w.value("offset", c.headerOffset);
     w.value("bytes", c.length);
@@ -61,7 +71,7 @@ void writeStreamLayout(Writer& w, const ParsedStream& p) {
 
 // "3.4, L 4, B 0, isoz, contexts 0xef (inter frame, ...), features 0x1
 // (clamped reference tangents), chunks B7 B8 ... N170 T3" (a cut chunk:
-// "N55/164").
+// "N55/164"; a type no encoder writes: "0x80:12").
 inline std::string streamLayoutLine(const ParsedStream& p) {
   const StreamHeader& h = p.header;
   auto list = [](const std::vector<std::string>& names) {
@@ -77,7 +87,8 @@ inline std::string streamLayoutLine(const ParsedStream& p) {
   if (featuresField(h) != 0) line += ", features " + hexByte(featuresField(h)) + " (" + list(featureBitNames(h)) + ")";
   line += ", chunks";
   for (const ChunkView& c : p.chunks) {
-    line += " " + std::string(1, char(c.type));
+    const std::string type = chunkTypeText(c.type);
+    line += " " + type + (type.size() > 1 ? ":" : "");  // "0x80:80", not "0x8080"
     if (!c.complete()) line += std::to_string(c.available) + "/";
     line += std::to_string(c.length);
   }
