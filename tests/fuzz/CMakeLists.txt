@@ -17,6 +17,10 @@ isoz_add_fuzzer(fuzz_decode isoz_dc)
 isoz_add_fuzzer(fuzz_decode_prefix isoz_dc)
 isoz_add_fuzzer(fuzz_stream_decoder isoz_progressive)
 isoz_add_fuzzer(fuzz_sequence isoz_sequence)
+# The headers-only reader of info --headers (isoz/report/headers_fields.h):
+# the core's framing and header parsers, its JSON through nlohmann (isoz_report).
+isoz_add_fuzzer(fuzz_headers isoz_sequence)
+target_link_libraries(fuzz_headers PRIVATE isoz_report)
 # The encoder's input parsers.
 isoz_add_fuzzer(fuzz_raw_volume isoz_input)
 isoz_add_fuzzer(fuzz_mesh isoz_input)

@@ -110,7 +110,7 @@ fi
 out=tests/fuzz/corpus
 [ -z "$only" ] || out=$tmp/corpus
 rm -rf "$out"
-mkdir -p "$out"/{fuzz_decode,fuzz_decode_prefix,fuzz_stream_decoder,fuzz_sequence,fuzz_raw_volume,fuzz_mesh,fuzz_vdb}
+mkdir -p "$out"/{fuzz_decode,fuzz_decode_prefix,fuzz_stream_decoder,fuzz_sequence,fuzz_headers,fuzz_raw_volume,fuzz_mesh,fuzz_vdb}
 
 enc() {  # name input options...
   local name=$1 input=$2
@@ -233,6 +233,38 @@ for f in "$tmp"/*.isozs; do
   { printf '\x01'; head -c $((size * 5 / 6)) "$f"; } >"$out/fuzz_sequence/${n}_prefix"
 done
 check_sequences "$out/fuzz_sequence"
+
+# The headers-only reader (info --headers): a cut byte first (the cut the
+# target also lists, as a fraction of 256), then some of the streams and
+# sequences above, whole, cut, with a flipped byte, and one whose last chunk
+# has a type no encoder writes (0x80) with its CRC made to match.
+/usr/bin/python3 - "$isoz" "$out" <<'PY'
+import json, subprocess, sys, zlib
+isoz, out = sys.argv[1:]
+def seed(path, skip=0):
+    return open(f"{out}/{path}", "rb").read()[skip:]
+def write(name, cut, b):
+    open(f"{out}/fuzz_headers/{name}", "wb").write(bytes([cut]) + b)
+for n in ("sphere16_octree", "eight20_bricks", "sphere16"):
+    write(n, 0xC0, seed(f"fuzz_decode/{n}"))
+write("sphere16_cut", 0x80, seed("fuzz_decode/sphere16")[:700])
+write("sphere16_octree_header_cut", 0xFF, seed("fuzz_decode/sphere16_octree")[:60])
+for n in ("octree_only", "clamped", "empty_frame", "bricks_prefix"):
+    write(n, 0xA0, seed(f"fuzz_sequence/{n}", 1))
+flipped = bytearray(seed("fuzz_sequence/octree_only", 1))
+flipped[len(flipped) // 2] ^= 0x10
+write("octree_only_flipped", 0x80, bytes(flipped))
+b = bytearray(seed("fuzz_decode/sphere16_octree"))
+info = json.loads(subprocess.run([isoz, "info", f"{out}/fuzz_decode/sphere16_octree", "--headers", "--json"],
+                                 capture_output=True, check=True, text=True).stdout)
+last = info["chunks"][-1]
+at, length = last["offset"], last["bytes"]
+assert length < 128  # a one-byte varint: type, length, CRC (4), payload
+b[at] = 0x80
+crc = zlib.crc32(bytes(b[at:at + 2]) + bytes(b[at + 6:at + 6 + length]))
+b[at + 2:at + 6] = crc.to_bytes(4, "little")
+write("chunk_type_0x80", 0xC0, bytes(b))
+PY
 
 # Raw volumes: type byte, three size bytes (1 + b % 32), float iso, samples.
 python3 - "$out/fuzz_raw_volume" <<'PY'

@@ -22,6 +22,7 @@
 
 #include "fuzz/fuzz_decode_check.h"
 #include "fuzz/fuzz_decode_prefix_check.h"
+#include "fuzz/fuzz_headers_check.h"
 #include "fuzz/fuzz_mesh_check.h"
 #include "fuzz/fuzz_raw_volume_check.h"
 #include "fuzz/fuzz_sequence_check.h"
@@ -66,6 +67,9 @@ TEST_CASE("fuzz corpus replay: fuzz_stream_decoder", "[fuzz]") {
 }
 TEST_CASE("fuzz corpus replay: fuzz_sequence", "[fuzz]") {
   CHECK(replay("fuzz_sequence", isoz::fuzz::sequenceTarget) >= 6);
+}
+TEST_CASE("fuzz corpus replay: fuzz_headers", "[fuzz]") {
+  CHECK(replay("fuzz_headers", isoz::fuzz::headersTarget) >= 11);
 }
 TEST_CASE("fuzz corpus replay: fuzz_raw_volume", "[fuzz]") {
   CHECK(replay("fuzz_raw_volume", isoz::fuzz::rawVolumeTarget) >= 2);

@@ -4,13 +4,14 @@
 #
 #   tests/fuzz/run.sh TARGET SECONDS [JOBS]    (JOBS parallel fuzzing processes, default 1)
 #
-# TARGET: fuzz_decode, fuzz_decode_prefix, fuzz_stream_decoder, fuzz_sequence, fuzz_raw_volume,
-# fuzz_mesh, fuzz_vdb. The build is in build-fuzz/ (ISOZ_FUZZ_BUILD to move
+# TARGET: fuzz_decode, fuzz_decode_prefix, fuzz_stream_decoder, fuzz_sequence, fuzz_headers,
+# fuzz_raw_volume, fuzz_mesh, fuzz_vdb. The build is in build-fuzz/ (ISOZ_FUZZ_BUILD to move
 # it). ISOZ_FUZZ_ASAN=OFF builds without AddressSanitizer (UBSan only, in
 # build-fuzz-ub/): several times the executions a second, for long runs.
 # Inputs are at most ISOZ_FUZZ_MAX_LEN bytes (default 2048 for the stream
 # decoders, whose cost grows with the surface a stream decodes to, 4096 for
-# fuzz_sequence, whose seeds are three-frame sequences of 0.4-1.3 kB, 16384
+# fuzz_sequence, whose seeds are three-frame sequences of 0.4-1.3 kB, and for
+# fuzz_headers, which decodes nothing but reads the same files, 16384
 # for the input parsers); longer seeds are cut, which makes them prefixes.
 # The growing corpus in build-fuzz/corpus/TARGET starts from the seeds in
 # tests/fuzz/corpus/TARGET (kept in the repository); crashes, timeouts and
@@ -27,7 +28,7 @@ asan=${ISOZ_FUZZ_ASAN:-ON}
 if [ "$asan" = "OFF" ]; then dir=${ISOZ_FUZZ_BUILD:-build-fuzz-ub}; else dir=${ISOZ_FUZZ_BUILD:-build-fuzz}; fi
 case "$target" in
   fuzz_decode*|fuzz_stream_decoder) max_len=${ISOZ_FUZZ_MAX_LEN:-2048} ;;
-  fuzz_sequence) max_len=${ISOZ_FUZZ_MAX_LEN:-4096} ;;
+  fuzz_sequence|fuzz_headers) max_len=${ISOZ_FUZZ_MAX_LEN:-4096} ;;
   *) max_len=${ISOZ_FUZZ_MAX_LEN:-16384} ;;
 esac
 [ -d "tests/fuzz/corpus/$target" ] || { echo "run.sh: no seed corpus tests/fuzz/corpus/$target" >&2; exit 2; }

@@ -3,7 +3,7 @@
 # one ctest a target. (The libFuzzer targets themselves: tests/fuzz/CMakeLists.txt.)
 isoz_add_tests(isoz_fuzz_replay_tests isoz_input ${CMAKE_CURRENT_LIST_DIR}/replay_corpus_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/fuzz_support.cpp)
-target_link_libraries(isoz_fuzz_replay_tests PRIVATE isoz_progressive isoz_sequence isoz_dc)
+target_link_libraries(isoz_fuzz_replay_tests PRIVATE isoz_progressive isoz_sequence isoz_dc isoz_report)
 target_compile_definitions(isoz_fuzz_replay_tests PRIVATE ISOZ_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # Every committed fuzz_sequence seed takes the coding make_corpus.sh makes it
 # for, as `isoz info --json --headers` reads it (make_corpus.sh --check).
