@@ -22,6 +22,7 @@
 #include "isoz/input/vertex_placement.h"
 #include "isoz/levelset/level_set_output.h"
 #include "isoz/mesh_io.h"
+#include "isoz/report/json_builder.h"
 #include "isoz/report/stream_report.h"  // the fields of `isoz info --json`
 #include "isoz/sequence.h"
 #include "isoz/stream_decoder.h"
@@ -299,7 +300,7 @@ std::string infoJson(const DecodedSurface& s, const std::uint8_t* stream, std::s
   j["tangents_decoded"] = d.tangentsDecoded;
   j["faces"] = s.mesh.faceCount();
   j.update(extra);
-  return j.dump();
+  return report::jsonDump(j);
 }
 
 Mesh meshOf(DecodedSurface&& s, const std::uint8_t* stream, std::size_t bytesUsed,
@@ -616,7 +617,7 @@ PYBIND11_MODULE(_isoz, m) {
     s.stats = surface.decoded.stats;
     s.vertices = surface.mesh.vertexCount();
     s.layout = parseStream(bytes.data(), bytes.size());  // as `isoz info --json`: "header" and "chunks"
-    return report::toJson(s).dump();
+    return report::jsonDump(report::toJson(s));
   });
 
   py::class_<StreamDecoder>(m, "StreamDecoder")

@@ -11,6 +11,7 @@
 
 #include "command.h"
 #include "format_util.h"
+#include "isoz/report/json_builder.h"
 #include "process_stats.h"
 
 namespace isoz::cli {
@@ -104,9 +105,13 @@ int runBatch(const std::vector<std::string>& inputs, const BatchCommand& c) {
   const double seconds = total.seconds();
   const std::size_t done = inputs.size() - failed;
   if (c.json) {
-    std::cout << nlohmann::json{{"files", files},      {"succeeded", done},     {"failed", failed},
-                                {"bytes_in", bytesIn}, {"bytes_out", bytesOut}, {"seconds", seconds}}
-                     .dump(2)
+    std::cout << report::jsonDump(nlohmann::json{{"files", files},
+                                                 {"succeeded", done},
+                                                 {"failed", failed},
+                                                 {"bytes_in", bytesIn},
+                                                 {"bytes_out", bytesOut},
+                                                 {"seconds", seconds}},
+                                  2)
               << "\n";
   } else if (!c.quiet) {  // -q: the failures were said one by one, on stderr
     std::cout << c.verb << " " << done << " of " << inputs.size() << " files: " << withCommas(bytesIn) << " B -> "

@@ -9,6 +9,7 @@
 #include "format_util.h"
 #include "isoz/distance.h"
 #include "isoz/mesh_io.h"
+#include "isoz/report/json_builder.h"
 
 namespace isoz::cli {
 namespace {
@@ -31,22 +32,23 @@ int runDistance(const DistanceArgs& args) {
   opt.dropDegenerateFaces = args.dropDegenerate;
   const DistanceReport r = surfaceDistance(a, b, opt);
   if (args.json) {
-    std::cout << nlohmann::json{{"a", args.a},
-                                {"b", args.b},
-                                {"diagonal", r.diagonal},
-                                {"a_to_b", statsJson(r.aToB)},
-                                {"b_to_a", statsJson(r.bToA)},
-                                {"symmetric", statsJson(r.symmetric)},
-                                {"mean", r.symmetric.mean},
-                                {"rms", r.symmetric.rms},
-                                {"max", r.symmetric.max},
-                                {"mean_e4", r.symmetric.mean_e4},
-                                {"rms_e4", r.symmetric.rms_e4},
-                                {"max_e4", r.symmetric.max_e4},
-                                {"zero_area_faces", {{"a", r.a.zeroAreaFaces}, {"b", r.b.zeroAreaFaces}}},
-                                {"dropped_faces", {{"a", r.a.droppedFaces}, {"b", r.b.droppedFaces}}},
-                                {"seconds", r.seconds}}
-                     .dump(2)
+    std::cout << report::jsonDump(
+                     nlohmann::json{{"a", args.a},
+                                    {"b", args.b},
+                                    {"diagonal", r.diagonal},
+                                    {"a_to_b", statsJson(r.aToB)},
+                                    {"b_to_a", statsJson(r.bToA)},
+                                    {"symmetric", statsJson(r.symmetric)},
+                                    {"mean", r.symmetric.mean},
+                                    {"rms", r.symmetric.rms},
+                                    {"max", r.symmetric.max},
+                                    {"mean_e4", r.symmetric.mean_e4},
+                                    {"rms_e4", r.symmetric.rms_e4},
+                                    {"max_e4", r.symmetric.max_e4},
+                                    {"zero_area_faces", {{"a", r.a.zeroAreaFaces}, {"b", r.b.zeroAreaFaces}}},
+                                    {"dropped_faces", {{"a", r.a.droppedFaces}, {"b", r.b.droppedFaces}}},
+                                    {"seconds", r.seconds}},
+                     2)
               << "\n";
     return 0;
   }

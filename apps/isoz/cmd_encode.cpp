@@ -14,6 +14,7 @@
 #include "isoz/input.h"
 #include "isoz/input/option_scope.h"
 #include "isoz/input/vertex_placement.h"
+#include "isoz/report/json_builder.h"
 #include "isoz/report/stream_report.h"
 #include "list_grids.h"
 #include "process_stats.h"
@@ -181,7 +182,7 @@ int runEncode(const EncodeArgs& a) {
     if (!out.emptyReason.empty()) j["notes"].push_back(out.emptyReason + ": the stream holds an empty surface");
     j["empty"] = !out.emptyReason.empty();
     j["peak_memory_bytes"] = peakMemoryBytes();
-    std::cout << j.dump(2) << "\n";
+    std::cout << report::jsonDump(j, 2) << "\n";
     return 0;
   }
   std::cout << "input           " << a.input << "\n"

@@ -32,7 +32,7 @@ int streamHeadersInfo(const InfoArgs& a, const std::vector<std::uint8_t>& bytes)
     b.beginObject();
     report::writeStreamHeaders(b, a.file, bytes.size(), p);
     b.endObject();
-    std::cout << b.take().dump(2) << "\n";
+    std::cout << report::jsonDump(b.take(), 2) << "\n";
     return 0;
   }
   std::cout << report::streamHeadersText(a.file, bytes.size(), p);  // as isoz-decode's --headers prints it
@@ -51,7 +51,7 @@ int runInfo(const InfoArgs& a) {
   s.vertices = surface.mesh.vertexCount();
   s.layout = parseStream(bytes.data(), bytes.size());  // whole and intact: the decode refused anything else
   if (a.json) {
-    std::cout << toJson(s).dump(2) << "\n";
+    std::cout << report::jsonDump(toJson(s), 2) << "\n";
     return 0;
   }
   const StreamHeader& h = d.header;

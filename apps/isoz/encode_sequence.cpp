@@ -13,6 +13,7 @@
 #include "encode_args.h"
 #include "format_util.h"
 #include "isoz/encode.h"
+#include "isoz/report/json_builder.h"
 #include "isoz/report/stream_report.h"
 #include "isoz/sequence.h"
 #include "process_stats.h"
@@ -132,10 +133,13 @@ int encodeSequence(const EncodeArgs& a) {
       const SequenceFrameView& v = written.frames.at(k);
       frames.back().update(report::toJson(parseStream(bytes.data() + v.offset, v.length)));
     }
-    std::cout << nlohmann::json{{"output", a.output},         {"bytes", bytes.size()},
-                                {"frames", frames},           {"key_interval", a.keyInterval},
-                                {"seconds", total.seconds()}, {"peak_memory_bytes", peakMemoryBytes()}}
-                     .dump(2)
+    std::cout << report::jsonDump(nlohmann::json{{"output", a.output},
+                                                 {"bytes", bytes.size()},
+                                                 {"frames", frames},
+                                                 {"key_interval", a.keyInterval},
+                                                 {"seconds", total.seconds()},
+                                                 {"peak_memory_bytes", peakMemoryBytes()}},
+                                  2)
               << "\n";
     return 0;
   }

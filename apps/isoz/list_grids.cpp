@@ -11,6 +11,7 @@
 #include "format_util.h"
 #include "isoz/input/path_util.h"
 #include "isoz/input/vdb_grid_choice.h"
+#include "isoz/report/json_builder.h"
 
 namespace isoz::cli {
 namespace {
@@ -49,7 +50,7 @@ int listGrids(const EncodeArgs& a) {
       e["active_voxels"] = g.activeVoxels ? nlohmann::json(*g.activeVoxels) : nlohmann::json(nullptr);
       j.push_back(e);
     }
-    std::cout << j.dump(2) << "\n";
+    std::cout << report::jsonDump(j, 2) << "\n";
     return 0;
   }
   std::size_t nameWidth = 4;

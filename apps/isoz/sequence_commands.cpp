@@ -182,7 +182,7 @@ int sequenceInfo(const std::string& file, const std::vector<std::uint8_t>& bytes
       j["bits_per_vertex"] = 8.0 * double(bytes.size()) / double(std::max<std::size_t>(vertices, 1));
     }
     j["frames"] = std::move(frames);
-    std::cout << j.dump(2) << "\n";
+    std::cout << report::jsonDump(j, 2) << "\n";
     return 0;
   }
   out << report::sequenceTotalText(bytes.size(), keys);

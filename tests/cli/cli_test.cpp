@@ -717,3 +717,25 @@ TEST_CASE("jsonQuoted: a JSON parser reads the quoted string back as itself", "[
     CHECK(nlohmann::json::parse(quoted).get<std::string>() == s);
   }
 }
+
+// Bytes that are not well-formed UTF-8 (a Latin-1 name, a stray continuation
+// byte, an overlong form, a surrogate, a sequence cut short) each become
+// U+FFFD, so the output always parses; well-formed UTF-8 next to them stays.
+TEST_CASE("jsonQuoted: bytes that are not UTF-8 become U+FFFD, the rest stays", "[cli][json]") {
+  const std::string fffd = "\xef\xbf\xbd";
+  const std::pair<std::string, std::string> cases[] = {
+      {"sph\xe8re", "sph" + fffd + "re"},
+      {"\xff", fffd},
+      {"\x80x", fffd + "x"},
+      {"\xc0\xaf", fffd + fffd},                        // overlong '/'
+      {"\xed\xa0\x80", fffd + fffd + fffd},             // a UTF-16 surrogate
+      {"\xf4\x90\x80\x80", fffd + fffd + fffd + fffd},  // beyond U+10FFFF
+      {"\xe2\x80", fffd + fffd},                        // cut short
+      {"\xc3\xa9\xe8\xf0\x9f\x90\x87", "\xc3\xa9" + fffd + "\xf0\x9f\x90\x87"},
+  };
+  for (const auto& [in, out] : cases) {
+    const std::string quoted = isoz::report::jsonQuoted(in);
+    CAPTURE(quoted);
+    CHECK(nlohmann::json::parse(quoted).get<std::string>() == out);
+  }
+}

@@ -154,3 +154,36 @@ TEST_CASE("encode takes a simulation cache's level set and says so, --list-grids
   CHECK(j[2]["active_voxels"] == 1);
   requireOneErrorLine(run("encode " + meshData("cr/octahedron.ply") + " --list-grids"));
 }
+
+// A grid name is whatever the file says: here Latin-1 ("sphère" with 0xE8)
+// and a stray 0xFF. Every JSON isoz prints is still valid (the bad bytes
+// become U+FFFD), and the text output and the stream keep the name's bytes.
+TEST_CASE("a grid name that is not UTF-8: encode, info and --list-grids print valid JSON", "[cli][input][vdb][json]") {
+  const std::string dir = scratch("latin1");
+  openvdb::initialize();
+  auto surface = openvdb::tools::createLevelSetSphere<openvdb::FloatGrid>(4.0f, openvdb::Vec3f(0), 0.5f);
+  const std::string name = "sph\xe8re\xff";
+  surface->setName(name);
+  const std::string path = dir + "/latin1.vdb";
+  {
+    openvdb::io::File f(path);
+    f.write({surface});
+    f.close();
+  }
+  const std::string replaced = "sph\xef\xbf\xbdre\xef\xbf\xbd";  // U+FFFD for each bad byte
+  Run enc = run("encode " + path + " --json -o " + dir + "/x.isoz");
+  CAPTURE(enc.out);
+  REQUIRE(enc.status == 0);
+  CHECK(nlohmann::json::parse(enc.out).dump().find(replaced) != std::string::npos);
+  Run info = run("info " + dir + "/x.isoz --json");
+  CAPTURE(info.out);
+  REQUIRE(info.status == 0);
+  CHECK(nlohmann::json::parse(info.out).dump().find(replaced) != std::string::npos);
+  Run text = run("info " + dir + "/x.isoz");
+  REQUIRE(text.status == 0);
+  CHECK(text.out.find(name) != std::string::npos);
+  Run list = run("encode " + path + " --list-grids --json");
+  CAPTURE(list.out);
+  REQUIRE(list.status == 0);
+  CHECK(nlohmann::json::parse(list.out)[0]["name"] == replaced);
+}

@@ -2,12 +2,21 @@
 // (their Writer: stream_fields.h).
 #pragma once
 
+#include <string>
 #include <utility>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
 namespace isoz::report {
+
+// j as text (indent < 0: one line), every string's bytes that are not
+// well-formed UTF-8 replaced by U+FFFD: a header's grid name is whatever the
+// input said, and nlohmann's dump would otherwise throw on it. Every JSON
+// that isoz prints goes through here (or through jsonQuoted, json_text.h).
+inline std::string jsonDump(const nlohmann::json& j, int indent = -1) {
+  return j.dump(indent, ' ', false, nlohmann::json::error_handler_t::replace);
+}
 
 // The Writer of stream_fields.h, stream_layout_fields.h and headers_fields.h
 // that builds a nlohmann::json value (isoz info, isoz encode, the Python module).
