@@ -70,8 +70,8 @@ int runInfo(const InfoArgs& a) {
             << ")\n"
             << "voxel size      " << A[0] << " x " << A[5] << " x " << A[10]
             << (h.transform.isScaleTranslate() ? "" : " (general affine transform)") << "\n"
-            << "contexts        " << schemeName(h.scheme)
-            << (h.scheme == ContextScheme::Isoz ? " (mixed geometry, ranked bins)" : "") << "\n"
+            << "contexts        " << schemeName(h.features.scheme)
+            << (h.features.scheme == ContextScheme::Isoz ? " (mixed geometry, ranked bins)" : "") << "\n"
             << "header          " << report::streamLayoutLine(*s.layout) << "\n";
   printRateTable(std::cout, s);
   return 0;

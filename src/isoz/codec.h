@@ -95,7 +95,7 @@ struct EncodeOptions {
   int threads = 0;
   // An inter frame of a sequence (sequence.h, core/sequence/sequence_codec.cpp):
   // the contexts also see the previous frame (inter_reference.h), and the
-  // stream is marked so (StreamHeader::interFrame, geometryReference).
+  // stream is marked so (StreamHeader::features: interFrame, geometryReference).
   // Empty for a stand-alone stream.
   InterReference inter;
 

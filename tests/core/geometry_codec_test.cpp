@@ -92,7 +92,7 @@ TEST_CASE("geometry round-trips: the decoder reconstructs the encoder's quantise
         DecodeOptions dopt;
         dopt.threads = threads;
         const Decoded d = decodeStream(bytes.data(), bytes.size(), dopt);
-        CHECK(formatFeatures(d.header).scheme == scheme);
+        CHECK(d.header.features.scheme == scheme);
         REQUIRE(d.hasGeometry);
         REQUIRE(d.octree == octree);
         REQUIRE(d.vertexPositions.size() == actual.size());

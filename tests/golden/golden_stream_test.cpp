@@ -157,7 +157,7 @@ TEST_CASE("golden sequences decode to their saved meshes, frame by frame", "[gol
   SequenceDecoder dec(both.data(), both.size());
   for (std::size_t k = 1; k < dec.frameCount(); ++k) {
     const StreamHeader& h = dec.frame(k).decoded.header;
-    CHECK((h.tangentFlags && h.smoothMotion));
+    CHECK((h.features.tangentFlags && h.features.smoothMotion));
   }
   // With motion: every frame after the key frame is an inter frame with block motion.
   const std::vector<std::uint8_t> bytes = readFile("data/golden/moving_motion.isozs");

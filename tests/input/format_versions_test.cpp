@@ -129,7 +129,7 @@ TEST_CASE("a 3.x minor version only adds: appended header fields are skipped, un
   CHECK(refusal(rewritten(now, kFormatMajor, 1, {}, 0xA1)).find("does not refer to them") != std::string::npos);
   CHECK(refusal(rewritten(now, kFormatMajor, 0, {}, 0xE1)).find("(format 3.1) in a 3.0 stream") != std::string::npos);
   const std::vector<std::uint8_t> v31 = rewritten(now, kFormatMajor, 1, {}, 0xE1);
-  CHECK(formatFeatures(parseStreamHeader(v31.data(), v31.size())).referenceTangents);
+  CHECK(parseStreamHeader(v31.data(), v31.size()).features.referenceTangents);
   // Bit 4 (3.2, tangent flags) only with bit 5, and only from minor 2 on: a
   // 3.1 decoder reads it as part of the scheme (bits 0-4), an unknown one,
   // so a 3.1 stream cannot hold it.
@@ -138,15 +138,15 @@ TEST_CASE("a 3.x minor version only adds: appended header fields are skipped, un
   CHECK(refusal(rewritten(now, kFormatMajor, 1, {}, 0xF1)).find("(format 3.2) in a 3.1 stream") != std::string::npos);
   CHECK(refusal(rewritten(now, kFormatMajor, 0, {}, 0xF1)).find("in a 3.0 stream") != std::string::npos);
   const std::vector<std::uint8_t> v32 = rewritten(now, kFormatMajor, 2, {}, 0xF1);
-  CHECK(formatFeatures(parseStreamHeader(v32.data(), v32.size())).tangentFlags);
-  CHECK_FALSE(formatFeatures(parseStreamHeader(v31.data(), v31.size())).tangentFlags);
+  CHECK(parseStreamHeader(v32.data(), v32.size()).features.tangentFlags);
+  CHECK_FALSE(parseStreamHeader(v31.data(), v31.size()).features.tangentFlags);
   // Bit 3 (3.3, refined references) only with bit 5, and only from minor 3
   // on: a 3.2 decoder reads it as part of the scheme, an unknown one.
   CHECK(refusal(rewritten(now, kFormatMajor, 3, {}, 0xC9)).find("without reference tangents") != std::string::npos);
   CHECK(refusal(rewritten(now, kFormatMajor, 2, {}, 0xE9)).find("unknown context scheme 9") != std::string::npos);
   const std::vector<std::uint8_t> v33 = rewritten(now, kFormatMajor, 3, {}, 0xE9);
-  CHECK(formatFeatures(parseStreamHeader(v33.data(), v33.size())).refinedReferences);
-  CHECK_FALSE(formatFeatures(parseStreamHeader(v32.data(), v32.size())).refinedReferences);
+  CHECK(parseStreamHeader(v33.data(), v33.size()).features.refinedReferences);
+  CHECK_FALSE(parseStreamHeader(v32.data(), v32.size()).features.refinedReferences);
 }
 
 TEST_CASE("FormatFeatures say what a header holds, and survive writing and parsing", "[format]") {
@@ -156,15 +156,15 @@ TEST_CASE("FormatFeatures say what a header holds, and survive writing and parsi
         for (int tangents = 0; tangents < 4; ++tangents) {  // 2: with tangent flags (3.2), 3: refined (3.3)
           StreamHeader h;
           h.domain.levels = 3;
-          h.scheme = scheme;
-          h.interFrame = inter != 0;
-          h.geometryReference = geometryReference != 0;
-          h.referenceTangents = tangents != 0;
-          h.tangentFlags = tangents == 2;
-          h.refinedReferences = tangents == 3;
+          h.features.scheme = scheme;
+          h.features.interFrame = inter != 0;
+          h.features.geometryReference = geometryReference != 0;
+          h.features.referenceTangents = tangents != 0;
+          h.features.tangentFlags = tangents == 2;
+          h.features.refinedReferences = tangents == 3;
           const std::vector<std::uint8_t> bytes = writeStream(h, {});
           const StreamHeader read = parseStreamHeader(bytes.data(), bytes.size());
-          const FormatFeatures f = formatFeatures(read);
+          const FormatFeatures f = read.features;
           CHECK(f.scheme == scheme);
           CHECK(f.interFrame == (inter != 0));
           CHECK(f.geometryReference == (inter != 0 && geometryReference != 0));  // only an inter frame refers

@@ -105,8 +105,8 @@ TEST_CASE(
     INFO("least distance inside a cell " << placed.leastInside);
     CHECK(placed.outside == 0);
     // The feature is on exactly where the frame takes reference tangents.
-    CHECK(s.decoded.header.clampedTangents == s.decoded.header.referenceTangents);
-    if (s.decoded.header.clampedTangents) {
+    CHECK(s.decoded.header.features.clampedTangents == s.decoded.header.features.referenceTangents);
+    if (s.decoded.header.features.clampedTangents) {
       ++clampedFrames;
       CHECK(int(s.decoded.header.versionMinor) == 4);
     }
@@ -125,7 +125,7 @@ TEST_CASE(
   for (int f = 0; f < count; ++f) {
     const DecodedSurface& s = offDec.frame(std::size_t(f));
     CHECK(int(s.decoded.header.versionMinor) <= 3);
-    CHECK_FALSE(s.decoded.header.clampedTangents);
+    CHECK_FALSE(s.decoded.header.features.clampedTangents);
     outside += cellPlacement(s.decoded.octree, s.decoded.vertexPositions).outside;
   }
   INFO(outside << " vertices outside their cells with 3.3's placement");
@@ -136,7 +136,8 @@ TEST_CASE("clamped tangents: any prefix of a 3.4 frame decodes watertight, with 
           "[sequence][clamped]") {
   const Coded coded = encodeDrifting(3, 30, true);
   const ParsedSequence parsed = parseSequence(coded.bytes.data(), coded.bytes.size());
-  REQUIRE(parseStreamHeader(coded.bytes.data() + parsed.frames[2].offset, parsed.frames[2].length).clampedTangents);
+  REQUIRE(parseStreamHeader(coded.bytes.data() + parsed.frames[2].offset, parsed.frames[2].length)
+              .features.clampedTangents);
   CHECK(checkPrefixesOf(coded, 2) > 10);
 }
 
@@ -188,10 +189,10 @@ TEST_CASE("clamped tangents: the features field only from minor 4 and with bit 5
   const std::uint8_t* stream = coded.bytes.data() + frame.offset;
   const std::vector<std::uint8_t> as(stream, stream + frame.length);
   const StreamHeader h = parseStreamHeader(as.data(), as.size());
-  REQUIRE(h.clampedTangents);
+  REQUIRE(h.features.clampedTangents);
   // As written: 3.4, the contexts byte's bit 1 set, the features varint 0x01 after it.
   CHECK(stream[5] == 4);
-  const std::uint8_t contexts = h.refinedReferences ? 0xEF : 0xE7;  // with or without 3.3's bit 3
+  const std::uint8_t contexts = h.features.refinedReferences ? 0xEF : 0xE7;  // with or without 3.3's bit 3
   CHECK(withContexts(as, 4, contexts) == as);
   // A 3.3 stream's bit 1 is part of the scheme: unknown (a 3.3 decoder refuses 3.4's streams alike).
   CHECK(headerRefusal(withContexts(as, 3, contexts)).find("unknown context scheme") != std::string::npos);
@@ -230,14 +231,14 @@ TEST_CASE("clamped tangents: the features field survives writing and parsing, wi
       for (int refined = 0; refined < 2; ++refined) {
         StreamHeader h;
         h.domain.levels = 3;
-        h.scheme = scheme;
-        h.interFrame = h.geometryReference = true;
-        h.referenceTangents = tangents != 0;
-        h.refinedReferences = refined != 0;
-        h.clampedTangents = true;
+        h.features.scheme = scheme;
+        h.features.interFrame = h.features.geometryReference = true;
+        h.features.referenceTangents = tangents != 0;
+        h.features.refinedReferences = refined != 0;
+        h.features.clampedTangents = true;
         const std::vector<std::uint8_t> bytes = writeStream(h, {});
         const StreamHeader read = parseStreamHeader(bytes.data(), bytes.size());
-        const FormatFeatures f = formatFeatures(read);
+        const FormatFeatures f = read.features;
         CHECK(f.scheme == scheme);
         CHECK(f.clampedTangents == (tangents != 0));  // only with reference tangents
         CHECK(f.refinedReferences == (tangents != 0 && refined != 0));

@@ -135,7 +135,7 @@ TEST_CASE(
     CHECK(d.decoded.octree == c.octrees[std::size_t(f)]);  // exact topology
     CHECK(d.decoded.vertexPositions == c.decoded[std::size_t(f)]);
     const bool fieldAndFlags = std::string(s.coding) == "inter-field-flags";
-    CHECK((d.decoded.header.smoothMotion && d.decoded.header.tangentFlags) == fieldAndFlags);
+    CHECK((d.decoded.header.features.smoothMotion && d.decoded.header.features.tangentFlags) == fieldAndFlags);
     both += fieldAndFlags;
   }
   CHECK(both >= 3);  // the case this test builds: the RD choice takes both on most frames
@@ -147,7 +147,7 @@ TEST_CASE(
   // nowhere (the bound sees none), so the stream has no bit 4.
   const Coded plain = encodeSliding(3, 0.6, false);
   SequenceDecoder dec(plain.bytes.data(), plain.bytes.size());
-  for (std::size_t f = 0; f < 3; ++f) CHECK_FALSE(dec.frame(f).decoded.header.tangentFlags);
+  for (std::size_t f = 0; f < 3; ++f) CHECK_FALSE(dec.frame(f).decoded.header.features.tangentFlags);
 }
 
 }  // namespace isoz::test

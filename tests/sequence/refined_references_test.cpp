@@ -68,11 +68,11 @@ TEST_CASE(
     CHECK(s.decoded.vertexPositions == coded.decoded[std::size_t(f)]);
     CHECK(s.mesh.faceCount() > 0);
     CHECK(analyze(s.mesh).watertight());
-    CHECK(s.decoded.header.refinedReferences == refinedCoding(st));
+    CHECK(s.decoded.header.features.refinedReferences == refinedCoding(st));
     if (refinedCoding(st)) {
       ++refinedFrames;
       CHECK(int(s.decoded.header.versionMinor) == 3);
-      CHECK(s.decoded.header.smoothMotion);
+      CHECK(s.decoded.header.features.smoothMotion);
       refinedBytes += candidateBytes(st, "inter-field-refined");
       fieldBytes += candidateBytes(st, "inter-field");
     }
@@ -104,7 +104,7 @@ TEST_CASE("refined references: contexts bit 3 only with bit 5 and minor 3, a 3.2
   const Coded coded = encodeDrifting(3, 30, true);
   const ParsedSequence parsed = parseSequence(coded.bytes.data(), coded.bytes.size());
   const std::vector<std::uint8_t> stream =
-      firstFrameWith(parsed, coded.bytes, [](const StreamHeader& h) { return h.refinedReferences; });
+      firstFrameWith(parsed, coded.bytes, [](const StreamHeader& h) { return h.features.refinedReferences; });
   // As written: 3.3, contexts 0xED (inter, geometry reference, reference
   // tangents, refined references, smooth motion, isoz).
   CHECK(stream[5] == 3);

@@ -211,13 +211,13 @@ TEST_CASE("every frame of a sequence decodes to its input, in any order", "[sequ
               const DecodedSurface& s = dec.frame(k);
               CHECK(s.decoded.complete);
               CHECK(s.decoded.octree == fr.octrees[k]);
-              CHECK(s.decoded.header.interFrame == !stats[k].key);
+              CHECK(s.decoded.header.features.interFrame == !stats[k].key);
               CHECK(s.decoded.vertexPositions == decodedPositions[k]);
               checkAgainstInput(fr, k, s.decoded.vertexPositions, bounds[k]);
               CHECK(dec.keyFrameOf(k) == keyOf[k]);
               CHECK((dec.container().frames[k].motionLength > 0) == (motion && !stats[k].key));
               // (Keeping the cheaper may also code an inter frame's vertices as a key frame's.)
-              CHECK(s.decoded.header.geometryReference == stats[k].geometryReference);
+              CHECK(s.decoded.header.features.geometryReference == stats[k].geometryReference);
               if (!geometryReference || stats[k].key) CHECK_FALSE(stats[k].geometryReference);
               if (geometryReference && !keepCheaper) CHECK(stats[k].geometryReference == !stats[k].key);
             }
@@ -792,7 +792,7 @@ TEST_CASE(
     CHECK(s.decoded.octree == fr.octrees[std::size_t(f)]);
     REQUIRE(s.decoded.vertexPositions.size() == decoded[std::size_t(f)].size());
     CHECK(largestDistance(s.decoded.vertexPositions, decoded[std::size_t(f)]) == 0.0);
-    CHECK(s.decoded.header.referenceTangents == (f > 0));
+    CHECK(s.decoded.header.features.referenceTangents == (f > 0));
     CHECK(int(s.decoded.header.versionMinor) == (f > 0 ? 1 : 0));  // a key frame keeps 3.0's bytes
     // On the sphere: the normal bin's half width, plus the plane's sag over
     // the tangent offset (under 1.5 voxels: 1.5^2 / (2 R) < 0.1). Coding the

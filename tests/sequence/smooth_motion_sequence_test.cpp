@@ -52,7 +52,7 @@ TEST_CASE(
     CHECK(s.decoded.octree == with.octrees[std::size_t(f)]);  // exact topology
     CHECK(s.decoded.vertexPositions == with.decoded[std::size_t(f)]);
     const bool field = std::string(with.stats[std::size_t(f)].coding) == "inter-field";
-    CHECK(s.decoded.header.smoothMotion == field);
+    CHECK(s.decoded.header.features.smoothMotion == field);
     CHECK(int(s.decoded.header.versionMinor) == (field ? 2 : (f % keyInterval ? 1 : 0)));
     if (field) {
       ++fieldFrames;
@@ -84,7 +84,7 @@ TEST_CASE("smooth motion: contexts bit 2 only with bit 5 and minor 2, a 3.1 read
   const Coded with = encodeDrifting(3, 30, true);
   const ParsedSequence parsed = parseSequence(with.bytes.data(), with.bytes.size());
   const std::vector<std::uint8_t> stream =
-      firstFrameWith(parsed, with.bytes, [](const StreamHeader& h) { return h.smoothMotion; });
+      firstFrameWith(parsed, with.bytes, [](const StreamHeader& h) { return h.features.smoothMotion; });
   // As written: 3.2, contexts 0xE5 (inter, geometry reference, reference tangents, smooth motion, isoz).
   CHECK(stream[5] == 2);
   CHECK(withContexts(stream, 2, 0xE5) == stream);

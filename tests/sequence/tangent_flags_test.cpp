@@ -104,9 +104,9 @@ TEST_CASE(
     CHECK(s.decoded.vertexPositions == decoded[f]);  // where the encoder placed them, bit for bit
     // Exact topology: the octree is lossless, the mesh the input octree's.
     CHECK(s.decoded.octree == in.octrees[f]);
-    if (s.decoded.header.tangentFlags) CHECK(int(s.decoded.header.versionMinor) == 2);
+    if (s.decoded.header.features.tangentFlags) CHECK(int(s.decoded.header.versionMinor) == 2);
   }
-  CHECK(dec.frame(1).decoded.header.tangentFlags);
+  CHECK(dec.frame(1).decoded.header.features.tangentFlags);
 }
 
 TEST_CASE("tangent flags: a frame with no misplaced vertex sends no flags and keeps format 3.1's bytes",

@@ -76,7 +76,7 @@ EncodedInput encodeInput(InputGrid& input, const InputEncodeOptions& options) {
     out.bytes = encodeStream(std::move(bricks.split), bricks.header, c, &out.stats, std::move(positions));
   }
   out.seconds.encode = secondsSince(start);
-  out.header.scheme = options.codec.scheme;
+  out.header.features.scheme = options.codec.scheme;
   return out;
 }
 

@@ -65,7 +65,7 @@ std::string writeFrameLayout(Writer& w, const ParsedSequence& p, std::size_t k, 
   const ParsedStream s = parseStream(stream, v.available, !v.complete());
   // With a smooth motion field: varint F, the block motion, the field's F bytes.
   std::size_t blocks = v.motionLength, field = 0;
-  if (s.header.smoothMotion) {
+  if (s.header.features.smoothMotion) {
     const FrameMotionParts m = splitFrameMotion(bytes + v.motionOffset, v.motionLength);
     blocks = m.blockLength, field = m.fieldLength;
   }

@@ -42,7 +42,7 @@ void writeStreamFields(Writer& w, const StreamSummary& s) {
   w.value("source", std::string(sourceName(h.source)));
   w.value("iso", double(h.iso));
   w.value("inside", std::string(insideName(h.inside)));
-  w.value("contexts", std::string(schemeName(h.scheme)));
+  w.value("contexts", std::string(schemeName(h.features.scheme)));
   w.value("levels", int(h.domain.levels));
   w.value("brick_level", st.brickLevel);
   w.value("bricks", st.bricks);

@@ -33,7 +33,7 @@ void writeStreamLayout(Writer& w, const ParsedStream& p) {
   w.value("format_minor", int(h.versionMinor));
   w.value("levels", int(h.domain.levels));
   w.value("brick_level", int(h.brickLevel));
-  w.value("scheme", std::string(schemeName(h.scheme)));
+  w.value("scheme", std::string(schemeName(h.features.scheme)));
   w.value("contexts_byte", int(contextsByte(h)));
   w.beginArray("contexts_bits");
   for (const std::string& n : contextsBitNames(h)) w.value(nullptr, n);
@@ -71,7 +71,7 @@ inline std::string streamLayoutLine(const ParsedStream& p) {
   };
   std::string line = std::to_string(h.versionMajor) + "." + std::to_string(h.versionMinor) + ", L " +
                      std::to_string(h.domain.levels) + ", B " + std::to_string(h.brickLevel) + ", " +
-                     schemeName(h.scheme) + ", contexts " + hexByte(contextsByte(h));
+                     schemeName(h.features.scheme) + ", contexts " + hexByte(contextsByte(h));
   const std::vector<std::string> bits = contextsBitNames(h);
   if (!bits.empty()) line += " (" + list(bits) + ")";
   if (featuresField(h) != 0) line += ", features " + hexByte(featuresField(h)) + " (" + list(featureBitNames(h)) + ")";

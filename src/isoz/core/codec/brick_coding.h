@@ -28,7 +28,7 @@ class StreamCoding {
   // `inter`: the previous frame when the header says an inter frame; a
   // stand-alone stream ignores it (no reference, no motion).
   StreamCoding(const StreamHeader& header, const InterReference& inter)
-      : features_(formatFeatures(header)),
+      : features_(header.features),
         whole_(header.domain),
         brickLevel_(header.brickLevel),
         inter_(features_.interFrame ? inter : InterReference{}),

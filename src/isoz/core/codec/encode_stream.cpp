@@ -16,6 +16,7 @@
 #include "isoz/core/codec/geometry_coding.h"
 #include "isoz/core/codec/level_coding.h"
 #include "isoz/core/codec/surface_vertices.h"
+#include "isoz/core/format/header_bits.h"
 #include "isoz/core/format/stream_layout.h"
 #include "isoz/core/octree/bricks.h"
 #include "isoz/core/octree/cell_sheets.h"
@@ -73,14 +74,18 @@ void fillHeader(const Domain& domain, std::uint8_t rootCorners, int B, StreamHea
                 const EncodeOptions& options, bool geometry) {
   if (geometry) chooseGeometryParams(options, std::vector<ResidualRange>());  // bad options fail before any work
   header.domain = domain;
-  header.scheme = options.scheme;
-  header.interFrame = options.inter.inter();
-  header.geometryReference = header.interFrame && geometry && options.inter.vertices != nullptr;
-  header.referenceTangents = header.geometryReference && options.inter.referenceTangents;
-  header.tangentFlags = header.referenceTangents && options.inter.tangentFlags;
-  header.smoothMotion = header.referenceTangents && options.inter.smooth != nullptr;
-  header.refinedReferences = header.referenceTangents && options.inter.refinedReferences;
-  header.clampedTangents = header.referenceTangents && options.inter.clampedTangents;
+  FormatFeatures f;
+  f.scheme = options.scheme;
+  f.interFrame = options.inter.inter();
+  f.geometryReference = geometry && options.inter.vertices != nullptr;
+  f.referenceTangents = options.inter.referenceTangents;
+  f.tangentFlags = options.inter.tangentFlags;
+  f.smoothMotion = options.inter.smooth != nullptr;
+  f.refinedReferences = options.inter.refinedReferences;
+  f.clampedTangents = options.inter.clampedTangents;
+  // Each only with the one it requires, as the stream will say: the coding
+  // loops ask these (StreamCoding), the writer writes them.
+  header.features = withRequirements(f);
   header.rootCorners = rootCorners;
   // The surface is closed because the domain boundary is outside (a decoder
   // refuses inside signs there as corrupt); the traversal checks the rest.

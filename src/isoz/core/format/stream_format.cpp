@@ -77,50 +77,38 @@ StreamHeader readHeaderPayload(ByteReader& r, std::uint8_t major, std::uint8_t m
     throw FormatError("header: brick level " + std::to_string(h.brickLevel) + " is not below the octree depth " +
                       std::to_string(h.domain.levels));
   for (int a = 0; a < 3; ++a) h.domain.origin[a] = std::int32_t(r.svarint());
+  // The contexts byte, then (3.4, contexts bit 1; in a 3.0-3.3 stream that
+  // bit is part of the scheme) the features varint: each feature's bit in
+  // kFeatureBits' order, refused without the feature it requires.
   const std::uint8_t contexts = r.u8();
-  h.interFrame = (contexts & kInterBit) != 0;
-  h.geometryReference = (contexts & kGeometryReferenceBit) != 0;
-  if (h.geometryReference && !h.interFrame)
-    throw FormatError("header: geometry coded against a previous frame in a stream that is no inter frame");
-  h.referenceTangents = (contexts & kReferenceTangentsBit) != 0;
-  if (h.referenceTangents && !h.geometryReference)
-    throw FormatError(
-        "header: tangents taken from a previous frame's vertices in a stream whose geometry does not "
-        "refer to them");
-  if (h.referenceTangents && minor < 1)
-    throw FormatError("header: tangents taken from a previous frame's vertices (format 3.1) in a 3.0 stream");
-  h.tangentFlags = (contexts & kTangentFlagsBit) != 0;
-  if (h.tangentFlags && !h.referenceTangents)
-    throw FormatError("header: per-vertex tangent flags in a stream whose vertices take no reference tangents");
-  if (h.tangentFlags && minor < 2)
-    throw FormatError("header: per-vertex tangent flags (format 3.2) in a 3." + std::to_string(minor) + " stream");
-  // A 3.1 stream's bit 2 is part of its scheme (which then is unknown).
-  h.smoothMotion = minor >= 2 && (contexts & kSmoothMotionBit) != 0;
-  if (h.smoothMotion && !h.referenceTangents)
-    throw FormatError("header: a smooth motion field (format 3.2) in a stream without reference tangents");
-  // A 3.2 stream's bit 3 is part of its scheme alike.
-  h.refinedReferences = minor >= 3 && (contexts & kRefinedReferencesBit) != 0;
-  if (h.refinedReferences && !h.referenceTangents)
-    throw FormatError("header: refined reference contexts (format 3.3) in a stream without reference tangents");
-  // 3.4: bit 1 says a features varint follows (in a 3.0-3.3 stream it is
-  // part of the scheme alike).
+  FormatFeatures& f = h.features;
+  std::uint8_t featureBits = 0;  // the contexts bits that are no part of the scheme
+  const auto readBit = [&](const FeatureBit& b, std::uint64_t value) {
+    if (!(value & b.mask)) return;
+    if (b.required != nullptr && !(f.*b.required)) throw FormatError(b.withoutRequired);
+    if (minor < b.firstMinor)
+      throw FormatError(std::string(b.tooEarly ? b.tooEarly : b.name) + " in a 3." + std::to_string(minor) + " stream");
+    f.*b.feature = true;
+  };
+  for (const FeatureBit& b : kFeatureBits) {
+    if (b.field != HeaderField::Contexts || (minor < b.firstMinor && b.tooEarly == nullptr)) continue;
+    featureBits |= std::uint8_t(b.mask);
+    readBit(b, contexts);
+  }
+  if (minor >= 4) featureBits |= kFeaturesBit;
   if (minor >= 4 && (contexts & kFeaturesBit) != 0) {
     const std::uint64_t features = r.varint();
     if (features == 0) throw FormatError("header: a features field that sets no feature");
-    if ((features & ~kKnownFeatures) != 0)
-      throw FormatError("header: unknown format features 0x" + hexDigits(features & ~kKnownFeatures) +
+    if ((features & ~knownFeatures(minor)) != 0)
+      throw FormatError("header: unknown format features 0x" + hexDigits(features & ~knownFeatures(minor)) +
                         " (a newer isoz wrote this stream)");
-    h.clampedTangents = (features & kFeatureClampedTangents) != 0;
-    if (h.clampedTangents && !h.referenceTangents)
-      throw FormatError("header: clamped reference tangents (format 3.4) in a stream without reference tangents");
+    for (const FeatureBit& b : kFeatureBits)
+      if (b.field == HeaderField::Features) readBit(b, features);
   }
-  const std::uint8_t scheme =
-      std::uint8_t(contexts & ~(kInterBit | kGeometryReferenceBit | kReferenceTangentsBit | kTangentFlagsBit |
-                                (minor >= 2 ? kSmoothMotionBit : 0) | (minor >= 3 ? kRefinedReferencesBit : 0) |
-                                (minor >= 4 ? kFeaturesBit : 0)));
+  const std::uint8_t scheme = std::uint8_t(contexts & ~featureBits);
   if (scheme > std::uint8_t(ContextScheme::Isoz))
     throw FormatError("header: unknown context scheme " + std::to_string(scheme));
-  h.scheme = ContextScheme(scheme);
+  f.scheme = ContextScheme(scheme);
   std::uint8_t inside = r.u8();
   if (inside > 1) throw FormatError("header: unknown inside convention " + std::to_string(inside));
   h.inside = Inside(inside);
@@ -151,46 +139,42 @@ StreamHeader readHeaderPayload(ByteReader& r, std::uint8_t major, std::uint8_t m
 
 }  // namespace
 
+bool FormatFeatures::operator==(const FormatFeatures& o) const {
+  if (scheme != o.scheme) return false;
+  for (const FeatureBit& b : kFeatureBits)
+    if (this->*b.feature != o.*b.feature) return false;
+  return true;
+}
+
 bool StreamHeader::operator==(const StreamHeader& o) const {
-  return versionMajor == o.versionMajor && versionMinor == o.versionMinor && domain == o.domain && scheme == o.scheme &&
-         interFrame == o.interFrame && geometryReference == o.geometryReference &&
-         referenceTangents == o.referenceTangents && tangentFlags == o.tangentFlags && smoothMotion == o.smoothMotion &&
-         refinedReferences == o.refinedReferences && clampedTangents == o.clampedTangents && inside == o.inside &&
-         iso == o.iso && rootCorners == o.rootCorners && brickLevel == o.brickLevel && transform == o.transform &&
-         gridName == o.gridName && source == o.source && chunkCount == o.chunkCount;
+  return versionMajor == o.versionMajor && versionMinor == o.versionMinor && domain == o.domain &&
+         features == o.features && inside == o.inside && iso == o.iso && rootCorners == o.rootCorners &&
+         brickLevel == o.brickLevel && transform == o.transform && gridName == o.gridName && source == o.source &&
+         chunkCount == o.chunkCount;
 }
 
 std::uint8_t contextsByte(const StreamHeader& h) {
-  const bool reference = h.interFrame && h.geometryReference && h.referenceTangents;
-  return std::uint8_t(
-      std::uint8_t(h.scheme) | (h.interFrame ? kInterBit : 0) |
-      (h.interFrame && h.geometryReference ? kGeometryReferenceBit : 0) | (reference ? kReferenceTangentsBit : 0) |
-      (reference && h.tangentFlags ? kTangentFlagsBit : 0) | (reference && h.smoothMotion ? kSmoothMotionBit : 0) |
-      (reference && h.refinedReferences ? kRefinedReferencesBit : 0) | (featuresField(h) != 0 ? kFeaturesBit : 0));
+  const FormatFeatures f = withRequirements(h.features);
+  std::uint8_t byte = std::uint8_t(f.scheme);
+  for (const FeatureBit& b : kFeatureBits)
+    if (b.field == HeaderField::Contexts && f.*b.feature) byte |= std::uint8_t(b.mask);
+  return std::uint8_t(byte | (featuresField(h) != 0 ? kFeaturesBit : 0));
 }
 
 std::uint64_t featuresField(const StreamHeader& h) {
-  return h.interFrame && h.geometryReference && h.referenceTangents && h.clampedTangents ? kFeatureClampedTangents : 0;
-}
-
-FormatFeatures formatFeatures(const StreamHeader& header) {
-  FormatFeatures f;
-  f.scheme = header.scheme;
-  f.interFrame = header.interFrame;
-  f.geometryReference = header.interFrame && header.geometryReference;
-  f.referenceTangents = f.geometryReference && header.referenceTangents;
-  f.tangentFlags = f.referenceTangents && header.tangentFlags;
-  f.smoothMotion = f.referenceTangents && header.smoothMotion;
-  f.refinedReferences = f.referenceTangents && header.refinedReferences;
-  f.clampedTangents = f.referenceTangents && header.clampedTangents;
-  return f;
+  const FormatFeatures f = withRequirements(h.features);
+  std::uint64_t field = 0;
+  for (const FeatureBit& b : kFeatureBits)
+    if (b.field == HeaderField::Features && f.*b.feature) field |= b.mask;
+  return field;
 }
 
 std::uint8_t formatMinorFor(const StreamHeader& header) {
-  const FormatFeatures f = formatFeatures(header);
-  if (f.clampedTangents) return 4;
-  if (f.refinedReferences) return 3;
-  return f.tangentFlags || f.smoothMotion ? 2 : (f.referenceTangents ? 1 : 0);
+  const FormatFeatures f = withRequirements(header.features);
+  std::uint8_t minor = 0;
+  for (const FeatureBit& b : kFeatureBits)
+    if (f.*b.feature) minor = std::max(minor, b.firstMinor);
+  return minor;
 }
 
 const char* chunkTypeName(ChunkType type) {
@@ -209,12 +193,7 @@ const char* chunkTypeName(ChunkType type) {
 
 std::vector<std::uint8_t> writeStream(StreamHeader header, const std::vector<Chunk>& chunks) {
   header.versionMajor = kFormatMajor;
-  if (!header.interFrame) header.geometryReference = false;
-  if (!header.geometryReference) header.referenceTangents = false;
-  if (!header.referenceTangents) header.tangentFlags = false;
-  if (!header.referenceTangents) header.smoothMotion = false;
-  if (!header.referenceTangents) header.refinedReferences = false;
-  if (!header.referenceTangents) header.clampedTangents = false;
+  header.features = withRequirements(header.features);
   header.versionMinor = formatMinorFor(header);
   header.chunkCount = std::uint32_t(chunks.size());
   ByteWriter w;

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "isoz/core/format/byte_io.h"
+#include "isoz/core/format/format_features.h"
 #include "isoz/core/octree/domain.h"
 
 namespace isoz {
@@ -25,12 +26,6 @@ constexpr std::uint8_t kFormatMinor = 4;
 // Which side of the iso value is inside: Below means value <= iso is inside
 // (level sets, negative inside); Above means value >= iso (dense CT material).
 enum class Inside : std::uint8_t { Below = 0, Above = 1 };
-
-// Context modelling of the octree bits. Paper is exactly Lee et al. 2003
-// (15-bit sign context, previous-leaf-bit leaf context, every unsent sign
-// transmitted); Isoz adds knowledge of which neighbours are known and infers
-// signs that a leaf already implies. Both are decoded by every decoder.
-enum class ContextScheme : std::uint8_t { Paper = 0, Isoz = 1 };
 
 enum class SourceKind : std::uint8_t { Unknown = 0, LevelSet = 1, FogVolume = 2, RawVolume = 3, Mesh = 4 };
 
@@ -54,31 +49,10 @@ struct StreamHeader {
   std::uint8_t versionMajor = kFormatMajor;
   std::uint8_t versionMinor = kFormatMinor;
   Domain domain;
-  ContextScheme scheme = ContextScheme::Isoz;
-  // An inter frame of a sequence: its octree contexts also see the previous
-  // frame (reference/sign_reference.h), without which it does not decode.
-  bool interFrame = false;
-  // ... and its geometry contexts see the previous frame's decoded vertices
-  // (reference/vertex_reference.h). Only with interFrame.
-  bool geometryReference = false;
-  // ... and its vertices that have a reference take their tangent position
-  // from it, coding only a normal bin (format 3.1). Only with geometryReference.
-  bool referenceTangents = false;
-  // ... and each such vertex first codes a flag: set, it codes its own
-  // tangent bins instead (format 3.2, codec/tangent_flags.h). Only with referenceTangents.
-  bool tangentFlags = false;
-  // ... and a smooth motion field (sent in the sequence's frame record)
-  // gives those vertices' normal bins their context (format 3.2, contexts
-  // bit 2). Only with referenceTangents.
-  bool smoothMotion = false;
-  // ... and the referenced vertices' contexts refined, neighbouring-cell
-  // references taking their tangents too (format 3.3, contexts bit 3,
-  // codec/refined_references.h). Only with referenceTangents.
-  bool refinedReferences = false;
-  // ... and a vertex that takes its reference's tangents is kept inside its
-  // own cell (format 3.4, features bit 0, codec/clamped_tangents.h). Only
-  // with referenceTangents.
-  bool clampedTangents = false;
+  // The context scheme and the format features the stream uses, each only
+  // with the one it requires (header_bits.h, kFeatureBits): the reader
+  // refuses a header that breaks that rule, the writer drops such a feature.
+  FormatFeatures features;
   Inside inside = Inside::Below;
   double iso = 0.0;
   std::uint8_t rootCorners = 0;
@@ -93,42 +67,8 @@ struct StreamHeader {
   bool operator==(const StreamHeader& o) const;
 };
 
-// What a stream holds, derived once from its header (formatFeatures): the
-// coding loops ask this, never the version numbers. A 3.x minor version that
-// adds a feature adds its field here, set from the header.
-struct FormatFeatures {
-  // The octree's and the geometry's contexts (Isoz: with mixed geometry and
-  // ranked bins, geometry_traversal.h).
-  ContextScheme scheme = ContextScheme::Isoz;
-  // An inter frame: the octree contexts also see the previous frame.
-  bool interFrame = false;
-  // An inter frame whose geometry contexts see the previous frame's decoded
-  // vertices, moved by the frame's block motion.
-  bool geometryReference = false;
-  // 3.1: with geometryReference, a vertex whose unit cell (moved by the
-  // motion) held a vertex of the previous decoded frame takes its tangent
-  // coordinates from that vertex and sends no tangent bins.
-  bool referenceTangents = false;
-  // 3.2: with referenceTangents, such a vertex first codes a flag that says
-  // whether it codes its own tangent bins instead (codec/tangent_flags.h).
-  bool tangentFlags = false;
-  // 3.2: with referenceTangents, the frame's smooth motion field moves the
-  // previous decoded surface's plane at a reference to give the normal
-  // bin's context (reference/smooth_motion.h).
-  bool smoothMotion = false;
-  // 3.3: with referenceTangents, refined reference contexts, and a vertex
-  // whose reference lies in a neighbouring cell takes its tangents too
-  // (codec/refined_references.h).
-  bool refinedReferences = false;
-  // 3.4: with referenceTangents, a vertex that takes its reference's
-  // tangents is placed strictly inside its own cell (codec/clamped_tangents.h).
-  bool clampedTangents = false;
-};
-FormatFeatures formatFeatures(const StreamHeader& header);
-
-// The lowest format minor whose features the header uses: 4 with
-// clampedTangents, 3 with refinedReferences, 2 with tangentFlags or smoothMotion, 1 with
-// referenceTangents, else 0.
+// The lowest format minor whose features the header uses: the highest first
+// minor of its features in kFeatureBits (header_bits.h), 0 with none.
 std::uint8_t formatMinorFor(const StreamHeader& header);
 
 enum class ChunkType : std::uint8_t {

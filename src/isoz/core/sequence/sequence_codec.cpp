@@ -176,13 +176,13 @@ const DecodedSurface& SequenceDecoder::frame(std::size_t k) {
       if (inter) {
         // The motion's blocks cover this frame's domain, which its header gives.
         const StreamHeader header = parseStreamHeader(data_ + v.offset, v.available);
-        const FormatFeatures features = formatFeatures(header);
+        const FormatFeatures& features = header.features;
         FrameMotionParts parts{data_ + v.motionOffset, v.motionLength, nullptr, 0};
         if (features.smoothMotion) parts = splitFrameMotion(data_ + v.motionOffset, v.motionLength);
         if (parts.blockLength > 0) motion = decodeMotion(parts.blocks, parts.blockLength, header.domain);
         reference.emplace(surface_.decoded.octree, &motion);
         o.inter.signs = &*reference;
-        if (header.geometryReference) {
+        if (features.geometryReference) {
           const Decoded& p = surface_.decoded;
           if (p.vertexPositions.size() != p.vertices.size() || !p.complete)
             throw FormatError("an inter frame's geometry refers to vertices the frame before it lacks");
@@ -209,7 +209,7 @@ const DecodedSurface& SequenceDecoder::frame(std::size_t k) {
     // The container and the stream must agree on what the frame is, and an
     // inter frame shares its reference's index space.
     const char* problem = nullptr;
-    if (next.decoded.header.interFrame != inter)
+    if (next.decoded.header.features.interFrame != inter)
       problem = inter ? "an inter frame holds a key frame's stream" : "a key frame holds an inter frame's stream";
     else if (inter && !(next.decoded.header.transform == surface_.decoded.header.transform))
       problem = "an inter frame's transform differs from the frame before it";

@@ -3,7 +3,7 @@
 //
 // Each frame is a whole isoz stream (header, chunks, CRCs): a key frame is an
 // ordinary stream, an inter frame one whose contexts also see the previous
-// frame (StreamHeader::interFrame). The container only frames them, so any frame's
+// frame (StreamHeader::features.interFrame). The container only frames them, so any frame's
 // bytes can be handed to the stream decoder as they are.
 #pragma once
 
