@@ -6,6 +6,7 @@ isoz_add_tests(isoz_input_tests isoz_levelset
   ${CMAKE_CURRENT_LIST_DIR}/level_set_band_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/shipped_data_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/format_versions_test.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/format_feature_table_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/volume_view_test.cpp
 )
 target_compile_definitions(isoz_input_tests PRIVATE ISOZ_SOURCE_DIR="${PROJECT_SOURCE_DIR}")  # tests/fuzz/regressions
